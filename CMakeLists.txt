@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.20)
+project(harmonav VERSION 0.1.0 DESCRIPTION "Vision-based robot navigation with harmony-search-designed stable adaptive fuzzy controllers" LANGUAGES C CXX)
+
+# Options. Under scikit-build-core every option is set explicitly in pyproject.toml
+# (an option defaulting to ${SKBUILD} would be cached OFF).
+option(HARMONAV_BUILD_TESTS "Build the GoogleTest suites and register every suite with ctest" ${PROJECT_IS_TOP_LEVEL})
+option(HARMONAV_BUILD_APPS "Build the command-line and on-robot executables" ON)
+option(HARMONAV_BUILD_PYTHON "Build the pybind11 extension harmonav._core" OFF)
+option(HARMONAV_BUILD_BENCH "Build the C++ benchmarks in bench/" OFF)
+option(HARMONAV_BUILD_FIRMWARE_TESTS "Register the firmware's host, fuzz and gpsim tests with ctest" ${HARMONAV_BUILD_TESTS})
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(HARMONAV_CCACHE ccache)
+if(HARMONAV_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${HARMONAV_CCACHE})
+  set(CMAKE_C_COMPILER_LAUNCHER ${HARMONAV_CCACHE})
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+find_package(OpenCVModules REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(nlohmann_json 3.2 REQUIRED)
+find_package(Threads REQUIRED)
+
+include(GNUInstallDirs)
+
+# ---------------------------------------------------------------- the core library
+add_library(harmonav_core STATIC)
+add_library(harmonav::core ALIAS harmonav_core)
+target_include_directories(harmonav_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/cpp/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(harmonav_core
+  PUBLIC Eigen3::Eigen ${OpenCV_LIBS} Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(harmonav_core PRIVATE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>)
+target_compile_definitions(harmonav_core PUBLIC HARMONAV_VERSION="${PROJECT_VERSION}")
+
+# Each namespace lists its own sources.
+add_subdirectory(cpp/src)
+
+if(HARMONAV_BUILD_APPS)
+  add_subdirectory(cpp/apps)
+endif()
+
+if(HARMONAV_BUILD_PYTHON)
+  add_subdirectory(python/bindings)
+endif()
+
+if(HARMONAV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  if(HARMONAV_BUILD_FIRMWARE_TESTS AND EXISTS ${PROJECT_SOURCE_DIR}/firmware/CMakeLists.txt)
+    add_subdirectory(firmware)
+  endif()
+endif()
+
+if(HARMONAV_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,88 @@
+// harmonav: errors shared by every namespace.
+//
+// Two faces for errors: set-up and file loading throw ConfigError, whose
+// message names the offending field and value; real-time calls (a controller
+// step, a frame through the pipeline) are noexcept and return a status.
+#pragma once
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace harmonav {
+
+//! A bad setting, parameter or file. `field()` names what was wrong
+//! (for instance "inputs[0].peaks[2]"); `what()` is "field: message".
+class ConfigError : public std::invalid_argument {
+ public:
+  ConfigError(const std::string& field, const std::string& message, const std::string& source = {})
+      : std::invalid_argument((source.empty() ? std::string() : source + ": ") +
+                              (field.empty() ? message : field + ": " + message)),
+        field_(field),
+        message_(message),
+        source_(source) {}
+  //! The offending field, for instance "inputs[0].peaks[2]".
+  const std::string& field() const noexcept { return field_; }
+  //! What is wrong with it.
+  const std::string& message() const noexcept { return message_; }
+  //! The file (or other source) it came from, if any.
+  const std::string& source() const noexcept { return source_; }
+
+ private:
+  std::string field_, message_, source_;
+};
+
+namespace detail {
+
+template <class T>
+std::string to_text(const T& value) {
+  std::ostringstream os;
+  os << value;
+  return os.str();
+}
+
+//! Shortest text that reads back as the same double.
+inline std::string to_text(double value) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, value);
+  return std::string(buf, res.ptr);
+}
+
+}  // namespace detail
+
+//! Throws ConfigError(field, message) unless `condition` holds.
+inline void require(bool condition, const std::string& field, const std::string& message) {
+  if (!condition) throw ConfigError(field, message);
+}
+
+//! Throws unless `value` is finite (not NaN, not infinite).
+inline void require_finite(double value, const std::string& field) {
+  if (!std::isfinite(value)) throw ConfigError(field, "must be finite, got " + detail::to_text(value));
+}
+
+//! Throws unless `value` is finite and strictly positive.
+inline void require_positive(double value, const std::string& field) {
+  require_finite(value, field);
+  if (!(value > 0.0)) throw ConfigError(field, "must be > 0, got " + detail::to_text(value));
+}
+
+//! Throws unless `value` is finite and >= 0.
+inline void require_non_negative(double value, const std::string& field) {
+  require_finite(value, field);
+  if (!(value >= 0.0)) throw ConfigError(field, "must be >= 0, got " + detail::to_text(value));
+}
+
+//! Throws unless lo <= value <= hi (and value is finite).
+inline void require_in_range(double value, double lo, double hi, const std::string& field) {
+  require_finite(value, field);
+  if (!(value >= lo && value <= hi))
+    throw ConfigError(
+        field, "must lie in [" + detail::to_text(lo) + ", " + detail::to_text(hi) + "], got " + detail::to_text(value));
+}
+
+//! Index-qualified field name: indexed("peaks", 2) == "peaks[2]".
+inline std::string indexed(const std::string& field, long index) { return field + "[" + std::to_string(index) + "]"; }
+
+}  // namespace harmonav

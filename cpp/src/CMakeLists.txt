@@ -1,0 +1,4 @@
+# One folder per namespace; each adds its sources to harmonav_core.
+foreach(ns common fuzzy control sim)
+  add_subdirectory(${ns})
+endforeach()

@@ -1,0 +1,1 @@
+target_sources(harmonav_core PRIVATE error_dynamics.cpp adaptive_controller.cpp controller_io.cpp)

@@ -1,0 +1,217 @@
+#include "harmonav/fuzzy/membership.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "harmonav/error.hpp"
+
+namespace harmonav::fuzzy {
+
+std::string to_string(MFType type) {
+  switch (type) {
+    case MFType::triangle:
+      return "triangle";
+    case MFType::gaussian:
+      return "gaussian";
+    case MFType::sigmoid:
+      return "sigmoid";
+  }
+  return "?";
+}
+
+MFType mf_type_from_string(const std::string& name) {
+  if (name == "triangle") return MFType::triangle;
+  if (name == "gaussian") return MFType::gaussian;
+  if (name == "sigmoid") return MFType::sigmoid;
+  throw ConfigError("type", "unknown membership function '" + name + "' (expected triangle, gaussian or sigmoid)");
+}
+
+MembershipFunction MembershipFunction::triangle(double a, double b, double c) {
+  require_finite(a, "a");
+  require_finite(b, "b");
+  require_finite(c, "c");
+  require(a <= b && b <= c && a < c, "triangle",
+          "needs a <= b <= c and a < c, got (" + detail::to_text(a) + ", " + detail::to_text(b) + ", " +
+              detail::to_text(c) + ")");
+  return MembershipFunction(MFType::triangle, {a, b, c});
+}
+
+MembershipFunction MembershipFunction::gaussian(double center, double sigma) {
+  require_finite(center, "center");
+  require_positive(sigma, "sigma");
+  return MembershipFunction(MFType::gaussian, {center, sigma, 0.0});
+}
+
+MembershipFunction MembershipFunction::sigmoid(double slope, double center) {
+  require_finite(slope, "slope");
+  require_finite(center, "center");
+  require(slope != 0.0, "slope", "must be non-zero");
+  return MembershipFunction(MFType::sigmoid, {slope, center, 0.0});
+}
+
+double MembershipFunction::operator()(double x) const noexcept {
+  switch (type_) {
+    case MFType::triangle: {
+      const double a = p_[0], b = p_[1], c = p_[2];
+      if (x < a || x > c) return 0.0;
+      if (x < b) return (x - a) / (b - a);
+      if (x > b) return (c - x) / (c - b);
+      return 1.0;
+    }
+    case MFType::gaussian: {
+      const double z = (x - p_[0]) / p_[1];
+      return std::exp(-0.5 * z * z);
+    }
+    case MFType::sigmoid:
+      return 1.0 / (1.0 + std::exp(-p_[0] * (x - p_[1])));
+  }
+  return 0.0;
+}
+
+// ------------------------------------------------------------------ Partition
+
+Partition Partition::triangular(std::vector<double> inner_peaks, std::vector<double> inner_flags) {
+  const int inner = static_cast<int>(inner_peaks.size());
+  if (inner_flags.empty()) inner_flags.assign(inner_peaks.size(), 1.0);
+  require(inner_flags.size() == inner_peaks.size(), "inner_flags",
+          "needs one flag per inner peak: " + std::to_string(inner_peaks.size()) + " peaks, " +
+              std::to_string(inner_flags.size()) + " flags");
+  double previous = -1.0;
+  for (int j = 0; j < inner; ++j) {
+    const std::string field = indexed("inner_peaks", j);
+    require_finite(inner_peaks[j], field);
+    require(inner_peaks[j] > -1.0 && inner_peaks[j] < 1.0, field,
+            "must lie strictly inside (-1, 1), got " + detail::to_text(inner_peaks[j]));
+    require(inner_peaks[j] > previous, field,
+            "peaks must be strictly increasing, got " + detail::to_text(inner_peaks[j]) + " after " +
+                detail::to_text(previous));
+    previous = inner_peaks[j];
+    require_finite(inner_flags[j], indexed("inner_flags", j));
+  }
+  Partition p;
+  p.triangular_ = true;
+  p.size_ = inner + 2;
+  p.peaks_.reserve(p.size_);
+  p.peaks_.push_back(-1.0);
+  p.peaks_.insert(p.peaks_.end(), inner_peaks.begin(), inner_peaks.end());
+  p.peaks_.push_back(1.0);
+  p.inner_flags_ = std::move(inner_flags);
+  for (int j = 0; j < p.size_; ++j) {
+    const bool present = (j == 0 || j == p.size_ - 1) || p.inner_flags_[j - 1] >= 0.5;
+    if (present) {
+      p.active_index_.push_back(j);
+      p.active_peak_.push_back(p.peaks_[j]);
+    }
+  }
+  for (std::size_t i = 0; i + 1 < p.active_peak_.size(); ++i)
+    p.inv_gap_.push_back(1.0 / (p.active_peak_[i + 1] - p.active_peak_[i]));
+  return p;
+}
+
+Partition Partition::uniform(int mf_count) {
+  require(mf_count >= 2, "mf_count", "a triangular partition needs at least 2 MFs, got " + std::to_string(mf_count));
+  std::vector<double> inner;
+  for (int j = 1; j + 1 < mf_count; ++j) inner.push_back(-1.0 + 2.0 * j / (mf_count - 1));
+  return triangular(std::move(inner));
+}
+
+Partition Partition::from_functions(std::vector<MembershipFunction> functions) {
+  require(!functions.empty(), "functions", "needs at least one membership function");
+  Partition p;
+  p.triangular_ = false;
+  p.size_ = static_cast<int>(functions.size());
+  p.functions_ = std::move(functions);
+  for (int j = 0; j < p.size_; ++j) p.active_index_.push_back(j);
+  return p;
+}
+
+bool Partition::active(int j) const {
+  require(j >= 0 && j < size_, "mf", "index " + std::to_string(j) + " out of range [0, " + std::to_string(size_) + ")");
+  if (!triangular_ || j == 0 || j == size_ - 1) return true;
+  return inner_flags_[j - 1] >= 0.5;
+}
+
+std::vector<double> Partition::inner_peaks() const {
+  if (!triangular_) return {};
+  return std::vector<double>(peaks_.begin() + 1, peaks_.end() - 1);
+}
+
+std::array<double, 3> Partition::support(int j) const {
+  require(triangular_, "support", "only triangular partitions have supports from neighbours");
+  require(j >= 0 && j < size_, "mf", "index " + std::to_string(j) + " out of range");
+  const double peak = peaks_[j];
+  double left = -1.0, right = 1.0;
+  for (int i = j - 1; i >= 0; --i)
+    if (active(i)) {
+      left = peaks_[i];
+      break;
+    }
+  for (int i = j + 1; i < size_; ++i)
+    if (active(i)) {
+      right = peaks_[i];
+      break;
+    }
+  if (j == 0) left = -1.0;
+  if (j == size_ - 1) right = 1.0;
+  return {left, peak, right};
+}
+
+double Partition::membership(int j, double x) const noexcept {
+  if (j < 0 || j >= size_) return 0.0;
+  if (!triangular_) return functions_[j](x);
+  int index[2];
+  double degree[2];
+  const int n = fire(x, index, degree);
+  for (int i = 0; i < n; ++i)
+    if (index[i] == j) return degree[i];
+  return 0.0;
+}
+
+int Partition::fire(double x, int* index, double* degree) const noexcept {
+  if (!std::isfinite(x)) return -1;
+  if (!triangular_) {
+    int n = 0;
+    for (int j = 0; j < size_; ++j) {
+      const double mu = functions_[j](x);
+      if (mu > 0.0) {
+        index[n] = j;
+        degree[n] = mu;
+        ++n;
+      }
+    }
+    return n;
+  }
+  // Saturate, then find the present peaks that bracket x.
+  if (x <= -1.0) {
+    index[0] = 0;
+    degree[0] = 1.0;
+    return 1;
+  }
+  if (x >= 1.0) {
+    index[0] = size_ - 1;
+    degree[0] = 1.0;
+    return 1;
+  }
+  const int last = static_cast<int>(active_peak_.size()) - 1;
+  int i = 0;
+  while (i < last - 1 && x >= active_peak_[i + 1]) ++i;
+  // now active_peak_[i] <= x < active_peak_[i + 1]
+  const double right = (x - active_peak_[i]) * inv_gap_[i];
+  if (right <= 0.0) {
+    index[0] = active_index_[i];
+    degree[0] = 1.0;
+    return 1;
+  }
+  index[0] = active_index_[i];
+  degree[0] = 1.0 - right;
+  index[1] = active_index_[i + 1];
+  degree[1] = right;
+  return 2;
+}
+
+bool Partition::operator==(const Partition& o) const noexcept {
+  return triangular_ == o.triangular_ && size_ == o.size_ && peaks_ == o.peaks_ && inner_flags_ == o.inner_flags_ &&
+         functions_ == o.functions_;
+}
+
+}  // namespace harmonav::fuzzy

@@ -1,0 +1,1 @@
+target_sources(harmonav_core PRIVATE plant.cpp reference.cpp simulation.cpp unicycle.cpp)

@@ -1,0 +1,256 @@
+// Bindings of harmonav::control.
+#include "common.hpp"
+#include "harmonav/control/adaptive_controller.hpp"
+#include "harmonav/control/controller_io.hpp"
+#include "harmonav/error.hpp"
+
+namespace harmonav::python {
+
+using namespace harmonav::control;
+
+std::string repr(const fuzzy::TSSystem& s);  // bind_fuzzy.cpp
+
+namespace {
+
+std::string repr_matrix(const Eigen::MatrixXd& M) {
+  std::string out = "[";
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    out += (i ? ", [" : "[");
+    for (Eigen::Index j = 0; j < M.cols(); ++j) out += (j ? ", " : "") + pyrepr_double(M(i, j));
+    out += "]";
+  }
+  return out + "]";
+}
+
+std::string repr(const InputSource& s) {
+  return repr_call("InputSource",
+                   {{"signal", "Signal." + to_string(s.signal)}, {"derivative", std::to_string(s.derivative)}});
+}
+
+std::string repr(const AdaptationParams& p) {
+  return repr_call("AdaptationParams", {{"enabled", p.enabled ? "True" : "False"},
+                                        {"gain", pyrepr_double(p.gain)},
+                                        {"mode", "AdaptationMode." + to_string(p.mode)},
+                                        {"theta_bound", pyrepr_double(p.theta_bound)}});
+}
+
+std::string repr(const SupervisoryParams& p) {
+  return repr_call("SupervisoryParams", {{"enabled", p.enabled ? "True" : "False"},
+                                         {"v_bar", pyrepr_double(p.v_bar)},
+                                         {"f_upper", pyrepr_double(p.f_upper)},
+                                         {"b_lower", pyrepr_double(p.b_lower)}});
+}
+
+std::string repr(const ErrorDynamics& d) {
+  return repr_call("ErrorDynamics", {{"k", repr_vector(d.k())}, {"Q", repr_matrix(d.Q())}});
+}
+
+std::string repr(const AdaptiveFuzzyController& c) {
+  std::string inputs = "[";
+  for (std::size_t i = 0; i < c.inputs().size(); ++i) inputs += (i ? ", " : "") + repr(c.inputs()[i]);
+  inputs += "]";
+  return repr_call("AdaptiveFuzzyController", {{"fuzzy", python::repr(c.fuzzy())},
+                                               {"error_dynamics", repr(c.error_dynamics())},
+                                               {"inputs", inputs},
+                                               {"adaptation", repr(c.adaptation())},
+                                               {"supervisory", repr(c.supervisory())},
+                                               {"fuzzy_enabled", c.fuzzy_enabled() ? "True" : "False"},
+                                               {"name", pyrepr(c.name())}});
+}
+
+}  // namespace
+
+void bind_control(py::module_& m) {
+  py::enum_<Signal>(m, "Signal", "Which signal feeds a fuzzy input")
+      .value("state", Signal::state, "q^(d), a plant state")
+      .value("error", Signal::error, "e^(d) = r_m^(d) - q^(d)")
+      .value("reference", Signal::reference, "r_m^(d)");
+
+  const InputSource dsrc;
+  py::class_<InputSource>(m, "InputSource", "One fuzzy input: a signal and its derivative order")
+      .def(py::init([](Signal s, int d) {
+             return InputSource{s, d};
+           }),
+           py::kw_only(), py::arg("signal") = dsrc.signal, py::arg("derivative") = dsrc.derivative)
+      .def_readwrite("signal", &InputSource::signal)
+      .def_readwrite("derivative", &InputSource::derivative)
+      .def(py::self == py::self)
+      .def("__repr__", [](const InputSource& s) { return repr(s); });
+
+  py::enum_<AdaptationMode>(m, "AdaptationMode", "How eq. 9 is integrated")
+      .value("per_step", AdaptationMode::per_step, "once per sampling step, control held (Algorithm 1)")
+      .value("continuous", AdaptationMode::continuous, "inside every RK4 stage, with the plant (Wang)");
+
+  const AdaptationParams dad;
+  py::class_<AdaptationParams>(m, "AdaptationParams", "eq. (9): theta' = nu e^T p_n xi")
+      .def(py::init([](bool enabled, double gain, AdaptationMode mode, double bound) {
+             AdaptationParams p{enabled, gain, mode, bound};
+             p.validate();
+             return p;
+           }),
+           py::kw_only(), py::arg("enabled") = dad.enabled, py::arg("gain") = dad.gain, py::arg("mode") = dad.mode,
+           py::arg("theta_bound") = dad.theta_bound)
+      .def_readwrite("enabled", &AdaptationParams::enabled)
+      .def_readwrite("gain", &AdaptationParams::gain, "nu, the adaptation gain")
+      .def_readwrite("mode", &AdaptationParams::mode)
+      .def_readwrite("theta_bound", &AdaptationParams::theta_bound, "|theta_l| bound (projection); inf: none")
+      .def("validate", &AdaptationParams::validate)
+      .def("__repr__", [](const AdaptationParams& p) { return repr(p); });
+
+  const SupervisoryParams dsp;
+  py::class_<SupervisoryParams>(m, "SupervisoryParams",
+                                "eq. (8): u_s = I* sgn(e^T P b_c) [|u_c| + (f^U + |r_m^(n)| + |k^T e|) / b_L]")
+      .def(py::init([](bool enabled, double v_bar, double f_upper, double b_lower) {
+             SupervisoryParams p{enabled, v_bar, f_upper, b_lower};
+             p.validate();
+             return p;
+           }),
+           py::kw_only(), py::arg("enabled") = dsp.enabled, py::arg("v_bar") = dsp.v_bar,
+           py::arg("f_upper") = dsp.f_upper, py::arg("b_lower") = dsp.b_lower)
+      .def_readwrite("enabled", &SupervisoryParams::enabled)
+      .def_readwrite("v_bar", &SupervisoryParams::v_bar, "V-bar: u_s acts when V_e > V-bar")
+      .def_readwrite("f_upper", &SupervisoryParams::f_upper, "f^U >= |f(q)|")
+      .def_readwrite("b_lower", &SupervisoryParams::b_lower, "0 < b_L <= b")
+      .def("validate", &SupervisoryParams::validate)
+      .def("__repr__", [](const SupervisoryParams& p) { return repr(p); });
+
+  py::class_<ControlSignal>(m, "ControlSignal", "The values of one control evaluation")
+      .def_readonly("u", &ControlSignal::u)
+      .def_readonly("u_c", &ControlSignal::u_c)
+      .def_readonly("u_s", &ControlSignal::u_s)
+      .def_readonly("v_e", &ControlSignal::v_e)
+      .def_readonly("e", &ControlSignal::e)
+      .def_readonly("ep", &ControlSignal::ep, "e^T p_n")
+      .def_readonly("ok", &ControlSignal::ok)
+      .def("__repr__", [](const ControlSignal& s) {
+        return repr_call("ControlSignal", {{"u", pyrepr_double(s.u)},
+                                           {"u_c", pyrepr_double(s.u_c)},
+                                           {"u_s", pyrepr_double(s.u_s)},
+                                           {"v_e", pyrepr_double(s.v_e)},
+                                           {"e", pyrepr_double(s.e)},
+                                           {"ep", pyrepr_double(s.ep)},
+                                           {"ok", s.ok ? "True" : "False"}});
+      });
+
+  py::class_<ErrorDynamics>(m, "ErrorDynamics",
+                            "Desired error dynamics e^(n) + k_n e^(n-1) + ... + k_1 e = 0 and P solving\n"
+                            "Lambda^T P + P Lambda = -Q")
+      .def(py::init<Eigen::VectorXd, Eigen::MatrixXd>(), py::kw_only(), py::arg("k"), py::arg("Q"))
+      .def_static("from_P", &ErrorDynamics::from_P, py::kw_only(), py::arg("k"), py::arg("P"))
+      .def_static("gains_for_repeated_pole", &ErrorDynamics::gains_for_repeated_pole, py::kw_only(), py::arg("n"),
+                  py::arg("pole"), "k for (s + pole)^n")
+      .def_property_readonly("order", &ErrorDynamics::order)
+      .def_property_readonly("k", &ErrorDynamics::k)
+      .def_property_readonly("Q", &ErrorDynamics::Q)
+      .def_property_readonly("P", &ErrorDynamics::P)
+      .def_property_readonly("p_n", &ErrorDynamics::p_n, "last column of P (eq. 9)")
+      .def_property_readonly("companion", &ErrorDynamics::companion)
+      .def("residual", &ErrorDynamics::residual, "||Lambda^T P + P Lambda + Q|| / ||Q||")
+      .def("poles", &ErrorDynamics::poles, "roots as (n, 2) real and imaginary parts")
+      .def(
+          "lyapunov_value",
+          [](const ErrorDynamics& d, const Eigen::Ref<const Eigen::VectorXd>& e) {
+            require(e.size() == d.order(), "e", "needs " + std::to_string(d.order()) + " values");
+            Eigen::VectorXd c = e;
+            return d.lyapunov_value(c.data());
+          },
+          py::arg("e"), "V_e = e^T P e / 2")
+      .def("__repr__", [](const ErrorDynamics& d) { return repr(d); });
+
+  py::class_<AdaptiveFuzzyController>(m, "AdaptiveFuzzyController",
+                                      "u = u_c(x | theta) + u_s(q) with theta adapted by eq. 9 (sect. 2)")
+      .def(py::init<fuzzy::TSSystem, ErrorDynamics, std::vector<InputSource>, AdaptationParams, SupervisoryParams, bool,
+                    std::string>(),
+           py::kw_only(), py::arg("fuzzy"), py::arg("error_dynamics"), py::arg("inputs"),
+           py::arg("adaptation") = AdaptationParams{}, py::arg("supervisory") = SupervisoryParams{},
+           py::arg("fuzzy_enabled") = true, py::arg("name") = std::string())
+      .def_property_readonly("order", &AdaptiveFuzzyController::order)
+      .def_property_readonly("fuzzy", &AdaptiveFuzzyController::fuzzy)
+      .def_property_readonly("error_dynamics", &AdaptiveFuzzyController::error_dynamics)
+      .def_property_readonly("inputs", &AdaptiveFuzzyController::inputs)
+      .def_property_readonly("adaptation", &AdaptiveFuzzyController::adaptation)
+      .def_property_readonly("supervisory", &AdaptiveFuzzyController::supervisory)
+      .def_property_readonly("fuzzy_enabled", &AdaptiveFuzzyController::fuzzy_enabled)
+      .def_property_readonly("name", &AdaptiveFuzzyController::name)
+      .def_property("metadata_json", &AdaptiveFuzzyController::metadata, &AdaptiveFuzzyController::set_metadata,
+                    "free-form JSON object text stored with the controller")
+      .def_property_readonly("theta", &AdaptiveFuzzyController::theta, "the working (adapted) singletons")
+      .def("set_theta", &AdaptiveFuzzyController::set_theta, py::arg("theta"))
+      .def("reset", &AdaptiveFuzzyController::reset, "restore theta to the fuzzy system's singletons")
+      .def("with_adaptation", &AdaptiveFuzzyController::with_adaptation, py::arg("adaptation"))
+      .def("with_supervisory", &AdaptiveFuzzyController::with_supervisory, py::arg("supervisory"))
+      .def("with_fuzzy_enabled", &AdaptiveFuzzyController::with_fuzzy_enabled, py::arg("enabled"))
+      .def("with_singletons", &AdaptiveFuzzyController::with_singletons, py::arg("theta"))
+      .def(
+          "step",
+          [](AdaptiveFuzzyController& c, const Eigen::Ref<const Eigen::VectorXd>& q,
+             const Eigen::Ref<const Eigen::VectorXd>& r, double dt) { return c.step(q, r, dt); },
+          py::arg("q"), py::arg("r"), py::arg("dt"),
+          "u at one sampling instant from plant state q (n) and reference r (n + 1 values:\n"
+          "r_m and its n derivatives), then theta adapted over dt (per-step law)")
+      .def(
+          "evaluate",
+          [](const AdaptiveFuzzyController& c, const Eigen::Ref<const Eigen::VectorXd>& q,
+             const Eigen::Ref<const Eigen::VectorXd>& r) {
+            require(q.size() == c.order(), "q", "needs " + std::to_string(c.order()) + " values");
+            require(r.size() == c.order() + 1, "r", "needs " + std::to_string(c.order() + 1) + " values");
+            ControllerWorkspace ws = c.make_workspace();
+            Eigen::VectorXd qc = q, rc = r;
+            return c.evaluate(qc.data(), rc.data(), c.theta().data(), ws);
+          },
+          py::arg("q"), py::arg("r"), "the control law with the current theta, without adapting")
+      .def("to_json", &controller_to_json, py::kw_only(), py::arg("indent") = 2)
+      .def_static("from_json", &controller_from_json, py::arg("text"))
+      .def_static("load", &load_controller, py::arg("path"))
+      .def(
+          "save", [](const AdaptiveFuzzyController& c, const std::string& path) { save_controller(c, path); },
+          py::arg("path"), "written atomically")
+      .def(py::self == py::self)
+      .def("__copy__", [](const AdaptiveFuzzyController& c) { return c; })
+      .def(
+          "__deepcopy__", [](const AdaptiveFuzzyController& c, py::dict) { return c; }, py::arg("memo"))
+      .def(py::pickle([](const AdaptiveFuzzyController& c) { return controller_to_json(c, -1); },
+                      [](const std::string& s) { return controller_from_json(s); }))
+      .def("__repr__", [](const AdaptiveFuzzyController& c) { return repr(c); });
+
+  py::class_<ControllerPair>(m, "ControllerPair", "The robot's x- and y-direction controllers (sect. 4.4)")
+      .def(py::init([](AdaptiveFuzzyController x, AdaptiveFuzzyController y, std::string metadata) {
+             ControllerPair p{std::move(x), std::move(y), "{}"};
+             if (!metadata.empty()) {
+               AdaptiveFuzzyController probe = p.x;
+               probe.set_metadata(metadata);  // validates it is a JSON object
+               p.metadata = metadata;
+             }
+             return p;
+           }),
+           py::kw_only(), py::arg("x"), py::arg("y"), py::arg("metadata_json") = std::string("{}"))
+      .def_readwrite("x", &ControllerPair::x)
+      .def_readwrite("y", &ControllerPair::y)
+      .def_readonly("metadata_json", &ControllerPair::metadata)
+      .def("to_json", &controller_pair_to_json, py::kw_only(), py::arg("indent") = 2)
+      .def_static("from_json", &controller_pair_from_json, py::arg("text"))
+      .def_static("load", &load_controller_pair, py::arg("path"))
+      .def(
+          "save", [](const ControllerPair& p, const std::string& path) { save_controller_pair(p, path); },
+          py::arg("path"))
+      .def(py::pickle([](const ControllerPair& p) { return controller_pair_to_json(p, -1); },
+                      [](const std::string& s) { return controller_pair_from_json(s); }))
+      .def("__repr__", [](const ControllerPair& p) {
+        return repr_call("ControllerPair", {{"x", repr(p.x)}, {"y", repr(p.y)}, {"metadata_json", pyrepr(p.metadata)}});
+      });
+
+  m.def(
+      "ideal_control",
+      [](double f, double b, const Eigen::Ref<const Eigen::VectorXd>& r, const Eigen::Ref<const Eigen::VectorXd>& e,
+         const Eigen::VectorXd& k) {
+        require(e.size() == k.size(), "e", "needs one value per gain");
+        require(r.size() == k.size() + 1, "r", "needs n + 1 values");
+        Eigen::VectorXd rc = r, ec = e;
+        return ideal_control(f, b, rc.data(), ec.data(), k);
+      },
+      py::kw_only(), py::arg("f"), py::arg("b"), py::arg("r"), py::arg("e"), py::arg("k"),
+      "eq. (5): u* = (-f + r_m^(n) + k^T e) / b");
+  m.attr("CONTROLLER_FORMAT_VERSION") = kControllerFormatVersion;
+}
+
+}  // namespace harmonav::python

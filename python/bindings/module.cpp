@@ -1,0 +1,30 @@
+// harmonav._core: the C++ library as a Python extension module.
+#include "common.hpp"
+#include "harmonav/error.hpp"
+
+namespace py = pybind11;
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "harmonav's C++ core: fuzzy systems, adaptive fuzzy control, plants and simulation";
+  m.attr("__version__") = HARMONAV_MODULE_VERSION;
+
+  // harmonav::ConfigError -> harmonav.ConfigError (a ValueError) with .field and .source
+  static py::handle config_error = py::exception<harmonav::ConfigError>(m, "ConfigError", PyExc_ValueError).release();
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const harmonav::ConfigError& e) {
+      py::object exc = py::reinterpret_borrow<py::object>(config_error)(e.what());
+      exc.attr("field") = e.field();
+      exc.attr("source") = e.source();
+      PyErr_SetObject(config_error.ptr(), exc.ptr());
+    }
+  });
+
+  auto fuzzy = m.def_submodule("fuzzy", "Membership functions, fuzzy partitions and Takagi-Sugeno systems (eq. 7)");
+  harmonav::python::bind_fuzzy(fuzzy);
+  auto control = m.def_submodule("control", "The stable adaptive fuzzy tracking controller (eq. 3-9)");
+  harmonav::python::bind_control(control);
+  auto sim = m.def_submodule("sim", "Plants, references, RK4 and the candidate controller simulation (Algorithm 1)");
+  harmonav::python::bind_sim(sim);
+}

@@ -1,0 +1,13 @@
+"""harmonav: vision-based mobile robot navigation with stable adaptive fuzzy
+tracking controllers designed by harmony search (DyHS) hybridised with
+Lyapunov adaptation.
+
+Subpackages mirror the C++ namespaces: :mod:`harmonav.fuzzy`,
+:mod:`harmonav.control`, :mod:`harmonav.sim`, ...
+"""
+
+from ._core import ConfigError, __version__
+
+from . import control, fuzzy, sim  # noqa: E402
+
+__all__ = ["ConfigError", "__version__", "control", "fuzzy", "sim"]

@@ -1,0 +1,12 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per namespace: tests/cpp/test_<ns>.cpp
+function(harmonav_add_test_suite name)
+  add_executable(test_${name} ${ARGN})
+  target_link_libraries(test_${name} PRIVATE harmonav::core GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_${name} PRIVATE HARMONAV_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+  gtest_discover_tests(test_${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60)
+endfunction()
+
+harmonav_add_test_suite(fuzzy test_fuzzy.cpp)
