@@ -13,7 +13,10 @@ pybind11_add_module(_core MODULE
   module.cpp
   bind_fuzzy.cpp
   bind_control.cpp
-  bind_sim.cpp)
+  bind_sim.cpp
+  bind_vision.cpp
+  bind_robot.cpp
+  bind_nav.cpp)
 target_link_libraries(_core PRIVATE harmonav::core)
 target_compile_definitions(_core PRIVATE HARMONAV_MODULE_VERSION="${PROJECT_VERSION}")
 

@@ -4,6 +4,12 @@
 
 namespace py = pybind11;
 
+namespace harmonav::python {
+void bind_vision(py::module_& m);
+void bind_robot(py::module_& m);
+void bind_nav(py::module_& m);
+}  // namespace harmonav::python
+
 PYBIND11_MODULE(_core, m) {
   m.doc() = "harmonav's C++ core: fuzzy systems, adaptive fuzzy control, plants and simulation";
   m.attr("__version__") = HARMONAV_MODULE_VERSION;
@@ -27,4 +33,10 @@ PYBIND11_MODULE(_core, m) {
   harmonav::python::bind_control(control);
   auto sim = m.def_submodule("sim", "Plants, references, RK4 and the candidate controller simulation (Algorithm 1)");
   harmonav::python::bind_sim(sim);
+  auto vision = m.def_submodule("vision", "Algorithm 2, the image-plane planner and camera models (eq. 20-22)");
+  harmonav::python::bind_vision(vision);
+  auto robot = m.def_submodule("robot", "Wheel speeds (eq. 24, Algorithm 3) and encoder odometry (eq. 25)");
+  harmonav::python::bind_robot(robot);
+  auto nav = m.def_submodule("nav", "Worlds, the simulated camera and the navigation loop");
+  harmonav::python::bind_nav(nav);
 }

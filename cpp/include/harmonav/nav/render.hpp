@@ -1,0 +1,51 @@
+// harmonav::nav: the simulated camera: renders what the robot's camera sees.
+//
+// Per-pixel ray casting against the floor plane and the obstacles (exact
+// ray-cylinder and ray-box intersections with a depth buffer, inside each
+// obstacle's projected bounding rectangle), so occlusion is exact for every
+// camera model; optional sensor noise and a lighting change over time.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "harmonav/nav/world.hpp"
+#include "harmonav/vision/camera.hpp"
+
+namespace harmonav::nav {
+
+struct RenderParams {
+  double noise_std{0.0};          //!< sensor noise per channel [grey levels]
+  double light_gain{1.0};         //!< overall brightness factor [-]
+  double light_variation{0.0};    //!< relative amplitude of a slow brightness change [-]
+  double light_period{20.0};      //!< period of the brightness change [s]
+  double max_range{30.0};         //!< farther floor and obstacles are not drawn (sky colour) [m]
+  double ambient{0.55};           //!< obstacle shading: ambient share [-]
+  std::uint64_t seed{7};          //!< noise stream
+  void validate() const;          //!< throws ConfigError
+};
+
+class Renderer {
+ public:
+  Renderer(std::shared_ptr<const vision::CameraModel> camera, RenderParams params = {});
+  const vision::CameraModel& camera() const noexcept { return *camera_; }
+  const RenderParams& params() const noexcept { return params_; }
+  //! Renders the BGR frame seen from `pose` at time t [s] into `frame` (8-bit, 3 channels,
+  //! the camera's size). Returns false (and a black frame) for a non-finite pose.
+  bool render(const World& world, const sim::Pose& pose, double t, cv::Mat& frame) noexcept;
+  //! The floor colour at a world point (the texture, before lighting and noise).
+  static Colour floor_colour(const FloorStyle& style, double x, double y) noexcept;
+
+ private:
+  std::shared_ptr<const vision::CameraModel> camera_;
+  RenderParams params_;
+  std::vector<float> ray_;  // 3 floats per pixel, robot frame
+  std::vector<float> depth_;
+  std::vector<float> floor_;  // per pixel: floor point x, y (robot frame) and ray length; NaN off the floor
+  std::uint64_t frame_count_{0};
+  double max_azimuth_{3.2};  // largest horizontal angle of a viewing ray from straight ahead [rad]
+};
+
+}  // namespace harmonav::nav

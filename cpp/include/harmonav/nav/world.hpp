@@ -1,0 +1,84 @@
+// harmonav::nav: the simulated world: a textured floor, obstacles (cylinders and
+// boxes, standing still or moving on lines or circles), walls, a start and a goal.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "harmonav/sim/unicycle.hpp"
+
+namespace harmonav::nav {
+
+//! 8-bit colour in OpenCV's channel order (blue, green, red).
+using Colour = std::array<std::uint8_t, 3>;
+
+enum class Shape { cylinder, box };
+enum class MotionKind { none, line, circle };
+
+//! How an obstacle moves; its position at t = 0 is the obstacle's `position`.
+struct Motion {
+  MotionKind kind{MotionKind::none};
+  Eigen::Vector2d to{0.0, 0.0};      //!< line: the far end; it goes back and forth [m]
+  Eigen::Vector2d centre{0.0, 0.0};  //!< circle: the centre [m]
+  double speed{0.0};                 //!< [m/s]
+  bool clockwise{false};             //!< circle: the direction
+};
+
+struct Obstacle {
+  Shape shape{Shape::cylinder};
+  Eigen::Vector2d position{0.0, 0.0};  //!< centre at t = 0 [m]
+  double radius{0.1};                  //!< cylinder [m]
+  Eigen::Vector2d size{0.2, 0.2};      //!< box: full lengths along its own axes [m]
+  double yaw{0.0};                     //!< box: rotation [rad]
+  double height{0.8};                  //!< [m]
+  Colour colour{40, 40, 160};
+  double stripes{0.25};  //!< contrast of the vertical stripe texture, 0 (plain) to 1 [-]
+  Motion motion;
+  Eigen::Vector2d position_at(double t) const noexcept;
+  //! Signed distance from a floor point to the obstacle's outline at time t [m] (< 0 inside).
+  double distance(const Eigen::Vector2d& point, double t) const noexcept;
+  //! Radius of the circle around the centre holding the footprint [m].
+  double bounding_radius() const noexcept;
+};
+
+struct FloorStyle {
+  Colour colour{172, 182, 190};   //!< first tile colour
+  Colour colour2{160, 170, 178};  //!< second tile colour
+  double tile{0.5};               //!< checkerboard tile size [m]
+  double grain{0.02};             //!< size of the texture grain [m]
+  double noise{6.0};              //!< amplitude of the grain [grey levels]
+};
+
+struct World {
+  std::string name{"world"};
+  sim::Pose start;
+  Eigen::Vector2d goal{0.0, 5.0};
+  double goal_tolerance{0.3};  //!< [m]
+  std::vector<Obstacle> obstacles;
+  FloorStyle floor;
+  Colour sky{70, 60, 55};  //!< what is seen above the horizon
+  //! Length of a collision-free reference path from start to goal [m] (BARN), or NaN.
+  double reference_path_length{std::numeric_limits<double>::quiet_NaN()};
+  void validate() const;  //!< throws ConfigError naming the field
+  //! Smallest signed distance from a point to any obstacle at time t [m] (infinity without obstacles).
+  double clearance(const Eigen::Vector2d& point, double t) const noexcept;
+  //! Index of the obstacle nearest to the point, -1 without obstacles.
+  int nearest(const Eigen::Vector2d& point, double t) const noexcept;
+  //! Bounding box (min x, min y, max x, max y) of the start, the goal and every obstacle over its motion [m].
+  Eigen::Vector4d bounds() const;
+  bool has_moving_obstacles() const noexcept;
+};
+
+//! Reads a world file: format "harmonav.world" (docs/navigation.md) or a BARN
+//! scene (start, goal, obstacles as [x, y, radius], reference_path_length).
+//! Throws ConfigError naming the field.
+World world_from_json(const std::string& text, const std::string& source = {});
+World load_world(const std::string& path);
+std::string world_to_json(const World& world, int indent = 2);
+void save_world(const World& world, const std::string& path);  //!< atomic
+
+}  // namespace harmonav::nav

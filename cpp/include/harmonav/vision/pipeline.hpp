@@ -1,0 +1,105 @@
+// harmonav::vision: the image processing pipeline of Algorithm 2 (sect. 4.2).
+//
+// Colour -> grey, Gaussian blur, contrast adjustment, geometric mean filter,
+// threshold segmentation: a camera frame becomes a binary image in which free
+// floor is 255 and everything else (obstacles, walls, the sky) is 0. Each stage
+// is a free function as well, so that it can be checked on its own.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <string>
+
+namespace harmonav::vision {
+
+//! Step 4 of Algorithm 2.
+enum class ContrastMethod {
+  none,      //!< the image as is
+  linear,    //!< out = pivot + gain (in - pivot), saturated, through a 256-entry table
+  equalize,  //!< histogram equalisation (cv::equalizeHist)
+};
+//! Step 6 of Algorithm 2.
+enum class ThresholdMethod {
+  otsu,               //!< Otsu's threshold (cv::THRESH_OTSU), fixed_threshold when the image has a single class
+  fixed,              //!< fixed_threshold
+  adaptive_mean,      //!< cv::adaptiveThreshold, ADAPTIVE_THRESH_MEAN_C
+  adaptive_gaussian,  //!< cv::adaptiveThreshold, ADAPTIVE_THRESH_GAUSSIAN_C
+};
+//! Which side of the threshold is free floor.
+enum class FreeSide { bright, dark };
+
+std::string to_string(ContrastMethod m);
+std::string to_string(ThresholdMethod m);
+std::string to_string(FreeSide s);
+ContrastMethod contrast_method_from_string(const std::string& name);    //!< throws ConfigError
+ThresholdMethod threshold_method_from_string(const std::string& name);  //!< throws ConfigError
+FreeSide free_side_from_string(const std::string& name);                //!< throws ConfigError
+
+struct PipelineParams {
+  int blur_kernel{5};      //!< step 3: odd Gaussian kernel size [px]; 0: no blur
+  double blur_sigma{0.0};  //!< [px]; 0: from the kernel size (OpenCV's rule)
+  ContrastMethod contrast{ContrastMethod::linear};
+  double contrast_gain{1.5};     //!< step 4, linear: slope
+  double contrast_pivot{128.0};  //!< step 4, linear: grey level kept fixed
+  int geometric_mean_kernel{3};  //!< step 5: odd window size [px]; 0 or 1: no filter
+  ThresholdMethod threshold{ThresholdMethod::otsu};
+  double fixed_threshold{110.0};  //!< grey level; pixels above it are "bright"
+  //! Otsu: when the means of the two classes differ by less than this, the image
+  //! holds one class only (all floor or all obstacle) and fixed_threshold decides.
+  double min_class_separation{40.0};
+  int adaptive_block{31};        //!< odd block size for the adaptive methods [px]
+  double adaptive_offset{-5.0};  //!< the constant C of cv::adaptiveThreshold
+  FreeSide free_side{FreeSide::bright};
+  void validate() const;  //!< throws ConfigError naming the field
+};
+
+enum class PipelineStatus {
+  ok,
+  empty_image,   //!< no pixels
+  bad_type,      //!< not 8-bit
+  bad_channels,  //!< not 1 (grey) or 3 (BGR) channels
+  failed,        //!< an OpenCV error
+};
+std::string to_string(PipelineStatus s);
+
+//! Every intermediate image of one run (each 8-bit, one channel, the frame's size).
+struct PipelineStages {
+  cv::Mat grey, blurred, contrast, geometric_mean, binary;
+  double threshold{0.0};  //!< the threshold used by step 6 (grey level; the offset for adaptive methods)
+  bool single_class{false};  //!< Otsu found one class only and used fixed_threshold
+};
+
+// The stages as free functions (OpenCV's conventions, border BORDER_REFLECT_101).
+//! Step 2: BGR (3 channels) to grey by cv::cvtColor(COLOR_BGR2GRAY); a grey image is copied.
+void to_grey(const cv::Mat& image, cv::Mat& grey);
+//! Step 3: cv::GaussianBlur(kernel x kernel, sigma); kernel 0: a copy.
+void gaussian_blur(const cv::Mat& grey, cv::Mat& out, int kernel, double sigma);
+//! Step 4. The linear table is entry k = clamp(floor(pivot + gain (k - pivot) + 0.5), 0, 255).
+void adjust_contrast(const cv::Mat& grey, cv::Mat& out, ContrastMethod method, double gain, double pivot);
+//! The 256-entry table of the linear contrast adjustment.
+cv::Mat contrast_table(double gain, double pivot);
+//! Step 5: out = round(exp(mean over the k x k window of ln(1 + in)) - 1), the
+//! geometric mean of (1 + in) shifted back by one so that black pixels do not
+//! annihilate their window. k 0 or 1: a copy.
+void geometric_mean_filter(const cv::Mat& grey, cv::Mat& out, int kernel);
+//! Step 6: binary image (free 255, other 0); returns the threshold used.
+double segment(const cv::Mat& grey, cv::Mat& binary, const PipelineParams& params, bool* single_class = nullptr);
+
+//! Algorithm 2 with its working buffers. Not thread-safe: one per thread.
+class Pipeline {
+ public:
+  explicit Pipeline(PipelineParams params = {});
+  const PipelineParams& params() const noexcept { return params_; }
+
+  //! A frame (8-bit grey or BGR, any size) to the binary image. Never throws.
+  PipelineStatus run(const cv::Mat& image, cv::Mat& binary) noexcept;
+  //! The same, keeping every stage's output.
+  PipelineStatus run(const cv::Mat& image, PipelineStages& stages) noexcept;
+  //! Checks that a frame can go through the pipeline.
+  static PipelineStatus check(const cv::Mat& image) noexcept;
+
+ private:
+  PipelineParams params_;
+  PipelineStages work_;
+};
+
+}  // namespace harmonav::vision

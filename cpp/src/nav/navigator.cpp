@@ -1,0 +1,418 @@
+// harmonav::nav: the navigation loop.
+#include "harmonav/nav/navigator.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "harmonav/error.hpp"
+#include "harmonav/sim/unicycle.hpp"
+
+namespace harmonav::nav {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+// Robot frame (x right, y forward) <-> world frame for a pose.
+Eigen::Vector2d robot_to_world(const sim::Pose& p, const Eigen::Vector2d& f) {
+  const double c = std::cos(p.phi), s = std::sin(p.phi);
+  return {p.x + f.x() * s + f.y() * c, p.y - f.x() * c + f.y() * s};
+}
+Eigen::Vector2d world_to_robot(const sim::Pose& p, const Eigen::Vector2d& w) {
+  const double c = std::cos(p.phi), s = std::sin(p.phi);
+  const double dx = w.x() - p.x, dy = w.y() - p.y;
+  return {dx * s - dy * c, dx * c + dy * s};
+}
+
+// Half the horizontal field of view on the floor [rad], from rays across the image.
+double half_view_angle(const vision::CameraModel& cam) {
+  double best = kPi / 2;
+  bool any = false;
+  for (double fr : {0.5, 0.7, 0.9}) {
+    const double v = fr * (cam.height() - 1);
+    Eigen::Vector2d a, b;
+    if (cam.image_to_floor({0.0, v}, a) && cam.image_to_floor({cam.width() - 1.0, v}, b)) {
+      best = std::min({any ? best : kPi / 2, std::atan2(std::abs(a.x()), a.y()), std::atan2(std::abs(b.x()), b.y())});
+      any = true;
+    }
+  }
+  return any ? best : 0.5;
+}
+
+double polyline_length(const std::vector<Eigen::Vector2d>& p) {
+  double s = 0.0;
+  for (std::size_t i = 1; i < p.size(); ++i) s += (p[i] - p[i - 1]).norm();
+  return s;
+}
+
+std::vector<Eigen::Vector2d> truncate(const std::vector<Eigen::Vector2d>& p, double length) {
+  std::vector<Eigen::Vector2d> out;
+  if (p.empty()) return out;
+  out.push_back(p[0]);
+  double s = 0.0;
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    const double d = (p[i] - p[i - 1]).norm();
+    if (s + d >= length) {
+      if (d > 0) out.push_back(p[i - 1] + (p[i] - p[i - 1]) * ((length - s) / d));
+      return out;
+    }
+    s += d;
+    out.push_back(p[i]);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string to_string(PlannerKind k) { return k == PlannerKind::image ? "image" : "floor_map"; }
+std::string to_string(Feedback f) { return f == Feedback::odometry ? "odometry" : "true_pose"; }
+std::string to_string(Outcome o) {
+  switch (o) {
+    case Outcome::reached_goal:
+      return "reached_goal";
+    case Outcome::collision:
+      return "collision";
+    case Outcome::no_path:
+      return "no_path";
+    case Outcome::timeout:
+      return "timeout";
+    case Outcome::error:
+      return "error";
+  }
+  return "?";
+}
+
+PlannerKind planner_kind_from_string(const std::string& name) {
+  if (name == "image") return PlannerKind::image;
+  if (name == "floor_map") return PlannerKind::floor_map;
+  throw ConfigError("planner", "expected image or floor_map, got '" + name + "'");
+}
+
+Feedback feedback_from_string(const std::string& name) {
+  if (name == "odometry") return Feedback::odometry;
+  if (name == "true_pose") return Feedback::true_pose;
+  throw ConfigError("feedback", "expected odometry or true_pose, got '" + name + "'");
+}
+
+void NavParams::validate() const {
+  require_positive(dt, "dt");
+  require(substeps >= 1 && substeps <= 1000, "substeps", "must lie in [1, 1000], got " + std::to_string(substeps));
+  require_positive(speed, "speed");
+  require_in_range(track_fraction, 1e-3, 1.0, "track_fraction");
+  require_positive(horizon, "horizon");
+  require_positive(time_limit, "time_limit");
+  require_positive(no_path_timeout, "no_path_timeout");
+  require_in_range(scan_turn, 0.05, kPi, "scan_turn");
+  require_in_range(look_turn, 0.05, kPi, "look_turn");
+  require_positive(spin_speed, "spin_speed");
+  require_positive(robot_radius, "robot_radius");
+  require_non_negative(inflation_margin, "inflation_margin");
+  require_non_negative(look_time, "look_time");
+  require_non_negative(score_speed, "score_speed");
+  require(record_frames_every >= 0, "record_frames_every", "must be >= 0");
+}
+
+void NavConfig::validate() const {
+  loop.validate();
+  pipeline.validate();
+  vision::PlannerParams p = planner;
+  p.half_width = loop.robot_radius;
+  p.validate();
+  map.validate();
+  render.validate();
+  wheels.validate();
+  odometry.validate();
+  encoders.validate();
+}
+
+double barn_score(bool success, double time, double optimal_time) noexcept {
+  if (!success || !(optimal_time > 0.0) || !std::isfinite(time)) return 0.0;
+  return optimal_time / std::clamp(time, 2.0 * optimal_time, 8.0 * optimal_time);
+}
+
+Navigator::Navigator(World world, control::ControllerPair controllers,
+                     std::shared_ptr<const vision::CameraModel> camera, NavConfig config)
+    : world_(std::move(world)), controllers_(std::move(controllers)), camera_(std::move(camera)), config_(config) {
+  if (!camera_) throw ConfigError("camera", "missing");
+  config_.validate();
+  world_.validate();
+  const double clearance = world_.clearance({world_.start.x, world_.start.y}, 0.0) - config_.loop.robot_radius;
+  if (clearance < 0.0) {
+    const int k = world_.nearest({world_.start.x, world_.start.y}, 0.0);
+    throw ConfigError("start", "the robot's footprint (radius " + detail::to_text(config_.loop.robot_radius) +
+                                   " m) overlaps obstacle " + std::to_string(k) + " at the start (by " +
+                                   detail::to_text(-clearance) + " m)");
+  }
+  if (controllers_.x.order() != controllers_.y.order())
+    throw ConfigError("controllers", "the x and y controllers have different orders");
+}
+
+NavResult Navigator::run() noexcept {
+  NavResult res;
+  const auto wall0 = std::chrono::steady_clock::now();
+  const NavParams& L = config_.loop;
+  const double optimal_length = std::isfinite(world_.reference_path_length)
+                                    ? world_.reference_path_length
+                                    : (world_.goal - Eigen::Vector2d(world_.start.x, world_.start.y)).norm();
+  res.optimal_time = optimal_length / (L.score_speed > 0.0 ? L.score_speed : L.speed);
+  try {
+    Renderer renderer(camera_, config_.render);
+    vision::Pipeline pipeline(config_.pipeline);
+    vision::PlannerParams pp = config_.planner;
+    pp.half_width = L.robot_radius;
+    std::unique_ptr<vision::ImagePlanner> image_planner;
+    std::unique_ptr<FloorMap> map;
+    if (L.planner == PlannerKind::image) {
+      image_planner = std::make_unique<vision::ImagePlanner>(camera_, pp);
+    } else {
+      const Eigen::Vector4d area(std::min(world_.start.x, world_.goal.x()), std::min(world_.start.y, world_.goal.y()),
+                                 std::max(world_.start.x, world_.goal.x()) + 1e-3,
+                                 std::max(world_.start.y, world_.goal.y()) + 1e-3);
+      map = std::make_unique<FloorMap>(area, camera_, config_.map);
+    }
+    control::AdaptiveFuzzyController cx = controllers_.x, cy = controllers_.y;
+    cx.reset();
+    cy.reset();
+    const int n = cx.order();
+    robot::Odometry odometry(config_.odometry, world_.start);
+    robot::Encoders encoders(config_.odometry.distance_per_pulse(), config_.encoders);
+    sim::Pose pose = world_.start;
+    sim::Pose previous_estimate = world_.start;
+    double t = 0.0;
+    const double half_fov = half_view_angle(*camera_);
+    res.min_clearance = world_.clearance({pose.x, pose.y}, 0.0) - L.robot_radius;
+    auto estimate = [&]() { return L.feedback == Feedback::odometry ? odometry.pose() : pose; };
+    bool done = false;
+    auto finish = [&](Outcome o, const std::string& msg) {
+      res.outcome = o;
+      res.message = msg;
+      done = true;
+    };
+    const double goal_tol = world_.goal_tolerance;
+    auto at_goal = [&]() { return (Eigen::Vector2d(pose.x, pose.y) - world_.goal).norm() <= goal_tol; };
+
+    // One sampling step with the wheel speeds held; false when the run ends.
+    auto advance = [&](StepRecord& rec, const robot::WheelSpeeds& ws) {
+      const robot::BodyVelocity bv = robot::body_velocity(ws, config_.wheels.wheel_base);
+      const double h = L.dt / L.substeps;
+      rec.v_left = ws.left;
+      rec.v_right = ws.right;
+      rec.action = ws.action;
+      for (int s = 0; s < L.substeps; ++s) {
+        const sim::Pose next = sim::unicycle_step(pose, bv.v, bv.omega, h);  // eq. (1)
+        res.path_length += std::hypot(next.x - pose.x, next.y - pose.y);
+        pose = next;
+        const double ts = t + (s + 1) * h;
+        const double c = world_.clearance({pose.x, pose.y}, ts) - L.robot_radius;
+        res.min_clearance = std::min(res.min_clearance, c);
+        if (c < 0.0) {
+          res.collided_with = world_.nearest({pose.x, pose.y}, ts);
+          t = ts;
+          rec.clearance = c;
+          finish(Outcome::collision, "collision with obstacle " + std::to_string(res.collided_with));
+          return false;
+        }
+        rec.clearance = c;
+      }
+      t += L.dt;
+      double dpl = 0.0, dpr = 0.0;
+      encoders.advance(ws.left * L.dt, ws.right * L.dt, dpl, dpr);
+      odometry.update(dpl, dpr);  // eq. (25)
+      rec.dp_left = dpl;
+      rec.dp_right = dpr;
+      rec.pose = pose;
+      if (at_goal()) {
+        finish(Outcome::reached_goal, "goal reached");
+        return false;
+      }
+      if (t >= L.time_limit) {
+        finish(Outcome::timeout, "time limit reached");
+        return false;
+      }
+      return true;
+    };
+
+    // Turn in place by `angle` (estimated), to look elsewhere.
+    auto spin = [&](double angle, int look) {
+      const double rate = 2.0 * L.spin_speed / config_.wheels.wheel_base;  // [rad/s]
+      const long steps = std::max(1L, std::lround(std::abs(angle) / (rate * L.dt)));
+      const double s = std::abs(angle) / (static_cast<double>(steps) * L.dt) * 0.5 * config_.wheels.wheel_base;
+      for (long k = 0; k < steps && !done; ++k) {
+        StepRecord rec;
+        rec.t = t;
+        rec.look = look;
+        rec.estimate = estimate();
+        rec.tracking = false;
+        robot::WheelSpeeds ws{angle > 0 ? -s : s, angle > 0 ? s : -s,
+                              angle > 0 ? robot::WheelAction::spin_left : robot::WheelAction::spin_right};
+        const bool go = advance(rec, ws);
+        res.steps.push_back(rec);
+        if (!go) return;
+      }
+    };
+
+    cv::Mat frame, binary;
+    double no_path_since = -1.0;
+    int look = 0;
+    double q[8] = {0}, rx[9] = {0}, ry[9] = {0};
+    while (!done) {
+      if (t >= L.time_limit) {
+        finish(Outcome::timeout, "time limit reached");
+        break;
+      }
+      // Look.
+      if (!renderer.render(world_, pose, t, frame)) {
+        finish(Outcome::error, "the camera could not render the pose");
+        break;
+      }
+      const vision::PipelineStatus ps = pipeline.run(frame, binary);
+      if (ps != vision::PipelineStatus::ok) {
+        finish(Outcome::error, "pipeline: " + vision::to_string(ps));
+        break;
+      }
+      t += L.look_time;
+      ++look;
+      const sim::Pose est = estimate();
+      LookRecord lr;
+      lr.t = t;
+      lr.pose = pose;
+      lr.estimate = est;
+      if (L.record_frames_every > 0 && (look - 1) % L.record_frames_every == 0) {
+        lr.frame = frame.clone();
+        lr.binary = binary.clone();
+      }
+      const Eigen::Vector2d goal_r = world_to_robot(est, world_.goal);
+      const double goal_bearing = std::atan2(-goal_r.x(), goal_r.y());  // counterclockwise positive
+      std::vector<Eigen::Vector2d> path;
+      if (L.planner == PlannerKind::image) {
+        if (std::abs(goal_bearing) > half_fov && goal_r.norm() > goal_tol) {
+          lr.action = "turn_to_look";
+          lr.status = vision::PlanStatus::ok;
+          res.looks_log.push_back(std::move(lr));
+          spin(robot::wrap_angle(goal_bearing), look);
+          continue;
+        }
+        vision::ImagePath ip;
+        lr.status = image_planner->plan(binary, goal_r, ip);
+        if (lr.status == vision::PlanStatus::ok) {
+          for (const auto& f : ip.floor) path.push_back(robot_to_world(est, f));
+          lr.pixels = ip.pixels;
+        }
+      } else {
+        map->integrate(binary, est);
+        path = map->plan({est.x, est.y}, world_.goal, L.robot_radius + L.inflation_margin);
+        lr.status = path.size() >= 2 ? vision::PlanStatus::ok : vision::PlanStatus::no_path;
+        if (lr.status == vision::PlanStatus::ok) path = truncate(path, L.horizon);
+      }
+      if (lr.status != vision::PlanStatus::ok || path.size() < 2) {
+        if (no_path_since < 0) no_path_since = t;
+        if (t - no_path_since >= L.no_path_timeout) {
+          lr.action = "stop";
+          res.looks_log.push_back(std::move(lr));
+          finish(Outcome::no_path, "no path for " + detail::to_text(t - no_path_since) + " s: safe stop");
+          break;
+        }
+        lr.action = "scan";
+        res.looks_log.push_back(std::move(lr));
+        spin(goal_bearing >= 0 ? L.scan_turn : -L.scan_turn, look);
+        continue;
+      }
+      no_path_since = -1.0;
+      const double total = polyline_length(path);
+      lr.path = path;
+      if (L.planner == PlannerKind::floor_map) {
+        // Camera only: turn to see where the path goes before following it.
+        const std::vector<Eigen::Vector2d> near = truncate(path, std::min(total, 0.8));
+        const Eigen::Vector2d d = near.back() - Eigen::Vector2d(est.x, est.y);
+        const double bearing = robot::wrap_angle(std::atan2(d.y(), d.x()) - est.phi);
+        if (std::abs(bearing) > L.look_turn && d.norm() > 0.1) {
+          lr.action = "turn_to_look";
+          res.looks_log.push_back(std::move(lr));
+          spin(bearing, look);
+          continue;
+        }
+      }
+      double track = L.track_fraction * total;
+      const bool ends_at_goal = (path.back() - world_.goal).norm() <= goal_tol;
+      if (ends_at_goal && total < 1.0) track = total;
+      track = std::min(total, std::max(track, 0.1));
+      lr.action = "track";
+      lr.tracked_length = track;
+      // The reference signals r_x(t), r_y(t): the path at speed v_ref, from now.
+      const double ds = 0.05;
+      const int samples = std::max(2, static_cast<int>(std::ceil(total / ds)) + 1);
+      Eigen::VectorXd ts(samples), xs(samples), ys(samples);
+      {
+        std::size_t seg = 1;
+        double acc = 0.0;
+        for (int i = 0; i < samples; ++i) {
+          const double s = total * i / (samples - 1);
+          while (seg + 1 < path.size() && acc + (path[seg] - path[seg - 1]).norm() < s) {
+            acc += (path[seg] - path[seg - 1]).norm();
+            ++seg;
+          }
+          const double d = (path[seg] - path[seg - 1]).norm();
+          const double a = d > 0 ? std::clamp((s - acc) / d, 0.0, 1.0) : 0.0;
+          const Eigen::Vector2d p = path[seg - 1] + a * (path[seg] - path[seg - 1]);
+          ts[i] = s / L.speed;
+          xs[i] = p.x();
+          ys[i] = p.y();
+        }
+      }
+      const sim::Reference ref_x = sim::Reference::samples(ts, xs, L.interpolation);
+      const sim::Reference ref_y = sim::Reference::samples(ts, ys, L.interpolation);
+      res.looks_log.push_back(std::move(lr));
+      const long steps = std::max(1L, std::lround(track / L.speed / L.dt));
+      for (long k = 0; k < steps && !done; ++k) {
+        const double tau = static_cast<double>(k) * L.dt;
+        const sim::Pose e = estimate();
+        ref_x.evaluate(tau, n, rx);
+        ref_y.evaluate(tau, n, ry);
+        StepRecord rec;
+        rec.t = t;
+        rec.look = look;
+        rec.estimate = e;
+        rec.r_x = rx[0];
+        rec.r_y = ry[0];
+        res.iae_x += std::abs(rx[0] - pose.x) * L.dt;
+        res.iae_y += std::abs(ry[0] - pose.y) * L.dt;
+        // State of each axis: position, then its rate (finite difference), higher derivatives 0.
+        q[0] = e.x;
+        if (n > 1) q[1] = (e.x - previous_estimate.x) / L.dt;
+        const control::ControlSignal sx = cx.step(q, rx, L.dt);
+        q[0] = e.y;
+        if (n > 1) q[1] = (e.y - previous_estimate.y) / L.dt;
+        const control::ControlSignal sy = cy.step(q, ry, L.dt);
+        previous_estimate = e;
+        rec.u_x = sx.u;
+        rec.u_y = sy.u;
+        robot::WheelSpeeds ws;
+        if (sx.ok && sy.ok) {
+          const robot::SpeedHeading sh = robot::speed_heading(sx.u, sy.u);  // eq. (24)
+          rec.speed = sh.speed;
+          rec.heading_error = robot::wrap_angle(sh.heading - e.phi);
+          ws = robot::wheel_speeds(sh.speed, rec.heading_error, config_.wheels);  // Algorithm 3
+        }
+        const bool go = advance(rec, ws);
+        res.steps.push_back(rec);
+        if (!go) break;
+      }
+    }
+  } catch (const std::exception& e) {
+    res.outcome = Outcome::error;
+    res.message = e.what();
+  } catch (...) {
+    res.outcome = Outcome::error;
+    res.message = "unknown error";
+  }
+  res.iae = res.iae_x + res.iae_y;
+  res.time = res.steps.empty() ? 0.0 : res.steps.back().t + L.dt;
+  res.looks = static_cast<int>(res.looks_log.size());
+  res.success = res.outcome == Outcome::reached_goal;
+  res.score = barn_score(res.success, res.time, res.optimal_time);
+  res.compute_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return res;
+}
+
+}  // namespace harmonav::nav

@@ -1,0 +1,326 @@
+// harmonav::vision: the image-plane path planner.
+#include "harmonav/vision/planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "harmonav/error.hpp"
+
+namespace harmonav::vision {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}
+
+std::string to_string(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::ok:
+      return "ok";
+    case PlanStatus::no_path:
+      return "no_path";
+    case PlanStatus::bad_image:
+      return "bad_image";
+    case PlanStatus::bad_goal:
+      return "bad_goal";
+  }
+  return "?";
+}
+
+void PlannerParams::validate() const {
+  require_positive(half_width, "half_width");
+  require_non_negative(margin, "margin");
+  require(grid_columns >= 4 && grid_columns <= 4096, "grid_columns",
+          "must lie in [4, 4096], got " + std::to_string(grid_columns));
+  require_in_range(max_heading, 0.05, 1.5, "max_heading");
+  require(max_lateral_cells >= 1, "max_lateral_cells", "must be >= 1, got " + std::to_string(max_lateral_cells));
+  require_positive(preferred_clearance, "preferred_clearance");
+  require_non_negative(clearance_weight, "clearance_weight");
+  require_non_negative(length_weight, "length_weight");
+  require_non_negative(min_length, "min_length");
+  require(smoothing >= 0, "smoothing", "must be >= 0, got " + std::to_string(smoothing));
+}
+
+ImagePlanner::ImagePlanner(std::shared_ptr<const CameraModel> camera, PlannerParams params)
+    : camera_(std::move(camera)), params_(params) {
+  if (!camera_) throw ConfigError("camera", "missing");
+  params_.validate();
+  const int w = camera_->width(), h = camera_->height();
+  cell_ = std::max(1, static_cast<int>(std::lround(static_cast<double>(w) / params_.grid_columns)));
+  cols_ = w / cell_;
+  rows_ = h / cell_;
+  offset_ = (w - cols_ * cell_) / 2;
+  require(cols_ >= 3 && rows_ >= 2, "grid_columns", "too coarse for a " + std::to_string(w) + "x" +
+                                                        std::to_string(h) + " image");
+  const int v_offset = h - rows_ * cell_;  // leftover rows at the top: the grid sits on the bottom edge
+  floor_.assign(static_cast<std::size_t>(rows_) * cols_, Eigen::Vector2d::Zero());
+  valid_.assign(floor_.size(), 0);
+  for (int i = 0; i < rows_; ++i)
+    for (int j = 0; j < cols_; ++j) {
+      const Eigen::Vector2d px(offset_ + j * cell_ + 0.5 * (cell_ - 1), v_offset + i * cell_ + 0.5 * (cell_ - 1));
+      Eigen::Vector2d f;
+      const std::size_t k = static_cast<std::size_t>(i) * cols_ + j;
+      if (camera_->image_to_floor(px, f)) {
+        floor_[k] = f;
+        valid_[k] = 1;
+      }
+    }
+  const double r = params_.half_width + params_.margin;
+  const int jc = cols_ / 2;
+  half_cells_.assign(rows_, cols_);
+  lateral_step_.assign(rows_, kInf);
+  row_lo_.assign(rows_, 0);
+  row_hi_.assign(rows_, rows_ - 1);
+  lateral_limit_.assign(rows_, 0);
+  auto depth = [&](int i) { return floor_[static_cast<std::size_t>(i) * cols_ + jc].y(); };
+  auto ok = [&](int i) { return valid_[static_cast<std::size_t>(i) * cols_ + jc] != 0; };
+  for (int i = 0; i < rows_; ++i) {
+    if (!ok(i) || !valid_[static_cast<std::size_t>(i) * cols_ + jc - 1]) continue;
+    const double dx =
+        std::abs(floor_[static_cast<std::size_t>(i) * cols_ + jc].x() - floor_[static_cast<std::size_t>(i) * cols_ + jc - 1].x());
+    lateral_step_[i] = dx;
+    half_cells_[i] = std::min(cols_, static_cast<int>(std::ceil(r / std::max(dx, 1e-9) - 1e-9)));
+    int lo = i, hi = i;
+    while (lo - 1 >= 0 && ok(lo - 1) && depth(lo - 1) - depth(i) <= r) --lo;
+    while (hi + 1 < rows_ && ok(hi + 1) && depth(i) - depth(hi + 1) <= r) ++hi;
+    row_lo_[i] = lo;
+    row_hi_[i] = hi;
+  }
+  for (int i = 0; i + 1 < rows_; ++i) {
+    if (!ok(i) || !ok(i + 1) || !std::isfinite(lateral_step_[i])) continue;
+    const double dy = std::max(0.0, depth(i) - depth(i + 1));
+    const double reach = std::tan(params_.max_heading) * dy / lateral_step_[i];
+    lateral_limit_[i] = std::min(params_.max_lateral_cells, static_cast<int>(std::ceil(reach)) + 1);
+  }
+  free_ = cv::Mat::zeros(rows_, cols_, CV_8U);
+  clear_ = cv::Mat::zeros(rows_, cols_, CV_8U);
+}
+
+PlanStatus ImagePlanner::plan(const cv::Mat& binary, const Eigen::Vector2d& goal, ImagePath& path) noexcept {
+  path = ImagePath{};
+  auto fail = [&](PlanStatus s) {
+    path.status = s;
+    return s;
+  };
+  if (binary.empty() || binary.type() != CV_8UC1 || binary.cols != camera_->width() ||
+      binary.rows != camera_->height())
+    return fail(PlanStatus::bad_image);
+  if (!goal.allFinite()) return fail(PlanStatus::bad_goal);
+  try {
+    const int R = rows_, C = cols_, cs = cell_;
+    const int v_offset = binary.rows - R * cs;
+    // Cells whose pixels are all free.
+    for (int i = 0; i < R; ++i) {
+      std::uint8_t* out = free_.ptr<std::uint8_t>(i);
+      std::fill(out, out + C, std::uint8_t{255});
+      for (int dv = 0; dv < cs; ++dv) {
+        const std::uint8_t* in = binary.ptr<std::uint8_t>(v_offset + i * cs + dv) + offset_;
+        for (int j = 0; j < C; ++j) {
+          const std::uint8_t* p = in + j * cs;
+          std::uint8_t m = out[j];
+          for (int du = 0; du < cs; ++du) m = std::min(m, p[du]);
+          out[j] = m == 255 ? 255 : 0;
+        }
+      }
+      for (int j = 0; j < C; ++j)
+        if (!valid_[static_cast<std::size_t>(i) * C + j]) out[j] = 0;
+    }
+    // Lateral footprint: every cell within half_cells_ of (i, j) in row i free, inside the image.
+    cv::Mat lateral(R, C, CV_8U);
+    std::vector<int> prefix(C + 1);
+    for (int i = 0; i < R; ++i) {
+      const std::uint8_t* f = free_.ptr<std::uint8_t>(i);
+      prefix[0] = 0;
+      for (int j = 0; j < C; ++j) prefix[j + 1] = prefix[j] + (f[j] ? 0 : 1);
+      const int w = half_cells_[i];
+      std::uint8_t* out = lateral.ptr<std::uint8_t>(i);
+      for (int j = 0; j < C; ++j)
+        out[j] = (j - w >= 0 && j + w < C && prefix[j + w + 1] - prefix[j - w] == 0) ? 255 : 0;
+    }
+    // Depth footprint: the rows within the half-width in depth, at the same column.
+    std::vector<int> colsum(static_cast<std::size_t>(R + 1) * C, 0);
+    for (int i = 0; i < R; ++i) {
+      const std::uint8_t* l = lateral.ptr<std::uint8_t>(i);
+      for (int j = 0; j < C; ++j)
+        colsum[static_cast<std::size_t>(i + 1) * C + j] = colsum[static_cast<std::size_t>(i) * C + j] + (l[j] ? 0 : 1);
+    }
+    for (int i = 0; i < R; ++i) {
+      std::uint8_t* out = clear_.ptr<std::uint8_t>(i);
+      const int lo = row_lo_[i], hi = row_hi_[i];
+      for (int j = 0; j < C; ++j)
+        out[j] = colsum[static_cast<std::size_t>(hi + 1) * C + j] - colsum[static_cast<std::size_t>(lo) * C + j] == 0
+                     ? 255
+                     : 0;
+    }
+    // Lateral clearance [m] of each clear cell to the nearest cell that is not clear.
+    clearance_.assign(static_cast<std::size_t>(R) * C, 0.0);
+    for (int i = 0; i < R; ++i) {
+      const std::uint8_t* c = clear_.ptr<std::uint8_t>(i);
+      double* out = clearance_.data() + static_cast<std::size_t>(i) * C;
+      int last = -1;
+      for (int j = 0; j < C; ++j) {
+        if (!c[j]) last = j;
+        out[j] = last < 0 ? C : j - last;
+      }
+      last = C;
+      for (int j = C - 1; j >= 0; --j) {
+        if (!c[j]) last = j;
+        out[j] = std::min(out[j], static_cast<double>(last - j)) * lateral_step_[i];
+        if (!c[j]) out[j] = 0.0;
+      }
+    }
+    auto penalty = [&](std::size_t k) {
+      const double s = std::max(0.0, 1.0 - clearance_[k] / params_.preferred_clearance);
+      return params_.clearance_weight * s * s;
+    };
+    // Dynamic programming from the bottom row up.
+    cost_.assign(static_cast<std::size_t>(R) * C, kInf);
+    parent_.assign(static_cast<std::size_t>(R) * C, -1);
+    const double tan_max = std::tan(params_.max_heading);
+    {
+      const int i = R - 1;
+      const std::uint8_t* c = clear_.ptr<std::uint8_t>(i);
+      for (int j = 0; j < C; ++j) {
+        const std::size_t k = static_cast<std::size_t>(i) * C + j;
+        if (!c[j]) continue;
+        const Eigen::Vector2d& f = floor_[k];
+        if (!(f.y() > 0.0) || std::abs(f.x()) > tan_max * f.y()) continue;
+        const double len = f.norm();
+        cost_[k] = len * (params_.length_weight + penalty(k));
+      }
+    }
+    std::vector<int> clear_prefix(C + 1), below_prefix(C + 1);
+    for (int i = R - 2; i >= 0; --i) {
+      const std::uint8_t* c = clear_.ptr<std::uint8_t>(i);
+      const std::uint8_t* cb = clear_.ptr<std::uint8_t>(i + 1);
+      clear_prefix[0] = below_prefix[0] = 0;
+      for (int j = 0; j < C; ++j) {
+        clear_prefix[j + 1] = clear_prefix[j] + (c[j] ? 0 : 1);
+        below_prefix[j + 1] = below_prefix[j] + (cb[j] ? 0 : 1);
+      }
+      const int L = lateral_limit_[i];
+      if (L <= 0) continue;
+      for (int jb = 0; jb < C; ++jb) {
+        const std::size_t kb = static_cast<std::size_t>(i + 1) * C + jb;
+        const double base = cost_[kb];
+        if (!std::isfinite(base)) continue;
+        const Eigen::Vector2d& fb = floor_[kb];
+        const int j0 = std::max(0, jb - L), j1 = std::min(C - 1, jb + L);
+        for (int j = j0; j <= j1; ++j) {
+          if (!c[j]) continue;
+          const int a = std::min(j, jb), b = std::max(j, jb);
+          if (clear_prefix[b + 1] - clear_prefix[a] != 0 || below_prefix[b + 1] - below_prefix[a] != 0) continue;
+          const std::size_t k = static_cast<std::size_t>(i) * C + j;
+          const Eigen::Vector2d d = floor_[k] - fb;
+          if (!(d.y() > 0.0) || std::abs(d.x()) > tan_max * d.y()) continue;
+          const double len = d.norm();
+          const double total = base + len * (params_.length_weight + penalty(k));
+          // Ties go to the step with the smaller lateral move, then to the left.
+          if (total < cost_[k] ||
+              (total == cost_[k] && parent_[k] >= 0 && std::abs(jb - j) < std::abs(parent_[k] % C - j))) {
+            cost_[k] = total;
+            parent_[k] = static_cast<int>(kb);
+          }
+        }
+      }
+    }
+    // The end: least path cost plus remaining distance to the goal.
+    std::size_t best = floor_.size();
+    double best_score = kInf;
+    for (std::size_t k = 0; k < floor_.size(); ++k) {
+      if (!std::isfinite(cost_[k])) continue;
+      const double score = cost_[k] + (floor_[k] - goal).norm();
+      const int j = static_cast<int>(k % C), jb = best < floor_.size() ? static_cast<int>(best % C) : 0;
+      if (score < best_score ||
+          (score == best_score && std::abs(2 * j - (C - 1)) < std::abs(2 * jb - (C - 1)))) {
+        best_score = score;
+        best = k;
+      }
+    }
+    if (best == floor_.size()) return fail(PlanStatus::no_path);
+    std::vector<Eigen::Vector2i> cells;  // (row, column), bottom first
+    for (int k = static_cast<int>(best); k >= 0; k = parent_[static_cast<std::size_t>(k)])
+      cells.emplace_back(k / C, k % C);
+    std::reverse(cells.begin(), cells.end());
+    // Smoothing: moving average of the column over the neighbouring rows, kept only where still clear.
+    const int n = static_cast<int>(cells.size());
+    std::vector<double> col(n);
+    for (int t = 0; t < n; ++t) col[t] = cells[t].y();
+    std::vector<double> smooth = col;
+    if (params_.smoothing > 0 && n > 2) {
+      for (int t = 0; t < n; ++t) {
+        const int a = std::max(0, t - params_.smoothing), b = std::min(n - 1, t + params_.smoothing);
+        const int hw = std::min(t - a, b - t);  // symmetric window, shrinking at the ends
+        double s = 0.0;
+        for (int q = t - hw; q <= t + hw; ++q) s += col[q];
+        smooth[t] = s / (2 * hw + 1);
+      }
+    }
+    auto chain_ok = [&](const std::vector<double>& cs_) {
+      auto row_clear = [&](int row, int a, int b) {
+        if (a < 0 || b >= C) return false;
+        for (int q = a; q <= b; ++q)
+          if (!clear_.at<std::uint8_t>(row, q)) return false;
+        return true;
+      };
+      for (int t = 0; t < n; ++t) {
+        const int a = static_cast<int>(std::floor(cs_[t])), b = static_cast<int>(std::ceil(cs_[t]));
+        if (!row_clear(cells[t].x(), a, b)) return false;
+        if (t > 0) {
+          const int lo = static_cast<int>(std::floor(std::min(cs_[t], cs_[t - 1])));
+          const int hi = static_cast<int>(std::ceil(std::max(cs_[t], cs_[t - 1])));
+          if (!row_clear(cells[t].x(), lo, hi) || !row_clear(cells[t - 1].x(), lo, hi)) return false;
+          const std::size_t k0 = static_cast<std::size_t>(cells[t - 1].x()) * C + cells[t - 1].y();
+          const std::size_t k1 = static_cast<std::size_t>(cells[t].x()) * C + cells[t].y();
+          const double dx = (cs_[t] - cs_[t - 1]) * lateral_step_[cells[t].x()];
+          const double dy = floor_[k1].y() - floor_[k0].y();
+          if (!(dy > 0.0) || std::abs(dx) > tan_max * dy) return false;
+        }
+      }
+      return true;
+    };
+    if (!chain_ok(smooth)) smooth = col;
+    // Waypoints in pixels (cell centres; the smoothed column between them), then the floor path.
+    path.waypoints.reserve(n);
+    path.floor.reserve(n + 1);
+    path.floor.emplace_back(0.0, 0.0);
+    for (int t = 0; t < n; ++t) {
+      const double u = offset_ + smooth[t] * cs + 0.5 * (cs - 1);
+      const double v = v_offset + cells[t].x() * cs + 0.5 * (cs - 1);
+      path.waypoints.emplace_back(u, v);
+      Eigen::Vector2d f;
+      if (!camera_->image_to_floor({u, v}, f)) f = floor_[static_cast<std::size_t>(cells[t].x()) * C + cells[t].y()];
+      path.length += (f - path.floor.back()).norm();
+      path.floor.push_back(f);
+    }
+    // The 8-connected pixel chain.
+    for (int t = 0; t < n; ++t) {
+      const Eigen::Vector2i p(static_cast<int>(std::lround(path.waypoints[t].x())),
+                              static_cast<int>(std::lround(path.waypoints[t].y())));
+      if (path.pixels.empty()) {
+        path.pixels.push_back(p);
+        continue;
+      }
+      const Eigen::Vector2i q = path.pixels.back();
+      const int steps = std::max(std::abs(p.x() - q.x()), std::abs(p.y() - q.y()));
+      for (int s = 1; s <= steps; ++s) {
+        const double a = static_cast<double>(s) / steps;
+        path.pixels.emplace_back(static_cast<int>(std::lround(q.x() + a * (p.x() - q.x()))),
+                                 static_cast<int>(std::lround(q.y() + a * (p.y() - q.y()))));
+      }
+    }
+    path.cost = best_score;
+    if (path.length < params_.min_length) {
+      const double length = path.length;
+      path = ImagePath{};
+      path.length = length;
+      return fail(PlanStatus::no_path);
+    }
+    path.status = PlanStatus::ok;
+    return PlanStatus::ok;
+  } catch (...) {
+    return fail(PlanStatus::bad_image);
+  }
+}
+
+}  // namespace harmonav::vision

@@ -1,0 +1,277 @@
+// Bindings of harmonav::nav.
+#include "harmonav/nav/floor_map.hpp"
+#include "harmonav/nav/navigator.hpp"
+#include "harmonav/nav/render.hpp"
+#include "harmonav/nav/world.hpp"
+#include "params.hpp"
+
+namespace harmonav::python {
+
+using namespace harmonav::nav;
+
+namespace {
+
+py::dict steps_table(const std::vector<StepRecord>& steps) {
+  const auto n = static_cast<py::ssize_t>(steps.size());
+  auto column = [&](auto get) {
+    py::array_t<double> a(n);
+    auto* p = a.mutable_data();
+    for (py::ssize_t i = 0; i < n; ++i) p[i] = get(steps[static_cast<std::size_t>(i)]);
+    return a;
+  };
+  py::dict d;
+  d["t"] = column([](const StepRecord& s) { return s.t; });
+  d["look"] = column([](const StepRecord& s) { return s.look; });
+  d["x"] = column([](const StepRecord& s) { return s.pose.x; });
+  d["y"] = column([](const StepRecord& s) { return s.pose.y; });
+  d["phi"] = column([](const StepRecord& s) { return s.pose.phi; });
+  d["x_est"] = column([](const StepRecord& s) { return s.estimate.x; });
+  d["y_est"] = column([](const StepRecord& s) { return s.estimate.y; });
+  d["phi_est"] = column([](const StepRecord& s) { return s.estimate.phi; });
+  d["r_x"] = column([](const StepRecord& s) { return s.r_x; });
+  d["r_y"] = column([](const StepRecord& s) { return s.r_y; });
+  d["u_x"] = column([](const StepRecord& s) { return s.u_x; });
+  d["u_y"] = column([](const StepRecord& s) { return s.u_y; });
+  d["speed"] = column([](const StepRecord& s) { return s.speed; });
+  d["heading_error"] = column([](const StepRecord& s) { return s.heading_error; });
+  d["v_left"] = column([](const StepRecord& s) { return s.v_left; });
+  d["v_right"] = column([](const StepRecord& s) { return s.v_right; });
+  d["action"] = column([](const StepRecord& s) { return static_cast<double>(s.action); });
+  d["dp_left"] = column([](const StepRecord& s) { return s.dp_left; });
+  d["dp_right"] = column([](const StepRecord& s) { return s.dp_right; });
+  d["clearance"] = column([](const StepRecord& s) { return s.clearance; });
+  d["tracking"] = column([](const StepRecord& s) { return s.tracking ? 1.0 : 0.0; });
+  return d;
+}
+
+}  // namespace
+
+void bind_nav(py::module_& m) {
+  py::enum_<Shape>(m, "Shape").value("cylinder", Shape::cylinder).value("box", Shape::box);
+  py::enum_<MotionKind>(m, "MotionKind")
+      .value("none", MotionKind::none)
+      .value("line", MotionKind::line)
+      .value("circle", MotionKind::circle);
+  ParamsBinder<Motion>(m, "Motion", "How an obstacle moves")
+      .field("kind", &Motion::kind)
+      .field("to", &Motion::to, "line: far end [m]")
+      .field("centre", &Motion::centre, "circle: centre [m]")
+      .field("speed", &Motion::speed, "[m/s]")
+      .field("clockwise", &Motion::clockwise)
+      .done();
+  ParamsBinder<Obstacle>(m, "Obstacle", "A cylinder or a box standing on the floor")
+      .field("shape", &Obstacle::shape)
+      .field("position", &Obstacle::position, "[m]")
+      .field("radius", &Obstacle::radius, "[m]")
+      .field("size", &Obstacle::size, "box lengths [m]")
+      .field("yaw", &Obstacle::yaw, "[rad]")
+      .field("height", &Obstacle::height, "[m]")
+      .field("colour", &Obstacle::colour, "(b, g, r)")
+      .field("stripes", &Obstacle::stripes)
+      .field("motion", &Obstacle::motion)
+      .done()
+      .def("position_at", &Obstacle::position_at, py::arg("t"))
+      .def("distance", &Obstacle::distance, py::arg("point"), py::arg("t") = 0.0);
+  ParamsBinder<FloorStyle>(m, "FloorStyle", "Floor texture")
+      .field("colour", &FloorStyle::colour)
+      .field("colour2", &FloorStyle::colour2)
+      .field("tile", &FloorStyle::tile, "[m]")
+      .field("grain", &FloorStyle::grain, "[m]")
+      .field("noise", &FloorStyle::noise)
+      .done();
+  ParamsBinder<World>(m, "World", "A world: floor, obstacles, start and goal")
+      .field("name", &World::name)
+      .field("start", &World::start)
+      .field("goal", &World::goal, "[m]")
+      .field("goal_tolerance", &World::goal_tolerance, "[m]")
+      .field("obstacles", &World::obstacles)
+      .field("floor", &World::floor)
+      .field("sky", &World::sky)
+      .field("reference_path_length", &World::reference_path_length, "[m] (NaN: unknown)")
+      .done()
+      .def("clearance", &World::clearance, py::arg("point"), py::arg("t") = 0.0)
+      .def("nearest", &World::nearest, py::arg("point"), py::arg("t") = 0.0)
+      .def("bounds", &World::bounds)
+      .def("to_json", [](const World& w, int indent) { return world_to_json(w, indent); }, py::arg("indent") = 2)
+      .def("save", [](const World& w, const std::string& path) { save_world(w, path); }, py::arg("path"));
+  m.def("world_from_json", &world_from_json, py::arg("text"), py::arg("source") = "");
+  m.def("load_world", &load_world, py::arg("path"));
+  m.def("world_to_json", &world_to_json, py::arg("world"), py::arg("indent") = 2);
+  m.def("save_world", &save_world, py::arg("world"), py::arg("path"));
+
+  ParamsBinder<RenderParams>(m, "RenderParams", "The simulated camera")
+      .field("noise_std", &RenderParams::noise_std)
+      .field("light_gain", &RenderParams::light_gain)
+      .field("light_variation", &RenderParams::light_variation)
+      .field("light_period", &RenderParams::light_period, "[s]")
+      .field("max_range", &RenderParams::max_range, "[m]")
+      .field("ambient", &RenderParams::ambient)
+      .field("seed", &RenderParams::seed)
+      .done();
+  py::class_<Renderer>(m, "Renderer", "Renders the robot camera's view of a world")
+      .def(py::init<std::shared_ptr<const vision::CameraModel>, RenderParams>(), py::arg("camera"),
+           py::arg("params") = RenderParams{})
+      .def(
+          "render",
+          [](Renderer& r, const World& w, const sim::Pose& pose, double t) {
+            cv::Mat header;
+            auto out = new_image(r.camera().height(), r.camera().width(), 3, header);
+            bool ok;
+            {
+              py::gil_scoped_release release;
+              ok = r.render(w, pose, t, header);
+            }
+            if (!ok) throw ConfigError("pose", "must be finite");
+            return out;
+          },
+          py::arg("world"), py::arg("pose"), py::arg("t") = 0.0, "BGR frame (H x W x 3 uint8)")
+      .def_static("floor_colour", &Renderer::floor_colour, py::arg("style"), py::arg("x"), py::arg("y"));
+
+  ParamsBinder<FloorMapParams>(m, "FloorMapParams", "The floor map accumulated from frames")
+      .field("resolution", &FloorMapParams::resolution, "[m]")
+      .field("margin", &FloorMapParams::margin, "[m]")
+      .field("max_range", &FloorMapParams::max_range, "[m]")
+      .field("obstacle_depth", &FloorMapParams::obstacle_depth, "[m]")
+      .field("hit", &FloorMapParams::hit)
+      .field("miss", &FloorMapParams::miss)
+      .field("clamp", &FloorMapParams::clamp)
+      .field("column_step", &FloorMapParams::column_step)
+      .field("row_step", &FloorMapParams::row_step)
+      .field("unknown_cost", &FloorMapParams::unknown_cost)
+      .field("clearance_cost", &FloorMapParams::clearance_cost)
+      .field("preferred_clearance", &FloorMapParams::preferred_clearance, "[m]")
+      .done();
+  py::class_<FloorMap>(m, "FloorMap", "Floor map from camera frames, with a planner")
+      .def(py::init<const Eigen::Vector4d&, std::shared_ptr<const vision::CameraModel>, FloorMapParams>(),
+           py::arg("area"), py::arg("camera"), py::arg("params") = FloorMapParams{})
+      .def(
+          "integrate",
+          [](FloorMap& fm, const py::array& binary, const sim::Pose& pose) {
+            const cv::Mat in = image_view(binary, "binary", false);
+            if (!fm.integrate(in, pose)) throw ConfigError("binary", "must match the camera's size; pose finite");
+          },
+          py::arg("binary"), py::arg("pose"))
+      .def(
+          "plan",
+          [](FloorMap& fm, const Eigen::Vector2d& a, const Eigen::Vector2d& b, double inflation) {
+            return points(fm.plan(a, b, inflation));
+          },
+          py::arg("start"), py::arg("goal"), py::arg("inflation"))
+      .def_property_readonly("log_odds", [](const FloorMap& fm) {
+        const cv::Mat& l = fm.log_odds();
+        Eigen::MatrixXf out(l.rows, l.cols);
+        for (int r = 0; r < l.rows; ++r)
+          for (int c = 0; c < l.cols; ++c) out(r, c) = l.at<float>(r, c);
+        return out;
+      })
+      .def_property_readonly("seen", [](const FloorMap& fm) { return to_array(fm.seen()); })
+      .def_property_readonly("origin", &FloorMap::origin)
+      .def_property_readonly("resolution", [](const FloorMap& fm) { return fm.params().resolution; })
+      .def("occupied", &FloorMap::occupied, py::arg("point"));
+
+  py::enum_<PlannerKind>(m, "PlannerKind")
+      .value("image", PlannerKind::image)
+      .value("floor_map", PlannerKind::floor_map);
+  py::enum_<Feedback>(m, "Feedback").value("odometry", Feedback::odometry).value("true_pose", Feedback::true_pose);
+  py::enum_<Outcome>(m, "Outcome")
+      .value("reached_goal", Outcome::reached_goal)
+      .value("collision", Outcome::collision)
+      .value("no_path", Outcome::no_path)
+      .value("timeout", Outcome::timeout)
+      .value("error", Outcome::error);
+  ParamsBinder<NavParams>(m, "NavParams", "The navigation loop")
+      .field("dt", &NavParams::dt, "control sampling time [s]")
+      .field("substeps", &NavParams::substeps)
+      .field("speed", &NavParams::speed, "v_ref along the planned path [m/s]")
+      .field("track_fraction", &NavParams::track_fraction)
+      .field("horizon", &NavParams::horizon, "[m]")
+      .field("time_limit", &NavParams::time_limit, "[s]")
+      .field("no_path_timeout", &NavParams::no_path_timeout, "[s]")
+      .field("scan_turn", &NavParams::scan_turn, "[rad]")
+      .field("look_turn", &NavParams::look_turn, "[rad]")
+      .field("spin_speed", &NavParams::spin_speed, "[m/s]")
+      .field("robot_radius", &NavParams::robot_radius, "[m]")
+      .field("inflation_margin", &NavParams::inflation_margin, "[m]")
+      .field("look_time", &NavParams::look_time, "[s]")
+      .field("planner", &NavParams::planner)
+      .field("feedback", &NavParams::feedback)
+      .field("interpolation", &NavParams::interpolation)
+      .field("score_speed", &NavParams::score_speed, "[m/s]")
+      .field("record_frames_every", &NavParams::record_frames_every)
+      .done();
+  ParamsBinder<NavConfig>(m, "NavConfig", "Everything that configures a navigation")
+      .field("loop", &NavConfig::loop)
+      .field("pipeline", &NavConfig::pipeline)
+      .field("planner", &NavConfig::planner)
+      .field("map", &NavConfig::map)
+      .field("render", &NavConfig::render)
+      .field("wheels", &NavConfig::wheels)
+      .field("odometry", &NavConfig::odometry)
+      .field("encoders", &NavConfig::encoders)
+      .done();
+
+  py::class_<LookRecord>(m, "LookRecord", "One look: frame, plan, action")
+      .def_readonly("t", &LookRecord::t)
+      .def_readonly("pose", &LookRecord::pose)
+      .def_readonly("estimate", &LookRecord::estimate)
+      .def_readonly("status", &LookRecord::status)
+      .def_property_readonly("path", [](const LookRecord& l) { return points(l.path); })
+      .def_property_readonly("pixels", [](const LookRecord& l) { return points(l.pixels); })
+      .def_readonly("tracked_length", &LookRecord::tracked_length)
+      .def_readonly("action", &LookRecord::action)
+      .def_property_readonly("frame",
+                             [](const LookRecord& l) -> py::object {
+                               if (l.frame.empty()) return py::none();
+                               return to_array(l.frame);
+                             })
+      .def_property_readonly("binary", [](const LookRecord& l) -> py::object {
+        if (l.binary.empty()) return py::none();
+        return to_array(l.binary);
+      });
+  py::class_<NavResult>(m, "NavResult", "Metrics and logs of one navigation")
+      .def_readonly("outcome", &NavResult::outcome)
+      .def_readonly("success", &NavResult::success)
+      .def_readonly("time", &NavResult::time, "[s]")
+      .def_readonly("path_length", &NavResult::path_length, "[m]")
+      .def_readonly("iae", &NavResult::iae, "[m s]")
+      .def_readonly("iae_x", &NavResult::iae_x)
+      .def_readonly("iae_y", &NavResult::iae_y)
+      .def_readonly("min_clearance", &NavResult::min_clearance, "[m]")
+      .def_readonly("score", &NavResult::score)
+      .def_readonly("optimal_time", &NavResult::optimal_time, "[s]")
+      .def_readonly("looks", &NavResult::looks)
+      .def_readonly("collided_with", &NavResult::collided_with)
+      .def_readonly("message", &NavResult::message)
+      .def_readonly("compute_seconds", &NavResult::compute_seconds, "wall-clock [s]")
+      .def_readonly("looks_log", &NavResult::looks_log)
+      .def_property_readonly("steps", [](const NavResult& r) { return steps_table(r.steps); },
+                             "Every sampling step, as a dict of numpy columns")
+      .def("__repr__", [](const NavResult& r) {
+        return repr_call("NavResult", {{"outcome", "Outcome." + to_string(r.outcome)},
+                                       {"time", pyrepr_double(r.time)},
+                                       {"path_length", pyrepr_double(r.path_length)},
+                                       {"iae", pyrepr_double(r.iae)},
+                                       {"min_clearance", pyrepr_double(r.min_clearance)},
+                                       {"score", pyrepr_double(r.score)},
+                                       {"looks", std::to_string(r.looks)}});
+      });
+  py::class_<Navigator>(m, "Navigator", "The see-plan-track loop in a simulated world")
+      .def(py::init<World, control::ControllerPair, std::shared_ptr<const vision::CameraModel>, NavConfig>(),
+           py::arg("world"), py::arg("controllers"), py::arg("camera"), py::arg("config") = NavConfig{})
+      .def_property_readonly("world", &Navigator::world)
+      .def_property_readonly("config", &Navigator::config)
+      .def(
+          "run",
+          [](Navigator& n) {
+            NavResult r;
+            {
+              py::gil_scoped_release release;
+              r = n.run();
+            }
+            return r;
+          },
+          "Runs one navigation (releases the GIL: runs in threads go in parallel)");
+  m.def("barn_score", &barn_score, py::arg("success"), py::arg("time"), py::arg("optimal_time"));
+}
+
+}  // namespace harmonav::python

@@ -1,0 +1,133 @@
+// Helpers of the vision, robot and nav bindings: parameter structs as keyword-only
+// classes, and images as numpy arrays without copies.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <memory>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "common.hpp"
+#include "harmonav/error.hpp"
+
+namespace harmonav::python {
+
+template <class T, class = void>
+struct has_validate : std::false_type {};
+template <class T>
+struct has_validate<T, std::void_t<decltype(std::declval<const T&>().validate())>> : std::true_type {};
+
+//! A parameter struct as a Python class: keyword-only constructor whose defaults
+//! are those of a default-built struct, validated on construction, every field
+//! readable and writable, `__repr__` showing every field.
+template <class T>
+class ParamsBinder {
+ public:
+  ParamsBinder(py::handle scope, const char* name, const char* doc)
+      : cls_(scope, name, doc), name_(name), names_(std::make_shared<std::vector<std::string>>()) {}
+
+  template <class M>
+  ParamsBinder& field(const char* name, M T::*member, const char* doc = "") {
+    cls_.def_readwrite(name, member, doc);
+    names_->push_back(name);
+    return *this;
+  }
+
+  py::class_<T>& done() {
+    auto names = names_;
+    const std::string cls = name_;
+    cls_.def(py::init([names, cls](py::kwargs kwargs) {
+               T value{};
+               py::object self = py::cast(&value, py::return_value_policy::reference);
+               for (auto item : kwargs) {
+                 const std::string key = py::str(item.first);
+                 if (std::find(names->begin(), names->end(), key) == names->end())
+                   throw py::type_error(cls + "() got an unexpected keyword argument '" + key + "'");
+                 self.attr(key.c_str()) = item.second;
+               }
+               if constexpr (has_validate<T>::value) value.validate();
+               return value;
+             }),
+             "Keyword-only; every field defaults to the C++ default.");
+    cls_.def("__repr__", [names, cls](py::object self) {
+      std::vector<std::pair<std::string, std::string>> fields;
+      for (const auto& n : *names) fields.emplace_back(n, py::repr(self.attr(n.c_str())).cast<std::string>());
+      return repr_call(cls, fields);
+    });
+    cls_.def("__eq__", [names](py::object a, py::object b) {
+      if (!py::isinstance(b, py::type::of(a))) return false;
+      for (const auto& n : *names)
+        if (!a.attr(n.c_str()).equal(b.attr(n.c_str()))) return false;
+      return true;
+    });
+    cls_.def("replace", [names, cls](py::object self, py::kwargs kwargs) {
+      py::object copy = py::type::of(self)();
+      for (const auto& n : *names) copy.attr(n.c_str()) = self.attr(n.c_str());
+      for (auto item : kwargs) {
+        const std::string key = py::str(item.first);
+        if (std::find(names->begin(), names->end(), key) == names->end())
+          throw py::type_error(cls + ".replace() got an unexpected keyword argument '" + key + "'");
+        copy.attr(key.c_str()) = item.second;
+      }
+      if constexpr (has_validate<T>::value) copy.template cast<const T&>().validate();
+      return copy;
+    }, "A copy with the given fields changed.");
+    cls_.def_property_readonly_static("fields", [names](py::object) { return *names; });
+    return cls_;
+  }
+
+ private:
+  py::class_<T> cls_;
+  std::string name_;
+  std::shared_ptr<std::vector<std::string>> names_;
+};
+
+//! A numpy image (uint8, C-contiguous, H x W or H x W x C) as a cv::Mat header on
+//! the same memory. Throws ConfigError naming `field` for anything else.
+inline cv::Mat image_view(const py::array& array, const std::string& field, bool allow_colour = true) {
+  if (!py::isinstance<py::array_t<std::uint8_t>>(array) || array.dtype().kind() != 'u' || array.itemsize() != 1)
+    throw ConfigError(field, "expected an 8-bit image (dtype uint8), got dtype " +
+                                 py::str(array.dtype()).cast<std::string>());
+  if (array.ndim() != 2 && array.ndim() != 3)
+    throw ConfigError(field, "expected an H x W or H x W x 3 array, got " + std::to_string(array.ndim()) +
+                                 " dimensions");
+  const int channels = array.ndim() == 3 ? static_cast<int>(array.shape(2)) : 1;
+  if (channels != 1 && !(allow_colour && channels == 3))
+    throw ConfigError(field, std::string("expected ") + (allow_colour ? "1 (grey) or 3 (BGR)" : "1") +
+                                 " channels, got " + std::to_string(channels));
+  if (array.shape(0) == 0 || array.shape(1) == 0) throw ConfigError(field, "the image is empty");
+  if (!(array.flags() & py::array::c_style))
+    throw ConfigError(field, "the array must be C-contiguous (use numpy.ascontiguousarray)");
+  return cv::Mat(static_cast<int>(array.shape(0)), static_cast<int>(array.shape(1)), CV_8UC(channels),
+                 const_cast<void*>(array.data()));
+}
+
+//! A new numpy array with the shape and type of an 8-bit Mat, and a header on it.
+inline py::array_t<std::uint8_t> new_image(int rows, int cols, int channels, cv::Mat& header) {
+  py::array_t<std::uint8_t> out =
+      channels == 1 ? py::array_t<std::uint8_t>({rows, cols}) : py::array_t<std::uint8_t>({rows, cols, channels});
+  header = cv::Mat(rows, cols, CV_8UC(channels), out.mutable_data());
+  return out;
+}
+
+//! A copy of an 8-bit Mat as a numpy array.
+inline py::array_t<std::uint8_t> to_array(const cv::Mat& m) {
+  cv::Mat header;
+  auto out = new_image(m.rows, m.cols, m.channels(), header);
+  if (!m.empty()) m.copyTo(header);
+  return out;
+}
+
+//! Points as an N x 2 array.
+template <class V>
+Eigen::MatrixXd points(const std::vector<V>& pts) {
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(pts.size()), 2);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    out(static_cast<Eigen::Index>(i), 0) = static_cast<double>(pts[i].x());
+    out(static_cast<Eigen::Index>(i), 1) = static_cast<double>(pts[i].y());
+  }
+  return out;
+}
+
+}  // namespace harmonav::python

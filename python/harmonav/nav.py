@@ -1,0 +1,168 @@
+"""Worlds, the simulated camera, the floor map and the navigation loop (sect. 4.2, 4.4-4.5).
+
+Ready-made set-ups: :func:`default_camera`, :func:`default_controllers`,
+:func:`barn_config`, the packaged BARN scenes (:func:`barn_world`, :func:`barn_paths`)
+and the two example environments (:func:`example_world`).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from importlib import resources
+from pathlib import Path
+
+from . import ConfigError
+from ._core.nav import (
+    Feedback,
+    FloorMap,
+    FloorMapParams,
+    FloorStyle,
+    LookRecord,
+    Motion,
+    MotionKind,
+    NavConfig,
+    Navigator,
+    NavParams,
+    NavResult,
+    Obstacle,
+    Outcome,
+    PlannerKind,
+    Renderer,
+    RenderParams,
+    Shape,
+    World,
+    barn_score,
+    load_world,
+    save_world,
+    world_from_json,
+    world_to_json,
+)
+
+__all__ = [
+    "BARN_ROBOT_WIDTH",
+    "Feedback",
+    "FloorMap",
+    "FloorMapParams",
+    "FloorStyle",
+    "LookRecord",
+    "Motion",
+    "MotionKind",
+    "NavConfig",
+    "NavParams",
+    "NavResult",
+    "Navigator",
+    "Obstacle",
+    "Outcome",
+    "PlannerKind",
+    "RenderParams",
+    "Renderer",
+    "Shape",
+    "World",
+    "barn_config",
+    "barn_paths",
+    "barn_score",
+    "barn_world",
+    "data_dir",
+    "default_camera",
+    "default_config",
+    "default_controllers",
+    "example_world",
+    "example_worlds",
+    "load_world",
+    "save_world",
+    "world_from_json",
+    "world_to_json",
+]
+
+#: Width of the robot of the BARN benchmark (a Clearpath Jackal) [m].
+BARN_ROBOT_WIDTH = 0.43
+
+
+def data_dir() -> Path:
+    """The package's data folder (BARN scenes, example worlds)."""
+    return Path(str(resources.files("harmonav") / "data"))
+
+
+def barn_paths() -> list[Path]:
+    """The 300 BARN scene files, in order (barn_000 ... barn_299)."""
+    paths = sorted((data_dir() / "barn").glob("barn_*.json"))
+    if not paths:
+        raise ConfigError(f"barn: no scenes found in {data_dir() / 'barn'}")
+    return paths
+
+
+def barn_world(index: int) -> World:
+    """BARN scene ``index`` (0 ... 299)."""
+    path = data_dir() / "barn" / f"barn_{int(index):03d}.json"
+    if not path.exists():
+        raise ConfigError(f"index: no BARN scene {index} (expected 0 ... 299)")
+    return load_world(str(path))
+
+
+def example_worlds() -> list[str]:
+    """Names of the packaged example worlds."""
+    return sorted(p.stem for p in (data_dir() / "worlds").glob("*.json"))
+
+
+def example_world(name: str) -> World:
+    """A packaged example world by name (see :func:`example_worlds`), or a path to a world file."""
+    if os.path.exists(name):
+        return load_world(str(name))
+    path = data_dir() / "worlds" / f"{name}.json"
+    if not path.exists():
+        raise ConfigError(f"world: '{name}' is neither a file nor one of {example_worlds()}")
+    return load_world(str(path))
+
+
+def default_camera(*, width: int = 320, height: int = 240, fov_deg: float = 90.0, camera_height: float = 0.5, tilt_deg: float = 34.0):
+    """The simulated robot's camera: a pinhole camera looking ahead and down."""
+    from .vision import PinholeCamera, PinholeParams
+
+    return PinholeCamera(
+        PinholeParams.from_fov(
+            width=width,
+            height=height,
+            horizontal_fov=math.radians(fov_deg),
+            camera_height=camera_height,
+            tilt=math.radians(tilt_deg),
+        )
+    )
+
+
+def default_controllers(**kwargs):
+    """An x- and y-direction controller pair built by :func:`harmonav.presets.axis_controller`.
+
+    Keyword arguments go to both axis controllers (for instance ``mf_count=5``).
+    """
+    from .control import ControllerPair
+    from .presets import axis_controller
+
+    options = {"pole": 1.0, "error_range": 1.0, "rate_range": 1.0, **kwargs}
+    return ControllerPair(
+        x=axis_controller(name="x", **options),
+        y=axis_controller(name="y", **{**options, "adaptation_gain": kwargs.get("adaptation_gain", 0.1)}),
+    )
+
+
+def default_config(*, robot_width: float = 0.4, planner: str = "floor_map", feedback: str = "odometry") -> NavConfig:
+    """A navigation set-up for a robot of the given width."""
+    from .robot import OdometryParams, WheelParams
+    from .vision import PlannerParams
+
+    wheel_base = max(0.2, robot_width - 0.06)
+    return NavConfig(
+        loop=NavParams(
+            robot_radius=robot_width / 2,
+            planner=PlannerKind.__members__[planner],
+            feedback=Feedback.__members__[feedback],
+        ),
+        planner=PlannerParams(half_width=robot_width / 2),
+        wheels=WheelParams(wheel_base=wheel_base, max_wheel_speed=0.6),
+        odometry=OdometryParams(wheel_base=wheel_base, wheel_radius=0.05, pulses_per_turn=512),
+    )
+
+
+def barn_config(**kwargs) -> NavConfig:
+    """The BARN set-up: robot width 0.43 m (:data:`BARN_ROBOT_WIDTH`), camera only."""
+    return default_config(robot_width=BARN_ROBOT_WIDTH, **kwargs)
