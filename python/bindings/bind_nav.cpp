@@ -92,8 +92,10 @@ void bind_nav(py::module_& m) {
       .def("clearance", &World::clearance, py::arg("point"), py::arg("t") = 0.0)
       .def("nearest", &World::nearest, py::arg("point"), py::arg("t") = 0.0)
       .def("bounds", &World::bounds)
-      .def("to_json", [](const World& w, int indent) { return world_to_json(w, indent); }, py::arg("indent") = 2)
-      .def("save", [](const World& w, const std::string& path) { save_world(w, path); }, py::arg("path"));
+      .def(
+          "to_json", [](const World& w, int indent) { return world_to_json(w, indent); }, py::arg("indent") = 2)
+      .def(
+          "save", [](const World& w, const std::string& path) { save_world(w, path); }, py::arg("path"));
   m.def("world_from_json", &world_from_json, py::arg("text"), py::arg("source") = "");
   m.def("load_world", &load_world, py::arg("path"));
   m.def("world_to_json", &world_to_json, py::arg("world"), py::arg("indent") = 2);
@@ -157,13 +159,14 @@ void bind_nav(py::module_& m) {
             return points(fm.plan(a, b, inflation));
           },
           py::arg("start"), py::arg("goal"), py::arg("inflation"))
-      .def_property_readonly("log_odds", [](const FloorMap& fm) {
-        const cv::Mat& l = fm.log_odds();
-        Eigen::MatrixXf out(l.rows, l.cols);
-        for (int r = 0; r < l.rows; ++r)
-          for (int c = 0; c < l.cols; ++c) out(r, c) = l.at<float>(r, c);
-        return out;
-      })
+      .def_property_readonly("log_odds",
+                             [](const FloorMap& fm) {
+                               const cv::Mat& l = fm.log_odds();
+                               Eigen::MatrixXf out(l.rows, l.cols);
+                               for (int r = 0; r < l.rows; ++r)
+                                 for (int c = 0; c < l.cols; ++c) out(r, c) = l.at<float>(r, c);
+                               return out;
+                             })
       .def_property_readonly("seen", [](const FloorMap& fm) { return to_array(fm.seen()); })
       .def_property_readonly("origin", &FloorMap::origin)
       .def_property_readonly("resolution", [](const FloorMap& fm) { return fm.params().resolution; })
@@ -244,8 +247,9 @@ void bind_nav(py::module_& m) {
       .def_readonly("message", &NavResult::message)
       .def_readonly("compute_seconds", &NavResult::compute_seconds, "wall-clock [s]")
       .def_readonly("looks_log", &NavResult::looks_log)
-      .def_property_readonly("steps", [](const NavResult& r) { return steps_table(r.steps); },
-                             "Every sampling step, as a dict of numpy columns")
+      .def_property_readonly(
+          "steps", [](const NavResult& r) { return steps_table(r.steps); },
+          "Every sampling step, as a dict of numpy columns")
       .def("__repr__", [](const NavResult& r) {
         return repr_call("NavResult", {{"outcome", "Outcome." + to_string(r.outcome)},
                                        {"time", pyrepr_double(r.time)},

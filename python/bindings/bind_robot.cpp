@@ -35,8 +35,10 @@ void bind_robot(py::module_& m) {
       });
   m.def("speed_heading", &speed_heading, py::arg("u_x"), py::arg("u_y"), "eq. 24: V = |u|, phi = atan2(u_y, u_x)");
   py::class_<WheelSpeeds>(m, "WheelSpeeds")
-      .def(py::init([](double l, double r, WheelAction a) { return WheelSpeeds{l, r, a}; }), py::kw_only(),
-           py::arg("left") = 0.0, py::arg("right") = 0.0, py::arg("action") = WheelAction::stop)
+      .def(py::init([](double l, double r, WheelAction a) {
+             return WheelSpeeds{l, r, a};
+           }),
+           py::kw_only(), py::arg("left") = 0.0, py::arg("right") = 0.0, py::arg("action") = WheelAction::stop)
       .def_readwrite("left", &WheelSpeeds::left)
       .def_readwrite("right", &WheelSpeeds::right)
       .def_readwrite("action", &WheelSpeeds::action)
@@ -45,8 +47,8 @@ void bind_robot(py::module_& m) {
                                          {"right", pyrepr_double(w.right)},
                                          {"action", "WheelAction." + to_string(w.action)}});
       });
-  m.def("wheel_speeds", &wheel_speeds, py::arg("speed"), py::arg("heading_error"),
-        py::arg("params") = WheelParams{}, "Algorithm 3: (V, dphi) -> V_L, V_R");
+  m.def("wheel_speeds", &wheel_speeds, py::arg("speed"), py::arg("heading_error"), py::arg("params") = WheelParams{},
+        "Algorithm 3: (V, dphi) -> V_L, V_R");
   py::class_<BodyVelocity>(m, "BodyVelocity")
       .def_readonly("v", &BodyVelocity::v)
       .def_readonly("omega", &BodyVelocity::omega)

@@ -29,11 +29,13 @@ py::object optional_point(bool ok, const Eigen::Vector2d& p) {
 }
 
 Eigen::MatrixXd map_points(const Eigen::Ref<const Eigen::MatrixXd>& in, bool to_floor, const CameraModel& cam) {
-  if (in.cols() != 2) throw ConfigError("points", "expected an N x 2 array, got " + std::to_string(in.cols()) + " columns");
+  if (in.cols() != 2)
+    throw ConfigError("points", "expected an N x 2 array, got " + std::to_string(in.cols()) + " columns");
   Eigen::MatrixXd out(in.rows(), 2);
   for (Eigen::Index i = 0; i < in.rows(); ++i) {
     Eigen::Vector2d p;
-    const bool ok = to_floor ? cam.image_to_floor(in.row(i).transpose(), p) : cam.floor_to_image(in.row(i).transpose(), p);
+    const bool ok =
+        to_floor ? cam.image_to_floor(in.row(i).transpose(), p) : cam.floor_to_image(in.row(i).transpose(), p);
     if (!ok) p.setConstant(std::numeric_limits<double>::quiet_NaN());
     out.row(i) = p.transpose();
   }
@@ -167,8 +169,7 @@ void bind_vision(py::module_& m) {
         const double t = segment(in, header, params, &single);
         return py::make_tuple(out, t, single);
       },
-      py::arg("image"), py::arg("params") = PipelineParams{},
-      "Step 6: (binary, threshold, single_class)");
+      py::arg("image"), py::arg("params") = PipelineParams{}, "Step 6: (binary, threshold, single_class)");
 
   // ------------------------------------------------------------------ cameras
   py::class_<CameraModel, std::shared_ptr<CameraModel>>(m, "CameraModel",
@@ -208,11 +209,15 @@ void bind_vision(py::module_& m) {
           },
           py::arg("point"), "Pixel (u, v) of a 3-D point of the robot frame, or None")
       .def(
-          "ray", [](const CameraModel& c, double u, double v) { return Eigen::Vector3d(c.ray({u, v})); }, py::arg("u"),
-          py::arg("v"), "Unit viewing ray of a pixel (robot frame)")
+          "ray",
+          [](const CameraModel& c, double u, double v) {
+            return Eigen::Vector3d(c.ray({u, v}));
+          },
+          py::arg("u"), py::arg("v"), "Unit viewing ray of a pixel (robot frame)")
       .def_property_readonly("centre", [](const CameraModel& c) { return Eigen::Vector3d(c.centre()); })
       .def("to_json", &CameraModel::to_json, py::arg("indent") = 2)
-      .def("save", [](const CameraModel& c, const std::string& path) { save_camera(c, path); }, py::arg("path"))
+      .def(
+          "save", [](const CameraModel& c, const std::string& path) { save_camera(c, path); }, py::arg("path"))
       .def("__repr__", &CameraModel::describe);
 
   ParamsBinder<FloorAngleParams>(m, "FloorAngleParams", "The paper's camera measurements (eq. 20)")
@@ -250,7 +255,7 @@ void bind_vision(py::module_& m) {
                   py::arg("horizontal_fov"), py::arg("camera_height"), py::arg("tilt"),
                   "Square pixels, centred principal point, from the horizontal field of view [rad]");
   py::class_<PinholeCamera, CameraModel, std::shared_ptr<PinholeCamera>>(m, "PinholeCamera",
-                                                                        "Pinhole camera (OpenCV's conventions)")
+                                                                         "Pinhole camera (OpenCV's conventions)")
       .def(py::init<PinholeParams>(), py::arg("params") = PinholeParams{})
       .def_property_readonly("params", &PinholeCamera::params);
   m.def("camera_from_json", &camera_from_json, py::arg("text"), py::arg("source") = "");

@@ -2,8 +2,8 @@
 // classes, and images as numpy arrays without copies.
 #pragma once
 
-#include <opencv2/core.hpp>
 #include <memory>
+#include <opencv2/core.hpp>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -61,18 +61,21 @@ class ParamsBinder {
         if (!a.attr(n.c_str()).equal(b.attr(n.c_str()))) return false;
       return true;
     });
-    cls_.def("replace", [names, cls](py::object self, py::kwargs kwargs) {
-      py::object copy = py::type::of(self)();
-      for (const auto& n : *names) copy.attr(n.c_str()) = self.attr(n.c_str());
-      for (auto item : kwargs) {
-        const std::string key = py::str(item.first);
-        if (std::find(names->begin(), names->end(), key) == names->end())
-          throw py::type_error(cls + ".replace() got an unexpected keyword argument '" + key + "'");
-        copy.attr(key.c_str()) = item.second;
-      }
-      if constexpr (has_validate<T>::value) copy.template cast<const T&>().validate();
-      return copy;
-    }, "A copy with the given fields changed.");
+    cls_.def(
+        "replace",
+        [names, cls](py::object self, py::kwargs kwargs) {
+          py::object copy = py::type::of(self)();
+          for (const auto& n : *names) copy.attr(n.c_str()) = self.attr(n.c_str());
+          for (auto item : kwargs) {
+            const std::string key = py::str(item.first);
+            if (std::find(names->begin(), names->end(), key) == names->end())
+              throw py::type_error(cls + ".replace() got an unexpected keyword argument '" + key + "'");
+            copy.attr(key.c_str()) = item.second;
+          }
+          if constexpr (has_validate<T>::value) copy.template cast<const T&>().validate();
+          return copy;
+        },
+        "A copy with the given fields changed.");
     cls_.def_property_readonly_static("fields", [names](py::object) { return *names; });
     return cls_;
   }
@@ -87,11 +90,11 @@ class ParamsBinder {
 //! the same memory. Throws ConfigError naming `field` for anything else.
 inline cv::Mat image_view(const py::array& array, const std::string& field, bool allow_colour = true) {
   if (!py::isinstance<py::array_t<std::uint8_t>>(array) || array.dtype().kind() != 'u' || array.itemsize() != 1)
-    throw ConfigError(field, "expected an 8-bit image (dtype uint8), got dtype " +
-                                 py::str(array.dtype()).cast<std::string>());
+    throw ConfigError(field,
+                      "expected an 8-bit image (dtype uint8), got dtype " + py::str(array.dtype()).cast<std::string>());
   if (array.ndim() != 2 && array.ndim() != 3)
-    throw ConfigError(field, "expected an H x W or H x W x 3 array, got " + std::to_string(array.ndim()) +
-                                 " dimensions");
+    throw ConfigError(field,
+                      "expected an H x W or H x W x 3 array, got " + std::to_string(array.ndim()) + " dimensions");
   const int channels = array.ndim() == 3 ? static_cast<int>(array.shape(2)) : 1;
   if (channels != 1 && !(allow_colour && channels == 3))
     throw ConfigError(field, std::string("expected ") + (allow_colour ? "1 (grey) or 3 (BGR)" : "1") +

@@ -10,3 +10,6 @@ function(harmonav_add_test_suite name)
 endfunction()
 
 harmonav_add_test_suite(fuzzy test_fuzzy.cpp)
+harmonav_add_test_suite(vision test_vision.cpp)
+harmonav_add_test_suite(robot test_robot.cpp)
+harmonav_add_test_suite(nav test_nav.cpp)

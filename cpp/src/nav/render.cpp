@@ -15,7 +15,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 inline std::uint32_t hash2(std::int64_t a, std::int64_t b) noexcept {
-  std::uint64_t h = static_cast<std::uint64_t>(a) * 0x9E3779B97F4A7C15ULL ^ static_cast<std::uint64_t>(b) * 0xC2B2AE3D27D4EB4FULL;
+  std::uint64_t h =
+      static_cast<std::uint64_t>(a) * 0x9E3779B97F4A7C15ULL ^ static_cast<std::uint64_t>(b) * 0xC2B2AE3D27D4EB4FULL;
   h ^= h >> 31;
   h *= 0xBF58476D1CE4E5B9ULL;
   h ^= h >> 29;
@@ -111,7 +112,8 @@ bool Renderer::render(const World& world, const sim::Pose& pose, double t, cv::M
     const double dx = p.x() - pose.x, dy = p.y() - pose.y;
     return Eigen::Vector2d(dx * sph - dy * cph, dx * cph + dy * sph);
   };
-  const double light = params_.light_gain * (1.0 + params_.light_variation * std::sin(2.0 * kPi * t / params_.light_period));
+  const double light =
+      params_.light_gain * (1.0 + params_.light_variation * std::sin(2.0 * kPi * t / params_.light_period));
   const Colour sky = world.sky;
   // Floor and sky.
   const FloorStyle& fs = world.floor;
@@ -233,7 +235,8 @@ bool Renderer::render(const World& world, const sim::Pose& pose, double t, cv::M
           double tmin = 0.0, tmax = std::numeric_limits<double>::infinity();
           int axis = -1;
           double sign = 0.0;
-          const double o3[3] = {lx, ly, oz}, d3[3] = {dx, dy, tz}, lo3[3] = {-hx, -hy, 0.0}, hi3[3] = {hx, hy, o.height};
+          const double o3[3] = {lx, ly, oz}, d3[3] = {dx, dy, tz}, lo3[3] = {-hx, -hy, 0.0},
+                       hi3[3] = {hx, hy, o.height};
           bool miss = false;
           for (int k = 0; k < 3 && !miss; ++k) {
             if (std::abs(d3[k]) < 1e-12) {

@@ -57,9 +57,7 @@ double Obstacle::distance(const Eigen::Vector2d& point, double t) const noexcept
   return outside + inside;
 }
 
-double Obstacle::bounding_radius() const noexcept {
-  return shape == Shape::cylinder ? radius : 0.5 * size.norm();
-}
+double Obstacle::bounding_radius() const noexcept { return shape == Shape::cylinder ? radius : 0.5 * size.norm(); }
 
 bool World::has_moving_obstacles() const noexcept {
   return std::any_of(obstacles.begin(), obstacles.end(),
@@ -283,8 +281,8 @@ World world_from_json(const std::string& text, const std::string& src) {
     throw ConfigError("", std::string("malformed JSON: ") + e.what(), src);
   }
   r.keys(j, "",
-         {"format", "version", "name", "source", "description", "start", "goal", "goal_tolerance", "obstacles",
-          "walls", "floor", "sky", "reference_path_length"});
+         {"format", "version", "name", "source", "description", "start", "goal", "goal_tolerance", "obstacles", "walls",
+          "floor", "sky", "reference_path_length"});
   if (j.contains("format")) {
     if (j["format"] != "harmonav.world") r.fail("format", "expected \"harmonav.world\", got " + j["format"].dump());
     if (!j.contains("version") || j["version"] != 1) r.fail("version", "expected 1");

@@ -37,13 +37,13 @@ FloorAngleCamera::FloorAngleCamera(FloorAngleParams params) : p_(params) {
 }
 
 bool FloorAngleCamera::image_to_floor(const Eigen::Vector2d& pixel, Eigen::Vector2d& floor) const noexcept {
-  const double u = p_.height_px - 0.5 - pixel.y();   // rows from the bottom edge
+  const double u = p_.height_px - 0.5 - pixel.y();    // rows from the bottom edge
   const double v = pixel.x() - 0.5 * (p_.width - 1);  // columns from the centre
   const double depression = (kPi / 2 - alpha_) + (u / p_.height_px) * (alpha_ - beta_);
   const double azimuth = 2.0 * v / p_.width * gamma_;
   if (!(depression > 0.0 && depression < kPi / 2) || !(std::abs(azimuth) < kPi / 2)) return false;
   const double y = p_.height * std::tan(depression);  // eq. (21)
-  const double x = y * std::tan(azimuth);              // eq. (22)
+  const double x = y * std::tan(azimuth);             // eq. (22)
   floor = {x, y};
   return true;
 }
@@ -118,8 +118,7 @@ void PinholeParams::validate() const {
   require_in_range(tilt, -kPi / 2, kPi / 2, "tilt");
 }
 
-PinholeParams PinholeParams::from_fov(int width, int height, double horizontal_fov, double camera_height,
-                                      double tilt) {
+PinholeParams PinholeParams::from_fov(int width, int height, double horizontal_fov, double camera_height, double tilt) {
   require_in_range(horizontal_fov, 1e-3, kPi - 1e-3, "horizontal_fov");
   PinholeParams p;
   p.width = width;
@@ -270,8 +269,8 @@ std::shared_ptr<CameraModel> camera_from_json(const std::string& text, const std
       [&]() -> std::shared_ptr<CameraModel> {
         if (model == "floor_angles") {
           check_keys(j,
-                     {"format", "version", "model", "height", "blind_distance", "view_depth", "lateral_reach",
-                      "width", "height_px", "metadata"},
+                     {"format", "version", "model", "height", "blind_distance", "view_depth", "lateral_reach", "width",
+                      "height_px", "metadata"},
                      src);
           FloorAngleParams p;
           p.height = get_number(j, "height", src);
@@ -284,8 +283,8 @@ std::shared_ptr<CameraModel> camera_from_json(const std::string& text, const std
         }
         if (model == "pinhole") {
           check_keys(j,
-                     {"format", "version", "model", "width", "height", "fx", "fy", "cx", "cy", "distortion",
-                      "position", "tilt", "metadata"},
+                     {"format", "version", "model", "width", "height", "fx", "fy", "cx", "cy", "distortion", "position",
+                      "tilt", "metadata"},
                      src);
           PinholeParams p;
           p.width = get_int(j, "width", src);
@@ -297,9 +296,8 @@ std::shared_ptr<CameraModel> camera_from_json(const std::string& text, const std
           p.tilt = get_number(j, "tilt", src);
           if (j.contains("distortion")) {
             const json& d = j["distortion"];
-            if (!d.is_array() || d.size() < 4 || d.size() > 5 || !std::all_of(d.begin(), d.end(), [](const json& x) {
-                  return x.is_number();
-                }))
+            if (!d.is_array() || d.size() < 4 || d.size() > 5 ||
+                !std::all_of(d.begin(), d.end(), [](const json& x) { return x.is_number(); }))
               throw ConfigError("distortion", "expected 4 or 5 numbers (k1, k2, p1, p2[, k3])", src);
             p.k1 = d[0];
             p.k2 = d[1];
@@ -320,7 +318,9 @@ std::shared_ptr<CameraModel> camera_from_json(const std::string& text, const std
       src);
 }
 
-std::shared_ptr<CameraModel> load_camera(const std::string& path) { return camera_from_json(read_text_file(path), path); }
+std::shared_ptr<CameraModel> load_camera(const std::string& path) {
+  return camera_from_json(read_text_file(path), path);
+}
 
 void save_camera(const CameraModel& camera, const std::string& path) {
   write_text_file_atomic(path, camera.to_json(2) + "\n");

@@ -50,8 +50,8 @@ ImagePlanner::ImagePlanner(std::shared_ptr<const CameraModel> camera, PlannerPar
   cols_ = w / cell_;
   rows_ = h / cell_;
   offset_ = (w - cols_ * cell_) / 2;
-  require(cols_ >= 3 && rows_ >= 2, "grid_columns", "too coarse for a " + std::to_string(w) + "x" +
-                                                        std::to_string(h) + " image");
+  require(cols_ >= 3 && rows_ >= 2, "grid_columns",
+          "too coarse for a " + std::to_string(w) + "x" + std::to_string(h) + " image");
   const int v_offset = h - rows_ * cell_;  // leftover rows at the top: the grid sits on the bottom edge
   floor_.assign(static_cast<std::size_t>(rows_) * cols_, Eigen::Vector2d::Zero());
   valid_.assign(floor_.size(), 0);
@@ -76,8 +76,8 @@ ImagePlanner::ImagePlanner(std::shared_ptr<const CameraModel> camera, PlannerPar
   auto ok = [&](int i) { return valid_[static_cast<std::size_t>(i) * cols_ + jc] != 0; };
   for (int i = 0; i < rows_; ++i) {
     if (!ok(i) || !valid_[static_cast<std::size_t>(i) * cols_ + jc - 1]) continue;
-    const double dx =
-        std::abs(floor_[static_cast<std::size_t>(i) * cols_ + jc].x() - floor_[static_cast<std::size_t>(i) * cols_ + jc - 1].x());
+    const double dx = std::abs(floor_[static_cast<std::size_t>(i) * cols_ + jc].x() -
+                               floor_[static_cast<std::size_t>(i) * cols_ + jc - 1].x());
     lateral_step_[i] = dx;
     half_cells_[i] = std::min(cols_, static_cast<int>(std::ceil(r / std::max(dx, 1e-9) - 1e-9)));
     int lo = i, hi = i;
@@ -102,8 +102,7 @@ PlanStatus ImagePlanner::plan(const cv::Mat& binary, const Eigen::Vector2d& goal
     path.status = s;
     return s;
   };
-  if (binary.empty() || binary.type() != CV_8UC1 || binary.cols != camera_->width() ||
-      binary.rows != camera_->height())
+  if (binary.empty() || binary.type() != CV_8UC1 || binary.cols != camera_->width() || binary.rows != camera_->height())
     return fail(PlanStatus::bad_image);
   if (!goal.allFinite()) return fail(PlanStatus::bad_goal);
   try {
@@ -231,8 +230,7 @@ PlanStatus ImagePlanner::plan(const cv::Mat& binary, const Eigen::Vector2d& goal
       if (!std::isfinite(cost_[k])) continue;
       const double score = cost_[k] + (floor_[k] - goal).norm();
       const int j = static_cast<int>(k % C), jb = best < floor_.size() ? static_cast<int>(best % C) : 0;
-      if (score < best_score ||
-          (score == best_score && std::abs(2 * j - (C - 1)) < std::abs(2 * jb - (C - 1)))) {
+      if (score < best_score || (score == best_score && std::abs(2 * j - (C - 1)) < std::abs(2 * jb - (C - 1)))) {
         best_score = score;
         best = k;
       }

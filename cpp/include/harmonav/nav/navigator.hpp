@@ -40,25 +40,25 @@ PlannerKind planner_kind_from_string(const std::string& name);  //!< throws Conf
 Feedback feedback_from_string(const std::string& name);         //!< throws ConfigError
 
 struct NavParams {
-  double dt{0.1};                //!< control sampling time [s] (1 s on the paper's robot)
-  int substeps{4};               //!< RK4 steps of eq. 1 per sampling step
-  double speed{0.4};             //!< v_ref: speed along the planned path of the reference signals [m/s]
-  double track_fraction{0.25};   //!< fraction of each planned path tracked before looking again (25 % in the paper)
-  double horizon{2.5};           //!< floor_map: path length the fraction applies to [m]
-  double time_limit{120.0};      //!< [s]
-  double no_path_timeout{20.0};  //!< consecutive time without a path before a safe stop [s]
-  double scan_turn{0.7};         //!< turn in place to look elsewhere when no path is found [rad]
-  double look_turn{0.6};         //!< turn in place first when the path leaves the view by more than this [rad]
-  double spin_speed{0.25};       //!< wheel speed of turns in place [m/s]
-  double robot_radius{0.2};      //!< footprint radius for collisions and planning [m]
+  double dt{0.1};                 //!< control sampling time [s] (1 s on the paper's robot)
+  int substeps{4};                //!< RK4 steps of eq. 1 per sampling step
+  double speed{0.4};              //!< v_ref: speed along the planned path of the reference signals [m/s]
+  double track_fraction{0.25};    //!< fraction of each planned path tracked before looking again (25 % in the paper)
+  double horizon{2.5};            //!< floor_map: path length the fraction applies to [m]
+  double time_limit{120.0};       //!< [s]
+  double no_path_timeout{20.0};   //!< consecutive time without a path before a safe stop [s]
+  double scan_turn{0.7};          //!< turn in place to look elsewhere when no path is found [rad]
+  double look_turn{0.6};          //!< turn in place first when the path leaves the view by more than this [rad]
+  double spin_speed{0.25};        //!< wheel speed of turns in place [m/s]
+  double robot_radius{0.2};       //!< footprint radius for collisions and planning [m]
   double inflation_margin{0.05};  //!< floor_map: planning clearance beyond the radius [m]
-  double look_time{0.0};         //!< time spent standing to take and process a frame [s]
+  double look_time{0.0};          //!< time spent standing to take and process a frame [s]
   PlannerKind planner{PlannerKind::floor_map};
   Feedback feedback{Feedback::odometry};
   sim::Interpolation interpolation{sim::Interpolation::linear};
-  double score_speed{0.0};       //!< v_ref of the BARN score [m/s]; 0: `speed`
-  int record_frames_every{0};    //!< keep the camera and binary images of every n-th look (0: none)
-  void validate() const;         //!< throws ConfigError
+  double score_speed{0.0};     //!< v_ref of the BARN score [m/s]; 0: `speed`
+  int record_frames_every{0};  //!< keep the camera and binary images of every n-th look (0: none)
+  void validate() const;       //!< throws ConfigError
 };
 
 //! Everything that configures a navigation.
@@ -78,16 +78,16 @@ struct NavConfig {
 struct StepRecord {
   double t{0.0};
   int look{0};
-  sim::Pose pose;      //!< true pose
-  sim::Pose estimate;  //!< what the controllers saw
-  double r_x{0.0}, r_y{0.0};  //!< reference [m]
-  double u_x{0.0}, u_y{0.0};  //!< controller outputs [m/s]
+  sim::Pose pose;                         //!< true pose
+  sim::Pose estimate;                     //!< what the controllers saw
+  double r_x{0.0}, r_y{0.0};              //!< reference [m]
+  double u_x{0.0}, u_y{0.0};              //!< controller outputs [m/s]
   double speed{0.0}, heading_error{0.0};  //!< V [m/s] and dphi [rad] (eq. 24)
   double v_left{0.0}, v_right{0.0};       //!< wheel speeds [m/s] (Algorithm 3)
   robot::WheelAction action{robot::WheelAction::stop};
   double dp_left{0.0}, dp_right{0.0};  //!< encoder increments [pulses]
-  double clearance{0.0};              //!< footprint clearance [m]
-  bool tracking{true};                //!< false during turns in place to look
+  double clearance{0.0};               //!< footprint clearance [m]
+  bool tracking{true};                 //!< false during turns in place to look
 };
 
 //! One look: the frame, the plan, and what came of it.
@@ -95,25 +95,25 @@ struct LookRecord {
   double t{0.0};
   sim::Pose pose, estimate;
   vision::PlanStatus status{vision::PlanStatus::no_path};
-  std::vector<Eigen::Vector2d> path;  //!< planned path, world frame [m]
+  std::vector<Eigen::Vector2d> path;    //!< planned path, world frame [m]
   std::vector<Eigen::Vector2i> pixels;  //!< image planner: the path in the image
-  double tracked_length{0.0};            //!< the part tracked [m]
-  cv::Mat frame, binary;                 //!< kept when recording
-  std::string action;                    //!< "track", "turn_to_look", "scan", "stop"
+  double tracked_length{0.0};           //!< the part tracked [m]
+  cv::Mat frame, binary;                //!< kept when recording
+  std::string action;                   //!< "track", "turn_to_look", "scan", "stop"
 };
 
 struct NavResult {
   Outcome outcome{Outcome::error};
   bool success{false};
-  double time{0.0};           //!< [s]
-  double path_length{0.0};    //!< travelled [m]
-  double iae{0.0};            //!< sum over steps of (|r_x - x| + |r_y - y|) dt [m s]
+  double time{0.0};         //!< [s]
+  double path_length{0.0};  //!< travelled [m]
+  double iae{0.0};          //!< sum over steps of (|r_x - x| + |r_y - y|) dt [m s]
   double iae_x{0.0}, iae_y{0.0};
   double min_clearance{0.0};  //!< [m]
   double score{0.0};          //!< BARN score
   double optimal_time{0.0};   //!< t_opt of the score [s]
   int looks{0};
-  int collided_with{-1};      //!< obstacle index
+  int collided_with{-1};  //!< obstacle index
   std::string message;
   std::vector<StepRecord> steps;
   std::vector<LookRecord> looks_log;

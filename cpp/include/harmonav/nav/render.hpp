@@ -17,14 +17,14 @@
 namespace harmonav::nav {
 
 struct RenderParams {
-  double noise_std{0.0};          //!< sensor noise per channel [grey levels]
-  double light_gain{1.0};         //!< overall brightness factor [-]
-  double light_variation{0.0};    //!< relative amplitude of a slow brightness change [-]
-  double light_period{20.0};      //!< period of the brightness change [s]
-  double max_range{30.0};         //!< farther floor and obstacles are not drawn (sky colour) [m]
-  double ambient{0.55};           //!< obstacle shading: ambient share [-]
-  std::uint64_t seed{7};          //!< noise stream
-  void validate() const;          //!< throws ConfigError
+  double noise_std{0.0};        //!< sensor noise per channel [grey levels]
+  double light_gain{1.0};       //!< overall brightness factor [-]
+  double light_variation{0.0};  //!< relative amplitude of a slow brightness change [-]
+  double light_period{20.0};    //!< period of the brightness change [s]
+  double max_range{30.0};       //!< farther floor and obstacles are not drawn (sky colour) [m]
+  double ambient{0.55};         //!< obstacle shading: ambient share [-]
+  std::uint64_t seed{7};        //!< noise stream
+  void validate() const;        //!< throws ConfigError
 };
 
 class Renderer {

@@ -18,9 +18,9 @@ OdometryFormula odometry_formula_from_string(const std::string& name);  //!< thr
 
 struct OdometryParams {
   OdometryFormula formula{OdometryFormula::general};
-  int pulses_per_turn{4};        //!< encoder pulses per wheel turn (4 on the paper's robot)
-  double wheel_radius{0.035};    //!< [m]
-  double wheel_base{0.3};        //!< [m]
+  int pulses_per_turn{4};      //!< encoder pulses per wheel turn (4 on the paper's robot)
+  double wheel_radius{0.035};  //!< [m]
+  double wheel_base{0.3};      //!< [m]
   //! published: heading change per pulse of difference, (dp_L - dp_R) * this (10 degrees in eq. 25) [rad]
   double published_angle_per_pulse{0.17453292519943295};
   //! published: distance per pulse of the sum dp_L + dp_R (1 in eq. 25 as printed; the pulse

@@ -16,8 +16,8 @@ std::string to_string(BeyondNinety b);
 BeyondNinety beyond_ninety_from_string(const std::string& name);  //!< throws ConfigError
 
 struct WheelParams {
-  double wheel_base{0.3};            //!< distance between the drive wheels [m]
-  double max_wheel_speed{0.5};       //!< largest wheel speed magnitude [m/s]
+  double wheel_base{0.3};                     //!< distance between the drive wheels [m]
+  double max_wheel_speed{0.5};                //!< largest wheel speed magnitude [m/s]
   double straight_band{0.17453292519943295};  //!< |dphi| up to this: straight ahead (10 degrees) [rad]
   double turn_limit{1.5707963267948966};      //!< pivot turns below this heading error (90 degrees) [rad]
   BeyondNinety beyond{BeyondNinety::spin_in_place};

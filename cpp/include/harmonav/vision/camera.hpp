@@ -76,16 +76,16 @@ class FloorAngleCamera final : public CameraModel {
 //! A pinhole camera with OpenCV's intrinsics and distortion (k1, k2, p1, p2, k3),
 //! mounted at `position` in the robot frame, looking forward and tilted down by `tilt`.
 struct PinholeParams {
-  int width{320};     //!< [px]
-  int height{240};    //!< [px]
-  double fx{160.0};   //!< [px]
-  double fy{160.0};   //!< [px]
-  double cx{159.5};   //!< [px]
-  double cy{119.5};   //!< [px]
+  int width{320};                                      //!< [px]
+  int height{240};                                     //!< [px]
+  double fx{160.0};                                    //!< [px]
+  double fy{160.0};                                    //!< [px]
+  double cx{159.5};                                    //!< [px]
+  double cy{119.5};                                    //!< [px]
   double k1{0.0}, k2{0.0}, p1{0.0}, p2{0.0}, k3{0.0};  //!< OpenCV's distortion coefficients
-  Eigen::Vector3d position{0.0, 0.0, 0.5};              //!< camera centre in the robot frame [m]
-  double tilt{0.5};                                     //!< downward pitch of the optical axis [rad]
-  void validate() const;                                //!< throws ConfigError
+  Eigen::Vector3d position{0.0, 0.0, 0.5};             //!< camera centre in the robot frame [m]
+  double tilt{0.5};                                    //!< downward pitch of the optical axis [rad]
+  void validate() const;                               //!< throws ConfigError
   //! Square pixels, principal point at the image centre, from the horizontal field of view [rad].
   static PinholeParams from_fov(int width, int height, double horizontal_fov, double camera_height, double tilt);
 };

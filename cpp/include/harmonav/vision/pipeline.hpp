@@ -64,7 +64,7 @@ std::string to_string(PipelineStatus s);
 //! Every intermediate image of one run (each 8-bit, one channel, the frame's size).
 struct PipelineStages {
   cv::Mat grey, blurred, contrast, geometric_mean, binary;
-  double threshold{0.0};  //!< the threshold used by step 6 (grey level; the offset for adaptive methods)
+  double threshold{0.0};     //!< the threshold used by step 6 (grey level; the offset for adaptive methods)
   bool single_class{false};  //!< Otsu found one class only and used fixed_threshold
 };
 

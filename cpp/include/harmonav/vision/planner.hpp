@@ -45,9 +45,9 @@ struct ImagePath {
   PlanStatus status{PlanStatus::no_path};
   std::vector<Eigen::Vector2d> waypoints;  //!< pixel (u, v) per cell row, from the bottom row to the end
   std::vector<Eigen::Vector2i> pixels;     //!< the waypoints joined into an 8-connected chain of pixels
-  std::vector<Eigen::Vector2d> floor;  //!< robot frame (x right, y forward) [m]: the origin, then each waypoint
-  double length{0.0};                  //!< along `floor` [m]
-  double cost{0.0};                    //!< the objective of the chosen end
+  std::vector<Eigen::Vector2d> floor;      //!< robot frame (x right, y forward) [m]: the origin, then each waypoint
+  double length{0.0};                      //!< along `floor` [m]
+  double cost{0.0};                        //!< the objective of the chosen end
 };
 
 class ImagePlanner {

@@ -1,0 +1,195 @@
+// Tests of harmonav::nav: worlds, the simulated camera, the floor map and the navigation loop.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "harmonav/error.hpp"
+#include "harmonav/nav/defaults.hpp"
+#include "harmonav/nav/floor_map.hpp"
+#include "harmonav/nav/navigator.hpp"
+#include "harmonav/nav/render.hpp"
+#include "harmonav/nav/world.hpp"
+#include "harmonav/vision/pipeline.hpp"
+
+using namespace harmonav;
+using namespace harmonav::nav;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+World open_world() {
+  World w;
+  w.start = {0.0, 0.0, kPi / 2};
+  w.goal = {0.0, 4.0};
+  Obstacle o;
+  o.position = {0.15, 2.0};
+  o.radius = 0.2;
+  w.obstacles.push_back(o);
+  return w;
+}
+}  // namespace
+
+TEST(World, ReadsBarnAndOwnFormatAndNamesBadFields) {
+  const World barn = world_from_json(
+      R"({"name": "b", "start": [-2, 3, 1.57], "goal": [-2, 13], "obstacles": [[-1, 5, 0.075]],
+          "reference_path_length": 10.5, "source": "x"})");
+  ASSERT_EQ(barn.obstacles.size(), 1u);
+  EXPECT_DOUBLE_EQ(barn.obstacles[0].radius, 0.075);
+  EXPECT_DOUBLE_EQ(barn.reference_path_length, 10.5);
+  const World back = world_from_json(world_to_json(open_world()));
+  EXPECT_EQ(world_to_json(back), world_to_json(open_world()));
+  auto field_of = [](const std::string& text) {
+    try {
+      world_from_json(text, "w.json");
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.source(), "w.json");
+      return e.field();
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(field_of(R"({"start": [0, 0], "goal": [1, 1], "obstacles": [{"position": [1, 2], "radius": -1}]})"),
+            "obstacles[0].radius");
+  EXPECT_EQ(field_of(R"({"start": [0, 0], "goal": [1]})"), "goal");
+  EXPECT_EQ(field_of(R"({"start": [0, 0], "goal": [1, 1], "walls": [[0, 0, 0, 0]]})"), "walls[0]");
+  EXPECT_EQ(field_of(R"({"start": [0, 0], "goal": [1, 1], "colour": 3})"), "colour");
+  EXPECT_EQ(field_of(R"({"goal": [1, 1]})"), "start");
+  EXPECT_EQ(field_of("{oops"), "");
+}
+
+TEST(World, MovingObstaclesAndDistances) {
+  Obstacle o;
+  o.position = {0.0, 0.0};
+  o.motion.kind = MotionKind::line;
+  o.motion.to = {2.0, 0.0};
+  o.motion.speed = 1.0;
+  EXPECT_NEAR(o.position_at(1.5).x(), 1.5, 1e-12);
+  EXPECT_NEAR(o.position_at(3.0).x(), 1.0, 1e-12);  // on its way back
+  Obstacle c = o;
+  c.motion.kind = MotionKind::circle;
+  c.motion.centre = {0.0, 1.0};
+  EXPECT_NEAR((c.position_at(kPi / 2) - Eigen::Vector2d(1.0, 1.0)).norm(), 0.0, 1e-12);
+  Obstacle box;
+  box.shape = Shape::box;
+  box.size = {2.0, 1.0};
+  EXPECT_NEAR(box.distance({3.0, 0.0}, 0.0), 2.0, 1e-12);
+  EXPECT_NEAR(box.distance({0.0, 0.0}, 0.0), -0.5, 1e-12);
+}
+
+TEST(Renderer, AFloorPointRenderedAndConvertedBackLandsWhereItWas) {
+  auto cam = default_camera();
+  World w;
+  w.floor.noise = 0.0;
+  w.floor.tile = 0.25;
+  Renderer r(cam);
+  cv::Mat frame;
+  const sim::Pose pose{1.0, -2.0, 0.3};
+  ASSERT_TRUE(r.render(w, pose, 0.0, frame));
+  int checked = 0;
+  for (int v = 100; v < cam->height(); v += 13)
+    for (int u = 5; u < cam->width(); u += 17) {
+      Eigen::Vector2d f;
+      ASSERT_TRUE(cam->image_to_floor({double(u), double(v)}, f));
+      const double c = std::cos(pose.phi), s = std::sin(pose.phi);
+      const Eigen::Vector2d wpt(pose.x + f.x() * s + f.y() * c, pose.y - f.x() * c + f.y() * s);
+      const Colour expect = Renderer::floor_colour(w.floor, wpt.x(), wpt.y());
+      const auto got = frame.at<cv::Vec3b>(v, u);
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(got[k], expect[k]);
+      ++checked;
+    }
+  EXPECT_GT(checked, 50);
+}
+
+TEST(Renderer, ObstaclesOccludeAndBadPosesAreRefused) {
+  auto cam = default_camera();
+  World w = open_world();
+  w.obstacles[0].position = {0.0, 1.5};
+  w.obstacles[0].colour = {0, 0, 200};
+  w.obstacles[0].stripes = 0.0;
+  Obstacle far = w.obstacles[0];
+  far.position = {0.0, 3.0};
+  far.radius = 0.6;
+  far.colour = {200, 0, 0};
+  w.obstacles.push_back(far);
+  Renderer r(cam);
+  cv::Mat frame;
+  ASSERT_TRUE(r.render(w, w.start, 0.0, frame));
+  Eigen::Vector3d px;
+  ASSERT_TRUE(cam->project({0.0, 1.3, 0.3}, px));  // the near cylinder's front, in front of the far one
+  const auto c = frame.at<cv::Vec3b>(static_cast<int>(px.y()), static_cast<int>(px.x()));
+  EXPECT_GT(c[2], 50);
+  EXPECT_EQ(c[0], 0);
+  EXPECT_FALSE(r.render(w, {std::nan(""), 0.0, 0.0}, 0.0, frame));
+}
+
+TEST(FloorMap, MarksTheObstacleEdgeAndPlansAroundIt) {
+  auto cam = default_camera();
+  World w = open_world();
+  Renderer r(cam);
+  vision::Pipeline p;
+  cv::Mat frame, binary;
+  ASSERT_TRUE(r.render(w, w.start, 0.0, frame));
+  ASSERT_EQ(p.run(frame, binary), vision::PipelineStatus::ok);
+  FloorMap map({-3, -1, 3, 6}, cam);
+  ASSERT_TRUE(map.integrate(binary, w.start));
+  EXPECT_TRUE(map.occupied({0.15, 1.82}));
+  EXPECT_FALSE(map.occupied({0.0, 1.0}));
+  const auto path = map.plan({0.0, 0.0}, w.goal, 0.25);
+  ASSERT_GE(path.size(), 2u);
+  for (std::size_t i = 1; i < path.size(); ++i)
+    for (double a = 0; a <= 1.0; a += 0.05) {
+      const Eigen::Vector2d q = path[i - 1] + a * (path[i] - path[i - 1]);
+      EXPECT_GT(w.clearance(q, 0.0), 0.15);
+    }
+}
+
+TEST(Navigator, ReachesTheGoalInASimpleWorldWithBothPlanners) {
+  for (PlannerKind kind : {PlannerKind::floor_map, PlannerKind::image}) {
+    NavConfig cfg = default_config(0.4);
+    cfg.loop.planner = kind;
+    Navigator nav(open_world(), default_controller_pair(), default_camera(), cfg);
+    const NavResult r = nav.run();
+    EXPECT_EQ(r.outcome, Outcome::reached_goal) << to_string(kind) << ": " << r.message;
+    EXPECT_GT(r.min_clearance, 0.0);
+    EXPECT_GT(r.path_length, 3.0);
+    EXPECT_GT(r.iae, 0.0);
+    EXPECT_GT(r.looks, 2);
+    EXPECT_GT(r.score, 0.0);
+  }
+}
+
+TEST(Navigator, ABlockedWorldEndsInASafeStop) {
+  World w = open_world();
+  w.obstacles.clear();
+  for (double a = 0; a < 2 * kPi; a += 0.1) {
+    Obstacle o;
+    o.position = {1.2 * std::cos(a), 1.2 * std::sin(a)};
+    o.radius = 0.1;
+    w.obstacles.push_back(o);
+  }
+  NavConfig cfg = default_config(0.4);
+  cfg.loop.no_path_timeout = 8.0;
+  const NavResult r = Navigator(w, default_controller_pair(), default_camera(), cfg).run();
+  EXPECT_EQ(r.outcome, Outcome::no_path) << r.message;
+  EXPECT_GT(r.min_clearance, 0.0);
+}
+
+TEST(Navigator, RefusesAStartInsideAnObstacle) {
+  World w = open_world();
+  w.obstacles[0].position = {0.1, 0.1};
+  try {
+    Navigator(w, default_controller_pair(), default_camera(), default_config(0.4));
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "start");
+  }
+  World nan_world = open_world();
+  nan_world.start.x = std::nan("");
+  EXPECT_THROW(Navigator(nan_world, default_controller_pair(), default_camera(), default_config(0.4)), ConfigError);
+}
+
+TEST(Navigator, BarnScore) {
+  EXPECT_DOUBLE_EQ(barn_score(true, 10.0, 10.0), 0.5);
+  EXPECT_DOUBLE_EQ(barn_score(true, 40.0, 10.0), 0.25);
+  EXPECT_DOUBLE_EQ(barn_score(true, 400.0, 10.0), 0.125);
+  EXPECT_DOUBLE_EQ(barn_score(false, 20.0, 10.0), 0.0);
+}

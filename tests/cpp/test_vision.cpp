@@ -1,0 +1,210 @@
+// Tests of harmonav::vision: Algorithm 2, the camera models and the planner.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "harmonav/error.hpp"
+#include "harmonav/vision/camera.hpp"
+#include "harmonav/vision/pipeline.hpp"
+#include "harmonav/vision/planner.hpp"
+
+using namespace harmonav;
+using namespace harmonav::vision;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+std::shared_ptr<PinholeCamera> pinhole(double k1 = 0.0) {
+  PinholeParams p = PinholeParams::from_fov(320, 240, 90.0 * kPi / 180, 0.5, 0.6);
+  p.k1 = k1;
+  p.k2 = -0.3 * k1;
+  p.p1 = 0.001 * (k1 != 0.0);
+  return std::make_shared<PinholeCamera>(p);
+}
+}  // namespace
+
+TEST(Pipeline, UniformBrightFloorIsFreeAndUniformDarkIsNot) {
+  Pipeline p;
+  cv::Mat bright(120, 160, CV_8UC3, cv::Scalar(180, 185, 190)), dark(120, 160, CV_8UC3, cv::Scalar(40, 30, 120));
+  cv::Mat b;
+  ASSERT_EQ(p.run(bright, b), PipelineStatus::ok);
+  EXPECT_EQ(cv::countNonZero(b), b.rows * b.cols);
+  ASSERT_EQ(p.run(dark, b), PipelineStatus::ok);
+  EXPECT_EQ(cv::countNonZero(b), 0);
+}
+
+TEST(Pipeline, SplitsTwoClassesWithOtsu) {
+  cv::Mat img(100, 100, CV_8UC1, cv::Scalar(190));
+  cv::rectangle(img, cv::Rect(40, 10, 20, 50), cv::Scalar(50), cv::FILLED);
+  Pipeline p;
+  PipelineStages s;
+  ASSERT_EQ(p.run(img, s), PipelineStatus::ok);
+  EXPECT_FALSE(s.single_class);
+  EXPECT_GT(s.threshold, 60);
+  EXPECT_LT(s.threshold, 180);
+  EXPECT_EQ(s.binary.at<std::uint8_t>(30, 50), 0);
+  EXPECT_EQ(s.binary.at<std::uint8_t>(80, 10), 255);
+  EXPECT_EQ(s.binary.type(), CV_8UC1);
+}
+
+TEST(Pipeline, ReportsBadFrames) {
+  Pipeline p;
+  cv::Mat b;
+  EXPECT_EQ(p.run(cv::Mat(), b), PipelineStatus::empty_image);
+  EXPECT_EQ(p.run(cv::Mat(10, 10, CV_32FC1, cv::Scalar(0)), b), PipelineStatus::bad_type);
+  EXPECT_EQ(p.run(cv::Mat(10, 10, CV_8UC4, cv::Scalar(0)), b), PipelineStatus::bad_channels);
+  PipelineParams bad;
+  bad.blur_kernel = 4;
+  EXPECT_THROW(Pipeline{bad}, ConfigError);
+  bad = {};
+  bad.contrast_gain = std::nan("");
+  EXPECT_THROW(Pipeline{bad}, ConfigError);
+}
+
+TEST(Pipeline, GeometricMeanOfAWindowByHand) {
+  cv::Mat img(5, 5, CV_8UC1, cv::Scalar(100));
+  img.at<std::uint8_t>(2, 2) = 0;
+  cv::Mat out;
+  geometric_mean_filter(img, out, 3);
+  // (1 + 100)^(8/9) * (1 + 0)^(1/9) - 1 at the centre
+  EXPECT_EQ(out.at<std::uint8_t>(2, 2), static_cast<int>(std::lround(std::pow(101.0, 8.0 / 9.0) - 1.0)));
+  EXPECT_EQ(out.at<std::uint8_t>(0, 4), 100);
+}
+
+TEST(Pipeline, LinearContrastTable) {
+  const cv::Mat lut = contrast_table(1.5, 128.0);
+  EXPECT_EQ(lut.at<std::uint8_t>(128), 128);
+  EXPECT_EQ(lut.at<std::uint8_t>(0), 0);
+  EXPECT_EQ(lut.at<std::uint8_t>(255), 255);
+  EXPECT_EQ(lut.at<std::uint8_t>(140), 146);
+}
+
+TEST(FloorAngleCamera, EndPointsOfEquations21And22) {
+  FloorAngleParams p;
+  FloorAngleCamera cam(p);
+  Eigen::Vector2d f;
+  ASSERT_TRUE(cam.image_to_floor({0.5 * (p.width - 1), p.height_px - 0.5}, f));  // bottom edge, centre
+  EXPECT_NEAR(f.y(), p.blind_distance, 1e-12);
+  EXPECT_NEAR(f.x(), 0.0, 1e-12);
+  ASSERT_TRUE(cam.image_to_floor({0.5 * (p.width - 1), -0.5}, f));  // top edge
+  EXPECT_NEAR(f.y(), p.blind_distance + p.view_depth, 1e-9);
+  ASSERT_TRUE(cam.image_to_floor({p.width - 0.5, p.height_px - 0.5}, f));  // bottom right corner
+  EXPECT_NEAR(f.x(), p.lateral_reach, 1e-12);
+  EXPECT_NEAR(cam.alpha(), std::atan(p.height / p.blind_distance), 1e-15);
+}
+
+TEST(Cameras, RoundTripsToANanometre) {
+  std::vector<std::shared_ptr<CameraModel>> cams = {std::make_shared<FloorAngleCamera>(FloorAngleParams{}), pinhole(),
+                                                    pinhole(0.05)};
+  for (const auto& cam : cams) {
+    int checked = 0;
+    for (double v = 0; v < cam->height(); v += 7.3)
+      for (double u = 0; u < cam->width(); u += 9.1) {
+        Eigen::Vector2d f, px, f2;
+        if (!cam->image_to_floor({u, v}, f)) continue;
+        ASSERT_TRUE(cam->floor_to_image(f, px)) << cam->describe();
+        ASSERT_TRUE(cam->image_to_floor(px, f2));
+        EXPECT_NEAR((f - f2).norm(), 0.0, 1e-9) << cam->describe() << " at " << u << ", " << v;
+        EXPECT_NEAR((px - Eigen::Vector2d(u, v)).norm(), 0.0, 1e-6);
+        ++checked;
+      }
+    EXPECT_GT(checked, 500) << cam->describe();
+  }
+}
+
+TEST(Cameras, RayMeetsTheFloorWhereImageToFloorSays) {
+  auto cam = pinhole(0.05);
+  Eigen::Vector2d f;
+  ASSERT_TRUE(cam->image_to_floor({100.0, 200.0}, f));
+  const Eigen::Vector3d d = cam->ray({100.0, 200.0});
+  const Eigen::Vector3d c = cam->centre();
+  const double t = -c.z() / d.z();
+  EXPECT_NEAR((c + t * d).head<2>().x(), f.x(), 1e-9);
+  EXPECT_NEAR((c + t * d).head<2>().y(), f.y(), 1e-9);
+  FloorAngleCamera fa(FloorAngleParams{});
+  ASSERT_TRUE(fa.image_to_floor({30.0, 100.0}, f));
+  const Eigen::Vector3d d2 = fa.ray({30.0, 100.0});
+  const double t2 = -fa.centre().z() / d2.z();
+  EXPECT_NEAR((fa.centre() + t2 * d2).x(), f.x(), 1e-9);
+  EXPECT_NEAR((fa.centre() + t2 * d2).y(), f.y(), 1e-9);
+}
+
+TEST(Cameras, FilesRoundTripAndBadFilesNameTheField) {
+  auto cam = pinhole(0.05);
+  auto back = camera_from_json(cam->to_json());
+  EXPECT_EQ(back->to_json(), cam->to_json());
+  try {
+    camera_from_json(R"({"format": "harmonav.camera", "version": 1, "model": "floor_angles", "height": -1,
+                         "blind_distance": 0.4, "view_depth": 2, "lateral_reach": 0.4, "width": 10, "height_px": 10})");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "height");
+  }
+  EXPECT_THROW(camera_from_json("{not json"), ConfigError);
+  EXPECT_THROW(camera_from_json(R"({"format": "harmonav.camera", "version": 1, "model": "fisheye"})"), ConfigError);
+}
+
+namespace {
+// A binary view with free floor everywhere except the given floor discs (centre x, y, radius).
+cv::Mat floor_view(const CameraModel& cam, const std::vector<Eigen::Vector3d>& discs) {
+  cv::Mat b(cam.height(), cam.width(), CV_8UC1, cv::Scalar(255));
+  for (int v = 0; v < cam.height(); ++v)
+    for (int u = 0; u < cam.width(); ++u) {
+      Eigen::Vector2d f;
+      if (!cam.image_to_floor({static_cast<double>(u), static_cast<double>(v)}, f)) {
+        b.at<std::uint8_t>(v, u) = 0;
+        continue;
+      }
+      for (const auto& d : discs)
+        if ((f - d.head<2>()).norm() < d.z()) b.at<std::uint8_t>(v, u) = 0;
+    }
+  return b;
+}
+}  // namespace
+
+TEST(ImagePlanner, KeepsTheHalfWidthClearAndGoesAround) {
+  auto cam = pinhole();
+  ImagePlanner planner(cam);
+  const cv::Mat b = floor_view(*cam, {{0.0, 1.2, 0.25}});
+  ImagePath path;
+  ASSERT_EQ(planner.plan(b, {0.0, 10.0}, path), PlanStatus::ok);
+  ASSERT_GE(path.floor.size(), 3u);
+  for (const auto& f : path.floor) {
+    if (f.norm() < 1e-12) continue;
+    EXPECT_GE((f - Eigen::Vector2d(0.0, 1.2)).norm() - 0.25, planner.params().half_width - 0.02);
+  }
+  for (std::size_t i = 1; i < path.pixels.size(); ++i) {
+    EXPECT_LE(std::abs(path.pixels[i].x() - path.pixels[i - 1].x()), 1);
+    EXPECT_LE(std::abs(path.pixels[i].y() - path.pixels[i - 1].y()), 1);
+    EXPECT_EQ(b.at<std::uint8_t>(path.pixels[i].y(), path.pixels[i].x()), 255);
+  }
+  EXPECT_GT(path.floor.back().y(), 2.0);
+}
+
+TEST(ImagePlanner, NoPathOnAWallAndErrorsForBadInput) {
+  auto cam = pinhole();
+  ImagePlanner planner(cam);
+  cv::Mat wall(cam->height(), cam->width(), CV_8UC1, cv::Scalar(0));
+  ImagePath path;
+  EXPECT_EQ(planner.plan(wall, {0.0, 5.0}, path), PlanStatus::no_path);
+  EXPECT_TRUE(path.floor.empty());
+  EXPECT_EQ(planner.plan(cv::Mat(10, 10, CV_8UC1), {0.0, 5.0}, path), PlanStatus::bad_image);
+  EXPECT_EQ(planner.plan(floor_view(*cam, {}), {std::nan(""), 5.0}, path), PlanStatus::bad_goal);
+}
+
+TEST(ImagePlanner, MirroredImageGivesMirroredPath) {
+  auto cam = pinhole();
+  ImagePlanner planner(cam);
+  const cv::Mat b = floor_view(*cam, {{0.3, 1.3, 0.2}, {-0.9, 2.0, 0.3}});
+  cv::Mat m;
+  cv::flip(b, m, 1);
+  ImagePath p1, p2;
+  ASSERT_EQ(planner.plan(b, {0.4, 6.0}, p1), PlanStatus::ok);
+  ASSERT_EQ(planner.plan(m, {-0.4, 6.0}, p2), PlanStatus::ok);
+  ASSERT_EQ(p1.waypoints.size(), p2.waypoints.size());
+  for (std::size_t i = 0; i < p1.waypoints.size(); ++i) {
+    EXPECT_NEAR(p1.waypoints[i].x(), cam->width() - 1 - p2.waypoints[i].x(), 1e-6);
+    EXPECT_NEAR(p1.waypoints[i].y(), p2.waypoints[i].y(), 1e-9);
+  }
+}
