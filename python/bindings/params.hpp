@@ -76,6 +76,9 @@ class ParamsBinder {
           return copy;
         },
         "A copy with the given fields changed.");
+    if constexpr (has_validate<T>::value)
+      cls_.def(
+          "validate", [](const T& value) { value.validate(); }, "Raises ConfigError naming a bad field.");
     cls_.def_property_readonly_static("fields", [names](py::object) { return *names; });
     return cls_;
   }

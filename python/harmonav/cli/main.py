@@ -7,9 +7,10 @@ import sys
 
 from .. import ConfigError, __version__
 from . import simulate
+from . import bench, figures, navigate
 
 # Each command module provides add_parser(subparsers) and run(args) -> int.
-COMMANDS = [simulate]
+COMMANDS = [simulate, navigate, bench, figures]
 
 
 def build_parser() -> argparse.ArgumentParser:

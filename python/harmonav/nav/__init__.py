@@ -12,8 +12,8 @@ import os
 from importlib import resources
 from pathlib import Path
 
-from . import ConfigError
-from ._core.nav import (
+from .. import ConfigError
+from .._core.nav import (
     Feedback,
     FloorMap,
     FloorMapParams,
@@ -117,7 +117,7 @@ def example_world(name: str) -> World:
 
 def default_camera(*, width: int = 320, height: int = 240, fov_deg: float = 90.0, camera_height: float = 0.5, tilt_deg: float = 34.0):
     """The simulated robot's camera: a pinhole camera looking ahead and down."""
-    from .vision import PinholeCamera, PinholeParams
+    from ..vision import PinholeCamera, PinholeParams
 
     return PinholeCamera(
         PinholeParams.from_fov(
@@ -135,8 +135,8 @@ def default_controllers(**kwargs):
 
     Keyword arguments go to both axis controllers (for instance ``mf_count=5``).
     """
-    from .control import ControllerPair
-    from .presets import axis_controller
+    from ..control import ControllerPair
+    from ..presets import axis_controller
 
     options = {"pole": 1.0, "error_range": 1.0, "rate_range": 1.0, **kwargs}
     return ControllerPair(
@@ -147,8 +147,8 @@ def default_controllers(**kwargs):
 
 def default_config(*, robot_width: float = 0.4, planner: str = "floor_map", feedback: str = "odometry") -> NavConfig:
     """A navigation set-up for a robot of the given width."""
-    from .robot import OdometryParams, WheelParams
-    from .vision import PlannerParams
+    from ..robot import OdometryParams, WheelParams
+    from ..vision import PlannerParams
 
     wheel_base = max(0.2, robot_width - 0.06)
     return NavConfig(

@@ -1,0 +1,139 @@
+"""``harmonav bench barn``: the navigation loop on the 300 BARN scenes, in parallel."""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import os
+import time
+from collections import Counter
+from concurrent.futures import ThreadPoolExecutor
+
+from .navigate import add_common_options, load_camera_option, load_controllers, make_config
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "bench",
+        help="benchmarks: 'bench barn' runs the 300 BARN worlds",
+        description="Run the navigation on all 300 BARN scenes (robot width 0.43 m, camera only) in parallel and "
+        "report success, collision, no-path and timeout rates and the mean BARN score.",
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+    )
+    p.add_argument("suite", choices=["barn"], help="which benchmark")
+    p.add_argument("--controllers", default="", help="controller pair file; default: presets")
+    p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="worlds run at once (threads)")
+    p.add_argument("--worlds", default="", help="subset, e.g. '0-49' or '3,17,250' (default: all 300)")
+    add_common_options(p)
+    p.add_argument("--out", default="bench_barn", help="output folder (results.csv, summary.json, worst.png)")
+    p.add_argument("--worst", type=int, default=6, help="worlds shown in the plot of the worst runs")
+    p.set_defaults(run=run)
+
+
+def parse_subset(text: str, n: int) -> list[int]:
+    if not text:
+        return list(range(n))
+    out: list[int] = []
+    for part in text.split(","):
+        if "-" in part:
+            a, b = part.split("-", 1)
+            out += range(int(a), int(b) + 1)
+        else:
+            out.append(int(part))
+    return out
+
+
+def run(args) -> int:
+    from ..nav import BARN_ROBOT_WIDTH, Navigator, barn_paths, load_world
+
+    paths = barn_paths()
+    indices = parse_subset(args.worlds, len(paths))
+    controllers = load_controllers(args.controllers)
+    camera = load_camera_option(args.camera)
+    cfg = make_config(args, BARN_ROBOT_WIDTH)
+    worlds = [load_world(str(paths[i])) for i in indices]
+
+    def one(world):
+        return Navigator(world, controllers, camera, cfg).run()
+
+    t0 = time.perf_counter()
+    with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        results = list(pool.map(one, worlds))
+    wall = time.perf_counter() - t0
+    os.makedirs(args.out, exist_ok=True)
+    rows = []
+    for i, w, r in zip(indices, worlds, results, strict=True):
+        rows.append(
+            {
+                "world": i,
+                "name": w.name,
+                "outcome": r.outcome.name,
+                "success": int(r.success),
+                "time_s": round(r.time, 3),
+                "score": round(r.score, 5),
+                "path_length_m": round(r.path_length, 3),
+                "iae": round(r.iae, 5),
+                "min_clearance_m": round(r.min_clearance, 4),
+                "looks": r.looks,
+                "compute_s": round(r.compute_seconds, 4),
+            }
+        )
+    with open(os.path.join(args.out, "results.csv"), "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        writer.writeheader()
+        writer.writerows(rows)
+    n = len(results)
+    counts = Counter(r.outcome.name for r in results)
+    sim_time = sum(r.time for r in results)
+    summary = {
+        "worlds": n,
+        "robot_width_m": BARN_ROBOT_WIDTH,
+        "v_ref_m_per_s": cfg.loop.speed,
+        "planner": args.planner,
+        "feedback": args.feedback,
+        "success_rate": counts["reached_goal"] / n,
+        "collision_rate": counts["collision"] / n,
+        "no_path_rate": counts["no_path"] / n,
+        "timeout_rate": counts["timeout"] / n,
+        "error_rate": counts["error"] / n,
+        "mean_score": sum(r.score for r in results) / n,
+        "wall_s": wall,
+        "jobs": args.jobs,
+        "simulated_s": sim_time,
+        "real_time_factor_per_job": sim_time / max(sum(r.compute_seconds for r in results), 1e-9),
+    }
+    with open(os.path.join(args.out, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=2)
+    if args.worst > 0:
+        plot_worst(indices, worlds, results, os.path.join(args.out, "worst.png"), args.worst)
+    print(
+        f"BARN: {n} worlds, success {100 * summary['success_rate']:.1f} %, collision "
+        f"{100 * summary['collision_rate']:.1f} %, no path {100 * summary['no_path_rate']:.1f} %, timeout "
+        f"{100 * summary['timeout_rate']:.1f} %, mean score {summary['mean_score']:.4f} "
+        f"(v_ref = {cfg.loop.speed} m/s), {wall:.1f} s wall on {args.jobs} threads"
+    )
+    print(f"wrote results.csv, summary.json{', worst.png' if args.worst > 0 else ''} to {args.out}/")
+    return 0
+
+
+def plot_worst(indices, worlds, results, path, count) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from ..nav.plots import _plot_run
+
+    order = sorted(range(len(results)), key=lambda k: (results[k].score, -results[k].min_clearance))[:count]
+    cols = min(3, len(order))
+    rows = (len(order) + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(4 * cols, 5.5 * rows), squeeze=False)
+    for ax in axes.ravel()[len(order) :]:
+        ax.axis("off")
+    for ax, k in zip(axes.ravel(), order, strict=False):
+        r = results[k]
+        _plot_run(ax, worlds[k], r, title=f"barn_{indices[k]:03d}: {r.outcome.name}", legend=False)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)

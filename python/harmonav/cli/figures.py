@@ -1,0 +1,98 @@
+"""``harmonav figures``: the six-panel comparison of Figs. 3 and 4."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import re
+
+from .navigate import add_common_options, load_camera_option, make_config
+
+#: The six panels of Figs. 3-4: (label, file stems accepted, MF counts of Table 1 for the preset stand-in).
+PANELS = [
+    ("(a) fixed DyHSBA", ("dyhsba", "ba"), (5, 5)),
+    ("(b) fixed DyHS-HASBA-Con", ("dyhs_hasba_con", "hasba_con", "con"), (5, 5)),
+    ("(c) fixed DyHS-HASBA-Pref", ("dyhs_hasba_pref", "hasba_pref", "pref"), (5, 5)),
+    ("(d) variable DyHSBA", ("dyhsba_v", "ba_v"), (3, 5)),
+    ("(e) variable DyHS-HASBA-Con", ("dyhs_hasba_con_v", "hasba_con_v", "con_v"), (4, 4)),
+    ("(f) variable DyHS-HASBA-Pref", ("dyhs_hasba_pref_v", "hasba_pref_v", "pref_v"), (4, 6)),
+]
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "figures",
+        help="the six-panel navigation comparison of Figs. 3-4",
+        description="Navigate one world with the six controller pairs of Figs. 3-4 (fixed and variable structure x "
+        "DyHSBA, HASBA-Con, HASBA-Pref) and draw the six top views side by side. Pairs come from --controllers-dir "
+        "(files named after the configuration, e.g. dyhs_hasba_pref_v.json); a missing one is replaced by a preset "
+        "pair with the MF counts of Table 1, marked 'preset' in its panel.",
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+    )
+    p.add_argument("--world", default="environment_1", help="world file or example name (environment_1: Fig. 3, environment_2: Fig. 4)")
+    p.add_argument("--controllers-dir", default="", help="folder with the designed controller pair files")
+    p.add_argument("--robot-width", type=float, default=0.3, help="[m]")
+    add_common_options(p)
+    p.set_defaults(planner="image")
+    p.add_argument("--out", default="figure.png", help="the six-panel figure")
+    p.set_defaults(run=run)
+
+
+def _normalise(stem: str) -> str:
+    return re.sub(r"[^a-z0-9]+", "_", stem.lower()).strip("_")
+
+
+def find_pairs(folder: str) -> dict[int, str]:
+    """Panel index -> controller pair file, from the file names in `folder`."""
+    found: dict[int, str] = {}
+    if not folder:
+        return found
+    files = {_normalise(os.path.splitext(f)[0]): os.path.join(folder, f) for f in sorted(os.listdir(folder)) if f.endswith(".json")}
+    for k, (_, stems, _) in enumerate(PANELS):
+        for stem in stems:
+            for name, path in files.items():
+                if name == stem or name.endswith("_" + stem):
+                    found.setdefault(k, path)
+    return found
+
+
+def run(args) -> int:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from ..control import ControllerPair
+    from ..nav import Navigator, example_world
+    from ..nav.plots import _plot_run
+    from ..presets import axis_controller
+
+    world = example_world(args.world)
+    camera = load_camera_option(args.camera)
+    cfg = make_config(args, args.robot_width)
+    pairs = find_pairs(args.controllers_dir)
+    fig, axes = plt.subplots(2, 3, figsize=(13, 9))
+    summary = []
+    for k, (label, _, (mx, my)) in enumerate(PANELS):
+        if k in pairs:
+            pair, origin = ControllerPair.load(pairs[k]), os.path.basename(pairs[k])
+        else:
+            pair = ControllerPair(
+                x=axis_controller(mf_count=mx, adaptation_gain=0.01, name="x"),
+                y=axis_controller(mf_count=my, adaptation_gain=0.1, name="y"),
+            )
+            origin = f"preset {mx}/{my} MFs"
+        r = Navigator(world, pair, camera, cfg).run()
+        ax = axes.ravel()[k]
+        _plot_run(ax, world, r, title=f"{label}\n{origin}: {r.outcome.name}, IAE {r.iae:.3f}", legend=k == 0)
+        summary.append({"panel": label, "controllers": origin, "outcome": r.outcome.name, "iae": r.iae, "time_s": r.time})
+        print(f"{label:32s} {origin:28s} {r.outcome.name:13s} IAE {r.iae:.4f}  t {r.time:.1f} s")
+    fig.suptitle(f"{world.name}: trajectories with the six controller pairs (as Figs. 3-4)")
+    fig.tight_layout()
+    fig.savefig(args.out, dpi=110)
+    plt.close(fig)
+    with open(os.path.splitext(args.out)[0] + ".json", "w") as f:
+        json.dump(summary, f, indent=2)
+    print(f"wrote {args.out}")
+    return 0

@@ -1,0 +1,141 @@
+"""``harmonav navigate``: one navigation in a simulated world (sect. 4.2-4.5)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+
+from .. import ConfigError
+
+PLANNERS = ("floor_map", "image")
+FEEDBACKS = ("odometry", "true_pose")
+
+
+def add_common_options(p) -> None:
+    """Options shared by navigate, bench barn and figures."""
+    p.add_argument("--camera", default="", help="camera file (format harmonav.camera); default: the simulated pinhole")
+    p.add_argument("--planner", choices=PLANNERS, default="floor_map", help="plan on the accumulated floor map or in the image")
+    p.add_argument("--feedback", choices=FEEDBACKS, default="odometry", help="what the controllers see")
+    p.add_argument("--speed", type=float, default=None, help="v_ref along the planned path [m/s]")
+    p.add_argument("--dt", type=float, default=None, help="control sampling time [s]")
+    p.add_argument("--fraction", type=float, default=None, help="fraction of each planned path tracked")
+    p.add_argument("--time-limit", type=float, default=None, help="[s]")
+    p.add_argument("--noise", type=float, default=0.0, help="camera noise [grey levels]")
+    p.add_argument("--light-variation", type=float, default=0.0, help="relative amplitude of a lighting change")
+
+
+def make_config(args, robot_width: float):
+    from ..nav import Feedback, PlannerKind, default_config
+
+    cfg = default_config(robot_width=robot_width)
+    loop = cfg.loop
+    loop.planner = PlannerKind.__members__[args.planner]
+    loop.feedback = Feedback.__members__[args.feedback]
+    if args.speed is not None:
+        loop.speed = args.speed
+    if args.dt is not None:
+        loop.dt = args.dt
+    if args.fraction is not None:
+        loop.track_fraction = args.fraction
+    if args.time_limit is not None:
+        loop.time_limit = args.time_limit
+    loop.validate()
+    cfg.loop = loop
+    render = cfg.render
+    render.noise_std = args.noise
+    render.light_variation = args.light_variation
+    render.validate()
+    cfg.render = render
+    return cfg
+
+
+def load_camera_option(path: str):
+    from ..nav import default_camera
+    from ..vision import load_camera
+
+    return load_camera(path) if path else default_camera()
+
+
+def load_controllers(path: str):
+    from ..control import ControllerPair
+    from ..nav import default_controllers
+
+    if not path:
+        return default_controllers()
+    if not os.path.exists(path):
+        raise ConfigError(f"controllers: no such file '{path}'")
+    return ControllerPair.load(path)
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "navigate",
+        help="navigate a simulated world with a controller pair",
+        description="Run one navigation: the simulated camera, Algorithm 2, the planner, the two adaptive fuzzy "
+        "controllers and Algorithm 3, until the goal, a collision, no path or the time limit. Writes the top-view "
+        "trajectory plot (as Figs. 3-4), an animation (camera view, binary image, top view) and a CSV log.",
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+    )
+    p.add_argument("--world", required=True, help="world file (harmonav.world or a BARN scene) or an example name")
+    p.add_argument("--controllers", default="", help="controller pair file (harmonav.controller_pair); default: presets")
+    p.add_argument("--robot-width", type=float, default=0.4, help="[m]")
+    add_common_options(p)
+    p.add_argument("--out", default="navigation", help="output folder")
+    p.add_argument("--animation", default="run.gif", help="animation file name in the output folder (.gif, .mp4, .avi; '' for none)")
+    p.add_argument("--plot", default="trajectory.png", help="trajectory plot file name ('' for none)")
+    p.add_argument("--csv", default="steps.csv", help="step log file name ('' for none)")
+    p.set_defaults(run=run)
+
+
+def run(args) -> int:
+    from ..nav import Navigator, example_world
+    from ..nav.plots import plot_trajectory, write_animation, write_steps_csv
+
+    world = example_world(args.world)
+    controllers = load_controllers(args.controllers)
+    camera = load_camera_option(args.camera)
+    cfg = make_config(args, args.robot_width)
+    if args.animation:
+        loop = cfg.loop
+        loop.record_frames_every = 1
+        cfg.loop = loop
+    result = Navigator(world, controllers, camera, cfg).run()
+    os.makedirs(args.out, exist_ok=True)
+    written = []
+    if args.plot:
+        plot_trajectory(world, result, os.path.join(args.out, args.plot))
+        written.append(args.plot)
+    if args.animation:
+        if write_animation(world, result, os.path.join(args.out, args.animation)):
+            written.append(args.animation)
+    if args.csv:
+        write_steps_csv(result, os.path.join(args.out, args.csv))
+        written.append(args.csv)
+    summary = {
+        "world": world.name,
+        "outcome": result.outcome.name,
+        "success": result.success,
+        "message": result.message,
+        "time_s": result.time,
+        "path_length_m": result.path_length,
+        "iae": result.iae,
+        "iae_x": result.iae_x,
+        "iae_y": result.iae_y,
+        "min_clearance_m": result.min_clearance,
+        "score": result.score,
+        "v_ref_m_per_s": cfg.loop.speed,
+        "looks": result.looks,
+        "compute_s": result.compute_seconds,
+        "real_time_factor": result.time / result.compute_seconds if result.compute_seconds > 0 else math.inf,
+    }
+    with open(os.path.join(args.out, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=2)
+    print(
+        f"{world.name}: {result.outcome.name} after {result.time:.1f} s, path {result.path_length:.2f} m, "
+        f"IAE {result.iae:.3f}, min clearance {result.min_clearance:.3f} m, score {result.score:.3f}, "
+        f"{result.looks} looks ({summary['real_time_factor']:.0f}x real time)"
+    )
+    print(f"wrote {', '.join(written + ['summary.json'])} to {args.out}/")
+    return 0 if result.success else 1

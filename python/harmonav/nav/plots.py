@@ -1,0 +1,186 @@
+"""Pictures of navigation runs: the top view of Figs. 3-4, animation frames, step logs."""
+
+from __future__ import annotations
+
+import csv
+import math
+import os
+import tempfile
+
+import numpy as np
+
+from .._core.nav import NavResult, Shape, World
+
+__all__ = ["draw_world", "plot_trajectory", "animation_frames", "write_animation", "write_steps_csv"]
+
+
+def draw_world(ax, world: World, t: float = 0.0) -> None:
+    """Obstacles (at time t), start and goal on a matplotlib axis (world frame, metres)."""
+    from matplotlib.patches import Circle, Polygon
+
+    for o in world.obstacles:
+        x, y = o.position_at(t)
+        colour = tuple(c / 255 for c in reversed(o.colour))
+        if o.shape == Shape.cylinder:
+            ax.add_patch(Circle((x, y), o.radius, color=colour, lw=0))
+        else:
+            c, s = math.cos(o.yaw), math.sin(o.yaw)
+            hx, hy = o.size[0] / 2, o.size[1] / 2
+            pts = [(x + c * a - s * b, y + s * a + c * b) for a, b in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))]
+            ax.add_patch(Polygon(pts, closed=True, color=colour, lw=0))
+    ax.plot(world.start.x, world.start.y, "o", color="tab:green", ms=7, label="start")
+    ax.plot(*world.goal, "*", color="tab:orange", ms=12, label="goal")
+    ax.add_patch(Circle(tuple(world.goal), world.goal_tolerance, fill=False, ls=":", color="tab:orange"))
+
+
+def _plot_run(ax, world: World, result: NavResult, title: str | None = None, legend: bool = True) -> None:
+    draw_world(ax, world)
+    first = True
+    for look in result.looks_log:
+        path = look.path
+        if look.action != "track" or len(path) < 2:
+            continue
+        ax.plot(path[:, 0], path[:, 1], "-", color="tab:blue", lw=0.6, alpha=0.45, label="planned path" if first else None)
+        seg = np.cumsum(np.r_[0.0, np.hypot(*np.diff(path, axis=0).T)])
+        keep = seg <= look.tracked_length + 1e-9
+        ax.plot(path[keep, 0], path[keep, 1], "-", color="tab:blue", lw=1.6, label="tracked part" if first else None)
+        first = False
+    steps = result.steps
+    if len(steps["x"]):
+        ax.plot(steps["x"], steps["y"], "-", color="tab:red", lw=1.2, label="travelled path")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_title(title or f"{world.name}: {result.outcome.name}, IAE {result.iae:.3f}")
+    if legend:
+        ax.legend(loc="best", fontsize=7)
+
+
+def plot_trajectory(world: World, result: NavResult, path: str | os.PathLike, title: str | None = None) -> None:
+    """The top view (obstacles, each planned path, the travelled path) as in Figs. 3 and 4."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    b = world.bounds()
+    aspect = (b[3] - b[1] + 1) / max(b[2] - b[0] + 1, 1e-3)
+    fig, ax = plt.subplots(figsize=(6, min(10, max(4, 6 * aspect))))
+    _plot_run(ax, world, result, title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def _top_view(world: World, result: NavResult, upto: float, size: int, planned=None) -> np.ndarray:
+    import cv2
+
+    b = world.bounds()
+    xs = [b[0], b[2]]
+    ys = [b[1], b[3]]
+    steps = result.steps
+    if len(steps["x"]):
+        xs += [float(np.min(steps["x"])), float(np.max(steps["x"]))]
+        ys += [float(np.min(steps["y"])), float(np.max(steps["y"]))]
+    x0, x1, y0, y1 = min(xs) - 0.5, max(xs) + 0.5, min(ys) - 0.5, max(ys) + 0.5
+    scale = size / max(x1 - x0, y1 - y0)
+    img = np.full((size, size, 3), 245, np.uint8)
+
+    def px(x, y):
+        return int(round((x - x0) * scale)), int(round(size - 1 - (y - y0) * scale))
+
+    for o in world.obstacles:
+        x, y = o.position_at(upto)
+        colour = tuple(int(c) for c in o.colour)
+        if o.shape == Shape.cylinder:
+            cv2.circle(img, px(x, y), max(1, int(round(o.radius * scale))), colour, -1, cv2.LINE_AA)
+        else:
+            c, s = math.cos(o.yaw), math.sin(o.yaw)
+            hx, hy = o.size[0] / 2, o.size[1] / 2
+            pts = np.array([px(x + c * a - s * bb, y + s * a + c * bb) for a, bb in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))])
+            cv2.fillConvexPoly(img, pts.astype(np.int32), colour, cv2.LINE_AA)
+    cv2.drawMarker(img, px(*world.goal), (0, 140, 255), cv2.MARKER_STAR, 12, 2)
+    if planned is not None and len(planned) >= 2:
+        cv2.polylines(img, [np.array([px(x, y) for x, y in planned], np.int32)], False, (200, 120, 30), 1, cv2.LINE_AA)
+    keep = steps["t"] <= upto
+    if np.count_nonzero(keep) >= 2:
+        pts = np.array([px(x, y) for x, y in zip(steps["x"][keep], steps["y"][keep], strict=True)], np.int32)
+        cv2.polylines(img, [pts], False, (30, 30, 220), 2, cv2.LINE_AA)
+        cv2.circle(img, tuple(int(v) for v in pts[-1]), 3, (30, 30, 220), -1)
+    return img
+
+
+def animation_frames(world: World, result: NavResult, *, camera=None, height: int = 240):
+    """One image per recorded look: camera view (with the planned pixels), binary image, top view."""
+    import cv2
+
+    for look in result.looks_log:
+        frame, binary = look.frame, look.binary
+        if frame is None or binary is None:
+            continue
+        view = frame.copy()
+        bin_bgr = cv2.cvtColor(binary, cv2.COLOR_GRAY2BGR)
+        pixels = look.pixels
+        if len(pixels):
+            for u, v in pixels.astype(int):
+                cv2.circle(view, (u, v), 1, (255, 200, 0), -1)
+                cv2.circle(bin_bgr, (u, v), 1, (255, 120, 0), -1)
+        scale = height / frame.shape[0]
+        view = cv2.resize(view, (int(frame.shape[1] * scale), height))
+        bin_bgr = cv2.resize(bin_bgr, (int(frame.shape[1] * scale), height), interpolation=cv2.INTER_NEAREST)
+        top = _top_view(world, result, look.t, height, look.path if len(look.path) else None)
+        panel = np.hstack([view, bin_bgr, top])
+        cv2.putText(panel, f"t = {look.t:5.1f} s  {look.action}", (6, 16), cv2.FONT_HERSHEY_SIMPLEX, 0.45, (0, 0, 0), 1, cv2.LINE_AA)
+        yield panel[:, :, ::-1]  # RGB
+
+
+def write_animation(world: World, result: NavResult, path: str | os.PathLike, *, fps: float = 4.0) -> int:
+    """An animated GIF (``.gif``) or a video (``.mp4``/``.avi``) of the recorded looks; returns the frame count."""
+    frames = list(animation_frames(world, result))
+    if not frames:
+        return 0
+    path = os.fspath(path)
+    folder = os.path.dirname(os.path.abspath(path))
+    suffix = os.path.splitext(path)[1].lower()
+    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".anim-", suffix=suffix)
+    os.close(fd)
+    try:
+        if suffix == ".gif":
+            import imageio.v2 as imageio
+
+            imageio.mimsave(tmp, frames, duration=1.0 / fps, loop=0)
+        else:
+            import cv2
+
+            h, w = frames[0].shape[:2]
+            fourcc = cv2.VideoWriter_fourcc(*("mp4v" if suffix == ".mp4" else "MJPG"))
+            writer = cv2.VideoWriter(tmp, fourcc, fps, (w, h))
+            if not writer.isOpened():
+                raise OSError(f"cannot write video {path}")
+            for f in frames:
+                writer.write(np.ascontiguousarray(f[:, :, ::-1]))
+            writer.release()
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+    return len(frames)
+
+
+def write_steps_csv(result: NavResult, path: str | os.PathLike) -> int:
+    """Every sampling step as CSV (atomically); returns the row count."""
+    steps = result.steps
+    names = list(steps.keys())
+    folder = os.path.dirname(os.path.abspath(os.fspath(path)))
+    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".steps-", suffix=".csv")
+    rows = len(steps["t"])
+    with os.fdopen(fd, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(names)
+        cols = [steps[n] for n in names]
+        for i in range(rows):
+            w.writerow([repr(float(c[i])) for c in cols])
+    os.chmod(tmp, 0o644)
+    os.replace(tmp, path)
+    return rows
