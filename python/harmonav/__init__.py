@@ -6,9 +6,8 @@ Subpackages mirror the C++ namespaces: :mod:`harmonav.fuzzy`,
 :mod:`harmonav.control`, :mod:`harmonav.sim`, ...
 """
 
-from ._core import ConfigError, __version__
+from ._core import ConfigError, __version__  # noqa: I001 (first: the subpackages import it)
 
-from . import control, fuzzy, sim  # noqa: E402
-from . import nav, robot, vision  # noqa: E402
+from . import control, fuzzy, nav, robot, sim, vision  # noqa: E402
 
-__all__ = ["ConfigError", "__version__", "control", "fuzzy", "sim", "vision", "robot", "nav"]
+__all__ = ["ConfigError", "__version__", "control", "fuzzy", "nav", "robot", "sim", "vision"]

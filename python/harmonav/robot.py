@@ -3,8 +3,8 @@
 from ._core.robot import (
     BeyondNinety,
     BodyVelocity,
-    Encoders,
     EncoderParams,
+    Encoders,
     Odometry,
     OdometryFormula,
     OdometryParams,

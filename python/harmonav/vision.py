@@ -95,7 +95,9 @@ def _as_image(item) -> np.ndarray:
         return image
     image = np.asarray(item)
     if image.dtype != np.uint8 or image.ndim not in (2, 3):
-        raise ConfigError(f"images: expected 8-bit grey or BGR arrays, got {image.dtype} with shape {image.shape}")
+        raise ConfigError(
+            f"images: expected 8-bit grey or BGR arrays, got {image.dtype} with shape {image.shape}"
+        )
     return cv2.cvtColor(image, cv2.COLOR_BGR2GRAY) if image.ndim == 3 else image
 
 
@@ -144,7 +146,9 @@ def calibrate_pinhole(
         image_points.append(corners)
         used.append(k)
     if len(object_points) < 3:
-        raise ConfigError(f"images: the checkerboard was found in {len(object_points)} images; at least 3 are needed")
+        raise ConfigError(
+            f"images: the checkerboard was found in {len(object_points)} images; at least 3 are needed"
+        )
     rms, K, dist, rvecs, tvecs = cv2.calibrateCamera(object_points, image_points, size, None, None)
     dist = np.ravel(dist)[:5]
     height, pitch = float(camera_height), float(tilt)
@@ -175,7 +179,9 @@ def calibrate_pinhole(
     )
     camera = PinholeCamera(params)
     if output is not None:
-        text = json.dumps({**json.loads(camera.to_json()), "metadata": {"rms_px": float(rms), "images": len(used)}})
+        text = json.dumps(
+            {**json.loads(camera.to_json()), "metadata": {"rms_px": float(rms), "images": len(used)}}
+        )
         folder = os.path.dirname(os.path.abspath(os.fspath(output)))
         fd, tmp = tempfile.mkstemp(dir=folder, prefix=".camera-", suffix=".json")
         with os.fdopen(fd, "w") as f:

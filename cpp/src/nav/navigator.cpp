@@ -254,6 +254,7 @@ NavResult Navigator::run() noexcept {
 
     cv::Mat frame, binary;
     double no_path_since = -1.0;
+    double scan_sign = 1.0;  // one direction for the whole of a no-path episode
     int look = 0;
     double q[8] = {0}, rx[9] = {0}, ry[9] = {0};
     while (!done) {
@@ -286,7 +287,7 @@ NavResult Navigator::run() noexcept {
       const double goal_bearing = std::atan2(-goal_r.x(), goal_r.y());  // counterclockwise positive
       std::vector<Eigen::Vector2d> path;
       if (L.planner == PlannerKind::image) {
-        if (std::abs(goal_bearing) > half_fov && goal_r.norm() > goal_tol) {
+        if (no_path_since < 0.0 && std::abs(goal_bearing) > half_fov && goal_r.norm() > goal_tol) {
           lr.action = "turn_to_look";
           lr.status = vision::PlanStatus::ok;
           res.looks_log.push_back(std::move(lr));
@@ -306,7 +307,10 @@ NavResult Navigator::run() noexcept {
         if (lr.status == vision::PlanStatus::ok) path = truncate(path, L.horizon);
       }
       if (lr.status != vision::PlanStatus::ok || path.size() < 2) {
-        if (no_path_since < 0) no_path_since = t;
+        if (no_path_since < 0) {
+          no_path_since = t;
+          scan_sign = goal_bearing >= 0 ? 1.0 : -1.0;
+        }
         if (t - no_path_since >= L.no_path_timeout) {
           lr.action = "stop";
           res.looks_log.push_back(std::move(lr));
@@ -315,7 +319,7 @@ NavResult Navigator::run() noexcept {
         }
         lr.action = "scan";
         res.looks_log.push_back(std::move(lr));
-        spin(goal_bearing >= 0 ? L.scan_turn : -L.scan_turn, look);
+        spin(scan_sign * L.scan_turn, look);
         continue;
       }
       no_path_since = -1.0;

@@ -30,7 +30,11 @@ def add_parser(sub) -> None:
         "pair with the MF counts of Table 1, marked 'preset' in its panel.",
         formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
-    p.add_argument("--world", default="environment_1", help="world file or example name (environment_1: Fig. 3, environment_2: Fig. 4)")
+    p.add_argument(
+        "--world",
+        default="environment_1",
+        help="world file or example name (environment_1: Fig. 3, environment_2: Fig. 4)",
+    )
     p.add_argument("--controllers-dir", default="", help="folder with the designed controller pair files")
     p.add_argument("--robot-width", type=float, default=0.3, help="[m]")
     add_common_options(p)
@@ -48,7 +52,11 @@ def find_pairs(folder: str) -> dict[int, str]:
     found: dict[int, str] = {}
     if not folder:
         return found
-    files = {_normalise(os.path.splitext(f)[0]): os.path.join(folder, f) for f in sorted(os.listdir(folder)) if f.endswith(".json")}
+    files = {
+        _normalise(os.path.splitext(f)[0]): os.path.join(folder, f)
+        for f in sorted(os.listdir(folder))
+        if f.endswith(".json")
+    }
     for k, (_, stems, _) in enumerate(PANELS):
         for stem in stems:
             for name, path in files.items():
@@ -86,7 +94,9 @@ def run(args) -> int:
         r = Navigator(world, pair, camera, cfg).run()
         ax = axes.ravel()[k]
         _plot_run(ax, world, r, title=f"{label}\n{origin}: {r.outcome.name}, IAE {r.iae:.3f}", legend=k == 0)
-        summary.append({"panel": label, "controllers": origin, "outcome": r.outcome.name, "iae": r.iae, "time_s": r.time})
+        summary.append(
+            {"panel": label, "controllers": origin, "outcome": r.outcome.name, "iae": r.iae, "time_s": r.time}
+        )
         print(f"{label:32s} {origin:28s} {r.outcome.name:13s} IAE {r.iae:.4f}  t {r.time:.1f} s")
     fig.suptitle(f"{world.name}: trajectories with the six controller pairs (as Figs. 3-4)")
     fig.tight_layout()

@@ -15,15 +15,24 @@ FEEDBACKS = ("odometry", "true_pose")
 
 def add_common_options(p) -> None:
     """Options shared by navigate, bench barn and figures."""
-    p.add_argument("--camera", default="", help="camera file (format harmonav.camera); default: the simulated pinhole")
-    p.add_argument("--planner", choices=PLANNERS, default="floor_map", help="plan on the accumulated floor map or in the image")
+    p.add_argument(
+        "--camera", default="", help="camera file (format harmonav.camera); default: the simulated pinhole"
+    )
+    p.add_argument(
+        "--planner",
+        choices=PLANNERS,
+        default="floor_map",
+        help="plan on the accumulated floor map or in the image",
+    )
     p.add_argument("--feedback", choices=FEEDBACKS, default="odometry", help="what the controllers see")
     p.add_argument("--speed", type=float, default=None, help="v_ref along the planned path [m/s]")
     p.add_argument("--dt", type=float, default=None, help="control sampling time [s]")
     p.add_argument("--fraction", type=float, default=None, help="fraction of each planned path tracked")
     p.add_argument("--time-limit", type=float, default=None, help="[s]")
     p.add_argument("--noise", type=float, default=0.0, help="camera noise [grey levels]")
-    p.add_argument("--light-variation", type=float, default=0.0, help="relative amplitude of a lighting change")
+    p.add_argument(
+        "--light-variation", type=float, default=0.0, help="relative amplitude of a lighting change"
+    )
 
 
 def make_config(args, robot_width: float):
@@ -78,12 +87,20 @@ def add_parser(sub) -> None:
         "trajectory plot (as Figs. 3-4), an animation (camera view, binary image, top view) and a CSV log.",
         formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
-    p.add_argument("--world", required=True, help="world file (harmonav.world or a BARN scene) or an example name")
-    p.add_argument("--controllers", default="", help="controller pair file (harmonav.controller_pair); default: presets")
+    p.add_argument(
+        "--world", required=True, help="world file (harmonav.world or a BARN scene) or an example name"
+    )
+    p.add_argument(
+        "--controllers", default="", help="controller pair file (harmonav.controller_pair); default: presets"
+    )
     p.add_argument("--robot-width", type=float, default=0.4, help="[m]")
     add_common_options(p)
     p.add_argument("--out", default="navigation", help="output folder")
-    p.add_argument("--animation", default="run.gif", help="animation file name in the output folder (.gif, .mp4, .avi; '' for none)")
+    p.add_argument(
+        "--animation",
+        default="run.gif",
+        help="animation file name in the output folder (.gif, .mp4, .avi; '' for none)",
+    )
     p.add_argument("--plot", default="trajectory.png", help="trajectory plot file name ('' for none)")
     p.add_argument("--csv", default="steps.csv", help="step log file name ('' for none)")
     p.set_defaults(run=run)

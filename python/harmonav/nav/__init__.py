@@ -115,7 +115,14 @@ def example_world(name: str) -> World:
     return load_world(str(path))
 
 
-def default_camera(*, width: int = 320, height: int = 240, fov_deg: float = 90.0, camera_height: float = 0.5, tilt_deg: float = 34.0):
+def default_camera(
+    *,
+    width: int = 320,
+    height: int = 240,
+    fov_deg: float = 90.0,
+    camera_height: float = 0.5,
+    tilt_deg: float = 34.0,
+):
     """The simulated robot's camera: a pinhole camera looking ahead and down."""
     from ..vision import PinholeCamera, PinholeParams
 
@@ -145,7 +152,9 @@ def default_controllers(**kwargs):
     )
 
 
-def default_config(*, robot_width: float = 0.4, planner: str = "floor_map", feedback: str = "odometry") -> NavConfig:
+def default_config(
+    *, robot_width: float = 0.4, planner: str = "floor_map", feedback: str = "odometry"
+) -> NavConfig:
     """A navigation set-up for a robot of the given width."""
     from ..robot import OdometryParams, WheelParams
     from ..vision import PlannerParams

@@ -26,7 +26,10 @@ def draw_world(ax, world: World, t: float = 0.0) -> None:
         else:
             c, s = math.cos(o.yaw), math.sin(o.yaw)
             hx, hy = o.size[0] / 2, o.size[1] / 2
-            pts = [(x + c * a - s * b, y + s * a + c * b) for a, b in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))]
+            pts = [
+                (x + c * a - s * b, y + s * a + c * b)
+                for a, b in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))
+            ]
             ax.add_patch(Polygon(pts, closed=True, color=colour, lw=0))
     ax.plot(world.start.x, world.start.y, "o", color="tab:green", ms=7, label="start")
     ax.plot(*world.goal, "*", color="tab:orange", ms=12, label="goal")
@@ -40,10 +43,25 @@ def _plot_run(ax, world: World, result: NavResult, title: str | None = None, leg
         path = look.path
         if look.action != "track" or len(path) < 2:
             continue
-        ax.plot(path[:, 0], path[:, 1], "-", color="tab:blue", lw=0.6, alpha=0.45, label="planned path" if first else None)
+        ax.plot(
+            path[:, 0],
+            path[:, 1],
+            "-",
+            color="tab:blue",
+            lw=0.6,
+            alpha=0.45,
+            label="planned path" if first else None,
+        )
         seg = np.cumsum(np.r_[0.0, np.hypot(*np.diff(path, axis=0).T)])
         keep = seg <= look.tracked_length + 1e-9
-        ax.plot(path[keep, 0], path[keep, 1], "-", color="tab:blue", lw=1.6, label="tracked part" if first else None)
+        ax.plot(
+            path[keep, 0],
+            path[keep, 1],
+            "-",
+            color="tab:blue",
+            lw=1.6,
+            label="tracked part" if first else None,
+        )
         first = False
     steps = result.steps
     if len(steps["x"]):
@@ -56,7 +74,9 @@ def _plot_run(ax, world: World, result: NavResult, title: str | None = None, leg
         ax.legend(loc="best", fontsize=7)
 
 
-def plot_trajectory(world: World, result: NavResult, path: str | os.PathLike, title: str | None = None) -> None:
+def plot_trajectory(
+    world: World, result: NavResult, path: str | os.PathLike, title: str | None = None
+) -> None:
     """The top view (obstacles, each planned path, the travelled path) as in Figs. 3 and 4."""
     import matplotlib
 
@@ -97,11 +117,18 @@ def _top_view(world: World, result: NavResult, upto: float, size: int, planned=N
         else:
             c, s = math.cos(o.yaw), math.sin(o.yaw)
             hx, hy = o.size[0] / 2, o.size[1] / 2
-            pts = np.array([px(x + c * a - s * bb, y + s * a + c * bb) for a, bb in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))])
+            pts = np.array(
+                [
+                    px(x + c * a - s * bb, y + s * a + c * bb)
+                    for a, bb in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))
+                ]
+            )
             cv2.fillConvexPoly(img, pts.astype(np.int32), colour, cv2.LINE_AA)
     cv2.drawMarker(img, px(*world.goal), (0, 140, 255), cv2.MARKER_STAR, 12, 2)
     if planned is not None and len(planned) >= 2:
-        cv2.polylines(img, [np.array([px(x, y) for x, y in planned], np.int32)], False, (200, 120, 30), 1, cv2.LINE_AA)
+        cv2.polylines(
+            img, [np.array([px(x, y) for x, y in planned], np.int32)], False, (200, 120, 30), 1, cv2.LINE_AA
+        )
     keep = steps["t"] <= upto
     if np.count_nonzero(keep) >= 2:
         pts = np.array([px(x, y) for x, y in zip(steps["x"][keep], steps["y"][keep], strict=True)], np.int32)
@@ -130,7 +157,16 @@ def animation_frames(world: World, result: NavResult, *, camera=None, height: in
         bin_bgr = cv2.resize(bin_bgr, (int(frame.shape[1] * scale), height), interpolation=cv2.INTER_NEAREST)
         top = _top_view(world, result, look.t, height, look.path if len(look.path) else None)
         panel = np.hstack([view, bin_bgr, top])
-        cv2.putText(panel, f"t = {look.t:5.1f} s  {look.action}", (6, 16), cv2.FONT_HERSHEY_SIMPLEX, 0.45, (0, 0, 0), 1, cv2.LINE_AA)
+        cv2.putText(
+            panel,
+            f"t = {look.t:5.1f} s  {look.action}",
+            (6, 16),
+            cv2.FONT_HERSHEY_SIMPLEX,
+            0.45,
+            (0, 0, 0),
+            1,
+            cv2.LINE_AA,
+        )
         yield panel[:, :, ::-1]  # RGB
 
 

@@ -27,7 +27,7 @@ struct PlannerParams {
   double preferred_clearance{0.4};  //!< lateral clearance beyond which no penalty applies [m]
   double clearance_weight{0.5};     //!< penalty per metre of path at zero clearance (relative to goal metres)
   double length_weight{0.25};       //!< cost per metre of path (relative to metres of remaining goal distance)
-  double min_length{0.15};          //!< a best path shorter than this is "no path" [m]
+  double min_length{0.5};           //!< a best path shorter than this is "no path" [m]
   int smoothing{2};                 //!< half-window of the moving average over cell rows [cells]
   void validate() const;            //!< throws ConfigError
 };

@@ -1,0 +1,139 @@
+"""harmonav.nav: worlds, the loop, metrics and the commands."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import harmonav
+import numpy as np
+import pytest
+from harmonav import nav
+from harmonav.cli.main import main
+from harmonav.sim import Pose
+
+
+def simple_world():
+    w = nav.World(name="simple", start=Pose(x=0.0, y=0.0, phi=math.pi / 2), goal=np.array([0.2, 3.5]))
+    w.obstacles = [nav.Obstacle(shape=nav.Shape.cylinder, position=np.array([0.1, 1.7]), radius=0.2)]
+    return w
+
+
+@pytest.mark.parametrize("planner", ["floor_map", "image"])
+@pytest.mark.parametrize("feedback", ["odometry", "true_pose"])
+def test_a_short_navigation_reaches_the_goal(planner, feedback):
+    cfg = nav.default_config(robot_width=0.35, planner=planner, feedback=feedback)
+    r = nav.Navigator(simple_world(), nav.default_controllers(), nav.default_camera(), cfg).run()
+    assert r.outcome == nav.Outcome.reached_goal, r.message
+    assert r.success and r.min_clearance > 0
+    steps = r.steps
+    assert np.hypot(steps["x"][-1] - 0.2, steps["y"][-1] - 3.5) <= 0.3 + 0.05
+    assert r.iae > 0 and r.path_length > 3.0 and r.score > 0
+
+
+def test_the_paper_camera_works_too():
+    cam = harmonav.vision.FloorAngleCamera(
+        harmonav.vision.FloorAngleParams(height=0.5, blind_distance=0.3, view_depth=2.5, lateral_reach=0.35)
+    )
+    cfg = nav.default_config(robot_width=0.3, planner="image")
+    r = nav.Navigator(simple_world(), nav.default_controllers(), cam, cfg).run()
+    assert r.outcome == nav.Outcome.reached_goal, r.message
+
+
+def test_a_blocked_world_ends_in_a_safe_stop():
+    w = simple_world()
+    w.obstacles = [
+        nav.Obstacle(
+            shape=nav.Shape.cylinder, position=np.array([1.0 * math.cos(a), 1.0 * math.sin(a)]), radius=0.1
+        )
+        for a in np.arange(0, 2 * math.pi, 0.1)
+    ]
+    cfg = nav.default_config(robot_width=0.35)
+    cfg.loop.no_path_timeout = 6.0
+    r = nav.Navigator(w, nav.default_controllers(), nav.default_camera(), cfg).run()
+    assert r.outcome == nav.Outcome.no_path
+    assert r.min_clearance > 0
+
+
+def test_moving_obstacles_move():
+    o = nav.Obstacle(
+        position=np.array([0.0, 0.0]),
+        motion=nav.Motion(kind=nav.MotionKind.line, to=np.array([1.0, 0.0]), speed=0.5),
+    )
+    np.testing.assert_allclose(o.position_at(1.0), [0.5, 0.0])
+    np.testing.assert_allclose(o.position_at(3.0), [0.5, 0.0])
+
+
+def test_bad_worlds_get_clear_errors(tmp_path):
+    w = simple_world()
+    w.obstacles = [nav.Obstacle(position=np.array([0.05, 0.0]), radius=0.2)]
+    with pytest.raises(harmonav.ConfigError, match="start"):
+        nav.Navigator(w, nav.default_controllers(), nav.default_camera(), nav.default_config())
+    bad = tmp_path / "bad.json"
+    bad.write_text(
+        '{"start": [0, 0, 0], "goal": [1, 1], "obstacles": [{"position": [1, 2], "radius": "big"}]}'
+    )
+    with pytest.raises(harmonav.ConfigError, match=r"obstacles\[0\]\.radius") as info:
+        nav.load_world(str(bad))
+    assert info.value.field == "obstacles[0].radius" and str(bad) in str(info.value)
+    bad.write_text('{"start": [0, 0, 0], "goal": [1, 1]')
+    with pytest.raises(harmonav.ConfigError, match="malformed"):
+        nav.load_world(str(bad))
+    with pytest.raises(harmonav.ConfigError, match="start"):
+        nav.world_from_json('{"start": [NaN, 0], "goal": [1, 1]}')
+    with pytest.raises(harmonav.ConfigError, match="pose"):
+        nav.Renderer(nav.default_camera()).render(simple_world(), Pose(x=math.nan, y=0.0, phi=0.0))
+
+
+def test_barn_scenes_are_packaged_with_their_licence():
+    paths = nav.barn_paths()
+    assert len(paths) == 300
+    assert (paths[0].parent / "LICENSE.BARN").exists()
+    w = nav.barn_world(123)
+    assert w.name == "barn_123" and len(w.obstacles) > 50 and w.reference_path_length > 9
+    assert nav.barn_score(True, 10.0, 10.0) == 0.5
+
+
+def test_navigate_command_writes_plot_animation_and_log(tmp_path, capsys):
+    world = tmp_path / "w.json"
+    simple_world().save(str(world))
+    pair = tmp_path / "pair.json"
+    nav.default_controllers().save(str(pair))
+    out = tmp_path / "out"
+    code = main(
+        [
+            "navigate",
+            "--world",
+            str(world),
+            "--controllers",
+            str(pair),
+            "--out",
+            str(out),
+            "--planner",
+            "image",
+        ]
+    )
+    assert code == 0, capsys.readouterr()
+    for name in ("trajectory.png", "run.gif", "steps.csv", "summary.json"):
+        assert (out / name).stat().st_size > 100
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["success"] and summary["outcome"] == "reached_goal"
+    header = (out / "steps.csv").read_text().splitlines()[0].split(",")
+    assert {"t", "x", "y", "r_x", "r_y", "u_x", "u_y", "v_left", "v_right"} <= set(header)
+    assert main(["navigate", "--world", str(tmp_path / "missing.json"), "--out", str(out)]) == 2
+
+
+def test_bench_barn_on_a_subset(tmp_path):
+    out = tmp_path / "barn"
+    assert main(["bench", "barn", "--worlds", "0,1", "--jobs", "2", "--out", str(out), "--worst", "2"]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["worlds"] == 2 and summary["robot_width_m"] == 0.43
+    assert 0 <= summary["success_rate"] <= 1 and summary["v_ref_m_per_s"] > 0
+    assert (out / "worst.png").exists() and len((out / "results.csv").read_text().splitlines()) == 3
+
+
+def test_figures_command(tmp_path):
+    target = tmp_path / "fig.png"
+    assert main(["figures", "--world", "environment_1", "--out", str(target)]) == 0
+    panels = json.loads((tmp_path / "fig.json").read_text())
+    assert len(panels) == 6 and target.stat().st_size > 1000
