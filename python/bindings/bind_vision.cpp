@@ -1,4 +1,6 @@
 // Bindings of harmonav::vision.
+#include <chrono>
+
 #include "harmonav/vision/camera.hpp"
 #include "harmonav/vision/pipeline.hpp"
 #include "harmonav/vision/planner.hpp"
@@ -45,6 +47,10 @@ Eigen::MatrixXd map_points(const Eigen::Ref<const Eigen::MatrixXd>& in, bool to_
 }  // namespace
 
 void bind_vision(py::module_& m) {
+  m.def(
+      "set_num_threads", [](int n) { cv::setNumThreads(n); }, py::arg("threads"),
+      "Threads OpenCV may use inside the C++ core (cv::setNumThreads; 0: serial, -1: default).");
+  m.def("get_num_threads", []() { return cv::getNumThreads(); });
   py::enum_<ContrastMethod>(m, "ContrastMethod", "Step 4 of Algorithm 2")
       .value("none", ContrastMethod::none)
       .value("linear", ContrastMethod::linear)
@@ -115,6 +121,20 @@ void bind_vision(py::module_& m) {
             return d;
           },
           py::arg("image"), "Every stage's output as a dict of arrays, with the threshold used.")
+      .def(
+          "time_run",
+          [](Pipeline& p, const py::array& image, int repeats) {
+            const cv::Mat in = image_view(image, "image");
+            cv::Mat out;
+            require(repeats >= 1, "repeats", "must be >= 1");
+            py::gil_scoped_release release;
+            p.run(in, out);
+            const auto t0 = std::chrono::steady_clock::now();
+            for (int k = 0; k < repeats; ++k) p.run(in, out);
+            return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / repeats;
+          },
+          py::arg("image"), py::arg("repeats") = 100,
+          "Mean seconds per run() measured in C++ (for benchmarks: no Python in the loop).")
       .def("__repr__", [](const Pipeline& p) { return "Pipeline(" + pyrepr(p.params()) + ")"; });
 
   auto grey_op = [](auto&& fn) {

@@ -38,9 +38,11 @@ from ._core.vision import (
     contrast_table,
     gaussian_blur,
     geometric_mean_filter,
+    get_num_threads,
     load_camera,
     save_camera,
     segment,
+    set_num_threads,
     to_grey,
 )
 
@@ -67,9 +69,11 @@ __all__ = [
     "contrast_table",
     "gaussian_blur",
     "geometric_mean_filter",
+    "get_num_threads",
     "load_camera",
     "save_camera",
     "segment",
+    "set_num_threads",
     "to_grey",
 ]
 

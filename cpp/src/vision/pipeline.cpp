@@ -1,8 +1,11 @@
 // harmonav::vision: Algorithm 2.
 #include "harmonav/vision/pipeline.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "harmonav/error.hpp"
 
@@ -139,21 +142,124 @@ const cv::Mat& log1p_table() {
 }  // namespace
 
 void geometric_mean_filter(const cv::Mat& grey, cv::Mat& out, int kernel) {
+  cv::Mat logs, mean;
+  geometric_mean_filter(grey, out, kernel, logs, mean);
+}
+
+namespace {
+
+inline int reflect101(int i, int n) {
+  if (n == 1) return 0;
+  while (i < 0 || i >= n) i = i < 0 ? -i : 2 * n - 2 - i;
+  return i;
+}
+
+// The k x k window mean of a float image (BORDER_REFLECT_101), separable, in place of cv::boxFilter.
+void box_mean(const cv::Mat& in, cv::Mat& out, int kernel, std::vector<float>& row) {
+  const int rows = in.rows, cols = in.cols, h = kernel / 2;
+  out.create(rows, cols, CV_32F);
+  row.resize(static_cast<std::size_t>(cols) + 2 * h);
+  const float scale = 1.0f / static_cast<float>(kernel * kernel);
+  if (kernel == 3 && cols >= 2 && rows >= 2) {  // the default window, in straight vectorisable loops
+    for (int r = 0; r < rows; ++r) {
+      const float* a = in.ptr<float>(reflect101(r - 1, rows));
+      const float* b = in.ptr<float>(r);
+      const float* d = in.ptr<float>(reflect101(r + 1, rows));
+      float* v = row.data() + 1;
+      for (int c = 0; c < cols; ++c) v[c] = a[c] + b[c] + d[c];
+      v[-1] = v[1];
+      v[cols] = v[cols - 2];
+      float* o = out.ptr<float>(r);
+      for (int c = 0; c < cols; ++c) o[c] = (v[c - 1] + v[c] + v[c + 1]) * scale;
+    }
+    return;
+  }
+  for (int r = 0; r < rows; ++r) {
+    float* v = row.data() + h;
+    const float* first = in.ptr<float>(reflect101(r - h, rows));
+    for (int c = 0; c < cols; ++c) v[c] = first[c];
+    for (int d = -h + 1; d <= h; ++d) {
+      const float* src = in.ptr<float>(reflect101(r + d, rows));
+      for (int c = 0; c < cols; ++c) v[c] += src[c];
+    }
+    for (int i = 1; i <= h; ++i) {
+      v[-i] = v[reflect101(-i, cols)];
+      v[cols - 1 + i] = v[reflect101(cols - 1 + i, cols)];
+    }
+    float* o = out.ptr<float>(r);
+    for (int c = 0; c < cols; ++c) {
+      float sum = v[c - h];
+      for (int d = -h + 1; d <= h; ++d) sum += v[c + d];
+      o[c] = sum * scale;
+    }
+  }
+}
+
+}  // namespace
+
+void geometric_mean_filter(const cv::Mat& grey, cv::Mat& out, int kernel, cv::Mat& logs, cv::Mat& mean) {
   if (kernel <= 1) {
     grey.copyTo(out);
     return;
   }
   // step 5: exp of the window mean of ln(1 + I), minus one
-  cv::Mat logs(grey.size(), CV_32F), mean;
-  const float* table = log1p_table().ptr<float>();
-  for (int r = 0; r < grey.rows; ++r) {
-    const std::uint8_t* in = grey.ptr<std::uint8_t>(r);
-    float* o = logs.ptr<float>(r);
-    for (int c = 0; c < grey.cols; ++c) o[c] = table[in[c]];
-  }
-  cv::boxFilter(logs, mean, CV_32F, cv::Size(kernel, kernel), cv::Point(-1, -1), true, cv::BORDER_REFLECT_101);
+  cv::LUT(grey, log1p_table(), logs);
+  thread_local std::vector<float> row;
+  box_mean(logs, mean, kernel, row);
   cv::exp(mean, mean);
   mean.convertTo(out, CV_8U, 1.0, -1.0);
+}
+
+double otsu_threshold(const cv::Mat& grey, double* mean_below, double* mean_above) {
+  // Four interleaved histograms (no store-to-load stalls on runs of equal pixels).
+  int h4[4][256] = {{0}};
+  for (int r = 0; r < grey.rows; ++r) {
+    const std::uint8_t* in = grey.ptr<std::uint8_t>(r);
+    int c = 0;
+    for (; c + 4 <= grey.cols; c += 4) {
+      ++h4[0][in[c]];
+      ++h4[1][in[c + 1]];
+      ++h4[2][in[c + 2]];
+      ++h4[3][in[c + 3]];
+    }
+    for (; c < grey.cols; ++c) ++h4[0][in[c]];
+  }
+  double h[256];
+  for (int k = 0; k < 256; ++k) h[k] = static_cast<double>(h4[0][k] + h4[1][k] + h4[2][k] + h4[3][k]);
+  // As OpenCV's getThreshVal_Otsu_8u.
+  const double scale = 1.0 / (static_cast<double>(grey.rows) * grey.cols);
+  double mu = 0.0;
+  for (int i = 0; i < 256; ++i) mu += i * h[i];
+  mu *= scale;
+  double mu1 = 0.0, q1 = 0.0, max_sigma = 0.0, max_val = 0.0;
+  const double eps = static_cast<double>(std::numeric_limits<float>::epsilon());
+  for (int i = 0; i < 256; ++i) {
+    const double p_i = h[i] * scale;
+    mu1 *= q1;
+    q1 += p_i;
+    const double q2 = 1.0 - q1;
+    if (std::min(q1, q2) < eps || std::max(q1, q2) > 1.0 - eps) continue;
+    mu1 = (mu1 + i * p_i) / q1;
+    const double mu2 = (mu - q1 * mu1) / q2;
+    const double sigma = q1 * q2 * (mu1 - mu2) * (mu1 - mu2);
+    if (sigma > max_sigma) {
+      max_sigma = sigma;
+      max_val = i;
+    }
+  }
+  double n_lo = 0.0, s_lo = 0.0, n_hi = 0.0, s_hi = 0.0;
+  for (int k = 0; k < 256; ++k) {
+    if (k <= max_val) {
+      n_lo += h[k];
+      s_lo += k * h[k];
+    } else {
+      n_hi += h[k];
+      s_hi += k * h[k];
+    }
+  }
+  if (mean_below) *mean_below = n_lo > 0 ? s_lo / n_lo : std::numeric_limits<double>::quiet_NaN();
+  if (mean_above) *mean_above = n_hi > 0 ? s_hi / n_hi : std::numeric_limits<double>::quiet_NaN();
+  return max_val;
 }
 
 double segment(const cv::Mat& grey, cv::Mat& binary, const PipelineParams& p, bool* single_class) {
@@ -163,26 +269,11 @@ double segment(const cv::Mat& grey, cv::Mat& binary, const PipelineParams& p, bo
     case ThresholdMethod::fixed:
       return cv::threshold(grey, binary, p.fixed_threshold, 255, type);
     case ThresholdMethod::otsu: {
-      const double t = cv::threshold(grey, binary, 0, 255, type | cv::THRESH_OTSU);
-      // The two classes' means: with a single class Otsu splits noise, so the
-      // fixed threshold decides instead.
-      double hist[256] = {0.0};
-      for (int r = 0; r < grey.rows; ++r) {
-        const std::uint8_t* in = grey.ptr<std::uint8_t>(r);
-        for (int c = 0; c < grey.cols; ++c) hist[in[c]] += 1.0;
-      }
-      double n_lo = 0.0, s_lo = 0.0, n_hi = 0.0, s_hi = 0.0;
-      for (int k = 0; k < 256; ++k) {
-        if (k <= t) {
-          n_lo += hist[k];
-          s_lo += k * hist[k];
-        } else {
-          n_hi += hist[k];
-          s_hi += k * hist[k];
-        }
-      }
-      const bool one_class = n_lo == 0.0 || n_hi == 0.0 || s_hi / n_hi - s_lo / n_lo < p.min_class_separation;
-      if (!one_class) return t;
+      double below = 0.0, above = 0.0;
+      const double t = otsu_threshold(grey, &below, &above);
+      // With a single class Otsu splits noise, so the fixed threshold decides instead.
+      const bool one_class = !(above - below >= p.min_class_separation);
+      if (!one_class) return cv::threshold(grey, binary, t, 255, type);
       if (single_class) *single_class = true;
       return cv::threshold(grey, binary, p.fixed_threshold, 255, type);
     }
@@ -213,7 +304,7 @@ PipelineStatus Pipeline::run(const cv::Mat& image, PipelineStages& s) noexcept {
     to_grey(image, s.grey);
     gaussian_blur(s.grey, s.blurred, params_.blur_kernel, params_.blur_sigma);
     adjust_contrast(s.blurred, s.contrast, params_.contrast, params_.contrast_gain, params_.contrast_pivot);
-    geometric_mean_filter(s.contrast, s.geometric_mean, params_.geometric_mean_kernel);
+    geometric_mean_filter(s.contrast, s.geometric_mean, params_.geometric_mean_kernel, logs_, mean_);
     s.threshold = segment(s.geometric_mean, s.binary, params_, &s.single_class);
   } catch (...) {
     return PipelineStatus::failed;
@@ -222,10 +313,32 @@ PipelineStatus Pipeline::run(const cv::Mat& image, PipelineStages& s) noexcept {
 }
 
 PipelineStatus Pipeline::run(const cv::Mat& image, cv::Mat& binary) noexcept {
-  const PipelineStatus status = run(image, work_);
+  const PipelineStatus status = check(image);
   if (status != PipelineStatus::ok) return status;
   try {
-    work_.binary.copyTo(binary);
+    PipelineStages& s = work_;
+    to_grey(image, s.grey);
+    gaussian_blur(s.grey, s.blurred, params_.blur_kernel, params_.blur_sigma);
+    if (params_.geometric_mean_kernel > 1 && params_.contrast == ContrastMethod::linear) {
+      // Steps 4 and 5 share one table: ln(1 + contrast(k)).
+      if (fused_table_.empty() || fused_gain_ != params_.contrast_gain || fused_pivot_ != params_.contrast_pivot) {
+        const cv::Mat lut = contrast_table(params_.contrast_gain, params_.contrast_pivot);
+        fused_table_.create(1, 256, CV_32F);
+        for (int k = 0; k < 256; ++k)
+          fused_table_.at<float>(k) = static_cast<float>(std::log1p(static_cast<double>(lut.at<std::uint8_t>(k))));
+        fused_gain_ = params_.contrast_gain;
+        fused_pivot_ = params_.contrast_pivot;
+      }
+      cv::LUT(s.blurred, fused_table_, logs_);
+      thread_local std::vector<float> row;
+      box_mean(logs_, mean_, params_.geometric_mean_kernel, row);
+      cv::exp(mean_, mean_);
+      mean_.convertTo(s.geometric_mean, CV_8U, 1.0, -1.0);
+    } else {
+      adjust_contrast(s.blurred, s.contrast, params_.contrast, params_.contrast_gain, params_.contrast_pivot);
+      geometric_mean_filter(s.contrast, s.geometric_mean, params_.geometric_mean_kernel, logs_, mean_);
+    }
+    s.threshold = segment(s.geometric_mean, binary, params_, &s.single_class);
   } catch (...) {
     return PipelineStatus::failed;
   }

@@ -81,6 +81,10 @@ cv::Mat contrast_table(double gain, double pivot);
 //! geometric mean of (1 + in) shifted back by one so that black pixels do not
 //! annihilate their window. k 0 or 1: a copy.
 void geometric_mean_filter(const cv::Mat& grey, cv::Mat& out, int kernel);
+//! The same with caller-provided float work buffers (kept between frames).
+void geometric_mean_filter(const cv::Mat& grey, cv::Mat& out, int kernel, cv::Mat& logs, cv::Mat& mean);
+//! Otsu's threshold of an 8-bit image from its histogram (OpenCV's computation), with the means of the two classes.
+double otsu_threshold(const cv::Mat& grey, double* mean_below = nullptr, double* mean_above = nullptr);
 //! Step 6: binary image (free 255, other 0); returns the threshold used.
 double segment(const cv::Mat& grey, cv::Mat& binary, const PipelineParams& params, bool* single_class = nullptr);
 
@@ -100,6 +104,8 @@ class Pipeline {
  private:
   PipelineParams params_;
   PipelineStages work_;
+  cv::Mat logs_, mean_, fused_table_;
+  double fused_gain_{0.0}, fused_pivot_{0.0};
 };
 
 }  // namespace harmonav::vision
