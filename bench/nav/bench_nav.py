@@ -13,7 +13,6 @@ Usage: python bench/nav/bench_nav.py [--frames 300] [--barn 30]
 from __future__ import annotations
 
 import argparse
-import math
 import os
 import platform
 import statistics
@@ -23,7 +22,6 @@ import time
 import cv2
 import numpy as np
 from harmonav import nav, vision
-from harmonav.sim import Pose
 
 
 def timed(fn, repeats: int) -> float:
@@ -112,7 +110,6 @@ def main() -> None:
         sim_t += r.time
         wall_t += r.compute_seconds
     print(f"| {args.barn} BARN scenes | floor_map | - | {sim_t:.1f} | {wall_t:.3f} | {sim_t / wall_t:.0f} |")
-    _ = Pose, math
 
 
 if __name__ == "__main__":

@@ -142,6 +142,7 @@ void bind_nav(py::module_& m) {
       .field("unknown_cost", &FloorMapParams::unknown_cost)
       .field("clearance_cost", &FloorMapParams::clearance_cost)
       .field("preferred_clearance", &FloorMapParams::preferred_clearance, "[m]")
+      .field("partial_progress", &FloorMapParams::partial_progress, "[m]")
       .done();
   py::class_<FloorMap>(m, "FloorMap", "Floor map from camera frames, with a planner")
       .def(py::init<const Eigen::Vector4d&, std::shared_ptr<const vision::CameraModel>, FloorMapParams>(),

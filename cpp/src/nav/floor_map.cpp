@@ -28,6 +28,7 @@ void FloorMapParams::validate() const {
   require_non_negative(unknown_cost, "unknown_cost");
   require_non_negative(clearance_cost, "clearance_cost");
   require_positive(preferred_clearance, "preferred_clearance");
+  require_non_negative(partial_progress, "partial_progress");
 }
 
 FloorMap::FloorMap(const Eigen::Vector4d& area, std::shared_ptr<const vision::CameraModel> camera,
@@ -140,8 +141,9 @@ bool FloorMap::segment_clear(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
 }
 
 std::vector<Eigen::Vector2d> FloorMap::plan(const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
-                                            double inflation) noexcept {
+                                            double inflation, bool* reached_goal) noexcept {
   std::vector<Eigen::Vector2d> path;
+  if (reached_goal) *reached_goal = false;
   try {
     update_distance();
     int sr, sc, gr, gc;
@@ -207,9 +209,23 @@ std::vector<Eigen::Vector2d> FloorMap::plan(const Eigen::Vector2d& start, const 
         }
       }
     }
-    if (!found) return path;
+    std::size_t end_k = goal_k;
+    if (!found) {
+      // The goal cannot be reached on what is known: go as near to it as the map allows.
+      double best = h(s0) - params_.partial_progress;
+      end_k = n;
+      for (std::size_t k = 0; k < n; ++k)
+        if (std::isfinite(g_[k]) && h(k) < best) {
+          best = h(k);
+          end_k = k;
+        }
+      if (end_k == n) return path;
+      g = {origin_.x() + (static_cast<double>(end_k % cols_) + 0.5) * res,
+           origin_.y() + (static_cast<double>(end_k / cols_) + 0.5) * res};
+    }
+    if (reached_goal) *reached_goal = found;
     std::vector<Eigen::Vector2d> cells;
-    for (int k = static_cast<int>(goal_k); k >= 0; k = parent_[static_cast<std::size_t>(k)])
+    for (int k = static_cast<int>(end_k); k >= 0; k = parent_[static_cast<std::size_t>(k)])
       cells.emplace_back(origin_.x() + (k % cols_ + 0.5) * res, origin_.y() + (k / cols_ + 0.5) * res);
     std::reverse(cells.begin(), cells.end());
     cells.front() = start;

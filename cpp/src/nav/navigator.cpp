@@ -255,6 +255,7 @@ NavResult Navigator::run() noexcept {
     cv::Mat frame, binary;
     double no_path_since = -1.0;
     double scan_sign = 1.0;  // one direction for the whole of a no-path episode
+    int turns_in_a_row = 0;  // turns to look without tracking in between
     int look = 0;
     double q[8] = {0}, rx[9] = {0}, ry[9] = {0};
     while (!done) {
@@ -333,13 +334,15 @@ NavResult Navigator::run() noexcept {
         const std::vector<Eigen::Vector2d> near = truncate(path, std::min(total, 0.8));
         const Eigen::Vector2d d = near.back() - Eigen::Vector2d(est.x, est.y);
         const double bearing = robot::wrap_angle(std::atan2(d.y(), d.x()) - est.phi);
-        if (std::abs(bearing) > L.look_turn && d.norm() > 0.1) {
+        if (std::abs(bearing) > L.look_turn && d.norm() > 0.1 && turns_in_a_row < 2) {
+          ++turns_in_a_row;
           lr.action = "turn_to_look";
           res.looks_log.push_back(std::move(lr));
           spin(bearing, look);
           continue;
         }
       }
+      turns_in_a_row = 0;
       double track = L.track_fraction * total;
       const bool ends_at_goal = (path.back() - world_.goal).norm() <= goal_tol;
       if (ends_at_goal && total < 1.0) track = total;

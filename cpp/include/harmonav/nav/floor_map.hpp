@@ -29,6 +29,7 @@ struct FloorMapParams {
   double unknown_cost{0.5};     //!< extra cost per metre through cells never seen
   double clearance_cost{2.0};   //!< extra cost per metre at the inflation radius, falling to 0 at preferred_clearance
   double preferred_clearance{0.5};  //!< [m] beyond this no extra cost
+  double partial_progress{0.3};     //!< a path toward an unreachable goal must gain this much [m]
   void validate() const;
 };
 
@@ -43,10 +44,12 @@ class FloorMap {
 
   //! Adds one binary image (free 255) seen from `pose`. Never throws.
   bool integrate(const cv::Mat& binary, const sim::Pose& pose) noexcept;
-  //! Plans from `start` to `goal` [m] with the robot's radius clear of occupied cells;
-  //! returns world points (empty: no path). `inflation` [m]. Never throws.
-  std::vector<Eigen::Vector2d> plan(const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
-                                    double inflation) noexcept;
+  //! Plans from `start` to `goal` [m] with `inflation` [m] clear of occupied cells;
+  //! returns world points (empty: no path). When the goal cannot be reached on the
+  //! map, the path goes to the reachable point nearest to the goal, if that is at
+  //! least partial_progress nearer than the start (`reached_goal` says which). Never throws.
+  std::vector<Eigen::Vector2d> plan(const Eigen::Vector2d& start, const Eigen::Vector2d& goal, double inflation,
+                                    bool* reached_goal = nullptr) noexcept;
   //! Log-odds per cell (rows x cols, CV_32F; row 0 at min y).
   const cv::Mat& log_odds() const noexcept { return log_odds_; }
   //! 0 never seen, 1 seen.
