@@ -304,9 +304,6 @@ NavResult Navigator::run() noexcept {
       } else {
         map->integrate(binary, est);
         path = map->plan({est.x, est.y}, world_.goal, L.robot_radius + L.inflation_margin);
-        // A gap narrower than the margin: try once more with the footprint alone (plus 1 cm).
-        if (path.size() < 2 && L.inflation_margin > 0.01)
-          path = map->plan({est.x, est.y}, world_.goal, L.robot_radius + 0.01);
         lr.status = path.size() >= 2 ? vision::PlanStatus::ok : vision::PlanStatus::no_path;
         if (lr.status == vision::PlanStatus::ok) path = truncate(path, L.horizon);
       }
