@@ -171,7 +171,8 @@ void bind_nav(py::module_& m) {
       .def_property_readonly("seen", [](const FloorMap& fm) { return to_array(fm.seen()); })
       .def_property_readonly("origin", &FloorMap::origin)
       .def_property_readonly("resolution", [](const FloorMap& fm) { return fm.params().resolution; })
-      .def("occupied", &FloorMap::occupied, py::arg("point"));
+      .def("occupied", &FloorMap::occupied, py::arg("point"))
+      .def("clearance", &FloorMap::clearance, py::arg("point"));
 
   py::enum_<PlannerKind>(m, "PlannerKind")
       .value("image", PlannerKind::image)
@@ -197,6 +198,8 @@ void bind_nav(py::module_& m) {
       .field("robot_radius", &NavParams::robot_radius, "[m]")
       .field("inflation_margin", &NavParams::inflation_margin, "[m]")
       .field("look_time", &NavParams::look_time, "[s]")
+      .field("max_tracking_error", &NavParams::max_tracking_error, "[m]; 0: off")
+      .field("guard", &NavParams::guard)
       .field("planner", &NavParams::planner)
       .field("feedback", &NavParams::feedback)
       .field("interpolation", &NavParams::interpolation)
@@ -245,6 +248,8 @@ void bind_nav(py::module_& m) {
       .def_readonly("optimal_time", &NavResult::optimal_time, "[s]")
       .def_readonly("looks", &NavResult::looks)
       .def_readonly("collided_with", &NavResult::collided_with)
+      .def_readonly("guard_stops", &NavResult::guard_stops)
+      .def_readonly("tracking_aborts", &NavResult::tracking_aborts)
       .def_readonly("message", &NavResult::message)
       .def_readonly("compute_seconds", &NavResult::compute_seconds, "wall-clock [s]")
       .def_readonly("looks_log", &NavResult::looks_log)

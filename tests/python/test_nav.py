@@ -55,6 +55,19 @@ def test_a_blocked_world_ends_in_a_safe_stop():
     assert r.min_clearance > 0
 
 
+def test_the_floor_map_sees_an_obstacle_and_measures_clearance():
+    world = simple_world()
+    cam = nav.default_camera()
+    binary = harmonav.vision.Pipeline().run(nav.Renderer(cam).render(world, world.start, 0.0))
+    fmap = nav.FloorMap(np.array([-2.0, -1.0, 2.0, 5.0]), cam)
+    fmap.integrate(binary, world.start)
+    edge = np.array([0.1, 1.5])  # the near side of the cylinder at (0.1, 1.7), radius 0.2
+    assert fmap.occupied(edge + [0.0, 0.03]) and not fmap.occupied(np.array([0.0, 0.8]))
+    assert abs(fmap.clearance(np.array([0.1, 1.0])) - 0.5) < 0.08
+    path = fmap.plan(np.array([0.0, 0.0]), np.array([0.2, 3.5]), 0.25)
+    assert len(path) >= 2 and all(world.clearance(p) > 0.15 for p in path)
+
+
 def test_moving_obstacles_move():
     o = nav.Obstacle(
         position=np.array([0.0, 0.0]),

@@ -120,6 +120,13 @@ bool FloorMap::occupied(const Eigen::Vector2d& p) const noexcept {
   return log_odds_.at<float>(r, c) > 0.0f;
 }
 
+double FloorMap::clearance(const Eigen::Vector2d& p) noexcept {
+  update_distance();
+  int r, c;
+  if (!cell_of(p, r, c)) return 0.0;
+  return distance_.at<float>(r, c);
+}
+
 void FloorMap::update_distance() noexcept {
   if (!distance_dirty_) return;
   cv::Mat freemask = log_odds_ <= 0.0f;  // 255 where not occupied
@@ -140,8 +147,8 @@ bool FloorMap::segment_clear(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
   return true;
 }
 
-std::vector<Eigen::Vector2d> FloorMap::plan(const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
-                                            double inflation, bool* reached_goal) noexcept {
+std::vector<Eigen::Vector2d> FloorMap::plan(const Eigen::Vector2d& start, const Eigen::Vector2d& goal, double inflation,
+                                            bool* reached_goal) noexcept {
   std::vector<Eigen::Vector2d> path;
   if (reached_goal) *reached_goal = false;
   try {

@@ -111,6 +111,7 @@ void NavParams::validate() const {
   require_non_negative(look_time, "look_time");
   require_non_negative(score_speed, "score_speed");
   require(record_frames_every >= 0, "record_frames_every", "must be >= 0");
+  require_non_negative(max_tracking_error, "max_tracking_error");
 }
 
 void NavConfig::validate() const {
@@ -163,9 +164,9 @@ NavResult Navigator::run() noexcept {
     pp.half_width = L.robot_radius;
     std::unique_ptr<vision::ImagePlanner> image_planner;
     std::unique_ptr<FloorMap> map;
-    if (L.planner == PlannerKind::image) {
-      image_planner = std::make_unique<vision::ImagePlanner>(camera_, pp);
-    } else {
+    if (L.planner == PlannerKind::image) image_planner = std::make_unique<vision::ImagePlanner>(camera_, pp);
+    // The floor map of past frames: the floor_map planner's map, and the guard of both planners.
+    {
       const Eigen::Vector4d area(std::min(world_.start.x, world_.goal.x()), std::min(world_.start.y, world_.goal.y()),
                                  std::max(world_.start.x, world_.goal.x()) + 1e-3,
                                  std::max(world_.start.y, world_.goal.y()) + 1e-3);
@@ -210,6 +211,7 @@ NavResult Navigator::run() noexcept {
           res.collided_with = world_.nearest({pose.x, pose.y}, ts);
           t = ts;
           rec.clearance = c;
+          rec.pose = pose;
           finish(Outcome::collision, "collision with obstacle " + std::to_string(res.collided_with));
           return false;
         }
@@ -287,6 +289,7 @@ NavResult Navigator::run() noexcept {
       const Eigen::Vector2d goal_r = world_to_robot(est, world_.goal);
       const double goal_bearing = std::atan2(-goal_r.x(), goal_r.y());  // counterclockwise positive
       std::vector<Eigen::Vector2d> path;
+      map->integrate(binary, est);
       if (L.planner == PlannerKind::image) {
         if (no_path_since < 0.0 && std::abs(goal_bearing) > half_fov && goal_r.norm() > goal_tol) {
           lr.action = "turn_to_look";
@@ -302,7 +305,6 @@ NavResult Navigator::run() noexcept {
           lr.pixels = ip.pixels;
         }
       } else {
-        map->integrate(binary, est);
         path = map->plan({est.x, est.y}, world_.goal, L.robot_radius + L.inflation_margin);
         lr.status = path.size() >= 2 ? vision::PlanStatus::ok : vision::PlanStatus::no_path;
         if (lr.status == vision::PlanStatus::ok) path = truncate(path, L.horizon);
@@ -323,7 +325,6 @@ NavResult Navigator::run() noexcept {
         spin(scan_sign * L.scan_turn, look);
         continue;
       }
-      no_path_since = -1.0;
       const double total = polyline_length(path);
       lr.path = path;
       if (L.planner == PlannerKind::floor_map) {
@@ -371,6 +372,7 @@ NavResult Navigator::run() noexcept {
       const sim::Reference ref_y = sim::Reference::samples(ts, ys, L.interpolation);
       res.looks_log.push_back(std::move(lr));
       const long steps = std::max(1L, std::lround(track / L.speed / L.dt));
+      bool stalled = false;  // the guard stopped the very first step
       for (long k = 0; k < steps && !done; ++k) {
         const double tau = static_cast<double>(k) * L.dt;
         const sim::Pose e = estimate();
@@ -401,9 +403,34 @@ NavResult Navigator::run() noexcept {
           rec.heading_error = robot::wrap_angle(sh.heading - e.phi);
           ws = robot::wheel_speeds(sh.speed, rec.heading_error, config_.wheels);  // Algorithm 3
         }
+        // Off the planned path by more than allowed: stop and look again.
+        if (L.max_tracking_error > 0.0 && std::hypot(rx[0] - e.x, ry[0] - e.y) > L.max_tracking_error) {
+          ++res.tracking_aborts;
+          break;
+        }
+        // The guard: this step would bring the footprint onto an obstacle seen before.
+        if (L.guard) {
+          const robot::BodyVelocity bv = robot::body_velocity(ws, config_.wheels.wheel_base);
+          const Eigen::Vector2d here(e.x, e.y);
+          const Eigen::Vector2d next = here + bv.v * L.dt * Eigen::Vector2d(std::cos(e.phi), std::sin(e.phi));
+          const double c_next = map->clearance(next);
+          if (c_next < L.robot_radius && c_next < map->clearance(here)) {
+            ++res.guard_stops;
+            stalled = k == 0;
+            break;
+          }
+        }
         const bool go = advance(rec, ws);
         res.steps.push_back(rec);
         if (!go) break;
+      }
+      if (!stalled) no_path_since = -1.0;
+      if (stalled && !done) {  // no way forward: as with no path, turn and look elsewhere
+        if (no_path_since < 0) {
+          no_path_since = t;
+          scan_sign = goal_bearing >= 0 ? 1.0 : -1.0;
+        }
+        spin(scan_sign * L.scan_turn, look);
       }
     }
   } catch (const std::exception& e) {

@@ -55,6 +55,8 @@ class FloorMap {
   //! 0 never seen, 1 seen.
   const cv::Mat& seen() const noexcept { return seen_; }
   bool occupied(const Eigen::Vector2d& p) const noexcept;
+  //! Distance from a point to the nearest occupied cell centre [m] (large where none is near; 0 outside the map).
+  double clearance(const Eigen::Vector2d& p) noexcept;
   //! Whether the straight segment is clear of cells within `inflation` of an occupied cell.
   bool segment_clear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double inflation) noexcept;
 

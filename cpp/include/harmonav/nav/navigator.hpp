@@ -40,19 +40,21 @@ PlannerKind planner_kind_from_string(const std::string& name);  //!< throws Conf
 Feedback feedback_from_string(const std::string& name);         //!< throws ConfigError
 
 struct NavParams {
-  double dt{0.1};                 //!< control sampling time [s] (1 s on the paper's robot)
-  int substeps{4};                //!< RK4 steps of eq. 1 per sampling step
-  double speed{0.4};              //!< v_ref: speed along the planned path of the reference signals [m/s]
-  double track_fraction{0.25};    //!< fraction of each planned path tracked before looking again (25 % in the paper)
-  double horizon{2.5};            //!< floor_map: path length the fraction applies to [m]
-  double time_limit{120.0};       //!< [s]
-  double no_path_timeout{20.0};   //!< consecutive time without a path before a safe stop [s]
-  double scan_turn{0.7};          //!< turn in place to look elsewhere when no path is found [rad]
-  double look_turn{0.6};          //!< turn in place first when the path leaves the view by more than this [rad]
-  double spin_speed{0.25};        //!< wheel speed of turns in place [m/s]
-  double robot_radius{0.2};       //!< footprint radius for collisions and planning [m]
-  double inflation_margin{0.05};  //!< floor_map: planning clearance beyond the radius [m]
-  double look_time{0.0};          //!< time spent standing to take and process a frame [s]
+  double dt{0.1};                  //!< control sampling time [s] (1 s on the paper's robot)
+  int substeps{4};                 //!< RK4 steps of eq. 1 per sampling step
+  double speed{0.4};               //!< v_ref: speed along the planned path of the reference signals [m/s]
+  double track_fraction{0.25};     //!< fraction of each planned path tracked before looking again (25 % in the paper)
+  double horizon{2.5};             //!< floor_map: path length the fraction applies to [m]
+  double time_limit{120.0};        //!< [s]
+  double no_path_timeout{20.0};    //!< consecutive time without a path before a safe stop [s]
+  double scan_turn{0.7};           //!< turn in place to look elsewhere when no path is found [rad]
+  double look_turn{0.6};           //!< turn in place first when the path leaves the view by more than this [rad]
+  double spin_speed{0.25};         //!< wheel speed of turns in place [m/s]
+  double robot_radius{0.2};        //!< footprint radius for collisions and planning [m]
+  double inflation_margin{0.05};   //!< floor_map: planning clearance beyond the radius [m]
+  double look_time{0.0};           //!< time spent standing to take and process a frame [s]
+  double max_tracking_error{0.5};  //!< farther from the reference ends the tracking and looks again [m]; 0: off
+  bool guard{true};                //!< stop a step that would bring the footprint onto an obstacle of the floor map
   PlannerKind planner{PlannerKind::floor_map};
   Feedback feedback{Feedback::odometry};
   sim::Interpolation interpolation{sim::Interpolation::linear};
@@ -113,7 +115,9 @@ struct NavResult {
   double score{0.0};          //!< BARN score
   double optimal_time{0.0};   //!< t_opt of the score [s]
   int looks{0};
-  int collided_with{-1};  //!< obstacle index
+  int collided_with{-1};   //!< obstacle index
+  int guard_stops{0};      //!< tracking ended by the guard
+  int tracking_aborts{0};  //!< tracking ended by max_tracking_error
   std::string message;
   std::vector<StepRecord> steps;
   std::vector<LookRecord> looks_log;
