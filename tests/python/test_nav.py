@@ -94,6 +94,10 @@ def test_bad_worlds_get_clear_errors(tmp_path):
         nav.load_world(str(bad))
     with pytest.raises(harmonav.ConfigError, match="start"):
         nav.world_from_json('{"start": [NaN, 0], "goal": [1, 1]}')
+    with pytest.raises(harmonav.ConfigError, match="planner"):
+        nav.default_config(planner="astar")
+    with pytest.raises(harmonav.ConfigError, match="speed"):
+        nav.NavParams(speed=-1.0)
     with pytest.raises(harmonav.ConfigError, match="pose"):
         nav.Renderer(nav.default_camera()).render(simple_world(), Pose(x=math.nan, y=0.0, phi=0.0))
 

@@ -147,6 +147,9 @@ Navigator::Navigator(World world, control::ControllerPair controllers,
   }
   if (controllers_.x.order() != controllers_.y.order())
     throw ConfigError("controllers", "the x and y controllers have different orders");
+  if (controllers_.x.order() < 1 || controllers_.x.order() > 7)
+    throw ConfigError("controllers",
+                      "the axis controllers' order must lie in [1, 7], got " + std::to_string(controllers_.x.order()));
 }
 
 NavResult Navigator::run() noexcept {

@@ -159,6 +159,12 @@ def default_config(
     from ..robot import OdometryParams, WheelParams
     from ..vision import PlannerParams
 
+    if planner not in PlannerKind.__members__:
+        raise ConfigError(f"planner: expected one of {list(PlannerKind.__members__)}, got '{planner}'")
+    if feedback not in Feedback.__members__:
+        raise ConfigError(f"feedback: expected one of {list(Feedback.__members__)}, got '{feedback}'")
+    if not (robot_width > 0 and math.isfinite(robot_width)):
+        raise ConfigError(f"robot_width: must be > 0, got {robot_width}")
     wheel_base = max(0.2, robot_width - 0.06)
     return NavConfig(
         loop=NavParams(
