@@ -3,8 +3,8 @@
 Usage: python bench/nav/bench_nav.py [--frames 300] [--barn 30]
 
 1. Algorithm 2 on a rendered 640 x 480 frame, one thread: harmonav's C++ pipeline
-   against the same stages written as opencv-python calls, side by side; then the
-   pipeline plus the image-plane planner.
+   against the same stages written as opencv-python calls, in alternating rounds
+   (best of seven); then the pipeline plus the image-plane planner.
 2. The simulated navigation (rendering, pipeline, planning, control, odometry):
    simulated time per wall-clock second on the two example environments and a
    sample of BARN scenes, one thread.
@@ -15,7 +15,6 @@ from __future__ import annotations
 import argparse
 import os
 import platform
-import statistics
 import subprocess
 import time
 
@@ -25,15 +24,29 @@ from harmonav import nav, vision
 
 
 def timed(fn, repeats: int) -> float:
-    """Median of five rounds of the mean time per call [ms]."""
+    """Best of seven rounds of the mean time per call [ms] (the least disturbed round on a shared machine)."""
     fn()
     rounds = []
-    for _ in range(5):
+    for _ in range(7):
         t = time.perf_counter()
         for _ in range(repeats):
             fn()
         rounds.append((time.perf_counter() - t) / repeats * 1e3)
-    return statistics.median(rounds)
+    return min(rounds)
+
+
+def timed_pair(fa, fb, repeats: int) -> tuple[float, float]:
+    """Two functions timed in alternating rounds (best of seven each), so that load changes hit both alike."""
+    fa()
+    fb()
+    ra, rb = [], []
+    for _ in range(7):
+        for fn, out in ((fa, ra), (fb, rb)):
+            t = time.perf_counter()
+            for _ in range(repeats):
+                fn()
+            out.append((time.perf_counter() - t) / repeats * 1e3)
+    return min(ra), min(rb)
 
 
 def opencv_python_pipeline(frame, table, log_table):
@@ -80,8 +93,9 @@ def main() -> None:
     goal = np.array([0.0, 10.0])
     assert np.mean(opencv_python_pipeline(frame, table, log_table) == binary) > 0.999
 
-    t_cpp = timed(lambda: pipeline.run(frame), args.frames)
-    t_py = timed(lambda: opencv_python_pipeline(frame, table, log_table), args.frames)
+    t_cpp, t_py = timed_pair(
+        lambda: pipeline.run(frame), lambda: opencv_python_pipeline(frame, table, log_table), args.frames
+    )
     t_plan = timed(lambda: planner.plan(binary, goal), args.frames)
     t_both = timed(lambda: planner.plan(pipeline.run(frame), goal), args.frames)
     print("\n## Vision on a 640 x 480 frame, one thread")
