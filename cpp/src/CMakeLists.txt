@@ -1,4 +1,9 @@
 # One folder per namespace; each adds its sources to harmonav_core.
-foreach(ns common fuzzy control sim vision robot nav)
+foreach(ns common fuzzy control sim)
+  add_subdirectory(${ns})
+endforeach()
+
+# Vision, robot and navigation (sect. 4).
+foreach(ns vision robot nav)
   add_subdirectory(${ns})
 endforeach()

@@ -140,6 +140,15 @@ def test_navigate_command_writes_plot_animation_and_log(tmp_path, capsys):
     assert main(["navigate", "--world", str(tmp_path / "missing.json"), "--out", str(out)]) == 2
 
 
+def test_navigate_in_an_empty_world_writes_valid_json(tmp_path):
+    world = tmp_path / "empty.json"
+    nav.World(name="empty", start=Pose(x=0.0, y=0.0, phi=0.0), goal=np.array([2.0, 0.5])).save(str(world))
+    out = tmp_path / "out"
+    assert main(["navigate", "--world", str(world), "--out", str(out), "--animation", "", "--plot", ""]) == 0
+    summary = json.loads((out / "summary.json").read_text())  # strict JSON: no Infinity
+    assert summary["success"] and summary["min_clearance_m"] is None
+
+
 def test_bench_barn_on_a_subset(tmp_path):
     out = tmp_path / "barn"
     assert main(["bench", "barn", "--worlds", "0,1", "--jobs", "2", "--out", str(out), "--worst", "2"]) == 0

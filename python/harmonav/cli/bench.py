@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import math
 import os
 import time
 from collections import Counter
@@ -103,6 +104,7 @@ def run(args) -> int:
         "simulated_s": sim_time,
         "real_time_factor_per_job": sim_time / max(sum(r.compute_seconds for r in results), 1e-9),
     }
+    summary = {k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in summary.items()}
     with open(os.path.join(args.out, "summary.json"), "w") as f:
         json.dump(summary, f, indent=2)
     if args.worst > 0:

@@ -147,12 +147,13 @@ def run(args) -> int:
         "compute_s": result.compute_seconds,
         "real_time_factor": result.time / result.compute_seconds if result.compute_seconds > 0 else math.inf,
     }
+    summary = {k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in summary.items()}
     with open(os.path.join(args.out, "summary.json"), "w") as f:
         json.dump(summary, f, indent=2)
     print(
         f"{world.name}: {result.outcome.name} after {result.time:.1f} s, path {result.path_length:.2f} m, "
         f"IAE {result.iae:.3f}, min clearance {result.min_clearance:.3f} m, score {result.score:.3f}, "
-        f"{result.looks} looks ({summary['real_time_factor']:.0f}x real time)"
+        f"{result.looks} looks ({result.time / max(result.compute_seconds, 1e-9):.0f}x real time)"
     )
     print(f"wrote {', '.join(written + ['summary.json'])} to {args.out}/")
     return 0 if result.success else 1
