@@ -10,3 +10,10 @@ function(harmonav_add_test_suite name)
 endfunction()
 
 harmonav_add_test_suite(fuzzy test_fuzzy.cpp)
+harmonav_add_test_suite(control test_control.cpp)
+harmonav_add_test_suite(sim test_sim.cpp)
+
+# the .fis export is read back by fuzzylite (Debian's libfuzzylite-dev)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)
+target_link_libraries(test_fuzzy PRIVATE PkgConfig::FUZZYLITE)

@@ -225,6 +225,7 @@ AdaptiveFuzzyController read_controller(const Obj& o, bool check_format) {
     src.derivative = io.has("derivative") ? io.integer("derivative") : 0;
     sources.push_back(src);
     gains[static_cast<Eigen::Index>(i)] = io.number("gain", 1.0);
+    require_positive(gains[static_cast<Eigen::Index>(i)], io.field("gain"));
     partitions.push_back(read_partition(io.object("partition")));
   }
 
@@ -269,7 +270,7 @@ AdaptiveFuzzyController read_controller(const Obj& o, bool check_format) {
 json parse(const std::string& text) {
   try {
     return json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     throw ConfigError("(file)", std::string("malformed JSON: ") + e.what());
   }
 }

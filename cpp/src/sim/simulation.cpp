@@ -67,9 +67,9 @@ void finish_diverged(SimulationResult& res, long k) {
   res.diverged_step = k;
   res.iae = kInf;
   if (res.traces) {
-    // keep the rows that were simulated
+    // keep the rows recorded before the step at which the run was stopped
     Traces& tr = *res.traces;
-    const Eigen::Index rows = std::min<Eigen::Index>(k + 1, tr.t.size());
+    const Eigen::Index rows = std::min<Eigen::Index>(k, tr.t.size());
     tr.t.conservativeResize(rows);
     tr.r.conservativeResize(rows, Eigen::NoChange);
     tr.q.conservativeResize(rows, Eigen::NoChange);
