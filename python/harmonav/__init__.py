@@ -6,8 +6,7 @@ Subpackages mirror the C++ namespaces: :mod:`harmonav.fuzzy`,
 :mod:`harmonav.control`, :mod:`harmonav.sim`, ...
 """
 
-from ._core import ConfigError, __version__
-
 from . import control, fuzzy, sim  # noqa: E402
+from ._core import ConfigError, __version__
 
 __all__ = ["ConfigError", "__version__", "control", "fuzzy", "sim"]

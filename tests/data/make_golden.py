@@ -32,7 +32,7 @@ P11 = Q11 / (2.0 * K1)  # n = 1: -2 k P = -Q
 NU = 0.05
 V_BAR = 0.02
 RULES = 25
-THETA0 = [round(np.sin(0.7 * l) * 0.9 + 0.05 * l - 0.6, 6) for l in range(RULES)]
+THETA0 = [round(np.sin(0.7 * rule) * 0.9 + 0.05 * rule - 0.6, 6) for rule in range(RULES)]
 AMP, OMEGA, OFFSET = 0.8, 0.3, 0.2
 DT, T_FINAL, Q0 = 0.5, 20.0, 0.3
 

@@ -1,0 +1,11 @@
+"""
+harmonav's C++ core: fuzzy systems, adaptive fuzzy control, plants and simulation
+"""
+from __future__ import annotations
+from . import fuzzy
+from . import control
+from . import sim
+__all__: list[str] = ['ConfigError', 'control', 'fuzzy', 'sim']
+class ConfigError(ValueError):
+    pass
+__version__: str = '0.1.0'

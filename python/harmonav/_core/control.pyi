@@ -1,0 +1,389 @@
+"""
+The stable adaptive fuzzy tracking controller (eq. 3-9)
+"""
+from __future__ import annotations
+import collections.abc
+import harmonav._core.fuzzy
+import numpy
+import numpy.typing
+import typing
+__all__: list[str] = ['AdaptationMode', 'AdaptationParams', 'AdaptiveFuzzyController', 'CONTROLLER_FORMAT_VERSION', 'ControlSignal', 'ControllerPair', 'ErrorDynamics', 'InputSource', 'Signal', 'SupervisoryParams', 'ideal_control']
+class Signal:
+    """
+    Which signal feeds a fuzzy input
+    
+    Members:
+    
+      state : q^(d), a plant state
+    
+      error : e^(d) = r_m^(d) - q^(d)
+    
+      reference : r_m^(d)
+    """
+    __members__: typing.ClassVar[dict[str, Signal]]
+    error: typing.ClassVar[Signal]
+    reference: typing.ClassVar[Signal]
+    state: typing.ClassVar[Signal]
+    @typing.overload
+    def __eq__(self, other: Signal) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Signal) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class InputSource:
+    """
+    One fuzzy input: a signal and its derivative order
+    """
+    __hash__: typing.ClassVar[None] = None
+    signal: Signal
+    def __eq__(self, arg0: InputSource) -> bool:
+        ...
+    def __init__(self, *, signal: Signal = Signal.error, derivative: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def derivative(self) -> int:
+        ...
+    @derivative.setter
+    def derivative(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class AdaptationMode:
+    """
+    How eq. 9 is integrated
+    
+    Members:
+    
+      per_step : once per sampling step, control held (Algorithm 1)
+    
+      continuous : inside every RK4 stage, with the plant (Wang)
+    """
+    __members__: typing.ClassVar[dict[str, AdaptationMode]]
+    continuous: typing.ClassVar[AdaptationMode]
+    per_step: typing.ClassVar[AdaptationMode]
+    @typing.overload
+    def __eq__(self, other: AdaptationMode) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: AdaptationMode) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class AdaptationParams:
+    """
+    eq. (9): theta' = nu e^T p_n xi
+    """
+    enabled: bool
+    mode: AdaptationMode
+    def __init__(self, *, enabled: bool = True, gain: typing.SupportsFloat | typing.SupportsIndex = 0.01, mode: AdaptationMode = AdaptationMode.per_step, theta_bound: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def validate(self) -> None:
+        ...
+    @property
+    def gain(self) -> float:
+        """
+        nu, the adaptation gain
+        """
+    @gain.setter
+    def gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def theta_bound(self) -> float:
+        """
+        |theta_l| bound (projection); inf: none
+        """
+    @theta_bound.setter
+    def theta_bound(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class SupervisoryParams:
+    """
+    eq. (8): u_s = I* sgn(e^T P b_c) [|u_c| + (f^U + |r_m^(n)| + |k^T e|) / b_L]
+    """
+    enabled: bool
+    def __init__(self, *, enabled: bool = True, v_bar: typing.SupportsFloat | typing.SupportsIndex = 1.0, f_upper: typing.SupportsFloat | typing.SupportsIndex = 0.0, b_lower: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def validate(self) -> None:
+        ...
+    @property
+    def b_lower(self) -> float:
+        """
+        0 < b_L <= b
+        """
+    @b_lower.setter
+    def b_lower(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def f_upper(self) -> float:
+        """
+        f^U >= |f(q)|
+        """
+    @f_upper.setter
+    def f_upper(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def v_bar(self) -> float:
+        """
+        V-bar: u_s acts when V_e > V-bar
+        """
+    @v_bar.setter
+    def v_bar(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class ControlSignal:
+    """
+    The values of one control evaluation
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def e(self) -> float:
+        ...
+    @property
+    def ep(self) -> float:
+        """
+        e^T p_n
+        """
+    @property
+    def ok(self) -> bool:
+        ...
+    @property
+    def u(self) -> float:
+        ...
+    @property
+    def u_c(self) -> float:
+        ...
+    @property
+    def u_s(self) -> float:
+        ...
+    @property
+    def v_e(self) -> float:
+        ...
+class ErrorDynamics:
+    """
+    Desired error dynamics e^(n) + k_n e^(n-1) + ... + k_1 e = 0 and P solving
+    Lambda^T P + P Lambda = -Q
+    """
+    @staticmethod
+    def from_P(*, k: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], P: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> ErrorDynamics:
+        ...
+    @staticmethod
+    def gains_for_repeated_pole(*, n: typing.SupportsInt | typing.SupportsIndex, pole: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        k for (s + pole)^n
+        """
+    def __init__(self, *, k: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def lyapunov_value(self, e: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> float:
+        """
+        V_e = e^T P e / 2
+        """
+    def poles(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        roots as (n, 2) real and imaginary parts
+        """
+    def residual(self) -> float:
+        """
+        ||Lambda^T P + P Lambda + Q|| / ||Q||
+        """
+    @property
+    def P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def Q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def companion(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def k(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def order(self) -> int:
+        ...
+    @property
+    def p_n(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        last column of P (eq. 9)
+        """
+class AdaptiveFuzzyController:
+    """
+    u = u_c(x | theta) + u_s(q) with theta adapted by eq. 9 (sect. 2)
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def from_json(text: str) -> AdaptiveFuzzyController:
+        ...
+    @staticmethod
+    def load(path: str) -> AdaptiveFuzzyController:
+        ...
+    def __copy__(self) -> AdaptiveFuzzyController:
+        ...
+    def __deepcopy__(self, memo: dict) -> AdaptiveFuzzyController:
+        ...
+    def __eq__(self, arg0: AdaptiveFuzzyController) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, *, fuzzy: harmonav._core.fuzzy.TSSystem, error_dynamics: ErrorDynamics, inputs: collections.abc.Sequence[InputSource], adaptation: AdaptationParams = ..., supervisory: SupervisoryParams = ..., fuzzy_enabled: bool = True, name: str = '') -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def evaluate(self, q: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], r: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> ControlSignal:
+        """
+        the control law with the current theta, without adapting
+        """
+    def reset(self) -> None:
+        """
+        restore theta to the fuzzy system's singletons
+        """
+    def save(self, path: str) -> None:
+        """
+        written atomically
+        """
+    def set_theta(self, theta: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> None:
+        ...
+    def step(self, q: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], r: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex) -> ControlSignal:
+        """
+        u at one sampling instant from plant state q (n) and reference r (n + 1 values:
+        r_m and its n derivatives), then theta adapted over dt (per-step law)
+        """
+    def to_json(self, *, indent: typing.SupportsInt | typing.SupportsIndex = 2) -> str:
+        ...
+    def with_adaptation(self, adaptation: AdaptationParams) -> AdaptiveFuzzyController:
+        ...
+    def with_fuzzy_enabled(self, enabled: bool) -> AdaptiveFuzzyController:
+        ...
+    def with_singletons(self, theta: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> AdaptiveFuzzyController:
+        ...
+    def with_supervisory(self, supervisory: SupervisoryParams) -> AdaptiveFuzzyController:
+        ...
+    @property
+    def adaptation(self) -> AdaptationParams:
+        ...
+    @property
+    def error_dynamics(self) -> ErrorDynamics:
+        ...
+    @property
+    def fuzzy(self) -> harmonav._core.fuzzy.TSSystem:
+        ...
+    @property
+    def fuzzy_enabled(self) -> bool:
+        ...
+    @property
+    def inputs(self) -> list[InputSource]:
+        ...
+    @property
+    def metadata_json(self) -> str:
+        """
+        free-form JSON object text stored with the controller
+        """
+    @metadata_json.setter
+    def metadata_json(self, arg1: str) -> None:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def order(self) -> int:
+        ...
+    @property
+    def supervisory(self) -> SupervisoryParams:
+        ...
+    @property
+    def theta(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        the working (adapted) singletons
+        """
+class ControllerPair:
+    """
+    The robot's x- and y-direction controllers (sect. 4.4)
+    """
+    x: AdaptiveFuzzyController
+    y: AdaptiveFuzzyController
+    @staticmethod
+    def from_json(text: str) -> ControllerPair:
+        ...
+    @staticmethod
+    def load(path: str) -> ControllerPair:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, *, x: AdaptiveFuzzyController, y: AdaptiveFuzzyController, metadata_json: str = '{}') -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def save(self, path: str) -> None:
+        ...
+    def to_json(self, *, indent: typing.SupportsInt | typing.SupportsIndex = 2) -> str:
+        ...
+    @property
+    def metadata_json(self) -> str:
+        ...
+def ideal_control(*, f: typing.SupportsFloat | typing.SupportsIndex, b: typing.SupportsFloat | typing.SupportsIndex, r: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], e: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], k: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> float:
+    """
+    eq. (5): u* = (-f + r_m^(n) + k^T e) / b
+    """
+CONTROLLER_FORMAT_VERSION: int = 1
