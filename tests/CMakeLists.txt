@@ -1,4 +1,5 @@
 add_subdirectory(cpp)
+add_subdirectory(${PROJECT_SOURCE_DIR}/examples ${PROJECT_BINARY_DIR}/examples)
 
 # Python suites, one ctest per file, run against the installed package
 # (tools/bootstrap installs it before ctest runs).

@@ -270,9 +270,9 @@ ReferenceTable::ReferenceTable(const Reference& reference, int order, double dt,
     double* out = data_.data() + i * (order + 1);
     reference.evaluate(static_cast<double>(i) * h, order, out);
     for (int d = 0; d <= order; ++d)
-      require(std::isfinite(out[d]), "reference",
-              "is not finite at t = " + detail::to_text(static_cast<double>(i) * h) + " (derivative " +
-                  std::to_string(d) + ")");
+      if (!std::isfinite(out[d]))
+        throw ConfigError("reference", "is not finite at t = " + detail::to_text(static_cast<double>(i) * h) +
+                                           " (derivative " + std::to_string(d) + ")");
   }
 }
 

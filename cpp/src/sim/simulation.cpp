@@ -16,7 +16,7 @@ using control::ControlSignal;
 void SimulationOptions::validate() const {
   require_positive(t_final, "t_final");
   require_positive(dt, "dt");
-  require(substeps >= 1, "substeps", "must be >= 1, got " + std::to_string(substeps));
+  if (substeps < 1) throw ConfigError("substeps", "must be >= 1, got " + std::to_string(substeps));
   require_positive(divergence_bound, "divergence_bound");
   for (Eigen::Index i = 0; i < q0.size(); ++i) require_finite(q0[i], indexed("q0", i));
   require(t_final / dt <= 1e9, "t_final", "more than 1e9 sampling steps");
@@ -172,19 +172,21 @@ SimulationResult run(const Model& m, const AdaptiveFuzzyController& ctrl, const 
 
 void check_compatible(const AdaptiveFuzzyController& ctrl, const Plant& plant, const ReferenceTable& ref,
                       const SimulationOptions& opt) {
+  // Called once per simulation (thousands of times in a design run): messages are built only on failure.
   opt.validate();
-  require(plant.order() == ctrl.order(), "plant",
-          "is of order " + std::to_string(plant.order()) + " but the controller is for order " +
-              std::to_string(ctrl.order()));
-  require(opt.q0.size() == 0 || opt.q0.size() == plant.order(), "q0",
-          "needs " + std::to_string(plant.order()) + " values, got " + std::to_string(opt.q0.size()));
-  require(ref.order() >= ctrl.order(), "reference", "the table must hold the reference's first n derivatives");
-  require(std::abs(ref.dt() - opt.dt) <= 1e-12 * opt.dt, "reference", "table built for another dt");
-  require(ref.steps() >= opt.steps(), "reference", "table shorter than the simulation");
+  if (plant.order() != ctrl.order())
+    throw ConfigError("plant", "is of order " + std::to_string(plant.order()) + " but the controller is for order " +
+                                   std::to_string(ctrl.order()));
+  if (opt.q0.size() != 0 && opt.q0.size() != plant.order())
+    throw ConfigError("q0", "needs " + std::to_string(plant.order()) + " values, got " + std::to_string(opt.q0.size()));
+  if (ref.order() < ctrl.order())
+    throw ConfigError("reference", "the table must hold the reference's first n derivatives");
+  if (std::abs(ref.dt() - opt.dt) > 1e-12 * opt.dt) throw ConfigError("reference", "table built for another dt");
+  if (ref.steps() < opt.steps()) throw ConfigError("reference", "table shorter than the simulation");
   const int need = ctrl.adaptation().mode == AdaptationMode::continuous ? 2 * opt.substeps : 1;
-  require(ref.points_per_step() == need, "reference",
-          "table has " + std::to_string(ref.points_per_step()) + " points per step, this simulation needs " +
-              std::to_string(need));
+  if (ref.points_per_step() != need)
+    throw ConfigError("reference", "table has " + std::to_string(ref.points_per_step()) +
+                                       " points per step, this simulation needs " + std::to_string(need));
 }
 
 }  // namespace
