@@ -117,7 +117,21 @@ void bind_sim(py::module_& m) {
             return p.b(c.data(), t);
           },
           py::arg("q"), py::arg("t") = 0.0)
-      .def("__repr__", [](const Plant& p) { return "Plant." + p.name() + "()"; });
+      .def("__repr__", [](const Plant& p) {
+        struct {
+          std::string operator()(const Integrator&) const { return "Plant.integrator()"; }
+          std::string operator()(const DoubleIntegrator&) const { return "Plant.double_integrator()"; }
+          std::string operator()(const LinearPlant& l) const {
+            return "Plant.linear(a=" + repr_vector(l.a) + ", b=" + pyrepr_double(l.gain) + ")";
+          }
+          std::string operator()(const Duffing& d) const { return "Plant.duffing(" + pyrepr(d) + ")"; }
+          std::string operator()(const CartPole& c) const { return "Plant.cart_pole(" + pyrepr(c) + ")"; }
+          std::string operator()(const CustomPlant& c) const {
+            return "Plant.custom(order=" + std::to_string(c.n) + ", label=" + pyrepr(c.label) + ")";
+          }
+        } v;
+        return std::visit(v, p.model());
+      });
 
   py::enum_<Interpolation>(m, "Interpolation")
       .value("linear", Interpolation::linear)

@@ -389,3 +389,25 @@ def test_plots(tmp_path):
         assert (tmp_path / name).stat().st_size > 10_000
     with pytest.raises(ValueError, match="record=True"):
         plot_tracking(simulate(c, Plant.integrator(), Reference.constant(value=1.0)))
+
+
+def test_plant_and_reference_reprs_show_their_parameters():
+    from harmonav.sim import CartPole, Duffing  # noqa: F401  (used by eval(repr))
+
+    for plant in (
+        Plant.linear(a=np.array([-2.0, -3.0]), b=0.5),
+        Plant.duffing(Duffing(damping=0.2, amplitude=7.0)),
+        Plant.cart_pole(CartPole(pole_mass=0.3)),
+        Plant.integrator(),
+    ):
+        again = eval(repr(plant))
+        q = np.array([0.3, -0.1])[: plant.order]
+        assert again.f(q, 1.0) == plant.f(q, 1.0) and again.b(q, 1.0) == plant.b(q, 1.0)
+    for ref in (
+        Reference.sine(amplitude=1.5, omega=0.3, phase=0.1, offset=-0.2),
+        Reference.multisine(amplitudes=[1.0, 0.5], omegas=[0.1, 0.7], phases=[0.0, 1.0], offset=0.3),
+        Reference.polynomial(coefficients=[0.5, 0.25, -0.125]),
+        Reference.constant(value=2.0),
+    ):
+        again = eval(repr(ref))
+        np.testing.assert_array_equal(again.evaluate(1.7, 2), ref.evaluate(1.7, 2))

@@ -234,24 +234,38 @@ Eigen::VectorXd Reference::evaluate(double t, int max_derivative) const {
 }
 
 std::string Reference::describe() const {
+  auto list = [](const std::vector<double>& v) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + detail::to_text(v[i]);
+    return out + "]";
+  };
   struct {
+    decltype(list)& fmt;
     std::string operator()(const Multisine& s) const {
-      std::ostringstream os;
-      os << (s.amplitude.size() == 1 ? "sine(" : "multisine(") << "amplitude=" << s.amplitude[0]
-         << ", omega=" << s.omega[0] << (s.amplitude.size() > 1 ? ", ..." : "") << ", offset=" << s.offset << ")";
-      return os.str();
+      if (s.amplitude.size() == 1)
+        return "sine(amplitude=" + detail::to_text(s.amplitude[0]) + ", omega=" + detail::to_text(s.omega[0]) +
+               ", phase=" + detail::to_text(s.phase[0]) + ", offset=" + detail::to_text(s.offset) + ")";
+      return "multisine(amplitudes=" + fmt(s.amplitude) + ", omegas=" + fmt(s.omega) + ", phases=" + fmt(s.phase) +
+             ", offset=" + detail::to_text(s.offset) + ")";
     }
     std::string operator()(const Polynomial& p) const {
-      return p.c.size() == 1 ? "constant(" + detail::to_text(p.c[0]) + ")"
-                             : "polynomial(degree=" + std::to_string(p.c.size() - 1) + ")";
+      return p.c.size() == 1 ? "constant(value=" + detail::to_text(p.c[0]) + ")"
+                             : "polynomial(coefficients=" + fmt(p.c) + ")";
     }
-    std::string operator()(const Linear& s) const { return "samples(n=" + std::to_string(s.t.size()) + ", linear)"; }
-    std::string operator()(const Cubic& s) const { return "samples(n=" + std::to_string(s.t.size()) + ", cubic)"; }
+    std::string operator()(const Linear& s) const {
+      return "samples(n=" + std::to_string(s.t.size()) + ", t=[" + detail::to_text(s.t[0]) + ", ..., " +
+             detail::to_text(s.t[s.t.size() - 1]) + "], interpolation=linear)";
+    }
+    std::string operator()(const Cubic& s) const {
+      return "samples(n=" + std::to_string(s.t.size()) + ", t=[" + detail::to_text(s.t[0]) + ", ..., " +
+             detail::to_text(s.t[s.t.size() - 1]) + "], interpolation=cubic)";
+    }
     std::string operator()(const Columns& s) const {
-      return "samples_with_derivatives(n=" + std::to_string(s.t.size()) + ")";
+      return "samples_with_derivatives(n=" + std::to_string(s.t.size()) +
+             ", derivatives=" + std::to_string(s.v.cols() - 1) + ")";
     }
-    std::string operator()(const Callable& c) const { return c.label; }
-  } v;
+    std::string operator()(const Callable& c) const { return "function(label=" + c.label + ")"; }
+  } v{list};
   return std::visit(v, impl_->kind);
 }
 
