@@ -2,3 +2,5 @@
 foreach(ns common fuzzy control sim)
   add_subdirectory(${ns})
 endforeach()
+add_subdirectory(optim)
+add_subdirectory(design)
