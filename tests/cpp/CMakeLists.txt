@@ -10,3 +10,5 @@ function(harmonav_add_test_suite name)
 endfunction()
 
 harmonav_add_test_suite(fuzzy test_fuzzy.cpp)
+harmonav_add_test_suite(optim test_optim.cpp)
+harmonav_add_test_suite(design test_design.cpp)

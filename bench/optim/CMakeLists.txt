@@ -1,0 +1,2 @@
+add_executable(bench_optim_overhead bench_overhead.cpp)
+target_link_libraries(bench_optim_overhead PRIVATE harmonav::core)
