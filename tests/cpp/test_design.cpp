@@ -174,7 +174,8 @@ TEST(Encoding, EncodeDecodeRoundTrip) {
     const Eigen::VectorXd z = enc.encode(s);
     const fuzzy::TSSystem back = enc.decode(z);
     for (int i = 0; i < 2; ++i) {
-      EXPECT_EQ(back.input(i), s.input(i));  // peaks and flags exactly
+      EXPECT_EQ(back.input(i).inner_peaks(), s.input(i).inner_peaks());  // peaks exactly
+      for (int j = 0; j < s.input(i).size(); ++j) EXPECT_EQ(back.input(i).active(j), s.input(i).active(j));
       EXPECT_NEAR(back.input_gains()[i], s.input_gains()[i], 1e-12 * s.input_gains()[i]);
     }
     EXPECT_EQ(back.singletons(), s.singletons());
