@@ -13,7 +13,9 @@ pybind11_add_module(_core MODULE
   module.cpp
   bind_fuzzy.cpp
   bind_control.cpp
-  bind_sim.cpp)
+  bind_sim.cpp
+  bind_optim.cpp
+  bind_design.cpp)
 target_link_libraries(_core PRIVATE harmonav::core)
 target_compile_definitions(_core PRIVATE HARMONAV_MODULE_VERSION="${PROJECT_VERSION}")
 

@@ -4,6 +4,11 @@
 
 namespace py = pybind11;
 
+namespace harmonav::python {
+void bind_optim(py::module_& m);   // bind_optim.cpp
+void bind_design(py::module_& m);  // bind_design.cpp
+}  // namespace harmonav::python
+
 PYBIND11_MODULE(_core, m) {
   m.doc() = "harmonav's C++ core: fuzzy systems, adaptive fuzzy control, plants and simulation";
   m.attr("__version__") = HARMONAV_MODULE_VERSION;
@@ -27,4 +32,8 @@ PYBIND11_MODULE(_core, m) {
   harmonav::python::bind_control(control);
   auto sim = m.def_submodule("sim", "Plants, references, RK4 and the candidate controller simulation (Algorithm 1)");
   harmonav::python::bind_sim(sim);
+  auto optim = m.def_submodule("optim", "Harmony search (HS, IHS, DyHS), GA and PSO behind a batch Problem");
+  harmonav::python::bind_optim(optim);
+  auto design = m.def_submodule("design", "Harmony encoding of controllers and the strategies BA, HASBA-Con, HASBA-Pref");
+  harmonav::python::bind_design(design);
 }

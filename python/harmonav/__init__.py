@@ -9,5 +9,6 @@ Subpackages mirror the C++ namespaces: :mod:`harmonav.fuzzy`,
 from ._core import ConfigError, __version__
 
 from . import control, fuzzy, sim  # noqa: E402
+from . import design, optim  # noqa: E402
 
-__all__ = ["ConfigError", "__version__", "control", "fuzzy", "sim"]
+__all__ = ["ConfigError", "__version__", "control", "design", "fuzzy", "optim", "sim"]

@@ -1,0 +1,285 @@
+// Bindings of harmonav::design.
+#include "common.hpp"
+#include "harmonav/design/axis.hpp"
+#include "harmonav/design/encoding.hpp"
+#include "harmonav/design/problem.hpp"
+#include "harmonav/design/training.hpp"
+#include "harmonav/error.hpp"
+
+namespace harmonav::python {
+
+using namespace harmonav::design;
+
+namespace {
+
+std::string repr(const EncodingParams& p) {
+  std::vector<double> lo = p.input_gain_min, hi = p.input_gain_max;
+  return repr_call("EncodingParams", {{"structure", "Structure." + to_string(p.structure)},
+                                      {"fixed_inner_mfs", std::to_string(p.fixed_inner_mfs)},
+                                      {"max_inner_mfs", std::to_string(p.max_inner_mfs)},
+                                      {"min_gap", pyrepr_double(p.min_gap)},
+                                      {"input_gain_min", pyrepr_list(lo)},
+                                      {"input_gain_max", pyrepr_list(hi)},
+                                      {"output_gain_min", pyrepr_double(p.output_gain_min)},
+                                      {"output_gain_max", pyrepr_double(p.output_gain_max)},
+                                      {"theta_limit", pyrepr_double(p.theta_limit)},
+                                      {"log_gains", p.log_gains ? "True" : "False"}});
+}
+
+std::string repr(const TrainingPathParams& p) {
+  return repr_call("TrainingPathParams", {{"speed", pyrepr_double(p.speed)},
+                                          {"planned_length", pyrepr_double(p.planned_length)},
+                                          {"fraction", pyrepr_double(p.fraction)},
+                                          {"segments", std::to_string(p.segments)},
+                                          {"max_curvature", pyrepr_double(p.max_curvature)},
+                                          {"goal_heading", pyrepr_double(p.goal_heading)},
+                                          {"goal_pull", pyrepr_double(p.goal_pull)},
+                                          {"replan_jump", pyrepr_double(p.replan_jump)},
+                                          {"start_offset", pyrepr_double(p.start_offset)},
+                                          {"dt", pyrepr_double(p.dt)}});
+}
+
+std::string repr(const AxisControllerParams& p) {
+  return repr_call("AxisControllerParams", {{"inputs", "AxisInputs." + to_string(p.inputs)},
+                                            {"pole", pyrepr_double(p.pole)},
+                                            {"adaptation_gain", pyrepr_double(p.adaptation_gain)},
+                                            {"supervisory", p.supervisory ? "True" : "False"},
+                                            {"v_bar", pyrepr_double(p.v_bar)},
+                                            {"name", pyrepr(p.name)}});
+}
+
+}  // namespace
+
+void bind_design(py::module_& m) {
+  py::enum_<Structure>(m, "Structure", "Fixed (5 MFs per input, all present) or variable (free structural flags)")
+      .value("fixed", Structure::fixed)
+      .value("variable", Structure::variable);
+  py::enum_<Strategy>(m, "Strategy", "The strategies of sect. 3.3")
+      .value("ba", Strategy::ba, "the optimiser alone, theta fixed during each simulation")
+      .value("con", Strategy::con, "HASBA-Con: adapted by eq. 9, the adapted theta written back")
+      .value("pref", Strategy::pref, "HASBA-Pref: with and without adaptation, the better decides");
+  py::enum_<AxisInputs>(m, "AxisInputs", "Signals feeding an axis controller's fuzzy system")
+      .value("error_reference", AxisInputs::error_reference, "(e, r_m')")
+      .value("state", AxisInputs::state, "q alone (the paper's state feedback)")
+      .value("error", AxisInputs::error, "e alone");
+
+  const EncodingParams dep;
+  py::class_<EncodingParams>(m, "EncodingParams", "Settings of the harmony encoding (eq. 10, 18-19)")
+      .def(py::init([](Structure s, int fixed_inner, int max_inner, double gap, std::vector<double> gmin,
+                       std::vector<double> gmax, double omin, double omax, double theta, bool log_gains) {
+             EncodingParams p{s, fixed_inner, max_inner, gap, std::move(gmin), std::move(gmax), omin, omax, theta,
+                              log_gains};
+             p.validate();
+             return p;
+           }),
+           py::kw_only(), py::arg("structure") = dep.structure, py::arg("fixed_inner_mfs") = dep.fixed_inner_mfs,
+           py::arg("max_inner_mfs") = dep.max_inner_mfs, py::arg("min_gap") = dep.min_gap,
+           py::arg("input_gain_min") = dep.input_gain_min, py::arg("input_gain_max") = dep.input_gain_max,
+           py::arg("output_gain_min") = dep.output_gain_min, py::arg("output_gain_max") = dep.output_gain_max,
+           py::arg("theta_limit") = dep.theta_limit, py::arg("log_gains") = dep.log_gains)
+      .def_readwrite("structure", &EncodingParams::structure)
+      .def_readwrite("fixed_inner_mfs", &EncodingParams::fixed_inner_mfs)
+      .def_readwrite("max_inner_mfs", &EncodingParams::max_inner_mfs)
+      .def_readwrite("min_gap", &EncodingParams::min_gap)
+      .def_readwrite("input_gain_min", &EncodingParams::input_gain_min)
+      .def_readwrite("input_gain_max", &EncodingParams::input_gain_max)
+      .def_readwrite("output_gain_min", &EncodingParams::output_gain_min)
+      .def_readwrite("output_gain_max", &EncodingParams::output_gain_max)
+      .def_readwrite("theta_limit", &EncodingParams::theta_limit)
+      .def_readwrite("log_gains", &EncodingParams::log_gains)
+      .def("__repr__", [](const EncodingParams& p) { return repr(p); });
+
+  m.def("default_gain_range", &default_gain_range, py::arg("source"));
+
+  py::class_<HarmonyEncoding>(m, "HarmonyEncoding",
+                              "Z = [flags | centres | gains | singletons] (eq. 10, 18-19) and its decoding")
+      .def(py::init<std::vector<control::InputSource>, EncodingParams>(), py::kw_only(), py::arg("inputs"),
+           py::arg("params") = EncodingParams{})
+      .def_property_readonly("params", &HarmonyEncoding::params)
+      .def_property_readonly("inputs", &HarmonyEncoding::inputs)
+      .def_property_readonly("input_count", &HarmonyEncoding::input_count)
+      .def_property_readonly("inner_per_input", &HarmonyEncoding::inner_per_input)
+      .def_property_readonly("mf_per_input", &HarmonyEncoding::mf_per_input)
+      .def_property_readonly("rule_count", &HarmonyEncoding::rule_count)
+      .def_property_readonly("dimension", &HarmonyEncoding::dimension)
+      .def_property_readonly("flag_offset", &HarmonyEncoding::flag_offset)
+      .def_property_readonly("centre_offset", &HarmonyEncoding::centre_offset)
+      .def_property_readonly("gain_offset", &HarmonyEncoding::gain_offset)
+      .def_property_readonly("theta_offset", &HarmonyEncoding::theta_offset)
+      .def_property_readonly("bounds", &HarmonyEncoding::bounds)
+      .def_property_readonly("variable_names", &HarmonyEncoding::variable_names)
+      .def("decode", py::overload_cast<const Eigen::Ref<const Eigen::VectorXd>&>(&HarmonyEncoding::decode, py::const_),
+           py::arg("z"), "the fuzzy system of harmony z")
+      .def("decode_controller", &HarmonyEncoding::decode_controller, py::arg("z"), py::arg("base"),
+           "the controller of harmony z, everything else from base")
+      .def("encode", &HarmonyEncoding::encode, py::arg("system"))
+      .def("mf_counts", &HarmonyEncoding::mf_counts, py::arg("z"))
+      .def("__repr__", [](const HarmonyEncoding& e) {
+        return repr_call("HarmonyEncoding", {{"inputs", std::to_string(e.input_count()) + " inputs"},
+                                             {"params", repr(e.params())},
+                                             {"dimension", std::to_string(e.dimension())}});
+      });
+
+  const AxisControllerParams dap;
+  m.def(
+      "axis_base_controller",
+      [](AxisInputs inputs, double pole, double gain, control::AdaptationMode mode, bool supervisory, double v_bar,
+         std::string name) {
+        return axis_base_controller(AxisControllerParams{inputs, pole, gain, mode, supervisory, v_bar, std::move(name)});
+      },
+      py::kw_only(), py::arg("inputs") = dap.inputs, py::arg("pole") = dap.pole,
+      py::arg("adaptation_gain") = dap.adaptation_gain, py::arg("adaptation_mode") = dap.adaptation_mode,
+      py::arg("supervisory") = dap.supervisory, py::arg("v_bar") = dap.v_bar, py::arg("name") = dap.name,
+      "the base controller of one robot axis (eq. 23): error dynamics k_1 = pole, Q = 1, nu, u_s settings");
+
+  const TrainingPathParams dtp;
+  py::class_<TrainingPathParams>(m, "TrainingPathParams", "Settings of the training reference generator")
+      .def(py::init([](double speed, double length, double fraction, int segments, double kappa, double goal,
+                       double pull, double jump, double offset, double dt) {
+             TrainingPathParams p{speed, length, fraction, segments, kappa, goal, pull, jump, offset, dt};
+             p.validate();
+             return p;
+           }),
+           py::kw_only(), py::arg("speed") = dtp.speed, py::arg("planned_length") = dtp.planned_length,
+           py::arg("fraction") = dtp.fraction, py::arg("segments") = dtp.segments,
+           py::arg("max_curvature") = dtp.max_curvature, py::arg("goal_heading") = dtp.goal_heading,
+           py::arg("goal_pull") = dtp.goal_pull, py::arg("replan_jump") = dtp.replan_jump,
+           py::arg("start_offset") = dtp.start_offset, py::arg("dt") = dtp.dt)
+      .def_readwrite("speed", &TrainingPathParams::speed, "[m/s]")
+      .def_readwrite("planned_length", &TrainingPathParams::planned_length, "[m]")
+      .def_readwrite("fraction", &TrainingPathParams::fraction)
+      .def_readwrite("segments", &TrainingPathParams::segments)
+      .def_readwrite("max_curvature", &TrainingPathParams::max_curvature, "[1/m]")
+      .def_readwrite("goal_heading", &TrainingPathParams::goal_heading, "[rad]")
+      .def_readwrite("goal_pull", &TrainingPathParams::goal_pull, "[1/m per rad]")
+      .def_readwrite("replan_jump", &TrainingPathParams::replan_jump, "[m]")
+      .def_readwrite("start_offset", &TrainingPathParams::start_offset, "[m]")
+      .def_readwrite("dt", &TrainingPathParams::dt, "[s]")
+      .def("__repr__", [](const TrainingPathParams& p) { return repr(p); });
+
+  py::class_<TrainingPath>(m, "TrainingPath", "A sampled reference pair (x_r(t), y_r(t)) with velocities")
+      .def(py::init([](Eigen::VectorXd t, Eigen::VectorXd x, Eigen::VectorXd y, Eigen::VectorXd vx, Eigen::VectorXd vy,
+                       double x0, double y0) {
+             require(t.size() >= 2, "t", "needs at least 2 samples");
+             require(x.size() == t.size() && y.size() == t.size() && vx.size() == t.size() && vy.size() == t.size(),
+                     "x", "t, x, y, vx and vy need the same length");
+             return TrainingPath{std::move(t), std::move(x), std::move(y), std::move(vx), std::move(vy), x0, y0};
+           }),
+           py::kw_only(), py::arg("t"), py::arg("x"), py::arg("y"), py::arg("vx"), py::arg("vy"), py::arg("x0"),
+           py::arg("y0"))
+      .def_readonly("t", &TrainingPath::t)
+      .def_readonly("x", &TrainingPath::x)
+      .def_readonly("y", &TrainingPath::y)
+      .def_readonly("vx", &TrainingPath::vx)
+      .def_readonly("vy", &TrainingPath::vy)
+      .def_readonly("x0", &TrainingPath::x0)
+      .def_readonly("y0", &TrainingPath::y0)
+      .def_property_readonly("duration", &TrainingPath::duration)
+      .def("x_reference", &TrainingPath::x_reference)
+      .def("y_reference", &TrainingPath::y_reference)
+      .def("__repr__", [](const TrainingPath& p) {
+        return "TrainingPath(" + std::to_string(p.t.size()) + " samples, duration=" + pyrepr_double(p.duration()) + ")";
+      });
+  m.def("generate_training_path", &generate_training_path, py::arg("params") = TrainingPathParams{},
+        py::kw_only(), py::arg("seed") = 0, "a reference pair like the image-plane planner's, for the seed");
+
+  py::class_<TrainingCase>(m, "TrainingCase", "One training reference with its simulation settings")
+      .def(py::init([](sim::Reference r, sim::SimulationOptions o, double w) { return TrainingCase{r, o, w}; }),
+           py::kw_only(), py::arg("reference"), py::arg("options"), py::arg("weight") = 1.0)
+      .def_readwrite("reference", &TrainingCase::reference)
+      .def_readwrite("options", &TrainingCase::options)
+      .def_readwrite("weight", &TrainingCase::weight);
+
+  py::class_<CandidateEvaluation>(m, "CandidateEvaluation", "One candidate under one strategy")
+      .def_readonly("cost", &CandidateEvaluation::cost)
+      .def_readonly("iae_fixed", &CandidateEvaluation::iae_fixed)
+      .def_readonly("iae_adaptive", &CandidateEvaluation::iae_adaptive)
+      .def_readonly("adapted", &CandidateEvaluation::adapted)
+      .def_readonly("theta", &CandidateEvaluation::theta)
+      .def_readonly("simulations", &CandidateEvaluation::simulations)
+      .def("__repr__", [](const CandidateEvaluation& e) {
+        return repr_call("CandidateEvaluation", {{"cost", pyrepr_double(e.cost)},
+                                                 {"iae_fixed", pyrepr_double(e.iae_fixed)},
+                                                 {"iae_adaptive", pyrepr_double(e.iae_adaptive)},
+                                                 {"adapted", e.adapted ? "True" : "False"}});
+      });
+
+  py::class_<ControllerDesignProblem, optim::Problem>(
+      m, "ControllerDesignProblem",
+      "Design of one controller as an optim.Problem: harmony -> controller -> simulations -> IAE")
+      .def(py::init<control::AdaptiveFuzzyController, sim::Plant, std::vector<TrainingCase>, HarmonyEncoding,
+                    Strategy>(),
+           py::kw_only(), py::arg("base"), py::arg("plant"), py::arg("cases"), py::arg("encoding"),
+           py::arg("strategy"))
+      .def_property_readonly("encoding", &ControllerDesignProblem::encoding)
+      .def_property_readonly("strategy", &ControllerDesignProblem::strategy)
+      .def_property_readonly("base", &ControllerDesignProblem::base)
+      .def_property_readonly("adaptive_base", &ControllerDesignProblem::adaptive_base)
+      .def_property_readonly("fixed_base", &ControllerDesignProblem::fixed_base)
+      .def_property_readonly("simulations", &ControllerDesignProblem::simulations)
+      .def(
+          "evaluate_candidate",
+          [](const ControllerDesignProblem& p, const Eigen::VectorXd& z, std::optional<Strategy> s) {
+            py::gil_scoped_release release;
+            return p.evaluate_candidate(z, s ? *s : p.strategy());
+          },
+          py::arg("z"), py::arg("strategy") = py::none())
+      .def(
+          "evaluate",
+          [](const ControllerDesignProblem& p, Eigen::MatrixXd X) {
+            // X: (m, d); returns (costs, rewritten X)
+            Eigen::MatrixXd cols = X.transpose();
+            Eigen::VectorXd out(cols.cols());
+            long spent;
+            {
+              py::gil_scoped_release release;
+              spent = p.evaluate(cols, out);
+            }
+            return py::make_tuple(out, Eigen::MatrixXd(cols.transpose()), spent);
+          },
+          py::arg("X"), "the strategy on the rows of X: (costs, X with written-back theta, evaluations)")
+      .def(
+          "training_iae",
+          [](const ControllerDesignProblem& p, const control::AdaptiveFuzzyController& c) {
+            py::gil_scoped_release release;
+            return p.training_iae(c);
+          },
+          py::arg("controller"));
+
+  py::class_<DesignResult>(m, "DesignResult", "A designed controller")
+      .def_readonly("controller", &DesignResult::controller)
+      .def_readonly("harmony", &DesignResult::harmony)
+      .def_readonly("cost", &DesignResult::cost)
+      .def_readonly("training_iae", &DesignResult::training_iae)
+      .def_readonly("adaptation_enabled", &DesignResult::adaptation_enabled)
+      .def_readonly("mf_counts", &DesignResult::mf_counts)
+      .def_readonly("active_rules", &DesignResult::active_rules)
+      .def_readonly("simulations", &DesignResult::simulations)
+      .def_readonly("optimization", &DesignResult::optimization)
+      .def("__repr__", [](const DesignResult& r) {
+        return repr_call("DesignResult", {{"cost", pyrepr_double(r.cost)},
+                                          {"training_iae", pyrepr_double(r.training_iae)},
+                                          {"adaptation_enabled", r.adaptation_enabled ? "True" : "False"},
+                                          {"mf_counts", pyrepr_list(r.mf_counts)},
+                                          {"simulations", std::to_string(r.simulations)}});
+      });
+
+  m.def(
+      "design_controller",
+      [](const ControllerDesignProblem& p, const optim::Optimizer& opt, std::uint64_t seed, int threads,
+         bool history) {
+        optim::RunOptions run;
+        run.seed = seed;
+        run.threads = threads;
+        run.record_history = history;
+        py::gil_scoped_release release;
+        return design_controller(p, opt, run);
+      },
+      py::arg("problem"), py::arg("optimizer"), py::kw_only(), py::arg("seed") = 0, py::arg("threads") = 1,
+      py::arg("record_history") = true, "run the optimiser on the design problem and deliver the controller");
+
+  m.def("strategy_from_string", &strategy_from_string, py::arg("name"));
+  m.def("structure_from_string", &structure_from_string, py::arg("name"));
+}
+
+}  // namespace harmonav::python

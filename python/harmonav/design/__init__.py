@@ -1,0 +1,72 @@
+"""Controller design (sect. 3, 4.4): the harmony encoding of eq. 10 and 18-19, the
+strategies BA, HASBA-Con and HASBA-Pref, training references, designed pairs, and
+the controllers that ship with harmonav.
+
+The evaluation loop runs in C++ (:class:`ControllerDesignProblem`); this package
+puts the pieces together.
+"""
+
+from .._core.design import (
+    AxisInputs,
+    CandidateEvaluation,
+    ControllerDesignProblem,
+    DesignResult,
+    EncodingParams,
+    HarmonyEncoding,
+    Strategy,
+    Structure,
+    TrainingCase,
+    TrainingPath,
+    TrainingPathParams,
+    axis_base_controller,
+    default_gain_range,
+    design_controller,
+    generate_training_path,
+)
+from .protocol import (
+    CONFIGURATIONS,
+    Configuration,
+    PairDesign,
+    Protocol,
+    configuration,
+    design_axis,
+    design_pair,
+    evaluate_pair,
+    path_iae,
+    training_cases,
+)
+from .references import load_reference_pair_csv, save_reference_pair_csv
+from .shipped import shipped_configurations, shipped_controllers, shipped_path
+
+__all__ = [
+    "CONFIGURATIONS",
+    "AxisInputs",
+    "CandidateEvaluation",
+    "Configuration",
+    "ControllerDesignProblem",
+    "DesignResult",
+    "EncodingParams",
+    "HarmonyEncoding",
+    "PairDesign",
+    "Protocol",
+    "Strategy",
+    "Structure",
+    "TrainingCase",
+    "TrainingPath",
+    "TrainingPathParams",
+    "axis_base_controller",
+    "configuration",
+    "default_gain_range",
+    "design_axis",
+    "design_controller",
+    "design_pair",
+    "evaluate_pair",
+    "generate_training_path",
+    "load_reference_pair_csv",
+    "path_iae",
+    "save_reference_pair_csv",
+    "shipped_configurations",
+    "shipped_controllers",
+    "shipped_path",
+    "training_cases",
+]

@@ -1,0 +1,286 @@
+"""The paper's design protocol (sect. 4.4): configurations, the x/y pair design and its evaluation."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .. import ConfigError, __version__
+from .._core.design import (
+    AxisInputs,
+    ControllerDesignProblem,
+    DesignResult,
+    EncodingParams,
+    HarmonyEncoding,
+    Strategy,
+    Structure,
+    TrainingCase,
+    TrainingPath,
+    TrainingPathParams,
+    axis_base_controller,
+    design_controller,
+    generate_training_path,
+)
+from ..control import ControllerPair
+from ..optim import make_optimizer
+from ..sim import Plant, SimulationOptions, simulate
+
+__all__ = [
+    "CONFIGURATIONS",
+    "Configuration",
+    "PairDesign",
+    "Protocol",
+    "configuration",
+    "design_axis",
+    "design_pair",
+    "evaluate_pair",
+    "path_iae",
+    "training_cases",
+]
+
+_STRATEGY_NAMES = {"ba": "BA", "con": "HASBA-Con", "pref": "HASBA-Pref"}
+
+
+@dataclass(frozen=True)
+class Configuration:
+    """One of the paper's 18 configurations: {DyHS, PSO, GA} x {BA, Con, Pref} x {fixed, variable}."""
+
+    optimizer: str  #: "DyHS", "PSO" or "GA" (also "HS", "IHS")
+    strategy: str  #: "ba", "con" or "pref"
+    structure: str  #: "fixed" or "variable"
+
+    def __post_init__(self):
+        if self.strategy not in _STRATEGY_NAMES:
+            raise ConfigError(f"strategy: expected ba, con or pref, got '{self.strategy}'")
+        if self.structure not in ("fixed", "variable"):
+            raise ConfigError(f"structure: expected fixed or variable, got '{self.structure}'")
+
+    @property
+    def name(self) -> str:
+        """The paper's name: DyHSBA, DyHS-HASBA-Con, PSO-HASBA-Pref-V, ..."""
+        core = f"{self.optimizer}BA" if self.strategy == "ba" else f"{self.optimizer}-{_STRATEGY_NAMES[self.strategy]}"
+        return core + ("-V" if self.structure == "variable" else "")
+
+    @property
+    def slug(self) -> str:
+        """A file-safe name: dyhs-pref-fixed."""
+        return f"{self.optimizer.lower()}-{self.strategy}-{self.structure}"
+
+    def __str__(self) -> str:
+        return self.name
+
+
+#: The 18 configurations in the order of the paper's Table 2.
+CONFIGURATIONS: tuple[Configuration, ...] = tuple(
+    Configuration(opt, strategy, structure)
+    for structure in ("fixed", "variable")
+    for opt in ("DyHS", "PSO", "GA")
+    for strategy in ("ba", "con", "pref")
+)
+
+
+def configuration(name: str) -> Configuration:
+    """A configuration by its paper name (DyHS-HASBA-Pref-V) or slug (dyhs-pref-variable)."""
+    key = name.strip()
+    for c in CONFIGURATIONS:
+        if key.lower() in (c.name.lower(), c.slug):
+            return c
+    parts = key.lower().split("-")
+    if len(parts) == 3 and parts[1] in _STRATEGY_NAMES and parts[2] in ("fixed", "variable"):
+        opt = {"dyhs": "DyHS", "hs": "HS", "ihs": "IHS", "pso": "PSO", "ga": "GA"}.get(parts[0])
+        if opt:
+            return Configuration(opt, parts[1], parts[2])
+    names = ", ".join(c.name for c in CONFIGURATIONS)
+    raise ConfigError(f"configuration: unknown '{name}' (expected one of {names}, or a slug like dyhs-pref-fixed)")
+
+
+@dataclass(frozen=True)
+class Protocol:
+    """The design and evaluation protocol of sect. 4.4 (defaults: the paper's)."""
+
+    size: int = 10  #: HMS / population / swarm size
+    iterations: int = 200  #: improvisations (iterations) per design
+    nu_x: float = 0.01  #: adaptation gain of the x-direction controller
+    nu_y: float = 0.1  #: adaptation gain of the y-direction controller
+    dt: float = 1.0  #: sampling time [s]
+    inputs: str = "error_reference"  #: fuzzy inputs of an axis controller (see AxisInputs)
+    pole: float = 1.0  #: k_1 [1/s] of the error dynamics
+    supervisory: bool = True
+    v_bar: float = 0.5
+    max_inner_mfs: int = 4  #: variable structure: at most 6 MFs per input
+    training_seeds: tuple[int, ...] = (1, 2, 3)  #: the training environment's reference pairs
+    test_seeds: tuple[int, ...] = (101, 102, 103, 104, 105)  #: the evaluation environment's
+    path: dict = field(default_factory=dict)  #: TrainingPathParams overrides (speed, segments, ...)
+    threads: int = 1  #: threads per design
+
+    def path_params(self) -> TrainingPathParams:
+        try:
+            return TrainingPathParams(dt=self.dt, **self.path)
+        except TypeError as exc:
+            raise ConfigError(f"path: {exc}") from None
+
+    def training_paths(self) -> list[TrainingPath]:
+        return [generate_training_path(self.path_params(), seed=s) for s in self.training_seeds]
+
+    def test_paths(self) -> list[TrainingPath]:
+        return [generate_training_path(self.path_params(), seed=s) for s in self.test_seeds]
+
+    def to_dict(self) -> dict:
+        d = dataclasses.asdict(self)
+        d["training_seeds"] = list(self.training_seeds)
+        d["test_seeds"] = list(self.test_seeds)
+        return d
+
+    @classmethod
+    def from_dict(cls, d: dict) -> Protocol:
+        known = {f.name for f in dataclasses.fields(cls)}
+        unknown = set(d) - known
+        if unknown:
+            raise ConfigError(f"protocol: unknown setting(s) {sorted(unknown)}")
+        d = dict(d)
+        for key in ("training_seeds", "test_seeds"):
+            if key in d:
+                d[key] = tuple(int(s) for s in d[key])
+        return cls(**d)
+
+    def plant_simulation_time(self) -> float:
+        """Plant simulation time PST of one candidate evaluation [s] (all training references)."""
+        return float(sum(p.duration for p in self.training_paths()))
+
+
+def training_cases(paths: list[TrainingPath], axis: str, dt: float = 1.0) -> list[TrainingCase]:
+    """The x- or y-axis references of the paths, each starting from the robot's initial position."""
+    if axis not in ("x", "y"):
+        raise ConfigError(f"axis: expected 'x' or 'y', got '{axis}'")
+    cases = []
+    for p in paths:
+        ref = p.x_reference() if axis == "x" else p.y_reference()
+        q0 = p.x0 if axis == "x" else p.y0
+        opts = SimulationOptions(t_final=p.duration, dt=dt, q0=np.array([q0]))
+        cases.append(TrainingCase(reference=ref, options=opts))
+    return cases
+
+
+def _base(protocol: Protocol, axis: str):
+    try:
+        inputs = AxisInputs.__members__[protocol.inputs]
+    except KeyError:
+        raise ConfigError(f"inputs: expected one of {list(AxisInputs.__members__)}, got '{protocol.inputs}'") from None
+    return axis_base_controller(
+        inputs=inputs,
+        pole=protocol.pole,
+        adaptation_gain=protocol.nu_x if axis == "x" else protocol.nu_y,
+        supervisory=protocol.supervisory,
+        v_bar=protocol.v_bar,
+        name=f"{axis}-direction",
+    )
+
+
+def design_problem(config: Configuration, axis: str, protocol: Protocol, paths: list[TrainingPath]):
+    base = _base(protocol, axis)
+    params = EncodingParams(structure=Structure.__members__[config.structure], max_inner_mfs=protocol.max_inner_mfs)
+    encoding = HarmonyEncoding(inputs=base.inputs, params=params)
+    return ControllerDesignProblem(
+        base=base,
+        plant=Plant.integrator(),  # eq. (23): f = 0, b = 1
+        cases=training_cases(paths, axis, protocol.dt),
+        encoding=encoding,
+        strategy=Strategy.__members__[config.strategy],
+    )
+
+
+def design_axis(
+    config: Configuration,
+    axis: str,
+    protocol: Protocol = Protocol(),
+    seed: int = 0,
+    paths: list[TrainingPath] | None = None,
+) -> DesignResult:
+    """Designs the x- or y-direction controller on the training references (C++ loop)."""
+    paths = protocol.training_paths() if paths is None else paths
+    problem = design_problem(config, axis, protocol, paths)
+    optimizer = make_optimizer(config.optimizer, size=protocol.size, iterations=protocol.iterations)
+    return design_controller(problem, optimizer, seed=seed, threads=protocol.threads)
+
+
+def axis_seed(seed: int, axis: str) -> int:
+    """The optimiser seed of one axis of run `seed` (x: 2 seed, y: 2 seed + 1)."""
+    return 2 * int(seed) + (0 if axis == "x" else 1)
+
+
+@dataclass
+class PairDesign:
+    pair: ControllerPair
+    x: DesignResult
+    y: DesignResult
+    seconds: float
+    configuration: Configuration
+    seed: int
+
+
+def design_pair(
+    config: Configuration | str,
+    protocol: Protocol = Protocol(),
+    seed: int = 0,
+    paths: list[TrainingPath] | None = None,
+) -> PairDesign:
+    """Designs the x- and y-direction controllers separately (sect. 1) and pairs them."""
+    config = configuration(config) if isinstance(config, str) else config
+    paths = protocol.training_paths() if paths is None else paths
+    t0 = time.perf_counter()
+    rx = design_axis(config, "x", protocol, axis_seed(seed, "x"), paths)
+    ry = design_axis(config, "y", protocol, axis_seed(seed, "y"), paths)
+    seconds = time.perf_counter() - t0
+    meta = {
+        "configuration": config.name,
+        "optimizer": config.optimizer,
+        "strategy": config.strategy,
+        "structure": config.structure,
+        "seed": int(seed),
+        "training_cost": {"x": _num(rx.cost), "y": _num(ry.cost)},
+        "mf_counts": {"x": list(rx.mf_counts), "y": list(ry.mf_counts)},
+        "adaptation_enabled": {"x": rx.adaptation_enabled, "y": ry.adaptation_enabled},
+        "protocol": protocol.to_dict(),
+        "harmonav_version": __version__,
+    }
+    pair = ControllerPair(x=rx.controller, y=ry.controller, metadata_json=json.dumps(meta, sort_keys=True))
+    return PairDesign(pair=pair, x=rx, y=ry, seconds=seconds, configuration=config, seed=int(seed))
+
+
+def _num(v: float):
+    return float(v) if np.isfinite(v) else None
+
+
+def path_iae(ex: np.ndarray, ey: np.ndarray, dt: float) -> float:
+    """IAE between the planned and the travelled path: sum_k |(e_x, e_y)| dt (eq. 11 on the distance)."""
+    return float(np.sum(np.hypot(ex, ey)) * dt)
+
+
+def evaluate_pair(pair: ControllerPair, paths: list[TrainingPath], dt: float = 1.0) -> dict:
+    """Runs the pair on each reference pair; returns the mean path IAE and the per-axis IAE."""
+    plant = Plant.integrator()
+    per_path, iae_x, iae_y = [], [], []
+    for p in paths:
+        runs = []
+        for axis, ctrl, ref, q0 in (("x", pair.x, p.x_reference(), p.x0), ("y", pair.y, p.y_reference(), p.y0)):
+            opts = SimulationOptions(t_final=p.duration, dt=dt, q0=np.array([q0]), record=True)
+            res = simulate(ctrl, plant, ref, opts)
+            if res.diverged:
+                runs.append(None)
+            else:
+                runs.append(res)
+            (iae_x if axis == "x" else iae_y).append(res.iae)
+        if runs[0] is None or runs[1] is None:
+            per_path.append(float("inf"))
+        else:
+            per_path.append(path_iae(runs[0].traces.e, runs[1].traces.e, dt))
+    return {
+        "iae": float(np.mean(per_path)),
+        "per_path": per_path,
+        "iae_x": float(np.mean(iae_x)),
+        "iae_y": float(np.mean(iae_y)),
+    }
