@@ -7,9 +7,11 @@ import sys
 
 from .. import ConfigError, __version__
 from . import simulate
+from . import design, reproduce  # noqa: I001
 
 # Each command module provides add_parser(subparsers) and run(args) -> int.
 COMMANDS = [simulate]
+COMMANDS += [design, reproduce]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,0 +1,80 @@
+"""``harmonav design``: design an x/y controller pair and write it as a controller file."""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+from ..design.protocol import CONFIGURATIONS, Protocol, configuration, design_pair, evaluate_pair
+from ..design.references import load_reference_pair_csv
+
+
+def add_parser(sub) -> None:
+    names = ", ".join(c.name for c in CONFIGURATIONS)
+    p = sub.add_parser(
+        "design",
+        help="design the x- and y-direction controllers and write them as a controller pair file",
+        description="Design the two axis controllers separately on training reference pairs (generated, or from CSV "
+        "files with columns t, x, y [, vx, vy]), score the pair on test references and write it (format "
+        f"harmonav.controller_pair). Configurations: {names}.",
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+    )
+    p.add_argument("--configuration", default="DyHS-HASBA-Pref", help="paper name or slug (dyhs-pref-fixed)")
+    p.add_argument("--out", default="controllers.json", help="controller pair file to write")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--iterations", type=int, default=200, help="improvisations")
+    p.add_argument("--size", type=int, default=10, help="HMS / population / swarm size")
+    p.add_argument("--nu-x", type=float, default=0.01, help="adaptation gain of the x-direction controller")
+    p.add_argument("--nu-y", type=float, default=0.1, help="adaptation gain of the y-direction controller")
+    p.add_argument("--dt", type=float, default=1.0, help="sampling time [s]")
+    p.add_argument(
+        "--inputs",
+        default="error_reference",
+        choices=["error_reference", "state", "error"],
+        help="fuzzy inputs: (e, r_m'), the paper's state feedback q, or e",
+    )
+    p.add_argument("--speed", type=float, default=None, help="robot speed of generated references [m/s]")
+    p.add_argument("--training-seeds", type=int, nargs="+", default=[1, 2, 3], help="generated training references")
+    p.add_argument("--test-seeds", type=int, nargs="+", default=[101, 102, 103, 104, 105])
+    p.add_argument("--training-csv", nargs="+", default=None, help="training reference pairs from CSV instead")
+    p.add_argument("--test-csv", nargs="+", default=None, help="test reference pairs from CSV instead")
+    p.add_argument("--threads", type=int, default=1, help="threads evaluating each iteration's candidates")
+    p.set_defaults(run=run)
+
+
+def run(args) -> int:
+    config = configuration(args.configuration)
+    path = {} if args.speed is None else {"speed": args.speed}
+    protocol = Protocol(
+        size=args.size,
+        iterations=args.iterations,
+        nu_x=args.nu_x,
+        nu_y=args.nu_y,
+        dt=args.dt,
+        inputs=args.inputs,
+        training_seeds=tuple(args.training_seeds),
+        test_seeds=tuple(args.test_seeds),
+        path=path,
+        threads=args.threads,
+    )
+    training = [load_reference_pair_csv(f) for f in args.training_csv] if args.training_csv else protocol.training_paths()
+    test = [load_reference_pair_csv(f) for f in args.test_csv] if args.test_csv else protocol.test_paths()
+    d = design_pair(config, protocol, seed=args.seed, paths=training)
+    ev = evaluate_pair(d.pair, test, protocol.dt)
+    meta = json.loads(d.pair.metadata_json)
+    meta["test_iae"] = ev["iae"]
+    meta["training_references"] = args.training_csv or [f"generated seed {s}" for s in args.training_seeds]
+    from ..control import ControllerPair
+
+    pair = ControllerPair(x=d.pair.x, y=d.pair.y, metadata_json=json.dumps(meta, sort_keys=True))
+    pair.save(args.out)
+    print(f"{config.name}, seed {args.seed}: designed in {d.seconds:.2f} s")
+    for axis, r in (("x", d.x), ("y", d.y)):
+        print(
+            f"  {axis}-direction: training IAE {r.cost:.4f}, MFs per input {list(r.mf_counts)}, "
+            f"{r.active_rules} active rules, adaptation {'on' if r.adaptation_enabled else 'off'}, "
+            f"{r.simulations} simulations"
+        )
+    print(f"  test IAE (mean over {len(test)} reference pairs): {ev['iae']:.4f}")
+    print(f"controller pair written to {args.out}")
+    return 0

@@ -1,0 +1,139 @@
+"""Tables 1 and 2: our numbers next to the paper's."""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+from collections import Counter
+
+import numpy as np
+
+__all__ = ["PAPER_TABLE1", "PAPER_TABLE2", "summarize", "table_csv", "table_markdown"]
+
+#: Table 1 of the paper, simulation case study: name -> (MFs x, MFs y, best IAE, average IAE, std. dev.)
+PAPER_TABLE1 = {
+    "DyHSBA": (5, 5, 1.0176, 1.5029, 0.3371),
+    "DyHS-HASBA-Con": (5, 5, 0.9410, 1.2843, 0.3034),
+    "DyHS-HASBA-Pref": (5, 5, 0.9031, 1.1250, 0.1500),
+    "DyHSBA-V": (3, 5, 1.0179, 1.4897, 0.3170),
+    "DyHS-HASBA-Con-V": (4, 4, 1.0016, 1.3210, 0.2328),
+    "DyHS-HASBA-Pref-V": (4, 6, 1.0432, 1.3423, 0.2098),
+}
+
+#: Table 2 of the paper: name -> (MFs x, MFs y, best IAE simulation, env. I, env. II)
+PAPER_TABLE2 = {
+    "DyHSBA": (5, 5, 1.0176, 0.6356, 0.5551),
+    "DyHS-HASBA-Con": (5, 5, 0.9410, 0.5761, 0.5818),
+    "DyHS-HASBA-Pref": (5, 5, 0.9031, 0.5897, 0.4646),
+    "PSOBA": (5, 5, 1.0153, 0.8488, 0.8325),
+    "PSO-HASBA-Con": (5, 5, 1.6289, 0.8133, 0.6983),
+    "PSO-HASBA-Pref": (5, 5, 0.9880, 0.6715, 0.6168),
+    "GABA": (5, 5, 2.5849, 1.6276, 1.3656),
+    "GA-HASBA-Con": (5, 5, 1.9328, 1.5091, 1.2647),
+    "GA-HASBA-Pref": (5, 5, 1.4791, 1.4145, 1.1066),
+    "DyHSBA-V": (3, 5, 1.0179, 0.6840, 0.8219),
+    "DyHS-HASBA-Con-V": (4, 4, 1.0016, 0.6737, 0.7415),
+    "DyHS-HASBA-Pref-V": (4, 6, 1.0432, 0.6174, 0.7096),
+    "PSOBA-V": (4, 4, 0.9860, 0.8260, 0.9854),
+    "PSO-HASBA-Con-V": (3, 5, 1.6280, 0.9003, 0.8887),
+    "PSO-HASBA-Pref-V": (3, 6, 1.6004, 0.8434, 0.8444),
+    "GABA-V": (5, 4, 1.8746, 0.8716, 0.8998),
+    "GA-HASBA-Con-V": (5, 5, 1.2005, 0.9883, 0.9723),
+    "GA-HASBA-Pref-V": (4, 4, 1.7710, 1.0791, 0.9707),
+}
+
+
+def _mf(counts: list[int]) -> int:
+    """MFs of a controller with several inputs: the paper reports one count per controller;
+    we report the count of its first input (the error e) and give all counts in the CSV."""
+    return int(counts[0])
+
+
+def summarize(records: list[dict], order: list[str]) -> list[dict]:
+    """Per configuration: runs, best / average / std. dev. (ddof 1) / median of the test IAE,
+    the MF counts of the best run, mean training cost and evaluations."""
+    rows = []
+    for name in order:
+        recs = sorted((r for r in records if r["configuration"] == name), key=lambda r: r["run"])
+        if not recs:
+            continue
+        iae = np.array([r["test_iae"] for r in recs], dtype=float)
+        best = recs[int(np.argmin(iae))]
+        mfx = Counter(tuple(r["mf_counts_x"]) for r in recs)
+        rows.append(
+            {
+                "configuration": name,
+                "runs": len(recs),
+                "mfs_x": _mf(best["mf_counts_x"]),
+                "mfs_y": _mf(best["mf_counts_y"]),
+                "mf_counts_x": "x".join(str(v) for v in best["mf_counts_x"]),
+                "mf_counts_y": "x".join(str(v) for v in best["mf_counts_y"]),
+                "best_iae": float(np.min(iae)),
+                "average_iae": float(np.mean(iae)),
+                "std_iae": float(np.std(iae, ddof=1)) if len(iae) > 1 else float("nan"),
+                "median_iae": float(np.median(iae)),
+                "best_run": int(best["run"]),
+                "best_seed": int(best["seed"]),
+                "training_cost": float(np.mean([r["training_cost_x"] + r["training_cost_y"] for r in recs])),
+                "evaluations": int(np.mean([r["evaluations"] for r in recs])),
+                "simulations": int(np.mean([r["simulations"] for r in recs])),
+                "seconds": float(np.mean([r["seconds"] for r in recs])),
+                "common_mfs_x": "x".join(str(v) for v in mfx.most_common(1)[0][0]),
+            }
+        )
+    return rows
+
+
+def _fmt(v: float) -> str:
+    return "-" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.4f}"
+
+
+def table_markdown(rows: list[dict], table: int) -> str:
+    """Markdown in the paper's columns, with the paper's numbers alongside."""
+    if table == 1:
+        head = (
+            "| Control Strategy | MFs x | MFs y | Best IAE | Ave. IAE | Std. Dev. | runs |"
+            " paper MFs x | paper MFs y | paper Best | paper Ave. | paper Std. |"
+        )
+        sep = "|" + "---|" * 12
+        lines = [head, sep]
+        for r in rows:
+            p = PAPER_TABLE1.get(r["configuration"])
+            paper = " | ".join([str(p[0]), str(p[1]), _fmt(p[2]), _fmt(p[3]), _fmt(p[4])]) if p else "- | - | - | - | -"
+            lines.append(
+                f"| {r['configuration']} | {r['mfs_x']} | {r['mfs_y']} | {_fmt(r['best_iae'])} | "
+                f"{_fmt(r['average_iae'])} | {_fmt(r['std_iae'])} | {r['runs']} | {paper} |"
+            )
+        return "\n".join(lines)
+    head = (
+        "| Control Strategy | MFs x | MFs y | Best IAE | Ave. IAE | Std. Dev. | runs |"
+        " paper MFs x | paper MFs y | paper Best IAE (sim.) | paper Env.-I | paper Env.-II |"
+    )
+    sep = "|" + "---|" * 12
+    lines = [head, sep]
+    for r in rows:
+        p = PAPER_TABLE2.get(r["configuration"])
+        paper = " | ".join([str(p[0]), str(p[1]), _fmt(p[2]), _fmt(p[3]), _fmt(p[4])]) if p else "- | - | - | - | -"
+        lines.append(
+            f"| {r['configuration']} | {r['mfs_x']} | {r['mfs_y']} | {_fmt(r['best_iae'])} | "
+            f"{_fmt(r['average_iae'])} | {_fmt(r['std_iae'])} | {r['runs']} | {paper} |"
+        )
+    return "\n".join(lines)
+
+
+def table_csv(rows: list[dict], table: int) -> str:
+    paper = PAPER_TABLE1 if table == 1 else PAPER_TABLE2
+    out = io.StringIO()
+    fields = list(rows[0].keys()) if rows else ["configuration"]
+    extra = (
+        ["paper_mfs_x", "paper_mfs_y", "paper_best_iae", "paper_average_iae", "paper_std_iae"]
+        if table == 1
+        else ["paper_mfs_x", "paper_mfs_y", "paper_best_iae", "paper_env1_best_iae", "paper_env2_best_iae"]
+    )
+    w = csv.writer(out, lineterminator="\n")
+    w.writerow(fields + extra)
+    for r in rows:
+        p = paper.get(r["configuration"], (None,) * 5)
+        w.writerow([r[f] for f in fields] + list(p))
+    return out.getvalue()
