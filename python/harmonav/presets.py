@@ -61,7 +61,10 @@ def axis_controller(
     peaks = np.array(part.peaks)
     if inputs == "error_reference":
         parts = [part, part]
-        sources = [InputSource(signal=Signal.error, derivative=0), InputSource(signal=Signal.reference, derivative=1)]
+        sources = [
+            InputSource(signal=Signal.error, derivative=0),
+            InputSource(signal=Signal.reference, derivative=1),
+        ]
         gains = np.array([1.0 / error_range, 1.0 / rate_range])
         e, rdot = np.meshgrid(peaks * error_range, peaks * rate_range, indexing="ij")
         ideal = (rdot + k1 * e).ravel()
@@ -76,13 +79,17 @@ def axis_controller(
         gains = np.array([1.0 / state_range])
         ideal = np.zeros(mf_count)
         if singletons == "ideal":
-            raise ConfigError("singletons: 'ideal' needs an error-based input layout; use 'zeros' with inputs='state'")
+            raise ConfigError(
+                "singletons: 'ideal' needs an error-based input layout; use 'zeros' with inputs='state'"
+            )
     theta = ideal if singletons == "ideal" else np.zeros_like(ideal)
     return AdaptiveFuzzyController(
         fuzzy=TSSystem(inputs=parts, singletons=np.ascontiguousarray(theta, dtype=float), input_gains=gains),
         error_dynamics=dynamics,
         inputs=sources,
-        adaptation=AdaptationParams(enabled=adaptation_gain > 0, gain=max(adaptation_gain, 1e-300), mode=adaptation_mode),
+        adaptation=AdaptationParams(
+            enabled=adaptation_gain > 0, gain=max(adaptation_gain, 1e-300), mode=adaptation_mode
+        ),
         supervisory=SupervisoryParams(enabled=supervisory, v_bar=v_bar, f_upper=0.0, b_lower=1.0),
         name=name,
     )

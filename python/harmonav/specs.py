@@ -142,6 +142,8 @@ def reference_from_csv(path: str, interpolation: str = "cubic") -> Reference:
         try:
             interp = Interpolation.__members__[interpolation]
         except KeyError:
-            raise ConfigError(f"{path}: interpolation must be linear or cubic, got '{interpolation}'") from None
+            raise ConfigError(
+                f"{path}: interpolation must be linear or cubic, got '{interpolation}'"
+            ) from None
         return Reference.samples(t=t, values=np.ascontiguousarray(data[:, 1]), interpolation=interp)
     return Reference.samples_with_derivatives(t=t, values=np.ascontiguousarray(data[:, 1:]))

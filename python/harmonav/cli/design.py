@@ -34,9 +34,13 @@ def add_parser(sub) -> None:
         help="fuzzy inputs: (e, r_m'), the paper's state feedback q, or e",
     )
     p.add_argument("--speed", type=float, default=None, help="robot speed of generated references [m/s]")
-    p.add_argument("--training-seeds", type=int, nargs="+", default=[1, 2, 3], help="generated training references")
+    p.add_argument(
+        "--training-seeds", type=int, nargs="+", default=[1, 2, 3], help="generated training references"
+    )
     p.add_argument("--test-seeds", type=int, nargs="+", default=[101, 102, 103, 104, 105])
-    p.add_argument("--training-csv", nargs="+", default=None, help="training reference pairs from CSV instead")
+    p.add_argument(
+        "--training-csv", nargs="+", default=None, help="training reference pairs from CSV instead"
+    )
     p.add_argument("--test-csv", nargs="+", default=None, help="test reference pairs from CSV instead")
     p.add_argument("--threads", type=int, default=1, help="threads evaluating each iteration's candidates")
     p.set_defaults(run=run)
@@ -57,7 +61,11 @@ def run(args) -> int:
         path=path,
         threads=args.threads,
     )
-    training = [load_reference_pair_csv(f) for f in args.training_csv] if args.training_csv else protocol.training_paths()
+    training = (
+        [load_reference_pair_csv(f) for f in args.training_csv]
+        if args.training_csv
+        else protocol.training_paths()
+    )
     test = [load_reference_pair_csv(f) for f in args.test_csv] if args.test_csv else protocol.test_paths()
     d = design_pair(config, protocol, seed=args.seed, paths=training)
     ev = evaluate_pair(d.pair, test, protocol.dt)

@@ -6,8 +6,7 @@ import argparse
 import sys
 
 from .. import ConfigError, __version__
-from . import simulate
-from . import design, reproduce  # noqa: I001
+from . import design, reproduce, simulate
 
 # Each command module provides add_parser(subparsers) and run(args) -> int.
 COMMANDS = [simulate]

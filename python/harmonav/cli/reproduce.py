@@ -22,17 +22,23 @@ def add_parser(sub) -> None:
     )
     p.add_argument("table", choices=["table1", "table2"])
     p.add_argument("--runs", type=int, default=10, help="runs per configuration")
-    p.add_argument("--out", default="reproduce-out", help="output folder (results, tables, statistics, plots)")
+    p.add_argument(
+        "--out", default="reproduce-out", help="output folder (results, tables, statistics, plots)"
+    )
     p.add_argument("--resume", action="store_true", help="skip the runs already in OUT/results.jsonl")
     p.add_argument("--workers", type=int, default=0, help="local processes (0: one per core)")
-    p.add_argument("--scheduler", default=None, help="Dask scheduler address tcp://HOST:PORT instead of the local pool")
+    p.add_argument(
+        "--scheduler", default=None, help="Dask scheduler address tcp://HOST:PORT instead of the local pool"
+    )
     p.add_argument("--seed", type=int, default=0, help="run i uses seed SEED + i")
     p.add_argument("--iterations", type=int, default=200, help="improvisations per design")
     p.add_argument("--size", type=int, default=10, help="HMS / population / swarm size")
     p.add_argument("--configurations", nargs="+", default=None, help="a subset (paper names or slugs)")
     p.add_argument("--no-plots", action="store_true")
     p.add_argument("--no-progress", action="store_true")
-    p.add_argument("--ship", default=None, help="also write the best pair of each configuration to this folder")
+    p.add_argument(
+        "--ship", default=None, help="also write the best pair of each configuration to this folder"
+    )
     p.set_defaults(run=run)
 
 
@@ -79,7 +85,12 @@ def run(args) -> int:
     if not args.no_plots or args.ship:
         from ..experiments.plots import save_campaign_plots
 
-        best = {r["configuration"]: design_pair(configuration(r["configuration"]), protocol, seed=r["best_seed"]).pair for r in rows}
+        best = {
+            r["configuration"]: design_pair(
+                configuration(r["configuration"]), protocol, seed=r["best_seed"]
+            ).pair
+            for r in rows
+        }
         if args.ship:
             os.makedirs(args.ship, exist_ok=True)
             for name, pair in best.items():
@@ -89,7 +100,10 @@ def run(args) -> int:
             shown = {n: best[n] for n in list(best)[:3]}
             files = save_campaign_plots(records, names, os.path.join(args.out, "plots"), protocol, shown)
             print(f"{len(files)} plots written to {os.path.join(args.out, 'plots')}")
-    print(f"\nwall time: {time.perf_counter() - t0:.1f} s (campaign and tables {elapsed:.1f} s)", file=sys.stdout)
+    print(
+        f"\nwall time: {time.perf_counter() - t0:.1f} s (campaign and tables {elapsed:.1f} s)",
+        file=sys.stdout,
+    )
     return 0
 
 

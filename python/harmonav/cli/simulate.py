@@ -20,8 +20,12 @@ def add_parser(sub) -> None:
         formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
     p.add_argument("controller", help="controller file (JSON, format harmonav.controller)")
-    p.add_argument("--plant", default="integrator", help="e.g. integrator, linear:a=-1;-2,b=1, duffing, cart_pole")
-    p.add_argument("--reference", default="sine:amplitude=1,omega=0.1", help="e.g. sine:amplitude=1,omega=0.5")
+    p.add_argument(
+        "--plant", default="integrator", help="e.g. integrator, linear:a=-1;-2,b=1, duffing, cart_pole"
+    )
+    p.add_argument(
+        "--reference", default="sine:amplitude=1,omega=0.1", help="e.g. sine:amplitude=1,omega=0.5"
+    )
     p.add_argument("--t-final", type=float, default=100.0, help="plant simulation time PST [s]")
     p.add_argument("--dt", type=float, default=1.0, help="sampling time [s]")
     p.add_argument("--substeps", type=int, default=1, help="RK4 steps per sampling step")
@@ -74,7 +78,16 @@ def write_traces_csv(result, path: str) -> None:
 
     tr = result.traces
     n = tr.q.shape[1]
-    cols = [tr.t[:, None], tr.r, tr.q, tr.e[:, None], tr.u[:, None], tr.u_c[:, None], tr.u_s[:, None], tr.v_e[:, None]]
+    cols = [
+        tr.t[:, None],
+        tr.r,
+        tr.q,
+        tr.e[:, None],
+        tr.u[:, None],
+        tr.u_c[:, None],
+        tr.u_s[:, None],
+        tr.v_e[:, None],
+    ]
     header = (
         ["t"]
         + [f"r{d}" for d in range(tr.r.shape[1])]

@@ -62,7 +62,11 @@ class Configuration:
     @property
     def name(self) -> str:
         """The paper's name: DyHSBA, DyHS-HASBA-Con, PSO-HASBA-Pref-V, ..."""
-        core = f"{self.optimizer}BA" if self.strategy == "ba" else f"{self.optimizer}-{_STRATEGY_NAMES[self.strategy]}"
+        core = (
+            f"{self.optimizer}BA"
+            if self.strategy == "ba"
+            else f"{self.optimizer}-{_STRATEGY_NAMES[self.strategy]}"
+        )
         return core + ("-V" if self.structure == "variable" else "")
 
     @property
@@ -95,7 +99,9 @@ def configuration(name: str) -> Configuration:
         if opt:
             return Configuration(opt, parts[1], parts[2])
     names = ", ".join(c.name for c in CONFIGURATIONS)
-    raise ConfigError(f"configuration: unknown '{name}' (expected one of {names}, or a slug like dyhs-pref-fixed)")
+    raise ConfigError(
+        f"configuration: unknown '{name}' (expected one of {names}, or a slug like dyhs-pref-fixed)"
+    )
 
 
 @dataclass(frozen=True)
@@ -169,7 +175,9 @@ def _base(protocol: Protocol, axis: str):
     try:
         inputs = AxisInputs.__members__[protocol.inputs]
     except KeyError:
-        raise ConfigError(f"inputs: expected one of {list(AxisInputs.__members__)}, got '{protocol.inputs}'") from None
+        raise ConfigError(
+            f"inputs: expected one of {list(AxisInputs.__members__)}, got '{protocol.inputs}'"
+        ) from None
     return axis_base_controller(
         inputs=inputs,
         pole=protocol.pole,
@@ -182,7 +190,9 @@ def _base(protocol: Protocol, axis: str):
 
 def design_problem(config: Configuration, axis: str, protocol: Protocol, paths: list[TrainingPath]):
     base = _base(protocol, axis)
-    params = EncodingParams(structure=Structure.__members__[config.structure], max_inner_mfs=protocol.max_inner_mfs)
+    params = EncodingParams(
+        structure=Structure.__members__[config.structure], max_inner_mfs=protocol.max_inner_mfs
+    )
     encoding = HarmonyEncoding(inputs=base.inputs, params=params)
     return ControllerDesignProblem(
         base=base,
@@ -266,7 +276,10 @@ def evaluate_pair(pair: ControllerPair, paths: list[TrainingPath], dt: float = 1
     per_path, iae_x, iae_y = [], [], []
     for p in paths:
         runs = []
-        for axis, ctrl, ref, q0 in (("x", pair.x, p.x_reference(), p.x0), ("y", pair.y, p.y_reference(), p.y0)):
+        for axis, ctrl, ref, q0 in (
+            ("x", pair.x, p.x_reference(), p.x0),
+            ("y", pair.y, p.y_reference(), p.y0),
+        ):
             opts = SimulationOptions(t_final=p.duration, dt=dt, q0=np.array([q0]), record=True)
             res = simulate(ctrl, plant, ref, opts)
             if res.diverged:

@@ -13,7 +13,9 @@ from ..sim import Interpolation, Reference
 __all__ = ["load_reference_pair_csv", "save_reference_pair_csv"]
 
 
-def load_reference_pair_csv(path: str | os.PathLike, *, x0: float | None = None, y0: float | None = None) -> TrainingPath:
+def load_reference_pair_csv(
+    path: str | os.PathLike, *, x0: float | None = None, y0: float | None = None
+) -> TrainingPath:
     """Reads a reference pair: columns t, x, y [, vx, vy] (a header line naming them is optional).
 
     Without vx, vy the velocities come from a cubic spline through the samples. The
@@ -80,8 +82,16 @@ def load_reference_pair_csv(path: str | os.PathLike, *, x0: float | None = None,
         vx = np.ascontiguousarray(data[:, col["vx"]])
         vy = np.ascontiguousarray(data[:, col["vy"]])
     else:
-        vx = Reference.samples(t=t, values=x, interpolation=Interpolation.cubic).evaluate_many(t, 1)[:, 1].copy()
-        vy = Reference.samples(t=t, values=y, interpolation=Interpolation.cubic).evaluate_many(t, 1)[:, 1].copy()
+        vx = (
+            Reference.samples(t=t, values=x, interpolation=Interpolation.cubic)
+            .evaluate_many(t, 1)[:, 1]
+            .copy()
+        )
+        vy = (
+            Reference.samples(t=t, values=y, interpolation=Interpolation.cubic)
+            .evaluate_many(t, 1)[:, 1]
+            .copy()
+        )
     x0 = float(x0 if x0 is not None else start.get("x0", x[0]))
     y0 = float(y0 if y0 is not None else start.get("y0", y[0]))
     return TrainingPath(t=t - t[0], x=x, y=y, vx=vx, vy=vy, x0=x0, y0=y0)

@@ -259,8 +259,10 @@ def run_campaign(
     todo = [t for t in tasks if t.key not in done]
     bar = Progress(len(tasks), len(tasks) - len(todo), enabled=progress)
     try:
-        source = _dask_results(todo, scheduler) if scheduler is not None else _local_results(
-            todo, workers if workers is not None else (os.cpu_count() or 1)
+        source = (
+            _dask_results(todo, scheduler)
+            if scheduler is not None
+            else _local_results(todo, workers if workers is not None else (os.cpu_count() or 1))
         )
         for rec in source:
             rf.append(rec)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..plots import plot_membership, plot_tracking, save_figure, plt
+from ..plots import plot_membership, plot_tracking, plt, save_figure
 
 __all__ = ["plot_boxes", "plot_convergence", "plot_pair_tracking", "save_campaign_plots"]
 
@@ -54,7 +54,12 @@ def plot_pair_tracking(pair, path, dt: float = 1.0, *, title: str = "", fig=None
     runs = []
     for ctrl, ref, q0 in ((pair.x, path.x_reference(), path.x0), (pair.y, path.y_reference(), path.y0)):
         runs.append(
-            simulate(ctrl, Plant.integrator(), ref, SimulationOptions(t_final=path.duration, dt=dt, q0=np.array([q0]), record=True))
+            simulate(
+                ctrl,
+                Plant.integrator(),
+                ref,
+                SimulationOptions(t_final=path.duration, dt=dt, q0=np.array([q0]), record=True),
+            )
         )
     fig = fig or plt.figure(figsize=(6, 6))
     ax = fig.add_subplot(1, 1, 1)
@@ -71,7 +76,9 @@ def plot_pair_tracking(pair, path, dt: float = 1.0, *, title: str = "", fig=None
     return fig, runs
 
 
-def save_campaign_plots(records: list[dict], names: list[str], out_dir, protocol, best_pairs: dict) -> list[str]:
+def save_campaign_plots(
+    records: list[dict], names: list[str], out_dir, protocol, best_pairs: dict
+) -> list[str]:
     """Writes convergence.png, boxes.png and, for each configuration in best_pairs, its
     MFs and tracking run. Returns the files written."""
     import os

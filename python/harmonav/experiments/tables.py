@@ -100,7 +100,11 @@ def table_markdown(rows: list[dict], table: int) -> str:
         lines = [head, sep]
         for r in rows:
             p = PAPER_TABLE1.get(r["configuration"])
-            paper = " | ".join([str(p[0]), str(p[1]), _fmt(p[2]), _fmt(p[3]), _fmt(p[4])]) if p else "- | - | - | - | -"
+            paper = (
+                " | ".join([str(p[0]), str(p[1]), _fmt(p[2]), _fmt(p[3]), _fmt(p[4])])
+                if p
+                else "- | - | - | - | -"
+            )
             lines.append(
                 f"| {r['configuration']} | {r['mfs_x']} | {r['mfs_y']} | {_fmt(r['best_iae'])} | "
                 f"{_fmt(r['average_iae'])} | {_fmt(r['std_iae'])} | {r['runs']} | {paper} |"
@@ -114,7 +118,11 @@ def table_markdown(rows: list[dict], table: int) -> str:
     lines = [head, sep]
     for r in rows:
         p = PAPER_TABLE2.get(r["configuration"])
-        paper = " | ".join([str(p[0]), str(p[1]), _fmt(p[2]), _fmt(p[3]), _fmt(p[4])]) if p else "- | - | - | - | -"
+        paper = (
+            " | ".join([str(p[0]), str(p[1]), _fmt(p[2]), _fmt(p[3]), _fmt(p[4])])
+            if p
+            else "- | - | - | - | -"
+        )
         lines.append(
             f"| {r['configuration']} | {r['mfs_x']} | {r['mfs_y']} | {_fmt(r['best_iae'])} | "
             f"{_fmt(r['average_iae'])} | {_fmt(r['std_iae'])} | {r['runs']} | {paper} |"
