@@ -54,10 +54,11 @@ int main(int argc, char** argv) {
     t0 = Clock::now();
     for (int i = 0; i < n / 10; ++i) acc += problem.evaluate_candidate(z, design::Strategy::ba).cost;
     const double t_eval = seconds_since(t0) / (n / 10);
-    std::printf("%s structure (d = %d, %d rules): simulation of %ld steps %.2f us (%.1f ns/step), decode %.2f us, "
-                "BA evaluation over %zu references %.2f us  [%g]\n",
-                design::to_string(structure).c_str(), enc.dimension(), enc.rule_count(), cases[0].options.steps(),
-                t_sim * 1e6, t_sim * 1e9 / cases[0].options.steps(), t_decode * 1e6, cases.size(), t_eval * 1e6, acc);
+    std::printf(
+        "%s structure (d = %d, %d rules): simulation of %ld steps %.2f us (%.1f ns/step), decode %.2f us, "
+        "BA evaluation over %zu references %.2f us  [%g]\n",
+        design::to_string(structure).c_str(), enc.dimension(), enc.rule_count(), cases[0].options.steps(), t_sim * 1e6,
+        t_sim * 1e9 / cases[0].options.steps(), t_decode * 1e6, cases.size(), t_eval * 1e6, acc);
     (void)steps;
     for (auto strategy : {design::Strategy::ba, design::Strategy::con, design::Strategy::pref}) {
       design::ControllerDesignProblem p(base, sim::Plant::integrator(), cases, enc, strategy);

@@ -67,8 +67,8 @@ void bind_design(py::module_& m) {
   py::class_<EncodingParams>(m, "EncodingParams", "Settings of the harmony encoding (eq. 10, 18-19)")
       .def(py::init([](Structure s, int fixed_inner, int max_inner, double gap, std::vector<double> gmin,
                        std::vector<double> gmax, double omin, double omax, double theta, bool log_gains) {
-             EncodingParams p{s, fixed_inner, max_inner, gap, std::move(gmin), std::move(gmax), omin, omax, theta,
-                              log_gains};
+             EncodingParams p{s,    fixed_inner, max_inner, gap,      std::move(gmin), std::move(gmax),
+                              omin, omax,        theta,     log_gains};
              p.validate();
              return p;
            }),
@@ -125,7 +125,8 @@ void bind_design(py::module_& m) {
       "axis_base_controller",
       [](AxisInputs inputs, double pole, double gain, control::AdaptationMode mode, bool supervisory, double v_bar,
          std::string name) {
-        return axis_base_controller(AxisControllerParams{inputs, pole, gain, mode, supervisory, v_bar, std::move(name)});
+        return axis_base_controller(
+            AxisControllerParams{inputs, pole, gain, mode, supervisory, v_bar, std::move(name)});
       },
       py::kw_only(), py::arg("inputs") = dap.inputs, py::arg("pole") = dap.pole,
       py::arg("adaptation_gain") = dap.adaptation_gain, py::arg("adaptation_mode") = dap.adaptation_mode,
@@ -180,11 +181,13 @@ void bind_design(py::module_& m) {
       .def("__repr__", [](const TrainingPath& p) {
         return "TrainingPath(" + std::to_string(p.t.size()) + " samples, duration=" + pyrepr_double(p.duration()) + ")";
       });
-  m.def("generate_training_path", &generate_training_path, py::arg("params") = TrainingPathParams{},
-        py::kw_only(), py::arg("seed") = 0, "a reference pair like the image-plane planner's, for the seed");
+  m.def("generate_training_path", &generate_training_path, py::arg("params") = TrainingPathParams{}, py::kw_only(),
+        py::arg("seed") = 0, "a reference pair like the image-plane planner's, for the seed");
 
   py::class_<TrainingCase>(m, "TrainingCase", "One training reference with its simulation settings")
-      .def(py::init([](sim::Reference r, sim::SimulationOptions o, double w) { return TrainingCase{r, o, w}; }),
+      .def(py::init([](sim::Reference r, sim::SimulationOptions o, double w) {
+             return TrainingCase{r, o, w};
+           }),
            py::kw_only(), py::arg("reference"), py::arg("options"), py::arg("weight") = 1.0)
       .def_readwrite("reference", &TrainingCase::reference)
       .def_readwrite("options", &TrainingCase::options)
@@ -209,8 +212,7 @@ void bind_design(py::module_& m) {
       "Design of one controller as an optim.Problem: harmony -> controller -> simulations -> IAE")
       .def(py::init<control::AdaptiveFuzzyController, sim::Plant, std::vector<TrainingCase>, HarmonyEncoding,
                     Strategy>(),
-           py::kw_only(), py::arg("base"), py::arg("plant"), py::arg("cases"), py::arg("encoding"),
-           py::arg("strategy"))
+           py::kw_only(), py::arg("base"), py::arg("plant"), py::arg("cases"), py::arg("encoding"), py::arg("strategy"))
       .def_property_readonly("encoding", &ControllerDesignProblem::encoding)
       .def_property_readonly("strategy", &ControllerDesignProblem::strategy)
       .def_property_readonly("base", &ControllerDesignProblem::base)
@@ -266,8 +268,7 @@ void bind_design(py::module_& m) {
 
   m.def(
       "design_controller",
-      [](const ControllerDesignProblem& p, const optim::Optimizer& opt, std::uint64_t seed, int threads,
-         bool history) {
+      [](const ControllerDesignProblem& p, const optim::Optimizer& opt, std::uint64_t seed, int threads, bool history) {
         optim::RunOptions run;
         run.seed = seed;
         run.threads = threads;

@@ -43,7 +43,8 @@ class PyProblem : public Problem {
     const Eigen::MatrixXd copy = X;  // contiguous (d, m) == row-major (m, d)
     const py::ssize_t m = copy.cols(), d = copy.rows();
     if (batch_) {
-      py::array_t<double> arr({m, d}, {static_cast<py::ssize_t>(sizeof(double) * d), static_cast<py::ssize_t>(sizeof(double))},
+      py::array_t<double> arr({m, d},
+                              {static_cast<py::ssize_t>(sizeof(double) * d), static_cast<py::ssize_t>(sizeof(double))},
                               copy.data());
       py::array_t<double, py::array::c_style | py::array::forcecast> res(fn_(arr));
       require(res.ndim() <= 1 && res.size() == m, "cost",
@@ -187,12 +188,13 @@ void bind_optim(py::module_& m) {
   m.def("default_bounds", &default_bounds, py::arg("function"), py::arg("dimension"));
 
   py::class_<TestProblem, Problem>(m, "TestProblem", "A standard test function at any dimension")
-      .def(py::init([](TestFunction f, int d, std::optional<Bounds> b) { return TestProblem(f, d, b ? *b : Bounds()); }),
-           py::kw_only(), py::arg("function"), py::arg("dimension"), py::arg("bounds") = py::none())
+      .def(
+          py::init([](TestFunction f, int d, std::optional<Bounds> b) { return TestProblem(f, d, b ? *b : Bounds()); }),
+          py::kw_only(), py::arg("function"), py::arg("dimension"), py::arg("bounds") = py::none())
       .def_property_readonly("function", &TestProblem::function)
       .def("__repr__", [](const TestProblem& p) {
-        return repr_call("TestProblem",
-                         {{"function", "TestFunction." + to_string(p.function())}, {"dimension", std::to_string(p.dimension())}});
+        return repr_call("TestProblem", {{"function", "TestFunction." + to_string(p.function())},
+                                         {"dimension", std::to_string(p.dimension())}});
       });
 
   py::class_<IterationRecord>(m, "IterationRecord", "One iteration of a run (0: the initialisation)")
@@ -231,8 +233,9 @@ void bind_optim(py::module_& m) {
       .def_property_readonly("history", &history_dict,
                              "the history as numpy arrays: iteration, evaluations, seconds, best, mean, worst, "
                              "hmcr, par, bandwidth, inertia")
-      .def_property_readonly("population", [](const Result& r) { return Eigen::MatrixXd(r.population.transpose()); },
-                             "final memory / population (m, d), best first")
+      .def_property_readonly(
+          "population", [](const Result& r) { return Eigen::MatrixXd(r.population.transpose()); },
+          "final memory / population (m, d), best first")
       .def_readonly("costs", &Result::costs)
       .def("__repr__", [](const Result& r) {
         return repr_call("Result", {{"optimizer", pyrepr(r.optimizer)},
@@ -333,8 +336,8 @@ void bind_optim(py::module_& m) {
         const auto& p = o.params();
         return "IHS(memory_size=" + std::to_string(p.memory_size) + ", hmcr=" + pyrepr_double(p.hmcr) +
                ", par_min=" + pyrepr_double(p.par_min) + ", par_max=" + pyrepr_double(p.par_max) +
-               ", bandwidth_min=" + pyrepr_double(p.bandwidth_min) + ", bandwidth_max=" + pyrepr_double(p.bandwidth_max) +
-               ", " + repr_termination(p) + ")";
+               ", bandwidth_min=" + pyrepr_double(p.bandwidth_min) +
+               ", bandwidth_max=" + pyrepr_double(p.bandwidth_max) + ", " + repr_termination(p) + ")";
       });
   def_optimizer_common(ihs);
 
@@ -424,7 +427,8 @@ void bind_optim(py::module_& m) {
         const auto& p = o.params();
         return "GA(population_size=" + std::to_string(p.population_size) +
                ", tournament_size=" + std::to_string(p.tournament_size) +
-               ", crossover_rate=" + pyrepr_double(p.crossover_rate) + ", crossover_eta=" + pyrepr_double(p.crossover_eta) +
+               ", crossover_rate=" + pyrepr_double(p.crossover_rate) +
+               ", crossover_eta=" + pyrepr_double(p.crossover_eta) +
                ", mutation_rate=" + pyrepr_double(p.mutation_rate) + ", mutation_eta=" + pyrepr_double(p.mutation_eta) +
                ", elite_count=" + std::to_string(p.elite_count) + ", " + repr_termination(p) + ")";
       });

@@ -34,6 +34,7 @@ PYBIND11_MODULE(_core, m) {
   harmonav::python::bind_sim(sim);
   auto optim = m.def_submodule("optim", "Harmony search (HS, IHS, DyHS), GA and PSO behind a batch Problem");
   harmonav::python::bind_optim(optim);
-  auto design = m.def_submodule("design", "Harmony encoding of controllers and the strategies BA, HASBA-Con, HASBA-Pref");
+  auto design =
+      m.def_submodule("design", "Harmony encoding of controllers and the strategies BA, HASBA-Con, HASBA-Pref");
   harmonav::python::bind_design(design);
 }

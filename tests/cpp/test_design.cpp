@@ -77,7 +77,7 @@ TEST(Encoding, LayoutOfFixedAndVariableStructures) {
   EXPECT_EQ(b.upper[7], 1.0);
   EXPECT_DOUBLE_EQ(b.lower[8], -1.0 + vp.min_gap);
   EXPECT_DOUBLE_EQ(b.upper[var.gain_offset()], std::log10(20.0));  // error gain up to 20 1/m
-  EXPECT_DOUBLE_EQ(b.lower[var.gain_offset() + 1], 0.0);            // r_m' gain from 1 s/m
+  EXPECT_DOUBLE_EQ(b.lower[var.gain_offset() + 1], 0.0);           // r_m' gain from 1 s/m
   EXPECT_EQ(b.lower[var.theta_offset()], -1.0);
   EXPECT_EQ(b.upper[var.dimension() - 1], 1.0);
 }
@@ -279,7 +279,7 @@ TEST(Strategies, ConWritesTheAdaptedThetaBack) {
     }
     EXPECT_NEAR(cost[c], iae, 1e-12 * (1 + iae));
     EXPECT_TRUE(X.col(c).tail(25).isApprox(theta.cwiseMax(-1.0).cwiseMin(1.0)));
-    EXPECT_GT((X.col(c).tail(25) - before.col(c).tail(25)).norm(), 1e-6);  // it did adapt
+    EXPECT_GT((X.col(c).tail(25) - before.col(c).tail(25)).norm(), 1e-6);                  // it did adapt
     EXPECT_EQ(X.col(c).head(enc.theta_offset()), before.col(c).head(enc.theta_offset()));  // psi untouched
   }
 }
@@ -330,20 +330,18 @@ TEST(Strategies, DivergenceCostsInfinity) {
 TEST(Strategies, ProblemChecksItsInputs) {
   const auto base = axis_base_controller();
   HarmonyEncoding enc(base.inputs(), EncodingParams{});
-  EXPECT_EQ(field_of([&] { ControllerDesignProblem(base, sim::Plant::integrator(), {}, enc, Strategy::ba); }),
-            "cases");
-  EXPECT_EQ(field_of([&] {
-              ControllerDesignProblem(base, sim::Plant::double_integrator(), x_cases(1), enc, Strategy::ba);
-            }),
-            "plant");
+  EXPECT_EQ(field_of([&] { ControllerDesignProblem(base, sim::Plant::integrator(), {}, enc, Strategy::ba); }), "cases");
+  EXPECT_EQ(
+      field_of([&] { ControllerDesignProblem(base, sim::Plant::double_integrator(), x_cases(1), enc, Strategy::ba); }),
+      "plant");
   auto cases = x_cases(1);
   cases[0].options.dt = -1;
   EXPECT_EQ(field_of([&] { ControllerDesignProblem(base, sim::Plant::integrator(), cases, enc, Strategy::ba); }),
             "cases[0].dt");
   const auto state_base = axis_base_controller(AxisControllerParams{AxisInputs::state, 1.0, 0.01});
-  EXPECT_EQ(field_of([&] { ControllerDesignProblem(state_base, sim::Plant::integrator(), x_cases(1), enc,
-                                                   Strategy::ba); }),
-            "encoding");
+  EXPECT_EQ(
+      field_of([&] { ControllerDesignProblem(state_base, sim::Plant::integrator(), x_cases(1), enc, Strategy::ba); }),
+      "encoding");
 }
 
 // ------------------------------------------------------------------ training paths
@@ -399,9 +397,9 @@ TEST(Design, EveryOptimiserAndStrategyDesignsAWorkingController) {
     EncodingParams ep;
     ep.structure = structure;
     HarmonyEncoding enc(base.inputs(), ep);
-    for (const optim::Optimizer* opt : {static_cast<const optim::Optimizer*>(&dyhs),
-                                        static_cast<const optim::Optimizer*>(&pso),
-                                        static_cast<const optim::Optimizer*>(&ga)}) {
+    for (const optim::Optimizer* opt :
+         {static_cast<const optim::Optimizer*>(&dyhs), static_cast<const optim::Optimizer*>(&pso),
+          static_cast<const optim::Optimizer*>(&ga)}) {
       for (auto strategy : {Strategy::ba, Strategy::con, Strategy::pref}) {
         ControllerDesignProblem p(base, sim::Plant::integrator(), cases, enc, strategy);
         const DesignResult r = design_controller(p, *opt, optim::RunOptions{3, 2, true, {}});
@@ -441,7 +439,7 @@ TEST(Design, TheDesignBeatsTheUntrainedBase) {
   // and close to the ideal control u* = r' + k_1 e of eq. 5 on the same references
   double ideal = 0;
   for (const auto& tc : cases)
-    ideal += sim::simulate_ideal(sim::Plant::integrator(), Eigen::VectorXd::Constant(1, 1.0), tc.reference, tc.options)
-                 .iae;
+    ideal +=
+        sim::simulate_ideal(sim::Plant::integrator(), Eigen::VectorXd::Constant(1, 1.0), tc.reference, tc.options).iae;
   EXPECT_LT(r.training_iae, 1.5 * ideal);
 }

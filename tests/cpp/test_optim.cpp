@@ -500,7 +500,8 @@ namespace {
 double median_error(const Optimizer& opt, TestFunction f) {
   TestProblem p(f, 10);
   std::vector<double> errors;
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) errors.push_back(opt.minimize(p, RunOptions{seed, 1, false, {}}).best_cost);
+  for (std::uint64_t seed = 1; seed <= 5; ++seed)
+    errors.push_back(opt.minimize(p, RunOptions{seed, 1, false, {}}).best_cost);
   std::sort(errors.begin(), errors.end());
   return errors[2];
 }

@@ -20,8 +20,8 @@ Structure structure_from_string(const std::string& name) {
 }
 
 std::pair<double, double> default_gain_range(const InputSource& s) {
-  if (s.signal == Signal::error && s.derivative == 0) return {0.5, 20.0};        // e [m]
-  if (s.signal == Signal::reference && s.derivative == 1) return {1.0, 50.0};    // r_m' [m/s]
+  if (s.signal == Signal::error && s.derivative == 0) return {0.5, 20.0};      // e [m]
+  if (s.signal == Signal::reference && s.derivative == 1) return {1.0, 50.0};  // r_m' [m/s]
   if ((s.signal == Signal::state || s.signal == Signal::reference) && s.derivative == 0) return {0.02, 2.0};  // [m]
   return {0.1, 10.0};
 }
@@ -35,8 +35,7 @@ void EncodingParams::validate() const {
   const int inner = structure == Structure::fixed ? fixed_inner_mfs : max_inner_mfs;
   require((inner + 1) * min_gap < 2.0, "min_gap",
           "too large for " + std::to_string(inner) + " inner MFs on [-1, 1]: " + to_text(min_gap));
-  require(input_gain_min.size() == input_gain_max.size(), "input_gain_min",
-          "needs as many values as input_gain_max");
+  require(input_gain_min.size() == input_gain_max.size(), "input_gain_min", "needs as many values as input_gain_max");
   for (std::size_t i = 0; i < input_gain_min.size(); ++i) {
     require_positive(input_gain_min[i], indexed("input_gain_min", static_cast<long>(i)));
     require_positive(input_gain_max[i], indexed("input_gain_max", static_cast<long>(i)));

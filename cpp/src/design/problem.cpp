@@ -127,8 +127,9 @@ CandidateEvaluation ControllerDesignProblem::evaluate_candidate(const Eigen::Ref
                                                 adaptive_.fuzzy_enabled());
     Eigen::VectorXd theta;
     ev.iae_adaptive = training_iae(ctrl, &theta, &ev.simulations);
-    const bool use_adapted = strategy == Strategy::con ? std::isfinite(ev.iae_adaptive)
-                                                       : std::isfinite(ev.iae_adaptive) && ev.iae_adaptive < ev.iae_fixed;
+    const bool use_adapted = strategy == Strategy::con
+                                 ? std::isfinite(ev.iae_adaptive)
+                                 : std::isfinite(ev.iae_adaptive) && ev.iae_adaptive < ev.iae_fixed;
     if (use_adapted) {
       ev.adapted = true;
       const double L = encoding_.params().theta_limit;
@@ -187,7 +188,8 @@ DesignResult design_controller(const ControllerDesignProblem& problem, const opt
       break;
     }
   }
-  const control::AdaptiveFuzzyController& base = out.adaptation_enabled ? problem.adaptive_base() : problem.fixed_base();
+  const control::AdaptiveFuzzyController& base =
+      out.adaptation_enabled ? problem.adaptive_base() : problem.fixed_base();
   control::AdaptiveFuzzyController ctrl = enc.decode_controller(out.harmony, base);
   out.training_iae = problem.training_iae(ctrl);
   out.mf_counts = enc.mf_counts(out.harmony);

@@ -27,8 +27,9 @@ void TrainingPathParams::validate() const {
   require_non_negative(start_offset, "start_offset");
   require_positive(dt, "dt");
   const double duration = segments * fraction * planned_length / speed;
-  require(duration / dt >= 2.0, "dt", "the path lasts " + harmonav::detail::to_text(duration) +
-                                          " s: fewer than 2 sampling steps of " + harmonav::detail::to_text(dt) + " s");
+  require(duration / dt >= 2.0, "dt",
+          "the path lasts " + harmonav::detail::to_text(duration) + " s: fewer than 2 sampling steps of " +
+              harmonav::detail::to_text(dt) + " s");
   require(duration / dt <= 1e7, "segments", "the path would have more than 1e7 samples");
 }
 
@@ -85,7 +86,8 @@ TrainingPath generate_training_path(const TrainingPathParams& p, std::uint64_t s
     Y[i] = y;
     H[i] = heading;
     const double u = s - s0;
-    double kappa = a1 * std::sin(w1 * u + f1) + a2 * std::sin(w2 * u + f2) - p.goal_pull * wrap(heading - p.goal_heading);
+    double kappa =
+        a1 * std::sin(w1 * u + f1) + a2 * std::sin(w2 * u + f2) - p.goal_pull * wrap(heading - p.goal_heading);
     kappa = std::clamp(kappa, -p.max_curvature, p.max_curvature);
     // exact arc over ds
     const double dh = kappa * ds;

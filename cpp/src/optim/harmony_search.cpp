@@ -179,8 +179,9 @@ double IHS::bandwidth_at(long g) const noexcept {
 }
 
 Result IHS::minimize(const Problem& problem, const RunOptions& run) const {
-  return harmony_search("IHS", problem, params_, run, params_.memory_size, 1, MergeRule::best_of_union,
-                        [&](long g) { return Step{params_.hmcr, par_at(g), bandwidth_at(g)}; });
+  return harmony_search("IHS", problem, params_, run, params_.memory_size, 1, MergeRule::best_of_union, [&](long g) {
+    return Step{params_.hmcr, par_at(g), bandwidth_at(g)};
+  });
 }
 
 // ------------------------------------------------------------------ DyHS
@@ -209,7 +210,9 @@ double DyHS::par_at(long g) const noexcept {
 
 Result DyHS::minimize(const Problem& problem, const RunOptions& run) const {
   return harmony_search("DyHS", problem, params_, run, params_.memory_size, params_.memory_size, params_.merge,
-                        [&](long g) { return Step{hmcr_at(g), par_at(g), params_.bandwidth}; });
+                        [&](long g) {
+                          return Step{hmcr_at(g), par_at(g), params_.bandwidth};
+                        });
 }
 
 }  // namespace harmonav::optim

@@ -15,8 +15,8 @@ void PSOParams::validate() const {
   require_finite(inertia_max, "inertia_max");
   require_finite(inertia_min, "inertia_min");
   require(inertia_min <= inertia_max, "inertia_min",
-          "is " + harmonav::detail::to_text(inertia_min) + ", above inertia_max = " +
-              harmonav::detail::to_text(inertia_max));
+          "is " + harmonav::detail::to_text(inertia_min) +
+              ", above inertia_max = " + harmonav::detail::to_text(inertia_max));
   require_non_negative(cognitive, "cognitive");
   require_non_negative(social, "social");
   require_positive(velocity_clamp, "velocity_clamp");
@@ -62,8 +62,8 @@ Result PSO::minimize(const Problem& problem, const RunOptions& options) const {
       Rng rng = run.candidate_rng();
       for (int j = 0; j < d; ++j) {
         const double r1 = rng.uniform(), r2 = rng.uniform();
-        double v = w * V(j, c) + params_.cognitive * r1 * (pbest(j, c) - X(j, c)) +
-                   params_.social * r2 * (g_x[j] - X(j, c));
+        double v =
+            w * V(j, c) + params_.cognitive * r1 * (pbest(j, c) - X(j, c)) + params_.social * r2 * (g_x[j] - X(j, c));
         v = detail::clip(v, -vmax[j], vmax[j]);
         double x = X(j, c) + v;
         if (x < lo[j]) {

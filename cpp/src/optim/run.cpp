@@ -13,7 +13,8 @@ void Termination::validate() const {
   require(!std::isnan(target_cost), "target_cost", "must not be NaN");
   require(!std::isnan(max_seconds) && max_seconds > 0.0, "max_seconds",
           "must be > 0 (infinity: no limit), got " + harmonav::detail::to_text(max_seconds));
-  require(max_evaluations >= 0, "max_evaluations", "must be >= 0 (0: no limit), got " + std::to_string(max_evaluations));
+  require(max_evaluations >= 0, "max_evaluations",
+          "must be >= 0 (0: no limit), got " + std::to_string(max_evaluations));
 }
 
 std::string to_string(StopReason r) {
@@ -53,7 +54,8 @@ Run::Run(std::string optimizer, const Problem& problem, const Termination& termi
   const int threads = resolve_threads(options_.threads);
   parallel_ = threads > 1 && problem_.thread_safe();
   if (parallel_) pool_ = std::make_unique<ThreadPool>(threads);
-  if (options_.record_history) history_.reserve(static_cast<std::size_t>(std::min<long>(termination_.iterations, 100000) + 1));
+  if (options_.record_history)
+    history_.reserve(static_cast<std::size_t>(std::min<long>(termination_.iterations, 100000) + 1));
 }
 
 void Run::evaluate(Eigen::Ref<Eigen::MatrixXd> X, Eigen::Ref<Eigen::VectorXd> out) {

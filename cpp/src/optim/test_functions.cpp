@@ -30,8 +30,8 @@ TestFunction test_function_from_string(const std::string& name) {
   for (TestFunction f : {TestFunction::sphere, TestFunction::rosenbrock, TestFunction::rastrigin,
                          TestFunction::griewank, TestFunction::ackley})
     if (to_string(f) == name) return f;
-  throw ConfigError("function", "unknown test function '" + name +
-                                    "' (expected sphere, rosenbrock, rastrigin, griewank or ackley)");
+  throw ConfigError(
+      "function", "unknown test function '" + name + "' (expected sphere, rosenbrock, rastrigin, griewank or ackley)");
 }
 
 Bounds default_bounds(TestFunction f, int dimension) {

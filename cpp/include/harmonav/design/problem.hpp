@@ -34,11 +34,11 @@ struct TrainingCase {
 
 //! The outcome of one candidate under one strategy.
 struct CandidateEvaluation {
-  double cost{0.0};           //!< what the optimiser sees
-  double iae_fixed{0.0};      //!< sum of weighted IAE with theta fixed (NaN when not simulated)
-  double iae_adaptive{0.0};   //!< sum of weighted IAE with eq. 9 on (NaN when not simulated)
-  bool adapted{false};        //!< whether the harmony carries the adapted theta on
-  Eigen::VectorXd theta;      //!< the singletons the harmony carries on
+  double cost{0.0};          //!< what the optimiser sees
+  double iae_fixed{0.0};     //!< sum of weighted IAE with theta fixed (NaN when not simulated)
+  double iae_adaptive{0.0};  //!< sum of weighted IAE with eq. 9 on (NaN when not simulated)
+  bool adapted{false};       //!< whether the harmony carries the adapted theta on
+  Eigen::VectorXd theta;     //!< the singletons the harmony carries on
   long simulations{0};
 };
 
@@ -95,8 +95,8 @@ struct DesignResult {
   Eigen::VectorXd harmony;                      //!< the best harmony Z (with its carried-on theta)
   double cost{0.0};                             //!< the optimiser's best cost
   double training_iae{0.0};                     //!< the controller as delivered, re-simulated on the training cases
-  bool adaptation_enabled{true};  //!< BA: off; Con: on; Pref: the better of the two on the training cases
-  std::vector<int> mf_counts;     //!< present MFs per input
+  bool adaptation_enabled{true};                //!< BA: off; Con: on; Pref: the better of the two on the training cases
+  std::vector<int> mf_counts;                   //!< present MFs per input
   int active_rules{0};
   long simulations{0};  //!< simulations spent by the design (optimiser and final decision)
   optim::Result optimization;

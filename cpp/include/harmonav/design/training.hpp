@@ -11,16 +11,16 @@
 namespace harmonav::design {
 
 struct TrainingPathParams {
-  double speed{0.15};           //!< robot speed along the path [m/s]
-  double planned_length{3.0};   //!< length of one planned path [m]
-  double fraction{0.25};        //!< fraction of each planned path tracked before replanning (25 %, sect. 4.2)
-  int segments{10};             //!< planned paths (tracked fractions) in one reference
-  double max_curvature{1.0};    //!< largest path curvature [1/m]
+  double speed{0.15};          //!< robot speed along the path [m/s]
+  double planned_length{3.0};  //!< length of one planned path [m]
+  double fraction{0.25};       //!< fraction of each planned path tracked before replanning (25 %, sect. 4.2)
+  int segments{10};            //!< planned paths (tracked fractions) in one reference
+  double max_curvature{1.0};   //!< largest path curvature [1/m]
   double goal_heading{1.5707963267948966};  //!< direction of the goal [rad] (+y: the camera looks along +y)
-  double goal_pull{0.6};        //!< curvature per radian of heading error that turns the path toward the goal [1/m]
-  double replan_jump{0.05};     //!< largest offset between a segment's end and the next segment's start [m]
-  double start_offset{0.3};     //!< the robot starts this far behind the first point (camera blind area) [m]
-  double dt{1.0};               //!< sampling time [s]
+  double goal_pull{0.6};     //!< curvature per radian of heading error that turns the path toward the goal [1/m]
+  double replan_jump{0.05};  //!< largest offset between a segment's end and the next segment's start [m]
+  double start_offset{0.3};  //!< the robot starts this far behind the first point (camera blind area) [m]
+  double dt{1.0};            //!< sampling time [s]
   void validate() const;
 };
 

@@ -12,10 +12,10 @@ namespace harmonav::optim {
 struct GAParams : Termination {
   int population_size{10};
   int tournament_size{2};
-  double crossover_rate{0.9};     //!< probability that a pair of parents is crossed
-  double crossover_eta{15.0};     //!< SBX distribution index eta_c
-  double mutation_rate{-1.0};     //!< per-variable mutation probability; < 0: 1 / dimension
-  double mutation_eta{20.0};      //!< polynomial mutation distribution index eta_m
+  double crossover_rate{0.9};  //!< probability that a pair of parents is crossed
+  double crossover_eta{15.0};  //!< SBX distribution index eta_c
+  double mutation_rate{-1.0};  //!< per-variable mutation probability; < 0: 1 / dimension
+  double mutation_eta{20.0};   //!< polynomial mutation distribution index eta_m
   int elite_count{1};
   void validate() const;
 };
