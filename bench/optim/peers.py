@@ -164,20 +164,29 @@ def quality(seeds: int, evals: int) -> None:
         import pygmo as pg
 
         class UDP:
-            def __init__(self, f):
-                self.p = optim.TestProblem(function=f, dimension=dim)
-                self.lb, self.ub = list(self.p.bounds.lower), list(self.p.bounds.upper)
+            """Our test function as a pygmo problem (the same code evaluates both sides)."""
+
+            def __init__(self, fname):
+                self.fname = fname
+                b = optim.default_bounds(FUNCS[fname], dim)
+                self.lb, self.ub = list(b.lower), list(b.upper)
+                self._p = None
+
+            def __getstate__(self):
+                return {"fname": self.fname, "lb": self.lb, "ub": self.ub, "_p": None}
 
             def fitness(self, x):
-                return [self.p.cost(np.asarray(x))]
+                if self._p is None:
+                    self._p = optim.TestProblem(function=FUNCS[self.fname], dimension=dim)
+                return [self._p.cost(np.asarray(x))]
 
             def get_bounds(self):
                 return (self.lb, self.ub)
 
-        for fname, f in FUNCS.items():
+        for fname in FUNCS:
             errs = []
             for s in range(seeds):
-                pop = pg.population(pg.problem(UDP(f)), size=hms, seed=s + 1)
+                pop = pg.population(pg.problem(UDP(fname)), size=hms, seed=s + 1)
                 pop = pg.algorithm(pg.ihs(gen=evals - hms, seed=s + 1)).evolve(pop)
                 errs.append(float(pop.champion_f[0]))
             results[("pygmo ihs", fname)] = errs
