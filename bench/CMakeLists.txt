@@ -1,6 +1,7 @@
-# C++ benchmarks (HARMONAV_BUILD_BENCH=ON); see docs/benchmarks.md.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)
-
-add_executable(bench_fuzzy_vs_fuzzylite core/fuzzy_vs_fuzzylite.cpp)
-target_link_libraries(bench_fuzzy_vs_fuzzylite PRIVATE harmonav::core PkgConfig::FUZZYLITE)
+# Every folder of bench/ with a CMakeLists.txt holds one topic's C++ benchmarks.
+file(GLOB _bench_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir IN LISTS _bench_dirs)
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -3,10 +3,11 @@ tracking controllers designed by harmony search (DyHS) hybridised with
 Lyapunov adaptation.
 
 Subpackages mirror the C++ namespaces: :mod:`harmonav.fuzzy`,
-:mod:`harmonav.control`, :mod:`harmonav.sim`, ...
+:mod:`harmonav.control`, :mod:`harmonav.sim`, :mod:`harmonav.optim`,
+:mod:`harmonav.design`, ...
 """
 
-from . import control, fuzzy, sim  # noqa: E402
+from . import control, design, fuzzy, optim, sim
 from ._core import ConfigError, __version__
 
-__all__ = ["ConfigError", "__version__", "control", "fuzzy", "sim"]
+__all__ = ["ConfigError", "__version__", "control", "design", "fuzzy", "optim", "sim"]

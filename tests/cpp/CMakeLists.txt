@@ -12,6 +12,8 @@ endfunction()
 harmonav_add_test_suite(fuzzy test_fuzzy.cpp)
 harmonav_add_test_suite(control test_control.cpp)
 harmonav_add_test_suite(sim test_sim.cpp)
+harmonav_add_test_suite(optim test_optim.cpp)
+harmonav_add_test_suite(design test_design.cpp)
 
 # the .fis export is read back by fuzzylite (Debian's libfuzzylite-dev)
 find_package(PkgConfig REQUIRED)

@@ -6,10 +6,11 @@ import argparse
 import sys
 
 from .. import ConfigError, __version__
-from . import simulate
+from . import design, reproduce, simulate
 
 # Each command module provides add_parser(subparsers) and run(args) -> int.
 COMMANDS = [simulate]
+COMMANDS += [design, reproduce]
 
 
 def build_parser() -> argparse.ArgumentParser:
