@@ -20,6 +20,7 @@ import subprocess
 import time
 
 import numpy as np
+
 from harmonav import optim
 
 DIM, HMS, ITER = 60, 10, 200

@@ -7,7 +7,9 @@ Subpackages mirror the C++ namespaces: :mod:`harmonav.fuzzy`,
 :mod:`harmonav.design`, ...
 """
 
-from . import control, design, fuzzy, optim, sim
-from ._core import ConfigError, __version__
+# The extension first: the subpackages import ConfigError from here.
+from ._core import ConfigError, __version__  # noqa: I001
+
+from . import control, design, fuzzy, optim, sim  # noqa: E402
 
 __all__ = ["ConfigError", "__version__", "control", "design", "fuzzy", "optim", "sim"]

@@ -4,9 +4,10 @@ import json
 import subprocess
 import sys
 
-import harmonav
 import numpy as np
 import pytest
+
+import harmonav
 from harmonav import design, optim
 from harmonav.control import ControllerPair
 

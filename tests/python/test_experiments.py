@@ -7,6 +7,7 @@ import sys
 
 import numpy as np
 import pytest
+
 from harmonav.design import CONFIGURATIONS, Protocol
 from harmonav.experiments import Campaign, ResultsFile, friedman_test, holm, pairwise_wilcoxon, run_campaign
 from harmonav.experiments.tables import summarize, table_markdown

@@ -1,8 +1,9 @@
 """harmonav.optim from Python: settings, determinism, schedules, Python problems."""
 
-import harmonav
 import numpy as np
 import pytest
+
+import harmonav
 from harmonav import optim
 
 

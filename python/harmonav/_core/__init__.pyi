@@ -5,7 +5,9 @@ from __future__ import annotations
 from . import fuzzy
 from . import control
 from . import sim
-__all__: list[str] = ['ConfigError', 'control', 'fuzzy', 'sim']
+from . import optim
+from . import design
+__all__: list[str] = ['ConfigError', 'control', 'design', 'fuzzy', 'optim', 'sim']
 class ConfigError(ValueError):
     pass
 __version__: str = '0.1.0'

@@ -1,0 +1,518 @@
+"""
+Harmony encoding of controllers and the strategies BA, HASBA-Con, HASBA-Pref
+"""
+from __future__ import annotations
+import collections.abc
+import harmonav._core.control
+import harmonav._core.fuzzy
+import harmonav._core.optim
+import harmonav._core.sim
+import numpy
+import numpy.typing
+import typing
+__all__: list[str] = ['AxisInputs', 'CandidateEvaluation', 'ControllerDesignProblem', 'DesignResult', 'EncodingParams', 'HarmonyEncoding', 'Strategy', 'Structure', 'TrainingCase', 'TrainingPath', 'TrainingPathParams', 'axis_base_controller', 'default_gain_range', 'design_controller', 'generate_training_path', 'strategy_from_string', 'structure_from_string']
+class Structure:
+    """
+    Fixed (5 MFs per input, all present) or variable (free structural flags)
+    
+    Members:
+    
+      fixed
+    
+      variable
+    """
+    __members__: typing.ClassVar[dict[str, Structure]]
+    fixed: typing.ClassVar[Structure]
+    variable: typing.ClassVar[Structure]
+    @typing.overload
+    def __eq__(self, other: Structure) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Structure) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class Strategy:
+    """
+    The strategies of sect. 3.3
+    
+    Members:
+    
+      ba : the optimiser alone, theta fixed during each simulation
+    
+      con : HASBA-Con: adapted by eq. 9, the adapted theta written back
+    
+      pref : HASBA-Pref: with and without adaptation, the better decides
+    """
+    __members__: typing.ClassVar[dict[str, Strategy]]
+    ba: typing.ClassVar[Strategy]
+    con: typing.ClassVar[Strategy]
+    pref: typing.ClassVar[Strategy]
+    @typing.overload
+    def __eq__(self, other: Strategy) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Strategy) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class AxisInputs:
+    """
+    Signals feeding an axis controller's fuzzy system
+    
+    Members:
+    
+      error_reference : (e, r_m')
+    
+      state : q alone (the paper's state feedback)
+    
+      error : e alone
+    """
+    __members__: typing.ClassVar[dict[str, AxisInputs]]
+    error: typing.ClassVar[AxisInputs]
+    error_reference: typing.ClassVar[AxisInputs]
+    state: typing.ClassVar[AxisInputs]
+    @typing.overload
+    def __eq__(self, other: AxisInputs) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: AxisInputs) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class EncodingParams:
+    """
+    Settings of the harmony encoding (eq. 10, 18-19)
+    """
+    log_gains: bool
+    structure: Structure
+    def __init__(self, *, structure: Structure = Structure.fixed, fixed_inner_mfs: typing.SupportsInt | typing.SupportsIndex = 3, max_inner_mfs: typing.SupportsInt | typing.SupportsIndex = 4, min_gap: typing.SupportsFloat | typing.SupportsIndex = 0.02, input_gain_min: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], input_gain_max: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], output_gain_min: typing.SupportsFloat | typing.SupportsIndex = 0.02, output_gain_max: typing.SupportsFloat | typing.SupportsIndex = 2.0, theta_limit: typing.SupportsFloat | typing.SupportsIndex = 1.0, log_gains: bool = True) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def fixed_inner_mfs(self) -> int:
+        ...
+    @fixed_inner_mfs.setter
+    def fixed_inner_mfs(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def input_gain_max(self) -> list[float]:
+        ...
+    @input_gain_max.setter
+    def input_gain_max(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def input_gain_min(self) -> list[float]:
+        ...
+    @input_gain_min.setter
+    def input_gain_min(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def max_inner_mfs(self) -> int:
+        ...
+    @max_inner_mfs.setter
+    def max_inner_mfs(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_gap(self) -> float:
+        ...
+    @min_gap.setter
+    def min_gap(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def output_gain_max(self) -> float:
+        ...
+    @output_gain_max.setter
+    def output_gain_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def output_gain_min(self) -> float:
+        ...
+    @output_gain_min.setter
+    def output_gain_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def theta_limit(self) -> float:
+        ...
+    @theta_limit.setter
+    def theta_limit(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class HarmonyEncoding:
+    """
+    Z = [flags | centres | gains | singletons] (eq. 10, 18-19) and its decoding
+    """
+    def __init__(self, *, inputs: collections.abc.Sequence[harmonav._core.control.InputSource], params: EncodingParams = ...) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def decode(self, z: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> harmonav._core.fuzzy.TSSystem:
+        """
+        the fuzzy system of harmony z
+        """
+    def decode_controller(self, z: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], base: harmonav._core.control.AdaptiveFuzzyController) -> harmonav._core.control.AdaptiveFuzzyController:
+        """
+        the controller of harmony z, everything else from base
+        """
+    def encode(self, system: harmonav._core.fuzzy.TSSystem) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    def mf_counts(self, z: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> list[int]:
+        ...
+    @property
+    def bounds(self) -> harmonav._core.optim.Bounds:
+        ...
+    @property
+    def centre_offset(self) -> int:
+        ...
+    @property
+    def dimension(self) -> int:
+        ...
+    @property
+    def flag_offset(self) -> int:
+        ...
+    @property
+    def gain_offset(self) -> int:
+        ...
+    @property
+    def inner_per_input(self) -> int:
+        ...
+    @property
+    def input_count(self) -> int:
+        ...
+    @property
+    def inputs(self) -> list[harmonav._core.control.InputSource]:
+        ...
+    @property
+    def mf_per_input(self) -> int:
+        ...
+    @property
+    def params(self) -> EncodingParams:
+        ...
+    @property
+    def rule_count(self) -> int:
+        ...
+    @property
+    def theta_offset(self) -> int:
+        ...
+    @property
+    def variable_names(self) -> list[str]:
+        ...
+class TrainingPathParams:
+    """
+    Settings of the training reference generator
+    """
+    def __init__(self, *, speed: typing.SupportsFloat | typing.SupportsIndex = 0.15, planned_length: typing.SupportsFloat | typing.SupportsIndex = 3.0, fraction: typing.SupportsFloat | typing.SupportsIndex = 0.25, segments: typing.SupportsInt | typing.SupportsIndex = 10, max_curvature: typing.SupportsFloat | typing.SupportsIndex = 1.0, goal_heading: typing.SupportsFloat | typing.SupportsIndex = 1.5707963267948966, goal_pull: typing.SupportsFloat | typing.SupportsIndex = 0.6, replan_jump: typing.SupportsFloat | typing.SupportsIndex = 0.05, start_offset: typing.SupportsFloat | typing.SupportsIndex = 0.3, dt: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def dt(self) -> float:
+        """
+        [s]
+        """
+    @dt.setter
+    def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def fraction(self) -> float:
+        ...
+    @fraction.setter
+    def fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def goal_heading(self) -> float:
+        """
+        [rad]
+        """
+    @goal_heading.setter
+    def goal_heading(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def goal_pull(self) -> float:
+        """
+        [1/m per rad]
+        """
+    @goal_pull.setter
+    def goal_pull(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_curvature(self) -> float:
+        """
+        [1/m]
+        """
+    @max_curvature.setter
+    def max_curvature(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def planned_length(self) -> float:
+        """
+        [m]
+        """
+    @planned_length.setter
+    def planned_length(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def replan_jump(self) -> float:
+        """
+        [m]
+        """
+    @replan_jump.setter
+    def replan_jump(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def segments(self) -> int:
+        ...
+    @segments.setter
+    def segments(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def speed(self) -> float:
+        """
+        [m/s]
+        """
+    @speed.setter
+    def speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def start_offset(self) -> float:
+        """
+        [m]
+        """
+    @start_offset.setter
+    def start_offset(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class TrainingPath:
+    """
+    A sampled reference pair (x_r(t), y_r(t)) with velocities
+    """
+    def __init__(self, *, t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], x: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], y: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], vx: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], vy: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], x0: typing.SupportsFloat | typing.SupportsIndex, y0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def x_reference(self) -> harmonav._core.sim.Reference:
+        ...
+    def y_reference(self) -> harmonav._core.sim.Reference:
+        ...
+    @property
+    def duration(self) -> float:
+        ...
+    @property
+    def t(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def vx(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def vy(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def x(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def x0(self) -> float:
+        ...
+    @property
+    def y(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def y0(self) -> float:
+        ...
+class TrainingCase:
+    """
+    One training reference with its simulation settings
+    """
+    options: harmonav._core.sim.SimulationOptions
+    reference: harmonav._core.sim.Reference
+    def __init__(self, *, reference: harmonav._core.sim.Reference, options: harmonav._core.sim.SimulationOptions, weight: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
+        ...
+    @property
+    def weight(self) -> float:
+        ...
+    @weight.setter
+    def weight(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class CandidateEvaluation:
+    """
+    One candidate under one strategy
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def adapted(self) -> bool:
+        ...
+    @property
+    def cost(self) -> float:
+        ...
+    @property
+    def iae_adaptive(self) -> float:
+        ...
+    @property
+    def iae_fixed(self) -> float:
+        ...
+    @property
+    def simulations(self) -> int:
+        ...
+    @property
+    def theta(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+class ControllerDesignProblem(harmonav._core.optim.Problem):
+    """
+    Design of one controller as an optim.Problem: harmony -> controller -> simulations -> IAE
+    """
+    def __init__(self, *, base: harmonav._core.control.AdaptiveFuzzyController, plant: harmonav._core.sim.Plant, cases: collections.abc.Sequence[TrainingCase], encoding: HarmonyEncoding, strategy: Strategy) -> None:
+        ...
+    def evaluate(self, X: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], int]:
+        """
+        the strategy on the rows of X: (costs, X with written-back theta, evaluations)
+        """
+    def evaluate_candidate(self, z: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], strategy: Strategy | None = None) -> CandidateEvaluation:
+        ...
+    def training_iae(self, controller: harmonav._core.control.AdaptiveFuzzyController) -> float:
+        ...
+    @property
+    def adaptive_base(self) -> harmonav._core.control.AdaptiveFuzzyController:
+        ...
+    @property
+    def base(self) -> harmonav._core.control.AdaptiveFuzzyController:
+        ...
+    @property
+    def encoding(self) -> HarmonyEncoding:
+        ...
+    @property
+    def fixed_base(self) -> harmonav._core.control.AdaptiveFuzzyController:
+        ...
+    @property
+    def simulations(self) -> int:
+        ...
+    @property
+    def strategy(self) -> Strategy:
+        ...
+class DesignResult:
+    """
+    A designed controller
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def active_rules(self) -> int:
+        ...
+    @property
+    def adaptation_enabled(self) -> bool:
+        ...
+    @property
+    def controller(self) -> harmonav._core.control.AdaptiveFuzzyController:
+        ...
+    @property
+    def cost(self) -> float:
+        ...
+    @property
+    def harmony(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def mf_counts(self) -> list[int]:
+        ...
+    @property
+    def optimization(self) -> harmonav._core.optim.Result:
+        ...
+    @property
+    def simulations(self) -> int:
+        ...
+    @property
+    def training_iae(self) -> float:
+        ...
+def axis_base_controller(*, inputs: AxisInputs = AxisInputs.error_reference, pole: typing.SupportsFloat | typing.SupportsIndex = 1.0, adaptation_gain: typing.SupportsFloat | typing.SupportsIndex = 0.01, adaptation_mode: harmonav._core.control.AdaptationMode = harmonav._core.control.AdaptationMode.per_step, supervisory: bool = True, v_bar: typing.SupportsFloat | typing.SupportsIndex = 0.5, name: str = 'axis') -> harmonav._core.control.AdaptiveFuzzyController:
+    """
+    the base controller of one robot axis (eq. 23): error dynamics k_1 = pole, Q = 1, nu, u_s settings
+    """
+def default_gain_range(source: harmonav._core.control.InputSource) -> tuple[float, float]:
+    ...
+def design_controller(problem: ControllerDesignProblem, optimizer: harmonav._core.optim.Optimizer, *, seed: typing.SupportsInt | typing.SupportsIndex = 0, threads: typing.SupportsInt | typing.SupportsIndex = 1, record_history: bool = True) -> DesignResult:
+    """
+    run the optimiser on the design problem and deliver the controller
+    """
+def generate_training_path(params: TrainingPathParams = ..., *, seed: typing.SupportsInt | typing.SupportsIndex = 0) -> TrainingPath:
+    """
+    a reference pair like the image-plane planner's, for the seed
+    """
+def strategy_from_string(name: str) -> Strategy:
+    ...
+def structure_from_string(name: str) -> Structure:
+    ...
