@@ -37,7 +37,9 @@ def add_parser(sub) -> None:
     p.add_argument("--no-plots", action="store_true")
     p.add_argument("--no-progress", action="store_true")
     p.add_argument(
-        "--ship", default=None, help="also write the best pair of each configuration to this folder"
+        "--ship",
+        default=None,
+        help="also write, for each configuration, the pair of the run with the lowest training cost to this folder",
     )
     p.set_defaults(run=run)
 
@@ -92,10 +94,12 @@ def run(args) -> int:
             for r in rows
         }
         if args.ship:
+            # shipped pairs: the run with the lowest training cost (the test references play no part)
             os.makedirs(args.ship, exist_ok=True)
-            for name, pair in best.items():
-                pair.save(os.path.join(args.ship, f"{configuration(name).slug}.json"))
-            print(f"\nbest pairs written to {args.ship}")
+            for r in rows:
+                pair = design_pair(configuration(r["configuration"]), protocol, seed=r["ship_seed"]).pair
+                pair.save(os.path.join(args.ship, f"{configuration(r['configuration']).slug}.json"))
+            print(f"\nthe pair of lowest training cost of each configuration written to {args.ship}")
         if not args.no_plots:
             shown = {n: best[n] for n in list(best)[:3]}
             files = save_campaign_plots(records, names, os.path.join(args.out, "plots"), protocol, shown)

@@ -60,6 +60,8 @@ def summarize(records: list[dict], order: list[str]) -> list[dict]:
             continue
         iae = np.array([r["test_iae"] for r in recs], dtype=float)
         best = recs[int(np.argmin(iae))]
+        # the pair to ship is chosen on the training cost alone, not on the test references
+        trained = recs[int(np.argmin([r["training_cost_x"] + r["training_cost_y"] for r in recs]))]
         mfx = Counter(tuple(r["mf_counts_x"]) for r in recs)
         rows.append(
             {
@@ -75,6 +77,7 @@ def summarize(records: list[dict], order: list[str]) -> list[dict]:
                 "median_iae": float(np.median(iae)),
                 "best_run": int(best["run"]),
                 "best_seed": int(best["seed"]),
+                "ship_seed": int(trained["seed"]),
                 "training_cost": float(np.mean([r["training_cost_x"] + r["training_cost_y"] for r in recs])),
                 "evaluations": int(np.mean([r["evaluations"] for r in recs])),
                 "simulations": int(np.mean([r["simulations"] for r in recs])),
