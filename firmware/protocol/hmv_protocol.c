@@ -1,0 +1,443 @@
+/*
+ * hmv_protocol.c - encoder, decoder and incremental parser of the harmonav
+ * wire protocol (see hmv_protocol.h and docs/protocol.md).
+ *
+ * Written for both SDCC (pic16) and hosted compilers: 8-bit sizes, no
+ * library calls, no 64-bit arithmetic, no recursion.
+ */
+#include "hmv_protocol.h"
+
+/* ---- little-endian helpers ------------------------------------------------ */
+void hmv_put_u16(uint8_t *p, uint16_t v)
+{
+    p[0] = (uint8_t)(v & 0xFFu);
+    p[1] = (uint8_t)(v >> 8);
+}
+
+void hmv_put_u32(uint8_t *p, uint32_t v)
+{
+    p[0] = (uint8_t)(v & 0xFFu);
+    p[1] = (uint8_t)((v >> 8) & 0xFFu);
+    p[2] = (uint8_t)((v >> 16) & 0xFFu);
+    p[3] = (uint8_t)(v >> 24);
+}
+
+uint16_t hmv_get_u16(const uint8_t *p)
+{
+    return (uint16_t)((uint16_t)p[0] | ((uint16_t)p[1] << 8));
+}
+
+uint32_t hmv_get_u32(const uint8_t *p)
+{
+    return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) | ((uint32_t)p[3] << 24);
+}
+
+/* ---- CRC-16/CCITT-FALSE --------------------------------------------------
+ * Byte-wise form of the MSB-first shift register with polynomial 0x1021
+ * (x^16 + x^12 + x^5 + 1); equivalent to eight bit steps, checked against the
+ * bit-serial definition and the catalogue check value 0x29B1 in the tests. */
+uint16_t hmv_crc16_update(uint16_t crc, uint8_t byte)
+{
+    uint8_t x = (uint8_t)((crc >> 8) ^ byte);
+    x ^= (uint8_t)(x >> 4);
+    crc = (uint16_t)((crc << 8) ^ ((uint16_t)x << 12) ^ ((uint16_t)x << 5) ^ (uint16_t)x);
+    return crc;
+}
+
+uint16_t hmv_crc16(const uint8_t *data, uint8_t len)
+{
+    uint16_t crc = HMV_CRC_INIT;
+    uint8_t i;
+    for (i = 0; i < len; i++) {
+        crc = hmv_crc16_update(crc, data[i]);
+    }
+    return crc;
+}
+
+/* ---- message table --------------------------------------------------------- */
+uint8_t hmv_type_payload_len(uint8_t type)
+{
+    switch (type) {
+    case HMV_MSG_PING: return HMV_LEN_PING;
+    case HMV_MSG_SET_SPEED: return HMV_LEN_SET_SPEED;
+    case HMV_MSG_GET_ENCODERS: return HMV_LEN_GET_ENCODERS;
+    case HMV_MSG_STOP: return HMV_LEN_STOP;
+    case HMV_MSG_SERVO_POWER: return HMV_LEN_SERVO_POWER;
+    case HMV_MSG_SET_TIMEOUT: return HMV_LEN_SET_TIMEOUT;
+    case HMV_MSG_GET_STATUS: return HMV_LEN_GET_STATUS;
+    case HMV_MSG_RESET_ENCODERS: return HMV_LEN_RESET_ENCODERS;
+    case HMV_MSG_ACK: return HMV_LEN_ACK;
+    case HMV_MSG_VERSION: return HMV_LEN_VERSION;
+    case HMV_MSG_ENCODERS: return HMV_LEN_ENCODERS;
+    case HMV_MSG_STATUS: return HMV_LEN_STATUS;
+    case HMV_MSG_ERROR: return HMV_LEN_ERROR;
+    default: return 0xFFu;
+    }
+}
+
+uint8_t hmv_type_known(uint8_t type)
+{
+    return (uint8_t)(hmv_type_payload_len(type) != 0xFFu);
+}
+
+/* ---- encoding --------------------------------------------------------------- */
+uint8_t hmv_encode(uint8_t *buf, uint8_t cap, uint8_t type, uint8_t seq,
+                   const uint8_t *payload, uint8_t len)
+{
+    uint8_t i;
+    uint8_t n;
+    uint16_t crc;
+
+    if (buf == 0 || len > HMV_MAX_PAYLOAD || (len > 0u && payload == 0)) {
+        return 0;
+    }
+    n = HMV_FRAME_SIZE(len);
+    if (cap < n) {
+        return 0;
+    }
+    buf[0] = HMV_SOF;
+    buf[1] = len;
+    buf[2] = type;
+    buf[3] = seq;
+    for (i = 0; i < len; i++) {
+        buf[HMV_HEADER_SIZE + i] = payload[i];
+    }
+    crc = hmv_crc16(&buf[1], (uint8_t)(len + 3u));
+    buf[HMV_HEADER_SIZE + len] = (uint8_t)(crc >> 8);
+    buf[HMV_HEADER_SIZE + len + 1u] = (uint8_t)(crc & 0xFFu);
+    return n;
+}
+
+uint8_t hmv_encode_ping(uint8_t *buf, uint8_t cap, uint8_t seq)
+{
+    return hmv_encode(buf, cap, HMV_MSG_PING, seq, 0, 0);
+}
+
+uint8_t hmv_encode_set_speed(uint8_t *buf, uint8_t cap, uint8_t seq, int16_t left, int16_t right)
+{
+    uint8_t p[HMV_LEN_SET_SPEED];
+    hmv_put_u16(&p[0], (uint16_t)left);
+    hmv_put_u16(&p[2], (uint16_t)right);
+    return hmv_encode(buf, cap, HMV_MSG_SET_SPEED, seq, p, HMV_LEN_SET_SPEED);
+}
+
+uint8_t hmv_encode_get_encoders(uint8_t *buf, uint8_t cap, uint8_t seq)
+{
+    return hmv_encode(buf, cap, HMV_MSG_GET_ENCODERS, seq, 0, 0);
+}
+
+uint8_t hmv_encode_stop(uint8_t *buf, uint8_t cap, uint8_t seq)
+{
+    return hmv_encode(buf, cap, HMV_MSG_STOP, seq, 0, 0);
+}
+
+uint8_t hmv_encode_servo_power(uint8_t *buf, uint8_t cap, uint8_t seq, uint8_t on)
+{
+    uint8_t p[HMV_LEN_SERVO_POWER];
+    p[0] = on;
+    return hmv_encode(buf, cap, HMV_MSG_SERVO_POWER, seq, p, HMV_LEN_SERVO_POWER);
+}
+
+uint8_t hmv_encode_set_timeout(uint8_t *buf, uint8_t cap, uint8_t seq, uint16_t timeout_ms)
+{
+    uint8_t p[HMV_LEN_SET_TIMEOUT];
+    hmv_put_u16(p, timeout_ms);
+    return hmv_encode(buf, cap, HMV_MSG_SET_TIMEOUT, seq, p, HMV_LEN_SET_TIMEOUT);
+}
+
+uint8_t hmv_encode_get_status(uint8_t *buf, uint8_t cap, uint8_t seq)
+{
+    return hmv_encode(buf, cap, HMV_MSG_GET_STATUS, seq, 0, 0);
+}
+
+uint8_t hmv_encode_reset_encoders(uint8_t *buf, uint8_t cap, uint8_t seq)
+{
+    return hmv_encode(buf, cap, HMV_MSG_RESET_ENCODERS, seq, 0, 0);
+}
+
+uint8_t hmv_encode_ack(uint8_t *buf, uint8_t cap, uint8_t seq, uint8_t acked_type)
+{
+    uint8_t p[HMV_LEN_ACK];
+    p[0] = acked_type;
+    return hmv_encode(buf, cap, HMV_MSG_ACK, seq, p, HMV_LEN_ACK);
+}
+
+uint8_t hmv_encode_version(uint8_t *buf, uint8_t cap, uint8_t seq, const hmv_version_t *v)
+{
+    uint8_t p[HMV_LEN_VERSION];
+    if (v == 0) {
+        return 0;
+    }
+    p[0] = v->protocol;
+    p[1] = v->fw_major;
+    p[2] = v->fw_minor;
+    p[3] = v->transports;
+    return hmv_encode(buf, cap, HMV_MSG_VERSION, seq, p, HMV_LEN_VERSION);
+}
+
+uint8_t hmv_encode_encoders(uint8_t *buf, uint8_t cap, uint8_t seq, const hmv_encoders_t *e)
+{
+    uint8_t p[HMV_LEN_ENCODERS];
+    if (e == 0) {
+        return 0;
+    }
+    hmv_put_u32(&p[0], (uint32_t)e->left);
+    hmv_put_u32(&p[4], (uint32_t)e->right);
+    hmv_put_u32(&p[8], e->timestamp_us);
+    return hmv_encode(buf, cap, HMV_MSG_ENCODERS, seq, p, HMV_LEN_ENCODERS);
+}
+
+uint8_t hmv_encode_status(uint8_t *buf, uint8_t cap, uint8_t seq, const hmv_status_t *s)
+{
+    uint8_t p[HMV_LEN_STATUS];
+    if (s == 0) {
+        return 0;
+    }
+    p[0] = s->flags;
+    p[1] = s->reset_cause;
+    hmv_put_u16(&p[2], s->timeout_ms);
+    hmv_put_u16(&p[4], (uint16_t)s->speed_left);
+    hmv_put_u16(&p[6], (uint16_t)s->speed_right);
+    hmv_put_u16(&p[8], s->frames_ok);
+    hmv_put_u16(&p[10], s->frames_bad);
+    hmv_put_u16(&p[12], s->frames_unknown);
+    hmv_put_u16(&p[14], s->timeouts);
+    return hmv_encode(buf, cap, HMV_MSG_STATUS, seq, p, HMV_LEN_STATUS);
+}
+
+uint8_t hmv_encode_error(uint8_t *buf, uint8_t cap, uint8_t seq, uint8_t code, uint8_t request_type)
+{
+    uint8_t p[HMV_LEN_ERROR];
+    p[0] = code;
+    p[1] = request_type;
+    return hmv_encode(buf, cap, HMV_MSG_ERROR, seq, p, HMV_LEN_ERROR);
+}
+
+/* ---- payload decoding -------------------------------------------------------- */
+static uint8_t check_frame(const hmv_frame_t *f, uint8_t type, uint8_t len)
+{
+    if (f == 0 || f->type != type || f->len != len) {
+        return HMV_ERR_BAD_LENGTH;
+    }
+    return HMV_ERR_NONE;
+}
+
+uint8_t hmv_decode_set_speed(const hmv_frame_t *f, hmv_speed_t *out)
+{
+    uint8_t r = check_frame(f, HMV_MSG_SET_SPEED, HMV_LEN_SET_SPEED);
+    if (r == HMV_ERR_NONE && out != 0) {
+        out->left = (int16_t)hmv_get_u16(&f->payload[0]);
+        out->right = (int16_t)hmv_get_u16(&f->payload[2]);
+    }
+    return r;
+}
+
+uint8_t hmv_decode_servo_power(const hmv_frame_t *f, uint8_t *on)
+{
+    uint8_t r = check_frame(f, HMV_MSG_SERVO_POWER, HMV_LEN_SERVO_POWER);
+    if (r == HMV_ERR_NONE && on != 0) {
+        *on = f->payload[0];
+    }
+    return r;
+}
+
+uint8_t hmv_decode_set_timeout(const hmv_frame_t *f, uint16_t *timeout_ms)
+{
+    uint8_t r = check_frame(f, HMV_MSG_SET_TIMEOUT, HMV_LEN_SET_TIMEOUT);
+    if (r == HMV_ERR_NONE && timeout_ms != 0) {
+        *timeout_ms = hmv_get_u16(f->payload);
+    }
+    return r;
+}
+
+uint8_t hmv_decode_ack(const hmv_frame_t *f, uint8_t *acked_type)
+{
+    uint8_t r = check_frame(f, HMV_MSG_ACK, HMV_LEN_ACK);
+    if (r == HMV_ERR_NONE && acked_type != 0) {
+        *acked_type = f->payload[0];
+    }
+    return r;
+}
+
+uint8_t hmv_decode_version(const hmv_frame_t *f, hmv_version_t *out)
+{
+    uint8_t r = check_frame(f, HMV_MSG_VERSION, HMV_LEN_VERSION);
+    if (r == HMV_ERR_NONE && out != 0) {
+        out->protocol = f->payload[0];
+        out->fw_major = f->payload[1];
+        out->fw_minor = f->payload[2];
+        out->transports = f->payload[3];
+    }
+    return r;
+}
+
+uint8_t hmv_decode_encoders(const hmv_frame_t *f, hmv_encoders_t *out)
+{
+    uint8_t r = check_frame(f, HMV_MSG_ENCODERS, HMV_LEN_ENCODERS);
+    if (r == HMV_ERR_NONE && out != 0) {
+        out->left = (int32_t)hmv_get_u32(&f->payload[0]);
+        out->right = (int32_t)hmv_get_u32(&f->payload[4]);
+        out->timestamp_us = hmv_get_u32(&f->payload[8]);
+    }
+    return r;
+}
+
+uint8_t hmv_decode_status(const hmv_frame_t *f, hmv_status_t *out)
+{
+    uint8_t r = check_frame(f, HMV_MSG_STATUS, HMV_LEN_STATUS);
+    if (r == HMV_ERR_NONE && out != 0) {
+        out->flags = f->payload[0];
+        out->reset_cause = f->payload[1];
+        out->timeout_ms = hmv_get_u16(&f->payload[2]);
+        out->speed_left = (int16_t)hmv_get_u16(&f->payload[4]);
+        out->speed_right = (int16_t)hmv_get_u16(&f->payload[6]);
+        out->frames_ok = hmv_get_u16(&f->payload[8]);
+        out->frames_bad = hmv_get_u16(&f->payload[10]);
+        out->frames_unknown = hmv_get_u16(&f->payload[12]);
+        out->timeouts = hmv_get_u16(&f->payload[14]);
+    }
+    return r;
+}
+
+uint8_t hmv_decode_error(const hmv_frame_t *f, hmv_error_t *out)
+{
+    uint8_t r = check_frame(f, HMV_MSG_ERROR, HMV_LEN_ERROR);
+    if (r == HMV_ERR_NONE && out != 0) {
+        out->code = f->payload[0];
+        out->request_type = f->payload[1];
+    }
+    return r;
+}
+
+/* ---- incremental parser --------------------------------------------------------
+ * Invariant: start + count <= HMV_MAX_FRAME. The unconsumed bytes are
+ * buf[start .. start+count-1]; buf[start] is either a start byte (the current
+ * candidate frame) or not yet examined. */
+void hmv_parser_init(hmv_parser_t *p)
+{
+    uint8_t i;
+    uint8_t *s = (uint8_t *)p;
+    for (i = 0; i < (uint8_t)sizeof(hmv_parser_t); i++) {
+        s[i] = 0;
+    }
+}
+
+static void drop(hmv_parser_t *p, uint8_t n)
+{
+    if (n > p->count) {
+        n = p->count;
+    }
+    p->start = (uint8_t)(p->start + n);
+    p->count = (uint8_t)(p->count - n);
+    if (p->count == 0u) {
+        p->start = 0;
+    }
+}
+
+uint8_t hmv_parser_push(hmv_parser_t *p, uint8_t byte)
+{
+    uint8_t ok = 1;
+    uint8_t i;
+    if ((uint8_t)(p->start + p->count) >= HMV_MAX_FRAME) {
+        if (p->start == 0u) {
+            /* Full and never drained: lose the oldest byte. */
+            p->stats.overflows++;
+            ok = 0;
+            drop(p, 1);
+        }
+        /* Move the unconsumed bytes to the front. */
+        for (i = 0; i < p->count; i++) {
+            p->buf[i] = p->buf[(uint8_t)(p->start + i)];
+        }
+        p->start = 0;
+    }
+    p->buf[(uint8_t)(p->start + p->count)] = byte;
+    p->count++;
+    return ok;
+}
+
+/* One parsing step. Returns 1 if a frame was written to out, 0 if more bytes
+ * are needed (the buffer then starts with an incomplete candidate or is empty). */
+static uint8_t parse(hmv_parser_t *p, hmv_frame_t *out)
+{
+    uint8_t len;
+    uint8_t total;
+    uint8_t i;
+    uint16_t crc;
+    uint8_t *f;
+
+    for (;;) {
+        while (p->count > 0u && p->buf[p->start] != HMV_SOF) {
+            p->stats.bytes_skipped++;
+            drop(p, 1);
+        }
+        if (p->count < 2u) {
+            return 0;
+        }
+        f = &p->buf[p->start];
+        len = f[1];
+        if (len > HMV_MAX_PAYLOAD) {
+            p->stats.length_errors++;
+            drop(p, 1);
+            continue;
+        }
+        total = HMV_FRAME_SIZE(len);
+        if (p->count < total) {
+            return 0;
+        }
+        crc = hmv_crc16(&f[1], (uint8_t)(len + 3u));
+        if (f[HMV_HEADER_SIZE + len] != (uint8_t)(crc >> 8) ||
+            f[HMV_HEADER_SIZE + len + 1u] != (uint8_t)(crc & 0xFFu)) {
+            p->stats.crc_errors++;
+            drop(p, 1);
+            continue;
+        }
+        if (!hmv_type_known(f[2])) {
+            /* The CRC vouches for the framing: skip the whole frame. */
+            p->stats.unknown_type++;
+            drop(p, total);
+            continue;
+        }
+        if (out != 0) {
+            out->type = f[2];
+            out->seq = f[3];
+            out->len = len;
+            for (i = 0; i < len; i++) {
+                out->payload[i] = f[HMV_HEADER_SIZE + i];
+            }
+        }
+        p->stats.frames_ok++;
+        drop(p, total);
+        return 1;
+    }
+}
+
+uint8_t hmv_parser_next(hmv_parser_t *p, hmv_frame_t *out)
+{
+    return parse(p, out);
+}
+
+uint8_t hmv_parser_flush(hmv_parser_t *p, hmv_frame_t *out)
+{
+    for (;;) {
+        if (parse(p, out)) {
+            return 1;
+        }
+        if (p->count == 0u) {
+            return 0;
+        }
+        /* buf[start] is the start byte of an incomplete candidate. */
+        p->stats.truncated++;
+        drop(p, 1);
+    }
+}
+
+uint8_t hmv_parser_pending(const hmv_parser_t *p)
+{
+    return p->count;
+}
+
+hmv_counter_t hmv_parser_errors(const hmv_parser_t *p)
+{
+    return (hmv_counter_t)(p->stats.crc_errors + p->stats.length_errors + p->stats.truncated);
+}
