@@ -108,6 +108,9 @@ uint8_t hmv_encode(uint8_t *buf, uint8_t cap, uint8_t type, uint8_t seq,
     return n;
 }
 
+#ifndef HMV_PROTOCOL_DEVICE
+/* Request encoders: host side only (HMV_PROTOCOL_DEVICE leaves them out of
+ * the firmware to save flash). */
 uint8_t hmv_encode_ping(uint8_t *buf, uint8_t cap, uint8_t seq)
 {
     return hmv_encode(buf, cap, HMV_MSG_PING, seq, 0, 0);
@@ -154,6 +157,8 @@ uint8_t hmv_encode_reset_encoders(uint8_t *buf, uint8_t cap, uint8_t seq)
 {
     return hmv_encode(buf, cap, HMV_MSG_RESET_ENCODERS, seq, 0, 0);
 }
+
+#endif /* HMV_PROTOCOL_DEVICE */
 
 uint8_t hmv_encode_ack(uint8_t *buf, uint8_t cap, uint8_t seq, uint8_t acked_type)
 {
@@ -250,6 +255,8 @@ uint8_t hmv_decode_set_timeout(const hmv_frame_t *f, uint16_t *timeout_ms)
     return r;
 }
 
+#ifndef HMV_PROTOCOL_DEVICE
+/* Reply decoders: host side only. */
 uint8_t hmv_decode_ack(const hmv_frame_t *f, uint8_t *acked_type)
 {
     uint8_t r = check_frame(f, HMV_MSG_ACK, HMV_LEN_ACK);
@@ -308,6 +315,7 @@ uint8_t hmv_decode_error(const hmv_frame_t *f, hmv_error_t *out)
     }
     return r;
 }
+#endif /* HMV_PROTOCOL_DEVICE */
 
 /* ---- incremental parser --------------------------------------------------------
  * Invariant: start + count <= HMV_MAX_FRAME. The unconsumed bytes are

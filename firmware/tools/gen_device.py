@@ -111,6 +111,14 @@ def generate(regs, bits):
         h.append(f"extern __at(0x{addr:04X}) volatile __{name}bits_t {name}bits;")
         c.append(f"__at(0x{addr:04X}) volatile __{name}bits_t {name}bits;")
     h += ["", "#endif", ""]
+    # SDCC's generic-pointer helpers branch to these for pointers into the data
+    # EEPROM; Microchip's libdev supplies them. The firmware never points into
+    # EEPROM, so reads give 0 and writes are ignored.
+    c.append("")
+    c.append("/* EEPROM targets of SDCC's generic pointer access: not used by the firmware. */")
+    for n in range(1, 5):
+        c.append(f"void __eeprom_gptrget{n}(void) __naked {{ __asm\n    movlw 0x00\n    return\n__endasm; }}")
+        c.append(f"void __eeprom_gptrput{n}(void) __naked {{ __asm\n    return\n__endasm; }}")
     c.append("")
     return "\n".join(h), "\n".join(c)
 

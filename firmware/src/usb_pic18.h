@@ -1,0 +1,16 @@
+/* usb_pic18.h - CDC-ACM transport on the PIC18F4550 USB SIE (polled). */
+#ifndef HMV_USB_PIC18_H
+#define HMV_USB_PIC18_H
+#include <stdint.h>
+
+void usb_init(void);
+/* Service the SIE: bus events, endpoint 0, received and queued CDC data. */
+void usb_poll(void);
+/* Queue bytes for the bulk IN endpoint (dropped if not configured or full). */
+void usb_cdc_send(const uint8_t *data, uint8_t len);
+uint8_t usb_configured(void);
+
+/* Provided by the application: one byte received on the bulk OUT endpoint. */
+void usb_cdc_rx_byte(uint8_t b);
+
+#endif
