@@ -28,10 +28,12 @@ void cmdto_disarm(cmdto_t *t)
 
 uint8_t cmdto_tick(cmdto_t *t, uint16_t dt_ms)
 {
+    uint16_t room;
     if (t->state != CMDTO_ARMED) {
         return 0;
     }
-    if ((uint16_t)(0xFFFFu - t->elapsed_ms) < dt_ms) {
+    room = (uint16_t)(0xFFFFu - t->elapsed_ms);
+    if (room < dt_ms) {
         t->elapsed_ms = 0xFFFFu;
     } else {
         t->elapsed_ms = (uint16_t)(t->elapsed_ms + dt_ms);
