@@ -4,7 +4,7 @@
 #define HMV_CRC_REF_H
 #include <stddef.h>
 #include <stdint.h>
-static uint16_t crc_ref(const uint8_t *d, size_t n)
+static inline uint16_t crc_ref(const uint8_t *d, size_t n)
 {
     uint16_t crc = 0xFFFF;
     for (size_t i = 0; i < n; i++) {
@@ -18,7 +18,7 @@ static uint16_t crc_ref(const uint8_t *d, size_t n)
     return crc;
 }
 /* Build a frame by hand from its definition. */
-static size_t frame_ref(uint8_t *out, uint8_t type, uint8_t seq, const uint8_t *pl, uint8_t len)
+static inline size_t frame_ref(uint8_t *out, uint8_t type, uint8_t seq, const uint8_t *pl, uint8_t len)
 {
     out[0] = 0xA5; out[1] = len; out[2] = type; out[3] = seq;
     for (uint8_t i = 0; i < len; i++) out[4 + i] = pl[i];
