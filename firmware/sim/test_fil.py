@@ -1,0 +1,109 @@
+#!/usr/bin/env python3
+"""Talk to the firmware-in-the-loop bench over its pty, as a host driver would.
+
+    test_fil.py path/to/hmv_fil
+
+Checks: ping/version, servo power, speeds, encoder counts growing at the rate
+the wheel model predicts (sign from the commanded direction), the command
+timeout stopping the wheels, and the bench exiting when the peer closes."""
+import os
+import subprocess
+import sys
+import termios
+import time
+import tty
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests"))
+import hmvproto as hp  # noqa: E402
+
+passed = failed = 0
+
+
+def check(cond, what):
+    global passed, failed
+    if cond:
+        passed += 1
+    else:
+        failed += 1
+        print(f"FAIL: {what}", file=sys.stderr)
+
+
+def main():
+    exe = sys.argv[1]
+    speedup = 10.0
+    max_rpm, ppr, dead, sat = 60.0, 4, 20.0, 200.0
+    proc = subprocess.Popen([exe, "--speedup", str(speedup), "--max-rpm", str(max_rpm), "--ppr", str(ppr),
+                             "--deadband-us", str(dead), "--saturation-us", str(sat), "--tau-ms", "1"],
+                            stdout=subprocess.PIPE, text=True)
+    try:
+        path = proc.stdout.readline().strip()
+        check(path.startswith("/dev/pts/"), f"pty path printed first: {path!r}")
+        fd = os.open(path, os.O_RDWR | os.O_NOCTTY)
+        tty.setraw(fd)
+        termios.tcflush(fd, termios.TCIOFLUSH)
+        link = hp.FdLink(fd)
+
+        r = link.request(hp.ping)
+        check(r.type == hp.VERSION and r.decode()["protocol"] == 1, f"ping -> version: {r}")
+
+        # Motion refused while the servos are unpowered.
+        r = link.request(hp.set_speed, 100, 100)
+        check(r.type == hp.ERROR and r.decode()["code"] == hp.ERR_POWER_OFF, f"power-off error: {r}")
+        check(link.request(hp.servo_power, 1).type == hp.ACK, "servo power on")
+        check(link.request(hp.set_timeout, 300).type == hp.ACK, "set timeout 300 ms")
+        check(link.request(hp.reset_encoders).type == hp.ACK, "reset encoders")
+
+        # Left forward at 110 us (half speed), right backward at 200 us (full).
+        left_cmd, right_cmd = 110, -200
+        e0 = link.request(hp.get_encoders).decode()
+        sim_s = 4.0
+        t_end = time.monotonic() + sim_s / speedup
+        while time.monotonic() < t_end:  # keep commanding, as the navigation loop does
+            r = link.request(hp.set_speed, left_cmd, right_cmd)
+            check(r.type == hp.ACK, f"set speed ack: {r}")
+            time.sleep(0.05 / speedup * 2)
+        e1 = link.request(hp.get_encoders).decode()
+        dt = ((e1["timestamp_us"] - e0["timestamp_us"]) & 0xFFFFFFFF) * 1e-6
+        check(abs(dt - sim_s) < 0.5, f"timestamps advance in simulated time: {dt:.3f} s")
+
+        def expect(cmd):
+            frac = min(1.0, (abs(cmd) - dead) / (sat - dead))
+            return (1 if cmd > 0 else -1) * frac * max_rpm / 60.0 * ppr * dt
+
+        dl, dr = e1["left"] - e0["left"], e1["right"] - e0["right"]
+        el, er = expect(left_cmd), expect(right_cmd)
+        check(dl > 0 and abs(dl - el) <= 2, f"left count {dl} ~ {el:.1f}")
+        check(dr < 0 and abs(dr - er) <= 2, f"right count {dr} ~ {er:.1f} (negative: commanded backwards)")
+
+        # Stop commanding: the timeout stops the wheels.
+        time.sleep(0.6 / speedup)
+        st = link.request(hp.get_status).decode()
+        check(st["flags"] & hp.FLAG_TIMED_OUT, f"timed-out flag set: {st}")
+        check(st["speed_left"] == 0 and st["speed_right"] == 0, "speeds zero after timeout")
+        check(st["timeouts"] >= 1, "timeout counted")
+        a = link.request(hp.get_encoders).decode()
+        time.sleep(1.0 / speedup)
+        b = link.request(hp.get_encoders).decode()
+        check(a["left"] == b["left"] and a["right"] == b["right"], f"wheels stand after the timeout: {a} {b}")
+
+        # Noise and a corrupted frame on the line: dropped, the next request answered.
+        os.write(fd, bytes([0x00, 0xA5, 0x10, 0x42]) + hp.set_speed(9, 50, 50)[:-1] + b"\x00")
+        r = link.request(hp.get_status)
+        check(r.type == hp.STATUS and r.decode()["frames_bad"] >= 1, f"bad frame counted: {r.decode()}")
+
+        os.close(fd)
+        try:
+            proc.wait(timeout=5)
+            check(proc.returncode == 0, "bench exits 0 when the peer closes")
+        except subprocess.TimeoutExpired:
+            check(False, "bench exits when the peer closes")
+    finally:
+        if proc.poll() is None:
+            proc.terminate()
+            proc.wait(timeout=5)
+    print(f"test_fil: {passed} passed, {failed} failed")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
