@@ -137,8 +137,9 @@ static double now_s(void)
     return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
-static void pty_send(const uint8_t *d, uint8_t n)
+void board_link_send(uint8_t id, const uint8_t *d, uint8_t n)
 {
+    (void)id;
     while (n > 0) {
         ssize_t w = write(master, d, n);
         if (w < 0) {
@@ -250,7 +251,7 @@ int main(int argc, char **argv)
 
     app_link_t link;
     app_init(HMV_RESET_POWER_ON, HMV_TRANSPORT_UART);
-    app_link_init(&link, pty_send);
+    app_link_init(&link, 0);
 
     const uint64_t step_us = 1000;           /* model step: 1 ms simulated */
     const uint64_t frame_us = SERVO_FRAME_US; /* firmware tick: 20 ms */

@@ -38,10 +38,10 @@ void app_init(uint8_t reset_cause, uint8_t transports)
     app_stop(0);
 }
 
-void app_link_init(app_link_t *l, app_send_fn send)
+void app_link_init(app_link_t *l, uint8_t id)
 {
     hmv_parser_init(&l->parser);
-    l->send = send;
+    l->id = id;
     l->bad_seen = 0;
     l->unknown_seen = 0;
     l->idle_ms = 0;
@@ -168,8 +168,8 @@ static uint8_t tx_frame[HMV_MAX_FRAME];
 static void answer(app_link_t *l)
 {
     uint8_t n = app_handle(l, &rx_frame, tx_frame, (uint8_t)sizeof(tx_frame));
-    if (n != 0u && l->send != 0) {
-        l->send(tx_frame, n);
+    if (n != 0u) {
+        board_link_send(l->id, tx_frame, n);
     }
 }
 

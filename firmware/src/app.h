@@ -3,7 +3,10 @@
  * Owns the wheel speeds in force, the servo power state, the command timeout
  * and the error-stop policy; talks to the hardware only through board.h. Each
  * transport (USB CDC, EUSART, the simulator's pty) is an app_link_t with its
- * own parser; replies go back on the link the request came from. */
+ * own parser; replies go back on the link the request came from. (Replies
+ * are sent through a plain function, board_link_send(): on SDCC pic16 a call
+ * through a function pointer masks all interrupts for a few cycles, which
+ * would jitter the servo pulse edges.) */
 #ifndef HMV_APP_H
 #define HMV_APP_H
 
@@ -11,11 +14,9 @@
 #include "hmv_protocol.h"
 #include "cmd_timeout.h"
 
-typedef void (*app_send_fn)(const uint8_t *data, uint8_t len);
-
 typedef struct {
     hmv_parser_t parser;
-    app_send_fn send;
+    uint8_t id;                 /* passed to board_link_send() */
     hmv_counter_t bad_seen;     /* parser error total at the last check */
     hmv_counter_t unknown_seen; /* parser unknown-type count at the last check */
     uint16_t idle_ms;           /* [ms] since the last received byte */
@@ -36,8 +37,9 @@ extern app_state_t app;
 
 /* Reset state: wheels stopped, servo power off, default timeout. */
 void app_init(uint8_t reset_cause, uint8_t transports);
-void app_link_init(app_link_t *l, app_send_fn send);
-/* Feed one received byte; complete requests are answered through l->send. */
+void app_link_init(app_link_t *l, uint8_t id);
+/* Feed one received byte; complete requests are answered through
+ * board_link_send(l->id, ...). */
 void app_link_rx(app_link_t *l, uint8_t byte);
 /* Advance a link's idle timer; after HMV_INTERBYTE_TIMEOUT_MS of silence a
  * partial frame is discarded (and any complete frame behind it answered). */

@@ -15,6 +15,8 @@ void board_set_pulses_us(uint16_t left_us, uint16_t right_us);
 void board_read_encoders(hmv_encoders_t *out);
 /* Zero both counters. */
 void board_reset_encoders(void);
+/* Send a reply on link id (as given to app_link_init). */
+void board_link_send(uint8_t link, const uint8_t *data, uint8_t len);
 /* 1 when the USB device is configured by a host. */
 uint8_t board_usb_configured(void);
 

@@ -64,6 +64,10 @@
 #pragma config EBTR3 = OFF
 #pragma config EBTRB = OFF
 
+/* Link ids given to app_link_init() / board_link_send(). */
+#define LINK_UART 0u
+#define LINK_USB 1u
+
 static servo_chan_t servo_l;
 static servo_chan_t servo_r;
 static volatile uint32_t servo_frames;   /* left frames since reset (20 ms each) */
@@ -156,6 +160,21 @@ void board_reset_encoders(void)
     enc_reset(&enc_left);
     enc_reset(&enc_right);
     LOW_IRQ_ON();
+}
+
+void board_link_send(uint8_t link, const uint8_t *data, uint8_t len)
+{
+#if FW_WITH_USB
+    if (link == LINK_USB) {
+        usb_cdc_send(data, len);
+        return;
+    }
+#endif
+#if FW_WITH_UART
+    if (link == LINK_UART) {
+        uart_send(data, len);
+    }
+#endif
 }
 
 uint8_t board_usb_configured(void)
@@ -260,11 +279,11 @@ void main(void)
     servo_timer_init();
     encoder_irq_init();
 #if FW_WITH_UART
-    app_link_init(&uart_link, uart_send);
+    app_link_init(&uart_link, LINK_UART);
     uart_init();
 #endif
 #if FW_WITH_USB
-    app_link_init(&usb_link, usb_cdc_send);
+    app_link_init(&usb_link, LINK_USB);
     usb_init();
 #endif
     RCONbits.IPEN = 1;

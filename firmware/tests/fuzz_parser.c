@@ -28,8 +28,9 @@ void board_reset_encoders(void) {}
 uint8_t board_usb_configured(void) { return 0; }
 
 static hmv_parser_t reply_parser;
-static void link_send(const uint8_t *d, uint8_t n)
+void board_link_send(uint8_t id, const uint8_t *d, uint8_t n)
 {
+    (void)id;
     hmv_frame_t f;
     if (n < HMV_MIN_FRAME || n > HMV_MAX_FRAME) abort();
     for (uint8_t i = 0; i < n; i++) hmv_parser_push(&reply_parser, d[i]);
@@ -65,7 +66,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     hmv_parser_init(&p);
     hmv_parser_init(&reply_parser);
     app_init(0, HMV_TRANSPORT_UART);
-    app_link_init(&link, link_send);
+    app_link_init(&link, 0);
     for (size_t i = 0; i < size; i++) {
         hmv_parser_push(&p, data[i]);
         while (hmv_parser_next(&p, &f)) check_frame(&f);

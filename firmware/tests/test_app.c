@@ -10,8 +10,9 @@
 static hmv_parser_t host;
 static hmv_frame_t replies[16];
 static int n_replies;
-static void link_send(const uint8_t *d, uint8_t n)
+void board_link_send(uint8_t id, const uint8_t *d, uint8_t n)
 {
+    CHECK_EQ(id, 7);
     hmv_frame_t f;
     for (uint8_t i = 0; i < n; i++) {
         hmv_parser_push(&host, d[i]);
@@ -29,7 +30,7 @@ static void reset(void)
     hmv_parser_init(&host);
     n_replies = 0;
     app_init(HMV_RESET_MCLR, HMV_TRANSPORT_UART);
-    app_link_init(&link_, link_send);
+    app_link_init(&link_, 7);
 }
 
 static void send_bytes(const uint8_t *d, uint8_t n)

@@ -23,11 +23,10 @@
 ;--------------------------------------------------------
 ; extern variables in this module
 ;--------------------------------------------------------
-	extern	__gptrput3
+	extern	__gptrput1
 	extern	__gptrput2
 	extern	__gptrget1
 	extern	__gptrget2
-	extern	__gptrget3
 	extern	_enc_left
 	extern	_enc_right
 	extern	_hmv_encode_ack
@@ -54,6 +53,7 @@
 	extern	_board_set_pulses_us
 	extern	_board_read_encoders
 	extern	_board_reset_encoders
+	extern	_board_link_send
 	extern	_board_usb_configured
 	extern	_enc_init
 	extern	_enc_set_direction
@@ -66,12 +66,7 @@ STATUS	equ	0xfd8
 PCL	equ	0xff9
 PCLATH	equ	0xffa
 PCLATU	equ	0xffb
-INTCON	equ	0xff2
 WREG	equ	0xfe8
-TOSL	equ	0xffd
-TOSH	equ	0xffe
-TOSU	equ	0xfff
-TBLPTRL	equ	0xff6
 FSR0L	equ	0xfe9
 FSR1L	equ	0xfe1
 FSR2L	equ	0xfd9
@@ -161,7 +156,7 @@ _app_tick:
 	MOVLW	0x05
 	ADDWF	FSR1L, F
 	MOVF	r0x00, W
-	BZ	_00318_DS_
+	BZ	_00307_DS_
 ;	.line	207; src/app.c	app.timeouts++;
 	MOVFF	(_app + 8), r0x00
 	MOVFF	(_app + 9), r0x01
@@ -178,7 +173,7 @@ _app_tick:
 	MOVWF	POSTDEC1
 	CALL	_app_stop
 	MOVF	POSTINC1, F
-_00318_DS_:
+_00307_DS_:
 ;	.line	210; src/app.c	}
 	MOVFF	PREINC1, r0x01
 	MOVFF	PREINC1, r0x00
@@ -222,10 +217,10 @@ _app_link_tick:
 	MOVLW	0x03
 	ADDWF	FSR1L, F
 	MOVF	r0x05, W
-	BNZ	_00287_DS_
+	BNZ	_00276_DS_
 ;	.line	190; src/app.c	l->idle_ms = 0;
 	MOVF	r0x00, W
-	ADDLW	0x2d
+	ADDLW	0x2b
 	MOVWF	r0x05
 	MOVLW	0x00
 	ADDWFC	r0x01, W
@@ -238,11 +233,11 @@ _app_link_tick:
 	MOVFF	r0x06, PRODL
 	CALL	__gptrput2
 ;	.line	191; src/app.c	return;
-	BRA	_00293_DS_
-_00287_DS_:
+	BRA	_00282_DS_
+_00276_DS_:
 ;	.line	193; src/app.c	l->idle_ms = (uint16_t)(l->idle_ms + dt_ms);
 	MOVF	r0x00, W
-	ADDLW	0x2d
+	ADDLW	0x2b
 	MOVWF	r0x05
 	MOVLW	0x00
 	ADDWFC	r0x01, W
@@ -266,11 +261,11 @@ _00287_DS_:
 ;	.line	194; src/app.c	if (l->idle_ms >= HMV_INTERBYTE_TIMEOUT_MS) {
 	MOVLW	0x00
 	SUBWF	r0x04, W
-	BNZ	_00311_DS_
+	BNZ	_00300_DS_
 	MOVLW	0x14
 	SUBWF	r0x03, W
-_00311_DS_:
-	BNC	_00293_DS_
+_00300_DS_:
+	BNC	_00282_DS_
 ;	.line	195; src/app.c	l->idle_ms = 0;
 	CLRF	POSTDEC1
 	CLRF	PRODH
@@ -278,7 +273,7 @@ _00311_DS_:
 	MOVFF	r0x06, PRODL
 	MOVF	r0x07, W
 	CALL	__gptrput2
-_00288_DS_:
+_00277_DS_:
 ;	.line	196; src/app.c	while (hmv_parser_flush(&l->parser, &rx_frame)) {
 	MOVLW	0x80
 ; #	MOVWF	r0x05
@@ -299,7 +294,7 @@ _00288_DS_:
 	MOVLW	0x06
 	ADDWF	FSR1L, F
 	MOVF	r0x03, W
-	BZ	_00290_DS_
+	BZ	_00279_DS_
 ;	.line	197; src/app.c	check_link_errors(l);
 	MOVF	r0x02, W
 	MOVWF	POSTDEC1
@@ -320,8 +315,8 @@ _00288_DS_:
 	CALL	_answer
 	MOVLW	0x03
 	ADDWF	FSR1L, F
-	BRA	_00288_DS_
-_00290_DS_:
+	BRA	_00277_DS_
+_00279_DS_:
 ;	.line	200; src/app.c	check_link_errors(l);
 	MOVF	r0x02, W
 	MOVWF	POSTDEC1
@@ -332,7 +327,7 @@ _00290_DS_:
 	CALL	_check_link_errors
 	MOVLW	0x03
 	ADDWF	FSR1L, F
-_00293_DS_:
+_00282_DS_:
 ;	.line	202; src/app.c	}
 	MOVFF	PREINC1, r0x09
 	MOVFF	PREINC1, r0x07
@@ -368,7 +363,7 @@ _app_link_rx:
 	MOVFF	PLUSW2, r0x03
 ;	.line	178; src/app.c	l->idle_ms = 0;
 	MOVF	r0x00, W
-	ADDLW	0x2d
+	ADDLW	0x2b
 	MOVWF	r0x04
 	MOVLW	0x00
 	ADDWFC	r0x01, W
@@ -392,7 +387,7 @@ _app_link_rx:
 	CALL	_hmv_parser_push
 	MOVLW	0x04
 	ADDWF	FSR1L, F
-_00278_DS_:
+_00267_DS_:
 ;	.line	180; src/app.c	while (hmv_parser_next(&l->parser, &rx_frame)) {
 	MOVLW	0x80
 ; #	MOVWF	r0x05
@@ -413,7 +408,7 @@ _00278_DS_:
 	MOVLW	0x06
 	ADDWF	FSR1L, F
 	MOVF	r0x03, W
-	BZ	_00280_DS_
+	BZ	_00269_DS_
 ;	.line	181; src/app.c	check_link_errors(l);
 	MOVF	r0x02, W
 	MOVWF	POSTDEC1
@@ -434,8 +429,8 @@ _00278_DS_:
 	CALL	_answer
 	MOVLW	0x03
 	ADDWF	FSR1L, F
-	BRA	_00278_DS_
-_00280_DS_:
+	BRA	_00267_DS_
+_00269_DS_:
 ;	.line	184; src/app.c	check_link_errors(l);
 	MOVF	r0x02, W
 	MOVWF	POSTDEC1
@@ -499,9 +494,10 @@ _answer:
 	MOVLW	0x0a
 	ADDWF	FSR1L, F
 	MOVFF	r0x03, r0x04
-;	.line	171; src/app.c	if (n != 0u && l->send != 0) {
+;	.line	171; src/app.c	if (n != 0u) {
 	MOVF	r0x03, W
-	BZ	_00263_DS_
+	BZ	_00262_DS_
+;	.line	172; src/app.c	board_link_send(l->id, tx_frame, n);
 	MOVLW	0x26
 	ADDWF	r0x00, F
 	MOVLW	0x00
@@ -510,14 +506,8 @@ _answer:
 	MOVFF	r0x00, FSR0L
 	MOVFF	r0x01, PRODL
 	MOVF	r0x02, W
-	CALL	__gptrget3
+	CALL	__gptrget1
 	MOVWF	r0x00
-	MOVFF	PRODL, r0x01
-	MOVFF	PRODH, r0x02
-	IORWF	r0x01, W
-	IORWF	r0x02, W
-	BZ	_00263_DS_
-;	.line	172; src/app.c	l->send(tx_frame, n);
 	MOVF	r0x04, W
 	MOVWF	POSTDEC1
 	MOVLW	0x80
@@ -526,25 +516,12 @@ _answer:
 	MOVWF	POSTDEC1
 	MOVLW	LOW(_tx_frame)
 	MOVWF	POSTDEC1
-	MOVFF	INTCON, POSTDEC1
-	BCF	INTCON, 7
-	PUSH	
-	MOVLW	LOW(_00273_DS_)
-	MOVWF	TOSL
-	MOVLW	HIGH(_00273_DS_)
-	MOVWF	TOSH
-	MOVLW	UPPER(_00273_DS_)
-	MOVWF	TOSU
-	BTFSC	PREINC1, 7
-	BSF	INTCON, 7
-	MOVFF	r0x02, PCLATU
-	MOVFF	r0x01, PCLATH
 	MOVF	r0x00, W
-	MOVWF	PCL
-_00273_DS_:
-	MOVLW	0x04
+	MOVWF	POSTDEC1
+	CALL	_board_link_send
+	MOVLW	0x05
 	ADDWF	FSR1L, F
-_00263_DS_:
+_00262_DS_:
 ;	.line	174; src/app.c	}
 	MOVFF	PREINC1, r0x04
 	MOVFF	PREINC1, r0x03
@@ -613,7 +590,7 @@ _check_link_errors:
 	MOVFF	PRODL, r0x06
 ;	.line	158; src/app.c	if (bad != l->bad_seen || unknown != l->unknown_seen) {
 	MOVF	r0x00, W
-	ADDLW	0x29
+	ADDLW	0x27
 	MOVWF	r0x07
 	MOVLW	0x00
 	ADDWFC	r0x01, W
@@ -636,7 +613,7 @@ _00252_DS_:
 	BRA	_00243_DS_
 _00253_DS_:
 	MOVF	r0x00, W
-	ADDLW	0x2b
+	ADDLW	0x29
 	MOVWF	r0x0a
 	MOVLW	0x00
 	ADDWFC	r0x01, W
@@ -663,7 +640,7 @@ _00243_DS_:
 	MOVF	r0x09, W
 	CALL	__gptrput2
 ;	.line	160; src/app.c	l->unknown_seen = unknown;
-	MOVLW	0x2b
+	MOVLW	0x29
 	ADDWF	r0x00, F
 	MOVLW	0x00
 	ADDWFC	r0x01, F
@@ -1768,7 +1745,7 @@ _error_reply:
 ; ; Starting pCode block
 S_app__app_link_init	code
 _app_link_init:
-;	.line	41; src/app.c	void app_link_init(app_link_t *l, app_send_fn send)
+;	.line	41; src/app.c	void app_link_init(app_link_t *l, uint8_t id)
 	MOVFF	FSR2L, POSTDEC1
 	MOVFF	FSR1L, FSR2L
 	MOVFF	r0x00, POSTDEC1
@@ -1777,8 +1754,6 @@ _app_link_init:
 	MOVFF	r0x03, POSTDEC1
 	MOVFF	r0x04, POSTDEC1
 	MOVFF	r0x05, POSTDEC1
-	MOVFF	r0x06, POSTDEC1
-	MOVFF	r0x07, POSTDEC1
 	MOVLW	0x02
 	MOVFF	PLUSW2, r0x00
 	MOVLW	0x03
@@ -1787,10 +1762,6 @@ _app_link_init:
 	MOVFF	PLUSW2, r0x02
 	MOVLW	0x05
 	MOVFF	PLUSW2, r0x03
-	MOVLW	0x06
-	MOVFF	PLUSW2, r0x04
-	MOVLW	0x07
-	MOVFF	PLUSW2, r0x05
 ;	.line	43; src/app.c	hmv_parser_init(&l->parser);
 	MOVF	r0x02, W
 	MOVWF	POSTDEC1
@@ -1801,24 +1772,22 @@ _app_link_init:
 	CALL	_hmv_parser_init
 	MOVLW	0x03
 	ADDWF	FSR1L, F
-;	.line	44; src/app.c	l->send = send;
+;	.line	44; src/app.c	l->id = id;
 	MOVF	r0x00, W
 	ADDLW	0x26
-	MOVWF	r0x06
+	MOVWF	r0x04
 	MOVLW	0x00
 	ADDWFC	r0x01, W
-	MOVWF	r0x07
+	MOVWF	r0x05
 	MOVLW	0x00
 	ADDWFC	r0x02, W
 	MOVFF	r0x03, POSTDEC1
-	MOVFF	r0x04, PRODH
-	MOVFF	r0x05, TBLPTRL
-	MOVFF	r0x06, FSR0L
-	MOVFF	r0x07, PRODL
-	CALL	__gptrput3
+	MOVFF	r0x04, FSR0L
+	MOVFF	r0x05, PRODL
+	CALL	__gptrput1
 ;	.line	45; src/app.c	l->bad_seen = 0;
 	MOVF	r0x00, W
-	ADDLW	0x29
+	ADDLW	0x27
 	MOVWF	r0x03
 	MOVLW	0x00
 	ADDWFC	r0x01, W
@@ -1832,7 +1801,7 @@ _app_link_init:
 	CALL	__gptrput2
 ;	.line	46; src/app.c	l->unknown_seen = 0;
 	MOVF	r0x00, W
-	ADDLW	0x2b
+	ADDLW	0x29
 	MOVWF	r0x03
 	MOVLW	0x00
 	ADDWFC	r0x01, W
@@ -1845,7 +1814,7 @@ _app_link_init:
 	MOVFF	r0x04, PRODL
 	CALL	__gptrput2
 ;	.line	47; src/app.c	l->idle_ms = 0;
-	MOVLW	0x2d
+	MOVLW	0x2b
 	ADDWF	r0x00, F
 	MOVLW	0x00
 	ADDWFC	r0x01, F
@@ -1857,8 +1826,6 @@ _app_link_init:
 	MOVF	r0x02, W
 	CALL	__gptrput2
 ;	.line	48; src/app.c	}
-	MOVFF	PREINC1, r0x07
-	MOVFF	PREINC1, r0x06
 	MOVFF	PREINC1, r0x05
 	MOVFF	PREINC1, r0x04
 	MOVFF	PREINC1, r0x03
@@ -2086,8 +2053,8 @@ _apply_speeds:
 
 
 ; Statistics:
-; code size:	 4176 (0x1050) bytes ( 3.19%)
-;           	 2088 (0x0828) words
+; code size:	 4098 (0x1002) bytes ( 3.13%)
+;           	 2049 (0x0801) words
 ; udata size:	   95 (0x005f) bytes ( 5.30%)
 ; access size:	   16 (0x0010) bytes
 

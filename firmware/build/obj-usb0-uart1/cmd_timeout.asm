@@ -93,7 +93,7 @@ _cmdto_tick:
 	MOVFF	PLUSW2, r0x03
 	MOVLW	0x06
 	MOVFF	PLUSW2, r0x04
-;	.line	31; src/cmd_timeout.c	if (t->state != CMDTO_ARMED) {
+;	.line	32; src/cmd_timeout.c	if (t->state != CMDTO_ARMED) {
 	MOVF	r0x00, W
 	ADDLW	0x04
 	MOVWF	r0x05
@@ -110,11 +110,11 @@ _cmdto_tick:
 ; #	MOVF	r0x08, W
 	XORLW	0x01
 	BZ	_00126_DS_
-;	.line	32; src/cmd_timeout.c	return 0;
+;	.line	33; src/cmd_timeout.c	return 0;
 	CLRF	WREG
 	BRA	_00132_DS_
 _00126_DS_:
-;	.line	34; src/cmd_timeout.c	if ((uint16_t)(0xFFFFu - t->elapsed_ms) < dt_ms) {
+;	.line	35; src/cmd_timeout.c	room = (uint16_t)(0xFFFFu - t->elapsed_ms);
 	MOVF	r0x00, W
 	ADDLW	0x02
 	MOVWF	r0x08
@@ -134,6 +134,7 @@ _00126_DS_:
 	MOVLW	0xff
 	SUBFWB	r0x0c, W
 	MOVWF	r0x0e
+;	.line	36; src/cmd_timeout.c	if (room < dt_ms) {
 	MOVF	r0x04, W
 	SUBWF	r0x0e, W
 	BNZ	_00148_DS_
@@ -141,7 +142,7 @@ _00126_DS_:
 	SUBWF	r0x0d, W
 _00148_DS_:
 	BC	_00128_DS_
-;	.line	35; src/cmd_timeout.c	t->elapsed_ms = 0xFFFFu;
+;	.line	37; src/cmd_timeout.c	t->elapsed_ms = 0xFFFFu;
 	SETF	POSTDEC1
 	SETF	PRODH
 	MOVFF	r0x08, FSR0L
@@ -150,7 +151,7 @@ _00148_DS_:
 	CALL	__gptrput2
 	BRA	_00129_DS_
 _00128_DS_:
-;	.line	37; src/cmd_timeout.c	t->elapsed_ms = (uint16_t)(t->elapsed_ms + dt_ms);
+;	.line	39; src/cmd_timeout.c	t->elapsed_ms = (uint16_t)(t->elapsed_ms + dt_ms);
 	MOVF	r0x0b, W
 	ADDWF	r0x03, F
 	MOVF	r0x0c, W
@@ -162,7 +163,7 @@ _00128_DS_:
 	MOVF	r0x0a, W
 	CALL	__gptrput2
 _00129_DS_:
-;	.line	39; src/cmd_timeout.c	if (t->elapsed_ms >= t->period_ms) {
+;	.line	41; src/cmd_timeout.c	if (t->elapsed_ms >= t->period_ms) {
 	MOVFF	r0x08, FSR0L
 	MOVFF	r0x09, PRODL
 	MOVF	r0x0a, W
@@ -182,21 +183,21 @@ _00129_DS_:
 	SUBWF	r0x08, W
 _00149_DS_:
 	BNC	_00131_DS_
-;	.line	40; src/cmd_timeout.c	t->state = CMDTO_EXPIRED;
+;	.line	42; src/cmd_timeout.c	t->state = CMDTO_EXPIRED;
 	MOVLW	0x02
 	MOVWF	POSTDEC1
 	MOVFF	r0x05, FSR0L
 	MOVFF	r0x06, PRODL
 	MOVF	r0x07, W
 	CALL	__gptrput1
-;	.line	41; src/cmd_timeout.c	return 1;
+;	.line	43; src/cmd_timeout.c	return 1;
 	MOVLW	0x01
 	BRA	_00132_DS_
 _00131_DS_:
-;	.line	43; src/cmd_timeout.c	return 0;
+;	.line	45; src/cmd_timeout.c	return 0;
 	CLRF	WREG
 _00132_DS_:
-;	.line	44; src/cmd_timeout.c	}
+;	.line	46; src/cmd_timeout.c	}
 	MOVFF	PREINC1, r0x0e
 	MOVFF	PREINC1, r0x0d
 	MOVFF	PREINC1, r0x0c

@@ -54,6 +54,7 @@
 	global	_board_set_pulses_us
 	global	_board_read_encoders
 	global	_board_reset_encoders
+	global	_board_link_send
 	global	_board_usb_configured
 	global	_usb_cdc_rx_byte
 	global	_isr_high
@@ -403,13 +404,13 @@ udata_main_pic18_4	udata
 _ccp_next	res	2
 
 udata_main_pic18_5	udata
-_uart_link	res	47
+_uart_link	res	45
 
 udata_main_pic18_6	udata
-_usb_link	res	47
+_usb_link	res	45
 
 udata_main_pic18_7	udata
-_main_b_65536_140	res	1
+_main_b_65536_144	res	1
 
 ;--------------------------------------------------------
 ; interrupt vector
@@ -434,14 +435,14 @@ ivec_0x2_isr_low:
 ; ; Starting pCode block
 S_main_pic18__main	code
 _main:
-;	.line	252; src/main_pic18.c	uint8_t led_div = 0;
+;	.line	271; src/main_pic18.c	uint8_t led_div = 0;
 	CLRF	r0x00
-;	.line	256; src/main_pic18.c	cause = reset_cause();
+;	.line	275; src/main_pic18.c	cause = reset_cause();
 	CALL	_reset_cause
 	MOVWF	r0x01
-;	.line	257; src/main_pic18.c	ports_init();
+;	.line	276; src/main_pic18.c	ports_init();
 	CALL	_ports_init
-;	.line	259; src/main_pic18.c	(FW_WITH_UART ? HMV_TRANSPORT_UART : 0u)));
+;	.line	278; src/main_pic18.c	(FW_WITH_UART ? HMV_TRANSPORT_UART : 0u)));
 	MOVLW	0x03
 	MOVWF	POSTDEC1
 	MOVF	r0x01, W
@@ -449,22 +450,18 @@ _main:
 	CALL	_app_init
 	MOVF	POSTINC1, F
 	MOVF	POSTINC1, F
-;	.line	260; src/main_pic18.c	servo_timer_init();
+;	.line	279; src/main_pic18.c	servo_timer_init();
 	CALL	_servo_timer_init
-;	.line	261; src/main_pic18.c	encoder_irq_init();
+;	.line	280; src/main_pic18.c	encoder_irq_init();
 	CALL	_encoder_irq_init
-;	.line	263; src/main_pic18.c	app_link_init(&uart_link, uart_send);
+;	.line	282; src/main_pic18.c	app_link_init(&uart_link, LINK_UART);
 	MOVLW	HIGH(_uart_link)
 	MOVWF	r0x02
 	MOVLW	LOW(_uart_link)
 	MOVWF	r0x01
 	MOVLW	0x80
 	MOVWF	r0x03
-	MOVLW	UPPER(_uart_send)
-	MOVWF	POSTDEC1
-	MOVLW	HIGH(_uart_send)
-	MOVWF	POSTDEC1
-	MOVLW	LOW(_uart_send)
+	MOVLW	0x00
 	MOVWF	POSTDEC1
 	MOVF	r0x03, W
 	MOVWF	POSTDEC1
@@ -473,22 +470,18 @@ _main:
 	MOVF	r0x01, W
 	MOVWF	POSTDEC1
 	CALL	_app_link_init
-	MOVLW	0x06
+	MOVLW	0x04
 	ADDWF	FSR1L, F
-;	.line	264; src/main_pic18.c	uart_init();
+;	.line	283; src/main_pic18.c	uart_init();
 	CALL	_uart_init
-;	.line	267; src/main_pic18.c	app_link_init(&usb_link, usb_cdc_send);
+;	.line	286; src/main_pic18.c	app_link_init(&usb_link, LINK_USB);
 	MOVLW	HIGH(_usb_link)
 	MOVWF	r0x02
 	MOVLW	LOW(_usb_link)
 	MOVWF	r0x01
 	MOVLW	0x80
 	MOVWF	r0x03
-	MOVLW	UPPER(_usb_cdc_send)
-	MOVWF	POSTDEC1
-	MOVLW	HIGH(_usb_cdc_send)
-	MOVWF	POSTDEC1
-	MOVLW	LOW(_usb_cdc_send)
+	MOVLW	0x01
 	MOVWF	POSTDEC1
 	MOVF	r0x03, W
 	MOVWF	POSTDEC1
@@ -497,25 +490,25 @@ _main:
 	MOVF	r0x01, W
 	MOVWF	POSTDEC1
 	CALL	_app_link_init
-	MOVLW	0x06
+	MOVLW	0x04
 	ADDWF	FSR1L, F
-;	.line	268; src/main_pic18.c	usb_init();
+;	.line	287; src/main_pic18.c	usb_init();
 	CALL	_usb_init
-;	.line	270; src/main_pic18.c	RCONbits.IPEN = 1;
+;	.line	289; src/main_pic18.c	RCONbits.IPEN = 1;
 	BSF	_RCONbits, 7
-;	.line	271; src/main_pic18.c	INTCONbits.GIEH = 1;
+;	.line	290; src/main_pic18.c	INTCONbits.GIEH = 1;
 	BSF	_INTCONbits, 7
-;	.line	272; src/main_pic18.c	INTCONbits.GIEL = 1;
+;	.line	291; src/main_pic18.c	INTCONbits.GIEL = 1;
 	BSF	_INTCONbits, 6
-;	.line	274; src/main_pic18.c	seen_seq = servo_frame_seq;
+;	.line	293; src/main_pic18.c	seen_seq = servo_frame_seq;
 	MOVFF	_servo_frame_seq, r0x01
-_00338_DS_:
+_00358_DS_:
 	clrwdt
-_00330_DS_:
-;	.line	278; src/main_pic18.c	while (uart_getc(&b)) {
-	MOVLW	HIGH(_main_b_65536_140)
+_00350_DS_:
+;	.line	297; src/main_pic18.c	while (uart_getc(&b)) {
+	MOVLW	HIGH(_main_b_65536_144)
 	MOVWF	r0x03
-	MOVLW	LOW(_main_b_65536_140)
+	MOVLW	LOW(_main_b_65536_144)
 	MOVWF	r0x02
 	MOVLW	0x80
 ; #	MOVWF	r0x04
@@ -531,16 +524,16 @@ _00330_DS_:
 	MOVLW	0x03
 	ADDWF	FSR1L, F
 	MOVF	r0x02, W
-	BZ	_00332_DS_
-;	.line	279; src/main_pic18.c	app_link_rx(&uart_link, b);
+	BZ	_00352_DS_
+;	.line	298; src/main_pic18.c	app_link_rx(&uart_link, b);
 	MOVLW	HIGH(_uart_link)
 	MOVWF	r0x03
 	MOVLW	LOW(_uart_link)
 	MOVWF	r0x02
 	MOVLW	0x80
 	MOVWF	r0x04
-	BANKSEL	_main_b_65536_140
-	MOVF	_main_b_65536_140, W, B
+	BANKSEL	_main_b_65536_144
+	MOVF	_main_b_65536_144, W, B
 	MOVWF	POSTDEC1
 	MOVF	r0x04, W
 	MOVWF	POSTDEC1
@@ -551,22 +544,22 @@ _00330_DS_:
 	CALL	_app_link_rx
 	MOVLW	0x04
 	ADDWF	FSR1L, F
-	BRA	_00330_DS_
-_00332_DS_:
-;	.line	283; src/main_pic18.c	usb_poll();
+	BRA	_00350_DS_
+_00352_DS_:
+;	.line	302; src/main_pic18.c	usb_poll();
 	CALL	_usb_poll
-;	.line	285; src/main_pic18.c	frames = (uint8_t)(servo_frame_seq - seen_seq);
+;	.line	304; src/main_pic18.c	frames = (uint8_t)(servo_frame_seq - seen_seq);
 	MOVF	r0x01, W
 	BANKSEL	_servo_frame_seq
 	SUBWF	_servo_frame_seq, W, B
 	MOVWF	r0x02
-;	.line	286; src/main_pic18.c	if (frames != 0u) {
+;	.line	305; src/main_pic18.c	if (frames != 0u) {
 	MOVF	r0x02, W
-	BZ	_00338_DS_
-;	.line	287; src/main_pic18.c	seen_seq = (uint8_t)(seen_seq + frames);
+	BZ	_00358_DS_
+;	.line	306; src/main_pic18.c	seen_seq = (uint8_t)(seen_seq + frames);
 	MOVF	r0x02, W
 	ADDWF	r0x01, F
-;	.line	288; src/main_pic18.c	app_tick((uint16_t)frames * SERVO_FRAME_MS);
+;	.line	307; src/main_pic18.c	app_tick((uint16_t)frames * SERVO_FRAME_MS);
 	MOVFF	r0x02, r0x03
 	CLRF	r0x04
 	MOVF	r0x04, W
@@ -589,7 +582,7 @@ _00332_DS_:
 	CALL	_app_tick
 	MOVF	POSTINC1, F
 	MOVF	POSTINC1, F
-;	.line	290; src/main_pic18.c	app_link_tick(&uart_link, (uint16_t)frames * SERVO_FRAME_MS);
+;	.line	309; src/main_pic18.c	app_link_tick(&uart_link, (uint16_t)frames * SERVO_FRAME_MS);
 	MOVLW	HIGH(_uart_link)
 	MOVWF	r0x06
 	MOVLW	LOW(_uart_link)
@@ -609,7 +602,7 @@ _00332_DS_:
 	CALL	_app_link_tick
 	MOVLW	0x05
 	ADDWF	FSR1L, F
-;	.line	293; src/main_pic18.c	app_link_tick(&usb_link, (uint16_t)frames * SERVO_FRAME_MS);
+;	.line	312; src/main_pic18.c	app_link_tick(&usb_link, (uint16_t)frames * SERVO_FRAME_MS);
 	MOVLW	HIGH(_usb_link)
 	MOVWF	r0x06
 	MOVLW	LOW(_usb_link)
@@ -629,31 +622,31 @@ _00332_DS_:
 	CALL	_app_link_tick
 	MOVLW	0x05
 	ADDWF	FSR1L, F
-;	.line	295; src/main_pic18.c	led_div = (uint8_t)(led_div + frames);
+;	.line	314; src/main_pic18.c	led_div = (uint8_t)(led_div + frames);
 	MOVF	r0x02, W
 	ADDWF	r0x00, F
-;	.line	296; src/main_pic18.c	if (led_div >= 25u) {
+;	.line	315; src/main_pic18.c	if (led_div >= 25u) {
 	MOVLW	0x19
 	SUBWF	r0x00, W
 	BTFSS	STATUS, 0
-	BRA	_00338_DS_
-;	.line	297; src/main_pic18.c	led_div = 0;
+	BRA	_00358_DS_
+;	.line	316; src/main_pic18.c	led_div = 0;
 	CLRF	r0x00
 	btg	_LATD, 3, 0
-	BRA	_00338_DS_
-;	.line	302; src/main_pic18.c	}
+	BRA	_00358_DS_
+;	.line	321; src/main_pic18.c	}
 	RETURN	
 
 ; ; Starting pCode block
 S_main_pic18__usb_cdc_rx_byte	code
 _usb_cdc_rx_byte:
-;	.line	242; src/main_pic18.c	void usb_cdc_rx_byte(uint8_t b)
+;	.line	261; src/main_pic18.c	void usb_cdc_rx_byte(uint8_t b)
 	MOVFF	FSR2L, POSTDEC1
 	MOVFF	FSR1L, FSR2L
 	MOVFF	r0x00, POSTDEC1
 	MOVLW	0x02
 	MOVFF	PLUSW2, r0x00
-;	.line	244; src/main_pic18.c	app_link_rx(&usb_link, b);
+;	.line	263; src/main_pic18.c	app_link_rx(&usb_link, b);
 	MOVF	r0x00, W
 	MOVWF	POSTDEC1
 	MOVLW	0x80
@@ -665,7 +658,7 @@ _usb_cdc_rx_byte:
 	CALL	_app_link_rx
 	MOVLW	0x04
 	ADDWF	FSR1L, F
-;	.line	245; src/main_pic18.c	}
+;	.line	264; src/main_pic18.c	}
 	MOVFF	PREINC1, r0x00
 	MOVFF	PREINC1, FSR2L
 	RETURN	
@@ -673,32 +666,32 @@ _usb_cdc_rx_byte:
 ; ; Starting pCode block
 S_main_pic18__encoder_irq_init	code
 _encoder_irq_init:
-;	.line	226; src/main_pic18.c	INTCON2bits.INTEDG1 = 1; /* rising edges */
+;	.line	245; src/main_pic18.c	INTCON2bits.INTEDG1 = 1; /* rising edges */
 	BSF	_INTCON2bits, 5
-;	.line	227; src/main_pic18.c	INTCON2bits.INTEDG2 = 1;
+;	.line	246; src/main_pic18.c	INTCON2bits.INTEDG2 = 1;
 	BSF	_INTCON2bits, 4
-;	.line	228; src/main_pic18.c	INTCON3bits.INT1IP = 0;  /* low priority */
+;	.line	247; src/main_pic18.c	INTCON3bits.INT1IP = 0;  /* low priority */
 	BCF	_INTCON3bits, 6
-;	.line	229; src/main_pic18.c	INTCON3bits.INT2IP = 0;
+;	.line	248; src/main_pic18.c	INTCON3bits.INT2IP = 0;
 	BCF	_INTCON3bits, 7
-;	.line	230; src/main_pic18.c	INTCON3bits.INT1IF = 0;
+;	.line	249; src/main_pic18.c	INTCON3bits.INT1IF = 0;
 	BCF	_INTCON3bits, 0
-;	.line	231; src/main_pic18.c	INTCON3bits.INT2IF = 0;
+;	.line	250; src/main_pic18.c	INTCON3bits.INT2IF = 0;
 	BCF	_INTCON3bits, 1
-;	.line	232; src/main_pic18.c	INTCON3bits.INT1IE = 1;
+;	.line	251; src/main_pic18.c	INTCON3bits.INT1IE = 1;
 	BSF	_INTCON3bits, 3
-;	.line	233; src/main_pic18.c	INTCON3bits.INT2IE = 1;
+;	.line	252; src/main_pic18.c	INTCON3bits.INT2IE = 1;
 	BSF	_INTCON3bits, 4
-;	.line	234; src/main_pic18.c	}
+;	.line	253; src/main_pic18.c	}
 	RETURN	
 
 ; ; Starting pCode block
 S_main_pic18__servo_timer_init	code
 _servo_timer_init:
-;	.line	200; src/main_pic18.c	static void servo_timer_init(void)
+;	.line	219; src/main_pic18.c	static void servo_timer_init(void)
 	MOVFF	r0x00, POSTDEC1
 	MOVFF	r0x01, POSTDEC1
-;	.line	202; src/main_pic18.c	uint16_t w = servo_us_to_ticks(SERVO_NEUTRAL_US);
+;	.line	221; src/main_pic18.c	uint16_t w = servo_us_to_ticks(SERVO_NEUTRAL_US);
 	MOVLW	0x05
 	MOVWF	POSTDEC1
 	MOVLW	0xdc
@@ -708,14 +701,14 @@ _servo_timer_init:
 	MOVFF	PRODL, r0x01
 	MOVF	POSTINC1, F
 	MOVF	POSTINC1, F
-;	.line	203; src/main_pic18.c	T1CON = 0xA0;  /* RD16, 1:4 prescaler, internal clock, off */
+;	.line	222; src/main_pic18.c	T1CON = 0xA0;  /* RD16, 1:4 prescaler, internal clock, off */
 	MOVLW	0xa0
 	MOVWF	_T1CON
-;	.line	204; src/main_pic18.c	TMR1H = 0;
+;	.line	223; src/main_pic18.c	TMR1H = 0;
 	CLRF	_TMR1H
-;	.line	205; src/main_pic18.c	TMR1L = 0;
+;	.line	224; src/main_pic18.c	TMR1L = 0;
 	CLRF	_TMR1L
-;	.line	206; src/main_pic18.c	servo_chan_init(&servo_l, 3000u, w);
+;	.line	225; src/main_pic18.c	servo_chan_init(&servo_l, 3000u, w);
 	MOVF	r0x01, W
 	MOVWF	POSTDEC1
 	MOVF	r0x00, W
@@ -733,7 +726,7 @@ _servo_timer_init:
 	CALL	_servo_chan_init
 	MOVLW	0x07
 	ADDWF	FSR1L, F
-;	.line	207; src/main_pic18.c	servo_chan_init(&servo_r, (uint16_t)(3000u + SERVO_RIGHT_PHASE_TICKS), w);
+;	.line	226; src/main_pic18.c	servo_chan_init(&servo_r, (uint16_t)(3000u + SERVO_RIGHT_PHASE_TICKS), w);
 	MOVF	r0x01, W
 	MOVWF	POSTDEC1
 	MOVF	r0x00, W
@@ -751,43 +744,43 @@ _servo_timer_init:
 	CALL	_servo_chan_init
 	MOVLW	0x07
 	ADDWF	FSR1L, F
-;	.line	208; src/main_pic18.c	T3CON = 0x00;  /* CCP1 and CCP2 both use Timer1 */
+;	.line	227; src/main_pic18.c	T3CON = 0x00;  /* CCP1 and CCP2 both use Timer1 */
 	CLRF	_T3CON
-;	.line	209; src/main_pic18.c	CCPR1H = (uint8_t)(3000u >> 8);
+;	.line	228; src/main_pic18.c	CCPR1H = (uint8_t)(3000u >> 8);
 	MOVLW	0x0b
 	MOVWF	_CCPR1H
-;	.line	210; src/main_pic18.c	CCPR1L = (uint8_t)(3000u & 0xFFu);
+;	.line	229; src/main_pic18.c	CCPR1L = (uint8_t)(3000u & 0xFFu);
 	MOVLW	0xb8
 	MOVWF	_CCPR1L
-;	.line	211; src/main_pic18.c	CCPR2H = (uint8_t)((3000u + SERVO_RIGHT_PHASE_TICKS) >> 8);
+;	.line	230; src/main_pic18.c	CCPR2H = (uint8_t)((3000u + SERVO_RIGHT_PHASE_TICKS) >> 8);
 	MOVLW	0x80
 	MOVWF	_CCPR2H
-;	.line	212; src/main_pic18.c	CCPR2L = (uint8_t)((3000u + SERVO_RIGHT_PHASE_TICKS) & 0xFFu);
+;	.line	231; src/main_pic18.c	CCPR2L = (uint8_t)((3000u + SERVO_RIGHT_PHASE_TICKS) & 0xFFu);
 	MOVLW	0xe8
 	MOVWF	_CCPR2L
 ; #	MOVLW	0x0a
 ; #	MOVWF	_CCP1CON
 ; #	MOVLW	0x0a
-;	.line	213; src/main_pic18.c	CCP1CON = 0x0A; /* compare, software interrupt on match */
+;	.line	232; src/main_pic18.c	CCP1CON = 0x0A; /* compare, software interrupt on match */
 	MOVLW	0x0a
-;	.line	214; src/main_pic18.c	CCP2CON = 0x0A;
+;	.line	233; src/main_pic18.c	CCP2CON = 0x0A;
 	MOVWF	_CCP1CON
 	MOVWF	_CCP2CON
-;	.line	215; src/main_pic18.c	PIR1bits.CCP1IF = 0;
+;	.line	234; src/main_pic18.c	PIR1bits.CCP1IF = 0;
 	BCF	_PIR1bits, 2
-;	.line	216; src/main_pic18.c	PIR2bits.CCP2IF = 0;
+;	.line	235; src/main_pic18.c	PIR2bits.CCP2IF = 0;
 	BCF	_PIR2bits, 0
-;	.line	217; src/main_pic18.c	IPR1bits.CCP1IP = 1;
+;	.line	236; src/main_pic18.c	IPR1bits.CCP1IP = 1;
 	BSF	_IPR1bits, 2
-;	.line	218; src/main_pic18.c	IPR2bits.CCP2IP = 1;
+;	.line	237; src/main_pic18.c	IPR2bits.CCP2IP = 1;
 	BSF	_IPR2bits, 0
-;	.line	219; src/main_pic18.c	PIE1bits.CCP1IE = 1;
+;	.line	238; src/main_pic18.c	PIE1bits.CCP1IE = 1;
 	BSF	_PIE1bits, 2
-;	.line	220; src/main_pic18.c	PIE2bits.CCP2IE = 1;
+;	.line	239; src/main_pic18.c	PIE2bits.CCP2IE = 1;
 	BSF	_PIE2bits, 0
-;	.line	221; src/main_pic18.c	T1CONbits.TMR1ON = 1;
+;	.line	240; src/main_pic18.c	T1CONbits.TMR1ON = 1;
 	BSF	_T1CONbits, 0
-;	.line	222; src/main_pic18.c	}
+;	.line	241; src/main_pic18.c	}
 	MOVFF	PREINC1, r0x01
 	MOVFF	PREINC1, r0x00
 	RETURN	
@@ -795,78 +788,78 @@ _servo_timer_init:
 ; ; Starting pCode block
 S_main_pic18__ports_init	code
 _ports_init:
-;	.line	193; src/main_pic18.c	LATD = 0;
+;	.line	212; src/main_pic18.c	LATD = 0;
 	CLRF	_LATD
-;	.line	194; src/main_pic18.c	TRISD = 0xF0; /* RD0..RD3 outputs */
+;	.line	213; src/main_pic18.c	TRISD = 0xF0; /* RD0..RD3 outputs */
 	MOVLW	0xf0
 	MOVWF	_TRISD
-;	.line	195; src/main_pic18.c	ADCON1 = 0x0F; /* all analog inputs off */
+;	.line	214; src/main_pic18.c	ADCON1 = 0x0F; /* all analog inputs off */
 	MOVLW	0x0f
 	MOVWF	_ADCON1
-;	.line	196; src/main_pic18.c	CMCON = 0x07;  /* comparators off */
+;	.line	215; src/main_pic18.c	CMCON = 0x07;  /* comparators off */
 	MOVLW	0x07
 	MOVWF	_CMCON
-;	.line	197; src/main_pic18.c	TRISB |= 0x06; /* RB1, RB2 inputs */
+;	.line	216; src/main_pic18.c	TRISB |= 0x06; /* RB1, RB2 inputs */
 	MOVLW	0x06
 	IORWF	_TRISB, F
-;	.line	198; src/main_pic18.c	}
+;	.line	217; src/main_pic18.c	}
 	RETURN	
 
 ; ; Starting pCode block
 S_main_pic18__reset_cause	code
 _reset_cause:
-;	.line	171; src/main_pic18.c	static uint8_t reset_cause(void)
+;	.line	190; src/main_pic18.c	static uint8_t reset_cause(void)
 	MOVFF	r0x00, POSTDEC1
 	MOVFF	r0x01, POSTDEC1
-;	.line	174; src/main_pic18.c	if (!RCONbits.NOT_POR) {
+;	.line	193; src/main_pic18.c	if (!RCONbits.NOT_POR) {
 	BTFSC	_RCONbits, 1
-	BRA	_00285_DS_
-;	.line	175; src/main_pic18.c	cause = HMV_RESET_POWER_ON;
+	BRA	_00305_DS_
+;	.line	194; src/main_pic18.c	cause = HMV_RESET_POWER_ON;
 	CLRF	r0x00
-	BRA	_00286_DS_
-_00285_DS_:
-;	.line	176; src/main_pic18.c	} else if (!RCONbits.NOT_TO) {
+	BRA	_00306_DS_
+_00305_DS_:
+;	.line	195; src/main_pic18.c	} else if (!RCONbits.NOT_TO) {
 	BTFSC	_RCONbits, 3
-	BRA	_00282_DS_
-;	.line	177; src/main_pic18.c	cause = HMV_RESET_WATCHDOG;
+	BRA	_00302_DS_
+;	.line	196; src/main_pic18.c	cause = HMV_RESET_WATCHDOG;
 	MOVLW	0x01
 	MOVWF	r0x00
-	BRA	_00286_DS_
-_00282_DS_:
-;	.line	178; src/main_pic18.c	} else if (!RCONbits.NOT_BOR) {
+	BRA	_00306_DS_
+_00302_DS_:
+;	.line	197; src/main_pic18.c	} else if (!RCONbits.NOT_BOR) {
 	BTFSC	_RCONbits, 0
-	BRA	_00279_DS_
-;	.line	179; src/main_pic18.c	cause = HMV_RESET_BROWN_OUT;
+	BRA	_00299_DS_
+;	.line	198; src/main_pic18.c	cause = HMV_RESET_BROWN_OUT;
 	MOVLW	0x02
 	MOVWF	r0x00
-	BRA	_00286_DS_
-_00279_DS_:
-;	.line	180; src/main_pic18.c	} else if (!RCONbits.NOT_RI || (STKPTR & 0xC0u)) {
+	BRA	_00306_DS_
+_00299_DS_:
+;	.line	199; src/main_pic18.c	} else if (!RCONbits.NOT_RI || (STKPTR & 0xC0u)) {
 	BTFSS	_RCONbits, 4
-	BRA	_00274_DS_
+	BRA	_00294_DS_
 	MOVFF	_STKPTR, r0x01
 	MOVF	r0x01, W
 	ANDLW	0xc0
-	BZ	_00275_DS_
-_00274_DS_:
-;	.line	181; src/main_pic18.c	cause = HMV_RESET_OTHER;
+	BZ	_00295_DS_
+_00294_DS_:
+;	.line	200; src/main_pic18.c	cause = HMV_RESET_OTHER;
 	MOVLW	0x04
 	MOVWF	r0x00
-	BRA	_00286_DS_
-_00275_DS_:
-;	.line	183; src/main_pic18.c	cause = HMV_RESET_MCLR;
+	BRA	_00306_DS_
+_00295_DS_:
+;	.line	202; src/main_pic18.c	cause = HMV_RESET_MCLR;
 	MOVLW	0x03
 	MOVWF	r0x00
-_00286_DS_:
-;	.line	185; src/main_pic18.c	RCON |= 0x13u;    /* set NOT_POR, NOT_BOR, NOT_RI for the next reset */
+_00306_DS_:
+;	.line	204; src/main_pic18.c	RCON |= 0x13u;    /* set NOT_POR, NOT_BOR, NOT_RI for the next reset */
 	MOVLW	0x13
 	IORWF	_RCON, F
-;	.line	186; src/main_pic18.c	STKPTR &= 0x3Fu;  /* clear STKFUL / STKUNF */
+;	.line	205; src/main_pic18.c	STKPTR &= 0x3Fu;  /* clear STKFUL / STKUNF */
 	MOVLW	0x3f
 	ANDWF	_STKPTR, F
-;	.line	187; src/main_pic18.c	return cause;
+;	.line	206; src/main_pic18.c	return cause;
 	MOVF	r0x00, W
-;	.line	188; src/main_pic18.c	}
+;	.line	207; src/main_pic18.c	}
 	MOVFF	PREINC1, r0x01
 	MOVFF	PREINC1, r0x00
 	RETURN	
@@ -874,21 +867,86 @@ _00286_DS_:
 ; ; Starting pCode block
 S_main_pic18__board_usb_configured	code
 _board_usb_configured:
-;	.line	164; src/main_pic18.c	return usb_configured();
+;	.line	183; src/main_pic18.c	return usb_configured();
 	CALL	_usb_configured
 ; #	MOVWF	r0x00
 ; #	MOVF	r0x00, W
 ; #; info ==> [localregs] exit begin
 
-;	.line	168; src/main_pic18.c	}
+;	.line	187; src/main_pic18.c	}
+	RETURN	
+
+; ; Starting pCode block
+S_main_pic18__board_link_send	code
+_board_link_send:
+;	.line	165; src/main_pic18.c	void board_link_send(uint8_t link, const uint8_t *data, uint8_t len)
+	MOVFF	FSR2L, POSTDEC1
+	MOVFF	FSR1L, FSR2L
+	MOVFF	r0x00, POSTDEC1
+	MOVFF	r0x01, POSTDEC1
+	MOVFF	r0x02, POSTDEC1
+	MOVFF	r0x03, POSTDEC1
+	MOVFF	r0x04, POSTDEC1
+	MOVLW	0x02
+	MOVFF	PLUSW2, r0x00
+	MOVLW	0x03
+	MOVFF	PLUSW2, r0x01
+	MOVLW	0x04
+	MOVFF	PLUSW2, r0x02
+	MOVLW	0x05
+	MOVFF	PLUSW2, r0x03
+	MOVLW	0x06
+	MOVFF	PLUSW2, r0x04
+;	.line	168; src/main_pic18.c	if (link == LINK_USB) {
+	MOVF	r0x00, W
+	XORLW	0x01
+	BNZ	_00270_DS_
+;	.line	169; src/main_pic18.c	usb_cdc_send(data, len);
+	MOVF	r0x04, W
+	MOVWF	POSTDEC1
+	MOVF	r0x03, W
+	MOVWF	POSTDEC1
+	MOVF	r0x02, W
+	MOVWF	POSTDEC1
+	MOVF	r0x01, W
+	MOVWF	POSTDEC1
+	CALL	_usb_cdc_send
+	MOVLW	0x04
+	ADDWF	FSR1L, F
+;	.line	170; src/main_pic18.c	return;
+	BRA	_00273_DS_
+_00270_DS_:
+;	.line	174; src/main_pic18.c	if (link == LINK_UART) {
+	MOVF	r0x00, W
+	BNZ	_00273_DS_
+;	.line	175; src/main_pic18.c	uart_send(data, len);
+	MOVF	r0x04, W
+	MOVWF	POSTDEC1
+	MOVF	r0x03, W
+	MOVWF	POSTDEC1
+	MOVF	r0x02, W
+	MOVWF	POSTDEC1
+	MOVF	r0x01, W
+	MOVWF	POSTDEC1
+	CALL	_uart_send
+	MOVLW	0x04
+	ADDWF	FSR1L, F
+_00273_DS_:
+;	.line	178; src/main_pic18.c	}
+	MOVFF	PREINC1, r0x04
+	MOVFF	PREINC1, r0x03
+	MOVFF	PREINC1, r0x02
+	MOVFF	PREINC1, r0x01
+	MOVFF	PREINC1, r0x00
+	MOVFF	PREINC1, FSR2L
 	RETURN	
 
 ; ; Starting pCode block
 S_main_pic18__board_reset_encoders	code
 _board_reset_encoders:
-;	.line	155; src/main_pic18.c	LOW_IRQ_OFF();
+;	.line	159; src/main_pic18.c	LOW_IRQ_OFF();
 	BCF	_INTCONbits, 6
-;	.line	156; src/main_pic18.c	enc_reset(&enc_left);
+;	.line	160; src/main_pic18.c	enc_reset(&enc_left);
 	MOVLW	0x80
 ; #	MOVWF	r0x02
 ; #	MOVF	r0x02, W
@@ -900,7 +958,7 @@ _board_reset_encoders:
 	CALL	_enc_reset
 	MOVLW	0x03
 	ADDWF	FSR1L, F
-;	.line	157; src/main_pic18.c	enc_reset(&enc_right);
+;	.line	161; src/main_pic18.c	enc_reset(&enc_right);
 	MOVLW	0x80
 ; #	MOVWF	r0x02
 ; #	MOVF	r0x02, W
@@ -912,15 +970,15 @@ _board_reset_encoders:
 	CALL	_enc_reset
 	MOVLW	0x03
 	ADDWF	FSR1L, F
-;	.line	158; src/main_pic18.c	LOW_IRQ_ON();
+;	.line	162; src/main_pic18.c	LOW_IRQ_ON();
 	BSF	_INTCONbits, 6
-;	.line	159; src/main_pic18.c	}
+;	.line	163; src/main_pic18.c	}
 	RETURN	
 
 ; ; Starting pCode block
 S_main_pic18__board_read_encoders	code
 _board_read_encoders:
-;	.line	128; src/main_pic18.c	void board_read_encoders(hmv_encoders_t *out)
+;	.line	132; src/main_pic18.c	void board_read_encoders(hmv_encoders_t *out)
 	MOVFF	FSR2L, POSTDEC1
 	MOVFF	FSR1L, FSR2L
 	MOVFF	r0x00, POSTDEC1
@@ -946,19 +1004,19 @@ _board_read_encoders:
 	MOVLW	0x04
 	MOVFF	PLUSW2, r0x02
 _00244_DS_:
-;	.line	139; src/main_pic18.c	seq = servo_frame_seq;
+;	.line	143; src/main_pic18.c	seq = servo_frame_seq;
 	MOVFF	_servo_frame_seq, r0x03
-;	.line	140; src/main_pic18.c	frames = servo_frames;
+;	.line	144; src/main_pic18.c	frames = servo_frames;
 	MOVFF	_servo_frames, r0x04
 	MOVFF	(_servo_frames + 1), r0x05
 	MOVFF	(_servo_frames + 2), r0x06
 	MOVFF	(_servo_frames + 3), r0x07
-;	.line	141; src/main_pic18.c	rise = servo_l.rise;
+;	.line	145; src/main_pic18.c	rise = servo_l.rise;
 	MOVFF	_servo_l, r0x08
 	MOVFF	(_servo_l + 1), r0x09
-;	.line	142; src/main_pic18.c	lo = TMR1L; /* RD16: reading TMR1L latches TMR1H */
+;	.line	146; src/main_pic18.c	lo = TMR1L; /* RD16: reading TMR1L latches TMR1H */
 	MOVFF	_TMR1L, r0x0a
-;	.line	143; src/main_pic18.c	now = (uint16_t)(lo | ((uint16_t)TMR1H << 8));
+;	.line	147; src/main_pic18.c	now = (uint16_t)(lo | ((uint16_t)TMR1H << 8));
 	MOVFF	_TMR1H, r0x0b
 	MOVF	r0x0b, W
 	MOVWF	r0x0e
@@ -970,12 +1028,12 @@ _00244_DS_:
 	MOVF	r0x0e, W
 	IORWF	r0x0f, W
 	MOVWF	r0x0b
-;	.line	144; src/main_pic18.c	} while (seq != servo_frame_seq);
+;	.line	148; src/main_pic18.c	} while (seq != servo_frame_seq);
 	MOVF	r0x03, W
 	BANKSEL	_servo_frame_seq
 	XORWF	_servo_frame_seq, W, B
 	BNZ	_00244_DS_
-;	.line	145; src/main_pic18.c	out->timestamp_us = frames * (uint32_t)SERVO_FRAME_US + (uint16_t)(now - rise) / SERVO_TICKS_PER_US;
+;	.line	149; src/main_pic18.c	out->timestamp_us = frames * (uint32_t)SERVO_FRAME_US + (uint16_t)(now - rise) / SERVO_TICKS_PER_US;
 	MOVF	r0x00, W
 	ADDLW	0x08
 	MOVWF	r0x03
@@ -1042,9 +1100,9 @@ _00244_DS_:
 	MOVFF	r0x0c, PRODL
 	MOVF	r0x0d, W
 	CALL	__gptrput4
-;	.line	147; src/main_pic18.c	LOW_IRQ_OFF();
+;	.line	151; src/main_pic18.c	LOW_IRQ_OFF();
 	BCF	_INTCONbits, 6
-;	.line	148; src/main_pic18.c	out->left = enc_left.count;
+;	.line	152; src/main_pic18.c	out->left = enc_left.count;
 	MOVFF	_enc_left, r0x03
 	MOVFF	(_enc_left + 1), r0x04
 	MOVFF	(_enc_left + 2), r0x05
@@ -1057,7 +1115,7 @@ _00244_DS_:
 	MOVFF	r0x01, PRODL
 	MOVF	r0x02, W
 	CALL	__gptrput4
-;	.line	149; src/main_pic18.c	out->right = enc_right.count;
+;	.line	153; src/main_pic18.c	out->right = enc_right.count;
 	MOVLW	0x04
 	ADDWF	r0x00, F
 	MOVLW	0x00
@@ -1075,9 +1133,9 @@ _00244_DS_:
 	MOVFF	r0x01, PRODL
 	MOVF	r0x02, W
 	CALL	__gptrput4
-;	.line	150; src/main_pic18.c	LOW_IRQ_ON();
+;	.line	154; src/main_pic18.c	LOW_IRQ_ON();
 	BSF	_INTCONbits, 6
-;	.line	151; src/main_pic18.c	}
+;	.line	155; src/main_pic18.c	}
 	MOVFF	PREINC1, r0x0f
 	MOVFF	PREINC1, r0x0e
 	MOVFF	PREINC1, r0x0d
@@ -1100,7 +1158,7 @@ _00244_DS_:
 ; ; Starting pCode block
 S_main_pic18__board_set_pulses_us	code
 _board_set_pulses_us:
-;	.line	122; src/main_pic18.c	void board_set_pulses_us(uint16_t left_us, uint16_t right_us)
+;	.line	126; src/main_pic18.c	void board_set_pulses_us(uint16_t left_us, uint16_t right_us)
 	MOVFF	FSR2L, POSTDEC1
 	MOVFF	FSR1L, FSR2L
 	MOVFF	r0x00, POSTDEC1
@@ -1118,7 +1176,7 @@ _board_set_pulses_us:
 	MOVFF	PLUSW2, r0x02
 	MOVLW	0x05
 	MOVFF	PLUSW2, r0x03
-;	.line	124; src/main_pic18.c	servo_chan_set(&servo_l, servo_us_to_ticks(left_us));
+;	.line	128; src/main_pic18.c	servo_chan_set(&servo_l, servo_us_to_ticks(left_us));
 	MOVLW	HIGH(_servo_l)
 	MOVWF	r0x05
 	MOVLW	LOW(_servo_l)
@@ -1147,7 +1205,7 @@ _board_set_pulses_us:
 	CALL	_servo_chan_set
 	MOVLW	0x05
 	ADDWF	FSR1L, F
-;	.line	125; src/main_pic18.c	servo_chan_set(&servo_r, servo_us_to_ticks(right_us));
+;	.line	129; src/main_pic18.c	servo_chan_set(&servo_r, servo_us_to_ticks(right_us));
 	MOVLW	HIGH(_servo_r)
 	MOVWF	r0x01
 	MOVLW	LOW(_servo_r)
@@ -1176,7 +1234,7 @@ _board_set_pulses_us:
 	CALL	_servo_chan_set
 	MOVLW	0x05
 	ADDWF	FSR1L, F
-;	.line	126; src/main_pic18.c	}
+;	.line	130; src/main_pic18.c	}
 	MOVFF	PREINC1, r0x06
 	MOVFF	PREINC1, r0x05
 	MOVFF	PREINC1, r0x04
@@ -1190,20 +1248,20 @@ _board_set_pulses_us:
 ; ; Starting pCode block
 S_main_pic18__board_servo_power	code
 _board_servo_power:
-;	.line	115; src/main_pic18.c	void board_servo_power(uint8_t on)
+;	.line	119; src/main_pic18.c	void board_servo_power(uint8_t on)
 	MOVFF	FSR2L, POSTDEC1
 	MOVFF	FSR1L, FSR2L
 	MOVFF	r0x00, POSTDEC1
 	MOVLW	0x02
 	MOVFF	PLUSW2, r0x00
-;	.line	117; src/main_pic18.c	servo_l.enabled = on;
+;	.line	121; src/main_pic18.c	servo_l.enabled = on;
 	MOVF	r0x00, W
 	BANKSEL	(_servo_l + 7)
 	MOVWF	(_servo_l + 7), B
 	BANKSEL	(_servo_r + 7)
-;	.line	118; src/main_pic18.c	servo_r.enabled = on;
+;	.line	122; src/main_pic18.c	servo_r.enabled = on;
 	MOVWF	(_servo_r + 7), B
-;	.line	119; src/main_pic18.c	if (on) { PIN_SERVO_POWER = 1; } else { PIN_SERVO_POWER = 0; }
+;	.line	123; src/main_pic18.c	if (on) { PIN_SERVO_POWER = 1; } else { PIN_SERVO_POWER = 0; }
 	MOVF	r0x00, W
 	BZ	_00232_DS_
 	BSF	_LATDbits, 2
@@ -1211,7 +1269,7 @@ _board_servo_power:
 _00232_DS_:
 	BCF	_LATDbits, 2
 _00234_DS_:
-;	.line	120; src/main_pic18.c	}
+;	.line	124; src/main_pic18.c	}
 	MOVFF	PREINC1, r0x00
 	MOVFF	PREINC1, FSR2L
 	RETURN	
@@ -1219,7 +1277,7 @@ _00234_DS_:
 ; ; Starting pCode block
 S_main_pic18__isr_low	code
 _isr_low:
-;	.line	96; src/main_pic18.c	void isr_low(void) __interrupt(2)
+;	.line	100; src/main_pic18.c	void isr_low(void) __interrupt(2)
 	MOVFF	STATUS, POSTDEC1
 	MOVFF	BSR, POSTDEC1
 	MOVWF	POSTDEC1
@@ -1233,12 +1291,12 @@ _isr_low:
 	MOVFF	r0x01, POSTDEC1
 	MOVFF	r0x02, POSTDEC1
 	MOVFF	r0x03, POSTDEC1
-;	.line	98; src/main_pic18.c	if (INTCON3bits.INT1IF) {
+;	.line	102; src/main_pic18.c	if (INTCON3bits.INT1IF) {
 	BTFSS	_INTCON3bits, 0
 	BRA	_00151_DS_
-;	.line	99; src/main_pic18.c	INTCON3bits.INT1IF = 0;
+;	.line	103; src/main_pic18.c	INTCON3bits.INT1IF = 0;
 	BCF	_INTCON3bits, 0
-;	.line	100; src/main_pic18.c	ENC_PULSE(enc_left);
+;	.line	104; src/main_pic18.c	ENC_PULSE(enc_left);
 	BSF	STATUS, 0
 	BANKSEL	(_enc_left + 4)
 	BTFSS	(_enc_left + 4), 7, B
@@ -1291,12 +1349,12 @@ _00221_DS_:
 ; removed redundant BANKSEL
 	MOVWF	(_enc_left + 3), B
 _00151_DS_:
-;	.line	102; src/main_pic18.c	if (INTCON3bits.INT2IF) {
+;	.line	106; src/main_pic18.c	if (INTCON3bits.INT2IF) {
 	BTFSS	_INTCON3bits, 1
 	BRA	_00159_DS_
-;	.line	103; src/main_pic18.c	INTCON3bits.INT2IF = 0;
+;	.line	107; src/main_pic18.c	INTCON3bits.INT2IF = 0;
 	BCF	_INTCON3bits, 1
-;	.line	104; src/main_pic18.c	ENC_PULSE(enc_right);
+;	.line	108; src/main_pic18.c	ENC_PULSE(enc_right);
 	BSF	STATUS, 0
 	BANKSEL	(_enc_right + 4)
 	BTFSS	(_enc_right + 4), 7, B
@@ -1349,10 +1407,10 @@ _00222_DS_:
 ; removed redundant BANKSEL
 	MOVWF	(_enc_right + 3), B
 _00159_DS_:
-;	.line	106; src/main_pic18.c	if (PIR1bits.RCIF) {
+;	.line	110; src/main_pic18.c	if (PIR1bits.RCIF) {
 	BTFSS	_PIR1bits, 5
 	BRA	_00169_DS_
-;	.line	107; src/main_pic18.c	UART_RX_ISR();
+;	.line	111; src/main_pic18.c	UART_RX_ISR();
 	BTFSS	_RCSTAbits, 1
 	BRA	_00161_DS_
 	BCF	_RCSTAbits, 4
@@ -1394,13 +1452,13 @@ _00163_DS_:
 	BANKSEL	_uart_rx_overruns
 	MOVWF	_uart_rx_overruns, B
 _00169_DS_:
-;	.line	109; src/main_pic18.c	if (PIE1bits.TXIE && PIR1bits.TXIF) {
+;	.line	113; src/main_pic18.c	if (PIE1bits.TXIE && PIR1bits.TXIF) {
 	BTFSS	_PIE1bits, 4
 	BRA	_00179_DS_
 	BTFSS	_PIR1bits, 4
 	BRA	_00179_DS_
 	BANKSEL	_uart_tx_head
-;	.line	110; src/main_pic18.c	UART_TX_ISR();
+;	.line	114; src/main_pic18.c	UART_TX_ISR();
 	MOVF	_uart_tx_head, W, B
 	BANKSEL	_uart_tx_tail
 	XORWF	_uart_tx_tail, W, B
@@ -1425,7 +1483,7 @@ _00169_DS_:
 _00171_DS_:
 	BCF	_PIE1bits, 4
 _00179_DS_:
-;	.line	112; src/main_pic18.c	}
+;	.line	116; src/main_pic18.c	}
 	MOVFF	PREINC1, r0x03
 	MOVFF	PREINC1, r0x02
 	MOVFF	PREINC1, r0x01
@@ -1444,7 +1502,7 @@ _00179_DS_:
 ; ; Starting pCode block
 S_main_pic18__isr_high	code
 _isr_high:
-;	.line	74; src/main_pic18.c	void isr_high(void) __interrupt(1)
+;	.line	78; src/main_pic18.c	void isr_high(void) __interrupt(1)
 	MOVFF	STATUS, POSTDEC1
 	MOVFF	BSR, POSTDEC1
 	MOVWF	POSTDEC1
@@ -1458,11 +1516,11 @@ _isr_high:
 	MOVFF	r0x01, POSTDEC1
 	MOVFF	r0x02, POSTDEC1
 	MOVFF	r0x03, POSTDEC1
-;	.line	76; src/main_pic18.c	if (PIR1bits.CCP1IF) {
+;	.line	80; src/main_pic18.c	if (PIR1bits.CCP1IF) {
 	BTFSS	_PIR1bits, 2
 	BRA	_00122_DS_
 	BANKSEL	(_servo_l + 8)
-;	.line	77; src/main_pic18.c	if (SERVO_NEXT_LEVEL(servo_l)) { PIN_SERVO_LEFT = 1; } else { PIN_SERVO_LEFT = 0; }
+;	.line	81; src/main_pic18.c	if (SERVO_NEXT_LEVEL(servo_l)) { PIN_SERVO_LEFT = 1; } else { PIN_SERVO_LEFT = 0; }
 	MOVF	(_servo_l + 8), W, B
 	BNZ	_00106_DS_
 ; removed redundant BANKSEL
@@ -1473,13 +1531,13 @@ _isr_high:
 _00106_DS_:
 	BCF	_LATDbits, 0
 _00107_DS_:
-;	.line	78; src/main_pic18.c	PIR1bits.CCP1IF = 0;
+;	.line	82; src/main_pic18.c	PIR1bits.CCP1IF = 0;
 	BCF	_PIR1bits, 2
 	BANKSEL	(_servo_l + 8)
-;	.line	79; src/main_pic18.c	if (!servo_l.high) {
+;	.line	83; src/main_pic18.c	if (!servo_l.high) {
 	MOVF	(_servo_l + 8), W, B
 	BNZ	_00118_DS_
-;	.line	80; src/main_pic18.c	servo_frames++;
+;	.line	84; src/main_pic18.c	servo_frames++;
 	MOVFF	_servo_frames, r0x00
 	MOVFF	(_servo_frames + 1), r0x01
 	MOVFF	(_servo_frames + 2), r0x02
@@ -1500,14 +1558,14 @@ _00107_DS_:
 	ADDWFC	r0x03, W
 ; removed redundant BANKSEL
 	MOVWF	(_servo_frames + 3), B
-;	.line	81; src/main_pic18.c	servo_frame_seq++;
+;	.line	85; src/main_pic18.c	servo_frame_seq++;
 	MOVFF	_servo_frame_seq, r0x00
 	INCF	r0x00, W
 	BANKSEL	_servo_frame_seq
 	MOVWF	_servo_frame_seq, B
 _00118_DS_:
 	BANKSEL	(_servo_l + 8)
-;	.line	83; src/main_pic18.c	SERVO_EVENT(servo_l, (uint16_t)(CCPR1L | ((uint16_t)CCPR1H << 8)), ccp_next);
+;	.line	87; src/main_pic18.c	SERVO_EVENT(servo_l, (uint16_t)(CCPR1L | ((uint16_t)CCPR1H << 8)), ccp_next);
 	MOVF	(_servo_l + 8), W, B
 	BZ	_00116_DS_
 ; removed redundant BANKSEL
@@ -1608,19 +1666,19 @@ _00113_DS_:
 	MOVWF	(_ccp_next + 1), B
 _00119_DS_:
 	BANKSEL	(_ccp_next + 1)
-;	.line	84; src/main_pic18.c	CCPR1H = (uint8_t)(ccp_next >> 8);
+;	.line	88; src/main_pic18.c	CCPR1H = (uint8_t)(ccp_next >> 8);
 	MOVF	(_ccp_next + 1), W, B
 	MOVWF	_CCPR1H
 ; removed redundant BANKSEL
-;	.line	85; src/main_pic18.c	CCPR1L = (uint8_t)ccp_next;
+;	.line	89; src/main_pic18.c	CCPR1L = (uint8_t)ccp_next;
 	MOVF	_ccp_next, W, B
 	MOVWF	_CCPR1L
 _00122_DS_:
-;	.line	87; src/main_pic18.c	if (PIR2bits.CCP2IF) {
+;	.line	91; src/main_pic18.c	if (PIR2bits.CCP2IF) {
 	BTFSS	_PIR2bits, 0
 	BRA	_00139_DS_
 	BANKSEL	(_servo_r + 8)
-;	.line	88; src/main_pic18.c	if (SERVO_NEXT_LEVEL(servo_r)) { PIN_SERVO_RIGHT = 1; } else { PIN_SERVO_RIGHT = 0; }
+;	.line	92; src/main_pic18.c	if (SERVO_NEXT_LEVEL(servo_r)) { PIN_SERVO_RIGHT = 1; } else { PIN_SERVO_RIGHT = 0; }
 	MOVF	(_servo_r + 8), W, B
 	BNZ	_00124_DS_
 ; removed redundant BANKSEL
@@ -1631,10 +1689,10 @@ _00122_DS_:
 _00124_DS_:
 	BCF	_LATDbits, 1
 _00125_DS_:
-;	.line	89; src/main_pic18.c	PIR2bits.CCP2IF = 0;
+;	.line	93; src/main_pic18.c	PIR2bits.CCP2IF = 0;
 	BCF	_PIR2bits, 0
 	BANKSEL	(_servo_r + 8)
-;	.line	90; src/main_pic18.c	SERVO_EVENT(servo_r, (uint16_t)(CCPR2L | ((uint16_t)CCPR2H << 8)), ccp_next);
+;	.line	94; src/main_pic18.c	SERVO_EVENT(servo_r, (uint16_t)(CCPR2L | ((uint16_t)CCPR2H << 8)), ccp_next);
 	MOVF	(_servo_r + 8), W, B
 	BZ	_00132_DS_
 ; removed redundant BANKSEL
@@ -1735,15 +1793,15 @@ _00129_DS_:
 	MOVWF	(_ccp_next + 1), B
 _00135_DS_:
 	BANKSEL	(_ccp_next + 1)
-;	.line	91; src/main_pic18.c	CCPR2H = (uint8_t)(ccp_next >> 8);
+;	.line	95; src/main_pic18.c	CCPR2H = (uint8_t)(ccp_next >> 8);
 	MOVF	(_ccp_next + 1), W, B
 	MOVWF	_CCPR2H
 ; removed redundant BANKSEL
-;	.line	92; src/main_pic18.c	CCPR2L = (uint8_t)ccp_next;
+;	.line	96; src/main_pic18.c	CCPR2L = (uint8_t)ccp_next;
 	MOVF	_ccp_next, W, B
 	MOVWF	_CCPR2L
 _00139_DS_:
-;	.line	94; src/main_pic18.c	}
+;	.line	98; src/main_pic18.c	}
 	MOVFF	PREINC1, r0x03
 	MOVFF	PREINC1, r0x02
 	MOVFF	PREINC1, r0x01
@@ -1762,9 +1820,9 @@ _00139_DS_:
 
 
 ; Statistics:
-; code size:	 2590 (0x0a1e) bytes ( 1.98%)
-;           	 1295 (0x050f) words
-; udata size:	  120 (0x0078) bytes ( 6.70%)
+; code size:	 2718 (0x0a9e) bytes ( 2.07%)
+;           	 1359 (0x054f) words
+; udata size:	  116 (0x0074) bytes ( 6.47%)
 ; access size:	   16 (0x0010) bytes
 
 
