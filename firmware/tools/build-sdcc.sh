@@ -4,6 +4,8 @@
 #
 #   firmware/tools/build-sdcc.sh          # install into ${HARMONAV_SDCC_PREFIX:-/opt/harmonav-sdcc}
 #   firmware/tools/build-sdcc.sh --check  # exit 0 if the cached toolchain is usable, 1 if not
+#   firmware/tools/build-sdcc.sh --test-deps  # only install the host test tools
+#                                             # (clang + libFuzzer runtime, gpsim, python3)
 #
 # Idempotent: when the prefix already holds a working pic16 sdcc and gputils and
 # gpsim are installed, it returns in well under a second.  Debian's binary sdcc
@@ -30,15 +32,28 @@ if [[ "${1:-}" == "--check" ]]; then
     toolchain_ok && exit 0 || exit 1
 fi
 
+SUDO=""
+if [[ $(id -u) -ne 0 ]] && command -v sudo >/dev/null; then SUDO="sudo"; fi
+
+if [[ "${1:-}" == "--test-deps" ]]; then
+    need=()
+    for p in clang libclang-rt-14-dev gpsim python3; do
+        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")
+    done
+    if [[ ${#need[@]} -gt 0 ]]; then
+        log "installing ${need[*]}"
+        $SUDO apt-get update -qq
+        $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${need[@]}" >/dev/null
+    fi
+    exit 0
+fi
+
 if toolchain_ok; then
     exit 0
 fi
 
-SUDO=""
-if [[ $(id -u) -ne 0 ]]; then
-    if command -v sudo >/dev/null; then SUDO="sudo"; else
-        log "need root (or sudo) to install packages and write $PREFIX"; exit 1
-    fi
+if [[ $(id -u) -ne 0 && -z "$SUDO" ]]; then
+    log "need root (or sudo) to install packages and write $PREFIX"; exit 1
 fi
 
 missing=()
