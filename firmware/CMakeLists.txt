@@ -10,6 +10,7 @@
 #   firmware.fuzz          20 s of libFuzzer (clang), fixed seed, tests/corpus
 #   firmware.fil           the firmware-in-the-loop bench over its pty
 #   firmware.sdcc_build    SDCC build of the .hex/.cod (fixture; builds SDCC once)
+#   firmware.hex_config    configuration words of that image (PLL, watchdog, ...)
 #   firmware.gpsim.*       gpsim runs of that image (need the fixture)
 #
 # Library target for host code: harmonav_fw_protocol (alias harmonav::fw_protocol).
@@ -92,6 +93,9 @@ set_tests_properties(firmware.fil PROPERTIES TIMEOUT 120)
 set(HMV_FW_PIC_BUILD ${CMAKE_CURRENT_BINARY_DIR}/pic)
 add_test(NAME firmware.sdcc_build COMMAND make -C ${HMV_FW_DIR} BUILD=${HMV_FW_PIC_BUILD})
 set_tests_properties(firmware.sdcc_build PROPERTIES TIMEOUT 2400 FIXTURES_SETUP hmv_fw_hex)
+add_test(NAME firmware.hex_config
+         COMMAND ${Python3_EXECUTABLE} ${HMV_FW_DIR}/tests/check_config.py ${HMV_FW_PIC_BUILD}/harmonav.hex)
+set_tests_properties(firmware.hex_config PROPERTIES FIXTURES_REQUIRED hmv_fw_hex)
 foreach(t servo encoders uart timeout)
   add_test(NAME firmware.gpsim.${t}
            COMMAND ${Python3_EXECUTABLE} ${HMV_FW_DIR}/tests/gpsim/test_gpsim.py ${HMV_FW_PIC_BUILD}/harmonav.cod ${t})

@@ -62,7 +62,7 @@ def main(argv):
         print(json.dumps({"flash_bytes": fl, "flash_total": FLASH_SIZE, "ram_bytes": ram, "ram_total": RAM_SIZE}))
     else:
         print(f"flash: {fl:6d} / {FLASH_SIZE} bytes ({100.0 * fl / FLASH_SIZE:5.1f} %)")
-        print(f"RAM:   {ram:6d} / {RAM_SIZE} bytes ({100.0 * ram / RAM_SIZE:5.1f} %)  (incl. USB buffers in bank 4)")
+        print(f"RAM:   {ram:6d} / {RAM_SIZE} bytes ({100.0 * ram / RAM_SIZE:5.1f} %)  (static data, USB RAM buffers and the 256-byte stack)")
     return 0
 
 
