@@ -138,6 +138,33 @@ def encoder_rate(build, rates_khz, duration_s=0.05):
     return results
 
 
+def uart_response(build):
+    """Cycles from the receive interrupt storing a request's last byte to the
+    first reply byte written to TXREG, for a few request types."""
+    s = g.Scenario(os.path.join(build, "harmonav.cod"))
+    s.log_latd = False
+    s.log_regs = ["_uart_rx_head", "_TXREG"]
+    reqs = [("ping", hp.ping(1)), ("set_speed", hp.set_speed(2, 0, 0)), ("get_encoders", hp.get_encoders(3)),
+            ("get_status", hp.get_status(4))]
+    at = [g.cyc(0.02 + 0.01 * i) for i in range(len(reqs))]
+    for t, (_, f) in zip(at, reqs):
+        s.send(t, f)
+    res = s.run(end=at[-1] + g.cyc(0.01))
+    rx = g.parse_writes(res.log_text, "_uart_rx_head")
+    tx = g.parse_writes(res.log_text, "_TXREG")
+    out = {}
+    for i, (name, f) in enumerate(reqs):
+        end = at[i + 1] if i + 1 < len(at) else res.end
+        stored = [c for c, _ in rx if at[i] <= c < end]
+        if len(stored) < len(f):
+            continue
+        last = stored[len(f) - 1]
+        first_tx = [c for c, _ in tx if last <= c < end]
+        if first_tx:
+            out[name] = first_tx[0] - last
+    return out
+
+
 def machine():
     info = {"nproc": os.cpu_count(), "platform": platform.platform()}
     try:
@@ -171,6 +198,11 @@ def main():
     for name, xs in (("servo (CCP, high)", hi), ("encoder (INT1, low)", lo)):
         if xs:
             print(f"ISR {name:20s}: {min(xs)}..{max(xs)} cycles = {min(xs) / 12:.1f}..{max(xs) / 12:.1f} us")
+
+    resp = uart_response(a.build)
+    out["uart_response_cycles"] = resp
+    for k, v in resp.items():
+        print(f"EUSART response {k:13s}: {v} cycles = {v / 12:.1f} us (last request byte stored -> first reply byte)")
 
     rates = [5, 10, 20, 25, 30, 40, 50] if not a.quick else [10, 30, 50]
     er = encoder_rate(a.build, rates)

@@ -32,8 +32,13 @@ def main():
     exe = sys.argv[1]
     speedup = 10.0
     max_rpm, ppr, dead, sat = 60.0, 4, 20.0, 200.0
+    import tempfile
+    tmp = tempfile.mkdtemp(prefix="hmv-fil-")
+    log_path = os.path.join(tmp, "wheels.csv")
+    link_path = os.path.join(tmp, "robot")
     proc = subprocess.Popen([exe, "--speedup", str(speedup), "--max-rpm", str(max_rpm), "--ppr", str(ppr),
-                             "--deadband-us", str(dead), "--saturation-us", str(sat), "--tau-ms", "1"],
+                             "--deadband-us", str(dead), "--saturation-us", str(sat), "--tau-ms", "1",
+                             "--log", log_path, "--log-period-ms", "100", "--link", link_path],
                             stdout=subprocess.PIPE, text=True)
     try:
         path = proc.stdout.readline().strip()
@@ -91,12 +96,19 @@ def main():
         r = link.request(hp.get_status)
         check(r.type == hp.STATUS and r.decode()["frames_bad"] >= 1, f"bad frame counted: {r.decode()}")
 
+        check(os.path.realpath(link_path) == path, "--link symlink points at the pty")
         os.close(fd)
         try:
             proc.wait(timeout=5)
             check(proc.returncode == 0, "bench exits 0 when the peer closes")
         except subprocess.TimeoutExpired:
             check(False, "bench exits when the peer closes")
+        rows = open(log_path).read().splitlines()
+        check(rows and rows[0].startswith("t_s,servo_power,left_pulse_us"), "log header")
+        moving = [r.split(",") for r in rows[1:] if r.split(",")[2] == "1610"]
+        check(len(moving) >= 20, f"log rows while the left wheel ran at 1610 us: {len(moving)}")
+        check(all(float(r[4]) > 0 and float(r[5]) < 0 for r in moving[5:]),
+              "log: left wheel forward, right wheel backward as commanded (right servo mirrored)")
     finally:
         if proc.poll() is None:
             proc.terminate()

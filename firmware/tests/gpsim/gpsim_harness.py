@@ -35,7 +35,7 @@ class Scenario:
         self.stimuli = {}  # pin -> list of (cycle, level)
         self.end = 0
         self.log_latd = True
-        self.extra_breaks = []
+        self.log_regs = []  # further registers / variables to log writes of
 
     def send(self, cycle, data):
         """Queue bytes into the PIC's RX at the given cycle."""
@@ -72,8 +72,9 @@ class Scenario:
             pairs = ", ".join(f"{c}, {v}" for c, v in sorted(edges))
             s += ["stimulus asynchronous_stimulus", "initial_state 0", "start_cycle 0",
                   "{ " + pairs + " }", f"name stim{i}", "end", f"node nstim{i}", f"attach nstim{i} stim{i} {pin}"]
-        if self.log_latd:
-            s += [f"log on {log_path}", "log w _LATD"]
+        if self.log_latd or self.log_regs:
+            s += [f"log on {log_path}"] + (["log w _LATD"] if self.log_latd else [])
+            s += [f"log w {r}" for r in self.log_regs]
         for c, lines in sorted(self.events, key=lambda e: e[0]):
             if c >= end:
                 break  # a break in the past would never be reached
@@ -102,6 +103,7 @@ class Result:
         self.rx = bytes(int(h, 16) for h in re.findall(r"<([0-9A-Fa-f]{2})>", out))
         self.frames = hp.parse_stream(self.rx)
         self.latd = parse_latd(latd_log)
+        self.log_text = latd_log
         self.wdt_resets = len(re.findall(r"(?i)wdt.*(timeout|reset)", out))
 
     def edges(self, bit):
@@ -118,6 +120,22 @@ class Result:
         """[(rise_cycle, width_cycles)] of complete high pulses on LATD bit."""
         e = self.edges(bit)
         return [(e[i][0], e[i + 1][0] - e[i][0]) for i in range(len(e) - 1) if e[i][1] == 1 and e[i + 1][1] == 0]
+
+
+def parse_writes(text, name):
+    """[(cycle, value)] of the logged writes to register/variable `name`."""
+    out = []
+    cycle = None
+    pat = re.compile(r"Wrote:\s+0x([0-9A-Fa-f]+)\s+to\s+" + re.escape(name) + r"\(")
+    for line in text.splitlines():
+        m = re.search(r"0x([0-9A-Fa-f]{16})\s+p18f4550", line)
+        if m:
+            cycle = int(m.group(1), 16)
+            continue
+        m = pat.search(line)
+        if m and cycle is not None:
+            out.append((cycle, int(m.group(1), 16)))
+    return out
 
 
 def parse_latd(text):
