@@ -37,14 +37,11 @@ vpath %.c protocol src
 .PHONY: all toolchain test clean size
 all: $(HEX) size
 
-toolchain: $(BUILD)/.toolchain
+# Checked on every build (instant when the cached SDCC is usable).
+toolchain:
+	@HARMONAV_SDCC_PREFIX=$(HARMONAV_SDCC_PREFIX) tools/build-sdcc.sh
 
-$(BUILD)/.toolchain: tools/build-sdcc.sh
-	@mkdir -p $(BUILD)
-	HARMONAV_SDCC_PREFIX=$(HARMONAV_SDCC_PREFIX) tools/build-sdcc.sh
-	@touch $@
-
-$(DEVDIR)/pic18f4550.h $(DEVDIR)/pic18f4550.c: tools/gen_device.py | $(BUILD)/.toolchain
+$(DEVDIR)/pic18f4550.h $(DEVDIR)/pic18f4550.c: tools/gen_device.py | toolchain
 	$(PYTHON) tools/gen_device.py $(DEVDIR)
 
 $(DEVDIR)/pic18f4550.o: $(DEVDIR)/pic18f4550.c $(DEVDIR)/pic18f4550.h
@@ -54,7 +51,7 @@ $(DEVDIR)/libdev$(PROC).lib: $(DEVDIR)/pic18f4550.o
 	rm -f $@
 	$(GPLIB) -c $@ $<
 
-$(OBJDIR)/%.o: %.c $(DEVDIR)/pic18f4550.h $(wildcard protocol/*.h src/*.h) | $(BUILD)/.toolchain
+$(OBJDIR)/%.o: %.c $(DEVDIR)/pic18f4550.h $(wildcard protocol/*.h src/*.h) | toolchain
 	@mkdir -p $(OBJDIR)
 	$(SDCC) $(CFLAGS) -c $< -o $@
 

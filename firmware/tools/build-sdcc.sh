@@ -36,6 +36,8 @@ SUDO=""
 if [[ $(id -u) -ne 0 ]] && command -v sudo >/dev/null; then SUDO="sudo"; fi
 
 if [[ "${1:-}" == "--test-deps" ]]; then
+    exec 9>"${TMPDIR:-/tmp}/harmonav-sdcc.lock"
+    command -v flock >/dev/null && flock 9
     need=()
     for p in clang libclang-rt-14-dev gpsim python3; do
         dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")
@@ -50,6 +52,17 @@ fi
 
 if toolchain_ok; then
     exit 0
+fi
+
+# One build at a time (parallel ctest / make runs): wait for a running one,
+# then look again.
+LOCK="${TMPDIR:-/tmp}/harmonav-sdcc.lock"
+exec 9>"$LOCK"
+if command -v flock >/dev/null; then
+    flock 9
+    if toolchain_ok; then
+        exit 0
+    fi
 fi
 
 if [[ $(id -u) -ne 0 && -z "$SUDO" ]]; then
