@@ -4,7 +4,8 @@
 # enable_testing()) or on its own (cmake -S firmware -B build; make -C firmware
 # test does that). Needs nothing from the rest of the project. Registers:
 #
-#   firmware.unit.*        host unit tests (gcc/clang, AddressSanitizer + UBSan)
+#   firmware.unit.*        host unit tests (gcc/clang, AddressSanitizer + UBSan), incl.
+#                          usb_sie: src/usb_pic18.c on a host stand-in of the SFRs
 #   firmware.doc_examples  docs/protocol.md hex examples == encoder output
 #   firmware.stress_asan   seeded random-frame stream through the parser (ASan)
 #   firmware.fuzz          20 s of libFuzzer (clang), fixed seed, tests/corpus
@@ -65,10 +66,23 @@ hmv_fw_test_exe(hmv_fw_test_doc_examples tests/test_doc_examples.c ${HMV_FW_PROT
 hmv_fw_test_exe(hmv_fw_stress_parser tests/stress_parser.c ${HMV_FW_PROTOCOL_SOURCES})
 target_compile_options(hmv_fw_stress_parser PRIVATE -O1)
 
+# The PIC USB hardware layer itself, on a host stand-in of the SFRs, against a
+# model of the SIE's buffer-descriptor handshake.
+set(HMV_FW_HOSTDEV ${CMAKE_CURRENT_BINARY_DIR}/hostdev)
+add_custom_command(OUTPUT ${HMV_FW_HOSTDEV}/pic18f4550.h
+                   COMMAND ${Python3_EXECUTABLE} ${HMV_FW_DIR}/tools/gen_device.py --host ${HMV_FW_HOSTDEV}
+                   DEPENDS ${HMV_FW_DIR}/tools/gen_device.py
+                   COMMENT "host stand-in of the PIC18F4550 SFRs")
+hmv_fw_test_exe(hmv_fw_test_usb_sie tests/test_usb_sie.c src/usb_pic18.c src/usb_ctrl.c src/usb_desc.c
+                ${HMV_FW_HOSTDEV}/pic18f4550.h)
+target_include_directories(hmv_fw_test_usb_sie BEFORE PRIVATE ${HMV_FW_HOSTDEV})
+set_target_properties(hmv_fw_test_usb_sie PROPERTIES C_STANDARD 11 C_EXTENSIONS ON)
+
 add_test(NAME firmware.unit.protocol COMMAND hmv_fw_test_protocol)
 add_test(NAME firmware.unit.servo_encoder_timeout COMMAND hmv_fw_test_servo_encoder_timeout)
 add_test(NAME firmware.unit.app COMMAND hmv_fw_test_app)
 add_test(NAME firmware.unit.usb COMMAND hmv_fw_test_usb)
+add_test(NAME firmware.unit.usb_sie COMMAND hmv_fw_test_usb_sie)
 add_test(NAME firmware.doc_examples COMMAND hmv_fw_test_doc_examples ${HMV_FW_DOCS}/protocol.md)
 add_test(NAME firmware.stress_asan COMMAND hmv_fw_stress_parser 20240601 1000000)
 set_tests_properties(firmware.stress_asan PROPERTIES TIMEOUT 300)

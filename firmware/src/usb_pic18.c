@@ -46,7 +46,7 @@ volatile __at(EP2_IN_ADDR) uint8_t ep2_in_buf[USB_CDC_BULK_SIZE];
 #define UEP_IN_ONLY 0x1Au /* EPHSHK | EPCONDIS | EPINEN         */
 #define UEP_IN_OUT 0x1Eu  /* EPHSHK | EPCONDIS | EPOUTEN | EPINEN */
 
-#define TX_SIZE 64u /* power of two */
+#define TX_SIZE 128u /* power of two, <= 256 */
 static uint8_t tx_buf[TX_SIZE];
 static uint8_t tx_head;
 static uint8_t tx_tail;

@@ -341,7 +341,7 @@ udata_usb_pic18_5	udata
 _suspended	res	1
 
 udata_usb_pic18_6	udata
-_tx_buf	res	64
+_tx_buf	res	128
 
 udata_usb_pic18_7	udata
 _setup_pkt	res	8
@@ -818,11 +818,9 @@ _00290_DS_:
 	CLRF	r0x02
 	MOVLW	HIGH(_ep2_in_buf)
 	ADDWFC	r0x02, F
-	MOVLW	0x3f
-	BANKSEL	_tx_tail
-	ANDWF	_tx_tail, W, B
-	MOVWF	r0x03
+	MOVFF	_tx_tail, r0x03
 	CLRF	r0x04
+	BCF	r0x03, 7
 	MOVLW	LOW(_tx_buf)
 	ADDWF	r0x03, F
 	MOVLW	HIGH(_tx_buf)
@@ -833,7 +831,7 @@ _00290_DS_:
 	MOVFF	r0x01, FSR0L
 	MOVFF	r0x02, FSR0H
 	MOVFF	r0x03, INDF0
-; removed redundant BANKSEL
+	BANKSEL	_tx_tail
 ;	.line	193; src/usb_pic18.c	tx_tail++;
 	INCF	_tx_tail, F, B
 ;	.line	194; src/usb_pic18.c	n++;
@@ -921,21 +919,19 @@ _00259_DS_:
 	BANKSEL	_tx_head
 	SUBWF	_tx_head, W, B
 	MOVWF	r0x05
-	MOVLW	0x40
+	MOVLW	0x80
 ; #	SUBWF	r0x05, W
 ; #	BTFSS	STATUS, 0
 ; #	GOTO	_00256_DS_
 ; #	GOTO	_00261_DS_
-; #	MOVLW	0x3f
+; #	MOVFF	_tx_head, r0x05
 ;	.line	177; src/usb_pic18.c	return; /* host not reading: drop */
 	SUBWF	r0x05, W
 ;	.line	179; src/usb_pic18.c	tx_buf[tx_head & (TX_SIZE - 1u)] = data[i];
 	BC	_00261_DS_
-	MOVLW	0x3f
-; removed redundant BANKSEL
-	ANDWF	_tx_head, W, B
-	MOVWF	r0x05
+	MOVFF	_tx_head, r0x05
 	CLRF	r0x06
+	BCF	r0x05, 7
 	MOVLW	LOW(_tx_buf)
 	ADDWF	r0x05, F
 	MOVLW	HIGH(_tx_buf)
@@ -1428,7 +1424,7 @@ _arm_ep0_out:
 ; Statistics:
 ; code size:	 1794 (0x0702) bytes ( 1.37%)
 ;           	  897 (0x0381) words
-; udata size:	  246 (0x00f6) bytes (13.73%)
+; udata size:	  310 (0x0136) bytes (17.30%)
 ; access size:	   10 (0x000a) bytes
 
 
