@@ -16,7 +16,9 @@ DIR is the firmware build directory holding harmonav.{hex,cod,map,lst}
 (default firmware/build, made by `make -C firmware`); PATH the hmv_fil
 executable (default: built here with gcc).
 """
+
 import argparse
+import importlib
 import json
 import os
 import platform
@@ -33,21 +35,44 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 FW = os.path.normpath(os.path.join(HERE, "..", "..", "firmware"))
 sys.path.insert(0, os.path.join(FW, "tests"))
 sys.path.insert(0, os.path.join(FW, "tests", "gpsim"))
-import gpsim_harness as g  # noqa: E402
-import hmvproto as hp  # noqa: E402
+import itertools
+
+g = importlib.import_module("gpsim_harness")
+hp = importlib.import_module("hmvproto")
 
 
 def build_fil(out):
-    src = [os.path.join(FW, p) for p in ("sim/hmv_fil.c", "src/app.c", "src/servo.c", "src/encoder.c",
-                                         "src/cmd_timeout.c", "protocol/hmv_protocol.c")]
-    subprocess.run(["gcc", "-std=c99", "-O2", "-I" + os.path.join(FW, "protocol"), "-I" + os.path.join(FW, "src"),
-                    *src, "-lm", "-o", out], check=True)
+    src = [
+        os.path.join(FW, p)
+        for p in (
+            "sim/hmv_fil.c",
+            "src/app.c",
+            "src/servo.c",
+            "src/encoder.c",
+            "src/cmd_timeout.c",
+            "protocol/hmv_protocol.c",
+        )
+    ]
+    subprocess.run(
+        [
+            "gcc",
+            "-std=c99",
+            "-O2",
+            "-I" + os.path.join(FW, "protocol"),
+            "-I" + os.path.join(FW, "src"),
+            *src,
+            "-lm",
+            "-o",
+            out,
+        ],
+        check=True,
+    )
     return out
 
 
 def pct(xs, q):
     xs = sorted(xs)
-    k = min(len(xs) - 1, max(0, int(round(q / 100.0 * (len(xs) - 1)))))
+    k = min(len(xs) - 1, max(0, round(q / 100.0 * (len(xs) - 1))))
     return xs[k]
 
 
@@ -69,7 +94,12 @@ def round_trip(fil, n):
                 r = link.request(build)
                 ts.append((time.perf_counter() - t0) * 1e6)
                 assert r.type in (hp.VERSION, hp.ENCODERS)
-            out[name] = {"n": n, "median_us": statistics.median(ts), "p99_us": pct(ts, 99), "max_us": max(ts)}
+            out[name] = {
+                "n": n,
+                "median_us": statistics.median(ts),
+                "p99_us": pct(ts, 99),
+                "max_us": max(ts),
+            }
         os.close(fd)
         return out
     finally:
@@ -86,7 +116,7 @@ def break_cycles(out):
         m = re.search(r"Execution at \S+\(0x([0-9a-fA-F]+)\)", line)
         if not m:
             continue
-        for nxt in lines[i + 1:i + 4]:
+        for nxt in lines[i + 1 : i + 4]:
             c = re.search(r"^0x([0-9A-Fa-f]{16})\s+p18f4550\s+0x([0-9A-Fa-f]+)", nxt)
             if c:
                 hits.append((int(m.group(1), 16), int(c.group(1), 16)))
@@ -95,22 +125,40 @@ def break_cycles(out):
 
 
 def isr_cycles(build, which, runs):
-    isr = g.isr_ranges(os.path.join(build, "harmonav.map"), os.path.join(build, "harmonav.lst"))[which]
+    isr = g.isr_ranges(
+        os.path.join(build, "harmonav.map"), os.path.join(build, "harmonav.lst")
+    )[which]
     s = g.Scenario(os.path.join(build, "harmonav.cod"))
     s.log_latd = False
-    s.send(g.cyc(0.01), hp.servo_power(1, 1) + hp.set_timeout(2, 60000) + hp.set_speed(3, 100, 100))
+    s.send(
+        g.cyc(0.01),
+        hp.servo_power(1, 1) + hp.set_timeout(2, 60000) + hp.set_speed(3, 100, 100),
+    )
     if which == "isr_low":
         s.pulses("portb1", g.cyc(0.03) + 777, 200, g.cyc(0.0005))
     base = s.script("/dev/null", g.cyc(0.03)).replace("echo @@END\nquit\n", "")
-    lines = [base, f"break e 0x{isr['vector']:x}", f"break e 0x{isr['retfie']:x}"] + ["run"] * (2 * runs) + ["quit"]
+    lines = (
+        [base, f"break e 0x{isr['vector']:x}", f"break e 0x{isr['retfie']:x}"]
+        + ["run"] * (2 * runs)
+        + ["quit"]
+    )
     with tempfile.TemporaryDirectory() as d:
         stc = os.path.join(d, "isr.stc")
-        open(stc, "w").write("\n".join(lines) + "\n")
-        out = subprocess.run(["gpsim", "-i", "-c", stc], stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
-                             stderr=subprocess.STDOUT, text=True, errors="replace", timeout=300).stdout
+        with open(stc, "w") as f:
+            f.write("\n".join(lines) + "\n")
+        out = subprocess.run(
+            ["gpsim", "-i", "-c", stc],
+            stdin=subprocess.DEVNULL,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT,
+            text=True,
+            errors="replace",
+            timeout=300,
+            check=False,
+        ).stdout
     hits = break_cycles(out)
     durs = []
-    for (a1, c1), (a2, c2) in zip(hits, hits[1:]):
+    for (a1, c1), (a2, c2) in itertools.pairwise(hits):
         if a1 == isr["vector"] and a2 == isr["retfie"]:
             # +2: the 2-cycle instruction before RETFIE, +2: RETFIE itself
             durs.append(c2 - c1 + 4)
@@ -120,11 +168,14 @@ def isr_cycles(build, which, runs):
 def encoder_rate(build, rates_khz, duration_s=0.05):
     results = []
     for khz in rates_khz:
-        period = int(round(g.FCY / (khz * 1000.0)))
+        period = round(g.FCY / (khz * 1000.0))
         n = int(duration_s * khz * 1000)
         s = g.Scenario(os.path.join(build, "harmonav.cod"))
         s.log_latd = False
-        s.send(g.cyc(0.01), hp.servo_power(1, 1) + hp.set_timeout(2, 60000) + hp.set_speed(3, 100, 100))
+        s.send(
+            g.cyc(0.01),
+            hp.servo_power(1, 1) + hp.set_timeout(2, 60000) + hp.set_speed(3, 100, 100),
+        )
         t0 = g.cyc(0.03)
         s.pulses("portb1", t0, n, period)
         s.pulses("portb2", t0 + period // 3, n, period)
@@ -133,8 +184,15 @@ def encoder_rate(build, rates_khz, duration_s=0.05):
         res = s.run(end=t_end + g.cyc(0.01))
         enc = [f for f in res.frames if f.seq == 4]
         d = enc[0].decode() if enc else {"left": -1, "right": -1}
-        results.append({"khz": khz, "pulses": n, "left": d["left"], "right": d["right"],
-                        "lost": 2 * n - d["left"] - d["right"]})
+        results.append(
+            {
+                "khz": khz,
+                "pulses": n,
+                "left": d["left"],
+                "right": d["right"],
+                "lost": 2 * n - d["left"] - d["right"],
+            }
+        )
     return results
 
 
@@ -144,8 +202,12 @@ def uart_response(build):
     s = g.Scenario(os.path.join(build, "harmonav.cod"))
     s.log_latd = False
     s.log_regs = ["_uart_rx_head", "_TXREG"]
-    reqs = [("ping", hp.ping(1)), ("set_speed", hp.set_speed(2, 0, 0)), ("get_encoders", hp.get_encoders(3)),
-            ("get_status", hp.get_status(4))]
+    reqs = [
+        ("ping", hp.ping(1)),
+        ("set_speed", hp.set_speed(2, 0, 0)),
+        ("get_encoders", hp.get_encoders(3)),
+        ("get_status", hp.get_status(4)),
+    ]
     at = [g.cyc(0.02 + 0.01 * i) for i in range(len(reqs))]
     for t, (_, f) in zip(at, reqs):
         s.send(t, f)
@@ -168,7 +230,9 @@ def uart_response(build):
 def machine():
     info = {"nproc": os.cpu_count(), "platform": platform.platform()}
     try:
-        info["lscpu"] = subprocess.run(["lscpu"], capture_output=True, text=True).stdout.splitlines()[:10]
+        info["lscpu"] = subprocess.run(
+            ["lscpu"], capture_output=True, text=True, check=False
+        ).stdout.splitlines()[:10]
     except OSError:
         pass
     for tool, args in (("gpsim", ["--version"]), ("sdcc", None)):
@@ -189,34 +253,53 @@ def main():
         fil = a.fil or build_fil(os.path.join(d, "hmv_fil"))
         out["round_trip"] = round_trip(fil, 200 if a.quick else 2000)
     for k, v in out["round_trip"].items():
-        print(f"round trip {k:13s}: median {v['median_us']:7.1f} us, p99 {v['p99_us']:7.1f} us, "
-              f"max {v['max_us']:7.1f} us (n={v['n']})")
+        print(
+            f"round trip {k:13s}: median {v['median_us']:7.1f} us, p99 {v['p99_us']:7.1f} us, "
+            f"max {v['max_us']:7.1f} us (n={v['n']})"
+        )
 
     hi = isr_cycles(a.build, "isr_high", 8)
     lo = isr_cycles(a.build, "isr_low", 8)
     out["isr_cycles"] = {"servo_high": hi, "encoder_low": lo}
     for name, xs in (("servo (CCP, high)", hi), ("encoder (INT1, low)", lo)):
         if xs:
-            print(f"ISR {name:20s}: {min(xs)}..{max(xs)} cycles = {min(xs) / 12:.1f}..{max(xs) / 12:.1f} us")
+            print(
+                f"ISR {name:20s}: {min(xs)}..{max(xs)} cycles = {min(xs) / 12:.1f}..{max(xs) / 12:.1f} us"
+            )
 
     resp = uart_response(a.build)
     out["uart_response_cycles"] = resp
     for k, v in resp.items():
-        print(f"EUSART response {k:13s}: {v} cycles = {v / 12:.1f} us (last request byte stored -> first reply byte)")
+        print(
+            f"EUSART response {k:13s}: {v} cycles = {v / 12:.1f} us (last request byte stored -> first reply byte)"
+        )
 
     rates = [5, 10, 20, 25, 30, 40, 50] if not a.quick else [10, 30, 50]
     er = encoder_rate(a.build, rates)
     out["encoder_rate"] = er
     ok = [r["khz"] for r in er if r["lost"] == 0]
     for r in er:
-        print(f"encoders {r['khz']:5.1f} kHz x2: {r['left']}/{r['pulses']} + {r['right']}/{r['pulses']}, lost {r['lost']}")
+        print(
+            f"encoders {r['khz']:5.1f} kHz x2: {r['left']}/{r['pulses']} + {r['right']}/{r['pulses']}, lost {r['lost']}"
+        )
     out["encoder_max_lossless_khz"] = max(ok) if ok else None
 
-    mem = subprocess.run([sys.executable, os.path.join(FW, "tools", "mem_report.py"),
-                          os.path.join(a.build, "harmonav.hex"), os.path.join(a.build, "harmonav.map"), "--json"],
-                         capture_output=True, text=True, check=True).stdout
+    mem = subprocess.run(
+        [
+            sys.executable,
+            os.path.join(FW, "tools", "mem_report.py"),
+            os.path.join(a.build, "harmonav.hex"),
+            os.path.join(a.build, "harmonav.map"),
+            "--json",
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout
     out["memory"] = json.loads(mem)
-    print(f"flash {out['memory']['flash_bytes']} / 32768 bytes, RAM {out['memory']['ram_bytes']} / 2048 bytes")
+    print(
+        f"flash {out['memory']['flash_bytes']} / 32768 bytes, RAM {out['memory']['ram_bytes']} / 2048 bytes"
+    )
     if a.json:
         with open(a.json, "w") as f:
             json.dump(out, f, indent=2)

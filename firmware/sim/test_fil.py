@@ -6,6 +6,8 @@
 Checks: ping/version, servo power, speeds, encoder counts growing at the rate
 the wheel model predicts (sign from the commanded direction), the command
 timeout stopping the wheels, and the bench exiting when the peer closes."""
+
+import importlib
 import os
 import subprocess
 import sys
@@ -13,8 +15,10 @@ import termios
 import time
 import tty
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests"))
-import hmvproto as hp  # noqa: E402
+sys.path.insert(
+    0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests")
+)
+hp = importlib.import_module("hmvproto")
 
 passed = failed = 0
 
@@ -33,13 +37,35 @@ def main():
     speedup = 10.0
     max_rpm, ppr, dead, sat = 60.0, 4, 20.0, 200.0
     import tempfile
+
     tmp = tempfile.mkdtemp(prefix="hmv-fil-")
     log_path = os.path.join(tmp, "wheels.csv")
     link_path = os.path.join(tmp, "robot")
-    proc = subprocess.Popen([exe, "--speedup", str(speedup), "--max-rpm", str(max_rpm), "--ppr", str(ppr),
-                             "--deadband-us", str(dead), "--saturation-us", str(sat), "--tau-ms", "1",
-                             "--log", log_path, "--log-period-ms", "100", "--link", link_path],
-                            stdout=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(
+        [
+            exe,
+            "--speedup",
+            str(speedup),
+            "--max-rpm",
+            str(max_rpm),
+            "--ppr",
+            str(ppr),
+            "--deadband-us",
+            str(dead),
+            "--saturation-us",
+            str(sat),
+            "--tau-ms",
+            "1",
+            "--log",
+            log_path,
+            "--log-period-ms",
+            "100",
+            "--link",
+            link_path,
+        ],
+        stdout=subprocess.PIPE,
+        text=True,
+    )
     try:
         path = proc.stdout.readline().strip()
         check(path.startswith("/dev/pts/"), f"pty path printed first: {path!r}")
@@ -49,11 +75,17 @@ def main():
         link = hp.FdLink(fd)
 
         r = link.request(hp.ping)
-        check(r.type == hp.VERSION and r.decode()["protocol"] == 1, f"ping -> version: {r}")
+        check(
+            r.type == hp.VERSION and r.decode()["protocol"] == 1,
+            f"ping -> version: {r}",
+        )
 
         # Motion refused while the servos are unpowered.
         r = link.request(hp.set_speed, 100, 100)
-        check(r.type == hp.ERROR and r.decode()["code"] == hp.ERR_POWER_OFF, f"power-off error: {r}")
+        check(
+            r.type == hp.ERROR and r.decode()["code"] == hp.ERR_POWER_OFF,
+            f"power-off error: {r}",
+        )
         check(link.request(hp.servo_power, 1).type == hp.ACK, "servo power on")
         check(link.request(hp.set_timeout, 300).type == hp.ACK, "set timeout 300 ms")
         check(link.request(hp.reset_encoders).type == hp.ACK, "reset encoders")
@@ -69,7 +101,9 @@ def main():
             time.sleep(0.05 / speedup * 2)
         e1 = link.request(hp.get_encoders).decode()
         dt = ((e1["timestamp_us"] - e0["timestamp_us"]) & 0xFFFFFFFF) * 1e-6
-        check(abs(dt - sim_s) < 0.5, f"timestamps advance in simulated time: {dt:.3f} s")
+        check(
+            abs(dt - sim_s) < 0.5, f"timestamps advance in simulated time: {dt:.3f} s"
+        )
 
         def expect(cmd):
             frac = min(1.0, (abs(cmd) - dead) / (sat - dead))
@@ -78,23 +112,37 @@ def main():
         dl, dr = e1["left"] - e0["left"], e1["right"] - e0["right"]
         el, er = expect(left_cmd), expect(right_cmd)
         check(dl > 0 and abs(dl - el) <= 2, f"left count {dl} ~ {el:.1f}")
-        check(dr < 0 and abs(dr - er) <= 2, f"right count {dr} ~ {er:.1f} (negative: commanded backwards)")
+        check(
+            dr < 0 and abs(dr - er) <= 2,
+            f"right count {dr} ~ {er:.1f} (negative: commanded backwards)",
+        )
 
         # Stop commanding: the timeout stops the wheels.
         time.sleep(0.6 / speedup)
         st = link.request(hp.get_status).decode()
         check(st["flags"] & hp.FLAG_TIMED_OUT, f"timed-out flag set: {st}")
-        check(st["speed_left"] == 0 and st["speed_right"] == 0, "speeds zero after timeout")
+        check(
+            st["speed_left"] == 0 and st["speed_right"] == 0,
+            "speeds zero after timeout",
+        )
         check(st["timeouts"] >= 1, "timeout counted")
         a = link.request(hp.get_encoders).decode()
         time.sleep(1.0 / speedup)
         b = link.request(hp.get_encoders).decode()
-        check(a["left"] == b["left"] and a["right"] == b["right"], f"wheels stand after the timeout: {a} {b}")
+        check(
+            a["left"] == b["left"] and a["right"] == b["right"],
+            f"wheels stand after the timeout: {a} {b}",
+        )
 
         # Noise and a corrupted frame on the line: dropped, the next request answered.
-        os.write(fd, bytes([0x00, 0xA5, 0x10, 0x42]) + hp.set_speed(9, 50, 50)[:-1] + b"\x00")
+        os.write(
+            fd, bytes([0x00, 0xA5, 0x10, 0x42]) + hp.set_speed(9, 50, 50)[:-1] + b"\x00"
+        )
         r = link.request(hp.get_status)
-        check(r.type == hp.STATUS and r.decode()["frames_bad"] >= 1, f"bad frame counted: {r.decode()}")
+        check(
+            r.type == hp.STATUS and r.decode()["frames_bad"] >= 1,
+            f"bad frame counted: {r.decode()}",
+        )
 
         check(os.path.realpath(link_path) == path, "--link symlink points at the pty")
         os.close(fd)
@@ -103,12 +151,19 @@ def main():
             check(proc.returncode == 0, "bench exits 0 when the peer closes")
         except subprocess.TimeoutExpired:
             check(False, "bench exits when the peer closes")
-        rows = open(log_path).read().splitlines()
-        check(rows and rows[0].startswith("t_s,servo_power,left_pulse_us"), "log header")
+        rows = hp.read_text(log_path).splitlines()
+        check(
+            rows and rows[0].startswith("t_s,servo_power,left_pulse_us"), "log header"
+        )
         moving = [r.split(",") for r in rows[1:] if r.split(",")[2] == "1610"]
-        check(len(moving) >= 20, f"log rows while the left wheel ran at 1610 us: {len(moving)}")
-        check(all(float(r[4]) > 0 and float(r[5]) < 0 for r in moving[5:]),
-              "log: left wheel forward, right wheel backward as commanded (right servo mirrored)")
+        check(
+            len(moving) >= 20,
+            f"log rows while the left wheel ran at 1610 us: {len(moving)}",
+        )
+        check(
+            all(float(r[4]) > 0 and float(r[5]) < 0 for r in moving[5:]),
+            "log: left wheel forward, right wheel backward as commanded (right servo mirrored)",
+        )
     finally:
         if proc.poll() is None:
             proc.terminate()

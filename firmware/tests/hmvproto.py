@@ -3,6 +3,7 @@ protocol (docs/protocol.md), standard library only. Used by the firmware's
 test drivers (gpsim, firmware-in-the-loop bench) and benchmarks; it is written
 from the document, not generated from the C code, so the tests cross-check the
 two implementations."""
+
 import os
 import select
 import struct
@@ -11,12 +12,39 @@ import time
 SOF = 0xA5
 MAX_PAYLOAD = 16
 
-PING, SET_SPEED, GET_ENCODERS, STOP, SERVO_POWER, SET_TIMEOUT, GET_STATUS, RESET_ENCODERS = range(1, 9)
+(
+    PING,
+    SET_SPEED,
+    GET_ENCODERS,
+    STOP,
+    SERVO_POWER,
+    SET_TIMEOUT,
+    GET_STATUS,
+    RESET_ENCODERS,
+) = range(1, 9)
 ACK, VERSION, ENCODERS, STATUS, ERROR = 0x80, 0x81, 0x82, 0x83, 0xFF
-PAYLOAD_LEN = {PING: 0, SET_SPEED: 4, GET_ENCODERS: 0, STOP: 0, SERVO_POWER: 1, SET_TIMEOUT: 2,
-               GET_STATUS: 0, RESET_ENCODERS: 0, ACK: 1, VERSION: 4, ENCODERS: 12, STATUS: 16, ERROR: 2}
+PAYLOAD_LEN = {
+    PING: 0,
+    SET_SPEED: 4,
+    GET_ENCODERS: 0,
+    STOP: 0,
+    SERVO_POWER: 1,
+    SET_TIMEOUT: 2,
+    GET_STATUS: 0,
+    RESET_ENCODERS: 0,
+    ACK: 1,
+    VERSION: 4,
+    ENCODERS: 12,
+    STATUS: 16,
+    ERROR: 2,
+}
 ERR_BAD_LENGTH, ERR_RANGE, ERR_NOT_REQUEST, ERR_POWER_OFF = 1, 2, 3, 4
 FLAG_SERVO_POWER, FLAG_TIMED_OUT, FLAG_ERROR_STOP, FLAG_USB = 1, 2, 4, 8
+
+
+def read_text(path):
+    with open(path, errors="replace") as f:
+        return f.read()
 
 
 def crc16(data, crc=0xFFFF):
@@ -24,7 +52,9 @@ def crc16(data, crc=0xFFFF):
     for b in data:
         crc ^= b << 8
         for _ in range(8):
-            crc = ((crc << 1) ^ 0x1021) & 0xFFFF if crc & 0x8000 else (crc << 1) & 0xFFFF
+            crc = (
+                ((crc << 1) ^ 0x1021) & 0xFFFF if crc & 0x8000 else (crc << 1) & 0xFFFF
+            )
     return crc
 
 
@@ -34,14 +64,36 @@ def frame(mtype, seq, payload=b""):
     return bytes([SOF]) + body + bytes([c >> 8, c & 0xFF])
 
 
-def ping(seq): return frame(PING, seq)
-def set_speed(seq, left, right): return frame(SET_SPEED, seq, struct.pack("<hh", left, right))
-def get_encoders(seq): return frame(GET_ENCODERS, seq)
-def stop(seq): return frame(STOP, seq)
-def servo_power(seq, on): return frame(SERVO_POWER, seq, bytes([on]))
-def set_timeout(seq, ms): return frame(SET_TIMEOUT, seq, struct.pack("<H", ms))
-def get_status(seq): return frame(GET_STATUS, seq)
-def reset_encoders(seq): return frame(RESET_ENCODERS, seq)
+def ping(seq):
+    return frame(PING, seq)
+
+
+def set_speed(seq, left, right):
+    return frame(SET_SPEED, seq, struct.pack("<hh", left, right))
+
+
+def get_encoders(seq):
+    return frame(GET_ENCODERS, seq)
+
+
+def stop(seq):
+    return frame(STOP, seq)
+
+
+def servo_power(seq, on):
+    return frame(SERVO_POWER, seq, bytes([on]))
+
+
+def set_timeout(seq, ms):
+    return frame(SET_TIMEOUT, seq, struct.pack("<H", ms))
+
+
+def get_status(seq):
+    return frame(GET_STATUS, seq)
+
+
+def reset_encoders(seq):
+    return frame(RESET_ENCODERS, seq)
 
 
 class Frame:
@@ -62,8 +114,17 @@ class Frame:
             left, right, t = struct.unpack("<iiI", p)
             return {"left": left, "right": right, "timestamp_us": t}
         if self.type == STATUS:
-            keys = ("flags", "reset_cause", "timeout_ms", "speed_left", "speed_right", "frames_ok",
-                    "frames_bad", "frames_unknown", "timeouts")
+            keys = (
+                "flags",
+                "reset_cause",
+                "timeout_ms",
+                "speed_left",
+                "speed_right",
+                "frames_ok",
+                "frames_bad",
+                "frames_unknown",
+                "timeouts",
+            )
             return dict(zip(keys, struct.unpack("<BBHhhHHHH", p)))
         if self.type == ERROR:
             return {"code": p[0], "request_type": p[1]}
@@ -75,16 +136,21 @@ def parse_stream(data):
     parser: a bad candidate is dropped by its start byte only)."""
     out, i, n = [], 0, len(data)
     while i < n:
-        if data[i] != SOF or i + 1 >= n or data[i + 1] > MAX_PAYLOAD or i + 6 + data[i + 1] > n:
+        if (
+            data[i] != SOF
+            or i + 1 >= n
+            or data[i + 1] > MAX_PAYLOAD
+            or i + 6 + data[i + 1] > n
+        ):
             i += 1
             continue
         ln = data[i + 1]
-        c = crc16(data[i + 1:i + 4 + ln])
+        c = crc16(data[i + 1 : i + 4 + ln])
         if data[i + 4 + ln] != c >> 8 or data[i + 5 + ln] != c & 0xFF:
             i += 1
             continue
         if data[i + 2] in PAYLOAD_LEN:
-            out.append(Frame(data[i + 2], data[i + 3], bytes(data[i + 4:i + 4 + ln])))
+            out.append(Frame(data[i + 2], data[i + 3], bytes(data[i + 4 : i + 4 + ln])))
         i += ln + 6
     return out
 

@@ -5,6 +5,7 @@
 Flash: bytes of program memory (< 0x8000) present in the Intel HEX file.
 RAM:   bytes of data memory (< 0x800) covered by udata/idata sections in the map.
 """
+
 import json
 import re
 import sys
@@ -34,7 +35,9 @@ def flash_used(hex_path):
 def ram_used(map_path):
     """Sum the data sections listed in the gplink map ('Section Info' table)."""
     used = 0
-    sec = re.compile(r"^\s*(\S+)\s+(udata|idata|udata_acs|udata_ovr|idata_acs)\s+0x([0-9a-fA-F]+)\s+data\s+0x([0-9a-fA-F]+)")
+    sec = re.compile(
+        r"^\s*(\S+)\s+(udata|idata|udata_acs|udata_ovr|idata_acs)\s+0x([0-9a-fA-F]+)\s+data\s+0x([0-9a-fA-F]+)"
+    )
     seen = set()
     with open(map_path, errors="replace") as f:
         for line in f:
@@ -59,10 +62,21 @@ def main(argv):
     fl = flash_used(argv[1])
     ram = ram_used(argv[2])
     if "--json" in argv:
-        print(json.dumps({"flash_bytes": fl, "flash_total": FLASH_SIZE, "ram_bytes": ram, "ram_total": RAM_SIZE}))
+        print(
+            json.dumps(
+                {
+                    "flash_bytes": fl,
+                    "flash_total": FLASH_SIZE,
+                    "ram_bytes": ram,
+                    "ram_total": RAM_SIZE,
+                }
+            )
+        )
     else:
         print(f"flash: {fl:6d} / {FLASH_SIZE} bytes ({100.0 * fl / FLASH_SIZE:5.1f} %)")
-        print(f"RAM:   {ram:6d} / {RAM_SIZE} bytes ({100.0 * ram / RAM_SIZE:5.1f} %)  (static data, USB RAM buffers and the 256-byte stack)")
+        print(
+            f"RAM:   {ram:6d} / {RAM_SIZE} bytes ({100.0 * ram / RAM_SIZE:5.1f} %)  (static data, USB RAM buffers and the 256-byte stack)"
+        )
     return 0
 
 

@@ -5,6 +5,8 @@ simulated usart module U1 receives from the PIC (printed as <XX> with
 U1.console/U1.hex) and a log of writes to LATD (cycle-stamped), from which the
 servo pulse edges on RD0 (left) and RD1 (right) are recovered.
 """
+
+import importlib
 import os
 import re
 import subprocess
@@ -12,7 +14,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-import hmvproto as hp  # noqa: E402
+hp = importlib.import_module("hmvproto")
 
 FCY = 12_000_000  # instruction cycles per second at Fosc = 48 MHz
 UART_BYTE_CYCLES = FCY * 10 // 115200 + 1
@@ -70,8 +72,16 @@ class Scenario:
         ]
         for i, (pin, edges) in enumerate(sorted(self.stimuli.items())):
             pairs = ", ".join(f"{c}, {v}" for c, v in sorted(edges))
-            s += ["stimulus asynchronous_stimulus", "initial_state 0", "start_cycle 0",
-                  "{ " + pairs + " }", f"name stim{i}", "end", f"node nstim{i}", f"attach nstim{i} stim{i} {pin}"]
+            s += [
+                "stimulus asynchronous_stimulus",
+                "initial_state 0",
+                "start_cycle 0",
+                "{ " + pairs + " }",
+                f"name stim{i}",
+                "end",
+                f"node nstim{i}",
+                f"attach nstim{i} stim{i} {pin}",
+            ]
         if self.log_latd or self.log_regs:
             s += [f"log on {log_path}"] + (["log w _LATD"] if self.log_latd else [])
             s += [f"log w {r}" for r in self.log_regs]
@@ -89,9 +99,17 @@ class Scenario:
             log = os.path.join(d, "latd.log")
             with open(stc, "w") as f:
                 f.write(self.script(log, end))
-            p = subprocess.run(["gpsim", "-i", "-c", stc], stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
-                               stderr=subprocess.STDOUT, timeout=timeout, text=True, errors="replace")
-            latd = open(log, errors="replace").read() if os.path.exists(log) else ""
+            p = subprocess.run(
+                ["gpsim", "-i", "-c", stc],
+                stdin=subprocess.DEVNULL,
+                stdout=subprocess.PIPE,
+                stderr=subprocess.STDOUT,
+                timeout=timeout,
+                text=True,
+                errors="replace",
+                check=False,
+            )
+            latd = hp.read_text(log) if os.path.exists(log) else ""
         return Result(p.stdout, latd, end)
 
 
@@ -119,7 +137,11 @@ class Result:
     def pulses(self, bit):
         """[(rise_cycle, width_cycles)] of complete high pulses on LATD bit."""
         e = self.edges(bit)
-        return [(e[i][0], e[i + 1][0] - e[i][0]) for i in range(len(e) - 1) if e[i][1] == 1 and e[i + 1][1] == 0]
+        return [
+            (e[i][0], e[i + 1][0] - e[i][0])
+            for i in range(len(e) - 1)
+            if e[i][1] == 1 and e[i + 1][1] == 0
+        ]
 
 
 def parse_writes(text, name):
@@ -155,13 +177,23 @@ def parse_latd(text):
 
 def isr_ranges(map_path, lst_path):
     """Vector, entry and RETFIE address of both interrupt routines."""
-    mp = open(map_path, errors="replace").read()
+    mp = hp.read_text(map_path)
     res = {}
     for name in ("isr_high", "isr_low"):
-        m = re.search(r"S_main_pic18__" + name + r"\s+code\s+0x([0-9a-f]+)\s+program\s+0x([0-9a-f]+)", mp)
+        m = re.search(
+            r"S_main_pic18__"
+            + name
+            + r"\s+code\s+0x([0-9a-f]+)\s+program\s+0x([0-9a-f]+)",
+            mp,
+        )
         start, size = int(m.group(1), 16), int(m.group(2), 16)
         res[name] = (start, start + size)
-    rets = [int(m.group(1), 16) for m in re.finditer(r"^([0-9a-f]{6})\s+0010\s+retfie", open(lst_path, errors="replace").read(), re.M)]
+    rets = [
+        int(m.group(1), 16)
+        for m in re.finditer(
+            r"^([0-9a-f]{6})\s+0010\s+retfie", hp.read_text(lst_path), re.MULTILINE
+        )
+    ]
     out = {}
     for name, (a, b) in res.items():
         r = [x for x in rets if a <= x < b]
