@@ -22,10 +22,7 @@ void hmv_put_u32(uint8_t *p, uint32_t v)
     p[3] = (uint8_t)(v >> 24);
 }
 
-uint16_t hmv_get_u16(const uint8_t *p)
-{
-    return (uint16_t)((uint16_t)p[0] | ((uint16_t)p[1] << 8));
-}
+uint16_t hmv_get_u16(const uint8_t *p) { return (uint16_t)((uint16_t)p[0] | ((uint16_t)p[1] << 8)); }
 
 uint32_t hmv_get_u32(const uint8_t *p)
 {
@@ -48,9 +45,7 @@ uint16_t hmv_crc16(const uint8_t *data, uint8_t len)
 {
     uint16_t crc = HMV_CRC_INIT;
     uint8_t i;
-    for (i = 0; i < len; i++) {
-        crc = hmv_crc16_update(crc, data[i]);
-    }
+    for (i = 0; i < len; i++) { crc = hmv_crc16_update(crc, data[i]); }
     return crc;
 }
 
@@ -75,33 +70,23 @@ uint8_t hmv_type_payload_len(uint8_t type)
     }
 }
 
-uint8_t hmv_type_known(uint8_t type)
-{
-    return (uint8_t)(hmv_type_payload_len(type) != 0xFFu);
-}
+uint8_t hmv_type_known(uint8_t type) { return (uint8_t)(hmv_type_payload_len(type) != 0xFFu); }
 
 /* ---- encoding --------------------------------------------------------------- */
-uint8_t hmv_encode(uint8_t *buf, uint8_t cap, uint8_t type, uint8_t seq,
-                   const uint8_t *payload, uint8_t len)
+uint8_t hmv_encode(uint8_t *buf, uint8_t cap, uint8_t type, uint8_t seq, const uint8_t *payload, uint8_t len)
 {
     uint8_t i;
     uint8_t n;
     uint16_t crc;
 
-    if (buf == 0 || len > HMV_MAX_PAYLOAD || (len > 0u && payload == 0)) {
-        return 0;
-    }
+    if (buf == 0 || len > HMV_MAX_PAYLOAD || (len > 0u && payload == 0)) { return 0; }
     n = HMV_FRAME_SIZE(len);
-    if (cap < n) {
-        return 0;
-    }
+    if (cap < n) { return 0; }
     buf[0] = HMV_SOF;
     buf[1] = len;
     buf[2] = type;
     buf[3] = seq;
-    for (i = 0; i < len; i++) {
-        buf[HMV_HEADER_SIZE + i] = payload[i];
-    }
+    for (i = 0; i < len; i++) { buf[HMV_HEADER_SIZE + i] = payload[i]; }
     crc = hmv_crc16(&buf[1], (uint8_t)(len + 3u));
     buf[HMV_HEADER_SIZE + len] = (uint8_t)(crc >> 8);
     buf[HMV_HEADER_SIZE + len + 1u] = (uint8_t)(crc & 0xFFu);
@@ -170,9 +155,7 @@ uint8_t hmv_encode_ack(uint8_t *buf, uint8_t cap, uint8_t seq, uint8_t acked_typ
 uint8_t hmv_encode_version(uint8_t *buf, uint8_t cap, uint8_t seq, const hmv_version_t *v)
 {
     uint8_t p[HMV_LEN_VERSION];
-    if (v == 0) {
-        return 0;
-    }
+    if (v == 0) { return 0; }
     p[0] = v->protocol;
     p[1] = v->fw_major;
     p[2] = v->fw_minor;
@@ -183,9 +166,7 @@ uint8_t hmv_encode_version(uint8_t *buf, uint8_t cap, uint8_t seq, const hmv_ver
 uint8_t hmv_encode_encoders(uint8_t *buf, uint8_t cap, uint8_t seq, const hmv_encoders_t *e)
 {
     uint8_t p[HMV_LEN_ENCODERS];
-    if (e == 0) {
-        return 0;
-    }
+    if (e == 0) { return 0; }
     hmv_put_u32(&p[0], (uint32_t)e->left);
     hmv_put_u32(&p[4], (uint32_t)e->right);
     hmv_put_u32(&p[8], e->timestamp_us);
@@ -195,9 +176,7 @@ uint8_t hmv_encode_encoders(uint8_t *buf, uint8_t cap, uint8_t seq, const hmv_en
 uint8_t hmv_encode_status(uint8_t *buf, uint8_t cap, uint8_t seq, const hmv_status_t *s)
 {
     uint8_t p[HMV_LEN_STATUS];
-    if (s == 0) {
-        return 0;
-    }
+    if (s == 0) { return 0; }
     p[0] = s->flags;
     p[1] = s->reset_cause;
     hmv_put_u16(&p[2], s->timeout_ms);
@@ -221,9 +200,7 @@ uint8_t hmv_encode_error(uint8_t *buf, uint8_t cap, uint8_t seq, uint8_t code, u
 /* ---- payload decoding -------------------------------------------------------- */
 static uint8_t check_frame(const hmv_frame_t *f, uint8_t type, uint8_t len)
 {
-    if (f == 0 || f->type != type || f->len != len) {
-        return HMV_ERR_BAD_LENGTH;
-    }
+    if (f == 0 || f->type != type || f->len != len) { return HMV_ERR_BAD_LENGTH; }
     return HMV_ERR_NONE;
 }
 
@@ -240,18 +217,14 @@ uint8_t hmv_decode_set_speed(const hmv_frame_t *f, hmv_speed_t *out)
 uint8_t hmv_decode_servo_power(const hmv_frame_t *f, uint8_t *on)
 {
     uint8_t r = check_frame(f, HMV_MSG_SERVO_POWER, HMV_LEN_SERVO_POWER);
-    if (r == HMV_ERR_NONE && on != 0) {
-        *on = f->payload[0];
-    }
+    if (r == HMV_ERR_NONE && on != 0) { *on = f->payload[0]; }
     return r;
 }
 
 uint8_t hmv_decode_set_timeout(const hmv_frame_t *f, uint16_t *timeout_ms)
 {
     uint8_t r = check_frame(f, HMV_MSG_SET_TIMEOUT, HMV_LEN_SET_TIMEOUT);
-    if (r == HMV_ERR_NONE && timeout_ms != 0) {
-        *timeout_ms = hmv_get_u16(f->payload);
-    }
+    if (r == HMV_ERR_NONE && timeout_ms != 0) { *timeout_ms = hmv_get_u16(f->payload); }
     return r;
 }
 
@@ -260,9 +233,7 @@ uint8_t hmv_decode_set_timeout(const hmv_frame_t *f, uint16_t *timeout_ms)
 uint8_t hmv_decode_ack(const hmv_frame_t *f, uint8_t *acked_type)
 {
     uint8_t r = check_frame(f, HMV_MSG_ACK, HMV_LEN_ACK);
-    if (r == HMV_ERR_NONE && acked_type != 0) {
-        *acked_type = f->payload[0];
-    }
+    if (r == HMV_ERR_NONE && acked_type != 0) { *acked_type = f->payload[0]; }
     return r;
 }
 
@@ -325,21 +296,15 @@ void hmv_parser_init(hmv_parser_t *p)
 {
     uint8_t i;
     uint8_t *s = (uint8_t *)p;
-    for (i = 0; i < (uint8_t)sizeof(hmv_parser_t); i++) {
-        s[i] = 0;
-    }
+    for (i = 0; i < (uint8_t)sizeof(hmv_parser_t); i++) { s[i] = 0; }
 }
 
 static void drop(hmv_parser_t *p, uint8_t n)
 {
-    if (n > p->count) {
-        n = p->count;
-    }
+    if (n > p->count) { n = p->count; }
     p->start = (uint8_t)(p->start + n);
     p->count = (uint8_t)(p->count - n);
-    if (p->count == 0u) {
-        p->start = 0;
-    }
+    if (p->count == 0u) { p->start = 0; }
 }
 
 uint8_t hmv_parser_push(hmv_parser_t *p, uint8_t byte)
@@ -354,9 +319,7 @@ uint8_t hmv_parser_push(hmv_parser_t *p, uint8_t byte)
             drop(p, 1);
         }
         /* Move the unconsumed bytes to the front. */
-        for (i = 0; i < p->count; i++) {
-            p->buf[i] = p->buf[(uint8_t)(p->start + i)];
-        }
+        for (i = 0; i < p->count; i++) { p->buf[i] = p->buf[(uint8_t)(p->start + i)]; }
         p->start = 0;
     }
     p->buf[(uint8_t)(p->start + p->count)] = byte;
@@ -379,9 +342,7 @@ static uint8_t parse(hmv_parser_t *p, hmv_frame_t *out)
             p->stats.bytes_skipped++;
             drop(p, 1);
         }
-        if (p->count < 2u) {
-            return 0;
-        }
+        if (p->count < 2u) { return 0; }
         f = &p->buf[p->start];
         len = f[1];
         if (len > HMV_MAX_PAYLOAD) {
@@ -390,9 +351,7 @@ static uint8_t parse(hmv_parser_t *p, hmv_frame_t *out)
             continue;
         }
         total = HMV_FRAME_SIZE(len);
-        if (p->count < total) {
-            return 0;
-        }
+        if (p->count < total) { return 0; }
         crc = hmv_crc16(&f[1], (uint8_t)(len + 3u));
         if (f[HMV_HEADER_SIZE + len] != (uint8_t)(crc >> 8) ||
             f[HMV_HEADER_SIZE + len + 1u] != (uint8_t)(crc & 0xFFu)) {
@@ -410,9 +369,7 @@ static uint8_t parse(hmv_parser_t *p, hmv_frame_t *out)
             out->type = f[2];
             out->seq = f[3];
             out->len = len;
-            for (i = 0; i < len; i++) {
-                out->payload[i] = f[HMV_HEADER_SIZE + i];
-            }
+            for (i = 0; i < len; i++) { out->payload[i] = f[HMV_HEADER_SIZE + i]; }
         }
         p->stats.frames_ok++;
         drop(p, total);
@@ -420,30 +377,20 @@ static uint8_t parse(hmv_parser_t *p, hmv_frame_t *out)
     }
 }
 
-uint8_t hmv_parser_next(hmv_parser_t *p, hmv_frame_t *out)
-{
-    return parse(p, out);
-}
+uint8_t hmv_parser_next(hmv_parser_t *p, hmv_frame_t *out) { return parse(p, out); }
 
 uint8_t hmv_parser_flush(hmv_parser_t *p, hmv_frame_t *out)
 {
     for (;;) {
-        if (parse(p, out)) {
-            return 1;
-        }
-        if (p->count == 0u) {
-            return 0;
-        }
+        if (parse(p, out)) { return 1; }
+        if (p->count == 0u) { return 0; }
         /* buf[start] is the start byte of an incomplete candidate. */
         p->stats.truncated++;
         drop(p, 1);
     }
 }
 
-uint8_t hmv_parser_pending(const hmv_parser_t *p)
-{
-    return p->count;
-}
+uint8_t hmv_parser_pending(const hmv_parser_t *p) { return p->count; }
 
 hmv_counter_t hmv_parser_errors(const hmv_parser_t *p)
 {

@@ -27,13 +27,13 @@ extern "C" {
 #endif
 
 /* ---- framing constants ------------------------------------------------- */
-#define HMV_PROTOCOL_VERSION 1u
-#define HMV_SOF 0xA5u
-#define HMV_HEADER_SIZE 4u   /* SOF, LEN, TYPE, SEQ */
-#define HMV_CRC_SIZE 2u
-#define HMV_MAX_PAYLOAD 16u
-#define HMV_MIN_FRAME (HMV_HEADER_SIZE + HMV_CRC_SIZE)                   /* 6 */
-#define HMV_MAX_FRAME (HMV_HEADER_SIZE + HMV_MAX_PAYLOAD + HMV_CRC_SIZE) /* 22 */
+#define HMV_PROTOCOL_VERSION        1u
+#define HMV_SOF                     0xA5u
+#define HMV_HEADER_SIZE             4u /* SOF, LEN, TYPE, SEQ */
+#define HMV_CRC_SIZE                2u
+#define HMV_MAX_PAYLOAD             16u
+#define HMV_MIN_FRAME               (HMV_HEADER_SIZE + HMV_CRC_SIZE)                   /* 6 */
+#define HMV_MAX_FRAME               (HMV_HEADER_SIZE + HMV_MAX_PAYLOAD + HMV_CRC_SIZE) /* 22 */
 #define HMV_FRAME_SIZE(payload_len) ((uint8_t)(HMV_MIN_FRAME + (payload_len)))
 
 /* A frame's bytes must follow each other with no gap longer than this; the
@@ -43,67 +43,67 @@ extern "C" {
 /* ---- message types ------------------------------------------------------
  * Requests (host -> base) are 0x01..0x7F, replies (base -> host) 0x80..0xFF.
  * Every request gets exactly one reply carrying the request's SEQ. */
-#define HMV_MSG_PING 0x01u           /* -> VERSION                          */
-#define HMV_MSG_SET_SPEED 0x02u      /* i16 left, i16 right -> ACK          */
-#define HMV_MSG_GET_ENCODERS 0x03u   /* -> ENCODERS                         */
-#define HMV_MSG_STOP 0x04u           /* -> ACK                              */
-#define HMV_MSG_SERVO_POWER 0x05u    /* u8 on (0/1) -> ACK                  */
-#define HMV_MSG_SET_TIMEOUT 0x06u    /* u16 timeout [ms] -> ACK             */
-#define HMV_MSG_GET_STATUS 0x07u     /* -> STATUS                           */
+#define HMV_MSG_PING           0x01u /* -> VERSION                          */
+#define HMV_MSG_SET_SPEED      0x02u /* i16 left, i16 right -> ACK          */
+#define HMV_MSG_GET_ENCODERS   0x03u /* -> ENCODERS                         */
+#define HMV_MSG_STOP           0x04u /* -> ACK                              */
+#define HMV_MSG_SERVO_POWER    0x05u /* u8 on (0/1) -> ACK                  */
+#define HMV_MSG_SET_TIMEOUT    0x06u /* u16 timeout [ms] -> ACK             */
+#define HMV_MSG_GET_STATUS     0x07u /* -> STATUS                           */
 #define HMV_MSG_RESET_ENCODERS 0x08u /* -> ACK                              */
 
-#define HMV_MSG_ACK 0x80u      /* u8 acknowledged request type             */
-#define HMV_MSG_VERSION 0x81u  /* hmv_version_t                            */
+#define HMV_MSG_ACK      0x80u /* u8 acknowledged request type             */
+#define HMV_MSG_VERSION  0x81u /* hmv_version_t                            */
 #define HMV_MSG_ENCODERS 0x82u /* hmv_encoders_t                           */
-#define HMV_MSG_STATUS 0x83u   /* hmv_status_t                             */
-#define HMV_MSG_ERROR 0xFFu    /* u8 error code, u8 offending request type */
+#define HMV_MSG_STATUS   0x83u /* hmv_status_t                             */
+#define HMV_MSG_ERROR    0xFFu /* u8 error code, u8 offending request type */
 
 /* Payload lengths of each message type. */
-#define HMV_LEN_PING 0u
-#define HMV_LEN_SET_SPEED 4u
-#define HMV_LEN_GET_ENCODERS 0u
-#define HMV_LEN_STOP 0u
-#define HMV_LEN_SERVO_POWER 1u
-#define HMV_LEN_SET_TIMEOUT 2u
-#define HMV_LEN_GET_STATUS 0u
+#define HMV_LEN_PING           0u
+#define HMV_LEN_SET_SPEED      4u
+#define HMV_LEN_GET_ENCODERS   0u
+#define HMV_LEN_STOP           0u
+#define HMV_LEN_SERVO_POWER    1u
+#define HMV_LEN_SET_TIMEOUT    2u
+#define HMV_LEN_GET_STATUS     0u
 #define HMV_LEN_RESET_ENCODERS 0u
-#define HMV_LEN_ACK 1u
-#define HMV_LEN_VERSION 4u
-#define HMV_LEN_ENCODERS 12u
-#define HMV_LEN_STATUS 16u
-#define HMV_LEN_ERROR 2u
+#define HMV_LEN_ACK            1u
+#define HMV_LEN_VERSION        4u
+#define HMV_LEN_ENCODERS       12u
+#define HMV_LEN_STATUS         16u
+#define HMV_LEN_ERROR          2u
 
 /* ---- error codes (payload byte 0 of HMV_MSG_ERROR) ---------------------- */
-#define HMV_ERR_NONE 0x00u        /* (never sent) success                       */
-#define HMV_ERR_BAD_LENGTH 0x01u  /* payload length wrong for the request type  */
-#define HMV_ERR_RANGE 0x02u       /* a field is out of its documented range     */
+#define HMV_ERR_NONE        0x00u /* (never sent) success                       */
+#define HMV_ERR_BAD_LENGTH  0x01u /* payload length wrong for the request type  */
+#define HMV_ERR_RANGE       0x02u /* a field is out of its documented range     */
 #define HMV_ERR_NOT_REQUEST 0x03u /* a reply type (>= 0x80) was sent to the base */
-#define HMV_ERR_POWER_OFF 0x04u   /* non-zero speed while servo power is off    */
+#define HMV_ERR_POWER_OFF   0x04u /* non-zero speed while servo power is off    */
 
 /* ---- value ranges -------------------------------------------------------- */
 /* Wheel speed command: pulse-width offset [us] from the 1500 us neutral pulse,
  * positive = that wheel drives the robot forward. */
-#define HMV_SPEED_MIN (-500)
-#define HMV_SPEED_MAX 500
-#define HMV_TIMEOUT_MIN_MS 20u
-#define HMV_TIMEOUT_MAX_MS 60000u
+#define HMV_SPEED_MIN          (-500)
+#define HMV_SPEED_MAX          500
+#define HMV_TIMEOUT_MIN_MS     20u
+#define HMV_TIMEOUT_MAX_MS     60000u
 #define HMV_TIMEOUT_DEFAULT_MS 500u
 
 /* VERSION.transports bits */
 #define HMV_TRANSPORT_USB_CDC 0x01u
-#define HMV_TRANSPORT_UART 0x02u
+#define HMV_TRANSPORT_UART    0x02u
 
 /* STATUS.flags bits */
-#define HMV_STATUS_SERVO_POWER 0x01u /* servo supply switched on              */
-#define HMV_STATUS_TIMED_OUT 0x02u   /* wheels stopped by the command timeout  */
-#define HMV_STATUS_ERROR_STOP 0x04u  /* wheels stopped by an error             */
+#define HMV_STATUS_SERVO_POWER    0x01u /* servo supply switched on              */
+#define HMV_STATUS_TIMED_OUT      0x02u /* wheels stopped by the command timeout  */
+#define HMV_STATUS_ERROR_STOP     0x04u /* wheels stopped by an error             */
 #define HMV_STATUS_USB_CONFIGURED 0x08u
 /* STATUS.reset_cause values */
-#define HMV_RESET_POWER_ON 0x00u
-#define HMV_RESET_WATCHDOG 0x01u
+#define HMV_RESET_POWER_ON  0x00u
+#define HMV_RESET_WATCHDOG  0x01u
 #define HMV_RESET_BROWN_OUT 0x02u
-#define HMV_RESET_MCLR 0x03u
-#define HMV_RESET_OTHER 0x04u /* RESET instruction, stack fault, ...      */
+#define HMV_RESET_MCLR      0x03u
+#define HMV_RESET_OTHER     0x04u /* RESET instruction, stack fault, ...      */
 
 /* ---- decoded frame and payload structures ------------------------------- */
 typedef struct {
@@ -125,22 +125,22 @@ typedef struct {
 } hmv_encoders_t;
 
 typedef struct {
-    uint8_t protocol;   /* HMV_PROTOCOL_VERSION of the firmware */
+    uint8_t protocol; /* HMV_PROTOCOL_VERSION of the firmware */
     uint8_t fw_major;
     uint8_t fw_minor;
     uint8_t transports; /* HMV_TRANSPORT_* bits built in */
 } hmv_version_t;
 
 typedef struct {
-    uint8_t flags;        /* HMV_STATUS_* bits */
-    uint8_t reset_cause;  /* HMV_RESET_*       */
-    uint16_t timeout_ms;  /* [ms] current command timeout */
-    int16_t speed_left;   /* [us offset] speed in force now */
-    int16_t speed_right;  /* [us offset] */
-    uint16_t frames_ok;   /* valid frames received on this link (mod 2^16) */
-    uint16_t frames_bad;  /* CRC, length and truncation errors (mod 2^16)   */
+    uint8_t flags;           /* HMV_STATUS_* bits */
+    uint8_t reset_cause;     /* HMV_RESET_*       */
+    uint16_t timeout_ms;     /* [ms] current command timeout */
+    int16_t speed_left;      /* [us offset] speed in force now */
+    int16_t speed_right;     /* [us offset] */
+    uint16_t frames_ok;      /* valid frames received on this link (mod 2^16) */
+    uint16_t frames_bad;     /* CRC, length and truncation errors (mod 2^16)   */
     uint16_t frames_unknown; /* CRC-valid frames of unknown type (mod 2^16) */
-    uint16_t timeouts;    /* times the command timeout stopped the wheels  */
+    uint16_t timeouts;       /* times the command timeout stopped the wheels  */
 } hmv_status_t;
 
 typedef struct {
@@ -159,8 +159,7 @@ uint16_t hmv_crc16(const uint8_t *data, uint8_t len);
  * Every encoder writes one complete frame into buf (capacity cap bytes) and
  * returns its length, or 0 if cap is too small or an argument is invalid
  * (payload longer than HMV_MAX_PAYLOAD, payload NULL with len > 0). */
-uint8_t hmv_encode(uint8_t *buf, uint8_t cap, uint8_t type, uint8_t seq,
-                   const uint8_t *payload, uint8_t len);
+uint8_t hmv_encode(uint8_t *buf, uint8_t cap, uint8_t type, uint8_t seq, const uint8_t *payload, uint8_t len);
 
 uint8_t hmv_encode_ping(uint8_t *buf, uint8_t cap, uint8_t seq);
 uint8_t hmv_encode_set_speed(uint8_t *buf, uint8_t cap, uint8_t seq, int16_t left, int16_t right);

@@ -59,11 +59,11 @@ typedef struct {
 } fil_params_t;
 
 typedef struct {
-    double pulse_us;  /* [us] commanded pulse width */
-    double rps;       /* [rev/s] wheel speed, + = robot forward */
-    double travel;    /* [rev] total distance turned, either way */
-    long emitted;     /* encoder pulses generated */
-    int mirrored;     /* servo mounted mirrored */
+    double pulse_us; /* [us] commanded pulse width */
+    double rps;      /* [rev/s] wheel speed, + = robot forward */
+    double travel;   /* [rev] total distance turned, either way */
+    long emitted;    /* encoder pulses generated */
+    int mirrored;    /* servo mounted mirrored */
 } wheel_t;
 
 static fil_params_t P = {1.0, 4, 0.035, 50.0, 20.0, 200.0, 60.0, NULL, NULL, NULL, 100.0, 0};
@@ -160,10 +160,9 @@ static int arg_is(const char *a, const char *name) { return strcmp(a, name) == 0
 
 static void usage(void)
 {
-    fprintf(stderr,
-            "usage: hmv_fil [--speedup X] [--ppr N] [--wheel-radius M] [--max-rpm R]\n"
-            "               [--deadband-us U] [--saturation-us U] [--tau-ms T] [--link PATH]\n"
-            "               [--path-file FILE] [--log FILE|-] [--log-period-ms N] [--stay]\n");
+    fprintf(stderr, "usage: hmv_fil [--speedup X] [--ppr N] [--wheel-radius M] [--max-rpm R]\n"
+                    "               [--deadband-us U] [--saturation-us U] [--tau-ms T] [--link PATH]\n"
+                    "               [--path-file FILE] [--log FILE|-] [--log-period-ms N] [--stay]\n");
 }
 
 int main(int argc, char **argv)
@@ -171,21 +170,44 @@ int main(int argc, char **argv)
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
-        if (arg_is(a, "--stay")) { P.stay = 1; continue; }
-        if (arg_is(a, "-h") || arg_is(a, "--help")) { usage(); return 0; }
-        if (!v) { usage(); return 2; }
-        if (arg_is(a, "--speedup")) P.speedup = atof(v);
-        else if (arg_is(a, "--ppr")) P.ppr = atoi(v);
-        else if (arg_is(a, "--wheel-radius")) P.wheel_radius = atof(v);
-        else if (arg_is(a, "--max-rpm")) P.max_rpm = atof(v);
-        else if (arg_is(a, "--deadband-us")) P.deadband_us = atof(v);
-        else if (arg_is(a, "--saturation-us")) P.sat_us = atof(v);
-        else if (arg_is(a, "--tau-ms")) P.tau_ms = atof(v);
-        else if (arg_is(a, "--link")) P.link = v;
-        else if (arg_is(a, "--path-file")) P.path_file = v;
-        else if (arg_is(a, "--log")) P.log = v;
-        else if (arg_is(a, "--log-period-ms")) P.log_period_ms = atof(v);
-        else { usage(); return 2; }
+        if (arg_is(a, "--stay")) {
+            P.stay = 1;
+            continue;
+        }
+        if (arg_is(a, "-h") || arg_is(a, "--help")) {
+            usage();
+            return 0;
+        }
+        if (!v) {
+            usage();
+            return 2;
+        }
+        if (arg_is(a, "--speedup"))
+            P.speedup = atof(v);
+        else if (arg_is(a, "--ppr"))
+            P.ppr = atoi(v);
+        else if (arg_is(a, "--wheel-radius"))
+            P.wheel_radius = atof(v);
+        else if (arg_is(a, "--max-rpm"))
+            P.max_rpm = atof(v);
+        else if (arg_is(a, "--deadband-us"))
+            P.deadband_us = atof(v);
+        else if (arg_is(a, "--saturation-us"))
+            P.sat_us = atof(v);
+        else if (arg_is(a, "--tau-ms"))
+            P.tau_ms = atof(v);
+        else if (arg_is(a, "--link"))
+            P.link = v;
+        else if (arg_is(a, "--path-file"))
+            P.path_file = v;
+        else if (arg_is(a, "--log"))
+            P.log = v;
+        else if (arg_is(a, "--log-period-ms"))
+            P.log_period_ms = atof(v);
+        else {
+            usage();
+            return 2;
+        }
         i++;
     }
     if (P.speedup <= 0 || P.ppr <= 0 || P.sat_us <= P.deadband_us || P.log_period_ms <= 0) {
@@ -253,7 +275,7 @@ int main(int argc, char **argv)
     app_init(HMV_RESET_POWER_ON, HMV_TRANSPORT_UART);
     app_link_init(&link, 0);
 
-    const uint64_t step_us = 1000;           /* model step: 1 ms simulated */
+    const uint64_t step_us = 1000;            /* model step: 1 ms simulated */
     const uint64_t frame_us = SERVO_FRAME_US; /* firmware tick: 20 ms */
     uint64_t next_frame = frame_us;
     uint64_t next_log = 0;

@@ -63,9 +63,7 @@ uint8_t app_handle(app_link_t *l, const hmv_frame_t *req, uint8_t *reply, uint8_
     uint8_t on;
     uint8_t expected;
 
-    if (req->type >= 0x80u) {
-        return error_reply(req, HMV_ERR_NOT_REQUEST, reply, cap);
-    }
+    if (req->type >= 0x80u) { return error_reply(req, HMV_ERR_NOT_REQUEST, reply, cap); }
     expected = hmv_type_payload_len(req->type);
     if (expected == 0xFFu || req->len != expected) {
         return error_reply(req, HMV_ERR_BAD_LENGTH, reply, cap);
@@ -81,8 +79,8 @@ uint8_t app_handle(app_link_t *l, const hmv_frame_t *req, uint8_t *reply, uint8_
 
     case HMV_MSG_SET_SPEED:
         hmv_decode_set_speed(req, &sp);
-        if (sp.left < HMV_SPEED_MIN || sp.left > HMV_SPEED_MAX ||
-            sp.right < HMV_SPEED_MIN || sp.right > HMV_SPEED_MAX) {
+        if (sp.left < HMV_SPEED_MIN || sp.left > HMV_SPEED_MAX || sp.right < HMV_SPEED_MIN ||
+            sp.right > HMV_SPEED_MAX) {
             return error_reply(req, HMV_ERR_RANGE, reply, cap);
         }
         if (!app.servo_power && (sp.left != 0 || sp.right != 0)) {
@@ -90,7 +88,7 @@ uint8_t app_handle(app_link_t *l, const hmv_frame_t *req, uint8_t *reply, uint8_
         }
         app.speed_left = sp.left;
         app.speed_right = sp.right;
-        app.flags &= (uint8_t)~(HMV_STATUS_TIMED_OUT | HMV_STATUS_ERROR_STOP);
+        app.flags &= (uint8_t) ~(HMV_STATUS_TIMED_OUT | HMV_STATUS_ERROR_STOP);
         cmdto_kick(&app.timeout);
         apply_speeds();
         return hmv_encode_ack(reply, cap, req->seq, req->type);
@@ -99,18 +97,12 @@ uint8_t app_handle(app_link_t *l, const hmv_frame_t *req, uint8_t *reply, uint8_
         board_read_encoders(&enc);
         return hmv_encode_encoders(reply, cap, req->seq, &enc);
 
-    case HMV_MSG_STOP:
-        app_stop(0);
-        return hmv_encode_ack(reply, cap, req->seq, req->type);
+    case HMV_MSG_STOP: app_stop(0); return hmv_encode_ack(reply, cap, req->seq, req->type);
 
     case HMV_MSG_SERVO_POWER:
         hmv_decode_servo_power(req, &on);
-        if (on > 1u) {
-            return error_reply(req, HMV_ERR_RANGE, reply, cap);
-        }
-        if (!on) {
-            app_stop(0);
-        }
+        if (on > 1u) { return error_reply(req, HMV_ERR_RANGE, reply, cap); }
+        if (!on) { app_stop(0); }
         app.servo_power = on;
         board_servo_power(on);
         return hmv_encode_ack(reply, cap, req->seq, req->type);
@@ -125,12 +117,8 @@ uint8_t app_handle(app_link_t *l, const hmv_frame_t *req, uint8_t *reply, uint8_
 
     case HMV_MSG_GET_STATUS:
         st.flags = app.flags;
-        if (app.servo_power) {
-            st.flags |= HMV_STATUS_SERVO_POWER;
-        }
-        if (board_usb_configured()) {
-            st.flags |= HMV_STATUS_USB_CONFIGURED;
-        }
+        if (app.servo_power) { st.flags |= HMV_STATUS_SERVO_POWER; }
+        if (board_usb_configured()) { st.flags |= HMV_STATUS_USB_CONFIGURED; }
         st.reset_cause = app.reset_cause;
         st.timeout_ms = app.timeout.period_ms;
         st.speed_left = app.speed_left;
@@ -145,8 +133,7 @@ uint8_t app_handle(app_link_t *l, const hmv_frame_t *req, uint8_t *reply, uint8_
         board_reset_encoders();
         return hmv_encode_ack(reply, cap, req->seq, req->type);
 
-    default:
-        return error_reply(req, HMV_ERR_BAD_LENGTH, reply, cap);
+    default: return error_reply(req, HMV_ERR_BAD_LENGTH, reply, cap);
     }
 }
 
@@ -168,9 +155,7 @@ static uint8_t tx_frame[HMV_MAX_FRAME];
 static void answer(app_link_t *l)
 {
     uint8_t n = app_handle(l, &rx_frame, tx_frame, (uint8_t)sizeof(tx_frame));
-    if (n != 0u) {
-        board_link_send(l->id, tx_frame, n);
-    }
+    if (n != 0u) { board_link_send(l->id, tx_frame, n); }
 }
 
 void app_link_rx(app_link_t *l, uint8_t byte)

@@ -26,7 +26,7 @@ typedef struct {
     int16_t speed_left;  /* [us offset] in force */
     int16_t speed_right; /* [us offset] */
     uint8_t servo_power;
-    uint8_t flags;       /* HMV_STATUS_TIMED_OUT / HMV_STATUS_ERROR_STOP */
+    uint8_t flags; /* HMV_STATUS_TIMED_OUT / HMV_STATUS_ERROR_STOP */
     uint8_t reset_cause;
     uint8_t transports;
     uint16_t timeouts;

@@ -29,9 +29,7 @@ void cmdto_disarm(cmdto_t *t)
 uint8_t cmdto_tick(cmdto_t *t, uint16_t dt_ms)
 {
     uint16_t room;
-    if (t->state != CMDTO_ARMED) {
-        return 0;
-    }
+    if (t->state != CMDTO_ARMED) { return 0; }
     room = (uint16_t)(0xFFFFu - t->elapsed_ms);
     if (room < dt_ms) {
         t->elapsed_ms = 0xFFFFu;

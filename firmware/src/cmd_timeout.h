@@ -9,8 +9,8 @@
 #include <stdint.h>
 
 #define CMDTO_DISARMED 0u
-#define CMDTO_ARMED 1u
-#define CMDTO_EXPIRED 2u
+#define CMDTO_ARMED    1u
+#define CMDTO_EXPIRED  2u
 
 typedef struct {
     uint16_t period_ms;  /* [ms] */

@@ -19,7 +19,4 @@ void enc_set_direction(enc_chan_t *e, int16_t speed)
     }
 }
 
-void enc_reset(enc_chan_t *e)
-{
-    e->count = 0;
-}
+void enc_reset(enc_chan_t *e) { e->count = 0; }

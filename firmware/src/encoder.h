@@ -24,13 +24,13 @@ void enc_set_direction(enc_chan_t *e, int16_t speed);
 void enc_reset(enc_chan_t *e);
 
 /* One encoder pulse; statement macro for the interrupt routine (no call). */
-#define ENC_PULSE(e)            \
-    do {                        \
-        if ((e).dir < 0) {      \
-            (e).count--;        \
-        } else {                \
-            (e).count++;        \
-        }                       \
+#define ENC_PULSE(e)                                                                                         \
+    do {                                                                                                     \
+        if ((e).dir < 0) {                                                                                   \
+            (e).count--;                                                                                     \
+        } else {                                                                                             \
+            (e).count++;                                                                                     \
+        }                                                                                                    \
     } while (0)
 
 #endif

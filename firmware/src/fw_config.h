@@ -7,18 +7,18 @@
 
 /* Clock: 20 MHz crystal -> PLL 96 MHz -> CPU 48 MHz, 12 MIPS. */
 #define FW_FOSC_HZ 48000000UL
-#define FW_FCY_HZ (FW_FOSC_HZ / 4UL)
+#define FW_FCY_HZ  (FW_FOSC_HZ / 4UL)
 
 /* Servo timing. Timer1 runs from Fosc/4 with a 1:4 prescaler: 3 MHz,
  * 1 tick = 1/3 us, so 1 us of pulse width is exactly 3 ticks. */
-#define SERVO_TICKS_PER_US 3u
-#define SERVO_NEUTRAL_US 1500u                 /* [us] wheel stopped        */
-#define SERVO_MIN_US 1000u                     /* [us] full speed one way   */
-#define SERVO_MAX_US 2000u                     /* [us] full speed other way */
-#define SERVO_FRAME_US 20000u                  /* [us] pulse period         */
-#define SERVO_FRAME_TICKS 60000u               /* SERVO_FRAME_US * 3        */
-#define SERVO_RIGHT_PHASE_TICKS 30000u         /* right pulses start 10 ms after left */
-#define SERVO_FRAME_MS 20u
+#define SERVO_TICKS_PER_US      3u
+#define SERVO_NEUTRAL_US        1500u  /* [us] wheel stopped        */
+#define SERVO_MIN_US            1000u  /* [us] full speed one way   */
+#define SERVO_MAX_US            2000u  /* [us] full speed other way */
+#define SERVO_FRAME_US          20000u /* [us] pulse period         */
+#define SERVO_FRAME_TICKS       60000u /* SERVO_FRAME_US * 3        */
+#define SERVO_RIGHT_PHASE_TICKS 30000u /* right pulses start 10 ms after left */
+#define SERVO_FRAME_MS          20u
 
 /* The two servos are mounted mirrored: for the robot to go forward the left
  * servo turns one way and the right one the other. A positive speed command

@@ -66,7 +66,7 @@
 
 /* Link ids given to app_link_init() / board_link_send(). */
 #define LINK_UART 0u
-#define LINK_USB 1u
+#define LINK_USB  1u
 
 static servo_chan_t servo_l;
 static servo_chan_t servo_r;
@@ -78,7 +78,11 @@ static uint16_t ccp_next;                /* scratch of the high ISR */
 void isr_high(void) __interrupt(1)
 {
     if (PIR1bits.CCP1IF) {
-        if (SERVO_NEXT_LEVEL(servo_l)) { PIN_SERVO_LEFT = 1; } else { PIN_SERVO_LEFT = 0; }
+        if (SERVO_NEXT_LEVEL(servo_l)) {
+            PIN_SERVO_LEFT = 1;
+        } else {
+            PIN_SERVO_LEFT = 0;
+        }
         PIR1bits.CCP1IF = 0;
         if (!servo_l.high) {
             servo_frames++;
@@ -89,7 +93,11 @@ void isr_high(void) __interrupt(1)
         CCPR1L = (uint8_t)ccp_next;
     }
     if (PIR2bits.CCP2IF) {
-        if (SERVO_NEXT_LEVEL(servo_r)) { PIN_SERVO_RIGHT = 1; } else { PIN_SERVO_RIGHT = 0; }
+        if (SERVO_NEXT_LEVEL(servo_r)) {
+            PIN_SERVO_RIGHT = 1;
+        } else {
+            PIN_SERVO_RIGHT = 0;
+        }
         PIR2bits.CCP2IF = 0;
         SERVO_EVENT(servo_r, (uint16_t)(CCPR2L | ((uint16_t)CCPR2H << 8)), ccp_next);
         CCPR2H = (uint8_t)(ccp_next >> 8);
@@ -107,12 +115,8 @@ void isr_low(void) __interrupt(2)
         INTCON3bits.INT2IF = 0;
         ENC_PULSE(enc_right);
     }
-    if (PIR1bits.RCIF) {
-        UART_RX_ISR();
-    }
-    if (PIE1bits.TXIE && PIR1bits.TXIF) {
-        UART_TX_ISR();
-    }
+    if (PIR1bits.RCIF) { UART_RX_ISR(); }
+    if (PIE1bits.TXIE && PIR1bits.TXIF) { UART_TX_ISR(); }
 }
 
 /* ---- board.h ---------------------------------------------------------------- */
@@ -120,7 +124,11 @@ void board_servo_power(uint8_t on)
 {
     servo_l.enabled = on;
     servo_r.enabled = on;
-    if (on) { PIN_SERVO_POWER = 1; } else { PIN_SERVO_POWER = 0; }
+    if (on) {
+        PIN_SERVO_POWER = 1;
+    } else {
+        PIN_SERVO_POWER = 0;
+    }
 }
 
 void board_set_pulses_us(uint16_t left_us, uint16_t right_us)
@@ -171,9 +179,7 @@ void board_link_send(uint8_t link, const uint8_t *data, uint8_t len)
     }
 #endif
 #if FW_WITH_UART
-    if (link == LINK_UART) {
-        uart_send(data, len);
-    }
+    if (link == LINK_UART) { uart_send(data, len); }
 #endif
 }
 
@@ -201,8 +207,8 @@ static uint8_t reset_cause(void)
     } else {
         cause = HMV_RESET_MCLR;
     }
-    RCON |= 0x13u;    /* set NOT_POR, NOT_BOR, NOT_RI for the next reset */
-    STKPTR &= 0x3Fu;  /* clear STKFUL / STKUNF */
+    RCON |= 0x13u;   /* set NOT_POR, NOT_BOR, NOT_RI for the next reset */
+    STKPTR &= 0x3Fu; /* clear STKFUL / STKUNF */
     return cause;
 }
 
@@ -210,7 +216,7 @@ static void ports_init(void)
 {
     /* Wheels stopped at reset: servo power off, signals low. */
     LATD = 0;
-    TRISD = 0xF0; /* RD0..RD3 outputs */
+    TRISD = 0xF0;  /* RD0..RD3 outputs */
     ADCON1 = 0x0F; /* all analog inputs off */
     CMCON = 0x07;  /* comparators off */
     TRISB |= 0x06; /* RB1, RB2 inputs */
@@ -219,12 +225,12 @@ static void ports_init(void)
 static void servo_timer_init(void)
 {
     uint16_t w = servo_us_to_ticks(SERVO_NEUTRAL_US);
-    T1CON = 0xA0;  /* RD16, 1:4 prescaler, internal clock, off */
+    T1CON = 0xA0; /* RD16, 1:4 prescaler, internal clock, off */
     TMR1H = 0;
     TMR1L = 0;
     servo_chan_init(&servo_l, 3000u, w);
     servo_chan_init(&servo_r, (uint16_t)(3000u + SERVO_RIGHT_PHASE_TICKS), w);
-    T3CON = 0x00;  /* CCP1 and CCP2 both use Timer1 */
+    T3CON = 0x00; /* CCP1 and CCP2 both use Timer1 */
     CCPR1H = (uint8_t)(3000u >> 8);
     CCPR1L = (uint8_t)(3000u & 0xFFu);
     CCPR2H = (uint8_t)((3000u + SERVO_RIGHT_PHASE_TICKS) >> 8);
@@ -244,7 +250,7 @@ static void encoder_irq_init(void)
 {
     INTCON2bits.INTEDG1 = 1; /* rising edges */
     INTCON2bits.INTEDG2 = 1;
-    INTCON3bits.INT1IP = 0;  /* low priority */
+    INTCON3bits.INT1IP = 0; /* low priority */
     INTCON3bits.INT2IP = 0;
     INTCON3bits.INT1IF = 0;
     INTCON3bits.INT2IF = 0;
@@ -258,10 +264,7 @@ static app_link_t uart_link;
 #endif
 #if FW_WITH_USB
 static app_link_t usb_link;
-void usb_cdc_rx_byte(uint8_t b)
-{
-    app_link_rx(&usb_link, b);
-}
+void usb_cdc_rx_byte(uint8_t b) { app_link_rx(&usb_link, b); }
 #endif
 
 void main(void)
@@ -294,9 +297,7 @@ void main(void)
     for (;;) {
         CLRWDT();
 #if FW_WITH_UART
-        while (uart_getc(&b)) {
-            app_link_rx(&uart_link, b);
-        }
+        while (uart_getc(&b)) { app_link_rx(&uart_link, b); }
 #endif
 #if FW_WITH_USB
         usb_poll();

@@ -9,16 +9,11 @@ uint16_t servo_pulse_us(int16_t speed, uint8_t reversed)
     } else if (s < -(int16_t)(SERVO_NEUTRAL_US - SERVO_MIN_US)) {
         s = -(int16_t)(SERVO_NEUTRAL_US - SERVO_MIN_US);
     }
-    if (reversed) {
-        s = (int16_t)-s;
-    }
+    if (reversed) { s = (int16_t)-s; }
     return (uint16_t)((int16_t)SERVO_NEUTRAL_US + s);
 }
 
-uint16_t servo_us_to_ticks(uint16_t us)
-{
-    return (uint16_t)(us * SERVO_TICKS_PER_US);
-}
+uint16_t servo_us_to_ticks(uint16_t us) { return (uint16_t)(us * SERVO_TICKS_PER_US); }
 
 uint16_t servo_ticks_to_us(uint16_t ticks)
 {

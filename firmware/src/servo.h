@@ -43,23 +43,21 @@ void servo_chan_set(servo_chan_t *ch, uint16_t width_ticks);
  * interrupt routine stays call-free. The caller drives the pin from ch.high
  * BEFORE expanding this, for the shortest and constant latency:
  *     pin = ch.enabled && !ch.high;  SERVO_EVENT(ch, now, next);          */
-#define SERVO_EVENT(ch, now, next)                                   \
-    do {                                                             \
-        if ((ch).high) {                                             \
-            (ch).high = 0;                                           \
-            (next) = (uint16_t)((ch).rise + SERVO_FRAME_TICKS);      \
-        } else {                                                     \
-            (ch).rise = (now);                                       \
-            if (!(ch).cmd_busy) {                                    \
-                (ch).width = (ch).width_cmd;                         \
-            }                                                        \
-            if ((ch).enabled) {                                      \
-                (ch).high = 1;                                       \
-                (next) = (uint16_t)((now) + (ch).width);             \
-            } else {                                                 \
-                (next) = (uint16_t)((now) + SERVO_FRAME_TICKS);      \
-            }                                                        \
-        }                                                            \
+#define SERVO_EVENT(ch, now, next)                                                                           \
+    do {                                                                                                     \
+        if ((ch).high) {                                                                                     \
+            (ch).high = 0;                                                                                   \
+            (next) = (uint16_t)((ch).rise + SERVO_FRAME_TICKS);                                              \
+        } else {                                                                                             \
+            (ch).rise = (now);                                                                               \
+            if (!(ch).cmd_busy) { (ch).width = (ch).width_cmd; }                                             \
+            if ((ch).enabled) {                                                                              \
+                (ch).high = 1;                                                                               \
+                (next) = (uint16_t)((now) + (ch).width);                                                     \
+            } else {                                                                                         \
+                (next) = (uint16_t)((now) + SERVO_FRAME_TICKS);                                              \
+            }                                                                                                \
+        }                                                                                                    \
     } while (0)
 
 /* Level the pin must take at the event about to be processed. */

@@ -25,8 +25,8 @@ void uart_init(void)
     BAUDCON = 0x08; /* BRG16 */
     SPBRGH = 0;
     SPBRG = UART_SPBRG;
-    TXSTA = 0x24;   /* TXEN | BRGH, asynchronous */
-    RCSTA = 0x90;   /* SPEN | CREN */
+    TXSTA = 0x24; /* TXEN | BRGH, asynchronous */
+    RCSTA = 0x90; /* SPEN | CREN */
     IPR1bits.RCIP = 0;
     IPR1bits.TXIP = 0;
     PIE1bits.RCIE = 1;
@@ -34,9 +34,7 @@ void uart_init(void)
 
 uint8_t uart_getc(uint8_t *b)
 {
-    if (uart_rx_head == uart_rx_tail) {
-        return 0;
-    }
+    if (uart_rx_head == uart_rx_tail) { return 0; }
     *b = uart_rx_buf[uart_rx_tail & (UART_RX_SIZE - 1u)];
     uart_rx_tail++;
     return 1;

@@ -27,9 +27,7 @@ static void status_in(void)
 static void send_next(void)
 {
     uint8_t n = USB_EP0_SIZE;
-    if (usbc.remaining < n) {
-        n = (uint8_t)usbc.remaining;
-    }
+    if (usbc.remaining < n) { n = (uint8_t)usbc.remaining; }
     usbhw_ep0_send(usbc.src, n, usbc.toggle);
     usbc.src += n;
     usbc.remaining = (uint16_t)(usbc.remaining - n);
@@ -84,12 +82,10 @@ static void standard_request(void)
 
     switch (b_request) {
     case USB_REQ_GET_STATUS:
-        if (!(bm_request_type & 0x80u) || w_length == 0u) {
-            break;
-        }
+        if (!(bm_request_type & 0x80u) || w_length == 0u) { break; }
         usbc.reply[0] = 0;
         usbc.reply[1] = 0;
-        if (recipient == 0u) {              /* device: bus powered, no wake-up */
+        if (recipient == 0u) { /* device: bus powered, no wake-up */
             data_in(usbc.reply, 2);
             return;
         }
@@ -133,13 +129,9 @@ static void standard_request(void)
         break;
 
     case USB_REQ_GET_DESCRIPTOR:
-        if (!(bm_request_type & 0x80u)) {
-            break;
-        }
+        if (!(bm_request_type & 0x80u)) { break; }
         switch ((uint8_t)(w_value >> 8)) {
-        case USB_DESC_DEVICE:
-            data_in(usb_device_desc, sizeof(usb_device_desc));
-            return;
+        case USB_DESC_DEVICE: data_in(usb_device_desc, sizeof(usb_device_desc)); return;
         case USB_DESC_CONFIGURATION:
             if ((w_value & 0xFFu) == 0u) {
                 data_in(usb_config_desc, USB_CONFIG_DESC_SIZE);
@@ -152,8 +144,7 @@ static void standard_request(void)
                 return;
             }
             break;
-        default: /* device qualifier, other speed, ...: full-speed only device */
-            break;
+        default: /* device qualifier, other speed, ...: full-speed only device */ break;
         }
         break;
 
@@ -184,15 +175,13 @@ static void standard_request(void)
         break;
 
     case USB_REQ_SET_INTERFACE:
-        if (recipient == 1u && usbc.configuration != 0u && w_index < USB_NUM_INTERFACES &&
-            w_value == 0u) {
+        if (recipient == 1u && usbc.configuration != 0u && w_index < USB_NUM_INTERFACES && w_value == 0u) {
             status_in();
             return;
         }
         break;
 
-    default:
-        break;
+    default: break;
     }
     stall();
 }
@@ -232,8 +221,7 @@ static void class_request(void)
             return;
         }
         break;
-    default:
-        break;
+    default: break;
     }
     stall();
 }
@@ -254,15 +242,9 @@ void usbc_setup(const uint8_t *pkt)
     usbc.request = b_request;
 
     switch (bm_request_type & 0x60u) {
-    case 0x00u:
-        standard_request();
-        break;
-    case 0x20u:
-        class_request();
-        break;
-    default: /* vendor / reserved */
-        stall();
-        break;
+    case 0x00u: standard_request(); break;
+    case 0x20u: class_request(); break;
+    default: /* vendor / reserved */ stall(); break;
     }
 }
 
@@ -288,8 +270,7 @@ void usbc_in_done(void)
         }
         usbc.stage = USBC_IDLE;
         break;
-    default:
-        break;
+    default: break;
     }
 }
 
@@ -303,9 +284,7 @@ void usbc_out(const uint8_t *data, uint8_t len)
             usbc.out_count++;
         }
         if (usbc.out_count >= usbc.out_expected) {
-            for (i = 0; i < 7u; i++) {
-                usbc.line_coding[i] = usbc.out_buf[i];
-            }
+            for (i = 0; i < 7u; i++) { usbc.line_coding[i] = usbc.out_buf[i]; }
             usbc.line_coding_changed = 1;
             status_in();
         }
@@ -317,7 +296,6 @@ void usbc_out(const uint8_t *data, uint8_t len)
         usbc.remaining = 0;
         usbc.zlp = 0;
         break;
-    default:
-        break;
+    default: break;
     }
 }

@@ -7,19 +7,19 @@
 
 #include <stdint.h>
 
-#define USB_EP0_SIZE 8u
-#define USB_VID 0x1209u /* pid.codes */
-#define USB_PID 0x0001u /* pid.codes test PID: replace before distributing */
+#define USB_EP0_SIZE   8u
+#define USB_VID        0x1209u /* pid.codes */
+#define USB_PID        0x0001u /* pid.codes test PID: replace before distributing */
 #define USB_BCD_DEVICE 0x0100u
 
-#define USB_CDC_NOTIFY_EP 0x81u /* interrupt IN */
+#define USB_CDC_NOTIFY_EP   0x81u /* interrupt IN */
 #define USB_CDC_NOTIFY_SIZE 16u
-#define USB_CDC_OUT_EP 0x02u    /* bulk OUT */
-#define USB_CDC_IN_EP 0x82u     /* bulk IN  */
-#define USB_CDC_BULK_SIZE 64u
+#define USB_CDC_OUT_EP      0x02u /* bulk OUT */
+#define USB_CDC_IN_EP       0x82u /* bulk IN  */
+#define USB_CDC_BULK_SIZE   64u
 
-#define USB_NUM_INTERFACES 2u
-#define USB_NUM_STRINGS 4u
+#define USB_NUM_INTERFACES   2u
+#define USB_NUM_STRINGS      4u
 #define USB_CONFIG_DESC_SIZE 67u
 
 extern const uint8_t usb_device_desc[18];

@@ -10,12 +10,12 @@
 #include "usb_pic18.h"
 
 /* Buffer descriptor status bits (CPU view) */
-#define BD_UOWN 0x80u
-#define BD_DTS 0x40u
-#define BD_DTSEN 0x08u
-#define BD_BSTALL 0x04u
+#define BD_UOWN      0x80u
+#define BD_DTS       0x40u
+#define BD_DTSEN     0x08u
+#define BD_BSTALL    0x04u
 #define BD_PID(stat) (((stat) >> 2) & 0x0Fu)
-#define PID_SETUP 0x0Du
+#define PID_SETUP    0x0Du
 
 typedef struct {
     uint8_t stat;
@@ -26,10 +26,10 @@ typedef struct {
 
 /* BDT: EP0 OUT, EP0 IN, EP1 OUT (unused), EP1 IN, EP2 OUT, EP2 IN */
 #define EP0_OUT_ADDR 0x420u
-#define EP0_IN_ADDR 0x428u
-#define EP1_IN_ADDR 0x430u /* notifications are never sent: no buffer */
+#define EP0_IN_ADDR  0x428u
+#define EP1_IN_ADDR  0x430u /* notifications are never sent: no buffer */
 #define EP2_OUT_ADDR 0x440u
-#define EP2_IN_ADDR 0x480u
+#define EP2_IN_ADDR  0x480u
 volatile __at(0x400) bd_t usb_bdt[6];
 volatile __at(EP0_OUT_ADDR) uint8_t ep0_out_buf[USB_EP0_SIZE];
 volatile __at(EP0_IN_ADDR) uint8_t ep0_in_buf[USB_EP0_SIZE];
@@ -37,14 +37,14 @@ volatile __at(EP2_OUT_ADDR) uint8_t ep2_out_buf[USB_CDC_BULK_SIZE];
 volatile __at(EP2_IN_ADDR) uint8_t ep2_in_buf[USB_CDC_BULK_SIZE];
 
 #define BD_EP0_OUT usb_bdt[0]
-#define BD_EP0_IN usb_bdt[1]
-#define BD_EP1_IN usb_bdt[3]
+#define BD_EP0_IN  usb_bdt[1]
+#define BD_EP1_IN  usb_bdt[3]
 #define BD_EP2_OUT usb_bdt[4]
-#define BD_EP2_IN usb_bdt[5]
+#define BD_EP2_IN  usb_bdt[5]
 
 #define UEP_CONTROL 0x16u /* EPHSHK | EPOUTEN | EPINEN          */
 #define UEP_IN_ONLY 0x1Au /* EPHSHK | EPCONDIS | EPINEN         */
-#define UEP_IN_OUT 0x1Eu  /* EPHSHK | EPCONDIS | EPOUTEN | EPINEN */
+#define UEP_IN_OUT  0x1Eu /* EPHSHK | EPCONDIS | EPOUTEN | EPINEN */
 
 #define TX_SIZE 128u /* power of two, <= 256 */
 static uint8_t tx_buf[TX_SIZE];
@@ -76,9 +76,7 @@ static void arm_ep2_out(void)
 void usbhw_ep0_send(const uint8_t *data, uint8_t len, uint8_t data1)
 {
     uint8_t i;
-    for (i = 0; i < len; i++) {
-        ep0_in_buf[i] = data[i];
-    }
+    for (i = 0; i < len; i++) { ep0_in_buf[i] = data[i]; }
     BD_EP0_IN.cnt = len;
     BD_EP0_IN.adrl = (uint8_t)(EP0_IN_ADDR & 0xFFu);
     BD_EP0_IN.adrh = (uint8_t)(EP0_IN_ADDR >> 8);
@@ -91,10 +89,7 @@ void usbhw_ep0_stall(void)
     BD_EP0_IN.stat = (uint8_t)(BD_UOWN | BD_BSTALL);
 }
 
-void usbhw_set_address(uint8_t addr)
-{
-    UADDR = addr;
-}
+void usbhw_set_address(uint8_t addr) { UADDR = addr; }
 
 void usbhw_configure(uint8_t config)
 {
@@ -127,10 +122,7 @@ static uint8_t halt_bit(uint8_t ep)
     return 0;
 }
 
-uint8_t usbhw_ep_halted(uint8_t ep)
-{
-    return (uint8_t)((halted & halt_bit(ep)) != 0u);
-}
+uint8_t usbhw_ep_halted(uint8_t ep) { return (uint8_t)((halted & halt_bit(ep)) != 0u); }
 
 void usbhw_ep_set_halt(uint8_t ep, uint8_t halt)
 {
@@ -161,21 +153,14 @@ void usbhw_ep_set_halt(uint8_t ep, uint8_t halt)
 }
 
 /* ---- CDC data ------------------------------------------------------------------ */
-uint8_t usb_configured(void)
-{
-    return (uint8_t)(usbc.configuration != 0u);
-}
+uint8_t usb_configured(void) { return (uint8_t)(usbc.configuration != 0u); }
 
 void usb_cdc_send(const uint8_t *data, uint8_t len)
 {
     uint8_t i;
-    if (!usb_configured()) {
-        return;
-    }
+    if (!usb_configured()) { return; }
     for (i = 0; i < len; i++) {
-        if ((uint8_t)(tx_head - tx_tail) >= TX_SIZE) {
-            return; /* host not reading: drop */
-        }
+        if ((uint8_t)(tx_head - tx_tail) >= TX_SIZE) { return; /* host not reading: drop */ }
         tx_buf[tx_head & (TX_SIZE - 1u)] = data[i];
         tx_head++;
     }
@@ -184,18 +169,14 @@ void usb_cdc_send(const uint8_t *data, uint8_t len)
 static void pump_tx(void)
 {
     uint8_t n = 0;
-    if (!usb_configured() || (halted & 0x04u) || (BD_EP2_IN.stat & BD_UOWN)) {
-        return;
-    }
+    if (!usb_configured() || (halted & 0x04u) || (BD_EP2_IN.stat & BD_UOWN)) { return; }
     /* At most 63 bytes: a short packet ends the host's read at once. */
     while (tx_head != tx_tail && n < (uint8_t)(USB_CDC_BULK_SIZE - 1u)) {
         ep2_in_buf[n] = tx_buf[tx_tail & (TX_SIZE - 1u)];
         tx_tail++;
         n++;
     }
-    if (n == 0u) {
-        return;
-    }
+    if (n == 0u) { return; }
     BD_EP2_IN.cnt = n;
     BD_EP2_IN.stat = (uint8_t)(BD_UOWN | BD_DTSEN | (ep2_in_toggle ? BD_DTS : 0u));
     ep2_in_toggle ^= 1u;
@@ -204,16 +185,12 @@ static void pump_tx(void)
 /* ---- SIE events ------------------------------------------------------------------ */
 static void bus_reset(void)
 {
-    if (usb_configured()) {
-        app_stop(HMV_STATUS_ERROR_STOP); /* host gone: stop the wheels */
-    }
+    if (usb_configured()) { app_stop(HMV_STATUS_ERROR_STOP); /* host gone: stop the wheels */ }
     UEIR = 0;
     UEP1 = 0;
     UEP2 = 0;
     UADDR = 0;
-    while (UIRbits.TRNIF) {
-        UIRbits.TRNIF = 0; /* flush the USTAT FIFO */
-    }
+    while (UIRbits.TRNIF) { UIRbits.TRNIF = 0; /* flush the USTAT FIFO */ }
     usbc_reset();
     usbhw_configure(0);
     BD_EP0_IN.stat = 0;
@@ -236,17 +213,13 @@ static void transaction(uint8_t ustat)
         }
         n = BD_EP0_OUT.cnt;
         if (BD_PID(BD_EP0_OUT.stat) == PID_SETUP) {
-            for (i = 0; i < 8u; i++) {
-                setup_pkt[i] = ep0_out_buf[i];
-            }
+            for (i = 0; i < 8u; i++) { setup_pkt[i] = ep0_out_buf[i]; }
             BD_EP0_IN.stat = 0; /* abandon anything still queued on IN */
             arm_ep0_out();
             usbc_setup(setup_pkt);
             UCONbits.PKTDIS = 0; /* the SIE holds packets after a SETUP */
         } else {
-            for (i = 0; i < n && i < 8u; i++) {
-                setup_pkt[i] = ep0_out_buf[i];
-            }
+            for (i = 0; i < n && i < 8u; i++) { setup_pkt[i] = ep0_out_buf[i]; }
             arm_ep0_out();
             usbc_out(setup_pkt, n);
         }
@@ -254,9 +227,7 @@ static void transaction(uint8_t ustat)
     }
     if (ep == 2u && !in) {
         n = BD_EP2_OUT.cnt;
-        for (i = 0; i < n; i++) {
-            usb_cdc_rx_byte(ep2_out_buf[i]);
-        }
+        for (i = 0; i < n; i++) { usb_cdc_rx_byte(ep2_out_buf[i]); }
         ep2_out_toggle ^= 1u;
         arm_ep2_out();
     }
@@ -282,22 +253,16 @@ void usb_poll(void)
             UCONbits.SUSPND = 0;
             suspended = 0;
         }
-        for (guard = 0; UIRbits.ACTVIF && guard < 8u; guard++) {
-            UIRbits.ACTVIF = 0;
-        }
+        for (guard = 0; UIRbits.ACTVIF && guard < 8u; guard++) { UIRbits.ACTVIF = 0; }
     }
-    if (suspended) {
-        return;
-    }
+    if (suspended) { return; }
     if (UIRbits.URSTIF) {
         bus_reset();
         UIRbits.URSTIF = 0;
     }
     if (UIRbits.IDLEIF) {
         /* No bus activity for 3 ms: suspended (or unplugged). */
-        if (usb_configured()) {
-            app_stop(HMV_STATUS_ERROR_STOP);
-        }
+        if (usb_configured()) { app_stop(HMV_STATUS_ERROR_STOP); }
         UIRbits.IDLEIF = 0;
         UCONbits.SUSPND = 1;
         suspended = 1;
@@ -311,9 +276,7 @@ void usb_poll(void)
         UEIR = 0;
         UIRbits.UERRIF = 0;
     }
-    if (UIRbits.SOFIF) {
-        UIRbits.SOFIF = 0;
-    }
+    if (UIRbits.SOFIF) { UIRbits.SOFIF = 0; }
     for (guard = 0; UIRbits.TRNIF && guard < 4u; guard++) {
         uint8_t st = USTAT;
         UIRbits.TRNIF = 0;

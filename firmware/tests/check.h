@@ -10,33 +10,33 @@
 static int check_passed;
 static int check_failed;
 
-#define CHECK(cond)                                                                \
-    do {                                                                           \
-        if (cond) {                                                                \
-            check_passed++;                                                        \
-        } else {                                                                   \
-            check_failed++;                                                        \
-            fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
-        }                                                                          \
+#define CHECK(cond)                                                                                          \
+    do {                                                                                                     \
+        if (cond) {                                                                                          \
+            check_passed++;                                                                                  \
+        } else {                                                                                             \
+            check_failed++;                                                                                  \
+            fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond);                         \
+        }                                                                                                    \
     } while (0)
 
-#define CHECK_EQ(a, b)                                                             \
-    do {                                                                           \
-        long long va_ = (long long)(a), vb_ = (long long)(b);                      \
-        if (va_ == vb_) {                                                          \
-            check_passed++;                                                        \
-        } else {                                                                   \
-            check_failed++;                                                        \
-            fprintf(stderr, "%s:%d: CHECK_EQ failed: %s == %s (%lld vs %lld)\n",   \
-                    __FILE__, __LINE__, #a, #b, va_, vb_);                         \
-        }                                                                          \
+#define CHECK_EQ(a, b)                                                                                       \
+    do {                                                                                                     \
+        long long va_ = (long long)(a), vb_ = (long long)(b);                                                \
+        if (va_ == vb_) {                                                                                    \
+            check_passed++;                                                                                  \
+        } else {                                                                                             \
+            check_failed++;                                                                                  \
+            fprintf(stderr, "%s:%d: CHECK_EQ failed: %s == %s (%lld vs %lld)\n", __FILE__, __LINE__, #a, #b, \
+                    va_, vb_);                                                                               \
+        }                                                                                                    \
     } while (0)
 
-#define RUN(test)                                   \
-    do {                                            \
-        int f_ = check_failed;                      \
-        test();                                     \
-        printf("%-40s %s\n", #test, check_failed == f_ ? "ok" : "FAILED"); \
+#define RUN(test)                                                                                            \
+    do {                                                                                                     \
+        int f_ = check_failed;                                                                               \
+        test();                                                                                              \
+        printf("%-40s %s\n", #test, check_failed == f_ ? "ok" : "FAILED");                                   \
     } while (0)
 
 static int check_summary(const char *suite)

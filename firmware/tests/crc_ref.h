@@ -20,7 +20,10 @@ static inline uint16_t crc_ref(const uint8_t *d, size_t n)
 /* Build a frame by hand from its definition. */
 static inline size_t frame_ref(uint8_t *out, uint8_t type, uint8_t seq, const uint8_t *pl, uint8_t len)
 {
-    out[0] = 0xA5; out[1] = len; out[2] = type; out[3] = seq;
+    out[0] = 0xA5;
+    out[1] = len;
+    out[2] = type;
+    out[3] = seq;
     for (uint8_t i = 0; i < len; i++) out[4 + i] = pl[i];
     uint16_t c = crc_ref(out + 1, (size_t)len + 3);
     out[4 + len] = (uint8_t)(c >> 8);

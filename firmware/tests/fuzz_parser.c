@@ -50,7 +50,8 @@ static void check_frame(const hmv_frame_t *f)
     hmv_parser_init(&q);
     for (uint8_t i = 0; i < n; i++) hmv_parser_push(&q, buf[i]);
     if (!hmv_parser_next(&q, &g)) abort();
-    if (g.type != f->type || g.seq != f->seq || g.len != f->len || memcmp(g.payload, f->payload, f->len)) abort();
+    if (g.type != f->type || g.seq != f->seq || g.len != f->len || memcmp(g.payload, f->payload, f->len))
+        abort();
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)

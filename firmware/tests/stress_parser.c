@@ -28,8 +28,7 @@ static uint32_t rnd(void)
     return (uint32_t)(rs >> 11);
 }
 
-static const uint8_t known[] = {0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07, 0x08,
-                                0x80, 0x81, 0x82, 0x83, 0xFF};
+static const uint8_t known[] = {0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07, 0x08, 0x80, 0x81, 0x82, 0x83, 0xFF};
 
 typedef struct {
     uint8_t type, seq, len;
@@ -73,7 +72,7 @@ static size_t ref_decode(const uint8_t *s, size_t n, ref_frame_t *out, size_t ma
 }
 
 #define SEG_MAX 4096
-#define FR_MAX 512
+#define FR_MAX  512
 
 int main(int argc, char **argv)
 {
@@ -111,10 +110,15 @@ int main(int argc, char **argv)
             uint8_t seq = (uint8_t)rnd();
             uint8_t *f = seg + n;
             uint8_t fl = hmv_encode(f, 64, type, seq, pl, len);
-            if (fl == 0) { CHECK(0); return 1; }
+            if (fl == 0) {
+                CHECK(0);
+                return 1;
+            }
             if (kind < 7) { /* valid frame */
                 ref_frame_t *r = &inserted[ni++];
-                r->type = type; r->seq = seq; r->len = len;
+                r->type = type;
+                r->seq = seq;
+                r->len = len;
                 memcpy(r->payload, pl, len);
                 r->offset = n;
                 n += fl;
@@ -128,7 +132,8 @@ int main(int argc, char **argv)
                 truncated++;
             } else { /* valid CRC, unknown type */
                 uint8_t t;
-                do t = (uint8_t)rnd(); while (ref_known(t));
+                do t = (uint8_t)rnd();
+                while (ref_known(t));
                 n += hmv_encode(f, 64, t, seq, pl, len);
                 unknown++;
             }
@@ -144,19 +149,26 @@ int main(int argc, char **argv)
                 if (ng < FR_MAX) got[ng] = fr;
                 ng++;
             }
-            if (hmv_parser_pending(&p) > HMV_MAX_FRAME) { CHECK(0); return 1; }
+            if (hmv_parser_pending(&p) > HMV_MAX_FRAME) {
+                CHECK(0);
+                return 1;
+            }
         }
         while (hmv_parser_flush(&p, &fr)) {
             if (ng < FR_MAX) got[ng] = fr;
             ng++;
         }
-        if (hmv_parser_pending(&p) != 0) { CHECK(0); return 1; }
+        if (hmv_parser_pending(&p) != 0) {
+            CHECK(0);
+            return 1;
+        }
 
         size_t ne = ref_decode(seg, n, expect, FR_MAX);
         expected_total += (long)ne;
         if (ne != ng) {
             mismatches++;
-            if (mismatches < 5) fprintf(stderr, "segment %ld: parser %zu frames, reference %zu\n", segments, ng, ne);
+            if (mismatches < 5)
+                fprintf(stderr, "segment %ld: parser %zu frames, reference %zu\n", segments, ng, ne);
         } else {
             for (size_t i = 0; i < ne; i++) {
                 if (got[i].type != expect[i].type || got[i].seq != expect[i].seq ||
@@ -171,8 +183,8 @@ int main(int argc, char **argv)
         size_t e = 0;
         for (size_t i = 0; i < ni; i++) {
             while (e < ne && expect[e].offset < inserted[i].offset) e++;
-            if (e < ne && expect[e].offset == inserted[i].offset &&
-                expect[e].seq == inserted[i].seq && expect[e].type == inserted[i].type) {
+            if (e < ne && expect[e].offset == inserted[i].offset && expect[e].seq == inserted[i].seq &&
+                expect[e].type == inserted[i].type) {
                 found++;
             } else {
                 missed_collision++;
@@ -180,9 +192,11 @@ int main(int argc, char **argv)
                     for (size_t q = 0; q < ne; q++) {
                         size_t end = expect[q].offset + expect[q].len + 6;
                         if (expect[q].offset < inserted[i].offset + 6 && end > inserted[i].offset) {
-                            fprintf(stderr, "miss at %zu (len %u): ref frame at %zu len %u:", inserted[i].offset,
+                            fprintf(stderr,
+                                    "miss at %zu (len %u): ref frame at %zu len %u:", inserted[i].offset,
                                     inserted[i].len, expect[q].offset, expect[q].len);
-                            for (size_t z = expect[q].offset; z < end && z < n; z++) fprintf(stderr, " %02X", seg[z]);
+                            for (size_t z = expect[q].offset; z < end && z < n; z++)
+                                fprintf(stderr, " %02X", seg[z]);
                             fprintf(stderr, "\n");
                         }
                     }
@@ -203,8 +217,9 @@ int main(int argc, char **argv)
     CHECK(p.stats.crc_errors >= (hmv_counter_t)corrupted / 2);
     CHECK(p.stats.unknown_type + (hmv_counter_t)missed_collision >= (hmv_counter_t)unknown);
     CHECK_EQ(p.stats.overflows, 0);
-    printf("seed %llu: %ld segments, %ld valid frames inserted, %ld decoded, %ld lost to CRC-valid overlaps\n",
-           (unsigned long long)seed, segments, frames_in, found, missed_collision);
+    printf(
+        "seed %llu: %ld segments, %ld valid frames inserted, %ld decoded, %ld lost to CRC-valid overlaps\n",
+        (unsigned long long)seed, segments, frames_in, found, missed_collision);
     printf("  noise bytes %ld, corrupted %ld, truncated %ld, unknown-type %ld\n", noise_bytes, corrupted,
            truncated, unknown);
     printf("  parser: ok %lu, skipped %lu, crc %lu, length %lu, truncated %lu, unknown %lu\n",

@@ -134,7 +134,7 @@ static void test_timeout_stop(void)
     request(b, hmv_encode_set_speed(b, sizeof b, 3, 300, 300));
     CHECK_EQ(board.left_us, 1800);
     for (int i = 0; i < 4; i++) app_tick(20);
-    CHECK_EQ(board.left_us, 1800); /* 80 ms */
+    CHECK_EQ(board.left_us, 1800);                              /* 80 ms */
     request(b, hmv_encode_set_speed(b, sizeof b, 4, 300, 300)); /* refresh */
     for (int i = 0; i < 4; i++) app_tick(20);
     CHECK_EQ(board.left_us, 1800);
@@ -207,7 +207,7 @@ static void test_encoders_and_link_errors(void)
     hmv_status_t st;
     r = request(b, hmv_encode_get_status(b, sizeof b, 10));
     CHECK_EQ(hmv_decode_status(r, &st), HMV_ERR_NONE);
-    CHECK_EQ(st.frames_bad, 2);    /* CRC + truncated */
+    CHECK_EQ(st.frames_bad, 2); /* CRC + truncated */
     CHECK_EQ(st.frames_unknown, 1);
 }
 

@@ -33,11 +33,13 @@ static uint8_t encode_line(const char *line, uint8_t *b)
     uint8_t seq = (uint8_t)arg(line, "seq", 0);
     if (!strcmp(name, "ping")) return hmv_encode_ping(b, cap, seq);
     if (!strcmp(name, "set_speed"))
-        return hmv_encode_set_speed(b, cap, seq, (int16_t)arg(line, "left", 0), (int16_t)arg(line, "right", 0));
+        return hmv_encode_set_speed(b, cap, seq, (int16_t)arg(line, "left", 0),
+                                    (int16_t)arg(line, "right", 0));
     if (!strcmp(name, "get_encoders")) return hmv_encode_get_encoders(b, cap, seq);
     if (!strcmp(name, "stop")) return hmv_encode_stop(b, cap, seq);
     if (!strcmp(name, "servo_power")) return hmv_encode_servo_power(b, cap, seq, (uint8_t)arg(line, "on", 0));
-    if (!strcmp(name, "set_timeout")) return hmv_encode_set_timeout(b, cap, seq, (uint16_t)arg(line, "ms", 0));
+    if (!strcmp(name, "set_timeout"))
+        return hmv_encode_set_timeout(b, cap, seq, (uint16_t)arg(line, "ms", 0));
     if (!strcmp(name, "get_status")) return hmv_encode_get_status(b, cap, seq);
     if (!strcmp(name, "reset_encoders")) return hmv_encode_reset_encoders(b, cap, seq);
     if (!strcmp(name, "ack")) return hmv_encode_ack(b, cap, seq, (uint8_t)arg(line, "type", 0));
@@ -52,14 +54,15 @@ static uint8_t encode_line(const char *line, uint8_t *b)
         return hmv_encode_encoders(b, cap, seq, &e);
     }
     if (!strcmp(name, "status")) {
-        hmv_status_t s = {(uint8_t)arg(line, "flags", 0), (uint8_t)arg(line, "reset", 0),
+        hmv_status_t s = {(uint8_t)arg(line, "flags", 0),       (uint8_t)arg(line, "reset", 0),
                           (uint16_t)arg(line, "timeout_ms", 0), (int16_t)arg(line, "left", 0),
-                          (int16_t)arg(line, "right", 0), (uint16_t)arg(line, "ok", 0),
-                          (uint16_t)arg(line, "bad", 0), (uint16_t)arg(line, "unknown", 0),
+                          (int16_t)arg(line, "right", 0),       (uint16_t)arg(line, "ok", 0),
+                          (uint16_t)arg(line, "bad", 0),        (uint16_t)arg(line, "unknown", 0),
                           (uint16_t)arg(line, "timeouts", 0)};
         return hmv_encode_status(b, cap, seq, &s);
     }
-    if (!strcmp(name, "error")) return hmv_encode_error(b, cap, seq, (uint8_t)arg(line, "code", 0), (uint8_t)arg(line, "type", 0));
+    if (!strcmp(name, "error"))
+        return hmv_encode_error(b, cap, seq, (uint8_t)arg(line, "code", 0), (uint8_t)arg(line, "type", 0));
     return 0;
 }
 
@@ -91,11 +94,22 @@ int main(int argc, char **argv)
     int in_block = 0, examples = 0, crcs = 0;
     while (fgets(line, sizeof line, f)) {
         line[strcspn(line, "\r\n")] = 0;
-        if (!strncmp(line, "```frames", 9)) { in_block = 1; if (print) puts(line); continue; }
-        if (in_block && !strncmp(line, "```", 3)) { in_block = 0; if (print) puts(line); continue; }
+        if (!strncmp(line, "```frames", 9)) {
+            in_block = 1;
+            if (print) puts(line);
+            continue;
+        }
+        if (in_block && !strncmp(line, "```", 3)) {
+            in_block = 0;
+            if (print) puts(line);
+            continue;
+        }
         if (!in_block) continue;
         char *arrow = strstr(line, "->");
-        if (!arrow) { if (print) puts(line); continue; }
+        if (!arrow) {
+            if (print) puts(line);
+            continue;
+        }
         uint8_t doc[64], enc[HMV_MAX_FRAME];
         if (!strncmp(line, "crc ", 4)) {
             uint8_t data[64];
@@ -117,7 +131,10 @@ int main(int argc, char **argv)
         *arrow = 0;
         uint8_t ne = encode_line(line, enc);
         CHECK(ne > 0);
-        if (ne == 0) { fprintf(stderr, "  unknown example: %s\n", line); continue; }
+        if (ne == 0) {
+            fprintf(stderr, "  unknown example: %s\n", line);
+            continue;
+        }
         /* The frame's CRC from the bit-serial definition. */
         uint16_t c = crc_ref(enc + 1, (size_t)ne - 3);
         CHECK_EQ(enc[ne - 2], c >> 8);

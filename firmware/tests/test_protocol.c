@@ -39,7 +39,10 @@ static void test_encode_matches_definition(void)
 {
     uint8_t a[HMV_MAX_FRAME], b[HMV_MAX_FRAME], pl[4];
     /* SET_SPEED left = -300, right = 0x1234, little-endian two's complement. */
-    pl[0] = 0xD4; pl[1] = 0xFE; pl[2] = 0x34; pl[3] = 0x12;
+    pl[0] = 0xD4;
+    pl[1] = 0xFE;
+    pl[2] = 0x34;
+    pl[3] = 0x12;
     size_t nb = frame_ref(b, 0x02, 7, pl, 4);
     uint8_t na = hmv_encode_set_speed(a, sizeof a, 7, -300, 0x1234);
     CHECK_EQ(na, nb);
@@ -64,8 +67,8 @@ static void test_encode_bounds(void)
     CHECK_EQ(buf[0], 0xEE);
     CHECK_EQ(hmv_encode_set_speed(buf, 10, 1, 1, 1), 10);
     CHECK_EQ(buf[10], 0xEE);
-    CHECK_EQ(hmv_encode(buf, 40, 0x01, 0, pl, 17), 0);   /* payload too long */
-    CHECK_EQ(hmv_encode(buf, 40, 0x01, 0, NULL, 3), 0);  /* NULL payload */
+    CHECK_EQ(hmv_encode(buf, 40, 0x01, 0, pl, 17), 0);  /* payload too long */
+    CHECK_EQ(hmv_encode(buf, 40, 0x01, 0, NULL, 3), 0); /* NULL payload */
     CHECK_EQ(hmv_encode(NULL, 40, 0x01, 0, NULL, 0), 0);
     CHECK_EQ(hmv_encode(buf, 40, 0x83, 0, pl, 16), HMV_MAX_FRAME);
 }
@@ -162,7 +165,9 @@ static void test_parser_noise_and_errors(void)
     hmv_parser_init(&p);
 
     /* 3 noise bytes */
-    s[n++] = 0x00; s[n++] = 0x11; s[n++] = 0x22;
+    s[n++] = 0x00;
+    s[n++] = 0x11;
+    s[n++] = 0x22;
     /* valid ping seq 1 */
     n += hmv_encode_ping(s + n, 40, 1);
     /* corrupted get_status (CRC byte flipped) */
@@ -170,7 +175,8 @@ static void test_parser_noise_and_errors(void)
     n += hmv_encode_get_status(s + n, 40, 2);
     s[n - 1] ^= 0x01;
     /* start byte with LEN = 200 */
-    s[n++] = 0xA5; s[n++] = 200;
+    s[n++] = 0xA5;
+    s[n++] = 200;
     /* valid frame of an unknown type 0x42 */
     uint8_t pl[3] = {1, 2, 3};
     n += hmv_encode(s + n, 40, 0x42, 3, pl, 3);
@@ -202,7 +208,9 @@ static void test_parser_frame_hidden_in_bogus_frame(void)
     hmv_parser_t p;
     hmv_frame_t f[4];
     hmv_parser_init(&p);
-    s[n++] = 0xA5; s[n++] = 0x10; s[n++] = 0x03;
+    s[n++] = 0xA5;
+    s[n++] = 0x10;
+    s[n++] = 0x03;
     n += hmv_encode_ping(s + n, 40, 77);
     n += hmv_encode_get_encoders(s + n, 40, 78);
     /* The bogus candidate needs 22 bytes; 3 + 6 + 6 = 15 are there. */
@@ -226,7 +234,9 @@ static void test_parser_frame_hidden_in_bogus_frame(void)
      * completes with a bad CRC and the scan restarts inside it. */
     hmv_parser_init(&p);
     n = 0;
-    s[n++] = 0xA5; s[n++] = 0x04; s[n++] = 0x03;
+    s[n++] = 0xA5;
+    s[n++] = 0x04;
+    s[n++] = 0x03;
     n += hmv_encode_ping(s + n, 40, 5);
     n += hmv_encode_set_speed(s + n, 40, 6, 100, -100);
     k = parse_all(&p, s, n, f, 4);
@@ -271,8 +281,7 @@ static void test_parser_overflow(void)
     CHECK_EQ(ok, 0);
     CHECK(p.stats.overflows > 0);
     CHECK(hmv_parser_pending(&p) <= HMV_MAX_FRAME);
-    while (hmv_parser_flush(&p, &f)) {
-    }
+    while (hmv_parser_flush(&p, &f)) {}
     CHECK_EQ(hmv_parser_pending(&p), 0);
     /* Still works afterwards. */
     uint8_t s[8];

@@ -41,8 +41,8 @@ typedef struct {
     int n;
 } edges_t;
 
-static void run_channel(servo_chan_t *ch, uint16_t first, int events, edges_t *e,
-                        int change_at, uint16_t new_width)
+static void run_channel(servo_chan_t *ch, uint16_t first, int events, edges_t *e, int change_at,
+                        uint16_t new_width)
 {
     uint32_t abs_time = first; /* absolute time of the pending compare */
     uint16_t cmp = first;

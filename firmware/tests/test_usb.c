@@ -35,15 +35,25 @@ void usbhw_ep0_send(const uint8_t *data, uint8_t len, uint8_t data1)
 }
 void usbhw_ep0_stall(void) { hw.stalled = 1; }
 void usbhw_set_address(uint8_t a) { hw.address = a; }
-void usbhw_configure(uint8_t c) { hw.config = c; hw.configure_calls++; }
+void usbhw_configure(uint8_t c)
+{
+    hw.config = c;
+    hw.configure_calls++;
+}
 uint8_t usbhw_ep_halted(uint8_t ep) { return hw.halted[ep]; }
 void usbhw_ep_set_halt(uint8_t ep, uint8_t h) { hw.halted[ep] = h; }
 
 /* ---- a tiny host ---- */
 static void setup(uint8_t bm, uint8_t req, uint16_t value, uint16_t index, uint16_t length)
 {
-    uint8_t p[8] = {bm, req, (uint8_t)value, (uint8_t)(value >> 8), (uint8_t)index,
-                    (uint8_t)(index >> 8), (uint8_t)length, (uint8_t)(length >> 8)};
+    uint8_t p[8] = {bm,
+                    req,
+                    (uint8_t)value,
+                    (uint8_t)(value >> 8),
+                    (uint8_t)index,
+                    (uint8_t)(index >> 8),
+                    (uint8_t)length,
+                    (uint8_t)(length >> 8)};
     hw.stalled = 0;
     hw.has_pending = 0;
     usbc_setup(p);
@@ -51,8 +61,8 @@ static void setup(uint8_t bm, uint8_t req, uint16_t value, uint16_t index, uint1
 
 /* Control read: collect the data stage, check toggles, do the status stage.
  * Returns the byte count, or -1 on stall. */
-static int control_read(uint8_t bm, uint8_t req, uint16_t value, uint16_t index,
-                        uint16_t length, uint8_t *out, int *packets)
+static int control_read(uint8_t bm, uint8_t req, uint16_t value, uint16_t index, uint16_t length,
+                        uint8_t *out, int *packets)
 {
     int n = 0, k = 0;
     setup(bm, req, value, index, length);
@@ -187,7 +197,10 @@ static void test_enumeration(void)
         hw.has_pending = 0;
         got += p.len;
         usbc_in_done();
-        if (p.len == 0) { zlp_seen = 1; break; }
+        if (p.len == 0) {
+            zlp_seen = 1;
+            break;
+        }
     }
     CHECK_EQ(got, 40);
     CHECK(zlp_seen);

@@ -23,8 +23,8 @@ typedef struct {
 extern volatile bd_t usb_bdt[6];
 extern volatile uint8_t ep0_out_buf[8], ep0_in_buf[8], ep2_out_buf[64], ep2_in_buf[64];
 
-#define UOWN 0x80
-#define DTS 0x40
+#define UOWN   0x80
+#define DTS    0x40
 #define BSTALL 0x04
 
 /* application side */
@@ -70,8 +70,10 @@ static void bus_reset(void)
 static void sie_setup(uint8_t bm, uint8_t req, uint16_t v, uint16_t i, uint16_t len)
 {
     CHECK(usb_bdt[0].stat & UOWN);
-    uint8_t p[8] = {bm, req, (uint8_t)v, (uint8_t)(v >> 8), (uint8_t)i, (uint8_t)(i >> 8), (uint8_t)len,
-                    (uint8_t)(len >> 8)};
+    uint8_t p[8] = {bm,           req,
+                    (uint8_t)v,   (uint8_t)(v >> 8),
+                    (uint8_t)i,   (uint8_t)(i >> 8),
+                    (uint8_t)len, (uint8_t)(len >> 8)};
     volatile uint8_t *b = buf_at(bd_addr(0));
     CHECK(b != NULL);
     if (!b) return;
@@ -122,7 +124,10 @@ static int control_read(uint8_t bm, uint8_t req, uint16_t v, uint16_t i, uint16_
         int d1 = 0;
         int n = sie_in(0, 1, out + total, &d1);
         if (n == -2) return -2;
-        if (n < 0) { CHECK(0); return total; }
+        if (n < 0) {
+            CHECK(0);
+            return total;
+        }
         CHECK_EQ(d1, expect);
         expect ^= 1;
         total += n;
@@ -149,7 +154,7 @@ static void test_enumerate_and_bulk(void)
     uint8_t buf[256];
     memset((void *)hmv_sfr, 0, sizeof hmv_sfr);
     usb_init();
-    CHECK_EQ(UCFG, 0x14);   /* pull-up, full speed */
+    CHECK_EQ(UCFG, 0x14);        /* pull-up, full speed */
     CHECK_EQ(UCON & 0x08, 0x08); /* USBEN */
     bus_reset();
     CHECK_EQ(UEP0, 0x16);
