@@ -115,3 +115,10 @@ foreach(t servo encoders uart timeout)
            COMMAND ${Python3_EXECUTABLE} ${HMV_FW_DIR}/tests/gpsim/test_gpsim.py ${HMV_FW_PIC_BUILD}/harmonav.cod ${t})
   set_tests_properties(firmware.gpsim.${t} PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED hmv_fw_hex)
 endforeach()
+
+# Labels for ctest -L: every test "firmware", the simulator runs also "gpsim".
+get_property(hmv_fw_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${hmv_fw_tests} PROPERTIES LABELS firmware)
+foreach(t servo encoders uart timeout)
+  set_tests_properties(firmware.gpsim.${t} PROPERTIES LABELS "firmware;gpsim")
+endforeach()
