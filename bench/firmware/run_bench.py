@@ -19,6 +19,7 @@ executable (default: built here with gcc).
 
 import argparse
 import importlib
+import itertools
 import json
 import os
 import platform
@@ -35,7 +36,6 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 FW = os.path.normpath(os.path.join(HERE, "..", "..", "firmware"))
 sys.path.insert(0, os.path.join(FW, "tests"))
 sys.path.insert(0, os.path.join(FW, "tests", "gpsim"))
-import itertools
 
 g = importlib.import_module("gpsim_harness")
 hp = importlib.import_module("hmvproto")
@@ -125,9 +125,7 @@ def break_cycles(out):
 
 
 def isr_cycles(build, which, runs):
-    isr = g.isr_ranges(
-        os.path.join(build, "harmonav.map"), os.path.join(build, "harmonav.lst")
-    )[which]
+    isr = g.isr_ranges(os.path.join(build, "harmonav.map"), os.path.join(build, "harmonav.lst"))[which]
     s = g.Scenario(os.path.join(build, "harmonav.cod"))
     s.log_latd = False
     s.send(
@@ -209,7 +207,7 @@ def uart_response(build):
         ("get_status", hp.get_status(4)),
     ]
     at = [g.cyc(0.02 + 0.01 * i) for i in range(len(reqs))]
-    for t, (_, f) in zip(at, reqs):
+    for t, (_, f) in zip(at, reqs, strict=True):
         s.send(t, f)
     res = s.run(end=at[-1] + g.cyc(0.01))
     rx = g.parse_writes(res.log_text, "_uart_rx_head")
@@ -234,8 +232,6 @@ def machine():
             ["lscpu"], capture_output=True, text=True, check=False
         ).stdout.splitlines()[:10]
     except OSError:
-        pass
-    for tool, args in (("gpsim", ["--version"]), ("sdcc", None)):
         pass
     return info
 
@@ -263,9 +259,7 @@ def main():
     out["isr_cycles"] = {"servo_high": hi, "encoder_low": lo}
     for name, xs in (("servo (CCP, high)", hi), ("encoder (INT1, low)", lo)):
         if xs:
-            print(
-                f"ISR {name:20s}: {min(xs)}..{max(xs)} cycles = {min(xs) / 12:.1f}..{max(xs) / 12:.1f} us"
-            )
+            print(f"ISR {name:20s}: {min(xs)}..{max(xs)} cycles = {min(xs) / 12:.1f}..{max(xs) / 12:.1f} us")
 
     resp = uart_response(a.build)
     out["uart_response_cycles"] = resp
