@@ -2,6 +2,8 @@
 foreach(ns common fuzzy control sim)
   add_subdirectory(${ns})
 endforeach()
+add_subdirectory(optim)
+add_subdirectory(design)
 
 # Vision, robot and navigation (sect. 4).
 foreach(ns vision robot nav)

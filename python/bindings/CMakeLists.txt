@@ -14,6 +14,8 @@ pybind11_add_module(_core MODULE
   bind_fuzzy.cpp
   bind_control.cpp
   bind_sim.cpp
+  bind_optim.cpp
+  bind_design.cpp
   bind_vision.cpp
   bind_robot.cpp
   bind_nav.cpp)

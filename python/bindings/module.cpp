@@ -5,6 +5,8 @@
 namespace py = pybind11;
 
 namespace harmonav::python {
+void bind_optim(py::module_& m);   // bind_optim.cpp
+void bind_design(py::module_& m);  // bind_design.cpp
 void bind_vision(py::module_& m);
 void bind_robot(py::module_& m);
 void bind_nav(py::module_& m);
@@ -33,6 +35,11 @@ PYBIND11_MODULE(_core, m) {
   harmonav::python::bind_control(control);
   auto sim = m.def_submodule("sim", "Plants, references, RK4 and the candidate controller simulation (Algorithm 1)");
   harmonav::python::bind_sim(sim);
+  auto optim = m.def_submodule("optim", "Harmony search (HS, IHS, DyHS), GA and PSO behind a batch Problem");
+  harmonav::python::bind_optim(optim);
+  auto design =
+      m.def_submodule("design", "Harmony encoding of controllers and the strategies BA, HASBA-Con, HASBA-Pref");
+  harmonav::python::bind_design(design);
   auto vision = m.def_submodule("vision", "Algorithm 2, the image-plane planner and camera models (eq. 20-22)");
   harmonav::python::bind_vision(vision);
   auto robot = m.def_submodule("robot", "Wheel speeds (eq. 24, Algorithm 3) and encoder odometry (eq. 25)");

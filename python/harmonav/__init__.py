@@ -3,11 +3,13 @@ tracking controllers designed by harmony search (DyHS) hybridised with
 Lyapunov adaptation.
 
 Subpackages mirror the C++ namespaces: :mod:`harmonav.fuzzy`,
-:mod:`harmonav.control`, :mod:`harmonav.sim`, ...
+:mod:`harmonav.control`, :mod:`harmonav.sim`, :mod:`harmonav.optim`,
+:mod:`harmonav.design`, ...
 """
 
-from ._core import ConfigError, __version__  # noqa: I001 (first: the subpackages import it)
+# The extension first: the subpackages import ConfigError from here.
+from ._core import ConfigError, __version__  # noqa: I001
 
-from . import control, fuzzy, nav, robot, sim, vision  # noqa: E402
+from . import control, design, fuzzy, nav, optim, robot, sim, vision  # noqa: E402
 
-__all__ = ["ConfigError", "__version__", "control", "fuzzy", "nav", "robot", "sim", "vision"]
+__all__ = ["ConfigError", "__version__", "control", "design", "fuzzy", "nav", "optim", "robot", "sim", "vision"]

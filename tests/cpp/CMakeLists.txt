@@ -10,6 +10,16 @@ function(harmonav_add_test_suite name)
 endfunction()
 
 harmonav_add_test_suite(fuzzy test_fuzzy.cpp)
+harmonav_add_test_suite(control test_control.cpp)
+harmonav_add_test_suite(sim test_sim.cpp)
+harmonav_add_test_suite(optim test_optim.cpp)
+harmonav_add_test_suite(design test_design.cpp)
+
 harmonav_add_test_suite(vision test_vision.cpp)
 harmonav_add_test_suite(robot test_robot.cpp)
 harmonav_add_test_suite(nav test_nav.cpp)
+
+# the .fis export is read back by fuzzylite (Debian's libfuzzylite-dev)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)
+target_link_libraries(test_fuzzy PRIVATE PkgConfig::FUZZYLITE)

@@ -6,10 +6,12 @@ import argparse
 import sys
 
 from .. import ConfigError, __version__
-from . import bench, figures, navigate, simulate
+from . import bench, design, figures, navigate, reproduce, simulate
 
 # Each command module provides add_parser(subparsers) and run(args) -> int.
-COMMANDS = [simulate, navigate, bench, figures]
+COMMANDS = [simulate]
+COMMANDS += [design, reproduce]
+COMMANDS += [navigate, bench, figures]
 
 
 def build_parser() -> argparse.ArgumentParser:

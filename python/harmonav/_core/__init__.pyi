@@ -1,0 +1,13 @@
+"""
+harmonav's C++ core: fuzzy systems, adaptive fuzzy control, plants and simulation
+"""
+from __future__ import annotations
+from . import fuzzy
+from . import control
+from . import sim
+from . import optim
+from . import design
+__all__: list[str] = ['ConfigError', 'control', 'design', 'fuzzy', 'optim', 'sim']
+class ConfigError(ValueError):
+    pass
+__version__: str = '0.1.0'
