@@ -20,6 +20,7 @@ import time
 
 import cv2
 import numpy as np
+
 from harmonav import nav, vision
 
 

@@ -12,4 +12,15 @@ from ._core import ConfigError, __version__  # noqa: I001
 
 from . import control, design, fuzzy, nav, optim, robot, sim, vision  # noqa: E402
 
-__all__ = ["ConfigError", "__version__", "control", "design", "fuzzy", "nav", "optim", "robot", "sim", "vision"]
+__all__ = [
+    "ConfigError",
+    "__version__",
+    "control",
+    "design",
+    "fuzzy",
+    "nav",
+    "optim",
+    "robot",
+    "sim",
+    "vision",
+]

@@ -5,9 +5,10 @@ from __future__ import annotations
 import json
 import math
 
-import harmonav
 import numpy as np
 import pytest
+
+import harmonav
 from harmonav import nav
 from harmonav.cli.main import main
 from harmonav.sim import Pose
@@ -29,6 +30,29 @@ def test_a_short_navigation_reaches_the_goal(planner, feedback):
     steps = r.steps
     assert np.hypot(steps["x"][-1] - 0.2, steps["y"][-1] - 3.5) <= 0.3 + 0.05
     assert r.iae > 0 and r.path_length > 3.0 and r.score > 0
+
+
+def test_reference_speed_follows_the_controllers_design_range():
+    slow = nav.default_controllers(rate_range=0.15)
+    cfg = nav.default_config(robot_width=0.35)
+    r = nav.Navigator(simple_world(), slow, nav.default_camera(), cfg).run()
+    assert r.reference_speed == pytest.approx(0.15)
+    assert r.outcome == nav.Outcome.reached_goal, r.message
+    cfg.loop.auto_speed = False
+    assert nav.Navigator(
+        simple_world(), slow, nav.default_camera(), cfg
+    ).run().reference_speed == pytest.approx(0.4)
+
+
+def test_the_shipped_designed_pairs_navigate_without_crashing():
+    from harmonav import design
+
+    for config in design.shipped_configurations()[:3]:
+        r = nav.Navigator(
+            simple_world(), design.shipped_controllers(config), nav.default_camera(), nav.default_config()
+        ).run()
+        assert r.outcome != nav.Outcome.error, r.message
+        assert r.outcome != nav.Outcome.collision, (config.name, r.message)
 
 
 def test_the_paper_camera_works_too():

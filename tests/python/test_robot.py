@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import math
 
-import harmonav
 import pytest
+
+import harmonav
 from harmonav import robot
 from harmonav.sim import Pose
 

@@ -5,9 +5,10 @@ from __future__ import annotations
 import math
 
 import cv2
-import harmonav
 import numpy as np
 import pytest
+
+import harmonav
 from harmonav import nav, vision
 from harmonav.sim import Pose
 

@@ -112,6 +112,7 @@ void NavParams::validate() const {
   require_non_negative(score_speed, "score_speed");
   require(record_frames_every >= 0, "record_frames_every", "must be >= 0");
   require_non_negative(max_tracking_error, "max_tracking_error");
+  require_positive(min_auto_speed, "min_auto_speed");
 }
 
 void NavConfig::validate() const {
@@ -159,7 +160,21 @@ NavResult Navigator::run() noexcept {
   const double optimal_length = std::isfinite(world_.reference_path_length)
                                     ? world_.reference_path_length
                                     : (world_.goal - Eigen::Vector2d(world_.start.x, world_.start.y)).norm();
-  res.optimal_time = optimal_length / (L.score_speed > 0.0 ? L.score_speed : L.speed);
+  // v_ref: the configured speed, or slower when the controllers were designed for slower references.
+  double v_ref = L.speed;
+  if (L.auto_speed) {
+    double range = std::numeric_limits<double>::infinity();
+    for (const control::AdaptiveFuzzyController* c : {&controllers_.x, &controllers_.y}) {
+      const Eigen::VectorXd& gains = c->fuzzy().input_gains();
+      for (std::size_t i = 0; i < c->inputs().size(); ++i)
+        if (c->inputs()[i].signal == control::Signal::reference && c->inputs()[i].derivative == 1 &&
+            static_cast<Eigen::Index>(i) < gains.size() && gains[static_cast<Eigen::Index>(i)] > 0.0)
+          range = std::min(range, 1.0 / gains[static_cast<Eigen::Index>(i)]);
+    }
+    v_ref = std::clamp(range, std::min(L.min_auto_speed, L.speed), L.speed);
+  }
+  res.reference_speed = v_ref;
+  res.optimal_time = optimal_length / (L.score_speed > 0.0 ? L.score_speed : v_ref);
   try {
     Renderer renderer(camera_, config_.render);
     vision::Pipeline pipeline(config_.pipeline);
@@ -366,7 +381,7 @@ NavResult Navigator::run() noexcept {
           const double d = (path[seg] - path[seg - 1]).norm();
           const double a = d > 0 ? std::clamp((s - acc) / d, 0.0, 1.0) : 0.0;
           const Eigen::Vector2d p = path[seg - 1] + a * (path[seg] - path[seg - 1]);
-          ts[i] = s / L.speed;
+          ts[i] = s / v_ref;
           xs[i] = p.x();
           ys[i] = p.y();
         }
@@ -374,7 +389,7 @@ NavResult Navigator::run() noexcept {
       const sim::Reference ref_x = sim::Reference::samples(ts, xs, L.interpolation);
       const sim::Reference ref_y = sim::Reference::samples(ts, ys, L.interpolation);
       res.looks_log.push_back(std::move(lr));
-      const long steps = std::max(1L, std::lround(track / L.speed / L.dt));
+      const long steps = std::max(1L, std::lround(track / v_ref / L.dt));
       bool stalled = false;  // the guard stopped the very first step
       for (long k = 0; k < steps && !done; ++k) {
         const double tau = static_cast<double>(k) * L.dt;

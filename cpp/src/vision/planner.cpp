@@ -179,7 +179,21 @@ PlanStatus ImagePlanner::plan(const cv::Mat& binary, const Eigen::Vector2d& goal
     {
       const int i = R - 1;
       const std::uint8_t* c = clear_.ptr<std::uint8_t>(i);
-      for (int j = 0; j < C; ++j) {
+      // The first step crosses the blind zone below the image, unseen now: the bottom
+      // row must be clear all the way from straight ahead to the start cell.
+      int j0 = 0;
+      for (int j = 1; j < C; ++j)
+        if (std::abs(floor_[static_cast<std::size_t>(i) * C + j].x()) <
+            std::abs(floor_[static_cast<std::size_t>(i) * C + j0].x()))
+          j0 = j;
+      int lo = j0, hi = j0;
+      if (c[j0]) {
+        while (lo - 1 >= 0 && c[lo - 1]) --lo;
+        while (hi + 1 < C && c[hi + 1]) ++hi;
+      } else {
+        hi = lo - 1;  // blocked straight ahead: no start
+      }
+      for (int j = lo; j <= hi; ++j) {
         const std::size_t k = static_cast<std::size_t>(i) * C + j;
         if (!c[j]) continue;
         const Eigen::Vector2d& f = floor_[k];

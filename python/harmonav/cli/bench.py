@@ -90,7 +90,7 @@ def run(args) -> int:
     summary = {
         "worlds": n,
         "robot_width_m": BARN_ROBOT_WIDTH,
-        "v_ref_m_per_s": cfg.loop.speed,
+        "v_ref_m_per_s": min(r.reference_speed for r in results),
         "planner": args.planner,
         "feedback": args.feedback,
         "success_rate": counts["reached_goal"] / n,
@@ -113,7 +113,7 @@ def run(args) -> int:
         f"BARN: {n} worlds, success {100 * summary['success_rate']:.1f} %, collision "
         f"{100 * summary['collision_rate']:.1f} %, no path {100 * summary['no_path_rate']:.1f} %, timeout "
         f"{100 * summary['timeout_rate']:.1f} %, mean score {summary['mean_score']:.4f} "
-        f"(v_ref = {cfg.loop.speed} m/s), {wall:.1f} s wall on {args.jobs} threads"
+        f"(v_ref = {summary['v_ref_m_per_s']:.2f} m/s), {wall:.1f} s wall on {args.jobs} threads"
     )
     print(f"wrote results.csv, summary.json{', worst.png' if args.worst > 0 else ''} to {args.out}/")
     return 0

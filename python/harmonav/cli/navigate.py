@@ -142,7 +142,7 @@ def run(args) -> int:
         "iae_y": result.iae_y,
         "min_clearance_m": result.min_clearance,
         "score": result.score,
-        "v_ref_m_per_s": cfg.loop.speed,
+        "v_ref_m_per_s": result.reference_speed,
         "looks": result.looks,
         "compute_s": result.compute_seconds,
         "real_time_factor": result.time / result.compute_seconds if result.compute_seconds > 0 else math.inf,
@@ -152,7 +152,8 @@ def run(args) -> int:
         json.dump(summary, f, indent=2)
     print(
         f"{world.name}: {result.outcome.name} after {result.time:.1f} s, path {result.path_length:.2f} m, "
-        f"IAE {result.iae:.3f}, min clearance {result.min_clearance:.3f} m, score {result.score:.3f}, "
+        f"IAE {result.iae:.3f}, min clearance {result.min_clearance:.3f} m, score {result.score:.3f} "
+        f"(v_ref {result.reference_speed:.2f} m/s), "
         f"{result.looks} looks ({result.time / max(result.compute_seconds, 1e-9):.0f}x real time)"
     )
     print(f"wrote {', '.join(written + ['summary.json'])} to {args.out}/")

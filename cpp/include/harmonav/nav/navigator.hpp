@@ -43,6 +43,9 @@ struct NavParams {
   double dt{0.1};                  //!< control sampling time [s] (1 s on the paper's robot)
   int substeps{4};                 //!< RK4 steps of eq. 1 per sampling step
   double speed{0.4};               //!< v_ref: speed along the planned path of the reference signals [m/s]
+  //! Slow v_ref down to the range of the controllers' r_m' input (1 / its input gain), not below min_auto_speed.
+  bool auto_speed{true};
+  double min_auto_speed{0.1};  //!< [m/s]
   double track_fraction{0.25};     //!< fraction of each planned path tracked before looking again (25 % in the paper)
   double horizon{2.5};             //!< floor_map: path length the fraction applies to [m]
   double time_limit{120.0};        //!< [s]
@@ -53,7 +56,7 @@ struct NavParams {
   double robot_radius{0.2};        //!< footprint radius for collisions and planning [m]
   double inflation_margin{0.05};   //!< floor_map: planning clearance beyond the radius [m]
   double look_time{0.0};           //!< time spent standing to take and process a frame [s]
-  double max_tracking_error{0.5};  //!< farther from the reference ends the tracking and looks again [m]; 0: off
+  double max_tracking_error{0.2};  //!< farther from the reference ends the tracking and looks again [m]; 0: off
   bool guard{true};                //!< stop a step that would bring the footprint onto an obstacle of the floor map
   PlannerKind planner{PlannerKind::floor_map};
   Feedback feedback{Feedback::odometry};
@@ -114,6 +117,7 @@ struct NavResult {
   double min_clearance{0.0};  //!< [m]
   double score{0.0};          //!< BARN score
   double optimal_time{0.0};   //!< t_opt of the score [s]
+  double reference_speed{0.0};  //!< v_ref used [m/s]
   int looks{0};
   int collided_with{-1};   //!< obstacle index
   int guard_stops{0};      //!< tracking ended by the guard
