@@ -112,7 +112,7 @@ void bind_nav(py::module_& m) {
       .done();
   py::class_<Renderer>(m, "Renderer", "Renders the robot camera's view of a world")
       .def(py::init<std::shared_ptr<const vision::CameraModel>, RenderParams>(), py::arg("camera"),
-           py::arg("params") = RenderParams{})
+           py::arg_v("params", RenderParams{}, "RenderParams()"))
       .def(
           "render",
           [](Renderer& r, const World& w, const sim::Pose& pose, double t) {
@@ -146,7 +146,7 @@ void bind_nav(py::module_& m) {
       .done();
   py::class_<FloorMap>(m, "FloorMap", "Floor map from camera frames, with a planner")
       .def(py::init<const Eigen::Vector4d&, std::shared_ptr<const vision::CameraModel>, FloorMapParams>(),
-           py::arg("area"), py::arg("camera"), py::arg("params") = FloorMapParams{})
+           py::arg("area"), py::arg("camera"), py::arg_v("params", FloorMapParams{}, "FloorMapParams()"))
       .def(
           "integrate",
           [](FloorMap& fm, const py::array& binary, const sim::Pose& pose) {
@@ -270,7 +270,7 @@ void bind_nav(py::module_& m) {
       });
   py::class_<Navigator>(m, "Navigator", "The see-plan-track loop in a simulated world")
       .def(py::init<World, control::ControllerPair, std::shared_ptr<const vision::CameraModel>, NavConfig>(),
-           py::arg("world"), py::arg("controllers"), py::arg("camera"), py::arg("config") = NavConfig{})
+           py::arg("world"), py::arg("controllers"), py::arg("camera"), py::arg_v("config", NavConfig{}, "NavConfig()"))
       .def_property_readonly("world", &Navigator::world)
       .def_property_readonly("config", &Navigator::config)
       .def(

@@ -47,8 +47,8 @@ void bind_robot(py::module_& m) {
                                          {"right", pyrepr_double(w.right)},
                                          {"action", "WheelAction." + to_string(w.action)}});
       });
-  m.def("wheel_speeds", &wheel_speeds, py::arg("speed"), py::arg("heading_error"), py::arg("params") = WheelParams{},
-        "Algorithm 3: (V, dphi) -> V_L, V_R");
+  m.def("wheel_speeds", &wheel_speeds, py::arg("speed"), py::arg("heading_error"),
+        py::arg_v("params", WheelParams{}, "WheelParams()"), "Algorithm 3: (V, dphi) -> V_L, V_R");
   py::class_<BodyVelocity>(m, "BodyVelocity")
       .def_readonly("v", &BodyVelocity::v)
       .def_readonly("omega", &BodyVelocity::omega)
@@ -71,7 +71,8 @@ void bind_robot(py::module_& m) {
       .done()
       .def_property_readonly("distance_per_pulse", &OdometryParams::distance_per_pulse);
   py::class_<Odometry>(m, "Odometry", "Dead reckoning from encoder increments (eq. 25)")
-      .def(py::init<OdometryParams, sim::Pose>(), py::arg("params") = OdometryParams{}, py::arg("start") = sim::Pose{})
+      .def(py::init<OdometryParams, sim::Pose>(), py::arg_v("params", OdometryParams{}, "OdometryParams()"),
+           py::arg_v("start", sim::Pose{}, "Pose()"))
       .def("update", &Odometry::update, py::arg("dp_left"), py::arg("dp_right"))
       .def_property_readonly("pose", &Odometry::pose)
       .def("reset", &Odometry::reset, py::arg("pose"))
@@ -82,7 +83,8 @@ void bind_robot(py::module_& m) {
       .field("seed", &EncoderParams::seed)
       .done();
   py::class_<Encoders>(m, "Encoders", "Simulated wheel encoders counting pulses")
-      .def(py::init<double, EncoderParams>(), py::arg("distance_per_pulse"), py::arg("params") = EncoderParams{})
+      .def(py::init<double, EncoderParams>(), py::arg("distance_per_pulse"),
+           py::arg_v("params", EncoderParams{}, "EncoderParams()"))
       .def(
           "advance",
           [](Encoders& e, double l, double r) {

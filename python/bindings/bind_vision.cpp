@@ -86,7 +86,7 @@ void bind_vision(py::module_& m) {
       .done();
 
   py::class_<Pipeline>(m, "Pipeline", "Algorithm 2: camera frame -> binary image (free floor 255)")
-      .def(py::init<PipelineParams>(), py::arg("params") = PipelineParams{})
+      .def(py::init<PipelineParams>(), py::arg_v("params", PipelineParams{}, "PipelineParams()"))
       .def_property_readonly("params", &Pipeline::params)
       .def(
           "run",
@@ -189,7 +189,8 @@ void bind_vision(py::module_& m) {
         const double t = segment(in, header, params, &single);
         return py::make_tuple(out, t, single);
       },
-      py::arg("image"), py::arg("params") = PipelineParams{}, "Step 6: (binary, threshold, single_class)");
+      py::arg("image"), py::arg_v("params", PipelineParams{}, "PipelineParams()"),
+      "Step 6: (binary, threshold, single_class)");
 
   // ------------------------------------------------------------------ cameras
   py::class_<CameraModel, std::shared_ptr<CameraModel>>(m, "CameraModel",
@@ -250,7 +251,7 @@ void bind_vision(py::module_& m) {
       .done();
   py::class_<FloorAngleCamera, CameraModel, std::shared_ptr<FloorAngleCamera>>(
       m, "FloorAngleCamera", "The camera of eq. 20-22 (equal angle per pixel)")
-      .def(py::init<FloorAngleParams>(), py::arg("params") = FloorAngleParams{})
+      .def(py::init<FloorAngleParams>(), py::arg_v("params", FloorAngleParams{}, "FloorAngleParams()"))
       .def_property_readonly("params", &FloorAngleCamera::params)
       .def_property_readonly("alpha", &FloorAngleCamera::alpha)
       .def_property_readonly("beta", &FloorAngleCamera::beta)
@@ -276,7 +277,7 @@ void bind_vision(py::module_& m) {
                   "Square pixels, centred principal point, from the horizontal field of view [rad]");
   py::class_<PinholeCamera, CameraModel, std::shared_ptr<PinholeCamera>>(m, "PinholeCamera",
                                                                          "Pinhole camera (OpenCV's conventions)")
-      .def(py::init<PinholeParams>(), py::arg("params") = PinholeParams{})
+      .def(py::init<PinholeParams>(), py::arg_v("params", PinholeParams{}, "PinholeParams()"))
       .def_property_readonly("params", &PinholeCamera::params);
   m.def("camera_from_json", &camera_from_json, py::arg("text"), py::arg("source") = "");
   m.def("load_camera", &load_camera, py::arg("path"));
@@ -315,7 +316,7 @@ void bind_vision(py::module_& m) {
       });
   py::class_<ImagePlanner>(m, "ImagePlanner", "Path planning in the binary image (sect. 4.2)")
       .def(py::init<std::shared_ptr<const CameraModel>, PlannerParams>(), py::arg("camera"),
-           py::arg("params") = PlannerParams{})
+           py::arg_v("params", PlannerParams{}, "PlannerParams()"))
       .def_property_readonly("params", &ImagePlanner::params)
       .def_property_readonly("cell_size", &ImagePlanner::cell_size)
       .def_property_readonly("grid_rows", &ImagePlanner::grid_rows)

@@ -7,7 +7,10 @@ from . import control
 from . import sim
 from . import optim
 from . import design
-__all__: list[str] = ['ConfigError', 'control', 'design', 'fuzzy', 'optim', 'sim']
+from . import vision
+from . import robot
+from . import nav
+__all__: list[str] = ['ConfigError', 'control', 'design', 'fuzzy', 'nav', 'optim', 'robot', 'sim', 'vision']
 class ConfigError(ValueError):
     pass
 __version__: str = '0.1.0'

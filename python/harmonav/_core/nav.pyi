@@ -1,0 +1,1047 @@
+"""
+Worlds, the simulated camera and the navigation loop
+"""
+from __future__ import annotations
+import collections.abc
+import harmonav._core.control
+import harmonav._core.robot
+import harmonav._core.sim
+import harmonav._core.vision
+import numpy
+import numpy.typing
+import typing
+__all__: list[str] = ['Feedback', 'FloorMap', 'FloorMapParams', 'FloorStyle', 'LookRecord', 'Motion', 'MotionKind', 'NavConfig', 'NavParams', 'NavResult', 'Navigator', 'Obstacle', 'Outcome', 'PlannerKind', 'RenderParams', 'Renderer', 'Shape', 'World', 'barn_score', 'load_world', 'save_world', 'world_from_json', 'world_to_json']
+class Shape:
+    """
+    Members:
+    
+      cylinder
+    
+      box
+    """
+    __members__: typing.ClassVar[dict[str, Shape]]
+    box: typing.ClassVar[Shape]
+    cylinder: typing.ClassVar[Shape]
+    @typing.overload
+    def __eq__(self, other: Shape) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Shape) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class MotionKind:
+    """
+    Members:
+    
+      none
+    
+      line
+    
+      circle
+    """
+    __members__: typing.ClassVar[dict[str, MotionKind]]
+    circle: typing.ClassVar[MotionKind]
+    line: typing.ClassVar[MotionKind]
+    none: typing.ClassVar[MotionKind]
+    @typing.overload
+    def __eq__(self, other: MotionKind) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: MotionKind) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class Motion:
+    """
+    How an obstacle moves
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['kind', 'to', 'centre', 'speed', 'clockwise']
+    clockwise: bool
+    kind: MotionKind
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    @property
+    def centre(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        circle: centre [m]
+        """
+    @centre.setter
+    def centre(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def speed(self) -> float:
+        """
+        [m/s]
+        """
+    @speed.setter
+    def speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def to(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        line: far end [m]
+        """
+    @to.setter
+    def to(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+class Obstacle:
+    """
+    A cylinder or a box standing on the floor
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['shape', 'position', 'radius', 'size', 'yaw', 'height', 'colour', 'stripes', 'motion']
+    motion: Motion
+    shape: Shape
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def distance(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> float:
+        ...
+    def position_at(self, t: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    @property
+    def colour(self) -> typing.Annotated[list[int], "FixedSize(3)"]:
+        """
+        (b, g, r)
+        """
+    @colour.setter
+    def colour(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], "FixedSize(3)"]) -> None:
+        ...
+    @property
+    def height(self) -> float:
+        """
+        [m]
+        """
+    @height.setter
+    def height(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        [m]
+        """
+    @position.setter
+    def position(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def radius(self) -> float:
+        """
+        [m]
+        """
+    @radius.setter
+    def radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def size(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        box lengths [m]
+        """
+    @size.setter
+    def size(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def stripes(self) -> float:
+        ...
+    @stripes.setter
+    def stripes(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def yaw(self) -> float:
+        """
+        [rad]
+        """
+    @yaw.setter
+    def yaw(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class FloorStyle:
+    """
+    Floor texture
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['colour', 'colour2', 'tile', 'grain', 'noise']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    @property
+    def colour(self) -> typing.Annotated[list[int], "FixedSize(3)"]:
+        ...
+    @colour.setter
+    def colour(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], "FixedSize(3)"]) -> None:
+        ...
+    @property
+    def colour2(self) -> typing.Annotated[list[int], "FixedSize(3)"]:
+        ...
+    @colour2.setter
+    def colour2(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], "FixedSize(3)"]) -> None:
+        ...
+    @property
+    def grain(self) -> float:
+        """
+        [m]
+        """
+    @grain.setter
+    def grain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def noise(self) -> float:
+        ...
+    @noise.setter
+    def noise(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tile(self) -> float:
+        """
+        [m]
+        """
+    @tile.setter
+    def tile(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class World:
+    """
+    A world: floor, obstacles, start and goal
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['name', 'start', 'goal', 'goal_tolerance', 'obstacles', 'floor', 'sky', 'reference_path_length']
+    floor: FloorStyle
+    name: str
+    start: harmonav._core.sim.Pose
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def bounds(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
+        ...
+    def clearance(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> float:
+        ...
+    def nearest(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> int:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def save(self, path: str) -> None:
+        ...
+    def to_json(self, indent: typing.SupportsInt | typing.SupportsIndex = 2) -> str:
+        ...
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def goal(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        [m]
+        """
+    @goal.setter
+    def goal(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def goal_tolerance(self) -> float:
+        """
+        [m]
+        """
+    @goal_tolerance.setter
+    def goal_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def obstacles(self) -> list[Obstacle]:
+        ...
+    @obstacles.setter
+    def obstacles(self, arg0: collections.abc.Sequence[Obstacle]) -> None:
+        ...
+    @property
+    def reference_path_length(self) -> float:
+        """
+        [m] (NaN: unknown)
+        """
+    @reference_path_length.setter
+    def reference_path_length(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sky(self) -> typing.Annotated[list[int], "FixedSize(3)"]:
+        ...
+    @sky.setter
+    def sky(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], "FixedSize(3)"]) -> None:
+        ...
+class RenderParams:
+    """
+    The simulated camera
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['noise_std', 'light_gain', 'light_variation', 'light_period', 'max_range', 'ambient', 'seed']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def ambient(self) -> float:
+        ...
+    @ambient.setter
+    def ambient(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def light_gain(self) -> float:
+        ...
+    @light_gain.setter
+    def light_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def light_period(self) -> float:
+        """
+        [s]
+        """
+    @light_period.setter
+    def light_period(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def light_variation(self) -> float:
+        ...
+    @light_variation.setter
+    def light_variation(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_range(self) -> float:
+        """
+        [m]
+        """
+    @max_range.setter
+    def max_range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def noise_std(self) -> float:
+        ...
+    @noise_std.setter
+    def noise_std(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def seed(self) -> int:
+        ...
+    @seed.setter
+    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class Renderer:
+    """
+    Renders the robot camera's view of a world
+    """
+    @staticmethod
+    def floor_colour(style: FloorStyle, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[list[int], "FixedSize(3)"]:
+        ...
+    def __init__(self, camera: harmonav._core.vision.CameraModel, params: RenderParams = ...) -> None:
+        ...
+    def render(self, world: World, pose: harmonav._core.sim.Pose, t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> numpy.typing.NDArray[numpy.uint8]:
+        """
+        BGR frame (H x W x 3 uint8)
+        """
+class FloorMapParams:
+    """
+    The floor map accumulated from frames
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['resolution', 'margin', 'max_range', 'obstacle_depth', 'hit', 'miss', 'clamp', 'column_step', 'row_step', 'unknown_cost', 'clearance_cost', 'preferred_clearance', 'partial_progress']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def clamp(self) -> float:
+        ...
+    @clamp.setter
+    def clamp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def clearance_cost(self) -> float:
+        ...
+    @clearance_cost.setter
+    def clearance_cost(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def column_step(self) -> int:
+        ...
+    @column_step.setter
+    def column_step(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def hit(self) -> float:
+        ...
+    @hit.setter
+    def hit(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def margin(self) -> float:
+        """
+        [m]
+        """
+    @margin.setter
+    def margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_range(self) -> float:
+        """
+        [m]
+        """
+    @max_range.setter
+    def max_range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def miss(self) -> float:
+        ...
+    @miss.setter
+    def miss(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def obstacle_depth(self) -> float:
+        """
+        [m]
+        """
+    @obstacle_depth.setter
+    def obstacle_depth(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def partial_progress(self) -> float:
+        """
+        [m]
+        """
+    @partial_progress.setter
+    def partial_progress(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def preferred_clearance(self) -> float:
+        """
+        [m]
+        """
+    @preferred_clearance.setter
+    def preferred_clearance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def resolution(self) -> float:
+        """
+        [m]
+        """
+    @resolution.setter
+    def resolution(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def row_step(self) -> int:
+        ...
+    @row_step.setter
+    def row_step(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def unknown_cost(self) -> float:
+        ...
+    @unknown_cost.setter
+    def unknown_cost(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class FloorMap:
+    """
+    Floor map from camera frames, with a planner
+    """
+    def __init__(self, area: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], camera: harmonav._core.vision.CameraModel, params: FloorMapParams = ...) -> None:
+        ...
+    def clearance(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
+        ...
+    def integrate(self, binary: numpy.ndarray, pose: harmonav._core.sim.Pose) -> None:
+        ...
+    def occupied(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> bool:
+        ...
+    def plan(self, start: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], goal: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], inflation: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def log_odds(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float32], "[m, n]"]:
+        ...
+    @property
+    def origin(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @property
+    def resolution(self) -> float:
+        ...
+    @property
+    def seen(self) -> numpy.typing.NDArray[numpy.uint8]:
+        ...
+class PlannerKind:
+    """
+    Members:
+    
+      image
+    
+      floor_map
+    """
+    __members__: typing.ClassVar[dict[str, PlannerKind]]
+    floor_map: typing.ClassVar[PlannerKind]
+    image: typing.ClassVar[PlannerKind]
+    @typing.overload
+    def __eq__(self, other: PlannerKind) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: PlannerKind) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class Feedback:
+    """
+    Members:
+    
+      odometry
+    
+      true_pose
+    """
+    __members__: typing.ClassVar[dict[str, Feedback]]
+    odometry: typing.ClassVar[Feedback]
+    true_pose: typing.ClassVar[Feedback]
+    @typing.overload
+    def __eq__(self, other: Feedback) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Feedback) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class Outcome:
+    """
+    Members:
+    
+      reached_goal
+    
+      collision
+    
+      no_path
+    
+      timeout
+    
+      error
+    """
+    __members__: typing.ClassVar[dict[str, Outcome]]
+    collision: typing.ClassVar[Outcome]
+    error: typing.ClassVar[Outcome]
+    no_path: typing.ClassVar[Outcome]
+    reached_goal: typing.ClassVar[Outcome]
+    timeout: typing.ClassVar[Outcome]
+    @typing.overload
+    def __eq__(self, other: Outcome) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Outcome) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class NavParams:
+    """
+    The navigation loop
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['dt', 'substeps', 'speed', 'auto_speed', 'min_auto_speed', 'track_fraction', 'horizon', 'time_limit', 'no_path_timeout', 'scan_turn', 'look_turn', 'spin_speed', 'robot_radius', 'inflation_margin', 'look_time', 'max_tracking_error', 'guard', 'planner', 'feedback', 'interpolation', 'score_speed', 'record_frames_every']
+    feedback: Feedback
+    guard: bool
+    interpolation: harmonav._core.sim.Interpolation
+    planner: PlannerKind
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def auto_speed(self) -> bool:
+        """
+        slow v_ref to the controllers' r_m' range
+        """
+    @auto_speed.setter
+    def auto_speed(self, arg0: bool) -> None:
+        ...
+    @property
+    def dt(self) -> float:
+        """
+        control sampling time [s]
+        """
+    @dt.setter
+    def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def horizon(self) -> float:
+        """
+        [m]
+        """
+    @horizon.setter
+    def horizon(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def inflation_margin(self) -> float:
+        """
+        [m]
+        """
+    @inflation_margin.setter
+    def inflation_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def look_time(self) -> float:
+        """
+        [s]
+        """
+    @look_time.setter
+    def look_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def look_turn(self) -> float:
+        """
+        [rad]
+        """
+    @look_turn.setter
+    def look_turn(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_tracking_error(self) -> float:
+        """
+        [m]; 0: off
+        """
+    @max_tracking_error.setter
+    def max_tracking_error(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_auto_speed(self) -> float:
+        """
+        [m/s]
+        """
+    @min_auto_speed.setter
+    def min_auto_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def no_path_timeout(self) -> float:
+        """
+        [s]
+        """
+    @no_path_timeout.setter
+    def no_path_timeout(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def record_frames_every(self) -> int:
+        ...
+    @record_frames_every.setter
+    def record_frames_every(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def robot_radius(self) -> float:
+        """
+        [m]
+        """
+    @robot_radius.setter
+    def robot_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def scan_turn(self) -> float:
+        """
+        [rad]
+        """
+    @scan_turn.setter
+    def scan_turn(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def score_speed(self) -> float:
+        """
+        [m/s]
+        """
+    @score_speed.setter
+    def score_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def speed(self) -> float:
+        """
+        v_ref along the planned path [m/s]
+        """
+    @speed.setter
+    def speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def spin_speed(self) -> float:
+        """
+        [m/s]
+        """
+    @spin_speed.setter
+    def spin_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def substeps(self) -> int:
+        ...
+    @substeps.setter
+    def substeps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def time_limit(self) -> float:
+        """
+        [s]
+        """
+    @time_limit.setter
+    def time_limit(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def track_fraction(self) -> float:
+        ...
+    @track_fraction.setter
+    def track_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class NavConfig:
+    """
+    Everything that configures a navigation
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['loop', 'pipeline', 'planner', 'map', 'render', 'wheels', 'odometry', 'encoders']
+    encoders: harmonav._core.robot.EncoderParams
+    loop: NavParams
+    map: FloorMapParams
+    odometry: harmonav._core.robot.OdometryParams
+    pipeline: harmonav._core.vision.PipelineParams
+    planner: harmonav._core.vision.PlannerParams
+    render: RenderParams
+    wheels: harmonav._core.robot.WheelParams
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+class LookRecord:
+    """
+    One look: frame, plan, action
+    """
+    @property
+    def action(self) -> str:
+        ...
+    @property
+    def binary(self) -> typing.Any:
+        ...
+    @property
+    def estimate(self) -> harmonav._core.sim.Pose:
+        ...
+    @property
+    def frame(self) -> typing.Any:
+        ...
+    @property
+    def path(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def pixels(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def pose(self) -> harmonav._core.sim.Pose:
+        ...
+    @property
+    def status(self) -> harmonav._core.vision.PlanStatus:
+        ...
+    @property
+    def t(self) -> float:
+        ...
+    @property
+    def tracked_length(self) -> float:
+        ...
+class NavResult:
+    """
+    Metrics and logs of one navigation
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def collided_with(self) -> int:
+        ...
+    @property
+    def compute_seconds(self) -> float:
+        """
+        wall-clock [s]
+        """
+    @property
+    def guard_stops(self) -> int:
+        ...
+    @property
+    def iae(self) -> float:
+        """
+        [m s]
+        """
+    @property
+    def iae_x(self) -> float:
+        ...
+    @property
+    def iae_y(self) -> float:
+        ...
+    @property
+    def looks(self) -> int:
+        ...
+    @property
+    def looks_log(self) -> list[LookRecord]:
+        ...
+    @property
+    def message(self) -> str:
+        ...
+    @property
+    def min_clearance(self) -> float:
+        """
+        [m]
+        """
+    @property
+    def optimal_time(self) -> float:
+        """
+        [s]
+        """
+    @property
+    def outcome(self) -> Outcome:
+        ...
+    @property
+    def path_length(self) -> float:
+        """
+        [m]
+        """
+    @property
+    def reference_speed(self) -> float:
+        """
+        v_ref used [m/s]
+        """
+    @property
+    def score(self) -> float:
+        ...
+    @property
+    def steps(self) -> dict:
+        """
+        Every sampling step, as a dict of numpy columns
+        """
+    @property
+    def success(self) -> bool:
+        ...
+    @property
+    def time(self) -> float:
+        """
+        [s]
+        """
+    @property
+    def tracking_aborts(self) -> int:
+        ...
+class Navigator:
+    """
+    The see-plan-track loop in a simulated world
+    """
+    def __init__(self, world: World, controllers: harmonav._core.control.ControllerPair, camera: harmonav._core.vision.CameraModel, config: NavConfig = ...) -> None:
+        ...
+    def run(self) -> NavResult:
+        """
+        Runs one navigation (releases the GIL: runs in threads go in parallel)
+        """
+    @property
+    def config(self) -> NavConfig:
+        ...
+    @property
+    def world(self) -> World:
+        ...
+def barn_score(success: bool, time: typing.SupportsFloat | typing.SupportsIndex, optimal_time: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    ...
+def load_world(path: str) -> World:
+    ...
+def save_world(world: World, path: str) -> None:
+    ...
+def world_from_json(text: str, source: str = '') -> World:
+    ...
+def world_to_json(world: World, indent: typing.SupportsInt | typing.SupportsIndex = 2) -> str:
+    ...

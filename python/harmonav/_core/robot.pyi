@@ -1,0 +1,402 @@
+"""
+Wheel speeds (eq. 24, Algorithm 3) and encoder odometry (eq. 25)
+"""
+from __future__ import annotations
+import harmonav._core.sim
+import typing
+__all__: list[str] = ['BeyondNinety', 'BodyVelocity', 'EncoderParams', 'Encoders', 'Odometry', 'OdometryFormula', 'OdometryParams', 'SpeedHeading', 'WheelAction', 'WheelParams', 'WheelSpeeds', 'body_velocity', 'speed_heading', 'wheel_speeds', 'wrap_angle']
+class BeyondNinety:
+    """
+    Algorithm 3 beyond 90 degrees of heading error
+    
+    Members:
+    
+      spin_in_place
+    
+      pivot
+    
+      stop
+    """
+    __members__: typing.ClassVar[dict[str, BeyondNinety]]
+    pivot: typing.ClassVar[BeyondNinety]
+    spin_in_place: typing.ClassVar[BeyondNinety]
+    stop: typing.ClassVar[BeyondNinety]
+    @typing.overload
+    def __eq__(self, other: BeyondNinety) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: BeyondNinety) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class WheelAction:
+    """
+    Members:
+    
+      stop
+    
+      straight
+    
+      turn_left
+    
+      turn_right
+    
+      spin_left
+    
+      spin_right
+    """
+    __members__: typing.ClassVar[dict[str, WheelAction]]
+    spin_left: typing.ClassVar[WheelAction]
+    spin_right: typing.ClassVar[WheelAction]
+    stop: typing.ClassVar[WheelAction]
+    straight: typing.ClassVar[WheelAction]
+    turn_left: typing.ClassVar[WheelAction]
+    turn_right: typing.ClassVar[WheelAction]
+    @typing.overload
+    def __eq__(self, other: WheelAction) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: WheelAction) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class WheelParams:
+    """
+    Wheel mapping of Algorithm 3
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['wheel_base', 'max_wheel_speed', 'straight_band', 'turn_limit', 'beyond', 'spin_speed_ratio']
+    beyond: BeyondNinety
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def max_wheel_speed(self) -> float:
+        """
+        [m/s]
+        """
+    @max_wheel_speed.setter
+    def max_wheel_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def spin_speed_ratio(self) -> float:
+        ...
+    @spin_speed_ratio.setter
+    def spin_speed_ratio(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def straight_band(self) -> float:
+        """
+        [rad] (10 degrees)
+        """
+    @straight_band.setter
+    def straight_band(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def turn_limit(self) -> float:
+        """
+        [rad] (90 degrees)
+        """
+    @turn_limit.setter
+    def turn_limit(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wheel_base(self) -> float:
+        """
+        [m]
+        """
+    @wheel_base.setter
+    def wheel_base(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class SpeedHeading:
+    """
+    eq. 24: V and phi
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def heading(self) -> float:
+        ...
+    @property
+    def speed(self) -> float:
+        ...
+class WheelSpeeds:
+    action: WheelAction
+    def __init__(self, *, left: typing.SupportsFloat | typing.SupportsIndex = 0.0, right: typing.SupportsFloat | typing.SupportsIndex = 0.0, action: WheelAction = WheelAction.stop) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def left(self) -> float:
+        ...
+    @left.setter
+    def left(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def right(self) -> float:
+        ...
+    @right.setter
+    def right(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class BodyVelocity:
+    def __repr__(self) -> str:
+        ...
+    @property
+    def omega(self) -> float:
+        ...
+    @property
+    def v(self) -> float:
+        ...
+class OdometryFormula:
+    """
+    Members:
+    
+      general
+    
+      published
+    """
+    __members__: typing.ClassVar[dict[str, OdometryFormula]]
+    general: typing.ClassVar[OdometryFormula]
+    published: typing.ClassVar[OdometryFormula]
+    @typing.overload
+    def __eq__(self, other: OdometryFormula) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: OdometryFormula) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class OdometryParams:
+    """
+    Encoder odometry of eq. 25
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['formula', 'pulses_per_turn', 'wheel_radius', 'wheel_base', 'published_angle_per_pulse', 'published_distance_per_pulse']
+    formula: OdometryFormula
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def distance_per_pulse(self) -> float:
+        ...
+    @property
+    def published_angle_per_pulse(self) -> float:
+        """
+        [rad]
+        """
+    @published_angle_per_pulse.setter
+    def published_angle_per_pulse(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def published_distance_per_pulse(self) -> float:
+        ...
+    @published_distance_per_pulse.setter
+    def published_distance_per_pulse(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def pulses_per_turn(self) -> int:
+        ...
+    @pulses_per_turn.setter
+    def pulses_per_turn(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wheel_base(self) -> float:
+        """
+        [m]
+        """
+    @wheel_base.setter
+    def wheel_base(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wheel_radius(self) -> float:
+        """
+        [m]
+        """
+    @wheel_radius.setter
+    def wheel_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Odometry:
+    """
+    Dead reckoning from encoder increments (eq. 25)
+    """
+    def __init__(self, params: OdometryParams = ..., start: harmonav._core.sim.Pose = ...) -> None:
+        ...
+    def reset(self, pose: harmonav._core.sim.Pose) -> None:
+        ...
+    def update(self, dp_left: typing.SupportsFloat | typing.SupportsIndex, dp_right: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def params(self) -> OdometryParams:
+        ...
+    @property
+    def pose(self) -> harmonav._core.sim.Pose:
+        ...
+class EncoderParams:
+    """
+    Simulated wheel encoders
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['quantise', 'slip_std', 'seed']
+    quantise: bool
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def seed(self) -> int:
+        ...
+    @seed.setter
+    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def slip_std(self) -> float:
+        ...
+    @slip_std.setter
+    def slip_std(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Encoders:
+    """
+    Simulated wheel encoders counting pulses
+    """
+    def __init__(self, distance_per_pulse: typing.SupportsFloat | typing.SupportsIndex, params: EncoderParams = ...) -> None:
+        ...
+    def advance(self, left_travel: typing.SupportsFloat | typing.SupportsIndex, right_travel: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float]:
+        """
+        Rim travel [m] -> pulse increments (left, right)
+        """
+    @property
+    def left_count(self) -> float:
+        ...
+    @property
+    def right_count(self) -> float:
+        ...
+def body_velocity(wheels: WheelSpeeds, wheel_base: typing.SupportsFloat | typing.SupportsIndex) -> BodyVelocity:
+    ...
+def speed_heading(u_x: typing.SupportsFloat | typing.SupportsIndex, u_y: typing.SupportsFloat | typing.SupportsIndex) -> SpeedHeading:
+    """
+    eq. 24: V = |u|, phi = atan2(u_y, u_x)
+    """
+def wheel_speeds(speed: typing.SupportsFloat | typing.SupportsIndex, heading_error: typing.SupportsFloat | typing.SupportsIndex, params: WheelParams = ...) -> WheelSpeeds:
+    """
+    Algorithm 3: (V, dphi) -> V_L, V_R
+    """
+def wrap_angle(angle: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    """
+    Angle wrapped to (-pi, pi]
+    """

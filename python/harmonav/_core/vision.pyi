@@ -1,0 +1,819 @@
+"""
+Algorithm 2, the image-plane planner and camera models (eq. 20-22)
+"""
+from __future__ import annotations
+import numpy
+import numpy.typing
+import typing
+__all__: list[str] = ['CameraModel', 'ContrastMethod', 'FloorAngleCamera', 'FloorAngleParams', 'FreeSide', 'ImagePath', 'ImagePlanner', 'PinholeCamera', 'PinholeParams', 'Pipeline', 'PipelineParams', 'PipelineStatus', 'PlanStatus', 'PlannerParams', 'ThresholdMethod', 'adjust_contrast', 'camera_from_json', 'contrast_table', 'gaussian_blur', 'geometric_mean_filter', 'get_num_threads', 'load_camera', 'save_camera', 'segment', 'set_num_threads', 'to_grey']
+class ContrastMethod:
+    """
+    Step 4 of Algorithm 2
+    
+    Members:
+    
+      none
+    
+      linear
+    
+      equalize
+    """
+    __members__: typing.ClassVar[dict[str, ContrastMethod]]
+    equalize: typing.ClassVar[ContrastMethod]
+    linear: typing.ClassVar[ContrastMethod]
+    none: typing.ClassVar[ContrastMethod]
+    @typing.overload
+    def __eq__(self, other: ContrastMethod) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: ContrastMethod) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class ThresholdMethod:
+    """
+    Step 6 of Algorithm 2
+    
+    Members:
+    
+      otsu
+    
+      fixed
+    
+      adaptive_mean
+    
+      adaptive_gaussian
+    """
+    __members__: typing.ClassVar[dict[str, ThresholdMethod]]
+    adaptive_gaussian: typing.ClassVar[ThresholdMethod]
+    adaptive_mean: typing.ClassVar[ThresholdMethod]
+    fixed: typing.ClassVar[ThresholdMethod]
+    otsu: typing.ClassVar[ThresholdMethod]
+    @typing.overload
+    def __eq__(self, other: ThresholdMethod) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: ThresholdMethod) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class FreeSide:
+    """
+    Which side of the threshold is free floor
+    
+    Members:
+    
+      bright
+    
+      dark
+    """
+    __members__: typing.ClassVar[dict[str, FreeSide]]
+    bright: typing.ClassVar[FreeSide]
+    dark: typing.ClassVar[FreeSide]
+    @typing.overload
+    def __eq__(self, other: FreeSide) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: FreeSide) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class PipelineStatus:
+    """
+    Members:
+    
+      ok
+    
+      empty_image
+    
+      bad_type
+    
+      bad_channels
+    
+      failed
+    """
+    __members__: typing.ClassVar[dict[str, PipelineStatus]]
+    bad_channels: typing.ClassVar[PipelineStatus]
+    bad_type: typing.ClassVar[PipelineStatus]
+    empty_image: typing.ClassVar[PipelineStatus]
+    failed: typing.ClassVar[PipelineStatus]
+    ok: typing.ClassVar[PipelineStatus]
+    @typing.overload
+    def __eq__(self, other: PipelineStatus) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: PipelineStatus) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class PipelineParams:
+    """
+    Settings of Algorithm 2's stages
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['blur_kernel', 'blur_sigma', 'contrast', 'contrast_gain', 'contrast_pivot', 'geometric_mean_kernel', 'threshold', 'fixed_threshold', 'min_class_separation', 'adaptive_block', 'adaptive_offset', 'free_side']
+    free_side: FreeSide
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def adaptive_block(self) -> int:
+        ...
+    @adaptive_block.setter
+    def adaptive_block(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def adaptive_offset(self) -> float:
+        ...
+    @adaptive_offset.setter
+    def adaptive_offset(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def blur_kernel(self) -> int:
+        """
+        step 3: odd Gaussian kernel size [px]; 0: none
+        """
+    @blur_kernel.setter
+    def blur_kernel(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def blur_sigma(self) -> float:
+        """
+        [px]; 0: from the kernel size
+        """
+    @blur_sigma.setter
+    def blur_sigma(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def contrast(self) -> ContrastMethod:
+        """
+        step 4
+        """
+    @contrast.setter
+    def contrast(self, arg0: ContrastMethod) -> None:
+        ...
+    @property
+    def contrast_gain(self) -> float:
+        ...
+    @contrast_gain.setter
+    def contrast_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def contrast_pivot(self) -> float:
+        ...
+    @contrast_pivot.setter
+    def contrast_pivot(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def fixed_threshold(self) -> float:
+        ...
+    @fixed_threshold.setter
+    def fixed_threshold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def geometric_mean_kernel(self) -> int:
+        """
+        step 5: odd window [px]; 0/1: none
+        """
+    @geometric_mean_kernel.setter
+    def geometric_mean_kernel(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_class_separation(self) -> float:
+        ...
+    @min_class_separation.setter
+    def min_class_separation(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def threshold(self) -> ThresholdMethod:
+        """
+        step 6
+        """
+    @threshold.setter
+    def threshold(self, arg0: ThresholdMethod) -> None:
+        ...
+class Pipeline:
+    """
+    Algorithm 2: camera frame -> binary image (free floor 255)
+    """
+    def __init__(self, params: PipelineParams = ...) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def run(self, image: numpy.ndarray) -> numpy.typing.NDArray[numpy.uint8]:
+        """
+        The binary image (uint8, 255 free floor, 0 otherwise); the input is not copied.
+        """
+    def run_stages(self, image: numpy.ndarray) -> dict:
+        """
+        Every stage's output as a dict of arrays, with the threshold used.
+        """
+    def time_run(self, image: numpy.ndarray, repeats: typing.SupportsInt | typing.SupportsIndex = 100) -> float:
+        """
+        Mean seconds per run() measured in C++ (for benchmarks: no Python in the loop).
+        """
+    @property
+    def params(self) -> PipelineParams:
+        ...
+class CameraModel:
+    """
+    Image <-> floor; robot frame x right, y forward, z up [m]
+    """
+    def __repr__(self) -> str:
+        ...
+    def floor_to_image(self, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex) -> typing.Any:
+        """
+        Pixel (u, v) of a floor point, or None
+        """
+    def floor_to_image_many(self, points: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.f_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        N x 2 floor points -> N x 2 pixels (NaN where not visible)
+        """
+    def image_to_floor(self, u: typing.SupportsFloat | typing.SupportsIndex, v: typing.SupportsFloat | typing.SupportsIndex) -> typing.Any:
+        """
+        Floor point (x, y) [m] seen at pixel (u, v), or None
+        """
+    def image_to_floor_many(self, pixels: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.f_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        N x 2 pixels -> N x 2 floor points (NaN where not on the floor)
+        """
+    def project(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> typing.Any:
+        """
+        Pixel (u, v) of a 3-D point of the robot frame, or None
+        """
+    def ray(self, u: typing.SupportsFloat | typing.SupportsIndex, v: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        Unit viewing ray of a pixel (robot frame)
+        """
+    def save(self, path: str) -> None:
+        ...
+    def to_json(self, indent: typing.SupportsInt | typing.SupportsIndex = 2) -> str:
+        ...
+    @property
+    def centre(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    @property
+    def height(self) -> int:
+        ...
+    @property
+    def width(self) -> int:
+        ...
+class FloorAngleParams:
+    """
+    The paper's camera measurements (eq. 20)
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['height', 'blind_distance', 'view_depth', 'lateral_reach', 'width', 'height_px']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def blind_distance(self) -> float:
+        """
+        y_b [m]
+        """
+    @blind_distance.setter
+    def blind_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def height(self) -> float:
+        """
+        h [m]
+        """
+    @height.setter
+    def height(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def height_px(self) -> int:
+        """
+        S_y [px]
+        """
+    @height_px.setter
+    def height_px(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lateral_reach(self) -> float:
+        """
+        x_l [m]
+        """
+    @lateral_reach.setter
+    def lateral_reach(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def view_depth(self) -> float:
+        """
+        y_l [m]
+        """
+    @view_depth.setter
+    def view_depth(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def width(self) -> int:
+        """
+        S_x [px]
+        """
+    @width.setter
+    def width(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class FloorAngleCamera(CameraModel):
+    """
+    The camera of eq. 20-22 (equal angle per pixel)
+    """
+    def __init__(self, params: FloorAngleParams = ...) -> None:
+        ...
+    @property
+    def alpha(self) -> float:
+        ...
+    @property
+    def beta(self) -> float:
+        ...
+    @property
+    def gamma(self) -> float:
+        ...
+    @property
+    def params(self) -> FloorAngleParams:
+        ...
+class PinholeParams:
+    """
+    Pinhole intrinsics (OpenCV), distortion and mounting
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['width', 'height', 'fx', 'fy', 'cx', 'cy', 'k1', 'k2', 'p1', 'p2', 'k3', 'position', 'tilt']
+    @staticmethod
+    def from_fov(*, width: typing.SupportsInt | typing.SupportsIndex, height: typing.SupportsInt | typing.SupportsIndex, horizontal_fov: typing.SupportsFloat | typing.SupportsIndex, camera_height: typing.SupportsFloat | typing.SupportsIndex, tilt: typing.SupportsFloat | typing.SupportsIndex) -> PinholeParams:
+        """
+        Square pixels, centred principal point, from the horizontal field of view [rad]
+        """
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def cx(self) -> float:
+        ...
+    @cx.setter
+    def cx(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cy(self) -> float:
+        ...
+    @cy.setter
+    def cy(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def fx(self) -> float:
+        ...
+    @fx.setter
+    def fx(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def fy(self) -> float:
+        ...
+    @fy.setter
+    def fy(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def height(self) -> int:
+        ...
+    @height.setter
+    def height(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def k1(self) -> float:
+        ...
+    @k1.setter
+    def k1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def k2(self) -> float:
+        ...
+    @k2.setter
+    def k2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def k3(self) -> float:
+        ...
+    @k3.setter
+    def k3(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def p1(self) -> float:
+        ...
+    @p1.setter
+    def p1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def p2(self) -> float:
+        ...
+    @p2.setter
+    def p2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        camera centre in the robot frame [m]
+        """
+    @position.setter
+    def position(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        ...
+    @property
+    def tilt(self) -> float:
+        """
+        downward pitch [rad]
+        """
+    @tilt.setter
+    def tilt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def width(self) -> int:
+        ...
+    @width.setter
+    def width(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class PinholeCamera(CameraModel):
+    """
+    Pinhole camera (OpenCV's conventions)
+    """
+    def __init__(self, params: PinholeParams = ...) -> None:
+        ...
+    @property
+    def params(self) -> PinholeParams:
+        ...
+class PlanStatus:
+    """
+    Members:
+    
+      ok
+    
+      no_path
+    
+      bad_image
+    
+      bad_goal
+    """
+    __members__: typing.ClassVar[dict[str, PlanStatus]]
+    bad_goal: typing.ClassVar[PlanStatus]
+    bad_image: typing.ClassVar[PlanStatus]
+    no_path: typing.ClassVar[PlanStatus]
+    ok: typing.ClassVar[PlanStatus]
+    @typing.overload
+    def __eq__(self, other: PlanStatus) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: PlanStatus) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class PlannerParams:
+    """
+    Settings of the image-plane planner
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['half_width', 'margin', 'grid_columns', 'max_heading', 'max_lateral_cells', 'preferred_clearance', 'clearance_weight', 'length_weight', 'min_length', 'smoothing']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def clearance_weight(self) -> float:
+        ...
+    @clearance_weight.setter
+    def clearance_weight(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def grid_columns(self) -> int:
+        ...
+    @grid_columns.setter
+    def grid_columns(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def half_width(self) -> float:
+        """
+        [m]
+        """
+    @half_width.setter
+    def half_width(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def length_weight(self) -> float:
+        ...
+    @length_weight.setter
+    def length_weight(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def margin(self) -> float:
+        """
+        [m]
+        """
+    @margin.setter
+    def margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_heading(self) -> float:
+        """
+        [rad]
+        """
+    @max_heading.setter
+    def max_heading(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_lateral_cells(self) -> int:
+        ...
+    @max_lateral_cells.setter
+    def max_lateral_cells(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_length(self) -> float:
+        """
+        [m]
+        """
+    @min_length.setter
+    def min_length(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def preferred_clearance(self) -> float:
+        """
+        [m]
+        """
+    @preferred_clearance.setter
+    def preferred_clearance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def smoothing(self) -> int:
+        ...
+    @smoothing.setter
+    def smoothing(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class ImagePath:
+    """
+    A planned path
+    """
+    def __bool__(self) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def cost(self) -> float:
+        ...
+    @property
+    def floor(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def length(self) -> float:
+        ...
+    @property
+    def pixels(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def status(self) -> PlanStatus:
+        ...
+    @property
+    def waypoints(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+class ImagePlanner:
+    """
+    Path planning in the binary image (sect. 4.2)
+    """
+    def __init__(self, camera: CameraModel, params: PlannerParams = ...) -> None:
+        ...
+    def plan(self, binary: numpy.ndarray, goal: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> ImagePath:
+        """
+        Plans toward goal = (x right, y forward) [m]; status no_path when blocked
+        """
+    @property
+    def cell_size(self) -> int:
+        ...
+    @property
+    def clear_cells(self) -> numpy.typing.NDArray[numpy.uint8]:
+        ...
+    @property
+    def free_cells(self) -> numpy.typing.NDArray[numpy.uint8]:
+        ...
+    @property
+    def grid_cols(self) -> int:
+        ...
+    @property
+    def grid_rows(self) -> int:
+        ...
+    @property
+    def offset(self) -> int:
+        ...
+    @property
+    def params(self) -> PlannerParams:
+        ...
+def adjust_contrast(image: numpy.ndarray, method: ContrastMethod = ContrastMethod.linear, gain: typing.SupportsFloat | typing.SupportsIndex = 1.5, pivot: typing.SupportsFloat | typing.SupportsIndex = 128.0) -> numpy.typing.NDArray[numpy.uint8]:
+    """
+    Step 4
+    """
+def camera_from_json(text: str, source: str = '') -> CameraModel:
+    ...
+def contrast_table(gain: typing.SupportsFloat | typing.SupportsIndex, pivot: typing.SupportsFloat | typing.SupportsIndex) -> typing.Any:
+    """
+    The 256-entry table of the linear contrast adjustment
+    """
+def gaussian_blur(image: numpy.ndarray, kernel: typing.SupportsInt | typing.SupportsIndex = 5, sigma: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> numpy.typing.NDArray[numpy.uint8]:
+    """
+    Step 3
+    """
+def geometric_mean_filter(image: numpy.ndarray, kernel: typing.SupportsInt | typing.SupportsIndex = 3) -> numpy.typing.NDArray[numpy.uint8]:
+    """
+    Step 5: round(exp(window mean of ln(1 + I)) - 1)
+    """
+def get_num_threads() -> int:
+    ...
+def load_camera(path: str) -> CameraModel:
+    ...
+def save_camera(camera: CameraModel, path: str) -> None:
+    ...
+def segment(image: numpy.ndarray, params: PipelineParams = ...) -> tuple[numpy.typing.NDArray[numpy.uint8], float, bool]:
+    """
+    Step 6: (binary, threshold, single_class)
+    """
+def set_num_threads(threads: typing.SupportsInt | typing.SupportsIndex) -> None:
+    """
+    Threads OpenCV may use inside the C++ core (cv::setNumThreads; 0: serial, -1: default).
+    """
+def to_grey(image: numpy.ndarray) -> numpy.typing.NDArray[numpy.uint8]:
+    """
+    Step 2: BGR to grey (cv::cvtColor COLOR_BGR2GRAY)
+    """
