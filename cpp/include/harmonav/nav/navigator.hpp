@@ -40,12 +40,12 @@ PlannerKind planner_kind_from_string(const std::string& name);  //!< throws Conf
 Feedback feedback_from_string(const std::string& name);         //!< throws ConfigError
 
 struct NavParams {
-  double dt{0.1};                  //!< control sampling time [s] (1 s on the paper's robot)
-  int substeps{4};                 //!< RK4 steps of eq. 1 per sampling step
-  double speed{0.4};               //!< v_ref: speed along the planned path of the reference signals [m/s]
+  double dt{0.1};     //!< control sampling time [s] (1 s on the paper's robot)
+  int substeps{4};    //!< RK4 steps of eq. 1 per sampling step
+  double speed{0.4};  //!< v_ref: speed along the planned path of the reference signals [m/s]
   //! Slow v_ref down to the range of the controllers' r_m' input (1 / its input gain), not below min_auto_speed.
   bool auto_speed{true};
-  double min_auto_speed{0.1};  //!< [m/s]
+  double min_auto_speed{0.1};      //!< [m/s]
   double track_fraction{0.25};     //!< fraction of each planned path tracked before looking again (25 % in the paper)
   double horizon{2.5};             //!< floor_map: path length the fraction applies to [m]
   double time_limit{120.0};        //!< [s]
@@ -114,9 +114,9 @@ struct NavResult {
   double path_length{0.0};  //!< travelled [m]
   double iae{0.0};          //!< sum over steps of (|r_x - x| + |r_y - y|) dt [m s]
   double iae_x{0.0}, iae_y{0.0};
-  double min_clearance{0.0};  //!< [m]
-  double score{0.0};          //!< BARN score
-  double optimal_time{0.0};   //!< t_opt of the score [s]
+  double min_clearance{0.0};    //!< [m]
+  double score{0.0};            //!< BARN score
+  double optimal_time{0.0};     //!< t_opt of the score [s]
   double reference_speed{0.0};  //!< v_ref used [m/s]
   int looks{0};
   int collided_with{-1};   //!< obstacle index
