@@ -46,6 +46,17 @@ double polyline_length(const std::vector<Eigen::Vector2d>& p) {
   return s;
 }
 
+double distance_to_polyline(const std::vector<Eigen::Vector2d>& p, const Eigen::Vector2d& q) {
+  double best = p.empty() ? std::numeric_limits<double>::infinity() : (q - p[0]).norm();
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    const Eigen::Vector2d d = p[i] - p[i - 1];
+    const double len2 = d.squaredNorm();
+    const double a = len2 > 0.0 ? std::clamp((q - p[i - 1]).dot(d) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (q - p[i - 1] - a * d).norm());
+  }
+  return best;
+}
+
 std::vector<Eigen::Vector2d> truncate(const std::vector<Eigen::Vector2d>& p, double length) {
   std::vector<Eigen::Vector2d> out;
   if (p.empty()) return out;
@@ -112,6 +123,8 @@ void NavParams::validate() const {
   require_non_negative(score_speed, "score_speed");
   require(record_frames_every >= 0, "record_frames_every", "must be >= 0");
   require_non_negative(max_tracking_error, "max_tracking_error");
+  require_non_negative(corridor, "corridor");
+  require_non_negative(guard_margin, "guard_margin");
   require_positive(min_auto_speed, "min_auto_speed");
 }
 
@@ -421,8 +434,9 @@ NavResult Navigator::run() noexcept {
           rec.heading_error = robot::wrap_angle(sh.heading - e.phi);
           ws = robot::wheel_speeds(sh.speed, rec.heading_error, config_.wheels);  // Algorithm 3
         }
-        // Off the planned path by more than allowed: stop and look again.
-        if (L.max_tracking_error > 0.0 && std::hypot(rx[0] - e.x, ry[0] - e.y) > L.max_tracking_error) {
+        // Off the reference, or out of the planned path's corridor, by more than allowed: stop and look again.
+        if ((L.max_tracking_error > 0.0 && std::hypot(rx[0] - e.x, ry[0] - e.y) > L.max_tracking_error) ||
+            (L.corridor > 0.0 && distance_to_polyline(path, {e.x, e.y}) > L.corridor)) {
           ++res.tracking_aborts;
           break;
         }
@@ -432,7 +446,7 @@ NavResult Navigator::run() noexcept {
           const Eigen::Vector2d here(e.x, e.y);
           const Eigen::Vector2d next = here + bv.v * L.dt * Eigen::Vector2d(std::cos(e.phi), std::sin(e.phi));
           const double c_next = map->clearance(next);
-          if (c_next < L.robot_radius && c_next < map->clearance(here)) {
+          if (c_next < L.robot_radius + L.guard_margin && c_next < map->clearance(here)) {
             ++res.guard_stops;
             stalled = k == 0;
             break;

@@ -717,7 +717,7 @@ class NavParams:
     The navigation loop
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['dt', 'substeps', 'speed', 'auto_speed', 'min_auto_speed', 'track_fraction', 'horizon', 'time_limit', 'no_path_timeout', 'scan_turn', 'look_turn', 'spin_speed', 'robot_radius', 'inflation_margin', 'look_time', 'max_tracking_error', 'guard', 'planner', 'feedback', 'interpolation', 'score_speed', 'record_frames_every']
+    fields: typing.ClassVar[list] = ['dt', 'substeps', 'speed', 'auto_speed', 'min_auto_speed', 'track_fraction', 'horizon', 'time_limit', 'no_path_timeout', 'scan_turn', 'look_turn', 'spin_speed', 'robot_radius', 'inflation_margin', 'look_time', 'max_tracking_error', 'corridor', 'guard', 'guard_margin', 'planner', 'feedback', 'interpolation', 'score_speed', 'record_frames_every']
     feedback: Feedback
     guard: bool
     interpolation: harmonav._core.sim.Interpolation
@@ -747,12 +747,28 @@ class NavParams:
     def auto_speed(self, arg0: bool) -> None:
         ...
     @property
+    def corridor(self) -> float:
+        """
+        [m]; 0: off
+        """
+    @corridor.setter
+    def corridor(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def dt(self) -> float:
         """
         control sampling time [s]
         """
     @dt.setter
     def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def guard_margin(self) -> float:
+        """
+        [m]
+        """
+    @guard_margin.setter
+    def guard_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def horizon(self) -> float:

@@ -54,10 +54,12 @@ struct NavParams {
   double look_turn{0.6};           //!< turn in place first when the path leaves the view by more than this [rad]
   double spin_speed{0.25};         //!< wheel speed of turns in place [m/s]
   double robot_radius{0.2};        //!< footprint radius for collisions and planning [m]
-  double inflation_margin{0.05};   //!< floor_map: planning clearance beyond the radius [m]
+  double inflation_margin{0.08};   //!< floor_map: planning clearance beyond the radius [m]
   double look_time{0.0};           //!< time spent standing to take and process a frame [s]
   double max_tracking_error{0.2};  //!< farther from the reference ends the tracking and looks again [m]; 0: off
+  double corridor{0.1};            //!< farther from the planned path ends the tracking and looks again [m]; 0: off
   bool guard{true};                //!< stop a step that would bring the footprint onto an obstacle of the floor map
+  double guard_margin{0.05};       //!< the guard keeps this much beyond robot_radius from mapped obstacles [m]
   PlannerKind planner{PlannerKind::floor_map};
   Feedback feedback{Feedback::odometry};
   sim::Interpolation interpolation{sim::Interpolation::linear};
