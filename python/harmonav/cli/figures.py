@@ -11,13 +11,23 @@ from .navigate import add_common_options, load_camera_option, make_config
 
 #: The six panels of Figs. 3-4: (label, file stems accepted, MF counts of Table 1 for the preset stand-in).
 PANELS = [
-    ("(a) fixed DyHSBA", ("dyhsba", "ba"), (5, 5)),
-    ("(b) fixed DyHS-HASBA-Con", ("dyhs_hasba_con", "hasba_con", "con"), (5, 5)),
-    ("(c) fixed DyHS-HASBA-Pref", ("dyhs_hasba_pref", "hasba_pref", "pref"), (5, 5)),
-    ("(d) variable DyHSBA", ("dyhsba_v", "ba_v"), (3, 5)),
-    ("(e) variable DyHS-HASBA-Con", ("dyhs_hasba_con_v", "hasba_con_v", "con_v"), (4, 4)),
-    ("(f) variable DyHS-HASBA-Pref", ("dyhs_hasba_pref_v", "hasba_pref_v", "pref_v"), (4, 6)),
+    ("(a) fixed DyHSBA", ("dyhsba", "ba", "dyhs_ba_fixed"), (5, 5)),
+    ("(b) fixed DyHS-HASBA-Con", ("dyhs_hasba_con", "hasba_con", "con", "dyhs_con_fixed"), (5, 5)),
+    ("(c) fixed DyHS-HASBA-Pref", ("dyhs_hasba_pref", "hasba_pref", "pref", "dyhs_pref_fixed"), (5, 5)),
+    ("(d) variable DyHSBA", ("dyhsba_v", "ba_v", "dyhs_ba_variable"), (3, 5)),
+    (
+        "(e) variable DyHS-HASBA-Con",
+        ("dyhs_hasba_con_v", "hasba_con_v", "con_v", "dyhs_con_variable"),
+        (4, 4),
+    ),
+    (
+        "(f) variable DyHS-HASBA-Pref",
+        ("dyhs_hasba_pref_v", "hasba_pref_v", "pref_v", "dyhs_pref_variable"),
+        (4, 6),
+    ),
 ]
+#: The configuration names of the shipped designed pairs (harmonav.design), per panel.
+SHIPPED = ["DyHSBA", "DyHS-HASBA-Con", "DyHS-HASBA-Pref", "DyHSBA-V", "DyHS-HASBA-Con-V", "DyHS-HASBA-Pref-V"]
 
 
 def add_parser(sub) -> None:
@@ -26,8 +36,9 @@ def add_parser(sub) -> None:
         help="the six-panel navigation comparison of Figs. 3-4",
         description="Navigate one world with the six controller pairs of Figs. 3-4 (fixed and variable structure x "
         "DyHSBA, HASBA-Con, HASBA-Pref) and draw the six top views side by side. Pairs come from --controllers-dir "
-        "(files named after the configuration, e.g. dyhs_hasba_pref_v.json); a missing one is replaced by a preset "
-        "pair with the MF counts of Table 1, marked 'preset' in its panel.",
+        "(files named after the configuration, e.g. dyhs_hasba_pref_v.json or dyhs-pref-variable.json), else from "
+        "the designed pairs shipped with harmonav; a missing one is replaced by a preset pair with the MF counts of "
+        "Table 1, marked 'preset' in its panel.",
         formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
     p.add_argument(
@@ -65,6 +76,16 @@ def find_pairs(folder: str) -> dict[int, str]:
     return found
 
 
+def _shipped(name: str):
+    """The shipped designed pair of a configuration, or None."""
+    try:
+        from ..design import shipped_controllers
+
+        return shipped_controllers(name)
+    except (ImportError, ValueError):
+        return None
+
+
 def run(args) -> int:
     import matplotlib
 
@@ -83,8 +104,11 @@ def run(args) -> int:
     fig, axes = plt.subplots(2, 3, figsize=(13, 9))
     summary = []
     for k, (label, _, (mx, my)) in enumerate(PANELS):
+        shipped = None if args.controllers_dir else _shipped(SHIPPED[k])
         if k in pairs:
             pair, origin = ControllerPair.load(pairs[k]), os.path.basename(pairs[k])
+        elif shipped is not None:
+            pair, origin = shipped, f"shipped {SHIPPED[k]}"
         else:
             pair = ControllerPair(
                 x=axis_controller(mf_count=mx, adaptation_gain=0.01, name="x"),
