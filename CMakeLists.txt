@@ -37,12 +37,15 @@ add_library(harmonav_core STATIC)
 add_library(harmonav::core ALIAS harmonav_core)
 target_include_directories(harmonav_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/cpp/include>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/firmware/protocol>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(harmonav_core
   PUBLIC Eigen3::Eigen ${OpenCV_LIBS} Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(harmonav_core PRIVATE
-  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>)
+  $<$<AND:$<COMPILE_LANGUAGE:CXX>,$<CXX_COMPILER_ID:GNU,Clang>>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>
+  # GCC 12 reports Eigen storage inside std::optional as maybe-uninitialized (a known false positive)
+  $<$<AND:$<COMPILE_LANGUAGE:CXX>,$<CXX_COMPILER_ID:GNU>>:-Wno-maybe-uninitialized>)
 target_compile_definitions(harmonav_core PUBLIC HARMONAV_VERSION="${PROJECT_VERSION}")
 
 # Each namespace lists its own sources.

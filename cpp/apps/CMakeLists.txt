@@ -1,2 +1,18 @@
-# Command-line and on-robot executables (installed by the build; under
-# scikit-build-core they land in the virtual environment's bin/).
+# Command-line and on-robot executables. Installed into bin/ (under
+# scikit-build-core: the virtual environment's bin/, next to `harmonav`).
+if(SKBUILD)
+  set(HARMONAV_APP_DESTINATION ${SKBUILD_SCRIPTS_DIR})
+else()
+  set(HARMONAV_APP_DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+# harmonav-fil: the firmware-in-the-loop bench (the base's firmware logic on a
+# pseudo-terminal with a wheel and encoder model; see docs/firmware.md).
+set(_fw ${PROJECT_SOURCE_DIR}/firmware)
+add_executable(harmonav-fil ${_fw}/sim/hmv_fil.c ${_fw}/src/app.c ${_fw}/src/servo.c ${_fw}/src/encoder.c
+                            ${_fw}/src/cmd_timeout.c ${_fw}/protocol/hmv_protocol.c)
+set_target_properties(harmonav-fil PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+target_include_directories(harmonav-fil PRIVATE ${_fw}/protocol ${_fw}/src)
+target_link_libraries(harmonav-fil PRIVATE m)
+
+install(TARGETS harmonav-fil RUNTIME DESTINATION ${HARMONAV_APP_DESTINATION})

@@ -1,5 +1,5 @@
 # One folder per namespace; each adds its sources to harmonav_core.
-foreach(ns common fuzzy control sim)
+foreach(ns common fuzzy control sim protocol robot)
   add_subdirectory(${ns})
 endforeach()
 add_subdirectory(optim)

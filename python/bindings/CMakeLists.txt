@@ -15,7 +15,8 @@ pybind11_add_module(_core MODULE
   bind_control.cpp
   bind_sim.cpp
   bind_optim.cpp
-  bind_design.cpp)
+  bind_design.cpp
+  bind_protocol.cpp)
 target_link_libraries(_core PRIVATE harmonav::core)
 target_compile_definitions(_core PRIVATE HARMONAV_MODULE_VERSION="${PROJECT_VERSION}")
 

@@ -20,6 +20,7 @@ namespace py = pybind11;
 void bind_fuzzy(py::module_& m);
 void bind_control(py::module_& m);
 void bind_sim(py::module_& m);
+void bind_protocol(py::module_& m);
 
 //! Python repr of any object convertible to Python.
 template <class T>

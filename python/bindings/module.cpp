@@ -37,4 +37,6 @@ PYBIND11_MODULE(_core, m) {
   auto design =
       m.def_submodule("design", "Harmony encoding of controllers and the strategies BA, HASBA-Con, HASBA-Pref");
   harmonav::python::bind_design(design);
+  auto protocol = m.def_submodule("protocol", "The wire protocol to the robot base: the firmware's own codec");
+  harmonav::python::bind_protocol(protocol);
 }

@@ -53,7 +53,8 @@ class Rng {
 
   //! Uniform integer in [0, n), n > 0 (Lemire's multiply-shift, bias below 2^-64 n).
   std::uint64_t below(std::uint64_t n) noexcept {
-    return static_cast<std::uint64_t>((static_cast<unsigned __int128>((*this)()) * n) >> 64);
+    __extension__ typedef unsigned __int128 u128;
+    return static_cast<std::uint64_t>((static_cast<u128>((*this)()) * n) >> 64);
   }
 
   //! True with probability p.

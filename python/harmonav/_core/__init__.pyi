@@ -7,7 +7,8 @@ from . import control
 from . import sim
 from . import optim
 from . import design
-__all__: list[str] = ['ConfigError', 'control', 'design', 'fuzzy', 'optim', 'sim']
+from . import protocol
+__all__: list[str] = ['ConfigError', 'control', 'design', 'fuzzy', 'optim', 'protocol', 'sim']
 class ConfigError(ValueError):
     pass
 __version__: str = '0.1.0'

@@ -1,0 +1,1 @@
+target_sources(harmonav_core PRIVATE serial_link.cpp)

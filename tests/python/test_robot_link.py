@@ -1,0 +1,204 @@
+"""harmonav.robot.Robot (pyserial) and harmonav.protocol, against scripted peers
+on a pseudo-terminal and against the firmware-in-the-loop bench."""
+
+from __future__ import annotations
+
+import os
+import pty
+import select
+import shutil
+import subprocess
+import sys
+import sysconfig
+import threading
+import time
+
+import pytest
+
+from harmonav import ConfigError, protocol
+from harmonav.robot import BaseError, LinkError, LinkTimeout, Robot
+
+
+def fil_binary() -> str:
+    scripts = sysconfig.get_path("scripts")
+    found = shutil.which("harmonav-fil", path=os.pathsep.join([scripts, os.environ.get("PATH", "")]))
+    assert found, "harmonav-fil is installed with the package (cpp/apps)"
+    return found
+
+
+class FakeBase:
+    """A scripted base on the master side of a pty; respond(frame, index) -> bytes."""
+
+    def __init__(self, respond):
+        self.master, slave = pty.openpty()
+        self.path = os.ttyname(slave)
+        os.close(slave)
+        self.respond = respond
+        self.count = 0
+        self.running = True
+        self.thread = threading.Thread(target=self._serve, daemon=True)
+        self.thread.start()
+
+    def _serve(self):
+        parser = protocol.Parser()
+        while self.running:
+            ready, _, _ = select.select([self.master], [], [], 0.005)
+            if not ready:
+                continue
+            try:
+                data = os.read(self.master, 256)
+            except OSError:
+                time.sleep(0.001)
+                continue
+            for frame in parser.feed(data):
+                out = self.respond(frame, self.count)
+                self.count += 1
+                if out:
+                    os.write(self.master, out)
+
+    def vanish(self):
+        self.running = False
+        self.thread.join()
+        os.close(self.master)
+
+    def close(self):
+        if self.running:
+            self.vanish()
+
+
+def version_reply(seq: int) -> bytes:
+    return protocol.encode(protocol.Type.version, seq, bytes([1, 0, 9, 2]))
+
+
+def test_frames_are_the_firmwares():
+    frame = protocol.encode_set_speed(5, -100, 250)
+    assert frame[0] == 0xA5 and len(frame) == 10
+    parser = protocol.Parser()
+    # a false start announcing 7 payload bytes holds the frame back until the link falls silent
+    frames = parser.feed(b"\x00\xa5\x07" + frame)
+    assert frames == [] and parser.pending > 0
+    frames = parser.flush()
+    assert len(frames) == 1 and frames[0].seq == 5 and frames[0].type == int(protocol.Type.set_speed)
+    assert parser.stats["bytes_skipped"] >= 1
+    bad = bytearray(frame)
+    bad[5] ^= 0xFF
+    assert parser.feed(bytes(bad)) == [] and parser.stats["crc_errors"] >= 1
+    with pytest.raises(ConfigError, match="left"):
+        protocol.encode_set_speed(1, 900, 0)
+
+
+def test_replies_through_noise_and_corruption():
+    def respond(req, i):
+        good = (
+            version_reply(req.seq)
+            if req.type == int(protocol.Type.ping)
+            else protocol.encode(protocol.Type.ack, req.seq, bytes([req.type]))
+        )
+        bad = bytearray(good)
+        bad[-1] ^= 0x33
+        return b"\x13\xa5\x02\xff" + bytes(bad) + good
+
+    base = FakeBase(respond)
+    try:
+        robot = Robot(base.path, reply_timeout=0.05)
+        assert robot.ping().fw_minor == 9
+        robot.set_speed(100, -50)
+        robot.stop()
+        assert robot.requests == 3 and robot.resent == 0
+        assert robot.parser_stats["crc_errors"] >= 3
+        with pytest.raises(ConfigError, match="left_us"):
+            robot.set_speed(501, 0)
+        with pytest.raises(ConfigError, match="timeout_ms"):
+            robot.set_timeout(10)
+        robot.close()
+    finally:
+        base.close()
+
+
+def test_retries_timeouts_stale_replies_and_base_errors():
+    def respond(req, i):
+        if i == 0:
+            return b""  # lost
+        if req.type == int(protocol.Type.set_speed):
+            return protocol.encode(protocol.Type.error, req.seq, bytes([protocol.ERR_POWER_OFF, req.type]))
+        if i >= 4:
+            return b""  # silent from now on
+        return version_reply((req.seq - 1) & 0xFF) + version_reply(req.seq)  # a stale reply first
+
+    base = FakeBase(respond)
+    try:
+        robot = Robot(base.path, reply_timeout=0.05, retries=2)
+        robot.ping()
+        assert robot.resent == 1 and robot.stale == 1
+        with pytest.raises(BaseError) as err:
+            robot.set_speed(10, 10)
+        assert err.value.code == protocol.ERR_POWER_OFF and "POWER_OFF" in str(err.value)
+        robot.ping()
+        t0 = time.monotonic()
+        with pytest.raises(LinkTimeout, match="no reply to PING"):
+            robot.ping()
+        assert 0.13 < time.monotonic() - t0 < 1.0
+        robot.close()
+    finally:
+        base.close()
+
+
+def test_vanished_port_is_a_link_error_not_a_timeout():
+    base = FakeBase(lambda req, i: version_reply(req.seq))
+    robot = Robot(base.path, reply_timeout=0.05)
+    robot.ping()
+    base.vanish()
+    with pytest.raises(LinkError) as err:
+        robot.ping()
+    assert not isinstance(err.value, LinkTimeout) and "vanished" in str(err.value)
+    with pytest.raises(LinkError, match="cannot open"):
+        Robot("/dev/does-not-exist")
+
+
+@pytest.fixture
+def bench():
+    proc = subprocess.Popen([fil_binary(), "--speedup", "4"], stdout=subprocess.PIPE, text=True)
+    path = proc.stdout.readline().strip()
+    assert path.startswith("/dev/")
+    yield proc, path
+    proc.kill()
+    proc.wait()
+
+
+def test_the_firmware_in_the_loop(bench):
+    proc, path = bench
+    with Robot(path) as robot:
+        assert robot.ping().protocol == protocol.PROTOCOL_VERSION
+        robot.reset_encoders()
+        robot.set_timeout(2000)
+        robot.servo_power(True)
+        robot.set_speed(200, 200)
+        time.sleep(0.8)
+        e1 = robot.encoders()
+        assert e1.left > 4 and e1.right > 4
+        robot.set_speed(200, -200)
+        time.sleep(0.8)
+        e2 = robot.encoders()
+        assert e2.left > e1.left and e2.right < e1.right and e2.timestamp_us > e1.timestamp_us
+        # the command timeout stops the wheels
+        robot.set_timeout(100)
+        robot.set_speed(150, 150)
+        time.sleep(0.15)
+        status = robot.status()
+        assert status.timed_out and status.speed_left == 0 and status.speed_right == 0
+    # leaving the block stopped the wheels and switched the servos off... then the bench goes away
+    proc.kill()
+    proc.wait()
+    with pytest.raises(LinkError):
+        Robot(path).ping()
+
+
+def test_protocol_module_runs_without_a_display():
+    # the driver imports pyserial only; nothing pulls in a GUI
+    out = subprocess.run(
+        [sys.executable, "-c", "import harmonav.robot, sys; print('matplotlib' in sys.modules)"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    assert out.stdout.strip() == "False"
