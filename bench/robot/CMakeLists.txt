@@ -1,0 +1,2 @@
+add_executable(bench_serial_link bench_serial_link.cpp)
+target_link_libraries(bench_serial_link PRIVATE harmonav::core)
