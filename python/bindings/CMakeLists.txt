@@ -16,6 +16,7 @@ pybind11_add_module(_core MODULE
   bind_sim.cpp
   bind_optim.cpp
   bind_design.cpp
+  bind_protocol.cpp
   bind_vision.cpp
   bind_robot.cpp
   bind_nav.cpp)

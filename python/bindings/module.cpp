@@ -40,6 +40,8 @@ PYBIND11_MODULE(_core, m) {
   auto design =
       m.def_submodule("design", "Harmony encoding of controllers and the strategies BA, HASBA-Con, HASBA-Pref");
   harmonav::python::bind_design(design);
+  auto protocol = m.def_submodule("protocol", "The wire protocol to the robot base: the firmware's own codec");
+  harmonav::python::bind_protocol(protocol);
   auto vision = m.def_submodule("vision", "Algorithm 2, the image-plane planner and camera models (eq. 20-22)");
   harmonav::python::bind_vision(vision);
   auto robot = m.def_submodule("robot", "Wheel speeds (eq. 24, Algorithm 3) and encoder odometry (eq. 25)");

@@ -1,10 +1,14 @@
-"""Wheel speeds from the controllers' outputs (eq. 24, Algorithm 3) and encoder odometry (eq. 25)."""
+"""The robot: its serial link to the base (pyserial, the wire protocol of docs/protocol.md);
+wheel speeds from the controllers' outputs (eq. 24, Algorithm 3) and encoder odometry (eq. 25).
+
+``Encoders`` is a reading of the base's encoders over the link; ``SimulatedEncoders``
+the simulator's pulse counters (``harmonav._core.robot.Encoders``).
+"""
 
 from ._core.robot import (
     BeyondNinety,
     BodyVelocity,
     EncoderParams,
-    Encoders,
     Odometry,
     OdometryFormula,
     OdometryParams,
@@ -17,16 +21,25 @@ from ._core.robot import (
     wheel_speeds,
     wrap_angle,
 )
+from ._core.robot import Encoders as SimulatedEncoders
+from ._robot_link import BaseError, Encoders, LinkError, LinkTimeout, Robot, Status, Version
 
 __all__ = [
+    "BaseError",
     "BeyondNinety",
     "BodyVelocity",
-    "Encoders",
     "EncoderParams",
+    "Encoders",
+    "LinkError",
+    "LinkTimeout",
     "Odometry",
     "OdometryFormula",
     "OdometryParams",
+    "Robot",
+    "SimulatedEncoders",
     "SpeedHeading",
+    "Status",
+    "Version",
     "WheelAction",
     "WheelParams",
     "WheelSpeeds",

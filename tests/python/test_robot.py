@@ -61,7 +61,7 @@ def test_general_odometry_and_quantised_encoders():
     params = robot.OdometryParams(wheel_radius=0.05, wheel_base=0.3, pulses_per_turn=4)
     d = params.distance_per_pulse
     assert d == pytest.approx(2 * math.pi * 0.05 / 4)
-    enc = robot.Encoders(d)
+    enc = robot.SimulatedEncoders(d)
     o = robot.Odometry(params)
     # the rim travels 2.5 pulses straight: the encoders count 2
     dl, dr = enc.advance(2.5 * d, 2.5 * d)

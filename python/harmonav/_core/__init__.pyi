@@ -7,10 +7,8 @@ from . import control
 from . import sim
 from . import optim
 from . import design
-from . import vision
-from . import robot
-from . import nav
-__all__: list[str] = ['ConfigError', 'control', 'design', 'fuzzy', 'nav', 'optim', 'robot', 'sim', 'vision']
+from . import protocol
+__all__: list[str] = ['ConfigError', 'control', 'design', 'fuzzy', 'optim', 'protocol', 'sim']
 class ConfigError(ValueError):
     pass
 __version__: str = '0.1.0'
