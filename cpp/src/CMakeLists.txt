@@ -5,7 +5,7 @@ endforeach()
 add_subdirectory(optim)
 add_subdirectory(design)
 
-# Vision, robot and navigation (sect. 4).
-foreach(ns vision robot nav)
+# Vision and navigation (sect. 4; robot is in the list above).
+foreach(ns vision nav)
   add_subdirectory(${ns})
 endforeach()

@@ -8,7 +8,10 @@ from . import sim
 from . import optim
 from . import design
 from . import protocol
-__all__: list[str] = ['ConfigError', 'control', 'design', 'fuzzy', 'optim', 'protocol', 'sim']
+from . import vision
+from . import robot
+from . import nav
+__all__: list[str] = ['ConfigError', 'control', 'design', 'fuzzy', 'nav', 'optim', 'protocol', 'robot', 'sim', 'vision']
 class ConfigError(ValueError):
     pass
 __version__: str = '0.1.0'
