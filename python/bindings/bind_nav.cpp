@@ -1,6 +1,7 @@
 // Bindings of harmonav::nav.
 #include "harmonav/nav/floor_map.hpp"
 #include "harmonav/nav/navigator.hpp"
+#include "harmonav/nav/pair_settings.hpp"
 #include "harmonav/nav/render.hpp"
 #include "harmonav/nav/world.hpp"
 #include "params.hpp"
@@ -287,6 +288,27 @@ void bind_nav(py::module_& m) {
           },
           "Runs one navigation (releases the GIL: runs in threads go in parallel)");
   m.def("barn_score", &barn_score, py::arg("success"), py::arg("time"), py::arg("optimal_time"));
+
+  py::class_<PairSettings>(m, "PairSettings",
+                           "What a controller pair was designed for (from its metadata; None where it does not say)")
+      .def(py::init([](std::optional<double> sampling_time, std::optional<double> reference_speed) {
+             return PairSettings{sampling_time, reference_speed};
+           }),
+           py::kw_only(), py::arg("sampling_time") = py::none(), py::arg("reference_speed") = py::none())
+      .def_readwrite("sampling_time", &PairSettings::sampling_time, "Delta t of the design [s]")
+      .def_readwrite("reference_speed", &PairSettings::reference_speed, "speed of the training references [m/s]")
+      .def("empty", &PairSettings::empty)
+      .def("__repr__", [](const PairSettings& s) {
+        auto opt = [](const std::optional<double>& v) { return v ? pyrepr_double(*v) : std::string("None"); };
+        return repr_call("PairSettings",
+                         {{"sampling_time", opt(s.sampling_time)}, {"reference_speed", opt(s.reference_speed)}});
+      });
+  m.def("settings_from_metadata", &settings_from_metadata, py::arg("metadata_json"),
+        "sampling_time and reference_speed of a metadata JSON object");
+  m.def("pair_settings", &pair_settings, py::arg("pair"),
+        "sampling_time and reference_speed from the pair's metadata (or the x controller's)");
+  m.def("apply_pair_settings", &apply_pair_settings, py::arg("pair"), py::arg("params"),
+        "sets params.dt and params.speed (and auto_speed off) from the pair's metadata; returns what was applied");
 }
 
 }  // namespace harmonav::python

@@ -11,7 +11,13 @@ import time
 from collections import Counter
 from concurrent.futures import ThreadPoolExecutor
 
-from .navigate import add_common_options, load_camera_option, load_controllers, make_config
+from .navigate import (
+    add_common_options,
+    load_camera_option,
+    load_controllers,
+    make_config,
+    pair_settings_note,
+)
 
 
 def add_parser(sub) -> None:
@@ -52,7 +58,10 @@ def run(args) -> int:
     indices = parse_subset(args.worlds, len(paths))
     controllers = load_controllers(args.controllers)
     camera = load_camera_option(args.camera)
-    cfg = make_config(args, BARN_ROBOT_WIDTH)
+    cfg = make_config(args, BARN_ROBOT_WIDTH, controllers)
+    note = pair_settings_note(args, controllers)
+    if note:
+        print(note)
     worlds = [load_world(str(paths[i])) for i in indices]
 
     def one(world):
@@ -91,6 +100,8 @@ def run(args) -> int:
         "worlds": n,
         "robot_width_m": BARN_ROBOT_WIDTH,
         "v_ref_m_per_s": min(r.reference_speed for r in results),
+        "dt_s": cfg.loop.dt,
+        "settings": note or "defaults and options",
         "planner": args.planner,
         "feedback": args.feedback,
         "success_rate": counts["reached_goal"] / n,
@@ -113,7 +124,8 @@ def run(args) -> int:
         f"BARN: {n} worlds, success {100 * summary['success_rate']:.1f} %, collision "
         f"{100 * summary['collision_rate']:.1f} %, no path {100 * summary['no_path_rate']:.1f} %, timeout "
         f"{100 * summary['timeout_rate']:.1f} %, mean score {summary['mean_score']:.4f} "
-        f"(v_ref = {summary['v_ref_m_per_s']:.2f} m/s), {wall:.1f} s wall on {args.jobs} threads"
+        f"(v_ref = {summary['v_ref_m_per_s']:.2f} m/s, dt = {cfg.loop.dt:g} s), {wall:.1f} s wall on "
+        f"{args.jobs} threads"
     )
     print(f"wrote results.csv, summary.json{', worst.png' if args.worst > 0 else ''} to {args.out}/")
     return 0

@@ -14,30 +14,45 @@ def add_parser(sub) -> None:
     p = sub.add_parser(
         "design",
         help="design the x- and y-direction controllers and write them as a controller pair file",
-        description="Design the two axis controllers separately on training reference pairs (generated, or from CSV "
-        "files with columns t, x, y [, vx, vy]), score the pair on test references and write it (format "
-        f"harmonav.controller_pair). Configurations: {names}.",
+        description="Design the two axis controllers separately on training reference pairs (generated, recorded "
+        "from navigation runs, or from CSV files with columns t, x, y [, vx, vy]), score the pair on test "
+        "references and write it (format harmonav.controller_pair) with the sampling time and reference speed it "
+        "was designed for in its metadata. --protocol paper (default): the paper's, dt 1 s, generated paths at "
+        "0.15 m/s; --protocol navigation: dt 0.1 s and v_ref 0.4 m/s of the navigation loop, references recorded "
+        f"from navigation runs (docs/design.md). Configurations: {names}.",
         formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
     p.add_argument("--configuration", default="DyHS-HASBA-Pref", help="paper name or slug (dyhs-pref-fixed)")
+    p.add_argument(
+        "--protocol", choices=["paper", "navigation"], default="paper", help="the protocol's preset"
+    )
     p.add_argument("--out", default="controllers.json", help="controller pair file to write")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--iterations", type=int, default=200, help="improvisations")
     p.add_argument("--size", type=int, default=10, help="HMS / population / swarm size")
-    p.add_argument("--nu-x", type=float, default=0.01, help="adaptation gain of the x-direction controller")
-    p.add_argument("--nu-y", type=float, default=0.1, help="adaptation gain of the y-direction controller")
-    p.add_argument("--dt", type=float, default=1.0, help="sampling time [s]")
+    p.add_argument(
+        "--nu-x", type=float, default=None, help="adaptation gain of the x-direction controller (0.01)"
+    )
+    p.add_argument(
+        "--nu-y", type=float, default=None, help="adaptation gain of the y-direction controller (0.1)"
+    )
+    p.add_argument("--dt", type=float, default=None, help="sampling time [s] (the protocol's: 1 or 0.1)")
     p.add_argument(
         "--inputs",
-        default="error_reference",
+        default=None,
         choices=["error_reference", "state", "error"],
-        help="fuzzy inputs: (e, r_m'), the paper's state feedback q, or e",
+        help="fuzzy inputs: (e, r_m') (default), the paper's state feedback q, or e",
     )
     p.add_argument("--speed", type=float, default=None, help="robot speed of generated references [m/s]")
     p.add_argument(
-        "--training-seeds", type=int, nargs="+", default=[1, 2, 3], help="generated training references"
+        "--references",
+        default=None,
+        help="a recorded reference set (folder with references.json, or a packaged name) for training and test",
     )
-    p.add_argument("--test-seeds", type=int, nargs="+", default=[101, 102, 103, 104, 105])
+    p.add_argument(
+        "--training-seeds", type=int, nargs="+", default=None, help="generated training references"
+    )
+    p.add_argument("--test-seeds", type=int, nargs="+", default=None, help="generated test references")
     p.add_argument(
         "--training-csv", nargs="+", default=None, help="training reference pairs from CSV instead"
     )
@@ -48,35 +63,41 @@ def add_parser(sub) -> None:
 
 def run(args) -> int:
     config = configuration(args.configuration)
-    path = {} if args.speed is None else {"speed": args.speed}
-    protocol = Protocol(
-        size=args.size,
-        iterations=args.iterations,
-        nu_x=args.nu_x,
-        nu_y=args.nu_y,
-        dt=args.dt,
-        inputs=args.inputs,
-        training_seeds=tuple(args.training_seeds),
-        test_seeds=tuple(args.test_seeds),
-        path=path,
-        threads=args.threads,
-    )
+    overrides = {
+        "size": args.size,
+        "iterations": args.iterations,
+        "nu_x": args.nu_x,
+        "nu_y": args.nu_y,
+        "dt": args.dt,
+        "inputs": args.inputs,
+        "training_seeds": None if args.training_seeds is None else tuple(args.training_seeds),
+        "test_seeds": None if args.test_seeds is None else tuple(args.test_seeds),
+        "path": None if args.speed is None else {"speed": args.speed},
+        "references": args.references,
+        "threads": args.threads,
+    }
+    protocol = Protocol.preset(args.protocol, **{k: v for k, v in overrides.items() if v is not None})
     training = (
         [load_reference_pair_csv(f) for f in args.training_csv]
         if args.training_csv
         else protocol.training_paths()
     )
     test = [load_reference_pair_csv(f) for f in args.test_csv] if args.test_csv else protocol.test_paths()
-    d = design_pair(config, protocol, seed=args.seed, paths=training)
+    d = design_pair(config, protocol, seed=args.seed, paths=training if args.training_csv else None)
     ev = evaluate_pair(d.pair, test, protocol.dt)
     meta = json.loads(d.pair.metadata_json)
     meta["test_iae"] = ev["iae"]
-    meta["training_references"] = args.training_csv or [f"generated seed {s}" for s in args.training_seeds]
+    if args.training_csv:
+        meta["training_references"] = list(args.training_csv)
+    elif protocol.references:
+        meta["training_references"] = f"reference set {protocol.references}"
+    else:
+        meta["training_references"] = [f"generated seed {s}" for s in protocol.training_seeds]
     from ..control import ControllerPair
 
     pair = ControllerPair(x=d.pair.x, y=d.pair.y, metadata_json=json.dumps(meta, sort_keys=True))
     pair.save(args.out)
-    print(f"{config.name}, seed {args.seed}: designed in {d.seconds:.2f} s")
+    print(f"{config.name}, seed {args.seed}, {protocol.name} protocol: designed in {d.seconds:.2f} s")
     for axis, r in (("x", d.x), ("y", d.y)):
         print(
             f"  {axis}-direction: training IAE {r.cost:.4f}, MFs per input {list(r.mf_counts)}, "
@@ -84,5 +105,9 @@ def run(args) -> int:
             f"{r.simulations} simulations"
         )
     print(f"  test IAE (mean over {len(test)} reference pairs): {ev['iae']:.4f}")
+    print(
+        f"  designed for dt {meta['sampling_time']:g} s and v_ref {meta['reference_speed']:g} m/s "
+        "(metadata sampling_time, reference_speed: the navigation loop uses them)"
+    )
     print(f"controller pair written to {args.out}")
     return 0

@@ -7,7 +7,7 @@ import json
 import os
 import re
 
-from .navigate import add_common_options, load_camera_option, make_config
+from .navigate import add_common_options, load_camera_option, make_config, pair_settings_note
 
 #: The six panels of Figs. 3-4: (label, file stems accepted, MF counts of Table 1 for the preset stand-in).
 PANELS = [
@@ -99,7 +99,6 @@ def run(args) -> int:
 
     world = example_world(args.world)
     camera = load_camera_option(args.camera)
-    cfg = make_config(args, args.robot_width)
     pairs = find_pairs(args.controllers_dir)
     fig, axes = plt.subplots(2, 3, figsize=(13, 9))
     summary = []
@@ -115,13 +114,36 @@ def run(args) -> int:
                 y=axis_controller(mf_count=my, adaptation_gain=0.1, name="y"),
             )
             origin = f"preset {mx}/{my} MFs"
+        cfg = make_config(args, args.robot_width, pair)  # dt and v_ref: the pair's own unless given
+        note = pair_settings_note(args, pair)
         r = Navigator(world, pair, camera, cfg).run()
         ax = axes.ravel()[k]
-        _plot_run(ax, world, r, title=f"{label}\n{origin}: {r.outcome.name}, IAE {r.iae:.3f}", legend=k == 0)
-        summary.append(
-            {"panel": label, "controllers": origin, "outcome": r.outcome.name, "iae": r.iae, "time_s": r.time}
+        _plot_run(
+            ax,
+            world,
+            r,
+            title=f"{label}\n{'shipped pair' if origin.startswith('shipped') else origin}: "
+            f"{r.outcome.name}, IAE {r.iae:.3f}\ndt {cfg.loop.dt:g} s, v_ref {r.reference_speed:.2f} m/s",
+            legend=k == 0,
         )
-        print(f"{label:32s} {origin:28s} {r.outcome.name:13s} IAE {r.iae:.4f}  t {r.time:.1f} s")
+        summary.append(
+            {
+                "panel": label,
+                "controllers": origin,
+                "outcome": r.outcome.name,
+                "iae": r.iae,
+                "time_s": r.time,
+                "dt_s": cfg.loop.dt,
+                "v_ref_m_per_s": r.reference_speed,
+                "settings": note or "defaults and options",
+            }
+        )
+        print(
+            f"{label:32s} {origin:28s} {r.outcome.name:13s} IAE {r.iae:.4f}  t {r.time:.1f} s  "
+            f"(dt {cfg.loop.dt:g} s, v_ref {r.reference_speed:.2f} m/s)"
+        )
+        if note:
+            print(f"{'':33s}{note}")
     fig.suptitle(f"{world.name}: trajectories with the six controller pairs (as Figs. 3-4)")
     fig.tight_layout()
     fig.savefig(args.out, dpi=110)

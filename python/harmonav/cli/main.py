@@ -7,10 +7,12 @@ import sys
 
 from .. import ConfigError, __version__
 from . import bench, design, figures, navigate, reproduce, simulate
+from . import references as references_command
 
 # Each command module provides add_parser(subparsers) and run(args) -> int.
 COMMANDS = [simulate]
 COMMANDS += [design, reproduce]
+COMMANDS += [references_command]
 COMMANDS += [navigate, bench, figures]
 
 

@@ -25,8 +25,18 @@ def add_common_options(p) -> None:
         help="plan on the accumulated floor map or in the image",
     )
     p.add_argument("--feedback", choices=FEEDBACKS, default="odometry", help="what the controllers see")
-    p.add_argument("--speed", type=float, default=None, help="v_ref along the planned path [m/s]")
-    p.add_argument("--dt", type=float, default=None, help="control sampling time [s]")
+    p.add_argument(
+        "--speed",
+        type=float,
+        default=None,
+        help="v_ref along the planned path [m/s]; default: the pair's metadata 'reference_speed', else 0.4",
+    )
+    p.add_argument(
+        "--dt",
+        type=float,
+        default=None,
+        help="control sampling time [s]; default: the pair's metadata 'sampling_time', else 0.1",
+    )
     p.add_argument("--fraction", type=float, default=None, help="fraction of each planned path tracked")
     p.add_argument("--time-limit", type=float, default=None, help="[s]")
     p.add_argument("--noise", type=float, default=0.0, help="camera noise [grey levels]")
@@ -35,13 +45,22 @@ def add_common_options(p) -> None:
     )
 
 
-def make_config(args, robot_width: float):
-    from ..nav import Feedback, PlannerKind, default_config
+def make_config(args, robot_width: float, controllers=None):
+    """The configuration of the options; dt and v_ref from the pair's metadata where the
+    options do not set them (see :func:`pair_settings_note`)."""
+    from ..nav import Feedback, PlannerKind, default_config, pair_settings
 
     cfg = default_config(robot_width=robot_width)
     loop = cfg.loop
     loop.planner = PlannerKind.__members__[args.planner]
     loop.feedback = Feedback.__members__[args.feedback]
+    if controllers is not None:
+        s = pair_settings(controllers)
+        if args.dt is None and s.sampling_time is not None:
+            loop.dt = s.sampling_time
+        if args.speed is None and s.reference_speed is not None:
+            loop.speed = s.reference_speed
+            loop.auto_speed = False  # the pair's speed is known, not guessed from its input range
     if args.speed is not None:
         loop.speed = args.speed
     if args.dt is not None:
@@ -58,6 +77,17 @@ def make_config(args, robot_width: float):
     render.validate()
     cfg.render = render
     return cfg
+
+
+def pair_settings_note(args, controllers) -> str:
+    """Where dt and v_ref come from, for the command's output ('' when the pair says nothing)."""
+    from ..nav import pair_settings, settings_note
+
+    if controllers is None:
+        return ""
+    return settings_note(
+        pair_settings(controllers), dt_given=args.dt is not None, speed_given=args.speed is not None
+    )
 
 
 def load_camera_option(path: str):
@@ -113,7 +143,10 @@ def run(args) -> int:
     world = example_world(args.world)
     controllers = load_controllers(args.controllers)
     camera = load_camera_option(args.camera)
-    cfg = make_config(args, args.robot_width)
+    cfg = make_config(args, args.robot_width, controllers)
+    note = pair_settings_note(args, controllers)
+    if note:
+        print(note)
     if args.animation:
         loop = cfg.loop
         loop.record_frames_every = 1
@@ -143,6 +176,8 @@ def run(args) -> int:
         "min_clearance_m": result.min_clearance,
         "score": result.score,
         "v_ref_m_per_s": result.reference_speed,
+        "dt_s": cfg.loop.dt,
+        "settings": note or "defaults and options",
         "looks": result.looks,
         "compute_s": result.compute_seconds,
         "real_time_factor": result.time / result.compute_seconds if result.compute_seconds > 0 else math.inf,
@@ -153,7 +188,7 @@ def run(args) -> int:
     print(
         f"{world.name}: {result.outcome.name} after {result.time:.1f} s, path {result.path_length:.2f} m, "
         f"IAE {result.iae:.3f}, min clearance {result.min_clearance:.3f} m, score {result.score:.3f} "
-        f"(v_ref {result.reference_speed:.2f} m/s), "
+        f"(v_ref {result.reference_speed:.2f} m/s, dt {cfg.loop.dt:g} s), "
         f"{result.looks} looks ({result.time / max(result.compute_seconds, 1e-9):.0f}x real time)"
     )
     print(f"wrote {', '.join(written + ['summary.json'])} to {args.out}/")

@@ -15,12 +15,21 @@ def add_parser(sub) -> None:
         "reproduce",
         help="reproduce Table 1 or Table 2 of the paper (and test the differences)",
         description="Run the paper's protocol (HMS 10, 200 improvisations, 10 runs per configuration, nu_x = 0.01, "
-        "nu_y = 0.1, dt = 1 s) for Table 1 (DyHS, 6 configurations) or Table 2 (DyHS, PSO, GA: 18 configurations). "
-        "Prints and writes the table as Markdown and CSV next to the paper's numbers, Friedman and pairwise "
-        "Wilcoxon-Holm tests, and plots. Resumable; runs on a local process pool or a Dask cluster.",
+        "nu_y = 0.1, dt = 1 s) for Table 1 (DyHS, 6 configurations) or Table 2 (DyHS, PSO, GA: 18 configurations), "
+        "then let every run's designed pair navigate the simulated environments I and II (at the sampling time and "
+        "speed it was designed for). Prints and writes the tables as Markdown and CSV next to the paper's numbers, "
+        "Friedman and pairwise Wilcoxon-Holm tests, and plots. --protocol navigation designs for the navigation "
+        "loop instead (dt 0.1 s, references recorded from navigation runs). Resumable; runs on a local process "
+        "pool or a Dask cluster.",
         formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
     p.add_argument("table", choices=["table1", "table2"])
+    p.add_argument(
+        "--protocol",
+        choices=["paper", "navigation"],
+        default="paper",
+        help="the paper's (dt 1 s, generated paths at 0.15 m/s) or the navigation protocol (docs/design.md)",
+    )
     p.add_argument("--runs", type=int, default=10, help="runs per configuration")
     p.add_argument(
         "--out", default="reproduce-out", help="output folder (results, tables, statistics, plots)"
@@ -34,6 +43,11 @@ def add_parser(sub) -> None:
     p.add_argument("--iterations", type=int, default=200, help="improvisations per design")
     p.add_argument("--size", type=int, default=10, help="HMS / population / swarm size")
     p.add_argument("--configurations", nargs="+", default=None, help="a subset (paper names or slugs)")
+    p.add_argument(
+        "--no-environments",
+        action="store_true",
+        help="skip the navigation case study (environments I and II): the design campaign alone",
+    )
     p.add_argument("--no-plots", action="store_true")
     p.add_argument("--no-progress", action="store_true")
     p.add_argument(
@@ -45,8 +59,10 @@ def add_parser(sub) -> None:
 
 
 def run(args) -> int:
+    from ..control import ControllerPair
     from ..experiments.campaign import Campaign, run_campaign
-    from ..experiments.stats import stats_markdown
+    from ..experiments.navigation import ENVIRONMENTS
+    from ..experiments.stats import campaign_statistics_markdown
     from ..experiments.tables import summarize, table_csv, table_markdown
 
     t0 = time.perf_counter()
@@ -57,9 +73,13 @@ def run(args) -> int:
         configs = [c for c in CONFIGURATIONS if c.optimizer == "DyHS"]
     else:
         configs = list(CONFIGURATIONS)
-    protocol = Protocol(size=args.size, iterations=args.iterations)
-    campaign = Campaign(args.table, configs, runs=args.runs, protocol=protocol, base_seed=args.seed)
+    protocol = Protocol.preset(args.protocol, size=args.size, iterations=args.iterations)
+    environments = () if args.no_environments else ENVIRONMENTS
+    campaign = Campaign(
+        args.table, configs, runs=args.runs, protocol=protocol, base_seed=args.seed, environments=environments
+    )
     os.makedirs(args.out, exist_ok=True)
+    timings: dict = {}
     records = run_campaign(
         campaign,
         os.path.join(args.out, "results.jsonl"),
@@ -67,45 +87,59 @@ def run(args) -> int:
         workers=args.workers or None,
         scheduler=args.scheduler,
         progress=not args.no_progress,
+        timings=timings,
     )
     names = [c.name for c in configs]
-    rows = summarize(records, names)
-    md = table_markdown(rows, table)
-    st = stats_markdown(records, names)
+    rows = summarize(records, names, environments)
+    md = table_markdown(rows, table, environments)
+    st = campaign_statistics_markdown(records, names, environments)
     _write(os.path.join(args.out, f"{args.table}.md"), md + "\n")
     _write(os.path.join(args.out, f"{args.table}.csv"), table_csv(rows, table))
     _write(os.path.join(args.out, "statistics.md"), st + "\n")
-    elapsed = time.perf_counter() - t0
+    t_tables = time.perf_counter()
     print(
-        f"\n{args.table}: {len(configs)} configurations x {args.runs} runs, HMS {protocol.size}, "
-        f"{protocol.iterations} improvisations, nu_x = {protocol.nu_x}, nu_y = {protocol.nu_y}, dt = {protocol.dt} s, "
-        f"plant simulation time {protocol.plant_simulation_time():g} s per evaluation\n"
+        f"\n{args.table}: {len(configs)} configurations x {args.runs} runs, {protocol.name} protocol: HMS "
+        f"{protocol.size}, {protocol.iterations} improvisations, nu_x = {protocol.nu_x}, nu_y = {protocol.nu_y}, "
+        f"dt = {protocol.dt} s, references at {protocol.reference_speed:g} m/s, plant simulation time "
+        f"{protocol.plant_simulation_time():g} s per evaluation"
     )
+    if environments:
+        print(
+            f"navigation case study: every run's pair in {' and '.join(environments)} (robot width 0.4 m, "
+            "floor-map planner, at the pair's own dt and v_ref)"
+        )
+    print()
     print(md)
     print()
     print(st)
-    if not args.no_plots or args.ship:
+    pairs = {r["key"]: r["pair"] for r in records if "pair" in r}
+
+    def pair_of(name: str, seed: int):
+        key = f"{configuration(name).slug}/{seed - args.seed}"
+        if key in pairs:
+            return ControllerPair.from_json(pairs[key])
+        return design_pair(configuration(name), protocol, seed=seed).pair  # an older results file
+
+    if args.ship:
+        # shipped pairs: the run with the lowest training cost (the test references play no part)
+        os.makedirs(args.ship, exist_ok=True)
+        for r in rows:
+            pair_of(r["configuration"], r["ship_seed"]).save(
+                os.path.join(args.ship, f"{configuration(r['configuration']).slug}.json")
+            )
+        print(f"\nthe pair of lowest training cost of each configuration written to {args.ship}")
+    if not args.no_plots:
         from ..experiments.plots import save_campaign_plots
 
-        best = {
-            r["configuration"]: design_pair(
-                configuration(r["configuration"]), protocol, seed=r["best_seed"]
-            ).pair
-            for r in rows
-        }
-        if args.ship:
-            # shipped pairs: the run with the lowest training cost (the test references play no part)
-            os.makedirs(args.ship, exist_ok=True)
-            for r in rows:
-                pair = design_pair(configuration(r["configuration"]), protocol, seed=r["ship_seed"]).pair
-                pair.save(os.path.join(args.ship, f"{configuration(r['configuration']).slug}.json"))
-            print(f"\nthe pair of lowest training cost of each configuration written to {args.ship}")
-        if not args.no_plots:
-            shown = {n: best[n] for n in list(best)[:3]}
-            files = save_campaign_plots(records, names, os.path.join(args.out, "plots"), protocol, shown)
-            print(f"{len(files)} plots written to {os.path.join(args.out, 'plots')}")
+        shown = {r["configuration"]: pair_of(r["configuration"], r["best_seed"]) for r in rows[:3]}
+        files = save_campaign_plots(records, names, os.path.join(args.out, "plots"), protocol, shown)
+        print(f"{len(files)} plots written to {os.path.join(args.out, 'plots')}")
+    total = time.perf_counter() - t0
     print(
-        f"\nwall time: {time.perf_counter() - t0:.1f} s (campaign and tables {elapsed:.1f} s)",
+        f"\nwall time: design campaign {timings['design_s']:.1f} s ({timings['designed']} runs designed), "
+        f"navigation evaluation {timings['navigation_s']:.1f} s ({timings['navigated']} runs navigated"
+        f"{'' if environments else ', --no-environments'}), tables {t_tables - t0 - timings['design_s'] - timings['navigation_s']:.1f} s, "
+        f"total {total:.1f} s",
         file=sys.stdout,
     )
     return 0

@@ -22,10 +22,11 @@ from .._core.design import (
     TrainingPath,
     TrainingPathParams,
     axis_base_controller,
+    default_gain_range,
     design_controller,
     generate_training_path,
 )
-from ..control import ControllerPair
+from ..control import ControllerPair, Signal
 from ..optim import make_optimizer
 from ..sim import Plant, SimulationOptions, simulate
 
@@ -39,6 +40,7 @@ __all__ = [
     "design_pair",
     "evaluate_pair",
     "path_iae",
+    "reference_speed_of",
     "training_cases",
 ]
 
@@ -122,6 +124,48 @@ class Protocol:
     test_seeds: tuple[int, ...] = (101, 102, 103, 104, 105)  #: the evaluation environment's
     path: dict = field(default_factory=dict)  #: TrainingPathParams overrides (speed, segments, ...)
     threads: int = 1  #: threads per design
+    #: Reference pairs from a recorded set (a packaged name such as "navigation", or a folder)
+    #: instead of generated ones; "" (the paper's protocol): generated from the seeds.
+    references: str = ""
+    #: The smallest range [m/s] the r_m' input must cover: its gain at most 1 / rate_range_min
+    #: (0: the encoding's bounds, the paper's). The navigation protocol covers its v_ref, so that
+    #: the controllers do not saturate on the speeds they will see.
+    rate_range_min: float = 0.0
+
+    @classmethod
+    def paper(cls, **overrides) -> Protocol:
+        """The paper's protocol (sect. 4.4): dt = 1 s, generated paths at 0.15 m/s. Same as ``Protocol()``."""
+        return cls(**overrides)
+
+    @classmethod
+    def navigation(cls, **overrides) -> Protocol:
+        """The navigation protocol: the paper's optimiser settings (HMS 10, 200 improvisations,
+        nu_x = 0.01, nu_y = 0.1) with the navigation loop's sampling time and speed
+        (``harmonav.nav.default_config().loop``: dt 0.1 s, v_ref 0.4 m/s), training and test
+        references recorded from navigation runs in the design worlds (the packaged set
+        "navigation", see :mod:`harmonav.nav.references`), and the r_m' input covering v_ref.
+        Keyword arguments override any field (``references=FOLDER`` for a set of one's own)."""
+        from ..nav import default_config
+
+        settings = {"dt": float(default_config().loop.dt), "references": "navigation", **overrides}
+        protocol = cls(**settings)
+        rs = protocol.reference_set()  # the set must have been recorded at this dt: say so now
+        if "rate_range_min" not in overrides and rs is not None:
+            protocol = dataclasses.replace(protocol, rate_range_min=rs.reference_speed)
+        return protocol
+
+    @classmethod
+    def preset(cls, name: str, **overrides) -> Protocol:
+        """A named protocol: "paper" or "navigation"."""
+        presets = {"paper": cls.paper, "navigation": cls.navigation}
+        if name not in presets:
+            raise ConfigError(f"protocol: expected one of {sorted(presets)}, got '{name}'")
+        return presets[name](**overrides)
+
+    @property
+    def name(self) -> str:
+        """ "paper" for generated references, else the reference set's name."""
+        return self.references or "paper"
 
     def path_params(self) -> TrainingPathParams:
         try:
@@ -129,10 +173,41 @@ class Protocol:
         except TypeError as exc:
             raise ConfigError(f"path: {exc}") from None
 
+    def reference_set(self):
+        """The recorded reference set (None for generated references); its dt must be the protocol's."""
+        if not self.references:
+            return None
+        from .references import load_reference_set
+
+        rs = load_reference_set(self.references)
+        if abs(rs.sampling_time - self.dt) > 1e-12:
+            raise ConfigError(
+                f"dt: the reference set '{rs.name}' was recorded at {rs.sampling_time} s, the protocol "
+                f"samples at {self.dt} s (record the set again at this dt: harmonav references --dt {self.dt})"
+            )
+        return rs
+
+    @property
+    def sampling_time(self) -> float:
+        """Delta t of the design simulations [s] (the pair's metadata 'sampling_time')."""
+        return float(self.dt)
+
+    @property
+    def reference_speed(self) -> float:
+        """Speed of the training references along their path [m/s] (the pair's metadata 'reference_speed')."""
+        rs = self.reference_set()
+        return rs.reference_speed if rs is not None else float(self.path_params().speed)
+
     def training_paths(self) -> list[TrainingPath]:
+        rs = self.reference_set()
+        if rs is not None:
+            return list(rs.training)
         return [generate_training_path(self.path_params(), seed=s) for s in self.training_seeds]
 
     def test_paths(self) -> list[TrainingPath]:
+        rs = self.reference_set()
+        if rs is not None:
+            return list(rs.test)
         return [generate_training_path(self.path_params(), seed=s) for s in self.test_seeds]
 
     def to_dict(self) -> dict:
@@ -190,8 +265,18 @@ def _base(protocol: Protocol, axis: str):
 
 def design_problem(config: Configuration, axis: str, protocol: Protocol, paths: list[TrainingPath]):
     base = _base(protocol, axis)
+    gmin, gmax = [], []
+    for src in base.inputs:
+        lo, hi = default_gain_range(src)
+        if src.signal == Signal.reference and src.derivative == 1 and protocol.rate_range_min > 0:
+            hi = min(hi, 1.0 / protocol.rate_range_min)
+        gmin.append(lo)
+        gmax.append(max(hi, lo))
     params = EncodingParams(
-        structure=Structure.__members__[config.structure], max_inner_mfs=protocol.max_inner_mfs
+        structure=Structure.__members__[config.structure],
+        max_inner_mfs=protocol.max_inner_mfs,
+        input_gain_min=gmin,
+        input_gain_max=gmax,
     )
     encoding = HarmonyEncoding(inputs=base.inputs, params=params)
     return ControllerDesignProblem(
@@ -240,6 +325,7 @@ def design_pair(
 ) -> PairDesign:
     """Designs the x- and y-direction controllers separately (sect. 1) and pairs them."""
     config = configuration(config) if isinstance(config, str) else config
+    speed = protocol.reference_speed if paths is None else reference_speed_of(paths)
     paths = protocol.training_paths() if paths is None else paths
     t0 = time.perf_counter()
     rx = design_axis(config, "x", protocol, axis_seed(seed, "x"), paths)
@@ -255,10 +341,28 @@ def design_pair(
         "mf_counts": {"x": list(rx.mf_counts), "y": list(ry.mf_counts)},
         "adaptation_enabled": {"x": rx.adaptation_enabled, "y": ry.adaptation_enabled},
         "protocol": protocol.to_dict(),
+        "protocol_name": protocol.name,
+        # what the pair was designed for: the navigation loop takes dt and v_ref from these
+        "sampling_time": protocol.sampling_time,
+        "reference_speed": speed,
         "harmonav_version": __version__,
     }
     pair = ControllerPair(x=rx.controller, y=ry.controller, metadata_json=json.dumps(meta, sort_keys=True))
     return PairDesign(pair=pair, x=rx, y=ry, seconds=seconds, configuration=config, seed=int(seed))
+
+
+def reference_speed_of(paths: list[TrainingPath]) -> float:
+    """The speed of reference pairs along their path [m/s]: the median of |(x_r', y_r')| over the
+    samples where they move (the planner's and the generator's references move at one speed)."""
+    v = (
+        np.concatenate([np.hypot(np.asarray(p.vx), np.asarray(p.vy)) for p in paths])
+        if paths
+        else np.array([])
+    )
+    moving = v[v > 1e-9]
+    if len(moving) == 0:
+        raise ConfigError("paths: the references never move")
+    return float(np.median(moving))
 
 
 def _num(v: float):

@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import functools
+import json
 import os
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -10,7 +13,15 @@ from .. import ConfigError
 from .._core.design import TrainingPath
 from ..sim import Interpolation, Reference
 
-__all__ = ["load_reference_pair_csv", "save_reference_pair_csv"]
+__all__ = [
+    "MANIFEST",
+    "ReferenceSet",
+    "load_reference_pair_csv",
+    "load_reference_set",
+    "packaged_reference_sets",
+    "reference_set_folder",
+    "save_reference_pair_csv",
+]
 
 
 def load_reference_pair_csv(
@@ -109,3 +120,104 @@ def save_reference_pair_csv(path: str | os.PathLike, pair: TrainingPath) -> None
         fh.flush()
         os.fsync(fh.fileno())
     os.replace(tmp, path)
+
+
+#: The manifest of a reference set folder.
+MANIFEST = "references.json"
+
+
+@dataclass(frozen=True)
+class ReferenceSet:
+    """Training and test reference pairs recorded together (see :mod:`harmonav.nav.references`).
+
+    ``sampling_time`` [s] and ``reference_speed`` [m/s] are the loop's dt and v_ref
+    during the recording; a design on the set must use the same dt.
+    """
+
+    name: str
+    folder: str
+    manifest: dict
+    training: tuple[TrainingPath, ...]
+    test: tuple[TrainingPath, ...]
+
+    @property
+    def sampling_time(self) -> float:
+        return float(self.manifest["sampling_time"])
+
+    @property
+    def reference_speed(self) -> float:
+        return float(self.manifest["reference_speed"])
+
+
+def packaged_reference_sets() -> list[str]:
+    """Names of the reference sets that ship with harmonav (``harmonav/data/references/NAME``)."""
+    root = _packaged_root()
+    return sorted(p.name for p in root.iterdir() if (p / MANIFEST).is_file()) if root.is_dir() else []
+
+
+def _packaged_root():
+    from importlib import resources
+    from pathlib import Path
+
+    return Path(str(resources.files("harmonav") / "data" / "references"))
+
+
+def reference_set_folder(name: str | os.PathLike) -> str:
+    """The folder of a reference set: a packaged set's name or a folder holding references.json."""
+    text = os.fspath(name)
+    if not text:
+        raise ConfigError("references: empty name")
+    if os.path.isfile(os.path.join(text, MANIFEST)):
+        return os.path.abspath(text)
+    packaged = _packaged_root() / text
+    if (packaged / MANIFEST).is_file():
+        return str(packaged)
+    raise ConfigError(
+        f"references: '{text}' is neither a folder with {MANIFEST} nor a packaged set "
+        f"({', '.join(packaged_reference_sets()) or 'none'})"
+    )
+
+
+def load_reference_set(name: str | os.PathLike) -> ReferenceSet:
+    """Reads a reference set (packaged name or folder); cached, so designs do not re-read it."""
+    return _load_reference_set(reference_set_folder(name))
+
+
+@functools.lru_cache(maxsize=8)
+def _load_reference_set(folder: str) -> ReferenceSet:
+    path = os.path.join(folder, MANIFEST)
+    try:
+        with open(path, encoding="utf-8") as fh:
+            manifest = json.load(fh)
+    except (OSError, json.JSONDecodeError) as exc:
+        raise ConfigError(f"{path}: cannot read the manifest: {exc}") from None
+    if not isinstance(manifest, dict) or manifest.get("format") != "harmonav.reference_set":
+        raise ConfigError(f"{path}: format: expected 'harmonav.reference_set'")
+    for key in ("sampling_time", "reference_speed"):
+        v = manifest.get(key)
+        if not isinstance(v, int | float) or not (v > 0 and np.isfinite(v)):
+            raise ConfigError(f"{path}: {key}: must be a number > 0, got {v!r}")
+    sets = {}
+    for role in ("training", "test"):
+        entries = manifest.get(role)
+        if not isinstance(entries, list) or not entries:
+            raise ConfigError(f"{path}: {role}: needs a list of at least one reference pair")
+        pairs = []
+        for i, e in enumerate(entries):
+            if not isinstance(e, dict) or not isinstance(e.get("file"), str):
+                raise ConfigError(f"{path}: {role}[{i}].file: missing")
+            pair = load_reference_pair_csv(os.path.join(folder, e["file"]))
+            steps = np.diff(pair.t)
+            if not np.allclose(steps, manifest["sampling_time"], rtol=0, atol=1e-9):
+                raise ConfigError(
+                    f"{path}: {role}[{i}] ({e['file']}): samples are not {manifest['sampling_time']} s apart"
+                )
+            pairs.append(pair)
+        sets[role] = tuple(pairs)
+    return ReferenceSet(
+        name=os.path.basename(folder),
+        folder=folder,
+        manifest=manifest,
+        training=sets["training"],
+        test=sets["test"],
+    )

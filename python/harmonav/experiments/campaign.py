@@ -1,4 +1,12 @@
-"""Campaigns of design runs: resumable results file, progress bar, local pool or Dask."""
+"""Campaigns of design runs: resumable results file, progress bar, local pool or Dask.
+
+A campaign has two phases. The design phase designs each run's pair and scores it on the
+protocol's test references; the navigation phase (when the campaign names environments)
+lets each run's pair navigate the simulated environments I and II. Each phase writes a
+run's record as soon as it is done (the navigation phase writes the run's record again,
+with its navigation results; the last line of a key counts), so ``--resume`` continues
+either phase where it stopped.
+"""
 
 from __future__ import annotations
 
@@ -12,8 +20,17 @@ from dataclasses import dataclass, field
 
 from .. import ConfigError
 from ..design.protocol import Configuration, Protocol, configuration, design_pair, evaluate_pair
+from .navigation import navigate_environment
 
-__all__ = ["Campaign", "ResultsFile", "Task", "run_campaign", "run_task"]
+__all__ = [
+    "Campaign",
+    "NavigationTask",
+    "ResultsFile",
+    "Task",
+    "run_campaign",
+    "run_navigation_task",
+    "run_task",
+]
 
 
 @dataclass(frozen=True)
@@ -30,6 +47,15 @@ class Task:
         return f"{configuration(self.configuration).slug}/{self.run}"
 
 
+@dataclass(frozen=True)
+class NavigationTask:
+    """The navigation of one run's designed pair in the environments it has not navigated yet."""
+
+    key: str
+    pair_json: str  #: the run's pair (format harmonav.controller_pair)
+    environments: tuple[str, ...]
+
+
 @dataclass
 class Campaign:
     """Every configuration x runs; run i of every configuration uses seed base_seed + i, so
@@ -40,6 +66,9 @@ class Campaign:
     runs: int = 10
     protocol: Protocol = field(default_factory=Protocol)
     base_seed: int = 0
+    #: worlds every run's pair navigates after its design (the navigation case study); () for none.
+    #: Not part of the descriptor: environments can be added to a finished campaign with --resume.
+    environments: tuple[str, ...] = ()
 
     def __post_init__(self):
         if self.runs < 1:
@@ -68,6 +97,7 @@ def run_task(task: Task) -> dict:
     ev = evaluate_pair(d.pair, protocol.test_paths(), protocol.dt)
     hx, hy = d.x.optimization.history, d.y.optimization.history
     return {
+        "pair": d.pair.to_json(indent=-1),
         "key": task.key,
         "configuration": config.name,
         "run": task.run,
@@ -89,6 +119,17 @@ def run_task(task: Task) -> dict:
         "history_best_x": [float(v) for v in hx["best"]],
         "history_best_y": [float(v) for v in hy["best"]],
     }
+
+
+def run_navigation_task(task: NavigationTask) -> dict:
+    """Navigates the run's pair in each environment of the task (runs in any process).
+    Returns {"key", "environments": {world: result}, "navigation_seconds"}."""
+    from ..control import ControllerPair
+
+    pair = ControllerPair.from_json(task.pair_json)
+    t0 = time.perf_counter()
+    envs = {w: navigate_environment(pair, w) for w in task.environments}
+    return {"key": task.key, "environments": envs, "navigation_seconds": time.perf_counter() - t0}
 
 
 class ResultsFile:
@@ -158,8 +199,9 @@ class ResultsFile:
 class Progress:
     """A one-line progress bar on stderr: runs done, runs left, time to go."""
 
-    def __init__(self, total: int, done: int = 0, stream=None, enabled: bool = True):
+    def __init__(self, total: int, done: int = 0, stream=None, enabled: bool = True, what: str = "runs"):
         self.total, self.done, self.start_done = total, done, done
+        self.what = what
         self.stream = stream or sys.stderr
         self.enabled = enabled
         self.t0 = time.perf_counter()
@@ -183,7 +225,7 @@ class Progress:
         left = self.total - self.done
         eta = elapsed / finished * left if finished else float("nan")
         eta_text = "--" if eta != eta else f"{eta:.0f} s"
-        return f"[{bar:<{width}}] {self.done}/{self.total} runs done, {left} left, {eta_text} to go"
+        return f"[{bar:<{width}}] {self.done}/{self.total} {self.what} done, {left} left, {eta_text} to go"
 
     def close(self) -> None:
         if self.enabled and self.tty:
@@ -191,13 +233,13 @@ class Progress:
             self.stream.flush()
 
 
-def _local_results(tasks: list[Task], workers: int) -> Iterable[dict]:
+def _local_results(fn: Callable, tasks: list, workers: int) -> Iterable[dict]:
     if workers <= 1:
         for t in tasks:
-            yield run_task(t)
+            yield fn(t)
         return
     with ProcessPoolExecutor(max_workers=workers) as pool:
-        pending = {pool.submit(run_task, t) for t in tasks}
+        pending = {pool.submit(fn, t) for t in tasks}
         try:
             while pending:
                 done, pending = wait(pending, return_when=FIRST_COMPLETED)
@@ -209,7 +251,7 @@ def _local_results(tasks: list[Task], workers: int) -> Iterable[dict]:
             raise
 
 
-def _dask_results(tasks: list[Task], scheduler) -> Iterable[dict]:
+def _dask_results(fn: Callable, tasks: list, scheduler) -> Iterable[dict]:
     try:
         from distributed import Client, as_completed
     except ImportError:  # pragma: no cover - dask is a test dependency
@@ -217,7 +259,7 @@ def _dask_results(tasks: list[Task], scheduler) -> Iterable[dict]:
     client = scheduler if isinstance(scheduler, Client) else Client(scheduler)
     own = client is not scheduler
     try:
-        futures = client.map(run_task, tasks, pure=False)
+        futures = client.map(fn, tasks, pure=False)
         try:
             for fut in as_completed(futures):
                 yield fut.result()
@@ -229,6 +271,11 @@ def _dask_results(tasks: list[Task], scheduler) -> Iterable[dict]:
             client.close()
 
 
+def _needs_navigation(record: dict, environments: tuple[str, ...]) -> tuple[str, ...]:
+    have = record.get("environments") or {}
+    return tuple(w for w in environments if w not in have)
+
+
 def run_campaign(
     campaign: Campaign,
     results: str | os.PathLike,
@@ -238,12 +285,17 @@ def run_campaign(
     scheduler=None,
     progress: bool = True,
     on_record: Callable[[dict], None] | None = None,
+    timings: dict | None = None,
 ) -> list[dict]:
     """Runs every task not yet in the results file and returns all records (in task order).
 
-    ``workers``: local processes (default: one per core); ``scheduler``: a Dask scheduler
-    address (``tcp://HOST:PORT``) or a ``distributed.Client`` instead of the local pool.
-    Without ``resume`` an existing results file is started afresh.
+    Phase 1 designs the pairs of the runs not done; phase 2 (when ``campaign.environments``
+    is not empty) navigates each run's pair in the environments its record lacks and writes
+    the record again with them. ``workers``: local processes (default: one per core);
+    ``scheduler``: a Dask scheduler address (``tcp://HOST:PORT``) or a
+    ``distributed.Client`` instead of the local pool. Without ``resume`` an existing results
+    file is started afresh. ``timings``, if given, receives the wall time of each phase
+    (``design_s``, ``navigation_s``) and the runs each did (``designed``, ``navigated``).
     """
     rf = ResultsFile(results)
     header, done = rf.load() if resume else (None, {})
@@ -256,15 +308,20 @@ def run_campaign(
         rf.start(campaign.descriptor())
         done = {}
     tasks = campaign.tasks()
-    todo = [t for t in tasks if t.key not in done]
+    envs = tuple(campaign.environments)
+    # a record without its pair (an older results file) cannot be navigated: design it again
+    todo = [t for t in tasks if t.key not in done or (envs and "pair" not in done[t.key])]
+    n_workers = workers if workers is not None else (os.cpu_count() or 1)
+
+    def source(fn, items):
+        if scheduler is not None:
+            return _dask_results(fn, items, scheduler)
+        return _local_results(fn, items, n_workers)
+
+    t0 = time.perf_counter()
     bar = Progress(len(tasks), len(tasks) - len(todo), enabled=progress)
     try:
-        source = (
-            _dask_results(todo, scheduler)
-            if scheduler is not None
-            else _local_results(todo, workers if workers is not None else (os.cpu_count() or 1))
-        )
-        for rec in source:
+        for rec in source(run_task, todo) if todo else ():
             rf.append(rec)
             done[rec["key"]] = rec
             if on_record:
@@ -272,4 +329,35 @@ def run_campaign(
             bar.update()
     finally:
         bar.close()
+    t1 = time.perf_counter()
+    navigated = 0
+    if envs:
+        nav_todo = [
+            NavigationTask(t.key, done[t.key]["pair"], _needs_navigation(done[t.key], envs))
+            for t in tasks
+            if t.key in done and _needs_navigation(done[t.key], envs)
+        ]
+        bar = Progress(len(tasks), len(tasks) - len(nav_todo), enabled=progress, what="navigations")
+        try:
+            for res in source(run_navigation_task, nav_todo) if nav_todo else ():
+                rec = dict(done[res["key"]])
+                rec["environments"] = {**(rec.get("environments") or {}), **res["environments"]}
+                rec["navigation_seconds"] = rec.get("navigation_seconds", 0.0) + res["navigation_seconds"]
+                rf.append(rec)
+                done[rec["key"]] = rec
+                navigated += 1
+                if on_record:
+                    on_record(rec)
+                bar.update()
+        finally:
+            bar.close()
+    if timings is not None:
+        timings.update(
+            {
+                "design_s": t1 - t0,
+                "navigation_s": time.perf_counter() - t1,
+                "designed": len(todo),
+                "navigated": navigated,
+            }
+        )
     return [done[t.key] for t in tasks if t.key in done]

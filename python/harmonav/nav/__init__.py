@@ -3,6 +3,11 @@
 Ready-made set-ups: :func:`default_camera`, :func:`default_controllers`,
 :func:`barn_config`, the packaged BARN scenes (:func:`barn_world`, :func:`barn_paths`)
 and the two example environments (:func:`example_world`).
+
+A designed pair records the sampling time and reference speed it was designed for
+(metadata "sampling_time", "reference_speed"); :func:`default_config` with
+``controllers=pair`` runs the loop at those (:func:`apply_pair_settings`), and
+:func:`settings_note` says so in words.
 """
 
 from __future__ import annotations
@@ -27,14 +32,18 @@ from .._core.nav import (
     NavResult,
     Obstacle,
     Outcome,
+    PairSettings,
     PlannerKind,
     Renderer,
     RenderParams,
     Shape,
     World,
+    apply_pair_settings,
     barn_score,
     load_world,
+    pair_settings,
     save_world,
+    settings_from_metadata,
     world_from_json,
     world_to_json,
 )
@@ -54,11 +63,13 @@ __all__ = [
     "Navigator",
     "Obstacle",
     "Outcome",
+    "PairSettings",
     "PlannerKind",
     "RenderParams",
     "Renderer",
     "Shape",
     "World",
+    "apply_pair_settings",
     "barn_config",
     "barn_paths",
     "barn_score",
@@ -70,7 +81,10 @@ __all__ = [
     "example_world",
     "example_worlds",
     "load_world",
+    "pair_settings",
     "save_world",
+    "settings_from_metadata",
+    "settings_note",
     "world_from_json",
     "world_to_json",
 ]
@@ -153,9 +167,19 @@ def default_controllers(**kwargs):
 
 
 def default_config(
-    *, robot_width: float = 0.4, planner: str = "floor_map", feedback: str = "odometry"
+    *,
+    robot_width: float = 0.4,
+    planner: str = "floor_map",
+    feedback: str = "odometry",
+    controllers=None,
 ) -> NavConfig:
-    """A navigation set-up for a robot of the given width."""
+    """A navigation set-up for a robot of the given width.
+
+    With ``controllers`` (a :class:`harmonav.control.ControllerPair`), the loop's dt and
+    v_ref are the ones the pair was designed for, where its metadata states them
+    (:func:`apply_pair_settings`); set ``config.loop.dt`` / ``speed`` afterwards to
+    override them.
+    """
     from ..robot import OdometryParams, WheelParams
     from ..vision import PlannerParams
 
@@ -166,7 +190,7 @@ def default_config(
     if not (robot_width > 0 and math.isfinite(robot_width)):
         raise ConfigError(f"robot_width: must be > 0, got {robot_width}")
     wheel_base = max(0.2, robot_width - 0.06)
-    return NavConfig(
+    config = NavConfig(
         loop=NavParams(
             robot_radius=robot_width / 2,
             planner=PlannerKind.__members__[planner],
@@ -176,6 +200,31 @@ def default_config(
         wheels=WheelParams(wheel_base=wheel_base, max_wheel_speed=0.6),
         odometry=OdometryParams(wheel_base=wheel_base, wheel_radius=0.05, pulses_per_turn=512),
     )
+    if controllers is not None:
+        apply_pair_settings(controllers, config.loop)
+    return config
+
+
+def settings_note(settings: PairSettings, *, dt_given: bool = False, speed_given: bool = False) -> str:
+    """One line on where dt and v_ref come from: the pair's metadata or the user.
+
+    ``dt_given`` / ``speed_given``: the user set them (so the pair's values were not used).
+    Empty when the pair states neither and the user set neither.
+    """
+    used, ignored = [], []
+    for name, value, unit, given in (
+        ("dt", settings.sampling_time, "s", dt_given),
+        ("v_ref", settings.reference_speed, "m/s", speed_given),
+    ):
+        if value is None:
+            continue
+        (ignored if given else used).append(f"{name} {value:g} {unit}")
+    parts = []
+    if used:
+        parts.append(f"{' and '.join(used)} from the pair's metadata (what it was designed for)")
+    if ignored:
+        parts.append(f"the pair was designed for {' and '.join(ignored)}, overridden on the command line")
+    return "; ".join(parts)
 
 
 def barn_config(**kwargs) -> NavConfig:

@@ -1,0 +1,60 @@
+"""The navigation case study of Tables 1 and 2: each designed pair navigates the simulated
+environments I and II (the worlds ``environment_1`` and ``environment_2`` that stand for the
+paper's real test environments, Figs. 3-4).
+
+Every run navigates with the settings of ``harmonav navigate`` (robot width 0.4 m, the
+floor-map planner, encoder odometry, time limit 120 s) and with the sampling time and
+reference speed the pair was designed for (its metadata; :func:`harmonav.nav.default_config`
+with ``controllers=pair``). The measure is the paper's: the IAE between the planned and the
+travelled path (:attr:`harmonav.nav.NavResult.iae`).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+__all__ = ["ENVIRONMENTS", "ENVIRONMENT_LABELS", "environment_iae", "navigate_environment"]
+
+#: The worlds of the navigation case study, in the order of the paper's tables.
+ENVIRONMENTS: tuple[str, ...] = ("environment_1", "environment_2")
+#: Their names in the paper's tables.
+ENVIRONMENT_LABELS = {"environment_1": "Environment-I", "environment_2": "Environment-II"}
+
+
+def _finite(v: float) -> float | None:
+    return float(v) if math.isfinite(v) else None
+
+
+def navigate_environment(pair, world: str, *, robot_width: float = 0.4) -> dict:
+    """One navigation of `pair` in the packaged world (or world file) `world`, at the pair's
+    own dt and v_ref; the result as a JSON-ready dict."""
+    from ..nav import Navigator, default_camera, default_config, example_world
+
+    t0 = time.perf_counter()
+    w = example_world(world)
+    cfg = default_config(robot_width=robot_width, controllers=pair)
+    r = Navigator(w, pair, default_camera(), cfg).run()
+    return {
+        "outcome": r.outcome.name,
+        "success": bool(r.success),
+        "iae": float(r.iae),
+        "iae_x": float(r.iae_x),
+        "iae_y": float(r.iae_y),
+        "time_s": float(r.time),
+        "path_length_m": float(r.path_length),
+        "min_clearance_m": _finite(r.min_clearance),
+        "looks": int(r.looks),
+        "dt_s": float(cfg.loop.dt),
+        "v_ref_m_per_s": float(r.reference_speed),
+        "seconds": time.perf_counter() - t0,
+    }
+
+
+def environment_iae(record: dict, world: str) -> float:
+    """The navigation IAE of a run in `world`: +inf when the run did not reach the goal
+    (worse than any run that did), NaN when the world was not navigated."""
+    env = (record.get("environments") or {}).get(world)
+    if env is None:
+        return float("nan")
+    return float(env["iae"]) if env["success"] else float("inf")
