@@ -127,15 +127,21 @@ def test_reference_pair_csv_round_trip_and_errors(tmp_path):
 def test_shipped_controllers_for_every_configuration():
     shipped = design.shipped_configurations()
     assert [c.name for c in shipped] == [c.name for c in design.CONFIGURATIONS]
-    p = design.Protocol()
     for c in shipped:
         pair = design.shipped_controllers(c)
         meta = json.loads(pair.metadata_json)
         assert meta["configuration"] == c.name
         assert meta["protocol"]["iterations"] == 200
         assert pair.x.adaptation.gain == 0.01 and pair.y.adaptation.gain == 0.1
+        assert meta["sampling_time"] == meta["protocol"]["dt"]
     best = design.shipped_controllers()
-    assert design.evaluate_pair(best, p.test_paths())["iae"] < 1.5
+    own = design.Protocol.from_dict(json.loads(best.metadata_json)["protocol"])
+    assert own == design.Protocol.navigation()  # the shipped pairs are designed for navigation
+    iae = design.evaluate_pair(best, own.test_paths(), own.dt)["iae"]
+    assert iae < 0.5
+    # at the paper's sampling time and speed the same pair tracks far worse: dt must match the design's
+    paper = design.Protocol()
+    assert design.evaluate_pair(best, paper.test_paths(), paper.dt)["iae"] > 10 * iae
     with pytest.raises(harmonav.ConfigError):
         design.shipped_controllers("nope")
 

@@ -8,16 +8,25 @@ import sys
 import numpy as np
 import pytest
 
+from harmonav.control import ControllerPair
 from harmonav.design import CONFIGURATIONS, Protocol
 from harmonav.experiments import Campaign, ResultsFile, friedman_test, holm, pairwise_wilcoxon, run_campaign
-from harmonav.experiments.tables import summarize, table_markdown
+from harmonav.experiments.stats import campaign_statistics_markdown
+from harmonav.experiments.tables import summarize, table_csv, table_markdown
 
 SMALL = Protocol(iterations=8, training_seeds=(1,), test_seeds=(9,))
 DYHS = [c for c in CONFIGURATIONS if c.optimizer == "DyHS"]
 
 
 def strip(records):
-    return [{k: v for k, v in r.items() if k != "seconds"} for r in records]
+    """Records without their timings (everything else is deterministic)."""
+
+    def clean(v):
+        if isinstance(v, dict):
+            return {k: clean(x) for k, x in v.items() if k not in ("seconds", "navigation_seconds")}
+        return v
+
+    return [clean(r) for r in records]
 
 
 def test_resume_skips_done_runs_and_repairs_a_torn_line(tmp_path):
@@ -57,12 +66,14 @@ def test_reduced_table1_end_to_end(tmp_path):
         str(out),
         "--workers",
         "2",
+        "--no-environments",
     ]
     res = subprocess.run(cmd, capture_output=True, text=True, check=True)
-    assert "| DyHS-HASBA-Pref-V |" in res.stdout and "wall time" in res.stdout
+    assert "| DyHS-HASBA-Pref-V |" in res.stdout and "wall time: design campaign" in res.stdout
+    assert "0 runs navigated, --no-environments" in res.stdout
     assert "Friedman test over 6 configurations and 3 paired runs" in res.stdout
     md = (out / "table1.md").read_text()
-    assert md.count("\n") == 8  # header, rule, 6 rows
+    assert md.count("\n") == 10 and "Environment" not in md  # title, blank, header, rule, 6 rows
     csv = (out / "table1.csv").read_text().splitlines()
     assert csv[0].startswith("configuration,runs,mfs_x") and len(csv) == 7
     assert "0.9031" in md  # the paper's best IAE of DyHS-HASBA-Pref
@@ -131,3 +142,130 @@ def test_summary_columns():
         "| DyHSBA | 5 | 5 | 1.0000 | 2.0000 | 1.0000 | 3 | 5 | 5 | 1.0176 | 1.5029 | 0.3371 |"
         in table_markdown(rows, 1)
     )
+
+
+NAV_SMALL = Protocol.navigation(iterations=8)
+ENVS = ("environment_1", "environment_2")
+
+
+def test_navigation_case_study_is_stored_per_run_and_resumes(tmp_path):
+    f = tmp_path / "results.jsonl"
+    design_only = Campaign("n", DYHS[:2], runs=2, protocol=NAV_SMALL)
+    t: dict = {}
+    base = run_campaign(design_only, f, workers=1, progress=False, timings=t)
+    assert t["designed"] == 4 and t["navigated"] == 0 and all("environments" not in r for r in base)
+    assert all(ControllerPair.from_json(r["pair"]).x.order == 1 for r in base)
+    # the same campaign with the environments: only the navigation phase runs
+    with_envs = Campaign("n", DYHS[:2], runs=2, protocol=NAV_SMALL, environments=ENVS)
+    seen = []
+    t = {}
+    full = run_campaign(
+        with_envs, f, resume=True, workers=2, progress=False, on_record=seen.append, timings=t
+    )
+    assert t["designed"] == 0 and t["navigated"] == 4 and len(seen) == 4
+    for r in full:
+        assert set(r["environments"]) == set(ENVS)
+        for e in r["environments"].values():
+            assert e["dt_s"] == NAV_SMALL.dt and e["v_ref_m_per_s"] == pytest.approx(0.4)
+            assert e["outcome"] in ("reached_goal", "collision", "no_path", "timeout") and e["iae"] >= 0
+    assert strip([{k: v for k, v in r.items() if k != "environments"} for r in full]) == strip(base)
+    # a crash while navigating: the torn last record is navigated again, nothing else
+    lines = f.read_bytes().split(b"\n")
+    f.write_bytes(b"\n".join(lines[:-2]) + b"\n" + lines[-2][:50])
+    t = {}
+    again = run_campaign(with_envs, f, resume=True, workers=1, progress=False, timings=t)
+    assert t == {**t, "designed": 0, "navigated": 1}
+    assert strip(again) == strip(full)
+    # the same in one go gives the same numbers
+    one_go = run_campaign(with_envs, tmp_path / "b.jsonl", workers=2, progress=False)
+    assert strip(one_go) == strip(full)
+
+
+def test_environment_tables_and_statistics():
+    recs = []
+    for run in range(6):
+        for name, iae, ok in (
+            ("DyHSBA", 0.5 + 0.01 * run, True),
+            ("DyHS-HASBA-Con", 0.7 + 0.01 * run, run != 2),
+        ):
+            env = {"outcome": "reached_goal" if ok else "collision", "success": ok, "iae": iae}
+            recs.append(
+                {
+                    "configuration": name,
+                    "run": run,
+                    "seed": run,
+                    "test_iae": iae,
+                    "mf_counts_x": [5, 5],
+                    "mf_counts_y": [5, 5],
+                    "training_cost_x": 1.0,
+                    "training_cost_y": 1.0,
+                    "evaluations": 10,
+                    "simulations": 30,
+                    "seconds": 0.1,
+                    "environments": {"environment_1": env, "environment_2": env},
+                }
+            )
+    names = ["DyHSBA", "DyHS-HASBA-Con"]
+    rows = summarize(recs, names, ENVS)
+    con = rows[1]
+    ok = [0.7 + 0.01 * r for r in range(6) if r != 2]
+    assert con["environment_1_reached"] == 5 and con["environment_1_navigated"] == 6
+    assert con["environment_1_best_iae"] == pytest.approx(0.70)
+    assert con["environment_1_average_iae"] == pytest.approx(np.mean(ok))
+    assert con["environment_1_std_iae"] == pytest.approx(np.std(ok, ddof=1))
+    t1 = table_markdown(rows, 1, ENVS)
+    assert (
+        "**Navigation case study: Environment-I**" in t1 and "**Navigation case study: Environment-II**" in t1
+    )
+    assert "| DyHS-HASBA-Con | 5 | 5 | 0.7000 |" in t1 and "| 5/6 | 0.5761 | 1.0522 | 0.3984 |" in t1
+    t2 = table_markdown(rows, 2, ENVS)
+    assert "Best Env.-I | reached | Best Env.-II | reached |" in t2
+    assert "| 0.5000 | 6/6 | 0.5000 | 6/6 | 5 | 5 | 1.0176 | 0.6356 | 0.5551 |" in t2
+    header = table_csv(rows, 1).splitlines()[0].split(",")
+    assert {"environment_2_best_iae", "paper_environment_2_std_iae", "environment_1_outcomes"} <= set(header)
+    st = campaign_statistics_markdown(recs, names, ENVS)
+    assert st.count("Friedman test") == 3 and "Environment-II (environment_2" in st
+    # a failed run counts as worse than any run that reached the goal
+    pw = pairwise_wilcoxon(recs, names, "env:environment_1")
+    assert pw[0]["better"] == "DyHSBA" and pw[0]["runs"] == 6
+    every_fail = [dict(r, environments={"environment_1": {"success": False, "iae": 1.0}}) for r in recs]
+    f = friedman_test(every_fail, names + names[:0], "env:environment_1")
+    assert f["runs"] == 6 and np.isnan(f["p"])  # two configurations: no Friedman test, no crash
+    three = every_fail + [dict(r, configuration="X") for r in every_fail if r["configuration"] == "DyHSBA"]
+    f3 = friedman_test(three, names + ["X"], "env:environment_1")
+    assert np.isnan(f3["p"]) and f3["mean_ranks"]["X"] == pytest.approx(2.0)  # all tied, nothing to test
+
+
+def test_reduced_navigation_table2_end_to_end(tmp_path):
+    out = tmp_path / "out"
+    cmd = [
+        sys.executable,
+        "-m",
+        "harmonav.cli.main",
+        "reproduce",
+        "table2",
+        "--protocol",
+        "navigation",
+        "--configurations",
+        "DyHS-HASBA-Pref",
+        "PSOBA-V",
+        "--runs",
+        "2",
+        "--iterations",
+        "6",
+        "--out",
+        str(out),
+        "--no-plots",
+        "--ship",
+        str(tmp_path / "ship"),
+    ]
+    res = subprocess.run(cmd, capture_output=True, text=True, check=True)
+    assert "navigation protocol" in res.stdout and "dt = 0.1 s, references at 0.4 m/s" in res.stdout
+    assert "navigation evaluation" in res.stdout and "4 runs navigated" in res.stdout
+    md = (out / "table2.md").read_text()
+    assert "Best Env.-I" in md and "| PSOBA-V |" in md
+    assert "Environment-I (environment_1" in (out / "statistics.md").read_text()
+    shipped = ControllerPair.load(str(tmp_path / "ship" / "dyhs-pref-fixed.json"))
+    assert json.loads(shipped.metadata_json)["sampling_time"] == 0.1
+    res = subprocess.run(cmd + ["--resume"], capture_output=True, text=True, check=True)
+    assert "0 runs designed" in res.stdout and "0 runs navigated" in res.stdout

@@ -10,7 +10,7 @@ import harmonav._core.vision
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Feedback', 'FloorMap', 'FloorMapParams', 'FloorStyle', 'LookRecord', 'Motion', 'MotionKind', 'NavConfig', 'NavParams', 'NavResult', 'Navigator', 'Obstacle', 'Outcome', 'PlannerKind', 'RenderParams', 'Renderer', 'Shape', 'World', 'barn_score', 'load_world', 'save_world', 'world_from_json', 'world_to_json']
+__all__: list[str] = ['Feedback', 'FloorMap', 'FloorMapParams', 'FloorStyle', 'LookRecord', 'Motion', 'MotionKind', 'NavConfig', 'NavParams', 'NavResult', 'Navigator', 'Obstacle', 'Outcome', 'PairSettings', 'PlannerKind', 'RenderParams', 'Renderer', 'Shape', 'World', 'apply_pair_settings', 'barn_score', 'load_world', 'pair_settings', 'save_world', 'settings_from_metadata', 'world_from_json', 'world_to_json']
 class Shape:
     """
     Members:
@@ -1051,12 +1051,50 @@ class Navigator:
     @property
     def world(self) -> World:
         ...
+class PairSettings:
+    """
+    What a controller pair was designed for (from its metadata; None where it does not say)
+    """
+    def __init__(self, *, sampling_time: typing.SupportsFloat | typing.SupportsIndex | None = None, reference_speed: typing.SupportsFloat | typing.SupportsIndex | None = None) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def empty(self) -> bool:
+        ...
+    @property
+    def reference_speed(self) -> float | None:
+        """
+        speed of the training references [m/s]
+        """
+    @reference_speed.setter
+    def reference_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
+        ...
+    @property
+    def sampling_time(self) -> float | None:
+        """
+        Delta t of the design [s]
+        """
+    @sampling_time.setter
+    def sampling_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
+        ...
+def apply_pair_settings(pair: harmonav._core.control.ControllerPair, params: NavParams) -> PairSettings:
+    """
+    sets params.dt and params.speed (and auto_speed off) from the pair's metadata; returns what was applied
+    """
 def barn_score(success: bool, time: typing.SupportsFloat | typing.SupportsIndex, optimal_time: typing.SupportsFloat | typing.SupportsIndex) -> float:
     ...
 def load_world(path: str) -> World:
     ...
+def pair_settings(pair: harmonav._core.control.ControllerPair) -> PairSettings:
+    """
+    sampling_time and reference_speed from the pair's metadata (or the x controller's)
+    """
 def save_world(world: World, path: str) -> None:
     ...
+def settings_from_metadata(metadata_json: str) -> PairSettings:
+    """
+    sampling_time and reference_speed of a metadata JSON object
+    """
 def world_from_json(text: str, source: str = '') -> World:
     ...
 def world_to_json(world: World, indent: typing.SupportsInt | typing.SupportsIndex = 2) -> str:

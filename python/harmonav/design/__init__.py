@@ -1,6 +1,8 @@
 """Controller design (sect. 3, 4.4): the harmony encoding of eq. 10 and 18-19, the
-strategies BA, HASBA-Con and HASBA-Pref, training references, designed pairs, and
-the controllers that ship with harmonav.
+strategies BA, HASBA-Con and HASBA-Pref, training references (generated, or recorded
+from navigation runs: :class:`ReferenceSet`), the design protocols
+(:meth:`Protocol.paper`, :meth:`Protocol.navigation`), designed pairs, and the
+controllers that ship with harmonav.
 
 The evaluation loop runs in C++ (:class:`ControllerDesignProblem`); this package
 puts the pieces together.
@@ -33,9 +35,17 @@ from .protocol import (
     design_pair,
     evaluate_pair,
     path_iae,
+    reference_speed_of,
     training_cases,
 )
-from .references import load_reference_pair_csv, save_reference_pair_csv
+from .references import (
+    ReferenceSet,
+    load_reference_pair_csv,
+    load_reference_set,
+    packaged_reference_sets,
+    reference_set_folder,
+    save_reference_pair_csv,
+)
 from .shipped import shipped_configurations, shipped_controllers, shipped_path
 
 __all__ = [
@@ -49,6 +59,7 @@ __all__ = [
     "HarmonyEncoding",
     "PairDesign",
     "Protocol",
+    "ReferenceSet",
     "Strategy",
     "Structure",
     "TrainingCase",
@@ -63,7 +74,11 @@ __all__ = [
     "evaluate_pair",
     "generate_training_path",
     "load_reference_pair_csv",
+    "load_reference_set",
+    "packaged_reference_sets",
     "path_iae",
+    "reference_set_folder",
+    "reference_speed_of",
     "save_reference_pair_csv",
     "shipped_configurations",
     "shipped_controllers",

@@ -1,0 +1,296 @@
+"""The navigation protocol: references recorded from navigation runs, pairs that know what they
+were designed for, and the navigation loop taking dt and v_ref from them."""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import harmonav
+from harmonav import design, nav
+from harmonav.cli.main import main
+from harmonav.control import ControllerPair
+from harmonav.nav.references import (
+    DESIGN_WORLDS,
+    design_worlds,
+    generate_world,
+    record_reference_pair,
+    reference_pair_from_run,
+)
+
+
+def loop_defaults():
+    return nav.default_config().loop
+
+
+def test_the_papers_protocol_stays_the_default():
+    p = design.Protocol()
+    assert p == design.Protocol.paper() == design.Protocol.preset("paper")
+    assert p.dt == 1.0 and p.references == "" and p.name == "paper" and p.rate_range_min == 0
+    assert p.reference_speed == pytest.approx(0.15) and p.sampling_time == 1.0
+    assert p.plant_simulation_time() == pytest.approx(150.0)
+    with pytest.raises(harmonav.ConfigError, match="protocol"):
+        design.Protocol.preset("fast")
+
+
+def test_the_navigation_protocol_samples_and_moves_as_the_loop():
+    p = design.Protocol.navigation()
+    assert p == design.Protocol.preset("navigation")
+    assert p.dt == loop_defaults().dt and p.sampling_time == loop_defaults().dt
+    assert p.reference_speed == pytest.approx(loop_defaults().speed)
+    assert p.rate_range_min == pytest.approx(loop_defaults().speed)
+    assert (p.size, p.iterations, p.nu_x, p.nu_y) == (10, 200, 0.01, 0.1)  # the paper's optimiser settings
+    assert p.name == "navigation"
+    # the protocol survives the campaign's round trip through a dict
+    assert design.Protocol.from_dict(json.loads(json.dumps(p.to_dict()))) == p
+    # a reference set recorded at another sampling time is refused, naming dt
+    with pytest.raises(harmonav.ConfigError, match="dt"):
+        design.Protocol.navigation(dt=0.2)
+
+
+def test_the_packaged_reference_set_comes_from_worlds_of_its_own():
+    rs = design.load_reference_set("navigation")
+    assert "navigation" in design.packaged_reference_sets()
+    assert rs.sampling_time == loop_defaults().dt
+    assert rs.reference_speed == pytest.approx(loop_defaults().speed)
+    worlds = [e["world"] for e in rs.manifest["training"] + rs.manifest["test"]]
+    assert len(set(worlds)) == len(worlds) == len(rs.training) + len(rs.test)
+    assert not {w for w in worlds} & {"environment_1", "environment_2"}
+    assert not any(w.startswith("barn") for w in worlds)
+    assert not {e["world"] for e in rs.manifest["training"]} & {e["world"] for e in rs.manifest["test"]}
+    for pair in rs.training + rs.test:
+        np.testing.assert_allclose(np.diff(pair.t), rs.sampling_time, atol=1e-9)
+        speed = np.hypot(pair.vx, pair.vy)
+        moving = speed > 1e-9
+        # the references move at v_ref (slower only across a corner of the planned path; standing
+        # at the first step of a look)
+        assert speed.max() <= rs.reference_speed * (1 + 1e-9)
+        assert np.median(speed[moving]) == pytest.approx(rs.reference_speed, rel=1e-9)
+        assert moving.mean() > 0.8
+        # and the positions follow the velocities (linear between samples)
+        step = np.hypot(np.diff(pair.x), np.diff(pair.y))
+        assert step.max() < 0.4 and np.median(step) == pytest.approx(rs.reference_speed * rs.sampling_time)
+        # the robot starts off the first point (an initial error to close)
+        assert math.hypot(pair.x0 - pair.x[0], pair.y0 - pair.y[0]) == pytest.approx(0.3)
+    # both axes see references of both signs
+    vx = np.concatenate([p.vx for p in rs.training])
+    vy = np.concatenate([p.vy for p in rs.training])
+    for v in (vx, vy):
+        assert v.min() < -0.3 and v.max() > 0.3
+
+
+def test_the_design_worlds_ship_as_generated():
+    for role, entries in DESIGN_WORLDS.items():
+        for (name, _, heading), fresh in zip(entries, design_worlds(role), strict=True):
+            packaged = nav.example_world(name)
+            assert nav.world_to_json(packaged) == nav.world_to_json(fresh)
+            assert packaged.start.phi == pytest.approx(heading, abs=1e-6)
+            travel = math.atan2(packaged.goal[1] - packaged.start.y, packaged.goal[0] - packaged.start.x)
+            assert abs(math.remainder(travel - heading, 2 * math.pi)) < 0.2
+
+
+def test_a_recorded_reference_is_what_the_loop_gave_the_controllers():
+    world = nav.example_world("design_train_4")
+    rec = record_reference_pair(world)
+    r = rec.result
+    assert r.success
+    tracking = np.asarray(r.steps["tracking"], dtype=bool)
+    np.testing.assert_allclose(rec.pair.x, np.asarray(r.steps["r_x"])[tracking], atol=1e-12)
+    np.testing.assert_allclose(rec.pair.y, np.asarray(r.steps["r_y"])[tracking], atol=1e-12)
+    assert len(rec.pair.t) == tracking.sum()
+    # with a start offset only the robot's start moves, 0.3 m behind and to the right
+    off = reference_pair_from_run(r, nav.default_config(), start_offset=0.3)
+    np.testing.assert_array_equal(off.x, rec.pair.x)
+    assert math.hypot(off.x0 - off.x[0], off.y0 - off.y[0]) == pytest.approx(0.3)
+    k = int(np.argmax(np.hypot(off.vx, off.vy) > 0))
+    ahead = np.array([off.vx[k], off.vy[k]])
+    back = np.array([off.x0 - off.x[0], off.y0 - off.y[0]])
+    assert np.dot(ahead, back) < 0  # behind
+    assert ahead[0] * back[1] - ahead[1] * back[0] < 0  # to the right
+    with pytest.raises(harmonav.ConfigError, match="start_offset"):
+        reference_pair_from_run(r, nav.default_config(), start_offset=-1)
+
+
+def test_recording_the_design_worlds_again_gives_the_packaged_set(tmp_path):
+    from harmonav.nav.references import record_reference_set
+
+    rs = design.load_reference_set("navigation")
+    m = record_reference_set(tmp_path, design_worlds("training")[:2], design_worlds("test")[:1])
+    again = design.load_reference_set(tmp_path)
+    assert m["sampling_time"] == rs.sampling_time and m["reference_speed"] == rs.reference_speed
+    for fresh, packaged in zip(
+        again.training + again.test, (rs.training[0], rs.training[1], rs.test[0]), strict=True
+    ):
+        assert fresh.duration == pytest.approx(packaged.duration, rel=0.25)
+
+
+def test_reference_sets_with_bad_parts_are_refused(tmp_path):
+    from harmonav.nav.references import record_reference_set
+
+    with pytest.raises(harmonav.ConfigError, match="references"):
+        design.load_reference_set(tmp_path / "nothing")
+    record_reference_set(tmp_path, design_worlds("training")[:1], design_worlds("test")[:1])
+    manifest = json.loads((tmp_path / "references.json").read_text())
+    bad = dict(manifest, sampling_time=-1)
+    folder = tmp_path / "bad"
+    folder.mkdir()
+    for f in ("train_01.csv", "test_01.csv"):
+        (folder / f).write_text((tmp_path / f).read_text())
+    (folder / "references.json").write_text(json.dumps(bad))
+    with pytest.raises(harmonav.ConfigError, match="sampling_time"):
+        design.load_reference_set(folder)
+    (folder / "references.json").write_text(json.dumps(dict(manifest, sampling_time=0.05)))
+    with pytest.raises(harmonav.ConfigError, match="0.05 s apart"):
+        design.load_reference_set(folder)
+    (folder / "references.json").write_text(json.dumps(dict(manifest, format="other")))
+    with pytest.raises(harmonav.ConfigError, match="format"):
+        design.load_reference_set(folder)
+    (folder / "references.json").write_text(json.dumps(dict(manifest, training=[])))
+    with pytest.raises(harmonav.ConfigError, match="training"):
+        design.load_reference_set(folder)
+
+
+def test_generated_worlds_turn_with_their_heading_and_are_validated():
+    w = generate_world(5, heading=0.0)
+    assert w.start.phi == 0.0 and w.goal[0] > 3.5
+    nav.Navigator(w, nav.default_controllers(), nav.default_camera(), nav.default_config())  # start is free
+    field = generate_world(31, kind="field", obstacles=(25, 30))
+    cylinders = [o for o in field.obstacles if o.shape == nav.Shape.cylinder]
+    assert len(cylinders) > 15 and max(o.radius for o in cylinders) <= 0.14
+    assert nav.world_to_json(generate_world(5, heading=0.0)) == nav.world_to_json(w)  # seeded
+    with pytest.raises(harmonav.ConfigError, match="kind"):
+        generate_world(1, kind="maze")
+
+
+def test_a_pair_knows_what_it_was_designed_for():
+    d = design.design_pair("DyHS-HASBA-Pref", design.Protocol.navigation(iterations=40), seed=3)
+    meta = json.loads(d.pair.metadata_json)
+    assert meta["sampling_time"] == loop_defaults().dt
+    assert meta["reference_speed"] == pytest.approx(loop_defaults().speed)
+    assert meta["protocol_name"] == "navigation" and meta["protocol"]["references"] == "navigation"
+    # the r_m' input covers v_ref: its gain is at most 1 / v_ref
+    for ctrl in (d.pair.x, d.pair.y):
+        assert ctrl.fuzzy.input_gains[1] <= 1 / loop_defaults().speed + 1e-9
+    paper = json.loads(design.design_pair("DyHSBA", design.Protocol(iterations=5), seed=1).pair.metadata_json)
+    assert paper["sampling_time"] == 1.0 and paper["reference_speed"] == pytest.approx(0.15)
+    # the navigation loop takes both from the pair
+    s = nav.pair_settings(d.pair)
+    assert (s.sampling_time, s.reference_speed) == (meta["sampling_time"], meta["reference_speed"])
+    # and such a pair, designed on the spot, navigates environment I at them
+    cfg = nav.default_config(controllers=d.pair)
+    r = nav.Navigator(nav.example_world("environment_1"), d.pair, nav.default_camera(), cfg).run()
+    assert r.outcome == nav.Outcome.reached_goal, r.message
+    assert r.reference_speed == pytest.approx(meta["reference_speed"])
+    assert np.diff(r.steps["t"]).min() == pytest.approx(meta["sampling_time"])
+
+
+def test_default_config_applies_the_pairs_settings():
+    pair = nav.default_controllers()
+    cfg = nav.default_config(controllers=pair)  # no metadata: the defaults
+    assert cfg.loop.dt == loop_defaults().dt and cfg.loop.auto_speed
+    tagged = ControllerPair(
+        x=pair.x, y=pair.y, metadata_json='{"sampling_time": 0.2, "reference_speed": 0.3}'
+    )
+    cfg = nav.default_config(controllers=tagged, robot_width=0.35)
+    assert (cfg.loop.dt, cfg.loop.speed, cfg.loop.auto_speed) == (0.2, 0.3, False)
+    assert cfg.loop.robot_radius == pytest.approx(0.175)
+    s = nav.pair_settings(tagged)
+    assert "dt 0.2 s and v_ref 0.3 m/s from the pair's metadata" in nav.settings_note(s)
+    assert "overridden" in nav.settings_note(s, dt_given=True) and nav.settings_note(nav.PairSettings()) == ""
+    with pytest.raises(harmonav.ConfigError, match=r"metadata\.sampling_time"):
+        nav.settings_from_metadata('{"sampling_time": "slow"}')
+    bad = ControllerPair(x=pair.x, y=pair.y, metadata_json='{"reference_speed": -1}')
+    with pytest.raises(ValueError, match=r"metadata\.reference_speed"):
+        nav.default_config(controllers=bad)
+
+
+def test_the_shipped_pairs_reach_the_goal_at_their_own_settings():
+    for config in design.shipped_configurations():
+        pair = design.shipped_controllers(config)
+        meta = json.loads(pair.metadata_json)
+        assert meta["protocol_name"] == "navigation", config.name
+        cfg = nav.default_config(controllers=pair)
+        assert cfg.loop.dt == meta["sampling_time"] == loop_defaults().dt
+        r = nav.Navigator(nav.example_world("environment_1"), pair, nav.default_camera(), cfg).run()
+        assert r.outcome == nav.Outcome.reached_goal, (config.name, r.message)
+
+
+def test_navigate_says_where_dt_and_speed_come_from(tmp_path, capsys):
+    pair = str(design.shipped_path("DyHS-HASBA-Pref"))
+    out = tmp_path / "out"
+    args = [
+        "navigate",
+        "--world",
+        "environment_2",
+        "--controllers",
+        pair,
+        "--out",
+        str(out),
+        "--animation",
+        "",
+    ]
+    assert main(args) == 0
+    text = capsys.readouterr().out
+    assert "from the pair's metadata" in text
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["dt_s"] == 0.1 and summary["v_ref_m_per_s"] == pytest.approx(0.4)
+    assert main(args + ["--dt", "0.2", "--plot", "", "--csv", ""]) in (0, 1)
+    assert "overridden on the command line" in capsys.readouterr().out
+    assert json.loads((out / "summary.json").read_text())["dt_s"] == 0.2
+
+
+def test_bench_barn_and_figures_use_the_pairs_settings(tmp_path, capsys):
+    pair = str(design.shipped_path("PSO-HASBA-Pref"))
+    out = tmp_path / "barn"
+    assert (
+        main(["bench", "barn", "--worlds", "3", "--controllers", pair, "--out", str(out), "--worst", "0"])
+        == 0
+    )
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["dt_s"] == 0.1 and "metadata" in summary["settings"]
+    assert "from the pair's metadata" in capsys.readouterr().out
+
+
+def test_references_and_design_commands(tmp_path):
+    refs = tmp_path / "refs"
+    cmd = [sys.executable, "-m", "harmonav.cli.main"]
+    res = subprocess.run(
+        cmd + ["references", "--out", str(refs), "--training", "design_train_2", "--test", "design_test_3"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    assert "reference set written" in res.stdout and (refs / "train_01.csv").exists()
+    out = tmp_path / "pair.json"
+    res = subprocess.run(
+        cmd
+        + [
+            "design",
+            "--protocol",
+            "navigation",
+            "--references",
+            str(refs),
+            "--iterations",
+            "5",
+            "--out",
+            str(out),
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    assert "designed for dt 0.1 s and v_ref 0.4 m/s" in res.stdout
+    meta = json.loads(ControllerPair.load(str(out)).metadata_json)
+    assert meta["protocol"]["references"] == str(refs) and meta["reference_speed"] == pytest.approx(0.4)
+    # the paper's protocol refuses a set recorded at another sampling time
+    bad = subprocess.run(
+        cmd + ["design", "--references", str(refs), "--iterations", "5", "--out", str(out)],
+        capture_output=True,
+        text=True,
+    )
+    assert bad.returncode == 2 and "dt" in bad.stderr
