@@ -183,7 +183,8 @@ void bind_nav(py::module_& m) {
       .value("collision", Outcome::collision)
       .value("no_path", Outcome::no_path)
       .value("timeout", Outcome::timeout)
-      .value("error", Outcome::error);
+      .value("error", Outcome::error)
+      .value("stopped", Outcome::stopped);
   ParamsBinder<NavParams>(m, "NavParams", "The navigation loop")
       .field("dt", &NavParams::dt, "control sampling time [s]")
       .field("substeps", &NavParams::substeps)

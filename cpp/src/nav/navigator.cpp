@@ -1,6 +1,8 @@
 // harmonav::nav: the navigation loop.
 #include "harmonav/nav/navigator.hpp"
 
+#include "harmonav/nav/pilot.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,67 +15,6 @@ namespace harmonav::nav {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-
-// Robot frame (x right, y forward) <-> world frame for a pose.
-Eigen::Vector2d robot_to_world(const sim::Pose& p, const Eigen::Vector2d& f) {
-  const double c = std::cos(p.phi), s = std::sin(p.phi);
-  return {p.x + f.x() * s + f.y() * c, p.y - f.x() * c + f.y() * s};
-}
-Eigen::Vector2d world_to_robot(const sim::Pose& p, const Eigen::Vector2d& w) {
-  const double c = std::cos(p.phi), s = std::sin(p.phi);
-  const double dx = w.x() - p.x, dy = w.y() - p.y;
-  return {dx * s - dy * c, dx * c + dy * s};
-}
-
-// Half the horizontal field of view on the floor [rad], from rays across the image.
-double half_view_angle(const vision::CameraModel& cam) {
-  double best = kPi / 2;
-  bool any = false;
-  for (double fr : {0.5, 0.7, 0.9}) {
-    const double v = fr * (cam.height() - 1);
-    Eigen::Vector2d a, b;
-    if (cam.image_to_floor({0.0, v}, a) && cam.image_to_floor({cam.width() - 1.0, v}, b)) {
-      best = std::min({any ? best : kPi / 2, std::atan2(std::abs(a.x()), a.y()), std::atan2(std::abs(b.x()), b.y())});
-      any = true;
-    }
-  }
-  return any ? best : 0.5;
-}
-
-double polyline_length(const std::vector<Eigen::Vector2d>& p) {
-  double s = 0.0;
-  for (std::size_t i = 1; i < p.size(); ++i) s += (p[i] - p[i - 1]).norm();
-  return s;
-}
-
-double distance_to_polyline(const std::vector<Eigen::Vector2d>& p, const Eigen::Vector2d& q) {
-  double best = p.empty() ? std::numeric_limits<double>::infinity() : (q - p[0]).norm();
-  for (std::size_t i = 1; i < p.size(); ++i) {
-    const Eigen::Vector2d d = p[i] - p[i - 1];
-    const double len2 = d.squaredNorm();
-    const double a = len2 > 0.0 ? std::clamp((q - p[i - 1]).dot(d) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, (q - p[i - 1] - a * d).norm());
-  }
-  return best;
-}
-
-std::vector<Eigen::Vector2d> truncate(const std::vector<Eigen::Vector2d>& p, double length) {
-  std::vector<Eigen::Vector2d> out;
-  if (p.empty()) return out;
-  out.push_back(p[0]);
-  double s = 0.0;
-  for (std::size_t i = 1; i < p.size(); ++i) {
-    const double d = (p[i] - p[i - 1]).norm();
-    if (s + d >= length) {
-      if (d > 0) out.push_back(p[i - 1] + (p[i] - p[i - 1]) * ((length - s) / d));
-      return out;
-    }
-    s += d;
-    out.push_back(p[i]);
-  }
-  return out;
-}
-
 }  // namespace
 
 std::string to_string(PlannerKind k) { return k == PlannerKind::image ? "image" : "floor_map"; }
@@ -90,6 +31,8 @@ std::string to_string(Outcome o) {
       return "timeout";
     case Outcome::error:
       return "error";
+    case Outcome::stopped:
+      return "stopped";
   }
   return "?";
 }
@@ -148,10 +91,11 @@ double barn_score(bool success, double time, double optimal_time) noexcept {
 
 Navigator::Navigator(World world, control::ControllerPair controllers,
                      std::shared_ptr<const vision::CameraModel> camera, NavConfig config)
-    : world_(std::move(world)), controllers_(std::move(controllers)), camera_(std::move(camera)), config_(config) {
+    : world_(std::move(world)), camera_(std::move(camera)), config_(config) {
   if (!camera_) throw ConfigError("camera", "missing");
   config_.validate();
   world_.validate();
+  pilot_ = std::make_shared<const Pilot>(std::move(controllers), camera_, config_);
   const double clearance = world_.clearance({world_.start.x, world_.start.y}, 0.0) - config_.loop.robot_radius;
   if (clearance < 0.0) {
     const int k = world_.nearest({world_.start.x, world_.start.y}, 0.0);
@@ -159,326 +103,99 @@ Navigator::Navigator(World world, control::ControllerPair controllers,
                                    " m) overlaps obstacle " + std::to_string(k) + " at the start (by " +
                                    detail::to_text(-clearance) + " m)");
   }
-  if (controllers_.x.order() != controllers_.y.order())
-    throw ConfigError("controllers", "the x and y controllers have different orders");
-  if (controllers_.x.order() < 1 || controllers_.x.order() > 7)
-    throw ConfigError("controllers",
-                      "the axis controllers' order must lie in [1, 7], got " + std::to_string(controllers_.x.order()));
 }
 
-NavResult Navigator::run() noexcept {
-  NavResult res;
-  const auto wall0 = std::chrono::steady_clock::now();
-  const NavParams& L = config_.loop;
-  const double optimal_length = std::isfinite(world_.reference_path_length)
-                                    ? world_.reference_path_length
-                                    : (world_.goal - Eigen::Vector2d(world_.start.x, world_.start.y)).norm();
-  // v_ref: the configured speed, or slower when the controllers were designed for slower references.
-  double v_ref = L.speed;
-  if (L.auto_speed) {
-    double range = std::numeric_limits<double>::infinity();
-    for (const control::AdaptiveFuzzyController* c : {&controllers_.x, &controllers_.y}) {
-      const Eigen::VectorXd& gains = c->fuzzy().input_gains();
-      for (std::size_t i = 0; i < c->inputs().size(); ++i)
-        if (c->inputs()[i].signal == control::Signal::reference && c->inputs()[i].derivative == 1 &&
-            static_cast<Eigen::Index>(i) < gains.size() && gains[static_cast<Eigen::Index>(i)] > 0.0)
-          range = std::min(range, 1.0 / gains[static_cast<Eigen::Index>(i)]);
-    }
-    v_ref = std::clamp(range, std::min(L.min_auto_speed, L.speed), L.speed);
+namespace {
+
+//! The simulated robot: a world, the rendered camera, the unicycle of eq. 1 with
+//! its wheels held over each step, and encoders counting whole pulses.
+class SimulatedPlatform final : public Platform {
+ public:
+  SimulatedPlatform(const World& world, std::shared_ptr<const vision::CameraModel> camera, const NavConfig& config)
+      : world_(world),
+        renderer_(std::move(camera), config.render),
+        encoders_(config.odometry.distance_per_pulse(), config.encoders),
+        wheel_base_(config.wheels.wheel_base),
+        radius_(config.loop.robot_radius),
+        substeps_(config.loop.substeps),
+        pose_(world.start) {
+    min_clearance_ = world_.clearance({pose_.x, pose_.y}, 0.0) - radius_;
   }
-  res.reference_speed = v_ref;
-  res.optimal_time = optimal_length / (L.score_speed > 0.0 ? L.score_speed : v_ref);
+
+  bool capture(cv::Mat& frame, std::string& error, Outcome& outcome) override {
+    if (renderer_.render(world_, pose_, t_, frame)) return true;
+    error = "the camera could not render the pose";
+    outcome = Outcome::error;
+    return false;
+  }
+
+  DriveResult drive(const robot::WheelSpeeds& ws, double dt, StepRecord& rec) override {
+    DriveResult d;
+    const robot::BodyVelocity bv = robot::body_velocity(ws, wheel_base_);
+    const double h = dt / substeps_;
+    for (int s = 0; s < substeps_; ++s) {
+      const sim::Pose next = sim::unicycle_step(pose_, bv.v, bv.omega, h);  // eq. (1)
+      path_length_ += std::hypot(next.x - pose_.x, next.y - pose_.y);
+      pose_ = next;
+      const double ts = t_ + (s + 1) * h;
+      const double c = world_.clearance({pose_.x, pose_.y}, ts) - radius_;
+      min_clearance_ = std::min(min_clearance_, c);
+      rec.clearance = c;
+      if (c < 0.0) {
+        collided_with_ = world_.nearest({pose_.x, pose_.y}, ts);
+        t_ = ts;
+        rec.pose = pose_;
+        d.ok = false;
+        d.outcome = Outcome::collision;
+        d.message = "collision with obstacle " + std::to_string(collided_with_);
+        return d;
+      }
+    }
+    t_ += dt;
+    encoders_.advance(ws.left * dt, ws.right * dt, d.dp_left, d.dp_right);
+    rec.pose = pose_;
+    return d;
+  }
+
+  double time() const override { return t_; }
+  void wait(double seconds) override { t_ += seconds; }
+  std::optional<sim::Pose> true_pose() const override { return pose_; }
+  void annotate(NavResult& res) const override {
+    res.path_length = path_length_;
+    res.min_clearance = min_clearance_;
+    res.collided_with = collided_with_;
+  }
+
+ private:
+  const World& world_;
+  Renderer renderer_;
+  robot::Encoders encoders_;
+  double wheel_base_, radius_;
+  int substeps_;
+  sim::Pose pose_;
+  double t_{0.0};
+  double path_length_{0.0};
+  double min_clearance_{0.0};
+  int collided_with_{-1};
+};
+
+}  // namespace
+
+NavResult Navigator::run() noexcept {
   try {
-    Renderer renderer(camera_, config_.render);
-    vision::Pipeline pipeline(config_.pipeline);
-    vision::PlannerParams pp = config_.planner;
-    pp.half_width = L.robot_radius;
-    std::unique_ptr<vision::ImagePlanner> image_planner;
-    std::unique_ptr<FloorMap> map;
-    if (L.planner == PlannerKind::image) image_planner = std::make_unique<vision::ImagePlanner>(camera_, pp);
-    // The floor map of past frames: the floor_map planner's map, and the guard of both planners.
-    {
-      const Eigen::Vector4d area(std::min(world_.start.x, world_.goal.x()), std::min(world_.start.y, world_.goal.y()),
-                                 std::max(world_.start.x, world_.goal.x()) + 1e-3,
-                                 std::max(world_.start.y, world_.goal.y()) + 1e-3);
-      map = std::make_unique<FloorMap>(area, camera_, config_.map);
-    }
-    control::AdaptiveFuzzyController cx = controllers_.x, cy = controllers_.y;
-    cx.reset();
-    cy.reset();
-    const int n = cx.order();
-    robot::Odometry odometry(config_.odometry, world_.start);
-    robot::Encoders encoders(config_.odometry.distance_per_pulse(), config_.encoders);
-    sim::Pose pose = world_.start;
-    sim::Pose previous_estimate = world_.start;
-    double t = 0.0;
-    const double half_fov = half_view_angle(*camera_);
-    res.min_clearance = world_.clearance({pose.x, pose.y}, 0.0) - L.robot_radius;
-    auto estimate = [&]() { return L.feedback == Feedback::odometry ? odometry.pose() : pose; };
-    bool done = false;
-    auto finish = [&](Outcome o, const std::string& msg) {
-      res.outcome = o;
-      res.message = msg;
-      done = true;
-    };
-    const double goal_tol = world_.goal_tolerance;
-    auto at_goal = [&]() { return (Eigen::Vector2d(pose.x, pose.y) - world_.goal).norm() <= goal_tol; };
-
-    // One sampling step with the wheel speeds held; false when the run ends.
-    auto advance = [&](StepRecord& rec, const robot::WheelSpeeds& ws) {
-      const robot::BodyVelocity bv = robot::body_velocity(ws, config_.wheels.wheel_base);
-      const double h = L.dt / L.substeps;
-      rec.v_left = ws.left;
-      rec.v_right = ws.right;
-      rec.action = ws.action;
-      for (int s = 0; s < L.substeps; ++s) {
-        const sim::Pose next = sim::unicycle_step(pose, bv.v, bv.omega, h);  // eq. (1)
-        res.path_length += std::hypot(next.x - pose.x, next.y - pose.y);
-        pose = next;
-        const double ts = t + (s + 1) * h;
-        const double c = world_.clearance({pose.x, pose.y}, ts) - L.robot_radius;
-        res.min_clearance = std::min(res.min_clearance, c);
-        if (c < 0.0) {
-          res.collided_with = world_.nearest({pose.x, pose.y}, ts);
-          t = ts;
-          rec.clearance = c;
-          rec.pose = pose;
-          finish(Outcome::collision, "collision with obstacle " + std::to_string(res.collided_with));
-          return false;
-        }
-        rec.clearance = c;
-      }
-      t += L.dt;
-      double dpl = 0.0, dpr = 0.0;
-      encoders.advance(ws.left * L.dt, ws.right * L.dt, dpl, dpr);
-      odometry.update(dpl, dpr);  // eq. (25)
-      rec.dp_left = dpl;
-      rec.dp_right = dpr;
-      rec.pose = pose;
-      if (at_goal()) {
-        finish(Outcome::reached_goal, "goal reached");
-        return false;
-      }
-      if (t >= L.time_limit) {
-        finish(Outcome::timeout, "time limit reached");
-        return false;
-      }
-      return true;
-    };
-
-    // Turn in place by `angle` (estimated), to look elsewhere.
-    auto spin = [&](double angle, int look) {
-      const double rate = 2.0 * L.spin_speed / config_.wheels.wheel_base;  // [rad/s]
-      const long steps = std::max(1L, std::lround(std::abs(angle) / (rate * L.dt)));
-      const double s = std::abs(angle) / (static_cast<double>(steps) * L.dt) * 0.5 * config_.wheels.wheel_base;
-      for (long k = 0; k < steps && !done; ++k) {
-        StepRecord rec;
-        rec.t = t;
-        rec.look = look;
-        rec.estimate = estimate();
-        rec.tracking = false;
-        robot::WheelSpeeds ws{angle > 0 ? -s : s, angle > 0 ? s : -s,
-                              angle > 0 ? robot::WheelAction::spin_left : robot::WheelAction::spin_right};
-        const bool go = advance(rec, ws);
-        res.steps.push_back(rec);
-        if (!go) return;
-      }
-    };
-
-    cv::Mat frame, binary;
-    double no_path_since = -1.0;
-    double scan_sign = 1.0;  // one direction for the whole of a no-path episode
-    int turns_in_a_row = 0;  // turns to look without tracking in between
-    int look = 0;
-    double q[8] = {0}, rx[9] = {0}, ry[9] = {0};
-    while (!done) {
-      if (t >= L.time_limit) {
-        finish(Outcome::timeout, "time limit reached");
-        break;
-      }
-      // Look.
-      if (!renderer.render(world_, pose, t, frame)) {
-        finish(Outcome::error, "the camera could not render the pose");
-        break;
-      }
-      const vision::PipelineStatus ps = pipeline.run(frame, binary);
-      if (ps != vision::PipelineStatus::ok) {
-        finish(Outcome::error, "pipeline: " + vision::to_string(ps));
-        break;
-      }
-      t += L.look_time;
-      ++look;
-      const sim::Pose est = estimate();
-      LookRecord lr;
-      lr.t = t;
-      lr.pose = pose;
-      lr.estimate = est;
-      if (L.record_frames_every > 0 && (look - 1) % L.record_frames_every == 0) {
-        lr.frame = frame.clone();
-        lr.binary = binary.clone();
-      }
-      const Eigen::Vector2d goal_r = world_to_robot(est, world_.goal);
-      const double goal_bearing = std::atan2(-goal_r.x(), goal_r.y());  // counterclockwise positive
-      std::vector<Eigen::Vector2d> path;
-      map->integrate(binary, est);
-      if (L.planner == PlannerKind::image) {
-        if (no_path_since < 0.0 && std::abs(goal_bearing) > half_fov && goal_r.norm() > goal_tol) {
-          lr.action = "turn_to_look";
-          lr.status = vision::PlanStatus::ok;
-          res.looks_log.push_back(std::move(lr));
-          spin(robot::wrap_angle(goal_bearing), look);
-          continue;
-        }
-        vision::ImagePath ip;
-        lr.status = image_planner->plan(binary, goal_r, ip);
-        if (lr.status == vision::PlanStatus::ok) {
-          for (const auto& f : ip.floor) path.push_back(robot_to_world(est, f));
-          lr.pixels = ip.pixels;
-        }
-      } else {
-        path = map->plan({est.x, est.y}, world_.goal, L.robot_radius + L.inflation_margin);
-        lr.status = path.size() >= 2 ? vision::PlanStatus::ok : vision::PlanStatus::no_path;
-        if (lr.status == vision::PlanStatus::ok) path = truncate(path, L.horizon);
-      }
-      if (lr.status != vision::PlanStatus::ok || path.size() < 2) {
-        if (no_path_since < 0) {
-          no_path_since = t;
-          scan_sign = goal_bearing >= 0 ? 1.0 : -1.0;
-        }
-        if (t - no_path_since >= L.no_path_timeout) {
-          lr.action = "stop";
-          res.looks_log.push_back(std::move(lr));
-          finish(Outcome::no_path, "no path for " + detail::to_text(t - no_path_since) + " s: safe stop");
-          break;
-        }
-        lr.action = "scan";
-        res.looks_log.push_back(std::move(lr));
-        spin(scan_sign * L.scan_turn, look);
-        continue;
-      }
-      const double total = polyline_length(path);
-      lr.path = path;
-      if (L.planner == PlannerKind::floor_map) {
-        // Camera only: turn to see where the path goes before following it.
-        const std::vector<Eigen::Vector2d> near = truncate(path, std::min(total, 0.8));
-        const Eigen::Vector2d d = near.back() - Eigen::Vector2d(est.x, est.y);
-        const double bearing = robot::wrap_angle(std::atan2(d.y(), d.x()) - est.phi);
-        if (std::abs(bearing) > L.look_turn && d.norm() > 0.1 && turns_in_a_row < 2) {
-          ++turns_in_a_row;
-          lr.action = "turn_to_look";
-          res.looks_log.push_back(std::move(lr));
-          spin(bearing, look);
-          continue;
-        }
-      }
-      turns_in_a_row = 0;
-      double track = L.track_fraction * total;
-      const bool ends_at_goal = (path.back() - world_.goal).norm() <= goal_tol;
-      if (ends_at_goal && total < 1.0) track = total;
-      track = std::min(total, std::max(track, 0.1));
-      lr.action = "track";
-      lr.tracked_length = track;
-      // The reference signals r_x(t), r_y(t): the path at speed v_ref, from now.
-      const double ds = 0.05;
-      const int samples = std::max(2, static_cast<int>(std::ceil(total / ds)) + 1);
-      Eigen::VectorXd ts(samples), xs(samples), ys(samples);
-      {
-        std::size_t seg = 1;
-        double acc = 0.0;
-        for (int i = 0; i < samples; ++i) {
-          const double s = total * i / (samples - 1);
-          while (seg + 1 < path.size() && acc + (path[seg] - path[seg - 1]).norm() < s) {
-            acc += (path[seg] - path[seg - 1]).norm();
-            ++seg;
-          }
-          const double d = (path[seg] - path[seg - 1]).norm();
-          const double a = d > 0 ? std::clamp((s - acc) / d, 0.0, 1.0) : 0.0;
-          const Eigen::Vector2d p = path[seg - 1] + a * (path[seg] - path[seg - 1]);
-          ts[i] = s / v_ref;
-          xs[i] = p.x();
-          ys[i] = p.y();
-        }
-      }
-      const sim::Reference ref_x = sim::Reference::samples(ts, xs, L.interpolation);
-      const sim::Reference ref_y = sim::Reference::samples(ts, ys, L.interpolation);
-      res.looks_log.push_back(std::move(lr));
-      const long steps = std::max(1L, std::lround(track / v_ref / L.dt));
-      bool stalled = false;  // the guard stopped the very first step
-      for (long k = 0; k < steps && !done; ++k) {
-        const double tau = static_cast<double>(k) * L.dt;
-        const sim::Pose e = estimate();
-        ref_x.evaluate(tau, n, rx);
-        ref_y.evaluate(tau, n, ry);
-        StepRecord rec;
-        rec.t = t;
-        rec.look = look;
-        rec.estimate = e;
-        rec.r_x = rx[0];
-        rec.r_y = ry[0];
-        res.iae_x += std::abs(rx[0] - pose.x) * L.dt;
-        res.iae_y += std::abs(ry[0] - pose.y) * L.dt;
-        // State of each axis: position, then its rate (finite difference), higher derivatives 0.
-        q[0] = e.x;
-        if (n > 1) q[1] = (e.x - previous_estimate.x) / L.dt;
-        const control::ControlSignal sx = cx.step(q, rx, L.dt);
-        q[0] = e.y;
-        if (n > 1) q[1] = (e.y - previous_estimate.y) / L.dt;
-        const control::ControlSignal sy = cy.step(q, ry, L.dt);
-        previous_estimate = e;
-        rec.u_x = sx.u;
-        rec.u_y = sy.u;
-        robot::WheelSpeeds ws;
-        if (sx.ok && sy.ok) {
-          const robot::SpeedHeading sh = robot::speed_heading(sx.u, sy.u);  // eq. (24)
-          rec.speed = sh.speed;
-          rec.heading_error = robot::wrap_angle(sh.heading - e.phi);
-          ws = robot::wheel_speeds(sh.speed, rec.heading_error, config_.wheels);  // Algorithm 3
-        }
-        // Off the reference, or out of the planned path's corridor, by more than allowed: stop and look again.
-        if ((L.max_tracking_error > 0.0 && std::hypot(rx[0] - e.x, ry[0] - e.y) > L.max_tracking_error) ||
-            (L.corridor > 0.0 && distance_to_polyline(path, {e.x, e.y}) > L.corridor)) {
-          ++res.tracking_aborts;
-          break;
-        }
-        // The guard: this step would bring the footprint onto an obstacle seen before.
-        if (L.guard) {
-          const robot::BodyVelocity bv = robot::body_velocity(ws, config_.wheels.wheel_base);
-          const Eigen::Vector2d here(e.x, e.y);
-          const Eigen::Vector2d next = here + bv.v * L.dt * Eigen::Vector2d(std::cos(e.phi), std::sin(e.phi));
-          const double c_next = map->clearance(next);
-          if (c_next < L.robot_radius + L.guard_margin && c_next < map->clearance(here)) {
-            ++res.guard_stops;
-            stalled = k == 0;
-            break;
-          }
-        }
-        const bool go = advance(rec, ws);
-        res.steps.push_back(rec);
-        if (!go) break;
-      }
-      if (!stalled) no_path_since = -1.0;
-      if (stalled && !done) {  // no way forward: as with no path, turn and look elsewhere
-        if (no_path_since < 0) {
-          no_path_since = t;
-          scan_sign = goal_bearing >= 0 ? 1.0 : -1.0;
-        }
-        spin(scan_sign * L.scan_turn, look);
-      }
-    }
+    SimulatedPlatform platform(world_, camera_, config_);
+    Mission mission;
+    mission.start = world_.start;
+    mission.goal = world_.goal;
+    mission.goal_tolerance = world_.goal_tolerance;
+    mission.optimal_length = std::isfinite(world_.reference_path_length) ? world_.reference_path_length : 0.0;
+    return pilot_->run(platform, mission);
   } catch (const std::exception& e) {
+    NavResult res;
     res.outcome = Outcome::error;
     res.message = e.what();
-  } catch (...) {
-    res.outcome = Outcome::error;
-    res.message = "unknown error";
+    return res;
   }
-  res.iae = res.iae_x + res.iae_y;
-  res.time = res.steps.empty() ? 0.0 : res.steps.back().t + L.dt;
-  res.looks = static_cast<int>(res.looks_log.size());
-  res.success = res.outcome == Outcome::reached_goal;
-  res.score = barn_score(res.success, res.time, res.optimal_time);
-  res.compute_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  return res;
 }
 
 }  // namespace harmonav::nav

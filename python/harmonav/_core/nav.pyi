@@ -671,12 +671,15 @@ class Outcome:
       timeout
     
       error
+    
+      stopped
     """
     __members__: typing.ClassVar[dict[str, Outcome]]
     collision: typing.ClassVar[Outcome]
     error: typing.ClassVar[Outcome]
     no_path: typing.ClassVar[Outcome]
     reached_goal: typing.ClassVar[Outcome]
+    stopped: typing.ClassVar[Outcome]
     timeout: typing.ClassVar[Outcome]
     @typing.overload
     def __eq__(self, other: Outcome) -> bool:

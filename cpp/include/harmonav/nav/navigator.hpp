@@ -32,7 +32,14 @@ enum class Feedback {
   odometry,   //!< the controllers see the encoder odometry (eq. 25)
   true_pose,  //!< the controllers see the simulated robot's true pose
 };
-enum class Outcome { reached_goal, collision, no_path, timeout, error };
+enum class Outcome {
+  reached_goal,
+  collision,
+  no_path,  //!< no path for no_path_timeout: safe stop
+  timeout,
+  error,
+  stopped,  //!< ended from outside: the operator (Ctrl-C), or the end of recorded frames
+};
 std::string to_string(PlannerKind k);
 std::string to_string(Feedback f);
 std::string to_string(Outcome o);
@@ -130,6 +137,9 @@ struct NavResult {
   double compute_seconds{0.0};  //!< wall-clock time of the run [s]
 };
 
+class Pilot;
+
+//! The navigation loop on a simulated robot in a world (a Pilot on the simulator's Platform).
 class Navigator {
  public:
   //! Throws ConfigError for a bad configuration or a world whose start is inside an obstacle.
@@ -143,9 +153,9 @@ class Navigator {
 
  private:
   World world_;
-  control::ControllerPair controllers_;
   std::shared_ptr<const vision::CameraModel> camera_;
   NavConfig config_;
+  std::shared_ptr<const Pilot> pilot_;
 };
 
 //! The BARN score: success * t_opt / clip(t, 2 t_opt, 8 t_opt).
