@@ -1,2 +1,2 @@
-target_sources(harmonav_core PRIVATE serial_link.cpp)
+target_sources(harmonav_core PRIVATE serial_link.cpp servo.cpp)
 target_sources(harmonav_core PRIVATE wheels.cpp odometry.cpp)

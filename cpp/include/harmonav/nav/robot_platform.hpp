@@ -1,0 +1,122 @@
+// harmonav::nav: the real robot as a navigation Platform (sect. 4.1, 4.5): camera
+// frames from OpenCV's VideoCapture (a device, a video file, or a folder of
+// images replayed), wheel commands and encoder counts over the serial link to
+// the PIC18F4550 base (robot::SerialLink).
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <opencv2/videoio.hpp>
+#include <string>
+#include <vector>
+
+#include "harmonav/nav/pilot.hpp"
+#include "harmonav/robot/odometry.hpp"
+#include "harmonav/robot/serial_link.hpp"
+#include "harmonav/robot/servo.hpp"
+#include "harmonav/robot/wheels.hpp"
+
+namespace harmonav::nav {
+
+//! Camera frames: a device ("0", "/dev/video0"), a video file, or a folder of
+//! images (.png, .jpg, .jpeg, .bmp, .pgm, .ppm, .tif) read in name order.
+class FrameSource {
+ public:
+  //! Throws ConfigError naming `spec` when it cannot be opened or holds no images.
+  explicit FrameSource(const std::string& spec, int width = 0, int height = 0);
+  //! The next frame (8-bit BGR or grey); false at the end of a file or folder, or when a camera fails.
+  bool read(cv::Mat& frame);
+  //! A live camera (its buffered frames go stale while the robot moves).
+  bool live() const noexcept { return live_; }
+  const std::string& spec() const noexcept { return spec_; }
+  std::size_t frames_read() const noexcept { return count_; }
+
+ private:
+  std::string spec_;
+  bool live_{false};
+  cv::VideoCapture capture_;
+  std::vector<std::string> files_;
+  std::size_t next_{0};
+  std::size_t count_{0};
+};
+
+//! The robot as it is built: geometry, servos, encoders and the link to the base
+//! (file format "harmonav.robot", version 1; docs/firmware.md).
+struct RobotSetup {
+  robot::ServoCalibration servo;
+  robot::SerialLinkParams link;
+  double wheel_base{0.3};       //!< [m]
+  double wheel_radius{0.035};   //!< [m]
+  int pulses_per_turn{4};       //!< encoder pulses per wheel turn (4 on the paper's robot)
+  double robot_radius{0.2};     //!< footprint radius [m]
+  int command_timeout_ms{500};  //!< the base stops the wheels after this long without a command [ms]
+  double settle_time{0.2};      //!< standing still before a frame is taken [s]
+  int flush_frames{2};          //!< live camera: frames dropped before each look (stale buffers)
+  void validate() const;        //!< throws ConfigError
+  //! Fills the wheel, odometry and footprint parts of a navigation configuration.
+  void apply(NavConfig& config) const;
+};
+RobotSetup robot_setup_from_json(const std::string& text, const std::string& source = {});
+std::string robot_setup_to_json(const RobotSetup& setup, int indent = 2);
+RobotSetup load_robot_setup(const std::string& path);
+
+//! One line of the cycle log (also written as CSV).
+struct CycleRecord {
+  double t{0.0};  //!< [s] since the start
+  int look{0};
+  double x{0.0}, y{0.0}, phi{0.0};     //!< pose estimate at the step's start (odometry, eq. 25)
+  double r_x{0.0}, r_y{0.0};           //!< reference [m]
+  double u_x{0.0}, u_y{0.0};           //!< controller outputs [m/s]
+  double v_left{0.0}, v_right{0.0};    //!< wheel speeds [m/s] (Algorithm 3)
+  int left_us{0}, right_us{0};         //!< commanded pulse offsets [us]
+  long left_count{0}, right_count{0};  //!< encoder counts after the step [pulses]
+  double latency{-1.0};                //!< frame taken -> first wheel command after it [s]; -1 on other steps
+  std::string action;
+};
+
+//! The real robot. Every drive step sends SET_SPEED, waits for the sampling
+//! instant, and reads the encoders; every look stops the wheels, lets the robot
+//! settle and takes a frame. Link failures end the run (the base then stops by
+//! itself: the command timeout); `stop` (e.g. set by a SIGINT handler) ends it as
+//! Outcome::stopped. halt() stops the wheels and switches the servo power off.
+class RobotPlatform final : public Platform {
+ public:
+  RobotPlatform(robot::SerialLink& link, FrameSource& frames, RobotSetup setup, const std::atomic<bool>* stop = nullptr,
+                std::FILE* csv_log = nullptr);
+  //! Pings the base, sets its command timeout, resets the encoders and switches the servos on.
+  //! Throws robot::LinkError / robot::BaseError.
+  void start();
+
+  bool capture(cv::Mat& frame, std::string& error, Outcome& outcome) override;
+  DriveResult drive(const robot::WheelSpeeds& wheels, double dt, StepRecord& rec) override;
+  double time() const override;
+  void wait(double seconds) override;
+  std::optional<sim::Pose> true_pose() const override { return std::nullopt; }
+  void halt() noexcept override;
+
+  const std::vector<CycleRecord>& cycles() const noexcept { return cycles_; }
+  //! Frame-to-wheel-command latencies of the looks [s].
+  std::vector<double> latencies() const;
+  static const char* csv_header() noexcept;
+
+ private:
+  bool stopped() const noexcept { return stop_ && stop_->load(); }
+  void log(const CycleRecord& c);
+
+  robot::SerialLink& link_;
+  FrameSource& frames_;
+  RobotSetup setup_;
+  const std::atomic<bool>* stop_;
+  std::FILE* csv_;
+  std::chrono::steady_clock::time_point t0_;
+  std::chrono::steady_clock::time_point next_tick_;
+  std::chrono::steady_clock::time_point frame_time_;
+  bool fresh_frame_{false};
+  long left_{0}, right_{0};
+  int look_{0};
+  std::vector<CycleRecord> cycles_;
+};
+
+}  // namespace harmonav::nav

@@ -1,0 +1,322 @@
+// harmonav::nav: the real robot as a navigation platform.
+#include "harmonav/nav/robot_platform.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <thread>
+
+#include "harmonav/error.hpp"
+#include "harmonav/io.hpp"
+
+namespace harmonav::nav {
+
+using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
+
+// ------------------------------------------------------------------ frames
+
+FrameSource::FrameSource(const std::string& spec, int width, int height) : spec_(spec) {
+  require(!spec.empty(), "source", "is empty (a camera index, a video file or a folder of images)");
+  const bool digits = std::all_of(spec.begin(), spec.end(), [](unsigned char c) { return std::isdigit(c); });
+  std::error_code ec;
+  if (!digits && fs::is_directory(spec, ec)) {
+    for (const auto& entry : fs::directory_iterator(spec, ec)) {
+      if (!entry.is_regular_file()) continue;
+      std::string ext = entry.path().extension().string();
+      std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+      if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".pgm" || ext == ".ppm" ||
+          ext == ".tif" || ext == ".tiff")
+        files_.push_back(entry.path().string());
+    }
+    std::sort(files_.begin(), files_.end());
+    if (files_.empty()) throw ConfigError("source", "the folder holds no images", spec);
+    return;
+  }
+  live_ = digits || spec.rfind("/dev/", 0) == 0;
+  const bool opened = digits ? capture_.open(std::stoi(spec)) : capture_.open(spec);
+  if (!opened || !capture_.isOpened())
+    throw ConfigError("source", live_ ? "cannot open the camera" : "cannot open the video file", spec);
+  if (live_ && width > 0 && height > 0) {
+    capture_.set(cv::CAP_PROP_FRAME_WIDTH, width);
+    capture_.set(cv::CAP_PROP_FRAME_HEIGHT, height);
+  }
+}
+
+bool FrameSource::read(cv::Mat& frame) {
+  if (!files_.empty()) {
+    while (next_ < files_.size()) {
+      frame = cv::imread(files_[next_++], cv::IMREAD_COLOR);
+      if (!frame.empty()) {
+        ++count_;
+        return true;
+      }
+    }
+    return false;
+  }
+  if (!capture_.read(frame) || frame.empty()) return false;
+  ++count_;
+  return true;
+}
+
+// ------------------------------------------------------------------ robot file
+
+void RobotSetup::validate() const {
+  servo.validate();
+  link.validate();
+  require_positive(wheel_base, "wheel_base");
+  require_positive(wheel_radius, "wheel_radius");
+  require(pulses_per_turn >= 1, "pulses_per_turn", "must be >= 1, got " + std::to_string(pulses_per_turn));
+  require_positive(robot_radius, "robot_radius");
+  require(command_timeout_ms >= 20 && command_timeout_ms <= 60000, "command_timeout_ms",
+          "must lie in [20, 60000], got " + std::to_string(command_timeout_ms));
+  require_non_negative(settle_time, "settle_time");
+  require(flush_frames >= 0 && flush_frames <= 30, "flush_frames", "must lie in [0, 30]");
+}
+
+void RobotSetup::apply(NavConfig& c) const {
+  c.wheels.wheel_base = wheel_base;
+  c.wheels.max_wheel_speed = servo.max_speed;
+  c.odometry.wheel_base = wheel_base;
+  c.odometry.wheel_radius = wheel_radius;
+  c.odometry.pulses_per_turn = pulses_per_turn;
+  c.loop.robot_radius = robot_radius;
+  // the wheels cannot go faster than the servos
+  c.loop.speed = std::min(c.loop.speed, servo.max_speed);
+  c.loop.spin_speed = std::min(c.loop.spin_speed, 0.8 * servo.max_speed);
+}
+
+namespace {
+using json = nlohmann::json;
+
+double number(const json& j, const char* key, double fallback, const std::string& where) {
+  if (!j.contains(key)) return fallback;
+  if (!j.at(key).is_number()) throw ConfigError(where + key, "must be a number");
+  const double v = j.at(key).get<double>();
+  require_finite(v, where + key);
+  return v;
+}
+
+int integer(const json& j, const char* key, int fallback, const std::string& where) {
+  if (!j.contains(key)) return fallback;
+  if (!j.at(key).is_number_integer()) throw ConfigError(where + key, "must be an integer");
+  return j.at(key).get<int>();
+}
+
+void only(const json& j, std::initializer_list<const char*> keys, const std::string& where) {
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (std::find_if(keys.begin(), keys.end(), [&](const char* k) { return it.key() == k; }) == keys.end())
+      throw ConfigError(where + it.key(), "unknown key");
+}
+}  // namespace
+
+RobotSetup robot_setup_from_json(const std::string& text, const std::string& source) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::exception& e) {
+    throw ConfigError("(file)", std::string("malformed JSON: ") + e.what(), source);
+  }
+  try {
+    if (!j.is_object()) throw ConfigError("(top level)", "must be a JSON object");
+    if (j.value("format", std::string()) != "harmonav.robot")
+      throw ConfigError("format", "expected \"harmonav.robot\"");
+    if (integer(j, "version", 0, "") != 1) throw ConfigError("version", "unsupported version (this build reads 1)");
+    only(j,
+         {"format", "version", "name", "wheel_base", "wheel_radius", "pulses_per_turn", "robot_radius", "servo", "link",
+          "command_timeout_ms", "settle_time", "flush_frames", "metadata"},
+         "");
+    RobotSetup s;
+    s.wheel_base = number(j, "wheel_base", s.wheel_base, "");
+    s.wheel_radius = number(j, "wheel_radius", s.wheel_radius, "");
+    s.pulses_per_turn = integer(j, "pulses_per_turn", s.pulses_per_turn, "");
+    s.robot_radius = number(j, "robot_radius", s.robot_radius, "");
+    s.command_timeout_ms = integer(j, "command_timeout_ms", s.command_timeout_ms, "");
+    s.settle_time = number(j, "settle_time", s.settle_time, "");
+    s.flush_frames = integer(j, "flush_frames", s.flush_frames, "");
+    if (j.contains("servo")) {
+      const json& v = j.at("servo");
+      only(v, {"max_speed", "deadband_us", "saturation_us"}, "servo.");
+      s.servo.max_speed = number(v, "max_speed", s.servo.max_speed, "servo.");
+      s.servo.deadband_us = integer(v, "deadband_us", s.servo.deadband_us, "servo.");
+      s.servo.saturation_us = integer(v, "saturation_us", s.servo.saturation_us, "servo.");
+    }
+    if (j.contains("link")) {
+      const json& v = j.at("link");
+      only(v, {"baud", "reply_timeout", "retries"}, "link.");
+      s.link.baud = integer(v, "baud", s.link.baud, "link.");
+      s.link.reply_timeout = number(v, "reply_timeout", s.link.reply_timeout, "link.");
+      s.link.retries = integer(v, "retries", s.link.retries, "link.");
+    }
+    s.validate();
+    return s;
+  } catch (const ConfigError& e) {
+    throw ConfigError(e.field(), e.message(), source);
+  }
+}
+
+std::string robot_setup_to_json(const RobotSetup& s, int indent) {
+  json j{{"format", "harmonav.robot"},
+         {"version", 1},
+         {"wheel_base", s.wheel_base},
+         {"wheel_radius", s.wheel_radius},
+         {"pulses_per_turn", s.pulses_per_turn},
+         {"robot_radius", s.robot_radius},
+         {"servo",
+          {{"max_speed", s.servo.max_speed},
+           {"deadband_us", s.servo.deadband_us},
+           {"saturation_us", s.servo.saturation_us}}},
+         {"link", {{"baud", s.link.baud}, {"reply_timeout", s.link.reply_timeout}, {"retries", s.link.retries}}},
+         {"command_timeout_ms", s.command_timeout_ms},
+         {"settle_time", s.settle_time},
+         {"flush_frames", s.flush_frames}};
+  return j.dump(indent) + "\n";
+}
+
+RobotSetup load_robot_setup(const std::string& path) { return robot_setup_from_json(read_text_file(path), path); }
+
+// ------------------------------------------------------------------ platform
+
+RobotPlatform::RobotPlatform(robot::SerialLink& link, FrameSource& frames, RobotSetup setup,
+                             const std::atomic<bool>* stop, std::FILE* csv_log)
+    : link_(link), frames_(frames), setup_(setup), stop_(stop), csv_(csv_log) {
+  setup_.validate();
+  t0_ = next_tick_ = Clock::now();
+  if (csv_) {
+    std::fputs(csv_header(), csv_);
+    std::fflush(csv_);
+  }
+}
+
+void RobotPlatform::start() {
+  link_.ping();
+  link_.set_timeout(setup_.command_timeout_ms);
+  link_.reset_encoders();
+  link_.servo_power(true);
+  left_ = right_ = 0;
+  t0_ = next_tick_ = Clock::now();
+}
+
+double RobotPlatform::time() const { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
+
+void RobotPlatform::wait(double seconds) {
+  const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+  while (!stopped() && Clock::now() < until)
+    std::this_thread::sleep_for(std::min<Clock::duration>(std::chrono::milliseconds(10), until - Clock::now()));
+}
+
+bool RobotPlatform::capture(cv::Mat& frame, std::string& error, Outcome& outcome) {
+  if (stopped()) {
+    error = "stopped by the operator";
+    outcome = Outcome::stopped;
+    return false;
+  }
+  try {
+    link_.set_speed(0, 0);  // the paper's robot stops to look (sect. 4.2)
+  } catch (const std::exception& e) {
+    error = std::string("serial link: ") + e.what();
+    outcome = Outcome::error;
+    return false;
+  }
+  wait(setup_.settle_time);
+  if (frames_.live())
+    for (int i = 0; i < setup_.flush_frames; ++i) frames_.read(frame);
+  if (!frames_.read(frame)) {
+    error = frames_.live() ? "the camera delivered no frame" : "no more recorded frames";
+    outcome = frames_.live() ? Outcome::error : Outcome::stopped;
+    return false;
+  }
+  ++look_;
+  frame_time_ = Clock::now();
+  fresh_frame_ = true;
+  next_tick_ = frame_time_;
+  return true;
+}
+
+DriveResult RobotPlatform::drive(const robot::WheelSpeeds& ws, double dt, StepRecord& rec) {
+  DriveResult d;
+  if (stopped()) {
+    d.ok = false;
+    d.outcome = Outcome::stopped;
+    d.message = "stopped by the operator";
+    return d;
+  }
+  CycleRecord c;
+  c.t = time();
+  c.look = rec.look;
+  c.x = rec.estimate.x;
+  c.y = rec.estimate.y;
+  c.phi = rec.estimate.phi;
+  c.r_x = rec.r_x;
+  c.r_y = rec.r_y;
+  c.u_x = rec.u_x;
+  c.u_y = rec.u_y;
+  c.v_left = ws.left;
+  c.v_right = ws.right;
+  c.left_us = setup_.servo.offset_for(ws.left);
+  c.right_us = setup_.servo.offset_for(ws.right);
+  c.action = robot::to_string(ws.action);
+  try {
+    link_.set_speed(c.left_us, c.right_us);
+    const auto now = Clock::now();
+    if (fresh_frame_) {
+      c.latency = std::chrono::duration<double>(now - frame_time_).count();
+      fresh_frame_ = false;
+    }
+    // hold the command until the next sampling instant
+    if (next_tick_ < now) next_tick_ = now;
+    next_tick_ += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dt));
+    while (!stopped() && Clock::now() < next_tick_)
+      std::this_thread::sleep_for(std::min<Clock::duration>(std::chrono::milliseconds(5), next_tick_ - Clock::now()));
+    const protocol::Encoders e = link_.encoders();
+    d.dp_left = static_cast<double>(e.left - left_);
+    d.dp_right = static_cast<double>(e.right - right_);
+    left_ = e.left;
+    right_ = e.right;
+    c.left_count = left_;
+    c.right_count = right_;
+  } catch (const robot::LinkError& e) {
+    d.ok = false;
+    d.outcome = Outcome::error;
+    d.message = std::string("serial link lost: ") + e.what();
+  } catch (const robot::BaseError& e) {
+    d.ok = false;
+    d.outcome = Outcome::error;
+    d.message = e.what();
+  }
+  log(c);
+  return d;
+}
+
+void RobotPlatform::halt() noexcept {
+  try {
+    link_.stop();
+    link_.servo_power(false);
+  } catch (...) {
+    // the link is gone: the base stops the wheels by itself when its command timeout expires
+  }
+}
+
+std::vector<double> RobotPlatform::latencies() const {
+  std::vector<double> out;
+  for (const auto& c : cycles_)
+    if (c.latency >= 0.0) out.push_back(c.latency);
+  return out;
+}
+
+const char* RobotPlatform::csv_header() noexcept {
+  return "t,look,x,y,phi,r_x,r_y,u_x,u_y,v_left,v_right,left_us,right_us,left_count,right_count,latency,action\n";
+}
+
+void RobotPlatform::log(const CycleRecord& c) {
+  cycles_.push_back(c);
+  if (!csv_) return;
+  std::fprintf(csv_, "%.6f,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d,%d,%ld,%ld,%.6f,%s\n", c.t, c.look, c.x,
+               c.y, c.phi, c.r_x, c.r_y, c.u_x, c.u_y, c.v_left, c.v_right, c.left_us, c.right_us, c.left_count,
+               c.right_count, c.latency, c.action.c_str());
+  std::fflush(csv_);  // every cycle reaches the file at once: nothing is lost if the run ends abruptly
+}
+
+}  // namespace harmonav::nav

@@ -1,0 +1,162 @@
+"""harmonav-navigate, the on-robot executable, against the firmware-in-the-loop
+bench: replayed camera frames -> pipeline and planner -> the two controllers ->
+wheel commands over the serial link -> the firmware's wheel and encoder model ->
+encoder counts -> odometry."""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sysconfig
+import time
+
+import cv2
+import numpy as np
+import pytest
+
+from harmonav import nav, sim
+
+CORRIDOR = {
+    "format": "harmonav.world",
+    "version": 1,
+    "name": "corridor",
+    "start": [0.0, 0.0, 0.0],
+    "goal": [1.2, 0.0],
+    "goal_tolerance": 0.2,
+    "walls": [[-0.5, -1.0, 3.0, -1.0], [-0.5, 1.0, 3.0, 1.0]],
+    "obstacles": [
+        {"shape": "cylinder", "position": [1.5, 0.6], "radius": 0.15, "height": 0.5, "colour": [30, 60, 150]}
+    ],
+}
+
+
+def app(name: str) -> str:
+    path = shutil.which(
+        name, path=os.pathsep.join([sysconfig.get_path("scripts"), os.environ.get("PATH", "")])
+    )
+    assert path, f"{name} is installed with the package (cpp/apps)"
+    return path
+
+
+@pytest.fixture
+def bench():
+    proc = subprocess.Popen([app("harmonav-fil"), "--stay"], stdout=subprocess.PIPE, text=True)
+    pty = proc.stdout.readline().strip()
+    assert pty.startswith("/dev/")
+    yield proc, pty
+    if proc.poll() is None:
+        proc.kill()
+    proc.wait()
+
+
+@pytest.fixture
+def replay(tmp_path):
+    """Frames the robot's camera would see driving down a corridor, and a controller pair."""
+    world = nav.world_from_json(json.dumps(CORRIDOR))
+    renderer = nav.Renderer(nav.default_camera())
+    frames = tmp_path / "frames"
+    frames.mkdir()
+    for i, x in enumerate(np.linspace(0.0, 1.2, 16)):
+        cv2.imwrite(str(frames / f"frame_{i:03d}.png"), renderer.render(world, sim.Pose(x=float(x)), 0.0))
+    nav.default_controllers().save(str(tmp_path / "pair.json"))
+    return tmp_path
+
+
+def run_navigate(replay, pty, *extra, timeout=60):
+    cmd = [
+        app("harmonav-navigate"),
+        "--port", pty, "--source", str(replay / "frames"), "--controllers", str(replay / "pair.json"),
+        "--goal", "1.0,0", "--log", str(replay / "cycles.csv"), "--summary", str(replay / "summary.json"),
+        "--time-limit", "30", *extra,
+    ]  # fmt: skip
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+
+
+def read_cycles(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def test_a_short_navigation_through_the_firmware(replay, bench):
+    _, pty = bench
+    out = run_navigate(replay, pty)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert "reached_goal" in out.stdout
+    summary = json.loads((replay / "summary.json").read_text())
+    assert summary["outcome"] == "reached_goal" and summary["looks"] >= 1
+    rows = read_cycles(replay / "cycles.csv")
+    assert len(rows) == summary["cycles"] > 10
+    # wheel commands went out, the firmware turned the wheels, the encoders counted, odometry followed
+    assert max(int(r["left_us"]) for r in rows) > 0 and max(int(r["right_us"]) for r in rows) > 0
+    counts = [int(r["left_count"]) for r in rows]
+    assert counts == sorted(counts) and counts[-1] > 5
+    assert float(rows[-1]["x"]) > 0.5
+    assert summary["latency_samples"] >= 1 and 0 < summary["latency_median"] < 0.5
+
+
+def test_the_end_of_the_recording_is_a_safe_stop(replay, bench):
+    for f in sorted((replay / "frames").iterdir())[1:]:
+        f.unlink()  # one frame only: the second look finds none
+    _, pty = bench
+    out = run_navigate(replay, pty, "--goal", "5,0")
+    assert out.returncode == 5, out.stdout + out.stderr
+    assert "no more recorded frames" in out.stdout
+
+
+def test_a_lost_link_stops_with_a_clear_message(replay, bench):
+    proc, pty = bench
+    cmd = [
+        app("harmonav-navigate"),
+        "--port", pty, "--source", str(replay / "frames"), "--controllers", str(replay / "pair.json"),
+        "--goal", "3,0", "--log", str(replay / "cycles.csv"), "--time-limit", "30",
+    ]  # fmt: skip
+    nav_proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(1.5)
+    proc.kill()  # the base vanishes mid-run
+    stdout, stderr = nav_proc.communicate(timeout=30)
+    assert nav_proc.returncode == 3, stdout + stderr
+    assert "serial link" in stdout + stderr and "vanished" in stdout + stderr
+    rows = read_cycles(replay / "cycles.csv")
+    assert len(rows) > 3  # every cycle before the loss reached the log
+
+
+def test_ctrl_c_stops_the_wheels(replay, bench):
+    _, pty = bench
+    cmd = [
+        app("harmonav-navigate"),
+        "--port", pty, "--source", str(replay / "frames"), "--controllers", str(replay / "pair.json"),
+        "--goal", "3,0", "--log", str(replay / "cycles.csv"), "--time-limit", "30",
+    ]  # fmt: skip
+    nav_proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(1.5)
+    nav_proc.send_signal(signal.SIGINT)
+    stdout, stderr = nav_proc.communicate(timeout=30)
+    assert nav_proc.returncode == 5, stdout + stderr
+    assert "stopped by the operator" in stdout
+    # the wheels were stopped on the way out: the base reports neutral speeds and servo power off
+    from harmonav.robot import Robot
+
+    with Robot(pty) as robot:
+        status = robot.status()
+        assert status.speed_left == 0 and status.speed_right == 0 and not status.servo_power
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--goal", "forward"], "--goal"),
+        (["--controllers", "/nonexistent/pair.json"], "/nonexistent/pair.json"),
+        (["--source", "/nonexistent/frames"], "cannot open"),
+        (["--dt", "nan"], "--dt"),
+        (["--planner", "magic"], "planner"),
+    ],
+)
+def test_bad_arguments_are_named(replay, bench, args, message):
+    _, pty = bench
+    out = run_navigate(replay, pty, *args)
+    assert out.returncode == 2, out.stdout + out.stderr
+    assert message in out.stderr
