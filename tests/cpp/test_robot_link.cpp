@@ -15,12 +15,18 @@
 #include <functional>
 #include <thread>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "harmonav/error.hpp"
+#include "harmonav/io.hpp"
+#include "harmonav/nav/defaults.hpp"
+#include "harmonav/nav/robot_platform.hpp"
 #include "harmonav/protocol/protocol.hpp"
 #include "harmonav/robot/serial_link.hpp"
 
 using namespace harmonav;
 using namespace harmonav::robot;
+namespace nav = harmonav::nav;
 using protocol::Frame;
 
 namespace {
@@ -282,3 +288,74 @@ TEST_F(FirmwareInTheLoop, AKilledBenchIsAVanishedPort) {
   }
 }
 #endif
+
+// ------------------------------------------------------------------ servos, robot file, frame sources
+
+TEST(Servo, WheelSpeedToPulseOffsetAndBack) {
+  const ServoCalibration s;  // 0.18326 m/s at 200 us, dead band 20 us
+  EXPECT_EQ(s.offset_for(0.0), 0);
+  EXPECT_EQ(s.offset_for(s.max_speed), 200);
+  EXPECT_EQ(s.offset_for(-s.max_speed), -200);
+  EXPECT_EQ(s.offset_for(10.0), 200);  // clamped
+  EXPECT_EQ(s.offset_for(0.5 * s.max_speed), 110);
+  EXPECT_EQ(s.offset_for(NAN), 0);
+  for (int us : {25, 60, 110, 199, -150}) EXPECT_EQ(s.offset_for(s.speed_for(us)), us);
+  EXPECT_EQ(s.speed_for(15), 0.0);
+  ServoCalibration bad;
+  bad.deadband_us = 300;
+  EXPECT_THROW(bad.validate(), ConfigError);
+}
+
+TEST(RobotFile, RoundTripAndBadValues) {
+  nav::RobotSetup s;
+  s.wheel_base = 0.25;
+  s.pulses_per_turn = 8;
+  s.servo.max_speed = 0.3;
+  const nav::RobotSetup back = nav::robot_setup_from_json(nav::robot_setup_to_json(s));
+  EXPECT_EQ(back.wheel_base, 0.25);
+  EXPECT_EQ(back.pulses_per_turn, 8);
+  EXPECT_EQ(back.servo.max_speed, 0.3);
+  nav::NavConfig c = nav::default_config();
+  back.apply(c);
+  EXPECT_EQ(c.odometry.pulses_per_turn, 8);
+  EXPECT_LE(c.loop.speed, 0.3);
+  auto rejected = [](const std::string& text, const std::string& field) {
+    try {
+      nav::robot_setup_from_json(text, "robot.json");
+      ADD_FAILURE() << text;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.field(), field) << e.what();
+      EXPECT_EQ(e.source(), "robot.json");
+    }
+  };
+  rejected(R"({"format": "harmonav.robot", "version": 2})", "version");
+  rejected(R"({"format": "harmonav.robot", "version": 1, "wheel_base": -1})", "wheel_base");
+  rejected(R"({"format": "harmonav.robot", "version": 1, "servo": {"max_speed": "fast"}})", "servo.max_speed");
+  rejected(R"({"format": "harmonav.robot", "version": 1, "servo": {"deadband_us": 250}})", "servo.deadband_us");
+  rejected(R"({"format": "harmonav.robot", "version": 1, "link": {"retries": -3}})", "retries");
+  rejected(R"({"format": "harmonav.robot", "version": 1, "wheelbase": 0.3})", "wheelbase");
+  rejected(R"({"format": "harmonav.robot", "version": 1, )", "(file)");
+}
+
+TEST(FrameSource, ReplaysAFolderInNameOrder) {
+  const std::string dir = ::testing::TempDir() + "/harmonav_frames";
+  std::system(("rm -rf " + dir + " && mkdir -p " + dir).c_str());
+  for (int i : {2, 0, 1}) {
+    cv::Mat img(24, 32, CV_8UC3, cv::Scalar(10 * i, 0, 0));
+    cv::imwrite(dir + "/f" + std::to_string(i) + ".png", img);
+  }
+  write_text_file_atomic(dir + "/notes.txt", "not an image");
+  nav::FrameSource src(dir);
+  EXPECT_FALSE(src.live());
+  cv::Mat f;
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_TRUE(src.read(f));
+    EXPECT_EQ(f.at<cv::Vec3b>(0, 0)[0], 10 * i);
+  }
+  EXPECT_FALSE(src.read(f));
+  EXPECT_EQ(src.frames_read(), 3u);
+  EXPECT_THROW(nav::FrameSource("/nonexistent/video.avi"), ConfigError);
+  std::system(("mkdir -p " + dir + "/empty").c_str());
+  EXPECT_THROW(nav::FrameSource(dir + "/empty"), ConfigError);
+  EXPECT_THROW(nav::FrameSource(""), ConfigError);
+}
