@@ -101,6 +101,18 @@ std::string reply(std::uint8_t type, std::uint8_t seq, std::initializer_list<std
 
 std::string version_reply(std::uint8_t seq) { return reply(HMV_MSG_VERSION, seq, {1, 2, 3, HMV_TRANSPORT_UART}); }
 
+// The next request fails as a vanished port, not as a timeout.
+void expect_vanished(SerialLink& link) {
+  try {
+    link.ping();
+    FAIL() << "the request went through";
+  } catch (const LinkTimeout&) {
+    FAIL() << "a vanished port must not look like a timeout";
+  } catch (const LinkError& e) {
+    EXPECT_NE(std::string(e.what()).find("vanished"), std::string::npos) << e.what();
+  }
+}
+
 SerialLinkParams fast() {
   SerialLinkParams p;
   p.reply_timeout = 0.05;
@@ -191,14 +203,7 @@ TEST(SerialLink, AVanishedPortIsAClearError) {
   SerialLink link(base.path(), fast());
   link.ping();
   base.vanish();
-  try {
-    link.ping();
-    FAIL();
-  } catch (const LinkTimeout&) {
-    FAIL() << "a vanished port must not look like a timeout";
-  } catch (const LinkError& e) {
-    EXPECT_NE(std::string(e.what()).find("vanished"), std::string::npos) << e.what();
-  }
+  expect_vanished(link);
   EXPECT_THROW(SerialLink("/dev/does-not-exist", fast()), LinkError);
   EXPECT_THROW(SerialLink("/etc/hostname", fast()), LinkError);  // not a serial port
 }
@@ -278,14 +283,7 @@ TEST_F(FirmwareInTheLoop, AKilledBenchIsAVanishedPort) {
   ::kill(pid_, SIGKILL);
   ::waitpid(pid_, nullptr, 0);
   pid_ = -1;
-  try {
-    link.ping();
-    FAIL();
-  } catch (const LinkTimeout&) {
-    FAIL() << "a vanished port must not look like a timeout";
-  } catch (const LinkError& e) {
-    EXPECT_NE(std::string(e.what()).find("vanished"), std::string::npos) << e.what();
-  }
+  expect_vanished(link);
 }
 #endif
 

@@ -66,14 +66,25 @@ def replay(tmp_path):
     return tmp_path
 
 
-def run_navigate(replay, pty, *extra, timeout=60):
-    cmd = [
+def navigate_command(replay, pty, *extra):
+    return [
         app("harmonav-navigate"),
         "--port", pty, "--source", str(replay / "frames"), "--controllers", str(replay / "pair.json"),
         "--goal", "1.0,0", "--log", str(replay / "cycles.csv"), "--summary", str(replay / "summary.json"),
         "--time-limit", "30", *extra,
     ]  # fmt: skip
-    return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+
+
+def run_navigate(replay, pty, *extra, timeout=60):
+    return subprocess.run(
+        navigate_command(replay, pty, *extra), capture_output=True, text=True, timeout=timeout
+    )
+
+
+def start_navigate(replay, pty):
+    """A run toward a far goal, in the background."""
+    cmd = navigate_command(replay, pty, "--goal", "3,0")
+    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
 def read_cycles(path):
@@ -109,12 +120,7 @@ def test_the_end_of_the_recording_is_a_safe_stop(replay, bench):
 
 def test_a_lost_link_stops_with_a_clear_message(replay, bench):
     proc, pty = bench
-    cmd = [
-        app("harmonav-navigate"),
-        "--port", pty, "--source", str(replay / "frames"), "--controllers", str(replay / "pair.json"),
-        "--goal", "3,0", "--log", str(replay / "cycles.csv"), "--time-limit", "30",
-    ]  # fmt: skip
-    nav_proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    nav_proc = start_navigate(replay, pty)
     time.sleep(1.5)
     proc.kill()  # the base vanishes mid-run
     stdout, stderr = nav_proc.communicate(timeout=30)
@@ -126,12 +132,7 @@ def test_a_lost_link_stops_with_a_clear_message(replay, bench):
 
 def test_ctrl_c_stops_the_wheels(replay, bench):
     _, pty = bench
-    cmd = [
-        app("harmonav-navigate"),
-        "--port", pty, "--source", str(replay / "frames"), "--controllers", str(replay / "pair.json"),
-        "--goal", "3,0", "--log", str(replay / "cycles.csv"), "--time-limit", "30",
-    ]  # fmt: skip
-    nav_proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    nav_proc = start_navigate(replay, pty)
     time.sleep(1.5)
     nav_proc.send_signal(signal.SIGINT)
     stdout, stderr = nav_proc.communicate(timeout=30)

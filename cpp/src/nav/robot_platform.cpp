@@ -36,6 +36,7 @@ FrameSource::FrameSource(const std::string& spec, int width, int height) : spec_
     return;
   }
   live_ = digits || spec.rfind("/dev/", 0) == 0;
+  if (!live_ && !fs::exists(spec, ec)) throw ConfigError("source", "no such file or folder", spec);
   const bool opened = digits ? capture_.open(std::stoi(spec)) : capture_.open(spec);
   if (!opened || !capture_.isOpened())
     throw ConfigError("source", live_ ? "cannot open the camera" : "cannot open the video file", spec);
