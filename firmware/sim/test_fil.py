@@ -87,7 +87,9 @@ def main():
             f"power-off error: {r}",
         )
         check(link.request(hp.servo_power, 1).type == hp.ACK, "servo power on")
-        check(link.request(hp.set_timeout, 300).type == hp.ACK, "set timeout 300 ms")
+        # A long command timeout while counting: a busy machine may delay this process by
+        # more than a short timeout, and the wheels would stop (tested on its own below).
+        check(link.request(hp.set_timeout, 3000).type == hp.ACK, "set timeout 3000 ms")
         check(link.request(hp.reset_encoders).type == hp.ACK, "reset encoders")
 
         # Left forward at 110 us (half speed), right backward at 200 us (full).
@@ -118,6 +120,7 @@ def main():
         )
 
         # Stop commanding: the timeout stops the wheels.
+        check(link.request(hp.set_timeout, 300).type == hp.ACK, "set timeout 300 ms")
         time.sleep(0.6 / speedup)
         st = link.request(hp.get_status).decode()
         check(st["flags"] & hp.FLAG_TIMED_OUT, f"timed-out flag set: {st}")

@@ -151,7 +151,7 @@ def test_ctrl_c_stops_the_wheels(replay, bench):
     [
         (["--goal", "forward"], "--goal"),
         (["--controllers", "/nonexistent/pair.json"], "/nonexistent/pair.json"),
-        (["--source", "/nonexistent/frames"], "cannot open"),
+        (["--source", "/nonexistent/frames"], "no such file or folder"),
         (["--dt", "nan"], "--dt"),
         (["--planner", "magic"], "planner"),
     ],
