@@ -161,3 +161,24 @@ def test_bad_arguments_are_named(replay, bench, args, message):
     out = run_navigate(replay, pty, *args)
     assert out.returncode == 2, out.stdout + out.stderr
     assert message in out.stderr
+
+
+def test_frames_of_another_shape_than_the_camera_are_refused(replay, bench):
+    frames = replay / "frames"
+    for f in sorted(frames.iterdir()):
+        img = cv2.imread(str(f))
+        cv2.imwrite(str(f), cv2.resize(img, (300, 300)))
+    _, pty = bench
+    out = run_navigate(replay, pty)
+    assert out.returncode == 3, out.stdout + out.stderr
+    assert "300 x 300 but the camera model is 320 x 240" in out.stdout
+
+
+def test_frames_of_another_resolution_are_scaled(replay, bench):
+    frames = replay / "frames"
+    for f in sorted(frames.iterdir()):
+        img = cv2.imread(str(f))
+        cv2.imwrite(str(f), cv2.resize(img, (640, 480)))
+    _, pty = bench
+    out = run_navigate(replay, pty)
+    assert out.returncode == 0, out.stdout + out.stderr

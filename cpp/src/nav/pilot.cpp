@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <opencv2/imgproc.hpp>
 
 #include "harmonav/error.hpp"
 
@@ -236,6 +237,21 @@ NavResult Pilot::run(Platform& platform, const Mission& mission) const noexcept 
       if (!platform.capture(frame, capture_error, capture_outcome)) {
         finish(capture_outcome, capture_error);
         break;
+      }
+      // Frames of another size than the camera model's: scaled when the aspect ratio agrees
+      // (the same camera at another resolution), refused otherwise.
+      if (frame.cols != camera_->width() || frame.rows != camera_->height()) {
+        const double a = static_cast<double>(frame.cols) * camera_->height();
+        const double b = static_cast<double>(frame.rows) * camera_->width();
+        if (frame.empty() || std::abs(a - b) > 0.01 * b) {
+          finish(Outcome::error, "the frame is " + std::to_string(frame.cols) + " x " + std::to_string(frame.rows) +
+                                     " but the camera model is " + std::to_string(camera_->width()) + " x " +
+                                     std::to_string(camera_->height()) + ": give the camera file of this camera");
+          break;
+        }
+        cv::Mat scaled;
+        cv::resize(frame, scaled, cv::Size(camera_->width(), camera_->height()), 0, 0, cv::INTER_AREA);
+        frame = scaled;
       }
       const vision::PipelineStatus ps = pipeline.run(frame, binary);
       if (ps != vision::PipelineStatus::ok) {
