@@ -24,6 +24,7 @@
 #include "harmonav/error.hpp"
 #include "harmonav/io.hpp"
 #include "harmonav/nav/defaults.hpp"
+#include "harmonav/nav/pair_settings.hpp"
 #include "harmonav/nav/robot_platform.hpp"
 #include "harmonav/vision/camera.hpp"
 
@@ -50,6 +51,8 @@ const char* kUsage =
     "  --camera       camera file (format harmonav.camera); default: the simulator's pinhole camera\n"
     "  --robot        robot file (format harmonav.robot: geometry, servos, encoders, link)\n"
     "  --log          CSV of every control cycle (default: navigate_cycles.csv; '' for none)\n"
+    "  --dt, --speed  sampling time [s] and reference speed [m/s]; default: what the pair was designed\n"
+    "                 for (its metadata sampling_time, reference_speed), else the simulator's defaults\n"
     "\n"
     "exit status: 0 goal reached, 1 no path (safe stop), 2 bad arguments or files,\n"
     "             3 link or camera failure, 4 time limit, 5 stopped (Ctrl-C, end of recorded frames)\n";
@@ -132,6 +135,8 @@ int main(int argc, char** argv) {
     if (opt.count("--robot")) setup = nav::load_robot_setup(opt["--robot"]);
     config = nav::default_config(2.0 * setup.robot_radius);
     setup.apply(config);
+    // dt and v_ref of the design (the pair's metadata), unless given on the command line
+    nav::apply_pair_settings(*pair, config.loop);
     if (opt.count("--dt")) config.loop.dt = parse_number("--dt", opt["--dt"]);
     if (opt.count("--speed")) config.loop.speed = parse_number("--speed", opt["--speed"]);
     if (opt.count("--fraction")) config.loop.track_fraction = parse_number("--fraction", opt["--fraction"]);

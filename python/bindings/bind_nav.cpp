@@ -196,6 +196,9 @@ void bind_nav(py::module_& m) {
       .field("horizon", &NavParams::horizon, "[m]")
       .field("time_limit", &NavParams::time_limit, "[s]")
       .field("no_path_timeout", &NavParams::no_path_timeout, "[s]")
+      .field("stall_time", &NavParams::stall_time,
+             "no progress of stall_progress toward the goal for this long ends the run as a timeout [s]; 0: off")
+      .field("stall_progress", &NavParams::stall_progress, "[m]")
       .field("scan_turn", &NavParams::scan_turn, "[rad]")
       .field("look_turn", &NavParams::look_turn, "[rad]")
       .field("spin_speed", &NavParams::spin_speed, "[m/s]")

@@ -44,6 +44,23 @@ def test_reference_speed_follows_the_controllers_design_range():
     ).run().reference_speed == pytest.approx(0.4)
 
 
+def test_the_stall_limit_ends_a_run_without_progress_and_spares_one_with_it():
+    slow = nav.default_config(robot_width=0.35)
+    slow.loop.auto_speed = False
+    slow.loop.speed = 0.01  # 0.1 m in 10 s: less than stall_progress
+    slow.loop.stall_time = 10.0
+    r = nav.Navigator(simple_world(), nav.default_controllers(), nav.default_camera(), slow).run()
+    assert r.outcome == nav.Outcome.timeout and "no progress" in r.message
+    assert 10.0 <= r.time < 15.0  # long before the 120-s time limit
+    brisk = nav.default_config(robot_width=0.35)
+    brisk.loop.stall_time = 10.0
+    r = nav.Navigator(simple_world(), nav.default_controllers(), nav.default_camera(), brisk).run()
+    assert r.outcome == nav.Outcome.reached_goal, r.message
+    with pytest.raises(harmonav.ConfigError, match="stall_time"):
+        brisk.loop.stall_time = -1.0
+        brisk.validate()
+
+
 def test_the_shipped_designed_pairs_navigate_without_crashing():
     from harmonav import design
 

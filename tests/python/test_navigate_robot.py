@@ -18,7 +18,7 @@ import cv2
 import numpy as np
 import pytest
 
-from harmonav import nav, sim
+from harmonav import control, nav, sim
 
 CORRIDOR = {
     "format": "harmonav.world",
@@ -107,6 +107,20 @@ def test_a_short_navigation_through_the_firmware(replay, bench):
     assert counts == sorted(counts) and counts[-1] > 5
     assert float(rows[-1]["x"]) > 0.5
     assert summary["latency_samples"] >= 1 and 0 < summary["latency_median"] < 0.5
+
+
+def test_the_pairs_design_settings_are_used_unless_given(replay, bench):
+    _, pty = bench
+    pair = control.ControllerPair.load(str(replay / "pair.json"))
+    control.ControllerPair(
+        x=pair.x, y=pair.y, metadata_json='{"sampling_time": 0.2, "reference_speed": 0.3}'
+    ).save(str(replay / "pair.json"))
+    out = run_navigate(replay, pty)
+    assert "dt 0.2 s, v_ref 0.3 m/s" in out.stdout, out.stdout + out.stderr
+    rows = read_cycles(replay / "cycles.csv")
+    assert len(rows) > 2
+    out = run_navigate(replay, pty, "--dt", "0.1", "--speed", "0.25")
+    assert "dt 0.1 s, v_ref 0.25 m/s" in out.stdout, out.stdout + out.stderr
 
 
 def test_the_end_of_the_recording_is_a_safe_stop(replay, bench):

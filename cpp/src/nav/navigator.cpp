@@ -57,6 +57,9 @@ void NavParams::validate() const {
   require_positive(horizon, "horizon");
   require_positive(time_limit, "time_limit");
   require_positive(no_path_timeout, "no_path_timeout");
+  if (!(stall_time >= 0.0) || !std::isfinite(stall_time))
+    throw ConfigError("stall_time", "must be >= 0 (0: off), got " + detail::to_text(stall_time));
+  require_positive(stall_progress, "stall_progress");
   require_in_range(scan_turn, 0.05, kPi, "scan_turn");
   require_in_range(look_turn, 0.05, kPi, "look_turn");
   require_positive(spin_speed, "spin_speed");

@@ -171,6 +171,21 @@ NavResult Pilot::run(Platform& platform, const Mission& mission) const noexcept 
       return (Eigen::Vector2d(p.x, p.y) - mission.goal).norm() <= goal_tol;
     };
 
+    // Progress toward the goal, for the stall limit.
+    double best_goal_distance = std::numeric_limits<double>::infinity();
+    double best_since = platform.time();
+    auto stalled = [&]() {
+      if (L.stall_time <= 0.0) return false;
+      const sim::Pose p = measured();
+      const double d = (Eigen::Vector2d(p.x, p.y) - mission.goal).norm();
+      if (d < best_goal_distance - L.stall_progress || !std::isfinite(best_goal_distance)) {
+        best_goal_distance = d;
+        best_since = platform.time();
+        return false;
+      }
+      return platform.time() - best_since >= L.stall_time;
+    };
+
     // One sampling step with the wheel speeds held; false when the run ends.
     auto advance = [&](StepRecord& rec, const robot::WheelSpeeds& ws) {
       rec.v_left = ws.left;
@@ -196,6 +211,11 @@ NavResult Pilot::run(Platform& platform, const Mission& mission) const noexcept 
       }
       if (platform.time() >= L.time_limit) {
         finish(Outcome::timeout, "time limit reached");
+        return false;
+      }
+      if (stalled()) {
+        finish(Outcome::timeout,
+               "no progress toward the goal for " + detail::to_text(L.stall_time) + " s (stall_time)");
         return false;
       }
       return true;

@@ -720,7 +720,7 @@ class NavParams:
     The navigation loop
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['dt', 'substeps', 'speed', 'auto_speed', 'min_auto_speed', 'track_fraction', 'horizon', 'time_limit', 'no_path_timeout', 'scan_turn', 'look_turn', 'spin_speed', 'robot_radius', 'inflation_margin', 'look_time', 'max_tracking_error', 'corridor', 'guard', 'guard_margin', 'planner', 'feedback', 'interpolation', 'score_speed', 'record_frames_every']
+    fields: typing.ClassVar[list] = ['dt', 'substeps', 'speed', 'auto_speed', 'min_auto_speed', 'track_fraction', 'horizon', 'time_limit', 'no_path_timeout', 'stall_time', 'stall_progress', 'scan_turn', 'look_turn', 'spin_speed', 'robot_radius', 'inflation_margin', 'look_time', 'max_tracking_error', 'corridor', 'guard', 'guard_margin', 'planner', 'feedback', 'interpolation', 'score_speed', 'record_frames_every']
     feedback: Feedback
     guard: bool
     interpolation: harmonav._core.sim.Interpolation
@@ -874,6 +874,22 @@ class NavParams:
         """
     @spin_speed.setter
     def spin_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stall_progress(self) -> float:
+        """
+        [m]
+        """
+    @stall_progress.setter
+    def stall_progress(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stall_time(self) -> float:
+        """
+        no progress of stall_progress toward the goal for this long ends the run as a timeout [s]; 0: off
+        """
+    @stall_time.setter
+    def stall_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def substeps(self) -> int:

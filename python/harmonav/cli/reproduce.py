@@ -10,6 +10,29 @@ import time
 from ..design.protocol import CONFIGURATIONS, Protocol, configuration, design_pair
 
 
+def _significant_only(statistics_md: str) -> str:
+    """The statistics for the console: the pairwise tables keep only their significant rows
+    (statistics.md has them all); a table left without rows loses its header too."""
+    out: list[str] = []
+    header: list[str] = []
+    for line in statistics_md.splitlines():
+        if line.startswith("| A | B |"):
+            header = [line]
+            continue
+        if header and line.startswith("|---"):
+            header.append(line)
+            continue
+        if "(no difference shown)" in line:
+            continue
+        if header and line.startswith("|"):
+            out.extend(header)
+            header = []
+        elif header:
+            header = []
+        out.append(line)
+    return "\n".join(out)
+
+
 def add_parser(sub) -> None:
     p = sub.add_parser(
         "reproduce",
@@ -111,7 +134,8 @@ def run(args) -> int:
     print()
     print(md)
     print()
-    print(st)
+    print(_significant_only(st))
+    print(f"\n(every pair's test: {os.path.join(args.out, 'statistics.md')})")
     pairs = {r["key"]: r["pair"] for r in records if "pair" in r}
 
     def pair_of(name: str, seed: int):

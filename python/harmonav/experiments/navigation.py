@@ -14,7 +14,7 @@ from __future__ import annotations
 import math
 import time
 
-__all__ = ["ENVIRONMENTS", "ENVIRONMENT_LABELS", "environment_iae", "navigate_environment"]
+__all__ = ["ENVIRONMENTS", "ENVIRONMENT_LABELS", "STALL_TIME", "environment_iae", "navigate_environment"]
 
 #: The worlds of the navigation case study, in the order of the paper's tables.
 ENVIRONMENTS: tuple[str, ...] = ("environment_1", "environment_2")
@@ -26,17 +26,27 @@ def _finite(v: float) -> float | None:
     return float(v) if math.isfinite(v) else None
 
 
-def navigate_environment(pair, world: str, *, robot_width: float = 0.4) -> dict:
+#: The case study ends a run that has not come 0.25 m closer to the goal within this long
+#: (``NavParams.stall_time``) as a timeout: see docs/design.md, "The navigation case study".
+STALL_TIME = 40.0
+
+
+def navigate_environment(
+    pair, world: str, *, robot_width: float = 0.4, stall_time: float = STALL_TIME
+) -> dict:
     """One navigation of `pair` in the packaged world (or world file) `world`, at the pair's
-    own dt and v_ref; the result as a JSON-ready dict."""
+    own dt and v_ref; the result as a JSON-ready dict. `stall_time` = 0 lets every run go on
+    to the time limit."""
     from ..nav import Navigator, default_camera, default_config, example_world
 
     t0 = time.perf_counter()
     w = example_world(world)
     cfg = default_config(robot_width=robot_width, controllers=pair)
+    cfg.loop.stall_time = stall_time
     r = Navigator(w, pair, default_camera(), cfg).run()
     return {
         "outcome": r.outcome.name,
+        "message": r.message,
         "success": bool(r.success),
         "iae": float(r.iae),
         "iae_x": float(r.iae_x),

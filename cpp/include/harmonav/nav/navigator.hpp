@@ -57,6 +57,8 @@ struct NavParams {
   double horizon{2.5};             //!< floor_map: path length the fraction applies to [m]
   double time_limit{120.0};        //!< [s]
   double no_path_timeout{20.0};    //!< consecutive time without a path before a safe stop [s]
+  double stall_time{0.0};          //!< not stall_progress closer to the goal for this long ends as timeout [s]; 0: off
+  double stall_progress{0.25};     //!< [m]
   double scan_turn{0.7};           //!< turn in place to look elsewhere when no path is found [rad]
   double look_turn{0.6};           //!< turn in place first when the path leaves the view by more than this [rad]
   double spin_speed{0.25};         //!< wheel speed of turns in place [m/s]
