@@ -115,23 +115,26 @@ def test_statistics():
     assert f["p"] < 1e-4 and f["mean_ranks"]["A"] == pytest.approx(1.0)
 
 
+def run_record(name: str, run: int, test_iae: float, **extra) -> dict:
+    """A campaign record of one run, as the campaign writes it (5 MFs per input)."""
+    return {
+        "configuration": name,
+        "run": run,
+        "seed": run,
+        "test_iae": test_iae,
+        "mf_counts_x": [5, 5],
+        "mf_counts_y": [5, 5],
+        "training_cost_x": 1.0,
+        "training_cost_y": 1.0,
+        "evaluations": 10,
+        "simulations": 30,
+        "seconds": 0.1,
+        **extra,
+    }
+
+
 def test_summary_columns():
-    recs = [
-        {
-            "configuration": "DyHSBA",
-            "run": i,
-            "seed": i,
-            "test_iae": v,
-            "mf_counts_x": [5, 5],
-            "mf_counts_y": [5, 5],
-            "training_cost_x": 1.0,
-            "training_cost_y": 1.0,
-            "evaluations": 10,
-            "simulations": 30,
-            "seconds": 0.1,
-        }
-        for i, v in enumerate([1.0, 2.0, 3.0])
-    ]
+    recs = [run_record("DyHSBA", i, v) for i, v in enumerate([1.0, 2.0, 3.0])]
     rows = summarize(recs, ["DyHSBA"])
     assert (
         rows[0]["best_iae"] == 1.0
@@ -189,22 +192,7 @@ def test_environment_tables_and_statistics():
             ("DyHS-HASBA-Con", 0.7 + 0.01 * run, run != 2),
         ):
             env = {"outcome": "reached_goal" if ok else "collision", "success": ok, "iae": iae}
-            recs.append(
-                {
-                    "configuration": name,
-                    "run": run,
-                    "seed": run,
-                    "test_iae": iae,
-                    "mf_counts_x": [5, 5],
-                    "mf_counts_y": [5, 5],
-                    "training_cost_x": 1.0,
-                    "training_cost_y": 1.0,
-                    "evaluations": 10,
-                    "simulations": 30,
-                    "seconds": 0.1,
-                    "environments": {"environment_1": env, "environment_2": env},
-                }
-            )
+            recs.append(run_record(name, run, iae, environments={"environment_1": env, "environment_2": env}))
     names = ["DyHSBA", "DyHS-HASBA-Con"]
     rows = summarize(recs, names, ENVS)
     con = rows[1]
