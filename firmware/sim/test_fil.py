@@ -94,17 +94,25 @@ def main():
 
         # Left forward at 110 us (half speed), right backward at 200 us (full).
         left_cmd, right_cmd = 110, -200
+        w0a = time.monotonic()
         e0 = link.request(hp.get_encoders).decode()
+        w0b = time.monotonic()
         sim_s = 4.0
         t_end = time.monotonic() + sim_s / speedup
         while time.monotonic() < t_end:  # keep commanding, as the navigation loop does
             r = link.request(hp.set_speed, left_cmd, right_cmd)
             check(r.type == hp.ACK, f"set speed ack: {r}")
             time.sleep(0.05 / speedup * 2)
+        w1a = time.monotonic()
         e1 = link.request(hp.get_encoders).decode()
+        w1b = time.monotonic()
         dt = ((e1["timestamp_us"] - e0["timestamp_us"]) & 0xFFFFFFFF) * 1e-6
+        # The bench's clock is the wall clock times the speed-up: the two replies were made
+        # between the two requests' send and receive times (a loaded machine only widens that).
+        lo, hi = (w1a - w0b) * speedup - 0.05, (w1b - w0a) * speedup + 0.05
         check(
-            abs(dt - sim_s) < 0.5, f"timestamps advance in simulated time: {dt:.3f} s"
+            lo <= dt <= hi and dt >= sim_s - 0.05,
+            f"timestamps advance in simulated time: {dt:.3f} s in [{lo:.3f}, {hi:.3f}]"
         )
 
         def expect(cmd):

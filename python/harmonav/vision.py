@@ -10,7 +10,6 @@ from __future__ import annotations
 import json
 import math
 import os
-import tempfile
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
@@ -45,6 +44,7 @@ from ._core.vision import (
     set_num_threads,
     to_grey,
 )
+from ._files import write_text_atomic
 
 __all__ = [
     "CameraModel",
@@ -186,11 +186,5 @@ def calibrate_pinhole(
         text = json.dumps(
             {**json.loads(camera.to_json()), "metadata": {"rms_px": float(rms), "images": len(used)}}
         )
-        folder = os.path.dirname(os.path.abspath(os.fspath(output)))
-        fd, tmp = tempfile.mkstemp(dir=folder, prefix=".camera-", suffix=".json")
-        with os.fdopen(fd, "w") as f:
-            f.write(text + "\n")
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, output)
+        write_text_atomic(output, text + "\n")
     return Calibration(camera=camera, rms=float(rms), images_used=len(used), camera_matrix=K, distortion=dist)

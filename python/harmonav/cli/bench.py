@@ -4,13 +4,12 @@ from __future__ import annotations
 
 import argparse
 import csv
-import json
-import math
 import os
 import time
 from collections import Counter
 from concurrent.futures import ThreadPoolExecutor
 
+from .._files import write_json_atomic
 from .navigate import (
     add_common_options,
     load_camera_option,
@@ -115,9 +114,7 @@ def run(args) -> int:
         "simulated_s": sim_time,
         "real_time_factor_per_job": sim_time / max(sum(r.compute_seconds for r in results), 1e-9),
     }
-    summary = {k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in summary.items()}
-    with open(os.path.join(args.out, "summary.json"), "w") as f:
-        json.dump(summary, f, indent=2)
+    write_json_atomic(os.path.join(args.out, "summary.json"), summary)
     if args.worst > 0:
         plot_worst(indices, worlds, results, os.path.join(args.out, "worst.png"), args.worst)
     print(

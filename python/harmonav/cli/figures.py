@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import re
 
+from .._files import write_json_atomic
 from .navigate import add_common_options, load_camera_option, make_config, pair_settings_note
 
 #: The six panels of Figs. 3-4: (label, file stems accepted, MF counts of Table 1 for the preset stand-in).
@@ -102,6 +102,7 @@ def run(args) -> int:
     pairs = find_pairs(args.controllers_dir)
     fig, axes = plt.subplots(2, 3, figsize=(13, 9))
     summary = []
+    last_note = ""
     for k, (label, _, (mx, my)) in enumerate(PANELS):
         shipped = None if args.controllers_dir else _shipped(SHIPPED[k])
         if k in pairs:
@@ -142,13 +143,15 @@ def run(args) -> int:
             f"{label:32s} {origin:28s} {r.outcome.name:13s} IAE {r.iae:.4f}  t {r.time:.1f} s  "
             f"(dt {cfg.loop.dt:g} s, v_ref {r.reference_speed:.2f} m/s)"
         )
-        if note:
+        if note and note != last_note:
             print(f"{'':33s}{note}")
+        last_note = note
     fig.suptitle(f"{world.name}: trajectories with the six controller pairs (as Figs. 3-4)")
     fig.tight_layout()
-    fig.savefig(args.out, dpi=110)
+    figure = args.out if os.path.splitext(args.out)[1] else args.out + ".png"
+    table = os.path.splitext(figure)[0] + ".json"
+    fig.savefig(figure, dpi=110)
     plt.close(fig)
-    with open(os.path.splitext(args.out)[0] + ".json", "w") as f:
-        json.dump(summary, f, indent=2)
-    print(f"wrote {args.out}")
+    write_json_atomic(table, summary)
+    print(f"wrote {figure} and {table}")
     return 0

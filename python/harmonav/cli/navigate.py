@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import os
 
 from .. import ConfigError
+from .._files import write_json_atomic
 
 PLANNERS = ("floor_map", "image")
 FEEDBACKS = ("odometry", "true_pose")
@@ -182,9 +182,7 @@ def run(args) -> int:
         "compute_s": result.compute_seconds,
         "real_time_factor": result.time / result.compute_seconds if result.compute_seconds > 0 else math.inf,
     }
-    summary = {k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in summary.items()}
-    with open(os.path.join(args.out, "summary.json"), "w") as f:
-        json.dump(summary, f, indent=2)
+    write_json_atomic(os.path.join(args.out, "summary.json"), summary)
     print(
         f"{world.name}: {result.outcome.name} after {result.time:.1f} s, path {result.path_length:.2f} m, "
         f"IAE {result.iae:.3f}, min clearance {result.min_clearance:.3f} m, score {result.score:.3f} "

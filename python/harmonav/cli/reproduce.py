@@ -7,6 +7,7 @@ import os
 import sys
 import time
 
+from .._files import write_text_atomic
 from ..design.protocol import CONFIGURATIONS, Protocol, configuration, design_pair
 
 
@@ -116,9 +117,9 @@ def run(args) -> int:
     rows = summarize(records, names, environments)
     md = table_markdown(rows, table, environments)
     st = campaign_statistics_markdown(records, names, environments)
-    _write(os.path.join(args.out, f"{args.table}.md"), md + "\n")
-    _write(os.path.join(args.out, f"{args.table}.csv"), table_csv(rows, table))
-    _write(os.path.join(args.out, "statistics.md"), st + "\n")
+    write_text_atomic(os.path.join(args.out, f"{args.table}.md"), md + "\n")
+    write_text_atomic(os.path.join(args.out, f"{args.table}.csv"), table_csv(rows, table))
+    write_text_atomic(os.path.join(args.out, "statistics.md"), st + "\n")
     t_tables = time.perf_counter()
     print(
         f"\n{args.table}: {len(configs)} configurations x {args.runs} runs, {protocol.name} protocol: HMS "
@@ -167,12 +168,3 @@ def run(args) -> int:
         file=sys.stdout,
     )
     return 0
-
-
-def _write(path: str, text: str) -> None:
-    tmp = f"{path}.tmp{os.getpid()}"
-    with open(tmp, "w", encoding="utf-8") as fh:
-        fh.write(text)
-        fh.flush()
-        os.fsync(fh.fileno())
-    os.replace(tmp, path)

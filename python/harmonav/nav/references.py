@@ -28,6 +28,7 @@ import numpy as np
 from .. import ConfigError, __version__
 from .._core.design import TrainingPath
 from .._core.nav import NavConfig, Navigator, NavResult, World, world_from_json
+from .._files import write_text_atomic
 
 __all__ = [
     "DESIGN_WORLDS",
@@ -344,9 +345,5 @@ def record_reference_set(
     if len(speeds) != 1:
         raise ConfigError(f"config: the runs used different reference speeds {sorted(speeds)}")
     manifest["reference_speed"] = float(speeds.pop())
-    tmp = os.path.join(folder, f"{MANIFEST}.tmp{os.getpid()}")
-    with open(tmp, "w", encoding="utf-8") as fh:
-        json.dump(manifest, fh, indent=2)
-        fh.write("\n")
-    os.replace(tmp, os.path.join(folder, MANIFEST))
+    write_text_atomic(os.path.join(folder, MANIFEST), json.dumps(manifest, indent=2) + "\n")
     return manifest
