@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -234,14 +235,18 @@ TEST(Determinism, SameSeedSameResultWhateverTheThreads) {
 
 TEST(Determinism, ThreadsReallyEvaluateInParallel) {
   std::mutex m;
+  std::condition_variable seen;
   std::set<std::thread::id> ids;
+  // Each chunk waits (up to 2 s) until a second thread has been seen: on a loaded machine one
+  // thread could otherwise take every chunk before the other wakes; a serial pool times out.
   auto f = FunctionProblem::batch(Bounds::uniform(3, -1, 1),
                                   [&](const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> out) {
                                     {
-                                      std::lock_guard<std::mutex> lock(m);
+                                      std::unique_lock<std::mutex> lock(m);
                                       ids.insert(std::this_thread::get_id());
+                                      seen.notify_all();
+                                      seen.wait_for(lock, std::chrono::seconds(2), [&] { return ids.size() >= 2; });
                                     }
-                                    std::this_thread::sleep_for(std::chrono::microseconds(200));
                                     for (Eigen::Index c = 0; c < X.cols(); ++c) out[c] = X.col(c).squaredNorm();
                                   });
   DyHSParams dp;
