@@ -39,6 +39,7 @@ const char* kUsage =
     "usage: harmonav-navigate --port PORT --source SOURCE --controllers PAIR.json --goal FORWARD,LEFT\n"
     "                         [--camera CAMERA.json] [--robot ROBOT.json] [--dt S] [--speed M/S]\n"
     "                         [--fraction F] [--time-limit S] [--planner floor_map|image]\n"
+    "                         [--turns settle|held] [--first-step-rate on|off]\n"
     "                         [--goal-tolerance M] [--log CYCLES.csv] [--summary SUMMARY.json]\n"
     "                         [--width PX --height PX] [--quiet]\n"
     "\n"
@@ -51,6 +52,11 @@ const char* kUsage =
     "  --camera       camera file (format harmonav.camera); default: the simulator's pinhole camera\n"
     "  --robot        robot file (format harmonav.robot: geometry, servos, encoders, link)\n"
     "  --log          CSV of every control cycle (default: navigate_cycles.csv; '' for none)\n"
+    "  --turns        Algorithm 3's turns: settle (turn until the heading is reached, then straight;\n"
+    "                 default) or held (the wheel speeds held for the whole sampling step)\n"
+    "  --first-step-rate  on: the first step of each look feeds forward the rate of the path's first\n"
+    "                 segment; off: 0 (the hold before the path starts); default: as the pair's\n"
+    "                 training references (its metadata), else off\n"
     "  --dt, --speed  sampling time [s] and reference speed [m/s]; default: what the pair was designed\n"
     "                 for (its metadata sampling_time, reference_speed), else the simulator's defaults\n"
     "\n"
@@ -106,9 +112,10 @@ int main(int argc, char** argv) {
       quiet = true;
       continue;
     }
-    static const char* known[] = {"--port",    "--source", "--controllers", "--goal",     "--camera",
-                                  "--robot",   "--dt",     "--speed",       "--fraction", "--time-limit",
-                                  "--planner", "--log",    "--summary",     "--width",    "--height"};
+    static const char* known[] = {"--port",    "--source", "--controllers",     "--goal",     "--camera",
+                                  "--robot",   "--dt",     "--speed",           "--fraction", "--time-limit",
+                                  "--planner", "--turns",  "--first-step-rate", "--log",      "--summary",
+                                  "--width",   "--height"};
     if (std::find(std::begin(known), std::end(known), a) == std::end(known) || i + 1 >= argc) {
       std::fprintf(stderr, "harmonav-navigate: %s '%s'\n%s", i + 1 >= argc ? "missing value for" : "unknown option",
                    a.c_str(), kUsage);
@@ -142,6 +149,12 @@ int main(int argc, char** argv) {
     if (opt.count("--fraction")) config.loop.track_fraction = parse_number("--fraction", opt["--fraction"]);
     if (opt.count("--time-limit")) config.loop.time_limit = parse_number("--time-limit", opt["--time-limit"]);
     if (opt.count("--planner")) config.loop.planner = nav::planner_kind_from_string(opt["--planner"]);
+    if (opt.count("--turns")) config.loop.turns = nav::turn_mode_from_string(opt["--turns"]);
+    if (opt.count("--first-step-rate")) {
+      const std::string v = opt["--first-step-rate"];
+      if (v != "on" && v != "off") throw ConfigError("--first-step-rate", "expected on or off, got '" + v + "'");
+      config.loop.first_step_rate = v == "on";
+    }
     config.loop.feedback = nav::Feedback::odometry;  // the real robot knows its pose from its encoders only
     config.validate();
     const std::string goal = opt["--goal"];

@@ -179,6 +179,9 @@ void bind_nav(py::module_& m) {
       .value("image", PlannerKind::image)
       .value("floor_map", PlannerKind::floor_map);
   py::enum_<Feedback>(m, "Feedback").value("odometry", Feedback::odometry).value("true_pose", Feedback::true_pose);
+  py::enum_<TurnMode>(m, "TurnMode", "how long a turn of Algorithm 3 lasts within a sampling step")
+      .value("settle", TurnMode::settle, "turn until the heading is reached, then straight for the rest of the step")
+      .value("held", TurnMode::held, "the wheel speeds held for the whole step (Algorithm 3 read literally)");
   py::enum_<Outcome>(m, "Outcome")
       .value("reached_goal", Outcome::reached_goal)
       .value("collision", Outcome::collision)
@@ -211,6 +214,9 @@ void bind_nav(py::module_& m) {
       .field("guard_margin", &NavParams::guard_margin, "[m]")
       .field("planner", &NavParams::planner)
       .field("feedback", &NavParams::feedback)
+      .field("turns", &NavParams::turns, "settle (default) or held: see TurnMode")
+      .field("first_step_rate", &NavParams::first_step_rate,
+             "the first step of a look sees the rate r_m' of the path's first segment (false: 0)")
       .field("interpolation", &NavParams::interpolation)
       .field("score_speed", &NavParams::score_speed, "[m/s]")
       .field("record_frames_every", &NavParams::record_frames_every)
@@ -295,24 +301,31 @@ void bind_nav(py::module_& m) {
 
   py::class_<PairSettings>(m, "PairSettings",
                            "What a controller pair was designed for (from its metadata; None where it does not say)")
-      .def(py::init([](std::optional<double> sampling_time, std::optional<double> reference_speed) {
-             return PairSettings{sampling_time, reference_speed};
+      .def(py::init([](std::optional<double> sampling_time, std::optional<double> reference_speed,
+                       std::optional<bool> first_step_rate) {
+             return PairSettings{sampling_time, reference_speed, first_step_rate};
            }),
-           py::kw_only(), py::arg("sampling_time") = py::none(), py::arg("reference_speed") = py::none())
+           py::kw_only(), py::arg("sampling_time") = py::none(), py::arg("reference_speed") = py::none(),
+           py::arg("first_step_rate") = py::none())
       .def_readwrite("sampling_time", &PairSettings::sampling_time, "Delta t of the design [s]")
       .def_readwrite("reference_speed", &PairSettings::reference_speed, "speed of the training references [m/s]")
+      .def_readwrite("first_step_rate", &PairSettings::first_step_rate,
+                     "whether the training references had their rate at the first step of each path")
       .def("empty", &PairSettings::empty)
       .def("__repr__", [](const PairSettings& s) {
         auto opt = [](const std::optional<double>& v) { return v ? pyrepr_double(*v) : std::string("None"); };
         return repr_call("PairSettings",
-                         {{"sampling_time", opt(s.sampling_time)}, {"reference_speed", opt(s.reference_speed)}});
+                         {{"sampling_time", opt(s.sampling_time)},
+                          {"reference_speed", opt(s.reference_speed)},
+                          {"first_step_rate", s.first_step_rate ? (*s.first_step_rate ? "True" : "False") : "None"}});
       });
   m.def("settings_from_metadata", &settings_from_metadata, py::arg("metadata_json"),
         "sampling_time and reference_speed of a metadata JSON object");
   m.def("pair_settings", &pair_settings, py::arg("pair"),
         "sampling_time and reference_speed from the pair's metadata (or the x controller's)");
   m.def("apply_pair_settings", &apply_pair_settings, py::arg("pair"), py::arg("params"),
-        "sets params.dt and params.speed (and auto_speed off) from the pair's metadata; returns what was applied");
+        "sets params.dt, params.speed (and auto_speed off) and params.first_step_rate from the pair's metadata; "
+        "returns what was applied");
 }
 
 }  // namespace harmonav::python

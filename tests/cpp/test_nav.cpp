@@ -187,6 +187,36 @@ TEST(Navigator, RefusesAStartInsideAnObstacle) {
   EXPECT_THROW(Navigator(nan_world, default_controller_pair(), default_camera(), default_config(0.4)), ConfigError);
 }
 
+TEST(Navigator, TheStallLimitAndTheTurnModesAreValidatedAndNamed) {
+  EXPECT_EQ(turn_mode_from_string("settle"), TurnMode::settle);
+  EXPECT_EQ(to_string(turn_mode_from_string("held")), "held");
+  try {
+    turn_mode_from_string("spin");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "turns");
+  }
+  NavParams p;
+  p.stall_time = -1.0;
+  try {
+    p.validate();
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "stall_time");
+  }
+  p.stall_time = 10.0;
+  p.stall_progress = 0.0;
+  EXPECT_THROW(p.validate(), ConfigError);
+}
+
+TEST(Navigator, AtTheSlowSamplingOfThePaperSettledTurnsStillReachTheGoal) {
+  NavConfig cfg = default_config(0.4);
+  cfg.loop.dt = 0.5;
+  cfg.loop.feedback = Feedback::true_pose;
+  const NavResult r = Navigator(open_world(), default_controller_pair(), default_camera(), cfg).run();
+  EXPECT_EQ(r.outcome, Outcome::reached_goal) << r.message;
+}
+
 TEST(Navigator, BarnScore) {
   EXPECT_DOUBLE_EQ(barn_score(true, 10.0, 10.0), 0.5);
   EXPECT_DOUBLE_EQ(barn_score(true, 40.0, 10.0), 0.25);

@@ -61,6 +61,47 @@ def test_the_stall_limit_ends_a_run_without_progress_and_spares_one_with_it():
         brisk.validate()
 
 
+def _turns(turns: str, dt: float):
+    cfg = nav.default_config(robot_width=0.35, feedback="true_pose")
+    cfg.loop.dt = dt
+    cfg.loop.turns = nav.TurnMode.__members__[turns]
+    r = nav.Navigator(simple_world(), nav.default_controllers(), nav.default_camera(), cfg).run()
+    s = r.steps
+    pivot = np.isin(s["action"], [2, 3])  # robot.WheelAction turn_left, turn_right
+    assert pivot.any(), "the run has pivot turns"
+    wheel_base = cfg.wheels.wheel_base
+    omega = np.abs(s["v_right"] - s["v_left"]) / wheel_base
+    turned = np.angle(np.exp(1j * (s["phi"] - s["phi_est"])))  # heading change over the step
+    return r, pivot, omega, turned, s["heading_error"]
+
+
+def test_settled_turns_stop_on_the_heading_and_held_turns_pass_it():
+    r, pivot, omega, turned, wanted = _turns("settle", 0.5)
+    assert r.outcome == nav.Outcome.reached_goal, r.message
+    short = pivot & (np.abs(wanted) < omega * 0.5)  # turns shorter than the step
+    assert short.any()
+    assert np.allclose(turned[short], wanted[short], atol=1e-6)  # turned exactly onto the heading
+    _, pivot, omega, turned, wanted = _turns("held", 0.5)
+    short = pivot & (np.abs(wanted) < omega * 0.5)
+    assert short.any()
+    assert np.allclose(np.abs(turned[short]), omega[short] * 0.5, atol=1e-6)  # the whole step
+    assert (np.abs(turned[short]) > np.abs(wanted[short])).all()  # past the heading
+
+
+def test_the_first_step_of_a_look_can_feed_forward_the_paths_rate():
+    speeds = {}
+    for fsr in (False, True):
+        cfg = nav.default_config(robot_width=0.35)
+        cfg.loop.first_step_rate = fsr
+        r = nav.Navigator(simple_world(), nav.default_controllers(), nav.default_camera(), cfg).run()
+        assert r.outcome == nav.Outcome.reached_goal, r.message
+        s = r.steps
+        tracking = s["tracking"] > 0
+        first = tracking & np.r_[True, s["look"][1:] != s["look"][:-1]]
+        speeds[fsr] = np.median(s["speed"][first])
+    assert speeds[False] < 0.05 < 0.2 < speeds[True]  # about 0 without, about v_ref with
+
+
 def test_the_shipped_designed_pairs_navigate_without_crashing():
     from harmonav import design
 

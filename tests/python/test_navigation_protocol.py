@@ -204,6 +204,21 @@ def test_default_config_applies_the_pairs_settings():
     assert "overridden" in nav.settings_note(s, dt_given=True) and nav.settings_note(nav.PairSettings()) == ""
     with pytest.raises(harmonav.ConfigError, match=r"metadata\.sampling_time"):
         nav.settings_from_metadata('{"sampling_time": "slow"}')
+    # the first step's rate as in the training references: generated paths have it, recorded looks not
+    assert nav.settings_from_metadata('{"protocol_name": "paper"}').first_step_rate is True
+    assert nav.settings_from_metadata('{"protocol_name": "navigation"}').first_step_rate is False
+    assert nav.settings_from_metadata(
+        '{"protocol_name": "navigation", "first_step_rate": true}'
+    ).first_step_rate
+    assert nav.settings_from_metadata("{}").first_step_rate is None
+    paper = ControllerPair(
+        x=pair.x, y=pair.y, metadata_json='{"protocol_name": "paper", "sampling_time": 1.0}'
+    )
+    assert nav.default_config(controllers=paper).loop.first_step_rate
+    assert not nav.default_config(controllers=pair).loop.first_step_rate  # no metadata: off
+    assert "first-step rate on" in nav.settings_note(nav.pair_settings(paper))
+    with pytest.raises(harmonav.ConfigError, match=r"metadata\.first_step_rate"):
+        nav.settings_from_metadata('{"first_step_rate": "yes"}')
     bad = ControllerPair(x=pair.x, y=pair.y, metadata_json='{"reference_speed": -1}')
     with pytest.raises(ValueError, match=r"metadata\.reference_speed"):
         nav.default_config(controllers=bad)

@@ -19,6 +19,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 std::string to_string(PlannerKind k) { return k == PlannerKind::image ? "image" : "floor_map"; }
 std::string to_string(Feedback f) { return f == Feedback::odometry ? "odometry" : "true_pose"; }
+std::string to_string(TurnMode m) { return m == TurnMode::settle ? "settle" : "held"; }
 std::string to_string(Outcome o) {
   switch (o) {
     case Outcome::reached_goal:
@@ -41,6 +42,12 @@ PlannerKind planner_kind_from_string(const std::string& name) {
   if (name == "image") return PlannerKind::image;
   if (name == "floor_map") return PlannerKind::floor_map;
   throw ConfigError("planner", "expected image or floor_map, got '" + name + "'");
+}
+
+TurnMode turn_mode_from_string(const std::string& name) {
+  if (name == "settle") return TurnMode::settle;
+  if (name == "held") return TurnMode::held;
+  throw ConfigError("turns", "expected settle or held, got '" + name + "'");
 }
 
 Feedback feedback_from_string(const std::string& name) {

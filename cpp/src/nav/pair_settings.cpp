@@ -35,15 +35,22 @@ PairSettings settings_from_metadata(const std::string& metadata_json) {
   PairSettings s;
   s.sampling_time = positive_number(meta, "sampling_time");
   s.reference_speed = positive_number(meta, "reference_speed");
+  if (const auto it = meta.find("first_step_rate"); it != meta.end() && !it->is_null()) {
+    if (!it->is_boolean()) throw ConfigError("metadata.first_step_rate", "must be true or false, got " + it->dump());
+    s.first_step_rate = it->get<bool>();
+  } else if (const auto p = meta.find("protocol_name"); p != meta.end() && p->is_string()) {
+    s.first_step_rate = p->get<std::string>() != "navigation";
+  }
   return s;
 }
 
 PairSettings pair_settings(const control::ControllerPair& pair) {
   PairSettings s = settings_from_metadata(pair.metadata);
-  if (!s.sampling_time || !s.reference_speed) {
+  if (!s.sampling_time || !s.reference_speed || !s.first_step_rate) {
     const PairSettings x = settings_from_metadata(pair.x.metadata());
     if (!s.sampling_time) s.sampling_time = x.sampling_time;
     if (!s.reference_speed) s.reference_speed = x.reference_speed;
+    if (!s.first_step_rate) s.first_step_rate = x.first_step_rate;
   }
   return s;
 }
@@ -55,6 +62,7 @@ PairSettings apply_pair_settings(const control::ControllerPair& pair, NavParams&
     params.speed = *s.reference_speed;
     params.auto_speed = false;
   }
+  if (s.first_step_rate) params.first_step_rate = *s.first_step_rate;
   return s;
 }
 

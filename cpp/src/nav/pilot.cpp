@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "harmonav/error.hpp"
+#include "harmonav/sim/unicycle.hpp"
 
 namespace harmonav::nav {
 
@@ -187,12 +188,9 @@ NavResult Pilot::run(Platform& platform, const Mission& mission) const noexcept 
     };
 
     // One sampling step with the wheel speeds held; false when the run ends.
-    auto advance = [&](StepRecord& rec, const robot::WheelSpeeds& ws) {
-      rec.v_left = ws.left;
-      rec.v_right = ws.right;
-      rec.action = ws.action;
+    auto advance = [&](StepRecord& rec, const robot::WheelSpeeds& ws, double duration) {
       const sim::Pose before = measured();
-      const DriveResult d = platform.drive(ws, L.dt, rec);
+      const DriveResult d = platform.drive(ws, duration, rec);
       if (!d.ok) {
         finish(d.outcome, d.message);
         return false;
@@ -234,7 +232,10 @@ NavResult Pilot::run(Platform& platform, const Mission& mission) const noexcept 
         rec.tracking = false;
         robot::WheelSpeeds ws{angle > 0 ? -s : s, angle > 0 ? s : -s,
                               angle > 0 ? robot::WheelAction::spin_left : robot::WheelAction::spin_right};
-        const bool go = advance(rec, ws);
+        rec.v_left = ws.left;
+        rec.v_right = ws.right;
+        rec.action = ws.action;
+        const bool go = advance(rec, ws, L.dt);
         res.steps.push_back(rec);
         if (!go) return;
       }
@@ -354,12 +355,24 @@ NavResult Pilot::run(Platform& platform, const Mission& mission) const noexcept 
       const auto [ref_x, ref_y] = references_along(path, total, v_ref, L.interpolation);
       res.looks_log.push_back(std::move(lr));
       const long steps = std::max(1L, std::lround(track / v_ref / L.dt));
+      // The reference moves v_ref dt per step: a lag of one or two steps is not yet off the reference.
+      const double max_error = std::max(L.max_tracking_error, 2.0 * v_ref * L.dt);
       bool stalled = false;  // the guard stopped the very first step
       for (long k = 0; k < steps && !done; ++k) {
         const double tau = static_cast<double>(k) * L.dt;
         const sim::Pose e = estimate();
         ref_x.evaluate(tau, n, rx);
         ref_y.evaluate(tau, n, ry);
+        if (k == 0 &&
+            L.first_step_rate) {  // the rates at the start: those of the first segment, not the hold before it
+          double dx[9], dy[9];
+          ref_x.evaluate(1e-9 * L.dt, n, dx);
+          ref_y.evaluate(1e-9 * L.dt, n, dy);
+          for (int d = 1; d <= n; ++d) {
+            rx[d] = dx[d];
+            ry[d] = dy[d];
+          }
+        }
         StepRecord rec;
         rec.t = platform.time();
         rec.look = look;
@@ -387,24 +400,47 @@ NavResult Pilot::run(Platform& platform, const Mission& mission) const noexcept 
           ws = robot::wheel_speeds(sh.speed, rec.heading_error, config_.wheels);  // Algorithm 3
         }
         // Off the reference, or out of the planned path's corridor, by more than allowed: stop and look again.
-        if ((L.max_tracking_error > 0.0 && std::hypot(rx[0] - e.x, ry[0] - e.y) > L.max_tracking_error) ||
+        if ((L.max_tracking_error > 0.0 && std::hypot(rx[0] - e.x, ry[0] - e.y) > max_error) ||
             (L.corridor > 0.0 && distance_to_polyline(path, {e.x, e.y}) > L.corridor)) {
           ++res.tracking_aborts;
           break;
         }
+        // A turn that would pass the heading within the step (TurnMode::settle): turn until the
+        // heading is reached, then go straight at V for the rest of the step.
+        double turn_time = L.dt;
+        const double omega = std::abs(ws.right - ws.left) / config_.wheels.wheel_base;
+        if (L.turns == TurnMode::settle && ws.action != robot::WheelAction::straight &&
+            ws.action != robot::WheelAction::stop && omega > 0.0)
+          turn_time = std::min(L.dt, std::abs(rec.heading_error) / omega);
+        const double v_after = std::min(rec.speed, config_.wheels.max_wheel_speed);
         // The guard: this step would bring the footprint onto an obstacle seen before.
         if (L.guard) {
           const robot::BodyVelocity bv = robot::body_velocity(ws, config_.wheels.wheel_base);
           const Eigen::Vector2d here(e.x, e.y);
-          const Eigen::Vector2d next = here + bv.v * L.dt * Eigen::Vector2d(std::cos(e.phi), std::sin(e.phi));
-          const double c_next = map.clearance(next);
+          double c_next;
+          if (turn_time < L.dt) {  // the turn, then the straight part in pieces of at most 5 cm
+            sim::Pose p = sim::unicycle_step(e, bv.v, bv.omega, turn_time);
+            c_next = map.clearance({p.x, p.y});
+            const double rest = v_after * (L.dt - turn_time);
+            const int pieces = std::max(1, static_cast<int>(std::ceil(rest / 0.05)));
+            for (int m = 1; m <= pieces; ++m)
+              c_next = std::min(c_next, map.clearance({p.x + rest * m / pieces * std::cos(p.phi),
+                                                       p.y + rest * m / pieces * std::sin(p.phi)}));
+          } else {
+            c_next = map.clearance(here + bv.v * L.dt * Eigen::Vector2d(std::cos(e.phi), std::sin(e.phi)));
+          }
           if (c_next < L.robot_radius + L.guard_margin && c_next < map.clearance(here)) {
             ++res.guard_stops;
             stalled = k == 0;
             break;
           }
         }
-        const bool go = advance(rec, ws);
+        rec.v_left = ws.left;
+        rec.v_right = ws.right;
+        rec.action = ws.action;
+        bool go = advance(rec, ws, turn_time);
+        if (go && turn_time < L.dt)
+          go = advance(rec, robot::WheelSpeeds{v_after, v_after, robot::WheelAction::straight}, L.dt - turn_time);
         res.steps.push_back(rec);
         if (!go) break;
       }

@@ -10,7 +10,7 @@ import harmonav._core.vision
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Feedback', 'FloorMap', 'FloorMapParams', 'FloorStyle', 'LookRecord', 'Motion', 'MotionKind', 'NavConfig', 'NavParams', 'NavResult', 'Navigator', 'Obstacle', 'Outcome', 'PairSettings', 'PlannerKind', 'RenderParams', 'Renderer', 'Shape', 'World', 'apply_pair_settings', 'barn_score', 'load_world', 'pair_settings', 'save_world', 'settings_from_metadata', 'world_from_json', 'world_to_json']
+__all__: list[str] = ['Feedback', 'FloorMap', 'FloorMapParams', 'FloorStyle', 'LookRecord', 'Motion', 'MotionKind', 'NavConfig', 'NavParams', 'NavResult', 'Navigator', 'Obstacle', 'Outcome', 'PairSettings', 'PlannerKind', 'RenderParams', 'Renderer', 'Shape', 'TurnMode', 'World', 'apply_pair_settings', 'barn_score', 'load_world', 'pair_settings', 'save_world', 'settings_from_metadata', 'world_from_json', 'world_to_json']
 class Shape:
     """
     Members:
@@ -658,6 +658,53 @@ class Feedback:
     @property
     def value(self) -> int:
         ...
+class TurnMode:
+    """
+    how long a turn of Algorithm 3 lasts within a sampling step
+    
+    Members:
+    
+      settle : turn until the heading is reached, then straight for the rest of the step
+    
+      held : the wheel speeds held for the whole step (Algorithm 3 read literally)
+    """
+    __members__: typing.ClassVar[dict[str, TurnMode]]
+    held: typing.ClassVar[TurnMode]
+    settle: typing.ClassVar[TurnMode]
+    @typing.overload
+    def __eq__(self, other: TurnMode) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: TurnMode) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class Outcome:
     """
     Members:
@@ -720,7 +767,7 @@ class NavParams:
     The navigation loop
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['dt', 'substeps', 'speed', 'auto_speed', 'min_auto_speed', 'track_fraction', 'horizon', 'time_limit', 'no_path_timeout', 'stall_time', 'stall_progress', 'scan_turn', 'look_turn', 'spin_speed', 'robot_radius', 'inflation_margin', 'look_time', 'max_tracking_error', 'corridor', 'guard', 'guard_margin', 'planner', 'feedback', 'interpolation', 'score_speed', 'record_frames_every']
+    fields: typing.ClassVar[list] = ['dt', 'substeps', 'speed', 'auto_speed', 'min_auto_speed', 'track_fraction', 'horizon', 'time_limit', 'no_path_timeout', 'stall_time', 'stall_progress', 'scan_turn', 'look_turn', 'spin_speed', 'robot_radius', 'inflation_margin', 'look_time', 'max_tracking_error', 'corridor', 'guard', 'guard_margin', 'planner', 'feedback', 'turns', 'first_step_rate', 'interpolation', 'score_speed', 'record_frames_every']
     feedback: Feedback
     guard: bool
     interpolation: harmonav._core.sim.Interpolation
@@ -764,6 +811,14 @@ class NavParams:
         """
     @dt.setter
     def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def first_step_rate(self) -> bool:
+        """
+        the first step of a look sees the rate r_m' of the path's first segment (false: 0)
+        """
+    @first_step_rate.setter
+    def first_step_rate(self, arg0: bool) -> None:
         ...
     @property
     def guard_margin(self) -> float:
@@ -910,6 +965,14 @@ class NavParams:
         ...
     @track_fraction.setter
     def track_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def turns(self) -> TurnMode:
+        """
+        settle (default) or held: see TurnMode
+        """
+    @turns.setter
+    def turns(self, arg0: TurnMode) -> None:
         ...
 class NavConfig:
     """
@@ -1074,11 +1137,19 @@ class PairSettings:
     """
     What a controller pair was designed for (from its metadata; None where it does not say)
     """
-    def __init__(self, *, sampling_time: typing.SupportsFloat | typing.SupportsIndex | None = None, reference_speed: typing.SupportsFloat | typing.SupportsIndex | None = None) -> None:
+    def __init__(self, *, sampling_time: typing.SupportsFloat | typing.SupportsIndex | None = None, reference_speed: typing.SupportsFloat | typing.SupportsIndex | None = None, first_step_rate: bool | None = None) -> None:
         ...
     def __repr__(self) -> str:
         ...
     def empty(self) -> bool:
+        ...
+    @property
+    def first_step_rate(self) -> bool | None:
+        """
+        whether the training references had their rate at the first step of each path
+        """
+    @first_step_rate.setter
+    def first_step_rate(self, arg0: bool | None) -> None:
         ...
     @property
     def reference_speed(self) -> float | None:
@@ -1098,7 +1169,7 @@ class PairSettings:
         ...
 def apply_pair_settings(pair: harmonav._core.control.ControllerPair, params: NavParams) -> PairSettings:
     """
-    sets params.dt and params.speed (and auto_speed off) from the pair's metadata; returns what was applied
+    sets params.dt, params.speed (and auto_speed off) and params.first_step_rate from the pair's metadata; returns what was applied
     """
 def barn_score(success: bool, time: typing.SupportsFloat | typing.SupportsIndex, optimal_time: typing.SupportsFloat | typing.SupportsIndex) -> float:
     ...

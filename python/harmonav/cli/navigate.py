@@ -26,6 +26,21 @@ def add_common_options(p) -> None:
     )
     p.add_argument("--feedback", choices=FEEDBACKS, default="odometry", help="what the controllers see")
     p.add_argument(
+        "--turns",
+        choices=("settle", "held"),
+        default="settle",
+        help="Algorithm 3's turns: until the heading is reached, then straight (settle), or held for "
+        "the whole sampling step (held: the paper's algorithm read literally)",
+    )
+    p.add_argument(
+        "--first-step-rate",
+        choices=("on", "off"),
+        default=None,
+        help="on: the first step of each look feeds forward the rate r_m' of the path's first segment; "
+        "off: 0, the hold before the path starts; default: as the pair's training references "
+        "(its metadata), else off",
+    )
+    p.add_argument(
         "--speed",
         type=float,
         default=None,
@@ -48,19 +63,24 @@ def add_common_options(p) -> None:
 def make_config(args, robot_width: float, controllers=None):
     """The configuration of the options; dt and v_ref from the pair's metadata where the
     options do not set them (see :func:`pair_settings_note`)."""
-    from ..nav import Feedback, PlannerKind, default_config, pair_settings
+    from ..nav import Feedback, PlannerKind, TurnMode, default_config, pair_settings
 
     cfg = default_config(robot_width=robot_width)
     loop = cfg.loop
     loop.planner = PlannerKind.__members__[args.planner]
     loop.feedback = Feedback.__members__[args.feedback]
+    loop.turns = TurnMode.__members__[args.turns]
     if controllers is not None:
         s = pair_settings(controllers)
         if args.dt is None and s.sampling_time is not None:
             loop.dt = s.sampling_time
+        if args.first_step_rate is None and s.first_step_rate is not None:
+            loop.first_step_rate = s.first_step_rate
         if args.speed is None and s.reference_speed is not None:
             loop.speed = s.reference_speed
             loop.auto_speed = False  # the pair's speed is known, not guessed from its input range
+    if args.first_step_rate is not None:
+        loop.first_step_rate = args.first_step_rate == "on"
     if args.speed is not None:
         loop.speed = args.speed
     if args.dt is not None:
@@ -86,7 +106,10 @@ def pair_settings_note(args, controllers) -> str:
     if controllers is None:
         return ""
     return settings_note(
-        pair_settings(controllers), dt_given=args.dt is not None, speed_given=args.speed is not None
+        pair_settings(controllers),
+        dt_given=args.dt is not None,
+        speed_given=args.speed is not None,
+        first_step_rate_given=args.first_step_rate is not None,
     )
 
 

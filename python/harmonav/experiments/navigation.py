@@ -3,8 +3,9 @@ environments I and II (the worlds ``environment_1`` and ``environment_2`` that s
 paper's real test environments, Figs. 3-4).
 
 Every run navigates with the settings of ``harmonav navigate`` (robot width 0.4 m, the
-floor-map planner, encoder odometry, time limit 120 s) and with the sampling time and
-reference speed the pair was designed for (its metadata; :func:`harmonav.nav.default_config`
+floor-map planner, encoder odometry, Algorithm 3's turns settling on the heading, time
+limit 120 s), stopped as a timeout after 40 s without progress, and with the sampling time, reference speed and
+first-step rate the pair was designed for (its metadata; :func:`harmonav.nav.default_config`
 with ``controllers=pair``). The measure is the paper's: the IAE between the planned and the
 travelled path (:attr:`harmonav.nav.NavResult.iae`).
 """
@@ -14,7 +15,13 @@ from __future__ import annotations
 import math
 import time
 
-__all__ = ["ENVIRONMENTS", "ENVIRONMENT_LABELS", "STALL_TIME", "environment_iae", "navigate_environment"]
+__all__ = [
+    "ENVIRONMENTS",
+    "ENVIRONMENT_LABELS",
+    "STALL_TIME",
+    "environment_iae",
+    "navigate_environment",
+]
 
 #: The worlds of the navigation case study, in the order of the paper's tables.
 ENVIRONMENTS: tuple[str, ...] = ("environment_1", "environment_2")

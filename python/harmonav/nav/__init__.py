@@ -37,6 +37,7 @@ from .._core.nav import (
     Renderer,
     RenderParams,
     Shape,
+    TurnMode,
     World,
     apply_pair_settings,
     barn_score,
@@ -68,6 +69,7 @@ __all__ = [
     "RenderParams",
     "Renderer",
     "Shape",
+    "TurnMode",
     "World",
     "apply_pair_settings",
     "barn_config",
@@ -205,7 +207,13 @@ def default_config(
     return config
 
 
-def settings_note(settings: PairSettings, *, dt_given: bool = False, speed_given: bool = False) -> str:
+def settings_note(
+    settings: PairSettings,
+    *,
+    dt_given: bool = False,
+    speed_given: bool = False,
+    first_step_rate_given: bool = False,
+) -> str:
     """One line on where dt and v_ref come from: the pair's metadata or the user.
 
     ``dt_given`` / ``speed_given``: the user set them (so the pair's values were not used).
@@ -219,6 +227,9 @@ def settings_note(settings: PairSettings, *, dt_given: bool = False, speed_given
         if value is None:
             continue
         (ignored if given else used).append(f"{name} {value:g} {unit}")
+    if settings.first_step_rate is not None:
+        state = "on" if settings.first_step_rate else "off"
+        (ignored if first_step_rate_given else used).append(f"first-step rate {state}")
     parts = []
     if used:
         parts.append(f"{' and '.join(used)} from the pair's metadata (what it was designed for)")

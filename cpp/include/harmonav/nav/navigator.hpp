@@ -28,6 +28,11 @@ enum class PlannerKind {
   image,      //!< the paper's: plan in the current image, project onto the floor
   floor_map,  //!< plan on the floor map accumulated from past frames (camera only)
 };
+//! How long a turn of Algorithm 3 lasts within a sampling step (the paper is silent).
+enum class TurnMode {
+  settle,  //!< turn until the heading is reached, then straight for the rest of the step (default)
+  held,    //!< the wheel speeds are held for the whole step (Algorithm 3 read literally)
+};
 enum class Feedback {
   odometry,   //!< the controllers see the encoder odometry (eq. 25)
   true_pose,  //!< the controllers see the simulated robot's true pose
@@ -42,6 +47,8 @@ enum class Outcome {
 };
 std::string to_string(PlannerKind k);
 std::string to_string(Feedback f);
+std::string to_string(TurnMode m);
+TurnMode turn_mode_from_string(const std::string& name);  //!< throws ConfigError
 std::string to_string(Outcome o);
 PlannerKind planner_kind_from_string(const std::string& name);  //!< throws ConfigError
 Feedback feedback_from_string(const std::string& name);         //!< throws ConfigError
@@ -71,6 +78,8 @@ struct NavParams {
   double guard_margin{0.05};       //!< the guard keeps this much beyond robot_radius from mapped obstacles [m]
   PlannerKind planner{PlannerKind::floor_map};
   Feedback feedback{Feedback::odometry};
+  TurnMode turns{TurnMode::settle};
+  bool first_step_rate{false};  //!< the first step of a look sees r_m' of the first segment (false: 0, the hold)
   sim::Interpolation interpolation{sim::Interpolation::linear};
   double score_speed{0.0};     //!< v_ref of the BARN score [m/s]; 0: `speed`
   int record_frames_every{0};  //!< keep the camera and binary images of every n-th look (0: none)

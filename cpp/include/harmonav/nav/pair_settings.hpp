@@ -17,7 +17,11 @@ namespace harmonav::nav {
 struct PairSettings {
   std::optional<double> sampling_time;    //!< Delta t of the design [s]
   std::optional<double> reference_speed;  //!< speed of the training references [m/s]
-  bool empty() const noexcept { return !sampling_time && !reference_speed; }
+  //! Whether the training references had their rate at the first step of each path (NavParams::first_step_rate):
+  //! metadata "first_step_rate", else from "protocol_name" (true but for "navigation", whose references
+  //! are recorded from the loop, where each look starts with r_m' = 0).
+  std::optional<bool> first_step_rate;
+  bool empty() const noexcept { return !sampling_time && !reference_speed && !first_step_rate; }
 };
 
 //! The settings in a metadata JSON object (absent or null fields stay unset).
@@ -29,9 +33,9 @@ PairSettings settings_from_metadata(const std::string& metadata_json);
 //! controller's metadata (a pair assembled from single controller files).
 PairSettings pair_settings(const control::ControllerPair& pair);
 
-//! Sets params.dt and params.speed from the pair's settings where it has them;
-//! a pair that states its speed also turns auto_speed off (its speed is known,
-//! not guessed from its input range). Returns the settings applied.
+//! Sets params.dt, params.speed and params.first_step_rate from the pair's settings
+//! where it has them; a pair that states its speed also turns auto_speed off (its
+//! speed is known, not guessed from its input range). Returns the settings applied.
 PairSettings apply_pair_settings(const control::ControllerPair& pair, NavParams& params);
 
 }  // namespace harmonav::nav
