@@ -1,4 +1,5 @@
 // Bindings of harmonav::nav.
+#include "harmonav/nav/defaults.hpp"
 #include "harmonav/nav/floor_map.hpp"
 #include "harmonav/nav/navigator.hpp"
 #include "harmonav/nav/pair_settings.hpp"
@@ -266,6 +267,7 @@ void bind_nav(py::module_& m) {
       .def_readonly("collided_with", &NavResult::collided_with)
       .def_readonly("guard_stops", &NavResult::guard_stops)
       .def_readonly("tracking_aborts", &NavResult::tracking_aborts)
+      .def_readonly("free_side", &NavResult::free_side, "the side the pipeline took as free floor")
       .def_readonly("message", &NavResult::message)
       .def_readonly("compute_seconds", &NavResult::compute_seconds, "wall-clock [s]")
       .def_readonly("looks_log", &NavResult::looks_log)
@@ -323,6 +325,8 @@ void bind_nav(py::module_& m) {
         "sampling_time and reference_speed of a metadata JSON object");
   m.def("pair_settings", &pair_settings, py::arg("pair"),
         "sampling_time and reference_speed from the pair's metadata (or the x controller's)");
+  m.def("base_config", &default_config, py::arg("robot_width"),
+        "The set-up of harmonav::nav::default_config for a robot of this width (Python: nav.default_config)");
   m.def("apply_pair_settings", &apply_pair_settings, py::arg("pair"), py::arg("params"),
         "sets params.dt, params.speed (and auto_speed off) and params.first_step_rate from the pair's metadata; "
         "returns what was applied");

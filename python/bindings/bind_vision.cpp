@@ -62,7 +62,8 @@ void bind_vision(py::module_& m) {
       .value("adaptive_gaussian", ThresholdMethod::adaptive_gaussian);
   py::enum_<FreeSide>(m, "FreeSide", "Which side of the threshold is free floor")
       .value("bright", FreeSide::bright)
-      .value("dark", FreeSide::dark);
+      .value("dark", FreeSide::dark)
+      .value("floor", FreeSide::floor, "the side of the floor just in front of the robot (bottom band of the image)");
   py::enum_<PipelineStatus>(m, "PipelineStatus")
       .value("ok", PipelineStatus::ok)
       .value("empty_image", PipelineStatus::empty_image)
@@ -118,6 +119,7 @@ void bind_vision(py::module_& m) {
             d["binary"] = to_array(st.binary);
             d["threshold"] = st.threshold;
             d["single_class"] = st.single_class;
+            d["free_side"] = st.free_side;
             return d;
           },
           py::arg("image"), "Every stage's output as a dict of arrays, with the threshold used.")

@@ -102,6 +102,41 @@ def test_the_first_step_of_a_look_can_feed_forward_the_paths_rate():
     assert speeds[False] < 0.05 < 0.2 < speeds[True]  # about 0 without, about v_ref with
 
 
+def dark_floor_world():
+    w = simple_world()
+    w.floor = nav.FloorStyle(colour=np.array([60, 60, 70]), colour2=np.array([50, 50, 60]))
+    w.sky = np.array([200, 200, 200])
+    for o in w.obstacles:
+        o.colour = np.array([220, 230, 240])
+    return w
+
+
+def test_the_free_side_follows_the_floor_the_robot_starts_on():
+    from harmonav import vision
+
+    cam = nav.default_camera()
+    dark = nav.Renderer(cam).render(dark_floor_world(), Pose(x=0.0, y=0.0, phi=math.pi / 2), 0.0)
+    light = nav.Renderer(cam).render(simple_world(), Pose(x=0.0, y=0.0, phi=math.pi / 2), 0.0)
+    floor = vision.Pipeline(vision.PipelineParams(free_side=vision.FreeSide.floor))
+    bright = vision.Pipeline(vision.PipelineParams(free_side=vision.FreeSide.bright))
+    st = floor.run_stages(dark)
+    assert st["free_side"] == vision.FreeSide.dark
+    assert np.array_equal(st["binary"], 255 - bright.run(dark))
+    assert st["binary"][-20:].mean() > 250  # the floor in front is free
+    assert np.array_equal(floor.run(light), bright.run(light))
+    assert floor.run_stages(np.full((60, 80), 40, np.uint8))["free_side"] == vision.FreeSide.bright  # one class
+    # the navigator decides on its first frame and keeps it
+    cfg = nav.default_config(robot_width=0.35)
+    assert cfg.pipeline.free_side == vision.FreeSide.floor
+    r = nav.Navigator(dark_floor_world(), nav.default_controllers(), cam, cfg).run()
+    assert r.outcome == nav.Outcome.reached_goal, r.message
+    assert r.free_side == vision.FreeSide.dark
+    cfg.pipeline.free_side = vision.FreeSide.bright  # the paper's reading: a bright floor
+    cfg.loop.no_path_timeout = 5.0
+    r = nav.Navigator(dark_floor_world(), nav.default_controllers(), cam, cfg).run()
+    assert r.outcome == nav.Outcome.no_path
+
+
 def test_the_shipped_designed_pairs_navigate_without_crashing():
     from harmonav import design
 

@@ -66,6 +66,7 @@ NavConfig default_config(double robot_width) {
   c.odometry.wheel_base = wheel_base;
   c.odometry.wheel_radius = 0.05;
   c.odometry.pulses_per_turn = 512;
+  c.pipeline.free_side = vision::FreeSide::floor;  // the floor the robot starts on is free, bright or dark
   return c;
 }
 

@@ -279,6 +279,16 @@ NavResult Pilot::run(Platform& platform, const Mission& mission) const noexcept 
         finish(Outcome::error, "pipeline: " + vision::to_string(ps));
         break;
       }
+      // FreeSide::floor: the floor the robot starts on decides, once (a later view filled by an
+      // obstacle must not turn it into free floor).
+      if (pipeline.params().free_side == vision::FreeSide::floor) {
+        vision::PipelineParams fixed = pipeline.params();
+        fixed.free_side = pipeline.last_free_side();
+        pipeline = vision::Pipeline(fixed);
+        res.free_side = fixed.free_side;
+      } else if (look == 0) {
+        res.free_side = pipeline.params().free_side;
+      }
       platform.wait(L.look_time);
       const double t = platform.time();
       ++look;

@@ -37,7 +37,7 @@ std::string to_string(ThresholdMethod m) {
   return "?";
 }
 
-std::string to_string(FreeSide s) { return s == FreeSide::bright ? "bright" : "dark"; }
+std::string to_string(FreeSide s) { return s == FreeSide::bright ? "bright" : s == FreeSide::dark ? "dark" : "floor"; }
 
 ContrastMethod contrast_method_from_string(const std::string& name) {
   for (auto m : {ContrastMethod::none, ContrastMethod::linear, ContrastMethod::equalize})
@@ -55,7 +55,8 @@ ThresholdMethod threshold_method_from_string(const std::string& name) {
 FreeSide free_side_from_string(const std::string& name) {
   if (name == "bright") return FreeSide::bright;
   if (name == "dark") return FreeSide::dark;
-  throw ConfigError("free_side", "expected bright or dark, got '" + name + "'");
+  if (name == "floor") return FreeSide::floor;
+  throw ConfigError("free_side", "expected bright, dark or floor, got '" + name + "'");
 }
 
 std::string to_string(PipelineStatus s) {
@@ -262,7 +263,22 @@ double otsu_threshold(const cv::Mat& grey, double* mean_below, double* mean_abov
   return max_val;
 }
 
-double segment(const cv::Mat& grey, cv::Mat& binary, const PipelineParams& p, bool* single_class) {
+double segment(const cv::Mat& grey, cv::Mat& binary, const PipelineParams& p, bool* single_class, FreeSide* used) {
+  if (p.free_side == FreeSide::floor) {
+    PipelineParams bright = p;
+    bright.free_side = FreeSide::bright;
+    bool one = false;
+    const double t = segment(grey, binary, bright, &one, nullptr);
+    if (single_class) *single_class = one;
+    // The floor just in front of the robot: the bottom eighth, the middle half of the columns.
+    const int rows = std::max(1, binary.rows / 8), cols = std::max(1, binary.cols / 2);
+    const cv::Mat band = binary(cv::Rect((binary.cols - cols) / 2, binary.rows - rows, cols, rows));
+    const bool dark = !one && 2 * cv::countNonZero(band) < band.rows * band.cols;
+    if (dark) cv::bitwise_not(binary, binary);
+    if (used) *used = dark ? FreeSide::dark : FreeSide::bright;
+    return t;
+  }
+  if (used) *used = p.free_side;
   const int type = p.free_side == FreeSide::bright ? cv::THRESH_BINARY : cv::THRESH_BINARY_INV;
   if (single_class) *single_class = false;
   switch (p.threshold) {  // step 6
@@ -305,7 +321,8 @@ PipelineStatus Pipeline::run(const cv::Mat& image, PipelineStages& s) noexcept {
     gaussian_blur(s.grey, s.blurred, params_.blur_kernel, params_.blur_sigma);
     adjust_contrast(s.blurred, s.contrast, params_.contrast, params_.contrast_gain, params_.contrast_pivot);
     geometric_mean_filter(s.contrast, s.geometric_mean, params_.geometric_mean_kernel, logs_, mean_);
-    s.threshold = segment(s.geometric_mean, s.binary, params_, &s.single_class);
+    s.threshold = segment(s.geometric_mean, s.binary, params_, &s.single_class, &s.free_side);
+    last_side_ = s.free_side;
   } catch (...) {
     return PipelineStatus::failed;
   }
@@ -338,7 +355,8 @@ PipelineStatus Pipeline::run(const cv::Mat& image, cv::Mat& binary) noexcept {
       adjust_contrast(s.blurred, s.contrast, params_.contrast, params_.contrast_gain, params_.contrast_pivot);
       geometric_mean_filter(s.contrast, s.geometric_mean, params_.geometric_mean_kernel, logs_, mean_);
     }
-    s.threshold = segment(s.geometric_mean, binary, params_, &s.single_class);
+    s.threshold = segment(s.geometric_mean, binary, params_, &s.single_class, &s.free_side);
+    last_side_ = s.free_side;
   } catch (...) {
     return PipelineStatus::failed;
   }

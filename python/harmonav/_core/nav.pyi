@@ -10,7 +10,7 @@ import harmonav._core.vision
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Feedback', 'FloorMap', 'FloorMapParams', 'FloorStyle', 'LookRecord', 'Motion', 'MotionKind', 'NavConfig', 'NavParams', 'NavResult', 'Navigator', 'Obstacle', 'Outcome', 'PairSettings', 'PlannerKind', 'RenderParams', 'Renderer', 'Shape', 'TurnMode', 'World', 'apply_pair_settings', 'barn_score', 'load_world', 'pair_settings', 'save_world', 'settings_from_metadata', 'world_from_json', 'world_to_json']
+__all__: list[str] = ['Feedback', 'FloorMap', 'FloorMapParams', 'FloorStyle', 'LookRecord', 'Motion', 'MotionKind', 'NavConfig', 'NavParams', 'NavResult', 'Navigator', 'Obstacle', 'Outcome', 'PairSettings', 'PlannerKind', 'RenderParams', 'Renderer', 'Shape', 'TurnMode', 'World', 'apply_pair_settings', 'barn_score', 'base_config', 'load_world', 'pair_settings', 'save_world', 'settings_from_metadata', 'world_from_json', 'world_to_json']
 class Shape:
     """
     Members:
@@ -1053,6 +1053,11 @@ class NavResult:
         wall-clock [s]
         """
     @property
+    def free_side(self) -> harmonav._core.vision.FreeSide:
+        """
+        the side the pipeline took as free floor
+        """
+    @property
     def guard_stops(self) -> int:
         ...
     @property
@@ -1173,6 +1178,10 @@ def apply_pair_settings(pair: harmonav._core.control.ControllerPair, params: Nav
     """
 def barn_score(success: bool, time: typing.SupportsFloat | typing.SupportsIndex, optimal_time: typing.SupportsFloat | typing.SupportsIndex) -> float:
     ...
+def base_config(robot_width: typing.SupportsFloat | typing.SupportsIndex) -> NavConfig:
+    """
+    The set-up of harmonav::nav::default_config for a robot of this width (Python: nav.default_config)
+    """
 def load_world(path: str) -> World:
     ...
 def pair_settings(pair: harmonav._core.control.ControllerPair) -> PairSettings:

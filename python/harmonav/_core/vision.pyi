@@ -118,10 +118,13 @@ class FreeSide:
       bright
     
       dark
+    
+      floor : the side of the floor just in front of the robot (bottom band of the image)
     """
     __members__: typing.ClassVar[dict[str, FreeSide]]
     bright: typing.ClassVar[FreeSide]
     dark: typing.ClassVar[FreeSide]
+    floor: typing.ClassVar[FreeSide]
     @typing.overload
     def __eq__(self, other: FreeSide) -> bool:
         ...

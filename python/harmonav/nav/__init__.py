@@ -41,6 +41,7 @@ from .._core.nav import (
     World,
     apply_pair_settings,
     barn_score,
+    base_config,
     load_world,
     pair_settings,
     save_world,
@@ -182,26 +183,15 @@ def default_config(
     (:func:`apply_pair_settings`); set ``config.loop.dt`` / ``speed`` afterwards to
     override them.
     """
-    from ..robot import OdometryParams, WheelParams
-    from ..vision import PlannerParams
-
     if planner not in PlannerKind.__members__:
         raise ConfigError(f"planner: expected one of {list(PlannerKind.__members__)}, got '{planner}'")
     if feedback not in Feedback.__members__:
         raise ConfigError(f"feedback: expected one of {list(Feedback.__members__)}, got '{feedback}'")
     if not (robot_width > 0 and math.isfinite(robot_width)):
         raise ConfigError(f"robot_width: must be > 0, got {robot_width}")
-    wheel_base = max(0.2, robot_width - 0.06)
-    config = NavConfig(
-        loop=NavParams(
-            robot_radius=robot_width / 2,
-            planner=PlannerKind.__members__[planner],
-            feedback=Feedback.__members__[feedback],
-        ),
-        planner=PlannerParams(half_width=robot_width / 2),
-        wheels=WheelParams(wheel_base=wheel_base, max_wheel_speed=0.6),
-        odometry=OdometryParams(wheel_base=wheel_base, wheel_radius=0.05, pulses_per_turn=512),
-    )
+    config = base_config(robot_width)  # the C++ defaults (nav::default_config)
+    config.loop.planner = PlannerKind.__members__[planner]
+    config.loop.feedback = Feedback.__members__[feedback]
     if controllers is not None:
         apply_pair_settings(controllers, config.loop)
     return config

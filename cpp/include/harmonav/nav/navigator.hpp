@@ -139,9 +139,10 @@ struct NavResult {
   double optimal_time{0.0};     //!< t_opt of the score [s]
   double reference_speed{0.0};  //!< v_ref used [m/s]
   int looks{0};
-  int collided_with{-1};   //!< obstacle index
-  int guard_stops{0};      //!< tracking ended by the guard
-  int tracking_aborts{0};  //!< tracking ended by max_tracking_error
+  int collided_with{-1};                                 //!< obstacle index
+  int guard_stops{0};                                    //!< tracking ended by the guard
+  vision::FreeSide free_side{vision::FreeSide::bright};  //!< the side the pipeline took as free floor
+  int tracking_aborts{0};                                //!< tracking ended by max_tracking_error
   std::string message;
   std::vector<StepRecord> steps;
   std::vector<LookRecord> looks_log;

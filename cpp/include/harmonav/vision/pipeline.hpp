@@ -25,7 +25,10 @@ enum class ThresholdMethod {
   adaptive_gaussian,  //!< cv::adaptiveThreshold, ADAPTIVE_THRESH_GAUSSIAN_C
 };
 //! Which side of the threshold is free floor.
-enum class FreeSide { bright, dark };
+//! Which side of the threshold is free floor. `floor`: the side that covers most of the
+//! floor just in front of the robot (the bottom eighth of the image, its middle half of
+//! columns), decided per frame; the navigator decides it on its first frame and keeps it.
+enum class FreeSide { bright, dark, floor };
 
 std::string to_string(ContrastMethod m);
 std::string to_string(ThresholdMethod m);
@@ -64,8 +67,9 @@ std::string to_string(PipelineStatus s);
 //! Every intermediate image of one run (each 8-bit, one channel, the frame's size).
 struct PipelineStages {
   cv::Mat grey, blurred, contrast, geometric_mean, binary;
-  double threshold{0.0};     //!< the threshold used by step 6 (grey level; the offset for adaptive methods)
-  bool single_class{false};  //!< Otsu found one class only and used fixed_threshold
+  double threshold{0.0};                 //!< the threshold used by step 6 (grey level; the offset for adaptive methods)
+  bool single_class{false};              //!< Otsu found one class only and used fixed_threshold
+  FreeSide free_side{FreeSide::bright};  //!< the side taken as free (bright or dark)
 };
 
 // The stages as free functions (OpenCV's conventions, border BORDER_REFLECT_101).
@@ -85,8 +89,11 @@ void geometric_mean_filter(const cv::Mat& grey, cv::Mat& out, int kernel);
 void geometric_mean_filter(const cv::Mat& grey, cv::Mat& out, int kernel, cv::Mat& logs, cv::Mat& mean);
 //! Otsu's threshold of an 8-bit image from its histogram (OpenCV's computation), with the means of the two classes.
 double otsu_threshold(const cv::Mat& grey, double* mean_below = nullptr, double* mean_above = nullptr);
-//! Step 6: binary image (free 255, other 0); returns the threshold used.
-double segment(const cv::Mat& grey, cv::Mat& binary, const PipelineParams& params, bool* single_class = nullptr);
+//! Step 6: binary image (free 255, other 0); returns the threshold used. With
+//! FreeSide::floor the bright side is free unless less than half of the bottom band is
+//! (then the dark side; an image of one class keeps the bright rule); `used` gets the side.
+double segment(const cv::Mat& grey, cv::Mat& binary, const PipelineParams& params, bool* single_class = nullptr,
+               FreeSide* used = nullptr);
 
 //! Algorithm 2 with its working buffers. Not thread-safe: one per thread.
 class Pipeline {
@@ -100,12 +107,15 @@ class Pipeline {
   PipelineStatus run(const cv::Mat& image, PipelineStages& stages) noexcept;
   //! Checks that a frame can go through the pipeline.
   static PipelineStatus check(const cv::Mat& image) noexcept;
+  //! The side taken as free by the last run (bright or dark; FreeSide::floor resolved).
+  FreeSide last_free_side() const noexcept { return last_side_; }
 
  private:
   PipelineParams params_;
   PipelineStages work_;
   cv::Mat logs_, mean_, fused_table_;
   double fused_gain_{0.0}, fused_pivot_{0.0};
+  FreeSide last_side_{FreeSide::bright};
 };
 
 }  // namespace harmonav::vision
