@@ -125,7 +125,7 @@ def run(args) -> int:
             r,
             title=f"{label}\n{'shipped pair' if origin.startswith('shipped') else origin}: "
             f"{r.outcome.name}, IAE {r.iae:.3f}\ndt {cfg.loop.dt:g} s, v_ref {r.reference_speed:.2f} m/s",
-            legend=k == 0,
+            legend=False,
         )
         summary.append(
             {
@@ -147,7 +147,9 @@ def run(args) -> int:
             print(f"{'':33s}{note}")
         last_note = note
     fig.suptitle(f"{world.name}: trajectories with the six controller pairs (as Figs. 3-4)")
-    fig.tight_layout()
+    handles, labels = axes.ravel()[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=len(labels), fontsize="small", frameon=False)
+    fig.tight_layout(rect=(0, 0.04, 1, 1))
     figure = args.out if os.path.splitext(args.out)[1] else args.out + ".png"
     table = os.path.splitext(figure)[0] + ".json"
     fig.savefig(figure, dpi=110)
