@@ -12,6 +12,7 @@ if not os.environ.get("MPLBACKEND"):
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from ._files import atomic_path  # noqa: E402
 from .control import AdaptiveFuzzyController  # noqa: E402
 from .fuzzy import TSSystem  # noqa: E402
 
@@ -122,13 +123,8 @@ def plot_tracking(result, controller: AdaptiveFuzzyController | None = None, *, 
 
 def save_figure(fig, path: str | os.PathLike, *, dpi: int = 120) -> None:
     """Saves atomically (temporary file then rename) and closes the figure."""
-    path = os.fspath(path)
-    root, ext = os.path.splitext(path)
-    tmp = f"{root}.tmp{os.getpid()}{ext}"
     try:
-        fig.savefig(tmp, dpi=dpi)
-        os.replace(tmp, path)
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, dpi=dpi)
     finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
         plt.close(fig)

@@ -40,5 +40,8 @@ def test_text_replaces_the_file_in_one_step(tmp_path):
     path.write_text("old")
     write_text_atomic(path, "new\n")
     assert path.read_text() == "new\n"
+    plain = tmp_path / "plain.md"
+    plain.write_text("x")  # the permissions of a file written the usual way
+    assert os.stat(path).st_mode & 0o777 == os.stat(plain).st_mode & 0o777
     with pytest.raises(FileNotFoundError):
         write_text_atomic(tmp_path / "missing-folder" / "t.md", "x")

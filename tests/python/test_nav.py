@@ -124,7 +124,8 @@ def test_the_free_side_follows_the_floor_the_robot_starts_on():
     assert np.array_equal(st["binary"], 255 - bright.run(dark))
     assert st["binary"][-20:].mean() > 250  # the floor in front is free
     assert np.array_equal(floor.run(light), bright.run(light))
-    assert floor.run_stages(np.full((60, 80), 40, np.uint8))["free_side"] == vision.FreeSide.bright  # one class
+    one_class = floor.run_stages(np.full((60, 80), 40, np.uint8))
+    assert one_class["free_side"] == vision.FreeSide.bright  # one class: the bright rule
     # the navigator decides on its first frame and keeps it
     cfg = nav.default_config(robot_width=0.35)
     assert cfg.pipeline.free_side == vision.FreeSide.floor

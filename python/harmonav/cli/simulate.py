@@ -6,6 +6,7 @@ import argparse
 
 import numpy as np
 
+from .._files import atomic_path
 from ..control import AdaptationParams, AdaptiveFuzzyController, SupervisoryParams
 from ..sim import SimulationOptions, simulate
 from ..specs import parse_plant, parse_reference
@@ -74,7 +75,6 @@ def run(args) -> int:
 
 
 def write_traces_csv(result, path: str) -> None:
-    import os
 
     tr = result.traces
     n = tr.q.shape[1]
@@ -95,6 +95,5 @@ def write_traces_csv(result, path: str) -> None:
         + ["e", "u", "u_c", "u_s", "v_e"]
     )
     data = np.hstack(cols)
-    tmp = f"{path}.tmp{os.getpid()}"
-    np.savetxt(tmp, data, delimiter=",", header=",".join(header), comments="", fmt="%.17g")
-    os.replace(tmp, path)
+    with atomic_path(path) as tmp:
+        np.savetxt(tmp, data, delimiter=",", header=",".join(header), comments="", fmt="%.17g")

@@ -11,6 +11,7 @@ import numpy as np
 
 from .. import ConfigError
 from .._core.design import TrainingPath
+from .._files import atomic_open
 from ..sim import Interpolation, Reference
 
 __all__ = [
@@ -112,14 +113,10 @@ def save_reference_pair_csv(path: str | os.PathLike, pair: TrainingPath) -> None
     """Writes t, x, y, vx, vy with the robot's start as a comment line, atomically."""
     path = os.fspath(path)
     data = np.column_stack([pair.t, pair.x, pair.y, pair.vx, pair.vy])
-    tmp = f"{path}.tmp{os.getpid()}"
-    with open(tmp, "w", encoding="utf-8") as fh:
+    with atomic_open(path) as fh:
         fh.write(f"# x0={pair.x0!r}, y0={pair.y0!r}\n")
         fh.write("t,x,y,vx,vy\n")
         np.savetxt(fh, data, delimiter=",", fmt="%.17g")
-        fh.flush()
-        os.fsync(fh.fileno())
-    os.replace(tmp, path)
 
 
 #: The manifest of a reference set folder.

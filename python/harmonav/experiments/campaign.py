@@ -19,6 +19,7 @@ from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
 
 from .. import ConfigError
+from .._files import atomic_open
 from ..design.protocol import Configuration, Protocol, configuration, design_pair, evaluate_pair
 from .navigation import navigate_environment
 
@@ -188,12 +189,8 @@ class ResultsFile:
     def _write_atomic(self, data: bytes) -> None:
         folder = os.path.dirname(os.path.abspath(self.path))
         os.makedirs(folder, exist_ok=True)
-        tmp = f"{self.path}.tmp{os.getpid()}"
-        with open(tmp, "wb") as fh:
+        with atomic_open(self.path, "wb") as fh:
             fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, self.path)
 
 
 class Progress:

@@ -5,11 +5,11 @@ from __future__ import annotations
 import csv
 import math
 import os
-import tempfile
 
 import numpy as np
 
 from .._core.nav import NavResult, Shape, World
+from .._files import atomic_open, atomic_path
 
 __all__ = ["draw_world", "plot_trajectory", "animation_frames", "write_animation", "write_steps_csv"]
 
@@ -176,11 +176,8 @@ def write_animation(world: World, result: NavResult, path: str | os.PathLike, *,
     if not frames:
         return 0
     path = os.fspath(path)
-    folder = os.path.dirname(os.path.abspath(path))
     suffix = os.path.splitext(path)[1].lower()
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".anim-", suffix=suffix)
-    os.close(fd)
-    try:
+    with atomic_path(path) as tmp:
         if suffix == ".gif":
             import imageio.v2 as imageio
 
@@ -196,11 +193,6 @@ def write_animation(world: World, result: NavResult, path: str | os.PathLike, *,
             for f in frames:
                 writer.write(np.ascontiguousarray(f[:, :, ::-1]))
             writer.release()
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
     return len(frames)
 
 
@@ -208,15 +200,11 @@ def write_steps_csv(result: NavResult, path: str | os.PathLike) -> int:
     """Every sampling step as CSV (atomically); returns the row count."""
     steps = result.steps
     names = list(steps.keys())
-    folder = os.path.dirname(os.path.abspath(os.fspath(path)))
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".steps-", suffix=".csv")
     rows = len(steps["t"])
-    with os.fdopen(fd, "w", newline="") as f:
+    with atomic_open(path) as f:
         w = csv.writer(f)
         w.writerow(names)
         cols = [steps[n] for n in names]
         for i in range(rows):
             w.writerow([repr(float(c[i])) for c in cols])
-    os.chmod(tmp, 0o644)
-    os.replace(tmp, path)
     return rows
