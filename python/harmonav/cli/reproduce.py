@@ -130,7 +130,8 @@ def run(args) -> int:
     if environments:
         print(
             f"navigation case study: every run's pair in {' and '.join(environments)} (robot width 0.4 m, "
-            "floor-map planner, at the pair's own dt and v_ref)"
+            "floor-map planner, at the pair's own dt, v_ref and first-step rate; a run without 0.25 m of "
+            "progress in 40 s ends as a timeout)"
         )
     print()
     print(md)
