@@ -111,6 +111,9 @@ def reference_pair_from_run(result: NavResult, config: NavConfig, start_offset: 
         rx, ry = look_reference(path, result.reference_speed, config.loop.interpolation)
         tau = np.arange(count) * dt
         ex, ey = rx.evaluate_many(tau, 1), ry.evaluate_many(tau, 1)
+        if config.loop.first_step_rate:  # as the loop: the first step sees the first segment's rate
+            early = np.array([1e-9 * dt])
+            ex[0, 1], ey[0, 1] = rx.evaluate_many(early, 1)[0, 1], ry.evaluate_many(early, 1)[0, 1]
         xs.append(ex[:, 0])
         ys.append(ey[:, 0])
         vxs.append(ex[:, 1])
