@@ -113,6 +113,16 @@ def test_statistics():
     assert ab["better"] == "A" and ab["p"] < 0.001 and ab["p_holm"] <= 3 * ab["p"] + 1e-12
     f = friedman_test(records, ["A", "B", "C"])
     assert f["p"] < 1e-4 and f["mean_ranks"]["A"] == pytest.approx(1.0)
+    # the whole table for the file, only the significant pairs for a console
+    full = campaign_statistics_markdown(records, ["A", "B", "C"])
+    short = campaign_statistics_markdown(records, ["A", "B", "C"], significant_only=True)
+    assert full == short  # every pair differs significantly here
+    header = "| A | B | median A |"
+    assert header in full
+    same = records + [dict(r, configuration="A2") for r in records if r["configuration"] == "A"]
+    assert "(no difference shown)" in campaign_statistics_markdown(same, ["A", "A2"])
+    quiet = campaign_statistics_markdown(same, ["A", "A2"], significant_only=True)
+    assert "0 significant" in quiet and header not in quiet and "(no difference shown)" not in quiet
 
 
 def run_record(name: str, run: int, test_iae: float, **extra) -> dict:

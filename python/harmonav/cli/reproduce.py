@@ -11,29 +11,6 @@ from .._files import write_text_atomic
 from ..design.protocol import CONFIGURATIONS, Protocol, configuration, design_pair
 
 
-def _significant_only(statistics_md: str) -> str:
-    """The statistics for the console: the pairwise tables keep only their significant rows
-    (statistics.md has them all); a table left without rows loses its header too."""
-    out: list[str] = []
-    header: list[str] = []
-    for line in statistics_md.splitlines():
-        if line.startswith("| A | B |"):
-            header = [line]
-            continue
-        if header and line.startswith("|---"):
-            header.append(line)
-            continue
-        if "(no difference shown)" in line:
-            continue
-        if header and line.startswith("|"):
-            out.extend(header)
-            header = []
-        elif header:
-            header = []
-        out.append(line)
-    return "\n".join(out)
-
-
 def add_parser(sub) -> None:
     p = sub.add_parser(
         "reproduce",
@@ -136,7 +113,7 @@ def run(args) -> int:
     print()
     print(md)
     print()
-    print(_significant_only(st))
+    print(campaign_statistics_markdown(records, names, environments, significant_only=True))
     print(f"\n(every pair's test: {os.path.join(args.out, 'statistics.md')})")
     pairs = {r["key"]: r["pair"] for r in records if "pair" in r}
 

@@ -127,9 +127,17 @@ def friedman_test(records: list[dict], names: list[str], key: str = "test_iae") 
 
 
 def stats_markdown(
-    records: list[dict], names: list[str], alpha: float = 0.05, key: str = "test_iae", title: str = ""
+    records: list[dict],
+    names: list[str],
+    alpha: float = 0.05,
+    key: str = "test_iae",
+    title: str = "",
+    significant_only: bool = False,
 ) -> str:
-    """Friedman and pairwise Wilcoxon-Holm results for one measure, as Markdown."""
+    """Friedman and pairwise Wilcoxon-Holm results for one measure, as Markdown.
+
+    ``significant_only``: the pairwise table lists only the pairs significant at `alpha`
+    (and is left out when there are none), for a console."""
     f = friedman_test(records, names, key)
     lines = [f"### {title}", ""] if title else []
     lines += [
@@ -147,11 +155,15 @@ def stats_markdown(
         "",
         f"Pairwise Wilcoxon signed-rank tests (two-sided, Holm-corrected over {len(pw)} pairs), "
         f"{len(significant)} significant at {alpha}:",
-        "",
-        "| A | B | median A | median B | p | p (Holm) | better |",
-        "|---|---|---|---|---|---|---|",
     ]
-    for r in sorted(pw, key=lambda r: r["p_holm"]):
+    shown = significant if significant_only else pw
+    if shown:
+        lines += [
+            "",
+            "| A | B | median A | median B | p | p (Holm) | better |",
+            "|---|---|---|---|---|---|---|",
+        ]
+    for r in sorted(shown, key=lambda r: r["p_holm"]):
         lines.append(
             f"| {r['a']} | {r['b']} | {r['median_a']:.4f} | {r['median_b']:.4f} | {r['p']:.3g} | "
             f"{r['p_holm']:.3g} | {r['better'] if r['p_holm'] < alpha else '(no difference shown)'} |"
@@ -160,19 +172,20 @@ def stats_markdown(
 
 
 def campaign_statistics_markdown(
-    records: list[dict], names: list[str], environments: tuple[str, ...] = (), alpha: float = 0.05
+    records: list[dict],
+    names: list[str],
+    environments: tuple[str, ...] = (),
+    alpha: float = 0.05,
+    significant_only: bool = False,
 ) -> str:
     """The statistics of a campaign: on the test IAE (simulation case study) and, for each
     navigated environment, on the navigation IAE (a run that did not reach the goal counts
-    as worse than any that did)."""
+    as worse than any that did). ``significant_only``: see :func:`stats_markdown`."""
     from .navigation import ENVIRONMENT_LABELS
 
-    parts = [stats_markdown(records, names, alpha, "test_iae", "Simulation case study (test references)")]
-    for w in environments:
-        label = ENVIRONMENT_LABELS.get(w, w)
-        parts.append(
-            stats_markdown(
-                records, names, alpha, f"env:{w}", f"{label} ({w}, navigation IAE; not reached = worst)"
-            )
-        )
+    measures = [("test_iae", "Simulation case study (test references)")] + [
+        (f"env:{w}", f"{ENVIRONMENT_LABELS.get(w, w)} ({w}, navigation IAE; not reached = worst)")
+        for w in environments
+    ]
+    parts = [stats_markdown(records, names, alpha, key, title, significant_only) for key, title in measures]
     return "\n\n".join(parts)
