@@ -120,6 +120,14 @@ Result run_minimize(const Optimizer& opt, const Problem& problem, std::uint64_t 
   return opt.minimize(problem, run);
 }
 
+//! The termination settings every optimiser's keyword constructor takes.
+void set_termination(Termination& p, long iterations, double target, double seconds, long evals) {
+  p.iterations = iterations;
+  p.target_cost = target;
+  p.max_seconds = seconds;
+  p.max_evaluations = evals;
+}
+
 template <class Cls>
 void def_termination(Cls& cls) {
   using T = typename Cls::type;
@@ -281,10 +289,7 @@ void bind_optim(py::module_& m) {
            p.hmcr = hmcr;
            p.par = par;
            p.bandwidth = bandwidth;
-           p.iterations = iterations;
-           p.target_cost = target;
-           p.max_seconds = seconds;
-           p.max_evaluations = evals;
+           set_termination(p, iterations, target, seconds, evals);
            return HS(p);
          }),
          py::kw_only(), py::arg("memory_size") = dhs.memory_size, py::arg("hmcr") = dhs.hmcr, py::arg("par") = dhs.par,
@@ -319,10 +324,7 @@ void bind_optim(py::module_& m) {
             p.par_max = par_max;
             p.bandwidth_min = bw_min;
             p.bandwidth_max = bw_max;
-            p.iterations = iterations;
-            p.target_cost = target;
-            p.max_seconds = seconds;
-            p.max_evaluations = evals;
+            set_termination(p, iterations, target, seconds, evals);
             return IHS(p);
           }),
           py::kw_only(), py::arg("memory_size") = dihs.memory_size, py::arg("hmcr") = dihs.hmcr,
@@ -365,10 +367,7 @@ void bind_optim(py::module_& m) {
              p.par_max = par_max;
              p.bandwidth = bw;
              p.merge = merge;
-             p.iterations = iterations;
-             p.target_cost = target;
-             p.max_seconds = seconds;
-             p.max_evaluations = evals;
+             set_termination(p, iterations, target, seconds, evals);
              return DyHS(p);
            }),
            py::kw_only(), py::arg("memory_size") = ddy.memory_size, py::arg("hmcr_min") = ddy.hmcr_min,
@@ -411,10 +410,7 @@ void bind_optim(py::module_& m) {
            p.mutation_rate = pm;
            p.mutation_eta = eta_m;
            p.elite_count = elite;
-           p.iterations = iterations;
-           p.target_cost = target;
-           p.max_seconds = seconds;
-           p.max_evaluations = evals;
+           set_termination(p, iterations, target, seconds, evals);
            return GA(p);
          }),
          py::kw_only(), py::arg("population_size") = dga.population_size,
@@ -456,10 +452,7 @@ void bind_optim(py::module_& m) {
             p.cognitive = c1;
             p.social = c2;
             p.velocity_clamp = clamp;
-            p.iterations = iterations;
-            p.target_cost = target;
-            p.max_seconds = seconds;
-            p.max_evaluations = evals;
+            set_termination(p, iterations, target, seconds, evals);
             return PSO(p);
           }),
           py::kw_only(), py::arg("swarm_size") = dpso.swarm_size, py::arg("inertia_max") = dpso.inertia_max,

@@ -175,11 +175,11 @@ NavResult Pilot::run(Platform& platform, const Mission& mission) const noexcept 
     // Progress toward the goal, for the stall limit.
     double best_goal_distance = std::numeric_limits<double>::infinity();
     double best_since = platform.time();
-    auto stalled = [&]() {
+    auto no_progress = [&]() {
       if (L.stall_time <= 0.0) return false;
       const sim::Pose p = measured();
       const double d = (Eigen::Vector2d(p.x, p.y) - mission.goal).norm();
-      if (d < best_goal_distance - L.stall_progress || !std::isfinite(best_goal_distance)) {
+      if (d < best_goal_distance - L.stall_progress) {  // the first call always: the best starts at infinity
         best_goal_distance = d;
         best_since = platform.time();
         return false;
@@ -211,7 +211,7 @@ NavResult Pilot::run(Platform& platform, const Mission& mission) const noexcept 
         finish(Outcome::timeout, "time limit reached");
         return false;
       }
-      if (stalled()) {
+      if (no_progress()) {
         finish(Outcome::timeout,
                "no progress toward the goal for " + detail::to_text(L.stall_time) + " s (stall_time)");
         return false;
@@ -417,15 +417,14 @@ NavResult Pilot::run(Platform& platform, const Mission& mission) const noexcept 
         }
         // A turn that would pass the heading within the step (TurnMode::settle): turn until the
         // heading is reached, then go straight at V for the rest of the step.
+        const robot::BodyVelocity bv = robot::body_velocity(ws, config_.wheels.wheel_base);
         double turn_time = L.dt;
-        const double omega = std::abs(ws.right - ws.left) / config_.wheels.wheel_base;
         if (L.turns == TurnMode::settle && ws.action != robot::WheelAction::straight &&
-            ws.action != robot::WheelAction::stop && omega > 0.0)
-          turn_time = std::min(L.dt, std::abs(rec.heading_error) / omega);
+            ws.action != robot::WheelAction::stop && bv.omega != 0.0)
+          turn_time = std::min(L.dt, std::abs(rec.heading_error / bv.omega));
         const double v_after = std::min(rec.speed, config_.wheels.max_wheel_speed);
         // The guard: this step would bring the footprint onto an obstacle seen before.
         if (L.guard) {
-          const robot::BodyVelocity bv = robot::body_velocity(ws, config_.wheels.wheel_base);
           const Eigen::Vector2d here(e.x, e.y);
           double c_next;
           if (turn_time < L.dt) {  // the turn, then the straight part in pieces of at most 5 cm

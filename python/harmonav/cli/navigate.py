@@ -63,26 +63,19 @@ def add_common_options(p) -> None:
 def make_config(args, robot_width: float, controllers=None):
     """The configuration of the options; dt and v_ref from the pair's metadata where the
     options do not set them (see :func:`pair_settings_note`)."""
-    from ..nav import Feedback, PlannerKind, TurnMode, default_config, pair_settings
+    from ..nav import Feedback, PlannerKind, TurnMode, default_config
 
-    cfg = default_config(robot_width=robot_width)
+    # dt, v_ref and the first-step rate of the pair's metadata (nav.apply_pair_settings)
+    cfg = default_config(robot_width=robot_width, controllers=controllers)
     loop = cfg.loop
     loop.planner = PlannerKind.__members__[args.planner]
     loop.feedback = Feedback.__members__[args.feedback]
     loop.turns = TurnMode.__members__[args.turns]
-    if controllers is not None:
-        s = pair_settings(controllers)
-        if args.dt is None and s.sampling_time is not None:
-            loop.dt = s.sampling_time
-        if args.first_step_rate is None and s.first_step_rate is not None:
-            loop.first_step_rate = s.first_step_rate
-        if args.speed is None and s.reference_speed is not None:
-            loop.speed = s.reference_speed
-            loop.auto_speed = False  # the pair's speed is known, not guessed from its input range
     if args.first_step_rate is not None:
         loop.first_step_rate = args.first_step_rate == "on"
     if args.speed is not None:
         loop.speed = args.speed
+        loop.auto_speed = True  # a requested v_ref, lowered to the controllers' input range if need be
     if args.dt is not None:
         loop.dt = args.dt
     if args.fraction is not None:

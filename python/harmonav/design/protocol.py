@@ -26,6 +26,7 @@ from .._core.design import (
     design_controller,
     generate_training_path,
 )
+from .._files import finite_or_none
 from ..control import ControllerPair, Signal
 from ..optim import make_optimizer
 from ..sim import Plant, SimulationOptions, simulate
@@ -337,7 +338,7 @@ def design_pair(
         "strategy": config.strategy,
         "structure": config.structure,
         "seed": int(seed),
-        "training_cost": {"x": _num(rx.cost), "y": _num(ry.cost)},
+        "training_cost": finite_or_none({"x": float(rx.cost), "y": float(ry.cost)}),
         "mf_counts": {"x": list(rx.mf_counts), "y": list(ry.mf_counts)},
         "adaptation_enabled": {"x": rx.adaptation_enabled, "y": ry.adaptation_enabled},
         "protocol": protocol.to_dict(),
@@ -363,10 +364,6 @@ def reference_speed_of(paths: list[TrainingPath]) -> float:
     if len(moving) == 0:
         raise ConfigError("paths: the references never move")
     return float(np.median(moving))
-
-
-def _num(v: float):
-    return float(v) if np.isfinite(v) else None
 
 
 def path_iae(ex: np.ndarray, ey: np.ndarray, dt: float) -> float:

@@ -12,8 +12,9 @@ travelled path (:attr:`harmonav.nav.NavResult.iae`).
 
 from __future__ import annotations
 
-import math
 import time
+
+from .._files import finite_or_none
 
 __all__ = [
     "ENVIRONMENTS",
@@ -27,10 +28,6 @@ __all__ = [
 ENVIRONMENTS: tuple[str, ...] = ("environment_1", "environment_2")
 #: Their names in the paper's tables.
 ENVIRONMENT_LABELS = {"environment_1": "Environment-I", "environment_2": "Environment-II"}
-
-
-def _finite(v: float) -> float | None:
-    return float(v) if math.isfinite(v) else None
 
 
 #: The case study ends a run that has not come 0.25 m closer to the goal within this long
@@ -60,7 +57,7 @@ def navigate_environment(
         "iae_y": float(r.iae_y),
         "time_s": float(r.time),
         "path_length_m": float(r.path_length),
-        "min_clearance_m": _finite(r.min_clearance),
+        "min_clearance_m": finite_or_none(float(r.min_clearance)),
         "looks": int(r.looks),
         "dt_s": float(cfg.loop.dt),
         "v_ref_m_per_s": float(r.reference_speed),
