@@ -23,7 +23,7 @@ def main() -> int:
             for planner in ("image", "floor_map"):
                 cfg = nav.default_config(robot_width=0.3, planner=planner)
                 cfg.loop.dt = dt
-                cfg.loop.turns = nav.TurnMode.__members__[turns]
+                cfg.track.turns = nav.TurnMode.__members__[turns]
                 r = nav.Navigator(world, nav.default_controllers(), nav.default_camera(), cfg).run()
                 row.append(f"{SHORT.get(r.outcome.name, r.outcome.name)} (IAE {r.iae:.2f})")
         print("| " + " | ".join(row) + " |")

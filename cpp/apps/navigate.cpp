@@ -143,17 +143,17 @@ int main(int argc, char** argv) {
     config = nav::default_config(2.0 * setup.robot_radius);
     setup.apply(config);
     // dt and v_ref of the design (the pair's metadata), unless given on the command line
-    nav::apply_pair_settings(*pair, config.loop);
+    nav::apply_pair_settings(*pair, config);
     if (opt.count("--dt")) config.loop.dt = parse_number("--dt", opt["--dt"]);
     if (opt.count("--speed")) config.loop.speed = parse_number("--speed", opt["--speed"]);
-    if (opt.count("--fraction")) config.loop.track_fraction = parse_number("--fraction", opt["--fraction"]);
+    if (opt.count("--fraction")) config.track.fraction = parse_number("--fraction", opt["--fraction"]);
     if (opt.count("--time-limit")) config.loop.time_limit = parse_number("--time-limit", opt["--time-limit"]);
-    if (opt.count("--planner")) config.loop.planner = nav::planner_kind_from_string(opt["--planner"]);
-    if (opt.count("--turns")) config.loop.turns = nav::turn_mode_from_string(opt["--turns"]);
+    if (opt.count("--planner")) config.plan.kind = nav::planner_kind_from_string(opt["--planner"]);
+    if (opt.count("--turns")) config.track.turns = nav::turn_mode_from_string(opt["--turns"]);
     if (opt.count("--first-step-rate")) {
       const std::string v = opt["--first-step-rate"];
       if (v != "on" && v != "off") throw ConfigError("--first-step-rate", "expected on or off, got '" + v + "'");
-      config.loop.first_step_rate = v == "on";
+      config.track.first_step_rate = v == "on";
     }
     config.loop.feedback = nav::Feedback::odometry;  // the real robot knows its pose from its encoders only
     config.validate();

@@ -3,6 +3,7 @@
 #include "harmonav/nav/floor_map.hpp"
 #include "harmonav/nav/navigator.hpp"
 #include "harmonav/nav/pair_settings.hpp"
+#include "harmonav/nav/plan.hpp"
 #include "harmonav/nav/render.hpp"
 #include "harmonav/nav/world.hpp"
 #include "params.hpp"
@@ -141,12 +142,8 @@ void bind_nav(py::module_& m) {
       .field("clamp", &FloorMapParams::clamp)
       .field("column_step", &FloorMapParams::column_step)
       .field("row_step", &FloorMapParams::row_step)
-      .field("unknown_cost", &FloorMapParams::unknown_cost)
-      .field("clearance_cost", &FloorMapParams::clearance_cost)
-      .field("preferred_clearance", &FloorMapParams::preferred_clearance, "[m]")
-      .field("partial_progress", &FloorMapParams::partial_progress, "[m]")
       .done();
-  py::class_<FloorMap>(m, "FloorMap", "Floor map from camera frames, with a planner")
+  py::class_<FloorMap>(m, "FloorMap", "Floor map from camera frames (the map-update stage)")
       .def(py::init<const Eigen::Vector4d&, std::shared_ptr<const vision::CameraModel>, FloorMapParams>(),
            py::arg("area"), py::arg("camera"), py::arg_v("params", FloorMapParams{}, "FloorMapParams()"))
       .def(
@@ -156,12 +153,6 @@ void bind_nav(py::module_& m) {
             if (!fm.integrate(in, pose)) throw ConfigError("binary", "must match the camera's size; pose finite");
           },
           py::arg("binary"), py::arg("pose"))
-      .def(
-          "plan",
-          [](FloorMap& fm, const Eigen::Vector2d& a, const Eigen::Vector2d& b, double inflation) {
-            return points(fm.plan(a, b, inflation));
-          },
-          py::arg("start"), py::arg("goal"), py::arg("inflation"))
       .def_property_readonly("log_odds",
                              [](const FloorMap& fm) {
                                const cv::Mat& l = fm.log_odds();
@@ -175,6 +166,22 @@ void bind_nav(py::module_& m) {
       .def_property_readonly("resolution", [](const FloorMap& fm) { return fm.params().resolution; })
       .def("occupied", &FloorMap::occupied, py::arg("point"))
       .def("clearance", &FloorMap::clearance, py::arg("point"));
+  ParamsBinder<GridPlannerParams>(m, "GridPlannerParams", "A* on the floor map: the costs of a path")
+      .field("unknown_cost", &GridPlannerParams::unknown_cost, "extra cost per metre through cells never seen")
+      .field("clearance_cost", &GridPlannerParams::clearance_cost)
+      .field("preferred_clearance", &GridPlannerParams::preferred_clearance, "[m]")
+      .field("partial_progress", &GridPlannerParams::partial_progress, "[m]")
+      .done();
+  py::class_<GridPlanner>(m, "GridPlanner", "A* on a floor map (8-connected, inflated obstacles)")
+      .def(py::init<GridPlannerParams>(), py::arg_v("params", GridPlannerParams{}, "GridPlannerParams()"))
+      .def_property_readonly("params", &GridPlanner::params)
+      .def(
+          "plan",
+          [](GridPlanner& g, FloorMap& fm, const Eigen::Vector2d& a, const Eigen::Vector2d& b, double inflation) {
+            return points(g.plan(fm, a, b, inflation));
+          },
+          py::arg("map"), py::arg("start"), py::arg("goal"), py::arg("inflation"),
+          "path (n x 2) [m] from start to goal on the map; empty without one");
 
   py::enum_<PlannerKind>(m, "PlannerKind")
       .value("image", PlannerKind::image)
@@ -190,43 +197,56 @@ void bind_nav(py::module_& m) {
       .value("timeout", Outcome::timeout)
       .value("error", Outcome::error)
       .value("stopped", Outcome::stopped);
-  ParamsBinder<NavParams>(m, "NavParams", "The navigation loop")
+  ParamsBinder<NavParams>(m, "NavParams", "The navigation loop as a whole: clock, speed, end, footprint")
       .field("dt", &NavParams::dt, "control sampling time [s]")
-      .field("substeps", &NavParams::substeps)
+      .field("substeps", &NavParams::substeps, "simulator: RK4 steps per sampling step")
       .field("speed", &NavParams::speed, "v_ref along the planned path [m/s]")
       .field("auto_speed", &NavParams::auto_speed, "slow v_ref to the controllers' r_m' range")
       .field("min_auto_speed", &NavParams::min_auto_speed, "[m/s]")
-      .field("track_fraction", &NavParams::track_fraction)
-      .field("horizon", &NavParams::horizon, "[m]")
       .field("time_limit", &NavParams::time_limit, "[s]")
-      .field("no_path_timeout", &NavParams::no_path_timeout, "[s]")
       .field("stall_time", &NavParams::stall_time,
              "no progress of stall_progress toward the goal for this long ends the run as a timeout [s]; 0: off")
       .field("stall_progress", &NavParams::stall_progress, "[m]")
-      .field("scan_turn", &NavParams::scan_turn, "[rad]")
-      .field("look_turn", &NavParams::look_turn, "[rad]")
-      .field("spin_speed", &NavParams::spin_speed, "[m/s]")
       .field("robot_radius", &NavParams::robot_radius, "[m]")
-      .field("inflation_margin", &NavParams::inflation_margin, "[m]")
-      .field("look_time", &NavParams::look_time, "[s]")
-      .field("max_tracking_error", &NavParams::max_tracking_error, "[m]; 0: off")
-      .field("corridor", &NavParams::corridor, "[m]; 0: off")
-      .field("guard", &NavParams::guard)
-      .field("guard_margin", &NavParams::guard_margin, "[m]")
-      .field("planner", &NavParams::planner)
       .field("feedback", &NavParams::feedback)
-      .field("turns", &NavParams::turns, "settle (default) or held: see TurnMode")
-      .field("first_step_rate", &NavParams::first_step_rate,
-             "the first step of a look sees the rate r_m' of the path's first segment (false: 0)")
-      .field("interpolation", &NavParams::interpolation)
       .field("score_speed", &NavParams::score_speed, "[m/s]")
-      .field("record_frames_every", &NavParams::record_frames_every)
       .done();
-  ParamsBinder<NavConfig>(m, "NavConfig", "Everything that configures a navigation")
+  ParamsBinder<LookParams>(m, "LookParams", "The look stage: stand, take a frame, Algorithm 2")
+      .field("look_time", &LookParams::look_time, "time spent standing per look [s]")
+      .field("spin_speed", &LookParams::spin_speed, "wheel speed of turns in place to look [m/s]")
+      .field("record_frames_every", &LookParams::record_frames_every, "keep the images of every n-th look (0: none)")
+      .done();
+  ParamsBinder<PlanParams>(m, "PlanParams", "The plan stage: a path, a turn to look first, or no path")
+      .field("kind", &PlanParams::kind, "floor_map (default) or image (the paper's)")
+      .field("horizon", &PlanParams::horizon, "[m]")
+      .field("inflation_margin", &PlanParams::inflation_margin, "[m]")
+      .field("look_turn", &PlanParams::look_turn, "[rad]")
+      .field("scan_turn", &PlanParams::scan_turn, "[rad]")
+      .field("no_path_timeout", &PlanParams::no_path_timeout, "[s]")
+      .field("grid", &PlanParams::grid, "floor_map: the A* costs")
+      .field("image", &PlanParams::image, "image: the image-plane planner (half_width: the robot radius)")
+      .done();
+  ParamsBinder<GuardParams>(m, "GuardParams", "The guard stage: each commanded step checked against the map")
+      .field("enabled", &GuardParams::enabled)
+      .field("margin", &GuardParams::margin, "kept beyond the robot radius [m]")
+      .done();
+  ParamsBinder<TrackParams>(m, "TrackParams", "The track stage: reference signals, controllers, Algorithm 3")
+      .field("fraction", &TrackParams::fraction, "of each planned path tracked before looking again")
+      .field("max_tracking_error", &TrackParams::max_tracking_error, "[m]; 0: off")
+      .field("corridor", &TrackParams::corridor, "[m]; 0: off")
+      .field("turns", &TrackParams::turns, "settle (default) or held: see TurnMode")
+      .field("first_step_rate", &TrackParams::first_step_rate,
+             "the first step of a look sees the rate r_m' of the path's first segment (false: 0)")
+      .field("interpolation", &TrackParams::interpolation)
+      .done();
+  ParamsBinder<NavConfig>(m, "NavConfig", "Everything that configures a navigation, stage by stage")
       .field("loop", &NavConfig::loop)
+      .field("look", &NavConfig::look)
       .field("pipeline", &NavConfig::pipeline)
-      .field("planner", &NavConfig::planner)
       .field("map", &NavConfig::map)
+      .field("plan", &NavConfig::plan)
+      .field("guard", &NavConfig::guard)
+      .field("track", &NavConfig::track)
       .field("render", &NavConfig::render)
       .field("wheels", &NavConfig::wheels)
       .field("odometry", &NavConfig::odometry)
@@ -327,9 +347,9 @@ void bind_nav(py::module_& m) {
         "sampling_time and reference_speed from the pair's metadata (or the x controller's)");
   m.def("base_config", &default_config, py::arg("robot_width"),
         "The set-up of harmonav::nav::default_config for a robot of this width (Python: nav.default_config)");
-  m.def("apply_pair_settings", &apply_pair_settings, py::arg("pair"), py::arg("params"),
-        "sets params.dt, params.speed (and auto_speed off) and params.first_step_rate from the pair's metadata; "
-        "returns what was applied");
+  m.def("apply_pair_settings", &apply_pair_settings, py::arg("pair"), py::arg("config"),
+        "sets config.loop.dt, config.loop.speed (and auto_speed off) and config.track.first_step_rate from the "
+        "pair's metadata; returns what was applied");
 }
 
 }  // namespace harmonav::python

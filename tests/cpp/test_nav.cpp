@@ -7,6 +7,7 @@
 #include "harmonav/nav/defaults.hpp"
 #include "harmonav/nav/floor_map.hpp"
 #include "harmonav/nav/navigator.hpp"
+#include "harmonav/nav/plan.hpp"
 #include "harmonav/nav/render.hpp"
 #include "harmonav/nav/world.hpp"
 #include "harmonav/vision/pipeline.hpp"
@@ -133,7 +134,8 @@ TEST(FloorMap, MarksTheObstacleEdgeAndPlansAroundIt) {
   ASSERT_TRUE(map.integrate(binary, w.start));
   EXPECT_TRUE(map.occupied({0.15, 1.82}));
   EXPECT_FALSE(map.occupied({0.0, 1.0}));
-  const auto path = map.plan({0.0, 0.0}, w.goal, 0.25);
+  GridPlanner planner;
+  const auto path = planner.plan(map, {0.0, 0.0}, w.goal, 0.25);
   ASSERT_GE(path.size(), 2u);
   for (std::size_t i = 1; i < path.size(); ++i)
     for (double a = 0; a <= 1.0; a += 0.05) {
@@ -145,7 +147,7 @@ TEST(FloorMap, MarksTheObstacleEdgeAndPlansAroundIt) {
 TEST(Navigator, ReachesTheGoalInASimpleWorldWithBothPlanners) {
   for (PlannerKind kind : {PlannerKind::floor_map, PlannerKind::image}) {
     NavConfig cfg = default_config(0.4);
-    cfg.loop.planner = kind;
+    cfg.plan.kind = kind;
     Navigator nav(open_world(), default_controller_pair(), default_camera(), cfg);
     const NavResult r = nav.run();
     EXPECT_EQ(r.outcome, Outcome::reached_goal) << to_string(kind) << ": " << r.message;
@@ -167,7 +169,7 @@ TEST(Navigator, ABlockedWorldEndsInASafeStop) {
     w.obstacles.push_back(o);
   }
   NavConfig cfg = default_config(0.4);
-  cfg.loop.no_path_timeout = 8.0;
+  cfg.plan.no_path_timeout = 8.0;
   const NavResult r = Navigator(w, default_controller_pair(), default_camera(), cfg).run();
   EXPECT_EQ(r.outcome, Outcome::no_path) << r.message;
   EXPECT_GT(r.min_clearance, 0.0);

@@ -49,21 +49,23 @@ TEST(PairSettings, NamesTheBadField) {
 }
 
 TEST(PairSettings, ApplySetsDtAndSpeedAndStopsGuessingTheSpeed) {
-  NavParams p;
+  NavConfig c;
+  NavParams& p = c.loop;
   const double dt0 = p.dt;
-  const PairSettings none = apply_pair_settings(pair_with("{}"), p);
+  const PairSettings none = apply_pair_settings(pair_with("{}"), c);
   EXPECT_TRUE(none.empty());
   EXPECT_EQ(p.dt, dt0);
   EXPECT_TRUE(p.auto_speed);
 
-  apply_pair_settings(pair_with(R"({"sampling_time": 0.2})"), p);
+  apply_pair_settings(pair_with(R"({"sampling_time": 0.2})"), c);
   EXPECT_DOUBLE_EQ(p.dt, 0.2);
   EXPECT_TRUE(p.auto_speed);  // the speed is not stated: still taken from the input range
 
-  apply_pair_settings(pair_with(R"({"sampling_time": 0.05, "reference_speed": 0.25})"), p);
+  apply_pair_settings(pair_with(R"({"sampling_time": 0.05, "reference_speed": 0.25, "first_step_rate": true})"), c);
   EXPECT_DOUBLE_EQ(p.dt, 0.05);
   EXPECT_DOUBLE_EQ(p.speed, 0.25);
   EXPECT_FALSE(p.auto_speed);
+  EXPECT_TRUE(c.track.first_step_rate);  // the track stage's setting
 }
 
 TEST(PairSettings, FallsBackToTheXControllersMetadata) {
@@ -81,7 +83,7 @@ TEST(PairSettings, TheNavigatorRunsAtThePairsSettings) {
   w.goal = {0.0, 2.5};
   const control::ControllerPair pair = pair_with(R"({"sampling_time": 0.2, "reference_speed": 0.3})");
   NavConfig cfg = default_config(0.3);
-  apply_pair_settings(pair, cfg.loop);
+  apply_pair_settings(pair, cfg);
   const NavResult r = Navigator(w, pair, default_camera(), cfg).run();
   ASSERT_EQ(r.outcome, Outcome::reached_goal) << r.message;
   EXPECT_DOUBLE_EQ(r.reference_speed, 0.3);

@@ -64,7 +64,7 @@ def test_the_stall_limit_ends_a_run_without_progress_and_spares_one_with_it():
 def _turns(turns: str, dt: float):
     cfg = nav.default_config(robot_width=0.35, feedback="true_pose")
     cfg.loop.dt = dt
-    cfg.loop.turns = nav.TurnMode.__members__[turns]
+    cfg.track.turns = nav.TurnMode.__members__[turns]
     r = nav.Navigator(simple_world(), nav.default_controllers(), nav.default_camera(), cfg).run()
     s = r.steps
     pivot = np.isin(s["action"], [2, 3])  # robot.WheelAction turn_left, turn_right
@@ -92,7 +92,7 @@ def test_the_first_step_of_a_look_can_feed_forward_the_paths_rate():
     speeds = {}
     for fsr in (False, True):
         cfg = nav.default_config(robot_width=0.35)
-        cfg.loop.first_step_rate = fsr
+        cfg.track.first_step_rate = fsr
         r = nav.Navigator(simple_world(), nav.default_controllers(), nav.default_camera(), cfg).run()
         assert r.outcome == nav.Outcome.reached_goal, r.message
         s = r.steps
@@ -133,7 +133,7 @@ def test_the_free_side_follows_the_floor_the_robot_starts_on():
     assert r.outcome == nav.Outcome.reached_goal, r.message
     assert r.free_side == vision.FreeSide.dark
     cfg.pipeline.free_side = vision.FreeSide.bright  # the paper's reading: a bright floor
-    cfg.loop.no_path_timeout = 5.0
+    cfg.plan.no_path_timeout = 5.0
     r = nav.Navigator(dark_floor_world(), nav.default_controllers(), cam, cfg).run()
     assert r.outcome == nav.Outcome.no_path
 
@@ -167,7 +167,7 @@ def test_a_blocked_world_ends_in_a_safe_stop():
         for a in np.arange(0, 2 * math.pi, 0.1)
     ]
     cfg = nav.default_config(robot_width=0.35)
-    cfg.loop.no_path_timeout = 6.0
+    cfg.plan.no_path_timeout = 6.0
     r = nav.Navigator(w, nav.default_controllers(), nav.default_camera(), cfg).run()
     assert r.outcome == nav.Outcome.no_path
     assert r.min_clearance > 0
@@ -182,7 +182,7 @@ def test_the_floor_map_sees_an_obstacle_and_measures_clearance():
     edge = np.array([0.1, 1.5])  # the near side of the cylinder at (0.1, 1.7), radius 0.2
     assert fmap.occupied(edge + [0.0, 0.03]) and not fmap.occupied(np.array([0.0, 0.8]))
     assert abs(fmap.clearance(np.array([0.1, 1.0])) - 0.5) < 0.08
-    path = fmap.plan(np.array([0.0, 0.0]), np.array([0.2, 3.5]), 0.25)
+    path = nav.GridPlanner().plan(fmap, np.array([0.0, 0.0]), np.array([0.2, 3.5]), 0.25)
     assert len(path) >= 2 and all(world.clearance(p) > 0.15 for p in path)
 
 

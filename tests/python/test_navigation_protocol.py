@@ -214,8 +214,8 @@ def test_default_config_applies_the_pairs_settings():
     paper = ControllerPair(
         x=pair.x, y=pair.y, metadata_json='{"protocol_name": "paper", "sampling_time": 1.0}'
     )
-    assert nav.default_config(controllers=paper).loop.first_step_rate
-    assert not nav.default_config(controllers=pair).loop.first_step_rate  # no metadata: off
+    assert nav.default_config(controllers=paper).track.first_step_rate
+    assert not nav.default_config(controllers=pair).track.first_step_rate  # no metadata: off
     assert "first-step rate on" in nav.settings_note(nav.pair_settings(paper))
     with pytest.raises(harmonav.ConfigError, match=r"metadata\.first_step_rate"):
         nav.settings_from_metadata('{"first_step_rate": "yes"}')

@@ -59,7 +59,7 @@ NavConfig default_config(double robot_width) {
   require_positive(robot_width, "robot_width");
   NavConfig c;
   c.loop.robot_radius = 0.5 * robot_width;
-  c.planner.half_width = 0.5 * robot_width;
+  c.plan.image.half_width = 0.5 * robot_width;
   const double wheel_base = std::max(0.2, robot_width - 0.06);
   c.wheels.wheel_base = wheel_base;
   c.wheels.max_wheel_speed = 0.6;

@@ -1,25 +1,17 @@
-// harmonav::nav: the navigation loop.
+// harmonav::nav: the navigation loop on the simulator.
 #include "harmonav/nav/navigator.hpp"
 
-#include "harmonav/nav/pilot.hpp"
-
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 
 #include "harmonav/error.hpp"
+#include "harmonav/nav/pilot.hpp"
 #include "harmonav/sim/unicycle.hpp"
 
 namespace harmonav::nav {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}  // namespace
-
-std::string to_string(PlannerKind k) { return k == PlannerKind::image ? "image" : "floor_map"; }
 std::string to_string(Feedback f) { return f == Feedback::odometry ? "odometry" : "true_pose"; }
-std::string to_string(TurnMode m) { return m == TurnMode::settle ? "settle" : "held"; }
 std::string to_string(Outcome o) {
   switch (o) {
     case Outcome::reached_goal:
@@ -38,18 +30,6 @@ std::string to_string(Outcome o) {
   return "?";
 }
 
-PlannerKind planner_kind_from_string(const std::string& name) {
-  if (name == "image") return PlannerKind::image;
-  if (name == "floor_map") return PlannerKind::floor_map;
-  throw ConfigError("planner", "expected image or floor_map, got '" + name + "'");
-}
-
-TurnMode turn_mode_from_string(const std::string& name) {
-  if (name == "settle") return TurnMode::settle;
-  if (name == "held") return TurnMode::held;
-  throw ConfigError("turns", "expected settle or held, got '" + name + "'");
-}
-
 Feedback feedback_from_string(const std::string& name) {
   if (name == "odometry") return Feedback::odometry;
   if (name == "true_pose") return Feedback::true_pose;
@@ -60,34 +40,25 @@ void NavParams::validate() const {
   require_positive(dt, "dt");
   require(substeps >= 1 && substeps <= 1000, "substeps", "must lie in [1, 1000], got " + std::to_string(substeps));
   require_positive(speed, "speed");
-  require_in_range(track_fraction, 1e-3, 1.0, "track_fraction");
-  require_positive(horizon, "horizon");
   require_positive(time_limit, "time_limit");
-  require_positive(no_path_timeout, "no_path_timeout");
   if (!(stall_time >= 0.0) || !std::isfinite(stall_time))
     throw ConfigError("stall_time", "must be >= 0 (0: off), got " + detail::to_text(stall_time));
   require_positive(stall_progress, "stall_progress");
-  require_in_range(scan_turn, 0.05, kPi, "scan_turn");
-  require_in_range(look_turn, 0.05, kPi, "look_turn");
-  require_positive(spin_speed, "spin_speed");
   require_positive(robot_radius, "robot_radius");
-  require_non_negative(inflation_margin, "inflation_margin");
-  require_non_negative(look_time, "look_time");
   require_non_negative(score_speed, "score_speed");
-  require(record_frames_every >= 0, "record_frames_every", "must be >= 0");
-  require_non_negative(max_tracking_error, "max_tracking_error");
-  require_non_negative(corridor, "corridor");
-  require_non_negative(guard_margin, "guard_margin");
   require_positive(min_auto_speed, "min_auto_speed");
 }
 
 void NavConfig::validate() const {
   loop.validate();
+  look.validate();
   pipeline.validate();
-  vision::PlannerParams p = planner;
-  p.half_width = loop.robot_radius;
-  p.validate();
   map.validate();
+  PlanParams p = plan;
+  p.image.half_width = loop.robot_radius;
+  p.validate();
+  guard.validate();
+  track.validate();
   render.validate();
   wheels.validate();
   odometry.validate();

@@ -55,14 +55,14 @@ PairSettings pair_settings(const control::ControllerPair& pair) {
   return s;
 }
 
-PairSettings apply_pair_settings(const control::ControllerPair& pair, NavParams& params) {
+PairSettings apply_pair_settings(const control::ControllerPair& pair, NavConfig& config) {
   const PairSettings s = pair_settings(pair);
-  if (s.sampling_time) params.dt = *s.sampling_time;
+  if (s.sampling_time) config.loop.dt = *s.sampling_time;
   if (s.reference_speed) {
-    params.speed = *s.reference_speed;
-    params.auto_speed = false;
+    config.loop.speed = *s.reference_speed;
+    config.loop.auto_speed = false;
   }
-  if (s.first_step_rate) params.first_step_rate = *s.first_step_rate;
+  if (s.first_step_rate) config.track.first_step_rate = *s.first_step_rate;
   return s;
 }
 

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "harmonav/error.hpp"
+#include "harmonav/nav/frames.hpp"
 #include "harmonav/rng.hpp"
 
 namespace harmonav::nav {
@@ -106,12 +107,7 @@ bool Renderer::render(const World& world, const sim::Pose& pose, double t, cv::M
     return false;
   }
   const Eigen::Vector3d c = camera_->centre();
-  const double cph = std::cos(pose.phi), sph = std::sin(pose.phi);
-  // robot frame (x right, y forward) -> world: p + x (sin phi, -cos phi) + y (cos phi, sin phi)
-  auto to_robot = [&](const Eigen::Vector2d& p) {
-    const double dx = p.x() - pose.x, dy = p.y() - pose.y;
-    return Eigen::Vector2d(dx * sph - dy * cph, dx * cph + dy * sph);
-  };
+  const RobotFrame robot(pose);
   const double light =
       params_.light_gain * (1.0 + params_.light_variation * std::sin(2.0 * kPi * t / params_.light_period));
   const Colour sky = world.sky;
@@ -131,7 +127,8 @@ bool Renderer::render(const World& world, const sim::Pose& pose, double t, cv::M
         out[2] = sky2;
         continue;
       }
-      const double wx = pose.x + f[0] * sph + f[1] * cph, wy = pose.y - f[0] * cph + f[1] * sph;
+      const Eigen::Vector2d wp = robot.to_world(f[0], f[1]);
+      const double wx = wp.x(), wy = wp.y();
       const auto tx = static_cast<std::int64_t>(std::floor(wx * inv_tile));
       const auto ty = static_cast<std::int64_t>(std::floor(wy * inv_tile));
       const Colour& base = ((tx + ty) & 1) ? fs.colour2 : fs.colour;
@@ -148,7 +145,7 @@ bool Renderer::render(const World& world, const sim::Pose& pose, double t, cv::M
   const Eigen::Vector3d light_dir = Eigen::Vector3d(0.4, 0.5, 0.75).normalized();
   for (const auto& o : world.obstacles) {
     const Eigen::Vector2d centre_w = o.position_at(t);
-    const Eigen::Vector2d centre = to_robot(centre_w);
+    const Eigen::Vector2d centre = robot.to_robot(centre_w);
     const double br = o.bounding_radius();
     const double horiz = (centre - c.head<2>()).norm();
     if (horiz - br > params_.max_range) continue;
@@ -268,8 +265,8 @@ bool Renderer::render(const World& world, const sim::Pose& pose, double t, cv::M
         if (!(hit < depth_[idx])) continue;
         depth_[idx] = static_cast<float>(hit);
         // Lambert shading with the light fixed in the world (rotate it into the robot frame).
-        const Eigen::Vector3d lr(light_dir.x() * sph - light_dir.y() * cph, light_dir.x() * cph + light_dir.y() * sph,
-                                 light_dir.z());
+        const Eigen::Vector2d lh = robot.direction_to_robot(light_dir.x(), light_dir.y());
+        const Eigen::Vector3d lr(lh.x(), lh.y(), light_dir.z());
         const double diffuse = std::max(0.0, normal.dot(lr));
         const double stripe = (std::sin(6.0 * shade_coord) > 0.0 ? 1.0 : 1.0 - o.stripes);
         const double k = light * (params_.ambient + (1.0 - params_.ambient) * diffuse) * stripe;

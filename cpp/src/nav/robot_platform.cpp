@@ -86,7 +86,7 @@ void RobotSetup::apply(NavConfig& c) const {
   c.loop.robot_radius = robot_radius;
   // the wheels cannot go faster than the servos
   c.loop.speed = std::min(c.loop.speed, servo.max_speed);
-  c.loop.spin_speed = std::min(c.loop.spin_speed, 0.8 * servo.max_speed);
+  c.look.spin_speed = std::min(c.look.spin_speed, 0.8 * servo.max_speed);
 }
 
 namespace {

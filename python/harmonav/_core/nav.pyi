@@ -10,7 +10,7 @@ import harmonav._core.vision
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Feedback', 'FloorMap', 'FloorMapParams', 'FloorStyle', 'LookRecord', 'Motion', 'MotionKind', 'NavConfig', 'NavParams', 'NavResult', 'Navigator', 'Obstacle', 'Outcome', 'PairSettings', 'PlannerKind', 'RenderParams', 'Renderer', 'Shape', 'TurnMode', 'World', 'apply_pair_settings', 'barn_score', 'base_config', 'load_world', 'pair_settings', 'save_world', 'settings_from_metadata', 'world_from_json', 'world_to_json']
+__all__: list[str] = ['Feedback', 'FloorMap', 'FloorMapParams', 'FloorStyle', 'GridPlanner', 'GridPlannerParams', 'GuardParams', 'LookParams', 'LookRecord', 'Motion', 'MotionKind', 'NavConfig', 'NavParams', 'NavResult', 'Navigator', 'Obstacle', 'Outcome', 'PairSettings', 'PlanParams', 'PlannerKind', 'RenderParams', 'Renderer', 'Shape', 'TrackParams', 'TurnMode', 'World', 'apply_pair_settings', 'barn_score', 'base_config', 'load_world', 'pair_settings', 'save_world', 'settings_from_metadata', 'world_from_json', 'world_to_json']
 class Shape:
     """
     Members:
@@ -435,7 +435,7 @@ class FloorMapParams:
     The floor map accumulated from frames
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['resolution', 'margin', 'max_range', 'obstacle_depth', 'hit', 'miss', 'clamp', 'column_step', 'row_step', 'unknown_cost', 'clearance_cost', 'preferred_clearance', 'partial_progress']
+    fields: typing.ClassVar[list] = ['resolution', 'margin', 'max_range', 'obstacle_depth', 'hit', 'miss', 'clamp', 'column_step', 'row_step']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
     def __init__(self, **kwargs) -> None:
@@ -457,12 +457,6 @@ class FloorMapParams:
         ...
     @clamp.setter
     def clamp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def clearance_cost(self) -> float:
-        ...
-    @clearance_cost.setter
-    def clearance_cost(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def column_step(self) -> int:
@@ -507,6 +501,72 @@ class FloorMapParams:
     def obstacle_depth(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def resolution(self) -> float:
+        """
+        [m]
+        """
+    @resolution.setter
+    def resolution(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def row_step(self) -> int:
+        ...
+    @row_step.setter
+    def row_step(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class FloorMap:
+    """
+    Floor map from camera frames (the map-update stage)
+    """
+    def __init__(self, area: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], camera: harmonav._core.vision.CameraModel, params: FloorMapParams = ...) -> None:
+        ...
+    def clearance(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
+        ...
+    def integrate(self, binary: numpy.ndarray, pose: harmonav._core.sim.Pose) -> None:
+        ...
+    def occupied(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> bool:
+        ...
+    @property
+    def log_odds(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float32], "[m, n]"]:
+        ...
+    @property
+    def origin(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @property
+    def resolution(self) -> float:
+        ...
+    @property
+    def seen(self) -> numpy.typing.NDArray[numpy.uint8]:
+        ...
+class GridPlannerParams:
+    """
+    A* on the floor map: the costs of a path
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['unknown_cost', 'clearance_cost', 'preferred_clearance', 'partial_progress']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def clearance_cost(self) -> float:
+        ...
+    @clearance_cost.setter
+    def clearance_cost(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def partial_progress(self) -> float:
         """
         [m]
@@ -523,50 +583,25 @@ class FloorMapParams:
     def preferred_clearance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def resolution(self) -> float:
-        """
-        [m]
-        """
-    @resolution.setter
-    def resolution(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def row_step(self) -> int:
-        ...
-    @row_step.setter
-    def row_step(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
     def unknown_cost(self) -> float:
-        ...
+        """
+        extra cost per metre through cells never seen
+        """
     @unknown_cost.setter
     def unknown_cost(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
-class FloorMap:
+class GridPlanner:
     """
-    Floor map from camera frames, with a planner
+    A* on a floor map (8-connected, inflated obstacles)
     """
-    def __init__(self, area: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], camera: harmonav._core.vision.CameraModel, params: FloorMapParams = ...) -> None:
+    def __init__(self, params: GridPlannerParams = ...) -> None:
         ...
-    def clearance(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
-        ...
-    def integrate(self, binary: numpy.ndarray, pose: harmonav._core.sim.Pose) -> None:
-        ...
-    def occupied(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> bool:
-        ...
-    def plan(self, start: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], goal: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], inflation: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
-        ...
+    def plan(self, map: FloorMap, start: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], goal: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], inflation: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        path (n x 2) [m] from start to goal on the map; empty without one
+        """
     @property
-    def log_odds(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float32], "[m, n]"]:
-        ...
-    @property
-    def origin(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def resolution(self) -> float:
-        ...
-    @property
-    def seen(self) -> numpy.typing.NDArray[numpy.uint8]:
+    def params(self) -> GridPlannerParams:
         ...
 class PlannerKind:
     """
@@ -764,14 +799,11 @@ class Outcome:
         ...
 class NavParams:
     """
-    The navigation loop
+    The navigation loop as a whole: clock, speed, end, footprint
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['dt', 'substeps', 'speed', 'auto_speed', 'min_auto_speed', 'track_fraction', 'horizon', 'time_limit', 'no_path_timeout', 'stall_time', 'stall_progress', 'scan_turn', 'look_turn', 'spin_speed', 'robot_radius', 'inflation_margin', 'look_time', 'max_tracking_error', 'corridor', 'guard', 'guard_margin', 'planner', 'feedback', 'turns', 'first_step_rate', 'interpolation', 'score_speed', 'record_frames_every']
+    fields: typing.ClassVar[list] = ['dt', 'substeps', 'speed', 'auto_speed', 'min_auto_speed', 'time_limit', 'stall_time', 'stall_progress', 'robot_radius', 'feedback', 'score_speed']
     feedback: Feedback
-    guard: bool
-    interpolation: harmonav._core.sim.Interpolation
-    planner: PlannerKind
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
     def __init__(self, **kwargs) -> None:
@@ -797,76 +829,12 @@ class NavParams:
     def auto_speed(self, arg0: bool) -> None:
         ...
     @property
-    def corridor(self) -> float:
-        """
-        [m]; 0: off
-        """
-    @corridor.setter
-    def corridor(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
     def dt(self) -> float:
         """
         control sampling time [s]
         """
     @dt.setter
     def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def first_step_rate(self) -> bool:
-        """
-        the first step of a look sees the rate r_m' of the path's first segment (false: 0)
-        """
-    @first_step_rate.setter
-    def first_step_rate(self, arg0: bool) -> None:
-        ...
-    @property
-    def guard_margin(self) -> float:
-        """
-        [m]
-        """
-    @guard_margin.setter
-    def guard_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def horizon(self) -> float:
-        """
-        [m]
-        """
-    @horizon.setter
-    def horizon(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def inflation_margin(self) -> float:
-        """
-        [m]
-        """
-    @inflation_margin.setter
-    def inflation_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def look_time(self) -> float:
-        """
-        [s]
-        """
-    @look_time.setter
-    def look_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def look_turn(self) -> float:
-        """
-        [rad]
-        """
-    @look_turn.setter
-    def look_turn(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def max_tracking_error(self) -> float:
-        """
-        [m]; 0: off
-        """
-    @max_tracking_error.setter
-    def max_tracking_error(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def min_auto_speed(self) -> float:
@@ -877,34 +845,12 @@ class NavParams:
     def min_auto_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def no_path_timeout(self) -> float:
-        """
-        [s]
-        """
-    @no_path_timeout.setter
-    def no_path_timeout(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def record_frames_every(self) -> int:
-        ...
-    @record_frames_every.setter
-    def record_frames_every(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
     def robot_radius(self) -> float:
         """
         [m]
         """
     @robot_radius.setter
     def robot_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def scan_turn(self) -> float:
-        """
-        [rad]
-        """
-    @scan_turn.setter
-    def scan_turn(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def score_speed(self) -> float:
@@ -921,14 +867,6 @@ class NavParams:
         """
     @speed.setter
     def speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def spin_speed(self) -> float:
-        """
-        [m/s]
-        """
-    @spin_speed.setter
-    def spin_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def stall_progress(self) -> float:
@@ -948,7 +886,9 @@ class NavParams:
         ...
     @property
     def substeps(self) -> int:
-        ...
+        """
+        simulator: RK4 steps per sampling step
+        """
     @substeps.setter
     def substeps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
@@ -960,11 +900,223 @@ class NavParams:
     @time_limit.setter
     def time_limit(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
-    @property
-    def track_fraction(self) -> float:
+class LookParams:
+    """
+    The look stage: stand, take a frame, Algorithm 2
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['look_time', 'spin_speed', 'record_frames_every']
+    def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    @track_fraction.setter
-    def track_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def look_time(self) -> float:
+        """
+        time spent standing per look [s]
+        """
+    @look_time.setter
+    def look_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def record_frames_every(self) -> int:
+        """
+        keep the images of every n-th look (0: none)
+        """
+    @record_frames_every.setter
+    def record_frames_every(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def spin_speed(self) -> float:
+        """
+        wheel speed of turns in place to look [m/s]
+        """
+    @spin_speed.setter
+    def spin_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class PlanParams:
+    """
+    The plan stage: a path, a turn to look first, or no path
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['kind', 'horizon', 'inflation_margin', 'look_turn', 'scan_turn', 'no_path_timeout', 'grid', 'image']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def grid(self) -> GridPlannerParams:
+        """
+        floor_map: the A* costs
+        """
+    @grid.setter
+    def grid(self, arg0: GridPlannerParams) -> None:
+        ...
+    @property
+    def horizon(self) -> float:
+        """
+        [m]
+        """
+    @horizon.setter
+    def horizon(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def image(self) -> harmonav._core.vision.PlannerParams:
+        """
+        image: the image-plane planner (half_width: the robot radius)
+        """
+    @image.setter
+    def image(self, arg0: harmonav._core.vision.PlannerParams) -> None:
+        ...
+    @property
+    def inflation_margin(self) -> float:
+        """
+        [m]
+        """
+    @inflation_margin.setter
+    def inflation_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def kind(self) -> PlannerKind:
+        """
+        floor_map (default) or image (the paper's)
+        """
+    @kind.setter
+    def kind(self, arg0: PlannerKind) -> None:
+        ...
+    @property
+    def look_turn(self) -> float:
+        """
+        [rad]
+        """
+    @look_turn.setter
+    def look_turn(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def no_path_timeout(self) -> float:
+        """
+        [s]
+        """
+    @no_path_timeout.setter
+    def no_path_timeout(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def scan_turn(self) -> float:
+        """
+        [rad]
+        """
+    @scan_turn.setter
+    def scan_turn(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class GuardParams:
+    """
+    The guard stage: each commanded step checked against the map
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['enabled', 'margin']
+    enabled: bool
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def margin(self) -> float:
+        """
+        kept beyond the robot radius [m]
+        """
+    @margin.setter
+    def margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class TrackParams:
+    """
+    The track stage: reference signals, controllers, Algorithm 3
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['fraction', 'max_tracking_error', 'corridor', 'turns', 'first_step_rate', 'interpolation']
+    interpolation: harmonav._core.sim.Interpolation
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def corridor(self) -> float:
+        """
+        [m]; 0: off
+        """
+    @corridor.setter
+    def corridor(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def first_step_rate(self) -> bool:
+        """
+        the first step of a look sees the rate r_m' of the path's first segment (false: 0)
+        """
+    @first_step_rate.setter
+    def first_step_rate(self, arg0: bool) -> None:
+        ...
+    @property
+    def fraction(self) -> float:
+        """
+        of each planned path tracked before looking again
+        """
+    @fraction.setter
+    def fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_tracking_error(self) -> float:
+        """
+        [m]; 0: off
+        """
+    @max_tracking_error.setter
+    def max_tracking_error(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def turns(self) -> TurnMode:
@@ -976,17 +1128,20 @@ class NavParams:
         ...
 class NavConfig:
     """
-    Everything that configures a navigation
+    Everything that configures a navigation, stage by stage
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['loop', 'pipeline', 'planner', 'map', 'render', 'wheels', 'odometry', 'encoders']
+    fields: typing.ClassVar[list] = ['loop', 'look', 'pipeline', 'map', 'plan', 'guard', 'track', 'render', 'wheels', 'odometry', 'encoders']
     encoders: harmonav._core.robot.EncoderParams
+    guard: GuardParams
+    look: LookParams
     loop: NavParams
     map: FloorMapParams
     odometry: harmonav._core.robot.OdometryParams
     pipeline: harmonav._core.vision.PipelineParams
-    planner: harmonav._core.vision.PlannerParams
+    plan: PlanParams
     render: RenderParams
+    track: TrackParams
     wheels: harmonav._core.robot.WheelParams
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
@@ -1172,9 +1327,9 @@ class PairSettings:
     @sampling_time.setter
     def sampling_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
         ...
-def apply_pair_settings(pair: harmonav._core.control.ControllerPair, params: NavParams) -> PairSettings:
+def apply_pair_settings(pair: harmonav._core.control.ControllerPair, config: NavConfig) -> PairSettings:
     """
-    sets params.dt, params.speed (and auto_speed off) and params.first_step_rate from the pair's metadata; returns what was applied
+    sets config.loop.dt, config.loop.speed (and auto_speed off) and config.track.first_step_rate from the pair's metadata; returns what was applied
     """
 def barn_score(success: bool, time: typing.SupportsFloat | typing.SupportsIndex, optimal_time: typing.SupportsFloat | typing.SupportsIndex) -> float:
     ...

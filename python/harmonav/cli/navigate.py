@@ -68,18 +68,18 @@ def make_config(args, robot_width: float, controllers=None):
     # dt, v_ref and the first-step rate of the pair's metadata (nav.apply_pair_settings)
     cfg = default_config(robot_width=robot_width, controllers=controllers)
     loop = cfg.loop
-    loop.planner = PlannerKind.__members__[args.planner]
+    cfg.plan.kind = PlannerKind.__members__[args.planner]
     loop.feedback = Feedback.__members__[args.feedback]
-    loop.turns = TurnMode.__members__[args.turns]
+    cfg.track.turns = TurnMode.__members__[args.turns]
     if args.first_step_rate is not None:
-        loop.first_step_rate = args.first_step_rate == "on"
+        cfg.track.first_step_rate = args.first_step_rate == "on"
     if args.speed is not None:
         loop.speed = args.speed
         loop.auto_speed = True  # a requested v_ref, lowered to the controllers' input range if need be
     if args.dt is not None:
         loop.dt = args.dt
     if args.fraction is not None:
-        loop.track_fraction = args.fraction
+        cfg.track.fraction = args.fraction
     if args.time_limit is not None:
         loop.time_limit = args.time_limit
     loop.validate()
@@ -164,9 +164,7 @@ def run(args) -> int:
     if note:
         print(note)
     if args.animation:
-        loop = cfg.loop
-        loop.record_frames_every = 1
-        cfg.loop = loop
+        cfg.look.record_frames_every = 1
     result = Navigator(world, controllers, camera, cfg).run()
     os.makedirs(args.out, exist_ok=True)
     written = []

@@ -23,6 +23,10 @@ from .._core.nav import (
     FloorMap,
     FloorMapParams,
     FloorStyle,
+    GridPlanner,
+    GridPlannerParams,
+    GuardParams,
+    LookParams,
     LookRecord,
     Motion,
     MotionKind,
@@ -34,9 +38,11 @@ from .._core.nav import (
     Outcome,
     PairSettings,
     PlannerKind,
+    PlanParams,
     Renderer,
     RenderParams,
     Shape,
+    TrackParams,
     TurnMode,
     World,
     apply_pair_settings,
@@ -56,6 +62,10 @@ __all__ = [
     "FloorMap",
     "FloorMapParams",
     "FloorStyle",
+    "GridPlanner",
+    "GridPlannerParams",
+    "GuardParams",
+    "LookParams",
     "LookRecord",
     "Motion",
     "MotionKind",
@@ -66,10 +76,12 @@ __all__ = [
     "Obstacle",
     "Outcome",
     "PairSettings",
+    "PlanParams",
     "PlannerKind",
     "RenderParams",
     "Renderer",
     "Shape",
+    "TrackParams",
     "TurnMode",
     "World",
     "apply_pair_settings",
@@ -190,10 +202,10 @@ def default_config(
     if not (robot_width > 0 and math.isfinite(robot_width)):
         raise ConfigError(f"robot_width: must be > 0, got {robot_width}")
     config = base_config(robot_width)  # the C++ defaults (nav::default_config)
-    config.loop.planner = PlannerKind.__members__[planner]
+    config.plan.kind = PlannerKind.__members__[planner]
     config.loop.feedback = Feedback.__members__[feedback]
     if controllers is not None:
-        apply_pair_settings(controllers, config.loop)
+        apply_pair_settings(controllers, config)
     return config
 
 

@@ -108,10 +108,10 @@ def reference_pair_from_run(result: NavResult, config: NavConfig, start_offset: 
         if count == 0:
             continue
         path = np.array([[p[0], p[1]] for p in lr.path], dtype=float)
-        rx, ry = look_reference(path, result.reference_speed, config.loop.interpolation)
+        rx, ry = look_reference(path, result.reference_speed, config.track.interpolation)
         tau = np.arange(count) * dt
         ex, ey = rx.evaluate_many(tau, 1), ry.evaluate_many(tau, 1)
-        if config.loop.first_step_rate:  # as the loop: the first step sees the first segment's rate
+        if config.track.first_step_rate:  # as the loop: the first step sees the first segment's rate
             early = np.array([1e-9 * dt])
             ex[0, 1], ey[0, 1] = rx.evaluate_many(early, 1)[0, 1], ry.evaluate_many(early, 1)[0, 1]
         xs.append(ex[:, 0])
@@ -307,7 +307,7 @@ def record_reference_set(
         "description": description,
         "sampling_time": float(base.loop.dt),
         "reference_speed": None,
-        "track_fraction": float(base.loop.track_fraction),
+        "track_fraction": float(base.track.fraction),
         "start_offset": float(start_offset),
         "harmonav_version": __version__,
         "training": [],
@@ -319,9 +319,7 @@ def record_reference_set(
         for world in worlds:
             for planner in planners:
                 cfg = base
-                loop = cfg.loop
-                loop.planner = PlannerKind.__members__[planner]
-                cfg.loop = loop
+                cfg.plan.kind = PlannerKind.__members__[planner]
                 rec = record_reference_pair(world, cfg, start_offset=start_offset)
                 r = rec.result
                 if require_success and not r.success:

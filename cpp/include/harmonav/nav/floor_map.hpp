@@ -1,8 +1,9 @@
-// harmonav::nav: a floor map accumulated from past camera frames, and a path
-// planner on it. The sensing stays camera-only: each binary image is projected
-// onto the floor through the camera model; per image column the floor up to the
-// first obstacle pixel is free, the floor just behind it occupied, and what lies
-// behind that is unknown (hidden).
+// harmonav::nav: the map-update stage of the navigation loop: a floor map
+// accumulated from past camera frames. The sensing stays camera-only: each
+// binary image is projected onto the floor through the camera model; per image
+// column the floor up to the first obstacle pixel is free, the floor just behind
+// it occupied, and what lies behind that is unknown (hidden). The planner on it
+// is GridPlanner (plan.hpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -26,10 +27,6 @@ struct FloorMapParams {
   double clamp{4.0};            //!< log-odds bound
   int column_step{2};           //!< image columns used [px]
   int row_step{2};              //!< image rows used for free space [px]
-  double unknown_cost{0.5};     //!< extra cost per metre through cells never seen
-  double clearance_cost{2.0};   //!< extra cost per metre at the inflation radius, falling to 0 at preferred_clearance
-  double preferred_clearance{0.5};  //!< [m] beyond this no extra cost
-  double partial_progress{0.3};     //!< a path toward an unreachable goal must gain this much [m]
   void validate() const;
 };
 
@@ -40,16 +37,11 @@ class FloorMap {
   const FloorMapParams& params() const noexcept { return params_; }
   int rows() const noexcept { return rows_; }
   int cols() const noexcept { return cols_; }
-  Eigen::Vector2d origin() const noexcept { return origin_; }  //!< world point of cell (0, 0)'s corner [m]
+  Eigen::Vector2d origin() const noexcept { return origin_; }        //!< world point of cell (0, 0)'s corner [m]
+  double resolution() const noexcept { return params_.resolution; }  //!< cell size [m]
 
   //! Adds one binary image (free 255) seen from `pose`. Never throws.
   bool integrate(const cv::Mat& binary, const sim::Pose& pose) noexcept;
-  //! Plans from `start` to `goal` [m] with `inflation` [m] clear of occupied cells;
-  //! returns world points (empty: no path). When the goal cannot be reached on the
-  //! map, the path goes to the reachable point nearest to the goal, if that is at
-  //! least partial_progress nearer than the start (`reached_goal` says which). Never throws.
-  std::vector<Eigen::Vector2d> plan(const Eigen::Vector2d& start, const Eigen::Vector2d& goal, double inflation,
-                                    bool* reached_goal = nullptr) noexcept;
   //! Log-odds per cell (rows x cols, CV_32F; row 0 at min y).
   const cv::Mat& log_odds() const noexcept { return log_odds_; }
   //! 0 never seen, 1 seen.
@@ -59,9 +51,12 @@ class FloorMap {
   double clearance(const Eigen::Vector2d& p) noexcept;
   //! Whether the straight segment is clear of cells within `inflation` of an occupied cell.
   bool segment_clear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double inflation) noexcept;
+  //! Per cell, the distance from its centre to the nearest occupied cell centre [m] (rows x cols, CV_32F).
+  const cv::Mat& distance() noexcept;
+  //! The cell (row, column) holding a world point; false outside the map.
+  bool cell_of(const Eigen::Vector2d& p, int& r, int& c) const noexcept;
 
  private:
-  bool cell_of(const Eigen::Vector2d& p, int& r, int& c) const noexcept;
   void update_distance() noexcept;
   std::shared_ptr<const vision::CameraModel> camera_;
   FloorMapParams params_;
@@ -72,8 +67,6 @@ class FloorMap {
   std::vector<Eigen::Vector2d> pixel_floor_;  // per used pixel, robot frame; NaN when not on the floor
   std::vector<int> stamp_;
   int frame_{0};
-  std::vector<double> g_;
-  std::vector<int> parent_;
 };
 
 }  // namespace harmonav::nav

@@ -33,9 +33,9 @@ PairSettings settings_from_metadata(const std::string& metadata_json);
 //! controller's metadata (a pair assembled from single controller files).
 PairSettings pair_settings(const control::ControllerPair& pair);
 
-//! Sets params.dt, params.speed and params.first_step_rate from the pair's settings
-//! where it has them; a pair that states its speed also turns auto_speed off (its
+//! Sets config.loop.dt, config.loop.speed and config.track.first_step_rate from the pair's
+//! settings where it has them; a pair that states its speed also turns auto_speed off (its
 //! speed is known, not guessed from its input range). Returns the settings applied.
-PairSettings apply_pair_settings(const control::ControllerPair& pair, NavParams& params);
+PairSettings apply_pair_settings(const control::ControllerPair& pair, NavConfig& config);
 
 }  // namespace harmonav::nav

@@ -1,0 +1,51 @@
+// harmonav::nav: the look stage of the navigation loop (sect. 4.2): the robot
+// stands, takes a frame and runs Algorithm 2 on it.
+#pragma once
+
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+
+#include "harmonav/nav/platform.hpp"
+#include "harmonav/vision/camera.hpp"
+#include "harmonav/vision/pipeline.hpp"
+
+namespace harmonav::nav {
+
+struct LookParams {
+  double look_time{0.0};       //!< time spent standing to take and process a frame [s]
+  double spin_speed{0.25};     //!< wheel speed of turns in place to look [m/s]
+  int record_frames_every{0};  //!< keep the camera and binary images of every n-th look (0: none)
+  void validate() const;       //!< throws ConfigError
+};
+
+//! What one look saw.
+struct View {
+  cv::Mat frame;   //!< the camera frame, at the camera model's size
+  cv::Mat binary;  //!< Algorithm 2's image: free floor 255, everything else 0
+};
+
+class LookStage {
+ public:
+  //! Throws ConfigError for a missing camera or bad parameters.
+  LookStage(std::shared_ptr<const vision::CameraModel> camera, const vision::PipelineParams& pipeline,
+            LookParams params);
+  const LookParams& params() const noexcept { return params_; }
+  //! Takes a frame where the robot stands, scales it to the camera model's size when only the
+  //! resolution differs, and runs the pipeline. With FreeSide::floor the first frame decides
+  //! which side is free, for the rest of the run. False: the run ends, for `outcome` and `message`.
+  bool look(Platform& platform, View& view, Outcome& outcome, std::string& message);
+  //! The side taken as free floor (after the first look: the one decided then).
+  vision::FreeSide free_side() const noexcept { return pipeline_.params().free_side; }
+  //! Whether look number `look` (counted from 1) keeps its images.
+  bool records(int look) const noexcept {
+    return params_.record_frames_every > 0 && (look - 1) % params_.record_frames_every == 0;
+  }
+
+ private:
+  std::shared_ptr<const vision::CameraModel> camera_;
+  vision::Pipeline pipeline_;
+  LookParams params_;
+};
+
+}  // namespace harmonav::nav

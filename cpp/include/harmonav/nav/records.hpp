@@ -1,0 +1,80 @@
+// harmonav::nav: what a navigation run records: how it ended, every sampling
+// step, every look, and the run's metrics.
+#pragma once
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "harmonav/robot/wheels.hpp"
+#include "harmonav/sim/unicycle.hpp"
+#include "harmonav/vision/pipeline.hpp"
+#include "harmonav/vision/planner.hpp"
+
+namespace harmonav::nav {
+
+enum class Outcome {
+  reached_goal,
+  collision,
+  no_path,  //!< no path for no_path_timeout: safe stop
+  timeout,
+  error,
+  stopped,  //!< ended from outside: the operator (Ctrl-C), or the end of recorded frames
+};
+std::string to_string(Outcome o);
+
+//! One sampling step of the loop.
+struct StepRecord {
+  double t{0.0};
+  int look{0};
+  sim::Pose pose;                         //!< true pose
+  sim::Pose estimate;                     //!< what the controllers saw
+  double r_x{0.0}, r_y{0.0};              //!< reference [m]
+  double u_x{0.0}, u_y{0.0};              //!< controller outputs [m/s]
+  double speed{0.0}, heading_error{0.0};  //!< V [m/s] and dphi [rad] (eq. 24)
+  double v_left{0.0}, v_right{0.0};       //!< wheel speeds [m/s] (Algorithm 3)
+  robot::WheelAction action{robot::WheelAction::stop};
+  double dp_left{0.0}, dp_right{0.0};  //!< encoder increments [pulses]
+  double clearance{0.0};               //!< footprint clearance [m]
+  bool tracking{true};                 //!< false during turns in place to look
+};
+
+//! One look: the frame, the plan, and what came of it.
+struct LookRecord {
+  double t{0.0};
+  sim::Pose pose, estimate;
+  vision::PlanStatus status{vision::PlanStatus::no_path};
+  std::vector<Eigen::Vector2d> path;    //!< planned path, world frame [m]
+  std::vector<Eigen::Vector2i> pixels;  //!< image planner: the path in the image
+  double tracked_length{0.0};           //!< the part tracked [m]
+  cv::Mat frame, binary;                //!< kept when recording
+  std::string action;                   //!< "track", "turn_to_look", "scan", "stop"
+};
+
+struct NavResult {
+  Outcome outcome{Outcome::error};
+  bool success{false};
+  double time{0.0};         //!< [s]
+  double path_length{0.0};  //!< travelled [m]
+  double iae{0.0};          //!< sum over steps of (|r_x - x| + |r_y - y|) dt [m s]
+  double iae_x{0.0}, iae_y{0.0};
+  double min_clearance{0.0};    //!< [m]
+  double score{0.0};            //!< BARN score
+  double optimal_time{0.0};     //!< t_opt of the score [s]
+  double reference_speed{0.0};  //!< v_ref used [m/s]
+  int looks{0};
+  int collided_with{-1};                                 //!< obstacle index
+  int guard_stops{0};                                    //!< tracking ended by the guard
+  vision::FreeSide free_side{vision::FreeSide::bright};  //!< the side the pipeline took as free floor
+  int tracking_aborts{0};                                //!< tracking ended by max_tracking_error
+  std::string message;
+  std::vector<StepRecord> steps;
+  std::vector<LookRecord> looks_log;
+  double compute_seconds{0.0};  //!< wall-clock time of the run [s]
+};
+
+//! The BARN score: success * t_opt / clip(t, 2 t_opt, 8 t_opt).
+double barn_score(bool success, double time, double optimal_time) noexcept;
+
+}  // namespace harmonav::nav

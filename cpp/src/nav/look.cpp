@@ -1,0 +1,61 @@
+// harmonav::nav: the look stage.
+#include "harmonav/nav/look.hpp"
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "harmonav/error.hpp"
+
+namespace harmonav::nav {
+
+void LookParams::validate() const {
+  require_non_negative(look_time, "look_time");
+  require_positive(spin_speed, "spin_speed");
+  require(record_frames_every >= 0, "record_frames_every", "must be >= 0");
+}
+
+LookStage::LookStage(std::shared_ptr<const vision::CameraModel> camera, const vision::PipelineParams& pipeline,
+                     LookParams params)
+    : camera_(std::move(camera)), pipeline_(pipeline), params_(params) {
+  if (!camera_) throw ConfigError("camera", "missing");
+  params_.validate();
+}
+
+bool LookStage::look(Platform& platform, View& view, Outcome& outcome, std::string& message) {
+  cv::Mat& frame = view.frame;
+  outcome = Outcome::error;
+  if (!platform.capture(frame, message, outcome)) return false;
+  // Frames of another size than the camera model's: scaled when the aspect ratio agrees
+  // (the same camera at another resolution), refused otherwise.
+  if (frame.cols != camera_->width() || frame.rows != camera_->height()) {
+    const double a = static_cast<double>(frame.cols) * camera_->height();
+    const double b = static_cast<double>(frame.rows) * camera_->width();
+    if (frame.empty() || std::abs(a - b) > 0.01 * b) {
+      outcome = Outcome::error;
+      message = "the frame is " + std::to_string(frame.cols) + " x " + std::to_string(frame.rows) +
+                " but the camera model is " + std::to_string(camera_->width()) + " x " +
+                std::to_string(camera_->height()) + ": give the camera file of this camera";
+      return false;
+    }
+    cv::Mat scaled;
+    cv::resize(frame, scaled, cv::Size(camera_->width(), camera_->height()), 0, 0, cv::INTER_AREA);
+    frame = scaled;
+  }
+  const vision::PipelineStatus ps = pipeline_.run(frame, view.binary);
+  if (ps != vision::PipelineStatus::ok) {
+    outcome = Outcome::error;
+    message = "pipeline: " + vision::to_string(ps);
+    return false;
+  }
+  // FreeSide::floor: the floor the robot starts on decides, once (a later view filled by an
+  // obstacle must not turn it into free floor).
+  if (pipeline_.params().free_side == vision::FreeSide::floor) {
+    vision::PipelineParams fixed = pipeline_.params();
+    fixed.free_side = pipeline_.last_free_side();
+    pipeline_ = vision::Pipeline(fixed);
+  }
+  platform.wait(params_.look_time);
+  return true;
+}
+
+}  // namespace harmonav::nav

@@ -1,0 +1,139 @@
+// harmonav::nav: the track stage.
+#include "harmonav/nav/track.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "harmonav/error.hpp"
+#include "harmonav/nav/plan.hpp"
+
+namespace harmonav::nav {
+
+std::string to_string(TurnMode m) { return m == TurnMode::settle ? "settle" : "held"; }
+
+TurnMode turn_mode_from_string(const std::string& name) {
+  if (name == "settle") return TurnMode::settle;
+  if (name == "held") return TurnMode::held;
+  throw ConfigError("turns", "expected settle or held, got '" + name + "'");
+}
+
+void TrackParams::validate() const {
+  require_in_range(fraction, 1e-3, 1.0, "fraction");
+  require_non_negative(max_tracking_error, "max_tracking_error");
+  require_non_negative(corridor, "corridor");
+}
+
+std::pair<sim::Reference, sim::Reference> path_references(const std::vector<Eigen::Vector2d>& path, double total,
+                                                          double v_ref, sim::Interpolation interpolation) {
+  const double ds = 0.05;
+  const int samples = std::max(2, static_cast<int>(std::ceil(total / ds)) + 1);
+  Eigen::VectorXd ts(samples), xs(samples), ys(samples);
+  std::size_t seg = 1;
+  double acc = 0.0;
+  for (int i = 0; i < samples; ++i) {
+    const double s = total * i / (samples - 1);
+    while (seg + 1 < path.size() && acc + (path[seg] - path[seg - 1]).norm() < s) {
+      acc += (path[seg] - path[seg - 1]).norm();
+      ++seg;
+    }
+    const double d = (path[seg] - path[seg - 1]).norm();
+    const double a = d > 0 ? std::clamp((s - acc) / d, 0.0, 1.0) : 0.0;
+    const Eigen::Vector2d p = path[seg - 1] + a * (path[seg] - path[seg - 1]);
+    ts[i] = s / v_ref;
+    xs[i] = p.x();
+    ys[i] = p.y();
+  }
+  return {sim::Reference::samples(ts, xs, interpolation), sim::Reference::samples(ts, ys, interpolation)};
+}
+
+Tracker::Tracker(const control::ControllerPair& controllers, TrackParams params, robot::WheelParams wheels, double dt)
+    : cx_(controllers.x),
+      cy_(controllers.y),
+      params_(params),
+      wheels_(wheels),
+      dt_(dt),
+      ref_x_(sim::Reference::constant(0.0)),
+      ref_y_(sim::Reference::constant(0.0)) {
+  params_.validate();
+  wheels_.validate();
+  require_positive(dt_, "dt");
+  if (cx_.order() != cy_.order()) throw ConfigError("controllers", "the x and y controllers have different orders");
+  if (cx_.order() < 1 || cx_.order() > 7)
+    throw ConfigError("controllers",
+                      "the axis controllers' order must lie in [1, 7], got " + std::to_string(cx_.order()));
+}
+
+void Tracker::reset(const sim::Pose& start) {
+  cx_.reset();
+  cy_.reset();
+  previous_ = start;
+}
+
+long Tracker::follow(const std::vector<Eigen::Vector2d>& path, double v_ref, const Eigen::Vector2d& goal,
+                     double goal_tolerance) {
+  path_ = path;
+  v_ref_ = v_ref;
+  const double total = polyline_length(path);
+  double track = params_.fraction * total;
+  const bool ends_at_goal = (path.back() - goal).norm() <= goal_tolerance;
+  if (ends_at_goal && total < 1.0) track = total;
+  tracked_ = std::min(total, std::max(track, 0.1));
+  std::tie(ref_x_, ref_y_) = path_references(path, total, v_ref, params_.interpolation);
+  return std::max(1L, std::lround(tracked_ / v_ref / dt_));
+}
+
+StepCommand Tracker::step(long k, const sim::Pose& e) noexcept {
+  StepCommand cmd;
+  const int n = cx_.order();
+  double q[8] = {0}, rx[9] = {0}, ry[9] = {0};
+  const double tau = static_cast<double>(k) * dt_;
+  ref_x_.evaluate(tau, n, rx);
+  ref_y_.evaluate(tau, n, ry);
+  if (k == 0 &&
+      params_.first_step_rate) {  // the rates at the start: those of the first segment, not the hold before it
+    double dx[9], dy[9];
+    ref_x_.evaluate(1e-9 * dt_, n, dx);
+    ref_y_.evaluate(1e-9 * dt_, n, dy);
+    for (int d = 1; d <= n; ++d) {
+      rx[d] = dx[d];
+      ry[d] = dy[d];
+    }
+  }
+  cmd.r_x = rx[0];
+  cmd.r_y = ry[0];
+  // State of each axis: position, then its rate (finite difference), higher derivatives 0.
+  q[0] = e.x;
+  if (n > 1) q[1] = (e.x - previous_.x) / dt_;
+  const control::ControlSignal sx = cx_.step(q, rx, dt_);
+  q[0] = e.y;
+  if (n > 1) q[1] = (e.y - previous_.y) / dt_;
+  const control::ControlSignal sy = cy_.step(q, ry, dt_);
+  previous_ = e;
+  cmd.u_x = sx.u;
+  cmd.u_y = sy.u;
+  if (sx.ok && sy.ok) {
+    const robot::SpeedHeading sh = robot::speed_heading(sx.u, sy.u);  // eq. (24)
+    cmd.speed = sh.speed;
+    cmd.heading_error = robot::wrap_angle(sh.heading - e.phi);
+    cmd.wheels = robot::wheel_speeds(sh.speed, cmd.heading_error, wheels_);  // Algorithm 3
+  }
+  // Off the reference, or out of the planned path's corridor, by more than allowed: stop and look again.
+  // The reference moves v_ref dt per step: a lag of one or two steps is not yet off the reference.
+  const double max_error = std::max(params_.max_tracking_error, 2.0 * v_ref_ * dt_);
+  if ((params_.max_tracking_error > 0.0 && std::hypot(rx[0] - e.x, ry[0] - e.y) > max_error) ||
+      (params_.corridor > 0.0 && distance_to_polyline(path_, {e.x, e.y}) > params_.corridor)) {
+    cmd.off_track = true;
+    return cmd;
+  }
+  // A turn that would pass the heading within the step (TurnMode::settle): turn until the
+  // heading is reached, then go straight at V for the rest of the step.
+  cmd.body = robot::body_velocity(cmd.wheels, wheels_.wheel_base);
+  cmd.turn_time = dt_;
+  if (params_.turns == TurnMode::settle && cmd.wheels.action != robot::WheelAction::straight &&
+      cmd.wheels.action != robot::WheelAction::stop && cmd.body.omega != 0.0)
+    cmd.turn_time = std::min(dt_, std::abs(cmd.heading_error / cmd.body.omega));
+  cmd.v_after = std::min(cmd.speed, wheels_.max_wheel_speed);
+  return cmd;
+}
+
+}  // namespace harmonav::nav
