@@ -14,6 +14,14 @@ using namespace harmonav::nav;
 
 namespace {
 
+//! A copy of a one-channel float Mat as a matrix.
+Eigen::MatrixXf float_matrix(const cv::Mat& l) {
+  Eigen::MatrixXf out(l.rows, l.cols);
+  for (int r = 0; r < l.rows; ++r)
+    for (int c = 0; c < l.cols; ++c) out(r, c) = l.at<float>(r, c);
+  return out;
+}
+
 py::dict steps_table(const std::vector<StepRecord>& steps) {
   const auto n = static_cast<py::ssize_t>(steps.size());
   auto column = [&](auto get) {
@@ -132,18 +140,23 @@ void bind_nav(py::module_& m) {
           py::arg("world"), py::arg("pose"), py::arg("t") = 0.0, "BGR frame (H x W x 3 uint8)")
       .def_static("floor_colour", &Renderer::floor_colour, py::arg("style"), py::arg("x"), py::arg("y"));
 
-  ParamsBinder<FloorMapParams>(m, "FloorMapParams", "The floor map accumulated from frames")
+  ParamsBinder<FloorMapParams>(m, "FloorMapParams", "The floor map accumulated from frames, read along ground rays")
       .field("resolution", &FloorMapParams::resolution, "[m]")
-      .field("margin", &FloorMapParams::margin, "[m]")
-      .field("max_range", &FloorMapParams::max_range, "[m]")
-      .field("obstacle_depth", &FloorMapParams::obstacle_depth, "[m]")
+      .field("margin", &FloorMapParams::margin, "first extent around the start and the goal [m]")
+      .field("grow_step", &FloorMapParams::grow_step, "the map grows by at least this [m]")
+      .field("max_range", &FloorMapParams::max_range, "floor seen farther is not used [m]")
+      .field("occupied_range", &FloorMapParams::occupied_range, "obstacle feet farther are not mapped [m]")
+      .field("sample_spacing", &FloorMapParams::sample_spacing, "ground samples along and between rays [m]")
+      .field("obstacle_depth", &FloorMapParams::obstacle_depth, "floor behind a foot also occupied [m]")
       .field("hit", &FloorMapParams::hit)
       .field("miss", &FloorMapParams::miss)
       .field("clamp", &FloorMapParams::clamp)
-      .field("column_step", &FloorMapParams::column_step)
-      .field("row_step", &FloorMapParams::row_step)
       .done();
-  py::class_<FloorMap>(m, "FloorMap", "Floor map from camera frames (the map-update stage)")
+  py::enum_<CellState>(m, "CellState")
+      .value("unknown", CellState::unknown)
+      .value("free", CellState::free)
+      .value("occupied", CellState::occupied);
+  py::class_<FloorMap>(m, "FloorMap", "Floor map from camera frames (the map-update stage); it grows as needed")
       .def(py::init<const Eigen::Vector4d&, std::shared_ptr<const vision::CameraModel>, FloorMapParams>(),
            py::arg("area"), py::arg("camera"), py::arg_v("params", FloorMapParams{}, "FloorMapParams()"))
       .def(
@@ -153,19 +166,19 @@ void bind_nav(py::module_& m) {
             if (!fm.integrate(in, pose)) throw ConfigError("binary", "must match the camera's size; pose finite");
           },
           py::arg("binary"), py::arg("pose"))
-      .def_property_readonly("log_odds",
-                             [](const FloorMap& fm) {
-                               const cv::Mat& l = fm.log_odds();
-                               Eigen::MatrixXf out(l.rows, l.cols);
-                               for (int r = 0; r < l.rows; ++r)
-                                 for (int c = 0; c < l.cols; ++c) out(r, c) = l.at<float>(r, c);
-                               return out;
-                             })
+      .def("mark_footprint", &FloorMap::mark_footprint, py::arg("pose"), py::arg("radius"))
+      .def("ensure", &FloorMap::ensure, py::arg("area"), "grow to cover (min x, min y, max x, max y) [m]")
+      .def_property_readonly("log_odds", [](const FloorMap& fm) { return float_matrix(fm.log_odds()); })
       .def_property_readonly("seen", [](const FloorMap& fm) { return to_array(fm.seen()); })
+      .def_property_readonly("traversed", [](const FloorMap& fm) { return to_array(fm.traversed()); })
       .def_property_readonly("origin", &FloorMap::origin)
-      .def_property_readonly("resolution", [](const FloorMap& fm) { return fm.params().resolution; })
+      .def_property_readonly("resolution", &FloorMap::resolution)
+      .def_property_readonly("shape", [](const FloorMap& fm) { return py::make_tuple(fm.rows(), fm.cols()); })
+      .def_property_readonly("rays", &FloorMap::rays, "ground rays across the field of view")
+      .def("state", &FloorMap::state, py::arg("point"))
       .def("occupied", &FloorMap::occupied, py::arg("point"))
-      .def("clearance", &FloorMap::clearance, py::arg("point"));
+      .def("known", &FloorMap::known, py::arg("point"))
+      .def("clearance", &FloorMap::clearance, py::arg("point"), "distance to the nearest mapped obstacle foot [m]");
   ParamsBinder<GridPlannerParams>(m, "GridPlannerParams", "A* on the floor map: the costs of a path")
       .field("unknown_cost", &GridPlannerParams::unknown_cost, "extra cost per metre through cells never seen")
       .field("clearance_cost", &GridPlannerParams::clearance_cost)
@@ -210,6 +223,7 @@ void bind_nav(py::module_& m) {
       .field("robot_radius", &NavParams::robot_radius, "[m]")
       .field("feedback", &NavParams::feedback)
       .field("score_speed", &NavParams::score_speed, "[m/s]")
+      .field("keep_map", &NavParams::keep_map, "return the floor map at the end of the run (NavResult.map)")
       .done();
   ParamsBinder<LookParams>(m, "LookParams", "The look stage: stand, take a frame, Algorithm 2")
       .field("look_time", &LookParams::look_time, "time spent standing per look [s]")
@@ -271,6 +285,13 @@ void bind_nav(py::module_& m) {
         if (l.binary.empty()) return py::none();
         return to_array(l.binary);
       });
+  py::class_<MapSnapshot>(m, "MapSnapshot", "The floor map at the end of a run")
+      .def_readonly("origin", &MapSnapshot::origin, "world point of cell (0, 0)'s corner [m]")
+      .def_readonly("resolution", &MapSnapshot::resolution, "[m]")
+      .def_property_readonly("log_odds", [](const MapSnapshot& s) { return float_matrix(s.log_odds); })
+      .def_property_readonly("seen", [](const MapSnapshot& s) { return to_array(s.seen); })
+      .def_property_readonly("traversed", [](const MapSnapshot& s) { return to_array(s.traversed); })
+      .def("empty", &MapSnapshot::empty);
   py::class_<NavResult>(m, "NavResult", "Metrics and logs of one navigation")
       .def_readonly("outcome", &NavResult::outcome)
       .def_readonly("success", &NavResult::success)
@@ -291,6 +312,7 @@ void bind_nav(py::module_& m) {
       .def_readonly("message", &NavResult::message)
       .def_readonly("compute_seconds", &NavResult::compute_seconds, "wall-clock [s]")
       .def_readonly("looks_log", &NavResult::looks_log)
+      .def_readonly("map", &NavResult::map, "the floor map at the end (with NavParams.keep_map)")
       .def_property_readonly(
           "steps", [](const NavResult& r) { return steps_table(r.steps); },
           "Every sampling step, as a dict of numpy columns")

@@ -132,7 +132,9 @@ TEST(FloorMap, MarksTheObstacleEdgeAndPlansAroundIt) {
   ASSERT_EQ(p.run(frame, binary), vision::PipelineStatus::ok);
   FloorMap map({-3, -1, 3, 6}, cam);
   ASSERT_TRUE(map.integrate(binary, w.start));
-  EXPECT_TRUE(map.occupied({0.15, 1.82}));
+  double nearest = 1e9;  // the cylinder's near side was seen
+  for (const auto& f : map.obstacle_points()) nearest = std::min(nearest, (f - Eigen::Vector2d(0.15, 1.8)).norm());
+  EXPECT_LT(nearest, 0.03);
   EXPECT_FALSE(map.occupied({0.0, 1.0}));
   GridPlanner planner;
   const auto path = planner.plan(map, {0.0, 0.0}, w.goal, 0.25);

@@ -1,4 +1,4 @@
-// harmonav::nav: the floor map and its planner.
+// harmonav::nav: the floor map, read along ground rays.
 #include "harmonav/nav/floor_map.hpp"
 
 #include <algorithm>
@@ -11,16 +11,26 @@
 
 namespace harmonav::nav {
 
+namespace {
+constexpr float kFar = 1e6f;
+constexpr double kMaxCells = 2.5e7;
+constexpr double kDistanceLimit = 1.0;  // distances to feet farther than this are only "far" [m]
+}  // namespace
+
 void FloorMapParams::validate() const {
   require_positive(resolution, "resolution");
   require_non_negative(margin, "margin");
+  require_positive(grow_step, "grow_step");
   require_positive(max_range, "max_range");
+  require_positive(occupied_range, "occupied_range");
+  require_positive(sample_spacing, "sample_spacing");
+  require(sample_spacing <= resolution, "sample_spacing",
+          "must not exceed the resolution (" + detail::to_text(resolution) + " m), got " +
+              detail::to_text(sample_spacing));
   require_non_negative(obstacle_depth, "obstacle_depth");
   require_positive(hit, "hit");
   require_positive(miss, "miss");
   require_positive(clamp, "clamp");
-  require(column_step >= 1, "column_step", "must be >= 1");
-  require(row_step >= 1, "row_step", "must be >= 1");
 }
 
 FloorMap::FloorMap(const Eigen::Vector4d& area, std::shared_ptr<const vision::CameraModel> camera,
@@ -32,19 +42,72 @@ FloorMap::FloorMap(const Eigen::Vector4d& area, std::shared_ptr<const vision::Ca
   origin_ = {area[0] - params_.margin, area[1] - params_.margin};
   cols_ = static_cast<int>(std::ceil((area[2] - area[0] + 2 * params_.margin) / params_.resolution));
   rows_ = static_cast<int>(std::ceil((area[3] - area[1] + 2 * params_.margin) / params_.resolution));
-  require(static_cast<double>(rows_) * cols_ <= 2.5e7, "resolution", "the map would exceed 25 million cells");
+  require(static_cast<double>(rows_) * cols_ <= kMaxCells, "resolution", "the map would exceed 25 million cells");
   log_odds_ = cv::Mat::zeros(rows_, cols_, CV_32F);
   seen_ = cv::Mat::zeros(rows_, cols_, CV_8U);
-  stamp_.assign(static_cast<std::size_t>(rows_) * cols_, -1);
-  const int w = camera_->width(), h = camera_->height();
-  pixel_floor_.resize(static_cast<std::size_t>(w) * h);
-  for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u) {
-      Eigen::Vector2d f;
-      if (!camera_->image_to_floor({static_cast<double>(u), static_cast<double>(v)}, f))
-        f = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
-      pixel_floor_[static_cast<std::size_t>(v) * w + u] = f;
+  traversed_ = cv::Mat::zeros(rows_, cols_, CV_8U);
+  const std::size_t n = static_cast<std::size_t>(rows_) * cols_;
+  foot_.assign(n, Eigen::Vector2f::Zero());
+  foot_range_.assign(n, kFar);
+  stamp_.assign(n, -1);
+  build_rays();
+}
+
+void FloorMap::build_rays() {
+  const vision::CameraModel& cam = *camera_;
+  const int w = cam.width(), h = cam.height();
+  const Eigen::Vector3d centre = cam.centre();
+  foot_point_ = centre.head<2>();
+  // The azimuths seen, from the camera's foot point: over the image border's floor points.
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  auto consider = [&](double u, double v) {
+    Eigen::Vector2d f;
+    if (!cam.image_to_floor({u, v}, f)) return;
+    const Eigen::Vector2d d = f - foot_point_;
+    if (d.norm() < 1e-6) return;
+    const double a = std::atan2(d.x(), d.y());  // from straight ahead, positive to the right
+    lo = std::min(lo, a);
+    hi = std::max(hi, a);
+  };
+  for (int u = 0; u < w; ++u) {
+    consider(u, h - 1);
+    consider(u, 0);
+  }
+  for (int v = 0; v < h; ++v) {
+    consider(0, v);
+    consider(w - 1, v);
+  }
+  ray_begin_.assign(1, 0);
+  if (!(hi > lo)) return;  // the camera sees no floor
+  const double range = params_.max_range;
+  const double ds = params_.sample_spacing;
+  const int n_rays = std::max(2, static_cast<int>(std::ceil((hi - lo) * range / ds)) + 1);
+  const int n_samples = static_cast<int>(std::floor(range / ds));
+  for (int i = 0; i < n_rays; ++i) {
+    const double a = lo + (hi - lo) * i / (n_rays - 1);
+    const Eigen::Vector2d dir(std::sin(a), std::cos(a));
+    ray_dir_.push_back(dir.cast<float>());
+    for (int j = 1; j <= n_samples; ++j) {
+      const double s = j * ds;
+      const Eigen::Vector2d q = foot_point_ + s * dir;
+      Eigen::Vector2d px;
+      if (!cam.floor_to_image(q, px) || !px.allFinite()) break;
+      if (px.y() > h - 0.5) continue;  // below the image: the blind zone in front of the robot
+      if (px.x() < -0.5 || px.x() >= w - 0.5 || px.y() < -0.5) break;  // the ray leaves the view
+      const int u = std::clamp(static_cast<int>(std::lround(px.x())), 0, w - 1);
+      const int v = std::clamp(static_cast<int>(std::lround(px.y())), 0, h - 1);
+      sample_pixel_.push_back(v * w + u);
+      sample_point_.push_back(q.cast<float>());
+      sample_range_.push_back(static_cast<float>(s));
+      reach_ = std::max(reach_, q.norm());
     }
+    ray_begin_.push_back(static_cast<int>(sample_pixel_.size()));
+  }
+  blind_radius_ = std::numeric_limits<double>::infinity();
+  for (int i = 0; i + 1 < static_cast<int>(ray_begin_.size()); ++i)
+    if (ray_begin_[i + 1] > ray_begin_[i])
+      blind_radius_ = std::min(blind_radius_, static_cast<double>(sample_point_[ray_begin_[i]].norm()));
+  if (!std::isfinite(blind_radius_)) blind_radius_ = 0.0;
 }
 
 bool FloorMap::cell_of(const Eigen::Vector2d& p, int& r, int& c) const noexcept {
@@ -55,73 +118,343 @@ bool FloorMap::cell_of(const Eigen::Vector2d& p, int& r, int& c) const noexcept 
   return true;
 }
 
+bool FloorMap::ensure(const Eigen::Vector4d& area) noexcept {
+  if (!area.allFinite()) return false;
+  return grow_to(area[0], area[1], area[2], area[3]);
+}
+
+bool FloorMap::grow_to(double x0, double y0, double x1, double y1) noexcept {
+  const double res = params_.resolution;
+  const double mx0 = origin_.x(), my0 = origin_.y();
+  const double mx1 = mx0 + cols_ * res, my1 = my0 + rows_ * res;
+  if (x0 >= mx0 && y0 >= my0 && x1 < mx1 && y1 < my1) return true;
+  // Whole cells on each side that needs room, at least grow_step.
+  const int step = static_cast<int>(std::ceil(params_.grow_step / res));
+  auto extra = [&](double need) { return need > 0.0 ? std::max(step, static_cast<int>(std::ceil(need / res)) + 1) : 0; };
+  const int left = extra(mx0 - x0), below = extra(my0 - y0), right = extra(x1 - mx1), above = extra(y1 - my1);
+  const int nc = cols_ + left + right, nr = rows_ + below + above;
+  if (static_cast<double>(nr) * nc > kMaxCells) return false;
+  try {
+    auto grow_mat = [&](cv::Mat& m) {
+      cv::Mat bigger = cv::Mat::zeros(nr, nc, m.type());
+      m.copyTo(bigger(cv::Rect(left, below, cols_, rows_)));
+      m = bigger;
+    };
+    grow_mat(log_odds_);
+    grow_mat(seen_);
+    grow_mat(traversed_);
+    auto grow_vec = [&](auto& v, auto fill) {
+      std::remove_reference_t<decltype(v)> bigger(static_cast<std::size_t>(nr) * nc, fill);
+      for (int r = 0; r < rows_; ++r)
+        std::copy(v.begin() + static_cast<std::ptrdiff_t>(r) * cols_, v.begin() + static_cast<std::ptrdiff_t>(r + 1) * cols_,
+                  bigger.begin() + static_cast<std::ptrdiff_t>(r + below) * nc + left);
+      v.swap(bigger);
+    };
+    grow_vec(foot_, Eigen::Vector2f::Zero().eval());
+    grow_vec(foot_range_, kFar);
+    grow_vec(stamp_, -1);
+  } catch (...) {
+    return false;
+  }
+  origin_ -= Eigen::Vector2d(left * res, below * res);
+  rows_ = nr;
+  cols_ = nc;
+  return true;  // the distances are computed afresh for the new size
+}
+
 bool FloorMap::integrate(const cv::Mat& binary, const sim::Pose& pose) noexcept {
   const int w = camera_->width(), h = camera_->height();
   if (binary.empty() || binary.type() != CV_8UC1 || binary.cols != w || binary.rows != h) return false;
   if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.phi)) return false;
+  const double reach = reach_ + 0.1;
+  if (!grow_to(pose.x - reach, pose.y - reach, pose.x + reach, pose.y + reach)) return false;
   ++frame_;
+  appeared_.clear();
+  vanished_.clear();
   const RobotFrame robot(pose);
-  const double range2 = params_.max_range * params_.max_range;
-  auto update = [&](const Eigen::Vector2d& f, bool occupied) {
+  // Floor only where a pixel and its left and right neighbours are floor: a ray that grazes an
+  // obstacle's silhouette (vertical edges run along the rays' images, toward the nadir's image)
+  // must meet it at its foot, not wander in and out of it up its side.
+  try {
+    cv::erode(binary, floor_, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 1)), cv::Point(-1, -1), 1,
+              cv::BORDER_REPLICATE);
+  } catch (...) {
+    return false;
+  }
+  const std::uint8_t* img = floor_.ptr<std::uint8_t>();
+  auto pixel_free = [&](std::int32_t idx) { return img[idx] != 0; };
+  float* L = log_odds_.ptr<float>();
+  std::uint8_t* seen = seen_.ptr<std::uint8_t>();
+  auto update = [&](const Eigen::Vector2d& world, bool occupied, float range) {
     int r, c;
-    if (!cell_of(robot.to_world(f), r, c)) return;
+    if (!cell_of(world, r, c)) return;
     const std::size_t k = static_cast<std::size_t>(r) * cols_ + c;
-    if (stamp_[k] == frame_ * 2 + (occupied ? 1 : 0)) return;
-    if (occupied && stamp_[k] == frame_ * 2) {
-      // free and occupied in one frame: occupied wins
-    } else if (!occupied && stamp_[k] == frame_ * 2 + 1) {
-      return;
+    const int mark = frame_ * 2 + (occupied ? 1 : 0);
+    if (stamp_[k] == mark || (!occupied && stamp_[k] == frame_ * 2 + 1)) return;  // occupied wins in a frame
+    const bool undo_free = occupied && stamp_[k] == frame_ * 2;
+    const bool was_seen = seen[k] != 0 && stamp_[k] < frame_ * 2;  // seen before this frame
+    stamp_[k] = mark;
+    float& l = L[k];
+    const float before = undo_free ? l + static_cast<float>(params_.miss) : l;
+    l = static_cast<float>(std::clamp(static_cast<double>(before) + (occupied ? params_.hit : -params_.miss),
+                                      -params_.clamp, params_.clamp));
+    if ((before > 0.0f) != (l > 0.0f)) mark_dirty(r, c);
+    if (occupied) {
+      // The foot seen nearest, or a new one where the cell was not occupied before.
+      if (before <= 0.0f || range <= foot_range_[k] + 0.3f) {
+        const Eigen::Vector2f f = world.cast<float>();
+        if (l > 0.0f && f != foot_[k]) mark_dirty(r, c);
+        foot_[k] = f;
+        foot_range_[k] = range;
+      }
+      if (before <= 0.0f && l > 0.0f && was_seen) appeared_.push_back(cell_centre(r, c));
+    } else if (before > 0.0f && l <= 0.0f) {
+      vanished_.push_back(cell_centre(r, c));
     }
-    stamp_[k] = frame_ * 2 + (occupied ? 1 : 0);
-    float& l = log_odds_.at<float>(r, c);
-    l = static_cast<float>(std::clamp(l + (occupied ? params_.hit : -params_.miss), -params_.clamp, params_.clamp));
-    seen_.at<std::uint8_t>(r, c) = 1;
+    seen[k] = 1;
   };
-  for (int u = 0; u < w; u += params_.column_step) {
-    // First obstacle pixel from the bottom (two in a row, against single noisy pixels).
-    int edge = -1;
-    for (int v = h - 1; v >= 1; --v)
-      if (binary.at<std::uint8_t>(v, u) == 0 && binary.at<std::uint8_t>(v - 1, u) == 0) {
-        edge = v;
+  const double range_occ = params_.occupied_range;
+  const int n_rays = rays();
+  // Per ray: the foot of the nearest obstacle (robot frame), NaN where the ray meets none.
+  feet_.assign(static_cast<std::size_t>(n_rays), Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  for (int i = 0; i < n_rays; ++i) {
+    const int b = ray_begin_[i], e = ray_begin_[i + 1];
+    int last_free = -1;  // last sample seen as floor
+    int run_start = -1;  // first sample of the current run of non-floor samples
+    int run_pixels = 0;  // distinct pixels in that run
+    std::int32_t run_last_pixel = -1;
+    int foot = -1;
+    for (int j = b; j < e; ++j) {
+      const std::int32_t px = sample_pixel_[j];
+      if (pixel_free(px)) {
+        // A run of non-floor samples over a single pixel is noise: neither floor nor obstacle.
+        run_start = -1;
+        run_pixels = 0;
+        run_last_pixel = -1;
+        last_free = j;
+        update(robot.to_world(sample_point_[j].cast<double>()), false, sample_range_[j]);
+        continue;
+      }
+      if (run_start < 0) run_start = j;
+      if (px != run_last_pixel) {
+        ++run_pixels;
+        run_last_pixel = px;
+      }
+      if (run_pixels >= 2) {
+        foot = run_start;
         break;
       }
-    for (int v = h - 1; v > edge; v -= params_.row_step) {
-      const Eigen::Vector2d& f = pixel_floor_[static_cast<std::size_t>(v) * w + u];
-      if (!f.allFinite() || f.squaredNorm() > range2) break;
-      update(f, false);
     }
-    if (edge >= 0) {
-      const Eigen::Vector2d& f = pixel_floor_[static_cast<std::size_t>(edge) * w + u];
-      if (f.allFinite() && f.squaredNorm() <= range2) {
-        const Eigen::Vector2d dir = f.normalized();
-        for (double s = 0.0; s <= params_.obstacle_depth + 1e-9; s += 0.5 * params_.resolution)
-          update(f + s * dir, true);
-      }
+    // No floor before it on this ray: the obstacle's foot is out of view (beside the image or in the
+    // blind zone), and what is seen is its side, above the ground: no occupancy from it.
+    if (foot < 0 || last_free < b) continue;
+    // The foot lies between the last floor sample and the first non-floor one: bisect on the floor.
+    Eigen::Vector2d a = sample_point_[last_free].cast<double>();
+    Eigen::Vector2d z = sample_point_[foot].cast<double>();
+    for (int it = 0; it < 4; ++it) {
+      const Eigen::Vector2d m = 0.5 * (a + z);
+      Eigen::Vector2d px;
+      if (!camera_->floor_to_image(m, px)) break;
+      const int u = std::clamp(static_cast<int>(std::lround(px.x())), 0, w - 1);
+      const int v = std::clamp(static_cast<int>(std::lround(px.y())), 0, h - 1);
+      if (pixel_free(v * w + u))
+        a = m;
+      else
+        z = m;
     }
+    if ((a - foot_point_).norm() <= range_occ) feet_[static_cast<std::size_t>(i)] = a;
   }
-  distance_dirty_ = true;
+  // A foot stands on a surface: a neighbouring ray meets it near by. A foot alone is a ray that
+  // grazed a silhouette's edge (or noise), seen up the obstacle's side: not occupancy.
+  auto range_of = [&](int i) { return (feet_[static_cast<std::size_t>(i)] - foot_point_).norm(); };
+  for (int i = 0; i < n_rays; ++i) {
+    const Eigen::Vector2d& f = feet_[static_cast<std::size_t>(i)];
+    if (!f.allFinite()) continue;
+    const double range = range_of(i);
+    const double tol = std::max(0.08, 0.04 * range);
+    bool supported = false;
+    for (int k : {i - 1, i + 1})
+      if (k >= 0 && k < n_rays && feet_[static_cast<std::size_t>(k)].allFinite() && std::abs(range_of(k) - range) <= tol)
+        supported = true;
+    if (!supported) continue;
+    const Eigen::Vector2d dir = ray_dir_[i].cast<double>();
+    for (double s = 0.0; s <= params_.obstacle_depth + 1e-9; s += 0.5 * params_.resolution)
+      update(robot.to_world(f + s * dir), true, static_cast<float>(range));
+  }
   return true;
 }
 
-bool FloorMap::occupied(const Eigen::Vector2d& p) const noexcept {
+void FloorMap::mark_footprint(const sim::Pose& pose, double radius) noexcept {
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !(radius >= 0.0)) return;
+  if (!grow_to(pose.x - radius - 0.1, pose.y - radius - 0.1, pose.x + radius + 0.1, pose.y + radius + 0.1)) return;
+  int r0, c0, r1, c1;
+  if (!cell_of({pose.x - radius, pose.y - radius}, r0, c0) || !cell_of({pose.x + radius, pose.y + radius}, r1, c1))
+    return;
+  for (int r = r0; r <= r1; ++r)
+    for (int c = c0; c <= c1; ++c)
+      if ((cell_centre(r, c) - Eigen::Vector2d(pose.x, pose.y)).norm() <= radius)
+        traversed_.at<std::uint8_t>(r, c) = 1;
+}
+
+CellState FloorMap::state(const Eigen::Vector2d& p) const noexcept {
+  int r, c;
+  if (!cell_of(p, r, c)) return CellState::unknown;
+  if (log_odds_.at<float>(r, c) > 0.0f) return CellState::occupied;
+  if (seen_.at<std::uint8_t>(r, c) || traversed_.at<std::uint8_t>(r, c)) return CellState::free;
+  return CellState::unknown;
+}
+
+std::vector<Eigen::Vector2d> FloorMap::obstacle_points() const {
+  std::vector<Eigen::Vector2d> out;
+  const float* L = log_odds_.ptr<float>();
+  for (std::size_t k = 0; k < foot_.size(); ++k)
+    if (L[k] > 0.0f) out.push_back(foot_[k].cast<double>());
+  return out;
+}
+
+bool FloorMap::occupied(const Eigen::Vector2d& p) const noexcept { return state(p) == CellState::occupied; }
+
+bool FloorMap::known(const Eigen::Vector2d& p) const noexcept {
   int r, c;
   if (!cell_of(p, r, c)) return false;
-  return log_odds_.at<float>(r, c) > 0.0f;
+  return seen_.at<std::uint8_t>(r, c) || traversed_.at<std::uint8_t>(r, c);
 }
 
 double FloorMap::clearance(const Eigen::Vector2d& p) noexcept {
   update_distance();
   int r, c;
-  if (!cell_of(p, r, c)) return 0.0;
-  return distance_.at<float>(r, c);
+  if (!cell_of(p, r, c)) return kFar;
+  // A first answer from the nearest feet of the cells around (the propagated field can miss the
+  // nearest foot by a centimetre or so), then every foot within that distance, exactly.
+  double best2 = static_cast<double>(kFar) * kFar;
+  for (int dr = -1; dr <= 1; ++dr)
+    for (int dc = -1; dc <= 1; ++dc) {
+      const int rr = r + dr, cc = c + dc;
+      if (rr < 0 || cc < 0 || rr >= rows_ || cc >= cols_) continue;
+      const int s = nearest_[static_cast<std::size_t>(rr) * cols_ + cc];
+      if (s < 0) continue;
+      best2 = std::min(best2, (foot_[static_cast<std::size_t>(s)].cast<double>() - p).squaredNorm());
+    }
+  if (best2 >= kDistanceLimit * kDistanceLimit) return kFar;
+  const int span = static_cast<int>(std::ceil(std::sqrt(best2) / params_.resolution)) + 1;
+  const int r0 = std::max(0, r - span), r1 = std::min(rows_ - 1, r + span);
+  const int c0 = std::max(0, c - span), c1 = std::min(cols_ - 1, c + span);
+  const float* L = log_odds_.ptr<float>();
+  const float px = static_cast<float>(p.x()), py = static_cast<float>(p.y());
+  float b2 = static_cast<float>(best2);
+  for (int rr = r0; rr <= r1; ++rr) {
+    const std::size_t row = static_cast<std::size_t>(rr) * cols_;
+    for (int cc = c0; cc <= c1; ++cc) {
+      if (!(L[row + cc] > 0.0f)) continue;
+      const Eigen::Vector2f& f = foot_[row + cc];
+      const float dx = f.x() - px, dy = f.y() - py;
+      b2 = std::min(b2, dx * dx + dy * dy);
+    }
+  }
+  return std::sqrt(static_cast<double>(b2));
+}
+
+const cv::Mat& FloorMap::distance() noexcept {
+  update_distance();
+  return distance_;
+}
+
+void FloorMap::mark_dirty(int r, int c) noexcept {
+  dirty_r0_ = std::min(dirty_r0_, r);
+  dirty_c0_ = std::min(dirty_c0_, c);
+  dirty_r1_ = std::max(dirty_r1_, r);
+  dirty_c1_ = std::max(dirty_c1_, c);
 }
 
 void FloorMap::update_distance() noexcept {
-  if (!distance_dirty_) return;
-  cv::Mat freemask = log_odds_ <= 0.0f;  // 255 where not occupied
-  cv::distanceTransform(freemask, distance_, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  distance_ *= params_.resolution;  // [m] to the nearest occupied cell centre
-  distance_dirty_ = false;
+  const std::size_t n = static_cast<std::size_t>(rows_) * cols_;
+  if (nearest_.size() != n || distance_.rows != rows_ || distance_.cols != cols_) {
+    nearest_.assign(n, -1);
+    distance_.create(rows_, cols_, CV_32F);
+    distance_.setTo(kFar);
+    dirty_r0_ = 0;
+    dirty_c0_ = 0;
+    dirty_r1_ = rows_ - 1;
+    dirty_c1_ = cols_ - 1;
+  }
+  if (dirty_r0_ > dirty_r1_) return;
+  // Only cells within distance_limit of a changed cell can change: recompute those, from the
+  // feet within distance_limit of them.
+  const int reach = static_cast<int>(std::ceil(kDistanceLimit / params_.resolution)) + 1;
+  const int wr0 = std::max(0, dirty_r0_ - reach), wc0 = std::max(0, dirty_c0_ - reach);
+  const int wr1 = std::min(rows_ - 1, dirty_r1_ + reach), wc1 = std::min(cols_ - 1, dirty_c1_ + reach);
+  const int gr0 = std::max(0, wr0 - reach), gc0 = std::max(0, wc0 - reach);
+  const int gr1 = std::min(rows_ - 1, wr1 + reach), gc1 = std::min(cols_ - 1, wc1 + reach);
+  dirty_r0_ = dirty_c0_ = std::numeric_limits<int>::max();
+  dirty_r1_ = dirty_c1_ = -1;
+  // Exact distances to the feet, propagated as the nearest foot's cell (8-point sequential
+  // Euclidean distance transform, forward and backward passes) over the region.
+  const int R = gr1 - gr0 + 1, C = gc1 - gc0 + 1;
+  try {
+    near_tmp_.assign(static_cast<std::size_t>(R) * C, -1);
+    d2_tmp_.assign(static_cast<std::size_t>(R) * C, kFar * kFar);
+  } catch (...) {
+    return;
+  }
+  const float* L = log_odds_.ptr<float>();
+  const float res = static_cast<float>(params_.resolution);
+  const float ox = static_cast<float>(origin_.x()) + (static_cast<float>(gc0) + 0.5f) * res;
+  const float oy = static_cast<float>(origin_.y()) + (static_cast<float>(gr0) + 0.5f) * res;
+  for (int r = 0; r < R; ++r)
+    for (int c = 0; c < C; ++c) {
+      const std::size_t g = static_cast<std::size_t>(r + gr0) * cols_ + (c + gc0);
+      if (!(L[g] > 0.0f)) continue;
+      const std::size_t k = static_cast<std::size_t>(r) * C + c;
+      near_tmp_[k] = static_cast<int>(g);
+      const float dx = foot_[g].x() - (ox + static_cast<float>(c) * res), dy = foot_[g].y() - (oy + static_cast<float>(r) * res);
+      d2_tmp_[k] = dx * dx + dy * dy;
+    }
+  auto relax = [&](int r, int c, int rn, int cn) {
+    if (rn < 0 || cn < 0 || rn >= R || cn >= C) return;
+    const int s = near_tmp_[static_cast<std::size_t>(rn) * C + cn];
+    if (s < 0) return;
+    const std::size_t k = static_cast<std::size_t>(r) * C + c;
+    const Eigen::Vector2f& f = foot_[static_cast<std::size_t>(s)];
+    const float dx = f.x() - (ox + static_cast<float>(c) * res), dy = f.y() - (oy + static_cast<float>(r) * res);
+    const float dd = dx * dx + dy * dy;
+    if (dd < d2_tmp_[k]) {
+      d2_tmp_[k] = dd;
+      near_tmp_[k] = s;
+    }
+  };
+  for (int r = 0; r < R; ++r) {
+    for (int c = 0; c < C; ++c) {
+      relax(r, c, r - 1, c - 1);
+      relax(r, c, r - 1, c);
+      relax(r, c, r - 1, c + 1);
+      relax(r, c, r, c - 1);
+    }
+    for (int c = C - 1; c >= 0; --c) relax(r, c, r, c + 1);
+  }
+  for (int r = R - 1; r >= 0; --r) {
+    for (int c = C - 1; c >= 0; --c) {
+      relax(r, c, r + 1, c + 1);
+      relax(r, c, r + 1, c);
+      relax(r, c, r + 1, c - 1);
+      relax(r, c, r, c + 1);
+    }
+    for (int c = 0; c < C; ++c) relax(r, c, r, c - 1);
+  }
+  // Written back where the region holds every foot within distance_limit; farther counts as far.
+  const float limit2 = static_cast<float>(kDistanceLimit * kDistanceLimit);
+  float* d = distance_.ptr<float>();
+  for (int r = wr0; r <= wr1; ++r)
+    for (int c = wc0; c <= wc1; ++c) {
+      const std::size_t k = static_cast<std::size_t>(r - gr0) * C + (c - gc0);
+      const std::size_t g = static_cast<std::size_t>(r) * cols_ + c;
+      if (d2_tmp_[k] < limit2) {
+        d[g] = std::sqrt(d2_tmp_[k]);
+        nearest_[g] = near_tmp_[k];
+      } else {
+        d[g] = kFar;
+        nearest_[g] = -1;
+      }
+    }
 }
 
 bool FloorMap::segment_clear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double inflation) noexcept {
@@ -129,16 +462,12 @@ bool FloorMap::segment_clear(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
   const double len = (b - a).norm();
   const int n = std::max(1, static_cast<int>(std::ceil(len / (0.5 * params_.resolution))));
   for (int i = 0; i <= n; ++i) {
+    const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / n);
     int r, c;
-    if (!cell_of(a + (b - a) * (static_cast<double>(i) / n), r, c)) return false;
-    if (distance_.at<float>(r, c) < inflation) return false;
+    if (!cell_of(p, r, c)) return false;
+    if (clearance(p) < inflation) return false;
   }
   return true;
-}
-
-const cv::Mat& FloorMap::distance() noexcept {
-  update_distance();
-  return distance_;
 }
 
 }  // namespace harmonav::nav

@@ -65,6 +65,17 @@ class Run {
     tracker_.reset(mission.start);
   }
 
+  //! The map as it stands (NavResult::map).
+  MapSnapshot snapshot() const {
+    MapSnapshot s;
+    s.origin = map_.origin();
+    s.resolution = map_.resolution();
+    s.log_odds = map_.log_odds().clone();
+    s.seen = map_.seen().clone();
+    s.traversed = map_.traversed().clone();
+    return s;
+  }
+
   void execute() {
     View view;
     while (!done_) {
@@ -91,8 +102,10 @@ class Run {
         lr.frame = view.frame.clone();
         lr.binary = view.binary.clone();
       }
-      // Map update.
+      // Map update: what the camera sees, and the floor the robot stands on (at the start also the
+      // floor around it that the camera cannot see from there, turning or not: the start is clear).
       map_.integrate(view.binary, est);
+      map_.mark_footprint(est, look_count_ == 1 ? std::max(L_.robot_radius, map_.blind_radius()) : L_.robot_radius);
       // Plan.
       PlanRequest request;
       request.binary = &view.binary;
@@ -306,6 +319,7 @@ NavResult Pilot::run(Platform& platform, const Mission& mission) const noexcept 
   try {
     Run run(config_, controllers_, camera_, v_ref_, platform, mission, res);
     run.execute();
+    if (L.keep_map) res.map = run.snapshot();
   } catch (const std::exception& e) {
     res.outcome = Outcome::error;
     res.message = e.what();

@@ -99,6 +99,9 @@ std::vector<Eigen::Vector2d> GridPlanner::plan(FloorMap& map, const Eigen::Vecto
   std::vector<Eigen::Vector2d> path;
   if (reached_goal) *reached_goal = false;
   try {
+    // Room on the map for the start, the goal and a way around them.
+    map.ensure({std::min(start.x(), goal.x()) - 1.0, std::min(start.y(), goal.y()) - 1.0,
+                std::max(start.x(), goal.x()) + 1.0, std::max(start.y(), goal.y()) + 1.0});
     const cv::Mat& distance = map.distance();
     const int rows = map.rows(), cols = map.cols();
     const Eigen::Vector2d origin = map.origin();

@@ -1,8 +1,13 @@
-// harmonav::nav: the guard stage of the navigation loop: before a commanded step
-// is driven, the footprint is predicted over it from the commanded wheels and
-// checked against the floor map; a step that would bring the robot onto an
-// obstacle seen before is not driven.
+// harmonav::nav: the guard stage of the navigation loop, the safety that does not
+// depend on the controllers: before a commanded step is driven, the footprint is
+// predicted over it from the commanded wheels (the turn, then the straight part of
+// a settled turn) and checked against the floor map, which remembers obstacles that
+// have left the view (the blind zone in front of the robot). A step is refused when
+// it would bring the footprint nearer than the margin to a mapped obstacle (unless it
+// moves away from it) or onto floor the camera has never seen.
 #pragma once
+
+#include <string>
 
 #include "harmonav/nav/floor_map.hpp"
 #include "harmonav/nav/track.hpp"
@@ -11,9 +16,19 @@
 namespace harmonav::nav {
 
 struct GuardParams {
-  bool enabled{true};     //!< stop a step that would bring the footprint onto an obstacle of the floor map
-  double margin{0.05};    //!< the guard keeps this much beyond the robot radius from mapped obstacles [m]
-  void validate() const;  //!< throws ConfigError
+  bool enabled{true};       //!< check every commanded step before it is driven
+  double margin{0.05};      //!< kept beyond the robot radius from mapped obstacles [m]
+  double min_margin{0.01};  //!< the least margin, in a passage that needs less than `margin` [m]
+  bool unknown{true};       //!< refuse steps onto floor never seen (nor stood on)
+  void validate() const;    //!< throws ConfigError
+};
+
+//! What the guard found.
+struct GuardVerdict {
+  bool allowed{true};
+  bool unknown{false};      //!< refused: the footprint would enter floor never seen
+  double clearance{1e6};    //!< least predicted footprint clearance over the step [m] (to mapped obstacles)
+  Eigen::Vector2d where{0, 0};  //!< where it was refused (world frame) [m]
 };
 
 class Guard {
@@ -21,10 +36,14 @@ class Guard {
   //! Throws ConfigError for bad parameters or radius.
   Guard(GuardParams params, double robot_radius);
   const GuardParams& params() const noexcept { return params_; }
-  //! Whether the commanded step, from the estimated pose `from`, may be driven. A step that
-  //! ends nearer than radius + margin to a mapped obstacle is refused unless it moves away
-  //! from the obstacle. Always true when disabled. Never throws.
-  bool allows(FloorMap& map, const sim::Pose& from, const StepCommand& step, double dt) noexcept;
+  //! Checks the commanded step from the estimated pose `from`, keeping `margin` [m] (clamped to
+  //! [min_margin, params.margin]; negative: params.margin) from mapped obstacles. Never throws.
+  GuardVerdict check(FloorMap& map, const sim::Pose& from, const StepCommand& step, double dt,
+                     double margin = -1.0) noexcept;
+  //! Whether the step may be driven (check(...).allowed). Always true when disabled.
+  bool allows(FloorMap& map, const sim::Pose& from, const StepCommand& step, double dt) noexcept {
+    return check(map, from, step, dt).allowed;
+  }
 
  private:
   GuardParams params_;

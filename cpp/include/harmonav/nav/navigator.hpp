@@ -50,6 +50,7 @@ struct NavParams {
   double robot_radius{0.2};     //!< footprint radius for collisions, planning and the guard [m]
   Feedback feedback{Feedback::odometry};
   double score_speed{0.0};  //!< v_ref of the BARN score [m/s]; 0: `speed`
+  bool keep_map{false};     //!< return the floor map at the end of the run (NavResult::map)
   void validate() const;    //!< throws ConfigError
 };
 

@@ -52,6 +52,16 @@ struct LookRecord {
   std::string action;                   //!< "track", "turn_to_look", "scan", "stop"
 };
 
+//! The floor map at the end of a run (NavParams::keep_map).
+struct MapSnapshot {
+  Eigen::Vector2d origin{0, 0};  //!< world point of cell (0, 0)'s corner [m]
+  double resolution{0.0};        //!< [m]
+  cv::Mat log_odds;              //!< CV_32F, > 0 occupied
+  cv::Mat seen;                  //!< CV_8U, 1 seen by the camera
+  cv::Mat traversed;             //!< CV_8U, 1 stood on by the robot
+  bool empty() const noexcept { return log_odds.empty(); }
+};
+
 struct NavResult {
   Outcome outcome{Outcome::error};
   bool success{false};
@@ -71,6 +81,7 @@ struct NavResult {
   std::string message;
   std::vector<StepRecord> steps;
   std::vector<LookRecord> looks_log;
+  MapSnapshot map;              //!< the floor map at the end (with NavParams::keep_map)
   double compute_seconds{0.0};  //!< wall-clock time of the run [s]
 };
 
