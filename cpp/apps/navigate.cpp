@@ -39,7 +39,7 @@ const char* kUsage =
     "usage: harmonav-navigate --port PORT --source SOURCE --controllers PAIR.json --goal FORWARD,LEFT\n"
     "                         [--camera CAMERA.json] [--robot ROBOT.json] [--dt S] [--speed M/S]\n"
     "                         [--fraction F] [--time-limit S] [--planner floor_map|image]\n"
-    "                         [--turns settle|held] [--first-step-rate on|off]\n"
+    "                         [--turns settle|held] [--first-step-rate on|off] [--look-around on|off]\n"
     "                         [--goal-tolerance M] [--log CYCLES.csv] [--summary SUMMARY.json]\n"
     "                         [--width PX --height PX] [--quiet]\n"
     "\n"
@@ -57,6 +57,8 @@ const char* kUsage =
     "  --first-step-rate  on: the first step of each look feeds forward the rate of the path's first\n"
     "                 segment; off: 0 (the hold before the path starts); default: as the pair's\n"
     "                 training references (its metadata), else off\n"
+    "  --look-around  on (default): at the start, turn once around on the spot, looking, before\n"
+    "                 planning (the guard drives only onto floor the camera has seen); off: plan at once\n"
     "  --dt, --speed  sampling time [s] and reference speed [m/s]; default: what the pair was designed\n"
     "                 for (its metadata sampling_time, reference_speed), else the simulator's defaults\n"
     "\n"
@@ -115,7 +117,7 @@ int main(int argc, char** argv) {
     static const char* known[] = {"--port",    "--source", "--controllers",     "--goal",     "--camera",
                                   "--robot",   "--dt",     "--speed",           "--fraction", "--time-limit",
                                   "--planner", "--turns",  "--first-step-rate", "--log",      "--summary",
-                                  "--width",   "--height"};
+                                  "--width",   "--height", "--look-around"};
     if (std::find(std::begin(known), std::end(known), a) == std::end(known) || i + 1 >= argc) {
       std::fprintf(stderr, "harmonav-navigate: %s '%s'\n%s", i + 1 >= argc ? "missing value for" : "unknown option",
                    a.c_str(), kUsage);
@@ -154,6 +156,11 @@ int main(int argc, char** argv) {
       const std::string v = opt["--first-step-rate"];
       if (v != "on" && v != "off") throw ConfigError("--first-step-rate", "expected on or off, got '" + v + "'");
       config.track.first_step_rate = v == "on";
+    }
+    if (opt.count("--look-around")) {
+      const std::string v = opt["--look-around"];
+      if (v != "on" && v != "off") throw ConfigError("--look-around", "expected on or off, got '" + v + "'");
+      config.plan.look_around = v == "on";
     }
     config.loop.feedback = nav::Feedback::odometry;  // the real robot knows its pose from its encoders only
     config.validate();

@@ -175,6 +175,11 @@ void bind_nav(py::module_& m) {
       .def_property_readonly("resolution", &FloorMap::resolution)
       .def_property_readonly("shape", [](const FloorMap& fm) { return py::make_tuple(fm.rows(), fm.cols()); })
       .def_property_readonly("rays", &FloorMap::rays, "ground rays across the field of view")
+      .def(
+          "obstacle_points", [](const FloorMap& fm) { return points(fm.obstacle_points()); },
+          "the obstacle feet of the occupied cells (n x 2) [m]")
+      .def("block", &FloorMap::block, py::arg("point"), "an obstacle for planning and the guard, not evidence")
+      .def_property_readonly("blind_radius", &FloorMap::blind_radius, "[m]")
       .def("state", &FloorMap::state, py::arg("point"))
       .def("occupied", &FloorMap::occupied, py::arg("point"))
       .def("known", &FloorMap::known, py::arg("point"))
@@ -224,6 +229,9 @@ void bind_nav(py::module_& m) {
       .field("feedback", &NavParams::feedback)
       .field("score_speed", &NavParams::score_speed, "[m/s]")
       .field("keep_map", &NavParams::keep_map, "return the floor map at the end of the run (NavResult.map)")
+      .field("livelock_looks", &NavParams::livelock_looks,
+             "this many looks in a row from one place block the way tried; the third time: safe stop (0: off)")
+      .field("livelock_distance", &NavParams::livelock_distance, "[m]")
       .done();
   ParamsBinder<LookParams>(m, "LookParams", "The look stage: stand, take a frame, Algorithm 2")
       .field("look_time", &LookParams::look_time, "time spent standing per look [s]")
@@ -237,12 +245,15 @@ void bind_nav(py::module_& m) {
       .field("look_turn", &PlanParams::look_turn, "[rad]")
       .field("scan_turn", &PlanParams::scan_turn, "[rad]")
       .field("no_path_timeout", &PlanParams::no_path_timeout, "[s]")
+      .field("look_around", &PlanParams::look_around, "turn once around on the spot at the start, looking")
       .field("grid", &PlanParams::grid, "floor_map: the A* costs")
       .field("image", &PlanParams::image, "image: the image-plane planner (half_width: the robot radius)")
       .done();
   ParamsBinder<GuardParams>(m, "GuardParams", "The guard stage: each commanded step checked against the map")
       .field("enabled", &GuardParams::enabled)
       .field("margin", &GuardParams::margin, "kept beyond the robot radius [m]")
+      .field("min_margin", &GuardParams::min_margin, "the least margin, in a passage that needs less [m]")
+      .field("unknown", &GuardParams::unknown, "refuse steps onto floor never seen")
       .done();
   ParamsBinder<TrackParams>(m, "TrackParams", "The track stage: reference signals, controllers, Algorithm 3")
       .field("fraction", &TrackParams::fraction, "of each planned path tracked before looking again")
@@ -308,6 +319,8 @@ void bind_nav(py::module_& m) {
       .def_readonly("collided_with", &NavResult::collided_with)
       .def_readonly("guard_stops", &NavResult::guard_stops)
       .def_readonly("tracking_aborts", &NavResult::tracking_aborts)
+      .def_readonly("livelocks", &NavResult::livelocks)
+      .def_readonly("turn_time", &NavResult::turn_time, "time spent turning on the spot [s]")
       .def_readonly("free_side", &NavResult::free_side, "the side the pipeline took as free floor")
       .def_readonly("message", &NavResult::message)
       .def_readonly("compute_seconds", &NavResult::compute_seconds, "wall-clock [s]")

@@ -90,7 +90,8 @@ std::vector<std::shared_ptr<const vision::CameraModel>> cameras() {
   vision::PinholeParams ph = vision::PinholeParams::from_fov(320, 240, 80.0 * kPi / 180.0, 0.45, 0.5);
   ph.position = {0.05, 0.1, 0.45};  // off the robot's centre
   ph.k1 = -0.08;
-  return {default_camera(), std::make_shared<vision::FloorAngleCamera>(fa), std::make_shared<vision::PinholeCamera>(ph)};
+  return {default_camera(), std::make_shared<vision::FloorAngleCamera>(fa),
+          std::make_shared<vision::PinholeCamera>(ph)};
 }
 }  // namespace
 

@@ -135,7 +135,8 @@ def test_the_free_side_follows_the_floor_the_robot_starts_on():
     cfg.pipeline.free_side = vision.FreeSide.bright  # the paper's reading: a bright floor
     cfg.plan.no_path_timeout = 5.0
     r = nav.Navigator(dark_floor_world(), nav.default_controllers(), cam, cfg).run()
-    assert r.outcome == nav.Outcome.no_path
+    assert r.outcome == nav.Outcome.no_path  # a safe stop at once, saying why
+    assert "floor in front of the robot reads as obstacle" in r.message and r.path_length < 0.01
 
 
 def test_the_shipped_designed_pairs_navigate_without_crashing():

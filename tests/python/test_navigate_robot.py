@@ -71,7 +71,9 @@ def navigate_command(replay, pty, *extra):
         app("harmonav-navigate"),
         "--port", pty, "--source", str(replay / "frames"), "--controllers", str(replay / "pair.json"),
         "--goal", "1.0,0", "--log", str(replay / "cycles.csv"), "--summary", str(replay / "summary.json"),
-        "--time-limit", "30", *extra,
+        "--time-limit", "30",
+        "--look-around", "off",  # replayed frames of a straight drive cannot turn with the robot
+        *extra,
     ]  # fmt: skip
 
 

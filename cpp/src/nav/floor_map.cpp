@@ -24,9 +24,9 @@ void FloorMapParams::validate() const {
   require_positive(max_range, "max_range");
   require_positive(occupied_range, "occupied_range");
   require_positive(sample_spacing, "sample_spacing");
-  require(sample_spacing <= resolution, "sample_spacing",
-          "must not exceed the resolution (" + detail::to_text(resolution) + " m), got " +
-              detail::to_text(sample_spacing));
+  require(
+      sample_spacing <= resolution, "sample_spacing",
+      "must not exceed the resolution (" + detail::to_text(resolution) + " m), got " + detail::to_text(sample_spacing));
   require_non_negative(obstacle_depth, "obstacle_depth");
   require_positive(hit, "hit");
   require_positive(miss, "miss");
@@ -49,6 +49,7 @@ FloorMap::FloorMap(const Eigen::Vector4d& area, std::shared_ptr<const vision::Ca
   const std::size_t n = static_cast<std::size_t>(rows_) * cols_;
   foot_.assign(n, Eigen::Vector2f::Zero());
   foot_range_.assign(n, kFar);
+  blocked_.assign(n, 0);
   stamp_.assign(n, -1);
   build_rays();
 }
@@ -130,7 +131,9 @@ bool FloorMap::grow_to(double x0, double y0, double x1, double y1) noexcept {
   if (x0 >= mx0 && y0 >= my0 && x1 < mx1 && y1 < my1) return true;
   // Whole cells on each side that needs room, at least grow_step.
   const int step = static_cast<int>(std::ceil(params_.grow_step / res));
-  auto extra = [&](double need) { return need > 0.0 ? std::max(step, static_cast<int>(std::ceil(need / res)) + 1) : 0; };
+  auto extra = [&](double need) {
+    return need > 0.0 ? std::max(step, static_cast<int>(std::ceil(need / res)) + 1) : 0;
+  };
   const int left = extra(mx0 - x0), below = extra(my0 - y0), right = extra(x1 - mx1), above = extra(y1 - my1);
   const int nc = cols_ + left + right, nr = rows_ + below + above;
   if (static_cast<double>(nr) * nc > kMaxCells) return false;
@@ -146,12 +149,14 @@ bool FloorMap::grow_to(double x0, double y0, double x1, double y1) noexcept {
     auto grow_vec = [&](auto& v, auto fill) {
       std::remove_reference_t<decltype(v)> bigger(static_cast<std::size_t>(nr) * nc, fill);
       for (int r = 0; r < rows_; ++r)
-        std::copy(v.begin() + static_cast<std::ptrdiff_t>(r) * cols_, v.begin() + static_cast<std::ptrdiff_t>(r + 1) * cols_,
+        std::copy(v.begin() + static_cast<std::ptrdiff_t>(r) * cols_,
+                  v.begin() + static_cast<std::ptrdiff_t>(r + 1) * cols_,
                   bigger.begin() + static_cast<std::ptrdiff_t>(r + below) * nc + left);
       v.swap(bigger);
     };
     grow_vec(foot_, Eigen::Vector2f::Zero().eval());
     grow_vec(foot_range_, kFar);
+    grow_vec(blocked_, std::uint8_t{0});
     grow_vec(stamp_, -1);
   } catch (...) {
     return false;
@@ -274,7 +279,8 @@ bool FloorMap::integrate(const cv::Mat& binary, const sim::Pose& pose) noexcept 
     const double tol = std::max(0.08, 0.04 * range);
     bool supported = false;
     for (int k : {i - 1, i + 1})
-      if (k >= 0 && k < n_rays && feet_[static_cast<std::size_t>(k)].allFinite() && std::abs(range_of(k) - range) <= tol)
+      if (k >= 0 && k < n_rays && feet_[static_cast<std::size_t>(k)].allFinite() &&
+          std::abs(range_of(k) - range) <= tol)
         supported = true;
     if (!supported) continue;
     const Eigen::Vector2d dir = ray_dir_[i].cast<double>();
@@ -282,6 +288,16 @@ bool FloorMap::integrate(const cv::Mat& binary, const sim::Pose& pose) noexcept 
       update(robot.to_world(f + s * dir), true, static_cast<float>(range));
   }
   return true;
+}
+
+void FloorMap::block(const Eigen::Vector2d& p) noexcept {
+  if (!p.allFinite() || !grow_to(p.x() - 0.1, p.y() - 0.1, p.x() + 0.1, p.y() + 0.1)) return;
+  int r, c;
+  if (!cell_of(p, r, c)) return;
+  const std::size_t k = static_cast<std::size_t>(r) * cols_ + c;
+  if (!(log_odds_.at<float>(r, c) > 0.0f)) foot_[k] = p.cast<float>();
+  blocked_[k] = 1;
+  mark_dirty(r, c);
 }
 
 void FloorMap::mark_footprint(const sim::Pose& pose, double radius) noexcept {
@@ -292,8 +308,7 @@ void FloorMap::mark_footprint(const sim::Pose& pose, double radius) noexcept {
     return;
   for (int r = r0; r <= r1; ++r)
     for (int c = c0; c <= c1; ++c)
-      if ((cell_centre(r, c) - Eigen::Vector2d(pose.x, pose.y)).norm() <= radius)
-        traversed_.at<std::uint8_t>(r, c) = 1;
+      if ((cell_centre(r, c) - Eigen::Vector2d(pose.x, pose.y)).norm() <= radius) traversed_.at<std::uint8_t>(r, c) = 1;
 }
 
 CellState FloorMap::state(const Eigen::Vector2d& p) const noexcept {
@@ -345,7 +360,7 @@ double FloorMap::clearance(const Eigen::Vector2d& p) noexcept {
   for (int rr = r0; rr <= r1; ++rr) {
     const std::size_t row = static_cast<std::size_t>(rr) * cols_;
     for (int cc = c0; cc <= c1; ++cc) {
-      if (!(L[row + cc] > 0.0f)) continue;
+      if (!(L[row + cc] > 0.0f) && !blocked_[row + cc]) continue;
       const Eigen::Vector2f& f = foot_[row + cc];
       const float dx = f.x() - px, dy = f.y() - py;
       b2 = std::min(b2, dx * dx + dy * dy);
@@ -403,10 +418,11 @@ void FloorMap::update_distance() noexcept {
   for (int r = 0; r < R; ++r)
     for (int c = 0; c < C; ++c) {
       const std::size_t g = static_cast<std::size_t>(r + gr0) * cols_ + (c + gc0);
-      if (!(L[g] > 0.0f)) continue;
+      if (!(L[g] > 0.0f) && !blocked_[g]) continue;
       const std::size_t k = static_cast<std::size_t>(r) * C + c;
       near_tmp_[k] = static_cast<int>(g);
-      const float dx = foot_[g].x() - (ox + static_cast<float>(c) * res), dy = foot_[g].y() - (oy + static_cast<float>(r) * res);
+      const float dx = foot_[g].x() - (ox + static_cast<float>(c) * res),
+                  dy = foot_[g].y() - (oy + static_cast<float>(r) * res);
       d2_tmp_[k] = dx * dx + dy * dy;
     }
   auto relax = [&](int r, int c, int rn, int cn) {

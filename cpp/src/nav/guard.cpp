@@ -25,8 +25,7 @@ Guard::Guard(GuardParams params, double robot_radius) : params_(params), radius_
   require_positive(radius_, "robot_radius");
 }
 
-GuardVerdict Guard::check(FloorMap& map, const sim::Pose& e, const StepCommand& s, double dt,
-                          double margin) noexcept {
+GuardVerdict Guard::check(FloorMap& map, const sim::Pose& e, const StepCommand& s, double dt, double margin) noexcept {
   GuardVerdict out;
   if (!params_.enabled) return out;
   const double keep = margin < 0.0 ? params_.margin : std::clamp(margin, params_.min_margin, params_.margin);

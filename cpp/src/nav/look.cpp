@@ -21,6 +21,13 @@ LookStage::LookStage(std::shared_ptr<const vision::CameraModel> camera, const vi
   params_.validate();
 }
 
+double LookStage::floor_ahead(const cv::Mat& binary) noexcept {
+  if (binary.empty() || binary.type() != CV_8UC1) return 0.0;
+  const int h = binary.rows, w = binary.cols;
+  const cv::Rect band(w / 4, h - std::max(1, h / 8), std::max(1, w / 2), std::max(1, h / 8));
+  return cv::countNonZero(binary(band)) / static_cast<double>(band.area());
+}
+
 bool LookStage::look(Platform& platform, View& view, Outcome& outcome, std::string& message) {
   cv::Mat& frame = view.frame;
   outcome = Outcome::error;

@@ -47,6 +47,8 @@ void NavParams::validate() const {
   require_positive(robot_radius, "robot_radius");
   require_non_negative(score_speed, "score_speed");
   require_positive(min_auto_speed, "min_auto_speed");
+  require(livelock_looks >= 0, "livelock_looks", "must be >= 0 (0: off), got " + std::to_string(livelock_looks));
+  require_positive(livelock_distance, "livelock_distance");
 }
 
 void NavConfig::validate() const {

@@ -5,6 +5,9 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <utility>
+#include <vector>
 
 #include "harmonav/error.hpp"
 #include "harmonav/sim/unicycle.hpp"
@@ -33,6 +36,8 @@ Pilot::Pilot(control::ControllerPair controllers, std::shared_ptr<const vision::
 
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
+
 //! The map's area: the mission's, or the start and goal's bounding box.
 Eigen::Vector4d map_area(const Mission& m) {
   Eigen::Vector4d area = m.area;
@@ -59,7 +64,8 @@ class Run {
         planner_(make_path_planner(config.plan, camera, config.loop.robot_radius)),
         guard_(config.guard, config.loop.robot_radius),
         tracker_(controllers, config.track, config.wheels, config.loop.dt),
-        odometry_(config.odometry, mission.start) {
+        odometry_(config.odometry, mission.start),
+        camera_(camera) {
     if (L_.feedback == Feedback::true_pose && !platform_.true_pose())
       throw ConfigError("feedback", "true_pose needs a platform that knows the true pose (a simulation)");
     tracker_.reset(mission.start);
@@ -78,6 +84,7 @@ class Run {
 
   void execute() {
     View view;
+    const double around = look_around_step();
     while (!done_) {
       if (platform_.time() >= L_.time_limit) {
         finish(Outcome::timeout, "time limit reached");
@@ -94,6 +101,7 @@ class Run {
       const double t = platform_.time();
       ++look_count_;
       const sim::Pose est = estimate();
+      const Eigen::Vector2d here(est.x, est.y);
       LookRecord lr;
       lr.t = t;
       lr.pose = measured();
@@ -106,6 +114,40 @@ class Run {
       // floor around it that the camera cannot see from there, turning or not: the start is clear).
       map_.integrate(view.binary, est);
       map_.mark_footprint(est, look_count_ == 1 ? std::max(L_.robot_radius, map_.blind_radius()) : L_.robot_radius);
+      // The robot stands on floor: at the start the floor just in front of it must read as floor,
+      // or the pipeline's free side does not fit this floor and nothing it shows can be trusted.
+      if (look_count_ == 1 && LookStage::floor_ahead(view.binary) < 0.5) {
+        lr.action = "stop";
+        res_.looks_log.push_back(std::move(lr));
+        finish(Outcome::no_path, "the floor in front of the robot reads as obstacle at the start (free side " +
+                                     vision::to_string(res_.free_side) + "): no floor to drive on, safe stop");
+        break;
+      }
+      // At the start, look around: the floor beside and behind the robot is needed to move at all.
+      if (look_count_ == 1 && C_.plan.look_around) {
+        around_left_ = static_cast<int>(std::ceil(2.0 * kPi / around - 1e-6)) - 1;
+        around_sign_ = goal_bearing(est) >= 0 ? 1.0 : -1.0;
+      }
+      if (around_left_ > 0) {
+        --around_left_;
+        lr.action = "look_around";
+        res_.looks_log.push_back(std::move(lr));
+        spin(around_sign_ * 2.0 * kPi / std::ceil(2.0 * kPi / around - 1e-6));
+        continue;
+      }
+      // A look the guard asked for: toward floor it would not drive onto unseen.
+      if (look_at_) {
+        const Eigen::Vector2d target = *look_at_;
+        look_at_.reset();
+        const Eigen::Vector2d d = target - here;
+        const double bearing = robot::wrap_angle(std::atan2(d.y(), d.x()) - est.phi);
+        if (std::abs(bearing) > 0.25) {
+          lr.action = "turn_to_look";
+          res_.looks_log.push_back(std::move(lr));
+          spin(bearing);
+          continue;
+        }
+      }
       // Plan.
       PlanRequest request;
       request.binary = &view.binary;
@@ -130,7 +172,8 @@ class Run {
         if (t - no_path_since_ >= C_.plan.no_path_timeout) {
           lr.action = "stop";
           res_.looks_log.push_back(std::move(lr));
-          finish(Outcome::no_path, "no path for " + detail::to_text(t - no_path_since_) + " s: safe stop");
+          finish(Outcome::no_path, (plan.why.empty() ? std::string("no path") : plan.why) + " for " +
+                                       detail::to_text(t - no_path_since_) + " s: safe stop");
           break;
         }
         lr.action = "scan";
@@ -143,17 +186,34 @@ class Run {
       const long steps = tracker_.follow(plan.path, v_ref_, mission_.goal, mission_.goal_tolerance);
       lr.action = "track";
       lr.tracked_length = tracker_.tracked_length();
+      const Eigen::Vector2d aim = truncate(plan.path, lr.tracked_length).back();
       lr.path = std::move(plan.path);
       res_.looks_log.push_back(std::move(lr));
-      const bool stalled = track(steps);
+      const TrackEnd end = track(steps);
+      if (done_) break;
+      if (end.refused && end.verdict.unknown) {
+        // Unseen floor ahead: look at it (once from here; if it stays unseen, the way is blocked there).
+        const Eigen::Vector2d where = end.verdict.where;
+        bool again = false;
+        for (const auto& [pos, target] : looked_at_)
+          if ((pos - here).norm() < 0.1 && (target - where).norm() < 0.15) again = true;
+        if (again) {
+          map_.block(where);
+        } else {
+          looked_at_.push_back({here, where});
+          look_at_ = where;
+        }
+      }
+      const bool stalled = end.refused && end.first_step && !end.verdict.unknown;
       if (!stalled) no_path_since_ = -1.0;
-      if (stalled && !done_) {  // no way forward: as with no path, turn and look elsewhere
+      if (stalled) {  // no way forward: as with no path, turn and look elsewhere
         if (no_path_since_ < 0) {
           no_path_since_ = platform_.time();
           scan_sign_ = goal_bearing(est) >= 0 ? 1.0 : -1.0;
         }
         spin(scan_sign_ * C_.plan.scan_turn);
       }
+      if (!done_) check_livelock(est, end, aim);
     }
   }
 
@@ -194,6 +254,8 @@ class Run {
   bool advance(StepRecord& rec, const robot::WheelSpeeds& ws, double duration) {
     const sim::Pose before = measured();
     const DriveResult d = platform_.drive(ws, duration, rec);
+    if (ws.action == robot::WheelAction::spin_left || ws.action == robot::WheelAction::spin_right)
+      res_.turn_time += duration;
     if (!d.ok) {
       finish(d.outcome, d.message);
       return false;
@@ -243,9 +305,16 @@ class Run {
     }
   }
 
-  // Tracks the path being followed for `steps` steps; true when the guard stopped the very first step.
-  bool track(long steps) {
-    bool stalled = false;
+  //! How the tracking of a look ended.
+  struct TrackEnd {
+    bool refused{false};     //!< the guard refused a step
+    bool first_step{false};  //!< ... the very first
+    GuardVerdict verdict;
+  };
+
+  // Tracks the path being followed for `steps` steps.
+  TrackEnd track(long steps) {
+    TrackEnd end;
     for (long k = 0; k < steps && !done_; ++k) {
       const sim::Pose e = estimate();
       StepRecord rec;
@@ -266,10 +335,13 @@ class Run {
         ++res_.tracking_aborts;
         break;
       }
-      // The guard: this step would bring the footprint onto an obstacle seen before.
-      if (!guard_.allows(map_, e, cmd, L_.dt)) {
+      // The guard: this step would bring the footprint onto an obstacle seen before, or onto unseen floor.
+      const GuardVerdict v = guard_.check(map_, e, cmd, L_.dt);
+      if (!v.allowed) {
         ++res_.guard_stops;
-        stalled = k == 0;
+        end.refused = true;
+        end.first_step = k == 0;
+        end.verdict = v;
         break;
       }
       rec.v_left = cmd.wheels.left;
@@ -282,8 +354,45 @@ class Run {
       res_.steps.push_back(rec);
       if (!go) break;
     }
-    return stalled;
+    return end;
   }
+
+  // The same plan again and again without getting anywhere: block where the robot keeps trying to
+  // go and plan around it; after a few times, stop safely and say what blocks the way.
+  void check_livelock(const sim::Pose& est, const TrackEnd& end, const Eigen::Vector2d& aim) {
+    const Eigen::Vector2d here(est.x, est.y);
+    recent_.push_back(here);
+    const std::size_t window = static_cast<std::size_t>(L_.livelock_looks);
+    if (window == 0 || recent_.size() < window) return;
+    while (recent_.size() > window) recent_.erase(recent_.begin());
+    for (const auto& p : recent_)
+      if ((p - recent_.front()).norm() > L_.livelock_distance) return;
+    ++res_.livelocks;
+    recent_.clear();
+    // Where the robot keeps trying to go: the unseen floor the guard refused, else the end of the
+    // tracked part; at least a little beyond the footprint (never where the robot stands).
+    Eigen::Vector2d blocked = end.refused && end.verdict.unknown ? end.verdict.where : aim;
+    const double reach = L_.robot_radius + C_.guard.margin + 0.05;
+    if ((blocked - here).norm() < reach) {
+      const Eigen::Vector2d d = (blocked - here).norm() > 1e-6 ? Eigen::Vector2d((blocked - here).normalized())
+                                                               : Eigen::Vector2d(std::cos(est.phi), std::sin(est.phi));
+      blocked = here + reach * d;
+    }
+    if (res_.livelocks >= 3) {
+      finish(Outcome::no_path,
+             "livelock: " + std::to_string(window) + " looks in a row within " + detail::to_text(L_.livelock_distance) +
+                 " m of (" + detail::to_text(here.x()) + ", " + detail::to_text(here.y()) +
+                 ") three times; the way is blocked near (" + detail::to_text(blocked.x()) + ", " +
+                 detail::to_text(blocked.y()) + ")" +
+                 (end.refused ? (end.verdict.unknown ? " (floor never seen)" : " (an obstacle the guard keeps off)")
+                              : "") +
+                 ": safe stop");
+      return;
+    }
+    map_.block(blocked);
+  }
+
+  double look_around_step() const { return std::clamp(2.0 * 0.85 * half_view_angle(*camera_), 0.3, kPi / 2); }
 
   const NavConfig& C_;
   const NavParams& L_;
@@ -297,7 +406,13 @@ class Run {
   Guard guard_;
   Tracker tracker_;
   robot::Odometry odometry_;
+  std::shared_ptr<const vision::CameraModel> camera_;
   bool done_{false};
+  int around_left_{0};  // turns of the look around still to go
+  double around_sign_{1.0};
+  std::optional<Eigen::Vector2d> look_at_;                              // asked for by the guard
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> looked_at_;  // (from, toward)
+  std::vector<Eigen::Vector2d> recent_;                                 // where the last looks tracked from
   int look_count_{0};
   double no_path_since_{-1.0};
   double scan_sign_{1.0};  // one direction for the whole of a no-path episode

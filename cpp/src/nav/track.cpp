@@ -79,7 +79,10 @@ long Tracker::follow(const std::vector<Eigen::Vector2d>& path, double v_ref, con
   if (ends_at_goal && total < 1.0) track = total;
   tracked_ = std::min(total, std::max(track, 0.1));
   std::tie(ref_x_, ref_y_) = path_references(path, total, v_ref, params_.interpolation);
-  return std::max(1L, std::lround(tracked_ / v_ref / dt_));
+  // Without the path's rate at the first step the first step is a hold (r_m' = 0): the robot barely
+  // moves in it, so a look tracks at least one step more, or a short path at a slow sampling would
+  // never get anywhere.
+  return std::max(params_.first_step_rate ? 1L : 2L, std::lround(tracked_ / v_ref / dt_));
 }
 
 StepCommand Tracker::step(long k, const sim::Pose& e) noexcept {

@@ -10,7 +10,7 @@ import harmonav._core.vision
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Feedback', 'FloorMap', 'FloorMapParams', 'FloorStyle', 'GridPlanner', 'GridPlannerParams', 'GuardParams', 'LookParams', 'LookRecord', 'Motion', 'MotionKind', 'NavConfig', 'NavParams', 'NavResult', 'Navigator', 'Obstacle', 'Outcome', 'PairSettings', 'PlanParams', 'PlannerKind', 'RenderParams', 'Renderer', 'Shape', 'TrackParams', 'TurnMode', 'World', 'apply_pair_settings', 'barn_score', 'base_config', 'load_world', 'pair_settings', 'save_world', 'settings_from_metadata', 'world_from_json', 'world_to_json']
+__all__: list[str] = ['CellState', 'Feedback', 'FloorMap', 'FloorMapParams', 'FloorStyle', 'GridPlanner', 'GridPlannerParams', 'GuardParams', 'LookParams', 'LookRecord', 'MapSnapshot', 'Motion', 'MotionKind', 'NavConfig', 'NavParams', 'NavResult', 'Navigator', 'Obstacle', 'Outcome', 'PairSettings', 'PlanParams', 'PlannerKind', 'RenderParams', 'Renderer', 'Shape', 'TrackParams', 'TurnMode', 'World', 'apply_pair_settings', 'barn_score', 'base_config', 'load_world', 'pair_settings', 'save_world', 'settings_from_metadata', 'world_from_json', 'world_to_json']
 class Shape:
     """
     Members:
@@ -432,10 +432,10 @@ class Renderer:
         """
 class FloorMapParams:
     """
-    The floor map accumulated from frames
+    The floor map accumulated from frames, read along ground rays
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['resolution', 'margin', 'max_range', 'obstacle_depth', 'hit', 'miss', 'clamp', 'column_step', 'row_step']
+    fields: typing.ClassVar[list] = ['resolution', 'margin', 'grow_step', 'max_range', 'occupied_range', 'sample_spacing', 'obstacle_depth', 'hit', 'miss', 'clamp']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
     def __init__(self, **kwargs) -> None:
@@ -459,10 +459,12 @@ class FloorMapParams:
     def clamp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def column_step(self) -> int:
-        ...
-    @column_step.setter
-    def column_step(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def grow_step(self) -> float:
+        """
+        the map grows by at least this [m]
+        """
+    @grow_step.setter
+    def grow_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def hit(self) -> float:
@@ -473,7 +475,7 @@ class FloorMapParams:
     @property
     def margin(self) -> float:
         """
-        [m]
+        first extent around the start and the goal [m]
         """
     @margin.setter
     def margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -481,7 +483,7 @@ class FloorMapParams:
     @property
     def max_range(self) -> float:
         """
-        [m]
+        floor seen farther is not used [m]
         """
     @max_range.setter
     def max_range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -495,10 +497,18 @@ class FloorMapParams:
     @property
     def obstacle_depth(self) -> float:
         """
-        [m]
+        floor behind a foot also occupied [m]
         """
     @obstacle_depth.setter
     def obstacle_depth(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def occupied_range(self) -> float:
+        """
+        obstacle feet farther are not mapped [m]
+        """
+    @occupied_range.setter
+    def occupied_range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def resolution(self) -> float:
@@ -509,23 +519,98 @@ class FloorMapParams:
     def resolution(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def row_step(self) -> int:
+    def sample_spacing(self) -> float:
+        """
+        ground samples along and between rays [m]
+        """
+    @sample_spacing.setter
+    def sample_spacing(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
-    @row_step.setter
-    def row_step(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+class CellState:
+    """
+    Members:
+    
+      unknown
+    
+      free
+    
+      occupied
+    """
+    __members__: typing.ClassVar[dict[str, CellState]]
+    free: typing.ClassVar[CellState]
+    occupied: typing.ClassVar[CellState]
+    unknown: typing.ClassVar[CellState]
+    @typing.overload
+    def __eq__(self, other: CellState) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: CellState) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
         ...
 class FloorMap:
     """
-    Floor map from camera frames (the map-update stage)
+    Floor map from camera frames (the map-update stage); it grows as needed
     """
     def __init__(self, area: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], camera: harmonav._core.vision.CameraModel, params: FloorMapParams = ...) -> None:
         ...
+    def block(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        """
+        an obstacle for planning and the guard, not evidence
+        """
     def clearance(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
-        ...
+        """
+        distance to the nearest mapped obstacle foot [m]
+        """
+    def ensure(self, area: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"]) -> bool:
+        """
+        grow to cover (min x, min y, max x, max y) [m]
+        """
     def integrate(self, binary: numpy.ndarray, pose: harmonav._core.sim.Pose) -> None:
         ...
+    def known(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> bool:
+        ...
+    def mark_footprint(self, pose: harmonav._core.sim.Pose, radius: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def obstacle_points(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        the obstacle feet of the occupied cells (n x 2) [m]
+        """
     def occupied(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> bool:
         ...
+    def state(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> CellState:
+        ...
+    @property
+    def blind_radius(self) -> float:
+        """
+        [m]
+        """
     @property
     def log_odds(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float32], "[m, n]"]:
         ...
@@ -533,10 +618,21 @@ class FloorMap:
     def origin(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @property
+    def rays(self) -> int:
+        """
+        ground rays across the field of view
+        """
+    @property
     def resolution(self) -> float:
         ...
     @property
     def seen(self) -> numpy.typing.NDArray[numpy.uint8]:
+        ...
+    @property
+    def shape(self) -> tuple[int, int]:
+        ...
+    @property
+    def traversed(self) -> numpy.typing.NDArray[numpy.uint8]:
         ...
 class GridPlannerParams:
     """
@@ -802,7 +898,7 @@ class NavParams:
     The navigation loop as a whole: clock, speed, end, footprint
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['dt', 'substeps', 'speed', 'auto_speed', 'min_auto_speed', 'time_limit', 'stall_time', 'stall_progress', 'robot_radius', 'feedback', 'score_speed']
+    fields: typing.ClassVar[list] = ['dt', 'substeps', 'speed', 'auto_speed', 'min_auto_speed', 'time_limit', 'stall_time', 'stall_progress', 'robot_radius', 'feedback', 'score_speed', 'keep_map', 'livelock_looks', 'livelock_distance']
     feedback: Feedback
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
@@ -835,6 +931,30 @@ class NavParams:
         """
     @dt.setter
     def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def keep_map(self) -> bool:
+        """
+        return the floor map at the end of the run (NavResult.map)
+        """
+    @keep_map.setter
+    def keep_map(self, arg0: bool) -> None:
+        ...
+    @property
+    def livelock_distance(self) -> float:
+        """
+        [m]
+        """
+    @livelock_distance.setter
+    def livelock_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def livelock_looks(self) -> int:
+        """
+        this many looks in a row from one place block the way tried; the third time: safe stop (0: off)
+        """
+    @livelock_looks.setter
+    def livelock_looks(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def min_auto_speed(self) -> float:
@@ -951,7 +1071,7 @@ class PlanParams:
     The plan stage: a path, a turn to look first, or no path
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['kind', 'horizon', 'inflation_margin', 'look_turn', 'scan_turn', 'no_path_timeout', 'grid', 'image']
+    fields: typing.ClassVar[list] = ['kind', 'horizon', 'inflation_margin', 'look_turn', 'scan_turn', 'no_path_timeout', 'look_around', 'grid', 'image']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
     def __init__(self, **kwargs) -> None:
@@ -1009,6 +1129,14 @@ class PlanParams:
     def kind(self, arg0: PlannerKind) -> None:
         ...
     @property
+    def look_around(self) -> bool:
+        """
+        turn once around on the spot at the start, looking
+        """
+    @look_around.setter
+    def look_around(self, arg0: bool) -> None:
+        ...
+    @property
     def look_turn(self) -> float:
         """
         [rad]
@@ -1037,7 +1165,7 @@ class GuardParams:
     The guard stage: each commanded step checked against the map
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['enabled', 'margin']
+    fields: typing.ClassVar[list] = ['enabled', 'margin', 'min_margin', 'unknown']
     enabled: bool
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
@@ -1062,6 +1190,22 @@ class GuardParams:
         """
     @margin.setter
     def margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_margin(self) -> float:
+        """
+        the least margin, in a passage that needs less [m]
+        """
+    @min_margin.setter
+    def min_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def unknown(self) -> bool:
+        """
+        refuse steps onto floor never seen
+        """
+    @unknown.setter
+    def unknown(self, arg0: bool) -> None:
         ...
 class TrackParams:
     """
@@ -1193,6 +1337,31 @@ class LookRecord:
     @property
     def tracked_length(self) -> float:
         ...
+class MapSnapshot:
+    """
+    The floor map at the end of a run
+    """
+    def empty(self) -> bool:
+        ...
+    @property
+    def log_odds(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float32], "[m, n]"]:
+        ...
+    @property
+    def origin(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        world point of cell (0, 0)'s corner [m]
+        """
+    @property
+    def resolution(self) -> float:
+        """
+        [m]
+        """
+    @property
+    def seen(self) -> numpy.typing.NDArray[numpy.uint8]:
+        ...
+    @property
+    def traversed(self) -> numpy.typing.NDArray[numpy.uint8]:
+        ...
 class NavResult:
     """
     Metrics and logs of one navigation
@@ -1227,11 +1396,19 @@ class NavResult:
     def iae_y(self) -> float:
         ...
     @property
+    def livelocks(self) -> int:
+        ...
+    @property
     def looks(self) -> int:
         ...
     @property
     def looks_log(self) -> list[LookRecord]:
         ...
+    @property
+    def map(self) -> MapSnapshot:
+        """
+        the floor map at the end (with NavParams.keep_map)
+        """
     @property
     def message(self) -> str:
         ...
@@ -1277,6 +1454,11 @@ class NavResult:
     @property
     def tracking_aborts(self) -> int:
         ...
+    @property
+    def turn_time(self) -> float:
+        """
+        time spent turning on the spot [s]
+        """
 class Navigator:
     """
     The see-plan-track loop in a simulated world

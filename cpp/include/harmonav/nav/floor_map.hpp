@@ -64,6 +64,9 @@ class FloorMap {
   bool integrate(const cv::Mat& binary, const sim::Pose& pose) noexcept;
   //! The cells under a footprint of `radius` [m] at `pose` are known free (the robot stands there).
   void mark_footprint(const sim::Pose& pose, double radius) noexcept;
+  //! Marks the cell holding `p` as an obstacle for planning and the guard (not as evidence: log_odds
+  //! and state() do not show it): where the loop found the way blocked. Never throws.
+  void block(const Eigen::Vector2d& p) noexcept;
   //! Grows the map so that it covers the rectangle (min x, min y, max x, max y) [m]; false past 25 million cells.
   bool ensure(const Eigen::Vector4d& area) noexcept;
 
@@ -108,9 +111,10 @@ class FloorMap {
   Eigen::Vector2d origin_;
   int rows_{0}, cols_{0};
   cv::Mat log_odds_, seen_, traversed_, distance_;
-  cv::Mat floor_;  // the binary image of the last frame, obstacles widened by a pixel sideways
+  cv::Mat floor_;                      // the binary image of the last frame, obstacles widened by a pixel sideways
   std::vector<Eigen::Vector2f> foot_;  // per cell: the obstacle foot seen in it (world frame)
   std::vector<float> foot_range_;      // its distance from the camera when seen [m]
+  std::vector<std::uint8_t> blocked_;  // per cell: blocked by the loop (block())
   std::vector<int> nearest_;           // per cell: the occupied cell whose foot is nearest (-1: none)
   std::vector<int> stamp_;
   int dirty_r0_{0}, dirty_c0_{0}, dirty_r1_{-1}, dirty_c1_{-1};  // cells whose foot or state changed

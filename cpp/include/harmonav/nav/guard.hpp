@@ -26,8 +26,8 @@ struct GuardParams {
 //! What the guard found.
 struct GuardVerdict {
   bool allowed{true};
-  bool unknown{false};      //!< refused: the footprint would enter floor never seen
-  double clearance{1e6};    //!< least predicted footprint clearance over the step [m] (to mapped obstacles)
+  bool unknown{false};          //!< refused: the footprint would enter floor never seen
+  double clearance{1e6};        //!< least predicted footprint clearance over the step [m] (to mapped obstacles)
   Eigen::Vector2d where{0, 0};  //!< where it was refused (world frame) [m]
 };
 

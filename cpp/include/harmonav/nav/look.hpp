@@ -37,6 +37,9 @@ class LookStage {
   bool look(Platform& platform, View& view, Outcome& outcome, std::string& message);
   //! The side taken as free floor (after the first look: the one decided then).
   vision::FreeSide free_side() const noexcept { return pipeline_.params().free_side; }
+  //! The share of free pixels just in front of the robot (the bottom eighth of the image, its middle
+  //! half: where FreeSide::floor looks): about 1 on open floor, 0 when the floor reads as obstacle.
+  static double floor_ahead(const cv::Mat& binary) noexcept;
   //! Whether look number `look` (counted from 1) keeps its images.
   bool records(int look) const noexcept {
     return params_.record_frames_every > 0 && (look - 1) % params_.record_frames_every == 0;

@@ -51,7 +51,11 @@ struct NavParams {
   Feedback feedback{Feedback::odometry};
   double score_speed{0.0};  //!< v_ref of the BARN score [m/s]; 0: `speed`
   bool keep_map{false};     //!< return the floor map at the end of the run (NavResult::map)
-  void validate() const;    //!< throws ConfigError
+  //! Livelock: this many looks in a row that track from within livelock_distance of each other
+  //! block where the robot keeps trying to go; the third time ends the run (a safe stop). 0: off.
+  int livelock_looks{12};
+  double livelock_distance{0.15};  //!< [m]
+  void validate() const;           //!< throws ConfigError
 };
 
 //! Everything that configures a navigation, stage by stage.

@@ -42,6 +42,7 @@ struct PlanParams {
   double look_turn{0.6};          //!< turn in place first when the path leaves the view by more than this [rad]
   double scan_turn{0.7};          //!< turn in place to look elsewhere when no path is found [rad]
   double no_path_timeout{20.0};   //!< consecutive time without a path before a safe stop [s]
+  bool look_around{true};         //!< at the start, turn once around on the spot, looking, before planning
   GridPlannerParams grid;         //!< floor_map: the A* costs
   vision::PlannerParams image;    //!< image: the image-plane planner (half_width is the robot radius)
   void validate() const;          //!< throws ConfigError
@@ -79,6 +80,7 @@ struct Plan {
   vision::PlanStatus status{vision::PlanStatus::no_path};
   std::vector<Eigen::Vector2d> path;    //!< world frame [m]; at least 2 points when status is ok
   std::vector<Eigen::Vector2i> pixels;  //!< image planner: the path in the image
+  std::string why;                      //!< without a path: what the planner found in the way
   bool turn_first{false};               //!< turn in place by `turn` to look before following a path
   double turn{0.0};                     //!< [rad], counterclockwise
 };

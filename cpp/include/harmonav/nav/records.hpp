@@ -78,6 +78,8 @@ struct NavResult {
   int guard_stops{0};                                    //!< tracking ended by the guard
   vision::FreeSide free_side{vision::FreeSide::bright};  //!< the side the pipeline took as free floor
   int tracking_aborts{0};                                //!< tracking ended by max_tracking_error
+  int livelocks{0};                                      //!< livelocks detected (NavParams::livelock_looks)
+  double turn_time{0.0};                                 //!< time spent turning on the spot [s]
   std::string message;
   std::vector<StepRecord> steps;
   std::vector<LookRecord> looks_log;

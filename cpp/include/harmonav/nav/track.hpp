@@ -61,7 +61,8 @@ class Tracker {
   void reset(const sim::Pose& start);
   //! Starts following a planned path (world frame): the part tracked before the next look is
   //! `fraction` of it, the whole of it when it ends within goal_tolerance of the goal and is
-  //! shorter than 1 m, at least 0.1 m. Returns the number of steps of that part.
+  //! shorter than 1 m, at least 0.1 m. Returns the number of steps of that part (at least 2 when
+  //! the first step is a hold, without first_step_rate).
   long follow(const std::vector<Eigen::Vector2d>& path, double v_ref, const Eigen::Vector2d& goal,
               double goal_tolerance);
   double tracked_length() const noexcept { return tracked_; }
