@@ -90,6 +90,29 @@ void bind_nav(py::module_& m) {
       .field("grain", &FloorStyle::grain, "[m]")
       .field("noise", &FloorStyle::noise)
       .done();
+  ParamsBinder<LightStyle>(m, "LightStyle", "The world's lighting, on top of the camera's own")
+      .field("gain", &LightStyle::gain, "brightness factor")
+      .field("variation", &LightStyle::variation, "relative amplitude of a slow brightness change")
+      .field("period", &LightStyle::period, "[s]")
+      .field("noise", &LightStyle::noise, "sensor noise [grey levels]")
+      .done();
+  py::class_<PassageCheck>(m, "PassageCheck", "Whether the footprint gets from the start to the goal")
+      .def_readonly("passable", &PassageCheck::passable)
+      .def_readonly("length", &PassageCheck::length, "of the shortest way [m]")
+      .def_readonly("narrowest", &PassageCheck::narrowest, "least clearance beyond the radius along it [m]")
+      .def("__repr__", [](const PassageCheck& c) {
+        return repr_call("PassageCheck", {{"passable", c.passable ? "True" : "False"},
+                                          {"length", pyrepr_double(c.length)},
+                                          {"narrowest", pyrepr_double(c.narrowest)}});
+      });
+  m.def(
+      "check_passage",
+      [](const World& w, double radius, double side_margin, double resolution) {
+        py::gil_scoped_release release;
+        return check_passage(w, radius, side_margin, resolution);
+      },
+      py::arg("world"), py::arg("radius"), py::arg("side_margin") = 0.03, py::arg("resolution") = 0.02,
+      "grid search over the footprint's centre, obstacles standing still only");
   ParamsBinder<World>(m, "World", "A world: floor, obstacles, start and goal")
       .field("name", &World::name)
       .field("start", &World::start)
@@ -98,6 +121,7 @@ void bind_nav(py::module_& m) {
       .field("obstacles", &World::obstacles)
       .field("floor", &World::floor)
       .field("sky", &World::sky)
+      .field("light", &World::light)
       .field("reference_path_length", &World::reference_path_length, "[m] (NaN: unknown)")
       .done()
       .def("clearance", &World::clearance, py::arg("point"), py::arg("t") = 0.0)
@@ -218,6 +242,8 @@ void bind_nav(py::module_& m) {
   ParamsBinder<NavParams>(m, "NavParams", "The navigation loop as a whole: clock, speed, end, footprint")
       .field("dt", &NavParams::dt, "control sampling time [s]")
       .field("substeps", &NavParams::substeps, "simulator: RK4 steps per sampling step")
+      .field("odometry_interval", &NavParams::odometry_interval,
+             "the wheels held in pieces of at most this, the odometry updated after each [s]")
       .field("speed", &NavParams::speed, "v_ref along the planned path [m/s]")
       .field("auto_speed", &NavParams::auto_speed, "slow v_ref to the controllers' r_m' range")
       .field("min_auto_speed", &NavParams::min_auto_speed, "[m/s]")
@@ -317,6 +343,11 @@ void bind_nav(py::module_& m) {
       .def_readonly("reference_speed", &NavResult::reference_speed, "v_ref used [m/s]")
       .def_readonly("looks", &NavResult::looks)
       .def_readonly("collided_with", &NavResult::collided_with)
+      .def_readonly("collision_point", &NavResult::collision_point, "where the footprint touched it [m]")
+      .def_readonly("collision_moving", &NavResult::collision_moving, "the obstacle hit moves")
+      .def_readonly("collision_in_view", &NavResult::collision_in_view, "it was in view at the last look")
+      .def_readonly("collision_robot_speed", &NavResult::collision_robot_speed,
+                    "the robot's speed toward it at the contact [m/s]")
       .def_readonly("guard_stops", &NavResult::guard_stops)
       .def_readonly("tracking_aborts", &NavResult::tracking_aborts)
       .def_readonly("livelocks", &NavResult::livelocks)

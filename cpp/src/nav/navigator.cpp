@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "harmonav/error.hpp"
+#include "harmonav/nav/frames.hpp"
 #include "harmonav/nav/pilot.hpp"
 #include "harmonav/sim/unicycle.hpp"
 
@@ -40,6 +41,7 @@ void NavParams::validate() const {
   require_positive(dt, "dt");
   require(substeps >= 1 && substeps <= 1000, "substeps", "must lie in [1, 1000], got " + std::to_string(substeps));
   require_positive(speed, "speed");
+  require_positive(odometry_interval, "odometry_interval");
   require_positive(time_limit, "time_limit");
   if (!(stall_time >= 0.0) || !std::isfinite(stall_time))
     throw ConfigError("stall_time", "must be >= 0 (0: off), got " + detail::to_text(stall_time));
@@ -106,6 +108,22 @@ class SimulatedPlatform final : public Platform {
   }
 
   bool capture(cv::Mat& frame, std::string& error, Outcome& outcome) override {
+    // Which obstacles the camera has in view now (any point of the outline in the image).
+    in_view_.assign(world_.obstacles.size(), false);
+    const RobotFrame robot(pose_);
+    const auto& cam = renderer_.camera();
+    for (std::size_t i = 0; i < world_.obstacles.size(); ++i) {
+      const Obstacle& o = world_.obstacles[i];
+      const Eigen::Vector2d c = robot.to_robot(o.position_at(t_));
+      const double r = o.bounding_radius();
+      for (int k = 0; k < 9 && !in_view_[i]; ++k) {
+        const double a = 2.0 * 3.14159265358979323846 * k / 8;
+        const Eigen::Vector2d p = k == 8 ? c : Eigen::Vector2d(c + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
+        Eigen::Vector2d px;
+        if (cam.floor_to_image(p, px) && px.x() >= 0 && px.y() >= 0 && px.x() < cam.width() && px.y() < cam.height())
+          in_view_[i] = true;
+      }
+    }
     if (renderer_.render(world_, pose_, t_, frame)) return true;
     error = "the camera could not render the pose";
     outcome = Outcome::error;
@@ -126,6 +144,17 @@ class SimulatedPlatform final : public Platform {
       rec.clearance = c;
       if (c < 0.0) {
         collided_with_ = world_.nearest({pose_.x, pose_.y}, ts);
+        const Obstacle& o = world_.obstacles[static_cast<std::size_t>(collided_with_)];
+        // The contact: from the footprint's centre toward the obstacle, by the distance gradient.
+        const Eigen::Vector2d here(pose_.x, pose_.y);
+        const double e = 1e-4;
+        Eigen::Vector2d grad((o.distance(here + Eigen::Vector2d(e, 0), ts) - o.distance(here - Eigen::Vector2d(e, 0), ts)),
+                             (o.distance(here + Eigen::Vector2d(0, e), ts) - o.distance(here - Eigen::Vector2d(0, e), ts)));
+        const Eigen::Vector2d toward = grad.norm() > 0 ? Eigen::Vector2d(-grad.normalized()) : Eigen::Vector2d(1, 0);
+        collision_point_ = here + toward * radius_;
+        collision_moving_ = o.motion.kind != MotionKind::none && o.motion.speed > 0.0;
+        collision_in_view_ = collided_with_ < static_cast<int>(in_view_.size()) && in_view_[collided_with_];
+        collision_robot_speed_ = bv.v * Eigen::Vector2d(std::cos(pose_.phi), std::sin(pose_.phi)).dot(toward);
         t_ = ts;
         rec.pose = pose_;
         d.ok = false;
@@ -147,6 +176,12 @@ class SimulatedPlatform final : public Platform {
     res.path_length = path_length_;
     res.min_clearance = min_clearance_;
     res.collided_with = collided_with_;
+    if (collided_with_ >= 0) {
+      res.collision_point = collision_point_;
+      res.collision_moving = collision_moving_;
+      res.collision_in_view = collision_in_view_;
+      res.collision_robot_speed = collision_robot_speed_;
+    }
   }
 
  private:
@@ -160,6 +195,10 @@ class SimulatedPlatform final : public Platform {
   double path_length_{0.0};
   double min_clearance_{0.0};
   int collided_with_{-1};
+  Eigen::Vector2d collision_point_{0, 0};
+  bool collision_moving_{false}, collision_in_view_{false};
+  double collision_robot_speed_{0.0};
+  std::vector<bool> in_view_;
 };
 
 }  // namespace

@@ -183,7 +183,8 @@ class Run {
       }
       planner_->followed();
       // Track, every step guarded.
-      const long steps = tracker_.follow(plan.path, v_ref_, mission_.goal, mission_.goal_tolerance);
+      const long steps = tracker_.follow(plan.path, v_ref_, mission_.goal, mission_.goal_tolerance, plan.speed);
+      guard_margin_ = plan.needed_margin - 0.01;  // a narrow passage: the guard lets the robot through
       lr.action = "track";
       lr.tracked_length = tracker_.tracked_length();
       const Eigen::Vector2d aim = truncate(plan.path, lr.tracked_length).back();
@@ -252,6 +253,13 @@ class Run {
 
   // One sampling step with the wheel speeds held; false when the run ends.
   bool advance(StepRecord& rec, const robot::WheelSpeeds& ws, double duration) {
+    const int pieces = std::max(1, static_cast<int>(std::ceil(duration / L_.odometry_interval - 1e-9)));
+    for (int i = 0; i < pieces; ++i)
+      if (!advance_piece(rec, ws, duration / pieces)) return false;
+    return true;
+  }
+
+  bool advance_piece(StepRecord& rec, const robot::WheelSpeeds& ws, double duration) {
     const sim::Pose before = measured();
     const DriveResult d = platform_.drive(ws, duration, rec);
     if (ws.action == robot::WheelAction::spin_left || ws.action == robot::WheelAction::spin_right)
@@ -261,8 +269,8 @@ class Run {
       return false;
     }
     odometry_.update(d.dp_left, d.dp_right);  // eq. (25)
-    rec.dp_left = d.dp_left;
-    rec.dp_right = d.dp_right;
+    rec.dp_left += d.dp_left;
+    rec.dp_right += d.dp_right;
     if (!platform_.true_pose()) {
       rec.pose = odometry_.pose();
       const sim::Pose after = odometry_.pose();
@@ -336,7 +344,7 @@ class Run {
         break;
       }
       // The guard: this step would bring the footprint onto an obstacle seen before, or onto unseen floor.
-      const GuardVerdict v = guard_.check(map_, e, cmd, L_.dt);
+      const GuardVerdict v = guard_.check(map_, e, cmd, L_.dt, guard_margin_);
       if (!v.allowed) {
         ++res_.guard_stops;
         end.refused = true;
@@ -408,6 +416,7 @@ class Run {
   robot::Odometry odometry_;
   std::shared_ptr<const vision::CameraModel> camera_;
   bool done_{false};
+  double guard_margin_{-1.0};  // the margin the guard keeps for the path being followed
   int around_left_{0};  // turns of the look around still to go
   double around_sign_{1.0};
   std::optional<Eigen::Vector2d> look_at_;                              // asked for by the guard

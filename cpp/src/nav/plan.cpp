@@ -27,6 +27,9 @@ PlannerKind planner_kind_from_string(const std::string& name) {
 
 void GridPlannerParams::validate() const {
   require_non_negative(unknown_cost, "unknown_cost");
+  require_non_negative(unknown_near_cost, "unknown_near_cost");
+  require_non_negative(unknown_near, "unknown_near");
+  require_non_negative(narrow_cost, "narrow_cost");
   require_non_negative(clearance_cost, "clearance_cost");
   require_positive(preferred_clearance, "preferred_clearance");
   require_non_negative(partial_progress, "partial_progress");
@@ -35,6 +38,8 @@ void GridPlannerParams::validate() const {
 void PlanParams::validate() const {
   require_positive(horizon, "horizon");
   require_non_negative(inflation_margin, "inflation_margin");
+  require_non_negative(min_margin, "min_margin");
+  require_in_range(narrow_speed, 0.05, 1.0, "narrow_speed");
   require_in_range(look_turn, 0.05, kPi, "look_turn");
   require_in_range(scan_turn, 0.05, kPi, "scan_turn");
   require_positive(no_path_timeout, "no_path_timeout");
@@ -94,10 +99,64 @@ std::vector<Eigen::Vector2d> truncate(const std::vector<Eigen::Vector2d>& p, dou
 
 GridPlanner::GridPlanner(GridPlannerParams params) : params_(params) { params_.validate(); }
 
-std::vector<Eigen::Vector2d> GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
-                                               double inflation, bool* reached_goal) noexcept {
-  std::vector<Eigen::Vector2d> path;
-  if (reached_goal) *reached_goal = false;
+std::vector<Eigen::Vector2d> GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start,
+                                               const Eigen::Vector2d& goal, double inflation,
+                                               bool* reached_goal) noexcept {
+  GridPath p = plan(map, start, goal, inflation, inflation);
+  if (reached_goal) *reached_goal = p.reached_goal;
+  return p.points;
+}
+
+namespace {
+
+// Moves the points of a path where it passes nearer than `inflation` to a mapped obstacle toward
+// the middle of the passage (up the clearance), a few centimetres at most; then resamples.
+std::vector<Eigen::Vector2d> keep_to_the_middle(FloorMap& map, std::vector<Eigen::Vector2d> path, double inflation,
+                                                double step) {
+  if (path.size() < 2) return path;
+  // Dense in the narrow stretches only.
+  std::vector<Eigen::Vector2d> dense{path.front()};
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Eigen::Vector2d a = path[i - 1], b = path[i];
+    const double len = (b - a).norm();
+    const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+    bool narrow = false;
+    for (int k = 0; k <= n && !narrow; ++k) narrow = map.clearance(a + (b - a) * (double(k) / n)) < inflation;
+    if (!narrow) {
+      dense.push_back(b);
+      continue;
+    }
+    for (int k = 1; k <= n; ++k) dense.push_back(a + (b - a) * (double(k) / n));
+  }
+  const double e = 0.005;
+  for (std::size_t i = 1; i + 1 < dense.size(); ++i) {
+    Eigen::Vector2d q = dense[i];
+    const Eigen::Vector2d q0 = q;
+    double c = map.clearance(q);
+    if (c >= inflation) continue;
+    // Sideways only (perpendicular to the path), so the path keeps its course through the passage.
+    const Eigen::Vector2d along = (dense[i + 1] - dense[i - 1]).normalized();
+    const Eigen::Vector2d side(-along.y(), along.x());
+    for (int it = 0; it < 8; ++it) {
+      const double g = (map.clearance(q + e * side) - map.clearance(q - e * side)) / (2 * e);
+      if (std::abs(g) < 1e-3) break;
+      const Eigen::Vector2d next = q + std::clamp(0.01 * g, -0.01, 0.01) * side;
+      const double cn = map.clearance(next);
+      if (cn <= c || (next - q0).norm() > 0.06) break;
+      q = next;
+      c = cn;
+    }
+    dense[i] = q;
+  }
+  return dense;
+}
+
+}  // namespace
+
+GridPath GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start, const Eigen::Vector2d& goal, double inflation,
+                           double min_inflation, double goal_tolerance) noexcept {
+  GridPath out;
+  min_inflation = std::min(min_inflation, inflation);
   try {
     // Room on the map for the start, the goal and a way around them.
     map.ensure({std::min(start.x(), goal.x()) - 1.0, std::min(start.y(), goal.y()) - 1.0,
@@ -107,50 +166,72 @@ std::vector<Eigen::Vector2d> GridPlanner::plan(FloorMap& map, const Eigen::Vecto
     const Eigen::Vector2d origin = map.origin();
     const double res = map.resolution();
     int sr, sc, gr, gc;
-    if (!map.cell_of(start, sr, sc)) return path;
+    if (!map.cell_of(start, sr, sc)) {
+      out.why = "the robot is off the map";
+      return out;
+    }
     Eigen::Vector2d g = goal;
-    if (!map.cell_of(g, gr, gc)) {  // clamp the goal into the map
-      g.x() = std::clamp(g.x(), origin.x() + 1e-6, origin.x() + cols * res - 1e-6);
-      g.y() = std::clamp(g.y(), origin.y() + 1e-6, origin.y() + rows * res - 1e-6);
-      if (!map.cell_of(g, gr, gc)) return path;
+    if (!map.cell_of(g, gr, gc)) {
+      out.why = "the goal is off the map";
+      return out;
     }
     const std::size_t n = static_cast<std::size_t>(rows) * cols;
     g_.assign(n, kInf);
     parent_.assign(n, -1);
     const float* dist = distance.ptr<float>();
     const std::uint8_t* seen = map.seen().ptr<std::uint8_t>();
+    const std::uint8_t* stood = map.traversed().ptr<std::uint8_t>();
+    // A cell is open when a point within it may keep min_inflation (its centre, less half a cell's
+    // diagonal: the path is moved to the passage's middle afterwards).
+    const double open_above = min_inflation - 0.5 * std::sqrt(2.0) * res;
     // The robot may stand within the inflation radius (it got there); it may only move outward there.
-    auto blocked = [&](std::size_t k) { return dist[k] < inflation; };
+    auto blocked = [&](std::size_t k) { return dist[k] < open_above; };
+    const double narrow_span = std::max(inflation - min_inflation, 1e-6);
     auto step_cost = [&](std::size_t k) {
-      double extra = seen[k] ? 0.0 : params_.unknown_cost;
       const double d = dist[k];
+      double extra = 0.0;
+      if (!seen[k] && !stood[k]) extra += params_.unknown_cost + (d < params_.unknown_near ? params_.unknown_near_cost : 0.0);
       if (d < params_.preferred_clearance) {
         const double s = (params_.preferred_clearance - d) / std::max(params_.preferred_clearance - inflation, 1e-6);
         extra += params_.clearance_cost * std::min(1.0, s) * std::min(1.0, s);
       }
+      if (d < inflation) extra += params_.narrow_cost * std::min(1.0, (inflation - d) / narrow_span);
       return 1.0 + extra;
+    };
+    // Where the path may end: the goal's cell, or, when the footprint cannot stand there, any open
+    // cell within the goal tolerance.
+    const std::size_t goal_k = static_cast<std::size_t>(gr) * cols + gc;
+    const bool goal_open = !blocked(goal_k);
+    const double reach = std::max(0.0, goal_tolerance - 0.05);
+    auto is_goal = [&](std::size_t k) {
+      if (k == goal_k) return true;
+      if (goal_open || reach <= 0.0) return false;
+      const Eigen::Vector2d c = map.cell_centre(static_cast<int>(k / cols), static_cast<int>(k % cols));
+      return (c - goal).norm() <= reach;
     };
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
     const std::size_t s0 = static_cast<std::size_t>(sr) * cols + sc;
-    const std::size_t goal_k = static_cast<std::size_t>(gr) * cols + gc;
     g_[s0] = 0.0;
+    const double h_slack = goal_open ? 0.0 : reach;
     auto h = [&](std::size_t k) {
       const double dr = static_cast<double>(static_cast<int>(k / cols) - gr);
       const double dc = static_cast<double>(static_cast<int>(k % cols) - gc);
-      return std::sqrt(dr * dr + dc * dc) * res;
+      return std::max(0.0, std::sqrt(dr * dr + dc * dc) * res - h_slack);
     };
     open.push({h(s0), static_cast<int>(s0)});
     const int dr8[8] = {-1, 1, 0, 0, -1, -1, 1, 1}, dc8[8] = {0, 0, -1, 1, -1, 1, -1, 1};
     const double len8[8] = {1, 1, 1, 1, std::sqrt(2.0), std::sqrt(2.0), std::sqrt(2.0), std::sqrt(2.0)};
     bool found = false;
+    std::size_t end_k = goal_k;
     while (!open.empty()) {
       const auto [f, ki] = open.top();
       open.pop();
       const std::size_t k = static_cast<std::size_t>(ki);
       if (f - h(k) > g_[k] + 1e-9) continue;
-      if (k == goal_k) {
+      if (is_goal(k)) {
         found = true;
+        end_k = k;
         break;
       }
       const int r = static_cast<int>(k / cols), c = static_cast<int>(k % cols);
@@ -168,45 +249,79 @@ std::vector<Eigen::Vector2d> GridPlanner::plan(FloorMap& map, const Eigen::Vecto
         }
       }
     }
-    std::size_t end_k = goal_k;
-    if (!found) {
+    if (found) {
+      if (end_k != goal_k) g = map.cell_centre(static_cast<int>(end_k / cols), static_cast<int>(end_k % cols));
+    } else {
       // The goal cannot be reached on what is known: go as near to it as the map allows.
-      double best = h(s0) - params_.partial_progress;
+      const double hs = std::sqrt(std::pow(double(sr - gr), 2) + std::pow(double(sc - gc), 2)) * res;
+      double best = hs - params_.partial_progress;
       end_k = n;
-      for (std::size_t k = 0; k < n; ++k)
-        if (std::isfinite(g_[k]) && h(k) < best) {
-          best = h(k);
+      for (std::size_t k = 0; k < n; ++k) {
+        if (!std::isfinite(g_[k])) continue;
+        const double dk = (map.cell_centre(static_cast<int>(k / cols), static_cast<int>(k % cols)) - goal).norm();
+        if (dk < best) {
+          best = dk;
           end_k = k;
         }
-      if (end_k == n) return path;
-      g = {origin.x() + (static_cast<double>(end_k % cols) + 0.5) * res,
-           origin.y() + (static_cast<double>(end_k / cols) + 0.5) * res};
+      }
+      if (end_k == n) {
+        // Why: the goal's own place, or the way to it.
+        bool room = false;
+        const int span = static_cast<int>(std::ceil(std::max(goal_tolerance, res) / res));
+        for (int dr = -span; dr <= span && !room; ++dr)
+          for (int dc = -span; dc <= span && !room; ++dc) {
+            const int rr = gr + dr, cc = gc + dc;
+            if (rr < 0 || cc < 0 || rr >= rows || cc >= cols) continue;
+            if ((map.cell_centre(rr, cc) - goal).norm() > std::max(goal_tolerance, res)) continue;
+            room = !blocked(static_cast<std::size_t>(rr) * cols + cc);
+          }
+        const double near = map.clearance(goal);
+        if (!room && near < 1.0)
+          out.why = "the goal lies in an obstacle: no place for the footprint within the goal tolerance (an obstacle " +
+                    detail::to_text(near) + " m from the goal)";
+        else
+          out.why = "the goal is walled off from the robot by the obstacles seen";
+        return out;
+      }
+      g = map.cell_centre(static_cast<int>(end_k / cols), static_cast<int>(end_k % cols));
     }
-    if (reached_goal) *reached_goal = found;
+    out.reached_goal = found;
     std::vector<Eigen::Vector2d> cells;
-    for (int k = static_cast<int>(end_k); k >= 0; k = parent_[static_cast<std::size_t>(k)])
+    std::vector<float> cell_clear;
+    for (int k = static_cast<int>(end_k); k >= 0; k = parent_[static_cast<std::size_t>(k)]) {
       cells.emplace_back(origin.x() + (k % cols + 0.5) * res, origin.y() + (k / cols + 0.5) * res);
+      cell_clear.push_back(dist[static_cast<std::size_t>(k)]);
+    }
     std::reverse(cells.begin(), cells.end());
+    std::reverse(cell_clear.begin(), cell_clear.end());
     cells.front() = start;
     cells.back() = g;
-    // Shortcuts: skip waypoints while the straight segment stays clear (string pulling).
-    path.push_back(cells.front());
+    // Shortcuts: skip waypoints while the straight segment stays as clear as the cells it skips
+    // (up to the inflation) (string pulling).
+    std::vector<Eigen::Vector2d> path{cells.front()};
     std::size_t i = 0;
     while (i + 1 < cells.size()) {
       std::size_t j = i + 1;
       const std::size_t limit = std::min(cells.size() - 1, i + 40);
-      for (std::size_t q = limit; q > i + 1; --q)
-        if (map.segment_clear(cells[i], cells[q], inflation)) {
+      for (std::size_t q = limit; q > i + 1; --q) {
+        double need = inflation;
+        for (std::size_t m = i + 1; m < q; ++m) need = std::min(need, static_cast<double>(cell_clear[m]) - 0.01);
+        if (map.segment_clear(cells[i], cells[q], std::max(need, min_inflation))) {
           j = q;
           break;
         }
+      }
       path.push_back(cells[j]);
       i = j;
     }
+    out.points = keep_to_the_middle(map, path, inflation, 0.05);
+    out.clearance.reserve(out.points.size());
+    for (const auto& p : out.points) out.clearance.push_back(map.clearance(p));
   } catch (...) {
-    path.clear();
+    out = GridPath{};
+    out.why = "planning failed";
   }
-  return path;
+  return out;
 }
 
 // ------------------------------------------------------------------ the two planners of the loop
@@ -249,15 +364,44 @@ class ImagePathPlanner final : public PathPlanner {
 class MapPathPlanner final : public PathPlanner {
  public:
   MapPathPlanner(const PlanParams& params, double robot_radius)
-      : params_(params), grid_(params.grid), inflation_(robot_radius + params.inflation_margin) {}
+      : params_(params),
+        grid_(params.grid),
+        radius_(robot_radius),
+        inflation_(robot_radius + params.inflation_margin),
+        min_inflation_(robot_radius + std::min(params.min_margin, params.inflation_margin)) {}
 
   Plan plan(const PlanRequest& q, FloorMap& map) noexcept override {
     Plan out;
     const Eigen::Vector2d here(q.estimate.x, q.estimate.y);
-    std::vector<Eigen::Vector2d> path = grid_.plan(map, here, q.goal, inflation_);
-    if (path.size() < 2) return out;
+    GridPath gp = grid_.plan(map, here, q.goal, inflation_, min_inflation_, q.goal_tolerance);
+    if (gp.points.size() < 2) {
+      out.why = gp.why;
+      return out;
+    }
     out.status = vision::PlanStatus::ok;
-    out.path = truncate(path, params_.horizon);
+    // The first `horizon` of it, with its clearances, speeds and the margin it needs.
+    double s = 0.0;
+    out.path.push_back(gp.points[0]);
+    out.clearance.push_back(gp.clearance[0]);
+    for (std::size_t i = 1; i < gp.points.size(); ++i) {
+      const double d = (gp.points[i] - gp.points[i - 1]).norm();
+      if (s + d >= params_.horizon) {
+        const double a = d > 0 ? (params_.horizon - s) / d : 0.0;
+        const Eigen::Vector2d p = gp.points[i - 1] + a * (gp.points[i] - gp.points[i - 1]);
+        out.path.push_back(p);
+        out.clearance.push_back(map.clearance(p));
+        break;
+      }
+      s += d;
+      out.path.push_back(gp.points[i]);
+      out.clearance.push_back(gp.clearance[i]);
+    }
+    const double span = std::max(inflation_ - min_inflation_, 1e-6);
+    for (double c : out.clearance) out.needed_margin = std::min(out.needed_margin, c - radius_);
+    for (double c : out.clearance) {
+      const double f = std::clamp((c - min_inflation_) / span, 0.0, 1.0);
+      out.speed.push_back(params_.narrow_speed + (1.0 - params_.narrow_speed) * f);
+    }
     // Camera only: turn to see where the path goes before following it (at most twice in a row).
     const std::vector<Eigen::Vector2d> near = truncate(out.path, std::min(polyline_length(out.path), 0.8));
     const Eigen::Vector2d d = near.back() - here;
@@ -274,7 +418,7 @@ class MapPathPlanner final : public PathPlanner {
  private:
   PlanParams params_;
   GridPlanner grid_;
-  double inflation_;
+  double radius_, inflation_, min_inflation_;
   int turns_in_a_row_{0};  // turns to look without tracking in between
 };
 

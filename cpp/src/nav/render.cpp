@@ -108,8 +108,10 @@ bool Renderer::render(const World& world, const sim::Pose& pose, double t, cv::M
   }
   const Eigen::Vector3d c = camera_->centre();
   const RobotFrame robot(pose);
+  // The camera's lighting (RenderParams) and the world's (World::light), one on top of the other.
   const double light =
-      params_.light_gain * (1.0 + params_.light_variation * std::sin(2.0 * kPi * t / params_.light_period));
+      params_.light_gain * (1.0 + params_.light_variation * std::sin(2.0 * kPi * t / params_.light_period)) *
+      world.light.gain * (1.0 + world.light.variation * std::sin(2.0 * kPi * t / world.light.period));
   const Colour sky = world.sky;
   // Floor and sky.
   const FloorStyle& fs = world.floor;
@@ -278,9 +280,10 @@ bool Renderer::render(const World& world, const sim::Pose& pose, double t, cv::M
     }
   }
   // Sensor noise (triangular distribution with the requested standard deviation).
-  if (params_.noise_std > 0.0) {
+  const double noise_std = std::hypot(params_.noise_std, world.light.noise);
+  if (noise_std > 0.0) {
     Rng rng = Rng::stream(params_.seed, frame_count_);
-    const double scale = params_.noise_std * std::sqrt(6.0);
+    const double scale = noise_std * std::sqrt(6.0);
     for (int v = 0; v < h; ++v) {
       std::uint8_t* out = frame.ptr<std::uint8_t>(v);
       for (int k = 0; k < 3 * w; k += 2) {

@@ -24,12 +24,14 @@ void TrackParams::validate() const {
 }
 
 std::pair<sim::Reference, sim::Reference> path_references(const std::vector<Eigen::Vector2d>& path, double total,
-                                                          double v_ref, sim::Interpolation interpolation) {
+                                                          double v_ref, sim::Interpolation interpolation,
+                                                          const std::vector<double>& speed) {
   const double ds = 0.05;
   const int samples = std::max(2, static_cast<int>(std::ceil(total / ds)) + 1);
+  const bool profile = speed.size() == path.size();
   Eigen::VectorXd ts(samples), xs(samples), ys(samples);
   std::size_t seg = 1;
-  double acc = 0.0;
+  double acc = 0.0, t = 0.0, prev_s = 0.0, prev_f = 1.0;
   for (int i = 0; i < samples; ++i) {
     const double s = total * i / (samples - 1);
     while (seg + 1 < path.size() && acc + (path[seg] - path[seg - 1]).norm() < s) {
@@ -39,7 +41,15 @@ std::pair<sim::Reference, sim::Reference> path_references(const std::vector<Eige
     const double d = (path[seg] - path[seg - 1]).norm();
     const double a = d > 0 ? std::clamp((s - acc) / d, 0.0, 1.0) : 0.0;
     const Eigen::Vector2d p = path[seg - 1] + a * (path[seg] - path[seg - 1]);
-    ts[i] = s / v_ref;
+    if (profile) {  // the time to cover the last piece at the mean of its two speeds
+      const double f = std::max(0.05, speed[seg - 1] + a * (speed[seg] - speed[seg - 1]));
+      if (i > 0) t += (s - prev_s) / (v_ref * 0.5 * (f + prev_f));
+      prev_s = s;
+      prev_f = f;
+      ts[i] = t;
+    } else {
+      ts[i] = s / v_ref;
+    }
     xs[i] = p.x();
     ys[i] = p.y();
   }
@@ -70,7 +80,7 @@ void Tracker::reset(const sim::Pose& start) {
 }
 
 long Tracker::follow(const std::vector<Eigen::Vector2d>& path, double v_ref, const Eigen::Vector2d& goal,
-                     double goal_tolerance) {
+                     double goal_tolerance, const std::vector<double>& speed) {
   path_ = path;
   v_ref_ = v_ref;
   const double total = polyline_length(path);
@@ -78,11 +88,22 @@ long Tracker::follow(const std::vector<Eigen::Vector2d>& path, double v_ref, con
   const bool ends_at_goal = (path.back() - goal).norm() <= goal_tolerance;
   if (ends_at_goal && total < 1.0) track = total;
   tracked_ = std::min(total, std::max(track, 0.1));
-  std::tie(ref_x_, ref_y_) = path_references(path, total, v_ref, params_.interpolation);
+  std::tie(ref_x_, ref_y_) = path_references(path, total, v_ref, params_.interpolation, speed);
+  // The time the tracked part takes: at v_ref, or by the speed profile.
+  double duration = tracked_ / v_ref;
+  if (speed.size() == path.size()) {
+    duration = 0.0;
+    double s = 0.0;
+    for (std::size_t i = 1; i < path.size() && s < tracked_; ++i) {
+      const double d = std::min((path[i] - path[i - 1]).norm(), tracked_ - s);
+      duration += d / (v_ref * std::max(0.05, 0.5 * (speed[i] + speed[i - 1])));
+      s += d;
+    }
+  }
   // Without the path's rate at the first step the first step is a hold (r_m' = 0): the robot barely
   // moves in it, so a look tracks at least one step more, or a short path at a slow sampling would
   // never get anywhere.
-  return std::max(params_.first_step_rate ? 1L : 2L, std::lround(tracked_ / v_ref / dt_));
+  return std::max(params_.first_step_rate ? 1L : 2L, std::lround(duration / dt_));
 }
 
 StepCommand Tracker::step(long k, const sim::Pose& e) noexcept {

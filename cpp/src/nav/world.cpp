@@ -5,7 +5,10 @@
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <queue>
 #include <set>
+#include <utility>
+#include <vector>
 
 #include "harmonav/error.hpp"
 #include "harmonav/io.hpp"
@@ -111,6 +114,10 @@ void World::validate() const {
   require_positive(floor.tile, "floor.tile");
   require_positive(floor.grain, "floor.grain");
   require_in_range(floor.noise, 0.0, 128.0, "floor.noise");
+  require_positive(light.gain, "light.gain");
+  require_in_range(light.variation, 0.0, 1.0, "light.variation");
+  require_positive(light.period, "light.period");
+  require_in_range(light.noise, 0.0, 128.0, "light.noise");
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const auto& o = obstacles[i];
     const std::string f = indexed("obstacles", static_cast<long>(i));
@@ -282,7 +289,7 @@ World world_from_json(const std::string& text, const std::string& src) {
   }
   r.keys(j, "",
          {"format", "version", "name", "source", "description", "start", "goal", "goal_tolerance", "obstacles", "walls",
-          "floor", "sky", "reference_path_length"});
+          "floor", "sky", "light", "reference_path_length"});
   if (j.contains("format")) {
     if (j["format"] != "harmonav.world") r.fail("format", "expected \"harmonav.world\", got " + j["format"].dump());
     if (!j.contains("version") || j["version"] != 1) r.fail("version", "expected 1");
@@ -322,6 +329,14 @@ World world_from_json(const std::string& text, const std::string& src) {
     if (f.contains("noise")) w.floor.noise = r.number(f["noise"], "floor.noise");
   }
   if (j.contains("sky")) w.sky = r.colour(j["sky"], "sky");
+  if (j.contains("light")) {
+    const json& l = j["light"];
+    r.keys(l, "light", {"gain", "variation", "period", "noise"});
+    if (l.contains("gain")) w.light.gain = r.number(l["gain"], "light.gain");
+    if (l.contains("variation")) w.light.variation = r.number(l["variation"], "light.variation");
+    if (l.contains("period")) w.light.period = r.number(l["period"], "light.period");
+    if (l.contains("noise")) w.light.noise = r.number(l["noise"], "light.noise");
+  }
   try {
     w.validate();
   } catch (const ConfigError& e) {
@@ -372,10 +387,80 @@ std::string world_to_json(const World& w, int indent) {
               {"noise", w.floor.noise}}},
             {"sky", colour(w.sky)},
             {"obstacles", obs}};
+  const LightStyle plain;
+  if (w.light.gain != plain.gain || w.light.variation != plain.variation || w.light.noise != plain.noise)
+    j["light"] = {{"gain", w.light.gain},
+                  {"variation", w.light.variation},
+                  {"period", w.light.period},
+                  {"noise", w.light.noise}};
   if (std::isfinite(w.reference_path_length)) j["reference_path_length"] = w.reference_path_length;
   return j.dump(indent);
 }
 
 void save_world(const World& w, const std::string& path) { write_text_file_atomic(path, world_to_json(w, 2) + "\n"); }
+
+PassageCheck check_passage(const World& w, double radius, double side_margin, double res) {
+  require_positive(radius, "radius");
+  require_non_negative(side_margin, "side_margin");
+  require_positive(res, "resolution");
+  World still = w;
+  still.obstacles.clear();
+  for (const auto& o : w.obstacles)
+    if (o.motion.kind == MotionKind::none || o.motion.speed <= 0.0) still.obstacles.push_back(o);
+  Eigen::Vector4d b = w.bounds();
+  const double pad = radius + 0.5;
+  const double x0 = b[0] - pad, y0 = b[1] - pad;
+  const int nx = static_cast<int>(std::ceil((b[2] - b[0] + 2 * pad) / res)) + 1;
+  const int ny = static_cast<int>(std::ceil((b[3] - b[1] + 2 * pad) / res)) + 1;
+  require(static_cast<double>(nx) * ny <= 2e7, "resolution", "the search grid would exceed 20 million cells");
+  const std::size_t n = static_cast<std::size_t>(nx) * ny;
+  std::vector<float> clear(n);
+  for (int iy = 0; iy < ny; ++iy)
+    for (int ix = 0; ix < nx; ++ix)
+      clear[static_cast<std::size_t>(iy) * nx + ix] =
+          static_cast<float>(still.clearance({x0 + ix * res, y0 + iy * res}, 0.0) - radius);
+  auto cell = [&](const Eigen::Vector2d& p) {
+    const int ix = std::clamp(static_cast<int>(std::lround((p.x() - x0) / res)), 0, nx - 1);
+    const int iy = std::clamp(static_cast<int>(std::lround((p.y() - y0) / res)), 0, ny - 1);
+    return static_cast<std::size_t>(iy) * nx + ix;
+  };
+  PassageCheck out;
+  const std::size_t s0 = cell({w.start.x, w.start.y});
+  if (!(clear[s0] >= 0.0f)) return out;  // the start itself is not clear
+  // Dijkstra over the cells with the margin (the start's cell may have less: the robot is there).
+  std::vector<double> dist(n, kInf);
+  std::vector<float> narrow(n, 0.0f);
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  dist[s0] = 0.0;
+  narrow[s0] = clear[s0];
+  open.push({0.0, s0});
+  const int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  while (!open.empty()) {
+    const auto [d, k] = open.top();
+    open.pop();
+    if (d > dist[k]) continue;
+    const int ix = static_cast<int>(k % nx), iy = static_cast<int>(k / nx);
+    if (Eigen::Vector2d(x0 + ix * res - w.goal.x(), y0 + iy * res - w.goal.y()).norm() <= w.goal_tolerance) {
+      out.passable = true;
+      out.length = d;
+      out.narrowest = narrow[k];
+      return out;
+    }
+    for (int q = 0; q < 8; ++q) {
+      const int jx = ix + dx[q], jy = iy + dy[q];
+      if (jx < 0 || jy < 0 || jx >= nx || jy >= ny) continue;
+      const std::size_t m = static_cast<std::size_t>(jy) * nx + jx;
+      if (!(clear[m] >= side_margin)) continue;
+      const double nd = d + res * (q < 4 ? 1.0 : std::sqrt(2.0));
+      if (nd < dist[m]) {
+        dist[m] = nd;
+        narrow[m] = std::min(narrow[k], clear[m]);
+        open.push({nd, m});
+      }
+    }
+  }
+  return out;
+}
 
 }  // namespace harmonav::nav

@@ -1,15 +1,22 @@
-"""``harmonav bench barn``: the navigation loop on the 300 BARN scenes, in parallel."""
+"""``harmonav bench barn`` and ``harmonav bench worlds``: the navigation loop on many worlds, in parallel.
+
+``bench barn`` runs the 300 BARN scenes; ``bench worlds DIR`` runs every world file of a folder,
+``bench worlds --count N --seed S [--family NAME ...]`` worlds generated on the spot
+(:mod:`harmonav.nav.families`), and reports per family.
+"""
 
 from __future__ import annotations
 
 import argparse
 import csv
+import glob
 import os
 import time
 from collections import Counter
 from concurrent.futures import ThreadPoolExecutor
 
-from .._files import write_json_atomic
+from .. import ConfigError
+from .._files import atomic_open, write_json_atomic
 from .navigate import (
     add_common_options,
     load_camera_option,
@@ -20,19 +27,36 @@ from .navigate import (
 
 
 def add_parser(sub) -> None:
+    from ..nav.families import DEFAULT_ROBOT_WIDTH, FAMILIES
+
     p = sub.add_parser(
         "bench",
-        help="benchmarks: 'bench barn' runs the 300 BARN worlds",
-        description="Run the navigation on all 300 BARN scenes (robot width 0.43 m, camera only) in parallel and "
-        "report success, collision, no-path and timeout rates and the mean BARN score.",
+        help="benchmarks: 'bench barn' runs the 300 BARN worlds, 'bench worlds' a folder or generated families",
+        description="barn: run the navigation on all 300 BARN scenes (robot width 0.43 m, camera only) in "
+        "parallel and report success, collision, no-path and timeout rates and the mean BARN score. "
+        "worlds: the same for every world file in DIR, or for --count worlds generated with --seed from the "
+        f"families ({', '.join(FAMILIES)}; every world checked passable for the footprint with 3 cm a side), "
+        "reported per family, with the worst worlds' plots.",
         formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
-    p.add_argument("suite", choices=["barn"], help="which benchmark")
+    p.add_argument("suite", choices=["barn", "worlds"], help="which benchmark")
+    p.add_argument("dir", nargs="?", default="", help="worlds: a folder of world files (instead of generating)")
     p.add_argument("--controllers", default="", help="controller pair file; default: presets")
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="worlds run at once (threads)")
-    p.add_argument("--worlds", default="", help="subset, e.g. '0-49' or '3,17,250' (default: all 300)")
+    p.add_argument("--worlds", default="", help="barn: subset, e.g. '0-49' or '3,17,250' (default: all 300)")
+    p.add_argument(
+        "--family", action="append", default=None, choices=FAMILIES, help="worlds: generate this family (repeat)"
+    )
+    p.add_argument("--count", type=int, default=24, help="worlds: how many to generate, families in turn")
+    p.add_argument("--seed", type=int, default=None, help="worlds: generator seed (default: a fresh one, printed)")
+    p.add_argument(
+        "--robot-width",
+        type=float,
+        default=DEFAULT_ROBOT_WIDTH,
+        help="worlds: robot width [m] (the worlds are generated passable for it)",
+    )
     add_common_options(p)
-    p.add_argument("--out", default="bench_barn", help="output folder (results.csv, summary.json, worst.png)")
+    p.add_argument("--out", default=None, help="output folder (default: bench_barn or bench_worlds)")
     p.add_argument("--worst", type=int, default=6, help="worlds shown in the plot of the worst runs")
     p.set_defaults(run=run)
 
@@ -51,7 +75,78 @@ def parse_subset(text: str, n: int) -> list[int]:
 
 
 def run(args) -> int:
-    from ..nav import BARN_ROBOT_WIDTH, Navigator, barn_paths, load_world
+    if args.jobs < 1:
+        raise ConfigError(f"--jobs: must be >= 1, got {args.jobs}")
+    if args.suite == "barn":
+        return run_barn(args)
+    return run_worlds(args)
+
+
+def navigate_all(worlds, controllers, camera, cfg, jobs: int):
+    """Every world navigated once, `jobs` at a time (the C++ loop releases the GIL); (results, wall [s])."""
+    from ..nav import Navigator
+
+    def one(world):
+        return Navigator(world, controllers, camera, cfg).run()
+
+    t0 = time.perf_counter()
+    with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
+        results = list(pool.map(one, worlds))
+    return results, time.perf_counter() - t0
+
+
+def result_row(name: str, r) -> dict:
+    return {
+        "name": name,
+        "outcome": r.outcome.name,
+        "success": int(r.success),
+        "time_s": round(r.time, 3),
+        "score": round(r.score, 5),
+        "path_length_m": round(r.path_length, 3),
+        "iae": round(r.iae, 5),
+        "min_clearance_m": round(r.min_clearance, 4),
+        "looks": r.looks,
+        "turn_time_s": round(r.turn_time, 2),
+        "guard_stops": r.guard_stops,
+        "collision_moving": int(r.collision_moving) if r.outcome.name == "collision" else "",
+        "collision_in_view": int(r.collision_in_view) if r.outcome.name == "collision" else "",
+        "message": r.message,
+        "compute_s": round(r.compute_seconds, 4),
+    }
+
+
+def write_csv(path: str, rows: list[dict]) -> None:
+    with atomic_open(path) as f:
+        writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        writer.writeheader()
+        writer.writerows(rows)
+
+
+def rates(results) -> dict:
+    n = max(len(results), 1)
+    counts = Counter(r.outcome.name for r in results)
+    collisions = [r for r in results if r.outcome.name == "collision"]
+    return {
+        "worlds": len(results),
+        "reached": counts["reached_goal"],
+        "success_rate": counts["reached_goal"] / n,
+        "collisions": len(collisions),
+        "static_collisions": sum(not r.collision_moving for r in collisions),
+        "moving_collisions": sum(r.collision_moving for r in collisions),
+        "moving_collisions_driven_in_view": sum(
+            r.collision_moving and r.collision_in_view and r.collision_robot_speed > 0.02 for r in collisions
+        ),
+        "collision_rate": counts["collision"] / n,
+        "no_path_rate": counts["no_path"] / n,
+        "timeout_rate": counts["timeout"] / n,
+        "error_rate": counts["error"] / n,
+        "mean_score": sum(r.score for r in results) / n,
+        "mean_turn_time_s": sum(r.turn_time for r in results) / n,
+    }
+
+
+def run_barn(args) -> int:
+    from ..nav import BARN_ROBOT_WIDTH, barn_paths, load_world
 
     paths = barn_paths()
     indices = parse_subset(args.worlds, len(paths))
@@ -61,62 +156,30 @@ def run(args) -> int:
     note = pair_settings_note(args, controllers)
     if note:
         print(note)
+    out = args.out or "bench_barn"
     worlds = [load_world(str(paths[i])) for i in indices]
-
-    def one(world):
-        return Navigator(world, controllers, camera, cfg).run()
-
-    t0 = time.perf_counter()
-    with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-        results = list(pool.map(one, worlds))
-    wall = time.perf_counter() - t0
-    os.makedirs(args.out, exist_ok=True)
-    rows = []
-    for i, w, r in zip(indices, worlds, results, strict=True):
-        rows.append(
-            {
-                "world": i,
-                "name": w.name,
-                "outcome": r.outcome.name,
-                "success": int(r.success),
-                "time_s": round(r.time, 3),
-                "score": round(r.score, 5),
-                "path_length_m": round(r.path_length, 3),
-                "iae": round(r.iae, 5),
-                "min_clearance_m": round(r.min_clearance, 4),
-                "looks": r.looks,
-                "compute_s": round(r.compute_seconds, 4),
-            }
-        )
-    with open(os.path.join(args.out, "results.csv"), "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-        writer.writeheader()
-        writer.writerows(rows)
-    n = len(results)
-    counts = Counter(r.outcome.name for r in results)
+    results, wall = navigate_all(worlds, controllers, camera, cfg, args.jobs)
+    os.makedirs(out, exist_ok=True)
+    rows = [{"world": i, **result_row(w.name, r)} for i, w, r in zip(indices, worlds, results, strict=True)]
+    write_csv(os.path.join(out, "results.csv"), rows)
     sim_time = sum(r.time for r in results)
     summary = {
-        "worlds": n,
+        **rates(results),
         "robot_width_m": BARN_ROBOT_WIDTH,
         "v_ref_m_per_s": min(r.reference_speed for r in results),
         "dt_s": cfg.loop.dt,
         "settings": note or "defaults and options",
         "planner": args.planner,
         "feedback": args.feedback,
-        "success_rate": counts["reached_goal"] / n,
-        "collision_rate": counts["collision"] / n,
-        "no_path_rate": counts["no_path"] / n,
-        "timeout_rate": counts["timeout"] / n,
-        "error_rate": counts["error"] / n,
-        "mean_score": sum(r.score for r in results) / n,
         "wall_s": wall,
         "jobs": args.jobs,
         "simulated_s": sim_time,
         "real_time_factor_per_job": sim_time / max(sum(r.compute_seconds for r in results), 1e-9),
     }
-    write_json_atomic(os.path.join(args.out, "summary.json"), summary)
+    write_json_atomic(os.path.join(out, "summary.json"), summary)
     if args.worst > 0:
-        plot_worst(indices, worlds, results, os.path.join(args.out, "worst.png"), args.worst)
+        plot_worst(worlds, results, os.path.join(out, "worst.png"), args.worst)
+    n = len(results)
     print(
         f"BARN: {n} worlds, success {100 * summary['success_rate']:.1f} %, collision "
         f"{100 * summary['collision_rate']:.1f} %, no path {100 * summary['no_path_rate']:.1f} %, timeout "
@@ -124,11 +187,92 @@ def run(args) -> int:
         f"(v_ref = {summary['v_ref_m_per_s']:.2f} m/s, dt = {cfg.loop.dt:g} s), {wall:.1f} s wall on "
         f"{args.jobs} threads"
     )
-    print(f"wrote results.csv, summary.json{', worst.png' if args.worst > 0 else ''} to {args.out}/")
+    print(f"wrote results.csv, summary.json{', worst.png' if args.worst > 0 else ''} to {out}/")
     return 0
 
 
-def plot_worst(indices, worlds, results, path, count) -> None:
+def load_folder(folder: str):
+    from ..nav import load_world
+
+    files = sorted(glob.glob(os.path.join(folder, "*.json")))
+    if not files:
+        raise ConfigError(f"dir: no world files (*.json) in '{folder}'")
+    return [load_world(f) for f in files]
+
+
+def run_worlds(args) -> int:
+    from ..nav.families import FAMILIES, generate_worlds, world_family
+
+    out = args.out or "bench_worlds"
+    t0 = time.perf_counter()
+    if args.dir:
+        if args.family or args.seed is not None:
+            raise ConfigError("dir: give either a folder of worlds or --family / --seed to generate them")
+        worlds = load_folder(args.dir)
+        origin = f"{len(worlds)} worlds from {args.dir}"
+    else:
+        seed = args.seed if args.seed is not None else int.from_bytes(os.urandom(4), "little") % 1_000_000
+        families = args.family or list(FAMILIES)
+        made = generate_worlds(args.count, seed, families, folder=os.path.join(out, "worlds"), robot_width=args.robot_width)
+        worlds = [fw.world for fw in made]
+        origin = f"{len(worlds)} worlds generated with seed {seed} ({', '.join(families)}; in {out}/worlds)"
+    controllers = load_controllers(args.controllers)
+    camera = load_camera_option(args.camera)
+    cfg = make_config(args, args.robot_width, controllers)
+    note = pair_settings_note(args, controllers)
+    print(
+        f"bench worlds: {origin}; robot width {args.robot_width:g} m, "
+        f"{'pair ' + args.controllers if args.controllers else 'preset pair'}, dt {cfg.loop.dt:g} s"
+        + (f"; {note}" if note else "")
+    )
+    results, wall = navigate_all(worlds, controllers, camera, cfg, args.jobs)
+    os.makedirs(out, exist_ok=True)
+    fams = [world_family(w) for w in worlds]
+    rows = [{"family": f, **result_row(w.name, r)} for f, w, r in zip(fams, worlds, results, strict=True)]
+    write_csv(os.path.join(out, "results.csv"), rows)
+    order = [f for f in FAMILIES if f in fams] + sorted({f for f in fams if f not in FAMILIES})
+    per_family = {f: rates([r for g, r in zip(fams, results, strict=True) if g == f]) for f in order}
+    total = rates(results)
+    summary = {
+        "origin": origin,
+        "robot_width_m": args.robot_width,
+        "dt_s": cfg.loop.dt,
+        "settings": note or "defaults and options",
+        "families": per_family,
+        "all": total,
+        "wall_s": wall,
+        "jobs": args.jobs,
+    }
+    write_json_atomic(os.path.join(out, "summary.json"), summary)
+    if args.worst > 0:
+        plot_worst(worlds, results, os.path.join(out, "worst.png"), args.worst)
+    print(f"{'family':<11} {'worlds':>6} {'reached':>8} {'collision':>9} {'no path':>7} {'timeout':>7} "
+          f"{'score':>6} {'turning':>8}")  # fmt: skip
+    for f in order + ["all"]:
+        s = per_family.get(f, total)
+        print(
+            f"{f:<11} {s['worlds']:>6} {s['reached']:>8} {s['collisions']:>9} "
+            f"{round(s['no_path_rate'] * s['worlds']):>7} {round(s['timeout_rate'] * s['worlds']):>7} "
+            f"{s['mean_score']:>6.3f} {s['mean_turn_time_s']:>7.1f}s"
+        )
+    n = len(results)
+    print(
+        f"all: {total['reached']}/{n} reached ({100 * total['success_rate']:.1f} %), collisions "
+        f"{total['collisions']} (static {total['static_collisions']}, moving {total['moving_collisions']}, "
+        f"driven into a mover in view {total['moving_collisions_driven_in_view']})"
+    )
+    missed = [
+        f"{w.name} ({r.outcome.name})" for w, r in zip(worlds, results, strict=True) if not r.success
+    ]
+    print("not reached: " + (", ".join(missed[:8]) + (" ..." if len(missed) > 8 else "") if missed else "none"))
+    print(
+        f"wrote results.csv, summary.json{', worst.png' if args.worst > 0 else ''} to {out}/ "
+        f"in {time.perf_counter() - t0:.1f} s ({wall:.1f} s navigating on {args.jobs} threads)"
+    )
+    return 0
+
+
+def plot_worst(worlds, results, path, count) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -136,7 +280,10 @@ def plot_worst(indices, worlds, results, path, count) -> None:
 
     from ..nav.plots import _plot_run
 
-    order = sorted(range(len(results)), key=lambda k: (results[k].score, -results[k].min_clearance))[:count]
+    order = sorted(
+        range(len(results)),
+        key=lambda k: (results[k].outcome.name != "collision", results[k].score, -results[k].min_clearance),
+    )[:count]
     cols = min(3, len(order))
     rows = (len(order) + cols - 1) // cols
     fig, axes = plt.subplots(rows, cols, figsize=(4 * cols, 5.5 * rows), squeeze=False)
@@ -144,7 +291,8 @@ def plot_worst(indices, worlds, results, path, count) -> None:
         ax.axis("off")
     for ax, k in zip(axes.ravel(), order, strict=False):
         r = results[k]
-        _plot_run(ax, worlds[k], r, title=f"barn_{indices[k]:03d}: {r.outcome.name}", legend=False)
+        _plot_run(ax, worlds[k], r, title=f"{worlds[k].name}: {r.outcome.name}", legend=False)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
+

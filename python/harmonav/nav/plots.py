@@ -36,6 +36,27 @@ def draw_world(ax, world: World, t: float = 0.0) -> None:
     ax.add_patch(Circle(tuple(world.goal), world.goal_tolerance, fill=False, ls=":", color="tab:orange"))
 
 
+def _draw_movers(ax, world: World, until: float) -> None:
+    """Each moving obstacle along its track over the run: its centre's path and its outline, fading
+    from the start to where it stands at the end."""
+    from matplotlib.patches import Circle
+
+    movers = [o for o in world.obstacles if o.motion.kind.name != "none" and o.motion.speed > 0]
+    if not movers or until <= 0:
+        return
+    ts = np.linspace(0.0, until, max(2, int(until / 0.5) + 1))
+    for o in movers:
+        colour = tuple(c / 255 for c in reversed(o.colour))
+        track = np.array([o.position_at(float(t)) for t in ts])
+        ax.plot(track[:, 0], track[:, 1], ":", color=colour, lw=1.0)
+        r = o.radius if o.shape == Shape.cylinder else 0.5 * min(o.size)
+        for k, t in enumerate(ts[:: max(1, len(ts) // 6)]):
+            x, y = o.position_at(float(t))
+            ax.add_patch(Circle((x, y), r, fill=False, color=colour, lw=0.6, alpha=0.25 + 0.5 * k / 6))
+        x, y = o.position_at(until)
+        ax.add_patch(Circle((x, y), r, fill=False, color=colour, lw=1.4))
+
+
 def _plot_run(ax, world: World, result: NavResult, title: str | None = None, legend: bool = True) -> None:
     draw_world(ax, world)
     first = True
@@ -66,6 +87,10 @@ def _plot_run(ax, world: World, result: NavResult, title: str | None = None, leg
     steps = result.steps
     if len(steps["x"]):
         ax.plot(steps["x"], steps["y"], "-", color="tab:red", lw=1.2, label="travelled path")
+    _draw_movers(ax, world, float(steps["t"][-1]) if len(steps["t"]) else 0.0)
+    if result.outcome.name == "collision":
+        cx, cy = result.collision_point
+        ax.plot(cx, cy, "x", color="red", ms=11, mew=2.5, label="collision")
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")

@@ -39,7 +39,11 @@ Feedback feedback_from_string(const std::string& name);  //!< throws ConfigError
 //! The loop as a whole: its clock, its speed, when it ends, the robot's footprint.
 struct NavParams {
   double dt{0.1};     //!< control sampling time [s] (1 s on the paper's robot)
-  int substeps{4};    //!< simulator: RK4 steps of eq. 1 per sampling step
+  int substeps{4};    //!< simulator: RK4 steps of eq. 1 per sampling step (per odometry interval when shorter)
+  //! The wheels are held over a step in pieces of at most this, the odometry (eq. 25) updated after
+  //! each: at a slow sampling (1 s) a whole step's pivot turn read as one straight move would put
+  //! the estimate far off the arc actually driven [s].
+  double odometry_interval{0.1};
   double speed{0.4};  //!< v_ref: speed along the planned path of the reference signals [m/s]
   //! Slow v_ref down to the range of the controllers' r_m' input (1 / its input gain), not below min_auto_speed.
   bool auto_speed{true};

@@ -28,35 +28,59 @@ PlannerKind planner_kind_from_string(const std::string& name);  //!< throws Conf
 
 //! A* on the floor map: costs of a path.
 struct GridPlannerParams {
-  double unknown_cost{0.5};    //!< extra cost per metre through cells never seen
-  double clearance_cost{2.0};  //!< extra cost per metre at the inflation radius, falling to 0 at preferred_clearance
+  double unknown_cost{0.5};  //!< extra cost per metre through cells never seen
+  //! Extra cost per metre through unseen cells within unknown_near of a seen obstacle: a wall seen
+  //! up to the edge of the view probably goes on there.
+  double unknown_near_cost{2.0};
+  double unknown_near{0.4};         //!< [m]
+  double clearance_cost{2.0};       //!< extra cost per metre at the inflation radius, falling to 0 at preferred_clearance
   double preferred_clearance{0.5};  //!< [m] beyond this no extra cost
-  double partial_progress{0.3};     //!< a path toward an unreachable goal must gain this much [m]
-  void validate() const;            //!< throws ConfigError
+  //! Extra cost per metre through a passage narrower than the inflation, at the least inflation: a
+  //! narrow way is taken only where there is no wider one.
+  double narrow_cost{6.0};
+  double partial_progress{0.3};  //!< a path toward an unreachable goal must gain this much [m]
+  void validate() const;         //!< throws ConfigError
+};
+
+//! A path on the floor map.
+struct GridPath {
+  std::vector<Eigen::Vector2d> points;  //!< world frame [m], from the start; empty: no path
+  std::vector<double> clearance;        //!< at each point, to the nearest mapped obstacle foot [m]
+  bool reached_goal{false};             //!< false: it goes only as near to the goal as the map allows
+  std::string why;                      //!< without a path: what is in the way
 };
 
 struct PlanParams {
   PlannerKind kind{PlannerKind::floor_map};
   double horizon{2.5};            //!< floor_map: path length the track fraction applies to [m]
   double inflation_margin{0.08};  //!< floor_map: planning clearance beyond the robot radius [m]
-  double look_turn{0.6};          //!< turn in place first when the path leaves the view by more than this [rad]
-  double scan_turn{0.7};          //!< turn in place to look elsewhere when no path is found [rad]
-  double no_path_timeout{20.0};   //!< consecutive time without a path before a safe stop [s]
-  bool look_around{true};         //!< at the start, turn once around on the spot, looking, before planning
-  GridPlannerParams grid;         //!< floor_map: the A* costs
-  vision::PlannerParams image;    //!< image: the image-plane planner (half_width is the robot radius)
-  void validate() const;          //!< throws ConfigError
+  //! floor_map: the least clearance beyond the radius, in a passage narrower than the inflation;
+  //! the planner keeps to the passage's middle there and the robot slows down (narrow_speed) [m]
+  double min_margin{0.02};
+  double narrow_speed{0.3};      //!< speed factor at the least margin, rising to 1 at the inflation margin [-]
+  double look_turn{0.6};         //!< turn in place first when the path leaves the view by more than this [rad]
+  double scan_turn{0.7};         //!< turn in place to look elsewhere when no path is found [rad]
+  double no_path_timeout{20.0};  //!< consecutive time without a path before a safe stop [s]
+  bool look_around{true};        //!< at the start, turn once around on the spot, looking, before planning
+  GridPlannerParams grid;        //!< floor_map: the A* costs
+  vision::PlannerParams image;   //!< image: the image-plane planner (half_width is the robot radius)
+  void validate() const;         //!< throws ConfigError
 };
 
-//! A* on a floor map (8-connected), cells within `inflation` of an occupied cell blocked.
+//! A* on a floor map (8-connected).
 class GridPlanner {
  public:
   explicit GridPlanner(GridPlannerParams params = {});
   const GridPlannerParams& params() const noexcept { return params_; }
-  //! Plans from `start` to `goal` [m] with `inflation` [m] clear of occupied cells;
-  //! returns world points (empty: no path). When the goal cannot be reached on the
-  //! map, the path goes to the reachable point nearest to the goal, if that is at
-  //! least partial_progress nearer than the start (`reached_goal` says which). Never throws.
+  //! Plans from `start` to `goal` [m], keeping `inflation` [m] from mapped obstacles where it can and
+  //! at least `min_inflation` [m] in passages that need it (there the path keeps to the middle);
+  //! the goal counts as reached within `goal_tolerance` [m] when the goal itself cannot be stood on.
+  //! When the goal cannot be reached on the map, the path goes to the reachable point nearest to the
+  //! goal if that is at least partial_progress nearer than the start (reached_goal false); without
+  //! a path, `why` says what is in the way. Never throws.
+  GridPath plan(FloorMap& map, const Eigen::Vector2d& start, const Eigen::Vector2d& goal, double inflation,
+                double min_inflation, double goal_tolerance = 0.0) noexcept;
+  //! The same with one inflation; the path's points only.
   std::vector<Eigen::Vector2d> plan(FloorMap& map, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
                                     double inflation, bool* reached_goal = nullptr) noexcept;
 
@@ -80,9 +104,14 @@ struct Plan {
   vision::PlanStatus status{vision::PlanStatus::no_path};
   std::vector<Eigen::Vector2d> path;    //!< world frame [m]; at least 2 points when status is ok
   std::vector<Eigen::Vector2i> pixels;  //!< image planner: the path in the image
-  std::string why;                      //!< without a path: what the planner found in the way
-  bool turn_first{false};               //!< turn in place by `turn` to look before following a path
-  double turn{0.0};                     //!< [rad], counterclockwise
+  std::vector<double> clearance;        //!< floor_map: per path point, to the nearest mapped obstacle [m]
+  //! Per path point: the speed factor there (1: v_ref; lower in narrow passages); empty: 1 throughout.
+  std::vector<double> speed;
+  //! The least clearance beyond the robot radius the path asks for [m] (the guard keeps at most this).
+  double needed_margin{1e6};
+  std::string why;         //!< without a path: what the planner found in the way
+  bool turn_first{false};  //!< turn in place by `turn` to look before following a path
+  double turn{0.0};        //!< [rad], counterclockwise
 };
 
 //! A planner of the loop (one kind, chosen once).

@@ -75,6 +75,13 @@ struct NavResult {
   double reference_speed{0.0};  //!< v_ref used [m/s]
   int looks{0};
   int collided_with{-1};                                 //!< obstacle index
+  //! The collision, where the platform knows it (the simulator): where the footprint touched the
+  //! obstacle, whether the obstacle moves, whether it was in the camera's view at the last look,
+  //! and how fast the robot was going toward it (along the contact normal) [m/s].
+  Eigen::Vector2d collision_point{0, 0};
+  bool collision_moving{false};
+  bool collision_in_view{false};
+  double collision_robot_speed{0.0};
   int guard_stops{0};                                    //!< tracking ended by the guard
   vision::FreeSide free_side{vision::FreeSide::bright};  //!< the side the pipeline took as free floor
   int tracking_aborts{0};                                //!< tracking ended by max_tracking_error

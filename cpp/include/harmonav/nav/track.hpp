@@ -35,9 +35,11 @@ struct TrackParams {
 };
 
 //! The reference signals r_x(t), r_y(t) of a planned path: the first `length` [m] of it at
-//! speed v_ref [m/s], from t = 0, sampled every 5 cm of its length.
+//! speed v_ref [m/s], from t = 0, sampled every 5 cm of its length. With `speed` (a factor per
+//! path point, interpolated along it), the speed there is v_ref times the factor.
 std::pair<sim::Reference, sim::Reference> path_references(const std::vector<Eigen::Vector2d>& path, double length,
-                                                          double v_ref, sim::Interpolation interpolation);
+                                                          double v_ref, sim::Interpolation interpolation,
+                                                          const std::vector<double>& speed = {});
 
 //! One commanded sampling step.
 struct StepCommand {
@@ -63,8 +65,9 @@ class Tracker {
   //! `fraction` of it, the whole of it when it ends within goal_tolerance of the goal and is
   //! shorter than 1 m, at least 0.1 m. Returns the number of steps of that part (at least 2 when
   //! the first step is a hold, without first_step_rate).
+  //! `speed`: a factor of v_ref per path point (slower in narrow passages); empty: 1.
   long follow(const std::vector<Eigen::Vector2d>& path, double v_ref, const Eigen::Vector2d& goal,
-              double goal_tolerance);
+              double goal_tolerance, const std::vector<double>& speed = {});
   double tracked_length() const noexcept { return tracked_; }
   //! Step k of the path being followed, from the estimated pose: the reference, both
   //! controllers (which adapt), eq. 24 and Algorithm 3. Never throws.

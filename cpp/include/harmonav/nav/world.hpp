@@ -53,6 +53,15 @@ struct FloorStyle {
   double noise{6.0};              //!< amplitude of the grain [grey levels]
 };
 
+//! The world's lighting, on top of the simulated camera's own (RenderParams): a brightness factor,
+//! a slow change of it over time, and sensor noise.
+struct LightStyle {
+  double gain{1.0};       //!< brightness factor [-]
+  double variation{0.0};  //!< relative amplitude of a slow brightness change [-]
+  double period{20.0};    //!< of that change [s]
+  double noise{0.0};      //!< sensor noise [grey levels]
+};
+
 struct World {
   std::string name{"world"};
   sim::Pose start;
@@ -61,6 +70,7 @@ struct World {
   std::vector<Obstacle> obstacles;
   FloorStyle floor;
   Colour sky{70, 60, 55};  //!< what is seen above the horizon
+  LightStyle light;
   //! Length of a collision-free reference path from start to goal [m] (BARN), or NaN.
   double reference_path_length{std::numeric_limits<double>::quiet_NaN()};
   void validate() const;  //!< throws ConfigError naming the field
@@ -77,6 +87,16 @@ struct World {
 //! scene (start, goal, obstacles as [x, y, radius], reference_path_length).
 //! Throws ConfigError naming the field.
 World world_from_json(const std::string& text, const std::string& source = {});
+
+//! Whether the robot's footprint (a disc of `radius` [m]) gets from the start to within the goal
+//! tolerance of the goal keeping `side_margin` [m] from every obstacle standing still (moving ones
+//! are left out), by a grid search over the footprint's centre (cells of `resolution` [m]).
+struct PassageCheck {
+  bool passable{false};
+  double length{0.0};     //!< of the shortest such way [m] (0 when not passable)
+  double narrowest{0.0};  //!< least clearance beyond the radius along it [m]
+};
+PassageCheck check_passage(const World& world, double radius, double side_margin = 0.03, double resolution = 0.02);
 World load_world(const std::string& path);
 std::string world_to_json(const World& world, int indent = 2);
 void save_world(const World& world, const std::string& path);  //!< atomic
