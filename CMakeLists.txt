@@ -24,10 +24,53 @@ if(HARMONAV_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_C_COMPILER_LAUNCHER ${HARMONAV_CCACHE})
 endif()
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Dependencies, each with the Debian 12 package that provides it: every missing
+# one is named in a single error (tools/bootstrap installs them all).
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
-find_package(OpenCVModules REQUIRED COMPONENTS core imgproc imgcodecs videoio)
-find_package(nlohmann_json 3.2 REQUIRED)
+set(HARMONAV_MISSING_PACKAGES)
+find_package(Eigen3 3.3 QUIET NO_MODULE)
+if(NOT Eigen3_FOUND)
+  list(APPEND HARMONAV_MISSING_PACKAGES libeigen3-dev)
+endif()
+find_package(nlohmann_json 3.2 QUIET)
+if(NOT nlohmann_json_FOUND)
+  list(APPEND HARMONAV_MISSING_PACKAGES nlohmann-json3-dev)
+endif()
+# The core library and the Python extension need OpenCV core and imgproc only;
+# the robot's camera and image-folder sources (harmonav::platform) also imgcodecs and videoio.
+set(HARMONAV_OPENCV_MODULES core imgproc)
+if(HARMONAV_BUILD_APPS OR HARMONAV_BUILD_TESTS)
+  list(APPEND HARMONAV_OPENCV_MODULES imgcodecs videoio)
+endif()
+find_package(OpenCVModules QUIET COMPONENTS ${HARMONAV_OPENCV_MODULES})
+foreach(module IN LISTS OpenCVModules_MISSING)
+  list(APPEND HARMONAV_MISSING_PACKAGES libopencv-${module}-dev)
+endforeach()
+if(HARMONAV_BUILD_TESTS)
+  find_package(GTest QUIET)
+  if(NOT GTest_FOUND)
+    list(APPEND HARMONAV_MISSING_PACKAGES libgtest-dev)
+  endif()
+  find_package(PkgConfig QUIET)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(HARMONAV_FUZZYLITE QUIET fuzzylite)
+  endif()
+  if(NOT PkgConfig_FOUND)
+    list(APPEND HARMONAV_MISSING_PACKAGES pkg-config)
+  elseif(NOT HARMONAV_FUZZYLITE_FOUND)
+    list(APPEND HARMONAV_MISSING_PACKAGES libfuzzylite-dev)
+  endif()
+  find_program(HARMONAV_CLANG_FORMAT NAMES clang-format clang-format-14)
+  if(NOT HARMONAV_CLANG_FORMAT)
+    list(APPEND HARMONAV_MISSING_PACKAGES clang-format)
+  endif()
+endif()
+if(HARMONAV_MISSING_PACKAGES)
+  list(JOIN HARMONAV_MISSING_PACKAGES " " _packages)
+  message(FATAL_ERROR "harmonav: missing dependencies. On Debian 12 install them with\n"
+                      "  sudo apt-get install ${_packages}\n"
+                      "(tools/bootstrap installs every package the build and the tests need; README.md lists them).")
+endif()
 find_package(Threads REQUIRED)
 
 include(GNUInstallDirs)
@@ -40,12 +83,13 @@ target_include_directories(harmonav_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/firmware/protocol>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(harmonav_core
-  PUBLIC Eigen3::Eigen ${OpenCV_LIBS} Threads::Threads
+  PUBLIC Eigen3::Eigen OpenCV::core OpenCV::imgproc Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)
-target_compile_options(harmonav_core PRIVATE
+set(HARMONAV_WARNINGS
   $<$<AND:$<COMPILE_LANGUAGE:CXX>,$<CXX_COMPILER_ID:GNU,Clang>>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>
   # GCC 12 reports Eigen storage inside std::optional as maybe-uninitialized (a known false positive)
   $<$<AND:$<COMPILE_LANGUAGE:CXX>,$<CXX_COMPILER_ID:GNU>>:-Wno-maybe-uninitialized>)
+target_compile_options(harmonav_core PRIVATE ${HARMONAV_WARNINGS})
 target_compile_definitions(harmonav_core PUBLIC HARMONAV_VERSION="${PROJECT_VERSION}")
 
 # Each namespace lists its own sources.

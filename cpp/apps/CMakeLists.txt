@@ -19,5 +19,5 @@ install(TARGETS harmonav-fil RUNTIME DESTINATION ${HARMONAV_APP_DESTINATION})
 
 # harmonav-navigate: vision-based navigation on the real robot (camera + serial link to the base).
 add_executable(harmonav-navigate navigate.cpp)
-target_link_libraries(harmonav-navigate PRIVATE harmonav::core nlohmann_json::nlohmann_json)
+target_link_libraries(harmonav-navigate PRIVATE harmonav::platform nlohmann_json::nlohmann_json)
 install(TARGETS harmonav-navigate RUNTIME DESTINATION ${HARMONAV_APP_DESTINATION})

@@ -1,4 +1,8 @@
-find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(Python 3.10 QUIET COMPONENTS Interpreter Development.Module)
+if(NOT Python_FOUND)
+  message(FATAL_ERROR "harmonav: the Python extension needs Python >= 3.10 with its headers "
+                      "(Debian: sudo apt-get install python3-dev python3-venv)")
+endif()
 if(NOT pybind11_DIR)
   execute_process(COMMAND ${Python_EXECUTABLE} -m pybind11 --cmakedir
                   OUTPUT_VARIABLE _pybind11_dir OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
@@ -6,7 +10,11 @@ if(NOT pybind11_DIR)
     set(pybind11_DIR ${_pybind11_dir})
   endif()
 endif()
-find_package(pybind11 2.12 CONFIG REQUIRED)
+find_package(pybind11 2.12 CONFIG QUIET)
+if(NOT pybind11_FOUND)
+  message(FATAL_ERROR "harmonav: pybind11 >= 2.12 not found for ${Python_EXECUTABLE} "
+                      "(pip install pybind11; `pip install .` brings it by itself)")
+endif()
 
 # One binding file per namespace; module.cpp calls each bind_<namespace>().
 pybind11_add_module(_core MODULE
