@@ -157,6 +157,25 @@ void bind_fuzzy(py::module_& m) {
       .def("to_fis", &to_fis, py::kw_only(), py::arg("name") = "harmonav",
            py::arg("input_names") = std::vector<std::string>{}, py::arg("output_name") = "u",
            "MATLAB .fis text (sugeno, prod, wtaver) taking raw inputs")
+      .def_static(
+          "from_fis",
+          [](const py::object& path_or_text) {
+            // A path (str or os.PathLike) or the text itself: text has a newline or a [System] header.
+            const bool is_path_like = py::isinstance(path_or_text, py::module_::import("os").attr("PathLike"));
+            const std::string value =
+                is_path_like ? py::str(py::module_::import("os").attr("fspath")(path_or_text)).cast<std::string>()
+                             : path_or_text.cast<std::string>();
+            if (!is_path_like && (value.find('\n') != std::string::npos || value.find("[System]") != std::string::npos))
+              return from_fis(value);
+            return load_fis(value);
+          },
+          py::arg("path_or_text"),
+          "The zero-order Sugeno system of a MATLAB .fis file (a path) or of .fis text (MATLAB, fuzzylite's\n"
+          "FisExporter or to_fis). Inputs whose MFs form a triangular partition of a range symmetric about 0\n"
+          "come back as triangular partitions with gain 1 / (range end); other trimf, gaussmf and sigmf MFs\n"
+          "are kept as they are. Raises ConfigError naming the section, line and construct that cannot be\n"
+          "represented (mamdani, linear outputs, min t-norm, OR or negated rules, weights, an incomplete\n"
+          "rule base, other MF types). from_fis(s.to_fis()) evaluates as s does.")
       .def("to_c_header", &to_c_header, py::kw_only(), py::arg("symbol"),
            "self-contained C99 header defining double <symbol>(const double *inputs)")
       .def(py::self == py::self)

@@ -321,3 +321,190 @@ TEST(Export, RejectsBadSymbol) {
   EXPECT_THROW(to_c_header(two_input_system(), "1bad"), ConfigError);
   EXPECT_THROW(to_c_header(two_input_system(), "has space"), ConfigError);
 }
+
+// ------------------------------------------------------------------ .fis import
+
+namespace {
+
+//! A Sugeno engine built in fuzzylite itself: triangles with half-triangle
+//! shoulders on one input, a Gaussian and a sigmoid on the other, constants.
+std::unique_ptr<fl::Engine> fuzzylite_engine() {
+  auto e = std::make_unique<fl::Engine>("fl_sugeno");
+  auto* a = new fl::InputVariable("e", -2.5, 2.5);
+  a->addTerm(new fl::Triangle("N", -2.5, -2.5, -0.4));
+  a->addTerm(new fl::Triangle("Z", -2.5, -0.4, 1.3));
+  a->addTerm(new fl::Triangle("S", -0.4, 1.3, 2.5));
+  a->addTerm(new fl::Triangle("P", 1.3, 2.5, 2.5));
+  e->addInputVariable(a);
+  auto* b = new fl::InputVariable("de", -1.0, 1.0);
+  b->addTerm(new fl::Gaussian("lo", -0.5, 0.4));
+  b->addTerm(new fl::Sigmoid("hi", 0.2, 6.0));
+  e->addInputVariable(b);
+  auto* u = new fl::OutputVariable("u", -3.0, 3.0);
+  u->setDefuzzifier(new fl::WeightedAverage("TakagiSugeno"));
+  for (int k = 0; k < 8; ++k) u->addTerm(new fl::Constant("c" + std::to_string(k), 0.37 * k * k - 1.1 * k + 0.2));
+  e->addOutputVariable(u);
+  auto* rules = new fl::RuleBlock("rules");
+  rules->setConjunction(new fl::AlgebraicProduct);
+  rules->setImplication(new fl::AlgebraicProduct);
+  rules->setActivation(new fl::General);
+  int k = 0;
+  for (const char* x : {"N", "Z", "S", "P"})
+    for (const char* y : {"lo", "hi"})
+      rules->addRule(fl::Rule::parse(std::string("if e is ") + x + " and de is " + y + " then u is c" +
+                                         std::to_string(k++),
+                                     e.get()));
+  e->addRuleBlock(rules);
+  return e;
+}
+
+double fuzzylite_output(fl::Engine& engine, const Eigen::VectorXd& x) {
+  for (int i = 0; i < x.size(); ++i) engine.getInputVariable(static_cast<std::size_t>(i))->setValue(x[i]);
+  engine.process();
+  return engine.getOutputVariable(0)->getValue();
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  if (pos != std::string::npos) text.replace(pos, from.size(), to);
+  return text;
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    from_fis(text);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST(FisImport, RoundTripEvaluatesTheSame) {
+  std::vector<MembershipFunction> mfs{MembershipFunction::gaussian(-0.5, 0.4), MembershipFunction::gaussian(0.4, 0.3),
+                                      MembershipFunction::sigmoid(3.0, 0.2)};
+  const std::vector<TSSystem> systems{
+      two_input_system(), two_input_system({1, 0, 1}, {0.9, 0.6, 0.1}),
+      TSSystem({Partition::from_functions(mfs), Partition::uniform(2)}, Eigen::VectorXd::LinSpaced(6, -2, 3),
+               Eigen::Vector2d(1.7, 0.5), 0.8)};
+  Rng rng(23);
+  for (const TSSystem& s : systems) {
+    FisInfo info;
+    const TSSystem back = from_fis(to_fis(s, "rt", {"e", "rdot"}, "u"), &info);
+    EXPECT_EQ(info.name, "rt");
+    EXPECT_EQ(info.input_names, (std::vector<std::string>{"e", "rdot"}));
+    EXPECT_EQ(info.output_name, "u");
+    ASSERT_EQ(back.input_count(), s.input_count());
+    EXPECT_EQ(back.active_rule_count(), s.active_rule_count());
+    for (int i = 0; i < s.input_count(); ++i) {
+      EXPECT_EQ(back.input(i).is_triangular(), s.input(i).is_triangular());
+      EXPECT_EQ(back.input(i).size(), s.input(i).active_count());
+    }
+    for (int k = 0; k < 500; ++k) {
+      // inside and beyond the inputs' ranges, where triangular partitions saturate
+      const Eigen::Vector2d x(rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0));
+      EXPECT_NEAR(back.evaluate(x), s.evaluate(x), 1e-12) << x.transpose();
+    }
+    // and once more through the text: a fixed point up to rounding
+    const TSSystem again = from_fis(to_fis(back));
+    for (int k = 0; k < 50; ++k) {
+      const Eigen::Vector2d x(rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0));
+      EXPECT_NEAR(again.evaluate(x), s.evaluate(x), 1e-12);
+    }
+  }
+}
+
+TEST(FisImport, FuzzyliteExportReadsBackToTheSameOutputs) {
+  // fuzzylite's own FisExporter (3 decimals by default, then 12): harmonav
+  // evaluates each exported file as fuzzylite evaluates it.
+  for (int decimals : {3, 12}) {
+    fl::fuzzylite::setDecimals(decimals);
+    const auto original = fuzzylite_engine();
+    const std::string text = fl::FisExporter().toString(original.get());
+    fl::fuzzylite::setDecimals(3);
+    std::unique_ptr<fl::Engine> reread(fl::FisImporter().fromString(text));
+    FisInfo info;
+    const TSSystem s = from_fis(text, &info);
+    EXPECT_EQ(info.input_names, (std::vector<std::string>{"e", "de"}));
+    EXPECT_TRUE(s.input(0).is_triangular()) << "half-triangle shoulders make a triangular partition";
+    EXPECT_FALSE(s.input(1).is_triangular());
+    EXPECT_EQ(s.rule_count(), 8);
+    Rng rng(3);
+    for (int k = 0; k < 500; ++k) {
+      const Eigen::Vector2d x(rng.uniform(-2.5, 2.5), rng.uniform(-1.0, 1.0));  // inside the ranges
+      EXPECT_NEAR(s.evaluate(x), fuzzylite_output(*reread, x), 1e-12) << decimals << " decimals at " << x.transpose();
+      if (decimals == 12) EXPECT_NEAR(s.evaluate(x), fuzzylite_output(*original, x), 1e-9) << x.transpose();
+    }
+  }
+  // and a harmonav system exported, imported by fuzzylite, exported by fuzzylite, read back
+  fl::fuzzylite::setDecimals(17);
+  const TSSystem h = two_input_system({1, 0, 1}, {0.9, 0.6, 0.1});
+  std::unique_ptr<fl::Engine> via(fl::FisImporter().fromString(to_fis(h, "h", {"e", "rdot"})));
+  const std::string text = fl::FisExporter().toString(via.get());
+  fl::fuzzylite::setDecimals(3);
+  const TSSystem back = from_fis(text);
+  Rng rng(4);
+  for (int k = 0; k < 300; ++k) {
+    const Eigen::Vector2d x(rng.uniform(-2.0, 2.0), rng.uniform(-0.8, 0.8));
+    EXPECT_NEAR(back.evaluate(x), h.evaluate(x), 1e-9) << x.transpose();
+  }
+}
+
+TEST(FisImport, MatlabStyleFileWithDontCareAndComments) {
+  const std::string text =
+      "% written by hand, MATLAB style\r\n"
+      "[System]\nName='tipper'\nType='sugeno'\nVersion=2.0\nNumInputs=2\nNumOutputs=1\nNumRules=4\n"
+      "AndMethod='prod'\nOrMethod='probor'\nImpMethod='prod'\nAggMethod='sum'\nDefuzzMethod='wtaver'\n\n"
+      "[Input1]\nName='service'\nRange=[-10 10]\nNumMFs=3\n"
+      "MF1='good':'trimf',[0 10 20]\nMF2='poor':'trapmf',[-20 -20 -10 0]\nMF3='ok':'trimf',[-10 0 10]\n\n"
+      "[Input2]\nName='food'\nRange=[-1 1]\nNumMFs=2\nMF1='bad':'trimf',[-1 -1 1]\nMF2='fine':'trimf',[-1 1 1]\n\n"
+      "[Output1]\nName='tip'\nRange=[0 30]\nNumMFs=3\n"
+      "MF1='low':'constant',[5]\nMF2='mid':'linear',[0 0 15]\nMF3='high':'constant',[25]\n\n"
+      "[Rules]\n2 0, 1 (1) : 1\n3 1, 2 (1) : 1\n3 2, 3 (1) : 1\n1 0, 3 (1) : 1\n";
+  FisInfo info;
+  const TSSystem s = from_fis(text, &info);
+  ASSERT_TRUE(s.input(0).is_triangular());
+  EXPECT_DOUBLE_EQ(s.input_gains()[0], 0.1);
+  EXPECT_EQ(info.mf_names[0], (std::vector<std::string>{"poor", "ok", "good"}));  // sorted by peak
+  auto u = [&](double service, double food) { return s.evaluate(Eigen::Vector2d(service, food)); };
+  EXPECT_NEAR(u(-10, 0.3), 5.0, 1e-12);   // poor service, whatever the food
+  EXPECT_NEAR(u(0, -1), 15.0, 1e-12);     // ok and bad
+  EXPECT_NEAR(u(0, 1), 25.0, 1e-12);      // ok and fine
+  EXPECT_NEAR(u(10, -0.7), 25.0, 1e-12);  // good, whatever the food
+  EXPECT_NEAR(u(-5, -1), 0.5 * 5 + 0.5 * 15, 1e-12);
+  EXPECT_NEAR(u(-30, 0.0), 5.0, 1e-12) << "saturates beyond the range";
+}
+
+TEST(FisImport, ErrorsNameWhatCannotBeRepresented) {
+  const TSSystem s = two_input_system();
+  const std::string ok = to_fis(s);
+  ASSERT_NO_THROW(from_fis(ok));
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases{
+      {replaced(ok, "Type='sugeno'", "Type='mamdani'"), {"[System].Type", "mamdani", "zero-order Sugeno"}},
+      {replaced(ok, "AndMethod='prod'", "AndMethod='min'"), {"[System].AndMethod", "min", "product"}},
+      {replaced(ok, "DefuzzMethod='wtaver'", "DefuzzMethod='wtsum'"), {"DefuzzMethod", "wtsum"}},
+      {replaced(ok, "NumOutputs=1", "NumOutputs=2"), {"NumOutputs", "2 outputs"}},
+      {replaced(ok, "'constant',[", "'linear',[1 0 "), {"[Output1].MF1", "first-order"}},
+      {replaced(ok, ", 1 (1) : 1", ", 1 (0.5) : 1"), {"[Rules]", "weight 0.5", "line"}},
+      {replaced(ok, ", 1 (1) : 1", ", 1 (1) : 2"), {"[Rules]", "OR rules"}},
+      {replaced(ok, "1 1, 1 (1) : 1", "-1 1, 1 (1) : 1"), {"[Rules]", "negated"}},
+      {replaced(ok, "1 1, 1 (1) : 1\n", ""), {"[Rules]", "no rule for in1 is 'mf0' and in2 is 'mf0'", "complete"}},
+      {replaced(ok, "'trimf',[", "'gbellmf',["), {"[Input1].MF2", "gbellmf", "cannot be represented"}},
+      {replaced(ok, "[Output1]", "[Output7]"), {"[Output1]", "missing section"}},
+      {replaced(ok, "NumMFs=5", "NumMFs=x"), {"[Input1].NumMFs", "'x' is not a number"}},
+      {replaced(ok, "1 2, 2 (1) : 1", "1 1, 2 (1) : 1"), {"[Rules]", "already given a rule on line"}},
+  };
+  for (const auto& [text, needles] : cases) {
+    const std::string message = error_of(text);
+    for (const auto& needle : needles) EXPECT_NE(message.find(needle), std::string::npos) << needle << " in: " << message;
+  }
+  // a plateau that is not a shoulder, on a range that is not symmetric
+  const std::string trap =
+      "[System]\nType='sugeno'\nNumInputs=1\nNumOutputs=1\n[Input1]\nName='x'\nRange=[0 4]\nNumMFs=2\n"
+      "MF1='a':'trapmf',[0 1 2 3]\nMF2='b':'trimf',[2 3 4]\n[Output1]\nNumMFs=2\nMF1='p':'constant',[1]\n"
+      "MF2='q':'constant',[2]\n[Rules]\n1, 1 (1) : 1\n2, 2 (1) : 1\n";
+  EXPECT_NE(error_of(trap).find("[Input1].MF1 'a': a trapmf with a plateau"), std::string::npos) << error_of(trap);
+  EXPECT_THROW(load_fis(::testing::TempDir() + "/no_such_file.fis"), ConfigError);
+}

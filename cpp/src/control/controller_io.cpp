@@ -1,11 +1,14 @@
 #include "harmonav/control/controller_io.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 
 #include "harmonav/error.hpp"
+#include "harmonav/fuzzy/export.hpp"
 #include "harmonav/io.hpp"
 
 namespace harmonav::control {
@@ -180,10 +183,30 @@ std::string read_metadata(const Obj& o) {
   return m.dump();
 }
 
-AdaptiveFuzzyController read_controller(const Obj& o, bool check_format) {
+//! The fuzzy system of a controller that names a .fis file (relative paths
+//! from `base_dir`, the controller file's folder).
+fuzzy::TSSystem read_fis_system(const Obj& o, const std::string& base_dir) {
+  const std::string file = o.text("fis", "");
+  if (file.empty()) throw ConfigError(o.field("fis"), "must name a .fis file");
+  for (const char* key : {"singletons", "output_gain"})
+    if (o.has(key)) throw ConfigError(o.field(key), "comes from the .fis file named by 'fis'; leave it out");
+  std::filesystem::path path(file);
+  if (path.is_relative() && !base_dir.empty()) path = std::filesystem::path(base_dir) / path;
+  try {
+    return fuzzy::load_fis(path.string());
+  } catch (const ConfigError& e) {
+    throw ConfigError(o.field("fis") + " '" + path.string() + "'" + (e.field().empty() ? "" : " " + e.field()),
+                      e.message());
+  }
+}
+
+AdaptiveFuzzyController read_controller(const Obj& o, bool check_format, const std::string& base_dir) {
   if (check_format) check_header(o, "harmonav.controller");
   o.only({"format", "version", "name", "order", "inputs", "output_gain", "singletons", "error_dynamics", "adaptation",
-          "supervisory", "fuzzy_control", "metadata"});
+          "supervisory", "fuzzy_control", "metadata", "fis"});
+  // The fuzzy system may come from a MATLAB/fuzzylite .fis file (inputs then say only what feeds each input).
+  std::optional<fuzzy::TSSystem> fis;
+  if (o.has("fis")) fis = read_fis_system(o, base_dir);
 
   // error dynamics: k with Q or P
   const Obj ed = o.object("error_dynamics");
@@ -217,23 +240,32 @@ AdaptiveFuzzyController read_controller(const Obj& o, bool check_format) {
   std::vector<Partition> partitions;
   std::vector<InputSource> sources;
   Eigen::VectorXd gains(static_cast<Eigen::Index>(in.size()));
+  if (fis && static_cast<int>(in.size()) != fis->input_count())
+    throw ConfigError(o.field("inputs"), "has " + std::to_string(in.size()) + " entries but the .fis file has " +
+                                             std::to_string(fis->input_count()) + " inputs");
   for (std::size_t i = 0; i < in.size(); ++i) {
     const Obj io(in[i], indexed(o.field("inputs"), static_cast<long>(i)));
-    io.only({"signal", "derivative", "gain", "partition"});
+    if (fis) {
+      io.only({"signal", "derivative"});
+    } else {
+      io.only({"signal", "derivative", "gain", "partition"});
+    }
     InputSource src;
     src.signal = within(io.path(), [&] { return signal_from_string(io.text("signal", "")); });
     src.derivative = io.has("derivative") ? io.integer("derivative") : 0;
     sources.push_back(src);
+    if (fis) continue;
     gains[static_cast<Eigen::Index>(i)] = io.number("gain", 1.0);
     require_positive(gains[static_cast<Eigen::Index>(i)], io.field("gain"));
     partitions.push_back(read_partition(io.object("partition")));
   }
 
-  const std::vector<double> th = o.numbers("singletons");
-  Eigen::VectorXd theta = Eigen::Map<const Eigen::VectorXd>(th.data(), static_cast<Eigen::Index>(th.size()));
-  const double output_gain = o.number("output_gain", 1.0);
-  fuzzy::TSSystem ts =
-      within(o.path(), [&] { return fuzzy::TSSystem(std::move(partitions), theta, gains, output_gain); });
+  fuzzy::TSSystem ts = fis ? std::move(*fis) : within(o.path(), [&] {
+    const std::vector<double> th = o.numbers("singletons");
+    Eigen::VectorXd theta = Eigen::Map<const Eigen::VectorXd>(th.data(), static_cast<Eigen::Index>(th.size()));
+    const double output_gain = o.number("output_gain", 1.0);
+    return fuzzy::TSSystem(std::move(partitions), theta, gains, output_gain);
+  });
 
   AdaptationParams ad;
   if (o.has("adaptation")) {
@@ -347,13 +379,31 @@ std::string controller_to_json(const AdaptiveFuzzyController& c, int indent) {
   return controller_json(c, true).dump(indent) + "\n";
 }
 
-AdaptiveFuzzyController controller_from_json(const std::string& text) {
+namespace {
+
+std::string folder_of(const std::string& path) { return std::filesystem::path(path).parent_path().string(); }
+
+AdaptiveFuzzyController controller_from_json_in(const std::string& text, const std::string& base_dir) {
   const json j = parse(text);
-  return read_controller(Obj(j, ""), true);
+  return read_controller(Obj(j, ""), true, base_dir);
 }
 
+ControllerPair controller_pair_from_json_in(const std::string& text, const std::string& base_dir) {
+  const json j = parse(text);
+  const Obj o(j, "");
+  check_header(o, "harmonav.controller_pair");
+  o.only({"format", "version", "x", "y", "metadata"});
+  ControllerPair pair{read_controller(o.object("x"), false, base_dir), read_controller(o.object("y"), false, base_dir),
+                      read_metadata(o)};
+  return pair;
+}
+
+}  // namespace
+
+AdaptiveFuzzyController controller_from_json(const std::string& text) { return controller_from_json_in(text, ""); }
+
 AdaptiveFuzzyController load_controller(const std::string& path) {
-  return from_file(path, [&] { return controller_from_json(read_text_file(path)); });
+  return from_file(path, [&] { return controller_from_json_in(read_text_file(path), folder_of(path)); });
 }
 
 void save_controller(const AdaptiveFuzzyController& c, const std::string& path) {
@@ -370,17 +420,10 @@ std::string controller_pair_to_json(const ControllerPair& pair, int indent) {
   return j.dump(indent) + "\n";
 }
 
-ControllerPair controller_pair_from_json(const std::string& text) {
-  const json j = parse(text);
-  const Obj o(j, "");
-  check_header(o, "harmonav.controller_pair");
-  o.only({"format", "version", "x", "y", "metadata"});
-  ControllerPair pair{read_controller(o.object("x"), false), read_controller(o.object("y"), false), read_metadata(o)};
-  return pair;
-}
+ControllerPair controller_pair_from_json(const std::string& text) { return controller_pair_from_json_in(text, ""); }
 
 ControllerPair load_controller_pair(const std::string& path) {
-  return from_file(path, [&] { return controller_pair_from_json(read_text_file(path)); });
+  return from_file(path, [&] { return controller_pair_from_json_in(read_text_file(path), folder_of(path)); });
 }
 
 void save_controller_pair(const ControllerPair& pair, const std::string& path) {
