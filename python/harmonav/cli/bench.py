@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import argparse
 import csv
 import os
 import time
@@ -10,6 +9,7 @@ from collections import Counter
 from concurrent.futures import ThreadPoolExecutor
 
 from .._files import write_json_atomic
+from ._help import HelpFormatter
 from .navigate import (
     add_common_options,
     load_camera_option,
@@ -25,7 +25,7 @@ def add_parser(sub) -> None:
         help="benchmarks: 'bench barn' runs the 300 BARN worlds",
         description="Run the navigation on all 300 BARN scenes (robot width 0.43 m, camera only) in parallel and "
         "report success, collision, no-path and timeout rates and the mean BARN score.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+        formatter_class=HelpFormatter,
     )
     p.add_argument("suite", choices=["barn"], help="which benchmark")
     p.add_argument("--controllers", default="", help="controller pair file; default: presets")
@@ -128,23 +128,38 @@ def run(args) -> int:
     return 0
 
 
-def plot_worst(indices, worlds, results, path, count) -> None:
-    import matplotlib
+def plot_worst(indices, worlds, results, path, count):
+    """The worst runs (lowest BARN score first), each titled with its outcome, score and
+    clearance, under one legend."""
+    from matplotlib.figure import Figure
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    from .._files import atomic_path
     from ..nav.plots import _plot_run
 
     order = sorted(range(len(results)), key=lambda k: (results[k].score, -results[k].min_clearance))[:count]
     cols = min(3, len(order))
     rows = (len(order) + cols - 1) // cols
-    fig, axes = plt.subplots(rows, cols, figsize=(4 * cols, 5.5 * rows), squeeze=False)
+    fig = Figure(figsize=(4 * cols, 5.5 * rows + 0.6), layout="constrained")
+    axes = fig.subplots(rows, cols, squeeze=False)
     for ax in axes.ravel()[len(order) :]:
         ax.axis("off")
     for ax, k in zip(axes.ravel(), order, strict=False):
         r = results[k]
-        _plot_run(ax, worlds[k], r, title=f"barn_{indices[k]:03d}: {r.outcome.name}", legend=False)
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+        title = (
+            f"barn_{indices[k]:03d}: {r.outcome.name}\nscore {r.score:.3f}, "
+            f"min clearance {r.min_clearance:.2f} m, {r.time:.0f} s"
+        )
+        _plot_run(ax, worlds[k], r, title=title, legend=False)
+        ax.title.set_fontsize(9)
+    handles, labels = {}, {}
+    for ax in axes.ravel()[: len(order)]:
+        for h, lab in zip(*ax.get_legend_handles_labels(), strict=True):
+            handles.setdefault(lab, h)
+    labels = list(handles)
+    fig.legend(
+        [handles[lab] for lab in labels], labels, loc="outside lower center", ncol=len(labels), fontsize=9
+    )
+    fig.suptitle(f"the {len(order)} lowest BARN scores (score = success * t_opt / clip(t, 2 t_opt, 8 t_opt))")
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=100)
+    return fig

@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-import argparse
 import json
 
 from ..design.protocol import CONFIGURATIONS, Protocol, configuration, design_pair, evaluate_pair
 from ..design.references import load_reference_pair_csv
+from ._help import HelpFormatter
 
 
 def add_parser(sub) -> None:
@@ -20,7 +20,7 @@ def add_parser(sub) -> None:
         "was designed for in its metadata. --protocol paper (default): the paper's, dt 1 s, generated paths at "
         "0.15 m/s; --protocol navigation: dt 0.1 s and v_ref 0.4 m/s of the navigation loop, references recorded "
         f"from navigation runs (docs/design.md). Configurations: {names}.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+        formatter_class=HelpFormatter,
     )
     p.add_argument("--configuration", default="DyHS-HASBA-Pref", help="paper name or slug (dyhs-pref-fixed)")
     p.add_argument(

@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-import argparse
 import os
 import re
 
 from .._files import write_json_atomic
+from ._help import HelpFormatter
 from .navigate import add_common_options, load_camera_option, make_config, pair_settings_note
 
 #: The six panels of Figs. 3-4: (label, file stems accepted, MF counts of Table 1 for the preset stand-in).
@@ -39,7 +39,7 @@ def add_parser(sub) -> None:
         "(files named after the configuration, e.g. dyhs_hasba_pref_v.json or dyhs-pref-variable.json), else from "
         "the designed pairs shipped with harmonav; a missing one is replaced by a preset pair with the MF counts of "
         "Table 1, marked 'preset' in its panel.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+        formatter_class=HelpFormatter,
     )
     p.add_argument(
         "--world",

@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import argparse
 import math
 import os
 
 from .. import ConfigError
 from .._files import write_json_atomic
+from ._help import HelpFormatter
 
 PLANNERS = ("floor_map", "image")
 FEEDBACKS = ("odometry", "true_pose")
@@ -131,7 +131,7 @@ def add_parser(sub) -> None:
         description="Run one navigation: the simulated camera, Algorithm 2, the planner, the two adaptive fuzzy "
         "controllers and Algorithm 3, until the goal, a collision, no path or the time limit. Writes the top-view "
         "trajectory plot (as Figs. 3-4), an animation (camera view, binary image, top view) and a CSV log.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+        formatter_class=HelpFormatter,
     )
     p.add_argument(
         "--world", required=True, help="world file (harmonav.world or a BARN scene) or an example name"
@@ -147,6 +147,13 @@ def add_parser(sub) -> None:
         default="run.gif",
         help="animation file name in the output folder (.gif, .mp4, .avi; '' for none)",
     )
+    p.add_argument(
+        "--speedup",
+        type=float,
+        default=4.0,
+        help="the animation runs this many times faster than the run (each frame stands for the time "
+        "to the next look divided by it; written on every frame)",
+    )
     p.add_argument("--plot", default="trajectory.png", help="trajectory plot file name ('' for none)")
     p.add_argument("--csv", default="steps.csv", help="step log file name ('' for none)")
     p.set_defaults(run=run)
@@ -159,6 +166,8 @@ def run(args) -> int:
     world = example_world(args.world)
     controllers = load_controllers(args.controllers)
     camera = load_camera_option(args.camera)
+    if not (args.speedup > 0 and math.isfinite(args.speedup)):
+        raise ConfigError(f"--speedup: must be > 0, got {args.speedup}")
     cfg = make_config(args, args.robot_width, controllers)
     note = pair_settings_note(args, controllers)
     if note:
@@ -174,7 +183,7 @@ def run(args) -> int:
         plot_trajectory(world, result, os.path.join(args.out, args.plot))
         written.append(args.plot)
     if args.animation:
-        if write_animation(world, result, os.path.join(args.out, args.animation)):
+        if write_animation(world, result, os.path.join(args.out, args.animation), speedup=args.speedup):
             written.append(args.animation)
     if args.csv:
         write_steps_csv(result, os.path.join(args.out, args.csv))
@@ -197,6 +206,7 @@ def run(args) -> int:
         "looks": result.looks,
         "compute_s": result.compute_seconds,
         "real_time_factor": result.time / result.compute_seconds if result.compute_seconds > 0 else math.inf,
+        "animation_speedup": args.speedup if args.animation else None,
     }
     write_json_atomic(os.path.join(args.out, "summary.json"), summary)
     print(

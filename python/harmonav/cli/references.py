@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-import argparse
 import os
 
+from ._help import HelpFormatter
 from .navigate import FEEDBACKS, PLANNERS
 
 
@@ -18,7 +18,7 @@ def add_parser(sub) -> None:
         "reference speed, worlds). The navigation protocol (harmonav design/reproduce --protocol navigation) designs on "
         "the packaged set made by: harmonav references --generate-worlds python/harmonav/data/worlds "
         "--out python/harmonav/data/references/navigation",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+        formatter_class=HelpFormatter,
     )
     p.add_argument("--out", default="references", help="folder of the reference set")
     p.add_argument(

@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-import argparse
 import os
 import sys
 import time
 
 from .._files import write_text_atomic
 from ..design.protocol import CONFIGURATIONS, Protocol, configuration, design_pair
+from ._help import HelpFormatter
 
 
 def add_parser(sub) -> None:
@@ -22,7 +22,7 @@ def add_parser(sub) -> None:
         "Friedman and pairwise Wilcoxon-Holm tests, and plots. --protocol navigation designs for the navigation "
         "loop instead (dt 0.1 s, references recorded from navigation runs). Resumable; runs on a local process "
         "pool or a Dask cluster.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+        formatter_class=HelpFormatter,
     )
     p.add_argument("table", choices=["table1", "table2"])
     p.add_argument(

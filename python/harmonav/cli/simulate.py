@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-import argparse
-
 import numpy as np
 
 from .._files import atomic_path
 from ..control import AdaptationParams, AdaptiveFuzzyController, SupervisoryParams
 from ..sim import SimulationOptions, simulate
 from ..specs import parse_plant, parse_reference
+from ._help import HelpFormatter
 
 
 def add_parser(sub) -> None:
@@ -18,7 +17,7 @@ def add_parser(sub) -> None:
         help="simulate a controller on a plant and print the IAE",
         description="Simulate CONTROLLER on a plant tracking a reference (Algorithm 1); print the IAE (eq. 11) "
         "and write the tracking plot. Plant and reference specs: see harmonav.specs.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+        formatter_class=HelpFormatter,
     )
     p.add_argument("controller", help="controller file (JSON, format harmonav.controller)")
     p.add_argument(

@@ -9,41 +9,101 @@ from ..plots import plot_membership, plot_tracking, plt, save_figure
 __all__ = ["plot_boxes", "plot_convergence", "plot_pair_tracking", "save_campaign_plots"]
 
 
+#: Line colour per strategy, line style per structure, in the convergence plot.
+_STRATEGY_COLOURS = {"ba": "tab:blue", "con": "tab:orange", "pref": "tab:green"}
+_STRUCTURE_STYLES = {"fixed": "-", "variable": "--"}
+
+
+def _split(name: str):
+    """(optimiser, strategy, structure) of a configuration name, or (name, None, None)."""
+    from ..design.protocol import configuration
+
+    try:
+        c = configuration(name)
+    except ValueError:
+        return name, None, None
+    return c.optimizer, c.strategy, c.structure
+
+
 def plot_convergence(records: list[dict], names: list[str], *, fig=None):
-    """Best training cost (x + y) against evaluations: median over runs with the interquartile band."""
-    fig = fig or plt.figure(figsize=(8, 5))
-    ax = fig.add_subplot(1, 1, 1)
+    """Best training cost (x + y) against evaluations, one panel per optimiser: the median
+    over runs with its interquartile band, a colour per strategy (BA, HASBA-Con,
+    HASBA-Pref), solid for fixed and dashed for variable structure. Each legend entry
+    states the strategy's evaluation budget (evaluations at the end, median over runs)."""
+    from ..design.protocol import _STRATEGY_NAMES
+
+    groups: dict[str, list[str]] = {}
     for name in names:
-        recs = [r for r in records if r["configuration"] == name]
-        if not recs:
-            continue
-        curves = np.array([np.add(r["history_best_x"], r["history_best_y"]) for r in recs], dtype=float)
-        evals = np.median(np.array([r["history_evaluations"] for r in recs], dtype=float), axis=0)
-        med = np.median(curves, axis=0)
-        lo, hi = np.percentile(curves, [25, 75], axis=0)
-        (line,) = ax.plot(evals, med, label=name, lw=1.2)
-        ax.fill_between(evals, lo, hi, color=line.get_color(), alpha=0.15)
-    ax.set_xlabel("evaluations (x and y designs)")
-    ax.set_ylabel("best training IAE, x + y")
-    ax.set_yscale("log")
-    ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize="x-small", ncol=2)
-    ax.set_title("convergence: median over runs, interquartile band")
-    fig.tight_layout()
+        if any(r["configuration"] == name for r in records):
+            groups.setdefault(_split(name)[0], []).append(name)
+    panels = max(1, len(groups))
+    fig = fig or plt.figure(figsize=(4.6 * panels, 4.8), layout="constrained")
+    axes = fig.subplots(1, panels, squeeze=False, sharey=True)[0]
+    for ax, (optimizer, members) in zip(axes, groups.items(), strict=False):
+        for k, name in enumerate(members):
+            recs = [r for r in records if r["configuration"] == name]
+            curves = np.array([np.add(r["history_best_x"], r["history_best_y"]) for r in recs], dtype=float)
+            evals = np.median(np.array([r["history_evaluations"] for r in recs], dtype=float), axis=0)
+            med = np.median(curves, axis=0)
+            lo, hi = np.percentile(curves, [25, 75], axis=0)
+            _, strategy, structure = _split(name)
+            colour = _STRATEGY_COLOURS.get(strategy, f"C{k}")
+            style = _STRUCTURE_STYLES.get(structure, "-")
+            label = f"{_STRATEGY_NAMES.get(strategy, name)}{'' if structure in (None, 'fixed') else ' (V)'}"
+            label += f": {evals[-1]:,.0f} evals, {len(recs)} runs"
+            ax.plot(evals, med, style, color=colour, label=label, lw=1.4)
+            ax.fill_between(evals, lo, hi, color=colour, alpha=0.12, lw=0)
+        ax.set_title(optimizer)
+        ax.set_xlabel("evaluations (x and y designs)")
+        ax.set_yscale("log")
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize="x-small", loc="upper right")
+    axes[0].set_ylabel("best training IAE, x + y")
+    fig.suptitle(
+        "convergence: median over runs, interquartile band (solid: fixed, dashed: variable structure)"
+    )
     return fig
 
 
+def _wants_log_axis(values: np.ndarray) -> bool:
+    """A log axis where the spread calls for it: positive values whose largest is more
+    than 20 times the third quartile (an outlier would squash the boxes)."""
+    values = values[np.isfinite(values)]
+    if len(values) < 2 or np.any(values <= 0):
+        return False
+    q3 = np.percentile(values, 75)
+    return bool(values.max() > 20.0 * q3)
+
+
 def plot_boxes(records: list[dict], names: list[str], *, fig=None):
-    """Box plots of the final test IAE per configuration."""
-    fig = fig or plt.figure(figsize=(max(6, 0.6 * len(names) + 2), 4.5))
+    """Box plots of the final test IAE per configuration, on a log axis where an outlier
+    would otherwise squash the boxes; infinite IAEs (diverged runs) are counted below
+    their box instead of drawn."""
+    fig = fig or plt.figure(figsize=(max(6, 0.6 * len(names) + 2), 4.8), layout="constrained")
     ax = fig.add_subplot(1, 1, 1)
-    data = [[r["test_iae"] for r in records if r["configuration"] == n] for n in names]
-    ax.boxplot(data, showmeans=True)
+    data = [np.array([r["test_iae"] for r in records if r["configuration"] == n], dtype=float) for n in names]
+    finite = [d[np.isfinite(d)] for d in data]
+    ax.boxplot(finite, showmeans=True)
     ax.set_xticks(range(1, len(names) + 1), names, rotation=60, ha="right", fontsize="small")
-    ax.set_ylabel("test IAE (path)")
-    ax.grid(alpha=0.3, axis="y")
+    log = _wants_log_axis(np.concatenate(finite) if finite else np.array([]))
+    if log:
+        ax.set_yscale("log")
+    for k, d in enumerate(data, start=1):
+        diverged = int(np.count_nonzero(~np.isfinite(d)))
+        if diverged:
+            ax.annotate(
+                f"{diverged} diverged",
+                (k, 0),
+                xycoords=("data", "axes fraction"),
+                xytext=(0, 3),
+                textcoords="offset points",
+                ha="center",
+                fontsize="x-small",
+                color="tab:red",
+            )
+    ax.set_ylabel("test IAE (path)" + (", log scale" if log else ""))
+    ax.grid(alpha=0.3, axis="y", which="both")
     ax.set_title("final IAE on the test references")
-    fig.tight_layout()
     return fig
 
 

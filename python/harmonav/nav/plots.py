@@ -11,7 +11,15 @@ import numpy as np
 from .._core.nav import NavResult, Shape, World
 from .._files import atomic_open, atomic_path
 
-__all__ = ["draw_world", "plot_trajectory", "animation_frames", "write_animation", "write_steps_csv"]
+__all__ = [
+    "PANEL_LABELS",
+    "animation_frames",
+    "draw_world",
+    "frame_delays",
+    "plot_trajectory",
+    "write_animation",
+    "write_steps_csv",
+]
 
 
 def draw_world(ax, world: World, t: float = 0.0) -> None:
@@ -71,25 +79,34 @@ def _plot_run(ax, world: World, result: NavResult, title: str | None = None, leg
     ax.set_ylabel("y [m]")
     ax.set_title(title or f"{world.name}: {result.outcome.name}, IAE {result.iae:.3f}")
     if legend:
-        ax.legend(loc="best", fontsize=7)
+        # beside the arena, never over it
+        ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0, fontsize=8)
 
 
 def plot_trajectory(
-    world: World, result: NavResult, path: str | os.PathLike, title: str | None = None
-) -> None:
-    """The top view (obstacles, each planned path, the travelled path) as in Figs. 3 and 4."""
-    import matplotlib
+    world: World,
+    result: NavResult,
+    path: str | os.PathLike | None = None,
+    title: str | None = None,
+    *,
+    dpi: int = 120,
+):
+    """The top view (obstacles, each planned path, the travelled path) as in Figs. 3 and 4.
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    Returns the matplotlib Figure (like the other plot functions); with ``path`` it is
+    also written there (atomically). The legend stands to the right of the arena.
+    """
+    from matplotlib.figure import Figure
 
     b = world.bounds()
     aspect = (b[3] - b[1] + 1) / max(b[2] - b[0] + 1, 1e-3)
-    fig, ax = plt.subplots(figsize=(6, min(10, max(4, 6 * aspect))))
+    fig = Figure(figsize=(8, min(10, max(4, 6 * aspect))), layout="constrained")
+    ax = fig.add_subplot(1, 1, 1)
     _plot_run(ax, world, result, title)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    if path is not None:
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, dpi=dpi)
+    return fig
 
 
 def _top_view(world: World, result: NavResult, upto: float, size: int, planned=None) -> np.ndarray:
@@ -137,8 +154,24 @@ def _top_view(world: World, result: NavResult, upto: float, size: int, planned=N
     return img
 
 
-def animation_frames(world: World, result: NavResult, *, camera=None, height: int = 240):
-    """One image per recorded look: camera view (with the planned pixels), binary image, top view."""
+#: Labels of the animation's three panels, left to right.
+PANEL_LABELS = ("camera view", "binary image (Algorithm 2)", "top view")
+
+
+def _label_strip(width: int, text: str, height: int = 20) -> np.ndarray:
+    import cv2
+
+    strip = np.full((height, width, 3), 255, np.uint8)
+    cv2.putText(strip, text, (6, height - 6), cv2.FONT_HERSHEY_SIMPLEX, 0.45, (0, 0, 0), 1, cv2.LINE_AA)
+    return strip
+
+
+def animation_frames(
+    world: World, result: NavResult, *, camera=None, height: int = 240, speedup: float = 1.0
+):
+    """One image per recorded look (RGB): the camera view (with the planned pixels), the
+    binary image and the top view, each panel labelled, with the run's time and action
+    and the animation's speed-up above them."""
     import cv2
 
     for look in result.looks_log:
@@ -156,32 +189,57 @@ def animation_frames(world: World, result: NavResult, *, camera=None, height: in
         view = cv2.resize(view, (int(frame.shape[1] * scale), height))
         bin_bgr = cv2.resize(bin_bgr, (int(frame.shape[1] * scale), height), interpolation=cv2.INTER_NEAREST)
         top = _top_view(world, result, look.t, height, look.path if len(look.path) else None)
-        panel = np.hstack([view, bin_bgr, top])
-        cv2.putText(
-            panel,
-            f"t = {look.t:5.1f} s  {look.action}",
-            (6, 16),
-            cv2.FONT_HERSHEY_SIMPLEX,
-            0.45,
-            (0, 0, 0),
-            1,
-            cv2.LINE_AA,
-        )
-        yield panel[:, :, ::-1]  # RGB
+        panels = [
+            np.vstack([_label_strip(p.shape[1], label), p])
+            for p, label in zip((view, bin_bgr, top), PANEL_LABELS, strict=True)
+        ]
+        separator = np.full((height + 20, 2, 3), 255, np.uint8)
+        body = np.hstack([panels[0], separator, panels[1], separator, panels[2]])
+        pace = "real time" if speedup == 1 else f"{speedup:g}x real time"
+        header = _label_strip(body.shape[1], f"t = {look.t:5.1f} s   {look.action}   ({pace})", height=22)
+        yield np.vstack([header, body])[:, :, ::-1]  # RGB
 
 
-def write_animation(world: World, result: NavResult, path: str | os.PathLike, *, fps: float = 4.0) -> int:
-    """An animated GIF (``.gif``) or a video (``.mp4``/``.avi``) of the recorded looks; returns the frame count."""
-    frames = list(animation_frames(world, result))
+def frame_delays(result: NavResult, *, speedup: float = 1.0) -> list[float]:
+    """How long each animation frame stands [s]: from its look to the next recorded look
+    (the last one to the end of the run), divided by ``speedup``."""
+    if not (speedup > 0 and math.isfinite(speedup)):
+        raise ValueError(f"speedup: must be > 0, got {speedup}")
+    times = [look.t for look in result.looks_log if look.frame is not None and look.binary is not None]
+    ends = times[1:] + [max(result.time, times[-1] if times else 0.0)]
+    return [max(end - t, 0.0) / speedup for t, end in zip(times, ends, strict=True)]
+
+
+#: Shortest frame delay of a GIF that viewers respect [s] (browsers stretch shorter ones to 0.1 s).
+GIF_MIN_DELAY = 0.02
+
+
+def write_animation(
+    world: World, result: NavResult, path: str | os.PathLike, *, speedup: float = 4.0, fps: float = 10.0
+) -> int:
+    """An animated GIF (``.gif``) or a video (``.mp4``/``.avi``) of the recorded looks, each
+    frame standing as long as the run took to the next look divided by ``speedup`` (the
+    speed-up is written on every frame). A video runs at ``fps`` frames per second, each
+    look repeated to keep its duration. Returns the number of looks shown."""
+    delays = frame_delays(result, speedup=speedup)
+    frames = list(animation_frames(world, result, speedup=speedup))
     if not frames:
         return 0
     path = os.fspath(path)
     suffix = os.path.splitext(path)[1].lower()
     with atomic_path(path) as tmp:
         if suffix == ".gif":
-            import imageio.v2 as imageio
+            from PIL import Image
 
-            imageio.mimsave(tmp, frames, duration=1.0 / fps, loop=0)
+            # GIF delays count in hundredths of a second: round the running total so that the
+            # rounding errors do not add up over a long run
+            ends = np.round(np.cumsum(delays) * 100.0)
+            centis = np.diff(np.r_[0.0, ends]).astype(int)
+            durations = [max(int(c) * 10, int(GIF_MIN_DELAY * 1000)) for c in centis]
+            images = [Image.fromarray(f) for f in frames]
+            images[0].save(
+                tmp, save_all=True, append_images=images[1:], duration=durations, loop=0, optimize=False
+            )
         else:
             import cv2
 
@@ -190,21 +248,44 @@ def write_animation(world: World, result: NavResult, path: str | os.PathLike, *,
             writer = cv2.VideoWriter(tmp, fourcc, fps, (w, h))
             if not writer.isOpened():
                 raise OSError(f"cannot write video {path}")
-            for f in frames:
-                writer.write(np.ascontiguousarray(f[:, :, ::-1]))
+            shown = 0
+            ends = np.cumsum(delays)
+            for f, end in zip(frames, ends, strict=True):
+                count = max(1, int(round(end * fps)) - shown)
+                for _ in range(count):
+                    writer.write(np.ascontiguousarray(f[:, :, ::-1]))
+                shown += count
             writer.release()
     return len(frames)
 
 
+#: Step-log columns holding whole numbers, and the enumeration of the `action` column.
+_INTEGER_COLUMNS = ("look", "tracking")
+
+
 def write_steps_csv(result: NavResult, path: str | os.PathLike) -> int:
-    """Every sampling step as CSV (atomically); returns the row count."""
+    """Every sampling step as CSV (atomically); returns the row count. Algorithm 3's
+    ``action`` is written by name (``straight``, ``turn_left``, ...), ``look`` and
+    ``tracking`` as integers, the other columns as exact decimal floats."""
+    from ..robot import WheelAction
+
     steps = result.steps
     names = list(steps.keys())
     rows = len(steps["t"])
+    action_names = {int(v): k for k, v in WheelAction.__members__.items()}
+
+    def formatter(name):
+        if name == "action":
+            return lambda v: action_names[int(v)]
+        if name in _INTEGER_COLUMNS:
+            return lambda v: str(int(v))
+        return lambda v: repr(float(v))
+
+    formats = [formatter(n) for n in names]
     with atomic_open(path) as f:
         w = csv.writer(f)
         w.writerow(names)
         cols = [steps[n] for n in names]
         for i in range(rows):
-            w.writerow([repr(float(c[i])) for c in cols])
+            w.writerow([fmt(c[i]) for fmt, c in zip(formats, cols, strict=True)])
     return rows

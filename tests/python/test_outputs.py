@@ -1,0 +1,171 @@
+"""Files people look at: the animation's timing and labels, the trajectory plot, the step
+log, the worst-worlds and campaign plots, and the command line's help texts."""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import math
+
+import numpy as np
+import pytest
+from matplotlib.figure import Figure
+from PIL import Image
+
+from harmonav import nav
+from harmonav.cli.bench import plot_worst
+from harmonav.cli.main import build_parser
+from harmonav.experiments.plots import plot_boxes, plot_convergence
+from harmonav.nav.plots import PANEL_LABELS, frame_delays, plot_trajectory, write_animation, write_steps_csv
+from harmonav.robot import WheelAction
+from harmonav.sim import Pose
+
+
+@pytest.fixture(scope="module")
+def run():
+    world = nav.World(name="simple", start=Pose(x=0.0, y=0.0, phi=math.pi / 2), goal=np.array([0.2, 3.5]))
+    world.obstacles = [nav.Obstacle(shape=nav.Shape.cylinder, position=np.array([0.1, 1.7]), radius=0.2)]
+    cfg = nav.default_config(robot_width=0.35)
+    cfg.loop.record_frames_every = 1
+    result = nav.Navigator(world, nav.default_controllers(), nav.default_camera(), cfg).run()
+    assert result.success, result.message
+    return world, result
+
+
+def test_gif_frame_delays_follow_the_run_at_the_stated_speedup(run, tmp_path):
+    world, result = run
+    looks = [look for look in result.looks_log if look.frame is not None]
+    assert len(looks) >= 3
+    for speedup in (1.0, 4.0):
+        path = tmp_path / f"run{speedup:g}.gif"
+        assert write_animation(world, result, path, speedup=speedup) == len(looks)
+        with Image.open(path) as gif:
+            durations = []
+            for k in range(gif.n_frames):
+                gif.seek(k)
+                durations.append(gif.info["duration"])  # [ms]
+        assert len(durations) == len(looks)
+        assert min(durations) >= 20
+        expected = (result.time - looks[0].t) / speedup * 1000.0
+        assert sum(durations) == pytest.approx(expected, abs=10 + 20 * sum(d <= 20 for d in durations))
+        # each frame stands for its own look-to-look interval
+        np.testing.assert_allclose(
+            np.array(durations) / 1000.0, np.maximum(frame_delays(result, speedup=speedup), 0.02), atol=0.011
+        )
+    with pytest.raises(ValueError, match="speedup"):
+        frame_delays(result, speedup=0.0)
+
+
+def test_animation_panels_are_labelled(run):
+    from harmonav.nav.plots import animation_frames
+
+    world, result = run
+    frame = next(animation_frames(world, result, speedup=4.0))
+    header, strip = frame[:22], frame[22:42]  # the time line, then the panel labels
+    assert (header < 128).any() and (strip < 128).any()
+    # the label strip has text over each of the three panels
+    thirds = np.array_split(np.arange(frame.shape[1]), 3)
+    for cols in thirds:
+        assert (strip[:, cols[0] : cols[0] + 120] < 128).any()
+    assert PANEL_LABELS == ("camera view", "binary image (Algorithm 2)", "top view")
+
+
+def test_plot_trajectory_returns_a_figure_with_the_legend_outside_the_arena(run, tmp_path):
+    world, result = run
+    fig = plot_trajectory(world, result)
+    assert isinstance(fig, Figure)
+    ax = fig.axes[0]
+    legend = ax.get_legend()
+    assert legend is not None
+    fig.canvas.draw()
+    assert legend.get_window_extent().x0 >= ax.get_window_extent().x1  # right of the arena
+    path = tmp_path / "t.png"
+    assert isinstance(plot_trajectory(world, result, path), Figure) and path.stat().st_size > 1000
+
+
+def test_step_log_writes_enums_by_name(run, tmp_path):
+    _, result = run
+    path = tmp_path / "steps.csv"
+    rows = write_steps_csv(result, path)
+    with open(path, newline="") as f:
+        table = list(csv.DictReader(f))
+    assert len(table) == rows == len(result.steps["t"])
+    names = set(WheelAction.__members__)
+    assert {r["action"] for r in table} <= names and "straight" in {r["action"] for r in table}
+    assert all(r["look"].isdigit() and r["tracking"] in ("0", "1") for r in table)
+    assert float(table[-1]["t"]) == result.steps["t"][-1]
+
+
+def test_worst_worlds_plot_has_a_legend_and_the_scores(run, tmp_path):
+    world, result = run
+    fig = plot_worst([7, 9], [world, world], [result, result], tmp_path / "worst.png", 2)
+    assert fig.legends and {"planned path", "travelled path"} <= {t.get_text() for t in fig.legends[0].texts}
+    titles = [ax.get_title() for ax in fig.axes if ax.get_title()]
+    assert len(titles) == 2 and all(f"score {result.score:.3f}" in t for t in titles)
+    assert (tmp_path / "worst.png").stat().st_size > 1000
+
+
+def _records():
+    rng = np.random.default_rng(0)
+    out = []
+    for structure in ("", "-V"):
+        for opt in ("DyHS", "PSO", "GA"):
+            for name in (f"{opt}BA", f"{opt}-HASBA-Con", f"{opt}-HASBA-Pref"):
+                evals = 2000 if "Pref" in name else 4000
+                for _ in range(3):
+                    curve = np.sort(rng.uniform(1, 10, 20))[::-1]
+                    out.append(
+                        {
+                            "configuration": name + structure,
+                            "history_best_x": curve,
+                            "history_best_y": curve,
+                            "history_evaluations": np.linspace(evals / 20, evals, 20),
+                            "test_iae": float(rng.uniform(1, 2)),
+                        }
+                    )
+    return out
+
+
+def test_convergence_plot_has_a_panel_per_optimiser_and_states_budgets():
+    records = _records()
+    names = sorted({r["configuration"] for r in records})
+    fig = plot_convergence(records, names)
+    axes = [ax for ax in fig.axes if ax.lines]
+    assert sorted(ax.get_title() for ax in axes) == ["DyHS", "GA", "PSO"]
+    for ax in axes:
+        styles = {(line.get_color(), line.get_linestyle()) for line in ax.lines}
+        assert len(styles) == len(ax.lines) == 6  # 3 strategies x fixed/variable, all distinct
+        labels = [t.get_text() for t in ax.get_legend().texts]
+        assert any("HASBA-Pref: 2,000 evals" in lab for lab in labels)
+        assert any("BA (V): 4,000 evals" in lab for lab in labels)
+
+
+def test_box_plot_takes_a_log_axis_when_an_outlier_would_squash_it():
+    records = _records()
+    names = sorted({r["configuration"] for r in records})
+    assert plot_boxes(records, names).axes[0].get_yscale() == "linear"
+    records[0]["test_iae"] = 500.0
+    records[1]["test_iae"] = math.inf
+    fig = plot_boxes(records, names)
+    assert fig.axes[0].get_yscale() == "log"
+    assert any("1 diverged" in t.get_text() for t in fig.axes[0].texts)
+
+
+def _subparsers(parser):
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            yield from action.choices.items()
+
+
+def test_every_option_has_one_help_line_and_says_its_default_once():
+    for name, sub in _subparsers(build_parser()):
+        formatter = sub._get_formatter()
+        for action in sub._actions:
+            if isinstance(action, argparse._HelpAction):
+                continue
+            assert action.help and action.help.strip(), f"harmonav {name} {action.dest}: no help"
+            text = formatter._expand_help(action) if action.help else ""
+            assert text.lower().count("default") <= 1 or "(default:" not in text, f"{name} {action.dest}: {text}"
+            assert text.count("(default:") <= 1 and "(default: )" not in text, f"{name} {action.dest}: {text}"
+        page = sub.format_help()
+        assert "(default: )" not in page and "(default: None)" not in page, name
