@@ -32,8 +32,10 @@ foreach(module IN LISTS OpenCVModules_FIND_COMPONENTS)
         INTERFACE_INCLUDE_DIRECTORIES "${OpenCVModules_INCLUDE_DIR}")
     endif()
     list(APPEND OpenCV_LIBS OpenCV::${module})
+    set(OpenCVModules_${module}_FOUND TRUE)
   else()
     list(APPEND OpenCVModules_MISSING ${module})
+    set(OpenCVModules_${module}_FOUND FALSE)
   endif()
 endforeach()
 
@@ -46,10 +48,8 @@ list(JOIN _packages " " _packages_text)
 include(FindPackageHandleStandardArgs)
 find_package_handle_standard_args(OpenCVModules
   REQUIRED_VARS OpenCVModules_INCLUDE_DIR OpenCV_LIBS
+  HANDLE_COMPONENTS
   REASON_FAILURE_MESSAGE "missing OpenCV modules: ${_missing_text} (apt-get install ${_packages_text})")
-if(OpenCVModules_MISSING)
-  set(OpenCVModules_FOUND FALSE)
-endif()
 set(OpenCV_INCLUDE_DIRS ${OpenCVModules_INCLUDE_DIR})
 unset(_packages)
 unset(_missing_text)

@@ -351,9 +351,8 @@ std::unique_ptr<fl::Engine> fuzzylite_engine() {
   int k = 0;
   for (const char* x : {"N", "Z", "S", "P"})
     for (const char* y : {"lo", "hi"})
-      rules->addRule(fl::Rule::parse(std::string("if e is ") + x + " and de is " + y + " then u is c" +
-                                         std::to_string(k++),
-                                     e.get()));
+      rules->addRule(fl::Rule::parse(
+          std::string("if e is ") + x + " and de is " + y + " then u is c" + std::to_string(k++), e.get()));
   e->addRuleBlock(rules);
   return e;
 }
@@ -385,10 +384,9 @@ std::string error_of(const std::string& text) {
 TEST(FisImport, RoundTripEvaluatesTheSame) {
   std::vector<MembershipFunction> mfs{MembershipFunction::gaussian(-0.5, 0.4), MembershipFunction::gaussian(0.4, 0.3),
                                       MembershipFunction::sigmoid(3.0, 0.2)};
-  const std::vector<TSSystem> systems{
-      two_input_system(), two_input_system({1, 0, 1}, {0.9, 0.6, 0.1}),
-      TSSystem({Partition::from_functions(mfs), Partition::uniform(2)}, Eigen::VectorXd::LinSpaced(6, -2, 3),
-               Eigen::Vector2d(1.7, 0.5), 0.8)};
+  const std::vector<TSSystem> systems{two_input_system(), two_input_system({1, 0, 1}, {0.9, 0.6, 0.1}),
+                                      TSSystem({Partition::from_functions(mfs), Partition::uniform(2)},
+                                               Eigen::VectorXd::LinSpaced(6, -2, 3), Eigen::Vector2d(1.7, 0.5), 0.8)};
   Rng rng(23);
   for (const TSSystem& s : systems) {
     FisInfo info;
@@ -498,13 +496,14 @@ TEST(FisImport, ErrorsNameWhatCannotBeRepresented) {
   };
   for (const auto& [text, needles] : cases) {
     const std::string message = error_of(text);
-    for (const auto& needle : needles) EXPECT_NE(message.find(needle), std::string::npos) << needle << " in: " << message;
+    for (const auto& needle : needles)
+      EXPECT_NE(message.find(needle), std::string::npos) << needle << " in: " << message;
   }
   // a plateau that is not a shoulder, on a range that is not symmetric
   const std::string trap =
       "[System]\nType='sugeno'\nNumInputs=1\nNumOutputs=1\n[Input1]\nName='x'\nRange=[0 4]\nNumMFs=2\n"
       "MF1='a':'trapmf',[0 1 2 3]\nMF2='b':'trimf',[2 3 4]\n[Output1]\nNumMFs=2\nMF1='p':'constant',[1]\n"
       "MF2='q':'constant',[2]\n[Rules]\n1, 1 (1) : 1\n2, 2 (1) : 1\n";
-  EXPECT_NE(error_of(trap).find("[Input1].MF1 'a': a trapmf with a plateau"), std::string::npos) << error_of(trap);
+  EXPECT_NE(error_of(trap).find("[Input1].MF1: 'a': a trapmf with a plateau"), std::string::npos) << error_of(trap);
   EXPECT_THROW(load_fis(::testing::TempDir() + "/no_such_file.fis"), ConfigError);
 }

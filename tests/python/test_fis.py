@@ -8,13 +8,12 @@ import json
 import jsonschema
 import numpy as np
 import pytest
+from conftest import ROOT
 
 from harmonav import ConfigError
 from harmonav.control import AdaptiveFuzzyController, ControllerPair
 from harmonav.design import shipped_path
 from harmonav.fuzzy import MembershipFunction, Partition, TSSystem
-
-from conftest import ROOT
 
 TIPPER = """% a MATLAB-style zero-order Sugeno file
 [System]
@@ -77,7 +76,7 @@ def _systems():
         input_gains=np.array([1.3]),
         output_gain=0.7,
     )
-    yield ControllerPair.load(shipped_path("DyHS-HASBA-Pref")).x.fuzzy
+    yield ControllerPair.load(str(shipped_path("DyHS-HASBA-Pref"))).x.fuzzy
 
 
 def test_round_trip_evaluates_the_same_inside_and_beyond_the_range():
@@ -109,7 +108,11 @@ def test_from_fis_takes_a_path_a_pathlike_or_text(tmp_path):
     [
         ("Type='sugeno'", "Type='mamdani'", r"\[System\]\.Type: 'mamdani' cannot be represented"),
         ("'linear',[0 25]", "'linear',[2 25]", r"\[Output1\]\.MF3: 'generous' is a first-order"),
-        ("MF2='good':'trimf',[-10 0 10]", "MF2='good':'gbellmf',[2 4 0]", r"\[Input1\]\.MF2: 'good'.*gbellmf"),
+        (
+            "MF2='good':'trimf',[-10 0 10]",
+            "MF2='good':'gbellmf',[2 4 0]",
+            r"\[Input1\]\.MF2: 'good'.*gbellmf",
+        ),
         ("3, 3 (1) : 1", "3, 3 (0.5) : 1", r"\[Rules\]: '3, 3 \(0.5\) : 1': weight 0.5.*\(line 34\)"),
         ("3, 3 (1) : 1\n", "", r"no rule for service is 'excellent'"),
     ],
@@ -138,7 +141,7 @@ def _fis_controller(tmp_path, pair_x):
 
 
 def test_controller_file_takes_its_fuzzy_system_from_a_fis(tmp_path):
-    pair = ControllerPair.load(shipped_path("DyHS-HASBA-Pref"))
+    pair = ControllerPair.load(str(shipped_path("DyHS-HASBA-Pref")))
     path, body = _fis_controller(tmp_path, pair.x)
     schema = json.loads((ROOT / "docs" / "controller.schema.json").read_text())
     jsonschema.validate(body, schema)
@@ -161,7 +164,7 @@ def test_controller_file_takes_its_fuzzy_system_from_a_fis(tmp_path):
 
 
 def test_controller_file_with_fis_refuses_what_the_fis_defines(tmp_path):
-    pair = ControllerPair.load(shipped_path("DyHS-HASBA-Pref"))
+    pair = ControllerPair.load(str(shipped_path("DyHS-HASBA-Pref")))
     path, body = _fis_controller(tmp_path, pair.x)
     schema = json.loads((ROOT / "docs" / "controller.schema.json").read_text())
     for change, needle, schema_refuses in (

@@ -165,7 +165,8 @@ def test_every_option_has_one_help_line_and_says_its_default_once():
                 continue
             assert action.help and action.help.strip(), f"harmonav {name} {action.dest}: no help"
             text = formatter._expand_help(action) if action.help else ""
-            assert text.lower().count("default") <= 1 or "(default:" not in text, f"{name} {action.dest}: {text}"
-            assert text.count("(default:") <= 1 and "(default: )" not in text, f"{name} {action.dest}: {text}"
+            assert text.lower().count("default:") <= 1 and "(default: )" not in text, (
+                f"{name} {action.dest}: {text}"
+            )
         page = sub.format_help()
         assert "(default: )" not in page and "(default: None)" not in page, name

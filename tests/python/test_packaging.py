@@ -71,7 +71,7 @@ def test_find_opencv_modules_failure_message_is_well_formed(tmp_path):
     src = tmp_path / "src"
     src.mkdir()
     (src / "CMakeLists.txt").write_text(
-        "cmake_minimum_required(VERSION 3.20)\nproject(probe NONE)\n"
+        "cmake_minimum_required(VERSION 3.20)\nproject(probe C)\n"
         f'list(APPEND CMAKE_MODULE_PATH "{ROOT / "cmake"}")\n'
         "find_package(OpenCVModules REQUIRED COMPONENTS core nosuchmodule othermissing)\n"
     )
@@ -105,4 +105,3 @@ def test_readme_lists_the_debian_packages_bootstrap_installs():
     assert set(block) <= set(apt.split()), (block, apt)
     assert "pip install ." in readme
     assert "editable.rebuild=true" in readme
-

@@ -164,8 +164,9 @@ void require_params(const FisMF& mf, std::size_t n) {
                                     std::to_string(mf.params.size()) + at_line(mf.line));
 }
 
-const char* kRepresentable = "harmonav represents trimf, gaussmf, sigmf, and trapmf or trimf shoulders of a "
-                             "triangular partition";
+const char* kRepresentable =
+    "harmonav represents trimf, gaussmf, sigmf, and trapmf or trimf shoulders of a "
+    "triangular partition";
 
 //! An input as read: range, MFs in file order.
 struct FisInput {
@@ -243,6 +244,11 @@ std::optional<BuiltInput> as_triangular(const FisInput& in) {
 }
 
 BuiltInput build_input(const FisInput& in) {
+  // A type harmonav never represents is the error to report, whatever the other MFs are.
+  for (const FisMF& mf : in.mfs)
+    if (mf.type != "trimf" && mf.type != "trapmf" && mf.type != "gaussmf" && mf.type != "sigmf")
+      throw ConfigError(mf.field, "'" + mf.name + "': membership function type '" + mf.type +
+                                      "' cannot be represented; " + kRepresentable + at_line(mf.line));
   if (auto tri = as_triangular(in)) return *tri;
   BuiltInput out;
   std::vector<MembershipFunction> functions;
@@ -261,7 +267,8 @@ BuiltInput build_input(const FisInput& in) {
         require_params(mf, 2);
         functions.push_back(MembershipFunction::sigmoid(p[0], p[1]));  // [a c]
       } else if (mf.type == "trapmf") {
-        throw ConfigError(mf.field, "'" + mf.name + "': a trapmf with a plateau is representable only as a shoulder "
+        throw ConfigError(mf.field, "'" + mf.name +
+                                        "': a trapmf with a plateau is representable only as a shoulder "
                                         "at an end of a triangular partition of a range symmetric about 0; " +
                                         kRepresentable + at_line(mf.line));
       } else {
@@ -270,8 +277,8 @@ BuiltInput build_input(const FisInput& in) {
       }
     } catch (const ConfigError& e) {
       if (e.field() == mf.field) throw;
-      throw ConfigError(mf.field, "'" + mf.name + "' " + mf.type + ": " + e.field() + ": " + e.message() +
-                                      at_line(mf.line));
+      throw ConfigError(mf.field,
+                        "'" + mf.name + "' " + mf.type + ": " + e.field() + ": " + e.message() + at_line(mf.line));
     }
   }
   out.partition = Partition::from_functions(std::move(functions));
@@ -336,7 +343,8 @@ TSSystem from_fis(const std::string& text, FisInfo* info) {
                                                    at_line(sys_line("Type")));
   const int inputs = parse_count(sys, "NumInputs");
   const int outputs = parse_count(sys, "NumOutputs");
-  if (inputs < 1) throw ConfigError(where("System", "NumInputs"), "needs at least one input" + at_line(sys_line("NumInputs")));
+  if (inputs < 1)
+    throw ConfigError(where("System", "NumInputs"), "needs at least one input" + at_line(sys_line("NumInputs")));
   if (outputs != 1)
     throw ConfigError(where("System", "NumOutputs"), std::to_string(outputs) +
                                                          " outputs cannot be represented; a harmonav fuzzy system has "
@@ -374,7 +382,8 @@ TSSystem from_fis(const std::string& text, FisInfo* info) {
     const int count = parse_count(s, "NumMFs");
     for (int k = 1; k <= count; ++k) {
       const Entry* e = s.find("MF" + std::to_string(k));
-      if (!e) throw ConfigError(where(name, "MF" + std::to_string(k)), "missing (NumMFs=" + std::to_string(count) + ")");
+      if (!e)
+        throw ConfigError(where(name, "MF" + std::to_string(k)), "missing (NumMFs=" + std::to_string(count) + ")");
       in.mfs.push_back(parse_mf(s, *e));
     }
     if (in.mfs.empty()) throw ConfigError(where(name, "NumMFs"), "an input needs at least one membership function");
@@ -387,7 +396,9 @@ TSSystem from_fis(const std::string& text, FisInfo* info) {
   const int out_count = parse_count(out_s, "NumMFs");
   for (int k = 1; k <= out_count; ++k) {
     const Entry* e = out_s.find("MF" + std::to_string(k));
-    if (!e) throw ConfigError(where("Output1", "MF" + std::to_string(k)), "missing (NumMFs=" + std::to_string(out_count) + ")");
+    if (!e)
+      throw ConfigError(where("Output1", "MF" + std::to_string(k)),
+                        "missing (NumMFs=" + std::to_string(out_count) + ")");
     constants.push_back(output_constant(parse_mf(out_s, *e), inputs));
   }
 
@@ -421,8 +432,8 @@ TSSystem from_fis(const std::string& text, FisInfo* info) {
     const auto colon = line.find(':', close_paren == std::string::npos ? 0 : close_paren);
     if (comma == std::string::npos || paren == std::string::npos || close_paren == std::string::npos ||
         colon == std::string::npos || !(comma < paren && paren < close_paren && close_paren < colon))
-      throw ConfigError(where("Rules"), "expected 'a1 a2 ..., c (weight) : connection', got '" + line + "'" +
-                                            at_line(e.line));
+      throw ConfigError(where("Rules"),
+                        "expected 'a1 a2 ..., c (weight) : connection', got '" + line + "'" + at_line(e.line));
     const auto ante = parse_list("[" + line.substr(0, comma) + "]", where("Rules"), e.line);
     const auto cons = parse_list("[" + line.substr(comma + 1, paren - comma - 1) + "]", where("Rules"), e.line);
     const double weight = parse_number(trim(line.substr(paren + 1, close_paren - paren - 1)), where("Rules"), e.line);
@@ -455,8 +466,9 @@ TSSystem from_fis(const std::string& text, FisInfo* info) {
       const int count = static_cast<int>(fis_inputs[i].mfs.size());
       if (ante[i] != a || a < 0 || a > count) {
         if (ante[i] < 0 && -ante[i] <= count && ante[i] == a)
-          throw ConfigError(where("Rules"), "'" + line + "': the negated antecedent " + std::to_string(a) + " of input " +
-                                                std::to_string(i + 1) + " cannot be represented" + at_line(e.line));
+          throw ConfigError(where("Rules"), "'" + line + "': the negated antecedent " + std::to_string(a) +
+                                                " of input " + std::to_string(i + 1) + " cannot be represented" +
+                                                at_line(e.line));
         throw ConfigError(where("Rules"), "'" + line + "': antecedent " + detail::to_text(ante[i]) + " of input " +
                                               std::to_string(i + 1) + " is not one of its MFs (1.." +
                                               std::to_string(count) + ")" + at_line(e.line));

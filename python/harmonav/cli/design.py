@@ -27,7 +27,12 @@ def add_parser(sub) -> None:
         "--protocol", choices=["paper", "navigation"], default="paper", help="the protocol's preset"
     )
     p.add_argument("--out", default="controllers.json", help="controller pair file to write")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument(
+        "--seed",
+        type=int,
+        default=0,
+        help="run seed: the x design uses optimiser seed 2 SEED, the y design 2 SEED + 1",
+    )
     p.add_argument("--iterations", type=int, default=200, help="improvisations")
     p.add_argument("--size", type=int, default=10, help="HMS / population / swarm size")
     p.add_argument(

@@ -38,7 +38,7 @@ def add_parser(sub) -> None:
     p.add_argument(
         "--planner", nargs="+", choices=PLANNERS, default=["floor_map"], help="planner(s) of the runs"
     )
-    p.add_argument("--feedback", choices=FEEDBACKS, default="odometry")
+    p.add_argument("--feedback", choices=FEEDBACKS, default="odometry", help="what the controllers see")
     p.add_argument(
         "--dt", type=float, default=None, help="sampling time [s] (default: the navigation default)"
     )

@@ -24,7 +24,11 @@ def add_parser(sub) -> None:
         "pool or a Dask cluster.",
         formatter_class=HelpFormatter,
     )
-    p.add_argument("table", choices=["table1", "table2"])
+    p.add_argument(
+        "table",
+        choices=["table1", "table2"],
+        help="table1: the designs (Table 1); table2: the navigation case study",
+    )
     p.add_argument(
         "--protocol",
         choices=["paper", "navigation"],
@@ -49,8 +53,10 @@ def add_parser(sub) -> None:
         action="store_true",
         help="skip the navigation case study (environments I and II): the design campaign alone",
     )
-    p.add_argument("--no-plots", action="store_true")
-    p.add_argument("--no-progress", action="store_true")
+    p.add_argument(
+        "--no-plots", action="store_true", help="write no plots (results, tables and statistics only)"
+    )
+    p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     p.add_argument(
         "--ship",
         default=None,
