@@ -16,6 +16,14 @@ if(NOT pybind11_FOUND)
                       "(pip install pybind11; `pip install .` brings it by itself)")
 endif()
 
+# No link-time optimisation of the extension (pybind11 adds it otherwise): the bindings
+# only call into the core (built without LTO), and an LTO link re-compiles every binding file, which made each
+# rebuild of the extension (and every rebuild on import of an editable install) take a
+# minute of CPU. -DCMAKE_INTERPROCEDURAL_OPTIMIZATION=ON restores it.
+if(NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
+endif()
+
 # One binding file per namespace; module.cpp calls each bind_<namespace>().
 pybind11_add_module(_core MODULE
   module.cpp
