@@ -1,4 +1,6 @@
 // Bindings of harmonav::nav.
+#include <pybind11/typing.h>
+
 #include "harmonav/nav/defaults.hpp"
 #include "harmonav/nav/floor_map.hpp"
 #include "harmonav/nav/navigator.hpp"
@@ -271,7 +273,8 @@ void bind_nav(py::module_& m) {
         if (l.binary.empty()) return py::none();
         return to_array(l.binary);
       });
-  py::class_<NavResult>(m, "NavResult", "Metrics and logs of one navigation")
+  // dynamic_attr: the step log is built once, on first access, and kept in the instance
+  py::class_<NavResult>(m, "NavResult", "Metrics and logs of one navigation", py::dynamic_attr())
       .def_readonly("outcome", &NavResult::outcome)
       .def_readonly("success", &NavResult::success)
       .def_readonly("time", &NavResult::time, "[s]")
@@ -292,8 +295,20 @@ void bind_nav(py::module_& m) {
       .def_readonly("compute_seconds", &NavResult::compute_seconds, "wall-clock [s]")
       .def_readonly("looks_log", &NavResult::looks_log)
       .def_property_readonly(
-          "steps", [](const NavResult& r) { return steps_table(r.steps); },
-          "Every sampling step, as a dict of numpy columns")
+          "steps",
+          [](const py::object& self) -> py::typing::Dict<py::str, py::array_t<double>> {
+            py::dict cache = self.attr("__dict__");
+            if (!cache.contains("_steps")) {
+              py::dict table = steps_table(self.cast<const NavResult&>().steps);
+              for (auto item : table) item.second.attr("flags").attr("writeable") = false;
+              cache["_steps"] = table;
+            }
+            // a new dict of the same read-only columns: no copies of the data
+            return py::reinterpret_steal<py::dict>(PyDict_Copy(py::object(cache["_steps"]).ptr()));
+          },
+          "Every sampling step, as a dict of numpy columns (t, look, x, y, phi, x_est, y_est, phi_est,\n"
+          "r_x, r_y, u_x, u_y, speed, heading_error, v_left, v_right, action, dp_left, dp_right,\n"
+          "clearance, tracking), built once and read-only; action holds robot.WheelAction values")
       .def("__repr__", [](const NavResult& r) {
         return repr_call("NavResult", {{"outcome", "Outcome." + to_string(r.outcome)},
                                        {"time", pyrepr_double(r.time)},

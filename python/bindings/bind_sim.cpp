@@ -1,4 +1,6 @@
 // Bindings of harmonav::sim.
+#include <pybind11/typing.h>
+
 #include "common.hpp"
 #include "harmonav/error.hpp"
 #include "harmonav/sim/plant.hpp"
@@ -213,12 +215,14 @@ void bind_sim(py::module_& m) {
       .def_readonly("diverged_step", &SimulationResult::diverged_step)
       .def_readonly("steps", &SimulationResult::steps)
       .def_readonly("theta", &SimulationResult::theta, "singletons at the end")
-      .def_property_readonly("traces",
-                             [](py::object self) -> py::object {
-                               auto& r = self.cast<SimulationResult&>();
-                               if (!r.traces) return py::none();
-                               return py::cast(&*r.traces, py::return_value_policy::reference_internal, self);
-                             })
+      .def_property_readonly(
+          "traces",
+          [](py::object self) -> py::typing::Optional<Traces> {
+            auto& r = self.cast<SimulationResult&>();
+            if (!r.traces) return py::none();
+            return py::cast(&*r.traces, py::return_value_policy::reference_internal, self);
+          },
+          "the signals at every sampling instant when the simulation ran with record=True, else None")
       .def("__repr__", [](const SimulationResult& r) {
         return repr_call("SimulationResult", {{"iae", pyrepr_double(r.iae)},
                                               {"diverged", r.diverged ? "True" : "False"},

@@ -10,7 +10,10 @@ Subpackages mirror the C++ namespaces: :mod:`harmonav.fuzzy`,
 # The extension first: the subpackages import ConfigError from here.
 from ._core import ConfigError, __version__  # noqa: I001
 
-from . import control, design, fuzzy, nav, optim, robot, sim, vision  # noqa: E402
+from . import _core, control, design, fuzzy, nav, optim, robot, sim, vision  # noqa: E402
+from ._repr import install_reprs  # noqa: E402
+
+install_reprs(_core)  # a readable repr for the bound classes without one of their own
 
 __all__ = [
     "ConfigError",

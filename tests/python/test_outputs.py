@@ -26,7 +26,7 @@ def run():
     world = nav.World(name="simple", start=Pose(x=0.0, y=0.0, phi=math.pi / 2), goal=np.array([0.2, 3.5]))
     world.obstacles = [nav.Obstacle(shape=nav.Shape.cylinder, position=np.array([0.1, 1.7]), radius=0.2)]
     cfg = nav.default_config(robot_width=0.35)
-    cfg.loop.record_frames_every = 1
+    cfg.look.record_frames_every = 1
     result = nav.Navigator(world, nav.default_controllers(), nav.default_camera(), cfg).run()
     assert result.success, result.message
     return world, result
@@ -170,3 +170,60 @@ def test_every_option_has_one_help_line_and_says_its_default_once():
             )
         page = sub.format_help()
         assert "(default: )" not in page and "(default: None)" not in page, name
+
+
+def _bound_classes(module, seen=None):
+    import inspect
+
+    seen = set() if seen is None else seen
+    for name in dir(module):
+        obj = getattr(module, name)
+        if inspect.ismodule(obj) and obj.__name__.startswith("harmonav._core") and id(obj) not in seen:
+            seen.add(id(obj))
+            yield from _bound_classes(obj, seen)
+        elif (
+            inspect.isclass(obj)
+            and obj.__module__.startswith("harmonav")
+            and not issubclass(obj, BaseException)
+        ):
+            yield obj
+
+
+def test_every_bound_class_has_a_repr_of_its_own():
+    import harmonav._core as core
+
+    classes = list(_bound_classes(core))
+    assert len(classes) > 50
+    plain = [c.__qualname__ for c in classes if c.__repr__ is object.__repr__]
+    assert not plain, plain
+
+
+def test_logs_repr_their_fields_not_an_address(run):
+    from harmonav import presets
+    from harmonav.sim import Plant, Reference, SimulationOptions, simulate
+
+    world, result = run
+    look = result.looks_log[0]
+    text = repr(look)
+    assert text.startswith("LookRecord(") and "object at 0x" not in text
+    assert f"t={look.t!r}" in text and "frame=array(shape=(240, 320, 3), dtype=uint8)" in text
+    traces = simulate(
+        presets.axis_controller(),
+        Plant.integrator(),
+        Reference.sine(amplitude=1.0, omega=0.1),
+        SimulationOptions(t_final=20.0, dt=1.0, record=True),
+    ).traces
+    text = repr(traces)
+    assert text.startswith("Traces(t=array(shape=(21,)") and "theta=array(shape=(21, 25)" in text
+    navigator = nav.Navigator(world, nav.default_controllers(), nav.default_camera(), nav.default_config())
+    assert repr(navigator).startswith("Navigator(world=World(name='simple'")
+
+
+def test_step_log_is_built_once_and_read_only(run):
+    _, result = run
+    a, b = result.steps, result.steps
+    assert a is not b and a["x"] is b["x"]  # the same columns, not copies
+    with pytest.raises(ValueError, match="read-only"):
+        a["x"][0] = 1.0
+    a["extra"] = np.zeros(1)  # a caller's dict is its own
+    assert "extra" not in result.steps
