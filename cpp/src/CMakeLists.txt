@@ -1,5 +1,5 @@
 # One folder per namespace; each adds its sources to harmonav_core.
-foreach(ns common fuzzy control sim protocol robot)
+foreach(ns common fuzzy control sim protocol robot mcap)
   add_subdirectory(${ns})
 endforeach()
 add_subdirectory(optim)

@@ -35,7 +35,8 @@ pybind11_add_module(_core MODULE
   bind_protocol.cpp
   bind_vision.cpp
   bind_robot.cpp
-  bind_nav.cpp)
+  bind_nav.cpp
+  bind_mcap.cpp)
 target_link_libraries(_core PRIVATE harmonav::core)
 target_compile_definitions(_core PRIVATE HARMONAV_MODULE_VERSION="${PROJECT_VERSION}")
 

@@ -11,7 +11,8 @@ from . import protocol
 from . import vision
 from . import robot
 from . import nav
-__all__: list[str] = ['ConfigError', 'control', 'design', 'fuzzy', 'nav', 'optim', 'protocol', 'robot', 'sim', 'vision']
+from . import mcap
+__all__: list[str] = ['ConfigError', 'control', 'design', 'fuzzy', 'mcap', 'nav', 'optim', 'protocol', 'robot', 'sim', 'vision']
 class ConfigError(ValueError):
     pass
 __version__: str = '0.1.0'

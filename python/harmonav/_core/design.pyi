@@ -403,6 +403,10 @@ class TrainingCase:
     reference: harmonav._core.sim.Reference
     def __init__(self, *, reference: harmonav._core.sim.Reference, options: harmonav._core.sim.SimulationOptions, weight: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
         ...
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     @property
     def weight(self) -> float:
         ...
@@ -439,6 +443,10 @@ class ControllerDesignProblem(harmonav._core.optim.Problem):
     """
     def __init__(self, *, base: harmonav._core.control.AdaptiveFuzzyController, plant: harmonav._core.sim.Plant, cases: collections.abc.Sequence[TrainingCase], encoding: HarmonyEncoding, strategy: Strategy) -> None:
         ...
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def evaluate(self, X: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], int]:
         """
         the strategy on the rows of X: (costs, X with written-back theta, evaluations)

@@ -161,6 +161,16 @@ class TSSystem:
     """
     __hash__: typing.ClassVar[None] = None
     singletons: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]
+    @staticmethod
+    def from_fis(path_or_text: typing.Any) -> TSSystem:
+        """
+        The zero-order Sugeno system of a MATLAB .fis file (a path) or of .fis text (MATLAB, fuzzylite's
+        FisExporter or to_fis). Inputs whose MFs form a triangular partition of a range symmetric about 0
+        come back as triangular partitions with gain 1 / (range end); other trimf, gaussmf and sigmf MFs
+        are kept as they are. Raises ConfigError naming the section, line and construct that cannot be
+        represented (mamdani, linear outputs, min t-norm, OR or negated rules, weights, an incomplete
+        rule base, other MF types). from_fis(s.to_fis()) evaluates as s does.
+        """
     def __eq__(self, arg0: TSSystem) -> bool:
         ...
     def __init__(self, *, inputs: collections.abc.Sequence[Partition], singletons: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], input_gains: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, output_gain: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:

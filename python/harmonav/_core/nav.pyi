@@ -426,6 +426,10 @@ class Renderer:
         ...
     def __init__(self, camera: harmonav._core.vision.CameraModel, params: RenderParams = ...) -> None:
         ...
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def render(self, world: World, pose: harmonav._core.sim.Pose, t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> numpy.typing.NDArray[numpy.uint8]:
         """
         BGR frame (H x W x 3 uint8)
@@ -520,6 +524,10 @@ class FloorMap:
     """
     def __init__(self, area: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], camera: harmonav._core.vision.CameraModel, params: FloorMapParams = ...) -> None:
         ...
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def clearance(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
         ...
     def integrate(self, binary: numpy.ndarray, pose: harmonav._core.sim.Pose) -> None:
@@ -596,6 +604,10 @@ class GridPlanner:
     """
     def __init__(self, params: GridPlannerParams = ...) -> None:
         ...
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def plan(self, map: FloorMap, start: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], goal: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], inflation: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         path (n x 2) [m] from start to goal on the map; empty without one
@@ -1163,6 +1175,10 @@ class LookRecord:
     """
     One look: frame, plan, action
     """
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     @property
     def action(self) -> str:
         ...
@@ -1262,9 +1278,11 @@ class NavResult:
     def score(self) -> float:
         ...
     @property
-    def steps(self) -> dict:
+    def steps(self) -> dict[str, numpy.typing.NDArray[numpy.float64]]:
         """
-        Every sampling step, as a dict of numpy columns
+        Every sampling step, as a dict of numpy columns (t, look, x, y, phi, x_est, y_est, phi_est,
+        r_x, r_y, u_x, u_y, speed, heading_error, v_left, v_right, action, dp_left, dp_right,
+        clearance, tracking), built once and read-only; action holds robot.WheelAction values
         """
     @property
     def success(self) -> bool:
@@ -1283,6 +1301,10 @@ class Navigator:
     """
     def __init__(self, world: World, controllers: harmonav._core.control.ControllerPair, camera: harmonav._core.vision.CameraModel, config: NavConfig = ...) -> None:
         ...
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def run(self) -> NavResult:
         """
         Runs one navigation (releases the GIL: runs in threads go in parallel)

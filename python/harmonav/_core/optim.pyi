@@ -33,6 +33,10 @@ class Problem:
     """
     A minimisation problem over a box: bounds and a batch cost
     """
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def cost(self, X: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Any:
         """
         costs of the rows of X (m, d), or the cost of one candidate (d,)
@@ -55,6 +59,10 @@ class FunctionProblem(Problem):
     """
     def __init__(self, *, bounds: Bounds, cost: collections.abc.Callable, batch: bool = False, name: str = 'function') -> None:
         ...
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
 class TestFunction:
     """
     Standard test functions (global minimum 0)
@@ -210,6 +218,10 @@ class Optimizer:
     """
     A minimiser of a Problem
     """
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def minimize(self, problem: Problem, *, seed: typing.SupportsInt | typing.SupportsIndex = 0, threads: typing.SupportsInt | typing.SupportsIndex = 1, record_history: bool = True, callback: collections.abc.Callable | None = None) -> Result:
         """
         Minimise the problem. Same seed, same result, whatever the thread count (threads=0: one per core).
@@ -358,6 +370,10 @@ class IHSParams:
     """
     Improved harmony search settings (eq. 15-16)
     """
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def validate(self) -> None:
         ...
     @property
@@ -452,6 +468,10 @@ class DyHSParams:
     DyHS settings (sect. 3.2, eq. 17)
     """
     merge: MergeRule
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def validate(self) -> None:
         ...
     @property
@@ -546,6 +566,10 @@ class GAParams:
     """
     Real-coded GA settings
     """
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def validate(self) -> None:
         ...
     @property
@@ -637,6 +661,10 @@ class PSOParams:
     """
     PSO settings
     """
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def validate(self) -> None:
         ...
     @property

@@ -106,6 +106,10 @@ class Parser:
     """
     def __init__(self) -> None:
         ...
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def feed(self, data: bytes) -> list[Frame]:
         """
         push bytes; returns the frames completed by them

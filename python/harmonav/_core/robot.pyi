@@ -325,6 +325,10 @@ class Odometry:
     """
     def __init__(self, params: OdometryParams = ..., start: harmonav._core.sim.Pose = ...) -> None:
         ...
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def reset(self, pose: harmonav._core.sim.Pose) -> None:
         ...
     def update(self, dp_left: typing.SupportsFloat | typing.SupportsIndex, dp_right: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -376,6 +380,10 @@ class Encoders:
     """
     def __init__(self, distance_per_pulse: typing.SupportsFloat | typing.SupportsIndex, params: EncoderParams = ...) -> None:
         ...
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def advance(self, left_travel: typing.SupportsFloat | typing.SupportsIndex, right_travel: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float]:
         """
         Rim travel [m] -> pulse increments (left, right)

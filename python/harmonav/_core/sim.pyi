@@ -206,6 +206,10 @@ class ReferenceTable:
     """
     def __init__(self, *, reference: Reference, order: typing.SupportsInt | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, steps: typing.SupportsInt | typing.SupportsIndex, points_per_step: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
         ...
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def matrix(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         ...
     @property
@@ -272,6 +276,10 @@ class Traces:
     """
     Signals at the sampling instants (numpy views, no copies)
     """
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     @property
     def e(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         ...
@@ -328,8 +336,10 @@ class SimulationResult:
         singletons at the end
         """
     @property
-    def traces(self) -> typing.Any:
-        ...
+    def traces(self) -> Traces | None:
+        """
+        the signals at every sampling instant when the simulation ran with record=True, else None
+        """
 class Pose:
     """
     Robot pose: midpoint of the drive wheels and heading (eq. 1)

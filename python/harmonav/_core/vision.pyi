@@ -759,6 +759,10 @@ class ImagePlanner:
     """
     def __init__(self, camera: CameraModel, params: PlannerParams = ...) -> None:
         ...
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def plan(self, binary: numpy.ndarray, goal: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> ImagePath:
         """
         Plans toward goal = (x right, y forward) [m]; status no_path when blocked

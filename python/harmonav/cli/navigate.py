@@ -156,6 +156,12 @@ def add_parser(sub) -> None:
     )
     p.add_argument("--plot", default="trajectory.png", help="trajectory plot file name ('' for none)")
     p.add_argument("--csv", default="steps.csv", help="step log file name ('' for none)")
+    p.add_argument(
+        "--mcap",
+        default="",
+        help="also write the run as MCAP with ROS 2 messages (camera and binary images, planned and tracked "
+        "paths, poses, wheel commands, encoder counts; docs/mcap.md) under this file name in the output folder",
+    )
     p.set_defaults(run=run)
 
 
@@ -172,7 +178,7 @@ def run(args) -> int:
     note = pair_settings_note(args, controllers)
     if note:
         print(note)
-    if args.animation:
+    if args.animation or args.mcap:
         cfg.look.record_frames_every = 1
     result = Navigator(world, controllers, camera, cfg).run()
     os.makedirs(args.out, exist_ok=True)
@@ -186,6 +192,13 @@ def run(args) -> int:
     if args.csv:
         write_steps_csv(result, os.path.join(args.out, args.csv))
         written.append(args.csv)
+    if args.mcap:
+        from .._files import atomic_path
+        from ..mcap import write_run
+
+        with atomic_path(os.path.join(args.out, args.mcap)) as tmp:
+            write_run(result, tmp)
+        written.append(args.mcap)
     summary = {
         "world": world.name,
         "outcome": result.outcome.name,
