@@ -40,8 +40,8 @@ target_include_directories(harmonav_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/firmware/protocol>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(harmonav_core
-  PUBLIC Eigen3::Eigen ${OpenCV_LIBS} Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json)
+  # nlohmann_json is public: harmonav/json.hpp, the one JSON reader, includes it
+  PUBLIC Eigen3::Eigen ${OpenCV_LIBS} Threads::Threads nlohmann_json::nlohmann_json)
 target_compile_options(harmonav_core PRIVATE
   $<$<AND:$<COMPILE_LANGUAGE:CXX>,$<CXX_COMPILER_ID:GNU,Clang>>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>
   # GCC 12 reports Eigen storage inside std::optional as maybe-uninitialized (a known false positive)

@@ -3,6 +3,7 @@
 #include "harmonav/control/adaptive_controller.hpp"
 #include "harmonav/control/controller_io.hpp"
 #include "harmonav/error.hpp"
+#include "harmonav/json.hpp"
 
 namespace harmonav::python {
 
@@ -173,8 +174,11 @@ void bind_control(py::module_& m) {
       .def_property_readonly("fuzzy_enabled", &AdaptiveFuzzyController::fuzzy_enabled)
       .def_property_readonly("name", &AdaptiveFuzzyController::name)
       .def_property("metadata_json", &AdaptiveFuzzyController::metadata, &AdaptiveFuzzyController::set_metadata,
-                    "free-form JSON object text stored with the controller")
-      .def_property_readonly("theta", &AdaptiveFuzzyController::theta, "the working (adapted) singletons")
+                    "free-form JSON object text stored with the controller; checked when set (ConfigError unless\n"
+                    "it is a JSON object), kept compact with sorted keys")
+      .def_property_readonly("theta", &AdaptiveFuzzyController::theta,
+                             "the working (adapted) singletons; saved, pickled, copied and compared with the\n"
+                             "controller (the file's \"theta\", when it differs from the designed singletons)")
       .def("set_theta", &AdaptiveFuzzyController::set_theta, py::arg("theta"))
       .def("reset", &AdaptiveFuzzyController::reset, "restore theta to the fuzzy system's singletons")
       .def("with_adaptation", &AdaptiveFuzzyController::with_adaptation, py::arg("adaptation"))
@@ -200,7 +204,8 @@ void bind_control(py::module_& m) {
           },
           py::arg("q"), py::arg("r"), "the control law with the current theta, without adapting")
       .def("to_json", &controller_to_json, py::kw_only(), py::arg("indent") = 2)
-      .def_static("from_json", &controller_from_json, py::arg("text"))
+      .def_static("from_json", &controller_from_json, py::arg("text"), py::arg("source") = "",
+                  "parses a controller file's text; `source` names it in errors")
       .def_static("load", &load_controller, py::arg("path"))
       .def(
           "save", [](const AdaptiveFuzzyController& c, const std::string& path) { save_controller(c, path); },
@@ -214,21 +219,15 @@ void bind_control(py::module_& m) {
       .def("__repr__", [](const AdaptiveFuzzyController& c) { return repr(c); });
 
   py::class_<ControllerPair>(m, "ControllerPair", "The robot's x- and y-direction controllers (sect. 4.4)")
-      .def(py::init([](AdaptiveFuzzyController x, AdaptiveFuzzyController y, std::string metadata) {
-             ControllerPair p{std::move(x), std::move(y), "{}"};
-             if (!metadata.empty()) {
-               AdaptiveFuzzyController probe = p.x;
-               probe.set_metadata(metadata);  // validates it is a JSON object
-               p.metadata = metadata;
-             }
-             return p;
+      .def(py::init([](AdaptiveFuzzyController x, AdaptiveFuzzyController y, const std::string& metadata) {
+             return ControllerPair{std::move(x), std::move(y), json::canonical_object(metadata, "metadata_json")};
            }),
            py::kw_only(), py::arg("x"), py::arg("y"), py::arg("metadata_json") = std::string("{}"))
       .def_readwrite("x", &ControllerPair::x)
       .def_readwrite("y", &ControllerPair::y)
       .def_readonly("metadata_json", &ControllerPair::metadata)
       .def("to_json", &controller_pair_to_json, py::kw_only(), py::arg("indent") = 2)
-      .def_static("from_json", &controller_pair_from_json, py::arg("text"))
+      .def_static("from_json", &controller_pair_from_json, py::arg("text"), py::arg("source") = "")
       .def_static("load", &load_controller_pair, py::arg("path"))
       .def(
           "save", [](const ControllerPair& p, const std::string& path) { save_controller_pair(p, path); },

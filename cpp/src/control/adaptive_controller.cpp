@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "harmonav/error.hpp"
+#include "harmonav/json.hpp"
 
 namespace harmonav::control {
 
@@ -74,10 +75,8 @@ AdaptiveFuzzyController::AdaptiveFuzzyController(fuzzy::TSSystem fuzzy, ErrorDyn
   ws_ = make_workspace();
 }
 
-void AdaptiveFuzzyController::set_metadata(std::string json_object) {
-  const auto first = json_object.find_first_not_of(" \t\r\n");
-  require(first != std::string::npos && json_object[first] == '{', "metadata", "must be a JSON object");
-  metadata_ = std::move(json_object);
+void AdaptiveFuzzyController::set_metadata(const std::string& json_object) {
+  metadata_ = json::canonical_object(json_object, "metadata");
 }
 
 AdaptiveFuzzyController AdaptiveFuzzyController::with_adaptation(AdaptationParams p) const {
@@ -223,7 +222,8 @@ bool AdaptiveFuzzyController::operator==(const AdaptiveFuzzyController& o) const
          adaptation_.gain == o.adaptation_.gain && adaptation_.mode == o.adaptation_.mode &&
          adaptation_.theta_bound == o.adaptation_.theta_bound && supervisory_.enabled == o.supervisory_.enabled &&
          supervisory_.v_bar == o.supervisory_.v_bar && supervisory_.f_upper == o.supervisory_.f_upper &&
-         supervisory_.b_lower == o.supervisory_.b_lower && fuzzy_enabled_ == o.fuzzy_enabled_ && name_ == o.name_;
+         supervisory_.b_lower == o.supervisory_.b_lower && fuzzy_enabled_ == o.fuzzy_enabled_ && name_ == o.name_ &&
+         theta_ == o.theta_ && metadata_ == o.metadata_;
 }
 
 double ideal_control(double f, double b, const double* r, const double* e, const Eigen::VectorXd& k) noexcept {

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <nlohmann/json.hpp>
 
 #include "harmonav/error.hpp"
+#include "harmonav/json.hpp"
 
 namespace harmonav::design {
 
@@ -196,8 +196,7 @@ DesignResult design_controller(const ControllerDesignProblem& problem, const opt
   out.active_rules = ctrl.fuzzy().active_rule_count();
   out.simulations = problem.simulations() - before;
 
-  nlohmann::json meta = nlohmann::json::parse(problem.base().metadata(), nullptr, false);
-  if (!meta.is_object()) meta = nlohmann::json::object();
+  nlohmann::json meta = json::parse_object(problem.base().metadata(), "metadata");
   nlohmann::json d;
   d["optimizer"] = optimizer.name();
   d["strategy"] = to_string(problem.strategy());

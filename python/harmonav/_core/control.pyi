@@ -270,8 +270,10 @@ class AdaptiveFuzzyController:
     """
     __hash__: typing.ClassVar[None] = None
     @staticmethod
-    def from_json(text: str) -> AdaptiveFuzzyController:
-        ...
+    def from_json(text: str, source: str = '') -> AdaptiveFuzzyController:
+        """
+        parses a controller file's text; `source` names it in errors
+        """
     @staticmethod
     def load(path: str) -> AdaptiveFuzzyController:
         ...
@@ -336,7 +338,8 @@ class AdaptiveFuzzyController:
     @property
     def metadata_json(self) -> str:
         """
-        free-form JSON object text stored with the controller
+        free-form JSON object text stored with the controller; checked when set (ConfigError unless
+        it is a JSON object), kept compact with sorted keys
         """
     @metadata_json.setter
     def metadata_json(self, arg1: str) -> None:
@@ -353,7 +356,8 @@ class AdaptiveFuzzyController:
     @property
     def theta(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        the working (adapted) singletons
+        the working (adapted) singletons; saved, pickled, copied and compared with the
+        controller (the file's "theta", when it differs from the designed singletons)
         """
 class ControllerPair:
     """
@@ -362,7 +366,7 @@ class ControllerPair:
     x: AdaptiveFuzzyController
     y: AdaptiveFuzzyController
     @staticmethod
-    def from_json(text: str) -> ControllerPair:
+    def from_json(text: str, source: str = '') -> ControllerPair:
         ...
     @staticmethod
     def load(path: str) -> ControllerPair:

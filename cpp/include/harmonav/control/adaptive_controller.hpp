@@ -90,9 +90,11 @@ class AdaptiveFuzzyController {
   const SupervisoryParams& supervisory() const noexcept { return supervisory_; }
   bool fuzzy_enabled() const noexcept { return fuzzy_enabled_; }
   const std::string& name() const noexcept { return name_; }
-  //! Free-form JSON object text kept with the controller (design settings, scores, ...).
+  //! Free-form JSON object text kept with the controller (design settings, scores, ...),
+  //! compact and with sorted keys.
   const std::string& metadata() const noexcept { return metadata_; }
-  void set_metadata(std::string json_object);
+  //! Throws ConfigError("metadata", ...) unless the text is a JSON object (harmonav/json.hpp rules).
+  void set_metadata(const std::string& json_object);
 
   //! Copies with one part changed (the rest as is).
   AdaptiveFuzzyController with_adaptation(AdaptationParams p) const;
@@ -122,6 +124,7 @@ class AdaptiveFuzzyController {
   void set_theta(const Eigen::Ref<const Eigen::VectorXd>& theta);
   void reset() { theta_ = fuzzy_.singletons(); }
 
+  //! Every part compared, the working theta and the metadata included.
   bool operator==(const AdaptiveFuzzyController& o) const noexcept;
 
  private:
