@@ -47,13 +47,18 @@ TEST(World, ReadsBarnAndOwnFormatAndNamesBadFields) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(field_of(R"({"start": [0, 0], "goal": [1, 1], "obstacles": [{"position": [1, 2], "radius": -1}]})"),
-            "obstacles[0].radius");
+  const std::string h = R"("format": "harmonav.world", "version": 1, )";
+  EXPECT_EQ(
+      field_of("{" + h + R"("start": [0, 0], "goal": [1, 1], "obstacles": [{"position": [1, 2], "radius": -1}]})"),
+      "obstacles[0].radius");
   EXPECT_EQ(field_of(R"({"start": [0, 0], "goal": [1]})"), "goal");
-  EXPECT_EQ(field_of(R"({"start": [0, 0], "goal": [1, 1], "walls": [[0, 0, 0, 0]]})"), "walls[0]");
-  EXPECT_EQ(field_of(R"({"start": [0, 0], "goal": [1, 1], "colour": 3})"), "colour");
+  EXPECT_EQ(field_of("{" + h + R"("start": [0, 0], "goal": [1, 1], "walls": [[0, 0, 0, 0]]})"), "walls[0]");
+  EXPECT_EQ(field_of("{" + h + R"("start": [0, 0], "goal": [1, 1], "colour": 3})"), "colour");
   EXPECT_EQ(field_of(R"({"goal": [1, 1]})"), "start");
-  EXPECT_EQ(field_of("{oops"), "");
+  EXPECT_EQ(field_of("{oops"), "(file)");
+  // a file without the header is a BARN scene: its obstacles are [x, y, radius]
+  EXPECT_EQ(field_of(R"({"start": [0, 0], "goal": [1, 1], "obstacles": [{"position": [1, 2], "radius": 1}]})"),
+            "obstacles[0]");
 }
 
 TEST(World, MovingObstaclesAndDistances) {

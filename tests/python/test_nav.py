@@ -202,7 +202,8 @@ def test_bad_worlds_get_clear_errors(tmp_path):
         nav.Navigator(w, nav.default_controllers(), nav.default_camera(), nav.default_config())
     bad = tmp_path / "bad.json"
     bad.write_text(
-        '{"start": [0, 0, 0], "goal": [1, 1], "obstacles": [{"position": [1, 2], "radius": "big"}]}'
+        '{"format": "harmonav.world", "version": 1, "start": [0, 0, 0], "goal": [1, 1], '
+        '"obstacles": [{"position": [1, 2], "radius": "big"}]}'
     )
     with pytest.raises(harmonav.ConfigError, match=r"obstacles\[0\]\.radius") as info:
         nav.load_world(str(bad))

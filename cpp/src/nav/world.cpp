@@ -4,15 +4,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <nlohmann/json.hpp>
-#include <set>
 
 #include "harmonav/error.hpp"
 #include "harmonav/io.hpp"
+#include "harmonav/json.hpp"
 
 namespace harmonav::nav {
 
-using json = nlohmann::json;
+using Json = json::Value;
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
@@ -111,6 +110,10 @@ void World::validate() const {
   require_positive(floor.tile, "floor.tile");
   require_positive(floor.grain, "floor.grain");
   require_in_range(floor.noise, 0.0, 128.0, "floor.noise");
+  if (!std::isnan(reference_path_length)) require_positive(reference_path_length, "reference_path_length");
+  require(obstacles.size() <= kMaxObstacles, "obstacles",
+          "holds " + std::to_string(obstacles.size()) + " obstacles, more than the limit of " +
+              std::to_string(kMaxObstacles));
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const auto& o = obstacles[i];
     const std::string f = indexed("obstacles", static_cast<long>(i));
@@ -134,86 +137,54 @@ void World::validate() const {
 
 namespace {
 
-struct Reader {
-  std::string src;
+using json::Array;
+using json::Object;
 
-  [[noreturn]] void fail(const std::string& field, const std::string& msg) const { throw ConfigError(field, msg, src); }
+Eigen::Vector2d point(const Array& a) {
+  const auto v = a.numbers(2, 2);
+  return {v[0], v[1]};
+}
 
-  double number(const json& j, const std::string& field) const {
-    if (!j.is_number()) fail(field, "must be a number, got " + j.dump());
-    const double v = j.get<double>();
-    if (!std::isfinite(v)) fail(field, "must be finite");
-    return v;
-  }
+Colour colour(const Array& a) {
+  const auto v = a.numbers(3, 3);
+  Colour c{};
+  for (std::size_t i = 0; i < 3; ++i) c[i] = static_cast<std::uint8_t>(a.integer(i, 0, 255));
+  return c;
+}
 
-  std::vector<double> numbers(const json& j, const std::string& field, std::size_t lo, std::size_t hi) const {
-    if (!j.is_array() || j.size() < lo || j.size() > hi)
-      fail(field, "expected an array of " + std::to_string(lo) + (lo == hi ? "" : "-" + std::to_string(hi)) +
-                      " numbers, got " + j.dump());
-    std::vector<double> out;
-    for (std::size_t i = 0; i < j.size(); ++i) out.push_back(number(j[i], indexed(field, static_cast<long>(i))));
-    return out;
-  }
-
-  Eigen::Vector2d point(const json& j, const std::string& field) const {
-    const auto v = numbers(j, field, 2, 2);
-    return {v[0], v[1]};
-  }
-
-  Colour colour(const json& j, const std::string& field) const {
-    const auto v = numbers(j, field, 3, 3);
-    Colour c{};
-    for (int i = 0; i < 3; ++i) {
-      if (v[i] < 0 || v[i] > 255 || v[i] != std::floor(v[i]))
-        fail(indexed(field, i), "must be an integer in [0, 255], got " + j[i].dump());
-      c[i] = static_cast<std::uint8_t>(v[i]);
-    }
-    return c;
-  }
-
-  void keys(const json& j, const std::string& field, const std::set<std::string>& allowed) const {
-    if (!j.is_object()) fail(field, "expected an object, got " + j.dump());
-    for (auto it = j.begin(); it != j.end(); ++it)
-      if (!allowed.count(it.key())) fail(field.empty() ? it.key() : field + "." + it.key(), "unknown key");
-  }
-};
-
-Obstacle read_obstacle(const Reader& r, const json& j, const std::string& f, std::size_t index) {
+Obstacle read_obstacle(const Array& list, std::size_t index) {
   Obstacle o;
   o.colour = kPalette[index % (sizeof kPalette / sizeof kPalette[0])];
-  if (j.is_array()) {  // BARN: [x, y, radius]
-    const auto v = r.numbers(j, f, 3, 3);
+  if (list[index].is_array()) {  // BARN: [x, y, radius]
+    const auto v = list.array(index).numbers(3, 3);
     o.position = {v[0], v[1]};
     o.radius = v[2];
     o.colour = kPalette[0];
     return o;
   }
-  r.keys(j, f, {"shape", "position", "radius", "size", "yaw", "height", "colour", "stripes", "motion"});
-  const std::string shape = j.value("shape", std::string("cylinder"));
+  const Object j = list.object(index);
+  j.only({"shape", "position", "radius", "size", "yaw", "height", "colour", "stripes", "motion"});
+  const std::string shape = j.text("shape", "cylinder");
   if (shape == "cylinder")
     o.shape = Shape::cylinder;
   else if (shape == "box")
     o.shape = Shape::box;
   else
-    r.fail(f + ".shape", "expected cylinder or box, got '" + shape + "'");
-  if (!j.contains("position")) r.fail(f + ".position", "missing");
-  o.position = r.point(j["position"], f + ".position");
+    j.fail("shape", "expected cylinder or box, got " + json::preview(json::Value(shape)));
+  o.position = point(j.array("position"));
   if (o.shape == Shape::cylinder) {
-    if (!j.contains("radius")) r.fail(f + ".radius", "missing");
-    o.radius = r.number(j["radius"], f + ".radius");
+    o.radius = j.number("radius");
   } else {
-    if (!j.contains("size")) r.fail(f + ".size", "missing");
-    o.size = r.point(j["size"], f + ".size");
-    if (j.contains("yaw")) o.yaw = r.number(j["yaw"], f + ".yaw");
+    o.size = point(j.array("size"));
+    o.yaw = j.number("yaw", o.yaw);
   }
-  if (j.contains("height")) o.height = r.number(j["height"], f + ".height");
-  if (j.contains("colour")) o.colour = r.colour(j["colour"], f + ".colour");
-  if (j.contains("stripes")) o.stripes = r.number(j["stripes"], f + ".stripes");
-  if (j.contains("motion")) {
-    const json& m = j["motion"];
-    const std::string mf = f + ".motion";
-    r.keys(m, mf, {"kind", "to", "centre", "speed", "clockwise"});
-    const std::string kind = m.value("kind", std::string("none"));
+  o.height = j.number("height", o.height);
+  if (j.has("colour")) o.colour = colour(j.array("colour"));
+  o.stripes = j.number("stripes", o.stripes);
+  if (j.has("motion")) {
+    const Object m = j.object("motion");
+    m.only({"kind", "to", "centre", "speed", "clockwise"});
+    const std::string kind = m.text("kind", "none");
     if (kind == "none")
       o.motion.kind = MotionKind::none;
     else if (kind == "line")
@@ -221,122 +192,118 @@ Obstacle read_obstacle(const Reader& r, const json& j, const std::string& f, std
     else if (kind == "circle")
       o.motion.kind = MotionKind::circle;
     else
-      r.fail(mf + ".kind", "expected none, line or circle, got '" + kind + "'");
-    if (m.contains("speed")) o.motion.speed = r.number(m["speed"], mf + ".speed");
-    if (o.motion.kind == MotionKind::line) {
-      if (!m.contains("to")) r.fail(mf + ".to", "missing");
-      o.motion.to = r.point(m["to"], mf + ".to");
-    }
-    if (o.motion.kind == MotionKind::circle) {
-      if (!m.contains("centre")) r.fail(mf + ".centre", "missing");
-      o.motion.centre = r.point(m["centre"], mf + ".centre");
-    }
-    if (m.contains("clockwise")) {
-      if (!m["clockwise"].is_boolean()) r.fail(mf + ".clockwise", "must be true or false");
-      o.motion.clockwise = m["clockwise"];
-    }
+      m.fail("kind", "expected none, line or circle, got " + json::preview(json::Value(kind)));
+    o.motion.speed = m.number("speed", o.motion.speed);
+    if (o.motion.kind == MotionKind::line) o.motion.to = point(m.array("to"));
+    if (o.motion.kind == MotionKind::circle) o.motion.centre = point(m.array("centre"));
+    o.motion.clockwise = m.boolean("clockwise", o.motion.clockwise);
   }
   return o;
 }
 
-Obstacle read_wall(const Reader& r, const json& j, const std::string& f) {
+Obstacle read_wall(const Array& list, std::size_t index) {
   Obstacle o;
   o.shape = Shape::box;
   o.colour = {90, 80, 75};
   o.stripes = 0.0;
   Eigen::Vector2d a, b;
   double thickness = 0.1;
-  if (j.is_array()) {
-    const auto v = r.numbers(j, f, 4, 5);
+  const std::string f = list.field(index);
+  if (list[index].is_array()) {
+    const auto v = list.array(index).numbers(4, 5);
     a = {v[0], v[1]};
     b = {v[2], v[3]};
     if (v.size() == 5) thickness = v[4];
   } else {
-    r.keys(j, f, {"from", "to", "thickness", "height", "colour"});
-    if (!j.contains("from")) r.fail(f + ".from", "missing");
-    if (!j.contains("to")) r.fail(f + ".to", "missing");
-    a = r.point(j["from"], f + ".from");
-    b = r.point(j["to"], f + ".to");
-    if (j.contains("thickness")) thickness = r.number(j["thickness"], f + ".thickness");
-    if (j.contains("height")) o.height = r.number(j["height"], f + ".height");
-    if (j.contains("colour")) o.colour = r.colour(j["colour"], f + ".colour");
+    const Object j = list.object(index);
+    j.only({"from", "to", "thickness", "height", "colour"});
+    a = point(j.array("from"));
+    b = point(j.array("to"));
+    thickness = j.number("thickness", thickness);
+    o.height = j.number("height", o.height);
+    if (j.has("colour")) o.colour = colour(j.array("colour"));
   }
-  if (!(thickness > 0)) r.fail(f + ".thickness", "must be > 0");
+  if (!(thickness > 0)) throw ConfigError(f + ".thickness", "must be > 0, got " + detail::to_text(thickness));
   const Eigen::Vector2d d = b - a;
-  if (!(d.norm() > 0)) r.fail(f, "a wall needs two different end points");
+  if (!(d.norm() > 0)) throw ConfigError(f, "a wall needs two different end points");
   o.position = 0.5 * (a + b);
   o.size = {d.norm() + thickness, thickness};
   o.yaw = std::atan2(d.y(), d.x());
   return o;
 }
 
-}  // namespace
-
-World world_from_json(const std::string& text, const std::string& src) {
-  Reader r{src};
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw ConfigError("", std::string("malformed JSON: ") + e.what(), src);
-  }
-  r.keys(j, "",
-         {"format", "version", "name", "source", "description", "start", "goal", "goal_tolerance", "obstacles", "walls",
-          "floor", "sky", "reference_path_length"});
-  if (j.contains("format")) {
-    if (j["format"] != "harmonav.world") r.fail("format", "expected \"harmonav.world\", got " + j["format"].dump());
-    if (!j.contains("version") || j["version"] != 1) r.fail("version", "expected 1");
+World read_world(const json::Value& value, const std::string& src) {
+  const Object j(value, "", src);
+  // Two formats: harmonav.world (the header is required) and the BARN scene, which has
+  // no header and only its own keys (start, goal, obstacles as [x, y, radius], ...).
+  const bool barn = !value.contains("format");
+  if (barn) {
+    for (auto it = value.begin(); it != value.end(); ++it)
+      if (!(it.key() == "name" || it.key() == "source" || it.key() == "start" || it.key() == "goal" ||
+            it.key() == "obstacles" || it.key() == "reference_path_length"))
+        j.fail(it.key(),
+               "unknown key in a BARN scene (name, source, start, goal, obstacles, reference_path_length); "
+               "a harmonav world file starts with \"format\": \"harmonav.world\", \"version\": 1");
+  } else {
+    j.header("harmonav.world", 1);
+    j.only({"format", "version", "name", "source", "description", "start", "goal", "goal_tolerance", "obstacles",
+            "walls", "floor", "sky", "reference_path_length"});
   }
   World w;
-  if (j.contains("name")) {
-    if (!j["name"].is_string()) r.fail("name", "must be a string");
-    w.name = j["name"];
-  }
-  if (!j.contains("start")) r.fail("start", "missing");
-  const auto s = r.numbers(j["start"], "start", 2, 3);
+  w.name = j.text("name", w.name);
+  j.text("source", "");  // free text, checked to be text
+  j.text("description", "");
+  const auto s = j.numbers("start", 2, 3);
   w.start = {s[0], s[1], s.size() == 3 ? s[2] : 0.0};
-  if (!j.contains("goal")) r.fail("goal", "missing");
-  w.goal = r.point(j["goal"], "goal");
-  if (j.contains("goal_tolerance")) w.goal_tolerance = r.number(j["goal_tolerance"], "goal_tolerance");
-  if (j.contains("reference_path_length"))
-    w.reference_path_length = r.number(j["reference_path_length"], "reference_path_length");
-  if (j.contains("obstacles")) {
-    const json& obs = j["obstacles"];
-    if (!obs.is_array()) r.fail("obstacles", "expected an array");
-    for (std::size_t i = 0; i < obs.size(); ++i)
-      w.obstacles.push_back(read_obstacle(r, obs[i], indexed("obstacles", static_cast<long>(i)), i));
+  w.goal = point(j.array("goal"));
+  w.goal_tolerance = j.number("goal_tolerance", w.goal_tolerance);
+  if (j.has("reference_path_length")) w.reference_path_length = j.number("reference_path_length");
+  if (j.has("obstacles")) {
+    const Array obs = j.array("obstacles");
+    require(
+        obs.size() <= kMaxObstacles, "obstacles",
+        "holds " + std::to_string(obs.size()) + " obstacles, more than the limit of " + std::to_string(kMaxObstacles));
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+      if (barn && !obs[i].is_array())
+        throw ConfigError(obs.field(i), "a BARN scene's obstacle is [x, y, radius], got " + json::preview(obs[i]), src);
+      w.obstacles.push_back(read_obstacle(obs, i));
+    }
   }
-  if (j.contains("walls")) {
-    const json& walls = j["walls"];
-    if (!walls.is_array()) r.fail("walls", "expected an array");
-    for (std::size_t i = 0; i < walls.size(); ++i)
-      w.obstacles.push_back(read_wall(r, walls[i], indexed("walls", static_cast<long>(i))));
+  if (j.has("walls")) {
+    const Array walls = j.array("walls");
+    require(walls.size() + w.obstacles.size() <= kMaxObstacles, "walls",
+            "obstacles and walls together exceed the limit of " + std::to_string(kMaxObstacles));
+    for (std::size_t i = 0; i < walls.size(); ++i) w.obstacles.push_back(read_wall(walls, i));
   }
-  if (j.contains("floor")) {
-    const json& f = j["floor"];
-    r.keys(f, "floor", {"colour", "colour2", "tile", "grain", "noise"});
-    if (f.contains("colour")) w.floor.colour = r.colour(f["colour"], "floor.colour");
-    if (f.contains("colour2")) w.floor.colour2 = r.colour(f["colour2"], "floor.colour2");
-    if (f.contains("tile")) w.floor.tile = r.number(f["tile"], "floor.tile");
-    if (f.contains("grain")) w.floor.grain = r.number(f["grain"], "floor.grain");
-    if (f.contains("noise")) w.floor.noise = r.number(f["noise"], "floor.noise");
+  if (j.has("floor")) {
+    const Object f = j.object("floor");
+    f.only({"colour", "colour2", "tile", "grain", "noise"});
+    if (f.has("colour")) w.floor.colour = colour(f.array("colour"));
+    if (f.has("colour2")) w.floor.colour2 = colour(f.array("colour2"));
+    w.floor.tile = f.number("tile", w.floor.tile);
+    w.floor.grain = f.number("grain", w.floor.grain);
+    w.floor.noise = f.number("noise", w.floor.noise);
   }
-  if (j.contains("sky")) w.sky = r.colour(j["sky"], "sky");
-  try {
-    w.validate();
-  } catch (const ConfigError& e) {
-    throw ConfigError(e.field(), e.message(), src);
-  }
+  if (j.has("sky")) w.sky = colour(j.array("sky"));
+  w.validate();
   return w;
 }
 
-World load_world(const std::string& path) { return world_from_json(read_text_file(path), path); }
+}  // namespace
+
+World world_from_json(const std::string& text, const std::string& src) {
+  return json::with_source(src, [&] { return read_world(json::parse(text, src), src); });
+}
+
+World load_world(const std::string& path) {
+  return json::with_source(path, [&] { return read_world(json::parse_file(path), path); });
+}
 
 std::string world_to_json(const World& w, int indent) {
-  auto colour = [](const Colour& c) { return json::array({c[0], c[1], c[2]}); };
-  json obs = json::array();
+  auto colour = [](const Colour& c) { return Json::array({c[0], c[1], c[2]}); };
+  Json obs = Json::array();
   for (const auto& o : w.obstacles) {
-    json jo = {{"shape", o.shape == Shape::cylinder ? "cylinder" : "box"},
+    Json jo = {{"shape", o.shape == Shape::cylinder ? "cylinder" : "box"},
                {"position", {o.position.x(), o.position.y()}},
                {"height", o.height},
                {"colour", colour(o.colour)},
@@ -348,7 +315,7 @@ std::string world_to_json(const World& w, int indent) {
       jo["yaw"] = o.yaw;
     }
     if (o.motion.kind != MotionKind::none) {
-      json m = {{"kind", o.motion.kind == MotionKind::line ? "line" : "circle"}, {"speed", o.motion.speed}};
+      Json m = {{"kind", o.motion.kind == MotionKind::line ? "line" : "circle"}, {"speed", o.motion.speed}};
       if (o.motion.kind == MotionKind::line) m["to"] = {o.motion.to.x(), o.motion.to.y()};
       if (o.motion.kind == MotionKind::circle) {
         m["centre"] = {o.motion.centre.x(), o.motion.centre.y()};
@@ -358,7 +325,7 @@ std::string world_to_json(const World& w, int indent) {
     }
     obs.push_back(jo);
   }
-  json j = {{"format", "harmonav.world"},
+  Json j = {{"format", "harmonav.world"},
             {"version", 1},
             {"name", w.name},
             {"start", {w.start.x, w.start.y, w.start.phi}},

@@ -53,6 +53,9 @@ struct FloorStyle {
   double noise{6.0};              //!< amplitude of the grain [grey levels]
 };
 
+//! The most obstacles (walls included) a world may hold: every frame tests each of them.
+constexpr std::size_t kMaxObstacles = 100000;
+
 struct World {
   std::string name{"world"};
   sim::Pose start;
@@ -61,7 +64,7 @@ struct World {
   std::vector<Obstacle> obstacles;
   FloorStyle floor;
   Colour sky{70, 60, 55};  //!< what is seen above the horizon
-  //! Length of a collision-free reference path from start to goal [m] (BARN), or NaN.
+  //! Length of a collision-free reference path from start to goal [m] (BARN), > 0, or NaN (unknown).
   double reference_path_length{std::numeric_limits<double>::quiet_NaN()};
   void validate() const;  //!< throws ConfigError naming the field
   //! Smallest signed distance from a point to any obstacle at time t [m] (infinity without obstacles).
@@ -73,9 +76,11 @@ struct World {
   bool has_moving_obstacles() const noexcept;
 };
 
-//! Reads a world file: format "harmonav.world" (docs/navigation.md) or a BARN
-//! scene (start, goal, obstacles as [x, y, radius], reference_path_length).
-//! Throws ConfigError naming the field.
+//! Reads a world file: format "harmonav.world" version 1 (docs/navigation.md;
+//! the header is required), or a BARN scene (no header; only the keys name,
+//! source, start, goal, obstacles as [x, y, radius], reference_path_length).
+//! Read by harmonav/json.hpp's rules (unknown keys refused, depth, duplicates);
+//! throws ConfigError naming the source, the field and the value.
 World world_from_json(const std::string& text, const std::string& source = {});
 World load_world(const std::string& path);
 std::string world_to_json(const World& world, int indent = 2);
