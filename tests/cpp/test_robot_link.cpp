@@ -330,7 +330,7 @@ TEST(RobotFile, RoundTripAndBadValues) {
   rejected(R"({"format": "harmonav.robot", "version": 1, "wheel_base": -1})", "wheel_base");
   rejected(R"({"format": "harmonav.robot", "version": 1, "servo": {"max_speed": "fast"}})", "servo.max_speed");
   rejected(R"({"format": "harmonav.robot", "version": 1, "servo": {"deadband_us": 250}})", "servo.deadband_us");
-  rejected(R"({"format": "harmonav.robot", "version": 1, "link": {"retries": -3}})", "retries");
+  rejected(R"({"format": "harmonav.robot", "version": 1, "link": {"retries": -3}})", "link.retries");
   rejected(R"({"format": "harmonav.robot", "version": 1, "wheelbase": 0.3})", "wheelbase");
   rejected(R"({"format": "harmonav.robot", "version": 1, )", "(file)");
 }
