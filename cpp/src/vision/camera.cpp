@@ -3,15 +3,14 @@
 
 #include <Eigen/Dense>
 #include <cmath>
-#include <nlohmann/json.hpp>
-#include <set>
 
 #include "harmonav/error.hpp"
 #include "harmonav/io.hpp"
+#include "harmonav/json.hpp"
 
 namespace harmonav::vision {
 
-using json = nlohmann::json;
+using Json = json::Value;
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
@@ -81,7 +80,7 @@ Eigen::Vector3d FloorAngleCamera::ray(const Eigen::Vector2d& pixel) const noexce
 }
 
 std::string FloorAngleCamera::to_json(int indent) const {
-  json j = {{"format", "harmonav.camera"},
+  Json j = {{"format", "harmonav.camera"},
             {"version", 1},
             {"model", "floor_angles"},
             {"height", p_.height},
@@ -198,7 +197,7 @@ bool PinholeCamera::floor_to_image(const Eigen::Vector2d& floor, Eigen::Vector2d
 }
 
 std::string PinholeCamera::to_json(int indent) const {
-  json j = {{"format", "harmonav.camera"},
+  Json j = {{"format", "harmonav.camera"},
             {"version", 1},
             {"model", "pinhole"},
             {"width", p_.width},
@@ -223,103 +222,57 @@ std::string PinholeCamera::describe() const {
 
 namespace {
 
-double get_number(const json& j, const std::string& key, const std::string& src) {
-  if (!j.contains(key)) throw ConfigError(key, "missing", src);
-  if (!j[key].is_number()) throw ConfigError(key, "must be a number, got " + j[key].dump(), src);
-  return j[key].get<double>();
-}
-
-int get_int(const json& j, const std::string& key, const std::string& src) {
-  if (!j.contains(key)) throw ConfigError(key, "missing", src);
-  if (!j[key].is_number_integer()) throw ConfigError(key, "must be an integer, got " + j[key].dump(), src);
-  return j[key].get<int>();
-}
-
-void check_keys(const json& j, const std::set<std::string>& allowed, const std::string& src) {
-  for (auto it = j.begin(); it != j.end(); ++it)
-    if (!allowed.count(it.key())) throw ConfigError(it.key(), "unknown key", src);
-}
-
-template <class F>
-auto rethrow_with_source(F&& f, const std::string& src) {
-  try {
-    return f();
-  } catch (const ConfigError& e) {
-    if (!e.source().empty() || src.empty()) throw;
-    throw ConfigError(e.field(), e.message(), src);
+std::shared_ptr<CameraModel> read_camera(const json::Object& j) {
+  j.header("harmonav.camera", 1);
+  const std::string model = j.text("model");
+  if (model == "floor_angles") {
+    j.only({"format", "version", "model", "height", "blind_distance", "view_depth", "lateral_reach", "width",
+            "height_px", "metadata"});
+    j.metadata();
+    FloorAngleParams p;
+    p.height = j.number("height");
+    p.blind_distance = j.number("blind_distance");
+    p.view_depth = j.number("view_depth");
+    p.lateral_reach = j.number("lateral_reach");
+    p.width = j.int_value("width");
+    p.height_px = j.int_value("height_px");
+    return std::make_shared<FloorAngleCamera>(p);
   }
+  if (model == "pinhole") {
+    j.only({"format", "version", "model", "width", "height", "fx", "fy", "cx", "cy", "distortion", "position", "tilt",
+            "metadata"});
+    j.metadata();
+    PinholeParams p;
+    p.width = j.int_value("width");
+    p.height = j.int_value("height");
+    p.fx = j.number("fx");
+    p.fy = j.number("fy");
+    p.cx = j.number("cx");
+    p.cy = j.number("cy");
+    p.tilt = j.number("tilt");
+    if (j.has("distortion")) {
+      const auto d = j.numbers("distortion", 4, 5);  // k1, k2, p1, p2[, k3]
+      p.k1 = d[0];
+      p.k2 = d[1];
+      p.p1 = d[2];
+      p.p2 = d[3];
+      p.k3 = d.size() == 5 ? d[4] : 0.0;
+    }
+    const auto pos = j.numbers("position", 3, 3);  // [x, y, z] [m]
+    p.position = {pos[0], pos[1], pos[2]};
+    return std::make_shared<PinholeCamera>(p);
+  }
+  j.fail("model", "expected \"floor_angles\" or \"pinhole\", got " + json::preview(json::Value(model)));
 }
 
 }  // namespace
 
 std::shared_ptr<CameraModel> camera_from_json(const std::string& text, const std::string& src) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw ConfigError("", std::string("malformed JSON: ") + e.what(), src);
-  }
-  if (!j.is_object()) throw ConfigError("", "a camera file holds a JSON object", src);
-  if (!j.contains("format") || j["format"] != "harmonav.camera")
-    throw ConfigError("format", "expected \"harmonav.camera\"", src);
-  if (get_int(j, "version", src) != 1) throw ConfigError("version", "unknown version " + j["version"].dump(), src);
-  if (!j.contains("model") || !j["model"].is_string()) throw ConfigError("model", "missing", src);
-  const std::string model = j["model"];
-  return rethrow_with_source(
-      [&]() -> std::shared_ptr<CameraModel> {
-        if (model == "floor_angles") {
-          check_keys(j,
-                     {"format", "version", "model", "height", "blind_distance", "view_depth", "lateral_reach", "width",
-                      "height_px", "metadata"},
-                     src);
-          FloorAngleParams p;
-          p.height = get_number(j, "height", src);
-          p.blind_distance = get_number(j, "blind_distance", src);
-          p.view_depth = get_number(j, "view_depth", src);
-          p.lateral_reach = get_number(j, "lateral_reach", src);
-          p.width = get_int(j, "width", src);
-          p.height_px = get_int(j, "height_px", src);
-          return std::make_shared<FloorAngleCamera>(p);
-        }
-        if (model == "pinhole") {
-          check_keys(j,
-                     {"format", "version", "model", "width", "height", "fx", "fy", "cx", "cy", "distortion", "position",
-                      "tilt", "metadata"},
-                     src);
-          PinholeParams p;
-          p.width = get_int(j, "width", src);
-          p.height = get_int(j, "height", src);
-          p.fx = get_number(j, "fx", src);
-          p.fy = get_number(j, "fy", src);
-          p.cx = get_number(j, "cx", src);
-          p.cy = get_number(j, "cy", src);
-          p.tilt = get_number(j, "tilt", src);
-          if (j.contains("distortion")) {
-            const json& d = j["distortion"];
-            if (!d.is_array() || d.size() < 4 || d.size() > 5 ||
-                !std::all_of(d.begin(), d.end(), [](const json& x) { return x.is_number(); }))
-              throw ConfigError("distortion", "expected 4 or 5 numbers (k1, k2, p1, p2[, k3])", src);
-            p.k1 = d[0];
-            p.k2 = d[1];
-            p.p1 = d[2];
-            p.p2 = d[3];
-            p.k3 = d.size() == 5 ? d[4].get<double>() : 0.0;
-          }
-          if (!j.contains("position")) throw ConfigError("position", "missing", src);
-          const json& pos = j["position"];
-          if (!pos.is_array() || pos.size() != 3 ||
-              !std::all_of(pos.begin(), pos.end(), [](const json& x) { return x.is_number(); }))
-            throw ConfigError("position", "expected [x, y, z] in metres", src);
-          p.position = {pos[0].get<double>(), pos[1].get<double>(), pos[2].get<double>()};
-          return std::make_shared<PinholeCamera>(p);
-        }
-        throw ConfigError("model", "expected \"floor_angles\" or \"pinhole\", got \"" + model + "\"", src);
-      },
-      src);
+  return json::with_source(src, [&] { return read_camera(json::Object(json::parse(text, src), "", src)); });
 }
 
 std::shared_ptr<CameraModel> load_camera(const std::string& path) {
-  return camera_from_json(read_text_file(path), path);
+  return json::with_source(path, [&] { return read_camera(json::Object(json::parse_file(path), "", path)); });
 }
 
 void save_camera(const CameraModel& camera, const std::string& path) {
