@@ -2,44 +2,28 @@
 #include "harmonav/nav/pair_settings.hpp"
 
 #include <cmath>
-#include <nlohmann/json.hpp>
 
 #include "harmonav/error.hpp"
+#include "harmonav/json.hpp"
 
 namespace harmonav::nav {
 
-namespace {
-
-using json = nlohmann::json;
-
-std::optional<double> positive_number(const json& meta, const char* key) {
-  const auto it = meta.find(key);
-  if (it == meta.end() || it->is_null()) return std::nullopt;
-  const std::string field = std::string("metadata.") + key;
-  if (!it->is_number()) throw ConfigError(field, "must be a number, got " + it->dump());
-  const double v = it->get<double>();
-  if (!(std::isfinite(v) && v > 0.0)) throw ConfigError(field, "must be > 0, got " + detail::to_text(v));
-  return v;
-}
-
-}  // namespace
-
 PairSettings settings_from_metadata(const std::string& metadata_json) {
-  json meta;
-  try {
-    meta = json::parse(metadata_json.empty() ? std::string("{}") : metadata_json);
-  } catch (const json::exception& e) {
-    throw ConfigError("metadata", std::string("malformed JSON: ") + e.what());
-  }
-  if (!meta.is_object()) throw ConfigError("metadata", "must be a JSON object");
+  const json::Value value = json::parse_object(metadata_json.empty() ? std::string("{}") : metadata_json, "metadata");
+  const json::Object meta(value, "metadata", "");
   PairSettings s;
-  s.sampling_time = positive_number(meta, "sampling_time");
-  s.reference_speed = positive_number(meta, "reference_speed");
-  if (const auto it = meta.find("first_step_rate"); it != meta.end() && !it->is_null()) {
-    if (!it->is_boolean()) throw ConfigError("metadata.first_step_rate", "must be true or false, got " + it->dump());
-    s.first_step_rate = it->get<bool>();
-  } else if (const auto p = meta.find("protocol_name"); p != meta.end() && p->is_string()) {
-    s.first_step_rate = p->get<std::string>() != "navigation";
+  auto positive = [&](const char* key) -> std::optional<double> {
+    if (!meta.has(key)) return std::nullopt;
+    const double v = meta.number(key);
+    require_positive(v, meta.field(key));
+    return v;
+  };
+  s.sampling_time = positive("sampling_time");
+  s.reference_speed = positive("reference_speed");
+  if (meta.has("first_step_rate")) {
+    s.first_step_rate = meta.boolean("first_step_rate");
+  } else if (meta.has("protocol_name") && meta.at("protocol_name").is_string()) {
+    s.first_step_rate = meta.text("protocol_name") != "navigation";
   }
   return s;
 }
