@@ -1,0 +1,178 @@
+// The one JSON reading layer (harmonav/json.hpp) and the readers built on it.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include "harmonav/control/controller_io.hpp"
+#include "harmonav/error.hpp"
+#include "harmonav/json.hpp"
+#include "harmonav/nav/robot_platform.hpp"
+#include "harmonav/nav/world.hpp"
+#include "harmonav/vision/camera.hpp"
+
+using namespace harmonav;
+
+namespace {
+
+std::string golden() {
+  std::ifstream in(std::string(HARMONAV_TEST_DATA) + "/golden_controller.json");
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::string deep(int levels, const std::string& open = "[", const std::string& close = "]") {
+  std::string s;
+  for (int i = 0; i < levels; ++i) s += open;
+  for (int i = 0; i < levels; ++i) s += close;
+  return s;
+}
+
+//! Runs fn and returns the ConfigError it throws (fails the test if none).
+template <class Fn>
+ConfigError error_of(Fn&& fn) {
+  try {
+    fn();
+  } catch (const ConfigError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no ConfigError";
+  return ConfigError("", "");
+}
+
+std::string with_metadata(const std::string& file, const std::string& metadata) {
+  json::Value j = json::parse(file);
+  j["metadata"] = "@@META@@";
+  std::string text = j.dump();
+  const auto at = text.find("\"@@META@@\"");
+  EXPECT_NE(at, std::string::npos);
+  return text.replace(at, 10, metadata);
+}
+
+}  // namespace
+
+TEST(Json, DepthIsLimitedBeforeAnythingRecursive) {
+  EXPECT_NO_THROW(json::parse(deep(json::kMaxJsonDepth)));
+  const auto e = error_of([] { json::parse(deep(json::kMaxJsonDepth + 1), "f.json"); });
+  EXPECT_EQ(e.source(), "f.json");
+  EXPECT_NE(std::string(e.what()).find("nested deeper than 64 levels"), std::string::npos) << e.what();
+  // 100000 levels: refused at once, the message stays short
+  const auto big = error_of([] { json::parse(deep(100000, "{\"a\":", "}")); });
+  EXPECT_LT(std::string(big.what()).size(), 200u);
+}
+
+TEST(Json, DeepMetadataInAControllerIsRefusedNotCrashed) {
+  const auto e =
+      error_of([&] { control::controller_from_json(with_metadata(golden(), deep(100000, "{\"a\":", "}"))); });
+  EXPECT_NE(std::string(e.what()).find("nested deeper"), std::string::npos) << e.what();
+  EXPECT_LT(std::string(e.what()).size(), 300u);
+}
+
+TEST(Json, DuplicateKeysAreRefusedWithTheirPath) {
+  const auto top = error_of([] { json::parse(R"({"a": 1, "a": 2})"); });
+  EXPECT_NE(std::string(top.what()).find("duplicate key \"a\""), std::string::npos) << top.what();
+  const auto nested = error_of([] { json::parse(R"({"obstacles": [{"x": 1}, {"y": 1, "y": 2}]})"); });
+  EXPECT_NE(std::string(nested.what()).find("in obstacles[1]"), std::string::npos) << nested.what();
+  // in a controller file: the last value does not silently win
+  std::string text = golden();
+  text.insert(text.find('{') + 1, "\"name\": \"first\",");
+  EXPECT_THROW(control::controller_from_json(text), ConfigError);
+}
+
+TEST(Json, IntegersAreRangeCheckedNotWrapped) {
+  const json::Value big = json::parse("4294967297");
+  const auto e = error_of([&] { json::as_integer(big, 1, 10, "version"); });
+  EXPECT_EQ(e.field(), "version");
+  EXPECT_NE(std::string(e.what()).find("4294967297"), std::string::npos) << e.what();
+  EXPECT_THROW(json::as_integer(json::parse("18446744073709551615"), 0, 100, "n"), ConfigError);
+  EXPECT_THROW(json::as_integer(json::parse("1e300"), 0, 100, "n"), ConfigError);
+  EXPECT_THROW(json::as_integer(json::parse("-9223372036854775808"), 0, 100, "n"), ConfigError);
+  EXPECT_THROW(json::as_integer(json::parse("2.5"), 0, 100, "n"), ConfigError);
+  EXPECT_EQ(json::as_integer(json::parse("3.0"), 0, 100, "n"), 3);  // integral floats, as JSON Schema
+  EXPECT_EQ(json::as_integer(json::parse("-7"), -10, 100, "n"), -7);
+
+  std::string text = golden();
+  const auto at = text.find("\"version\": 1");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 12, "\"version\": 4294967297");
+  const auto v = error_of([&] { control::controller_from_json(text, "c.json"); });
+  EXPECT_EQ(v.field(), "version");
+  EXPECT_EQ(v.source(), "c.json");
+}
+
+TEST(Json, MessagesNameFileFieldAndAShortValue) {
+  const std::string huge(100000, 'x');
+  const auto e = error_of([&] {
+    vision::camera_from_json(R"({"format": "harmonav.camera", "version": 1, "model": ")" + huge + "\"}", "cam.json");
+  });
+  EXPECT_EQ(e.source(), "cam.json");
+  EXPECT_EQ(e.field(), "model");
+  EXPECT_LT(std::string(e.what()).size(), 200u);
+  const auto arr = error_of([] { json::as_number(json::parse("[1, 2, 3]"), "gain"); });
+  EXPECT_NE(std::string(arr.what()).find("an array of 3 values"), std::string::npos) << arr.what();
+  // an unterminated huge string: the parser's message is cut
+  const auto torn = error_of([&] { json::parse("{\"a\": \"" + huge, "t.json"); });
+  EXPECT_LT(std::string(torn.what()).size(), 300u);
+}
+
+TEST(Json, UnknownKeysAreRefusedNamingTheKnownOnes) {
+  const auto w = error_of([] {
+    nav::world_from_json(R"({"format": "harmonav.world", "version": 1, "start": [0, 0], "goal": [1, 1], "gaol": 1})");
+  });
+  EXPECT_EQ(w.field(), "gaol");
+  EXPECT_NE(std::string(w.what()).find("expected one of"), std::string::npos);
+}
+
+TEST(Json, EveryReaderRequiresItsHeader) {
+  // without a header a file is a BARN scene, which has only its own keys
+  EXPECT_NO_THROW(nav::world_from_json(R"({"start": [0, 0, 1.57], "goal": [1, 1], "obstacles": [[3, 3, 0.1]]})"));
+  const auto w = error_of([] { nav::world_from_json(R"({"start": [0, 0], "goal": [1, 1], "walls": []})", "w.json"); });
+  EXPECT_EQ(w.field(), "walls");
+  EXPECT_NE(std::string(w.what()).find("\"format\": \"harmonav.world\""), std::string::npos) << w.what();
+  const auto v =
+      error_of([] { nav::world_from_json(R"({"format": "harmonav.world", "start": [0, 0], "goal": [1, 1]})"); });
+  EXPECT_EQ(v.field(), "version");
+  const auto c = error_of([] { vision::camera_from_json(R"({"model": "pinhole"})"); });
+  EXPECT_EQ(c.field(), "format");
+  const auto r = error_of([] { nav::robot_setup_from_json(R"({"format": "harmonav.robot"})"); });
+  EXPECT_EQ(r.field(), "version");
+}
+
+TEST(Json, CameraWidthDoesNotWrap) {
+  const auto e = error_of([] {
+    vision::camera_from_json(R"({"format": "harmonav.camera", "version": 1, "model": "floor_angles", "height": 0.5,
+      "blind_distance": 0.4, "view_depth": 2.6, "lateral_reach": 0.45, "width": 4294967616, "height_px": 240})");
+  });
+  EXPECT_EQ(e.field(), "width");
+}
+
+TEST(Json, WorldReferencePathLengthMustBePositive) {
+  const auto e = error_of([] {
+    nav::world_from_json(
+        R"({"format": "harmonav.world", "version": 1, "start": [0, 0], "goal": [1, 1], "reference_path_length": -3})");
+  });
+  EXPECT_EQ(e.field(), "reference_path_length");
+}
+
+TEST(Json, MetadataIsCheckedWhenSet) {
+  auto c = control::controller_from_json(golden());
+  EXPECT_THROW(c.set_metadata("{bad"), ConfigError);
+  EXPECT_THROW(c.set_metadata("[1, 2]"), ConfigError);
+  EXPECT_THROW(c.set_metadata(R"({"a": 1, "a": 2})"), ConfigError);
+  c.set_metadata(R"({"b": 1,  "a": [2]})");
+  EXPECT_EQ(c.metadata(), R"({"a":[2],"b":1})");
+}
+
+TEST(Json, AdaptedThetaIsSavedLoadedAndCompared) {
+  auto c = control::controller_from_json(golden());
+  const auto fresh = c;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(c.order()), r = Eigen::VectorXd::Ones(c.order() + 1);
+  for (int k = 0; k < 5; ++k) c.step(q, r, 0.1);
+  ASSERT_NE(c.theta(), fresh.theta());
+  EXPECT_FALSE(c == fresh);  // == sees the adapted theta
+  const auto back = control::controller_from_json(control::controller_to_json(c));
+  EXPECT_EQ(back.theta(), c.theta());
+  EXPECT_EQ(back.fuzzy().singletons(), fresh.fuzzy().singletons());
+  EXPECT_TRUE(back == c);
+  // a controller that never adapted writes no "theta"
+  EXPECT_EQ(control::controller_to_json(fresh).find("\"theta\""), std::string::npos);
+}
