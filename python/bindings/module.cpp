@@ -1,6 +1,9 @@
 // harmonav._core: the C++ library as a Python extension module.
+#include <pybind11/eval.h>
+
 #include "common.hpp"
 #include "harmonav/error.hpp"
+#include "harmonav/json.hpp"
 
 namespace py = pybind11;
 
@@ -16,18 +19,59 @@ PYBIND11_MODULE(_core, m) {
   m.doc() = "harmonav's C++ core: fuzzy systems, adaptive fuzzy control, plants and simulation";
   m.attr("__version__") = HARMONAV_MODULE_VERSION;
 
-  // harmonav::ConfigError -> harmonav.ConfigError (a ValueError) with .field and .source
-  static py::handle config_error = py::exception<harmonav::ConfigError>(m, "ConfigError", PyExc_ValueError).release();
+  // harmonav::ConfigError -> harmonav.ConfigError (a ValueError) with .field, .message and .source, the same
+  // class whether raised from C++ or from Python.
+  py::dict scope;
+  scope["__builtins__"] = py::module_::import("builtins");
+  scope["__name__"] = "harmonav._core";
+  py::exec(R"py(
+import re as _re
+
+_FIELD = _re.compile(r"^([A-Za-z_][A-Za-z0-9_]*(?:\[[0-9]+\])*(?:\.[A-Za-z_][A-Za-z0-9_]*(?:\[[0-9]+\])*)*): (.*)$", _re.S)
+
+class ConfigError(ValueError):
+    """A bad setting, parameter or file: ``field`` names what was wrong (``"inputs[0].gain"``),
+    ``message`` what is wrong with it, ``source`` the file it came from ("" if none).
+
+    ``ConfigError(field, message, source=...)`` as in C++; ``ConfigError("field: message")``
+    takes the field from the text when it starts with a field name. ``str()`` is
+    ``"source: field: message"``.
+    """
+
+    def __init__(self, field, message=None, *, source=""):
+        field, source = str(field), str(source or "")
+        if message is None:
+            m = _FIELD.match(field)
+            field, message = (m.group(1), m.group(2)) if m else ("", field)
+        self.field, self.message, self.source = field, str(message), source
+        text = f"{field}: {message}" if field else str(message)
+        super().__init__(f"{source}: {text}" if source else text)
+
+    def __reduce__(self):
+        return (_rebuild_config_error, (self.field, self.message, self.source))
+
+
+def _rebuild_config_error(field, message, source):
+    return ConfigError(field, message, source=source)
+
+ConfigError.__module__ = "harmonav._core"
+)py",
+           scope);
+  m.attr("ConfigError") = scope["ConfigError"];
+  m.attr("_rebuild_config_error") = scope["_rebuild_config_error"];
+  static py::handle config_error = py::object(scope["ConfigError"]).release();
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const harmonav::ConfigError& e) {
-      py::object exc = py::reinterpret_borrow<py::object>(config_error)(e.what());
-      exc.attr("field") = e.field();
-      exc.attr("source") = e.source();
+      py::object exc =
+          py::reinterpret_borrow<py::object>(config_error)(e.field(), e.message(), py::arg("source") = e.source());
       PyErr_SetObject(config_error.ptr(), exc.ptr());
     }
   });
+
+  m.attr("JSON_MAX_DEPTH") = harmonav::json::kMaxJsonDepth;
+  m.attr("JSON_MAX_BYTES") = harmonav::json::kMaxJsonBytes;
 
   auto fuzzy = m.def_submodule("fuzzy", "Membership functions, fuzzy partitions and Takagi-Sugeno systems (eq. 7)");
   harmonav::python::bind_fuzzy(fuzzy);

@@ -11,7 +11,23 @@ from . import protocol
 from . import vision
 from . import robot
 from . import nav
-__all__: list[str] = ['ConfigError', 'control', 'design', 'fuzzy', 'nav', 'optim', 'protocol', 'robot', 'sim', 'vision']
+__all__: list[str] = ['ConfigError', 'JSON_MAX_BYTES', 'JSON_MAX_DEPTH', 'control', 'design', 'fuzzy', 'nav', 'optim', 'protocol', 'robot', 'sim', 'vision']
 class ConfigError(ValueError):
-    pass
+    """
+    A bad setting, parameter or file: ``field`` names what was wrong (``"inputs[0].gain"``),
+        ``message`` what is wrong with it, ``source`` the file it came from ("" if none).
+    
+        ``ConfigError(field, message, source=...)`` as in C++; ``ConfigError("field: message")``
+        takes the field from the text when it starts with a field name. ``str()`` is
+        ``"source: field: message"``.
+        
+    """
+    def __init__(self, field, message = None, *, source = ''):
+        ...
+    def __reduce__(self):
+        ...
+def _rebuild_config_error(field, message, source):
+    ...
+JSON_MAX_BYTES: int = 67108864
+JSON_MAX_DEPTH: int = 64
 __version__: str = '0.1.0'

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import functools
-import json
 import os
 from dataclasses import dataclass
 
@@ -12,6 +11,7 @@ import numpy as np
 from .. import ConfigError
 from .._core.design import TrainingPath
 from .._files import atomic_open
+from .._json import load as read_json
 from ..sim import Interpolation, Reference
 
 __all__ = [
@@ -183,13 +183,9 @@ def load_reference_set(name: str | os.PathLike) -> ReferenceSet:
 @functools.lru_cache(maxsize=8)
 def _load_reference_set(folder: str) -> ReferenceSet:
     path = os.path.join(folder, MANIFEST)
-    try:
-        with open(path, encoding="utf-8") as fh:
-            manifest = json.load(fh)
-    except (OSError, json.JSONDecodeError) as exc:
-        raise ConfigError(f"{path}: cannot read the manifest: {exc}") from None
+    manifest = read_json(path)
     if not isinstance(manifest, dict) or manifest.get("format") != "harmonav.reference_set":
-        raise ConfigError(f"{path}: format: expected 'harmonav.reference_set'")
+        raise ConfigError("format", "expected 'harmonav.reference_set'", source=path)
     for key in ("sampling_time", "reference_speed"):
         v = manifest.get(key)
         if not isinstance(v, int | float) or not (v > 0 and np.isfinite(v)):
