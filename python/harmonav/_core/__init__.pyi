@@ -11,7 +11,8 @@ from . import protocol
 from . import vision
 from . import robot
 from . import nav
-__all__: list[str] = ['ConfigError', 'JSON_MAX_BYTES', 'JSON_MAX_DEPTH', 'control', 'design', 'fuzzy', 'nav', 'optim', 'protocol', 'robot', 'sim', 'vision']
+from . import mcap
+__all__: list[str] = ['ConfigError', 'JSON_MAX_BYTES', 'JSON_MAX_DEPTH', 'control', 'design', 'fuzzy', 'mcap', 'nav', 'optim', 'protocol', 'robot', 'sim', 'vision']
 class ConfigError(ValueError):
     """
     A bad setting, parameter or file: ``field`` names what was wrong (``"inputs[0].gain"``),
