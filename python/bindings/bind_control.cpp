@@ -164,7 +164,18 @@ void bind_control(py::module_& m) {
                     std::string>(),
            py::kw_only(), py::arg("fuzzy"), py::arg("error_dynamics"), py::arg("inputs"),
            py::arg("adaptation") = AdaptationParams{}, py::arg("supervisory") = SupervisoryParams{},
-           py::arg("fuzzy_enabled") = true, py::arg("name") = std::string())
+           py::arg("fuzzy_enabled") = true, py::arg("name") = std::string(),
+           "A stable adaptive fuzzy tracking controller, u = u_c + u_s (eq. 6).\n\n"
+           "Args:\n"
+           "    fuzzy: the zero-order Takagi-Sugeno system u_c(x | theta) (eq. 7); its singletons are theta's start.\n"
+           "    error_dynamics: k of the Hurwitz polynomial (eq. 5) with Q and the Lyapunov P.\n"
+           "    inputs: what feeds each fuzzy input (InputSource: state, error or reference, and a derivative).\n"
+           "    adaptation: the adaptation law of eq. 9 (gain nu, per step or continuous, optional bound).\n"
+           "    supervisory: the supervisory control of eq. 8 (V-bar, f^U, b_L).\n"
+           "    fuzzy_enabled: False leaves the supervisory control alone (u_c = 0).\n"
+           "    name: free text, kept in controller files.\n\n"
+           "Raises:\n"
+           "    ConfigError: inputs that do not match the fuzzy system or the plant order.")
       .def_property_readonly("order", &AdaptiveFuzzyController::order)
       .def_property_readonly("fuzzy", &AdaptiveFuzzyController::fuzzy)
       .def_property_readonly("error_dynamics", &AdaptiveFuzzyController::error_dynamics)

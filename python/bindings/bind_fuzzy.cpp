@@ -118,7 +118,16 @@ void bind_fuzzy(py::module_& m) {
              return TSSystem(std::move(inputs), std::move(singletons), gains ? *gains : Eigen::VectorXd(), output_gain);
            }),
            py::kw_only(), py::arg("inputs"), py::arg("singletons"), py::arg("input_gains") = py::none(),
-           py::arg("output_gain") = 1.0)
+           py::arg("output_gain") = 1.0,
+           "A zero-order Takagi-Sugeno system (eq. 7).\n\n"
+           "Args:\n"
+           "    inputs: one Partition per input (triangular with structural flags, or membership functions).\n"
+           "    singletons: theta, one per rule of the complete rule base (the product of the partition sizes),\n"
+           "        row-major with the first input's MF index slowest.\n"
+           "    input_gains: g, the gain of each input (default all 1): the partitions see g * x.\n"
+           "    output_gain: g_u, multiplying the weighted average.\n\n"
+           "Raises:\n"
+           "    ConfigError: a singleton count that is not the rule count, non-positive gains.")
       .def_property_readonly("input_count", &TSSystem::input_count)
       .def_property_readonly("rule_count", &TSSystem::rule_count)
       .def_property_readonly("active_rule_count", &TSSystem::active_rule_count)
@@ -175,7 +184,12 @@ void bind_fuzzy(py::module_& m) {
           "come back as triangular partitions with gain 1 / (range end); other trimf, gaussmf and sigmf MFs\n"
           "are kept as they are. Raises ConfigError naming the section, line and construct that cannot be\n"
           "represented (mamdani, linear outputs, min t-norm, OR or negated rules, weights, an incomplete\n"
-          "rule base, other MF types). from_fis(s.to_fis()) evaluates as s does.")
+          "rule base, other MF types). from_fis(s.to_fis()) evaluates as s does.\n\n"
+          "Args:\n"
+          "    path_or_text: a path (str or os.PathLike) of a .fis file, or the .fis text itself (a str\n"
+          "        holding a newline or a [System] header).\n\n"
+          "Returns:\n"
+          "    TSSystem: the system, taking the .fis file's raw inputs.")
       .def("to_c_header", &to_c_header, py::kw_only(), py::arg("symbol"),
            "self-contained C99 header defining double <symbol>(const double *inputs)")
       .def(py::self == py::self)

@@ -320,7 +320,16 @@ void bind_nav(py::module_& m) {
       });
   py::class_<Navigator>(m, "Navigator", "The see-plan-track loop in a simulated world")
       .def(py::init<World, control::ControllerPair, std::shared_ptr<const vision::CameraModel>, NavConfig>(),
-           py::arg("world"), py::arg("controllers"), py::arg("camera"), py::arg_v("config", NavConfig{}, "NavConfig()"))
+           py::arg("world"), py::arg("controllers"), py::arg("camera"), py::arg_v("config", NavConfig{}, "NavConfig()"),
+           "A navigation of `world` (sect. 4.2-4.5), ready to run.\n\n"
+           "Args:\n"
+           "    world: obstacles, start pose and goal (nav.example_world, nav.load_world, a BARN scene).\n"
+           "    controllers: the x- and y-direction controllers (a ControllerPair, copied).\n"
+           "    camera: the camera model seeing the floor (nav.default_camera(), vision.load_camera).\n"
+           "    config: every stage's parameters; nav.default_config(controllers=pair) takes dt and v_ref\n"
+           "        from the pair's metadata.\n\n"
+           "Raises:\n"
+           "    ConfigError: a bad configuration, or a start inside an obstacle.")
       .def_property_readonly("world", &Navigator::world)
       .def_property_readonly("config", &Navigator::config)
       .def(
@@ -333,7 +342,11 @@ void bind_nav(py::module_& m) {
             }
             return r;
           },
-          "Runs one navigation (releases the GIL: runs in threads go in parallel)");
+          "Runs one navigation until the goal, a collision, no path or the time limit.\n\n"
+          "Returns:\n"
+          "    NavResult: the outcome, metrics (IAE, path length, clearance, BARN score), the step log\n"
+          "    (steps) and each look (looks_log).\n\n"
+          "Releases the GIL: runs in threads go in parallel.");
   m.def("barn_score", &barn_score, py::arg("success"), py::arg("time"), py::arg("optimal_time"));
 
   py::class_<PairSettings>(m, "PairSettings",

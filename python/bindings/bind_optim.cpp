@@ -260,8 +260,15 @@ void bind_optim(py::module_& m) {
       .def_property_readonly("initial_size", &Optimizer::initial_size, "candidates evaluated to initialise")
       .def("minimize", &run_minimize, py::arg("problem"), py::kw_only(), py::arg("seed") = 0, py::arg("threads") = 1,
            py::arg("record_history") = true, py::arg("callback") = py::none(),
-           "Minimise the problem. Same seed, same result, whatever the thread count (threads=0: one per core).\n"
-           "callback(IterationRecord) is called after every iteration; returning False stops the run.");
+           "Minimises the problem. Same seed, same result, whatever the thread count.\n\n"
+           "Args:\n"
+           "    problem: the bounds and the batch cost (a Problem, FunctionProblem or a design problem).\n"
+           "    seed: the random seed.\n"
+           "    threads: threads evaluating each iteration's candidates (0: one per core).\n"
+           "    record_history: keep the best cost of every iteration in the result's history.\n"
+           "    callback: called with an IterationRecord after every iteration; returning False stops the run.\n\n"
+           "Returns:\n"
+           "    Result: the best vector, its cost, the evaluations used, why the run stopped, the history.");
 
   py::enum_<MergeRule>(m, "MergeRule", "How DyHS merges an iteration's new harmonies into the memory")
       .value("best_of_union", MergeRule::best_of_union, "the best HMS of old and new harmonies")
@@ -374,7 +381,20 @@ void bind_optim(py::module_& m) {
            py::arg("hmcr_max") = ddy.hmcr_max, py::arg("par_min") = ddy.par_min, py::arg("par_max") = ddy.par_max,
            py::arg("bandwidth") = ddy.bandwidth, py::arg("merge") = ddy.merge, py::arg("iterations") = dt.iterations,
            py::arg("target_cost") = dt.target_cost, py::arg("max_seconds") = dt.max_seconds,
-           py::arg("max_evaluations") = dt.max_evaluations)
+           py::arg("max_evaluations") = dt.max_evaluations,
+           "DyHS with the given settings (the defaults: the paper's).\n\n"
+           "Args:\n"
+           "    memory_size: HMS, the harmonies in the memory.\n"
+           "    hmcr_min: HMCR at the first iteration; it rises linearly to hmcr_max (eq. 17).\n"
+           "    hmcr_max: HMCR at the last iteration.\n"
+           "    par_min: PAR at the first iteration; it rises linearly to par_max (eq. 17).\n"
+           "    par_max: PAR at the last iteration.\n"
+           "    bandwidth: bw, the pitch adjustment's step, relative to each variable's range.\n"
+           "    merge: how an iteration's new harmonies enter the memory (MergeRule).\n"
+           "    iterations: improvisations (iterations) to run.\n"
+           "    target_cost: stop when the best cost reaches it.\n"
+           "    max_seconds: stop after this much wall-clock time [s] (default: no limit).\n"
+           "    max_evaluations: stop after this many cost evaluations (0: no limit).")
       .def("hmcr_at", &DyHS::hmcr_at, py::arg("g"), "eq. (17)")
       .def("par_at", &DyHS::par_at, py::arg("g"), "eq. (17)")
       .def("__repr__", [](const DyHS& o) {

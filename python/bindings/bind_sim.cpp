@@ -237,7 +237,17 @@ void bind_sim(py::module_& m) {
         return simulate(c, p, r, o);
       },
       py::arg("controller"), py::arg("plant"), py::arg("reference"), py::arg("options") = SimulationOptions{},
-      "Algorithm 1: simulate the controller on the plant and return the IAE (eq. 11)");
+      "Algorithm 1: simulates the controller on the plant tracking the reference; returns the IAE (eq. 11).\n\n"
+      "Args:\n"
+      "    controller: the adaptive fuzzy controller; it is copied, so its own theta is not adapted.\n"
+      "    plant: the plant of eq. 1 (Plant.integrator(), Plant.linear(...), ...), integrated by RK4.\n"
+      "    reference: r_m(t) and its derivatives (Reference.sine(...), Reference.table(...), ...), or a\n"
+      "        ReferenceTable sampled beforehand by make_reference_table.\n"
+      "    options: PST (t_final), the sampling time dt, RK4 substeps, q0, and record=True to keep Traces.\n\n"
+      "Returns:\n"
+      "    SimulationResult: the IAE, whether the run diverged, the final theta and, with record=True,\n"
+      "    the traces.\n\n"
+      "Releases the GIL: simulations in threads run in parallel.");
   m.def(
       "simulate",
       [](const control::AdaptiveFuzzyController& c, const Plant& p, const ReferenceTable& r,

@@ -87,7 +87,10 @@ void bind_vision(py::module_& m) {
       .done();
 
   py::class_<Pipeline>(m, "Pipeline", "Algorithm 2: camera frame -> binary image (free floor 255)")
-      .def(py::init<PipelineParams>(), py::arg_v("params", PipelineParams{}, "PipelineParams()"))
+      .def(py::init<PipelineParams>(), py::arg_v("params", PipelineParams{}, "PipelineParams()"),
+           "Algorithm 2 with the given settings.\n\n"
+           "Args:\n"
+           "    params: blur, contrast, threshold method and free side (PipelineParams, validated).")
       .def_property_readonly("params", &Pipeline::params)
       .def(
           "run",
@@ -103,7 +106,14 @@ void bind_vision(py::module_& m) {
             if (s != PipelineStatus::ok) raise_status(s);
             return out;
           },
-          py::arg("image"), "The binary image (uint8, 255 free floor, 0 otherwise); the input is not copied.")
+          py::arg("image"),
+          "Runs Algorithm 2 on one frame.\n\n"
+          "Args:\n"
+          "    image: the camera frame, (h, w, 3) BGR or (h, w) grey uint8; it is not copied.\n\n"
+          "Returns:\n"
+          "    numpy.ndarray: the binary image (h, w) uint8, 255 on free floor, 0 elsewhere.\n\n"
+          "Raises:\n"
+          "    ConfigError: an empty image, a wrong dtype or shape.")
       .def(
           "run_stages",
           [](Pipeline& p, const py::array& image) {

@@ -227,3 +227,47 @@ def test_step_log_is_built_once_and_read_only(run):
         a["x"][0] = 1.0
     a["extra"] = np.zeros(1)  # a caller's dict is its own
     assert "extra" not in result.steps
+
+
+def _parameters(func) -> list[str]:
+    """The parameter names of a bound function or method, from its signature line."""
+    import inspect
+
+    try:
+        return [p for p in inspect.signature(func).parameters if p not in ("self", "args", "kwargs")]
+    except (TypeError, ValueError):
+        first = func.__doc__.strip().splitlines()[0]
+        inner = first[first.index("(") + 1 : first.rindex(")")]
+        names = [part.split(":")[0].strip() for part in inner.split(",")]
+        return [n for n in names if n and n not in ("self", "*", "/")]
+
+
+def test_the_public_api_documents_every_parameter():
+    from harmonav.control import AdaptiveFuzzyController
+    from harmonav.design.protocol import design_pair
+    from harmonav.fuzzy import TSSystem
+    from harmonav.optim import DyHS, Optimizer
+    from harmonav.sim import simulate
+    from harmonav.vision import Pipeline
+
+    for func in (
+        simulate,
+        nav.Navigator.__init__,
+        nav.Navigator.run,
+        Pipeline.__init__,
+        Pipeline.run,
+        AdaptiveFuzzyController.__init__,
+        TSSystem.__init__,
+        TSSystem.from_fis,
+        Optimizer.minimize,
+        DyHS.__init__,
+        design_pair,
+    ):
+        doc = func.__doc__ or ""
+        names = _parameters(func)
+        if names:
+            assert "Args:" in doc, func.__qualname__
+            section = doc.split("Args:", 1)[1]
+            for name in names:
+                assert f"    {name}:" in section, (func.__qualname__, name)
+        assert "Returns:" in doc or func.__name__ == "__init__" or "Raises:" in doc, func.__qualname__

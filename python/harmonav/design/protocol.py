@@ -324,7 +324,21 @@ def design_pair(
     seed: int = 0,
     paths: list[TrainingPath] | None = None,
 ) -> PairDesign:
-    """Designs the x- and y-direction controllers separately (sect. 1) and pairs them."""
+    """Designs the x- and y-direction controllers separately (sect. 1) and pairs them.
+
+    Args:
+        config: one of the 18 configurations (a :class:`Configuration`, its paper name such
+            as ``"DyHS-HASBA-Pref"`` or its slug ``"dyhs-pref-fixed"``).
+        protocol: the design protocol (budget, adaptation gains, dt, training references);
+            the default is the paper's.
+        seed: the run's seed; the x design uses optimiser seed 2 seed, the y design 2 seed + 1.
+        paths: training reference pairs to use instead of the protocol's generated ones
+            (for instance references recorded from the navigation loop).
+
+    Returns:
+        PairDesign: the pair (its metadata records the configuration, seed, costs and what it
+        was designed for: dt, v_ref), each axis's design result and the time taken.
+    """
     config = configuration(config) if isinstance(config, str) else config
     speed = protocol.reference_speed if paths is None else reference_speed_of(paths)
     paths = protocol.training_paths() if paths is None else paths
