@@ -18,6 +18,11 @@ target_link_libraries(harmonav-fil PRIVATE m)
 install(TARGETS harmonav-fil RUNTIME DESTINATION ${HARMONAV_APP_DESTINATION})
 
 # harmonav-navigate: vision-based navigation on the real robot (camera + serial link to the base).
+# Its command line is parsed by CLI11 (header only, Debian: libcli11-dev).
+find_package(CLI11 2.1 CONFIG QUIET)
+if(NOT CLI11_FOUND)
+  message(FATAL_ERROR "harmonav-navigate needs CLI11 >= 2.1: apt-get install libcli11-dev")
+endif()
 add_executable(harmonav-navigate navigate.cpp)
-target_link_libraries(harmonav-navigate PRIVATE harmonav::core nlohmann_json::nlohmann_json)
+target_link_libraries(harmonav-navigate PRIVATE harmonav::core nlohmann_json::nlohmann_json CLI11::CLI11)
 install(TARGETS harmonav-navigate RUNTIME DESTINATION ${HARMONAV_APP_DESTINATION})

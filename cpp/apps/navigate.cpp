@@ -10,12 +10,13 @@
 //
 // Exit status: 0 goal reached, 1 no path (safe stop), 2 bad arguments or files,
 // 3 link or camera failure, 4 time limit, 5 stopped (Ctrl-C, end of recorded frames).
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <map>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -35,33 +36,99 @@ namespace {
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop = true; }
 
-const char* kUsage =
-    "usage: harmonav-navigate --port PORT --source SOURCE --controllers PAIR.json --goal FORWARD,LEFT\n"
-    "                         [--camera CAMERA.json] [--robot ROBOT.json] [--dt S] [--speed M/S]\n"
-    "                         [--fraction F] [--time-limit S] [--planner floor_map|image]\n"
-    "                         [--turns settle|held] [--first-step-rate on|off]\n"
-    "                         [--goal-tolerance M] [--log CYCLES.csv] [--summary SUMMARY.json]\n"
-    "                         [--width PX --height PX] [--quiet]\n"
-    "\n"
-    "  --port         the base's serial port: /dev/ttyACM0 (USB CDC), /dev/ttyUSB0 (EUSART adapter),\n"
-    "                 or the pty printed by harmonav-fil (firmware-in-the-loop bench)\n"
-    "  --source       camera index (0), device (/dev/video0), video file, or folder of images (replay)\n"
-    "  --controllers  controller pair file (format harmonav.controller_pair)\n"
-    "  --goal         goal in the start frame [m]: FORWARD,LEFT (e.g. 3,0 is 3 m straight ahead)\n"
-    "  --goal-tolerance  distance to the goal that counts as reached [m] (default 0.2)\n"
-    "  --camera       camera file (format harmonav.camera); default: the simulator's pinhole camera\n"
-    "  --robot        robot file (format harmonav.robot: geometry, servos, encoders, link)\n"
-    "  --log          CSV of every control cycle (default: navigate_cycles.csv; '' for none)\n"
-    "  --turns        Algorithm 3's turns: settle (turn until the heading is reached, then straight;\n"
-    "                 default) or held (the wheel speeds held for the whole sampling step)\n"
-    "  --first-step-rate  on: the first step of each look feeds forward the rate of the path's first\n"
-    "                 segment; off: 0 (the hold before the path starts); default: as the pair's\n"
-    "                 training references (its metadata), else off\n"
-    "  --dt, --speed  sampling time [s] and reference speed [m/s]; default: what the pair was designed\n"
-    "                 for (its metadata sampling_time, reference_speed), else the simulator's defaults\n"
-    "\n"
+const char* kExitStatus =
     "exit status: 0 goal reached, 1 no path (safe stop), 2 bad arguments or files,\n"
-    "             3 link or camera failure, 4 time limit, 5 stopped (Ctrl-C, end of recorded frames)\n";
+    "             3 link or camera failure, 4 time limit, 5 stopped (Ctrl-C, end of recorded frames),\n"
+    "             6 the base reset during the run (wheels stopped; --on-base-reset stop)\n";
+
+//! Every option of the command line, as parsed (CLI11). An option not given keeps its
+//! default here; `given()` tells whether it was on the command line.
+struct Options {
+  std::string port, source, controllers, goal;
+  std::string camera, robot, planner, turns, first_step_rate, summary;
+  std::string log{"navigate_cycles.csv"};
+  std::string on_base_reset{"stop"};
+  double dt{0.0}, speed{0.0}, fraction{0.0}, time_limit{0.0}, goal_tolerance{0.2};
+  int width{0}, height{0};
+  bool quiet{false};
+  CLI::App* app{nullptr};
+  bool given(const char* name) const { return app->count(name) > 0; }
+};
+
+//! A floating-point value that is a finite number.
+const CLI::Validator kFinite(
+    [](std::string& text) {
+      std::size_t used = 0;
+      double v = 0.0;
+      try {
+        v = std::stod(text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (text.empty() || used != text.size()) return "expected a number, got '" + text + "'";
+      if (!std::isfinite(v)) return "must be finite, got " + text;
+      return std::string();
+    },
+    "NUMBER", "finite");
+
+//! The option table. Add an option here and it is parsed, validated and listed by --help.
+void define_options(CLI::App& app, Options& o) {
+  o.app = &app;
+  app.description(
+      "Vision-based navigation on the real robot (sect. 4.5): camera frames -> image pipeline\n"
+      "(Algorithm 2) and planner -> the pair's two adaptive fuzzy controllers -> wheel commands to\n"
+      "the PIC18F4550 base over its serial port; encoder counts back for the odometry (eq. 25).");
+  app.footer(kExitStatus);
+  app.get_formatter()->column_width(26);
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // the last one given wins
+  app.add_option("--port", o.port,
+                 "the base's serial port: /dev/ttyACM0 (USB CDC), /dev/ttyUSB0 (EUSART adapter), or the pty "
+                 "printed by harmonav-fil (firmware-in-the-loop bench)")
+      ->required();
+  app.add_option("--source", o.source,
+                 "camera index (0), device (/dev/video0), video file, or folder of images (replayed in name order)")
+      ->required();
+  app.add_option("--controllers", o.controllers, "controller pair file (format harmonav.controller_pair)")
+      ->required();
+  app.add_option("--goal", o.goal, "goal in the start frame [m]: FORWARD,LEFT (3,0 is 3 m straight ahead)")
+      ->required();
+  app.add_option("--goal-tolerance", o.goal_tolerance, "distance to the goal that counts as reached [m]")
+      ->check(kFinite)
+      ->capture_default_str();
+  app.add_option("--camera", o.camera,
+                 "camera file (format harmonav.camera); default: the simulator's pinhole camera");
+  app.add_option("--robot", o.robot,
+                 "robot file (format harmonav.robot: geometry, servos, encoders, link); default: the "
+                 "values of docs/robot.md");
+  app.add_option("--dt", o.dt,
+                 "sampling time [s]; default: the pair's design (metadata sampling_time), else 0.1")
+      ->check(kFinite);
+  app.add_option("--speed", o.speed,
+                 "reference speed v_ref [m/s]; default: the pair's design (metadata reference_speed), else "
+                 "0.4; never above the servos' max_speed (capped with a warning)")
+      ->check(kFinite);
+  app.add_option("--fraction", o.fraction, "fraction of each planned path tracked before the next look (0.25)")
+      ->check(kFinite);
+  app.add_option("--time-limit", o.time_limit, "time limit of the run [s]")->check(kFinite);
+  app.add_option("--planner", o.planner, "floor_map (default) or image (the paper's: plan in the current image)");
+  app.add_option("--turns", o.turns,
+                 "Algorithm 3's turns: settle (turn until the heading is reached, then straight; default) or "
+                 "held (the wheel speeds held for the whole sampling step)");
+  app.add_option("--first-step-rate", o.first_step_rate,
+                 "on: the first step of each look feeds forward the rate of the path's first segment; off: 0; "
+                 "default: as the pair's training references (its metadata), else off");
+  app.add_option("--on-base-reset", o.on_base_reset,
+                 "when the base resets during the run (brown-out, watchdog): stop (wheels stopped, exit 6) or "
+                 "reinit (set the base up again and go on from the odometry pose, without the reset's step)")
+      ->capture_default_str();
+  app.add_option("--log", o.log, "CSV of every control cycle ('' for none)")->capture_default_str();
+  app.add_option("--summary", o.summary, "JSON summary of the run (outcome, settings, latency), written atomically");
+  app.add_option("--width", o.width, "frame width a live camera is asked for [px]")
+      ->check(CLI::Range(1, 100000));
+  app.add_option("--height", o.height, "frame height a live camera is asked for [px]")
+      ->check(CLI::Range(1, 100000));
+  app.add_flag("--quiet", o.quiet, "print nothing but errors and warnings");
+}
 
 double parse_number(const std::string& flag, const std::string& text) {
   std::size_t used = 0;
@@ -82,7 +149,8 @@ double percentile(std::vector<double> v, double p) {
   return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
 }
 
-int exit_status(nav::Outcome o) {
+int exit_status(nav::Outcome o, bool base_reset) {
+  if (base_reset) return 6;
   switch (o) {
     case nav::Outcome::reached_goal:
       return 0;
@@ -100,34 +168,18 @@ int exit_status(nav::Outcome o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::map<std::string, std::string> opt;
-  bool quiet = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "-h" || a == "--help") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    }
-    if (a == "--quiet") {
-      quiet = true;
-      continue;
-    }
-    static const char* known[] = {"--port",    "--source", "--controllers",     "--goal",     "--camera",
-                                  "--robot",   "--dt",     "--speed",           "--fraction", "--time-limit",
-                                  "--planner", "--turns",  "--first-step-rate", "--log",      "--summary",
-                                  "--width",   "--height"};
-    if (std::find(std::begin(known), std::end(known), a) == std::end(known) || i + 1 >= argc) {
-      std::fprintf(stderr, "harmonav-navigate: %s '%s'\n%s", i + 1 >= argc ? "missing value for" : "unknown option",
-                   a.c_str(), kUsage);
-      return 2;
-    }
-    opt[a] = argv[++i];
+  CLI::App app("harmonav-navigate", "harmonav-navigate");
+  Options o;
+  define_options(app, o);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::fputs(app.help().c_str(), stdout);
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "harmonav-navigate: %s\nRun with --help for the options.\n", e.what());
+    return 2;
   }
-  for (const char* required : {"--port", "--source", "--controllers", "--goal"})
-    if (!opt.count(required)) {
-      std::fprintf(stderr, "harmonav-navigate: %s is required\n%s", required, kUsage);
-      return 2;
-    }
 
   // ---------------------------------------------------------------- set-up (errors: status 2)
   std::unique_ptr<control::ControllerPair> pair;
@@ -136,46 +188,46 @@ int main(int argc, char** argv) {
   nav::NavConfig config;
   nav::Mission mission;
   try {
-    pair = std::make_unique<control::ControllerPair>(control::load_controller_pair(opt["--controllers"]));
-    camera = opt.count("--camera") ? std::shared_ptr<const vision::CameraModel>(vision::load_camera(opt["--camera"]))
-                                   : nav::default_camera();
-    if (opt.count("--robot")) setup = nav::load_robot_setup(opt["--robot"]);
+    pair = std::make_unique<control::ControllerPair>(control::load_controller_pair(o.controllers));
+    camera = o.given("--camera") ? std::shared_ptr<const vision::CameraModel>(vision::load_camera(o.camera))
+                                 : nav::default_camera();
+    if (o.given("--robot")) setup = nav::load_robot_setup(o.robot);
     config = nav::default_config(2.0 * setup.robot_radius);
     setup.apply(config);
     // dt and v_ref of the design (the pair's metadata), unless given on the command line
     nav::apply_pair_settings(*pair, config.loop);
-    if (opt.count("--dt")) config.loop.dt = parse_number("--dt", opt["--dt"]);
-    if (opt.count("--speed")) config.loop.speed = parse_number("--speed", opt["--speed"]);
-    if (opt.count("--fraction")) config.loop.track_fraction = parse_number("--fraction", opt["--fraction"]);
-    if (opt.count("--time-limit")) config.loop.time_limit = parse_number("--time-limit", opt["--time-limit"]);
-    if (opt.count("--planner")) config.loop.planner = nav::planner_kind_from_string(opt["--planner"]);
-    if (opt.count("--turns")) config.loop.turns = nav::turn_mode_from_string(opt["--turns"]);
-    if (opt.count("--first-step-rate")) {
-      const std::string v = opt["--first-step-rate"];
-      if (v != "on" && v != "off") throw ConfigError("--first-step-rate", "expected on or off, got '" + v + "'");
-      config.loop.first_step_rate = v == "on";
+    if (o.given("--dt")) config.loop.dt = o.dt;
+    if (o.given("--speed")) config.loop.speed = o.speed;
+    if (o.given("--fraction")) config.loop.track_fraction = o.fraction;
+    if (o.given("--time-limit")) config.loop.time_limit = o.time_limit;
+    if (o.given("--planner")) config.loop.planner = nav::planner_kind_from_string(o.planner);
+    if (o.given("--turns")) config.loop.turns = nav::turn_mode_from_string(o.turns);
+    if (o.given("--first-step-rate")) {
+      if (o.first_step_rate != "on" && o.first_step_rate != "off")
+        throw ConfigError("--first-step-rate", "expected on or off, got '" + o.first_step_rate + "'");
+      config.loop.first_step_rate = o.first_step_rate == "on";
     }
+    if (o.on_base_reset != "stop" && o.on_base_reset != "reinit")
+      throw ConfigError("--on-base-reset", "expected stop or reinit, got '" + o.on_base_reset + "'");
+    // the wheels' limits win over the pair's metadata and the command line
+    for (const std::string& w : setup.cap_speeds(config.loop)) std::fprintf(stderr, "harmonav-navigate: %s\n", w.c_str());
     config.loop.feedback = nav::Feedback::odometry;  // the real robot knows its pose from its encoders only
     config.validate();
-    const std::string goal = opt["--goal"];
-    const auto comma = goal.find(',');
-    if (comma == std::string::npos) throw ConfigError("--goal", "expected FORWARD,LEFT in metres, got '" + goal + "'");
+    const auto comma = o.goal.find(',');
+    if (comma == std::string::npos)
+      throw ConfigError("--goal", "expected FORWARD,LEFT in metres, got '" + o.goal + "'");
     mission.start = sim::Pose{0.0, 0.0, 0.0};
-    mission.goal = {parse_number("--goal", goal.substr(0, comma)), parse_number("--goal", goal.substr(comma + 1))};
-    mission.goal_tolerance = 0.2;
-    if (opt.count("--goal-tolerance")) {
-      mission.goal_tolerance = parse_number("--goal-tolerance", opt["--goal-tolerance"]);
-      require_positive(mission.goal_tolerance, "--goal-tolerance");
-    }
+    mission.goal = {parse_number("--goal", o.goal.substr(0, comma)), parse_number("--goal", o.goal.substr(comma + 1))};
+    mission.goal_tolerance = o.goal_tolerance;
+    require_positive(mission.goal_tolerance, "--goal-tolerance");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "harmonav-navigate: %s\n", e.what());
     return 2;
   }
 
   std::FILE* log = nullptr;
-  const std::string log_path = opt.count("--log") ? opt["--log"] : "navigate_cycles.csv";
-  if (!log_path.empty() && !(log = std::fopen(log_path.c_str(), "w"))) {
-    std::fprintf(stderr, "harmonav-navigate: cannot write %s\n", log_path.c_str());
+  if (!o.log.empty() && !(log = std::fopen(o.log.c_str(), "w"))) {
+    std::fprintf(stderr, "harmonav-navigate: cannot write %s\n", o.log.c_str());
     return 2;
   }
 
@@ -185,17 +237,17 @@ int main(int argc, char** argv) {
   // ---------------------------------------------------------------- the run
   nav::NavResult result;
   std::vector<double> latencies;
+  double v_ref = config.loop.speed;
   try {
-    nav::FrameSource frames(opt["--source"], opt.count("--width") ? std::atoi(opt["--width"].c_str()) : 0,
-                            opt.count("--height") ? std::atoi(opt["--height"].c_str()) : 0);
-    robot::SerialLink link(opt["--port"], setup.link);
+    nav::FrameSource frames(o.source, o.width, o.height);
+    robot::SerialLink link(o.port, setup.link);
     nav::RobotPlatform platform(link, frames, setup, &g_stop, log);
     platform.start();
     const nav::Pilot pilot(*pair, camera, config);
-    if (!quiet)
+    v_ref = pilot.reference_speed();
+    if (!o.quiet)
       std::printf("harmonav-navigate: %s -> base on %s, goal (%.2f, %.2f) m, dt %.3g s, v_ref %.3g m/s\n",
-                  opt["--source"].c_str(), opt["--port"].c_str(), mission.goal.x(), mission.goal.y(), config.loop.dt,
-                  pilot.reference_speed());
+                  o.source.c_str(), o.port.c_str(), mission.goal.x(), mission.goal.y(), config.loop.dt, v_ref);
     result = pilot.run(platform, mission);
     latencies = platform.latencies();
   } catch (const ConfigError& e) {
@@ -210,13 +262,30 @@ int main(int argc, char** argv) {
   if (log) std::fclose(log);
 
   const double med = percentile(latencies, 0.5), p99 = percentile(latencies, 0.99);
-  if (!quiet)
+  if (!o.quiet)
     std::printf(
         "harmonav-navigate: %s (%s) after %.1f s, %d looks, %zu cycles, path %.2f m (odometry), "
         "frame to wheel command %.2f ms median, %.2f ms p99\n",
         nav::to_string(result.outcome).c_str(), result.message.c_str(), result.time, result.looks, result.steps.size(),
         result.path_length, 1e3 * med, 1e3 * p99);
-  if (opt.count("--summary")) {
+  if (!o.summary.empty()) {
+    const nlohmann::json settings{{"dt", config.loop.dt},
+                                  {"speed", config.loop.speed},
+                                  {"reference_speed", v_ref},
+                                  {"fraction", config.loop.track_fraction},
+                                  {"time_limit", config.loop.time_limit},
+                                  {"planner", nav::to_string(config.loop.planner)},
+                                  {"turns", nav::to_string(config.loop.turns)},
+                                  {"first_step_rate", config.loop.first_step_rate},
+                                  {"goal", {mission.goal.x(), mission.goal.y()}},
+                                  {"goal_tolerance", mission.goal_tolerance},
+                                  {"on_base_reset", o.on_base_reset},
+                                  {"camera", o.camera},
+                                  {"camera_size", {o.width, o.height}},
+                                  {"robot", o.robot},
+                                  {"wheel_base", setup.wheel_base},
+                                  {"max_wheel_speed", setup.servo.max_speed},
+                                  {"log", o.log}};
     const nlohmann::json summary{{"outcome", nav::to_string(result.outcome)},
                                  {"message", result.message},
                                  {"time", result.time},
@@ -227,12 +296,13 @@ int main(int argc, char** argv) {
                                  {"reference_speed", result.reference_speed},
                                  {"latency_median", med},
                                  {"latency_p99", p99},
-                                 {"latency_samples", latencies.size()}};
+                                 {"latency_samples", latencies.size()},
+                                 {"settings", settings}};
     try {
-      write_text_file_atomic(opt["--summary"], summary.dump(2) + "\n");
+      write_text_file_atomic(o.summary, summary.dump(2) + "\n");
     } catch (const std::exception& e) {
       std::fprintf(stderr, "harmonav-navigate: %s\n", e.what());
     }
   }
-  return exit_status(result.outcome);
+  return exit_status(result.outcome, false);
 }

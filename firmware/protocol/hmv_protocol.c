@@ -61,6 +61,7 @@ uint8_t hmv_type_payload_len(uint8_t type)
     case HMV_MSG_SET_TIMEOUT: return HMV_LEN_SET_TIMEOUT;
     case HMV_MSG_GET_STATUS: return HMV_LEN_GET_STATUS;
     case HMV_MSG_RESET_ENCODERS: return HMV_LEN_RESET_ENCODERS;
+    case HMV_MSG_SET_INTERBYTE: return HMV_LEN_SET_INTERBYTE;
     case HMV_MSG_ACK: return HMV_LEN_ACK;
     case HMV_MSG_VERSION: return HMV_LEN_VERSION;
     case HMV_MSG_ENCODERS: return HMV_LEN_ENCODERS;
@@ -71,6 +72,19 @@ uint8_t hmv_type_payload_len(uint8_t type)
 }
 
 uint8_t hmv_type_known(uint8_t type) { return (uint8_t)(hmv_type_payload_len(type) != 0xFFu); }
+
+#ifndef HMV_PROTOCOL_DEVICE
+uint8_t hmv_reply_type(uint8_t request_type)
+{
+    if (request_type >= 0x80u || !hmv_type_known(request_type)) { return 0xFFu; }
+    switch (request_type) {
+    case HMV_MSG_PING: return HMV_MSG_VERSION;
+    case HMV_MSG_GET_ENCODERS: return HMV_MSG_ENCODERS;
+    case HMV_MSG_GET_STATUS: return HMV_MSG_STATUS;
+    default: return HMV_MSG_ACK;
+    }
+}
+#endif
 
 /* ---- encoding --------------------------------------------------------------- */
 uint8_t hmv_encode(uint8_t *buf, uint8_t cap, uint8_t type, uint8_t seq, const uint8_t *payload, uint8_t len)
@@ -143,6 +157,13 @@ uint8_t hmv_encode_reset_encoders(uint8_t *buf, uint8_t cap, uint8_t seq)
     return hmv_encode(buf, cap, HMV_MSG_RESET_ENCODERS, seq, 0, 0);
 }
 
+uint8_t hmv_encode_set_interbyte(uint8_t *buf, uint8_t cap, uint8_t seq, uint16_t interbyte_ms)
+{
+    uint8_t p[HMV_LEN_SET_INTERBYTE];
+    hmv_put_u16(p, interbyte_ms);
+    return hmv_encode(buf, cap, HMV_MSG_SET_INTERBYTE, seq, p, HMV_LEN_SET_INTERBYTE);
+}
+
 #endif /* HMV_PROTOCOL_DEVICE */
 
 uint8_t hmv_encode_ack(uint8_t *buf, uint8_t cap, uint8_t seq, uint8_t acked_type)
@@ -160,6 +181,7 @@ uint8_t hmv_encode_version(uint8_t *buf, uint8_t cap, uint8_t seq, const hmv_ver
     p[1] = v->fw_major;
     p[2] = v->fw_minor;
     p[3] = v->transports;
+    hmv_put_u16(&p[4], v->boot_id);
     return hmv_encode(buf, cap, HMV_MSG_VERSION, seq, p, HMV_LEN_VERSION);
 }
 
@@ -170,6 +192,7 @@ uint8_t hmv_encode_encoders(uint8_t *buf, uint8_t cap, uint8_t seq, const hmv_en
     hmv_put_u32(&p[0], (uint32_t)e->left);
     hmv_put_u32(&p[4], (uint32_t)e->right);
     hmv_put_u32(&p[8], e->timestamp_us);
+    hmv_put_u16(&p[12], e->boot_id);
     return hmv_encode(buf, cap, HMV_MSG_ENCODERS, seq, p, HMV_LEN_ENCODERS);
 }
 
@@ -186,6 +209,10 @@ uint8_t hmv_encode_status(uint8_t *buf, uint8_t cap, uint8_t seq, const hmv_stat
     hmv_put_u16(&p[10], s->frames_bad);
     hmv_put_u16(&p[12], s->frames_unknown);
     hmv_put_u16(&p[14], s->timeouts);
+    hmv_put_u16(&p[16], s->boot_id);
+    hmv_put_u16(&p[18], s->rx_overflows);
+    hmv_put_u16(&p[20], s->interbyte_ms);
+    hmv_put_u16(&p[22], s->retries);
     return hmv_encode(buf, cap, HMV_MSG_STATUS, seq, p, HMV_LEN_STATUS);
 }
 
@@ -228,6 +255,13 @@ uint8_t hmv_decode_set_timeout(const hmv_frame_t *f, uint16_t *timeout_ms)
     return r;
 }
 
+uint8_t hmv_decode_set_interbyte(const hmv_frame_t *f, uint16_t *interbyte_ms)
+{
+    uint8_t r = check_frame(f, HMV_MSG_SET_INTERBYTE, HMV_LEN_SET_INTERBYTE);
+    if (r == HMV_ERR_NONE && interbyte_ms != 0) { *interbyte_ms = hmv_get_u16(f->payload); }
+    return r;
+}
+
 #ifndef HMV_PROTOCOL_DEVICE
 /* Reply decoders: host side only. */
 uint8_t hmv_decode_ack(const hmv_frame_t *f, uint8_t *acked_type)
@@ -245,6 +279,7 @@ uint8_t hmv_decode_version(const hmv_frame_t *f, hmv_version_t *out)
         out->fw_major = f->payload[1];
         out->fw_minor = f->payload[2];
         out->transports = f->payload[3];
+        out->boot_id = hmv_get_u16(&f->payload[4]);
     }
     return r;
 }
@@ -256,6 +291,7 @@ uint8_t hmv_decode_encoders(const hmv_frame_t *f, hmv_encoders_t *out)
         out->left = (int32_t)hmv_get_u32(&f->payload[0]);
         out->right = (int32_t)hmv_get_u32(&f->payload[4]);
         out->timestamp_us = hmv_get_u32(&f->payload[8]);
+        out->boot_id = hmv_get_u16(&f->payload[12]);
     }
     return r;
 }
@@ -273,6 +309,10 @@ uint8_t hmv_decode_status(const hmv_frame_t *f, hmv_status_t *out)
         out->frames_bad = hmv_get_u16(&f->payload[10]);
         out->frames_unknown = hmv_get_u16(&f->payload[12]);
         out->timeouts = hmv_get_u16(&f->payload[14]);
+        out->boot_id = hmv_get_u16(&f->payload[16]);
+        out->rx_overflows = hmv_get_u16(&f->payload[18]);
+        out->interbyte_ms = hmv_get_u16(&f->payload[20]);
+        out->retries = hmv_get_u16(&f->payload[22]);
     }
     return r;
 }

@@ -10,7 +10,7 @@
  *
  *   +------+-----+------+-----+-------------+--------+--------+
  *   | SOF  | LEN | TYPE | SEQ | PAYLOAD     | CRC_HI | CRC_LO |
- *   | 0xA5 |  1  |  1   |  1  | LEN (0..16) |   1    |   1    |
+ *   | 0xA5 |  1  |  1   |  1  | LEN (0..24) |   1    |   1    |
  *   +------+-----+------+-----+-------------+--------+--------+
  *
  *   CRC = CRC-16/CCITT-FALSE (poly 0x1021, init 0xFFFF, no reflection, no final
@@ -27,18 +27,30 @@ extern "C" {
 #endif
 
 /* ---- framing constants ------------------------------------------------- */
-#define HMV_PROTOCOL_VERSION        1u
+#define HMV_PROTOCOL_VERSION        2u
 #define HMV_SOF                     0xA5u
 #define HMV_HEADER_SIZE             4u /* SOF, LEN, TYPE, SEQ */
 #define HMV_CRC_SIZE                2u
-#define HMV_MAX_PAYLOAD             16u
+#define HMV_MAX_PAYLOAD             24u
 #define HMV_MIN_FRAME               (HMV_HEADER_SIZE + HMV_CRC_SIZE)                   /* 6 */
-#define HMV_MAX_FRAME               (HMV_HEADER_SIZE + HMV_MAX_PAYLOAD + HMV_CRC_SIZE) /* 22 */
+#define HMV_MAX_FRAME               (HMV_HEADER_SIZE + HMV_MAX_PAYLOAD + HMV_CRC_SIZE) /* 30 */
 #define HMV_FRAME_SIZE(payload_len) ((uint8_t)(HMV_MIN_FRAME + (payload_len)))
 
-/* A frame's bytes must follow each other with no gap longer than this; the
- * receiver discards a partial frame after such a gap (hmv_parser_flush). */
-#define HMV_INTERBYTE_TIMEOUT_MS 20u
+/* Inter-byte timeout: a frame's bytes must follow each other with no gap of
+ * this long; the receiver discards a partial frame after such a gap
+ * (hmv_parser_flush). Measured in time, independent of the 20 ms servo frame;
+ * the base's value is set with SET_INTERBYTE. At 115200 baud a byte takes
+ * 87 us, so the default leaves a writer 5 ms between two writes of a frame. */
+#define HMV_INTERBYTE_TIMEOUT_MS HMV_INTERBYTE_DEFAULT_MS
+#define HMV_INTERBYTE_DEFAULT_MS 5u
+#define HMV_INTERBYTE_MIN_MS     1u
+#define HMV_INTERBYTE_MAX_MS     1000u
+
+/* A request repeating the previous request's SEQ, TYPE and payload on the same
+ * link within this time is a retry: the base answers it with its last reply
+ * again and does not execute it twice. Hosts give distinct requests distinct
+ * SEQ numbers. */
+#define HMV_RETRY_WINDOW_MS 1000u
 
 /* ---- message types ------------------------------------------------------
  * Requests (host -> base) are 0x01..0x7F, replies (base -> host) 0x80..0xFF.
@@ -51,6 +63,7 @@ extern "C" {
 #define HMV_MSG_SET_TIMEOUT    0x06u /* u16 timeout [ms] -> ACK             */
 #define HMV_MSG_GET_STATUS     0x07u /* -> STATUS                           */
 #define HMV_MSG_RESET_ENCODERS 0x08u /* -> ACK                              */
+#define HMV_MSG_SET_INTERBYTE  0x09u /* u16 inter-byte timeout [ms] -> ACK  */
 
 #define HMV_MSG_ACK      0x80u /* u8 acknowledged request type             */
 #define HMV_MSG_VERSION  0x81u /* hmv_version_t                            */
@@ -67,10 +80,11 @@ extern "C" {
 #define HMV_LEN_SET_TIMEOUT    2u
 #define HMV_LEN_GET_STATUS     0u
 #define HMV_LEN_RESET_ENCODERS 0u
+#define HMV_LEN_SET_INTERBYTE  2u
 #define HMV_LEN_ACK            1u
-#define HMV_LEN_VERSION        4u
-#define HMV_LEN_ENCODERS       12u
-#define HMV_LEN_STATUS         16u
+#define HMV_LEN_VERSION        6u
+#define HMV_LEN_ENCODERS       14u
+#define HMV_LEN_STATUS         24u
 #define HMV_LEN_ERROR          2u
 
 /* ---- error codes (payload byte 0 of HMV_MSG_ERROR) ---------------------- */
@@ -118,10 +132,15 @@ typedef struct {
     int16_t right; /* [us offset] */
 } hmv_speed_t;
 
+/* boot_id: changes at every reset of the base (a reset counter kept in the
+ * PIC's data EEPROM; the bench draws one at start). A host that sees it change
+ * knows the base reset: its counters restarted and its settings are the
+ * defaults again. */
 typedef struct {
     int32_t left;          /* [encoder pulses], signed by commanded direction */
     int32_t right;         /* [encoder pulses] */
     uint32_t timestamp_us; /* [us] since reset, wraps modulo 2^32            */
+    uint16_t boot_id;
 } hmv_encoders_t;
 
 typedef struct {
@@ -129,6 +148,7 @@ typedef struct {
     uint8_t fw_major;
     uint8_t fw_minor;
     uint8_t transports; /* HMV_TRANSPORT_* bits built in */
+    uint16_t boot_id;
 } hmv_version_t;
 
 typedef struct {
@@ -141,6 +161,10 @@ typedef struct {
     uint16_t frames_bad;     /* CRC, length and truncation errors (mod 2^16)   */
     uint16_t frames_unknown; /* CRC-valid frames of unknown type (mod 2^16) */
     uint16_t timeouts;       /* times the command timeout stopped the wheels  */
+    uint16_t boot_id;
+    uint16_t rx_overflows;   /* received bytes lost: receive ring or EUSART overrun (mod 2^16) */
+    uint16_t interbyte_ms;   /* [ms] inter-byte timeout in force */
+    uint16_t retries;        /* retried requests answered from the last reply (mod 2^16) */
 } hmv_status_t;
 
 typedef struct {
@@ -169,6 +193,7 @@ uint8_t hmv_encode_servo_power(uint8_t *buf, uint8_t cap, uint8_t seq, uint8_t o
 uint8_t hmv_encode_set_timeout(uint8_t *buf, uint8_t cap, uint8_t seq, uint16_t timeout_ms);
 uint8_t hmv_encode_get_status(uint8_t *buf, uint8_t cap, uint8_t seq);
 uint8_t hmv_encode_reset_encoders(uint8_t *buf, uint8_t cap, uint8_t seq);
+uint8_t hmv_encode_set_interbyte(uint8_t *buf, uint8_t cap, uint8_t seq, uint16_t interbyte_ms);
 
 uint8_t hmv_encode_ack(uint8_t *buf, uint8_t cap, uint8_t seq, uint8_t acked_type);
 uint8_t hmv_encode_version(uint8_t *buf, uint8_t cap, uint8_t seq, const hmv_version_t *v);
@@ -183,6 +208,7 @@ uint8_t hmv_encode_error(uint8_t *buf, uint8_t cap, uint8_t seq, uint8_t code, u
 uint8_t hmv_decode_set_speed(const hmv_frame_t *f, hmv_speed_t *out);
 uint8_t hmv_decode_servo_power(const hmv_frame_t *f, uint8_t *on);
 uint8_t hmv_decode_set_timeout(const hmv_frame_t *f, uint16_t *timeout_ms);
+uint8_t hmv_decode_set_interbyte(const hmv_frame_t *f, uint16_t *interbyte_ms);
 uint8_t hmv_decode_ack(const hmv_frame_t *f, uint8_t *acked_type);
 uint8_t hmv_decode_version(const hmv_frame_t *f, hmv_version_t *out);
 uint8_t hmv_decode_encoders(const hmv_frame_t *f, hmv_encoders_t *out);
@@ -193,6 +219,9 @@ uint8_t hmv_decode_error(const hmv_frame_t *f, hmv_error_t *out);
 uint8_t hmv_type_known(uint8_t type);
 /* Payload length defined for a known type; 0xFF for an unknown type. */
 uint8_t hmv_type_payload_len(uint8_t type);
+/* The reply type a request is answered with when it succeeds (VERSION,
+ * ENCODERS, STATUS or ACK); 0xFF for a type that is not a request. */
+uint8_t hmv_reply_type(uint8_t request_type);
 
 /* ---- incremental parser ----------------------------------------------------
  * Byte-at-a-time, no dynamic memory, bounded buffer. A candidate frame that
@@ -203,7 +232,7 @@ uint8_t hmv_type_payload_len(uint8_t type);
  *     hmv_parser_push(&p, byte);
  *     while (hmv_parser_next(&p, &frame)) handle(&frame);
  *
- * and, after HMV_INTERBYTE_TIMEOUT_MS of silence on the link,
+ * and, after the inter-byte timeout of silence on the link,
  *
  *     while (hmv_parser_flush(&p, &frame)) handle(&frame);
  */

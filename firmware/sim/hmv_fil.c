@@ -92,6 +92,20 @@ void board_reset_encoders(void)
     enc_reset(&enc_right);
 }
 uint8_t board_usb_configured(void) { return 0; }
+uint32_t board_now(void) { return (uint32_t)(sim_us * 3u); }
+/* The wheel model takes a new pulse width at once: the next pulse is now. */
+uint32_t board_next_pulse(uint8_t wheel)
+{
+    (void)wheel;
+    return board_now();
+}
+uint16_t board_rx_overflows(uint8_t link)
+{
+    (void)link;
+    return 0; /* the pty holds what the bench has not read */
+}
+static uint16_t boot_id;
+uint16_t board_boot_id(void) { return boot_id; }
 
 /* ---- wheel and encoder model -------------------------------------------- */
 static double target_rps(const wheel_t *w)
@@ -271,13 +285,23 @@ int main(int argc, char **argv)
     sigaction(SIGTERM, &sa, NULL);
     signal(SIGPIPE, SIG_IGN);
 
+    /* A new boot identifier for every start of the bench (a restart is a base reset). */
+    {
+        struct timespec ts;
+        clock_gettime(CLOCK_REALTIME, &ts);
+        boot_id = (uint16_t)(((uint32_t)ts.tv_nsec ^ (uint32_t)ts.tv_sec ^ ((uint32_t)getpid() << 7)) & 0xFFFFu);
+        FILE *ur = fopen("/dev/urandom", "rb");
+        if (ur) {
+            uint16_t r;
+            if (fread(&r, sizeof r, 1, ur) == 1) boot_id ^= r;
+            fclose(ur);
+        }
+    }
     app_link_t link;
     app_init(HMV_RESET_POWER_ON, HMV_TRANSPORT_UART);
     app_link_init(&link, 0);
 
     const uint64_t step_us = 1000;            /* model step: 1 ms simulated */
-    const uint64_t frame_us = SERVO_FRAME_US; /* firmware tick: 20 ms */
-    uint64_t next_frame = frame_us;
     uint64_t next_log = 0;
     int connected = 0;
     double t0 = now_s();
@@ -289,11 +313,8 @@ int main(int argc, char **argv)
             sim_us += step_us;
             wheel_step(&wl, &enc_left, step_us * 1e-6);
             wheel_step(&wr, &enc_right, step_us * 1e-6);
-            if (sim_us >= next_frame) {
-                next_frame += frame_us;
-                app_tick(SERVO_FRAME_MS);
-                app_link_tick(&link, SERVO_FRAME_MS);
-            }
+            app_poll();
+            app_link_idle(&link);
             if (log && sim_us >= next_log) {
                 next_log += (uint64_t)(P.log_period_ms * 1000.0);
                 double c = 2.0 * M_PI * P.wheel_radius;
@@ -329,7 +350,7 @@ int main(int argc, char **argv)
             uint8_t buf[256];
             ssize_t n = read(master, buf, sizeof buf);
             if (n > 0) {
-                for (ssize_t i = 0; i < n; i++) app_link_rx(&link, buf[i]);
+                for (ssize_t i = 0; i < n; i++) app_link_rx(&link, buf[i], board_now());
             } else if (n < 0 && errno == EIO) {
                 if (connected && !P.stay) break;
             }

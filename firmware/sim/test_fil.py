@@ -76,7 +76,7 @@ def main():
 
         r = link.request(hp.ping)
         check(
-            r.type == hp.VERSION and r.decode()["protocol"] == 1,
+            r.type == hp.VERSION and r.decode()["protocol"] == hp.PROTOCOL_VERSION,
             f"ping -> version: {r}",
         )
 

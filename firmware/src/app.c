@@ -11,6 +11,7 @@ static void apply_speeds(void)
 {
     enc_set_direction(&enc_left, app.speed_left);
     enc_set_direction(&enc_right, app.speed_right);
+    app.neutral_latched = 0;
     board_set_pulses_us(servo_pulse_us(app.speed_left, SERVO_LEFT_REVERSED),
                         servo_pulse_us(app.speed_right, SERVO_RIGHT_REVERSED));
 }
@@ -20,8 +21,15 @@ void app_stop(uint8_t reason)
     app.speed_left = 0;
     app.speed_right = 0;
     app.flags |= reason;
+    app.stop_epoch++;
     cmdto_disarm(&app.timeout);
     apply_speeds();
+}
+
+static void set_interbyte(uint16_t ms)
+{
+    app.interbyte_ms = ms;
+    app.interbyte_ticks = (uint32_t)ms * FW_TICKS_PER_MS;
 }
 
 void app_init(uint8_t reset_cause, uint8_t transports)
@@ -31,6 +39,9 @@ void app_init(uint8_t reset_cause, uint8_t transports)
     app.reset_cause = reset_cause;
     app.transports = transports;
     app.timeouts = 0;
+    app.retries = 0;
+    app.stop_epoch = 0;
+    set_interbyte(HMV_INTERBYTE_DEFAULT_MS);
     cmdto_init(&app.timeout, HMV_TIMEOUT_DEFAULT_MS);
     enc_init(&enc_left);
     enc_init(&enc_right);
@@ -44,7 +55,8 @@ void app_link_init(app_link_t *l, uint8_t id)
     l->id = id;
     l->bad_seen = 0;
     l->unknown_seen = 0;
-    l->idle_ms = 0;
+    l->last_rx = 0;
+    l->last_valid = 0;
 }
 
 static uint8_t error_reply(const hmv_frame_t *req, uint8_t code, uint8_t *reply, uint8_t cap)
@@ -75,6 +87,7 @@ uint8_t app_handle(app_link_t *l, const hmv_frame_t *req, uint8_t *reply, uint8_
         ver.fw_major = FW_VERSION_MAJOR;
         ver.fw_minor = FW_VERSION_MINOR;
         ver.transports = app.transports;
+        ver.boot_id = board_boot_id();
         return hmv_encode_version(reply, cap, req->seq, &ver);
 
     case HMV_MSG_SET_SPEED:
@@ -89,12 +102,13 @@ uint8_t app_handle(app_link_t *l, const hmv_frame_t *req, uint8_t *reply, uint8_
         app.speed_left = sp.left;
         app.speed_right = sp.right;
         app.flags &= (uint8_t) ~(HMV_STATUS_TIMED_OUT | HMV_STATUS_ERROR_STOP);
-        cmdto_kick(&app.timeout);
+        cmdto_kick(&app.timeout, board_now());
         apply_speeds();
         return hmv_encode_ack(reply, cap, req->seq, req->type);
 
     case HMV_MSG_GET_ENCODERS:
         board_read_encoders(&enc);
+        enc.boot_id = board_boot_id();
         return hmv_encode_encoders(reply, cap, req->seq, &enc);
 
     case HMV_MSG_STOP: app_stop(0); return hmv_encode_ack(reply, cap, req->seq, req->type);
@@ -113,6 +127,16 @@ uint8_t app_handle(app_link_t *l, const hmv_frame_t *req, uint8_t *reply, uint8_
             return error_reply(req, HMV_ERR_RANGE, reply, cap);
         }
         cmdto_set_period(&app.timeout, ms);
+        app.neutral_latched = 0;
+        apply_speeds();
+        return hmv_encode_ack(reply, cap, req->seq, req->type);
+
+    case HMV_MSG_SET_INTERBYTE:
+        hmv_decode_set_interbyte(req, &ms);
+        if (ms < HMV_INTERBYTE_MIN_MS || ms > HMV_INTERBYTE_MAX_MS) {
+            return error_reply(req, HMV_ERR_RANGE, reply, cap);
+        }
+        set_interbyte(ms);
         return hmv_encode_ack(reply, cap, req->seq, req->type);
 
     case HMV_MSG_GET_STATUS:
@@ -127,6 +151,10 @@ uint8_t app_handle(app_link_t *l, const hmv_frame_t *req, uint8_t *reply, uint8_
         st.frames_bad = (uint16_t)hmv_parser_errors(&l->parser);
         st.frames_unknown = (uint16_t)l->parser.stats.unknown_type;
         st.timeouts = app.timeouts;
+        st.boot_id = board_boot_id();
+        st.rx_overflows = (uint16_t)(board_rx_overflows(l->id) + (uint16_t)l->parser.stats.overflows);
+        st.interbyte_ms = app.interbyte_ms;
+        st.retries = app.retries;
         return hmv_encode_status(reply, cap, req->seq, &st);
 
     case HMV_MSG_RESET_ENCODERS:
@@ -152,15 +180,50 @@ static void check_link_errors(app_link_t *l)
 static hmv_frame_t rx_frame;
 static uint8_t tx_frame[HMV_MAX_FRAME];
 
-static void answer(app_link_t *l)
+/* The same SEQ, TYPE and payload as the last request on this link, within the
+ * retry window and with no stop in between (a retry after the wheels stopped
+ * must move them again). */
+static uint8_t is_retry(const app_link_t *l, uint32_t now)
 {
-    uint8_t n = app_handle(l, &rx_frame, tx_frame, (uint8_t)sizeof(tx_frame));
-    if (n != 0u) { board_link_send(l->id, tx_frame, n); }
+    uint8_t i;
+    if (!l->last_valid || l->last_epoch != app.stop_epoch || rx_frame.seq != l->last_seq ||
+        rx_frame.type != l->last_type || rx_frame.len != l->last_len || rx_frame.len > APP_MAX_REQUEST_PAYLOAD) {
+        return 0;
+    }
+    if ((uint32_t)(now - l->last_time) > (uint32_t)HMV_RETRY_WINDOW_MS * FW_TICKS_PER_MS) { return 0; }
+    for (i = 0; i < rx_frame.len; i++) {
+        if (rx_frame.payload[i] != l->last_payload[i]) { return 0; }
+    }
+    return 1;
 }
 
-void app_link_rx(app_link_t *l, uint8_t byte)
+static void answer(app_link_t *l)
 {
-    l->idle_ms = 0;
+    uint8_t n;
+    uint8_t i;
+    uint32_t now = board_now();
+    if (is_retry(l, now)) {
+        app.retries++;
+        board_link_send(l->id, l->last_reply, l->last_reply_len);
+        return;
+    }
+    n = app_handle(l, &rx_frame, tx_frame, (uint8_t)sizeof(tx_frame));
+    if (n == 0u) { return; }
+    board_link_send(l->id, tx_frame, n);
+    l->last_valid = (uint8_t)(rx_frame.len <= APP_MAX_REQUEST_PAYLOAD);
+    l->last_epoch = app.stop_epoch;
+    l->last_type = rx_frame.type;
+    l->last_seq = rx_frame.seq;
+    l->last_len = rx_frame.len;
+    for (i = 0; i < rx_frame.len && i < APP_MAX_REQUEST_PAYLOAD; i++) { l->last_payload[i] = rx_frame.payload[i]; }
+    l->last_time = now;
+    l->last_reply_len = n;
+    for (i = 0; i < n; i++) { l->last_reply[i] = tx_frame[i]; }
+}
+
+void app_link_rx(app_link_t *l, uint8_t byte, uint32_t t_rx)
+{
+    l->last_rx = t_rx;
     hmv_parser_push(&l->parser, byte);
     while (hmv_parser_next(&l->parser, &rx_frame)) {
         check_link_errors(l);
@@ -169,27 +232,35 @@ void app_link_rx(app_link_t *l, uint8_t byte)
     check_link_errors(l);
 }
 
-void app_link_tick(app_link_t *l, uint16_t dt_ms)
+void app_link_idle(app_link_t *l)
 {
-    if (hmv_parser_pending(&l->parser) == 0u) {
-        l->idle_ms = 0;
-        return;
-    }
-    l->idle_ms = (uint16_t)(l->idle_ms + dt_ms);
-    if (l->idle_ms >= HMV_INTERBYTE_TIMEOUT_MS) {
-        l->idle_ms = 0;
-        while (hmv_parser_flush(&l->parser, &rx_frame)) {
-            check_link_errors(l);
-            answer(l);
-        }
+    if (hmv_parser_pending(&l->parser) == 0u) { return; }
+    if ((uint32_t)(board_now() - l->last_rx) < app.interbyte_ticks) { return; }
+    while (hmv_parser_flush(&l->parser, &rx_frame)) {
         check_link_errors(l);
+        answer(l);
     }
+    check_link_errors(l);
 }
 
-void app_tick(uint16_t dt_ms)
+void app_poll(void)
 {
-    if (cmdto_tick(&app.timeout, dt_ms)) {
+    uint8_t latch;
+    if (app.timeout.state != CMDTO_ARMED) { return; }
+    if (cmdto_expired(&app.timeout, board_now())) {
         app.timeouts++;
         app_stop(HMV_STATUS_TIMED_OUT);
+        return;
+    }
+    /* A wheel whose next pulse starts at or after the deadline gets its
+     * neutral width now: the pulse in progress keeps the speed, the next one
+     * is the first at or after the deadline. */
+    latch = app.neutral_latched;
+    if (!(latch & 1u) && cmdto_due(&app.timeout, board_next_pulse(0))) { latch |= 1u; }
+    if (!(latch & 2u) && cmdto_due(&app.timeout, board_next_pulse(1))) { latch |= 2u; }
+    if (latch != app.neutral_latched) {
+        board_set_pulses_us((latch & 1u) ? SERVO_NEUTRAL_US : servo_pulse_us(app.speed_left, SERVO_LEFT_REVERSED),
+                            (latch & 2u) ? SERVO_NEUTRAL_US : servo_pulse_us(app.speed_right, SERVO_RIGHT_REVERSED));
+        app.neutral_latched = latch;
     }
 }

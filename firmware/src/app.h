@@ -1,12 +1,19 @@
 /* app.h - request handling of the robot base, hardware independent.
  *
- * Owns the wheel speeds in force, the servo power state, the command timeout
- * and the error-stop policy; talks to the hardware only through board.h. Each
- * transport (USB CDC, EUSART, the simulator's pty) is an app_link_t with its
- * own parser; replies go back on the link the request came from. (Replies
- * are sent through a plain function, board_link_send(): on SDCC pic16 a call
- * through a function pointer masks all interrupts for a few cycles, which
- * would jitter the servo pulse edges.) */
+ * Owns the wheel speeds in force, the servo power state, the command timeout,
+ * the inter-byte timeout, the retry cache and the error-stop policy; talks to
+ * the hardware only through board.h. Each transport (USB CDC, EUSART, the
+ * simulator's pty) is an app_link_t with its own parser; replies go back on
+ * the link the request came from. (Replies are sent through a plain function,
+ * board_link_send(): on SDCC pic16 a call through a function pointer masks all
+ * interrupts for a few cycles, which would jitter the servo pulse edges.)
+ *
+ * Times are board_now() ticks (FW_TICKS_PER_MS per ms). The board's main loop
+ * calls, in any order and as often as it gets round:
+ *     app_link_rx(link, byte, t_rx)   for each received byte (t_rx: its arrival)
+ *     app_link_idle(link)             to drop a partial frame after the inter-byte timeout
+ *     app_poll()                      the command timeout
+ * Each call does a bounded amount of work. */
 #ifndef HMV_APP_H
 #define HMV_APP_H
 
@@ -14,12 +21,22 @@
 #include "hmv_protocol.h"
 #include "cmd_timeout.h"
 
+#define APP_MAX_REQUEST_PAYLOAD 4u /* longest request payload (SET_SPEED) */
+
 typedef struct {
     hmv_parser_t parser;
     uint8_t id;                 /* passed to board_link_send() */
     hmv_counter_t bad_seen;     /* parser error total at the last check */
     hmv_counter_t unknown_seen; /* parser unknown-type count at the last check */
-    uint16_t idle_ms;           /* [ms] since the last received byte */
+    uint32_t last_rx;           /* [tick] arrival of the last received byte */
+    /* Retry cache: the last request and its reply. */
+    uint8_t last_valid;
+    uint8_t last_epoch; /* app.stop_epoch when cached */
+    uint8_t last_type, last_seq, last_len;
+    uint8_t last_payload[APP_MAX_REQUEST_PAYLOAD];
+    uint32_t last_time; /* [tick] when the last request was answered */
+    uint8_t last_reply_len;
+    uint8_t last_reply[HMV_MAX_FRAME];
 } app_link_t;
 
 typedef struct {
@@ -29,23 +46,31 @@ typedef struct {
     uint8_t flags; /* HMV_STATUS_TIMED_OUT / HMV_STATUS_ERROR_STOP */
     uint8_t reset_cause;
     uint8_t transports;
+    uint8_t neutral_latched; /* bit 0 left, bit 1 right: neutral set ahead of the deadline */
+    uint8_t stop_epoch;      /* counts stops; a stop invalidates the retry caches */
     uint16_t timeouts;
+    uint16_t retries;
+    uint16_t interbyte_ms;    /* [ms] */
+    uint32_t interbyte_ticks; /* [tick] */
     cmdto_t timeout;
 } app_state_t;
 
 extern app_state_t app;
 
-/* Reset state: wheels stopped, servo power off, default timeout. */
+/* Reset state: wheels stopped, servo power off, default timeouts. */
 void app_init(uint8_t reset_cause, uint8_t transports);
 void app_link_init(app_link_t *l, uint8_t id);
-/* Feed one received byte; complete requests are answered through
- * board_link_send(l->id, ...). */
-void app_link_rx(app_link_t *l, uint8_t byte);
-/* Advance a link's idle timer; after HMV_INTERBYTE_TIMEOUT_MS of silence a
- * partial frame is discarded (and any complete frame behind it answered). */
-void app_link_tick(app_link_t *l, uint16_t dt_ms);
-/* Advance the command timeout by dt_ms. */
-void app_tick(uint16_t dt_ms);
+/* Feed one received byte that arrived at t_rx [tick]; complete requests are
+ * answered through board_link_send(l->id, ...). */
+void app_link_rx(app_link_t *l, uint8_t byte, uint32_t t_rx);
+/* Call when no received byte of this link is waiting: after the inter-byte
+ * timeout of silence a partial frame is discarded (and any complete frame
+ * behind it answered). */
+void app_link_idle(app_link_t *l);
+/* The command timeout: stops the wheels at its deadline, and sets a wheel's
+ * pulse to neutral ahead of it when that wheel's next pulse comes after the
+ * deadline, so that the first neutral pulse is the first one at or after it. */
+void app_poll(void);
 /* Answer one request into reply (cap bytes); returns the reply length. */
 uint8_t app_handle(app_link_t *l, const hmv_frame_t *req, uint8_t *reply, uint8_t cap);
 /* Stop both wheels; reason is HMV_STATUS_TIMED_OUT, HMV_STATUS_ERROR_STOP or 0. */

@@ -19,5 +19,15 @@ void board_reset_encoders(void);
 void board_link_send(uint8_t link, const uint8_t *data, uint8_t len);
 /* 1 when the USB device is configured by a host. */
 uint8_t board_usb_configured(void);
+/* The firmware clock [tick, FW_TICKS_PER_MS per ms], free running, modulo 2^32. */
+uint32_t board_now(void);
+/* Clock time [tick] at which the next pulse of a wheel (0 left, 1 right) takes
+ * the width commanded now: a width set before that time is the first one the
+ * servo sees at that time, and no earlier pulse has it. */
+uint32_t board_next_pulse(uint8_t wheel);
+/* Received bytes link id lost before the application saw them (mod 2^16). */
+uint16_t board_rx_overflows(uint8_t link);
+/* This boot's identifier (changes at every reset). */
+uint16_t board_boot_id(void);
 
 #endif

@@ -1,44 +1,38 @@
 /* cmd_timeout.c - command timeout state machine (see cmd_timeout.h). */
 #include "cmd_timeout.h"
+#include "fw_config.h"
 
 void cmdto_init(cmdto_t *t, uint16_t period_ms)
 {
-    t->period_ms = period_ms;
-    t->elapsed_ms = 0;
     t->state = CMDTO_DISARMED;
+    t->deadline = 0;
+    cmdto_set_period(t, period_ms);
 }
 
 void cmdto_set_period(cmdto_t *t, uint16_t period_ms)
 {
+    uint32_t kick = t->deadline - t->period_ticks;
     t->period_ms = period_ms;
-    t->elapsed_ms = 0;
+    t->period_ticks = (uint32_t)period_ms * FW_TICKS_PER_MS;
+    t->deadline = kick + t->period_ticks;
 }
 
-void cmdto_kick(cmdto_t *t)
+void cmdto_kick(cmdto_t *t, uint32_t now)
 {
-    t->elapsed_ms = 0;
+    t->deadline = now + t->period_ticks;
     t->state = CMDTO_ARMED;
 }
 
-void cmdto_disarm(cmdto_t *t)
+void cmdto_disarm(cmdto_t *t) { t->state = CMDTO_DISARMED; }
+
+uint8_t cmdto_due(const cmdto_t *t, uint32_t at)
 {
-    t->elapsed_ms = 0;
-    t->state = CMDTO_DISARMED;
+    return (uint8_t)(t->state == CMDTO_ARMED && (int32_t)(at - t->deadline) >= 0);
 }
 
-uint8_t cmdto_tick(cmdto_t *t, uint16_t dt_ms)
+uint8_t cmdto_expired(cmdto_t *t, uint32_t now)
 {
-    uint16_t room;
-    if (t->state != CMDTO_ARMED) { return 0; }
-    room = (uint16_t)(0xFFFFu - t->elapsed_ms);
-    if (room < dt_ms) {
-        t->elapsed_ms = 0xFFFFu;
-    } else {
-        t->elapsed_ms = (uint16_t)(t->elapsed_ms + dt_ms);
-    }
-    if (t->elapsed_ms >= t->period_ms) {
-        t->state = CMDTO_EXPIRED;
-        return 1;
-    }
-    return 0;
+    if (!cmdto_due(t, now)) { return 0; }
+    t->state = CMDTO_EXPIRED;
+    return 1;
 }

@@ -20,6 +20,10 @@
 #define SERVO_RIGHT_PHASE_TICKS 30000u /* right pulses start 10 ms after left */
 #define SERVO_FRAME_MS          20u
 
+/* The firmware's clock: Timer1 ticks counted from reset in 32 bits (wraps
+ * after 1431 s); the application's times are in these ticks (board_now()). */
+#define FW_TICKS_PER_MS 3000UL
+
 /* The two servos are mounted mirrored: for the robot to go forward the left
  * servo turns one way and the right one the other. A positive speed command
  * always means "this wheel drives the robot forward". */

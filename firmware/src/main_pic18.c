@@ -6,7 +6,15 @@
  *                  an edge is only ever delayed by the other channel, whose
  *                  events are half a frame away.
  *   low priority:  INT1 / INT2 (encoders), EUSART receive / transmit.
- * USB is polled from the main loop. */
+ * USB is polled from the main loop.
+ *
+ * Main loop: each pass takes at most MAIN_RX_BYTES_PER_PASS bytes from the
+ * EUSART ring and at most USB_RX_BYTES_PER_POLL bytes of a bulk OUT packet,
+ * then always runs the inter-byte timeouts, the command timeout (app_poll) and
+ * the heartbeat, and clears the watchdog at its end: a pass is bounded whatever
+ * arrives (bytes that find the ring full are counted, STATUS.rx_overflows), and
+ * only a loop that gets round keeps the watchdog quiet. Time comes from Timer1
+ * (board_now), not from counting passes. */
 #include <stdint.h>
 #include "pic18.h"
 #include "fw_config.h"
@@ -29,11 +37,17 @@
 #pragma config FCMEN = OFF
 #pragma config IESO = OFF
 #pragma config PWRT = ON
+/* Brown-out reset at BORV = 1 (4.33 V typical, 4.11-4.55 V): at 48 MHz the
+ * chip needs 4.2 V, so a sagging USB supply (servo inrush) resets it instead
+ * of leaving it running out of specification. BORV = 0 (4.59 V typical, up to
+ * 4.82 V) would trip within the USB supply's own range (4.75 V at a host port,
+ * 4.40 V behind a bus-powered hub): docs/firmware.md. */
 #pragma config BOR = ON
-#pragma config BORV = 3
+#pragma config BORV = 1
 #pragma config VREGEN = ON
 /* Watchdog always on: 4 ms nominal x 32 = 128 ms (min. ~ 100 ms over
- * temperature); the main loop clears it every pass. */
+ * temperature); cleared once at the end of every complete main-loop pass and
+ * nowhere else. */
 #pragma config WDT = ON
 #pragma config WDTPS = 32
 #pragma config CCP2MX = ON
@@ -72,7 +86,12 @@ static servo_chan_t servo_l;
 static servo_chan_t servo_r;
 static volatile uint32_t servo_frames;   /* left frames since reset (20 ms each) */
 static volatile uint8_t servo_frame_seq; /* low byte of servo_frames, for readers */
+static volatile uint32_t clock_base;     /* board_now() at the left channel's last frame start */
 static uint16_t ccp_next;                /* scratch of the high ISR */
+static uint16_t boot_id;
+
+/* Bytes taken from the EUSART ring per main-loop pass (docs/firmware.md). */
+#define MAIN_RX_BYTES_PER_PASS 4u
 
 /* ---- interrupts ------------------------------------------------------------ */
 void isr_high(void) __interrupt(1)
@@ -87,6 +106,7 @@ void isr_high(void) __interrupt(1)
         if (!servo_l.high) {
             servo_frames++;
             servo_frame_seq++;
+            clock_base += SERVO_FRAME_TICKS;
         }
         SERVO_EVENT(servo_l, (uint16_t)(CCPR1L | ((uint16_t)CCPR1H << 8)), ccp_next);
         CCPR1H = (uint8_t)(ccp_next >> 8);
@@ -137,13 +157,75 @@ void board_set_pulses_us(uint16_t left_us, uint16_t right_us)
     servo_chan_set(&servo_r, servo_us_to_ticks(right_us));
 }
 
+/* Timer1 now (RD16: reading TMR1L latches TMR1H). The EUSART interrupt also
+ * reads Timer1, so the low-priority interrupts are masked around the pair. */
+static uint16_t tmr1(void)
+{
+    uint8_t lo;
+    uint16_t t;
+    LOW_IRQ_OFF();
+    lo = TMR1L;
+    t = (uint16_t)(lo | ((uint16_t)TMR1H << 8));
+    LOW_IRQ_ON();
+    return t;
+}
+
+/* A consistent view of the left channel's frame: re-read if a frame started
+ * meanwhile (no need to mask the servo interrupt). */
+static uint16_t now16; /* Timer1 at the last clock() */
+static uint32_t clock(void)
+{
+    uint8_t seq;
+    uint32_t base;
+    uint16_t rise;
+    do {
+        seq = servo_frame_seq;
+        base = clock_base;
+        rise = servo_l.rise;
+        now16 = tmr1();
+    } while (seq != servo_frame_seq);
+    return base + (uint16_t)(now16 - rise);
+}
+
+uint32_t board_now(void) { return clock(); }
+
+uint32_t board_next_pulse(uint8_t wheel)
+{
+    uint8_t seq;
+    uint32_t base;
+    int16_t d;
+    do {
+        seq = servo_frame_seq;
+        base = clock_base;
+        d = (int16_t)(servo_r.rise - servo_l.rise); /* +-30000: right 10 ms after the left */
+    } while (seq != servo_frame_seq);
+    if (wheel == 0u) { return base + SERVO_FRAME_TICKS; }
+    return base + (uint32_t)(int32_t)d + SERVO_FRAME_TICKS;
+}
+
+uint16_t board_rx_overflows(uint8_t link)
+{
+#if FW_WITH_UART
+    uint16_t n;
+    if (link == LINK_UART) {
+        LOW_IRQ_OFF();
+        n = uart_rx_overruns;
+        LOW_IRQ_ON();
+        return n;
+    }
+#endif
+    (void)link;
+    return 0; /* USB: the SIE answers NAK while the packet is not consumed */
+}
+
+uint16_t board_boot_id(void) { return boot_id; }
+
 void board_read_encoders(hmv_encoders_t *out)
 {
     uint8_t seq;
     uint32_t frames;
     uint16_t rise;
     uint16_t now;
-    uint8_t lo;
 
     /* Time: frames since reset x 20 ms + ticks since this frame started.
      * Re-read if a frame started meanwhile (no need to mask the servo IRQ). */
@@ -151,8 +233,7 @@ void board_read_encoders(hmv_encoders_t *out)
         seq = servo_frame_seq;
         frames = servo_frames;
         rise = servo_l.rise;
-        lo = TMR1L; /* RD16: reading TMR1L latches TMR1H */
-        now = (uint16_t)(lo | ((uint16_t)TMR1H << 8));
+        now = tmr1();
     } while (seq != servo_frame_seq);
     out->timestamp_us = frames * (uint32_t)SERVO_FRAME_US + (uint16_t)(now - rise) / SERVO_TICKS_PER_US;
 
@@ -212,6 +293,36 @@ static uint8_t reset_cause(void)
     return cause;
 }
 
+/* ---- boot identifier: a reset counter in data EEPROM (addresses 0, 1) ---- */
+static uint8_t ee_read(uint8_t a)
+{
+    EEADR = a;
+    EECON1 = 0x00; /* EEPGD = 0, CFGS = 0: data EEPROM */
+    EECON1bits.RD = 1;
+    return EEDATA;
+}
+
+static void ee_write(uint8_t a, uint8_t v)
+{
+    EEADR = a;
+    EEDATA = v;
+    EECON1 = 0x04; /* WREN, data EEPROM; interrupts are still off at boot */
+    EECON2 = 0x55;
+    EECON2 = 0xAA;
+    EECON1bits.WR = 1;
+    while (EECON1bits.WR) { CLRWDT(); /* about 4 ms per byte */ }
+    EECON1bits.WREN = 0;
+}
+
+static uint16_t next_boot_id(void)
+{
+    uint16_t id = (uint16_t)(ee_read(0) | ((uint16_t)ee_read(1) << 8));
+    id++;
+    ee_write(0, (uint8_t)id);
+    ee_write(1, (uint8_t)(id >> 8));
+    return id;
+}
+
 static void ports_init(void)
 {
     /* Wheels stopped at reset: servo power off, signals low. */
@@ -229,6 +340,9 @@ static void servo_timer_init(void)
     TMR1H = 0;
     TMR1L = 0;
     servo_chan_init(&servo_l, 3000u, w);
+    /* board_now() = 0 when Timer1 starts: the left channel's "last" frame
+     * start lies one frame before its first compare time. */
+    clock_base = (uint32_t)3000u - SERVO_FRAME_TICKS;
     servo_chan_init(&servo_r, (uint16_t)(3000u + SERVO_RIGHT_PHASE_TICKS), w);
     T3CON = 0x00; /* CCP1 and CCP2 both use Timer1 */
     CCPR1H = (uint8_t)(3000u >> 8);
@@ -264,7 +378,21 @@ static app_link_t uart_link;
 #endif
 #if FW_WITH_USB
 static app_link_t usb_link;
-void usb_cdc_rx_byte(uint8_t b) { app_link_rx(&usb_link, b); }
+void usb_cdc_rx_byte(uint8_t b) { app_link_rx(&usb_link, b, clock()); }
+#endif
+
+#if FW_WITH_UART
+/* Arrival of the newest byte in the ring, from the EUSART interrupt's Timer1
+ * stamp: within the 21.8 ms Timer1 period of now, since a pass is shorter. */
+static uint32_t uart_rx_time(void)
+{
+    uint16_t stamp;
+    uint32_t now = clock();
+    LOW_IRQ_OFF();
+    stamp = uart_rx_stamp;
+    LOW_IRQ_ON();
+    return now - (uint16_t)(now16 - stamp);
+}
 #endif
 
 void main(void)
@@ -274,9 +402,14 @@ void main(void)
     uint8_t led_div = 0;
     uint8_t b;
     uint8_t cause;
+#if FW_WITH_UART
+    uint8_t n;
+    uint32_t t_rx;
+#endif
 
     cause = reset_cause();
     ports_init();
+    boot_id = next_boot_id();
     app_init(cause, (uint8_t)((FW_WITH_USB ? HMV_TRANSPORT_USB_CDC : 0u) |
                               (FW_WITH_UART ? HMV_TRANSPORT_UART : 0u)));
     servo_timer_init();
@@ -295,28 +428,32 @@ void main(void)
 
     seen_seq = servo_frame_seq;
     for (;;) {
-        CLRWDT();
 #if FW_WITH_UART
-        while (uart_getc(&b)) { app_link_rx(&uart_link, b); }
+        /* A bounded share of the received bytes; the rest waits in the ring. */
+        n = 0;
+        if (uart_getc(&b)) {
+            t_rx = uart_rx_time();
+            do {
+                app_link_rx(&uart_link, b, t_rx);
+                n++;
+            } while (n < MAIN_RX_BYTES_PER_PASS && uart_getc(&b));
+        }
+        if (uart_rx_head == uart_rx_tail) { app_link_idle(&uart_link); }
 #endif
 #if FW_WITH_USB
-        usb_poll();
+        usb_poll(); /* bounded: a few SIE events, USB_RX_BYTES_PER_POLL received bytes */
+        if (!usb_rx_pending()) { app_link_idle(&usb_link); }
 #endif
+        app_poll();
         frames = (uint8_t)(servo_frame_seq - seen_seq);
         if (frames != 0u) {
             seen_seq = (uint8_t)(seen_seq + frames);
-            app_tick((uint16_t)frames * SERVO_FRAME_MS);
-#if FW_WITH_UART
-            app_link_tick(&uart_link, (uint16_t)frames * SERVO_FRAME_MS);
-#endif
-#if FW_WITH_USB
-            app_link_tick(&usb_link, (uint16_t)frames * SERVO_FRAME_MS);
-#endif
             led_div = (uint8_t)(led_div + frames);
             if (led_div >= 25u) {
                 led_div = 0;
                 __asm__("btg _LATD, 3, 0"); /* atomic: the servo ISR also writes LATD */
             }
         }
+        CLRWDT(); /* a complete pass */
     }
 }

@@ -8,8 +8,10 @@ volatile uint8_t uart_rx_tail;
 volatile uint8_t uart_tx_buf[UART_TX_SIZE];
 volatile uint8_t uart_tx_head;
 volatile uint8_t uart_tx_tail;
-volatile uint8_t uart_rx_overruns;
+volatile uint16_t uart_rx_overruns;
+volatile uint16_t uart_rx_stamp;
 volatile uint8_t uart_tmp;
+volatile uint8_t uart_stamp_lo;
 
 /* 115200 baud at Fosc = 48 MHz: BRG16 = 1, BRGH = 1,
  * SPBRG = Fosc / (4 * 115200) - 1 = 103 -> 115385 baud (+0.16 %). */
@@ -44,9 +46,9 @@ void uart_send(const uint8_t *data, uint8_t len)
 {
     uint8_t i;
     for (i = 0; i < len; i++) {
-        while ((uint8_t)(uart_tx_head - uart_tx_tail) >= UART_TX_SIZE) {
-            CLRWDT(); /* the TX interrupt drains the ring */
-        }
+        /* The TX interrupt drains the ring: at most a frame's time (2.6 ms at
+         * 115200) for a reply; the watchdog is not cleared here. */
+        while ((uint8_t)(uart_tx_head - uart_tx_tail) >= UART_TX_SIZE) {}
         uart_tx_buf[uart_tx_head & (UART_TX_SIZE - 1u)] = data[i];
         uart_tx_head++;
         PIE1bits.TXIE = 1;

@@ -3,7 +3,9 @@
 #define HMV_UART_PIC18_H
 #include <stdint.h>
 
-#define UART_RX_SIZE 32u /* power of two */
+/* Receive ring: a power of two. Its size covers the bytes that arrive while
+ * a main-loop pass is busy with a reply (see docs/firmware.md, Measurements). */
+#define UART_RX_SIZE 64u
 #define UART_TX_SIZE 64u /* power of two */
 
 extern volatile uint8_t uart_rx_buf[UART_RX_SIZE];
@@ -12,7 +14,8 @@ extern volatile uint8_t uart_rx_tail; /* written by main    */
 extern volatile uint8_t uart_tx_buf[UART_TX_SIZE];
 extern volatile uint8_t uart_tx_head; /* written by main    */
 extern volatile uint8_t uart_tx_tail; /* written by the ISR */
-extern volatile uint8_t uart_rx_overruns;
+extern volatile uint16_t uart_rx_overruns; /* bytes lost: ring full or EUSART overrun */
+extern volatile uint16_t uart_rx_stamp;    /* Timer1 at the newest received byte */
 
 void uart_init(void);
 /* 1 and *b set if a byte was received. */
@@ -22,6 +25,8 @@ void uart_send(const uint8_t *data, uint8_t len);
 /* Interrupt-side handlers, statement macros (the ISR makes no calls). */
 #define UART_RX_ISR()                                                                                        \
     do {                                                                                                     \
+        uart_stamp_lo = TMR1L; /* RD16: latches TMR1H (main masks this IRQ around its reads) */           \
+        uart_rx_stamp = (uint16_t)(uart_stamp_lo | ((uint16_t)TMR1H << 8));                                 \
         if (RCSTAbits.OERR) {                                                                                \
             RCSTAbits.CREN = 0;                                                                              \
             RCSTAbits.CREN = 1;                                                                              \
@@ -47,5 +52,6 @@ void uart_send(const uint8_t *data, uint8_t len);
     } while (0)
 
 extern volatile uint8_t uart_tmp;
+extern volatile uint8_t uart_stamp_lo;
 
 #endif

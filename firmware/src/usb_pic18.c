@@ -55,6 +55,11 @@ static uint8_t ep2_out_toggle;
 static uint8_t halted; /* bit 0: EP1 IN, bit 1: EP2 OUT, bit 2: EP2 IN */
 static uint8_t setup_pkt[8];
 static uint8_t suspended;
+/* A received bulk OUT packet is handed to the application a few bytes per
+ * usb_poll(); until it is consumed the buffer stays with the CPU and the SIE
+ * answers NAK (the host waits: no byte is lost, and a pass stays short). */
+static uint8_t ep2_out_len;
+static uint8_t ep2_out_pos;
 
 static void arm_ep0_out(void)
 {
@@ -94,6 +99,8 @@ void usbhw_set_address(uint8_t addr) { UADDR = addr; }
 void usbhw_configure(uint8_t config)
 {
     halted = 0;
+    ep2_out_len = 0;
+    ep2_out_pos = 0;
     tx_head = tx_tail = 0;
     ep2_in_toggle = 0;
     ep2_out_toggle = 0;
@@ -226,10 +233,10 @@ static void transaction(uint8_t ustat)
         return;
     }
     if (ep == 2u && !in) {
-        n = BD_EP2_OUT.cnt;
-        for (i = 0; i < n; i++) { usb_cdc_rx_byte(ep2_out_buf[i]); }
+        ep2_out_len = BD_EP2_OUT.cnt;
+        ep2_out_pos = 0;
         ep2_out_toggle ^= 1u;
-        arm_ep2_out();
+        if (ep2_out_len == 0u) { arm_ep2_out(); }
     }
     /* EP2 IN completions are picked up by pump_tx (UOWN cleared). */
 }
@@ -277,10 +284,24 @@ void usb_poll(void)
         UIRbits.UERRIF = 0;
     }
     if (UIRbits.SOFIF) { UIRbits.SOFIF = 0; }
+    /* EP0 keeps working while a received packet is consumed: no second EP2
+     * OUT transaction can complete meanwhile, its buffer being the CPU's. */
     for (guard = 0; UIRbits.TRNIF && guard < 4u; guard++) {
         uint8_t st = USTAT;
         UIRbits.TRNIF = 0;
         transaction(st);
     }
+    if (ep2_out_len != 0u) {
+        for (guard = 0; guard < USB_RX_BYTES_PER_POLL && ep2_out_pos < ep2_out_len; guard++) {
+            usb_cdc_rx_byte(ep2_out_buf[ep2_out_pos]);
+            ep2_out_pos++;
+        }
+        if (ep2_out_pos >= ep2_out_len) {
+            ep2_out_len = 0;
+            arm_ep2_out();
+        }
+    }
     pump_tx();
 }
+
+uint8_t usb_rx_pending(void) { return ep2_out_len; }

@@ -4,8 +4,14 @@
 #include <stdint.h>
 
 void usb_init(void);
-/* Service the SIE: bus events, endpoint 0, received and queued CDC data. */
+/* Received bulk OUT bytes handed to the application per usb_poll(). */
+#define USB_RX_BYTES_PER_POLL 4u
+
+/* Service the SIE: bus events, endpoint 0, received and queued CDC data
+ * (bounded work per call). */
 void usb_poll(void);
+/* Bytes of a received packet still to hand to the application. */
+uint8_t usb_rx_pending(void);
 /* Queue bytes for the bulk IN endpoint (dropped if not configured or full). */
 void usb_cdc_send(const uint8_t *data, uint8_t len);
 uint8_t usb_configured(void);

@@ -17,6 +17,7 @@ WANT = {
     "FOSC": "HSPLL_HS",
     "PWRT": "ON",
     "BOR": "ON",
+    "BORV": "1",
     "VREGEN": "ON",
     "WDT": "ON",
     "WDTPS": "32",

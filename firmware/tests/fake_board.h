@@ -10,6 +10,11 @@ typedef struct {
     int pulses_calls;
     uint32_t now_us;
     uint8_t usb_configured;
+    uint32_t now;        /* [tick] board_now() */
+    uint32_t frame_len;  /* [tick] servo frame; 0: a new width acts at once */
+    uint32_t phase[2];   /* [tick] a pulse of each wheel starts at phase + k * frame_len */
+    uint16_t boot_id;
+    int resets_calls;
 } fake_board_t;
 static fake_board_t board;
 void board_servo_power(uint8_t on) { board.power = on; }
@@ -25,8 +30,24 @@ void board_read_encoders(hmv_encoders_t *out)
     out->right = enc_right.count;
     out->timestamp_us = board.now_us;
 }
+uint32_t board_now(void) { return board.now; }
+uint32_t board_next_pulse(uint8_t wheel)
+{
+    uint32_t k;
+    if (board.frame_len == 0) return board.now;
+    /* first pulse start strictly after now */
+    k = (board.now - board.phase[wheel]) / board.frame_len + 1u;
+    return board.phase[wheel] + k * board.frame_len;
+}
+uint16_t board_rx_overflows(uint8_t link)
+{
+    (void)link;
+    return 0;
+}
+uint16_t board_boot_id(void) { return board.boot_id; }
 void board_reset_encoders(void)
 {
+    board.resets_calls++;
     enc_reset(&enc_left);
     enc_reset(&enc_right);
 }

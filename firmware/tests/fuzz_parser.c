@@ -26,6 +26,15 @@ void board_read_encoders(hmv_encoders_t *out)
 }
 void board_reset_encoders(void) {}
 uint8_t board_usb_configured(void) { return 0; }
+static uint32_t now_ticks;
+uint32_t board_now(void) { return now_ticks; }
+uint32_t board_next_pulse(uint8_t wheel) { return now_ticks + (wheel ? 30000u : 0u); }
+uint16_t board_rx_overflows(uint8_t link)
+{
+    (void)link;
+    return 0;
+}
+uint16_t board_boot_id(void) { return 7; }
 
 static hmv_parser_t reply_parser;
 void board_link_send(uint8_t id, const uint8_t *d, uint8_t n)
@@ -72,12 +81,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         hmv_parser_push(&p, data[i]);
         while (hmv_parser_next(&p, &f)) check_frame(&f);
         if (hmv_parser_pending(&p) > HMV_MAX_FRAME) abort();
-        app_link_rx(&link, data[i]);
+        now_ticks += 260u; /* one byte at 115200 baud */
+        app_link_rx(&link, data[i], now_ticks);
+        app_poll();
         if (idle_every && (i % idle_every) == 0) {
             while (hmv_parser_flush(&p, &f)) check_frame(&f);
             if (hmv_parser_pending(&p) != 0) abort();
-            app_link_tick(&link, HMV_INTERBYTE_TIMEOUT_MS);
-            app_tick(20);
+            now_ticks += HMV_INTERBYTE_DEFAULT_MS * 3000u;
+            app_link_idle(&link);
+            if (hmv_parser_pending(&link.parser) != 0) abort();
+            now_ticks += 20u * 3000u;
+            app_poll();
         }
     }
     while (hmv_parser_flush(&p, &f)) check_frame(&f);

@@ -10,7 +10,8 @@ import struct
 import time
 
 SOF = 0xA5
-MAX_PAYLOAD = 16
+MAX_PAYLOAD = 24
+PROTOCOL_VERSION = 2
 
 (
     PING,
@@ -21,7 +22,8 @@ MAX_PAYLOAD = 16
     SET_TIMEOUT,
     GET_STATUS,
     RESET_ENCODERS,
-) = range(1, 9)
+    SET_INTERBYTE,
+) = range(1, 10)
 ACK, VERSION, ENCODERS, STATUS, ERROR = 0x80, 0x81, 0x82, 0x83, 0xFF
 PAYLOAD_LEN = {
     PING: 0,
@@ -32,10 +34,11 @@ PAYLOAD_LEN = {
     SET_TIMEOUT: 2,
     GET_STATUS: 0,
     RESET_ENCODERS: 0,
+    SET_INTERBYTE: 2,
     ACK: 1,
-    VERSION: 4,
-    ENCODERS: 12,
-    STATUS: 16,
+    VERSION: 6,
+    ENCODERS: 14,
+    STATUS: 24,
     ERROR: 2,
 }
 ERR_BAD_LENGTH, ERR_RANGE, ERR_NOT_REQUEST, ERR_POWER_OFF = 1, 2, 3, 4
@@ -96,6 +99,10 @@ def reset_encoders(seq):
     return frame(RESET_ENCODERS, seq)
 
 
+def set_interbyte(seq, ms):
+    return frame(SET_INTERBYTE, seq, struct.pack("<H", ms))
+
+
 class Frame:
     def __init__(self, mtype, seq, payload):
         self.type, self.seq, self.payload = mtype, seq, payload
@@ -109,10 +116,12 @@ class Frame:
         if self.type == ACK:
             return {"acked": p[0]}
         if self.type == VERSION:
-            return dict(zip(("protocol", "fw_major", "fw_minor", "transports"), p))
+            d = dict(zip(("protocol", "fw_major", "fw_minor", "transports"), p))
+            d["boot_id"] = struct.unpack("<H", p[4:6])[0]
+            return d
         if self.type == ENCODERS:
-            left, right, t = struct.unpack("<iiI", p)
-            return {"left": left, "right": right, "timestamp_us": t}
+            left, right, t, boot = struct.unpack("<iiIH", p)
+            return {"left": left, "right": right, "timestamp_us": t, "boot_id": boot}
         if self.type == STATUS:
             keys = (
                 "flags",
@@ -124,8 +133,12 @@ class Frame:
                 "frames_bad",
                 "frames_unknown",
                 "timeouts",
+                "boot_id",
+                "rx_overflows",
+                "interbyte_ms",
+                "retries",
             )
-            return dict(zip(keys, struct.unpack("<BBHhhHHHH", p)))
+            return dict(zip(keys, struct.unpack("<BBHhhHHHHHHHH", p)))
         if self.type == ERROR:
             return {"code": p[0], "request_type": p[1]}
         return {}

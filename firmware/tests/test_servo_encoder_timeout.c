@@ -3,6 +3,7 @@
 #include <stdint.h>
 #include "check.h"
 #include "cmd_timeout.h"
+#include "fw_config.h"
 #include "encoder.h"
 #include "servo.h"
 
@@ -125,35 +126,38 @@ static void test_encoder(void)
     CHECK_EQ(e.count, 2147483647);
 }
 
+#define MS(x) ((uint32_t)(x) * FW_TICKS_PER_MS)
 static void test_timeout(void)
 {
     cmdto_t t;
+    uint32_t now = 0xFFFF0000u; /* near the clock's wrap */
     cmdto_init(&t, 100);
     CHECK_EQ(t.state, CMDTO_DISARMED);
-    CHECK_EQ(cmdto_tick(&t, 1000), 0); /* nothing to time out */
-    cmdto_kick(&t);
-    CHECK_EQ(cmdto_tick(&t, 60), 0);
-    CHECK_EQ(cmdto_tick(&t, 39), 0);
-    CHECK_EQ(cmdto_tick(&t, 1), 1); /* exactly at 100 ms */
+    CHECK_EQ(cmdto_expired(&t, now + MS(1000)), 0); /* nothing to time out */
+    cmdto_kick(&t, now);
+    CHECK_EQ(cmdto_expired(&t, now + MS(60)), 0);
+    CHECK_EQ(cmdto_expired(&t, now + MS(100) - 1), 0); /* one tick before */
+    CHECK_EQ(cmdto_due(&t, now + MS(100)), 1);
+    CHECK_EQ(cmdto_expired(&t, now + MS(100)), 1); /* exactly at 100 ms, across the wrap */
     CHECK_EQ(t.state, CMDTO_EXPIRED);
-    CHECK_EQ(cmdto_tick(&t, 20), 0); /* reported once */
-    cmdto_kick(&t);
-    CHECK_EQ(cmdto_tick(&t, 80), 0);
-    cmdto_kick(&t); /* a new command restarts the count */
-    CHECK_EQ(cmdto_tick(&t, 80), 0);
-    CHECK_EQ(cmdto_tick(&t, 20), 1);
-    cmdto_kick(&t);
+    CHECK_EQ(cmdto_expired(&t, now + MS(120)), 0); /* reported once */
+    cmdto_kick(&t, now);
+    cmdto_kick(&t, now + MS(80)); /* a new command restarts the count */
+    CHECK_EQ(cmdto_expired(&t, now + MS(179)), 0);
+    CHECK_EQ(cmdto_expired(&t, now + MS(180)), 1);
+    cmdto_kick(&t, now);
     cmdto_disarm(&t);
-    CHECK_EQ(cmdto_tick(&t, 500), 0);
-    cmdto_kick(&t);
+    CHECK_EQ(cmdto_expired(&t, now + MS(500)), 0);
+    /* A new period counts from the last command. */
+    cmdto_kick(&t, now);
     cmdto_set_period(&t, 60000);
-    CHECK_EQ(cmdto_tick(&t, 59999), 0);
-    CHECK_EQ(cmdto_tick(&t, 1), 1);
-    /* Saturation: no wrap of the elapsed counter. */
+    CHECK_EQ(t.period_ms, 60000);
+    CHECK_EQ(cmdto_expired(&t, now + MS(59999)), 0);
+    CHECK_EQ(cmdto_expired(&t, now + MS(60000)), 1);
     cmdto_set_period(&t, 65535);
-    cmdto_kick(&t);
-    CHECK_EQ(cmdto_tick(&t, 65000), 0);
-    CHECK_EQ(cmdto_tick(&t, 65000), 1);
+    cmdto_kick(&t, now);
+    CHECK_EQ(cmdto_expired(&t, now + MS(65534)), 0);
+    CHECK_EQ(cmdto_expired(&t, now + MS(65535)), 1);
 }
 
 int main(void)

@@ -34,6 +34,7 @@ void bind_protocol(py::module_& m) {
       .value("set_timeout", Type::set_timeout)
       .value("get_status", Type::get_status)
       .value("reset_encoders", Type::reset_encoders)
+      .value("set_interbyte", Type::set_interbyte)
       .value("ack", Type::ack)
       .value("version", Type::version)
       .value("encoders", Type::encoders)
@@ -128,16 +129,16 @@ void bind_protocol(py::module_& m) {
       "decode_version",
       [](const Frame& f) {
         const auto v = decode_or_throw<Version>(f, hmv_decode_version, "VERSION");
-        return py::make_tuple(v.protocol, v.fw_major, v.fw_minor, v.transports);
+        return py::make_tuple(v.protocol, v.fw_major, v.fw_minor, v.transports, v.boot_id);
       },
-      py::arg("frame"), "(protocol, fw_major, fw_minor, transports)");
+      py::arg("frame"), "(protocol, fw_major, fw_minor, transports, boot_id)");
   m.def(
       "decode_encoders",
       [](const Frame& f) {
         const auto e = decode_or_throw<Encoders>(f, hmv_decode_encoders, "ENCODERS");
-        return py::make_tuple(e.left, e.right, e.timestamp_us);
+        return py::make_tuple(e.left, e.right, e.timestamp_us, e.boot_id);
       },
-      py::arg("frame"), "(left, right, timestamp_us)");
+      py::arg("frame"), "(left, right, timestamp_us, boot_id)");
   m.def(
       "decode_status",
       [](const Frame& f) {
@@ -152,6 +153,10 @@ void bind_protocol(py::module_& m) {
         d["frames_bad"] = s.frames_bad;
         d["frames_unknown"] = s.frames_unknown;
         d["timeouts"] = s.timeouts;
+        d["boot_id"] = s.boot_id;
+        d["rx_overflows"] = s.rx_overflows;
+        d["interbyte_ms"] = s.interbyte_ms;
+        d["retries"] = s.retries;
         return d;
       },
       py::arg("frame"));
@@ -180,6 +185,10 @@ void bind_protocol(py::module_& m) {
   m.attr("TIMEOUT_MAX_MS") = HMV_TIMEOUT_MAX_MS;
   m.attr("TIMEOUT_DEFAULT_MS") = HMV_TIMEOUT_DEFAULT_MS;
   m.attr("INTERBYTE_TIMEOUT_MS") = HMV_INTERBYTE_TIMEOUT_MS;
+  m.attr("INTERBYTE_DEFAULT_MS") = HMV_INTERBYTE_DEFAULT_MS;
+  m.attr("INTERBYTE_MIN_MS") = HMV_INTERBYTE_MIN_MS;
+  m.attr("INTERBYTE_MAX_MS") = HMV_INTERBYTE_MAX_MS;
+  m.attr("RETRY_WINDOW_MS") = HMV_RETRY_WINDOW_MS;
   m.attr("MAX_FRAME") = HMV_MAX_FRAME;
   m.attr("STATUS_SERVO_POWER") = HMV_STATUS_SERVO_POWER;
   m.attr("STATUS_TIMED_OUT") = HMV_STATUS_TIMED_OUT;

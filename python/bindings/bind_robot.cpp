@@ -1,11 +1,155 @@
 // Bindings of harmonav::robot.
 #include "harmonav/robot/odometry.hpp"
+#include "harmonav/robot/serial_link.hpp"
 #include "harmonav/robot/wheels.hpp"
+#include "harmonav/error.hpp"
 #include "params.hpp"
 
 namespace harmonav::python {
 
 using namespace harmonav::robot;
+
+namespace {
+
+// The link's errors as Python exceptions: LinkError (an OSError) > LinkTimeout; BaseError (a
+// RuntimeError) with .code and .request; BaseReset (a RuntimeError) with .previous_boot and .current_boot.
+void bind_serial_link(py::module_& m) {
+  static py::handle link_error = py::exception<LinkError>(m, "LinkError", PyExc_OSError).release();
+  static py::handle link_timeout = py::exception<LinkTimeout>(m, "LinkTimeout", link_error.ptr()).release();
+  static py::handle base_error = py::exception<BaseError>(m, "BaseError", PyExc_RuntimeError).release();
+  static py::handle base_reset = py::exception<BaseReset>(m, "BaseReset", PyExc_RuntimeError).release();
+  link_error.attr("__doc__") = "The serial port failed: it vanished (unplugged, peer closed), is in use, or an I/O call failed";
+  link_timeout.attr("__doc__") = "No valid reply came within the reply timeout, after every retry";
+  base_error.attr("__doc__") = "The base answered with an ERROR frame; .code is one of protocol.ERR_*, .request the request type";
+  base_reset.attr("__doc__") =
+      "The base reset (its boot identifier changed): encoders, clock and settings restarted, servo power off;\n"
+      ".previous_boot and .current_boot are the two identifiers";
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const LinkTimeout& e) {
+      PyErr_SetString(link_timeout.ptr(), e.what());
+    } catch (const LinkError& e) {
+      PyErr_SetString(link_error.ptr(), e.what());
+    } catch (const BaseError& e) {
+      py::object exc = py::reinterpret_borrow<py::object>(base_error)(e.what());
+      exc.attr("code") = e.code();
+      exc.attr("request") = e.request();
+      PyErr_SetObject(base_error.ptr(), exc.ptr());
+    } catch (const BaseReset& e) {
+      py::object exc = py::reinterpret_borrow<py::object>(base_reset)(e.what());
+      exc.attr("previous_boot") = e.previous_boot();
+      exc.attr("current_boot") = e.current_boot();
+      PyErr_SetObject(base_reset.ptr(), exc.ptr());
+    }
+  });
+
+  ParamsBinder<SerialLinkParams>(m, "SerialLinkParams", "The serial link's settings")
+      .field("baud", &SerialLinkParams::baud, "line speed (ignored by USB CDC and ptys)")
+      .field("reply_timeout", &SerialLinkParams::reply_timeout, "[s] wait for each reply")
+      .field("retries", &SerialLinkParams::retries, "requests sent again after a timeout before LinkTimeout")
+      .done();
+
+  using Guard = py::call_guard<py::gil_scoped_release>;
+  py::class_<SerialLink>(m, "SerialLink",
+                         "The robot base on a serial port (robot::SerialLink): one request at a time, each waiting\n"
+                         "for its reply; retries with the same sequence number; the port opened exclusively;\n"
+                         "BaseReset when the base's boot identifier changes. Safe to share between threads\n"
+                         "(requests are serialised); the GIL is released while waiting for the base.")
+      .def(py::init<const std::string&, SerialLinkParams>(), py::arg("path"), py::arg("params") = SerialLinkParams{},
+           Guard())
+      .def_property_readonly("path", &SerialLink::path)
+      .def_property_readonly("params", &SerialLink::params)
+      .def_property_readonly("boot_id", &SerialLink::boot_id, "the base's boot identifier, once a reply carried it")
+      .def_property_readonly(
+          "stats",
+          [](const SerialLink& l) {
+            const LinkStats& s = l.stats();
+            py::dict d;
+            d["requests"] = s.requests;
+            d["retries"] = s.retries;
+            d["stale"] = s.stale;
+            d["resets"] = s.resets;
+            d["frames_ok"] = s.parser.frames_ok;
+            d["bytes_skipped"] = s.parser.bytes_skipped;
+            d["crc_errors"] = s.parser.crc_errors;
+            d["length_errors"] = s.parser.length_errors;
+            d["truncated"] = s.parser.truncated;
+            d["unknown_type"] = s.parser.unknown_type;
+            d["overflows"] = s.parser.overflows;
+            return d;
+          },
+          "requests answered, retries, stale replies, resets seen, and the parser's counters")
+      .def(
+          "ping",
+          [](SerialLink& l) {
+            protocol::Version v{};
+            {
+              py::gil_scoped_release release;
+              v = l.ping();
+            }
+            return py::make_tuple(v.protocol, v.fw_major, v.fw_minor, v.transports, v.boot_id);
+          },
+          "(protocol, fw_major, fw_minor, transports, boot_id)")
+      .def("set_speed", &SerialLink::set_speed, py::arg("left_us"), py::arg("right_us"), Guard(),
+           "wheel commands as pulse offsets [us] from 1500 us, positive = forward")
+      .def(
+          "encoders",
+          [](SerialLink& l) {
+            protocol::Encoders e{};
+            {
+              py::gil_scoped_release release;
+              e = l.encoders();
+            }
+            return py::make_tuple(e.left, e.right, e.timestamp_us, e.boot_id);
+          },
+          "(left, right, timestamp_us, boot_id)")
+      .def("stop", &SerialLink::stop, Guard())
+      .def("servo_power", &SerialLink::servo_power, py::arg("on"), Guard())
+      .def("set_timeout", &SerialLink::set_timeout, py::arg("timeout_ms"), Guard())
+      .def("set_interbyte", &SerialLink::set_interbyte, py::arg("interbyte_ms"), Guard())
+      .def(
+          "status",
+          [](SerialLink& l) {
+            protocol::Status s{};
+            {
+              py::gil_scoped_release release;
+              s = l.status();
+            }
+            py::dict d;
+            d["flags"] = s.flags;
+            d["reset_cause"] = s.reset_cause;
+            d["timeout_ms"] = s.timeout_ms;
+            d["speed_left"] = s.speed_left;
+            d["speed_right"] = s.speed_right;
+            d["frames_ok"] = s.frames_ok;
+            d["frames_bad"] = s.frames_bad;
+            d["frames_unknown"] = s.frames_unknown;
+            d["timeouts"] = s.timeouts;
+            d["boot_id"] = s.boot_id;
+            d["rx_overflows"] = s.rx_overflows;
+            d["interbyte_ms"] = s.interbyte_ms;
+            d["retries"] = s.retries;
+            return d;
+          },
+          "the STATUS reply's fields")
+      .def("reset_encoders", &SerialLink::reset_encoders, Guard())
+      .def(
+          "request",
+          [](SerialLink& l, protocol::Type type, const py::bytes& payload) {
+            const std::string p = payload;
+            if (p.size() > HMV_MAX_PAYLOAD)
+              throw ConfigError("payload", "at most " + std::to_string(HMV_MAX_PAYLOAD) + " bytes, got " +
+                                               std::to_string(p.size()));
+            py::gil_scoped_release release;
+            return l.request(type, reinterpret_cast<const std::uint8_t*>(p.data()),
+                             static_cast<std::uint8_t>(p.size()));
+          },
+          py::arg("type"), py::arg("payload") = py::bytes(), "sends one request and returns its reply frame")
+      .def("__repr__", [](const SerialLink& l) { return repr_call("SerialLink", {{"path", py::repr(py::str(l.path())).cast<std::string>()}}); });
+}
+
+}  // namespace
 
 void bind_robot(py::module_& m) {
   py::enum_<BeyondNinety>(m, "BeyondNinety", "Algorithm 3 beyond 90 degrees of heading error")
@@ -95,6 +239,8 @@ void bind_robot(py::module_& m) {
           py::arg("left_travel"), py::arg("right_travel"), "Rim travel [m] -> pulse increments (left, right)")
       .def_property_readonly("left_count", &Encoders::left_count)
       .def_property_readonly("right_count", &Encoders::right_count);
+
+  bind_serial_link(m);
 }
 
 }  // namespace harmonav::python

@@ -22,10 +22,21 @@ from ._core.robot import (
     wrap_angle,
 )
 from ._core.robot import Encoders as SimulatedEncoders
-from ._robot_link import BaseError, Encoders, LinkError, LinkTimeout, Robot, Status, Version
+from ._robot_link import (
+    BaseError,
+    BaseReset,
+    Encoders,
+    LinkError,
+    LinkTimeout,
+    Robot,
+    SerialLinkParams,
+    Status,
+    Version,
+)
 
 __all__ = [
     "BaseError",
+    "BaseReset",
     "BeyondNinety",
     "BodyVelocity",
     "EncoderParams",
@@ -36,6 +47,7 @@ __all__ = [
     "OdometryFormula",
     "OdometryParams",
     "Robot",
+    "SerialLinkParams",
     "SimulatedEncoders",
     "SpeedHeading",
     "Status",

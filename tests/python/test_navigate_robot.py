@@ -8,6 +8,7 @@ from __future__ import annotations
 import csv
 import json
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -113,14 +114,103 @@ def test_the_pairs_design_settings_are_used_unless_given(replay, bench):
     _, pty = bench
     pair = control.ControllerPair.load(str(replay / "pair.json"))
     control.ControllerPair(
-        x=pair.x, y=pair.y, metadata_json='{"sampling_time": 0.2, "reference_speed": 0.3}'
+        x=pair.x, y=pair.y, metadata_json='{"sampling_time": 0.2, "reference_speed": 0.15}'
     ).save(str(replay / "pair.json"))
     out = run_navigate(replay, pty)
-    assert "dt 0.2 s, v_ref 0.3 m/s" in out.stdout, out.stdout + out.stderr
+    assert "dt 0.2 s, v_ref 0.15 m/s" in out.stdout, out.stdout + out.stderr
+    assert "capped" not in out.stderr
     rows = read_cycles(replay / "cycles.csv")
     assert len(rows) > 2
-    out = run_navigate(replay, pty, "--dt", "0.1", "--speed", "0.25")
-    assert "dt 0.1 s, v_ref 0.25 m/s" in out.stdout, out.stdout + out.stderr
+    out = run_navigate(replay, pty, "--dt", "0.1", "--speed", "0.12")
+    assert "dt 0.1 s, v_ref 0.12 m/s" in out.stdout, out.stdout + out.stderr
+
+
+SERVO_MAX = 0.18326  # the robot file's default servo.max_speed [m/s] (docs/robot.md)
+
+
+@pytest.mark.parametrize("source", ["metadata", "command line"])
+def test_the_wheels_limits_win_over_the_pair_and_the_command_line(replay, bench, source):
+    _, pty = bench
+    pair = control.ControllerPair.load(str(replay / "pair.json"))
+    meta = '{"sampling_time": 0.2, "reference_speed": 0.3}' if source == "metadata" else "{}"
+    control.ControllerPair(x=pair.x, y=pair.y, metadata_json=meta).save(str(replay / "pair.json"))
+    extra = ("--speed", "0.3") if source == "command line" else ()
+    out = run_navigate(replay, pty, "--time-limit", "1", *extra)
+    assert f"v_ref {SERVO_MAX:.3g} m/s" in out.stdout, out.stdout + out.stderr
+    assert "reference speed 0.3 m/s capped at the servos' max_speed 0.1833 m/s" in out.stderr
+    settings = json.loads((replay / "summary.json").read_text())["settings"]
+    assert settings["speed"] == pytest.approx(SERVO_MAX)
+    # and no wheel command beyond the servos' saturation: |offset| <= saturation_us
+    assert all(abs(int(r[k])) <= 200 for r in read_cycles(replay / "cycles.csv") for k in ("left_us", "right_us"))
+
+
+def documented_options() -> set[str]:
+    out = subprocess.run([app("harmonav-navigate"), "--help"], capture_output=True, text=True, timeout=30)
+    assert out.returncode == 0, out.stderr
+    return set(re.findall(r"^\s+(--[a-z][a-z-]*)", out.stdout, re.MULTILINE))
+
+
+def test_every_documented_option_works(replay, bench, tmp_path):
+    """Each option of --help given at once, with a value other than its default: the run takes
+    every one (the summary's settings, the files written, a quiet stdout)."""
+    _, pty = bench
+    camera = tmp_path / "camera.json"
+    nav.default_camera().save(str(camera))
+    robot = tmp_path / "robot.json"
+    robot.write_text(json.dumps({"format": "harmonav.robot", "version": 1, "wheel_base": 0.28}))
+    log, summary = tmp_path / "c.csv", tmp_path / "s.json"
+    given = {
+        "--port": pty,
+        "--source": str(replay / "frames"),
+        "--controllers": str(replay / "pair.json"),
+        "--goal": "2.5,0.5",
+        "--goal-tolerance": "0.35",
+        "--camera": str(camera),
+        "--robot": str(robot),
+        "--dt": "0.15",
+        "--speed": "0.11",
+        "--fraction": "0.4",
+        "--time-limit": "1.5",
+        "--planner": "image",
+        "--turns": "held",
+        "--first-step-rate": "on",
+        "--on-base-reset": "reinit",
+        "--log": str(log),
+        "--summary": str(summary),
+        "--width": "640",
+        "--height": "480",
+        "--quiet": None,
+    }
+    assert documented_options() - {"--help"} == set(given), "every documented option is tested here"
+    args = [a for k, v in given.items() for a in ((k,) if v is None else (k, v))]
+    out = subprocess.run([app("harmonav-navigate"), *args], capture_output=True, text=True, timeout=60)
+    assert out.returncode == 4, out.stdout + out.stderr  # the time limit
+    assert out.stdout == ""  # --quiet
+    s = json.loads(summary.read_text())["settings"]
+    assert s["goal"] == [2.5, 0.5] and s["goal_tolerance"] == 0.35
+    assert s["camera"] == str(camera) and s["robot"] == str(robot) and s["wheel_base"] == 0.28
+    assert (s["dt"], s["speed"], s["fraction"], s["time_limit"]) == (0.15, 0.11, 0.4, 1.5)
+    assert (s["planner"], s["turns"], s["first_step_rate"]) == ("image", "held", True)
+    assert s["on_base_reset"] == "reinit" and s["camera_size"] == [640, 480] and s["log"] == str(log)
+    assert len(read_cycles(log)) >= 1
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--goal-tolerance", "-1"], "--goal-tolerance"),
+        (["--speed", "fast"], "--speed"),
+        (["--width", "0"], "--width"),
+        (["--on-base-reset", "ignore"], "--on-base-reset"),
+        (["--first-step-rate", "maybe"], "--first-step-rate"),
+        (["--no-such-option", "1"], "--no-such-option"),
+    ],
+)
+def test_bad_option_values_are_named(replay, bench, args, message):
+    _, pty = bench
+    out = run_navigate(replay, pty, *args)
+    assert out.returncode == 2, out.stdout + out.stderr
+    assert message in out.stderr
 
 
 def test_the_end_of_the_recording_is_a_safe_stop(replay, bench):

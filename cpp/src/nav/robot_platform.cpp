@@ -84,9 +84,27 @@ void RobotSetup::apply(NavConfig& c) const {
   c.odometry.wheel_radius = wheel_radius;
   c.odometry.pulses_per_turn = pulses_per_turn;
   c.loop.robot_radius = robot_radius;
-  // the wheels cannot go faster than the servos
-  c.loop.speed = std::min(c.loop.speed, servo.max_speed);
-  c.loop.spin_speed = std::min(c.loop.spin_speed, 0.8 * servo.max_speed);
+  cap_speeds(c.loop);
+}
+
+std::vector<std::string> RobotSetup::cap_speeds(NavParams& loop) const {
+  std::vector<std::string> warnings;
+  char buf[200];
+  if (!(loop.speed <= servo.max_speed)) {
+    std::snprintf(buf, sizeof buf,
+                  "reference speed %.4g m/s capped at the servos' max_speed %.4g m/s (robot file: servo.max_speed)",
+                  loop.speed, servo.max_speed);
+    warnings.emplace_back(buf);
+    loop.speed = servo.max_speed;
+  }
+  const double spin_cap = 0.8 * servo.max_speed;  // a turn in place keeps a margin for the wheels' spread
+  if (!(loop.spin_speed <= spin_cap)) {
+    std::snprintf(buf, sizeof buf, "turn-in-place speed %.4g m/s capped at 0.8 x servo.max_speed = %.4g m/s",
+                  loop.spin_speed, spin_cap);
+    warnings.emplace_back(buf);
+    loop.spin_speed = spin_cap;
+  }
+  return warnings;
 }
 
 namespace {

@@ -22,6 +22,8 @@ std::string type_name(std::uint8_t type) {
       return "GET_STATUS";
     case HMV_MSG_RESET_ENCODERS:
       return "RESET_ENCODERS";
+    case HMV_MSG_SET_INTERBYTE:
+      return "SET_INTERBYTE";
     case HMV_MSG_ACK:
       return "ACK";
     case HMV_MSG_VERSION:

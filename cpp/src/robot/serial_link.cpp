@@ -2,6 +2,8 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/file.h>
+#include <sys/ioctl.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -9,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <random>
 
 #include "harmonav/error.hpp"
 
@@ -51,17 +54,8 @@ speed_t baud_constant(int baud) {
 
 bool vanished_errno(int err) { return err == EIO || err == ENXIO || err == ENODEV || err == EPIPE || err == EBADF; }
 
-std::uint8_t reply_type_of(Type request) {
-  switch (request) {
-    case Type::ping:
-      return HMV_MSG_VERSION;
-    case Type::get_encoders:
-      return HMV_MSG_ENCODERS;
-    case Type::get_status:
-      return HMV_MSG_STATUS;
-    default:
-      return HMV_MSG_ACK;
-  }
+std::string range_text(long lo, long hi, const char* unit) {
+  return "must be in " + std::to_string(lo) + ".." + std::to_string(hi) + " [" + unit + "], got ";
 }
 
 }  // namespace
@@ -71,6 +65,14 @@ SerialLink::SerialLink(const std::string& path, SerialLinkParams params) : path_
   const speed_t speed = baud_constant(params_.baud);
   fd_ = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd_ < 0) throw LinkError("cannot open serial port " + path + ": " + std::strerror(errno));
+  // This link alone: flock excludes every other harmonav driver (root included), TIOCEXCL other openers.
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    ::close(fd_);
+    fd_ = -1;
+    throw LinkError("serial port " + path + " is in use by another process" +
+                    (err == EWOULDBLOCK ? std::string() : std::string(": ") + std::strerror(err)));
+  }
   termios tio{};
   if (::tcgetattr(fd_, &tio) != 0) {
     const int err = errno;
@@ -92,6 +94,9 @@ SerialLink::SerialLink(const std::string& path, SerialLinkParams params) : path_
     throw LinkError("cannot configure serial port " + path + ": " + std::strerror(err));
   }
   ::tcflush(fd_, TCIOFLUSH);
+  (void)::ioctl(fd_, TIOCEXCL);  // ptys and ttys; not every device node supports it
+  // A fresh sequence number for each link: a request of an earlier process is not taken for a retry.
+  seq_ = static_cast<std::uint8_t>(std::random_device{}() & 0xFFu);
 }
 
 SerialLink::~SerialLink() {
@@ -121,7 +126,7 @@ void SerialLink::write_all(const protocol::Bytes& frame) {
 }
 
 Frame SerialLink::transact(const protocol::Bytes& frame, std::uint8_t seq, std::uint8_t type) {
-  const std::uint8_t expected = reply_type_of(static_cast<Type>(type));
+  const std::uint8_t expected = hmv_reply_type(type);
   Frame f{};
   // A frame answering this request, or not; throws for an ERROR reply.
   auto answers = [&](const Frame& r) {
@@ -147,6 +152,20 @@ Frame SerialLink::transact(const protocol::Bytes& frame, std::uint8_t seq, std::
     write_all(frame);
     const auto deadline = Clock::now() + timeout;
     for (;;) {
+      if (!backlog_.empty()) {  // bytes that came after the previous reply first
+        std::vector<std::uint8_t> bytes;
+        bytes.swap(backlog_);
+        for (std::size_t i = 0; i < bytes.size(); ++i) {
+          parser_.push(bytes[i]);
+          while (parser_.next(f))
+            if (answers(f)) {
+              stats_.parser = parser_.stats();
+              backlog_.assign(bytes.begin() + static_cast<std::ptrdiff_t>(i + 1), bytes.end());
+              return f;
+            }
+        }
+        continue;
+      }
       const auto left = std::chrono::duration<double>(deadline - Clock::now()).count();
       if (left <= 0.0) break;
       const int wait_ms = static_cast<int>(std::ceil(std::min(left, HMV_INTERBYTE_TIMEOUT_MS * 1e-3) * 1e3));
@@ -182,7 +201,8 @@ Frame SerialLink::transact(const protocol::Bytes& frame, std::uint8_t seq, std::
         while (parser_.next(f))
           if (answers(f)) {
             stats_.parser = parser_.stats();
-            // bytes after the reply belong to nothing outstanding
+            // the rest is kept for the next request (a late reply, a frame of the parser's buffer)
+            backlog_.insert(backlog_.begin(), buf + i + 1, buf + n);
             return f;
           }
       }
@@ -195,6 +215,7 @@ Frame SerialLink::transact(const protocol::Bytes& frame, std::uint8_t seq, std::
 }
 
 Frame SerialLink::request(Type type, const std::uint8_t* payload, std::uint8_t length) {
+  const std::lock_guard<std::mutex> lock(mutex_);
   const std::uint8_t seq = next_seq();
   const protocol::Bytes bytes = protocol::encode(type, seq, payload, length);
   if (bytes.size == 0)
@@ -212,18 +233,41 @@ void SerialLink::expect_ack(const Frame& reply, Type request) {
                     protocol::type_name(static_cast<std::uint8_t>(request)) + ", got " + protocol::type_name(acked));
 }
 
+void SerialLink::check_boot(std::uint16_t boot) {
+  std::optional<std::uint16_t> before;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    before = boot_;
+    boot_ = boot;
+    if (before && *before != boot) ++stats_.resets;
+  }
+  if (before && *before != boot)
+    throw BaseReset(*before, boot,
+                    "the robot base on " + path_ + " reset (boot " + std::to_string(*before) + " -> " +
+                        std::to_string(boot) + "): its encoders, clock and settings restarted, servo power is off");
+}
+
+std::optional<std::uint16_t> SerialLink::boot_id() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return boot_;
+}
+
 protocol::Version SerialLink::ping() {
   const Frame r = request(Type::ping);
   protocol::Version v{};
   if (hmv_decode_version(&r, &v) != HMV_ERR_NONE) throw LinkError("malformed VERSION reply from " + path_);
+  if (v.protocol != HMV_PROTOCOL_VERSION)
+    throw LinkError("the robot base on " + path_ + " speaks protocol " + std::to_string(v.protocol) +
+                    ", this host " + std::to_string(HMV_PROTOCOL_VERSION) + ": flash the matching firmware");
+  check_boot(v.boot_id);
   return v;
 }
 
 void SerialLink::set_speed(int left_us, int right_us) {
   require(left_us >= HMV_SPEED_MIN && left_us <= HMV_SPEED_MAX, "left_us",
-          "must be in -500..500 [us], got " + std::to_string(left_us));
+          range_text(HMV_SPEED_MIN, HMV_SPEED_MAX, "us") + std::to_string(left_us));
   require(right_us >= HMV_SPEED_MIN && right_us <= HMV_SPEED_MAX, "right_us",
-          "must be in -500..500 [us], got " + std::to_string(right_us));
+          range_text(HMV_SPEED_MIN, HMV_SPEED_MAX, "us") + std::to_string(right_us));
   std::uint8_t payload[4];
   hmv_put_u16(payload, static_cast<std::uint16_t>(static_cast<std::int16_t>(left_us)));
   hmv_put_u16(payload + 2, static_cast<std::uint16_t>(static_cast<std::int16_t>(right_us)));
@@ -234,6 +278,7 @@ protocol::Encoders SerialLink::encoders() {
   const Frame r = request(Type::get_encoders);
   protocol::Encoders e{};
   if (hmv_decode_encoders(&r, &e) != HMV_ERR_NONE) throw LinkError("malformed ENCODERS reply from " + path_);
+  check_boot(e.boot_id);
   return e;
 }
 
@@ -246,7 +291,7 @@ void SerialLink::servo_power(bool on) {
 
 void SerialLink::set_timeout(int timeout_ms) {
   require(timeout_ms >= static_cast<int>(HMV_TIMEOUT_MIN_MS) && timeout_ms <= static_cast<int>(HMV_TIMEOUT_MAX_MS),
-          "timeout_ms", "must be in 20..60000 [ms], got " + std::to_string(timeout_ms));
+          "timeout_ms", range_text(HMV_TIMEOUT_MIN_MS, HMV_TIMEOUT_MAX_MS, "ms") + std::to_string(timeout_ms));
   std::uint8_t payload[2];
   hmv_put_u16(payload, static_cast<std::uint16_t>(timeout_ms));
   expect_ack(request(Type::set_timeout, payload, 2), Type::set_timeout);
@@ -256,9 +301,20 @@ protocol::Status SerialLink::status() {
   const Frame r = request(Type::get_status);
   protocol::Status s{};
   if (hmv_decode_status(&r, &s) != HMV_ERR_NONE) throw LinkError("malformed STATUS reply from " + path_);
+  check_boot(s.boot_id);
   return s;
 }
 
 void SerialLink::reset_encoders() { expect_ack(request(Type::reset_encoders), Type::reset_encoders); }
+
+void SerialLink::set_interbyte(int interbyte_ms) {
+  require(interbyte_ms >= static_cast<int>(HMV_INTERBYTE_MIN_MS) &&
+              interbyte_ms <= static_cast<int>(HMV_INTERBYTE_MAX_MS),
+          "interbyte_ms",
+          range_text(HMV_INTERBYTE_MIN_MS, HMV_INTERBYTE_MAX_MS, "ms") + std::to_string(interbyte_ms));
+  std::uint8_t payload[2];
+  hmv_put_u16(payload, static_cast<std::uint16_t>(interbyte_ms));
+  expect_ack(request(Type::set_interbyte, payload, 2), Type::set_interbyte);
+}
 
 }  // namespace harmonav::robot

@@ -158,7 +158,7 @@ def test_uart(cod):
     v, st, e6, e7, e8, a9, a10, st2, e12 = replies(res, [1, 5, 6, 7, 8, 9, 10, 11, 12])
     vd = v.decode() if v else {}
     check(
-        v is not None and v.type == hp.VERSION and vd.get("protocol") == 1,
+        v is not None and v.type == hp.VERSION and vd.get("protocol") == hp.PROTOCOL_VERSION,
         f"ping -> version: {v}",
     )
     check(vd.get("transports", 0) & 2, f"EUSART transport reported: {vd}")

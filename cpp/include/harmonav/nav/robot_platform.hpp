@@ -55,8 +55,13 @@ struct RobotSetup {
   double settle_time{0.2};      //!< standing still before a frame is taken [s]
   int flush_frames{2};          //!< live camera: frames dropped before each look (stale buffers)
   void validate() const;        //!< throws ConfigError
-  //! Fills the wheel, odometry and footprint parts of a navigation configuration.
+  //! Fills the wheel, odometry and footprint parts of a navigation configuration and caps its speeds
+  //! (cap_speeds).
   void apply(NavConfig& config) const;
+  //! The wheels' limits win: caps the loop's reference speed at the servos' max_speed and the turn-in-place
+  //! speed at 0.8 of it, whatever set them (the pair's metadata, the command line). Call it after the last
+  //! change of `loop`; returns one warning naming the cap for each speed it lowered.
+  std::vector<std::string> cap_speeds(NavParams& loop) const;
 };
 RobotSetup robot_setup_from_json(const std::string& text, const std::string& source = {});
 std::string robot_setup_to_json(const RobotSetup& setup, int indent = 2);

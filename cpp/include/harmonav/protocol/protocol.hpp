@@ -29,6 +29,7 @@ enum class Type : std::uint8_t {
   set_timeout = HMV_MSG_SET_TIMEOUT,
   get_status = HMV_MSG_GET_STATUS,
   reset_encoders = HMV_MSG_RESET_ENCODERS,
+  set_interbyte = HMV_MSG_SET_INTERBYTE,
   ack = HMV_MSG_ACK,
   version = HMV_MSG_VERSION,
   encoders = HMV_MSG_ENCODERS,
@@ -64,7 +65,7 @@ class Parser {
   bool push(std::uint8_t byte) noexcept { return hmv_parser_push(&p_, byte) != 0; }
   //! The next complete valid frame, if any.
   bool next(Frame& out) noexcept { return hmv_parser_next(&p_, &out) != 0; }
-  //! After HMV_INTERBYTE_TIMEOUT_MS of silence: drops an incomplete frame.
+  //! After the inter-byte timeout of silence: drops an incomplete frame.
   bool flush(Frame& out) noexcept { return hmv_parser_flush(&p_, &out) != 0; }
   int pending() const noexcept { return hmv_parser_pending(&p_); }
   const ParserStats& stats() const noexcept { return p_.stats; }
