@@ -9,7 +9,8 @@
 // wheels stopped.
 //
 // Exit status: 0 goal reached, 1 no path (safe stop), 2 bad arguments or files,
-// 3 link or camera failure, 4 time limit, 5 stopped (Ctrl-C, end of recorded frames).
+// 3 link or camera failure, 4 time limit, 5 stopped (Ctrl-C, end of recorded frames),
+// 6 the base reset during the run (--on-base-reset stop: the wheels stopped).
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
@@ -238,10 +239,12 @@ int main(int argc, char** argv) {
   nav::NavResult result;
   std::vector<double> latencies;
   double v_ref = config.loop.speed;
+  int base_resets = 0;
   try {
     nav::FrameSource frames(o.source, o.width, o.height);
     robot::SerialLink link(o.port, setup.link);
-    nav::RobotPlatform platform(link, frames, setup, &g_stop, log);
+    nav::RobotPlatform platform(link, frames, setup, &g_stop, log,
+                                o.on_base_reset == "reinit" ? nav::BaseResetPolicy::reinit : nav::BaseResetPolicy::stop);
     platform.start();
     const nav::Pilot pilot(*pair, camera, config);
     v_ref = pilot.reference_speed();
@@ -250,6 +253,7 @@ int main(int argc, char** argv) {
                   o.source.c_str(), o.port.c_str(), mission.goal.x(), mission.goal.y(), config.loop.dt, v_ref);
     result = pilot.run(platform, mission);
     latencies = platform.latencies();
+    base_resets = platform.base_resets();
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "harmonav-navigate: %s\n", e.what());
     if (log) std::fclose(log);
@@ -297,6 +301,7 @@ int main(int argc, char** argv) {
                                  {"latency_median", med},
                                  {"latency_p99", p99},
                                  {"latency_samples", latencies.size()},
+                                 {"base_resets", base_resets},
                                  {"settings", settings}};
     try {
       write_text_file_atomic(o.summary, summary.dump(2) + "\n");
@@ -304,5 +309,5 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "harmonav-navigate: %s\n", e.what());
     }
   }
-  return exit_status(result.outcome, false);
+  return exit_status(result.outcome, base_resets > 0 && o.on_base_reset == "stop");
 }

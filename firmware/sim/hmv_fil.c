@@ -72,6 +72,7 @@ static int servo_on;
 static uint64_t sim_us;
 static int master = -1;
 static volatile sig_atomic_t stop_flag;
+static volatile sig_atomic_t reset_flag;
 
 /* ---- board.h for the bench ---------------------------------------------- */
 void board_servo_power(uint8_t on) { servo_on = on; }
@@ -137,11 +138,42 @@ static void wheel_step(wheel_t *w, enc_chan_t *e, double dt)
     }
 }
 
+/* ---- boot ------------------------------------------------------------------ */
+/* A new boot identifier at every start of the firmware (a start of the bench,
+ * or a reset by SIGUSR1), the firmware's state at its reset values. */
+static void boot(app_link_t *link, uint8_t cause)
+{
+    uint16_t previous = boot_id;
+    struct timespec ts;
+    clock_gettime(CLOCK_REALTIME, &ts);
+    do {
+        boot_id = (uint16_t)(((uint32_t)ts.tv_nsec ^ (uint32_t)ts.tv_sec ^ ((uint32_t)getpid() << 7)) & 0xFFFFu);
+        FILE *ur = fopen("/dev/urandom", "rb");
+        if (ur) {
+            uint16_t r;
+            if (fread(&r, sizeof r, 1, ur) == 1) boot_id ^= r;
+            fclose(ur);
+        }
+        ts.tv_nsec++;
+    } while (boot_id == previous);
+    sim_us = 0; /* the base's clock restarts */
+    app_init(cause, HMV_TRANSPORT_UART);
+    app_link_init(link, 0);
+}
+
 /* ---- pty ------------------------------------------------------------------ */
 static void on_signal(int s)
 {
     (void)s;
     stop_flag = 1;
+}
+
+/* SIGUSR1: the base resets (as at a brown-out): the firmware starts again on
+ * the same pty with a new boot identifier, counters at 0, servo power off. */
+static void on_reset(int s)
+{
+    (void)s;
+    reset_flag = 1;
 }
 
 static double now_s(void)
@@ -283,23 +315,12 @@ int main(int argc, char **argv)
     sa.sa_handler = on_signal;
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
+    sa.sa_handler = on_reset;
+    sigaction(SIGUSR1, &sa, NULL);
     signal(SIGPIPE, SIG_IGN);
 
-    /* A new boot identifier for every start of the bench (a restart is a base reset). */
-    {
-        struct timespec ts;
-        clock_gettime(CLOCK_REALTIME, &ts);
-        boot_id = (uint16_t)(((uint32_t)ts.tv_nsec ^ (uint32_t)ts.tv_sec ^ ((uint32_t)getpid() << 7)) & 0xFFFFu);
-        FILE *ur = fopen("/dev/urandom", "rb");
-        if (ur) {
-            uint16_t r;
-            if (fread(&r, sizeof r, 1, ur) == 1) boot_id ^= r;
-            fclose(ur);
-        }
-    }
     app_link_t link;
-    app_init(HMV_RESET_POWER_ON, HMV_TRANSPORT_UART);
-    app_link_init(&link, 0);
+    boot(&link, HMV_RESET_POWER_ON);
 
     const uint64_t step_us = 1000;            /* model step: 1 ms simulated */
     uint64_t next_log = 0;
@@ -307,6 +328,12 @@ int main(int argc, char **argv)
     double t0 = now_s();
 
     while (!stop_flag) {
+        if (reset_flag) {
+            reset_flag = 0;
+            boot(&link, HMV_RESET_MCLR);
+            t0 = now_s();
+            next_log = 0;
+        }
         /* Simulated time that should have elapsed by now. */
         uint64_t target = (uint64_t)((now_s() - t0) * P.speedup * 1e6);
         while (sim_us + step_us <= target) {

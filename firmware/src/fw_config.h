@@ -2,8 +2,8 @@
 #ifndef HMV_FW_CONFIG_H
 #define HMV_FW_CONFIG_H
 
-#define FW_VERSION_MAJOR 1u
-#define FW_VERSION_MINOR 0u
+#define FW_VERSION_MAJOR 2u
+#define FW_VERSION_MINOR 1u
 
 /* Clock: 20 MHz crystal -> PLL 96 MHz -> CPU 48 MHz, 12 MIPS. */
 #define FW_FOSC_HZ 48000000UL

@@ -42,15 +42,18 @@ static uint8_t encode_line(const char *line, uint8_t *b)
         return hmv_encode_set_timeout(b, cap, seq, (uint16_t)arg(line, "ms", 0));
     if (!strcmp(name, "get_status")) return hmv_encode_get_status(b, cap, seq);
     if (!strcmp(name, "reset_encoders")) return hmv_encode_reset_encoders(b, cap, seq);
+    if (!strcmp(name, "set_interbyte"))
+        return hmv_encode_set_interbyte(b, cap, seq, (uint16_t)arg(line, "ms", 0));
     if (!strcmp(name, "ack")) return hmv_encode_ack(b, cap, seq, (uint8_t)arg(line, "type", 0));
     if (!strcmp(name, "version")) {
         hmv_version_t v = {(uint8_t)arg(line, "protocol", 0), (uint8_t)arg(line, "major", 0),
-                           (uint8_t)arg(line, "minor", 0), (uint8_t)arg(line, "transports", 0)};
+                           (uint8_t)arg(line, "minor", 0), (uint8_t)arg(line, "transports", 0),
+                           (uint16_t)arg(line, "boot", 0)};
         return hmv_encode_version(b, cap, seq, &v);
     }
     if (!strcmp(name, "encoders")) {
         hmv_encoders_t e = {(int32_t)arg(line, "left", 0), (int32_t)arg(line, "right", 0),
-                            (uint32_t)arg(line, "t_us", 0)};
+                            (uint32_t)arg(line, "t_us", 0), (uint16_t)arg(line, "boot", 0)};
         return hmv_encode_encoders(b, cap, seq, &e);
     }
     if (!strcmp(name, "status")) {
@@ -58,7 +61,9 @@ static uint8_t encode_line(const char *line, uint8_t *b)
                           (uint16_t)arg(line, "timeout_ms", 0), (int16_t)arg(line, "left", 0),
                           (int16_t)arg(line, "right", 0),       (uint16_t)arg(line, "ok", 0),
                           (uint16_t)arg(line, "bad", 0),        (uint16_t)arg(line, "unknown", 0),
-                          (uint16_t)arg(line, "timeouts", 0)};
+                          (uint16_t)arg(line, "timeouts", 0),   (uint16_t)arg(line, "boot", 0),
+                          (uint16_t)arg(line, "lost", 0),       (uint16_t)arg(line, "interbyte_ms", 0),
+                          (uint16_t)arg(line, "retries", 0)};
         return hmv_encode_status(b, cap, seq, &s);
     }
     if (!strcmp(name, "error"))

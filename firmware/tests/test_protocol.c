@@ -60,17 +60,18 @@ static void test_encode_matches_definition(void)
 static void test_encode_bounds(void)
 {
     uint8_t buf[40];
-    uint8_t pl[20] = {0};
+    uint8_t pl[HMV_MAX_PAYLOAD + 1] = {0};
     memset(buf, 0xEE, sizeof buf);
     /* Too small a buffer: nothing written. */
     CHECK_EQ(hmv_encode_set_speed(buf, 9, 1, 1, 1), 0);
     CHECK_EQ(buf[0], 0xEE);
     CHECK_EQ(hmv_encode_set_speed(buf, 10, 1, 1, 1), 10);
     CHECK_EQ(buf[10], 0xEE);
-    CHECK_EQ(hmv_encode(buf, 40, 0x01, 0, pl, 17), 0);  /* payload too long */
+    CHECK_EQ(hmv_encode(buf, 40, 0x01, 0, pl, HMV_MAX_PAYLOAD + 1), 0); /* payload too long */
     CHECK_EQ(hmv_encode(buf, 40, 0x01, 0, NULL, 3), 0); /* NULL payload */
     CHECK_EQ(hmv_encode(NULL, 40, 0x01, 0, NULL, 0), 0);
-    CHECK_EQ(hmv_encode(buf, 40, 0x83, 0, pl, 16), HMV_MAX_FRAME);
+    CHECK_EQ(hmv_encode(buf, 40, 0x83, 0, pl, HMV_MAX_PAYLOAD), HMV_MAX_FRAME);
+    CHECK_EQ(HMV_MAX_FRAME, 30);
 }
 
 static uint8_t parse_all(hmv_parser_t *p, const uint8_t *d, size_t n, hmv_frame_t *frames, int max)
@@ -94,9 +95,9 @@ static void test_round_trips(void)
     hmv_frame_t f[2];
     hmv_parser_init(&p);
 
-    hmv_encoders_t e = {-123456789, 2000000001, 0xDEADBEEFu}, e2;
+    hmv_encoders_t e = {-123456789, 2000000001, 0xDEADBEEFu, 0xBEEF}, e2;
     uint8_t n = hmv_encode_encoders(buf, sizeof buf, 9, &e);
-    CHECK_EQ(n, 18);
+    CHECK_EQ(n, 20);
     CHECK_EQ(parse_all(&p, buf, n, f, 2), 1);
     CHECK_EQ(f[0].type, HMV_MSG_ENCODERS);
     CHECK_EQ(f[0].seq, 9);
@@ -104,14 +105,15 @@ static void test_round_trips(void)
     CHECK_EQ(e2.left, e.left);
     CHECK_EQ(e2.right, e.right);
     CHECK_EQ(e2.timestamp_us, e.timestamp_us);
+    CHECK_EQ(e2.boot_id, 0xBEEF);
 
-    hmv_status_t s = {0x0B, HMV_RESET_WATCHDOG, 750, -500, 499, 65535, 2, 3, 4}, s2;
+    hmv_status_t s = {0x0B, HMV_RESET_WATCHDOG, 750, -500, 499, 65535, 2, 3, 4, 0xA55A, 77, 5, 9}, s2;
     n = hmv_encode_status(buf, sizeof buf, 10, &s);
     CHECK_EQ(parse_all(&p, buf, n, f, 2), 1);
     CHECK_EQ(hmv_decode_status(&f[0], &s2), HMV_ERR_NONE);
     CHECK(memcmp(&s, &s2, sizeof s) == 0);
 
-    hmv_version_t v = {1, 2, 3, 3}, v2;
+    hmv_version_t v = {HMV_PROTOCOL_VERSION, 2, 3, 3, 4321}, v2;
     n = hmv_encode_version(buf, sizeof buf, 11, &v);
     CHECK_EQ(parse_all(&p, buf, n, f, 2), 1);
     CHECK_EQ(hmv_decode_version(&f[0], &v2), HMV_ERR_NONE);
@@ -298,9 +300,16 @@ static void test_type_table(void)
 {
     int known = 0;
     for (int t = 0; t < 256; t++) known += hmv_type_known((uint8_t)t);
-    CHECK_EQ(known, 13);
-    CHECK_EQ(hmv_type_payload_len(HMV_MSG_ENCODERS), 12);
-    CHECK_EQ(hmv_type_payload_len(HMV_MSG_STATUS), 16);
+    CHECK_EQ(known, 14);
+    CHECK_EQ(hmv_type_payload_len(HMV_MSG_ENCODERS), 14);
+    CHECK_EQ(hmv_type_payload_len(HMV_MSG_STATUS), 24);
+    CHECK_EQ(hmv_type_payload_len(HMV_MSG_SET_INTERBYTE), 2);
+    CHECK_EQ(hmv_reply_type(HMV_MSG_PING), HMV_MSG_VERSION);
+    CHECK_EQ(hmv_reply_type(HMV_MSG_GET_ENCODERS), HMV_MSG_ENCODERS);
+    CHECK_EQ(hmv_reply_type(HMV_MSG_GET_STATUS), HMV_MSG_STATUS);
+    CHECK_EQ(hmv_reply_type(HMV_MSG_SET_INTERBYTE), HMV_MSG_ACK);
+    CHECK_EQ(hmv_reply_type(HMV_MSG_ACK), 0xFF);
+    CHECK_EQ(hmv_reply_type(0x55), 0xFF);
     CHECK_EQ(hmv_type_payload_len(0x55), 0xFF);
 }
 

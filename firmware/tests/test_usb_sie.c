@@ -189,8 +189,21 @@ static void test_enumerate_and_bulk(void)
     for (int k = 0; k < 70; k++) msg[k] = (uint8_t)(k * 7);
     CHECK_EQ(usb_bdt[4].stat & DTS, 0);
     CHECK_EQ(sie_out(2, 4, msg, 64), 64);
+    /* handed over a few bytes per poll; meanwhile the SIE answers NAK */
+    CHECK(app_rx_n <= (int)USB_RX_BYTES_PER_POLL);
+    CHECK_EQ(sie_out(2, 4, msg + 64, 6), -1);
+    int polls = 0;
+    while (usb_rx_pending() && polls < 100) {
+        int before = app_rx_n;
+        usb_poll();
+        CHECK(app_rx_n - before <= (int)USB_RX_BYTES_PER_POLL);
+        polls++;
+    }
+    CHECK_EQ(app_rx_n, 64);
+    CHECK(polls >= 64 / (int)USB_RX_BYTES_PER_POLL - 1);
     CHECK_EQ(usb_bdt[4].stat & DTS, DTS);
     CHECK_EQ(sie_out(2, 4, msg + 64, 6), 6);
+    while (usb_rx_pending()) usb_poll();
     CHECK_EQ(app_rx_n, 70);
     CHECK(memcmp(app_rx, msg, 70) == 0);
 

@@ -99,7 +99,18 @@ std::string reply(std::uint8_t type, std::uint8_t seq, std::initializer_list<std
   return bytes(protocol::encode(static_cast<protocol::Type>(type), seq, p.data(), static_cast<std::uint8_t>(p.size())));
 }
 
-std::string version_reply(std::uint8_t seq) { return reply(HMV_MSG_VERSION, seq, {1, 2, 3, HMV_TRANSPORT_UART}); }
+std::string version_reply(std::uint8_t seq, std::uint16_t boot = 0x0102) {
+  return reply(HMV_MSG_VERSION, seq,
+               {HMV_PROTOCOL_VERSION, 2, 3, HMV_TRANSPORT_UART, static_cast<std::uint8_t>(boot & 0xFF),
+                static_cast<std::uint8_t>(boot >> 8)});
+}
+
+std::string encoders_reply(std::uint8_t seq, std::int32_t left, std::uint16_t boot) {
+  hmv_encoders_t e{left, left, 1000u, boot};
+  protocol::Bytes b;
+  b.size = hmv_encode_encoders(b.data.data(), static_cast<std::uint8_t>(b.data.size()), seq, &e);
+  return bytes(b);
+}
 
 // The next request fails as a vanished port, not as a timeout.
 void expect_vanished(SerialLink& link) {
@@ -152,7 +163,8 @@ TEST(SerialLink, RequestAndReplyThroughNoise) {
   });
   SerialLink link(base.path(), fast());
   const auto v = link.ping();
-  EXPECT_EQ(v.protocol, 1);
+  EXPECT_EQ(v.protocol, HMV_PROTOCOL_VERSION);
+  EXPECT_EQ(v.boot_id, 0x0102);
   EXPECT_EQ(v.fw_major, 2);
   link.set_speed(100, -100);
   link.stop();
@@ -168,7 +180,7 @@ TEST(SerialLink, RetriesAfterALostReplyThenTimesOut) {
     return std::string();
   });
   SerialLink link(base.path(), fast());
-  EXPECT_EQ(link.ping().protocol, 1);
+  EXPECT_EQ(link.ping().protocol, HMV_PROTOCOL_VERSION);
   EXPECT_EQ(link.stats().retries, 1u);
   const auto t0 = std::chrono::steady_clock::now();
   EXPECT_THROW(link.ping(), LinkTimeout);
@@ -196,6 +208,53 @@ TEST(SerialLink, IgnoresStaleRepliesAndReportsBaseErrors) {
   }
   EXPECT_THROW(link.set_speed(600, 0), ConfigError);
   EXPECT_THROW(link.set_timeout(5), ConfigError);
+}
+
+TEST(SerialLink, ABaseResetIsNamedOnceAndTheLinkGoesOn) {
+  // boot 7 until the third request, then boot 8 (the base reset in between)
+  FakeBase base([](const Frame& req, int index) {
+    const std::uint16_t boot = index < 2 ? 7 : 8;
+    if (req.type == HMV_MSG_PING) return version_reply(req.seq, boot);
+    return encoders_reply(req.seq, index < 2 ? 1020 : 3, boot);
+  });
+  SerialLink link(base.path(), fast());
+  link.ping();
+  EXPECT_EQ(link.encoders().left, 1020);
+  try {
+    link.encoders();
+    FAIL() << "the reset went unnoticed";
+  } catch (const BaseReset& e) {
+    EXPECT_EQ(e.previous_boot(), 7);
+    EXPECT_EQ(e.current_boot(), 8);
+    EXPECT_NE(std::string(e.what()).find("reset"), std::string::npos);
+  }
+  EXPECT_EQ(link.encoders().left, 3);  // the new boot is the current one now
+  EXPECT_EQ(link.stats().resets, 1u);
+  EXPECT_EQ(*link.boot_id(), 8);
+}
+
+TEST(SerialLink, FramesAfterTheReplyAreKeptForTheNextRequest) {
+  // each reply comes with the reply to the next request in the same write
+  FakeBase base([](const Frame& req, int index) {
+    if (index == 0) return version_reply(req.seq) + version_reply(static_cast<std::uint8_t>(req.seq + 1));
+    return std::string();  // silent afterwards
+  });
+  SerialLink link(base.path(), fast());
+  link.ping();
+  EXPECT_EQ(link.ping().protocol, HMV_PROTOCOL_VERSION);  // answered from the kept bytes
+  EXPECT_EQ(link.stats().retries, 0u);
+}
+
+TEST(SerialLink, ThePortIsOpenedExclusively) {
+  FakeBase base([](const Frame& req, int) { return version_reply(req.seq); });
+  SerialLink link(base.path(), fast());
+  try {
+    SerialLink second(base.path(), fast());
+    FAIL() << "a second link opened the port";
+  } catch (const LinkError& e) {
+    EXPECT_NE(std::string(e.what()).find("in use"), std::string::npos) << e.what();
+  }
+  link.ping();
 }
 
 TEST(SerialLink, AVanishedPortIsAClearError) {

@@ -6,6 +6,7 @@ from __future__ import annotations
 import os
 import pty
 import select
+import struct
 import shutil
 import subprocess
 import sys
@@ -16,7 +17,9 @@ import time
 import pytest
 
 from harmonav import ConfigError, protocol
-from harmonav.robot import BaseError, LinkError, LinkTimeout, Robot
+from harmonav.robot import BaseError, BaseReset, LinkError, LinkTimeout, Robot
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "firmware", "tests"))
 
 
 def fil_binary() -> str:
@@ -66,8 +69,10 @@ class FakeBase:
             self.vanish()
 
 
-def version_reply(seq: int) -> bytes:
-    return protocol.encode(protocol.Type.version, seq, bytes([1, 0, 9, 2]))
+def version_reply(seq: int, boot: int = 0x0102) -> bytes:
+    return protocol.encode(
+        protocol.Type.version, seq, bytes([protocol.PROTOCOL_VERSION, 0, 9, 2, boot & 0xFF, boot >> 8])
+    )
 
 
 def test_frames_are_the_firmwares():
@@ -155,9 +160,73 @@ def test_vanished_port_is_a_link_error_not_a_timeout():
         Robot("/dev/does-not-exist")
 
 
+def test_a_base_reset_is_named_in_python_too():
+    def respond(req, i):
+        boot = 7 if i < 2 else 8
+        if req.type == int(protocol.Type.ping):
+            return version_reply(req.seq, boot)
+        payload = struct.pack("<iiIH", 1020 if i < 2 else 3, 0, 5000, boot)
+        return protocol.encode(protocol.Type.encoders, req.seq, payload)
+
+    base = FakeBase(respond)
+    try:
+        robot = Robot(base.path, reply_timeout=0.05)
+        assert robot.ping().boot_id == 7
+        assert robot.encoders().left == 1020
+        with pytest.raises(BaseReset) as err:
+            robot.encoders()
+        assert (err.value.previous_boot, err.value.current_boot) == (7, 8)
+        assert robot.encoders().left == 3 and robot.boot_id == 8
+        # the port is this robot's alone
+        with pytest.raises(LinkError, match="in use"):
+            Robot(base.path)
+        robot.close()
+        Robot(base.path).close()  # free again once closed
+    finally:
+        base.close()
+
+
+def test_leaving_the_with_block_stops_the_wheels_and_switches_the_servos_off(bench):
+    _, path = bench
+    with Robot(path) as robot:
+        robot.set_timeout(5000)
+        robot.servo_power(True)
+        robot.set_speed(120, 120)
+        assert robot.status().speed_left == 120
+    with Robot(path) as robot:
+        status = robot.status()
+        assert status.speed_left == 0 and status.speed_right == 0 and not status.servo_power
+
+
+def test_a_retried_reset_encoders_executes_once(bench):
+    """A retry (same SEQ) of RESET_ENCODERS is answered from the base's last reply: the counts
+    gathered since the first one survive."""
+    _, path = bench
+    import hmvproto as hp  # the firmware tests' independent implementation
+
+    fd = os.open(path, os.O_RDWR | os.O_NOCTTY)
+    try:
+        link = hp.FdLink(fd)
+        link.request(hp.servo_power, 1)
+        link.request(hp.set_timeout, 5000)
+        link.request(hp.set_speed, 200, 200)
+        frame = hp.reset_encoders(77)
+        os.write(fd, frame)
+        assert link.read_frames(1.0)[0].seq == 77
+        time.sleep(0.5)  # 2 s of bench time at full speed: the wheels count
+        os.write(fd, frame)  # the host's retry: same bytes, same SEQ
+        assert link.read_frames(1.0)[0].seq == 77
+        e = link.request(hp.get_encoders).decode()
+        assert e["left"] > 4, e  # not zeroed again
+        st = link.request(hp.get_status).decode()
+        assert st["retries"] == 1
+    finally:
+        os.close(fd)
+
+
 @pytest.fixture
 def bench():
-    proc = subprocess.Popen([fil_binary(), "--speedup", "4"], stdout=subprocess.PIPE, text=True)
+    proc = subprocess.Popen([fil_binary(), "--speedup", "4", "--stay"], stdout=subprocess.PIPE, text=True)
     path = proc.stdout.readline().strip()
     assert path.startswith("/dev/")
     yield proc, path

@@ -199,8 +199,8 @@ RobotSetup load_robot_setup(const std::string& path) { return robot_setup_from_j
 // ------------------------------------------------------------------ platform
 
 RobotPlatform::RobotPlatform(robot::SerialLink& link, FrameSource& frames, RobotSetup setup,
-                             const std::atomic<bool>* stop, std::FILE* csv_log)
-    : link_(link), frames_(frames), setup_(setup), stop_(stop), csv_(csv_log) {
+                             const std::atomic<bool>* stop, std::FILE* csv_log, BaseResetPolicy on_reset)
+    : link_(link), frames_(frames), setup_(setup), stop_(stop), csv_(csv_log), on_reset_(on_reset) {
   setup_.validate();
   t0_ = next_tick_ = Clock::now();
   if (csv_) {
@@ -209,12 +209,16 @@ RobotPlatform::RobotPlatform(robot::SerialLink& link, FrameSource& frames, Robot
   }
 }
 
-void RobotPlatform::start() {
-  link_.ping();
+void RobotPlatform::set_up_base() {
   link_.set_timeout(setup_.command_timeout_ms);
   link_.reset_encoders();
   link_.servo_power(true);
   left_ = right_ = 0;
+}
+
+void RobotPlatform::start() {
+  link_.ping();
+  set_up_base();
   t0_ = next_tick_ = Clock::now();
 }
 
@@ -296,6 +300,25 @@ DriveResult RobotPlatform::drive(const robot::WheelSpeeds& ws, double dt, StepRe
     right_ = e.right;
     c.left_count = left_;
     c.right_count = right_;
+  } catch (const robot::BaseReset& e) {
+    // The counts restarted at 0: the step's motion is unknown, never a jump back to the origin.
+    ++base_resets_;
+    d.dp_left = d.dp_right = 0.0;
+    c.left_count = c.right_count = 0;
+    c.action = "base_reset";
+    if (on_reset_ == BaseResetPolicy::reinit) {
+      try {
+        set_up_base();
+      } catch (const std::exception& again) {
+        d.ok = false;
+        d.outcome = Outcome::error;
+        d.message = std::string("base reset, and setting it up again failed: ") + again.what();
+      }
+    } else {
+      d.ok = false;
+      d.outcome = Outcome::error;
+      d.message = std::string("base reset: ") + e.what();
+    }
   } catch (const robot::LinkError& e) {
     d.ok = false;
     d.outcome = Outcome::error;

@@ -81,6 +81,13 @@ struct CycleRecord {
   std::string action;
 };
 
+//! What the platform does when the base resets during a run (robot::BaseReset: brown-out, watchdog, reset pin).
+enum class BaseResetPolicy {
+  stop,    //!< end the run (Outcome::error, base_reset() true); the wheels stay stopped
+  reinit,  //!< set the base up again (timeout, encoders, servo power) and go on from the odometry pose;
+           //!< the step of the reset moves the odometry by nothing (its counts are lost with the reset)
+};
+
 //! The real robot. Every drive step sends SET_SPEED, waits for the sampling
 //! instant, and reads the encoders; every look stops the wheels, lets the robot
 //! settle and takes a frame. Link failures end the run (the base then stops by
@@ -89,7 +96,7 @@ struct CycleRecord {
 class RobotPlatform final : public Platform {
  public:
   RobotPlatform(robot::SerialLink& link, FrameSource& frames, RobotSetup setup, const std::atomic<bool>* stop = nullptr,
-                std::FILE* csv_log = nullptr);
+                std::FILE* csv_log = nullptr, BaseResetPolicy on_reset = BaseResetPolicy::stop);
   //! Pings the base, sets its command timeout, resets the encoders and switches the servos on.
   //! Throws robot::LinkError / robot::BaseError.
   void start();
@@ -102,6 +109,8 @@ class RobotPlatform final : public Platform {
   void halt() noexcept override;
 
   const std::vector<CycleRecord>& cycles() const noexcept { return cycles_; }
+  //! Base resets seen during the run (with BaseResetPolicy::stop the run ended at the first).
+  int base_resets() const noexcept { return base_resets_; }
   //! Frame-to-wheel-command latencies of the looks [s].
   std::vector<double> latencies() const;
   static const char* csv_header() noexcept;
@@ -109,12 +118,15 @@ class RobotPlatform final : public Platform {
  private:
   bool stopped() const noexcept { return stop_ && stop_->load(); }
   void log(const CycleRecord& c);
+  void set_up_base();
 
   robot::SerialLink& link_;
   FrameSource& frames_;
   RobotSetup setup_;
   const std::atomic<bool>* stop_;
   std::FILE* csv_;
+  BaseResetPolicy on_reset_;
+  int base_resets_{0};
   std::chrono::steady_clock::time_point t0_;
   std::chrono::steady_clock::time_point next_tick_;
   std::chrono::steady_clock::time_point frame_time_;
