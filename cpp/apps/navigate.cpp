@@ -14,10 +14,10 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -89,20 +89,16 @@ void define_options(CLI::App& app, Options& o) {
   app.add_option("--source", o.source,
                  "camera index (0), device (/dev/video0), video file, or folder of images (replayed in name order)")
       ->required();
-  app.add_option("--controllers", o.controllers, "controller pair file (format harmonav.controller_pair)")
-      ->required();
-  app.add_option("--goal", o.goal, "goal in the start frame [m]: FORWARD,LEFT (3,0 is 3 m straight ahead)")
-      ->required();
+  app.add_option("--controllers", o.controllers, "controller pair file (format harmonav.controller_pair)")->required();
+  app.add_option("--goal", o.goal, "goal in the start frame [m]: FORWARD,LEFT (3,0 is 3 m straight ahead)")->required();
   app.add_option("--goal-tolerance", o.goal_tolerance, "distance to the goal that counts as reached [m]")
       ->check(kFinite)
       ->capture_default_str();
-  app.add_option("--camera", o.camera,
-                 "camera file (format harmonav.camera); default: the simulator's pinhole camera");
+  app.add_option("--camera", o.camera, "camera file (format harmonav.camera); default: the simulator's pinhole camera");
   app.add_option("--robot", o.robot,
                  "robot file (format harmonav.robot: geometry, servos, encoders, link); default: the "
                  "values of docs/robot.md");
-  app.add_option("--dt", o.dt,
-                 "sampling time [s]; default: the pair's design (metadata sampling_time), else 0.1")
+  app.add_option("--dt", o.dt, "sampling time [s]; default: the pair's design (metadata sampling_time), else 0.1")
       ->check(kFinite);
   app.add_option("--speed", o.speed,
                  "reference speed v_ref [m/s]; default: the pair's design (metadata reference_speed), else "
@@ -124,10 +120,8 @@ void define_options(CLI::App& app, Options& o) {
       ->capture_default_str();
   app.add_option("--log", o.log, "CSV of every control cycle ('' for none)")->capture_default_str();
   app.add_option("--summary", o.summary, "JSON summary of the run (outcome, settings, latency), written atomically");
-  app.add_option("--width", o.width, "frame width a live camera is asked for [px]")
-      ->check(CLI::Range(1, 100000));
-  app.add_option("--height", o.height, "frame height a live camera is asked for [px]")
-      ->check(CLI::Range(1, 100000));
+  app.add_option("--width", o.width, "frame width a live camera is asked for [px]")->check(CLI::Range(1, 100000));
+  app.add_option("--height", o.height, "frame height a live camera is asked for [px]")->check(CLI::Range(1, 100000));
   app.add_flag("--quiet", o.quiet, "print nothing but errors and warnings");
 }
 
@@ -211,7 +205,8 @@ int main(int argc, char** argv) {
     if (o.on_base_reset != "stop" && o.on_base_reset != "reinit")
       throw ConfigError("--on-base-reset", "expected stop or reinit, got '" + o.on_base_reset + "'");
     // the wheels' limits win over the pair's metadata and the command line
-    for (const std::string& w : setup.cap_speeds(config.loop)) std::fprintf(stderr, "harmonav-navigate: %s\n", w.c_str());
+    for (const std::string& w : setup.cap_speeds(config.loop))
+      std::fprintf(stderr, "harmonav-navigate: %s\n", w.c_str());
     config.loop.feedback = nav::Feedback::odometry;  // the real robot knows its pose from its encoders only
     config.validate();
     const auto comma = o.goal.find(',');
@@ -243,8 +238,9 @@ int main(int argc, char** argv) {
   try {
     nav::FrameSource frames(o.source, o.width, o.height);
     robot::SerialLink link(o.port, setup.link);
-    nav::RobotPlatform platform(link, frames, setup, &g_stop, log,
-                                o.on_base_reset == "reinit" ? nav::BaseResetPolicy::reinit : nav::BaseResetPolicy::stop);
+    nav::RobotPlatform platform(
+        link, frames, setup, &g_stop, log,
+        o.on_base_reset == "reinit" ? nav::BaseResetPolicy::reinit : nav::BaseResetPolicy::stop);
     platform.start();
     const nav::Pilot pilot(*pair, camera, config);
     v_ref = pilot.reference_speed();

@@ -204,6 +204,7 @@ static void answer(app_link_t *l)
     uint32_t now = board_now();
     if (is_retry(l, now)) {
         app.retries++;
+        l->last_time = now; /* the window slides: a host's later retries are retries too */
         board_link_send(l->id, l->last_reply, l->last_reply_len);
         return;
     }

@@ -28,11 +28,14 @@ static uint32_t rnd(void)
     return (uint32_t)(rs >> 11);
 }
 
-static const uint8_t known[] = {0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07, 0x08, 0x80, 0x81, 0x82, 0x83, 0xFF};
+/* From docs/protocol.md, not from hmv_protocol.h: the types of protocol 2 and
+ * the longest payload (STATUS, 24 bytes). */
+static const uint8_t known[] = {0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07, 0x08, 0x09, 0x80, 0x81, 0x82, 0x83, 0xFF};
+#define REF_MAX_PAYLOAD 24
 
 typedef struct {
     uint8_t type, seq, len;
-    uint8_t payload[16];
+    uint8_t payload[REF_MAX_PAYLOAD];
     size_t offset; /* where the inserted frame starts in the segment */
 } ref_frame_t;
 
@@ -48,7 +51,7 @@ static size_t ref_decode(const uint8_t *s, size_t n, ref_frame_t *out, size_t ma
 {
     size_t i = 0, k = 0;
     while (i < n) {
-        if (s[i] != 0xA5 || i + 1 >= n || s[i + 1] > 16 || i + 6 + s[i + 1] > n) {
+        if (s[i] != 0xA5 || i + 1 >= n || s[i + 1] > REF_MAX_PAYLOAD || i + 6 + s[i + 1] > n) {
             i++;
             continue;
         }
@@ -98,13 +101,13 @@ int main(int argc, char **argv)
                 int k = (int)(rnd() % 24);
                 for (int j = 0; j < k; j++) {
                     uint32_t r = rnd() % 8;
-                    seg[n++] = r == 0 ? 0xA5 : r == 1 ? (uint8_t)(rnd() % 20) : (uint8_t)rnd();
+                    seg[n++] = r == 0 ? 0xA5 : r == 1 ? (uint8_t)(rnd() % (REF_MAX_PAYLOAD + 4)) : (uint8_t)rnd();
                 }
                 noise_bytes += k;
                 continue;
             }
-            uint8_t pl[16];
-            uint8_t len = (uint8_t)(rnd() % 17);
+            uint8_t pl[REF_MAX_PAYLOAD];
+            uint8_t len = (uint8_t)(rnd() % (REF_MAX_PAYLOAD + 1));
             for (int j = 0; j < len; j++) pl[j] = (uint8_t)rnd();
             uint8_t type = known[rnd() % sizeof known];
             uint8_t seq = (uint8_t)rnd();

@@ -1,8 +1,8 @@
 // Bindings of harmonav::robot.
+#include "harmonav/error.hpp"
 #include "harmonav/robot/odometry.hpp"
 #include "harmonav/robot/serial_link.hpp"
 #include "harmonav/robot/wheels.hpp"
-#include "harmonav/error.hpp"
 #include "params.hpp"
 
 namespace harmonav::python {
@@ -18,9 +18,11 @@ void bind_serial_link(py::module_& m) {
   static py::handle link_timeout = py::exception<LinkTimeout>(m, "LinkTimeout", link_error.ptr()).release();
   static py::handle base_error = py::exception<BaseError>(m, "BaseError", PyExc_RuntimeError).release();
   static py::handle base_reset = py::exception<BaseReset>(m, "BaseReset", PyExc_RuntimeError).release();
-  link_error.attr("__doc__") = "The serial port failed: it vanished (unplugged, peer closed), is in use, or an I/O call failed";
+  link_error.attr("__doc__") =
+      "The serial port failed: it vanished (unplugged, peer closed), is in use, or an I/O call failed";
   link_timeout.attr("__doc__") = "No valid reply came within the reply timeout, after every retry";
-  base_error.attr("__doc__") = "The base answered with an ERROR frame; .code is one of protocol.ERR_*, .request the request type";
+  base_error.attr("__doc__") =
+      "The base answered with an ERROR frame; .code is one of protocol.ERR_*, .request the request type";
   base_reset.attr("__doc__") =
       "The base reset (its boot identifier changed): encoders, clock and settings restarted, servo power off;\n"
       ".previous_boot and .current_boot are the two identifiers";
@@ -139,14 +141,16 @@ void bind_serial_link(py::module_& m) {
           [](SerialLink& l, protocol::Type type, const py::bytes& payload) {
             const std::string p = payload;
             if (p.size() > HMV_MAX_PAYLOAD)
-              throw ConfigError("payload", "at most " + std::to_string(HMV_MAX_PAYLOAD) + " bytes, got " +
-                                               std::to_string(p.size()));
+              throw ConfigError(
+                  "payload", "at most " + std::to_string(HMV_MAX_PAYLOAD) + " bytes, got " + std::to_string(p.size()));
             py::gil_scoped_release release;
             return l.request(type, reinterpret_cast<const std::uint8_t*>(p.data()),
                              static_cast<std::uint8_t>(p.size()));
           },
           py::arg("type"), py::arg("payload") = py::bytes(), "sends one request and returns its reply frame")
-      .def("__repr__", [](const SerialLink& l) { return repr_call("SerialLink", {{"path", py::repr(py::str(l.path())).cast<std::string>()}}); });
+      .def("__repr__", [](const SerialLink& l) {
+        return repr_call("SerialLink", {{"path", py::repr(py::str(l.path())).cast<std::string>()}});
+      });
 }
 
 }  // namespace

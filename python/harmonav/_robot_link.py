@@ -160,7 +160,15 @@ class Robot:
     def parser_stats(self) -> dict:
         """Dropped and corrupted frames seen on this link."""
         s = self.stats
-        keys = ("frames_ok", "bytes_skipped", "crc_errors", "length_errors", "truncated", "unknown_type", "overflows")
+        keys = (
+            "frames_ok",
+            "bytes_skipped",
+            "crc_errors",
+            "length_errors",
+            "truncated",
+            "unknown_type",
+            "overflows",
+        )
         return {k: s[k] for k in keys}
 
     @property

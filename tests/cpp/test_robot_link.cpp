@@ -139,7 +139,7 @@ TEST(Protocol, EncodesAndParsesTheFirmwaresFrames) {
   EXPECT_EQ(f.data[0], HMV_SOF);
   protocol::Parser p;
   Frame out{};
-  for (std::uint8_t b : {0x00, 0xA5, 0x13})  // noise, a false start
+  for (std::uint8_t b : {0x00, 0xA5, 0x30})  // noise, a false start (LEN 48 > HMV_MAX_PAYLOAD)
     p.push(b);
   for (const std::uint8_t* b = f.begin(); b != f.end(); ++b) p.push(*b);
   ASSERT_TRUE(p.next(out));

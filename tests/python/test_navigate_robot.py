@@ -141,7 +141,9 @@ def test_the_wheels_limits_win_over_the_pair_and_the_command_line(replay, bench,
     settings = json.loads((replay / "summary.json").read_text())["settings"]
     assert settings["speed"] == pytest.approx(SERVO_MAX)
     # and no wheel command beyond the servos' saturation: |offset| <= saturation_us
-    assert all(abs(int(r[k])) <= 200 for r in read_cycles(replay / "cycles.csv") for k in ("left_us", "right_us"))
+    assert all(
+        abs(int(r[k])) <= 200 for r in read_cycles(replay / "cycles.csv") for k in ("left_us", "right_us")
+    )
 
 
 def documented_options() -> set[str]:

@@ -6,8 +6,8 @@ from __future__ import annotations
 import os
 import pty
 import select
-import struct
 import shutil
+import struct
 import subprocess
 import sys
 import sysconfig
@@ -116,6 +116,9 @@ def test_replies_through_noise_and_corruption():
         with pytest.raises(ConfigError, match="timeout_ms"):
             robot.set_timeout(10)
         robot.close()
+        # a reply timeout as long as the base's retry window would make a retry execute twice
+        with pytest.raises(ConfigError, match="reply_timeout.*retry window"):
+            Robot(base.path, reply_timeout=protocol.RETRY_WINDOW_MS / 1000)
     finally:
         base.close()
 
@@ -198,30 +201,39 @@ def test_leaving_the_with_block_stops_the_wheels_and_switches_the_servos_off(ben
         assert status.speed_left == 0 and status.speed_right == 0 and not status.servo_power
 
 
-def test_a_retried_reset_encoders_executes_once(bench):
+def test_a_retried_reset_encoders_executes_once():
     """A retry (same SEQ) of RESET_ENCODERS is answered from the base's last reply: the counts
     gathered since the first one survive."""
-    _, path = bench
     import hmvproto as hp  # the firmware tests' independent implementation
 
+    # fast wheels (600 rpm: 40 pulses/s) so that they count within the retry window
+    proc = subprocess.Popen(
+        [fil_binary(), "--speedup", "4", "--max-rpm", "600", "--stay"], stdout=subprocess.PIPE, text=True
+    )
+    path = proc.stdout.readline().strip()
     fd = os.open(path, os.O_RDWR | os.O_NOCTTY)
     try:
         link = hp.FdLink(fd)
-        link.request(hp.servo_power, 1)
-        link.request(hp.set_timeout, 5000)
-        link.request(hp.set_speed, 200, 200)
+        assert link.request(hp.servo_power, 1).type == hp.ACK
+        assert link.request(hp.set_timeout, 5000).type == hp.ACK
+        assert link.request(hp.set_speed, 200, 200).type == hp.ACK
         frame = hp.reset_encoders(77)
         os.write(fd, frame)
-        assert link.read_frames(1.0)[0].seq == 77
-        time.sleep(0.5)  # 2 s of bench time at full speed: the wheels count
+        first = link.read_frames(1.0)[0]
+        assert first.seq == 77 and first.type == hp.ACK
+        time.sleep(0.15)  # 0.6 s of bench time at full speed, within the 1 s retry window
         os.write(fd, frame)  # the host's retry: same bytes, same SEQ
-        assert link.read_frames(1.0)[0].seq == 77
+        again = link.read_frames(1.0)[0]
+        assert again.seq == 77 and again.type == hp.ACK
         e = link.request(hp.get_encoders).decode()
         assert e["left"] > 4, e  # not zeroed again
+        assert e["timestamp_us"] < protocol.RETRY_WINDOW_MS * 1000 * 3, e
         st = link.request(hp.get_status).decode()
         assert st["retries"] == 1
     finally:
         os.close(fd)
+        proc.kill()
+        proc.wait()
 
 
 @pytest.fixture

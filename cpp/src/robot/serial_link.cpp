@@ -24,6 +24,10 @@ using Clock = std::chrono::steady_clock;
 void SerialLinkParams::validate() const {
   require(baud > 0, "baud", "must be > 0, got " + std::to_string(baud));
   require_positive(reply_timeout, "reply_timeout");
+  // a retry must reach the base within its retry window, or it is executed a second time
+  require(reply_timeout < HMV_RETRY_WINDOW_MS * 1e-3, "reply_timeout",
+          "must be below the base's retry window of " + std::to_string(HMV_RETRY_WINDOW_MS) + " ms [s], got " +
+              std::to_string(reply_timeout));
   require(retries >= 0 && retries <= 100, "retries", "must be in 0..100, got " + std::to_string(retries));
 }
 
@@ -257,8 +261,8 @@ protocol::Version SerialLink::ping() {
   protocol::Version v{};
   if (hmv_decode_version(&r, &v) != HMV_ERR_NONE) throw LinkError("malformed VERSION reply from " + path_);
   if (v.protocol != HMV_PROTOCOL_VERSION)
-    throw LinkError("the robot base on " + path_ + " speaks protocol " + std::to_string(v.protocol) +
-                    ", this host " + std::to_string(HMV_PROTOCOL_VERSION) + ": flash the matching firmware");
+    throw LinkError("the robot base on " + path_ + " speaks protocol " + std::to_string(v.protocol) + ", this host " +
+                    std::to_string(HMV_PROTOCOL_VERSION) + ": flash the matching firmware");
   check_boot(v.boot_id);
   return v;
 }
@@ -308,10 +312,9 @@ protocol::Status SerialLink::status() {
 void SerialLink::reset_encoders() { expect_ack(request(Type::reset_encoders), Type::reset_encoders); }
 
 void SerialLink::set_interbyte(int interbyte_ms) {
-  require(interbyte_ms >= static_cast<int>(HMV_INTERBYTE_MIN_MS) &&
-              interbyte_ms <= static_cast<int>(HMV_INTERBYTE_MAX_MS),
-          "interbyte_ms",
-          range_text(HMV_INTERBYTE_MIN_MS, HMV_INTERBYTE_MAX_MS, "ms") + std::to_string(interbyte_ms));
+  require(
+      interbyte_ms >= static_cast<int>(HMV_INTERBYTE_MIN_MS) && interbyte_ms <= static_cast<int>(HMV_INTERBYTE_MAX_MS),
+      "interbyte_ms", range_text(HMV_INTERBYTE_MIN_MS, HMV_INTERBYTE_MAX_MS, "ms") + std::to_string(interbyte_ms));
   std::uint8_t payload[2];
   hmv_put_u16(payload, static_cast<std::uint16_t>(interbyte_ms));
   expect_ack(request(Type::set_interbyte, payload, 2), Type::set_interbyte);

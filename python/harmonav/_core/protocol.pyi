@@ -3,7 +3,7 @@ The wire protocol to the robot base: the firmware's own codec
 """
 from __future__ import annotations
 import typing
-__all__: list[str] = ['ERR_BAD_LENGTH', 'ERR_NOT_REQUEST', 'ERR_POWER_OFF', 'ERR_RANGE', 'Frame', 'INTERBYTE_TIMEOUT_MS', 'MAX_FRAME', 'PROTOCOL_VERSION', 'Parser', 'SPEED_MAX', 'SPEED_MIN', 'STATUS_ERROR_STOP', 'STATUS_SERVO_POWER', 'STATUS_TIMED_OUT', 'TIMEOUT_DEFAULT_MS', 'TIMEOUT_MAX_MS', 'TIMEOUT_MIN_MS', 'Type', 'decode_ack', 'decode_encoders', 'decode_error', 'decode_status', 'decode_version', 'encode', 'encode_servo_power', 'encode_set_speed', 'encode_set_timeout', 'error_name', 'type_name']
+__all__: list[str] = ['ERR_BAD_LENGTH', 'ERR_NOT_REQUEST', 'ERR_POWER_OFF', 'ERR_RANGE', 'Frame', 'INTERBYTE_DEFAULT_MS', 'INTERBYTE_MAX_MS', 'INTERBYTE_MIN_MS', 'INTERBYTE_TIMEOUT_MS', 'MAX_FRAME', 'PROTOCOL_VERSION', 'Parser', 'RETRY_WINDOW_MS', 'SPEED_MAX', 'SPEED_MIN', 'STATUS_ERROR_STOP', 'STATUS_SERVO_POWER', 'STATUS_TIMED_OUT', 'TIMEOUT_DEFAULT_MS', 'TIMEOUT_MAX_MS', 'TIMEOUT_MIN_MS', 'Type', 'decode_ack', 'decode_encoders', 'decode_error', 'decode_status', 'decode_version', 'encode', 'encode_servo_power', 'encode_set_speed', 'encode_set_timeout', 'error_name', 'type_name']
 class Type:
     """
     Message types of the wire protocol (docs/protocol.md)
@@ -26,6 +26,8 @@ class Type:
     
       reset_encoders
     
+      set_interbyte
+    
       ack
     
       version
@@ -45,6 +47,7 @@ class Type:
     ping: typing.ClassVar[Type]
     reset_encoders: typing.ClassVar[Type]
     servo_power: typing.ClassVar[Type]
+    set_interbyte: typing.ClassVar[Type]
     set_speed: typing.ClassVar[Type]
     set_timeout: typing.ClassVar[Type]
     status: typing.ClassVar[Type]
@@ -126,9 +129,9 @@ def decode_ack(frame: Frame) -> int:
     """
     the acknowledged request type
     """
-def decode_encoders(frame: Frame) -> tuple[int, int, int]:
+def decode_encoders(frame: Frame) -> tuple[int, int, int, int]:
     """
-    (left, right, timestamp_us)
+    (left, right, timestamp_us, boot_id)
     """
 def decode_error(frame: Frame) -> tuple[int, int]:
     """
@@ -136,9 +139,9 @@ def decode_error(frame: Frame) -> tuple[int, int]:
     """
 def decode_status(frame: Frame) -> dict:
     ...
-def decode_version(frame: Frame) -> tuple[int, int, int, int]:
+def decode_version(frame: Frame) -> tuple[int, int, int, int, int]:
     """
-    (protocol, fw_major, fw_minor, transports)
+    (protocol, fw_major, fw_minor, transports, boot_id)
     """
 def encode(type: Type, seq: typing.SupportsInt | typing.SupportsIndex, payload: bytes = b'') -> bytes:
     """
@@ -158,9 +161,13 @@ ERR_BAD_LENGTH: int = 1
 ERR_NOT_REQUEST: int = 3
 ERR_POWER_OFF: int = 4
 ERR_RANGE: int = 2
-INTERBYTE_TIMEOUT_MS: int = 20
-MAX_FRAME: int = 22
-PROTOCOL_VERSION: int = 1
+INTERBYTE_DEFAULT_MS: int = 5
+INTERBYTE_MAX_MS: int = 1000
+INTERBYTE_MIN_MS: int = 1
+INTERBYTE_TIMEOUT_MS: int = 5
+MAX_FRAME: int = 30
+PROTOCOL_VERSION: int = 2
+RETRY_WINDOW_MS: int = 1000
 SPEED_MAX: int = 500
 SPEED_MIN: int = -500
 STATUS_ERROR_STOP: int = 4

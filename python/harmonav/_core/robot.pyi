@@ -2,9 +2,10 @@
 Wheel speeds (eq. 24, Algorithm 3) and encoder odometry (eq. 25)
 """
 from __future__ import annotations
+import harmonav._core.protocol
 import harmonav._core.sim
 import typing
-__all__: list[str] = ['BeyondNinety', 'BodyVelocity', 'EncoderParams', 'Encoders', 'Odometry', 'OdometryFormula', 'OdometryParams', 'SpeedHeading', 'WheelAction', 'WheelParams', 'WheelSpeeds', 'body_velocity', 'speed_heading', 'wheel_speeds', 'wrap_angle']
+__all__: list[str] = ['BaseError', 'BaseReset', 'BeyondNinety', 'BodyVelocity', 'EncoderParams', 'Encoders', 'LinkError', 'LinkTimeout', 'Odometry', 'OdometryFormula', 'OdometryParams', 'SerialLink', 'SerialLinkParams', 'SpeedHeading', 'WheelAction', 'WheelParams', 'WheelSpeeds', 'body_velocity', 'speed_heading', 'wheel_speeds', 'wrap_angle']
 class BeyondNinety:
     """
     Algorithm 3 beyond 90 degrees of heading error
@@ -386,6 +387,126 @@ class Encoders:
     @property
     def right_count(self) -> float:
         ...
+class LinkError(OSError):
+    """
+    The serial port failed: it vanished (unplugged, peer closed), is in use, or an I/O call failed
+    """
+class LinkTimeout(LinkError):
+    """
+    No valid reply came within the reply timeout, after every retry
+    """
+class BaseError(RuntimeError):
+    """
+    The base answered with an ERROR frame; .code is one of protocol.ERR_*, .request the request type
+    """
+class BaseReset(RuntimeError):
+    """
+    The base reset (its boot identifier changed): encoders, clock and settings restarted, servo power off;
+    .previous_boot and .current_boot are the two identifiers
+    """
+class SerialLinkParams:
+    """
+    The serial link's settings
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['baud', 'reply_timeout', 'retries']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def baud(self) -> int:
+        """
+        line speed (ignored by USB CDC and ptys)
+        """
+    @baud.setter
+    def baud(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def reply_timeout(self) -> float:
+        """
+        [s] wait for each reply
+        """
+    @reply_timeout.setter
+    def reply_timeout(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def retries(self) -> int:
+        """
+        requests sent again after a timeout before LinkTimeout
+        """
+    @retries.setter
+    def retries(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class SerialLink:
+    """
+    The robot base on a serial port (robot::SerialLink): one request at a time, each waiting
+    for its reply; retries with the same sequence number; the port opened exclusively;
+    BaseReset when the base's boot identifier changes. Safe to share between threads
+    (requests are serialised); the GIL is released while waiting for the base.
+    """
+    def __init__(self, path: str, params: SerialLinkParams = ...) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def encoders(self) -> tuple[int, int, int, int]:
+        """
+        (left, right, timestamp_us, boot_id)
+        """
+    def ping(self) -> tuple[int, int, int, int, int]:
+        """
+        (protocol, fw_major, fw_minor, transports, boot_id)
+        """
+    def request(self, type: harmonav._core.protocol.Type, payload: bytes = b'') -> harmonav._core.protocol.Frame:
+        """
+        sends one request and returns its reply frame
+        """
+    def reset_encoders(self) -> None:
+        ...
+    def servo_power(self, on: bool) -> None:
+        ...
+    def set_interbyte(self, interbyte_ms: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def set_speed(self, left_us: typing.SupportsInt | typing.SupportsIndex, right_us: typing.SupportsInt | typing.SupportsIndex) -> None:
+        """
+        wheel commands as pulse offsets [us] from 1500 us, positive = forward
+        """
+    def set_timeout(self, timeout_ms: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def status(self) -> dict:
+        """
+        the STATUS reply's fields
+        """
+    def stop(self) -> None:
+        ...
+    @property
+    def boot_id(self) -> int | None:
+        """
+        the base's boot identifier, once a reply carried it
+        """
+    @property
+    def params(self) -> SerialLinkParams:
+        ...
+    @property
+    def path(self) -> str:
+        ...
+    @property
+    def stats(self) -> dict:
+        """
+        requests answered, retries, stale replies, resets seen, and the parser's counters
+        """
 def body_velocity(wheels: WheelSpeeds, wheel_base: typing.SupportsFloat | typing.SupportsIndex) -> BodyVelocity:
     ...
 def speed_heading(u_x: typing.SupportsFloat | typing.SupportsIndex, u_y: typing.SupportsFloat | typing.SupportsIndex) -> SpeedHeading:

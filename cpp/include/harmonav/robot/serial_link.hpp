@@ -55,7 +55,7 @@ class BaseError : public std::runtime_error {
 
 struct SerialLinkParams {
   int baud{115200};           //!< line speed (ignored by USB CDC and ptys)
-  double reply_timeout{0.1};  //!< [s] wait for each reply (docs/protocol.md: 50 ms USB, 100 ms adapter)
+  double reply_timeout{0.1};  //!< [s] wait for each reply (docs/protocol.md), below the base's 1 s retry window
   int retries{2};             //!< requests sent again after a timeout before LinkTimeout
   void validate() const;      //!< throws ConfigError
 };
