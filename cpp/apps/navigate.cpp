@@ -56,19 +56,24 @@ struct Options {
   bool given(const char* name) const { return app->count(name) > 0; }
 };
 
+//! Reads `text` as a finite number into `value`; returns why it is not one ("" when it is).
+std::string read_finite(const std::string& text, double& value) {
+  std::size_t used = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (text.empty() || used != text.size()) return "expected a number, got '" + text + "'";
+  if (!std::isfinite(value)) return "must be finite, got " + text;
+  return std::string();
+}
+
 //! A floating-point value that is a finite number.
 const CLI::Validator kFinite(
     [](std::string& text) {
-      std::size_t used = 0;
       double v = 0.0;
-      try {
-        v = std::stod(text, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (text.empty() || used != text.size()) return "expected a number, got '" + text + "'";
-      if (!std::isfinite(v)) return "must be finite, got " + text;
-      return std::string();
+      return read_finite(text, v);
     },
     "NUMBER", "finite");
 
@@ -126,15 +131,9 @@ void define_options(CLI::App& app, Options& o) {
 }
 
 double parse_number(const std::string& flag, const std::string& text) {
-  std::size_t used = 0;
   double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty()) throw ConfigError(flag, "expected a number, got '" + text + "'");
-  require_finite(v, flag);
+  const std::string why = read_finite(text, v);
+  if (!why.empty()) throw ConfigError(flag, why);
   return v;
 }
 

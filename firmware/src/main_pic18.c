@@ -172,19 +172,28 @@ static uint16_t tmr1(void)
 
 /* A consistent view of the left channel's frame: re-read if a frame started
  * meanwhile (no need to mask the servo interrupt). */
-static uint16_t now16; /* Timer1 at the last clock() */
-static uint32_t clock(void)
+static uint16_t now16;       /* Timer1 at the last snapshot */
+static uint32_t snap_frames; /* servo_frames */
+static uint32_t snap_base;   /* clock_base */
+static uint16_t snap_since;  /* [tick] since the frame started */
+static void frame_snapshot(void)
 {
     uint8_t seq;
-    uint32_t base;
     uint16_t rise;
     do {
         seq = servo_frame_seq;
-        base = clock_base;
+        snap_frames = servo_frames;
+        snap_base = clock_base;
         rise = servo_l.rise;
         now16 = tmr1();
     } while (seq != servo_frame_seq);
-    return base + (uint16_t)(now16 - rise);
+    snap_since = (uint16_t)(now16 - rise);
+}
+
+static uint32_t clock(void)
+{
+    frame_snapshot();
+    return snap_base + snap_since;
 }
 
 uint32_t board_now(void) { return clock(); }
@@ -222,20 +231,9 @@ uint16_t board_boot_id(void) { return boot_id; }
 
 void board_read_encoders(hmv_encoders_t *out)
 {
-    uint8_t seq;
-    uint32_t frames;
-    uint16_t rise;
-    uint16_t now;
-
-    /* Time: frames since reset x 20 ms + ticks since this frame started.
-     * Re-read if a frame started meanwhile (no need to mask the servo IRQ). */
-    do {
-        seq = servo_frame_seq;
-        frames = servo_frames;
-        rise = servo_l.rise;
-        now = tmr1();
-    } while (seq != servo_frame_seq);
-    out->timestamp_us = frames * (uint32_t)SERVO_FRAME_US + (uint16_t)(now - rise) / SERVO_TICKS_PER_US;
+    /* Time: frames since reset x 20 ms + ticks since this frame started. */
+    frame_snapshot();
+    out->timestamp_us = snap_frames * (uint32_t)SERVO_FRAME_US + snap_since / SERVO_TICKS_PER_US;
 
     LOW_IRQ_OFF();
     out->left = enc_left.count;

@@ -24,6 +24,43 @@ T decode_or_throw(const Frame& f, Fn fn, const char* what) {
 
 }  // namespace
 
+py::dict parser_stats_dict(const protocol::ParserStats& s, py::dict d) {
+  d["frames_ok"] = s.frames_ok;
+  d["bytes_skipped"] = s.bytes_skipped;
+  d["crc_errors"] = s.crc_errors;
+  d["length_errors"] = s.length_errors;
+  d["truncated"] = s.truncated;
+  d["unknown_type"] = s.unknown_type;
+  d["overflows"] = s.overflows;
+  return d;
+}
+
+py::dict status_dict(const protocol::Status& s) {
+  py::dict d;
+  d["flags"] = s.flags;
+  d["reset_cause"] = s.reset_cause;
+  d["timeout_ms"] = s.timeout_ms;
+  d["speed_left"] = s.speed_left;
+  d["speed_right"] = s.speed_right;
+  d["frames_ok"] = s.frames_ok;
+  d["frames_bad"] = s.frames_bad;
+  d["frames_unknown"] = s.frames_unknown;
+  d["timeouts"] = s.timeouts;
+  d["boot_id"] = s.boot_id;
+  d["rx_overflows"] = s.rx_overflows;
+  d["interbyte_ms"] = s.interbyte_ms;
+  d["retries"] = s.retries;
+  return d;
+}
+
+py::tuple version_tuple(const protocol::Version& v) {
+  return py::make_tuple(v.protocol, v.fw_major, v.fw_minor, v.transports, v.boot_id);
+}
+
+py::tuple encoders_tuple(const protocol::Encoders& e) {
+  return py::make_tuple(e.left, e.right, e.timestamp_us, e.boot_id);
+}
+
 void bind_protocol(py::module_& m) {
   py::enum_<Type>(m, "Type", "Message types of the wire protocol (docs/protocol.md)")
       .value("ping", Type::ping)
@@ -108,57 +145,22 @@ void bind_protocol(py::module_& m) {
             while (p.flush(f)) out.push_back(f);
             return out;
           },
-          "after 20 ms of silence: drop an incomplete frame, return complete ones still buffered")
+          "after the inter-byte timeout of silence: drop an incomplete frame, return complete ones still buffered")
       .def_property_readonly("pending", &Parser::pending)
-      .def_property_readonly("stats",
-                             [](const Parser& p) {
-                               const ParserStats& s = p.stats();
-                               py::dict d;
-                               d["frames_ok"] = s.frames_ok;
-                               d["bytes_skipped"] = s.bytes_skipped;
-                               d["crc_errors"] = s.crc_errors;
-                               d["length_errors"] = s.length_errors;
-                               d["truncated"] = s.truncated;
-                               d["unknown_type"] = s.unknown_type;
-                               d["overflows"] = s.overflows;
-                               return d;
-                             })
+      .def_property_readonly("stats", [](const Parser& p) { return parser_stats_dict(p.stats()); })
       .def("reset", &Parser::reset);
 
   m.def(
       "decode_version",
-      [](const Frame& f) {
-        const auto v = decode_or_throw<Version>(f, hmv_decode_version, "VERSION");
-        return py::make_tuple(v.protocol, v.fw_major, v.fw_minor, v.transports, v.boot_id);
-      },
+      [](const Frame& f) { return version_tuple(decode_or_throw<Version>(f, hmv_decode_version, "VERSION")); },
       py::arg("frame"), "(protocol, fw_major, fw_minor, transports, boot_id)");
   m.def(
       "decode_encoders",
-      [](const Frame& f) {
-        const auto e = decode_or_throw<Encoders>(f, hmv_decode_encoders, "ENCODERS");
-        return py::make_tuple(e.left, e.right, e.timestamp_us, e.boot_id);
-      },
+      [](const Frame& f) { return encoders_tuple(decode_or_throw<Encoders>(f, hmv_decode_encoders, "ENCODERS")); },
       py::arg("frame"), "(left, right, timestamp_us, boot_id)");
   m.def(
       "decode_status",
-      [](const Frame& f) {
-        const auto s = decode_or_throw<Status>(f, hmv_decode_status, "STATUS");
-        py::dict d;
-        d["flags"] = s.flags;
-        d["reset_cause"] = s.reset_cause;
-        d["timeout_ms"] = s.timeout_ms;
-        d["speed_left"] = s.speed_left;
-        d["speed_right"] = s.speed_right;
-        d["frames_ok"] = s.frames_ok;
-        d["frames_bad"] = s.frames_bad;
-        d["frames_unknown"] = s.frames_unknown;
-        d["timeouts"] = s.timeouts;
-        d["boot_id"] = s.boot_id;
-        d["rx_overflows"] = s.rx_overflows;
-        d["interbyte_ms"] = s.interbyte_ms;
-        d["retries"] = s.retries;
-        return d;
-      },
+      [](const Frame& f) { return status_dict(decode_or_throw<Status>(f, hmv_decode_status, "STATUS")); },
       py::arg("frame"));
   m.def(
       "decode_ack",

@@ -11,6 +11,19 @@ using namespace harmonav::robot;
 
 namespace {
 
+//! A SerialLink request run without the GIL, its reply converted to Python with it.
+template <class R, class Convert>
+auto released(R (SerialLink::*request)(), Convert convert) {
+  return [request, convert](SerialLink& link) {
+    R reply{};
+    {
+      py::gil_scoped_release release;
+      reply = (link.*request)();
+    }
+    return convert(reply);
+  };
+}
+
 // The link's errors as Python exceptions: LinkError (an OSError) > LinkTimeout; BaseError (a
 // RuntimeError) with .code and .request; BaseReset (a RuntimeError) with .previous_boot and .current_boot.
 void bind_serial_link(py::module_& m) {
@@ -66,76 +79,28 @@ void bind_serial_link(py::module_& m) {
       .def_property_readonly(
           "stats",
           [](const SerialLink& l) {
-            const LinkStats& s = l.stats();
+            const LinkStats s = l.stats();
             py::dict d;
             d["requests"] = s.requests;
             d["retries"] = s.retries;
             d["stale"] = s.stale;
             d["resets"] = s.resets;
-            d["frames_ok"] = s.parser.frames_ok;
-            d["bytes_skipped"] = s.parser.bytes_skipped;
-            d["crc_errors"] = s.parser.crc_errors;
-            d["length_errors"] = s.parser.length_errors;
-            d["truncated"] = s.parser.truncated;
-            d["unknown_type"] = s.parser.unknown_type;
-            d["overflows"] = s.parser.overflows;
-            return d;
+            return parser_stats_dict(s.parser, d);
           },
           "requests answered, retries, stale replies, resets seen, and the parser's counters")
-      .def(
-          "ping",
-          [](SerialLink& l) {
-            protocol::Version v{};
-            {
-              py::gil_scoped_release release;
-              v = l.ping();
-            }
-            return py::make_tuple(v.protocol, v.fw_major, v.fw_minor, v.transports, v.boot_id);
-          },
-          "(protocol, fw_major, fw_minor, transports, boot_id)")
+      .def("ping", released(&SerialLink::ping, version_tuple), "(protocol, fw_major, fw_minor, transports, boot_id)")
       .def("set_speed", &SerialLink::set_speed, py::arg("left_us"), py::arg("right_us"), Guard(),
            "wheel commands as pulse offsets [us] from 1500 us, positive = forward")
-      .def(
-          "encoders",
-          [](SerialLink& l) {
-            protocol::Encoders e{};
-            {
-              py::gil_scoped_release release;
-              e = l.encoders();
-            }
-            return py::make_tuple(e.left, e.right, e.timestamp_us, e.boot_id);
-          },
-          "(left, right, timestamp_us, boot_id)")
+      .def("encoders", released(&SerialLink::encoders, encoders_tuple), "(left, right, timestamp_us, boot_id)")
       .def("stop", &SerialLink::stop, Guard())
       .def("servo_power", &SerialLink::servo_power, py::arg("on"), Guard())
       .def("set_timeout", &SerialLink::set_timeout, py::arg("timeout_ms"), Guard())
       .def("set_interbyte", &SerialLink::set_interbyte, py::arg("interbyte_ms"), Guard())
-      .def(
-          "status",
-          [](SerialLink& l) {
-            protocol::Status s{};
-            {
-              py::gil_scoped_release release;
-              s = l.status();
-            }
-            py::dict d;
-            d["flags"] = s.flags;
-            d["reset_cause"] = s.reset_cause;
-            d["timeout_ms"] = s.timeout_ms;
-            d["speed_left"] = s.speed_left;
-            d["speed_right"] = s.speed_right;
-            d["frames_ok"] = s.frames_ok;
-            d["frames_bad"] = s.frames_bad;
-            d["frames_unknown"] = s.frames_unknown;
-            d["timeouts"] = s.timeouts;
-            d["boot_id"] = s.boot_id;
-            d["rx_overflows"] = s.rx_overflows;
-            d["interbyte_ms"] = s.interbyte_ms;
-            d["retries"] = s.retries;
-            return d;
-          },
-          "the STATUS reply's fields")
+      .def("status", released(&SerialLink::status, status_dict), "the STATUS reply's fields")
       .def("reset_encoders", &SerialLink::reset_encoders, Guard())
+      .def("close", &SerialLink::close, Guard(),
+           "closes the port now (without commands: the base stops by its command timeout); later requests raise "
+           "LinkError")
       .def(
           "request",
           [](SerialLink& l, protocol::Type type, const py::bytes& payload) {

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "harmonav/protocol/protocol.hpp"
+
 namespace harmonav::python {
 
 namespace py = pybind11;
@@ -21,6 +23,13 @@ void bind_fuzzy(py::module_& m);
 void bind_control(py::module_& m);
 void bind_sim(py::module_& m);
 void bind_protocol(py::module_& m);
+
+//! Replies and counters of the wire protocol as Python values (bind_protocol.cpp), for every binding
+//! that returns them: the parser's counters (added to `into`), STATUS fields, VERSION and ENCODERS tuples.
+py::dict parser_stats_dict(const protocol::ParserStats& stats, py::dict into = py::dict());
+py::dict status_dict(const protocol::Status& status);
+py::tuple version_tuple(const protocol::Version& version);
+py::tuple encoders_tuple(const protocol::Encoders& encoders);
 
 //! Python repr of any object convertible to Python.
 template <class T>

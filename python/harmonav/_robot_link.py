@@ -114,6 +114,8 @@ class Robot:
 
     def close(self) -> None:
         """Closes the port (without commands: the base stops by its command timeout)."""
+        if self._link is not None:
+            self._link.close()
         self._link = None
         self._open = False
 

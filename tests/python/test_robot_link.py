@@ -183,8 +183,11 @@ def test_a_base_reset_is_named_in_python_too():
         # the port is this robot's alone
         with pytest.raises(LinkError, match="in use"):
             Robot(base.path)
+        link = robot.link  # a reference that outlives the Robot: the port is closed all the same
         robot.close()
         Robot(base.path).close()  # free again once closed
+        with pytest.raises(LinkError, match="closed"):
+            link.ping()
     finally:
         base.close()
 

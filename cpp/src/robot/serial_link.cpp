@@ -107,6 +107,12 @@ SerialLink::~SerialLink() {
   if (fd_ >= 0) ::close(fd_);
 }
 
+void SerialLink::close() {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+}
+
 void SerialLink::write_all(const protocol::Bytes& frame) {
   // One write() per frame: the base drops a frame whose bytes are more than 20 ms apart.
   std::size_t done = 0;
@@ -135,7 +141,7 @@ Frame SerialLink::transact(const protocol::Bytes& frame, std::uint8_t seq, std::
   // A frame answering this request, or not; throws for an ERROR reply.
   auto answers = [&](const Frame& r) {
     if (r.seq != seq) {
-      ++stats_.stale;
+      count(&LinkStats::stale);
       return false;
     }
     if (r.type == HMV_MSG_ERROR) {
@@ -145,14 +151,14 @@ Frame SerialLink::transact(const protocol::Bytes& frame, std::uint8_t seq, std::
                       "the robot base refused " + protocol::type_name(type) + ": " + protocol::error_name(e.code));
     }
     if (r.type != expected) {
-      ++stats_.stale;
+      count(&LinkStats::stale);
       return false;
     }
     return true;
   };
   const auto timeout = std::chrono::duration<double>(params_.reply_timeout);
   for (int attempt = 0; attempt <= params_.retries; ++attempt) {
-    if (attempt > 0) ++stats_.retries;
+    if (attempt > 0) count(&LinkStats::retries);
     write_all(frame);
     const auto deadline = Clock::now() + timeout;
     for (;;) {
@@ -163,7 +169,7 @@ Frame SerialLink::transact(const protocol::Bytes& frame, std::uint8_t seq, std::
           parser_.push(bytes[i]);
           while (parser_.next(f))
             if (answers(f)) {
-              stats_.parser = parser_.stats();
+              note_parser();
               backlog_.assign(bytes.begin() + static_cast<std::ptrdiff_t>(i + 1), bytes.end());
               return f;
             }
@@ -182,7 +188,7 @@ Frame SerialLink::transact(const protocol::Bytes& frame, std::uint8_t seq, std::
       if (ready == 0) {  // silence: a partial frame will not be completed
         while (parser_.flush(f))
           if (answers(f)) {
-            stats_.parser = parser_.stats();
+            note_parser();
             return f;
           }
         continue;
@@ -204,7 +210,7 @@ Frame SerialLink::transact(const protocol::Bytes& frame, std::uint8_t seq, std::
         parser_.push(buf[i]);
         while (parser_.next(f))
           if (answers(f)) {
-            stats_.parser = parser_.stats();
+            note_parser();
             // the rest is kept for the next request (a late reply, a frame of the parser's buffer)
             backlog_.insert(backlog_.begin(), buf + i + 1, buf + n);
             return f;
@@ -212,7 +218,7 @@ Frame SerialLink::transact(const protocol::Bytes& frame, std::uint8_t seq, std::
       }
     }
   }
-  stats_.parser = parser_.stats();
+  note_parser();
   throw LinkTimeout("no reply to " + protocol::type_name(type) + " from " + path_ + " within " +
                     std::to_string(static_cast<int>(params_.reply_timeout * 1e3)) + " ms, " +
                     std::to_string(params_.retries + 1) + " tries");
@@ -220,13 +226,14 @@ Frame SerialLink::transact(const protocol::Bytes& frame, std::uint8_t seq, std::
 
 Frame SerialLink::request(Type type, const std::uint8_t* payload, std::uint8_t length) {
   const std::lock_guard<std::mutex> lock(mutex_);
+  if (fd_ < 0) throw LinkError("the link to " + path_ + " is closed");
   const std::uint8_t seq = next_seq();
   const protocol::Bytes bytes = protocol::encode(type, seq, payload, length);
   if (bytes.size == 0)
     throw ConfigError("payload", "cannot encode a " + protocol::type_name(static_cast<std::uint8_t>(type)) +
                                      " request with " + std::to_string(length) + " payload bytes");
   const Frame reply = transact(bytes, seq, static_cast<std::uint8_t>(type));
-  ++stats_.requests;
+  count(&LinkStats::requests);
   return reply;
 }
 
@@ -243,12 +250,27 @@ void SerialLink::check_boot(std::uint16_t boot) {
     const std::lock_guard<std::mutex> lock(mutex_);
     before = boot_;
     boot_ = boot;
-    if (before && *before != boot) ++stats_.resets;
+    if (before && *before != boot) count(&LinkStats::resets);
   }
   if (before && *before != boot)
     throw BaseReset(*before, boot,
                     "the robot base on " + path_ + " reset (boot " + std::to_string(*before) + " -> " +
                         std::to_string(boot) + "): its encoders, clock and settings restarted, servo power is off");
+}
+
+LinkStats SerialLink::stats() const {
+  const std::lock_guard<std::mutex> lock(stats_mutex_);
+  return stats_;
+}
+
+void SerialLink::count(std::uint64_t LinkStats::*counter) {
+  const std::lock_guard<std::mutex> lock(stats_mutex_);
+  ++(stats_.*counter);
+}
+
+void SerialLink::note_parser() {
+  const std::lock_guard<std::mutex> lock(stats_mutex_);
+  stats_.parser = parser_.stats();
 }
 
 std::optional<std::uint16_t> SerialLink::boot_id() const {

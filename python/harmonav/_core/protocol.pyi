@@ -115,7 +115,7 @@ class Parser:
         """
     def flush(self) -> list[Frame]:
         """
-        after 20 ms of silence: drop an incomplete frame, return complete ones still buffered
+        after the inter-byte timeout of silence: drop an incomplete frame, return complete ones still buffered
         """
     def reset(self) -> None:
         ...
@@ -129,7 +129,7 @@ def decode_ack(frame: Frame) -> int:
     """
     the acknowledged request type
     """
-def decode_encoders(frame: Frame) -> tuple[int, int, int, int]:
+def decode_encoders(frame: Frame) -> tuple:
     """
     (left, right, timestamp_us, boot_id)
     """
@@ -139,7 +139,7 @@ def decode_error(frame: Frame) -> tuple[int, int]:
     """
 def decode_status(frame: Frame) -> dict:
     ...
-def decode_version(frame: Frame) -> tuple[int, int, int, int, int]:
+def decode_version(frame: Frame) -> tuple:
     """
     (protocol, fw_major, fw_minor, transports, boot_id)
     """

@@ -461,11 +461,15 @@ class SerialLink:
         ...
     def __repr__(self) -> str:
         ...
-    def encoders(self) -> tuple[int, int, int, int]:
+    def close(self) -> None:
+        """
+        closes the port now (without commands: the base stops by its command timeout); later requests raise LinkError
+        """
+    def encoders(self) -> tuple:
         """
         (left, right, timestamp_us, boot_id)
         """
-    def ping(self) -> tuple[int, int, int, int, int]:
+    def ping(self) -> tuple:
         """
         (protocol, fw_major, fw_minor, transports, boot_id)
         """

@@ -87,9 +87,13 @@ class SerialLink {
   SerialLink(const SerialLink&) = delete;
   SerialLink& operator=(const SerialLink&) = delete;
 
+  //! Closes the port now (waits for a request in progress); later requests throw LinkError.
+  void close();
+
   const std::string& path() const noexcept { return path_; }
   const SerialLinkParams& params() const noexcept { return params_; }
-  const LinkStats& stats() const noexcept { return stats_; }
+  //! A snapshot of the counters (safe while another thread waits for a reply).
+  LinkStats stats() const;
 
   protocol::Version ping();
   //! Wheel commands as pulse offsets [us] from 1500 us, -500..500, positive = forward.
@@ -115,6 +119,8 @@ class SerialLink {
   void expect_ack(const protocol::Frame& reply, protocol::Type request);
   void check_boot(std::uint16_t boot);
   std::uint8_t next_seq() noexcept { return seq_++; }
+  void count(std::uint64_t LinkStats::*counter);
+  void note_parser();
 
   std::string path_;
   SerialLinkParams params_;
@@ -124,7 +130,8 @@ class SerialLink {
   std::vector<std::uint8_t> backlog_;  //!< bytes read after the last reply, parsed at the next request
   std::optional<std::uint16_t> boot_;
   LinkStats stats_;
-  mutable std::mutex mutex_;
+  mutable std::mutex mutex_;        //!< one request at a time; boot_
+  mutable std::mutex stats_mutex_;  //!< stats_
 };
 
 }  // namespace harmonav::robot
