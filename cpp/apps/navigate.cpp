@@ -189,23 +189,22 @@ int main(int argc, char** argv) {
     config = nav::default_config(2.0 * setup.robot_radius);
     setup.apply(config);
     // dt and v_ref of the design (the pair's metadata), unless given on the command line
-    nav::apply_pair_settings(*pair, config.loop);
+    nav::apply_pair_settings(*pair, config);
     if (o.given("--dt")) config.loop.dt = o.dt;
     if (o.given("--speed")) config.loop.speed = o.speed;
-    if (o.given("--fraction")) config.loop.track_fraction = o.fraction;
+    if (o.given("--fraction")) config.track.fraction = o.fraction;
     if (o.given("--time-limit")) config.loop.time_limit = o.time_limit;
-    if (o.given("--planner")) config.loop.planner = nav::planner_kind_from_string(o.planner);
-    if (o.given("--turns")) config.loop.turns = nav::turn_mode_from_string(o.turns);
+    if (o.given("--planner")) config.plan.kind = nav::planner_kind_from_string(o.planner);
+    if (o.given("--turns")) config.track.turns = nav::turn_mode_from_string(o.turns);
     if (o.given("--first-step-rate")) {
       if (o.first_step_rate != "on" && o.first_step_rate != "off")
         throw ConfigError("--first-step-rate", "expected on or off, got '" + o.first_step_rate + "'");
-      config.loop.first_step_rate = o.first_step_rate == "on";
+      config.track.first_step_rate = o.first_step_rate == "on";
     }
     if (o.on_base_reset != "stop" && o.on_base_reset != "reinit")
       throw ConfigError("--on-base-reset", "expected stop or reinit, got '" + o.on_base_reset + "'");
     // the wheels' limits win over the pair's metadata and the command line
-    for (const std::string& w : setup.cap_speeds(config.loop))
-      std::fprintf(stderr, "harmonav-navigate: %s\n", w.c_str());
+    for (const std::string& w : setup.cap_speeds(config)) std::fprintf(stderr, "harmonav-navigate: %s\n", w.c_str());
     config.loop.feedback = nav::Feedback::odometry;  // the real robot knows its pose from its encoders only
     config.validate();
     const auto comma = o.goal.find(',');
@@ -271,11 +270,11 @@ int main(int argc, char** argv) {
     const nlohmann::json settings{{"dt", config.loop.dt},
                                   {"speed", config.loop.speed},
                                   {"reference_speed", v_ref},
-                                  {"fraction", config.loop.track_fraction},
+                                  {"fraction", config.track.fraction},
                                   {"time_limit", config.loop.time_limit},
-                                  {"planner", nav::to_string(config.loop.planner)},
-                                  {"turns", nav::to_string(config.loop.turns)},
-                                  {"first_step_rate", config.loop.first_step_rate},
+                                  {"planner", nav::to_string(config.plan.kind)},
+                                  {"turns", nav::to_string(config.track.turns)},
+                                  {"first_step_rate", config.track.first_step_rate},
                                   {"goal", {mission.goal.x(), mission.goal.y()}},
                                   {"goal_tolerance", mission.goal_tolerance},
                                   {"on_base_reset", o.on_base_reset},

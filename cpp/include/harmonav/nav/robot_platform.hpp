@@ -59,9 +59,9 @@ struct RobotSetup {
   //! (cap_speeds).
   void apply(NavConfig& config) const;
   //! The wheels' limits win: caps the loop's reference speed at the servos' max_speed and the turn-in-place
-  //! speed at 0.8 of it, whatever set them (the pair's metadata, the command line). Call it after the last
-  //! change of `loop`; returns one warning naming the cap for each speed it lowered.
-  std::vector<std::string> cap_speeds(NavParams& loop) const;
+  //! speed (look.spin_speed) at 0.8 of it, whatever set them (the pair's metadata, the command line). Call it
+  //! after the last change of `config`; returns one warning naming the cap for each speed it lowered.
+  std::vector<std::string> cap_speeds(NavConfig& config) const;
 };
 RobotSetup robot_setup_from_json(const std::string& text, const std::string& source = {});
 std::string robot_setup_to_json(const RobotSetup& setup, int indent = 2);
