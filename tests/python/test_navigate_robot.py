@@ -227,13 +227,20 @@ def test_the_end_of_the_recording_is_a_safe_stop(replay, bench):
 def test_a_lost_link_stops_with_a_clear_message(replay, bench):
     proc, pty = bench
     nav_proc = start_navigate(replay, pty)
-    time.sleep(1.5)
+    log = replay / "cycles.csv"
+    deadline = time.monotonic() + 30
+    while time.monotonic() < deadline and nav_proc.poll() is None:  # a few cycles, however loaded the machine
+        if log.exists() and len(read_cycles(log)) >= 4:
+            break
+        time.sleep(0.05)
+    logged = len(read_cycles(log))
+    assert logged >= 4, "the run got going before the base vanished"
     proc.kill()  # the base vanishes mid-run
     stdout, stderr = nav_proc.communicate(timeout=30)
     assert nav_proc.returncode == 3, stdout + stderr
     assert "serial link" in stdout + stderr and "vanished" in stdout + stderr
-    rows = read_cycles(replay / "cycles.csv")
-    assert len(rows) > 3  # every cycle before the loss reached the log
+    rows = read_cycles(log)
+    assert len(rows) >= logged  # every cycle before the loss reached the log
 
 
 def test_ctrl_c_stops_the_wheels(replay, bench):
