@@ -28,7 +28,12 @@ def _configure(tmp_path, *args, source=ROOT, env=None):
 def test_cmake_names_the_debian_package_of_every_missing_dependency(tmp_path):
     # Eigen's and nlohmann-json's config files and OpenCV's headers hidden, fuzzylite's .pc too:
     # one error lists the apt packages of all of them.
-    hidden = ["/usr/share/eigen3/cmake", "/usr/share/cmake/nlohmann_json", "/usr/include/opencv4"]
+    hidden = [
+        "/usr/share/eigen3/cmake",
+        "/usr/share/cmake/nlohmann_json",
+        "/usr/share/cmake/CLI11",
+        "/usr/include/opencv4",
+    ]
     r = _configure(
         tmp_path,
         "-DHARMONAV_BUILD_PYTHON=OFF",
@@ -43,6 +48,7 @@ def test_cmake_names_the_debian_package_of_every_missing_dependency(tmp_path):
     for package in (
         "libeigen3-dev",
         "nlohmann-json3-dev",
+        "libcli11-dev",
         "libopencv-core-dev",
         "libopencv-imgproc-dev",
         "libopencv-imgcodecs-dev",

@@ -84,9 +84,27 @@ void RobotSetup::apply(NavConfig& c) const {
   c.odometry.wheel_radius = wheel_radius;
   c.odometry.pulses_per_turn = pulses_per_turn;
   c.loop.robot_radius = robot_radius;
-  // the wheels cannot go faster than the servos
-  c.loop.speed = std::min(c.loop.speed, servo.max_speed);
-  c.look.spin_speed = std::min(c.look.spin_speed, 0.8 * servo.max_speed);
+  cap_speeds(c);
+}
+
+std::vector<std::string> RobotSetup::cap_speeds(NavConfig& c) const {
+  std::vector<std::string> warnings;
+  char buf[200];
+  if (!(c.loop.speed <= servo.max_speed)) {
+    std::snprintf(buf, sizeof buf,
+                  "reference speed %.4g m/s capped at the servos' max_speed %.4g m/s (robot file: servo.max_speed)",
+                  c.loop.speed, servo.max_speed);
+    warnings.emplace_back(buf);
+    c.loop.speed = servo.max_speed;
+  }
+  const double spin_cap = 0.8 * servo.max_speed;  // a turn in place keeps a margin for the wheels' spread
+  if (!(c.look.spin_speed <= spin_cap)) {
+    std::snprintf(buf, sizeof buf, "turn-in-place speed %.4g m/s capped at 0.8 x servo.max_speed = %.4g m/s",
+                  c.look.spin_speed, spin_cap);
+    warnings.emplace_back(buf);
+    c.look.spin_speed = spin_cap;
+  }
+  return warnings;
 }
 
 namespace {
@@ -153,8 +171,8 @@ RobotSetup load_robot_setup(const std::string& path) {
 // ------------------------------------------------------------------ platform
 
 RobotPlatform::RobotPlatform(robot::SerialLink& link, FrameSource& frames, RobotSetup setup,
-                             const std::atomic<bool>* stop, std::FILE* csv_log)
-    : link_(link), frames_(frames), setup_(setup), stop_(stop), csv_(csv_log) {
+                             const std::atomic<bool>* stop, std::FILE* csv_log, BaseResetPolicy on_reset)
+    : link_(link), frames_(frames), setup_(setup), stop_(stop), csv_(csv_log), on_reset_(on_reset) {
   setup_.validate();
   t0_ = next_tick_ = Clock::now();
   if (csv_) {
@@ -163,12 +181,16 @@ RobotPlatform::RobotPlatform(robot::SerialLink& link, FrameSource& frames, Robot
   }
 }
 
-void RobotPlatform::start() {
-  link_.ping();
+void RobotPlatform::set_up_base() {
   link_.set_timeout(setup_.command_timeout_ms);
   link_.reset_encoders();
   link_.servo_power(true);
   left_ = right_ = 0;
+}
+
+void RobotPlatform::start() {
+  link_.ping();
+  set_up_base();
   t0_ = next_tick_ = Clock::now();
 }
 
@@ -250,6 +272,25 @@ DriveResult RobotPlatform::drive(const robot::WheelSpeeds& ws, double dt, StepRe
     right_ = e.right;
     c.left_count = left_;
     c.right_count = right_;
+  } catch (const robot::BaseReset& e) {
+    // The counts restarted at 0: the step's motion is unknown, never a jump back to the origin.
+    ++base_resets_;
+    d.dp_left = d.dp_right = 0.0;
+    c.left_count = c.right_count = 0;
+    c.action = "base_reset";
+    if (on_reset_ == BaseResetPolicy::reinit) {
+      try {
+        set_up_base();
+      } catch (const std::exception& again) {
+        d.ok = false;
+        d.outcome = Outcome::error;
+        d.message = std::string("base reset, and setting it up again failed: ") + again.what();
+      }
+    } else {
+      d.ok = false;
+      d.outcome = Outcome::error;
+      d.message = std::string("base reset: ") + e.what();
+    }
   } catch (const robot::LinkError& e) {
     d.ok = false;
     d.outcome = Outcome::error;
