@@ -26,6 +26,7 @@
 #include "harmonav/error.hpp"
 #include "harmonav/io.hpp"
 #include "harmonav/nav/defaults.hpp"
+#include "harmonav/nav/mcap_log.hpp"
 #include "harmonav/nav/pair_settings.hpp"
 #include "harmonav/nav/robot_platform.hpp"
 #include "harmonav/vision/camera.hpp"
@@ -46,7 +47,7 @@ const char* kExitStatus =
 //! default here; `given()` tells whether it was on the command line.
 struct Options {
   std::string port, source, controllers, goal;
-  std::string camera, robot, planner, turns, first_step_rate, summary;
+  std::string camera, robot, planner, turns, first_step_rate, summary, mcap;
   std::string log{"navigate_cycles.csv"};
   std::string on_base_reset{"stop"};
   double dt{0.0}, speed{0.0}, fraction{0.0}, time_limit{0.0}, goal_tolerance{0.2};
@@ -125,6 +126,9 @@ void define_options(CLI::App& app, Options& o) {
       ->capture_default_str();
   app.add_option("--log", o.log, "CSV of every control cycle ('' for none)")->capture_default_str();
   app.add_option("--summary", o.summary, "JSON summary of the run (outcome, settings, latency), written atomically");
+  app.add_option("--mcap", o.mcap,
+                 "MCAP file of the run with ROS 2 messages (camera and binary images, planned and tracked paths, "
+                 "odometry pose, wheel commands, encoder counts; docs/mcap.md), written when the run ends");
   app.add_option("--width", o.width, "frame width a live camera is asked for [px]")->check(CLI::Range(1, 100000));
   app.add_option("--height", o.height, "frame height a live camera is asked for [px]")->check(CLI::Range(1, 100000));
   app.add_flag("--quiet", o.quiet, "print nothing but errors and warnings");
@@ -205,7 +209,8 @@ int main(int argc, char** argv) {
       throw ConfigError("--on-base-reset", "expected stop or reinit, got '" + o.on_base_reset + "'");
     // the wheels' limits win over the pair's metadata and the command line
     for (const std::string& w : setup.cap_speeds(config)) std::fprintf(stderr, "harmonav-navigate: %s\n", w.c_str());
-    config.loop.feedback = nav::Feedback::odometry;  // the real robot knows its pose from its encoders only
+    config.loop.feedback = nav::Feedback::odometry;            // the real robot knows its pose from its encoders only
+    if (!o.mcap.empty()) config.look.record_frames_every = 1;  // the MCAP log holds every look's images
     config.validate();
     const auto comma = o.goal.find(',');
     if (comma == std::string::npos)
@@ -259,6 +264,18 @@ int main(int argc, char** argv) {
   }
   if (log) std::fclose(log);
 
+  if (!o.mcap.empty()) {
+    try {
+      const std::string tmp = o.mcap + ".part";  // a reader never sees a half-written log
+      const auto messages = nav::write_mcap(result, tmp, /*simulated=*/false);
+      if (std::rename(tmp.c_str(), o.mcap.c_str()) != 0) throw ConfigError("--mcap", "cannot write '" + o.mcap + "'");
+      if (!o.quiet)
+        std::printf("harmonav-navigate: %llu messages to %s\n", (unsigned long long)messages, o.mcap.c_str());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "harmonav-navigate: %s\n", e.what());
+    }
+  }
+
   const double med = percentile(latencies, 0.5), p99 = percentile(latencies, 0.99);
   if (!o.quiet)
     std::printf(
@@ -283,7 +300,8 @@ int main(int argc, char** argv) {
                                   {"robot", o.robot},
                                   {"wheel_base", setup.wheel_base},
                                   {"max_wheel_speed", setup.servo.max_speed},
-                                  {"log", o.log}};
+                                  {"log", o.log},
+                                  {"mcap", o.mcap}};
     const nlohmann::json summary{{"outcome", nav::to_string(result.outcome)},
                                  {"message", result.message},
                                  {"time", result.time},

@@ -236,9 +236,21 @@ def _parameters(func) -> list[str]:
     try:
         return [p for p in inspect.signature(func).parameters if p not in ("self", "args", "kwargs")]
     except (TypeError, ValueError):
-        first = func.__doc__.strip().splitlines()[0]
-        inner = first[first.index("(") + 1 : first.rindex(")")]
-        names = [part.split(":")[0].strip() for part in inner.split(",")]
+        lines = func.__doc__.strip().splitlines()
+        # an overloaded function: the first overload's signature, "1. name(...)"
+        first = next((ln[3:] for ln in lines if ln.startswith("1. ")), lines[0])
+        inner = first[first.index("(") + 1 : first.rindex(") ->") if ") ->" in first else first.rindex(")")]
+        parts, depth, current = [], 0, ""
+        for ch in inner:  # split at the commas outside brackets (defaults hold commas)
+            depth += ch in "([{"
+            depth -= ch in ")]}"
+            if ch == "," and depth == 0:
+                parts.append(current)
+                current = ""
+            else:
+                current += ch
+        parts.append(current)
+        names = [part.split(":")[0].split("=")[0].strip() for part in parts]
         return [n for n in names if n and n not in ("self", "*", "/")]
 
 

@@ -286,7 +286,21 @@ class AdaptiveFuzzyController:
     def __getstate__(self) -> str:
         ...
     def __init__(self, *, fuzzy: harmonav._core.fuzzy.TSSystem, error_dynamics: ErrorDynamics, inputs: collections.abc.Sequence[InputSource], adaptation: AdaptationParams = ..., supervisory: SupervisoryParams = ..., fuzzy_enabled: bool = True, name: str = '') -> None:
-        ...
+        """
+        A stable adaptive fuzzy tracking controller, u = u_c + u_s (eq. 6).
+        
+        Args:
+            fuzzy: the zero-order Takagi-Sugeno system u_c(x | theta) (eq. 7); its singletons are theta's start.
+            error_dynamics: k of the Hurwitz polynomial (eq. 5) with Q and the Lyapunov P.
+            inputs: what feeds each fuzzy input (InputSource: state, error or reference, and a derivative).
+            adaptation: the adaptation law of eq. 9 (gain nu, per step or continuous, optional bound).
+            supervisory: the supervisory control of eq. 8 (V-bar, f^U, b_L).
+            fuzzy_enabled: False leaves the supervisory control alone (u_c = 0).
+            name: free text, kept in controller files.
+        
+        Raises:
+            ConfigError: inputs that do not match the fuzzy system or the plant order.
+        """
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: str) -> None:

@@ -170,11 +170,30 @@ class TSSystem:
         are kept as they are. Raises ConfigError naming the section, line and construct that cannot be
         represented (mamdani, linear outputs, min t-norm, OR or negated rules, weights, an incomplete
         rule base, other MF types). from_fis(s.to_fis()) evaluates as s does.
+        
+        Args:
+            path_or_text: a path (str or os.PathLike) of a .fis file, or the .fis text itself (a str
+                holding a newline or a [System] header).
+        
+        Returns:
+            TSSystem: the system, taking the .fis file's raw inputs.
         """
     def __eq__(self, arg0: TSSystem) -> bool:
         ...
     def __init__(self, *, inputs: collections.abc.Sequence[Partition], singletons: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], input_gains: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, output_gain: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
-        ...
+        """
+        A zero-order Takagi-Sugeno system (eq. 7).
+        
+        Args:
+            inputs: one Partition per input (triangular with structural flags, or membership functions).
+            singletons: theta, one per rule of the complete rule base (the product of the partition sizes),
+                row-major with the first input's MF index slowest.
+            input_gains: g, the gain of each input (default all 1): the partitions see g * x.
+            output_gain: g_u, multiplying the weighted average.
+        
+        Raises:
+            ConfigError: a singleton count that is not the rule count, non-positive gains.
+        """
     def __repr__(self) -> str:
         ...
     def basis(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:

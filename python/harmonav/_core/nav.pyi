@@ -1300,14 +1300,32 @@ class Navigator:
     The see-plan-track loop in a simulated world
     """
     def __init__(self, world: World, controllers: harmonav._core.control.ControllerPair, camera: harmonav._core.vision.CameraModel, config: NavConfig = ...) -> None:
-        ...
+        """
+        A navigation of `world` (sect. 4.2-4.5), ready to run.
+        
+        Args:
+            world: obstacles, start pose and goal (nav.example_world, nav.load_world, a BARN scene).
+            controllers: the x- and y-direction controllers (a ControllerPair, copied).
+            camera: the camera model seeing the floor (nav.default_camera(), vision.load_camera).
+            config: every stage's parameters; nav.default_config(controllers=pair) takes dt and v_ref
+                from the pair's metadata.
+        
+        Raises:
+            ConfigError: a bad configuration, or a start inside an obstacle.
+        """
     def __repr__(self) -> str:
         """
         ``ClassName(field=value, ...)`` over the object's public properties.
         """
     def run(self) -> NavResult:
         """
-        Runs one navigation (releases the GIL: runs in threads go in parallel)
+        Runs one navigation until the goal, a collision, no path or the time limit.
+        
+        Returns:
+            NavResult: the outcome, metrics (IAE, path length, clearance, BARN score), the step log
+            (steps) and each look (looks_log).
+        
+        Releases the GIL: runs in threads go in parallel.
         """
     @property
     def config(self) -> NavConfig:

@@ -224,8 +224,17 @@ class Optimizer:
         """
     def minimize(self, problem: Problem, *, seed: typing.SupportsInt | typing.SupportsIndex = 0, threads: typing.SupportsInt | typing.SupportsIndex = 1, record_history: bool = True, callback: collections.abc.Callable | None = None) -> Result:
         """
-        Minimise the problem. Same seed, same result, whatever the thread count (threads=0: one per core).
-        callback(IterationRecord) is called after every iteration; returning False stops the run.
+        Minimises the problem. Same seed, same result, whatever the thread count.
+        
+        Args:
+            problem: the bounds and the batch cost (a Problem, FunctionProblem or a design problem).
+            seed: the random seed.
+            threads: threads evaluating each iteration's candidates (0: one per core).
+            record_history: keep the best cost of every iteration in the result's history.
+            callback: called with an IterationRecord after every iteration; returning False stops the run.
+        
+        Returns:
+            Result: the best vector, its cost, the evaluations used, why the run stopped, the history.
         """
     @property
     def batch_size(self) -> int:
@@ -548,7 +557,22 @@ class DyHS(Optimizer):
     the whole memory improvised every iteration
     """
     def __init__(self, *, memory_size: typing.SupportsInt | typing.SupportsIndex = 10, hmcr_min: typing.SupportsFloat | typing.SupportsIndex = 0.7, hmcr_max: typing.SupportsFloat | typing.SupportsIndex = 0.99, par_min: typing.SupportsFloat | typing.SupportsIndex = 0.1, par_max: typing.SupportsFloat | typing.SupportsIndex = 0.9, bandwidth: typing.SupportsFloat | typing.SupportsIndex = 0.01, merge: MergeRule = MergeRule.best_of_union, iterations: typing.SupportsInt | typing.SupportsIndex = 200, target_cost: typing.SupportsFloat | typing.SupportsIndex = ..., max_seconds: typing.SupportsFloat | typing.SupportsIndex = ..., max_evaluations: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
-        ...
+        """
+        DyHS with the given settings (the defaults: the paper's).
+        
+        Args:
+            memory_size: HMS, the harmonies in the memory.
+            hmcr_min: HMCR at the first iteration; it rises linearly to hmcr_max (eq. 17).
+            hmcr_max: HMCR at the last iteration.
+            par_min: PAR at the first iteration; it rises linearly to par_max (eq. 17).
+            par_max: PAR at the last iteration.
+            bandwidth: bw, the pitch adjustment's step, relative to each variable's range.
+            merge: how an iteration's new harmonies enter the memory (MergeRule).
+            iterations: improvisations (iterations) to run.
+            target_cost: stop when the best cost reaches it.
+            max_seconds: stop after this much wall-clock time [s] (default: no limit).
+            max_evaluations: stop after this many cost evaluations (0: no limit).
+        """
     def __repr__(self) -> str:
         ...
     def hmcr_at(self, g: typing.SupportsInt | typing.SupportsIndex) -> float:

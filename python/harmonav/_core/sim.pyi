@@ -371,7 +371,20 @@ def make_reference_table(controller: harmonav._core.control.AdaptiveFuzzyControl
 @typing.overload
 def simulate(controller: harmonav._core.control.AdaptiveFuzzyController, plant: Plant, reference: Reference, options: SimulationOptions = ...) -> SimulationResult:
     """
-    Algorithm 1: simulate the controller on the plant and return the IAE (eq. 11)
+    Algorithm 1: simulates the controller on the plant tracking the reference; returns the IAE (eq. 11).
+    
+    Args:
+        controller: the adaptive fuzzy controller; it is copied, so its own theta is not adapted.
+        plant: the plant of eq. 1 (Plant.integrator(), Plant.linear(...), ...), integrated by RK4.
+        reference: r_m(t) and its derivatives (Reference.sine(...), Reference.table(...), ...), or a
+            ReferenceTable sampled beforehand by make_reference_table.
+        options: PST (t_final), the sampling time dt, RK4 substeps, q0, and record=True to keep Traces.
+    
+    Returns:
+        SimulationResult: the IAE, whether the run diverged, the final theta and, with record=True,
+        the traces.
+    
+    Releases the GIL: simulations in threads run in parallel.
     """
 @typing.overload
 def simulate(controller: harmonav._core.control.AdaptiveFuzzyController, plant: Plant, reference: ReferenceTable, options: SimulationOptions = ...) -> SimulationResult:

@@ -317,12 +317,26 @@ class Pipeline:
     Algorithm 2: camera frame -> binary image (free floor 255)
     """
     def __init__(self, params: PipelineParams = ...) -> None:
-        ...
+        """
+        Algorithm 2 with the given settings.
+        
+        Args:
+            params: blur, contrast, threshold method and free side (PipelineParams, validated).
+        """
     def __repr__(self) -> str:
         ...
     def run(self, image: numpy.ndarray) -> numpy.typing.NDArray[numpy.uint8]:
         """
-        The binary image (uint8, 255 free floor, 0 otherwise); the input is not copied.
+        Runs Algorithm 2 on one frame.
+        
+        Args:
+            image: the camera frame, (h, w, 3) BGR or (h, w) grey uint8; it is not copied.
+        
+        Returns:
+            numpy.ndarray: the binary image (h, w) uint8, 255 on free floor, 0 elsewhere.
+        
+        Raises:
+            ConfigError: an empty image, a wrong dtype or shape.
         """
     def run_stages(self, image: numpy.ndarray) -> dict:
         """
