@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
+from test_navigate_robot import bench, navigate_command, replay  # noqa: F401  (fixtures)
 
 from harmonav import ConfigError, nav
 from harmonav.cli.main import main
@@ -158,42 +159,23 @@ def test_write_run_without_frames_logs_no_images(tmp_path):
     assert count == summary.statistics.message_count
 
 
-def test_harmonav_navigate_on_the_robot_writes_the_same_log(tmp_path):
+def test_harmonav_navigate_on_the_robot_writes_the_same_log(replay, bench):  # noqa: F811  (fixtures)
     """harmonav-navigate through the firmware-in-the-loop bench, with --mcap."""
     import subprocess
 
     from rosbags.highlevel import AnyReader
     from rosbags.typesys import Stores, get_typestore
-    from test_navigate_robot import CORRIDOR, app, navigate_command
 
-    world = nav.world_from_json(json.dumps(CORRIDOR))
-    renderer = nav.Renderer(nav.default_camera())
-    frames = tmp_path / "frames"
-    frames.mkdir()
-    import cv2
-
-    from harmonav import sim
-
-    for i, x in enumerate(np.linspace(0.0, 1.2, 16)):
-        cv2.imwrite(str(frames / f"frame_{i:03d}.png"), renderer.render(world, sim.Pose(x=float(x)), 0.0))
-    nav.default_controllers().save(str(tmp_path / "pair.json"))
-    bench = subprocess.Popen([app("harmonav-fil"), "--stay"], stdout=subprocess.PIPE, text=True)
-    try:
-        pty = bench.stdout.readline().strip()
-        out = subprocess.run(
-            [*navigate_command(tmp_path, pty), "--mcap", str(tmp_path / "robot.mcap")],
-            capture_output=True,
-            text=True,
-            timeout=120,
-        )
-    finally:
-        bench.kill()
-        bench.wait()
+    _, pty = bench
+    log = replay / "robot.mcap"
+    out = subprocess.run(
+        [*navigate_command(replay, pty), "--mcap", str(log)], capture_output=True, text=True, timeout=120
+    )
     assert out.returncode == 0, out.stdout + out.stderr
-    summary = json.loads((tmp_path / "summary.json").read_text())
-    assert summary["settings"]["mcap"] == str(tmp_path / "robot.mcap")
+    summary = json.loads((replay / "summary.json").read_text())
+    assert summary["settings"]["mcap"] == str(log)
     counts = Counter()
-    with AnyReader([tmp_path / "robot.mcap"], default_typestore=get_typestore(Stores.ROS2_HUMBLE)) as reader:
+    with AnyReader([log], default_typestore=get_typestore(Stores.ROS2_HUMBLE)) as reader:
         topics = {c.topic: c.msgtype for c in reader.connections}
         for connection, _, raw in reader.messages():
             counts[connection.topic] += 1
@@ -203,4 +185,4 @@ def test_harmonav_navigate_on_the_robot_writes_the_same_log(tmp_path):
     assert counts["/pose"] == counts["/wheels/command"] == summary["cycles"] > 10
     assert counts["/camera/image"] == counts["/camera/binary"] == summary["looks"] >= 1
     assert last.data[0] > 5  # the firmware turned the wheels, the encoders counted
-    assert not (tmp_path / "robot.mcap.part").exists()
+    assert not (replay / "robot.mcap.part").exists()
