@@ -179,6 +179,7 @@ def test_every_documented_option_works(replay, bench, tmp_path):
         "--on-base-reset": "reinit",
         "--log": str(log),
         "--summary": str(summary),
+        "--mcap": str(tmp_path / "run.mcap"),
         "--width": "640",
         "--height": "480",
         "--quiet": None,
@@ -195,6 +196,7 @@ def test_every_documented_option_works(replay, bench, tmp_path):
     assert (s["planner"], s["turns"], s["first_step_rate"]) == ("image", "held", True)
     assert s["on_base_reset"] == "reinit" and s["camera_size"] == [640, 480] and s["log"] == str(log)
     assert len(read_cycles(log)) >= 1
+    assert s["mcap"] == str(tmp_path / "run.mcap") and (tmp_path / "run.mcap").stat().st_size > 100
 
 
 @pytest.mark.parametrize(
