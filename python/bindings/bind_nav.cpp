@@ -1,4 +1,6 @@
 // Bindings of harmonav::nav.
+#include <pybind11/typing.h>
+
 #include "harmonav/nav/defaults.hpp"
 #include "harmonav/nav/floor_map.hpp"
 #include "harmonav/nav/navigator.hpp"
@@ -105,14 +107,6 @@ void bind_nav(py::module_& m) {
                                           {"length", pyrepr_double(c.length)},
                                           {"narrowest", pyrepr_double(c.narrowest)}});
       });
-  m.def(
-      "check_passage",
-      [](const World& w, double radius, double side_margin, double resolution) {
-        py::gil_scoped_release release;
-        return check_passage(w, radius, side_margin, resolution);
-      },
-      py::arg("world"), py::arg("radius"), py::arg("side_margin") = 0.03, py::arg("resolution") = 0.02,
-      "grid search over the footprint's centre, obstacles standing still only");
   ParamsBinder<World>(m, "World", "A world: floor, obstacles, start and goal")
       .field("name", &World::name)
       .field("start", &World::start)
@@ -134,6 +128,15 @@ void bind_nav(py::module_& m) {
   m.def("world_from_json", &world_from_json, py::arg("text"), py::arg("source") = "");
   m.def("load_world", &load_world, py::arg("path"));
   m.def("world_to_json", &world_to_json, py::arg("world"), py::arg("indent") = 2);
+  m.def(
+      "check_passage",
+      [](const World& w, double radius, double side_margin, double resolution) {
+        const World copy = w;  // another thread may change the Python object while the search runs
+        py::gil_scoped_release release;
+        return check_passage(copy, radius, side_margin, resolution);
+      },
+      py::arg("world"), py::arg("radius"), py::arg("side_margin") = 0.03, py::arg("resolution") = 0.02,
+      "grid search over the footprint's centre, obstacles standing still only");
   m.def("save_world", &save_world, py::arg("world"), py::arg("path"));
 
   ParamsBinder<RenderParams>(m, "RenderParams", "The simulated camera")
@@ -329,7 +332,8 @@ void bind_nav(py::module_& m) {
       .def_property_readonly("seen", [](const MapSnapshot& s) { return to_array(s.seen); })
       .def_property_readonly("traversed", [](const MapSnapshot& s) { return to_array(s.traversed); })
       .def("empty", &MapSnapshot::empty);
-  py::class_<NavResult>(m, "NavResult", "Metrics and logs of one navigation")
+  // dynamic_attr: the step log is built once, on first access, and kept in the instance
+  py::class_<NavResult>(m, "NavResult", "Metrics and logs of one navigation", py::dynamic_attr())
       .def_readonly("outcome", &NavResult::outcome)
       .def_readonly("success", &NavResult::success)
       .def_readonly("time", &NavResult::time, "[s]")
@@ -358,8 +362,20 @@ void bind_nav(py::module_& m) {
       .def_readonly("looks_log", &NavResult::looks_log)
       .def_readonly("map", &NavResult::map, "the floor map at the end (with NavParams.keep_map)")
       .def_property_readonly(
-          "steps", [](const NavResult& r) { return steps_table(r.steps); },
-          "Every sampling step, as a dict of numpy columns")
+          "steps",
+          [](const py::object& self) -> py::typing::Dict<py::str, py::array_t<double>> {
+            py::dict cache = self.attr("__dict__");
+            if (!cache.contains("_steps")) {
+              py::dict table = steps_table(self.cast<const NavResult&>().steps);
+              for (auto item : table) item.second.attr("flags").attr("writeable") = false;
+              cache["_steps"] = table;
+            }
+            // a new dict of the same read-only columns: no copies of the data
+            return py::reinterpret_steal<py::dict>(PyDict_Copy(py::object(cache["_steps"]).ptr()));
+          },
+          "Every sampling step, as a dict of numpy columns (t, look, x, y, phi, x_est, y_est, phi_est,\n"
+          "r_x, r_y, u_x, u_y, speed, heading_error, v_left, v_right, action, dp_left, dp_right,\n"
+          "clearance, tracking), built once and read-only; action holds robot.WheelAction values")
       .def("__repr__", [](const NavResult& r) {
         return repr_call("NavResult", {{"outcome", "Outcome." + to_string(r.outcome)},
                                        {"time", pyrepr_double(r.time)},
@@ -371,7 +387,16 @@ void bind_nav(py::module_& m) {
       });
   py::class_<Navigator>(m, "Navigator", "The see-plan-track loop in a simulated world")
       .def(py::init<World, control::ControllerPair, std::shared_ptr<const vision::CameraModel>, NavConfig>(),
-           py::arg("world"), py::arg("controllers"), py::arg("camera"), py::arg_v("config", NavConfig{}, "NavConfig()"))
+           py::arg("world"), py::arg("controllers"), py::arg("camera"), py::arg_v("config", NavConfig{}, "NavConfig()"),
+           "A navigation of `world` (sect. 4.2-4.5), ready to run.\n\n"
+           "Args:\n"
+           "    world: obstacles, start pose and goal (nav.example_world, nav.load_world, a BARN scene).\n"
+           "    controllers: the x- and y-direction controllers (a ControllerPair, copied).\n"
+           "    camera: the camera model seeing the floor (nav.default_camera(), vision.load_camera).\n"
+           "    config: every stage's parameters; nav.default_config(controllers=pair) takes dt and v_ref\n"
+           "        from the pair's metadata.\n\n"
+           "Raises:\n"
+           "    ConfigError: a bad configuration, or a start inside an obstacle.")
       .def_property_readonly("world", &Navigator::world)
       .def_property_readonly("config", &Navigator::config)
       .def(
@@ -384,7 +409,11 @@ void bind_nav(py::module_& m) {
             }
             return r;
           },
-          "Runs one navigation (releases the GIL: runs in threads go in parallel)");
+          "Runs one navigation until the goal, a collision, no path or the time limit.\n\n"
+          "Returns:\n"
+          "    NavResult: the outcome, metrics (IAE, path length, clearance, BARN score), the step log\n"
+          "    (steps) and each look (looks_log).\n\n"
+          "Releases the GIL: runs in threads go in parallel.");
   m.def("barn_score", &barn_score, py::arg("success"), py::arg("time"), py::arg("optimal_time"));
 
   py::class_<PairSettings>(m, "PairSettings",

@@ -10,7 +10,7 @@ import harmonav._core.vision
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['CellState', 'Feedback', 'FloorMap', 'FloorMapParams', 'FloorStyle', 'GridPlanner', 'GridPlannerParams', 'GuardParams', 'LookParams', 'LookRecord', 'MapSnapshot', 'Motion', 'MotionKind', 'NavConfig', 'NavParams', 'NavResult', 'Navigator', 'Obstacle', 'Outcome', 'PairSettings', 'PlanParams', 'PlannerKind', 'RenderParams', 'Renderer', 'Shape', 'TrackParams', 'TurnMode', 'World', 'apply_pair_settings', 'barn_score', 'base_config', 'load_world', 'pair_settings', 'save_world', 'settings_from_metadata', 'world_from_json', 'world_to_json']
+__all__: list[str] = ['CellState', 'Feedback', 'FloorMap', 'FloorMapParams', 'FloorStyle', 'GridPlanner', 'GridPlannerParams', 'GuardParams', 'LightStyle', 'LookParams', 'LookRecord', 'MapSnapshot', 'Motion', 'MotionKind', 'NavConfig', 'NavParams', 'NavResult', 'Navigator', 'Obstacle', 'Outcome', 'PairSettings', 'PassageCheck', 'PlanParams', 'PlannerKind', 'RenderParams', 'Renderer', 'Shape', 'TrackParams', 'TurnMode', 'World', 'apply_pair_settings', 'barn_score', 'base_config', 'check_passage', 'load_world', 'pair_settings', 'save_world', 'settings_from_metadata', 'world_from_json', 'world_to_json']
 class Shape:
     """
     Members:
@@ -278,13 +278,83 @@ class FloorStyle:
     @tile.setter
     def tile(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class LightStyle:
+    """
+    The world's lighting, on top of the camera's own
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['gain', 'variation', 'period', 'noise']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    @property
+    def gain(self) -> float:
+        """
+        brightness factor
+        """
+    @gain.setter
+    def gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def noise(self) -> float:
+        """
+        sensor noise [grey levels]
+        """
+    @noise.setter
+    def noise(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def period(self) -> float:
+        """
+        [s]
+        """
+    @period.setter
+    def period(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def variation(self) -> float:
+        """
+        relative amplitude of a slow brightness change
+        """
+    @variation.setter
+    def variation(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class PassageCheck:
+    """
+    Whether the footprint gets from the start to the goal
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def length(self) -> float:
+        """
+        of the shortest way [m]
+        """
+    @property
+    def narrowest(self) -> float:
+        """
+        least clearance beyond the radius along it [m]
+        """
+    @property
+    def passable(self) -> bool:
+        ...
 class World:
     """
     A world: floor, obstacles, start and goal
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['name', 'start', 'goal', 'goal_tolerance', 'obstacles', 'floor', 'sky', 'reference_path_length']
+    fields: typing.ClassVar[list] = ['name', 'start', 'goal', 'goal_tolerance', 'obstacles', 'floor', 'sky', 'light', 'reference_path_length']
     floor: FloorStyle
+    light: LightStyle
     name: str
     start: harmonav._core.sim.Pose
     def __eq__(self, arg0: typing.Any) -> bool:
@@ -426,6 +496,10 @@ class Renderer:
         ...
     def __init__(self, camera: harmonav._core.vision.CameraModel, params: RenderParams = ...) -> None:
         ...
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def render(self, world: World, pose: harmonav._core.sim.Pose, t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> numpy.typing.NDArray[numpy.uint8]:
         """
         BGR frame (H x W x 3 uint8)
@@ -580,6 +654,10 @@ class FloorMap:
     """
     def __init__(self, area: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], camera: harmonav._core.vision.CameraModel, params: FloorMapParams = ...) -> None:
         ...
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def block(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         """
         an obstacle for planning and the guard, not evidence
@@ -692,6 +770,10 @@ class GridPlanner:
     """
     def __init__(self, params: GridPlannerParams = ...) -> None:
         ...
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def plan(self, map: FloorMap, start: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], goal: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], inflation: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         path (n x 2) [m] from start to goal on the map; empty without one
@@ -898,7 +980,7 @@ class NavParams:
     The navigation loop as a whole: clock, speed, end, footprint
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['dt', 'substeps', 'speed', 'auto_speed', 'min_auto_speed', 'time_limit', 'stall_time', 'stall_progress', 'robot_radius', 'feedback', 'score_speed', 'keep_map', 'livelock_looks', 'livelock_distance']
+    fields: typing.ClassVar[list] = ['dt', 'substeps', 'odometry_interval', 'speed', 'auto_speed', 'min_auto_speed', 'time_limit', 'stall_time', 'stall_progress', 'robot_radius', 'feedback', 'score_speed', 'keep_map', 'livelock_looks', 'livelock_distance']
     feedback: Feedback
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
@@ -963,6 +1045,14 @@ class NavParams:
         """
     @min_auto_speed.setter
     def min_auto_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def odometry_interval(self) -> float:
+        """
+        the wheels held in pieces of at most this, the odometry updated after each [s]
+        """
+    @odometry_interval.setter
+    def odometry_interval(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def robot_radius(self) -> float:
@@ -1307,6 +1397,10 @@ class LookRecord:
     """
     One look: frame, plan, action
     """
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     @property
     def action(self) -> str:
         ...
@@ -1341,6 +1435,10 @@ class MapSnapshot:
     """
     The floor map at the end of a run
     """
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def empty(self) -> bool:
         ...
     @property
@@ -1371,6 +1469,26 @@ class NavResult:
     @property
     def collided_with(self) -> int:
         ...
+    @property
+    def collision_in_view(self) -> bool:
+        """
+        it was in view at the last look
+        """
+    @property
+    def collision_moving(self) -> bool:
+        """
+        the obstacle hit moves
+        """
+    @property
+    def collision_point(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        where the footprint touched it [m]
+        """
+    @property
+    def collision_robot_speed(self) -> float:
+        """
+        the robot's speed toward it at the contact [m/s]
+        """
     @property
     def compute_seconds(self) -> float:
         """
@@ -1439,9 +1557,11 @@ class NavResult:
     def score(self) -> float:
         ...
     @property
-    def steps(self) -> dict:
+    def steps(self) -> dict[str, numpy.typing.NDArray[numpy.float64]]:
         """
-        Every sampling step, as a dict of numpy columns
+        Every sampling step, as a dict of numpy columns (t, look, x, y, phi, x_est, y_est, phi_est,
+        r_x, r_y, u_x, u_y, speed, heading_error, v_left, v_right, action, dp_left, dp_right,
+        clearance, tracking), built once and read-only; action holds robot.WheelAction values
         """
     @property
     def success(self) -> bool:
@@ -1464,10 +1584,32 @@ class Navigator:
     The see-plan-track loop in a simulated world
     """
     def __init__(self, world: World, controllers: harmonav._core.control.ControllerPair, camera: harmonav._core.vision.CameraModel, config: NavConfig = ...) -> None:
-        ...
+        """
+        A navigation of `world` (sect. 4.2-4.5), ready to run.
+        
+        Args:
+            world: obstacles, start pose and goal (nav.example_world, nav.load_world, a BARN scene).
+            controllers: the x- and y-direction controllers (a ControllerPair, copied).
+            camera: the camera model seeing the floor (nav.default_camera(), vision.load_camera).
+            config: every stage's parameters; nav.default_config(controllers=pair) takes dt and v_ref
+                from the pair's metadata.
+        
+        Raises:
+            ConfigError: a bad configuration, or a start inside an obstacle.
+        """
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def run(self) -> NavResult:
         """
-        Runs one navigation (releases the GIL: runs in threads go in parallel)
+        Runs one navigation until the goal, a collision, no path or the time limit.
+        
+        Returns:
+            NavResult: the outcome, metrics (IAE, path length, clearance, BARN score), the step log
+            (steps) and each look (looks_log).
+        
+        Releases the GIL: runs in threads go in parallel.
         """
     @property
     def config(self) -> NavConfig:
@@ -1518,6 +1660,10 @@ def barn_score(success: bool, time: typing.SupportsFloat | typing.SupportsIndex,
 def base_config(robot_width: typing.SupportsFloat | typing.SupportsIndex) -> NavConfig:
     """
     The set-up of harmonav::nav::default_config for a robot of this width (Python: nav.default_config)
+    """
+def check_passage(world: World, radius: typing.SupportsFloat | typing.SupportsIndex, side_margin: typing.SupportsFloat | typing.SupportsIndex = 0.03, resolution: typing.SupportsFloat | typing.SupportsIndex = 0.02) -> PassageCheck:
+    """
+    grid search over the footprint's centre, obstacles standing still only
     """
 def load_world(path: str) -> World:
     ...

@@ -7,7 +7,6 @@
 
 from __future__ import annotations
 
-import argparse
 import csv
 import glob
 import os
@@ -17,6 +16,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 from .. import ConfigError
 from .._files import atomic_open, write_json_atomic
+from ._help import HelpFormatter
 from .navigate import (
     add_common_options,
     load_camera_option,
@@ -37,7 +37,7 @@ def add_parser(sub) -> None:
         "worlds: the same for every world file in DIR, or for --count worlds generated with --seed from the "
         f"families ({', '.join(FAMILIES)}; every world checked passable for the footprint with 3 cm a side), "
         "reported per family, with the worst worlds' plots.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+        formatter_class=HelpFormatter,
     )
     p.add_argument("suite", choices=["barn", "worlds"], help="which benchmark")
     p.add_argument("dir", nargs="?", default="", help="worlds: a folder of world files (instead of generating)")
@@ -178,7 +178,7 @@ def run_barn(args) -> int:
     }
     write_json_atomic(os.path.join(out, "summary.json"), summary)
     if args.worst > 0:
-        plot_worst(worlds, results, os.path.join(out, "worst.png"), args.worst)
+        plot_worst(indices, worlds, results, os.path.join(out, "worst.png"), args.worst)
     n = len(results)
     print(
         f"BARN: {n} worlds, success {100 * summary['success_rate']:.1f} %, collision "
@@ -245,7 +245,7 @@ def run_worlds(args) -> int:
     }
     write_json_atomic(os.path.join(out, "summary.json"), summary)
     if args.worst > 0:
-        plot_worst(worlds, results, os.path.join(out, "worst.png"), args.worst)
+        plot_worst([w.name for w in worlds], worlds, results, os.path.join(out, "worst.png"), args.worst)
     print(f"{'family':<11} {'worlds':>6} {'reached':>8} {'collision':>9} {'no path':>7} {'timeout':>7} "
           f"{'score':>6} {'turning':>8}")  # fmt: skip
     for f in order + ["all"]:
@@ -272,12 +272,16 @@ def run_worlds(args) -> int:
     return 0
 
 
-def plot_worst(worlds, results, path, count) -> None:
-    import matplotlib
+def _label(label) -> str:
+    return f"barn_{label:03d}" if isinstance(label, int) else str(label)
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
 
+def plot_worst(labels, worlds, results, path, count):
+    """The worst runs (collisions first, then the lowest BARN score), each titled with its label (a BARN
+    index or a world's name), outcome, score and clearance, under one legend."""
+    from matplotlib.figure import Figure
+
+    from .._files import atomic_path
     from ..nav.plots import _plot_run
 
     order = sorted(
@@ -286,13 +290,27 @@ def plot_worst(worlds, results, path, count) -> None:
     )[:count]
     cols = min(3, len(order))
     rows = (len(order) + cols - 1) // cols
-    fig, axes = plt.subplots(rows, cols, figsize=(4 * cols, 5.5 * rows), squeeze=False)
+    fig = Figure(figsize=(4 * cols, 5.5 * rows + 0.6), layout="constrained")
+    axes = fig.subplots(rows, cols, squeeze=False)
     for ax in axes.ravel()[len(order) :]:
         ax.axis("off")
     for ax, k in zip(axes.ravel(), order, strict=False):
         r = results[k]
-        _plot_run(ax, worlds[k], r, title=f"{worlds[k].name}: {r.outcome.name}", legend=False)
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-
+        title = (
+            f"{_label(labels[k])}: {r.outcome.name}\nscore {r.score:.3f}, "
+            f"min clearance {r.min_clearance:.2f} m, {r.time:.0f} s"
+        )
+        _plot_run(ax, worlds[k], r, title=title, legend=False)
+        ax.title.set_fontsize(9)
+    handles: dict = {}
+    for ax in axes.ravel()[: len(order)]:
+        for h, lab in zip(*ax.get_legend_handles_labels(), strict=True):
+            handles.setdefault(lab, h)
+    names = list(handles)
+    fig.legend(
+        [handles[lab] for lab in names], names, loc="outside lower center", ncol=len(labels), fontsize=9
+    )
+    fig.suptitle(f"the {len(order)} lowest scores (score = success * t_opt / clip(t, 2 t_opt, 8 t_opt))")
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=100)
+    return fig
