@@ -417,7 +417,7 @@ class Run {
   std::shared_ptr<const vision::CameraModel> camera_;
   bool done_{false};
   double guard_margin_{-1.0};  // the margin the guard keeps for the path being followed
-  int around_left_{0};  // turns of the look around still to go
+  int around_left_{0};         // turns of the look around still to go
   double around_sign_{1.0};
   std::optional<Eigen::Vector2d> look_at_;                              // asked for by the guard
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> looked_at_;  // (from, toward)

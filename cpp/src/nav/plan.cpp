@@ -99,9 +99,8 @@ std::vector<Eigen::Vector2d> truncate(const std::vector<Eigen::Vector2d>& p, dou
 
 GridPlanner::GridPlanner(GridPlannerParams params) : params_(params) { params_.validate(); }
 
-std::vector<Eigen::Vector2d> GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start,
-                                               const Eigen::Vector2d& goal, double inflation,
-                                               bool* reached_goal) noexcept {
+std::vector<Eigen::Vector2d> GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
+                                               double inflation, bool* reached_goal) noexcept {
   GridPath p = plan(map, start, goal, inflation, inflation);
   if (reached_goal) *reached_goal = p.reached_goal;
   return p.points;
@@ -190,7 +189,8 @@ GridPath GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start, const Ei
     auto step_cost = [&](std::size_t k) {
       const double d = dist[k];
       double extra = 0.0;
-      if (!seen[k] && !stood[k]) extra += params_.unknown_cost + (d < params_.unknown_near ? params_.unknown_near_cost : 0.0);
+      if (!seen[k] && !stood[k])
+        extra += params_.unknown_cost + (d < params_.unknown_near ? params_.unknown_near_cost : 0.0);
       if (d < params_.preferred_clearance) {
         const double s = (params_.preferred_clearance - d) / std::max(params_.preferred_clearance - inflation, 1e-6);
         extra += params_.clearance_cost * std::min(1.0, s) * std::min(1.0, s);

@@ -109,9 +109,9 @@ bool Renderer::render(const World& world, const sim::Pose& pose, double t, cv::M
   const Eigen::Vector3d c = camera_->centre();
   const RobotFrame robot(pose);
   // The camera's lighting (RenderParams) and the world's (World::light), one on top of the other.
-  const double light =
-      params_.light_gain * (1.0 + params_.light_variation * std::sin(2.0 * kPi * t / params_.light_period)) *
-      world.light.gain * (1.0 + world.light.variation * std::sin(2.0 * kPi * t / world.light.period));
+  const double light = params_.light_gain *
+                       (1.0 + params_.light_variation * std::sin(2.0 * kPi * t / params_.light_period)) *
+                       world.light.gain * (1.0 + world.light.variation * std::sin(2.0 * kPi * t / world.light.period));
   const Colour sky = world.sky;
   // Floor and sky.
   const FloorStyle& fs = world.floor;

@@ -356,10 +356,8 @@ std::string world_to_json(const World& w, int indent) {
             {"obstacles", obs}};
   const LightStyle plain;
   if (w.light.gain != plain.gain || w.light.variation != plain.variation || w.light.noise != plain.noise)
-    j["light"] = {{"gain", w.light.gain},
-                  {"variation", w.light.variation},
-                  {"period", w.light.period},
-                  {"noise", w.light.noise}};
+    j["light"] = {
+        {"gain", w.light.gain}, {"variation", w.light.variation}, {"period", w.light.period}, {"noise", w.light.noise}};
   if (std::isfinite(w.reference_path_length)) j["reference_path_length"] = w.reference_path_length;
   return j.dump(indent);
 }

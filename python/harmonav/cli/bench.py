@@ -40,15 +40,23 @@ def add_parser(sub) -> None:
         formatter_class=HelpFormatter,
     )
     p.add_argument("suite", choices=["barn", "worlds"], help="which benchmark")
-    p.add_argument("dir", nargs="?", default="", help="worlds: a folder of world files (instead of generating)")
+    p.add_argument(
+        "dir", nargs="?", default="", help="worlds: a folder of world files (instead of generating)"
+    )
     p.add_argument("--controllers", default="", help="controller pair file; default: presets")
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="worlds run at once (threads)")
     p.add_argument("--worlds", default="", help="barn: subset, e.g. '0-49' or '3,17,250' (default: all 300)")
     p.add_argument(
-        "--family", action="append", default=None, choices=FAMILIES, help="worlds: generate this family (repeat)"
+        "--family",
+        action="append",
+        default=None,
+        choices=FAMILIES,
+        help="worlds: generate this family (repeat)",
     )
     p.add_argument("--count", type=int, default=24, help="worlds: how many to generate, families in turn")
-    p.add_argument("--seed", type=int, default=None, help="worlds: generator seed (default: a fresh one, printed)")
+    p.add_argument(
+        "--seed", type=int, default=None, help="worlds: generator seed (default: a fresh one, printed)"
+    )
     p.add_argument(
         "--robot-width",
         type=float,
@@ -213,7 +221,9 @@ def run_worlds(args) -> int:
     else:
         seed = args.seed if args.seed is not None else int.from_bytes(os.urandom(4), "little") % 1_000_000
         families = args.family or list(FAMILIES)
-        made = generate_worlds(args.count, seed, families, folder=os.path.join(out, "worlds"), robot_width=args.robot_width)
+        made = generate_worlds(
+            args.count, seed, families, folder=os.path.join(out, "worlds"), robot_width=args.robot_width
+        )
         worlds = [fw.world for fw in made]
         origin = f"{len(worlds)} worlds generated with seed {seed} ({', '.join(families)}; in {out}/worlds)"
     controllers = load_controllers(args.controllers)
@@ -261,10 +271,10 @@ def run_worlds(args) -> int:
         f"{total['collisions']} (static {total['static_collisions']}, moving {total['moving_collisions']}, "
         f"driven into a mover in view {total['moving_collisions_driven_in_view']})"
     )
-    missed = [
-        f"{w.name} ({r.outcome.name})" for w, r in zip(worlds, results, strict=True) if not r.success
-    ]
-    print("not reached: " + (", ".join(missed[:8]) + (" ..." if len(missed) > 8 else "") if missed else "none"))
+    missed = [f"{w.name} ({r.outcome.name})" for w, r in zip(worlds, results, strict=True) if not r.success]
+    print(
+        "not reached: " + (", ".join(missed[:8]) + (" ..." if len(missed) > 8 else "") if missed else "none")
+    )
     print(
         f"wrote results.csv, summary.json{', worst.png' if args.worst > 0 else ''} to {out}/ "
         f"in {time.perf_counter() - t0:.1f} s ({wall:.1f} s navigating on {args.jobs} threads)"

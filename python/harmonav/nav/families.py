@@ -296,7 +296,9 @@ def generate_world(
             w.name = f"{family}_{index:04d}"
             w.reference_path_length = check.length
             return FamilyWorld(w, family, seed, index, attempt + 1)
-    raise ConfigError(f"family: no passable {family} world for seed {seed}, index {index} in {max_attempts} tries")
+    raise ConfigError(
+        f"family: no passable {family} world for seed {seed}, index {index} in {max_attempts} tries"
+    )
 
 
 def generate_family(family: str, count: int, seed: int, **kwargs) -> list[FamilyWorld]:
@@ -314,7 +316,10 @@ def generate_worlds(
         raise ConfigError("families: none given")
     if int(count) < 1:
         raise ConfigError(f"count: must be >= 1, got {count}")
-    out = [generate_world(families[k % len(families)], seed, k // len(families), **kwargs) for k in range(int(count))]
+    out = [
+        generate_world(families[k % len(families)], seed, k // len(families), **kwargs)
+        for k in range(int(count))
+    ]
     if folder:
         os.makedirs(folder, exist_ok=True)
         for fw in out:

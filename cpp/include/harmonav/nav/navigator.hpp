@@ -38,8 +38,8 @@ Feedback feedback_from_string(const std::string& name);  //!< throws ConfigError
 
 //! The loop as a whole: its clock, its speed, when it ends, the robot's footprint.
 struct NavParams {
-  double dt{0.1};     //!< control sampling time [s] (1 s on the paper's robot)
-  int substeps{4};    //!< simulator: RK4 steps of eq. 1 per sampling step (per odometry interval when shorter)
+  double dt{0.1};   //!< control sampling time [s] (1 s on the paper's robot)
+  int substeps{4};  //!< simulator: RK4 steps of eq. 1 per sampling step (per odometry interval when shorter)
   //! The wheels are held over a step in pieces of at most this, the odometry (eq. 25) updated after
   //! each: at a slow sampling (1 s) a whole step's pivot turn read as one straight move would put
   //! the estimate far off the arc actually driven [s].

@@ -32,8 +32,8 @@ struct GridPlannerParams {
   //! Extra cost per metre through unseen cells within unknown_near of a seen obstacle: a wall seen
   //! up to the edge of the view probably goes on there.
   double unknown_near_cost{2.0};
-  double unknown_near{0.4};         //!< [m]
-  double clearance_cost{2.0};       //!< extra cost per metre at the inflation radius, falling to 0 at preferred_clearance
+  double unknown_near{0.4};    //!< [m]
+  double clearance_cost{2.0};  //!< extra cost per metre at the inflation radius, falling to 0 at preferred_clearance
   double preferred_clearance{0.5};  //!< [m] beyond this no extra cost
   //! Extra cost per metre through a passage narrower than the inflation, at the least inflation: a
   //! narrow way is taken only where there is no wider one.

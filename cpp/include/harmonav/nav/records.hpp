@@ -74,7 +74,7 @@ struct NavResult {
   double optimal_time{0.0};     //!< t_opt of the score [s]
   double reference_speed{0.0};  //!< v_ref used [m/s]
   int looks{0};
-  int collided_with{-1};                                 //!< obstacle index
+  int collided_with{-1};  //!< obstacle index
   //! The collision, where the platform knows it (the simulator): where the footprint touched the
   //! obstacle, whether the obstacle moves, whether it was in the camera's view at the last look,
   //! and how fast the robot was going toward it (along the contact normal) [m/s].
