@@ -11,6 +11,7 @@ import shutil
 import subprocess
 import sys
 import sysconfig
+import time
 
 from conftest import ROOT
 
@@ -63,24 +64,37 @@ def test_editable_install_rebuilds_a_cpp_change_on_import():
         "print('@@', harmonav.__doc__.split(chr(10))[0])"
     )
 
+    # the rebuild on import prints what it runs (shown when an assertion below fails)
+    env["SKBUILD_EDITABLE_VERBOSE"] = "1"
+    env.pop("SKBUILD_EDITABLE_SKIP", None)  # set by an enclosing editable rebuild, it turns ours off
+    log = []
+
     def imported():
         out = subprocess.run(
             [py, "-c", probe], capture_output=True, text=True, env=env, cwd=work, timeout=1500
         )
         assert out.returncode == 0, out.stderr[-4000:]
+        log.append(out.stderr[-3000:])
         return [ln[3:] for ln in out.stdout.splitlines() if ln.startswith("@@ ")]
 
     so, doc, pydoc = imported()
     assert not so.startswith(sysconfig.get_paths()["purelib"]), f"the suite's harmonav was imported: {so}"
     assert so.startswith(str(venv)) or so.startswith(str(src)), so
     assert doc.startswith("harmonav's C++ core")
-    # a C++ edit: rebuilt on the next import
+    # a C++ edit: rebuilt on the next import. Ninja sees an edit by its time stamp being newer than
+    # the outputs': on a file system with coarse time stamps (1-2 s) an edit made in the same
+    # second as a fast (cached) build looks older, so the edit waits until the build's newest
+    # output is at least 2 s old, as any edit by hand would be.
+    build_dir = src / "build" / "py"
+    newest = max(p.stat().st_mtime for p in build_dir.rglob("*") if p.is_file())
+    while time.time() < newest + 2.5:
+        time.sleep(0.2)
     module = src / "python" / "bindings" / "module.cpp"
     module.write_text(module.read_text().replace("\"harmonav's C++ core:", "\"harmonav's C++ core (edited):"))
     # and a Python edit: seen at once
     init = src / "python" / "harmonav" / "__init__.py"
     init.write_text(init.read_text().replace('"""harmonav:', '"""harmonav (edited):', 1))
     so, doc, pydoc = imported()
-    assert doc.startswith("harmonav's C++ core (edited):"), doc
+    assert doc.startswith("harmonav's C++ core (edited):"), doc + "\n" + log[-1]
     assert pydoc.startswith("harmonav (edited):"), pydoc
     shutil.rmtree(work, ignore_errors=True)
