@@ -9,6 +9,7 @@ import pickle
 import subprocess
 import sys
 
+import imageio.v3 as imageio
 import jsonschema
 import numpy as np
 import pytest
@@ -385,8 +386,17 @@ def test_plots(tmp_path):
         ("surface.png", plot_surface(c)),
         ("tracking.png", plot_tracking(res, c)),
     ):
+        w, h = fig.get_size_inches() * 120  # save_figure's dpi
         save_figure(fig, tmp_path / name)
-        assert (tmp_path / name).stat().st_size > 10_000
+        image = imageio.imread(tmp_path / name)  # a PNG that decodes, of the figure's size ...
+        assert abs(image.shape[1] - w) <= 2 and abs(image.shape[0] - h) <= 2, (name, image.shape)
+        # ... with something drawn on it: coloured pixels (lines, surface), not only white and grey
+        rgb = image[..., :3].astype(int)
+        coloured = (rgb.max(axis=2) - rgb.min(axis=2)) > 60
+        assert coloured.mean() > 0.002, (name, coloured.mean())
+    # one line per membership function of each input
+    axes = plot_membership(c).axes
+    assert [len(ax.get_lines()) for ax in axes] == [part.size for part in c.fuzzy.inputs]
     with pytest.raises(ValueError, match="record=True"):
         plot_tracking(simulate(c, Plant.integrator(), Reference.constant(value=1.0)))
 

@@ -57,18 +57,28 @@ def test_grey_blur_contrast_threshold_are_bit_exact_with_opencv():
     np.testing.assert_array_equal(binary, cv2.threshold(blurred, 120, 255, cv2.THRESH_BINARY_INV)[1])
 
 
+def geometric_mean_numpy(grey, k=3):
+    """The geometric-mean stage computed independently: exp of the window mean of log(1 + I), minus 1,
+    borders reflected (OpenCV's BORDER_REFLECT_101 is numpy's "reflect")."""
+    r = k // 2
+    logs = np.log1p(np.pad(grey.astype(np.float64), r, mode="reflect"))
+    windows = (
+        sum(logs[i : i + grey.shape[0], j : j + grey.shape[1]] for i in range(k) for j in range(k)) / k**2
+    )
+    return np.clip(np.rint(np.exp(windows) - 1.0), 0, 255).astype(np.uint8)
+
+
+def assert_close_to_geometric_mean(out, grey, k=3):
+    diff = np.abs(out.astype(int) - geometric_mean_numpy(grey, k).astype(int))
+    assert diff.max() <= 1  # the filter's rounding of log and exp tables
+    assert np.mean(diff == 0) > 0.99
+
+
 def test_geometric_mean_filter_against_numpy():
     grey = scene(channels=1)
     grey[10, 10] = 0
-    out = vision.geometric_mean_filter(grey, 3)
-    logs = np.log1p(np.pad(grey.astype(np.float64), 1, mode="reflect"))
-    windows = (
-        sum(logs[i : i + grey.shape[0], j : j + grey.shape[1]] for i in range(3) for j in range(3)) / 9.0
-    )
-    expect = np.clip(np.rint(np.exp(windows) - 1.0), 0, 255)
-    diff = np.abs(out.astype(int) - expect.astype(int))
-    assert diff.max() <= 1
-    assert np.mean(diff == 0) > 0.99
+    assert_close_to_geometric_mean(vision.geometric_mean_filter(grey, 3), grey, 3)
+    assert_close_to_geometric_mean(vision.geometric_mean_filter(grey, 5), grey, 5)
 
 
 def test_the_pipeline_is_the_stages_in_a_row_and_matches_opencv_python():
@@ -81,7 +91,7 @@ def test_the_pipeline_is_the_stages_in_a_row_and_matches_opencv_python():
     np.testing.assert_array_equal(stages["grey"], grey)
     np.testing.assert_array_equal(stages["blurred"], blurred)
     np.testing.assert_array_equal(stages["contrast"], contrast)
-    np.testing.assert_array_equal(stages["geometric_mean"], vision.geometric_mean_filter(contrast, 3))
+    assert_close_to_geometric_mean(stages["geometric_mean"], contrast, params.geometric_mean_kernel)
     _, expect = cv2.threshold(stages["geometric_mean"], 0, 255, cv2.THRESH_BINARY | cv2.THRESH_OTSU)
     np.testing.assert_array_equal(stages["binary"], expect)
     np.testing.assert_array_equal(vision.Pipeline(params).run(img), expect)
