@@ -4,12 +4,17 @@
 #include <fstream>
 #include <string>
 
+#include "harmonav/control/adaptive_controller.hpp"
 #include "harmonav/control/controller_io.hpp"
 #include "harmonav/error.hpp"
+#include "harmonav/fuzzy/membership.hpp"
 #include "harmonav/json.hpp"
+#include "harmonav/names.hpp"
 #include "harmonav/nav/robot_platform.hpp"
 #include "harmonav/nav/world.hpp"
+#include "harmonav/optim/test_functions.hpp"
 #include "harmonav/vision/camera.hpp"
+#include "harmonav/vision/pipeline.hpp"
 
 using namespace harmonav;
 
@@ -175,4 +180,57 @@ TEST(Json, AdaptedThetaIsSavedLoadedAndCompared) {
   EXPECT_TRUE(back == c);
   // a controller that never adapted writes no "theta"
   EXPECT_EQ(control::controller_to_json(fresh).find("\"theta\""), std::string::npos);
+}
+
+// ------------------------------------------------------------------ enumeration names (names.hpp)
+
+namespace {
+enum class Colour { red, green, blue };
+constexpr harmonav::NameTable<Colour, 3> colour_names{
+    {{{Colour::red, "red"}, {Colour::green, "green"}, {Colour::blue, "blue"}}}};
+}  // namespace
+
+TEST(Names, NameAndParseAreInverse) {
+  for (Colour c : {Colour::red, Colour::green, Colour::blue})
+    EXPECT_EQ(colour_names.parse(colour_names.name(c), "colour", "colour"), c);
+  EXPECT_EQ(colour_names.name(static_cast<Colour>(7)), "?");
+}
+
+TEST(Names, AnUnknownNameIsRefusedWithTheFieldAndEveryName) {
+  try {
+    colour_names.parse("mauve", "style.colour", "colour");
+    FAIL() << "accepted";
+  } catch (const harmonav::ConfigError& e) {
+    EXPECT_EQ(e.field(), "style.colour");
+    EXPECT_EQ(e.message(), "unknown colour 'mauve' (expected red, green or blue)");
+  }
+  // case matters, and a prefix is no name
+  EXPECT_THROW(colour_names.parse("Red", "c", "colour"), harmonav::ConfigError);
+  EXPECT_THROW(colour_names.parse("re", "c", "colour"), harmonav::ConfigError);
+  EXPECT_THROW(colour_names.parse("", "c", "colour"), harmonav::ConfigError);
+}
+
+TEST(Names, ALongNameIsCutOnACharacterBoundary) {
+  std::string name(39, 'a');
+  name += "\xC3\xA9\xC3\xA9";  // two-byte characters across the 40-byte cut
+  name += std::string(1000, 'b');
+  try {
+    colour_names.parse(name, "c", "colour");
+    FAIL() << "accepted";
+  } catch (const harmonav::ConfigError& e) {
+    const std::string m = e.message();
+    EXPECT_LT(m.size(), 120u) << m;
+    EXPECT_NE(m.find(std::string(39, 'a') + "..."), std::string::npos) << m;  // the split character left out
+  }
+}
+
+TEST(Names, EveryLibraryEnumerationRoundTrips) {
+  using namespace harmonav;
+  for (auto f : {optim::TestFunction::sphere, optim::TestFunction::ackley})
+    EXPECT_EQ(optim::test_function_from_string(optim::to_string(f)), f);
+  EXPECT_EQ(vision::threshold_method_from_string("adaptive_gaussian"), vision::ThresholdMethod::adaptive_gaussian);
+  EXPECT_EQ(vision::to_string(vision::PipelineStatus::bad_channels), "bad_channels");
+  EXPECT_EQ(control::adaptation_mode_from_string(control::to_string(control::AdaptationMode::continuous)),
+            control::AdaptationMode::continuous);
+  EXPECT_THROW(fuzzy::mf_type_from_string("trapezoid"), ConfigError);
 }

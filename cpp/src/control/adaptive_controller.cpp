@@ -5,34 +5,25 @@
 
 #include "harmonav/error.hpp"
 #include "harmonav/json.hpp"
+#include "harmonav/names.hpp"
 
 namespace harmonav::control {
 
-std::string to_string(Signal s) {
-  switch (s) {
-    case Signal::state:
-      return "state";
-    case Signal::error:
-      return "error";
-    case Signal::reference:
-      return "reference";
-  }
-  return "?";
-}
+namespace {
+constexpr NameTable<Signal, 3> signal_names{
+    {{{Signal::state, "state"}, {Signal::error, "error"}, {Signal::reference, "reference"}}}};
+constexpr NameTable<AdaptationMode, 2> adaptation_mode_names{
+    {{{AdaptationMode::per_step, "per_step"}, {AdaptationMode::continuous, "continuous"}}}};
+}  // namespace
 
-Signal signal_from_string(const std::string& name) {
-  if (name == "state") return Signal::state;
-  if (name == "error") return Signal::error;
-  if (name == "reference") return Signal::reference;
-  throw ConfigError("signal", "unknown signal '" + name + "' (expected state, error or reference)");
-}
+std::string to_string(Signal v) { return signal_names.name(v); }
 
-std::string to_string(AdaptationMode m) { return m == AdaptationMode::per_step ? "per_step" : "continuous"; }
+Signal signal_from_string(const std::string& name) { return signal_names.parse(name, "signal", "signal"); }
+
+std::string to_string(AdaptationMode v) { return adaptation_mode_names.name(v); }
 
 AdaptationMode adaptation_mode_from_string(const std::string& name) {
-  if (name == "per_step") return AdaptationMode::per_step;
-  if (name == "continuous") return AdaptationMode::continuous;
-  throw ConfigError("mode", "unknown adaptation mode '" + name + "' (expected per_step or continuous)");
+  return adaptation_mode_names.parse(name, "mode", "adaptation mode");
 }
 
 void AdaptationParams::validate() const {

@@ -1,29 +1,22 @@
 #include "harmonav/design/axis.hpp"
 
 #include "harmonav/error.hpp"
+#include "harmonav/names.hpp"
 
 namespace harmonav::design {
 
 using control::InputSource;
 using control::Signal;
 
-std::string to_string(AxisInputs a) {
-  switch (a) {
-    case AxisInputs::error_reference:
-      return "error_reference";
-    case AxisInputs::state:
-      return "state";
-    case AxisInputs::error:
-      return "error";
-  }
-  return "?";
-}
+namespace {
+constexpr NameTable<AxisInputs, 3> axis_inputs_names{
+    {{{AxisInputs::error_reference, "error_reference"}, {AxisInputs::state, "state"}, {AxisInputs::error, "error"}}}};
+}  // namespace
+
+std::string to_string(AxisInputs v) { return axis_inputs_names.name(v); }
 
 AxisInputs axis_inputs_from_string(const std::string& name) {
-  if (name == "error_reference") return AxisInputs::error_reference;
-  if (name == "state") return AxisInputs::state;
-  if (name == "error") return AxisInputs::error;
-  throw ConfigError("inputs", "unknown axis input layout '" + name + "' (expected error_reference, state or error)");
+  return axis_inputs_names.parse(name, "inputs", "axis input layout");
 }
 
 void AxisControllerParams::validate() const {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "harmonav/error.hpp"
+#include "harmonav/names.hpp"
 
 namespace harmonav::design {
 
@@ -11,12 +12,14 @@ using control::InputSource;
 using control::Signal;
 using harmonav::detail::to_text;
 
-std::string to_string(Structure s) { return s == Structure::fixed ? "fixed" : "variable"; }
+namespace {
+constexpr NameTable<Structure, 2> structure_names{{{{Structure::fixed, "fixed"}, {Structure::variable, "variable"}}}};
+}  // namespace
+
+std::string to_string(Structure v) { return structure_names.name(v); }
 
 Structure structure_from_string(const std::string& name) {
-  if (name == "fixed") return Structure::fixed;
-  if (name == "variable") return Structure::variable;
-  throw ConfigError("structure", "unknown structure '" + name + "' (expected fixed or variable)");
+  return structure_names.parse(name, "structure", "structure");
 }
 
 std::pair<double, double> default_gain_range(const InputSource& s) {

@@ -6,6 +6,7 @@
 
 #include "harmonav/error.hpp"
 #include "harmonav/json.hpp"
+#include "harmonav/names.hpp"
 
 namespace harmonav::design {
 
@@ -22,24 +23,14 @@ control::AdaptiveFuzzyController with_adaptation_enabled(const control::Adaptive
 }
 }  // namespace
 
-std::string to_string(Strategy s) {
-  switch (s) {
-    case Strategy::ba:
-      return "ba";
-    case Strategy::con:
-      return "con";
-    case Strategy::pref:
-      return "pref";
-  }
-  return "?";
-}
+namespace {
+constexpr NameTable<Strategy, 3> strategy_names{
+    {{{Strategy::ba, "ba"}, {Strategy::con, "con"}, {Strategy::pref, "pref"}}}};
+}  // namespace
 
-Strategy strategy_from_string(const std::string& name) {
-  if (name == "ba") return Strategy::ba;
-  if (name == "con") return Strategy::con;
-  if (name == "pref") return Strategy::pref;
-  throw ConfigError("strategy", "unknown strategy '" + name + "' (expected ba, con or pref)");
-}
+std::string to_string(Strategy v) { return strategy_names.name(v); }
+
+Strategy strategy_from_string(const std::string& name) { return strategy_names.parse(name, "strategy", "strategy"); }
 
 ControllerDesignProblem::ControllerDesignProblem(control::AdaptiveFuzzyController base, sim::Plant plant,
                                                  std::vector<TrainingCase> cases, HarmonyEncoding encoding,

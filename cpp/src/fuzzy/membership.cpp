@@ -4,26 +4,19 @@
 #include <cmath>
 
 #include "harmonav/error.hpp"
+#include "harmonav/names.hpp"
 
 namespace harmonav::fuzzy {
 
-std::string to_string(MFType type) {
-  switch (type) {
-    case MFType::triangle:
-      return "triangle";
-    case MFType::gaussian:
-      return "gaussian";
-    case MFType::sigmoid:
-      return "sigmoid";
-  }
-  return "?";
-}
+namespace {
+constexpr NameTable<MFType, 3> m_f_type_names{
+    {{{MFType::triangle, "triangle"}, {MFType::gaussian, "gaussian"}, {MFType::sigmoid, "sigmoid"}}}};
+}  // namespace
+
+std::string to_string(MFType v) { return m_f_type_names.name(v); }
 
 MFType mf_type_from_string(const std::string& name) {
-  if (name == "triangle") return MFType::triangle;
-  if (name == "gaussian") return MFType::gaussian;
-  if (name == "sigmoid") return MFType::sigmoid;
-  throw ConfigError("type", "unknown membership function '" + name + "' (expected triangle, gaussian or sigmoid)");
+  return m_f_type_names.parse(name, "type", "membership function");
 }
 
 MembershipFunction MembershipFunction::triangle(double a, double b, double c) {

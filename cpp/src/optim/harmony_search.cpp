@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "harmonav/error.hpp"
+#include "harmonav/names.hpp"
 #include "run.hpp"
 
 namespace harmonav::optim {
@@ -126,12 +127,15 @@ Result harmony_search(const std::string& name, const Problem& problem, const Ter
 
 }  // namespace
 
-std::string to_string(MergeRule m) { return m == MergeRule::best_of_union ? "best_of_union" : "pairwise"; }
+namespace {
+constexpr NameTable<MergeRule, 2> merge_rule_names{
+    {{{MergeRule::best_of_union, "best_of_union"}, {MergeRule::pairwise, "pairwise"}}}};
+}  // namespace
+
+std::string to_string(MergeRule v) { return merge_rule_names.name(v); }
 
 MergeRule merge_rule_from_string(const std::string& name) {
-  if (name == "best_of_union") return MergeRule::best_of_union;
-  if (name == "pairwise") return MergeRule::pairwise;
-  throw ConfigError("merge", "unknown merge rule '" + name + "' (expected best_of_union or pairwise)");
+  return merge_rule_names.parse(name, "merge", "merge rule");
 }
 
 // ------------------------------------------------------------------ HS

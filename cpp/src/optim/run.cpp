@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "harmonav/error.hpp"
+#include "harmonav/names.hpp"
 
 namespace harmonav::optim {
 
@@ -17,21 +18,15 @@ void Termination::validate() const {
           "must be >= 0 (0: no limit), got " + std::to_string(max_evaluations));
 }
 
-std::string to_string(StopReason r) {
-  switch (r) {
-    case StopReason::iterations:
-      return "iterations";
-    case StopReason::target_cost:
-      return "target_cost";
-    case StopReason::time:
-      return "time";
-    case StopReason::evaluations:
-      return "evaluations";
-    case StopReason::callback:
-      return "callback";
-  }
-  return "?";
-}
+namespace {
+constexpr NameTable<StopReason, 5> stop_reason_names{{{{StopReason::iterations, "iterations"},
+                                                       {StopReason::target_cost, "target_cost"},
+                                                       {StopReason::time, "time"},
+                                                       {StopReason::evaluations, "evaluations"},
+                                                       {StopReason::callback, "callback"}}}};
+}  // namespace
+
+std::string to_string(StopReason v) { return stop_reason_names.name(v); }
 
 void RunOptions::validate() const {
   require(threads >= 0, "threads", "must be >= 0 (0: one per hardware thread), got " + std::to_string(threads));

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "harmonav/error.hpp"
+#include "harmonav/names.hpp"
 
 namespace harmonav::optim {
 
@@ -10,28 +11,18 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 }
 
-std::string to_string(TestFunction f) {
-  switch (f) {
-    case TestFunction::sphere:
-      return "sphere";
-    case TestFunction::rosenbrock:
-      return "rosenbrock";
-    case TestFunction::rastrigin:
-      return "rastrigin";
-    case TestFunction::griewank:
-      return "griewank";
-    case TestFunction::ackley:
-      return "ackley";
-  }
-  return "?";
-}
+namespace {
+constexpr NameTable<TestFunction, 5> test_function_names{{{{TestFunction::sphere, "sphere"},
+                                                           {TestFunction::rosenbrock, "rosenbrock"},
+                                                           {TestFunction::rastrigin, "rastrigin"},
+                                                           {TestFunction::griewank, "griewank"},
+                                                           {TestFunction::ackley, "ackley"}}}};
+}  // namespace
+
+std::string to_string(TestFunction v) { return test_function_names.name(v); }
 
 TestFunction test_function_from_string(const std::string& name) {
-  for (TestFunction f : {TestFunction::sphere, TestFunction::rosenbrock, TestFunction::rastrigin,
-                         TestFunction::griewank, TestFunction::ackley})
-    if (to_string(f) == name) return f;
-  throw ConfigError(
-      "function", "unknown test function '" + name + "' (expected sphere, rosenbrock, rastrigin, griewank or ackley)");
+  return test_function_names.parse(name, "function", "test function");
 }
 
 Bounds default_bounds(TestFunction f, int dimension) {

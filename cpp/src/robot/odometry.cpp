@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "harmonav/error.hpp"
+#include "harmonav/names.hpp"
 #include "harmonav/robot/wheels.hpp"
 
 namespace harmonav::robot {
@@ -12,12 +13,15 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 }
 
-std::string to_string(OdometryFormula f) { return f == OdometryFormula::general ? "general" : "published"; }
+namespace {
+constexpr NameTable<OdometryFormula, 2> odometry_formula_names{
+    {{{OdometryFormula::general, "general"}, {OdometryFormula::published, "published"}}}};
+}  // namespace
+
+std::string to_string(OdometryFormula v) { return odometry_formula_names.name(v); }
 
 OdometryFormula odometry_formula_from_string(const std::string& name) {
-  if (name == "general") return OdometryFormula::general;
-  if (name == "published") return OdometryFormula::published;
-  throw ConfigError("formula", "expected general or published, got '" + name + "'");
+  return odometry_formula_names.parse(name, "formula", "odometry formula");
 }
 
 void OdometryParams::validate() const {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "harmonav/error.hpp"
+#include "harmonav/names.hpp"
 
 namespace harmonav::robot {
 
@@ -12,41 +13,24 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 }
 
-std::string to_string(BeyondNinety b) {
-  switch (b) {
-    case BeyondNinety::spin_in_place:
-      return "spin_in_place";
-    case BeyondNinety::pivot:
-      return "pivot";
-    case BeyondNinety::stop:
-      return "stop";
-  }
-  return "?";
-}
+namespace {
+constexpr NameTable<BeyondNinety, 3> beyond_ninety_names{
+    {{{BeyondNinety::spin_in_place, "spin_in_place"}, {BeyondNinety::pivot, "pivot"}, {BeyondNinety::stop, "stop"}}}};
+constexpr NameTable<WheelAction, 6> wheel_action_names{{{{WheelAction::stop, "stop"},
+                                                         {WheelAction::straight, "straight"},
+                                                         {WheelAction::turn_left, "turn_left"},
+                                                         {WheelAction::turn_right, "turn_right"},
+                                                         {WheelAction::spin_left, "spin_left"},
+                                                         {WheelAction::spin_right, "spin_right"}}}};
+}  // namespace
+
+std::string to_string(BeyondNinety v) { return beyond_ninety_names.name(v); }
 
 BeyondNinety beyond_ninety_from_string(const std::string& name) {
-  for (auto b : {BeyondNinety::spin_in_place, BeyondNinety::pivot, BeyondNinety::stop})
-    if (to_string(b) == name) return b;
-  throw ConfigError("beyond", "expected spin_in_place, pivot or stop, got '" + name + "'");
+  return beyond_ninety_names.parse(name, "beyond", "turn rule beyond 90 degrees");
 }
 
-std::string to_string(WheelAction a) {
-  switch (a) {
-    case WheelAction::stop:
-      return "stop";
-    case WheelAction::straight:
-      return "straight";
-    case WheelAction::turn_left:
-      return "turn_left";
-    case WheelAction::turn_right:
-      return "turn_right";
-    case WheelAction::spin_left:
-      return "spin_left";
-    case WheelAction::spin_right:
-      return "spin_right";
-  }
-  return "?";
-}
+std::string to_string(WheelAction v) { return wheel_action_names.name(v); }
 
 void WheelParams::validate() const {
   require_positive(wheel_base, "wheel_base");

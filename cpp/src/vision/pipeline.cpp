@@ -8,72 +8,46 @@
 #include <vector>
 
 #include "harmonav/error.hpp"
+#include "harmonav/names.hpp"
 
 namespace harmonav::vision {
 
-std::string to_string(ContrastMethod m) {
-  switch (m) {
-    case ContrastMethod::none:
-      return "none";
-    case ContrastMethod::linear:
-      return "linear";
-    case ContrastMethod::equalize:
-      return "equalize";
-  }
-  return "?";
-}
+namespace {
+constexpr NameTable<ContrastMethod, 3> contrast_method_names{
+    {{{ContrastMethod::none, "none"}, {ContrastMethod::linear, "linear"}, {ContrastMethod::equalize, "equalize"}}}};
+constexpr NameTable<ThresholdMethod, 4> threshold_method_names{
+    {{{ThresholdMethod::otsu, "otsu"},
+      {ThresholdMethod::fixed, "fixed"},
+      {ThresholdMethod::adaptive_mean, "adaptive_mean"},
+      {ThresholdMethod::adaptive_gaussian, "adaptive_gaussian"}}}};
+constexpr NameTable<FreeSide, 3> free_side_names{
+    {{{FreeSide::bright, "bright"}, {FreeSide::dark, "dark"}, {FreeSide::floor, "floor"}}}};
+constexpr NameTable<PipelineStatus, 5> pipeline_status_names{{{{PipelineStatus::ok, "ok"},
+                                                               {PipelineStatus::empty_image, "empty_image"},
+                                                               {PipelineStatus::bad_type, "bad_type"},
+                                                               {PipelineStatus::bad_channels, "bad_channels"},
+                                                               {PipelineStatus::failed, "failed"}}}};
+}  // namespace
 
-std::string to_string(ThresholdMethod m) {
-  switch (m) {
-    case ThresholdMethod::otsu:
-      return "otsu";
-    case ThresholdMethod::fixed:
-      return "fixed";
-    case ThresholdMethod::adaptive_mean:
-      return "adaptive_mean";
-    case ThresholdMethod::adaptive_gaussian:
-      return "adaptive_gaussian";
-  }
-  return "?";
-}
+std::string to_string(ContrastMethod v) { return contrast_method_names.name(v); }
 
-std::string to_string(FreeSide s) { return s == FreeSide::bright ? "bright" : s == FreeSide::dark ? "dark" : "floor"; }
+std::string to_string(ThresholdMethod v) { return threshold_method_names.name(v); }
+
+std::string to_string(FreeSide v) { return free_side_names.name(v); }
 
 ContrastMethod contrast_method_from_string(const std::string& name) {
-  for (auto m : {ContrastMethod::none, ContrastMethod::linear, ContrastMethod::equalize})
-    if (to_string(m) == name) return m;
-  throw ConfigError("contrast", "expected none, linear or equalize, got '" + name + "'");
+  return contrast_method_names.parse(name, "contrast", "contrast method");
 }
 
 ThresholdMethod threshold_method_from_string(const std::string& name) {
-  for (auto m : {ThresholdMethod::otsu, ThresholdMethod::fixed, ThresholdMethod::adaptive_mean,
-                 ThresholdMethod::adaptive_gaussian})
-    if (to_string(m) == name) return m;
-  throw ConfigError("threshold", "expected otsu, fixed, adaptive_mean or adaptive_gaussian, got '" + name + "'");
+  return threshold_method_names.parse(name, "threshold", "threshold method");
 }
 
 FreeSide free_side_from_string(const std::string& name) {
-  if (name == "bright") return FreeSide::bright;
-  if (name == "dark") return FreeSide::dark;
-  if (name == "floor") return FreeSide::floor;
-  throw ConfigError("free_side", "expected bright, dark or floor, got '" + name + "'");
+  return free_side_names.parse(name, "free_side", "free side");
 }
 
-std::string to_string(PipelineStatus s) {
-  switch (s) {
-    case PipelineStatus::ok:
-      return "ok";
-    case PipelineStatus::empty_image:
-      return "empty_image";
-    case PipelineStatus::bad_type:
-      return "bad_type";
-    case PipelineStatus::bad_channels:
-      return "bad_channels";
-    case PipelineStatus::failed:
-      return "failed";
-  }
-  return "?";
-}
+std::string to_string(PipelineStatus v) { return pipeline_status_names.name(v); }
 
 void PipelineParams::validate() const {
   auto odd_or_zero = [](int k, const char* field, bool one_ok) {

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "harmonav/error.hpp"
+#include "harmonav/names.hpp"
 
 namespace harmonav::vision {
 
@@ -13,19 +14,14 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }
 
-std::string to_string(PlanStatus s) {
-  switch (s) {
-    case PlanStatus::ok:
-      return "ok";
-    case PlanStatus::no_path:
-      return "no_path";
-    case PlanStatus::bad_image:
-      return "bad_image";
-    case PlanStatus::bad_goal:
-      return "bad_goal";
-  }
-  return "?";
-}
+namespace {
+constexpr NameTable<PlanStatus, 4> plan_status_names{{{{PlanStatus::ok, "ok"},
+                                                       {PlanStatus::no_path, "no_path"},
+                                                       {PlanStatus::bad_image, "bad_image"},
+                                                       {PlanStatus::bad_goal, "bad_goal"}}}};
+}  // namespace
+
+std::string to_string(PlanStatus v) { return plan_status_names.name(v); }
 
 void PlannerParams::validate() const {
   require_positive(half_width, "half_width");
