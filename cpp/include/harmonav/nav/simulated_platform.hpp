@@ -1,0 +1,61 @@
+// harmonav::nav: the simulated robot, the Platform the Navigator drives.
+//
+// A world, the rendered camera (Renderer), the unicycle of eq. 1 with the wheel
+// speeds held over each drive, collisions against the robot's footprint, and
+// encoders counting pulses. The Navigator runs the Pilot on one; the Gymnasium
+// environment (harmonav.gym) steps one directly, call by call.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "harmonav/nav/navigator.hpp"
+#include "harmonav/nav/platform.hpp"
+#include "harmonav/nav/render.hpp"
+#include "harmonav/nav/world.hpp"
+#include "harmonav/robot/odometry.hpp"
+
+namespace harmonav::nav {
+
+class SimulatedPlatform final : public Platform {
+ public:
+  //! The robot at the world's start, time 0. Keeps a reference to `world`, which must
+  //! outlive the platform. Uses config.render, config.odometry, config.encoders,
+  //! config.wheels.wheel_base, config.loop.robot_radius and config.loop.substeps.
+  SimulatedPlatform(const World& world, std::shared_ptr<const vision::CameraModel> camera, const NavConfig& config);
+
+  //! Renders the frame seen from the true pose at the current time; false for a non-finite pose.
+  bool capture(cv::Mat& frame, std::string& error, Outcome& outcome) override;
+  //! eq. (1) over dt [s] in config.loop.substeps RK4 steps with the wheels held, the footprint
+  //! checked against the world after each; a collision ends the drive where it happened
+  //! (ok false, Outcome::collision). Fills rec.pose (true) and rec.clearance.
+  DriveResult drive(const robot::WheelSpeeds& wheels, double dt, StepRecord& rec) override;
+  double time() const override { return t_; }
+  void wait(double seconds) override { t_ += seconds; }
+  std::optional<sim::Pose> true_pose() const override { return pose_; }
+  //! path_length, min_clearance and collided_with of the run so far.
+  void annotate(NavResult& res) const override;
+
+  const World& world() const noexcept { return world_; }
+  double path_length() const noexcept { return path_length_; }      //!< travelled [m]
+  double min_clearance() const noexcept { return min_clearance_; }  //!< footprint clearance, smallest so far [m]
+  int collided_with() const noexcept { return collided_with_; }     //!< obstacle index; -1: none
+
+ private:
+  const World& world_;
+  Renderer renderer_;
+  robot::Encoders encoders_;
+  double wheel_base_, radius_;
+  int substeps_;
+  sim::Pose pose_;
+  double t_{0.0};
+  double path_length_{0.0};
+  double min_clearance_{0.0};
+  int collided_with_{-1};
+};
+
+//! The mission of a world: its start, goal, goal tolerance and reference path length.
+Mission world_mission(const World& world);
+
+}  // namespace harmonav::nav
