@@ -20,6 +20,7 @@ nav:
       - Navigation: navigation.md
       - Controller files: controller-format.md
       - MCAP logs: mcap.md
+      - Gymnasium environment: gym.md
       - Installs and wheels: wheels.md
       - Benchmarks: benchmarks.md
   - The robot:
@@ -36,6 +37,7 @@ nav:
       - harmonav.robot: api/robot.md
       - harmonav.nav: api/nav.md
       - harmonav.mcap: api/mcap.md
+      - harmonav.gym: api/gym.md
       - harmonav.plots: api/plots.md
 plugins:
   - search

@@ -36,6 +36,7 @@ pybind11_add_module(_core MODULE
   bind_vision.cpp
   bind_robot.cpp
   bind_nav.cpp
+  bind_nav_platform.cpp
   bind_mcap.cpp)
 target_link_libraries(_core PRIVATE harmonav::core)
 target_compile_definitions(_core PRIVATE HARMONAV_MODULE_VERSION="${PROJECT_VERSION}")

@@ -13,6 +13,7 @@ void bind_design(py::module_& m);  // bind_design.cpp
 void bind_vision(py::module_& m);
 void bind_robot(py::module_& m);
 void bind_nav(py::module_& m);
+void bind_nav_platform(py::module_& m);  // bind_nav_platform.cpp
 void bind_mcap(py::module_& m);  // bind_mcap.cpp
 }  // namespace harmonav::python
 
@@ -93,6 +94,7 @@ ConfigError.__module__ = "harmonav._core"
   harmonav::python::bind_robot(robot);
   auto nav = m.def_submodule("nav", "Worlds, the simulated camera and the navigation loop");
   harmonav::python::bind_nav(nav);
+  harmonav::python::bind_nav_platform(nav);
   auto mcap = m.def_submodule("mcap", "MCAP files with ROS 2 messages: the writer and navigation run logs");
   harmonav::python::bind_mcap(mcap);
 }

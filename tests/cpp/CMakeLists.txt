@@ -20,6 +20,8 @@ harmonav_add_test_suite(robot test_robot.cpp)
 harmonav_add_test_suite(nav test_nav.cpp)
 harmonav_add_test_suite(nav_pair_settings test_pair_settings.cpp)
 harmonav_add_test_suite(nav_stages test_nav_stages.cpp)
+harmonav_add_test_suite(nav_stepped test_stepped_pilot.cpp)
+target_compile_definitions(test_nav_stepped PRIVATE HARMONAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # the .fis export is read back by fuzzylite (Debian's libfuzzylite-dev)
 find_package(PkgConfig REQUIRED)

@@ -10,7 +10,7 @@ import harmonav._core.vision
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Feedback', 'FloorMap', 'FloorMapParams', 'FloorStyle', 'GridPlanner', 'GridPlannerParams', 'GuardParams', 'LookParams', 'LookRecord', 'Motion', 'MotionKind', 'NavConfig', 'NavParams', 'NavResult', 'Navigator', 'Obstacle', 'Outcome', 'PairSettings', 'PlanParams', 'PlannerKind', 'RenderParams', 'Renderer', 'Shape', 'TrackParams', 'TurnMode', 'World', 'apply_pair_settings', 'barn_score', 'base_config', 'load_world', 'pair_settings', 'save_world', 'settings_from_metadata', 'world_from_json', 'world_to_json']
+__all__: list[str] = ['CallAnswer', 'DriveResult', 'Feedback', 'FloorMap', 'FloorMapParams', 'FloorStyle', 'GridPlanner', 'GridPlannerParams', 'GuardParams', 'LookParams', 'LookRecord', 'Motion', 'MotionKind', 'NavConfig', 'NavParams', 'NavResult', 'Navigator', 'Obstacle', 'Outcome', 'PairSettings', 'PlanParams', 'PlannerKind', 'PlatformCall', 'RenderParams', 'Renderer', 'Shape', 'SimulatedPlatform', 'SteppedPilot', 'TrackParams', 'TurnMode', 'World', 'apply_pair_settings', 'barn_score', 'base_config', 'load_world', 'pair_settings', 'save_world', 'settings_from_metadata', 'world_from_json', 'world_mission', 'world_to_json']
 class Shape:
     """
     Members:
@@ -1367,6 +1367,259 @@ class PairSettings:
     @sampling_time.setter
     def sampling_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
         ...
+class DriveResult:
+    """
+    How one drive of a Platform went
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def dp_left(self) -> float:
+        """
+        encoder increments over the drive [pulses]
+        """
+    @property
+    def dp_right(self) -> float:
+        """
+        [pulses]
+        """
+    @property
+    def message(self) -> str:
+        ...
+    @property
+    def ok(self) -> bool:
+        """
+        False: the run ends, for `outcome` and `message`
+        """
+    @property
+    def outcome(self) -> Outcome:
+        ...
+class SimulatedPlatform:
+    """
+    The simulated robot the Navigator drives, to step call by call: the world, the rendered
+    camera, the unicycle of eq. 1 with the wheels held over each drive, collisions of the
+    footprint, encoders. The same code as Navigator.run's platform.
+    
+    Safe to share between threads: the calls release the GIL and are serialised.
+    """
+    def __init__(self, world: World, camera: harmonav._core.vision.CameraModel, config: NavConfig = ...) -> None:
+        """
+        The robot at the world's start, time 0.
+        
+        Args:
+            world: the world (copied).
+            camera: the camera model the frames are rendered with.
+            config: uses render, odometry, encoders, wheels.wheel_base, loop.robot_radius and
+                loop.substeps.
+        
+        Raises:
+            ConfigError: a bad configuration or world.
+        """
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
+    def capture(self) -> tuple:
+        """
+        Takes a frame where the robot stands now.
+        
+        Returns:
+            (frame, outcome, message): the BGR frame (H x W x 3 uint8), or None with the
+            outcome and message that end the run (a non-finite pose).
+        """
+    def drive(self, wheels: harmonav._core.robot.WheelSpeeds, duration: typing.SupportsFloat | typing.SupportsIndex) -> DriveResult:
+        """
+        Holds the wheel speeds (robot.WheelSpeeds, [m/s]) for `duration` [s] (eq. 1, loop.substeps
+        RK4 steps, the footprint checked after each).
+        
+        Returns:
+            DriveResult: ok False on a collision (outcome collision), the encoder increments.
+        
+        Raises:
+            ConfigError: a negative or non-finite duration, non-finite wheel speeds.
+        """
+    def wait(self, seconds: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Lets `seconds` pass standing still.
+        """
+    @property
+    def clearance(self) -> float:
+        """
+        footprint clearance at the end of the last drive (at the start: there) [m]
+        """
+    @property
+    def collided_with(self) -> int:
+        """
+        the obstacle hit (-1: none)
+        """
+    @property
+    def min_clearance(self) -> float:
+        """
+        smallest footprint clearance so far [m]
+        """
+    @property
+    def path_length(self) -> float:
+        """
+        travelled [m]
+        """
+    @property
+    def pose(self) -> harmonav._core.sim.Pose:
+        """
+        the true pose
+        """
+    @property
+    def time(self) -> float:
+        """
+        time since the start [s]
+        """
+    @property
+    def world(self) -> World:
+        ...
+class PlatformCall:
+    """
+    A call of the navigation loop on its platform
+    """
+    class Kind:
+        """
+        Members:
+        
+          capture
+        
+          drive
+        
+          wait
+        
+          finished
+        """
+        __members__: typing.ClassVar[dict[str, PlatformCall.Kind]]
+        capture: typing.ClassVar[PlatformCall.Kind]
+        drive: typing.ClassVar[PlatformCall.Kind]
+        finished: typing.ClassVar[PlatformCall.Kind]
+        wait: typing.ClassVar[PlatformCall.Kind]
+        @typing.overload
+        def __eq__(self, other: PlatformCall.Kind) -> bool:
+            ...
+        @typing.overload
+        def __eq__(self, other: typing.Any) -> bool:
+            ...
+        def __getstate__(self) -> int:
+            ...
+        def __hash__(self) -> int:
+            ...
+        def __index__(self) -> int:
+            ...
+        def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+            ...
+        def __int__(self) -> int:
+            ...
+        @typing.overload
+        def __ne__(self, other: PlatformCall.Kind) -> bool:
+            ...
+        @typing.overload
+        def __ne__(self, other: typing.Any) -> bool:
+            ...
+        def __repr__(self) -> str:
+            ...
+        def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+            ...
+        def __str__(self) -> str:
+            ...
+        @property
+        def name(self) -> str:
+            ...
+        @property
+        def value(self) -> int:
+            ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def duration(self) -> float:
+        """
+        drive, wait [s]
+        """
+    @property
+    def kind(self) -> PlatformCall.Kind:
+        ...
+    @property
+    def wheels(self) -> harmonav._core.robot.WheelSpeeds:
+        """
+        drive: the wheel speeds [m/s]
+        """
+class CallAnswer:
+    """
+    What came of a platform call, and the platform's state after it
+    """
+    def __init__(self, *, ok: bool = True, outcome: Outcome = Outcome.error, message: str = '', frame: numpy.ndarray | None = None, dp_left: typing.SupportsFloat | typing.SupportsIndex = 0.0, dp_right: typing.SupportsFloat | typing.SupportsIndex = 0.0, clearance: typing.SupportsFloat | typing.SupportsIndex = 0.0, time: typing.SupportsFloat | typing.SupportsIndex = 0.0, pose: harmonav._core.sim.Pose | None = None, path_length: typing.SupportsFloat | typing.SupportsIndex = 0.0, min_clearance: typing.SupportsFloat | typing.SupportsIndex = 0.0, collided_with: typing.SupportsInt | typing.SupportsIndex = -1) -> None:
+        """
+        ok, outcome, message: capture and drive (ok False ends the run); frame: capture (BGR uint8,
+        copied); dp_left, dp_right [pulses], clearance [m]: drive; time [s], pose (true; None where
+        unknown), path_length [m], min_clearance [m], collided_with: the platform after the call.
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def message(self) -> str:
+        ...
+    @property
+    def ok(self) -> bool:
+        ...
+    @property
+    def outcome(self) -> Outcome:
+        ...
+    @property
+    def pose(self) -> harmonav._core.sim.Pose | None:
+        ...
+    @property
+    def time(self) -> float:
+        ...
+class SteppedPilot:
+    """
+    The navigation loop (the Pilot of Navigator.run, unchanged) on a thread of its own, each of
+    its platform calls handed out by next_call() and answered by answer(): drive the loop from
+    outside, one call at a time (the Gymnasium policy harmonav.gym.PilotPolicy).
+    
+    Not for sharing between threads: one owner calls next_call and answer in turn (misuse is
+    refused with RuntimeError, never a data race). next_call waits with the GIL released and
+    raises KeyboardInterrupt on Ctrl-C; close() (also on garbage collection) ends the run.
+    """
+    def __init__(self, controllers: harmonav._core.control.ControllerPair, camera: harmonav._core.vision.CameraModel, config: NavConfig, world: World, initial: CallAnswer) -> None:
+        """
+        Starts a navigation of `world`'s mission (as Navigator.run).
+        
+        Args:
+            controllers: the x- and y-direction controllers (copied).
+            camera: the camera model the loop sees the floor with.
+            config: every stage's parameters, as for Navigator.
+            world: whose start, goal and tolerance make the mission (the platform holds the world).
+            initial: the platform's state before the first call (time, true pose, clearances).
+        
+        Raises:
+            ConfigError: a bad configuration or controllers unfit for the robot's axes.
+        """
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
+    def answer(self, answer: CallAnswer) -> None:
+        """
+        Answers the call handed out by next_call (RuntimeError when there is none).
+        """
+    def close(self) -> None:
+        """
+        Ends the run (the call waiting fails with Outcome.stopped) and waits for its thread.
+        """
+    def next_call(self, timeout: typing.SupportsFloat | typing.SupportsIndex = -1.0) -> PlatformCall:
+        """
+        The call the loop waits on (Kind.finished once the run has ended); the same call until
+        answered. Waits up to `timeout` [s] (< 0: without limit) with the GIL released.
+        """
+    def result(self) -> NavResult:
+        """
+        The NavResult once finished (RuntimeError before).
+        """
+    @property
+    def finished(self) -> bool:
+        ...
 def apply_pair_settings(pair: harmonav._core.control.ControllerPair, config: NavConfig) -> PairSettings:
     """
     sets config.loop.dt, config.loop.speed (and auto_speed off) and config.track.first_step_rate from the pair's metadata; returns what was applied
@@ -1391,5 +1644,9 @@ def settings_from_metadata(metadata_json: str) -> PairSettings:
     """
 def world_from_json(text: str, source: str = '') -> World:
     ...
+def world_mission(world: World) -> dict:
+    """
+    The mission of a world (start, goal, goal_tolerance, optimal_length) as Navigator.run has it
+    """
 def world_to_json(world: World, indent: typing.SupportsInt | typing.SupportsIndex = 2) -> str:
     ...

@@ -19,6 +19,8 @@ from pathlib import Path
 
 from .. import ConfigError
 from .._core.nav import (
+    CallAnswer,
+    DriveResult,
     Feedback,
     FloorMap,
     FloorMapParams,
@@ -39,9 +41,12 @@ from .._core.nav import (
     PairSettings,
     PlannerKind,
     PlanParams,
+    PlatformCall,
     Renderer,
     RenderParams,
     Shape,
+    SimulatedPlatform,
+    SteppedPilot,
     TrackParams,
     TurnMode,
     World,
@@ -53,11 +58,14 @@ from .._core.nav import (
     save_world,
     settings_from_metadata,
     world_from_json,
+    world_mission,
     world_to_json,
 )
 
 __all__ = [
     "BARN_ROBOT_WIDTH",
+    "CallAnswer",
+    "DriveResult",
     "Feedback",
     "FloorMap",
     "FloorMapParams",
@@ -78,9 +86,12 @@ __all__ = [
     "PairSettings",
     "PlanParams",
     "PlannerKind",
+    "PlatformCall",
     "RenderParams",
     "Renderer",
     "Shape",
+    "SimulatedPlatform",
+    "SteppedPilot",
     "TrackParams",
     "TurnMode",
     "World",
@@ -101,6 +112,7 @@ __all__ = [
     "settings_from_metadata",
     "settings_note",
     "world_from_json",
+    "world_mission",
     "world_to_json",
 ]
 
