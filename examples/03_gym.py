@@ -29,7 +29,9 @@ from harmonav.nav.plots import write_steps_csv
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--worlds", default="examples", help="world source (harmonav.gym.world_source)")
-    ap.add_argument("--seed", type=int, default=13, help="the episode's seed: picks the world (13: environment I)")
+    ap.add_argument(
+        "--seed", type=int, default=13, help="the episode's seed: picks the world (13: environment I)"
+    )
     ap.add_argument("--controllers", default="DyHS-HASBA-Pref", help="a shipped configuration")
     ap.add_argument("--out", default="out/03_gym")
     args = ap.parse_args()

@@ -14,7 +14,7 @@ void bind_vision(py::module_& m);
 void bind_robot(py::module_& m);
 void bind_nav(py::module_& m);
 void bind_nav_platform(py::module_& m);  // bind_nav_platform.cpp
-void bind_mcap(py::module_& m);  // bind_mcap.cpp
+void bind_mcap(py::module_& m);          // bind_mcap.cpp
 }  // namespace harmonav::python
 
 PYBIND11_MODULE(_core, m) {

@@ -119,8 +119,9 @@ def test_observation_and_action_spaces_follow_the_options():
     assert obs["image"].shape == (240, 320, 3) and obs["image"].dtype == np.uint8
     assert obs["binary"].shape == (240, 320) and set(np.unique(obs["binary"])) <= {0, 255}
     assert 0 < (obs["binary"] == 255).mean() < 1  # Algorithm 2 sees floor and obstacles
-    np.testing.assert_array_equal(obs["pose"], [env.unwrapped.world.start.x, env.unwrapped.world.start.y,
-                                                env.unwrapped.world.start.phi])
+    np.testing.assert_array_equal(
+        obs["pose"], [env.unwrapped.world.start.x, env.unwrapped.world.start.y, env.unwrapped.world.start.phi]
+    )
     vmax = env.unwrapped.config.wheels.max_wheel_speed
     assert env.action_space.shape == (2,) and list(env.action_space.high) == [vmax, vmax]
     img = gymnasium.make(hg.ENV_ID, worlds="examples")
@@ -249,7 +250,7 @@ def test_platform_steps_look_wait_and_drive_for_a_duration():
     obs0, info = env.reset(seed=0)
     obs, r, *_, info = env.step({"kind": hg.WAIT, "action": [0, 0], "duration": [0.5]})
     assert info["time"] == 0.5 and r == pytest.approx(-0.05 * 0.5)
-    obs, *_ , info = env.step({"kind": hg.DRIVE, "action": [0.4, 0.4], "duration": [0.05]})
+    obs, *_, info = env.step({"kind": hg.DRIVE, "action": [0.4, 0.4], "duration": [0.05]})
     assert info["time"] == 0.55 and np.array_equal(obs["image"], obs0["image"])  # no frame taken
     obs, *_ = env.step({"kind": "look", "action": [0, 0], "duration": [0]})
     assert not np.array_equal(obs["image"], obs0["image"])  # the look's frame
@@ -410,7 +411,9 @@ def test_ctrl_c_ends_a_process_running_the_policy_cleanly():
             seed += 1
         """
     )
-    p = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    p = subprocess.Popen(
+        [sys.executable, "-c", script], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    )
     try:
         assert p.stdout.readline().startswith("episode"), p.stderr.read()
         time.sleep(0.3)  # inside an episode
@@ -436,8 +439,13 @@ def test_ctrl_c_reaches_python_while_next_call_waits_for_the_loop():
     raised_inside = False
     for _attempt in range(3):  # the look must outlast the timer; a loaded machine only slows the look
         p = nav.SimulatedPlatform(world, cam, cfg)
-        s = nav.SteppedPilot(nav.default_controllers(), cam, cfg, world,
-                             nav.CallAnswer(time=0.0, pose=p.pose, min_clearance=p.min_clearance))
+        s = nav.SteppedPilot(
+            nav.default_controllers(),
+            cam,
+            cfg,
+            world,
+            nav.CallAnswer(time=0.0, pose=p.pose, min_clearance=p.min_clearance),
+        )
         assert s.next_call().kind == nav.PlatformCall.Kind.capture
         frame, _, _ = p.capture()
         s.answer(nav.CallAnswer(frame=frame, time=p.time, pose=p.pose, min_clearance=p.min_clearance))
@@ -465,4 +473,3 @@ def test_ctrl_c_reaches_python_while_next_call_waits_for_the_loop():
         if raised_inside:
             break
     assert raised_inside
-

@@ -130,7 +130,9 @@ class NavigationEnv(gymnasium.Env):
         observe = (observe,) if isinstance(observe, str) else tuple(observe)
         bad = [o for o in observe if o not in _OBSERVABLE]
         if bad or not observe or len(set(observe)) != len(observe):
-            raise ConfigError(f"observe: expected distinct names among {list(_OBSERVABLE)}, got {list(observe)}")
+            raise ConfigError(
+                f"observe: expected distinct names among {list(_OBSERVABLE)}, got {list(observe)}"
+            )
         self.observe = observe
         if step_mode not in ("sampling", "platform"):
             raise ConfigError(f"step_mode: expected 'sampling' or 'platform', got {step_mode!r}")
@@ -174,7 +176,9 @@ class NavigationEnv(gymnasium.Env):
             ),
         }
         self._single = observe == ("image",)
-        self.observation_space = parts["image"] if self._single else spaces.Dict({k: parts[k] for k in observe})
+        self.observation_space = (
+            parts["image"] if self._single else spaces.Dict({k: parts[k] for k in observe})
+        )
 
         self.world: World | None = None
         self._platform = None
@@ -305,10 +309,14 @@ class NavigationEnv(gymnasium.Env):
         kind = action["kind"]
         kind = _KINDS.get(kind, kind) if isinstance(kind, str) else kind
         if not (isinstance(kind, (int, np.integer)) and int(kind) in (DRIVE, LOOK, WAIT)):
-            raise ConfigError(f"action.kind: expected 0 (drive), 1 (look) or 2 (wait), got {action['kind']!r}")
+            raise ConfigError(
+                f"action.kind: expected 0 (drive), 1 (look) or 2 (wait), got {action['kind']!r}"
+            )
         duration = np.asarray(action["duration"], dtype=np.float64).reshape(-1)
         if duration.size != 1 or not (math.isfinite(duration[0]) and duration[0] >= 0.0):
-            raise ConfigError(f"action.duration: must be one finite number >= 0 [s], got {action['duration']!r}")
+            raise ConfigError(
+                f"action.duration: must be one finite number >= 0 [s], got {action['duration']!r}"
+            )
         motion = self._motion(action["action"]) if int(kind) == DRIVE else None
         return int(kind), motion, float(duration[0])
 
@@ -376,7 +384,8 @@ class NavigationEnv(gymnasium.Env):
         if "pose" in self.observe:
             p = self._odometry.pose
             obs["pose"] = np.clip(
-                np.array([p.x, p.y, wrap_angle(p.phi)]), self.observation_space["pose"].low,
+                np.array([p.x, p.y, wrap_angle(p.phi)]),
+                self.observation_space["pose"].low,
                 self.observation_space["pose"].high,
             )
         return obs
@@ -398,4 +407,3 @@ class NavigationEnv(gymnasium.Env):
             "world": self.world.name,
             "steps": self._steps,
         }
-

@@ -20,8 +20,8 @@ import numpy as np
 from .. import ConfigError
 from ..control import ControllerPair
 from ..nav import CallAnswer, NavConfig, Outcome, PlatformCall, SteppedPilot
-from ..vision import CameraModel
 from ..sim import Pose
+from ..vision import CameraModel
 from .env import DRIVE, LOOK, WAIT, NavigationEnv
 
 __all__ = ["PilotPolicy"]
@@ -149,7 +149,9 @@ class PilotPolicy:
     @contextlib.contextmanager
     def _exclusive(self):
         if not self._busy.acquire(blocking=False):
-            raise RuntimeError("PilotPolicy is in use by another call (it is not for sharing between threads)")
+            raise RuntimeError(
+                "PilotPolicy is in use by another call (it is not for sharing between threads)"
+            )
         try:
             yield
         finally:
@@ -178,7 +180,11 @@ class PilotPolicy:
                 self._call = call
                 if kind == PlatformCall.Kind.drive:
                     w = call.wheels
-                    return {"kind": DRIVE, "action": np.array([w.left, w.right]), "duration": np.array([call.duration])}
+                    return {
+                        "kind": DRIVE,
+                        "action": np.array([w.left, w.right]),
+                        "duration": np.array([call.duration]),
+                    }
                 if kind == PlatformCall.Kind.capture:
                     return {"kind": LOOK, "action": np.zeros(2), "duration": np.zeros(1)}
                 return {"kind": WAIT, "action": np.zeros(2), "duration": np.array([call.duration])}

@@ -51,7 +51,9 @@ class WorldSource:
             return self.get(k)
         world = self._generators[k - len(self._entries)](rng)
         if not isinstance(world, World):
-            raise ConfigError(f"worlds: a generator returned {type(world).__name__}, not a harmonav.nav.World")
+            raise ConfigError(
+                f"worlds: a generator returned {type(world).__name__}, not a harmonav.nav.World"
+            )
         return world
 
     def get(self, index: int) -> World:
@@ -124,6 +126,9 @@ def world_source(spec) -> WorldSource:
     entries: list = []
     generators: list = []
     _add(spec, entries, generators)
-    name = spec if isinstance(spec, str) else f"{len(entries)} worlds" + (" and generators" if generators else "")
+    name = (
+        spec
+        if isinstance(spec, str)
+        else f"{len(entries)} worlds" + (" and generators" if generators else "")
+    )
     return WorldSource(entries, generators, str(name))
-
