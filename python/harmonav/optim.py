@@ -59,22 +59,32 @@ __all__ = [
 OPTIMIZERS = ("DyHS", "HS", "IHS", "GA", "PSO")
 
 
-def make_optimizer(name: str, *, size: int = 10, iterations: int = 200, **kwargs) -> Optimizer:
-    """An optimiser by name with ``size`` harmonies / individuals / particles."""
-    key = name.upper()
-    if key == "DYHS":
-        return DyHS(memory_size=size, iterations=iterations, **kwargs)
-    if key == "HS":
-        return HS(memory_size=size, iterations=iterations, **kwargs)
-    if key == "IHS":
-        return IHS(memory_size=size, iterations=iterations, **kwargs)
-    if key == "GA":
-        return GA(population_size=size, iterations=iterations, **kwargs)
-    if key == "PSO":
-        return PSO(swarm_size=size, iterations=iterations, **kwargs)
-    from . import ConfigError
+def make_optimizer(
+    name: str, *, size: int | None = None, iterations: int | None = None, **kwargs
+) -> Optimizer:
+    """An optimiser by name (one of :data:`OPTIMIZERS`, any case).
 
-    raise ConfigError(f"optimizer: unknown optimiser '{name}' (expected one of {', '.join(OPTIMIZERS)})")
+    Args:
+        name: DyHS, HS, IHS, GA or PSO.
+        size: the harmonies (HMS), individuals or particles; default: the optimiser's own default.
+        iterations: the iterations to run; default: the optimiser's own default.
+        **kwargs: any other keyword argument of the optimiser's constructor.
+
+    Raises:
+        ConfigError: an unknown name (field ``optimizer``) or a bad setting (its field).
+    """
+    classes = {"DYHS": DyHS, "HS": HS, "IHS": IHS, "GA": GA, "PSO": PSO}
+    size_keyword = {"DYHS": "memory_size", "HS": "memory_size", "IHS": "memory_size", "GA": "population_size"}
+    key = name.upper()
+    if key not in classes:
+        from . import ConfigError
+
+        raise ConfigError(f"optimizer: unknown optimiser '{name}' (expected one of {', '.join(OPTIMIZERS)})")
+    if size is not None:
+        kwargs[size_keyword.get(key, "swarm_size")] = size
+    if iterations is not None:
+        kwargs["iterations"] = iterations
+    return classes[key](**kwargs)
 
 
 def minimize(

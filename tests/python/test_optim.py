@@ -37,6 +37,16 @@ def test_repr_shows_every_field():
 
 
 @pytest.mark.parametrize("name", optim.OPTIMIZERS)
+def test_make_optimizer_keeps_the_optimisers_own_defaults(name):
+    cls = getattr(optim, name)
+    assert repr(optim.make_optimizer(name.lower())) == repr(cls())
+    sized = repr(optim.make_optimizer(name, size=7, iterations=3))
+    assert "=7," in sized and "iterations=3," in sized
+    with pytest.raises(harmonav.ConfigError, match="optimizer: unknown optimiser 'Dyhs2'"):
+        optim.make_optimizer("Dyhs2")
+
+
+@pytest.mark.parametrize("name", optim.OPTIMIZERS)
 def test_same_seed_same_result_whatever_the_threads(name):
     p = optim.TestProblem(function=optim.TestFunction.rastrigin, dimension=8)
     opt = optim.make_optimizer(name, iterations=80)
