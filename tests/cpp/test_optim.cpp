@@ -539,17 +539,29 @@ TEST(Quality, EachOptimiserReachesItsDocumentedLevel) {
   const DyHS o_dy(dy);
   const GA o_ga(ga);
   const PSO o_pso(pso);
+  // Each level is about 3-10x the median measured at these settings (in the comment): the runs are
+  // deterministic, so a level is crossed only when an optimiser gets worse. docs/design.md lists them.
   const std::vector<Case> cases = {
-      {&o_hs, TestFunction::sphere, 1e-3},     {&o_hs, TestFunction::rastrigin, 1.0},
-      {&o_hs, TestFunction::griewank, 0.5},    {&o_hs, TestFunction::ackley, 0.2},
-      {&o_ihs, TestFunction::sphere, 1e-3},    {&o_ihs, TestFunction::rastrigin, 1.0},
-      {&o_ihs, TestFunction::griewank, 0.5},   {&o_ihs, TestFunction::ackley, 0.2},
-      {&o_dy, TestFunction::sphere, 1e-3},     {&o_dy, TestFunction::rastrigin, 1.0},
-      {&o_dy, TestFunction::griewank, 0.5},    {&o_dy, TestFunction::ackley, 0.2},
-      {&o_ga, TestFunction::sphere, 1e-3},     {&o_ga, TestFunction::rastrigin, 1.0},
-      {&o_pso, TestFunction::sphere, 1e-3},    {&o_pso, TestFunction::rastrigin, 10.0},
-      {&o_dy, TestFunction::rosenbrock, 10.0}, {&o_ga, TestFunction::rosenbrock, 10.0},
+      {&o_hs, TestFunction::sphere, 3e-6},      // 2.96e-7
+      {&o_hs, TestFunction::rastrigin, 1e-3},   // 8.15e-5
+      {&o_hs, TestFunction::griewank, 0.6},     // 0.272 (Griewank's local minima come in steps)
+      {&o_hs, TestFunction::ackley, 0.05},      // 7.68e-3
+      {&o_ihs, TestFunction::sphere, 1e-7},     // 1.2e-8
+      {&o_ihs, TestFunction::rastrigin, 1e-4},  // 3.82e-6
+      {&o_ihs, TestFunction::griewank, 0.3},    // 0.0616
+      {&o_ihs, TestFunction::ackley, 0.01},     // 1.18e-3
+      {&o_dy, TestFunction::sphere, 2e-4},      // 1.94e-5
+      {&o_dy, TestFunction::rastrigin, 0.07},   // 6.81e-3
+      {&o_dy, TestFunction::griewank, 0.5},     // 0.189
+      {&o_dy, TestFunction::ackley, 0.3},       // 0.0435
+      {&o_dy, TestFunction::rosenbrock, 3.0},   // 0.313
+      {&o_ga, TestFunction::sphere, 3e-6},      // 3e-7
+      {&o_ga, TestFunction::rastrigin, 0.05},   // 4.35e-3
+      {&o_ga, TestFunction::rosenbrock, 10.0},  // 1.1
+      {&o_pso, TestFunction::sphere, 1e-30},    // 1.62e-39
+      {&o_pso, TestFunction::rastrigin, 10.0},  // 2.98 (Rastrigin's local minima come in steps of about 1)
   };
+
   for (const auto& c : cases) {
     const double e = median_error(*c.opt, c.f);
     std::printf("  %-5s %-10s median error %.3g (level %.3g)\n", c.opt->name().c_str(), to_string(c.f).c_str(), e,
