@@ -1,0 +1,108 @@
+// harmonav::nav: the simulated robot.
+#include "harmonav/nav/simulated_platform.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "harmonav/nav/frames.hpp"
+#include "harmonav/sim/unicycle.hpp"
+
+namespace harmonav::nav {
+
+SimulatedPlatform::SimulatedPlatform(const World& world, std::shared_ptr<const vision::CameraModel> camera,
+                                     const NavConfig& config)
+    : world_(world),
+      renderer_(std::move(camera), config.render),
+      encoders_(config.odometry.distance_per_pulse(), config.encoders),
+      wheel_base_(config.wheels.wheel_base),
+      radius_(config.loop.robot_radius),
+      substeps_(config.loop.substeps),
+      pose_(world.start) {
+  min_clearance_ = world_.clearance({pose_.x, pose_.y}, 0.0) - radius_;
+}
+
+bool SimulatedPlatform::capture(cv::Mat& frame, std::string& error, Outcome& outcome) {
+  // Which obstacles the camera has in view now (any point of the outline in the image).
+  in_view_.assign(world_.obstacles.size(), false);
+  const RobotFrame robot(pose_);
+  const auto& cam = renderer_.camera();
+  for (std::size_t i = 0; i < world_.obstacles.size(); ++i) {
+    const Obstacle& o = world_.obstacles[i];
+    const Eigen::Vector2d c = robot.to_robot(o.position_at(t_));
+    const double r = o.bounding_radius();
+    for (int k = 0; k < 9 && !in_view_[i]; ++k) {
+      const double a = 2.0 * 3.14159265358979323846 * k / 8;
+      const Eigen::Vector2d p = k == 8 ? c : Eigen::Vector2d(c + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
+      Eigen::Vector2d px;
+      if (cam.floor_to_image(p, px) && px.x() >= 0 && px.y() >= 0 && px.x() < cam.width() && px.y() < cam.height())
+        in_view_[i] = true;
+    }
+  }
+  if (renderer_.render(world_, pose_, t_, frame)) return true;
+  error = "the camera could not render the pose";
+  outcome = Outcome::error;
+  return false;
+}
+
+DriveResult SimulatedPlatform::drive(const robot::WheelSpeeds& ws, double dt, StepRecord& rec) {
+  DriveResult d;
+  const robot::BodyVelocity bv = robot::body_velocity(ws, wheel_base_);
+  const double h = dt / substeps_;
+  for (int s = 0; s < substeps_; ++s) {
+    const sim::Pose next = sim::unicycle_step(pose_, bv.v, bv.omega, h);  // eq. (1)
+    path_length_ += std::hypot(next.x - pose_.x, next.y - pose_.y);
+    pose_ = next;
+    const double ts = t_ + (s + 1) * h;
+    const double c = world_.clearance({pose_.x, pose_.y}, ts) - radius_;
+    min_clearance_ = std::min(min_clearance_, c);
+    rec.clearance = c;
+    if (c < 0.0) {
+      collided_with_ = world_.nearest({pose_.x, pose_.y}, ts);
+      const Obstacle& o = world_.obstacles[static_cast<std::size_t>(collided_with_)];
+      // The contact: from the footprint's centre toward the obstacle, by the distance gradient.
+      const Eigen::Vector2d here(pose_.x, pose_.y);
+      const double e = 1e-4;
+      const Eigen::Vector2d grad(
+          (o.distance(here + Eigen::Vector2d(e, 0), ts) - o.distance(here - Eigen::Vector2d(e, 0), ts)),
+          (o.distance(here + Eigen::Vector2d(0, e), ts) - o.distance(here - Eigen::Vector2d(0, e), ts)));
+      const Eigen::Vector2d toward = grad.norm() > 0 ? Eigen::Vector2d(-grad.normalized()) : Eigen::Vector2d(1, 0);
+      collision_point_ = here + toward * radius_;
+      collision_moving_ = o.motion.kind != MotionKind::none && o.motion.speed > 0.0;
+      collision_in_view_ = collided_with_ < static_cast<int>(in_view_.size()) && in_view_[collided_with_];
+      collision_robot_speed_ = bv.v * Eigen::Vector2d(std::cos(pose_.phi), std::sin(pose_.phi)).dot(toward);
+      t_ = ts;
+      rec.pose = pose_;
+      d.ok = false;
+      d.outcome = Outcome::collision;
+      d.message = "collision with obstacle " + std::to_string(collided_with_);
+      return d;
+    }
+  }
+  t_ += dt;
+  encoders_.advance(ws.left * dt, ws.right * dt, d.dp_left, d.dp_right);
+  rec.pose = pose_;
+  return d;
+}
+
+Mission world_mission(const World& world) {
+  Mission m;
+  m.start = world.start;
+  m.goal = world.goal;
+  m.goal_tolerance = world.goal_tolerance;
+  m.optimal_length = std::isfinite(world.reference_path_length) ? world.reference_path_length : 0.0;
+  return m;
+}
+
+void SimulatedPlatform::annotate(NavResult& res) const {
+  res.path_length = path_length_;
+  res.min_clearance = min_clearance_;
+  res.collided_with = collided_with_;
+  if (collided_with_ >= 0) {
+    res.collision_point = collision_point_;
+    res.collision_moving = collision_moving_;
+    res.collision_in_view = collision_in_view_;
+    res.collision_robot_speed = collision_robot_speed_;
+  }
+}
+
+}  // namespace harmonav::nav
