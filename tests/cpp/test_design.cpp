@@ -316,7 +316,7 @@ TEST(Strategies, PrefPicksTheBetterOfTheTwoEvaluations) {
 }
 
 TEST(Strategies, DivergenceCostsInfinity) {
-  // a plant that runs away under any bounded control
+  // a divergence bound (1e-3) that any candidate crosses at once on the integrator: the run stops there
   const auto base = axis_base_controller();
   HarmonyEncoding enc(base.inputs(), EncodingParams{});
   auto cases = x_cases(1);
@@ -405,7 +405,9 @@ TEST(Design, EveryOptimiserAndStrategyDesignsAWorkingController) {
         const DesignResult r = design_controller(p, *opt, optim::RunOptions{3, 2, true, {}});
         const std::string label = opt->name() + "-" + to_string(strategy) + "-" + to_string(structure);
         ASSERT_TRUE(std::isfinite(r.cost)) << label;
-        EXPECT_LT(r.cost, r.optimization.history.front().best + 1e-12) << label;
+        // strictly better than the best of the initial memory / population (a design that learns nothing fails)
+        EXPECT_LT(r.cost, r.optimization.history.front().best) << label;
+        EXPECT_LT(r.optimization.history.back().best, r.optimization.history.front().best) << label;
         EXPECT_TRUE(std::isfinite(r.training_iae)) << label;
         EXPECT_EQ(r.adaptation_enabled, r.controller.adaptation().enabled);
         if (strategy == Strategy::ba) EXPECT_FALSE(r.adaptation_enabled);
