@@ -7,10 +7,12 @@
 #include <memory>
 #include <mutex>
 #include <set>
+#include <vector>
 
 #include "harmonav/error.hpp"
 #include "harmonav/optim/genetic.hpp"
 #include "harmonav/optim/harmony_search.hpp"
+#include "harmonav/optim/operators.hpp"
 #include "harmonav/optim/pso.hpp"
 #include "harmonav/optim/test_functions.hpp"
 #include "harmonav/optim/thread_pool.hpp"
@@ -568,4 +570,96 @@ TEST(Quality, EachOptimiserReachesItsDocumentedLevel) {
                 c.level);
     EXPECT_LE(e, c.level) << c.opt->name() << " on " << to_string(c.f);
   }
+}
+
+// ------------------------------------------------------------------ GA and PSO operators, one by one
+
+TEST(Operators, TournamentPicksRankRWithTheTheoreticalProbability) {
+  // k draws with replacement among N distinct costs: the winner has rank r (0: best) with
+  // probability ((N - r)^k - (N - r - 1)^k) / N^k
+  const int N = 6;
+  Eigen::VectorXd cost(N);
+  cost << 5.0, 0.5, 3.0, 4.0, 1.0, 2.0;  // ranks: index 1, 4, 5, 2, 3, 0
+  const int by_rank[N] = {1, 4, 5, 2, 3, 0};
+  for (int k : {1, 2, 3}) {
+    Rng rng(42 + k);
+    std::vector<int> wins(N, 0);
+    const int draws = 200000;
+    for (int i = 0; i < draws; ++i) ++wins[static_cast<std::size_t>(ops::tournament(cost, k, rng))];
+    for (int r = 0; r < N; ++r) {
+      const double p = (std::pow(N - r, k) - std::pow(N - r - 1, k)) / std::pow(N, k);
+      EXPECT_NEAR(wins[static_cast<std::size_t>(by_rank[r])] / double(draws), p, 0.005) << "k " << k << " rank " << r;
+    }
+  }
+  // ties: the first member drawn wins
+  Eigen::VectorXd flat = Eigen::VectorXd::Constant(4, 1.0);
+  Rng a(7), b(7);
+  for (int i = 0; i < 50; ++i) {
+    const int first = static_cast<int>(b.below(4));
+    b.below(4);
+    EXPECT_EQ(ops::tournament(flat, 2, a), first);
+  }
+}
+
+TEST(Operators, SbxKeepsTheParentsMeanAndSpreadsThemByBeta) {
+  const double eta = 15.0;
+  EXPECT_DOUBLE_EQ(ops::sbx_beta(0.5, eta), 1.0);   // u = 1/2: the children are the parents
+  EXPECT_LT(ops::sbx_beta(0.2, eta), 1.0);          // contracting below 1/2
+  EXPECT_GT(ops::sbx_beta(0.8, eta), 1.0);          // expanding above
+  EXPECT_NEAR(ops::sbx_beta(0.2, 1e6), 1.0, 1e-5);  // a large eta_c: children next to the parents
+  for (double u : {0.01, 0.3, 0.5, 0.7, 0.99}) {
+    const double beta = ops::sbx_beta(u, eta);
+    const auto [y1, y2] = ops::sbx(1.0, 3.0, beta, -100.0, 100.0);
+    EXPECT_NEAR(y1 + y2, 4.0, 1e-12) << u;
+    EXPECT_NEAR(std::abs(y2 - y1), beta * 2.0, 1e-12) << u;
+  }
+  // beta's distribution: P(beta <= b) = b^(eta+1) / 2 for b <= 1 (Deb and Agrawal); u on a fine grid
+  int below = 0;
+  const int n = 100000;
+  for (int i = 0; i < n; ++i) below += ops::sbx_beta((i + 0.5) / n, 2.0) <= 0.8;
+  EXPECT_NEAR(below / double(n), 0.5 * std::pow(0.8, 3.0), 1e-4);
+  // children are clipped into the box
+  const auto [c1, c2] = ops::sbx(0.9, 1.0, 3.0, 0.0, 1.0);
+  EXPECT_GE(c1, 0.0);
+  EXPECT_EQ(c2, 1.0);
+}
+
+TEST(Operators, PolynomialMutationHasDebsDistributionAndStaysInTheBox) {
+  const double eta = 20.0;
+  EXPECT_EQ(ops::polynomial_mutation(0.3, 0.5, eta, 1.0, -5.0, 5.0), 0.3);  // u = 1/2: no change
+  EXPECT_LT(ops::polynomial_mutation(0.3, 0.1, eta, 1.0, -5.0, 5.0), 0.3);
+  EXPECT_GT(ops::polynomial_mutation(0.3, 0.9, eta, 1.0, -5.0, 5.0), 0.3);
+  // delta's density 0.5 (eta+1) (1 - |delta|)^eta has mean |delta| = 1 / (eta + 2), and |delta| < 1
+  double sum = 0.0, largest = 0.0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    const double delta = ops::polynomial_mutation(0.0, (i + 0.5) / n, eta, 1.0, -10.0, 10.0);
+    sum += std::abs(delta);
+    largest = std::max(largest, std::abs(delta));
+  }
+  EXPECT_NEAR(sum / n, 1.0 / (eta + 2.0), 1e-4);
+  EXPECT_LT(largest, 1.0);
+  // the step scales with the range, and the result is clipped
+  EXPECT_NEAR(ops::polynomial_mutation(0.0, 0.9, eta, 10.0, -100, 100),
+              10.0 * ops::polynomial_mutation(0.0, 0.9, eta, 1.0, -100, 100), 1e-12);
+  EXPECT_EQ(ops::polynomial_mutation(0.99, 0.999999, 0.0, 1.0, 0.0, 1.0), 1.0);
+}
+
+TEST(Operators, ParticleMoveClampsTheVelocityAndStopsOnTheBounds) {
+  // v' = w v + c1 r1 (p - x) + c2 r2 (g - x), by hand
+  auto m = ops::pso_move(1.0, 0.5, 2.0, 3.0, 0.7, 2.0, 0.25, 1.5, 0.5, 10.0, -10.0, 10.0);
+  EXPECT_DOUBLE_EQ(m.v, 0.7 * 0.5 + 2.0 * 0.25 * 1.0 + 1.5 * 0.5 * 2.0);
+  EXPECT_DOUBLE_EQ(m.x, 1.0 + m.v);
+  // a pull beyond vmax is clamped to +-vmax
+  m = ops::pso_move(0.0, 0.0, 8.0, 8.0, 0.9, 2.0, 1.0, 2.0, 1.0, 0.4, -10.0, 10.0);
+  EXPECT_DOUBLE_EQ(m.v, 0.4);
+  m = ops::pso_move(0.0, 0.0, -8.0, -8.0, 0.9, 2.0, 1.0, 2.0, 1.0, 0.4, -10.0, 10.0);
+  EXPECT_DOUBLE_EQ(m.v, -0.4);
+  // a move out of the box stops on the bound, its velocity zeroed
+  m = ops::pso_move(9.9, 0.0, 20.0, 20.0, 0.9, 2.0, 1.0, 2.0, 1.0, 5.0, -10.0, 10.0);
+  EXPECT_EQ(m.x, 10.0);
+  EXPECT_EQ(m.v, 0.0);
+  m = ops::pso_move(-9.9, 0.0, -20.0, -20.0, 0.9, 2.0, 1.0, 2.0, 1.0, 5.0, -10.0, 10.0);
+  EXPECT_EQ(m.x, -10.0);
+  EXPECT_EQ(m.v, 0.0);
 }

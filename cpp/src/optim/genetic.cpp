@@ -4,8 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <tuple>
 
 #include "harmonav/error.hpp"
+#include "harmonav/optim/operators.hpp"
 #include "run.hpp"
 
 namespace harmonav::optim {
@@ -35,8 +37,6 @@ Result GA::minimize(const Problem& problem, const RunOptions& options) const {
   const double* range = run.range().data();
   const double pm = params_.mutation_rate < 0.0 ? 1.0 / d : params_.mutation_rate;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const double ec = 1.0 / (params_.crossover_eta + 1.0);
-  const double em = 1.0 / (params_.mutation_eta + 1.0);
 
   Eigen::MatrixXd P(d, N), C(d, N);
   Eigen::VectorXd cost(N), child_cost(N);
@@ -57,36 +57,17 @@ Result GA::minimize(const Problem& problem, const RunOptions& options) const {
   for (long g = 1; !stop; ++g) {
     for (int pair = 0; 2 * pair < N; ++pair) {
       Rng rng = run.candidate_rng();
-      auto tournament = [&] {
-        int best = static_cast<int>(rng.below(static_cast<std::uint64_t>(N)));
-        for (int k = 1; k < params_.tournament_size; ++k) {
-          const int other = static_cast<int>(rng.below(static_cast<std::uint64_t>(N)));
-          if (cost[other] < cost[best]) best = other;
-        }
-        return best;
-      };
-      const int a = tournament(), b = tournament();
+      const int a = ops::tournament(cost, params_.tournament_size, rng);
+      const int b = ops::tournament(cost, params_.tournament_size, rng);
       const int c1 = 2 * pair, c2 = std::min(2 * pair + 1, N - 1);
       const bool cross = rng.uniform() < params_.crossover_rate;
       for (int j = 0; j < d; ++j) {
         double x1 = P(j, a), x2 = P(j, b);
-        if (cross && rng.uniform() < 0.5 && std::abs(x1 - x2) > 1e-14) {
-          // simulated binary crossover
-          const double u = rng.uniform();
-          const double beta = u <= 0.5 ? std::pow(2.0 * u, ec) : std::pow(1.0 / (2.0 * (1.0 - u)), ec);
-          const double y1 = 0.5 * ((1.0 + beta) * x1 + (1.0 - beta) * x2);
-          const double y2 = 0.5 * ((1.0 - beta) * x1 + (1.0 + beta) * x2);
-          x1 = detail::clip(y1, lo[j], hi[j]);
-          x2 = detail::clip(y2, lo[j], hi[j]);
-        }
-        // polynomial mutation
-        for (double* x : {&x1, &x2}) {
-          if (rng.uniform() < pm) {
-            const double u = rng.uniform();
-            const double delta = u < 0.5 ? std::pow(2.0 * u, em) - 1.0 : 1.0 - std::pow(2.0 * (1.0 - u), em);
-            *x = detail::clip(*x + delta * range[j], lo[j], hi[j]);
-          }
-        }
+        if (cross && rng.uniform() < 0.5 && std::abs(x1 - x2) > 1e-14)
+          std::tie(x1, x2) = ops::sbx(x1, x2, ops::sbx_beta(rng.uniform(), params_.crossover_eta), lo[j], hi[j]);
+        for (double* x : {&x1, &x2})
+          if (rng.uniform() < pm)
+            *x = ops::polynomial_mutation(*x, rng.uniform(), params_.mutation_eta, range[j], lo[j], hi[j]);
         C(j, c1) = x1;
         if (c2 != c1) C(j, c2) = x2;
       }

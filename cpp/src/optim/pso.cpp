@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "harmonav/error.hpp"
+#include "harmonav/optim/operators.hpp"
 #include "run.hpp"
 
 namespace harmonav::optim {
@@ -62,19 +63,10 @@ Result PSO::minimize(const Problem& problem, const RunOptions& options) const {
       Rng rng = run.candidate_rng();
       for (int j = 0; j < d; ++j) {
         const double r1 = rng.uniform(), r2 = rng.uniform();
-        double v =
-            w * V(j, c) + params_.cognitive * r1 * (pbest(j, c) - X(j, c)) + params_.social * r2 * (g_x[j] - X(j, c));
-        v = detail::clip(v, -vmax[j], vmax[j]);
-        double x = X(j, c) + v;
-        if (x < lo[j]) {
-          x = lo[j];
-          v = 0.0;
-        } else if (x > hi[j]) {
-          x = hi[j];
-          v = 0.0;
-        }
-        X(j, c) = x;
-        V(j, c) = v;
+        const ops::ParticleMove m = ops::pso_move(X(j, c), V(j, c), pbest(j, c), g_x[j], w, params_.cognitive, r1,
+                                                  params_.social, r2, vmax[j], lo[j], hi[j]);
+        X(j, c) = m.x;
+        V(j, c) = m.v;
       }
     }
     run.evaluate(X, cost);

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 
+#include "harmonav/optim/operators.hpp"
 #include "harmonav/optim/optimizer.hpp"
 #include "harmonav/optim/thread_pool.hpp"
 #include "harmonav/rng.hpp"
@@ -53,7 +54,7 @@ class Run {
 };
 
 //! Clips x into [lo, hi].
-inline double clip(double x, double lo, double hi) noexcept { return x < lo ? lo : (x > hi ? hi : x); }
+using ops::clip;
 
 //! Linear schedule from a to b at iteration g of iter_max (g = 1 .. iter_max): a + (b - a) g / iter_max.
 inline double linear(double a, double b, long g, long iter_max) noexcept {
