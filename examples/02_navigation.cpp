@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   using namespace harmonav;
   const char* world_path = argc > 1 ? argv[1] : HARMONAV_EXAMPLES_DIR "/worlds/environment_1.json";
   const char* pair_path =
-      argc > 2 ? argv[2] : HARMONAV_EXAMPLES_DIR "/../python/harmonav/data/controllers/dyhs-pref-fixed.json";
+      argc > 2 ? argv[2] : HARMONAV_EXAMPLES_DIR "/../python/harmonav/data/controllers/navigation/dyhs-pref-fixed.json";
   try {
     nav::Navigator navigator(nav::load_world(world_path), control::load_controller_pair(pair_path),
                              nav::default_camera(), nav::default_config());

@@ -50,15 +50,32 @@ def timed_pair(fa, fb, repeats: int) -> tuple[float, float]:
     return min(ra), min(rb)
 
 
-def opencv_python_pipeline(frame, table, log_table):
-    grey = cv2.cvtColor(frame, cv2.COLOR_BGR2GRAY)
-    blurred = cv2.GaussianBlur(grey, (5, 5), 0)
-    contrast = cv2.LUT(blurred, table)
-    logs = cv2.LUT(contrast, log_table)
-    mean = cv2.boxFilter(logs, cv2.CV_32F, (3, 3))
-    geo = cv2.convertScaleAbs(cv2.exp(mean), alpha=1.0, beta=-1.0)
-    _, binary = cv2.threshold(geo, 0, 255, cv2.THRESH_BINARY | cv2.THRESH_OTSU)
-    return binary
+class OpenCVPythonPipeline:
+    """Algorithm 2 as opencv-python calls, at its best: every output preallocated and passed
+    as ``dst`` (no allocation per frame), and steps 4 and 5 fused into one table
+    ln(1 + contrast(k)) as harmonav's fast path does (one LUT instead of two). What the
+    peer's API cannot do: Otsu's threshold without harmonav's single-class rule (the two
+    agree on a two-class view like this one)."""
+
+    def __init__(self, frame, contrast_table):
+        h, w = frame.shape[:2]
+        self.fused = np.log1p(np.asarray(contrast_table, dtype=np.float64)).astype(np.float32).reshape(1, 256)
+        self.grey = np.empty((h, w), np.uint8)
+        self.blurred = np.empty((h, w), np.uint8)
+        self.logs = np.empty((h, w), np.float32)
+        self.mean = np.empty((h, w), np.float32)
+        self.geo = np.empty((h, w), np.uint8)
+        self.binary = np.empty((h, w), np.uint8)
+
+    def __call__(self, frame):
+        cv2.cvtColor(frame, cv2.COLOR_BGR2GRAY, dst=self.grey)
+        cv2.GaussianBlur(self.grey, (5, 5), 0, dst=self.blurred)
+        cv2.LUT(self.blurred, self.fused, dst=self.logs)
+        cv2.boxFilter(self.logs, cv2.CV_32F, (3, 3), dst=self.mean)
+        cv2.exp(self.mean, dst=self.mean)
+        cv2.convertScaleAbs(self.mean, dst=self.geo, alpha=1.0, beta=-1.0)
+        cv2.threshold(self.geo, 0, 255, cv2.THRESH_BINARY | cv2.THRESH_OTSU, dst=self.binary)
+        return self.binary
 
 
 def machine() -> str:
@@ -88,24 +105,29 @@ def main() -> None:
     params = vision.PipelineParams()
     pipeline = vision.Pipeline(params)
     table = vision.contrast_table(params.contrast_gain, params.contrast_pivot)
-    log_table = np.log1p(np.arange(256, dtype=np.float64)).astype(np.float32)
+    peer = OpenCVPythonPipeline(frame, table)
     planner = vision.ImagePlanner(cam, vision.PlannerParams(half_width=0.215))
     binary = pipeline.run(frame)
     goal = np.array([0.0, 10.0])
-    assert np.mean(opencv_python_pipeline(frame, table, log_table) == binary) > 0.999
+    differing = int(np.count_nonzero(peer(frame) != binary))
 
-    t_cpp, t_py = timed_pair(
-        lambda: pipeline.run(frame), lambda: opencv_python_pipeline(frame, table, log_table), args.frames
-    )
+    t_cpp, t_py = timed_pair(lambda: pipeline.run(frame), lambda: peer(frame), args.frames)
     t_plan = timed(lambda: planner.plan(binary, goal), args.frames)
     t_both = timed(lambda: planner.plan(pipeline.run(frame), goal), args.frames)
     print("\n## Vision on a 640 x 480 frame, one thread")
     print("| what | ms per frame | ratio |")
     print("| --- | --- | --- |")
-    print(f"| harmonav Pipeline.run (C++, Algorithm 2) | {t_cpp:.3f} | 1.00 |")
-    print(f"| the same stages as opencv-python calls | {t_py:.3f} | {t_py / t_cpp:.2f} |")
+    print(f"| harmonav Pipeline.run (C++, Algorithm 2; a new output array per call) | {t_cpp:.3f} | 1.00 |")
+    print(
+        f"| the same stages as opencv-python calls (preallocated outputs, steps 4-5 fused) | {t_py:.3f} | "
+        f"{t_py / t_cpp:.2f} |"
+    )
     print(f"| ImagePlanner.plan alone | {t_plan:.3f} | |")
     print(f"| pipeline + planner | {t_both:.3f} | |")
+    print(
+        f"\nbinary images: {differing} of {binary.size} pixels differ "
+        f"({'equal pixel for pixel' if differing == 0 else f'{100 * differing / binary.size:.3f} %'})"
+    )
 
     print("\n## Simulated navigation, one thread (rendering, pipeline and planning on every look)")
     print("| world | planner | outcome | simulated s | wall s | x real time |")

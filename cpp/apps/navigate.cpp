@@ -140,10 +140,11 @@ int main(int argc, char** argv) {
     camera = opt.count("--camera") ? std::shared_ptr<const vision::CameraModel>(vision::load_camera(opt["--camera"]))
                                    : nav::default_camera();
     if (opt.count("--robot")) setup = nav::load_robot_setup(opt["--robot"]);
-    config = nav::default_config(2.0 * setup.robot_radius);
-    setup.apply(config);
+    config = nav::config_for(setup);
     // dt and v_ref of the design (the pair's metadata), unless given on the command line
-    nav::apply_pair_settings(*pair, config.loop);
+    const nav::PairSettings designed = nav::apply_pair_settings(*pair, config.loop);
+    if (const std::string w = nav::robot_mismatch(designed, config); !w.empty() && !quiet)
+      std::fprintf(stderr, "harmonav-navigate: warning: %s\n", w.c_str());
     if (opt.count("--dt")) config.loop.dt = parse_number("--dt", opt["--dt"]);
     if (opt.count("--speed")) config.loop.speed = parse_number("--speed", opt["--speed"]);
     if (opt.count("--fraction")) config.loop.track_fraction = parse_number("--fraction", opt["--fraction"]);

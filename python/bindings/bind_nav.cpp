@@ -4,6 +4,7 @@
 #include "harmonav/nav/navigator.hpp"
 #include "harmonav/nav/pair_settings.hpp"
 #include "harmonav/nav/render.hpp"
+#include "harmonav/nav/robot_setup.hpp"
 #include "harmonav/nav/world.hpp"
 #include "params.hpp"
 
@@ -229,6 +230,7 @@ void bind_nav(py::module_& m) {
       .field("map", &NavConfig::map)
       .field("render", &NavConfig::render)
       .field("wheels", &NavConfig::wheels)
+      .field("servo", &NavConfig::servo, "the wheels' servos (the simulated wheels turn as they do)")
       .field("odometry", &NavConfig::odometry)
       .field("encoders", &NavConfig::encoders)
       .done();
@@ -301,25 +303,55 @@ void bind_nav(py::module_& m) {
           "Runs one navigation (releases the GIL: runs in threads go in parallel)");
   m.def("barn_score", &barn_score, py::arg("success"), py::arg("time"), py::arg("optimal_time"));
 
+  ParamsBinder<RobotSetup>(m, "RobotSetup", "A robot as it is built (robot file, format harmonav.robot)")
+      .field("name", &RobotSetup::name)
+      .field("servo", &RobotSetup::servo)
+      .field("link", &RobotSetup::link)
+      .field("wheel_base", &RobotSetup::wheel_base, "[m]")
+      .field("wheel_radius", &RobotSetup::wheel_radius, "[m]")
+      .field("pulses_per_turn", &RobotSetup::pulses_per_turn, "encoder pulses per wheel turn")
+      .field("robot_radius", &RobotSetup::robot_radius, "footprint radius [m]")
+      .field("reference_speed", &RobotSetup::reference_speed, "v_ref of the loop for this robot [m/s]")
+      .field("command_timeout_ms", &RobotSetup::command_timeout_ms, "[ms]")
+      .field("settle_time", &RobotSetup::settle_time, "[s]")
+      .field("flush_frames", &RobotSetup::flush_frames)
+      .done()
+      .def("apply", &RobotSetup::apply, py::arg("config"),
+           "fills the wheel, servo, odometry and footprint parts and v_ref of a configuration")
+      .def("differences", &RobotSetup::differences, py::arg("other"),
+           "the fields in which two robots differ, as 'field: this vs other'")
+      .def(
+          "to_json", [](const RobotSetup& r, int indent) { return robot_setup_to_json(r, indent); },
+          py::arg("indent") = 2);
+  m.def("robot_setup_from_json", &robot_setup_from_json, py::arg("text"), py::arg("source") = "");
+  m.def("load_robot_setup", &load_robot_setup, py::arg("path"), "reads a robot file (format harmonav.robot)");
+  m.def("robot_of", &robot_of, py::arg("config"), "the robot a navigation configuration drives");
+  m.def("config_for", &config_for, py::arg("robot"),
+        "The navigation set-up of harmonav::nav::config_for for a robot (Python: nav.default_config(robot=...))");
+
   py::class_<PairSettings>(m, "PairSettings",
                            "What a controller pair was designed for (from its metadata; None where it does not say)")
       .def(py::init([](std::optional<double> sampling_time, std::optional<double> reference_speed,
-                       std::optional<bool> first_step_rate) {
-             return PairSettings{sampling_time, reference_speed, first_step_rate};
+                       std::optional<bool> first_step_rate, std::optional<RobotSetup> robot) {
+             return PairSettings{sampling_time, reference_speed, first_step_rate, std::move(robot)};
            }),
            py::kw_only(), py::arg("sampling_time") = py::none(), py::arg("reference_speed") = py::none(),
-           py::arg("first_step_rate") = py::none())
+           py::arg("first_step_rate") = py::none(), py::arg("robot") = py::none())
       .def_readwrite("sampling_time", &PairSettings::sampling_time, "Delta t of the design [s]")
       .def_readwrite("reference_speed", &PairSettings::reference_speed, "speed of the training references [m/s]")
       .def_readwrite("first_step_rate", &PairSettings::first_step_rate,
                      "whether the training references had their rate at the first step of each path")
+      .def_readwrite("robot", &PairSettings::robot, "the robot the pair was designed for")
       .def("empty", &PairSettings::empty)
       .def("__repr__", [](const PairSettings& s) {
         auto opt = [](const std::optional<double>& v) { return v ? pyrepr_double(*v) : std::string("None"); };
-        return repr_call("PairSettings",
-                         {{"sampling_time", opt(s.sampling_time)},
-                          {"reference_speed", opt(s.reference_speed)},
-                          {"first_step_rate", s.first_step_rate ? (*s.first_step_rate ? "True" : "False") : "None"}});
+        return repr_call(
+            "PairSettings",
+            {{"sampling_time", opt(s.sampling_time)},
+             {"reference_speed", opt(s.reference_speed)},
+             {"first_step_rate", s.first_step_rate ? (*s.first_step_rate ? "True" : "False") : "None"},
+             {"robot", s.robot ? "RobotSetup(name=" + py::repr(py::str(s.robot->name)).cast<std::string>() + ", ...)"
+                               : std::string("None")}});
       });
   m.def("settings_from_metadata", &settings_from_metadata, py::arg("metadata_json"),
         "sampling_time and reference_speed of a metadata JSON object");
@@ -327,6 +359,8 @@ void bind_nav(py::module_& m) {
         "sampling_time and reference_speed from the pair's metadata (or the x controller's)");
   m.def("base_config", &default_config, py::arg("robot_width"),
         "The set-up of harmonav::nav::default_config for a robot of this width (Python: nav.default_config)");
+  m.def("robot_mismatch", &robot_mismatch, py::arg("settings"), py::arg("config"),
+        "'' when the pair was designed for the robot `config` drives (or does not say), else what differs");
   m.def("apply_pair_settings", &apply_pair_settings, py::arg("pair"), py::arg("params"),
         "sets params.dt, params.speed (and auto_speed off) and params.first_step_rate from the pair's metadata; "
         "returns what was applied");

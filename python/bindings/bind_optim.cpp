@@ -352,7 +352,9 @@ void bind_optim(py::module_& m) {
       .def_readwrite("par_max", &DyHSParams::par_max)
       .def_readwrite("bandwidth", &DyHSParams::bandwidth)
       .def_readwrite("merge", &DyHSParams::merge)
-      .def("validate", &DyHSParams::validate);
+      .def("validate", &DyHSParams::validate)
+      .def_static("paper", &DyHSParams::paper,
+                  "the paper's design protocol: HMS 10, 200 improvisations, HMCR 0.7 -> 0.99, PAR 0.1 -> 0.9, bw 0.01");
   def_termination(dyp);
   py::class_<DyHS, Optimizer> dyhs(m, "DyHS",
                                    "DyHS, the paper's harmony search (sect. 3.2, eq. 17): HMCR and PAR rise linearly, "

@@ -1,5 +1,7 @@
 // Bindings of harmonav::robot.
 #include "harmonav/robot/odometry.hpp"
+#include "harmonav/robot/serial_link.hpp"
+#include "harmonav/robot/servo.hpp"
 #include "harmonav/robot/wheels.hpp"
 #include "params.hpp"
 
@@ -8,6 +10,19 @@ namespace harmonav::python {
 using namespace harmonav::robot;
 
 void bind_robot(py::module_& m) {
+  ParamsBinder<ServoCalibration>(m, "ServoCalibration",
+                                 "Continuous-rotation RC servo wheels: wheel speed <-> pulse offset from neutral")
+      .field("max_speed", &ServoCalibration::max_speed, "wheel rim speed at saturation_us [m/s]")
+      .field("deadband_us", &ServoCalibration::deadband_us, "|offset| below which the wheel stands [us]")
+      .field("saturation_us", &ServoCalibration::saturation_us, "|offset| from which the wheel turns at max_speed [us]")
+      .done()
+      .def("offset_for", &ServoCalibration::offset_for, py::arg("wheel_speed"), "pulse offset [us] for a speed [m/s]")
+      .def("speed_for", &ServoCalibration::speed_for, py::arg("offset_us"), "wheel speed [m/s] for an offset [us]");
+  ParamsBinder<SerialLinkParams>(m, "SerialLinkParams", "The serial link to the robot base")
+      .field("baud", &SerialLinkParams::baud)
+      .field("reply_timeout", &SerialLinkParams::reply_timeout, "[s]")
+      .field("retries", &SerialLinkParams::retries)
+      .done();
   py::enum_<BeyondNinety>(m, "BeyondNinety", "Algorithm 3 beyond 90 degrees of heading error")
       .value("spin_in_place", BeyondNinety::spin_in_place)
       .value("pivot", BeyondNinety::pivot)

@@ -44,6 +44,7 @@ __all__ = [
     "IterationRecord",
     "MergeRule",
     "OPTIMIZERS",
+    "SETTINGS",
     "Optimizer",
     "PSOParams",
     "Problem",
@@ -59,10 +60,29 @@ __all__ = [
 OPTIMIZERS = ("DyHS", "HS", "IHS", "GA", "PSO")
 
 
-def make_optimizer(name: str, *, size: int = 10, iterations: int = 200, **kwargs) -> Optimizer:
-    """An optimiser by name with ``size`` harmonies / individuals / particles."""
+#: Settings presets of :func:`make_optimizer`.
+SETTINGS = ("default", "paper")
+
+_DYHS_FIELDS = ("hmcr_min", "hmcr_max", "par_min", "par_max", "bandwidth", "merge")
+
+
+def make_optimizer(
+    name: str, *, size: int = 10, iterations: int = 200, settings: str = "default", **kwargs
+) -> Optimizer:
+    """An optimiser by name with ``size`` harmonies / individuals / particles.
+
+    ``settings``: "default" (each optimiser's defaults) or "paper", the settings of the paper's
+    design protocol (DyHS: :meth:`DyHSParams.paper`, bw 0.01 and HMCR from 0.7; the others keep
+    their defaults, which the paper does not state). Keyword arguments override either."""
+    from . import ConfigError
+
+    if settings not in SETTINGS:
+        raise ConfigError(f"settings: expected one of {', '.join(SETTINGS)}, got '{settings}'")
     key = name.upper()
     if key == "DYHS":
+        if settings == "paper":
+            preset = DyHSParams.paper()
+            kwargs = {**{f: getattr(preset, f) for f in _DYHS_FIELDS}, **kwargs}
         return DyHS(memory_size=size, iterations=iterations, **kwargs)
     if key == "HS":
         return HS(memory_size=size, iterations=iterations, **kwargs)
@@ -72,7 +92,6 @@ def make_optimizer(name: str, *, size: int = 10, iterations: int = 200, **kwargs
         return GA(population_size=size, iterations=iterations, **kwargs)
     if key == "PSO":
         return PSO(swarm_size=size, iterations=iterations, **kwargs)
-    from . import ConfigError
 
     raise ConfigError(f"optimizer: unknown optimiser '{name}' (expected one of {', '.join(OPTIMIZERS)})")
 

@@ -179,7 +179,7 @@ def test_navigation_case_study_is_stored_per_run_and_resumes(tmp_path):
     for r in full:
         assert set(r["environments"]) == set(ENVS)
         for e in r["environments"].values():
-            assert e["dt_s"] == NAV_SMALL.dt and e["v_ref_m_per_s"] == pytest.approx(0.4)
+            assert e["dt_s"] == NAV_SMALL.dt and e["v_ref_m_per_s"] == pytest.approx(0.15)
             assert e["outcome"] in ("reached_goal", "collision", "no_path", "timeout") and e["iae"] >= 0
     assert strip([{k: v for k, v in r.items() if k != "environments"} for r in full]) == strip(base)
     # a crash while navigating: the torn last record is navigated again, nothing else
@@ -258,7 +258,7 @@ def test_reduced_navigation_table2_end_to_end(tmp_path):
         str(tmp_path / "ship"),
     ]
     res = subprocess.run(cmd, capture_output=True, text=True, check=True)
-    assert "navigation protocol" in res.stdout and "dt = 0.1 s, references at 0.4 m/s" in res.stdout
+    assert "navigation protocol" in res.stdout and "dt = 0.1 s, references at 0.15 m/s" in res.stdout
     assert "navigation evaluation" in res.stdout and "4 runs navigated" in res.stdout
     md = (out / "table2.md").read_text()
     assert "Best Env.-I" in md and "| PSOBA-V |" in md

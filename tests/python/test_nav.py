@@ -33,15 +33,15 @@ def test_a_short_navigation_reaches_the_goal(planner, feedback):
 
 
 def test_reference_speed_follows_the_controllers_design_range():
-    slow = nav.default_controllers(rate_range=0.15)
+    slow = nav.default_controllers(rate_range=0.12)
     cfg = nav.default_config(robot_width=0.35)
     r = nav.Navigator(simple_world(), slow, nav.default_camera(), cfg).run()
-    assert r.reference_speed == pytest.approx(0.15)
+    assert r.reference_speed == pytest.approx(0.12)
     assert r.outcome == nav.Outcome.reached_goal, r.message
     cfg.loop.auto_speed = False
     assert nav.Navigator(
         simple_world(), slow, nav.default_camera(), cfg
-    ).run().reference_speed == pytest.approx(0.4)
+    ).run().reference_speed == pytest.approx(nav.RobotSetup().reference_speed)  # the robot's v_ref
 
 
 def test_the_stall_limit_ends_a_run_without_progress_and_spares_one_with_it():
@@ -80,11 +80,12 @@ def test_settled_turns_stop_on_the_heading_and_held_turns_pass_it():
     assert r.outcome == nav.Outcome.reached_goal, r.message
     short = pivot & (np.abs(wanted) < omega * 0.5)  # turns shorter than the step
     assert short.any()
-    assert np.allclose(turned[short], wanted[short], atol=1e-6)  # turned exactly onto the heading
+    # turned onto the heading (to the servos' 1-us steps: the wheels turn at what the offset gives)
+    assert np.allclose(turned[short], wanted[short], atol=2e-3)
     _, pivot, omega, turned, wanted = _turns("held", 0.5)
     short = pivot & (np.abs(wanted) < omega * 0.5)
     assert short.any()
-    assert np.allclose(np.abs(turned[short]), omega[short] * 0.5, atol=1e-6)  # the whole step
+    assert np.allclose(np.abs(turned[short]), omega[short] * 0.5, atol=2e-3)  # the whole step
     assert (np.abs(turned[short]) > np.abs(wanted[short])).all()  # past the heading
 
 
@@ -99,7 +100,8 @@ def test_the_first_step_of_a_look_can_feed_forward_the_paths_rate():
         tracking = s["tracking"] > 0
         first = tracking & np.r_[True, s["look"][1:] != s["look"][:-1]]
         speeds[fsr] = np.median(s["speed"][first])
-    assert speeds[False] < 0.05 < 0.2 < speeds[True]  # about 0 without, about v_ref with
+    v_ref = nav.RobotSetup().reference_speed
+    assert speeds[False] < 0.05 < 0.7 * v_ref < speeds[True]  # about 0 without, about v_ref with
 
 
 def dark_floor_world():

@@ -7,12 +7,13 @@ import json
 import math
 import subprocess
 import sys
+import warnings
 
 import numpy as np
 import pytest
 
 import harmonav
-from harmonav import design, nav
+from harmonav import design, nav, robot
 from harmonav.cli.main import main
 from harmonav.control import ControllerPair
 from harmonav.nav.references import (
@@ -81,7 +82,10 @@ def test_the_packaged_reference_set_comes_from_worlds_of_its_own():
     vx = np.concatenate([p.vx for p in rs.training])
     vy = np.concatenate([p.vy for p in rs.training])
     for v in (vx, vy):
-        assert v.min() < -0.3 and v.max() > 0.3
+        assert v.min() < -0.8 * rs.reference_speed and v.max() > 0.8 * rs.reference_speed
+    # recorded with the default robot, whose first step of a look sees r_m' = 0
+    assert nav.robot_setup_from_json(json.dumps(rs.robot)).differences(nav.RobotSetup()) == []
+    assert rs.first_step_rate is False
 
 
 def test_the_design_worlds_ship_as_generated():
@@ -194,25 +198,23 @@ def test_default_config_applies_the_pairs_settings():
     cfg = nav.default_config(controllers=pair)  # no metadata: the defaults
     assert cfg.loop.dt == loop_defaults().dt and cfg.loop.auto_speed
     tagged = ControllerPair(
-        x=pair.x, y=pair.y, metadata_json='{"sampling_time": 0.2, "reference_speed": 0.3}'
+        x=pair.x, y=pair.y, metadata_json='{"sampling_time": 0.2, "reference_speed": 0.12}'
     )
     cfg = nav.default_config(controllers=tagged, robot_width=0.35)
-    assert (cfg.loop.dt, cfg.loop.speed, cfg.loop.auto_speed) == (0.2, 0.3, False)
+    assert (cfg.loop.dt, cfg.loop.speed, cfg.loop.auto_speed) == (0.2, 0.12, False)
     assert cfg.loop.robot_radius == pytest.approx(0.175)
     s = nav.pair_settings(tagged)
-    assert "dt 0.2 s and v_ref 0.3 m/s from the pair's metadata" in nav.settings_note(s)
+    assert "dt 0.2 s and v_ref 0.12 m/s from the pair's metadata" in nav.settings_note(s)
     assert "overridden" in nav.settings_note(s, dt_given=True) and nav.settings_note(nav.PairSettings()) == ""
     with pytest.raises(harmonav.ConfigError, match=r"metadata\.sampling_time"):
         nav.settings_from_metadata('{"sampling_time": "slow"}')
-    # the first step's rate as in the training references: generated paths have it, recorded looks not
-    assert nav.settings_from_metadata('{"protocol_name": "paper"}').first_step_rate is True
-    assert nav.settings_from_metadata('{"protocol_name": "navigation"}').first_step_rate is False
-    assert nav.settings_from_metadata(
-        '{"protocol_name": "navigation", "first_step_rate": true}'
-    ).first_step_rate
+    # the first step's rate as in the training references: the explicit field decides, nothing else
+    assert nav.settings_from_metadata('{"first_step_rate": true}').first_step_rate is True
+    assert nav.settings_from_metadata('{"first_step_rate": false}').first_step_rate is False
+    assert nav.settings_from_metadata('{"protocol_name": "paper"}').first_step_rate is None
     assert nav.settings_from_metadata("{}").first_step_rate is None
     paper = ControllerPair(
-        x=pair.x, y=pair.y, metadata_json='{"protocol_name": "paper", "sampling_time": 1.0}'
+        x=pair.x, y=pair.y, metadata_json='{"first_step_rate": true, "sampling_time": 1.0}'
     )
     assert nav.default_config(controllers=paper).loop.first_step_rate
     assert not nav.default_config(controllers=pair).loop.first_step_rate  # no metadata: off
@@ -235,6 +237,51 @@ def test_the_shipped_pairs_reach_the_goal_at_their_own_settings():
         assert r.outcome == nav.Outcome.reached_goal, (config.name, r.message)
 
 
+def test_pairs_of_both_protocols_ship_for_the_default_robot():
+    for protocol, dt, first_step_rate in (("navigation", 0.1, False), ("paper", 1.0, True)):
+        shipped = design.shipped_configurations(protocol)
+        assert [c.name for c in shipped] == [c.name for c in design.CONFIGURATIONS], protocol
+        for c in shipped:
+            meta = json.loads(design.shipped_controllers(c, protocol).metadata_json)
+            assert meta["protocol_name"] == protocol and meta["sampling_time"] == dt
+            assert meta["first_step_rate"] is first_step_rate
+            robot = nav.robot_setup_from_json(json.dumps(meta["robot"]))
+            assert robot.differences(nav.RobotSetup()) == [], (protocol, c.name)
+            assert meta["reference_speed"] == pytest.approx(nav.RobotSetup().reference_speed)
+    with pytest.raises(harmonav.ConfigError, match="protocol"):
+        design.shipped_path("DyHSBA", "fast")
+
+
+def test_a_pair_run_on_another_robot_is_warned_about(tmp_path):
+    pair = design.shipped_controllers()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        cfg = nav.default_config(controllers=pair)  # its own robot: no warning
+    assert nav.robot_mismatch(nav.pair_settings(pair), cfg) == ""
+    fast = nav.RobotSetup(
+        name="fast",
+        wheel_base=0.34,
+        wheel_radius=0.05,
+        pulses_per_turn=512,
+        servo=robot.ServoCalibration(max_speed=0.6),
+        reference_speed=0.4,
+    )
+    with pytest.warns(nav.RobotMismatchWarning, match=r"robot 'paper'.*wheel_base: 0.3 vs 0.34"):
+        cfg = nav.default_config(controllers=pair, robot=fast)
+    assert (
+        cfg.wheels.wheel_base == 0.34 and cfg.servo.max_speed == 0.6 and cfg.odometry.pulses_per_turn == 512
+    )
+    # a robot file, and a pair asking for references faster than this robot's wheels
+    path = tmp_path / "fast.json"
+    path.write_text(fast.to_json())
+    quick = ControllerPair(x=pair.x, y=pair.y, metadata_json='{"reference_speed": 0.4}')
+    with pytest.warns(nav.RobotMismatchWarning, match="faster than this robot's wheels"):
+        nav.default_config(controllers=quick)
+    assert nav.default_config(robot=str(path)).loop.speed == 0.4
+    with pytest.raises(harmonav.ConfigError, match="robot"):
+        nav.default_config(robot=str(tmp_path / "missing.json"))
+
+
 def test_navigate_says_where_dt_and_speed_come_from(tmp_path, capsys):
     pair = str(design.shipped_path("DyHS-HASBA-Pref"))
     out = tmp_path / "out"
@@ -253,7 +300,7 @@ def test_navigate_says_where_dt_and_speed_come_from(tmp_path, capsys):
     text = capsys.readouterr().out
     assert "from the pair's metadata" in text
     summary = json.loads((out / "summary.json").read_text())
-    assert summary["dt_s"] == 0.1 and summary["v_ref_m_per_s"] == pytest.approx(0.4)
+    assert summary["dt_s"] == 0.1 and summary["v_ref_m_per_s"] == pytest.approx(loop_defaults().speed)
     assert main(args + ["--dt", "0.2", "--plot", "", "--csv", ""]) in (0, 1)
     assert "overridden on the command line" in capsys.readouterr().out
     assert json.loads((out / "summary.json").read_text())["dt_s"] == 0.2
@@ -299,9 +346,9 @@ def test_references_and_design_commands(tmp_path):
         text=True,
         check=True,
     )
-    assert "designed for dt 0.1 s and v_ref 0.4 m/s" in res.stdout
+    assert "designed for dt 0.1 s and v_ref 0.15 m/s on the robot 'paper'" in res.stdout
     meta = json.loads(ControllerPair.load(str(out)).metadata_json)
-    assert meta["protocol"]["references"] == str(refs) and meta["reference_speed"] == pytest.approx(0.4)
+    assert meta["protocol"]["references"] == str(refs) and meta["reference_speed"] == pytest.approx(0.15)
     # the paper's protocol refuses a set recorded at another sampling time
     bad = subprocess.run(
         cmd + ["design", "--references", str(refs), "--iterations", "5", "--out", str(out)],
@@ -309,3 +356,30 @@ def test_references_and_design_commands(tmp_path):
         text=True,
     )
     assert bad.returncode == 2 and "dt" in bad.stderr
+
+
+def test_design_takes_a_robot_file_and_records_it(tmp_path):
+    fast = nav.RobotSetup(
+        name="fast", wheel_base=0.34, servo=robot.ServoCalibration(max_speed=0.6), reference_speed=0.4
+    )
+    robot_file = tmp_path / "fast.json"
+    robot_file.write_text(fast.to_json())
+    out = tmp_path / "pair.json"
+    cmd = [sys.executable, "-m", "harmonav.cli.main", "design", "--iterations", "3", "--out", str(out)]
+    res = subprocess.run(cmd + ["--robot", str(robot_file)], capture_output=True, text=True, check=True)
+    assert "v_ref 0.4 m/s on the robot 'fast'" in res.stdout
+    meta = json.loads(ControllerPair.load(str(out)).metadata_json)
+    designed = nav.robot_setup_from_json(json.dumps(meta["robot"]))
+    assert designed.name == "fast" and designed.differences(fast) == []
+    assert meta["reference_speed"] == pytest.approx(0.4)  # generated references at the robot's v_ref
+    # without --robot: the default robot, recorded whole
+    subprocess.run(cmd, capture_output=True, text=True, check=True)
+    meta = json.loads(ControllerPair.load(str(out)).metadata_json)
+    assert meta["robot"]["name"] == "paper" and meta["robot"]["wheel_base"] == 0.3
+    # references faster than the robot's wheels, and a recorded set of another robot, are refused
+    bad = subprocess.run(cmd + ["--speed", "0.3"], capture_output=True, text=True)
+    assert bad.returncode == 2 and "faster than the robot 'paper'" in bad.stderr
+    bad = subprocess.run(
+        cmd + ["--protocol", "navigation", "--robot", str(robot_file)], capture_output=True, text=True
+    )
+    assert bad.returncode == 2 and "recorded with the robot 'paper'" in bad.stderr

@@ -7,6 +7,7 @@
 #include "harmonav/error.hpp"
 #include "harmonav/fuzzy/membership.hpp"
 #include "harmonav/fuzzy/ts_system.hpp"
+#include "harmonav/nav/robot_setup.hpp"
 
 namespace harmonav::nav {
 
@@ -55,19 +56,20 @@ std::shared_ptr<vision::PinholeCamera> default_camera() {
       vision::PinholeParams::from_fov(320, 240, 90.0 * kPi / 180.0, 0.5, 34.0 * kPi / 180.0));
 }
 
-NavConfig default_config(double robot_width) {
-  require_positive(robot_width, "robot_width");
+NavConfig config_for(const RobotSetup& robot) {
   NavConfig c;
-  c.loop.robot_radius = 0.5 * robot_width;
-  c.planner.half_width = 0.5 * robot_width;
-  const double wheel_base = std::max(0.2, robot_width - 0.06);
-  c.wheels.wheel_base = wheel_base;
-  c.wheels.max_wheel_speed = 0.6;
-  c.odometry.wheel_base = wheel_base;
-  c.odometry.wheel_radius = 0.05;
-  c.odometry.pulses_per_turn = 512;
+  robot.apply(c);
+  c.planner.half_width = robot.robot_radius;
+  c.loop.time_limit = 300.0;
   c.pipeline.free_side = vision::FreeSide::floor;  // the floor the robot starts on is free, bright or dark
   return c;
+}
+
+NavConfig default_config(double robot_width) {
+  require_positive(robot_width, "robot_width");
+  RobotSetup robot;
+  robot.robot_radius = 0.5 * robot_width;
+  return config_for(robot);
 }
 
 }  // namespace harmonav::nav

@@ -90,6 +90,7 @@ void NavConfig::validate() const {
   map.validate();
   render.validate();
   wheels.validate();
+  servo.validate();
   odometry.validate();
   encoders.validate();
 }
@@ -118,13 +119,15 @@ Navigator::Navigator(World world, control::ControllerPair controllers,
 namespace {
 
 //! The simulated robot: a world, the rendered camera, the unicycle of eq. 1 with
-//! its wheels held over each step, and encoders counting whole pulses.
+//! its wheels held over each step at the speeds its servos give for the commanded
+//! ones, and encoders counting whole pulses.
 class SimulatedPlatform final : public Platform {
  public:
   SimulatedPlatform(const World& world, std::shared_ptr<const vision::CameraModel> camera, const NavConfig& config)
       : world_(world),
         renderer_(std::move(camera), config.render),
         encoders_(config.odometry.distance_per_pulse(), config.encoders),
+        servo_(config.servo),
         wheel_base_(config.wheels.wheel_base),
         radius_(config.loop.robot_radius),
         substeps_(config.loop.substeps),
@@ -139,8 +142,12 @@ class SimulatedPlatform final : public Platform {
     return false;
   }
 
-  DriveResult drive(const robot::WheelSpeeds& ws, double dt, StepRecord& rec) override {
+  DriveResult drive(const robot::WheelSpeeds& command, double dt, StepRecord& rec) override {
     DriveResult d;
+    // what the wheels do: each speed is sent as a pulse offset, the servos turn at what it gives
+    robot::WheelSpeeds ws = command;
+    ws.left = servo_.speed_for(servo_.offset_for(command.left));
+    ws.right = servo_.speed_for(servo_.offset_for(command.right));
     const robot::BodyVelocity bv = robot::body_velocity(ws, wheel_base_);
     const double h = dt / substeps_;
     for (int s = 0; s < substeps_; ++s) {
@@ -180,6 +187,7 @@ class SimulatedPlatform final : public Platform {
   const World& world_;
   Renderer renderer_;
   robot::Encoders encoders_;
+  robot::ServoCalibration servo_;
   double wheel_base_, radius_;
   int substeps_;
   sim::Pose pose_;

@@ -38,21 +38,51 @@ PairSettings settings_from_metadata(const std::string& metadata_json) {
   if (const auto it = meta.find("first_step_rate"); it != meta.end() && !it->is_null()) {
     if (!it->is_boolean()) throw ConfigError("metadata.first_step_rate", "must be true or false, got " + it->dump());
     s.first_step_rate = it->get<bool>();
-  } else if (const auto p = meta.find("protocol_name"); p != meta.end() && p->is_string()) {
-    s.first_step_rate = p->get<std::string>() != "navigation";
+  }
+  if (const auto it = meta.find("robot"); it != meta.end() && !it->is_null()) {
+    if (!it->is_object()) throw ConfigError("metadata.robot", "must be a robot file's object, got " + it->dump());
+    try {
+      s.robot = robot_setup_from_json(it->dump());
+    } catch (const ConfigError& e) {
+      throw ConfigError("metadata.robot." + e.field(), e.message());
+    }
   }
   return s;
 }
 
 PairSettings pair_settings(const control::ControllerPair& pair) {
   PairSettings s = settings_from_metadata(pair.metadata);
-  if (!s.sampling_time || !s.reference_speed || !s.first_step_rate) {
+  if (!s.sampling_time || !s.reference_speed || !s.first_step_rate || !s.robot) {
     const PairSettings x = settings_from_metadata(pair.x.metadata());
     if (!s.sampling_time) s.sampling_time = x.sampling_time;
     if (!s.reference_speed) s.reference_speed = x.reference_speed;
     if (!s.first_step_rate) s.first_step_rate = x.first_step_rate;
+    if (!s.robot) s.robot = x.robot;
   }
   return s;
+}
+
+std::string robot_mismatch(const PairSettings& s, const NavConfig& config) {
+  std::string out;
+  if (s.robot) {
+    const RobotSetup running = robot_of(config);
+    // v_ref is the navigation's, set from the pair or by the user: compare what the robot is
+    RobotSetup designed = *s.robot;
+    designed.reference_speed = running.reference_speed;
+    const std::vector<std::string> diff = designed.differences(running);
+    if (!diff.empty()) {
+      out = "the pair was designed for the robot '" + designed.name + "', this navigation runs another (";
+      for (std::size_t i = 0; i < diff.size(); ++i) out += (i ? ", " : "") + diff[i];
+      out += "; the pair's value first)";
+    }
+  }
+  if (s.reference_speed && *s.reference_speed > config.servo.max_speed) {
+    if (!out.empty()) out += "; ";
+    out += "the pair was designed for references at " + detail::to_text(*s.reference_speed) +
+           " m/s, faster than this robot's wheels (servo.max_speed " + detail::to_text(config.servo.max_speed) +
+           " m/s)";
+  }
+  return out;
 }
 
 PairSettings apply_pair_settings(const control::ControllerPair& pair, NavParams& params) {

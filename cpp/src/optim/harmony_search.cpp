@@ -198,6 +198,19 @@ void DyHSParams::validate() const {
   require_non_negative(bandwidth, "bandwidth");
 }
 
+DyHSParams DyHSParams::paper() {
+  DyHSParams p;
+  p.memory_size = 10;
+  p.iterations = 200;
+  p.hmcr_min = 0.7;
+  p.hmcr_max = 0.99;
+  p.par_min = 0.1;
+  p.par_max = 0.9;
+  p.bandwidth = 0.01;
+  p.merge = MergeRule::best_of_union;
+  return p;
+}
+
 DyHS::DyHS(DyHSParams params) : params_(params) { params_.validate(); }
 
 double DyHS::hmcr_at(long g) const noexcept {

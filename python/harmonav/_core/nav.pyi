@@ -10,7 +10,7 @@ import harmonav._core.vision
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Feedback', 'FloorMap', 'FloorMapParams', 'FloorStyle', 'LookRecord', 'Motion', 'MotionKind', 'NavConfig', 'NavParams', 'NavResult', 'Navigator', 'Obstacle', 'Outcome', 'PairSettings', 'PlannerKind', 'RenderParams', 'Renderer', 'Shape', 'TurnMode', 'World', 'apply_pair_settings', 'barn_score', 'base_config', 'load_world', 'pair_settings', 'save_world', 'settings_from_metadata', 'world_from_json', 'world_to_json']
+__all__: list[str] = ['Feedback', 'FloorMap', 'FloorMapParams', 'FloorStyle', 'LookRecord', 'Motion', 'MotionKind', 'NavConfig', 'NavParams', 'NavResult', 'Navigator', 'Obstacle', 'Outcome', 'PairSettings', 'PlannerKind', 'RenderParams', 'Renderer', 'RobotSetup', 'Shape', 'TurnMode', 'World', 'apply_pair_settings', 'barn_score', 'base_config', 'config_for', 'load_robot_setup', 'load_world', 'pair_settings', 'robot_mismatch', 'robot_of', 'robot_setup_from_json', 'save_world', 'settings_from_metadata', 'world_from_json', 'world_to_json']
 class Shape:
     """
     Members:
@@ -979,7 +979,7 @@ class NavConfig:
     Everything that configures a navigation
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['loop', 'pipeline', 'planner', 'map', 'render', 'wheels', 'odometry', 'encoders']
+    fields: typing.ClassVar[list] = ['loop', 'pipeline', 'planner', 'map', 'render', 'wheels', 'servo', 'odometry', 'encoders']
     encoders: harmonav._core.robot.EncoderParams
     loop: NavParams
     map: FloorMapParams
@@ -1004,6 +1004,14 @@ class NavConfig:
         """
         Raises ConfigError naming a bad field.
         """
+    @property
+    def servo(self) -> harmonav._core.robot.ServoCalibration:
+        """
+        the wheels' servos (the simulated wheels turn as they do)
+        """
+    @servo.setter
+    def servo(self, arg0: harmonav._core.robot.ServoCalibration) -> None:
+        ...
 class LookRecord:
     """
     One look: frame, plan, action
@@ -1138,11 +1146,108 @@ class Navigator:
     @property
     def world(self) -> World:
         ...
+class RobotSetup:
+    """
+    A robot as it is built (robot file, format harmonav.robot)
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['name', 'servo', 'link', 'wheel_base', 'wheel_radius', 'pulses_per_turn', 'robot_radius', 'reference_speed', 'command_timeout_ms', 'settle_time', 'flush_frames']
+    link: harmonav._core.robot.SerialLinkParams
+    name: str
+    servo: harmonav._core.robot.ServoCalibration
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def apply(self, config: NavConfig) -> None:
+        """
+        fills the wheel, servo, odometry and footprint parts and v_ref of a configuration
+        """
+    def differences(self, other: RobotSetup) -> list[str]:
+        """
+        the fields in which two robots differ, as 'field: this vs other'
+        """
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def to_json(self, indent: typing.SupportsInt | typing.SupportsIndex = 2) -> str:
+        ...
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def command_timeout_ms(self) -> int:
+        """
+        [ms]
+        """
+    @command_timeout_ms.setter
+    def command_timeout_ms(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def flush_frames(self) -> int:
+        ...
+    @flush_frames.setter
+    def flush_frames(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def pulses_per_turn(self) -> int:
+        """
+        encoder pulses per wheel turn
+        """
+    @pulses_per_turn.setter
+    def pulses_per_turn(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def reference_speed(self) -> float:
+        """
+        v_ref of the loop for this robot [m/s]
+        """
+    @reference_speed.setter
+    def reference_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def robot_radius(self) -> float:
+        """
+        footprint radius [m]
+        """
+    @robot_radius.setter
+    def robot_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def settle_time(self) -> float:
+        """
+        [s]
+        """
+    @settle_time.setter
+    def settle_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wheel_base(self) -> float:
+        """
+        [m]
+        """
+    @wheel_base.setter
+    def wheel_base(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wheel_radius(self) -> float:
+        """
+        [m]
+        """
+    @wheel_radius.setter
+    def wheel_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class PairSettings:
     """
     What a controller pair was designed for (from its metadata; None where it does not say)
     """
-    def __init__(self, *, sampling_time: typing.SupportsFloat | typing.SupportsIndex | None = None, reference_speed: typing.SupportsFloat | typing.SupportsIndex | None = None, first_step_rate: bool | None = None) -> None:
+    def __init__(self, *, sampling_time: typing.SupportsFloat | typing.SupportsIndex | None = None, reference_speed: typing.SupportsFloat | typing.SupportsIndex | None = None, first_step_rate: bool | None = None, robot: RobotSetup | None = None) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -1165,6 +1270,14 @@ class PairSettings:
     def reference_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
         ...
     @property
+    def robot(self) -> RobotSetup | None:
+        """
+        the robot the pair was designed for
+        """
+    @robot.setter
+    def robot(self, arg0: RobotSetup | None) -> None:
+        ...
+    @property
     def sampling_time(self) -> float | None:
         """
         Delta t of the design [s]
@@ -1182,12 +1295,30 @@ def base_config(robot_width: typing.SupportsFloat | typing.SupportsIndex) -> Nav
     """
     The set-up of harmonav::nav::default_config for a robot of this width (Python: nav.default_config)
     """
+def config_for(robot: RobotSetup) -> NavConfig:
+    """
+    The navigation set-up of harmonav::nav::config_for for a robot (Python: nav.default_config(robot=...))
+    """
+def load_robot_setup(path: str) -> RobotSetup:
+    """
+    reads a robot file (format harmonav.robot)
+    """
 def load_world(path: str) -> World:
     ...
 def pair_settings(pair: harmonav._core.control.ControllerPair) -> PairSettings:
     """
     sampling_time and reference_speed from the pair's metadata (or the x controller's)
     """
+def robot_mismatch(settings: PairSettings, config: NavConfig) -> str:
+    """
+    '' when the pair was designed for the robot `config` drives (or does not say), else what differs
+    """
+def robot_of(config: NavConfig) -> RobotSetup:
+    """
+    the robot a navigation configuration drives
+    """
+def robot_setup_from_json(text: str, source: str = '') -> RobotSetup:
+    ...
 def save_world(world: World, path: str) -> None:
     ...
 def settings_from_metadata(metadata_json: str) -> PairSettings:

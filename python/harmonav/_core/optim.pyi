@@ -452,6 +452,11 @@ class DyHSParams:
     DyHS settings (sect. 3.2, eq. 17)
     """
     merge: MergeRule
+    @staticmethod
+    def paper() -> DyHSParams:
+        """
+        the paper's design protocol: HMS 10, 200 improvisations, HMCR 0.7 -> 0.99, PAR 0.1 -> 0.9, bw 0.01
+        """
     def validate(self) -> None:
         ...
     @property
@@ -527,7 +532,7 @@ class DyHS(Optimizer):
     DyHS, the paper's harmony search (sect. 3.2, eq. 17): HMCR and PAR rise linearly, bw fixed,
     the whole memory improvised every iteration
     """
-    def __init__(self, *, memory_size: typing.SupportsInt | typing.SupportsIndex = 10, hmcr_min: typing.SupportsFloat | typing.SupportsIndex = 0.7, hmcr_max: typing.SupportsFloat | typing.SupportsIndex = 0.99, par_min: typing.SupportsFloat | typing.SupportsIndex = 0.1, par_max: typing.SupportsFloat | typing.SupportsIndex = 0.9, bandwidth: typing.SupportsFloat | typing.SupportsIndex = 0.01, merge: MergeRule = MergeRule.best_of_union, iterations: typing.SupportsInt | typing.SupportsIndex = 200, target_cost: typing.SupportsFloat | typing.SupportsIndex = ..., max_seconds: typing.SupportsFloat | typing.SupportsIndex = ..., max_evaluations: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+    def __init__(self, *, memory_size: typing.SupportsInt | typing.SupportsIndex = 10, hmcr_min: typing.SupportsFloat | typing.SupportsIndex = 0.95, hmcr_max: typing.SupportsFloat | typing.SupportsIndex = 0.999, par_min: typing.SupportsFloat | typing.SupportsIndex = 0.1, par_max: typing.SupportsFloat | typing.SupportsIndex = 0.9, bandwidth: typing.SupportsFloat | typing.SupportsIndex = 0.0001, merge: MergeRule = MergeRule.best_of_union, iterations: typing.SupportsInt | typing.SupportsIndex = 200, target_cost: typing.SupportsFloat | typing.SupportsIndex = ..., max_seconds: typing.SupportsFloat | typing.SupportsIndex = ..., max_evaluations: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
         ...
     def __repr__(self) -> str:
         ...

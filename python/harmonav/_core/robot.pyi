@@ -4,7 +4,103 @@ Wheel speeds (eq. 24, Algorithm 3) and encoder odometry (eq. 25)
 from __future__ import annotations
 import harmonav._core.sim
 import typing
-__all__: list[str] = ['BeyondNinety', 'BodyVelocity', 'EncoderParams', 'Encoders', 'Odometry', 'OdometryFormula', 'OdometryParams', 'SpeedHeading', 'WheelAction', 'WheelParams', 'WheelSpeeds', 'body_velocity', 'speed_heading', 'wheel_speeds', 'wrap_angle']
+__all__: list[str] = ['BeyondNinety', 'BodyVelocity', 'EncoderParams', 'Encoders', 'Odometry', 'OdometryFormula', 'OdometryParams', 'SerialLinkParams', 'ServoCalibration', 'SpeedHeading', 'WheelAction', 'WheelParams', 'WheelSpeeds', 'body_velocity', 'speed_heading', 'wheel_speeds', 'wrap_angle']
+class ServoCalibration:
+    """
+    Continuous-rotation RC servo wheels: wheel speed <-> pulse offset from neutral
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['max_speed', 'deadband_us', 'saturation_us']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def offset_for(self, wheel_speed: typing.SupportsFloat | typing.SupportsIndex) -> int:
+        """
+        pulse offset [us] for a speed [m/s]
+        """
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def speed_for(self, offset_us: typing.SupportsInt | typing.SupportsIndex) -> float:
+        """
+        wheel speed [m/s] for an offset [us]
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def deadband_us(self) -> int:
+        """
+        |offset| below which the wheel stands [us]
+        """
+    @deadband_us.setter
+    def deadband_us(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_speed(self) -> float:
+        """
+        wheel rim speed at saturation_us [m/s]
+        """
+    @max_speed.setter
+    def max_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def saturation_us(self) -> int:
+        """
+        |offset| from which the wheel turns at max_speed [us]
+        """
+    @saturation_us.setter
+    def saturation_us(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class SerialLinkParams:
+    """
+    The serial link to the robot base
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['baud', 'reply_timeout', 'retries']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def baud(self) -> int:
+        ...
+    @baud.setter
+    def baud(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def reply_timeout(self) -> float:
+        """
+        [s]
+        """
+    @reply_timeout.setter
+    def reply_timeout(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def retries(self) -> int:
+        ...
+    @retries.setter
+    def retries(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
 class BeyondNinety:
     """
     Algorithm 3 beyond 90 degrees of heading error

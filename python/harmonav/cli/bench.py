@@ -16,6 +16,7 @@ from .navigate import (
     load_controllers,
     make_config,
     pair_settings_note,
+    robot_option,
 )
 
 
@@ -98,6 +99,7 @@ def run(args) -> int:
     summary = {
         "worlds": n,
         "robot_width_m": BARN_ROBOT_WIDTH,
+        "robot": robot_option(args, controllers).name,
         "v_ref_m_per_s": min(r.reference_speed for r in results),
         "dt_s": cfg.loop.dt,
         "settings": note or "defaults and options",
@@ -121,7 +123,8 @@ def run(args) -> int:
         f"BARN: {n} worlds, success {100 * summary['success_rate']:.1f} %, collision "
         f"{100 * summary['collision_rate']:.1f} %, no path {100 * summary['no_path_rate']:.1f} %, timeout "
         f"{100 * summary['timeout_rate']:.1f} %, mean score {summary['mean_score']:.4f} "
-        f"(v_ref = {summary['v_ref_m_per_s']:.2f} m/s, dt = {cfg.loop.dt:g} s), {wall:.1f} s wall on "
+        f"(robot '{summary['robot']}', v_ref = {summary['v_ref_m_per_s']:.2f} m/s, dt = {cfg.loop.dt:g} s), "
+        f"{wall:.1f} s wall on "
         f"{args.jobs} threads"
     )
     print(f"wrote results.csv, summary.json{', worst.png' if args.worst > 0 else ''} to {args.out}/")

@@ -6,7 +6,7 @@ import argparse
 import json
 
 from ..design.protocol import CONFIGURATIONS, Protocol, configuration, design_pair, evaluate_pair
-from ..design.references import load_reference_pair_csv
+from ..references import load_reference_pair_csv
 
 
 def add_parser(sub) -> None:
@@ -17,9 +17,9 @@ def add_parser(sub) -> None:
         description="Design the two axis controllers separately on training reference pairs (generated, recorded "
         "from navigation runs, or from CSV files with columns t, x, y [, vx, vy]), score the pair on test "
         "references and write it (format harmonav.controller_pair) with the sampling time and reference speed it "
-        "was designed for in its metadata. --protocol paper (default): the paper's, dt 1 s, generated paths at "
-        "0.15 m/s; --protocol navigation: dt 0.1 s and v_ref 0.4 m/s of the navigation loop, references recorded "
-        f"from navigation runs (docs/design.md). Configurations: {names}.",
+        "was designed for in its metadata, and the robot (--robot). --protocol paper (default): the paper's, dt 1 s, "
+        "generated paths at the robot's v_ref (0.15 m/s); --protocol navigation: dt 0.1 s of the navigation loop, "
+        f"references recorded from navigation runs (docs/design.md). Configurations: {names}.",
         formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
     p.add_argument("--configuration", default="DyHS-HASBA-Pref", help="paper name or slug (dyhs-pref-fixed)")
@@ -58,7 +58,69 @@ def add_parser(sub) -> None:
     )
     p.add_argument("--test-csv", nargs="+", default=None, help="test reference pairs from CSV instead")
     p.add_argument("--threads", type=int, default=1, help="threads evaluating each iteration's candidates")
+    p.add_argument(
+        "--robot",
+        default="",
+        help="robot file (format harmonav.robot) the pair is designed for: generated references move at its "
+        "reference_speed, a recorded set must have been recorded with it; default: the paper's robot "
+        "(navigation protocol: the robot of the reference set)",
+    )
     p.set_defaults(run=run)
+
+
+def protocol_robot(protocol_name: str, robot_file: str, references: str | None) -> dict | None:
+    """The robot-file object of --robot for the protocol, the whole default robot without it for
+    generated references, None (the set's robot) for a recorded set without it. A recorded
+    reference set must have been recorded with the robot given."""
+    import json as _json
+
+    if not robot_file:
+        if references or protocol_name == "navigation":
+            return None
+        from ..nav import RobotSetup
+
+        return _json.loads(RobotSetup().to_json())
+
+    from .. import ConfigError
+    from ..nav import robot_setup, robot_setup_from_json
+    from ..references import load_reference_set
+
+    setup = robot_setup(robot_file)
+    recorded_name = references or ("navigation" if protocol_name == "navigation" else "")
+    if recorded_name:
+        rs = load_reference_set(recorded_name)
+        recorded = robot_setup_from_json(_json.dumps(rs.robot)) if rs.robot is not None else robot_setup(None)
+        diff = recorded.differences(setup)
+        if diff:
+            raise ConfigError(
+                f"robot: the reference set '{rs.name}' was recorded with the robot '{recorded.name}', "
+                f"{robot_file} is another ({', '.join(diff)}; the set's value first): record a set with it "
+                f"(harmonav references --robot {robot_file} --out FOLDER) and design on that (--references FOLDER)"
+            )
+    return _json.loads(setup.to_json())
+
+
+def check_speed(protocol) -> None:
+    """Refuses references faster than the robot's wheels."""
+    import json as _json
+
+    from .. import ConfigError
+    from ..nav import robot_setup_from_json
+
+    setup = robot_setup_from_json(_json.dumps(protocol.robot_json()))
+    if protocol.reference_speed > setup.servo.max_speed:
+        raise ConfigError(
+            f"speed: the references move at {protocol.reference_speed:g} m/s, faster than the robot "
+            f"'{setup.name}' can (servo.max_speed {setup.servo.max_speed:g} m/s)"
+        )
+
+
+def robot_name(robot: dict) -> str:
+    import json as _json
+
+    from ..nav import robot_setup_from_json
+
+    return robot_setup_from_json(_json.dumps(robot)).name
 
 
 def run(args) -> int:
@@ -75,8 +137,10 @@ def run(args) -> int:
         "path": None if args.speed is None else {"speed": args.speed},
         "references": args.references,
         "threads": args.threads,
+        "robot": protocol_robot(args.protocol, args.robot, args.references),
     }
     protocol = Protocol.preset(args.protocol, **{k: v for k, v in overrides.items() if v is not None})
+    check_speed(protocol)
     training = (
         [load_reference_pair_csv(f) for f in args.training_csv]
         if args.training_csv
@@ -106,8 +170,8 @@ def run(args) -> int:
         )
     print(f"  test IAE (mean over {len(test)} reference pairs): {ev['iae']:.4f}")
     print(
-        f"  designed for dt {meta['sampling_time']:g} s and v_ref {meta['reference_speed']:g} m/s "
-        "(metadata sampling_time, reference_speed: the navigation loop uses them)"
+        f"  designed for dt {meta['sampling_time']:g} s and v_ref {meta['reference_speed']:g} m/s on the robot "
+        f"'{robot_name(meta['robot'])}' (metadata sampling_time, reference_speed, robot: the navigation loop uses them)"
     )
     print(f"controller pair written to {args.out}")
     return 0

@@ -19,6 +19,12 @@ def add_common_options(p) -> None:
         "--camera", default="", help="camera file (format harmonav.camera); default: the simulated pinhole"
     )
     p.add_argument(
+        "--robot",
+        default="",
+        help="robot file (format harmonav.robot: wheels, servos, encoders, footprint, v_ref); default: the "
+        "robot the pair was designed for (its metadata), else the paper's robot (nav.RobotSetup())",
+    )
+    p.add_argument(
         "--planner",
         choices=PLANNERS,
         default="floor_map",
@@ -44,7 +50,8 @@ def add_common_options(p) -> None:
         "--speed",
         type=float,
         default=None,
-        help="v_ref along the planned path [m/s]; default: the pair's metadata 'reference_speed', else 0.4",
+        help="v_ref along the planned path [m/s]; default: the pair's metadata 'reference_speed', else the "
+        "robot's reference_speed (0.15 for the default robot)",
     )
     p.add_argument(
         "--dt",
@@ -60,13 +67,29 @@ def add_common_options(p) -> None:
     )
 
 
-def make_config(args, robot_width: float, controllers=None):
+def robot_option(args, controllers=None):
+    """The robot of the options: --robot, else the one the pair was designed for, else the default."""
+    from ..nav import pair_settings, robot_setup
+
+    if getattr(args, "robot", ""):
+        return robot_setup(args.robot)
+    if controllers is not None:
+        designed = pair_settings(controllers).robot
+        if designed is not None:
+            return designed
+    return robot_setup(None)
+
+
+def make_config(args, robot_width: float | None, controllers=None):
     """The configuration of the options; dt and v_ref from the pair's metadata where the
-    options do not set them (see :func:`pair_settings_note`)."""
+    options do not set them (see :func:`pair_settings_note`). A pair designed for another
+    robot than --robot gets a RobotMismatchWarning (on stderr)."""
     from ..nav import Feedback, PlannerKind, TurnMode, default_config
 
     # dt, v_ref and the first-step rate of the pair's metadata (nav.apply_pair_settings)
-    cfg = default_config(robot_width=robot_width, controllers=controllers)
+    cfg = default_config(
+        robot_width=robot_width, controllers=controllers, robot=robot_option(args, controllers)
+    )
     loop = cfg.loop
     loop.planner = PlannerKind.__members__[args.planner]
     loop.feedback = Feedback.__members__[args.feedback]
@@ -139,7 +162,9 @@ def add_parser(sub) -> None:
     p.add_argument(
         "--controllers", default="", help="controller pair file (harmonav.controller_pair); default: presets"
     )
-    p.add_argument("--robot-width", type=float, default=0.4, help="[m]")
+    p.add_argument(
+        "--robot-width", type=float, default=None, help="footprint [m]; default: the robot's (0.4)"
+    )
     add_common_options(p)
     p.add_argument("--out", default="navigation", help="output folder")
     p.add_argument(

@@ -43,7 +43,14 @@ def add_parser(sub) -> None:
         "--dt", type=float, default=None, help="sampling time [s] (default: the navigation default)"
     )
     p.add_argument("--speed", type=float, default=None, help="v_ref [m/s] (default: the navigation default)")
-    p.add_argument("--robot-width", type=float, default=0.4, help="[m]")
+    p.add_argument(
+        "--robot-width", type=float, default=None, help="footprint [m]; default: the robot's (0.4)"
+    )
+    p.add_argument(
+        "--robot",
+        default="",
+        help="robot file (format harmonav.robot); default: the paper's robot (RobotSetup())",
+    )
     p.add_argument(
         "--start-offset",
         type=float,
@@ -54,7 +61,7 @@ def add_parser(sub) -> None:
 
 
 def run(args) -> int:
-    from ..nav import Feedback, default_config, example_world, save_world
+    from ..nav import Feedback, default_config, example_world, robot_setup, save_world
     from ..nav.references import DESIGN_WORLDS, design_worlds, record_reference_set
 
     if args.generate_worlds:
@@ -68,7 +75,8 @@ def run(args) -> int:
     else:
         training = [example_world(n) for n in (args.training or [n for n, _, _ in DESIGN_WORLDS["training"]])]
         test = [example_world(n) for n in (args.test or [n for n, _, _ in DESIGN_WORLDS["test"]])]
-    cfg = default_config(robot_width=args.robot_width)
+    robot = robot_setup(args.robot or None)
+    cfg = default_config(robot_width=args.robot_width, robot=robot)
     loop = cfg.loop
     loop.feedback = Feedback.__members__[args.feedback]
     if args.dt is not None:
@@ -85,6 +93,7 @@ def run(args) -> int:
         planners=tuple(args.planner),
         start_offset=args.start_offset,
         description="reference pairs recorded by harmonav references from navigation runs with the preset pair",
+        robot=robot,
     )
     for role in ("training", "test"):
         for e in manifest[role]:
@@ -94,7 +103,7 @@ def run(args) -> int:
             )
     total = sum(e["duration_s"] for e in manifest["training"])
     print(
-        f"reference set written to {args.out}/ (dt {manifest['sampling_time']:g} s, v_ref "
+        f"reference set written to {args.out}/ (robot '{robot.name}', dt {manifest['sampling_time']:g} s, v_ref "
         f"{manifest['reference_speed']:g} m/s; training: {len(manifest['training'])} pairs, {total:.1f} s)"
     )
     return 0

@@ -49,6 +49,11 @@ def add_parser(sub) -> None:
         action="store_true",
         help="skip the navigation case study (environments I and II): the design campaign alone",
     )
+    p.add_argument(
+        "--robot",
+        default="",
+        help="robot file (format harmonav.robot) to design for and navigate with; default: the paper's robot",
+    )
     p.add_argument("--no-plots", action="store_true")
     p.add_argument("--no-progress", action="store_true")
     p.add_argument(
@@ -74,7 +79,13 @@ def run(args) -> int:
         configs = [c for c in CONFIGURATIONS if c.optimizer == "DyHS"]
     else:
         configs = list(CONFIGURATIONS)
-    protocol = Protocol.preset(args.protocol, size=args.size, iterations=args.iterations)
+    from .design import check_speed, protocol_robot
+
+    robot = protocol_robot(args.protocol, args.robot, None)
+    protocol = Protocol.preset(
+        args.protocol, size=args.size, iterations=args.iterations, **({"robot": robot} if robot else {})
+    )
+    check_speed(protocol)
     environments = () if args.no_environments else ENVIRONMENTS
     campaign = Campaign(
         args.table, configs, runs=args.runs, protocol=protocol, base_seed=args.seed, environments=environments
@@ -107,8 +118,8 @@ def run(args) -> int:
     if environments:
         print(
             f"navigation case study: every run's pair in {' and '.join(environments)} (robot width 0.4 m, "
-            "floor-map planner, at the pair's own dt, v_ref and first-step rate; a run without 0.25 m of "
-            "progress in 40 s ends as a timeout)"
+            "floor-map planner, on the pair's robot at its own dt, v_ref and first-step rate; a run without "
+            "0.25 m of progress in 40 s ends as a timeout)"
         )
     print()
     print(md)

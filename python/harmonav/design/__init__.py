@@ -25,6 +25,14 @@ from .._core.design import (
     design_controller,
     generate_training_path,
 )
+from ..references import (
+    ReferenceSet,
+    load_reference_pair_csv,
+    load_reference_set,
+    packaged_reference_sets,
+    reference_set_folder,
+    save_reference_pair_csv,
+)
 from .protocol import (
     CONFIGURATIONS,
     Configuration,
@@ -38,18 +46,11 @@ from .protocol import (
     reference_speed_of,
     training_cases,
 )
-from .references import (
-    ReferenceSet,
-    load_reference_pair_csv,
-    load_reference_set,
-    packaged_reference_sets,
-    reference_set_folder,
-    save_reference_pair_csv,
-)
-from .shipped import shipped_configurations, shipped_controllers, shipped_path
+from .shipped import SHIPPED_PROTOCOLS, shipped_configurations, shipped_controllers, shipped_path
 
 __all__ = [
     "CONFIGURATIONS",
+    "SHIPPED_PROTOCOLS",
     "AxisInputs",
     "CandidateEvaluation",
     "Configuration",

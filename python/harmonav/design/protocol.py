@@ -113,6 +113,9 @@ class Protocol:
 
     size: int = 10  #: HMS / population / swarm size
     iterations: int = 200  #: improvisations (iterations) per design
+    #: The optimisers' settings (harmonav.optim.make_optimizer): "paper" (DyHS: DyHSParams.paper(),
+    #: bw 0.01, suited to 200 improvisations of 10 harmonies) or "default" (every optimiser's defaults).
+    optimizer_settings: str = "paper"
     nu_x: float = 0.01  #: adaptation gain of the x-direction controller
     nu_y: float = 0.1  #: adaptation gain of the y-direction controller
     dt: float = 1.0  #: sampling time [s]
@@ -132,23 +135,44 @@ class Protocol:
     #: (0: the encoding's bounds, the paper's). The navigation protocol covers its v_ref, so that
     #: the controllers do not saturate on the speeds they will see.
     rate_range_min: float = 0.0
+    #: The robot the pair is designed for: a robot file's object (format harmonav.robot, as
+    #: ``harmonav.nav.RobotSetup.to_json()`` writes it), recorded in the pair's metadata; None: the
+    #: default robot (``harmonav.nav.RobotSetup()``, the paper's). Generated references move at its
+    #: ``reference_speed``; the navigation protocol takes the robot its reference set was recorded with.
+    robot: dict | None = None
+
+    def __post_init__(self):
+        if self.robot is not None and not (
+            isinstance(self.robot, dict) and self.robot.get("format") == "harmonav.robot"
+        ):
+            raise ConfigError(
+                f"robot: expected a robot file's object (format harmonav.robot) or None, got {self.robot!r}"
+            )
 
     @classmethod
     def paper(cls, **overrides) -> Protocol:
-        """The paper's protocol (sect. 4.4): dt = 1 s, generated paths at 0.15 m/s. Same as ``Protocol()``."""
+        """The paper's protocol (sect. 4.4): dt = 1 s, generated paths at the robot's v_ref
+        (0.15 m/s for the default robot). Same as ``Protocol()``."""
         return cls(**overrides)
 
     @classmethod
     def navigation(cls, **overrides) -> Protocol:
         """The navigation protocol: the paper's optimiser settings (HMS 10, 200 improvisations,
-        nu_x = 0.01, nu_y = 0.1) with the navigation loop's sampling time and speed
-        (``harmonav.nav.default_config().loop``: dt 0.1 s, v_ref 0.4 m/s), training and test
-        references recorded from navigation runs in the design worlds (the packaged set
-        "navigation", see :mod:`harmonav.nav.references`), and the r_m' input covering v_ref.
-        Keyword arguments override any field (``references=FOLDER`` for a set of one's own)."""
-        from ..nav import default_config
+        nu_x = 0.01, nu_y = 0.1) with training and test references recorded from navigation runs
+        in the design worlds (the packaged set "navigation", see :mod:`harmonav.nav.references`),
+        at the sampling time they were recorded at (the loop's 0.1 s) and with the r_m' input
+        covering their v_ref. Keyword arguments override any field (``references=FOLDER`` for a
+        set of one's own)."""
+        from ..references import load_reference_set
 
-        settings = {"dt": float(default_config().loop.dt), "references": "navigation", **overrides}
+        references = overrides.get("references", "navigation")
+        recorded = load_reference_set(references)
+        settings = {
+            "dt": recorded.sampling_time,
+            "references": references,
+            "robot": recorded.robot,
+            **overrides,
+        }
         protocol = cls(**settings)
         rs = protocol.reference_set()  # the set must have been recorded at this dt: say so now
         if "rate_range_min" not in overrides and rs is not None:
@@ -168,17 +192,27 @@ class Protocol:
         """ "paper" for generated references, else the reference set's name."""
         return self.references or "paper"
 
+    def robot_json(self) -> dict:
+        """The robot file's object a designed pair records (the default robot: format and version
+        alone, which read as ``RobotSetup()``)."""
+        return dict(self.robot) if self.robot is not None else {"format": "harmonav.robot", "version": 1}
+
     def path_params(self) -> TrainingPathParams:
         try:
-            return TrainingPathParams(dt=self.dt, **self.path)
+            speed = (
+                {}
+                if self.robot is None or "reference_speed" not in self.robot
+                else {"speed": self.robot["reference_speed"]}
+            )
+            return TrainingPathParams(dt=self.dt, **{**speed, **(self.path or {})})
         except TypeError as exc:
             raise ConfigError(f"path: {exc}") from None
 
     def reference_set(self):
-        """The recorded reference set (None for generated references); its dt must be the protocol's."""
+        """The recorded reference set (None for generated references); its dt and robot must be the protocol's."""
         if not self.references:
             return None
-        from .references import load_reference_set
+        from ..references import load_reference_set
 
         rs = load_reference_set(self.references)
         if abs(rs.sampling_time - self.dt) > 1e-12:
@@ -187,6 +221,14 @@ class Protocol:
                 f"samples at {self.dt} s (record the set again at this dt: harmonav references --dt {self.dt})"
             )
         return rs
+
+    @property
+    def first_step_rate(self) -> bool:
+        """Whether the training references have their rate at the first step of each planned path
+        (the pair's metadata 'first_step_rate', which the navigation loop follows): generated
+        references have it at every sample; recorded ones as the recording loop had it."""
+        rs = self.reference_set()
+        return True if rs is None else rs.first_step_rate
 
     @property
     def sampling_time(self) -> float:
@@ -299,7 +341,12 @@ def design_axis(
     """Designs the x- or y-direction controller on the training references (C++ loop)."""
     paths = protocol.training_paths() if paths is None else paths
     problem = design_problem(config, axis, protocol, paths)
-    optimizer = make_optimizer(config.optimizer, size=protocol.size, iterations=protocol.iterations)
+    optimizer = make_optimizer(
+        config.optimizer,
+        size=protocol.size,
+        iterations=protocol.iterations,
+        settings=protocol.optimizer_settings,
+    )
     return design_controller(problem, optimizer, seed=seed, threads=protocol.threads)
 
 
@@ -323,8 +370,13 @@ def design_pair(
     protocol: Protocol = Protocol(),
     seed: int = 0,
     paths: list[TrainingPath] | None = None,
+    first_step_rate: bool | None = None,
 ) -> PairDesign:
-    """Designs the x- and y-direction controllers separately (sect. 1) and pairs them."""
+    """Designs the x- and y-direction controllers separately (sect. 1) and pairs them.
+
+    ``paths``: training references of one's own instead of the protocol's; ``first_step_rate``:
+    whether they have their rate at the first step of each planned path (default: the
+    protocol's, :attr:`Protocol.first_step_rate`)."""
     config = configuration(config) if isinstance(config, str) else config
     speed = protocol.reference_speed if paths is None else reference_speed_of(paths)
     paths = protocol.training_paths() if paths is None else paths
@@ -343,9 +395,12 @@ def design_pair(
         "adaptation_enabled": {"x": rx.adaptation_enabled, "y": ry.adaptation_enabled},
         "protocol": protocol.to_dict(),
         "protocol_name": protocol.name,
-        # what the pair was designed for: the navigation loop takes dt and v_ref from these
+        # what the pair was designed for: the navigation loop takes dt, v_ref and the first
+        # step's rate from these, and warns when it runs another robot
         "sampling_time": protocol.sampling_time,
         "reference_speed": speed,
+        "first_step_rate": protocol.first_step_rate if first_step_rate is None else bool(first_step_rate),
+        "robot": protocol.robot_json(),
         "harmonav_version": __version__,
     }
     pair = ControllerPair(x=rx.controller, y=ry.controller, metadata_json=json.dumps(meta, sort_keys=True))

@@ -4,9 +4,9 @@ paper's real test environments, Figs. 3-4).
 
 Every run navigates with the settings of ``harmonav navigate`` (robot width 0.4 m, the
 floor-map planner, encoder odometry, Algorithm 3's turns settling on the heading, time
-limit 120 s), stopped as a timeout after 40 s without progress, and with the sampling time, reference speed and
-first-step rate the pair was designed for (its metadata; :func:`harmonav.nav.default_config`
-with ``controllers=pair``). The measure is the paper's: the IAE between the planned and the
+limit 300 s), stopped as a timeout after 40 s without progress, on the robot the pair was
+designed for, and with the sampling time, reference speed and first-step rate it was designed
+for (its metadata; :func:`harmonav.nav.default_config` with ``controllers=pair``). The measure is the paper's: the IAE between the planned and the
 travelled path (:attr:`harmonav.nav.NavResult.iae`).
 """
 
@@ -41,11 +41,11 @@ def navigate_environment(
     """One navigation of `pair` in the packaged world (or world file) `world`, at the pair's
     own dt and v_ref; the result as a JSON-ready dict. `stall_time` = 0 lets every run go on
     to the time limit."""
-    from ..nav import Navigator, default_camera, default_config, example_world
+    from ..nav import Navigator, default_camera, default_config, example_world, pair_settings
 
     t0 = time.perf_counter()
     w = example_world(world)
-    cfg = default_config(robot_width=robot_width, controllers=pair)
+    cfg = default_config(robot_width=robot_width, controllers=pair, robot=pair_settings(pair).robot)
     cfg.loop.stall_time = stall_time
     r = Navigator(w, pair, default_camera(), cfg).run()
     return {

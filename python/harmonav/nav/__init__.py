@@ -4,16 +4,23 @@ Ready-made set-ups: :func:`default_camera`, :func:`default_controllers`,
 :func:`barn_config`, the packaged BARN scenes (:func:`barn_world`, :func:`barn_paths`)
 and the two example environments (:func:`example_world`).
 
+The simulated robot is a robot file's robot (:class:`RobotSetup`, format harmonav.robot):
+by default the paper's robot as the firmware bench models it (wheel base 0.3 m, wheel
+radius 35 mm, 4 encoder pulses per turn, RC servos of 0.183 m/s with a 20 us dead band,
+v_ref 0.15 m/s); ``default_config(robot="robot.json")`` simulates another.
+
 A designed pair records the sampling time and reference speed it was designed for
-(metadata "sampling_time", "reference_speed"); :func:`default_config` with
-``controllers=pair`` runs the loop at those (:func:`apply_pair_settings`), and
-:func:`settings_note` says so in words.
+(metadata "sampling_time", "reference_speed") and the robot ("robot");
+:func:`default_config` with ``controllers=pair`` runs the loop at those
+(:func:`apply_pair_settings`), warns (:class:`RobotMismatchWarning`) when the robot
+differs, and :func:`settings_note` says so in words.
 """
 
 from __future__ import annotations
 
 import math
 import os
+import warnings
 from importlib import resources
 from pathlib import Path
 
@@ -36,14 +43,19 @@ from .._core.nav import (
     PlannerKind,
     Renderer,
     RenderParams,
+    RobotSetup,
     Shape,
     TurnMode,
     World,
     apply_pair_settings,
     barn_score,
-    base_config,
+    config_for,
+    load_robot_setup,
     load_world,
     pair_settings,
+    robot_mismatch,
+    robot_of,
+    robot_setup_from_json,
     save_world,
     settings_from_metadata,
     world_from_json,
@@ -69,6 +81,8 @@ __all__ = [
     "PlannerKind",
     "RenderParams",
     "Renderer",
+    "RobotMismatchWarning",
+    "RobotSetup",
     "Shape",
     "TurnMode",
     "World",
@@ -83,8 +97,13 @@ __all__ = [
     "default_controllers",
     "example_world",
     "example_worlds",
+    "load_robot_setup",
     "load_world",
     "pair_settings",
+    "robot_mismatch",
+    "robot_of",
+    "robot_setup",
+    "robot_setup_from_json",
     "save_world",
     "settings_from_metadata",
     "settings_note",
@@ -169,31 +188,58 @@ def default_controllers(**kwargs):
     )
 
 
+class RobotMismatchWarning(UserWarning):
+    """A controller pair runs on a robot other than the one it was designed for."""
+
+
+def robot_setup(robot=None) -> RobotSetup:
+    """A robot: ``None`` for the default (the paper's robot, ``RobotSetup()``), a robot file's
+    path, or a :class:`RobotSetup` (returned as it is)."""
+    if robot is None:
+        return RobotSetup()
+    if isinstance(robot, RobotSetup):
+        return robot
+    if isinstance(robot, (str, os.PathLike)):
+        if not os.path.exists(robot):
+            raise ConfigError(f"robot: no such file '{os.fspath(robot)}'")
+        return load_robot_setup(os.fspath(robot))
+    raise ConfigError(f"robot: expected a RobotSetup or a robot file's path, got {type(robot).__name__}")
+
+
 def default_config(
     *,
-    robot_width: float = 0.4,
+    robot_width: float | None = None,
     planner: str = "floor_map",
     feedback: str = "odometry",
     controllers=None,
+    robot=None,
 ) -> NavConfig:
-    """A navigation set-up for a robot of the given width.
+    """The navigation set-up for a robot (:func:`robot_setup`: the default robot, a robot
+    file or a :class:`RobotSetup`): its wheels, servos, encoders, footprint and v_ref
+    (C++ ``nav::config_for``). ``robot_width`` [m] replaces the robot's footprint (BARN: 0.43).
 
     With ``controllers`` (a :class:`harmonav.control.ControllerPair`), the loop's dt and
     v_ref are the ones the pair was designed for, where its metadata states them
     (:func:`apply_pair_settings`); set ``config.loop.dt`` / ``speed`` afterwards to
-    override them.
+    override them. A pair designed for another robot gets a :class:`RobotMismatchWarning`.
     """
     if planner not in PlannerKind.__members__:
         raise ConfigError(f"planner: expected one of {list(PlannerKind.__members__)}, got '{planner}'")
     if feedback not in Feedback.__members__:
         raise ConfigError(f"feedback: expected one of {list(Feedback.__members__)}, got '{feedback}'")
-    if not (robot_width > 0 and math.isfinite(robot_width)):
-        raise ConfigError(f"robot_width: must be > 0, got {robot_width}")
-    config = base_config(robot_width)  # the C++ defaults (nav::default_config)
+    setup = robot_setup(robot)
+    if robot_width is not None:
+        if not (robot_width > 0 and math.isfinite(robot_width)):
+            raise ConfigError(f"robot_width: must be > 0, got {robot_width}")
+        setup = setup.replace(robot_radius=0.5 * robot_width)
+    config = config_for(setup)  # the C++ defaults (nav::config_for)
     config.loop.planner = PlannerKind.__members__[planner]
     config.loop.feedback = Feedback.__members__[feedback]
     if controllers is not None:
-        apply_pair_settings(controllers, config.loop)
+        settings = apply_pair_settings(controllers, config.loop)
+        mismatch = robot_mismatch(settings, config)
+        if mismatch:
+            warnings.warn(mismatch, RobotMismatchWarning, stacklevel=2)
     return config
 
 

@@ -291,14 +291,20 @@ def record_reference_set(
     require_success: bool = True,
     start_offset: float = 0.3,
     description: str = "",
+    robot=None,
 ) -> dict:
     """Records the reference pairs of every world with every planner and writes them as
     ``train_NN.csv`` / ``test_NN.csv`` plus ``references.json`` (the manifest: sampling
-    time, reference speed, worlds, outcomes). Returns the manifest."""
-    from ..design.references import MANIFEST, save_reference_pair_csv
-    from . import PlannerKind, default_config
+    time, reference speed, first-step rate, the robot, worlds, outcomes). ``robot``: the
+    robot (:func:`harmonav.nav.robot_setup`; default the default robot), whose set-up
+    ``config`` defaults to and whose name the manifest records. Returns the manifest."""
+    from ..references import MANIFEST, save_reference_pair_csv
+    from . import PlannerKind, default_config, robot_of, robot_setup
 
-    base = default_config() if config is None else config
+    setup = robot_setup(robot)
+    base = default_config(robot=setup) if config is None else config
+    recorded = robot_of(base)  # what the runs drove; its name is the robot's
+    recorded.name = setup.name
     folder = os.fspath(folder)
     os.makedirs(folder, exist_ok=True)
     manifest = {
@@ -308,6 +314,8 @@ def record_reference_set(
         "sampling_time": float(base.loop.dt),
         "reference_speed": None,
         "track_fraction": float(base.loop.track_fraction),
+        "first_step_rate": bool(base.loop.first_step_rate),
+        "robot": None,
         "start_offset": float(start_offset),
         "harmonav_version": __version__,
         "training": [],
@@ -348,5 +356,7 @@ def record_reference_set(
     if len(speeds) != 1:
         raise ConfigError(f"config: the runs used different reference speeds {sorted(speeds)}")
     manifest["reference_speed"] = float(speeds.pop())
+    recorded.reference_speed = manifest["reference_speed"]
+    manifest["robot"] = json.loads(recorded.to_json())
     write_text_atomic(os.path.join(folder, MANIFEST), json.dumps(manifest, indent=2) + "\n")
     return manifest

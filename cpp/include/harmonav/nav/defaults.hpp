@@ -33,7 +33,15 @@ control::ControllerPair default_controller_pair();
 //! The simulated robot's camera: 320 x 240 pinhole, 90 degrees across, 0.5 m high, tilted 34 degrees down.
 std::shared_ptr<vision::PinholeCamera> default_camera();
 
-//! A configuration for a robot of the given width [m] (BARN: 0.43 m).
+struct RobotSetup;
+
+//! The navigation set-up for a robot (a robot file, format harmonav.robot): its wheels,
+//! servos, encoders, footprint and v_ref (RobotSetup::apply), camera only, the floor the
+//! robot starts on taken as free, and a time limit of 300 s (BARN runs of the default robot
+//! at 0.15 m/s take up to about 150 s).
+NavConfig config_for(const RobotSetup& robot);
+//! config_for the default robot (RobotSetup{}: the paper's robot) with a footprint of the given
+//! width [m] (BARN: 0.43 m).
 NavConfig default_config(double robot_width = 0.4);
 
 }  // namespace harmonav::nav

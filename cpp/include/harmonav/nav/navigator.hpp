@@ -16,6 +16,7 @@
 #include "harmonav/nav/render.hpp"
 #include "harmonav/nav/world.hpp"
 #include "harmonav/robot/odometry.hpp"
+#include "harmonav/robot/servo.hpp"
 #include "harmonav/robot/wheels.hpp"
 #include "harmonav/sim/reference.hpp"
 #include "harmonav/vision/camera.hpp"
@@ -94,6 +95,9 @@ struct NavConfig {
   FloorMapParams map;
   RenderParams render;
   robot::WheelParams wheels;
+  //! The wheels' servos: the simulated robot's wheels turn at the speed the servo model gives
+  //! for the pulse offset a wheel speed is sent as (dead band, 1 us steps, saturation).
+  robot::ServoCalibration servo;
   robot::OdometryParams odometry;
   robot::EncoderParams encoders;
   void validate() const;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "harmonav/nav/pilot.hpp"
+#include "harmonav/nav/robot_setup.hpp"
 #include "harmonav/robot/odometry.hpp"
 #include "harmonav/robot/serial_link.hpp"
 #include "harmonav/robot/servo.hpp"
@@ -41,26 +42,6 @@ class FrameSource {
   std::size_t next_{0};
   std::size_t count_{0};
 };
-
-//! The robot as it is built: geometry, servos, encoders and the link to the base
-//! (file format "harmonav.robot", version 1; docs/firmware.md).
-struct RobotSetup {
-  robot::ServoCalibration servo;
-  robot::SerialLinkParams link;
-  double wheel_base{0.3};       //!< [m]
-  double wheel_radius{0.035};   //!< [m]
-  int pulses_per_turn{4};       //!< encoder pulses per wheel turn (4 on the paper's robot)
-  double robot_radius{0.2};     //!< footprint radius [m]
-  int command_timeout_ms{500};  //!< the base stops the wheels after this long without a command [ms]
-  double settle_time{0.2};      //!< standing still before a frame is taken [s]
-  int flush_frames{2};          //!< live camera: frames dropped before each look (stale buffers)
-  void validate() const;        //!< throws ConfigError
-  //! Fills the wheel, odometry and footprint parts of a navigation configuration.
-  void apply(NavConfig& config) const;
-};
-RobotSetup robot_setup_from_json(const std::string& text, const std::string& source = {});
-std::string robot_setup_to_json(const RobotSetup& setup, int indent = 2);
-RobotSetup load_robot_setup(const std::string& path);
 
 //! One line of the cycle log (also written as CSV).
 struct CycleRecord {

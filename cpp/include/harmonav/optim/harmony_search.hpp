@@ -43,15 +43,24 @@ MergeRule merge_rule_from_string(const std::string& name);
 //! fixed, and the whole memory is improvised every iteration: HMS new harmonies,
 //! each improvised from the memory as it stood at the start of the iteration, are
 //! evaluated as one batch and then merged (MergeRule).
+//!
+//! Defaults (docs/design.md, "DyHS defaults"): HMS 10 (the paper's), HMCR 0.95 -> 0.999,
+//! PAR 0.1 -> 0.9, bw 1e-4 of each range, best of the union; chosen on seeds 100-104 of the
+//! five test functions at dimension 30 and 50,000 evaluations (docs/benchmarks.md). A fixed
+//! bw suits one budget: for a few thousand evaluations, paper() (bw 1e-2).
 struct DyHSParams : Termination {
-  int memory_size{10};
-  double hmcr_min{0.7};
-  double hmcr_max{0.99};
+  int memory_size{10};     //!< HMS (the paper: 10)
+  double hmcr_min{0.95};   //!< HMCR at g = 0 (eq. 17)
+  double hmcr_max{0.999};  //!< HMCR at g = iter_max
   double par_min{0.1};
   double par_max{0.9};
-  double bandwidth{0.01};  //!< fixed bw, fraction of each variable's range
+  double bandwidth{1e-4};  //!< fixed bw, fraction of each variable's range
   MergeRule merge{MergeRule::best_of_union};
   void validate() const;
+  //! The settings of the paper's design protocol (sect. 4.4): HMS 10, 200 improvisations; the
+  //! paper states neither the rates nor bw: HMCR 0.7 -> 0.99, PAR 0.1 -> 0.9, bw 0.01 (the
+  //! values its design protocol has always used here, fitted to its 2,000 evaluations).
+  static DyHSParams paper();
 };
 
 class HS : public Optimizer {

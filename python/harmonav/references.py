@@ -1,4 +1,12 @@
-"""Reference pairs (x_r(t), y_r(t)) from and to CSV files."""
+"""Reference pairs (x_r(t), y_r(t)) and reference sets: the files shared by the design
+(:mod:`harmonav.design`, which trains on them) and the navigation (:mod:`harmonav.nav.references`,
+which records them from the loop). Below both: it imports neither.
+
+A reference pair is a CSV file (t, x, y [, vx, vy], the robot's start as a comment); a
+reference set is a folder of training and test pairs with a manifest (``references.json``,
+format ``harmonav.reference_set``) saying at which sampling time, speed and first-step rate,
+and for which robot, they were recorded.
+"""
 
 from __future__ import annotations
 
@@ -9,10 +17,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import ConfigError
-from .._core.design import TrainingPath
-from .._files import atomic_open
-from ..sim import Interpolation, Reference
+from . import ConfigError
+from ._core.design import TrainingPath
+from ._files import atomic_open
+from .sim import Interpolation, Reference
 
 __all__ = [
     "MANIFEST",
@@ -128,7 +136,10 @@ class ReferenceSet:
     """Training and test reference pairs recorded together (see :mod:`harmonav.nav.references`).
 
     ``sampling_time`` [s] and ``reference_speed`` [m/s] are the loop's dt and v_ref
-    during the recording; a design on the set must use the same dt.
+    during the recording; a design on the set must use the same dt. ``first_step_rate``:
+    whether the first step of each look saw the path's rate (the loop's setting during
+    the recording); ``robot``: the robot file's object of the robot that was recorded
+    (None for sets that do not say).
     """
 
     name: str
@@ -144,6 +155,14 @@ class ReferenceSet:
     @property
     def reference_speed(self) -> float:
         return float(self.manifest["reference_speed"])
+
+    @property
+    def first_step_rate(self) -> bool:
+        return bool(self.manifest.get("first_step_rate", False))
+
+    @property
+    def robot(self) -> dict | None:
+        return self.manifest.get("robot")
 
 
 def packaged_reference_sets() -> list[str]:
@@ -194,6 +213,12 @@ def _load_reference_set(folder: str) -> ReferenceSet:
         v = manifest.get(key)
         if not isinstance(v, int | float) or not (v > 0 and np.isfinite(v)):
             raise ConfigError(f"{path}: {key}: must be a number > 0, got {v!r}")
+    if not isinstance(manifest.get("first_step_rate", False), bool):
+        raise ConfigError(
+            f"{path}: first_step_rate: must be true or false, got {manifest['first_step_rate']!r}"
+        )
+    if manifest.get("robot") is not None and not isinstance(manifest["robot"], dict):
+        raise ConfigError(f"{path}: robot: must be a robot file's object, got {manifest['robot']!r}")
     sets = {}
     for role in ("training", "test"):
         entries = manifest.get(role)
