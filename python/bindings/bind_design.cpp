@@ -5,6 +5,7 @@
 #include "harmonav/design/problem.hpp"
 #include "harmonav/design/training.hpp"
 #include "harmonav/error.hpp"
+#include "params.hpp"
 
 namespace harmonav::python {
 
@@ -37,15 +38,6 @@ std::string repr(const TrainingPathParams& p) {
                                           {"replan_jump", pyrepr_double(p.replan_jump)},
                                           {"start_offset", pyrepr_double(p.start_offset)},
                                           {"dt", pyrepr_double(p.dt)}});
-}
-
-std::string repr(const AxisControllerParams& p) {
-  return repr_call("AxisControllerParams", {{"inputs", "AxisInputs." + to_string(p.inputs)},
-                                            {"pole", pyrepr_double(p.pole)},
-                                            {"adaptation_gain", pyrepr_double(p.adaptation_gain)},
-                                            {"supervisory", p.supervisory ? "True" : "False"},
-                                            {"v_bar", pyrepr_double(p.v_bar)},
-                                            {"name", pyrepr(p.name)}});
 }
 
 }  // namespace
@@ -120,18 +112,64 @@ void bind_design(py::module_& m) {
                                              {"dimension", std::to_string(e.dimension())}});
       });
 
+  py::enum_<AxisSingletons>(m, "AxisSingletons", "where an axis controller's singletons start")
+      .value("ideal", AxisSingletons::ideal, "the ideal control u* = r_m' + k_1 e of eq. 5 at the rule peaks")
+      .value("zeros", AxisSingletons::zeros, "zero: left to adaptation or design");
+  ParamsBinder<AxisControllerParams>(m, "AxisControllerParams", "Settings of one robot axis's controller")
+      .field("inputs", &AxisControllerParams::inputs)
+      .field("pole", &AxisControllerParams::pole, "k_1 [1/s]")
+      .field("adaptation_gain", &AxisControllerParams::adaptation_gain, "nu of eq. 9; 0: adaptation off")
+      .field("adaptation_mode", &AxisControllerParams::adaptation_mode)
+      .field("supervisory", &AxisControllerParams::supervisory, "u_s of eq. 8")
+      .field("v_bar", &AxisControllerParams::v_bar, "V-bar of eq. 8")
+      .field("name", &AxisControllerParams::name)
+      .field("mf_count", &AxisControllerParams::mf_count, "uniform MFs per input")
+      .field("error_range", &AxisControllerParams::error_range, "e mapped onto [-1, 1] [m]")
+      .field("rate_range", &AxisControllerParams::rate_range, "r_m' mapped onto [-1, 1] [m/s]")
+      .field("state_range", &AxisControllerParams::state_range, "q mapped onto [-1, 1] [m]")
+      .field("singletons", &AxisControllerParams::singletons)
+      .done();
   const AxisControllerParams dap;
-  m.def(
-      "axis_base_controller",
-      [](AxisInputs inputs, double pole, double gain, control::AdaptationMode mode, bool supervisory, double v_bar,
-         std::string name) {
-        return axis_base_controller(
-            AxisControllerParams{inputs, pole, gain, mode, supervisory, v_bar, std::move(name)});
-      },
-      py::kw_only(), py::arg("inputs") = dap.inputs, py::arg("pole") = dap.pole,
-      py::arg("adaptation_gain") = dap.adaptation_gain, py::arg("adaptation_mode") = dap.adaptation_mode,
-      py::arg("supervisory") = dap.supervisory, py::arg("v_bar") = dap.v_bar, py::arg("name") = dap.name,
-      "the base controller of one robot axis (eq. 23): error dynamics k_1 = pole, Q = 1, nu, u_s settings");
+  // one keyword signature for both builders, its defaults from a default-built AxisControllerParams
+  auto axis_params = [](AxisInputs inputs, double pole, double gain, control::AdaptationMode mode, bool supervisory,
+                        double v_bar, std::string name, int mf_count, double error_range, double rate_range,
+                        double state_range, AxisSingletons singletons) {
+    AxisControllerParams p;
+    p.inputs = inputs;
+    p.pole = pole;
+    p.adaptation_gain = gain;
+    p.adaptation_mode = mode;
+    p.supervisory = supervisory;
+    p.v_bar = v_bar;
+    p.name = std::move(name);
+    p.mf_count = mf_count;
+    p.error_range = error_range;
+    p.rate_range = rate_range;
+    p.state_range = state_range;
+    p.singletons = singletons;
+    return p;
+  };
+  for (const char* name : {"axis_controller", "axis_base_controller"}) {
+    const bool base = std::string(name) == "axis_base_controller";
+    m.def(
+        name,
+        [axis_params, base](AxisInputs inputs, double pole, double gain, control::AdaptationMode mode, bool supervisory,
+                            double v_bar, std::string n, int mf_count, double error_range, double rate_range,
+                            double state_range, AxisSingletons singletons) {
+          const AxisControllerParams p = axis_params(inputs, pole, gain, mode, supervisory, v_bar, std::move(n),
+                                                     mf_count, error_range, rate_range, state_range, singletons);
+          return base ? axis_base_controller(p) : axis_controller(p);
+        },
+        py::kw_only(), py::arg("inputs") = dap.inputs, py::arg("pole") = dap.pole,
+        py::arg("adaptation_gain") = dap.adaptation_gain, py::arg("adaptation_mode") = dap.adaptation_mode,
+        py::arg("supervisory") = dap.supervisory, py::arg("v_bar") = dap.v_bar, py::arg("name") = dap.name,
+        py::arg("mf_count") = dap.mf_count, py::arg("error_range") = dap.error_range,
+        py::arg("rate_range") = dap.rate_range, py::arg("state_range") = dap.state_range,
+        py::arg("singletons") = dap.singletons,
+        base ? "the base controller a design replaces the fuzzy system of: axis_controller with zero singletons"
+             : "a controller for one robot axis q' = u (eq. 23): inputs, mf_count uniform MFs, gains 1 / range, "
+               "singletons at the ideal control (eq. 5) or zero, error dynamics k_1 = pole, nu, u_s settings");
+  }
 
   const TrainingPathParams dtp;
   py::class_<TrainingPathParams>(m, "TrainingPathParams", "Settings of the training reference generator")

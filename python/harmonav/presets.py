@@ -1,20 +1,16 @@
-"""Ready-made controllers: starting points for design, demos and tests."""
+"""Ready-made controllers: starting points for design, demos and tests.
+
+The construction is C++'s ``harmonav::design::axis_controller``, the one builder of the
+design's base controller, the navigation's preset pair (``nav::default_controller_pair``)
+and this module; the defaults come from a default-built ``AxisControllerParams``.
+"""
 
 from __future__ import annotations
 
-import numpy as np
-
 from . import ConfigError
-from .control import (
-    AdaptationMode,
-    AdaptationParams,
-    AdaptiveFuzzyController,
-    ErrorDynamics,
-    InputSource,
-    Signal,
-    SupervisoryParams,
-)
-from .fuzzy import Partition, TSSystem
+from ._core.design import AxisControllerParams, AxisInputs, AxisSingletons
+from ._core.design import axis_controller as _axis_controller
+from .control import AdaptationMode, AdaptiveFuzzyController
 
 __all__ = ["axis_controller", "AXIS_INPUTS"]
 
@@ -25,23 +21,26 @@ __all__ = ["axis_controller", "AXIS_INPUTS"]
 #: ``state``: the plant state q alone: the paper's reading of "state feedback"
 #: controllers fed with x and y (text after eq. 25).
 #: ``error``: e alone.
-AXIS_INPUTS = ("error_reference", "state", "error")
+AXIS_INPUTS = tuple(AxisInputs.__members__)
+
+
+_D = AxisControllerParams()  # the defaults: a default-built C++ struct
 
 
 def axis_controller(
     *,
-    mf_count: int = 5,
-    inputs: str = "error_reference",
-    error_range: float = 1.0,
-    rate_range: float = 1.0,
-    state_range: float = 10.0,
-    pole: float = 1.0,
-    adaptation_gain: float = 0.01,
-    adaptation_mode: AdaptationMode = AdaptationMode.per_step,
-    supervisory: bool = True,
-    v_bar: float = 0.5,
-    singletons: str = "ideal",
-    name: str = "axis",
+    mf_count: int = _D.mf_count,
+    inputs: str = _D.inputs.name,
+    error_range: float = _D.error_range,
+    rate_range: float = _D.rate_range,
+    state_range: float = _D.state_range,
+    pole: float = _D.pole,
+    adaptation_gain: float = _D.adaptation_gain,
+    adaptation_mode: AdaptationMode = _D.adaptation_mode,
+    supervisory: bool = _D.supervisory,
+    v_bar: float = _D.v_bar,
+    singletons: str = _D.singletons.name,
+    name: str = _D.name,
 ) -> AdaptiveFuzzyController:
     """A controller for one robot axis q' = u (eq. 23: f = 0, b = 1).
 
@@ -50,46 +49,23 @@ def axis_controller(
     ``singletons='ideal'`` starts theta at the ideal control u* = r_m' + k_1 e
     sampled at the rule peaks (only for the error-based layouts); ``'zeros'``
     starts from zero and leaves everything to adaptation or design.
+    ``adaptation_gain`` 0 switches adaptation (eq. 9) off.
     """
-    if inputs not in AXIS_INPUTS:
+    if inputs not in AxisInputs.__members__:
         raise ConfigError(f"inputs: expected one of {AXIS_INPUTS}, got '{inputs}'")
-    if singletons not in ("ideal", "zeros"):
+    if singletons not in AxisSingletons.__members__:
         raise ConfigError(f"singletons: expected 'ideal' or 'zeros', got '{singletons}'")
-    k1 = float(pole)
-    dynamics = ErrorDynamics(k=np.array([k1]), Q=np.array([[1.0]]))
-    part = Partition.uniform(mf_count=mf_count)
-    peaks = np.array(part.peaks)
-    if inputs == "error_reference":
-        parts = [part, part]
-        sources = [
-            InputSource(signal=Signal.error, derivative=0),
-            InputSource(signal=Signal.reference, derivative=1),
-        ]
-        gains = np.array([1.0 / error_range, 1.0 / rate_range])
-        e, rdot = np.meshgrid(peaks * error_range, peaks * rate_range, indexing="ij")
-        ideal = (rdot + k1 * e).ravel()
-    elif inputs == "error":
-        parts = [part]
-        sources = [InputSource(signal=Signal.error, derivative=0)]
-        gains = np.array([1.0 / error_range])
-        ideal = k1 * peaks * error_range
-    else:
-        parts = [part]
-        sources = [InputSource(signal=Signal.state, derivative=0)]
-        gains = np.array([1.0 / state_range])
-        ideal = np.zeros(mf_count)
-        if singletons == "ideal":
-            raise ConfigError(
-                "singletons: 'ideal' needs an error-based input layout; use 'zeros' with inputs='state'"
-            )
-    theta = ideal if singletons == "ideal" else np.zeros_like(ideal)
-    return AdaptiveFuzzyController(
-        fuzzy=TSSystem(inputs=parts, singletons=np.ascontiguousarray(theta, dtype=float), input_gains=gains),
-        error_dynamics=dynamics,
-        inputs=sources,
-        adaptation=AdaptationParams(
-            enabled=adaptation_gain > 0, gain=max(adaptation_gain, 1e-300), mode=adaptation_mode
-        ),
-        supervisory=SupervisoryParams(enabled=supervisory, v_bar=v_bar, f_upper=0.0, b_lower=1.0),
+    return _axis_controller(
+        inputs=AxisInputs.__members__[inputs],
+        pole=pole,
+        adaptation_gain=adaptation_gain,
+        adaptation_mode=adaptation_mode,
+        supervisory=supervisory,
+        v_bar=v_bar,
         name=name,
+        mf_count=mf_count,
+        error_range=error_range,
+        rate_range=rate_range,
+        state_range=state_range,
+        singletons=AxisSingletons.__members__[singletons],
     )

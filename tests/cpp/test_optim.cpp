@@ -557,3 +557,31 @@ TEST(Quality, EachOptimiserReachesItsDocumentedLevel) {
     EXPECT_LE(e, c.level) << c.opt->name() << " on " << to_string(c.f);
   }
 }
+
+TEST(Quality, DyHSDefaultsHoldUpAtDimension30) {
+  // docs/design.md, "DyHS defaults": measured means over seeds 0-29 at this budget are sphere 2.9e-6,
+  // Rastrigin 6.2e-4, Ackley 9.2e-3; DyHSParams::paper() (HMCR from 0.7, bw 0.01) gives 0.059, 27.5 and
+  // 2.5 there, so each level below fails with those settings.
+  DyHSParams dy;
+  EXPECT_EQ(dy.memory_size, 10);
+  dy.iterations = 50000 / dy.memory_size - 1;
+  const DyHS opt(dy);
+  const struct {
+    TestFunction f;
+    double level;
+  } cases[] = {{TestFunction::sphere, 1e-4}, {TestFunction::rastrigin, 0.05}, {TestFunction::ackley, 0.05}};
+  for (const auto& c : cases) {
+    const TestProblem p(c.f, 30);
+    RunOptions run;
+    run.seed = 7;
+    run.record_history = false;
+    const double e = opt.minimize(p, run).best_cost;
+    EXPECT_LE(e, c.level) << to_string(c.f);
+  }
+  // the paper's design protocol keeps its own settings one call away
+  const DyHSParams paper = DyHSParams::paper();
+  EXPECT_EQ(paper.memory_size, 10);
+  EXPECT_EQ(paper.iterations, 200);
+  EXPECT_EQ(paper.hmcr_min, 0.7);
+  EXPECT_EQ(paper.bandwidth, 0.01);
+}

@@ -1,6 +1,10 @@
 #include "harmonav/design/axis.hpp"
 
+#include <algorithm>
+
 #include "harmonav/error.hpp"
+#include "harmonav/fuzzy/membership.hpp"
+#include "harmonav/fuzzy/ts_system.hpp"
 
 namespace harmonav::design {
 
@@ -26,34 +30,61 @@ AxisInputs axis_inputs_from_string(const std::string& name) {
   throw ConfigError("inputs", "unknown axis input layout '" + name + "' (expected error_reference, state or error)");
 }
 
-void AxisControllerParams::validate() const {
-  require_positive(pole, "pole");
-  require_positive(adaptation_gain, "adaptation_gain");
-  require_non_negative(v_bar, "v_bar");
+std::string to_string(AxisSingletons s) { return s == AxisSingletons::ideal ? "ideal" : "zeros"; }
+
+AxisSingletons axis_singletons_from_string(const std::string& name) {
+  if (name == "ideal") return AxisSingletons::ideal;
+  if (name == "zeros") return AxisSingletons::zeros;
+  throw ConfigError("singletons", "unknown start '" + name + "' (expected ideal or zeros)");
 }
 
-control::AdaptiveFuzzyController axis_base_controller(const AxisControllerParams& p) {
+void AxisControllerParams::validate() const {
+  require_positive(pole, "pole");
+  require_non_negative(adaptation_gain, "adaptation_gain");
+  require_non_negative(v_bar, "v_bar");
+  require(mf_count >= 2 && mf_count <= 50, "mf_count", "must lie in [2, 50], got " + std::to_string(mf_count));
+  require_positive(error_range, "error_range");
+  require_positive(rate_range, "rate_range");
+  require_positive(state_range, "state_range");
+  require(!(singletons == AxisSingletons::ideal && inputs == AxisInputs::state), "singletons",
+          "'ideal' needs an error-based input layout; use 'zeros' with inputs 'state'");
+}
+
+control::AdaptiveFuzzyController axis_controller(const AxisControllerParams& p) {
   p.validate();
+  const fuzzy::Partition part = fuzzy::Partition::uniform(p.mf_count);
+  const std::vector<double>& peaks = part.peaks();
+  const auto m = static_cast<Eigen::Index>(peaks.size());
   std::vector<InputSource> sources;
+  Eigen::VectorXd gains, ideal;
   switch (p.inputs) {
     case AxisInputs::error_reference:
       sources = {InputSource{Signal::error, 0}, InputSource{Signal::reference, 1}};
-      break;
-    case AxisInputs::state:
-      sources = {InputSource{Signal::state, 0}};
+      gains = Eigen::Vector2d(1.0 / p.error_range, 1.0 / p.rate_range);
+      ideal.resize(m * m);
+      for (Eigen::Index i = 0; i < m; ++i)  // first input (e) varies slowest
+        for (Eigen::Index j = 0; j < m; ++j)
+          ideal[i * m + j] = peaks[static_cast<std::size_t>(j)] * p.rate_range +
+                             p.pole * peaks[static_cast<std::size_t>(i)] * p.error_range;  // eq. (5): r_m' + k_1 e
       break;
     case AxisInputs::error:
       sources = {InputSource{Signal::error, 0}};
+      gains = Eigen::VectorXd::Constant(1, 1.0 / p.error_range);
+      ideal.resize(m);
+      for (Eigen::Index i = 0; i < m; ++i) ideal[i] = p.pole * peaks[static_cast<std::size_t>(i)] * p.error_range;
+      break;
+    case AxisInputs::state:
+      sources = {InputSource{Signal::state, 0}};
+      gains = Eigen::VectorXd::Constant(1, 1.0 / p.state_range);
+      ideal = Eigen::VectorXd::Zero(m);
       break;
   }
-  std::vector<fuzzy::Partition> parts(sources.size(), fuzzy::Partition::uniform(5));
-  long rules = 1;
-  for (const auto& part : parts) rules *= part.size();
-  fuzzy::TSSystem system(parts, Eigen::VectorXd::Zero(rules));
+  const Eigen::VectorXd theta = p.singletons == AxisSingletons::ideal ? ideal : Eigen::VectorXd::Zero(ideal.size());
+  fuzzy::TSSystem system(std::vector<fuzzy::Partition>(sources.size(), part), theta, gains);
   control::ErrorDynamics dynamics(Eigen::VectorXd::Constant(1, p.pole), Eigen::MatrixXd::Identity(1, 1));
   control::AdaptationParams adaptation;
-  adaptation.enabled = true;
-  adaptation.gain = p.adaptation_gain;
+  adaptation.enabled = p.adaptation_gain > 0.0;
+  adaptation.gain = std::max(p.adaptation_gain, 1e-300);  // a gain must be > 0 even when adaptation is off
   adaptation.mode = p.adaptation_mode;
   control::SupervisoryParams supervisory;
   supervisory.enabled = p.supervisory;
@@ -62,6 +93,13 @@ control::AdaptiveFuzzyController axis_base_controller(const AxisControllerParams
   supervisory.b_lower = 1.0;  // b = 1
   return control::AdaptiveFuzzyController(std::move(system), std::move(dynamics), std::move(sources), adaptation,
                                           supervisory, true, p.name);
+}
+
+control::AdaptiveFuzzyController axis_base_controller(const AxisControllerParams& params) {
+  AxisControllerParams p = params;
+  require_positive(p.adaptation_gain, "adaptation_gain");  // the design's strategies adapt with it
+  p.singletons = AxisSingletons::zeros;
+  return axis_controller(p);
 }
 
 }  // namespace harmonav::design

@@ -24,7 +24,10 @@ def add_parser(sub) -> None:
     )
     p.add_argument("--configuration", default="DyHS-HASBA-Pref", help="paper name or slug (dyhs-pref-fixed)")
     p.add_argument(
-        "--protocol", choices=["paper", "navigation"], default="paper", help="the protocol's preset"
+        "--protocol",
+        choices=["paper", "paper-goal", "navigation"],
+        default="paper",
+        help="the protocol's preset (paper-goal: the first reading, every training reference heading for +y)",
     )
     p.add_argument("--out", default="controllers.json", help="controller pair file to write")
     p.add_argument("--seed", type=int, default=0)

@@ -24,10 +24,15 @@ def add_parser(sub) -> None:
         "pool or a Dask cluster.",
         formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
-    p.add_argument("table", choices=["table1", "table2"])
+    p.add_argument(
+        "table",
+        choices=["table1", "table2", "claims"],
+        help="table1, table2 (with the claims of sect. 4.4-5 after it), or the claims alone (Table 2's "
+        "design campaign, no navigation)",
+    )
     p.add_argument(
         "--protocol",
-        choices=["paper", "navigation"],
+        choices=["paper", "paper-goal", "navigation"],
         default="paper",
         help="the paper's (dt 1 s, generated paths at 0.15 m/s) or the navigation protocol (docs/design.md)",
     )
@@ -54,6 +59,11 @@ def add_parser(sub) -> None:
         default="",
         help="robot file (format harmonav.robot) to design for and navigate with; default: the paper's robot",
     )
+    p.add_argument(
+        "--no-claims",
+        action="store_true",
+        help="table2: skip the claims (and the equal-evaluation campaign of the HASBA-Pref configurations)",
+    )
     p.add_argument("--no-plots", action="store_true")
     p.add_argument("--no-progress", action="store_true")
     p.add_argument(
@@ -73,6 +83,10 @@ def run(args) -> int:
 
     t0 = time.perf_counter()
     table = 1 if args.table == "table1" else 2
+    claims_only = args.table == "claims"
+    if claims_only:
+        args.no_environments = True
+        args.no_plots = True
     if args.configurations:
         configs = [configuration(c) for c in args.configurations]
     elif table == 1:
@@ -88,7 +102,12 @@ def run(args) -> int:
     check_speed(protocol)
     environments = () if args.no_environments else ENVIRONMENTS
     campaign = Campaign(
-        args.table, configs, runs=args.runs, protocol=protocol, base_seed=args.seed, environments=environments
+        "table2" if claims_only else args.table,
+        configs,
+        runs=args.runs,
+        protocol=protocol,
+        base_seed=args.seed,
+        environments=environments,
     )
     os.makedirs(args.out, exist_ok=True)
     timings: dict = {}
@@ -102,6 +121,22 @@ def run(args) -> int:
         timings=timings,
     )
     names = [c.name for c in configs]
+    claims_md = ""
+    claims_s = 0.0
+    if claims_only or (table == 2 and not args.no_claims):
+        claims_md, claims_s = run_claims(args, campaign, records, protocol)
+    if claims_only:
+        print(
+            f"\nclaims of sect. 4.4-5: {len(configs)} configurations x {args.runs} runs, {protocol.name} protocol "
+            f"(HMS {protocol.size}, {protocol.iterations} improvisations)\n"
+        )
+        print(claims_md)
+        print(f"\n(written to {os.path.join(args.out, 'claims.md')} and claims.csv)")
+        print(
+            f"\nwall time: design campaign {timings['design_s']:.1f} s, equal-evaluation campaign {claims_s:.1f} s, "
+            f"total {time.perf_counter() - t0:.1f} s"
+        )
+        return 0
     rows = summarize(records, names, environments)
     md = table_markdown(rows, table, environments)
     st = campaign_statistics_markdown(records, names, environments)
@@ -126,6 +161,10 @@ def run(args) -> int:
     print()
     print(campaign_statistics_markdown(records, names, environments, significant_only=True))
     print(f"\n(every pair's test: {os.path.join(args.out, 'statistics.md')})")
+    if claims_md:
+        print("\n### The paper's claims (sect. 4.4-5), test IAE of the simulation case study\n")
+        print(claims_md.split("\n\n**")[0])
+        print(f"\n(every comparison: {os.path.join(args.out, 'claims.md')}, claims.csv)")
     pairs = {r["key"]: r["pair"] for r in records if "pair" in r}
 
     def pair_of(name: str, seed: int):
@@ -152,8 +191,50 @@ def run(args) -> int:
     print(
         f"\nwall time: design campaign {timings['design_s']:.1f} s ({timings['designed']} runs designed), "
         f"navigation evaluation {timings['navigation_s']:.1f} s ({timings['navigated']} runs navigated"
-        f"{'' if environments else ', --no-environments'}), tables {t_tables - t0 - timings['design_s'] - timings['navigation_s']:.1f} s, "
+        f"{'' if environments else ', --no-environments'}), "
+        + (f"equal-evaluation campaign {claims_s:.1f} s, " if claims_md else "")
+        + f"tables {t_tables - t0 - timings['design_s'] - timings['navigation_s'] - claims_s:.1f} s, "
         f"total {total:.1f} s",
         file=sys.stdout,
     )
     return 0
+
+
+def run_claims(args, campaign, records: list[dict], protocol) -> tuple[str, float]:
+    """The claims at equal iterations (the campaign's records) and at equal evaluations (the
+    HASBA-Pref configurations designed again with half the improvisations, the rest as they are);
+    writes claims.md and claims.csv; returns the Markdown and the seconds of the second campaign."""
+    import dataclasses
+
+    from ..experiments.campaign import Campaign, run_campaign
+    from ..experiments.claims import claims_csv, claims_markdown, evaluate_claims
+
+    t0 = time.perf_counter()
+    pref = [c for c in campaign.configurations if c.strategy == "pref"]
+    equal_evals = records
+    if pref:
+        second = Campaign(
+            "claims-equal-evaluations",
+            pref,
+            runs=campaign.runs,
+            protocol=dataclasses.replace(protocol, budget="evaluations"),
+            base_seed=campaign.base_seed,
+        )
+        redone = run_campaign(
+            second,
+            os.path.join(args.out, "results_equal_evaluations.jsonl"),
+            resume=args.resume,
+            workers=args.workers or None,
+            scheduler=args.scheduler,
+            progress=not args.no_progress,
+        )
+        equal_evals = [r for r in records if r["configuration"] not in {c.name for c in pref}] + redone
+    seconds = time.perf_counter() - t0
+    budgets = {
+        "equal iterations": evaluate_claims(records),
+        "equal evaluations": evaluate_claims(equal_evals),
+    }
+    md = claims_markdown(budgets)
+    write_text_atomic(os.path.join(args.out, "claims.md"), md + "\n")
+    write_text_atomic(os.path.join(args.out, "claims.csv"), claims_csv(budgets))
+    return md, seconds

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import math
 import time
 from dataclasses import dataclass, field
 
@@ -116,6 +117,10 @@ class Protocol:
     #: The optimisers' settings (harmonav.optim.make_optimizer): "paper" (DyHS: DyHSParams.paper(),
     #: bw 0.01, suited to 200 improvisations of 10 harmonies) or "default" (every optimiser's defaults).
     optimizer_settings: str = "paper"
+    #: What every strategy gets the same of: "iterations" (the paper's: `iterations` improvisations
+    #: each; HASBA-Pref simulates every candidate twice, so it spends twice the evaluations) or
+    #: "evaluations" (HASBA-Pref runs half the improvisations, so that it spends what BA and Con do).
+    budget: str = "iterations"
     nu_x: float = 0.01  #: adaptation gain of the x-direction controller
     nu_y: float = 0.1  #: adaptation gain of the y-direction controller
     dt: float = 1.0  #: sampling time [s]
@@ -124,9 +129,17 @@ class Protocol:
     supervisory: bool = True
     v_bar: float = 0.5
     max_inner_mfs: int = 4  #: variable structure: at most 6 MFs per input
-    training_seeds: tuple[int, ...] = (1, 2, 3)  #: the training environment's reference pairs
+    #: The training environment's reference pairs: six, so that with headings "spread" (60 degrees
+    #: apart) each axis meets references of both signs along it, across it and on the diagonals.
+    training_seeds: tuple[int, ...] = (1, 2, 3, 4, 5, 6)
     test_seeds: tuple[int, ...] = (101, 102, 103, 104, 105)  #: the evaluation environment's
     path: dict = field(default_factory=dict)  #: TrainingPathParams overrides (speed, segments, ...)
+    #: Directions of the generated reference pairs (sect. 1: "some arbitrary reference signal"):
+    #: "spread" gives pair k of n the goal heading goal_heading + 2 pi k / n, so that each axis
+    #: controller meets references of both signs, along and across its axis, as the loop's paths
+    #: have them; "goal": every pair heads for the same goal direction (+y), the reading the
+    #: tables were first made with (docs/design.md, "Training references").
+    headings: str = "spread"
     threads: int = 1  #: threads per design
     #: Reference pairs from a recorded set (a packaged name such as "navigation", or a folder)
     #: instead of generated ones; "" (the paper's protocol): generated from the seeds.
@@ -142,6 +155,10 @@ class Protocol:
     robot: dict | None = None
 
     def __post_init__(self):
+        if self.headings not in ("spread", "goal"):
+            raise ConfigError(f"headings: expected 'spread' or 'goal', got '{self.headings}'")
+        if self.budget not in ("iterations", "evaluations"):
+            raise ConfigError(f"budget: expected 'iterations' or 'evaluations', got '{self.budget}'")
         if self.robot is not None and not (
             isinstance(self.robot, dict) and self.robot.get("format") == "harmonav.robot"
         ):
@@ -180,9 +197,15 @@ class Protocol:
         return protocol
 
     @classmethod
+    def paper_goal(cls, **overrides) -> Protocol:
+        """The first reading of the paper's protocol: three generated reference pairs that all head
+        for the goal (+y), the training problem the tables were first made with (docs/design.md)."""
+        return cls(**{"headings": "goal", "training_seeds": (1, 2, 3), **overrides})
+
+    @classmethod
     def preset(cls, name: str, **overrides) -> Protocol:
-        """A named protocol: "paper" or "navigation"."""
-        presets = {"paper": cls.paper, "navigation": cls.navigation}
+        """A named protocol: "paper", "paper-goal" or "navigation"."""
+        presets = {"paper": cls.paper, "paper-goal": cls.paper_goal, "navigation": cls.navigation}
         if name not in presets:
             raise ConfigError(f"protocol: expected one of {sorted(presets)}, got '{name}'")
         return presets[name](**overrides)
@@ -222,6 +245,13 @@ class Protocol:
             )
         return rs
 
+    def iterations_of(self, strategy: str) -> int:
+        """Improvisations of a design with `strategy` under the protocol's budget (HASBA-Pref spends
+        2 evaluations per candidate: half the improvisations when evaluations are equal)."""
+        if self.budget == "evaluations" and strategy == "pref":
+            return max(1, self.iterations // 2)
+        return self.iterations
+
     @property
     def first_step_rate(self) -> bool:
         """Whether the training references have their rate at the first step of each planned path
@@ -241,17 +271,33 @@ class Protocol:
         rs = self.reference_set()
         return rs.reference_speed if rs is not None else float(self.path_params().speed)
 
+    def generated_paths(self, seeds: tuple[int, ...]) -> list[TrainingPath]:
+        """The generated reference pairs of the seeds, with the protocol's headings."""
+        base = self.path_params()
+        paths = []
+        for k, seed in enumerate(seeds):
+            params = base
+            if self.headings == "spread":
+                params = TrainingPathParams(
+                    **{
+                        **_path_fields(base),
+                        "goal_heading": base.goal_heading + 2.0 * math.pi * k / len(seeds),
+                    }
+                )
+            paths.append(generate_training_path(params, seed=seed))
+        return paths
+
     def training_paths(self) -> list[TrainingPath]:
         rs = self.reference_set()
         if rs is not None:
             return list(rs.training)
-        return [generate_training_path(self.path_params(), seed=s) for s in self.training_seeds]
+        return self.generated_paths(self.training_seeds)
 
     def test_paths(self) -> list[TrainingPath]:
         rs = self.reference_set()
         if rs is not None:
             return list(rs.test)
-        return [generate_training_path(self.path_params(), seed=s) for s in self.test_seeds]
+        return self.generated_paths(self.test_seeds)
 
     def to_dict(self) -> dict:
         d = dataclasses.asdict(self)
@@ -274,6 +320,23 @@ class Protocol:
     def plant_simulation_time(self) -> float:
         """Plant simulation time PST of one candidate evaluation [s] (all training references)."""
         return float(sum(p.duration for p in self.training_paths()))
+
+
+def _path_fields(p: TrainingPathParams) -> dict:
+    """Every field of a TrainingPathParams as keyword arguments."""
+    names = (
+        "speed",
+        "planned_length",
+        "fraction",
+        "segments",
+        "max_curvature",
+        "goal_heading",
+        "goal_pull",
+        "replan_jump",
+        "start_offset",
+        "dt",
+    )
+    return {n: getattr(p, n) for n in names}
 
 
 def training_cases(paths: list[TrainingPath], axis: str, dt: float = 1.0) -> list[TrainingCase]:

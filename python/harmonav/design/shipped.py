@@ -34,7 +34,9 @@ def shipped_configurations(protocol: str = "navigation") -> list[Configuration]:
     return [c for c in CONFIGURATIONS if shipped_path(c, protocol).is_file()]
 
 
-def shipped_controllers(config: Configuration | str = "DyHS-HASBA-Pref", protocol: str = "navigation") -> ControllerPair:
+def shipped_controllers(
+    config: Configuration | str = "DyHS-HASBA-Pref", protocol: str = "navigation"
+) -> ControllerPair:
     """The shipped x/y controller pair of a configuration, ready for navigation.
 
     The default is the paper's best strategy, DyHS-HASBA-Pref (fixed structure), designed with
@@ -43,5 +45,7 @@ def shipped_controllers(config: Configuration | str = "DyHS-HASBA-Pref", protoco
     path = shipped_path(config, protocol)
     if not path.is_file():
         names = ", ".join(c.name for c in shipped_configurations(protocol)) or "none"
-        raise ConfigError(f"configuration: no shipped {protocol} controllers for '{config}' (shipped: {names})")
+        raise ConfigError(
+            f"configuration: no shipped {protocol} controllers for '{config}' (shipped: {names})"
+        )
     return ControllerPair.load(str(path))

@@ -1,4 +1,5 @@
-// harmonav::design: the base controller of one robot axis (eq. 23: q' = u).
+// harmonav::design: the controller of one robot axis (eq. 23: q' = u), the one builder
+// of it (the design's base, the navigation's preset pair, harmonav.presets.axis_controller).
 #pragma once
 
 #include <string>
@@ -16,19 +17,38 @@ enum class AxisInputs {
 std::string to_string(AxisInputs a);
 AxisInputs axis_inputs_from_string(const std::string& name);
 
+//! Where an axis controller's singletons start.
+enum class AxisSingletons {
+  ideal,  //!< the ideal control u* = r_m' + k_1 e of eq. 5 sampled at the rule peaks (error-based layouts)
+  zeros,  //!< zero: left to adaptation or design
+};
+std::string to_string(AxisSingletons s);
+AxisSingletons axis_singletons_from_string(const std::string& name);
+
 struct AxisControllerParams {
   AxisInputs inputs{AxisInputs::error_reference};
   double pole{1.0};              //!< k_1 [1/s]: desired error dynamics e' = -k_1 e
-  double adaptation_gain{0.01};  //!< nu of eq. 9 (the paper: nu_x = 0.01, nu_y = 0.1)
+  double adaptation_gain{0.01};  //!< nu of eq. 9 (the paper: nu_x = 0.01, nu_y = 0.1); 0: adaptation off
   control::AdaptationMode adaptation_mode{control::AdaptationMode::per_step};
   bool supervisory{true};  //!< u_s of eq. 8
   double v_bar{0.5};       //!< V-bar of eq. 8
   std::string name{"axis"};
-  void validate() const;
+  int mf_count{5};           //!< uniform triangular MFs per input (sect. 3.1: peaks -1 ... 1)
+  double error_range{1.0};   //!< e mapped onto [-1, 1] [m]
+  double rate_range{1.0};    //!< r_m' mapped onto [-1, 1] [m/s]
+  double state_range{10.0};  //!< q mapped onto [-1, 1] [m]
+  AxisSingletons singletons{AxisSingletons::ideal};
+  void validate() const;  //!< throws ConfigError (ideal singletons need an error-based layout)
 };
 
-//! An axis controller with a uniform 5-MF partition per input and zero singletons:
-//! the base whose fuzzy system a design replaces (error dynamics with Q = 1, f^U = 0, b_L = 1).
+//! A controller for one robot axis q' = u (eq. 23: f = 0, b = 1): `inputs` fed by
+//! mf_count uniform triangular MFs each, input gains 1 / range, singletons as `singletons`
+//! says, error dynamics k_1 = pole with Q = 1 (P = 1/2), adaptation (eq. 9) with nu =
+//! adaptation_gain, supervisory control (eq. 8) with V-bar, f^U = 0 and b_L = 1.
+control::AdaptiveFuzzyController axis_controller(const AxisControllerParams& params = {});
+
+//! The base whose fuzzy system a design replaces: axis_controller with zero singletons
+//! (adaptation on: the design turns it on or off per strategy).
 control::AdaptiveFuzzyController axis_base_controller(const AxisControllerParams& params = {});
 
 }  // namespace harmonav::design

@@ -12,22 +12,9 @@
 
 namespace harmonav::nav {
 
-//! One robot axis q' = u (eq. 23, f = 0, b = 1): inputs (e, r_m') with mf_count
-//! uniform triangular MFs each, singletons at the ideal control u* = r_m' + k_1 e
-//! (eq. 5) sampled at the rule peaks; the same construction as
-//! harmonav.presets.axis_controller(inputs="error_reference").
-struct AxisControllerParams {
-  int mf_count{5};
-  double pole{1.0};              //!< k_1 [1/s]
-  double error_range{1.0};       //!< e mapped onto [-1, 1] [m]
-  double rate_range{1.0};        //!< r_m' mapped onto [-1, 1] [m/s]
-  double adaptation_gain{0.01};  //!< nu (eq. 9); 0: no adaptation
-  bool supervisory{true};
-  double v_bar{0.5};
-};
-control::AdaptiveFuzzyController axis_controller(const AxisControllerParams& params = {},
-                                                 const std::string& name = "axis");
-//! x: adaptation gain 0.01, y: 0.1 (the paper's nu_x, nu_y, sect. 4.4).
+//! The preset pair: two design::axis_controller (inputs e and r_m', 5 MFs each, singletons
+//! at the ideal control u* = r_m' + k_1 e of eq. 5); x: adaptation gain 0.01, y: 0.1 (the
+//! paper's nu_x, nu_y, sect. 4.4).
 control::ControllerPair default_controller_pair();
 
 //! The simulated robot's camera: 320 x 240 pinhole, 90 degrees across, 0.5 m high, tilted 34 degrees down.
