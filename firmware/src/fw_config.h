@@ -2,8 +2,8 @@
 #ifndef HMV_FW_CONFIG_H
 #define HMV_FW_CONFIG_H
 
-#define FW_VERSION_MAJOR 1u
-#define FW_VERSION_MINOR 0u
+#define FW_VERSION_MAJOR 2u
+#define FW_VERSION_MINOR 1u
 
 /* Clock: 20 MHz crystal -> PLL 96 MHz -> CPU 48 MHz, 12 MIPS. */
 #define FW_FOSC_HZ 48000000UL
@@ -19,6 +19,10 @@
 #define SERVO_FRAME_TICKS       60000u /* SERVO_FRAME_US * 3        */
 #define SERVO_RIGHT_PHASE_TICKS 30000u /* right pulses start 10 ms after left */
 #define SERVO_FRAME_MS          20u
+
+/* The firmware's clock: Timer1 ticks counted from reset in 32 bits (wraps
+ * after 1431 s); the application's times are in these ticks (board_now()). */
+#define FW_TICKS_PER_MS 3000UL
 
 /* The two servos are mounted mirrored: for the robot to go forward the left
  * servo turns one way and the right one the other. A positive speed command

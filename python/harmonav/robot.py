@@ -12,7 +12,6 @@ from ._core.robot import (
     Odometry,
     OdometryFormula,
     OdometryParams,
-    SerialLinkParams,
     ServoCalibration,
     SpeedHeading,
     WheelAction,
@@ -24,10 +23,21 @@ from ._core.robot import (
     wrap_angle,
 )
 from ._core.robot import Encoders as SimulatedEncoders
-from ._robot_link import BaseError, Encoders, LinkError, LinkTimeout, Robot, Status, Version
+from ._robot_link import (
+    BaseError,
+    BaseReset,
+    Encoders,
+    LinkError,
+    LinkTimeout,
+    Robot,
+    SerialLinkParams,
+    Status,
+    Version,
+)
 
 __all__ = [
     "BaseError",
+    "BaseReset",
     "BeyondNinety",
     "BodyVelocity",
     "EncoderParams",

@@ -34,7 +34,15 @@ def test_the_papers_protocol_stays_the_default():
     assert p == design.Protocol.paper() == design.Protocol.preset("paper")
     assert p.dt == 1.0 and p.references == "" and p.name == "paper" and p.rate_range_min == 0
     assert p.reference_speed == pytest.approx(0.15) and p.sampling_time == 1.0
-    assert p.plant_simulation_time() == pytest.approx(150.0)
+    assert p.plant_simulation_time() == pytest.approx(300.0)  # six training references of 50 s
+    assert p.headings == "spread" and len(p.training_seeds) == 6
+    # the six generated training references head 60 degrees apart: both signs on both axes
+    for axis in ("vx", "vy"):
+        v = np.concatenate([getattr(t, axis) for t in p.training_paths()])
+        assert v.min() < -0.12 and v.max() > 0.12
+    first = design.Protocol.preset("paper-goal")  # the first reading: all head for +y
+    assert first.headings == "goal" and first.plant_simulation_time() == pytest.approx(150.0)
+    assert min(min(t.vy) for t in first.training_paths()) > 0.1
     with pytest.raises(harmonav.ConfigError, match="protocol"):
         design.Protocol.preset("fast")
 
@@ -216,8 +224,8 @@ def test_default_config_applies_the_pairs_settings():
     paper = ControllerPair(
         x=pair.x, y=pair.y, metadata_json='{"first_step_rate": true, "sampling_time": 1.0}'
     )
-    assert nav.default_config(controllers=paper).loop.first_step_rate
-    assert not nav.default_config(controllers=pair).loop.first_step_rate  # no metadata: off
+    assert nav.default_config(controllers=paper).track.first_step_rate
+    assert not nav.default_config(controllers=pair).track.first_step_rate  # no metadata: off
     assert "first-step rate on" in nav.settings_note(nav.pair_settings(paper))
     with pytest.raises(harmonav.ConfigError, match=r"metadata\.first_step_rate"):
         nav.settings_from_metadata('{"first_step_rate": "yes"}')

@@ -33,7 +33,6 @@ std::shared_ptr<vision::PinholeCamera> default_camera() {
 NavConfig config_for(const RobotSetup& robot) {
   NavConfig c;
   robot.apply(c);
-  c.planner.half_width = robot.robot_radius;
   c.loop.time_limit = 300.0;
   c.pipeline.free_side = vision::FreeSide::floor;  // the floor the robot starts on is free, bright or dark
   return c;

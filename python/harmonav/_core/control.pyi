@@ -270,8 +270,10 @@ class AdaptiveFuzzyController:
     """
     __hash__: typing.ClassVar[None] = None
     @staticmethod
-    def from_json(text: str) -> AdaptiveFuzzyController:
-        ...
+    def from_json(text: str, source: str = '') -> AdaptiveFuzzyController:
+        """
+        parses a controller file's text; `source` names it in errors
+        """
     @staticmethod
     def load(path: str) -> AdaptiveFuzzyController:
         ...
@@ -284,7 +286,21 @@ class AdaptiveFuzzyController:
     def __getstate__(self) -> str:
         ...
     def __init__(self, *, fuzzy: harmonav._core.fuzzy.TSSystem, error_dynamics: ErrorDynamics, inputs: collections.abc.Sequence[InputSource], adaptation: AdaptationParams = ..., supervisory: SupervisoryParams = ..., fuzzy_enabled: bool = True, name: str = '') -> None:
-        ...
+        """
+        A stable adaptive fuzzy tracking controller, u = u_c + u_s (eq. 6).
+        
+        Args:
+            fuzzy: the zero-order Takagi-Sugeno system u_c(x | theta) (eq. 7); its singletons are theta's start.
+            error_dynamics: k of the Hurwitz polynomial (eq. 5) with Q and the Lyapunov P.
+            inputs: what feeds each fuzzy input (InputSource: state, error or reference, and a derivative).
+            adaptation: the adaptation law of eq. 9 (gain nu, per step or continuous, optional bound).
+            supervisory: the supervisory control of eq. 8 (V-bar, f^U, b_L).
+            fuzzy_enabled: False leaves the supervisory control alone (u_c = 0).
+            name: free text, kept in controller files.
+        
+        Raises:
+            ConfigError: inputs that do not match the fuzzy system or the plant order.
+        """
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: str) -> None:
@@ -336,7 +352,8 @@ class AdaptiveFuzzyController:
     @property
     def metadata_json(self) -> str:
         """
-        free-form JSON object text stored with the controller
+        free-form JSON object text stored with the controller; checked when set (ConfigError unless
+        it is a JSON object), kept compact with sorted keys
         """
     @metadata_json.setter
     def metadata_json(self, arg1: str) -> None:
@@ -353,7 +370,8 @@ class AdaptiveFuzzyController:
     @property
     def theta(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        the working (adapted) singletons
+        the working (adapted) singletons; saved, pickled, copied and compared with the
+        controller (the file's "theta", when it differs from the designed singletons)
         """
 class ControllerPair:
     """
@@ -362,7 +380,7 @@ class ControllerPair:
     x: AdaptiveFuzzyController
     y: AdaptiveFuzzyController
     @staticmethod
-    def from_json(text: str) -> ControllerPair:
+    def from_json(text: str, source: str = '') -> ControllerPair:
         ...
     @staticmethod
     def load(path: str) -> ControllerPair:

@@ -2,9 +2,10 @@
 Wheel speeds (eq. 24, Algorithm 3) and encoder odometry (eq. 25)
 """
 from __future__ import annotations
+import harmonav._core.protocol
 import harmonav._core.sim
 import typing
-__all__: list[str] = ['BeyondNinety', 'BodyVelocity', 'EncoderParams', 'Encoders', 'Odometry', 'OdometryFormula', 'OdometryParams', 'SerialLinkParams', 'ServoCalibration', 'SpeedHeading', 'WheelAction', 'WheelParams', 'WheelSpeeds', 'body_velocity', 'speed_heading', 'wheel_speeds', 'wrap_angle']
+__all__: list[str] = ['BaseError', 'BaseReset', 'BeyondNinety', 'BodyVelocity', 'EncoderParams', 'Encoders', 'LinkError', 'LinkTimeout', 'Odometry', 'OdometryFormula', 'OdometryParams', 'SerialLink', 'SerialLinkParams', 'ServoCalibration', 'SpeedHeading', 'WheelAction', 'WheelParams', 'WheelSpeeds', 'body_velocity', 'speed_heading', 'wheel_speeds', 'wrap_angle']
 class ServoCalibration:
     """
     Continuous-rotation RC servo wheels: wheel speed <-> pulse offset from neutral
@@ -58,48 +59,6 @@ class ServoCalibration:
         """
     @saturation_us.setter
     def saturation_us(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-class SerialLinkParams:
-    """
-    The serial link to the robot base
-    """
-    __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['baud', 'reply_timeout', 'retries']
-    def __eq__(self, arg0: typing.Any) -> bool:
-        ...
-    def __init__(self, **kwargs) -> None:
-        """
-        Keyword-only; every field defaults to the C++ default.
-        """
-    def __repr__(self) -> str:
-        ...
-    def replace(self, **kwargs) -> typing.Any:
-        """
-        A copy with the given fields changed.
-        """
-    def validate(self) -> None:
-        """
-        Raises ConfigError naming a bad field.
-        """
-    @property
-    def baud(self) -> int:
-        ...
-    @baud.setter
-    def baud(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def reply_timeout(self) -> float:
-        """
-        [s]
-        """
-    @reply_timeout.setter
-    def reply_timeout(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def retries(self) -> int:
-        ...
-    @retries.setter
-    def retries(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
 class BeyondNinety:
     """
@@ -421,6 +380,10 @@ class Odometry:
     """
     def __init__(self, params: OdometryParams = ..., start: harmonav._core.sim.Pose = ...) -> None:
         ...
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def reset(self, pose: harmonav._core.sim.Pose) -> None:
         ...
     def update(self, dp_left: typing.SupportsFloat | typing.SupportsIndex, dp_right: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -472,6 +435,10 @@ class Encoders:
     """
     def __init__(self, distance_per_pulse: typing.SupportsFloat | typing.SupportsIndex, params: EncoderParams = ...) -> None:
         ...
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def advance(self, left_travel: typing.SupportsFloat | typing.SupportsIndex, right_travel: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float]:
         """
         Rim travel [m] -> pulse increments (left, right)
@@ -482,6 +449,130 @@ class Encoders:
     @property
     def right_count(self) -> float:
         ...
+class LinkError(OSError):
+    """
+    The serial port failed: it vanished (unplugged, peer closed), is in use, or an I/O call failed
+    """
+class LinkTimeout(LinkError):
+    """
+    No valid reply came within the reply timeout, after every retry
+    """
+class BaseError(RuntimeError):
+    """
+    The base answered with an ERROR frame; .code is one of protocol.ERR_*, .request the request type
+    """
+class BaseReset(RuntimeError):
+    """
+    The base reset (its boot identifier changed): encoders, clock and settings restarted, servo power off;
+    .previous_boot and .current_boot are the two identifiers
+    """
+class SerialLinkParams:
+    """
+    The serial link's settings
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['baud', 'reply_timeout', 'retries']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def baud(self) -> int:
+        """
+        line speed (ignored by USB CDC and ptys)
+        """
+    @baud.setter
+    def baud(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def reply_timeout(self) -> float:
+        """
+        [s] wait for each reply
+        """
+    @reply_timeout.setter
+    def reply_timeout(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def retries(self) -> int:
+        """
+        requests sent again after a timeout before LinkTimeout
+        """
+    @retries.setter
+    def retries(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class SerialLink:
+    """
+    The robot base on a serial port (robot::SerialLink): one request at a time, each waiting
+    for its reply; retries with the same sequence number; the port opened exclusively;
+    BaseReset when the base's boot identifier changes. Safe to share between threads
+    (requests are serialised); the GIL is released while waiting for the base.
+    """
+    def __init__(self, path: str, params: SerialLinkParams = ...) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def close(self) -> None:
+        """
+        closes the port now (without commands: the base stops by its command timeout); later requests raise LinkError
+        """
+    def encoders(self) -> tuple:
+        """
+        (left, right, timestamp_us, boot_id)
+        """
+    def ping(self) -> tuple:
+        """
+        (protocol, fw_major, fw_minor, transports, boot_id)
+        """
+    def request(self, type: harmonav._core.protocol.Type, payload: bytes = b'') -> harmonav._core.protocol.Frame:
+        """
+        sends one request and returns its reply frame
+        """
+    def reset_encoders(self) -> None:
+        ...
+    def servo_power(self, on: bool) -> None:
+        ...
+    def set_interbyte(self, interbyte_ms: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def set_speed(self, left_us: typing.SupportsInt | typing.SupportsIndex, right_us: typing.SupportsInt | typing.SupportsIndex) -> None:
+        """
+        wheel commands as pulse offsets [us] from 1500 us, positive = forward
+        """
+    def set_timeout(self, timeout_ms: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def status(self) -> dict:
+        """
+        the STATUS reply's fields
+        """
+    def stop(self) -> None:
+        ...
+    @property
+    def boot_id(self) -> int | None:
+        """
+        the base's boot identifier, once a reply carried it
+        """
+    @property
+    def params(self) -> SerialLinkParams:
+        ...
+    @property
+    def path(self) -> str:
+        ...
+    @property
+    def stats(self) -> dict:
+        """
+        requests answered, retries, stale replies, resets seen, and the parser's counters
+        """
 def body_velocity(wheels: WheelSpeeds, wheel_base: typing.SupportsFloat | typing.SupportsIndex) -> BodyVelocity:
     ...
 def speed_heading(u_x: typing.SupportsFloat | typing.SupportsIndex, u_y: typing.SupportsFloat | typing.SupportsIndex) -> SpeedHeading:

@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import argparse
 import math
 import os
 
 from .. import ConfigError
 from .._files import write_json_atomic
+from ._help import HelpFormatter
 
 PLANNERS = ("floor_map", "image")
 FEEDBACKS = ("odometry", "true_pose")
@@ -91,18 +91,18 @@ def make_config(args, robot_width: float | None, controllers=None):
         robot_width=robot_width, controllers=controllers, robot=robot_option(args, controllers)
     )
     loop = cfg.loop
-    loop.planner = PlannerKind.__members__[args.planner]
+    cfg.plan.kind = PlannerKind.__members__[args.planner]
     loop.feedback = Feedback.__members__[args.feedback]
-    loop.turns = TurnMode.__members__[args.turns]
+    cfg.track.turns = TurnMode.__members__[args.turns]
     if args.first_step_rate is not None:
-        loop.first_step_rate = args.first_step_rate == "on"
+        cfg.track.first_step_rate = args.first_step_rate == "on"
     if args.speed is not None:
         loop.speed = args.speed
         loop.auto_speed = True  # a requested v_ref, lowered to the controllers' input range if need be
     if args.dt is not None:
         loop.dt = args.dt
     if args.fraction is not None:
-        loop.track_fraction = args.fraction
+        cfg.track.fraction = args.fraction
     if args.time_limit is not None:
         loop.time_limit = args.time_limit
     loop.validate()
@@ -154,7 +154,7 @@ def add_parser(sub) -> None:
         description="Run one navigation: the simulated camera, Algorithm 2, the planner, the two adaptive fuzzy "
         "controllers and Algorithm 3, until the goal, a collision, no path or the time limit. Writes the top-view "
         "trajectory plot (as Figs. 3-4), an animation (camera view, binary image, top view) and a CSV log.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+        formatter_class=HelpFormatter,
     )
     p.add_argument(
         "--world", required=True, help="world file (harmonav.world or a BARN scene) or an example name"
@@ -172,8 +172,21 @@ def add_parser(sub) -> None:
         default="run.gif",
         help="animation file name in the output folder (.gif, .mp4, .avi; '' for none)",
     )
+    p.add_argument(
+        "--speedup",
+        type=float,
+        default=4.0,
+        help="the animation runs this many times faster than the run (each frame stands for the time "
+        "to the next look divided by it; written on every frame)",
+    )
     p.add_argument("--plot", default="trajectory.png", help="trajectory plot file name ('' for none)")
     p.add_argument("--csv", default="steps.csv", help="step log file name ('' for none)")
+    p.add_argument(
+        "--mcap",
+        default="",
+        help="also write the run as MCAP with ROS 2 messages (camera and binary images, planned and tracked "
+        "paths, poses, wheel commands, encoder counts; docs/mcap.md) under this file name in the output folder",
+    )
     p.set_defaults(run=run)
 
 
@@ -184,14 +197,14 @@ def run(args) -> int:
     world = example_world(args.world)
     controllers = load_controllers(args.controllers)
     camera = load_camera_option(args.camera)
+    if not (args.speedup > 0 and math.isfinite(args.speedup)):
+        raise ConfigError(f"--speedup: must be > 0, got {args.speedup}")
     cfg = make_config(args, args.robot_width, controllers)
     note = pair_settings_note(args, controllers)
     if note:
         print(note)
-    if args.animation:
-        loop = cfg.loop
-        loop.record_frames_every = 1
-        cfg.loop = loop
+    if args.animation or args.mcap:
+        cfg.look.record_frames_every = 1
     result = Navigator(world, controllers, camera, cfg).run()
     os.makedirs(args.out, exist_ok=True)
     written = []
@@ -199,11 +212,18 @@ def run(args) -> int:
         plot_trajectory(world, result, os.path.join(args.out, args.plot))
         written.append(args.plot)
     if args.animation:
-        if write_animation(world, result, os.path.join(args.out, args.animation)):
+        if write_animation(world, result, os.path.join(args.out, args.animation), speedup=args.speedup):
             written.append(args.animation)
     if args.csv:
         write_steps_csv(result, os.path.join(args.out, args.csv))
         written.append(args.csv)
+    if args.mcap:
+        from .._files import atomic_path
+        from ..mcap import write_run
+
+        with atomic_path(os.path.join(args.out, args.mcap)) as tmp:
+            write_run(result, tmp)
+        written.append(args.mcap)
     summary = {
         "world": world.name,
         "outcome": result.outcome.name,
@@ -222,6 +242,7 @@ def run(args) -> int:
         "looks": result.looks,
         "compute_s": result.compute_seconds,
         "real_time_factor": result.time / result.compute_seconds if result.compute_seconds > 0 else math.inf,
+        "animation_speedup": args.speedup if args.animation else None,
     }
     write_json_atomic(os.path.join(args.out, "summary.json"), summary)
     print(

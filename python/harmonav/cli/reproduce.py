@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-import argparse
 import os
 import sys
 import time
 
 from .._files import write_text_atomic
 from ..design.protocol import CONFIGURATIONS, Protocol, configuration, design_pair
+from ._help import HelpFormatter
 
 
 def add_parser(sub) -> None:
@@ -22,13 +22,13 @@ def add_parser(sub) -> None:
         "Friedman and pairwise Wilcoxon-Holm tests, and plots. --protocol navigation designs for the navigation "
         "loop instead (dt 0.1 s, references recorded from navigation runs). Resumable; runs on a local process "
         "pool or a Dask cluster.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+        formatter_class=HelpFormatter,
     )
     p.add_argument(
         "table",
         choices=["table1", "table2", "claims"],
-        help="table1, table2 (with the claims of sect. 4.4-5 after it), or the claims alone (Table 2's "
-        "design campaign, no navigation)",
+        help="table1: the six DyHS configurations; table2: all 18, with the claims of sect. 4.4-5 after the "
+        "tables; claims: the claims alone (Table 2's design campaign, no navigation)",
     )
     p.add_argument(
         "--protocol",
@@ -64,8 +64,10 @@ def add_parser(sub) -> None:
         action="store_true",
         help="table2: skip the claims (and the equal-evaluation campaign of the HASBA-Pref configurations)",
     )
-    p.add_argument("--no-plots", action="store_true")
-    p.add_argument("--no-progress", action="store_true")
+    p.add_argument(
+        "--no-plots", action="store_true", help="write no plots (results, tables and statistics only)"
+    )
+    p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     p.add_argument(
         "--ship",
         default=None,

@@ -42,7 +42,7 @@ from .protocol import (
     design_axis,
     design_pair,
     evaluate_pair,
-    path_iae,
+    distance_iae,
     reference_speed_of,
     training_cases,
 )
@@ -77,7 +77,7 @@ __all__ = [
     "load_reference_pair_csv",
     "load_reference_set",
     "packaged_reference_sets",
-    "path_iae",
+    "distance_iae",
     "reference_set_folder",
     "reference_speed_of",
     "save_reference_pair_csv",

@@ -41,7 +41,7 @@ __all__ = [
     "design_axis",
     "design_pair",
     "evaluate_pair",
-    "path_iae",
+    "distance_iae",
     "reference_speed_of",
     "training_cases",
 ]
@@ -437,9 +437,22 @@ def design_pair(
 ) -> PairDesign:
     """Designs the x- and y-direction controllers separately (sect. 1) and pairs them.
 
-    ``paths``: training references of one's own instead of the protocol's; ``first_step_rate``:
-    whether they have their rate at the first step of each planned path (default: the
-    protocol's, :attr:`Protocol.first_step_rate`)."""
+    Args:
+        config: one of the 18 configurations (a :class:`Configuration`, its paper name such
+            as ``"DyHS-HASBA-Pref"`` or its slug ``"dyhs-pref-fixed"``).
+        protocol: the design protocol (budget, adaptation gains, dt, training references);
+            the default is the paper's.
+        seed: the run's seed; the x design uses optimiser seed 2 seed, the y design 2 seed + 1.
+        paths: training reference pairs to use instead of the protocol's generated ones
+            (for instance references recorded from the navigation loop).
+        first_step_rate: whether `paths` have their rate at the first step of each planned
+            path (default: the protocol's, :attr:`Protocol.first_step_rate`).
+
+    Returns:
+        PairDesign: the pair (its metadata records the configuration, seed, costs and what it
+        was designed for: dt, v_ref, the first step's rate, the robot), each axis's design
+        result and the time taken.
+    """
     config = configuration(config) if isinstance(config, str) else config
     speed = protocol.reference_speed if paths is None else reference_speed_of(paths)
     paths = protocol.training_paths() if paths is None else paths
@@ -484,8 +497,9 @@ def reference_speed_of(paths: list[TrainingPath]) -> float:
     return float(np.median(moving))
 
 
-def path_iae(ex: np.ndarray, ey: np.ndarray, dt: float) -> float:
-    """IAE between the planned and the travelled path: sum_k |(e_x, e_y)| dt (eq. 11 on the distance)."""
+def distance_iae(ex: np.ndarray, ey: np.ndarray, dt: float) -> float:
+    """The distance IAE: sum_k |(e_x, e_y)| dt, eq. 11 on the distance between the reference point
+    and the robot (the measure of the simulation case study; docs/design.md, "The IAE of the tables")."""
     return float(np.sum(np.hypot(ex, ey)) * dt)
 
 
@@ -509,7 +523,7 @@ def evaluate_pair(pair: ControllerPair, paths: list[TrainingPath], dt: float = 1
         if runs[0] is None or runs[1] is None:
             per_path.append(float("inf"))
         else:
-            per_path.append(path_iae(runs[0].traces.e, runs[1].traces.e, dt))
+            per_path.append(distance_iae(runs[0].traces.e, runs[1].traces.e, dt))
     return {
         "iae": float(np.mean(per_path)),
         "per_path": per_path,

@@ -7,7 +7,8 @@ floor-map planner, encoder odometry, Algorithm 3's turns settling on the heading
 limit 300 s), stopped as a timeout after 40 s without progress, on the robot the pair was
 designed for, and with the sampling time, reference speed and first-step rate it was designed
 for (its metadata; :func:`harmonav.nav.default_config` with ``controllers=pair``). The measure is the paper's: the IAE between the planned and the
-travelled path (:attr:`harmonav.nav.NavResult.iae`).
+travelled path: :attr:`harmonav.nav.NavResult.iae_path` (the distance to the planned path),
+with the axes IAE (:attr:`~harmonav.nav.NavResult.iae`) and the distance IAE beside it.
 """
 
 from __future__ import annotations
@@ -52,9 +53,11 @@ def navigate_environment(
         "outcome": r.outcome.name,
         "message": r.message,
         "success": bool(r.success),
-        "iae": float(r.iae),
+        "iae": float(r.iae),  # axes IAE: |r_x - x| + |r_y - y|
         "iae_x": float(r.iae_x),
         "iae_y": float(r.iae_y),
+        "iae_distance": float(r.iae_distance),  # to the step's reference point
+        "iae_path": float(r.iae_path),  # to the look's planned path: the paper's navigation IAE
         "time_s": float(r.time),
         "path_length_m": float(r.path_length),
         "min_clearance_m": finite_or_none(float(r.min_clearance)),
@@ -66,9 +69,10 @@ def navigate_environment(
 
 
 def environment_iae(record: dict, world: str) -> float:
-    """The navigation IAE of a run in `world`: +inf when the run did not reach the goal
-    (worse than any run that did), NaN when the world was not navigated."""
+    """The navigation IAE of a run in `world` (path IAE, the distance to the planned path): +inf
+    when the run did not reach the goal (worse than any run that did), NaN when the world was
+    not navigated."""
     env = (record.get("environments") or {}).get(world)
     if env is None:
         return float("nan")
-    return float(env["iae"]) if env["success"] else float("inf")
+    return float(env["iae_path"]) if env["success"] else float("inf")

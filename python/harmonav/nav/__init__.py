@@ -30,6 +30,10 @@ from .._core.nav import (
     FloorMap,
     FloorMapParams,
     FloorStyle,
+    GridPlanner,
+    GridPlannerParams,
+    GuardParams,
+    LookParams,
     LookRecord,
     Motion,
     MotionKind,
@@ -41,10 +45,12 @@ from .._core.nav import (
     Outcome,
     PairSettings,
     PlannerKind,
+    PlanParams,
     Renderer,
     RenderParams,
     RobotSetup,
     Shape,
+    TrackParams,
     TurnMode,
     World,
     apply_pair_settings,
@@ -68,6 +74,10 @@ __all__ = [
     "FloorMap",
     "FloorMapParams",
     "FloorStyle",
+    "GridPlanner",
+    "GridPlannerParams",
+    "GuardParams",
+    "LookParams",
     "LookRecord",
     "Motion",
     "MotionKind",
@@ -78,12 +88,14 @@ __all__ = [
     "Obstacle",
     "Outcome",
     "PairSettings",
+    "PlanParams",
     "PlannerKind",
     "RenderParams",
     "Renderer",
     "RobotMismatchWarning",
     "RobotSetup",
     "Shape",
+    "TrackParams",
     "TurnMode",
     "World",
     "apply_pair_settings",
@@ -233,10 +245,10 @@ def default_config(
             raise ConfigError(f"robot_width: must be > 0, got {robot_width}")
         setup = setup.replace(robot_radius=0.5 * robot_width)
     config = config_for(setup)  # the C++ defaults (nav::config_for)
-    config.loop.planner = PlannerKind.__members__[planner]
+    config.plan.kind = PlannerKind.__members__[planner]
     config.loop.feedback = Feedback.__members__[feedback]
     if controllers is not None:
-        settings = apply_pair_settings(controllers, config.loop)
+        settings = apply_pair_settings(controllers, config)
         mismatch = robot_mismatch(settings, config)
         if mismatch:
             warnings.warn(mismatch, RobotMismatchWarning, stacklevel=2)

@@ -40,9 +40,9 @@ PairSettings pair_settings(const control::ControllerPair& pair);
 //! naming both and every difference ("wheel_base: 0.34 vs 0.3", pair's value first); else "".
 std::string robot_mismatch(const PairSettings& settings, const NavConfig& config);
 
-//! Sets params.dt, params.speed and params.first_step_rate from the pair's settings
-//! where it has them; a pair that states its speed also turns auto_speed off (its
+//! Sets config.loop.dt, config.loop.speed and config.track.first_step_rate from the pair's
+//! settings where it has them; a pair that states its speed also turns auto_speed off (its
 //! speed is known, not guessed from its input range). Returns the settings applied.
-PairSettings apply_pair_settings(const control::ControllerPair& pair, NavParams& params);
+PairSettings apply_pair_settings(const control::ControllerPair& pair, NavConfig& config);
 
 }  // namespace harmonav::nav

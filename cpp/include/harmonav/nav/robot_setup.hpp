@@ -30,9 +30,13 @@ struct RobotSetup {
   double settle_time{0.2};      //!< standing still before a frame is taken [s]
   int flush_frames{2};          //!< live camera: frames dropped before each look (stale buffers)
   void validate() const;        //!< throws ConfigError
-  //! Fills the wheel, servo, odometry and footprint parts of a navigation configuration and
-  //! sets v_ref (loop.speed) to reference_speed; turns in place at most 80 % of the servos' speed.
+  //! Fills the wheel, servo, odometry and footprint parts of a navigation configuration, sets
+  //! v_ref (loop.speed) to reference_speed and caps its speeds (cap_speeds).
   void apply(NavConfig& config) const;
+  //! The wheels' limits win: caps the loop's reference speed at the servos' max_speed and the turn-in-place
+  //! speed (look.spin_speed) at 0.8 of it, whatever set them (the pair's metadata, the command line). Call it
+  //! after the last change of `config`; returns one warning naming the cap for each speed it lowered.
+  std::vector<std::string> cap_speeds(NavConfig& config) const;
   //! The fields that make two robots move differently under the same commands (geometry,
   //! servos, encoders, v_ref; not the footprint, which only the planner sees), one
   //! "field: a vs b" per difference; empty when none.
