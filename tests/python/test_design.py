@@ -1,5 +1,6 @@
 """harmonav.design from Python: encoding, strategies, references, designed and shipped pairs, the CLI."""
 
+import dataclasses
 import json
 import subprocess
 import sys
@@ -67,6 +68,24 @@ def test_strategies_from_python():
     np.testing.assert_array_equal(cp, np.minimum(cb, cc))  # Pref: the better of the two
     for i in range(12):
         np.testing.assert_array_equal(Xp[i], Xc[i] if cc[i] < cb[i] else X[i])
+
+
+def test_equal_evaluation_budget_halves_the_improvisations_of_pref_only():
+    p = dataclasses.replace(small_protocol(), iterations=8)
+    paths = p.training_paths()[:1]
+    ev = dataclasses.replace(p, budget="evaluations")
+    used = {}
+    for proto, label in ((p, "iterations"), (ev, "evaluations")):
+        for strategy in ("ba", "pref"):
+            r = design.design_axis(design.Configuration("DyHS", strategy, "fixed"), "x", proto, paths=paths)
+            used[label, strategy] = r.optimization.evaluations
+    # HASBA-Pref simulates every candidate twice: at equal iterations it spends about twice BA's budget,
+    # at equal evaluations the same but for the initial memory's second evaluation (HMS)
+    assert used["iterations", "ba"] == p.size * (8 + 1) and used["iterations", "pref"] == 2 * p.size * (8 + 1)
+    assert used["evaluations", "ba"] == used["iterations", "ba"]
+    assert used["evaluations", "pref"] == 2 * p.size * (4 + 1) == used["evaluations", "ba"] + p.size
+    with pytest.raises(harmonav.ConfigError, match="budget"):
+        dataclasses.replace(p, budget="seconds")
 
 
 def test_design_pair_is_deterministic_and_saves(tmp_path):

@@ -180,7 +180,10 @@ def test_navigation_case_study_is_stored_per_run_and_resumes(tmp_path):
         assert set(r["environments"]) == set(ENVS)
         for e in r["environments"].values():
             assert e["dt_s"] == NAV_SMALL.dt and e["v_ref_m_per_s"] == pytest.approx(0.15)
-            assert e["outcome"] in ("reached_goal", "collision", "no_path", "timeout") and e["iae"] >= 0
+            assert (
+                e["outcome"] in ("reached_goal", "collision", "no_path", "timeout")
+                and e["iae"] >= 0 <= e["iae_path"]
+            )
     assert strip([{k: v for k, v in r.items() if k != "environments"} for r in full]) == strip(base)
     # a crash while navigating: the torn last record is navigated again, nothing else
     lines = f.read_bytes().split(b"\n")
@@ -201,7 +204,13 @@ def test_environment_tables_and_statistics():
             ("DyHSBA", 0.5 + 0.01 * run, True),
             ("DyHS-HASBA-Con", 0.7 + 0.01 * run, run != 2),
         ):
-            env = {"outcome": "reached_goal" if ok else "collision", "success": ok, "iae": iae}
+            # the path IAE (the paper's measure) is what the tables report; the axes IAE beside it
+            env = {
+                "outcome": "reached_goal" if ok else "collision",
+                "success": ok,
+                "iae_path": iae,
+                "iae": 3 * iae,
+            }
             recs.append(run_record(name, run, iae, environments={"environment_1": env, "environment_2": env}))
     names = ["DyHSBA", "DyHS-HASBA-Con"]
     rows = summarize(recs, names, ENVS)
@@ -211,14 +220,20 @@ def test_environment_tables_and_statistics():
     assert con["environment_1_best_iae"] == pytest.approx(0.70)
     assert con["environment_1_average_iae"] == pytest.approx(np.mean(ok))
     assert con["environment_1_std_iae"] == pytest.approx(np.std(ok, ddof=1))
+    assert con["environment_1_best_axes_iae"] == pytest.approx(3 * 0.70)
+    assert con["environment_1_average_axes_iae"] == pytest.approx(3 * np.mean(ok))
     t1 = table_markdown(rows, 1, ENVS)
     assert (
         "**Navigation case study: Environment-I**" in t1 and "**Navigation case study: Environment-II**" in t1
     )
-    assert "| DyHS-HASBA-Con | 5 | 5 | 0.7000 |" in t1 and "| 5/6 | 0.5761 | 1.0522 | 0.3984 |" in t1
+    # the path IAE's best / average / std. dev., the count, the axes IAE's best / average, the paper's
+    assert (
+        "| DyHS-HASBA-Con | 5 | 5 | 0.7000 | 0.7260 | 0.0207 | 5/6 | 2.1000 | 2.1780 | 0.5761 | 1.0522 | 0.3984 |"
+        in t1
+    )
     t2 = table_markdown(rows, 2, ENVS)
-    assert "Best Env.-I | reached | Best Env.-II | reached |" in t2
-    assert "| 0.5000 | 6/6 | 0.5000 | 6/6 | 5 | 5 | 1.0176 | 0.6356 | 0.5551 |" in t2
+    assert "Best Env.-I (path / axes) | reached | Best Env.-II (path / axes) | reached |" in t2
+    assert "| 0.5000 / 1.5000 | 6/6 | 0.5000 / 1.5000 | 6/6 | 5 | 5 | 1.0176 | 0.6356 | 0.5551 |" in t2
     header = table_csv(rows, 1).splitlines()[0].split(",")
     assert {"environment_2_best_iae", "paper_environment_2_std_iae", "environment_1_outcomes"} <= set(header)
     st = campaign_statistics_markdown(recs, names, ENVS)

@@ -41,8 +41,8 @@ from .protocol import (
     configuration,
     design_axis,
     design_pair,
-    evaluate_pair,
     distance_iae,
+    evaluate_pair,
     reference_speed_of,
     training_cases,
 )

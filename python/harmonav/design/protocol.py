@@ -407,7 +407,7 @@ def design_axis(
     optimizer = make_optimizer(
         config.optimizer,
         size=protocol.size,
-        iterations=protocol.iterations,
+        iterations=protocol.iterations_of(config.strategy),
         settings=protocol.optimizer_settings,
     )
     return design_controller(problem, optimizer, seed=seed, threads=protocol.threads)
