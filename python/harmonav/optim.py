@@ -67,33 +67,39 @@ _DYHS_FIELDS = ("hmcr_min", "hmcr_max", "par_min", "par_max", "bandwidth", "merg
 
 
 def make_optimizer(
-    name: str, *, size: int = 10, iterations: int = 200, settings: str = "default", **kwargs
+    name: str, *, size: int | None = None, iterations: int | None = None, settings: str = "default", **kwargs
 ) -> Optimizer:
-    """An optimiser by name with ``size`` harmonies / individuals / particles.
+    """An optimiser by name (one of :data:`OPTIMIZERS`, any case).
 
-    ``settings``: "default" (each optimiser's defaults) or "paper", the settings of the paper's
-    design protocol (DyHS: :meth:`DyHSParams.paper`, bw 0.01 and HMCR from 0.7; the others keep
-    their defaults, which the paper does not state). Keyword arguments override either."""
+    Args:
+        name: DyHS, HS, IHS, GA or PSO.
+        size: the harmonies (HMS), individuals or particles; default: the optimiser's own default.
+        iterations: the iterations to run; default: the optimiser's own default.
+        settings: "default" (each optimiser's defaults) or "paper", the settings of the paper's
+            design protocol (DyHS: :meth:`DyHSParams.paper`, bw 0.01 and HMCR from 0.7; the others
+            keep their defaults, which the paper does not state).
+        **kwargs: any other keyword argument of the optimiser's constructor; overrides either preset.
+
+    Raises:
+        ConfigError: an unknown name (field ``optimizer``) or a bad setting (its field).
+    """
     from . import ConfigError
 
+    classes = {"DYHS": DyHS, "HS": HS, "IHS": IHS, "GA": GA, "PSO": PSO}
+    size_keyword = {"DYHS": "memory_size", "HS": "memory_size", "IHS": "memory_size", "GA": "population_size"}
+    key = name.upper()
+    if key not in classes:
+        raise ConfigError(f"optimizer: unknown optimiser '{name}' (expected one of {', '.join(OPTIMIZERS)})")
     if settings not in SETTINGS:
         raise ConfigError(f"settings: expected one of {', '.join(SETTINGS)}, got '{settings}'")
-    key = name.upper()
-    if key == "DYHS":
-        if settings == "paper":
-            preset = DyHSParams.paper()
-            kwargs = {**{f: getattr(preset, f) for f in _DYHS_FIELDS}, **kwargs}
-        return DyHS(memory_size=size, iterations=iterations, **kwargs)
-    if key == "HS":
-        return HS(memory_size=size, iterations=iterations, **kwargs)
-    if key == "IHS":
-        return IHS(memory_size=size, iterations=iterations, **kwargs)
-    if key == "GA":
-        return GA(population_size=size, iterations=iterations, **kwargs)
-    if key == "PSO":
-        return PSO(swarm_size=size, iterations=iterations, **kwargs)
-
-    raise ConfigError(f"optimizer: unknown optimiser '{name}' (expected one of {', '.join(OPTIMIZERS)})")
+    if key == "DYHS" and settings == "paper":
+        preset = DyHSParams.paper()
+        kwargs = {**{f: getattr(preset, f) for f in _DYHS_FIELDS}, **kwargs}
+    if size is not None:
+        kwargs[size_keyword.get(key, "swarm_size")] = size
+    if iterations is not None:
+        kwargs["iterations"] = iterations
+    return classes[key](**kwargs)
 
 
 def minimize(

@@ -5,37 +5,33 @@
 #include "harmonav/error.hpp"
 #include "harmonav/fuzzy/membership.hpp"
 #include "harmonav/fuzzy/ts_system.hpp"
+#include "harmonav/names.hpp"
 
 namespace harmonav::design {
 
 using control::InputSource;
 using control::Signal;
 
-std::string to_string(AxisInputs a) {
-  switch (a) {
-    case AxisInputs::error_reference:
-      return "error_reference";
-    case AxisInputs::state:
-      return "state";
-    case AxisInputs::error:
-      return "error";
-  }
-  return "?";
-}
+namespace {
+constexpr NameTable<AxisInputs, 3> axis_inputs_names{
+    {{{AxisInputs::error_reference, "error_reference"}, {AxisInputs::state, "state"}, {AxisInputs::error, "error"}}}};
+}  // namespace
+
+std::string to_string(AxisInputs v) { return axis_inputs_names.name(v); }
 
 AxisInputs axis_inputs_from_string(const std::string& name) {
-  if (name == "error_reference") return AxisInputs::error_reference;
-  if (name == "state") return AxisInputs::state;
-  if (name == "error") return AxisInputs::error;
-  throw ConfigError("inputs", "unknown axis input layout '" + name + "' (expected error_reference, state or error)");
+  return axis_inputs_names.parse(name, "inputs", "axis input layout");
 }
 
-std::string to_string(AxisSingletons s) { return s == AxisSingletons::ideal ? "ideal" : "zeros"; }
+namespace {
+constexpr NameTable<AxisSingletons, 2> axis_singletons_names{
+    {{{AxisSingletons::ideal, "ideal"}, {AxisSingletons::zeros, "zeros"}}}};
+}  // namespace
+
+std::string to_string(AxisSingletons v) { return axis_singletons_names.name(v); }
 
 AxisSingletons axis_singletons_from_string(const std::string& name) {
-  if (name == "ideal") return AxisSingletons::ideal;
-  if (name == "zeros") return AxisSingletons::zeros;
-  throw ConfigError("singletons", "unknown start '" + name + "' (expected ideal or zeros)");
+  return axis_singletons_names.parse(name, "singletons", "start of the singletons");
 }
 
 void AxisControllerParams::validate() const {

@@ -26,6 +26,8 @@ from pathlib import Path
 
 from .. import ConfigError
 from .._core.nav import (
+    CallAnswer,
+    DriveResult,
     Feedback,
     FloorMap,
     FloorMapParams,
@@ -46,10 +48,13 @@ from .._core.nav import (
     PairSettings,
     PlannerKind,
     PlanParams,
+    PlatformCall,
     Renderer,
     RenderParams,
     RobotSetup,
     Shape,
+    SimulatedPlatform,
+    SteppedPilot,
     TrackParams,
     TurnMode,
     World,
@@ -65,11 +70,14 @@ from .._core.nav import (
     save_world,
     settings_from_metadata,
     world_from_json,
+    world_mission,
     world_to_json,
 )
 
 __all__ = [
     "BARN_ROBOT_WIDTH",
+    "CallAnswer",
+    "DriveResult",
     "Feedback",
     "FloorMap",
     "FloorMapParams",
@@ -90,11 +98,14 @@ __all__ = [
     "PairSettings",
     "PlanParams",
     "PlannerKind",
+    "PlatformCall",
     "RenderParams",
     "Renderer",
     "RobotMismatchWarning",
     "RobotSetup",
     "Shape",
+    "SimulatedPlatform",
+    "SteppedPilot",
     "TrackParams",
     "TurnMode",
     "World",
@@ -120,6 +131,7 @@ __all__ = [
     "settings_from_metadata",
     "settings_note",
     "world_from_json",
+    "world_mission",
     "world_to_json",
 ]
 
