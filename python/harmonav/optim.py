@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
@@ -67,7 +68,12 @@ _DYHS_FIELDS = ("hmcr_min", "hmcr_max", "par_min", "par_max", "bandwidth", "merg
 
 
 def make_optimizer(
-    name: str, *, size: int | None = None, iterations: int | None = None, settings: str = "default", **kwargs
+    name: str,
+    *,
+    size: int | None = None,
+    iterations: int | None = None,
+    settings: str = "default",
+    **kwargs: Any,
 ) -> Optimizer:
     """An optimiser by name (one of :data:`OPTIMIZERS`, any case).
 

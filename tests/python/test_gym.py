@@ -208,13 +208,17 @@ def test_a_sampling_step_is_one_drive_of_the_platform_and_the_reward_is_as_docum
     assert info["pose"][1] == twin.pose.y and info["time"] == twin.time == env.config.loop.dt
     assert tuple(info["dp"]) == (d.dp_left, d.dp_right)
     assert r == pytest.approx(2.0 * (d0 - info["distance_to_goal"]) - 0.5 * env.config.loop.dt, abs=1e-12)
-    assert obs["pose"][1] > 0  # odometry (eq. 25) moved ahead too
     frame, _, _ = twin.capture()
     assert np.array_equal(obs["image"], frame)  # the frame after the step, from where the robot stands
+    # odometry (eq. 25) counts whole pulses (the default robot's: 4 per turn, 5.5 cm of wheel each,
+    # more than one step moves): it moves ahead as the robot does, pulse by pulse
+    odometry_y = [obs["pose"][1]]
     ended = False
     while not ended:
         obs, r, term, trunc, info = env.step([0.5, 0.5])
+        odometry_y.append(obs["pose"][1])
         ended = term or trunc
+    assert odometry_y[0] >= 0 and odometry_y[-1] > 2.0 and np.all(np.diff(odometry_y) >= 0)
     assert term and info["outcome"] == "reached_goal" and r > 7.0 - 0.5 * env.config.loop.dt
     with pytest.raises(RuntimeError, match="reached_goal"):
         env.step([0.1, 0.1])
