@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
@@ -44,6 +45,7 @@ __all__ = [
     "IterationRecord",
     "MergeRule",
     "OPTIMIZERS",
+    "SETTINGS",
     "Optimizer",
     "PSOParams",
     "Problem",
@@ -59,8 +61,19 @@ __all__ = [
 OPTIMIZERS = ("DyHS", "HS", "IHS", "GA", "PSO")
 
 
+#: Settings presets of :func:`make_optimizer`.
+SETTINGS = ("default", "paper")
+
+_DYHS_FIELDS = ("hmcr_min", "hmcr_max", "par_min", "par_max", "bandwidth", "merge")
+
+
 def make_optimizer(
-    name: str, *, size: int | None = None, iterations: int | None = None, **kwargs: object
+    name: str,
+    *,
+    size: int | None = None,
+    iterations: int | None = None,
+    settings: str = "default",
+    **kwargs: Any,
 ) -> Optimizer:
     """An optimiser by name (one of :data:`OPTIMIZERS`, any case).
 
@@ -68,18 +81,26 @@ def make_optimizer(
         name: DyHS, HS, IHS, GA or PSO.
         size: the harmonies (HMS), individuals or particles; default: the optimiser's own default.
         iterations: the iterations to run; default: the optimiser's own default.
-        **kwargs: any other keyword argument of the optimiser's constructor.
+        settings: "default" (each optimiser's defaults) or "paper", the settings of the paper's
+            design protocol (DyHS: :meth:`DyHSParams.paper`, bw 0.01 and HMCR from 0.7; the others
+            keep their defaults, which the paper does not state).
+        **kwargs: any other keyword argument of the optimiser's constructor; overrides either preset.
 
     Raises:
         ConfigError: an unknown name (field ``optimizer``) or a bad setting (its field).
     """
+    from . import ConfigError
+
     classes = {"DYHS": DyHS, "HS": HS, "IHS": IHS, "GA": GA, "PSO": PSO}
     size_keyword = {"DYHS": "memory_size", "HS": "memory_size", "IHS": "memory_size", "GA": "population_size"}
     key = name.upper()
     if key not in classes:
-        from . import ConfigError
-
         raise ConfigError(f"optimizer: unknown optimiser '{name}' (expected one of {', '.join(OPTIMIZERS)})")
+    if settings not in SETTINGS:
+        raise ConfigError(f"settings: expected one of {', '.join(SETTINGS)}, got '{settings}'")
+    if key == "DYHS" and settings == "paper":
+        preset = DyHSParams.paper()
+        kwargs = {**{f: getattr(preset, f) for f in _DYHS_FIELDS}, **kwargs}
     if size is not None:
         kwargs[size_keyword.get(key, "swarm_size")] = size
     if iterations is not None:

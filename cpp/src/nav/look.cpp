@@ -5,10 +5,22 @@
 #include <opencv2/imgproc.hpp>
 
 #include "harmonav/error.hpp"
+#include "harmonav/names.hpp"
 
 namespace harmonav::nav {
 
+namespace {
+constexpr NameTable<FloorModel, 3> kFloorModelNames{
+    {{{FloorModel::algorithm2, "algorithm2"}, {FloorModel::appearance, "appearance"}, {FloorModel::both, "both"}}}};
+}  // namespace
+
+std::string to_string(FloorModel m) { return kFloorModelNames.name(m); }
+FloorModel floor_model_from_string(const std::string& name) {
+  return kFloorModelNames.parse(name, "floor_model", "floor model");
+}
+
 void LookParams::validate() const {
+  appearance.validate();
   require_non_negative(look_time, "look_time");
   require_positive(spin_speed, "spin_speed");
   require(record_frames_every >= 0, "record_frames_every", "must be >= 0");
@@ -16,7 +28,7 @@ void LookParams::validate() const {
 
 LookStage::LookStage(std::shared_ptr<const vision::CameraModel> camera, const vision::PipelineParams& pipeline,
                      LookParams params)
-    : camera_(std::move(camera)), pipeline_(pipeline), params_(params) {
+    : camera_(std::move(camera)), pipeline_(pipeline), params_(params), appearance_(params.appearance) {
   if (!camera_) throw ConfigError("camera", "missing");
   params_.validate();
 }
@@ -28,7 +40,7 @@ double LookStage::floor_ahead(const cv::Mat& binary) noexcept {
   return cv::countNonZero(binary(band)) / static_cast<double>(band.area());
 }
 
-bool LookStage::look(Platform& platform, View& view, Outcome& outcome, std::string& message) {
+bool LookStage::look(Platform& platform, View& view, Outcome& outcome, std::string& message, bool floor_ahead_clear) {
   cv::Mat& frame = view.frame;
   outcome = Outcome::error;
   if (!platform.capture(frame, message, outcome)) return false;
@@ -60,6 +72,21 @@ bool LookStage::look(Platform& platform, View& view, Outcome& outcome, std::stri
     vision::PipelineParams fixed = pipeline_.params();
     fixed.free_side = pipeline_.last_free_side();
     pipeline_ = vision::Pipeline(fixed);
+  }
+  if (params_.floor_model != FloorModel::algorithm2) {
+    try {
+      appearance_.learn(frame, cv::Mat(), !floor_ahead_clear);
+      cv::Mat floor;
+      appearance_.classify(frame, floor);
+      if (params_.floor_model == FloorModel::appearance)
+        view.binary = floor;
+      else
+        cv::bitwise_and(view.binary, floor, view.binary);
+    } catch (const std::exception& e) {
+      outcome = Outcome::error;
+      message = std::string("floor appearance: ") + e.what();
+      return false;
+    }
   }
   platform.wait(params_.look_time);
   return true;

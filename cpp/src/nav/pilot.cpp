@@ -47,6 +47,33 @@ Eigen::Vector4d map_area(const Mission& m) {
   return area;
 }
 
+//! One wheel's travel in pulses for the odometry: the counted pulses, or (interpolating) the travel
+//! of the commanded speed kept within the counted pulse interval [n, n + 1) (the encoder counts
+//! floor(travel / distance per pulse)).
+class WheelTravel {
+ public:
+  WheelTravel(double distance_per_pulse, bool interpolate)
+      : per_pulse_(distance_per_pulse > 0.0 ? distance_per_pulse : 1.0), interpolate_(interpolate) {}
+  //! The increment [pulses] after `pulses` more were counted while `commanded` [m] was asked for.
+  double advance(double pulses, double commanded) noexcept {
+    count_ += pulses;
+    if (!interpolate_ || !std::isfinite(commanded) || std::abs(pulses - std::round(pulses)) > 1e-6) {
+      const double inc = count_ - estimate_;  // exact (fractional) pulses, or no interpolation
+      estimate_ = count_;
+      return inc;
+    }
+    const double next = std::clamp(estimate_ + commanded / per_pulse_, count_, count_ + 1.0 - 1e-6);
+    const double inc = next - estimate_;
+    estimate_ = next;
+    return inc;
+  }
+
+ private:
+  double per_pulse_;
+  bool interpolate_;
+  double count_{0.0}, estimate_{0.0};
+};
+
 //! One navigation: the stages and the state they share over the run.
 class Run {
  public:
@@ -65,6 +92,8 @@ class Run {
         guard_(config.guard, config.loop.robot_radius),
         tracker_(controllers, config.track, config.wheels, config.loop.dt),
         odometry_(config.odometry, mission.start),
+        wheel_left_(config.odometry.distance_per_pulse(), config.encoders.quantise && config.loop.pulse_interpolation),
+        wheel_right_(config.odometry.distance_per_pulse(), config.encoders.quantise && config.loop.pulse_interpolation),
         camera_(camera) {
     if (L_.feedback == Feedback::true_pose && !platform_.true_pose())
       throw ConfigError("feedback", "true_pose needs a platform that knows the true pose (a simulation)");
@@ -93,7 +122,8 @@ class Run {
       // Look.
       Outcome outcome = Outcome::error;
       std::string message;
-      if (!look_.look(platform_, view, outcome, message)) {
+      // The floor in front is clear at the first look and in the looks around the start.
+      if (!look_.look(platform_, view, outcome, message, look_count_ == 0 || around_left_ > 0)) {
         finish(outcome, message);
         break;
       }
@@ -268,7 +298,8 @@ class Run {
       finish(d.outcome, d.message);
       return false;
     }
-    odometry_.update(d.dp_left, d.dp_right);  // eq. (25)
+    odometry_.update(wheel_left_.advance(d.dp_left, ws.left * duration),
+                     wheel_right_.advance(d.dp_right, ws.right * duration));  // eq. (25)
     rec.dp_left += d.dp_left;
     rec.dp_right += d.dp_right;
     if (!platform_.true_pose()) {
@@ -333,8 +364,10 @@ class Run {
       const StepCommand cmd = tracker_.step(k, e);
       rec.r_x = cmd.r_x;
       rec.r_y = cmd.r_y;
-      res_.iae_x += std::abs(cmd.r_x - truth.x) * L_.dt;
-      res_.iae_y += std::abs(cmd.r_y - truth.y) * L_.dt;
+      res_.iae_x += std::abs(cmd.r_x - truth.x) * L_.dt;                                   // eq. (11), x axis
+      res_.iae_y += std::abs(cmd.r_y - truth.y) * L_.dt;                                   // eq. (11), y axis
+      res_.iae_distance += std::hypot(cmd.r_x - truth.x, cmd.r_y - truth.y) * L_.dt;       // to the reference point
+      res_.iae_path += distance_to_polyline(tracker_.path(), {truth.x, truth.y}) * L_.dt;  // to the planned path
       rec.u_x = cmd.u_x;
       rec.u_y = cmd.u_y;
       rec.speed = cmd.speed;
@@ -414,6 +447,7 @@ class Run {
   Guard guard_;
   Tracker tracker_;
   robot::Odometry odometry_;
+  WheelTravel wheel_left_, wheel_right_;
   std::shared_ptr<const vision::CameraModel> camera_;
   bool done_{false};
   double guard_margin_{-1.0};  // the margin the guard keeps for the path being followed

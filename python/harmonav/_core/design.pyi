@@ -10,7 +10,7 @@ import harmonav._core.sim
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AxisInputs', 'CandidateEvaluation', 'ControllerDesignProblem', 'DesignResult', 'EncodingParams', 'HarmonyEncoding', 'Strategy', 'Structure', 'TrainingCase', 'TrainingPath', 'TrainingPathParams', 'axis_base_controller', 'default_gain_range', 'design_controller', 'generate_training_path', 'strategy_from_string', 'structure_from_string']
+__all__: list[str] = ['AxisControllerParams', 'AxisInputs', 'AxisSingletons', 'CandidateEvaluation', 'ControllerDesignProblem', 'DesignResult', 'EncodingParams', 'HarmonyEncoding', 'Strategy', 'Structure', 'TrainingCase', 'TrainingPath', 'TrainingPathParams', 'axis_base_controller', 'axis_controller', 'default_gain_range', 'design_controller', 'generate_training_path', 'strategy_from_string', 'structure_from_string']
 class Structure:
     """
     Fixed (5 MFs per input, all present) or variable (free structural flags)
@@ -275,6 +275,143 @@ class HarmonyEncoding:
     @property
     def variable_names(self) -> list[str]:
         ...
+class AxisSingletons:
+    """
+    where an axis controller's singletons start
+    
+    Members:
+    
+      ideal : the ideal control u* = r_m' + k_1 e of eq. 5 at the rule peaks
+    
+      zeros : zero: left to adaptation or design
+    """
+    __members__: typing.ClassVar[dict[str, AxisSingletons]]
+    ideal: typing.ClassVar[AxisSingletons]
+    zeros: typing.ClassVar[AxisSingletons]
+    @typing.overload
+    def __eq__(self, other: AxisSingletons) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: AxisSingletons) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class AxisControllerParams:
+    """
+    Settings of one robot axis's controller
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['inputs', 'pole', 'adaptation_gain', 'adaptation_mode', 'supervisory', 'v_bar', 'name', 'mf_count', 'error_range', 'rate_range', 'state_range', 'singletons']
+    adaptation_mode: harmonav._core.control.AdaptationMode
+    inputs: AxisInputs
+    name: str
+    singletons: AxisSingletons
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def adaptation_gain(self) -> float:
+        """
+        nu of eq. 9; 0: adaptation off
+        """
+    @adaptation_gain.setter
+    def adaptation_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def error_range(self) -> float:
+        """
+        e mapped onto [-1, 1] [m]
+        """
+    @error_range.setter
+    def error_range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mf_count(self) -> int:
+        """
+        uniform MFs per input
+        """
+    @mf_count.setter
+    def mf_count(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def pole(self) -> float:
+        """
+        k_1 [1/s]
+        """
+    @pole.setter
+    def pole(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rate_range(self) -> float:
+        """
+        r_m' mapped onto [-1, 1] [m/s]
+        """
+    @rate_range.setter
+    def rate_range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def state_range(self) -> float:
+        """
+        q mapped onto [-1, 1] [m]
+        """
+    @state_range.setter
+    def state_range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def supervisory(self) -> bool:
+        """
+        u_s of eq. 8
+        """
+    @supervisory.setter
+    def supervisory(self, arg0: bool) -> None:
+        ...
+    @property
+    def v_bar(self) -> float:
+        """
+        V-bar of eq. 8
+        """
+    @v_bar.setter
+    def v_bar(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class TrainingPathParams:
     """
     Settings of the training reference generator
@@ -506,9 +643,13 @@ class DesignResult:
     @property
     def training_iae(self) -> float:
         ...
-def axis_base_controller(*, inputs: AxisInputs = AxisInputs.error_reference, pole: typing.SupportsFloat | typing.SupportsIndex = 1.0, adaptation_gain: typing.SupportsFloat | typing.SupportsIndex = 0.01, adaptation_mode: harmonav._core.control.AdaptationMode = harmonav._core.control.AdaptationMode.per_step, supervisory: bool = True, v_bar: typing.SupportsFloat | typing.SupportsIndex = 0.5, name: str = 'axis') -> harmonav._core.control.AdaptiveFuzzyController:
+def axis_base_controller(*, inputs: AxisInputs = AxisInputs.error_reference, pole: typing.SupportsFloat | typing.SupportsIndex = 1.0, adaptation_gain: typing.SupportsFloat | typing.SupportsIndex = 0.01, adaptation_mode: harmonav._core.control.AdaptationMode = harmonav._core.control.AdaptationMode.per_step, supervisory: bool = True, v_bar: typing.SupportsFloat | typing.SupportsIndex = 0.5, name: str = 'axis', mf_count: typing.SupportsInt | typing.SupportsIndex = 5, error_range: typing.SupportsFloat | typing.SupportsIndex = 1.0, rate_range: typing.SupportsFloat | typing.SupportsIndex = 1.0, state_range: typing.SupportsFloat | typing.SupportsIndex = 10.0, singletons: AxisSingletons = AxisSingletons.ideal) -> harmonav._core.control.AdaptiveFuzzyController:
     """
-    the base controller of one robot axis (eq. 23): error dynamics k_1 = pole, Q = 1, nu, u_s settings
+    the base controller a design replaces the fuzzy system of: axis_controller with zero singletons
+    """
+def axis_controller(*, inputs: AxisInputs = AxisInputs.error_reference, pole: typing.SupportsFloat | typing.SupportsIndex = 1.0, adaptation_gain: typing.SupportsFloat | typing.SupportsIndex = 0.01, adaptation_mode: harmonav._core.control.AdaptationMode = harmonav._core.control.AdaptationMode.per_step, supervisory: bool = True, v_bar: typing.SupportsFloat | typing.SupportsIndex = 0.5, name: str = 'axis', mf_count: typing.SupportsInt | typing.SupportsIndex = 5, error_range: typing.SupportsFloat | typing.SupportsIndex = 1.0, rate_range: typing.SupportsFloat | typing.SupportsIndex = 1.0, state_range: typing.SupportsFloat | typing.SupportsIndex = 10.0, singletons: AxisSingletons = AxisSingletons.ideal) -> harmonav._core.control.AdaptiveFuzzyController:
+    """
+    a controller for one robot axis q' = u (eq. 23): inputs, mf_count uniform MFs, gains 1 / range, singletons at the ideal control (eq. 5) or zero, error dynamics k_1 = pole, nu, u_s settings
     """
 def default_gain_range(source: harmonav._core.control.InputSource) -> tuple[float, float]:
     ...

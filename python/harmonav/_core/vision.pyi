@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['CameraModel', 'ContrastMethod', 'FloorAngleCamera', 'FloorAngleParams', 'FreeSide', 'ImagePath', 'ImagePlanner', 'PinholeCamera', 'PinholeParams', 'Pipeline', 'PipelineParams', 'PipelineStatus', 'PlanStatus', 'PlannerParams', 'ThresholdMethod', 'adjust_contrast', 'camera_from_json', 'contrast_table', 'gaussian_blur', 'geometric_mean_filter', 'get_num_threads', 'load_camera', 'save_camera', 'segment', 'set_num_threads', 'to_grey']
+__all__: list[str] = ['CameraModel', 'ContrastMethod', 'FloorAngleCamera', 'FloorAngleParams', 'FloorAppearance', 'FloorAppearanceParams', 'FreeSide', 'ImagePath', 'ImagePlanner', 'PinholeCamera', 'PinholeParams', 'Pipeline', 'PipelineParams', 'PipelineStatus', 'PlanStatus', 'PlannerParams', 'ThresholdMethod', 'adjust_contrast', 'camera_from_json', 'contrast_table', 'gaussian_blur', 'geometric_mean_filter', 'get_num_threads', 'load_camera', 'save_camera', 'segment', 'set_num_threads', 'to_grey']
 class ContrastMethod:
     """
     Step 4 of Algorithm 2
@@ -311,6 +311,122 @@ class PipelineParams:
         """
     @threshold.setter
     def threshold(self, arg0: ThresholdMethod) -> None:
+        ...
+class FloorAppearanceParams:
+    """
+    The floor appearance model: a (brightness, r, g) histogram learned in front
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['brightness_bins', 'chroma_bins', 'blur_kernel', 'min_share', 'region_height', 'region_width', 'update_rate', 'median_kernel']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default.
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def blur_kernel(self) -> int:
+        """
+        odd Gaussian kernel first [px]; 0: none
+        """
+    @blur_kernel.setter
+    def blur_kernel(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def brightness_bins(self) -> int:
+        """
+        bins of (R + G + B) / 3
+        """
+    @brightness_bins.setter
+    def brightness_bins(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def chroma_bins(self) -> int:
+        """
+        bins of each of r and g (chromaticity)
+        """
+    @chroma_bins.setter
+    def chroma_bins(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def median_kernel(self) -> int:
+        """
+        odd median filter of the binary [px]
+        """
+    @median_kernel.setter
+    def median_kernel(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_share(self) -> float:
+        """
+        a pixel is floor when the learned floor's share in its bin and the next ones reaches this
+        """
+    @min_share.setter
+    def min_share(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def region_height(self) -> float:
+        """
+        reference region: bottom share of the rows
+        """
+    @region_height.setter
+    def region_height(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def region_width(self) -> float:
+        """
+        reference region: middle share of the columns
+        """
+    @region_width.setter
+    def region_width(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def update_rate(self) -> float:
+        """
+        weight of a new look's reference pixels
+        """
+    @update_rate.setter
+    def update_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class FloorAppearance:
+    """
+    Floor appearance model: learns the floor in front of the robot, reads frames as floor (255) or not (0). Holds the GIL throughout: safe to share between threads.
+    """
+    def __init__(self, params: FloorAppearanceParams = ...) -> None:
+        ...
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
+    def classify(self, image: numpy.ndarray) -> numpy.typing.NDArray[numpy.uint8]:
+        """
+        The binary image (h, w) uint8: 255 where the frame reads as the learned floor.
+        """
+    def learn(self, image: numpy.ndarray, mask: typing.Any = None, only_floor: bool = False) -> int:
+        """
+        Learns the floor from the mask's non-zero pixels (None: the reference region); only_floor: only pixels that already read as floor. Returns the number of pixels learned.
+        """
+    def region(self, width: typing.SupportsInt | typing.SupportsIndex, height: typing.SupportsInt | typing.SupportsIndex) -> tuple[int, int, int, int]:
+        """
+        The reference region (x, y, width, height) of an image of this size.
+        """
+    def reset(self) -> None:
+        ...
+    @property
+    def learned(self) -> bool:
+        ...
+    @property
+    def params(self) -> FloorAppearanceParams:
         ...
 class Pipeline:
     """

@@ -8,21 +8,33 @@
 
 #include "harmonav/nav/platform.hpp"
 #include "harmonav/vision/camera.hpp"
+#include "harmonav/vision/floor_appearance.hpp"
 #include "harmonav/vision/pipeline.hpp"
 
 namespace harmonav::nav {
 
+//! What reads a frame as free floor.
+enum class FloorModel {
+  algorithm2,  //!< the paper's: Algorithm 2 (brightness against one threshold)
+  appearance,  //!< the floor appearance model learned in front of the robot (colour and brightness)
+  both,        //!< free only where both read floor
+};
+std::string to_string(FloorModel m);
+FloorModel floor_model_from_string(const std::string& name);  //!< throws ConfigError
+
 struct LookParams {
-  double look_time{0.0};       //!< time spent standing to take and process a frame [s]
-  double spin_speed{0.25};     //!< wheel speed of turns in place to look [m/s]
-  int record_frames_every{0};  //!< keep the camera and binary images of every n-th look (0: none)
-  void validate() const;       //!< throws ConfigError
+  FloorModel floor_model{FloorModel::both};
+  vision::FloorAppearanceParams appearance;  //!< the appearance model (floor_model appearance or both)
+  double look_time{0.0};                     //!< time spent standing to take and process a frame [s]
+  double spin_speed{0.25};                   //!< wheel speed of turns in place to look [m/s]
+  int record_frames_every{0};                //!< keep the camera and binary images of every n-th look (0: none)
+  void validate() const;                     //!< throws ConfigError
 };
 
 //! What one look saw.
 struct View {
   cv::Mat frame;   //!< the camera frame, at the camera model's size
-  cv::Mat binary;  //!< Algorithm 2's image: free floor 255, everything else 0
+  cv::Mat binary;  //!< the floor model's image (Algorithm 2's by default): free floor 255, everything else 0
 };
 
 class LookStage {
@@ -33,8 +45,11 @@ class LookStage {
   const LookParams& params() const noexcept { return params_; }
   //! Takes a frame where the robot stands, scales it to the camera model's size when only the
   //! resolution differs, and runs the pipeline. With FreeSide::floor the first frame decides
-  //! which side is free, for the rest of the run. False: the run ends, for `outcome` and `message`.
-  bool look(Platform& platform, View& view, Outcome& outcome, std::string& message);
+  //! which side is free, for the rest of the run. With the appearance model, the floor is learned
+  //! in front of the robot: from every pixel of the reference region when `floor_ahead_clear` (the
+  //! first look, the looks around the start) and before anything is learned, else from the region's
+  //! pixels that already read as floor. False: the run ends, for `outcome` and `message`.
+  bool look(Platform& platform, View& view, Outcome& outcome, std::string& message, bool floor_ahead_clear = false);
   //! The side taken as free floor (after the first look: the one decided then).
   vision::FreeSide free_side() const noexcept { return pipeline_.params().free_side; }
   //! The share of free pixels just in front of the robot (the bottom eighth of the image, its middle
@@ -49,6 +64,7 @@ class LookStage {
   std::shared_ptr<const vision::CameraModel> camera_;
   vision::Pipeline pipeline_;
   LookParams params_;
+  vision::FloorAppearance appearance_;
 };
 
 }  // namespace harmonav::nav

@@ -23,6 +23,7 @@
 #include "harmonav/nav/track.hpp"
 #include "harmonav/nav/world.hpp"
 #include "harmonav/robot/odometry.hpp"
+#include "harmonav/robot/servo.hpp"
 #include "harmonav/robot/wheels.hpp"
 #include "harmonav/vision/camera.hpp"
 #include "harmonav/vision/pipeline.hpp"
@@ -44,6 +45,11 @@ struct NavParams {
   //! each: at a slow sampling (1 s) a whole step's pivot turn read as one straight move would put
   //! the estimate far off the arc actually driven [s].
   double odometry_interval{0.1};
+  //! Between encoder pulses, each wheel's travel from its commanded speed, kept within the pulse
+  //! interval counted (the true travel lies in [n, n + 1) pulses): with few pulses per turn (4 on the
+  //! paper's robot, 5.5 cm each) whole pulses alone put the heading off by up to 0.18 rad. Off: eq. 25
+  //! on the counted pulses only (the paper's reading).
+  bool pulse_interpolation{true};
   double speed{0.4};  //!< v_ref: speed along the planned path of the reference signals [m/s]
   //! Slow v_ref down to the range of the controllers' r_m' input (1 / its input gain), not below min_auto_speed.
   bool auto_speed{true};
@@ -73,6 +79,9 @@ struct NavConfig {
   TrackParams track;
   RenderParams render;  //!< simulator: the camera
   robot::WheelParams wheels;
+  //! The wheels' servos: the simulated robot's wheels turn at the speed the servo model gives
+  //! for the pulse offset a wheel speed is sent as (dead band, 1 us steps, saturation).
+  robot::ServoCalibration servo;
   robot::OdometryParams odometry;
   robot::EncoderParams encoders;  //!< simulator: the encoders
   void validate() const;

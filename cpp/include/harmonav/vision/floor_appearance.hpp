@@ -1,0 +1,60 @@
+// harmonav::vision: a floor appearance model, beyond the paper's Algorithm 2 (which
+// reads a pixel's brightness against one threshold): the floor's colour and
+// brightness are learned from a reference region just in front of the robot, where
+// the floor is known to be clear, as a histogram over (brightness, chromaticity);
+// a pixel is floor when its bin (and its neighbours) holds enough of the learned
+// floor (appearance-based obstacle detection). Patterned floors are learned with all
+// their tiles; obstacles as bright as the floor but of another hue are told apart.
+// Not thread-safe: one model per navigation.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+namespace harmonav::vision {
+
+struct FloorAppearanceParams {
+  int brightness_bins{16};  //!< bins of (R + G + B) / 3 over [0, 256)
+  int chroma_bins{16};      //!< bins of each of r = R / (R + G + B) and g = G / (R + G + B) over [0, 1]
+  int blur_kernel{5};       //!< odd Gaussian kernel applied first [px]; 0: none
+  //! A pixel is floor when the learned floor's share in its bin and the bins next to it reaches
+  //! this [-] (of all learned pixels).
+  double min_share{0.002};
+  double region_height{1.0 / 6.0};  //!< reference region: the bottom share of the image's rows [-]
+  double region_width{0.6};         //!< ... its middle share of the columns [-]
+  //! Weight of a new look's reference pixels against what was learned before (slow changes of light) [-].
+  double update_rate{0.3};
+  int median_kernel{5};   //!< odd median filter of the binary image [px] (speckle); 0 or 1: none
+  void validate() const;  //!< throws ConfigError naming the field
+};
+
+class FloorAppearance {
+ public:
+  explicit FloorAppearance(FloorAppearanceParams params = {});  //!< throws ConfigError
+  const FloorAppearanceParams& params() const noexcept { return params_; }
+  //! The reference region of an image of this size (the bottom rows, the middle columns).
+  cv::Rect region(cv::Size size) const noexcept;
+  //! Learns the floor from `mask`'s non-zero pixels of `image` (8-bit, 1 or 3 channels BGR); an
+  //! empty mask: the reference region. `only_floor`: keep only pixels that already read as floor
+  //! (after the first learning: an obstacle that comes into the region is not learned as floor).
+  //! Returns the pixels learned. Throws ConfigError for a bad image.
+  int learn(const cv::Mat& image, const cv::Mat& mask = cv::Mat(), bool only_floor = false);
+  bool learned() const noexcept { return total_ > 0.0; }
+  //! The binary image: floor 255, everything else 0 (all 0 before anything is learned). Throws
+  //! ConfigError for a bad image.
+  void classify(const cv::Mat& image, cv::Mat& binary) const;
+  //! The learned floor's share in `bin`'s neighbourhood, per bin (bins in brightness, r, g order).
+  double share(int brightness_bin, int r_bin, int g_bin) const noexcept;
+  void reset() noexcept;
+
+ private:
+  cv::Mat prepare(const cv::Mat& image) const;  // blurred, 3 channels
+  int bin_of(const cv::Vec3b& bgr) const noexcept;
+  void smooth();
+  FloorAppearanceParams params_;
+  std::vector<double> hist_, smooth_;  // learned counts; their neighbourhood sums, as shares
+  double total_{0.0};
+};
+
+}  // namespace harmonav::vision
