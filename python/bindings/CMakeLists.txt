@@ -11,6 +11,7 @@ find_package(pybind11 2.12 CONFIG REQUIRED)
 # One binding file per namespace; module.cpp calls each bind_<namespace>().
 pybind11_add_module(_core MODULE
   module.cpp
+  interrupt.cpp
   bind_fuzzy.cpp
   bind_control.cpp
   bind_sim.cpp

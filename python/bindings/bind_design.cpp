@@ -5,6 +5,7 @@
 #include "harmonav/design/problem.hpp"
 #include "harmonav/design/training.hpp"
 #include "harmonav/error.hpp"
+#include "interrupt.hpp"
 
 namespace harmonav::python {
 
@@ -209,7 +210,8 @@ void bind_design(py::module_& m) {
 
   py::class_<ControllerDesignProblem, optim::Problem>(
       m, "ControllerDesignProblem",
-      "Design of one controller as an optim.Problem: harmony -> controller -> simulations -> IAE")
+      "Design of one controller as an optim.Problem: harmony -> controller -> simulations -> IAE.\n"
+      "Its calls release the GIL and are safe from many threads (the simulation counter is atomic).")
       .def(py::init<control::AdaptiveFuzzyController, sim::Plant, std::vector<TrainingCase>, HarmonyEncoding,
                     Strategy>(),
            py::kw_only(), py::arg("base"), py::arg("plant"), py::arg("cases"), py::arg("encoding"), py::arg("strategy"))
@@ -222,8 +224,7 @@ void bind_design(py::module_& m) {
       .def(
           "evaluate_candidate",
           [](const ControllerDesignProblem& p, const Eigen::VectorXd& z, std::optional<Strategy> s) {
-            py::gil_scoped_release release;
-            return p.evaluate_candidate(z, s ? *s : p.strategy());
+            return interruptible([&] { return p.evaluate_candidate(z, s ? *s : p.strategy()); });
           },
           py::arg("z"), py::arg("strategy") = py::none())
       .def(
@@ -232,19 +233,14 @@ void bind_design(py::module_& m) {
             // X: (m, d); returns (costs, rewritten X)
             Eigen::MatrixXd cols = X.transpose();
             Eigen::VectorXd out(cols.cols());
-            long spent;
-            {
-              py::gil_scoped_release release;
-              spent = p.evaluate(cols, out);
-            }
+            const long spent = interruptible([&] { return p.evaluate(cols, out); });
             return py::make_tuple(out, Eigen::MatrixXd(cols.transpose()), spent);
           },
           py::arg("X"), "the strategy on the rows of X: (costs, X with written-back theta, evaluations)")
       .def(
           "training_iae",
           [](const ControllerDesignProblem& p, const control::AdaptiveFuzzyController& c) {
-            py::gil_scoped_release release;
-            return p.training_iae(c);
+            return interruptible([&] { return p.training_iae(c); });
           },
           py::arg("controller"));
 
@@ -273,8 +269,7 @@ void bind_design(py::module_& m) {
         run.seed = seed;
         run.threads = threads;
         run.record_history = history;
-        py::gil_scoped_release release;
-        return design_controller(p, opt, run);
+        return interruptible([&] { return design_controller(p, opt, run); });
       },
       py::arg("problem"), py::arg("optimizer"), py::kw_only(), py::arg("seed") = 0, py::arg("threads") = 1,
       py::arg("record_history") = true, "run the optimiser on the design problem and deliver the controller");

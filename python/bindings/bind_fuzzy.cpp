@@ -45,6 +45,8 @@ std::string repr(const TSSystem& s) {
 }
 
 void bind_fuzzy(py::module_& m) {
+  m.attr("MAX_MFS_PER_INPUT") = kMaxMfsPerInput;
+  m.attr("MAX_RULES") = kMaxRules;
   py::enum_<MFType>(m, "MFType", "Kind of membership function")
       .value("triangle", MFType::triangle)
       .value("gaussian", MFType::gaussian)
@@ -112,7 +114,8 @@ void bind_fuzzy(py::module_& m) {
 
   py::class_<TSSystem>(m, "TSSystem",
                        "Zero-order Takagi-Sugeno fuzzy system (eq. 7): u = g_u * theta^T xi(g .* x), product\n"
-                       "t-norm, complete rule base numbered row-major (first input slowest)")
+                       "t-norm, complete rule base numbered row-major (first input slowest).\n"
+                       "Immutable once built: evaluate_many() releases the GIL and is safe from many threads.")
       .def(py::init([](std::vector<Partition> inputs, Eigen::VectorXd singletons, std::optional<Eigen::VectorXd> gains,
                        double output_gain) {
              return TSSystem(std::move(inputs), std::move(singletons), gains ? *gains : Eigen::VectorXd(), output_gain);

@@ -6,6 +6,7 @@
 #include "harmonav/nav/plan.hpp"
 #include "harmonav/nav/render.hpp"
 #include "harmonav/nav/world.hpp"
+#include "interrupt.hpp"
 #include "params.hpp"
 
 namespace harmonav::python {
@@ -113,7 +114,10 @@ void bind_nav(py::module_& m) {
       .field("ambient", &RenderParams::ambient)
       .field("seed", &RenderParams::seed)
       .done();
-  py::class_<Renderer>(m, "Renderer", "Renders the robot camera's view of a world")
+  py::class_<Renderer>(m, "Renderer",
+                       "Renders the robot camera's view of a world. render() releases the GIL; a Renderer is safe\n"
+                       "to share: concurrent calls take turns (it reuses per-pixel buffers, so a frame allocates\n"
+                       "nothing), each getting the frame a private Renderer gives. One per thread renders in parallel.")
       .def(py::init<std::shared_ptr<const vision::CameraModel>, RenderParams>(), py::arg("camera"),
            py::arg_v("params", RenderParams{}, "RenderParams()"))
       .def(
@@ -303,21 +307,17 @@ void bind_nav(py::module_& m) {
                                        {"score", pyrepr_double(r.score)},
                                        {"looks", std::to_string(r.looks)}});
       });
-  py::class_<Navigator>(m, "Navigator", "The see-plan-track loop in a simulated world")
+  py::class_<Navigator>(m, "Navigator",
+                        "The see-plan-track loop in a simulated world. run() releases the GIL and is safe from many\n"
+                        "threads at once: every run has its own simulated robot, renderer, pipeline and controllers'\n"
+                        "state, so runs in threads go in parallel and each gets what a sequential run gets.\n"
+                        "Ctrl-C stops a run within a step (KeyboardInterrupt); the Navigator stays usable.")
       .def(py::init<World, control::ControllerPair, std::shared_ptr<const vision::CameraModel>, NavConfig>(),
            py::arg("world"), py::arg("controllers"), py::arg("camera"), py::arg_v("config", NavConfig{}, "NavConfig()"))
       .def_property_readonly("world", &Navigator::world)
       .def_property_readonly("config", &Navigator::config)
       .def(
-          "run",
-          [](Navigator& n) {
-            NavResult r;
-            {
-              py::gil_scoped_release release;
-              r = n.run();
-            }
-            return r;
-          },
+          "run", [](Navigator& n) { return interruptible([&] { return n.run(); }); },
           "Runs one navigation (releases the GIL: runs in threads go in parallel)");
   m.def("barn_score", &barn_score, py::arg("success"), py::arg("time"), py::arg("optimal_time"));
 

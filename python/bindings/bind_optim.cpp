@@ -7,6 +7,7 @@
 #include "harmonav/optim/harmony_search.hpp"
 #include "harmonav/optim/pso.hpp"
 #include "harmonav/optim/test_functions.hpp"
+#include "interrupt.hpp"
 
 namespace harmonav::python {
 
@@ -116,8 +117,7 @@ Result run_minimize(const Optimizer& opt, const Problem& problem, std::uint64_t 
       return v.is_none() ? true : v.cast<bool>();
     };
   }
-  py::gil_scoped_release release;
-  return opt.minimize(problem, run);
+  return interruptible([&] { return opt.minimize(problem, run); });
 }
 
 //! The termination settings every optimiser's keyword constructor takes.
@@ -161,7 +161,10 @@ void bind_optim(py::module_& m) {
         return repr_call("Bounds", {{"lower", repr_vector(b.lower)}, {"upper", repr_vector(b.upper)}});
       });
 
-  py::class_<Problem>(m, "Problem", "A minimisation problem over a box: bounds and a batch cost")
+  py::class_<Problem>(m, "Problem",
+                      "A minimisation problem over a box: bounds and a batch cost. cost() releases the GIL; the\n"
+                      "bound problems are safe to share between threads (a FunctionProblem calls its Python\n"
+                      "function with the GIL, one call at a time).")
       .def_property_readonly("bounds", &Problem::bounds)
       .def_property_readonly("dimension", [](const Problem& p) { return p.bounds().dimension(); })
       .def_property_readonly("name", &Problem::name)
@@ -172,10 +175,7 @@ void bind_optim(py::module_& m) {
             const int d = p.bounds().dimension();
             const auto cols = as_columns(X, d);
             Eigen::VectorXd out(cols.cols());
-            {
-              py::gil_scoped_release release;
-              p.cost(cols, out);
-            }
+            interruptible([&] { p.cost(cols, out); });
             if (X.ndim() == 1) return py::float_(out[0]);
             return py::cast(out);
           },
@@ -254,7 +254,10 @@ void bind_optim(py::module_& m) {
                                     {"seconds", pyrepr_double(r.seconds)}});
       });
 
-  py::class_<Optimizer>(m, "Optimizer", "A minimiser of a Problem")
+  py::class_<Optimizer>(m, "Optimizer",
+                        "A minimiser of a Problem. An optimiser holds only its settings: minimize() releases the\n"
+                        "GIL and runs from several threads go in parallel, each as it would alone. Ctrl-C stops a\n"
+                        "run within an iteration (KeyboardInterrupt); the optimiser and the problem stay usable.")
       .def_property_readonly("name", &Optimizer::name)
       .def_property_readonly("batch_size", &Optimizer::batch_size, "candidates evaluated per iteration")
       .def_property_readonly("initial_size", &Optimizer::initial_size, "candidates evaluated to initialise")

@@ -5,6 +5,7 @@
 #include "harmonav/sim/reference.hpp"
 #include "harmonav/sim/simulation.hpp"
 #include "harmonav/sim/unicycle.hpp"
+#include "interrupt.hpp"
 
 namespace harmonav::python {
 
@@ -229,26 +230,22 @@ void bind_sim(py::module_& m) {
   m.def(
       "simulate",
       [](const control::AdaptiveFuzzyController& c, const Plant& p, const Reference& r, const SimulationOptions& o) {
-        py::gil_scoped_release release;
-        return simulate(c, p, r, o);
+        return interruptible([&] { return simulate(c, p, r, o); });
       },
       py::arg("controller"), py::arg("plant"), py::arg("reference"), py::arg("options") = SimulationOptions{},
-      "Algorithm 1: simulate the controller on the plant and return the IAE (eq. 11)");
+      "Algorithm 1: simulate the controller on the plant and return the IAE (eq. 11). Releases the GIL (the\n"
+      "controller, plant and reference are only read: simulations in threads go in parallel); Ctrl-C stops it.");
   m.def(
       "simulate",
       [](const control::AdaptiveFuzzyController& c, const Plant& p, const ReferenceTable& r,
-         const SimulationOptions& o) {
-        py::gil_scoped_release release;
-        return simulate(c, p, r, o);
-      },
+         const SimulationOptions& o) { return interruptible([&] { return simulate(c, p, r, o); }); },
       py::arg("controller"), py::arg("plant"), py::arg("reference"), py::arg("options") = SimulationOptions{});
   m.def("make_reference_table", &make_reference_table, py::arg("controller"), py::arg("reference"),
         py::arg("options") = SimulationOptions{});
   m.def(
       "simulate_ideal",
       [](const Plant& p, const Eigen::VectorXd& k, const Reference& r, const SimulationOptions& o) {
-        py::gil_scoped_release release;
-        return simulate_ideal(p, k, r, o);
+        return interruptible([&] { return simulate_ideal(p, k, r, o); });
       },
       py::arg("plant"), py::arg("k"), py::arg("reference"), py::arg("options") = SimulationOptions{},
       "the plant under the ideal control u* of eq. 5");

@@ -2,8 +2,10 @@
 #include <chrono>
 
 #include "harmonav/vision/camera.hpp"
+#include "harmonav/vision/image_limits.hpp"
 #include "harmonav/vision/pipeline.hpp"
 #include "harmonav/vision/planner.hpp"
+#include "interrupt.hpp"
 #include "params.hpp"
 
 namespace harmonav::python {
@@ -12,7 +14,7 @@ using namespace harmonav::vision;
 
 namespace {
 
-[[noreturn]] void raise_status(PipelineStatus s) {
+[[noreturn]] void raise_status(PipelineStatus s, const cv::Mat& image, const std::string& why) {
   switch (s) {
     case PipelineStatus::empty_image:
       throw ConfigError("image", "the image is empty");
@@ -20,8 +22,11 @@ namespace {
       throw ConfigError("image", "expected an 8-bit image");
     case PipelineStatus::bad_channels:
       throw ConfigError("image", "expected 1 (grey) or 3 (BGR) channels");
+    case PipelineStatus::too_large:
+      check_image_size(image.cols, image.rows, "image", "image");  // names the size and the limit
+      [[fallthrough]];
     default:
-      throw ConfigError("image", "the pipeline failed (" + to_string(s) + ")");
+      throw ConfigError("image", "the pipeline failed (" + to_string(s) + (why.empty() ? "" : ": " + why) + ")");
   }
 }
 
@@ -69,7 +74,8 @@ void bind_vision(py::module_& m) {
       .value("empty_image", PipelineStatus::empty_image)
       .value("bad_type", PipelineStatus::bad_type)
       .value("bad_channels", PipelineStatus::bad_channels)
-      .value("failed", PipelineStatus::failed);
+      .value("failed", PipelineStatus::failed)
+      .value("too_large", PipelineStatus::too_large);
 
   ParamsBinder<PipelineParams>(m, "PipelineParams", "Settings of Algorithm 2's stages")
       .field("blur_kernel", &PipelineParams::blur_kernel, "step 3: odd Gaussian kernel size [px]; 0: none")
@@ -86,7 +92,11 @@ void bind_vision(py::module_& m) {
       .field("free_side", &PipelineParams::free_side)
       .done();
 
-  py::class_<Pipeline>(m, "Pipeline", "Algorithm 2: camera frame -> binary image (free floor 255)")
+  py::class_<Pipeline>(m, "Pipeline",
+                       "Algorithm 2: camera frame -> binary image (free floor 255). run() releases the GIL; a\n"
+                       "Pipeline is safe to share: concurrent calls take turns (its working buffers are reused, so\n"
+                       "a frame of the same size allocates nothing), each getting the image a private Pipeline\n"
+                       "gives. For frames in parallel, one Pipeline per thread.")
       .def(py::init<PipelineParams>(), py::arg_v("params", PipelineParams{}, "PipelineParams()"))
       .def_property_readonly("params", &Pipeline::params)
       .def(
@@ -96,11 +106,12 @@ void bind_vision(py::module_& m) {
             cv::Mat header;
             auto out = new_image(in.rows, in.cols, 1, header);
             PipelineStatus s;
+            std::string why;
             {
               py::gil_scoped_release release;
-              s = p.run(in, header);
+              s = p.run(in, header, &why);
             }
-            if (s != PipelineStatus::ok) raise_status(s);
+            if (s != PipelineStatus::ok) raise_status(s, in, why);
             return out;
           },
           py::arg("image"), "The binary image (uint8, 255 free floor, 0 otherwise); the input is not copied.")
@@ -109,8 +120,9 @@ void bind_vision(py::module_& m) {
           [](Pipeline& p, const py::array& image) {
             const cv::Mat in = image_view(image, "image");
             PipelineStages st;
-            const PipelineStatus s = p.run(in, st);
-            if (s != PipelineStatus::ok) raise_status(s);
+            std::string why;
+            const PipelineStatus s = p.run(in, st, &why);
+            if (s != PipelineStatus::ok) raise_status(s, in, why);
             py::dict d;
             d["grey"] = to_array(st.grey);
             d["blurred"] = to_array(st.blurred);
@@ -129,11 +141,15 @@ void bind_vision(py::module_& m) {
             const cv::Mat in = image_view(image, "image");
             cv::Mat out;
             require(repeats >= 1, "repeats", "must be >= 1");
-            py::gil_scoped_release release;
-            p.run(in, out);
-            const auto t0 = std::chrono::steady_clock::now();
-            for (int k = 0; k < repeats; ++k) p.run(in, out);
-            return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / repeats;
+            return interruptible([&] {
+              p.run(in, out);
+              const auto t0 = std::chrono::steady_clock::now();
+              for (int k = 0; k < repeats; ++k) {
+                cancel::check();  // Ctrl-C
+                p.run(in, out);
+              }
+              return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / repeats;
+            });
           },
           py::arg("image"), py::arg("repeats") = 100,
           "Mean seconds per run() measured in C++ (for benchmarks: no Python in the loop).")
@@ -290,7 +306,8 @@ void bind_vision(py::module_& m) {
       .value("ok", PlanStatus::ok)
       .value("no_path", PlanStatus::no_path)
       .value("bad_image", PlanStatus::bad_image)
-      .value("bad_goal", PlanStatus::bad_goal);
+      .value("bad_goal", PlanStatus::bad_goal)
+      .value("failed", PlanStatus::failed, "an internal error; ImagePath.message says which");
   ParamsBinder<PlannerParams>(m, "PlannerParams", "Settings of the image-plane planner")
       .field("half_width", &PlannerParams::half_width, "[m]")
       .field("margin", &PlannerParams::margin, "[m]")
@@ -310,13 +327,17 @@ void bind_vision(py::module_& m) {
       .def_property_readonly("floor", [](const ImagePath& p) { return points(p.floor); })
       .def_readonly("length", &ImagePath::length)
       .def_readonly("cost", &ImagePath::cost)
+      .def_readonly("message", &ImagePath::message, "what went wrong (bad_image, bad_goal, failed)")
       .def("__bool__", [](const ImagePath& p) { return p.status == PlanStatus::ok; })
       .def("__repr__", [](const ImagePath& p) {
         return repr_call("ImagePath", {{"status", to_string(p.status)},
                                        {"waypoints", std::to_string(p.waypoints.size())},
                                        {"length", pyrepr_double(p.length)}});
       });
-  py::class_<ImagePlanner>(m, "ImagePlanner", "Path planning in the binary image (sect. 4.2)")
+  py::class_<ImagePlanner>(m, "ImagePlanner",
+                           "Path planning in the binary image (sect. 4.2). plan() releases the GIL; a planner is\n"
+                           "safe to share: concurrent calls take turns (its cell grids are reused), each getting the\n"
+                           "path a private planner gives; clear_cells and free_cells show the last plan of any thread.")
       .def(py::init<std::shared_ptr<const CameraModel>, PlannerParams>(), py::arg("camera"),
            py::arg_v("params", PlannerParams{}, "PlannerParams()"))
       .def_property_readonly("params", &ImagePlanner::params)
@@ -333,10 +354,9 @@ void bind_vision(py::module_& m) {
               py::gil_scoped_release release;
               p.plan(in, goal, path);
             }
-            if (path.status == PlanStatus::bad_image)
-              throw ConfigError("binary", "expected a " + std::to_string(p.camera().width()) + "x" +
-                                              std::to_string(p.camera().height()) + " one-channel 8-bit image");
-            if (path.status == PlanStatus::bad_goal) throw ConfigError("goal", "must be finite");
+            if (path.status == PlanStatus::bad_image) throw ConfigError("binary", path.message);
+            if (path.status == PlanStatus::bad_goal) throw ConfigError("goal", path.message);
+            if (path.status == PlanStatus::failed) throw ConfigError("binary", "the planner failed: " + path.message);
             return path;
           },
           py::arg("binary"), py::arg("goal"),

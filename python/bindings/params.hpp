@@ -10,6 +10,7 @@
 
 #include "common.hpp"
 #include "harmonav/error.hpp"
+#include "harmonav/vision/image_limits.hpp"
 
 namespace harmonav::python {
 
@@ -103,6 +104,8 @@ inline cv::Mat image_view(const py::array& array, const std::string& field, bool
     throw ConfigError(field, std::string("expected ") + (allow_colour ? "1 (grey) or 3 (BGR)" : "1") +
                                  " channels, got " + std::to_string(channels));
   if (array.shape(0) == 0 || array.shape(1) == 0) throw ConfigError(field, "the image is empty");
+  // before the sizes are narrowed to int: a 40000 x 40000 image is refused naming its size
+  vision::check_image_size(array.shape(1), array.shape(0), field, field);
   if (!(array.flags() & py::array::c_style))
     throw ConfigError(field, "the array must be C-contiguous (use numpy.ascontiguousarray)");
   return cv::Mat(static_cast<int>(array.shape(0)), static_cast<int>(array.shape(1)), CV_8UC(channels),

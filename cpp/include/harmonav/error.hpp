@@ -7,6 +7,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -80,6 +81,26 @@ inline void require_in_range(double value, double lo, double hi, const std::stri
   if (!(value >= lo && value <= hi))
     throw ConfigError(
         field, "must lie in [" + detail::to_text(lo) + ", " + detail::to_text(hi) + "], got " + detail::to_text(value));
+}
+
+//! A size in bytes for messages: "512 B", "3.2 MiB", "5.4 GiB".
+inline std::string byte_text(double bytes) {
+  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB"};
+  int u = 0;
+  while (bytes >= 1024.0 && u < 5) {
+    bytes /= 1024.0;
+    ++u;
+  }
+  char buf[48];
+  std::snprintf(buf, sizeof buf, u == 0 ? "%.0f %s" : "%.3g %s", bytes, units[u]);
+  return buf;
+}
+
+//! Resource limits, checked before anything is allocated: throws ConfigError(field,
+//! "<what> would take <bytes>, more than the limit of <limit>") unless bytes <= limit.
+inline void require_memory(double bytes, double limit, const std::string& field, const std::string& what) {
+  if (!(bytes <= limit))
+    throw ConfigError(field, what + " would take " + byte_text(bytes) + ", more than the limit of " + byte_text(limit));
 }
 
 //! Index-qualified field name: indexed("peaks", 2) == "peaks[2]".

@@ -1,1 +1,1 @@
-target_sources(harmonav_core PRIVATE io.cpp json.cpp)
+target_sources(harmonav_core PRIVATE io.cpp json.cpp cancel.cpp)

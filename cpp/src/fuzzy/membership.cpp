@@ -71,6 +71,9 @@ double MembershipFunction::operator()(double x) const noexcept {
 // ------------------------------------------------------------------ Partition
 
 Partition Partition::triangular(std::vector<double> inner_peaks, std::vector<double> inner_flags) {
+  require(inner_peaks.size() + 2 <= static_cast<std::size_t>(kMaxMfsPerInput), "inner_peaks",
+          std::to_string(inner_peaks.size()) + " inner peaks make more than the limit of " +
+              std::to_string(kMaxMfsPerInput) + " MFs per input");
   const int inner = static_cast<int>(inner_peaks.size());
   if (inner_flags.empty()) inner_flags.assign(inner_peaks.size(), 1.0);
   require(inner_flags.size() == inner_peaks.size(), "inner_flags",
@@ -109,7 +112,8 @@ Partition Partition::triangular(std::vector<double> inner_peaks, std::vector<dou
 }
 
 Partition Partition::uniform(int mf_count) {
-  require(mf_count >= 2, "mf_count", "a triangular partition needs at least 2 MFs, got " + std::to_string(mf_count));
+  require(mf_count >= 2 && mf_count <= kMaxMfsPerInput, "mf_count",
+          "must lie in [2, " + std::to_string(kMaxMfsPerInput) + "] (MFs per input), got " + std::to_string(mf_count));
   std::vector<double> inner;
   for (int j = 1; j + 1 < mf_count; ++j) inner.push_back(-1.0 + 2.0 * j / (mf_count - 1));
   return triangular(std::move(inner));
@@ -117,6 +121,9 @@ Partition Partition::uniform(int mf_count) {
 
 Partition Partition::from_functions(std::vector<MembershipFunction> functions) {
   require(!functions.empty(), "functions", "needs at least one membership function");
+  require(functions.size() <= static_cast<std::size_t>(kMaxMfsPerInput), "functions",
+          std::to_string(functions.size()) + " MFs, more than the limit of " + std::to_string(kMaxMfsPerInput) +
+              " per input");
   Partition p;
   p.triangular_ = false;
   p.size_ = static_cast<int>(functions.size());

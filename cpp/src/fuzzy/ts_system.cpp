@@ -20,7 +20,8 @@ TSSystem::TSSystem(std::vector<Partition> inputs, Eigen::VectorXd singletons, Ei
     stride_[i] = static_cast<int>(rules);
     rules *= inputs_[i].size();
     max_fired_ *= inputs_[i].max_fired();
-    require(rules <= 1000000, "inputs", "the complete rule base would exceed 1e6 rules");
+    require(rules <= kMaxRules, "inputs",
+            "the complete rule base would have more than the limit of " + std::to_string(kMaxRules) + " rules");
   }
   rule_count_ = static_cast<int>(rules);
   if (gains_.size() == 0) gains_ = Eigen::VectorXd::Ones(r);

@@ -23,16 +23,28 @@ void FloorMapParams::validate() const {
   require(row_step >= 1, "row_step", "must be >= 1");
 }
 
+void FloorMap::check_area(const Eigen::Vector4d& area, const FloorMapParams& params) {
+  params.validate();
+  require(area.allFinite() && area[2] > area[0] && area[3] > area[1], "area", "needs min < max on both axes");
+  const double w = area[2] - area[0] + 2 * params.margin, h = area[3] - area[1] + 2 * params.margin;
+  // in doubles, before anything is narrowed to int: a goal 1e6 m away must not wrap
+  const double cells = std::ceil(w / params.resolution) * std::ceil(h / params.resolution);
+  require(cells <= kMaxMapCells, "area",
+          "the floor map of " + detail::to_text(w) + " m x " + detail::to_text(h) + " m at " +
+              detail::to_text(params.resolution) + " m per cell would have " + detail::to_text(cells) +
+              " cells, more than the limit of " + detail::to_text(kMaxMapCells) +
+              " (is the goal that far? a coarser map.resolution covers more)");
+}
+
 FloorMap::FloorMap(const Eigen::Vector4d& area, std::shared_ptr<const vision::CameraModel> camera,
                    FloorMapParams params)
     : camera_(std::move(camera)), params_(params) {
   if (!camera_) throw ConfigError("camera", "missing");
   params_.validate();
-  require(area.allFinite() && area[2] > area[0] && area[3] > area[1], "area", "needs min < max on both axes");
+  check_area(area, params_);
   origin_ = {area[0] - params_.margin, area[1] - params_.margin};
   cols_ = static_cast<int>(std::ceil((area[2] - area[0] + 2 * params_.margin) / params_.resolution));
   rows_ = static_cast<int>(std::ceil((area[3] - area[1] + 2 * params_.margin) / params_.resolution));
-  require(static_cast<double>(rows_) * cols_ <= 2.5e7, "resolution", "the map would exceed 25 million cells");
   log_odds_ = cv::Mat::zeros(rows_, cols_, CV_32F);
   seen_ = cv::Mat::zeros(rows_, cols_, CV_8U);
   stamp_.assign(static_cast<std::size_t>(rows_) * cols_, -1);

@@ -41,10 +41,11 @@ bool LookStage::look(Platform& platform, View& view, Outcome& outcome, std::stri
     cv::resize(frame, scaled, cv::Size(camera_->width(), camera_->height()), 0, 0, cv::INTER_AREA);
     frame = scaled;
   }
-  const vision::PipelineStatus ps = pipeline_.run(frame, view.binary);
+  std::string why;
+  const vision::PipelineStatus ps = pipeline_.run(frame, view.binary, &why);
   if (ps != vision::PipelineStatus::ok) {
     outcome = Outcome::error;
-    message = "pipeline: " + vision::to_string(ps);
+    message = "pipeline: " + vision::to_string(ps) + (why.empty() ? "" : ": " + why);
     return false;
   }
   // FreeSide::floor: the floor the robot starts on decides, once (a later view filled by an

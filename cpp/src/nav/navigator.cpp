@@ -38,9 +38,14 @@ Feedback feedback_from_string(const std::string& name) {
 
 void NavParams::validate() const {
   require_positive(dt, "dt");
+  require(dt >= kMinNavDt, "dt",
+          "must be >= " + detail::to_text(kMinNavDt) + " s (the shortest sampling time), got " + detail::to_text(dt));
   require(substeps >= 1 && substeps <= 1000, "substeps", "must lie in [1, 1000], got " + std::to_string(substeps));
   require_positive(speed, "speed");
   require_positive(time_limit, "time_limit");
+  // the step log holds one row per sampling step: its size is known before the run starts
+  require_memory(std::ceil(time_limit / dt) * sizeof(StepRecord), kMaxStepLogBytes, "time_limit",
+                 "the step log of " + detail::to_text(std::ceil(time_limit / dt)) + " steps (time_limit / dt)");
   if (!(stall_time >= 0.0) || !std::isfinite(stall_time))
     throw ConfigError("stall_time", "must be >= 0 (0: off), got " + detail::to_text(stall_time));
   require_positive(stall_progress, "stall_progress");
@@ -77,6 +82,7 @@ Navigator::Navigator(World world, control::ControllerPair controllers,
   config_.validate();
   world_.validate();
   pilot_ = std::make_shared<const Pilot>(std::move(controllers), camera_, config_);
+  pilot_->check(mission());
   const double clearance = world_.clearance({world_.start.x, world_.start.y}, 0.0) - config_.loop.robot_radius;
   if (clearance < 0.0) {
     const int k = world_.nearest({world_.start.x, world_.start.y}, 0.0);
@@ -162,15 +168,19 @@ class SimulatedPlatform final : public Platform {
 
 }  // namespace
 
+Mission Navigator::mission() const {
+  Mission mission;
+  mission.start = world_.start;
+  mission.goal = world_.goal;
+  mission.goal_tolerance = world_.goal_tolerance;
+  mission.optimal_length = std::isfinite(world_.reference_path_length) ? world_.reference_path_length : 0.0;
+  return mission;
+}
+
 NavResult Navigator::run() noexcept {
   try {
     SimulatedPlatform platform(world_, camera_, config_);
-    Mission mission;
-    mission.start = world_.start;
-    mission.goal = world_.goal;
-    mission.goal_tolerance = world_.goal_tolerance;
-    mission.optimal_length = std::isfinite(world_.reference_path_length) ? world_.reference_path_length : 0.0;
-    return pilot_->run(platform, mission);
+    return pilot_->run(platform, mission());
   } catch (const std::exception& e) {
     NavResult res;
     res.outcome = Outcome::error;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "harmonav/cancel.hpp"
 #include "harmonav/error.hpp"
 #include "harmonav/sim/unicycle.hpp"
 
@@ -31,9 +32,6 @@ Pilot::Pilot(control::ControllerPair controllers, std::shared_ptr<const vision::
   }
 }
 
-namespace {
-
-//! The map's area: the mission's, or the start and goal's bounding box.
 Eigen::Vector4d map_area(const Mission& m) {
   Eigen::Vector4d area = m.area;
   if (!(area[2] > area[0] && area[3] > area[1]))
@@ -41,6 +39,10 @@ Eigen::Vector4d map_area(const Mission& m) {
                            std::max(m.start.x, m.goal.x()) + 1e-3, std::max(m.start.y, m.goal.y()) + 1e-3);
   return area;
 }
+
+void Pilot::check(const Mission& mission) const { FloorMap::check_area(map_area(mission), config_.map); }
+
+namespace {
 
 //! One navigation: the stages and the state they share over the run.
 class Run {
@@ -68,6 +70,7 @@ class Run {
   void execute() {
     View view;
     while (!done_) {
+      if (cancel::requested()) return finish(Outcome::stopped, "interrupted");  // Ctrl-C (harmonav/cancel.hpp)
       if (platform_.time() >= L_.time_limit) {
         finish(Outcome::timeout, "time limit reached");
         break;
@@ -108,6 +111,11 @@ class Run {
         res_.looks_log.push_back(std::move(lr));
         spin(plan.turn);
         continue;
+      }
+      if (plan.status == vision::PlanStatus::failed || plan.status == vision::PlanStatus::bad_image ||
+          plan.status == vision::PlanStatus::bad_goal) {
+        finish(Outcome::error, "planner: " + vision::to_string(plan.status) + ": " + plan.message);
+        break;
       }
       if (plan.status != vision::PlanStatus::ok) {
         if (no_path_since_ < 0) {
@@ -179,6 +187,7 @@ class Run {
 
   // One sampling step with the wheel speeds held; false when the run ends.
   bool advance(StepRecord& rec, const robot::WheelSpeeds& ws, double duration) {
+    if (cancel::requested()) return finish(Outcome::stopped, "interrupted"), false;  // Ctrl-C (harmonav/cancel.hpp)
     const sim::Pose before = measured();
     const DriveResult d = platform_.drive(ws, duration, rec);
     if (!d.ok) {

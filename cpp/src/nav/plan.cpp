@@ -6,6 +6,7 @@
 #include <limits>
 #include <queue>
 
+#include "harmonav/cancel.hpp"
 #include "harmonav/error.hpp"
 #include "harmonav/nav/frames.hpp"
 #include "harmonav/robot/wheels.hpp"
@@ -141,7 +142,8 @@ std::vector<Eigen::Vector2d> GridPlanner::plan(FloorMap& map, const Eigen::Vecto
     const int dr8[8] = {-1, 1, 0, 0, -1, -1, 1, 1}, dc8[8] = {0, 0, -1, 1, -1, 1, -1, 1};
     const double len8[8] = {1, 1, 1, 1, std::sqrt(2.0), std::sqrt(2.0), std::sqrt(2.0), std::sqrt(2.0)};
     bool found = false;
-    while (!open.empty()) {
+    for (long expanded = 0; !open.empty(); ++expanded) {
+      if ((expanded & 4095) == 0 && cancel::requested()) return {};  // Ctrl-C (harmonav/cancel.hpp)
       const auto [f, ki] = open.top();
       open.pop();
       const std::size_t k = static_cast<std::size_t>(ki);
@@ -229,6 +231,7 @@ class ImagePathPlanner final : public PathPlanner {
     }
     vision::ImagePath ip;
     out.status = planner_.plan(*q.binary, goal_r, ip);
+    out.message = ip.message;
     if (out.status == vision::PlanStatus::ok) {
       for (const auto& f : ip.floor) out.path.push_back(frame.to_world(f));
       out.pixels = ip.pixels;

@@ -97,7 +97,9 @@ Colour Renderer::floor_colour(const FloorStyle& s, double x, double y) noexcept 
 
 bool Renderer::render(const World& world, const sim::Pose& pose, double t, cv::Mat& frame) noexcept {
   const int w = camera_->width(), h = camera_->height();
+  std::unique_lock<std::mutex> lock;
   try {
+    lock = lock_.hold();
     frame.create(h, w, CV_8UC3);
   } catch (...) {
     return false;

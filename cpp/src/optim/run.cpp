@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "harmonav/cancel.hpp"
 #include "harmonav/error.hpp"
 
 namespace harmonav::optim {
@@ -59,6 +60,7 @@ Run::Run(std::string optimizer, const Problem& problem, const Termination& termi
 }
 
 void Run::evaluate(Eigen::Ref<Eigen::MatrixXd> X, Eigen::Ref<Eigen::VectorXd> out) {
+  cancel::check();  // Ctrl-C between iterations (the simulations poll within them)
   const int m = static_cast<int>(X.cols());
   long spent = 0;
   if (!parallel_ || m < 2) {

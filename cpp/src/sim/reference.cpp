@@ -5,6 +5,7 @@
 #include <sstream>
 #include <variant>
 
+#include "harmonav/cancel.hpp"
 #include "harmonav/error.hpp"
 
 namespace harmonav::sim {
@@ -277,10 +278,17 @@ ReferenceTable::ReferenceTable(const Reference& reference, int order, double dt,
   require_positive(dt, "dt");
   require(steps >= 0, "steps", "must be >= 0");
   require(points_per_step >= 1, "points_per_step", "must be >= 1");
+  require_memory(reference_table_bytes(order, steps, points_per_step), kMaxReferenceTableBytes, "steps",
+                 "a reference table of " + std::to_string(steps) + " steps");
   const long rows = steps * points_per_step + 1;
-  data_.resize(static_cast<std::size_t>(rows) * (order + 1));
+  const std::size_t width = static_cast<std::size_t>(order) + 1;
+  data_.reserve(static_cast<std::size_t>(rows) * width);  // filled block by block: Ctrl-C does not wait for it
   const double h = dt / points_per_step;
   for (long i = 0; i < rows; ++i) {
+    if ((i & 4095) == 0) {
+      cancel::check();  // Ctrl-C (harmonav/cancel.hpp)
+      data_.resize(std::min<std::size_t>(static_cast<std::size_t>(rows), static_cast<std::size_t>(i) + 4096) * width);
+    }
     double* out = data_.data() + i * (order + 1);
     reference.evaluate(static_cast<double>(i) * h, order, out);
     for (int d = 0; d <= order; ++d)

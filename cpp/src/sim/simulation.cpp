@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "harmonav/cancel.hpp"
 #include "harmonav/error.hpp"
 #include "harmonav/sim/rk4.hpp"
 
@@ -35,8 +36,11 @@ bool state_ok(const double* q, int n, double bound) noexcept {
 }
 
 Traces make_traces(long steps, int n, int rules) {
-  Traces tr;
   const Eigen::Index rows = steps + 1;
+  // t, r (n + 1), q (n), e, u, u_c, u_s, v_e and theta (rules) per row
+  require_memory(static_cast<double>(rows) * (2.0 * n + 7.0 + rules) * sizeof(double), kMaxTraceBytes, "record",
+                 "the traces of " + std::to_string(rows) + " steps (t_final / dt; record=False keeps the IAE only)");
+  Traces tr;
   tr.t.setZero(rows);
   tr.r.setZero(rows, n + 1);
   tr.q.setZero(rows, n);
@@ -125,6 +129,7 @@ SimulationResult run(const Model& m, const AdaptiveFuzzyController& ctrl, const 
 
   double iae = 0.0;
   for (long k = 0;; ++k) {
+    if ((k & 63) == 0) cancel::check();  // Ctrl-C (harmonav/cancel.hpp)
     const double t = static_cast<double>(k) * dt;
     const double* r = ref.row(k * pps);
     const ControlSignal s = ctrl.evaluate(q, r, theta, ws);
@@ -195,6 +200,8 @@ ReferenceTable make_reference_table(const AdaptiveFuzzyController& controller, c
                                     const SimulationOptions& options) {
   options.validate();
   const int pps = controller.adaptation().mode == AdaptationMode::continuous ? 2 * options.substeps : 1;
+  require_memory(reference_table_bytes(controller.order(), options.steps(), pps), kMaxReferenceTableBytes, "t_final",
+                 "the reference table of " + std::to_string(options.steps()) + " steps (t_final / dt)");
   return ReferenceTable(reference, controller.order(), options.dt, options.steps(), pps);
 }
 
@@ -215,6 +222,8 @@ SimulationResult simulate_ideal(const Plant& plant, const Eigen::VectorXd& k, co
   const int n = plant.order();
   require(k.size() == n, "k", "needs " + std::to_string(n) + " gains, got " + std::to_string(k.size()));
   require(opt.q0.size() == 0 || opt.q0.size() == n, "q0", "needs " + std::to_string(n) + " values");
+  require_memory(reference_table_bytes(n, opt.steps(), 1), kMaxReferenceTableBytes, "t_final",
+                 "the reference table of " + std::to_string(opt.steps()) + " steps (t_final / dt)");
   const ReferenceTable ref(reference, n, opt.dt, opt.steps(), 1);
   const long N = opt.steps();
   SimulationResult res;
@@ -224,6 +233,7 @@ SimulationResult simulate_ideal(const Plant& plant, const Eigen::VectorXd& k, co
   Rk4Scratch scratch(n);
   double iae = 0.0;
   for (long s = 0;; ++s) {
+    if ((s & 63) == 0) cancel::check();  // Ctrl-C (harmonav/cancel.hpp)
     const double t = static_cast<double>(s) * opt.dt;
     const double* r = ref.row(s);
     for (int i = 0; i < n; ++i) e[i] = r[i] - q[i];

@@ -7,6 +7,7 @@
 #include "harmonav/error.hpp"
 #include "harmonav/io.hpp"
 #include "harmonav/json.hpp"
+#include "harmonav/vision/image_limits.hpp"
 
 namespace harmonav::vision {
 
@@ -23,9 +24,7 @@ void FloorAngleParams::validate() const {
   require_positive(blind_distance, "blind_distance");
   require_positive(view_depth, "view_depth");
   require_positive(lateral_reach, "lateral_reach");
-  require(width >= 2 && width <= 100000, "width", "must lie in [2, 100000], got " + std::to_string(width));
-  require(height_px >= 2 && height_px <= 100000, "height_px",
-          "must lie in [2, 100000], got " + std::to_string(height_px));
+  check_image_size(width, height_px, "width", "height_px", 2);
 }
 
 FloorAngleCamera::FloorAngleCamera(FloorAngleParams params) : p_(params) {
@@ -101,8 +100,7 @@ std::string FloorAngleCamera::describe() const {
 // ------------------------------------------------------------------ pinhole
 
 void PinholeParams::validate() const {
-  require(width >= 2 && width <= 100000, "width", "must lie in [2, 100000], got " + std::to_string(width));
-  require(height >= 2 && height <= 100000, "height", "must lie in [2, 100000], got " + std::to_string(height));
+  check_image_size(width, height, "width", "height", 2);
   require_positive(fx, "fx");
   require_positive(fy, "fy");
   require_finite(cx, "cx");

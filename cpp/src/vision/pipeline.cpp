@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "harmonav/error.hpp"
+#include "harmonav/vision/image_limits.hpp"
 
 namespace harmonav::vision {
 
@@ -71,29 +72,48 @@ std::string to_string(PipelineStatus s) {
       return "bad_channels";
     case PipelineStatus::failed:
       return "failed";
+    case PipelineStatus::too_large:
+      return "too_large";
   }
   return "?";
 }
 
+void check_kernel(int kernel, const std::string& field) {
+  if (kernel == 0 || kernel == 1) return;
+  if (kernel < 3 || kernel % 2 == 0 || kernel > 255)
+    throw ConfigError(field, "must be 0, 1 or an odd size in [3, 255], got " + std::to_string(kernel));
+}
+
+void check_contrast(double gain, double pivot, const std::string& gain_field, const std::string& pivot_field) {
+  require_positive(gain, gain_field);
+  require_in_range(pivot, 0.0, 255.0, pivot_field);
+}
+
+void check_image(const cv::Mat& image, const std::string& field, int channels) {
+  if (image.empty()) throw ConfigError(field, "the image is empty");
+  check_image_size(image.cols, image.rows, field, field);
+  if (image.depth() != CV_8U) throw ConfigError(field, "expected an 8-bit image");
+  if (channels == 0 ? (image.channels() != 1 && image.channels() != 3) : image.channels() != channels)
+    throw ConfigError(field, std::string("expected ") +
+                                 (channels == 0 ? "1 (grey) or 3 (BGR)" : std::to_string(channels)) +
+                                 " channels, got " + std::to_string(image.channels()));
+}
+
 void PipelineParams::validate() const {
-  auto odd_or_zero = [](int k, const char* field, bool one_ok) {
-    if (k == 0 || (one_ok && k == 1)) return;
-    if (k < 0 || k % 2 == 0 || k > 255)
-      throw ConfigError(field, "must be 0 or an odd size in [1, 255], got " + std::to_string(k));
-  };
-  odd_or_zero(blur_kernel, "blur_kernel", true);
+  check_kernel(blur_kernel, "blur_kernel");
   require_non_negative(blur_sigma, "blur_sigma");
-  require_positive(contrast_gain, "contrast_gain");
-  require_in_range(contrast_pivot, 0.0, 255.0, "contrast_pivot");
-  odd_or_zero(geometric_mean_kernel, "geometric_mean_kernel", true);
+  check_contrast(contrast_gain, contrast_pivot);
+  check_kernel(geometric_mean_kernel, "geometric_mean_kernel");
   require_in_range(fixed_threshold, 0.0, 255.0, "fixed_threshold");
   require_in_range(min_class_separation, 0.0, 255.0, "min_class_separation");
-  if (adaptive_block < 3 || adaptive_block % 2 == 0)
-    throw ConfigError("adaptive_block", "must be an odd size >= 3, got " + std::to_string(adaptive_block));
+  if (adaptive_block < 3 || adaptive_block % 2 == 0 || adaptive_block > kMaxImageSide)
+    throw ConfigError("adaptive_block", "must be an odd size in [3, " + std::to_string(kMaxImageSide) + "], got " +
+                                            std::to_string(adaptive_block));
   require_finite(adaptive_offset, "adaptive_offset");
 }
 
 void to_grey(const cv::Mat& image, cv::Mat& grey) {
+  check_image(image, "image", 0);
   if (image.channels() == 3)
     cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);  // Algorithm 2, step 2
   else
@@ -101,6 +121,9 @@ void to_grey(const cv::Mat& image, cv::Mat& grey) {
 }
 
 void gaussian_blur(const cv::Mat& grey, cv::Mat& out, int kernel, double sigma) {
+  check_image(grey, "grey");
+  check_kernel(kernel, "kernel");
+  require_non_negative(sigma, "sigma");
   if (kernel <= 1) {
     grey.copyTo(out);
     return;
@@ -109,6 +132,7 @@ void gaussian_blur(const cv::Mat& grey, cv::Mat& out, int kernel, double sigma) 
 }
 
 cv::Mat contrast_table(double gain, double pivot) {
+  check_contrast(gain, pivot, "gain", "pivot");
   cv::Mat lut(1, 256, CV_8U);
   for (int k = 0; k < 256; ++k) {
     const double v = std::floor(pivot + gain * (k - pivot) + 0.5);
@@ -118,6 +142,8 @@ cv::Mat contrast_table(double gain, double pivot) {
 }
 
 void adjust_contrast(const cv::Mat& grey, cv::Mat& out, ContrastMethod method, double gain, double pivot) {
+  check_image(grey, "grey");
+  if (method == ContrastMethod::linear) check_contrast(gain, pivot, "gain", "pivot");
   switch (method) {  // step 4
     case ContrastMethod::none:
       grey.copyTo(out);
@@ -199,6 +225,8 @@ void box_mean(const cv::Mat& in, cv::Mat& out, int kernel, std::vector<float>& r
 }  // namespace
 
 void geometric_mean_filter(const cv::Mat& grey, cv::Mat& out, int kernel, cv::Mat& logs, cv::Mat& mean) {
+  check_image(grey, "grey");
+  check_kernel(kernel, "kernel");
   if (kernel <= 1) {
     grey.copyTo(out);
     return;
@@ -212,6 +240,7 @@ void geometric_mean_filter(const cv::Mat& grey, cv::Mat& out, int kernel, cv::Ma
 }
 
 double otsu_threshold(const cv::Mat& grey, double* mean_below, double* mean_above) {
+  check_image(grey, "grey");
   // Four interleaved histograms (no store-to-load stalls on runs of equal pixels).
   int h4[4][256] = {{0}};
   for (int r = 0; r < grey.rows; ++r) {
@@ -264,6 +293,8 @@ double otsu_threshold(const cv::Mat& grey, double* mean_below, double* mean_abov
 }
 
 double segment(const cv::Mat& grey, cv::Mat& binary, const PipelineParams& p, bool* single_class, FreeSide* used) {
+  check_image(grey, "grey");
+  p.validate();
   if (p.free_side == FreeSide::floor) {
     PipelineParams bright = p;
     bright.free_side = FreeSide::bright;
@@ -308,31 +339,40 @@ Pipeline::Pipeline(PipelineParams params) : params_(params) { params_.validate()
 
 PipelineStatus Pipeline::check(const cv::Mat& image) noexcept {
   if (image.empty() || image.rows == 0 || image.cols == 0) return PipelineStatus::empty_image;
+  if (image.cols > kMaxImageSide || image.rows > kMaxImageSide ||
+      static_cast<long long>(image.cols) * image.rows > kMaxImagePixels)
+    return PipelineStatus::too_large;
   if (image.depth() != CV_8U) return PipelineStatus::bad_type;
   if (image.channels() != 1 && image.channels() != 3) return PipelineStatus::bad_channels;
   return PipelineStatus::ok;
 }
 
-PipelineStatus Pipeline::run(const cv::Mat& image, PipelineStages& s) noexcept {
+PipelineStatus Pipeline::run(const cv::Mat& image, PipelineStages& s, std::string* error) noexcept {
   const PipelineStatus status = check(image);
   if (status != PipelineStatus::ok) return status;
   try {
+    const auto lock = lock_.hold();
     to_grey(image, s.grey);
     gaussian_blur(s.grey, s.blurred, params_.blur_kernel, params_.blur_sigma);
     adjust_contrast(s.blurred, s.contrast, params_.contrast, params_.contrast_gain, params_.contrast_pivot);
     geometric_mean_filter(s.contrast, s.geometric_mean, params_.geometric_mean_kernel, logs_, mean_);
     s.threshold = segment(s.geometric_mean, s.binary, params_, &s.single_class, &s.free_side);
     last_side_ = s.free_side;
+  } catch (const std::exception& e) {
+    if (error) *error = e.what();
+    return PipelineStatus::failed;
   } catch (...) {
+    if (error) *error = "unknown error";
     return PipelineStatus::failed;
   }
   return PipelineStatus::ok;
 }
 
-PipelineStatus Pipeline::run(const cv::Mat& image, cv::Mat& binary) noexcept {
+PipelineStatus Pipeline::run(const cv::Mat& image, cv::Mat& binary, std::string* error) noexcept {
   const PipelineStatus status = check(image);
   if (status != PipelineStatus::ok) return status;
   try {
+    const auto lock = lock_.hold();
     PipelineStages& s = work_;
     to_grey(image, s.grey);
     gaussian_blur(s.grey, s.blurred, params_.blur_kernel, params_.blur_sigma);
@@ -357,7 +397,11 @@ PipelineStatus Pipeline::run(const cv::Mat& image, cv::Mat& binary) noexcept {
     }
     s.threshold = segment(s.geometric_mean, binary, params_, &s.single_class, &s.free_side);
     last_side_ = s.free_side;
+  } catch (const std::exception& e) {
+    if (error) *error = e.what();
+    return PipelineStatus::failed;
   } catch (...) {
+    if (error) *error = "unknown error";
     return PipelineStatus::failed;
   }
   return PipelineStatus::ok;

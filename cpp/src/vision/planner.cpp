@@ -23,6 +23,8 @@ std::string to_string(PlanStatus s) {
       return "bad_image";
     case PlanStatus::bad_goal:
       return "bad_goal";
+    case PlanStatus::failed:
+      return "failed";
   }
   return "?";
 }
@@ -102,10 +104,20 @@ PlanStatus ImagePlanner::plan(const cv::Mat& binary, const Eigen::Vector2d& goal
     path.status = s;
     return s;
   };
-  if (binary.empty() || binary.type() != CV_8UC1 || binary.cols != camera_->width() || binary.rows != camera_->height())
+  if (binary.empty() || binary.type() != CV_8UC1 || binary.cols != camera_->width() ||
+      binary.rows != camera_->height()) {
+    path.message = "expected a " + std::to_string(camera_->width()) + " x " + std::to_string(camera_->height()) +
+                   " one-channel 8-bit image, got " + std::to_string(binary.cols) + " x " +
+                   std::to_string(binary.rows) + " with " + std::to_string(binary.channels()) + " channel(s)" +
+                   (binary.depth() == CV_8U ? "" : ", not 8-bit");
     return fail(PlanStatus::bad_image);
-  if (!goal.allFinite()) return fail(PlanStatus::bad_goal);
+  }
+  if (!goal.allFinite()) {
+    path.message = "must be finite, got (" + detail::to_text(goal.x()) + ", " + detail::to_text(goal.y()) + ")";
+    return fail(PlanStatus::bad_goal);
+  }
   try {
+    const auto lock = lock_.hold();
     const int R = rows_, C = cols_, cs = cell_;
     const int v_offset = binary.rows - R * cs;
     // Cells whose pixels are all free.
@@ -330,8 +342,14 @@ PlanStatus ImagePlanner::plan(const cv::Mat& binary, const Eigen::Vector2d& goal
     }
     path.status = PlanStatus::ok;
     return PlanStatus::ok;
+  } catch (const std::exception& e) {
+    path = ImagePath{};
+    path.message = e.what();
+    return fail(PlanStatus::failed);
   } catch (...) {
-    return fail(PlanStatus::bad_image);
+    path = ImagePath{};
+    path.message = "unknown error";
+    return fail(PlanStatus::failed);
   }
 }
 

@@ -435,7 +435,8 @@ class CandidateEvaluation:
         ...
 class ControllerDesignProblem(harmonav._core.optim.Problem):
     """
-    Design of one controller as an optim.Problem: harmony -> controller -> simulations -> IAE
+    Design of one controller as an optim.Problem: harmony -> controller -> simulations -> IAE.
+    Its calls release the GIL and are safe from many threads (the simulation counter is atomic).
     """
     def __init__(self, *, base: harmonav._core.control.AdaptiveFuzzyController, plant: harmonav._core.sim.Plant, cases: collections.abc.Sequence[TrainingCase], encoding: HarmonyEncoding, strategy: Strategy) -> None:
         ...

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['MFType', 'MembershipFunction', 'Partition', 'TSSystem']
+__all__: list[str] = ['MAX_MFS_PER_INPUT', 'MAX_RULES', 'MFType', 'MembershipFunction', 'Partition', 'TSSystem']
 class MFType:
     """
     Kind of membership function
@@ -157,7 +157,8 @@ class Partition:
 class TSSystem:
     """
     Zero-order Takagi-Sugeno fuzzy system (eq. 7): u = g_u * theta^T xi(g .* x), product
-    t-norm, complete rule base numbered row-major (first input slowest)
+    t-norm, complete rule base numbered row-major (first input slowest).
+    Immutable once built: evaluate_many() releases the GIL and is safe from many threads.
     """
     __hash__: typing.ClassVar[None] = None
     singletons: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]
@@ -211,3 +212,5 @@ class TSSystem:
     @property
     def rule_count(self) -> int:
         ...
+MAX_MFS_PER_INPUT: int = 1000
+MAX_RULES: int = 1000000

@@ -419,7 +419,9 @@ class RenderParams:
         ...
 class Renderer:
     """
-    Renders the robot camera's view of a world
+    Renders the robot camera's view of a world. render() releases the GIL; a Renderer is safe
+    to share: concurrent calls take turns (it reuses per-pixel buffers, so a frame allocates
+    nothing), each getting the frame a private Renderer gives. One per thread renders in parallel.
     """
     @staticmethod
     def floor_colour(style: FloorStyle, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[list[int], "FixedSize(3)"]:
@@ -1279,7 +1281,10 @@ class NavResult:
         ...
 class Navigator:
     """
-    The see-plan-track loop in a simulated world
+    The see-plan-track loop in a simulated world. run() releases the GIL and is safe from many
+    threads at once: every run has its own simulated robot, renderer, pipeline and controllers'
+    state, so runs in threads go in parallel and each gets what a sequential run gets.
+    Ctrl-C stops a run within a step (KeyboardInterrupt); the Navigator stays usable.
     """
     def __init__(self, world: World, controllers: harmonav._core.control.ControllerPair, camera: harmonav._core.vision.CameraModel, config: NavConfig = ...) -> None:
         ...

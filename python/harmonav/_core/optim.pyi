@@ -31,7 +31,9 @@ class Bounds:
         ...
 class Problem:
     """
-    A minimisation problem over a box: bounds and a batch cost
+    A minimisation problem over a box: bounds and a batch cost. cost() releases the GIL; the
+    bound problems are safe to share between threads (a FunctionProblem calls its Python
+    function with the GIL, one call at a time).
     """
     def cost(self, X: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Any:
         """
@@ -208,7 +210,9 @@ class Result:
         ...
 class Optimizer:
     """
-    A minimiser of a Problem
+    A minimiser of a Problem. An optimiser holds only its settings: minimize() releases the
+    GIL and runs from several threads go in parallel, each as it would alone. Ctrl-C stops a
+    run within an iteration (KeyboardInterrupt); the optimiser and the problem stay usable.
     """
     def minimize(self, problem: Problem, *, seed: typing.SupportsInt | typing.SupportsIndex = 0, threads: typing.SupportsInt | typing.SupportsIndex = 1, record_history: bool = True, callback: collections.abc.Callable | None = None) -> Result:
         """

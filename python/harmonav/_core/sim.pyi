@@ -361,7 +361,8 @@ def make_reference_table(controller: harmonav._core.control.AdaptiveFuzzyControl
 @typing.overload
 def simulate(controller: harmonav._core.control.AdaptiveFuzzyController, plant: Plant, reference: Reference, options: SimulationOptions = ...) -> SimulationResult:
     """
-    Algorithm 1: simulate the controller on the plant and return the IAE (eq. 11)
+    Algorithm 1: simulate the controller on the plant and return the IAE (eq. 11). Releases the GIL (the
+    controller, plant and reference are only read: simulations in threads go in parallel); Ctrl-C stops it.
     """
 @typing.overload
 def simulate(controller: harmonav._core.control.AdaptiveFuzzyController, plant: Plant, reference: ReferenceTable, options: SimulationOptions = ...) -> SimulationResult:

@@ -172,6 +172,8 @@ class PipelineStatus:
       bad_channels
     
       failed
+    
+      too_large
     """
     __members__: typing.ClassVar[dict[str, PipelineStatus]]
     bad_channels: typing.ClassVar[PipelineStatus]
@@ -179,6 +181,7 @@ class PipelineStatus:
     empty_image: typing.ClassVar[PipelineStatus]
     failed: typing.ClassVar[PipelineStatus]
     ok: typing.ClassVar[PipelineStatus]
+    too_large: typing.ClassVar[PipelineStatus]
     @typing.overload
     def __eq__(self, other: PipelineStatus) -> bool:
         ...
@@ -314,7 +317,10 @@ class PipelineParams:
         ...
 class Pipeline:
     """
-    Algorithm 2: camera frame -> binary image (free floor 255)
+    Algorithm 2: camera frame -> binary image (free floor 255). run() releases the GIL; a
+    Pipeline is safe to share: concurrent calls take turns (its working buffers are reused, so
+    a frame of the same size allocates nothing), each getting the image a private Pipeline
+    gives. For frames in parallel, one Pipeline per thread.
     """
     def __init__(self, params: PipelineParams = ...) -> None:
         ...
@@ -595,10 +601,13 @@ class PlanStatus:
       bad_image
     
       bad_goal
+    
+      failed : an internal error; ImagePath.message says which
     """
     __members__: typing.ClassVar[dict[str, PlanStatus]]
     bad_goal: typing.ClassVar[PlanStatus]
     bad_image: typing.ClassVar[PlanStatus]
+    failed: typing.ClassVar[PlanStatus]
     no_path: typing.ClassVar[PlanStatus]
     ok: typing.ClassVar[PlanStatus]
     @typing.overload
@@ -745,6 +754,11 @@ class ImagePath:
     def length(self) -> float:
         ...
     @property
+    def message(self) -> str:
+        """
+        what went wrong (bad_image, bad_goal, failed)
+        """
+    @property
     def pixels(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         ...
     @property
@@ -755,7 +769,9 @@ class ImagePath:
         ...
 class ImagePlanner:
     """
-    Path planning in the binary image (sect. 4.2)
+    Path planning in the binary image (sect. 4.2). plan() releases the GIL; a planner is
+    safe to share: concurrent calls take turns (its cell grids are reused), each getting the
+    path a private planner gives; clear_cells and free_cells show the last plan of any thread.
     """
     def __init__(self, camera: CameraModel, params: PlannerParams = ...) -> None:
         ...

@@ -35,6 +35,9 @@ class MembershipFunction {
   std::array<double, 3> p_;
 };
 
+//! The most membership functions one input's partition may hold.
+constexpr int kMaxMfsPerInput = 1000;
+
 //! The fuzzy partition of one (scaled) input.
 //!
 //! Either a triangular partition of [-1, 1] as in sect. 3.1 of the paper, or a

@@ -20,6 +20,9 @@ struct Firing {
   std::vector<int> mf_count;
 };
 
+//! The most rules a complete rule base may have (the product of the inputs' MF counts).
+constexpr long kMaxRules = 1000000;
+
 //! u_c(x | theta) = g_u * sum_l theta_l alpha_l(g .* x) / sum_l alpha_l(g .* x)  (eq. 7)
 //!
 //! Complete rule base: one rule per combination of MFs, absent MFs included, so

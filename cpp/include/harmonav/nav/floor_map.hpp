@@ -30,10 +30,14 @@ struct FloorMapParams {
   void validate() const;
 };
 
+constexpr double kMaxMapCells = 2.5e7;  //!< cells of one floor map, at most
+
 class FloorMap {
  public:
   //! A map covering the rectangle (min x, min y, max x, max y) [m].
   FloorMap(const Eigen::Vector4d& area, std::shared_ptr<const vision::CameraModel> camera, FloorMapParams params = {});
+  //! Throws ConfigError naming the size and the limit unless a map of `area` fits (at most kMaxMapCells cells).
+  static void check_area(const Eigen::Vector4d& area, const FloorMapParams& params);
   const FloorMapParams& params() const noexcept { return params_; }
   int rows() const noexcept { return rows_; }
   int cols() const noexcept { return cols_; }

@@ -18,6 +18,7 @@
 #include "harmonav/nav/guard.hpp"
 #include "harmonav/nav/look.hpp"
 #include "harmonav/nav/plan.hpp"
+#include "harmonav/nav/platform.hpp"
 #include "harmonav/nav/records.hpp"
 #include "harmonav/nav/render.hpp"
 #include "harmonav/nav/track.hpp"
@@ -35,6 +36,9 @@ enum class Feedback {
 };
 std::string to_string(Feedback f);
 Feedback feedback_from_string(const std::string& name);  //!< throws ConfigError
+
+constexpr double kMinNavDt = 1e-4;                            //!< the shortest sampling time [s]
+constexpr double kMaxStepLogBytes = 512.0 * 1024.0 * 1024.0;  //!< the step log of one run, at most [bytes]
 
 //! The loop as a whole: its clock, its speed, when it ends, the robot's footprint.
 struct NavParams {
@@ -84,6 +88,7 @@ class Navigator {
   NavResult run() noexcept;
 
  private:
+  Mission mission() const;
   World world_;
   std::shared_ptr<const vision::CameraModel> camera_;
   NavConfig config_;

@@ -21,6 +21,9 @@
 
 namespace harmonav::nav {
 
+//! The floor map's area: the mission's, or the start and goal's bounding box [m].
+Eigen::Vector4d map_area(const Mission& mission);
+
 class Pilot {
  public:
   //! Throws ConfigError for a bad configuration or controllers unfit for the robot's axes.
@@ -32,6 +35,8 @@ class Pilot {
   //! platform ends the run. Never throws: errors end the run with Outcome::error.
   //! Safe to call from several threads at once (each run keeps its own state).
   NavResult run(Platform& platform, const Mission& mission) const noexcept;
+  //! Throws ConfigError for a mission the run would refuse before it starts (a floor map too large).
+  void check(const Mission& mission) const;
 
  private:
   control::ControllerPair controllers_;

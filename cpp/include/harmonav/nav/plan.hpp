@@ -81,6 +81,7 @@ struct Plan {
   std::vector<Eigen::Vector2i> pixels;  //!< image planner: the path in the image
   bool turn_first{false};               //!< turn in place by `turn` to look before following a path
   double turn{0.0};                     //!< [rad], counterclockwise
+  std::string message;                  //!< why, when the planner failed (status failed, bad_image or bad_goal)
 };
 
 //! A planner of the loop (one kind, chosen once).

@@ -11,6 +11,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "harmonav/call_lock.hpp"
 #include "harmonav/nav/world.hpp"
 #include "harmonav/vision/camera.hpp"
 
@@ -27,6 +28,9 @@ struct RenderParams {
   void validate() const;        //!< throws ConfigError
 };
 
+//! Keeps per-pixel working buffers between frames. Safe to share between threads:
+//! concurrent render() calls on one Renderer take turns (a lock); one Renderer per
+//! thread renders in parallel.
 class Renderer {
  public:
   Renderer(std::shared_ptr<const vision::CameraModel> camera, RenderParams params = {});
@@ -39,6 +43,7 @@ class Renderer {
   static Colour floor_colour(const FloorStyle& style, double x, double y) noexcept;
 
  private:
+  CallLock lock_;
   std::shared_ptr<const vision::CameraModel> camera_;
   RenderParams params_;
   std::vector<float> ray_;  // 3 floats per pixel, robot frame

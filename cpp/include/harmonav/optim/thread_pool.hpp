@@ -8,13 +8,19 @@
 #include <thread>
 #include <vector>
 
+#include "harmonav/cancel.hpp"
+
 namespace harmonav::optim {
 
 //! parallel_for(n, fn) runs fn(0) .. fn(n - 1) on the pool's threads and the
-//! calling thread, and returns when all are done (rethrowing the first exception).
+//! calling thread, and returns when all are done (rethrowing the first exception;
+//! after a failure the tasks not yet started are skipped). The caller's
+//! cancel::Scope reaches the tasks on every thread. One parallel_for at a time.
 class ThreadPool {
  public:
   //! `threads` workers in all, the calling thread included (threads - 1 are started).
+  //! Throws ConfigError("threads", ...) when the system cannot start them all (the
+  //! threads already started are stopped first).
   explicit ThreadPool(int threads);
   ~ThreadPool();
   ThreadPool(const ThreadPool&) = delete;
@@ -26,6 +32,7 @@ class ThreadPool {
  private:
   void work();
   void run_tasks();
+  void stop() noexcept;
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable start_, done_;
@@ -36,6 +43,7 @@ class ThreadPool {
   long generation_{0};
   bool stop_{false};
   std::exception_ptr error_;
+  const cancel::Scope* scope_{nullptr};
 };
 
 //! Number of threads to use for a request: 0 means the hardware concurrency.

@@ -48,6 +48,13 @@ class Reference {
   std::shared_ptr<const Impl> impl_;
 };
 
+//! The most memory one reference table may take, checked before it is allocated.
+constexpr double kMaxReferenceTableBytes = 1024.0 * 1024.0 * 1024.0;  //!< [bytes]
+//! The bytes of a table of `steps` sampling steps for a plant of order `order`.
+inline double reference_table_bytes(int order, long steps, int points_per_step) {
+  return (static_cast<double>(steps) * points_per_step + 1.0) * (order + 1.0) * static_cast<double>(sizeof(double));
+}
+
 //! A reference evaluated once on a simulation's time grid: row i holds
 //! r_m^(0..order)(i * dt / points_per_step), for i = 0 .. steps * points_per_step.
 //! Build one per reference and reuse it across many simulations.

@@ -10,6 +10,9 @@
 
 namespace harmonav::sim {
 
+//! The most memory the traces of one simulation may take (record=true), checked before they are allocated.
+constexpr double kMaxTraceBytes = 1024.0 * 1024.0 * 1024.0;  //!< [bytes]
+
 struct SimulationOptions {
   double t_final{100.0};         //!< plant simulation time PST [s]
   double dt{1.0};                //!< sampling time Delta t [s]

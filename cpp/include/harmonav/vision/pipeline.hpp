@@ -9,6 +9,8 @@
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "harmonav/call_lock.hpp"
+
 namespace harmonav::vision {
 
 //! Step 4 of Algorithm 2.
@@ -60,7 +62,8 @@ enum class PipelineStatus {
   empty_image,   //!< no pixels
   bad_type,      //!< not 8-bit
   bad_channels,  //!< not 1 (grey) or 3 (BGR) channels
-  failed,        //!< an OpenCV error
+  failed,        //!< an OpenCV error (the message says which)
+  too_large,     //!< more than kMaxImageSide or kMaxImagePixels (image_limits.hpp)
 };
 std::string to_string(PipelineStatus s);
 
@@ -72,7 +75,19 @@ struct PipelineStages {
   FreeSide free_side{FreeSide::bright};  //!< the side taken as free (bright or dark)
 };
 
-// The stages as free functions (OpenCV's conventions, border BORDER_REFLECT_101).
+// The checks shared by PipelineParams::validate() and the free functions below:
+// each throws ConfigError naming `field` and the value.
+//! A kernel or window size: 0 or 1 (the stage does nothing) or odd in [3, 255].
+void check_kernel(int kernel, const std::string& field);
+//! The linear contrast table's gain (finite, > 0) and pivot (in [0, 255]).
+void check_contrast(double gain, double pivot, const std::string& gain_field = "contrast_gain",
+                    const std::string& pivot_field = "contrast_pivot");
+//! An image a stage can take: not empty, 8-bit, `channels` channels (0: 1 or 3), within the size limits.
+void check_image(const cv::Mat& image, const std::string& field, int channels = 1);
+
+// The stages as free functions (OpenCV's conventions, border BORDER_REFLECT_101); they
+// throw ConfigError for an argument the checks above refuse (an even or negative
+// kernel, a NaN gain, an image of the wrong type).
 //! Step 2: BGR (3 channels) to grey by cv::cvtColor(COLOR_BGR2GRAY); a grey image is copied.
 void to_grey(const cv::Mat& image, cv::Mat& grey);
 //! Step 3: cv::GaussianBlur(kernel x kernel, sigma); kernel 0: a copy.
@@ -95,22 +110,29 @@ double otsu_threshold(const cv::Mat& grey, double* mean_below = nullptr, double*
 double segment(const cv::Mat& grey, cv::Mat& binary, const PipelineParams& params, bool* single_class = nullptr,
                FreeSide* used = nullptr);
 
-//! Algorithm 2 with its working buffers. Not thread-safe: one per thread.
+//! Algorithm 2 with its working buffers (kept between frames: a frame of the same
+//! size allocates nothing). Safe to share between threads: concurrent run() calls on
+//! one Pipeline take turns (a lock); for frames in parallel, one Pipeline per thread.
 class Pipeline {
  public:
   explicit Pipeline(PipelineParams params = {});
   const PipelineParams& params() const noexcept { return params_; }
 
-  //! A frame (8-bit grey or BGR, any size) to the binary image. Never throws.
-  PipelineStatus run(const cv::Mat& image, cv::Mat& binary) noexcept;
+  //! A frame (8-bit grey or BGR, up to the size limits) to the binary image. Never
+  //! throws; on `failed`, `error` (when given) receives the reason.
+  PipelineStatus run(const cv::Mat& image, cv::Mat& binary, std::string* error = nullptr) noexcept;
   //! The same, keeping every stage's output.
-  PipelineStatus run(const cv::Mat& image, PipelineStages& stages) noexcept;
+  PipelineStatus run(const cv::Mat& image, PipelineStages& stages, std::string* error = nullptr) noexcept;
   //! Checks that a frame can go through the pipeline.
   static PipelineStatus check(const cv::Mat& image) noexcept;
   //! The side taken as free by the last run (bright or dark; FreeSide::floor resolved).
-  FreeSide last_free_side() const noexcept { return last_side_; }
+  FreeSide last_free_side() const {
+    const auto lock = lock_.hold();
+    return last_side_;
+  }
 
  private:
+  CallLock lock_;
   PipelineParams params_;
   PipelineStages work_;
   cv::Mat logs_, mean_, fused_table_;

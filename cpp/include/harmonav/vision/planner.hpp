@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "harmonav/call_lock.hpp"
 #include "harmonav/vision/camera.hpp"
 
 namespace harmonav::vision {
@@ -37,6 +38,7 @@ enum class PlanStatus {
   no_path,    //!< the way ahead is blocked
   bad_image,  //!< empty, not 8-bit one-channel, or not the camera's size
   bad_goal,   //!< goal not finite
+  failed,     //!< an internal error (ImagePath::message says which)
 };
 std::string to_string(PlanStatus s);
 
@@ -48,8 +50,12 @@ struct ImagePath {
   std::vector<Eigen::Vector2d> floor;      //!< robot frame (x right, y forward) [m]: the origin, then each waypoint
   double length{0.0};                      //!< along `floor` [m]
   double cost{0.0};                        //!< the objective of the chosen end
+  std::string message;                     //!< what went wrong, for bad_image, bad_goal and failed
 };
 
+//! Keeps its cell grids between plans. Safe to share between threads: concurrent
+//! plan() calls on one planner take turns (a lock); clear_cells() and free_cells()
+//! show the last plan of any thread.
 class ImagePlanner {
  public:
   ImagePlanner(std::shared_ptr<const CameraModel> camera, PlannerParams params = {});
@@ -69,6 +75,7 @@ class ImagePlanner {
   const cv::Mat& free_cells() const noexcept { return free_; }
 
  private:
+  CallLock lock_;
   std::shared_ptr<const CameraModel> camera_;
   PlannerParams params_;
   int cell_{4}, rows_{0}, cols_{0}, offset_{0};
