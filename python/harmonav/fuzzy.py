@@ -1,5 +1,5 @@
 """Membership functions, fuzzy partitions and zero-order Takagi-Sugeno systems (eq. 7)."""
 
-from ._core.fuzzy import MembershipFunction, MFType, Partition, TSSystem
+from ._core.fuzzy import MAX_MFS_PER_INPUT, MAX_RULES, MembershipFunction, MFType, Partition, TSSystem
 
-__all__ = ["MFType", "MembershipFunction", "Partition", "TSSystem"]
+__all__ = ["MAX_MFS_PER_INPUT", "MAX_RULES", "MFType", "MembershipFunction", "Partition", "TSSystem"]

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from . import ConfigError
@@ -17,6 +19,16 @@ from .control import (
 from .fuzzy import Partition, TSSystem
 
 __all__ = ["axis_controller", "AXIS_INPUTS"]
+
+
+def _require_positive(value, field: str, unit: str) -> None:
+    if (
+        isinstance(value, bool)
+        or not isinstance(value, int | float)
+        or not (math.isfinite(value) and value > 0)
+    ):
+        raise ConfigError(field, f"must be a finite number > 0 {unit}, got {value!r}")
+
 
 #: Input layouts for a first-order robot axis (eq. 23, q' = u).
 #:
@@ -50,11 +62,25 @@ def axis_controller(
     ``singletons='ideal'`` starts theta at the ideal control u* = r_m' + k_1 e
     sampled at the rule peaks (only for the error-based layouts); ``'zeros'``
     starts from zero and leaves everything to adaptation or design.
+    ``adaptation_gain`` is nu >= 0 of eq. 9; 0 switches adaptation off.
     """
     if inputs not in AXIS_INPUTS:
-        raise ConfigError(f"inputs: expected one of {AXIS_INPUTS}, got '{inputs}'")
+        raise ConfigError("inputs", f"expected one of {AXIS_INPUTS}, got '{inputs}'")
     if singletons not in ("ideal", "zeros"):
-        raise ConfigError(f"singletons: expected 'ideal' or 'zeros', got '{singletons}'")
+        raise ConfigError("singletons", f"expected 'ideal' or 'zeros', got '{singletons}'")
+    for field, value in (
+        ("error_range", error_range),
+        ("rate_range", rate_range),
+        ("state_range", state_range),
+    ):
+        _require_positive(value, field, "[m] or [m/s]")
+    _require_positive(pole, "pole", "(k_1 of eq. 5)")
+    if not (
+        isinstance(adaptation_gain, int | float) and math.isfinite(adaptation_gain) and adaptation_gain >= 0
+    ):
+        raise ConfigError("adaptation_gain", f"must be >= 0 (0: no adaptation), got {adaptation_gain!r}")
+    # Partition.uniform caps mf_count (MAX_MFS_PER_INPUT) before the rule grid is built: at most
+    # MAX_MFS_PER_INPUT^2 = MAX_RULES singletons for the two-input layout
     k1 = float(pole)
     dynamics = ErrorDynamics(k=np.array([k1]), Q=np.array([[1.0]]))
     part = Partition.uniform(mf_count=mf_count)
@@ -80,7 +106,7 @@ def axis_controller(
         ideal = np.zeros(mf_count)
         if singletons == "ideal":
             raise ConfigError(
-                "singletons: 'ideal' needs an error-based input layout; use 'zeros' with inputs='state'"
+                "singletons", "'ideal' needs an error-based input layout; use 'zeros' with inputs='state'"
             )
     theta = ideal if singletons == "ideal" else np.zeros_like(ideal)
     return AdaptiveFuzzyController(
