@@ -9,6 +9,7 @@ import time
 
 from .._files import write_text_atomic
 from ..design.protocol import CONFIGURATIONS, Protocol, configuration, design_pair
+from . import _args
 
 
 def add_parser(sub) -> None:
@@ -31,18 +32,18 @@ def add_parser(sub) -> None:
         default="paper",
         help="the paper's (dt 1 s, generated paths at 0.15 m/s) or the navigation protocol (docs/design.md)",
     )
-    p.add_argument("--runs", type=int, default=10, help="runs per configuration")
+    p.add_argument("--runs", type=_args.integer(1, 100_000), default=10, help="runs per configuration")
     p.add_argument(
         "--out", default="reproduce-out", help="output folder (results, tables, statistics, plots)"
     )
     p.add_argument("--resume", action="store_true", help="skip the runs already in OUT/results.jsonl")
-    p.add_argument("--workers", type=int, default=0, help="local processes (0: one per core)")
+    p.add_argument("--workers", type=_args.threads, default=0, help="local processes (0: one per core)")
     p.add_argument(
         "--scheduler", default=None, help="Dask scheduler address tcp://HOST:PORT instead of the local pool"
     )
-    p.add_argument("--seed", type=int, default=0, help="run i uses seed SEED + i")
-    p.add_argument("--iterations", type=int, default=200, help="improvisations per design")
-    p.add_argument("--size", type=int, default=10, help="HMS / population / swarm size")
+    p.add_argument("--seed", type=_args.seed, default=0, help="run i uses seed SEED + i")
+    p.add_argument("--iterations", type=_args.count, default=200, help="improvisations per design")
+    p.add_argument("--size", type=_args.count, default=10, help="HMS / population / swarm size")
     p.add_argument("--configurations", nargs="+", default=None, help="a subset (paper names or slugs)")
     p.add_argument(
         "--no-environments",
@@ -115,12 +116,11 @@ def run(args) -> int:
     print()
     print(campaign_statistics_markdown(records, names, environments, significant_only=True))
     print(f"\n(every pair's test: {os.path.join(args.out, 'statistics.md')})")
-    pairs = {r["key"]: r["pair"] for r in records if "pair" in r}
+    pairs = {(r["configuration"], r["seed"]): r["pair"] for r in records if "pair" in r}
 
     def pair_of(name: str, seed: int):
-        key = f"{configuration(name).slug}/{seed - args.seed}"
-        if key in pairs:
-            return ControllerPair.from_json(pairs[key])
+        if (name, seed) in pairs:
+            return ControllerPair.from_json(pairs[(name, seed)])
         return design_pair(configuration(name), protocol, seed=seed).pair  # an older results file
 
     if args.ship:

@@ -10,8 +10,13 @@ either phase where it stopped.
 
 from __future__ import annotations
 
+import contextlib
+import ctypes
+import fcntl
 import json
 import os
+import signal
+import socket
 import sys
 import time
 from collections.abc import Callable, Iterable
@@ -20,16 +25,20 @@ from dataclasses import dataclass, field
 
 from .. import ConfigError
 from .._files import atomic_open
+from .._json import loads as read_json
+from .._json import preview, require_int
 from ..design.protocol import Configuration, Protocol, configuration, design_pair, evaluate_pair
 from .navigation import navigate_environment
 
 __all__ = [
     "Campaign",
+    "FolderLock",
     "NavigationTask",
     "ResultsFile",
     "Task",
     "run_campaign",
     "run_navigation_task",
+    "record_key",
     "run_task",
 ]
 
@@ -45,7 +54,12 @@ class Task:
 
     @property
     def key(self) -> str:
-        return f"{configuration(self.configuration).slug}/{self.run}"
+        return record_key(self.configuration, self.run, self.seed)
+
+
+def record_key(config: str, run: int, seed: int) -> str:
+    """The key of a run's record: configuration, run and seed (a record of another seed is another run)."""
+    return f"{configuration(config).slug}/{run}/seed={seed}"
 
 
 @dataclass(frozen=True)
@@ -72,10 +86,14 @@ class Campaign:
     environments: tuple[str, ...] = ()
 
     def __post_init__(self):
-        if self.runs < 1:
-            raise ConfigError(f"runs: must be >= 1, got {self.runs}")
+        if isinstance(self.runs, bool) or not isinstance(self.runs, int) or not 1 <= self.runs <= 100_000:
+            raise ConfigError("runs", f"must be an integer in [1, 100000], got {self.runs!r}")
         if not self.configurations:
-            raise ConfigError("configurations: a campaign needs at least one configuration")
+            raise ConfigError("configurations", "a campaign needs at least one configuration")
+        if isinstance(self.base_seed, bool) or not isinstance(self.base_seed, int):
+            raise ConfigError("base_seed", f"must be an integer, got {self.base_seed!r}")
+        if not 0 <= self.base_seed <= 2**64 - 1 - self.runs:
+            raise ConfigError("base_seed", f"must lie in [0, 2^64 - 1 - runs], got {self.base_seed}")
 
     def tasks(self) -> list[Task]:
         p = self.protocol.to_dict()
@@ -137,9 +155,11 @@ class ResultsFile:
     """A campaign's results: JSON lines, the first line describes the campaign.
 
     Every finished run is appended at once as one complete line (a single write,
-    flushed to disk). A line cut short by a crash has no newline or no valid JSON: it
-    is dropped when the file is opened again (the valid part is rewritten atomically),
-    so an interrupted campaign loses at most the runs that were in flight.
+    flushed to disk). A last line cut short by a crash has no newline or no valid JSON:
+    it is dropped when the file is opened again (the valid part is rewritten atomically),
+    so an interrupted campaign loses at most the runs that were in flight. Any other
+    line that is not a record of the campaign the header describes (another seed,
+    another configuration, not a record at all) is an error naming its line.
     """
 
     def __init__(self, path: str | os.PathLike):
@@ -149,48 +169,135 @@ class ResultsFile:
         """(campaign descriptor, records by key); repairs a torn last line."""
         if not os.path.exists(self.path):
             return None, {}
-        with open(self.path, "rb") as fh:
-            raw = fh.read()
+        try:
+            with open(self.path, "rb") as fh:
+                raw = fh.read()
+        except OSError as exc:
+            raise ConfigError("", f"cannot read: {exc.strerror or exc}", source=self.path) from None
         lines = raw.split(b"\n")
         good: list[bytes] = []
         header, records = None, {}
         for i, line in enumerate(lines):
-            if not line.strip():
-                continue
-            complete = i < len(lines) - 1  # followed by a newline
+            if not line.strip() or i == len(lines) - 1:
+                continue  # blank, or the last line without its newline: cut short by a crash, done again
+            number = i + 1
             try:
-                obj = json.loads(line) if complete else None
-            except json.JSONDecodeError:
-                obj = None
-            if obj is None:
-                continue  # torn or corrupt: the run is done again
-            good.append(line)
-            if "campaign" in obj:
+                obj = read_json(line, source=self.path, allow_nan=True)
+            except ConfigError as exc:
+                raise ConfigError(f"line {number}", exc.message, source=self.path) from None
+            if header is None:
+                if not (
+                    isinstance(obj, dict) and set(obj) == {"campaign"} and isinstance(obj["campaign"], dict)
+                ):
+                    raise ConfigError(
+                        f"line {number}", "the first line must be the campaign's header", source=self.path
+                    )
                 header = obj["campaign"]
             else:
-                records[obj["key"]] = obj
+                key = self._check_record(obj, header, number)
+                records[key] = obj
+            good.append(line)
         repaired = b"".join(g + b"\n" for g in good)
         if repaired != raw:
             self._write_atomic(repaired)
         return header, records
+
+    def _check_record(self, obj, header: dict, number: int) -> str:
+        """The record's key, after checking it belongs to the campaign of `header`."""
+        field = f"line {number}"
+
+        def fail(message: str):
+            raise ConfigError(field, message, source=self.path)
+
+        if not isinstance(obj, dict) or "campaign" in obj:
+            fail(f"not a run's record ({preview(obj)}); only the first line is a header")
+        for name in ("key", "configuration", "run", "seed"):
+            if name not in obj:
+                fail(f"not a run's record: no '{name}'")
+        if not isinstance(obj["configuration"], str) or obj["configuration"] not in header.get(
+            "configurations", []
+        ):
+            fail(f"configuration {preview(obj['configuration'])} is not one of the campaign's")
+        run = require_int(obj["run"], f"{field}: run", 0, 10**9, source=self.path)
+        seed = require_int(obj["seed"], f"{field}: seed", 0, 2**64 - 1, source=self.path)
+        base = header.get("base_seed")
+        if isinstance(base, int) and seed != base + run:
+            fail(f"a record of seed {seed} (run {run}) in a campaign whose run {run} has seed {base + run}")
+        key = record_key(obj["configuration"], run, seed)
+        if obj["key"] != key:
+            fail(f"key {preview(obj['key'])} does not match its configuration, run and seed ({key})")
+        return key
 
     def start(self, descriptor: dict) -> None:
         self._write_atomic((json.dumps({"campaign": descriptor}, sort_keys=True) + "\n").encode())
 
     def append(self, record: dict) -> None:
         line = (json.dumps(record, sort_keys=True, allow_nan=True) + "\n").encode()
-        fd = os.open(self.path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
         try:
-            os.write(fd, line)
-            os.fsync(fd)
-        finally:
-            os.close(fd)
+            fd = os.open(self.path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+            try:
+                view = memoryview(line)
+                while view:  # a short write (a full disk) leaves a torn line, dropped on the next load
+                    view = view[os.write(fd, view) :]
+                os.fsync(fd)
+            finally:
+                os.close(fd)
+        except OSError as exc:
+            raise OSError(exc.errno, exc.strerror, self.path) from None
 
     def _write_atomic(self, data: bytes) -> None:
         folder = os.path.dirname(os.path.abspath(self.path))
-        os.makedirs(folder, exist_ok=True)
+        try:
+            os.makedirs(folder, exist_ok=True)
+        except OSError as exc:
+            raise OSError(exc.errno, exc.strerror, folder) from None
         with atomic_open(self.path, "wb") as fh:
             fh.write(data)
+
+
+class FolderLock:
+    """An exclusive lock on a campaign's output folder (``.harmonav-campaign.lock`` in it), so
+    that a second campaign writing there is refused instead of interleaving its lines. The
+    lock file names its holder (process, host, start time, command); the lock itself is the
+    kernel's (flock), released when the holder ends, however it ends."""
+
+    NAME = ".harmonav-campaign.lock"
+
+    def __init__(self, folder: str | os.PathLike):
+        self.folder = os.path.abspath(os.fspath(folder))
+        self.path = os.path.join(self.folder, self.NAME)
+        self._fd: int | None = None
+
+    def __enter__(self) -> FolderLock:
+        try:
+            os.makedirs(self.folder, exist_ok=True)
+            fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
+        except OSError as exc:
+            raise OSError(exc.errno, exc.strerror, self.path) from None
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            holder = os.pread(fd, 4096, 0).decode("utf-8", "replace").strip() or "another process"
+            os.close(fd)
+            raise ConfigError(
+                "results",
+                f"{self.folder} is in use by another campaign ({holder}); wait for it to end or use another folder",
+                source=self.path,
+            ) from None
+        info = (
+            f"pid {os.getpid()} on {socket.gethostname()} since {time.strftime('%Y-%m-%d %H:%M:%S')}: "
+            + " ".join(sys.argv)[:200]
+        )
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, (info + "\n").encode(), 0)
+        self._fd = fd
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self._fd is not None:
+            os.ftruncate(self._fd, 0)
+            os.close(self._fd)  # releases the lock
+            self._fd = None
 
 
 class Progress:
@@ -230,29 +337,50 @@ class Progress:
             self.stream.flush()
 
 
+def _worker_init(parent: int) -> None:
+    """In each pool worker: end with the parent, and leave Ctrl-C to it (it ends the workers)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG: killed when the parent dies, even by SIGKILL
+    except (OSError, AttributeError):  # pragma: no cover - not Linux
+        pass
+    if os.getppid() != parent:  # the parent died before prctl
+        os._exit(1)
+
+
+def _end_workers(pool: ProcessPoolExecutor) -> None:
+    """Stops a pool at once: pending tasks cancelled, running ones killed."""
+    processes = list(getattr(pool, "_processes", None) or {})  # pids: the executor has no public handle
+    pool.shutdown(wait=False, cancel_futures=True)
+    for pid in processes:
+        with contextlib.suppress(OSError):
+            os.kill(pid, signal.SIGKILL)
+
+
 def _local_results(fn: Callable, tasks: list, workers: int) -> Iterable[dict]:
     if workers <= 1:
         for t in tasks:
             yield fn(t)
         return
-    with ProcessPoolExecutor(max_workers=workers) as pool:
+    pool = ProcessPoolExecutor(max_workers=workers, initializer=_worker_init, initargs=(os.getpid(),))
+    try:
         pending = {pool.submit(fn, t) for t in tasks}
-        try:
-            while pending:
-                done, pending = wait(pending, return_when=FIRST_COMPLETED)
-                for fut in done:
-                    yield fut.result()
-        except BaseException:
-            for fut in pending:
-                fut.cancel()
-            raise
+        while pending:
+            done, pending = wait(pending, return_when=FIRST_COMPLETED)
+            for fut in done:
+                yield fut.result()
+    except BaseException:
+        _end_workers(pool)  # Ctrl-C, an error or a consumer that stopped: the runs in flight are dropped
+        raise
+    pool.shutdown(wait=True)
 
 
 def _dask_results(fn: Callable, tasks: list, scheduler) -> Iterable[dict]:
     try:
         from distributed import Client, as_completed
     except ImportError:  # pragma: no cover - dask is a test dependency
-        raise ConfigError("scheduler: Dask is not installed (pip install 'harmonav[dask]')") from None
+        raise ConfigError("scheduler", "Dask is not installed (pip install 'harmonav[dask]')") from None
     client = scheduler if isinstance(scheduler, Client) else Client(scheduler)
     own = client is not scheduler
     try:
@@ -295,11 +423,18 @@ def run_campaign(
     (``design_s``, ``navigation_s``) and the runs each did (``designed``, ``navigated``).
     """
     rf = ResultsFile(results)
+    with FolderLock(os.path.dirname(os.path.abspath(rf.path))):
+        return _run_locked(campaign, rf, resume, workers, scheduler, progress, on_record, timings)
+
+
+def _run_locked(campaign, rf, resume, workers, scheduler, progress, on_record, timings) -> list[dict]:
     header, done = rf.load() if resume else (None, {})
     if resume and header is not None and header != campaign.descriptor():
         raise ConfigError(
-            f"{rf.path}: holds another campaign (different configurations, seed or protocol); "
-            "use another results file or drop --resume"
+            "resume",
+            "the file holds another campaign (different configurations, seed or protocol); "
+            "use another results file or drop --resume",
+            source=rf.path,
         )
     if header is None:
         rf.start(campaign.descriptor())
