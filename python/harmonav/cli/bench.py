@@ -9,7 +9,9 @@ import time
 from collections import Counter
 from concurrent.futures import ThreadPoolExecutor
 
+from .. import ConfigError
 from .._files import write_json_atomic
+from . import _args
 from .navigate import (
     add_common_options,
     load_camera_option,
@@ -29,24 +31,48 @@ def add_parser(sub) -> None:
     )
     p.add_argument("suite", choices=["barn"], help="which benchmark")
     p.add_argument("--controllers", default="", help="controller pair file; default: presets")
-    p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="worlds run at once (threads)")
+    p.add_argument(
+        "--jobs",
+        type=_args.integer(1, 1024),
+        default=os.cpu_count() or 1,
+        help="worlds run at once (threads)",
+    )
     p.add_argument("--worlds", default="", help="subset, e.g. '0-49' or '3,17,250' (default: all 300)")
     add_common_options(p)
     p.add_argument("--out", default="bench_barn", help="output folder (results.csv, summary.json, worst.png)")
-    p.add_argument("--worst", type=int, default=6, help="worlds shown in the plot of the worst runs")
+    p.add_argument(
+        "--worst", type=_args.integer(0, 300), default=6, help="worlds shown in the plot of the worst runs"
+    )
     p.set_defaults(run=run)
 
 
 def parse_subset(text: str, n: int) -> list[int]:
+    """World indices from '0-49' or '3,17,250' (each in 0 ... n - 1); ConfigError("worlds") otherwise."""
     if not text:
         return list(range(n))
+
+    def index(part: str) -> int:
+        try:
+            i = int(part, 10)
+        except ValueError:
+            raise ConfigError(
+                "worlds", f"expected a world index or a range like 0-49, got '{part}'"
+            ) from None
+        if not 0 <= i < n:
+            raise ConfigError("worlds", f"world {i} does not exist (there are {n}: 0 ... {n - 1})")
+        return i
+
     out: list[int] = []
     for part in text.split(","):
-        if "-" in part:
-            a, b = part.split("-", 1)
-            out += range(int(a), int(b) + 1)
+        part = part.strip()
+        a, dash, b = part.partition("-")
+        if dash and a:  # a range a-b ('-3' is the index -3, refused)
+            lo, hi = index(a), index(b)
+            if lo > hi:
+                raise ConfigError("worlds", f"the range {part} runs backwards (write {hi}-{lo})")
+            out += range(lo, hi + 1)
         else:
-            out.append(int(part))
+            out.append(index(part))
     return out
 
 

@@ -7,6 +7,7 @@ import json
 
 from ..design.protocol import CONFIGURATIONS, Protocol, configuration, design_pair, evaluate_pair
 from ..design.references import load_reference_pair_csv
+from . import _args
 
 
 def add_parser(sub) -> None:
@@ -27,37 +28,49 @@ def add_parser(sub) -> None:
         "--protocol", choices=["paper", "navigation"], default="paper", help="the protocol's preset"
     )
     p.add_argument("--out", default="controllers.json", help="controller pair file to write")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--iterations", type=int, default=200, help="improvisations")
-    p.add_argument("--size", type=int, default=10, help="HMS / population / swarm size")
+    p.add_argument("--seed", type=_args.seed, default=0)
+    p.add_argument("--iterations", type=_args.count, default=200, help="improvisations")
+    p.add_argument("--size", type=_args.count, default=10, help="HMS / population / swarm size")
     p.add_argument(
-        "--nu-x", type=float, default=None, help="adaptation gain of the x-direction controller (0.01)"
+        "--nu-x",
+        type=_args.non_negative,
+        default=None,
+        help="adaptation gain of the x-direction controller (0.01)",
     )
     p.add_argument(
-        "--nu-y", type=float, default=None, help="adaptation gain of the y-direction controller (0.1)"
+        "--nu-y",
+        type=_args.non_negative,
+        default=None,
+        help="adaptation gain of the y-direction controller (0.1)",
     )
-    p.add_argument("--dt", type=float, default=None, help="sampling time [s] (the protocol's: 1 or 0.1)")
+    p.add_argument(
+        "--dt", type=_args.positive, default=None, help="sampling time [s] (the protocol's: 1 or 0.1)"
+    )
     p.add_argument(
         "--inputs",
         default=None,
         choices=["error_reference", "state", "error"],
         help="fuzzy inputs: (e, r_m') (default), the paper's state feedback q, or e",
     )
-    p.add_argument("--speed", type=float, default=None, help="robot speed of generated references [m/s]")
+    p.add_argument(
+        "--speed", type=_args.positive, default=None, help="robot speed of generated references [m/s]"
+    )
     p.add_argument(
         "--references",
         default=None,
         help="a recorded reference set (folder with references.json, or a packaged name) for training and test",
     )
     p.add_argument(
-        "--training-seeds", type=int, nargs="+", default=None, help="generated training references"
+        "--training-seeds", type=_args.seed, nargs="+", default=None, help="generated training references"
     )
-    p.add_argument("--test-seeds", type=int, nargs="+", default=None, help="generated test references")
+    p.add_argument("--test-seeds", type=_args.seed, nargs="+", default=None, help="generated test references")
     p.add_argument(
         "--training-csv", nargs="+", default=None, help="training reference pairs from CSV instead"
     )
     p.add_argument("--test-csv", nargs="+", default=None, help="test reference pairs from CSV instead")
-    p.add_argument("--threads", type=int, default=1, help="threads evaluating each iteration's candidates")
+    p.add_argument(
+        "--threads", type=_args.threads, default=1, help="threads evaluating each iteration's candidates"
+    )
     p.set_defaults(run=run)
 
 

@@ -7,6 +7,7 @@ import os
 import re
 
 from .._files import write_json_atomic
+from . import _args
 from .navigate import add_common_options, load_camera_option, make_config, pair_settings_note
 
 #: The six panels of Figs. 3-4: (label, file stems accepted, MF counts of Table 1 for the preset stand-in).
@@ -47,7 +48,7 @@ def add_parser(sub) -> None:
         help="world file or example name (environment_1: Fig. 3, environment_2: Fig. 4)",
     )
     p.add_argument("--controllers-dir", default="", help="folder with the designed controller pair files")
-    p.add_argument("--robot-width", type=float, default=0.3, help="[m]")
+    p.add_argument("--robot-width", type=_args.positive, default=0.3, help="[m]")
     add_common_options(p)
     p.set_defaults(planner="image")
     p.add_argument("--out", default="figure.png", help="the six-panel figure")

@@ -8,6 +8,7 @@ import os
 
 from .. import ConfigError
 from .._files import write_json_atomic
+from . import _args
 
 PLANNERS = ("floor_map", "image")
 FEEDBACKS = ("odometry", "true_pose")
@@ -42,21 +43,26 @@ def add_common_options(p) -> None:
     )
     p.add_argument(
         "--speed",
-        type=float,
+        type=_args.positive,
         default=None,
         help="v_ref along the planned path [m/s]; default: the pair's metadata 'reference_speed', else 0.4",
     )
     p.add_argument(
         "--dt",
-        type=float,
+        type=_args.positive,
         default=None,
         help="control sampling time [s]; default: the pair's metadata 'sampling_time', else 0.1",
     )
-    p.add_argument("--fraction", type=float, default=None, help="fraction of each planned path tracked")
-    p.add_argument("--time-limit", type=float, default=None, help="[s]")
-    p.add_argument("--noise", type=float, default=0.0, help="camera noise [grey levels]")
     p.add_argument(
-        "--light-variation", type=float, default=0.0, help="relative amplitude of a lighting change"
+        "--fraction", type=_args.fraction, default=None, help="fraction of each planned path tracked"
+    )
+    p.add_argument("--time-limit", type=_args.positive, default=None, help="[s]")
+    p.add_argument("--noise", type=_args.non_negative, default=0.0, help="camera noise [grey levels]")
+    p.add_argument(
+        "--light-variation",
+        type=_args.non_negative,
+        default=0.0,
+        help="relative amplitude of a lighting change",
     )
 
 
@@ -139,7 +145,7 @@ def add_parser(sub) -> None:
     p.add_argument(
         "--controllers", default="", help="controller pair file (harmonav.controller_pair); default: presets"
     )
-    p.add_argument("--robot-width", type=float, default=0.4, help="[m]")
+    p.add_argument("--robot-width", type=_args.positive, default=0.4, help="[m]")
     add_common_options(p)
     p.add_argument("--out", default="navigation", help="output folder")
     p.add_argument(
@@ -197,8 +203,9 @@ def run(args) -> int:
         "real_time_factor": result.time / result.compute_seconds if result.compute_seconds > 0 else math.inf,
     }
     write_json_atomic(os.path.join(args.out, "summary.json"), summary)
+    why = "" if result.success or not result.message else f" ({result.message})"
     print(
-        f"{world.name}: {result.outcome.name} after {result.time:.1f} s, path {result.path_length:.2f} m, "
+        f"{world.name}: {result.outcome.name}{why} after {result.time:.1f} s, path {result.path_length:.2f} m, "
         f"IAE {result.iae:.3f}, min clearance {result.min_clearance:.3f} m, score {result.score:.3f} "
         f"(v_ref {result.reference_speed:.2f} m/s, dt {cfg.loop.dt:g} s), "
         f"{result.looks} looks ({result.time / max(result.compute_seconds, 1e-9):.0f}x real time)"

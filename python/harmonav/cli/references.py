@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import os
 
+from . import _args
 from .navigate import FEEDBACKS, PLANNERS
 
 
@@ -40,13 +41,15 @@ def add_parser(sub) -> None:
     )
     p.add_argument("--feedback", choices=FEEDBACKS, default="odometry")
     p.add_argument(
-        "--dt", type=float, default=None, help="sampling time [s] (default: the navigation default)"
+        "--dt", type=_args.positive, default=None, help="sampling time [s] (default: the navigation default)"
     )
-    p.add_argument("--speed", type=float, default=None, help="v_ref [m/s] (default: the navigation default)")
-    p.add_argument("--robot-width", type=float, default=0.4, help="[m]")
+    p.add_argument(
+        "--speed", type=_args.positive, default=None, help="v_ref [m/s] (default: the navigation default)"
+    )
+    p.add_argument("--robot-width", type=_args.positive, default=0.4, help="[m]")
     p.add_argument(
         "--start-offset",
-        type=float,
+        type=_args.non_negative,
         default=0.3,
         help="the robot of each pair starts this far behind and right of the first point [m]",
     )

@@ -10,6 +10,7 @@ from .._files import atomic_path
 from ..control import AdaptationParams, AdaptiveFuzzyController, SupervisoryParams
 from ..sim import SimulationOptions, simulate
 from ..specs import parse_plant, parse_reference
+from . import _args
 
 
 def add_parser(sub) -> None:
@@ -27,10 +28,10 @@ def add_parser(sub) -> None:
     p.add_argument(
         "--reference", default="sine:amplitude=1,omega=0.1", help="e.g. sine:amplitude=1,omega=0.5"
     )
-    p.add_argument("--t-final", type=float, default=100.0, help="plant simulation time PST [s]")
-    p.add_argument("--dt", type=float, default=1.0, help="sampling time [s]")
-    p.add_argument("--substeps", type=int, default=1, help="RK4 steps per sampling step")
-    p.add_argument("--q0", type=float, nargs="+", default=None, help="initial plant state")
+    p.add_argument("--t-final", type=_args.positive, default=100.0, help="plant simulation time PST [s]")
+    p.add_argument("--dt", type=_args.positive, default=1.0, help="sampling time [s]")
+    p.add_argument("--substeps", type=_args.integer(1, 10_000), default=1, help="RK4 steps per sampling step")
+    p.add_argument("--q0", type=_args.finite, nargs="+", default=None, help="initial plant state")
     p.add_argument("--no-adaptation", action="store_true", help="switch eq. 9 off")
     p.add_argument("--no-supervisory", action="store_true", help="switch u_s (eq. 8) off")
     p.add_argument("--plot", default="simulation.png", help="tracking plot to write ('' for none)")
@@ -56,7 +57,9 @@ def run(args) -> int:
         t_final=args.t_final,
         dt=args.dt,
         substeps=args.substeps,
-        record=True,
+        record=bool(
+            args.plot or args.csv
+        ),  # the traces only for what is written (--plot '' runs without them)
         q0=None if args.q0 is None else np.array(args.q0, dtype=float),
     )
     result = simulate(controller, plant, reference, options)
