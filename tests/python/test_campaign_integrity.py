@@ -11,6 +11,7 @@ import signal
 import subprocess
 import sys
 import textwrap
+import threading
 import time
 
 import pytest
@@ -197,11 +198,14 @@ def test_ctrl_c_stops_a_campaign_at_once_and_keeps_its_finished_runs(tmp_path):
         """
     )
     child = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
+    deadline = threading.Timer(120.0, child.kill)  # a campaign that ignores Ctrl-C must not hang the suite
+    deadline.start()
     assert child.stdout.readline().strip() == "record"  # one run finished
     sent = time.monotonic()
     child.send_signal(signal.SIGINT)
     words = child.stdout.read().split()
     child.wait(timeout=30)
+    deadline.cancel()
     assert "interrupted" in words, words
     assert float(words[words.index("interrupted") + 1]) - sent < 1.0
     assert not _children(child.pid)

@@ -7,6 +7,7 @@ import signal
 import subprocess
 import sys
 import textwrap
+import threading
 import time
 
 import pytest
@@ -110,6 +111,8 @@ def _latency(case: str) -> float:
         stderr=subprocess.PIPE,
         text=True,
     )
+    deadline = threading.Timer(60.0, child.kill)  # a call that ignores Ctrl-C must not hang the suite
+    deadline.start()
     try:
         assert child.stdout.readline().strip() == "ready", child.stderr.read()
         child.stdin.write("\n")
@@ -124,6 +127,7 @@ def _latency(case: str) -> float:
         assert child.wait(timeout=60) == 0
         return latency
     finally:
+        deadline.cancel()
         if child.poll() is None:
             child.kill()
             child.wait()
@@ -138,6 +142,3 @@ def test_ctrl_c_stops_the_call_within_0_2_s_and_the_objects_stay_usable(case):
         if latencies[-1] < LATENCY:
             break
     assert min(latencies) < LATENCY, latencies
-
-
-def test_ctrl_c_in_a_campaign_stops_it_and_keeps_the_finished_runs(tmp_path): ...

@@ -14,13 +14,14 @@ import contextlib
 import ctypes
 import fcntl
 import json
+import multiprocessing
+import multiprocessing.connection
 import os
 import signal
 import socket
 import sys
 import time
 from collections.abc import Callable, Iterable
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
 
 from .. import ConfigError
@@ -349,13 +350,81 @@ def _worker_init(parent: int) -> None:
         os._exit(1)
 
 
-def _end_workers(pool: ProcessPoolExecutor) -> None:
-    """Stops a pool at once: pending tasks cancelled, running ones killed."""
-    processes = list(getattr(pool, "_processes", None) or {})  # pids: the executor has no public handle
-    pool.shutdown(wait=False, cancel_futures=True)
-    for pid in processes:
-        with contextlib.suppress(OSError):
-            os.kill(pid, signal.SIGKILL)
+def _worker_loop(conn, fn: Callable, parent: int) -> None:
+    """A pool worker: runs fn on each task it receives and sends back (ok, result or exception)."""
+    _worker_init(parent)
+    while True:
+        try:
+            task = conn.recv()
+        except EOFError:
+            return
+        if task is None:
+            return
+        try:
+            reply = (True, fn(task))
+        except Exception as exc:  # sent back to the parent, which raises it
+            reply = (False, exc)
+        try:
+            conn.send(reply)
+        except Exception as exc:  # an exception that cannot be pickled: its text at least
+            conn.send((False, RuntimeError(f"{type(exc).__name__}: {exc}")))
+
+
+class _Pool:
+    """Worker processes, one pipe each, with no helper thread: stopping it (Ctrl-C, an error)
+    kills the workers at once and cannot hang on a half-written result, which
+    concurrent.futures' executor can when a worker dies while sending one."""
+
+    def __init__(self, fn: Callable, workers: int):
+        ctx = multiprocessing.get_context("fork")
+        self.workers = []
+        for _ in range(workers):
+            ours, theirs = ctx.Pipe()
+            proc = ctx.Process(target=_worker_loop, args=(theirs, fn, os.getpid()), daemon=True)
+            proc.start()
+            theirs.close()
+            self.workers.append((proc, ours))
+
+    def map_unordered(self, tasks: list) -> Iterable:
+        todo = list(reversed(tasks))
+        busy = {}
+        for proc, conn in self.workers:
+            if todo:
+                conn.send(todo.pop())
+                busy[conn] = proc
+        while busy:
+            waited = {proc.sentinel: conn for conn, proc in busy.items()}
+            for ready in multiprocessing.connection.wait([*busy, *waited]):
+                conn = waited.get(ready, ready)
+                if conn not in busy:
+                    continue
+                try:
+                    ok, value = conn.recv()
+                except (EOFError, OSError):
+                    proc = busy[conn]
+                    proc.join(timeout=1.0)
+                    raise RuntimeError(
+                        f"a campaign worker (pid {proc.pid}) died, exit code {proc.exitcode}"
+                    ) from None
+                if not ok:
+                    raise value
+                if todo:
+                    conn.send(todo.pop())
+                else:
+                    del busy[conn]
+                yield value
+
+    def close(self, kill: bool) -> None:
+        for proc, conn in self.workers:
+            if kill:
+                with contextlib.suppress(OSError):
+                    os.kill(proc.pid, signal.SIGKILL)
+            else:
+                with contextlib.suppress(OSError):
+                    conn.send(None)
+        for proc, conn in self.workers:
+            proc.join(timeout=None if not kill else 5.0)
+            conn.close()
 
 
 def _local_results(fn: Callable, tasks: list, workers: int) -> Iterable[dict]:
@@ -363,17 +432,13 @@ def _local_results(fn: Callable, tasks: list, workers: int) -> Iterable[dict]:
         for t in tasks:
             yield fn(t)
         return
-    pool = ProcessPoolExecutor(max_workers=workers, initializer=_worker_init, initargs=(os.getpid(),))
+    pool = _Pool(fn, min(workers, len(tasks)))
     try:
-        pending = {pool.submit(fn, t) for t in tasks}
-        while pending:
-            done, pending = wait(pending, return_when=FIRST_COMPLETED)
-            for fut in done:
-                yield fut.result()
+        yield from pool.map_unordered(tasks)
     except BaseException:
-        _end_workers(pool)  # Ctrl-C, an error or a consumer that stopped: the runs in flight are dropped
+        pool.close(kill=True)  # Ctrl-C, an error or a consumer that stopped: the runs in flight are dropped
         raise
-    pool.shutdown(wait=True)
+    pool.close(kill=False)
 
 
 def _dask_results(fn: Callable, tasks: list, scheduler) -> Iterable[dict]:
