@@ -64,8 +64,13 @@ ConfigError.__module__ = "harmonav._core"
     try {
       if (p) std::rethrow_exception(p);
     } catch (const harmonav::ConfigError& e) {
-      py::object exc =
-          py::reinterpret_borrow<py::object>(config_error)(e.field(), e.message(), py::arg("source") = e.source());
+      // a message may quote bytes of a file that are not UTF-8: shown with replacement characters
+      auto text = [](const std::string& s) {
+        return py::reinterpret_steal<py::object>(
+            PyUnicode_DecodeUTF8(s.data(), static_cast<Py_ssize_t>(s.size()), "replace"));
+      };
+      py::object exc = py::reinterpret_borrow<py::object>(config_error)(text(e.field()), text(e.message()),
+                                                                        py::arg("source") = text(e.source()));
       PyErr_SetObject(config_error.ptr(), exc.ptr());
     }
   });

@@ -31,7 +31,7 @@ def parse_spec(spec: str) -> tuple[str, dict[str, str]]:
         for item in rest.split(","):
             key, eq, value = item.partition("=")
             if not eq or not key.strip():
-                raise ConfigError(f"'{spec}': expected key=value, got '{item}'")
+                raise ConfigError("spec", f"'{spec}': expected key=value, got '{item}'")
             params[key.strip()] = value.strip()
     return name.strip(), params
 
@@ -42,26 +42,30 @@ def _number(params: dict[str, str], key: str, default: float, spec: str) -> floa
     try:
         value = float(params[key])
     except ValueError:
-        raise ConfigError(f"'{spec}': {key} must be a number, got '{params[key]}'") from None
+        raise ConfigError(key, f"must be a number, got '{params[key]}' (in '{spec}')") from None
     if not np.isfinite(value):
-        raise ConfigError(f"'{spec}': {key} must be finite, got '{params[key]}'")
+        raise ConfigError(key, f"must be finite, got '{params[key]}' (in '{spec}')")
     return value
 
 
 def _numbers(params: dict[str, str], key: str, spec: str) -> list[float]:
     if key not in params:
-        raise ConfigError(f"'{spec}': needs {key}=v1;v2;...")
+        raise ConfigError("spec", f"'{spec}': needs {key}=v1;v2;...")
     try:
         values = [float(v) for v in params[key].split(";") if v.strip()]
     except ValueError:
-        raise ConfigError(f"'{spec}': {key} must be numbers separated by ';', got '{params[key]}'") from None
+        raise ConfigError(
+            key, f"must be numbers separated by ';', got '{params[key]}' (in '{spec}')"
+        ) from None
     return values
 
 
 def _check_keys(params: dict[str, str], allowed: set[str], spec: str) -> None:
     unknown = set(params) - allowed
     if unknown:
-        raise ConfigError(f"'{spec}': unknown parameter(s) {sorted(unknown)}; allowed: {sorted(allowed)}")
+        raise ConfigError(
+            "spec", f"'{spec}': unknown parameter(s) {sorted(unknown)}; allowed: {sorted(allowed)}"
+        )
 
 
 def parse_plant(spec: str) -> Plant:
@@ -119,7 +123,7 @@ def parse_reference(spec: str) -> Reference:
     if name == "csv":
         _check_keys(p, {"path", "interpolation"}, spec)
         if "path" not in p:
-            raise ConfigError(f"'{spec}': needs path=FILE.csv")
+            raise ConfigError("spec", f"'{spec}': needs path=FILE.csv")
         return reference_from_csv(p["path"], p.get("interpolation", "cubic"))
     raise ConfigError(f"unknown reference '{name}' (expected sine, multisine, polynomial, constant or csv)")
 
@@ -129,14 +133,14 @@ def reference_from_csv(path: str, interpolation: str = "cubic") -> Reference:
     try:
         data = np.genfromtxt(path, delimiter=",", skip_header=0, dtype=float)
     except OSError as exc:
-        raise ConfigError(f"{path}: cannot read: {exc}") from None
+        raise ConfigError("", f"cannot read: {exc}", source=path) from None
     if data.ndim == 2 and np.isnan(data[0]).all():
         data = data[1:]
     if data.ndim != 2 or data.shape[1] < 2 or data.shape[0] < 2:
-        raise ConfigError(f"{path}: needs at least 2 rows of columns t, r [, r', ...]")
+        raise ConfigError("(file)", "needs at least 2 rows of columns t, r [, r', ...]", source=path)
     if not np.isfinite(data).all():
         row = int(np.argwhere(~np.isfinite(data))[0, 0])
-        raise ConfigError(f"{path}: row {row + 1} holds a value that is not a finite number")
+        raise ConfigError("(file)", f"row {row + 1} holds a value that is not a finite number", source=path)
     t = np.ascontiguousarray(data[:, 0])
     if data.shape[1] == 2:
         try:

@@ -198,3 +198,23 @@ def test_the_reference_manifest_goes_through_the_reader(tmp_path):
     with pytest.raises(ConfigError, match="duplicate key") as err:
         load_reference_set(str(tmp_path))
     assert err.value.source == str(tmp_path / "references.json")
+
+
+def test_messages_stay_valid_text_when_a_value_is_cut(tmp_path):
+    # found by the fuzzer: a preview cut inside a UTF-8 character made the error itself fail
+    with pytest.raises(ConfigError) as err:
+        vision.camera_from_json('{"format": "harmonav.camera", "version": 1, "model": "' + "é" * 50 + '"}')
+    assert "éé" in str(err.value)
+    with pytest.raises(ConfigError) as err:
+        nav.world_from_json('{"start": [0, 0], "goal": [1, 1], "' + "ü" * 40 + '": 1}')
+    assert "ü" in err.value.field
+
+
+def test_a_reference_csv_that_is_not_text_is_a_clear_error(tmp_path):
+    from harmonav.design.references import load_reference_pair_csv
+
+    bad = tmp_path / "ref.csv"
+    bad.write_bytes(b"t,x,y\n0,0,\xaa1\n")
+    with pytest.raises(ConfigError, match="not UTF-8") as err:
+        load_reference_pair_csv(bad)
+    assert err.value.source == str(bad)

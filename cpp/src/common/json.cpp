@@ -9,6 +9,13 @@
 namespace harmonav::json {
 namespace {
 
+//! The first `n` bytes of `s`, not cutting a UTF-8 character in two (messages stay valid text).
+std::string cut(const std::string& s, std::size_t n) {
+  if (s.size() <= n) return s;
+  while (n > 0 && (static_cast<unsigned char>(s[n]) & 0xC0) == 0x80) --n;  // a continuation byte
+  return s.substr(0, n);
+}
+
 std::string join_keys(std::initializer_list<const char*> keys) {
   std::string out;
   for (const char* k : keys) out += (out.empty() ? "" : ", ") + std::string(k);
@@ -17,7 +24,7 @@ std::string join_keys(std::initializer_list<const char*> keys) {
 
 std::string child(const std::string& path, const std::string& key) {
   // keys shown in field names are cut, so that a hostile key cannot flood a message
-  const std::string k = key.size() > 60 ? key.substr(0, 57) + "..." : key;
+  const std::string k = key.size() > 60 ? cut(key, 57) + "..." : key;
   return path.empty() ? k : path + "." + k;
 }
 
@@ -63,7 +70,7 @@ class Builder {
   bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) {
     // the library's message quotes the last token read: cut it, a token can be megabytes long
     error_ = e.what();
-    if (error_.size() > 240) error_ = error_.substr(0, 237) + "...";
+    if (error_.size() > 240) error_ = cut(error_, 237) + "...";
     return false;
   }
 
@@ -187,12 +194,13 @@ std::string preview(const Value& v) {
       return v.empty() ? "an empty object" : "an object of " + std::to_string(v.size()) + " keys";
     case Value::value_t::string: {
       const auto& s = v.get_ref<const std::string&>();
-      if (s.size() <= kMax) return Value(s).dump();
-      return Value(s.substr(0, kMax)).dump() + "... (" + std::to_string(s.size()) + " characters)";
+      if (s.size() <= kMax) return Value(s).dump(-1, ' ', false, Value::error_handler_t::replace);
+      return Value(cut(s, kMax)).dump(-1, ' ', false, Value::error_handler_t::replace) + "... (" +
+             std::to_string(s.size()) + " bytes)";
     }
     default: {
       std::string s = v.dump();
-      return s.size() <= kMax ? s : s.substr(0, kMax) + "...";
+      return s.size() <= kMax ? s : cut(s, kMax) + "...";
     }
   }
 }

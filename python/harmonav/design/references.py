@@ -39,7 +39,11 @@ def load_reference_pair_csv(
         with open(path, encoding="utf-8") as fh:
             lines = fh.read().splitlines()
     except OSError as exc:
-        raise ConfigError(f"{path}: cannot read: {exc}") from None
+        raise ConfigError("", f"cannot read: {exc.strerror or exc}", source=path) from None
+    except UnicodeDecodeError as exc:
+        raise ConfigError(
+            "(file)", f"not UTF-8 text: {exc.reason} at byte {exc.start}", source=path
+        ) from None
     start: dict[str, float] = {}
     names: list[str] | None = None
     rows: list[list[float]] = []
@@ -54,7 +58,9 @@ def load_reference_pair_csv(
                     try:
                         start[key.strip()] = float(value)
                     except ValueError:
-                        raise ConfigError(f"{path}: line {number}: {key.strip()} must be a number") from None
+                        raise ConfigError(
+                            f"line {number}", f"{key.strip()} must be a number", source=path
+                        ) from None
             continue
         cells = [c.strip() for c in line.split(",")]
         if names is None and not rows:
@@ -66,28 +72,30 @@ def load_reference_pair_csv(
         try:
             values = [float(c) for c in cells]
         except ValueError:
-            raise ConfigError(f"{path}: line {number}: expected numbers, got '{line}'") from None
+            raise ConfigError(f"line {number}", f"expected numbers, got '{line}'", source=path) from None
         rows.append(values)
     if len(rows) < 2:
-        raise ConfigError(f"{path}: needs at least 2 rows of t, x, y")
+        raise ConfigError("(file)", "needs at least 2 rows of t, x, y", source=path)
     width = {len(r) for r in rows}
     if len(width) != 1:
-        raise ConfigError(f"{path}: every row needs the same number of columns")
+        raise ConfigError("(file)", "every row needs the same number of columns", source=path)
     data = np.array(rows, dtype=float)
     if names is None:
         names = ["t", "x", "y", "vx", "vy"][: data.shape[1]]
     if len(names) != data.shape[1]:
-        raise ConfigError(f"{path}: the header names {len(names)} columns, the rows have {data.shape[1]}")
+        raise ConfigError(
+            "(file)", f"the header names {len(names)} columns, the rows have {data.shape[1]}", source=path
+        )
     col = {n: i for i, n in enumerate(names)}
     for need in ("t", "x", "y"):
         if need not in col:
-            raise ConfigError(f"{path}: needs a column '{need}' (columns: {', '.join(names)})")
+            raise ConfigError("(file)", f"needs a column '{need}' (columns: {', '.join(names)})", source=path)
     if not np.isfinite(data).all():
         row = int(np.argwhere(~np.isfinite(data))[0, 0])
-        raise ConfigError(f"{path}: row {row + 1} holds a value that is not a finite number")
+        raise ConfigError("(file)", f"row {row + 1} holds a value that is not a finite number", source=path)
     t = np.ascontiguousarray(data[:, col["t"]])
     if np.any(np.diff(t) <= 0):
-        raise ConfigError(f"{path}: t must be strictly increasing")
+        raise ConfigError("(file)", "t must be strictly increasing", source=path)
     x = np.ascontiguousarray(data[:, col["x"]])
     y = np.ascontiguousarray(data[:, col["y"]])
     if "vx" in col and "vy" in col:
@@ -189,16 +197,16 @@ def _load_reference_set(folder: str) -> ReferenceSet:
     for key in ("sampling_time", "reference_speed"):
         v = manifest.get(key)
         if not isinstance(v, int | float) or not (v > 0 and np.isfinite(v)):
-            raise ConfigError(f"{path}: {key}: must be a number > 0, got {v!r}")
+            raise ConfigError(key, f"must be a number > 0, got {v!r}", source=path)
     sets = {}
     for role in ("training", "test"):
         entries = manifest.get(role)
         if not isinstance(entries, list) or not entries:
-            raise ConfigError(f"{path}: {role}: needs a list of at least one reference pair")
+            raise ConfigError(role, "needs a list of at least one reference pair", source=path)
         pairs = []
         for i, e in enumerate(entries):
             if not isinstance(e, dict) or not isinstance(e.get("file"), str):
-                raise ConfigError(f"{path}: {role}[{i}].file: missing")
+                raise ConfigError(f"{role}[{i}].file", "missing", source=path)
             pair = load_reference_pair_csv(os.path.join(folder, e["file"]))
             steps = np.diff(pair.t)
             if not np.allclose(steps, manifest["sampling_time"], rtol=0, atol=1e-9):
