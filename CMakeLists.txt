@@ -8,6 +8,7 @@ option(HARMONAV_BUILD_APPS "Build the command-line and on-robot executables" ON)
 option(HARMONAV_BUILD_PYTHON "Build the pybind11 extension harmonav._core" OFF)
 option(HARMONAV_BUILD_BENCH "Build the C++ benchmarks in bench/" OFF)
 option(HARMONAV_BUILD_FIRMWARE_TESTS "Register the firmware's host, fuzz and gpsim tests with ctest" ${HARMONAV_BUILD_TESTS})
+option(HARMONAV_SANITIZE "AddressSanitizer and UndefinedBehaviorSanitizer, and with clang the readers' fuzz target (tools/run-sanitizers)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -22,6 +23,14 @@ find_program(HARMONAV_CCACHE ccache)
 if(HARMONAV_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${HARMONAV_CCACHE})
   set(CMAKE_C_COMPILER_LAUNCHER ${HARMONAV_CCACHE})
+endif()
+
+if(HARMONAV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for the fuzz target
+  endif()
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -65,6 +74,10 @@ if(HARMONAV_BUILD_TESTS)
   if(HARMONAV_BUILD_FIRMWARE_TESTS AND EXISTS ${PROJECT_SOURCE_DIR}/firmware/CMakeLists.txt)
     add_subdirectory(firmware)
   endif()
+endif()
+
+if(HARMONAV_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(HARMONAV_BUILD_BENCH)
