@@ -145,3 +145,19 @@ def test_valid_kernels_still_filter():
     out = vision.geometric_mean_filter(img, kernel=3)
     assert out.shape == img.shape and not np.all(out == 255)
     assert np.array_equal(vision.gaussian_blur(img, kernel=1), img)
+
+
+def test_dt_beyond_t_final_is_refused_not_an_iae_of_zero():
+    c = presets.axis_controller(mf_count=5)
+    with pytest.raises(ConfigError) as err:
+        sim.simulate(
+            c,
+            Plant.integrator(),
+            Reference.sine(amplitude=1, omega=0.1),
+            SimulationOptions(t_final=1.0, dt=2.0),
+        )
+    assert err.value.field == "dt"
+    one = sim.simulate(
+        c, Plant.integrator(), Reference.sine(amplitude=1, omega=0.1), SimulationOptions(t_final=2.0, dt=2.0)
+    )
+    assert one.steps == 1 and one.iae > 0

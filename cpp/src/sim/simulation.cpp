@@ -21,6 +21,10 @@ void SimulationOptions::validate() const {
   require_positive(divergence_bound, "divergence_bound");
   for (Eigen::Index i = 0; i < q0.size(); ++i) require_finite(q0[i], indexed("q0", i));
   require(t_final / dt <= 1e9, "t_final", "more than 1e9 sampling steps");
+  // with dt > t_final no step would be simulated and the IAE of eq. 11 would be 0
+  require(steps() >= 1, "dt",
+          "must be <= t_final (" + detail::to_text(t_final) + " s) for one sampling step at least, got " +
+              detail::to_text(dt));
 }
 
 long SimulationOptions::steps() const { return static_cast<long>(std::floor(t_final / dt + 1e-9)); }
