@@ -92,7 +92,8 @@ def parse_plant(spec: str) -> Plant:
             setattr(c, key, _number(p, key, getattr(c, key), spec))
         return Plant.cart_pole(c)
     raise ConfigError(
-        f"unknown plant '{name}' (expected integrator, double_integrator, linear, duffing or cart_pole)"
+        "plant",
+        f"unknown plant '{name}' (expected integrator, double_integrator, linear, duffing or cart_pole)",
     )
 
 
@@ -125,7 +126,9 @@ def parse_reference(spec: str) -> Reference:
         if "path" not in p:
             raise ConfigError("spec", f"'{spec}': needs path=FILE.csv")
         return reference_from_csv(p["path"], p.get("interpolation", "cubic"))
-    raise ConfigError(f"unknown reference '{name}' (expected sine, multisine, polynomial, constant or csv)")
+    raise ConfigError(
+        "reference", f"unknown reference '{name}' (expected sine, multisine, polynomial, constant or csv)"
+    )
 
 
 def reference_from_csv(path: str, interpolation: str = "cubic") -> Reference:

@@ -324,8 +324,9 @@ def record_reference_set(
                 r = rec.result
                 if require_success and not r.success:
                     raise ConfigError(
-                        f"{role} world '{world.name}' ({planner}): the recording run ended in "
-                        f"{r.outcome.name} ({r.message}); choose another world"
+                        role,
+                        f"world '{world.name}' ({planner}): the recording run ended in "
+                        f"{r.outcome.name} ({r.message}); choose another world",
                     )
                 speeds.add(round(r.reference_speed, 12))
                 k += 1
