@@ -159,7 +159,10 @@ void bind_control(py::module_& m) {
       .def("__repr__", [](const ErrorDynamics& d) { return repr(d); });
 
   py::class_<AdaptiveFuzzyController>(m, "AdaptiveFuzzyController",
-                                      "u = u_c(x | theta) + u_s(q) with theta adapted by eq. 9 (sect. 2)")
+                                      "u = u_c(x | theta) + u_s(q) with theta adapted by eq. 9 (sect. 2).\n"
+                                      "Its calls hold the GIL: threads sharing one controller take turns, and step()\n"
+                                      "adapts the one theta they share. sim.simulate() only reads it (its own theta\n"
+                                      "per run), so simulations of one controller in threads go in parallel.")
       .def(py::init<fuzzy::TSSystem, ErrorDynamics, std::vector<InputSource>, AdaptationParams, SupervisoryParams, bool,
                     std::string>(),
            py::kw_only(), py::arg("fuzzy"), py::arg("error_dynamics"), py::arg("inputs"),
