@@ -1,4 +1,6 @@
 // Bindings of harmonav::nav.
+#include <pybind11/typing.h>
+
 #include "harmonav/nav/defaults.hpp"
 #include "harmonav/nav/floor_map.hpp"
 #include "harmonav/nav/navigator.hpp"
@@ -275,7 +277,8 @@ void bind_nav(py::module_& m) {
         if (l.binary.empty()) return py::none();
         return to_array(l.binary);
       });
-  py::class_<NavResult>(m, "NavResult", "Metrics and logs of one navigation")
+  // dynamic_attr: the step log is built once, on first access, and kept in the instance
+  py::class_<NavResult>(m, "NavResult", "Metrics and logs of one navigation", py::dynamic_attr())
       .def_readonly("outcome", &NavResult::outcome)
       .def_readonly("success", &NavResult::success)
       .def_readonly("time", &NavResult::time, "[s]")
@@ -296,8 +299,20 @@ void bind_nav(py::module_& m) {
       .def_readonly("compute_seconds", &NavResult::compute_seconds, "wall-clock [s]")
       .def_readonly("looks_log", &NavResult::looks_log)
       .def_property_readonly(
-          "steps", [](const NavResult& r) { return steps_table(r.steps); },
-          "Every sampling step, as a dict of numpy columns")
+          "steps",
+          [](const py::object& self) -> py::typing::Dict<py::str, py::array_t<double>> {
+            py::dict cache = self.attr("__dict__");
+            if (!cache.contains("_steps")) {
+              py::dict table = steps_table(self.cast<const NavResult&>().steps);
+              for (auto item : table) item.second.attr("flags").attr("writeable") = false;
+              cache["_steps"] = table;
+            }
+            // a new dict of the same read-only columns: no copies of the data
+            return py::reinterpret_steal<py::dict>(PyDict_Copy(py::object(cache["_steps"]).ptr()));
+          },
+          "Every sampling step, as a dict of numpy columns (t, look, x, y, phi, x_est, y_est, phi_est,\n"
+          "r_x, r_y, u_x, u_y, speed, heading_error, v_left, v_right, action, dp_left, dp_right,\n"
+          "clearance, tracking), built once and read-only; action holds robot.WheelAction values")
       .def("__repr__", [](const NavResult& r) {
         return repr_call("NavResult", {{"outcome", "Outcome." + to_string(r.outcome)},
                                        {"time", pyrepr_double(r.time)},
@@ -313,12 +328,25 @@ void bind_nav(py::module_& m) {
                         "state, so runs in threads go in parallel and each gets what a sequential run gets.\n"
                         "Ctrl-C stops a run within a step (KeyboardInterrupt); the Navigator stays usable.")
       .def(py::init<World, control::ControllerPair, std::shared_ptr<const vision::CameraModel>, NavConfig>(),
-           py::arg("world"), py::arg("controllers"), py::arg("camera"), py::arg_v("config", NavConfig{}, "NavConfig()"))
+           py::arg("world"), py::arg("controllers"), py::arg("camera"), py::arg_v("config", NavConfig{}, "NavConfig()"),
+           "A navigation of `world` (sect. 4.2-4.5), ready to run.\n\n"
+           "Args:\n"
+           "    world: obstacles, start pose and goal (nav.example_world, nav.load_world, a BARN scene).\n"
+           "    controllers: the x- and y-direction controllers (a ControllerPair, copied).\n"
+           "    camera: the camera model seeing the floor (nav.default_camera(), vision.load_camera).\n"
+           "    config: every stage's parameters; nav.default_config(controllers=pair) takes dt and v_ref\n"
+           "        from the pair's metadata.\n\n"
+           "Raises:\n"
+           "    ConfigError: a bad configuration, or a start inside an obstacle.")
       .def_property_readonly("world", &Navigator::world)
       .def_property_readonly("config", &Navigator::config)
       .def(
           "run", [](Navigator& n) { return interruptible([&] { return n.run(); }); },
-          "Runs one navigation (releases the GIL: runs in threads go in parallel)");
+          "Runs one navigation until the goal, a collision, no path or the time limit.\n\n"
+          "Returns:\n"
+          "    NavResult: the outcome, metrics (IAE, path length, clearance, BARN score), the step log\n"
+          "    (steps) and each look (looks_log).\n\n"
+          "Releases the GIL: runs in threads go in parallel. Ctrl-C stops it (KeyboardInterrupt).");
   m.def("barn_score", &barn_score, py::arg("success"), py::arg("time"), py::arg("optimal_time"));
 
   py::class_<PairSettings>(m, "PairSettings",

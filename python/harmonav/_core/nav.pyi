@@ -428,6 +428,10 @@ class Renderer:
         ...
     def __init__(self, camera: harmonav._core.vision.CameraModel, params: RenderParams = ...) -> None:
         ...
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def render(self, world: World, pose: harmonav._core.sim.Pose, t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> numpy.typing.NDArray[numpy.uint8]:
         """
         BGR frame (H x W x 3 uint8)
@@ -522,6 +526,10 @@ class FloorMap:
     """
     def __init__(self, area: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], camera: harmonav._core.vision.CameraModel, params: FloorMapParams = ...) -> None:
         ...
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def clearance(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
         ...
     def integrate(self, binary: numpy.ndarray, pose: harmonav._core.sim.Pose) -> None:
@@ -598,6 +606,10 @@ class GridPlanner:
     """
     def __init__(self, params: GridPlannerParams = ...) -> None:
         ...
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def plan(self, map: FloorMap, start: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], goal: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], inflation: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         path (n x 2) [m] from start to goal on the map; empty without one
@@ -1165,6 +1177,10 @@ class LookRecord:
     """
     One look: frame, plan, action
     """
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     @property
     def action(self) -> str:
         ...
@@ -1264,9 +1280,11 @@ class NavResult:
     def score(self) -> float:
         ...
     @property
-    def steps(self) -> dict:
+    def steps(self) -> dict[str, numpy.typing.NDArray[numpy.float64]]:
         """
-        Every sampling step, as a dict of numpy columns
+        Every sampling step, as a dict of numpy columns (t, look, x, y, phi, x_est, y_est, phi_est,
+        r_x, r_y, u_x, u_y, speed, heading_error, v_left, v_right, action, dp_left, dp_right,
+        clearance, tracking), built once and read-only; action holds robot.WheelAction values
         """
     @property
     def success(self) -> bool:
@@ -1287,10 +1305,32 @@ class Navigator:
     Ctrl-C stops a run within a step (KeyboardInterrupt); the Navigator stays usable.
     """
     def __init__(self, world: World, controllers: harmonav._core.control.ControllerPair, camera: harmonav._core.vision.CameraModel, config: NavConfig = ...) -> None:
-        ...
+        """
+        A navigation of `world` (sect. 4.2-4.5), ready to run.
+        
+        Args:
+            world: obstacles, start pose and goal (nav.example_world, nav.load_world, a BARN scene).
+            controllers: the x- and y-direction controllers (a ControllerPair, copied).
+            camera: the camera model seeing the floor (nav.default_camera(), vision.load_camera).
+            config: every stage's parameters; nav.default_config(controllers=pair) takes dt and v_ref
+                from the pair's metadata.
+        
+        Raises:
+            ConfigError: a bad configuration, or a start inside an obstacle.
+        """
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def run(self) -> NavResult:
         """
-        Runs one navigation (releases the GIL: runs in threads go in parallel)
+        Runs one navigation until the goal, a collision, no path or the time limit.
+        
+        Returns:
+            NavResult: the outcome, metrics (IAE, path length, clearance, BARN score), the step log
+            (steps) and each look (looks_log).
+        
+        Releases the GIL: runs in threads go in parallel. Ctrl-C stops it (KeyboardInterrupt).
         """
     @property
     def config(self) -> NavConfig:

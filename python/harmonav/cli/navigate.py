@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-import argparse
 import math
 import os
 
 from .. import ConfigError
 from .._files import write_json_atomic
 from . import _args
+from ._help import HelpFormatter
 
 PLANNERS = ("floor_map", "image")
 FEEDBACKS = ("odometry", "true_pose")
@@ -137,7 +137,7 @@ def add_parser(sub) -> None:
         description="Run one navigation: the simulated camera, Algorithm 2, the planner, the two adaptive fuzzy "
         "controllers and Algorithm 3, until the goal, a collision, no path or the time limit. Writes the top-view "
         "trajectory plot (as Figs. 3-4), an animation (camera view, binary image, top view) and a CSV log.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+        formatter_class=HelpFormatter,
     )
     p.add_argument(
         "--world", required=True, help="world file (harmonav.world or a BARN scene) or an example name"
@@ -153,8 +153,21 @@ def add_parser(sub) -> None:
         default="run.gif",
         help="animation file name in the output folder (.gif, .mp4, .avi; '' for none)",
     )
+    p.add_argument(
+        "--speedup",
+        type=_args.positive,
+        default=4.0,
+        help="the animation runs this many times faster than the run (each frame stands for the time "
+        "to the next look divided by it; written on every frame)",
+    )
     p.add_argument("--plot", default="trajectory.png", help="trajectory plot file name ('' for none)")
     p.add_argument("--csv", default="steps.csv", help="step log file name ('' for none)")
+    p.add_argument(
+        "--mcap",
+        default="",
+        help="also write the run as MCAP with ROS 2 messages (camera and binary images, planned and tracked "
+        "paths, poses, wheel commands, encoder counts; docs/mcap.md) under this file name in the output folder",
+    )
     p.set_defaults(run=run)
 
 
@@ -169,7 +182,7 @@ def run(args) -> int:
     note = pair_settings_note(args, controllers)
     if note:
         print(note)
-    if args.animation:
+    if args.animation or args.mcap:
         cfg.look.record_frames_every = 1
     result = Navigator(world, controllers, camera, cfg).run()
     os.makedirs(args.out, exist_ok=True)
@@ -178,11 +191,18 @@ def run(args) -> int:
         plot_trajectory(world, result, os.path.join(args.out, args.plot))
         written.append(args.plot)
     if args.animation:
-        if write_animation(world, result, os.path.join(args.out, args.animation)):
+        if write_animation(world, result, os.path.join(args.out, args.animation), speedup=args.speedup):
             written.append(args.animation)
     if args.csv:
         write_steps_csv(result, os.path.join(args.out, args.csv))
         written.append(args.csv)
+    if args.mcap:
+        from .._files import atomic_path
+        from ..mcap import write_run
+
+        with atomic_path(os.path.join(args.out, args.mcap)) as tmp:
+            write_run(result, tmp)
+        written.append(args.mcap)
     summary = {
         "world": world.name,
         "outcome": result.outcome.name,
@@ -201,6 +221,7 @@ def run(args) -> int:
         "looks": result.looks,
         "compute_s": result.compute_seconds,
         "real_time_factor": result.time / result.compute_seconds if result.compute_seconds > 0 else math.inf,
+        "animation_speedup": args.speedup if args.animation else None,
     }
     write_json_atomic(os.path.join(args.out, "summary.json"), summary)
     why = "" if result.success or not result.message else f" ({result.message})"

@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-import argparse
 import os
 
 from . import _args
+from ._help import HelpFormatter
 from .navigate import FEEDBACKS, PLANNERS
 
 
@@ -19,7 +19,7 @@ def add_parser(sub) -> None:
         "reference speed, worlds). The navigation protocol (harmonav design/reproduce --protocol navigation) designs on "
         "the packaged set made by: harmonav references --generate-worlds python/harmonav/data/worlds "
         "--out python/harmonav/data/references/navigation",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+        formatter_class=HelpFormatter,
     )
     p.add_argument("--out", default="references", help="folder of the reference set")
     p.add_argument(
@@ -39,7 +39,7 @@ def add_parser(sub) -> None:
     p.add_argument(
         "--planner", nargs="+", choices=PLANNERS, default=["floor_map"], help="planner(s) of the runs"
     )
-    p.add_argument("--feedback", choices=FEEDBACKS, default="odometry")
+    p.add_argument("--feedback", choices=FEEDBACKS, default="odometry", help="what the controllers see")
     p.add_argument(
         "--dt", type=_args.positive, default=None, help="sampling time [s] (default: the navigation default)"
     )

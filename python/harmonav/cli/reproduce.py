@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import argparse
 import os
 import sys
 import time
@@ -10,6 +9,7 @@ import time
 from .._files import write_text_atomic
 from ..design.protocol import CONFIGURATIONS, Protocol, configuration, design_pair
 from . import _args
+from ._help import HelpFormatter
 
 
 def add_parser(sub) -> None:
@@ -23,9 +23,13 @@ def add_parser(sub) -> None:
         "Friedman and pairwise Wilcoxon-Holm tests, and plots. --protocol navigation designs for the navigation "
         "loop instead (dt 0.1 s, references recorded from navigation runs). Resumable; runs on a local process "
         "pool or a Dask cluster.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+        formatter_class=HelpFormatter,
     )
-    p.add_argument("table", choices=["table1", "table2"])
+    p.add_argument(
+        "table",
+        choices=["table1", "table2"],
+        help="table1: the designs (Table 1); table2: the navigation case study",
+    )
     p.add_argument(
         "--protocol",
         choices=["paper", "navigation"],
@@ -50,8 +54,10 @@ def add_parser(sub) -> None:
         action="store_true",
         help="skip the navigation case study (environments I and II): the design campaign alone",
     )
-    p.add_argument("--no-plots", action="store_true")
-    p.add_argument("--no-progress", action="store_true")
+    p.add_argument(
+        "--no-plots", action="store_true", help="write no plots (results, tables and statistics only)"
+    )
+    p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     p.add_argument(
         "--ship",
         default=None,
