@@ -88,7 +88,6 @@ class Navigator {
   NavResult run() noexcept;
 
  private:
-  Mission mission() const;
   World world_;
   std::shared_ptr<const vision::CameraModel> camera_;
   NavConfig config_;
