@@ -16,8 +16,8 @@ import atheris
 
 with atheris.instrument_imports(include=["harmonav"]):
     from harmonav import ConfigError, _json, control, nav, specs, vision
-    from harmonav.design.references import load_reference_pair_csv
     from harmonav.experiments.campaign import ResultsFile
+    from harmonav.references import load_reference_pair_csv
 
 _TMP = tempfile.mkdtemp(prefix="harmonav-fuzz-")
 

@@ -192,7 +192,7 @@ def test_the_python_reader_has_the_same_rules(tmp_path):
 
 
 def test_the_reference_manifest_goes_through_the_reader(tmp_path):
-    from harmonav.design.references import load_reference_set
+    from harmonav.references import load_reference_set
 
     (tmp_path / "references.json").write_text('{"format": "harmonav.reference_set", "format": "x"}')
     with pytest.raises(ConfigError, match="duplicate key") as err:
@@ -211,7 +211,7 @@ def test_messages_stay_valid_text_when_a_value_is_cut(tmp_path):
 
 
 def test_a_reference_csv_that_is_not_text_is_a_clear_error(tmp_path):
-    from harmonav.design.references import load_reference_pair_csv
+    from harmonav.references import load_reference_pair_csv
 
     bad = tmp_path / "ref.csv"
     bad.write_bytes(b"t,x,y\n0,0,\xaa1\n")

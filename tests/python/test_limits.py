@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from harmonav import ConfigError, fuzzy, nav, presets, sim, vision
+from harmonav.control import AdaptiveFuzzyController
 from harmonav.sim import Plant, Reference, SimulationOptions
 
 
@@ -39,7 +40,12 @@ def test_a_pair_whose_metadata_says_dt_1e_9_is_refused():
 
 def test_traces_and_reference_tables_are_refused_before_allocation():
     c = presets.axis_controller(mf_count=5)
-    big = presets.axis_controller(mf_count=1000)  # 10^6 rules: theta's trace is 8 MB a step
+    # 10^6 rules (1000 MFs on each of e and r_m'): theta's trace is 8 MB a step
+    big = AdaptiveFuzzyController(
+        fuzzy=fuzzy.TSSystem(inputs=[fuzzy.Partition.uniform(mf_count=1000)] * 2, singletons=np.zeros(10**6)),
+        error_dynamics=c.error_dynamics,
+        inputs=c.inputs,
+    )
     with pytest.raises(ConfigError) as err:
         sim.simulate(
             big,
