@@ -76,7 +76,9 @@ def add_parser(sub) -> None:
         "--training-csv", nargs="+", default=None, help="training reference pairs from CSV instead"
     )
     p.add_argument("--test-csv", nargs="+", default=None, help="test reference pairs from CSV instead")
-    p.add_argument("--threads", type=_args.threads, default=1, help="threads evaluating each iteration's candidates")
+    p.add_argument(
+        "--threads", type=_args.threads, default=1, help="threads evaluating each iteration's candidates"
+    )
     p.add_argument(
         "--robot",
         default="",

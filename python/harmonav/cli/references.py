@@ -43,7 +43,9 @@ def add_parser(sub) -> None:
     p.add_argument(
         "--dt", type=_args.positive, default=None, help="sampling time [s] (default: the navigation default)"
     )
-    p.add_argument("--speed", type=_args.positive, default=None, help="v_ref [m/s] (default: the navigation default)")
+    p.add_argument(
+        "--speed", type=_args.positive, default=None, help="v_ref [m/s] (default: the navigation default)"
+    )
     p.add_argument(
         "--robot-width", type=_args.positive, default=None, help="footprint [m]; default: the robot's (0.4)"
     )
