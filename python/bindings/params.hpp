@@ -2,6 +2,7 @@
 // classes, and images as numpy arrays without copies.
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
@@ -31,25 +32,31 @@ class ParamsBinder {
   ParamsBinder& field(const char* name, M T::*member, const char* doc = "") {
     cls_.def_readwrite(name, member, doc);
     names_->push_back(name);
+    docs_.emplace_back(doc);
     return *this;
   }
 
   py::class_<T>& done() {
     auto names = names_;
     const std::string cls = name_;
-    cls_.def(py::init([names, cls](py::kwargs kwargs) {
-               T value{};
-               py::object self = py::cast(&value, py::return_value_policy::reference);
-               for (auto item : kwargs) {
-                 const std::string key = py::str(item.first);
-                 if (std::find(names->begin(), names->end(), key) == names->end())
-                   throw py::type_error(cls + "() got an unexpected keyword argument '" + key + "'");
-                 self.attr(key.c_str()) = item.second;
-               }
-               if constexpr (has_validate<T>::value) value.validate();
-               return value;
-             }),
-             "Keyword-only; every field defaults to the C++ default.");
+    const std::string doc = init_doc();
+    {
+      py::options options;
+      options.disable_function_signatures();  // the docstring's first line is the signature, defaults shown
+      cls_.def(py::init([names, cls](py::kwargs kwargs) {
+                 T value{};
+                 py::object self = py::cast(&value, py::return_value_policy::reference);
+                 for (auto item : kwargs) {
+                   const std::string key = py::str(item.first);
+                   if (std::find(names->begin(), names->end(), key) == names->end())
+                     throw py::type_error(cls + "() got an unexpected keyword argument '" + key + "'");
+                   self.attr(key.c_str()) = item.second;
+                 }
+                 if constexpr (has_validate<T>::value) value.validate();
+                 return value;
+               }),
+               doc.c_str());
+    }
     cls_.def("__repr__", [names, cls](py::object self) {
       std::vector<std::pair<std::string, std::string>> fields;
       for (const auto& n : *names) fields.emplace_back(n, py::repr(self.attr(n.c_str())).cast<std::string>());
@@ -84,9 +91,47 @@ class ParamsBinder {
   }
 
  private:
+  //! "__init__(self, *, a: float = 0.5, ...) -> None" with the defaults of a default-built T
+  //! (a value without a literal form shows as ...), then one line per field.
+  std::string init_doc() const {
+    py::object defaults = py::cast(T{});
+    std::string sig = "__init__(self";
+    if (!names_->empty()) sig += ", *";
+    std::string args;
+    for (std::size_t i = 0; i < names_->size(); ++i) {
+      const std::string& n = (*names_)[i];
+      const py::object v = defaults.attr(n.c_str());
+      sig += ", " + n + ": " + annotation(v) + " = " + literal(v);
+      args += "\n    " + n + ": " + (docs_[i].empty() ? std::string("see the attribute") : docs_[i]);
+    }
+    return sig + ") -> None\n\nKeyword-only; every field defaults to the C++ default (shown).\n\nArgs:" + args;
+  }
+
+  static std::string annotation(const py::handle& v) {
+    const py::handle type = py::type::of(v);
+    const std::string module = py::str(type.attr("__module__"));
+    const std::string name = py::str(type.attr("__qualname__"));
+    return module == "builtins" ? name : module + "." + name;
+  }
+
+  //! v as a Python expression when it has a plain literal form (numbers, booleans, strings,
+  //! enumeration members), else "...".
+  static std::string literal(const py::handle& v) {
+    if (py::isinstance<py::bool_>(v) || py::isinstance<py::int_>(v) || py::isinstance<py::str>(v))
+      return py::repr(v).cast<std::string>();
+    if (py::isinstance<py::float_>(v)) {
+      const double x = v.cast<double>();
+      return std::isfinite(x) ? py::repr(v).cast<std::string>() : "...";
+    }
+    if (py::hasattr(v, "name") && py::hasattr(py::type::of(v), "__members__"))  // an enumeration member
+      return annotation(v) + "." + py::str(v.attr("name")).cast<std::string>();
+    return "...";
+  }
+
   py::class_<T> cls_;
   std::string name_;
   std::shared_ptr<std::vector<std::string>> names_;
+  std::vector<std::string> docs_;
 };
 
 //! A numpy image (uint8, C-contiguous, H x W or H x W x C) as a cv::Mat header on

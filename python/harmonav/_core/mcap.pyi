@@ -14,9 +14,14 @@ class WriterParams:
     fields: typing.ClassVar[list] = ['profile', 'chunk_size', 'flush_interval']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, profile: str = 'ros2', chunk_size: int = 1048576, flush_interval: float = 1.0) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            profile: Header.profile ('ros2': CDR messages with ros2msg schemas)
+            chunk_size: a chunk is written when its records reach this size [bytes]
+            flush_interval: ... or when it spans this much log time [s] (0: size only)
         """
     def __repr__(self) -> str:
         ...

@@ -114,9 +114,16 @@ class Motion:
     kind: MotionKind
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, kind: MotionKind = ..., to: numpy.ndarray = ..., centre: numpy.ndarray = ..., speed: float = 0.0, clockwise: bool = False) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            kind: see the attribute
+            to: line: far end [m]
+            centre: circle: centre [m]
+            speed: [m/s]
+            clockwise: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -158,9 +165,20 @@ class Obstacle:
     shape: Shape
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, shape: Shape = ..., position: numpy.ndarray = ..., radius: float = 0.1, size: numpy.ndarray = ..., yaw: float = 0.0, height: float = 0.8, colour: list = ..., stripes: float = 0.25, motion: Motion = ...) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            shape: see the attribute
+            position: [m]
+            radius: [m]
+            size: box lengths [m]
+            yaw: [rad]
+            height: [m]
+            colour: (b, g, r)
+            stripes: see the attribute
+            motion: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -234,9 +252,16 @@ class FloorStyle:
     fields: typing.ClassVar[list] = ['colour', 'colour2', 'tile', 'grain', 'noise']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, colour: list = ..., colour2: list = ..., tile: float = 0.5, grain: float = 0.02, noise: float = 6.0) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            colour: see the attribute
+            colour2: see the attribute
+            tile: [m]
+            grain: [m]
+            noise: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -289,9 +314,19 @@ class World:
     start: harmonav._core.sim.Pose
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, name: str = 'world', start: harmonav._core.sim.Pose = ..., goal: numpy.ndarray = ..., goal_tolerance: float = 0.3, obstacles: list = ..., floor: FloorStyle = ..., sky: list = ..., reference_path_length: float = ...) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            name: see the attribute
+            start: see the attribute
+            goal: [m]
+            goal_tolerance: [m]
+            obstacles: see the attribute
+            floor: see the attribute
+            sky: see the attribute
+            reference_path_length: [m] (NaN: unknown)
         """
     def __repr__(self) -> str:
         ...
@@ -357,9 +392,18 @@ class RenderParams:
     fields: typing.ClassVar[list] = ['noise_std', 'light_gain', 'light_variation', 'light_period', 'max_range', 'ambient', 'seed']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, noise_std: float = 0.0, light_gain: float = 1.0, light_variation: float = 0.0, light_period: float = 20.0, max_range: float = 30.0, ambient: float = 0.55, seed: int = 7) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            noise_std: see the attribute
+            light_gain: see the attribute
+            light_variation: see the attribute
+            light_period: [s]
+            max_range: [m]
+            ambient: see the attribute
+            seed: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -442,9 +486,20 @@ class FloorMapParams:
     fields: typing.ClassVar[list] = ['resolution', 'margin', 'max_range', 'obstacle_depth', 'hit', 'miss', 'clamp', 'column_step', 'row_step']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, resolution: float = 0.05, margin: float = 3.0, max_range: float = 3.5, obstacle_depth: float = 0.15, hit: float = 0.9, miss: float = 0.4, clamp: float = 4.0, column_step: int = 2, row_step: int = 2) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            resolution: [m]
+            margin: [m]
+            max_range: [m]
+            obstacle_depth: [m]
+            hit: see the attribute
+            miss: see the attribute
+            clamp: see the attribute
+            column_step: see the attribute
+            row_step: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -554,9 +609,15 @@ class GridPlannerParams:
     fields: typing.ClassVar[list] = ['unknown_cost', 'clearance_cost', 'preferred_clearance', 'partial_progress']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, unknown_cost: float = 0.5, clearance_cost: float = 2.0, preferred_clearance: float = 0.5, partial_progress: float = 0.3) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            unknown_cost: extra cost per metre through cells never seen
+            clearance_cost: see the attribute
+            preferred_clearance: [m]
+            partial_progress: [m]
         """
     def __repr__(self) -> str:
         ...
@@ -818,9 +879,22 @@ class NavParams:
     feedback: Feedback
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, dt: float = 0.1, substeps: int = 4, speed: float = 0.4, auto_speed: bool = True, min_auto_speed: float = 0.1, time_limit: float = 120.0, stall_time: float = 0.0, stall_progress: float = 0.25, robot_radius: float = 0.2, feedback: Feedback = ..., score_speed: float = 0.0) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            dt: control sampling time [s]
+            substeps: simulator: RK4 steps per sampling step
+            speed: v_ref along the planned path [m/s]
+            auto_speed: slow v_ref to the controllers' r_m' range
+            min_auto_speed: [m/s]
+            time_limit: [s]
+            stall_time: no progress of stall_progress toward the goal for this long ends the run as a timeout [s]; 0: off
+            stall_progress: [m]
+            robot_radius: [m]
+            feedback: see the attribute
+            score_speed: [m/s]
         """
     def __repr__(self) -> str:
         ...
@@ -920,9 +994,14 @@ class LookParams:
     fields: typing.ClassVar[list] = ['look_time', 'spin_speed', 'record_frames_every']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, look_time: float = 0.0, spin_speed: float = 0.25, record_frames_every: int = 0) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            look_time: time spent standing per look [s]
+            spin_speed: wheel speed of turns in place to look [m/s]
+            record_frames_every: keep the images of every n-th look (0: none)
         """
     def __repr__(self) -> str:
         ...
@@ -966,9 +1045,19 @@ class PlanParams:
     fields: typing.ClassVar[list] = ['kind', 'horizon', 'inflation_margin', 'look_turn', 'scan_turn', 'no_path_timeout', 'grid', 'image']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, kind: PlannerKind = ..., horizon: float = 2.5, inflation_margin: float = 0.08, look_turn: float = 0.6, scan_turn: float = 0.7, no_path_timeout: float = 20.0, grid: GridPlannerParams = ..., image: harmonav._core.vision.PlannerParams = ...) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            kind: floor_map (default) or image (the paper's)
+            horizon: [m]
+            inflation_margin: [m]
+            look_turn: [rad]
+            scan_turn: [rad]
+            no_path_timeout: [s]
+            grid: floor_map: the A* costs
+            image: image: the image-plane planner (half_width: the robot radius)
         """
     def __repr__(self) -> str:
         ...
@@ -1053,9 +1142,13 @@ class GuardParams:
     enabled: bool
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, enabled: bool = True, margin: float = 0.05) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            enabled: see the attribute
+            margin: kept beyond the robot radius [m]
         """
     def __repr__(self) -> str:
         ...
@@ -1084,9 +1177,17 @@ class TrackParams:
     interpolation: harmonav._core.sim.Interpolation
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, fraction: float = 0.25, max_tracking_error: float = 0.2, corridor: float = 0.1, turns: TurnMode = ..., first_step_rate: bool = False, interpolation: harmonav._core.sim.Interpolation = ...) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            fraction: of each planned path tracked before looking again
+            max_tracking_error: [m]; 0: off
+            corridor: [m]; 0: off
+            turns: settle (default) or held: see TurnMode
+            first_step_rate: the first step of a look sees the rate r_m' of the path's first segment (false: 0)
+            interpolation: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -1157,9 +1258,22 @@ class NavConfig:
     wheels: harmonav._core.robot.WheelParams
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, loop: NavParams = ..., look: LookParams = ..., pipeline: harmonav._core.vision.PipelineParams = ..., map: FloorMapParams = ..., plan: PlanParams = ..., guard: GuardParams = ..., track: TrackParams = ..., render: RenderParams = ..., wheels: harmonav._core.robot.WheelParams = ..., odometry: harmonav._core.robot.OdometryParams = ..., encoders: harmonav._core.robot.EncoderParams = ...) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            loop: see the attribute
+            look: see the attribute
+            pipeline: see the attribute
+            map: see the attribute
+            plan: see the attribute
+            guard: see the attribute
+            track: see the attribute
+            render: see the attribute
+            wheels: see the attribute
+            odometry: see the attribute
+            encoders: see the attribute
         """
     def __repr__(self) -> str:
         ...

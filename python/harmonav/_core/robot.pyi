@@ -122,9 +122,17 @@ class WheelParams:
     beyond: BeyondNinety
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, wheel_base: float = 0.3, max_wheel_speed: float = 0.5, straight_band: float = 0.17453292519943295, turn_limit: float = 1.5707963267948966, beyond: BeyondNinety = ..., spin_speed_ratio: float = 0.5) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            wheel_base: [m]
+            max_wheel_speed: [m/s]
+            straight_band: [rad] (10 degrees)
+            turn_limit: [rad] (90 degrees)
+            beyond: see the attribute
+            spin_speed_ratio: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -267,9 +275,17 @@ class OdometryParams:
     formula: OdometryFormula
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, formula: OdometryFormula = ..., pulses_per_turn: int = 4, wheel_radius: float = 0.035, wheel_base: float = 0.3, published_angle_per_pulse: float = 0.17453292519943295, published_distance_per_pulse: float = 1.0) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            formula: see the attribute
+            pulses_per_turn: see the attribute
+            wheel_radius: [m]
+            wheel_base: [m]
+            published_angle_per_pulse: [rad]
+            published_distance_per_pulse: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -349,9 +365,14 @@ class EncoderParams:
     quantise: bool
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, quantise: bool = True, slip_std: float = 0.0, seed: int = 1) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            quantise: see the attribute
+            slip_std: see the attribute
+            seed: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -420,9 +441,14 @@ class SerialLinkParams:
     fields: typing.ClassVar[list] = ['baud', 'reply_timeout', 'retries']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, baud: int = 115200, reply_timeout: float = 0.1, retries: int = 2) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            baud: line speed (ignored by USB CDC and ptys)
+            reply_timeout: [s] wait for each reply
+            retries: requests sent again after a timeout before LinkTimeout
         """
     def __repr__(self) -> str:
         ...

@@ -222,9 +222,23 @@ class PipelineParams:
     free_side: FreeSide
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, blur_kernel: int = 5, blur_sigma: float = 0.0, contrast: ContrastMethod = ..., contrast_gain: float = 1.5, contrast_pivot: float = 128.0, geometric_mean_kernel: int = 3, threshold: ThresholdMethod = ..., fixed_threshold: float = 110.0, min_class_separation: float = 40.0, adaptive_block: int = 31, adaptive_offset: float = -5.0, free_side: FreeSide = ...) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            blur_kernel: step 3: odd Gaussian kernel size [px]; 0: none
+            blur_sigma: [px]; 0: from the kernel size
+            contrast: step 4
+            contrast_gain: see the attribute
+            contrast_pivot: see the attribute
+            geometric_mean_kernel: step 5: odd window [px]; 0/1: none
+            threshold: step 6
+            fixed_threshold: see the attribute
+            min_class_separation: see the attribute
+            adaptive_block: see the attribute
+            adaptive_offset: see the attribute
+            free_side: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -400,9 +414,17 @@ class FloorAngleParams:
     fields: typing.ClassVar[list] = ['height', 'blind_distance', 'view_depth', 'lateral_reach', 'width', 'height_px']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, height: float = 0.5, blind_distance: float = 0.4, view_depth: float = 2.6, lateral_reach: float = 0.45, width: int = 320, height_px: int = 240) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            height: h [m]
+            blind_distance: y_b [m]
+            view_depth: y_l [m]
+            lateral_reach: x_l [m]
+            width: S_x [px]
+            height_px: S_y [px]
         """
     def __repr__(self) -> str:
         ...
@@ -493,9 +515,24 @@ class PinholeParams:
         """
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, width: int = 320, height: int = 240, fx: float = 160.0, fy: float = 160.0, cx: float = 159.5, cy: float = 119.5, k1: float = 0.0, k2: float = 0.0, p1: float = 0.0, p2: float = 0.0, k3: float = 0.0, position: numpy.ndarray = ..., tilt: float = 0.5) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            width: see the attribute
+            height: see the attribute
+            fx: see the attribute
+            fy: see the attribute
+            cx: see the attribute
+            cy: see the attribute
+            k1: see the attribute
+            k2: see the attribute
+            p1: see the attribute
+            p2: see the attribute
+            k3: see the attribute
+            position: camera centre in the robot frame [m]
+            tilt: downward pitch [rad]
         """
     def __repr__(self) -> str:
         ...
@@ -657,9 +694,21 @@ class PlannerParams:
     fields: typing.ClassVar[list] = ['half_width', 'margin', 'grid_columns', 'max_heading', 'max_lateral_cells', 'preferred_clearance', 'clearance_weight', 'length_weight', 'min_length', 'smoothing']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, half_width: float = 0.2, margin: float = 0.05, grid_columns: int = 80, max_heading: float = 1.0, max_lateral_cells: int = 24, preferred_clearance: float = 0.4, clearance_weight: float = 0.5, length_weight: float = 0.25, min_length: float = 0.5, smoothing: int = 2) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            half_width: [m]
+            margin: [m]
+            grid_columns: see the attribute
+            max_heading: [rad]
+            max_lateral_cells: see the attribute
+            preferred_clearance: [m]
+            clearance_weight: see the attribute
+            length_weight: see the attribute
+            min_length: [m]
+            smoothing: see the attribute
         """
     def __repr__(self) -> str:
         ...
