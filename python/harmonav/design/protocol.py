@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import math
 import time
 from dataclasses import dataclass, field
 
@@ -40,7 +41,7 @@ __all__ = [
     "design_axis",
     "design_pair",
     "evaluate_pair",
-    "path_iae",
+    "distance_iae",
     "reference_speed_of",
     "training_cases",
 ]
@@ -113,6 +114,13 @@ class Protocol:
 
     size: int = 10  #: HMS / population / swarm size
     iterations: int = 200  #: improvisations (iterations) per design
+    #: The optimisers' settings (harmonav.optim.make_optimizer): "paper" (DyHS: DyHSParams.paper(),
+    #: bw 0.01, suited to 200 improvisations of 10 harmonies) or "default" (every optimiser's defaults).
+    optimizer_settings: str = "paper"
+    #: What every strategy gets the same of: "iterations" (the paper's: `iterations` improvisations
+    #: each; HASBA-Pref simulates every candidate twice, so it spends twice the evaluations) or
+    #: "evaluations" (HASBA-Pref runs half the improvisations, so that it spends what BA and Con do).
+    budget: str = "iterations"
     nu_x: float = 0.01  #: adaptation gain of the x-direction controller
     nu_y: float = 0.1  #: adaptation gain of the y-direction controller
     dt: float = 1.0  #: sampling time [s]
@@ -121,9 +129,17 @@ class Protocol:
     supervisory: bool = True
     v_bar: float = 0.5
     max_inner_mfs: int = 4  #: variable structure: at most 6 MFs per input
-    training_seeds: tuple[int, ...] = (1, 2, 3)  #: the training environment's reference pairs
+    #: The training environment's reference pairs: six, so that with headings "spread" (60 degrees
+    #: apart) each axis meets references of both signs along it, across it and on the diagonals.
+    training_seeds: tuple[int, ...] = (1, 2, 3, 4, 5, 6)
     test_seeds: tuple[int, ...] = (101, 102, 103, 104, 105)  #: the evaluation environment's
     path: dict = field(default_factory=dict)  #: TrainingPathParams overrides (speed, segments, ...)
+    #: Directions of the generated reference pairs (sect. 1: "some arbitrary reference signal"):
+    #: "spread" gives pair k of n the goal heading goal_heading + 2 pi k / n, so that each axis
+    #: controller meets references of both signs, along and across its axis, as the loop's paths
+    #: have them; "goal": every pair heads for the same goal direction (+y), the reading the
+    #: tables were first made with (docs/design.md, "Training references").
+    headings: str = "spread"
     threads: int = 1  #: threads per design
     #: Reference pairs from a recorded set (a packaged name such as "navigation", or a folder)
     #: instead of generated ones; "" (the paper's protocol): generated from the seeds.
@@ -132,23 +148,48 @@ class Protocol:
     #: (0: the encoding's bounds, the paper's). The navigation protocol covers its v_ref, so that
     #: the controllers do not saturate on the speeds they will see.
     rate_range_min: float = 0.0
+    #: The robot the pair is designed for: a robot file's object (format harmonav.robot, as
+    #: ``harmonav.nav.RobotSetup.to_json()`` writes it), recorded in the pair's metadata; None: the
+    #: default robot (``harmonav.nav.RobotSetup()``, the paper's). Generated references move at its
+    #: ``reference_speed``; the navigation protocol takes the robot its reference set was recorded with.
+    robot: dict | None = None
+
+    def __post_init__(self):
+        if self.headings not in ("spread", "goal"):
+            raise ConfigError(f"headings: expected 'spread' or 'goal', got '{self.headings}'")
+        if self.budget not in ("iterations", "evaluations"):
+            raise ConfigError(f"budget: expected 'iterations' or 'evaluations', got '{self.budget}'")
+        if self.robot is not None and not (
+            isinstance(self.robot, dict) and self.robot.get("format") == "harmonav.robot"
+        ):
+            raise ConfigError(
+                f"robot: expected a robot file's object (format harmonav.robot) or None, got {self.robot!r}"
+            )
 
     @classmethod
     def paper(cls, **overrides) -> Protocol:
-        """The paper's protocol (sect. 4.4): dt = 1 s, generated paths at 0.15 m/s. Same as ``Protocol()``."""
+        """The paper's protocol (sect. 4.4): dt = 1 s, generated paths at the robot's v_ref
+        (0.15 m/s for the default robot). Same as ``Protocol()``."""
         return cls(**overrides)
 
     @classmethod
     def navigation(cls, **overrides) -> Protocol:
         """The navigation protocol: the paper's optimiser settings (HMS 10, 200 improvisations,
-        nu_x = 0.01, nu_y = 0.1) with the navigation loop's sampling time and speed
-        (``harmonav.nav.default_config().loop``: dt 0.1 s, v_ref 0.4 m/s), training and test
-        references recorded from navigation runs in the design worlds (the packaged set
-        "navigation", see :mod:`harmonav.nav.references`), and the r_m' input covering v_ref.
-        Keyword arguments override any field (``references=FOLDER`` for a set of one's own)."""
-        from ..nav import default_config
+        nu_x = 0.01, nu_y = 0.1) with training and test references recorded from navigation runs
+        in the design worlds (the packaged set "navigation", see :mod:`harmonav.nav.references`),
+        at the sampling time they were recorded at (the loop's 0.1 s) and with the r_m' input
+        covering their v_ref. Keyword arguments override any field (``references=FOLDER`` for a
+        set of one's own)."""
+        from ..references import load_reference_set
 
-        settings = {"dt": float(default_config().loop.dt), "references": "navigation", **overrides}
+        references = overrides.get("references", "navigation")
+        recorded = load_reference_set(references)
+        settings = {
+            "dt": recorded.sampling_time,
+            "references": references,
+            "robot": recorded.robot,
+            **overrides,
+        }
         protocol = cls(**settings)
         rs = protocol.reference_set()  # the set must have been recorded at this dt: say so now
         if "rate_range_min" not in overrides and rs is not None:
@@ -156,9 +197,15 @@ class Protocol:
         return protocol
 
     @classmethod
+    def paper_goal(cls, **overrides) -> Protocol:
+        """The first reading of the paper's protocol: three generated reference pairs that all head
+        for the goal (+y), the training problem the tables were first made with (docs/design.md)."""
+        return cls(**{"headings": "goal", "training_seeds": (1, 2, 3), **overrides})
+
+    @classmethod
     def preset(cls, name: str, **overrides) -> Protocol:
-        """A named protocol: "paper" or "navigation"."""
-        presets = {"paper": cls.paper, "navigation": cls.navigation}
+        """A named protocol: "paper", "paper-goal" or "navigation"."""
+        presets = {"paper": cls.paper, "paper-goal": cls.paper_goal, "navigation": cls.navigation}
         if name not in presets:
             raise ConfigError(f"protocol: expected one of {sorted(presets)}, got '{name}'")
         return presets[name](**overrides)
@@ -168,17 +215,27 @@ class Protocol:
         """ "paper" for generated references, else the reference set's name."""
         return self.references or "paper"
 
+    def robot_json(self) -> dict:
+        """The robot file's object a designed pair records (the default robot: format and version
+        alone, which read as ``RobotSetup()``)."""
+        return dict(self.robot) if self.robot is not None else {"format": "harmonav.robot", "version": 1}
+
     def path_params(self) -> TrainingPathParams:
         try:
-            return TrainingPathParams(dt=self.dt, **self.path)
+            speed = (
+                {}
+                if self.robot is None or "reference_speed" not in self.robot
+                else {"speed": self.robot["reference_speed"]}
+            )
+            return TrainingPathParams(dt=self.dt, **{**speed, **(self.path or {})})
         except TypeError as exc:
             raise ConfigError(f"path: {exc}") from None
 
     def reference_set(self):
-        """The recorded reference set (None for generated references); its dt must be the protocol's."""
+        """The recorded reference set (None for generated references); its dt and robot must be the protocol's."""
         if not self.references:
             return None
-        from .references import load_reference_set
+        from ..references import load_reference_set
 
         rs = load_reference_set(self.references)
         if abs(rs.sampling_time - self.dt) > 1e-12:
@@ -187,6 +244,21 @@ class Protocol:
                 f"samples at {self.dt} s (record the set again at this dt: harmonav references --dt {self.dt})"
             )
         return rs
+
+    def iterations_of(self, strategy: str) -> int:
+        """Improvisations of a design with `strategy` under the protocol's budget (HASBA-Pref spends
+        2 evaluations per candidate: half the improvisations when evaluations are equal)."""
+        if self.budget == "evaluations" and strategy == "pref":
+            return max(1, self.iterations // 2)
+        return self.iterations
+
+    @property
+    def first_step_rate(self) -> bool:
+        """Whether the training references have their rate at the first step of each planned path
+        (the pair's metadata 'first_step_rate', which the navigation loop follows): generated
+        references have it at every sample; recorded ones as the recording loop had it."""
+        rs = self.reference_set()
+        return True if rs is None else rs.first_step_rate
 
     @property
     def sampling_time(self) -> float:
@@ -199,17 +271,33 @@ class Protocol:
         rs = self.reference_set()
         return rs.reference_speed if rs is not None else float(self.path_params().speed)
 
+    def generated_paths(self, seeds: tuple[int, ...]) -> list[TrainingPath]:
+        """The generated reference pairs of the seeds, with the protocol's headings."""
+        base = self.path_params()
+        paths = []
+        for k, seed in enumerate(seeds):
+            params = base
+            if self.headings == "spread":
+                params = TrainingPathParams(
+                    **{
+                        **_path_fields(base),
+                        "goal_heading": base.goal_heading + 2.0 * math.pi * k / len(seeds),
+                    }
+                )
+            paths.append(generate_training_path(params, seed=seed))
+        return paths
+
     def training_paths(self) -> list[TrainingPath]:
         rs = self.reference_set()
         if rs is not None:
             return list(rs.training)
-        return [generate_training_path(self.path_params(), seed=s) for s in self.training_seeds]
+        return self.generated_paths(self.training_seeds)
 
     def test_paths(self) -> list[TrainingPath]:
         rs = self.reference_set()
         if rs is not None:
             return list(rs.test)
-        return [generate_training_path(self.path_params(), seed=s) for s in self.test_seeds]
+        return self.generated_paths(self.test_seeds)
 
     def to_dict(self) -> dict:
         d = dataclasses.asdict(self)
@@ -232,6 +320,23 @@ class Protocol:
     def plant_simulation_time(self) -> float:
         """Plant simulation time PST of one candidate evaluation [s] (all training references)."""
         return float(sum(p.duration for p in self.training_paths()))
+
+
+def _path_fields(p: TrainingPathParams) -> dict:
+    """Every field of a TrainingPathParams as keyword arguments."""
+    names = (
+        "speed",
+        "planned_length",
+        "fraction",
+        "segments",
+        "max_curvature",
+        "goal_heading",
+        "goal_pull",
+        "replan_jump",
+        "start_offset",
+        "dt",
+    )
+    return {n: getattr(p, n) for n in names}
 
 
 def training_cases(paths: list[TrainingPath], axis: str, dt: float = 1.0) -> list[TrainingCase]:
@@ -299,7 +404,12 @@ def design_axis(
     """Designs the x- or y-direction controller on the training references (C++ loop)."""
     paths = protocol.training_paths() if paths is None else paths
     problem = design_problem(config, axis, protocol, paths)
-    optimizer = make_optimizer(config.optimizer, size=protocol.size, iterations=protocol.iterations)
+    optimizer = make_optimizer(
+        config.optimizer,
+        size=protocol.size,
+        iterations=protocol.iterations_of(config.strategy),
+        settings=protocol.optimizer_settings,
+    )
     return design_controller(problem, optimizer, seed=seed, threads=protocol.threads)
 
 
@@ -323,6 +433,7 @@ def design_pair(
     protocol: Protocol = Protocol(),
     seed: int = 0,
     paths: list[TrainingPath] | None = None,
+    first_step_rate: bool | None = None,
 ) -> PairDesign:
     """Designs the x- and y-direction controllers separately (sect. 1) and pairs them.
 
@@ -334,10 +445,13 @@ def design_pair(
         seed: the run's seed; the x design uses optimiser seed 2 seed, the y design 2 seed + 1.
         paths: training reference pairs to use instead of the protocol's generated ones
             (for instance references recorded from the navigation loop).
+        first_step_rate: whether `paths` have their rate at the first step of each planned
+            path (default: the protocol's, :attr:`Protocol.first_step_rate`).
 
     Returns:
         PairDesign: the pair (its metadata records the configuration, seed, costs and what it
-        was designed for: dt, v_ref), each axis's design result and the time taken.
+        was designed for: dt, v_ref, the first step's rate, the robot), each axis's design
+        result and the time taken.
     """
     config = configuration(config) if isinstance(config, str) else config
     speed = protocol.reference_speed if paths is None else reference_speed_of(paths)
@@ -357,9 +471,12 @@ def design_pair(
         "adaptation_enabled": {"x": rx.adaptation_enabled, "y": ry.adaptation_enabled},
         "protocol": protocol.to_dict(),
         "protocol_name": protocol.name,
-        # what the pair was designed for: the navigation loop takes dt and v_ref from these
+        # what the pair was designed for: the navigation loop takes dt, v_ref and the first
+        # step's rate from these, and warns when it runs another robot
         "sampling_time": protocol.sampling_time,
         "reference_speed": speed,
+        "first_step_rate": protocol.first_step_rate if first_step_rate is None else bool(first_step_rate),
+        "robot": protocol.robot_json(),
         "harmonav_version": __version__,
     }
     pair = ControllerPair(x=rx.controller, y=ry.controller, metadata_json=json.dumps(meta, sort_keys=True))
@@ -380,8 +497,9 @@ def reference_speed_of(paths: list[TrainingPath]) -> float:
     return float(np.median(moving))
 
 
-def path_iae(ex: np.ndarray, ey: np.ndarray, dt: float) -> float:
-    """IAE between the planned and the travelled path: sum_k |(e_x, e_y)| dt (eq. 11 on the distance)."""
+def distance_iae(ex: np.ndarray, ey: np.ndarray, dt: float) -> float:
+    """The distance IAE: sum_k |(e_x, e_y)| dt, eq. 11 on the distance between the reference point
+    and the robot (the measure of the simulation case study; docs/design.md, "The IAE of the tables")."""
     return float(np.sum(np.hypot(ex, ey)) * dt)
 
 
@@ -405,7 +523,7 @@ def evaluate_pair(pair: ControllerPair, paths: list[TrainingPath], dt: float = 1
         if runs[0] is None or runs[1] is None:
             per_path.append(float("inf"))
         else:
-            per_path.append(path_iae(runs[0].traces.e, runs[1].traces.e, dt))
+            per_path.append(distance_iae(runs[0].traces.e, runs[1].traces.e, dt))
     return {
         "iae": float(np.mean(per_path)),
         "per_path": per_path,
