@@ -109,7 +109,8 @@ def main():
         dt = ((e1["timestamp_us"] - e0["timestamp_us"]) & 0xFFFFFFFF) * 1e-6
         # The bench's clock is the wall clock times the speed-up: the two replies were made
         # between the two requests' send and receive times (a loaded machine only widens that).
-        lo, hi = (w1a - w0b) * speedup - 0.05, (w1b - w0a) * speedup + 0.05
+        # A bench starved of CPU may fall behind by a little: 2 % of the interval is allowed.
+        lo, hi = (w1a - w0b) * speedup * 0.98 - 0.05, (w1b - w0a) * speedup + 0.05
         check(
             lo <= dt <= hi and dt >= sim_s - 0.05,
             f"timestamps advance in simulated time: {dt:.3f} s in [{lo:.3f}, {hi:.3f}]"

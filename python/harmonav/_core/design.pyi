@@ -334,9 +334,23 @@ class AxisControllerParams:
     singletons: AxisSingletons
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, inputs: AxisInputs = ..., pole: float = 1.0, adaptation_gain: float = 0.01, adaptation_mode: harmonav._core.control.AdaptationMode = ..., supervisory: bool = True, v_bar: float = 0.5, name: str = 'axis', mf_count: int = 5, error_range: float = 1.0, rate_range: float = 1.0, state_range: float = 10.0, singletons: AxisSingletons = ...) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            inputs: see the attribute
+            pole: k_1 [1/s]
+            adaptation_gain: nu of eq. 9; 0: adaptation off
+            adaptation_mode: see the attribute
+            supervisory: u_s of eq. 8
+            v_bar: V-bar of eq. 8
+            name: see the attribute
+            mf_count: uniform MFs per input
+            error_range: e mapped onto [-1, 1] [m]
+            rate_range: r_m' mapped onto [-1, 1] [m/s]
+            state_range: q mapped onto [-1, 1] [m]
+            singletons: see the attribute
         """
     def __repr__(self) -> str:
         ...

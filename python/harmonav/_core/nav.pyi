@@ -1258,7 +1258,7 @@ class NavConfig:
     wheels: harmonav._core.robot.WheelParams
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, loop: NavParams = ..., look: LookParams = ..., pipeline: harmonav._core.vision.PipelineParams = ..., map: FloorMapParams = ..., plan: PlanParams = ..., guard: GuardParams = ..., track: TrackParams = ..., render: RenderParams = ..., wheels: harmonav._core.robot.WheelParams = ..., odometry: harmonav._core.robot.OdometryParams = ..., encoders: harmonav._core.robot.EncoderParams = ...) -> None:
+    def __init__(self, *, loop: NavParams = ..., look: LookParams = ..., pipeline: harmonav._core.vision.PipelineParams = ..., map: FloorMapParams = ..., plan: PlanParams = ..., guard: GuardParams = ..., track: TrackParams = ..., render: RenderParams = ..., wheels: harmonav._core.robot.WheelParams = ..., servo: harmonav._core.robot.ServoCalibration = ..., odometry: harmonav._core.robot.OdometryParams = ..., encoders: harmonav._core.robot.EncoderParams = ...) -> None:
         """
         Keyword-only; every field defaults to the C++ default (shown).
         
@@ -1272,6 +1272,7 @@ class NavConfig:
             track: see the attribute
             render: see the attribute
             wheels: see the attribute
+            servo: the wheels' servos (the simulated wheels turn as they do)
             odometry: see the attribute
             encoders: see the attribute
         """
@@ -1476,9 +1477,22 @@ class RobotSetup:
     servo: harmonav._core.robot.ServoCalibration
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, name: str = 'paper', servo: harmonav._core.robot.ServoCalibration = ..., link: harmonav._core.robot.SerialLinkParams = ..., wheel_base: float = 0.3, wheel_radius: float = 0.035, pulses_per_turn: int = 4, robot_radius: float = 0.2, reference_speed: float = 0.15, command_timeout_ms: int = 500, settle_time: float = 0.2, flush_frames: int = 2) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            name: see the attribute
+            servo: see the attribute
+            link: see the attribute
+            wheel_base: [m]
+            wheel_radius: [m]
+            pulses_per_turn: encoder pulses per wheel turn
+            robot_radius: footprint radius [m]
+            reference_speed: v_ref of the loop for this robot [m/s]
+            command_timeout_ms: [ms]
+            settle_time: [s]
+            flush_frames: see the attribute
         """
     def __repr__(self) -> str:
         ...

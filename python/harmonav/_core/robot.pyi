@@ -14,9 +14,14 @@ class ServoCalibration:
     fields: typing.ClassVar[list] = ['max_speed', 'deadband_us', 'saturation_us']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, max_speed: float = 0.18326, deadband_us: int = 20, saturation_us: int = 200) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            max_speed: wheel rim speed at saturation_us [m/s]
+            deadband_us: |offset| below which the wheel stands [us]
+            saturation_us: |offset| from which the wheel turns at max_speed [us]
         """
     def __repr__(self) -> str:
         ...
