@@ -18,6 +18,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -128,7 +129,8 @@ void define_options(CLI::App& app, Options& o) {
   app.add_option("--summary", o.summary, "JSON summary of the run (outcome, settings, latency), written atomically");
   app.add_option("--mcap", o.mcap,
                  "MCAP file of the run with ROS 2 messages (camera and binary images, planned and tracked paths, "
-                 "odometry pose, wheel commands, encoder counts; docs/mcap.md), written when the run ends");
+                 "odometry pose, wheel commands, encoder counts; docs/mcap.md), written during the run chunk by chunk "
+                 "(a chunk a second), finished when the run ends");
   app.add_option("--width", o.width, "frame width a live camera is asked for [px]")->check(CLI::Range(1, 100000));
   app.add_option("--height", o.height, "frame height a live camera is asked for [px]")->check(CLI::Range(1, 100000));
   app.add_flag("--quiet", o.quiet, "print nothing but errors and warnings");
@@ -230,6 +232,30 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  // The MCAP log is streamed during the run: a run killed midway leaves it readable up to its last chunk.
+  std::unique_ptr<nav::McapRunLog> mcap;
+  if (!o.mcap.empty()) {
+    try {
+      mcap = std::make_unique<nav::McapRunLog>(o.mcap, /*simulated=*/false);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "harmonav-navigate: --mcap: %s\n", e.what());
+      if (log) std::fclose(log);
+      return 2;
+    }
+  }
+  const auto finish_mcap = [&] {
+    if (!mcap) return;
+    try {
+      mcap->close();
+      if (!o.quiet)
+        std::printf("harmonav-navigate: %llu messages to %s\n", (unsigned long long)mcap->message_count(),
+                    o.mcap.c_str());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "harmonav-navigate: --mcap: %s\n", e.what());
+    }
+    mcap.reset();
+  };
+
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
 
@@ -250,31 +276,22 @@ int main(int argc, char** argv) {
     if (!o.quiet)
       std::printf("harmonav-navigate: %s -> base on %s, goal (%.2f, %.2f) m, dt %.3g s, v_ref %.3g m/s\n",
                   o.source.c_str(), o.port.c_str(), mission.goal.x(), mission.goal.y(), config.loop.dt, v_ref);
-    result = pilot.run(platform, mission);
+    result = pilot.run(platform, mission, mcap.get());
     latencies = platform.latencies();
     base_resets = platform.base_resets();
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "harmonav-navigate: %s\n", e.what());
     if (log) std::fclose(log);
+    finish_mcap();
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "harmonav-navigate: %s\n", e.what());
     if (log) std::fclose(log);
+    finish_mcap();
     return 3;
   }
   if (log) std::fclose(log);
-
-  if (!o.mcap.empty()) {
-    try {
-      const std::string tmp = o.mcap + ".part";  // a reader never sees a half-written log
-      const auto messages = nav::write_mcap(result, tmp, /*simulated=*/false);
-      if (std::rename(tmp.c_str(), o.mcap.c_str()) != 0) throw ConfigError("--mcap", "cannot write '" + o.mcap + "'");
-      if (!o.quiet)
-        std::printf("harmonav-navigate: %llu messages to %s\n", (unsigned long long)messages, o.mcap.c_str());
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "harmonav-navigate: %s\n", e.what());
-    }
-  }
+  finish_mcap();
 
   const double med = percentile(latencies, 0.5), p99 = percentile(latencies, 0.99);
   if (!o.quiet)

@@ -1,11 +1,18 @@
 // Tests of harmonav::nav::SimulatedPlatform and SteppedPilot: the navigation loop driven from
-// outside, call by call, makes exactly the run of Navigator::run.
+// outside, call by call, makes exactly the run of Navigator::run. And the run's observers
+// (RunObserver): every record seen once, in order, during the run; the MCAP log streamed.
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
 
+#include "harmonav/error.hpp"
 #include "harmonav/nav/defaults.hpp"
+#include "harmonav/nav/mcap_log.hpp"
 #include "harmonav/nav/navigator.hpp"
 #include "harmonav/nav/pilot.hpp"
 #include "harmonav/nav/simulated_platform.hpp"
@@ -197,4 +204,155 @@ TEST(SteppedPilot, ACaptureAnsweredWithoutAFrameEndsTheRunWithAnError) {
   ASSERT_EQ(stepped.next_call(milliseconds(10000))->kind, PlatformCall::Kind::finished);
   EXPECT_EQ(stepped.result().outcome, Outcome::error);
   EXPECT_EQ(stepped.result().message, "capture answered without a frame");
+}
+
+namespace {
+
+//! Whether the file is the MCAP magic and whole records only (opcode, length, content):
+//! what a streaming reader reads to the end without meeting a cut record.
+bool whole_records(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  if (bytes.size() < 8 || bytes.compare(0, 8, "\x89MCAP0\r\n") != 0) return false;
+  std::size_t at = 8;
+  while (at < bytes.size()) {
+    if (bytes.size() - at < 9) return false;
+    std::uint64_t length = 0;
+    std::memcpy(&length, bytes.data() + at + 1, 8);  // little-endian, as the machine
+    if (length > bytes.size() - at - 9) return false;
+    at += 9 + length;
+  }
+  return true;
+}
+
+//! Keeps what it sees with the platform's time at that moment.
+class Collector : public RunObserver {
+ public:
+  explicit Collector(const Platform& p, RunObserver* next = nullptr) : platform_(p), next_(next) {}
+  void on_look(const LookRecord& look) noexcept override {
+    looks.push_back(look);
+    order.push_back({look.t, platform_.time()});
+    if (next_) next_->on_look(look);
+  }
+  void on_step(const StepRecord& step) noexcept override {
+    steps.push_back(step);
+    order.push_back({step.t, platform_.time()});
+    if (next_) next_->on_step(step);
+  }
+  std::vector<LookRecord> looks;
+  std::vector<StepRecord> steps;
+  std::vector<std::pair<double, double>> order;  // (record's t, platform time when seen)
+
+ private:
+  const Platform& platform_;
+  RunObserver* next_;
+};
+
+}  // namespace
+
+TEST(RunObserver, SeesEveryLookAndStepOnceInOrderAsTheRunGoes) {
+  const World world = example("environment_1");
+  NavConfig cfg = default_config(0.4);
+  cfg.look.look_time = 0.3;
+  cfg.look.record_frames_every = 1;
+  const auto camera = default_camera();
+  const Pilot pilot(default_controller_pair(), camera, cfg);
+  SimulatedPlatform plain(world, camera, cfg);
+  const NavResult direct = pilot.run(plain, world_mission(world));
+  ASSERT_EQ(direct.outcome, Outcome::reached_goal);
+
+  SimulatedPlatform platform(world, camera, cfg);
+  Collector seen(platform);
+  const NavResult observed = pilot.run(platform, world_mission(world), &seen);
+  expect_same_run(observed, direct);  // watching changes nothing
+  ASSERT_EQ(seen.steps.size(), observed.steps.size());
+  ASSERT_EQ(seen.looks.size(), observed.looks_log.size());
+  for (std::size_t i = 0; i < seen.steps.size(); ++i) {
+    EXPECT_EQ(seen.steps[i].t, observed.steps[i].t) << i;
+    EXPECT_EQ(seen.steps[i].estimate.x, observed.steps[i].estimate.x) << i;
+  }
+  for (std::size_t i = 0; i < seen.looks.size(); ++i) {
+    EXPECT_EQ(seen.looks[i].t, observed.looks_log[i].t) << i;
+    EXPECT_EQ(seen.looks[i].path.size(), observed.looks_log[i].path.size()) << i;
+    EXPECT_FALSE(seen.looks[i].frame.empty()) << i;
+  }
+  // in time order, and each record seen by the next call at the latest (a step, a look's wait)
+  int at_the_end = 0;
+  for (std::size_t i = 0; i < seen.order.size(); ++i) {
+    const auto [t, when] = seen.order[i];
+    if (i > 0) EXPECT_LE(seen.order[i - 1].first, t) << i;
+    if (when >= observed.time - 1e-9)
+      ++at_the_end;
+    else
+      EXPECT_LE(when, t + cfg.loop.dt + cfg.look.look_time + 1e-9) << i;
+  }
+  EXPECT_LE(at_the_end, 2);  // only the last step (and a last look) wait for the run's end
+}
+
+TEST(RunObserver, TheMcapLogIsStreamedChunkByChunkDuringTheRun) {
+  const World world = example("environment_1");
+  NavConfig cfg = default_config(0.4);
+  cfg.look.record_frames_every = 0;  // no images: chunks of a few kB, smaller than stdio's buffer
+  const auto camera = default_camera();
+  const Pilot pilot(default_controller_pair(), camera, cfg);
+  const std::string path = ::testing::TempDir() + "streamed.mcap";
+  SimulatedPlatform platform(world, camera, cfg);
+  McapRunLog log(path, /*simulated=*/true);
+
+  //! The file's size on the disk at each step.
+  class Sizes : public RunObserver {
+   public:
+    Sizes(McapRunLog& log, const std::string& path) : log_(log), path_(path) {}
+    void on_look(const LookRecord& look) noexcept override { log_.on_look(look); }
+    void on_step(const StepRecord& step) noexcept override {
+      log_.on_step(step);
+      sizes.push_back({step.t, std::filesystem::file_size(path_)});
+      whole.push_back(whole_records(path_));
+    }
+    std::vector<std::pair<double, std::uintmax_t>> sizes;
+    std::vector<bool> whole;
+
+   private:
+    McapRunLog& log_;
+    std::string path_;
+  } sizes(log, path);
+
+  const NavResult r = pilot.run(platform, world_mission(world), &sizes);
+  ASSERT_EQ(r.outcome, Outcome::reached_goal);
+  ASSERT_GT(r.time, 5.0);
+  EXPECT_TRUE(log.error().empty()) << log.error();
+  const std::uintmax_t opened = sizes.sizes.front().second;  // magic, header, schemas, channels
+  int grew = 0;
+  for (std::size_t i = 1; i < sizes.sizes.size(); ++i) {
+    EXPECT_GE(sizes.sizes[i].second, sizes.sizes[i - 1].second);
+    if (sizes.sizes[i].second > sizes.sizes[i - 1].second) {
+      ++grew;
+      EXPECT_TRUE(sizes.whole[i]) << "a chunk cut at t = " << sizes.sizes[i].first;
+      EXPECT_LE(sizes.sizes[i].first, sizes.sizes[i - 1].first + 1.0 + cfg.loop.dt + 1e-9);
+    }
+  }
+  EXPECT_GE(grew, static_cast<int>(r.time) - 2);  // about one chunk a second of the run
+  EXPECT_GT(sizes.sizes.back().second, opened);
+  const std::uintmax_t before_close = std::filesystem::file_size(path);
+  log.close();
+  EXPECT_GT(std::filesystem::file_size(path), before_close);  // the open chunk, the summary, the footer
+  std::filesystem::remove(path);
+}
+
+TEST(RunObserver, AnMcapWriteErrorStopsTheLoggingNotTheRun) {
+  const World world = example("environment_1");
+  const NavConfig cfg = default_config(0.4);
+  const auto camera = default_camera();
+  const Pilot pilot(default_controller_pair(), camera, cfg);
+  SimulatedPlatform platform(world, camera, cfg);
+  McapRunLog log("/dev/full", /*simulated=*/true);  // every write fails: no space left
+  const NavResult r = pilot.run(platform, world_mission(world), &log);
+  EXPECT_EQ(r.outcome, Outcome::reached_goal);
+  EXPECT_NE(log.error().find("/dev/full"), std::string::npos) << log.error();
+  try {
+    log.close();
+    FAIL() << "close() reports the error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("logging stopped"), std::string::npos) << e.what();
+  }
 }

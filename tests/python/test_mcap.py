@@ -185,4 +185,57 @@ def test_harmonav_navigate_on_the_robot_writes_the_same_log(replay, bench):  # n
     assert counts["/pose"] == counts["/wheels/command"] == summary["cycles"] > 10
     assert counts["/camera/image"] == counts["/camera/binary"] == summary["looks"] >= 1
     assert last.data[0] > 5  # the firmware turned the wheels, the encoders counted
-    assert not (replay / "robot.mcap.part").exists()
+
+
+def test_a_robot_run_killed_midway_leaves_its_mcap_readable_up_to_the_last_chunk(replay, bench):  # noqa: F811
+    """harmonav-navigate streams its log: chunks of one second reach the file during the run,
+    so that SIGKILL (no chance to finish the file) leaves every chunk but the open one."""
+    import signal
+    import subprocess
+    import time
+
+    from mcap.exceptions import EndOfFile
+    from mcap.reader import NonSeekingReader
+    from test_navigate_robot import read_cycles
+
+    _, pty = bench
+    log = replay / "killed.mcap"
+    cycles = replay / "cycles.csv"
+    proc = subprocess.Popen(
+        [*navigate_command(replay, pty, "--goal", "3,0"), "--mcap", str(log)],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )  # fmt: skip
+    try:
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and proc.poll() is None:  # 3.5 s of run, however loaded the machine
+            rows = read_cycles(cycles) if cycles.exists() else []
+            if rows and float(rows[-1]["t"]) >= 3.5:
+                break
+            time.sleep(0.05)
+        assert proc.poll() is None, proc.communicate()
+        proc.send_signal(signal.SIGKILL)
+        proc.wait(timeout=30)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == -signal.SIGKILL
+    t_killed = float(read_cycles(cycles)[-1]["t"])
+    times: dict[str, list[int]] = {}
+    with open(log, "rb") as f:
+        reader = NonSeekingReader(f, decoder_factories=[DecoderFactory()])
+        with pytest.raises(EndOfFile):  # no summary, no footer: the run never finished the file
+            for _, channel, message, decoded in reader.iter_decoded_messages(log_time_order=False):
+                times.setdefault(channel.topic, []).append(message.log_time)
+                if channel.topic == "/pose":
+                    assert math.isfinite(decoded.pose.position.x) and decoded.header.frame_id == "world"
+                if channel.topic == "/camera/image":
+                    assert (decoded.encoding, decoded.height, decoded.width) == ("bgr8", 240, 320)
+    assert set(times) >= {"/camera/image", "/camera/binary", "/pose", "/wheels/command", "/wheels/encoders"}
+    per_step = [len(times[t]) for t in ("/pose", "/wheels/command", "/wheels/encoders")]
+    assert (
+        min(per_step) >= 10 and max(per_step) - min(per_step) <= 1
+    )  # a chunk may close inside a step's three
+    for topic, ts in times.items():
+        assert ts == sorted(ts), topic
+    # chunks close each second of log time: the file holds the run up to at most ~1 s before the kill
+    assert times["/pose"][-1] / 1e9 >= t_killed - 2.0, (times["/pose"][-1] / 1e9, t_killed)

@@ -192,7 +192,7 @@ void Writer::write(std::uint16_t channel_id, std::uint64_t log_time, const std::
   ++message_count_;
   const bool too_long =
       params_.flush_interval > 0 && static_cast<double>(chunk_end_ - chunk_start_) >= params_.flush_interval * 1e9;
-  if (chunk_.size() >= params_.chunk_size || too_long) write_chunk();
+  if (chunk_.size() >= params_.chunk_size || too_long) flush();  // on the disk: a crash keeps it
 }
 
 void Writer::write_chunk() {
@@ -235,7 +235,7 @@ void Writer::write_chunk() {
 void Writer::flush() {
   check_open();
   write_chunk();
-  std::fflush(file_);
+  if (std::fflush(file_) != 0) throw ConfigError("path", "cannot write '" + path_ + "': " + std::strerror(errno));
 }
 
 void Writer::close() {

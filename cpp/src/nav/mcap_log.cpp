@@ -84,7 +84,36 @@ void McapRunLog::step(const StepRecord& s) {
                                                   static_cast<std::int32_t>(std::lround(counts_[1]))}));
 }
 
-void McapRunLog::close() { writer_.close(); }
+void McapRunLog::on_look(const LookRecord& look) noexcept {
+  if (!error_.empty()) return;
+  try {
+    this->look(look);
+  } catch (const std::exception& e) {
+    error_ = e.what();
+  } catch (...) {
+    error_ = "unknown error";
+  }
+}
+
+void McapRunLog::on_step(const StepRecord& step) noexcept {
+  if (!error_.empty()) return;
+  try {
+    this->step(step);
+  } catch (const std::exception& e) {
+    error_ = e.what();
+  } catch (...) {
+    error_ = "unknown error";
+  }
+}
+
+void McapRunLog::close() {
+  try {
+    writer_.close();
+  } catch (const std::exception&) {
+    if (error_.empty()) throw;
+  }
+  if (!error_.empty()) throw ConfigError("mcap", error_ + " (logging stopped there)");
+}
 
 std::uint64_t write_mcap(const NavResult& result, const std::string& path, bool simulated) {
   McapRunLog log(path, simulated);

@@ -5,9 +5,11 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "harmonav/error.hpp"
 #include "harmonav/sim/unicycle.hpp"
+#include "observed_platform.hpp"
 
 namespace harmonav::nav {
 
@@ -294,8 +296,11 @@ class Run {
 
 }  // namespace
 
-NavResult Pilot::run(Platform& platform, const Mission& mission) const noexcept {
+NavResult Pilot::run(Platform& outer, const Mission& mission, RunObserver* observer) const noexcept {
   NavResult res;
+  std::optional<internal::ObservedPlatform> observed;
+  if (observer) observed.emplace(outer, res, *observer);
+  Platform& platform = observed ? static_cast<Platform&>(*observed) : outer;
   const auto wall0 = std::chrono::steady_clock::now();
   const NavParams& L = config_.loop;
   const Eigen::Vector2d start_xy(mission.start.x, mission.start.y);

@@ -23,9 +23,10 @@ struct WriterParams {
 //! Statistics, Chunk Indexes), the Summary Offset section and the Footer. CRC-32s
 //! are written for every chunk, the data section and the summary.
 //!
-//! Messages are buffered in the open chunk, which is written out when it reaches
-//! `chunk_size` or spans `flush_interval` of log time, so that a crash loses at
-//! most one chunk; the file is complete (readable with its index) after close().
+//! Messages are buffered in the open chunk, which is written out and flushed to the
+//! file when it reaches `chunk_size` or spans `flush_interval` of log time, so that a
+//! crash loses at most the open chunk (the file up to there reads from the start, without
+//! a summary); the file is complete (readable with its index) after close().
 //! Not thread-safe: one writer per thread, or a lock around it.
 class Writer {
  public:

@@ -17,6 +17,7 @@
 #include "harmonav/nav/frames.hpp"
 #include "harmonav/nav/navigator.hpp"
 #include "harmonav/nav/platform.hpp"
+#include "harmonav/nav/run_observer.hpp"
 #include "harmonav/vision/camera.hpp"
 
 namespace harmonav::nav {
@@ -31,7 +32,8 @@ class Pilot {
   //! Navigates until the goal, a collision, no path for too long, the time limit, or the
   //! platform ends the run. Never throws: errors end the run with Outcome::error.
   //! Safe to call from several threads at once (each run keeps its own state).
-  NavResult run(Platform& platform, const Mission& mission) const noexcept;
+  //! `observer` (optional) sees every look and step as the run goes (run_observer.hpp).
+  NavResult run(Platform& platform, const Mission& mission, RunObserver* observer = nullptr) const noexcept;
 
  private:
   control::ControllerPair controllers_;
