@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
@@ -60,7 +61,7 @@ OPTIMIZERS = ("DyHS", "HS", "IHS", "GA", "PSO")
 
 
 def make_optimizer(
-    name: str, *, size: int | None = None, iterations: int | None = None, **kwargs
+    name: str, *, size: int | None = None, iterations: int | None = None, **kwargs: Any
 ) -> Optimizer:
     """An optimiser by name (one of :data:`OPTIMIZERS`, any case).
 
