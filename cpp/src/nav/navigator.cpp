@@ -61,6 +61,7 @@ void NavConfig::validate() const {
   track.validate();
   render.validate();
   wheels.validate();
+  servo.validate();
   odometry.validate();
   encoders.validate();
 }

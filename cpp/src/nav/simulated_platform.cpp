@@ -13,6 +13,7 @@ SimulatedPlatform::SimulatedPlatform(const World& world, std::shared_ptr<const v
     : world_(world),
       renderer_(std::move(camera), config.render),
       encoders_(config.odometry.distance_per_pulse(), config.encoders),
+      servo_(config.servo),
       wheel_base_(config.wheels.wheel_base),
       radius_(config.loop.robot_radius),
       substeps_(config.loop.substeps),
@@ -27,8 +28,12 @@ bool SimulatedPlatform::capture(cv::Mat& frame, std::string& error, Outcome& out
   return false;
 }
 
-DriveResult SimulatedPlatform::drive(const robot::WheelSpeeds& ws, double dt, StepRecord& rec) {
+DriveResult SimulatedPlatform::drive(const robot::WheelSpeeds& command, double dt, StepRecord& rec) {
   DriveResult d;
+  // what the wheels do: each speed is sent as a pulse offset, the servos turn at what it gives
+  robot::WheelSpeeds ws = command;
+  ws.left = servo_.speed_for(servo_.offset_for(command.left));
+  ws.right = servo_.speed_for(servo_.offset_for(command.right));
   const robot::BodyVelocity bv = robot::body_velocity(ws, wheel_base_);
   const double h = dt / substeps_;
   for (int s = 0; s < substeps_; ++s) {

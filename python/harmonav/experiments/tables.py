@@ -78,17 +78,29 @@ def _mf(counts: list[int]) -> int:
     return int(counts[0])
 
 
+#: The navigation IAE of the environment columns (docs/design.md, "The navigation IAE"):
+#: "iae_path", the distance to the planned path (the paper's "between the planned path and the
+#: actual path traversed"), reported beside "iae" (axes: |r_x - x| + |r_y - y|).
+NAVIGATION_MEASURE = "iae_path"
+
+
 def _environment_stats(recs: list[dict], world: str) -> dict:
-    """Navigation IAE in `world` over the runs that reached the goal; the count that did."""
+    """Navigation IAE in `world` over the runs that reached the goal (path IAE: best, average,
+    std. dev.; axes IAE: best, average); the count that did."""
     navigated = [r["environments"][world] for r in recs if world in (r.get("environments") or {})]
-    ok = np.array([e["iae"] for e in navigated if e["success"]], dtype=float)
+    reached = [e for e in navigated if e["success"]]
+    ok = np.array([e[NAVIGATION_MEASURE] for e in reached], dtype=float)
+    axes = np.array([e["iae"] for e in reached], dtype=float)
     outcomes = Counter(e["outcome"] for e in navigated)
+    nan = float("nan")
     return {
         f"{world}_navigated": len(navigated),
         f"{world}_reached": int(len(ok)),
-        f"{world}_best_iae": float(np.min(ok)) if len(ok) else float("nan"),
-        f"{world}_average_iae": float(np.mean(ok)) if len(ok) else float("nan"),
-        f"{world}_std_iae": float(np.std(ok, ddof=1)) if len(ok) > 1 else float("nan"),
+        f"{world}_best_iae": float(np.min(ok)) if len(ok) else nan,
+        f"{world}_average_iae": float(np.mean(ok)) if len(ok) else nan,
+        f"{world}_std_iae": float(np.std(ok, ddof=1)) if len(ok) > 1 else nan,
+        f"{world}_best_axes_iae": float(np.min(axes)) if len(axes) else nan,
+        f"{world}_average_axes_iae": float(np.mean(axes)) if len(axes) else nan,
         f"{world}_outcomes": " ".join(f"{k}:{v}" for k, v in sorted(outcomes.items())),
     }
 
@@ -161,7 +173,12 @@ def table_markdown(rows: list[dict], table: int, environments: tuple[str, ...] =
             "| Control Strategy | MFs x | MFs y | Best IAE | Ave. IAE | Std. Dev. | runs |"
             " paper MFs x | paper MFs y | paper Best | paper Ave. | paper Std. |"
         )
-        lines = ["**Simulation case study** (test references, path IAE)", "", head, "|" + "---|" * 12]
+        lines = [
+            "**Simulation case study** (test references, distance IAE: eq. 11 on the distance to the reference point)",
+            "",
+            head,
+            "|" + "---|" * 12,
+        ]
         for r in rows:
             p = PAPER_TABLE1.get(r["configuration"])
             lines.append(
@@ -172,34 +189,38 @@ def table_markdown(rows: list[dict], table: int, environments: tuple[str, ...] =
             paper_env = PAPER_TABLE1_ENVIRONMENTS.get(w, {})
             lines += [
                 "",
-                f"**Navigation case study: {ENVIRONMENT_LABELS.get(w, w)}** ({w}, simulated; navigation IAE "
-                "of the runs that reached the goal)",
+                f"**Navigation case study: {ENVIRONMENT_LABELS.get(w, w)}** ({w}, simulated; path IAE, the "
+                "distance to the planned path, of the runs that reached the goal; beside it the axes IAE)",
                 "",
-                "| Control Strategy | MFs x | MFs y | Best IAE | Ave. IAE | Std. Dev. | reached |"
-                " paper Best | paper Ave. | paper Std. |",
-                "|" + "---|" * 10,
+                "| Control Strategy | MFs x | MFs y | Best IAE | Ave. IAE | Std. Dev. | reached | Best axes IAE |"
+                " Ave. axes IAE | paper Best | paper Ave. | paper Std. |",
+                "|" + "---|" * 12,
             ]
             for r in rows:
                 p = paper_env.get(r["configuration"])
                 paper = " | ".join(_fmt(v) for v in p) if p else "- | - | -"
                 lines.append(
                     f"| {r['configuration']} | {r['mfs_x']} | {r['mfs_y']} | {_fmt(r.get(f'{w}_best_iae'))} | "
-                    f"{_fmt(r.get(f'{w}_average_iae'))} | {_fmt(r.get(f'{w}_std_iae'))} | {_reached(r, w)} | {paper} |"
+                    f"{_fmt(r.get(f'{w}_average_iae'))} | {_fmt(r.get(f'{w}_std_iae'))} | {_reached(r, w)} | "
+                    f"{_fmt(r.get(f'{w}_best_axes_iae'))} | {_fmt(r.get(f'{w}_average_axes_iae'))} | {paper} |"
                 )
         return "\n".join(lines)
     env_heads = "".join(
-        f" Best {ENVIRONMENT_LABELS.get(w, w).replace('Environment', 'Env.')} | reached |"
+        f" Best {ENVIRONMENT_LABELS.get(w, w).replace('Environment', 'Env.')} (path / axes) | reached |"
         for w in environments
     )
     head = (
-        "| Control Strategy | MFs x | MFs y | Best IAE (sim.) | Ave. IAE | Std. Dev. | runs |"
+        "| Control Strategy | MFs x | MFs y | Best IAE (sim., distance) | Ave. IAE | Std. Dev. | runs |"
         + env_heads
         + " paper MFs x | paper MFs y | paper Best IAE (sim.) | paper Env.-I | paper Env.-II |"
     )
     lines = [head, "|" + "---|" * (12 + 2 * len(environments))]
     for r in rows:
         p = PAPER_TABLE2.get(r["configuration"])
-        env_cells = "".join(f" {_fmt(r.get(f'{w}_best_iae'))} | {_reached(r, w)} |" for w in environments)
+        env_cells = "".join(
+            f" {_fmt(r.get(f'{w}_best_iae'))} / {_fmt(r.get(f'{w}_best_axes_iae'))} | {_reached(r, w)} |"
+            for w in environments
+        )
         lines.append(
             f"| {r['configuration']} | {r['mfs_x']} | {r['mfs_y']} | {_fmt(r['best_iae'])} | "
             f"{_fmt(r['average_iae'])} | {_fmt(r['std_iae'])} | {r['runs']} |{env_cells} {_paper_cells(p, range(5))} |"

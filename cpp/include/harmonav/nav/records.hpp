@@ -57,12 +57,16 @@ struct NavResult {
   bool success{false};
   double time{0.0};         //!< [s]
   double path_length{0.0};  //!< travelled [m]
-  double iae{0.0};          //!< sum over steps of (|r_x - x| + |r_y - y|) dt [m s]
-  double iae_x{0.0}, iae_y{0.0};
-  double min_clearance{0.0};    //!< [m]
-  double score{0.0};            //!< BARN score
-  double optimal_time{0.0};     //!< t_opt of the score [s]
-  double reference_speed{0.0};  //!< v_ref used [m/s]
+  //! The IAE of eq. 11 over the tracking steps, three ways (docs/design.md, "The navigation IAE"),
+  //! each sum_k |error_k| dt [m s] with the true position at the start of step k:
+  double iae{0.0};                //!< axes: |r_x - x| + |r_y - y|, the two axis controllers' IAE summed
+  double iae_x{0.0}, iae_y{0.0};  //!< per axis: |r_x - x|, |r_y - y|
+  double iae_distance{0.0};       //!< distance: |(r_x, r_y) - (x, y)|, to the reference point of the step
+  double iae_path{0.0};           //!< path: distance to the look's planned path (the paper's sect. 4.4 wording)
+  double min_clearance{0.0};      //!< [m]
+  double score{0.0};              //!< BARN score
+  double optimal_time{0.0};       //!< t_opt of the score [s]
+  double reference_speed{0.0};    //!< v_ref used [m/s]
   int looks{0};
   int collided_with{-1};                                 //!< obstacle index
   int guard_stops{0};                                    //!< tracking ended by the guard
