@@ -1,5 +1,7 @@
 """Campaigns: resumable results, a reduced Table 1 end to end, Dask on loopback, statistics."""
 
+import csv
+import io
 import json
 import os
 import subprocess
@@ -11,6 +13,7 @@ import pytest
 from harmonav.control import ControllerPair
 from harmonav.design import CONFIGURATIONS, Protocol
 from harmonav.experiments import Campaign, ResultsFile, friedman_test, holm, pairwise_wilcoxon, run_campaign
+from harmonav.experiments.claims import CLAIMS, claims_csv, claims_markdown, evaluate_claims
 from harmonav.experiments.stats import campaign_statistics_markdown
 from harmonav.experiments.tables import summarize, table_csv, table_markdown
 
@@ -282,3 +285,55 @@ def test_reduced_navigation_table2_end_to_end(tmp_path):
     assert json.loads(shipped.metadata_json)["sampling_time"] == 0.1
     res = subprocess.run(cmd + ["--resume"], capture_output=True, text=True, check=True)
     assert "0 runs designed" in res.stdout and "0 runs navigated" in res.stdout
+
+
+def claims_records(pref=0.5, psoba_v_best=False):
+    """Ten runs of every configuration: DyHS at 1.0, PSO at 2.0, GA at 3.0 (+ a little per run),
+    DyHS-HASBA-Pref at `pref` (None: 1.6 and 0.6 by turns), variable designs with 3 x 3 MFs (9 rules); with `psoba_v_best`,
+    PSOBA-V best (0.5) and DyHS-HASBA-Con-V second (0.6) among the variable designs."""
+    base = {"DyHS": 1.0, "PSO": 2.0, "GA": 3.0}
+    recs = []
+    for c in CONFIGURATIONS:
+        for run in range(10):
+            iae = base[c.optimizer] + 0.01 * run * (1 + 0.1 * len(c.name))
+            if c.name == "DyHS-HASBA-Pref":  # pref None: half the runs better than the rest, half worse
+                iae = 1.1 + 0.5 * (-1) ** run if pref is None else pref + 0.001 * run
+            if psoba_v_best and c.name in ("PSOBA-V", "DyHS-HASBA-Con-V"):
+                iae = (0.5 if c.name == "PSOBA-V" else 0.6) + 0.001 * run
+            mfs = [3, 3] if c.structure == "variable" else [5, 5]
+            recs.append(run_record(c.name, run, iae, mf_counts_x=mfs, mf_counts_y=mfs))
+    return recs
+
+
+def test_claims_verdicts_effects_and_holm():
+    claims = {c["claim"]: c for c in evaluate_claims(claims_records())}
+    assert [c[0] for c in CLAIMS] == list(claims)
+    fixed = claims["fixed_pref_best"]
+    assert fixed["verdict"] == "supported" and len(fixed["comparisons"]) == 8
+    row = fixed["comparisons"][0]
+    # ten runs all one way: the exact two-sided Wilcoxon p is 2 / 2^10, Holm over 8 comparisons
+    assert row["p"] == pytest.approx(2 / 1024) and row["r"] == -1.0 and row["effect"] < 0
+    assert max(r["p_holm"] for r in fixed["comparisons"]) == pytest.approx(8 * 2 / 1024)
+    assert claims["dyhs_beats_pso_ga"]["verdict"] == "supported"
+    assert len(claims["dyhs_beats_pso_ga"]["comparisons"]) == 12
+    assert claims["variable_fewer_rules"]["verdict"] == "supported"
+    assert claims["variable_fewer_rules"]["comparisons"][0]["median_a"] == 9.0
+    # PSOBA-V significantly worse than the DyHS variable designs: against the claim
+    assert claims["variable_psoba_best_con_second"]["verdict"] == "contradicted"
+    variable = {c["claim"]: c for c in evaluate_claims(claims_records(psoba_v_best=True))}
+    assert variable["variable_psoba_best_con_second"]["verdict"] == "supported"
+    assert len(variable["variable_psoba_best_con_second"]["comparisons"]) == 8 + 7
+    # a Pref no better than the rest is not reproduced; one significantly worse contradicts the claim
+    assert evaluate_claims(claims_records(pref=None))[0]["verdict"] == "not reproduced"
+    assert evaluate_claims(claims_records(pref=9.0))[0]["verdict"] == "contradicted"
+    # the report: a verdict per budget and where it changes, and one CSV row per comparison
+    md = claims_markdown(
+        {
+            "equal iterations": evaluate_claims(claims_records()),
+            "equal evaluations": evaluate_claims(claims_records(pref=9.0)),
+        }
+    )
+    assert "| fixed structure: HASBA-Pref best | sect. 4.4, Table 2 | supported | contradicted | yes |" in md
+    rows = list(csv.DictReader(io.StringIO(claims_csv({"equal iterations": list(claims.values())}))))
+    assert len(rows) == sum(len(c["comparisons"]) for c in claims.values())
+    assert {r["budget"] for r in rows} == {"equal iterations"}

@@ -391,3 +391,18 @@ def test_design_takes_a_robot_file_and_records_it(tmp_path):
         cmd + ["--protocol", "navigation", "--robot", str(robot_file)], capture_output=True, text=True
     )
     assert bad.returncode == 2 and "recorded with the robot 'paper'" in bad.stderr
+
+
+def test_the_navigation_iae_measures():
+    """The three IAE of a navigation (docs/design.md, "The navigation IAE"): to the planned path
+    (the paper's), to the step's reference point, and per axis summed; each eq. 11 over the
+    tracking steps. The reference point lies on the planned path, so the path IAE is at most the
+    distance IAE, and |d| <= |d_x| + |d_y| <= sqrt(2) |d| bounds the axes IAE by the distance IAE."""
+    pair = design.shipped_controllers("DyHS-HASBA-Pref", "paper")
+    cfg = nav.default_config(controllers=pair)
+    r = nav.Navigator(nav.example_world("environment_1"), pair, nav.default_camera(), cfg).run()
+    assert r.outcome == nav.Outcome.reached_goal, r.message
+    assert 0 < r.iae_path < r.iae_distance <= r.iae <= math.sqrt(2) * r.iae_distance + 1e-12
+    assert r.iae == pytest.approx(r.iae_x + r.iae_y, rel=1e-12)
+    # the robot lags behind its reference along the path: that lag is no distance from the path
+    assert r.iae_path < 0.8 * r.iae_distance
