@@ -14,6 +14,7 @@ from .control import AdaptationMode, AdaptiveFuzzyController
 
 __all__ = ["axis_controller", "AXIS_INPUTS"]
 
+
 #: Input layouts for a first-order robot axis (eq. 23, q' = u).
 #:
 #: ``error_reference``: (e, r_m'): the ideal control u* = r_m' + k_1 e of eq. 5 is a
@@ -52,9 +53,9 @@ def axis_controller(
     ``adaptation_gain`` 0 switches adaptation (eq. 9) off.
     """
     if inputs not in AxisInputs.__members__:
-        raise ConfigError(f"inputs: expected one of {AXIS_INPUTS}, got '{inputs}'")
+        raise ConfigError("inputs", f"expected one of {AXIS_INPUTS}, got '{inputs}'")
     if singletons not in AxisSingletons.__members__:
-        raise ConfigError(f"singletons: expected 'ideal' or 'zeros', got '{singletons}'")
+        raise ConfigError("singletons", f"expected 'ideal' or 'zeros', got '{singletons}'")
     return _axis_controller(
         inputs=AxisInputs.__members__[inputs],
         pole=pole,

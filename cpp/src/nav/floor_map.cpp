@@ -13,7 +13,6 @@ namespace harmonav::nav {
 
 namespace {
 constexpr float kFar = 1e6f;
-constexpr double kMaxCells = 2.5e7;
 constexpr double kDistanceLimit = 1.0;  // distances to feet farther than this are only "far" [m]
 }  // namespace
 
@@ -33,16 +32,28 @@ void FloorMapParams::validate() const {
   require_positive(clamp, "clamp");
 }
 
+void FloorMap::check_area(const Eigen::Vector4d& area, const FloorMapParams& params) {
+  params.validate();
+  require(area.allFinite() && area[2] > area[0] && area[3] > area[1], "area", "needs min < max on both axes");
+  const double w = area[2] - area[0] + 2 * params.margin, h = area[3] - area[1] + 2 * params.margin;
+  // in doubles, before anything is narrowed to int: a goal 1e6 m away must not wrap
+  const double cells = std::ceil(w / params.resolution) * std::ceil(h / params.resolution);
+  require(cells <= kMaxMapCells, "area",
+          "the floor map of " + detail::to_text(w) + " m x " + detail::to_text(h) + " m at " +
+              detail::to_text(params.resolution) + " m per cell would have " + detail::to_text(cells) +
+              " cells, more than the limit of " + detail::to_text(kMaxMapCells) +
+              " (is the goal that far? a coarser map.resolution covers more)");
+}
+
 FloorMap::FloorMap(const Eigen::Vector4d& area, std::shared_ptr<const vision::CameraModel> camera,
                    FloorMapParams params)
     : camera_(std::move(camera)), params_(params) {
   if (!camera_) throw ConfigError("camera", "missing");
   params_.validate();
-  require(area.allFinite() && area[2] > area[0] && area[3] > area[1], "area", "needs min < max on both axes");
+  check_area(area, params_);
   origin_ = {area[0] - params_.margin, area[1] - params_.margin};
   cols_ = static_cast<int>(std::ceil((area[2] - area[0] + 2 * params_.margin) / params_.resolution));
   rows_ = static_cast<int>(std::ceil((area[3] - area[1] + 2 * params_.margin) / params_.resolution));
-  require(static_cast<double>(rows_) * cols_ <= kMaxCells, "resolution", "the map would exceed 25 million cells");
   log_odds_ = cv::Mat::zeros(rows_, cols_, CV_32F);
   seen_ = cv::Mat::zeros(rows_, cols_, CV_8U);
   traversed_ = cv::Mat::zeros(rows_, cols_, CV_8U);
@@ -136,7 +147,7 @@ bool FloorMap::grow_to(double x0, double y0, double x1, double y1) noexcept {
   };
   const int left = extra(mx0 - x0), below = extra(my0 - y0), right = extra(x1 - mx1), above = extra(y1 - my1);
   const int nc = cols_ + left + right, nr = rows_ + below + above;
-  if (static_cast<double>(nr) * nc > kMaxCells) return false;
+  if (static_cast<double>(nr) * nc > kMaxMapCells) return false;
   try {
     auto grow_mat = [&](cv::Mat& m) {
       cv::Mat bigger = cv::Mat::zeros(nr, nc, m.type());

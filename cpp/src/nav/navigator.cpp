@@ -38,10 +38,15 @@ Feedback feedback_from_string(const std::string& name) {
 
 void NavParams::validate() const {
   require_positive(dt, "dt");
+  require(dt >= kMinNavDt, "dt",
+          "must be >= " + detail::to_text(kMinNavDt) + " s (the shortest sampling time), got " + detail::to_text(dt));
   require(substeps >= 1 && substeps <= 1000, "substeps", "must lie in [1, 1000], got " + std::to_string(substeps));
   require_positive(speed, "speed");
   require_positive(odometry_interval, "odometry_interval");
   require_positive(time_limit, "time_limit");
+  // the step log holds one row per sampling step: its size is known before the run starts
+  require_memory(std::ceil(time_limit / dt) * sizeof(StepRecord), kMaxStepLogBytes, "time_limit",
+                 "the step log of " + detail::to_text(std::ceil(time_limit / dt)) + " steps (time_limit / dt)");
   if (!(stall_time >= 0.0) || !std::isfinite(stall_time))
     throw ConfigError("stall_time", "must be >= 0 (0: off), got " + detail::to_text(stall_time));
   require_positive(stall_progress, "stall_progress");
@@ -81,6 +86,7 @@ Navigator::Navigator(World world, control::ControllerPair controllers,
   config_.validate();
   world_.validate();
   pilot_ = std::make_shared<const Pilot>(std::move(controllers), camera_, config_);
+  pilot_->check(world_mission(world_));
   const double clearance = world_.clearance({world_.start.x, world_.start.y}, 0.0) - config_.loop.robot_radius;
   if (clearance < 0.0) {
     const int k = world_.nearest({world_.start.x, world_.start.y}, 0.0);

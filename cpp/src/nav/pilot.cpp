@@ -9,8 +9,10 @@
 #include <utility>
 #include <vector>
 
+#include "harmonav/cancel.hpp"
 #include "harmonav/error.hpp"
 #include "harmonav/sim/unicycle.hpp"
+#include "observed_platform.hpp"
 
 namespace harmonav::nav {
 
@@ -34,10 +36,6 @@ Pilot::Pilot(control::ControllerPair controllers, std::shared_ptr<const vision::
   }
 }
 
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
 //! The map's area: the mission's, or the start and goal's bounding box.
 Eigen::Vector4d map_area(const Mission& m) {
   Eigen::Vector4d area = m.area;
@@ -46,6 +44,12 @@ Eigen::Vector4d map_area(const Mission& m) {
                            std::max(m.start.x, m.goal.x()) + 1e-3, std::max(m.start.y, m.goal.y()) + 1e-3);
   return area;
 }
+
+void Pilot::check(const Mission& mission) const { FloorMap::check_area(map_area(mission), config_.map); }
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
 
 //! One wheel's travel in pulses for the odometry: the counted pulses, or (interpolating) the travel
 //! of the commanded speed kept within the counted pulse interval [n, n + 1) (the encoder counts
@@ -115,6 +119,7 @@ class Run {
     View view;
     const double around = look_around_step();
     while (!done_) {
+      if (cancel::requested()) return finish(Outcome::stopped, "interrupted");  // Ctrl-C (harmonav/cancel.hpp)
       if (platform_.time() >= L_.time_limit) {
         finish(Outcome::timeout, "time limit reached");
         break;
@@ -193,6 +198,11 @@ class Run {
         res_.looks_log.push_back(std::move(lr));
         spin(plan.turn);
         continue;
+      }
+      if (plan.status == vision::PlanStatus::failed || plan.status == vision::PlanStatus::bad_image ||
+          plan.status == vision::PlanStatus::bad_goal) {
+        finish(Outcome::error, "planner: " + vision::to_string(plan.status) + ": " + plan.message);
+        break;
       }
       if (plan.status != vision::PlanStatus::ok) {
         if (no_path_since_ < 0) {
@@ -283,6 +293,7 @@ class Run {
 
   // One sampling step with the wheel speeds held; false when the run ends.
   bool advance(StepRecord& rec, const robot::WheelSpeeds& ws, double duration) {
+    if (cancel::requested()) return finish(Outcome::stopped, "interrupted"), false;  // Ctrl-C (harmonav/cancel.hpp)
     const int pieces = std::max(1, static_cast<int>(std::ceil(duration / L_.odometry_interval - 1e-9)));
     for (int i = 0; i < pieces; ++i)
       if (!advance_piece(rec, ws, duration / pieces)) return false;
@@ -465,8 +476,11 @@ class Run {
 
 }  // namespace
 
-NavResult Pilot::run(Platform& platform, const Mission& mission) const noexcept {
+NavResult Pilot::run(Platform& outer, const Mission& mission, RunObserver* observer) const noexcept {
   NavResult res;
+  std::optional<internal::ObservedPlatform> observed;
+  if (observer) observed.emplace(outer, res, *observer);
+  Platform& platform = observed ? static_cast<Platform&>(*observed) : outer;
   const auto wall0 = std::chrono::steady_clock::now();
   const NavParams& L = config_.loop;
   const Eigen::Vector2d start_xy(mission.start.x, mission.start.y);

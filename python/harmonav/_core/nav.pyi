@@ -114,9 +114,16 @@ class Motion:
     kind: MotionKind
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, kind: MotionKind = ..., to: numpy.ndarray = ..., centre: numpy.ndarray = ..., speed: float = 0.0, clockwise: bool = False) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            kind: see the attribute
+            to: line: far end [m]
+            centre: circle: centre [m]
+            speed: [m/s]
+            clockwise: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -158,9 +165,20 @@ class Obstacle:
     shape: Shape
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, shape: Shape = ..., position: numpy.ndarray = ..., radius: float = 0.1, size: numpy.ndarray = ..., yaw: float = 0.0, height: float = 0.8, colour: list = ..., stripes: float = 0.25, motion: Motion = ...) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            shape: see the attribute
+            position: [m]
+            radius: [m]
+            size: box lengths [m]
+            yaw: [rad]
+            height: [m]
+            colour: (b, g, r)
+            stripes: see the attribute
+            motion: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -234,9 +252,16 @@ class FloorStyle:
     fields: typing.ClassVar[list] = ['colour', 'colour2', 'tile', 'grain', 'noise']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, colour: list = ..., colour2: list = ..., tile: float = 0.5, grain: float = 0.02, noise: float = 6.0) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            colour: see the attribute
+            colour2: see the attribute
+            tile: [m]
+            grain: [m]
+            noise: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -286,9 +311,15 @@ class LightStyle:
     fields: typing.ClassVar[list] = ['gain', 'variation', 'period', 'noise']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, gain: float = 1.0, variation: float = 0.0, period: float = 20.0, noise: float = 0.0) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            gain: brightness factor
+            variation: relative amplitude of a slow brightness change
+            period: [s]
+            noise: sensor noise [grey levels]
         """
     def __repr__(self) -> str:
         ...
@@ -359,9 +390,20 @@ class World:
     start: harmonav._core.sim.Pose
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, name: str = 'world', start: harmonav._core.sim.Pose = ..., goal: numpy.ndarray = ..., goal_tolerance: float = 0.3, obstacles: list = ..., floor: FloorStyle = ..., sky: list = ..., light: LightStyle = ..., reference_path_length: float = ...) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            name: see the attribute
+            start: see the attribute
+            goal: [m]
+            goal_tolerance: [m]
+            obstacles: see the attribute
+            floor: see the attribute
+            sky: see the attribute
+            light: see the attribute
+            reference_path_length: [m] (NaN: unknown)
         """
     def __repr__(self) -> str:
         ...
@@ -427,9 +469,18 @@ class RenderParams:
     fields: typing.ClassVar[list] = ['noise_std', 'light_gain', 'light_variation', 'light_period', 'max_range', 'ambient', 'seed']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, noise_std: float = 0.0, light_gain: float = 1.0, light_variation: float = 0.0, light_period: float = 20.0, max_range: float = 30.0, ambient: float = 0.55, seed: int = 7) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            noise_std: see the attribute
+            light_gain: see the attribute
+            light_variation: see the attribute
+            light_period: [s]
+            max_range: [m]
+            ambient: see the attribute
+            seed: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -489,7 +540,9 @@ class RenderParams:
         ...
 class Renderer:
     """
-    Renders the robot camera's view of a world
+    Renders the robot camera's view of a world. render() releases the GIL; a Renderer is safe
+    to share: concurrent calls take turns (it reuses per-pixel buffers, so a frame allocates
+    nothing), each getting the frame a private Renderer gives. One per thread renders in parallel.
     """
     @staticmethod
     def floor_colour(style: FloorStyle, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[list[int], "FixedSize(3)"]:
@@ -512,9 +565,21 @@ class FloorMapParams:
     fields: typing.ClassVar[list] = ['resolution', 'margin', 'grow_step', 'max_range', 'occupied_range', 'sample_spacing', 'obstacle_depth', 'hit', 'miss', 'clamp']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, resolution: float = 0.05, margin: float = 3.0, grow_step: float = 2.0, max_range: float = 3.5, occupied_range: float = 3.0, sample_spacing: float = 0.025, obstacle_depth: float = 0.0, hit: float = 0.9, miss: float = 0.4, clamp: float = 4.0) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            resolution: [m]
+            margin: first extent around the start and the goal [m]
+            grow_step: the map grows by at least this [m]
+            max_range: floor seen farther is not used [m]
+            occupied_range: obstacle feet farther are not mapped [m]
+            sample_spacing: ground samples along and between rays [m]
+            obstacle_depth: floor behind a foot also occupied [m]
+            hit: see the attribute
+            miss: see the attribute
+            clamp: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -720,9 +785,15 @@ class GridPlannerParams:
     fields: typing.ClassVar[list] = ['unknown_cost', 'clearance_cost', 'preferred_clearance', 'partial_progress']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, unknown_cost: float = 0.5, clearance_cost: float = 2.0, preferred_clearance: float = 0.5, partial_progress: float = 0.3) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            unknown_cost: extra cost per metre through cells never seen
+            clearance_cost: see the attribute
+            preferred_clearance: [m]
+            partial_progress: [m]
         """
     def __repr__(self) -> str:
         ...
@@ -1034,9 +1105,27 @@ class NavParams:
     feedback: Feedback
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, dt: float = 0.1, substeps: int = 4, odometry_interval: float = 0.1, pulse_interpolation: bool = True, speed: float = 0.4, auto_speed: bool = True, min_auto_speed: float = 0.1, time_limit: float = 120.0, stall_time: float = 0.0, stall_progress: float = 0.25, robot_radius: float = 0.2, feedback: Feedback = ..., score_speed: float = 0.0, keep_map: bool = False, livelock_looks: int = 12, livelock_distance: float = 0.15) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            dt: control sampling time [s]
+            substeps: simulator: RK4 steps per sampling step
+            odometry_interval: the wheels held in pieces of at most this, the odometry updated after each [s]
+            pulse_interpolation: between encoder pulses, the commanded travel kept within the counted pulse interval
+            speed: v_ref along the planned path [m/s]
+            auto_speed: slow v_ref to the controllers' r_m' range
+            min_auto_speed: [m/s]
+            time_limit: [s]
+            stall_time: no progress of stall_progress toward the goal for this long ends the run as a timeout [s]; 0: off
+            stall_progress: [m]
+            robot_radius: [m]
+            feedback: see the attribute
+            score_speed: [m/s]
+            keep_map: return the floor map at the end of the run (NavResult.map)
+            livelock_looks: this many looks in a row from one place block the way tried; the third time: safe stop (0: off)
+            livelock_distance: [m]
         """
     def __repr__(self) -> str:
         ...
@@ -1176,9 +1265,16 @@ class LookParams:
     fields: typing.ClassVar[list] = ['floor_model', 'appearance', 'look_time', 'spin_speed', 'record_frames_every']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, floor_model: FloorModel = ..., appearance: harmonav._core.vision.FloorAppearanceParams = ..., look_time: float = 0.0, spin_speed: float = 0.25, record_frames_every: int = 0) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            floor_model: algorithm2 (the paper's), appearance or both
+            appearance: the floor appearance model
+            look_time: time spent standing per look [s]
+            spin_speed: wheel speed of turns in place to look [m/s]
+            record_frames_every: keep the images of every n-th look (0: none)
         """
     def __repr__(self) -> str:
         ...
@@ -1238,9 +1334,20 @@ class PlanParams:
     fields: typing.ClassVar[list] = ['kind', 'horizon', 'inflation_margin', 'look_turn', 'scan_turn', 'no_path_timeout', 'look_around', 'grid', 'image']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, kind: PlannerKind = ..., horizon: float = 2.5, inflation_margin: float = 0.08, look_turn: float = 0.6, scan_turn: float = 0.7, no_path_timeout: float = 20.0, look_around: bool = True, grid: GridPlannerParams = ..., image: harmonav._core.vision.PlannerParams = ...) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            kind: floor_map (default) or image (the paper's)
+            horizon: [m]
+            inflation_margin: [m]
+            look_turn: [rad]
+            scan_turn: [rad]
+            no_path_timeout: [s]
+            look_around: turn once around on the spot at the start, looking
+            grid: floor_map: the A* costs
+            image: image: the image-plane planner (half_width: the robot radius)
         """
     def __repr__(self) -> str:
         ...
@@ -1333,9 +1440,15 @@ class GuardParams:
     enabled: bool
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, enabled: bool = True, margin: float = 0.05, min_margin: float = 0.01, unknown: bool = True) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            enabled: see the attribute
+            margin: kept beyond the robot radius [m]
+            min_margin: the least margin, in a passage that needs less [m]
+            unknown: refuse steps onto floor never seen
         """
     def __repr__(self) -> str:
         ...
@@ -1380,9 +1493,17 @@ class TrackParams:
     interpolation: harmonav._core.sim.Interpolation
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, fraction: float = 0.25, max_tracking_error: float = 0.2, corridor: float = 0.1, turns: TurnMode = ..., first_step_rate: bool = False, interpolation: harmonav._core.sim.Interpolation = ...) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            fraction: of each planned path tracked before looking again
+            max_tracking_error: [m]; 0: off
+            corridor: [m]; 0: off
+            turns: settle (default) or held: see TurnMode
+            first_step_rate: the first step of a look sees the rate r_m' of the path's first segment (false: 0)
+            interpolation: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -1453,9 +1574,23 @@ class NavConfig:
     wheels: harmonav._core.robot.WheelParams
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, loop: NavParams = ..., look: LookParams = ..., pipeline: harmonav._core.vision.PipelineParams = ..., map: FloorMapParams = ..., plan: PlanParams = ..., guard: GuardParams = ..., track: TrackParams = ..., render: RenderParams = ..., wheels: harmonav._core.robot.WheelParams = ..., servo: harmonav._core.robot.ServoCalibration = ..., odometry: harmonav._core.robot.OdometryParams = ..., encoders: harmonav._core.robot.EncoderParams = ...) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            loop: see the attribute
+            look: see the attribute
+            pipeline: see the attribute
+            map: see the attribute
+            plan: see the attribute
+            guard: see the attribute
+            track: see the attribute
+            render: see the attribute
+            wheels: see the attribute
+            servo: the wheels' servos (the simulated wheels turn as they do)
+            odometry: see the attribute
+            encoders: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -1673,7 +1808,10 @@ class NavResult:
         """
 class Navigator:
     """
-    The see-plan-track loop in a simulated world
+    The see-plan-track loop in a simulated world. run() releases the GIL and is safe from many
+    threads at once: every run has its own simulated robot, renderer, pipeline and controllers'
+    state, so runs in threads go in parallel and each gets what a sequential run gets.
+    Ctrl-C stops a run within a step (KeyboardInterrupt); the Navigator stays usable.
     """
     def __init__(self, world: World, controllers: harmonav._core.control.ControllerPair, camera: harmonav._core.vision.CameraModel, config: NavConfig = ...) -> None:
         """
@@ -1701,7 +1839,7 @@ class Navigator:
             NavResult: the outcome, metrics (IAE, path length, clearance, BARN score), the step log
             (steps) and each look (looks_log).
         
-        Releases the GIL: runs in threads go in parallel.
+        Releases the GIL: runs in threads go in parallel. Ctrl-C stops it (KeyboardInterrupt).
         """
     @property
     def config(self) -> NavConfig:
@@ -1720,9 +1858,22 @@ class RobotSetup:
     servo: harmonav._core.robot.ServoCalibration
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, name: str = 'paper', servo: harmonav._core.robot.ServoCalibration = ..., link: harmonav._core.robot.SerialLinkParams = ..., wheel_base: float = 0.3, wheel_radius: float = 0.035, pulses_per_turn: int = 4, robot_radius: float = 0.2, reference_speed: float = 0.15, command_timeout_ms: int = 500, settle_time: float = 0.2, flush_frames: int = 2) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            name: see the attribute
+            servo: see the attribute
+            link: see the attribute
+            wheel_base: [m]
+            wheel_radius: [m]
+            pulses_per_turn: encoder pulses per wheel turn
+            robot_radius: footprint radius [m]
+            reference_speed: v_ref of the loop for this robot [m/s]
+            command_timeout_ms: [ms]
+            settle_time: [s]
+            flush_frames: see the attribute
         """
     def __repr__(self) -> str:
         ...

@@ -172,6 +172,8 @@ class PipelineStatus:
       bad_channels
     
       failed
+    
+      too_large
     """
     __members__: typing.ClassVar[dict[str, PipelineStatus]]
     bad_channels: typing.ClassVar[PipelineStatus]
@@ -179,6 +181,7 @@ class PipelineStatus:
     empty_image: typing.ClassVar[PipelineStatus]
     failed: typing.ClassVar[PipelineStatus]
     ok: typing.ClassVar[PipelineStatus]
+    too_large: typing.ClassVar[PipelineStatus]
     @typing.overload
     def __eq__(self, other: PipelineStatus) -> bool:
         ...
@@ -222,9 +225,23 @@ class PipelineParams:
     free_side: FreeSide
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, blur_kernel: int = 5, blur_sigma: float = 0.0, contrast: ContrastMethod = ..., contrast_gain: float = 1.5, contrast_pivot: float = 128.0, geometric_mean_kernel: int = 3, threshold: ThresholdMethod = ..., fixed_threshold: float = 110.0, min_class_separation: float = 40.0, adaptive_block: int = 31, adaptive_offset: float = -5.0, free_side: FreeSide = ...) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            blur_kernel: step 3: odd Gaussian kernel size [px]; 0: none
+            blur_sigma: [px]; 0: from the kernel size
+            contrast: step 4
+            contrast_gain: see the attribute
+            contrast_pivot: see the attribute
+            geometric_mean_kernel: step 5: odd window [px]; 0/1: none
+            threshold: step 6
+            fixed_threshold: see the attribute
+            min_class_separation: see the attribute
+            adaptive_block: see the attribute
+            adaptive_offset: see the attribute
+            free_side: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -320,9 +337,19 @@ class FloorAppearanceParams:
     fields: typing.ClassVar[list] = ['brightness_bins', 'chroma_bins', 'blur_kernel', 'min_share', 'region_height', 'region_width', 'update_rate', 'median_kernel']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, brightness_bins: int = 16, chroma_bins: int = 16, blur_kernel: int = 5, min_share: float = 0.002, region_height: float = 0.16666666666666666, region_width: float = 0.6, update_rate: float = 0.3, median_kernel: int = 5) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            brightness_bins: bins of (R + G + B) / 3
+            chroma_bins: bins of each of r and g (chromaticity)
+            blur_kernel: odd Gaussian kernel first [px]; 0: none
+            min_share: a pixel is floor when the learned floor's share in its bin and the next ones reaches this
+            region_height: reference region: bottom share of the rows
+            region_width: reference region: middle share of the columns
+            update_rate: weight of a new look's reference pixels
+            median_kernel: odd median filter of the binary [px]
         """
     def __repr__(self) -> str:
         ...
@@ -430,7 +457,10 @@ class FloorAppearance:
         ...
 class Pipeline:
     """
-    Algorithm 2: camera frame -> binary image (free floor 255)
+    Algorithm 2: camera frame -> binary image (free floor 255). run() releases the GIL; a
+    Pipeline is safe to share: concurrent calls take turns (its working buffers are reused, so
+    a frame of the same size allocates nothing), each getting the image a private Pipeline
+    gives. For frames in parallel, one Pipeline per thread.
     """
     def __init__(self, params: PipelineParams = ...) -> None:
         """
@@ -516,9 +546,17 @@ class FloorAngleParams:
     fields: typing.ClassVar[list] = ['height', 'blind_distance', 'view_depth', 'lateral_reach', 'width', 'height_px']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, height: float = 0.5, blind_distance: float = 0.4, view_depth: float = 2.6, lateral_reach: float = 0.45, width: int = 320, height_px: int = 240) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            height: h [m]
+            blind_distance: y_b [m]
+            view_depth: y_l [m]
+            lateral_reach: x_l [m]
+            width: S_x [px]
+            height_px: S_y [px]
         """
     def __repr__(self) -> str:
         ...
@@ -609,9 +647,24 @@ class PinholeParams:
         """
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, width: int = 320, height: int = 240, fx: float = 160.0, fy: float = 160.0, cx: float = 159.5, cy: float = 119.5, k1: float = 0.0, k2: float = 0.0, p1: float = 0.0, p2: float = 0.0, k3: float = 0.0, position: numpy.ndarray = ..., tilt: float = 0.5) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            width: see the attribute
+            height: see the attribute
+            fx: see the attribute
+            fy: see the attribute
+            cx: see the attribute
+            cy: see the attribute
+            k1: see the attribute
+            k2: see the attribute
+            p1: see the attribute
+            p2: see the attribute
+            k3: see the attribute
+            position: camera centre in the robot frame [m]
+            tilt: downward pitch [rad]
         """
     def __repr__(self) -> str:
         ...
@@ -725,10 +778,13 @@ class PlanStatus:
       bad_image
     
       bad_goal
+    
+      failed : an internal error; ImagePath.message says which
     """
     __members__: typing.ClassVar[dict[str, PlanStatus]]
     bad_goal: typing.ClassVar[PlanStatus]
     bad_image: typing.ClassVar[PlanStatus]
+    failed: typing.ClassVar[PlanStatus]
     no_path: typing.ClassVar[PlanStatus]
     ok: typing.ClassVar[PlanStatus]
     @typing.overload
@@ -773,9 +829,21 @@ class PlannerParams:
     fields: typing.ClassVar[list] = ['half_width', 'margin', 'grid_columns', 'max_heading', 'max_lateral_cells', 'preferred_clearance', 'clearance_weight', 'length_weight', 'min_length', 'smoothing']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, half_width: float = 0.2, margin: float = 0.05, grid_columns: int = 80, max_heading: float = 1.0, max_lateral_cells: int = 24, preferred_clearance: float = 0.4, clearance_weight: float = 0.5, length_weight: float = 0.25, min_length: float = 0.5, smoothing: int = 2) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            half_width: [m]
+            margin: [m]
+            grid_columns: see the attribute
+            max_heading: [rad]
+            max_lateral_cells: see the attribute
+            preferred_clearance: [m]
+            clearance_weight: see the attribute
+            length_weight: see the attribute
+            min_length: [m]
+            smoothing: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -875,6 +943,11 @@ class ImagePath:
     def length(self) -> float:
         ...
     @property
+    def message(self) -> str:
+        """
+        what went wrong (bad_image, bad_goal, failed)
+        """
+    @property
     def pixels(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         ...
     @property
@@ -885,7 +958,9 @@ class ImagePath:
         ...
 class ImagePlanner:
     """
-    Path planning in the binary image (sect. 4.2)
+    Path planning in the binary image (sect. 4.2). plan() releases the GIL; a planner is
+    safe to share: concurrent calls take turns (its cell grids are reused), each getting the
+    path a private planner gives; clear_cells and free_cells show the last plan of any thread.
     """
     def __init__(self, camera: CameraModel, params: PlannerParams = ...) -> None:
         ...

@@ -16,6 +16,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 from .. import ConfigError
 from .._files import atomic_open, write_json_atomic
+from . import _args
 from ._help import HelpFormatter
 from .navigate import (
     add_common_options,
@@ -45,7 +46,12 @@ def add_parser(sub) -> None:
         "dir", nargs="?", default="", help="worlds: a folder of world files (instead of generating)"
     )
     p.add_argument("--controllers", default="", help="controller pair file; default: presets")
-    p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="worlds run at once (threads)")
+    p.add_argument(
+        "--jobs",
+        type=_args.integer(1, 1024),
+        default=os.cpu_count() or 1,
+        help="worlds run at once (threads)",
+    )
     p.add_argument("--worlds", default="", help="barn: subset, e.g. '0-49' or '3,17,250' (default: all 300)")
     p.add_argument(
         "--family",
@@ -54,7 +60,12 @@ def add_parser(sub) -> None:
         choices=FAMILIES,
         help="worlds: generate this family (repeat)",
     )
-    p.add_argument("--count", type=int, default=24, help="worlds: how many to generate, families in turn")
+    p.add_argument(
+        "--count",
+        type=_args.integer(1, 100000),
+        default=24,
+        help="worlds: how many to generate, families in turn",
+    )
     p.add_argument(
         "--seed", type=int, default=None, help="worlds: generator seed (default: a fresh one, printed)"
     )
@@ -65,21 +76,44 @@ def add_parser(sub) -> None:
         help="worlds: robot width [m] (the worlds are generated passable for it)",
     )
     add_common_options(p)
-    p.add_argument("--out", default=None, help="output folder (default: bench_barn or bench_worlds)")
-    p.add_argument("--worst", type=int, default=6, help="worlds shown in the plot of the worst runs")
+    p.add_argument(
+        "--out",
+        default=None,
+        help="output folder (results.csv, summary.json, worst.png; default: bench_barn or bench_worlds)",
+    )
+    p.add_argument(
+        "--worst", type=_args.integer(0, 100000), default=6, help="worlds shown in the plot of the worst runs"
+    )
     p.set_defaults(run=run)
 
 
 def parse_subset(text: str, n: int) -> list[int]:
+    """World indices from '0-49' or '3,17,250' (each in 0 ... n - 1); ConfigError("worlds") otherwise."""
     if not text:
         return list(range(n))
+
+    def index(part: str) -> int:
+        try:
+            i = int(part, 10)
+        except ValueError:
+            raise ConfigError(
+                "worlds", f"expected a world index or a range like 0-49, got '{part}'"
+            ) from None
+        if not 0 <= i < n:
+            raise ConfigError("worlds", f"world {i} does not exist (there are {n}: 0 ... {n - 1})")
+        return i
+
     out: list[int] = []
     for part in text.split(","):
-        if "-" in part:
-            a, b = part.split("-", 1)
-            out += range(int(a), int(b) + 1)
+        part = part.strip()
+        a, dash, b = part.partition("-")
+        if dash and a:  # a range a-b ('-3' is the index -3, refused)
+            lo, hi = index(a), index(b)
+            if lo > hi:
+                raise ConfigError("worlds", f"the range {part} runs backwards (write {hi}-{lo})")
+            out += range(lo, hi + 1)
         else:
-            out.append(int(part))
+            out.append(index(part))
     return out
 
 
@@ -207,7 +241,7 @@ def load_folder(folder: str):
 
     files = sorted(glob.glob(os.path.join(folder, "*.json")))
     if not files:
-        raise ConfigError(f"dir: no world files (*.json) in '{folder}'")
+        raise ConfigError("dir", f"no world files (*.json) in '{folder}'")
     return [load_world(f) for f in files]
 
 
@@ -218,7 +252,7 @@ def run_worlds(args) -> int:
     t0 = time.perf_counter()
     if args.dir:
         if args.family or args.seed is not None:
-            raise ConfigError("dir: give either a folder of worlds or --family / --seed to generate them")
+            raise ConfigError("dir", "give either a folder of worlds or --family / --seed to generate them")
         worlds = load_folder(args.dir)
         origin = f"{len(worlds)} worlds from {args.dir}"
     else:

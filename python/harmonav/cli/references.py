@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 
+from . import _args
 from ._help import HelpFormatter
 from .navigate import FEEDBACKS, PLANNERS
 
@@ -40,11 +41,13 @@ def add_parser(sub) -> None:
     )
     p.add_argument("--feedback", choices=FEEDBACKS, default="odometry", help="what the controllers see")
     p.add_argument(
-        "--dt", type=float, default=None, help="sampling time [s] (default: the navigation default)"
+        "--dt", type=_args.positive, default=None, help="sampling time [s] (default: the navigation default)"
     )
-    p.add_argument("--speed", type=float, default=None, help="v_ref [m/s] (default: the navigation default)")
     p.add_argument(
-        "--robot-width", type=float, default=None, help="footprint [m]; default: the robot's (0.4)"
+        "--speed", type=_args.positive, default=None, help="v_ref [m/s] (default: the navigation default)"
+    )
+    p.add_argument(
+        "--robot-width", type=_args.positive, default=None, help="footprint [m]; default: the robot's (0.4)"
     )
     p.add_argument(
         "--robot",
@@ -53,7 +56,7 @@ def add_parser(sub) -> None:
     )
     p.add_argument(
         "--start-offset",
-        type=float,
+        type=_args.non_negative,
         default=0.3,
         help="the robot of each pair starts this far behind and right of the first point [m]",
     )

@@ -42,11 +42,14 @@ struct FloorMapParams {
 };
 
 enum class CellState : std::uint8_t { unknown, free, occupied };
+constexpr double kMaxMapCells = 2.5e7;  //!< cells of one floor map, at most
 
 class FloorMap {
  public:
   //! A map first covering the rectangle (min x, min y, max x, max y) [m] plus `margin`; it grows as needed.
   FloorMap(const Eigen::Vector4d& area, std::shared_ptr<const vision::CameraModel> camera, FloorMapParams params = {});
+  //! Throws ConfigError naming the size and the limit unless a map of `area` fits (at most kMaxMapCells cells).
+  static void check_area(const Eigen::Vector4d& area, const FloorMapParams& params);
   const FloorMapParams& params() const noexcept { return params_; }
   int rows() const noexcept { return rows_; }
   int cols() const noexcept { return cols_; }

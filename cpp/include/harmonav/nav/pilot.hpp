@@ -17,9 +17,13 @@
 #include "harmonav/nav/frames.hpp"
 #include "harmonav/nav/navigator.hpp"
 #include "harmonav/nav/platform.hpp"
+#include "harmonav/nav/run_observer.hpp"
 #include "harmonav/vision/camera.hpp"
 
 namespace harmonav::nav {
+
+//! The floor map's area: the mission's, or the start and goal's bounding box [m].
+Eigen::Vector4d map_area(const Mission& mission);
 
 class Pilot {
  public:
@@ -31,7 +35,10 @@ class Pilot {
   //! Navigates until the goal, a collision, no path for too long, the time limit, or the
   //! platform ends the run. Never throws: errors end the run with Outcome::error.
   //! Safe to call from several threads at once (each run keeps its own state).
-  NavResult run(Platform& platform, const Mission& mission) const noexcept;
+  //! `observer` (optional) sees every look and step as the run goes (run_observer.hpp).
+  NavResult run(Platform& platform, const Mission& mission, RunObserver* observer = nullptr) const noexcept;
+  //! Throws ConfigError for a mission the run would refuse before it starts (a floor map too large).
+  void check(const Mission& mission) const;
 
  private:
   control::ControllerPair controllers_;

@@ -110,6 +110,7 @@ struct Plan {
   //! The least clearance beyond the robot radius the path asks for [m] (the guard keeps at most this).
   double needed_margin{1e6};
   std::string why;         //!< without a path: what the planner found in the way
+  std::string message;     //!< why, when the planner failed (status failed, bad_image or bad_goal)
   bool turn_first{false};  //!< turn in place by `turn` to look before following a path
   double turn{0.0};        //!< [rad], counterclockwise
 };
