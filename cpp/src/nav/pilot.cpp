@@ -147,6 +147,7 @@ class Run {
       }
       // Map update: what the camera sees, and the floor the robot stands on (at the start also the
       // floor around it that the camera cannot see from there, turning or not: the start is clear).
+      if (interrupted()) break;
       map_.integrate(view.binary, est);
       map_.mark_footprint(est, look_count_ == 1 ? std::max(L_.robot_radius, map_.blind_radius()) : L_.robot_radius);
       // The robot stands on floor: at the start the floor just in front of it must read as floor,
@@ -190,7 +191,9 @@ class Run {
       request.goal = mission_.goal;
       request.goal_tolerance = mission_.goal_tolerance;
       request.searching = no_path_since_ >= 0.0;
+      if (interrupted()) break;
       Plan plan = planner_->plan(request, map_);
+      if (interrupted()) break;
       lr.status = plan.status;
       if (plan.turn_first) {
         lr.action = "turn_to_look";
@@ -265,6 +268,13 @@ class Run {
   double goal_bearing(const sim::Pose& est) const {
     const Eigen::Vector2d g = world_to_robot(est, mission_.goal);
     return std::atan2(-g.x(), g.y());  // counterclockwise positive
+  }
+
+  // Ctrl-C between the stages of a look (each stage is short; a look on a large map is not).
+  bool interrupted() {
+    if (!cancel::requested()) return false;
+    finish(Outcome::stopped, "interrupted");
+    return true;
   }
 
   void finish(Outcome o, const std::string& msg) {

@@ -119,7 +119,7 @@ def parse_subset(text: str, n: int) -> list[int]:
 
 def run(args) -> int:
     if args.jobs < 1:
-        raise ConfigError(f"--jobs: must be >= 1, got {args.jobs}")
+        raise ConfigError("--jobs", f"must be >= 1, got {args.jobs}")
     if args.suite == "barn":
         return run_barn(args)
     return run_worlds(args)
