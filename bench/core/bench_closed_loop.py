@@ -8,10 +8,10 @@ in one run:
 - harmonav through the Python bindings, one call simulating a whole run
   (reference evaluated inside, and on a prebuilt ReferenceTable);
 - the same loop in plain Python;
-- the same loop in numpy, vectorised across a batch of 10 controllers (one
-  harmony memory), counted per controller-step.
+- the same loop in numpy, vectorised across a batch of controllers (10 by default: one
+  harmony memory; --batches 1,10,100,1000 for several), counted per controller-step.
 
-Usage: python bench/core/bench_closed_loop.py [--steps N] [--json FILE]
+Usage: python bench/core/bench_closed_loop.py [--steps N] [--batches B,...] [--json FILE]
 """
 
 from __future__ import annotations
@@ -155,6 +155,9 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--steps", type=int, default=2_000_000, help="sampling steps of the harmonav runs")
     ap.add_argument("--slow-steps", type=int, default=20_000, help="steps of the Python and numpy runs")
+    ap.add_argument(
+        "--batches", default="10", help="numpy batch sizes (controllers per vectorised run), comma-separated"
+    )
     ap.add_argument("--json", default="", help="write the figures to this JSON file")
     args = ap.parse_args()
 
@@ -172,23 +175,34 @@ def main() -> None:
     t_tab = best_of(harmonav_run(steps, table=True), 5)
     slow = args.slow_steps
     t_py = best_of(lambda: python_loop(slow), 3)
-    t_np = best_of(lambda: numpy_batch(slow), 3)
+    batches = [int(b) for b in args.batches.split(",")]
+    for b in batches:  # identical controllers: every member of the batch has the run's IAE
+        assert abs(
+            numpy_batch(200, b)
+            - simulate(
+                c,
+                Plant.integrator(),
+                Reference.sine(amplitude=AMP, omega=OMEGA),
+                SimulationOptions(t_final=200),
+            ).iae
+        ) < 1e-9 * max(1.0, ref.iae)
+    t_np = {b: best_of(lambda b=b: numpy_batch(slow, b), 3) for b in batches}
 
     rate_ref = steps / t_ref
     rate_tab = steps / t_tab
     rate_py = slow / t_py
-    rate_np = 10 * slow / t_np  # controller-steps
+    rate_np = {b: b * slow / t for b, t in t_np.items()}  # controller-steps
     rows = [
         ("harmonav, reference evaluated inside (steps/s)", rate_ref),
         ("harmonav, prebuilt ReferenceTable (steps/s)", rate_tab),
         ("plain Python loop (steps/s)", rate_py),
-        ("numpy, batch of 10 controllers (controller-steps/s)", rate_np),
-    ]
+    ] + [(f"numpy, batch of {b} controllers (controller-steps/s)", r) for b, r in rate_np.items()]
     print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, one core used")
     for name, rate in rows:
         print(f"{name:55s} {rate:14,.0f}")
     print(f"ratio harmonav / plain Python:        {rate_ref / rate_py:8.0f}x")
-    print(f"ratio harmonav / numpy batch of 10:   {rate_ref / rate_np:8.1f}x (per controller-step)")
+    for b, r in rate_np.items():
+        print(f"ratio harmonav / numpy batch of {b}: {rate_ref / r:8.1f}x (per controller-step)")
     if args.json:
         with open(args.json, "w") as f:
             json.dump({name: rate for name, rate in rows}, f, indent=2)
