@@ -7,6 +7,7 @@
 #include "harmonav/sim/reference.hpp"
 #include "harmonav/sim/simulation.hpp"
 #include "harmonav/sim/unicycle.hpp"
+#include "interrupt.hpp"
 
 namespace harmonav::python {
 
@@ -233,8 +234,7 @@ void bind_sim(py::module_& m) {
   m.def(
       "simulate",
       [](const control::AdaptiveFuzzyController& c, const Plant& p, const Reference& r, const SimulationOptions& o) {
-        py::gil_scoped_release release;
-        return simulate(c, p, r, o);
+        return interruptible([&] { return simulate(c, p, r, o); });
       },
       py::arg("controller"), py::arg("plant"), py::arg("reference"), py::arg("options") = SimulationOptions{},
       "Algorithm 1: simulates the controller on the plant tracking the reference; returns the IAE (eq. 11).\n\n"
@@ -247,22 +247,21 @@ void bind_sim(py::module_& m) {
       "Returns:\n"
       "    SimulationResult: the IAE, whether the run diverged, the final theta and, with record=True,\n"
       "    the traces.\n\n"
-      "Releases the GIL: simulations in threads run in parallel.");
+      "Raises:\n"
+      "    ConfigError: a bad option, or a table or traces over their memory limits (docs/robustness.md).\n\n"
+      "Releases the GIL: simulations in threads run in parallel (the controller, plant and reference are\n"
+      "only read). Ctrl-C stops it (KeyboardInterrupt).");
   m.def(
       "simulate",
       [](const control::AdaptiveFuzzyController& c, const Plant& p, const ReferenceTable& r,
-         const SimulationOptions& o) {
-        py::gil_scoped_release release;
-        return simulate(c, p, r, o);
-      },
+         const SimulationOptions& o) { return interruptible([&] { return simulate(c, p, r, o); }); },
       py::arg("controller"), py::arg("plant"), py::arg("reference"), py::arg("options") = SimulationOptions{});
   m.def("make_reference_table", &make_reference_table, py::arg("controller"), py::arg("reference"),
         py::arg("options") = SimulationOptions{});
   m.def(
       "simulate_ideal",
       [](const Plant& p, const Eigen::VectorXd& k, const Reference& r, const SimulationOptions& o) {
-        py::gil_scoped_release release;
-        return simulate_ideal(p, k, r, o);
+        return interruptible([&] { return simulate_ideal(p, k, r, o); });
       },
       py::arg("plant"), py::arg("k"), py::arg("reference"), py::arg("options") = SimulationOptions{},
       "the plant under the ideal control u* of eq. 5");

@@ -266,7 +266,10 @@ class ErrorDynamics:
         """
 class AdaptiveFuzzyController:
     """
-    u = u_c(x | theta) + u_s(q) with theta adapted by eq. 9 (sect. 2)
+    u = u_c(x | theta) + u_s(q) with theta adapted by eq. 9 (sect. 2).
+    Its calls hold the GIL: threads sharing one controller take turns, and step()
+    adapts the one theta they share. sim.simulate() only reads it (its own theta
+    per run), so simulations of one controller in threads go in parallel.
     """
     __hash__: typing.ClassVar[None] = None
     @staticmethod
