@@ -32,12 +32,12 @@ def test_editable_install_rebuilds_a_cpp_change_on_import():
     venv = src / ".venv"
     subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
     py = str(venv / "bin" / "python")
-    pin = [
-        ln.split("#")[0].strip() for ln in (ROOT / "tools" / "requirements-dev.txt").read_text().splitlines()
-    ]
-    build_tools = [
-        p for p in pin if p.split("=")[0].split(">")[0] in ("scikit-build-core", "pybind11", "cmake", "ninja")
-    ]
+    build_tools = subprocess.run(
+        [sys.executable, str(ROOT / "tools" / "requirements.py"), "--build"],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.split()
     env = {**os.environ, "CCACHE_BASEDIR": os.environ.get("CCACHE_BASEDIR", str(ROOT))}
     env["PATH"] = f"{venv / 'bin'}{os.pathsep}{env['PATH']}"
     subprocess.run([py, "-m", "pip", "install", "-q", *build_tools], check=True, env=env)

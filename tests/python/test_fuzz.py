@@ -10,7 +10,7 @@ import os
 import subprocess
 import sys
 
-import atheris  # noqa: F401  (a test dependency, tools/requirements-dev.txt: fails here if missing)
+import atheris  # noqa: F401  (a test dependency, the test extra of pyproject.toml: fails here if missing)
 import pytest
 
 BUDGET = {"loaders": 20, "vision": 15, "navigation": 15}  # [s]

@@ -15,7 +15,7 @@ CMAKE = shutil.which("cmake", path=os.path.dirname(sys.executable)) or shutil.wh
 
 
 def _configure(tmp_path, *args, source=ROOT, env=None):
-    assert CMAKE, "cmake is a build requirement (tools/requirements-dev.txt)"
+    assert CMAKE, "cmake is a build requirement (the test extra of pyproject.toml)"
     return subprocess.run(
         [CMAKE, "-S", str(source), "-B", str(tmp_path / "b"), *args],
         capture_output=True,
@@ -111,3 +111,29 @@ def test_readme_lists_the_debian_packages_bootstrap_installs():
     assert set(block) <= set(apt.split()), (block, apt)
     assert "pip install ." in readme
     assert "editable.rebuild=true" in readme
+
+
+def test_the_development_environment_is_the_one_list_of_pyproject():
+    """tools/requirements.py reads pyproject.toml alone (build requirements, dependencies, the test
+    extra, whose pins win); this environment, made by tools/bootstrap from it, satisfies each line."""
+    from packaging.requirements import Requirement
+
+    sys.path.insert(0, str(ROOT / "tools"))
+    try:
+        import requirements as reqs
+    finally:
+        sys.path.pop(0)
+    lines = reqs.requirements()
+    names = [Requirement(r).name.lower() for r in lines]
+    assert len(names) == len(set(names)), "one line per package"
+    assert "pybind11==3.1.0" in lines and "pybind11>=2.12" not in lines  # the pin wins
+    assert {"numpy", "pytest", "cmake", "scikit-build-core"} <= set(names)
+    assert not (ROOT / "tools" / "requirements-dev.txt").exists()
+    for line in lines:
+        req = Requirement(line)
+        version = importlib.metadata.version(req.name)
+        assert req.specifier.contains(version, prereleases=True), (
+            f"{req.name} {version} does not satisfy {line}"
+        )
+    build = reqs.requirements(build_only=True)
+    assert [Requirement(r).name for r in build] == ["scikit-build-core", "pybind11", "cmake", "ninja"]
