@@ -117,6 +117,7 @@ std::vector<Eigen::Vector2d> keep_to_the_middle(FloorMap& map, std::vector<Eigen
   // Dense in the narrow stretches only.
   std::vector<Eigen::Vector2d> dense{path.front()};
   for (std::size_t i = 1; i < path.size(); ++i) {
+    if ((i & 63) == 0 && cancel::requested()) return path;  // Ctrl-C (harmonav/cancel.hpp)
     const Eigen::Vector2d a = path[i - 1], b = path[i];
     const double len = (b - a).norm();
     const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
@@ -130,6 +131,7 @@ std::vector<Eigen::Vector2d> keep_to_the_middle(FloorMap& map, std::vector<Eigen
   }
   const double e = 0.005;
   for (std::size_t i = 1; i + 1 < dense.size(); ++i) {
+    if ((i & 255) == 0 && cancel::requested()) return dense;
     Eigen::Vector2d q = dense[i];
     const Eigen::Vector2d q0 = q;
     double c = map.clearance(q);
@@ -303,6 +305,7 @@ GridPath GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start, const Ei
     std::vector<Eigen::Vector2d> path{cells.front()};
     std::size_t i = 0;
     while (i + 1 < cells.size()) {
+      if (cancel::requested()) return {};
       std::size_t j = i + 1;
       const std::size_t limit = std::min(cells.size() - 1, i + 40);
       for (std::size_t q = limit; q > i + 1; --q) {
