@@ -8,13 +8,13 @@
 #include "hmv_protocol.h"
 
 /* ---- little-endian helpers ------------------------------------------------ */
-void hmv_put_u16(uint8_t *p, uint16_t v)
+void hmv_put_u16(uint8_t HMV_NEAR *p, uint16_t v)
 {
     p[0] = (uint8_t)(v & 0xFFu);
     p[1] = (uint8_t)(v >> 8);
 }
 
-void hmv_put_u32(uint8_t *p, uint32_t v)
+void hmv_put_u32(uint8_t HMV_NEAR *p, uint32_t v)
 {
     p[0] = (uint8_t)(v & 0xFFu);
     p[1] = (uint8_t)((v >> 8) & 0xFFu);
@@ -22,31 +22,46 @@ void hmv_put_u32(uint8_t *p, uint32_t v)
     p[3] = (uint8_t)(v >> 24);
 }
 
-uint16_t hmv_get_u16(const uint8_t *p) { return (uint16_t)((uint16_t)p[0] | ((uint16_t)p[1] << 8)); }
+uint16_t hmv_get_u16(const uint8_t HMV_NEAR *p) { return (uint16_t)((uint16_t)p[0] | ((uint16_t)p[1] << 8)); }
 
-uint32_t hmv_get_u32(const uint8_t *p)
+uint32_t hmv_get_u32(const uint8_t HMV_NEAR *p)
 {
     return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) | ((uint32_t)p[3] << 24);
 }
 
 /* ---- CRC-16/CCITT-FALSE --------------------------------------------------
  * Byte-wise form of the MSB-first shift register with polynomial 0x1021
- * (x^16 + x^12 + x^5 + 1); equivalent to eight bit steps, checked against the
- * bit-serial definition and the catalogue check value 0x29B1 in the tests. */
+ * (x^16 + x^12 + x^5 + 1), equivalent to eight bit steps:
+ *     x = (crc >> 8) ^ byte;  x ^= x >> 4;
+ *     crc = (crc << 8) ^ (x << 12) ^ (x << 5) ^ x
+ * written on the two bytes of the register, so that the PIC does only 8-bit
+ * operations. Checked against the bit-serial definition and the catalogue
+ * check value 0x29B1 in the tests. */
+#define HMV_CRC_STEP(hi, lo, byte, x)                                                                        \
+    do {                                                                                                     \
+        (x) = (uint8_t)((hi) ^ (byte));                                                                      \
+        (x) ^= (uint8_t)((x) >> 4);                                                                          \
+        (hi) = (uint8_t)((lo) ^ (uint8_t)((x) << 4) ^ (uint8_t)((x) >> 3));                                  \
+        (lo) = (uint8_t)((uint8_t)((x) << 5) ^ (x));                                                         \
+    } while (0)
+
 uint16_t hmv_crc16_update(uint16_t crc, uint8_t byte)
 {
-    uint8_t x = (uint8_t)((crc >> 8) ^ byte);
-    x ^= (uint8_t)(x >> 4);
-    crc = (uint16_t)((crc << 8) ^ ((uint16_t)x << 12) ^ ((uint16_t)x << 5) ^ (uint16_t)x);
-    return crc;
+    uint8_t hi = (uint8_t)(crc >> 8);
+    uint8_t lo = (uint8_t)crc;
+    uint8_t x;
+    HMV_CRC_STEP(hi, lo, byte, x);
+    return (uint16_t)(((uint16_t)hi << 8) | lo);
 }
 
-uint16_t hmv_crc16(const uint8_t *data, uint8_t len)
+uint16_t hmv_crc16(const uint8_t HMV_NEAR *data, uint8_t len)
 {
-    uint16_t crc = HMV_CRC_INIT;
+    uint8_t hi = (uint8_t)(HMV_CRC_INIT >> 8);
+    uint8_t lo = (uint8_t)HMV_CRC_INIT;
+    uint8_t x;
     uint8_t i;
-    for (i = 0; i < len; i++) { crc = hmv_crc16_update(crc, data[i]); }
-    return crc;
+    for (i = 0; i < len; i++) { HMV_CRC_STEP(hi, lo, data[i], x); }
+    return (uint16_t)(((uint16_t)hi << 8) | lo);
 }
 
 /* ---- message table --------------------------------------------------------- */
@@ -87,7 +102,7 @@ uint8_t hmv_reply_type(uint8_t request_type)
 #endif
 
 /* ---- encoding --------------------------------------------------------------- */
-uint8_t hmv_encode(uint8_t *buf, uint8_t cap, uint8_t type, uint8_t seq, const uint8_t *payload, uint8_t len)
+uint8_t hmv_encode(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t type, uint8_t seq, const uint8_t HMV_NEAR *payload, uint8_t len)
 {
     uint8_t i;
     uint8_t n;
@@ -110,12 +125,12 @@ uint8_t hmv_encode(uint8_t *buf, uint8_t cap, uint8_t type, uint8_t seq, const u
 #ifndef HMV_PROTOCOL_DEVICE
 /* Request encoders: host side only (HMV_PROTOCOL_DEVICE leaves them out of
  * the firmware to save flash). */
-uint8_t hmv_encode_ping(uint8_t *buf, uint8_t cap, uint8_t seq)
+uint8_t hmv_encode_ping(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq)
 {
     return hmv_encode(buf, cap, HMV_MSG_PING, seq, 0, 0);
 }
 
-uint8_t hmv_encode_set_speed(uint8_t *buf, uint8_t cap, uint8_t seq, int16_t left, int16_t right)
+uint8_t hmv_encode_set_speed(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq, int16_t left, int16_t right)
 {
     uint8_t p[HMV_LEN_SET_SPEED];
     hmv_put_u16(&p[0], (uint16_t)left);
@@ -123,41 +138,41 @@ uint8_t hmv_encode_set_speed(uint8_t *buf, uint8_t cap, uint8_t seq, int16_t lef
     return hmv_encode(buf, cap, HMV_MSG_SET_SPEED, seq, p, HMV_LEN_SET_SPEED);
 }
 
-uint8_t hmv_encode_get_encoders(uint8_t *buf, uint8_t cap, uint8_t seq)
+uint8_t hmv_encode_get_encoders(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq)
 {
     return hmv_encode(buf, cap, HMV_MSG_GET_ENCODERS, seq, 0, 0);
 }
 
-uint8_t hmv_encode_stop(uint8_t *buf, uint8_t cap, uint8_t seq)
+uint8_t hmv_encode_stop(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq)
 {
     return hmv_encode(buf, cap, HMV_MSG_STOP, seq, 0, 0);
 }
 
-uint8_t hmv_encode_servo_power(uint8_t *buf, uint8_t cap, uint8_t seq, uint8_t on)
+uint8_t hmv_encode_servo_power(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq, uint8_t on)
 {
     uint8_t p[HMV_LEN_SERVO_POWER];
     p[0] = on;
     return hmv_encode(buf, cap, HMV_MSG_SERVO_POWER, seq, p, HMV_LEN_SERVO_POWER);
 }
 
-uint8_t hmv_encode_set_timeout(uint8_t *buf, uint8_t cap, uint8_t seq, uint16_t timeout_ms)
+uint8_t hmv_encode_set_timeout(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq, uint16_t timeout_ms)
 {
     uint8_t p[HMV_LEN_SET_TIMEOUT];
     hmv_put_u16(p, timeout_ms);
     return hmv_encode(buf, cap, HMV_MSG_SET_TIMEOUT, seq, p, HMV_LEN_SET_TIMEOUT);
 }
 
-uint8_t hmv_encode_get_status(uint8_t *buf, uint8_t cap, uint8_t seq)
+uint8_t hmv_encode_get_status(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq)
 {
     return hmv_encode(buf, cap, HMV_MSG_GET_STATUS, seq, 0, 0);
 }
 
-uint8_t hmv_encode_reset_encoders(uint8_t *buf, uint8_t cap, uint8_t seq)
+uint8_t hmv_encode_reset_encoders(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq)
 {
     return hmv_encode(buf, cap, HMV_MSG_RESET_ENCODERS, seq, 0, 0);
 }
 
-uint8_t hmv_encode_set_interbyte(uint8_t *buf, uint8_t cap, uint8_t seq, uint16_t interbyte_ms)
+uint8_t hmv_encode_set_interbyte(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq, uint16_t interbyte_ms)
 {
     uint8_t p[HMV_LEN_SET_INTERBYTE];
     hmv_put_u16(p, interbyte_ms);
@@ -166,14 +181,14 @@ uint8_t hmv_encode_set_interbyte(uint8_t *buf, uint8_t cap, uint8_t seq, uint16_
 
 #endif /* HMV_PROTOCOL_DEVICE */
 
-uint8_t hmv_encode_ack(uint8_t *buf, uint8_t cap, uint8_t seq, uint8_t acked_type)
+uint8_t hmv_encode_ack(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq, uint8_t acked_type)
 {
     uint8_t p[HMV_LEN_ACK];
     p[0] = acked_type;
     return hmv_encode(buf, cap, HMV_MSG_ACK, seq, p, HMV_LEN_ACK);
 }
 
-uint8_t hmv_encode_version(uint8_t *buf, uint8_t cap, uint8_t seq, const hmv_version_t *v)
+uint8_t hmv_encode_version(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq, const hmv_version_t HMV_NEAR *v)
 {
     uint8_t p[HMV_LEN_VERSION];
     if (v == 0) { return 0; }
@@ -185,7 +200,7 @@ uint8_t hmv_encode_version(uint8_t *buf, uint8_t cap, uint8_t seq, const hmv_ver
     return hmv_encode(buf, cap, HMV_MSG_VERSION, seq, p, HMV_LEN_VERSION);
 }
 
-uint8_t hmv_encode_encoders(uint8_t *buf, uint8_t cap, uint8_t seq, const hmv_encoders_t *e)
+uint8_t hmv_encode_encoders(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq, const hmv_encoders_t HMV_NEAR *e)
 {
     uint8_t p[HMV_LEN_ENCODERS];
     if (e == 0) { return 0; }
@@ -196,7 +211,7 @@ uint8_t hmv_encode_encoders(uint8_t *buf, uint8_t cap, uint8_t seq, const hmv_en
     return hmv_encode(buf, cap, HMV_MSG_ENCODERS, seq, p, HMV_LEN_ENCODERS);
 }
 
-uint8_t hmv_encode_status(uint8_t *buf, uint8_t cap, uint8_t seq, const hmv_status_t *s)
+uint8_t hmv_encode_status(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq, const hmv_status_t HMV_NEAR *s)
 {
     uint8_t p[HMV_LEN_STATUS];
     if (s == 0) { return 0; }
@@ -216,7 +231,7 @@ uint8_t hmv_encode_status(uint8_t *buf, uint8_t cap, uint8_t seq, const hmv_stat
     return hmv_encode(buf, cap, HMV_MSG_STATUS, seq, p, HMV_LEN_STATUS);
 }
 
-uint8_t hmv_encode_error(uint8_t *buf, uint8_t cap, uint8_t seq, uint8_t code, uint8_t request_type)
+uint8_t hmv_encode_error(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq, uint8_t code, uint8_t request_type)
 {
     uint8_t p[HMV_LEN_ERROR];
     p[0] = code;
@@ -225,13 +240,13 @@ uint8_t hmv_encode_error(uint8_t *buf, uint8_t cap, uint8_t seq, uint8_t code, u
 }
 
 /* ---- payload decoding -------------------------------------------------------- */
-static uint8_t check_frame(const hmv_frame_t *f, uint8_t type, uint8_t len)
+static uint8_t check_frame(const hmv_frame_t HMV_NEAR *f, uint8_t type, uint8_t len)
 {
     if (f == 0 || f->type != type || f->len != len) { return HMV_ERR_BAD_LENGTH; }
     return HMV_ERR_NONE;
 }
 
-uint8_t hmv_decode_set_speed(const hmv_frame_t *f, hmv_speed_t *out)
+uint8_t hmv_decode_set_speed(const hmv_frame_t HMV_NEAR *f, hmv_speed_t HMV_NEAR *out)
 {
     uint8_t r = check_frame(f, HMV_MSG_SET_SPEED, HMV_LEN_SET_SPEED);
     if (r == HMV_ERR_NONE && out != 0) {
@@ -241,21 +256,21 @@ uint8_t hmv_decode_set_speed(const hmv_frame_t *f, hmv_speed_t *out)
     return r;
 }
 
-uint8_t hmv_decode_servo_power(const hmv_frame_t *f, uint8_t *on)
+uint8_t hmv_decode_servo_power(const hmv_frame_t HMV_NEAR *f, uint8_t HMV_NEAR *on)
 {
     uint8_t r = check_frame(f, HMV_MSG_SERVO_POWER, HMV_LEN_SERVO_POWER);
     if (r == HMV_ERR_NONE && on != 0) { *on = f->payload[0]; }
     return r;
 }
 
-uint8_t hmv_decode_set_timeout(const hmv_frame_t *f, uint16_t *timeout_ms)
+uint8_t hmv_decode_set_timeout(const hmv_frame_t HMV_NEAR *f, uint16_t HMV_NEAR *timeout_ms)
 {
     uint8_t r = check_frame(f, HMV_MSG_SET_TIMEOUT, HMV_LEN_SET_TIMEOUT);
     if (r == HMV_ERR_NONE && timeout_ms != 0) { *timeout_ms = hmv_get_u16(f->payload); }
     return r;
 }
 
-uint8_t hmv_decode_set_interbyte(const hmv_frame_t *f, uint16_t *interbyte_ms)
+uint8_t hmv_decode_set_interbyte(const hmv_frame_t HMV_NEAR *f, uint16_t HMV_NEAR *interbyte_ms)
 {
     uint8_t r = check_frame(f, HMV_MSG_SET_INTERBYTE, HMV_LEN_SET_INTERBYTE);
     if (r == HMV_ERR_NONE && interbyte_ms != 0) { *interbyte_ms = hmv_get_u16(f->payload); }
@@ -264,14 +279,14 @@ uint8_t hmv_decode_set_interbyte(const hmv_frame_t *f, uint16_t *interbyte_ms)
 
 #ifndef HMV_PROTOCOL_DEVICE
 /* Reply decoders: host side only. */
-uint8_t hmv_decode_ack(const hmv_frame_t *f, uint8_t *acked_type)
+uint8_t hmv_decode_ack(const hmv_frame_t HMV_NEAR *f, uint8_t HMV_NEAR *acked_type)
 {
     uint8_t r = check_frame(f, HMV_MSG_ACK, HMV_LEN_ACK);
     if (r == HMV_ERR_NONE && acked_type != 0) { *acked_type = f->payload[0]; }
     return r;
 }
 
-uint8_t hmv_decode_version(const hmv_frame_t *f, hmv_version_t *out)
+uint8_t hmv_decode_version(const hmv_frame_t HMV_NEAR *f, hmv_version_t HMV_NEAR *out)
 {
     uint8_t r = check_frame(f, HMV_MSG_VERSION, HMV_LEN_VERSION);
     if (r == HMV_ERR_NONE && out != 0) {
@@ -284,7 +299,7 @@ uint8_t hmv_decode_version(const hmv_frame_t *f, hmv_version_t *out)
     return r;
 }
 
-uint8_t hmv_decode_encoders(const hmv_frame_t *f, hmv_encoders_t *out)
+uint8_t hmv_decode_encoders(const hmv_frame_t HMV_NEAR *f, hmv_encoders_t HMV_NEAR *out)
 {
     uint8_t r = check_frame(f, HMV_MSG_ENCODERS, HMV_LEN_ENCODERS);
     if (r == HMV_ERR_NONE && out != 0) {
@@ -296,7 +311,7 @@ uint8_t hmv_decode_encoders(const hmv_frame_t *f, hmv_encoders_t *out)
     return r;
 }
 
-uint8_t hmv_decode_status(const hmv_frame_t *f, hmv_status_t *out)
+uint8_t hmv_decode_status(const hmv_frame_t HMV_NEAR *f, hmv_status_t HMV_NEAR *out)
 {
     uint8_t r = check_frame(f, HMV_MSG_STATUS, HMV_LEN_STATUS);
     if (r == HMV_ERR_NONE && out != 0) {
@@ -317,7 +332,7 @@ uint8_t hmv_decode_status(const hmv_frame_t *f, hmv_status_t *out)
     return r;
 }
 
-uint8_t hmv_decode_error(const hmv_frame_t *f, hmv_error_t *out)
+uint8_t hmv_decode_error(const hmv_frame_t HMV_NEAR *f, hmv_error_t HMV_NEAR *out)
 {
     uint8_t r = check_frame(f, HMV_MSG_ERROR, HMV_LEN_ERROR);
     if (r == HMV_ERR_NONE && out != 0) {
@@ -331,32 +346,49 @@ uint8_t hmv_decode_error(const hmv_frame_t *f, hmv_error_t *out)
 /* ---- incremental parser --------------------------------------------------------
  * Invariant: start + count <= HMV_MAX_FRAME. The unconsumed bytes are
  * buf[start .. start+count-1]; buf[start] is either a start byte (the current
- * candidate frame) or not yet examined. */
-void hmv_parser_init(hmv_parser_t *p)
+ * candidate frame) or not yet examined. `need` is a lower bound of the count at
+ * which parse() can do anything: count + 1 while fewer than two bytes are held,
+ * the candidate's frame size once its LEN is known, 0 when unknown. */
+void hmv_parser_init(hmv_parser_t HMV_NEAR *p)
 {
     uint8_t i;
-    uint8_t *s = (uint8_t *)p;
+    uint8_t HMV_NEAR *s = (uint8_t HMV_NEAR *)p;
     for (i = 0; i < (uint8_t)sizeof(hmv_parser_t); i++) { s[i] = 0; }
+    p->need = 1;
 }
 
-static void drop(hmv_parser_t *p, uint8_t n)
-{
-    if (n > p->count) { n = p->count; }
-    p->start = (uint8_t)(p->start + n);
-    p->count = (uint8_t)(p->count - n);
-    if (p->count == 0u) { p->start = 0; }
-}
+/* Consume n (<= count) bytes from the front. */
+#define HMV_DROP(p, n)                                                                                       \
+    do {                                                                                                     \
+        (p)->start = (uint8_t)((p)->start + (n));                                                            \
+        (p)->count = (uint8_t)((p)->count - (n));                                                            \
+        if ((p)->count == 0u) { (p)->start = 0; }                                                            \
+    } while (0)
 
-uint8_t hmv_parser_push(hmv_parser_t *p, uint8_t byte)
+uint8_t hmv_parser_push(hmv_parser_t HMV_NEAR *p, uint8_t byte)
 {
     uint8_t ok = 1;
     uint8_t i;
+    if (p->count == 0u) {
+        /* Between frames: a byte that cannot start one is skipped at once
+         * (what parse() would do with it), a start byte opens a candidate. */
+        if (byte != HMV_SOF) {
+            p->stats.bytes_skipped++;
+            return 1;
+        }
+        p->start = 0;
+        p->buf[0] = byte;
+        p->count = 1;
+        p->need = 2;
+        return 1;
+    }
     if ((uint8_t)(p->start + p->count) >= HMV_MAX_FRAME) {
         if (p->start == 0u) {
             /* Full and never drained: lose the oldest byte. */
             p->stats.overflows++;
             ok = 0;
-            drop(p, 1);
+            HMV_DROP(p, 1u);
+            p->need = 0; /* a new candidate at the front */
         }
         /* Move the unconsumed bytes to the front. */
         for (i = 0; i < p->count; i++) { p->buf[i] = p->buf[(uint8_t)(p->start + i)]; }
@@ -367,42 +399,62 @@ uint8_t hmv_parser_push(hmv_parser_t *p, uint8_t byte)
     return ok;
 }
 
+/* 1 if the CRC of the n bytes at f (LEN, TYPE, SEQ, payload) equals the two
+ * bytes that follow them. */
+static uint8_t crc_matches(const uint8_t HMV_NEAR *f, uint8_t n)
+{
+    uint8_t hi = (uint8_t)(HMV_CRC_INIT >> 8);
+    uint8_t lo = (uint8_t)HMV_CRC_INIT;
+    uint8_t x;
+    do {
+        HMV_CRC_STEP(hi, lo, *f, x);
+        f++;
+    } while (--n != 0u);
+    return (uint8_t)(f[0] == hi && f[1] == lo);
+}
+
 /* One parsing step. Returns 1 if a frame was written to out, 0 if more bytes
  * are needed (the buffer then starts with an incomplete candidate or is empty). */
-static uint8_t parse(hmv_parser_t *p, hmv_frame_t *out)
+static uint8_t parse(hmv_parser_t HMV_NEAR *p, hmv_frame_t HMV_NEAR *out)
 {
     uint8_t len;
     uint8_t total;
     uint8_t i;
-    uint16_t crc;
-    uint8_t *f;
+    uint8_t HMV_NEAR *f;
 
     for (;;) {
         while (p->count > 0u && p->buf[p->start] != HMV_SOF) {
             p->stats.bytes_skipped++;
-            drop(p, 1);
+            HMV_DROP(p, 1u);
         }
-        if (p->count < 2u) { return 0; }
+        if (p->count < 2u) {
+            p->need = (uint8_t)(p->count + 1u);
+            return 0;
+        }
         f = &p->buf[p->start];
         len = f[1];
         if (len > HMV_MAX_PAYLOAD) {
             p->stats.length_errors++;
-            drop(p, 1);
+            p->drops++;
+            HMV_DROP(p, 1u);
             continue;
         }
         total = HMV_FRAME_SIZE(len);
-        if (p->count < total) { return 0; }
-        crc = hmv_crc16(&f[1], (uint8_t)(len + 3u));
-        if (f[HMV_HEADER_SIZE + len] != (uint8_t)(crc >> 8) ||
-            f[HMV_HEADER_SIZE + len + 1u] != (uint8_t)(crc & 0xFFu)) {
+        if (p->count < total) {
+            p->need = total;
+            return 0;
+        }
+        if (!crc_matches(&f[1], (uint8_t)(len + 3u))) {
             p->stats.crc_errors++;
-            drop(p, 1);
+            p->drops++;
+            HMV_DROP(p, 1u);
             continue;
         }
         if (!hmv_type_known(f[2])) {
             /* The CRC vouches for the framing: skip the whole frame. */
             p->stats.unknown_type++;
-            drop(p, total);
+            p->drops++;
+            HMV_DROP(p, total);
             continue;
         }
         if (out != 0) {
@@ -412,27 +464,29 @@ static uint8_t parse(hmv_parser_t *p, hmv_frame_t *out)
             for (i = 0; i < len; i++) { out->payload[i] = f[HMV_HEADER_SIZE + i]; }
         }
         p->stats.frames_ok++;
-        drop(p, total);
+        HMV_DROP(p, total);
+        p->need = 0; /* what follows is examined by the next call */
         return 1;
     }
 }
 
-uint8_t hmv_parser_next(hmv_parser_t *p, hmv_frame_t *out) { return parse(p, out); }
+uint8_t hmv_parser_next(hmv_parser_t HMV_NEAR *p, hmv_frame_t HMV_NEAR *out) { return parse(p, out); }
 
-uint8_t hmv_parser_flush(hmv_parser_t *p, hmv_frame_t *out)
+uint8_t hmv_parser_flush(hmv_parser_t HMV_NEAR *p, hmv_frame_t HMV_NEAR *out)
 {
     for (;;) {
         if (parse(p, out)) { return 1; }
         if (p->count == 0u) { return 0; }
         /* buf[start] is the start byte of an incomplete candidate. */
         p->stats.truncated++;
-        drop(p, 1);
+        p->drops++;
+        HMV_DROP(p, 1u);
     }
 }
 
-uint8_t hmv_parser_pending(const hmv_parser_t *p) { return p->count; }
+uint8_t hmv_parser_pending(const hmv_parser_t HMV_NEAR *p) { return p->count; }
 
-hmv_counter_t hmv_parser_errors(const hmv_parser_t *p)
+hmv_counter_t hmv_parser_errors(const hmv_parser_t HMV_NEAR *p)
 {
     return (hmv_counter_t)(p->stats.crc_errors + p->stats.length_errors + p->stats.truncated);
 }

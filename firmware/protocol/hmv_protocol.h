@@ -26,6 +26,16 @@
 extern "C" {
 #endif
 
+/* Pointer arguments of every function here point into RAM: data-space
+ * pointers on the PIC (SDCC's generic pointers cost a library call per
+ * access; the firmware's frames, replies and parser state are all in RAM),
+ * plain pointers elsewhere. */
+#if defined(__SDCC_pic16)
+#define HMV_NEAR __data
+#else
+#define HMV_NEAR
+#endif
+
 /* ---- framing constants ------------------------------------------------- */
 #define HMV_PROTOCOL_VERSION        2u
 #define HMV_SOF                     0xA5u
@@ -177,43 +187,43 @@ typedef struct {
 /* Update a CRC-16/CCITT-FALSE with one byte. */
 uint16_t hmv_crc16_update(uint16_t crc, uint8_t byte);
 /* CRC-16/CCITT-FALSE of len bytes (init 0xFFFF). */
-uint16_t hmv_crc16(const uint8_t *data, uint8_t len);
+uint16_t hmv_crc16(const uint8_t HMV_NEAR *data, uint8_t len);
 
 /* ---- encoding --------------------------------------------------------------
  * Every encoder writes one complete frame into buf (capacity cap bytes) and
  * returns its length, or 0 if cap is too small or an argument is invalid
  * (payload longer than HMV_MAX_PAYLOAD, payload NULL with len > 0). */
-uint8_t hmv_encode(uint8_t *buf, uint8_t cap, uint8_t type, uint8_t seq, const uint8_t *payload, uint8_t len);
+uint8_t hmv_encode(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t type, uint8_t seq, const uint8_t HMV_NEAR *payload, uint8_t len);
 
-uint8_t hmv_encode_ping(uint8_t *buf, uint8_t cap, uint8_t seq);
-uint8_t hmv_encode_set_speed(uint8_t *buf, uint8_t cap, uint8_t seq, int16_t left, int16_t right);
-uint8_t hmv_encode_get_encoders(uint8_t *buf, uint8_t cap, uint8_t seq);
-uint8_t hmv_encode_stop(uint8_t *buf, uint8_t cap, uint8_t seq);
-uint8_t hmv_encode_servo_power(uint8_t *buf, uint8_t cap, uint8_t seq, uint8_t on);
-uint8_t hmv_encode_set_timeout(uint8_t *buf, uint8_t cap, uint8_t seq, uint16_t timeout_ms);
-uint8_t hmv_encode_get_status(uint8_t *buf, uint8_t cap, uint8_t seq);
-uint8_t hmv_encode_reset_encoders(uint8_t *buf, uint8_t cap, uint8_t seq);
-uint8_t hmv_encode_set_interbyte(uint8_t *buf, uint8_t cap, uint8_t seq, uint16_t interbyte_ms);
+uint8_t hmv_encode_ping(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq);
+uint8_t hmv_encode_set_speed(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq, int16_t left, int16_t right);
+uint8_t hmv_encode_get_encoders(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq);
+uint8_t hmv_encode_stop(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq);
+uint8_t hmv_encode_servo_power(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq, uint8_t on);
+uint8_t hmv_encode_set_timeout(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq, uint16_t timeout_ms);
+uint8_t hmv_encode_get_status(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq);
+uint8_t hmv_encode_reset_encoders(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq);
+uint8_t hmv_encode_set_interbyte(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq, uint16_t interbyte_ms);
 
-uint8_t hmv_encode_ack(uint8_t *buf, uint8_t cap, uint8_t seq, uint8_t acked_type);
-uint8_t hmv_encode_version(uint8_t *buf, uint8_t cap, uint8_t seq, const hmv_version_t *v);
-uint8_t hmv_encode_encoders(uint8_t *buf, uint8_t cap, uint8_t seq, const hmv_encoders_t *e);
-uint8_t hmv_encode_status(uint8_t *buf, uint8_t cap, uint8_t seq, const hmv_status_t *s);
-uint8_t hmv_encode_error(uint8_t *buf, uint8_t cap, uint8_t seq, uint8_t code, uint8_t request_type);
+uint8_t hmv_encode_ack(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq, uint8_t acked_type);
+uint8_t hmv_encode_version(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq, const hmv_version_t HMV_NEAR *v);
+uint8_t hmv_encode_encoders(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq, const hmv_encoders_t HMV_NEAR *e);
+uint8_t hmv_encode_status(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq, const hmv_status_t HMV_NEAR *s);
+uint8_t hmv_encode_error(uint8_t HMV_NEAR *buf, uint8_t cap, uint8_t seq, uint8_t code, uint8_t request_type);
 
 /* ---- payload decoding ------------------------------------------------------
  * Each returns HMV_ERR_NONE and fills *out, or HMV_ERR_BAD_LENGTH if the
  * frame's type or payload length does not match. Range checks are left to the
  * caller (the firmware answers HMV_ERR_RANGE). */
-uint8_t hmv_decode_set_speed(const hmv_frame_t *f, hmv_speed_t *out);
-uint8_t hmv_decode_servo_power(const hmv_frame_t *f, uint8_t *on);
-uint8_t hmv_decode_set_timeout(const hmv_frame_t *f, uint16_t *timeout_ms);
-uint8_t hmv_decode_set_interbyte(const hmv_frame_t *f, uint16_t *interbyte_ms);
-uint8_t hmv_decode_ack(const hmv_frame_t *f, uint8_t *acked_type);
-uint8_t hmv_decode_version(const hmv_frame_t *f, hmv_version_t *out);
-uint8_t hmv_decode_encoders(const hmv_frame_t *f, hmv_encoders_t *out);
-uint8_t hmv_decode_status(const hmv_frame_t *f, hmv_status_t *out);
-uint8_t hmv_decode_error(const hmv_frame_t *f, hmv_error_t *out);
+uint8_t hmv_decode_set_speed(const hmv_frame_t HMV_NEAR *f, hmv_speed_t HMV_NEAR *out);
+uint8_t hmv_decode_servo_power(const hmv_frame_t HMV_NEAR *f, uint8_t HMV_NEAR *on);
+uint8_t hmv_decode_set_timeout(const hmv_frame_t HMV_NEAR *f, uint16_t HMV_NEAR *timeout_ms);
+uint8_t hmv_decode_set_interbyte(const hmv_frame_t HMV_NEAR *f, uint16_t HMV_NEAR *interbyte_ms);
+uint8_t hmv_decode_ack(const hmv_frame_t HMV_NEAR *f, uint8_t HMV_NEAR *acked_type);
+uint8_t hmv_decode_version(const hmv_frame_t HMV_NEAR *f, hmv_version_t HMV_NEAR *out);
+uint8_t hmv_decode_encoders(const hmv_frame_t HMV_NEAR *f, hmv_encoders_t HMV_NEAR *out);
+uint8_t hmv_decode_status(const hmv_frame_t HMV_NEAR *f, hmv_status_t HMV_NEAR *out);
+uint8_t hmv_decode_error(const hmv_frame_t HMV_NEAR *f, hmv_error_t HMV_NEAR *out);
 
 /* 1 if type is a defined message type (request or reply), else 0. */
 uint8_t hmv_type_known(uint8_t type);
@@ -235,7 +245,11 @@ uint8_t hmv_reply_type(uint8_t request_type);
  * and, after the inter-byte timeout of silence on the link,
  *
  *     while (hmv_parser_flush(&p, &frame)) handle(&frame);
- */
+ *
+ * Cost per byte (the firmware's receive path): a byte outside any frame or
+ * inside an incomplete candidate is stored or counted and nothing else; the
+ * CRC is computed once per complete candidate (HMV_PARSER_DUE tells when
+ * next() can find something, so a caller may skip the call). */
 #ifndef HMV_COUNTER_T
 #ifdef __SDCC
 #define HMV_COUNTER_T uint16_t
@@ -259,31 +273,36 @@ typedef struct {
     uint8_t buf[HMV_MAX_FRAME];
     uint8_t start; /* index of the first unconsumed byte in buf */
     uint8_t count; /* number of unconsumed bytes                */
+    uint8_t need;  /* next() can make progress once count >= need */
+    uint8_t drops; /* candidates dropped (CRC, length, truncated, unknown), mod 256 */
     hmv_parser_stats_t stats;
 } hmv_parser_t;
 
-void hmv_parser_init(hmv_parser_t *p);
+void hmv_parser_init(hmv_parser_t HMV_NEAR *p);
 /* Append one received byte. Returns 1, or 0 if the buffer was full and the
  * oldest byte had to be discarded (stats.overflows; never happens when next()
  * is called until it returns 0 after every push). */
-uint8_t hmv_parser_push(hmv_parser_t *p, uint8_t byte);
+uint8_t hmv_parser_push(hmv_parser_t HMV_NEAR *p, uint8_t byte);
+/* 1 when next() may return a frame or drop a candidate; 0 when it would
+ * return 0 without changing anything (calling it anyway is always correct). */
+#define HMV_PARSER_DUE(p) ((p)->count >= (p)->need)
 /* Extract the next complete valid frame into *out: returns 1 if one was
  * written, 0 if more bytes are needed. */
-uint8_t hmv_parser_next(hmv_parser_t *p, hmv_frame_t *out);
+uint8_t hmv_parser_next(hmv_parser_t HMV_NEAR *p, hmv_frame_t HMV_NEAR *out);
 /* The link has been idle: like next(), but an incomplete candidate frame is
  * discarded (stats.truncated) instead of waited for. Call until it returns 0;
  * afterwards the parser holds no bytes. */
-uint8_t hmv_parser_flush(hmv_parser_t *p, hmv_frame_t *out);
+uint8_t hmv_parser_flush(hmv_parser_t HMV_NEAR *p, hmv_frame_t HMV_NEAR *out);
 /* Number of bytes currently buffered (0 when between frames). */
-uint8_t hmv_parser_pending(const hmv_parser_t *p);
+uint8_t hmv_parser_pending(const hmv_parser_t HMV_NEAR *p);
 /* Total of the frame-level error counters (crc + length + truncated). */
-hmv_counter_t hmv_parser_errors(const hmv_parser_t *p);
+hmv_counter_t hmv_parser_errors(const hmv_parser_t HMV_NEAR *p);
 
 /* ---- little-endian helpers (also handy for host code) ---------------------- */
-void hmv_put_u16(uint8_t *p, uint16_t v);
-void hmv_put_u32(uint8_t *p, uint32_t v);
-uint16_t hmv_get_u16(const uint8_t *p);
-uint32_t hmv_get_u32(const uint8_t *p);
+void hmv_put_u16(uint8_t HMV_NEAR *p, uint16_t v);
+void hmv_put_u32(uint8_t HMV_NEAR *p, uint32_t v);
+uint16_t hmv_get_u16(const uint8_t HMV_NEAR *p);
+uint32_t hmv_get_u32(const uint8_t HMV_NEAR *p);
 
 #ifdef __cplusplus
 }

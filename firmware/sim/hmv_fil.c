@@ -100,6 +100,8 @@ uint32_t board_next_pulse(uint8_t wheel)
     (void)wheel;
     return board_now();
 }
+/* The next pulse is now, and moves with every simulated millisecond. */
+uint8_t board_pulse_epoch(void) { return (uint8_t)(sim_us / 1000u); }
 uint16_t board_rx_overflows(uint8_t link)
 {
     (void)link;
@@ -183,7 +185,7 @@ static double now_s(void)
     return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
-void board_link_send(uint8_t id, const uint8_t *d, uint8_t n)
+void board_link_send(uint8_t id, const uint8_t HMV_NEAR *d, uint8_t n)
 {
     (void)id;
     while (n > 0) {
@@ -377,7 +379,8 @@ int main(int argc, char **argv)
             uint8_t buf[256];
             ssize_t n = read(master, buf, sizeof buf);
             if (n > 0) {
-                for (ssize_t i = 0; i < n; i++) app_link_rx(&link, buf[i], board_now());
+                app_link_heard(&link, board_now());
+                for (ssize_t i = 0; i < n; i++) app_link_rx(&link, buf[i]);
             } else if (n < 0 && errno == EIO) {
                 if (connected && !P.stay) break;
             }

@@ -9,8 +9,8 @@ app_state_t app;
 
 static void apply_speeds(void)
 {
-    enc_set_direction(&enc_left, app.speed_left);
-    enc_set_direction(&enc_right, app.speed_right);
+    ENC_SET_DIRECTION(enc_left, app.speed_left);
+    ENC_SET_DIRECTION(enc_right, app.speed_right);
     app.neutral_latched = 0;
     board_set_pulses_us(servo_pulse_us(app.speed_left, SERVO_LEFT_REVERSED),
                         servo_pulse_us(app.speed_right, SERVO_RIGHT_REVERSED));
@@ -18,10 +18,13 @@ static void apply_speeds(void)
 
 void app_stop(uint8_t reason)
 {
-    app.speed_left = 0;
-    app.speed_right = 0;
     app.flags |= reason;
     app.stop_epoch++;
+    /* Already at rest (zero speeds are always in force as neutral pulses):
+     * nothing to apply, which keeps a flood of bad frames cheap. */
+    if (app.speed_left == 0 && app.speed_right == 0 && app.timeout.state != CMDTO_ARMED) { return; }
+    app.speed_left = 0;
+    app.speed_right = 0;
     cmdto_disarm(&app.timeout);
     apply_speeds();
 }
@@ -41,31 +44,33 @@ void app_init(uint8_t reset_cause, uint8_t transports)
     app.timeouts = 0;
     app.retries = 0;
     app.stop_epoch = 0;
+    app.poll_due = 1;
     set_interbyte(HMV_INTERBYTE_DEFAULT_MS);
     cmdto_init(&app.timeout, HMV_TIMEOUT_DEFAULT_MS);
     enc_init(&enc_left);
     enc_init(&enc_right);
     board_servo_power(0);
-    app_stop(0);
+    app.speed_left = 0;
+    app.speed_right = 0;
+    apply_speeds();
 }
 
-void app_link_init(app_link_t *l, uint8_t id)
+void app_link_init(app_link_t HMV_NEAR *l, uint8_t id)
 {
     hmv_parser_init(&l->parser);
     l->id = id;
-    l->bad_seen = 0;
-    l->unknown_seen = 0;
+    l->drops_seen = 0;
     l->last_rx = 0;
     l->last_valid = 0;
 }
 
-static uint8_t error_reply(const hmv_frame_t *req, uint8_t code, uint8_t *reply, uint8_t cap)
+static uint8_t error_reply(const hmv_frame_t HMV_NEAR *req, uint8_t code, uint8_t HMV_NEAR *reply, uint8_t cap)
 {
     app_stop(HMV_STATUS_ERROR_STOP);
     return hmv_encode_error(reply, cap, req->seq, code, req->type);
 }
 
-uint8_t app_handle(app_link_t *l, const hmv_frame_t *req, uint8_t *reply, uint8_t cap)
+uint8_t app_handle(app_link_t HMV_NEAR *l, const hmv_frame_t HMV_NEAR *req, uint8_t HMV_NEAR *reply, uint8_t cap)
 {
     hmv_speed_t sp;
     hmv_encoders_t enc;
@@ -103,6 +108,7 @@ uint8_t app_handle(app_link_t *l, const hmv_frame_t *req, uint8_t *reply, uint8_
         app.speed_right = sp.right;
         app.flags &= (uint8_t) ~(HMV_STATUS_TIMED_OUT | HMV_STATUS_ERROR_STOP);
         cmdto_kick(&app.timeout, board_now());
+        app.poll_due = 1;
         apply_speeds();
         return hmv_encode_ack(reply, cap, req->seq, req->type);
 
@@ -127,6 +133,7 @@ uint8_t app_handle(app_link_t *l, const hmv_frame_t *req, uint8_t *reply, uint8_
             return error_reply(req, HMV_ERR_RANGE, reply, cap);
         }
         cmdto_set_period(&app.timeout, ms);
+        app.poll_due = 1;
         app.neutral_latched = 0;
         apply_speeds();
         return hmv_encode_ack(reply, cap, req->seq, req->type);
@@ -166,13 +173,10 @@ uint8_t app_handle(app_link_t *l, const hmv_frame_t *req, uint8_t *reply, uint8_
 }
 
 /* Frames the parser dropped as bad or unknown count as errors: stop. */
-static void check_link_errors(app_link_t *l)
+static void check_link_errors(app_link_t HMV_NEAR *l)
 {
-    hmv_counter_t bad = hmv_parser_errors(&l->parser);
-    hmv_counter_t unknown = l->parser.stats.unknown_type;
-    if (bad != l->bad_seen || unknown != l->unknown_seen) {
-        l->bad_seen = bad;
-        l->unknown_seen = unknown;
+    if (l->parser.drops != l->drops_seen) {
+        l->drops_seen = l->parser.drops;
         app_stop(HMV_STATUS_ERROR_STOP);
     }
 }
@@ -183,7 +187,7 @@ static uint8_t tx_frame[HMV_MAX_FRAME];
 /* The same SEQ, TYPE and payload as the last request on this link, within the
  * retry window and with no stop in between (a retry after the wheels stopped
  * must move them again). */
-static uint8_t is_retry(const app_link_t *l, uint32_t now)
+static uint8_t is_retry(const app_link_t HMV_NEAR *l, uint32_t now)
 {
     uint8_t i;
     if (!l->last_valid || l->last_epoch != app.stop_epoch || rx_frame.seq != l->last_seq ||
@@ -197,7 +201,7 @@ static uint8_t is_retry(const app_link_t *l, uint32_t now)
     return 1;
 }
 
-static void answer(app_link_t *l)
+static void answer(app_link_t HMV_NEAR *l)
 {
     uint8_t n;
     uint8_t i;
@@ -222,10 +226,10 @@ static void answer(app_link_t *l)
     for (i = 0; i < n; i++) { l->last_reply[i] = tx_frame[i]; }
 }
 
-void app_link_rx(app_link_t *l, uint8_t byte, uint32_t t_rx)
+void app_link_rx(app_link_t HMV_NEAR *l, uint8_t byte)
 {
-    l->last_rx = t_rx;
     hmv_parser_push(&l->parser, byte);
+    if (!HMV_PARSER_DUE(&l->parser)) { return; } /* most bytes end here */
     while (hmv_parser_next(&l->parser, &rx_frame)) {
         check_link_errors(l);
         answer(l);
@@ -233,9 +237,9 @@ void app_link_rx(app_link_t *l, uint8_t byte, uint32_t t_rx)
     check_link_errors(l);
 }
 
-void app_link_idle(app_link_t *l)
+void app_link_idle(app_link_t HMV_NEAR *l)
 {
-    if (hmv_parser_pending(&l->parser) == 0u) { return; }
+    if (l->parser.count == 0u) { return; }
     if ((uint32_t)(board_now() - l->last_rx) < app.interbyte_ticks) { return; }
     while (hmv_parser_flush(&l->parser, &rx_frame)) {
         check_link_errors(l);
@@ -247,7 +251,14 @@ void app_link_idle(app_link_t *l)
 void app_poll(void)
 {
     uint8_t latch;
+    uint8_t epoch;
     if (app.timeout.state != CMDTO_ARMED) { return; }
+    /* The next pulses move only when a pulse starts and the deadline only
+     * with a command: nothing to decide in between. */
+    epoch = board_pulse_epoch();
+    if (epoch == app.poll_epoch && !app.poll_due) { return; }
+    app.poll_epoch = epoch;
+    app.poll_due = 0;
     if (cmdto_expired(&app.timeout, board_now())) {
         app.timeouts++;
         app_stop(HMV_STATUS_TIMED_OUT);

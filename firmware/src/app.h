@@ -10,10 +10,12 @@
  *
  * Times are board_now() ticks (FW_TICKS_PER_MS per ms). The board's main loop
  * calls, in any order and as often as it gets round:
- *     app_link_rx(link, byte, t_rx)   for each received byte (t_rx: its arrival)
+ *     app_link_rx(link, byte)         for each received byte
+ *     app_link_heard(link, t_rx)      with the arrival time of the newest byte received
  *     app_link_idle(link)             to drop a partial frame after the inter-byte timeout
  *     app_poll()                      the command timeout
- * Each call does a bounded amount of work. */
+ * Each call does a bounded amount of work; app_link_rx does almost none for a
+ * byte that does not complete a candidate frame. */
 #ifndef HMV_APP_H
 #define HMV_APP_H
 
@@ -26,8 +28,7 @@
 typedef struct {
     hmv_parser_t parser;
     uint8_t id;                 /* passed to board_link_send() */
-    hmv_counter_t bad_seen;     /* parser error total at the last check */
-    hmv_counter_t unknown_seen; /* parser unknown-type count at the last check */
+    uint8_t drops_seen;         /* parser.drops at the last check */
     uint32_t last_rx;           /* [tick] arrival of the last received byte */
     /* Retry cache: the last request and its reply. */
     uint8_t last_valid;
@@ -48,6 +49,8 @@ typedef struct {
     uint8_t transports;
     uint8_t neutral_latched; /* bit 0 left, bit 1 right: neutral set ahead of the deadline */
     uint8_t stop_epoch;      /* counts stops; a stop invalidates the retry caches */
+    uint8_t poll_epoch;      /* board_pulse_epoch() when app_poll() last looked */
+    uint8_t poll_due;        /* the deadline moved: app_poll() looks at once */
     uint16_t timeouts;
     uint16_t retries;
     uint16_t interbyte_ms;    /* [ms] */
@@ -59,20 +62,25 @@ extern app_state_t app;
 
 /* Reset state: wheels stopped, servo power off, default timeouts. */
 void app_init(uint8_t reset_cause, uint8_t transports);
-void app_link_init(app_link_t *l, uint8_t id);
-/* Feed one received byte that arrived at t_rx [tick]; complete requests are
- * answered through board_link_send(l->id, ...). */
-void app_link_rx(app_link_t *l, uint8_t byte, uint32_t t_rx);
+void app_link_init(app_link_t HMV_NEAR *l, uint8_t id);
+/* Feed one received byte; complete requests are answered through
+ * board_link_send(l->id, ...). */
+void app_link_rx(app_link_t HMV_NEAR *l, uint8_t byte);
+/* The newest byte received on this link (fed or still queued) arrived at t_rx
+ * [tick]: the inter-byte timeout counts from there. */
+#define app_link_heard(l, t_rx) ((l)->last_rx = (t_rx))
 /* Call when no received byte of this link is waiting: after the inter-byte
  * timeout of silence a partial frame is discarded (and any complete frame
  * behind it answered). */
-void app_link_idle(app_link_t *l);
-/* The command timeout: stops the wheels at its deadline, and sets a wheel's
- * pulse to neutral ahead of it when that wheel's next pulse comes after the
- * deadline, so that the first neutral pulse is the first one at or after it. */
+void app_link_idle(app_link_t HMV_NEAR *l);
+/* The command timeout: sets a wheel's pulse to neutral ahead of the deadline
+ * when that wheel's next pulse comes at or after it, so that the first neutral
+ * pulse is the first one at or after the deadline, and stops the wheels (speeds
+ * 0, TIMED_OUT) at the first pulse start after it. It looks only when a pulse
+ * started or a command moved the deadline (a few cycles otherwise). */
 void app_poll(void);
 /* Answer one request into reply (cap bytes); returns the reply length. */
-uint8_t app_handle(app_link_t *l, const hmv_frame_t *req, uint8_t *reply, uint8_t cap);
+uint8_t app_handle(app_link_t HMV_NEAR *l, const hmv_frame_t HMV_NEAR *req, uint8_t HMV_NEAR *reply, uint8_t cap);
 /* Stop both wheels; reason is HMV_STATUS_TIMED_OUT, HMV_STATUS_ERROR_STOP or 0. */
 void app_stop(uint8_t reason);
 

@@ -16,7 +16,7 @@ void board_read_encoders(hmv_encoders_t *out);
 /* Zero both counters. */
 void board_reset_encoders(void);
 /* Send a reply on link id (as given to app_link_init). */
-void board_link_send(uint8_t link, const uint8_t *data, uint8_t len);
+void board_link_send(uint8_t link, const uint8_t HMV_NEAR *data, uint8_t len);
 /* 1 when the USB device is configured by a host. */
 uint8_t board_usb_configured(void);
 /* The firmware clock [tick, FW_TICKS_PER_MS per ms], free running, modulo 2^32. */
@@ -25,6 +25,9 @@ uint32_t board_now(void);
  * the width commanded now: a width set before that time is the first one the
  * servo sees at that time, and no earlier pulse has it. */
 uint32_t board_next_pulse(uint8_t wheel);
+/* A count (mod 256) that changes whenever board_next_pulse() of either wheel
+ * may have changed (a pulse started): the command timeout is looked at then. */
+uint8_t board_pulse_epoch(void);
 /* Received bytes link id lost before the application saw them (mod 2^16). */
 uint16_t board_rx_overflows(uint8_t link);
 /* This boot's identifier (changes at every reset). */

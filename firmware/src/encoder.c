@@ -10,13 +10,6 @@ void enc_init(enc_chan_t *e)
     e->dir = 1;
 }
 
-void enc_set_direction(enc_chan_t *e, int16_t speed)
-{
-    if (speed > 0) {
-        e->dir = 1;
-    } else if (speed < 0) {
-        e->dir = -1;
-    }
-}
+void enc_set_direction(enc_chan_t *e, int16_t speed) { ENC_SET_DIRECTION(*e, speed); }
 
 void enc_reset(enc_chan_t *e) { e->count = 0; }

@@ -23,6 +23,17 @@ void enc_set_direction(enc_chan_t *e, int16_t speed);
 /* Called from main context with the pulse interrupt masked. */
 void enc_reset(enc_chan_t *e);
 
+/* The counting direction from a speed command, on a channel variable (no
+ * call, no pointer: the firmware's receive path uses it per SET_SPEED). */
+#define ENC_SET_DIRECTION(e, speed)                                                                          \
+    do {                                                                                                     \
+        if ((speed) > 0) {                                                                                   \
+            (e).dir = 1;                                                                                     \
+        } else if ((speed) < 0) {                                                                            \
+            (e).dir = -1;                                                                                    \
+        }                                                                                                    \
+    } while (0)
+
 /* One encoder pulse; statement macro for the interrupt routine (no call). */
 #define ENC_PULSE(e)                                                                                         \
     do {                                                                                                     \

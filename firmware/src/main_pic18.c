@@ -86,6 +86,7 @@ static servo_chan_t servo_l;
 static servo_chan_t servo_r;
 static volatile uint32_t servo_frames;   /* left frames since reset (20 ms each) */
 static volatile uint8_t servo_frame_seq; /* low byte of servo_frames, for readers */
+static volatile uint8_t servo_right_seq; /* right frames since reset, mod 256 */
 static volatile uint32_t clock_base;     /* board_now() at the left channel's last frame start */
 static uint16_t ccp_next;                /* scratch of the high ISR */
 static uint16_t boot_id;
@@ -119,6 +120,7 @@ void isr_high(void) __interrupt(1)
             PIN_SERVO_RIGHT = 0;
         }
         PIR2bits.CCP2IF = 0;
+        if (!servo_r.high) { servo_right_seq++; }
         SERVO_EVENT(servo_r, (uint16_t)(CCPR2L | ((uint16_t)CCPR2H << 8)), ccp_next);
         CCPR2H = (uint8_t)(ccp_next >> 8);
         CCPR2L = (uint8_t)ccp_next;
@@ -153,8 +155,8 @@ void board_servo_power(uint8_t on)
 
 void board_set_pulses_us(uint16_t left_us, uint16_t right_us)
 {
-    servo_chan_set(&servo_l, servo_us_to_ticks(left_us));
-    servo_chan_set(&servo_r, servo_us_to_ticks(right_us));
+    SERVO_CHAN_SET(servo_l, SERVO_US_TO_TICKS(left_us));
+    SERVO_CHAN_SET(servo_r, SERVO_US_TO_TICKS(right_us));
 }
 
 /* Timer1 now (RD16: reading TMR1L latches TMR1H). The EUSART interrupt also
@@ -212,6 +214,8 @@ uint32_t board_next_pulse(uint8_t wheel)
     return base + (uint32_t)(int32_t)d + SERVO_FRAME_TICKS;
 }
 
+uint8_t board_pulse_epoch(void) { return (uint8_t)(servo_frame_seq + servo_right_seq); }
+
 uint16_t board_rx_overflows(uint8_t link)
 {
 #if FW_WITH_UART
@@ -249,7 +253,7 @@ void board_reset_encoders(void)
     LOW_IRQ_ON();
 }
 
-void board_link_send(uint8_t link, const uint8_t *data, uint8_t len)
+void board_link_send(uint8_t link, const uint8_t HMV_NEAR *data, uint8_t len)
 {
 #if FW_WITH_USB
     if (link == LINK_USB) {
@@ -376,7 +380,7 @@ static app_link_t uart_link;
 #endif
 #if FW_WITH_USB
 static app_link_t usb_link;
-void usb_cdc_rx_byte(uint8_t b) { app_link_rx(&usb_link, b, clock()); }
+void usb_cdc_rx_byte(uint8_t b) { app_link_rx(&usb_link, b); }
 #endif
 
 #if FW_WITH_UART
@@ -402,7 +406,6 @@ void main(void)
     uint8_t cause;
 #if FW_WITH_UART
     uint8_t n;
-    uint32_t t_rx;
 #endif
 
     cause = reset_cause();
@@ -429,18 +432,27 @@ void main(void)
 #if FW_WITH_UART
         /* A bounded share of the received bytes; the rest waits in the ring. */
         n = 0;
-        if (uart_getc(&b)) {
-            t_rx = uart_rx_time();
-            do {
-                app_link_rx(&uart_link, b, t_rx);
-                n++;
-            } while (n < MAIN_RX_BYTES_PER_PASS && uart_getc(&b));
+        while (n < MAIN_RX_BYTES_PER_PASS && uart_rx_head != uart_rx_tail) {
+            b = uart_rx_buf[uart_rx_tail & (UART_RX_SIZE - 1u)];
+            uart_rx_tail++;
+            app_link_rx(&uart_link, b);
+            n++;
         }
-        if (uart_rx_head == uart_rx_tail) { app_link_idle(&uart_link); }
+        if (n != 0u) {
+            /* Stamped once the ring is drained: while bytes wait, the pass
+             * that drains it stamps the newest one (a flood skips the cost). */
+            if (uart_rx_head == uart_rx_tail) { app_link_heard(&uart_link, uart_rx_time()); }
+        } else if (uart_link.parser.count != 0u) {
+            app_link_idle(&uart_link); /* a partial frame waits: the inter-byte timeout */
+        }
 #endif
 #if FW_WITH_USB
-        usb_poll(); /* bounded: a few SIE events, USB_RX_BYTES_PER_POLL received bytes */
-        if (!usb_rx_pending()) { app_link_idle(&usb_link); }
+        /* bounded: a few SIE events, USB_RX_BYTES_PER_POLL received bytes */
+        if (usb_poll() != 0u || usb_rx_pending()) {
+            app_link_heard(&usb_link, clock()); /* a packet arrives whole: its bytes are new */
+        } else if (usb_link.parser.count != 0u) {
+            app_link_idle(&usb_link);
+        }
 #endif
         app_poll();
         frames = (uint8_t)(servo_frame_seq - seen_seq);

@@ -13,7 +13,7 @@ uint16_t servo_pulse_us(int16_t speed, uint8_t reversed)
     return (uint16_t)((int16_t)SERVO_NEUTRAL_US + s);
 }
 
-uint16_t servo_us_to_ticks(uint16_t us) { return (uint16_t)(us * SERVO_TICKS_PER_US); }
+uint16_t servo_us_to_ticks(uint16_t us) { return SERVO_US_TO_TICKS(us); }
 
 uint16_t servo_ticks_to_us(uint16_t ticks)
 {
@@ -30,9 +30,4 @@ void servo_chan_init(servo_chan_t *ch, uint16_t first_rise, uint16_t width_ticks
     ch->high = 0;
 }
 
-void servo_chan_set(servo_chan_t *ch, uint16_t width_ticks)
-{
-    ch->cmd_busy = 1;
-    ch->width_cmd = width_ticks;
-    ch->cmd_busy = 0;
-}
+void servo_chan_set(servo_chan_t *ch, uint16_t width_ticks) { SERVO_CHAN_SET(*ch, width_ticks); }

@@ -61,6 +61,19 @@ void servo_chan_set(servo_chan_t *ch, uint16_t width_ticks);
     } while (0)
 
 /* Level the pin must take at the event about to be processed. */
+/* servo_chan_set() and servo_us_to_ticks() as statement / expression macros
+ * on a channel variable (no call, no pointer, no multiplication). */
+#define SERVO_CHAN_SET(ch, width_ticks)                                                                      \
+    do {                                                                                                     \
+        (ch).cmd_busy = 1;                                                                                   \
+        (ch).width_cmd = (width_ticks);                                                                      \
+        (ch).cmd_busy = 0;                                                                                   \
+    } while (0)
+#if SERVO_TICKS_PER_US != 3
+#error "SERVO_US_TO_TICKS assumes 3 ticks per us"
+#endif
+#define SERVO_US_TO_TICKS(us) ((uint16_t)((uint16_t)((us) << 1) + (us)))
+
 #define SERVO_NEXT_LEVEL(ch) ((uint8_t)(!(ch).high && (ch).enabled))
 
 #endif

@@ -34,23 +34,20 @@ void uart_init(void)
     PIE1bits.RCIE = 1;
 }
 
-uint8_t uart_getc(uint8_t *b)
+void uart_send(const uint8_t HMV_NEAR *data, uint8_t len)
 {
-    if (uart_rx_head == uart_rx_tail) { return 0; }
-    *b = uart_rx_buf[uart_rx_tail & (UART_RX_SIZE - 1u)];
-    uart_rx_tail++;
-    return 1;
-}
-
-void uart_send(const uint8_t *data, uint8_t len)
-{
-    uint8_t i;
-    for (i = 0; i < len; i++) {
+    uint8_t head = uart_tx_head;
+    if (len == 0u) { return; }
+    do {
         /* The TX interrupt drains the ring: at most a frame's time (2.6 ms at
          * 115200) for a reply; the watchdog is not cleared here. */
-        while ((uint8_t)(uart_tx_head - uart_tx_tail) >= UART_TX_SIZE) {}
-        uart_tx_buf[uart_tx_head & (UART_TX_SIZE - 1u)] = data[i];
-        uart_tx_head++;
-        PIE1bits.TXIE = 1;
-    }
+        if ((uint8_t)(head - uart_tx_tail) >= UART_TX_SIZE) {
+            PIE1bits.TXIE = 1;
+            while ((uint8_t)(head - uart_tx_tail) >= UART_TX_SIZE) {}
+        }
+        uart_tx_buf[head & (UART_TX_SIZE - 1u)] = *data++;
+        head++;
+        uart_tx_head = head;
+    } while (--len != 0u);
+    PIE1bits.TXIE = 1;
 }

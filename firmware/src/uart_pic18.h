@@ -2,6 +2,7 @@
 #ifndef HMV_UART_PIC18_H
 #define HMV_UART_PIC18_H
 #include <stdint.h>
+#include "hmv_protocol.h"
 
 /* Receive ring: a power of two. Its size covers the bytes that arrive while
  * a main-loop pass is busy with a reply (see docs/firmware.md, Measurements). */
@@ -18,9 +19,9 @@ extern volatile uint16_t uart_rx_overruns; /* bytes lost: ring full or EUSART ov
 extern volatile uint16_t uart_rx_stamp;    /* Timer1 at the newest received byte */
 
 void uart_init(void);
-/* 1 and *b set if a byte was received. */
-uint8_t uart_getc(uint8_t *b);
-void uart_send(const uint8_t *data, uint8_t len);
+/* The main loop takes received bytes straight from the ring (no call per
+ * byte): uart_rx_buf[uart_rx_tail & (UART_RX_SIZE - 1)], then uart_rx_tail++. */
+void uart_send(const uint8_t HMV_NEAR *data, uint8_t len);
 
 /* Interrupt-side handlers, statement macros (the ISR makes no calls). */
 #define UART_RX_ISR()                                                                                        \

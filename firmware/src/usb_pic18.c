@@ -162,7 +162,7 @@ void usbhw_ep_set_halt(uint8_t ep, uint8_t halt)
 /* ---- CDC data ------------------------------------------------------------------ */
 uint8_t usb_configured(void) { return (uint8_t)(usbc.configuration != 0u); }
 
-void usb_cdc_send(const uint8_t *data, uint8_t len)
+void usb_cdc_send(const uint8_t HMV_NEAR *data, uint8_t len)
 {
     uint8_t i;
     if (!usb_configured()) { return; }
@@ -252,9 +252,12 @@ void usb_init(void)
     UCON = 0x08; /* USBEN: attach */
 }
 
-void usb_poll(void)
+uint8_t usb_poll(void)
 {
     uint8_t guard;
+    uint8_t handed = 0;
+    /* Nothing flagged, nothing received or queued: the common pass is short. */
+    if (UIR == 0u && ep2_out_len == 0u && tx_head == tx_tail) { return 0; }
     if (UIRbits.ACTVIF) {
         if (suspended) {
             UCONbits.SUSPND = 0;
@@ -262,7 +265,7 @@ void usb_poll(void)
         }
         for (guard = 0; UIRbits.ACTVIF && guard < 8u; guard++) { UIRbits.ACTVIF = 0; }
     }
-    if (suspended) { return; }
+    if (suspended) { return 0; }
     if (UIRbits.URSTIF) {
         bus_reset();
         UIRbits.URSTIF = 0;
@@ -273,7 +276,7 @@ void usb_poll(void)
         UIRbits.IDLEIF = 0;
         UCONbits.SUSPND = 1;
         suspended = 1;
-        return;
+        return 0;
     }
     if (UIRbits.STALLIF) {
         UEP0bits.EPSTALL = 0;
@@ -295,6 +298,7 @@ void usb_poll(void)
         for (guard = 0; guard < USB_RX_BYTES_PER_POLL && ep2_out_pos < ep2_out_len; guard++) {
             usb_cdc_rx_byte(ep2_out_buf[ep2_out_pos]);
             ep2_out_pos++;
+            handed++;
         }
         if (ep2_out_pos >= ep2_out_len) {
             ep2_out_len = 0;
@@ -302,6 +306,7 @@ void usb_poll(void)
         }
     }
     pump_tx();
+    return handed;
 }
 
 uint8_t usb_rx_pending(void) { return ep2_out_len; }

@@ -39,6 +39,13 @@ uint32_t board_next_pulse(uint8_t wheel)
     k = (board.now - board.phase[wheel]) / board.frame_len + 1u;
     return board.phase[wheel] + k * board.frame_len;
 }
+/* Pulse starts of both wheels up to now (every call differs without frames). */
+uint8_t board_pulse_epoch(void)
+{
+    static uint8_t calls;
+    if (board.frame_len == 0) return ++calls;
+    return (uint8_t)((board.now - board.phase[0]) / board.frame_len + (board.now - board.phase[1]) / board.frame_len);
+}
 uint16_t board_rx_overflows(uint8_t link)
 {
     (void)link;

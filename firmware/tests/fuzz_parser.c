@@ -4,7 +4,10 @@
  * The first input byte picks how often the link goes idle (flush). Checks,
  * besides the sanitizers: the parser never holds more than one frame, every
  * delivered frame is well formed and re-encodes to a frame the parser gives
- * back unchanged, and every reply of the request handler is a valid frame. */
+ * back unchanged, every reply of the request handler is a valid frame, and a
+ * parser whose next() calls are skipped while HMV_PARSER_DUE is false (as the
+ * firmware's receive path does) delivers the same frames with the same
+ * counters after every byte. */
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -29,6 +32,7 @@ uint8_t board_usb_configured(void) { return 0; }
 static uint32_t now_ticks;
 uint32_t board_now(void) { return now_ticks; }
 uint32_t board_next_pulse(uint8_t wheel) { return now_ticks + (wheel ? 30000u : 0u); }
+uint8_t board_pulse_epoch(void) { return (uint8_t)(now_ticks / 30000u); }
 uint16_t board_rx_overflows(uint8_t link)
 {
     (void)link;
@@ -37,7 +41,7 @@ uint16_t board_rx_overflows(uint8_t link)
 uint16_t board_boot_id(void) { return 7; }
 
 static hmv_parser_t reply_parser;
-void board_link_send(uint8_t id, const uint8_t *d, uint8_t n)
+void board_link_send(uint8_t id, const uint8_t HMV_NEAR *d, uint8_t n)
 {
     (void)id;
     hmv_frame_t f;
@@ -63,10 +67,18 @@ static void check_frame(const hmv_frame_t *f)
         abort();
 }
 
+static void same_parsers(const hmv_parser_t *a, const hmv_parser_t *b)
+{
+    if (memcmp(&a->stats, &b->stats, sizeof a->stats) != 0 || a->count != b->count || a->drops != b->drops)
+        abort();
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     hmv_parser_t p;
+    hmv_parser_t gated;
     hmv_frame_t f;
+    hmv_frame_t fg;
     app_link_t link;
     if (size == 0) return 0;
     uint8_t idle_every = data[0];
@@ -74,18 +86,34 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     size--;
 
     hmv_parser_init(&p);
+    hmv_parser_init(&gated);
     hmv_parser_init(&reply_parser);
     app_init(0, HMV_TRANSPORT_UART);
     app_link_init(&link, 0);
     for (size_t i = 0; i < size; i++) {
         hmv_parser_push(&p, data[i]);
-        while (hmv_parser_next(&p, &f)) check_frame(&f);
+        hmv_parser_push(&gated, data[i]);
+        if (HMV_PARSER_DUE(&gated)) {
+            while (hmv_parser_next(&p, &f)) {
+                check_frame(&f);
+                if (!hmv_parser_next(&gated, &fg) || fg.type != f.type || fg.seq != f.seq || fg.len != f.len ||
+                    memcmp(fg.payload, f.payload, f.len) != 0)
+                    abort();
+            }
+            if (hmv_parser_next(&gated, &fg)) abort();
+        } else if (hmv_parser_next(&p, &f)) {
+            abort(); /* a frame the gated parser would not have looked for */
+        }
+        same_parsers(&p, &gated);
         if (hmv_parser_pending(&p) > HMV_MAX_FRAME) abort();
         now_ticks += 260u; /* one byte at 115200 baud */
-        app_link_rx(&link, data[i], now_ticks);
+        app_link_heard(&link, now_ticks);
+        app_link_rx(&link, data[i]);
         app_poll();
         if (idle_every && (i % idle_every) == 0) {
             while (hmv_parser_flush(&p, &f)) check_frame(&f);
+            while (hmv_parser_flush(&gated, &fg)) {}
+            same_parsers(&p, &gated);
             if (hmv_parser_pending(&p) != 0) abort();
             now_ticks += HMV_INTERBYTE_DEFAULT_MS * 3000u;
             app_link_idle(&link);

@@ -11,7 +11,7 @@
 static hmv_parser_t host;
 static hmv_frame_t replies[16];
 static int n_replies;
-void board_link_send(uint8_t id, const uint8_t *d, uint8_t n)
+void board_link_send(uint8_t id, const uint8_t HMV_NEAR *d, uint8_t n)
 {
     CHECK_EQ(id, 7);
     hmv_frame_t f;
@@ -37,7 +37,8 @@ static void reset(void)
 
 static void send_bytes(const uint8_t *d, uint8_t n)
 {
-    for (uint8_t i = 0; i < n; i++) app_link_rx(&link_, d[i], board.now);
+    app_link_heard(&link_, board.now);
+    for (uint8_t i = 0; i < n; i++) app_link_rx(&link_, d[i]);
 }
 
 /* Send one request and return its reply (asserting there is exactly one). */

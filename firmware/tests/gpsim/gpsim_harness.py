@@ -53,6 +53,10 @@ class Scenario:
             edges += [(t, 1), (t + high, 0)]
         self.end = max(self.end, start + count * period)
 
+    def rising_edges(self, pin):
+        """Cycles of the rising edges queued on pin."""
+        return [c for c, v in self.stimuli.get(pin, []) if v == 1]
+
     def script(self, log_path, end):
         s = [
             "processor p18f4550",
@@ -132,6 +136,27 @@ class Result:
             if lv != last:
                 out.append((c, lv))
                 last = lv
+        return out
+
+    def in_servo_isr(self, cycles, before=300, after=100):
+        """The cycles among `cycles` that fall within the high-priority servo
+        interrupt of a servo edge (from `before` cycles ahead of a pin change,
+        the compare match, to `after` cycles behind it, the routine's end).
+
+        gpsim 0.31 drops an INT1/INT2 edge that arrives while a high-priority
+        routine runs (a 30-line assembly program shows it: edges lost in
+        proportion to the time spent in a high-priority routine, none when the
+        same routine runs at low priority); the PIC18 latches INTxIF whatever
+        the CPU does. Encoder tests place their edges clear of these windows
+        and check that they were."""
+        servo = sorted(c for bit in (0, 1) for c, _ in self.edges(bit))
+        out = []
+        i = 0
+        for t in sorted(cycles):
+            while i < len(servo) and servo[i] < t - after:
+                i += 1
+            if i < len(servo) and servo[i] <= t + before:
+                out.append(t)
         return out
 
     def pulses(self, bit):

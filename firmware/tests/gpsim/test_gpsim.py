@@ -91,24 +91,29 @@ def test_servo(cod):
 
 
 def test_encoders(cod):
+    # The servo events (frame starts and pulse ends of both channels) fall on
+    # multiples of 1200 cycles with these speeds: the encoder edges sit half
+    # way between them (see Result.in_servo_isr).
     s = g.Scenario(cod)
     s.send(
         g.cyc(0.02),
         hp.servo_power(1, 1) + hp.set_timeout(2, 60000) + hp.set_speed(3, 100, -100),
     )
-    s.pulses("portb1", g.cyc(0.04), 37, g.cyc(0.001))
-    s.pulses("portb2", g.cyc(0.04), 23, g.cyc(0.0025))
+    s.pulses("portb1", g.cyc(0.04) + 600, 37, g.cyc(0.001))
+    s.pulses("portb2", g.cyc(0.04) + 600, 23, g.cyc(0.0025))
     s.send(g.cyc(0.12), hp.get_encoders(4))
     s.send(g.cyc(0.13), hp.set_speed(5, -100, 100))
-    s.pulses("portb1", g.cyc(0.15), 11, g.cyc(0.002))
+    s.pulses("portb1", g.cyc(0.15) + 600, 11, g.cyc(0.002))
     s.send(g.cyc(0.2), hp.get_encoders(6))
     # both channels together at 10 kHz
     s.send(g.cyc(0.21), hp.reset_encoders(7))
-    s.pulses("portb1", g.cyc(0.23), 500, g.cyc(0.0001))
-    s.pulses("portb2", g.cyc(0.23) + 37, 500, g.cyc(0.0001))
+    s.pulses("portb1", g.cyc(0.23) + 600, 500, g.cyc(0.0001))
+    s.pulses("portb2", g.cyc(0.23) + 637, 500, g.cyc(0.0001))
     s.send(g.cyc(0.3), hp.get_encoders(8))
     res = s.run(end=g.cyc(0.32))
     check(res.completed, "gpsim ran to the end")
+    clash = res.in_servo_isr(s.rising_edges("portb1") + s.rising_edges("portb2"))
+    check(not clash, f"no encoder edge inside a servo interrupt (gpsim would drop it): {clash[:5]}")
     e1, e2, ack, e3 = replies(res, [4, 6, 7, 8])
     d1 = e1.decode() if e1 else {}
     d2 = e2.decode() if e2 else {}
