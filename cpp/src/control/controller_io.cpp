@@ -1,9 +1,12 @@
 #include "harmonav/control/controller_io.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
+#include <optional>
 
 #include "harmonav/error.hpp"
+#include "harmonav/fuzzy/export.hpp"
 #include "harmonav/io.hpp"
 #include "harmonav/json.hpp"
 
@@ -79,10 +82,30 @@ Eigen::VectorXd to_vector(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
+//! The fuzzy system of a controller that names a .fis file; a relative path is taken
+//! from the folder of the controller file (o.source()), else from the working directory.
+fuzzy::TSSystem read_fis_system(const Object& o) {
+  const std::string file = o.text("fis", "");
+  if (file.empty()) o.fail("fis", "must name a .fis file");
+  for (const char* key : {"singletons", "output_gain"})
+    if (o.has(key)) o.fail(key, "comes from the .fis file named by 'fis'; leave it out");
+  std::filesystem::path path(file);
+  if (path.is_relative() && !o.source().empty()) path = std::filesystem::path(o.source()).parent_path() / path;
+  try {
+    return fuzzy::load_fis(path.string());
+  } catch (const ConfigError& e) {
+    throw ConfigError(o.field("fis") + " '" + path.string() + "'" + (e.field().empty() ? "" : " " + e.field()),
+                      e.message(), o.source());
+  }
+}
+
 AdaptiveFuzzyController read_controller(const Object& o, bool check_format) {
   if (check_format) o.header("harmonav.controller", kControllerFormatVersion);
   o.only({"format", "version", "name", "order", "inputs", "output_gain", "singletons", "theta", "error_dynamics",
-          "adaptation", "supervisory", "fuzzy_control", "metadata"});
+          "adaptation", "supervisory", "fuzzy_control", "metadata", "fis"});
+  // The fuzzy system may come from a MATLAB/fuzzylite .fis file (inputs then say only what feeds each input).
+  std::optional<fuzzy::TSSystem> fis;
+  if (o.has("fis")) fis = read_fis_system(o);
 
   // error dynamics: k with Q or P
   const Object ed = o.object("error_dynamics");
@@ -113,22 +136,30 @@ AdaptiveFuzzyController read_controller(const Object& o, bool check_format) {
   std::vector<Partition> partitions;
   std::vector<InputSource> sources;
   Eigen::VectorXd gains(static_cast<Eigen::Index>(in.size()));
+  if (fis && static_cast<int>(in.size()) != fis->input_count())
+    o.fail("inputs", "has " + std::to_string(in.size()) + " entries but the .fis file has " +
+                         std::to_string(fis->input_count()) + " inputs");
   for (std::size_t i = 0; i < in.size(); ++i) {
     const Object io = in.object(i);
-    io.only({"signal", "derivative", "gain", "partition"});
+    if (fis)
+      io.only({"signal", "derivative"});
+    else
+      io.only({"signal", "derivative", "gain", "partition"});
     InputSource src;
     src.signal = within(io.path(), [&] { return signal_from_string(io.text("signal", "")); });
     src.derivative = io.int_value("derivative", 0, 0, 1000);
     sources.push_back(src);
+    if (fis) continue;
     gains[static_cast<Eigen::Index>(i)] = io.number("gain", 1.0);
     require_positive(gains[static_cast<Eigen::Index>(i)], io.field("gain"));
     partitions.push_back(read_partition(io.object("partition")));
   }
 
-  const Eigen::VectorXd singletons = to_vector(o.numbers("singletons"));
-  const double output_gain = o.number("output_gain", 1.0);
-  fuzzy::TSSystem ts =
-      within(o.path(), [&] { return fuzzy::TSSystem(std::move(partitions), singletons, gains, output_gain); });
+  fuzzy::TSSystem ts = fis ? std::move(*fis) : within(o.path(), [&] {
+    const Eigen::VectorXd singletons = to_vector(o.numbers("singletons"));
+    const double output_gain = o.number("output_gain", 1.0);
+    return fuzzy::TSSystem(std::move(partitions), singletons, gains, output_gain);
+  });
 
   AdaptationParams ad;
   if (o.has("adaptation")) {
