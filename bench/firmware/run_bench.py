@@ -124,7 +124,10 @@ def break_cycles(out):
     return hits
 
 
-def isr_cycles(build, which, runs):
+def isr_cycles(build, which, runs, source="encoder"):
+    """Cycles of the interrupt routine `which` per entry; for isr_low the
+    interrupt comes from encoder pulses (source "encoder") or from received
+    EUSART bytes ("uart")."""
     isr = g.isr_ranges(os.path.join(build, "harmonav.map"), os.path.join(build, "harmonav.lst"))[which]
     s = g.Scenario(os.path.join(build, "harmonav.cod"))
     s.log_latd = False
@@ -132,11 +135,16 @@ def isr_cycles(build, which, runs):
         g.cyc(0.01),
         hp.servo_power(1, 1) + hp.set_timeout(2, 60000) + hp.set_speed(3, 100, 100),
     )
-    if which == "isr_low":
+    if which == "isr_low" and source == "encoder":
         s.pulses("portb1", g.cyc(0.03) + 777, 200, g.cyc(0.0005))
     base = s.script("/dev/null", g.cyc(0.03)).replace("echo @@END\nquit\n", "")
+    tx = []
+    if which == "isr_low" and source == "uart":
+        # bytes that start no frame: the receive interrupt alone
+        tx = [f"U1.tx = 0x{b:02X}" for b in range(1, 2 * runs + 2)]
     lines = (
         [base, f"break e 0x{isr['vector']:x}", f"break e 0x{isr['retfie']:x}"]
+        + tx
         + ["run"] * (2 * runs)
         + ["quit"]
     )
@@ -225,6 +233,61 @@ def uart_response(build):
     return out
 
 
+def symbol_address(map_path, name):
+    """Data-space address of a variable from the gplink map."""
+    m = re.search(r"^\s*" + re.escape(name) + r"\s+0x([0-9a-f]+)\s+data", hp.read_text(map_path), re.MULTILINE)
+    return int(m.group(1), 16)
+
+
+def byte_cost(build, batches=8, ring=64):
+    """Main-loop cycles per received byte, measured without the line's pace:
+    gpsim writes `ring` bytes straight into the EUSART receive ring (and moves
+    its head) at once, and the main loop's reads of the ring (`log w
+    _uart_rx_tail`) are timed while it drains the backlog. Contents: random
+    bytes, 0xA5 bytes (each a candidate frame start) and back-to-back valid
+    SET_SPEED frames (each answered with an ACK). The receive interrupt's own
+    cycles per byte come on top (isr_cycles(..., "uart"))."""
+    import random
+
+    rng = random.Random(1042)
+    buf = symbol_address(os.path.join(build, "harmonav.map"), "_uart_rx_buf")
+    frames = b"".join(hp.set_speed(100 + i, 0, 0) for i in range(ring // 10))
+    kinds = {
+        "random": lambda: bytes(rng.randrange(256) for _ in range(ring)),
+        "0xA5": lambda: bytes([0xA5] * ring),
+        "A5 18 (LEN 24 candidates, bad CRC)": lambda: bytes([0xA5, 0x18] * (ring // 2)),
+        "A5 01 (LEN 1 candidates, bad CRC)": lambda: bytes([0xA5, 0x01] * (ring // 2)),
+        "set_speed frames": lambda: frames + bytes(ring - len(frames)),
+    }
+    out = {}
+    for kind, make in kinds.items():
+        s = g.Scenario(os.path.join(build, "harmonav.cod"))
+        s.log_latd = False
+        s.log_regs = ["_uart_rx_tail"]
+        starts = []
+        for k in range(batches):
+            t = g.cyc(0.02) + k * g.cyc(0.01)
+            data = make()
+            lines = [f"reg(0x{buf + i:x}) = 0x{b:02x}" for i, b in enumerate(data)]
+            lines.append(f"_uart_rx_head = {((k + 1) * ring) & 0xFF}")
+            s.events.append((t, lines))
+            starts.append(t)
+        res = s.run(end=starts[-1] + g.cyc(0.01))
+        tw = g.parse_writes(res.log_text, "_uart_rx_tail")
+        tails = [c for c, _ in tw]
+        per = []
+        for t in starts:
+            w = [c for c in tails if t <= c < t + g.cyc(0.01)]
+            if len(w) == ring:
+                # from the poke to the last read: the pass that notices the
+                # backlog counts too
+                per.append((w[-1] - t) / ring)
+        # valid frames: replies seen
+        answered = len([f for f in res.frames if f.type == hp.ACK])
+        out[kind] = {"cycles_per_byte": per, "acks": answered, "batches": batches}
+    return out
+
+
 def machine():
     info = {"nproc": os.cpu_count(), "platform": platform.platform()}
     try:
@@ -260,6 +323,21 @@ def main():
     for name, xs in (("servo (CCP, high)", hi), ("encoder (INT1, low)", lo)):
         if xs:
             print(f"ISR {name:20s}: {min(xs)}..{max(xs)} cycles = {min(xs) / 12:.1f}..{max(xs) / 12:.1f} us")
+
+    rx = isr_cycles(a.build, "isr_low", 8, source="uart")
+    out["isr_cycles"]["uart_rx_low"] = rx
+    if rx:
+        print(f"ISR {'EUSART receive (low)':20s}: {min(rx)}..{max(rx)} cycles = {min(rx) / 12:.1f}..{max(rx) / 12:.1f} us")
+    bc = byte_cost(a.build)
+    out["byte_cost"] = bc
+    for k, v in bc.items():
+        xs = sorted(v["cycles_per_byte"])
+        if xs:
+            tot = statistics.median(xs) + (max(rx) if rx else 0)
+            print(
+                f"main loop per byte, {k:36s}: median {statistics.median(xs):6.0f} cycles, max {max(xs):6.0f}"
+                f" (+ receive ISR = {tot:.0f} of {g.UART_BYTE_CYCLES - 1} cycles per byte at 115200)"
+            )
 
     resp = uart_response(a.build)
     out["uart_response_cycles"] = resp
