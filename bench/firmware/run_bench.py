@@ -235,7 +235,9 @@ def uart_response(build):
 
 def symbol_address(map_path, name):
     """Data-space address of a variable from the gplink map."""
-    m = re.search(r"^\s*" + re.escape(name) + r"\s+0x([0-9a-f]+)\s+data", hp.read_text(map_path), re.MULTILINE)
+    m = re.search(
+        r"^\s*" + re.escape(name) + r"\s+0x([0-9a-f]+)\s+data", hp.read_text(map_path), re.MULTILINE
+    )
     return int(m.group(1), 16)
 
 
@@ -327,7 +329,9 @@ def main():
     rx = isr_cycles(a.build, "isr_low", 8, source="uart")
     out["isr_cycles"]["uart_rx_low"] = rx
     if rx:
-        print(f"ISR {'EUSART receive (low)':20s}: {min(rx)}..{max(rx)} cycles = {min(rx) / 12:.1f}..{max(rx) / 12:.1f} us")
+        print(
+            f"ISR {'EUSART receive (low)':20s}: {min(rx)}..{max(rx)} cycles = {min(rx) / 12:.1f}..{max(rx) / 12:.1f} us"
+        )
     bc = byte_cost(a.build)
     out["byte_cost"] = bc
     for k, v in bc.items():

@@ -60,7 +60,7 @@ OPTIMIZERS = ("DyHS", "HS", "IHS", "GA", "PSO")
 
 
 def make_optimizer(
-    name: str, *, size: int | None = None, iterations: int | None = None, **kwargs
+    name: str, *, size: int | None = None, iterations: int | None = None, **kwargs: object
 ) -> Optimizer:
     """An optimiser by name (one of :data:`OPTIMIZERS`, any case).
 
