@@ -328,6 +328,8 @@ int main(int argc, char **argv)
     uint64_t next_log = 0;
     int connected = 0;
     double t0 = now_s();
+    uint8_t rx[256];   /* bytes read, handled once the clock has caught up */
+    ssize_t rx_n = 0;
 
     while (!stop_flag) {
         if (reset_flag) {
@@ -343,7 +345,7 @@ int main(int argc, char **argv)
             wheel_step(&wl, &enc_left, step_us * 1e-6);
             wheel_step(&wr, &enc_right, step_us * 1e-6);
             app_poll();
-            app_link_idle(&link);
+            if (rx_n == 0) app_link_idle(&link); /* bytes read meanwhile ended the silence */
             if (log && sim_us >= next_log) {
                 next_log += (uint64_t)(P.log_period_ms * 1000.0);
                 double c = 2.0 * M_PI * P.wheel_radius;
@@ -352,6 +354,14 @@ int main(int argc, char **argv)
                         (long)enc_left.count, (long)enc_right.count);
                 fflush(log);
             }
+        }
+        /* Bytes just read are handled at the time they were read, not at the
+         * time of the previous catch-up (the process may have been descheduled
+         * in between on a busy machine). */
+        if (rx_n > 0) {
+            app_link_heard(&link, board_now());
+            for (ssize_t i = 0; i < rx_n; i++) app_link_rx(&link, rx[i]);
+            rx_n = 0;
         }
 
         /* Wait for bytes until the next simulated millisecond is due. */
@@ -376,11 +386,9 @@ int main(int argc, char **argv)
             connected = 1;
         }
         if (pf.revents & POLLIN) {
-            uint8_t buf[256];
-            ssize_t n = read(master, buf, sizeof buf);
+            ssize_t n = read(master, rx, sizeof rx);
             if (n > 0) {
-                app_link_heard(&link, board_now());
-                for (ssize_t i = 0; i < n; i++) app_link_rx(&link, buf[i]);
+                rx_n = n;
             } else if (n < 0 && errno == EIO) {
                 if (connected && !P.stay) break;
             }
