@@ -190,10 +190,11 @@ int main(int argc, char** argv) {
     camera = o.given("--camera") ? std::shared_ptr<const vision::CameraModel>(vision::load_camera(o.camera))
                                  : nav::default_camera();
     if (o.given("--robot")) setup = nav::load_robot_setup(o.robot);
-    config = nav::default_config(2.0 * setup.robot_radius);
-    setup.apply(config);
+    config = nav::config_for(setup);
     // dt and v_ref of the design (the pair's metadata), unless given on the command line
-    nav::apply_pair_settings(*pair, config);
+    const nav::PairSettings designed = nav::apply_pair_settings(*pair, config);
+    if (const std::string w = nav::robot_mismatch(designed, config); !w.empty())
+      std::fprintf(stderr, "harmonav-navigate: warning: %s\n", w.c_str());
     if (o.given("--dt")) config.loop.dt = o.dt;
     if (o.given("--speed")) config.loop.speed = o.speed;
     if (o.given("--fraction")) config.track.fraction = o.fraction;

@@ -288,7 +288,9 @@ TEST(TrackStage, SettledTurnsStopOnTheHeading) {
   Tracker settle(pair, tp, wp, 1.0);
   tp.turns = TurnMode::held;
   Tracker held(pair, tp, wp, 1.0);
-  const sim::Pose start{0.0, 0.0, kPi / 4};  // the path goes +y, 45 degrees to the left: a pivot turn
+  // the path goes +y, 17 degrees to the left: a pivot turn that the default robot's servos (0.18 m/s,
+  // 0.61 rad/s about one wheel) finish within the 1-s step
+  const sim::Pose start{0.0, 0.0, kPi / 2 - 0.3};
   for (Tracker* t : {&settle, &held}) {
     t->reset(start);
     t->follow({{0.0, 0.0}, {0.0, 4.0}}, 0.4, {0.0, 10.0}, 0.3);

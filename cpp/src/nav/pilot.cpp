@@ -243,8 +243,10 @@ class Run {
       const StepCommand cmd = tracker_.step(k, e);
       rec.r_x = cmd.r_x;
       rec.r_y = cmd.r_y;
-      res_.iae_x += std::abs(cmd.r_x - truth.x) * L_.dt;
-      res_.iae_y += std::abs(cmd.r_y - truth.y) * L_.dt;
+      res_.iae_x += std::abs(cmd.r_x - truth.x) * L_.dt;                                   // eq. (11), x axis
+      res_.iae_y += std::abs(cmd.r_y - truth.y) * L_.dt;                                   // eq. (11), y axis
+      res_.iae_distance += std::hypot(cmd.r_x - truth.x, cmd.r_y - truth.y) * L_.dt;       // to the reference point
+      res_.iae_path += distance_to_polyline(tracker_.path(), {truth.x, truth.y}) * L_.dt;  // to the planned path
       rec.u_x = cmd.u_x;
       rec.u_y = cmd.u_y;
       rec.speed = cmd.speed;

@@ -1,7 +1,8 @@
 // harmonav::nav: the simulated robot, the Platform the Navigator drives.
 //
 // A world, the rendered camera (Renderer), the unicycle of eq. 1 with the wheel
-// speeds held over each drive, collisions against the robot's footprint, and
+// speeds held over each drive at what the robot's servos give for the commanded ones
+// (config.servo: dead band, saturation), collisions against the robot's footprint, and
 // encoders counting pulses. The Navigator runs the Pilot on one; the Gymnasium
 // environment (harmonav.gym) steps one directly, call by call.
 #pragma once
@@ -15,6 +16,7 @@
 #include "harmonav/nav/render.hpp"
 #include "harmonav/nav/world.hpp"
 #include "harmonav/robot/odometry.hpp"
+#include "harmonav/robot/servo.hpp"
 
 namespace harmonav::nav {
 
@@ -22,7 +24,7 @@ class SimulatedPlatform final : public Platform {
  public:
   //! The robot at the world's start, time 0. Keeps a reference to `world`, which must
   //! outlive the platform. Uses config.render, config.odometry, config.encoders,
-  //! config.wheels.wheel_base, config.loop.robot_radius and config.loop.substeps.
+  //! config.servo, config.wheels.wheel_base, config.loop.robot_radius and config.loop.substeps.
   SimulatedPlatform(const World& world, std::shared_ptr<const vision::CameraModel> camera, const NavConfig& config);
 
   //! Renders the frame seen from the true pose at the current time; false for a non-finite pose.
@@ -46,6 +48,7 @@ class SimulatedPlatform final : public Platform {
   const World& world_;
   Renderer renderer_;
   robot::Encoders encoders_;
+  robot::ServoCalibration servo_;
   double wheel_base_, radius_;
   int substeps_;
   sim::Pose pose_;
