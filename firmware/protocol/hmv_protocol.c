@@ -344,7 +344,7 @@ uint8_t hmv_decode_error(const hmv_frame_t HMV_NEAR *f, hmv_error_t HMV_NEAR *ou
 #endif /* HMV_PROTOCOL_DEVICE */
 
 /* ---- incremental parser --------------------------------------------------------
- * Invariant: start + count <= HMV_MAX_FRAME. The unconsumed bytes are
+ * Invariant: count <= HMV_MAX_FRAME, start + count <= HMV_PARSER_BUF. The unconsumed bytes are
  * buf[start .. start+count-1]; buf[start] is either a start byte (the current
  * candidate frame) or not yet examined. `need` is a lower bound of the count at
  * which parse() can do anything: count + 1 while fewer than two bytes are held,
@@ -382,16 +382,35 @@ uint8_t hmv_parser_push(hmv_parser_t HMV_NEAR *p, uint8_t byte)
         p->need = 2;
         return 1;
     }
-    if ((uint8_t)(p->start + p->count) >= HMV_MAX_FRAME) {
-        if (p->start == 0u) {
-            /* Full and never drained: lose the oldest byte. */
-            p->stats.overflows++;
-            ok = 0;
-            HMV_DROP(p, 1u);
-            p->need = 0; /* a new candidate at the front */
+    if (p->count == 1u && byte > HMV_MAX_PAYLOAD) {
+        /* The candidate's LEN is impossible: what parse() would do at once
+         * (drop its start byte; this byte is a new candidate or skipped). */
+        p->stats.length_errors++;
+        p->drops++;
+        if (byte == HMV_SOF) {
+            p->buf[0] = byte;
+            p->start = 0;
+            p->need = 2;
+            return 1;
         }
+        p->stats.bytes_skipped++;
+        p->count = 0;
+        p->start = 0;
+        p->need = 1;
+        return 1;
+    }
+    if (p->count >= HMV_MAX_FRAME) {
+        /* A frame's worth held and never drained: lose the oldest byte. */
+        p->stats.overflows++;
+        ok = 0;
+        HMV_DROP(p, 1u);
+        p->need = 0; /* a new candidate at the front */
+    }
+    if ((uint8_t)(p->start + p->count) >= HMV_PARSER_BUF) {
         /* Move the unconsumed bytes to the front. */
-        for (i = 0; i < p->count; i++) { p->buf[i] = p->buf[(uint8_t)(p->start + i)]; }
+        uint8_t HMV_NEAR *dst = p->buf;
+        const uint8_t HMV_NEAR *src = &p->buf[p->start];
+        for (i = p->count; i != 0u; i--) { *dst++ = *src++; }
         p->start = 0;
     }
     p->buf[(uint8_t)(p->start + p->count)] = byte;

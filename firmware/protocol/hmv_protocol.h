@@ -269,8 +269,13 @@ typedef struct {
     hmv_counter_t overflows;     /* bytes lost because next() was not called      */
 } hmv_parser_stats_t;
 
+/* The parser's buffer: twice a frame, so that the unconsumed bytes (at most a
+ * frame) are moved to its front about once per frame's worth of bytes, not
+ * after every dropped candidate. */
+#define HMV_PARSER_BUF (2u * HMV_MAX_FRAME)
+
 typedef struct {
-    uint8_t buf[HMV_MAX_FRAME];
+    uint8_t buf[HMV_PARSER_BUF];
     uint8_t start; /* index of the first unconsumed byte in buf */
     uint8_t count; /* number of unconsumed bytes                */
     uint8_t need;  /* next() can make progress once count >= need */
@@ -286,6 +291,26 @@ uint8_t hmv_parser_push(hmv_parser_t HMV_NEAR *p, uint8_t byte);
 /* 1 when next() may return a frame or drop a candidate; 0 when it would
  * return 0 without changing anything (calling it anyway is always correct). */
 #define HMV_PARSER_DUE(p) ((p)->count >= (p)->need)
+/* The two commonest cases of push() + next(), as a statement on a parser
+ * lvalue P (a global on the PIC: direct addressing, no call): a byte between
+ * frames that cannot start one is counted as skipped, a byte inside a
+ * candidate still short of `need` is stored. `done` becomes 1 then; 0 means
+ * the caller does the full push() (and next() when due) itself. Both cases
+ * leave next() with nothing to do. */
+#define HMV_PARSER_TAKE(P, b, done)                                                                         \
+    do {                                                                                                     \
+        (done) = 0;                                                                                          \
+        if ((P).count == 0u) {                                                                               \
+            if ((b) != HMV_SOF) {                                                                            \
+                (P).stats.bytes_skipped++;                                                                   \
+                (done) = 1;                                                                                  \
+            }                                                                                                \
+        } else if ((uint8_t)((P).count + 1u) < (P).need && (uint8_t)((P).start + (P).count) < HMV_PARSER_BUF) { \
+            (P).buf[(uint8_t)((P).start + (P).count)] = (b);                                                 \
+            (P).count++;                                                                                     \
+            (done) = 1;                                                                                      \
+        }                                                                                                    \
+    } while (0)
 /* Extract the next complete valid frame into *out: returns 1 if one was
  * written, 0 if more bytes are needed. */
 uint8_t hmv_parser_next(hmv_parser_t HMV_NEAR *p, hmv_frame_t HMV_NEAR *out);

@@ -229,12 +229,13 @@ static void answer(app_link_t HMV_NEAR *l)
 void app_link_rx(app_link_t HMV_NEAR *l, uint8_t byte)
 {
     hmv_parser_push(&l->parser, byte);
-    if (!HMV_PARSER_DUE(&l->parser)) { return; } /* most bytes end here */
-    while (hmv_parser_next(&l->parser, &rx_frame)) {
-        check_link_errors(l);
-        answer(l);
+    if (HMV_PARSER_DUE(&l->parser)) {
+        while (hmv_parser_next(&l->parser, &rx_frame)) {
+            check_link_errors(l);
+            answer(l);
+        }
     }
-    check_link_errors(l);
+    if (l->parser.drops != l->drops_seen) { check_link_errors(l); } /* push() may drop a candidate too */
 }
 
 void app_link_idle(app_link_t HMV_NEAR *l)

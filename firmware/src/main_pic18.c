@@ -91,6 +91,9 @@ static volatile uint32_t clock_base;     /* board_now() at the left channel's la
 static uint16_t ccp_next;                /* scratch of the high ISR */
 static uint16_t boot_id;
 
+/* Timer1 at the left channel's first frame start (1 ms after Timer1 starts). */
+#define SERVO_FIRST_RISE 3000u
+
 /* Bytes taken from the EUSART ring per main-loop pass (docs/firmware.md). */
 #define MAIN_RX_BYTES_PER_PASS 4u
 
@@ -159,17 +162,20 @@ void board_set_pulses_us(uint16_t left_us, uint16_t right_us)
     SERVO_CHAN_SET(servo_r, SERVO_US_TO_TICKS(right_us));
 }
 
-/* Timer1 now (RD16: reading TMR1L latches TMR1H). The EUSART interrupt also
- * reads Timer1, so the low-priority interrupts are masked around the pair. */
+/* Timer1 now, in two 8-bit reads (RD16 off), again if TMR1H moved between
+ * them: a consistent value with no latch shared with the EUSART interrupt's
+ * stamp. (With RD16 on, gpsim 0.31 returned TMR1H without latching it: now
+ * and then a value 256 ticks ahead, a received byte seemingly 21.8 ms old,
+ * and a frame dropped by the inter-byte timeout under a continuous flood.) */
 static uint16_t tmr1(void)
 {
+    uint8_t hi;
     uint8_t lo;
-    uint16_t t;
-    LOW_IRQ_OFF();
-    lo = TMR1L;
-    t = (uint16_t)(lo | ((uint16_t)TMR1H << 8));
-    LOW_IRQ_ON();
-    return t;
+    do {
+        hi = TMR1H;
+        lo = TMR1L;
+    } while (hi != TMR1H);
+    return (uint16_t)(lo | ((uint16_t)hi << 8));
 }
 
 /* A consistent view of the left channel's frame: re-read if a frame started
@@ -235,9 +241,13 @@ uint16_t board_boot_id(void) { return boot_id; }
 
 void board_read_encoders(hmv_encoders_t *out)
 {
-    /* Time: frames since reset x 20 ms + ticks since this frame started. */
+    /* Time since Timer1 started: frames begun since reset x 20 ms + ticks
+     * since this frame started, less the 19 ms by which the first frame's
+     * "previous" start (servo_timer_init) lies before Timer1's start (in
+     * 32-bit microseconds: the timestamp wraps modulo 2^32 us). */
     frame_snapshot();
-    out->timestamp_us = snap_frames * (uint32_t)SERVO_FRAME_US + snap_since / SERVO_TICKS_PER_US;
+    out->timestamp_us = snap_frames * (uint32_t)SERVO_FRAME_US + snap_since / SERVO_TICKS_PER_US -
+                        (uint32_t)((SERVO_FRAME_TICKS - SERVO_FIRST_RISE) / SERVO_TICKS_PER_US);
 
     LOW_IRQ_OFF();
     out->left = enc_left.count;
@@ -338,19 +348,19 @@ static void ports_init(void)
 static void servo_timer_init(void)
 {
     uint16_t w = servo_us_to_ticks(SERVO_NEUTRAL_US);
-    T1CON = 0xA0; /* RD16, 1:4 prescaler, internal clock, off */
+    T1CON = 0x20; /* 8-bit reads (tmr1()), 1:4 prescaler, internal clock, off */
     TMR1H = 0;
     TMR1L = 0;
-    servo_chan_init(&servo_l, 3000u, w);
+    servo_chan_init(&servo_l, SERVO_FIRST_RISE, w);
     /* board_now() = 0 when Timer1 starts: the left channel's "last" frame
      * start lies one frame before its first compare time. */
-    clock_base = (uint32_t)3000u - SERVO_FRAME_TICKS;
-    servo_chan_init(&servo_r, (uint16_t)(3000u + SERVO_RIGHT_PHASE_TICKS), w);
+    clock_base = (uint32_t)SERVO_FIRST_RISE - SERVO_FRAME_TICKS;
+    servo_chan_init(&servo_r, (uint16_t)(SERVO_FIRST_RISE + SERVO_RIGHT_PHASE_TICKS), w);
     T3CON = 0x00; /* CCP1 and CCP2 both use Timer1 */
-    CCPR1H = (uint8_t)(3000u >> 8);
-    CCPR1L = (uint8_t)(3000u & 0xFFu);
-    CCPR2H = (uint8_t)((3000u + SERVO_RIGHT_PHASE_TICKS) >> 8);
-    CCPR2L = (uint8_t)((3000u + SERVO_RIGHT_PHASE_TICKS) & 0xFFu);
+    CCPR1H = (uint8_t)(SERVO_FIRST_RISE >> 8);
+    CCPR1L = (uint8_t)(SERVO_FIRST_RISE & 0xFFu);
+    CCPR2H = (uint8_t)((SERVO_FIRST_RISE + SERVO_RIGHT_PHASE_TICKS) >> 8);
+    CCPR2L = (uint8_t)((SERVO_FIRST_RISE + SERVO_RIGHT_PHASE_TICKS) & 0xFFu);
     CCP1CON = 0x0A; /* compare, software interrupt on match */
     CCP2CON = 0x0A;
     PIR1bits.CCP1IF = 0;
@@ -385,14 +395,19 @@ void usb_cdc_rx_byte(uint8_t b) { app_link_rx(&usb_link, b); }
 
 #if FW_WITH_UART
 /* Arrival of the newest byte in the ring, from the EUSART interrupt's Timer1
- * stamp: within the 21.8 ms Timer1 period of now, since a pass is shorter. */
+ * stamp: within the 21.8 ms Timer1 period of now, since a pass is shorter.
+ * The stamp is read before the clock: a byte arriving in between then stamps
+ * after the value used, never after now16 (read the other way round, its
+ * stamp lay "ahead" of now16 and the byte seemed 21.8 ms old: a partial
+ * frame dropped by the inter-byte timeout under a continuous flood). */
 static uint32_t uart_rx_time(void)
 {
     uint16_t stamp;
-    uint32_t now = clock();
+    uint32_t now;
     LOW_IRQ_OFF();
     stamp = uart_rx_stamp;
     LOW_IRQ_ON();
+    now = clock();
     return now - (uint16_t)(now16 - stamp);
 }
 #endif
@@ -406,6 +421,7 @@ void main(void)
     uint8_t cause;
 #if FW_WITH_UART
     uint8_t n;
+    uint8_t done;
 #endif
 
     cause = reset_cause();
@@ -435,8 +451,9 @@ void main(void)
         while (n < MAIN_RX_BYTES_PER_PASS && uart_rx_head != uart_rx_tail) {
             b = uart_rx_buf[uart_rx_tail & (UART_RX_SIZE - 1u)];
             uart_rx_tail++;
-            app_link_rx(&uart_link, b);
             n++;
+            HMV_PARSER_TAKE(uart_link.parser, b, done); /* most bytes end here */
+            if (!done) { app_link_rx(&uart_link, b); }
         }
         if (n != 0u) {
             /* Stamped once the ring is drained: while bytes wait, the pass

@@ -12,6 +12,7 @@ volatile uint16_t uart_rx_overruns;
 volatile uint16_t uart_rx_stamp;
 volatile uint8_t uart_tmp;
 volatile uint8_t uart_stamp_lo;
+volatile uint8_t uart_stamp_hi;
 
 /* 115200 baud at Fosc = 48 MHz: BRG16 = 1, BRGH = 1,
  * SPBRG = Fosc / (4 * 115200) - 1 = 103 -> 115385 baud (+0.16 %). */

@@ -26,8 +26,11 @@ void uart_send(const uint8_t HMV_NEAR *data, uint8_t len);
 /* Interrupt-side handlers, statement macros (the ISR makes no calls). */
 #define UART_RX_ISR()                                                                                        \
     do {                                                                                                     \
-        uart_stamp_lo = TMR1L; /* RD16: latches TMR1H (main masks this IRQ around its reads) */           \
-        uart_rx_stamp = (uint16_t)(uart_stamp_lo | ((uint16_t)TMR1H << 8));                                 \
+        do { /* Timer1 in two 8-bit reads, again if TMR1H moved in between (see tmr1()) */                 \
+            uart_stamp_hi = TMR1H;                                                                           \
+            uart_stamp_lo = TMR1L;                                                                           \
+        } while (uart_stamp_hi != TMR1H);                                                                    \
+        uart_rx_stamp = (uint16_t)(uart_stamp_lo | ((uint16_t)uart_stamp_hi << 8));                          \
         if (RCSTAbits.OERR) {                                                                                \
             RCSTAbits.CREN = 0;                                                                              \
             RCSTAbits.CREN = 1;                                                                              \
@@ -54,5 +57,6 @@ void uart_send(const uint8_t HMV_NEAR *data, uint8_t len);
 
 extern volatile uint8_t uart_tmp;
 extern volatile uint8_t uart_stamp_lo;
+extern volatile uint8_t uart_stamp_hi;
 
 #endif

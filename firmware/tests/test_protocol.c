@@ -277,9 +277,11 @@ static void test_parser_overflow(void)
     hmv_parser_t p;
     hmv_frame_t f;
     hmv_parser_init(&p);
-    /* Push 100 bytes without draining: the buffer keeps the newest ones. */
+    /* Push 100 bytes of a long candidate (LEN 24) without draining: the
+     * buffer keeps the newest ones. (0xA5 bytes alone no longer fill it:
+     * push() drops a candidate whose LEN is impossible by itself.) */
     uint8_t ok = 1;
-    for (int i = 0; i < 100; i++) ok &= hmv_parser_push(&p, 0xA5);
+    for (int i = 0; i < 100; i++) ok &= hmv_parser_push(&p, i == 0 ? 0xA5 : (i == 1 ? 24 : 0));
     CHECK_EQ(ok, 0);
     CHECK(p.stats.overflows > 0);
     CHECK(hmv_parser_pending(&p) <= HMV_MAX_FRAME);

@@ -6,6 +6,7 @@ encoder counts -> odometry."""
 from __future__ import annotations
 
 import csv
+import itertools
 import json
 import os
 import re
@@ -243,6 +244,64 @@ def test_a_lost_link_stops_with_a_clear_message(replay, bench):
     assert "serial link" in stdout + stderr and "vanished" in stdout + stderr
     rows = read_cycles(log)
     assert len(rows) >= logged  # every cycle before the loss reached the log
+
+
+def wait_for_cycles(nav_proc, log, n):
+    deadline = time.monotonic() + 30
+    while time.monotonic() < deadline and nav_proc.poll() is None:  # however loaded the machine
+        if log.exists() and len(read_cycles(log)) >= n:
+            return len(read_cycles(log))
+        time.sleep(0.02)
+    return len(read_cycles(log)) if log.exists() else 0
+
+
+def odometry_steps(rows):
+    return [
+        ((float(b["x"]) - float(a["x"])) ** 2 + (float(b["y"]) - float(a["y"])) ** 2) ** 0.5
+        for a, b in itertools.pairwise(rows)
+    ]
+
+
+@pytest.mark.parametrize("policy", ["stop", "reinit"])
+def test_a_base_reset_mid_run_is_a_safe_stop_or_a_new_set_up_without_an_odometry_jump(replay, bench, policy):
+    proc, pty = bench
+    nav_proc = subprocess.Popen(
+        navigate_command(replay, pty, "--goal", "3,0", "--on-base-reset", policy),
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )  # fmt: skip
+    log = replay / "cycles.csv"
+    assert wait_for_cycles(nav_proc, log, 6) >= 6, "the run got going before the reset"
+    before = read_cycles(log)
+    assert int(before[-1]["left_count"]) > 0  # the wheels turned: a reset restarts the counts
+    proc.send_signal(signal.SIGUSR1)  # the base resets: counters, settings and servo power back to boot state
+    if policy == "reinit":
+        wait_for_cycles(nav_proc, log, len(before) + 8)
+        nav_proc.send_signal(signal.SIGINT)
+    stdout, stderr = nav_proc.communicate(timeout=60)
+    rows = read_cycles(log)
+    resets = [i for i, r in enumerate(rows) if r["action"] == "base_reset"]
+    assert len(resets) == 1, stdout + stderr
+    i = resets[0]
+    # the step of the reset cycle is unknown, never the way back to the origin
+    steps = odometry_steps(rows)
+    assert max(steps) < 0.05, steps
+    assert float(rows[i]["x"]) >= float(rows[i - 1]["x"]) - 1e-9
+    summary = json.loads((replay / "summary.json").read_text())
+    assert summary["base_resets"] == 1
+    if policy == "stop":
+        assert nav_proc.returncode == 6, stdout + stderr
+        assert "base reset" in stdout + stderr
+        assert len(rows) == i + 1  # the run ended at the reset
+    else:
+        assert nav_proc.returncode == 5, stdout + stderr  # stopped by the operator afterwards
+        after = rows[i + 1 :]
+        assert len(after) >= 4 and int(after[-1]["left_count"]) > 0  # set up again: driving and counting
+    # the wheels are stopped on the way out either way
+    from harmonav.robot import Robot
+
+    with Robot(pty) as robot:
+        status = robot.status()
+        assert status.speed_left == 0 and status.speed_right == 0 and not status.servo_power
 
 
 def test_ctrl_c_stops_the_wheels(replay, bench):

@@ -18,6 +18,11 @@ hp = importlib.import_module("hmvproto")
 
 FCY = 12_000_000  # instruction cycles per second at Fosc = 48 MHz
 UART_BYTE_CYCLES = FCY * 10 // 115200 + 1
+# The PIC's own bit time (SPBRG 103, BRG16, BRGH: 115385 baud): a byte on the
+# wire every 1040 cycles is the highest rate its EUSART can receive. gpsim's
+# usart module sends 11 bit times per byte (1144 cycles, 91 % of that), so
+# tests at full rate drive RC7 with a waveform instead (Scenario.wire).
+WIRE_BIT_CYCLES = 104
 
 
 def us(cycles):
@@ -38,6 +43,25 @@ class Scenario:
         self.end = 0
         self.log_latd = True
         self.log_regs = []  # further registers / variables to log writes of
+        self.wired = False  # RC7 driven by a waveform (wire()) instead of U1
+
+    def wire(self, start, data, bit=WIRE_BIT_CYCLES):
+        """Bytes onto RC7 as an 8N1 waveform, back to back, the first start
+        bit at cycle `start`, one bit every `bit` cycles (U1 then only listens).
+        Returns the cycle after the last stop bit."""
+        self.wired = True
+        edges = self.stimuli.setdefault("portc7", [])
+        level = edges[-1][1] if edges else 1
+        t = start
+        for b in data:
+            bits = [0] + [(b >> k) & 1 for k in range(8)] + [1]
+            for k, v in enumerate(bits):
+                if v != level:
+                    edges.append((t + k * bit, v))
+                    level = v
+            t += 10 * bit
+        self.end = max(self.end, t)
+        return t
 
     def send(self, cycle, data):
         """Queue bytes into the PIC's RX at the given cycle."""
@@ -72,13 +96,14 @@ class Scenario:
             "node PIC_tx",
             "node PIC_rx",
             "attach PIC_tx portc6 U1.RXPIN",
-            "attach PIC_rx portc7 U1.TXPIN",
         ]
+        if not self.wired:
+            s.append("attach PIC_rx portc7 U1.TXPIN")
         for i, (pin, edges) in enumerate(sorted(self.stimuli.items())):
             pairs = ", ".join(f"{c}, {v}" for c, v in sorted(edges))
             s += [
                 "stimulus asynchronous_stimulus",
-                "initial_state 0",
+                f"initial_state {1 if pin == 'portc7' else 0}",
                 "start_cycle 0",
                 "{ " + pairs + " }",
                 f"name stim{i}",

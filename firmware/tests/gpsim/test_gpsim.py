@@ -10,6 +10,19 @@ encoders  counts equal to the stimulus pulses, signed by the commanded
 uart      the protocol over the EUSART: replies, errors, malformed frames
           dropped and counted, sequence numbers echoed
 timeout   wheels stopped by the command timeout; no watchdog reset while idle
+flood     the line at full rate (RC7 driven at the PIC's own bit time, 1040
+          cycles per byte): noise while driving, random bytes, 0xA5 bytes,
+          back-to-back SET_SPEED frames; frames inside the flood answered, no
+          byte lost, servo frames, heartbeat and command timeout on time, no
+          watchdog reset
+gaps      frames with a gap just under / just over the inter-byte timeout
+          (5 ms default, 20 ms set), at 8 phases against the servo frame:
+          accepted / dropped
+phases    the command timeout at 8 phases against the servo frame for 20, 100
+          and 500 ms: the first neutral pulse between timeout and timeout + 20
+          ms after the SET_SPEED, every pulse before it driving
+reset     a reset of the PIC mid-run: a new boot id in ENCODERS and STATUS,
+          counts and clock restarted, servos off, the reset counted in EEPROM
 """
 
 import importlib
@@ -246,11 +259,252 @@ def test_timeout(cod):
     check(res.wdt_resets == 0, "no watchdog message from gpsim")
 
 
+FLOOD_S = float(os.environ.get("HMV_GPSIM_FLOOD_S", "2"))  # [s] of each flood (10: the long run, docs/firmware.md)
+
+
+def no_sof(rng, n):
+    return bytes(rng.choice(NO_SOF) for _ in range(n))
+
+
+NO_SOF = [b for b in range(256) if b != hp.SOF]
+
+
+def servo_on_time(res, t0, t1, what):
+    """Both channels pulse every 20 ms between t0 and t1 (frame ticks kept).
+
+    Tolerance 12 us: in gpsim 0.31 the servo (high-priority) interrupt waits
+    for a running EUSART receive (low-priority) interrupt, 116 cycles = 9.7 us,
+    instead of preempting it as the PIC18 does with IPEN set: under a flood
+    every late edge (60-110 cycles) came right behind a receive interrupt."""
+    for bit, name in ((0, "left"), (1, "right")):
+        rises = [c for c, _ in res.pulses(bit) if t0 <= c <= t1]
+        periods = [g.us(b - a) for a, b in zip(rises, rises[1:])]
+        n_want = int((t1 - t0) / g.cyc(0.02)) - 1
+        check(
+            len(rises) >= n_want and periods and max(abs(p - 20000) for p in periods) <= 12,
+            f"{what}: {name} servo frames every 20 ms: {len(rises)} pulses (>= {n_want}), "
+            f"periods {min(periods, default=0):.1f}..{max(periods, default=0):.1f} us",
+        )
+
+
+def heartbeat_on_time(res, t0, t1, what):
+    toggles = [c for c, _ in res.edges(3) if t0 <= c <= t1]
+    gaps = [g.us(b - a) / 1e3 for a, b in zip(toggles, toggles[1:])]
+    check(
+        len(toggles) >= int((t1 - t0) / g.cyc(0.5)) - 1 and gaps and max(abs(x - 500) for x in gaps) <= 1,
+        f"{what}: heartbeat every 500 ms: {[round(x, 1) for x in gaps][:8]}",
+    )
+
+
+def test_flood(cod):
+    import random
+
+    rng = random.Random(20261215)
+    s = g.Scenario(cod)
+    s.log_regs = ["_TXREG"]
+    t = s.wire(g.cyc(0.02), hp.servo_power(1, 1) + hp.set_timeout(2, 100))
+    # 1. noise that starts no frame while driving: only the command timeout
+    # stops the wheels; GET_ENCODERS frames inside the noise answered
+    drive = hp.set_speed(3, 200, 200)
+    t_cmd = s.wire(g.cyc(0.05), drive)
+    stream, seqs = bytearray(), []
+    per = int(0.25 * 11538)
+    n1 = max(4, int(FLOOD_S * 0.3 * 4))
+    for k in range(n1):
+        stream += no_sof(rng, per)
+        stream += hp.get_encoders(10 + k)
+        seqs.append(10 + k)
+    # 2. random bytes (0xA5 included: error stops) with GET_STATUS inside
+    n2 = max(4, int(FLOOD_S * 0.7 * 4))
+    for k in range(n2):
+        stream += bytes(rng.randrange(256) for _ in range(per))
+        stream += hp.get_status(100 + k)
+        seqs.append(100 + k)
+    # 3. 0xA5 bytes, each a candidate start
+    for k in range(8):
+        stream += bytes([0xA5]) * 1000 + hp.get_status(200 + k)
+        seqs.append(200 + k)
+    t_flood_end = s.wire(t_cmd, bytes(stream))
+    # 4. back-to-back SET_SPEED frames, each with its own SEQ or payload
+    frames = []
+    n4 = int(FLOOD_S * 11538 / 10)
+    for k in range(n4):
+        frames.append(hp.set_speed(k & 0xFF, 0, (k >> 8) % 200))
+    t_frames_end = s.wire(t_flood_end, b"".join(frames))
+    t_end = s.wire(t_frames_end, hp.get_status(250))
+    res = s.run(end=t_end + g.cyc(0.02))
+    check(res.completed, "gpsim ran to the end")
+    check(res.wdt_resets == 0, "no watchdog message from gpsim")
+
+    by_seq = {}
+    for f in res.frames:
+        by_seq.setdefault(f.seq, []).append(f)
+    missing = [q for q in seqs if not any(f.type in (hp.ENCODERS, hp.STATUS) for f in by_seq.get(q, []))]
+    check(not missing, f"every request inside the flood answered ({len(seqs)}), missing: {missing[:10]}")
+
+    # the wheels: neutral by the command timeout, between 100 and 120 ms
+    fast = [c for c, w in res.pulses(0) if abs(g.us(w) - 1700) <= 2]
+    neutral = [c for c, w in res.pulses(0) if c > t_cmd and abs(g.us(w) - 1500) <= 2]
+    if fast and neutral:
+        stop_ms = (neutral[0] - t_cmd) / g.FCY * 1e3
+        check(100 <= stop_ms <= 121, f"wheels neutral {stop_ms:.1f} ms after the SET_SPEED while noise flooded")
+        check(all(c < neutral[0] for c in fast), "no driving pulse after the stop")
+        print(f"  noise flood: wheels neutral {stop_ms:.1f} ms after the SET_SPEED (timeout 100 ms)")
+    else:
+        check(False, f"driving pulses, then neutral ones: {len(fast)} {len(neutral)}")
+
+    servo_on_time(res, g.cyc(0.06), t_end, "flood")
+    heartbeat_on_time(res, g.cyc(0.06), t_end, "flood")
+    acks = sum(1 for f in res.frames if f.type == hp.ACK)
+    ack_seqs = [f.seq for f in res.frames if f.type == hp.ACK][3:]
+    want = [k & 0xFF for k in range(n4)]
+    first_diff = next((i for i, (a, b) in enumerate(zip(ack_seqs, want)) if a != b), None)
+    check(
+        acks == 3 + n4,
+        f"back-to-back SET_SPEED frames all answered: {acks - 3} of {n4} (first missing at {first_diff})",
+    )
+    last = by_seq.get(250, [None])[-1]
+    sd = last.decode() if last is not None and last.type == hp.STATUS else {}
+    check(sd.get("rx_overflows") == 0, f"no received byte lost: {sd}")
+    check(sd.get("reset_cause") == 0 and sd.get("boot_id") == 1, f"still the first boot: {sd}")
+    check(sd.get("retries") == 0, f"no frame taken for a retry: {sd}")
+    print(
+        f"  {len(stream) + len(frames) * 10} bytes at full rate over {(t_end - t_cmd) / g.FCY:.1f} s: "
+        f"{len(seqs)} requests inside the flood answered, {acks - 3} ACKs for {n4} SET_SPEED, status {sd}"
+    )
+
+
+def split_frame(s, t, f, at, gap_s):
+    """Frame f onto RC7 from cycle t, with a gap of gap_s between byte at-1 and at."""
+    t = s.wire(t, f[:at])
+    return s.wire(t + g.cyc(gap_s), f[at:])
+
+
+def test_gaps(cod):
+    s = g.Scenario(cod)
+    t = s.wire(g.cyc(0.02), hp.ping(1))
+    cases = []  # (seq, gap [s], timeout [ms], accepted)
+    seq = 10
+    for timeout_ms, gaps in ((5, (0.001, 0.0045, 0.0055, 0.010)), (20, (0.010, 0.015, 0.0195, 0.0205, 0.025))):
+        if timeout_ms != 5:
+            t = s.wire(t + g.cyc(0.03), hp.set_interbyte(2, timeout_ms))
+        for gap in gaps:
+            for phase in range(8):
+                # gaps at 8 phases against the 20 ms servo frame (2.5 ms apart)
+                start = t + g.cyc(0.03) + g.cyc(0.0025) * phase
+                f = hp.ping(seq) if seq % 2 else hp.get_encoders(seq)
+                at = 1 + seq % 5
+                t = split_frame(s, start, f, at, gap)
+                cases.append((seq, gap, timeout_ms, gap * 1e3 + 0.087 < timeout_ms, f[at:].count(hp.SOF)))
+                seq += 1
+    t = s.wire(t + g.cyc(0.03), hp.get_status(250))
+    res = s.run(end=t + g.cyc(0.01))
+    check(res.completed, "gpsim ran to the end")
+    got = {f.seq for f in res.frames}
+    bad = [(q, gap, tmo) for q, gap, tmo, ok, _ in cases if (q in got) != ok]
+    check(not bad, f"frames with gaps under the timeout answered, over it dropped: wrong {bad[:8]}")
+    st = [f for f in res.frames if f.seq == 250]
+    sd = st[0].decode() if st else {}
+    # a dropped frame counts once, and once more for each start byte in its
+    # tail (a candidate of its own, dropped too)
+    dropped = sum(1 + c[4] for c in cases if not c[3])
+    check(sd.get("frames_bad") == dropped, f"{dropped} dropped candidates counted: {sd}")
+    for tmo in (5, 20):
+        acc = sorted({gap * 1e3 for _, gap, tm, ok, _ in cases if tm == tmo and ok})
+        rej = sorted({gap * 1e3 for _, gap, tm, ok, _ in cases if tm == tmo and not ok})
+        print(f"  inter-byte timeout {tmo} ms: gaps {acc} ms accepted, {rej} ms dropped, 8 phases each")
+
+
+def test_phases(cod):
+    s = g.Scenario(cod)
+    s.log_regs = ["_TXREG"]
+    t = s.wire(g.cyc(0.02), hp.servo_power(1, 1))
+    runs = []  # (timeout, phase, end of the command's last byte)
+    seq = 10
+    for tmo in (20, 100, 500):
+        t = s.wire(t + g.cyc(0.01), hp.set_timeout(seq, tmo))
+        seq += 1
+        for phase in range(8):
+            start = t + g.cyc(0.03) + g.cyc(0.0025) * phase + 137 * phase
+            end = s.wire(start, hp.set_speed(seq, 200, 200))
+            runs.append((tmo, phase, end, seq))
+            seq += 1
+            t = end + g.cyc(tmo / 1e3 + 0.03)
+    res = s.run(end=t + g.cyc(0.01))
+    check(res.completed, "gpsim ran to the end")
+    acked = {f.seq for f in res.frames if f.type == hp.ACK}
+    tx = [c for c, _ in g.parse_writes(res.log_text, "_TXREG")]
+    worst = {}
+    for tmo, phase, end, q in runs:
+        check(q in acked, f"SET_SPEED {q} acknowledged")
+        acc = next((c for c in tx if c >= end), end)  # the reply starts once it was executed
+        for bit, name, drive in ((0, "left", 1700), (1, "right", 1300)):
+            until = end + g.cyc(tmo / 1e3 + 0.03)  # the next command comes later
+            ps = [(c, g.us(w)) for c, w in res.pulses(bit) if end < c < until]
+            first_neutral = next((c for c, w in ps if abs(w - 1500) <= 2), None)
+            driving = [c for c, w in ps if abs(w - drive) <= 2]
+            if first_neutral is None:
+                check(False, f"{tmo} ms phase {phase} {name}: no neutral pulse")
+                continue
+            ms = (first_neutral - end) / g.FCY * 1e3
+            hi = (acc - end) / g.FCY * 1e3 + tmo + 20
+            before = [c for c, w in ps if c < first_neutral]
+            check(
+                tmo <= ms <= hi and all(abs(w - drive) <= 2 for c, w in ps if c < first_neutral) and before,
+                f"{tmo} ms phase {phase} {name}: first neutral pulse {ms:.2f} ms after the command, "
+                f"in [{tmo}, {hi:.2f}], {len(before)} driving pulses before it",
+            )
+            check(all(c < first_neutral for c in driving), f"{tmo} ms phase {phase} {name}: no driving pulse after")
+            lo_err, hi_err = worst.get(tmo, (99, -99))
+            worst[tmo] = (min(lo_err, ms - tmo), max(hi_err, ms - tmo))
+    for tmo, (a, b) in worst.items():
+        print(f"  timeout {tmo} ms: first neutral pulse {a:+.2f}..{b:+.2f} ms after the deadline over 8 phases x 2 wheels")
+
+
+def test_reset(cod):
+    s = g.Scenario(cod)
+    s.send(g.cyc(0.02), hp.servo_power(1, 1) + hp.set_timeout(2, 60000) + hp.set_speed(3, 100, 100))
+    s.pulses("portb1", g.cyc(0.04) + 600, 20, g.cyc(0.001))
+    s.send(g.cyc(0.07), hp.get_encoders(4) + hp.ping(5))
+    t_reset = g.cyc(0.08)
+    s.events.append((t_reset, ["reset"]))  # gpsim's processor reset (a power-on reset)
+    s.send(g.cyc(0.13), hp.get_encoders(6) + hp.get_status(7) + hp.ping(8) + hp.set_speed(9, 100, 100))
+    res = s.run(end=g.cyc(0.16))
+    check(res.completed, "gpsim ran to the end")
+    e1, v1, e2, st, v2, sp = replies(res, [4, 5, 6, 7, 8, 9])
+    d1 = e1.decode() if e1 else {}
+    d2 = e2.decode() if e2 else {}
+    sd = st.decode() if st else {}
+    b1 = v1.decode().get("boot_id") if v1 else None
+    b2 = v2.decode().get("boot_id") if v2 else None
+    check(d1.get("left") == 20 and d1.get("boot_id") == b1, f"before the reset: 20 pulses, boot {b1}: {d1}")
+    check(
+        b1 is not None and d2.get("boot_id") == sd.get("boot_id") == b2 == (b1 + 1) & 0xFFFF,
+        f"a new boot id in ENCODERS, STATUS and VERSION after the reset: {b1} -> {d2.get('boot_id')}, "
+        f"{sd.get('boot_id')}, {b2}",
+    )
+    check(d2.get("left") == 0 and d2.get("right") == 0, f"counts restarted: {d2}")
+    ts = d2.get("timestamp_us", 1 << 31)
+    check(ts < (g.cyc(0.13) - t_reset) / g.FCY * 1e6, f"clock restarted: {ts} us")
+    check(not (sd.get("flags", 1) & hp.FLAG_SERVO_POWER) and sd.get("timeout_ms") == 500, f"boot state: {sd}")
+    check(
+        sp is not None and sp.type == hp.ERROR and sp.decode()["code"] == hp.ERR_POWER_OFF,
+        f"driving refused until the host sets the base up again: {sp}",
+    )
+    late = [c for c, _ in res.pulses(0) if c > t_reset + g.cyc(0.001)]
+    check(not late, f"no servo pulse after the reset: {late[:3]}")
+    print(f"  reset: boot {b1} -> {b2}, counts {d1.get('left')} -> {d2.get('left')}, clock {ts} us after")
+
+
 TESTS = {
     "servo": test_servo,
     "encoders": test_encoders,
     "uart": test_uart,
     "timeout": test_timeout,
+    "flood": test_flood,
+    "gaps": test_gaps,
+    "phases": test_phases,
+    "reset": test_reset,
 }
 
 
