@@ -5,9 +5,12 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
+#include "harmonav/cancel.hpp"
 #include "harmonav/error.hpp"
 #include "harmonav/sim/unicycle.hpp"
+#include "observed_platform.hpp"
 
 namespace harmonav::nav {
 
@@ -31,9 +34,6 @@ Pilot::Pilot(control::ControllerPair controllers, std::shared_ptr<const vision::
   }
 }
 
-namespace {
-
-//! The map's area: the mission's, or the start and goal's bounding box.
 Eigen::Vector4d map_area(const Mission& m) {
   Eigen::Vector4d area = m.area;
   if (!(area[2] > area[0] && area[3] > area[1]))
@@ -41,6 +41,10 @@ Eigen::Vector4d map_area(const Mission& m) {
                            std::max(m.start.x, m.goal.x()) + 1e-3, std::max(m.start.y, m.goal.y()) + 1e-3);
   return area;
 }
+
+void Pilot::check(const Mission& mission) const { FloorMap::check_area(map_area(mission), config_.map); }
+
+namespace {
 
 //! One navigation: the stages and the state they share over the run.
 class Run {
@@ -68,6 +72,7 @@ class Run {
   void execute() {
     View view;
     while (!done_) {
+      if (cancel::requested()) return finish(Outcome::stopped, "interrupted");  // Ctrl-C (harmonav/cancel.hpp)
       if (platform_.time() >= L_.time_limit) {
         finish(Outcome::timeout, "time limit reached");
         break;
@@ -108,6 +113,11 @@ class Run {
         res_.looks_log.push_back(std::move(lr));
         spin(plan.turn);
         continue;
+      }
+      if (plan.status == vision::PlanStatus::failed || plan.status == vision::PlanStatus::bad_image ||
+          plan.status == vision::PlanStatus::bad_goal) {
+        finish(Outcome::error, "planner: " + vision::to_string(plan.status) + ": " + plan.message);
+        break;
       }
       if (plan.status != vision::PlanStatus::ok) {
         if (no_path_since_ < 0) {
@@ -179,6 +189,7 @@ class Run {
 
   // One sampling step with the wheel speeds held; false when the run ends.
   bool advance(StepRecord& rec, const robot::WheelSpeeds& ws, double duration) {
+    if (cancel::requested()) return finish(Outcome::stopped, "interrupted"), false;  // Ctrl-C (harmonav/cancel.hpp)
     const sim::Pose before = measured();
     const DriveResult d = platform_.drive(ws, duration, rec);
     if (!d.ok) {
@@ -296,8 +307,11 @@ class Run {
 
 }  // namespace
 
-NavResult Pilot::run(Platform& platform, const Mission& mission) const noexcept {
+NavResult Pilot::run(Platform& outer, const Mission& mission, RunObserver* observer) const noexcept {
   NavResult res;
+  std::optional<internal::ObservedPlatform> observed;
+  if (observer) observed.emplace(outer, res, *observer);
+  Platform& platform = observed ? static_cast<Platform&>(*observed) : outer;
   const auto wall0 = std::chrono::steady_clock::now();
   const NavParams& L = config_.loop;
   const Eigen::Vector2d start_xy(mission.start.x, mission.start.y);

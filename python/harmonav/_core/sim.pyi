@@ -384,7 +384,11 @@ def simulate(controller: harmonav._core.control.AdaptiveFuzzyController, plant: 
         SimulationResult: the IAE, whether the run diverged, the final theta and, with record=True,
         the traces.
     
-    Releases the GIL: simulations in threads run in parallel.
+    Raises:
+        ConfigError: a bad option, or a table or traces over their memory limits (docs/robustness.md).
+    
+    Releases the GIL: simulations in threads run in parallel (the controller, plant and reference are
+    only read). Ctrl-C stops it (KeyboardInterrupt).
     """
 @typing.overload
 def simulate(controller: harmonav._core.control.AdaptiveFuzzyController, plant: Plant, reference: ReferenceTable, options: SimulationOptions = ...) -> SimulationResult:
