@@ -110,7 +110,7 @@ set_tests_properties(firmware.sdcc_build PROPERTIES TIMEOUT 2400 FIXTURES_SETUP 
 add_test(NAME firmware.hex_config
          COMMAND ${Python3_EXECUTABLE} ${HMV_FW_DIR}/tests/check_config.py ${HMV_FW_PIC_BUILD}/harmonav.hex)
 set_tests_properties(firmware.hex_config PROPERTIES FIXTURES_REQUIRED hmv_fw_hex)
-foreach(t servo encoders uart timeout flood gaps phases reset)
+foreach(t servo encoders uart timeout flood gaps phases reset intlatch)
   add_test(NAME firmware.gpsim.${t}
            COMMAND ${Python3_EXECUTABLE} ${HMV_FW_DIR}/tests/gpsim/test_gpsim.py ${HMV_FW_PIC_BUILD}/harmonav.cod ${t})
   set_tests_properties(firmware.gpsim.${t} PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED hmv_fw_hex)
@@ -119,6 +119,6 @@ endforeach()
 # Labels for ctest -L: every test "firmware", the simulator runs also "gpsim".
 get_property(hmv_fw_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${hmv_fw_tests} PROPERTIES LABELS firmware)
-foreach(t servo encoders uart timeout flood gaps phases reset)
+foreach(t servo encoders uart timeout flood gaps phases reset intlatch)
   set_tests_properties(firmware.gpsim.${t} PROPERTIES LABELS "firmware;gpsim")
 endforeach()

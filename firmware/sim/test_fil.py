@@ -15,9 +15,7 @@ import termios
 import time
 import tty
 
-sys.path.insert(
-    0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests")
-)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests"))
 hp = importlib.import_module("hmvproto")
 
 passed = failed = 0
@@ -113,7 +111,7 @@ def main():
         lo, hi = (w1a - w0b) * speedup * 0.98 - 0.05, (w1b - w0a) * speedup + 0.05
         check(
             lo <= dt <= hi and dt >= sim_s - 0.05,
-            f"timestamps advance in simulated time: {dt:.3f} s in [{lo:.3f}, {hi:.3f}]"
+            f"timestamps advance in simulated time: {dt:.3f} s in [{lo:.3f}, {hi:.3f}]",
         )
 
         def expect(cmd):
@@ -147,14 +145,35 @@ def main():
         )
 
         # Noise and a corrupted frame on the line: dropped, the next request answered.
-        os.write(
-            fd, bytes([0x00, 0xA5, 0x10, 0x42]) + hp.set_speed(9, 50, 50)[:-1] + b"\x00"
-        )
+        os.write(fd, bytes([0x00, 0xA5, 0x10, 0x42]) + hp.set_speed(9, 50, 50)[:-1] + b"\x00")
         r = link.request(hp.get_status)
         check(
             r.type == hp.STATUS and r.decode()["frames_bad"] >= 1,
             f"bad frame counted: {r.decode()}",
         )
+
+        # The inter-byte timeout in simulated time (the bench runs x speedup):
+        # 1000 ms set; a gap of 20 ms wall (200 ms simulated) inside a frame
+        # is accepted, one of 250 ms wall (2500 ms simulated) drops the frame.
+        check(link.request(hp.set_interbyte, 1000).type == hp.ACK, "inter-byte timeout 1000 ms")
+        bad0 = link.request(hp.get_status).decode()["frames_bad"]
+
+        def split_ping(seq, gap_s):
+            f = hp.ping(seq)
+            link.send(f[:3])
+            time.sleep(gap_s)
+            link.send(f[3:])
+            end = time.monotonic() + 1.0
+            while time.monotonic() < end:
+                if any(r.seq == seq for r in link.read_frames(end - time.monotonic())):
+                    return True
+            return False
+
+        check(split_ping(201, 0.02), "a frame with a gap under the inter-byte timeout answered")
+        check(not split_ping(202, 0.25), "a frame with a gap over the inter-byte timeout dropped")
+        st = link.request(hp.get_status).decode()
+        check(st["frames_bad"] == bad0 + 1 and st["interbyte_ms"] == 1000, f"the dropped frame counted: {st}")
+        check(link.request(hp.set_interbyte, 5).type == hp.ACK, "inter-byte timeout back to 5 ms")
 
         check(os.path.realpath(link_path) == path, "--link symlink points at the pty")
         os.close(fd)
@@ -164,9 +183,7 @@ def main():
         except subprocess.TimeoutExpired:
             check(False, "bench exits when the peer closes")
         rows = hp.read_text(log_path).splitlines()
-        check(
-            rows and rows[0].startswith("t_s,servo_power,left_pulse_us"), "log header"
-        )
+        check(rows and rows[0].startswith("t_s,servo_power,left_pulse_us"), "log header")
         moving = [r.split(",") for r in rows[1:] if r.split(",")[2] == "1610"]
         check(
             len(moving) >= 20,

@@ -271,8 +271,13 @@ def test_a_base_reset_mid_run_is_a_safe_stop_or_a_new_set_up_without_an_odometry
     )  # fmt: skip
     log = replay / "cycles.csv"
     assert wait_for_cycles(nav_proc, log, 6) >= 6, "the run got going before the reset"
-    before = read_cycles(log)
-    assert int(before[-1]["left_count"]) > 0  # the wheels turned: a reset restarts the counts
+    deadline = time.monotonic() + 30
+    while time.monotonic() < deadline and nav_proc.poll() is None:
+        before = read_cycles(log)
+        if int(before[-1]["left_count"]) >= 3:
+            break
+        time.sleep(0.02)
+    assert int(before[-1]["left_count"]) >= 3  # the wheels turned: a reset restarts the counts
     proc.send_signal(signal.SIGUSR1)  # the base resets: counters, settings and servo power back to boot state
     if policy == "reinit":
         wait_for_cycles(nav_proc, log, len(before) + 8)
@@ -282,11 +287,16 @@ def test_a_base_reset_mid_run_is_a_safe_stop_or_a_new_set_up_without_an_odometry
     resets = [i for i, r in enumerate(rows) if r["action"] == "base_reset"]
     assert len(resets) == 1, stdout + stderr
     i = resets[0]
-    # the step of the reset cycle is unknown, never the way back to the origin
-    steps = odometry_steps(rows)
-    assert max(steps) < 0.05, steps
-    assert float(rows[i]["x"]) >= float(rows[i - 1]["x"]) - 1e-9
+    # the step of the reset cycle is unknown: none is taken, never the way back to the
+    # origin (the counts restarted at 0: a step from them would go back by every pulse so far,
+    # 3 pulses = 16.5 cm). A row's pose is the one its cycle started from.
+    xs = [float(r["x"]) for r in rows]
+    assert all(b >= a - 1e-3 for a, b in itertools.pairwise(xs)), xs  # down the corridor, never back
     summary = json.loads((replay / "summary.json").read_text())
+    logged = sum(odometry_steps(rows))
+    # the odometry's path: the logged steps, the reset's zero step, at most one more cycle's
+    slack = 1e-3 if policy == "stop" else 0.06
+    assert logged - 1e-3 <= summary["path_length"] <= logged + slack, (summary["path_length"], logged)
     assert summary["base_resets"] == 1
     if policy == "stop":
         assert nav_proc.returncode == 6, stdout + stderr

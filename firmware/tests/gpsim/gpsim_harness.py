@@ -188,9 +188,7 @@ class Result:
         """[(rise_cycle, width_cycles)] of complete high pulses on LATD bit."""
         e = self.edges(bit)
         return [
-            (e[i][0], e[i + 1][0] - e[i][0])
-            for i in range(len(e) - 1)
-            if e[i][1] == 1 and e[i + 1][1] == 0
+            (e[i][0], e[i + 1][0] - e[i][0]) for i in range(len(e) - 1) if e[i][1] == 1 and e[i + 1][1] == 0
         ]
 
 
@@ -231,18 +229,14 @@ def isr_ranges(map_path, lst_path):
     res = {}
     for name in ("isr_high", "isr_low"):
         m = re.search(
-            r"S_main_pic18__"
-            + name
-            + r"\s+code\s+0x([0-9a-f]+)\s+program\s+0x([0-9a-f]+)",
+            r"S_main_pic18__" + name + r"\s+code\s+0x([0-9a-f]+)\s+program\s+0x([0-9a-f]+)",
             mp,
         )
         start, size = int(m.group(1), 16), int(m.group(2), 16)
         res[name] = (start, start + size)
     rets = [
         int(m.group(1), 16)
-        for m in re.finditer(
-            r"^([0-9a-f]{6})\s+0010\s+retfie", hp.read_text(lst_path), re.MULTILINE
-        )
+        for m in re.finditer(r"^([0-9a-f]{6})\s+0010\s+retfie", hp.read_text(lst_path), re.MULTILINE)
     ]
     out = {}
     for name, (a, b) in res.items():

@@ -23,6 +23,11 @@ phases    the command timeout at 8 phases against the servo frame for 20, 100
           ms after the SET_SPEED, every pulse before it driving
 reset     a reset of the PIC mid-run: a new boot id in ENCODERS and STATUS,
           counts and clock restarted, servos off, the reset counted in EEPROM
+intlatch  gpsim itself (int_latch.asm, not the firmware): an INT1 edge that
+          arrives while a high-priority routine runs is dropped, where the
+          PIC18 latches INT1IF; why the encoder tests keep their edges clear
+          of the servo interrupts (an edge lost there is gpsim's, not the
+          firmware's)
 """
 
 import importlib
@@ -204,9 +209,7 @@ def test_uart(cod):
     )
     s2 = st2.decode() if st2 else {}
     check(
-        s2.get("speed_left") == 100
-        and s2.get("speed_right") == -50
-        and s2.get("flags", 0) & 1,
+        s2.get("speed_left") == 100 and s2.get("speed_right") == -50 and s2.get("flags", 0) & 1,
         f"status shows the speeds and power: {s2}",
     )
     check(
@@ -238,9 +241,7 @@ def test_timeout(cod):
             f"wheels back to neutral {stop_ms:.1f} ms after the command (timeout 100 ms)",
         )
         check(all(c > fast[-1] for c in after), "no fast pulse after the stop")
-        print(
-            f"  command at {received / g.FCY * 1e3:.2f} ms, first neutral pulse {stop_ms:.1f} ms later"
-        )
+        print(f"  command at {received / g.FCY * 1e3:.2f} ms, first neutral pulse {stop_ms:.1f} ms later")
     else:
         check(False, "pulses before and after the timeout")
     st, st2, enc = replies(res, [4, 5, 6])
@@ -259,7 +260,9 @@ def test_timeout(cod):
     check(res.wdt_resets == 0, "no watchdog message from gpsim")
 
 
-FLOOD_S = float(os.environ.get("HMV_GPSIM_FLOOD_S", "2"))  # [s] of each flood (10: the long run, docs/firmware.md)
+FLOOD_S = float(
+    os.environ.get("HMV_GPSIM_FLOOD_S", "2")
+)  # [s] of each flood (10: the long run, docs/firmware.md)
 
 
 def no_sof(rng, n):
@@ -347,7 +350,9 @@ def test_flood(cod):
     neutral = [c for c, w in res.pulses(0) if c > t_cmd and abs(g.us(w) - 1500) <= 2]
     if fast and neutral:
         stop_ms = (neutral[0] - t_cmd) / g.FCY * 1e3
-        check(100 <= stop_ms <= 121, f"wheels neutral {stop_ms:.1f} ms after the SET_SPEED while noise flooded")
+        check(
+            100 <= stop_ms <= 121, f"wheels neutral {stop_ms:.1f} ms after the SET_SPEED while noise flooded"
+        )
         check(all(c < neutral[0] for c in fast), "no driving pulse after the stop")
         print(f"  noise flood: wheels neutral {stop_ms:.1f} ms after the SET_SPEED (timeout 100 ms)")
     else:
@@ -385,7 +390,10 @@ def test_gaps(cod):
     t = s.wire(g.cyc(0.02), hp.ping(1))
     cases = []  # (seq, gap [s], timeout [ms], accepted)
     seq = 10
-    for timeout_ms, gaps in ((5, (0.001, 0.0045, 0.0055, 0.010)), (20, (0.010, 0.015, 0.0195, 0.0205, 0.025))):
+    for timeout_ms, gaps in (
+        (5, (0.001, 0.0045, 0.0055, 0.010)),
+        (20, (0.010, 0.015, 0.0195, 0.0205, 0.025)),
+    ):
         if timeout_ms != 5:
             t = s.wire(t + g.cyc(0.03), hp.set_interbyte(2, timeout_ms))
         for gap in gaps:
@@ -454,11 +462,16 @@ def test_phases(cod):
                 f"{tmo} ms phase {phase} {name}: first neutral pulse {ms:.2f} ms after the command, "
                 f"in [{tmo}, {hi:.2f}], {len(before)} driving pulses before it",
             )
-            check(all(c < first_neutral for c in driving), f"{tmo} ms phase {phase} {name}: no driving pulse after")
+            check(
+                all(c < first_neutral for c in driving),
+                f"{tmo} ms phase {phase} {name}: no driving pulse after",
+            )
             lo_err, hi_err = worst.get(tmo, (99, -99))
             worst[tmo] = (min(lo_err, ms - tmo), max(hi_err, ms - tmo))
     for tmo, (a, b) in worst.items():
-        print(f"  timeout {tmo} ms: first neutral pulse {a:+.2f}..{b:+.2f} ms after the deadline over 8 phases x 2 wheels")
+        print(
+            f"  timeout {tmo} ms: first neutral pulse {a:+.2f}..{b:+.2f} ms after the deadline over 8 phases x 2 wheels"
+        )
 
 
 def test_reset(cod):
@@ -496,6 +509,42 @@ def test_reset(cod):
     print(f"  reset: boot {b1} -> {b2}, counts {d1.get('left')} -> {d2.get('left')}, clock {ts} us after")
 
 
+def test_intlatch(_cod):
+    import re
+    import subprocess
+    import tempfile
+
+    asm = os.path.join(os.path.dirname(os.path.abspath(__file__)), "int_latch.asm")
+    n, period, busy_cycles, t0_period = 1000, 1777, 600, 2048
+    counts = {}
+    with tempfile.TemporaryDirectory(prefix="hmv-intlatch-") as d:
+        for busy in (0, 1):
+            out = os.path.join(d, f"busy{busy}.hex")
+            subprocess.run(["gpasm", f"-DBUSY={busy}", "-o", out, asm], check=True, capture_output=True)
+            s = g.Scenario(out[:-4] + ".cod")
+            s.log_latd = False
+            s.pulses("portb1", 5000, n, period, high=300)
+            end = 5000 + n * period + 5000
+            stc = os.path.join(d, "t.stc")
+            with open(stc, "w") as f:
+                f.write(s.script("/dev/null", end).replace("echo @@END", "echo @@END\nreg(0x20)\nreg(0x21)"))
+            text = subprocess.run(
+                ["gpsim", "-i", "-c", stc], capture_output=True, text=True, timeout=300, check=False
+            ).stdout
+            regs = dict(re.findall(r"REG02([01])\S* = \$([0-9a-fA-F]+)", text))
+            counts[busy] = int(regs.get("1", "0"), 16) * 256 + int(regs.get("0", "0"), 16)
+    lost = n - counts[1]
+    check(counts[0] == n, f"no high-priority routine: {counts[0]} of {n} edges counted")
+    frac = busy_cycles / t0_period
+    check(
+        abs(lost / n - frac) < 0.05,
+        f"high-priority routine busy {100 * frac:.0f} % of the time: {lost} of {n} edges lost in gpsim",
+    )
+    print(
+        f"  gpsim: {counts[0]}/{n} edges counted without, {counts[1]}/{n} with a high routine busy {100 * frac:.0f} %"
+    )
+
+
 TESTS = {
     "servo": test_servo,
     "encoders": test_encoders,
@@ -505,6 +554,7 @@ TESTS = {
     "gaps": test_gaps,
     "phases": test_phases,
     "reset": test_reset,
+    "intlatch": test_intlatch,
 }
 
 
