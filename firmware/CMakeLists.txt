@@ -10,6 +10,7 @@
 #   firmware.stress_asan   seeded random-frame stream through the parser (ASan)
 #   firmware.fuzz          20 s of libFuzzer (clang), fixed seed, tests/corpus
 #   firmware.fil           the firmware-in-the-loop bench over its pty
+#   firmware.usbip         the USB device code enumerated over USB/IP by the usbip package
 #   firmware.sdcc_build    SDCC build of the .hex/.cod (fixture; builds SDCC once)
 #   firmware.hex_config    configuration words of that image (PLL, watchdog, ...)
 #   firmware.gpsim.*       gpsim runs of that image (need the fixture)
@@ -101,6 +102,18 @@ target_compile_options(hmv_fil PRIVATE -Wall -Wextra)
 target_link_libraries(hmv_fil PRIVATE m)
 add_test(NAME firmware.fil COMMAND ${Python3_EXECUTABLE} ${HMV_FW_DIR}/sim/test_fil.py $<TARGET_FILE:hmv_fil>)
 set_tests_properties(firmware.fil PROPERTIES TIMEOUT 120)
+
+# The firmware's USB device code (control requests, descriptors, request
+# handling) as a USB/IP device, enumerated by an independent host (the usbip
+# package); the session's capture goes to the build folder.
+add_executable(hmv_usbip sim/hmv_usbip.c src/usb_ctrl.c src/usb_desc.c ${HMV_FW_APP_SOURCES} ${HMV_FW_PROTOCOL_SOURCES})
+set_target_properties(hmv_usbip PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+target_include_directories(hmv_usbip PRIVATE ${HMV_FW_DIR}/protocol ${HMV_FW_DIR}/src ${HMV_FW_DIR}/tests)
+target_compile_options(hmv_usbip PRIVATE -Wall -Wextra)
+add_test(NAME firmware.usbip
+         COMMAND ${Python3_EXECUTABLE} ${HMV_FW_DIR}/sim/test_usbip.py $<TARGET_FILE:hmv_usbip>
+                 ${CMAKE_CURRENT_BINARY_DIR}/usbip-session.pcapng)
+set_tests_properties(firmware.usbip PROPERTIES TIMEOUT 120)
 
 # SDCC build of the real image (builds and caches SDCC on a fresh machine),
 # then gpsim on it.
