@@ -10,6 +10,7 @@
 #   firmware.stress_asan   seeded random-frame stream through the parser (ASan)
 #   firmware.fuzz          20 s of libFuzzer (clang), fixed seed, tests/corpus
 #   firmware.fil           the firmware-in-the-loop bench over its pty
+#   firmware.usbip         the USB device code enumerated over USB/IP by the usbip package
 #   firmware.sdcc_build    SDCC build of the .hex/.cod (fixture; builds SDCC once)
 #   firmware.hex_config    configuration words of that image (PLL, watchdog, ...)
 #   firmware.gpsim.*       gpsim runs of that image (need the fixture)
@@ -102,6 +103,18 @@ target_link_libraries(hmv_fil PRIVATE m)
 add_test(NAME firmware.fil COMMAND ${Python3_EXECUTABLE} ${HMV_FW_DIR}/sim/test_fil.py $<TARGET_FILE:hmv_fil>)
 set_tests_properties(firmware.fil PROPERTIES TIMEOUT 120)
 
+# The firmware's USB device code (control requests, descriptors, request
+# handling) as a USB/IP device, enumerated by an independent host (the usbip
+# package); the session's capture goes to the build folder.
+add_executable(hmv_usbip sim/hmv_usbip.c src/usb_ctrl.c src/usb_desc.c ${HMV_FW_APP_SOURCES} ${HMV_FW_PROTOCOL_SOURCES})
+set_target_properties(hmv_usbip PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+target_include_directories(hmv_usbip PRIVATE ${HMV_FW_DIR}/protocol ${HMV_FW_DIR}/src ${HMV_FW_DIR}/tests)
+target_compile_options(hmv_usbip PRIVATE -Wall -Wextra)
+add_test(NAME firmware.usbip
+         COMMAND ${Python3_EXECUTABLE} ${HMV_FW_DIR}/sim/test_usbip.py $<TARGET_FILE:hmv_usbip>
+                 ${CMAKE_CURRENT_BINARY_DIR}/usbip-session.pcapng)
+set_tests_properties(firmware.usbip PROPERTIES TIMEOUT 120)
+
 # SDCC build of the real image (builds and caches SDCC on a fresh machine),
 # then gpsim on it.
 set(HMV_FW_PIC_BUILD ${CMAKE_CURRENT_BINARY_DIR}/pic)
@@ -110,7 +123,7 @@ set_tests_properties(firmware.sdcc_build PROPERTIES TIMEOUT 2400 FIXTURES_SETUP 
 add_test(NAME firmware.hex_config
          COMMAND ${Python3_EXECUTABLE} ${HMV_FW_DIR}/tests/check_config.py ${HMV_FW_PIC_BUILD}/harmonav.hex)
 set_tests_properties(firmware.hex_config PROPERTIES FIXTURES_REQUIRED hmv_fw_hex)
-foreach(t servo encoders uart timeout)
+foreach(t servo encoders uart timeout flood gaps phases reset intlatch)
   add_test(NAME firmware.gpsim.${t}
            COMMAND ${Python3_EXECUTABLE} ${HMV_FW_DIR}/tests/gpsim/test_gpsim.py ${HMV_FW_PIC_BUILD}/harmonav.cod ${t})
   set_tests_properties(firmware.gpsim.${t} PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED hmv_fw_hex)
@@ -119,6 +132,6 @@ endforeach()
 # Labels for ctest -L: every test "firmware", the simulator runs also "gpsim".
 get_property(hmv_fw_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${hmv_fw_tests} PROPERTIES LABELS firmware)
-foreach(t servo encoders uart timeout)
+foreach(t servo encoders uart timeout flood gaps phases reset intlatch)
   set_tests_properties(firmware.gpsim.${t} PROPERTIES LABELS "firmware;gpsim")
 endforeach()
