@@ -72,7 +72,10 @@ void bind_control(py::module_& m) {
       .def(py::init([](Signal s, int d) {
              return InputSource{s, d};
            }),
-           py::kw_only(), py::arg("signal") = dsrc.signal, py::arg("derivative") = dsrc.derivative)
+           py::kw_only(), py::arg("signal") = dsrc.signal, py::arg("derivative") = dsrc.derivative,
+           "Args:\n"
+           "    signal: the Signal (state q, error e or reference r_m).\n"
+           "    derivative: its derivative order d (0: the signal itself).")
       .def_readwrite("signal", &InputSource::signal)
       .def_readwrite("derivative", &InputSource::derivative)
       .def(py::self == py::self)
@@ -90,7 +93,14 @@ void bind_control(py::module_& m) {
              return p;
            }),
            py::kw_only(), py::arg("enabled") = dad.enabled, py::arg("gain") = dad.gain, py::arg("mode") = dad.mode,
-           py::arg("theta_bound") = dad.theta_bound)
+           py::arg("theta_bound") = dad.theta_bound,
+           "Args:\n"
+           "    enabled: whether theta adapts.\n"
+           "    gain: nu, the adaptation gain (> 0).\n"
+           "    mode: how eq. 9 is integrated (AdaptationMode: per step, or continuous with the plant).\n"
+           "    theta_bound: a bound on |theta_l| kept by projection (inf: none).\n\n"
+           "Raises:\n"
+           "    ConfigError: a gain that is not positive and finite, a bound that is not positive.")
       .def_readwrite("enabled", &AdaptationParams::enabled)
       .def_readwrite("gain", &AdaptationParams::gain, "nu, the adaptation gain")
       .def_readwrite("mode", &AdaptationParams::mode)
@@ -107,7 +117,14 @@ void bind_control(py::module_& m) {
              return p;
            }),
            py::kw_only(), py::arg("enabled") = dsp.enabled, py::arg("v_bar") = dsp.v_bar,
-           py::arg("f_upper") = dsp.f_upper, py::arg("b_lower") = dsp.b_lower)
+           py::arg("f_upper") = dsp.f_upper, py::arg("b_lower") = dsp.b_lower,
+           "Args:\n"
+           "    enabled: whether u_s acts.\n"
+           "    v_bar: V-bar, u_s acts when V_e = e^T P e / 2 exceeds it.\n"
+           "    f_upper: f^U, a bound on |f(q)| of the plant.\n"
+           "    b_lower: b_L, a lower bound of the plant's b (0 < b_L <= b).\n\n"
+           "Raises:\n"
+           "    ConfigError: a bound out of its range.")
       .def_readwrite("enabled", &SupervisoryParams::enabled)
       .def_readwrite("v_bar", &SupervisoryParams::v_bar, "V-bar: u_s acts when V_e > V-bar")
       .def_readwrite("f_upper", &SupervisoryParams::f_upper, "f^U >= |f(q)|")
@@ -136,8 +153,17 @@ void bind_control(py::module_& m) {
   py::class_<ErrorDynamics>(m, "ErrorDynamics",
                             "Desired error dynamics e^(n) + k_n e^(n-1) + ... + k_1 e = 0 and P solving\n"
                             "Lambda^T P + P Lambda = -Q")
-      .def(py::init<Eigen::VectorXd, Eigen::MatrixXd>(), py::kw_only(), py::arg("k"), py::arg("Q"))
-      .def_static("from_P", &ErrorDynamics::from_P, py::kw_only(), py::arg("k"), py::arg("P"))
+      .def(py::init<Eigen::VectorXd, Eigen::MatrixXd>(), py::kw_only(), py::arg("k"), py::arg("Q"),
+           "Args:\n"
+           "    k: (k_1, ..., k_n), the coefficients of a Hurwitz polynomial (eq. 5).\n"
+           "    Q: a symmetric positive definite (n, n) matrix; P solves Lambda^T P + P Lambda = -Q.\n\n"
+           "Raises:\n"
+           "    ConfigError: k not Hurwitz, Q not symmetric positive definite or of the wrong size.")
+      .def_static("from_P", &ErrorDynamics::from_P, py::kw_only(), py::arg("k"), py::arg("P"),
+                  "Error dynamics with a given P (Q follows from it).\n\n"
+                  "Args:\n"
+                  "    k: (k_1, ..., k_n), the coefficients of a Hurwitz polynomial (eq. 5).\n"
+                  "    P: the symmetric positive definite (n, n) Lyapunov matrix.")
       .def_static("gains_for_repeated_pole", &ErrorDynamics::gains_for_repeated_pole, py::kw_only(), py::arg("n"),
                   py::arg("pole"), "k for (s + pole)^n")
       .def_property_readonly("order", &ErrorDynamics::order)
@@ -190,12 +216,17 @@ void bind_control(py::module_& m) {
       .def_property_readonly("theta", &AdaptiveFuzzyController::theta,
                              "the working (adapted) singletons; saved, pickled, copied and compared with the\n"
                              "controller (the file's \"theta\", when it differs from the designed singletons)")
-      .def("set_theta", &AdaptiveFuzzyController::set_theta, py::arg("theta"))
+      .def("set_theta", &AdaptiveFuzzyController::set_theta, py::arg("theta"),
+           "Sets the working singletons theta (one per rule).")
       .def("reset", &AdaptiveFuzzyController::reset, "restore theta to the fuzzy system's singletons")
-      .def("with_adaptation", &AdaptiveFuzzyController::with_adaptation, py::arg("adaptation"))
-      .def("with_supervisory", &AdaptiveFuzzyController::with_supervisory, py::arg("supervisory"))
-      .def("with_fuzzy_enabled", &AdaptiveFuzzyController::with_fuzzy_enabled, py::arg("enabled"))
-      .def("with_singletons", &AdaptiveFuzzyController::with_singletons, py::arg("theta"))
+      .def("with_adaptation", &AdaptiveFuzzyController::with_adaptation, py::arg("adaptation"),
+           "A copy with another adaptation law (AdaptationParams).")
+      .def("with_supervisory", &AdaptiveFuzzyController::with_supervisory, py::arg("supervisory"),
+           "A copy with another supervisory control (SupervisoryParams).")
+      .def("with_fuzzy_enabled", &AdaptiveFuzzyController::with_fuzzy_enabled, py::arg("enabled"),
+           "A copy with the fuzzy control u_c enabled or not (False: u_c = 0).")
+      .def("with_singletons", &AdaptiveFuzzyController::with_singletons, py::arg("theta"),
+           "A copy whose fuzzy system has the singletons theta (one per rule).")
       .def(
           "step",
           [](AdaptiveFuzzyController& c, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -213,14 +244,17 @@ void bind_control(py::module_& m) {
             Eigen::VectorXd qc = q, rc = r;
             return c.evaluate(qc.data(), rc.data(), c.theta().data(), ws);
           },
-          py::arg("q"), py::arg("r"), "the control law with the current theta, without adapting")
-      .def("to_json", &controller_to_json, py::kw_only(), py::arg("indent") = 2)
+          py::arg("q"), py::arg("r"),
+          "The control law with the current theta, without adapting: q, the plant state (n values);\n"
+          "r, the reference r_m and its n derivatives (n + 1 values). Returns a ControlSignal.")
+      .def("to_json", &controller_to_json, py::kw_only(), py::arg("indent") = 2,
+           "The controller file's text (docs/controller-format.md); indent: spaces (-1: one line).")
       .def_static("from_json", &controller_from_json, py::arg("text"), py::arg("source") = "",
-                  "parses a controller file's text; `source` names it in errors")
-      .def_static("load", &load_controller, py::arg("path"))
+                  "Parses a controller file's text; `source` names it in errors.")
+      .def_static("load", &load_controller, py::arg("path"), "Reads the controller file at `path`.")
       .def(
           "save", [](const AdaptiveFuzzyController& c, const std::string& path) { save_controller(c, path); },
-          py::arg("path"), "written atomically")
+          py::arg("path"), "Writes the controller file to `path`, atomically.")
       .def(py::self == py::self)
       .def("__copy__", [](const AdaptiveFuzzyController& c) { return c; })
       .def(
@@ -233,16 +267,22 @@ void bind_control(py::module_& m) {
       .def(py::init([](AdaptiveFuzzyController x, AdaptiveFuzzyController y, const std::string& metadata) {
              return ControllerPair{std::move(x), std::move(y), json::canonical_object(metadata, "metadata_json")};
            }),
-           py::kw_only(), py::arg("x"), py::arg("y"), py::arg("metadata_json") = std::string("{}"))
+           py::kw_only(), py::arg("x"), py::arg("y"), py::arg("metadata_json") = std::string("{}"),
+           "Args:\n"
+           "    x: the x-direction controller.\n"
+           "    y: the y-direction controller.\n"
+           "    metadata_json: a JSON object's text kept with the pair (what it was designed for).")
       .def_readwrite("x", &ControllerPair::x)
       .def_readwrite("y", &ControllerPair::y)
       .def_readonly("metadata_json", &ControllerPair::metadata)
-      .def("to_json", &controller_pair_to_json, py::kw_only(), py::arg("indent") = 2)
-      .def_static("from_json", &controller_pair_from_json, py::arg("text"), py::arg("source") = "")
-      .def_static("load", &load_controller_pair, py::arg("path"))
+      .def("to_json", &controller_pair_to_json, py::kw_only(), py::arg("indent") = 2,
+           "The pair file's text; indent: spaces (-1: one line).")
+      .def_static("from_json", &controller_pair_from_json, py::arg("text"), py::arg("source") = "",
+                  "Parses a pair file's text; `source` names it in errors.")
+      .def_static("load", &load_controller_pair, py::arg("path"), "Reads the pair file at `path`.")
       .def(
           "save", [](const ControllerPair& p, const std::string& path) { save_controller_pair(p, path); },
-          py::arg("path"))
+          py::arg("path"), "Writes the pair file to `path`, atomically.")
       .def(py::pickle([](const ControllerPair& p) { return controller_pair_to_json(p, -1); },
                       [](const std::string& s) { return controller_pair_from_json(s); }))
       .def("__repr__", [](const ControllerPair& p) {
@@ -259,7 +299,13 @@ void bind_control(py::module_& m) {
         return ideal_control(f, b, rc.data(), ec.data(), k);
       },
       py::kw_only(), py::arg("f"), py::arg("b"), py::arg("r"), py::arg("e"), py::arg("k"),
-      "eq. (5): u* = (-f + r_m^(n) + k^T e) / b");
+      "eq. (5): u* = (-f + r_m^(n) + k^T e) / b.\n\n"
+      "Args:\n"
+      "    f: f(q), the plant's drift at the state.\n"
+      "    b: b(q), the plant's input gain.\n"
+      "    r: r_m and its n derivatives (n + 1 values).\n"
+      "    e: the error and its n - 1 derivatives (n values).\n"
+      "    k: (k_1, ..., k_n) of eq. 5.");
   m.attr("CONTROLLER_FORMAT_VERSION") = kControllerFormatVersion;
 }
 

@@ -68,7 +68,20 @@ void bind_design(py::module_& m) {
            py::arg("max_inner_mfs") = dep.max_inner_mfs, py::arg("min_gap") = dep.min_gap,
            py::arg("input_gain_min") = dep.input_gain_min, py::arg("input_gain_max") = dep.input_gain_max,
            py::arg("output_gain_min") = dep.output_gain_min, py::arg("output_gain_max") = dep.output_gain_max,
-           py::arg("theta_limit") = dep.theta_limit, py::arg("log_gains") = dep.log_gains)
+           py::arg("theta_limit") = dep.theta_limit, py::arg("log_gains") = dep.log_gains,
+           "Args:\n"
+           "    structure: fixed (fixed_inner_mfs inner MFs per input) or variable (structural flags decide).\n"
+           "    fixed_inner_mfs: inner MFs per input with the fixed structure (3: 5 MFs in all).\n"
+           "    max_inner_mfs: inner MFs per input with the variable structure (4: 2 to 6 MFs).\n"
+           "    min_gap: the smallest distance between neighbouring peaks after decoding (scaled units).\n"
+           "    input_gain_min: the lower end of each input's scaling gain range (empty: default_gain_range).\n"
+           "    input_gain_max: the upper end of each input's range (empty: default_gain_range).\n"
+           "    output_gain_min: the lower end of the output gain g_u's range.\n"
+           "    output_gain_max: the upper end of g_u's range.\n"
+           "    theta_limit: singletons in [-theta_limit, theta_limit].\n"
+           "    log_gains: gains encoded as log10(gain) (they span decades).\n\n"
+           "Raises:\n"
+           "    ConfigError: a setting out of its range.")
       .def_readwrite("structure", &EncodingParams::structure)
       .def_readwrite("fixed_inner_mfs", &EncodingParams::fixed_inner_mfs)
       .def_readwrite("max_inner_mfs", &EncodingParams::max_inner_mfs)
@@ -81,12 +94,15 @@ void bind_design(py::module_& m) {
       .def_readwrite("log_gains", &EncodingParams::log_gains)
       .def("__repr__", [](const EncodingParams& p) { return repr(p); });
 
-  m.def("default_gain_range", &default_gain_range, py::arg("source"));
+  m.def("default_gain_range", &default_gain_range, py::arg("source"),
+        "The (min, max) scaling gain range of an input fed by `source` (an InputSource): error e [0.5, 20] 1/m,\n"
+        "reference velocity r_m' [1, 50] s/m, state q or reference r_m [0.02, 2] 1/m, else [0.1, 10].");
 
   py::class_<HarmonyEncoding>(m, "HarmonyEncoding",
                               "Z = [flags | centres | gains | singletons] (eq. 10, 18-19) and its decoding")
       .def(py::init<std::vector<control::InputSource>, EncodingParams>(), py::kw_only(), py::arg("inputs"),
-           py::arg("params") = EncodingParams{})
+           py::arg("params") = EncodingParams{},
+           "inputs: what feeds each fuzzy input (InputSource); params: the encoding's settings.")
       .def_property_readonly("params", &HarmonyEncoding::params)
       .def_property_readonly("inputs", &HarmonyEncoding::inputs)
       .def_property_readonly("input_count", &HarmonyEncoding::input_count)
@@ -104,8 +120,8 @@ void bind_design(py::module_& m) {
            py::arg("z"), "the fuzzy system of harmony z")
       .def("decode_controller", &HarmonyEncoding::decode_controller, py::arg("z"), py::arg("base"),
            "the controller of harmony z, everything else from base")
-      .def("encode", &HarmonyEncoding::encode, py::arg("system"))
-      .def("mf_counts", &HarmonyEncoding::mf_counts, py::arg("z"))
+      .def("encode", &HarmonyEncoding::encode, py::arg("system"), "The harmony of the TSSystem `system`.")
+      .def("mf_counts", &HarmonyEncoding::mf_counts, py::arg("z"), "The MFs present per input in harmony z.")
       .def("__repr__", [](const HarmonyEncoding& e) {
         return repr_call("HarmonyEncoding", {{"inputs", std::to_string(e.input_count()) + " inputs"},
                                              {"params", repr(e.params())},
@@ -166,9 +182,23 @@ void bind_design(py::module_& m) {
         py::arg("mf_count") = dap.mf_count, py::arg("error_range") = dap.error_range,
         py::arg("rate_range") = dap.rate_range, py::arg("state_range") = dap.state_range,
         py::arg("singletons") = dap.singletons,
-        base ? "the base controller a design replaces the fuzzy system of: axis_controller with zero singletons"
-             : "a controller for one robot axis q' = u (eq. 23): inputs, mf_count uniform MFs, gains 1 / range, "
-               "singletons at the ideal control (eq. 5) or zero, error dynamics k_1 = pole, nu, u_s settings");
+        base ? "The base controller a design replaces the fuzzy system of: axis_controller with zero singletons.\n"
+               "Its arguments are those of axis_controller (inputs, pole, adaptation_gain, adaptation_mode,\n"
+               "supervisory, v_bar, name, mf_count, error_range, rate_range, state_range, singletons)."
+             : "A controller for one robot axis q' = u (eq. 23).\n\n"
+               "Args:\n"
+               "    inputs: the fuzzy inputs (AxisInputs).\n"
+               "    pole: k_1 of the error dynamics [1/s].\n"
+               "    adaptation_gain: nu of eq. 9 (0: adaptation off).\n"
+               "    adaptation_mode: how eq. 9 is integrated.\n"
+               "    supervisory: whether u_s of eq. 8 acts.\n"
+               "    v_bar: V-bar of eq. 8.\n"
+               "    name: free text, kept in controller files.\n"
+               "    mf_count: uniform MFs per input.\n"
+               "    error_range: e mapped onto [-1, 1] [m] (gain 1 / range).\n"
+               "    rate_range: r_m' mapped onto [-1, 1] [m/s].\n"
+               "    state_range: q mapped onto [-1, 1] [m].\n"
+               "    singletons: where the singletons start (the ideal control of eq. 5, or zero).");
   }
 
   const TrainingPathParams dtp;
@@ -183,7 +213,18 @@ void bind_design(py::module_& m) {
            py::arg("fraction") = dtp.fraction, py::arg("segments") = dtp.segments,
            py::arg("max_curvature") = dtp.max_curvature, py::arg("goal_heading") = dtp.goal_heading,
            py::arg("goal_pull") = dtp.goal_pull, py::arg("replan_jump") = dtp.replan_jump,
-           py::arg("start_offset") = dtp.start_offset, py::arg("dt") = dtp.dt)
+           py::arg("start_offset") = dtp.start_offset, py::arg("dt") = dtp.dt,
+           "Args:\n"
+           "    speed: the robot's speed along the path [m/s].\n"
+           "    planned_length: the length of one planned path [m].\n"
+           "    fraction: the fraction of each planned path tracked before replanning (sect. 4.2).\n"
+           "    segments: planned paths (tracked fractions) in one reference.\n"
+           "    max_curvature: the largest path curvature [1/m].\n"
+           "    goal_heading: the direction of the goal [rad].\n"
+           "    goal_pull: curvature per radian of heading error turning the path toward the goal [1/m].\n"
+           "    replan_jump: the largest offset between a segment's end and the next one's start [m].\n"
+           "    start_offset: the robot starts this far behind the first point [m].\n"
+           "    dt: the sampling time [s].")
       .def_readwrite("speed", &TrainingPathParams::speed, "[m/s]")
       .def_readwrite("planned_length", &TrainingPathParams::planned_length, "[m]")
       .def_readwrite("fraction", &TrainingPathParams::fraction)
@@ -205,7 +246,9 @@ void bind_design(py::module_& m) {
              return TrainingPath{std::move(t), std::move(x), std::move(y), std::move(vx), std::move(vy), x0, y0};
            }),
            py::kw_only(), py::arg("t"), py::arg("x"), py::arg("y"), py::arg("vx"), py::arg("vy"), py::arg("x0"),
-           py::arg("y0"))
+           py::arg("y0"),
+           "t: the sample times [s] (>= 2); x, y: the reference positions [m]; vx, vy: their velocities\n"
+           "[m/s]; x0, y0: the robot's start [m].")
       .def_readonly("t", &TrainingPath::t)
       .def_readonly("x", &TrainingPath::x)
       .def_readonly("y", &TrainingPath::y)
@@ -220,13 +263,15 @@ void bind_design(py::module_& m) {
         return "TrainingPath(" + std::to_string(p.t.size()) + " samples, duration=" + pyrepr_double(p.duration()) + ")";
       });
   m.def("generate_training_path", &generate_training_path, py::arg("params") = TrainingPathParams{}, py::kw_only(),
-        py::arg("seed") = 0, "a reference pair like the image-plane planner's, for the seed");
+        py::arg("seed") = 0,
+        "A reference pair like the image-plane planner's: params, its settings; seed, the random seed.");
 
   py::class_<TrainingCase>(m, "TrainingCase", "One training reference with its simulation settings")
       .def(py::init([](sim::Reference r, sim::SimulationOptions o, double w) {
              return TrainingCase{r, o, w};
            }),
-           py::kw_only(), py::arg("reference"), py::arg("options"), py::arg("weight") = 1.0)
+           py::kw_only(), py::arg("reference"), py::arg("options"), py::arg("weight") = 1.0,
+           "reference: the sim.Reference tracked; options: its SimulationOptions; weight: its share of the cost.")
       .def_readwrite("reference", &TrainingCase::reference)
       .def_readwrite("options", &TrainingCase::options)
       .def_readwrite("weight", &TrainingCase::weight);
@@ -250,7 +295,13 @@ void bind_design(py::module_& m) {
       "Design of one controller as an optim.Problem: harmony -> controller -> simulations -> IAE")
       .def(py::init<control::AdaptiveFuzzyController, sim::Plant, std::vector<TrainingCase>, HarmonyEncoding,
                     Strategy>(),
-           py::kw_only(), py::arg("base"), py::arg("plant"), py::arg("cases"), py::arg("encoding"), py::arg("strategy"))
+           py::kw_only(), py::arg("base"), py::arg("plant"), py::arg("cases"), py::arg("encoding"), py::arg("strategy"),
+           "Args:\n"
+           "    base: the controller whose fuzzy system each harmony replaces.\n"
+           "    plant: the sim.Plant simulated.\n"
+           "    cases: the TrainingCase list (references and options).\n"
+           "    encoding: the HarmonyEncoding of the candidates.\n"
+           "    strategy: BA, HASBA-Con or HASBA-Pref (Strategy).")
       .def_property_readonly("encoding", &ControllerDesignProblem::encoding)
       .def_property_readonly("strategy", &ControllerDesignProblem::strategy)
       .def_property_readonly("base", &ControllerDesignProblem::base)
@@ -263,7 +314,8 @@ void bind_design(py::module_& m) {
             py::gil_scoped_release release;
             return p.evaluate_candidate(z, s ? *s : p.strategy());
           },
-          py::arg("z"), py::arg("strategy") = py::none())
+          py::arg("z"), py::arg("strategy") = py::none(),
+          "The CandidateEvaluation of harmony z under `strategy` (default: the problem's).")
       .def(
           "evaluate",
           [](const ControllerDesignProblem& p, Eigen::MatrixXd X) {
@@ -284,7 +336,7 @@ void bind_design(py::module_& m) {
             py::gil_scoped_release release;
             return p.training_iae(c);
           },
-          py::arg("controller"));
+          py::arg("controller"), "The weighted training IAE of `controller` over the cases.");
 
   py::class_<DesignResult>(m, "DesignResult", "A designed controller")
       .def_readonly("controller", &DesignResult::controller)
@@ -315,10 +367,17 @@ void bind_design(py::module_& m) {
         return design_controller(p, opt, run);
       },
       py::arg("problem"), py::arg("optimizer"), py::kw_only(), py::arg("seed") = 0, py::arg("threads") = 1,
-      py::arg("record_history") = true, "run the optimiser on the design problem and deliver the controller");
+      py::arg("record_history") = true,
+      "Runs the optimiser on the design problem and delivers the controller.\n\n"
+      "Args:\n"
+      "    problem: the ControllerDesignProblem.\n"
+      "    optimizer: the optim.Optimizer (DyHS, HS, IHS, GA, PSO).\n"
+      "    seed: the random seed.\n"
+      "    threads: threads evaluating the candidates (0: one per core).\n"
+      "    record_history: keep the optimiser's history in the result.");
 
-  m.def("strategy_from_string", &strategy_from_string, py::arg("name"));
-  m.def("structure_from_string", &structure_from_string, py::arg("name"));
+  m.def("strategy_from_string", &strategy_from_string, py::arg("name"), "The Strategy of that `name`.");
+  m.def("structure_from_string", &structure_from_string, py::arg("name"), "The Structure of that `name`.");
 }
 
 }  // namespace harmonav::python

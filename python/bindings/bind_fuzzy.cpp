@@ -83,21 +83,28 @@ void bind_fuzzy(py::module_& m) {
       .def_static("triangular", &Partition::triangular, py::kw_only(), py::arg("inner_peaks"),
                   py::arg("inner_flags") = std::vector<double>{},
                   "Outer peaks fixed at -1 and 1; inner peaks strictly increasing in (-1, 1); an inner MF is\n"
-                  "present when its flag is >= 0.5. Each present MF reaches the peaks of its present neighbours.")
+                  "present when its flag is >= 0.5. Each present MF reaches the peaks of its present neighbours.\n\n"
+                  "Args:\n"
+                  "    inner_peaks: the peaks of the inner MFs, strictly increasing in (-1, 1).\n"
+                  "    inner_flags: one structural flag per inner peak (>= 0.5: present); default: all present.")
       .def_static("uniform", &Partition::uniform, py::kw_only(), py::arg("mf_count"),
                   "mf_count evenly spaced triangular MFs on [-1, 1]")
-      .def_static("from_functions", &Partition::from_functions, py::kw_only(), py::arg("functions"))
+      .def_static("from_functions", &Partition::from_functions, py::kw_only(), py::arg("functions"),
+                  "A partition of any membership functions.\n\n"
+                  "Args:\n"
+                  "    functions: the MembershipFunction list, in order along the input.")
       .def_property_readonly("is_triangular", &Partition::is_triangular)
       .def_property_readonly("size", &Partition::size, "number of MFs, absent ones included")
       .def_property_readonly("active_count", &Partition::active_count)
-      .def("active", &Partition::active, py::arg("j"))
+      .def("active", &Partition::active, py::arg("j"), "Whether MF j (0-based, absent ones counted) is present.")
       .def_property_readonly("peaks", &Partition::peaks)
       .def_property_readonly("inner_peaks", &Partition::inner_peaks)
       .def_property_readonly("inner_flags", &Partition::inner_flags)
       .def_property_readonly("functions", &Partition::functions)
       .def("support", &Partition::support, py::arg("j"),
            "MF j as (left foot, peak, right foot), reaching the nearest present neighbours")
-      .def("membership", &Partition::membership, py::arg("j"), py::arg("x"))
+      .def("membership", &Partition::membership, py::arg("j"), py::arg("x"),
+           "The membership of x (a scaled input) in MF j (0-based); 0 for an absent MF.")
       .def(
           "membership",
           [](const Partition& p, int j, const Eigen::Ref<const Eigen::ArrayXd>& x) {
@@ -105,7 +112,7 @@ void bind_fuzzy(py::module_& m) {
             for (Eigen::Index i = 0; i < x.size(); ++i) out[i] = p.membership(j, x[i]);
             return out;
           },
-          py::arg("j"), py::arg("x"))
+          py::arg("j"), py::arg("x"), "The membership in MF j of every value of the array x.")
       .def(py::self == py::self)
       .def("__len__", &Partition::size)
       .def("__repr__", [](const Partition& p) { return repr(p); });
@@ -135,12 +142,15 @@ void bind_fuzzy(py::module_& m) {
       .def_property("singletons", &TSSystem::singletons, &TSSystem::set_singletons)
       .def_property_readonly("input_gains", &TSSystem::input_gains)
       .def_property_readonly("output_gain", &TSSystem::output_gain)
-      .def("rule_active", &TSSystem::rule_active, py::arg("rule"))
-      .def("rule_antecedents", &TSSystem::rule_antecedents, py::arg("rule"))
-      .def("rule_index", &TSSystem::rule_index, py::arg("mf_indices"))
+      .def("rule_active", &TSSystem::rule_active, py::arg("rule"),
+           "Whether rule number `rule` (row-major) has only present MFs in its antecedents.")
+      .def("rule_antecedents", &TSSystem::rule_antecedents, py::arg("rule"),
+           "The MF index of each input in rule number `rule` (row-major, the first input slowest).")
+      .def("rule_index", &TSSystem::rule_index, py::arg("mf_indices"),
+           "The number of the rule with these antecedents; mf_indices: one MF index per input.")
       .def(
           "evaluate", [](const TSSystem& s, const Eigen::Ref<const Eigen::VectorXd>& x) { return s.evaluate(x); },
-          py::arg("x"), "u_c at one input vector")
+          py::arg("x"), "u_c at one input vector x (one raw value per input).")
       .def(
           "basis",
           [](const TSSystem& s, const Eigen::Ref<const Eigen::VectorXd>& x) {
@@ -148,7 +158,7 @@ void bind_fuzzy(py::module_& m) {
             s.evaluate(x, xi);
             return xi;
           },
-          py::arg("x"), "the normalised firing strengths xi (one per rule, eq. 7)")
+          py::arg("x"), "The normalised firing strengths xi (one per rule, eq. 7) at the input vector x.")
       .def(
           "evaluate_many",
           [](const TSSystem& s, const Eigen::Ref<const RowMatrix>& X) {
@@ -162,10 +172,14 @@ void bind_fuzzy(py::module_& m) {
             }
             return out;
           },
-          py::arg("x"), "u_c at every row of an (m, inputs) array")
+          py::arg("x"), "u_c at every row of x, an (m, inputs) array (the GIL released).")
       .def("to_fis", &to_fis, py::kw_only(), py::arg("name") = "harmonav",
            py::arg("input_names") = std::vector<std::string>{}, py::arg("output_name") = "u",
-           "MATLAB .fis text (sugeno, prod, wtaver) taking raw inputs")
+           "MATLAB .fis text (sugeno, prod, wtaver) taking raw inputs.\n\n"
+           "Args:\n"
+           "    name: the [System] Name.\n"
+           "    input_names: one name per input (default in1, in2, ...).\n"
+           "    output_name: the output's name.")
       .def_static(
           "from_fis",
           [](const py::object& path_or_text) {

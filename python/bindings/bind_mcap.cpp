@@ -22,12 +22,27 @@ void bind_mcap(py::module_& m) {
                      "Writes an MCAP file: schemas, channels and chunked, indexed messages; the summary and\n"
                      "footer on close(). A context manager. Not thread-safe: one writer per thread.")
       .def(py::init<const std::string&, WriterParams>(), py::arg("path"),
-           py::arg_v("params", WriterParams{}, "WriterParams()"))
+           py::arg_v("params", WriterParams{}, "WriterParams()"),
+           "Opens (truncates) the file and writes the magic and the header.\n\n"
+           "Args:\n"
+           "    path: the file.\n"
+           "    params: the profile and when chunks are written out (WriterParams).\n\n"
+           "Raises:\n"
+           "    ConfigError: a file that cannot be written, naming the path.")
       .def("add_schema", &Writer::add_schema, py::kw_only(), py::arg("name"), py::arg("encoding"), py::arg("data"),
-           "a schema (name e.g. 'sensor_msgs/msg/Image', encoding 'ros2msg', its text); returns its id")
+           "Adds a schema; returns its id (>= 1).\n\n"
+           "Args:\n"
+           "    name: the message type, e.g. 'sensor_msgs/msg/Image'.\n"
+           "    encoding: the schema's encoding, e.g. 'ros2msg'.\n"
+           "    data: the schema's text (the .msg definition with its dependencies).")
       .def("add_channel", &Writer::add_channel, py::kw_only(), py::arg("topic"), py::arg("schema_id"),
            py::arg("message_encoding"), py::arg("metadata") = std::map<std::string, std::string>{},
-           "a channel on topic with a schema id and message encoding ('cdr'); returns its id")
+           "Adds a channel; returns its id.\n\n"
+           "Args:\n"
+           "    topic: the topic, e.g. '/camera/image'.\n"
+           "    schema_id: the id add_schema returned.\n"
+           "    message_encoding: the messages' encoding, e.g. 'cdr'.\n"
+           "    metadata: free key-value text kept with the channel.")
       .def(
           "write",
           [](Writer& w, std::uint16_t channel, std::uint64_t log_time, const py::bytes& data,
@@ -37,7 +52,13 @@ void bind_mcap(py::module_& m) {
                     publish_time ? *publish_time : UINT64_MAX);
           },
           py::arg("channel_id"), py::arg("log_time"), py::arg("data"), py::kw_only(),
-          py::arg("publish_time") = py::none(), "a message; times in nanoseconds")
+          py::arg("publish_time") = py::none(),
+          "Writes a message into the open chunk (written out and flushed when it is full).\n\n"
+          "Args:\n"
+          "    channel_id: the id add_channel returned.\n"
+          "    log_time: the log time [ns].\n"
+          "    data: the serialised message (CDR for ROS 2).\n"
+          "    publish_time: the publish time [ns] (default: log_time).")
       .def("flush", &Writer::flush, "writes the open chunk out")
       .def("close", &Writer::close, "finishes the file (summary, footer); idempotent")
       .def_property_readonly("message_count", &Writer::message_count)
@@ -63,7 +84,11 @@ void bind_mcap(py::module_& m) {
       "/camera/binary (sensor_msgs/Image, the looks that kept their frames), /path/planned and\n"
       "/path/tracked (nav_msgs/Path), /pose and, when simulated, /pose/true\n"
       "(geometry_msgs/PoseStamped), /wheels/command (std_msgs/Float64MultiArray, m/s) and\n"
-      "/wheels/encoders (std_msgs/Int32MultiArray, cumulative pulses). Returns the message count.");
+      "/wheels/encoders (std_msgs/Int32MultiArray, cumulative pulses). Returns the message count.\n\n"
+      "Args:\n"
+      "    result: the NavResult of Navigator.run (or of a PilotPolicy).\n"
+      "    path: the file to write.\n"
+      "    simulated: also log /pose/true (the simulation's true pose).");
 }
 
 }  // namespace harmonav::python

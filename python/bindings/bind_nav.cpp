@@ -76,8 +76,9 @@ void bind_nav(py::module_& m) {
       .field("stripes", &Obstacle::stripes)
       .field("motion", &Obstacle::motion)
       .done()
-      .def("position_at", &Obstacle::position_at, py::arg("t"))
-      .def("distance", &Obstacle::distance, py::arg("point"), py::arg("t") = 0.0);
+      .def("position_at", &Obstacle::position_at, py::arg("t"), "The obstacle's centre at the time t [s] (its motion).")
+      .def("distance", &Obstacle::distance, py::arg("point"), py::arg("t") = 0.0,
+           "The distance [m] from the floor point (x, y) to the obstacle's outline at the time t [s] (< 0 inside).");
   ParamsBinder<FloorStyle>(m, "FloorStyle", "Floor texture")
       .field("colour", &FloorStyle::colour)
       .field("colour2", &FloorStyle::colour2)
@@ -95,17 +96,23 @@ void bind_nav(py::module_& m) {
       .field("sky", &World::sky)
       .field("reference_path_length", &World::reference_path_length, "[m] (NaN: unknown)")
       .done()
-      .def("clearance", &World::clearance, py::arg("point"), py::arg("t") = 0.0)
-      .def("nearest", &World::nearest, py::arg("point"), py::arg("t") = 0.0)
+      .def("clearance", &World::clearance, py::arg("point"), py::arg("t") = 0.0,
+           "The distance [m] from the floor point (x, y) to the nearest obstacle at the time t [s].")
+      .def("nearest", &World::nearest, py::arg("point"), py::arg("t") = 0.0,
+           "The index of the obstacle nearest the floor point (x, y) at the time t [s] (-1: none).")
       .def("bounds", &World::bounds)
       .def(
-          "to_json", [](const World& w, int indent) { return world_to_json(w, indent); }, py::arg("indent") = 2)
+          "to_json", [](const World& w, int indent) { return world_to_json(w, indent); }, py::arg("indent") = 2,
+          "The world file's text (format harmonav.world); indent: spaces (-1: one line).")
       .def(
-          "save", [](const World& w, const std::string& path) { save_world(w, path); }, py::arg("path"));
-  m.def("world_from_json", &world_from_json, py::arg("text"), py::arg("source") = "");
-  m.def("load_world", &load_world, py::arg("path"));
-  m.def("world_to_json", &world_to_json, py::arg("world"), py::arg("indent") = 2);
-  m.def("save_world", &save_world, py::arg("world"), py::arg("path"));
+          "save", [](const World& w, const std::string& path) { save_world(w, path); }, py::arg("path"),
+          "Writes the world file to `path`.");
+  m.def("world_from_json", &world_from_json, py::arg("text"), py::arg("source") = "",
+        "A world from a world file's text (harmonav or BARN format); `source` names it in errors.");
+  m.def("load_world", &load_world, py::arg("path"), "Reads the world file at `path` (harmonav or BARN format).");
+  m.def("world_to_json", &world_to_json, py::arg("world"), py::arg("indent") = 2,
+        "The world file's text of `world`; indent: spaces (-1: one line).");
+  m.def("save_world", &save_world, py::arg("world"), py::arg("path"), "Writes `world` to the file `path`.");
 
   ParamsBinder<RenderParams>(m, "RenderParams", "The simulated camera")
       .field("noise_std", &RenderParams::noise_std)
@@ -118,7 +125,8 @@ void bind_nav(py::module_& m) {
       .done();
   py::class_<Renderer>(m, "Renderer", "Renders the robot camera's view of a world")
       .def(py::init<std::shared_ptr<const vision::CameraModel>, RenderParams>(), py::arg("camera"),
-           py::arg_v("params", RenderParams{}, "RenderParams()"))
+           py::arg_v("params", RenderParams{}, "RenderParams()"),
+           "camera: the model rendered through; params: noise, lighting, range and seed (RenderParams).")
       .def(
           "render",
           [](Renderer& r, const World& w, const sim::Pose& pose, double t) {
@@ -132,8 +140,10 @@ void bind_nav(py::module_& m) {
             if (!ok) throw ConfigError("pose", "must be finite");
             return out;
           },
-          py::arg("world"), py::arg("pose"), py::arg("t") = 0.0, "BGR frame (H x W x 3 uint8)")
-      .def_static("floor_colour", &Renderer::floor_colour, py::arg("style"), py::arg("x"), py::arg("y"));
+          py::arg("world"), py::arg("pose"), py::arg("t") = 0.0,
+          "The BGR frame (H x W x 3 uint8) of `world` seen from the robot's `pose` at the time t [s].")
+      .def_static("floor_colour", &Renderer::floor_colour, py::arg("style"), py::arg("x"), py::arg("y"),
+                  "The colour of the floor of FloorStyle `style` at the floor point (x, y) [m].");
 
   ParamsBinder<FloorMapParams>(m, "FloorMapParams", "The floor map accumulated from frames")
       .field("resolution", &FloorMapParams::resolution, "[m]")
@@ -148,14 +158,17 @@ void bind_nav(py::module_& m) {
       .done();
   py::class_<FloorMap>(m, "FloorMap", "Floor map from camera frames (the map-update stage)")
       .def(py::init<const Eigen::Vector4d&, std::shared_ptr<const vision::CameraModel>, FloorMapParams>(),
-           py::arg("area"), py::arg("camera"), py::arg_v("params", FloorMapParams{}, "FloorMapParams()"))
+           py::arg("area"), py::arg("camera"), py::arg_v("params", FloorMapParams{}, "FloorMapParams()"),
+           "area: (x_min, y_min, x_max, y_max) [m] the map covers at first; camera: the model the frames come\n"
+           "through; params: resolution, range and the evidence of each frame (FloorMapParams).")
       .def(
           "integrate",
           [](FloorMap& fm, const py::array& binary, const sim::Pose& pose) {
             const cv::Mat in = image_view(binary, "binary", false);
             if (!fm.integrate(in, pose)) throw ConfigError("binary", "must match the camera's size; pose finite");
           },
-          py::arg("binary"), py::arg("pose"))
+          py::arg("binary"), py::arg("pose"),
+          "Adds a binary image (the pipeline's, the camera's size) seen from the robot's `pose`.")
       .def_property_readonly("log_odds",
                              [](const FloorMap& fm) {
                                const cv::Mat& l = fm.log_odds();
@@ -167,8 +180,9 @@ void bind_nav(py::module_& m) {
       .def_property_readonly("seen", [](const FloorMap& fm) { return to_array(fm.seen()); })
       .def_property_readonly("origin", &FloorMap::origin)
       .def_property_readonly("resolution", [](const FloorMap& fm) { return fm.params().resolution; })
-      .def("occupied", &FloorMap::occupied, py::arg("point"))
-      .def("clearance", &FloorMap::clearance, py::arg("point"));
+      .def("occupied", &FloorMap::occupied, py::arg("point"), "Whether the floor point (x, y) [m] is mapped occupied.")
+      .def("clearance", &FloorMap::clearance, py::arg("point"),
+           "The distance [m] from the floor point (x, y) to the nearest occupied cell.");
   ParamsBinder<GridPlannerParams>(m, "GridPlannerParams", "A* on the floor map: the costs of a path")
       .field("unknown_cost", &GridPlannerParams::unknown_cost, "extra cost per metre through cells never seen")
       .field("clearance_cost", &GridPlannerParams::clearance_cost)
@@ -176,7 +190,8 @@ void bind_nav(py::module_& m) {
       .field("partial_progress", &GridPlannerParams::partial_progress, "[m]")
       .done();
   py::class_<GridPlanner>(m, "GridPlanner", "A* on a floor map (8-connected, inflated obstacles)")
-      .def(py::init<GridPlannerParams>(), py::arg_v("params", GridPlannerParams{}, "GridPlannerParams()"))
+      .def(py::init<GridPlannerParams>(), py::arg_v("params", GridPlannerParams{}, "GridPlannerParams()"),
+           "params: the costs of a path (GridPlannerParams).")
       .def_property_readonly("params", &GridPlanner::params)
       .def(
           "plan",
@@ -184,7 +199,8 @@ void bind_nav(py::module_& m) {
             return points(g.plan(fm, a, b, inflation));
           },
           py::arg("map"), py::arg("start"), py::arg("goal"), py::arg("inflation"),
-          "path (n x 2) [m] from start to goal on the map; empty without one");
+          "The path (n x 2) [m] from start to goal on the FloorMap `map`, kept `inflation` [m] off\n"
+          "obstacles; empty without one.");
 
   py::enum_<PlannerKind>(m, "PlannerKind")
       .value("image", PlannerKind::image)
@@ -354,7 +370,9 @@ void bind_nav(py::module_& m) {
           "    NavResult: the outcome, metrics (IAE, path length, clearance, BARN score), the step log\n"
           "    (steps) and each look (looks_log).\n\n"
           "Releases the GIL: runs in threads go in parallel.");
-  m.def("barn_score", &barn_score, py::arg("success"), py::arg("time"), py::arg("optimal_time"));
+  m.def("barn_score", &barn_score, py::arg("success"), py::arg("time"), py::arg("optimal_time"),
+        "The BARN score success * t_opt / clip(t, 2 t_opt, 8 t_opt): success (reached the goal), time [s]\n"
+        "of the run, optimal_time t_opt [s].");
 
   ParamsBinder<RobotSetup>(m, "RobotSetup", "A robot as it is built (robot file, format harmonav.robot)")
       .field("name", &RobotSetup::name)
@@ -370,15 +388,17 @@ void bind_nav(py::module_& m) {
       .field("flush_frames", &RobotSetup::flush_frames)
       .done()
       .def("apply", &RobotSetup::apply, py::arg("config"),
-           "fills the wheel, servo, odometry and footprint parts and v_ref of a configuration")
+           "Fills the wheel, servo, odometry and footprint parts and v_ref of the NavConfig `config`.")
       .def("differences", &RobotSetup::differences, py::arg("other"),
            "the fields in which two robots differ, as 'field: this vs other'")
       .def(
           "to_json", [](const RobotSetup& r, int indent) { return robot_setup_to_json(r, indent); },
-          py::arg("indent") = 2);
-  m.def("robot_setup_from_json", &robot_setup_from_json, py::arg("text"), py::arg("source") = "");
-  m.def("load_robot_setup", &load_robot_setup, py::arg("path"), "reads a robot file (format harmonav.robot)");
-  m.def("robot_of", &robot_of, py::arg("config"), "the robot a navigation configuration drives");
+          py::arg("indent") = 2, "The robot file's text; indent: spaces (-1: one line).");
+  m.def("robot_setup_from_json", &robot_setup_from_json, py::arg("text"), py::arg("source") = "",
+        "A robot from a robot file's text; `source` names it in errors.");
+  m.def("load_robot_setup", &load_robot_setup, py::arg("path"),
+        "Reads the robot file (format harmonav.robot) at `path`.");
+  m.def("robot_of", &robot_of, py::arg("config"), "The robot the navigation configuration `config` drives.");
   m.def("config_for", &config_for, py::arg("robot"),
         "The navigation set-up of harmonav::nav::config_for for a robot (Python: nav.default_config(robot=...))");
 
@@ -389,7 +409,12 @@ void bind_nav(py::module_& m) {
              return PairSettings{sampling_time, reference_speed, first_step_rate, std::move(robot)};
            }),
            py::kw_only(), py::arg("sampling_time") = py::none(), py::arg("reference_speed") = py::none(),
-           py::arg("first_step_rate") = py::none(), py::arg("robot") = py::none())
+           py::arg("first_step_rate") = py::none(), py::arg("robot") = py::none(),
+           "Args:\n"
+           "    sampling_time: Delta t of the design [s].\n"
+           "    reference_speed: the speed of the training references [m/s].\n"
+           "    first_step_rate: whether the training references had their rate at each path's first step.\n"
+           "    robot: the RobotSetup the pair was designed for.")
       .def_readwrite("sampling_time", &PairSettings::sampling_time, "Delta t of the design [s]")
       .def_readwrite("reference_speed", &PairSettings::reference_speed, "speed of the training references [m/s]")
       .def_readwrite("first_step_rate", &PairSettings::first_step_rate,
@@ -407,13 +432,14 @@ void bind_nav(py::module_& m) {
                                : std::string("None")}});
       });
   m.def("settings_from_metadata", &settings_from_metadata, py::arg("metadata_json"),
-        "sampling_time and reference_speed of a metadata JSON object");
+        "The PairSettings in a pair's metadata: metadata_json, the JSON object's text.");
   m.def("pair_settings", &pair_settings, py::arg("pair"),
         "sampling_time and reference_speed from the pair's metadata (or the x controller's)");
   m.def("base_config", &default_config, py::arg("robot_width"),
-        "The set-up of harmonav::nav::default_config for a robot of this width (Python: nav.default_config)");
+        "The set-up of harmonav::nav::default_config for a robot robot_width [m] wide (Python: nav.default_config)");
   m.def("robot_mismatch", &robot_mismatch, py::arg("settings"), py::arg("config"),
-        "'' when the pair was designed for the robot `config` drives (or does not say), else what differs");
+        "'' when the pair of these PairSettings `settings` was designed for the robot `config` drives (or\n"
+        "does not say), else what differs");
   m.def("apply_pair_settings", &apply_pair_settings, py::arg("pair"), py::arg("config"),
         "sets config.loop.dt, config.loop.speed (and auto_speed off) and config.track.first_step_rate from the "
         "pair's metadata; returns what was applied");

@@ -123,7 +123,7 @@ void bind_nav_platform(py::module_& m) {
            "    (frame, outcome, message): the BGR frame (H x W x 3 uint8), or None with the\n"
            "    outcome and message that end the run (a non-finite pose).")
       .def("drive", &OwnedSimulatedPlatform::drive, py::arg("wheels"), py::arg("duration"),
-           "Holds the wheel speeds (robot.WheelSpeeds, [m/s]) for `duration` [s] (eq. 1, loop.substeps\n"
+           "Holds `wheels`, the wheel speeds (robot.WheelSpeeds, [m/s]), for `duration` [s] (eq. 1, loop.substeps\n"
            "RK4 steps, the footprint checked after each).\n\n"
            "Returns:\n"
            "    DriveResult: ok False on a collision (outcome collision), the encoder increments.\n\n"
@@ -277,7 +277,9 @@ void bind_nav_platform(py::module_& m) {
               throw std::runtime_error(e.what());
             }
           },
-          py::arg("answer"), "Answers the call handed out by next_call (RuntimeError when there is none).")
+          py::arg("answer"),
+          "Answers the call handed out by next_call with `answer`, the CallAnswer of the platform\n"
+          "(RuntimeError when there is none).")
       .def("close", &SteppedPilot::close, py::call_guard<py::gil_scoped_release>(),
            "Ends the run (the call waiting fails with Outcome.stopped) and waits for its thread.")
       .def_property_readonly("finished", &SteppedPilot::finished)

@@ -137,6 +137,18 @@ void def_termination(Cls& cls) {
       .def_readwrite("max_evaluations", &T::max_evaluations, "evaluation budget (0: none)");
 }
 
+//! The Args lines of the termination settings every optimiser takes.
+const char* const kTerminationArgs =
+    "    iterations: iter_max, the iterations to run; also the horizon of every schedule\n"
+    "        (HMCR, PAR, bw, inertia rise or fall over it).\n"
+    "    target_cost: stop once the best cost is <= this (default: -inf, never).\n"
+    "    max_seconds: stop after this much wall-clock time [s] (default: inf, no limit).\n"
+    "    max_evaluations: stop once this many cost evaluations are spent (0: no limit).\n\n"
+    "Raises:\n"
+    "    ConfigError: a setting out of its range, naming the field and the value.";
+
+std::string with_termination(const std::string& head) { return head + kTerminationArgs; }
+
 template <class Opt>
 void def_optimizer_common(py::class_<Opt, Optimizer>& cls) {
   cls.def_property_readonly("params", &Opt::params);
@@ -151,12 +163,23 @@ void bind_optim(py::module_& m) {
              b.validate();
              return b;
            }),
-           py::kw_only(), py::arg("lower"), py::arg("upper"))
-      .def_static("uniform", &Bounds::uniform, py::kw_only(), py::arg("dimension"), py::arg("lower"), py::arg("upper"))
+           py::kw_only(), py::arg("lower"), py::arg("upper"),
+           "The box lower <= x <= upper.\n\n"
+           "Args:\n"
+           "    lower: the lower bound of each variable (d,).\n"
+           "    upper: the upper bound of each variable (d,), each >= its lower bound.\n\n"
+           "Raises:\n"
+           "    ConfigError: empty bounds, of different lengths, non-finite, or a lower above its upper.")
+      .def_static("uniform", &Bounds::uniform, py::kw_only(), py::arg("dimension"), py::arg("lower"), py::arg("upper"),
+                  "The same bounds for every variable.\n\n"
+                  "Args:\n"
+                  "    dimension: the number of variables d.\n"
+                  "    lower: every variable's lower bound.\n"
+                  "    upper: every variable's upper bound.")
       .def_readonly("lower", &Bounds::lower)
       .def_readonly("upper", &Bounds::upper)
       .def_property_readonly("dimension", &Bounds::dimension)
-      .def("contains", &Bounds::contains, py::arg("x"))
+      .def("contains", &Bounds::contains, py::arg("x"), "Whether the point x (d,) lies in the box.")
       .def("__repr__", [](const Bounds& b) {
         return repr_call("Bounds", {{"lower", repr_vector(b.lower)}, {"upper", repr_vector(b.upper)}});
       });
@@ -185,7 +208,14 @@ void bind_optim(py::module_& m) {
                                  "A problem whose cost is a Python function: f(X) of an (m, d) array returning m "
                                  "costs (batch=True) or f(x) of one (d,) array returning a float")
       .def(py::init<Bounds, py::function, bool, std::string>(), py::kw_only(), py::arg("bounds"), py::arg("cost"),
-           py::arg("batch") = false, py::arg("name") = "function");
+           py::arg("batch") = false, py::arg("name") = "function",
+           "A problem over `bounds` with a Python cost.\n\n"
+           "Args:\n"
+           "    bounds: the box (Bounds).\n"
+           "    cost: f(X) of an (m, d) array returning m costs (batch=True), or f(x) of one (d,) array\n"
+           "        returning a float (batch=False); called with the GIL, one candidate or batch at a time.\n"
+           "    batch: whether cost takes a batch of candidates.\n"
+           "    name: the problem's name (in results and reprs).");
 
   py::enum_<TestFunction>(m, "TestFunction", "Standard test functions (global minimum 0)")
       .value("sphere", TestFunction::sphere)
@@ -193,12 +223,21 @@ void bind_optim(py::module_& m) {
       .value("rastrigin", TestFunction::rastrigin)
       .value("griewank", TestFunction::griewank)
       .value("ackley", TestFunction::ackley);
-  m.def("default_bounds", &default_bounds, py::arg("function"), py::arg("dimension"));
+  m.def("default_bounds", &default_bounds, py::arg("function"), py::arg("dimension"),
+        "The usual search box of a test function (e.g. [-5.12, 5.12] for rastrigin).\n\n"
+        "Args:\n"
+        "    function: the TestFunction.\n"
+        "    dimension: the number of variables d.");
 
   py::class_<TestProblem, Problem>(m, "TestProblem", "A standard test function at any dimension")
       .def(
           py::init([](TestFunction f, int d, std::optional<Bounds> b) { return TestProblem(f, d, b ? *b : Bounds()); }),
-          py::kw_only(), py::arg("function"), py::arg("dimension"), py::arg("bounds") = py::none())
+          py::kw_only(), py::arg("function"), py::arg("dimension"), py::arg("bounds") = py::none(),
+          "A test function as a problem.\n\n"
+          "Args:\n"
+          "    function: the TestFunction.\n"
+          "    dimension: the number of variables d (>= 1).\n"
+          "    bounds: the search box (default: default_bounds(function, dimension)).")
       .def_property_readonly("function", &TestProblem::function)
       .def("__repr__", [](const TestProblem& p) {
         return repr_call("TestProblem", {{"function", "TestFunction." + to_string(p.function())},
@@ -302,7 +341,15 @@ void bind_optim(py::module_& m) {
          py::kw_only(), py::arg("memory_size") = dhs.memory_size, py::arg("hmcr") = dhs.hmcr, py::arg("par") = dhs.par,
          py::arg("bandwidth") = dhs.bandwidth, py::arg("iterations") = dt.iterations,
          py::arg("target_cost") = dt.target_cost, py::arg("max_seconds") = dt.max_seconds,
-         py::arg("max_evaluations") = dt.max_evaluations)
+         py::arg("max_evaluations") = dt.max_evaluations,
+         with_termination("Harmony search with the given settings (eq. 11-14).\n\n"
+                          "Args:\n"
+                          "    memory_size: HMS, the harmonies in the memory (>= 1).\n"
+                          "    hmcr: HMCR, the probability of taking a variable from the memory, in [0, 1].\n"
+                          "    par: PAR, the probability of pitch-adjusting a value taken from the memory, in [0, 1].\n"
+                          "    bandwidth: bw, the pitch adjustment's largest step, as a fraction of each\n"
+                          "        variable's range (upper - lower).\n")
+             .c_str())
       .def("__repr__", [](const HS& o) {
         const auto& p = o.params();
         return "HS(memory_size=" + std::to_string(p.memory_size) + ", hmcr=" + pyrepr_double(p.hmcr) +
@@ -338,9 +385,20 @@ void bind_optim(py::module_& m) {
           py::arg("par_min") = dihs.par_min, py::arg("par_max") = dihs.par_max,
           py::arg("bandwidth_min") = dihs.bandwidth_min, py::arg("bandwidth_max") = dihs.bandwidth_max,
           py::arg("iterations") = dt.iterations, py::arg("target_cost") = dt.target_cost,
-          py::arg("max_seconds") = dt.max_seconds, py::arg("max_evaluations") = dt.max_evaluations)
-      .def("par_at", &IHS::par_at, py::arg("g"), "eq. (15)")
-      .def("bandwidth_at", &IHS::bandwidth_at, py::arg("g"), "eq. (16)")
+          py::arg("max_seconds") = dt.max_seconds, py::arg("max_evaluations") = dt.max_evaluations,
+          with_termination("Improved harmony search with the given settings (eq. 15-16).\n\n"
+                           "Args:\n"
+                           "    memory_size: HMS, the harmonies in the memory (>= 1).\n"
+                           "    hmcr: HMCR, the probability of taking a variable from the memory, in [0, 1].\n"
+                           "    par_min: PAR at the first iteration; it rises linearly to par_max (eq. 15).\n"
+                           "    par_max: PAR at the last iteration.\n"
+                           "    bandwidth_min: bw at the last iteration, as a fraction of each variable's range;\n"
+                           "        bw falls exponentially from bandwidth_max to it (eq. 16).\n"
+                           "    bandwidth_max: bw at the first iteration, as a fraction of each variable's range.\n")
+              .c_str())
+      .def("par_at", &IHS::par_at, py::arg("g"), "PAR at iteration g (eq. 15); g: the iteration, 0 to iterations.")
+      .def("bandwidth_at", &IHS::bandwidth_at, py::arg("g"),
+           "bw at iteration g (eq. 16), a fraction of each variable's range; g: the iteration, 0 to iterations.")
       .def("__repr__", [](const IHS& o) {
         const auto& p = o.params();
         return "IHS(memory_size=" + std::to_string(p.memory_size) + ", hmcr=" + pyrepr_double(p.hmcr) +
@@ -393,12 +451,14 @@ void bind_optim(py::module_& m) {
            "    par_max: PAR at the last iteration.\n"
            "    bandwidth: bw, the pitch adjustment's step, relative to each variable's range.\n"
            "    merge: how an iteration's new harmonies enter the memory (MergeRule).\n"
-           "    iterations: improvisations (iterations) to run.\n"
+           "    iterations: improvisations (iterations) to run; also the horizon of the HMCR and PAR schedules.\n"
            "    target_cost: stop when the best cost reaches it.\n"
            "    max_seconds: stop after this much wall-clock time [s] (default: no limit).\n"
-           "    max_evaluations: stop after this many cost evaluations (0: no limit).")
-      .def("hmcr_at", &DyHS::hmcr_at, py::arg("g"), "eq. (17)")
-      .def("par_at", &DyHS::par_at, py::arg("g"), "eq. (17)")
+           "    max_evaluations: stop after this many cost evaluations (0: no limit).\n\n"
+           "Raises:\n"
+           "    ConfigError: a setting out of its range, naming the field and the value.")
+      .def("hmcr_at", &DyHS::hmcr_at, py::arg("g"), "HMCR at iteration g (eq. 17); g: the iteration, 0 to iterations.")
+      .def("par_at", &DyHS::par_at, py::arg("g"), "PAR at iteration g (eq. 17); g: the iteration, 0 to iterations.")
       .def("__repr__", [](const DyHS& o) {
         const auto& p = o.params();
         return "DyHS(memory_size=" + std::to_string(p.memory_size) + ", hmcr_min=" + pyrepr_double(p.hmcr_min) +
@@ -440,7 +500,19 @@ void bind_optim(py::module_& m) {
          py::arg("crossover_eta") = dga.crossover_eta, py::arg("mutation_rate") = dga.mutation_rate,
          py::arg("mutation_eta") = dga.mutation_eta, py::arg("elite_count") = dga.elite_count,
          py::arg("iterations") = dt.iterations, py::arg("target_cost") = dt.target_cost,
-         py::arg("max_seconds") = dt.max_seconds, py::arg("max_evaluations") = dt.max_evaluations)
+         py::arg("max_seconds") = dt.max_seconds, py::arg("max_evaluations") = dt.max_evaluations,
+         with_termination("A real-coded genetic algorithm with the given settings.\n\n"
+                          "Args:\n"
+                          "    population_size: individuals per generation (>= 2).\n"
+                          "    tournament_size: individuals drawn for each tournament (1 to population_size).\n"
+                          "    crossover_rate: probability that a pair of parents is crossed (SBX), in [0, 1].\n"
+                          "    crossover_eta: SBX distribution index eta_c (larger: children nearer their parents).\n"
+                          "    mutation_rate: per-variable probability of polynomial mutation, in [0, 1];\n"
+                          "        < 0 (the default): 1 / dimension.\n"
+                          "    mutation_eta: polynomial mutation distribution index eta_m (larger: smaller steps).\n"
+                          "    elite_count: the best individuals carried over unchanged each generation\n"
+                          "        (0 to population_size - 1).\n")
+             .c_str())
       .def("__repr__", [](const GA& o) {
         const auto& p = o.params();
         return "GA(population_size=" + std::to_string(p.population_size) +
@@ -481,8 +553,20 @@ void bind_optim(py::module_& m) {
           py::arg("inertia_min") = dpso.inertia_min, py::arg("cognitive") = dpso.cognitive,
           py::arg("social") = dpso.social, py::arg("velocity_clamp") = dpso.velocity_clamp,
           py::arg("iterations") = dt.iterations, py::arg("target_cost") = dt.target_cost,
-          py::arg("max_seconds") = dt.max_seconds, py::arg("max_evaluations") = dt.max_evaluations)
-      .def("inertia_at", &PSO::inertia_at, py::arg("g"))
+          py::arg("max_seconds") = dt.max_seconds, py::arg("max_evaluations") = dt.max_evaluations,
+          with_termination(
+              "Particle swarm optimisation with the given settings.\n\n"
+              "Args:\n"
+              "    swarm_size: particles (>= 1).\n"
+              "    inertia_max: inertia weight w at the first iteration; it falls linearly to inertia_min.\n"
+              "    inertia_min: inertia weight at the last iteration.\n"
+              "    cognitive: c1, the pull toward each particle's own best.\n"
+              "    social: c2, the pull toward the swarm's best.\n"
+              "    velocity_clamp: v_max, the largest velocity, as a fraction of each variable's range.\n")
+              .c_str())
+      .def("inertia_at", &PSO::inertia_at, py::arg("g"),
+           "The inertia weight at iteration g (linear from inertia_max to inertia_min); g: the iteration, 0 to "
+           "iterations.")
       .def("__repr__", [](const PSO& o) {
         const auto& p = o.params();
         return "PSO(swarm_size=" + std::to_string(p.swarm_size) + ", inertia_max=" + pyrepr_double(p.inertia_max) +

@@ -99,7 +99,8 @@ void bind_protocol(py::module_& m) {
             encode(type, seq, reinterpret_cast<const std::uint8_t*>(p.data()), static_cast<std::uint8_t>(p.size()));
         return to_bytes(b);
       },
-      py::arg("type"), py::arg("seq"), py::arg("payload") = py::bytes(), "one complete frame");
+      py::arg("type"), py::arg("seq"), py::arg("payload") = py::bytes(),
+      "One complete frame (docs/protocol.md): type (Type), seq the sequence number (0-255), payload its bytes.");
   m.def(
       "encode_set_speed",
       [](std::uint8_t seq, int left, int right) {
@@ -107,10 +108,11 @@ void bind_protocol(py::module_& m) {
         require(right >= HMV_SPEED_MIN && right <= HMV_SPEED_MAX, "right", "must be in -500..500 [us]");
         return to_bytes(encode_set_speed(seq, static_cast<std::int16_t>(left), static_cast<std::int16_t>(right)));
       },
-      py::arg("seq"), py::arg("left"), py::arg("right"));
+      py::arg("seq"), py::arg("left"), py::arg("right"),
+      "A SET_SPEED frame: seq the sequence number, left and right the pulse offsets [us] (-500..500).");
   m.def(
       "encode_servo_power", [](std::uint8_t seq, bool on) { return to_bytes(encode_servo_power(seq, on)); },
-      py::arg("seq"), py::arg("on"));
+      py::arg("seq"), py::arg("on"), "A SERVO_POWER frame: seq the sequence number, on the power (True: on).");
   m.def(
       "encode_set_timeout",
       [](std::uint8_t seq, int ms) {
@@ -118,7 +120,8 @@ void bind_protocol(py::module_& m) {
                 "must be in 20..60000 [ms]");
         return to_bytes(encode_set_timeout(seq, static_cast<std::uint16_t>(ms)));
       },
-      py::arg("seq"), py::arg("timeout_ms"));
+      py::arg("seq"), py::arg("timeout_ms"),
+      "A SET_TIMEOUT frame: seq the sequence number, timeout_ms the command timeout [ms] (20..60000).");
 
   py::class_<Parser>(m, "Parser",
                      "The firmware's byte-at-a-time frame parser: drops and counts corrupted, truncated and\n"
@@ -136,7 +139,7 @@ void bind_protocol(py::module_& m) {
             }
             return out;
           },
-          py::arg("data"), "push bytes; returns the frames completed by them")
+          py::arg("data"), "Pushes the bytes `data`; returns the frames completed by them.")
       .def(
           "flush",
           [](Parser& p) {
@@ -153,15 +156,15 @@ void bind_protocol(py::module_& m) {
   m.def(
       "decode_version",
       [](const Frame& f) { return version_tuple(decode_or_throw<Version>(f, hmv_decode_version, "VERSION")); },
-      py::arg("frame"), "(protocol, fw_major, fw_minor, transports, boot_id)");
+      py::arg("frame"), "(protocol, fw_major, fw_minor, transports, boot_id) of a VERSION `frame`.");
   m.def(
       "decode_encoders",
       [](const Frame& f) { return encoders_tuple(decode_or_throw<Encoders>(f, hmv_decode_encoders, "ENCODERS")); },
-      py::arg("frame"), "(left, right, timestamp_us, boot_id)");
+      py::arg("frame"), "(left, right, timestamp_us, boot_id) of an ENCODERS `frame`.");
   m.def(
       "decode_status",
       [](const Frame& f) { return status_dict(decode_or_throw<Status>(f, hmv_decode_status, "STATUS")); },
-      py::arg("frame"));
+      py::arg("frame"), "The fields of a STATUS `frame` as a dict.");
   m.def(
       "decode_ack",
       [](const Frame& f) {
@@ -169,16 +172,16 @@ void bind_protocol(py::module_& m) {
         if (hmv_decode_ack(&f, &t) != HMV_ERR_NONE) throw ConfigError("frame", "not a valid ACK frame");
         return t;
       },
-      py::arg("frame"), "the acknowledged request type");
+      py::arg("frame"), "The request type an ACK `frame` acknowledges.");
   m.def(
       "decode_error",
       [](const Frame& f) {
         const auto e = decode_or_throw<hmv_error_t>(f, hmv_decode_error, "ERROR");
         return py::make_tuple(e.code, e.request_type);
       },
-      py::arg("frame"), "(code, request_type)");
-  m.def("type_name", &type_name, py::arg("type"));
-  m.def("error_name", &error_name, py::arg("code"));
+      py::arg("frame"), "(code, request_type) of an ERROR `frame`.");
+  m.def("type_name", &type_name, py::arg("type"), "The name of the frame type number `type`.");
+  m.def("error_name", &error_name, py::arg("code"), "The name of the error code `code`.");
 
   m.attr("PROTOCOL_VERSION") = HMV_PROTOCOL_VERSION;
   m.attr("SPEED_MIN") = HMV_SPEED_MIN;

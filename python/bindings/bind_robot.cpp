@@ -73,7 +73,13 @@ void bind_serial_link(py::module_& m) {
                          "BaseReset when the base's boot identifier changes. Safe to share between threads\n"
                          "(requests are serialised); the GIL is released while waiting for the base.")
       .def(py::init<const std::string&, SerialLinkParams>(), py::arg("path"), py::arg("params") = SerialLinkParams{},
-           Guard())
+           Guard(),
+           "Opens the port exclusively.\n\n"
+           "Args:\n"
+           "    path: the serial device, e.g. /dev/ttyACM0.\n"
+           "    params: baud rate, reply timeout, retries (SerialLinkParams).\n\n"
+           "Raises:\n"
+           "    LinkError: a port that cannot be opened or is in use.")
       .def_property_readonly("path", &SerialLink::path)
       .def_property_readonly("params", &SerialLink::params)
       .def_property_readonly("boot_id", &SerialLink::boot_id, "the base's boot identifier, once a reply carried it")
@@ -91,12 +97,15 @@ void bind_serial_link(py::module_& m) {
           "requests answered, retries, stale replies, resets seen, and the parser's counters")
       .def("ping", released(&SerialLink::ping, version_tuple), "(protocol, fw_major, fw_minor, transports, boot_id)")
       .def("set_speed", &SerialLink::set_speed, py::arg("left_us"), py::arg("right_us"), Guard(),
-           "wheel commands as pulse offsets [us] from 1500 us, positive = forward")
+           "Wheel commands as pulse offsets from 1500 us: left_us and right_us [us], positive = forward.")
       .def("encoders", released(&SerialLink::encoders, encoders_tuple), "(left, right, timestamp_us, boot_id)")
       .def("stop", &SerialLink::stop, Guard())
-      .def("servo_power", &SerialLink::servo_power, py::arg("on"), Guard())
-      .def("set_timeout", &SerialLink::set_timeout, py::arg("timeout_ms"), Guard())
-      .def("set_interbyte", &SerialLink::set_interbyte, py::arg("interbyte_ms"), Guard())
+      .def("servo_power", &SerialLink::servo_power, py::arg("on"), Guard(),
+           "Switches the servos' power on (True) or off.")
+      .def("set_timeout", &SerialLink::set_timeout, py::arg("timeout_ms"), Guard(),
+           "Sets the base's command timeout: timeout_ms [ms] without a command stops the wheels.")
+      .def("set_interbyte", &SerialLink::set_interbyte, py::arg("interbyte_ms"), Guard(),
+           "Sets the base's inter-byte timeout: interbyte_ms [ms] of silence inside a frame drops it.")
       .def("status", released(&SerialLink::status, status_dict), "the STATUS reply's fields")
       .def("reset_encoders", &SerialLink::reset_encoders, Guard())
       .def("close", &SerialLink::close, Guard(),
@@ -113,7 +122,8 @@ void bind_serial_link(py::module_& m) {
             return l.request(type, reinterpret_cast<const std::uint8_t*>(p.data()),
                              static_cast<std::uint8_t>(p.size()));
           },
-          py::arg("type"), py::arg("payload") = py::bytes(), "sends one request and returns its reply frame")
+          py::arg("type"), py::arg("payload") = py::bytes(),
+          "Sends one request and returns its reply frame; type: the protocol.Type, payload: its bytes.")
       .def("__repr__", [](const SerialLink& l) {
         return repr_call("SerialLink", {{"path", py::repr(py::str(l.path())).cast<std::string>()}});
       });
@@ -128,8 +138,10 @@ void bind_robot(py::module_& m) {
       .field("deadband_us", &ServoCalibration::deadband_us, "|offset| below which the wheel stands [us]")
       .field("saturation_us", &ServoCalibration::saturation_us, "|offset| from which the wheel turns at max_speed [us]")
       .done()
-      .def("offset_for", &ServoCalibration::offset_for, py::arg("wheel_speed"), "pulse offset [us] for a speed [m/s]")
-      .def("speed_for", &ServoCalibration::speed_for, py::arg("offset_us"), "wheel speed [m/s] for an offset [us]");
+      .def("offset_for", &ServoCalibration::offset_for, py::arg("wheel_speed"),
+           "The pulse offset [us] for the wheel_speed [m/s].")
+      .def("speed_for", &ServoCalibration::speed_for, py::arg("offset_us"),
+           "The wheel speed [m/s] for the pulse offset offset_us [us].");
   py::enum_<BeyondNinety>(m, "BeyondNinety", "Algorithm 3 beyond 90 degrees of heading error")
       .value("spin_in_place", BeyondNinety::spin_in_place)
       .value("pivot", BeyondNinety::pivot)
@@ -160,7 +172,11 @@ void bind_robot(py::module_& m) {
       .def(py::init([](double l, double r, WheelAction a) {
              return WheelSpeeds{l, r, a};
            }),
-           py::kw_only(), py::arg("left") = 0.0, py::arg("right") = 0.0, py::arg("action") = WheelAction::stop)
+           py::kw_only(), py::arg("left") = 0.0, py::arg("right") = 0.0, py::arg("action") = WheelAction::stop,
+           "Args:\n"
+           "    left: V_L [m/s].\n"
+           "    right: V_R [m/s].\n"
+           "    action: the branch of Algorithm 3 that chose them (WheelAction).")
       .def_readwrite("left", &WheelSpeeds::left)
       .def_readwrite("right", &WheelSpeeds::right)
       .def_readwrite("action", &WheelSpeeds::action)
@@ -170,15 +186,21 @@ void bind_robot(py::module_& m) {
                                          {"action", "WheelAction." + to_string(w.action)}});
       });
   m.def("wheel_speeds", &wheel_speeds, py::arg("speed"), py::arg("heading_error"),
-        py::arg_v("params", WheelParams{}, "WheelParams()"), "Algorithm 3: (V, dphi) -> V_L, V_R");
+        py::arg_v("params", WheelParams{}, "WheelParams()"),
+        "Algorithm 3: (V, dphi) -> V_L, V_R.\n\n"
+        "Args:\n"
+        "    speed: V [m/s] (eq. 24).\n"
+        "    heading_error: dphi [rad], the wanted heading less the robot's.\n"
+        "    params: the wheel base, speed limits and turn thresholds (WheelParams).");
   py::class_<BodyVelocity>(m, "BodyVelocity")
       .def_readonly("v", &BodyVelocity::v)
       .def_readonly("omega", &BodyVelocity::omega)
       .def("__repr__", [](const BodyVelocity& b) {
         return repr_call("BodyVelocity", {{"v", pyrepr_double(b.v)}, {"omega", pyrepr_double(b.omega)}});
       });
-  m.def("body_velocity", &body_velocity, py::arg("wheels"), py::arg("wheel_base"));
-  m.def("wrap_angle", &wrap_angle, py::arg("angle"), "Angle wrapped to (-pi, pi]");
+  m.def("body_velocity", &body_velocity, py::arg("wheels"), py::arg("wheel_base"),
+        "v and omega of the unicycle (eq. 1) for the WheelSpeeds `wheels` and the wheel_base [m].");
+  m.def("wrap_angle", &wrap_angle, py::arg("angle"), "The angle [rad] wrapped to (-pi, pi]");
 
   py::enum_<OdometryFormula>(m, "OdometryFormula")
       .value("general", OdometryFormula::general)
@@ -194,10 +216,12 @@ void bind_robot(py::module_& m) {
       .def_property_readonly("distance_per_pulse", &OdometryParams::distance_per_pulse);
   py::class_<Odometry>(m, "Odometry", "Dead reckoning from encoder increments (eq. 25)")
       .def(py::init<OdometryParams, sim::Pose>(), py::arg_v("params", OdometryParams{}, "OdometryParams()"),
-           py::arg_v("start", sim::Pose{}, "Pose()"))
-      .def("update", &Odometry::update, py::arg("dp_left"), py::arg("dp_right"))
+           py::arg_v("start", sim::Pose{}, "Pose()"),
+           "params: the formula, pulses per turn, wheel radius and base; start: the pose at the start.")
+      .def("update", &Odometry::update, py::arg("dp_left"), py::arg("dp_right"),
+           "eq. (25) over one step: dp_left and dp_right, the encoder increments [pulses].")
       .def_property_readonly("pose", &Odometry::pose)
-      .def("reset", &Odometry::reset, py::arg("pose"))
+      .def("reset", &Odometry::reset, py::arg("pose"), "Starts again from `pose`.")
       .def_property_readonly("params", &Odometry::params);
   ParamsBinder<EncoderParams>(m, "EncoderParams", "Simulated wheel encoders")
       .field("quantise", &EncoderParams::quantise)
@@ -206,7 +230,8 @@ void bind_robot(py::module_& m) {
       .done();
   py::class_<Encoders>(m, "Encoders", "Simulated wheel encoders counting pulses")
       .def(py::init<double, EncoderParams>(), py::arg("distance_per_pulse"),
-           py::arg_v("params", EncoderParams{}, "EncoderParams()"))
+           py::arg_v("params", EncoderParams{}, "EncoderParams()"),
+           "distance_per_pulse: the rim travel of one pulse [m]; params: quantisation, slip, seed.")
       .def(
           "advance",
           [](Encoders& e, double l, double r) {
@@ -214,7 +239,8 @@ void bind_robot(py::module_& m) {
             e.advance(l, r, dl, dr);
             return py::make_tuple(dl, dr);
           },
-          py::arg("left_travel"), py::arg("right_travel"), "Rim travel [m] -> pulse increments (left, right)")
+          py::arg("left_travel"), py::arg("right_travel"),
+          "The pulse increments (left, right) for left_travel and right_travel, the rims' travel [m].")
       .def_property_readonly("left_count", &Encoders::left_count)
       .def_property_readonly("right_count", &Encoders::right_count);
 

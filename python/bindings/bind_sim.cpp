@@ -55,7 +55,13 @@ void bind_sim(py::module_& m) {
              return Duffing{damping, linear, cubic, amplitude, omega};
            }),
            py::kw_only(), py::arg("damping") = dd.damping, py::arg("linear") = dd.linear, py::arg("cubic") = dd.cubic,
-           py::arg("amplitude") = dd.amplitude, py::arg("omega") = dd.omega)
+           py::arg("amplitude") = dd.amplitude, py::arg("omega") = dd.omega,
+           "Args:\n"
+           "    damping: the coefficient of q'.\n"
+           "    linear: the coefficient of q.\n"
+           "    cubic: the coefficient of q^3.\n"
+           "    amplitude: the forcing's amplitude.\n"
+           "    omega: the forcing's angular frequency [rad/s].")
       .def_readwrite("damping", &Duffing::damping)
       .def_readwrite("linear", &Duffing::linear)
       .def_readwrite("cubic", &Duffing::cubic)
@@ -75,7 +81,12 @@ void bind_sim(py::module_& m) {
              return CartPole{g, mc, mp, l};
            }),
            py::kw_only(), py::arg("gravity") = dc.gravity, py::arg("cart_mass") = dc.cart_mass,
-           py::arg("pole_mass") = dc.pole_mass, py::arg("half_length") = dc.half_length)
+           py::arg("pole_mass") = dc.pole_mass, py::arg("half_length") = dc.half_length,
+           "Args:\n"
+           "    gravity: g [m/s^2].\n"
+           "    cart_mass: m_c [kg].\n"
+           "    pole_mass: m [kg].\n"
+           "    half_length: l, half the pole's length [m].")
       .def_readwrite("gravity", &CartPole::gravity)
       .def_readwrite("cart_mass", &CartPole::cart_mass)
       .def_readwrite("pole_mass", &CartPole::pole_mass)
@@ -90,9 +101,12 @@ void bind_sim(py::module_& m) {
   py::class_<Plant>(m, "Plant", "An n-th order SISO plant q^(n) = f(q, t) + b(q, t) u (eq. 4)")
       .def_static("integrator", &Plant::integrator, "q' = u: one robot axis (eq. 23)")
       .def_static("double_integrator", &Plant::double_integrator, "q'' = u")
-      .def_static("linear", &Plant::linear, py::kw_only(), py::arg("a"), py::arg("b") = 1.0, "q^(n) = a^T q + b u")
-      .def_static("duffing", &Plant::duffing, py::arg("params") = Duffing{})
-      .def_static("cart_pole", &Plant::cart_pole, py::arg("params") = CartPole{})
+      .def_static("linear", &Plant::linear, py::kw_only(), py::arg("a"), py::arg("b") = 1.0,
+                  "q^(n) = a^T q + b u; a: the n coefficients (the order is its length), b: the input gain.")
+      .def_static("duffing", &Plant::duffing, py::arg("params") = Duffing{},
+                  "The forced Duffing oscillator; params: its coefficients (Duffing).")
+      .def_static("cart_pole", &Plant::cart_pole, py::arg("params") = CartPole{},
+                  "The inverted pendulum on a cart; params: its masses and length (CartPole).")
       .def_static(
           "custom",
           [](int order, py::function f, py::function b, std::string label) {
@@ -100,7 +114,12 @@ void bind_sim(py::module_& m) {
                                  std::move(label));
           },
           py::kw_only(), py::arg("order"), py::arg("f"), py::arg("b"), py::arg("label") = "custom",
-          "f(q, t) and b(q, t) from Python callables taking (ndarray q, float t)")
+          "A plant of any order from Python callables.\n\n"
+          "Args:\n"
+          "    order: n, the plant's order (q has n values).\n"
+          "    f: f(q, t), called with an ndarray q and a float t, returning a float.\n"
+          "    b: b(q, t), the input gain, likewise.\n"
+          "    label: the plant's name (in reprs and results).")
       .def_property_readonly("order", &Plant::order)
       .def_property_readonly("name", &Plant::name)
       .def(
@@ -110,7 +129,7 @@ void bind_sim(py::module_& m) {
             Eigen::VectorXd c = q;
             return p.f(c.data(), t);
           },
-          py::arg("q"), py::arg("t") = 0.0)
+          py::arg("q"), py::arg("t") = 0.0, "f(q, t) of eq. 4 at the state q (n values) and the time t [s].")
       .def(
           "b",
           [](const Plant& p, const Eigen::Ref<const Eigen::VectorXd>& q, double t) {
@@ -118,7 +137,7 @@ void bind_sim(py::module_& m) {
             Eigen::VectorXd c = q;
             return p.b(c.data(), t);
           },
-          py::arg("q"), py::arg("t") = 0.0)
+          py::arg("q"), py::arg("t") = 0.0, "b(q, t) of eq. 4 at the state q (n values) and the time t [s].")
       .def("__repr__", [](const Plant& p) {
         struct {
           std::string operator()(const Integrator&) const { return "Plant.integrator()"; }
@@ -140,25 +159,47 @@ void bind_sim(py::module_& m) {
       .value("cubic", Interpolation::cubic);
 
   py::class_<Reference>(m, "Reference", "A reference r_m(t) with its derivatives")
-      .def_static("constant", &Reference::constant, py::kw_only(), py::arg("value"))
+      .def_static("constant", &Reference::constant, py::kw_only(), py::arg("value"),
+                  "r_m(t) = value (its derivatives 0).")
       .def_static("sine", &Reference::sine, py::kw_only(), py::arg("amplitude"), py::arg("omega"),
                   py::arg("phase") = 0.0, py::arg("offset") = 0.0, "offset + amplitude sin(omega t + phase)")
       .def_static("multisine", &Reference::multisine, py::kw_only(), py::arg("amplitudes"), py::arg("omegas"),
-                  py::arg("phases") = std::vector<double>{}, py::arg("offset") = 0.0)
-      .def_static("polynomial", &Reference::polynomial, py::kw_only(), py::arg("coefficients"))
+                  py::arg("phases") = std::vector<double>{}, py::arg("offset") = 0.0,
+                  "offset + sum_i amplitudes[i] sin(omegas[i] t + phases[i]).\n\n"
+                  "Args:\n"
+                  "    amplitudes: one amplitude per sine.\n"
+                  "    omegas: their angular frequencies [rad/s].\n"
+                  "    phases: their phases [rad] (default all 0).\n"
+                  "    offset: a constant added.")
+      .def_static("polynomial", &Reference::polynomial, py::kw_only(), py::arg("coefficients"),
+                  "c_0 + c_1 t + c_2 t^2 + ...; coefficients: (c_0, c_1, ...).")
       .def_static("samples", &Reference::samples, py::kw_only(), py::arg("t"), py::arg("values"),
-                  py::arg("interpolation") = Interpolation::cubic)
+                  py::arg("interpolation") = Interpolation::cubic,
+                  "A reference through samples.\n\n"
+                  "Args:\n"
+                  "    t: the sample times [s], strictly increasing, at least 2.\n"
+                  "    values: r_m at each time.\n"
+                  "    interpolation: linear (r' piecewise constant) or cubic (a natural spline: r, r', r''\n"
+                  "        continuous).")
       .def_static("samples_with_derivatives", &Reference::samples_with_derivatives, py::kw_only(), py::arg("t"),
-                  py::arg("values"))
+                  py::arg("values"),
+                  "A reference through samples of r_m and its derivatives, each interpolated linearly.\n\n"
+                  "Args:\n"
+                  "    t: the sample times [s], strictly increasing, at least 2.\n"
+                  "    values: (len(t), k) columns r_m, r_m', r_m'', ...")
       .def_static(
           "function",
           [](py::function fn, std::string label) {
             return Reference::function(reference_function(std::move(fn)), label);
           },
           py::kw_only(), py::arg("fn"), py::arg("label") = "function",
-          "fn(t, max_derivative) -> sequence of r_m and its derivatives")
+          "A reference from a Python callable.\n\n"
+          "Args:\n"
+          "    fn: fn(t, max_derivative) returning a sequence of r_m(t) and its first max_derivative\n"
+          "        derivatives.\n"
+          "    label: the reference's name (in reprs).")
       .def("evaluate", py::overload_cast<double, int>(&Reference::evaluate, py::const_), py::arg("t"),
-           py::arg("max_derivative") = 1)
+           py::arg("max_derivative") = 1, "r_m(t) and its derivatives up to max_derivative, at the time t [s].")
       .def(
           "evaluate_many",
           [](const Reference& r, const Eigen::Ref<const Eigen::VectorXd>& t, int nd) {
@@ -166,12 +207,19 @@ void bind_sim(py::module_& m) {
             for (Eigen::Index i = 0; i < t.size(); ++i) r.evaluate(t[i], nd, out.row(i).data());
             return out;
           },
-          py::arg("t"), py::arg("max_derivative") = 1)
+          py::arg("t"), py::arg("max_derivative") = 1,
+          "r_m and its derivatives up to max_derivative at every time of t: (len(t), max_derivative + 1).")
       .def("__repr__", [](const Reference& r) { return "Reference." + r.describe(); });
 
   py::class_<ReferenceTable>(m, "ReferenceTable", "A reference evaluated once on a simulation's time grid")
       .def(py::init<const Reference&, int, double, long, int>(), py::kw_only(), py::arg("reference"), py::arg("order"),
-           py::arg("dt"), py::arg("steps"), py::arg("points_per_step") = 1)
+           py::arg("dt"), py::arg("steps"), py::arg("points_per_step") = 1,
+           "Args:\n"
+           "    reference: the Reference sampled.\n"
+           "    order: n, the plant's order (r_m and n derivatives are kept).\n"
+           "    dt: the sampling time [s].\n"
+           "    steps: the sampling steps (steps * points_per_step + 1 rows).\n"
+           "    points_per_step: points per sampling step (1; 2 * substeps for continuous adaptation).")
       .def_property_readonly("order", &ReferenceTable::order)
       .def_property_readonly("dt", &ReferenceTable::dt)
       .def_property_readonly("steps", &ReferenceTable::steps)
@@ -188,7 +236,16 @@ void bind_sim(py::module_& m) {
            }),
            py::kw_only(), py::arg("t_final") = dso.t_final, py::arg("dt") = dso.dt, py::arg("substeps") = dso.substeps,
            py::arg("record") = dso.record, py::arg("q0") = py::none(),
-           py::arg("divergence_bound") = dso.divergence_bound)
+           py::arg("divergence_bound") = dso.divergence_bound,
+           "Args:\n"
+           "    t_final: PST, the simulated time [s].\n"
+           "    dt: the sampling time [s].\n"
+           "    substeps: RK4 steps per sampling step.\n"
+           "    record: keep the Traces of every sampling instant.\n"
+           "    q0: the plant's initial state, n values (default: all 0).\n"
+           "    divergence_bound: |q_i| above this stops the run as diverged.\n\n"
+           "Raises:\n"
+           "    ConfigError: a non-positive time, step or bound.")
       .def_readwrite("t_final", &SimulationOptions::t_final, "plant simulation time PST [s]")
       .def_readwrite("dt", &SimulationOptions::dt, "sampling time [s]")
       .def_readwrite("substeps", &SimulationOptions::substeps, "RK4 steps per sampling step")
@@ -257,7 +314,13 @@ void bind_sim(py::module_& m) {
       },
       py::arg("controller"), py::arg("plant"), py::arg("reference"), py::arg("options") = SimulationOptions{});
   m.def("make_reference_table", &make_reference_table, py::arg("controller"), py::arg("reference"),
-        py::arg("options") = SimulationOptions{});
+        py::arg("options") = SimulationOptions{},
+        "The reference sampled once for simulate(): the controller's order, the options' dt, steps and RK4\n"
+        "stages; reuse it over many simulations of the same set-up.\n\n"
+        "Args:\n"
+        "    controller: gives the order n.\n"
+        "    reference: the Reference.\n"
+        "    options: the SimulationOptions of the simulations.");
   m.def(
       "simulate_ideal",
       [](const Plant& p, const Eigen::VectorXd& k, const Reference& r, const SimulationOptions& o) {
@@ -265,13 +328,22 @@ void bind_sim(py::module_& m) {
         return simulate_ideal(p, k, r, o);
       },
       py::arg("plant"), py::arg("k"), py::arg("reference"), py::arg("options") = SimulationOptions{},
-      "the plant under the ideal control u* of eq. 5");
+      "The plant under the ideal control u* of eq. 5 (the best the controllers can approach).\n\n"
+      "Args:\n"
+      "    plant: the Plant.\n"
+      "    k: (k_1, ..., k_n) of eq. 5.\n"
+      "    reference: the Reference tracked.\n"
+      "    options: the SimulationOptions.");
 
   py::class_<Pose>(m, "Pose", "Robot pose: midpoint of the drive wheels and heading (eq. 1)")
       .def(py::init([](double x, double y, double phi) {
              return Pose{x, y, phi};
            }),
-           py::kw_only(), py::arg("x") = 0.0, py::arg("y") = 0.0, py::arg("phi") = 0.0)
+           py::kw_only(), py::arg("x") = 0.0, py::arg("y") = 0.0, py::arg("phi") = 0.0,
+           "Args:\n"
+           "    x: [m].\n"
+           "    y: [m].\n"
+           "    phi: the heading [rad], counterclockwise from the x axis.")
       .def_readwrite("x", &Pose::x)
       .def_readwrite("y", &Pose::y)
       .def_readwrite("phi", &Pose::phi)
@@ -279,7 +351,14 @@ void bind_sim(py::module_& m) {
         return repr_call("Pose", {{"x", pyrepr_double(p.x)}, {"y", pyrepr_double(p.y)}, {"phi", pyrepr_double(p.phi)}});
       });
   m.def("unicycle_step", &unicycle_step, py::arg("pose"), py::arg("v"), py::arg("omega"), py::arg("dt"),
-        py::arg("substeps") = 1, "eq. (1) integrated by RK4 with v and omega held");
+        py::arg("substeps") = 1,
+        "eq. (1) integrated by RK4 with v and omega held.\n\n"
+        "Args:\n"
+        "    pose: the Pose at the start.\n"
+        "    v: the forward speed [m/s].\n"
+        "    omega: the turn rate [rad/s].\n"
+        "    dt: the time [s].\n"
+        "    substeps: RK4 steps over dt.");
 }
 
 }  // namespace harmonav::python

@@ -49,7 +49,7 @@ Eigen::MatrixXd map_points(const Eigen::Ref<const Eigen::MatrixXd>& in, bool to_
 void bind_vision(py::module_& m) {
   m.def(
       "set_num_threads", [](int n) { cv::setNumThreads(n); }, py::arg("threads"),
-      "Threads OpenCV may use inside the C++ core (cv::setNumThreads; 0: serial, -1: default).");
+      "Threads OpenCV may use inside the C++ core (cv::setNumThreads); threads: 0 serial, -1 the default.");
   m.def("get_num_threads", []() { return cv::getNumThreads(); });
   py::enum_<ContrastMethod>(m, "ContrastMethod", "Step 4 of Algorithm 2")
       .value("none", ContrastMethod::none)
@@ -132,7 +132,9 @@ void bind_vision(py::module_& m) {
             d["free_side"] = st.free_side;
             return d;
           },
-          py::arg("image"), "Every stage's output as a dict of arrays, with the threshold used.")
+          py::arg("image"),
+          "Every stage's output as a dict of arrays, with the threshold used; image: the camera frame,\n"
+          "(h, w, 3) BGR or (h, w) grey uint8.")
       .def(
           "time_run",
           [](Pipeline& p, const py::array& image, int repeats) {
@@ -146,7 +148,10 @@ void bind_vision(py::module_& m) {
             return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / repeats;
           },
           py::arg("image"), py::arg("repeats") = 100,
-          "Mean seconds per run() measured in C++ (for benchmarks: no Python in the loop).")
+          "Mean seconds per run() measured in C++ (for benchmarks: no Python in the loop).\n\n"
+          "Args:\n"
+          "    image: the frame, as for run().\n"
+          "    repeats: the runs timed (after one untimed run).")
       .def("__repr__", [](const Pipeline& p) { return "Pipeline(" + pyrepr(p.params()) + ")"; });
 
   auto grey_op = [](auto&& fn) {
@@ -167,29 +172,42 @@ void bind_vision(py::module_& m) {
         to_grey(in, header);
         return out;
       },
-      py::arg("image"), "Step 2: BGR to grey (cv::cvtColor COLOR_BGR2GRAY)");
+      py::arg("image"),
+      "Step 2: BGR to grey (cv::cvtColor COLOR_BGR2GRAY); image: (h, w, 3) BGR or (h, w) grey uint8.");
   m.def(
       "gaussian_blur",
       [grey_op](const py::array& image, int kernel, double sigma) {
         return grey_op([&](const cv::Mat& in, cv::Mat& out) { gaussian_blur(in, out, kernel, sigma); })(image);
       },
-      py::arg("image"), py::arg("kernel") = 5, py::arg("sigma") = 0.0, "Step 3");
+      py::arg("image"), py::arg("kernel") = 5, py::arg("sigma") = 0.0,
+      "Step 3: Gaussian blur.\n\n"
+      "Args:\n"
+      "    image: a grey (h, w) uint8 image.\n"
+      "    kernel: the odd kernel size [px].\n"
+      "    sigma: the Gaussian's standard deviation [px] (0: from the kernel size, as OpenCV).");
   m.def(
       "adjust_contrast",
       [grey_op](const py::array& image, ContrastMethod method, double gain, double pivot) {
         return grey_op([&](const cv::Mat& in, cv::Mat& out) { adjust_contrast(in, out, method, gain, pivot); })(image);
       },
       py::arg("image"), py::arg("method") = ContrastMethod::linear, py::arg("gain") = 1.5, py::arg("pivot") = 128.0,
-      "Step 4");
+      "Step 4: contrast adjustment.\n\n"
+      "Args:\n"
+      "    image: a grey (h, w) uint8 image.\n"
+      "    method: none, linear (pivot + gain * (I - pivot), clipped) or equalize (histogram).\n"
+      "    gain: the linear method's gain.\n"
+      "    pivot: the grey level the linear method keeps.");
   m.def(
       "contrast_table", [](double gain, double pivot) { return to_array(contrast_table(gain, pivot)).attr("ravel")(); },
-      py::arg("gain"), py::arg("pivot"), "The 256-entry table of the linear contrast adjustment");
+      py::arg("gain"), py::arg("pivot"),
+      "The 256-entry table of the linear contrast adjustment with this gain and pivot (grey level).");
   m.def(
       "geometric_mean_filter",
       [grey_op](const py::array& image, int kernel) {
         return grey_op([&](const cv::Mat& in, cv::Mat& out) { geometric_mean_filter(in, out, kernel); })(image);
       },
-      py::arg("image"), py::arg("kernel") = 3, "Step 5: round(exp(window mean of ln(1 + I)) - 1)");
+      py::arg("image"), py::arg("kernel") = 3,
+      "Step 5: round(exp(window mean of ln(1 + I)) - 1); image: grey (h, w) uint8; kernel: the odd window [px].");
   m.def(
       "segment",
       [](const py::array& image, const PipelineParams& params) {
@@ -202,7 +220,8 @@ void bind_vision(py::module_& m) {
         return py::make_tuple(out, t, single);
       },
       py::arg("image"), py::arg_v("params", PipelineParams{}, "PipelineParams()"),
-      "Step 6: (binary, threshold, single_class)");
+      "Step 6: (binary, threshold, single_class); image: grey (h, w) uint8; params: the threshold\n"
+      "method, level and free side (PipelineParams).");
 
   // ------------------------------------------------------------------ cameras
   py::class_<CameraModel, std::shared_ptr<CameraModel>>(m, "CameraModel",
@@ -224,7 +243,7 @@ void bind_vision(py::module_& m) {
             const bool ok = c.floor_to_image({x, y}, p);
             return optional_point(ok, p);
           },
-          py::arg("x"), py::arg("y"), "Pixel (u, v) of a floor point, or None")
+          py::arg("x"), py::arg("y"), "Pixel (u, v) of the floor point (x right, y forward) [m], or None")
       .def(
           "image_to_floor_many",
           [](const CameraModel& c, const Eigen::Ref<const Eigen::MatrixXd>& px) { return map_points(px, true, c); },
@@ -246,11 +265,13 @@ void bind_vision(py::module_& m) {
           [](const CameraModel& c, double u, double v) {
             return Eigen::Vector3d(c.ray({u, v}));
           },
-          py::arg("u"), py::arg("v"), "Unit viewing ray of a pixel (robot frame)")
+          py::arg("u"), py::arg("v"), "Unit viewing ray of the pixel (u, v) (robot frame)")
       .def_property_readonly("centre", [](const CameraModel& c) { return Eigen::Vector3d(c.centre()); })
-      .def("to_json", &CameraModel::to_json, py::arg("indent") = 2)
+      .def("to_json", &CameraModel::to_json, py::arg("indent") = 2,
+           "The camera file's text; indent: spaces (-1: one line).")
       .def(
-          "save", [](const CameraModel& c, const std::string& path) { save_camera(c, path); }, py::arg("path"))
+          "save", [](const CameraModel& c, const std::string& path) { save_camera(c, path); }, py::arg("path"),
+          "Writes the camera file to `path`.")
       .def("__repr__", &CameraModel::describe);
 
   ParamsBinder<FloorAngleParams>(m, "FloorAngleParams", "The paper's camera measurements (eq. 20)")
@@ -263,7 +284,8 @@ void bind_vision(py::module_& m) {
       .done();
   py::class_<FloorAngleCamera, CameraModel, std::shared_ptr<FloorAngleCamera>>(
       m, "FloorAngleCamera", "The camera of eq. 20-22 (equal angle per pixel)")
-      .def(py::init<FloorAngleParams>(), py::arg_v("params", FloorAngleParams{}, "FloorAngleParams()"))
+      .def(py::init<FloorAngleParams>(), py::arg_v("params", FloorAngleParams{}, "FloorAngleParams()"),
+           "params: the camera's height, blind distance, view depth, lateral reach and size (eq. 20).")
       .def_property_readonly("params", &FloorAngleCamera::params)
       .def_property_readonly("alpha", &FloorAngleCamera::alpha)
       .def_property_readonly("beta", &FloorAngleCamera::beta)
@@ -286,14 +308,22 @@ void bind_vision(py::module_& m) {
       .done()
       .def_static("from_fov", &PinholeParams::from_fov, py::kw_only(), py::arg("width"), py::arg("height"),
                   py::arg("horizontal_fov"), py::arg("camera_height"), py::arg("tilt"),
-                  "Square pixels, centred principal point, from the horizontal field of view [rad]");
+                  "Square pixels, centred principal point, from the horizontal field of view.\n\n"
+                  "Args:\n"
+                  "    width: the image width [px].\n"
+                  "    height: the image height [px].\n"
+                  "    horizontal_fov: the horizontal field of view [rad].\n"
+                  "    camera_height: the camera centre's height above the floor [m].\n"
+                  "    tilt: the downward pitch [rad].");
   py::class_<PinholeCamera, CameraModel, std::shared_ptr<PinholeCamera>>(m, "PinholeCamera",
                                                                          "Pinhole camera (OpenCV's conventions)")
-      .def(py::init<PinholeParams>(), py::arg_v("params", PinholeParams{}, "PinholeParams()"))
+      .def(py::init<PinholeParams>(), py::arg_v("params", PinholeParams{}, "PinholeParams()"),
+           "params: intrinsics, distortion and mounting (PinholeParams).")
       .def_property_readonly("params", &PinholeCamera::params);
-  m.def("camera_from_json", &camera_from_json, py::arg("text"), py::arg("source") = "");
-  m.def("load_camera", &load_camera, py::arg("path"));
-  m.def("save_camera", &save_camera, py::arg("camera"), py::arg("path"));
+  m.def("camera_from_json", &camera_from_json, py::arg("text"), py::arg("source") = "",
+        "A camera from a camera file's text; `source` names it in errors.");
+  m.def("load_camera", &load_camera, py::arg("path"), "Reads the camera file at `path`.");
+  m.def("save_camera", &save_camera, py::arg("camera"), py::arg("path"), "Writes `camera` to the file `path`.");
 
   // ------------------------------------------------------------------ planner
   py::enum_<PlanStatus>(m, "PlanStatus")
@@ -328,7 +358,8 @@ void bind_vision(py::module_& m) {
       });
   py::class_<ImagePlanner>(m, "ImagePlanner", "Path planning in the binary image (sect. 4.2)")
       .def(py::init<std::shared_ptr<const CameraModel>, PlannerParams>(), py::arg("camera"),
-           py::arg_v("params", PlannerParams{}, "PlannerParams()"))
+           py::arg_v("params", PlannerParams{}, "PlannerParams()"),
+           "camera: the model mapping the image to the floor; params: the planner's settings.")
       .def_property_readonly("params", &ImagePlanner::params)
       .def_property_readonly("cell_size", &ImagePlanner::cell_size)
       .def_property_readonly("grid_rows", &ImagePlanner::grid_rows)
@@ -350,7 +381,8 @@ void bind_vision(py::module_& m) {
             return path;
           },
           py::arg("binary"), py::arg("goal"),
-          "Plans toward goal = (x right, y forward) [m]; status no_path when blocked")
+          "Plans in `binary` (the pipeline's (h, w) uint8 image, 255 free) toward goal = (x right,\n"
+          "y forward) [m]; status no_path when blocked")
       .def_property_readonly("clear_cells", [](const ImagePlanner& p) { return to_array(p.clear_cells()); })
       .def_property_readonly("free_cells", [](const ImagePlanner& p) { return to_array(p.free_cells()); });
 }

@@ -31,12 +31,30 @@ class ParamsBinder {
   ParamsBinder& field(const char* name, M T::*member, const char* doc = "") {
     cls_.def_readwrite(name, member, doc);
     names_->push_back(name);
+    docs_.push_back(doc);
     return *this;
   }
 
   py::class_<T>& done() {
     auto names = names_;
     const std::string cls = name_;
+    // The constructor's docstring lists every field with its doc and default (help() shows them).
+    std::string init_doc = "Keyword-only; every field defaults to the C++ default.\n\nArgs:\n";
+    {
+      T defaults{};
+      const py::object d = py::cast(&defaults, py::return_value_policy::reference);
+      for (std::size_t i = 0; i < names->size(); ++i) {
+        const std::string& n = (*names)[i];
+        const std::string what = docs_[i].empty() ? std::string("the field of that name") : docs_[i];
+        const std::string value = py::repr(d.attr(n.c_str())).cast<std::string>();
+        init_doc += "    " + n + ": " + what +
+                    (value.size() <= 60 ? " (default " + value + ").\n" : " (default: its defaults).\n");
+      }
+    }
+    if constexpr (has_validate<T>::value)
+      init_doc += "\nRaises:\n    ConfigError: a field out of its range, naming it and the value.\n";
+    static std::vector<std::unique_ptr<std::string>> kept;  // pybind11 keeps the pointer, not the text
+    kept.push_back(std::make_unique<std::string>(std::move(init_doc)));
     cls_.def(py::init([names, cls](py::kwargs kwargs) {
                T value{};
                py::object self = py::cast(&value, py::return_value_policy::reference);
@@ -49,7 +67,7 @@ class ParamsBinder {
                if constexpr (has_validate<T>::value) value.validate();
                return value;
              }),
-             "Keyword-only; every field defaults to the C++ default.");
+             kept.back()->c_str());
     cls_.def("__repr__", [names, cls](py::object self) {
       std::vector<std::pair<std::string, std::string>> fields;
       for (const auto& n : *names) fields.emplace_back(n, py::repr(self.attr(n.c_str())).cast<std::string>());
@@ -87,6 +105,7 @@ class ParamsBinder {
   py::class_<T> cls_;
   std::string name_;
   std::shared_ptr<std::vector<std::string>> names_;
+  std::vector<std::string> docs_;
 };
 
 //! A numpy image (uint8, C-contiguous, H x W or H x W x C) as a cv::Mat header on

@@ -67,7 +67,11 @@ class InputSource:
     def __eq__(self, arg0: InputSource) -> bool:
         ...
     def __init__(self, *, signal: Signal = Signal.error, derivative: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
-        ...
+        """
+        Args:
+            signal: the Signal (state q, error e or reference r_m).
+            derivative: its derivative order d (0: the signal itself).
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -130,7 +134,16 @@ class AdaptationParams:
     enabled: bool
     mode: AdaptationMode
     def __init__(self, *, enabled: bool = True, gain: typing.SupportsFloat | typing.SupportsIndex = 0.01, mode: AdaptationMode = AdaptationMode.per_step, theta_bound: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
-        ...
+        """
+        Args:
+            enabled: whether theta adapts.
+            gain: nu, the adaptation gain (> 0).
+            mode: how eq. 9 is integrated (AdaptationMode: per step, or continuous with the plant).
+            theta_bound: a bound on |theta_l| kept by projection (inf: none).
+        
+        Raises:
+            ConfigError: a gain that is not positive and finite, a bound that is not positive.
+        """
     def __repr__(self) -> str:
         ...
     def validate(self) -> None:
@@ -157,7 +170,16 @@ class SupervisoryParams:
     """
     enabled: bool
     def __init__(self, *, enabled: bool = True, v_bar: typing.SupportsFloat | typing.SupportsIndex = 1.0, f_upper: typing.SupportsFloat | typing.SupportsIndex = 0.0, b_lower: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
-        ...
+        """
+        Args:
+            enabled: whether u_s acts.
+            v_bar: V-bar, u_s acts when V_e = e^T P e / 2 exceeds it.
+            f_upper: f^U, a bound on |f(q)| of the plant.
+            b_lower: b_L, a lower bound of the plant's b (0 < b_L <= b).
+        
+        Raises:
+            ConfigError: a bound out of its range.
+        """
     def __repr__(self) -> str:
         ...
     def validate(self) -> None:
@@ -222,14 +244,27 @@ class ErrorDynamics:
     """
     @staticmethod
     def from_P(*, k: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], P: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> ErrorDynamics:
-        ...
+        """
+        Error dynamics with a given P (Q follows from it).
+        
+        Args:
+            k: (k_1, ..., k_n), the coefficients of a Hurwitz polynomial (eq. 5).
+            P: the symmetric positive definite (n, n) Lyapunov matrix.
+        """
     @staticmethod
     def gains_for_repeated_pole(*, n: typing.SupportsInt | typing.SupportsIndex, pole: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         k for (s + pole)^n
         """
     def __init__(self, *, k: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
-        ...
+        """
+        Args:
+            k: (k_1, ..., k_n), the coefficients of a Hurwitz polynomial (eq. 5).
+            Q: a symmetric positive definite (n, n) matrix; P solves Lambda^T P + P Lambda = -Q.
+        
+        Raises:
+            ConfigError: k not Hurwitz, Q not symmetric positive definite or of the wrong size.
+        """
     def __repr__(self) -> str:
         ...
     def lyapunov_value(self, e: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> float:
@@ -272,11 +307,13 @@ class AdaptiveFuzzyController:
     @staticmethod
     def from_json(text: str, source: str = '') -> AdaptiveFuzzyController:
         """
-        parses a controller file's text; `source` names it in errors
+        Parses a controller file's text; `source` names it in errors.
         """
     @staticmethod
     def load(path: str) -> AdaptiveFuzzyController:
-        ...
+        """
+        Reads the controller file at `path`.
+        """
     def __copy__(self) -> AdaptiveFuzzyController:
         ...
     def __deepcopy__(self, memo: dict) -> AdaptiveFuzzyController:
@@ -307,7 +344,8 @@ class AdaptiveFuzzyController:
         ...
     def evaluate(self, q: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], r: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> ControlSignal:
         """
-        the control law with the current theta, without adapting
+        The control law with the current theta, without adapting: q, the plant state (n values);
+        r, the reference r_m and its n derivatives (n + 1 values). Returns a ControlSignal.
         """
     def reset(self) -> None:
         """
@@ -315,25 +353,37 @@ class AdaptiveFuzzyController:
         """
     def save(self, path: str) -> None:
         """
-        written atomically
+        Writes the controller file to `path`, atomically.
         """
     def set_theta(self, theta: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> None:
-        ...
+        """
+        Sets the working singletons theta (one per rule).
+        """
     def step(self, q: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], r: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex) -> ControlSignal:
         """
         u at one sampling instant from plant state q (n) and reference r (n + 1 values:
         r_m and its n derivatives), then theta adapted over dt (per-step law)
         """
     def to_json(self, *, indent: typing.SupportsInt | typing.SupportsIndex = 2) -> str:
-        ...
+        """
+        The controller file's text (docs/controller-format.md); indent: spaces (-1: one line).
+        """
     def with_adaptation(self, adaptation: AdaptationParams) -> AdaptiveFuzzyController:
-        ...
+        """
+        A copy with another adaptation law (AdaptationParams).
+        """
     def with_fuzzy_enabled(self, enabled: bool) -> AdaptiveFuzzyController:
-        ...
+        """
+        A copy with the fuzzy control u_c enabled or not (False: u_c = 0).
+        """
     def with_singletons(self, theta: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> AdaptiveFuzzyController:
-        ...
+        """
+        A copy whose fuzzy system has the singletons theta (one per rule).
+        """
     def with_supervisory(self, supervisory: SupervisoryParams) -> AdaptiveFuzzyController:
-        ...
+        """
+        A copy with another supervisory control (SupervisoryParams).
+        """
     @property
     def adaptation(self) -> AdaptationParams:
         ...
@@ -381,27 +431,47 @@ class ControllerPair:
     y: AdaptiveFuzzyController
     @staticmethod
     def from_json(text: str, source: str = '') -> ControllerPair:
-        ...
+        """
+        Parses a pair file's text; `source` names it in errors.
+        """
     @staticmethod
     def load(path: str) -> ControllerPair:
-        ...
+        """
+        Reads the pair file at `path`.
+        """
     def __getstate__(self) -> str:
         ...
     def __init__(self, *, x: AdaptiveFuzzyController, y: AdaptiveFuzzyController, metadata_json: str = '{}') -> None:
-        ...
+        """
+        Args:
+            x: the x-direction controller.
+            y: the y-direction controller.
+            metadata_json: a JSON object's text kept with the pair (what it was designed for).
+        """
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: str) -> None:
         ...
     def save(self, path: str) -> None:
-        ...
+        """
+        Writes the pair file to `path`, atomically.
+        """
     def to_json(self, *, indent: typing.SupportsInt | typing.SupportsIndex = 2) -> str:
-        ...
+        """
+        The pair file's text; indent: spaces (-1: one line).
+        """
     @property
     def metadata_json(self) -> str:
         ...
 def ideal_control(*, f: typing.SupportsFloat | typing.SupportsIndex, b: typing.SupportsFloat | typing.SupportsIndex, r: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], e: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], k: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> float:
     """
-    eq. (5): u* = (-f + r_m^(n) + k^T e) / b
+    eq. (5): u* = (-f + r_m^(n) + k^T e) / b.
+    
+    Args:
+        f: f(q), the plant's drift at the state.
+        b: b(q), the plant's input gain.
+        r: r_m and its n derivatives (n + 1 values).
+        e: the error and its n - 1 derivatives (n values).
+        k: (k_1, ..., k_n) of eq. 5.
     """
 CONTROLLER_FORMAT_VERSION: int = 1

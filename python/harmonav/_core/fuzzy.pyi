@@ -101,12 +101,21 @@ class Partition:
     __hash__: typing.ClassVar[None] = None
     @staticmethod
     def from_functions(*, functions: collections.abc.Sequence[MembershipFunction]) -> Partition:
-        ...
+        """
+        A partition of any membership functions.
+        
+        Args:
+            functions: the MembershipFunction list, in order along the input.
+        """
     @staticmethod
     def triangular(*, inner_peaks: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], inner_flags: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = []) -> Partition:
         """
         Outer peaks fixed at -1 and 1; inner peaks strictly increasing in (-1, 1); an inner MF is
         present when its flag is >= 0.5. Each present MF reaches the peaks of its present neighbours.
+        
+        Args:
+            inner_peaks: the peaks of the inner MFs, strictly increasing in (-1, 1).
+            inner_flags: one structural flag per inner peak (>= 0.5: present); default: all present.
         """
     @staticmethod
     def uniform(*, mf_count: typing.SupportsInt | typing.SupportsIndex) -> Partition:
@@ -120,13 +129,19 @@ class Partition:
     def __repr__(self) -> str:
         ...
     def active(self, j: typing.SupportsInt | typing.SupportsIndex) -> bool:
-        ...
+        """
+        Whether MF j (0-based, absent ones counted) is present.
+        """
     @typing.overload
     def membership(self, j: typing.SupportsInt | typing.SupportsIndex, x: typing.SupportsFloat | typing.SupportsIndex) -> float:
-        ...
+        """
+        The membership of x (a scaled input) in MF j (0-based); 0 for an absent MF.
+        """
     @typing.overload
     def membership(self, j: typing.SupportsInt | typing.SupportsIndex, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
+        """
+        The membership in MF j of every value of the array x.
+        """
     def support(self, j: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[list[float], "FixedSize(3)"]:
         """
         MF j as (left foot, peak, right foot), reaching the nearest present neighbours
@@ -198,29 +213,40 @@ class TSSystem:
         ...
     def basis(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        the normalised firing strengths xi (one per rule, eq. 7)
+        The normalised firing strengths xi (one per rule, eq. 7) at the input vector x.
         """
     def evaluate(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> float:
         """
-        u_c at one input vector
+        u_c at one input vector x (one raw value per input).
         """
     def evaluate_many(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        u_c at every row of an (m, inputs) array
+        u_c at every row of x, an (m, inputs) array (the GIL released).
         """
     def rule_active(self, rule: typing.SupportsInt | typing.SupportsIndex) -> bool:
-        ...
+        """
+        Whether rule number `rule` (row-major) has only present MFs in its antecedents.
+        """
     def rule_antecedents(self, rule: typing.SupportsInt | typing.SupportsIndex) -> list[int]:
-        ...
+        """
+        The MF index of each input in rule number `rule` (row-major, the first input slowest).
+        """
     def rule_index(self, mf_indices: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> int:
-        ...
+        """
+        The number of the rule with these antecedents; mf_indices: one MF index per input.
+        """
     def to_c_header(self, *, symbol: str) -> str:
         """
         self-contained C99 header defining double <symbol>(const double *inputs)
         """
     def to_fis(self, *, name: str = 'harmonav', input_names: collections.abc.Sequence[str] = [], output_name: str = 'u') -> str:
         """
-        MATLAB .fis text (sugeno, prod, wtaver) taking raw inputs
+        MATLAB .fis text (sugeno, prod, wtaver) taking raw inputs.
+        
+        Args:
+            name: the [System] Name.
+            input_names: one name per input (default in1, in2, ...).
+            output_name: the output's name.
         """
     @property
     def active_rule_count(self) -> int:

@@ -117,6 +117,13 @@ class Motion:
     def __init__(self, **kwargs) -> None:
         """
         Keyword-only; every field defaults to the C++ default.
+        
+        Args:
+            kind: the field of that name (default <MotionKind.none: 0>).
+            to: line: far end [m] (default array([0., 0.])).
+            centre: circle: centre [m] (default array([0., 0.])).
+            speed: [m/s] (default 0.0).
+            clockwise: the field of that name (default False).
         """
     def __repr__(self) -> str:
         ...
@@ -161,13 +168,28 @@ class Obstacle:
     def __init__(self, **kwargs) -> None:
         """
         Keyword-only; every field defaults to the C++ default.
+        
+        Args:
+            shape: the field of that name (default <Shape.cylinder: 0>).
+            position: [m] (default array([0., 0.])).
+            radius: [m] (default 0.1).
+            size: box lengths [m] (default array([0.2, 0.2])).
+            yaw: [rad] (default 0.0).
+            height: [m] (default 0.8).
+            colour: (b, g, r) (default [40, 40, 160]).
+            stripes: the field of that name (default 0.25).
+            motion: the field of that name (default: its defaults).
         """
     def __repr__(self) -> str:
         ...
     def distance(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> float:
-        ...
+        """
+        The distance [m] from the floor point (x, y) to the obstacle's outline at the time t [s] (< 0 inside).
+        """
     def position_at(self, t: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        The obstacle's centre at the time t [s] (its motion).
+        """
     def replace(self, **kwargs) -> typing.Any:
         """
         A copy with the given fields changed.
@@ -237,6 +259,13 @@ class FloorStyle:
     def __init__(self, **kwargs) -> None:
         """
         Keyword-only; every field defaults to the C++ default.
+        
+        Args:
+            colour: the field of that name (default [172, 182, 190]).
+            colour2: the field of that name (default [160, 170, 178]).
+            tile: [m] (default 0.5).
+            grain: [m] (default 0.02).
+            noise: the field of that name (default 6.0).
         """
     def __repr__(self) -> str:
         ...
@@ -292,23 +321,44 @@ class World:
     def __init__(self, **kwargs) -> None:
         """
         Keyword-only; every field defaults to the C++ default.
+        
+        Args:
+            name: the field of that name (default 'world').
+            start: the field of that name (default Pose(x=0.0, y=0.0, phi=0.0)).
+            goal: [m] (default array([0., 5.])).
+            goal_tolerance: [m] (default 0.3).
+            obstacles: the field of that name (default []).
+            floor: the field of that name (default: its defaults).
+            sky: the field of that name (default [70, 60, 55]).
+            reference_path_length: [m] (NaN: unknown) (default nan).
+        
+        Raises:
+            ConfigError: a field out of its range, naming it and the value.
         """
     def __repr__(self) -> str:
         ...
     def bounds(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
         ...
     def clearance(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> float:
-        ...
+        """
+        The distance [m] from the floor point (x, y) to the nearest obstacle at the time t [s].
+        """
     def nearest(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> int:
-        ...
+        """
+        The index of the obstacle nearest the floor point (x, y) at the time t [s] (-1: none).
+        """
     def replace(self, **kwargs) -> typing.Any:
         """
         A copy with the given fields changed.
         """
     def save(self, path: str) -> None:
-        ...
+        """
+        Writes the world file to `path`.
+        """
     def to_json(self, indent: typing.SupportsInt | typing.SupportsIndex = 2) -> str:
-        ...
+        """
+        The world file's text (format harmonav.world); indent: spaces (-1: one line).
+        """
     def validate(self) -> None:
         """
         Raises ConfigError naming a bad field.
@@ -360,6 +410,18 @@ class RenderParams:
     def __init__(self, **kwargs) -> None:
         """
         Keyword-only; every field defaults to the C++ default.
+        
+        Args:
+            noise_std: the field of that name (default 0.0).
+            light_gain: the field of that name (default 1.0).
+            light_variation: the field of that name (default 0.0).
+            light_period: [s] (default 20.0).
+            max_range: [m] (default 30.0).
+            ambient: the field of that name (default 0.55).
+            seed: the field of that name (default 7).
+        
+        Raises:
+            ConfigError: a field out of its range, naming it and the value.
         """
     def __repr__(self) -> str:
         ...
@@ -423,16 +485,20 @@ class Renderer:
     """
     @staticmethod
     def floor_colour(style: FloorStyle, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[list[int], "FixedSize(3)"]:
-        ...
+        """
+        The colour of the floor of FloorStyle `style` at the floor point (x, y) [m].
+        """
     def __init__(self, camera: harmonav._core.vision.CameraModel, params: RenderParams = ...) -> None:
-        ...
+        """
+        camera: the model rendered through; params: noise, lighting, range and seed (RenderParams).
+        """
     def __repr__(self) -> str:
         """
         ``ClassName(field=value, ...)`` over the object's public properties.
         """
     def render(self, world: World, pose: harmonav._core.sim.Pose, t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> numpy.typing.NDArray[numpy.uint8]:
         """
-        BGR frame (H x W x 3 uint8)
+        The BGR frame (H x W x 3 uint8) of `world` seen from the robot's `pose` at the time t [s].
         """
 class FloorMapParams:
     """
@@ -445,6 +511,20 @@ class FloorMapParams:
     def __init__(self, **kwargs) -> None:
         """
         Keyword-only; every field defaults to the C++ default.
+        
+        Args:
+            resolution: [m] (default 0.05).
+            margin: [m] (default 3.0).
+            max_range: [m] (default 3.5).
+            obstacle_depth: [m] (default 0.15).
+            hit: the field of that name (default 0.9).
+            miss: the field of that name (default 0.4).
+            clamp: the field of that name (default 4.0).
+            column_step: the field of that name (default 2).
+            row_step: the field of that name (default 2).
+        
+        Raises:
+            ConfigError: a field out of its range, naming it and the value.
         """
     def __repr__(self) -> str:
         ...
@@ -523,17 +603,26 @@ class FloorMap:
     Floor map from camera frames (the map-update stage)
     """
     def __init__(self, area: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], camera: harmonav._core.vision.CameraModel, params: FloorMapParams = ...) -> None:
-        ...
+        """
+        area: (x_min, y_min, x_max, y_max) [m] the map covers at first; camera: the model the frames come
+        through; params: resolution, range and the evidence of each frame (FloorMapParams).
+        """
     def __repr__(self) -> str:
         """
         ``ClassName(field=value, ...)`` over the object's public properties.
         """
     def clearance(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
-        ...
+        """
+        The distance [m] from the floor point (x, y) to the nearest occupied cell.
+        """
     def integrate(self, binary: numpy.ndarray, pose: harmonav._core.sim.Pose) -> None:
-        ...
+        """
+        Adds a binary image (the pipeline's, the camera's size) seen from the robot's `pose`.
+        """
     def occupied(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> bool:
-        ...
+        """
+        Whether the floor point (x, y) [m] is mapped occupied.
+        """
     @property
     def log_odds(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float32], "[m, n]"]:
         ...
@@ -557,6 +646,15 @@ class GridPlannerParams:
     def __init__(self, **kwargs) -> None:
         """
         Keyword-only; every field defaults to the C++ default.
+        
+        Args:
+            unknown_cost: extra cost per metre through cells never seen (default 0.5).
+            clearance_cost: the field of that name (default 2.0).
+            preferred_clearance: [m] (default 0.5).
+            partial_progress: [m] (default 0.3).
+        
+        Raises:
+            ConfigError: a field out of its range, naming it and the value.
         """
     def __repr__(self) -> str:
         ...
@@ -603,14 +701,17 @@ class GridPlanner:
     A* on a floor map (8-connected, inflated obstacles)
     """
     def __init__(self, params: GridPlannerParams = ...) -> None:
-        ...
+        """
+        params: the costs of a path (GridPlannerParams).
+        """
     def __repr__(self) -> str:
         """
         ``ClassName(field=value, ...)`` over the object's public properties.
         """
     def plan(self, map: FloorMap, start: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], goal: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], inflation: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
-        path (n x 2) [m] from start to goal on the map; empty without one
+        The path (n x 2) [m] from start to goal on the FloorMap `map`, kept `inflation` [m] off
+        obstacles; empty without one.
         """
     @property
     def params(self) -> GridPlannerParams:
@@ -821,6 +922,22 @@ class NavParams:
     def __init__(self, **kwargs) -> None:
         """
         Keyword-only; every field defaults to the C++ default.
+        
+        Args:
+            dt: control sampling time [s] (default 0.1).
+            substeps: simulator: RK4 steps per sampling step (default 4).
+            speed: v_ref along the planned path [m/s] (default 0.4).
+            auto_speed: slow v_ref to the controllers' r_m' range (default True).
+            min_auto_speed: [m/s] (default 0.1).
+            time_limit: [s] (default 120.0).
+            stall_time: no progress of stall_progress toward the goal for this long ends the run as a timeout [s]; 0: off (default 0.0).
+            stall_progress: [m] (default 0.25).
+            robot_radius: [m] (default 0.2).
+            feedback: the field of that name (default <Feedback.odometry: 0>).
+            score_speed: [m/s] (default 0.0).
+        
+        Raises:
+            ConfigError: a field out of its range, naming it and the value.
         """
     def __repr__(self) -> str:
         ...
@@ -923,6 +1040,14 @@ class LookParams:
     def __init__(self, **kwargs) -> None:
         """
         Keyword-only; every field defaults to the C++ default.
+        
+        Args:
+            look_time: time spent standing per look [s] (default 0.0).
+            spin_speed: wheel speed of turns in place to look [m/s] (default 0.25).
+            record_frames_every: keep the images of every n-th look (0: none) (default 0).
+        
+        Raises:
+            ConfigError: a field out of its range, naming it and the value.
         """
     def __repr__(self) -> str:
         ...
@@ -969,6 +1094,19 @@ class PlanParams:
     def __init__(self, **kwargs) -> None:
         """
         Keyword-only; every field defaults to the C++ default.
+        
+        Args:
+            kind: floor_map (default) or image (the paper's) (default <PlannerKind.floor_map: 1>).
+            horizon: [m] (default 2.5).
+            inflation_margin: [m] (default 0.08).
+            look_turn: [rad] (default 0.6).
+            scan_turn: [rad] (default 0.7).
+            no_path_timeout: [s] (default 20.0).
+            grid: floor_map: the A* costs (default: its defaults).
+            image: image: the image-plane planner (half_width: the robot radius) (default: its defaults).
+        
+        Raises:
+            ConfigError: a field out of its range, naming it and the value.
         """
     def __repr__(self) -> str:
         ...
@@ -1056,6 +1194,13 @@ class GuardParams:
     def __init__(self, **kwargs) -> None:
         """
         Keyword-only; every field defaults to the C++ default.
+        
+        Args:
+            enabled: the field of that name (default True).
+            margin: kept beyond the robot radius [m] (default 0.05).
+        
+        Raises:
+            ConfigError: a field out of its range, naming it and the value.
         """
     def __repr__(self) -> str:
         ...
@@ -1087,6 +1232,17 @@ class TrackParams:
     def __init__(self, **kwargs) -> None:
         """
         Keyword-only; every field defaults to the C++ default.
+        
+        Args:
+            fraction: of each planned path tracked before looking again (default 0.25).
+            max_tracking_error: [m]; 0: off (default 0.2).
+            corridor: [m]; 0: off (default 0.1).
+            turns: settle (default) or held: see TurnMode (default <TurnMode.settle: 0>).
+            first_step_rate: the first step of a look sees the rate r_m' of the path's first segment (false: 0) (default False).
+            interpolation: the field of that name (default <Interpolation.linear: 0>).
+        
+        Raises:
+            ConfigError: a field out of its range, naming it and the value.
         """
     def __repr__(self) -> str:
         ...
@@ -1160,6 +1316,23 @@ class NavConfig:
     def __init__(self, **kwargs) -> None:
         """
         Keyword-only; every field defaults to the C++ default.
+        
+        Args:
+            loop: the field of that name (default: its defaults).
+            look: the field of that name (default: its defaults).
+            pipeline: the field of that name (default: its defaults).
+            map: the field of that name (default: its defaults).
+            plan: the field of that name (default: its defaults).
+            guard: the field of that name (default GuardParams(enabled=True, margin=0.05)).
+            track: the field of that name (default: its defaults).
+            render: the field of that name (default: its defaults).
+            wheels: the field of that name (default: its defaults).
+            servo: the wheels' servos (the simulated wheels turn as they do) (default: its defaults).
+            odometry: the field of that name (default: its defaults).
+            encoders: the field of that name (default EncoderParams(quantise=True, slip_std=0.0, seed=1)).
+        
+        Raises:
+            ConfigError: a field out of its range, naming it and the value.
         """
     def __repr__(self) -> str:
         ...
@@ -1365,12 +1538,28 @@ class RobotSetup:
     def __init__(self, **kwargs) -> None:
         """
         Keyword-only; every field defaults to the C++ default.
+        
+        Args:
+            name: the field of that name (default 'paper').
+            servo: the field of that name (default: its defaults).
+            link: the field of that name (default SerialLinkParams(baud=115200, reply_timeout=0.1, retries=2)).
+            wheel_base: [m] (default 0.3).
+            wheel_radius: [m] (default 0.035).
+            pulses_per_turn: encoder pulses per wheel turn (default 4).
+            robot_radius: footprint radius [m] (default 0.2).
+            reference_speed: v_ref of the loop for this robot [m/s] (default 0.15).
+            command_timeout_ms: [ms] (default 500).
+            settle_time: [s] (default 0.2).
+            flush_frames: the field of that name (default 2).
+        
+        Raises:
+            ConfigError: a field out of its range, naming it and the value.
         """
     def __repr__(self) -> str:
         ...
     def apply(self, config: NavConfig) -> None:
         """
-        fills the wheel, servo, odometry and footprint parts and v_ref of a configuration
+        Fills the wheel, servo, odometry and footprint parts and v_ref of the NavConfig `config`.
         """
     def differences(self, other: RobotSetup) -> list[str]:
         """
@@ -1381,7 +1570,9 @@ class RobotSetup:
         A copy with the given fields changed.
         """
     def to_json(self, indent: typing.SupportsInt | typing.SupportsIndex = 2) -> str:
-        ...
+        """
+        The robot file's text; indent: spaces (-1: one line).
+        """
     def validate(self) -> None:
         """
         Raises ConfigError naming a bad field.
@@ -1453,7 +1644,13 @@ class PairSettings:
     What a controller pair was designed for (from its metadata; None where it does not say)
     """
     def __init__(self, *, sampling_time: typing.SupportsFloat | typing.SupportsIndex | None = None, reference_speed: typing.SupportsFloat | typing.SupportsIndex | None = None, first_step_rate: bool | None = None, robot: RobotSetup | None = None) -> None:
-        ...
+        """
+        Args:
+            sampling_time: Delta t of the design [s].
+            reference_speed: the speed of the training references [m/s].
+            first_step_rate: whether the training references had their rate at each path's first step.
+            robot: the RobotSetup the pair was designed for.
+        """
     def __repr__(self) -> str:
         ...
     def empty(self) -> bool:
@@ -1552,7 +1749,7 @@ class SimulatedPlatform:
         """
     def drive(self, wheels: harmonav._core.robot.WheelSpeeds, duration: typing.SupportsFloat | typing.SupportsIndex) -> DriveResult:
         """
-        Holds the wheel speeds (robot.WheelSpeeds, [m/s]) for `duration` [s] (eq. 1, loop.substeps
+        Holds `wheels`, the wheel speeds (robot.WheelSpeeds, [m/s]), for `duration` [s] (eq. 1, loop.substeps
         RK4 steps, the footprint checked after each).
         
         Returns:
@@ -1725,7 +1922,8 @@ class SteppedPilot:
         """
     def answer(self, answer: CallAnswer) -> None:
         """
-        Answers the call handed out by next_call (RuntimeError when there is none).
+        Answers the call handed out by next_call with `answer`, the CallAnswer of the platform
+        (RuntimeError when there is none).
         """
     def close(self) -> None:
         """
@@ -1748,10 +1946,13 @@ def apply_pair_settings(pair: harmonav._core.control.ControllerPair, config: Nav
     sets config.loop.dt, config.loop.speed (and auto_speed off) and config.track.first_step_rate from the pair's metadata; returns what was applied
     """
 def barn_score(success: bool, time: typing.SupportsFloat | typing.SupportsIndex, optimal_time: typing.SupportsFloat | typing.SupportsIndex) -> float:
-    ...
+    """
+    The BARN score success * t_opt / clip(t, 2 t_opt, 8 t_opt): success (reached the goal), time [s]
+    of the run, optimal_time t_opt [s].
+    """
 def base_config(robot_width: typing.SupportsFloat | typing.SupportsIndex) -> NavConfig:
     """
-    The set-up of harmonav::nav::default_config for a robot of this width (Python: nav.default_config)
+    The set-up of harmonav::nav::default_config for a robot robot_width [m] wide (Python: nav.default_config)
     """
 def config_for(robot: RobotSetup) -> NavConfig:
     """
@@ -1759,35 +1960,46 @@ def config_for(robot: RobotSetup) -> NavConfig:
     """
 def load_robot_setup(path: str) -> RobotSetup:
     """
-    reads a robot file (format harmonav.robot)
+    Reads the robot file (format harmonav.robot) at `path`.
     """
 def load_world(path: str) -> World:
-    ...
+    """
+    Reads the world file at `path` (harmonav or BARN format).
+    """
 def pair_settings(pair: harmonav._core.control.ControllerPair) -> PairSettings:
     """
     sampling_time and reference_speed from the pair's metadata (or the x controller's)
     """
 def robot_mismatch(settings: PairSettings, config: NavConfig) -> str:
     """
-    '' when the pair was designed for the robot `config` drives (or does not say), else what differs
+    '' when the pair of these PairSettings `settings` was designed for the robot `config` drives (or
+    does not say), else what differs
     """
 def robot_of(config: NavConfig) -> RobotSetup:
     """
-    the robot a navigation configuration drives
+    The robot the navigation configuration `config` drives.
     """
 def robot_setup_from_json(text: str, source: str = '') -> RobotSetup:
-    ...
+    """
+    A robot from a robot file's text; `source` names it in errors.
+    """
 def save_world(world: World, path: str) -> None:
-    ...
+    """
+    Writes `world` to the file `path`.
+    """
 def settings_from_metadata(metadata_json: str) -> PairSettings:
     """
-    sampling_time and reference_speed of a metadata JSON object
+    The PairSettings in a pair's metadata: metadata_json, the JSON object's text.
     """
 def world_from_json(text: str, source: str = '') -> World:
-    ...
+    """
+    A world from a world file's text (harmonav or BARN format); `source` names it in errors.
+    """
 def world_mission(world: World) -> dict:
     """
     The mission of a world (start, goal, goal_tolerance, optimal_length) as Navigator.run has it
     """
 def world_to_json(world: World, indent: typing.SupportsInt | typing.SupportsIndex = 2) -> str:
-    ...
+    """
+    The world file's text of `world`; indent: spaces (-1: one line).
+    """

@@ -13,13 +13,31 @@ class Bounds:
     """
     @staticmethod
     def uniform(*, dimension: typing.SupportsInt | typing.SupportsIndex, lower: typing.SupportsFloat | typing.SupportsIndex, upper: typing.SupportsFloat | typing.SupportsIndex) -> Bounds:
-        ...
+        """
+        The same bounds for every variable.
+        
+        Args:
+            dimension: the number of variables d.
+            lower: every variable's lower bound.
+            upper: every variable's upper bound.
+        """
     def __init__(self, *, lower: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], upper: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
-        ...
+        """
+        The box lower <= x <= upper.
+        
+        Args:
+            lower: the lower bound of each variable (d,).
+            upper: the upper bound of each variable (d,), each >= its lower bound.
+        
+        Raises:
+            ConfigError: empty bounds, of different lengths, non-finite, or a lower above its upper.
+        """
     def __repr__(self) -> str:
         ...
     def contains(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> bool:
-        ...
+        """
+        Whether the point x (d,) lies in the box.
+        """
     @property
     def dimension(self) -> int:
         ...
@@ -58,7 +76,16 @@ class FunctionProblem(Problem):
     A problem whose cost is a Python function: f(X) of an (m, d) array returning m costs (batch=True) or f(x) of one (d,) array returning a float
     """
     def __init__(self, *, bounds: Bounds, cost: collections.abc.Callable, batch: bool = False, name: str = 'function') -> None:
-        ...
+        """
+        A problem over `bounds` with a Python cost.
+        
+        Args:
+            bounds: the box (Bounds).
+            cost: f(X) of an (m, d) array returning m costs (batch=True), or f(x) of one (d,) array
+                returning a float (batch=False); called with the GIL, one candidate or batch at a time.
+            batch: whether cost takes a batch of candidates.
+            name: the problem's name (in results and reprs).
+        """
     def __repr__(self) -> str:
         """
         ``ClassName(field=value, ...)`` over the object's public properties.
@@ -124,7 +151,14 @@ class TestProblem(Problem):
     A standard test function at any dimension
     """
     def __init__(self, *, function: TestFunction, dimension: typing.SupportsInt | typing.SupportsIndex, bounds: Bounds | None = None) -> None:
-        ...
+        """
+        A test function as a problem.
+        
+        Args:
+            function: the TestFunction.
+            dimension: the number of variables d (>= 1).
+            bounds: the search box (default: default_bounds(function, dimension)).
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -369,7 +403,24 @@ class HS(Optimizer):
     Harmony search as Geem proposed it (eq. 11-14)
     """
     def __init__(self, *, memory_size: typing.SupportsInt | typing.SupportsIndex = 10, hmcr: typing.SupportsFloat | typing.SupportsIndex = 0.9, par: typing.SupportsFloat | typing.SupportsIndex = 0.3, bandwidth: typing.SupportsFloat | typing.SupportsIndex = 0.01, iterations: typing.SupportsInt | typing.SupportsIndex = 200, target_cost: typing.SupportsFloat | typing.SupportsIndex = ..., max_seconds: typing.SupportsFloat | typing.SupportsIndex = ..., max_evaluations: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
-        ...
+        """
+        Harmony search with the given settings (eq. 11-14).
+        
+        Args:
+            memory_size: HMS, the harmonies in the memory (>= 1).
+            hmcr: HMCR, the probability of taking a variable from the memory, in [0, 1].
+            par: PAR, the probability of pitch-adjusting a value taken from the memory, in [0, 1].
+            bandwidth: bw, the pitch adjustment's largest step, as a fraction of each
+                variable's range (upper - lower).
+            iterations: iter_max, the iterations to run; also the horizon of every schedule
+                (HMCR, PAR, bw, inertia rise or fall over it).
+            target_cost: stop once the best cost is <= this (default: -inf, never).
+            max_seconds: stop after this much wall-clock time [s] (default: inf, no limit).
+            max_evaluations: stop once this many cost evaluations are spent (0: no limit).
+        
+        Raises:
+            ConfigError: a setting out of its range, naming the field and the value.
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -458,16 +509,35 @@ class IHS(Optimizer):
     Improved harmony search (Mahdavi et al. 2007, eq. 15-16)
     """
     def __init__(self, *, memory_size: typing.SupportsInt | typing.SupportsIndex = 10, hmcr: typing.SupportsFloat | typing.SupportsIndex = 0.9, par_min: typing.SupportsFloat | typing.SupportsIndex = 0.35, par_max: typing.SupportsFloat | typing.SupportsIndex = 0.99, bandwidth_min: typing.SupportsFloat | typing.SupportsIndex = 1e-05, bandwidth_max: typing.SupportsFloat | typing.SupportsIndex = 1.0, iterations: typing.SupportsInt | typing.SupportsIndex = 200, target_cost: typing.SupportsFloat | typing.SupportsIndex = ..., max_seconds: typing.SupportsFloat | typing.SupportsIndex = ..., max_evaluations: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
-        ...
+        """
+        Improved harmony search with the given settings (eq. 15-16).
+        
+        Args:
+            memory_size: HMS, the harmonies in the memory (>= 1).
+            hmcr: HMCR, the probability of taking a variable from the memory, in [0, 1].
+            par_min: PAR at the first iteration; it rises linearly to par_max (eq. 15).
+            par_max: PAR at the last iteration.
+            bandwidth_min: bw at the last iteration, as a fraction of each variable's range;
+                bw falls exponentially from bandwidth_max to it (eq. 16).
+            bandwidth_max: bw at the first iteration, as a fraction of each variable's range.
+            iterations: iter_max, the iterations to run; also the horizon of every schedule
+                (HMCR, PAR, bw, inertia rise or fall over it).
+            target_cost: stop once the best cost is <= this (default: -inf, never).
+            max_seconds: stop after this much wall-clock time [s] (default: inf, no limit).
+            max_evaluations: stop once this many cost evaluations are spent (0: no limit).
+        
+        Raises:
+            ConfigError: a setting out of its range, naming the field and the value.
+        """
     def __repr__(self) -> str:
         ...
     def bandwidth_at(self, g: typing.SupportsInt | typing.SupportsIndex) -> float:
         """
-        eq. (16)
+        bw at iteration g (eq. 16), a fraction of each variable's range; g: the iteration, 0 to iterations.
         """
     def par_at(self, g: typing.SupportsInt | typing.SupportsIndex) -> float:
         """
-        eq. (15)
+        PAR at iteration g (eq. 15); g: the iteration, 0 to iterations.
         """
     @property
     def params(self) -> IHSParams:
@@ -573,20 +643,23 @@ class DyHS(Optimizer):
             par_max: PAR at the last iteration.
             bandwidth: bw, the pitch adjustment's step, relative to each variable's range.
             merge: how an iteration's new harmonies enter the memory (MergeRule).
-            iterations: improvisations (iterations) to run.
+            iterations: improvisations (iterations) to run; also the horizon of the HMCR and PAR schedules.
             target_cost: stop when the best cost reaches it.
             max_seconds: stop after this much wall-clock time [s] (default: no limit).
             max_evaluations: stop after this many cost evaluations (0: no limit).
+        
+        Raises:
+            ConfigError: a setting out of its range, naming the field and the value.
         """
     def __repr__(self) -> str:
         ...
     def hmcr_at(self, g: typing.SupportsInt | typing.SupportsIndex) -> float:
         """
-        eq. (17)
+        HMCR at iteration g (eq. 17); g: the iteration, 0 to iterations.
         """
     def par_at(self, g: typing.SupportsInt | typing.SupportsIndex) -> float:
         """
-        eq. (17)
+        PAR at iteration g (eq. 17); g: the iteration, 0 to iterations.
         """
     @property
     def params(self) -> DyHSParams:
@@ -680,7 +753,28 @@ class GA(Optimizer):
     Real-coded genetic algorithm: tournament selection, SBX crossover, polynomial mutation, elitism
     """
     def __init__(self, *, population_size: typing.SupportsInt | typing.SupportsIndex = 10, tournament_size: typing.SupportsInt | typing.SupportsIndex = 2, crossover_rate: typing.SupportsFloat | typing.SupportsIndex = 0.9, crossover_eta: typing.SupportsFloat | typing.SupportsIndex = 15.0, mutation_rate: typing.SupportsFloat | typing.SupportsIndex = -1.0, mutation_eta: typing.SupportsFloat | typing.SupportsIndex = 20.0, elite_count: typing.SupportsInt | typing.SupportsIndex = 1, iterations: typing.SupportsInt | typing.SupportsIndex = 200, target_cost: typing.SupportsFloat | typing.SupportsIndex = ..., max_seconds: typing.SupportsFloat | typing.SupportsIndex = ..., max_evaluations: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
-        ...
+        """
+        A real-coded genetic algorithm with the given settings.
+        
+        Args:
+            population_size: individuals per generation (>= 2).
+            tournament_size: individuals drawn for each tournament (1 to population_size).
+            crossover_rate: probability that a pair of parents is crossed (SBX), in [0, 1].
+            crossover_eta: SBX distribution index eta_c (larger: children nearer their parents).
+            mutation_rate: per-variable probability of polynomial mutation, in [0, 1];
+                < 0 (the default): 1 / dimension.
+            mutation_eta: polynomial mutation distribution index eta_m (larger: smaller steps).
+            elite_count: the best individuals carried over unchanged each generation
+                (0 to population_size - 1).
+            iterations: iter_max, the iterations to run; also the horizon of every schedule
+                (HMCR, PAR, bw, inertia rise or fall over it).
+            target_cost: stop once the best cost is <= this (default: -inf, never).
+            max_seconds: stop after this much wall-clock time [s] (default: inf, no limit).
+            max_evaluations: stop once this many cost evaluations are spent (0: no limit).
+        
+        Raises:
+            ConfigError: a setting out of its range, naming the field and the value.
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -769,13 +863,39 @@ class PSO(Optimizer):
     Particle swarm optimisation: linearly falling inertia weight, cognitive and social terms, velocity clamping
     """
     def __init__(self, *, swarm_size: typing.SupportsInt | typing.SupportsIndex = 10, inertia_max: typing.SupportsFloat | typing.SupportsIndex = 0.9, inertia_min: typing.SupportsFloat | typing.SupportsIndex = 0.4, cognitive: typing.SupportsFloat | typing.SupportsIndex = 2.0, social: typing.SupportsFloat | typing.SupportsIndex = 2.0, velocity_clamp: typing.SupportsFloat | typing.SupportsIndex = 0.2, iterations: typing.SupportsInt | typing.SupportsIndex = 200, target_cost: typing.SupportsFloat | typing.SupportsIndex = ..., max_seconds: typing.SupportsFloat | typing.SupportsIndex = ..., max_evaluations: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
-        ...
+        """
+        Particle swarm optimisation with the given settings.
+        
+        Args:
+            swarm_size: particles (>= 1).
+            inertia_max: inertia weight w at the first iteration; it falls linearly to inertia_min.
+            inertia_min: inertia weight at the last iteration.
+            cognitive: c1, the pull toward each particle's own best.
+            social: c2, the pull toward the swarm's best.
+            velocity_clamp: v_max, the largest velocity, as a fraction of each variable's range.
+            iterations: iter_max, the iterations to run; also the horizon of every schedule
+                (HMCR, PAR, bw, inertia rise or fall over it).
+            target_cost: stop once the best cost is <= this (default: -inf, never).
+            max_seconds: stop after this much wall-clock time [s] (default: inf, no limit).
+            max_evaluations: stop once this many cost evaluations are spent (0: no limit).
+        
+        Raises:
+            ConfigError: a setting out of its range, naming the field and the value.
+        """
     def __repr__(self) -> str:
         ...
     def inertia_at(self, g: typing.SupportsInt | typing.SupportsIndex) -> float:
-        ...
+        """
+        The inertia weight at iteration g (linear from inertia_max to inertia_min); g: the iteration, 0 to iterations.
+        """
     @property
     def params(self) -> PSOParams:
         ...
 def default_bounds(function: TestFunction, dimension: typing.SupportsInt | typing.SupportsIndex) -> Bounds:
-    ...
+    """
+    The usual search box of a test function (e.g. [-5.12, 5.12] for rastrigin).
+    
+    Args:
+        function: the TestFunction.
+        dimension: the number of variables d.
+    """

@@ -115,7 +115,7 @@ class Parser:
         """
     def feed(self, data: bytes) -> list[Frame]:
         """
-        push bytes; returns the frames completed by them
+        Pushes the bytes `data`; returns the frames completed by them.
         """
     def flush(self) -> list[Frame]:
         """
@@ -131,36 +131,48 @@ class Parser:
         ...
 def decode_ack(frame: Frame) -> int:
     """
-    the acknowledged request type
+    The request type an ACK `frame` acknowledges.
     """
 def decode_encoders(frame: Frame) -> tuple:
     """
-    (left, right, timestamp_us, boot_id)
+    (left, right, timestamp_us, boot_id) of an ENCODERS `frame`.
     """
 def decode_error(frame: Frame) -> tuple[int, int]:
     """
-    (code, request_type)
+    (code, request_type) of an ERROR `frame`.
     """
 def decode_status(frame: Frame) -> dict:
-    ...
+    """
+    The fields of a STATUS `frame` as a dict.
+    """
 def decode_version(frame: Frame) -> tuple:
     """
-    (protocol, fw_major, fw_minor, transports, boot_id)
+    (protocol, fw_major, fw_minor, transports, boot_id) of a VERSION `frame`.
     """
 def encode(type: Type, seq: typing.SupportsInt | typing.SupportsIndex, payload: bytes = b'') -> bytes:
     """
-    one complete frame
+    One complete frame (docs/protocol.md): type (Type), seq the sequence number (0-255), payload its bytes.
     """
 def encode_servo_power(seq: typing.SupportsInt | typing.SupportsIndex, on: bool) -> bytes:
-    ...
+    """
+    A SERVO_POWER frame: seq the sequence number, on the power (True: on).
+    """
 def encode_set_speed(seq: typing.SupportsInt | typing.SupportsIndex, left: typing.SupportsInt | typing.SupportsIndex, right: typing.SupportsInt | typing.SupportsIndex) -> bytes:
-    ...
+    """
+    A SET_SPEED frame: seq the sequence number, left and right the pulse offsets [us] (-500..500).
+    """
 def encode_set_timeout(seq: typing.SupportsInt | typing.SupportsIndex, timeout_ms: typing.SupportsInt | typing.SupportsIndex) -> bytes:
-    ...
+    """
+    A SET_TIMEOUT frame: seq the sequence number, timeout_ms the command timeout [ms] (20..60000).
+    """
 def error_name(code: typing.SupportsInt | typing.SupportsIndex) -> str:
-    ...
+    """
+    The name of the error code `code`.
+    """
 def type_name(type: typing.SupportsInt | typing.SupportsIndex) -> str:
-    ...
+    """
+    The name of the frame type number `type`.
+    """
 ERR_BAD_LENGTH: int = 1
 ERR_NOT_REQUEST: int = 3
 ERR_POWER_OFF: int = 4

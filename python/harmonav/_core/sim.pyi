@@ -13,7 +13,14 @@ class Duffing:
     q'' = -damping q' - linear q - cubic q^3 + amplitude cos(omega t) + u
     """
     def __init__(self, *, damping: typing.SupportsFloat | typing.SupportsIndex = 0.1, linear: typing.SupportsFloat | typing.SupportsIndex = 0.0, cubic: typing.SupportsFloat | typing.SupportsIndex = 1.0, amplitude: typing.SupportsFloat | typing.SupportsIndex = 12.0, omega: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
-        ...
+        """
+        Args:
+            damping: the coefficient of q'.
+            linear: the coefficient of q.
+            cubic: the coefficient of q^3.
+            amplitude: the forcing's amplitude.
+            omega: the forcing's angular frequency [rad/s].
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -51,7 +58,13 @@ class CartPole:
     Inverted pendulum on a cart (Wang), q = (angle, angular rate)
     """
     def __init__(self, *, gravity: typing.SupportsFloat | typing.SupportsIndex = 9.8, cart_mass: typing.SupportsFloat | typing.SupportsIndex = 1.0, pole_mass: typing.SupportsFloat | typing.SupportsIndex = 0.1, half_length: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> None:
-        ...
+        """
+        Args:
+            gravity: g [m/s^2].
+            cart_mass: m_c [kg].
+            pole_mass: m [kg].
+            half_length: l, half the pole's length [m].
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -84,11 +97,19 @@ class Plant:
     """
     @staticmethod
     def cart_pole(params: CartPole = ...) -> Plant:
-        ...
+        """
+        The inverted pendulum on a cart; params: its masses and length (CartPole).
+        """
     @staticmethod
     def custom(*, order: typing.SupportsInt | typing.SupportsIndex, f: collections.abc.Callable, b: collections.abc.Callable, label: str = 'custom') -> Plant:
         """
-        f(q, t) and b(q, t) from Python callables taking (ndarray q, float t)
+        A plant of any order from Python callables.
+        
+        Args:
+            order: n, the plant's order (q has n values).
+            f: f(q, t), called with an ndarray q and a float t, returning a float.
+            b: b(q, t), the input gain, likewise.
+            label: the plant's name (in reprs and results).
         """
     @staticmethod
     def double_integrator() -> Plant:
@@ -97,7 +118,9 @@ class Plant:
         """
     @staticmethod
     def duffing(params: Duffing = ...) -> Plant:
-        ...
+        """
+        The forced Duffing oscillator; params: its coefficients (Duffing).
+        """
     @staticmethod
     def integrator() -> Plant:
         """
@@ -106,14 +129,18 @@ class Plant:
     @staticmethod
     def linear(*, a: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], b: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> Plant:
         """
-        q^(n) = a^T q + b u
+        q^(n) = a^T q + b u; a: the n coefficients (the order is its length), b: the input gain.
         """
     def __repr__(self) -> str:
         ...
     def b(self, q: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> float:
-        ...
+        """
+        b(q, t) of eq. 4 at the state q (n values) and the time t [s].
+        """
     def f(self, q: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> float:
-        ...
+        """
+        f(q, t) of eq. 4 at the state q (n values) and the time t [s].
+        """
     @property
     def name(self) -> str:
         ...
@@ -171,24 +198,55 @@ class Reference:
     """
     @staticmethod
     def constant(*, value: typing.SupportsFloat | typing.SupportsIndex) -> Reference:
-        ...
+        """
+        r_m(t) = value (its derivatives 0).
+        """
     @staticmethod
     def function(*, fn: collections.abc.Callable, label: str = 'function') -> Reference:
         """
-        fn(t, max_derivative) -> sequence of r_m and its derivatives
+        A reference from a Python callable.
+        
+        Args:
+            fn: fn(t, max_derivative) returning a sequence of r_m(t) and its first max_derivative
+                derivatives.
+            label: the reference's name (in reprs).
         """
     @staticmethod
     def multisine(*, amplitudes: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], omegas: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], phases: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], offset: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> Reference:
-        ...
+        """
+        offset + sum_i amplitudes[i] sin(omegas[i] t + phases[i]).
+        
+        Args:
+            amplitudes: one amplitude per sine.
+            omegas: their angular frequencies [rad/s].
+            phases: their phases [rad] (default all 0).
+            offset: a constant added.
+        """
     @staticmethod
     def polynomial(*, coefficients: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> Reference:
-        ...
+        """
+        c_0 + c_1 t + c_2 t^2 + ...; coefficients: (c_0, c_1, ...).
+        """
     @staticmethod
     def samples(*, t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], values: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], interpolation: Interpolation = Interpolation.cubic) -> Reference:
-        ...
+        """
+        A reference through samples.
+        
+        Args:
+            t: the sample times [s], strictly increasing, at least 2.
+            values: r_m at each time.
+            interpolation: linear (r' piecewise constant) or cubic (a natural spline: r, r', r''
+                continuous).
+        """
     @staticmethod
     def samples_with_derivatives(*, t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], values: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> Reference:
-        ...
+        """
+        A reference through samples of r_m and its derivatives, each interpolated linearly.
+        
+        Args:
+            t: the sample times [s], strictly increasing, at least 2.
+            values: (len(t), k) columns r_m, r_m', r_m'', ...
+        """
     @staticmethod
     def sine(*, amplitude: typing.SupportsFloat | typing.SupportsIndex, omega: typing.SupportsFloat | typing.SupportsIndex, phase: typing.SupportsFloat | typing.SupportsIndex = 0.0, offset: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> Reference:
         """
@@ -197,15 +255,26 @@ class Reference:
     def __repr__(self) -> str:
         ...
     def evaluate(self, t: typing.SupportsFloat | typing.SupportsIndex, max_derivative: typing.SupportsInt | typing.SupportsIndex = 1) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
+        """
+        r_m(t) and its derivatives up to max_derivative, at the time t [s].
+        """
     def evaluate_many(self, t: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], max_derivative: typing.SupportsInt | typing.SupportsIndex = 1) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
-        ...
+        """
+        r_m and its derivatives up to max_derivative at every time of t: (len(t), max_derivative + 1).
+        """
 class ReferenceTable:
     """
     A reference evaluated once on a simulation's time grid
     """
     def __init__(self, *, reference: Reference, order: typing.SupportsInt | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, steps: typing.SupportsInt | typing.SupportsIndex, points_per_step: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
-        ...
+        """
+        Args:
+            reference: the Reference sampled.
+            order: n, the plant's order (r_m and n derivatives are kept).
+            dt: the sampling time [s].
+            steps: the sampling steps (steps * points_per_step + 1 rows).
+            points_per_step: points per sampling step (1; 2 * substeps for continuous adaptation).
+        """
     def __repr__(self) -> str:
         """
         ``ClassName(field=value, ...)`` over the object's public properties.
@@ -230,7 +299,18 @@ class SimulationOptions:
     """
     record: bool
     def __init__(self, *, t_final: typing.SupportsFloat | typing.SupportsIndex = 100.0, dt: typing.SupportsFloat | typing.SupportsIndex = 1.0, substeps: typing.SupportsInt | typing.SupportsIndex = 1, record: bool = False, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 1000000000.0) -> None:
-        ...
+        """
+        Args:
+            t_final: PST, the simulated time [s].
+            dt: the sampling time [s].
+            substeps: RK4 steps per sampling step.
+            record: keep the Traces of every sampling instant.
+            q0: the plant's initial state, n values (default: all 0).
+            divergence_bound: |q_i| above this stops the run as diverged.
+        
+        Raises:
+            ConfigError: a non-positive time, step or bound.
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -345,7 +425,12 @@ class Pose:
     Robot pose: midpoint of the drive wheels and heading (eq. 1)
     """
     def __init__(self, *, x: typing.SupportsFloat | typing.SupportsIndex = 0.0, y: typing.SupportsFloat | typing.SupportsIndex = 0.0, phi: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
-        ...
+        """
+        Args:
+            x: [m].
+            y: [m].
+            phi: the heading [rad], counterclockwise from the x axis.
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -367,7 +452,15 @@ class Pose:
     def y(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 def make_reference_table(controller: harmonav._core.control.AdaptiveFuzzyController, reference: Reference, options: SimulationOptions = ...) -> ReferenceTable:
-    ...
+    """
+    The reference sampled once for simulate(): the controller's order, the options' dt, steps and RK4
+    stages; reuse it over many simulations of the same set-up.
+    
+    Args:
+        controller: gives the order n.
+        reference: the Reference.
+        options: the SimulationOptions of the simulations.
+    """
 @typing.overload
 def simulate(controller: harmonav._core.control.AdaptiveFuzzyController, plant: Plant, reference: Reference, options: SimulationOptions = ...) -> SimulationResult:
     """
@@ -391,9 +484,22 @@ def simulate(controller: harmonav._core.control.AdaptiveFuzzyController, plant: 
     ...
 def simulate_ideal(plant: Plant, k: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], reference: Reference, options: SimulationOptions = ...) -> SimulationResult:
     """
-    the plant under the ideal control u* of eq. 5
+    The plant under the ideal control u* of eq. 5 (the best the controllers can approach).
+    
+    Args:
+        plant: the Plant.
+        k: (k_1, ..., k_n) of eq. 5.
+        reference: the Reference tracked.
+        options: the SimulationOptions.
     """
 def unicycle_step(pose: Pose, v: typing.SupportsFloat | typing.SupportsIndex, omega: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 1) -> Pose:
     """
-    eq. (1) integrated by RK4 with v and omega held
+    eq. (1) integrated by RK4 with v and omega held.
+    
+    Args:
+        pose: the Pose at the start.
+        v: the forward speed [m/s].
+        omega: the turn rate [rad/s].
+        dt: the time [s].
+        substeps: RK4 steps over dt.
     """
