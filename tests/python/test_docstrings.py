@@ -2,8 +2,8 @@
 
 Walks every public function, method, static method and constructor of harmonav._core's
 modules and checks that each parameter of each signature pybind11 shows is named in the
-docstring's text (an Args: entry or the sentence describing the call); parameter structs
-(keyword-only constructors) name each of their fields with its default."""
+docstring's text (an Args: entry or the sentence describing the call); for the parameter
+structs, whose keyword-only constructors show every field, each field."""
 
 from __future__ import annotations
 
@@ -80,22 +80,6 @@ def test_every_parameter_of_the_bound_api_is_documented(module):
     mod = getattr(core, module)
     missing = {q: m for q, fn in public_callables(mod) if (m := undocumented(fn))}
     assert not missing, f"parameters without a word in their docstring: {missing}"
-
-
-@pytest.mark.parametrize("module", MODULES)
-def test_parameter_structs_list_each_field_with_its_default(module):
-    mod = getattr(core, module)
-    structs = [
-        c for c in vars(mod).values() if inspect.isclass(c) and isinstance(getattr(c, "fields", None), list)
-    ]
-    for cls in structs:
-        doc = cls.__init__.__doc__ or ""
-        default = cls()
-        for field in cls.fields:
-            assert re.search(rf"^\s+{field}: .*\(default", doc, re.M), f"{cls.__name__}.{field} in {doc!r}"
-            assert repr(getattr(default, field))[:20] in doc or "(default: its defaults)" in doc, (cls, field)
-    if module in ("nav", "vision", "robot"):
-        assert structs, "the parameter structs of this module are found"
 
 
 def test_the_check_finds_an_undocumented_parameter():

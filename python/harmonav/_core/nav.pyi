@@ -114,16 +114,16 @@ class Motion:
     kind: MotionKind
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, kind: MotionKind = ..., to: numpy.ndarray = ..., centre: numpy.ndarray = ..., speed: float = 0.0, clockwise: bool = False) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
-            kind: the field of that name (default <MotionKind.none: 0>).
-            to: line: far end [m] (default array([0., 0.])).
-            centre: circle: centre [m] (default array([0., 0.])).
-            speed: [m/s] (default 0.0).
-            clockwise: the field of that name (default False).
+            kind: see the attribute
+            to: line: far end [m]
+            centre: circle: centre [m]
+            speed: [m/s]
+            clockwise: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -165,31 +165,27 @@ class Obstacle:
     shape: Shape
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, shape: Shape = ..., position: numpy.ndarray = ..., radius: float = 0.1, size: numpy.ndarray = ..., yaw: float = 0.0, height: float = 0.8, colour: list = ..., stripes: float = 0.25, motion: Motion = ...) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
-            shape: the field of that name (default <Shape.cylinder: 0>).
-            position: [m] (default array([0., 0.])).
-            radius: [m] (default 0.1).
-            size: box lengths [m] (default array([0.2, 0.2])).
-            yaw: [rad] (default 0.0).
-            height: [m] (default 0.8).
-            colour: (b, g, r) (default [40, 40, 160]).
-            stripes: the field of that name (default 0.25).
-            motion: the field of that name (default: its defaults).
+            shape: see the attribute
+            position: [m]
+            radius: [m]
+            size: box lengths [m]
+            yaw: [rad]
+            height: [m]
+            colour: (b, g, r)
+            stripes: see the attribute
+            motion: see the attribute
         """
     def __repr__(self) -> str:
         ...
     def distance(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> float:
-        """
-        The distance [m] from the floor point (x, y) to the obstacle's outline at the time t [s] (< 0 inside).
-        """
+        ...
     def position_at(self, t: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        """
-        The obstacle's centre at the time t [s] (its motion).
-        """
+        ...
     def replace(self, **kwargs) -> typing.Any:
         """
         A copy with the given fields changed.
@@ -256,16 +252,16 @@ class FloorStyle:
     fields: typing.ClassVar[list] = ['colour', 'colour2', 'tile', 'grain', 'noise']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, colour: list = ..., colour2: list = ..., tile: float = 0.5, grain: float = 0.02, noise: float = 6.0) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
-            colour: the field of that name (default [172, 182, 190]).
-            colour2: the field of that name (default [160, 170, 178]).
-            tile: [m] (default 0.5).
-            grain: [m] (default 0.02).
-            noise: the field of that name (default 6.0).
+            colour: see the attribute
+            colour2: see the attribute
+            tile: [m]
+            grain: [m]
+            noise: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -318,47 +314,36 @@ class World:
     start: harmonav._core.sim.Pose
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, name: str = 'world', start: harmonav._core.sim.Pose = ..., goal: numpy.ndarray = ..., goal_tolerance: float = 0.3, obstacles: list = ..., floor: FloorStyle = ..., sky: list = ..., reference_path_length: float = ...) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
-            name: the field of that name (default 'world').
-            start: the field of that name (default Pose(x=0.0, y=0.0, phi=0.0)).
-            goal: [m] (default array([0., 5.])).
-            goal_tolerance: [m] (default 0.3).
-            obstacles: the field of that name (default []).
-            floor: the field of that name (default: its defaults).
-            sky: the field of that name (default [70, 60, 55]).
-            reference_path_length: [m] (NaN: unknown) (default nan).
-        
-        Raises:
-            ConfigError: a field out of its range, naming it and the value.
+            name: see the attribute
+            start: see the attribute
+            goal: [m]
+            goal_tolerance: [m]
+            obstacles: see the attribute
+            floor: see the attribute
+            sky: see the attribute
+            reference_path_length: [m] (NaN: unknown)
         """
     def __repr__(self) -> str:
         ...
     def bounds(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
         ...
     def clearance(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> float:
-        """
-        The distance [m] from the floor point (x, y) to the nearest obstacle at the time t [s].
-        """
+        ...
     def nearest(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> int:
-        """
-        The index of the obstacle nearest the floor point (x, y) at the time t [s] (-1: none).
-        """
+        ...
     def replace(self, **kwargs) -> typing.Any:
         """
         A copy with the given fields changed.
         """
     def save(self, path: str) -> None:
-        """
-        Writes the world file to `path`.
-        """
+        ...
     def to_json(self, indent: typing.SupportsInt | typing.SupportsIndex = 2) -> str:
-        """
-        The world file's text (format harmonav.world); indent: spaces (-1: one line).
-        """
+        ...
     def validate(self) -> None:
         """
         Raises ConfigError naming a bad field.
@@ -407,21 +392,18 @@ class RenderParams:
     fields: typing.ClassVar[list] = ['noise_std', 'light_gain', 'light_variation', 'light_period', 'max_range', 'ambient', 'seed']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, noise_std: float = 0.0, light_gain: float = 1.0, light_variation: float = 0.0, light_period: float = 20.0, max_range: float = 30.0, ambient: float = 0.55, seed: int = 7) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
-            noise_std: the field of that name (default 0.0).
-            light_gain: the field of that name (default 1.0).
-            light_variation: the field of that name (default 0.0).
-            light_period: [s] (default 20.0).
-            max_range: [m] (default 30.0).
-            ambient: the field of that name (default 0.55).
-            seed: the field of that name (default 7).
-        
-        Raises:
-            ConfigError: a field out of its range, naming it and the value.
+            noise_std: see the attribute
+            light_gain: see the attribute
+            light_variation: see the attribute
+            light_period: [s]
+            max_range: [m]
+            ambient: see the attribute
+            seed: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -485,20 +467,16 @@ class Renderer:
     """
     @staticmethod
     def floor_colour(style: FloorStyle, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[list[int], "FixedSize(3)"]:
-        """
-        The colour of the floor of FloorStyle `style` at the floor point (x, y) [m].
-        """
+        ...
     def __init__(self, camera: harmonav._core.vision.CameraModel, params: RenderParams = ...) -> None:
-        """
-        camera: the model rendered through; params: noise, lighting, range and seed (RenderParams).
-        """
+        ...
     def __repr__(self) -> str:
         """
         ``ClassName(field=value, ...)`` over the object's public properties.
         """
     def render(self, world: World, pose: harmonav._core.sim.Pose, t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> numpy.typing.NDArray[numpy.uint8]:
         """
-        The BGR frame (H x W x 3 uint8) of `world` seen from the robot's `pose` at the time t [s].
+        BGR frame (H x W x 3 uint8)
         """
 class FloorMapParams:
     """
@@ -508,23 +486,20 @@ class FloorMapParams:
     fields: typing.ClassVar[list] = ['resolution', 'margin', 'max_range', 'obstacle_depth', 'hit', 'miss', 'clamp', 'column_step', 'row_step']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, resolution: float = 0.05, margin: float = 3.0, max_range: float = 3.5, obstacle_depth: float = 0.15, hit: float = 0.9, miss: float = 0.4, clamp: float = 4.0, column_step: int = 2, row_step: int = 2) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
-            resolution: [m] (default 0.05).
-            margin: [m] (default 3.0).
-            max_range: [m] (default 3.5).
-            obstacle_depth: [m] (default 0.15).
-            hit: the field of that name (default 0.9).
-            miss: the field of that name (default 0.4).
-            clamp: the field of that name (default 4.0).
-            column_step: the field of that name (default 2).
-            row_step: the field of that name (default 2).
-        
-        Raises:
-            ConfigError: a field out of its range, naming it and the value.
+            resolution: [m]
+            margin: [m]
+            max_range: [m]
+            obstacle_depth: [m]
+            hit: see the attribute
+            miss: see the attribute
+            clamp: see the attribute
+            column_step: see the attribute
+            row_step: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -603,26 +578,17 @@ class FloorMap:
     Floor map from camera frames (the map-update stage)
     """
     def __init__(self, area: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], camera: harmonav._core.vision.CameraModel, params: FloorMapParams = ...) -> None:
-        """
-        area: (x_min, y_min, x_max, y_max) [m] the map covers at first; camera: the model the frames come
-        through; params: resolution, range and the evidence of each frame (FloorMapParams).
-        """
+        ...
     def __repr__(self) -> str:
         """
         ``ClassName(field=value, ...)`` over the object's public properties.
         """
     def clearance(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
-        """
-        The distance [m] from the floor point (x, y) to the nearest occupied cell.
-        """
+        ...
     def integrate(self, binary: numpy.ndarray, pose: harmonav._core.sim.Pose) -> None:
-        """
-        Adds a binary image (the pipeline's, the camera's size) seen from the robot's `pose`.
-        """
+        ...
     def occupied(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> bool:
-        """
-        Whether the floor point (x, y) [m] is mapped occupied.
-        """
+        ...
     @property
     def log_odds(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float32], "[m, n]"]:
         ...
@@ -643,18 +609,15 @@ class GridPlannerParams:
     fields: typing.ClassVar[list] = ['unknown_cost', 'clearance_cost', 'preferred_clearance', 'partial_progress']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, unknown_cost: float = 0.5, clearance_cost: float = 2.0, preferred_clearance: float = 0.5, partial_progress: float = 0.3) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
-            unknown_cost: extra cost per metre through cells never seen (default 0.5).
-            clearance_cost: the field of that name (default 2.0).
-            preferred_clearance: [m] (default 0.5).
-            partial_progress: [m] (default 0.3).
-        
-        Raises:
-            ConfigError: a field out of its range, naming it and the value.
+            unknown_cost: extra cost per metre through cells never seen
+            clearance_cost: see the attribute
+            preferred_clearance: [m]
+            partial_progress: [m]
         """
     def __repr__(self) -> str:
         ...
@@ -701,17 +664,14 @@ class GridPlanner:
     A* on a floor map (8-connected, inflated obstacles)
     """
     def __init__(self, params: GridPlannerParams = ...) -> None:
-        """
-        params: the costs of a path (GridPlannerParams).
-        """
+        ...
     def __repr__(self) -> str:
         """
         ``ClassName(field=value, ...)`` over the object's public properties.
         """
     def plan(self, map: FloorMap, start: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], goal: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], inflation: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
-        The path (n x 2) [m] from start to goal on the FloorMap `map`, kept `inflation` [m] off
-        obstacles; empty without one.
+        path (n x 2) [m] from start to goal on the map; empty without one
         """
     @property
     def params(self) -> GridPlannerParams:
@@ -919,25 +879,22 @@ class NavParams:
     feedback: Feedback
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, dt: float = 0.1, substeps: int = 4, speed: float = 0.4, auto_speed: bool = True, min_auto_speed: float = 0.1, time_limit: float = 120.0, stall_time: float = 0.0, stall_progress: float = 0.25, robot_radius: float = 0.2, feedback: Feedback = ..., score_speed: float = 0.0) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
-            dt: control sampling time [s] (default 0.1).
-            substeps: simulator: RK4 steps per sampling step (default 4).
-            speed: v_ref along the planned path [m/s] (default 0.4).
-            auto_speed: slow v_ref to the controllers' r_m' range (default True).
-            min_auto_speed: [m/s] (default 0.1).
-            time_limit: [s] (default 120.0).
-            stall_time: no progress of stall_progress toward the goal for this long ends the run as a timeout [s]; 0: off (default 0.0).
-            stall_progress: [m] (default 0.25).
-            robot_radius: [m] (default 0.2).
-            feedback: the field of that name (default <Feedback.odometry: 0>).
-            score_speed: [m/s] (default 0.0).
-        
-        Raises:
-            ConfigError: a field out of its range, naming it and the value.
+            dt: control sampling time [s]
+            substeps: simulator: RK4 steps per sampling step
+            speed: v_ref along the planned path [m/s]
+            auto_speed: slow v_ref to the controllers' r_m' range
+            min_auto_speed: [m/s]
+            time_limit: [s]
+            stall_time: no progress of stall_progress toward the goal for this long ends the run as a timeout [s]; 0: off
+            stall_progress: [m]
+            robot_radius: [m]
+            feedback: see the attribute
+            score_speed: [m/s]
         """
     def __repr__(self) -> str:
         ...
@@ -1037,17 +994,14 @@ class LookParams:
     fields: typing.ClassVar[list] = ['look_time', 'spin_speed', 'record_frames_every']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, look_time: float = 0.0, spin_speed: float = 0.25, record_frames_every: int = 0) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
-            look_time: time spent standing per look [s] (default 0.0).
-            spin_speed: wheel speed of turns in place to look [m/s] (default 0.25).
-            record_frames_every: keep the images of every n-th look (0: none) (default 0).
-        
-        Raises:
-            ConfigError: a field out of its range, naming it and the value.
+            look_time: time spent standing per look [s]
+            spin_speed: wheel speed of turns in place to look [m/s]
+            record_frames_every: keep the images of every n-th look (0: none)
         """
     def __repr__(self) -> str:
         ...
@@ -1091,22 +1045,19 @@ class PlanParams:
     fields: typing.ClassVar[list] = ['kind', 'horizon', 'inflation_margin', 'look_turn', 'scan_turn', 'no_path_timeout', 'grid', 'image']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, kind: PlannerKind = ..., horizon: float = 2.5, inflation_margin: float = 0.08, look_turn: float = 0.6, scan_turn: float = 0.7, no_path_timeout: float = 20.0, grid: GridPlannerParams = ..., image: harmonav._core.vision.PlannerParams = ...) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
-            kind: floor_map (default) or image (the paper's) (default <PlannerKind.floor_map: 1>).
-            horizon: [m] (default 2.5).
-            inflation_margin: [m] (default 0.08).
-            look_turn: [rad] (default 0.6).
-            scan_turn: [rad] (default 0.7).
-            no_path_timeout: [s] (default 20.0).
-            grid: floor_map: the A* costs (default: its defaults).
-            image: image: the image-plane planner (half_width: the robot radius) (default: its defaults).
-        
-        Raises:
-            ConfigError: a field out of its range, naming it and the value.
+            kind: floor_map (default) or image (the paper's)
+            horizon: [m]
+            inflation_margin: [m]
+            look_turn: [rad]
+            scan_turn: [rad]
+            no_path_timeout: [s]
+            grid: floor_map: the A* costs
+            image: image: the image-plane planner (half_width: the robot radius)
         """
     def __repr__(self) -> str:
         ...
@@ -1191,16 +1142,13 @@ class GuardParams:
     enabled: bool
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, enabled: bool = True, margin: float = 0.05) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
-            enabled: the field of that name (default True).
-            margin: kept beyond the robot radius [m] (default 0.05).
-        
-        Raises:
-            ConfigError: a field out of its range, naming it and the value.
+            enabled: see the attribute
+            margin: kept beyond the robot radius [m]
         """
     def __repr__(self) -> str:
         ...
@@ -1229,20 +1177,17 @@ class TrackParams:
     interpolation: harmonav._core.sim.Interpolation
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, fraction: float = 0.25, max_tracking_error: float = 0.2, corridor: float = 0.1, turns: TurnMode = ..., first_step_rate: bool = False, interpolation: harmonav._core.sim.Interpolation = ...) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
-            fraction: of each planned path tracked before looking again (default 0.25).
-            max_tracking_error: [m]; 0: off (default 0.2).
-            corridor: [m]; 0: off (default 0.1).
-            turns: settle (default) or held: see TurnMode (default <TurnMode.settle: 0>).
-            first_step_rate: the first step of a look sees the rate r_m' of the path's first segment (false: 0) (default False).
-            interpolation: the field of that name (default <Interpolation.linear: 0>).
-        
-        Raises:
-            ConfigError: a field out of its range, naming it and the value.
+            fraction: of each planned path tracked before looking again
+            max_tracking_error: [m]; 0: off
+            corridor: [m]; 0: off
+            turns: settle (default) or held: see TurnMode
+            first_step_rate: the first step of a look sees the rate r_m' of the path's first segment (false: 0)
+            interpolation: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -1313,26 +1258,23 @@ class NavConfig:
     wheels: harmonav._core.robot.WheelParams
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, loop: NavParams = ..., look: LookParams = ..., pipeline: harmonav._core.vision.PipelineParams = ..., map: FloorMapParams = ..., plan: PlanParams = ..., guard: GuardParams = ..., track: TrackParams = ..., render: RenderParams = ..., wheels: harmonav._core.robot.WheelParams = ..., servo: harmonav._core.robot.ServoCalibration = ..., odometry: harmonav._core.robot.OdometryParams = ..., encoders: harmonav._core.robot.EncoderParams = ...) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
-            loop: the field of that name (default: its defaults).
-            look: the field of that name (default: its defaults).
-            pipeline: the field of that name (default: its defaults).
-            map: the field of that name (default: its defaults).
-            plan: the field of that name (default: its defaults).
-            guard: the field of that name (default GuardParams(enabled=True, margin=0.05)).
-            track: the field of that name (default: its defaults).
-            render: the field of that name (default: its defaults).
-            wheels: the field of that name (default: its defaults).
-            servo: the wheels' servos (the simulated wheels turn as they do) (default: its defaults).
-            odometry: the field of that name (default: its defaults).
-            encoders: the field of that name (default EncoderParams(quantise=True, slip_std=0.0, seed=1)).
-        
-        Raises:
-            ConfigError: a field out of its range, naming it and the value.
+            loop: see the attribute
+            look: see the attribute
+            pipeline: see the attribute
+            map: see the attribute
+            plan: see the attribute
+            guard: see the attribute
+            track: see the attribute
+            render: see the attribute
+            wheels: see the attribute
+            servo: the wheels' servos (the simulated wheels turn as they do)
+            odometry: see the attribute
+            encoders: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -1535,31 +1477,28 @@ class RobotSetup:
     servo: harmonav._core.robot.ServoCalibration
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, name: str = 'paper', servo: harmonav._core.robot.ServoCalibration = ..., link: harmonav._core.robot.SerialLinkParams = ..., wheel_base: float = 0.3, wheel_radius: float = 0.035, pulses_per_turn: int = 4, robot_radius: float = 0.2, reference_speed: float = 0.15, command_timeout_ms: int = 500, settle_time: float = 0.2, flush_frames: int = 2) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
-            name: the field of that name (default 'paper').
-            servo: the field of that name (default: its defaults).
-            link: the field of that name (default SerialLinkParams(baud=115200, reply_timeout=0.1, retries=2)).
-            wheel_base: [m] (default 0.3).
-            wheel_radius: [m] (default 0.035).
-            pulses_per_turn: encoder pulses per wheel turn (default 4).
-            robot_radius: footprint radius [m] (default 0.2).
-            reference_speed: v_ref of the loop for this robot [m/s] (default 0.15).
-            command_timeout_ms: [ms] (default 500).
-            settle_time: [s] (default 0.2).
-            flush_frames: the field of that name (default 2).
-        
-        Raises:
-            ConfigError: a field out of its range, naming it and the value.
+            name: see the attribute
+            servo: see the attribute
+            link: see the attribute
+            wheel_base: [m]
+            wheel_radius: [m]
+            pulses_per_turn: encoder pulses per wheel turn
+            robot_radius: footprint radius [m]
+            reference_speed: v_ref of the loop for this robot [m/s]
+            command_timeout_ms: [ms]
+            settle_time: [s]
+            flush_frames: see the attribute
         """
     def __repr__(self) -> str:
         ...
     def apply(self, config: NavConfig) -> None:
         """
-        Fills the wheel, servo, odometry and footprint parts and v_ref of the NavConfig `config`.
+        fills the wheel, servo, odometry and footprint parts and v_ref of a configuration
         """
     def differences(self, other: RobotSetup) -> list[str]:
         """
@@ -1570,9 +1509,7 @@ class RobotSetup:
         A copy with the given fields changed.
         """
     def to_json(self, indent: typing.SupportsInt | typing.SupportsIndex = 2) -> str:
-        """
-        The robot file's text; indent: spaces (-1: one line).
-        """
+        ...
     def validate(self) -> None:
         """
         Raises ConfigError naming a bad field.
@@ -1644,13 +1581,7 @@ class PairSettings:
     What a controller pair was designed for (from its metadata; None where it does not say)
     """
     def __init__(self, *, sampling_time: typing.SupportsFloat | typing.SupportsIndex | None = None, reference_speed: typing.SupportsFloat | typing.SupportsIndex | None = None, first_step_rate: bool | None = None, robot: RobotSetup | None = None) -> None:
-        """
-        Args:
-            sampling_time: Delta t of the design [s].
-            reference_speed: the speed of the training references [m/s].
-            first_step_rate: whether the training references had their rate at each path's first step.
-            robot: the RobotSetup the pair was designed for.
-        """
+        ...
     def __repr__(self) -> str:
         ...
     def empty(self) -> bool:
@@ -1749,7 +1680,7 @@ class SimulatedPlatform:
         """
     def drive(self, wheels: harmonav._core.robot.WheelSpeeds, duration: typing.SupportsFloat | typing.SupportsIndex) -> DriveResult:
         """
-        Holds `wheels`, the wheel speeds (robot.WheelSpeeds, [m/s]), for `duration` [s] (eq. 1, loop.substeps
+        Holds the wheel speeds (robot.WheelSpeeds, [m/s]) for `duration` [s] (eq. 1, loop.substeps
         RK4 steps, the footprint checked after each).
         
         Returns:
@@ -1922,8 +1853,7 @@ class SteppedPilot:
         """
     def answer(self, answer: CallAnswer) -> None:
         """
-        Answers the call handed out by next_call with `answer`, the CallAnswer of the platform
-        (RuntimeError when there is none).
+        Answers the call handed out by next_call (RuntimeError when there is none).
         """
     def close(self) -> None:
         """
@@ -1946,13 +1876,10 @@ def apply_pair_settings(pair: harmonav._core.control.ControllerPair, config: Nav
     sets config.loop.dt, config.loop.speed (and auto_speed off) and config.track.first_step_rate from the pair's metadata; returns what was applied
     """
 def barn_score(success: bool, time: typing.SupportsFloat | typing.SupportsIndex, optimal_time: typing.SupportsFloat | typing.SupportsIndex) -> float:
-    """
-    The BARN score success * t_opt / clip(t, 2 t_opt, 8 t_opt): success (reached the goal), time [s]
-    of the run, optimal_time t_opt [s].
-    """
+    ...
 def base_config(robot_width: typing.SupportsFloat | typing.SupportsIndex) -> NavConfig:
     """
-    The set-up of harmonav::nav::default_config for a robot robot_width [m] wide (Python: nav.default_config)
+    The set-up of harmonav::nav::default_config for a robot of this width (Python: nav.default_config)
     """
 def config_for(robot: RobotSetup) -> NavConfig:
     """
@@ -1960,46 +1887,35 @@ def config_for(robot: RobotSetup) -> NavConfig:
     """
 def load_robot_setup(path: str) -> RobotSetup:
     """
-    Reads the robot file (format harmonav.robot) at `path`.
+    reads a robot file (format harmonav.robot)
     """
 def load_world(path: str) -> World:
-    """
-    Reads the world file at `path` (harmonav or BARN format).
-    """
+    ...
 def pair_settings(pair: harmonav._core.control.ControllerPair) -> PairSettings:
     """
     sampling_time and reference_speed from the pair's metadata (or the x controller's)
     """
 def robot_mismatch(settings: PairSettings, config: NavConfig) -> str:
     """
-    '' when the pair of these PairSettings `settings` was designed for the robot `config` drives (or
-    does not say), else what differs
+    '' when the pair was designed for the robot `config` drives (or does not say), else what differs
     """
 def robot_of(config: NavConfig) -> RobotSetup:
     """
-    The robot the navigation configuration `config` drives.
+    the robot a navigation configuration drives
     """
 def robot_setup_from_json(text: str, source: str = '') -> RobotSetup:
-    """
-    A robot from a robot file's text; `source` names it in errors.
-    """
+    ...
 def save_world(world: World, path: str) -> None:
-    """
-    Writes `world` to the file `path`.
-    """
+    ...
 def settings_from_metadata(metadata_json: str) -> PairSettings:
     """
-    The PairSettings in a pair's metadata: metadata_json, the JSON object's text.
+    sampling_time and reference_speed of a metadata JSON object
     """
 def world_from_json(text: str, source: str = '') -> World:
-    """
-    A world from a world file's text (harmonav or BARN format); `source` names it in errors.
-    """
+    ...
 def world_mission(world: World) -> dict:
     """
     The mission of a world (start, goal, goal_tolerance, optimal_length) as Navigator.run has it
     """
 def world_to_json(world: World, indent: typing.SupportsInt | typing.SupportsIndex = 2) -> str:
-    """
-    The world file's text of `world`; indent: spaces (-1: one line).
-    """
+    ...

@@ -222,26 +222,23 @@ class PipelineParams:
     free_side: FreeSide
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, blur_kernel: int = 5, blur_sigma: float = 0.0, contrast: ContrastMethod = ..., contrast_gain: float = 1.5, contrast_pivot: float = 128.0, geometric_mean_kernel: int = 3, threshold: ThresholdMethod = ..., fixed_threshold: float = 110.0, min_class_separation: float = 40.0, adaptive_block: int = 31, adaptive_offset: float = -5.0, free_side: FreeSide = ...) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
-            blur_kernel: step 3: odd Gaussian kernel size [px]; 0: none (default 5).
-            blur_sigma: [px]; 0: from the kernel size (default 0.0).
-            contrast: step 4 (default <ContrastMethod.linear: 1>).
-            contrast_gain: the field of that name (default 1.5).
-            contrast_pivot: the field of that name (default 128.0).
-            geometric_mean_kernel: step 5: odd window [px]; 0/1: none (default 3).
-            threshold: step 6 (default <ThresholdMethod.otsu: 0>).
-            fixed_threshold: the field of that name (default 110.0).
-            min_class_separation: the field of that name (default 40.0).
-            adaptive_block: the field of that name (default 31).
-            adaptive_offset: the field of that name (default -5.0).
-            free_side: the field of that name (default <FreeSide.bright: 0>).
-        
-        Raises:
-            ConfigError: a field out of its range, naming it and the value.
+            blur_kernel: step 3: odd Gaussian kernel size [px]; 0: none
+            blur_sigma: [px]; 0: from the kernel size
+            contrast: step 4
+            contrast_gain: see the attribute
+            contrast_pivot: see the attribute
+            geometric_mean_kernel: step 5: odd window [px]; 0/1: none
+            threshold: step 6
+            fixed_threshold: see the attribute
+            min_class_separation: see the attribute
+            adaptive_block: see the attribute
+            adaptive_offset: see the attribute
+            free_side: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -357,16 +354,11 @@ class Pipeline:
         """
     def run_stages(self, image: numpy.ndarray) -> dict:
         """
-        Every stage's output as a dict of arrays, with the threshold used; image: the camera frame,
-        (h, w, 3) BGR or (h, w) grey uint8.
+        Every stage's output as a dict of arrays, with the threshold used.
         """
     def time_run(self, image: numpy.ndarray, repeats: typing.SupportsInt | typing.SupportsIndex = 100) -> float:
         """
         Mean seconds per run() measured in C++ (for benchmarks: no Python in the loop).
-        
-        Args:
-            image: the frame, as for run().
-            repeats: the runs timed (after one untimed run).
         """
     @property
     def params(self) -> PipelineParams:
@@ -379,7 +371,7 @@ class CameraModel:
         ...
     def floor_to_image(self, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex) -> typing.Any:
         """
-        Pixel (u, v) of the floor point (x right, y forward) [m], or None
+        Pixel (u, v) of a floor point, or None
         """
     def floor_to_image_many(self, points: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.f_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
@@ -399,16 +391,12 @@ class CameraModel:
         """
     def ray(self, u: typing.SupportsFloat | typing.SupportsIndex, v: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
-        Unit viewing ray of the pixel (u, v) (robot frame)
+        Unit viewing ray of a pixel (robot frame)
         """
     def save(self, path: str) -> None:
-        """
-        Writes the camera file to `path`.
-        """
+        ...
     def to_json(self, indent: typing.SupportsInt | typing.SupportsIndex = 2) -> str:
-        """
-        The camera file's text; indent: spaces (-1: one line).
-        """
+        ...
     @property
     def centre(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         ...
@@ -426,20 +414,17 @@ class FloorAngleParams:
     fields: typing.ClassVar[list] = ['height', 'blind_distance', 'view_depth', 'lateral_reach', 'width', 'height_px']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, height: float = 0.5, blind_distance: float = 0.4, view_depth: float = 2.6, lateral_reach: float = 0.45, width: int = 320, height_px: int = 240) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
-            height: h [m] (default 0.5).
-            blind_distance: y_b [m] (default 0.4).
-            view_depth: y_l [m] (default 2.6).
-            lateral_reach: x_l [m] (default 0.45).
-            width: S_x [px] (default 320).
-            height_px: S_y [px] (default 240).
-        
-        Raises:
-            ConfigError: a field out of its range, naming it and the value.
+            height: h [m]
+            blind_distance: y_b [m]
+            view_depth: y_l [m]
+            lateral_reach: x_l [m]
+            width: S_x [px]
+            height_px: S_y [px]
         """
     def __repr__(self) -> str:
         ...
@@ -504,9 +489,7 @@ class FloorAngleCamera(CameraModel):
     The camera of eq. 20-22 (equal angle per pixel)
     """
     def __init__(self, params: FloorAngleParams = ...) -> None:
-        """
-        params: the camera's height, blind distance, view depth, lateral reach and size (eq. 20).
-        """
+        ...
     @property
     def alpha(self) -> float:
         ...
@@ -528,38 +511,28 @@ class PinholeParams:
     @staticmethod
     def from_fov(*, width: typing.SupportsInt | typing.SupportsIndex, height: typing.SupportsInt | typing.SupportsIndex, horizontal_fov: typing.SupportsFloat | typing.SupportsIndex, camera_height: typing.SupportsFloat | typing.SupportsIndex, tilt: typing.SupportsFloat | typing.SupportsIndex) -> PinholeParams:
         """
-        Square pixels, centred principal point, from the horizontal field of view.
-        
-        Args:
-            width: the image width [px].
-            height: the image height [px].
-            horizontal_fov: the horizontal field of view [rad].
-            camera_height: the camera centre's height above the floor [m].
-            tilt: the downward pitch [rad].
+        Square pixels, centred principal point, from the horizontal field of view [rad]
         """
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, width: int = 320, height: int = 240, fx: float = 160.0, fy: float = 160.0, cx: float = 159.5, cy: float = 119.5, k1: float = 0.0, k2: float = 0.0, p1: float = 0.0, p2: float = 0.0, k3: float = 0.0, position: numpy.ndarray = ..., tilt: float = 0.5) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
-            width: the field of that name (default 320).
-            height: the field of that name (default 240).
-            fx: the field of that name (default 160.0).
-            fy: the field of that name (default 160.0).
-            cx: the field of that name (default 159.5).
-            cy: the field of that name (default 119.5).
-            k1: the field of that name (default 0.0).
-            k2: the field of that name (default 0.0).
-            p1: the field of that name (default 0.0).
-            p2: the field of that name (default 0.0).
-            k3: the field of that name (default 0.0).
-            position: camera centre in the robot frame [m] (default array([0. , 0. , 0.5])).
-            tilt: downward pitch [rad] (default 0.5).
-        
-        Raises:
-            ConfigError: a field out of its range, naming it and the value.
+            width: see the attribute
+            height: see the attribute
+            fx: see the attribute
+            fy: see the attribute
+            cx: see the attribute
+            cy: see the attribute
+            k1: see the attribute
+            k2: see the attribute
+            p1: see the attribute
+            p2: see the attribute
+            k3: see the attribute
+            position: camera centre in the robot frame [m]
+            tilt: downward pitch [rad]
         """
     def __repr__(self) -> str:
         ...
@@ -658,9 +631,7 @@ class PinholeCamera(CameraModel):
     Pinhole camera (OpenCV's conventions)
     """
     def __init__(self, params: PinholeParams = ...) -> None:
-        """
-        params: intrinsics, distortion and mounting (PinholeParams).
-        """
+        ...
     @property
     def params(self) -> PinholeParams:
         ...
@@ -723,24 +694,21 @@ class PlannerParams:
     fields: typing.ClassVar[list] = ['half_width', 'margin', 'grid_columns', 'max_heading', 'max_lateral_cells', 'preferred_clearance', 'clearance_weight', 'length_weight', 'min_length', 'smoothing']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, half_width: float = 0.2, margin: float = 0.05, grid_columns: int = 80, max_heading: float = 1.0, max_lateral_cells: int = 24, preferred_clearance: float = 0.4, clearance_weight: float = 0.5, length_weight: float = 0.25, min_length: float = 0.5, smoothing: int = 2) -> None:
         """
-        Keyword-only; every field defaults to the C++ default.
+        Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
-            half_width: [m] (default 0.2).
-            margin: [m] (default 0.05).
-            grid_columns: the field of that name (default 80).
-            max_heading: [rad] (default 1.0).
-            max_lateral_cells: the field of that name (default 24).
-            preferred_clearance: [m] (default 0.4).
-            clearance_weight: the field of that name (default 0.5).
-            length_weight: the field of that name (default 0.25).
-            min_length: [m] (default 0.5).
-            smoothing: the field of that name (default 2).
-        
-        Raises:
-            ConfigError: a field out of its range, naming it and the value.
+            half_width: [m]
+            margin: [m]
+            grid_columns: see the attribute
+            max_heading: [rad]
+            max_lateral_cells: see the attribute
+            preferred_clearance: [m]
+            clearance_weight: see the attribute
+            length_weight: see the attribute
+            min_length: [m]
+            smoothing: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -853,17 +821,14 @@ class ImagePlanner:
     Path planning in the binary image (sect. 4.2)
     """
     def __init__(self, camera: CameraModel, params: PlannerParams = ...) -> None:
-        """
-        camera: the model mapping the image to the floor; params: the planner's settings.
-        """
+        ...
     def __repr__(self) -> str:
         """
         ``ClassName(field=value, ...)`` over the object's public properties.
         """
     def plan(self, binary: numpy.ndarray, goal: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> ImagePath:
         """
-        Plans in `binary` (the pipeline's (h, w) uint8 image, 255 free) toward goal = (x right,
-        y forward) [m]; status no_path when blocked
+        Plans toward goal = (x right, y forward) [m]; status no_path when blocked
         """
     @property
     def cell_size(self) -> int:
@@ -888,55 +853,37 @@ class ImagePlanner:
         ...
 def adjust_contrast(image: numpy.ndarray, method: ContrastMethod = ContrastMethod.linear, gain: typing.SupportsFloat | typing.SupportsIndex = 1.5, pivot: typing.SupportsFloat | typing.SupportsIndex = 128.0) -> numpy.typing.NDArray[numpy.uint8]:
     """
-    Step 4: contrast adjustment.
-    
-    Args:
-        image: a grey (h, w) uint8 image.
-        method: none, linear (pivot + gain * (I - pivot), clipped) or equalize (histogram).
-        gain: the linear method's gain.
-        pivot: the grey level the linear method keeps.
+    Step 4
     """
 def camera_from_json(text: str, source: str = '') -> CameraModel:
-    """
-    A camera from a camera file's text; `source` names it in errors.
-    """
+    ...
 def contrast_table(gain: typing.SupportsFloat | typing.SupportsIndex, pivot: typing.SupportsFloat | typing.SupportsIndex) -> typing.Any:
     """
-    The 256-entry table of the linear contrast adjustment with this gain and pivot (grey level).
+    The 256-entry table of the linear contrast adjustment
     """
 def gaussian_blur(image: numpy.ndarray, kernel: typing.SupportsInt | typing.SupportsIndex = 5, sigma: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> numpy.typing.NDArray[numpy.uint8]:
     """
-    Step 3: Gaussian blur.
-    
-    Args:
-        image: a grey (h, w) uint8 image.
-        kernel: the odd kernel size [px].
-        sigma: the Gaussian's standard deviation [px] (0: from the kernel size, as OpenCV).
+    Step 3
     """
 def geometric_mean_filter(image: numpy.ndarray, kernel: typing.SupportsInt | typing.SupportsIndex = 3) -> numpy.typing.NDArray[numpy.uint8]:
     """
-    Step 5: round(exp(window mean of ln(1 + I)) - 1); image: grey (h, w) uint8; kernel: the odd window [px].
+    Step 5: round(exp(window mean of ln(1 + I)) - 1)
     """
 def get_num_threads() -> int:
     ...
 def load_camera(path: str) -> CameraModel:
-    """
-    Reads the camera file at `path`.
-    """
+    ...
 def save_camera(camera: CameraModel, path: str) -> None:
-    """
-    Writes `camera` to the file `path`.
-    """
+    ...
 def segment(image: numpy.ndarray, params: PipelineParams = ...) -> tuple[numpy.typing.NDArray[numpy.uint8], float, bool]:
     """
-    Step 6: (binary, threshold, single_class); image: grey (h, w) uint8; params: the threshold
-    method, level and free side (PipelineParams).
+    Step 6: (binary, threshold, single_class)
     """
 def set_num_threads(threads: typing.SupportsInt | typing.SupportsIndex) -> None:
     """
-    Threads OpenCV may use inside the C++ core (cv::setNumThreads); threads: 0 serial, -1 the default.
+    Threads OpenCV may use inside the C++ core (cv::setNumThreads; 0: serial, -1: default).
     """
 def to_grey(image: numpy.ndarray) -> numpy.typing.NDArray[numpy.uint8]:
     """
-    Step 2: BGR to grey (cv::cvtColor COLOR_BGR2GRAY); image: (h, w, 3) BGR or (h, w) grey uint8.
+    Step 2: BGR to grey (cv::cvtColor COLOR_BGR2GRAY)
     """
