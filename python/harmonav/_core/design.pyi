@@ -165,7 +165,22 @@ class EncodingParams:
     log_gains: bool
     structure: Structure
     def __init__(self, *, structure: Structure = Structure.fixed, fixed_inner_mfs: typing.SupportsInt | typing.SupportsIndex = 3, max_inner_mfs: typing.SupportsInt | typing.SupportsIndex = 4, min_gap: typing.SupportsFloat | typing.SupportsIndex = 0.02, input_gain_min: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], input_gain_max: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], output_gain_min: typing.SupportsFloat | typing.SupportsIndex = 0.02, output_gain_max: typing.SupportsFloat | typing.SupportsIndex = 2.0, theta_limit: typing.SupportsFloat | typing.SupportsIndex = 1.0, log_gains: bool = True) -> None:
-        ...
+        """
+        Args:
+            structure: fixed (fixed_inner_mfs inner MFs per input) or variable (structural flags decide).
+            fixed_inner_mfs: inner MFs per input with the fixed structure (3: 5 MFs in all).
+            max_inner_mfs: inner MFs per input with the variable structure (4: 2 to 6 MFs).
+            min_gap: the smallest distance between neighbouring peaks after decoding (scaled units).
+            input_gain_min: the lower end of each input's scaling gain range (empty: default_gain_range).
+            input_gain_max: the upper end of each input's range (empty: default_gain_range).
+            output_gain_min: the lower end of the output gain g_u's range.
+            output_gain_max: the upper end of g_u's range.
+            theta_limit: singletons in [-theta_limit, theta_limit].
+            log_gains: gains encoded as log10(gain) (they span decades).
+        
+        Raises:
+            ConfigError: a setting out of its range.
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -221,7 +236,9 @@ class HarmonyEncoding:
     Z = [flags | centres | gains | singletons] (eq. 10, 18-19) and its decoding
     """
     def __init__(self, *, inputs: collections.abc.Sequence[harmonav._core.control.InputSource], params: EncodingParams = ...) -> None:
-        ...
+        """
+        inputs: what feeds each fuzzy input (InputSource); params: the encoding's settings.
+        """
     def __repr__(self) -> str:
         ...
     def decode(self, z: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> harmonav._core.fuzzy.TSSystem:
@@ -233,9 +250,13 @@ class HarmonyEncoding:
         the controller of harmony z, everything else from base
         """
     def encode(self, system: harmonav._core.fuzzy.TSSystem) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
+        """
+        The harmony of the TSSystem `system`.
+        """
     def mf_counts(self, z: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> list[int]:
-        ...
+        """
+        The MFs present per input in harmony z.
+        """
     @property
     def bounds(self) -> harmonav._core.optim.Bounds:
         ...
@@ -431,7 +452,19 @@ class TrainingPathParams:
     Settings of the training reference generator
     """
     def __init__(self, *, speed: typing.SupportsFloat | typing.SupportsIndex = 0.15, planned_length: typing.SupportsFloat | typing.SupportsIndex = 3.0, fraction: typing.SupportsFloat | typing.SupportsIndex = 0.25, segments: typing.SupportsInt | typing.SupportsIndex = 10, max_curvature: typing.SupportsFloat | typing.SupportsIndex = 1.0, goal_heading: typing.SupportsFloat | typing.SupportsIndex = 1.5707963267948966, goal_pull: typing.SupportsFloat | typing.SupportsIndex = 0.6, replan_jump: typing.SupportsFloat | typing.SupportsIndex = 0.05, start_offset: typing.SupportsFloat | typing.SupportsIndex = 0.3, dt: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
-        ...
+        """
+        Args:
+            speed: the robot's speed along the path [m/s].
+            planned_length: the length of one planned path [m].
+            fraction: the fraction of each planned path tracked before replanning (sect. 4.2).
+            segments: planned paths (tracked fractions) in one reference.
+            max_curvature: the largest path curvature [1/m].
+            goal_heading: the direction of the goal [rad].
+            goal_pull: curvature per radian of heading error turning the path toward the goal [1/m].
+            replan_jump: the largest offset between a segment's end and the next one's start [m].
+            start_offset: the robot starts this far behind the first point [m].
+            dt: the sampling time [s].
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -515,7 +548,10 @@ class TrainingPath:
     A sampled reference pair (x_r(t), y_r(t)) with velocities
     """
     def __init__(self, *, t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], x: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], y: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], vx: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], vy: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], x0: typing.SupportsFloat | typing.SupportsIndex, y0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
+        """
+        t: the sample times [s] (>= 2); x, y: the reference positions [m]; vx, vy: their velocities
+        [m/s]; x0, y0: the robot's start [m].
+        """
     def __repr__(self) -> str:
         ...
     def x_reference(self) -> harmonav._core.sim.Reference:
@@ -553,7 +589,9 @@ class TrainingCase:
     options: harmonav._core.sim.SimulationOptions
     reference: harmonav._core.sim.Reference
     def __init__(self, *, reference: harmonav._core.sim.Reference, options: harmonav._core.sim.SimulationOptions, weight: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
-        ...
+        """
+        reference: the sim.Reference tracked; options: its SimulationOptions; weight: its share of the cost.
+        """
     def __repr__(self) -> str:
         """
         ``ClassName(field=value, ...)`` over the object's public properties.
@@ -593,7 +631,14 @@ class ControllerDesignProblem(harmonav._core.optim.Problem):
     Design of one controller as an optim.Problem: harmony -> controller -> simulations -> IAE
     """
     def __init__(self, *, base: harmonav._core.control.AdaptiveFuzzyController, plant: harmonav._core.sim.Plant, cases: collections.abc.Sequence[TrainingCase], encoding: HarmonyEncoding, strategy: Strategy) -> None:
-        ...
+        """
+        Args:
+            base: the controller whose fuzzy system each harmony replaces.
+            plant: the sim.Plant simulated.
+            cases: the TrainingCase list (references and options).
+            encoding: the HarmonyEncoding of the candidates.
+            strategy: BA, HASBA-Con or HASBA-Pref (Strategy).
+        """
     def __repr__(self) -> str:
         """
         ``ClassName(field=value, ...)`` over the object's public properties.
@@ -603,9 +648,13 @@ class ControllerDesignProblem(harmonav._core.optim.Problem):
         the strategy on the rows of X: (costs, X with written-back theta, evaluations)
         """
     def evaluate_candidate(self, z: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], strategy: Strategy | None = None) -> CandidateEvaluation:
-        ...
+        """
+        The CandidateEvaluation of harmony z under `strategy` (default: the problem's).
+        """
     def training_iae(self, controller: harmonav._core.control.AdaptiveFuzzyController) -> float:
-        ...
+        """
+        The weighted training IAE of `controller` over the cases.
+        """
     @property
     def adaptive_base(self) -> harmonav._core.control.AdaptiveFuzzyController:
         ...
@@ -659,23 +708,53 @@ class DesignResult:
         ...
 def axis_base_controller(*, inputs: AxisInputs = AxisInputs.error_reference, pole: typing.SupportsFloat | typing.SupportsIndex = 1.0, adaptation_gain: typing.SupportsFloat | typing.SupportsIndex = 0.01, adaptation_mode: harmonav._core.control.AdaptationMode = harmonav._core.control.AdaptationMode.per_step, supervisory: bool = True, v_bar: typing.SupportsFloat | typing.SupportsIndex = 0.5, name: str = 'axis', mf_count: typing.SupportsInt | typing.SupportsIndex = 5, error_range: typing.SupportsFloat | typing.SupportsIndex = 1.0, rate_range: typing.SupportsFloat | typing.SupportsIndex = 1.0, state_range: typing.SupportsFloat | typing.SupportsIndex = 10.0, singletons: AxisSingletons = AxisSingletons.ideal) -> harmonav._core.control.AdaptiveFuzzyController:
     """
-    the base controller a design replaces the fuzzy system of: axis_controller with zero singletons
+    The base controller a design replaces the fuzzy system of: axis_controller with zero singletons.
+    Its arguments are those of axis_controller (inputs, pole, adaptation_gain, adaptation_mode,
+    supervisory, v_bar, name, mf_count, error_range, rate_range, state_range, singletons).
     """
 def axis_controller(*, inputs: AxisInputs = AxisInputs.error_reference, pole: typing.SupportsFloat | typing.SupportsIndex = 1.0, adaptation_gain: typing.SupportsFloat | typing.SupportsIndex = 0.01, adaptation_mode: harmonav._core.control.AdaptationMode = harmonav._core.control.AdaptationMode.per_step, supervisory: bool = True, v_bar: typing.SupportsFloat | typing.SupportsIndex = 0.5, name: str = 'axis', mf_count: typing.SupportsInt | typing.SupportsIndex = 5, error_range: typing.SupportsFloat | typing.SupportsIndex = 1.0, rate_range: typing.SupportsFloat | typing.SupportsIndex = 1.0, state_range: typing.SupportsFloat | typing.SupportsIndex = 10.0, singletons: AxisSingletons = AxisSingletons.ideal) -> harmonav._core.control.AdaptiveFuzzyController:
     """
-    a controller for one robot axis q' = u (eq. 23): inputs, mf_count uniform MFs, gains 1 / range, singletons at the ideal control (eq. 5) or zero, error dynamics k_1 = pole, nu, u_s settings
+    A controller for one robot axis q' = u (eq. 23).
+    
+    Args:
+        inputs: the fuzzy inputs (AxisInputs).
+        pole: k_1 of the error dynamics [1/s].
+        adaptation_gain: nu of eq. 9 (0: adaptation off).
+        adaptation_mode: how eq. 9 is integrated.
+        supervisory: whether u_s of eq. 8 acts.
+        v_bar: V-bar of eq. 8.
+        name: free text, kept in controller files.
+        mf_count: uniform MFs per input.
+        error_range: e mapped onto [-1, 1] [m] (gain 1 / range).
+        rate_range: r_m' mapped onto [-1, 1] [m/s].
+        state_range: q mapped onto [-1, 1] [m].
+        singletons: where the singletons start (the ideal control of eq. 5, or zero).
     """
 def default_gain_range(source: harmonav._core.control.InputSource) -> tuple[float, float]:
-    ...
+    """
+    The (min, max) scaling gain range of an input fed by `source` (an InputSource): error e [0.5, 20] 1/m,
+    reference velocity r_m' [1, 50] s/m, state q or reference r_m [0.02, 2] 1/m, else [0.1, 10].
+    """
 def design_controller(problem: ControllerDesignProblem, optimizer: harmonav._core.optim.Optimizer, *, seed: typing.SupportsInt | typing.SupportsIndex = 0, threads: typing.SupportsInt | typing.SupportsIndex = 1, record_history: bool = True) -> DesignResult:
     """
-    run the optimiser on the design problem and deliver the controller
+    Runs the optimiser on the design problem and delivers the controller.
+    
+    Args:
+        problem: the ControllerDesignProblem.
+        optimizer: the optim.Optimizer (DyHS, HS, IHS, GA, PSO).
+        seed: the random seed.
+        threads: threads evaluating the candidates (0: one per core).
+        record_history: keep the optimiser's history in the result.
     """
 def generate_training_path(params: TrainingPathParams = ..., *, seed: typing.SupportsInt | typing.SupportsIndex = 0) -> TrainingPath:
     """
-    a reference pair like the image-plane planner's, for the seed
+    A reference pair like the image-plane planner's: params, its settings; seed, the random seed.
     """
 def strategy_from_string(name: str) -> Strategy:
-    ...
+    """
+    The Strategy of that `name`.
+    """
 def structure_from_string(name: str) -> Structure:
-    ...
+    """
+    The Structure of that `name`.
+    """

@@ -67,16 +67,36 @@ class Writer:
     def __exit__(self, *args) -> None:
         ...
     def __init__(self, path: str, params: WriterParams = ...) -> None:
-        ...
+        """
+        Opens (truncates) the file and writes the magic and the header.
+        
+        Args:
+            path: the file.
+            params: the profile and when chunks are written out (WriterParams).
+        
+        Raises:
+            ConfigError: a file that cannot be written, naming the path.
+        """
     def __repr__(self) -> str:
         ...
     def add_channel(self, *, topic: str, schema_id: typing.SupportsInt | typing.SupportsIndex, message_encoding: str, metadata: collections.abc.Mapping[str, str] = {}) -> int:
         """
-        a channel on topic with a schema id and message encoding ('cdr'); returns its id
+        Adds a channel; returns its id.
+        
+        Args:
+            topic: the topic, e.g. '/camera/image'.
+            schema_id: the id add_schema returned.
+            message_encoding: the messages' encoding, e.g. 'cdr'.
+            metadata: free key-value text kept with the channel.
         """
     def add_schema(self, *, name: str, encoding: str, data: str) -> int:
         """
-        a schema (name e.g. 'sensor_msgs/msg/Image', encoding 'ros2msg', its text); returns its id
+        Adds a schema; returns its id (>= 1).
+        
+        Args:
+            name: the message type, e.g. 'sensor_msgs/msg/Image'.
+            encoding: the schema's encoding, e.g. 'ros2msg'.
+            data: the schema's text (the .msg definition with its dependencies).
         """
     def close(self) -> None:
         """
@@ -88,7 +108,13 @@ class Writer:
         """
     def write(self, channel_id: typing.SupportsInt | typing.SupportsIndex, log_time: typing.SupportsInt | typing.SupportsIndex, data: bytes, *, publish_time: typing.SupportsInt | typing.SupportsIndex | None = None) -> None:
         """
-        a message; times in nanoseconds
+        Writes a message into the open chunk (written out and flushed when it is full).
+        
+        Args:
+            channel_id: the id add_channel returned.
+            log_time: the log time [ns].
+            data: the serialised message (CDR for ROS 2).
+            publish_time: the publish time [ns] (default: log_time).
         """
     @property
     def is_open(self) -> bool:
@@ -106,4 +132,9 @@ def write_run(result: harmonav._core.nav.NavResult, path: str, *, simulated: boo
     /path/tracked (nav_msgs/Path), /pose and, when simulated, /pose/true
     (geometry_msgs/PoseStamped), /wheels/command (std_msgs/Float64MultiArray, m/s) and
     /wheels/encoders (std_msgs/Int32MultiArray, cumulative pulses). Returns the message count.
+    
+    Args:
+        result: the NavResult of Navigator.run (or of a PilotPolicy).
+        path: the file to write.
+        simulated: also log /pose/true (the simulation's true pose).
     """

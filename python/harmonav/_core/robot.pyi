@@ -27,7 +27,7 @@ class ServoCalibration:
         ...
     def offset_for(self, wheel_speed: typing.SupportsFloat | typing.SupportsIndex) -> int:
         """
-        pulse offset [us] for a speed [m/s]
+        The pulse offset [us] for the wheel_speed [m/s].
         """
     def replace(self, **kwargs) -> typing.Any:
         """
@@ -35,7 +35,7 @@ class ServoCalibration:
         """
     def speed_for(self, offset_us: typing.SupportsInt | typing.SupportsIndex) -> float:
         """
-        wheel speed [m/s] for an offset [us]
+        The wheel speed [m/s] for the pulse offset offset_us [us].
         """
     def validate(self) -> None:
         """
@@ -256,7 +256,12 @@ class SpeedHeading:
 class WheelSpeeds:
     action: WheelAction
     def __init__(self, *, left: typing.SupportsFloat | typing.SupportsIndex = 0.0, right: typing.SupportsFloat | typing.SupportsIndex = 0.0, action: WheelAction = WheelAction.stop) -> None:
-        ...
+        """
+        Args:
+            left: V_L [m/s].
+            right: V_R [m/s].
+            action: the branch of Algorithm 3 that chose them (WheelAction).
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -400,15 +405,21 @@ class Odometry:
     Dead reckoning from encoder increments (eq. 25)
     """
     def __init__(self, params: OdometryParams = ..., start: harmonav._core.sim.Pose = ...) -> None:
-        ...
+        """
+        params: the formula, pulses per turn, wheel radius and base; start: the pose at the start.
+        """
     def __repr__(self) -> str:
         """
         ``ClassName(field=value, ...)`` over the object's public properties.
         """
     def reset(self, pose: harmonav._core.sim.Pose) -> None:
-        ...
+        """
+        Starts again from `pose`.
+        """
     def update(self, dp_left: typing.SupportsFloat | typing.SupportsIndex, dp_right: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
+        """
+        eq. (25) over one step: dp_left and dp_right, the encoder increments [pulses].
+        """
     @property
     def params(self) -> OdometryParams:
         ...
@@ -460,14 +471,16 @@ class Encoders:
     Simulated wheel encoders counting pulses
     """
     def __init__(self, distance_per_pulse: typing.SupportsFloat | typing.SupportsIndex, params: EncoderParams = ...) -> None:
-        ...
+        """
+        distance_per_pulse: the rim travel of one pulse [m]; params: quantisation, slip, seed.
+        """
     def __repr__(self) -> str:
         """
         ``ClassName(field=value, ...)`` over the object's public properties.
         """
     def advance(self, left_travel: typing.SupportsFloat | typing.SupportsIndex, right_travel: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float]:
         """
-        Rim travel [m] -> pulse increments (left, right)
+        The pulse increments (left, right) for left_travel and right_travel, the rims' travel [m].
         """
     @property
     def left_count(self) -> float:
@@ -551,7 +564,16 @@ class SerialLink:
     (requests are serialised); the GIL is released while waiting for the base.
     """
     def __init__(self, path: str, params: SerialLinkParams = ...) -> None:
-        ...
+        """
+        Opens the port exclusively.
+        
+        Args:
+            path: the serial device, e.g. /dev/ttyACM0.
+            params: baud rate, reply timeout, retries (SerialLinkParams).
+        
+        Raises:
+            LinkError: a port that cannot be opened or is in use.
+        """
     def __repr__(self) -> str:
         ...
     def close(self) -> None:
@@ -568,20 +590,26 @@ class SerialLink:
         """
     def request(self, type: harmonav._core.protocol.Type, payload: bytes = b'') -> harmonav._core.protocol.Frame:
         """
-        sends one request and returns its reply frame
+        Sends one request and returns its reply frame; type: the protocol.Type, payload: its bytes.
         """
     def reset_encoders(self) -> None:
         ...
     def servo_power(self, on: bool) -> None:
-        ...
+        """
+        Switches the servos' power on (True) or off.
+        """
     def set_interbyte(self, interbyte_ms: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
+        """
+        Sets the base's inter-byte timeout: interbyte_ms [ms] of silence inside a frame drops it.
+        """
     def set_speed(self, left_us: typing.SupportsInt | typing.SupportsIndex, right_us: typing.SupportsInt | typing.SupportsIndex) -> None:
         """
-        wheel commands as pulse offsets [us] from 1500 us, positive = forward
+        Wheel commands as pulse offsets from 1500 us: left_us and right_us [us], positive = forward.
         """
     def set_timeout(self, timeout_ms: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
+        """
+        Sets the base's command timeout: timeout_ms [ms] without a command stops the wheels.
+        """
     def status(self) -> dict:
         """
         the STATUS reply's fields
@@ -605,16 +633,23 @@ class SerialLink:
         requests answered, retries, stale replies, resets seen, and the parser's counters
         """
 def body_velocity(wheels: WheelSpeeds, wheel_base: typing.SupportsFloat | typing.SupportsIndex) -> BodyVelocity:
-    ...
+    """
+    v and omega of the unicycle (eq. 1) for the WheelSpeeds `wheels` and the wheel_base [m].
+    """
 def speed_heading(u_x: typing.SupportsFloat | typing.SupportsIndex, u_y: typing.SupportsFloat | typing.SupportsIndex) -> SpeedHeading:
     """
     eq. 24: V = |u|, phi = atan2(u_y, u_x)
     """
 def wheel_speeds(speed: typing.SupportsFloat | typing.SupportsIndex, heading_error: typing.SupportsFloat | typing.SupportsIndex, params: WheelParams = ...) -> WheelSpeeds:
     """
-    Algorithm 3: (V, dphi) -> V_L, V_R
+    Algorithm 3: (V, dphi) -> V_L, V_R.
+    
+    Args:
+        speed: V [m/s] (eq. 24).
+        heading_error: dphi [rad], the wanted heading less the robot's.
+        params: the wheel base, speed limits and turn thresholds (WheelParams).
     """
 def wrap_angle(angle: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """
-    Angle wrapped to (-pi, pi]
+    The angle [rad] wrapped to (-pi, pi]
     """

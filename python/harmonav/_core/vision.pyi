@@ -354,11 +354,16 @@ class Pipeline:
         """
     def run_stages(self, image: numpy.ndarray) -> dict:
         """
-        Every stage's output as a dict of arrays, with the threshold used.
+        Every stage's output as a dict of arrays, with the threshold used; image: the camera frame,
+        (h, w, 3) BGR or (h, w) grey uint8.
         """
     def time_run(self, image: numpy.ndarray, repeats: typing.SupportsInt | typing.SupportsIndex = 100) -> float:
         """
         Mean seconds per run() measured in C++ (for benchmarks: no Python in the loop).
+        
+        Args:
+            image: the frame, as for run().
+            repeats: the runs timed (after one untimed run).
         """
     @property
     def params(self) -> PipelineParams:
@@ -371,7 +376,7 @@ class CameraModel:
         ...
     def floor_to_image(self, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex) -> typing.Any:
         """
-        Pixel (u, v) of a floor point, or None
+        Pixel (u, v) of the floor point (x right, y forward) [m], or None
         """
     def floor_to_image_many(self, points: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.f_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
@@ -391,12 +396,16 @@ class CameraModel:
         """
     def ray(self, u: typing.SupportsFloat | typing.SupportsIndex, v: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
-        Unit viewing ray of a pixel (robot frame)
+        Unit viewing ray of the pixel (u, v) (robot frame)
         """
     def save(self, path: str) -> None:
-        ...
+        """
+        Writes the camera file to `path`.
+        """
     def to_json(self, indent: typing.SupportsInt | typing.SupportsIndex = 2) -> str:
-        ...
+        """
+        The camera file's text; indent: spaces (-1: one line).
+        """
     @property
     def centre(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         ...
@@ -489,7 +498,9 @@ class FloorAngleCamera(CameraModel):
     The camera of eq. 20-22 (equal angle per pixel)
     """
     def __init__(self, params: FloorAngleParams = ...) -> None:
-        ...
+        """
+        params: the camera's height, blind distance, view depth, lateral reach and size (eq. 20).
+        """
     @property
     def alpha(self) -> float:
         ...
@@ -511,7 +522,14 @@ class PinholeParams:
     @staticmethod
     def from_fov(*, width: typing.SupportsInt | typing.SupportsIndex, height: typing.SupportsInt | typing.SupportsIndex, horizontal_fov: typing.SupportsFloat | typing.SupportsIndex, camera_height: typing.SupportsFloat | typing.SupportsIndex, tilt: typing.SupportsFloat | typing.SupportsIndex) -> PinholeParams:
         """
-        Square pixels, centred principal point, from the horizontal field of view [rad]
+        Square pixels, centred principal point, from the horizontal field of view.
+        
+        Args:
+            width: the image width [px].
+            height: the image height [px].
+            horizontal_fov: the horizontal field of view [rad].
+            camera_height: the camera centre's height above the floor [m].
+            tilt: the downward pitch [rad].
         """
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
@@ -631,7 +649,9 @@ class PinholeCamera(CameraModel):
     Pinhole camera (OpenCV's conventions)
     """
     def __init__(self, params: PinholeParams = ...) -> None:
-        ...
+        """
+        params: intrinsics, distortion and mounting (PinholeParams).
+        """
     @property
     def params(self) -> PinholeParams:
         ...
@@ -821,14 +841,17 @@ class ImagePlanner:
     Path planning in the binary image (sect. 4.2)
     """
     def __init__(self, camera: CameraModel, params: PlannerParams = ...) -> None:
-        ...
+        """
+        camera: the model mapping the image to the floor; params: the planner's settings.
+        """
     def __repr__(self) -> str:
         """
         ``ClassName(field=value, ...)`` over the object's public properties.
         """
     def plan(self, binary: numpy.ndarray, goal: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> ImagePath:
         """
-        Plans toward goal = (x right, y forward) [m]; status no_path when blocked
+        Plans in `binary` (the pipeline's (h, w) uint8 image, 255 free) toward goal = (x right,
+        y forward) [m]; status no_path when blocked
         """
     @property
     def cell_size(self) -> int:
@@ -853,37 +876,55 @@ class ImagePlanner:
         ...
 def adjust_contrast(image: numpy.ndarray, method: ContrastMethod = ContrastMethod.linear, gain: typing.SupportsFloat | typing.SupportsIndex = 1.5, pivot: typing.SupportsFloat | typing.SupportsIndex = 128.0) -> numpy.typing.NDArray[numpy.uint8]:
     """
-    Step 4
+    Step 4: contrast adjustment.
+    
+    Args:
+        image: a grey (h, w) uint8 image.
+        method: none, linear (pivot + gain * (I - pivot), clipped) or equalize (histogram).
+        gain: the linear method's gain.
+        pivot: the grey level the linear method keeps.
     """
 def camera_from_json(text: str, source: str = '') -> CameraModel:
-    ...
+    """
+    A camera from a camera file's text; `source` names it in errors.
+    """
 def contrast_table(gain: typing.SupportsFloat | typing.SupportsIndex, pivot: typing.SupportsFloat | typing.SupportsIndex) -> typing.Any:
     """
-    The 256-entry table of the linear contrast adjustment
+    The 256-entry table of the linear contrast adjustment with this gain and pivot (grey level).
     """
 def gaussian_blur(image: numpy.ndarray, kernel: typing.SupportsInt | typing.SupportsIndex = 5, sigma: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> numpy.typing.NDArray[numpy.uint8]:
     """
-    Step 3
+    Step 3: Gaussian blur.
+    
+    Args:
+        image: a grey (h, w) uint8 image.
+        kernel: the odd kernel size [px].
+        sigma: the Gaussian's standard deviation [px] (0: from the kernel size, as OpenCV).
     """
 def geometric_mean_filter(image: numpy.ndarray, kernel: typing.SupportsInt | typing.SupportsIndex = 3) -> numpy.typing.NDArray[numpy.uint8]:
     """
-    Step 5: round(exp(window mean of ln(1 + I)) - 1)
+    Step 5: round(exp(window mean of ln(1 + I)) - 1); image: grey (h, w) uint8; kernel: the odd window [px].
     """
 def get_num_threads() -> int:
     ...
 def load_camera(path: str) -> CameraModel:
-    ...
+    """
+    Reads the camera file at `path`.
+    """
 def save_camera(camera: CameraModel, path: str) -> None:
-    ...
+    """
+    Writes `camera` to the file `path`.
+    """
 def segment(image: numpy.ndarray, params: PipelineParams = ...) -> tuple[numpy.typing.NDArray[numpy.uint8], float, bool]:
     """
-    Step 6: (binary, threshold, single_class)
+    Step 6: (binary, threshold, single_class); image: grey (h, w) uint8; params: the threshold
+    method, level and free side (PipelineParams).
     """
 def set_num_threads(threads: typing.SupportsInt | typing.SupportsIndex) -> None:
     """
-    Threads OpenCV may use inside the C++ core (cv::setNumThreads; 0: serial, -1: default).
+    Threads OpenCV may use inside the C++ core (cv::setNumThreads); threads: 0 serial, -1 the default.
     """
 def to_grey(image: numpy.ndarray) -> numpy.typing.NDArray[numpy.uint8]:
     """
-    Step 2: BGR to grey (cv::cvtColor COLOR_BGR2GRAY)
+    Step 2: BGR to grey (cv::cvtColor COLOR_BGR2GRAY); image: (h, w, 3) BGR or (h, w) grey uint8.
     """
