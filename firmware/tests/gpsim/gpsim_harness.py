@@ -18,6 +18,11 @@ hp = importlib.import_module("hmvproto")
 
 FCY = 12_000_000  # instruction cycles per second at Fosc = 48 MHz
 UART_BYTE_CYCLES = FCY * 10 // 115200 + 1
+# The PIC's own bit time (SPBRG 103, BRG16, BRGH: 115385 baud): a byte on the
+# wire every 1040 cycles is the highest rate its EUSART can receive. gpsim's
+# usart module sends 11 bit times per byte (1144 cycles, 91 % of that), so
+# tests at full rate drive RC7 with a waveform instead (Scenario.wire).
+WIRE_BIT_CYCLES = 104
 
 
 def us(cycles):
@@ -38,6 +43,25 @@ class Scenario:
         self.end = 0
         self.log_latd = True
         self.log_regs = []  # further registers / variables to log writes of
+        self.wired = False  # RC7 driven by a waveform (wire()) instead of U1
+
+    def wire(self, start, data, bit=WIRE_BIT_CYCLES):
+        """Bytes onto RC7 as an 8N1 waveform, back to back, the first start
+        bit at cycle `start`, one bit every `bit` cycles (U1 then only listens).
+        Returns the cycle after the last stop bit."""
+        self.wired = True
+        edges = self.stimuli.setdefault("portc7", [])
+        level = edges[-1][1] if edges else 1
+        t = start
+        for b in data:
+            bits = [0] + [(b >> k) & 1 for k in range(8)] + [1]
+            for k, v in enumerate(bits):
+                if v != level:
+                    edges.append((t + k * bit, v))
+                    level = v
+            t += 10 * bit
+        self.end = max(self.end, t)
+        return t
 
     def send(self, cycle, data):
         """Queue bytes into the PIC's RX at the given cycle."""
@@ -52,6 +76,10 @@ class Scenario:
             t = start + k * period
             edges += [(t, 1), (t + high, 0)]
         self.end = max(self.end, start + count * period)
+
+    def rising_edges(self, pin):
+        """Cycles of the rising edges queued on pin."""
+        return [c for c, v in self.stimuli.get(pin, []) if v == 1]
 
     def script(self, log_path, end):
         s = [
@@ -68,13 +96,14 @@ class Scenario:
             "node PIC_tx",
             "node PIC_rx",
             "attach PIC_tx portc6 U1.RXPIN",
-            "attach PIC_rx portc7 U1.TXPIN",
         ]
+        if not self.wired:
+            s.append("attach PIC_rx portc7 U1.TXPIN")
         for i, (pin, edges) in enumerate(sorted(self.stimuli.items())):
             pairs = ", ".join(f"{c}, {v}" for c, v in sorted(edges))
             s += [
                 "stimulus asynchronous_stimulus",
-                "initial_state 0",
+                f"initial_state {1 if pin == 'portc7' else 0}",
                 "start_cycle 0",
                 "{ " + pairs + " }",
                 f"name stim{i}",
@@ -134,13 +163,32 @@ class Result:
                 last = lv
         return out
 
+    def in_servo_isr(self, cycles, before=300, after=100):
+        """The cycles among `cycles` that fall within the high-priority servo
+        interrupt of a servo edge (from `before` cycles ahead of a pin change,
+        the compare match, to `after` cycles behind it, the routine's end).
+
+        gpsim 0.31 drops an INT1/INT2 edge that arrives while a high-priority
+        routine runs (a 30-line assembly program shows it: edges lost in
+        proportion to the time spent in a high-priority routine, none when the
+        same routine runs at low priority); the PIC18 latches INTxIF whatever
+        the CPU does. Encoder tests place their edges clear of these windows
+        and check that they were."""
+        servo = sorted(c for bit in (0, 1) for c, _ in self.edges(bit))
+        out = []
+        i = 0
+        for t in sorted(cycles):
+            while i < len(servo) and servo[i] < t - after:
+                i += 1
+            if i < len(servo) and servo[i] <= t + before:
+                out.append(t)
+        return out
+
     def pulses(self, bit):
         """[(rise_cycle, width_cycles)] of complete high pulses on LATD bit."""
         e = self.edges(bit)
         return [
-            (e[i][0], e[i + 1][0] - e[i][0])
-            for i in range(len(e) - 1)
-            if e[i][1] == 1 and e[i + 1][1] == 0
+            (e[i][0], e[i + 1][0] - e[i][0]) for i in range(len(e) - 1) if e[i][1] == 1 and e[i + 1][1] == 0
         ]
 
 
@@ -181,18 +229,14 @@ def isr_ranges(map_path, lst_path):
     res = {}
     for name in ("isr_high", "isr_low"):
         m = re.search(
-            r"S_main_pic18__"
-            + name
-            + r"\s+code\s+0x([0-9a-f]+)\s+program\s+0x([0-9a-f]+)",
+            r"S_main_pic18__" + name + r"\s+code\s+0x([0-9a-f]+)\s+program\s+0x([0-9a-f]+)",
             mp,
         )
         start, size = int(m.group(1), 16), int(m.group(2), 16)
         res[name] = (start, start + size)
     rets = [
         int(m.group(1), 16)
-        for m in re.finditer(
-            r"^([0-9a-f]{6})\s+0010\s+retfie", hp.read_text(lst_path), re.MULTILINE
-        )
+        for m in re.finditer(r"^([0-9a-f]{6})\s+0010\s+retfie", hp.read_text(lst_path), re.MULTILINE)
     ]
     out = {}
     for name, (a, b) in res.items():
