@@ -183,9 +183,13 @@ class Obstacle:
     def __repr__(self) -> str:
         ...
     def distance(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> float:
-        ...
+        """
+        The distance [m] from the floor point (x, y) to the obstacle's outline at the time t [s] (< 0 inside).
+        """
     def position_at(self, t: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        The obstacle's centre at the time t [s] (its motion).
+        """
     def replace(self, **kwargs) -> typing.Any:
         """
         A copy with the given fields changed.
@@ -410,17 +414,25 @@ class World:
     def bounds(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
         ...
     def clearance(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> float:
-        ...
+        """
+        The distance [m] from the floor point (x, y) to the nearest obstacle at the time t [s].
+        """
     def nearest(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> int:
-        ...
+        """
+        The index of the obstacle nearest the floor point (x, y) at the time t [s] (-1: none).
+        """
     def replace(self, **kwargs) -> typing.Any:
         """
         A copy with the given fields changed.
         """
     def save(self, path: str) -> None:
-        ...
+        """
+        Writes the world file to `path`.
+        """
     def to_json(self, indent: typing.SupportsInt | typing.SupportsIndex = 2) -> str:
-        ...
+        """
+        The world file's text (format harmonav.world); indent: spaces (-1: one line).
+        """
     def validate(self) -> None:
         """
         Raises ConfigError naming a bad field.
@@ -546,16 +558,20 @@ class Renderer:
     """
     @staticmethod
     def floor_colour(style: FloorStyle, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[list[int], "FixedSize(3)"]:
-        ...
+        """
+        The colour of the floor of FloorStyle `style` at the floor point (x, y) [m].
+        """
     def __init__(self, camera: harmonav._core.vision.CameraModel, params: RenderParams = ...) -> None:
-        ...
+        """
+        camera: the model rendered through; params: noise, lighting, range and seed (RenderParams).
+        """
     def __repr__(self) -> str:
         """
         ``ClassName(field=value, ...)`` over the object's public properties.
         """
     def render(self, world: World, pose: harmonav._core.sim.Pose, t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> numpy.typing.NDArray[numpy.uint8]:
         """
-        BGR frame (H x W x 3 uint8)
+        The BGR frame (H x W x 3 uint8) of `world` seen from the robot's `pose` at the time t [s].
         """
 class FloorMapParams:
     """
@@ -718,37 +734,50 @@ class FloorMap:
     Floor map from camera frames (the map-update stage); it grows as needed
     """
     def __init__(self, area: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], camera: harmonav._core.vision.CameraModel, params: FloorMapParams = ...) -> None:
-        ...
+        """
+        area: (x_min, y_min, x_max, y_max) [m] the map covers at first; camera: the model the frames come
+        through; params: resolution, range and the evidence of each frame (FloorMapParams).
+        """
     def __repr__(self) -> str:
         """
         ``ClassName(field=value, ...)`` over the object's public properties.
         """
     def block(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         """
-        an obstacle for planning and the guard, not evidence
+        Marks the floor `point` (x, y) [m] as an obstacle for planning and the guard (not evidence).
         """
     def clearance(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
         """
-        distance to the nearest mapped obstacle foot [m]
+        The distance [m] from the floor `point` (x, y) to the nearest mapped obstacle foot.
         """
     def ensure(self, area: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"]) -> bool:
         """
-        grow to cover (min x, min y, max x, max y) [m]
+        Grows the map to cover `area` (min x, min y, max x, max y) [m].
         """
     def integrate(self, binary: numpy.ndarray, pose: harmonav._core.sim.Pose) -> None:
-        ...
+        """
+        Adds a binary image (the pipeline's, the camera's size) seen from the robot's `pose`.
+        """
     def known(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> bool:
-        ...
+        """
+        Whether the floor `point` (x, y) [m] has been seen.
+        """
     def mark_footprint(self, pose: harmonav._core.sim.Pose, radius: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
+        """
+        Marks the floor under a footprint of `radius` [m] at `pose` as traversed (free).
+        """
     def obstacle_points(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         the obstacle feet of the occupied cells (n x 2) [m]
         """
     def occupied(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> bool:
-        ...
+        """
+        Whether the floor point (x, y) [m] is mapped occupied.
+        """
     def state(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> CellState:
-        ...
+        """
+        The CellState of the floor `point` (x, y) [m].
+        """
     @property
     def blind_radius(self) -> float:
         """
@@ -840,14 +869,17 @@ class GridPlanner:
     A* on a floor map (8-connected, inflated obstacles)
     """
     def __init__(self, params: GridPlannerParams = ...) -> None:
-        ...
+        """
+        params: the costs of a path (GridPlannerParams).
+        """
     def __repr__(self) -> str:
         """
         ``ClassName(field=value, ...)`` over the object's public properties.
         """
     def plan(self, map: FloorMap, start: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], goal: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], inflation: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
-        path (n x 2) [m] from start to goal on the map; empty without one
+        The path (n x 2) [m] from start to goal on the FloorMap `map`, kept `inflation` [m] off
+        obstacles; empty without one.
         """
     @property
     def params(self) -> GridPlannerParams:
@@ -1879,7 +1911,7 @@ class RobotSetup:
         ...
     def apply(self, config: NavConfig) -> None:
         """
-        fills the wheel, servo, odometry and footprint parts and v_ref of a configuration
+        Fills the wheel, servo, odometry and footprint parts and v_ref of the NavConfig `config`.
         """
     def differences(self, other: RobotSetup) -> list[str]:
         """
@@ -1890,7 +1922,9 @@ class RobotSetup:
         A copy with the given fields changed.
         """
     def to_json(self, indent: typing.SupportsInt | typing.SupportsIndex = 2) -> str:
-        ...
+        """
+        The robot file's text; indent: spaces (-1: one line).
+        """
     def validate(self) -> None:
         """
         Raises ConfigError naming a bad field.
@@ -1962,7 +1996,13 @@ class PairSettings:
     What a controller pair was designed for (from its metadata; None where it does not say)
     """
     def __init__(self, *, sampling_time: typing.SupportsFloat | typing.SupportsIndex | None = None, reference_speed: typing.SupportsFloat | typing.SupportsIndex | None = None, first_step_rate: bool | None = None, robot: RobotSetup | None = None) -> None:
-        ...
+        """
+        Args:
+            sampling_time: Delta t of the design [s].
+            reference_speed: the speed of the training references [m/s].
+            first_step_rate: whether the training references had their rate at each path's first step.
+            robot: the RobotSetup the pair was designed for.
+        """
     def __repr__(self) -> str:
         ...
     def empty(self) -> bool:
@@ -2061,7 +2101,7 @@ class SimulatedPlatform:
         """
     def drive(self, wheels: harmonav._core.robot.WheelSpeeds, duration: typing.SupportsFloat | typing.SupportsIndex) -> DriveResult:
         """
-        Holds the wheel speeds (robot.WheelSpeeds, [m/s]) for `duration` [s] (eq. 1, loop.substeps
+        Holds `wheels`, the wheel speeds (robot.WheelSpeeds, [m/s]), for `duration` [s] (eq. 1, loop.substeps
         RK4 steps, the footprint checked after each).
         
         Returns:
@@ -2234,7 +2274,8 @@ class SteppedPilot:
         """
     def answer(self, answer: CallAnswer) -> None:
         """
-        Answers the call handed out by next_call (RuntimeError when there is none).
+        Answers the call handed out by next_call with `answer`, the CallAnswer of the platform
+        (RuntimeError when there is none).
         """
     def close(self) -> None:
         """
@@ -2257,14 +2298,18 @@ def apply_pair_settings(pair: harmonav._core.control.ControllerPair, config: Nav
     sets config.loop.dt, config.loop.speed (and auto_speed off) and config.track.first_step_rate from the pair's metadata; returns what was applied
     """
 def barn_score(success: bool, time: typing.SupportsFloat | typing.SupportsIndex, optimal_time: typing.SupportsFloat | typing.SupportsIndex) -> float:
-    ...
+    """
+    The BARN score success * t_opt / clip(t, 2 t_opt, 8 t_opt): success (reached the goal), time [s]
+    of the run, optimal_time t_opt [s].
+    """
 def base_config(robot_width: typing.SupportsFloat | typing.SupportsIndex) -> NavConfig:
     """
-    The set-up of harmonav::nav::default_config for a robot of this width (Python: nav.default_config)
+    The set-up of harmonav::nav::default_config for a robot robot_width [m] wide (Python: nav.default_config)
     """
 def check_passage(world: World, radius: typing.SupportsFloat | typing.SupportsIndex, side_margin: typing.SupportsFloat | typing.SupportsIndex = 0.03, resolution: typing.SupportsFloat | typing.SupportsIndex = 0.02) -> PassageCheck:
     """
-    grid search over the footprint's centre, obstacles standing still only
+    Whether a footprint of `radius` [m] passes from `world`'s start to its goal with `side_margin` [m] a side:
+    a grid search (cells of `resolution` [m]) over the footprint's centre, obstacles standing still only.
     """
 def config_for(robot: RobotSetup) -> NavConfig:
     """
@@ -2272,35 +2317,46 @@ def config_for(robot: RobotSetup) -> NavConfig:
     """
 def load_robot_setup(path: str) -> RobotSetup:
     """
-    reads a robot file (format harmonav.robot)
+    Reads the robot file (format harmonav.robot) at `path`.
     """
 def load_world(path: str) -> World:
-    ...
+    """
+    Reads the world file at `path` (harmonav or BARN format).
+    """
 def pair_settings(pair: harmonav._core.control.ControllerPair) -> PairSettings:
     """
     sampling_time and reference_speed from the pair's metadata (or the x controller's)
     """
 def robot_mismatch(settings: PairSettings, config: NavConfig) -> str:
     """
-    '' when the pair was designed for the robot `config` drives (or does not say), else what differs
+    '' when the pair of these PairSettings `settings` was designed for the robot `config` drives (or
+    does not say), else what differs
     """
 def robot_of(config: NavConfig) -> RobotSetup:
     """
-    the robot a navigation configuration drives
+    The robot the navigation configuration `config` drives.
     """
 def robot_setup_from_json(text: str, source: str = '') -> RobotSetup:
-    ...
+    """
+    A robot from a robot file's text; `source` names it in errors.
+    """
 def save_world(world: World, path: str) -> None:
-    ...
+    """
+    Writes `world` to the file `path`.
+    """
 def settings_from_metadata(metadata_json: str) -> PairSettings:
     """
-    sampling_time and reference_speed of a metadata JSON object
+    The PairSettings in a pair's metadata: metadata_json, the JSON object's text.
     """
 def world_from_json(text: str, source: str = '') -> World:
-    ...
+    """
+    A world from a world file's text (harmonav or BARN format); `source` names it in errors.
+    """
 def world_mission(world: World) -> dict:
     """
     The mission of a world (start, goal, goal_tolerance, optimal_length) as Navigator.run has it
     """
 def world_to_json(world: World, indent: typing.SupportsInt | typing.SupportsIndex = 2) -> str:
-    ...
+    """
+    The world file's text of `world`; indent: spaces (-1: one line).
+    """
