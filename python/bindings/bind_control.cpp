@@ -180,11 +180,11 @@ void bind_control(py::module_& m) {
            "Raises:\n"
            "    ConfigError: inputs that do not match the fuzzy system or the plant order.")
       .def_property_readonly("order", &AdaptiveFuzzyController::order)
-      .def_property_readonly("fuzzy", &AdaptiveFuzzyController::fuzzy)
-      .def_property_readonly("error_dynamics", &AdaptiveFuzzyController::error_dynamics)
+      .def_property_readonly("fuzzy", &AdaptiveFuzzyController::fuzzy, py::return_value_policy::copy)
+      .def_property_readonly("error_dynamics", &AdaptiveFuzzyController::error_dynamics, py::return_value_policy::copy)
       .def_property_readonly("inputs", &AdaptiveFuzzyController::inputs)
-      .def_property_readonly("adaptation", &AdaptiveFuzzyController::adaptation)
-      .def_property_readonly("supervisory", &AdaptiveFuzzyController::supervisory)
+      .def_property_readonly("adaptation", &AdaptiveFuzzyController::adaptation, py::return_value_policy::copy)
+      .def_property_readonly("supervisory", &AdaptiveFuzzyController::supervisory, py::return_value_policy::copy)
       .def_property_readonly("fuzzy_enabled", &AdaptiveFuzzyController::fuzzy_enabled)
       .def_property_readonly("name", &AdaptiveFuzzyController::name)
       .def_property("metadata_json", &AdaptiveFuzzyController::metadata, &AdaptiveFuzzyController::set_metadata,

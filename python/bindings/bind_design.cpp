@@ -88,7 +88,7 @@ void bind_design(py::module_& m) {
                               "Z = [flags | centres | gains | singletons] (eq. 10, 18-19) and its decoding")
       .def(py::init<std::vector<control::InputSource>, EncodingParams>(), py::kw_only(), py::arg("inputs"),
            py::arg("params") = EncodingParams{})
-      .def_property_readonly("params", &HarmonyEncoding::params)
+      .def_property_readonly("params", &HarmonyEncoding::params, py::return_value_policy::copy)
       .def_property_readonly("inputs", &HarmonyEncoding::inputs)
       .def_property_readonly("input_count", &HarmonyEncoding::input_count)
       .def_property_readonly("inner_per_input", &HarmonyEncoding::inner_per_input)
@@ -253,7 +253,7 @@ void bind_design(py::module_& m) {
       .def(py::init<control::AdaptiveFuzzyController, sim::Plant, std::vector<TrainingCase>, HarmonyEncoding,
                     Strategy>(),
            py::kw_only(), py::arg("base"), py::arg("plant"), py::arg("cases"), py::arg("encoding"), py::arg("strategy"))
-      .def_property_readonly("encoding", &ControllerDesignProblem::encoding)
+      .def_property_readonly("encoding", &ControllerDesignProblem::encoding, py::return_value_policy::copy)
       .def_property_readonly("strategy", &ControllerDesignProblem::strategy)
       .def_property_readonly("base", &ControllerDesignProblem::base)
       .def_property_readonly("adaptive_base", &ControllerDesignProblem::adaptive_base)

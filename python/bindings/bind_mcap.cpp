@@ -55,15 +55,18 @@ void bind_mcap(py::module_& m) {
   m.def(
       "write_run",
       [](const nav::NavResult& result, const std::string& path, bool simulated) {
+        const nav::NavResult copy = result;  // taken with the GIL: other threads may change `result` meanwhile
         py::gil_scoped_release release;
-        return nav::write_mcap(result, path, simulated);
+        return nav::write_mcap(copy, path, simulated);
       },
       py::arg("result"), py::arg("path"), py::kw_only(), py::arg("simulated") = true,
       "Writes a navigation run as MCAP with ROS 2 messages (docs/mcap.md): /camera/image and\n"
       "/camera/binary (sensor_msgs/Image, the looks that kept their frames), /path/planned and\n"
       "/path/tracked (nav_msgs/Path), /pose and, when simulated, /pose/true\n"
       "(geometry_msgs/PoseStamped), /wheels/command (std_msgs/Float64MultiArray, m/s) and\n"
-      "/wheels/encoders (std_msgs/Int32MultiArray, cumulative pulses). Returns the message count.");
+      "/wheels/encoders (std_msgs/Int32MultiArray, cumulative pulses). Returns the message count.\n"
+      "Releases the GIL while writing: runs written from several threads go in parallel (each call\n"
+      "writes a copy of its result, taken before the GIL is released).");
 }
 
 }  // namespace harmonav::python

@@ -181,7 +181,7 @@ void bind_nav(py::module_& m) {
       .done();
   py::class_<GridPlanner>(m, "GridPlanner", "A* on a floor map (8-connected, inflated obstacles)")
       .def(py::init<GridPlannerParams>(), py::arg_v("params", GridPlannerParams{}, "GridPlannerParams()"))
-      .def_property_readonly("params", &GridPlanner::params)
+      .def_property_readonly("params", &GridPlanner::params, py::return_value_policy::copy)
       .def(
           "plan",
           [](GridPlanner& g, FloorMap& fm, const Eigen::Vector2d& a, const Eigen::Vector2d& b, double inflation) {
@@ -345,8 +345,8 @@ void bind_nav(py::module_& m) {
            "        from the pair's metadata.\n\n"
            "Raises:\n"
            "    ConfigError: a bad configuration, or a start inside an obstacle.")
-      .def_property_readonly("world", &Navigator::world)
-      .def_property_readonly("config", &Navigator::config)
+      .def_property_readonly("world", &Navigator::world, py::return_value_policy::copy)
+      .def_property_readonly("config", &Navigator::config, py::return_value_policy::copy)
       .def(
           "run", [](Navigator& n) { return interruptible([&] { return n.run(); }); },
           "Runs one navigation until the goal, a collision, no path or the time limit.\n\n"

@@ -157,7 +157,7 @@ void bind_nav_platform(py::module_& m) {
             return p.read([](const SimulatedPlatform& s) { return s.collided_with(); });
           },
           "the obstacle hit (-1: none)")
-      .def_property_readonly("world", &OwnedSimulatedPlatform::world);
+      .def_property_readonly("world", &OwnedSimulatedPlatform::world, py::return_value_policy::copy);
 
   m.def(
       "world_mission",

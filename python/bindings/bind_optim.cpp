@@ -139,7 +139,7 @@ void def_termination(Cls& cls) {
 
 template <class Opt>
 void def_optimizer_common(py::class_<Opt, Optimizer>& cls) {
-  cls.def_property_readonly("params", &Opt::params);
+  cls.def_property_readonly("params", &Opt::params, py::return_value_policy::copy);
 }
 
 }  // namespace

@@ -75,7 +75,7 @@ void bind_serial_link(py::module_& m) {
       .def(py::init<const std::string&, SerialLinkParams>(), py::arg("path"), py::arg("params") = SerialLinkParams{},
            Guard())
       .def_property_readonly("path", &SerialLink::path)
-      .def_property_readonly("params", &SerialLink::params)
+      .def_property_readonly("params", &SerialLink::params, py::return_value_policy::copy)
       .def_property_readonly("boot_id", &SerialLink::boot_id, "the base's boot identifier, once a reply carried it")
       .def_property_readonly(
           "stats",
@@ -198,7 +198,7 @@ void bind_robot(py::module_& m) {
       .def("update", &Odometry::update, py::arg("dp_left"), py::arg("dp_right"))
       .def_property_readonly("pose", &Odometry::pose)
       .def("reset", &Odometry::reset, py::arg("pose"))
-      .def_property_readonly("params", &Odometry::params);
+      .def_property_readonly("params", &Odometry::params, py::return_value_policy::copy);
   ParamsBinder<EncoderParams>(m, "EncoderParams", "Simulated wheel encoders")
       .field("quantise", &EncoderParams::quantise)
       .field("slip_std", &EncoderParams::slip_std)

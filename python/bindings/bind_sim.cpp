@@ -234,7 +234,8 @@ void bind_sim(py::module_& m) {
   m.def(
       "simulate",
       [](const control::AdaptiveFuzzyController& c, const Plant& p, const Reference& r, const SimulationOptions& o) {
-        return interruptible([&] { return simulate(c, p, r, o); });
+        const control::AdaptiveFuzzyController own = c;  // with the GIL: another thread's step() may adapt c
+        return interruptible([&] { return simulate(own, p, r, o); });
       },
       py::arg("controller"), py::arg("plant"), py::arg("reference"), py::arg("options") = SimulationOptions{},
       "Algorithm 1: simulates the controller on the plant tracking the reference; returns the IAE (eq. 11).\n\n"
@@ -254,7 +255,10 @@ void bind_sim(py::module_& m) {
   m.def(
       "simulate",
       [](const control::AdaptiveFuzzyController& c, const Plant& p, const ReferenceTable& r,
-         const SimulationOptions& o) { return interruptible([&] { return simulate(c, p, r, o); }); },
+         const SimulationOptions& o) {
+        const control::AdaptiveFuzzyController own = c;  // with the GIL: another thread's step() may adapt c
+        return interruptible([&] { return simulate(own, p, r, o); });
+      },
       py::arg("controller"), py::arg("plant"), py::arg("reference"), py::arg("options") = SimulationOptions{});
   m.def("make_reference_table", &make_reference_table, py::arg("controller"), py::arg("reference"),
         py::arg("options") = SimulationOptions{});
@@ -264,7 +268,8 @@ void bind_sim(py::module_& m) {
         return interruptible([&] { return simulate_ideal(p, k, r, o); });
       },
       py::arg("plant"), py::arg("k"), py::arg("reference"), py::arg("options") = SimulationOptions{},
-      "the plant under the ideal control u* of eq. 5");
+      "The plant under the ideal control u* of eq. 5. Releases the GIL: simulations in threads run in\n"
+      "parallel (the plant and reference are only read). Ctrl-C stops it (KeyboardInterrupt).");
 
   py::class_<Pose>(m, "Pose", "Robot pose: midpoint of the drive wheels and heading (eq. 1)")
       .def(py::init([](double x, double y, double phi) {

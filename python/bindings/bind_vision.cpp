@@ -101,7 +101,7 @@ void bind_vision(py::module_& m) {
            "Algorithm 2 with the given settings.\n\n"
            "Args:\n"
            "    params: blur, contrast, threshold method and free side (PipelineParams, validated).")
-      .def_property_readonly("params", &Pipeline::params)
+      .def_property_readonly("params", &Pipeline::params, py::return_value_policy::copy)
       .def(
           "run",
           [](Pipeline& p, const py::array& image) {
@@ -280,7 +280,7 @@ void bind_vision(py::module_& m) {
   py::class_<FloorAngleCamera, CameraModel, std::shared_ptr<FloorAngleCamera>>(
       m, "FloorAngleCamera", "The camera of eq. 20-22 (equal angle per pixel)")
       .def(py::init<FloorAngleParams>(), py::arg_v("params", FloorAngleParams{}, "FloorAngleParams()"))
-      .def_property_readonly("params", &FloorAngleCamera::params)
+      .def_property_readonly("params", &FloorAngleCamera::params, py::return_value_policy::copy)
       .def_property_readonly("alpha", &FloorAngleCamera::alpha)
       .def_property_readonly("beta", &FloorAngleCamera::beta)
       .def_property_readonly("gamma", &FloorAngleCamera::gamma);
@@ -306,7 +306,7 @@ void bind_vision(py::module_& m) {
   py::class_<PinholeCamera, CameraModel, std::shared_ptr<PinholeCamera>>(m, "PinholeCamera",
                                                                          "Pinhole camera (OpenCV's conventions)")
       .def(py::init<PinholeParams>(), py::arg_v("params", PinholeParams{}, "PinholeParams()"))
-      .def_property_readonly("params", &PinholeCamera::params);
+      .def_property_readonly("params", &PinholeCamera::params, py::return_value_policy::copy);
   m.def("camera_from_json", &camera_from_json, py::arg("text"), py::arg("source") = "");
   m.def("load_camera", &load_camera, py::arg("path"));
   m.def("save_camera", &save_camera, py::arg("camera"), py::arg("path"));
@@ -350,7 +350,7 @@ void bind_vision(py::module_& m) {
                            "path a private planner gives; clear_cells and free_cells show the last plan of any thread.")
       .def(py::init<std::shared_ptr<const CameraModel>, PlannerParams>(), py::arg("camera"),
            py::arg_v("params", PlannerParams{}, "PlannerParams()"))
-      .def_property_readonly("params", &ImagePlanner::params)
+      .def_property_readonly("params", &ImagePlanner::params, py::return_value_policy::copy)
       .def_property_readonly("cell_size", &ImagePlanner::cell_size)
       .def_property_readonly("grid_rows", &ImagePlanner::grid_rows)
       .def_property_readonly("grid_cols", &ImagePlanner::grid_cols)

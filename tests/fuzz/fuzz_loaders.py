@@ -15,7 +15,7 @@ import tempfile
 import atheris
 
 with atheris.instrument_imports(include=["harmonav"]):
-    from harmonav import ConfigError, _json, control, nav, specs, vision
+    from harmonav import ConfigError, _json, control, fuzzy, nav, specs, vision
     from harmonav.experiments.campaign import ResultsFile
     from harmonav.references import load_reference_pair_csv
 
@@ -47,6 +47,8 @@ LOADERS = [
     lambda d: load_reference_pair_csv(_file(d, "ref.csv")),
     lambda d: specs.parse_plant(_text(d)),
     lambda d: specs.parse_reference(_text(d)),
+    lambda d: nav.robot_setup_from_json(_text(d), "robot.json"),
+    lambda d: fuzzy.TSSystem.from_fis(_text(d) if b"\n" in d else _file(d, "s.fis")),
 ]
 
 

@@ -218,3 +218,41 @@ def test_a_reference_csv_that_is_not_text_is_a_clear_error(tmp_path):
     with pytest.raises(ConfigError, match="not UTF-8") as err:
         load_reference_pair_csv(bad)
     assert err.value.source == str(bad)
+
+
+def _fis(inputs: int, mfs: int, rules: str = "1, 1 (1) : 1\n", out_mfs: int = 1) -> str:
+    text = f"[System]\nName='s'\nType='sugeno'\nNumInputs={inputs}\nNumOutputs=1\n"
+    for i in range(1, inputs + 1):
+        text += f"\n[Input{i}]\nName='in{i}'\nRange=[-1 1]\nNumMFs={mfs}\n"
+        text += "".join(f"MF{k}='m{k}':'gaussmf',[0.3 {k / mfs:.6f}]\n" for k in range(1, mfs + 1))
+    text += f"\n[Output1]\nName='u'\nRange=[-1 1]\nNumMFs={out_mfs}\n"
+    text += "".join(f"MF{k}='c{k}':'constant',[{k}]\n" for k in range(1, out_mfs + 1))
+    return text + "\n[Rules]\n" + rules
+
+
+def test_fis_counts_are_capped_before_anything_is_built():
+    from harmonav.fuzzy import MAX_MFS_PER_INPUT, MAX_RULES, TSSystem
+
+    assert TSSystem.from_fis(_fis(1, 1)).rule_count == 1
+    with pytest.raises(ConfigError) as err:  # 1e6 MFs used to be read one by one (a quadratic lookup)
+        TSSystem.from_fis(_fis(1, 1).replace("NumMFs=1\nMF1='m1'", "NumMFs=1000000\nMF1='m1'", 1))
+    assert err.value.field == "[Input1].NumMFs" and f"limit of {MAX_MFS_PER_INPUT}" in str(err.value)
+    with pytest.raises(ConfigError) as err:
+        TSSystem.from_fis(_fis(1, 1).replace("NumInputs=1", "NumInputs=100000"))
+    assert err.value.field == "[System].NumInputs" and "limit of 16" in str(err.value)
+    with pytest.raises(ConfigError) as err:  # 101^3 rules: refused before the rule table is allocated
+        TSSystem.from_fis(_fis(3, 101))
+    assert err.value.field == "[System].NumInputs" and f"limit of {MAX_RULES} rules" in str(err.value)
+
+
+def test_a_fis_file_over_the_size_limit_is_refused_before_it_is_read(tmp_path):
+    from harmonav.fuzzy import TSSystem
+
+    path = tmp_path / "huge.fis"
+    with open(path, "wb") as f:
+        f.truncate(17 * 1024 * 1024)  # sparse: nothing written
+    with pytest.raises(ConfigError) as err:
+        TSSystem.from_fis(path)
+    assert err.value.source == str(path) and "more than the limit of 16777216 bytes" in str(err.value)
+    with pytest.raises(ConfigError, match="more than the limit of 16777216 bytes"):
+        TSSystem.from_fis("[System]\n" + " " * (17 * 1024 * 1024))

@@ -167,3 +167,25 @@ def test_dt_beyond_t_final_is_refused_not_an_iae_of_zero():
         c, Plant.integrator(), Reference.sine(amplitude=1, omega=0.1), SimulationOptions(t_final=2.0, dt=2.0)
     )
     assert one.steps == 1 and one.iae > 0
+
+
+def test_validated_settings_cannot_be_changed_behind_validate_through_a_property():
+    # a property used to hand out the object's own settings: n.config.loop.dt = 1e-9 then ran
+    # the 16.7 M-step run the constructor refuses, and another thread's run saw it change
+    pair = nav.default_controllers()
+    n = nav.Navigator(nav.example_world("environment_1"), pair, nav.default_camera(), nav.default_config())
+    dt = n.config.loop.dt
+    n.config.loop.dt = 1e-9
+    n.world.goal = [1e6, 1e6]
+    assert n.config.loop.dt == dt and n.world.goal[0] != 1e6
+    c = presets.axis_controller(mf_count=5)
+    c.adaptation.gain = -1.0
+    c.supervisory.v_bar = math.nan
+    assert c.adaptation.gain > 0 and math.isfinite(c.supervisory.v_bar)
+    p = vision.Pipeline()
+    p.params.blur_kernel = 4
+    assert p.params.blur_kernel != 4
+    cam = nav.default_camera()
+    width = cam.params.width
+    cam.params.width = 10**6
+    assert cam.params.width == width

@@ -3,6 +3,7 @@ private object (or a sequential call) gives, whatever the interleaving."""
 
 from __future__ import annotations
 
+import re
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -97,3 +98,38 @@ def test_a_shared_optimiser_and_problem_give_each_seed_its_result(name):
     expected = [opt.minimize(problem, seed=s).best_cost for s in range(8)]
     for got in _in_threads(lambda s: opt.minimize(problem, seed=s, threads=2).best_cost, range(8)):
         assert got == expected
+
+
+def _gil_releasing_bindings(root):
+    """(kind, python name, binding file) of every bound class with a call that releases the
+    GIL, and of every such free function, read from python/bindings/*.cpp."""
+    release = re.compile(r"gil_scoped_release|interruptible\(|Guard\(\)")
+    found = []
+    for path in sorted((root / "python" / "bindings").glob("bind_*.cpp")):
+        text = path.read_text()
+        starts = [
+            (m.start(), "class", m.group(1))
+            for m in re.finditer(r'py::class_<[^>]*>\s*\w*\s*\(\s*m,\s*"(\w+)"', text)
+        ]
+        starts += [(m.start(), "function", m.group(1)) for m in re.finditer(r'\bm\.def\(\s*"(\w+)"', text)]
+        starts.sort()
+        for i, (pos, kind, name) in enumerate(starts):
+            end = starts[i + 1][0] if i + 1 < len(starts) else len(text)
+            if release.search(text, pos, end):
+                found.append((kind, name, path.name))
+    return found
+
+
+def test_every_class_or_function_that_releases_the_gil_says_what_threads_get(root_dir):
+    import harmonav._core as core
+
+    found = _gil_releasing_bindings(root_dir)
+    assert len(found) >= 10  # the scan sees the bindings (Pipeline, Navigator, simulate, ...)
+    silent = []
+    for kind, name, file in found:
+        module = getattr(core, file[len("bind_") : -len(".cpp")].split("_")[0])
+        doc = getattr(module, name).__doc__ or ""
+        # a class says it in its own docstring; a function in its docstring (or one overload's)
+        if not re.search(r"thread" if kind == "class" else r"thread|GIL", doc, re.I):
+            silent.append(f"{file}: {name}")
+    assert not silent, "releases the GIL without saying what threads get: " + ", ".join(silent)

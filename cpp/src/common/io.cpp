@@ -22,6 +22,30 @@ std::string read_text_file(const std::string& path) {
   return ss.str();
 }
 
+std::string read_text_file(const std::string& path, std::size_t max_bytes, const std::string& kind) {
+  auto too_long = [&](unsigned long long size) {
+    return ConfigError("(file)",
+                       "is " + std::to_string(size) + " bytes, more than the limit of " + std::to_string(max_bytes) +
+                           " bytes for " + kind,
+                       path);
+  };
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) throw ConfigError("", std::string("cannot open for reading: ") + std::strerror(errno), path);
+  const auto size = in.tellg();
+  if (size > 0 && static_cast<unsigned long long>(size) > max_bytes)
+    throw too_long(static_cast<unsigned long long>(size));
+  in.seekg(0);
+  std::string text;
+  char buffer[1 << 16];
+  while (in) {  // a pipe or a file growing meanwhile: stop at the limit, not at the end
+    in.read(buffer, sizeof buffer);
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > max_bytes) throw too_long(text.size());
+  }
+  if (in.bad()) throw ConfigError("", "read error", path);
+  return text;
+}
+
 void write_text_file_atomic(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);

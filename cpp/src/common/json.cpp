@@ -157,18 +157,7 @@ Value parse(const std::string& text, const std::string& source) {
   return root;
 }
 
-Value parse_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (in) {
-    const auto size = in.tellg();
-    if (size > 0 && static_cast<unsigned long long>(size) > kMaxJsonBytes)
-      throw ConfigError("(file)",
-                        "is " + std::to_string(static_cast<long long>(size)) + " bytes, more than the limit of " +
-                            std::to_string(kMaxJsonBytes) + " bytes for a JSON file",
-                        path);
-  }
-  return parse(read_text_file(path), path);
-}
+Value parse_file(const std::string& path) { return parse(read_text_file(path, kMaxJsonBytes, "a JSON file"), path); }
 
 Value parse_object(const std::string& text, const std::string& field) {
   Value v;

@@ -93,12 +93,15 @@ std::vector<double> parse_list(const std::string& v, const std::string& field, i
   return out;
 }
 
-int parse_count(const Section& s, const std::string& key) {
+int parse_count(const Section& s, const std::string& key, long limit) {
   const Entry* e = s.find(key);
   if (!e) throw ConfigError(where(s.name, key), "missing" + at_line(s.line));
   const double v = parse_number(trim(e->value), where(s.name, key), e->line);
-  if (v < 0 || v != std::floor(v) || v > 1e6)
+  if (v < 0 || v != std::floor(v))
     throw ConfigError(where(s.name, key), "must be a whole number, got " + trim(e->value) + at_line(e->line));
+  if (v > static_cast<double>(limit))
+    throw ConfigError(where(s.name, key),
+                      "is " + trim(e->value) + ", more than the limit of " + std::to_string(limit) + at_line(e->line));
   return static_cast<int>(v);
 }
 
@@ -312,6 +315,9 @@ double output_constant(const FisMF& mf, int input_count) {
 }  // namespace
 
 TSSystem from_fis(const std::string& text, FisInfo* info) {
+  if (text.size() > kMaxFisBytes)
+    throw ConfigError("(file)", "is " + std::to_string(text.size()) + " bytes, more than the limit of " +
+                                    std::to_string(kMaxFisBytes) + " bytes for a .fis file");
   const std::vector<Section> sections = split_sections(text);
   std::map<std::string, const Section*> by_name;
   for (const auto& s : sections) {
@@ -341,8 +347,8 @@ TSSystem from_fis(const std::string& text, FisInfo* info) {
                                                    "' cannot be represented; harmonav reads zero-order Sugeno "
                                                    "systems (Type='sugeno')" +
                                                    at_line(sys_line("Type")));
-  const int inputs = parse_count(sys, "NumInputs");
-  const int outputs = parse_count(sys, "NumOutputs");
+  const int inputs = parse_count(sys, "NumInputs", kMaxInputs);
+  const int outputs = parse_count(sys, "NumOutputs", kMaxInputs);
   if (inputs < 1)
     throw ConfigError(where("System", "NumInputs"), "needs at least one input" + at_line(sys_line("NumInputs")));
   if (outputs != 1)
@@ -379,7 +385,7 @@ TSSystem from_fis(const std::string& text, FisInfo* info) {
       throw ConfigError(where(name, "Range"), "must be [lo hi] with lo < hi, got " + r->value + at_line(r->line));
     in.lo = range[0];
     in.hi = range[1];
-    const int count = parse_count(s, "NumMFs");
+    const int count = parse_count(s, "NumMFs", kMaxMfsPerInput);
     for (int k = 1; k <= count; ++k) {
       const Entry* e = s.find("MF" + std::to_string(k));
       if (!e)
@@ -393,7 +399,7 @@ TSSystem from_fis(const std::string& text, FisInfo* info) {
   const Section& out_s = section("Output1");
   const Entry* out_name = out_s.find("Name");
   std::vector<double> constants;
-  const int out_count = parse_count(out_s, "NumMFs");
+  const int out_count = parse_count(out_s, "NumMFs", kMaxRules);
   for (int k = 1; k <= out_count; ++k) {
     const Entry* e = out_s.find("MF" + std::to_string(k));
     if (!e)
@@ -416,8 +422,9 @@ TSSystem from_fis(const std::string& text, FisInfo* info) {
   for (int i = inputs - 1; i >= 0; --i) {
     stride[i] = static_cast<int>(rule_count);
     rule_count *= partitions[i].size();
-    if (rule_count > 10'000'000)
-      throw ConfigError(where("System", "NumInputs"), "the complete rule base would have more than 10^7 rules");
+    if (rule_count > kMaxRules)
+      throw ConfigError(where("System", "NumInputs"), "the complete rule base would have more than the limit of " +
+                                                          std::to_string(kMaxRules) + " rules");
   }
 
   // [Rules]: "a1 a2 ... , c (w) : connection"
@@ -537,7 +544,7 @@ TSSystem from_fis(const std::string& text, FisInfo* info) {
 }
 
 TSSystem load_fis(const std::string& path, FisInfo* info) {
-  const std::string text = read_text_file(path);
+  const std::string text = read_text_file(path, kMaxFisBytes, "a .fis file");
   try {
     return from_fis(text, info);
   } catch (const ConfigError& e) {

@@ -11,7 +11,8 @@ TSSystem::TSSystem(std::vector<Partition> inputs, Eigen::VectorXd singletons, Ei
                    double output_gain)
     : inputs_(std::move(inputs)), gains_(std::move(input_gains)), output_gain_(output_gain) {
   require(!inputs_.empty(), "inputs", "a fuzzy system needs at least one input");
-  require(inputs_.size() <= 16, "inputs", "at most 16 inputs, got " + std::to_string(inputs_.size()));
+  require(inputs_.size() <= static_cast<std::size_t>(kMaxInputs), "inputs",
+          "at most " + std::to_string(kMaxInputs) + " inputs, got " + std::to_string(inputs_.size()));
   const int r = input_count();
   stride_.assign(r, 1);
   long rules = 1;

@@ -106,4 +106,6 @@ def write_run(result: harmonav._core.nav.NavResult, path: str, *, simulated: boo
     /path/tracked (nav_msgs/Path), /pose and, when simulated, /pose/true
     (geometry_msgs/PoseStamped), /wheels/command (std_msgs/Float64MultiArray, m/s) and
     /wheels/encoders (std_msgs/Int32MultiArray, cumulative pulses). Returns the message count.
+    Releases the GIL while writing: runs written from several threads go in parallel (each call
+    writes a copy of its result, taken before the GIL is released).
     """

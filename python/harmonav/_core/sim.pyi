@@ -395,7 +395,8 @@ def simulate(controller: harmonav._core.control.AdaptiveFuzzyController, plant: 
     ...
 def simulate_ideal(plant: Plant, k: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], reference: Reference, options: SimulationOptions = ...) -> SimulationResult:
     """
-    the plant under the ideal control u* of eq. 5
+    The plant under the ideal control u* of eq. 5. Releases the GIL: simulations in threads run in
+    parallel (the plant and reference are only read). Ctrl-C stops it (KeyboardInterrupt).
     """
 def unicycle_step(pose: Pose, v: typing.SupportsFloat | typing.SupportsIndex, omega: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 1) -> Pose:
     """

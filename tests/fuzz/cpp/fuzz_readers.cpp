@@ -7,9 +7,10 @@
 
 #include "harmonav/control/controller_io.hpp"
 #include "harmonav/error.hpp"
+#include "harmonav/fuzzy/export.hpp"
 #include "harmonav/json.hpp"
 #include "harmonav/nav/pair_settings.hpp"
-#include "harmonav/nav/robot_platform.hpp"
+#include "harmonav/nav/robot_setup.hpp"
 #include "harmonav/nav/world.hpp"
 #include "harmonav/vision/camera.hpp"
 
@@ -18,7 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size == 0) return 0;
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
   try {
-    switch (data[0] % 7) {
+    switch (data[0] % 8) {
       case 0:
         control::controller_to_json(control::controller_from_json(text, "c.json"));
         break;
@@ -36,6 +37,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         break;
       case 5:
         nav::settings_from_metadata(text);
+        break;
+      case 6:
+        fuzzy::from_fis(fuzzy::to_fis(fuzzy::from_fis(text), "f"));  // .fis text in, and its own export back
         break;
       default:
         json::parse(text, "x.json").dump();

@@ -2,6 +2,7 @@
 // (MATLAB / fuzzylite .fis both ways, a C header out).
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,11 @@ struct FisInfo {
 //! types, an incomplete or contradictory rule base) throws ConfigError naming
 //! the section, the line and what cannot be represented.
 TSSystem from_fis(const std::string& text, FisInfo* info = nullptr);
+
+//! The longest .fis text from_fis and load_fis read [bytes]; a count (NumInputs, NumMFs)
+//! over its limit (kMaxInputs, kMaxMfsPerInput, kMaxRules output MFs) is refused before
+//! anything is built, and so is a rule base of more than kMaxRules rules.
+constexpr std::size_t kMaxFisBytes = 16u * 1024u * 1024u;
 
 //! from_fis on the contents of a file; errors name the file as their source.
 TSSystem load_fis(const std::string& path, FisInfo* info = nullptr);

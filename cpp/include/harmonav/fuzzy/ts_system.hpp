@@ -22,6 +22,8 @@ struct Firing {
 
 //! The most rules a complete rule base may have (the product of the inputs' MF counts).
 constexpr long kMaxRules = 1000000;
+//! The most inputs a fuzzy system may have.
+constexpr int kMaxInputs = 16;
 
 //! u_c(x | theta) = g_u * sum_l theta_l alpha_l(g .* x) / sum_l alpha_l(g .* x)  (eq. 7)
 //!
