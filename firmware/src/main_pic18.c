@@ -86,9 +86,13 @@ static servo_chan_t servo_l;
 static servo_chan_t servo_r;
 static volatile uint32_t servo_frames;   /* left frames since reset (20 ms each) */
 static volatile uint8_t servo_frame_seq; /* low byte of servo_frames, for readers */
+static volatile uint8_t servo_right_seq; /* right frames since reset, mod 256 */
 static volatile uint32_t clock_base;     /* board_now() at the left channel's last frame start */
 static uint16_t ccp_next;                /* scratch of the high ISR */
 static uint16_t boot_id;
+
+/* Timer1 at the left channel's first frame start (1 ms after Timer1 starts). */
+#define SERVO_FIRST_RISE 3000u
 
 /* Bytes taken from the EUSART ring per main-loop pass (docs/firmware.md). */
 #define MAIN_RX_BYTES_PER_PASS 4u
@@ -119,6 +123,7 @@ void isr_high(void) __interrupt(1)
             PIN_SERVO_RIGHT = 0;
         }
         PIR2bits.CCP2IF = 0;
+        if (!servo_r.high) { servo_right_seq++; }
         SERVO_EVENT(servo_r, (uint16_t)(CCPR2L | ((uint16_t)CCPR2H << 8)), ccp_next);
         CCPR2H = (uint8_t)(ccp_next >> 8);
         CCPR2L = (uint8_t)ccp_next;
@@ -153,21 +158,24 @@ void board_servo_power(uint8_t on)
 
 void board_set_pulses_us(uint16_t left_us, uint16_t right_us)
 {
-    servo_chan_set(&servo_l, servo_us_to_ticks(left_us));
-    servo_chan_set(&servo_r, servo_us_to_ticks(right_us));
+    SERVO_CHAN_SET(servo_l, SERVO_US_TO_TICKS(left_us));
+    SERVO_CHAN_SET(servo_r, SERVO_US_TO_TICKS(right_us));
 }
 
-/* Timer1 now (RD16: reading TMR1L latches TMR1H). The EUSART interrupt also
- * reads Timer1, so the low-priority interrupts are masked around the pair. */
+/* Timer1 now, in two 8-bit reads (RD16 off), again if TMR1H moved between
+ * them: a consistent value with no latch shared with the EUSART interrupt's
+ * stamp. (With RD16 on, gpsim 0.31 returned TMR1H without latching it: now
+ * and then a value 256 ticks ahead, a received byte seemingly 21.8 ms old,
+ * and a frame dropped by the inter-byte timeout under a continuous flood.) */
 static uint16_t tmr1(void)
 {
+    uint8_t hi;
     uint8_t lo;
-    uint16_t t;
-    LOW_IRQ_OFF();
-    lo = TMR1L;
-    t = (uint16_t)(lo | ((uint16_t)TMR1H << 8));
-    LOW_IRQ_ON();
-    return t;
+    do {
+        hi = TMR1H;
+        lo = TMR1L;
+    } while (hi != TMR1H);
+    return (uint16_t)(lo | ((uint16_t)hi << 8));
 }
 
 /* A consistent view of the left channel's frame: re-read if a frame started
@@ -212,6 +220,8 @@ uint32_t board_next_pulse(uint8_t wheel)
     return base + (uint32_t)(int32_t)d + SERVO_FRAME_TICKS;
 }
 
+uint8_t board_pulse_epoch(void) { return (uint8_t)(servo_frame_seq + servo_right_seq); }
+
 uint16_t board_rx_overflows(uint8_t link)
 {
 #if FW_WITH_UART
@@ -231,9 +241,13 @@ uint16_t board_boot_id(void) { return boot_id; }
 
 void board_read_encoders(hmv_encoders_t *out)
 {
-    /* Time: frames since reset x 20 ms + ticks since this frame started. */
+    /* Time since Timer1 started: frames begun since reset x 20 ms + ticks
+     * since this frame started, less the 19 ms by which the first frame's
+     * "previous" start (servo_timer_init) lies before Timer1's start (in
+     * 32-bit microseconds: the timestamp wraps modulo 2^32 us). */
     frame_snapshot();
-    out->timestamp_us = snap_frames * (uint32_t)SERVO_FRAME_US + snap_since / SERVO_TICKS_PER_US;
+    out->timestamp_us = snap_frames * (uint32_t)SERVO_FRAME_US + snap_since / SERVO_TICKS_PER_US -
+                        (uint32_t)((SERVO_FRAME_TICKS - SERVO_FIRST_RISE) / SERVO_TICKS_PER_US);
 
     LOW_IRQ_OFF();
     out->left = enc_left.count;
@@ -249,7 +263,7 @@ void board_reset_encoders(void)
     LOW_IRQ_ON();
 }
 
-void board_link_send(uint8_t link, const uint8_t *data, uint8_t len)
+void board_link_send(uint8_t link, const uint8_t HMV_NEAR *data, uint8_t len)
 {
 #if FW_WITH_USB
     if (link == LINK_USB) {
@@ -334,19 +348,19 @@ static void ports_init(void)
 static void servo_timer_init(void)
 {
     uint16_t w = servo_us_to_ticks(SERVO_NEUTRAL_US);
-    T1CON = 0xA0; /* RD16, 1:4 prescaler, internal clock, off */
+    T1CON = 0x20; /* 8-bit reads (tmr1()), 1:4 prescaler, internal clock, off */
     TMR1H = 0;
     TMR1L = 0;
-    servo_chan_init(&servo_l, 3000u, w);
+    servo_chan_init(&servo_l, SERVO_FIRST_RISE, w);
     /* board_now() = 0 when Timer1 starts: the left channel's "last" frame
      * start lies one frame before its first compare time. */
-    clock_base = (uint32_t)3000u - SERVO_FRAME_TICKS;
-    servo_chan_init(&servo_r, (uint16_t)(3000u + SERVO_RIGHT_PHASE_TICKS), w);
+    clock_base = (uint32_t)SERVO_FIRST_RISE - SERVO_FRAME_TICKS;
+    servo_chan_init(&servo_r, (uint16_t)(SERVO_FIRST_RISE + SERVO_RIGHT_PHASE_TICKS), w);
     T3CON = 0x00; /* CCP1 and CCP2 both use Timer1 */
-    CCPR1H = (uint8_t)(3000u >> 8);
-    CCPR1L = (uint8_t)(3000u & 0xFFu);
-    CCPR2H = (uint8_t)((3000u + SERVO_RIGHT_PHASE_TICKS) >> 8);
-    CCPR2L = (uint8_t)((3000u + SERVO_RIGHT_PHASE_TICKS) & 0xFFu);
+    CCPR1H = (uint8_t)(SERVO_FIRST_RISE >> 8);
+    CCPR1L = (uint8_t)(SERVO_FIRST_RISE & 0xFFu);
+    CCPR2H = (uint8_t)((SERVO_FIRST_RISE + SERVO_RIGHT_PHASE_TICKS) >> 8);
+    CCPR2L = (uint8_t)((SERVO_FIRST_RISE + SERVO_RIGHT_PHASE_TICKS) & 0xFFu);
     CCP1CON = 0x0A; /* compare, software interrupt on match */
     CCP2CON = 0x0A;
     PIR1bits.CCP1IF = 0;
@@ -376,19 +390,24 @@ static app_link_t uart_link;
 #endif
 #if FW_WITH_USB
 static app_link_t usb_link;
-void usb_cdc_rx_byte(uint8_t b) { app_link_rx(&usb_link, b, clock()); }
+void usb_cdc_rx_byte(uint8_t b) { app_link_rx(&usb_link, b); }
 #endif
 
 #if FW_WITH_UART
 /* Arrival of the newest byte in the ring, from the EUSART interrupt's Timer1
- * stamp: within the 21.8 ms Timer1 period of now, since a pass is shorter. */
+ * stamp: within the 21.8 ms Timer1 period of now, since a pass is shorter.
+ * The stamp is read before the clock: a byte arriving in between then stamps
+ * after the value used, never after now16 (read the other way round, its
+ * stamp lay "ahead" of now16 and the byte seemed 21.8 ms old: a partial
+ * frame dropped by the inter-byte timeout under a continuous flood). */
 static uint32_t uart_rx_time(void)
 {
     uint16_t stamp;
-    uint32_t now = clock();
+    uint32_t now;
     LOW_IRQ_OFF();
     stamp = uart_rx_stamp;
     LOW_IRQ_ON();
+    now = clock();
     return now - (uint16_t)(now16 - stamp);
 }
 #endif
@@ -402,7 +421,7 @@ void main(void)
     uint8_t cause;
 #if FW_WITH_UART
     uint8_t n;
-    uint32_t t_rx;
+    uint8_t done;
 #endif
 
     cause = reset_cause();
@@ -429,18 +448,28 @@ void main(void)
 #if FW_WITH_UART
         /* A bounded share of the received bytes; the rest waits in the ring. */
         n = 0;
-        if (uart_getc(&b)) {
-            t_rx = uart_rx_time();
-            do {
-                app_link_rx(&uart_link, b, t_rx);
-                n++;
-            } while (n < MAIN_RX_BYTES_PER_PASS && uart_getc(&b));
+        while (n < MAIN_RX_BYTES_PER_PASS && uart_rx_head != uart_rx_tail) {
+            b = uart_rx_buf[uart_rx_tail & (UART_RX_SIZE - 1u)];
+            uart_rx_tail++;
+            n++;
+            HMV_PARSER_TAKE(uart_link.parser, b, done); /* most bytes end here */
+            if (!done) { app_link_rx(&uart_link, b); }
         }
-        if (uart_rx_head == uart_rx_tail) { app_link_idle(&uart_link); }
+        if (n != 0u) {
+            /* Stamped once the ring is drained: while bytes wait, the pass
+             * that drains it stamps the newest one (a flood skips the cost). */
+            if (uart_rx_head == uart_rx_tail) { app_link_heard(&uart_link, uart_rx_time()); }
+        } else if (uart_link.parser.count != 0u) {
+            app_link_idle(&uart_link); /* a partial frame waits: the inter-byte timeout */
+        }
 #endif
 #if FW_WITH_USB
-        usb_poll(); /* bounded: a few SIE events, USB_RX_BYTES_PER_POLL received bytes */
-        if (!usb_rx_pending()) { app_link_idle(&usb_link); }
+        /* bounded: a few SIE events, USB_RX_BYTES_PER_POLL received bytes */
+        if (usb_poll() != 0u || usb_rx_pending()) {
+            app_link_heard(&usb_link, clock()); /* a packet arrives whole: its bytes are new */
+        } else if (usb_link.parser.count != 0u) {
+            app_link_idle(&usb_link);
+        }
 #endif
         app_poll();
         frames = (uint8_t)(servo_frame_seq - seen_seq);

@@ -2,6 +2,7 @@
 #ifndef HMV_UART_PIC18_H
 #define HMV_UART_PIC18_H
 #include <stdint.h>
+#include "hmv_protocol.h"
 
 /* Receive ring: a power of two. Its size covers the bytes that arrive while
  * a main-loop pass is busy with a reply (see docs/firmware.md, Measurements). */
@@ -18,15 +19,18 @@ extern volatile uint16_t uart_rx_overruns; /* bytes lost: ring full or EUSART ov
 extern volatile uint16_t uart_rx_stamp;    /* Timer1 at the newest received byte */
 
 void uart_init(void);
-/* 1 and *b set if a byte was received. */
-uint8_t uart_getc(uint8_t *b);
-void uart_send(const uint8_t *data, uint8_t len);
+/* The main loop takes received bytes straight from the ring (no call per
+ * byte): uart_rx_buf[uart_rx_tail & (UART_RX_SIZE - 1)], then uart_rx_tail++. */
+void uart_send(const uint8_t HMV_NEAR *data, uint8_t len);
 
 /* Interrupt-side handlers, statement macros (the ISR makes no calls). */
 #define UART_RX_ISR()                                                                                        \
     do {                                                                                                     \
-        uart_stamp_lo = TMR1L; /* RD16: latches TMR1H (main masks this IRQ around its reads) */           \
-        uart_rx_stamp = (uint16_t)(uart_stamp_lo | ((uint16_t)TMR1H << 8));                                 \
+        do { /* Timer1 in two 8-bit reads, again if TMR1H moved in between (see tmr1()) */                 \
+            uart_stamp_hi = TMR1H;                                                                           \
+            uart_stamp_lo = TMR1L;                                                                           \
+        } while (uart_stamp_hi != TMR1H);                                                                    \
+        uart_rx_stamp = (uint16_t)(uart_stamp_lo | ((uint16_t)uart_stamp_hi << 8));                          \
         if (RCSTAbits.OERR) {                                                                                \
             RCSTAbits.CREN = 0;                                                                              \
             RCSTAbits.CREN = 1;                                                                              \
@@ -53,5 +57,6 @@ void uart_send(const uint8_t *data, uint8_t len);
 
 extern volatile uint8_t uart_tmp;
 extern volatile uint8_t uart_stamp_lo;
+extern volatile uint8_t uart_stamp_hi;
 
 #endif
