@@ -104,7 +104,7 @@ void bind_design(py::module_& m) {
       .def(py::init<std::vector<control::InputSource>, EncodingParams>(), py::kw_only(), py::arg("inputs"),
            py::arg("params") = EncodingParams{},
            "inputs: what feeds each fuzzy input (InputSource); params: the encoding's settings.")
-      .def_property_readonly("params", &HarmonyEncoding::params)
+      .def_property_readonly("params", &HarmonyEncoding::params, py::return_value_policy::copy)
       .def_property_readonly("inputs", &HarmonyEncoding::inputs)
       .def_property_readonly("input_count", &HarmonyEncoding::input_count)
       .def_property_readonly("inner_per_input", &HarmonyEncoding::inner_per_input)
@@ -304,7 +304,7 @@ void bind_design(py::module_& m) {
            "    cases: the TrainingCase list (references and options).\n"
            "    encoding: the HarmonyEncoding of the candidates.\n"
            "    strategy: BA, HASBA-Con or HASBA-Pref (Strategy).")
-      .def_property_readonly("encoding", &ControllerDesignProblem::encoding)
+      .def_property_readonly("encoding", &ControllerDesignProblem::encoding, py::return_value_policy::copy)
       .def_property_readonly("strategy", &ControllerDesignProblem::strategy)
       .def_property_readonly("base", &ControllerDesignProblem::base)
       .def_property_readonly("adaptive_base", &ControllerDesignProblem::adaptive_base)

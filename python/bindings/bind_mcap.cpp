@@ -76,8 +76,9 @@ void bind_mcap(py::module_& m) {
   m.def(
       "write_run",
       [](const nav::NavResult& result, const std::string& path, bool simulated) {
+        const nav::NavResult copy = result;  // taken with the GIL: other threads may change `result` meanwhile
         py::gil_scoped_release release;
-        return nav::write_mcap(result, path, simulated);
+        return nav::write_mcap(copy, path, simulated);
       },
       py::arg("result"), py::arg("path"), py::kw_only(), py::arg("simulated") = true,
       "Writes a navigation run as MCAP with ROS 2 messages (docs/mcap.md): /camera/image and\n"
@@ -88,7 +89,9 @@ void bind_mcap(py::module_& m) {
       "Args:\n"
       "    result: the NavResult of Navigator.run (or of a PilotPolicy).\n"
       "    path: the file to write.\n"
-      "    simulated: also log /pose/true (the simulation's true pose).");
+      "    simulated: also log /pose/true (the simulation's true pose).\n\n"
+      "Releases the GIL while writing: runs written from several threads go in parallel (each call\n"
+      "writes a copy of its result, taken before the GIL is released).");
 }
 
 }  // namespace harmonav::python

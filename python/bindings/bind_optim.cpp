@@ -151,7 +151,7 @@ std::string with_termination(const std::string& head) { return head + kTerminati
 
 template <class Opt>
 void def_optimizer_common(py::class_<Opt, Optimizer>& cls) {
-  cls.def_property_readonly("params", &Opt::params);
+  cls.def_property_readonly("params", &Opt::params, py::return_value_policy::copy);
 }
 
 }  // namespace

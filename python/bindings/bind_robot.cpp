@@ -81,7 +81,7 @@ void bind_serial_link(py::module_& m) {
            "Raises:\n"
            "    LinkError: a port that cannot be opened or is in use.")
       .def_property_readonly("path", &SerialLink::path)
-      .def_property_readonly("params", &SerialLink::params)
+      .def_property_readonly("params", &SerialLink::params, py::return_value_policy::copy)
       .def_property_readonly("boot_id", &SerialLink::boot_id, "the base's boot identifier, once a reply carried it")
       .def_property_readonly(
           "stats",
@@ -222,7 +222,7 @@ void bind_robot(py::module_& m) {
            "eq. (25) over one step: dp_left and dp_right, the encoder increments [pulses].")
       .def_property_readonly("pose", &Odometry::pose)
       .def("reset", &Odometry::reset, py::arg("pose"), "Starts again from `pose`.")
-      .def_property_readonly("params", &Odometry::params);
+      .def_property_readonly("params", &Odometry::params, py::return_value_policy::copy);
   ParamsBinder<EncoderParams>(m, "EncoderParams", "Simulated wheel encoders")
       .field("quantise", &EncoderParams::quantise)
       .field("slip_std", &EncoderParams::slip_std)

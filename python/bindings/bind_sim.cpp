@@ -291,7 +291,8 @@ void bind_sim(py::module_& m) {
   m.def(
       "simulate",
       [](const control::AdaptiveFuzzyController& c, const Plant& p, const Reference& r, const SimulationOptions& o) {
-        return interruptible([&] { return simulate(c, p, r, o); });
+        const control::AdaptiveFuzzyController own = c;  // with the GIL: another thread's step() may adapt c
+        return interruptible([&] { return simulate(own, p, r, o); });
       },
       py::arg("controller"), py::arg("plant"), py::arg("reference"), py::arg("options") = SimulationOptions{},
       "Algorithm 1: simulates the controller on the plant tracking the reference; returns the IAE (eq. 11).\n\n"
@@ -311,7 +312,10 @@ void bind_sim(py::module_& m) {
   m.def(
       "simulate",
       [](const control::AdaptiveFuzzyController& c, const Plant& p, const ReferenceTable& r,
-         const SimulationOptions& o) { return interruptible([&] { return simulate(c, p, r, o); }); },
+         const SimulationOptions& o) {
+        const control::AdaptiveFuzzyController own = c;  // with the GIL: another thread's step() may adapt c
+        return interruptible([&] { return simulate(own, p, r, o); });
+      },
       py::arg("controller"), py::arg("plant"), py::arg("reference"), py::arg("options") = SimulationOptions{});
   m.def("make_reference_table", &make_reference_table, py::arg("controller"), py::arg("reference"),
         py::arg("options") = SimulationOptions{},
@@ -332,7 +336,9 @@ void bind_sim(py::module_& m) {
       "    plant: the Plant.\n"
       "    k: (k_1, ..., k_n) of eq. 5.\n"
       "    reference: the Reference tracked.\n"
-      "    options: the SimulationOptions.");
+      "    options: the SimulationOptions.\n\n"
+      "Releases the GIL: simulations in threads run in parallel (the plant and reference are only read).\n"
+      "Ctrl-C stops it (KeyboardInterrupt).");
 
   py::class_<Pose>(m, "Pose", "Robot pose: midpoint of the drive wheels and heading (eq. 1)")
       .def(py::init([](double x, double y, double phi) {

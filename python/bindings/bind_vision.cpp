@@ -148,7 +148,7 @@ void bind_vision(py::module_& m) {
            "Algorithm 2 with the given settings.\n\n"
            "Args:\n"
            "    params: blur, contrast, threshold method and free side (PipelineParams, validated).")
-      .def_property_readonly("params", &Pipeline::params)
+      .def_property_readonly("params", &Pipeline::params, py::return_value_policy::copy)
       .def(
           "run",
           [](Pipeline& p, const py::array& image) {
@@ -349,7 +349,7 @@ void bind_vision(py::module_& m) {
       m, "FloorAngleCamera", "The camera of eq. 20-22 (equal angle per pixel)")
       .def(py::init<FloorAngleParams>(), py::arg_v("params", FloorAngleParams{}, "FloorAngleParams()"),
            "params: the camera's height, blind distance, view depth, lateral reach and size (eq. 20).")
-      .def_property_readonly("params", &FloorAngleCamera::params)
+      .def_property_readonly("params", &FloorAngleCamera::params, py::return_value_policy::copy)
       .def_property_readonly("alpha", &FloorAngleCamera::alpha)
       .def_property_readonly("beta", &FloorAngleCamera::beta)
       .def_property_readonly("gamma", &FloorAngleCamera::gamma);
@@ -382,7 +382,7 @@ void bind_vision(py::module_& m) {
                                                                          "Pinhole camera (OpenCV's conventions)")
       .def(py::init<PinholeParams>(), py::arg_v("params", PinholeParams{}, "PinholeParams()"),
            "params: intrinsics, distortion and mounting (PinholeParams).")
-      .def_property_readonly("params", &PinholeCamera::params);
+      .def_property_readonly("params", &PinholeCamera::params, py::return_value_policy::copy);
   m.def("camera_from_json", &camera_from_json, py::arg("text"), py::arg("source") = "",
         "A camera from a camera file's text; `source` names it in errors.");
   m.def("load_camera", &load_camera, py::arg("path"), "Reads the camera file at `path`.");
@@ -428,7 +428,7 @@ void bind_vision(py::module_& m) {
       .def(py::init<std::shared_ptr<const CameraModel>, PlannerParams>(), py::arg("camera"),
            py::arg_v("params", PlannerParams{}, "PlannerParams()"),
            "camera: the model mapping the image to the floor; params: the planner's settings.")
-      .def_property_readonly("params", &ImagePlanner::params)
+      .def_property_readonly("params", &ImagePlanner::params, py::return_value_policy::copy)
       .def_property_readonly("cell_size", &ImagePlanner::cell_size)
       .def_property_readonly("grid_rows", &ImagePlanner::grid_rows)
       .def_property_readonly("grid_cols", &ImagePlanner::grid_cols)
