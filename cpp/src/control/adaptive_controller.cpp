@@ -109,77 +109,14 @@ AdaptiveFuzzyController AdaptiveFuzzyController::with_singletons(const Eigen::Re
 
 ControllerWorkspace AdaptiveFuzzyController::make_workspace() const {
   ControllerWorkspace ws;
-  ws.firing = fuzzy_.make_firing();
-  ws.e.assign(order(), 0.0);
-  ws.x.assign(fuzzy_.input_count(), 0.0);
+  prepare_workspace(ws);
   return ws;
 }
 
-ControlSignal AdaptiveFuzzyController::evaluate(const double* q, const double* r, const double* theta,
-                                                ControllerWorkspace& ws) const noexcept {
-  ControlSignal s;
-  const int n = order();
-  double* e = ws.e.data();
-  for (int i = 0; i < n; ++i) e[i] = r[i] - q[i];
-  s.e = e[0];
-
-  // fuzzy control u_c (eq. 7)
-  ws.firing.count = 0;
-  if (fuzzy_enabled_) {
-    const int m = fuzzy_.input_count();
-    for (int i = 0; i < m; ++i) {
-      const InputSource& src = inputs_[i];
-      switch (src.signal) {
-        case Signal::state:
-          ws.x[i] = q[src.derivative];
-          break;
-        case Signal::error:
-          ws.x[i] = e[src.derivative];
-          break;
-        case Signal::reference:
-          ws.x[i] = r[src.derivative];
-          break;
-      }
-    }
-    s.u_c = fuzzy_.evaluate(ws.x.data(), theta, ws.firing);
-  }
-
-  // V_e and e^T p_n
-  const Eigen::VectorXd& pn = dynamics_.p_n();
-  double ep = 0.0;
-  for (int i = 0; i < n; ++i) ep += e[i] * pn[i];
-  s.ep = ep;
-  s.v_e = dynamics_.lyapunov_value(e);
-
-  // supervisory control u_s (eq. 8); b_c = (0, ..., 0, b) with b > 0, so sgn(e^T P b_c) = sgn(e^T p_n)
-  if (supervisory_.enabled && s.v_e > supervisory_.v_bar) {
-    double ke = 0.0;
-    const Eigen::VectorXd& k = dynamics_.k();
-    for (int i = 0; i < n; ++i) ke += k[i] * e[i];
-    const double sign = ep > 0.0 ? 1.0 : (ep < 0.0 ? -1.0 : 0.0);
-    s.u_s = sign * (std::abs(s.u_c) + (supervisory_.f_upper + std::abs(r[n]) + std::abs(ke)) / supervisory_.b_lower);
-  }
-  s.u = s.u_c + s.u_s;
-  s.ok = std::isfinite(s.u) && std::isfinite(s.v_e);
-  if (!s.ok) {
-    s.u = s.u_c = s.u_s = 0.0;
-    ws.firing.count = 0;
-  }
-  return s;
-}
-
-void AdaptiveFuzzyController::adapt(const ControlSignal& s, const ControllerWorkspace& ws, double scale,
-                                    double* theta) const noexcept {
-  if (!adaptation_.enabled || !fuzzy_enabled_ || !s.ok) return;
-  // eq. (9): theta' = nu e^T p_n xi
-  const double factor = scale * adaptation_.gain * s.ep;
-  const double bound = adaptation_.theta_bound;
-  const fuzzy::Firing& f = ws.firing;
-  for (int k = 0; k < f.count; ++k) {
-    double& t = theta[f.rule[k]];
-    t += factor * f.xi[k];
-    t = std::clamp(t, -bound, bound);
-  }
+void AdaptiveFuzzyController::prepare_workspace(ControllerWorkspace& ws) const {
+  fuzzy_.prepare_firing(ws.firing);
+  ws.e.assign(static_cast<std::size_t>(order()), 0.0);
+  ws.x.assign(static_cast<std::size_t>(fuzzy_.input_count()), 0.0);
 }
 
 void AdaptiveFuzzyController::theta_rate(const ControlSignal& s, const ControllerWorkspace& ws,
@@ -215,6 +152,16 @@ void AdaptiveFuzzyController::set_theta(const Eigen::Ref<const Eigen::VectorXd>&
           "needs " + std::to_string(fuzzy_.rule_count()) + " values, got " + std::to_string(theta.size()));
   for (Eigen::Index l = 0; l < theta.size(); ++l) require_finite(theta[l], indexed("theta", l));
   theta_ = theta;
+}
+
+void AdaptiveFuzzyController::assign_fuzzy(const fuzzy::TSSystem& system) {
+  bool same = system.input_count() == fuzzy_.input_count() && system.rule_count() == fuzzy_.rule_count();
+  for (int i = 0; same && i < system.input_count(); ++i)
+    same = system.inputs()[i].size() == fuzzy_.inputs()[i].size() &&
+           system.inputs()[i].is_triangular() == fuzzy_.inputs()[i].is_triangular();
+  if (!same) throw ConfigError("fuzzy", "must have the shape of the controller's fuzzy system");
+  fuzzy_ = system;  // same sizes: the vectors keep their storage
+  theta_ = fuzzy_.singletons();
 }
 
 bool AdaptiveFuzzyController::operator==(const AdaptiveFuzzyController& o) const noexcept {

@@ -71,41 +71,61 @@ double MembershipFunction::operator()(double x) const noexcept {
 // ------------------------------------------------------------------ Partition
 
 Partition Partition::triangular(std::vector<double> inner_peaks, std::vector<double> inner_flags) {
-  const int inner = static_cast<int>(inner_peaks.size());
   if (inner_flags.empty()) inner_flags.assign(inner_peaks.size(), 1.0);
   require(inner_flags.size() == inner_peaks.size(), "inner_flags",
           "needs one flag per inner peak: " + std::to_string(inner_peaks.size()) + " peaks, " +
               std::to_string(inner_flags.size()) + " flags");
+  Partition p;
+  p.assign_triangular(inner_peaks.data(), inner_flags.data(), static_cast<int>(inner_peaks.size()));
+  return p;
+}
+
+void Partition::assign_triangular(const double* inner_peaks, const double* inner_flags, int inner) {
+  // Checked before anything changes; the messages are built only on failure (this runs once per
+  // candidate in a design).
   double previous = -1.0;
   for (int j = 0; j < inner; ++j) {
-    const std::string field = indexed("inner_peaks", j);
-    require_finite(inner_peaks[j], field);
-    require(inner_peaks[j] > -1.0 && inner_peaks[j] < 1.0, field,
-            "must lie strictly inside (-1, 1), got " + detail::to_text(inner_peaks[j]));
-    require(inner_peaks[j] > previous, field,
-            "peaks must be strictly increasing, got " + detail::to_text(inner_peaks[j]) + " after " +
-                detail::to_text(previous));
-    previous = inner_peaks[j];
-    require_finite(inner_flags[j], indexed("inner_flags", j));
+    const double v = inner_peaks[j];
+    if (!std::isfinite(v)) throw ConfigError(indexed("inner_peaks", j), "must be finite, got " + detail::to_text(v));
+    if (!(v > -1.0 && v < 1.0))
+      throw ConfigError(indexed("inner_peaks", j), "must lie strictly inside (-1, 1), got " + detail::to_text(v));
+    if (!(v > previous))
+      throw ConfigError(indexed("inner_peaks", j), "peaks must be strictly increasing, got " + detail::to_text(v) +
+                                                       " after " + detail::to_text(previous));
+    previous = v;
+    const double f = inner_flags ? inner_flags[j] : 1.0;
+    if (!std::isfinite(f)) throw ConfigError(indexed("inner_flags", j), "must be finite, got " + detail::to_text(f));
   }
-  Partition p;
-  p.triangular_ = true;
-  p.size_ = inner + 2;
-  p.peaks_.reserve(p.size_);
-  p.peaks_.push_back(-1.0);
-  p.peaks_.insert(p.peaks_.end(), inner_peaks.begin(), inner_peaks.end());
-  p.peaks_.push_back(1.0);
-  p.inner_flags_ = std::move(inner_flags);
-  for (int j = 0; j < p.size_; ++j) {
-    const bool present = (j == 0 || j == p.size_ - 1) || p.inner_flags_[j - 1] >= 0.5;
+  triangular_ = true;
+  size_ = inner + 2;
+  functions_.clear();
+  peaks_.resize(static_cast<std::size_t>(size_));
+  peaks_[0] = -1.0;
+  std::copy(inner_peaks, inner_peaks + inner, peaks_.begin() + 1);
+  peaks_[static_cast<std::size_t>(size_) - 1] = 1.0;
+  if (inner_flags)
+    inner_flags_.assign(inner_flags, inner_flags + inner);
+  else
+    inner_flags_.assign(static_cast<std::size_t>(inner), 1.0);
+  index_active();
+}
+
+void Partition::index_active() {
+  active_index_.clear();
+  active_peak_.clear();
+  inv_gap_.clear();
+  active_index_.reserve(static_cast<std::size_t>(size_));
+  active_peak_.reserve(static_cast<std::size_t>(size_));
+  inv_gap_.reserve(static_cast<std::size_t>(size_));
+  for (int j = 0; j < size_; ++j) {
+    const bool present = (j == 0 || j == size_ - 1) || inner_flags_[j - 1] >= 0.5;
     if (present) {
-      p.active_index_.push_back(j);
-      p.active_peak_.push_back(p.peaks_[j]);
+      active_index_.push_back(j);
+      active_peak_.push_back(peaks_[j]);
     }
   }
-  for (std::size_t i = 0; i + 1 < p.active_peak_.size(); ++i)
-    p.inv_gap_.push_back(1.0 / (p.active_peak_[i + 1] - p.active_peak_[i]));
-  return p;
+  for (std::size_t i = 0; i + 1 < active_peak_.size(); ++i)
+    inv_gap_.push_back(1.0 / (active_peak_[i + 1] - active_peak_[i]));
 }
 
 Partition Partition::uniform(int mf_count) {

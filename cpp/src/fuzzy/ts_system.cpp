@@ -23,6 +23,8 @@ TSSystem::TSSystem(std::vector<Partition> inputs, Eigen::VectorXd singletons, Ei
     require(rules <= 1000000, "inputs", "the complete rule base would exceed 1e6 rules");
   }
   rule_count_ = static_cast<int>(rules);
+  all_triangular_ = true;
+  for (const auto& p : inputs_) all_triangular_ = all_triangular_ && p.is_triangular();
   if (gains_.size() == 0) gains_ = Eigen::VectorXd::Ones(r);
   require(gains_.size() == r, "input_gains",
           "needs one gain per input: " + std::to_string(r) + " inputs, " + std::to_string(gains_.size()) + " gains");
@@ -33,7 +35,7 @@ TSSystem::TSSystem(std::vector<Partition> inputs, Eigen::VectorXd singletons, Ei
 }
 
 const Partition& TSSystem::input(int i) const {
-  require(i >= 0 && i < input_count(), "input", "index " + std::to_string(i) + " out of range");
+  if (i < 0 || i >= input_count()) throw ConfigError("input", "index " + std::to_string(i) + " out of range");
   return inputs_[i];
 }
 
@@ -43,6 +45,33 @@ void TSSystem::set_singletons(const Eigen::Ref<const Eigen::VectorXd>& theta) {
               " singletons");
   for (Eigen::Index l = 0; l < theta.size(); ++l) require_finite(theta[l], indexed("singletons", l));
   theta_ = theta;
+}
+
+void TSSystem::assign_singletons(const double* theta) {
+  for (int l = 0; l < rule_count_; ++l)
+    if (!std::isfinite(theta[l]))
+      throw ConfigError(indexed("singletons", l), "must be finite, got " + detail::to_text(theta[l]));
+  std::copy(theta, theta + rule_count_, theta_.data());
+}
+
+void TSSystem::set_input_gains(const double* gains) {
+  for (int i = 0; i < input_count(); ++i)
+    if (!(std::isfinite(gains[i]) && gains[i] > 0.0))
+      throw ConfigError(indexed("input_gains", i), "must be finite and > 0, got " + detail::to_text(gains[i]));
+  std::copy(gains, gains + input_count(), gains_.data());
+}
+
+void TSSystem::set_output_gain(double gain) {
+  if (!std::isfinite(gain) || gain == 0.0)
+    throw ConfigError("output_gain", "must be finite and non-zero, got " + detail::to_text(gain));
+  output_gain_ = gain;
+}
+
+void TSSystem::assign_triangular_input(int i, const double* inner_peaks, const double* inner_flags) {
+  if (i < 0 || i >= input_count()) throw ConfigError("input", "index " + std::to_string(i) + " out of range");
+  Partition& p = inputs_[static_cast<std::size_t>(i)];
+  if (!p.is_triangular()) throw ConfigError(indexed("inputs", i), "is not a triangular partition");
+  p.assign_triangular(inner_peaks, inner_flags, p.size() - 2);
 }
 
 int TSSystem::active_rule_count() const noexcept {
@@ -80,17 +109,22 @@ int TSSystem::rule_index(const std::vector<int>& mf_indices) const {
 
 Firing TSSystem::make_firing() const {
   Firing f;
-  f.rule.resize(max_fired_);
-  f.xi.resize(max_fired_);
-  int scratch = 0;
-  for (const auto& p : inputs_) scratch += p.max_fired();
-  f.mf_index.resize(scratch);
-  f.mf_degree.resize(scratch);
-  f.mf_count.resize(inputs_.size());
+  prepare_firing(f);
   return f;
 }
 
-int TSSystem::fire(const double* x, Firing& f) const noexcept {
+void TSSystem::prepare_firing(Firing& f) const {
+  f.count = 0;
+  f.rule.resize(static_cast<std::size_t>(max_fired_));
+  f.xi.resize(static_cast<std::size_t>(max_fired_));
+  int scratch = 0;
+  for (const auto& p : inputs_) scratch += p.max_fired();
+  f.mf_index.resize(static_cast<std::size_t>(scratch));
+  f.mf_degree.resize(static_cast<std::size_t>(scratch));
+  f.mf_count.resize(inputs_.size());
+}
+
+int TSSystem::fire_general(const double* x, Firing& f) const noexcept {
   const int r = input_count();
   // Memberships of each input.
   int offset = 0;
@@ -143,15 +177,6 @@ int TSSystem::fire(const double* x, Firing& f) const noexcept {
   for (int k = 0; k < count; ++k) f.xi[k] *= inv;
   f.count = count;
   return count;
-}
-
-double TSSystem::evaluate(const double* x, Firing& firing) const noexcept { return evaluate(x, theta_.data(), firing); }
-
-double TSSystem::evaluate(const double* x, const double* theta, Firing& f) const noexcept {
-  if (fire(x, f) < 0) return std::numeric_limits<double>::quiet_NaN();
-  double u = 0.0;
-  for (int k = 0; k < f.count; ++k) u += theta[f.rule[k]] * f.xi[k];
-  return output_gain_ * u;
 }
 
 double TSSystem::evaluate(const Eigen::Ref<const Eigen::VectorXd>& x) const {

@@ -6,37 +6,11 @@
 #include <variant>
 
 #include "harmonav/error.hpp"
+#include "reference_kinds.hpp"
 
 namespace harmonav::sim {
 
 namespace {
-
-struct Multisine {
-  std::vector<double> amplitude, omega, phase;
-  double offset{0.0};
-};
-
-struct Polynomial {
-  std::vector<double> c;
-};
-
-struct Linear {
-  Eigen::VectorXd t, v;
-};
-
-struct Cubic {
-  Eigen::VectorXd t, v, m;  // m: second derivatives at the knots (natural spline)
-};
-
-struct Columns {
-  Eigen::VectorXd t;
-  Eigen::MatrixXd v;
-};
-
-struct Callable {
-  Reference::Function fn;
-  std::string label;
-};
 
 void check_knots(const Eigen::VectorXd& t, Eigen::Index values) {
   require(t.size() >= 2, "t", "needs at least 2 samples, got " + std::to_string(t.size()));
@@ -52,19 +26,7 @@ void check_knots(const Eigen::VectorXd& t, Eigen::Index values) {
   }
 }
 
-// Index i with t[i] <= x < t[i+1], for t[0] <= x < t[last].
-Eigen::Index segment(const Eigen::VectorXd& t, double x) {
-  const double* begin = t.data();
-  const double* end = t.data() + t.size();
-  Eigen::Index i = std::upper_bound(begin, end, x) - begin - 1;
-  return std::clamp<Eigen::Index>(i, 0, t.size() - 2);
-}
-
 }  // namespace
-
-struct Reference::Impl {
-  std::variant<Multisine, Polynomial, Linear, Cubic, Columns, Callable> kind;
-};
 
 Reference Reference::constant(double value) {
   require_finite(value, "value");
@@ -142,88 +104,7 @@ Reference Reference::function(Function fn, std::string label) {
 }
 
 void Reference::evaluate(double t, int nd, double* out) const {
-  for (int d = 0; d <= nd; ++d) out[d] = 0.0;
-  struct Visitor {
-    double t;
-    int nd;
-    double* out;
-    void operator()(const Multisine& s) const {
-      for (std::size_t i = 0; i < s.amplitude.size(); ++i) {
-        const double arg = s.omega[i] * t + s.phase[i];
-        const double sn = std::sin(arg), cs = std::cos(arg);
-        double scale = s.amplitude[i];
-        for (int d = 0; d <= nd; ++d) {
-          // d-th derivative of sin: sin, cos, -sin, -cos, ...
-          const double base = (d % 4 == 0) ? sn : (d % 4 == 1) ? cs : (d % 4 == 2) ? -sn : -cs;
-          out[d] += scale * base;
-          scale *= s.omega[i];
-        }
-      }
-      out[0] += s.offset;
-    }
-    void operator()(const Polynomial& p) const {
-      const int n = static_cast<int>(p.c.size());
-      for (int d = 0; d <= nd; ++d) {
-        double acc = 0.0;
-        for (int j = n - 1; j >= d; --j) {
-          double coef = p.c[j];
-          for (int k = 0; k < d; ++k) coef *= (j - k);
-          acc = acc * t + coef;
-        }
-        out[d] = acc;
-      }
-    }
-    void operator()(const Linear& s) const {
-      const Eigen::Index last = s.t.size() - 1;
-      if (t <= s.t[0]) {
-        out[0] = s.v[0];
-        return;
-      }
-      if (t >= s.t[last]) {
-        out[0] = s.v[last];
-        return;
-      }
-      const Eigen::Index i = segment(s.t, t);
-      const double slope = (s.v[i + 1] - s.v[i]) / (s.t[i + 1] - s.t[i]);
-      out[0] = s.v[i] + slope * (t - s.t[i]);
-      if (nd >= 1) out[1] = slope;
-    }
-    void operator()(const Cubic& s) const {
-      const Eigen::Index last = s.t.size() - 1;
-      if (t <= s.t[0]) {
-        out[0] = s.v[0];
-        return;
-      }
-      if (t >= s.t[last]) {
-        out[0] = s.v[last];
-        return;
-      }
-      const Eigen::Index i = segment(s.t, t);
-      const double h = s.t[i + 1] - s.t[i];
-      const double A = (s.t[i + 1] - t) / h, B = (t - s.t[i]) / h;
-      const double m0 = s.m[i], m1 = s.m[i + 1];
-      out[0] = A * s.v[i] + B * s.v[i + 1] + ((A * A * A - A) * m0 + (B * B * B - B) * m1) * h * h / 6.0;
-      if (nd >= 1)
-        out[1] = (s.v[i + 1] - s.v[i]) / h - (3.0 * A * A - 1.0) / 6.0 * h * m0 + (3.0 * B * B - 1.0) / 6.0 * h * m1;
-      if (nd >= 2) out[2] = A * m0 + B * m1;
-      if (nd >= 3) out[3] = (m1 - m0) / h;
-    }
-    void operator()(const Columns& s) const {
-      const Eigen::Index last = s.t.size() - 1;
-      const int cols = static_cast<int>(s.v.cols());
-      const int upto = std::min(nd, cols - 1);
-      if (t <= s.t[0] || t >= s.t[last]) {
-        const Eigen::Index i = t <= s.t[0] ? 0 : last;
-        out[0] = s.v(i, 0);
-        return;
-      }
-      const Eigen::Index i = segment(s.t, t);
-      const double w = (t - s.t[i]) / (s.t[i + 1] - s.t[i]);
-      for (int d = 0; d <= upto; ++d) out[d] = (1.0 - w) * s.v(i, d) + w * s.v(i + 1, d);
-    }
-    void operator()(const Callable& c) const { c.fn(t, nd, out); }
-  };
-  std::visit(Visitor{t, nd, out}, impl_->kind);
+  std::visit([&](const auto& kind) { evaluate_kind(kind, t, nd, out); }, impl_->kind);
 }
 
 Eigen::VectorXd Reference::evaluate(double t, int max_derivative) const {
@@ -278,16 +159,22 @@ ReferenceTable::ReferenceTable(const Reference& reference, int order, double dt,
   require(steps >= 0, "steps", "must be >= 0");
   require(points_per_step >= 1, "points_per_step", "must be >= 1");
   const long rows = steps * points_per_step + 1;
-  data_.resize(static_cast<std::size_t>(rows) * (order + 1));
+  const int width = order + 1;
+  data_.resize(static_cast<std::size_t>(rows) * width);
   const double h = dt / points_per_step;
-  for (long i = 0; i < rows; ++i) {
-    double* out = data_.data() + i * (order + 1);
-    reference.evaluate(static_cast<double>(i) * h, order, out);
-    for (int d = 0; d <= order; ++d)
-      if (!std::isfinite(out[d]))
-        throw ConfigError("reference", "is not finite at t = " + detail::to_text(static_cast<double>(i) * h) +
-                                           " (derivative " + std::to_string(d) + ")");
+  if (const auto* sines = std::get_if<Multisine>(&reference.impl().kind)) {
+    // in blocks, as the simulation evaluates it row by row (reference_kinds.hpp)
+    std::vector<double> rot(2 * sines->omega.size()), block(static_cast<std::size_t>(kSineBlock) * width);
+    multisine_rotations(*sines, h, rot.data());
+    for (long first = 0; first < rows; first += kSineBlock) {
+      multisine_block(*sines, h, first, order, rot.data(), block.data());
+      const long n = std::min<long>(kSineBlock, rows - first);
+      std::copy(block.begin(), block.begin() + n * width, data_.begin() + first * width);
+    }
+  } else {
+    for (long i = 0; i < rows; ++i) reference.evaluate(static_cast<double>(i) * h, order, data_.data() + i * width);
   }
+  for (long i = 0; i < rows; ++i) check_row(data_.data() + i * width, order, static_cast<double>(i) * h);
 }
 
 ReferenceTable::ReferenceTable(Eigen::MatrixXd rows, double dt, int points_per_step)

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -101,11 +103,17 @@ class AdaptiveFuzzyController {
   AdaptiveFuzzyController with_singletons(const Eigen::Ref<const Eigen::VectorXd>& theta) const;
 
   ControllerWorkspace make_workspace() const;
+  //! Sizes ws for this controller (no allocation when it held as much before).
+  void prepare_workspace(ControllerWorkspace& ws) const;
 
   //! The control law at one instant. q: n plant states; r: r_m and its first n
   //! derivatives (n + 1 values); theta: rule_count() singletons. Fills ws.firing
   //! with the fired rules for a following adapt(). Never throws.
   ControlSignal evaluate(const double* q, const double* r, const double* theta, ControllerWorkspace& ws) const noexcept;
+  //! evaluate() for a controller of order N (order() == N), or of any order (N = 0).
+  template <int N>
+  ControlSignal evaluate_order(const double* q, const double* r, const double* theta,
+                               ControllerWorkspace& ws) const noexcept;
 
   //! eq. (9) over a step: theta_l += scale * nu * ep * xi_l for the rules fired in
   //! the last evaluate() on ws, then the projection. No-op when adaptation is off.
@@ -124,6 +132,10 @@ class AdaptiveFuzzyController {
 
   bool operator==(const AdaptiveFuzzyController& o) const noexcept;
 
+  //! Replaces the fuzzy system by one of the same shape (inputs, MFs per input, rules), and
+  //! theta by its singletons, without allocating; throws ConfigError for another shape.
+  void assign_fuzzy(const fuzzy::TSSystem& system);
+
  private:
   fuzzy::TSSystem fuzzy_;
   ErrorDynamics dynamics_;
@@ -140,5 +152,82 @@ class AdaptiveFuzzyController {
 //! eq. (5): u* = (-f(q) + r_m^(n) + k^T e) / b, the ideal control when f and b
 //! are known. r: r_m and its n derivatives; e: the n error components.
 double ideal_control(double f, double b, const double* r, const double* e, const Eigen::VectorXd& k) noexcept;
+
+// ------------------------------------------------------------------ the hot path, inline
+// (once per sampling step in a simulation and on the robot).
+
+HARMONAV_HOT_INLINE ControlSignal AdaptiveFuzzyController::evaluate(const double* q, const double* r,
+                                                                    const double* theta,
+                                                                    ControllerWorkspace& ws) const noexcept {
+  return order() == 1 ? evaluate_order<1>(q, r, theta, ws) : evaluate_order<0>(q, r, theta, ws);
+}
+
+// evaluate() for plants of order N (0: order() known at run time only).
+template <int N>
+HARMONAV_HOT_INLINE ControlSignal AdaptiveFuzzyController::evaluate_order(const double* q, const double* r,
+                                                                          const double* theta,
+                                                                          ControllerWorkspace& ws) const noexcept {
+  ControlSignal s;
+  const int n = N > 0 ? N : order();
+  double* e = ws.e.data();
+  for (int i = 0; i < n; ++i) e[i] = r[i] - q[i];
+  s.e = e[0];
+
+  // fuzzy control u_c (eq. 7)
+  ws.firing.count = 0;
+  if (fuzzy_enabled_) {
+    const int m = fuzzy_.input_count();
+    double* x = ws.x.data();
+    const double* signals[3] = {q, e, r};  // in the order of Signal
+    for (int i = 0; i < m; ++i) {
+      const InputSource& src = inputs_[static_cast<std::size_t>(i)];
+      x[i] = signals[static_cast<int>(src.signal)][src.derivative];
+    }
+    s.u_c = fuzzy_.evaluate(x, theta, ws.firing);
+  }
+
+  // V_e = e^T P e / 2 and e^T p_n
+  const double* P = dynamics_.P().data();  // column-major n x n
+  const double* pn = P + static_cast<std::ptrdiff_t>(n - 1) * n;
+  double ep = e[0] * pn[0];
+  for (int i = 1; i < n; ++i) ep += e[i] * pn[i];
+  s.ep = ep;
+  double v = 0.0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) v += e[i] * P[i + static_cast<std::ptrdiff_t>(j) * n] * e[j];
+  s.v_e = 0.5 * v;
+
+  // supervisory control u_s (eq. 8); b_c = (0, ..., 0, b) with b > 0, so sgn(e^T P b_c) = sgn(e^T p_n)
+  if (supervisory_.enabled && s.v_e > supervisory_.v_bar) {
+    const double* k = dynamics_.k().data();
+    double ke = k[0] * e[0];
+    for (int i = 1; i < n; ++i) ke += k[i] * e[i];
+    const double sign = ep > 0.0 ? 1.0 : (ep < 0.0 ? -1.0 : 0.0);
+    s.u_s = sign * (std::abs(s.u_c) + (supervisory_.f_upper + std::abs(r[n]) + std::abs(ke)) / supervisory_.b_lower);
+  }
+  s.u = s.u_c + s.u_s;
+  s.ok = std::isfinite(s.u) && std::isfinite(s.v_e);
+  if (!s.ok) {
+    s.u = s.u_c = s.u_s = 0.0;
+    ws.firing.count = 0;
+  }
+  return s;
+}
+
+HARMONAV_HOT_INLINE void AdaptiveFuzzyController::adapt(const ControlSignal& s, const ControllerWorkspace& ws, double scale,
+                                           double* theta) const noexcept {
+  if (!adaptation_.enabled || !fuzzy_enabled_ || !s.ok) return;
+  // eq. (9): theta' = nu e^T p_n xi
+  const double factor = scale * adaptation_.gain * s.ep;
+  const double bound = adaptation_.theta_bound;
+  const fuzzy::Firing& f = ws.firing;
+  const int* rule = f.rule.data();
+  const double* xi = f.xi.data();
+  for (int k = 0; k < f.count; ++k) {
+    double& t = theta[rule[k]];
+    t += factor * xi[k];
+    t = std::clamp(t, -bound, bound);
+  }
+}
 
 }  // namespace harmonav::control

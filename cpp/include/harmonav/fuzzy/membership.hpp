@@ -66,6 +66,11 @@ class Partition {
   std::vector<double> inner_peaks() const;
   //! Triangular: the raw structural flag values of the inner MFs.
   const std::vector<double>& inner_flags() const noexcept { return inner_flags_; }
+  //! Triangular: the present MFs' indices and peaks (increasing), and 1 / the gap between
+  //! neighbouring present peaks (what fire() computes the degrees with).
+  const std::vector<int>& active_indices() const noexcept { return active_index_; }
+  const std::vector<double>& active_peaks() const noexcept { return active_peak_; }
+  const std::vector<double>& inverse_gaps() const noexcept { return inv_gap_; }
   //! Function form: the membership functions.
   const std::vector<MembershipFunction>& functions() const noexcept { return functions_; }
 
@@ -80,10 +85,17 @@ class Partition {
   //! most max_fired() of each) and returns their number; -1 when x is not finite.
   int fire(double x, int* index, double* degree) const noexcept;
 
+  //! Triangular partitions: new inner peaks and flags, as triangular() would make them,
+  //! in place (no allocation once the partition has held this many MFs). The count of
+  //! inner MFs may change. Throws ConfigError as triangular() does.
+  void assign_triangular(const double* inner_peaks, const double* inner_flags, int inner_count);
+
   bool operator==(const Partition& o) const noexcept;
 
  private:
+  friend class TSSystem;  // its triangular fast path reads the active peaks directly
   Partition() = default;
+  void index_active();  // active_index_, active_peak_, inv_gap_ from peaks_ and inner_flags_
   bool triangular_{true};
   int size_{0};
   std::vector<double> peaks_;        // triangular: every peak

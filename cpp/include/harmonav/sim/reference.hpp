@@ -42,6 +42,8 @@ class Reference {
   std::string describe() const;
 
   struct Impl;
+  //! The kind of reference and its data (for the simulation loop).
+  const Impl& impl() const noexcept { return *impl_; }
 
  private:
   explicit Reference(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}

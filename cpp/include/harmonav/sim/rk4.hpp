@@ -8,6 +8,10 @@ namespace harmonav::sim {
 //! Scratch for rk4_step on states of size m.
 struct Rk4Scratch {
   explicit Rk4Scratch(int m = 0) : k1(m), k2(m), k3(m), k4(m), y(m) {}
+  //! Room for states of size m (no allocation when it had it before).
+  void resize(int m) {
+    for (auto* v : {&k1, &k2, &k3, &k4, &y}) v->resize(static_cast<std::size_t>(m));
+  }
   std::vector<double> k1, k2, k3, k4, y;
 };
 

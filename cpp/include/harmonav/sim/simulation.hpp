@@ -3,10 +3,12 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <vector>
 
 #include "harmonav/control/adaptive_controller.hpp"
 #include "harmonav/sim/plant.hpp"
 #include "harmonav/sim/reference.hpp"
+#include "harmonav/sim/rk4.hpp"
 
 namespace harmonav::sim {
 
@@ -44,8 +46,33 @@ struct SimulationResult {
   std::optional<Traces> traces;
 };
 
+//! The outcome of a simulation without traces (simulate_into).
+struct SimulationSummary {
+  double iae{0.0};  //!< eq. (11); infinity when the run diverged
+  bool diverged{false};
+  long diverged_step{-1};
+  long steps{0};
+};
+
+//! Buffers of simulate_into, reused from one simulation to the next: once a workspace has
+//! run a simulation of a given size (plant order, rules), later ones allocate nothing.
+//! One per thread.
+class SimulationWorkspace {
+ public:
+  //! The singletons at the end of the last simulation (adapted), rule_count() values.
+  const double* theta() const noexcept { return theta_.data(); }
+  int rule_count() const noexcept { return static_cast<int>(theta_.size()); }
+
+ private:
+  friend struct WorkspaceAccess;
+  std::vector<double> state_, theta_, row_;
+  Rk4Scratch rk4_;
+  control::ControllerWorkspace controller_;
+};
+
 //! Algorithm 1: simulates `controller` on `plant` tracking `reference` for
-//! options.t_final seconds and returns the IAE (eq. 11). The controller's
+//! options.t_final seconds and returns the IAE (eq. 11). The reference is evaluated at
+//! each sampling instant as it is reached (no table is built first). The controller's
 //! adaptation mode decides how eq. 9 is integrated: per_step (control held over
 //! each sampling step, theta updated once per step) or continuous (control and
 //! theta inside every RK4 stage). Never hangs: a run whose state leaves the
@@ -56,6 +83,18 @@ SimulationResult simulate(const control::AdaptiveFuzzyController& controller, co
 //! controllers, 2 * substeps for continuous ones).
 SimulationResult simulate(const control::AdaptiveFuzzyController& controller, const Plant& plant,
                           const ReferenceTable& reference, const SimulationOptions& options = {});
+//! Algorithm 1 into a workspace, for loops that simulate many times (a design): no traces
+//! (options.record is ignored), the final theta in ws.theta(). theta0: the singletons to
+//! start from (rule_count() values; nullptr: the controller's own). The reference is
+//! evaluated step by step, with the arithmetic of a ReferenceTable (the same results);
+//! a reference that is not finite at a sampling instant reached throws ConfigError.
+SimulationSummary simulate_into(SimulationWorkspace& ws, const control::AdaptiveFuzzyController& controller,
+                                const Plant& plant, const Reference& reference, const SimulationOptions& options,
+                                const double* theta0 = nullptr);
+//! The same on a precomputed table.
+SimulationSummary simulate_into(SimulationWorkspace& ws, const control::AdaptiveFuzzyController& controller,
+                                const Plant& plant, const ReferenceTable& reference, const SimulationOptions& options,
+                                const double* theta0 = nullptr);
 //! The table a simulation needs.
 ReferenceTable make_reference_table(const control::AdaptiveFuzzyController& controller, const Reference& reference,
                                     const SimulationOptions& options);
