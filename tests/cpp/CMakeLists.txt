@@ -14,6 +14,8 @@ harmonav_add_test_suite(control test_control.cpp)
 harmonav_add_test_suite(sim test_sim.cpp)
 harmonav_add_test_suite(optim test_optim.cpp)
 harmonav_add_test_suite(design test_design.cpp)
+# replaces the global operator new to count allocations: a binary of its own
+harmonav_add_test_suite(allocation test_allocation.cpp)
 
 harmonav_add_test_suite(vision test_vision.cpp)
 harmonav_add_test_suite(robot test_robot.cpp)

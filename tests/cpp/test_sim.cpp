@@ -1,11 +1,14 @@
 // harmonav::sim: plants, references, RK4, Algorithm 1 and the IAE (eq. 11).
 #include <gtest/gtest.h>
 
+#include <cfloat>
 #include <cmath>
+#include <limits>
 
 #include "golden.hpp"
 #include "harmonav/control/controller_io.hpp"
 #include "harmonav/error.hpp"
+#include "harmonav/rng.hpp"
 #include "harmonav/sim/plant.hpp"
 #include "harmonav/sim/reference.hpp"
 #include "harmonav/sim/rk4.hpp"
@@ -347,4 +350,165 @@ TEST(Simulation, RejectsBadOptions) {
   EXPECT_THROW(simulate(c, Plant::integrator(), ref, o), ConfigError);
   o = SimulationOptions{};
   EXPECT_THROW(simulate(c, Plant::double_integrator(), ref, o), ConfigError);  // order mismatch
+}
+
+// ------------------------------------------------------------------ the axis loop and the workspace
+
+namespace {
+
+// A first-order controller with random MFs (some absent), gains, singletons and settings.
+AdaptiveFuzzyController random_axis_controller(Rng& rng, int inputs, bool adapt, bool supervise, double theta_bound) {
+  std::vector<fuzzy::Partition> parts;
+  std::vector<control::InputSource> sources;
+  const control::InputSource choices[] = {{Signal::error, 0}, {Signal::reference, 1}, {Signal::state, 0},
+                                          {Signal::reference, 0}};
+  long rules = 1;
+  for (int i = 0; i < inputs; ++i) {
+    const int inner = 1 + static_cast<int>(rng.uniform(0.0, 4.0));
+    std::vector<double> peaks, flags;
+    for (int k = 0; k < inner; ++k) peaks.push_back(-0.9 + 1.8 * (k + rng.uniform(0.1, 0.9)) / inner);
+    for (int k = 0; k < inner; ++k) flags.push_back(rng.uniform(0.0, 1.0));
+    parts.push_back(fuzzy::Partition::triangular(peaks, flags));
+    sources.push_back(choices[(i == 0 ? 0 : 1 + static_cast<int>(rng.uniform(0.0, 3.0))) % 4]);
+    rules *= inner + 2;
+  }
+  Eigen::VectorXd theta(rules), gains(inputs);
+  for (long l = 0; l < rules; ++l) theta[l] = rng.uniform(-1.0, 1.0);
+  for (int i = 0; i < inputs; ++i) gains[i] = rng.uniform(0.3, 6.0);
+  AdaptationParams ad;
+  ad.enabled = adapt;
+  ad.gain = rng.uniform(0.005, 0.5);
+  ad.theta_bound = theta_bound;
+  SupervisoryParams sp;
+  sp.enabled = supervise;
+  sp.v_bar = rng.uniform(0.001, 0.05);
+  sp.f_upper = rng.uniform(0.0, 0.2);
+  sp.b_lower = rng.uniform(0.5, 1.0);
+  return AdaptiveFuzzyController(fuzzy::TSSystem(parts, theta, gains, rng.uniform(0.2, 2.0)),
+                                 ErrorDynamics(Eigen::VectorXd::Constant(1, rng.uniform(0.2, 2.0)),
+                                               Eigen::MatrixXd::Constant(1, 1, rng.uniform(0.5, 3.0))),
+                                 sources, ad, sp);
+}
+
+void expect_same_run(const SimulationResult& a, const SimulationResult& b, const std::string& what) {
+  EXPECT_EQ(a.iae, b.iae) << what;  // to the bit (infinity for both when diverged)
+  EXPECT_EQ(a.steps, b.steps) << what;
+  EXPECT_EQ(a.diverged, b.diverged) << what;
+  EXPECT_EQ(a.diverged_step, b.diverged_step) << what;
+  ASSERT_EQ(a.theta.size(), b.theta.size()) << what;
+  for (Eigen::Index l = 0; l < a.theta.size(); ++l) EXPECT_EQ(a.theta[l], b.theta[l]) << what << " theta " << l;
+}
+
+}  // namespace
+
+TEST(Simulation, TheAxisLoopGivesTheGeneralLoopsResultsToTheBit) {
+  // First-order controllers with one or two triangular inputs run in a loop of their own; a
+  // traced run takes the general loop. Both must give the same IAE, steps and theta, bit for
+  // bit, over random controllers, plants, references and settings.
+  Rng rng(2024);
+  const Reference refs[] = {Reference::multisine({0.8, 0.3}, {0.07, 0.41}, {0.2, 1.0}, 0.1),
+                            Reference::samples((Eigen::VectorXd(5) << 0, 10, 20, 35, 60).finished(),
+                                               (Eigen::VectorXd(5) << 0.0, 0.5, -0.4, 1.5, 1.2).finished(),
+                                               Interpolation::linear),
+                            Reference::polynomial({0.2, 0.03, -0.0004})};
+  int runs = 0, diverged = 0, supervised = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    const int inputs = 1 + trial % 2;
+    const bool adapt = trial % 3 != 0, supervise = trial % 4 != 1;
+    const double bound = trial % 5 == 0 ? std::numeric_limits<double>::infinity() : rng.uniform(0.3, 2.0);
+    const AdaptiveFuzzyController c = random_axis_controller(rng, inputs, adapt, supervise, bound);
+    const Plant plants[] = {Plant::integrator(), Plant::linear(Eigen::VectorXd::Constant(1, rng.uniform(-0.5, 0.3)),
+                                                               rng.uniform(0.5, 2.0))};
+    for (const Plant& plant : plants)
+      for (const Reference& ref : refs) {
+        SimulationOptions o;
+        o.t_final = 60.0;
+        o.dt = trial % 2 ? 1.0 : 0.25;
+        o.substeps = 1 + trial % 3;
+        o.q0 = Eigen::VectorXd::Constant(1, rng.uniform(-1.0, 1.0));
+        o.divergence_bound = trial % 7 == 0 ? 1.5 : 1e9;
+        const SimulationResult fast = simulate(c, plant, ref, o);
+        o.record = true;
+        const SimulationResult general = simulate(c, plant, ref, o);
+        expect_same_run(fast, general, "trial " + std::to_string(trial) + " " + plant.name() + " " + ref.describe());
+        ++runs;
+        diverged += fast.diverged ? 1 : 0;
+        supervised += general.traces && (general.traces->u_s.array() != 0.0).any() ? 1 : 0;
+      }
+  }
+  // the comparison covered the branches that matter
+  EXPECT_GT(diverged, 5);
+  EXPECT_GT(supervised, 50);
+  EXPECT_EQ(runs, 720);
+}
+
+TEST(Simulation, TheAxisLoopIsTheControllerSteppedByHand) {
+  // simulate() on q' = u against AdaptiveFuzzyController::step and q += dt u, written out here.
+  Rng rng(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    AdaptiveFuzzyController c = random_axis_controller(rng, 2, true, true, 1.0);
+    SimulationOptions o;
+    o.t_final = 80.0;
+    o.dt = 0.5;
+    o.q0 = Eigen::VectorXd::Constant(1, 0.3);
+    const Reference ref = Reference::sine(1.0, 0.1);
+    const SimulationResult res = simulate(c, Plant::integrator(), ref, o);
+    const ReferenceTable table = make_reference_table(c, ref, o);
+    double q = 0.3, iae = 0.0;
+    for (long k = 0; k <= o.steps(); ++k) {
+      const control::ControlSignal s = c.step(&q, table.row(k), k < o.steps() ? o.dt : 0.0);
+      ASSERT_TRUE(s.ok);
+      iae += std::abs(s.e) * o.dt;
+      q += o.dt * s.u;
+    }
+    EXPECT_EQ(res.iae, iae) << trial;
+    for (Eigen::Index l = 0; l < res.theta.size(); ++l) EXPECT_EQ(res.theta[l], c.theta()[l]) << trial;
+  }
+}
+
+TEST(Simulation, SineRowsAgreeWithTheReferenceAtEveryRow) {
+  // Rows of a sine sum come in blocks: the first of each block from sin and cos, the others
+  // rotated; all within 1e-14 of the pointwise evaluation, the first of each block exact.
+  // The pointwise value itself carries the rounding of its argument omega t + phase (one unit
+  // in the last place of the argument): the bound allows a few of those.
+  const double amp[2] = {1.3, 0.4}, omega[2] = {0.05, 2.1}, phase[2] = {0.3, -1.0};
+  const Reference ref = Reference::multisine({amp[0], amp[1]}, {omega[0], omega[1]}, {phase[0], phase[1]}, 0.2);
+  const ReferenceTable table(ref, 3, 0.37, 5000, 1);
+  double worst = 0.0;
+  for (long i = 0; i <= 5000; ++i) {
+    const double t = 0.37 * static_cast<double>(i);
+    const Eigen::VectorXd v = ref.evaluate(t, 3);
+    for (int d = 0; d <= 3; ++d) {
+      double bound = 0.0;
+      for (int c = 0; c < 2; ++c)
+        bound += amp[c] * std::pow(omega[c], d) * (4.0 * DBL_EPSILON * (std::abs(omega[c] * t + phase[c]) + 8.0));
+      const double diff = std::abs(table.row(i)[d] - v[d]);
+      EXPECT_LE(diff, bound) << i << " " << d;
+      worst = std::max(worst, diff / bound);
+      if (i % 8 == 0) EXPECT_EQ(table.row(i)[d], v[d]) << i << " " << d;
+    }
+  }
+  EXPECT_GT(worst, 0.0);  // the other rows are rotated, not evaluated
+}
+
+TEST(Simulation, WorkspaceRunsAgreeWithSimulateAndStartFromGivenSingletons) {
+  Rng rng(3);
+  SimulationWorkspace ws;
+  for (int trial = 0; trial < 10; ++trial) {
+    const AdaptiveFuzzyController c = trial % 2 ? random_axis_controller(rng, 2, true, true, 1.0)
+                                                : axis_controller(0.05, true, true, Eigen::VectorXd::Constant(25, 0.1));
+    SimulationOptions o;
+    o.t_final = 40.0;
+    const Reference ref = Reference::sine(0.7, 0.2);
+    const SimulationSummary s = simulate_into(ws, c, Plant::integrator(), ref, o);
+    const SimulationResult r = simulate(c, Plant::integrator(), ref, o);
+    EXPECT_EQ(s.iae, r.iae);
+    ASSERT_EQ(ws.rule_count(), r.theta.size());
+    for (int l = 0; l < ws.rule_count(); ++l) EXPECT_EQ(ws.theta()[l], r.theta[l]);
+    // starting from other singletons is the controller with those singletons
+    const Eigen::VectorXd theta0 = Eigen::VectorXd::Constant(c.fuzzy().rule_count(), -0.2);
+    const SimulationSummary s0 = simulate_into(ws, c, Plant::integrator(), make_reference_table(c, ref, o), o,
+                                               theta0.data());
+    EXPECT_EQ(s0.iae, simulate(c.with_singletons(theta0), Plant::integrator(), ref, o).iae);
+  }
 }

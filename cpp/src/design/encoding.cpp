@@ -117,11 +117,8 @@ std::vector<std::string> HarmonyEncoding::variable_names() const {
   return names;
 }
 
-void HarmonyEncoding::sorted_peaks(const double* z, int input, std::vector<double>& peaks,
-                                   std::vector<double>& flags) const {
+void HarmonyEncoding::sorted_peaks(const double* z, int input, double* peaks, double* flags) const {
   const double gap = params_.min_gap;
-  peaks.resize(inner_);
-  flags.resize(inner_);
   for (int k = 0; k < inner_; ++k) {
     double c = z[centre_offset_ + input * inner_ + k];
     if (!std::isfinite(c)) c = 0.0;
@@ -134,29 +131,31 @@ void HarmonyEncoding::sorted_peaks(const double* z, int input, std::vector<doubl
     }
   }
   // the k-th flag goes with the k-th smallest centre
-  std::sort(peaks.begin(), peaks.end());
+  std::sort(peaks, peaks + inner_);
   // at least min_gap between neighbours and from the outer peaks at -1 and 1
   for (int k = 0; k < inner_; ++k) peaks[k] = std::max(peaks[k], (k ? peaks[k - 1] : -1.0) + gap);
   for (int k = inner_ - 1; k >= 0; --k) peaks[k] = std::min(peaks[k], (k + 1 < inner_ ? peaks[k + 1] : 1.0) - gap);
+}
+
+double HarmonyEncoding::decoded_gain(const double* z, int k) const {
+  const optim::Bounds& b = bounds_;
+  const double v = std::isfinite(z[k]) ? std::clamp(z[k], b.lower[k], b.upper[k]) : b.lower[k];
+  return params_.log_gains ? std::pow(10.0, v) : v;
 }
 
 fuzzy::TSSystem HarmonyEncoding::decode(const double* z) const {
   const int r = input_count();
   std::vector<fuzzy::Partition> parts;
   parts.reserve(r);
-  std::vector<double> peaks, flags;
+  double peaks[kMaxInner], flags[kMaxInner];
   for (int i = 0; i < r; ++i) {
     sorted_peaks(z, i, peaks, flags);
-    parts.push_back(fuzzy::Partition::triangular(peaks, flags));
+    parts.push_back(fuzzy::Partition::triangular(std::vector<double>(peaks, peaks + inner_),
+                                                 std::vector<double>(flags, flags + inner_)));
   }
-  const optim::Bounds& b = bounds_;
-  auto gain = [&](int k) {
-    const double v = std::isfinite(z[k]) ? std::clamp(z[k], b.lower[k], b.upper[k]) : b.lower[k];
-    return params_.log_gains ? std::pow(10.0, v) : v;
-  };
   Eigen::VectorXd gains(r);
-  for (int i = 0; i < r; ++i) gains[i] = gain(gain_offset_ + i);
-  const double output_gain = gain(gain_offset_ + r);
+  for (int i = 0; i < r; ++i) gains[i] = decoded_gain(z, gain_offset_ + i);
+  const double output_gain = decoded_gain(z, gain_offset_ + r);
   Eigen::VectorXd theta(rules_);
   const double L = params_.theta_limit;
   for (int l = 0; l < rules_; ++l) {
@@ -164,6 +163,26 @@ fuzzy::TSSystem HarmonyEncoding::decode(const double* z) const {
     theta[l] = std::isfinite(v) ? std::clamp(v, -L, L) : 0.0;
   }
   return fuzzy::TSSystem(std::move(parts), std::move(theta), std::move(gains), output_gain);
+}
+
+void HarmonyEncoding::decode_into(const double* z, fuzzy::TSSystem& system) const {
+  const int r = input_count();
+  if (system.input_count() != r || system.rule_count() != rules_)
+    throw ConfigError("system", "does not have this encoding's shape");
+  double peaks[kMaxInner], flags[kMaxInner], gains[4];  // at most 4 inputs (the constructor's check)
+  for (int i = 0; i < r; ++i) {
+    sorted_peaks(z, i, peaks, flags);
+    system.assign_triangular_input(i, peaks, flags);
+  }
+  for (int i = 0; i < r; ++i) gains[i] = decoded_gain(z, gain_offset_ + i);
+  system.set_input_gains(gains);
+  system.set_output_gain(decoded_gain(z, gain_offset_ + r));
+  double* theta = system.singletons_data();
+  const double L = params_.theta_limit;
+  for (int l = 0; l < rules_; ++l) {
+    const double v = z[theta_offset_ + l];
+    theta[l] = std::isfinite(v) ? std::clamp(v, -L, L) : 0.0;
+  }
 }
 
 fuzzy::TSSystem HarmonyEncoding::decode(const Eigen::Ref<const Eigen::VectorXd>& z) const {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <nlohmann/json.hpp>
 
 #include "harmonav/error.hpp"
@@ -20,6 +21,61 @@ control::AdaptiveFuzzyController with_adaptation_enabled(const control::Adaptive
   a.theta_bound = std::min(a.theta_bound, theta_limit);
   return c.with_adaptation(a);
 }
+}  // namespace
+
+// What one thread needs to evaluate candidates without allocating: the decoded system, the
+// two controllers the strategies simulate (fixed and adaptive theta) with a system of the
+// encoding's shape, the simulation's buffers, and the theta carried between references.
+struct ControllerDesignProblem::Workspace {
+  fuzzy::TSSystem system;
+  control::AdaptiveFuzzyController fixed, adaptive;
+  sim::SimulationWorkspace sim;
+  std::vector<double> carry;
+
+  Workspace(const ControllerDesignProblem& p, fuzzy::TSSystem s)
+      : system(std::move(s)),
+        fixed(system, p.fixed_.error_dynamics(), p.fixed_.inputs(), p.fixed_.adaptation(), p.fixed_.supervisory(),
+              p.fixed_.fuzzy_enabled()),
+        adaptive(system, p.adaptive_.error_dynamics(), p.adaptive_.inputs(), p.adaptive_.adaptation(),
+                 p.adaptive_.supervisory(), p.adaptive_.fuzzy_enabled()) {
+    carry.reserve(static_cast<std::size_t>(system.rule_count()));
+  }
+};
+
+// Workspaces not in use; a thread takes one for a batch and gives it back.
+struct ControllerDesignProblem::WorkspacePool {
+  std::mutex mutex;
+  std::vector<std::unique_ptr<Workspace>> free;
+};
+
+namespace {
+
+class Lease {
+ public:
+  template <class Make>
+  Lease(ControllerDesignProblem::WorkspacePool& pool, const Make& make) : pool_(pool) {
+    {
+      std::lock_guard<std::mutex> lock(pool_.mutex);
+      if (!pool_.free.empty()) {
+        ws_ = std::move(pool_.free.back());
+        pool_.free.pop_back();
+      }
+    }
+    if (!ws_) ws_ = make();
+  }
+  ~Lease() {
+    std::lock_guard<std::mutex> lock(pool_.mutex);
+    pool_.free.push_back(std::move(ws_));
+  }
+  Lease(const Lease&) = delete;
+  Lease& operator=(const Lease&) = delete;
+  ControllerDesignProblem::Workspace& operator*() const { return *ws_; }
+
+ private:
+  ControllerDesignProblem::WorkspacePool& pool_;
+  std::unique_ptr<ControllerDesignProblem::Workspace> ws_;
+};
+
 }  // namespace
 
 std::string to_string(Strategy s) {
@@ -51,7 +107,8 @@ ControllerDesignProblem::ControllerDesignProblem(control::AdaptiveFuzzyControlle
       cases_(std::move(cases)),
       encoding_(std::move(encoding)),
       strategy_(strategy),
-      counter_(std::make_shared<std::atomic<long>>(0)) {
+      counter_(std::make_shared<std::atomic<long>>(0)),
+      pool_(std::make_shared<WorkspacePool>()) {
   require(plant_.order() == base_.order(), "plant",
           "is of order " + std::to_string(plant_.order()) + " but the base controller is for order " +
               std::to_string(base_.order()));
@@ -78,91 +135,123 @@ std::string ControllerDesignProblem::name() const {
   return "controller-design(" + to_string(strategy_) + ", " + to_string(encoding_.params().structure) + ")";
 }
 
-double ControllerDesignProblem::training_iae(const control::AdaptiveFuzzyController& controller,
-                                             Eigen::VectorXd* theta_out, long* simulations) const {
+std::unique_ptr<ControllerDesignProblem::Workspace> ControllerDesignProblem::new_workspace() const {
+  // Any harmony gives a system of the encoding's shape; the upper bounds have every flag set, so
+  // every MF is present and the copies of the system hold room for all of them (a candidate
+  // with fewer present MFs then never makes them grow).
+  return std::make_unique<Workspace>(*this, encoding_.decode(encoding_.bounds().upper.data()));
+}
+
+void ControllerDesignProblem::check_rows(Eigen::Index rows) const {
+  if (rows != encoding_.dimension())
+    throw ConfigError("X", "needs " + std::to_string(encoding_.dimension()) + " rows, got " + std::to_string(rows));
+}
+
+double ControllerDesignProblem::training_iae_in(Workspace& ws, const control::AdaptiveFuzzyController& controller,
+                                                long& simulations) const {
   const bool adapting = controller.adaptation().enabled;
+  const int rules = controller.fuzzy().rule_count();
   double total = 0.0;
   long sims = 0;
-  Eigen::VectorXd theta;
   for (std::size_t c = 0; c < cases_.size(); ++c) {
-    sim::SimulationResult res;
-    if (adapting && c > 0) {
-      // theta carried on from the previous training reference
-      res = sim::simulate(controller.with_singletons(theta), plant_, tables_[c], cases_[c].options);
-    } else {
-      res = sim::simulate(controller, plant_, tables_[c], cases_[c].options);
-    }
+    // with adaptation on, theta is carried on from the previous training reference
+    const double* theta0 = adapting && c > 0 ? ws.carry.data() : nullptr;
+    const sim::SimulationSummary res =
+        sim::simulate_into(ws.sim, controller, plant_, tables_[c], cases_[c].options, theta0);
     ++sims;
     if (res.diverged || !std::isfinite(res.iae)) {
       total = kInf;
       break;
     }
     total += cases_[c].weight * res.iae;  // eq. (11), summed over the training references
-    if (adapting) theta = std::move(res.theta);
+    if (adapting) ws.carry.assign(ws.sim.theta(), ws.sim.theta() + rules);
   }
   counter_->fetch_add(sims, std::memory_order_relaxed);
-  if (simulations) *simulations += sims;
-  if (theta_out) *theta_out = adapting && std::isfinite(total) ? theta : controller.fuzzy().singletons();
+  simulations += sims;
   return total;
+}
+
+double ControllerDesignProblem::training_iae(const control::AdaptiveFuzzyController& controller,
+                                             Eigen::VectorXd* theta_out, long* simulations) const {
+  const Lease ws(*pool_, [this] { return new_workspace(); });
+  long sims = 0;
+  const double total = training_iae_in(*ws, controller, sims);
+  if (simulations) *simulations += sims;
+  if (theta_out) {
+    if (controller.adaptation().enabled && std::isfinite(total))
+      *theta_out = Eigen::Map<const Eigen::VectorXd>((*ws).carry.data(), controller.fuzzy().rule_count());
+    else
+      *theta_out = controller.fuzzy().singletons();
+  }
+  return total;
+}
+
+ControllerDesignProblem::Outcome ControllerDesignProblem::evaluate_in(Workspace& ws, const double* z,
+                                                                      Strategy strategy, double* theta_out) const {
+  Outcome o{0.0, kNaN, kNaN, false, 0};
+  encoding_.decode_into(z, ws.system);
+  if (strategy == Strategy::ba || strategy == Strategy::pref) {
+    ws.fixed.assign_fuzzy(ws.system);
+    o.iae_fixed = training_iae_in(ws, ws.fixed, o.simulations);
+  }
+  if (strategy == Strategy::con || strategy == Strategy::pref) {
+    ws.adaptive.assign_fuzzy(ws.system);
+    o.iae_adaptive = training_iae_in(ws, ws.adaptive, o.simulations);
+    o.adapted = strategy == Strategy::con ? std::isfinite(o.iae_adaptive)
+                                          : std::isfinite(o.iae_adaptive) && o.iae_adaptive < o.iae_fixed;
+    if (o.adapted && theta_out) {
+      const double L = encoding_.params().theta_limit;
+      for (int l = 0; l < encoding_.rule_count(); ++l)
+        theta_out[l] = std::clamp(ws.carry[static_cast<std::size_t>(l)], -L, L);
+    }
+  }
+  switch (strategy) {
+    case Strategy::ba:
+      o.cost = o.iae_fixed;
+      break;
+    case Strategy::con:
+      o.cost = o.iae_adaptive;
+      break;
+    case Strategy::pref:
+      // the better of the two evaluations decides how the harmony is carried on
+      o.cost = o.adapted ? o.iae_adaptive : o.iae_fixed;
+      break;
+  }
+  return o;
 }
 
 CandidateEvaluation ControllerDesignProblem::evaluate_candidate(const Eigen::Ref<const Eigen::VectorXd>& z,
                                                                 Strategy strategy) const {
   require(z.size() == encoding_.dimension(), "harmony",
           "needs " + std::to_string(encoding_.dimension()) + " values, got " + std::to_string(z.size()));
-  CandidateEvaluation ev;
-  ev.iae_fixed = kNaN;
-  ev.iae_adaptive = kNaN;
   const Eigen::VectorXd zc = z;
-  fuzzy::TSSystem system = encoding_.decode(zc.data());
-  ev.theta = system.singletons();
-  if (strategy == Strategy::ba || strategy == Strategy::pref) {
-    const control::AdaptiveFuzzyController ctrl(system, fixed_.error_dynamics(), fixed_.inputs(), fixed_.adaptation(),
-                                                fixed_.supervisory(), fixed_.fuzzy_enabled());
-    ev.iae_fixed = training_iae(ctrl, nullptr, &ev.simulations);
-  }
-  if (strategy == Strategy::con || strategy == Strategy::pref) {
-    const control::AdaptiveFuzzyController ctrl(std::move(system), adaptive_.error_dynamics(), adaptive_.inputs(),
-                                                adaptive_.adaptation(), adaptive_.supervisory(),
-                                                adaptive_.fuzzy_enabled());
-    Eigen::VectorXd theta;
-    ev.iae_adaptive = training_iae(ctrl, &theta, &ev.simulations);
-    const bool use_adapted = strategy == Strategy::con
-                                 ? std::isfinite(ev.iae_adaptive)
-                                 : std::isfinite(ev.iae_adaptive) && ev.iae_adaptive < ev.iae_fixed;
-    if (use_adapted) {
-      ev.adapted = true;
-      const double L = encoding_.params().theta_limit;
-      ev.theta = theta.cwiseMax(-L).cwiseMin(L);
-    }
-  }
-  switch (strategy) {
-    case Strategy::ba:
-      ev.cost = ev.iae_fixed;
-      break;
-    case Strategy::con:
-      ev.cost = ev.iae_adaptive;
-      break;
-    case Strategy::pref:
-      // the better of the two evaluations decides how the harmony is carried on
-      ev.cost = ev.adapted ? ev.iae_adaptive : ev.iae_fixed;
-      break;
-  }
+  const Lease ws(*pool_, [this] { return new_workspace(); });
+  Eigen::VectorXd theta(encoding_.rule_count());
+  const Outcome o = evaluate_in(*ws, zc.data(), strategy, theta.data());
+  CandidateEvaluation ev;
+  ev.cost = o.cost;
+  ev.iae_fixed = o.iae_fixed;
+  ev.iae_adaptive = o.iae_adaptive;
+  ev.adapted = o.adapted;
+  ev.simulations = o.simulations;
+  ev.theta = o.adapted ? theta : (*ws).system.singletons();
   return ev;
 }
 
 void ControllerDesignProblem::cost(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> out) const {
-  require(X.rows() == encoding_.dimension(), "X", "needs " + std::to_string(encoding_.dimension()) + " rows");
-  for (Eigen::Index c = 0; c < X.cols(); ++c) out[c] = evaluate_candidate(X.col(c), strategy_).cost;
+  check_rows(X.rows());
+  const Lease ws(*pool_, [this] { return new_workspace(); });
+  for (Eigen::Index c = 0; c < X.cols(); ++c) out[c] = evaluate_in(*ws, X.col(c).data(), strategy_, nullptr).cost;
 }
 
 long ControllerDesignProblem::evaluate(Eigen::Ref<Eigen::MatrixXd> X, Eigen::Ref<Eigen::VectorXd> out) const {
-  require(X.rows() == encoding_.dimension(), "X", "needs " + std::to_string(encoding_.dimension()) + " rows");
-  const int off = encoding_.theta_offset(), R = encoding_.rule_count();
+  check_rows(X.rows());
+  const Lease ws(*pool_, [this] { return new_workspace(); });
+  const int off = encoding_.theta_offset();
   for (Eigen::Index c = 0; c < X.cols(); ++c) {
-    CandidateEvaluation ev = evaluate_candidate(X.col(c), strategy_);
-    out[c] = ev.cost;
-    if (ev.adapted) X.col(c).segment(off, R) = ev.theta;  // HASBA: the adapted theta written back into Z
+    double* z = X.col(c).data();
+    // HASBA: the adapted theta written back into Z (after the candidate's evaluation has read it)
+    out[c] = evaluate_in(*ws, z, strategy_, z + off).cost;
   }
   return static_cast<long>(X.cols()) * (strategy_ == Strategy::pref ? 2 : 1);
 }

@@ -76,6 +76,9 @@ class HarmonyEncoding {
   //! The fuzzy system of harmony z (dimension() values; values outside the bounds are clipped).
   fuzzy::TSSystem decode(const double* z) const;
   fuzzy::TSSystem decode(const Eigen::Ref<const Eigen::VectorXd>& z) const;
+  //! The same into `system`, a system of this encoding's shape (one that decode() made),
+  //! in place and without allocating: what a design does for every candidate.
+  void decode_into(const double* z, fuzzy::TSSystem& system) const;
   //! The controller of harmony z: its fuzzy system with everything else from `base`.
   control::AdaptiveFuzzyController decode_controller(const Eigen::Ref<const Eigen::VectorXd>& z,
                                                      const control::AdaptiveFuzzyController& base) const;
@@ -86,7 +89,10 @@ class HarmonyEncoding {
   std::vector<int> mf_counts(const Eigen::Ref<const Eigen::VectorXd>& z) const;
 
  private:
-  void sorted_peaks(const double* z, int input, std::vector<double>& peaks, std::vector<double>& flags) const;
+  static constexpr int kMaxInner = 20;  // EncodingParams::validate's limit on inner MFs
+  //! Input i's inner peaks and flags of harmony z, decoded (inner_per_input() values each).
+  void sorted_peaks(const double* z, int input, double* peaks, double* flags) const;
+  double decoded_gain(const double* z, int k) const;
   std::vector<control::InputSource> inputs_;
   EncodingParams params_;
   std::vector<double> gain_min_, gain_max_;

@@ -43,8 +43,11 @@ struct CandidateEvaluation {
 };
 
 //! Design of one controller: harmony -> controller -> simulations on the training
-//! cases -> cost = sum of weighted IAE (eq. 11). Thread-safe: every evaluation
-//! decodes its own controller; the reference tables are built once and shared.
+//! cases -> cost = sum of weighted IAE (eq. 11). Thread-safe: each thread evaluating a
+//! batch takes a workspace of its own (a controller it decodes every candidate into, in
+//! place, and the simulation's buffers) from a pool, so that cost() and evaluate()
+//! allocate nothing once every thread has had one; the reference tables are built once
+//! and shared.
 class ControllerDesignProblem : public optim::Problem {
  public:
   //! `base` gives everything the harmony does not: error dynamics, input signals,
@@ -79,7 +82,22 @@ class ControllerDesignProblem : public optim::Problem {
   //! Simulations run so far by this problem (all threads).
   long simulations() const noexcept { return counter_->load(); }
 
+  struct Workspace;
+  struct WorkspacePool;
+
  private:
+  struct Outcome {
+    double cost, iae_fixed, iae_adaptive;
+    bool adapted;
+    long simulations;
+  };
+  //! One candidate in a workspace; theta_out (rule_count() values, may be null) gets the
+  //! adapted theta the harmony carries on when `adapted`.
+  Outcome evaluate_in(Workspace& ws, const double* z, Strategy strategy, double* theta_out) const;
+  //! training_iae in a workspace: with adaptation on, the final theta is left in the workspace.
+  double training_iae_in(Workspace& ws, const control::AdaptiveFuzzyController& controller, long& simulations) const;
+  void check_rows(Eigen::Index rows) const;
+  std::unique_ptr<Workspace> new_workspace() const;
   control::AdaptiveFuzzyController base_, adaptive_, fixed_;
   sim::Plant plant_;
   std::vector<TrainingCase> cases_;
@@ -87,6 +105,7 @@ class ControllerDesignProblem : public optim::Problem {
   HarmonyEncoding encoding_;
   Strategy strategy_;
   std::shared_ptr<std::atomic<long>> counter_;
+  std::shared_ptr<WorkspacePool> pool_;
 };
 
 //! A designed controller.

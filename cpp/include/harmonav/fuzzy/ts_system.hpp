@@ -51,6 +51,8 @@ class TSSystem {
   void set_singletons(const Eigen::Ref<const Eigen::VectorXd>& theta);
   //! The same from rule_count() values (no allocation).
   void assign_singletons(const double* theta);
+  //! The singletons, writable in place (rule_count() values; the caller keeps them finite).
+  double* singletons_data() noexcept { return theta_.data(); }
   const Eigen::VectorXd& input_gains() const noexcept { return gains_; }
   //! input_count() gains, each > 0 (no allocation).
   void set_input_gains(const double* gains);
