@@ -80,6 +80,138 @@ TEST(Pipeline, LinearContrastTable) {
   EXPECT_EQ(lut.at<std::uint8_t>(140), 146);
 }
 
+// ------------------------------------------------------------------ the stages against OpenCV, the one-pass path against the stages
+
+namespace {
+
+cv::Mat random_image(cv::RNG& rng, int rows, int cols, int type) {
+  cv::Mat m(rows, cols, type);
+  rng.fill(m, cv::RNG::UNIFORM, 0, 256);
+  return m;
+}
+
+bool same(const cv::Mat& a, const cv::Mat& b) {
+  return a.size() == b.size() && a.type() == b.type() && cv::countNonZero(a != b) == 0;
+}
+
+// Step 5 as the arithmetic is specified, written out: the logs, the column sums (above + here)
+// + below and the row sums (left + centre) + right of the 3 x 3 window (reflected borders),
+// times 1/9, cv::exp, minus one, cv::Mat::convertTo's rounding.
+cv::Mat geometric_mean_by_hand(const cv::Mat& grey) {
+  auto reflect = [](int i, int n) {
+    if (n == 1) return 0;
+    while (i < 0 || i >= n) i = i < 0 ? -i : 2 * n - 2 - i;
+    return i;
+  };
+  const int rows = grey.rows, cols = grey.cols;
+  cv::Mat logs(rows, cols, CV_32F), mean(rows, cols, CV_32F), out;
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) logs.at<float>(r, c) = static_cast<float>(std::log1p(grey.at<std::uint8_t>(r, c)));
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) {
+      float v[3];
+      for (int k = 0; k < 3; ++k) {
+        const int cc = reflect(c + k - 1, cols);
+        v[k] = logs.at<float>(reflect(r - 1, rows), cc) + logs.at<float>(r, cc) + logs.at<float>(reflect(r + 1, rows), cc);
+      }
+      mean.at<float>(r, c) = (v[0] + v[1] + v[2]) * (1.0f / 9.0f);
+    }
+  cv::exp(mean, mean);
+  mean.convertTo(out, CV_8U, 1.0, -1.0);
+  return out;
+}
+
+}  // namespace
+
+TEST(PipelineStages, GreyIsOpenCVsForEveryColour) {
+  // every 8-bit BGR colour once, on rows of odd and even widths
+  cv::Mat all(4096, 4096, CV_8UC3);
+  for (int r = 0; r < 4096; ++r)
+    for (int c = 0; c < 4096; ++c) {
+      const int v = r * 4096 + c;
+      all.at<cv::Vec3b>(r, c) = cv::Vec3b(v & 255, (v >> 8) & 255, (v >> 16) & 255);
+    }
+  cv::Mat ours, theirs;
+  to_grey(all, ours);
+  cv::cvtColor(all, theirs, cv::COLOR_BGR2GRAY);
+  EXPECT_TRUE(same(ours, theirs));
+  cv::RNG rng(3);
+  for (int cols : {1, 2, 7, 9, 10, 17, 33, 641}) {
+    const cv::Mat img = random_image(rng, 5, cols, CV_8UC3);
+    to_grey(img, ours);
+    cv::cvtColor(img, theirs, cv::COLOR_BGR2GRAY);
+    EXPECT_TRUE(same(ours, theirs)) << cols;
+  }
+}
+
+TEST(PipelineStages, BinomialBlurIsOpenCVsGaussianBlur) {
+  cv::RNG rng(4);
+  for (int trial = 0; trial < 300; ++trial) {
+    const int rows = 1 + rng.uniform(0, 40), cols = 1 + rng.uniform(0, 90);
+    const cv::Mat img = random_image(rng, rows, cols, CV_8UC1);
+    for (int k : {3, 5}) {
+      cv::Mat ours, theirs;
+      gaussian_blur(img, ours, k, 0.0);
+      cv::GaussianBlur(img, theirs, cv::Size(k, k), 0.0, 0.0, cv::BORDER_REFLECT_101);
+      EXPECT_TRUE(same(ours, theirs)) << rows << " x " << cols << ", kernel " << k;
+    }
+  }
+}
+
+TEST(PipelineStages, GeometricMeanIsTheSpecifiedArithmetic) {
+  cv::RNG rng(5);
+  for (int trial = 0; trial < 100; ++trial) {
+    const int rows = 1 + rng.uniform(0, 30), cols = 1 + rng.uniform(0, 70);
+    const cv::Mat img = random_image(rng, rows, cols, CV_8UC1);
+    cv::Mat ours;
+    geometric_mean_filter(img, ours, 3);
+    EXPECT_TRUE(same(ours, geometric_mean_by_hand(img))) << rows << " x " << cols;
+  }
+}
+
+TEST(Pipeline, TheOnePassPathGivesTheStagesImages) {
+  // run(image, binary) takes the one-pass path for these settings; run(image, stages) runs the
+  // stage functions one after the other: the same binary image, pixel for pixel.
+  std::vector<PipelineParams> settings(8);
+  settings[1].free_side = FreeSide::floor;
+  settings[2].free_side = FreeSide::dark;
+  settings[2].contrast_gain = 2.3;
+  settings[2].contrast_pivot = 90.0;
+  settings[3].blur_kernel = 3;
+  settings[4].blur_kernel = 0;
+  settings[5].contrast = ContrastMethod::none;
+  settings[6].threshold = ThresholdMethod::fixed;
+  settings[7].min_class_separation = 200.0;  // Otsu finds one class: the fixed threshold decides
+  cv::RNG rng(6);
+  std::vector<cv::Mat> images;
+  for (int k = 0; k < 12; ++k) {
+    const int rows = 1 + rng.uniform(0, 60), cols = 1 + rng.uniform(0, 120);
+    cv::Mat img = random_image(rng, rows, cols, k % 3 ? CV_8UC3 : CV_8UC1);
+    if (k % 2) cv::GaussianBlur(img, img, cv::Size(7, 7), 3.0);  // smoother, like a camera frame
+    images.push_back(img);
+  }
+  cv::Mat scene(480, 640, CV_8UC3, cv::Scalar(170, 180, 190));  // floor, obstacles, sky
+  cv::rectangle(scene, cv::Rect(0, 0, 640, 150), cv::Scalar(60, 55, 50), cv::FILLED);
+  cv::circle(scene, cv::Point(200, 300), 60, cv::Scalar(40, 40, 160), cv::FILLED);
+  cv::rectangle(scene, cv::Rect(420, 200, 90, 200), cv::Scalar(30, 140, 60), cv::FILLED);
+  cv::Mat noise(scene.size(), CV_8UC3);
+  rng.fill(noise, cv::RNG::NORMAL, 0, 6);
+  scene += noise;
+  images.push_back(scene);
+  for (std::size_t p = 0; p < settings.size(); ++p) {
+    Pipeline fused(settings[p]), stages(settings[p]);
+    for (std::size_t i = 0; i < images.size(); ++i) {
+      cv::Mat binary;
+      PipelineStages st;
+      ASSERT_EQ(fused.run(images[i], binary), PipelineStatus::ok);
+      ASSERT_EQ(stages.run(images[i], st), PipelineStatus::ok);
+      EXPECT_TRUE(same(binary, st.binary)) << "settings " << p << ", image " << i << " (" << images[i].rows << " x "
+                                           << images[i].cols << ")";
+      EXPECT_EQ(fused.last_free_side(), st.free_side);
+    }
+  }
+}
+
 TEST(FloorAngleCamera, EndPointsOfEquations21And22) {
   FloorAngleParams p;
   FloorAngleCamera cam(p);

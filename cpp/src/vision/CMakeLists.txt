@@ -1,1 +1,1 @@
-target_sources(harmonav_core PRIVATE pipeline.cpp camera.cpp planner.cpp)
+target_sources(harmonav_core PRIVATE pipeline.cpp pipeline_rows.cpp camera.cpp planner.cpp)

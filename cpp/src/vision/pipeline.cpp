@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "harmonav/error.hpp"
+#include "pipeline_rows.hpp"
 
 namespace harmonav::vision {
 
@@ -93,11 +94,43 @@ void PipelineParams::validate() const {
   require_finite(adaptive_offset, "adaptive_offset");
 }
 
+namespace {
+
+using rows::reflect101;
+
+// Step 3 with sigma 0 and kernel 3 or 5 (OpenCV's bit-exact Gaussian: the rounded binomial sum)
+// for row y of an image of `rows` rows whose row i grey_row(i) gives; v: cols + 4 values.
+template <class GreyRow>
+void binomial_blur_row(const GreyRow& grey_row, int rows, int cols, int y, int kernel, std::uint16_t* v,
+                       std::uint8_t* out) {
+  const int h = kernel / 2;
+  const std::uint8_t* g[5];
+  for (int j = 0; j < kernel; ++j) g[j] = grey_row(reflect101(y + j - h, rows));
+  std::uint16_t* centre = v + 2;
+  rows::blur_columns(g, kernel, centre, cols);
+  for (int i = 1; i <= h; ++i) {
+    centre[-i] = centre[reflect101(-i, cols)];
+    centre[cols - 1 + i] = centre[reflect101(cols - 1 + i, cols)];
+  }
+  rows::blur_row(centre, kernel, out, cols);
+}
+
+bool binomial(int kernel, double sigma) { return (kernel == 3 || kernel == 5) && sigma == 0.0; }
+
+}  // namespace
+
 void to_grey(const cv::Mat& image, cv::Mat& grey) {
-  if (image.channels() == 3)
-    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);  // Algorithm 2, step 2
-  else
+  if (image.channels() != 3) {
     image.copyTo(grey);
+    return;
+  }
+  // Algorithm 2, step 2, as cv::cvtColor(COLOR_BGR2GRAY) computes it
+  if (image.depth() != CV_8U) {
+    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+    return;
+  }
+  grey.create(image.rows, image.cols, CV_8U);
+  for (int r = 0; r < image.rows; ++r) rows::grey(image.ptr<std::uint8_t>(r), grey.ptr<std::uint8_t>(r), image.cols);
 }
 
 void gaussian_blur(const cv::Mat& grey, cv::Mat& out, int kernel, double sigma) {
@@ -105,7 +138,15 @@ void gaussian_blur(const cv::Mat& grey, cv::Mat& out, int kernel, double sigma) 
     grey.copyTo(out);
     return;
   }
-  cv::GaussianBlur(grey, out, cv::Size(kernel, kernel), sigma, sigma, cv::BORDER_REFLECT_101);  // step 3
+  if (!binomial(kernel, sigma) || grey.type() != CV_8UC1 || out.data == grey.data) {
+    cv::GaussianBlur(grey, out, cv::Size(kernel, kernel), sigma, sigma, cv::BORDER_REFLECT_101);  // step 3
+    return;
+  }
+  out.create(grey.rows, grey.cols, CV_8U);
+  std::vector<std::uint16_t> v(static_cast<std::size_t>(grey.cols) + 4);
+  const auto row = [&](int i) { return grey.ptr<std::uint8_t>(i); };
+  for (int y = 0; y < grey.rows; ++y)
+    binomial_blur_row(row, grey.rows, grey.cols, y, kernel, v.data(), out.ptr<std::uint8_t>(y));
 }
 
 cv::Mat contrast_table(double gain, double pivot) {
@@ -132,6 +173,7 @@ void adjust_contrast(const cv::Mat& grey, cv::Mat& out, ContrastMethod method, d
 }
 
 namespace {
+
 const cv::Mat& log1p_table() {
   static const cv::Mat table = [] {
     cv::Mat t(1, 256, CV_32F);
@@ -140,41 +182,14 @@ const cv::Mat& log1p_table() {
   }();
   return table;
 }
-}  // namespace
 
-void geometric_mean_filter(const cv::Mat& grey, cv::Mat& out, int kernel) {
-  cv::Mat logs, mean;
-  geometric_mean_filter(grey, out, kernel, logs, mean);
-}
-
-namespace {
-
-inline int reflect101(int i, int n) {
-  if (n == 1) return 0;
-  while (i < 0 || i >= n) i = i < 0 ? -i : 2 * n - 2 - i;
-  return i;
-}
-
-// The k x k window mean of a float image (BORDER_REFLECT_101), separable, in place of cv::boxFilter.
+// The k x k window mean of a float image (BORDER_REFLECT_101), separable, in place of cv::boxFilter
+// (the 3 x 3 window: rows::geometric_mean_row3).
 void box_mean(const cv::Mat& in, cv::Mat& out, int kernel, std::vector<float>& row) {
   const int rows = in.rows, cols = in.cols, h = kernel / 2;
   out.create(rows, cols, CV_32F);
   row.resize(static_cast<std::size_t>(cols) + 2 * h);
   const float scale = 1.0f / static_cast<float>(kernel * kernel);
-  if (kernel == 3 && cols >= 2 && rows >= 2) {  // the default window, in straight vectorisable loops
-    for (int r = 0; r < rows; ++r) {
-      const float* a = in.ptr<float>(reflect101(r - 1, rows));
-      const float* b = in.ptr<float>(r);
-      const float* d = in.ptr<float>(reflect101(r + 1, rows));
-      float* v = row.data() + 1;
-      for (int c = 0; c < cols; ++c) v[c] = a[c] + b[c] + d[c];
-      v[-1] = v[1];
-      v[cols] = v[cols - 2];
-      float* o = out.ptr<float>(r);
-      for (int c = 0; c < cols; ++c) o[c] = (v[c - 1] + v[c] + v[c + 1]) * scale;
-    }
-    return;
-  }
   for (int r = 0; r < rows; ++r) {
     float* v = row.data() + h;
     const float* first = in.ptr<float>(reflect101(r - h, rows));
@@ -196,7 +211,23 @@ void box_mean(const cv::Mat& in, cv::Mat& out, int kernel, std::vector<float>& r
   }
 }
 
+// Step 5 with the 3 x 3 window for a whole image, from its logs; hist as rows::geometric_mean_row3's.
+void geometric_mean3(const cv::Mat& logs, cv::Mat& out, std::vector<float>& work, int (*hist)[256]) {
+  const int rows = logs.rows, cols = logs.cols;
+  out.create(rows, cols, CV_8U);
+  work.resize(2 * static_cast<std::size_t>(cols) + 2);
+  for (int r = 0; r < rows; ++r)
+    rows::geometric_mean_row3(logs.ptr<float>(reflect101(r - 1, rows)), logs.ptr<float>(r),
+                              logs.ptr<float>(reflect101(r + 1, rows)), cols, work.data(), out.ptr<std::uint8_t>(r),
+                              hist);
+}
+
 }  // namespace
+
+void geometric_mean_filter(const cv::Mat& grey, cv::Mat& out, int kernel) {
+  cv::Mat logs, mean;
+  geometric_mean_filter(grey, out, kernel, logs, mean);
+}
 
 void geometric_mean_filter(const cv::Mat& grey, cv::Mat& out, int kernel, cv::Mat& logs, cv::Mat& mean) {
   if (kernel <= 1) {
@@ -205,30 +236,25 @@ void geometric_mean_filter(const cv::Mat& grey, cv::Mat& out, int kernel, cv::Ma
   }
   // step 5: exp of the window mean of ln(1 + I), minus one
   cv::LUT(grey, log1p_table(), logs);
-  thread_local std::vector<float> row;
+  if (kernel == 3) {
+    std::vector<float> work;
+    geometric_mean3(logs, out, work, nullptr);
+    return;
+  }
+  std::vector<float> row;
   box_mean(logs, mean, kernel, row);
   cv::exp(mean, mean);
   mean.convertTo(out, CV_8U, 1.0, -1.0);
 }
 
-double otsu_threshold(const cv::Mat& grey, double* mean_below, double* mean_above) {
-  // Four interleaved histograms (no store-to-load stalls on runs of equal pixels).
-  int h4[4][256] = {{0}};
-  for (int r = 0; r < grey.rows; ++r) {
-    const std::uint8_t* in = grey.ptr<std::uint8_t>(r);
-    int c = 0;
-    for (; c + 4 <= grey.cols; c += 4) {
-      ++h4[0][in[c]];
-      ++h4[1][in[c + 1]];
-      ++h4[2][in[c + 2]];
-      ++h4[3][in[c + 3]];
-    }
-    for (; c < grey.cols; ++c) ++h4[0][in[c]];
-  }
+namespace {
+
+// Otsu's threshold from four interleaved histograms of an image of `total` pixels.
+double otsu_from_histograms(const int (*h4)[256], double total, double* mean_below, double* mean_above) {
   double h[256];
   for (int k = 0; k < 256; ++k) h[k] = static_cast<double>(h4[0][k] + h4[1][k] + h4[2][k] + h4[3][k]);
   // As OpenCV's getThreshVal_Otsu_8u.
-  const double scale = 1.0 / (static_cast<double>(grey.rows) * grey.cols);
+  const double scale = 1.0 / total;
   double mu = 0.0;
   for (int i = 0; i < 256; ++i) mu += i * h[i];
   mu *= scale;
@@ -263,12 +289,35 @@ double otsu_threshold(const cv::Mat& grey, double* mean_below, double* mean_abov
   return max_val;
 }
 
-double segment(const cv::Mat& grey, cv::Mat& binary, const PipelineParams& p, bool* single_class, FreeSide* used) {
+}  // namespace
+
+double otsu_threshold(const cv::Mat& grey, double* mean_below, double* mean_above) {
+  // Four interleaved histograms (no store-to-load stalls on runs of equal pixels).
+  int h4[4][256] = {{0}};
+  for (int r = 0; r < grey.rows; ++r) {
+    const std::uint8_t* in = grey.ptr<std::uint8_t>(r);
+    int c = 0;
+    for (; c + 4 <= grey.cols; c += 4) {
+      ++h4[0][in[c]];
+      ++h4[1][in[c + 1]];
+      ++h4[2][in[c + 2]];
+      ++h4[3][in[c + 3]];
+    }
+    for (; c < grey.cols; ++c) ++h4[0][in[c]];
+  }
+  return otsu_from_histograms(h4, static_cast<double>(grey.rows) * grey.cols, mean_below, mean_above);
+}
+
+namespace {
+
+// Step 6; hist: the image's four interleaved histograms when already counted (else null).
+double segment_impl(const cv::Mat& grey, const int (*hist)[256], cv::Mat& binary, const PipelineParams& p,
+                    bool* single_class, FreeSide* used) {
   if (p.free_side == FreeSide::floor) {
     PipelineParams bright = p;
     bright.free_side = FreeSide::bright;
     bool one = false;
-    const double t = segment(grey, binary, bright, &one, nullptr);
+    const double t = segment_impl(grey, hist, binary, bright, &one, nullptr);
     if (single_class) *single_class = one;
     // The floor just in front of the robot: the bottom eighth, the middle half of the columns.
     const int rows = std::max(1, binary.rows / 8), cols = std::max(1, binary.cols / 2);
@@ -286,7 +335,8 @@ double segment(const cv::Mat& grey, cv::Mat& binary, const PipelineParams& p, bo
       return cv::threshold(grey, binary, p.fixed_threshold, 255, type);
     case ThresholdMethod::otsu: {
       double below = 0.0, above = 0.0;
-      const double t = otsu_threshold(grey, &below, &above);
+      const double t = hist ? otsu_from_histograms(hist, static_cast<double>(grey.rows) * grey.cols, &below, &above)
+                           : otsu_threshold(grey, &below, &above);
       // With a single class Otsu splits noise, so the fixed threshold decides instead.
       const bool one_class = !(above - below >= p.min_class_separation);
       if (!one_class) return cv::threshold(grey, binary, t, 255, type);
@@ -304,7 +354,80 @@ double segment(const cv::Mat& grey, cv::Mat& binary, const PipelineParams& p, bo
   return 0.0;
 }
 
-Pipeline::Pipeline(PipelineParams params) : params_(params) { params_.validate(); }
+}  // namespace
+
+double segment(const cv::Mat& grey, cv::Mat& binary, const PipelineParams& p, bool* single_class, FreeSide* used) {
+  return segment_impl(grey, nullptr, binary, p, single_class, used);
+}
+
+Pipeline::Pipeline(PipelineParams params) : params_(params) {
+  params_.validate();
+  // Steps 4 and 5 share one table: ln(1 + contrast(k)), as the stage functions compute it.
+  const cv::Mat lut = contrast_table(params_.contrast_gain, params_.contrast_pivot);
+  for (int k = 0; k < 256; ++k) {
+    const int c = params_.contrast == ContrastMethod::linear ? lut.at<std::uint8_t>(k) : k;
+    log_table_[k] = log1p_table().at<float>(c);
+  }
+}
+
+bool Pipeline::fused() const noexcept {
+  const PipelineParams& p = params_;
+  return (p.blur_kernel <= 1 || binomial(p.blur_kernel, p.blur_sigma)) &&
+         (p.contrast == ContrastMethod::linear || p.contrast == ContrastMethod::none) &&
+         p.geometric_mean_kernel == 3 && (p.threshold == ThresholdMethod::otsu || p.threshold == ThresholdMethod::fixed);
+}
+
+// Steps 2-6 row by row, with the stage functions' rows: each row of grey and of logs (blur, one
+// table for steps 4 and 5) is made when first needed and kept while the rows after it need it;
+// the window mean counts the histogram for Otsu on the way, into the output image, which step 6
+// then thresholds in place.
+void Pipeline::run_fused(const cv::Mat& image, cv::Mat& binary) {
+  PipelineStages& s = work_;
+  const int rows = image.rows, cols = image.cols;
+  const bool bgr = image.channels() == 3;
+  const int blur = params_.blur_kernel <= 1 ? 1 : params_.blur_kernel;
+  const std::size_t n = static_cast<std::size_t>(cols);
+  grey_rows_.resize(5 * n);
+  sums_.resize(n + 4);
+  blurred_row_.resize(n);
+  log_rows_.resize(3 * n);
+  gm_.resize(2 * n + 2);
+  int grey_tag[5] = {-1, -1, -1, -1, -1}, log_tag[3] = {-1, -1, -1};
+  auto grey_of = [&](int y) -> const std::uint8_t* {
+    if (!bgr) return image.ptr<std::uint8_t>(y);
+    std::uint8_t* dst = grey_rows_.data() + static_cast<std::size_t>(y % 5) * n;
+    if (grey_tag[y % 5] != y) {
+      grey_tag[y % 5] = y;
+      rows::grey(image.ptr<std::uint8_t>(y), dst, cols);
+    }
+    return dst;
+  };
+  auto logs_of = [&](int y) -> const float* {
+    float* dst = log_rows_.data() + static_cast<std::size_t>(y % 3) * n;
+    if (log_tag[y % 3] != y) {
+      log_tag[y % 3] = y;
+      const std::uint8_t* in = grey_of(y);
+      if (blur > 1) {
+        binomial_blur_row(grey_of, rows, cols, y, blur, sums_.data(), blurred_row_.data());
+        in = blurred_row_.data();
+      }
+      rows::table_row(in, log_table_, dst, cols);
+    }
+    return dst;
+  };
+  // The geometric mean goes into the output, thresholded there (unless it is the input itself).
+  const bool aliased = binary.data && binary.datastart < image.dataend && image.datastart < binary.dataend;
+  cv::Mat& geo = aliased ? s.geometric_mean : binary;
+  geo.create(rows, cols, CV_8U);
+  int hist[4][256] = {{0}};
+  for (int y = 0; y < rows; ++y) {
+    const float* above = logs_of(reflect101(y - 1, rows));
+    const float* here = logs_of(y);
+    const float* below = logs_of(reflect101(y + 1, rows));
+    rows::geometric_mean_row3(above, here, below, cols, gm_.data(), geo.ptr<std::uint8_t>(y), hist);
+  }
+  s.threshold = segment_impl(geo, hist, binary, params_, &s.single_class, &s.free_side);
+}
 
 PipelineStatus Pipeline::check(const cv::Mat& image) noexcept {
   if (image.empty() || image.rows == 0 || image.cols == 0) return PipelineStatus::empty_image;
@@ -333,30 +456,17 @@ PipelineStatus Pipeline::run(const cv::Mat& image, cv::Mat& binary) noexcept {
   const PipelineStatus status = check(image);
   if (status != PipelineStatus::ok) return status;
   try {
-    PipelineStages& s = work_;
-    to_grey(image, s.grey);
-    gaussian_blur(s.grey, s.blurred, params_.blur_kernel, params_.blur_sigma);
-    if (params_.geometric_mean_kernel > 1 && params_.contrast == ContrastMethod::linear) {
-      // Steps 4 and 5 share one table: ln(1 + contrast(k)).
-      if (fused_table_.empty() || fused_gain_ != params_.contrast_gain || fused_pivot_ != params_.contrast_pivot) {
-        const cv::Mat lut = contrast_table(params_.contrast_gain, params_.contrast_pivot);
-        fused_table_.create(1, 256, CV_32F);
-        for (int k = 0; k < 256; ++k)
-          fused_table_.at<float>(k) = static_cast<float>(std::log1p(static_cast<double>(lut.at<std::uint8_t>(k))));
-        fused_gain_ = params_.contrast_gain;
-        fused_pivot_ = params_.contrast_pivot;
-      }
-      cv::LUT(s.blurred, fused_table_, logs_);
-      thread_local std::vector<float> row;
-      box_mean(logs_, mean_, params_.geometric_mean_kernel, row);
-      cv::exp(mean_, mean_);
-      mean_.convertTo(s.geometric_mean, CV_8U, 1.0, -1.0);
+    if (fused()) {
+      run_fused(image, binary);
     } else {
+      PipelineStages& s = work_;
+      to_grey(image, s.grey);
+      gaussian_blur(s.grey, s.blurred, params_.blur_kernel, params_.blur_sigma);
       adjust_contrast(s.blurred, s.contrast, params_.contrast, params_.contrast_gain, params_.contrast_pivot);
       geometric_mean_filter(s.contrast, s.geometric_mean, params_.geometric_mean_kernel, logs_, mean_);
+      s.threshold = segment(s.geometric_mean, binary, params_, &s.single_class, &s.free_side);
     }
-    s.threshold = segment(s.geometric_mean, binary, params_, &s.single_class, &s.free_side);
-    last_side_ = s.free_side;
+    last_side_ = work_.free_side;
   } catch (...) {
     return PipelineStatus::failed;
   }

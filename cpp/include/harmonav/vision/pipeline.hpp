@@ -6,8 +6,10 @@
 // is a free function as well, so that it can be checked on its own.
 #pragma once
 
+#include <cstdint>
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 namespace harmonav::vision {
 
@@ -96,6 +98,12 @@ double segment(const cv::Mat& grey, cv::Mat& binary, const PipelineParams& param
                FreeSide* used = nullptr);
 
 //! Algorithm 2 with its working buffers. Not thread-safe: one per thread.
+//!
+//! run(image, binary) takes the default path (blur kernel 0, 1, 3 or 5 with sigma 0, linear or
+//! no contrast adjustment, the 3 x 3 geometric mean, Otsu's or the fixed threshold) in one pass
+//! over the rows: grey, blur, contrast and logs, the window mean, exp and the histogram for Otsu
+//! together, with the stage functions' arithmetic (the same images to the pixel); other settings
+//! run the stages one after the other.
 class Pipeline {
  public:
   explicit Pipeline(PipelineParams params = {});
@@ -111,10 +119,15 @@ class Pipeline {
   FreeSide last_free_side() const noexcept { return last_side_; }
 
  private:
+  bool fused() const noexcept;
+  void run_fused(const cv::Mat& image, cv::Mat& binary);
   PipelineParams params_;
   PipelineStages work_;
-  cv::Mat logs_, mean_, fused_table_;
-  double fused_gain_{0.0}, fused_pivot_{0.0};
+  cv::Mat logs_, mean_;
+  float log_table_[256];              // ln(1 + contrast(k)): steps 4 and 5 in one table
+  std::vector<std::uint16_t> sums_;      // the blur's column sums of a row, borders included
+  std::vector<std::uint8_t> grey_rows_, blurred_row_;  // five rows of grey; one blurred
+  std::vector<float> log_rows_, gm_;     // three rows of logs; the window mean's work
   FreeSide last_side_{FreeSide::bright};
 };
 

@@ -1,0 +1,41 @@
+// harmonav::vision (private): the rows of Algorithm 2's stages, shared by the stage
+// functions and the pipeline's one-pass path. Each has a plain version and, on x86 CPUs
+// with AVX2, a vectorised one with the same arithmetic (integer or the same floating-point
+// operations in the same order: the same values), chosen once at run time.
+#pragma once
+
+#include <cstdint>
+
+namespace harmonav::vision::rows {
+
+//! BORDER_REFLECT_101: the index i of a row or column of n mirrored into [0, n).
+inline int reflect101(int i, int n) {
+  if (n == 1) return 0;
+  while (i < 0 || i >= n) i = i < 0 ? -i : 2 * n - 2 - i;
+  return i;
+}
+
+//! Step 2: 8-bit BGR to grey as cv::cvtColor(COLOR_BGR2GRAY) computes it (15-bit fixed-point
+//! weights 3735, 19235, 9798, rounded).
+void grey(const std::uint8_t* bgr, std::uint8_t* out, int cols);
+
+//! Step 3 with sigma 0, kernel 3 or 5: OpenCV's bit-exact Gaussian is the binomial kernel
+//! (1 2 1 or 1 4 6 4 1) in 8 fractional bits with one rounding at the end, i.e. the integer
+//! binomial sum rounded. The vertical pass: v[c] = sum_j w_j g[j][c] over the `kernel` rows g.
+void blur_columns(const std::uint8_t* const* g, int kernel, std::uint16_t* v, int cols);
+//! The horizontal pass and the rounding: out[c] = (sum_i w_i v[c + i - kernel / 2] + half) >> bits;
+//! v must hold kernel / 2 values before v[0] and after v[cols - 1] (the reflected borders).
+void blur_row(const std::uint16_t* v, int kernel, std::uint8_t* out, int cols);
+
+//! out[c] = table[in[c]] (steps 4 and 5 share one table: ln(1 + contrast(k))).
+void table_row(const std::uint8_t* in, const float* table, float* out, int cols);
+
+//! Step 5 with the 3 x 3 window for one row: out = round(exp(m) - 1), m the window mean of the
+//! logs (rows above, here, below; columns reflected), summed as (above + here) + below per
+//! column, then (left + centre) + right, times 1/9; exp as cv::exp computes it (hal::exp32f),
+//! rounded to nearest (ties to even) and saturated as cv::Mat::convertTo does. hist, if not
+//! null, counts the outputs in four interleaved histograms. work: 2 cols + 2 floats.
+void geometric_mean_row3(const float* above, const float* here, const float* below, int cols, float* work,
+                         std::uint8_t* out, int (*hist)[256]);
+
+}  // namespace harmonav::vision::rows
