@@ -18,6 +18,8 @@ harmonav_add_test_suite(design test_design.cpp)
 harmonav_add_test_suite(allocation test_allocation.cpp)
 
 harmonav_add_test_suite(vision test_vision.cpp)
+# the private row functions of Algorithm 2 (plain against vectorised)
+target_include_directories(test_vision PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src/vision)
 harmonav_add_test_suite(robot test_robot.cpp)
 harmonav_add_test_suite(nav test_nav.cpp)
 harmonav_add_test_suite(nav_pair_settings test_pair_settings.cpp)

@@ -2,12 +2,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 #include <opencv2/imgproc.hpp>
 
 #include "harmonav/error.hpp"
 #include "harmonav/vision/camera.hpp"
 #include "harmonav/vision/pipeline.hpp"
 #include "harmonav/vision/planner.hpp"
+#include "pipeline_rows.hpp"
 
 using namespace harmonav;
 using namespace harmonav::vision;
@@ -208,6 +210,46 @@ TEST(Pipeline, TheOnePassPathGivesTheStagesImages) {
       EXPECT_TRUE(same(binary, st.binary)) << "settings " << p << ", image " << i << " (" << images[i].rows << " x "
                                            << images[i].cols << ")";
       EXPECT_EQ(fused.last_free_side(), st.free_side);
+    }
+  }
+}
+
+TEST(PipelineStages, VectorisedRowsGiveThePlainRowsValues) {
+  // On a CPU without AVX2 both are the plain ones and this checks nothing new.
+  const vision::rows::Kernels &a = vision::rows::plain(), &b = vision::rows::best();
+  cv::RNG rng(8);
+  float table[256];
+  for (int k = 0; k < 256; ++k) table[k] = static_cast<float>(std::log1p(255 - k));
+  for (int cols : {1, 2, 3, 7, 8, 9, 10, 15, 16, 17, 31, 33, 64, 100, 641}) {
+    std::vector<std::uint8_t> bgr(3 * cols + 16), g(5 * cols), o1(cols), o2(cols);
+    std::vector<std::uint16_t> v1(cols + 4), v2(cols + 4);
+    std::vector<float> l1(3 * cols), l2(3 * cols), w1(2 * cols + 2), w2(2 * cols + 2);
+    for (int trial = 0; trial < 20; ++trial) {
+      for (auto& x : bgr) x = static_cast<std::uint8_t>(rng.uniform(0, 256));
+      for (auto& x : g) x = static_cast<std::uint8_t>(trial % 2 ? 255 - rng.uniform(0, 4) : rng.uniform(0, 256));
+      a.grey(bgr.data(), o1.data(), cols);
+      b.grey(bgr.data(), o2.data(), cols);
+      EXPECT_EQ(o1, o2) << "grey, " << cols;
+      for (int kernel : {3, 5}) {
+        const std::uint8_t* rows[5] = {&g[0], &g[cols], &g[2 * cols], &g[3 * cols], &g[4 * cols]};
+        a.blur_columns(rows, kernel, v1.data() + 2, cols);
+        b.blur_columns(rows, kernel, v2.data() + 2, cols);
+        EXPECT_EQ(v1, v2) << "blur columns, " << kernel << ", " << cols;
+        a.blur_row(v1.data() + 2, kernel, o1.data(), cols);
+        b.blur_row(v1.data() + 2, kernel, o2.data(), cols);
+        EXPECT_EQ(o1, o2) << "blur row, " << kernel << ", " << cols;
+      }
+      for (int r = 0; r < 3; ++r) {
+        a.table_row(&g[r * cols], table, &l1[r * cols], cols);
+        b.table_row(&g[r * cols], table, &l2[r * cols], cols);
+      }
+      EXPECT_EQ(l1, l2) << "table, " << cols;
+      int h1[4][256] = {{0}}, h2[4][256] = {{0}};
+      a.geometric_mean_row3(&l1[0], &l1[cols], &l1[2 * cols], cols, w1.data(), o1.data(), h1);
+      b.geometric_mean_row3(&l1[0], &l1[cols], &l1[2 * cols], cols, w2.data(), o2.data(), h2);
+      EXPECT_EQ(o1, o2) << "geometric mean, " << cols;
+      for (int k = 0; k < 4; ++k)
+        for (int i = 0; i < 256; ++i) ASSERT_EQ(h1[k][i], h2[k][i]) << "histogram, " << cols;
     }
   }
 }

@@ -186,53 +186,44 @@ HARMONAV_AVX2 void geometric_mean_row3_avx2(const float* above, const float* her
 }
 #endif
 
+}  // namespace
+
 // ------------------------------------------------------------------ the choice, once
 
-struct Kernels {
-  void (*grey)(const std::uint8_t*, std::uint8_t*, int) = grey_plain;
-  void (*blur_columns)(const std::uint8_t* const*, int, std::uint16_t*, int) = blur_columns_plain;
-  void (*blur_row)(const std::uint16_t*, int, std::uint8_t*, int) = blur_row_plain;
-  void (*table_row)(const std::uint8_t*, const float*, float*, int) = table_row_plain;
-  void (*geometric_mean_row3)(const float*, const float*, const float*, int, float*, std::uint8_t*,
-                              int (*)[256]) = geometric_mean_row3_plain;
-};
+const Kernels& plain() {
+  static const Kernels k{grey_plain, blur_columns_plain, blur_row_plain, table_row_plain, geometric_mean_row3_plain};
+  return k;
+}
 
-const Kernels& kernels() {
+const Kernels& best() {
   static const Kernels k = [] {
-    Kernels r;
+    Kernels r = plain();
 #if HARMONAV_ROWS_AVX2
-    if (__builtin_cpu_supports("avx2")) {
-      r.grey = grey_avx2;
-      r.blur_columns = blur_columns_avx2;
-      r.blur_row = blur_row_avx2;
-      r.table_row = table_row_avx2;
-      r.geometric_mean_row3 = geometric_mean_row3_avx2;
-    }
+    if (__builtin_cpu_supports("avx2"))
+      r = Kernels{grey_avx2, blur_columns_avx2, blur_row_avx2, table_row_avx2, geometric_mean_row3_avx2};
 #endif
     return r;
   }();
   return k;
 }
 
-}  // namespace
-
-void grey(const std::uint8_t* bgr, std::uint8_t* out, int cols) { kernels().grey(bgr, out, cols); }
+void grey(const std::uint8_t* bgr, std::uint8_t* out, int cols) { best().grey(bgr, out, cols); }
 
 void blur_columns(const std::uint8_t* const* g, int kernel, std::uint16_t* v, int cols) {
-  kernels().blur_columns(g, kernel, v, cols);
+  best().blur_columns(g, kernel, v, cols);
 }
 
 void blur_row(const std::uint16_t* v, int kernel, std::uint8_t* out, int cols) {
-  kernels().blur_row(v, kernel, out, cols);
+  best().blur_row(v, kernel, out, cols);
 }
 
 void table_row(const std::uint8_t* in, const float* table, float* out, int cols) {
-  kernels().table_row(in, table, out, cols);
+  best().table_row(in, table, out, cols);
 }
 
 void geometric_mean_row3(const float* above, const float* here, const float* below, int cols, float* work,
                          std::uint8_t* out, int (*hist)[256]) {
-  kernels().geometric_mean_row3(above, here, below, cols, work, out, hist);
+  best().geometric_mean_row3(above, here, below, cols, work, out, hist);
 }
 
 }  // namespace harmonav::vision::rows

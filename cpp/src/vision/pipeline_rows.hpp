@@ -38,4 +38,16 @@ void table_row(const std::uint8_t* in, const float* table, float* out, int cols)
 void geometric_mean_row3(const float* above, const float* here, const float* below, int cols, float* work,
                          std::uint8_t* out, int (*hist)[256]);
 
+//! The versions of the row functions above: plain() always, best() the one chosen for this CPU
+//! (the functions above call best()); a test checks that both give the same values.
+struct Kernels {
+  void (*grey)(const std::uint8_t*, std::uint8_t*, int);
+  void (*blur_columns)(const std::uint8_t* const*, int, std::uint16_t*, int);
+  void (*blur_row)(const std::uint16_t*, int, std::uint8_t*, int);
+  void (*table_row)(const std::uint8_t*, const float*, float*, int);
+  void (*geometric_mean_row3)(const float*, const float*, const float*, int, float*, std::uint8_t*, int (*)[256]);
+};
+const Kernels& plain();
+const Kernels& best();
+
 }  // namespace harmonav::vision::rows
