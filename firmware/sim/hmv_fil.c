@@ -72,6 +72,7 @@ static int servo_on;
 static uint64_t sim_us;
 static int master = -1;
 static volatile sig_atomic_t stop_flag;
+static volatile sig_atomic_t reset_flag;
 
 /* ---- board.h for the bench ---------------------------------------------- */
 void board_servo_power(uint8_t on) { servo_on = on; }
@@ -92,6 +93,20 @@ void board_reset_encoders(void)
     enc_reset(&enc_right);
 }
 uint8_t board_usb_configured(void) { return 0; }
+uint32_t board_now(void) { return (uint32_t)(sim_us * 3u); }
+/* The wheel model takes a new pulse width at once: the next pulse is now. */
+uint32_t board_next_pulse(uint8_t wheel)
+{
+    (void)wheel;
+    return board_now();
+}
+uint16_t board_rx_overflows(uint8_t link)
+{
+    (void)link;
+    return 0; /* the pty holds what the bench has not read */
+}
+static uint16_t boot_id;
+uint16_t board_boot_id(void) { return boot_id; }
 
 /* ---- wheel and encoder model -------------------------------------------- */
 static double target_rps(const wheel_t *w)
@@ -123,11 +138,42 @@ static void wheel_step(wheel_t *w, enc_chan_t *e, double dt)
     }
 }
 
+/* ---- boot ------------------------------------------------------------------ */
+/* A new boot identifier at every start of the firmware (a start of the bench,
+ * or a reset by SIGUSR1), the firmware's state at its reset values. */
+static void boot(app_link_t *link, uint8_t cause)
+{
+    uint16_t previous = boot_id;
+    struct timespec ts;
+    clock_gettime(CLOCK_REALTIME, &ts);
+    do {
+        boot_id = (uint16_t)(((uint32_t)ts.tv_nsec ^ (uint32_t)ts.tv_sec ^ ((uint32_t)getpid() << 7)) & 0xFFFFu);
+        FILE *ur = fopen("/dev/urandom", "rb");
+        if (ur) {
+            uint16_t r;
+            if (fread(&r, sizeof r, 1, ur) == 1) boot_id ^= r;
+            fclose(ur);
+        }
+        ts.tv_nsec++;
+    } while (boot_id == previous);
+    sim_us = 0; /* the base's clock restarts */
+    app_init(cause, HMV_TRANSPORT_UART);
+    app_link_init(link, 0);
+}
+
 /* ---- pty ------------------------------------------------------------------ */
 static void on_signal(int s)
 {
     (void)s;
     stop_flag = 1;
+}
+
+/* SIGUSR1: the base resets (as at a brown-out): the firmware starts again on
+ * the same pty with a new boot identifier, counters at 0, servo power off. */
+static void on_reset(int s)
+{
+    (void)s;
+    reset_flag = 1;
 }
 
 static double now_s(void)
@@ -269,31 +315,33 @@ int main(int argc, char **argv)
     sa.sa_handler = on_signal;
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
+    sa.sa_handler = on_reset;
+    sigaction(SIGUSR1, &sa, NULL);
     signal(SIGPIPE, SIG_IGN);
 
     app_link_t link;
-    app_init(HMV_RESET_POWER_ON, HMV_TRANSPORT_UART);
-    app_link_init(&link, 0);
+    boot(&link, HMV_RESET_POWER_ON);
 
     const uint64_t step_us = 1000;            /* model step: 1 ms simulated */
-    const uint64_t frame_us = SERVO_FRAME_US; /* firmware tick: 20 ms */
-    uint64_t next_frame = frame_us;
     uint64_t next_log = 0;
     int connected = 0;
     double t0 = now_s();
 
     while (!stop_flag) {
+        if (reset_flag) {
+            reset_flag = 0;
+            boot(&link, HMV_RESET_MCLR);
+            t0 = now_s();
+            next_log = 0;
+        }
         /* Simulated time that should have elapsed by now. */
         uint64_t target = (uint64_t)((now_s() - t0) * P.speedup * 1e6);
         while (sim_us + step_us <= target) {
             sim_us += step_us;
             wheel_step(&wl, &enc_left, step_us * 1e-6);
             wheel_step(&wr, &enc_right, step_us * 1e-6);
-            if (sim_us >= next_frame) {
-                next_frame += frame_us;
-                app_tick(SERVO_FRAME_MS);
-                app_link_tick(&link, SERVO_FRAME_MS);
-            }
+            app_poll();
+            app_link_idle(&link);
             if (log && sim_us >= next_log) {
                 next_log += (uint64_t)(P.log_period_ms * 1000.0);
                 double c = 2.0 * M_PI * P.wheel_radius;
@@ -329,7 +377,7 @@ int main(int argc, char **argv)
             uint8_t buf[256];
             ssize_t n = read(master, buf, sizeof buf);
             if (n > 0) {
-                for (ssize_t i = 0; i < n; i++) app_link_rx(&link, buf[i]);
+                for (ssize_t i = 0; i < n; i++) app_link_rx(&link, buf[i], board_now());
             } else if (n < 0 && errno == EIO) {
                 if (connected && !P.stay) break;
             }

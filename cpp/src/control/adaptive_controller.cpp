@@ -4,34 +4,26 @@
 #include <cmath>
 
 #include "harmonav/error.hpp"
+#include "harmonav/json.hpp"
+#include "harmonav/names.hpp"
 
 namespace harmonav::control {
 
-std::string to_string(Signal s) {
-  switch (s) {
-    case Signal::state:
-      return "state";
-    case Signal::error:
-      return "error";
-    case Signal::reference:
-      return "reference";
-  }
-  return "?";
-}
+namespace {
+constexpr NameTable<Signal, 3> signal_names{
+    {{{Signal::state, "state"}, {Signal::error, "error"}, {Signal::reference, "reference"}}}};
+constexpr NameTable<AdaptationMode, 2> adaptation_mode_names{
+    {{{AdaptationMode::per_step, "per_step"}, {AdaptationMode::continuous, "continuous"}}}};
+}  // namespace
 
-Signal signal_from_string(const std::string& name) {
-  if (name == "state") return Signal::state;
-  if (name == "error") return Signal::error;
-  if (name == "reference") return Signal::reference;
-  throw ConfigError("signal", "unknown signal '" + name + "' (expected state, error or reference)");
-}
+std::string to_string(Signal v) { return signal_names.name(v); }
 
-std::string to_string(AdaptationMode m) { return m == AdaptationMode::per_step ? "per_step" : "continuous"; }
+Signal signal_from_string(const std::string& name) { return signal_names.parse(name, "signal", "signal"); }
+
+std::string to_string(AdaptationMode v) { return adaptation_mode_names.name(v); }
 
 AdaptationMode adaptation_mode_from_string(const std::string& name) {
-  if (name == "per_step") return AdaptationMode::per_step;
-  if (name == "continuous") return AdaptationMode::continuous;
-  throw ConfigError("mode", "unknown adaptation mode '" + name + "' (expected per_step or continuous)");
+  return adaptation_mode_names.parse(name, "mode", "adaptation mode");
 }
 
 void AdaptationParams::validate() const {
@@ -74,10 +66,8 @@ AdaptiveFuzzyController::AdaptiveFuzzyController(fuzzy::TSSystem fuzzy, ErrorDyn
   ws_ = make_workspace();
 }
 
-void AdaptiveFuzzyController::set_metadata(std::string json_object) {
-  const auto first = json_object.find_first_not_of(" \t\r\n");
-  require(first != std::string::npos && json_object[first] == '{', "metadata", "must be a JSON object");
-  metadata_ = std::move(json_object);
+void AdaptiveFuzzyController::set_metadata(const std::string& json_object) {
+  metadata_ = json::canonical_object(json_object, "metadata");
 }
 
 AdaptiveFuzzyController AdaptiveFuzzyController::with_adaptation(AdaptationParams p) const {
@@ -170,7 +160,8 @@ bool AdaptiveFuzzyController::operator==(const AdaptiveFuzzyController& o) const
          adaptation_.gain == o.adaptation_.gain && adaptation_.mode == o.adaptation_.mode &&
          adaptation_.theta_bound == o.adaptation_.theta_bound && supervisory_.enabled == o.supervisory_.enabled &&
          supervisory_.v_bar == o.supervisory_.v_bar && supervisory_.f_upper == o.supervisory_.f_upper &&
-         supervisory_.b_lower == o.supervisory_.b_lower && fuzzy_enabled_ == o.fuzzy_enabled_ && name_ == o.name_;
+         supervisory_.b_lower == o.supervisory_.b_lower && fuzzy_enabled_ == o.fuzzy_enabled_ && name_ == o.name_ &&
+         theta_ == o.theta_ && metadata_ == o.metadata_;
 }
 
 double ideal_control(double f, double b, const double* r, const double* e, const Eigen::VectorXd& k) noexcept {

@@ -4,9 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
-#include <nlohmann/json.hpp>
 
 #include "harmonav/error.hpp"
+#include "harmonav/json.hpp"
+#include "harmonav/names.hpp"
 
 namespace harmonav::design {
 
@@ -78,24 +79,14 @@ class Lease {
 
 }  // namespace
 
-std::string to_string(Strategy s) {
-  switch (s) {
-    case Strategy::ba:
-      return "ba";
-    case Strategy::con:
-      return "con";
-    case Strategy::pref:
-      return "pref";
-  }
-  return "?";
-}
+namespace {
+constexpr NameTable<Strategy, 3> strategy_names{
+    {{{Strategy::ba, "ba"}, {Strategy::con, "con"}, {Strategy::pref, "pref"}}}};
+}  // namespace
 
-Strategy strategy_from_string(const std::string& name) {
-  if (name == "ba") return Strategy::ba;
-  if (name == "con") return Strategy::con;
-  if (name == "pref") return Strategy::pref;
-  throw ConfigError("strategy", "unknown strategy '" + name + "' (expected ba, con or pref)");
-}
+std::string to_string(Strategy v) { return strategy_names.name(v); }
+
+Strategy strategy_from_string(const std::string& name) { return strategy_names.parse(name, "strategy", "strategy"); }
 
 ControllerDesignProblem::ControllerDesignProblem(control::AdaptiveFuzzyController base, sim::Plant plant,
                                                  std::vector<TrainingCase> cases, HarmonyEncoding encoding,
@@ -285,8 +276,7 @@ DesignResult design_controller(const ControllerDesignProblem& problem, const opt
   out.active_rules = ctrl.fuzzy().active_rule_count();
   out.simulations = problem.simulations() - before;
 
-  nlohmann::json meta = nlohmann::json::parse(problem.base().metadata(), nullptr, false);
-  if (!meta.is_object()) meta = nlohmann::json::object();
+  nlohmann::json meta = json::parse_object(problem.base().metadata(), "metadata");
   nlohmann::json d;
   d["optimizer"] = optimizer.name();
   d["strategy"] = to_string(problem.strategy());

@@ -1,25 +1,17 @@
-// harmonav::nav: the navigation loop.
+// harmonav::nav: the navigation loop on the simulator.
 #include "harmonav/nav/navigator.hpp"
 
-#include "harmonav/nav/pilot.hpp"
-
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 
 #include "harmonav/error.hpp"
-#include "harmonav/sim/unicycle.hpp"
+#include "harmonav/nav/pilot.hpp"
+#include "harmonav/nav/simulated_platform.hpp"
 
 namespace harmonav::nav {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}  // namespace
-
-std::string to_string(PlannerKind k) { return k == PlannerKind::image ? "image" : "floor_map"; }
 std::string to_string(Feedback f) { return f == Feedback::odometry ? "odometry" : "true_pose"; }
-std::string to_string(TurnMode m) { return m == TurnMode::settle ? "settle" : "held"; }
 std::string to_string(Outcome o) {
   switch (o) {
     case Outcome::reached_goal:
@@ -38,18 +30,6 @@ std::string to_string(Outcome o) {
   return "?";
 }
 
-PlannerKind planner_kind_from_string(const std::string& name) {
-  if (name == "image") return PlannerKind::image;
-  if (name == "floor_map") return PlannerKind::floor_map;
-  throw ConfigError("planner", "expected image or floor_map, got '" + name + "'");
-}
-
-TurnMode turn_mode_from_string(const std::string& name) {
-  if (name == "settle") return TurnMode::settle;
-  if (name == "held") return TurnMode::held;
-  throw ConfigError("turns", "expected settle or held, got '" + name + "'");
-}
-
 Feedback feedback_from_string(const std::string& name) {
   if (name == "odometry") return Feedback::odometry;
   if (name == "true_pose") return Feedback::true_pose;
@@ -60,34 +40,25 @@ void NavParams::validate() const {
   require_positive(dt, "dt");
   require(substeps >= 1 && substeps <= 1000, "substeps", "must lie in [1, 1000], got " + std::to_string(substeps));
   require_positive(speed, "speed");
-  require_in_range(track_fraction, 1e-3, 1.0, "track_fraction");
-  require_positive(horizon, "horizon");
   require_positive(time_limit, "time_limit");
-  require_positive(no_path_timeout, "no_path_timeout");
   if (!(stall_time >= 0.0) || !std::isfinite(stall_time))
     throw ConfigError("stall_time", "must be >= 0 (0: off), got " + detail::to_text(stall_time));
   require_positive(stall_progress, "stall_progress");
-  require_in_range(scan_turn, 0.05, kPi, "scan_turn");
-  require_in_range(look_turn, 0.05, kPi, "look_turn");
-  require_positive(spin_speed, "spin_speed");
   require_positive(robot_radius, "robot_radius");
-  require_non_negative(inflation_margin, "inflation_margin");
-  require_non_negative(look_time, "look_time");
   require_non_negative(score_speed, "score_speed");
-  require(record_frames_every >= 0, "record_frames_every", "must be >= 0");
-  require_non_negative(max_tracking_error, "max_tracking_error");
-  require_non_negative(corridor, "corridor");
-  require_non_negative(guard_margin, "guard_margin");
   require_positive(min_auto_speed, "min_auto_speed");
 }
 
 void NavConfig::validate() const {
   loop.validate();
+  look.validate();
   pipeline.validate();
-  vision::PlannerParams p = planner;
-  p.half_width = loop.robot_radius;
-  p.validate();
   map.validate();
+  PlanParams p = plan;
+  p.image.half_width = loop.robot_radius;
+  p.validate();
+  guard.validate();
+  track.validate();
   render.validate();
   wheels.validate();
   odometry.validate();
@@ -115,91 +86,10 @@ Navigator::Navigator(World world, control::ControllerPair controllers,
   }
 }
 
-namespace {
-
-//! The simulated robot: a world, the rendered camera, the unicycle of eq. 1 with
-//! its wheels held over each step, and encoders counting whole pulses.
-class SimulatedPlatform final : public Platform {
- public:
-  SimulatedPlatform(const World& world, std::shared_ptr<const vision::CameraModel> camera, const NavConfig& config)
-      : world_(world),
-        renderer_(std::move(camera), config.render),
-        encoders_(config.odometry.distance_per_pulse(), config.encoders),
-        wheel_base_(config.wheels.wheel_base),
-        radius_(config.loop.robot_radius),
-        substeps_(config.loop.substeps),
-        pose_(world.start) {
-    min_clearance_ = world_.clearance({pose_.x, pose_.y}, 0.0) - radius_;
-  }
-
-  bool capture(cv::Mat& frame, std::string& error, Outcome& outcome) override {
-    if (renderer_.render(world_, pose_, t_, frame)) return true;
-    error = "the camera could not render the pose";
-    outcome = Outcome::error;
-    return false;
-  }
-
-  DriveResult drive(const robot::WheelSpeeds& ws, double dt, StepRecord& rec) override {
-    DriveResult d;
-    const robot::BodyVelocity bv = robot::body_velocity(ws, wheel_base_);
-    const double h = dt / substeps_;
-    for (int s = 0; s < substeps_; ++s) {
-      const sim::Pose next = sim::unicycle_step(pose_, bv.v, bv.omega, h);  // eq. (1)
-      path_length_ += std::hypot(next.x - pose_.x, next.y - pose_.y);
-      pose_ = next;
-      const double ts = t_ + (s + 1) * h;
-      const double c = world_.clearance({pose_.x, pose_.y}, ts) - radius_;
-      min_clearance_ = std::min(min_clearance_, c);
-      rec.clearance = c;
-      if (c < 0.0) {
-        collided_with_ = world_.nearest({pose_.x, pose_.y}, ts);
-        t_ = ts;
-        rec.pose = pose_;
-        d.ok = false;
-        d.outcome = Outcome::collision;
-        d.message = "collision with obstacle " + std::to_string(collided_with_);
-        return d;
-      }
-    }
-    t_ += dt;
-    encoders_.advance(ws.left * dt, ws.right * dt, d.dp_left, d.dp_right);
-    rec.pose = pose_;
-    return d;
-  }
-
-  double time() const override { return t_; }
-  void wait(double seconds) override { t_ += seconds; }
-  std::optional<sim::Pose> true_pose() const override { return pose_; }
-  void annotate(NavResult& res) const override {
-    res.path_length = path_length_;
-    res.min_clearance = min_clearance_;
-    res.collided_with = collided_with_;
-  }
-
- private:
-  const World& world_;
-  Renderer renderer_;
-  robot::Encoders encoders_;
-  double wheel_base_, radius_;
-  int substeps_;
-  sim::Pose pose_;
-  double t_{0.0};
-  double path_length_{0.0};
-  double min_clearance_{0.0};
-  int collided_with_{-1};
-};
-
-}  // namespace
-
 NavResult Navigator::run() noexcept {
   try {
     SimulatedPlatform platform(world_, camera_, config_);
-    Mission mission;
-    mission.start = world_.start;
-    mission.goal = world_.goal;
-    mission.goal_tolerance = world_.goal_tolerance;
-    mission.optimal_length = std::isfinite(world_.reference_path_length) ? world_.reference_path_length : 0.0;
-    return pilot_->run(platform, mission);
+    return pilot_->run(platform, world_mission(world_));
   } catch (const std::exception& e) {
     NavResult res;
     res.outcome = Outcome::error;

@@ -206,6 +206,10 @@ class ReferenceTable:
     """
     def __init__(self, *, reference: Reference, order: typing.SupportsInt | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, steps: typing.SupportsInt | typing.SupportsIndex, points_per_step: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
         ...
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     def matrix(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         ...
     @property
@@ -272,6 +276,10 @@ class Traces:
     """
     Signals at the sampling instants (numpy views, no copies)
     """
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
     @property
     def e(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         ...
@@ -328,8 +336,10 @@ class SimulationResult:
         singletons at the end
         """
     @property
-    def traces(self) -> typing.Any:
-        ...
+    def traces(self) -> Traces | None:
+        """
+        the signals at every sampling instant when the simulation ran with record=True, else None
+        """
 class Pose:
     """
     Robot pose: midpoint of the drive wheels and heading (eq. 1)
@@ -361,7 +371,20 @@ def make_reference_table(controller: harmonav._core.control.AdaptiveFuzzyControl
 @typing.overload
 def simulate(controller: harmonav._core.control.AdaptiveFuzzyController, plant: Plant, reference: Reference, options: SimulationOptions = ...) -> SimulationResult:
     """
-    Algorithm 1: simulate the controller on the plant and return the IAE (eq. 11)
+    Algorithm 1: simulates the controller on the plant tracking the reference; returns the IAE (eq. 11).
+    
+    Args:
+        controller: the adaptive fuzzy controller; it is copied, so its own theta is not adapted.
+        plant: the plant of eq. 1 (Plant.integrator(), Plant.linear(...), ...), integrated by RK4.
+        reference: r_m(t) and its derivatives (Reference.sine(...), Reference.table(...), ...), or a
+            ReferenceTable sampled beforehand by make_reference_table.
+        options: PST (t_final), the sampling time dt, RK4 substeps, q0, and record=True to keep Traces.
+    
+    Returns:
+        SimulationResult: the IAE, whether the run diverged, the final theta and, with record=True,
+        the traces.
+    
+    Releases the GIL: simulations in threads run in parallel.
     """
 @typing.overload
 def simulate(controller: harmonav._core.control.AdaptiveFuzzyController, plant: Plant, reference: ReferenceTable, options: SimulationOptions = ...) -> SimulationResult:

@@ -19,10 +19,16 @@ from pathlib import Path
 
 from .. import ConfigError
 from .._core.nav import (
+    CallAnswer,
+    DriveResult,
     Feedback,
     FloorMap,
     FloorMapParams,
     FloorStyle,
+    GridPlanner,
+    GridPlannerParams,
+    GuardParams,
+    LookParams,
     LookRecord,
     Motion,
     MotionKind,
@@ -34,9 +40,14 @@ from .._core.nav import (
     Outcome,
     PairSettings,
     PlannerKind,
+    PlanParams,
+    PlatformCall,
     Renderer,
     RenderParams,
     Shape,
+    SimulatedPlatform,
+    SteppedPilot,
+    TrackParams,
     TurnMode,
     World,
     apply_pair_settings,
@@ -47,15 +58,22 @@ from .._core.nav import (
     save_world,
     settings_from_metadata,
     world_from_json,
+    world_mission,
     world_to_json,
 )
 
 __all__ = [
     "BARN_ROBOT_WIDTH",
+    "CallAnswer",
+    "DriveResult",
     "Feedback",
     "FloorMap",
     "FloorMapParams",
     "FloorStyle",
+    "GridPlanner",
+    "GridPlannerParams",
+    "GuardParams",
+    "LookParams",
     "LookRecord",
     "Motion",
     "MotionKind",
@@ -66,10 +84,15 @@ __all__ = [
     "Obstacle",
     "Outcome",
     "PairSettings",
+    "PlanParams",
     "PlannerKind",
+    "PlatformCall",
     "RenderParams",
     "Renderer",
     "Shape",
+    "SimulatedPlatform",
+    "SteppedPilot",
+    "TrackParams",
     "TurnMode",
     "World",
     "apply_pair_settings",
@@ -89,6 +112,7 @@ __all__ = [
     "settings_from_metadata",
     "settings_note",
     "world_from_json",
+    "world_mission",
     "world_to_json",
 ]
 
@@ -190,10 +214,10 @@ def default_config(
     if not (robot_width > 0 and math.isfinite(robot_width)):
         raise ConfigError(f"robot_width: must be > 0, got {robot_width}")
     config = base_config(robot_width)  # the C++ defaults (nav::default_config)
-    config.loop.planner = PlannerKind.__members__[planner]
+    config.plan.kind = PlannerKind.__members__[planner]
     config.loop.feedback = Feedback.__members__[feedback]
     if controllers is not None:
-        apply_pair_settings(controllers, config.loop)
+        apply_pair_settings(controllers, config)
     return config
 
 
