@@ -98,11 +98,12 @@ int main(int argc, char** argv) {
     Eigen::VectorXd out(batch);
     for (const auto strategy : {design::Strategy::ba, design::Strategy::con, design::Strategy::pref}) {
       const design::ControllerDesignProblem problem(base, sim::Plant::integrator(), cases, enc, strategy);
-      const double t = best_of(2000, [&] {
-                         W = Z;
-                         problem.evaluate(W, out);
-                         g_sink = out[0];
-                       }) /
+      const double t = best_of(2000,
+                               [&] {
+                                 W = Z;
+                                 problem.evaluate(W, out);
+                                 g_sink = out[0];
+                               }) /
                        batch;
       std::printf("  %-8s %-4s evaluate(), per candidate             %6.2f us\n", design::to_string(structure).c_str(),
                   design::to_string(strategy).c_str(), t * 1e6);
@@ -126,8 +127,8 @@ int main(int argc, char** argv) {
         sum += sim::simulate_into(ws, ctrl, sim::Plant::integrator(), tables[k], cases[k].options).iae;
       g_sink = sum;
     });
-    std::printf("  %-8s      decode_into                               %6.2f us\n", design::to_string(structure).c_str(),
-                t_decode * 1e6);
+    std::printf("  %-8s      decode_into                               %6.2f us\n",
+                design::to_string(structure).c_str(), t_decode * 1e6);
     std::printf("  %-8s      %zu simulations (simulate_into, tables)      %6.2f us (%.1f ns per step)\n",
                 design::to_string(structure).c_str(), cases.size(), t_sims * 1e6, t_sims / pst * 1e9);
   }

@@ -24,6 +24,7 @@ import os
 import platform
 import subprocess
 import time
+from functools import partial
 
 import cv2
 import numpy as np
@@ -88,7 +89,9 @@ def plain_peer(params: vision.PipelineParams):
 
 def machine() -> str:
     out = subprocess.run(["lscpu"], capture_output=True, text=True, check=False).stdout
-    model = next((line.split(":", 1)[1].strip() for line in out.splitlines() if line.startswith("Model name")), "")
+    model = next(
+        (line.split(":", 1)[1].strip() for line in out.splitlines() if line.startswith("Model name")), ""
+    )
     load = os.getloadavg()[0]
     return (
         f"{os.cpu_count()} cores, {model or platform.processor()}, load {load:.1f}, "
@@ -110,7 +113,10 @@ def main() -> None:
     for width, height in ((640, 480), (320, 240)):
         cam = nav.default_camera(width=width, height=height)
         renderer = nav.Renderer(cam)
-        for name, world in (("barn 7", nav.barn_world(7)), ("environment_1", nav.example_world("environment_1"))):
+        for name, world in (
+            ("barn 7", nav.barn_world(7)),
+            ("environment_1", nav.example_world("environment_1")),
+        ):
             frame = renderer.render(world, world.start, 0.0)
             pipeline = vision.Pipeline(params)
             best, plain = BestPeer(frame.shape, params), plain_peer(params)
@@ -118,7 +124,9 @@ def main() -> None:
             differ = int(np.count_nonzero(ours != best(frame)))
             assert np.array_equal(best(frame), plain(frame))
             t_ours, t_best, t_plain = rounds_of(
-                [lambda: pipeline.run(frame), lambda: best(frame), lambda: plain(frame)], args.frames, args.rounds
+                [partial(pipeline.run, frame), partial(best, frame), partial(plain, frame)],
+                args.frames,
+                args.rounds,
             )
             print(
                 f"| {name}, {width} x {height} | {t_ours:.3f} | {t_best:.3f} | {t_best / t_ours:.2f} "

@@ -126,7 +126,8 @@ TEST(Allocation, ADesignsCandidateEvaluationsAllocateNothing) {
         design::EncodingParams ep;
         ep.structure = structure;
         const design::HarmonyEncoding enc(base.inputs(), ep);
-        const design::ControllerDesignProblem problem(base, sim::Plant::integrator(), training_cases(dt), enc, strategy);
+        const design::ControllerDesignProblem problem(base, sim::Plant::integrator(), training_cases(dt), enc,
+                                                      strategy);
         Eigen::MatrixXd Z = random_harmonies(enc, 8, 5);
         Eigen::VectorXd out(8);
         problem.evaluate(Z, out);  // the first batch makes the thread's workspace

@@ -360,8 +360,8 @@ namespace {
 AdaptiveFuzzyController random_axis_controller(Rng& rng, int inputs, bool adapt, bool supervise, double theta_bound) {
   std::vector<fuzzy::Partition> parts;
   std::vector<control::InputSource> sources;
-  const control::InputSource choices[] = {{Signal::error, 0}, {Signal::reference, 1}, {Signal::state, 0},
-                                          {Signal::reference, 0}};
+  const control::InputSource choices[] = {
+      {Signal::error, 0}, {Signal::reference, 1}, {Signal::state, 0}, {Signal::reference, 0}};
   long rules = 1;
   for (int i = 0; i < inputs; ++i) {
     const int inner = 1 + static_cast<int>(rng.uniform(0.0, 4.0));
@@ -406,19 +406,19 @@ TEST(Simulation, TheAxisLoopGivesTheGeneralLoopsResultsToTheBit) {
   // traced run takes the general loop. Both must give the same IAE, steps and theta, bit for
   // bit, over random controllers, plants, references and settings.
   Rng rng(2024);
-  const Reference refs[] = {Reference::multisine({0.8, 0.3}, {0.07, 0.41}, {0.2, 1.0}, 0.1),
-                            Reference::samples((Eigen::VectorXd(5) << 0, 10, 20, 35, 60).finished(),
-                                               (Eigen::VectorXd(5) << 0.0, 0.5, -0.4, 1.5, 1.2).finished(),
-                                               Interpolation::linear),
-                            Reference::polynomial({0.2, 0.03, -0.0004})};
+  const Reference refs[] = {
+      Reference::multisine({0.8, 0.3}, {0.07, 0.41}, {0.2, 1.0}, 0.1),
+      Reference::samples((Eigen::VectorXd(5) << 0, 10, 20, 35, 60).finished(),
+                         (Eigen::VectorXd(5) << 0.0, 0.5, -0.4, 1.5, 1.2).finished(), Interpolation::linear),
+      Reference::polynomial({0.2, 0.03, -0.0004})};
   int runs = 0, diverged = 0, supervised = 0;
   for (int trial = 0; trial < 120; ++trial) {
     const int inputs = 1 + trial % 2;
     const bool adapt = trial % 3 != 0, supervise = trial % 4 != 1;
     const double bound = trial % 5 == 0 ? std::numeric_limits<double>::infinity() : rng.uniform(0.3, 2.0);
     const AdaptiveFuzzyController c = random_axis_controller(rng, inputs, adapt, supervise, bound);
-    const Plant plants[] = {Plant::integrator(), Plant::linear(Eigen::VectorXd::Constant(1, rng.uniform(-0.5, 0.3)),
-                                                               rng.uniform(0.5, 2.0))};
+    const Plant plants[] = {Plant::integrator(),
+                            Plant::linear(Eigen::VectorXd::Constant(1, rng.uniform(-0.5, 0.3)), rng.uniform(0.5, 2.0))};
     for (const Plant& plant : plants)
       for (const Reference& ref : refs) {
         SimulationOptions o;
@@ -507,8 +507,8 @@ TEST(Simulation, WorkspaceRunsAgreeWithSimulateAndStartFromGivenSingletons) {
     for (int l = 0; l < ws.rule_count(); ++l) EXPECT_EQ(ws.theta()[l], r.theta[l]);
     // starting from other singletons is the controller with those singletons
     const Eigen::VectorXd theta0 = Eigen::VectorXd::Constant(c.fuzzy().rule_count(), -0.2);
-    const SimulationSummary s0 = simulate_into(ws, c, Plant::integrator(), make_reference_table(c, ref, o), o,
-                                               theta0.data());
+    const SimulationSummary s0 =
+        simulate_into(ws, c, Plant::integrator(), make_reference_table(c, ref, o), o, theta0.data());
     EXPECT_EQ(s0.iae, simulate(c.with_singletons(theta0), Plant::integrator(), ref, o).iae);
   }
 }

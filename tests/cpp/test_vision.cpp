@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <vector>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "harmonav/error.hpp"
 #include "harmonav/vision/camera.hpp"
@@ -82,7 +82,8 @@ TEST(Pipeline, LinearContrastTable) {
   EXPECT_EQ(lut.at<std::uint8_t>(140), 146);
 }
 
-// ------------------------------------------------------------------ the stages against OpenCV, the one-pass path against the stages
+// ------------------------------------------------------------------ the stages against OpenCV, the one-pass path
+// against the stages
 
 namespace {
 
@@ -114,7 +115,8 @@ cv::Mat geometric_mean_by_hand(const cv::Mat& grey) {
       float v[3];
       for (int k = 0; k < 3; ++k) {
         const int cc = reflect(c + k - 1, cols);
-        v[k] = logs.at<float>(reflect(r - 1, rows), cc) + logs.at<float>(r, cc) + logs.at<float>(reflect(r + 1, rows), cc);
+        v[k] =
+            logs.at<float>(reflect(r - 1, rows), cc) + logs.at<float>(r, cc) + logs.at<float>(reflect(r + 1, rows), cc);
       }
       mean.at<float>(r, c) = (v[0] + v[1] + v[2]) * (1.0f / 9.0f);
     }
@@ -207,8 +209,8 @@ TEST(Pipeline, TheOnePassPathGivesTheStagesImages) {
       PipelineStages st;
       ASSERT_EQ(fused.run(images[i], binary), PipelineStatus::ok);
       ASSERT_EQ(stages.run(images[i], st), PipelineStatus::ok);
-      EXPECT_TRUE(same(binary, st.binary)) << "settings " << p << ", image " << i << " (" << images[i].rows << " x "
-                                           << images[i].cols << ")";
+      EXPECT_TRUE(same(binary, st.binary))
+          << "settings " << p << ", image " << i << " (" << images[i].rows << " x " << images[i].cols << ")";
       EXPECT_EQ(fused.last_free_side(), st.free_side);
     }
   }

@@ -177,8 +177,8 @@ double ControllerDesignProblem::training_iae(const control::AdaptiveFuzzyControl
   return total;
 }
 
-ControllerDesignProblem::Outcome ControllerDesignProblem::evaluate_in(Workspace& ws, const double* z,
-                                                                      Strategy strategy, double* theta_out) const {
+ControllerDesignProblem::Outcome ControllerDesignProblem::evaluate_in(Workspace& ws, const double* z, Strategy strategy,
+                                                                      double* theta_out) const {
   Outcome o{0.0, kNaN, kNaN, false, 0};
   encoding_.decode_into(z, ws.system);
   if (strategy == Strategy::ba || strategy == Strategy::pref) {

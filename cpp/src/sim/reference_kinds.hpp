@@ -56,8 +56,8 @@ inline Eigen::Index sample_segment(const Eigen::VectorXd& t, double x) {
 
 //! Throws the error of a reference that is not finite at t (derivative d).
 [[noreturn]] inline void reference_not_finite(double t, int d) {
-  throw ConfigError("reference", "is not finite at t = " + harmonav::detail::to_text(t) + " (derivative " +
-                                     std::to_string(d) + ")");
+  throw ConfigError("reference",
+                    "is not finite at t = " + harmonav::detail::to_text(t) + " (derivative " + std::to_string(d) + ")");
 }
 
 //! Checks one row of r_m^(0..nd) at t.

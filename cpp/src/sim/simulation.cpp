@@ -255,10 +255,10 @@ struct AxisInput {
   int signal{0};      // Signal: 0 state q, 1 error e, 2 reference r_m^(derivative)
   int derivative{0};  // for the reference: 0 or 1
   double gain{1.0};
-  int last{1};              // index of the last present peak
-  int top{0};               // rule offset of the last MF (saturated above)
-  const double* peak{};     // present peaks
-  const double* inv_gap{};  // 1 / gaps between them
+  int last{1};                 // index of the last present peak
+  int top{0};                  // rule offset of the last MF (saturated above)
+  const double* peak{};        // present peaks
+  const double* inv_gap{};     // 1 / gaps between them
   int index[kAxisMaxPeaks]{};  // rule offsets of the present MFs (MF index * stride)
 };
 
@@ -290,7 +290,8 @@ bool make_axis_kernel(const AdaptiveFuzzyController& c, AxisKernel& kern) {
     a.top = (p.size() - 1) * fz.stride(i);
     a.peak = p.active_peaks().data();
     a.inv_gap = p.inverse_gaps().data();
-    for (int j = 0; j < p.active_count(); ++j) a.index[j] = p.active_indices()[static_cast<std::size_t>(j)] * fz.stride(i);
+    for (int j = 0; j < p.active_count(); ++j)
+      a.index[j] = p.active_indices()[static_cast<std::size_t>(j)] * fz.stride(i);
   }
   kern.output_gain = fz.output_gain();
   kern.p = c.error_dynamics().P()(0, 0);
@@ -486,18 +487,16 @@ void check_table(const AdaptiveFuzzyController& ctrl, const ReferenceTable& ref,
 }
 
 SimulationSummary run_table(SimulationWorkspace& ws, const AdaptiveFuzzyController& ctrl, const Plant& plant,
-                            const ReferenceTable& ref, const SimulationOptions& opt, const double* theta0,
-                            Traces* tr) {
+                            const ReferenceTable& ref, const SimulationOptions& opt, const double* theta0, Traces* tr) {
   check_options(ctrl, plant, opt);
   check_table(ctrl, ref, opt);
   const TableRows rows{ref};
-  return std::visit(
-      [&](const auto& m) { return run(m, ctrl, rows, ref.points_per_step(), opt, ws, theta0, tr); }, plant.model());
+  return std::visit([&](const auto& m) { return run(m, ctrl, rows, ref.points_per_step(), opt, ws, theta0, tr); },
+                    plant.model());
 }
 
 SimulationSummary run_reference(SimulationWorkspace& ws, const AdaptiveFuzzyController& ctrl, const Plant& plant,
-                                const Reference& ref, const SimulationOptions& opt, const double* theta0,
-                                Traces* tr) {
+                                const Reference& ref, const SimulationOptions& opt, const double* theta0, Traces* tr) {
   check_options(ctrl, plant, opt);
   const int pps = points_per_step(ctrl, opt);
   const int order = ctrl.order();
@@ -541,7 +540,8 @@ SimulationResult simulate(const AdaptiveFuzzyController& controller, const Plant
   std::optional<Traces> traces;
   check_options(controller, plant, options);
   if (options.record) traces = make_traces(options.steps(), controller.order(), controller.fuzzy().rule_count());
-  const SimulationSummary s = run_table(ws, controller, plant, reference, options, nullptr, traces ? &*traces : nullptr);
+  const SimulationSummary s =
+      run_table(ws, controller, plant, reference, options, nullptr, traces ? &*traces : nullptr);
   return result_of(s, ws, std::move(traces));
 }
 

@@ -310,7 +310,7 @@ double segment_impl(const cv::Mat& grey, const int (*hist)[256], cv::Mat& binary
     case ThresholdMethod::otsu: {
       double below = 0.0, above = 0.0;
       const double t = hist ? otsu_from_histograms(hist, static_cast<double>(grey.rows) * grey.cols, &below, &above)
-                           : otsu_threshold(grey, &below, &above);
+                            : otsu_threshold(grey, &below, &above);
       // With a single class Otsu splits noise, so the fixed threshold decides instead.
       const bool one_class = !(above - below >= p.min_class_separation);
       if (!one_class) return cv::threshold(grey, binary, t, 255, type);
@@ -347,8 +347,8 @@ Pipeline::Pipeline(PipelineParams params) : params_(params) {
 bool Pipeline::fused() const noexcept {
   const PipelineParams& p = params_;
   return (p.blur_kernel <= 1 || binomial(p.blur_kernel, p.blur_sigma)) &&
-         (p.contrast == ContrastMethod::linear || p.contrast == ContrastMethod::none) &&
-         p.geometric_mean_kernel == 3 && (p.threshold == ThresholdMethod::otsu || p.threshold == ThresholdMethod::fixed);
+         (p.contrast == ContrastMethod::linear || p.contrast == ContrastMethod::none) && p.geometric_mean_kernel == 3 &&
+         (p.threshold == ThresholdMethod::otsu || p.threshold == ThresholdMethod::fixed);
 }
 
 // Steps 2-6 row by row, with the stage functions' rows: each row of grey and of logs (blur, one

@@ -112,16 +112,16 @@ HARMONAV_AVX2 void grey_avx2(const std::uint8_t* in, std::uint8_t* out, int cols
   // pairwise (pmaddwd) with the weights.
   const __m256i bg = _mm256_setr_epi8(0, -1, 1, -1, 3, -1, 4, -1, 6, -1, 7, -1, 9, -1, 10, -1, 0, -1, 1, -1, 3, -1, 4,
                                       -1, 6, -1, 7, -1, 9, -1, 10, -1);
-  const __m256i rr = _mm256_setr_epi8(2, -1, -1, -1, 5, -1, -1, -1, 8, -1, -1, -1, 11, -1, -1, -1, 2, -1, -1, -1, 5,
-                                      -1, -1, -1, 8, -1, -1, -1, 11, -1, -1, -1);
+  const __m256i rr = _mm256_setr_epi8(2, -1, -1, -1, 5, -1, -1, -1, 8, -1, -1, -1, 11, -1, -1, -1, 2, -1, -1, -1, 5, -1,
+                                      -1, -1, 8, -1, -1, -1, 11, -1, -1, -1);
   const __m256i wbg = _mm256_set1_epi32((19235 << 16) | 3735);
   const __m256i wr = _mm256_set1_epi32(9798);
   const __m256i half = _mm256_set1_epi32(16384);
   int c = 0;
   for (; c + 10 <= cols; c += 8) {  // the second lane reads 16 bytes from pixel c + 4
-    const __m256i px = _mm256_inserti128_si256(
-        _mm256_castsi128_si256(_mm_loadu_si128(reinterpret_cast<const __m128i*>(in + 3 * c))),
-        _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + 3 * c + 12)), 1);
+    const __m256i px =
+        _mm256_inserti128_si256(_mm256_castsi128_si256(_mm_loadu_si128(reinterpret_cast<const __m128i*>(in + 3 * c))),
+                                _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + 3 * c + 12)), 1);
     const __m256i sum = _mm256_add_epi32(_mm256_add_epi32(_mm256_madd_epi16(_mm256_shuffle_epi8(px, bg), wbg),
                                                           _mm256_madd_epi16(_mm256_shuffle_epi8(px, rr), wr)),
                                          half);

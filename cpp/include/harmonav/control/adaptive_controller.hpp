@@ -217,8 +217,8 @@ HARMONAV_HOT_INLINE ControlSignal AdaptiveFuzzyController::evaluate_order(const 
   return s;
 }
 
-HARMONAV_HOT_INLINE void AdaptiveFuzzyController::adapt(const ControlSignal& s, const ControllerWorkspace& ws, double scale,
-                                           double* theta) const noexcept {
+HARMONAV_HOT_INLINE void AdaptiveFuzzyController::adapt(const ControlSignal& s, const ControllerWorkspace& ws,
+                                                        double scale, double* theta) const noexcept {
   if (!adaptation_.enabled || !fuzzy_enabled_ || !s.ok) return;
   // eq. (9): theta' = nu e^T p_n xi
   const double factor = scale * adaptation_.gain * s.ep;

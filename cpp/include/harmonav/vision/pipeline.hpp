@@ -124,10 +124,10 @@ class Pipeline {
   PipelineParams params_;
   PipelineStages work_;
   cv::Mat logs_, mean_;
-  float log_table_[256];              // ln(1 + contrast(k)): steps 4 and 5 in one table
-  std::vector<std::uint16_t> sums_;      // the blur's column sums of a row, borders included
+  float log_table_[256];                               // ln(1 + contrast(k)): steps 4 and 5 in one table
+  std::vector<std::uint16_t> sums_;                    // the blur's column sums of a row, borders included
   std::vector<std::uint8_t> grey_rows_, blurred_row_;  // five rows of grey; one blurred
-  std::vector<float> log_rows_, gm_;     // three rows of logs; the window mean's work
+  std::vector<float> log_rows_, gm_;                   // three rows of logs; the window mean's work
   FreeSide last_side_{FreeSide::bright};
 };
 
