@@ -2,6 +2,7 @@
 #include "harmonav/error.hpp"
 #include "harmonav/robot/odometry.hpp"
 #include "harmonav/robot/serial_link.hpp"
+#include "harmonav/robot/servo.hpp"
 #include "harmonav/robot/wheels.hpp"
 #include "params.hpp"
 
@@ -121,6 +122,14 @@ void bind_serial_link(py::module_& m) {
 }  // namespace
 
 void bind_robot(py::module_& m) {
+  ParamsBinder<ServoCalibration>(m, "ServoCalibration",
+                                 "Continuous-rotation RC servo wheels: wheel speed <-> pulse offset from neutral")
+      .field("max_speed", &ServoCalibration::max_speed, "wheel rim speed at saturation_us [m/s]")
+      .field("deadband_us", &ServoCalibration::deadband_us, "|offset| below which the wheel stands [us]")
+      .field("saturation_us", &ServoCalibration::saturation_us, "|offset| from which the wheel turns at max_speed [us]")
+      .done()
+      .def("offset_for", &ServoCalibration::offset_for, py::arg("wheel_speed"), "pulse offset [us] for a speed [m/s]")
+      .def("speed_for", &ServoCalibration::speed_for, py::arg("offset_us"), "wheel speed [m/s] for an offset [us]");
   py::enum_<BeyondNinety>(m, "BeyondNinety", "Algorithm 3 beyond 90 degrees of heading error")
       .value("spin_in_place", BeyondNinety::spin_in_place)
       .value("pivot", BeyondNinety::pivot)

@@ -192,7 +192,7 @@ def test_the_python_reader_has_the_same_rules(tmp_path):
 
 
 def test_the_reference_manifest_goes_through_the_reader(tmp_path):
-    from harmonav.design.references import load_reference_set
+    from harmonav.references import load_reference_set
 
     (tmp_path / "references.json").write_text('{"format": "harmonav.reference_set", "format": "x"}')
     with pytest.raises(ConfigError, match="duplicate key") as err:

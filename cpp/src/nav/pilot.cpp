@@ -5,9 +5,11 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "harmonav/error.hpp"
 #include "harmonav/sim/unicycle.hpp"
+#include "observed_platform.hpp"
 
 namespace harmonav::nav {
 
@@ -243,8 +245,10 @@ class Run {
       const StepCommand cmd = tracker_.step(k, e);
       rec.r_x = cmd.r_x;
       rec.r_y = cmd.r_y;
-      res_.iae_x += std::abs(cmd.r_x - truth.x) * L_.dt;
-      res_.iae_y += std::abs(cmd.r_y - truth.y) * L_.dt;
+      res_.iae_x += std::abs(cmd.r_x - truth.x) * L_.dt;                                   // eq. (11), x axis
+      res_.iae_y += std::abs(cmd.r_y - truth.y) * L_.dt;                                   // eq. (11), y axis
+      res_.iae_distance += std::hypot(cmd.r_x - truth.x, cmd.r_y - truth.y) * L_.dt;       // to the reference point
+      res_.iae_path += distance_to_polyline(tracker_.path(), {truth.x, truth.y}) * L_.dt;  // to the planned path
       rec.u_x = cmd.u_x;
       rec.u_y = cmd.u_y;
       rec.speed = cmd.speed;
@@ -294,8 +298,11 @@ class Run {
 
 }  // namespace
 
-NavResult Pilot::run(Platform& platform, const Mission& mission) const noexcept {
+NavResult Pilot::run(Platform& outer, const Mission& mission, RunObserver* observer) const noexcept {
   NavResult res;
+  std::optional<internal::ObservedPlatform> observed;
+  if (observer) observed.emplace(outer, res, *observer);
+  Platform& platform = observed ? static_cast<Platform&>(*observed) : outer;
   const auto wall0 = std::chrono::steady_clock::now();
   const NavParams& L = config_.loop;
   const Eigen::Vector2d start_xy(mission.start.x, mission.start.y);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <thread>
@@ -60,112 +61,6 @@ bool FrameSource::read(cv::Mat& frame) {
   if (!capture_.read(frame) || frame.empty()) return false;
   ++count_;
   return true;
-}
-
-// ------------------------------------------------------------------ robot file
-
-void RobotSetup::validate() const {
-  servo.validate();
-  link.validate();
-  require_positive(wheel_base, "wheel_base");
-  require_positive(wheel_radius, "wheel_radius");
-  require(pulses_per_turn >= 1, "pulses_per_turn", "must be >= 1, got " + std::to_string(pulses_per_turn));
-  require_positive(robot_radius, "robot_radius");
-  require(command_timeout_ms >= 20 && command_timeout_ms <= 60000, "command_timeout_ms",
-          "must lie in [20, 60000], got " + std::to_string(command_timeout_ms));
-  require_non_negative(settle_time, "settle_time");
-  require(flush_frames >= 0 && flush_frames <= 30, "flush_frames", "must lie in [0, 30]");
-}
-
-void RobotSetup::apply(NavConfig& c) const {
-  c.wheels.wheel_base = wheel_base;
-  c.wheels.max_wheel_speed = servo.max_speed;
-  c.odometry.wheel_base = wheel_base;
-  c.odometry.wheel_radius = wheel_radius;
-  c.odometry.pulses_per_turn = pulses_per_turn;
-  c.loop.robot_radius = robot_radius;
-  cap_speeds(c);
-}
-
-std::vector<std::string> RobotSetup::cap_speeds(NavConfig& c) const {
-  std::vector<std::string> warnings;
-  char buf[200];
-  if (!(c.loop.speed <= servo.max_speed)) {
-    std::snprintf(buf, sizeof buf,
-                  "reference speed %.4g m/s capped at the servos' max_speed %.4g m/s (robot file: servo.max_speed)",
-                  c.loop.speed, servo.max_speed);
-    warnings.emplace_back(buf);
-    c.loop.speed = servo.max_speed;
-  }
-  const double spin_cap = 0.8 * servo.max_speed;  // a turn in place keeps a margin for the wheels' spread
-  if (!(c.look.spin_speed <= spin_cap)) {
-    std::snprintf(buf, sizeof buf, "turn-in-place speed %.4g m/s capped at 0.8 x servo.max_speed = %.4g m/s",
-                  c.look.spin_speed, spin_cap);
-    warnings.emplace_back(buf);
-    c.look.spin_speed = spin_cap;
-  }
-  return warnings;
-}
-
-namespace {
-RobotSetup read_robot_setup(const json::Object& j) {
-  j.header("harmonav.robot", 1);
-  j.only({"format", "version", "name", "wheel_base", "wheel_radius", "pulses_per_turn", "robot_radius", "servo", "link",
-          "command_timeout_ms", "settle_time", "flush_frames", "metadata"});
-  j.text("name", "");
-  j.metadata();
-  RobotSetup s;
-  s.wheel_base = j.number("wheel_base", s.wheel_base);
-  s.wheel_radius = j.number("wheel_radius", s.wheel_radius);
-  s.pulses_per_turn = j.int_value("pulses_per_turn", s.pulses_per_turn, 1, 1 << 30);
-  s.robot_radius = j.number("robot_radius", s.robot_radius);
-  s.command_timeout_ms = j.int_value("command_timeout_ms", s.command_timeout_ms, 20, 60000);
-  s.settle_time = j.number("settle_time", s.settle_time);
-  s.flush_frames = j.int_value("flush_frames", s.flush_frames, 0, 30);
-  if (j.has("servo")) {
-    const json::Object v = j.object("servo");
-    v.only({"max_speed", "deadband_us", "saturation_us"});
-    s.servo.max_speed = v.number("max_speed", s.servo.max_speed);
-    s.servo.deadband_us = v.int_value("deadband_us", s.servo.deadband_us, -1000000, 1000000);
-    s.servo.saturation_us = v.int_value("saturation_us", s.servo.saturation_us, -1000000, 1000000);
-  }
-  if (j.has("link")) {
-    const json::Object v = j.object("link");
-    v.only({"baud", "reply_timeout", "retries"});
-    s.link.baud = v.int_value("baud", s.link.baud, 1, 100000000);
-    s.link.reply_timeout = v.number("reply_timeout", s.link.reply_timeout);
-    s.link.retries = v.int_value("retries", s.link.retries, 0, 1000000);
-  }
-  s.validate();
-  return s;
-}
-}  // namespace
-
-RobotSetup robot_setup_from_json(const std::string& text, const std::string& source) {
-  return json::with_source(source,
-                           [&] { return read_robot_setup(json::Object(json::parse(text, source), "", source)); });
-}
-
-std::string robot_setup_to_json(const RobotSetup& s, int indent) {
-  json::Value j{{"format", "harmonav.robot"},
-                {"version", 1},
-                {"wheel_base", s.wheel_base},
-                {"wheel_radius", s.wheel_radius},
-                {"pulses_per_turn", s.pulses_per_turn},
-                {"robot_radius", s.robot_radius},
-                {"servo",
-                 {{"max_speed", s.servo.max_speed},
-                  {"deadband_us", s.servo.deadband_us},
-                  {"saturation_us", s.servo.saturation_us}}},
-                {"link", {{"baud", s.link.baud}, {"reply_timeout", s.link.reply_timeout}, {"retries", s.link.retries}}},
-                {"command_timeout_ms", s.command_timeout_ms},
-                {"settle_time", s.settle_time},
-                {"flush_frames", s.flush_frames}};
-  return j.dump(indent) + "\n";
-}
-
-RobotSetup load_robot_setup(const std::string& path) {
-  return json::with_source(path, [&] { return read_robot_setup(json::Object(json::parse_file(path), "", path)); });
 }
 
 // ------------------------------------------------------------------ platform

@@ -23,6 +23,7 @@
 #include "harmonav/nav/track.hpp"
 #include "harmonav/nav/world.hpp"
 #include "harmonav/robot/odometry.hpp"
+#include "harmonav/robot/servo.hpp"
 #include "harmonav/robot/wheels.hpp"
 #include "harmonav/vision/camera.hpp"
 #include "harmonav/vision/pipeline.hpp"
@@ -64,6 +65,9 @@ struct NavConfig {
   TrackParams track;
   RenderParams render;  //!< simulator: the camera
   robot::WheelParams wheels;
+  //! The wheels' servos: the simulated robot's wheels turn at the speed the servo model gives
+  //! for the pulse offset a wheel speed is sent as (dead band, 1 us steps, saturation).
+  robot::ServoCalibration servo;
   robot::OdometryParams odometry;
   robot::EncoderParams encoders;  //!< simulator: the encoders
   void validate() const;

@@ -65,6 +65,8 @@ class Tracker {
   long follow(const std::vector<Eigen::Vector2d>& path, double v_ref, const Eigen::Vector2d& goal,
               double goal_tolerance);
   double tracked_length() const noexcept { return tracked_; }
+  //! The planned path being followed (world frame).
+  const std::vector<Eigen::Vector2d>& path() const noexcept { return path_; }
   //! Step k of the path being followed, from the estimated pose: the reference, both
   //! controllers (which adapt), eq. 24 and Algorithm 3. Never throws.
   StepCommand step(long k, const sim::Pose& estimate) noexcept;
