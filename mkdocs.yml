@@ -22,6 +22,7 @@ nav:
       - MCAP logs: mcap.md
       - Gymnasium environment: gym.md
       - Installs and wheels: wheels.md
+      - Bad input, limits, threads, Ctrl-C: robustness.md
       - Benchmarks: benchmarks.md
   - The robot:
       - Robot: robot.md

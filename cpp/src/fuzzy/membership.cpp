@@ -64,6 +64,9 @@ double MembershipFunction::operator()(double x) const noexcept {
 // ------------------------------------------------------------------ Partition
 
 Partition Partition::triangular(std::vector<double> inner_peaks, std::vector<double> inner_flags) {
+  require(inner_peaks.size() + 2 <= static_cast<std::size_t>(kMaxMfsPerInput), "inner_peaks",
+          std::to_string(inner_peaks.size()) + " inner peaks make more than the limit of " +
+              std::to_string(kMaxMfsPerInput) + " MFs per input");
   if (inner_flags.empty()) inner_flags.assign(inner_peaks.size(), 1.0);
   require(inner_flags.size() == inner_peaks.size(), "inner_flags",
           "needs one flag per inner peak: " + std::to_string(inner_peaks.size()) + " peaks, " +
@@ -122,7 +125,8 @@ void Partition::index_active() {
 }
 
 Partition Partition::uniform(int mf_count) {
-  require(mf_count >= 2, "mf_count", "a triangular partition needs at least 2 MFs, got " + std::to_string(mf_count));
+  require(mf_count >= 2 && mf_count <= kMaxMfsPerInput, "mf_count",
+          "must lie in [2, " + std::to_string(kMaxMfsPerInput) + "] (MFs per input), got " + std::to_string(mf_count));
   std::vector<double> inner;
   for (int j = 1; j + 1 < mf_count; ++j) inner.push_back(-1.0 + 2.0 * j / (mf_count - 1));
   return triangular(std::move(inner));
@@ -130,6 +134,9 @@ Partition Partition::uniform(int mf_count) {
 
 Partition Partition::from_functions(std::vector<MembershipFunction> functions) {
   require(!functions.empty(), "functions", "needs at least one membership function");
+  require(functions.size() <= static_cast<std::size_t>(kMaxMfsPerInput), "functions",
+          std::to_string(functions.size()) + " MFs, more than the limit of " + std::to_string(kMaxMfsPerInput) +
+              " per input");
   Partition p;
   p.triangular_ = false;
   p.size_ = static_cast<int>(functions.size());

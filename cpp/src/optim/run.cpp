@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "harmonav/cancel.hpp"
 #include "harmonav/error.hpp"
 #include "harmonav/names.hpp"
 
@@ -54,6 +55,7 @@ Run::Run(std::string optimizer, const Problem& problem, const Termination& termi
 }
 
 void Run::evaluate(Eigen::Ref<Eigen::MatrixXd> X, Eigen::Ref<Eigen::VectorXd> out) {
+  cancel::check();  // Ctrl-C between iterations (the simulations poll within them)
   const int m = static_cast<int>(X.cols());
   long spent = 0;
   if (!parallel_ || m < 2) {

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <variant>
 
+#include "harmonav/cancel.hpp"
 #include "harmonav/error.hpp"
 #include "reference_kinds.hpp"
 
@@ -158,23 +159,36 @@ ReferenceTable::ReferenceTable(const Reference& reference, int order, double dt,
   require_positive(dt, "dt");
   require(steps >= 0, "steps", "must be >= 0");
   require(points_per_step >= 1, "points_per_step", "must be >= 1");
+  require_memory(reference_table_bytes(order, steps, points_per_step), kMaxReferenceTableBytes, "steps",
+                 "a reference table of " + std::to_string(steps) + " steps");
   const long rows = steps * points_per_step + 1;
   const int width = order + 1;
-  data_.resize(static_cast<std::size_t>(rows) * width);
+  data_.reserve(static_cast<std::size_t>(rows) * width);  // filled chunk by chunk: Ctrl-C does not wait for it
   const double h = dt / points_per_step;
-  if (const auto* sines = std::get_if<Multisine>(&reference.impl().kind)) {
-    // in blocks, as the simulation evaluates it row by row (reference_kinds.hpp)
-    std::vector<double> rot(2 * sines->omega.size()), block(static_cast<std::size_t>(kSineBlock) * width);
+  const auto* sines = std::get_if<Multisine>(&reference.impl().kind);
+  std::vector<double> rot, block;
+  if (sines) {  // in blocks, as the simulation evaluates it row by row (reference_kinds.hpp)
+    rot.resize(2 * sines->omega.size());
+    block.resize(static_cast<std::size_t>(kSineBlock) * width);
     multisine_rotations(*sines, h, rot.data());
-    for (long first = 0; first < rows; first += kSineBlock) {
-      multisine_block(*sines, h, first, order, rot.data(), block.data());
-      const long n = std::min<long>(kSineBlock, rows - first);
-      std::copy(block.begin(), block.begin() + n * width, data_.begin() + first * width);
-    }
-  } else {
-    for (long i = 0; i < rows; ++i) reference.evaluate(static_cast<double>(i) * h, order, data_.data() + i * width);
   }
-  for (long i = 0; i < rows; ++i) check_row(data_.data() + i * width, order, static_cast<double>(i) * h);
+  constexpr long kChunk = 4096;
+  static_assert(kChunk % kSineBlock == 0, "chunks hold whole blocks");
+  for (long first = 0; first < rows; first += kChunk) {
+    cancel::check();  // Ctrl-C (harmonav/cancel.hpp)
+    const long end = std::min(rows, first + kChunk);
+    data_.resize(static_cast<std::size_t>(end) * width);
+    if (sines) {
+      for (long b = first; b < end; b += kSineBlock) {
+        multisine_block(*sines, h, b, order, rot.data(), block.data());
+        const long n = std::min<long>(kSineBlock, end - b);
+        std::copy(block.begin(), block.begin() + n * width, data_.begin() + b * width);
+      }
+    } else {
+      for (long i = first; i < end; ++i) reference.evaluate(static_cast<double>(i) * h, order, data_.data() + i * width);
+    }
+    for (long i = first; i < end; ++i) check_row(data_.data() + i * width, order, static_cast<double>(i) * h);
+  }
 }
 
 ReferenceTable::ReferenceTable(Eigen::MatrixXd rows, double dt, int points_per_step)

@@ -50,7 +50,7 @@ class Reward:
     def __post_init__(self):
         for name, value in asdict(self).items():
             if not (isinstance(value, (int, float)) and math.isfinite(value)):
-                raise ConfigError(f"reward.{name}: must be a finite number, got {value!r}")
+                raise ConfigError(f"reward.{name}", f"must be a finite number, got {value!r}")
 
 
 class NavigationEnv(gymnasium.Env):

@@ -22,6 +22,9 @@
 
 namespace harmonav::nav {
 
+//! The floor map's area: the mission's, or the start and goal's bounding box [m].
+Eigen::Vector4d map_area(const Mission& mission);
+
 class Pilot {
  public:
   //! Throws ConfigError for a bad configuration or controllers unfit for the robot's axes.
@@ -34,6 +37,8 @@ class Pilot {
   //! Safe to call from several threads at once (each run keeps its own state).
   //! `observer` (optional) sees every look and step as the run goes (run_observer.hpp).
   NavResult run(Platform& platform, const Mission& mission, RunObserver* observer = nullptr) const noexcept;
+  //! Throws ConfigError for a mission the run would refuse before it starts (a floor map too large).
+  void check(const Mission& mission) const;
 
  private:
   control::ControllerPair controllers_;
