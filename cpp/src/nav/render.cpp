@@ -28,6 +28,26 @@ inline std::uint8_t clamp8(double v) noexcept {
   return static_cast<std::uint8_t>(v <= 0.0 ? 0.0 : (v >= 255.0 ? 255.0 : v + 0.5));
 }
 
+// The floor's texture (tiles of two colours, a hashed grain per grain cell), lit by `light`:
+// Renderer::floor_colour (light 1) and every floor pixel of a frame.
+class FloorTexture {
+ public:
+  explicit FloorTexture(const FloorStyle& s) noexcept : s_(s), inv_tile_(1.0 / s.tile), inv_grain_(1.0 / s.grain) {}
+  Colour at(double x, double y, double light) const noexcept {
+    const auto tx = static_cast<std::int64_t>(std::floor(x * inv_tile_));
+    const auto ty = static_cast<std::int64_t>(std::floor(y * inv_tile_));
+    const Colour& base = ((tx + ty) & 1) ? s_.colour2 : s_.colour;
+    const auto gx = static_cast<std::int64_t>(std::floor(x * inv_grain_));
+    const auto gy = static_cast<std::int64_t>(std::floor(y * inv_grain_));
+    const double grain = (static_cast<double>(hash2(gx, gy) & 0xFFFF) * (2.0 / 65535.0) - 1.0) * s_.noise;
+    return {clamp8((base[0] + grain) * light), clamp8((base[1] + grain) * light), clamp8((base[2] + grain) * light)};
+  }
+
+ private:
+  const FloorStyle& s_;
+  double inv_tile_, inv_grain_;
+};
+
 }  // namespace
 
 void RenderParams::validate() const {
@@ -86,13 +106,7 @@ Renderer::Renderer(std::shared_ptr<const vision::CameraModel> camera, RenderPara
 }
 
 Colour Renderer::floor_colour(const FloorStyle& s, double x, double y) noexcept {
-  const auto tx = static_cast<std::int64_t>(std::floor(x / s.tile));
-  const auto ty = static_cast<std::int64_t>(std::floor(y / s.tile));
-  const Colour& base = ((tx + ty) & 1) ? s.colour2 : s.colour;
-  const auto gx = static_cast<std::int64_t>(std::floor(x / s.grain));
-  const auto gy = static_cast<std::int64_t>(std::floor(y / s.grain));
-  const double grain = (static_cast<double>(hash2(gx, gy) & 0xFFFF) / 65535.0 * 2.0 - 1.0) * s.noise;
-  return {clamp8(base[0] + grain), clamp8(base[1] + grain), clamp8(base[2] + grain)};
+  return FloorTexture(s).at(x, y, 1.0);
 }
 
 bool Renderer::render(const World& world, const sim::Pose& pose, double t, cv::Mat& frame) noexcept {
@@ -114,8 +128,7 @@ bool Renderer::render(const World& world, const sim::Pose& pose, double t, cv::M
       params_.light_gain * (1.0 + params_.light_variation * std::sin(2.0 * kPi * t / params_.light_period));
   const Colour sky = world.sky;
   // Floor and sky.
-  const FloorStyle& fs = world.floor;
-  const double inv_tile = 1.0 / fs.tile, inv_grain = 1.0 / fs.grain;
+  const FloorTexture floor(world.floor);
   const std::uint8_t sky0 = clamp8(sky[0] * light), sky1 = clamp8(sky[1] * light), sky2 = clamp8(sky[2] * light);
   for (int v = 0; v < h; ++v) {
     std::uint8_t* out = frame.ptr<std::uint8_t>(v);
@@ -130,21 +143,17 @@ bool Renderer::render(const World& world, const sim::Pose& pose, double t, cv::M
         continue;
       }
       const Eigen::Vector2d wp = robot.to_world(f[0], f[1]);
-      const double wx = wp.x(), wy = wp.y();
-      const auto tx = static_cast<std::int64_t>(std::floor(wx * inv_tile));
-      const auto ty = static_cast<std::int64_t>(std::floor(wy * inv_tile));
-      const Colour& base = ((tx + ty) & 1) ? fs.colour2 : fs.colour;
-      const auto gx = static_cast<std::int64_t>(std::floor(wx * inv_grain));
-      const auto gy = static_cast<std::int64_t>(std::floor(wy * inv_grain));
-      const double grain = (static_cast<double>(hash2(gx, gy) & 0xFFFF) * (2.0 / 65535.0) - 1.0) * fs.noise;
+      const Colour col = floor.at(wp.x(), wp.y(), light);
       z[u] = f[2];
-      out[0] = clamp8((base[0] + grain) * light);
-      out[1] = clamp8((base[1] + grain) * light);
-      out[2] = clamp8((base[2] + grain) * light);
+      out[0] = col[0];
+      out[1] = col[1];
+      out[2] = col[2];
     }
   }
   // Obstacles, each inside its projected bounding rectangle.
   const Eigen::Vector3d light_dir = Eigen::Vector3d(0.4, 0.5, 0.75).normalized();
+  const Eigen::Vector2d light_h = robot.direction_to_robot(light_dir.x(), light_dir.y());
+  const Eigen::Vector3d lr(light_h.x(), light_h.y(), light_dir.z());
   for (const auto& o : world.obstacles) {
     const Eigen::Vector2d centre_w = o.position_at(t);
     const Eigen::Vector2d centre = robot.to_robot(centre_w);
@@ -266,9 +275,7 @@ bool Renderer::render(const World& world, const sim::Pose& pose, double t, cv::M
         }
         if (!(hit < depth_[idx])) continue;
         depth_[idx] = static_cast<float>(hit);
-        // Lambert shading with the light fixed in the world (rotate it into the robot frame).
-        const Eigen::Vector2d lh = robot.direction_to_robot(light_dir.x(), light_dir.y());
-        const Eigen::Vector3d lr(lh.x(), lh.y(), light_dir.z());
+        // Lambert shading with the light fixed in the world (lr: rotated into the robot frame).
         const double diffuse = std::max(0.0, normal.dot(lr));
         const double stripe = (std::sin(6.0 * shade_coord) > 0.0 ? 1.0 : 1.0 - o.stripes);
         const double k = light * (params_.ambient + (1.0 - params_.ambient) * diffuse) * stripe;
