@@ -63,12 +63,10 @@ def test_traces_and_reference_tables_are_refused_before_allocation():
         ).steps
         == 10
     )  # without traces it runs
+    # simulate() evaluates the reference as it goes (no table); a table of 10^9 steps is refused
     with pytest.raises(ConfigError) as err:
-        sim.simulate(
-            c,
-            Plant.integrator(),
-            Reference.sine(amplitude=1, omega=0.1),
-            SimulationOptions(t_final=1e9, dt=1.0),
+        sim.make_reference_table(
+            c, Reference.sine(amplitude=1, omega=0.1), SimulationOptions(t_final=1e9, dt=1.0)
         )
     assert err.value.field == "t_final" and "reference table" in str(err.value)
 

@@ -185,7 +185,8 @@ ReferenceTable::ReferenceTable(const Reference& reference, int order, double dt,
         std::copy(block.begin(), block.begin() + n * width, data_.begin() + b * width);
       }
     } else {
-      for (long i = first; i < end; ++i) reference.evaluate(static_cast<double>(i) * h, order, data_.data() + i * width);
+      for (long i = first; i < end; ++i)
+        reference.evaluate(static_cast<double>(i) * h, order, data_.data() + i * width);
     }
     for (long i = first; i < end; ++i) check_row(data_.data() + i * width, order, static_cast<double>(i) * h);
   }
