@@ -48,7 +48,7 @@ const char* kExitStatus =
 //! default here; `given()` tells whether it was on the command line.
 struct Options {
   std::string port, source, controllers, goal;
-  std::string camera, robot, planner, turns, first_step_rate, summary, mcap;
+  std::string camera, robot, planner, turns, first_step_rate, look_around, summary, mcap;
   std::string log{"navigate_cycles.csv"};
   std::string on_base_reset{"stop"};
   double dt{0.0}, speed{0.0}, fraction{0.0}, time_limit{0.0}, goal_tolerance{0.2};
@@ -121,6 +121,9 @@ void define_options(CLI::App& app, Options& o) {
   app.add_option("--first-step-rate", o.first_step_rate,
                  "on: the first step of each look feeds forward the rate of the path's first segment; off: 0; "
                  "default: as the pair's training references (its metadata), else off");
+  app.add_option("--look-around", o.look_around,
+                 "on (default): at the start, turn once around on the spot, looking, before planning (the guard "
+                 "drives only onto floor the camera has seen); off: plan at once");
   app.add_option("--on-base-reset", o.on_base_reset,
                  "when the base resets during the run (brown-out, watchdog): stop (wheels stopped, exit 6) or "
                  "reinit (set the base up again and go on from the odometry pose, without the reset's step)")
@@ -207,6 +210,11 @@ int main(int argc, char** argv) {
       if (o.first_step_rate != "on" && o.first_step_rate != "off")
         throw ConfigError("--first-step-rate", "expected on or off, got '" + o.first_step_rate + "'");
       config.track.first_step_rate = o.first_step_rate == "on";
+    }
+    if (o.given("--look-around")) {
+      if (o.look_around != "on" && o.look_around != "off")
+        throw ConfigError("--look-around", "expected on or off, got '" + o.look_around + "'");
+      config.plan.look_around = o.look_around == "on";
     }
     if (o.on_base_reset != "stop" && o.on_base_reset != "reinit")
       throw ConfigError("--on-base-reset", "expected stop or reinit, got '" + o.on_base_reset + "'");
@@ -310,6 +318,7 @@ int main(int argc, char** argv) {
                                   {"planner", nav::to_string(config.plan.kind)},
                                   {"turns", nav::to_string(config.track.turns)},
                                   {"first_step_rate", config.track.first_step_rate},
+                                  {"look_around", config.plan.look_around},
                                   {"goal", {mission.goal.x(), mission.goal.y()}},
                                   {"goal_tolerance", mission.goal_tolerance},
                                   {"on_base_reset", o.on_base_reset},

@@ -18,6 +18,14 @@ using namespace harmonav::nav;
 
 namespace {
 
+//! A copy of a one-channel float Mat as a matrix.
+Eigen::MatrixXf float_matrix(const cv::Mat& l) {
+  Eigen::MatrixXf out(l.rows, l.cols);
+  for (int r = 0; r < l.rows; ++r)
+    for (int c = 0; c < l.cols; ++c) out(r, c) = l.at<float>(r, c);
+  return out;
+}
+
 py::dict steps_table(const std::vector<StepRecord>& steps) {
   const auto n = static_cast<py::ssize_t>(steps.size());
   auto column = [&](auto get) {
@@ -86,6 +94,21 @@ void bind_nav(py::module_& m) {
       .field("grain", &FloorStyle::grain, "[m]")
       .field("noise", &FloorStyle::noise)
       .done();
+  ParamsBinder<LightStyle>(m, "LightStyle", "The world's lighting, on top of the camera's own")
+      .field("gain", &LightStyle::gain, "brightness factor")
+      .field("variation", &LightStyle::variation, "relative amplitude of a slow brightness change")
+      .field("period", &LightStyle::period, "[s]")
+      .field("noise", &LightStyle::noise, "sensor noise [grey levels]")
+      .done();
+  py::class_<PassageCheck>(m, "PassageCheck", "Whether the footprint gets from the start to the goal")
+      .def_readonly("passable", &PassageCheck::passable)
+      .def_readonly("length", &PassageCheck::length, "of the shortest way [m]")
+      .def_readonly("narrowest", &PassageCheck::narrowest, "least clearance beyond the radius along it [m]")
+      .def("__repr__", [](const PassageCheck& c) {
+        return repr_call("PassageCheck", {{"passable", c.passable ? "True" : "False"},
+                                          {"length", pyrepr_double(c.length)},
+                                          {"narrowest", pyrepr_double(c.narrowest)}});
+      });
   ParamsBinder<World>(m, "World", "A world: floor, obstacles, start and goal")
       .field("name", &World::name)
       .field("start", &World::start)
@@ -94,6 +117,7 @@ void bind_nav(py::module_& m) {
       .field("obstacles", &World::obstacles)
       .field("floor", &World::floor)
       .field("sky", &World::sky)
+      .field("light", &World::light)
       .field("reference_path_length", &World::reference_path_length, "[m] (NaN: unknown)")
       .done()
       .def("clearance", &World::clearance, py::arg("point"), py::arg("t") = 0.0)
@@ -106,6 +130,15 @@ void bind_nav(py::module_& m) {
   m.def("world_from_json", &world_from_json, py::arg("text"), py::arg("source") = "");
   m.def("load_world", &load_world, py::arg("path"));
   m.def("world_to_json", &world_to_json, py::arg("world"), py::arg("indent") = 2);
+  m.def(
+      "check_passage",
+      [](const World& w, double radius, double side_margin, double resolution) {
+        const World copy = w;  // another thread may change the Python object while the search runs
+        py::gil_scoped_release release;
+        return check_passage(copy, radius, side_margin, resolution);
+      },
+      py::arg("world"), py::arg("radius"), py::arg("side_margin") = 0.03, py::arg("resolution") = 0.02,
+      "grid search over the footprint's centre, obstacles standing still only");
   m.def("save_world", &save_world, py::arg("world"), py::arg("path"));
 
   ParamsBinder<RenderParams>(m, "RenderParams", "The simulated camera")
@@ -139,18 +172,23 @@ void bind_nav(py::module_& m) {
           py::arg("world"), py::arg("pose"), py::arg("t") = 0.0, "BGR frame (H x W x 3 uint8)")
       .def_static("floor_colour", &Renderer::floor_colour, py::arg("style"), py::arg("x"), py::arg("y"));
 
-  ParamsBinder<FloorMapParams>(m, "FloorMapParams", "The floor map accumulated from frames")
+  ParamsBinder<FloorMapParams>(m, "FloorMapParams", "The floor map accumulated from frames, read along ground rays")
       .field("resolution", &FloorMapParams::resolution, "[m]")
-      .field("margin", &FloorMapParams::margin, "[m]")
-      .field("max_range", &FloorMapParams::max_range, "[m]")
-      .field("obstacle_depth", &FloorMapParams::obstacle_depth, "[m]")
+      .field("margin", &FloorMapParams::margin, "first extent around the start and the goal [m]")
+      .field("grow_step", &FloorMapParams::grow_step, "the map grows by at least this [m]")
+      .field("max_range", &FloorMapParams::max_range, "floor seen farther is not used [m]")
+      .field("occupied_range", &FloorMapParams::occupied_range, "obstacle feet farther are not mapped [m]")
+      .field("sample_spacing", &FloorMapParams::sample_spacing, "ground samples along and between rays [m]")
+      .field("obstacle_depth", &FloorMapParams::obstacle_depth, "floor behind a foot also occupied [m]")
       .field("hit", &FloorMapParams::hit)
       .field("miss", &FloorMapParams::miss)
       .field("clamp", &FloorMapParams::clamp)
-      .field("column_step", &FloorMapParams::column_step)
-      .field("row_step", &FloorMapParams::row_step)
       .done();
-  py::class_<FloorMap>(m, "FloorMap", "Floor map from camera frames (the map-update stage)")
+  py::enum_<CellState>(m, "CellState")
+      .value("unknown", CellState::unknown)
+      .value("free", CellState::free)
+      .value("occupied", CellState::occupied);
+  py::class_<FloorMap>(m, "FloorMap", "Floor map from camera frames (the map-update stage); it grows as needed")
       .def(py::init<const Eigen::Vector4d&, std::shared_ptr<const vision::CameraModel>, FloorMapParams>(),
            py::arg("area"), py::arg("camera"), py::arg_v("params", FloorMapParams{}, "FloorMapParams()"))
       .def(
@@ -160,19 +198,24 @@ void bind_nav(py::module_& m) {
             if (!fm.integrate(in, pose)) throw ConfigError("binary", "must match the camera's size; pose finite");
           },
           py::arg("binary"), py::arg("pose"))
-      .def_property_readonly("log_odds",
-                             [](const FloorMap& fm) {
-                               const cv::Mat& l = fm.log_odds();
-                               Eigen::MatrixXf out(l.rows, l.cols);
-                               for (int r = 0; r < l.rows; ++r)
-                                 for (int c = 0; c < l.cols; ++c) out(r, c) = l.at<float>(r, c);
-                               return out;
-                             })
+      .def("mark_footprint", &FloorMap::mark_footprint, py::arg("pose"), py::arg("radius"))
+      .def("ensure", &FloorMap::ensure, py::arg("area"), "grow to cover (min x, min y, max x, max y) [m]")
+      .def_property_readonly("log_odds", [](const FloorMap& fm) { return float_matrix(fm.log_odds()); })
       .def_property_readonly("seen", [](const FloorMap& fm) { return to_array(fm.seen()); })
+      .def_property_readonly("traversed", [](const FloorMap& fm) { return to_array(fm.traversed()); })
       .def_property_readonly("origin", &FloorMap::origin)
-      .def_property_readonly("resolution", [](const FloorMap& fm) { return fm.params().resolution; })
+      .def_property_readonly("resolution", &FloorMap::resolution)
+      .def_property_readonly("shape", [](const FloorMap& fm) { return py::make_tuple(fm.rows(), fm.cols()); })
+      .def_property_readonly("rays", &FloorMap::rays, "ground rays across the field of view")
+      .def(
+          "obstacle_points", [](const FloorMap& fm) { return points(fm.obstacle_points()); },
+          "the obstacle feet of the occupied cells (n x 2) [m]")
+      .def("block", &FloorMap::block, py::arg("point"), "an obstacle for planning and the guard, not evidence")
+      .def_property_readonly("blind_radius", &FloorMap::blind_radius, "[m]")
+      .def("state", &FloorMap::state, py::arg("point"))
       .def("occupied", &FloorMap::occupied, py::arg("point"))
-      .def("clearance", &FloorMap::clearance, py::arg("point"));
+      .def("known", &FloorMap::known, py::arg("point"))
+      .def("clearance", &FloorMap::clearance, py::arg("point"), "distance to the nearest mapped obstacle foot [m]");
   ParamsBinder<GridPlannerParams>(m, "GridPlannerParams", "A* on the floor map: the costs of a path")
       .field("unknown_cost", &GridPlannerParams::unknown_cost, "extra cost per metre through cells never seen")
       .field("clearance_cost", &GridPlannerParams::clearance_cost)
@@ -193,6 +236,10 @@ void bind_nav(py::module_& m) {
   py::enum_<PlannerKind>(m, "PlannerKind")
       .value("image", PlannerKind::image)
       .value("floor_map", PlannerKind::floor_map);
+  py::enum_<FloorModel>(m, "FloorModel", "what reads a frame as free floor")
+      .value("algorithm2", FloorModel::algorithm2, "the paper's Algorithm 2")
+      .value("appearance", FloorModel::appearance, "the floor appearance model learned in front of the robot")
+      .value("both", FloorModel::both, "free only where both read floor");
   py::enum_<Feedback>(m, "Feedback").value("odometry", Feedback::odometry).value("true_pose", Feedback::true_pose);
   py::enum_<TurnMode>(m, "TurnMode", "how long a turn of Algorithm 3 lasts within a sampling step")
       .value("settle", TurnMode::settle, "turn until the heading is reached, then straight for the rest of the step")
@@ -207,6 +254,10 @@ void bind_nav(py::module_& m) {
   ParamsBinder<NavParams>(m, "NavParams", "The navigation loop as a whole: clock, speed, end, footprint")
       .field("dt", &NavParams::dt, "control sampling time [s]")
       .field("substeps", &NavParams::substeps, "simulator: RK4 steps per sampling step")
+      .field("odometry_interval", &NavParams::odometry_interval,
+             "the wheels held in pieces of at most this, the odometry updated after each [s]")
+      .field("pulse_interpolation", &NavParams::pulse_interpolation,
+             "between encoder pulses, the commanded travel kept within the counted pulse interval")
       .field("speed", &NavParams::speed, "v_ref along the planned path [m/s]")
       .field("auto_speed", &NavParams::auto_speed, "slow v_ref to the controllers' r_m' range")
       .field("min_auto_speed", &NavParams::min_auto_speed, "[m/s]")
@@ -217,8 +268,14 @@ void bind_nav(py::module_& m) {
       .field("robot_radius", &NavParams::robot_radius, "[m]")
       .field("feedback", &NavParams::feedback)
       .field("score_speed", &NavParams::score_speed, "[m/s]")
+      .field("keep_map", &NavParams::keep_map, "return the floor map at the end of the run (NavResult.map)")
+      .field("livelock_looks", &NavParams::livelock_looks,
+             "this many looks in a row from one place block the way tried; the third time: safe stop (0: off)")
+      .field("livelock_distance", &NavParams::livelock_distance, "[m]")
       .done();
-  ParamsBinder<LookParams>(m, "LookParams", "The look stage: stand, take a frame, Algorithm 2")
+  ParamsBinder<LookParams>(m, "LookParams", "The look stage: stand, take a frame, read the floor")
+      .field("floor_model", &LookParams::floor_model, "algorithm2 (the paper's), appearance or both")
+      .field("appearance", &LookParams::appearance, "the floor appearance model")
       .field("look_time", &LookParams::look_time, "time spent standing per look [s]")
       .field("spin_speed", &LookParams::spin_speed, "wheel speed of turns in place to look [m/s]")
       .field("record_frames_every", &LookParams::record_frames_every, "keep the images of every n-th look (0: none)")
@@ -230,12 +287,15 @@ void bind_nav(py::module_& m) {
       .field("look_turn", &PlanParams::look_turn, "[rad]")
       .field("scan_turn", &PlanParams::scan_turn, "[rad]")
       .field("no_path_timeout", &PlanParams::no_path_timeout, "[s]")
+      .field("look_around", &PlanParams::look_around, "turn once around on the spot at the start, looking")
       .field("grid", &PlanParams::grid, "floor_map: the A* costs")
       .field("image", &PlanParams::image, "image: the image-plane planner (half_width: the robot radius)")
       .done();
   ParamsBinder<GuardParams>(m, "GuardParams", "The guard stage: each commanded step checked against the map")
       .field("enabled", &GuardParams::enabled)
       .field("margin", &GuardParams::margin, "kept beyond the robot radius [m]")
+      .field("min_margin", &GuardParams::min_margin, "the least margin, in a passage that needs less [m]")
+      .field("unknown", &GuardParams::unknown, "refuse steps onto floor never seen")
       .done();
   ParamsBinder<TrackParams>(m, "TrackParams", "The track stage: reference signals, controllers, Algorithm 3")
       .field("fraction", &TrackParams::fraction, "of each planned path tracked before looking again")
@@ -279,6 +339,13 @@ void bind_nav(py::module_& m) {
         if (l.binary.empty()) return py::none();
         return to_array(l.binary);
       });
+  py::class_<MapSnapshot>(m, "MapSnapshot", "The floor map at the end of a run")
+      .def_readonly("origin", &MapSnapshot::origin, "world point of cell (0, 0)'s corner [m]")
+      .def_readonly("resolution", &MapSnapshot::resolution, "[m]")
+      .def_property_readonly("log_odds", [](const MapSnapshot& s) { return float_matrix(s.log_odds); })
+      .def_property_readonly("seen", [](const MapSnapshot& s) { return to_array(s.seen); })
+      .def_property_readonly("traversed", [](const MapSnapshot& s) { return to_array(s.traversed); })
+      .def("empty", &MapSnapshot::empty);
   // dynamic_attr: the step log is built once, on first access, and kept in the instance
   py::class_<NavResult>(m, "NavResult", "Metrics and logs of one navigation", py::dynamic_attr())
       .def_readonly("outcome", &NavResult::outcome)
@@ -299,12 +366,20 @@ void bind_nav(py::module_& m) {
       .def_readonly("reference_speed", &NavResult::reference_speed, "v_ref used [m/s]")
       .def_readonly("looks", &NavResult::looks)
       .def_readonly("collided_with", &NavResult::collided_with)
+      .def_readonly("collision_point", &NavResult::collision_point, "where the footprint touched it [m]")
+      .def_readonly("collision_moving", &NavResult::collision_moving, "the obstacle hit moves")
+      .def_readonly("collision_in_view", &NavResult::collision_in_view, "it was in view at the last look")
+      .def_readonly("collision_robot_speed", &NavResult::collision_robot_speed,
+                    "the robot's speed toward it at the contact [m/s]")
       .def_readonly("guard_stops", &NavResult::guard_stops)
       .def_readonly("tracking_aborts", &NavResult::tracking_aborts)
+      .def_readonly("livelocks", &NavResult::livelocks)
+      .def_readonly("turn_time", &NavResult::turn_time, "time spent turning on the spot [s]")
       .def_readonly("free_side", &NavResult::free_side, "the side the pipeline took as free floor")
       .def_readonly("message", &NavResult::message)
       .def_readonly("compute_seconds", &NavResult::compute_seconds, "wall-clock [s]")
       .def_readonly("looks_log", &NavResult::looks_log)
+      .def_readonly("map", &NavResult::map, "the floor map at the end (with NavParams.keep_map)")
       .def_property_readonly(
           "steps",
           [](const py::object& self) -> py::typing::Dict<py::str, py::array_t<double>> {

@@ -2,6 +2,7 @@
 #include <chrono>
 
 #include "harmonav/vision/camera.hpp"
+#include "harmonav/vision/floor_appearance.hpp"
 #include "harmonav/vision/image_limits.hpp"
 #include "harmonav/vision/pipeline.hpp"
 #include "harmonav/vision/planner.hpp"
@@ -92,6 +93,52 @@ void bind_vision(py::module_& m) {
       .field("free_side", &PipelineParams::free_side)
       .done();
 
+  ParamsBinder<FloorAppearanceParams>(m, "FloorAppearanceParams",
+                                      "The floor appearance model: a (brightness, r, g) histogram learned in front")
+      .field("brightness_bins", &FloorAppearanceParams::brightness_bins, "bins of (R + G + B) / 3")
+      .field("chroma_bins", &FloorAppearanceParams::chroma_bins, "bins of each of r and g (chromaticity)")
+      .field("blur_kernel", &FloorAppearanceParams::blur_kernel, "odd Gaussian kernel first [px]; 0: none")
+      .field("min_share", &FloorAppearanceParams::min_share,
+             "a pixel is floor when the learned floor's share in its bin and the next ones reaches this")
+      .field("region_height", &FloorAppearanceParams::region_height, "reference region: bottom share of the rows")
+      .field("region_width", &FloorAppearanceParams::region_width, "reference region: middle share of the columns")
+      .field("update_rate", &FloorAppearanceParams::update_rate, "weight of a new look's reference pixels")
+      .field("median_kernel", &FloorAppearanceParams::median_kernel, "odd median filter of the binary [px]")
+      .done();
+  py::class_<FloorAppearance>(m, "FloorAppearance",
+                              "Floor appearance model: learns the floor in front of the robot, reads frames as "
+                              "floor (255) or not (0). Holds the GIL throughout: safe to share between threads.")
+      .def(py::init<FloorAppearanceParams>(), py::arg_v("params", FloorAppearanceParams{}, "FloorAppearanceParams()"))
+      .def_property_readonly("params", &FloorAppearance::params)
+      .def_property_readonly("learned", &FloorAppearance::learned)
+      .def(
+          "learn",
+          [](FloorAppearance& a, const py::array& image, const py::object& mask, bool only_floor) {
+            const cv::Mat in = image_view(image, "image");
+            cv::Mat m;
+            if (!mask.is_none()) m = image_view(mask.cast<py::array>(), "mask");
+            return a.learn(in, m, only_floor);
+          },
+          py::arg("image"), py::arg("mask") = py::none(), py::arg("only_floor") = false,
+          "Learns the floor from the mask's non-zero pixels (None: the reference region); only_floor: only "
+          "pixels that already read as floor. Returns the number of pixels learned.")
+      .def(
+          "classify",
+          [](const FloorAppearance& a, const py::array& image) {
+            const cv::Mat in = image_view(image, "image");
+            cv::Mat out;
+            a.classify(in, out);
+            return to_array(out);
+          },
+          py::arg("image"), "The binary image (h, w) uint8: 255 where the frame reads as the learned floor.")
+      .def(
+          "region",
+          [](const FloorAppearance& a, int width, int height) {
+            const cv::Rect r = a.region(cv::Size(width, height));
+            return py::make_tuple(r.x, r.y, r.width, r.height);
+          },
+          py::arg("width"), py::arg("height"), "The reference region (x, y, width, height) of an image of this size.")
+      .def("reset", &FloorAppearance::reset);
   py::class_<Pipeline>(m, "Pipeline",
                        "Algorithm 2: camera frame -> binary image (free floor 255). run() releases the GIL; a\n"
                        "Pipeline is safe to share: concurrent calls take turns (its working buffers are reused, so\n"

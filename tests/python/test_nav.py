@@ -137,7 +137,8 @@ def test_the_free_side_follows_the_floor_the_robot_starts_on():
     cfg.pipeline.free_side = vision.FreeSide.bright  # the paper's reading: a bright floor
     cfg.plan.no_path_timeout = 5.0
     r = nav.Navigator(dark_floor_world(), nav.default_controllers(), cam, cfg).run()
-    assert r.outcome == nav.Outcome.no_path
+    assert r.outcome == nav.Outcome.no_path  # a safe stop at once, saying why
+    assert "floor in front of the robot reads as obstacle" in r.message and r.path_length < 0.01
 
 
 def test_the_shipped_designed_pairs_navigate_without_crashing():
@@ -284,3 +285,16 @@ def test_figures_command(tmp_path):
     assert main(["figures", "--world", "environment_1", "--out", str(target)]) == 0
     panels = json.loads((tmp_path / "fig.json").read_text())
     assert len(panels) == 6 and target.stat().st_size > 1000
+
+
+def test_pulse_interpolation_keeps_the_odometry_near_the_truth_with_four_pulses_a_turn():
+    errors = {}
+    for on in (True, False):
+        cfg = nav.default_config(robot_width=0.35)
+        assert cfg.odometry.pulses_per_turn == 4  # the paper's robot: 5.5 cm a pulse
+        cfg.loop.pulse_interpolation = on
+        r = nav.Navigator(simple_world(), nav.default_controllers(), nav.default_camera(), cfg).run()
+        assert r.outcome == nav.Outcome.reached_goal, r.message
+        s = r.steps
+        errors[on] = float(np.hypot(s["x"] - s["x_est"], s["y"] - s["y_est"]).max())
+    assert errors[True] < 0.04 and errors[True] < 0.5 * errors[False], errors

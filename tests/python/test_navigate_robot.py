@@ -73,7 +73,9 @@ def navigate_command(replay, pty, *extra):
         app("harmonav-navigate"),
         "--port", pty, "--source", str(replay / "frames"), "--controllers", str(replay / "pair.json"),
         "--goal", "1.0,0", "--log", str(replay / "cycles.csv"), "--summary", str(replay / "summary.json"),
-        "--time-limit", "30", *extra,
+        "--time-limit", "30",
+        "--look-around", "off",  # replayed frames of a straight drive cannot turn with the robot
+        *extra,
     ]  # fmt: skip
 
 
@@ -177,6 +179,7 @@ def test_every_documented_option_works(replay, bench, tmp_path):
         "--planner": "image",
         "--turns": "held",
         "--first-step-rate": "on",
+        "--look-around": "off",
         "--on-base-reset": "reinit",
         "--log": str(log),
         "--summary": str(summary),
@@ -195,6 +198,7 @@ def test_every_documented_option_works(replay, bench, tmp_path):
     assert s["camera"] == str(camera) and s["robot"] == str(robot) and s["wheel_base"] == 0.28
     assert (s["dt"], s["speed"], s["fraction"], s["time_limit"]) == (0.15, 0.11, 0.4, 1.5)
     assert (s["planner"], s["turns"], s["first_step_rate"]) == ("image", "held", True)
+    assert s["look_around"] is False
     assert s["on_base_reset"] == "reinit" and s["camera_size"] == [640, 480] and s["log"] == str(log)
     assert len(read_cycles(log)) >= 1
     assert s["mcap"] == str(tmp_path / "run.mcap") and (tmp_path / "run.mcap").stat().st_size > 100
@@ -208,6 +212,7 @@ def test_every_documented_option_works(replay, bench, tmp_path):
         (["--width", "0"], "--width"),
         (["--on-base-reset", "ignore"], "--on-base-reset"),
         (["--first-step-rate", "maybe"], "--first-step-rate"),
+        (["--look-around", "sometimes"], "--look-around"),
         (["--no-such-option", "1"], "--no-such-option"),
     ],
 )

@@ -260,3 +260,44 @@ def test_reaches_the_top_of_the_free_region_and_says_no_path_on_a_wall():
     assert blocked.status == vision.PlanStatus.no_path and not blocked
     with pytest.raises(harmonav.ConfigError, match="binary"):
         planner.plan(np.zeros((10, 10), np.uint8), np.array([0.0, 1.0]))
+
+
+def test_the_floor_appearance_model_learns_a_patterned_floor_and_tells_hues_apart():
+    from harmonav.vision import FloorAppearance, FloorAppearanceParams
+
+    h, w = 120, 160
+    img = np.zeros((h, w, 3), np.uint8)
+    checker = ((np.arange(h)[:, None] // 10 + np.arange(w)[None, :] // 10) % 2).astype(bool)
+    img[checker] = (230, 230, 230)  # white tiles (BGR)
+    img[~checker] = (25, 25, 25)  # black tiles
+    img[10:50, 30:70] = (40, 40, 200)  # an obstacle: red, as bright as ...
+    img[10:50, 90:130] = (200, 60, 60)  # ... and blue
+    model = FloorAppearance(FloorAppearanceParams(median_kernel=0))
+    assert not model.learned and model.classify(img).max() == 0  # nothing learned: no floor
+    x, y, rw, rh = model.region(w, h)
+    assert (y + rh, rw) == (h, round(0.6 * w))
+    assert model.learn(img) == rw * rh
+    binary = model.classify(img)
+    floor = np.ones((h, w), bool)
+    floor[10:50, 30:70] = floor[10:50, 90:130] = False
+    inner = np.zeros((h, w), bool)  # away from the blurred edges between tiles and obstacles
+    for r in range(0, h, 10):
+        for c in range(0, w, 10):
+            inner[r + 3 : r + 7, c + 3 : c + 7] = True
+    assert (binary[floor & inner] == 255).all()  # both tiles are floor (Algorithm 2 reads black as obstacle)
+    assert (binary[~floor & inner] == 0).all()  # the coloured obstacles are not
+    # an obstacle coming into the reference region is not learned as floor afterwards
+    img2 = img.copy()
+    img2[h - 20 :, :] = (40, 40, 200)
+    model.learn(img2, only_floor=True)
+    assert (model.classify(img2)[h - 15 :, 40:120] == 0).all()
+    # an obstacle of the floor's brightness, of another hue
+    grey = np.full((h, w, 3), 128, np.uint8)
+    grey[20:60, 40:100] = (60, 200, 124)  # green (BGR), (R + G + B) / 3 = 128 as the floor
+    model = FloorAppearance(FloorAppearanceParams(median_kernel=0))
+    model.learn(grey)
+    assert (model.classify(grey)[25:55, 45:95] == 0).all() and (model.classify(grey)[70:] == 255).all()
+    with pytest.raises(harmonav.ConfigError, match="min_share"):
+        FloorAppearanceParams(min_share=2.0)
+    with pytest.raises(harmonav.ConfigError, match="image"):
+        model.classify(np.zeros((0, 0), np.uint8))

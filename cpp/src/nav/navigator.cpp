@@ -42,6 +42,7 @@ void NavParams::validate() const {
           "must be >= " + detail::to_text(kMinNavDt) + " s (the shortest sampling time), got " + detail::to_text(dt));
   require(substeps >= 1 && substeps <= 1000, "substeps", "must lie in [1, 1000], got " + std::to_string(substeps));
   require_positive(speed, "speed");
+  require_positive(odometry_interval, "odometry_interval");
   require_positive(time_limit, "time_limit");
   // the step log holds one row per sampling step: its size is known before the run starts
   require_memory(std::ceil(time_limit / dt) * sizeof(StepRecord), kMaxStepLogBytes, "time_limit",
@@ -52,6 +53,8 @@ void NavParams::validate() const {
   require_positive(robot_radius, "robot_radius");
   require_non_negative(score_speed, "score_speed");
   require_positive(min_auto_speed, "min_auto_speed");
+  require(livelock_looks >= 0, "livelock_looks", "must be >= 0 (0: off), got " + std::to_string(livelock_looks));
+  require_positive(livelock_distance, "livelock_distance");
 }
 
 void NavConfig::validate() const {

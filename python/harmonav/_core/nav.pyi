@@ -10,7 +10,7 @@ import harmonav._core.vision
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['CallAnswer', 'DriveResult', 'Feedback', 'FloorMap', 'FloorMapParams', 'FloorStyle', 'GridPlanner', 'GridPlannerParams', 'GuardParams', 'LookParams', 'LookRecord', 'Motion', 'MotionKind', 'NavConfig', 'NavParams', 'NavResult', 'Navigator', 'Obstacle', 'Outcome', 'PairSettings', 'PlanParams', 'PlannerKind', 'PlatformCall', 'RenderParams', 'Renderer', 'RobotSetup', 'Shape', 'SimulatedPlatform', 'SteppedPilot', 'TrackParams', 'TurnMode', 'World', 'apply_pair_settings', 'barn_score', 'base_config', 'config_for', 'load_robot_setup', 'load_world', 'pair_settings', 'robot_mismatch', 'robot_of', 'robot_setup_from_json', 'save_world', 'settings_from_metadata', 'world_from_json', 'world_mission', 'world_to_json']
+__all__: list[str] = ['CallAnswer', 'CellState', 'DriveResult', 'Feedback', 'FloorMap', 'FloorMapParams', 'FloorModel', 'FloorStyle', 'GridPlanner', 'GridPlannerParams', 'GuardParams', 'LightStyle', 'LookParams', 'LookRecord', 'MapSnapshot', 'Motion', 'MotionKind', 'NavConfig', 'NavParams', 'NavResult', 'Navigator', 'Obstacle', 'Outcome', 'PairSettings', 'PassageCheck', 'PlanParams', 'PlannerKind', 'PlatformCall', 'RenderParams', 'Renderer', 'RobotSetup', 'Shape', 'SimulatedPlatform', 'SteppedPilot', 'TrackParams', 'TurnMode', 'World', 'apply_pair_settings', 'barn_score', 'base_config', 'check_passage', 'config_for', 'load_robot_setup', 'load_world', 'pair_settings', 'robot_mismatch', 'robot_of', 'robot_setup_from_json', 'save_world', 'settings_from_metadata', 'world_from_json', 'world_mission', 'world_to_json']
 class Shape:
     """
     Members:
@@ -303,18 +303,94 @@ class FloorStyle:
     @tile.setter
     def tile(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class LightStyle:
+    """
+    The world's lighting, on top of the camera's own
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['gain', 'variation', 'period', 'noise']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, *, gain: float = 1.0, variation: float = 0.0, period: float = 20.0, noise: float = 0.0) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            gain: brightness factor
+            variation: relative amplitude of a slow brightness change
+            period: [s]
+            noise: sensor noise [grey levels]
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    @property
+    def gain(self) -> float:
+        """
+        brightness factor
+        """
+    @gain.setter
+    def gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def noise(self) -> float:
+        """
+        sensor noise [grey levels]
+        """
+    @noise.setter
+    def noise(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def period(self) -> float:
+        """
+        [s]
+        """
+    @period.setter
+    def period(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def variation(self) -> float:
+        """
+        relative amplitude of a slow brightness change
+        """
+    @variation.setter
+    def variation(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class PassageCheck:
+    """
+    Whether the footprint gets from the start to the goal
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def length(self) -> float:
+        """
+        of the shortest way [m]
+        """
+    @property
+    def narrowest(self) -> float:
+        """
+        least clearance beyond the radius along it [m]
+        """
+    @property
+    def passable(self) -> bool:
+        ...
 class World:
     """
     A world: floor, obstacles, start and goal
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['name', 'start', 'goal', 'goal_tolerance', 'obstacles', 'floor', 'sky', 'reference_path_length']
+    fields: typing.ClassVar[list] = ['name', 'start', 'goal', 'goal_tolerance', 'obstacles', 'floor', 'sky', 'light', 'reference_path_length']
     floor: FloorStyle
+    light: LightStyle
     name: str
     start: harmonav._core.sim.Pose
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, name: str = 'world', start: harmonav._core.sim.Pose = ..., goal: numpy.ndarray = ..., goal_tolerance: float = 0.3, obstacles: list = ..., floor: FloorStyle = ..., sky: list = ..., reference_path_length: float = ...) -> None:
+    def __init__(self, *, name: str = 'world', start: harmonav._core.sim.Pose = ..., goal: numpy.ndarray = ..., goal_tolerance: float = 0.3, obstacles: list = ..., floor: FloorStyle = ..., sky: list = ..., light: LightStyle = ..., reference_path_length: float = ...) -> None:
         """
         Keyword-only; every field defaults to the C++ default (shown).
         
@@ -326,6 +402,7 @@ class World:
             obstacles: see the attribute
             floor: see the attribute
             sky: see the attribute
+            light: see the attribute
             reference_path_length: [m] (NaN: unknown)
         """
     def __repr__(self) -> str:
@@ -482,26 +559,27 @@ class Renderer:
         """
 class FloorMapParams:
     """
-    The floor map accumulated from frames
+    The floor map accumulated from frames, read along ground rays
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['resolution', 'margin', 'max_range', 'obstacle_depth', 'hit', 'miss', 'clamp', 'column_step', 'row_step']
+    fields: typing.ClassVar[list] = ['resolution', 'margin', 'grow_step', 'max_range', 'occupied_range', 'sample_spacing', 'obstacle_depth', 'hit', 'miss', 'clamp']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, resolution: float = 0.05, margin: float = 3.0, max_range: float = 3.5, obstacle_depth: float = 0.15, hit: float = 0.9, miss: float = 0.4, clamp: float = 4.0, column_step: int = 2, row_step: int = 2) -> None:
+    def __init__(self, *, resolution: float = 0.05, margin: float = 3.0, grow_step: float = 2.0, max_range: float = 3.5, occupied_range: float = 3.0, sample_spacing: float = 0.025, obstacle_depth: float = 0.0, hit: float = 0.9, miss: float = 0.4, clamp: float = 4.0) -> None:
         """
         Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
             resolution: [m]
-            margin: [m]
-            max_range: [m]
-            obstacle_depth: [m]
+            margin: first extent around the start and the goal [m]
+            grow_step: the map grows by at least this [m]
+            max_range: floor seen farther is not used [m]
+            occupied_range: obstacle feet farther are not mapped [m]
+            sample_spacing: ground samples along and between rays [m]
+            obstacle_depth: floor behind a foot also occupied [m]
             hit: see the attribute
             miss: see the attribute
             clamp: see the attribute
-            column_step: see the attribute
-            row_step: see the attribute
         """
     def __repr__(self) -> str:
         ...
@@ -520,10 +598,12 @@ class FloorMapParams:
     def clamp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def column_step(self) -> int:
-        ...
-    @column_step.setter
-    def column_step(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def grow_step(self) -> float:
+        """
+        the map grows by at least this [m]
+        """
+    @grow_step.setter
+    def grow_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def hit(self) -> float:
@@ -534,7 +614,7 @@ class FloorMapParams:
     @property
     def margin(self) -> float:
         """
-        [m]
+        first extent around the start and the goal [m]
         """
     @margin.setter
     def margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -542,7 +622,7 @@ class FloorMapParams:
     @property
     def max_range(self) -> float:
         """
-        [m]
+        floor seen farther is not used [m]
         """
     @max_range.setter
     def max_range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -556,10 +636,18 @@ class FloorMapParams:
     @property
     def obstacle_depth(self) -> float:
         """
-        [m]
+        floor behind a foot also occupied [m]
         """
     @obstacle_depth.setter
     def obstacle_depth(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def occupied_range(self) -> float:
+        """
+        obstacle feet farther are not mapped [m]
+        """
+    @occupied_range.setter
+    def occupied_range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def resolution(self) -> float:
@@ -570,14 +658,64 @@ class FloorMapParams:
     def resolution(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def row_step(self) -> int:
+    def sample_spacing(self) -> float:
+        """
+        ground samples along and between rays [m]
+        """
+    @sample_spacing.setter
+    def sample_spacing(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
-    @row_step.setter
-    def row_step(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+class CellState:
+    """
+    Members:
+    
+      unknown
+    
+      free
+    
+      occupied
+    """
+    __members__: typing.ClassVar[dict[str, CellState]]
+    free: typing.ClassVar[CellState]
+    occupied: typing.ClassVar[CellState]
+    unknown: typing.ClassVar[CellState]
+    @typing.overload
+    def __eq__(self, other: CellState) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: CellState) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
         ...
 class FloorMap:
     """
-    Floor map from camera frames (the map-update stage)
+    Floor map from camera frames (the map-update stage); it grows as needed
     """
     def __init__(self, area: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], camera: harmonav._core.vision.CameraModel, params: FloorMapParams = ...) -> None:
         ...
@@ -585,12 +723,37 @@ class FloorMap:
         """
         ``ClassName(field=value, ...)`` over the object's public properties.
         """
+    def block(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        """
+        an obstacle for planning and the guard, not evidence
+        """
     def clearance(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
-        ...
+        """
+        distance to the nearest mapped obstacle foot [m]
+        """
+    def ensure(self, area: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"]) -> bool:
+        """
+        grow to cover (min x, min y, max x, max y) [m]
+        """
     def integrate(self, binary: numpy.ndarray, pose: harmonav._core.sim.Pose) -> None:
         ...
+    def known(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> bool:
+        ...
+    def mark_footprint(self, pose: harmonav._core.sim.Pose, radius: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def obstacle_points(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        the obstacle feet of the occupied cells (n x 2) [m]
+        """
     def occupied(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> bool:
         ...
+    def state(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> CellState:
+        ...
+    @property
+    def blind_radius(self) -> float:
+        """
+        [m]
+        """
     @property
     def log_odds(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float32], "[m, n]"]:
         ...
@@ -598,10 +761,21 @@ class FloorMap:
     def origin(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @property
+    def rays(self) -> int:
+        """
+        ground rays across the field of view
+        """
+    @property
     def resolution(self) -> float:
         ...
     @property
     def seen(self) -> numpy.typing.NDArray[numpy.uint8]:
+        ...
+    @property
+    def shape(self) -> tuple[int, int]:
+        ...
+    @property
+    def traversed(self) -> numpy.typing.NDArray[numpy.uint8]:
         ...
 class GridPlannerParams:
     """
@@ -707,6 +881,56 @@ class PlannerKind:
         ...
     @typing.overload
     def __ne__(self, other: PlannerKind) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class FloorModel:
+    """
+    what reads a frame as free floor
+    
+    Members:
+    
+      algorithm2 : the paper's Algorithm 2
+    
+      appearance : the floor appearance model learned in front of the robot
+    
+      both : free only where both read floor
+    """
+    __members__: typing.ClassVar[dict[str, FloorModel]]
+    algorithm2: typing.ClassVar[FloorModel]
+    appearance: typing.ClassVar[FloorModel]
+    both: typing.ClassVar[FloorModel]
+    @typing.overload
+    def __eq__(self, other: FloorModel) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: FloorModel) -> bool:
         ...
     @typing.overload
     def __ne__(self, other: typing.Any) -> bool:
@@ -877,17 +1101,19 @@ class NavParams:
     The navigation loop as a whole: clock, speed, end, footprint
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['dt', 'substeps', 'speed', 'auto_speed', 'min_auto_speed', 'time_limit', 'stall_time', 'stall_progress', 'robot_radius', 'feedback', 'score_speed']
+    fields: typing.ClassVar[list] = ['dt', 'substeps', 'odometry_interval', 'pulse_interpolation', 'speed', 'auto_speed', 'min_auto_speed', 'time_limit', 'stall_time', 'stall_progress', 'robot_radius', 'feedback', 'score_speed', 'keep_map', 'livelock_looks', 'livelock_distance']
     feedback: Feedback
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, dt: float = 0.1, substeps: int = 4, speed: float = 0.4, auto_speed: bool = True, min_auto_speed: float = 0.1, time_limit: float = 120.0, stall_time: float = 0.0, stall_progress: float = 0.25, robot_radius: float = 0.2, feedback: Feedback = ..., score_speed: float = 0.0) -> None:
+    def __init__(self, *, dt: float = 0.1, substeps: int = 4, odometry_interval: float = 0.1, pulse_interpolation: bool = True, speed: float = 0.4, auto_speed: bool = True, min_auto_speed: float = 0.1, time_limit: float = 120.0, stall_time: float = 0.0, stall_progress: float = 0.25, robot_radius: float = 0.2, feedback: Feedback = ..., score_speed: float = 0.0, keep_map: bool = False, livelock_looks: int = 12, livelock_distance: float = 0.15) -> None:
         """
         Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
             dt: control sampling time [s]
             substeps: simulator: RK4 steps per sampling step
+            odometry_interval: the wheels held in pieces of at most this, the odometry updated after each [s]
+            pulse_interpolation: between encoder pulses, the commanded travel kept within the counted pulse interval
             speed: v_ref along the planned path [m/s]
             auto_speed: slow v_ref to the controllers' r_m' range
             min_auto_speed: [m/s]
@@ -897,6 +1123,9 @@ class NavParams:
             robot_radius: [m]
             feedback: see the attribute
             score_speed: [m/s]
+            keep_map: return the floor map at the end of the run (NavResult.map)
+            livelock_looks: this many looks in a row from one place block the way tried; the third time: safe stop (0: off)
+            livelock_distance: [m]
         """
     def __repr__(self) -> str:
         ...
@@ -925,12 +1154,52 @@ class NavParams:
     def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def keep_map(self) -> bool:
+        """
+        return the floor map at the end of the run (NavResult.map)
+        """
+    @keep_map.setter
+    def keep_map(self, arg0: bool) -> None:
+        ...
+    @property
+    def livelock_distance(self) -> float:
+        """
+        [m]
+        """
+    @livelock_distance.setter
+    def livelock_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def livelock_looks(self) -> int:
+        """
+        this many looks in a row from one place block the way tried; the third time: safe stop (0: off)
+        """
+    @livelock_looks.setter
+    def livelock_looks(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
     def min_auto_speed(self) -> float:
         """
         [m/s]
         """
     @min_auto_speed.setter
     def min_auto_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def odometry_interval(self) -> float:
+        """
+        the wheels held in pieces of at most this, the odometry updated after each [s]
+        """
+    @odometry_interval.setter
+    def odometry_interval(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def pulse_interpolation(self) -> bool:
+        """
+        between encoder pulses, the commanded travel kept within the counted pulse interval
+        """
+    @pulse_interpolation.setter
+    def pulse_interpolation(self, arg0: bool) -> None:
         ...
     @property
     def robot_radius(self) -> float:
@@ -990,17 +1259,19 @@ class NavParams:
         ...
 class LookParams:
     """
-    The look stage: stand, take a frame, Algorithm 2
+    The look stage: stand, take a frame, read the floor
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['look_time', 'spin_speed', 'record_frames_every']
+    fields: typing.ClassVar[list] = ['floor_model', 'appearance', 'look_time', 'spin_speed', 'record_frames_every']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, look_time: float = 0.0, spin_speed: float = 0.25, record_frames_every: int = 0) -> None:
+    def __init__(self, *, floor_model: FloorModel = ..., appearance: harmonav._core.vision.FloorAppearanceParams = ..., look_time: float = 0.0, spin_speed: float = 0.25, record_frames_every: int = 0) -> None:
         """
         Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
+            floor_model: algorithm2 (the paper's), appearance or both
+            appearance: the floor appearance model
             look_time: time spent standing per look [s]
             spin_speed: wheel speed of turns in place to look [m/s]
             record_frames_every: keep the images of every n-th look (0: none)
@@ -1015,6 +1286,22 @@ class LookParams:
         """
         Raises ConfigError naming a bad field.
         """
+    @property
+    def appearance(self) -> harmonav._core.vision.FloorAppearanceParams:
+        """
+        the floor appearance model
+        """
+    @appearance.setter
+    def appearance(self, arg0: harmonav._core.vision.FloorAppearanceParams) -> None:
+        ...
+    @property
+    def floor_model(self) -> FloorModel:
+        """
+        algorithm2 (the paper's), appearance or both
+        """
+    @floor_model.setter
+    def floor_model(self, arg0: FloorModel) -> None:
+        ...
     @property
     def look_time(self) -> float:
         """
@@ -1044,10 +1331,10 @@ class PlanParams:
     The plan stage: a path, a turn to look first, or no path
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['kind', 'horizon', 'inflation_margin', 'look_turn', 'scan_turn', 'no_path_timeout', 'grid', 'image']
+    fields: typing.ClassVar[list] = ['kind', 'horizon', 'inflation_margin', 'look_turn', 'scan_turn', 'no_path_timeout', 'look_around', 'grid', 'image']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, kind: PlannerKind = ..., horizon: float = 2.5, inflation_margin: float = 0.08, look_turn: float = 0.6, scan_turn: float = 0.7, no_path_timeout: float = 20.0, grid: GridPlannerParams = ..., image: harmonav._core.vision.PlannerParams = ...) -> None:
+    def __init__(self, *, kind: PlannerKind = ..., horizon: float = 2.5, inflation_margin: float = 0.08, look_turn: float = 0.6, scan_turn: float = 0.7, no_path_timeout: float = 20.0, look_around: bool = True, grid: GridPlannerParams = ..., image: harmonav._core.vision.PlannerParams = ...) -> None:
         """
         Keyword-only; every field defaults to the C++ default (shown).
         
@@ -1058,6 +1345,7 @@ class PlanParams:
             look_turn: [rad]
             scan_turn: [rad]
             no_path_timeout: [s]
+            look_around: turn once around on the spot at the start, looking
             grid: floor_map: the A* costs
             image: image: the image-plane planner (half_width: the robot radius)
         """
@@ -1112,6 +1400,14 @@ class PlanParams:
     def kind(self, arg0: PlannerKind) -> None:
         ...
     @property
+    def look_around(self) -> bool:
+        """
+        turn once around on the spot at the start, looking
+        """
+    @look_around.setter
+    def look_around(self, arg0: bool) -> None:
+        ...
+    @property
     def look_turn(self) -> float:
         """
         [rad]
@@ -1140,17 +1436,19 @@ class GuardParams:
     The guard stage: each commanded step checked against the map
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['enabled', 'margin']
+    fields: typing.ClassVar[list] = ['enabled', 'margin', 'min_margin', 'unknown']
     enabled: bool
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, enabled: bool = True, margin: float = 0.05) -> None:
+    def __init__(self, *, enabled: bool = True, margin: float = 0.05, min_margin: float = 0.01, unknown: bool = True) -> None:
         """
         Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
             enabled: see the attribute
             margin: kept beyond the robot radius [m]
+            min_margin: the least margin, in a passage that needs less [m]
+            unknown: refuse steps onto floor never seen
         """
     def __repr__(self) -> str:
         ...
@@ -1169,6 +1467,22 @@ class GuardParams:
         """
     @margin.setter
     def margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_margin(self) -> float:
+        """
+        the least margin, in a passage that needs less [m]
+        """
+    @min_margin.setter
+    def min_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def unknown(self) -> bool:
+        """
+        refuse steps onto floor never seen
+        """
+    @unknown.setter
+    def unknown(self, arg0: bool) -> None:
         ...
 class TrackParams:
     """
@@ -1334,6 +1648,35 @@ class LookRecord:
     @property
     def tracked_length(self) -> float:
         ...
+class MapSnapshot:
+    """
+    The floor map at the end of a run
+    """
+    def __repr__(self) -> str:
+        """
+        ``ClassName(field=value, ...)`` over the object's public properties.
+        """
+    def empty(self) -> bool:
+        ...
+    @property
+    def log_odds(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float32], "[m, n]"]:
+        ...
+    @property
+    def origin(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        world point of cell (0, 0)'s corner [m]
+        """
+    @property
+    def resolution(self) -> float:
+        """
+        [m]
+        """
+    @property
+    def seen(self) -> numpy.typing.NDArray[numpy.uint8]:
+        ...
+    @property
+    def traversed(self) -> numpy.typing.NDArray[numpy.uint8]:
+        ...
 class NavResult:
     """
     Metrics and logs of one navigation
@@ -1343,6 +1686,26 @@ class NavResult:
     @property
     def collided_with(self) -> int:
         ...
+    @property
+    def collision_in_view(self) -> bool:
+        """
+        it was in view at the last look
+        """
+    @property
+    def collision_moving(self) -> bool:
+        """
+        the obstacle hit moves
+        """
+    @property
+    def collision_point(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        where the footprint touched it [m]
+        """
+    @property
+    def collision_robot_speed(self) -> float:
+        """
+        the robot's speed toward it at the contact [m/s]
+        """
     @property
     def compute_seconds(self) -> float:
         """
@@ -1378,11 +1741,19 @@ class NavResult:
     def iae_y(self) -> float:
         ...
     @property
+    def livelocks(self) -> int:
+        ...
+    @property
     def looks(self) -> int:
         ...
     @property
     def looks_log(self) -> list[LookRecord]:
         ...
+    @property
+    def map(self) -> MapSnapshot:
+        """
+        the floor map at the end (with NavParams.keep_map)
+        """
     @property
     def message(self) -> str:
         ...
@@ -1430,6 +1801,11 @@ class NavResult:
     @property
     def tracking_aborts(self) -> int:
         ...
+    @property
+    def turn_time(self) -> float:
+        """
+        time spent turning on the spot [s]
+        """
 class Navigator:
     """
     The see-plan-track loop in a simulated world. run() releases the GIL and is safe from many
@@ -1885,6 +2261,10 @@ def barn_score(success: bool, time: typing.SupportsFloat | typing.SupportsIndex,
 def base_config(robot_width: typing.SupportsFloat | typing.SupportsIndex) -> NavConfig:
     """
     The set-up of harmonav::nav::default_config for a robot of this width (Python: nav.default_config)
+    """
+def check_passage(world: World, radius: typing.SupportsFloat | typing.SupportsIndex, side_margin: typing.SupportsFloat | typing.SupportsIndex = 0.03, resolution: typing.SupportsFloat | typing.SupportsIndex = 0.02) -> PassageCheck:
+    """
+    grid search over the footprint's centre, obstacles standing still only
     """
 def config_for(robot: RobotSetup) -> NavConfig:
     """

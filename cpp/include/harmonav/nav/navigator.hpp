@@ -43,8 +43,17 @@ constexpr double kMaxStepLogBytes = 512.0 * 1024.0 * 1024.0;  //!< the step log 
 
 //! The loop as a whole: its clock, its speed, when it ends, the robot's footprint.
 struct NavParams {
-  double dt{0.1};     //!< control sampling time [s] (1 s on the paper's robot)
-  int substeps{4};    //!< simulator: RK4 steps of eq. 1 per sampling step
+  double dt{0.1};   //!< control sampling time [s] (1 s on the paper's robot)
+  int substeps{4};  //!< simulator: RK4 steps of eq. 1 per sampling step (per odometry interval when shorter)
+  //! The wheels are held over a step in pieces of at most this, the odometry (eq. 25) updated after
+  //! each: at a slow sampling (1 s) a whole step's pivot turn read as one straight move would put
+  //! the estimate far off the arc actually driven [s].
+  double odometry_interval{0.1};
+  //! Between encoder pulses, each wheel's travel from its commanded speed, kept within the pulse
+  //! interval counted (the true travel lies in [n, n + 1) pulses): with few pulses per turn (4 on the
+  //! paper's robot, 5.5 cm each) whole pulses alone put the heading off by up to 0.18 rad. Off: eq. 25
+  //! on the counted pulses only (the paper's reading).
+  bool pulse_interpolation{true};
   double speed{0.4};  //!< v_ref: speed along the planned path of the reference signals [m/s]
   //! Slow v_ref down to the range of the controllers' r_m' input (1 / its input gain), not below min_auto_speed.
   bool auto_speed{true};
@@ -55,7 +64,12 @@ struct NavParams {
   double robot_radius{0.2};     //!< footprint radius for collisions, planning and the guard [m]
   Feedback feedback{Feedback::odometry};
   double score_speed{0.0};  //!< v_ref of the BARN score [m/s]; 0: `speed`
-  void validate() const;    //!< throws ConfigError
+  bool keep_map{false};     //!< return the floor map at the end of the run (NavResult::map)
+  //! Livelock: this many looks in a row that track from within livelock_distance of each other
+  //! block where the robot keeps trying to go; the third time ends the run (a safe stop). 0: off.
+  int livelock_looks{12};
+  double livelock_distance{0.15};  //!< [m]
+  void validate() const;           //!< throws ConfigError
 };
 
 //! Everything that configures a navigation, stage by stage.

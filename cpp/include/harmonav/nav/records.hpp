@@ -52,6 +52,16 @@ struct LookRecord {
   std::string action;                   //!< "track", "turn_to_look", "scan", "stop"
 };
 
+//! The floor map at the end of a run (NavParams::keep_map).
+struct MapSnapshot {
+  Eigen::Vector2d origin{0, 0};  //!< world point of cell (0, 0)'s corner [m]
+  double resolution{0.0};        //!< [m]
+  cv::Mat log_odds;              //!< CV_32F, > 0 occupied
+  cv::Mat seen;                  //!< CV_8U, 1 seen by the camera
+  cv::Mat traversed;             //!< CV_8U, 1 stood on by the robot
+  bool empty() const noexcept { return log_odds.empty(); }
+};
+
 struct NavResult {
   Outcome outcome{Outcome::error};
   bool success{false};
@@ -68,13 +78,23 @@ struct NavResult {
   double optimal_time{0.0};       //!< t_opt of the score [s]
   double reference_speed{0.0};    //!< v_ref used [m/s]
   int looks{0};
-  int collided_with{-1};                                 //!< obstacle index
+  int collided_with{-1};  //!< obstacle index
+  //! The collision, where the platform knows it (the simulator): where the footprint touched the
+  //! obstacle, whether the obstacle moves, whether it was in the camera's view at the last look,
+  //! and how fast the robot was going toward it (along the contact normal) [m/s].
+  Eigen::Vector2d collision_point{0, 0};
+  bool collision_moving{false};
+  bool collision_in_view{false};
+  double collision_robot_speed{0.0};
   int guard_stops{0};                                    //!< tracking ended by the guard
   vision::FreeSide free_side{vision::FreeSide::bright};  //!< the side the pipeline took as free floor
   int tracking_aborts{0};                                //!< tracking ended by max_tracking_error
+  int livelocks{0};                                      //!< livelocks detected (NavParams::livelock_looks)
+  double turn_time{0.0};                                 //!< time spent turning on the spot [s]
   std::string message;
   std::vector<StepRecord> steps;
   std::vector<LookRecord> looks_log;
+  MapSnapshot map;              //!< the floor map at the end (with NavParams::keep_map)
   double compute_seconds{0.0};  //!< wall-clock time of the run [s]
 };
 

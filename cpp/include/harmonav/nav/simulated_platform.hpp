@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "harmonav/nav/navigator.hpp"
 #include "harmonav/nav/platform.hpp"
@@ -36,7 +37,9 @@ class SimulatedPlatform final : public Platform {
   double time() const override { return t_; }
   void wait(double seconds) override { t_ += seconds; }
   std::optional<sim::Pose> true_pose() const override { return pose_; }
-  //! path_length, min_clearance and collided_with of the run so far.
+  //! path_length, min_clearance and collided_with of the run so far; after a collision, where it
+  //! happened, whether the obstacle moves, whether it was in view at the last capture, and the
+  //! robot's speed toward it.
   void annotate(NavResult& res) const override;
 
   const World& world() const noexcept { return world_; }
@@ -56,6 +59,10 @@ class SimulatedPlatform final : public Platform {
   double path_length_{0.0};
   double min_clearance_{0.0};
   int collided_with_{-1};
+  Eigen::Vector2d collision_point_{0, 0};
+  bool collision_moving_{false}, collision_in_view_{false};
+  double collision_robot_speed_{0.0};
+  std::vector<bool> in_view_;  // per obstacle: in the camera's view at the last capture
 };
 
 //! The mission of a world: its start, goal, goal tolerance and reference path length.
