@@ -14,8 +14,12 @@ harmonav_add_test_suite(control test_control.cpp)
 harmonav_add_test_suite(sim test_sim.cpp)
 harmonav_add_test_suite(optim test_optim.cpp)
 harmonav_add_test_suite(design test_design.cpp)
+# replaces the global operator new to count allocations: a binary of its own
+harmonav_add_test_suite(allocation test_allocation.cpp)
 
 harmonav_add_test_suite(vision test_vision.cpp)
+# the private row functions of Algorithm 2 (plain against vectorised)
+target_include_directories(test_vision PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src/vision)
 harmonav_add_test_suite(robot test_robot.cpp)
 harmonav_add_test_suite(nav test_nav.cpp)
 harmonav_add_test_suite(nav_pair_settings test_pair_settings.cpp)

@@ -7,37 +7,11 @@
 
 #include "harmonav/cancel.hpp"
 #include "harmonav/error.hpp"
+#include "reference_kinds.hpp"
 
 namespace harmonav::sim {
 
 namespace {
-
-struct Multisine {
-  std::vector<double> amplitude, omega, phase;
-  double offset{0.0};
-};
-
-struct Polynomial {
-  std::vector<double> c;
-};
-
-struct Linear {
-  Eigen::VectorXd t, v;
-};
-
-struct Cubic {
-  Eigen::VectorXd t, v, m;  // m: second derivatives at the knots (natural spline)
-};
-
-struct Columns {
-  Eigen::VectorXd t;
-  Eigen::MatrixXd v;
-};
-
-struct Callable {
-  Reference::Function fn;
-  std::string label;
-};
 
 void check_knots(const Eigen::VectorXd& t, Eigen::Index values) {
   require(t.size() >= 2, "t", "needs at least 2 samples, got " + std::to_string(t.size()));
@@ -53,19 +27,7 @@ void check_knots(const Eigen::VectorXd& t, Eigen::Index values) {
   }
 }
 
-// Index i with t[i] <= x < t[i+1], for t[0] <= x < t[last].
-Eigen::Index segment(const Eigen::VectorXd& t, double x) {
-  const double* begin = t.data();
-  const double* end = t.data() + t.size();
-  Eigen::Index i = std::upper_bound(begin, end, x) - begin - 1;
-  return std::clamp<Eigen::Index>(i, 0, t.size() - 2);
-}
-
 }  // namespace
-
-struct Reference::Impl {
-  std::variant<Multisine, Polynomial, Linear, Cubic, Columns, Callable> kind;
-};
 
 Reference Reference::constant(double value) {
   require_finite(value, "value");
@@ -143,88 +105,7 @@ Reference Reference::function(Function fn, std::string label) {
 }
 
 void Reference::evaluate(double t, int nd, double* out) const {
-  for (int d = 0; d <= nd; ++d) out[d] = 0.0;
-  struct Visitor {
-    double t;
-    int nd;
-    double* out;
-    void operator()(const Multisine& s) const {
-      for (std::size_t i = 0; i < s.amplitude.size(); ++i) {
-        const double arg = s.omega[i] * t + s.phase[i];
-        const double sn = std::sin(arg), cs = std::cos(arg);
-        double scale = s.amplitude[i];
-        for (int d = 0; d <= nd; ++d) {
-          // d-th derivative of sin: sin, cos, -sin, -cos, ...
-          const double base = (d % 4 == 0) ? sn : (d % 4 == 1) ? cs : (d % 4 == 2) ? -sn : -cs;
-          out[d] += scale * base;
-          scale *= s.omega[i];
-        }
-      }
-      out[0] += s.offset;
-    }
-    void operator()(const Polynomial& p) const {
-      const int n = static_cast<int>(p.c.size());
-      for (int d = 0; d <= nd; ++d) {
-        double acc = 0.0;
-        for (int j = n - 1; j >= d; --j) {
-          double coef = p.c[j];
-          for (int k = 0; k < d; ++k) coef *= (j - k);
-          acc = acc * t + coef;
-        }
-        out[d] = acc;
-      }
-    }
-    void operator()(const Linear& s) const {
-      const Eigen::Index last = s.t.size() - 1;
-      if (t <= s.t[0]) {
-        out[0] = s.v[0];
-        return;
-      }
-      if (t >= s.t[last]) {
-        out[0] = s.v[last];
-        return;
-      }
-      const Eigen::Index i = segment(s.t, t);
-      const double slope = (s.v[i + 1] - s.v[i]) / (s.t[i + 1] - s.t[i]);
-      out[0] = s.v[i] + slope * (t - s.t[i]);
-      if (nd >= 1) out[1] = slope;
-    }
-    void operator()(const Cubic& s) const {
-      const Eigen::Index last = s.t.size() - 1;
-      if (t <= s.t[0]) {
-        out[0] = s.v[0];
-        return;
-      }
-      if (t >= s.t[last]) {
-        out[0] = s.v[last];
-        return;
-      }
-      const Eigen::Index i = segment(s.t, t);
-      const double h = s.t[i + 1] - s.t[i];
-      const double A = (s.t[i + 1] - t) / h, B = (t - s.t[i]) / h;
-      const double m0 = s.m[i], m1 = s.m[i + 1];
-      out[0] = A * s.v[i] + B * s.v[i + 1] + ((A * A * A - A) * m0 + (B * B * B - B) * m1) * h * h / 6.0;
-      if (nd >= 1)
-        out[1] = (s.v[i + 1] - s.v[i]) / h - (3.0 * A * A - 1.0) / 6.0 * h * m0 + (3.0 * B * B - 1.0) / 6.0 * h * m1;
-      if (nd >= 2) out[2] = A * m0 + B * m1;
-      if (nd >= 3) out[3] = (m1 - m0) / h;
-    }
-    void operator()(const Columns& s) const {
-      const Eigen::Index last = s.t.size() - 1;
-      const int cols = static_cast<int>(s.v.cols());
-      const int upto = std::min(nd, cols - 1);
-      if (t <= s.t[0] || t >= s.t[last]) {
-        const Eigen::Index i = t <= s.t[0] ? 0 : last;
-        out[0] = s.v(i, 0);
-        return;
-      }
-      const Eigen::Index i = segment(s.t, t);
-      const double w = (t - s.t[i]) / (s.t[i + 1] - s.t[i]);
-      for (int d = 0; d <= upto; ++d) out[d] = (1.0 - w) * s.v(i, d) + w * s.v(i + 1, d);
-    }
-    void operator()(const Callable& c) const { c.fn(t, nd, out); }
-  };
-  std::visit(Visitor{t, nd, out}, impl_->kind);
+  std::visit([&](const auto& kind) { evaluate_kind(kind, t, nd, out); }, impl_->kind);
 }
 
 Eigen::VectorXd Reference::evaluate(double t, int max_derivative) const {
@@ -281,20 +162,33 @@ ReferenceTable::ReferenceTable(const Reference& reference, int order, double dt,
   require_memory(reference_table_bytes(order, steps, points_per_step), kMaxReferenceTableBytes, "steps",
                  "a reference table of " + std::to_string(steps) + " steps");
   const long rows = steps * points_per_step + 1;
-  const std::size_t width = static_cast<std::size_t>(order) + 1;
-  data_.reserve(static_cast<std::size_t>(rows) * width);  // filled block by block: Ctrl-C does not wait for it
+  const int width = order + 1;
+  data_.reserve(static_cast<std::size_t>(rows) * width);  // filled chunk by chunk: Ctrl-C does not wait for it
   const double h = dt / points_per_step;
-  for (long i = 0; i < rows; ++i) {
-    if ((i & 4095) == 0) {
-      cancel::check();  // Ctrl-C (harmonav/cancel.hpp)
-      data_.resize(std::min<std::size_t>(static_cast<std::size_t>(rows), static_cast<std::size_t>(i) + 4096) * width);
+  const auto* sines = std::get_if<Multisine>(&reference.impl().kind);
+  std::vector<double> rot, block;
+  if (sines) {  // in blocks, as the simulation evaluates it row by row (reference_kinds.hpp)
+    rot.resize(2 * sines->omega.size());
+    block.resize(static_cast<std::size_t>(kSineBlock) * width);
+    multisine_rotations(*sines, h, rot.data());
+  }
+  constexpr long kChunk = 4096;
+  static_assert(kChunk % kSineBlock == 0, "chunks hold whole blocks");
+  for (long first = 0; first < rows; first += kChunk) {
+    cancel::check();  // Ctrl-C (harmonav/cancel.hpp)
+    const long end = std::min(rows, first + kChunk);
+    data_.resize(static_cast<std::size_t>(end) * width);
+    if (sines) {
+      for (long b = first; b < end; b += kSineBlock) {
+        multisine_block(*sines, h, b, order, rot.data(), block.data());
+        const long n = std::min<long>(kSineBlock, end - b);
+        std::copy(block.begin(), block.begin() + n * width, data_.begin() + b * width);
+      }
+    } else {
+      for (long i = first; i < end; ++i)
+        reference.evaluate(static_cast<double>(i) * h, order, data_.data() + i * width);
     }
-    double* out = data_.data() + i * (order + 1);
-    reference.evaluate(static_cast<double>(i) * h, order, out);
-    for (int d = 0; d <= order; ++d)
-      if (!std::isfinite(out[d]))
-        throw ConfigError("reference", "is not finite at t = " + detail::to_text(static_cast<double>(i) * h) +
-                                           " (derivative " + std::to_string(d) + ")");
+    for (long i = first; i < end; ++i) check_row(data_.data() + i * width, order, static_cast<double>(i) * h);
   }
 }
 
