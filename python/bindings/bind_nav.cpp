@@ -146,7 +146,8 @@ void bind_nav(py::module_& m) {
       },
       py::arg("world"), py::arg("radius"), py::arg("side_margin") = 0.03, py::arg("resolution") = 0.02,
       "Whether a footprint of `radius` [m] passes from `world`'s start to its goal with `side_margin` [m] a side:\n"
-      "a grid search (cells of `resolution` [m]) over the footprint's centre, obstacles standing still only.");
+      "a grid search (cells of `resolution` [m]) over the footprint's centre, obstacles standing still only.\n"
+      "Releases the GIL on a copy of the world: searches in threads run in parallel.");
   m.def("save_world", &save_world, py::arg("world"), py::arg("path"), "Writes `world` to the file `path`.");
 
   ParamsBinder<RenderParams>(m, "RenderParams", "The simulated camera")

@@ -108,8 +108,9 @@ void bind_vision(py::module_& m) {
   py::class_<FloorAppearance>(m, "FloorAppearance",
                               "Floor appearance model: learns the floor in front of the robot, reads frames as "
                               "floor (255) or not (0). Holds the GIL throughout: safe to share between threads.")
-      .def(py::init<FloorAppearanceParams>(), py::arg_v("params", FloorAppearanceParams{}, "FloorAppearanceParams()"))
-      .def_property_readonly("params", &FloorAppearance::params)
+      .def(py::init<FloorAppearanceParams>(), py::arg_v("params", FloorAppearanceParams{}, "FloorAppearanceParams()"),
+           "params: the histogram's bins, the reference region and the floor share (FloorAppearanceParams).")
+      .def_property_readonly("params", &FloorAppearance::params, py::return_value_policy::copy)
       .def_property_readonly("learned", &FloorAppearance::learned)
       .def(
           "learn",
@@ -120,8 +121,8 @@ void bind_vision(py::module_& m) {
             return a.learn(in, m, only_floor);
           },
           py::arg("image"), py::arg("mask") = py::none(), py::arg("only_floor") = false,
-          "Learns the floor from the mask's non-zero pixels (None: the reference region); only_floor: only "
-          "pixels that already read as floor. Returns the number of pixels learned.")
+          "Learns the floor of the BGR or grey `image` from the mask's non-zero pixels (None: the reference region); "
+          "only_floor: only pixels that already read as floor. Returns the number of pixels learned.")
       .def(
           "classify",
           [](const FloorAppearance& a, const py::array& image) {

@@ -137,4 +137,7 @@ def write_run(result: harmonav._core.nav.NavResult, path: str, *, simulated: boo
         result: the NavResult of Navigator.run (or of a PilotPolicy).
         path: the file to write.
         simulated: also log /pose/true (the simulation's true pose).
+    
+    Releases the GIL while writing: runs written from several threads go in parallel (each call
+    writes a copy of its result, taken before the GIL is released).
     """

@@ -2310,6 +2310,7 @@ def check_passage(world: World, radius: typing.SupportsFloat | typing.SupportsIn
     """
     Whether a footprint of `radius` [m] passes from `world`'s start to its goal with `side_margin` [m] a side:
     a grid search (cells of `resolution` [m]) over the footprint's centre, obstacles standing still only.
+    Releases the GIL on a copy of the world: searches in threads run in parallel.
     """
 def config_for(robot: RobotSetup) -> NavConfig:
     """

@@ -495,6 +495,9 @@ def simulate_ideal(plant: Plant, k: typing.Annotated[numpy.typing.ArrayLike, num
         k: (k_1, ..., k_n) of eq. 5.
         reference: the Reference tracked.
         options: the SimulationOptions.
+    
+    Releases the GIL: simulations in threads run in parallel (the plant and reference are only read).
+    Ctrl-C stops it (KeyboardInterrupt).
     """
 def unicycle_step(pose: Pose, v: typing.SupportsFloat | typing.SupportsIndex, omega: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 1) -> Pose:
     """

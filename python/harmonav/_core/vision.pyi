@@ -430,7 +430,9 @@ class FloorAppearance:
     Floor appearance model: learns the floor in front of the robot, reads frames as floor (255) or not (0). Holds the GIL throughout: safe to share between threads.
     """
     def __init__(self, params: FloorAppearanceParams = ...) -> None:
-        ...
+        """
+        params: the histogram's bins, the reference region and the floor share (FloorAppearanceParams).
+        """
     def __repr__(self) -> str:
         """
         ``ClassName(field=value, ...)`` over the object's public properties.
@@ -441,7 +443,7 @@ class FloorAppearance:
         """
     def learn(self, image: numpy.ndarray, mask: typing.Any = None, only_floor: bool = False) -> int:
         """
-        Learns the floor from the mask's non-zero pixels (None: the reference region); only_floor: only pixels that already read as floor. Returns the number of pixels learned.
+        Learns the floor of the BGR or grey `image` from the mask's non-zero pixels (None: the reference region); only_floor: only pixels that already read as floor. Returns the number of pixels learned.
         """
     def region(self, width: typing.SupportsInt | typing.SupportsIndex, height: typing.SupportsInt | typing.SupportsIndex) -> tuple[int, int, int, int]:
         """
