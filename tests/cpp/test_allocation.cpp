@@ -154,12 +154,8 @@ TEST(Allocation, EvaluationsFromTwoThreadsAllocateNothingOnceEachHasAWorkspace) 
   Eigen::VectorXd serial(16);
   problem.cost(Z, serial);
   Eigen::VectorXd a(8), b(8);
-  auto run_pair = [&] {
-    std::thread t([&] { problem.cost(Z.leftCols(8), a); });
-    problem.cost(Z.rightCols(8), b);
-    t.join();
-  };
-  run_pair();  // two workspaces now
+  // two workspaces now (two evaluations started together may or may not overlap: made here, not by chance)
+  problem.reserve_workspaces(2);
   // thread start-up allocates on its own: count only inside the evaluations
   long inside = 0;
   for (int i = 0; i < 5; ++i) {

@@ -8,6 +8,7 @@
 #include "harmonav/error.hpp"
 #include "harmonav/json.hpp"
 #include "harmonav/names.hpp"
+#include "harmonav/optim/thread_pool.hpp"
 
 namespace harmonav::design {
 
@@ -124,6 +125,26 @@ ControllerDesignProblem::ControllerDesignProblem(control::AdaptiveFuzzyControlle
 
 std::string ControllerDesignProblem::name() const {
   return "controller-design(" + to_string(strategy_) + ", " + to_string(encoding_.params().structure) + ")";
+}
+
+void ControllerDesignProblem::reserve_workspaces(int count) const {
+  std::size_t have;
+  {
+    std::lock_guard<std::mutex> lock(pool_->mutex);
+    have = pool_->free.size();
+  }
+  std::vector<std::unique_ptr<Workspace>> made;
+  for (int i = static_cast<int>(have); i < count; ++i) {
+    auto ws = new_workspace();
+    // one sampling step sizes the simulation's buffers (they depend on the plant and the rules only)
+    sim::SimulationOptions once = cases_.front().options;
+    once.t_final = once.dt;
+    sim::simulate_into(ws->sim, ws->adaptive, plant_, tables_.front(), once);
+    made.push_back(std::move(ws));
+  }
+  std::lock_guard<std::mutex> lock(pool_->mutex);
+  pool_->free.reserve(pool_->free.size() + made.size() + 1);
+  for (auto& ws : made) pool_->free.push_back(std::move(ws));
 }
 
 std::unique_ptr<ControllerDesignProblem::Workspace> ControllerDesignProblem::new_workspace() const {
@@ -251,6 +272,7 @@ DesignResult design_controller(const ControllerDesignProblem& problem, const opt
                                const optim::RunOptions& run) {
   const long before = problem.simulations();
   DesignResult out{problem.fixed_base(), {}, 0.0, 0.0, true, {}, 0, 0, {}};
+  problem.reserve_workspaces(optim::resolve_threads(run.threads));  // no workspace made mid-run
   out.optimization = optimizer.minimize(problem, run);
   out.harmony = out.optimization.best_x;
   out.cost = out.optimization.best_cost;

@@ -81,6 +81,9 @@ class ControllerDesignProblem : public optim::Problem {
                       long* simulations = nullptr) const;
   //! Simulations run so far by this problem (all threads).
   long simulations() const noexcept { return counter_->load(); }
+  //! Makes workspaces until `count` are free: evaluations on up to `count` threads at once then
+  //! allocate nothing from their first batch on (design_controller reserves one per thread).
+  void reserve_workspaces(int count) const;
 
   struct Workspace;
   struct WorkspacePool;
