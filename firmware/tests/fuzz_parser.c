@@ -115,7 +115,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             while (hmv_parser_flush(&gated, &fg)) {}
             same_parsers(&p, &gated);
             if (hmv_parser_pending(&p) != 0) abort();
-            now_ticks += HMV_INTERBYTE_DEFAULT_MS * 3000u;
+            now_ticks += app.interbyte_ticks + 1u; /* the timeout in force: a SET_INTERBYTE in the input may have changed it */
             app_link_idle(&link);
             if (hmv_parser_pending(&link.parser) != 0) abort();
             now_ticks += 20u * 3000u;
