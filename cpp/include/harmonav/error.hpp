@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace harmonav {
 
@@ -49,6 +50,13 @@ inline std::string to_text(double value) {
   char buf[32];
   const auto res = std::to_chars(buf, buf + sizeof buf, value);
   return std::string(buf, res.ptr);
+}
+
+//! The first `n` bytes of `s`, not cutting a UTF-8 character in two (messages stay valid text).
+inline std::string cut_utf8(std::string_view s, std::size_t n) {
+  if (s.size() <= n) return std::string(s);
+  while (n > 0 && (static_cast<unsigned char>(s[n]) & 0xC0) == 0x80) --n;  // a continuation byte
+  return std::string(s.substr(0, n));
 }
 
 }  // namespace detail

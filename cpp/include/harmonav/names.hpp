@@ -19,16 +19,6 @@
 
 namespace harmonav {
 
-namespace detail {
-//! s cut at about `limit` bytes without splitting a UTF-8 character, "..." marking the cut.
-inline std::string cut_name(std::string_view s, std::size_t limit = 40) {
-  if (s.size() <= limit) return std::string(s);
-  std::size_t end = limit;
-  while (end > 0 && (static_cast<unsigned char>(s[end]) & 0xC0) == 0x80) --end;  // a continuation byte
-  return std::string(s.substr(0, end)) + "...";
-}
-}  // namespace detail
-
 template <class E, std::size_t N>
 struct NameTable {
   static_assert(N > 0, "a name table needs at least one entry");
@@ -50,7 +40,9 @@ struct NameTable {
       if (i > 0) expected += i + 1 == N ? " or " : ", ";
       expected += entries[i].second;
     }
-    throw ConfigError(field, "unknown " + what + " '" + detail::cut_name(text) + "' (expected " + expected + ")");
+    // the name given, cut at 40 bytes on a character boundary ("..." marks the cut)
+    const std::string shown = text.size() <= 40 ? std::string(text) : detail::cut_utf8(text, 40) + "...";
+    throw ConfigError(field, "unknown " + what + " '" + shown + "' (expected " + expected + ")");
   }
 };
 

@@ -9,12 +9,7 @@
 namespace harmonav::json {
 namespace {
 
-//! The first `n` bytes of `s`, not cutting a UTF-8 character in two (messages stay valid text).
-std::string cut(const std::string& s, std::size_t n) {
-  if (s.size() <= n) return s;
-  while (n > 0 && (static_cast<unsigned char>(s[n]) & 0xC0) == 0x80) --n;  // a continuation byte
-  return s.substr(0, n);
-}
+using harmonav::detail::cut_utf8;
 
 std::string join_keys(std::initializer_list<const char*> keys) {
   std::string out;
@@ -24,7 +19,7 @@ std::string join_keys(std::initializer_list<const char*> keys) {
 
 std::string child(const std::string& path, const std::string& key) {
   // keys shown in field names are cut, so that a hostile key cannot flood a message
-  const std::string k = key.size() > 60 ? cut(key, 57) + "..." : key;
+  const std::string k = key.size() > 60 ? cut_utf8(key, 57) + "..." : key;
   return path.empty() ? k : path + "." + k;
 }
 
@@ -70,7 +65,7 @@ class Builder {
   bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) {
     // the library's message quotes the last token read: cut it, a token can be megabytes long
     error_ = e.what();
-    if (error_.size() > 240) error_ = cut(error_, 237) + "...";
+    if (error_.size() > 240) error_ = cut_utf8(error_, 237) + "...";
     return false;
   }
 
@@ -184,12 +179,12 @@ std::string preview(const Value& v) {
     case Value::value_t::string: {
       const auto& s = v.get_ref<const std::string&>();
       if (s.size() <= kMax) return Value(s).dump(-1, ' ', false, Value::error_handler_t::replace);
-      return Value(cut(s, kMax)).dump(-1, ' ', false, Value::error_handler_t::replace) + "... (" +
+      return Value(cut_utf8(s, kMax)).dump(-1, ' ', false, Value::error_handler_t::replace) + "... (" +
              std::to_string(s.size()) + " bytes)";
     }
     default: {
       std::string s = v.dump();
-      return s.size() <= kMax ? s : cut(s, kMax) + "...";
+      return s.size() <= kMax ? s : cut_utf8(s, kMax) + "...";
     }
   }
 }
