@@ -14,8 +14,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 
+#include "../thread_time.hpp"
 #include "harmonav/design/axis.hpp"
 #include "harmonav/design/problem.hpp"
 #include "harmonav/design/training.hpp"
@@ -26,11 +26,7 @@
 using namespace harmonav;
 namespace {
 
-double cpu_seconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+using bench::cpu_seconds;
 
 volatile double g_sink = 0.0;
 
@@ -53,8 +49,8 @@ int main(int argc, char** argv) {
   const long steps = argc > 1 ? std::atol(argv[1]) : 2000000;
 
   // 1. the closed loop
-  nav::AxisControllerParams ap;  // the paper's: 5 MFs per input, nu 0.01, supervisory on, V-bar 0.5
-  const control::AdaptiveFuzzyController c = nav::axis_controller(ap);
+  design::AxisControllerParams ap;  // the paper's: 5 MFs per input, nu 0.01, supervisory on, V-bar 0.5
+  const control::AdaptiveFuzzyController c = design::axis_controller(ap);
   sim::SimulationOptions o;
   o.t_final = static_cast<double>(steps);
   const sim::Reference sine = sim::Reference::sine(1.0, 0.05);

@@ -39,10 +39,16 @@ class Renderer {
   //! Renders the BGR frame seen from `pose` at time t [s] into `frame` (8-bit, 3 channels,
   //! the camera's size). Returns false (and a black frame) for a non-finite pose.
   bool render(const World& world, const sim::Pose& pose, double t, cv::Mat& frame) noexcept;
+  //! The same frame by the first implementation (per pixel: library floors, a sine and, on a
+  //! cylinder's side, an arc tangent), byte for byte what render() gives; kept for the tests and
+  //! bench/nav/bench_render, several times slower.
+  bool render_reference(const World& world, const sim::Pose& pose, double t, cv::Mat& frame) noexcept;
   //! The floor colour at a world point (the texture, before lighting and noise).
   static Colour floor_colour(const FloorStyle& style, double x, double y) noexcept;
 
  private:
+  template <bool kFast>
+  bool draw(const World& world, const sim::Pose& pose, double t, cv::Mat& frame) noexcept;
   CallLock lock_;
   std::shared_ptr<const vision::CameraModel> camera_;
   RenderParams params_;

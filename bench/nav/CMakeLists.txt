@@ -1,0 +1,3 @@
+# The simulated camera: render() against render_reference().
+add_executable(bench_render bench_render.cpp)
+target_link_libraries(bench_render PRIVATE harmonav::core)
