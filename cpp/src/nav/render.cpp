@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "harmonav/error.hpp"
@@ -67,6 +68,7 @@ class FloorTexture {
   }
   Colour at(double x, double y, double light) const noexcept { return colour(cell(x, y), light); }
   double inv_tile() const noexcept { return inv_tile_; }
+  const FloorStyle& style() const noexcept { return s_; }
   double inv_grain() const noexcept { return inv_grain_; }
 
  private:
@@ -157,18 +159,42 @@ void floor_row_plain(const FloorFrame& F, const float* fx, const float* fy, cons
 }
 
 #if HARMONAV_RENDER_AVX2
-// Four pixels at a time: the world point by the same operations as RobotFrame::to_world, the
-// cells by vroundpd (std::floor's value), the tile's parity from the sum of the tile indices;
-// four pixels in one cell take the cached colour. Groups with a pixel off the floor, or with an
-// index beyond 2^50, go pixel by pixel.
+// 64-bit lanes: the low 64 bits of a * k (k a constant), from 32-bit products.
+HARMONAV_AVX2 inline __m256i mul64(__m256i a, std::uint64_t k) {
+  const __m256i klo = _mm256_set1_epi64x(static_cast<long long>(k & 0xFFFFFFFFULL));
+  const __m256i khi = _mm256_set1_epi64x(static_cast<long long>(k >> 32));
+  const __m256i lo = _mm256_mul_epu32(a, klo);
+  const __m256i cross = _mm256_add_epi64(_mm256_mul_epu32(_mm256_srli_epi64(a, 32), klo), _mm256_mul_epu32(a, khi));
+  return _mm256_add_epi64(lo, _mm256_slli_epi64(cross, 32));
+}
+
+// Integral doubles below 2^51 to int64 lanes (adding 1.5 * 2^52 puts the integer in the low bits).
+HARMONAV_AVX2 inline __m256i to_int64(__m256d v) {
+  const __m256d magic = _mm256_set1_pd(0x1.8p52);
+  return _mm256_sub_epi64(_mm256_castpd_si256(_mm256_add_pd(v, magic)), _mm256_castpd_si256(magic));
+}
+
+// Four pixels at a time, every step in lanes: the world point by the same operations as
+// RobotFrame::to_world, the cells by vroundpd (std::floor's value), the tile's parity from the sum
+// of the tile indices, hash2 in 64-bit lanes, the grain and the lit colour as FloorTexture::colour
+// computes them (clamp8 as min, max and a truncation: the same value for every finite input).
+// Groups with a pixel off the floor, or with an index beyond 2^50, go pixel by pixel.
 HARMONAV_AVX2 void floor_row_avx2(const FloorFrame& F, const float* fx, const float* fy, const float* fs, float* z,
                                   std::uint8_t* out, int n) {
   const RobotFrame& R = F.robot;
+  const FloorStyle& style = F.texture.style();
   const __m256d X = _mm256_set1_pd(F.x), Y = _mm256_set1_pd(F.y);
   const __m256d C = _mm256_set1_pd(R.cos_phi()), S = _mm256_set1_pd(R.sin_phi());
   const __m256d it = _mm256_set1_pd(F.texture.inv_tile()), ig = _mm256_set1_pd(F.texture.inv_grain());
   const __m256d half = _mm256_set1_pd(0.5), two = _mm256_set1_pd(2.0), limit = _mm256_set1_pd(0x1.0p50);
-  const __m256d sign = _mm256_set1_pd(-0.0);
+  const __m256d sign = _mm256_set1_pd(-0.0), zero = _mm256_setzero_pd(), top = _mm256_set1_pd(255.0);
+  const __m256d scale = _mm256_set1_pd(2.0 / 65535.0), one = _mm256_set1_pd(1.0);
+  const __m256d noise = _mm256_set1_pd(style.noise), light = _mm256_set1_pd(F.light);
+  __m256d base0[3], base1[3];
+  for (int c = 0; c < 3; ++c) {
+    base0[c] = _mm256_set1_pd(static_cast<double>(style.colour[c]));
+    base1[c] = _mm256_set1_pd(static_cast<double>(style.colour2[c]));
+  }
   CellCache cache;
   int u = 0;
   for (; u + 4 <= n; u += 4) {
@@ -190,20 +216,218 @@ HARMONAV_AVX2 void floor_row_avx2(const FloorFrame& F, const float* fx, const fl
     }
     _mm_storeu_ps(z + u, s4);
     const __m256d sum = _mm256_add_pd(tx, ty);  // exact below 2^51
-    const __m256d odd = _mm256_sub_pd(sum, _mm256_mul_pd(two, _mm256_floor_pd(_mm256_mul_pd(sum, half))));
-    alignas(32) double gxa[4], gya[4], odda[4];
-    _mm256_store_pd(gxa, gx);
-    _mm256_store_pd(gya, gy);
-    _mm256_store_pd(odda, odd);
-    for (int j = 0; j < 4; ++j) {
-      const FloorTexture::Cell cell{static_cast<std::int64_t>(gxa[j]), static_cast<std::int64_t>(gya[j]),
-                                    odda[j] != 0.0};
-      put(out + 3 * (u + j), cache.get(F, cell));
+    const __m256d odd = _mm256_cmp_pd(_mm256_sub_pd(sum, _mm256_mul_pd(two, _mm256_floor_pd(_mm256_mul_pd(sum, half)))),
+                                      zero, _CMP_NEQ_OQ);
+    // hash2(gx, gy): (gx K1 ^ gy K2), then two xor-shifts around a multiplication; the grain takes 16 bits of it
+    __m256i h =
+        _mm256_xor_si256(mul64(to_int64(gx), 0x9E3779B97F4A7C15ULL), mul64(to_int64(gy), 0xC2B2AE3D27D4EB4FULL));
+    h = _mm256_xor_si256(h, _mm256_srli_epi64(h, 31));
+    h = mul64(h, 0xBF58476D1CE4E5B9ULL);
+    h = _mm256_xor_si256(h, _mm256_srli_epi64(h, 29));
+    const __m256i bits = _mm256_and_si256(_mm256_srli_epi64(h, 32), _mm256_set1_epi64x(0xFFFF));
+    // the four 64-bit lanes' low halves, then to double
+    const __m128i bits32 =
+        _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(bits, _mm256_setr_epi32(0, 2, 4, 6, 0, 0, 0, 0)));
+    const __m256d grain = _mm256_mul_pd(_mm256_sub_pd(_mm256_mul_pd(_mm256_cvtepi32_pd(bits32), scale), one), noise);
+    __m128i ch[3];
+    for (int c = 0; c < 3; ++c) {
+      const __m256d v = _mm256_mul_pd(_mm256_add_pd(_mm256_blendv_pd(base0[c], base1[c], odd), grain), light);
+      ch[c] = _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_min_pd(_mm256_max_pd(v, zero), top), half));
     }
+    // (B, G, R) of four pixels: lanes b0 g0 r0 b1 g1 r1 ... as bytes
+    const __m128i bg = _mm_or_si128(ch[0], _mm_slli_epi32(ch[1], 8));
+    const __m128i bgr = _mm_or_si128(bg, _mm_slli_epi32(ch[2], 16));
+    // bytes 0-2 of each 32-bit lane, in order: shuffle the 12 wanted bytes to the front
+    const __m128i packed = _mm_shuffle_epi8(bgr, _mm_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1));
+    std::uint8_t* o = out + 3 * u;
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(o), packed);
+    const int last = _mm_extract_epi32(packed, 2);
+    std::memcpy(o + 8, &last, 4);
   }
   for (; u < n; ++u) floor_pixel(F, fx[u], fy[u], fs[u], z[u], out + 3 * u, cache);
 }
 #endif
+
+// ------------------------------------------------------------------ obstacles, four rays at a time
+
+// A cylinder in the camera's frame (its centre at the origin): the camera o, c = |o|^2 - r^2.
+struct CylinderRays {
+  double ox, oy, oz, cc, height, r2;
+  // shading (as draw's shade()): the radius, the light in the robot frame, light * 1, the ambient
+  // share and its complement, the stripes' dark factor and the stripes' e^(6 i beta) and margin
+  double radius, lrx, lry, light, ambient, diffuse_share, dark;
+  double c6b, s6b, margin;
+  double colour[3];
+  Colour cap;  // the top's colour
+};
+// A box in its own frame: the rotation, and the slabs' bounds less the camera's position.
+struct BoxRays {
+  double cyw, syw;
+  double lo[3], hi[3];
+  // the cull by the floor point (see draw): the box's centre, the faces' planes pushed out by the
+  // margin, and which faces the camera is beyond (+x, -x, +y, -y)
+  bool cull;
+  double cx, cy, px_hi, px_lo, py_hi, py_lo;
+  bool beyond[4];
+  const float *floor_x, *floor_y, *floor_s;
+};
+struct BoxHits4 {
+  int drawn{0};   // lanes whose hit is nearer than the depth so far
+  int scalar{0};  // lanes with a direction component below 1e-12: the scalar code decides
+  alignas(32) double hit[4], axis[4], sign[4], dx[4], dy[4];
+};
+
+#if HARMONAV_RENDER_AVX2
+// Draws the cylinder on the lanes whose ray hits it nearer than the depth so far (side or top), by
+// the scalar code's operations in the same order; returns the lanes left to the scalar code (next
+// to a stripe's edge).
+HARMONAV_AVX2 int cylinder_draw4(const CylinderRays& g, const float* rx, const float* ry, const float* rz, float* depth,
+                                 std::uint8_t* out) {
+  const __m256d tx = _mm256_cvtps_pd(_mm_loadu_ps(rx)), ty = _mm256_cvtps_pd(_mm_loadu_ps(ry));
+  const __m256d tz = _mm256_cvtps_pd(_mm_loadu_ps(rz)), d = _mm256_cvtps_pd(_mm_loadu_ps(depth));
+  const __m256d ox = _mm256_set1_pd(g.ox), oy = _mm256_set1_pd(g.oy), oz = _mm256_set1_pd(g.oz);
+  const __m256d height = _mm256_set1_pd(g.height), zero = _mm256_setzero_pd();
+  const __m256d a = _mm256_add_pd(_mm256_mul_pd(tx, tx), _mm256_mul_pd(ty, ty));
+  __m256d ok = _mm256_cmp_pd(a, _mm256_set1_pd(1e-12), _CMP_NLT_UQ);
+  const __m256d b = _mm256_add_pd(_mm256_mul_pd(ox, tx), _mm256_mul_pd(oy, ty));
+  const __m256d disc = _mm256_sub_pd(_mm256_mul_pd(b, b), _mm256_mul_pd(a, _mm256_set1_pd(g.cc)));
+  ok = _mm256_and_pd(ok, _mm256_cmp_pd(disc, zero, _CMP_NLT_UQ));
+  if (!_mm256_movemask_pd(ok)) return 0;
+  const __m256d nb = _mm256_xor_pd(b, _mm256_set1_pd(-0.0));
+  const __m256d s = _mm256_div_pd(_mm256_sub_pd(nb, _mm256_sqrt_pd(disc)), a);
+  ok = _mm256_and_pd(ok, _mm256_cmp_pd(s, zero, _CMP_GT_OQ));
+  const __m256d z = _mm256_add_pd(oz, _mm256_mul_pd(s, tz));
+  const __m256d side = _mm256_and_pd(_mm256_cmp_pd(z, zero, _CMP_GE_OQ), _mm256_cmp_pd(z, height, _CMP_LE_OQ));
+  const __m256d st = _mm256_div_pd(_mm256_sub_pd(height, oz), tz);
+  const __m256d px = _mm256_add_pd(ox, _mm256_mul_pd(st, tx)), py = _mm256_add_pd(oy, _mm256_mul_pd(st, ty));
+  const __m256d cap =
+      _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(z, height, _CMP_GT_OQ), _mm256_cmp_pd(tz, zero, _CMP_LT_OQ)),
+                    _mm256_and_pd(_mm256_cmp_pd(st, zero, _CMP_GT_OQ),
+                                  _mm256_cmp_pd(_mm256_add_pd(_mm256_mul_pd(px, px), _mm256_mul_pd(py, py)),
+                                                _mm256_set1_pd(g.r2), _CMP_LE_OQ)));
+  const __m256d hit = _mm256_blendv_pd(st, s, side);
+  const __m256d drawn = _mm256_and_pd(_mm256_and_pd(ok, _mm256_or_pd(side, cap)), _mm256_cmp_pd(hit, d, _CMP_LT_OQ));
+  const int drawn_bits = _mm256_movemask_pd(drawn);
+  if (!drawn_bits) return 0;
+  // the side's shading: the normal, Lambert, the stripe's sign from Im(n^6 e^(6 i beta))
+  const __m256d radius = _mm256_set1_pd(g.radius);
+  const __m256d nx = _mm256_div_pd(_mm256_add_pd(ox, _mm256_mul_pd(s, tx)), radius);
+  const __m256d ny = _mm256_div_pd(_mm256_add_pd(oy, _mm256_mul_pd(s, ty)), radius);
+  const __m256d dot = _mm256_add_pd(_mm256_mul_pd(nx, _mm256_set1_pd(g.lrx)), _mm256_mul_pd(ny, _mm256_set1_pd(g.lry)));
+  const __m256d diffuse = _mm256_max_pd(dot, zero);  // std::max(0.0, dot): +0 for a zero of either sign
+  const __m256d two = _mm256_set1_pd(2.0);
+  const __m256d x2 = _mm256_sub_pd(_mm256_mul_pd(nx, nx), _mm256_mul_pd(ny, ny));
+  const __m256d y2 = _mm256_mul_pd(_mm256_mul_pd(two, nx), ny);
+  const __m256d x3 = _mm256_sub_pd(_mm256_mul_pd(x2, nx), _mm256_mul_pd(y2, ny));
+  const __m256d y3 = _mm256_add_pd(_mm256_mul_pd(x2, ny), _mm256_mul_pd(y2, nx));
+  const __m256d x6 = _mm256_sub_pd(_mm256_mul_pd(x3, x3), _mm256_mul_pd(y3, y3));
+  const __m256d y6 = _mm256_mul_pd(_mm256_mul_pd(two, x3), y3);
+  const __m256d im = _mm256_add_pd(_mm256_mul_pd(x6, _mm256_set1_pd(g.s6b)), _mm256_mul_pd(y6, _mm256_set1_pd(g.c6b)));
+  const __m256d r2 = _mm256_add_pd(_mm256_mul_pd(nx, nx), _mm256_mul_pd(ny, ny));
+  const __m256d known =
+      _mm256_cmp_pd(_mm256_andnot_pd(_mm256_set1_pd(-0.0), im),
+                    _mm256_mul_pd(_mm256_set1_pd(g.margin), _mm256_mul_pd(_mm256_mul_pd(r2, r2), r2)), _CMP_GT_OQ);
+  const __m256d bright = _mm256_cmp_pd(im, zero, _CMP_GT_OQ);
+  const __m256d stripe = _mm256_blendv_pd(_mm256_set1_pd(g.dark), _mm256_set1_pd(1.0), bright);
+  const __m256d k = _mm256_mul_pd(
+      _mm256_mul_pd(_mm256_set1_pd(g.light),
+                    _mm256_add_pd(_mm256_set1_pd(g.ambient), _mm256_mul_pd(_mm256_set1_pd(g.diffuse_share), diffuse))),
+      stripe);
+  alignas(16) std::int32_t ch[3][4];
+  for (int c = 0; c < 3; ++c) {
+    const __m256d v = _mm256_mul_pd(_mm256_set1_pd(g.colour[c]), k);
+    _mm_store_si128(reinterpret_cast<__m128i*>(ch[c]),
+                    _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_min_pd(_mm256_max_pd(v, zero), _mm256_set1_pd(255.0)),
+                                                      _mm256_set1_pd(0.5))));
+  }
+  alignas(16) float z4[4];
+  _mm_store_ps(z4, _mm256_cvtpd_ps(hit));
+  const int side_bits = _mm256_movemask_pd(side), known_bits = _mm256_movemask_pd(known);
+  const int scalar = drawn_bits & side_bits & ~known_bits;  // a stripe's edge: the scalar code decides
+  for (int m = drawn_bits & ~scalar; m; m &= m - 1) {
+    const int j = __builtin_ctz(static_cast<unsigned>(m));
+    depth[j] = z4[j];
+    std::uint8_t* p = out + 3 * j;
+    if (side_bits >> j & 1) {
+      p[0] = static_cast<std::uint8_t>(ch[0][j]);
+      p[1] = static_cast<std::uint8_t>(ch[1][j]);
+      p[2] = static_cast<std::uint8_t>(ch[2][j]);
+    } else {
+      put(p, g.cap);
+    }
+  }
+  return scalar;
+}
+
+// The slab method for four rays, as the scalar code runs it (a lane that misses stays missed:
+// the scalar code stops there, the lanes go on without effect).
+HARMONAV_AVX2 void box_drawn4(const BoxRays& g, std::size_t idx, const float* rx, const float* ry, const float* rz,
+                              const float* depth, BoxHits4& out) {
+  __m256d culled = _mm256_setzero_pd();
+  if (g.cull) {  // the scalar code's cull, lane by lane
+    const __m256d fs = _mm256_cvtps_pd(_mm_loadu_ps(g.floor_s + idx));
+    const __m256d qx = _mm256_sub_pd(_mm256_cvtps_pd(_mm_loadu_ps(g.floor_x + idx)), _mm256_set1_pd(g.cx));
+    const __m256d qy = _mm256_sub_pd(_mm256_cvtps_pd(_mm_loadu_ps(g.floor_y + idx)), _mm256_set1_pd(g.cy));
+    const __m256d c = _mm256_set1_pd(g.cyw), s = _mm256_set1_pd(g.syw), ns = _mm256_set1_pd(-g.syw);
+    const __m256d px = _mm256_add_pd(_mm256_mul_pd(c, qx), _mm256_mul_pd(s, qy));
+    const __m256d py = _mm256_add_pd(_mm256_mul_pd(ns, qx), _mm256_mul_pd(c, qy));
+    __m256d face[4];  // all ones for the faces the camera is beyond
+    for (int k = 0; k < 4; ++k) face[k] = _mm256_castsi256_pd(_mm256_set1_epi64x(g.beyond[k] ? -1 : 0));
+    culled = _mm256_or_pd(_mm256_or_pd(_mm256_and_pd(face[0], _mm256_cmp_pd(px, _mm256_set1_pd(g.px_hi), _CMP_GT_OQ)),
+                                       _mm256_and_pd(face[1], _mm256_cmp_pd(px, _mm256_set1_pd(g.px_lo), _CMP_LT_OQ))),
+                          _mm256_or_pd(_mm256_and_pd(face[2], _mm256_cmp_pd(py, _mm256_set1_pd(g.py_hi), _CMP_GT_OQ)),
+                                       _mm256_and_pd(face[3], _mm256_cmp_pd(py, _mm256_set1_pd(g.py_lo), _CMP_LT_OQ))));
+    culled = _mm256_and_pd(culled, _mm256_cmp_pd(fs, fs, _CMP_ORD_Q));
+    if (_mm256_movemask_pd(culled) == 0xF) {
+      out.drawn = out.scalar = 0;
+      return;
+    }
+  }
+  const __m256d tx = _mm256_cvtps_pd(_mm_loadu_ps(rx)), ty = _mm256_cvtps_pd(_mm_loadu_ps(ry));
+  const __m256d tz = _mm256_cvtps_pd(_mm_loadu_ps(rz)), d = _mm256_cvtps_pd(_mm_loadu_ps(depth));
+  const __m256d c = _mm256_set1_pd(g.cyw), s = _mm256_set1_pd(g.syw), ns = _mm256_set1_pd(-g.syw);
+  const __m256d dx = _mm256_add_pd(_mm256_mul_pd(c, tx), _mm256_mul_pd(s, ty));
+  const __m256d dy = _mm256_add_pd(_mm256_mul_pd(ns, tx), _mm256_mul_pd(c, ty));
+  const __m256d d3[3] = {dx, dy, tz};
+  const __m256d sign_bit = _mm256_set1_pd(-0.0), tiny = _mm256_set1_pd(1e-12);
+  const __m256d minus = _mm256_set1_pd(-1.0), plus = _mm256_set1_pd(1.0);
+  __m256d small = _mm256_setzero_pd(), miss = _mm256_setzero_pd();
+  __m256d tmin = _mm256_setzero_pd(), tmax = _mm256_set1_pd(std::numeric_limits<double>::infinity());
+  __m256d axis = _mm256_set1_pd(-1.0), sign = _mm256_setzero_pd();
+  for (int k = 0; k < 3; ++k) {
+    small = _mm256_or_pd(small, _mm256_cmp_pd(_mm256_andnot_pd(sign_bit, d3[k]), tiny, _CMP_LT_OQ));
+    const __m256d t0 = _mm256_div_pd(_mm256_set1_pd(g.lo[k]), d3[k]);
+    const __m256d t1 = _mm256_div_pd(_mm256_set1_pd(g.hi[k]), d3[k]);
+    const __m256d swap = _mm256_cmp_pd(t0, t1, _CMP_GT_OQ);
+    const __m256d lo = _mm256_blendv_pd(t0, t1, swap), hi = _mm256_blendv_pd(t1, t0, swap);
+    const __m256d up = _mm256_cmp_pd(lo, tmin, _CMP_GT_OQ);
+    tmin = _mm256_blendv_pd(tmin, lo, up);
+    axis = _mm256_blendv_pd(axis, _mm256_set1_pd(static_cast<double>(k)), up);
+    sign = _mm256_blendv_pd(sign, _mm256_blendv_pd(minus, plus, swap), up);
+    tmax = _mm256_blendv_pd(tmax, hi, _mm256_cmp_pd(hi, tmax, _CMP_LT_OQ));
+    miss = _mm256_or_pd(miss, _mm256_cmp_pd(tmin, tmax, _CMP_GT_OQ));
+  }
+  __m256d hit_ok = _mm256_andnot_pd(miss, _mm256_cmp_pd(axis, _mm256_setzero_pd(), _CMP_GE_OQ));
+  out.scalar = _mm256_movemask_pd(_mm256_andnot_pd(culled, small));
+  hit_ok = _mm256_andnot_pd(culled, hit_ok);
+  out.drawn = _mm256_movemask_pd(_mm256_and_pd(hit_ok, _mm256_cmp_pd(tmin, d, _CMP_LT_OQ))) & ~out.scalar;
+  if (!out.drawn) return;
+  _mm256_store_pd(out.hit, tmin);
+  _mm256_store_pd(out.axis, axis);
+  _mm256_store_pd(out.sign, sign);
+  _mm256_store_pd(out.dx, dx);
+  _mm256_store_pd(out.dy, dy);
+}
+#endif
+
+bool cpu_has_avx2() {
+#if HARMONAV_RENDER_AVX2
+  static const bool yes = __builtin_cpu_supports("avx2");
+  return yes;
+#else
+  return false;
+#endif
+}
 
 FloorRowFn floor_row_fast() {
   static const FloorRowFn fn = [] {
@@ -238,16 +462,15 @@ Renderer::Renderer(std::shared_ptr<const vision::CameraModel> camera, RenderPara
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) {
       const Eigen::Vector3d d = camera_->ray({static_cast<double>(u), static_cast<double>(v)});
-      float* r = ray_.data() + (static_cast<std::size_t>(v) * w + u) * 3;
-      r[0] = static_cast<float>(d.x());
-      r[1] = static_cast<float>(d.y());
-      r[2] = static_cast<float>(d.z());
+      const std::size_t i = static_cast<std::size_t>(v) * w + u;
+      ray_[i] = static_cast<float>(d.x());
+      ray_[plane + i] = static_cast<float>(d.y());
+      ray_[2 * plane + i] = static_cast<float>(d.z());
       if (d.z() < 0.0) {
         const Eigen::Vector3d c = camera_->centre();
         const double s = -c.z() / d.z();
         const double fx = c.x() + s * d.x(), fy = c.y() + s * d.y();
         if (fx * fx + fy * fy <= params_.max_range * params_.max_range) {
-          const std::size_t i = static_cast<std::size_t>(v) * w + u;
           floor_[i] = static_cast<float>(fx);
           floor_[plane + i] = static_cast<float>(fy);
           floor_[2 * plane + i] = static_cast<float>(s);
@@ -383,122 +606,217 @@ bool Renderer::draw(const World& world, const sim::Pose& pose, double t, cv::Mat
     // faces (the segment from the camera to that point stays in the face's outer half-space): a hit,
     // if any, would lie behind the floor. 1 mm covers the float tables' rounding many times over.
     constexpr double kCull = 1e-3;
-    const bool out_px = lx > hx, out_nx = lx<-hx, out_py = ly> hy, out_ny = ly < -hy;
+    const bool out_px = (lx > hx), out_nx = (lx < -hx), out_py = (ly > hy), out_ny = (ly < -hy);
     const bool box_cull = kFast && o.shape == Shape::box && (out_px || out_nx || out_py || out_ny);
     const float* floor_x = floor_.data();
-    const float* floor_y = floor_x + static_cast<std::size_t>(w) * h;
-    const float* floor_s = floor_y + static_cast<std::size_t>(w) * h;
-    for (int v = v0; v <= v1; ++v) {
-      std::uint8_t* out = frame.ptr<std::uint8_t>(v);
-      for (int u = u0; u <= u1; ++u) {
-        const std::size_t idx = static_cast<std::size_t>(v) * w + u;
-        if (box_cull && floor_s[idx] == floor_s[idx]) {
-          const double qx = floor_x[idx] - centre.x(), qy = floor_y[idx] - centre.y();
-          const double px = cyw * qx + syw * qy, py = -syw * qx + cyw * qy;
-          if ((out_px && px > hx + kCull) || (out_nx && px < -hx - kCull) || (out_py && py > hy + kCull) ||
-              (out_ny && py < -hy - kCull))
-            continue;
+    const float* floor_y = floor_x + plane;
+    const float* floor_s = floor_y + plane;
+    const float* ray_x = ray_.data();
+    const float* ray_y = ray_x + plane;
+    const float* ray_z = ray_y + plane;
+    // Shading: Lambert with the light fixed in the world (lr: rotated into the robot frame), the stripes.
+    auto shade = [&](const Eigen::Vector3d& normal, bool bright) {
+      const double diffuse = std::max(0.0, normal.dot(lr));
+      const double stripe = (bright ? 1.0 : 1.0 - o.stripes);
+      const double k = light * (params_.ambient + (1.0 - params_.ambient) * diffuse) * stripe;
+      return Colour{clamp8(o.colour[0] * k), clamp8(o.colour[1] * k), clamp8(o.colour[2] * k)};
+    };
+    // a box face's normal in the robot frame, from the axis and the sign of the face in the box's frame
+    auto box_normal = [&](int axis, double sign) {
+      Eigen::Vector3d nl = Eigen::Vector3d::Zero();
+      nl[axis] = sign;
+      return Eigen::Vector3d(cyw * nl.x() - syw * nl.y(), syw * nl.x() + cyw * nl.y(), nl.z());
+    };
+    // whether sin(6 * shade_coord) > 0 on a box face
+    auto box_bright = [&](int axis, double hit, double dx, double dy) {
+      const double px = lx + hit * dx, py = ly + hit * dy;
+      const double shade_coord = (axis == 0 ? py : px) * 8.0;
+      if constexpr (kFast) {
+        bool known = false;
+        const bool bright = sine_positive(6.0 * shade_coord, known);
+        if (known) return bright;
+      }
+      return std::sin(6.0 * shade_coord) > 0.0;
+    };
+    // One pixel, every step written out (the reference's and the fast path's leftovers).
+    auto pixel = [&](int u, int v, std::uint8_t* out) __attribute__((always_inline)) {
+      const std::size_t idx = static_cast<std::size_t>(v) * w + u;
+      if (box_cull && floor_s[idx] == floor_s[idx]) {
+        const double qx = floor_x[idx] - centre.x(), qy = floor_y[idx] - centre.y();
+        const double px = cyw * qx + syw * qy, py = -syw * qx + cyw * qy;
+        if ((out_px && px > hx + kCull) || (out_nx && px < -hx - kCull) || (out_py && py > hy + kCull) ||
+            (out_ny && py < -hy - kCull))
+          return;
+      }
+      const double tx = ray_x[idx], ty = ray_y[idx], tz = ray_z[idx];
+      double hit = std::numeric_limits<double>::infinity();
+      Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+      double shade_coord = 0.0;
+      bool side = false;  // a cylinder's side: its stripes follow the normal's angle
+      int box_axis = -1;
+      double box_dx = 0.0, box_dy = 0.0;
+      if (o.shape == Shape::cylinder) {
+        const double a = tx * tx + ty * ty;
+        if (a < 1e-12) return;
+        const double b = ox * tx + oy * ty;
+        const double cc = ox * ox + oy * oy - o.radius * o.radius;
+        const double disc = b * b - a * cc;
+        if (disc < 0.0) return;
+        const double s = (-b - std::sqrt(disc)) / a;
+        if (s > 0.0) {
+          const double z = oz + s * tz;
+          if (z >= 0.0 && z <= o.height) {
+            hit = s;
+            normal = {(ox + s * tx) / o.radius, (oy + s * ty) / o.radius, 0.0};
+            side = true;
+            if constexpr (!kFast) shade_coord = std::atan2(normal.y(), normal.x()) + (pose.phi - kPi / 2);
+          } else if (z > o.height && tz < 0.0) {
+            const double st = (o.height - oz) / tz;
+            const double px = ox + st * tx, py = oy + st * ty;
+            if (st > 0.0 && px * px + py * py <= o.radius * o.radius) {
+              hit = st;
+              normal = {0.0, 0.0, 1.0};
+            }
+          }
         }
-        const float* r = ray_.data() + idx * 3;
-        double tx = r[0], ty = r[1];
-        const double tz = r[2];
-        double hit = std::numeric_limits<double>::infinity();
-        Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-        double shade_coord = 0.0;
-        bool side = false;  // a cylinder's side: its stripes follow the normal's angle
-        if (o.shape == Shape::cylinder) {
-          const double a = tx * tx + ty * ty;
-          if (a < 1e-12) continue;
-          const double b = ox * tx + oy * ty;
-          const double cc = ox * ox + oy * oy - o.radius * o.radius;
-          const double disc = b * b - a * cc;
-          if (disc < 0.0) continue;
-          const double s = (-b - std::sqrt(disc)) / a;
-          if (s > 0.0) {
-            const double z = oz + s * tz;
-            if (z >= 0.0 && z <= o.height) {
-              hit = s;
-              normal = {(ox + s * tx) / o.radius, (oy + s * ty) / o.radius, 0.0};
-              side = true;
-              if constexpr (!kFast) shade_coord = std::atan2(normal.y(), normal.x()) + (pose.phi - kPi / 2);
-            } else if (z > o.height && tz < 0.0) {
-              const double st = (o.height - oz) / tz;
-              const double px = ox + st * tx, py = oy + st * ty;
-              if (st > 0.0 && px * px + py * py <= o.radius * o.radius) {
-                hit = st;
-                normal = {0.0, 0.0, 1.0};
-              }
-            }
+      } else {
+        const double dx = cyw * tx + syw * ty, dy = -syw * tx + cyw * ty;
+        double tmin = 0.0, tmax = std::numeric_limits<double>::infinity();
+        int axis = -1;
+        double sign = 0.0;
+        const double o3[3] = {lx, ly, oz}, d3[3] = {dx, dy, tz}, lo3[3] = {-hx, -hy, 0.0}, hi3[3] = {hx, hy, o.height};
+        bool miss = false;
+        for (int k = 0; k < 3 && !miss; ++k) {
+          if (std::abs(d3[k]) < 1e-12) {
+            if (o3[k] < lo3[k] || o3[k] > hi3[k]) miss = true;
+            continue;
           }
-        } else {
-          const double dx = cyw * tx + syw * ty, dy = -syw * tx + cyw * ty;
-          double tmin = 0.0, tmax = std::numeric_limits<double>::infinity();
-          int axis = -1;
-          double sign = 0.0;
-          const double o3[3] = {lx, ly, oz}, d3[3] = {dx, dy, tz}, lo3[3] = {-hx, -hy, 0.0},
-                       hi3[3] = {hx, hy, o.height};
-          bool miss = false;
-          for (int k = 0; k < 3 && !miss; ++k) {
-            if (std::abs(d3[k]) < 1e-12) {
-              if (o3[k] < lo3[k] || o3[k] > hi3[k]) miss = true;
-              continue;
-            }
-            double t0 = (lo3[k] - o3[k]) / d3[k], t1 = (hi3[k] - o3[k]) / d3[k];
-            double sgn = -1.0;
-            if (t0 > t1) {
-              std::swap(t0, t1);
-              sgn = 1.0;
-            }
-            if (t0 > tmin) {
-              tmin = t0;
-              axis = k;
-              sign = sgn;
-            }
-            tmax = std::min(tmax, t1);
-            if (tmin > tmax) miss = true;
+          double t0 = (lo3[k] - o3[k]) / d3[k], t1 = (hi3[k] - o3[k]) / d3[k];
+          double sgn = -1.0;
+          if (t0 > t1) {
+            std::swap(t0, t1);
+            sgn = 1.0;
           }
-          if (miss || axis < 0) continue;
-          hit = tmin;
-          Eigen::Vector3d nl = Eigen::Vector3d::Zero();
-          nl[axis] = sign;
-          normal = {cyw * nl.x() - syw * nl.y(), syw * nl.x() + cyw * nl.y(), nl.z()};
+          if (t0 > tmin) {
+            tmin = t0;
+            axis = k;
+            sign = sgn;
+          }
+          tmax = std::min(tmax, t1);
+          if (tmin > tmax) miss = true;
+        }
+        if (miss || axis < 0) return;
+        hit = tmin;
+        normal = box_normal(axis, sign);
+        box_axis = axis;
+        box_dx = dx;
+        box_dy = dy;
+        if constexpr (!kFast) {
           const double px = lx + hit * dx, py = ly + hit * dy;
           shade_coord = (axis == 0 ? py : px) * 8.0;
         }
-        if (!(hit < depth_[idx])) continue;
-        depth_[idx] = static_cast<float>(hit);
-        // Lambert shading with the light fixed in the world (lr: rotated into the robot frame).
-        const double diffuse = std::max(0.0, normal.dot(lr));
-        bool bright;  // sin(6 * shade_coord) > 0
-        if constexpr (kFast) {
-          bool known = false;
-          if (side) {
-            // the sign of sin(6 (phi_n + beta)), phi_n the normal's angle: Im(n^6 e^(6 i beta)), n = nx + i ny
-            const double nx = normal.x(), ny = normal.y();
-            const double x2 = nx * nx - ny * ny, y2 = 2.0 * nx * ny;
-            const double x3 = x2 * nx - y2 * ny, y3 = x2 * ny + y2 * nx;
-            const double x6 = x3 * x3 - y3 * y3, y6 = 2.0 * x3 * y3;
-            const double im = x6 * s6b + y6 * c6b;
-            const double r2 = nx * nx + ny * ny;
-            known = std::abs(im) > cyl_margin * (r2 * r2 * r2);
-            bright = im > 0.0;
-            if (!known) bright = std::sin(6.0 * (std::atan2(ny, nx) + (pose.phi - kPi / 2))) > 0.0;
-          } else if (o.shape == Shape::box) {
-            bright = sine_positive(6.0 * shade_coord, known);
-            if (!known) bright = std::sin(6.0 * shade_coord) > 0.0;
-          } else {
-            bright = false;  // the top: sin(0)
-          }
-        } else {
-          bright = std::sin(6.0 * shade_coord) > 0.0;
-        }
-        const double stripe = (bright ? 1.0 : 1.0 - o.stripes);
-        const double k = light * (params_.ambient + (1.0 - params_.ambient) * diffuse) * stripe;
-        std::uint8_t* p = out + 3 * u;
-        p[0] = clamp8(o.colour[0] * k);
-        p[1] = clamp8(o.colour[1] * k);
-        p[2] = clamp8(o.colour[2] * k);
       }
+      if (!(hit < depth_[idx])) return;
+      depth_[idx] = static_cast<float>(hit);
+      bool bright;  // sin(6 * shade_coord) > 0
+      if constexpr (kFast) {
+        if (side) {
+          // the sign of sin(6 (phi_n + beta)), phi_n the normal's angle: Im(n^6 e^(6 i beta)), n = nx + i ny
+          const double nx = normal.x(), ny = normal.y();
+          const double x2 = nx * nx - ny * ny, y2 = 2.0 * nx * ny;
+          const double x3 = x2 * nx - y2 * ny, y3 = x2 * ny + y2 * nx;
+          const double x6 = x3 * x3 - y3 * y3, y6 = 2.0 * x3 * y3;
+          const double im = x6 * s6b + y6 * c6b;
+          const double r2 = nx * nx + ny * ny;
+          bright = im > 0.0;
+          if (!(std::abs(im) > cyl_margin * (r2 * r2 * r2)))
+            bright = std::sin(6.0 * (std::atan2(ny, nx) + (pose.phi - kPi / 2))) > 0.0;
+        } else if (box_axis >= 0) {
+          bright = box_bright(box_axis, hit, box_dx, box_dy);
+        } else {
+          bright = false;  // the top: sin(0)
+        }
+      } else {
+        bright = std::sin(6.0 * shade_coord) > 0.0;
+      }
+      put(out + 3 * u, shade(normal, bright));
+    };
+#if HARMONAV_RENDER_AVX2
+    // Four pixels at a time: the rays' hits by the scalar code's operations (the same values), and
+    // only the pixels drawn (a hit nearer than the depth so far) go on.
+    if (kFast && cpu_has_avx2()) {
+      Colour face[3][2][2];  // a box's faces (axis, sign > 0), dark and bright
+      if (o.shape == Shape::box)
+        for (int axis = 0; axis < 3; ++axis)
+          for (int pos = 0; pos < 2; ++pos)
+            for (int bright = 0; bright < 2; ++bright)
+              face[axis][pos][bright] = shade(box_normal(axis, pos ? 1.0 : -1.0), bright != 0);
+      const CylinderRays cyl{
+          ox,
+          oy,
+          oz,
+          ox * ox + oy * oy - o.radius * o.radius,
+          o.height,
+          o.radius * o.radius,
+          o.radius,
+          lr.x(),
+          lr.y(),
+          light,
+          params_.ambient,
+          1.0 - params_.ambient,
+          1.0 - o.stripes,
+          c6b,
+          s6b,
+          cyl_margin,
+          {static_cast<double>(o.colour[0]), static_cast<double>(o.colour[1]), static_cast<double>(o.colour[2])},
+          shade(Eigen::Vector3d(0.0, 0.0, 1.0), false)};
+      const BoxRays box{cyw,
+                        syw,
+                        {-hx - lx, -hy - ly, 0.0 - oz},
+                        {hx - lx, hy - ly, o.height - oz},
+                        box_cull,
+                        centre.x(),
+                        centre.y(),
+                        hx + kCull,
+                        -hx - kCull,
+                        hy + kCull,
+                        -hy - kCull,
+                        {out_px, out_nx, out_py, out_ny},
+                        floor_x,
+                        floor_y,
+                        floor_s};
+      for (int v = v0; v <= v1; ++v) {
+        std::uint8_t* out = frame.ptr<std::uint8_t>(v);
+        int u = u0;
+        for (; u + 3 <= u1; u += 4) {
+          const std::size_t idx = static_cast<std::size_t>(v) * w + u;
+          if (o.shape == Shape::cylinder) {
+            for (int m = cylinder_draw4(cyl, ray_x + idx, ray_y + idx, ray_z + idx, depth_.data() + idx, out + 3 * u);
+                 m; m &= m - 1)
+              pixel(u + __builtin_ctz(static_cast<unsigned>(m)), v, out);
+          } else {
+            BoxHits4 bh;
+            box_drawn4(box, idx, ray_x + idx, ray_y + idx, ray_z + idx, depth_.data() + idx, bh);
+            for (int j = 0; j < 4; ++j) {
+              if (bh.scalar >> j & 1) {
+                pixel(u + j, v, out);
+              } else if (bh.drawn >> j & 1) {
+                const int axis = static_cast<int>(bh.axis[j]);
+                depth_[idx + j] = static_cast<float>(bh.hit[j]);
+                put(out + 3 * (u + j),
+                    face[axis][bh.sign[j] > 0.0][box_bright(axis, bh.hit[j], bh.dx[j], bh.dy[j]) ? 1 : 0]);
+              }
+            }
+          }
+        }
+        for (; u <= u1; ++u) pixel(u, v, out);
+      }
+      continue;
+    }
+#endif
+    for (int v = v0; v <= v1; ++v) {
+      std::uint8_t* out = frame.ptr<std::uint8_t>(v);
+      for (int u = u0; u <= u1; ++u) pixel(u, v, out);
     }
   }
   // Sensor noise (triangular distribution with the requested standard deviation).
