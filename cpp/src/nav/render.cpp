@@ -196,6 +196,9 @@ HARMONAV_AVX2 void floor_row_avx2(const FloorFrame& F, const float* fx, const fl
     base1[c] = _mm256_set1_pd(static_cast<double>(style.colour2[c]));
   }
   CellCache cache;
+  // the cell of the last pixel coloured in lanes (no cell at first: NaN), its colour four times
+  __m256d last_gx = _mm256_set1_pd(std::numeric_limits<double>::quiet_NaN()), last_gy = last_gx, last_odd = last_gx;
+  std::uint8_t last_four[12];
   int u = 0;
   for (; u + 4 <= n; u += 4) {
     const __m128 s4 = _mm_loadu_ps(fs + u);
@@ -218,6 +221,18 @@ HARMONAV_AVX2 void floor_row_avx2(const FloorFrame& F, const float* fx, const fl
     const __m256d sum = _mm256_add_pd(tx, ty);  // exact below 2^51
     const __m256d odd = _mm256_cmp_pd(_mm256_sub_pd(sum, _mm256_mul_pd(two, _mm256_floor_pd(_mm256_mul_pd(sum, half)))),
                                       zero, _CMP_NEQ_OQ);
+    // four pixels in the cell of the last one before them: its colour again
+    const __m256d same =
+        _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(gx, last_gx, _CMP_EQ_OQ), _mm256_cmp_pd(gy, last_gy, _CMP_EQ_OQ)),
+                      _mm256_castsi256_pd(_mm256_cmpeq_epi64(_mm256_castpd_si256(odd), _mm256_castpd_si256(last_odd))));
+    std::uint8_t* o = out + 3 * u;
+    if (_mm256_movemask_pd(same) == 0xF) {
+      std::memcpy(o, last_four, 12);
+      continue;
+    }
+    last_gx = _mm256_permute4x64_pd(gx, 0xFF);
+    last_gy = _mm256_permute4x64_pd(gy, 0xFF);
+    last_odd = _mm256_permute4x64_pd(odd, 0xFF);
     // hash2(gx, gy): (gx K1 ^ gy K2), then two xor-shifts around a multiplication; the grain takes 16 bits of it
     __m256i h =
         _mm256_xor_si256(mul64(to_int64(gx), 0x9E3779B97F4A7C15ULL), mul64(to_int64(gy), 0xC2B2AE3D27D4EB4FULL));
@@ -239,10 +254,10 @@ HARMONAV_AVX2 void floor_row_avx2(const FloorFrame& F, const float* fx, const fl
     const __m128i bgr = _mm_or_si128(bg, _mm_slli_epi32(ch[2], 16));
     // bytes 0-2 of each 32-bit lane, in order: shuffle the 12 wanted bytes to the front
     const __m128i packed = _mm_shuffle_epi8(bgr, _mm_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1));
-    std::uint8_t* o = out + 3 * u;
     _mm_storel_epi64(reinterpret_cast<__m128i*>(o), packed);
     const int last = _mm_extract_epi32(packed, 2);
     std::memcpy(o + 8, &last, 4);
+    for (int j = 0; j < 4; ++j) std::memcpy(last_four + 3 * j, o + 9, 3);
   }
   for (; u < n; ++u) floor_pixel(F, fx[u], fy[u], fs[u], z[u], out + 3 * u, cache);
 }
@@ -459,6 +474,8 @@ Renderer::Renderer(std::shared_ptr<const vision::CameraModel> camera, RenderPara
   floor_.assign(static_cast<std::size_t>(w) * h * 3, std::numeric_limits<float>::quiet_NaN());
   const std::size_t plane = static_cast<std::size_t>(w) * h;
   depth_.resize(static_cast<std::size_t>(w) * h);
+  const int spans = (w + kSpan - 1) / kSpan;
+  span_bounds_.assign(static_cast<std::size_t>(spans) * h * 4, std::numeric_limits<float>::quiet_NaN());
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) {
       const Eigen::Vector3d d = camera_->ray({static_cast<double>(u), static_cast<double>(v)});
@@ -476,6 +493,21 @@ Renderer::Renderer(std::shared_ptr<const vision::CameraModel> camera, RenderPara
           floor_[2 * plane + i] = static_cast<float>(s);
         }
       }
+    }
+  for (int v = 0; v < h; ++v)
+    for (int k = 0; k < spans; ++k) {
+      float b[4] = {std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
+                    std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity()};
+      bool all = true;
+      for (int u = k * kSpan; u < std::min(w, (k + 1) * kSpan); ++u) {
+        const std::size_t i = static_cast<std::size_t>(v) * w + u;
+        if (!(floor_[2 * plane + i] == floor_[2 * plane + i])) all = false;
+        b[0] = std::min(b[0], floor_[i]);
+        b[1] = std::max(b[1], floor_[i]);
+        b[2] = std::min(b[2], floor_[plane + i]);
+        b[3] = std::max(b[3], floor_[plane + i]);
+      }
+      if (all) std::copy(b, b + 4, span_bounds_.begin() + (static_cast<std::ptrdiff_t>(v) * spans + k) * 4);
     }
   // The horizontal field of view, for culling: the largest azimuth on the image border.
   double az = 0.0;
@@ -785,10 +817,28 @@ bool Renderer::draw(const World& world, const sim::Pose& pose, double t, cv::Mat
                         floor_x,
                         floor_y,
                         floor_s};
+      const int spans = (w + kSpan - 1) / kSpan;
+      // whether every floor point of a run lies beyond one of the faces the camera is beyond (the
+      // run's bounds turned into the box's frame, with a micrometre to spare for the rounding)
+      auto span_culled = [&](int v, int k) {
+        const float* b = span_bounds_.data() + (static_cast<std::size_t>(v) * spans + k) * 4;
+        if (!(b[0] == b[0])) return false;
+        const double qx0 = b[0] - centre.x(), qx1 = b[1] - centre.x(), qy0 = b[2] - centre.y(), qy1 = b[3] - centre.y();
+        const double px_min = std::min(cyw * qx0, cyw * qx1) + std::min(syw * qy0, syw * qy1) - 1e-6;
+        const double px_max = std::max(cyw * qx0, cyw * qx1) + std::max(syw * qy0, syw * qy1) + 1e-6;
+        const double py_min = std::min(-syw * qx0, -syw * qx1) + std::min(cyw * qy0, cyw * qy1) - 1e-6;
+        const double py_max = std::max(-syw * qx0, -syw * qx1) + std::max(cyw * qy0, cyw * qy1) + 1e-6;
+        return (out_px && px_min > hx + kCull) || (out_nx && px_max < -hx - kCull) || (out_py && py_min > hy + kCull) ||
+               (out_ny && py_max < -hy - kCull);
+      };
       for (int v = v0; v <= v1; ++v) {
         std::uint8_t* out = frame.ptr<std::uint8_t>(v);
         int u = u0;
         for (; u + 3 <= u1; u += 4) {
+          if (box_cull && u % kSpan == 0 && u + kSpan - 1 <= u1 && span_culled(v, u / kSpan)) {
+            u += kSpan - 4;  // the whole run
+            continue;
+          }
           const std::size_t idx = static_cast<std::size_t>(v) * w + u;
           if (o.shape == Shape::cylinder) {
             for (int m = cylinder_draw4(cyl, ray_x + idx, ray_y + idx, ray_z + idx, depth_.data() + idx, out + 3 * u);

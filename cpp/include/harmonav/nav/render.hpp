@@ -55,6 +55,10 @@ class Renderer {
   std::vector<float> ray_;  // 3 floats per pixel, robot frame
   std::vector<float> depth_;
   std::vector<float> floor_;  // per pixel: floor point x, y (robot frame) and ray length; NaN off the floor
+  //! Per row and run of kSpan pixels: the bounds of their floor points (x min, x max, y min, y max),
+  //! NaN when one of them is off the floor; the boxes' cull skips whole runs with them.
+  static constexpr int kSpan = 16;
+  std::vector<float> span_bounds_;
   std::uint64_t frame_count_{0};
   double max_azimuth_{3.2};  // largest horizontal angle of a viewing ray from straight ahead [rad]
 };
