@@ -6,35 +6,27 @@
 #include <limits>
 
 #include "harmonav/error.hpp"
+#include "harmonav/names.hpp"
 #include "harmonav/nav/pilot.hpp"
 #include "harmonav/nav/simulated_platform.hpp"
 
 namespace harmonav::nav {
 
-std::string to_string(Feedback f) { return f == Feedback::odometry ? "odometry" : "true_pose"; }
-std::string to_string(Outcome o) {
-  switch (o) {
-    case Outcome::reached_goal:
-      return "reached_goal";
-    case Outcome::collision:
-      return "collision";
-    case Outcome::no_path:
-      return "no_path";
-    case Outcome::timeout:
-      return "timeout";
-    case Outcome::error:
-      return "error";
-    case Outcome::stopped:
-      return "stopped";
-  }
-  return "?";
-}
+namespace {
+constexpr NameTable<Feedback, 2> kFeedbackNames{
+    {{{Feedback::odometry, "odometry"}, {Feedback::true_pose, "true_pose"}}}};
+constexpr NameTable<Outcome, 6> kOutcomeNames{{{{Outcome::reached_goal, "reached_goal"},
+                                                {Outcome::collision, "collision"},
+                                                {Outcome::no_path, "no_path"},
+                                                {Outcome::timeout, "timeout"},
+                                                {Outcome::error, "error"},
+                                                {Outcome::stopped, "stopped"}}}};
+}  // namespace
 
-Feedback feedback_from_string(const std::string& name) {
-  if (name == "odometry") return Feedback::odometry;
-  if (name == "true_pose") return Feedback::true_pose;
-  throw ConfigError("feedback", "expected odometry or true_pose, got '" + name + "'");
-}
+std::string to_string(Feedback f) { return kFeedbackNames.name(f); }
+std::string to_string(Outcome o) { return kOutcomeNames.name(o); }
+
+Feedback feedback_from_string(const std::string& name) { return kFeedbackNames.parse(name, "feedback", "feedback"); }
 
 void NavParams::validate() const {
   require_positive(dt, "dt");

@@ -8,6 +8,7 @@
 
 #include "harmonav/cancel.hpp"
 #include "harmonav/error.hpp"
+#include "harmonav/names.hpp"
 #include "harmonav/nav/frames.hpp"
 #include "harmonav/robot/wheels.hpp"
 
@@ -16,14 +17,14 @@ namespace harmonav::nav {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr NameTable<PlannerKind, 2> kPlannerKindNames{
+    {{{PlannerKind::image, "image"}, {PlannerKind::floor_map, "floor_map"}}}};
 }  // namespace
 
-std::string to_string(PlannerKind k) { return k == PlannerKind::image ? "image" : "floor_map"; }
+std::string to_string(PlannerKind k) { return kPlannerKindNames.name(k); }
 
 PlannerKind planner_kind_from_string(const std::string& name) {
-  if (name == "image") return PlannerKind::image;
-  if (name == "floor_map") return PlannerKind::floor_map;
-  throw ConfigError("planner", "expected image or floor_map, got '" + name + "'");
+  return kPlannerKindNames.parse(name, "planner", "planner");
 }
 
 void GridPlannerParams::validate() const {

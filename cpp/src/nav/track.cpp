@@ -5,17 +5,18 @@
 #include <cmath>
 
 #include "harmonav/error.hpp"
+#include "harmonav/names.hpp"
 #include "harmonav/nav/plan.hpp"
 
 namespace harmonav::nav {
 
-std::string to_string(TurnMode m) { return m == TurnMode::settle ? "settle" : "held"; }
+namespace {
+constexpr NameTable<TurnMode, 2> kTurnModeNames{{{{TurnMode::settle, "settle"}, {TurnMode::held, "held"}}}};
+}  // namespace
 
-TurnMode turn_mode_from_string(const std::string& name) {
-  if (name == "settle") return TurnMode::settle;
-  if (name == "held") return TurnMode::held;
-  throw ConfigError("turns", "expected settle or held, got '" + name + "'");
-}
+std::string to_string(TurnMode m) { return kTurnModeNames.name(m); }
+
+TurnMode turn_mode_from_string(const std::string& name) { return kTurnModeNames.parse(name, "turns", "turn mode"); }
 
 void TrackParams::validate() const {
   require_in_range(fraction, 1e-3, 1.0, "fraction");
