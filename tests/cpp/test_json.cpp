@@ -3,6 +3,7 @@
 
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "harmonav/control/adaptive_controller.hpp"
 #include "harmonav/control/controller_io.hpp"
@@ -10,7 +11,10 @@
 #include "harmonav/fuzzy/membership.hpp"
 #include "harmonav/json.hpp"
 #include "harmonav/names.hpp"
+#include "harmonav/nav/navigator.hpp"
+#include "harmonav/nav/plan.hpp"
 #include "harmonav/nav/robot_platform.hpp"
+#include "harmonav/nav/track.hpp"
 #include "harmonav/nav/world.hpp"
 #include "harmonav/optim/test_functions.hpp"
 #include "harmonav/vision/camera.hpp"
@@ -233,4 +237,31 @@ TEST(Names, EveryLibraryEnumerationRoundTrips) {
   EXPECT_EQ(control::adaptation_mode_from_string(control::to_string(control::AdaptationMode::continuous)),
             control::AdaptationMode::continuous);
   EXPECT_THROW(fuzzy::mf_type_from_string("trapezoid"), ConfigError);
+}
+
+TEST(Names, TheNavigationEnumerationsRoundTripAndNameTheirField) {
+  using namespace harmonav;
+  using namespace harmonav::nav;
+  for (Feedback f : {Feedback::odometry, Feedback::true_pose}) EXPECT_EQ(feedback_from_string(to_string(f)), f);
+  for (PlannerKind k : {PlannerKind::image, PlannerKind::floor_map})
+    EXPECT_EQ(planner_kind_from_string(to_string(k)), k);
+  for (TurnMode m : {TurnMode::settle, TurnMode::held}) EXPECT_EQ(turn_mode_from_string(to_string(m)), m);
+  std::vector<std::string> outcomes;
+  for (Outcome o : {Outcome::reached_goal, Outcome::collision, Outcome::no_path, Outcome::timeout, Outcome::error,
+                    Outcome::stopped})
+    outcomes.push_back(to_string(o));
+  EXPECT_EQ(outcomes,
+            (std::vector<std::string>{"reached_goal", "collision", "no_path", "timeout", "error", "stopped"}));
+  EXPECT_EQ(to_string(static_cast<Outcome>(42)), "?");
+  const auto refused = [](auto parse, const char* name) {
+    try {
+      parse(name);
+    } catch (const ConfigError& e) {
+      return e.field() + ": " + e.message();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(refused(feedback_from_string, "gps"), "feedback: unknown feedback 'gps' (expected odometry or true_pose)");
+  EXPECT_EQ(refused(planner_kind_from_string, "rrt"), "planner: unknown planner 'rrt' (expected image or floor_map)");
+  EXPECT_EQ(refused(turn_mode_from_string, "spin"), "turns: unknown turn mode 'spin' (expected settle or held)");
 }
