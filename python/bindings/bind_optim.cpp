@@ -8,6 +8,7 @@
 #include "harmonav/optim/pso.hpp"
 #include "harmonav/optim/test_functions.hpp"
 #include "interrupt.hpp"
+#include "params.hpp"
 
 namespace harmonav::python {
 
@@ -68,11 +69,6 @@ class PyProblem : public Problem {
   std::string name_;
 };
 
-std::string repr_termination(const Termination& t) {
-  return "iterations=" + std::to_string(t.iterations) + ", target_cost=" + pyrepr_double(t.target_cost) +
-         ", max_seconds=" + pyrepr_double(t.max_seconds) + ", max_evaluations=" + std::to_string(t.max_evaluations);
-}
-
 py::dict history_dict(const Result& r) {
   const Eigen::Index n = static_cast<Eigen::Index>(r.history.size());
   Eigen::VectorXd it(n), ev(n), sec(n), best(n), mean(n), worst(n), hmcr(n), par(n), bw(n), w(n);
@@ -120,38 +116,45 @@ Result run_minimize(const Optimizer& opt, const Problem& problem, std::uint64_t 
   return interruptible([&] { return opt.minimize(problem, run); });
 }
 
-//! The termination settings every optimiser's keyword constructor takes.
-void set_termination(Termination& p, long iterations, double target, double seconds, long evals) {
-  p.iterations = iterations;
-  p.target_cost = target;
-  p.max_seconds = seconds;
-  p.max_evaluations = evals;
+//! The termination settings every optimiser takes, as fields of its parameter class.
+template <class P>
+ParamsBinder<P>& termination_fields(ParamsBinder<P>& params) {
+  return params
+      .field("iterations", &Termination::iterations,
+             "iter_max, the iterations to run; also the horizon of every schedule\n"
+             "(HMCR, PAR, bw, inertia rise or fall over it).")
+      .field("target_cost", &Termination::target_cost, "stop once the best cost is <= this (default: -inf, never).")
+      .field("max_seconds", &Termination::max_seconds,
+             "stop after this much wall-clock time [s] (default: inf, no limit).")
+      .field("max_evaluations", &Termination::max_evaluations,
+             "stop once this many cost evaluations are spent (0: no limit).");
 }
 
-template <class Cls>
-void def_termination(Cls& cls) {
-  using T = typename Cls::type;
-  cls.def_readwrite("iterations", &T::iterations, "iter_max; also the horizon of every schedule")
-      .def_readwrite("target_cost", &T::target_cost, "stop once the best cost is <= this")
-      .def_readwrite("max_seconds", &T::max_seconds, "wall-time budget [s]")
-      .def_readwrite("max_evaluations", &T::max_evaluations, "evaluation budget (0: none)");
-}
-
-//! The Args lines of the termination settings every optimiser takes.
-const char* const kTerminationArgs =
-    "    iterations: iter_max, the iterations to run; also the horizon of every schedule\n"
-    "        (HMCR, PAR, bw, inertia rise or fall over it).\n"
-    "    target_cost: stop once the best cost is <= this (default: -inf, never).\n"
-    "    max_seconds: stop after this much wall-clock time [s] (default: inf, no limit).\n"
-    "    max_evaluations: stop once this many cost evaluations are spent (0: no limit).\n\n"
-    "Raises:\n"
-    "    ConfigError: a setting out of its range, naming the field and the value.";
-
-std::string with_termination(const std::string& head) { return head + kTerminationArgs; }
-
-template <class Opt>
-void def_optimizer_common(py::class_<Opt, Optimizer>& cls) {
-  cls.def_property_readonly("params", &Opt::params, py::return_value_policy::copy);
+//! An optimiser class whose keyword constructor, its docstring and the repr come from the fields
+//! of its parameter class `params` (bound before): `Opt(field=value, ...)` builds the parameters
+//! as `P(field=value, ...)` does, then the optimiser; `opt.params` gives them back.
+template <class Opt, class P>
+py::class_<Opt, Optimizer> bind_optimizer(py::module_& m, const char* name, const char* doc,
+                                          const ParamsBinder<P>& params, const std::string& init_head) {
+  py::class_<Opt, Optimizer> cls(m, name, doc);
+  const auto names = params.names();
+  const std::string cls_name = name;
+  const std::string init_doc =
+      params.signature() + "\n\n" + init_head + "\n\n" + params.args_doc() +
+      "\n\nRaises:\n    ConfigError: a setting out of its range, naming the field and the value.";
+  {
+    py::options options;
+    options.disable_function_signatures();  // the docstring's first line is the signature, defaults shown
+    cls.def(py::init([names, cls_name](py::kwargs kwargs) {
+              return Opt(ParamsBinder<P>::from_kwargs(*names, cls_name, kwargs));
+            }),
+            init_doc.c_str());
+  }
+  cls.def("__repr__", [names, cls_name](const Opt& o) {
+    return ParamsBinder<P>::repr_fields(cls_name, py::cast(o.params()), *names);
+  });
+  cls.def_property_readonly("params", &Opt::params, py::return_value_policy::copy, "the settings (a copy)");
+  return cls;
 }
 
 }  // namespace
@@ -316,268 +319,88 @@ void bind_optim(py::module_& m) {
       .value("best_of_union", MergeRule::best_of_union, "the best HMS of old and new harmonies")
       .value("pairwise", MergeRule::pairwise, "new harmony i replaces memory harmony i when better");
 
-  const Termination dt;
-  const HSParams dhs;
-  py::class_<HSParams> hsp(m, "HSParams", "Harmony search settings (eq. 11-14)");
-  hsp.def_readwrite("memory_size", &HSParams::memory_size, "HMS")
-      .def_readwrite("hmcr", &HSParams::hmcr)
-      .def_readwrite("par", &HSParams::par)
-      .def_readwrite("bandwidth", &HSParams::bandwidth, "bw as a fraction of each variable's range")
-      .def("validate", &HSParams::validate)
-      .def("__repr__", [](const HSParams& p) {
-        return "HSParams(memory_size=" + std::to_string(p.memory_size) + ", hmcr=" + pyrepr_double(p.hmcr) +
-               ", par=" + pyrepr_double(p.par) + ", bandwidth=" + pyrepr_double(p.bandwidth) + ", " +
-               repr_termination(p) + ")";
-      });
-  def_termination(hsp);
-  py::class_<HS, Optimizer> hs(m, "HS", "Harmony search as Geem proposed it (eq. 11-14)");
-  hs.def(py::init([](int memory_size, double hmcr, double par, double bandwidth, long iterations, double target,
-                     double seconds, long evals) {
-           HSParams p;
-           p.memory_size = memory_size;
-           p.hmcr = hmcr;
-           p.par = par;
-           p.bandwidth = bandwidth;
-           set_termination(p, iterations, target, seconds, evals);
-           return HS(p);
-         }),
-         py::kw_only(), py::arg("memory_size") = dhs.memory_size, py::arg("hmcr") = dhs.hmcr, py::arg("par") = dhs.par,
-         py::arg("bandwidth") = dhs.bandwidth, py::arg("iterations") = dt.iterations,
-         py::arg("target_cost") = dt.target_cost, py::arg("max_seconds") = dt.max_seconds,
-         py::arg("max_evaluations") = dt.max_evaluations,
-         with_termination("Harmony search with the given settings (eq. 11-14).\n\n"
-                          "Args:\n"
-                          "    memory_size: HMS, the harmonies in the memory (>= 1).\n"
-                          "    hmcr: HMCR, the probability of taking a variable from the memory, in [0, 1].\n"
-                          "    par: PAR, the probability of pitch-adjusting a value taken from the memory, in [0, 1].\n"
-                          "    bandwidth: bw, the pitch adjustment's largest step, as a fraction of each\n"
-                          "        variable's range (upper - lower).\n")
-             .c_str())
-      .def("__repr__", [](const HS& o) {
-        const auto& p = o.params();
-        return "HS(memory_size=" + std::to_string(p.memory_size) + ", hmcr=" + pyrepr_double(p.hmcr) +
-               ", par=" + pyrepr_double(p.par) + ", bandwidth=" + pyrepr_double(p.bandwidth) + ", " +
-               repr_termination(p) + ")";
-      });
-  def_optimizer_common(hs);
+  ParamsBinder<HSParams> hsp(m, "HSParams", "Harmony search settings (eq. 11-14)");
+  hsp.field("memory_size", &HSParams::memory_size, "HMS, the harmonies in the memory (>= 1).")
+      .field("hmcr", &HSParams::hmcr, "HMCR, the probability of taking a variable from the memory, in [0, 1].")
+      .field("par", &HSParams::par, "PAR, the probability of pitch-adjusting a value taken from the memory, in [0, 1].")
+      .field("bandwidth", &HSParams::bandwidth,
+             "bw, the pitch adjustment's largest step, as a fraction of each\nvariable's range (upper - lower).");
+  termination_fields(hsp).done();
+  bind_optimizer<HS>(m, "HS", "Harmony search as Geem proposed it (eq. 11-14)", hsp,
+                     "Harmony search with the given settings (eq. 11-14).");
 
-  const IHSParams dihs;
-  py::class_<IHSParams> ihsp(m, "IHSParams", "Improved harmony search settings (eq. 15-16)");
-  ihsp.def_readwrite("memory_size", &IHSParams::memory_size)
-      .def_readwrite("hmcr", &IHSParams::hmcr)
-      .def_readwrite("par_min", &IHSParams::par_min)
-      .def_readwrite("par_max", &IHSParams::par_max)
-      .def_readwrite("bandwidth_min", &IHSParams::bandwidth_min)
-      .def_readwrite("bandwidth_max", &IHSParams::bandwidth_max)
-      .def("validate", &IHSParams::validate);
-  def_termination(ihsp);
-  py::class_<IHS, Optimizer> ihs(m, "IHS", "Improved harmony search (Mahdavi et al. 2007, eq. 15-16)");
-  ihs.def(py::init([](int memory_size, double hmcr, double par_min, double par_max, double bw_min, double bw_max,
-                      long iterations, double target, double seconds, long evals) {
-            IHSParams p;
-            p.memory_size = memory_size;
-            p.hmcr = hmcr;
-            p.par_min = par_min;
-            p.par_max = par_max;
-            p.bandwidth_min = bw_min;
-            p.bandwidth_max = bw_max;
-            set_termination(p, iterations, target, seconds, evals);
-            return IHS(p);
-          }),
-          py::kw_only(), py::arg("memory_size") = dihs.memory_size, py::arg("hmcr") = dihs.hmcr,
-          py::arg("par_min") = dihs.par_min, py::arg("par_max") = dihs.par_max,
-          py::arg("bandwidth_min") = dihs.bandwidth_min, py::arg("bandwidth_max") = dihs.bandwidth_max,
-          py::arg("iterations") = dt.iterations, py::arg("target_cost") = dt.target_cost,
-          py::arg("max_seconds") = dt.max_seconds, py::arg("max_evaluations") = dt.max_evaluations,
-          with_termination("Improved harmony search with the given settings (eq. 15-16).\n\n"
-                           "Args:\n"
-                           "    memory_size: HMS, the harmonies in the memory (>= 1).\n"
-                           "    hmcr: HMCR, the probability of taking a variable from the memory, in [0, 1].\n"
-                           "    par_min: PAR at the first iteration; it rises linearly to par_max (eq. 15).\n"
-                           "    par_max: PAR at the last iteration.\n"
-                           "    bandwidth_min: bw at the last iteration, as a fraction of each variable's range;\n"
-                           "        bw falls exponentially from bandwidth_max to it (eq. 16).\n"
-                           "    bandwidth_max: bw at the first iteration, as a fraction of each variable's range.\n")
-              .c_str())
+  ParamsBinder<IHSParams> ihsp(m, "IHSParams", "Improved harmony search settings (eq. 15-16)");
+  ihsp.field("memory_size", &IHSParams::memory_size, "HMS, the harmonies in the memory (>= 1).")
+      .field("hmcr", &IHSParams::hmcr, "HMCR, the probability of taking a variable from the memory, in [0, 1].")
+      .field("par_min", &IHSParams::par_min, "PAR at the first iteration; it rises linearly to par_max (eq. 15).")
+      .field("par_max", &IHSParams::par_max, "PAR at the last iteration.")
+      .field("bandwidth_min", &IHSParams::bandwidth_min,
+             "bw at the last iteration, as a fraction of each variable's range;\n"
+             "bw falls exponentially from bandwidth_max to it (eq. 16).")
+      .field("bandwidth_max", &IHSParams::bandwidth_max,
+             "bw at the first iteration, as a fraction of each variable's range.");
+  termination_fields(ihsp).done();
+  bind_optimizer<IHS>(m, "IHS", "Improved harmony search (Mahdavi et al. 2007, eq. 15-16)", ihsp,
+                      "Improved harmony search with the given settings (eq. 15-16).")
       .def("par_at", &IHS::par_at, py::arg("g"), "PAR at iteration g (eq. 15); g: the iteration, 0 to iterations.")
       .def("bandwidth_at", &IHS::bandwidth_at, py::arg("g"),
-           "bw at iteration g (eq. 16), a fraction of each variable's range; g: the iteration, 0 to iterations.")
-      .def("__repr__", [](const IHS& o) {
-        const auto& p = o.params();
-        return "IHS(memory_size=" + std::to_string(p.memory_size) + ", hmcr=" + pyrepr_double(p.hmcr) +
-               ", par_min=" + pyrepr_double(p.par_min) + ", par_max=" + pyrepr_double(p.par_max) +
-               ", bandwidth_min=" + pyrepr_double(p.bandwidth_min) +
-               ", bandwidth_max=" + pyrepr_double(p.bandwidth_max) + ", " + repr_termination(p) + ")";
-      });
-  def_optimizer_common(ihs);
+           "bw at iteration g (eq. 16), a fraction of each variable's range; g: the iteration, 0 to iterations.");
 
-  const DyHSParams ddy;
-  py::class_<DyHSParams> dyp(m, "DyHSParams", "DyHS settings (sect. 3.2, eq. 17)");
-  dyp.def_readwrite("memory_size", &DyHSParams::memory_size)
-      .def_readwrite("hmcr_min", &DyHSParams::hmcr_min)
-      .def_readwrite("hmcr_max", &DyHSParams::hmcr_max)
-      .def_readwrite("par_min", &DyHSParams::par_min)
-      .def_readwrite("par_max", &DyHSParams::par_max)
-      .def_readwrite("bandwidth", &DyHSParams::bandwidth)
-      .def_readwrite("merge", &DyHSParams::merge)
-      .def("validate", &DyHSParams::validate)
-      .def_static("paper", &DyHSParams::paper,
-                  "the paper's design protocol: HMS 10, 200 improvisations, HMCR 0.7 -> 0.99, PAR 0.1 -> 0.9, bw 0.01");
-  def_termination(dyp);
-  py::class_<DyHS, Optimizer> dyhs(m, "DyHS",
-                                   "DyHS, the paper's harmony search (sect. 3.2, eq. 17): HMCR and PAR rise linearly, "
-                                   "bw fixed,\nthe whole memory improvised every iteration");
-  dyhs.def(py::init([](int memory_size, double hmcr_min, double hmcr_max, double par_min, double par_max, double bw,
-                       MergeRule merge, long iterations, double target, double seconds, long evals) {
-             DyHSParams p;
-             p.memory_size = memory_size;
-             p.hmcr_min = hmcr_min;
-             p.hmcr_max = hmcr_max;
-             p.par_min = par_min;
-             p.par_max = par_max;
-             p.bandwidth = bw;
-             p.merge = merge;
-             set_termination(p, iterations, target, seconds, evals);
-             return DyHS(p);
-           }),
-           py::kw_only(), py::arg("memory_size") = ddy.memory_size, py::arg("hmcr_min") = ddy.hmcr_min,
-           py::arg("hmcr_max") = ddy.hmcr_max, py::arg("par_min") = ddy.par_min, py::arg("par_max") = ddy.par_max,
-           py::arg("bandwidth") = ddy.bandwidth, py::arg("merge") = ddy.merge, py::arg("iterations") = dt.iterations,
-           py::arg("target_cost") = dt.target_cost, py::arg("max_seconds") = dt.max_seconds,
-           py::arg("max_evaluations") = dt.max_evaluations,
-           "DyHS with the given settings (the defaults: the paper's).\n\n"
-           "Args:\n"
-           "    memory_size: HMS, the harmonies in the memory.\n"
-           "    hmcr_min: HMCR at the first iteration; it rises linearly to hmcr_max (eq. 17).\n"
-           "    hmcr_max: HMCR at the last iteration.\n"
-           "    par_min: PAR at the first iteration; it rises linearly to par_max (eq. 17).\n"
-           "    par_max: PAR at the last iteration.\n"
-           "    bandwidth: bw, the pitch adjustment's step, relative to each variable's range.\n"
-           "    merge: how an iteration's new harmonies enter the memory (MergeRule).\n"
-           "    iterations: improvisations (iterations) to run; also the horizon of the HMCR and PAR schedules.\n"
-           "    target_cost: stop when the best cost reaches it.\n"
-           "    max_seconds: stop after this much wall-clock time [s] (default: no limit).\n"
-           "    max_evaluations: stop after this many cost evaluations (0: no limit).\n\n"
-           "Raises:\n"
-           "    ConfigError: a setting out of its range, naming the field and the value.")
+  ParamsBinder<DyHSParams> dyp(m, "DyHSParams", "DyHS settings (sect. 3.2, eq. 17)");
+  dyp.field("memory_size", &DyHSParams::memory_size, "HMS, the harmonies in the memory.")
+      .field("hmcr_min", &DyHSParams::hmcr_min, "HMCR at the first iteration; it rises linearly to hmcr_max (eq. 17).")
+      .field("hmcr_max", &DyHSParams::hmcr_max, "HMCR at the last iteration.")
+      .field("par_min", &DyHSParams::par_min, "PAR at the first iteration; it rises linearly to par_max (eq. 17).")
+      .field("par_max", &DyHSParams::par_max, "PAR at the last iteration.")
+      .field("bandwidth", &DyHSParams::bandwidth, "bw, the pitch adjustment's step, relative to each variable's range.")
+      .field("merge", &DyHSParams::merge, "how an iteration's new harmonies enter the memory (MergeRule).");
+  termination_fields(dyp).done().def_static(
+      "paper", &DyHSParams::paper,
+      "the paper's design protocol: HMS 10, 200 improvisations, HMCR 0.7 -> 0.99, PAR 0.1 -> 0.9, bw 0.01");
+  bind_optimizer<DyHS>(m, "DyHS",
+                       "DyHS, the paper's harmony search (sect. 3.2, eq. 17): HMCR and PAR rise linearly, "
+                       "bw fixed,\nthe whole memory improvised every iteration",
+                       dyp, "DyHS with the given settings (DyHSParams.paper(): the paper's).")
       .def("hmcr_at", &DyHS::hmcr_at, py::arg("g"), "HMCR at iteration g (eq. 17); g: the iteration, 0 to iterations.")
-      .def("par_at", &DyHS::par_at, py::arg("g"), "PAR at iteration g (eq. 17); g: the iteration, 0 to iterations.")
-      .def("__repr__", [](const DyHS& o) {
-        const auto& p = o.params();
-        return "DyHS(memory_size=" + std::to_string(p.memory_size) + ", hmcr_min=" + pyrepr_double(p.hmcr_min) +
-               ", hmcr_max=" + pyrepr_double(p.hmcr_max) + ", par_min=" + pyrepr_double(p.par_min) +
-               ", par_max=" + pyrepr_double(p.par_max) + ", bandwidth=" + pyrepr_double(p.bandwidth) +
-               ", merge=MergeRule." + to_string(p.merge) + ", " + repr_termination(p) + ")";
-      });
-  def_optimizer_common(dyhs);
+      .def("par_at", &DyHS::par_at, py::arg("g"), "PAR at iteration g (eq. 17); g: the iteration, 0 to iterations.");
 
-  const GAParams dga;
-  py::class_<GAParams> gap(m, "GAParams", "Real-coded GA settings");
-  gap.def_readwrite("population_size", &GAParams::population_size)
-      .def_readwrite("tournament_size", &GAParams::tournament_size)
-      .def_readwrite("crossover_rate", &GAParams::crossover_rate)
-      .def_readwrite("crossover_eta", &GAParams::crossover_eta)
-      .def_readwrite("mutation_rate", &GAParams::mutation_rate)
-      .def_readwrite("mutation_eta", &GAParams::mutation_eta)
-      .def_readwrite("elite_count", &GAParams::elite_count)
-      .def("validate", &GAParams::validate);
-  def_termination(gap);
-  py::class_<GA, Optimizer> ga(m, "GA",
-                               "Real-coded genetic algorithm: tournament selection, SBX crossover, polynomial "
-                               "mutation, elitism");
-  ga.def(py::init([](int n, int k, double pc, double eta_c, double pm, double eta_m, int elite, long iterations,
-                     double target, double seconds, long evals) {
-           GAParams p;
-           p.population_size = n;
-           p.tournament_size = k;
-           p.crossover_rate = pc;
-           p.crossover_eta = eta_c;
-           p.mutation_rate = pm;
-           p.mutation_eta = eta_m;
-           p.elite_count = elite;
-           set_termination(p, iterations, target, seconds, evals);
-           return GA(p);
-         }),
-         py::kw_only(), py::arg("population_size") = dga.population_size,
-         py::arg("tournament_size") = dga.tournament_size, py::arg("crossover_rate") = dga.crossover_rate,
-         py::arg("crossover_eta") = dga.crossover_eta, py::arg("mutation_rate") = dga.mutation_rate,
-         py::arg("mutation_eta") = dga.mutation_eta, py::arg("elite_count") = dga.elite_count,
-         py::arg("iterations") = dt.iterations, py::arg("target_cost") = dt.target_cost,
-         py::arg("max_seconds") = dt.max_seconds, py::arg("max_evaluations") = dt.max_evaluations,
-         with_termination("A real-coded genetic algorithm with the given settings.\n\n"
-                          "Args:\n"
-                          "    population_size: individuals per generation (>= 2).\n"
-                          "    tournament_size: individuals drawn for each tournament (1 to population_size).\n"
-                          "    crossover_rate: probability that a pair of parents is crossed (SBX), in [0, 1].\n"
-                          "    crossover_eta: SBX distribution index eta_c (larger: children nearer their parents).\n"
-                          "    mutation_rate: per-variable probability of polynomial mutation, in [0, 1];\n"
-                          "        < 0 (the default): 1 / dimension.\n"
-                          "    mutation_eta: polynomial mutation distribution index eta_m (larger: smaller steps).\n"
-                          "    elite_count: the best individuals carried over unchanged each generation\n"
-                          "        (0 to population_size - 1).\n")
-             .c_str())
-      .def("__repr__", [](const GA& o) {
-        const auto& p = o.params();
-        return "GA(population_size=" + std::to_string(p.population_size) +
-               ", tournament_size=" + std::to_string(p.tournament_size) +
-               ", crossover_rate=" + pyrepr_double(p.crossover_rate) +
-               ", crossover_eta=" + pyrepr_double(p.crossover_eta) +
-               ", mutation_rate=" + pyrepr_double(p.mutation_rate) + ", mutation_eta=" + pyrepr_double(p.mutation_eta) +
-               ", elite_count=" + std::to_string(p.elite_count) + ", " + repr_termination(p) + ")";
-      });
-  def_optimizer_common(ga);
+  ParamsBinder<GAParams> gap(m, "GAParams", "Real-coded GA settings");
+  gap.field("population_size", &GAParams::population_size, "individuals per generation (>= 2).")
+      .field("tournament_size", &GAParams::tournament_size,
+             "individuals drawn for each tournament (1 to population_size).")
+      .field("crossover_rate", &GAParams::crossover_rate,
+             "probability that a pair of parents is crossed (SBX), in [0, 1].")
+      .field("crossover_eta", &GAParams::crossover_eta,
+             "SBX distribution index eta_c (larger: children nearer their parents).")
+      .field("mutation_rate", &GAParams::mutation_rate,
+             "per-variable probability of polynomial mutation, in [0, 1];\n< 0 (the default): 1 / dimension.")
+      .field("mutation_eta", &GAParams::mutation_eta,
+             "polynomial mutation distribution index eta_m (larger: smaller steps).")
+      .field("elite_count", &GAParams::elite_count,
+             "the best individuals carried over unchanged each generation\n(0 to population_size - 1).");
+  termination_fields(gap).done();
+  bind_optimizer<GA>(m, "GA",
+                     "Real-coded genetic algorithm: tournament selection, SBX crossover, polynomial "
+                     "mutation, elitism",
+                     gap, "A real-coded genetic algorithm with the given settings.");
 
-  const PSOParams dpso;
-  py::class_<PSOParams> psop(m, "PSOParams", "PSO settings");
-  psop.def_readwrite("swarm_size", &PSOParams::swarm_size)
-      .def_readwrite("inertia_max", &PSOParams::inertia_max)
-      .def_readwrite("inertia_min", &PSOParams::inertia_min)
-      .def_readwrite("cognitive", &PSOParams::cognitive)
-      .def_readwrite("social", &PSOParams::social)
-      .def_readwrite("velocity_clamp", &PSOParams::velocity_clamp)
-      .def("validate", &PSOParams::validate);
-  def_termination(psop);
-  py::class_<PSO, Optimizer> pso(m, "PSO",
-                                 "Particle swarm optimisation: linearly falling inertia weight, cognitive and social "
-                                 "terms, velocity clamping");
-  pso.def(py::init([](int n, double wmax, double wmin, double c1, double c2, double clamp, long iterations,
-                      double target, double seconds, long evals) {
-            PSOParams p;
-            p.swarm_size = n;
-            p.inertia_max = wmax;
-            p.inertia_min = wmin;
-            p.cognitive = c1;
-            p.social = c2;
-            p.velocity_clamp = clamp;
-            set_termination(p, iterations, target, seconds, evals);
-            return PSO(p);
-          }),
-          py::kw_only(), py::arg("swarm_size") = dpso.swarm_size, py::arg("inertia_max") = dpso.inertia_max,
-          py::arg("inertia_min") = dpso.inertia_min, py::arg("cognitive") = dpso.cognitive,
-          py::arg("social") = dpso.social, py::arg("velocity_clamp") = dpso.velocity_clamp,
-          py::arg("iterations") = dt.iterations, py::arg("target_cost") = dt.target_cost,
-          py::arg("max_seconds") = dt.max_seconds, py::arg("max_evaluations") = dt.max_evaluations,
-          with_termination(
-              "Particle swarm optimisation with the given settings.\n\n"
-              "Args:\n"
-              "    swarm_size: particles (>= 1).\n"
-              "    inertia_max: inertia weight w at the first iteration; it falls linearly to inertia_min.\n"
-              "    inertia_min: inertia weight at the last iteration.\n"
-              "    cognitive: c1, the pull toward each particle's own best.\n"
-              "    social: c2, the pull toward the swarm's best.\n"
-              "    velocity_clamp: v_max, the largest velocity, as a fraction of each variable's range.\n")
-              .c_str())
+  ParamsBinder<PSOParams> psop(m, "PSOParams", "PSO settings");
+  psop.field("swarm_size", &PSOParams::swarm_size, "particles (>= 1).")
+      .field("inertia_max", &PSOParams::inertia_max,
+             "inertia weight w at the first iteration; it falls linearly to inertia_min.")
+      .field("inertia_min", &PSOParams::inertia_min, "inertia weight at the last iteration.")
+      .field("cognitive", &PSOParams::cognitive, "c1, the pull toward each particle's own best.")
+      .field("social", &PSOParams::social, "c2, the pull toward the swarm's best.")
+      .field("velocity_clamp", &PSOParams::velocity_clamp,
+             "v_max, the largest velocity, as a fraction of each variable's range.");
+  termination_fields(psop).done();
+  bind_optimizer<PSO>(m, "PSO",
+                      "Particle swarm optimisation: linearly falling inertia weight, cognitive and social "
+                      "terms, velocity clamping",
+                      psop, "Particle swarm optimisation with the given settings.")
       .def("inertia_at", &PSO::inertia_at, py::arg("g"),
            "The inertia weight at iteration g (linear from inertia_max to inertia_min); g: the iteration, 0 to "
-           "iterations.")
-      .def("__repr__", [](const PSO& o) {
-        const auto& p = o.params();
-        return "PSO(swarm_size=" + std::to_string(p.swarm_size) + ", inertia_max=" + pyrepr_double(p.inertia_max) +
-               ", inertia_min=" + pyrepr_double(p.inertia_min) + ", cognitive=" + pyrepr_double(p.cognitive) +
-               ", social=" + pyrepr_double(p.social) + ", velocity_clamp=" + pyrepr_double(p.velocity_clamp) + ", " +
-               repr_termination(p) + ")";
-      });
-  def_optimizer_common(pso);
+           "iterations.");
 }
 
 }  // namespace harmonav::python

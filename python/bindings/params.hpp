@@ -29,9 +29,12 @@ class ParamsBinder {
   ParamsBinder(py::handle scope, const char* name, const char* doc)
       : cls_(scope, name, doc), name_(name), names_(std::make_shared<std::vector<std::string>>()) {}
 
-  template <class M>
-  ParamsBinder& field(const char* name, M T::*member, const char* doc = "") {
-    cls_.def_readwrite(name, member, doc);
+  //! A field of T (or of one of its bases: the member is T's as well).
+  template <class M, class C>
+  ParamsBinder& field(const char* name, M C::*member, const char* doc = "") {
+    static_assert(std::is_base_of_v<C, T>, "a field of T or of one of its bases");
+    M T::*own = member;
+    cls_.def_readwrite(name, own, doc);
     names_->push_back(name);
     docs_.emplace_back(doc);
     return *this;
@@ -44,25 +47,9 @@ class ParamsBinder {
     {
       py::options options;
       options.disable_function_signatures();  // the docstring's first line is the signature, defaults shown
-      cls_.def(py::init([names, cls](py::kwargs kwargs) {
-                 T value{};
-                 py::object self = py::cast(&value, py::return_value_policy::reference);
-                 for (auto item : kwargs) {
-                   const std::string key = py::str(item.first);
-                   if (std::find(names->begin(), names->end(), key) == names->end())
-                     throw py::type_error(cls + "() got an unexpected keyword argument '" + key + "'");
-                   self.attr(key.c_str()) = item.second;
-                 }
-                 if constexpr (has_validate<T>::value) value.validate();
-                 return value;
-               }),
-               doc.c_str());
+      cls_.def(py::init([names, cls](py::kwargs kwargs) { return from_kwargs(*names, cls, kwargs); }), doc.c_str());
     }
-    cls_.def("__repr__", [names, cls](py::object self) {
-      std::vector<std::pair<std::string, std::string>> fields;
-      for (const auto& n : *names) fields.emplace_back(n, py::repr(self.attr(n.c_str())).cast<std::string>());
-      return repr_call(cls, fields);
-    });
+    cls_.def("__repr__", [names, cls](py::object self) { return repr_fields(cls, self, *names); });
     cls_.def("__eq__", [names](py::object a, py::object b) {
       if (!py::isinstance(b, py::type::of(a))) return false;
       for (const auto& n : *names)
@@ -91,21 +78,77 @@ class ParamsBinder {
     return cls_;
   }
 
- private:
+  //! The field names in order, shared by every method done() defines.
+  const std::shared_ptr<std::vector<std::string>>& names() const noexcept { return names_; }
+
   //! "__init__(self, *, a: float = 0.5, ...) -> None" with the defaults of a default-built T
-  //! (a value without a literal form shows as ...), then one line per field.
-  std::string init_doc() const {
+  //! (a value without a literal form shows as ...).
+  std::string signature() const {
     py::object defaults = py::cast(T{});
     std::string sig = "__init__(self";
     if (!names_->empty()) sig += ", *";
-    std::string args;
-    for (std::size_t i = 0; i < names_->size(); ++i) {
-      const std::string& n = (*names_)[i];
+    for (const auto& n : *names_) {
       const py::object v = defaults.attr(n.c_str());
       sig += ", " + n + ": " + annotation(v) + " = " + literal(v);
-      args += "\n    " + n + ": " + (docs_[i].empty() ? std::string("see the attribute") : docs_[i]);
     }
-    return sig + ") -> None\n\nKeyword-only; every field defaults to the C++ default (shown).\n\nArgs:" + args;
+    return sig + ") -> None";
+  }
+
+  //! "Args:" and one line per field (its doc; a doc's further lines indented under it).
+  std::string args_doc() const {
+    std::string args = "Args:";
+    for (std::size_t i = 0; i < names_->size(); ++i) {
+      std::string doc = docs_[i].empty() ? std::string("see the attribute") : docs_[i];
+      for (std::size_t at = doc.find('\n'); at != std::string::npos; at = doc.find('\n', at + 9))
+        doc.replace(at, 1, "\n        ");
+      args += "\n    " + (*names_)[i] + ": " + doc;
+    }
+    return args;
+  }
+
+  //! A T from keyword arguments: a default-built T with the given fields set, validated. An unknown
+  //! keyword is a TypeError naming `cls`, a bad value a ConfigError naming the field.
+  static T from_kwargs(const std::vector<std::string>& names, const std::string& cls, const py::kwargs& kwargs) {
+    T value{};
+    py::object self = py::cast(&value, py::return_value_policy::reference);
+    for (auto item : kwargs) {
+      const std::string key = py::str(item.first);
+      if (std::find(names.begin(), names.end(), key) == names.end())
+        throw py::type_error(cls + "() got an unexpected keyword argument '" + key + "'");
+      set_field(self, key, item.second, cls);
+    }
+    if constexpr (has_validate<T>::value) value.validate();
+    return value;
+  }
+
+  //! self.key = value; a value of the wrong type is a TypeError naming `cls`, the field and both types.
+  static void set_field(py::object& self, const std::string& key, const py::handle& value, const std::string& cls) {
+    try {
+      self.attr(key.c_str()) = value;
+    } catch (py::error_already_set& e) {
+      if (!e.matches(PyExc_TypeError)) throw;
+      const std::string given = py::repr(value).cast<std::string>();
+      throw py::type_error(cls + "(): " + key + " takes " + annotation(self.attr(key.c_str())) + ", got " +
+                           (given.size() <= 40 ? given : detail::cut_utf8(given, 40) + "...") + " (" +
+                           annotation(value) + ")");
+    }
+  }
+
+  //! "cls(a=..., b=...)" with the repr of each of `names` in `self`.
+  static std::string repr_fields(const std::string& cls, const py::object& self,
+                                 const std::vector<std::string>& names) {
+    std::vector<std::pair<std::string, std::string>> fields;
+    for (const auto& n : names) {
+      const py::object v = self.attr(n.c_str());
+      fields.emplace_back(n, is_enum_member(v) ? enum_name(v) : py::repr(v).cast<std::string>());
+    }
+    return repr_call(cls, fields);
+  }
+
+ private:
+  //! The signature, then one line per field.
+  std::string init_doc() const {
+    return signature() + "\n\nKeyword-only; every field defaults to the C++ default (shown).\n\n" + args_doc();
   }
 
   static std::string annotation(const py::handle& v) {
@@ -124,9 +167,18 @@ class ParamsBinder {
       const double x = v.cast<double>();
       return std::isfinite(x) ? py::repr(v).cast<std::string>() : "...";
     }
-    if (py::hasattr(v, "name") && py::hasattr(py::type::of(v), "__members__"))  // an enumeration member
-      return annotation(v) + "." + py::str(v.attr("name")).cast<std::string>();
+    if (is_enum_member(v)) return annotation(v) + "." + py::str(v.attr("name")).cast<std::string>();
     return "...";
+  }
+
+  static bool is_enum_member(const py::handle& v) {
+    return py::hasattr(v, "name") && py::hasattr(py::type::of(v), "__members__");
+  }
+
+  //! "MergeRule.best_of_union": an enumeration member as its class and name.
+  static std::string enum_name(const py::handle& v) {
+    return py::str(py::type::of(v).attr("__name__")).cast<std::string>() + "." +
+           py::str(v.attr("name")).cast<std::string>();
   }
 
   py::class_<T> cls_;

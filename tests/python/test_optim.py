@@ -1,5 +1,7 @@
 """harmonav.optim from Python: settings, determinism, schedules, Python problems."""
 
+import math
+
 import numpy as np
 import pytest
 
@@ -109,3 +111,52 @@ def test_test_problem_cost_matches_the_formula():
     np.testing.assert_allclose(p.cost(x), expected, rtol=1e-14)
     assert p.cost(np.zeros(3)) == pytest.approx(0.0, abs=1e-15)
     np.testing.assert_array_equal(optim.default_bounds(optim.TestFunction.ackley, 2).upper, [32.768, 32.768])
+
+
+@pytest.mark.parametrize("name", optim.OPTIMIZERS)
+def test_each_optimiser_takes_its_settings_from_its_parameter_class(name):
+    """One list of fields per optimiser: the constructor's keywords, their defaults, the repr and
+    ``params`` are those of its parameter class (STYLE.md item 1)."""
+    cls, params = getattr(optim, name), getattr(optim, f"{name}Params")
+    fields = params.fields
+    assert fields[-4:] == ["iterations", "target_cost", "max_seconds", "max_evaluations"]
+    assert cls.__init__.__doc__.splitlines()[0] == params.__init__.__doc__.splitlines()[0]
+    assert cls().params == params()
+    for doc in (cls.__init__.__doc__, params.__init__.__doc__):
+        for field in fields:
+            assert f"\n    {field}: " in doc, (name, field)
+    rep = repr(cls())
+    assert (
+        rep.startswith(f"{name}(")
+        and [p.split("=")[0] for p in rep[len(name) + 1 : -1].split(", ")] == fields
+    )
+    assert eval(rep, {**vars(optim), "inf": float("inf")}).params == cls().params  # noqa: S307
+    default = params()
+    for field in fields:
+        value = getattr(default, field)
+        if isinstance(value, optim.MergeRule):
+            candidates = [optim.MergeRule.pairwise]
+        elif isinstance(value, int):
+            candidates = [value + 3]
+        elif math.isinf(value):
+            candidates = [1e-3 if value < 0 else 60.0]
+        else:  # another value the settings accept (a min stays below its max)
+            candidates = [value * 0.9, value * 1.05, 0.5 * (value + 1.0), 0.5 * value, value + 1.0]
+        kwargs = None
+        for c in candidates:
+            try:
+                default.replace(**{field: c})
+            except harmonav.ConfigError:
+                continue
+            kwargs = {field: c}
+            break
+        assert kwargs is not None, (name, field)
+        got = cls(**kwargs).params
+        assert getattr(got, field) == kwargs[field] != value, (name, field)
+        assert got == default.replace(**kwargs), (name, field)
+    with pytest.raises(TypeError, match=rf"{name}\(\) got an unexpected keyword argument 'colour'"):
+        cls(colour=1)
+    with pytest.raises(TypeError, match=rf"{name}\(\): iterations takes int, got 2.5 \(float\)"):
+        cls(iterations=2.5)
+    with pytest.raises(TypeError):
+        cls(10)  # keyword-only

@@ -338,28 +338,58 @@ class HSParams:
     """
     Harmony search settings (eq. 11-14)
     """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['memory_size', 'hmcr', 'par', 'bandwidth', 'iterations', 'target_cost', 'max_seconds', 'max_evaluations']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, *, memory_size: int = 10, hmcr: float = 0.9, par: float = 0.3, bandwidth: float = 0.01, iterations: int = 200, target_cost: float = ..., max_seconds: float = ..., max_evaluations: int = 0) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            memory_size: HMS, the harmonies in the memory (>= 1).
+            hmcr: HMCR, the probability of taking a variable from the memory, in [0, 1].
+            par: PAR, the probability of pitch-adjusting a value taken from the memory, in [0, 1].
+            bandwidth: bw, the pitch adjustment's largest step, as a fraction of each
+                variable's range (upper - lower).
+            iterations: iter_max, the iterations to run; also the horizon of every schedule
+                (HMCR, PAR, bw, inertia rise or fall over it).
+            target_cost: stop once the best cost is <= this (default: -inf, never).
+            max_seconds: stop after this much wall-clock time [s] (default: inf, no limit).
+            max_evaluations: stop once this many cost evaluations are spent (0: no limit).
+        """
     def __repr__(self) -> str:
         ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
     def validate(self) -> None:
-        ...
+        """
+        Raises ConfigError naming a bad field.
+        """
     @property
     def bandwidth(self) -> float:
         """
-        bw as a fraction of each variable's range
+        bw, the pitch adjustment's largest step, as a fraction of each
+        variable's range (upper - lower).
         """
     @bandwidth.setter
     def bandwidth(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def hmcr(self) -> float:
-        ...
+        """
+        HMCR, the probability of taking a variable from the memory, in [0, 1].
+        """
     @hmcr.setter
     def hmcr(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def iterations(self) -> int:
         """
-        iter_max; also the horizon of every schedule
+        iter_max, the iterations to run; also the horizon of every schedule
+        (HMCR, PAR, bw, inertia rise or fall over it).
         """
     @iterations.setter
     def iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -367,7 +397,7 @@ class HSParams:
     @property
     def max_evaluations(self) -> int:
         """
-        evaluation budget (0: none)
+        stop once this many cost evaluations are spent (0: no limit).
         """
     @max_evaluations.setter
     def max_evaluations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -375,7 +405,7 @@ class HSParams:
     @property
     def max_seconds(self) -> float:
         """
-        wall-time budget [s]
+        stop after this much wall-clock time [s] (default: inf, no limit).
         """
     @max_seconds.setter
     def max_seconds(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -383,21 +413,23 @@ class HSParams:
     @property
     def memory_size(self) -> int:
         """
-        HMS
+        HMS, the harmonies in the memory (>= 1).
         """
     @memory_size.setter
     def memory_size(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def par(self) -> float:
-        ...
+        """
+        PAR, the probability of pitch-adjusting a value taken from the memory, in [0, 1].
+        """
     @par.setter
     def par(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def target_cost(self) -> float:
         """
-        stop once the best cost is <= this
+        stop once the best cost is <= this (default: -inf, never).
         """
     @target_cost.setter
     def target_cost(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -406,7 +438,7 @@ class HS(Optimizer):
     """
     Harmony search as Geem proposed it (eq. 11-14)
     """
-    def __init__(self, *, memory_size: typing.SupportsInt | typing.SupportsIndex = 10, hmcr: typing.SupportsFloat | typing.SupportsIndex = 0.9, par: typing.SupportsFloat | typing.SupportsIndex = 0.3, bandwidth: typing.SupportsFloat | typing.SupportsIndex = 0.01, iterations: typing.SupportsInt | typing.SupportsIndex = 200, target_cost: typing.SupportsFloat | typing.SupportsIndex = ..., max_seconds: typing.SupportsFloat | typing.SupportsIndex = ..., max_evaluations: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+    def __init__(self, *, memory_size: int = 10, hmcr: float = 0.9, par: float = 0.3, bandwidth: float = 0.01, iterations: int = 200, target_cost: float = ..., max_seconds: float = ..., max_evaluations: int = 0) -> None:
         """
         Harmony search with the given settings (eq. 11-14).
         
@@ -429,39 +461,75 @@ class HS(Optimizer):
         ...
     @property
     def params(self) -> HSParams:
-        ...
+        """
+        the settings (a copy)
+        """
 class IHSParams:
     """
     Improved harmony search settings (eq. 15-16)
     """
-    def __repr__(self) -> str:
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['memory_size', 'hmcr', 'par_min', 'par_max', 'bandwidth_min', 'bandwidth_max', 'iterations', 'target_cost', 'max_seconds', 'max_evaluations']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, *, memory_size: int = 10, hmcr: float = 0.9, par_min: float = 0.35, par_max: float = 0.99, bandwidth_min: float = 1e-05, bandwidth_max: float = 1.0, iterations: int = 200, target_cost: float = ..., max_seconds: float = ..., max_evaluations: int = 0) -> None:
         """
-        ``ClassName(field=value, ...)`` over the object's public properties.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            memory_size: HMS, the harmonies in the memory (>= 1).
+            hmcr: HMCR, the probability of taking a variable from the memory, in [0, 1].
+            par_min: PAR at the first iteration; it rises linearly to par_max (eq. 15).
+            par_max: PAR at the last iteration.
+            bandwidth_min: bw at the last iteration, as a fraction of each variable's range;
+                bw falls exponentially from bandwidth_max to it (eq. 16).
+            bandwidth_max: bw at the first iteration, as a fraction of each variable's range.
+            iterations: iter_max, the iterations to run; also the horizon of every schedule
+                (HMCR, PAR, bw, inertia rise or fall over it).
+            target_cost: stop once the best cost is <= this (default: -inf, never).
+            max_seconds: stop after this much wall-clock time [s] (default: inf, no limit).
+            max_evaluations: stop once this many cost evaluations are spent (0: no limit).
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
         """
     def validate(self) -> None:
-        ...
+        """
+        Raises ConfigError naming a bad field.
+        """
     @property
     def bandwidth_max(self) -> float:
-        ...
+        """
+        bw at the first iteration, as a fraction of each variable's range.
+        """
     @bandwidth_max.setter
     def bandwidth_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def bandwidth_min(self) -> float:
-        ...
+        """
+        bw at the last iteration, as a fraction of each variable's range;
+        bw falls exponentially from bandwidth_max to it (eq. 16).
+        """
     @bandwidth_min.setter
     def bandwidth_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def hmcr(self) -> float:
-        ...
+        """
+        HMCR, the probability of taking a variable from the memory, in [0, 1].
+        """
     @hmcr.setter
     def hmcr(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def iterations(self) -> int:
         """
-        iter_max; also the horizon of every schedule
+        iter_max, the iterations to run; also the horizon of every schedule
+        (HMCR, PAR, bw, inertia rise or fall over it).
         """
     @iterations.setter
     def iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -469,7 +537,7 @@ class IHSParams:
     @property
     def max_evaluations(self) -> int:
         """
-        evaluation budget (0: none)
+        stop once this many cost evaluations are spent (0: no limit).
         """
     @max_evaluations.setter
     def max_evaluations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -477,33 +545,39 @@ class IHSParams:
     @property
     def max_seconds(self) -> float:
         """
-        wall-time budget [s]
+        stop after this much wall-clock time [s] (default: inf, no limit).
         """
     @max_seconds.setter
     def max_seconds(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def memory_size(self) -> int:
-        ...
+        """
+        HMS, the harmonies in the memory (>= 1).
+        """
     @memory_size.setter
     def memory_size(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def par_max(self) -> float:
-        ...
+        """
+        PAR at the last iteration.
+        """
     @par_max.setter
     def par_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def par_min(self) -> float:
-        ...
+        """
+        PAR at the first iteration; it rises linearly to par_max (eq. 15).
+        """
     @par_min.setter
     def par_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def target_cost(self) -> float:
         """
-        stop once the best cost is <= this
+        stop once the best cost is <= this (default: -inf, never).
         """
     @target_cost.setter
     def target_cost(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -512,7 +586,7 @@ class IHS(Optimizer):
     """
     Improved harmony search (Mahdavi et al. 2007, eq. 15-16)
     """
-    def __init__(self, *, memory_size: typing.SupportsInt | typing.SupportsIndex = 10, hmcr: typing.SupportsFloat | typing.SupportsIndex = 0.9, par_min: typing.SupportsFloat | typing.SupportsIndex = 0.35, par_max: typing.SupportsFloat | typing.SupportsIndex = 0.99, bandwidth_min: typing.SupportsFloat | typing.SupportsIndex = 1e-05, bandwidth_max: typing.SupportsFloat | typing.SupportsIndex = 1.0, iterations: typing.SupportsInt | typing.SupportsIndex = 200, target_cost: typing.SupportsFloat | typing.SupportsIndex = ..., max_seconds: typing.SupportsFloat | typing.SupportsIndex = ..., max_evaluations: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+    def __init__(self, *, memory_size: int = 10, hmcr: float = 0.9, par_min: float = 0.35, par_max: float = 0.99, bandwidth_min: float = 1e-05, bandwidth_max: float = 1.0, iterations: int = 200, target_cost: float = ..., max_seconds: float = ..., max_evaluations: int = 0) -> None:
         """
         Improved harmony search with the given settings (eq. 15-16).
         
@@ -545,99 +619,25 @@ class IHS(Optimizer):
         """
     @property
     def params(self) -> IHSParams:
-        ...
+        """
+        the settings (a copy)
+        """
 class DyHSParams:
     """
     DyHS settings (sect. 3.2, eq. 17)
     """
-    merge: MergeRule
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['memory_size', 'hmcr_min', 'hmcr_max', 'par_min', 'par_max', 'bandwidth', 'merge', 'iterations', 'target_cost', 'max_seconds', 'max_evaluations']
     @staticmethod
     def paper() -> DyHSParams:
         """
         the paper's design protocol: HMS 10, 200 improvisations, HMCR 0.7 -> 0.99, PAR 0.1 -> 0.9, bw 0.01
         """
-    def __repr__(self) -> str:
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, *, memory_size: int = 10, hmcr_min: float = 0.95, hmcr_max: float = 0.999, par_min: float = 0.1, par_max: float = 0.9, bandwidth: float = 0.0001, merge: MergeRule = ..., iterations: int = 200, target_cost: float = ..., max_seconds: float = ..., max_evaluations: int = 0) -> None:
         """
-        ``ClassName(field=value, ...)`` over the object's public properties.
-        """
-    def validate(self) -> None:
-        ...
-    @property
-    def bandwidth(self) -> float:
-        ...
-    @bandwidth.setter
-    def bandwidth(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def hmcr_max(self) -> float:
-        ...
-    @hmcr_max.setter
-    def hmcr_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def hmcr_min(self) -> float:
-        ...
-    @hmcr_min.setter
-    def hmcr_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def iterations(self) -> int:
-        """
-        iter_max; also the horizon of every schedule
-        """
-    @iterations.setter
-    def iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def max_evaluations(self) -> int:
-        """
-        evaluation budget (0: none)
-        """
-    @max_evaluations.setter
-    def max_evaluations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def max_seconds(self) -> float:
-        """
-        wall-time budget [s]
-        """
-    @max_seconds.setter
-    def max_seconds(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def memory_size(self) -> int:
-        ...
-    @memory_size.setter
-    def memory_size(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def par_max(self) -> float:
-        ...
-    @par_max.setter
-    def par_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def par_min(self) -> float:
-        ...
-    @par_min.setter
-    def par_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def target_cost(self) -> float:
-        """
-        stop once the best cost is <= this
-        """
-    @target_cost.setter
-    def target_cost(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-class DyHS(Optimizer):
-    """
-    DyHS, the paper's harmony search (sect. 3.2, eq. 17): HMCR and PAR rise linearly, bw fixed,
-    the whole memory improvised every iteration
-    """
-    def __init__(self, *, memory_size: typing.SupportsInt | typing.SupportsIndex = 10, hmcr_min: typing.SupportsFloat | typing.SupportsIndex = 0.95, hmcr_max: typing.SupportsFloat | typing.SupportsIndex = 0.999, par_min: typing.SupportsFloat | typing.SupportsIndex = 0.1, par_max: typing.SupportsFloat | typing.SupportsIndex = 0.9, bandwidth: typing.SupportsFloat | typing.SupportsIndex = 0.0001, merge: MergeRule = MergeRule.best_of_union, iterations: typing.SupportsInt | typing.SupportsIndex = 200, target_cost: typing.SupportsFloat | typing.SupportsIndex = ..., max_seconds: typing.SupportsFloat | typing.SupportsIndex = ..., max_evaluations: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
-        """
-        DyHS with the given settings (the defaults: the paper's).
+        Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
             memory_size: HMS, the harmonies in the memory.
@@ -647,10 +647,133 @@ class DyHS(Optimizer):
             par_max: PAR at the last iteration.
             bandwidth: bw, the pitch adjustment's step, relative to each variable's range.
             merge: how an iteration's new harmonies enter the memory (MergeRule).
-            iterations: improvisations (iterations) to run; also the horizon of the HMCR and PAR schedules.
-            target_cost: stop when the best cost reaches it.
-            max_seconds: stop after this much wall-clock time [s] (default: no limit).
-            max_evaluations: stop after this many cost evaluations (0: no limit).
+            iterations: iter_max, the iterations to run; also the horizon of every schedule
+                (HMCR, PAR, bw, inertia rise or fall over it).
+            target_cost: stop once the best cost is <= this (default: -inf, never).
+            max_seconds: stop after this much wall-clock time [s] (default: inf, no limit).
+            max_evaluations: stop once this many cost evaluations are spent (0: no limit).
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def bandwidth(self) -> float:
+        """
+        bw, the pitch adjustment's step, relative to each variable's range.
+        """
+    @bandwidth.setter
+    def bandwidth(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def hmcr_max(self) -> float:
+        """
+        HMCR at the last iteration.
+        """
+    @hmcr_max.setter
+    def hmcr_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def hmcr_min(self) -> float:
+        """
+        HMCR at the first iteration; it rises linearly to hmcr_max (eq. 17).
+        """
+    @hmcr_min.setter
+    def hmcr_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def iterations(self) -> int:
+        """
+        iter_max, the iterations to run; also the horizon of every schedule
+        (HMCR, PAR, bw, inertia rise or fall over it).
+        """
+    @iterations.setter
+    def iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_evaluations(self) -> int:
+        """
+        stop once this many cost evaluations are spent (0: no limit).
+        """
+    @max_evaluations.setter
+    def max_evaluations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_seconds(self) -> float:
+        """
+        stop after this much wall-clock time [s] (default: inf, no limit).
+        """
+    @max_seconds.setter
+    def max_seconds(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def memory_size(self) -> int:
+        """
+        HMS, the harmonies in the memory.
+        """
+    @memory_size.setter
+    def memory_size(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def merge(self) -> MergeRule:
+        """
+        how an iteration's new harmonies enter the memory (MergeRule).
+        """
+    @merge.setter
+    def merge(self, arg0: MergeRule) -> None:
+        ...
+    @property
+    def par_max(self) -> float:
+        """
+        PAR at the last iteration.
+        """
+    @par_max.setter
+    def par_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def par_min(self) -> float:
+        """
+        PAR at the first iteration; it rises linearly to par_max (eq. 17).
+        """
+    @par_min.setter
+    def par_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def target_cost(self) -> float:
+        """
+        stop once the best cost is <= this (default: -inf, never).
+        """
+    @target_cost.setter
+    def target_cost(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class DyHS(Optimizer):
+    """
+    DyHS, the paper's harmony search (sect. 3.2, eq. 17): HMCR and PAR rise linearly, bw fixed,
+    the whole memory improvised every iteration
+    """
+    def __init__(self, *, memory_size: int = 10, hmcr_min: float = 0.95, hmcr_max: float = 0.999, par_min: float = 0.1, par_max: float = 0.9, bandwidth: float = 0.0001, merge: MergeRule = ..., iterations: int = 200, target_cost: float = ..., max_seconds: float = ..., max_evaluations: int = 0) -> None:
+        """
+        DyHS with the given settings (DyHSParams.paper(): the paper's).
+        
+        Args:
+            memory_size: HMS, the harmonies in the memory.
+            hmcr_min: HMCR at the first iteration; it rises linearly to hmcr_max (eq. 17).
+            hmcr_max: HMCR at the last iteration.
+            par_min: PAR at the first iteration; it rises linearly to par_max (eq. 17).
+            par_max: PAR at the last iteration.
+            bandwidth: bw, the pitch adjustment's step, relative to each variable's range.
+            merge: how an iteration's new harmonies enter the memory (MergeRule).
+            iterations: iter_max, the iterations to run; also the horizon of every schedule
+                (HMCR, PAR, bw, inertia rise or fall over it).
+            target_cost: stop once the best cost is <= this (default: -inf, never).
+            max_seconds: stop after this much wall-clock time [s] (default: inf, no limit).
+            max_evaluations: stop once this many cost evaluations are spent (0: no limit).
         
         Raises:
             ConfigError: a setting out of its range, naming the field and the value.
@@ -667,39 +790,77 @@ class DyHS(Optimizer):
         """
     @property
     def params(self) -> DyHSParams:
-        ...
+        """
+        the settings (a copy)
+        """
 class GAParams:
     """
     Real-coded GA settings
     """
-    def __repr__(self) -> str:
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['population_size', 'tournament_size', 'crossover_rate', 'crossover_eta', 'mutation_rate', 'mutation_eta', 'elite_count', 'iterations', 'target_cost', 'max_seconds', 'max_evaluations']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, *, population_size: int = 10, tournament_size: int = 2, crossover_rate: float = 0.9, crossover_eta: float = 15.0, mutation_rate: float = -1.0, mutation_eta: float = 20.0, elite_count: int = 1, iterations: int = 200, target_cost: float = ..., max_seconds: float = ..., max_evaluations: int = 0) -> None:
         """
-        ``ClassName(field=value, ...)`` over the object's public properties.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            population_size: individuals per generation (>= 2).
+            tournament_size: individuals drawn for each tournament (1 to population_size).
+            crossover_rate: probability that a pair of parents is crossed (SBX), in [0, 1].
+            crossover_eta: SBX distribution index eta_c (larger: children nearer their parents).
+            mutation_rate: per-variable probability of polynomial mutation, in [0, 1];
+                < 0 (the default): 1 / dimension.
+            mutation_eta: polynomial mutation distribution index eta_m (larger: smaller steps).
+            elite_count: the best individuals carried over unchanged each generation
+                (0 to population_size - 1).
+            iterations: iter_max, the iterations to run; also the horizon of every schedule
+                (HMCR, PAR, bw, inertia rise or fall over it).
+            target_cost: stop once the best cost is <= this (default: -inf, never).
+            max_seconds: stop after this much wall-clock time [s] (default: inf, no limit).
+            max_evaluations: stop once this many cost evaluations are spent (0: no limit).
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
         """
     def validate(self) -> None:
-        ...
+        """
+        Raises ConfigError naming a bad field.
+        """
     @property
     def crossover_eta(self) -> float:
-        ...
+        """
+        SBX distribution index eta_c (larger: children nearer their parents).
+        """
     @crossover_eta.setter
     def crossover_eta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def crossover_rate(self) -> float:
-        ...
+        """
+        probability that a pair of parents is crossed (SBX), in [0, 1].
+        """
     @crossover_rate.setter
     def crossover_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def elite_count(self) -> int:
-        ...
+        """
+        the best individuals carried over unchanged each generation
+        (0 to population_size - 1).
+        """
     @elite_count.setter
     def elite_count(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def iterations(self) -> int:
         """
-        iter_max; also the horizon of every schedule
+        iter_max, the iterations to run; also the horizon of every schedule
+        (HMCR, PAR, bw, inertia rise or fall over it).
         """
     @iterations.setter
     def iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -707,7 +868,7 @@ class GAParams:
     @property
     def max_evaluations(self) -> int:
         """
-        evaluation budget (0: none)
+        stop once this many cost evaluations are spent (0: no limit).
         """
     @max_evaluations.setter
     def max_evaluations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -715,40 +876,49 @@ class GAParams:
     @property
     def max_seconds(self) -> float:
         """
-        wall-time budget [s]
+        stop after this much wall-clock time [s] (default: inf, no limit).
         """
     @max_seconds.setter
     def max_seconds(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def mutation_eta(self) -> float:
-        ...
+        """
+        polynomial mutation distribution index eta_m (larger: smaller steps).
+        """
     @mutation_eta.setter
     def mutation_eta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def mutation_rate(self) -> float:
-        ...
+        """
+        per-variable probability of polynomial mutation, in [0, 1];
+        < 0 (the default): 1 / dimension.
+        """
     @mutation_rate.setter
     def mutation_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def population_size(self) -> int:
-        ...
+        """
+        individuals per generation (>= 2).
+        """
     @population_size.setter
     def population_size(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def target_cost(self) -> float:
         """
-        stop once the best cost is <= this
+        stop once the best cost is <= this (default: -inf, never).
         """
     @target_cost.setter
     def target_cost(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def tournament_size(self) -> int:
-        ...
+        """
+        individuals drawn for each tournament (1 to population_size).
+        """
     @tournament_size.setter
     def tournament_size(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
@@ -756,7 +926,7 @@ class GA(Optimizer):
     """
     Real-coded genetic algorithm: tournament selection, SBX crossover, polynomial mutation, elitism
     """
-    def __init__(self, *, population_size: typing.SupportsInt | typing.SupportsIndex = 10, tournament_size: typing.SupportsInt | typing.SupportsIndex = 2, crossover_rate: typing.SupportsFloat | typing.SupportsIndex = 0.9, crossover_eta: typing.SupportsFloat | typing.SupportsIndex = 15.0, mutation_rate: typing.SupportsFloat | typing.SupportsIndex = -1.0, mutation_eta: typing.SupportsFloat | typing.SupportsIndex = 20.0, elite_count: typing.SupportsInt | typing.SupportsIndex = 1, iterations: typing.SupportsInt | typing.SupportsIndex = 200, target_cost: typing.SupportsFloat | typing.SupportsIndex = ..., max_seconds: typing.SupportsFloat | typing.SupportsIndex = ..., max_evaluations: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+    def __init__(self, *, population_size: int = 10, tournament_size: int = 2, crossover_rate: float = 0.9, crossover_eta: float = 15.0, mutation_rate: float = -1.0, mutation_eta: float = 20.0, elite_count: int = 1, iterations: int = 200, target_cost: float = ..., max_seconds: float = ..., max_evaluations: int = 0) -> None:
         """
         A real-coded genetic algorithm with the given settings.
         
@@ -783,39 +953,73 @@ class GA(Optimizer):
         ...
     @property
     def params(self) -> GAParams:
-        ...
+        """
+        the settings (a copy)
+        """
 class PSOParams:
     """
     PSO settings
     """
-    def __repr__(self) -> str:
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['swarm_size', 'inertia_max', 'inertia_min', 'cognitive', 'social', 'velocity_clamp', 'iterations', 'target_cost', 'max_seconds', 'max_evaluations']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, *, swarm_size: int = 10, inertia_max: float = 0.9, inertia_min: float = 0.4, cognitive: float = 2.0, social: float = 2.0, velocity_clamp: float = 0.2, iterations: int = 200, target_cost: float = ..., max_seconds: float = ..., max_evaluations: int = 0) -> None:
         """
-        ``ClassName(field=value, ...)`` over the object's public properties.
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            swarm_size: particles (>= 1).
+            inertia_max: inertia weight w at the first iteration; it falls linearly to inertia_min.
+            inertia_min: inertia weight at the last iteration.
+            cognitive: c1, the pull toward each particle's own best.
+            social: c2, the pull toward the swarm's best.
+            velocity_clamp: v_max, the largest velocity, as a fraction of each variable's range.
+            iterations: iter_max, the iterations to run; also the horizon of every schedule
+                (HMCR, PAR, bw, inertia rise or fall over it).
+            target_cost: stop once the best cost is <= this (default: -inf, never).
+            max_seconds: stop after this much wall-clock time [s] (default: inf, no limit).
+            max_evaluations: stop once this many cost evaluations are spent (0: no limit).
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
         """
     def validate(self) -> None:
-        ...
+        """
+        Raises ConfigError naming a bad field.
+        """
     @property
     def cognitive(self) -> float:
-        ...
+        """
+        c1, the pull toward each particle's own best.
+        """
     @cognitive.setter
     def cognitive(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def inertia_max(self) -> float:
-        ...
+        """
+        inertia weight w at the first iteration; it falls linearly to inertia_min.
+        """
     @inertia_max.setter
     def inertia_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def inertia_min(self) -> float:
-        ...
+        """
+        inertia weight at the last iteration.
+        """
     @inertia_min.setter
     def inertia_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def iterations(self) -> int:
         """
-        iter_max; also the horizon of every schedule
+        iter_max, the iterations to run; also the horizon of every schedule
+        (HMCR, PAR, bw, inertia rise or fall over it).
         """
     @iterations.setter
     def iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -823,7 +1027,7 @@ class PSOParams:
     @property
     def max_evaluations(self) -> int:
         """
-        evaluation budget (0: none)
+        stop once this many cost evaluations are spent (0: no limit).
         """
     @max_evaluations.setter
     def max_evaluations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -831,34 +1035,40 @@ class PSOParams:
     @property
     def max_seconds(self) -> float:
         """
-        wall-time budget [s]
+        stop after this much wall-clock time [s] (default: inf, no limit).
         """
     @max_seconds.setter
     def max_seconds(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def social(self) -> float:
-        ...
+        """
+        c2, the pull toward the swarm's best.
+        """
     @social.setter
     def social(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def swarm_size(self) -> int:
-        ...
+        """
+        particles (>= 1).
+        """
     @swarm_size.setter
     def swarm_size(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def target_cost(self) -> float:
         """
-        stop once the best cost is <= this
+        stop once the best cost is <= this (default: -inf, never).
         """
     @target_cost.setter
     def target_cost(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def velocity_clamp(self) -> float:
-        ...
+        """
+        v_max, the largest velocity, as a fraction of each variable's range.
+        """
     @velocity_clamp.setter
     def velocity_clamp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -866,7 +1076,7 @@ class PSO(Optimizer):
     """
     Particle swarm optimisation: linearly falling inertia weight, cognitive and social terms, velocity clamping
     """
-    def __init__(self, *, swarm_size: typing.SupportsInt | typing.SupportsIndex = 10, inertia_max: typing.SupportsFloat | typing.SupportsIndex = 0.9, inertia_min: typing.SupportsFloat | typing.SupportsIndex = 0.4, cognitive: typing.SupportsFloat | typing.SupportsIndex = 2.0, social: typing.SupportsFloat | typing.SupportsIndex = 2.0, velocity_clamp: typing.SupportsFloat | typing.SupportsIndex = 0.2, iterations: typing.SupportsInt | typing.SupportsIndex = 200, target_cost: typing.SupportsFloat | typing.SupportsIndex = ..., max_seconds: typing.SupportsFloat | typing.SupportsIndex = ..., max_evaluations: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+    def __init__(self, *, swarm_size: int = 10, inertia_max: float = 0.9, inertia_min: float = 0.4, cognitive: float = 2.0, social: float = 2.0, velocity_clamp: float = 0.2, iterations: int = 200, target_cost: float = ..., max_seconds: float = ..., max_evaluations: int = 0) -> None:
         """
         Particle swarm optimisation with the given settings.
         
@@ -894,7 +1104,9 @@ class PSO(Optimizer):
         """
     @property
     def params(self) -> PSOParams:
-        ...
+        """
+        the settings (a copy)
+        """
 def default_bounds(function: TestFunction, dimension: typing.SupportsInt | typing.SupportsIndex) -> Bounds:
     """
     The usual search box of a test function (e.g. [-5.12, 5.12] for rastrigin).
