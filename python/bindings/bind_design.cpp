@@ -146,6 +146,13 @@ void bind_design(py::module_& m) {
       .field("state_range", &AxisControllerParams::state_range, "q mapped onto [-1, 1] [m]")
       .field("singletons", &AxisControllerParams::singletons)
       .done();
+  m.def("paper_axis_params", &paper_axis_params, py::arg("axis"),
+        "The paper's settings of the x- or y-direction controller (sect. 4.4): AxisControllerParams()\n"
+        "named \"x\" or \"y\" with adaptation gain nu_x = 0.01 or nu_y = 0.1.\n\n"
+        "Args:\n"
+        "    axis: \"x\" or \"y\".\n\n"
+        "Raises:\n"
+        "    ConfigError: another axis (field axis).");
   const AxisControllerParams dap;
   // one keyword signature for both builders, its defaults from a default-built AxisControllerParams
   auto axis_params = [](AxisInputs inputs, double pole, double gain, control::AdaptationMode mode, bool supervisory,

@@ -206,3 +206,33 @@ def test_optim_and_design_work_together_from_python():
     r2 = optim.IHS(iterations=100).minimize(prob, seed=1, threads=1)
     np.testing.assert_array_equal(r1.best_x, r2.best_x)
     assert r1.evaluations == 2 * r1.candidates  # Pref: two evaluations per candidate
+
+
+def test_the_protocols_defaults_are_the_cpp_structs():
+    """Protocol restates no default C++ holds: each comes from the struct that owns it."""
+    from harmonav import nav
+    from harmonav._core.design import AxisControllerParams
+
+    p = design.Protocol()
+    paper = optim.DyHSParams.paper()
+    x, y = design.paper_axis_params("x"), design.paper_axis_params("y")
+    assert (p.size, p.iterations) == (paper.memory_size, paper.iterations) == (10, 200)
+    assert (p.nu_x, p.nu_y) == (x.adaptation_gain, y.adaptation_gain) == (0.01, 0.1)  # sect. 4.4
+    axis = AxisControllerParams()
+    assert (p.inputs, p.pole, p.supervisory, p.v_bar) == (
+        axis.inputs.name,
+        axis.pole,
+        axis.supervisory,
+        axis.v_bar,
+    )
+    assert p.max_inner_mfs == design.EncodingParams().max_inner_mfs
+    assert p.dt == design.TrainingPathParams().dt
+    # the axis settings differ from a default-built struct in the name and the gain alone
+    for params, name in ((x, "x"), (y, "y")):
+        assert params.replace(name="axis", adaptation_gain=axis.adaptation_gain) == axis
+        assert params.name == name
+    # and the navigation's preset pair is built from them
+    pair = nav.default_controllers()
+    assert (pair.x.adaptation.gain, pair.y.adaptation.gain) == (p.nu_x, p.nu_y)
+    with pytest.raises(harmonav.ConfigError, match="axis: expected x or y, got 'z'"):
+        design.paper_axis_params("z")

@@ -46,6 +46,14 @@ void AxisControllerParams::validate() const {
           "'ideal' needs an error-based input layout; use 'zeros' with inputs 'state'");
 }
 
+AxisControllerParams paper_axis_params(const std::string& axis) {
+  require(axis == "x" || axis == "y", "axis", "expected x or y, got '" + axis + "'");
+  AxisControllerParams p;
+  p.name = axis;
+  p.adaptation_gain = axis == "x" ? 0.01 : 0.1;  // sect. 4.4: nu_x = 0.01, nu_y = 0.1
+  return p;
+}
+
 control::AdaptiveFuzzyController axis_controller(const AxisControllerParams& p) {
   p.validate();
   const fuzzy::Partition part = fuzzy::Partition::uniform(p.mf_count);

@@ -17,12 +17,8 @@ constexpr double kPi = 3.14159265358979323846;
 }
 
 control::ControllerPair default_controller_pair() {
-  design::AxisControllerParams px, py;
-  px.adaptation_gain = 0.01;
-  px.name = "x";
-  py.adaptation_gain = 0.1;
-  py.name = "y";
-  return {design::axis_controller(px), design::axis_controller(py), "{}"};
+  return {design::axis_controller(design::paper_axis_params("x")),
+          design::axis_controller(design::paper_axis_params("y")), "{}"};
 }
 
 std::shared_ptr<vision::PinholeCamera> default_camera() {

@@ -10,7 +10,7 @@ import harmonav._core.sim
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AxisControllerParams', 'AxisInputs', 'AxisSingletons', 'CandidateEvaluation', 'ControllerDesignProblem', 'DesignResult', 'EncodingParams', 'HarmonyEncoding', 'Strategy', 'Structure', 'TrainingCase', 'TrainingPath', 'TrainingPathParams', 'axis_base_controller', 'axis_controller', 'default_gain_range', 'design_controller', 'generate_training_path', 'strategy_from_string', 'structure_from_string']
+__all__: list[str] = ['AxisControllerParams', 'AxisInputs', 'AxisSingletons', 'CandidateEvaluation', 'ControllerDesignProblem', 'DesignResult', 'EncodingParams', 'HarmonyEncoding', 'Strategy', 'Structure', 'TrainingCase', 'TrainingPath', 'TrainingPathParams', 'axis_base_controller', 'axis_controller', 'default_gain_range', 'design_controller', 'generate_training_path', 'paper_axis_params', 'strategy_from_string', 'structure_from_string']
 class Structure:
     """
     Fixed (5 MFs per input, all present) or variable (free structural flags)
@@ -750,6 +750,17 @@ def design_controller(problem: ControllerDesignProblem, optimizer: harmonav._cor
 def generate_training_path(params: TrainingPathParams = ..., *, seed: typing.SupportsInt | typing.SupportsIndex = 0) -> TrainingPath:
     """
     A reference pair like the image-plane planner's: params, its settings; seed, the random seed.
+    """
+def paper_axis_params(axis: str) -> AxisControllerParams:
+    """
+    The paper's settings of the x- or y-direction controller (sect. 4.4): AxisControllerParams()
+    named "x" or "y" with adaptation gain nu_x = 0.01 or nu_y = 0.1.
+    
+    Args:
+        axis: "x" or "y".
+    
+    Raises:
+        ConfigError: another axis (field axis).
     """
 def strategy_from_string(name: str) -> Strategy:
     """

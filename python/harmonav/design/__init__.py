@@ -24,6 +24,7 @@ from .._core.design import (
     default_gain_range,
     design_controller,
     generate_training_path,
+    paper_axis_params,
 )
 from ..references import (
     ReferenceSet,
@@ -77,6 +78,7 @@ __all__ = [
     "load_reference_pair_csv",
     "load_reference_set",
     "packaged_reference_sets",
+    "paper_axis_params",
     "distance_iae",
     "reference_set_folder",
     "reference_speed_of",

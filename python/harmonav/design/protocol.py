@@ -26,10 +26,11 @@ from .._core.design import (
     default_gain_range,
     design_controller,
     generate_training_path,
+    paper_axis_params,
 )
 from .._files import finite_or_none
 from ..control import ControllerPair, Signal
-from ..optim import make_optimizer
+from ..optim import DyHSParams, make_optimizer
 from ..sim import Plant, SimulationOptions, simulate
 
 __all__ = [
@@ -108,12 +109,21 @@ def configuration(name: str) -> Configuration:
     )
 
 
+# The defaults that C++ holds, each from a default-built struct (or the paper's preset of one).
+_PAPER_OPTIMIZER = DyHSParams.paper()
+_PAPER_X, _PAPER_Y = paper_axis_params("x"), paper_axis_params("y")
+_ENCODING = EncodingParams()
+_PATH = TrainingPathParams()
+
+
 @dataclass(frozen=True)
 class Protocol:
-    """The design and evaluation protocol of sect. 4.4 (defaults: the paper's)."""
+    """The design and evaluation protocol of sect. 4.4 (defaults: the paper's; those C++ holds
+    are read from its structs: DyHSParams.paper(), paper_axis_params, EncodingParams,
+    TrainingPathParams)."""
 
-    size: int = 10  #: HMS / population / swarm size
-    iterations: int = 200  #: improvisations (iterations) per design
+    size: int = _PAPER_OPTIMIZER.memory_size  #: HMS / population / swarm size
+    iterations: int = _PAPER_OPTIMIZER.iterations  #: improvisations (iterations) per design
     #: The optimisers' settings (harmonav.optim.make_optimizer): "paper" (DyHS: DyHSParams.paper(),
     #: bw 0.01, suited to 200 improvisations of 10 harmonies) or "default" (every optimiser's defaults).
     optimizer_settings: str = "paper"
@@ -121,14 +131,14 @@ class Protocol:
     #: each; HASBA-Pref simulates every candidate twice, so it spends twice the evaluations) or
     #: "evaluations" (HASBA-Pref runs half the improvisations, so that it spends what BA and Con do).
     budget: str = "iterations"
-    nu_x: float = 0.01  #: adaptation gain of the x-direction controller
-    nu_y: float = 0.1  #: adaptation gain of the y-direction controller
-    dt: float = 1.0  #: sampling time [s]
-    inputs: str = "error_reference"  #: fuzzy inputs of an axis controller (see AxisInputs)
-    pole: float = 1.0  #: k_1 [1/s] of the error dynamics
-    supervisory: bool = True
-    v_bar: float = 0.5
-    max_inner_mfs: int = 4  #: variable structure: at most 6 MFs per input
+    nu_x: float = _PAPER_X.adaptation_gain  #: adaptation gain of the x-direction controller
+    nu_y: float = _PAPER_Y.adaptation_gain  #: adaptation gain of the y-direction controller
+    dt: float = _PATH.dt  #: sampling time [s]
+    inputs: str = _PAPER_X.inputs.name  #: fuzzy inputs of an axis controller (see AxisInputs)
+    pole: float = _PAPER_X.pole  #: k_1 [1/s] of the error dynamics
+    supervisory: bool = _PAPER_X.supervisory  #: the supervisory control u_s of eq. 8
+    v_bar: float = _PAPER_X.v_bar  #: V-bar of eq. 8
+    max_inner_mfs: int = _ENCODING.max_inner_mfs  #: variable structure: at most 6 MFs per input
     #: The training environment's reference pairs: six, so that with headings "spread" (60 degrees
     #: apart) each axis meets references of both signs along it, across it and on the diagonals.
     training_seeds: tuple[int, ...] = (1, 2, 3, 4, 5, 6)

@@ -41,6 +41,11 @@ struct AxisControllerParams {
   void validate() const;  //!< throws ConfigError (ideal singletons need an error-based layout)
 };
 
+//! The paper's settings of the x- or y-direction controller (sect. 4.4): a default-built
+//! AxisControllerParams named "x" or "y" with adaptation gain nu_x = 0.01 or nu_y = 0.1.
+//! Throws ConfigError (field "axis") for another axis.
+AxisControllerParams paper_axis_params(const std::string& axis);
+
 //! A controller for one robot axis q' = u (eq. 23: f = 0, b = 1): `inputs` fed by
 //! mf_count uniform triangular MFs each, input gains 1 / range, singletons as `singletons`
 //! says, error dynamics k_1 = pole with Q = 1 (P = 1/2), adaptation (eq. 9) with nu =
