@@ -18,16 +18,7 @@ import tty
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests"))
 hp = importlib.import_module("hmvproto")
 
-passed = failed = 0
-
-
-def check(cond, what):
-    global passed, failed
-    if cond:
-        passed += 1
-    else:
-        failed += 1
-        print(f"FAIL: {what}", file=sys.stderr)
+check = importlib.import_module("checks").Checks("test_fil")
 
 
 def main():
@@ -197,8 +188,7 @@ def main():
         if proc.poll() is None:
             proc.terminate()
             proc.wait(timeout=5)
-    print(f"test_fil: {passed} passed, {failed} failed")
-    return 1 if failed else 0
+    return check.summary()
 
 
 if __name__ == "__main__":

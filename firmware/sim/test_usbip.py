@@ -25,16 +25,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "tests"))
 hp = importlib.import_module("hmvproto")
 
-passed = failed = 0
-
-
-def check(cond, what):
-    global passed, failed
-    if cond:
-        passed += 1
-    else:
-        failed += 1
-        print(f"FAIL: {what}", file=sys.stderr)
+check = importlib.import_module("checks").Checks("test_usbip")
 
 
 def free_port():
@@ -135,8 +126,7 @@ def main(argv):
         with open(argv[2], "rb") as f:
             magic = f.read(4)
         check(size > 1000 and magic == b"\x0a\x0d\x0d\x0a", f"pcapng capture written: {size} bytes")
-    print(f"test_usbip: {passed} passed, {failed} failed")
-    return 1 if failed else 0
+    return check.summary()
 
 
 if __name__ == "__main__":

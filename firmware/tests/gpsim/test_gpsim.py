@@ -38,16 +38,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 g = importlib.import_module("gpsim_harness")
 hp = g.hp
 
-passed = failed = 0
-
-
-def check(cond, what):
-    global passed, failed
-    if cond:
-        passed += 1
-    else:
-        failed += 1
-        print(f"FAIL: {what}", file=sys.stderr)
+check = importlib.import_module("checks").Checks("test_gpsim")
 
 
 def replies(res, seqs):
@@ -567,8 +558,8 @@ def main(argv):
     for n in names:
         print(f"[{n}]")
         TESTS[n](cod)
-    print(f"test_gpsim {argv[2]}: {passed} passed, {failed} failed")
-    return 1 if failed else 0
+    check.name = f"test_gpsim {argv[2]}"
+    return check.summary()
 
 
 if __name__ == "__main__":
