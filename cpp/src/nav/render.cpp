@@ -444,9 +444,94 @@ bool cpu_has_avx2() {
 #endif
 }
 
+#if HARMONAV_RENDER_AVX2
+// The AVX2 row's steps eight pixels at a time (AVX-512: 64-bit products and conversions in one
+// instruction each). fp-contract off: AVX-512F has fused multiply-adds, which would round a * b + c
+// once instead of twice and move a point across a cell's edge now and then.
+#pragma GCC push_options
+#pragma GCC optimize("fp-contract=off")
+__attribute__((target("avx512f,avx512dq,avx512vl,avx2"))) void floor_row_avx512(const FloorFrame& F, const float* fx,
+                                                                                const float* fy, const float* fs,
+                                                                                float* z, std::uint8_t* out, int n) {
+  const RobotFrame& R = F.robot;
+  const FloorStyle& style = F.texture.style();
+  const __m512d X = _mm512_set1_pd(F.x), Y = _mm512_set1_pd(F.y);
+  const __m512d C = _mm512_set1_pd(R.cos_phi()), S = _mm512_set1_pd(R.sin_phi());
+  const __m512d it = _mm512_set1_pd(F.texture.inv_tile()), ig = _mm512_set1_pd(F.texture.inv_grain());
+  const __m512d half = _mm512_set1_pd(0.5), two = _mm512_set1_pd(2.0), limit = _mm512_set1_pd(0x1.0p50);
+  const __m512d zero = _mm512_setzero_pd(), top = _mm512_set1_pd(255.0);
+  const __m512d scale = _mm512_set1_pd(2.0 / 65535.0), one = _mm512_set1_pd(1.0);
+  const __m512d noise = _mm512_set1_pd(style.noise), light = _mm512_set1_pd(F.light);
+  const __m512i k1 = _mm512_set1_epi64(static_cast<long long>(0x9E3779B97F4A7C15ULL));
+  const __m512i k2 = _mm512_set1_epi64(static_cast<long long>(0xC2B2AE3D27D4EB4FULL));
+  const __m512i k3 = _mm512_set1_epi64(static_cast<long long>(0xBF58476D1CE4E5B9ULL));
+  __m512d base0[3], base1[3];
+  for (int c = 0; c < 3; ++c) {
+    base0[c] = _mm512_set1_pd(static_cast<double>(style.colour[c]));
+    base1[c] = _mm512_set1_pd(static_cast<double>(style.colour2[c]));
+  }
+  const __m128i pack = _mm_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1);
+  constexpr int kFloor = _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC;
+  CellCache cache;
+  int u = 0;
+  for (; u + 8 <= n; u += 8) {
+    const __m256 s8 = _mm256_loadu_ps(fs + u);
+    if (_mm256_movemask_ps(_mm256_cmp_ps(s8, s8, _CMP_UNORD_Q))) {
+      for (int j = 0; j < 8; ++j) floor_pixel(F, fx[u + j], fy[u + j], fs[u + j], z[u + j], out + 3 * (u + j), cache);
+      continue;
+    }
+    const __m512d r = _mm512_cvtps_pd(_mm256_loadu_ps(fx + u)), f = _mm512_cvtps_pd(_mm256_loadu_ps(fy + u));
+    const __m512d x = _mm512_add_pd(_mm512_add_pd(X, _mm512_mul_pd(r, S)), _mm512_mul_pd(f, C));
+    const __m512d y = _mm512_add_pd(_mm512_sub_pd(Y, _mm512_mul_pd(r, C)), _mm512_mul_pd(f, S));
+    const __m512d tx = _mm512_roundscale_pd(_mm512_mul_pd(x, it), kFloor);
+    const __m512d ty = _mm512_roundscale_pd(_mm512_mul_pd(y, it), kFloor);
+    const __m512d gx = _mm512_roundscale_pd(_mm512_mul_pd(x, ig), kFloor);
+    const __m512d gy = _mm512_roundscale_pd(_mm512_mul_pd(y, ig), kFloor);
+    const __m512d big = _mm512_max_pd(_mm512_max_pd(_mm512_abs_pd(tx), _mm512_abs_pd(ty)),
+                                      _mm512_max_pd(_mm512_abs_pd(gx), _mm512_abs_pd(gy)));
+    if (_mm512_cmp_pd_mask(big, limit, _CMP_NLT_UQ)) {
+      for (int j = 0; j < 8; ++j) floor_pixel(F, fx[u + j], fy[u + j], fs[u + j], z[u + j], out + 3 * (u + j), cache);
+      continue;
+    }
+    _mm256_storeu_ps(z + u, s8);
+    const __m512d sum = _mm512_add_pd(tx, ty);  // exact below 2^51
+    const __mmask8 odd = _mm512_cmp_pd_mask(
+        _mm512_sub_pd(sum, _mm512_mul_pd(two, _mm512_roundscale_pd(_mm512_mul_pd(sum, half), kFloor))), zero,
+        _CMP_NEQ_OQ);
+    __m512i h = _mm512_xor_si512(_mm512_mullo_epi64(_mm512_cvtpd_epi64(gx), k1),
+                                 _mm512_mullo_epi64(_mm512_cvtpd_epi64(gy), k2));
+    h = _mm512_xor_si512(h, _mm512_srli_epi64(h, 31));
+    h = _mm512_mullo_epi64(h, k3);
+    h = _mm512_xor_si512(h, _mm512_srli_epi64(h, 29));
+    const __m512i bits = _mm512_and_si512(_mm512_srli_epi64(h, 32), _mm512_set1_epi64(0xFFFF));
+    const __m512d grain = _mm512_mul_pd(_mm512_sub_pd(_mm512_mul_pd(_mm512_cvtepi64_pd(bits), scale), one), noise);
+    __m256i ch[3];
+    for (int c = 0; c < 3; ++c) {
+      const __m512d v = _mm512_mul_pd(_mm512_add_pd(_mm512_mask_blend_pd(odd, base0[c], base1[c]), grain), light);
+      ch[c] = _mm512_cvttpd_epi32(_mm512_add_pd(_mm512_min_pd(_mm512_max_pd(v, zero), top), half));
+    }
+    const __m256i bgr =
+        _mm256_or_si256(_mm256_or_si256(ch[0], _mm256_slli_epi32(ch[1], 8)), _mm256_slli_epi32(ch[2], 16));
+    std::uint8_t* o = out + 3 * u;
+    const __m128i lo = _mm_shuffle_epi8(_mm256_castsi256_si128(bgr), pack);
+    const __m128i hi = _mm_shuffle_epi8(_mm256_extracti128_si256(bgr, 1), pack);
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(o), lo);
+    const int lo_last = _mm_extract_epi32(lo, 2);
+    std::memcpy(o + 8, &lo_last, 4);
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(o + 12), hi);
+    const int hi_last = _mm_extract_epi32(hi, 2);
+    std::memcpy(o + 20, &hi_last, 4);
+  }
+  for (; u < n; ++u) floor_pixel(F, fx[u], fy[u], fs[u], z[u], out + 3 * u, cache);
+}
+#pragma GCC pop_options
+#endif
+
 FloorRowFn floor_row_fast() {
   static const FloorRowFn fn = [] {
 #if HARMONAV_RENDER_AVX2
+    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl"))
+      return &floor_row_avx512;
     if (__builtin_cpu_supports("avx2")) return &floor_row_avx2;
 #endif
     return &floor_row_plain;
