@@ -16,8 +16,8 @@ import harmonav
 from harmonav import design, nav, robot
 from harmonav.cli.main import main
 from harmonav.control import ControllerPair
+from harmonav.nav.families import check_passage
 from harmonav.nav.references import (
-    DESIGN_WORLDS,
     design_worlds,
     generate_world,
     record_reference_pair,
@@ -96,14 +96,70 @@ def test_the_packaged_reference_set_comes_from_worlds_of_its_own():
     assert rs.first_step_rate is False
 
 
-def test_the_design_worlds_ship_as_generated():
-    for role, entries in DESIGN_WORLDS.items():
-        for (name, _, heading), fresh in zip(entries, design_worlds(role), strict=True):
-            packaged = nav.example_world(name)
-            assert nav.world_to_json(packaged) == nav.world_to_json(fresh)
-            assert packaged.start.phi == pytest.approx(heading, abs=1e-6)
-            travel = math.atan2(packaged.goal[1] - packaged.start.y, packaged.goal[0] - packaged.start.x)
-            assert abs(math.remainder(travel - heading, 2 * math.pi)) < 0.2
+#: sha256 of the packaged design worlds (harmonav/data/worlds/design_*.json): the reference set
+#: "navigation" was recorded in exactly these; a change to one is a change to the set.
+DESIGN_WORLD_SHA256 = {
+    "design_train_1": "e1fafb28e9b04dcf1eb87b8dcc0d92c984489c30ef4a0926b2165f28d17b6f97",
+    "design_train_2": "e5550278c202d479242a3b6ccdc5ed414f7a6cf5bd2ca5253bbe67f58504835d",
+    "design_train_3": "df7d2b41eb4676df7de7fdd33b325a3aecd1610ba819b17bd28683f61edf410f",
+    "design_train_4": "1dbad163be4a7bbb0f6d1855dda90e5b6202cb796b0426a384ef566adac7cc7b",
+    "design_train_5": "5ff163bf01c6354b295056bfa94900a122e34aaded50f3301b0887c0b0c97af4",
+    "design_train_6": "9aa0c69b4701f29a7513b8264233a42430f1f6bcc5f36b4e318c142198a19917",
+    "design_test_1": "423ba79e420ba8595261cf9ddb6c4c1a819b2fbb8f51c71ca58efb8abbbc0ded",
+    "design_test_2": "f66ee034e0f2c81d3665eb84de48690a4700e1ed6989b61dbeb1483d3e13f744",
+    "design_test_3": "a6000dc79f5669bf8a21791cebdcdc628ff95139a8a88d2ac8e05ca5ba22f65c",
+    "design_test_4": "867cd1488f62243bfc8cc15318e1ae0299ffb123df8412a4b2ee9412252e365a",
+    "design_test_5": "32cedc2f879c70ef12baba933bd0189bc3debb42c859724f81204c9b8f465164",
+    "design_test_6": "5ee96461a851b93ec869d01ce5b31d86fc361599c125e28c22d55d983f880226",
+}
+
+
+def _surface_distance(point, obstacle: dict) -> float:
+    """Distance [m] from `point` to an obstacle of a world file, from its JSON alone (no harmonav)."""
+    c = np.asarray(obstacle["position"], dtype=float)
+    if obstacle.get("shape", "cylinder") == "cylinder":
+        return float(np.hypot(*(np.asarray(point) - c)) - obstacle["radius"])
+    yaw = obstacle.get("yaw", 0.0)
+    d = np.asarray(point) - c
+    local = np.array(
+        [math.cos(yaw) * d[0] + math.sin(yaw) * d[1], -math.sin(yaw) * d[0] + math.cos(yaw) * d[1]]
+    )
+    outside = np.maximum(np.abs(local) - 0.5 * np.asarray(obstacle["size"], dtype=float), 0.0)
+    return float(np.hypot(*outside))
+
+
+def test_the_design_worlds_ship_unchanged_and_fit_their_role():
+    """The packaged design worlds, checked from their files: the bytes the set was recorded in
+    (a stored sha256), six starting headings (+y, +x, -x, -y and the two upper diagonals), the goal
+    4-6 m ahead along the heading, the start and the goal clear of every obstacle, and a passage
+    for the default robot (a grid search over the footprint, not the generator)."""
+    import hashlib
+
+    folder = nav.data_dir() / "worlds"
+    headings = [math.pi / 2, 0.0, math.pi, -math.pi / 2, math.pi / 4, 3 * math.pi / 4]
+    radius = nav.RobotSetup().robot_radius
+    for role, count in (("train", 6), ("test", 6)):
+        for k in range(1, count + 1):
+            name = f"design_{role}_{k}"
+            path = folder / f"{name}.json"
+            assert hashlib.sha256(path.read_bytes()).hexdigest() == DESIGN_WORLD_SHA256[name], name
+            spec = json.loads(path.read_text())
+            assert spec["format"] == "harmonav.world" and spec["name"] == name
+            x0, y0, phi = spec["start"]
+            heading = headings[(k if role == "train" else k + 6) % 6]
+            assert (x0, y0) == (0.0, 0.0) and phi == pytest.approx(heading, abs=1e-6), name
+            goal = np.asarray(spec["goal"], dtype=float)
+            travel = math.atan2(goal[1], goal[0])
+            assert abs(math.remainder(travel - heading, 2 * math.pi)) < 0.2, name
+            assert 4.0 <= np.hypot(*goal) <= 6.1, name
+            walls = [o for o in spec["obstacles"] if o["shape"] == "box" and min(o["size"]) <= 0.1 + 1e-9]
+            assert len(walls) == 4 and 3 <= len(spec["obstacles"]) - 4 <= 6, name  # a room, 3-6 inside
+            for o in spec["obstacles"]:
+                assert _surface_distance((0.0, 0.0), o) > 2 * radius, (name, o)
+                assert _surface_distance(goal, o) > spec["goal_tolerance"], (name, o)
+            world = nav.example_world(name)
+            assert len(world.obstacles) == len(spec["obstacles"])
+            assert check_passage(world, radius).passable, name
 
 
 def test_a_recorded_reference_is_what_the_loop_gave_the_controllers():
@@ -129,16 +185,39 @@ def test_a_recorded_reference_is_what_the_loop_gave_the_controllers():
 
 
 def test_recording_the_design_worlds_again_gives_the_packaged_set(tmp_path):
+    """Recorded again (with the loop as it is now), the design worlds give a set like the packaged
+    one: the same settings in the manifest, the same worlds reached with the same planner, each
+    reference from the world's start to its goal at v_ref, the robot's start where it was, about
+    as long. (The route round an obstacle may differ as the loop changes: not compared.)"""
     from harmonav.nav.references import record_reference_set
 
     rs = design.load_reference_set("navigation")
-    m = record_reference_set(tmp_path, design_worlds("training")[:2], design_worlds("test")[:1])
+    worlds = design_worlds("training")[:2] + design_worlds("test")[:1]
+    m = record_reference_set(tmp_path, worlds[:2], worlds[2:])
     again = design.load_reference_set(tmp_path)
-    assert m["sampling_time"] == rs.sampling_time and m["reference_speed"] == rs.reference_speed
-    for fresh, packaged in zip(
-        again.training + again.test, (rs.training[0], rs.training[1], rs.test[0]), strict=True
+    for key in ("format", "version", "sampling_time", "reference_speed", "track_fraction", "first_step_rate"):
+        assert m[key] == rs.manifest[key], key
+    assert m["robot"] == rs.manifest["robot"] and m["start_offset"] == rs.manifest["start_offset"] == 0.3
+    entries = m["training"] + m["test"]
+    packaged_entries = rs.manifest["training"][:2] + rs.manifest["test"][:1]
+    packaged = (rs.training[0], rs.training[1], rs.test[0])
+    v, dt = rs.reference_speed, rs.sampling_time
+    for world, entry, old, fresh, pair in zip(
+        worlds, entries, packaged_entries, again.training + again.test, packaged, strict=True
     ):
-        assert fresh.duration == pytest.approx(packaged.duration, rel=0.25)
+        assert entry["world"] == old["world"] == world.name
+        assert entry["planner"] == old["planner"] and entry["outcome"] == old["outcome"] == "reached_goal"
+        assert entry["samples"] == len(fresh.t) and old["samples"] == len(pair.t)
+        assert abs(entry["looks_tracked"] - old["looks_tracked"]) <= 3, (entry, old)
+        for ref in (fresh, pair):
+            np.testing.assert_allclose(np.diff(ref.t), dt, atol=1e-9)
+            assert math.hypot(ref.x[0] - world.start.x, ref.y[0] - world.start.y) < 1e-6
+            end = math.hypot(ref.x[-1] - world.goal[0], ref.y[-1] - world.goal[1])
+            assert end <= world.goal_tolerance + 0.1, (world.name, end)  # the last look stops short
+            speed = np.hypot(ref.vx, ref.vy)
+            assert speed.max() <= v * (1 + 1e-9) and np.median(speed[speed > 1e-9]) == pytest.approx(v)
+        assert math.hypot(fresh.x0 - pair.x0, fresh.y0 - pair.y0) < 0.05, world.name
+        assert fresh.duration == pytest.approx(pair.duration, rel=0.25)
 
 
 def test_reference_sets_with_bad_parts_are_refused(tmp_path):
@@ -309,9 +388,16 @@ def test_navigate_says_where_dt_and_speed_come_from(tmp_path, capsys):
     assert "from the pair's metadata" in text
     summary = json.loads((out / "summary.json").read_text())
     assert summary["dt_s"] == 0.1 and summary["v_ref_m_per_s"] == pytest.approx(loop_defaults().speed)
-    assert main(args + ["--dt", "0.2", "--plot", "", "--csv", ""]) in (0, 1)
+    # the pair's dt overridden: it still reaches the goal (exit 0), at 0.2 s
+    assert main(args + ["--dt", "0.2", "--plot", "", "--csv", ""]) == 0
     assert "overridden on the command line" in capsys.readouterr().out
-    assert json.loads((out / "summary.json").read_text())["dt_s"] == 0.2
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["dt_s"] == 0.2 and summary["outcome"] == "reached_goal" and summary["success"]
+    # a run that ends before the goal exits 1, and says why
+    assert main(args + ["--time-limit", "5", "--plot", "", "--csv", ""]) == 1
+    assert "timeout" in capsys.readouterr().out
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["outcome"] == "timeout" and not summary["success"] and summary["time_s"] <= 5.0 + 0.2
 
 
 def test_bench_barn_and_figures_use_the_pairs_settings(tmp_path, capsys):
