@@ -79,7 +79,7 @@ def add_parser(sub) -> None:
 
 def run(args) -> int:
     from ..control import ControllerPair
-    from ..experiments.campaign import Campaign, run_campaign
+    from ..experiments.campaign import Campaign
     from ..experiments.navigation import ENVIRONMENTS
     from ..experiments.stats import campaign_statistics_markdown
     from ..experiments.tables import summarize, table_csv, table_markdown
@@ -114,15 +114,7 @@ def run(args) -> int:
     )
     os.makedirs(args.out, exist_ok=True)
     timings: dict = {}
-    records = run_campaign(
-        campaign,
-        os.path.join(args.out, "results.jsonl"),
-        resume=args.resume,
-        workers=args.workers or None,
-        scheduler=args.scheduler,
-        progress=not args.no_progress,
-        timings=timings,
-    )
+    records = run_campaign_as_asked(args, campaign, "results.jsonl", timings=timings)
     names = [c.name for c in configs]
     claims_md = ""
     claims_s = 0.0
@@ -202,13 +194,29 @@ def run(args) -> int:
     return 0
 
 
+def run_campaign_as_asked(args, campaign, file_name: str, timings: dict | None = None) -> list[dict]:
+    """run_campaign with the command line's --resume, --workers, --scheduler and --no-progress,
+    its records in `file_name` in the output folder."""
+    from ..experiments.campaign import run_campaign
+
+    return run_campaign(
+        campaign,
+        os.path.join(args.out, file_name),
+        resume=args.resume,
+        workers=args.workers or None,
+        scheduler=args.scheduler,
+        progress=not args.no_progress,
+        timings=timings,
+    )
+
+
 def run_claims(args, campaign, records: list[dict], protocol) -> tuple[str, float]:
     """The claims at equal iterations (the campaign's records) and at equal evaluations (the
     HASBA-Pref configurations designed again with half the improvisations, the rest as they are);
     writes claims.md and claims.csv; returns the Markdown and the seconds of the second campaign."""
     import dataclasses
 
-    from ..experiments.campaign import Campaign, run_campaign
+    from ..experiments.campaign import Campaign
     from ..experiments.claims import claims_csv, claims_markdown, evaluate_claims
 
     t0 = time.perf_counter()
@@ -222,14 +230,7 @@ def run_claims(args, campaign, records: list[dict], protocol) -> tuple[str, floa
             protocol=dataclasses.replace(protocol, budget="evaluations"),
             base_seed=campaign.base_seed,
         )
-        redone = run_campaign(
-            second,
-            os.path.join(args.out, "results_equal_evaluations.jsonl"),
-            resume=args.resume,
-            workers=args.workers or None,
-            scheduler=args.scheduler,
-            progress=not args.no_progress,
-        )
+        redone = run_campaign_as_asked(args, second, "results_equal_evaluations.jsonl")
         equal_evals = [r for r in records if r["configuration"] not in {c.name for c in pref}] + redone
     seconds = time.perf_counter() - t0
     budgets = {
