@@ -141,15 +141,18 @@ def test_the_free_side_follows_the_floor_the_robot_starts_on():
     assert "floor in front of the robot reads as obstacle" in r.message and r.path_length < 0.01
 
 
-def test_the_shipped_designed_pairs_navigate_without_crashing():
+def test_the_shipped_designed_pairs_reach_the_goal_of_a_short_navigation():
     from harmonav import design
 
-    for config in design.shipped_configurations()[:3]:
+    for config in design.shipped_configurations():
+        pair = design.shipped_controllers(config)
         r = nav.Navigator(
-            simple_world(), design.shipped_controllers(config), nav.default_camera(), nav.default_config()
+            simple_world(), pair, nav.default_camera(), nav.default_config(controllers=pair)
         ).run()
-        assert r.outcome != nav.Outcome.error, r.message
-        assert r.outcome != nav.Outcome.collision, (config.name, r.message)
+        assert r.outcome == nav.Outcome.reached_goal, (config.name, r.message)
+        s = r.steps
+        assert np.hypot(s["x"][-1] - 0.2, s["y"][-1] - 3.5) <= 0.25 + 0.05, config.name
+        assert r.min_clearance > 0 and r.time < 60.0, (config.name, r.time)
 
 
 def test_the_paper_camera_works_too():
@@ -233,7 +236,18 @@ def test_barn_scenes_are_packaged_with_their_licence():
     assert nav.barn_score(True, 10.0, 10.0) == 0.5
 
 
+def _coloured_fraction(image: np.ndarray) -> float:
+    """The share of pixels with a colour (lines, markers), not white, grey or black."""
+    rgb = image[..., :3].astype(int)
+    return float(((rgb.max(axis=2) - rgb.min(axis=2)) > 60).mean())
+
+
 def test_navigate_command_writes_plot_animation_and_log(tmp_path, capsys):
+    import csv
+
+    import imageio.v2 as imageio
+    from PIL import Image
+
     world = tmp_path / "w.json"
     simple_world().save(str(world))
     pair = tmp_path / "pair.json"
@@ -253,12 +267,31 @@ def test_navigate_command_writes_plot_animation_and_log(tmp_path, capsys):
         ]
     )
     assert code == 0, capsys.readouterr()
-    for name in ("trajectory.png", "run.gif", "steps.csv", "summary.json"):
-        assert (out / name).stat().st_size > 100
     summary = json.loads((out / "summary.json").read_text())
-    assert summary["success"] and summary["outcome"] == "reached_goal"
-    header = (out / "steps.csv").read_text().splitlines()[0].split(",")
-    assert {"t", "x", "y", "r_x", "r_y", "u_x", "u_y", "v_left", "v_right"} <= set(header)
+    assert summary["success"] and summary["outcome"] == "reached_goal" and summary["world"] == "simple"
+    assert summary["dt_s"] == 0.1 and summary["looks"] >= 3 and summary["path_length_m"] > 3.0
+    # the step log: one row a sampling step, numbers in every column, the run from start to goal
+    with open(out / "steps.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert {"t", "x", "y", "r_x", "r_y", "u_x", "u_y", "v_left", "v_right", "action", "look"} <= set(rows[0])
+    t = np.array([float(r["t"]) for r in rows])
+    x, y = (np.array([float(r[k]) for r in rows]) for k in ("x", "y"))
+    assert len(rows) >= 100 and np.all(np.diff(t) > 0) and t[-1] <= summary["time_s"]
+    assert np.hypot(x[0], y[0]) < 0.05 and np.hypot(x[-1] - 0.2, y[-1] - 3.5) <= 0.3 + 0.05
+    assert {r["action"] for r in rows} <= set(harmonav.robot.WheelAction.__members__)
+    looks = sorted({int(r["look"]) for r in rows})
+    assert len(looks) >= 3 and looks[-1] <= summary["looks"]
+    # the trajectory plot decodes and has the run drawn on it
+    plot = imageio.imread(out / "trajectory.png")
+    assert plot.ndim == 3 and min(plot.shape[:2]) >= 300 and _coloured_fraction(plot) > 0.002
+    # the animation: one frame a look, all of one size, each showing something else
+    with Image.open(out / "run.gif") as gif:
+        frames = []
+        for k in range(gif.n_frames):
+            gif.seek(k)
+            frames.append(np.asarray(gif.convert("RGB")))
+    assert len(frames) >= 3 and len({f.shape for f in frames}) == 1 and min(frames[0].shape[:2]) >= 100
+    assert all(not np.array_equal(a, b) for a, b in zip(frames, frames[1:], strict=False))
     assert main(["navigate", "--world", str(tmp_path / "missing.json"), "--out", str(out)]) == 2
 
 
@@ -271,20 +304,57 @@ def test_navigate_in_an_empty_world_writes_valid_json(tmp_path):
     assert summary["success"] and summary["min_clearance_m"] is None
 
 
+#: BARN worlds 0, 15, ..., 285: every fifteenth, across the set's range of difficulty.
+BARN_SUBSET = list(range(0, 300, 15))
+#: All 20 reached the goal when the test was written (the default robot, pair and loop; 7 s on
+#: two threads); a change to the loop that loses three of them fails the test.
+BARN_SUBSET_MIN_SUCCESS = 0.85
+
+
 def test_bench_barn_on_a_subset(tmp_path):
+    import csv
+
+    import imageio.v2 as imageio
+
     out = tmp_path / "barn"
-    assert main(["bench", "barn", "--worlds", "0,1", "--jobs", "2", "--out", str(out), "--worst", "2"]) == 0
+    worlds = ",".join(str(i) for i in BARN_SUBSET)
+    assert main(["bench", "barn", "--worlds", worlds, "--jobs", "2", "--out", str(out), "--worst", "2"]) == 0
     summary = json.loads((out / "summary.json").read_text())
-    assert summary["worlds"] == 2 and summary["robot_width_m"] == 0.43
-    assert 0 <= summary["success_rate"] <= 1 and summary["v_ref_m_per_s"] > 0
-    assert (out / "worst.png").exists() and len((out / "results.csv").read_text().splitlines()) == 3
+    assert summary["worlds"] == len(BARN_SUBSET) and summary["robot_width_m"] == 0.43
+    assert summary["v_ref_m_per_s"] == pytest.approx(nav.RobotSetup().reference_speed)
+    assert summary["success_rate"] >= BARN_SUBSET_MIN_SUCCESS, summary
+    with open(out / "results.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert [int(r["world"]) for r in rows] == BARN_SUBSET
+    assert [r["name"] for r in rows] == [f"barn_{i:03d}" for i in BARN_SUBSET]
+    for r in rows:  # what each outcome implies
+        success, score = int(r["success"]), float(r["score"])
+        assert success == (r["outcome"] == "reached_goal"), r
+        assert (0 < score <= 0.5) if success else score == 0, r  # t_opt / clip(t, 2 t_opt, 8 t_opt)
+        assert 0 < float(r["time_s"]) <= 300 and float(r["path_length_m"]) > 0, r
+        if r["outcome"] != "collision":
+            assert float(r["min_clearance_m"]) > 0, r
+    outcomes = [r["outcome"] for r in rows]
+    n = len(rows)
+    assert summary["reached"] == outcomes.count("reached_goal") == round(summary["success_rate"] * n)
+    assert summary["collisions"] == outcomes.count("collision") == round(summary["collision_rate"] * n)
+    rates = ("success_rate", "collision_rate", "no_path_rate", "timeout_rate", "error_rate")
+    assert sum(summary[k] for k in rates) == pytest.approx(1.0)
+    assert summary["mean_score"] == pytest.approx(np.mean([float(r["score"]) for r in rows]), abs=1e-4)
+    worst = imageio.imread(out / "worst.png")
+    assert worst.ndim == 3 and min(worst.shape[:2]) >= 200 and _coloured_fraction(worst) > 0.002
 
 
 def test_figures_command(tmp_path):
+    import imageio.v2 as imageio
+
     target = tmp_path / "fig.png"
     assert main(["figures", "--world", "environment_1", "--out", str(target)]) == 0
     panels = json.loads((tmp_path / "fig.json").read_text())
-    assert len(panels) == 6 and target.stat().st_size > 1000
+    assert len(panels) == 6
+    figure = imageio.imread(target)  # a PNG that decodes ...
+    assert figure.ndim == 3 and min(figure.shape[:2]) >= 200
+    assert _coloured_fraction(figure) > 0.002  # ... with the runs drawn on it
 
 
 def test_pulse_interpolation_keeps_the_odometry_near_the_truth_with_four_pulses_a_turn():
