@@ -260,7 +260,9 @@ void bind_nav(py::module_& m) {
   py::enum_<FloorModel>(m, "FloorModel", "what reads a frame as free floor")
       .value("algorithm2", FloorModel::algorithm2, "the paper's Algorithm 2")
       .value("appearance", FloorModel::appearance, "the floor appearance model learned in front of the robot")
-      .value("both", FloorModel::both, "free only where both read floor");
+      .value("both", FloorModel::both, "free only where both read floor")
+      .value("auto", FloorModel::automatic,
+             "both, or the appearance model alone where Algorithm 2 splits the floor in front at the start");
   py::enum_<Feedback>(m, "Feedback").value("odometry", Feedback::odometry).value("true_pose", Feedback::true_pose);
   py::enum_<TurnMode>(m, "TurnMode", "how long a turn of Algorithm 3 lasts within a sampling step")
       .value("settle", TurnMode::settle, "turn until the heading is reached, then straight for the rest of the step")
@@ -295,8 +297,10 @@ void bind_nav(py::module_& m) {
       .field("livelock_distance", &NavParams::livelock_distance, "[m]")
       .done();
   ParamsBinder<LookParams>(m, "LookParams", "The look stage: stand, take a frame, read the floor")
-      .field("floor_model", &LookParams::floor_model, "algorithm2 (the paper's), appearance or both")
+      .field("floor_model", &LookParams::floor_model, "auto (default), algorithm2 (the paper's), appearance or both")
       .field("appearance", &LookParams::appearance, "the floor appearance model")
+      .field("patterned_below", &LookParams::patterned_below,
+             "auto: patterned when Algorithm 2 reads less of the clear floor in front as floor")
       .field("look_time", &LookParams::look_time, "time spent standing per look [s]")
       .field("spin_speed", &LookParams::spin_speed, "wheel speed of turns in place to look [m/s]")
       .field("record_frames_every", &LookParams::record_frames_every, "keep the images of every n-th look (0: none)")

@@ -104,6 +104,10 @@ void bind_vision(py::module_& m) {
       .field("region_width", &FloorAppearanceParams::region_width, "reference region: middle share of the columns")
       .field("update_rate", &FloorAppearanceParams::update_rate, "weight of a new look's reference pixels")
       .field("median_kernel", &FloorAppearanceParams::median_kernel, "odd median filter of the binary [px]")
+      .field("edge_threshold", &FloorAppearanceParams::edge_threshold,
+             "brightness spread over 3 x 3 above which a pixel is an edge, not learned [grey levels]; 0: off")
+      .field("edge_gap", &FloorAppearanceParams::edge_gap,
+             "an edge pixel is floor within a non-floor run this short with floor at both ends [px]")
       .done();
   py::class_<FloorAppearance>(m, "FloorAppearance",
                               "Floor appearance model: learns the floor in front of the robot, reads frames as "

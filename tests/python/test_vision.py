@@ -276,7 +276,8 @@ def test_the_floor_appearance_model_learns_a_patterned_floor_and_tells_hues_apar
     assert not model.learned and model.classify(img).max() == 0  # nothing learned: no floor
     x, y, rw, rh = model.region(w, h)
     assert (y + rh, rw) == (h, round(0.6 * w))
-    assert model.learn(img) == rw * rh
+    assert FloorAppearance(FloorAppearanceParams(edge_threshold=0)).learn(img) == rw * rh  # every pixel
+    assert 0 < model.learn(img) < rw * rh  # the tiles' blurred borders (edges) are not learned
     binary = model.classify(img)
     floor = np.ones((h, w), bool)
     floor[10:50, 30:70] = floor[10:50, 90:130] = False

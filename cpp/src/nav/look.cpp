@@ -10,8 +10,10 @@
 namespace harmonav::nav {
 
 namespace {
-constexpr NameTable<FloorModel, 3> kFloorModelNames{
-    {{{FloorModel::algorithm2, "algorithm2"}, {FloorModel::appearance, "appearance"}, {FloorModel::both, "both"}}}};
+constexpr NameTable<FloorModel, 4> kFloorModelNames{{{{FloorModel::algorithm2, "algorithm2"},
+                                                      {FloorModel::appearance, "appearance"},
+                                                      {FloorModel::both, "both"},
+                                                      {FloorModel::automatic, "auto"}}}};
 }  // namespace
 
 std::string to_string(FloorModel m) { return kFloorModelNames.name(m); }
@@ -22,6 +24,7 @@ FloorModel floor_model_from_string(const std::string& name) {
 void LookParams::validate() const {
   appearance.validate();
   require_non_negative(look_time, "look_time");
+  require_in_range(patterned_below, 0.0, 1.0, "patterned_below");
   require_positive(spin_speed, "spin_speed");
   require(record_frames_every >= 0, "record_frames_every", "must be >= 0");
 }
@@ -79,7 +82,12 @@ bool LookStage::look(Platform& platform, View& view, Outcome& outcome, std::stri
       appearance_.learn(frame, cv::Mat(), !floor_ahead_clear);
       cv::Mat floor;
       appearance_.classify(frame, floor);
-      if (params_.floor_model == FloorModel::appearance)
+      if (params_.floor_model == FloorModel::automatic && floor_ahead_clear && !patterned_) {
+        // Clear floor in front that Algorithm 2 reads partly as obstacle: tiles of two kinds.
+        const cv::Rect region = appearance_.region(view.binary.size());
+        patterned_ = cv::countNonZero(view.binary(region)) < params_.patterned_below * region.area();
+      }
+      if (params_.floor_model == FloorModel::appearance || patterned_)
         view.binary = floor;
       else
         cv::bitwise_and(view.binary, floor, view.binary);

@@ -25,6 +25,9 @@ void FloorAppearanceParams::validate() const {
   require(
       median_kernel == 0 || median_kernel == 1 || (median_kernel % 2 == 1 && median_kernel <= 7 && median_kernel > 0),
       "median_kernel", "must be 0, 1, 3, 5 or 7, got " + std::to_string(median_kernel));
+  require(std::isfinite(edge_threshold) && edge_threshold >= 0.0, "edge_threshold",
+          "must be >= 0 (0: off), got " + detail::to_text(edge_threshold));
+  require(edge_gap >= 0 && edge_gap <= 32, "edge_gap", "must lie in [0, 32], got " + std::to_string(edge_gap));
 }
 
 FloorAppearance::FloorAppearance(FloorAppearanceParams params) : params_(params) {
@@ -61,6 +64,21 @@ cv::Mat FloorAppearance::prepare(const cv::Mat& image) const {
   else
     out = bgr;
   return out;
+}
+
+void FloorAppearance::find_edges(const cv::Mat& img, cv::Mat& edges, cv::Mat& grey) const {
+  edges = cv::Mat::zeros(img.size(), CV_8UC1);
+  if (params_.edge_threshold <= 0.0) return;
+  grey.create(img.size(), CV_8UC1);
+  for (int y = 0; y < img.rows; ++y) {
+    const auto* p = img.ptr<cv::Vec3b>(y);
+    std::uint8_t* g = grey.ptr<std::uint8_t>(y);
+    for (int x = 0; x < img.cols; ++x) g[x] = static_cast<std::uint8_t>((p[x][0] + p[x][1] + p[x][2]) / 3);
+  }
+  cv::Mat spread;  // max - min over the 3 x 3 window
+  cv::morphologyEx(grey, spread, cv::MORPH_GRADIENT, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)),
+                   cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+  cv::compare(spread, params_.edge_threshold, edges, cv::CMP_GT);
 }
 
 int FloorAppearance::bin_of(const cv::Vec3b& p) const noexcept {
@@ -113,14 +131,17 @@ int FloorAppearance::learn(const cv::Mat& image, const cv::Mat& mask, bool only_
       throw ConfigError("mask", "must be 8-bit, one channel, the image's size");
     use = mask;
   }
+  cv::Mat edges, grey;
+  find_edges(img, edges, grey);
   std::vector<double> fresh(hist_.size(), 0.0);
   double count = 0.0;
   const bool check = only_floor && learned();
   for (int y = 0; y < img.rows; ++y) {
     const auto* p = img.ptr<cv::Vec3b>(y);
     const std::uint8_t* m = use.ptr<std::uint8_t>(y);
+    const std::uint8_t* e = edges.ptr<std::uint8_t>(y);
     for (int x = 0; x < img.cols; ++x) {
-      if (!m[x]) continue;
+      if (!m[x] || e[x]) continue;
       const int k = bin_of(p[x]);
       if (check && smooth_[static_cast<std::size_t>(k)] < params_.min_share) continue;
       fresh[static_cast<std::size_t>(k)] += 1.0;
@@ -149,6 +170,42 @@ void FloorAppearance::classify(const cv::Mat& image, cv::Mat& binary) const {
     std::uint8_t* out = binary.ptr<std::uint8_t>(y);
     for (int x = 0; x < img.cols; ++x)
       out[x] = smooth_[static_cast<std::size_t>(bin_of(p[x]))] >= params_.min_share && learned() ? 255 : 0;
+  }
+  if (params_.edge_threshold > 0.0 && params_.edge_gap > 0 && learned()) {
+    // Edge pixels of no learned colour: floor where floor lies on both sides of them across the
+    // edge within edge_gap (the border of two tiles), not where the edge is an obstacle's outline.
+    cv::Mat edges, grey, gx, gy;
+    find_edges(img, edges, grey);
+    cv::Sobel(grey, gx, CV_16S, 1, 0, 3, 1.0, 0.0, cv::BORDER_REPLICATE);
+    cv::Sobel(grey, gy, CV_16S, 0, 1, 3, 1.0, 0.0, cv::BORDER_REPLICATE);
+    const cv::Mat base = binary.clone();
+    const int gap = params_.edge_gap, w = img.cols, h = img.rows;
+    auto floor_at = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && base.at<std::uint8_t>(y, x); };
+    for (int y = 0; y < h; ++y) {
+      const std::uint8_t* e = edges.ptr<std::uint8_t>(y);
+      const std::int16_t* ax = gx.ptr<std::int16_t>(y);
+      const std::int16_t* ay = gy.ptr<std::int16_t>(y);
+      std::uint8_t* out = binary.ptr<std::uint8_t>(y);
+      for (int x = 0; x < w; ++x) {
+        if (!e[x] || out[x]) continue;
+        // Across the edge: the gradient's direction, to the nearest of the 8 neighbours.
+        const int mx = std::abs(ax[x]), my = std::abs(ay[x]);
+        int dx = 0, dy = 0;
+        if (mx * 5 > my * 12)
+          dx = 1;
+        else if (my * 5 > mx * 12)
+          dy = 1;
+        else {
+          dx = 1;
+          dy = (ax[x] > 0) == (ay[x] > 0) ? 1 : -1;
+        }
+        int k1 = 1, k2 = 1;
+        while (k1 <= gap && !floor_at(x + k1 * dx, y + k1 * dy)) ++k1;
+        if (k1 > gap) continue;
+        while (k1 + k2 - 1 <= gap && !floor_at(x - k2 * dx, y - k2 * dy)) ++k2;
+        if (k1 + k2 - 1 <= gap) out[x] = 255;
+      }
+    }
   }
   if (params_.median_kernel > 1) cv::medianBlur(binary, binary, params_.median_kernel);
 }

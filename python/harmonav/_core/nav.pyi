@@ -940,10 +940,13 @@ class FloorModel:
       appearance : the floor appearance model learned in front of the robot
     
       both : free only where both read floor
+    
+      auto : both, or the appearance model alone where Algorithm 2 splits the floor in front at the start
     """
     __members__: typing.ClassVar[dict[str, FloorModel]]
     algorithm2: typing.ClassVar[FloorModel]
     appearance: typing.ClassVar[FloorModel]
+    auto: typing.ClassVar[FloorModel]
     both: typing.ClassVar[FloorModel]
     @typing.overload
     def __eq__(self, other: FloorModel) -> bool:
@@ -1294,16 +1297,17 @@ class LookParams:
     The look stage: stand, take a frame, read the floor
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['floor_model', 'appearance', 'look_time', 'spin_speed', 'record_frames_every']
+    fields: typing.ClassVar[list] = ['floor_model', 'appearance', 'patterned_below', 'look_time', 'spin_speed', 'record_frames_every']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, floor_model: FloorModel = ..., appearance: harmonav._core.vision.FloorAppearanceParams = ..., look_time: float = 0.0, spin_speed: float = 0.25, record_frames_every: int = 0) -> None:
+    def __init__(self, *, floor_model: FloorModel = ..., appearance: harmonav._core.vision.FloorAppearanceParams = ..., patterned_below: float = 0.95, look_time: float = 0.0, spin_speed: float = 0.25, record_frames_every: int = 0) -> None:
         """
         Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
-            floor_model: algorithm2 (the paper's), appearance or both
+            floor_model: auto (default), algorithm2 (the paper's), appearance or both
             appearance: the floor appearance model
+            patterned_below: auto: patterned when Algorithm 2 reads less of the clear floor in front as floor
             look_time: time spent standing per look [s]
             spin_speed: wheel speed of turns in place to look [m/s]
             record_frames_every: keep the images of every n-th look (0: none)
@@ -1329,7 +1333,7 @@ class LookParams:
     @property
     def floor_model(self) -> FloorModel:
         """
-        algorithm2 (the paper's), appearance or both
+        auto (default), algorithm2 (the paper's), appearance or both
         """
     @floor_model.setter
     def floor_model(self, arg0: FloorModel) -> None:
@@ -1341,6 +1345,14 @@ class LookParams:
         """
     @look_time.setter
     def look_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def patterned_below(self) -> float:
+        """
+        auto: patterned when Algorithm 2 reads less of the clear floor in front as floor
+        """
+    @patterned_below.setter
+    def patterned_below(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def record_frames_every(self) -> int:

@@ -14,8 +14,11 @@ Families (:data:`FAMILIES`):
 - ``doors``: walls across the arena, each with one door from the narrowest passable width up;
 - ``u_turn``: a wall along the middle: up one side, around its end, down the other to the goal;
 - ``movers``: some clutter and obstacles crossing on lines and circles (up to 0.3 m/s);
-- ``patterned``: clutter on a high-contrast checkered floor;
-- ``camouflage``: obstacles as bright as the floor, of another hue;
+- ``patterned``: clutter on a high-contrast checkered floor, every obstacle (and the walls) of a
+  colour that no tile has under any of the renderer's shading (:func:`_distinct_colour`): an
+  obstacle coloured like a tile is invisible to any reading of the image by colour, and obstacles
+  coloured like the floor are the ``camouflage`` family's;
+- ``camouflage``: obstacles (and walls) as bright as the floor, of another hue;
 - ``lighting``: clutter under slowly changing light, with sensor noise.
 
 The same (family, seed, index) always gives the same world.
@@ -235,18 +238,21 @@ def _layout(family: str, rng, radius: float, side_margin: float) -> World:
     # Floors and light.
     floor = w.floor
     if family == "patterned":
-        light, dark = int(rng.integers(200, 245)), int(rng.integers(20, 70))
+        # the dark tiles below the grey walls in their deepest shade (0.55 x 150 = 82)
+        light, dark = int(rng.integers(200, 245)), int(rng.integers(20, 55))
         tint = rng.integers(-15, 16, 3)
         floor.colour = tuple(int(np.clip(light + t, 0, 255)) for t in tint)
         floor.colour2 = tuple(int(np.clip(dark + t, 0, 255)) for t in tint)
         floor.tile = float(rng.uniform(0.2, 0.6))
+        for o in obstacles[4:]:
+            o.colour = _distinct_colour(rng, (floor.colour, floor.colour2), o.stripes)
     elif family == "camouflage":
         grey = float(rng.uniform(120, 190))
         floor.colour = (int(grey), int(grey), int(grey))
         floor.colour2 = tuple(int(grey - 8) for _ in range(3))
     w.floor = floor
     if family == "camouflage":
-        for o in obstacles[4:]:
+        for o in obstacles:  # the walls too: a wall of the floor's grey is invisible, not camouflaged
             o.colour = _same_brightness(rng, float(floor.colour[0]))
             o.stripes = 0.0
     if family == "lighting":
@@ -258,6 +264,24 @@ def _layout(family: str, rng, radius: float, side_margin: float) -> World:
         )
     w.obstacles = obstacles
     return w
+
+
+#: The renderer's shading of obstacles: ambient share (nav.RenderParams.ambient) of the colour at least.
+_AMBIENT = 0.55
+
+
+def _distinct_colour(rng, tiles, stripes: float, apart: float = 30.0) -> tuple[int, int, int]:
+    """An obstacle colour that, at every shade the renderer gives it (the colour times
+    [ambient (1 - stripes), 1]), differs from each tile colour by more than `apart` in some channel."""
+    shades = np.linspace(_AMBIENT * (1.0 - stripes), 1.0, 12)
+    tiles = np.asarray(tiles, float)
+    colour = _obstacle_colour(rng)
+    for _ in range(100):
+        c = np.asarray(colour, float)
+        if all(np.abs(k * c - t).max() > apart for k in shades for t in tiles):
+            break
+        colour = _obstacle_colour(rng)
+    return colour
 
 
 def _same_brightness(rng, grey: float) -> tuple[int, int, int]:

@@ -18,13 +18,19 @@ enum class FloorModel {
   algorithm2,  //!< the paper's: Algorithm 2 (brightness against one threshold)
   appearance,  //!< the floor appearance model learned in front of the robot (colour and brightness)
   both,        //!< free only where both read floor
+  //! both, unless Algorithm 2 splits the floor in front of the robot at the start (a patterned floor:
+  //! it reads one kind of tile as obstacle); then the appearance model alone. The default.
+  automatic,
 };
 std::string to_string(FloorModel m);
 FloorModel floor_model_from_string(const std::string& name);  //!< throws ConfigError
 
 struct LookParams {
-  FloorModel floor_model{FloorModel::both};
-  vision::FloorAppearanceParams appearance;  //!< the appearance model (floor_model appearance or both)
+  FloorModel floor_model{FloorModel::automatic};
+  vision::FloorAppearanceParams appearance;  //!< the appearance model (floor_model appearance, both or auto)
+  //! auto: the floor is patterned when Algorithm 2 reads less than this share of the appearance
+  //! model's reference region as floor in a look where that floor is clear (the start) [-].
+  double patterned_below{0.95};
   double look_time{0.0};                     //!< time spent standing to take and process a frame [s]
   double spin_speed{0.25};                   //!< wheel speed of turns in place to look [m/s]
   int record_frames_every{0};                //!< keep the camera and binary images of every n-th look (0: none)
@@ -50,6 +56,8 @@ class LookStage {
   //! first look, the looks around the start) and before anything is learned, else from the region's
   //! pixels that already read as floor. False: the run ends, for `outcome` and `message`.
   bool look(Platform& platform, View& view, Outcome& outcome, std::string& message, bool floor_ahead_clear = false);
+  //! Whether the floor was found patterned (FloorModel::automatic: the appearance model alone reads it).
+  bool patterned() const noexcept { return patterned_; }
   //! The side taken as free floor (after the first look: the one decided then).
   vision::FreeSide free_side() const noexcept { return pipeline_.params().free_side; }
   //! The share of free pixels just in front of the robot (the bottom eighth of the image, its middle
@@ -65,6 +73,7 @@ class LookStage {
   vision::Pipeline pipeline_;
   LookParams params_;
   vision::FloorAppearance appearance_;
+  bool patterned_{false};
 };
 
 }  // namespace harmonav::nav

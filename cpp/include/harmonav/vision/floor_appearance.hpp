@@ -5,6 +5,12 @@
 // a pixel is floor when its bin (and its neighbours) holds enough of the learned
 // floor (appearance-based obstacle detection). Patterned floors are learned with all
 // their tiles; obstacles as bright as the floor but of another hue are told apart.
+// Edges (pixels whose brightness varies across their 3 x 3 window, such as the blurred
+// border between a light and a dark tile) are not learned, since their mixed colours are
+// no tile's: a grey wall must not read as floor because the border of black and white
+// tiles passes through its grey. An edge pixel of no learned colour reads as floor only
+// where floor lies on both sides of it across the edge within a short gap, as at the
+// border between two tiles (an obstacle's outline has the obstacle on one side).
 // Not thread-safe: one model per navigation.
 #pragma once
 
@@ -15,8 +21,8 @@
 namespace harmonav::vision {
 
 struct FloorAppearanceParams {
-  int brightness_bins{16};  //!< bins of (R + G + B) / 3 over [0, 256)
-  int chroma_bins{16};      //!< bins of each of r = R / (R + G + B) and g = G / (R + G + B) over [0, 1]
+  int brightness_bins{24};  //!< bins of (R + G + B) / 3 over [0, 256)
+  int chroma_bins{32};      //!< bins of each of r = R / (R + G + B) and g = G / (R + G + B) over [0, 1]
   int blur_kernel{5};       //!< odd Gaussian kernel applied first [px]; 0: none
   //! A pixel is floor when the learned floor's share in its bin and the bins next to it reaches
   //! this [-] (of all learned pixels).
@@ -26,6 +32,13 @@ struct FloorAppearanceParams {
   //! Weight of a new look's reference pixels against what was learned before (slow changes of light) [-].
   double update_rate{0.3};
   int median_kernel{5};   //!< odd median filter of the binary image [px] (speckle); 0 or 1: none
+  //! A pixel whose brightness ((R + G + B) / 3, after the blur) spans more than this over its 3 x 3
+  //! window is an edge: not learned, and of no learned colour floor only within an edge_gap [grey
+  //! levels]; 0: off (every pixel learned and read by its own colour).
+  double edge_threshold{24.0};
+  //! An edge pixel of no learned colour is floor when the run of non-floor pixels through it, across
+  //! the edge (along the brightness gradient), is at most this long with floor at both ends [px].
+  int edge_gap{5};
   void validate() const;  //!< throws ConfigError naming the field
 };
 
@@ -50,6 +63,8 @@ class FloorAppearance {
 
  private:
   cv::Mat prepare(const cv::Mat& image) const;  // blurred, 3 channels
+  // 255 on edges (all 0 with edge_threshold 0); `grey`: the brightness (R + G + B) / 3
+  void find_edges(const cv::Mat& img, cv::Mat& edges, cv::Mat& grey) const;
   int bin_of(const cv::Vec3b& bgr) const noexcept;
   void smooth();
   FloorAppearanceParams params_;

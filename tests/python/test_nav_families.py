@@ -1,0 +1,130 @@
+"""The world families, the floor models on them, and the stops that name what blocks the goal."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from harmonav import nav
+from harmonav.nav.families import FAMILIES, _distinct_colour, generate_world
+from harmonav.sim import Pose
+from harmonav.vision import FloorAppearance, FloorAppearanceParams
+
+#: A seed for the tests only (figures are quoted on fresh seeds, docs/benchmarks.md).
+SEED = 2718
+#: Per family, a world of SEED that the defaults navigate (each run takes well under a second).
+WORLD_OF = {
+    "clutter": 0,
+    "slalom": 0,
+    "doors": 0,
+    "u_turn": 0,
+    "movers": 3,
+    "patterned": 0,
+    "camouflage": 0,
+    "lighting": 0,
+}
+
+
+def run(world, floor_model=None, **loop):
+    cfg = nav.default_config(robot_width=0.43)
+    if floor_model is not None:
+        look = cfg.look
+        look.floor_model = nav.FloorModel.__members__[floor_model]
+        cfg.look = look
+    for k, v in loop.items():
+        setattr(cfg.plan if k == "no_path_timeout" else cfg.loop, k, v)
+    return nav.Navigator(world, nav.default_controllers(), nav.default_camera(), cfg).run()
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+def test_a_short_navigation_of_every_family_reaches_the_goal(family):
+    world = generate_world(family, SEED, WORLD_OF[family]).world
+    r = run(world)
+    assert r.outcome == nav.Outcome.reached_goal, f"{world.name}: {r.outcome.name}: {r.message}"
+    assert r.min_clearance > 0
+
+
+def test_the_default_floor_model_reads_a_checkered_floor_that_algorithm2_reads_as_obstacles():
+    world = generate_world("patterned", SEED, WORLD_OF["patterned"]).world
+    assert nav.LookParams().floor_model == nav.FloorModel.auto
+    for model in ("algorithm2", "both"):  # the dark tiles are obstacles to Algorithm 2: never reached
+        r = run(world, model, time_limit=60.0)
+        assert r.outcome != nav.Outcome.reached_goal, model
+    r = run(world, "auto")
+    assert r.outcome == nav.Outcome.reached_goal, r.message
+
+
+def checkered_floor_under_a_grey_wall(h=120, w=160, tile=12):
+    img = np.zeros((h, w, 3), np.uint8)
+    checker = ((np.arange(h)[:, None] // tile + np.arange(w)[None, :] // tile) % 2).astype(bool)
+    img[checker] = (230, 230, 230)
+    img[~checker] = (25, 25, 25)
+    img[: h // 3] = (128, 128, 128)  # a wall of the grey that the tiles' blurred borders pass through
+    return img
+
+
+def test_tile_borders_read_as_floor_and_a_wall_of_their_mixed_grey_does_not():
+    img = checkered_floor_under_a_grey_wall()
+    h = img.shape[0]
+    model = FloorAppearance()
+    model.learn(img)
+    binary = model.classify(img)
+    assert (binary[h // 3 + 8 :] == 255).all()  # the whole floor, borders between the tiles included
+    assert (binary[: h // 3 - 4] == 0).all()  # the wall
+    # learned from every pixel (borders too), the wall's grey is floor
+    every = FloorAppearance(FloorAppearanceParams(edge_threshold=0))
+    every.learn(img)
+    assert (every.classify(img)[: h // 3 - 4] == 255).mean() > 0.5
+    # without reading edges between floor as floor, the borders are obstacles
+    no_gap = FloorAppearance(FloorAppearanceParams(edge_gap=0))
+    no_gap.learn(img)
+    assert (no_gap.classify(img)[h // 3 + 8 :] == 0).any()
+
+
+def test_obstacles_of_patterned_and_camouflage_worlds_keep_a_colour_the_floor_does_not_have():
+    for i in range(4):
+        w = generate_world("patterned", SEED, i).world
+        tiles = np.array([w.floor.colour, w.floor.colour2], float)
+        for o in w.obstacles:
+            for k in np.linspace(0.55 * (1 - o.stripes), 1.0, 12):
+                assert all(np.abs(k * np.array(o.colour) - t).max() > 30 for t in tiles), (w.name, o.colour)
+        w = generate_world("camouflage", SEED, i).world
+        grey = np.array(w.floor.colour, float)
+        for o in w.obstacles:  # walls included: as bright as the floor, another hue
+            c = np.array(o.colour, float)
+            assert c.max() - c.min() > 60 or np.abs(c - grey).max() > 30, (w.name, o.colour)
+    rng = np.random.default_rng(0)
+    tiles = ((230, 230, 230), (30, 30, 30))
+    assert all(
+        np.abs(np.array(_distinct_colour(rng, tiles, 0.0)) - np.array(t)).max() > 30 for t in tiles for _ in range(20)
+    )
+
+
+def arena(goal, walls=()):
+    """A 3 m x 6 m room, the robot at its bottom looking up, more walls inside."""
+    w = nav.World(name="room", start=Pose(x=0.0, y=0.8, phi=math.pi / 2), goal=np.array(goal))
+    w.goal_tolerance = 0.3
+
+    def wall(x0, y0, x1, y1):
+        return nav.Obstacle(
+            shape=nav.Shape.box,
+            position=np.array([(x0 + x1) / 2, (y0 + y1) / 2]),
+            size=np.array([math.hypot(x1 - x0, y1 - y0) + 0.1, 0.1]),
+            yaw=math.atan2(y1 - y0, x1 - x0),
+            height=0.7,
+            colour=(60, 60, 140),
+        )
+
+    w.obstacles = [wall(-1.5, 0, 1.5, 0), wall(1.5, 0, 1.5, 6), wall(1.5, 6, -1.5, 6), wall(-1.5, 6, -1.5, 0)]
+    w.obstacles += [wall(*xy) for xy in walls]
+    return w
+
+
+def test_a_goal_walled_off_from_the_start_is_reported_as_such():
+    w = arena([0.0, 4.5], walls=[(-1.5, 3.0, 1.5, 3.0)])  # a wall across the whole room
+    r = run(w, no_path_timeout=6.0)
+    assert r.outcome == nav.Outcome.no_path, r.message
+    assert "the goal is walled off from the robot" in r.message and "lies in an obstacle" not in r.message
+    assert r.min_clearance > 0
