@@ -49,7 +49,9 @@ def main() -> None:
     ap.add_argument("--count", type=int, default=70, help="generated worlds, the static families in turn")
     ap.add_argument("--seed", type=int, default=5150, help="generator seed")
     ap.add_argument("--jobs", type=int, default=2, help="worlds navigated at once (threads)")
-    ap.add_argument("--floor-model", default="", help="algorithm2, appearance, both or auto (default: the loop's)")
+    ap.add_argument(
+        "--floor-model", default="", help="algorithm2, appearance, both or auto (default: the loop's)"
+    )
     ap.add_argument("--threshold", type=float, default=0.1, help="false beyond this from every obstacle [m]")
     ap.add_argument("--examples", action="store_true", help="also environment_1 and environment_2")
     args = ap.parse_args()
@@ -96,7 +98,13 @@ def main() -> None:
         print(
             f"| {fam} | {len(items)} | {reached} | {occ} | {far} | {100 * far / max(occ, 1):.2f} % | {worst:.2f} |"
         )
-        total = [total[0] + len(items), total[1] + reached, total[2] + occ, total[3] + far, max(total[4], worst)]
+        total = [
+            total[0] + len(items),
+            total[1] + reached,
+            total[2] + occ,
+            total[3] + far,
+            max(total[4], worst),
+        ]
     print(
         f"| all | {total[0]} | {total[1]} | {total[2]} | {total[3]} | "
         f"{100 * total[3] / max(total[2], 1):.2f} % | {total[4]:.2f} |"

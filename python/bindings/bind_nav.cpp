@@ -299,8 +299,9 @@ void bind_nav(py::module_& m) {
   ParamsBinder<LookParams>(m, "LookParams", "The look stage: stand, take a frame, read the floor")
       .field("floor_model", &LookParams::floor_model, "auto (default), algorithm2 (the paper's), appearance or both")
       .field("appearance", &LookParams::appearance, "the floor appearance model")
-      .field("patterned_below", &LookParams::patterned_below,
-             "auto: patterned when Algorithm 2 reads less of the clear floor in front as floor")
+      .field(
+          "patterned_below", &LookParams::patterned_below,
+          "auto: patterned when Algorithm 2 reads less (and more than 1 minus it) of the clear floor in front as floor")
       .field("look_time", &LookParams::look_time, "time spent standing per look [s]")
       .field("spin_speed", &LookParams::spin_speed, "wheel speed of turns in place to look [m/s]")
       .field("record_frames_every", &LookParams::record_frames_every, "keep the images of every n-th look (0: none)")

@@ -98,7 +98,9 @@ def test_obstacles_of_patterned_and_camouflage_worlds_keep_a_colour_the_floor_do
     rng = np.random.default_rng(0)
     tiles = ((230, 230, 230), (30, 30, 30))
     assert all(
-        np.abs(np.array(_distinct_colour(rng, tiles, 0.0)) - np.array(t)).max() > 30 for t in tiles for _ in range(20)
+        np.abs(np.array(_distinct_colour(rng, tiles, 0.0)) - np.array(t)).max() > 30
+        for t in tiles
+        for _ in range(20)
     )
 
 
@@ -120,6 +122,23 @@ def arena(goal, walls=()):
     w.obstacles = [wall(-1.5, 0, 1.5, 0), wall(1.5, 0, 1.5, 6), wall(1.5, 6, -1.5, 6), wall(-1.5, 6, -1.5, 0)]
     w.obstacles += [wall(*xy) for xy in walls]
     return w
+
+
+def test_a_goal_inside_an_obstacle_is_reported_as_such():
+    w = arena([0.0, 4.0])
+    w.obstacles += [
+        nav.Obstacle(
+            shape=nav.Shape.box,
+            position=np.array([0.0, 4.0]),
+            size=np.array([1.0, 1.0]),
+            height=0.6,
+            colour=(40, 120, 60),
+        )
+    ]
+    r = run(w, no_path_timeout=6.0)
+    assert r.outcome == nav.Outcome.no_path, r.message
+    assert "the goal lies in an obstacle" in r.message and "walled off" not in r.message
+    assert r.min_clearance > 0
 
 
 def test_a_goal_walled_off_from_the_start_is_reported_as_such():

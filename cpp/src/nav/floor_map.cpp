@@ -484,6 +484,42 @@ void FloorMap::update_distance() noexcept {
     }
 }
 
+bool FloorMap::enclosed_unseen(const Eigen::Vector2d& p, double open_above, double within) noexcept {
+  update_distance();
+  int r0, c0;
+  if (!p.allFinite() || !(within > 0.0) || !cell_of(p, r0, c0)) return false;
+  const float* d = distance_.ptr<float>();
+  const float* L = log_odds_.ptr<float>();
+  const std::uint8_t* seen = seen_.ptr<std::uint8_t>();
+  const std::uint8_t* stood = traversed_.ptr<std::uint8_t>();
+  auto open = [&](std::size_t k) { return static_cast<double>(d[k]) >= open_above && !blocked_[k]; };
+  const std::size_t start = static_cast<std::size_t>(r0) * cols_ + c0;
+  if (!open(start)) return false;
+  try {
+    std::vector<std::size_t> todo{start};
+    std::vector<std::uint8_t> mark(static_cast<std::size_t>(rows_) * cols_, 0);
+    mark[start] = 1;
+    while (!todo.empty()) {
+      const std::size_t k = todo.back();
+      todo.pop_back();
+      const int r = static_cast<int>(k / cols_), c = static_cast<int>(k % cols_);
+      if ((seen[k] && !(L[k] > 0.0f)) || stood[k]) return false;  // floor seen or stood on
+      if ((cell_centre(r, c) - p).norm() > within) return false;  // not enclosed near by
+      if (r == 0 || c == 0 || r == rows_ - 1 || c == cols_ - 1) return false;
+      const std::size_t next[4] = {k - 1, k + 1, k - static_cast<std::size_t>(cols_),
+                                   k + static_cast<std::size_t>(cols_)};
+      for (std::size_t q : next)
+        if (!mark[q] && open(q)) {
+          mark[q] = 1;
+          todo.push_back(q);
+        }
+    }
+  } catch (...) {
+    return false;
+  }
+  return true;
+}
+
 bool FloorMap::segment_clear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double inflation) noexcept {
   update_distance();
   const double len = (b - a).norm();

@@ -83,9 +83,11 @@ bool LookStage::look(Platform& platform, View& view, Outcome& outcome, std::stri
       cv::Mat floor;
       appearance_.classify(frame, floor);
       if (params_.floor_model == FloorModel::automatic && floor_ahead_clear && !patterned_) {
-        // Clear floor in front that Algorithm 2 reads partly as obstacle: tiles of two kinds.
+        // Clear floor in front that Algorithm 2 reads partly as obstacle: tiles of two kinds (read
+        // as obstacle almost all, it is Algorithm 2's free side that does not fit this floor).
         const cv::Rect region = appearance_.region(view.binary.size());
-        patterned_ = cv::countNonZero(view.binary(region)) < params_.patterned_below * region.area();
+        const double share = cv::countNonZero(view.binary(region)) / static_cast<double>(region.area());
+        patterned_ = share < params_.patterned_below && share >= 1.0 - params_.patterned_below;
       }
       if (params_.floor_model == FloorModel::appearance || patterned_)
         view.binary = floor;

@@ -17,6 +17,7 @@ namespace harmonav::nav {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kEnclosed = 1.0;  // a goal in unseen floor enclosed within this [m]: inside an obstacle
 constexpr NameTable<PlannerKind, 2> kPlannerKindNames{
     {{{PlannerKind::image, "image"}, {PlannerKind::floor_map, "floor_map"}}}};
 }  // namespace
@@ -284,6 +285,10 @@ GridPath GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start, const Ei
         if (!room && near < 1.0)
           out.why = "the goal lies in an obstacle: no place for the footprint within the goal tolerance (an obstacle " +
                     detail::to_text(near) + " m from the goal)";
+        else if (map.enclosed_unseen(goal, open_above, kEnclosed))
+          out.why = "the goal lies in an obstacle: the floor around it is enclosed by obstacles within " +
+                    detail::to_text(kEnclosed) + " m and was never seen (an obstacle " + detail::to_text(near) +
+                    " m from the goal)";
         else
           out.why = "the goal is walled off from the robot by the obstacles seen";
         return out;

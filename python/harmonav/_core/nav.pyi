@@ -1307,7 +1307,7 @@ class LookParams:
         Args:
             floor_model: auto (default), algorithm2 (the paper's), appearance or both
             appearance: the floor appearance model
-            patterned_below: auto: patterned when Algorithm 2 reads less of the clear floor in front as floor
+            patterned_below: auto: patterned when Algorithm 2 reads less (and more than 1 minus it) of the clear floor in front as floor
             look_time: time spent standing per look [s]
             spin_speed: wheel speed of turns in place to look [m/s]
             record_frames_every: keep the images of every n-th look (0: none)
@@ -1349,7 +1349,7 @@ class LookParams:
     @property
     def patterned_below(self) -> float:
         """
-        auto: patterned when Algorithm 2 reads less of the clear floor in front as floor
+        auto: patterned when Algorithm 2 reads less (and more than 1 minus it) of the clear floor in front as floor
         """
     @patterned_below.setter
     def patterned_below(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:

@@ -90,6 +90,11 @@ class FloorMap {
   //! Per cell, the distance from its centre to the nearest mapped obstacle foot [m] (rows x cols, CV_32F;
   //! 1e6 where none lies within 1 m).
   const cv::Mat& distance() noexcept;
+  //! Whether the open floor around `p` (the cells 4-connected to p's whose distance to the nearest
+  //! mapped obstacle foot is at least `open_above` [m]) is enclosed by mapped obstacles within `within`
+  //! [m] of p and was never seen as floor nor stood on: the inside of an obstacle, which the camera
+  //! sees only from outside. False when p's cell is not open or lies off the map. Never throws.
+  bool enclosed_unseen(const Eigen::Vector2d& p, double open_above, double within) noexcept;
   //! The cell (row, column) holding a world point; false outside the map.
   bool cell_of(const Eigen::Vector2d& p, int& r, int& c) const noexcept;
   //! The centre of cell (r, c), world frame [m].

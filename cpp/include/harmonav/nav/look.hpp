@@ -31,10 +31,10 @@ struct LookParams {
   //! auto: the floor is patterned when Algorithm 2 reads less than this share of the appearance
   //! model's reference region as floor in a look where that floor is clear (the start) [-].
   double patterned_below{0.95};
-  double look_time{0.0};                     //!< time spent standing to take and process a frame [s]
-  double spin_speed{0.25};                   //!< wheel speed of turns in place to look [m/s]
-  int record_frames_every{0};                //!< keep the camera and binary images of every n-th look (0: none)
-  void validate() const;                     //!< throws ConfigError
+  double look_time{0.0};       //!< time spent standing to take and process a frame [s]
+  double spin_speed{0.25};     //!< wheel speed of turns in place to look [m/s]
+  int record_frames_every{0};  //!< keep the camera and binary images of every n-th look (0: none)
+  void validate() const;       //!< throws ConfigError
 };
 
 //! What one look saw.

@@ -31,7 +31,7 @@ struct FloorAppearanceParams {
   double region_width{0.6};         //!< ... its middle share of the columns [-]
   //! Weight of a new look's reference pixels against what was learned before (slow changes of light) [-].
   double update_rate{0.3};
-  int median_kernel{5};   //!< odd median filter of the binary image [px] (speckle); 0 or 1: none
+  int median_kernel{5};  //!< odd median filter of the binary image [px] (speckle); 0 or 1: none
   //! A pixel whose brightness ((R + G + B) / 3, after the blur) spans more than this over its 3 x 3
   //! window is an edge: not learned, and of no learned colour floor only within an edge_gap [grey
   //! levels]; 0: off (every pixel learned and read by its own colour).
