@@ -8,6 +8,7 @@
 
 #include "harmonav/cancel.hpp"
 #include "harmonav/error.hpp"
+#include "harmonav/names.hpp"
 #include "harmonav/nav/frames.hpp"
 #include "harmonav/robot/wheels.hpp"
 
@@ -16,14 +17,15 @@ namespace harmonav::nav {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kEnclosed = 1.0;  // a goal in unseen floor enclosed within this [m]: inside an obstacle
+constexpr NameTable<PlannerKind, 2> kPlannerKindNames{
+    {{{PlannerKind::image, "image"}, {PlannerKind::floor_map, "floor_map"}}}};
 }  // namespace
 
-std::string to_string(PlannerKind k) { return k == PlannerKind::image ? "image" : "floor_map"; }
+std::string to_string(PlannerKind k) { return kPlannerKindNames.name(k); }
 
 PlannerKind planner_kind_from_string(const std::string& name) {
-  if (name == "image") return PlannerKind::image;
-  if (name == "floor_map") return PlannerKind::floor_map;
-  throw ConfigError("planner", "expected image or floor_map, got '" + name + "'");
+  return kPlannerKindNames.parse(name, "planner", "planner");
 }
 
 void GridPlannerParams::validate() const {
@@ -283,6 +285,10 @@ GridPath GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start, const Ei
         if (!room && near < 1.0)
           out.why = "the goal lies in an obstacle: no place for the footprint within the goal tolerance (an obstacle " +
                     detail::to_text(near) + " m from the goal)";
+        else if (map.enclosed_unseen(goal, open_above, kEnclosed))
+          out.why = "the goal lies in an obstacle: the floor around it is enclosed by obstacles within " +
+                    detail::to_text(kEnclosed) + " m and was never seen (an obstacle " + detail::to_text(near) +
+                    " m from the goal)";
         else
           out.why = "the goal is walled off from the robot by the obstacles seen";
         return out;
