@@ -92,16 +92,23 @@ static int control_read(uint8_t bm, uint8_t req, uint16_t value, uint16_t index,
 }
 
 /* Control write without data: expect a zero-length DATA1 status IN. */
-static int control_nodata(uint8_t bm, uint8_t req, uint16_t value, uint16_t index)
+/* The status stage of a request without data, or after its OUT data: a zero-length DATA1 IN
+ * packet, sent; the control endpoint idle again. */
+static void status_stage_done(void)
 {
-    setup(bm, req, value, index, 0);
-    if (hw.stalled) return -1;
     CHECK(hw.has_pending);
     CHECK_EQ(hw.pending.len, 0);
     CHECK_EQ(hw.pending.data1, 1);
     hw.has_pending = 0;
     usbc_in_done();
     CHECK_EQ(usbc.stage, USBC_IDLE);
+}
+
+static int control_nodata(uint8_t bm, uint8_t req, uint16_t value, uint16_t index)
+{
+    setup(bm, req, value, index, 0);
+    if (hw.stalled) return -1;
+    status_stage_done();
     return 0;
 }
 
@@ -265,12 +272,7 @@ static void test_cdc_requests(void)
     CHECK_EQ(usbc.stage, USBC_DATA_OUT);
     uint8_t lc[7] = {0x80, 0x25, 0x00, 0x00, 2, 2, 7};
     usbc_out(lc, 7);
-    CHECK(hw.has_pending);
-    CHECK_EQ(hw.pending.len, 0);
-    CHECK_EQ(hw.pending.data1, 1);
-    hw.has_pending = 0;
-    usbc_in_done();
-    CHECK_EQ(usbc.stage, USBC_IDLE);
+    status_stage_done();
     CHECK(usbc.line_coding_changed);
     n = control_read(0xA1, CDC_REQ_GET_LINE_CODING, 0, 0, 7, buf, NULL);
     CHECK_EQ(n, 7);

@@ -103,6 +103,31 @@ def parse(inc_text):
     return regs, bits
 
 
+def bits_union(name, groups, field_type):
+    """The lines of the typedef union __<name>bits_t: one struct of 1-bit fields of `field_type`
+    per group of bit names (a name taken once, C keywords left unnamed); [] when no bit is named."""
+    seen = set()
+    structs = []
+    for g in groups or ():
+        fields, used = [], False
+        for b in range(8):
+            n = g.get(b)
+            if n is None or n in seen or n in C_KEYWORDS:
+                fields.append(f"        {field_type} : 1;")
+            else:
+                seen.add(n)
+                used = True
+                fields.append(f"        {field_type} {n} : 1;")
+        if used:
+            structs.append(fields)
+    if not structs:
+        return []
+    lines = ["typedef union {"]
+    for fields in structs:
+        lines += ["    struct {", *fields, "    };"]
+    return lines + [f"}} __{name}bits_t;"]
+
+
 def generate_host(regs, bits):
     """A host (gcc) stand-in of pic18f4550.h: every SFR is a byte of the array
     hmv_sfr[] (0xF00..0xFFF), bit fields are 1-byte unions on the same bytes.
@@ -119,31 +144,10 @@ def generate_host(regs, bits):
     for name, addr in regs:
         off = addr - 0xF00
         h.append(f"#define {name} (hmv_sfr[0x{off:02X}])")
-        groups = bits.get(name)
-        if not groups:
+        union = bits_union(name, bits.get(name), "uint8_t")
+        if not union:
             continue
-        seen = set()
-        structs = []
-        for g in groups:
-            fields, used = [], False
-            for b in range(8):
-                n = g.get(b)
-                if n is None or n in seen or n in C_KEYWORDS:
-                    fields.append("        uint8_t : 1;")
-                else:
-                    seen.add(n)
-                    used = True
-                    fields.append(f"        uint8_t {n} : 1;")
-            if used:
-                structs.append(fields)
-        if not structs:
-            continue
-        h.append("typedef union {")
-        for fields in structs:
-            h.append("    struct {")
-            h.extend(fields)
-            h.append("    };")
-        h.append(f"}} __{name}bits_t;")
+        h.extend(union)
         h.append(
             f"#define {name}bits (*(volatile __{name}bits_t *)&hmv_sfr[0x{off:02X}])"
         )
@@ -167,32 +171,10 @@ def generate(regs, bits):
     for name, addr in regs:
         h.append(f"extern __at(0x{addr:04X}) __sfr {name};")
         c.append(f"__at(0x{addr:04X}) __sfr {name};")
-        groups = bits.get(name)
-        if not groups or name not in names:
+        union = bits_union(name, bits.get(name), "unsigned") if name in names else []
+        if not union:
             continue
-        seen = set()
-        structs = []
-        for g in groups:
-            fields = []
-            used = False
-            for b in range(8):
-                n = g.get(b)
-                if n is None or n in seen or n in C_KEYWORDS:
-                    fields.append("        unsigned : 1;")
-                else:
-                    seen.add(n)
-                    used = True
-                    fields.append(f"        unsigned {n} : 1;")
-            if used:
-                structs.append(fields)
-        if not structs:
-            continue
-        h.append("typedef union {")
-        for fields in structs:
-            h.append("    struct {")
-            h.extend(fields)
-            h.append("    };")
-        h.append(f"}} __{name}bits_t;")
+        h.extend(union)
         h.append(f"extern __at(0x{addr:04X}) volatile __{name}bits_t {name}bits;")
         c.append(f"__at(0x{addr:04X}) volatile __{name}bits_t {name}bits;")
     h += ["", "#endif", ""]
