@@ -141,17 +141,25 @@ inline void evaluate_kind(const Polynomial& p, double t, int nd, double* out) {
   }
 }
 
-inline void evaluate_kind(const Linear& s, double t, int nd, double* out) {
+//! Sampled references before the first and after the last sample: the value held, derivatives 0
+//! (true, out written); inside: out[0..nd] zeroed for the caller to fill (false).
+template <class Samples>
+bool held_outside(const Samples& s, double t, int nd, double* out) {
   for (int d = 0; d <= nd; ++d) out[d] = 0.0;
   const Eigen::Index last = s.t.size() - 1;
   if (t <= s.t[0]) {
     out[0] = s.v[0];
-    return;
+    return true;
   }
   if (t >= s.t[last]) {
     out[0] = s.v[last];
-    return;
+    return true;
   }
+  return false;
+}
+
+inline void evaluate_kind(const Linear& s, double t, int nd, double* out) {
+  if (held_outside(s, t, nd, out)) return;
   const Eigen::Index i = sample_segment(s.t, t);
   const double slope = (s.v[i + 1] - s.v[i]) / (s.t[i + 1] - s.t[i]);
   out[0] = s.v[i] + slope * (t - s.t[i]);
@@ -159,16 +167,7 @@ inline void evaluate_kind(const Linear& s, double t, int nd, double* out) {
 }
 
 inline void evaluate_kind(const Cubic& s, double t, int nd, double* out) {
-  for (int d = 0; d <= nd; ++d) out[d] = 0.0;
-  const Eigen::Index last = s.t.size() - 1;
-  if (t <= s.t[0]) {
-    out[0] = s.v[0];
-    return;
-  }
-  if (t >= s.t[last]) {
-    out[0] = s.v[last];
-    return;
-  }
+  if (held_outside(s, t, nd, out)) return;
   const Eigen::Index i = sample_segment(s.t, t);
   const double h = s.t[i + 1] - s.t[i];
   const double A = (s.t[i + 1] - t) / h, B = (t - s.t[i]) / h;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <type_traits>
 
 #include "harmonav/cancel.hpp"
 #include "harmonav/error.hpp"
@@ -535,6 +537,24 @@ SimulationResult result_of(const SimulationSummary& s, const SimulationWorkspace
   return res;
 }
 
+//! A simulation with its own workspace, traced when options.record: simulate() for either source
+//! of the reference (run_table or run_reference).
+template <class Ref>
+SimulationResult simulate_recorded(const AdaptiveFuzzyController& controller, const Plant& plant, const Ref& reference,
+                                   const SimulationOptions& options) {
+  SimulationWorkspace ws;
+  std::optional<Traces> traces;
+  check_options(controller, plant, options);
+  if (options.record) traces = make_traces(options.steps(), controller.order(), controller.fuzzy().rule_count());
+  Traces* tr = traces ? &*traces : nullptr;
+  SimulationSummary s;
+  if constexpr (std::is_same_v<Ref, ReferenceTable>)
+    s = run_table(ws, controller, plant, reference, options, nullptr, tr);
+  else
+    s = run_reference(ws, controller, plant, reference, options, nullptr, tr);
+  return result_of(s, ws, std::move(traces));
+}
+
 }  // namespace
 
 ReferenceTable make_reference_table(const AdaptiveFuzzyController& controller, const Reference& reference,
@@ -548,24 +568,12 @@ ReferenceTable make_reference_table(const AdaptiveFuzzyController& controller, c
 
 SimulationResult simulate(const AdaptiveFuzzyController& controller, const Plant& plant,
                           const ReferenceTable& reference, const SimulationOptions& options) {
-  SimulationWorkspace ws;
-  std::optional<Traces> traces;
-  check_options(controller, plant, options);
-  if (options.record) traces = make_traces(options.steps(), controller.order(), controller.fuzzy().rule_count());
-  const SimulationSummary s =
-      run_table(ws, controller, plant, reference, options, nullptr, traces ? &*traces : nullptr);
-  return result_of(s, ws, std::move(traces));
+  return simulate_recorded(controller, plant, reference, options);
 }
 
 SimulationResult simulate(const AdaptiveFuzzyController& controller, const Plant& plant, const Reference& reference,
                           const SimulationOptions& options) {
-  SimulationWorkspace ws;
-  std::optional<Traces> traces;
-  check_options(controller, plant, options);
-  if (options.record) traces = make_traces(options.steps(), controller.order(), controller.fuzzy().rule_count());
-  const SimulationSummary s =
-      run_reference(ws, controller, plant, reference, options, nullptr, traces ? &*traces : nullptr);
-  return result_of(s, ws, std::move(traces));
+  return simulate_recorded(controller, plant, reference, options);
 }
 
 SimulationSummary simulate_into(SimulationWorkspace& ws, const AdaptiveFuzzyController& controller, const Plant& plant,

@@ -443,17 +443,14 @@ PipelineStatus Pipeline::check(const cv::Mat& image) noexcept {
   return PipelineStatus::ok;
 }
 
-PipelineStatus Pipeline::run(const cv::Mat& image, PipelineStages& s, std::string* error) noexcept {
-  const PipelineStatus status = check(image);
+namespace {
+//! Pipeline::check(image), then body() with every exception caught: `failed`, the reason in `error`.
+template <class Body>
+PipelineStatus checked_run(const cv::Mat& image, std::string* error, Body&& body) noexcept {
+  const PipelineStatus status = Pipeline::check(image);
   if (status != PipelineStatus::ok) return status;
   try {
-    const auto lock = lock_.hold();
-    to_grey(image, s.grey);
-    gaussian_blur(s.grey, s.blurred, params_.blur_kernel, params_.blur_sigma);
-    adjust_contrast(s.blurred, s.contrast, params_.contrast, params_.contrast_gain, params_.contrast_pivot);
-    geometric_mean_filter(s.contrast, s.geometric_mean, params_.geometric_mean_kernel, logs_, mean_);
-    s.threshold = segment(s.geometric_mean, s.binary, params_, &s.single_class, &s.free_side);
-    last_side_ = s.free_side;
+    body();
   } catch (const std::exception& e) {
     if (error) *error = e.what();
     return PipelineStatus::failed;
@@ -463,31 +460,33 @@ PipelineStatus Pipeline::run(const cv::Mat& image, PipelineStages& s, std::strin
   }
   return PipelineStatus::ok;
 }
+}  // namespace
+
+void Pipeline::run_stages(const cv::Mat& image, PipelineStages& s, cv::Mat& binary) {
+  to_grey(image, s.grey);
+  gaussian_blur(s.grey, s.blurred, params_.blur_kernel, params_.blur_sigma);
+  adjust_contrast(s.blurred, s.contrast, params_.contrast, params_.contrast_gain, params_.contrast_pivot);
+  geometric_mean_filter(s.contrast, s.geometric_mean, params_.geometric_mean_kernel, logs_, mean_);
+  s.threshold = segment(s.geometric_mean, binary, params_, &s.single_class, &s.free_side);
+}
+
+PipelineStatus Pipeline::run(const cv::Mat& image, PipelineStages& s, std::string* error) noexcept {
+  return checked_run(image, error, [&] {
+    const auto lock = lock_.hold();
+    run_stages(image, s, s.binary);
+    last_side_ = s.free_side;
+  });
+}
 
 PipelineStatus Pipeline::run(const cv::Mat& image, cv::Mat& binary, std::string* error) noexcept {
-  const PipelineStatus status = check(image);
-  if (status != PipelineStatus::ok) return status;
-  try {
+  return checked_run(image, error, [&] {
     const auto lock = lock_.hold();
-    if (fused()) {
+    if (fused())
       run_fused(image, binary);
-    } else {
-      PipelineStages& s = work_;
-      to_grey(image, s.grey);
-      gaussian_blur(s.grey, s.blurred, params_.blur_kernel, params_.blur_sigma);
-      adjust_contrast(s.blurred, s.contrast, params_.contrast, params_.contrast_gain, params_.contrast_pivot);
-      geometric_mean_filter(s.contrast, s.geometric_mean, params_.geometric_mean_kernel, logs_, mean_);
-      s.threshold = segment(s.geometric_mean, binary, params_, &s.single_class, &s.free_side);
-    }
+    else
+      run_stages(image, work_, binary);
     last_side_ = work_.free_side;
-  } catch (const std::exception& e) {
-    if (error) *error = e.what();
-    return PipelineStatus::failed;
-  } catch (...) {
-    if (error) *error = "unknown error";
-    return PipelineStatus::failed;
-  }
-  return PipelineStatus::ok;
+  });
 }
 
 }  // namespace harmonav::vision

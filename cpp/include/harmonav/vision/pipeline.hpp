@@ -142,6 +142,8 @@ class Pipeline {
  private:
   bool fused() const noexcept;
   void run_fused(const cv::Mat& image, cv::Mat& binary);
+  //! Algorithm 2 stage by stage into `s`, the binary image into `binary`.
+  void run_stages(const cv::Mat& image, PipelineStages& s, cv::Mat& binary);
   CallLock lock_;
   PipelineParams params_;
   PipelineStages work_;
