@@ -318,6 +318,22 @@ void bind_nav(py::module_& m) {
       .field("min_margin", &GuardParams::min_margin, "the least margin, in a passage that needs less [m]")
       .field("unknown", &GuardParams::unknown, "refuse steps onto floor never seen")
       .done();
+  ParamsBinder<MoverParams>(m, "MoverParams",
+                            "Moving obstacles: estimated between looks from the map against the view, given way to")
+      .field("enabled", &MoverParams::enabled)
+      .field("cluster", &MoverParams::cluster, "feet nearer than this are one obstacle [m]")
+      .field("min_points", &MoverParams::min_points, "feet on floor seen free before that make an obstacle moved")
+      .field("max_speed", &MoverParams::max_speed, "the fastest a mover is taken to go [m/s]")
+      .field("growth", &MoverParams::growth, "a track's predicted place widens by this per second [m/s]")
+      .field("forget", &MoverParams::forget, "a track not seen for this long is dropped [s]")
+      .field("look_interval", &MoverParams::look_interval,
+             "while motion was seen within linger, at most this long between looks [s]")
+      .field("linger", &MoverParams::linger, "[s]")
+      .field("margin", &MoverParams::margin, "kept from a mover's predicted feet beyond the robot radius [m]")
+      .field("horizon", &MoverParams::horizon, "the path and the robot's place checked this far ahead [s]")
+      .field("max_give_way", &MoverParams::max_give_way,
+             "giving way this long without tracking ends the run as a safe stop [s]")
+      .done();
   ParamsBinder<TrackParams>(m, "TrackParams", "The track stage: reference signals, controllers, Algorithm 3")
       .field("fraction", &TrackParams::fraction, "of each planned path tracked before looking again")
       .field("max_tracking_error", &TrackParams::max_tracking_error, "[m]; 0: off")
@@ -334,6 +350,7 @@ void bind_nav(py::module_& m) {
       .field("map", &NavConfig::map)
       .field("plan", &NavConfig::plan)
       .field("guard", &NavConfig::guard)
+      .field("movers", &NavConfig::movers)
       .field("track", &NavConfig::track)
       .field("render", &NavConfig::render)
       .field("wheels", &NavConfig::wheels)
@@ -396,6 +413,7 @@ void bind_nav(py::module_& m) {
       .def_readonly("tracking_aborts", &NavResult::tracking_aborts)
       .def_readonly("livelocks", &NavResult::livelocks)
       .def_readonly("turn_time", &NavResult::turn_time, "time spent turning on the spot [s]")
+      .def_readonly("give_way_time", &NavResult::give_way_time, "time spent giving way to moving obstacles [s]")
       .def_readonly("free_side", &NavResult::free_side, "the side the pipeline took as free floor")
       .def_readonly("message", &NavResult::message)
       .def_readonly("compute_seconds", &NavResult::compute_seconds, "wall-clock [s]")

@@ -1,4 +1,4 @@
-target_sources(harmonav_core PRIVATE world.cpp render.cpp floor_map.cpp look.cpp plan.cpp guard.cpp track.cpp navigator.cpp simulated_platform.cpp stepped_pilot.cpp pilot.cpp robot_setup.cpp defaults.cpp pair_settings.cpp mcap_log.cpp)
+target_sources(harmonav_core PRIVATE world.cpp render.cpp floor_map.cpp look.cpp plan.cpp guard.cpp movers.cpp track.cpp navigator.cpp simulated_platform.cpp stepped_pilot.cpp pilot.cpp robot_setup.cpp defaults.cpp pair_settings.cpp mcap_log.cpp)
 
 # The robot's camera and image-folder frame sources need OpenCV imgcodecs and
 # videoio: a library of their own, so that the core (and the Python extension)

@@ -187,6 +187,7 @@ bool FloorMap::integrate(const cv::Mat& binary, const sim::Pose& pose) noexcept 
   ++frame_;
   appeared_.clear();
   vanished_.clear();
+  view_feet_.clear();
   const RobotFrame robot(pose);
   // Floor only where a pixel and its left and right neighbours are floor: a ray that grazes an
   // obstacle's silhouette (vertical edges run along the rays' images, toward the nadir's image)
@@ -294,6 +295,7 @@ bool FloorMap::integrate(const cv::Mat& binary, const sim::Pose& pose) noexcept 
           std::abs(range_of(k) - range) <= tol)
         supported = true;
     if (!supported) continue;
+    view_feet_.push_back(robot.to_world(f));
     const Eigen::Vector2d dir = ray_dir_[i].cast<double>();
     for (double s = 0.0; s <= params_.obstacle_depth + 1e-9; s += 0.5 * params_.resolution)
       update(robot.to_world(f + s * dir), true, static_cast<float>(range));

@@ -25,7 +25,8 @@ Guard::Guard(GuardParams params, double robot_radius) : params_(params), radius_
   require_positive(radius_, "robot_radius");
 }
 
-GuardVerdict Guard::check(FloorMap& map, const sim::Pose& e, const StepCommand& s, double dt, double margin) noexcept {
+GuardVerdict Guard::check(FloorMap& map, const sim::Pose& e, const StepCommand& s, double dt, double margin,
+                          const MoverWatch* movers, double t) noexcept {
   GuardVerdict out;
   if (!params_.enabled) return out;
   const double keep = margin < 0.0 ? params_.margin : std::clamp(margin, params_.min_margin, params_.margin);
@@ -38,13 +39,17 @@ GuardVerdict Guard::check(FloorMap& map, const sim::Pose& e, const StepCommand& 
   const int n_rest = turn < dt ? std::max(1, static_cast<int>(std::ceil(rest / 0.02))) : 0;
   const sim::Pose end_turn = sim::unicycle_step(e, s.body.v, s.body.omega, turn);
   const double res = map.resolution();
+  const bool watch = movers && !movers->tracks().empty();
   for (int m = 1; m <= n_arc + n_rest; ++m) {
     Eigen::Vector2d q;
+    double when;  // into the step [s]
     if (m <= n_arc) {
-      const sim::Pose p = sim::unicycle_step(e, s.body.v, s.body.omega, turn * m / n_arc);
+      when = turn * m / n_arc;
+      const sim::Pose p = sim::unicycle_step(e, s.body.v, s.body.omega, when);
       q = {p.x, p.y};
     } else {
       const double d = rest * (m - n_arc) / n_rest;
+      when = turn + (dt - turn) * (m - n_arc) / n_rest;
       q = {end_turn.x + d * std::cos(end_turn.phi), end_turn.y + d * std::sin(end_turn.phi)};
     }
     const double c = map.clearance(q);
@@ -53,6 +58,15 @@ GuardVerdict Guard::check(FloorMap& map, const sim::Pose& e, const StepCommand& 
       out.allowed = false;
       out.where = q;
       return out;
+    }
+    if (watch) {  // a mover where it will be then: nearer than allowed, and nearer than standing still
+      const double cm = movers->clearance(q, t + when);
+      if (cm < radius_ + params_.margin && cm < movers->clearance(here, t + when) - 1e-4) {
+        out.allowed = false;
+        out.mover = true;
+        out.where = q;
+        return out;
+      }
     }
     if (!params_.unknown || (q - here).norm() < 1e-9) continue;
     // Floor the footprint would cover that it does not cover now must have been seen.

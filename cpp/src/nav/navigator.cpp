@@ -66,6 +66,7 @@ void NavConfig::validate() const {
   p.image.half_width = loop.robot_radius;
   p.validate();
   guard.validate();
+  movers.validate();
   track.validate();
   render.validate();
   wheels.validate();

@@ -11,6 +11,7 @@
 
 #include "harmonav/cancel.hpp"
 #include "harmonav/error.hpp"
+#include "harmonav/nav/frames.hpp"
 #include "harmonav/sim/unicycle.hpp"
 #include "observed_platform.hpp"
 
@@ -94,6 +95,7 @@ class Run {
         map_(map_area(mission), camera, config.map),
         planner_(make_path_planner(config.plan, camera, config.loop.robot_radius)),
         guard_(config.guard, config.loop.robot_radius),
+        movers_(config.movers),
         tracker_(controllers, config.track, config.wheels, config.loop.dt),
         odometry_(config.odometry, mission.start),
         wheel_left_(config.odometry.distance_per_pulse(), config.encoders.quantise && config.loop.pulse_interpolation),
@@ -148,8 +150,16 @@ class Run {
       // Map update: what the camera sees, and the floor the robot stands on (at the start also the
       // floor around it that the camera cannot see from there, turning or not: the start is clear).
       if (interrupted()) break;
+      if (C_.movers.enabled) {  // the map before this look, to hold the view against
+        map_.log_odds().copyTo(before_);
+        before_origin_ = map_.origin();
+      }
       map_.integrate(view.binary, est);
       map_.mark_footprint(est, look_count_ == 1 ? std::max(L_.robot_radius, map_.blind_radius()) : L_.robot_radius);
+      // What moved since the last look: the map against this view.
+      movers_.update(t, map_.view_feet(),
+                     moved_in(map_.view_feet(), before_, before_origin_, map_.resolution(), C_.movers),
+                     [&](const Eigen::Vector2d& p) { return sees_floor_at(view.binary, est, p); });
       // The robot stands on floor: at the start the floor just in front of it must read as floor,
       // or the pipeline's free side does not fit this floor and nothing it shows can be trusted.
       if (look_count_ == 1 && LookStage::floor_ahead(view.binary) < 0.5) {
@@ -224,9 +234,30 @@ class Run {
         spin(scan_sign_ * C_.plan.scan_turn);
         continue;
       }
+      // Moving obstacles seen lately: look again sooner, and give way where the path meets one.
+      const bool dynamic = movers_.active(t);
+      if (dynamic && movers_.any_moving()) {
+        const Yield y = yield_to_movers(plan.path, est, t);
+        if (y != Yield::follow) {
+          lr.action = y == Yield::stand ? "give_way" : "step_aside";
+          lr.path = std::move(plan.path);
+          res_.looks_log.push_back(std::move(lr));
+          double given = y == Yield::stand ? 0.0 : step_aside(y, est);
+          if (given < C_.movers.look_interval - 1e-9 && !done_) given += stand(C_.movers.look_interval - given);
+          give_way_ += given;
+          res_.give_way_time += given;
+          if (!done_ && give_way_ >= C_.movers.max_give_way)
+            finish(Outcome::no_path, "moving obstacles kept the way blocked for " + detail::to_text(give_way_) +
+                                         " s (giving way near (" + detail::to_text(here.x()) + ", " +
+                                         detail::to_text(here.y()) + ")): safe stop");
+          continue;
+        }
+      }
+      give_way_ = 0.0;
       planner_->followed();
       // Track, every step guarded.
-      const long steps = tracker_.follow(plan.path, v_ref_, mission_.goal, mission_.goal_tolerance, plan.speed);
+      long steps = tracker_.follow(plan.path, v_ref_, mission_.goal, mission_.goal_tolerance, plan.speed);
+      if (dynamic) steps = std::min(steps, std::max(2L, std::lround(C_.movers.look_interval / L_.dt)));
       guard_margin_ = plan.needed_margin - 0.01;  // a narrow passage: the guard lets the robot through
       lr.action = "track";
       lr.tracked_length = tracker_.tracked_length();
@@ -248,6 +279,7 @@ class Run {
           look_at_ = where;
         }
       }
+      if (end.refused && end.verdict.mover) continue;  // a mover in the way: look again (no stall, no livelock)
       const bool stalled = end.refused && end.first_step && !end.verdict.unknown;
       if (!stalled) no_path_since_ = -1.0;
       if (stalled) {  // no way forward: as with no path, turn and look elsewhere
@@ -398,7 +430,7 @@ class Run {
         break;
       }
       // The guard: this step would bring the footprint onto an obstacle seen before, or onto unseen floor.
-      const GuardVerdict v = guard_.check(map_, e, cmd, L_.dt, guard_margin_);
+      const GuardVerdict v = guard_.check(map_, e, cmd, L_.dt, guard_margin_, &movers_, platform_.time());
       if (!v.allowed) {
         ++res_.guard_stops;
         end.refused = true;
@@ -417,6 +449,109 @@ class Run {
       if (!go) break;
     }
     return end;
+  }
+
+  // Whether this look's image shows floor at the world point p (seen from the estimate).
+  bool sees_floor_at(const cv::Mat& binary, const sim::Pose& est, const Eigen::Vector2d& p) const {
+    Eigen::Vector2d px;
+    if (!camera_->floor_to_image(RobotFrame(est).to_robot(p), px)) return false;
+    const int u = static_cast<int>(std::lround(px.x())), v = static_cast<int>(std::lround(px.y()));
+    if (u < 0 || v < 0 || u >= binary.cols || v >= binary.rows) return false;
+    return binary.at<std::uint8_t>(v, u) != 0;
+  }
+
+  enum class Yield { follow, stand, forward, back };
+
+  // What to do about the movers before tracking: follow the path, stand, or step straight forward or
+  // back, by the least predicted clearance to them over the horizon (each option held for a look's
+  // interval, then standing): the path while it keeps the margin, else standing while that does,
+  // else whichever keeps farthest.
+  Yield yield_to_movers(const std::vector<Eigen::Vector2d>& path, const sim::Pose& est, double t) const {
+    const MoverParams& M = C_.movers;
+    const double need = L_.robot_radius + M.margin;
+    const Eigen::Vector2d here(est.x, est.y);
+    const double total = polyline_length(path);
+    const int n = std::max(1, static_cast<int>(std::ceil(M.horizon / 0.1)));
+    double on_path = 1e6;
+    for (int i = 1; i <= n; ++i) {
+      const double tau = M.horizon * i / n;
+      const std::vector<Eigen::Vector2d> part = truncate(path, std::min(total, v_ref_ * tau));
+      on_path = std::min(on_path, movers_.clearance(part.back(), t + tau, true));
+    }
+    if (on_path >= need) return Yield::follow;
+    const double standing = movers_.clearance_standing(here, t, M.horizon, true);
+    if (standing >= need) return Yield::stand;
+    Yield best = on_path >= standing ? Yield::follow : Yield::stand;
+    double best_c = std::max(on_path, standing);
+    const double v = aside_speed();
+    const Eigen::Vector2d ahead(std::cos(est.phi), std::sin(est.phi));
+    for (const Yield y : {Yield::forward, Yield::back}) {
+      const double sign = y == Yield::forward ? 1.0 : -1.0;
+      double c = 1e6;
+      for (int i = 1; i <= n; ++i) {
+        const double tau = M.horizon * i / n;
+        c = std::min(c, movers_.clearance(here + sign * v * std::min(tau, M.look_interval) * ahead, t + tau, true));
+      }
+      if (c > best_c + 0.02) {
+        best = y;
+        best_c = c;
+      }
+    }
+    return best;
+  }
+
+  double aside_speed() const { return std::min(C_.wheels.max_wheel_speed, std::max(v_ref_, C_.look.spin_speed)); }
+
+  // Stands still for `duration` [s] (the wheels stopped, a collision still possible); returns the time stood.
+  double stand(double duration) {
+    const long steps = std::max(1L, std::lround(duration / L_.dt));
+    long k = 0;
+    for (; k < steps && !done_; ++k) {
+      StepRecord rec;
+      rec.t = platform_.time();
+      rec.look = look_count_;
+      rec.estimate = estimate();
+      rec.tracking = false;
+      const robot::WheelSpeeds ws{0.0, 0.0, robot::WheelAction::stop};
+      rec.action = ws.action;
+      const bool go = advance(rec, ws, L_.dt);
+      res_.steps.push_back(rec);
+      if (!go) break;
+    }
+    return static_cast<double>(k) * L_.dt;
+  }
+
+  // Drives straight forward or back for a look's interval, out of a mover's way, every step guarded
+  // (the map and the movers); returns the time it took.
+  double step_aside(Yield y, const sim::Pose& start) {
+    const double v = (y == Yield::forward ? 1.0 : -1.0) * aside_speed();
+    const long steps = std::max(1L, std::lround(C_.movers.look_interval / L_.dt));
+    long k = 0;
+    for (; k < steps && !done_; ++k) {
+      const sim::Pose e = k == 0 ? start : estimate();
+      StepCommand cmd;
+      cmd.wheels = {v, v, robot::WheelAction::straight};
+      cmd.body = robot::body_velocity(cmd.wheels, C_.wheels.wheel_base);
+      cmd.speed = std::abs(v);
+      cmd.turn_time = L_.dt;
+      cmd.v_after = 0.0;
+      const GuardVerdict g = guard_.check(map_, e, cmd, L_.dt, -1.0, &movers_, platform_.time());
+      if (!g.allowed) {
+        ++res_.guard_stops;
+        break;
+      }
+      StepRecord rec;
+      rec.t = platform_.time();
+      rec.look = look_count_;
+      rec.estimate = e;
+      rec.tracking = false;
+      rec.v_left = rec.v_right = v;
+      rec.action = cmd.wheels.action;
+      const bool go = advance(rec, cmd.wheels, L_.dt);
+      res_.steps.push_back(rec);
+      if (!go) break;
+    }
+    return static_cast<double>(k) * L_.dt;
   }
 
   // The same plan again and again without getting anywhere: block where the robot keeps trying to
@@ -466,12 +601,16 @@ class Run {
   FloorMap map_;
   std::unique_ptr<PathPlanner> planner_;
   Guard guard_;
+  MoverWatch movers_;
+  cv::Mat before_;  // the map's log-odds before the last look
+  Eigen::Vector2d before_origin_{0, 0};
   Tracker tracker_;
   robot::Odometry odometry_;
   WheelTravel wheel_left_, wheel_right_;
   std::shared_ptr<const vision::CameraModel> camera_;
   bool done_{false};
   double guard_margin_{-1.0};  // the margin the guard keeps for the path being followed
+  double give_way_{0.0};       // time given way to movers since the last tracked look [s]
   int around_left_{0};         // turns of the look around still to go
   double around_sign_{1.0};
   std::optional<Eigen::Vector2d> look_at_;                              // asked for by the guard

@@ -10,7 +10,7 @@ import harmonav._core.vision
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['CallAnswer', 'CellState', 'DriveResult', 'Feedback', 'FloorMap', 'FloorMapParams', 'FloorModel', 'FloorStyle', 'GridPlanner', 'GridPlannerParams', 'GuardParams', 'LightStyle', 'LookParams', 'LookRecord', 'MapSnapshot', 'Motion', 'MotionKind', 'NavConfig', 'NavParams', 'NavResult', 'Navigator', 'Obstacle', 'Outcome', 'PairSettings', 'PassageCheck', 'PlanParams', 'PlannerKind', 'PlatformCall', 'RenderParams', 'Renderer', 'RobotSetup', 'Shape', 'SimulatedPlatform', 'SteppedPilot', 'TrackParams', 'TurnMode', 'World', 'apply_pair_settings', 'barn_score', 'base_config', 'check_passage', 'config_for', 'load_robot_setup', 'load_world', 'pair_settings', 'robot_mismatch', 'robot_of', 'robot_setup_from_json', 'save_world', 'settings_from_metadata', 'world_from_json', 'world_mission', 'world_to_json']
+__all__: list[str] = ['CallAnswer', 'CellState', 'DriveResult', 'Feedback', 'FloorMap', 'FloorMapParams', 'FloorModel', 'FloorStyle', 'GridPlanner', 'GridPlannerParams', 'GuardParams', 'LightStyle', 'LookParams', 'LookRecord', 'MapSnapshot', 'Motion', 'MotionKind', 'MoverParams', 'NavConfig', 'NavParams', 'NavResult', 'Navigator', 'Obstacle', 'Outcome', 'PairSettings', 'PassageCheck', 'PlanParams', 'PlannerKind', 'PlatformCall', 'RenderParams', 'Renderer', 'RobotSetup', 'Shape', 'SimulatedPlatform', 'SteppedPilot', 'TrackParams', 'TurnMode', 'World', 'apply_pair_settings', 'barn_score', 'base_config', 'check_passage', 'config_for', 'load_robot_setup', 'load_world', 'pair_settings', 'robot_mismatch', 'robot_of', 'robot_setup_from_json', 'save_world', 'settings_from_metadata', 'world_from_json', 'world_mission', 'world_to_json']
 class Shape:
     """
     Members:
@@ -1516,6 +1516,122 @@ class GuardParams:
     @unknown.setter
     def unknown(self, arg0: bool) -> None:
         ...
+class MoverParams:
+    """
+    Moving obstacles: estimated between looks from the map against the view, given way to
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['enabled', 'cluster', 'min_points', 'max_speed', 'growth', 'forget', 'look_interval', 'linger', 'margin', 'horizon', 'max_give_way']
+    enabled: bool
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, *, enabled: bool = False, cluster: float = 0.15, min_points: int = 3, max_speed: float = 0.5, growth: float = 0.1, forget: float = 6.0, look_interval: float = 0.6, linger: float = 30.0, margin: float = 0.1, horizon: float = 5.0, max_give_way: float = 45.0) -> None:
+        """
+        Keyword-only; every field defaults to the C++ default (shown).
+        
+        Args:
+            enabled: see the attribute
+            cluster: feet nearer than this are one obstacle [m]
+            min_points: feet on floor seen free before that make an obstacle moved
+            max_speed: the fastest a mover is taken to go [m/s]
+            growth: a track's predicted place widens by this per second [m/s]
+            forget: a track not seen for this long is dropped [s]
+            look_interval: while motion was seen within linger, at most this long between looks [s]
+            linger: [s]
+            margin: kept from a mover's predicted feet beyond the robot radius [m]
+            horizon: the path and the robot's place checked this far ahead [s]
+            max_give_way: giving way this long without tracking ends the run as a safe stop [s]
+        """
+    def __repr__(self) -> str:
+        ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def cluster(self) -> float:
+        """
+        feet nearer than this are one obstacle [m]
+        """
+    @cluster.setter
+    def cluster(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def forget(self) -> float:
+        """
+        a track not seen for this long is dropped [s]
+        """
+    @forget.setter
+    def forget(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def growth(self) -> float:
+        """
+        a track's predicted place widens by this per second [m/s]
+        """
+    @growth.setter
+    def growth(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def horizon(self) -> float:
+        """
+        the path and the robot's place checked this far ahead [s]
+        """
+    @horizon.setter
+    def horizon(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def linger(self) -> float:
+        """
+        [s]
+        """
+    @linger.setter
+    def linger(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def look_interval(self) -> float:
+        """
+        while motion was seen within linger, at most this long between looks [s]
+        """
+    @look_interval.setter
+    def look_interval(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def margin(self) -> float:
+        """
+        kept from a mover's predicted feet beyond the robot radius [m]
+        """
+    @margin.setter
+    def margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_give_way(self) -> float:
+        """
+        giving way this long without tracking ends the run as a safe stop [s]
+        """
+    @max_give_way.setter
+    def max_give_way(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_speed(self) -> float:
+        """
+        the fastest a mover is taken to go [m/s]
+        """
+    @max_speed.setter
+    def max_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_points(self) -> int:
+        """
+        feet on floor seen free before that make an obstacle moved
+        """
+    @min_points.setter
+    def min_points(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
 class TrackParams:
     """
     The track stage: reference signals, controllers, Algorithm 3
@@ -1592,12 +1708,13 @@ class NavConfig:
     Everything that configures a navigation, stage by stage
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['loop', 'look', 'pipeline', 'map', 'plan', 'guard', 'track', 'render', 'wheels', 'servo', 'odometry', 'encoders']
+    fields: typing.ClassVar[list] = ['loop', 'look', 'pipeline', 'map', 'plan', 'guard', 'movers', 'track', 'render', 'wheels', 'servo', 'odometry', 'encoders']
     encoders: harmonav._core.robot.EncoderParams
     guard: GuardParams
     look: LookParams
     loop: NavParams
     map: FloorMapParams
+    movers: MoverParams
     odometry: harmonav._core.robot.OdometryParams
     pipeline: harmonav._core.vision.PipelineParams
     plan: PlanParams
@@ -1606,7 +1723,7 @@ class NavConfig:
     wheels: harmonav._core.robot.WheelParams
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, loop: NavParams = ..., look: LookParams = ..., pipeline: harmonav._core.vision.PipelineParams = ..., map: FloorMapParams = ..., plan: PlanParams = ..., guard: GuardParams = ..., track: TrackParams = ..., render: RenderParams = ..., wheels: harmonav._core.robot.WheelParams = ..., servo: harmonav._core.robot.ServoCalibration = ..., odometry: harmonav._core.robot.OdometryParams = ..., encoders: harmonav._core.robot.EncoderParams = ...) -> None:
+    def __init__(self, *, loop: NavParams = ..., look: LookParams = ..., pipeline: harmonav._core.vision.PipelineParams = ..., map: FloorMapParams = ..., plan: PlanParams = ..., guard: GuardParams = ..., movers: MoverParams = ..., track: TrackParams = ..., render: RenderParams = ..., wheels: harmonav._core.robot.WheelParams = ..., servo: harmonav._core.robot.ServoCalibration = ..., odometry: harmonav._core.robot.OdometryParams = ..., encoders: harmonav._core.robot.EncoderParams = ...) -> None:
         """
         Keyword-only; every field defaults to the C++ default (shown).
         
@@ -1617,6 +1734,7 @@ class NavConfig:
             map: see the attribute
             plan: see the attribute
             guard: see the attribute
+            movers: see the attribute
             track: see the attribute
             render: see the attribute
             wheels: see the attribute
@@ -1747,6 +1865,11 @@ class NavResult:
     def free_side(self) -> harmonav._core.vision.FreeSide:
         """
         the side the pipeline took as free floor
+        """
+    @property
+    def give_way_time(self) -> float:
+        """
+        time spent giving way to moving obstacles [s]
         """
     @property
     def guard_stops(self) -> int:

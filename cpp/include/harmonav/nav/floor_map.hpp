@@ -103,6 +103,8 @@ class FloorMap {
   const std::vector<Eigen::Vector2d>& appeared() const noexcept { return appeared_; }
   //! Cells seen occupied before and free at the last integrate(): where something left.
   const std::vector<Eigen::Vector2d>& vanished() const noexcept { return vanished_; }
+  //! The obstacle feet the last integrate() mapped (world frame [m], one per ground ray that met one).
+  const std::vector<Eigen::Vector2d>& view_feet() const noexcept { return view_feet_; }
 
  private:
   void build_rays();
@@ -133,7 +135,7 @@ class FloorMap {
   Eigen::Vector2d foot_point_;  // the camera's foot point, robot frame
   double reach_{0.0};           // farthest a sample lies from the robot frame origin [m]
   double blind_radius_{0.0};
-  std::vector<Eigen::Vector2d> appeared_, vanished_;
+  std::vector<Eigen::Vector2d> appeared_, vanished_, view_feet_;
   std::vector<Eigen::Vector2d> feet_;  // per ray, this frame's obstacle foot (robot frame; NaN: none)
 };
 

@@ -4,12 +4,15 @@
 // a settled turn) and checked against the floor map, which remembers obstacles that
 // have left the view (the blind zone in front of the robot). A step is refused when
 // it would bring the footprint nearer than the margin to a mapped obstacle (unless it
-// moves away from it) or onto floor the camera has never seen.
+// moves away from it) or onto floor the camera has never seen. With the moving obstacles
+// tracked (movers.hpp), a step is also refused when it would bring the footprint nearer than
+// the margin to a mover's predicted feet, over the step's time, and nearer than standing still.
 #pragma once
 
 #include <string>
 
 #include "harmonav/nav/floor_map.hpp"
+#include "harmonav/nav/movers.hpp"
 #include "harmonav/nav/track.hpp"
 #include "harmonav/sim/unicycle.hpp"
 
@@ -27,6 +30,7 @@ struct GuardParams {
 struct GuardVerdict {
   bool allowed{true};
   bool unknown{false};          //!< refused: the footprint would enter floor never seen
+  bool mover{false};            //!< refused: the footprint would come too near a moving obstacle
   double clearance{1e6};        //!< least predicted footprint clearance over the step [m] (to mapped obstacles)
   Eigen::Vector2d where{0, 0};  //!< where it was refused (world frame) [m]
 };
@@ -38,8 +42,9 @@ class Guard {
   const GuardParams& params() const noexcept { return params_; }
   //! Checks the commanded step from the estimated pose `from`, keeping `margin` [m] (clamped to
   //! [min_margin, params.margin]; negative: params.margin) from mapped obstacles. Never throws.
-  GuardVerdict check(FloorMap& map, const sim::Pose& from, const StepCommand& step, double dt,
-                     double margin = -1.0) noexcept;
+  //! With `movers`, the step starting at time t [s] is also checked against them.
+  GuardVerdict check(FloorMap& map, const sim::Pose& from, const StepCommand& step, double dt, double margin = -1.0,
+                     const MoverWatch* movers = nullptr, double t = 0.0) noexcept;
   //! Whether the step may be driven (check(...).allowed). Always true when disabled.
   bool allows(FloorMap& map, const sim::Pose& from, const StepCommand& step, double dt) noexcept {
     return check(map, from, step, dt).allowed;

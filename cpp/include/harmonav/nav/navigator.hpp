@@ -17,6 +17,7 @@
 #include "harmonav/nav/floor_map.hpp"
 #include "harmonav/nav/guard.hpp"
 #include "harmonav/nav/look.hpp"
+#include "harmonav/nav/movers.hpp"
 #include "harmonav/nav/plan.hpp"
 #include "harmonav/nav/platform.hpp"
 #include "harmonav/nav/records.hpp"
@@ -80,6 +81,7 @@ struct NavConfig {
   FloorMapParams map;               //!< the map update
   PlanParams plan;
   GuardParams guard;
+  MoverParams movers;  //!< moving obstacles: estimated between looks, the guard and giving way
   TrackParams track;
   RenderParams render;  //!< simulator: the camera
   robot::WheelParams wheels;

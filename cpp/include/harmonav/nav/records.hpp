@@ -91,6 +91,7 @@ struct NavResult {
   int tracking_aborts{0};                                //!< tracking ended by max_tracking_error
   int livelocks{0};                                      //!< livelocks detected (NavParams::livelock_looks)
   double turn_time{0.0};                                 //!< time spent turning on the spot [s]
+  double give_way_time{0.0};                             //!< time spent giving way to moving obstacles [s]
   std::string message;
   std::vector<StepRecord> steps;
   std::vector<LookRecord> looks_log;

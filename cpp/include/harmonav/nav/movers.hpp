@@ -1,0 +1,95 @@
+// harmonav::nav: moving obstacles, estimated between looks from the camera alone.
+//
+// The floor map against the current view: obstacle feet that a look finds where the map
+// held well-seen floor, away from any obstacle it held (moved_in), are something that
+// moved there. Such feet, with the view's other feet joined to them, are grouped into
+// obstacles; an obstacle seen again at the next look near where its track predicts it
+// gives the track its velocity (and its turn rate: movers on circles). Between looks a
+// track is predicted at constant speed and turn rate, its place widening with the time
+// since it was seen (by `growth` with a velocity, by `max_speed` without one). A track
+// slower than `min_speed` is a still obstacle seen anew (the map holds it).
+//
+// What the loop does with them (pilot.cpp): looks again sooner while motion has been seen
+// lately (`look_interval`), keeps the guard's steps off the predicted feet, and before a
+// tracked part checks it against the movers' predicted places over `horizon`: in conflict
+// it gives way (stands while standing is safe) or steps out of the way (straight forward
+// or back, whichever keeps farther from them).
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <opencv2/core.hpp>
+#include <vector>
+
+namespace harmonav::nav {
+
+struct MoverParams {
+  bool enabled{false};         //!< estimate moving obstacles and give way to them (off: being tuned)
+  double cluster{0.15};        //!< feet nearer than this to each other are one obstacle [m]
+  int min_points{3};           //!< an obstacle needs this many feet on floor seen free before to count as moved
+  double free_evidence{0.75};  //!< log-odds at or below minus this: floor seen free (twice, by default) [-]
+  double still_gap{0.1};       //!< a foot this near an obstacle the map held is that obstacle seen again [m]
+  double min_speed{0.04};      //!< slower tracks are still obstacles: no giving way, no looking sooner [m/s]
+  double max_speed{0.5};       //!< the fastest a mover is taken to go [m/s]
+  double growth{0.1};          //!< a track's predicted place widens by this per second [m/s]
+  double forget{6.0};          //!< a track not seen for this long is dropped [s]
+  double look_interval{0.6};   //!< while motion was seen within `linger`, at most this long between looks [s]
+  double linger{30.0};         //!< [s]
+  double margin{0.1};          //!< kept from a mover's predicted feet beyond the robot radius [m]
+  double horizon{5.0};         //!< the path ahead and the place the robot stands on checked this far ahead [s]
+  double max_give_way{45.0};   //!< giving way this long without tracking in between ends the run: a safe stop [s]
+  void validate() const;       //!< throws ConfigError
+};
+
+//! One moving obstacle as the camera has seen it.
+struct MoverTrack {
+  Eigen::Vector2d centre{0, 0};    //!< of its feet, when last seen (world frame) [m]
+  Eigen::Vector2d velocity{0, 0};  //!< [m/s]
+  double turn_rate{0.0};           //!< of the velocity [rad/s]
+  bool velocity_known{false};      //!< seen at two looks at least
+  double seen{0.0};                //!< when last seen [s]
+  int sightings{1};
+  std::vector<Eigen::Vector2d> points;  //!< its feet when last seen, relative to `centre` [m]
+  //! Its centre predicted at time t (constant speed and turn rate from `seen`).
+  Eigen::Vector2d predict(double t) const noexcept;
+  //! Its velocity is known and at least min_speed.
+  bool moving(double min_speed) const noexcept { return velocity_known && velocity.norm() >= min_speed; }
+};
+
+//! The feet of a look (world frame) that stand where the map before that look held floor seen free
+//! (log-odds <= -free_evidence) with no obstacle (log-odds > 0) within still_gap: `log_odds` of that
+//! map, the world point of its cell (0, 0)'s corner and its cell size.
+std::vector<Eigen::Vector2d> moved_in(const std::vector<Eigen::Vector2d>& feet, const cv::Mat& log_odds,
+                                      const Eigen::Vector2d& origin, double resolution, const MoverParams& params);
+
+class MoverWatch {
+ public:
+  //! Throws ConfigError for bad parameters.
+  explicit MoverWatch(MoverParams params = {});
+  const MoverParams& params() const noexcept { return params_; }
+  //! One look at time t [s]: `feet`, every obstacle foot it mapped (FloorMap::view_feet), `moved`,
+  //! those where the map held floor (moved_in). `in_view(p)`: whether the look saw floor at the point
+  //! p (a track predicted there and not found is dropped).
+  void update(double t, const std::vector<Eigen::Vector2d>& feet, const std::vector<Eigen::Vector2d>& moved,
+              const std::function<bool(const Eigen::Vector2d&)>& in_view);
+  const std::vector<MoverTrack>& tracks() const noexcept { return tracks_; }
+  //! A track moving (at min_speed at least) was seen within `linger` of time t.
+  bool active(double t) const noexcept {
+    return params_.enabled && last_motion_ >= 0.0 && t - last_motion_ <= params_.linger;
+  }
+  //! Whether a track is moving now.
+  bool any_moving() const noexcept;
+  //! Distance from p to the nearest track's predicted feet at time t, less their widening [m]; 1e6
+  //! without tracks. `moving_only`: of the moving tracks only.
+  double clearance(const Eigen::Vector2d& p, double t, bool moving_only = false) const noexcept;
+  //! The least clearance of a point standing still at p from t to t + duration [m].
+  double clearance_standing(const Eigen::Vector2d& p, double t, double duration,
+                            bool moving_only = false) const noexcept;
+
+ private:
+  MoverParams params_;
+  std::vector<MoverTrack> tracks_;
+  double last_motion_{-1.0};
+};
+
+}  // namespace harmonav::nav

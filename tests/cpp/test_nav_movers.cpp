@@ -1,0 +1,167 @@
+// Tests of moving obstacles in the navigation loop (nav/movers.hpp), and of the loop's safety
+// whatever the controllers: the guard, the tracking aborts, the livelock stop.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "harmonav/design/axis.hpp"
+#include "harmonav/error.hpp"
+#include "harmonav/nav/defaults.hpp"
+#include "harmonav/nav/guard.hpp"
+#include "harmonav/nav/movers.hpp"
+#include "harmonav/nav/navigator.hpp"
+#include "harmonav/nav/track.hpp"
+
+using namespace harmonav;
+using namespace harmonav::nav;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+//! The feet a camera at `eye` sees of a disc (its near half, every 2.5 cm).
+std::vector<Eigen::Vector2d> near_side(const Eigen::Vector2d& centre, double radius, const Eigen::Vector2d& eye) {
+  std::vector<Eigen::Vector2d> out;
+  const Eigen::Vector2d toward = (eye - centre).normalized();
+  const double a0 = std::atan2(toward.y(), toward.x());
+  const int n = std::max(3, static_cast<int>(std::ceil(kPi * radius / 0.025)));
+  for (int i = 0; i <= n; ++i) {
+    const double a = a0 - kPi / 2 + kPi * i / n;
+    out.push_back(centre + radius * Eigen::Vector2d(std::cos(a), std::sin(a)));
+  }
+  return out;
+}
+
+const auto kNothingInView = [](const Eigen::Vector2d&) { return false; };
+}  // namespace
+
+TEST(MoverWatch, EstimatesTheVelocityOfWhatMovedBetweenLooksAndPredictsIt) {
+  MoverWatch watch;
+  const Eigen::Vector2d eye(0.0, 0.0), v(0.3, 0.0);
+  for (int k = 0; k < 4; ++k) {  // a disc crossing at 0.3 m/s, on floor seen free before: every foot moved in
+    const double t = 0.5 * k;
+    const auto feet = near_side(Eigen::Vector2d(-0.6, 2.0) + v * t, 0.2, eye);
+    watch.update(t, feet, feet, kNothingInView);
+  }
+  ASSERT_EQ(watch.tracks().size(), 1u);
+  const MoverTrack& tr = watch.tracks()[0];
+  EXPECT_TRUE(tr.velocity_known);
+  EXPECT_NEAR(tr.velocity.x(), 0.3, 0.03);
+  EXPECT_NEAR(tr.velocity.y(), 0.0, 0.03);
+  EXPECT_NEAR(tr.turn_rate, 0.0, 0.05);
+  EXPECT_TRUE(watch.active(2.0));
+  EXPECT_FALSE(watch.active(2.0 + watch.params().linger + 1.0));
+  // Two seconds after the last look it is 0.6 m further on: the clearance of its front then is about 0,
+  // of its front when last seen the distance to the disc 0.6 m on, less the widening.
+  const double t = 1.5 + 2.0;
+  const Eigen::Vector2d front_then = Eigen::Vector2d(-0.6 + 0.3 * 1.5, 1.8);
+  EXPECT_LT(watch.clearance(front_then + v * 2.0, t), 0.05);
+  EXPECT_NEAR(watch.clearance(front_then, t), std::hypot(0.6, 0.2) - 0.2 - watch.params().growth * 2.0, 0.04);
+  // Standing where it will pass: unsafe over the next seconds, safe behind it.
+  EXPECT_LT(watch.clearance_standing(front_then + v * 1.0 - Eigen::Vector2d(0.0, 0.1), 1.5, 4.0), 0.1);
+  EXPECT_GT(watch.clearance_standing(front_then - Eigen::Vector2d(0.8, 0.0), 1.5, 2.0), 0.3);
+}
+
+TEST(MoverWatch, FollowsACircleAndForgetsWhatTheViewShowsGone) {
+  MoverWatch watch;
+  const Eigen::Vector2d eye(0.0, 0.0), centre(0.0, 2.5);
+  const double R = 0.8, w = 0.3 / 0.8;  // 0.3 m/s on a circle of 0.8 m
+  for (int k = 0; k < 8; ++k) {
+    const double t = 0.5 * k, a = w * t;
+    const auto feet = near_side(centre + R * Eigen::Vector2d(std::cos(a), std::sin(a)), 0.15, eye);
+    watch.update(t, feet, feet, kNothingInView);
+  }
+  ASSERT_EQ(watch.tracks().size(), 1u);
+  EXPECT_NEAR(watch.tracks()[0].turn_rate, w, 0.15);
+  EXPECT_NEAR(watch.tracks()[0].velocity.norm(), 0.3, 0.05);
+  // The next look shows floor where it should be, and nothing moved in: it is gone.
+  watch.update(4.0, {}, {}, [](const Eigen::Vector2d&) { return true; });
+  EXPECT_TRUE(watch.tracks().empty());
+  EXPECT_GT(watch.clearance({0.0, 2.5}, 4.0), 1e5);
+}
+
+TEST(MoverWatch, StillObstaclesNoiseAndShiftedWallsAreNoMovers) {
+  MoverWatch watch;
+  const auto post = near_side({0.5, 2.0}, 0.2, {0.0, 0.0});
+  watch.update(0.0, post, {}, kNothingInView);  // seen where the map held it: nothing moved in
+  EXPECT_TRUE(watch.tracks().empty());
+  watch.update(0.5, post, {post[0], post[1]}, kNothingInView);  // two feet: under min_points
+  EXPECT_TRUE(watch.tracks().empty());
+  std::vector<Eigen::Vector2d> wall;
+  for (double x = -1.0; x <= 1.0; x += 0.025) wall.push_back({x, 3.0});
+  watch.update(1.0, wall, wall, kNothingInView);  // a whole wall a cell off (odometry): wider than a mover
+  EXPECT_TRUE(watch.tracks().empty());
+  EXPECT_FALSE(watch.active(1.0));
+  // Seen twice at one place: a track, but a still one.
+  watch.update(1.5, post, post, kNothingInView);
+  watch.update(2.0, post, post, kNothingInView);
+  ASSERT_EQ(watch.tracks().size(), 1u);
+  EXPECT_TRUE(watch.tracks()[0].velocity_known);
+  EXPECT_FALSE(watch.any_moving());
+  EXPECT_FALSE(watch.active(2.0));
+  EXPECT_GT(watch.clearance({0.5, 2.0}, 2.0, true), 1e5);    // not among the moving
+  EXPECT_NEAR(watch.clearance({0.5, 2.0}, 2.0), 0.2, 0.01);  // but the guard keeps off it (its centre)
+  MoverParams bad;
+  bad.max_speed = 0.0;
+  EXPECT_THROW(MoverWatch{bad}, ConfigError);
+  bad = MoverParams{};
+  bad.min_points = 0;
+  try {
+    MoverWatch{bad};
+    FAIL() << "min_points 0 accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "min_points");
+  }
+}
+
+TEST(MoverWatch, TheGuardKeepsStepsOffAMoversPredictedPlace) {
+  auto cam = default_camera();
+  FloorMap map({-3, -1, 3, 6}, cam);
+  map.mark_footprint({0.0, 0.0, kPi / 2}, 1.5);  // known floor all around, no obstacle on the map
+  MoverWatch watch;
+  const Eigen::Vector2d eye(0.0, 0.0), v(0.0, -0.3);  // coming straight at the robot
+  for (int k = 0; k < 3; ++k) {
+    const auto feet = near_side(Eigen::Vector2d(0.0, 1.4) + v * (0.5 * k), 0.2, eye);
+    watch.update(0.5 * k, feet, feet, kNothingInView);
+  }
+  ASSERT_EQ(watch.tracks().size(), 1u);  // its front 0.9 m ahead at t = 1, 0.3 m at t = 3
+  Guard guard(GuardParams{}, 0.2);
+  const double dt = 0.1;
+  StepCommand fwd;
+  fwd.wheels = {0.15, 0.15, robot::WheelAction::straight};
+  fwd.body = {0.15, 0.0};
+  fwd.turn_time = dt;
+  const sim::Pose here{0.0, 0.0, kPi / 2};
+  EXPECT_TRUE(guard.check(map, here, fwd, dt, -1.0, &watch, 1.0).allowed);    // 0.9 m ahead: room still
+  const GuardVerdict g = guard.check(map, here, fwd, dt, -1.0, &watch, 3.0);  // 0.3 m: not toward it
+  EXPECT_FALSE(g.allowed);
+  EXPECT_TRUE(g.mover);
+  EXPECT_FALSE(g.unknown);
+  EXPECT_TRUE(guard.check(map, here, fwd, dt).allowed);  // the map alone shows nothing there
+  StepCommand back = fwd;
+  back.wheels = {-0.15, -0.15, robot::WheelAction::straight};
+  back.body = {-0.15, 0.0};
+  EXPECT_TRUE(guard.check(map, here, back, dt, -1.0, &watch, 3.0).allowed);  // away from it
+}
+
+TEST(MoverWatch, WhatMovedInIsFeetOnWellSeenFloorAwayFromTheObstaclesTheMapHeld) {
+  MoverParams mp;
+  cv::Mat L(40, 40, CV_32F, cv::Scalar(-1.2f));  // floor seen free three times
+  L.at<float>(20, 20) = 2.0f;                    // an obstacle at (1.025, 1.025)
+  L.at<float>(5, 30) = -0.4f;                    // floor seen free once
+  L.at<float>(30, 5) = 0.0f;                     // never seen
+  const Eigen::Vector2d origin(0.0, 0.0);
+  const std::vector<Eigen::Vector2d> feet{{1.025, 1.075},   // next to the obstacle: the obstacle seen again
+                                          {1.025, 1.225},   // 0.2 m from it, on well-seen floor: moved in
+                                          {1.525, 0.275},   // on floor seen once
+                                          {0.275, 1.525},   // on floor never seen
+                                          {-0.5, 0.5},      // off the map
+                                          {0.525, 0.525}};  // well-seen floor
+  const auto moved = moved_in(feet, L, origin, 0.05, mp);
+  ASSERT_EQ(moved.size(), 2u);
+  EXPECT_EQ(moved[0], feet[1]);
+  EXPECT_EQ(moved[1], feet[5]);
+  mp.free_evidence = 0.3;  // once is enough
+  EXPECT_EQ(moved_in(feet, L, origin, 0.05, mp).size(), 3u);
+  EXPECT_TRUE(moved_in(feet, cv::Mat(), origin, 0.05, mp).empty());
+}
