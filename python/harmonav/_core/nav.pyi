@@ -1521,11 +1521,11 @@ class MoverParams:
     Moving obstacles: estimated between looks from the map against the view, given way to
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['enabled', 'cluster', 'min_points', 'max_speed', 'growth', 'forget', 'look_interval', 'linger', 'margin', 'horizon', 'max_give_way']
+    fields: typing.ClassVar[list] = ['enabled', 'cluster', 'min_points', 'free_evidence', 'still_gap', 'min_speed', 'max_speed', 'growth', 'forget', 'look_interval', 'linger', 'margin', 'horizon', 'max_give_way']
     enabled: bool
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, enabled: bool = False, cluster: float = 0.15, min_points: int = 3, max_speed: float = 0.5, growth: float = 0.1, forget: float = 6.0, look_interval: float = 0.6, linger: float = 30.0, margin: float = 0.1, horizon: float = 5.0, max_give_way: float = 45.0) -> None:
+    def __init__(self, *, enabled: bool = False, cluster: float = 0.15, min_points: int = 3, free_evidence: float = 0.75, still_gap: float = 0.1, min_speed: float = 0.04, max_speed: float = 0.5, growth: float = 0.1, forget: float = 6.0, look_interval: float = 0.6, linger: float = 30.0, margin: float = 0.1, horizon: float = 5.0, max_give_way: float = 45.0) -> None:
         """
         Keyword-only; every field defaults to the C++ default (shown).
         
@@ -1533,6 +1533,9 @@ class MoverParams:
             enabled: see the attribute
             cluster: feet nearer than this are one obstacle [m]
             min_points: feet on floor seen free before that make an obstacle moved
+            free_evidence: log-odds at or below minus this: floor seen free
+            still_gap: a foot this near an obstacle the map held is that one [m]
+            min_speed: slower tracks are still obstacles [m/s]
             max_speed: the fastest a mover is taken to go [m/s]
             growth: a track's predicted place widens by this per second [m/s]
             forget: a track not seen for this long is dropped [s]
@@ -1567,6 +1570,14 @@ class MoverParams:
         """
     @forget.setter
     def forget(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def free_evidence(self) -> float:
+        """
+        log-odds at or below minus this: floor seen free
+        """
+    @free_evidence.setter
+    def free_evidence(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def growth(self) -> float:
@@ -1631,6 +1642,22 @@ class MoverParams:
         """
     @min_points.setter
     def min_points(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_speed(self) -> float:
+        """
+        slower tracks are still obstacles [m/s]
+        """
+    @min_speed.setter
+    def min_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def still_gap(self) -> float:
+        """
+        a foot this near an obstacle the map held is that one [m]
+        """
+    @still_gap.setter
+    def still_gap(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class TrackParams:
     """
