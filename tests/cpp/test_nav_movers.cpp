@@ -33,10 +33,16 @@ std::vector<Eigen::Vector2d> near_side(const Eigen::Vector2d& centre, double rad
 }
 
 const auto kNothingInView = [](const Eigen::Vector2d&) { return false; };
+
+MoverParams on() {
+  MoverParams p;
+  p.enabled = true;
+  return p;
+}
 }  // namespace
 
 TEST(MoverWatch, EstimatesTheVelocityOfWhatMovedBetweenLooksAndPredictsIt) {
-  MoverWatch watch;
+  MoverWatch watch(on());
   const Eigen::Vector2d eye(0.0, 0.0), v(0.3, 0.0);
   for (int k = 0; k < 4; ++k) {  // a disc crossing at 0.3 m/s, on floor seen free before: every foot moved in
     const double t = 0.5 * k;
@@ -63,7 +69,7 @@ TEST(MoverWatch, EstimatesTheVelocityOfWhatMovedBetweenLooksAndPredictsIt) {
 }
 
 TEST(MoverWatch, FollowsACircleAndForgetsWhatTheViewShowsGone) {
-  MoverWatch watch;
+  MoverWatch watch(on());
   const Eigen::Vector2d eye(0.0, 0.0), centre(0.0, 2.5);
   const double R = 0.8, w = 0.3 / 0.8;  // 0.3 m/s on a circle of 0.8 m
   for (int k = 0; k < 8; ++k) {
@@ -81,7 +87,7 @@ TEST(MoverWatch, FollowsACircleAndForgetsWhatTheViewShowsGone) {
 }
 
 TEST(MoverWatch, StillObstaclesNoiseAndShiftedWallsAreNoMovers) {
-  MoverWatch watch;
+  MoverWatch watch(on());
   const auto post = near_side({0.5, 2.0}, 0.2, {0.0, 0.0});
   watch.update(0.0, post, {}, kNothingInView);  // seen where the map held it: nothing moved in
   EXPECT_TRUE(watch.tracks().empty());
@@ -118,7 +124,7 @@ TEST(MoverWatch, TheGuardKeepsStepsOffAMoversPredictedPlace) {
   auto cam = default_camera();
   FloorMap map({-3, -1, 3, 6}, cam);
   map.mark_footprint({0.0, 0.0, kPi / 2}, 1.5);  // known floor all around, no obstacle on the map
-  MoverWatch watch;
+  MoverWatch watch(on());
   const Eigen::Vector2d eye(0.0, 0.0), v(0.0, -0.3);  // coming straight at the robot
   for (int k = 0; k < 3; ++k) {
     const auto feet = near_side(Eigen::Vector2d(0.0, 1.4) + v * (0.5 * k), 0.2, eye);
