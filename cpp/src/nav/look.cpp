@@ -79,9 +79,8 @@ bool LookStage::look(Platform& platform, View& view, Outcome& outcome, std::stri
   }
   if (params_.floor_model != FloorModel::algorithm2) {
     try {
-      appearance_.learn(frame, cv::Mat(), !floor_ahead_clear);
       cv::Mat floor;
-      appearance_.classify(frame, floor);
+      appearance_.learn_and_classify(frame, !floor_ahead_clear, floor);
       if (params_.floor_model == FloorModel::automatic && floor_ahead_clear && !patterned_) {
         // Clear floor in front that Algorithm 2 reads partly as obstacle: tiles of two kinds (read
         // as obstacle almost all, it is Algorithm 2's free side that does not fit this floor).

@@ -39,7 +39,18 @@ void FloorAppearance::reset() noexcept {
   const std::size_t n = static_cast<std::size_t>(params_.brightness_bins) * params_.chroma_bins * params_.chroma_bins;
   hist_.assign(n, 0.0);
   smooth_.assign(n, 0.0);
+  floor_bin_.assign(n, 0);
   total_ = 0.0;
+  if (brightness_bin_.empty()) {
+    brightness_bin_.resize(766);
+    reciprocal_.resize(766);
+    for (int sum = 0; sum < 766; ++sum) {
+      brightness_bin_[static_cast<std::size_t>(sum)] =
+          static_cast<std::uint8_t>(std::min(params_.brightness_bins - 1, sum * params_.brightness_bins / 768));
+      reciprocal_[static_cast<std::size_t>(sum)] =
+          sum > 0 ? static_cast<std::uint32_t>((std::uint64_t{1} << 32) / static_cast<std::uint64_t>(sum) + 1) : 0u;
+    }
+  }
 }
 
 cv::Rect FloorAppearance::region(cv::Size size) const noexcept {
@@ -81,21 +92,6 @@ void FloorAppearance::find_edges(const cv::Mat& img, cv::Mat& edges, cv::Mat& gr
   cv::compare(spread, params_.edge_threshold, edges, cv::CMP_GT);
 }
 
-int FloorAppearance::bin_of(const cv::Vec3b& p) const noexcept {
-  const int b = p[0], g = p[1], r = p[2];
-  const int sum = b + g + r;
-  const int nb = params_.brightness_bins, nc = params_.chroma_bins;
-  const int ib = std::min(nb - 1, sum * nb / 768);
-  int ir = 0, ig = 0;
-  if (sum > 0) {
-    ir = std::min(nc - 1, r * nc / sum);
-    ig = std::min(nc - 1, g * nc / sum);
-  } else {
-    ir = ig = nc / 3;  // black: grey's chromaticity
-  }
-  return (ib * nc + ir) * nc + ig;
-}
-
 double FloorAppearance::share(int ib, int ir, int ig) const noexcept {
   const int nb = params_.brightness_bins, nc = params_.chroma_bins;
   if (ib < 0 || ir < 0 || ig < 0 || ib >= nb || ir >= nc || ig >= nc) return 0.0;
@@ -103,47 +99,81 @@ double FloorAppearance::share(int ib, int ir, int ig) const noexcept {
 }
 
 void FloorAppearance::smooth() {
+  // The sum over each bin's 3 x 3 x 3 neighbourhood (bins beyond the edges count 0), as three
+  // passes of three along g, r and brightness; then as shares, and floor or not per bin.
   const int nb = params_.brightness_bins, nc = params_.chroma_bins;
   const double scale = total_ > 0.0 ? 1.0 / total_ : 0.0;
+  std::vector<double>& a = smooth_;
+  std::vector<double> t(hist_.size());
+  auto idx = [nc](int ib, int ir, int ig) { return static_cast<std::size_t>((ib * nc + ir) * nc + ig); };
   for (int ib = 0; ib < nb; ++ib)
     for (int ir = 0; ir < nc; ++ir)
       for (int ig = 0; ig < nc; ++ig) {
-        double s = 0.0;
-        for (int db = -1; db <= 1; ++db)
-          for (int dr = -1; dr <= 1; ++dr)
-            for (int dg = -1; dg <= 1; ++dg) {
-              const int b = ib + db, r = ir + dr, g = ig + dg;
-              if (b < 0 || r < 0 || g < 0 || b >= nb || r >= nc || g >= nc) continue;
-              s += hist_[static_cast<std::size_t>((b * nc + r) * nc + g)];
-            }
-        smooth_[static_cast<std::size_t>((ib * nc + ir) * nc + ig)] = s * scale;
+        double s = hist_[idx(ib, ir, ig)];
+        if (ig > 0) s += hist_[idx(ib, ir, ig - 1)];
+        if (ig + 1 < nc) s += hist_[idx(ib, ir, ig + 1)];
+        t[idx(ib, ir, ig)] = s;
       }
+  for (int ib = 0; ib < nb; ++ib)
+    for (int ir = 0; ir < nc; ++ir)
+      for (int ig = 0; ig < nc; ++ig) {
+        double s = t[idx(ib, ir, ig)];
+        if (ir > 0) s += t[idx(ib, ir - 1, ig)];
+        if (ir + 1 < nc) s += t[idx(ib, ir + 1, ig)];
+        a[idx(ib, ir, ig)] = s;
+      }
+  for (int ib = 0; ib < nb; ++ib)
+    for (int ir = 0; ir < nc; ++ir)
+      for (int ig = 0; ig < nc; ++ig) {
+        double s = a[idx(ib, ir, ig)];
+        if (ib > 0) s += a[idx(ib - 1, ir, ig)];
+        if (ib + 1 < nb) s += a[idx(ib + 1, ir, ig)];
+        t[idx(ib, ir, ig)] = s * scale;
+      }
+  smooth_.swap(t);
+  for (std::size_t k = 0; k < smooth_.size(); ++k) floor_bin_[k] = smooth_[k] >= params_.min_share ? 255 : 0;
 }
 
 int FloorAppearance::learn(const cv::Mat& image, const cv::Mat& mask, bool only_floor) {
   const cv::Mat img = prepare(image);
-  cv::Mat use;
-  if (mask.empty()) {
-    use = cv::Mat::zeros(img.size(), CV_8UC1);
-    use(region(img.size())).setTo(255);
-  } else {
-    if (mask.size() != img.size() || mask.type() != CV_8UC1)
-      throw ConfigError("mask", "must be 8-bit, one channel, the image's size");
-    use = mask;
-  }
   cv::Mat edges, grey;
   find_edges(img, edges, grey);
+  return learn_prepared(img, edges, mask, only_floor);
+}
+
+void FloorAppearance::classify(const cv::Mat& image, cv::Mat& binary) const {
+  const cv::Mat img = prepare(image);
+  cv::Mat edges, grey;
+  find_edges(img, edges, grey);
+  classify_prepared(img, edges, grey, binary);
+}
+
+int FloorAppearance::learn_and_classify(const cv::Mat& image, bool only_floor, cv::Mat& binary) {
+  const cv::Mat img = prepare(image);
+  cv::Mat edges, grey;
+  find_edges(img, edges, grey);
+  const int n = learn_prepared(img, edges, cv::Mat(), only_floor);
+  classify_prepared(img, edges, grey, binary);
+  return n;
+}
+
+int FloorAppearance::learn_prepared(const cv::Mat& img, const cv::Mat& edges, const cv::Mat& mask, bool only_floor) {
+  cv::Rect area(0, 0, img.cols, img.rows);
+  if (mask.empty())
+    area = region(img.size());
+  else if (mask.size() != img.size() || mask.type() != CV_8UC1)
+    throw ConfigError("mask", "must be 8-bit, one channel, the image's size");
   std::vector<double> fresh(hist_.size(), 0.0);
   double count = 0.0;
   const bool check = only_floor && learned();
-  for (int y = 0; y < img.rows; ++y) {
+  for (int y = area.y; y < area.y + area.height; ++y) {
     const auto* p = img.ptr<cv::Vec3b>(y);
-    const std::uint8_t* m = use.ptr<std::uint8_t>(y);
+    const std::uint8_t* m = mask.empty() ? nullptr : mask.ptr<std::uint8_t>(y);
     const std::uint8_t* e = edges.ptr<std::uint8_t>(y);
-    for (int x = 0; x < img.cols; ++x) {
-      if (!m[x] || e[x]) continue;
+    for (int x = area.x; x < area.x + area.width; ++x) {
+      if ((m && !m[x]) || e[x]) continue;
       const int k = bin_of(p[x]);
-      if (check && smooth_[static_cast<std::size_t>(k)] < params_.min_share) continue;
+      if (check && !floor_bin_[static_cast<std::size_t>(k)]) continue;
       fresh[static_cast<std::size_t>(k)] += 1.0;
       count += 1.0;
     }
@@ -162,34 +192,72 @@ int FloorAppearance::learn(const cv::Mat& image, const cv::Mat& mask, bool only_
   return static_cast<int>(count);
 }
 
-void FloorAppearance::classify(const cv::Mat& image, cv::Mat& binary) const {
-  const cv::Mat img = prepare(image);
+namespace {
+
+// The median of a binary (0 / 255) image over a k x k window with replicated borders, as
+// cv::medianBlur gives it: 255 where more than half the window is 255. Counted with running
+// sums: per column over k rows, then along the row.
+void binary_median(const cv::Mat& in, cv::Mat& out, int k) {
+  const int w = in.cols, h = in.rows, r = k / 2, half = k * k / 2;
+  out.create(in.size(), CV_8UC1);
+  std::vector<std::uint8_t> col(static_cast<std::size_t>(w));
+  std::vector<std::uint8_t> ext(static_cast<std::size_t>(w + 2 * r));
+  auto add_row = [&](int y, int sign) {
+    const std::uint8_t* p = in.ptr<std::uint8_t>(std::clamp(y, 0, h - 1));
+    for (int x = 0; x < w; ++x) col[static_cast<std::size_t>(x)] += static_cast<std::uint8_t>(sign * (p[x] >> 7));
+  };
+  for (int dy = -r; dy <= r; ++dy) add_row(dy, 1);
+  for (int y = 0; y < h; ++y) {
+    if (y > 0) {
+      add_row(y + r, 1);
+      add_row(y - r - 1, -1);
+    }
+    for (int x = 0; x < w + 2 * r; ++x) ext[static_cast<std::size_t>(x)] = col[static_cast<std::size_t>(std::clamp(x - r, 0, w - 1))];
+    std::uint8_t* o = out.ptr<std::uint8_t>(y);
+    int s = 0;
+    for (int x = 0; x < k; ++x) s += ext[static_cast<std::size_t>(x)];
+    for (int x = 0; x < w; ++x) {
+      o[x] = s > half ? 255 : 0;
+      if (x + 1 < w) s += ext[static_cast<std::size_t>(x + k)] - ext[static_cast<std::size_t>(x)];
+    }
+  }
+}
+
+}  // namespace
+
+void FloorAppearance::classify_prepared(const cv::Mat& img, const cv::Mat& edges, const cv::Mat& grey,
+                                        cv::Mat& binary) const {
   binary.create(img.size(), CV_8UC1);
+  if (!learned()) {
+    binary.setTo(0);
+    return;
+  }
   for (int y = 0; y < img.rows; ++y) {
     const auto* p = img.ptr<cv::Vec3b>(y);
     std::uint8_t* out = binary.ptr<std::uint8_t>(y);
-    for (int x = 0; x < img.cols; ++x)
-      out[x] = smooth_[static_cast<std::size_t>(bin_of(p[x]))] >= params_.min_share && learned() ? 255 : 0;
+    for (int x = 0; x < img.cols; ++x) out[x] = floor_bin_[static_cast<std::size_t>(bin_of(p[x]))];
   }
-  if (params_.edge_threshold > 0.0 && params_.edge_gap > 0 && learned()) {
+  if (params_.edge_threshold > 0.0 && params_.edge_gap > 0) {
     // Edge pixels of no learned colour: floor where floor lies on both sides of them across the
     // edge within edge_gap (the border of two tiles), not where the edge is an obstacle's outline.
-    cv::Mat edges, grey, gx, gy;
-    find_edges(img, edges, grey);
-    cv::Sobel(grey, gx, CV_16S, 1, 0, 3, 1.0, 0.0, cv::BORDER_REPLICATE);
-    cv::Sobel(grey, gy, CV_16S, 0, 1, 3, 1.0, 0.0, cv::BORDER_REPLICATE);
     const cv::Mat base = binary.clone();
     const int gap = params_.edge_gap, w = img.cols, h = img.rows;
     auto floor_at = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && base.at<std::uint8_t>(y, x); };
+    auto g_at = [&](int x, int y) {
+      return static_cast<int>(grey.at<std::uint8_t>(std::clamp(y, 0, h - 1), std::clamp(x, 0, w - 1)));
+    };
     for (int y = 0; y < h; ++y) {
       const std::uint8_t* e = edges.ptr<std::uint8_t>(y);
-      const std::int16_t* ax = gx.ptr<std::int16_t>(y);
-      const std::int16_t* ay = gy.ptr<std::int16_t>(y);
       std::uint8_t* out = binary.ptr<std::uint8_t>(y);
       for (int x = 0; x < w; ++x) {
         if (!e[x] || out[x]) continue;
+        // The 3 x 3 Sobel gradient of the brightness (replicated borders), here only.
+        const int ax = (g_at(x + 1, y - 1) + 2 * g_at(x + 1, y) + g_at(x + 1, y + 1)) -
+                       (g_at(x - 1, y - 1) + 2 * g_at(x - 1, y) + g_at(x - 1, y + 1));
+        const int ay = (g_at(x - 1, y + 1) + 2 * g_at(x, y + 1) + g_at(x + 1, y + 1)) -
+                       (g_at(x - 1, y - 1) + 2 * g_at(x, y - 1) + g_at(x + 1, y - 1));
         // Across the edge: the gradient's direction, to the nearest of the 8 neighbours.
-        const int mx = std::abs(ax[x]), my = std::abs(ay[x]);
+        const int mx = std::abs(ax), my = std::abs(ay);
         int dx = 0, dy = 0;
         if (mx * 5 > my * 12)
           dx = 1;
@@ -197,7 +265,7 @@ void FloorAppearance::classify(const cv::Mat& image, cv::Mat& binary) const {
           dy = 1;
         else {
           dx = 1;
-          dy = (ax[x] > 0) == (ay[x] > 0) ? 1 : -1;
+          dy = (ax > 0) == (ay > 0) ? 1 : -1;
         }
         int k1 = 1, k2 = 1;
         while (k1 <= gap && !floor_at(x + k1 * dx, y + k1 * dy)) ++k1;
@@ -207,7 +275,11 @@ void FloorAppearance::classify(const cv::Mat& image, cv::Mat& binary) const {
       }
     }
   }
-  if (params_.median_kernel > 1) cv::medianBlur(binary, binary, params_.median_kernel);
+  if (params_.median_kernel > 1) {
+    cv::Mat m;
+    binary_median(binary, m, params_.median_kernel);
+    binary = m;
+  }
 }
 
 }  // namespace harmonav::vision

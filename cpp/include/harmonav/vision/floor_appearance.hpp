@@ -14,6 +14,8 @@
 // Not thread-safe: one model per navigation.
 #pragma once
 
+#include <algorithm>
+#include <cstdint>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -57,6 +59,9 @@ class FloorAppearance {
   //! The binary image: floor 255, everything else 0 (all 0 before anything is learned). Throws
   //! ConfigError for a bad image.
   void classify(const cv::Mat& image, cv::Mat& binary) const;
+  //! learn(image, the reference region, only_floor) then classify(image, binary), preparing the
+  //! image once. Returns the pixels learned. Throws ConfigError for a bad image.
+  int learn_and_classify(const cv::Mat& image, bool only_floor, cv::Mat& binary);
   //! The learned floor's share in `bin`'s neighbourhood, per bin (bins in brightness, r, g order).
   double share(int brightness_bin, int r_bin, int g_bin) const noexcept;
   void reset() noexcept;
@@ -65,10 +70,28 @@ class FloorAppearance {
   cv::Mat prepare(const cv::Mat& image) const;  // blurred, 3 channels
   // 255 on edges (all 0 with edge_threshold 0); `grey`: the brightness (R + G + B) / 3
   void find_edges(const cv::Mat& img, cv::Mat& edges, cv::Mat& grey) const;
-  int bin_of(const cv::Vec3b& bgr) const noexcept;
+  int learn_prepared(const cv::Mat& img, const cv::Mat& edges, const cv::Mat& mask, bool only_floor);
+  void classify_prepared(const cv::Mat& img, const cv::Mat& edges, const cv::Mat& grey, cv::Mat& binary) const;
+  // The bin of a pixel (brightness, r, g). r * nc / sum without a division: exact for numerators
+  // below 2^16 and sums below 2^10 with the multiplier floor(2^32 / sum) + 1 (a test checks all).
+  int bin_of(const cv::Vec3b& p) const noexcept {
+    const int sum = p[0] + p[1] + p[2];
+    const int nc = params_.chroma_bins;
+    const int ib = brightness_bin_[static_cast<std::size_t>(sum)];
+    int ir = nc / 3, ig = nc / 3;  // black: grey's chromaticity
+    if (sum > 0) {
+      const std::uint64_t m = reciprocal_[static_cast<std::size_t>(sum)];
+      ir = std::min(nc - 1, static_cast<int>((static_cast<std::uint64_t>(p[2] * nc) * m) >> 32));
+      ig = std::min(nc - 1, static_cast<int>((static_cast<std::uint64_t>(p[1] * nc) * m) >> 32));
+    }
+    return (ib * nc + ir) * nc + ig;
+  }
   void smooth();
   FloorAppearanceParams params_;
   std::vector<double> hist_, smooth_;  // learned counts; their neighbourhood sums, as shares
+  std::vector<std::uint8_t> floor_bin_;       // per bin: 255 when its share reaches min_share
+  std::vector<std::uint8_t> brightness_bin_;  // per R + G + B: the brightness bin
+  std::vector<std::uint32_t> reciprocal_;     // per R + G + B: floor(2^32 / sum) + 1 (0 for 0)
   double total_{0.0};
 };
 
