@@ -322,6 +322,8 @@ void bind_nav(py::module_& m) {
       .field("margin", &GuardParams::margin, "kept beyond the robot radius [m]")
       .field("min_margin", &GuardParams::min_margin, "the least margin, in a passage that needs less [m]")
       .field("unknown", &GuardParams::unknown, "refuse steps onto floor never seen")
+      .field("fallback", &GuardParams::fallback,
+             "replace a refused step by the plain path-following step when that one is allowed")
       .done();
   ParamsBinder<MoverParams>(m, "MoverParams",
                             "Moving obstacles: estimated between looks from the map against the view, given way to")
@@ -418,6 +420,7 @@ void bind_nav(py::module_& m) {
       .def_readonly("collision_robot_speed", &NavResult::collision_robot_speed,
                     "the robot's speed toward it at the contact [m/s]")
       .def_readonly("guard_stops", &NavResult::guard_stops)
+      .def_readonly("guard_fallbacks", &NavResult::guard_fallbacks)
       .def_readonly("tracking_aborts", &NavResult::tracking_aborts)
       .def_readonly("livelocks", &NavResult::livelocks)
       .def_readonly("turn_time", &NavResult::turn_time, "time spent turning on the spot [s]")

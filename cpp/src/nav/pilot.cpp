@@ -430,21 +430,31 @@ class Run {
         break;
       }
       // The guard: this step would bring the footprint onto an obstacle seen before, or onto unseen floor.
+      // Refused, the step that follows the path without the controllers is driven if it is allowed.
       const GuardVerdict v = guard_.check(map_, e, cmd, L_.dt, guard_margin_, &movers_, platform_.time());
+      StepCommand drive = cmd;
       if (!v.allowed) {
-        ++res_.guard_stops;
-        end.refused = true;
-        end.first_step = k == 0;
-        end.verdict = v;
-        break;
+        bool replaced = false;
+        if (C_.guard.fallback) {
+          drive = tracker_.fallback_step(k, e);
+          replaced = guard_.check(map_, e, drive, L_.dt, guard_margin_, &movers_, platform_.time()).allowed;
+        }
+        if (!replaced) {
+          ++res_.guard_stops;
+          end.refused = true;
+          end.first_step = k == 0;
+          end.verdict = v;
+          break;
+        }
+        ++res_.guard_fallbacks;
       }
-      rec.v_left = cmd.wheels.left;
-      rec.v_right = cmd.wheels.right;
-      rec.action = cmd.wheels.action;
-      bool go = advance(rec, cmd.wheels, cmd.turn_time);
-      if (go && cmd.turn_time < L_.dt)
-        go = advance(rec, robot::WheelSpeeds{cmd.v_after, cmd.v_after, robot::WheelAction::straight},
-                     L_.dt - cmd.turn_time);
+      rec.v_left = drive.wheels.left;
+      rec.v_right = drive.wheels.right;
+      rec.action = drive.wheels.action;
+      bool go = advance(rec, drive.wheels, drive.turn_time);
+      if (go && drive.turn_time < L_.dt)
+        go = advance(rec, robot::WheelSpeeds{drive.v_after, drive.v_after, robot::WheelAction::straight},
+                     L_.dt - drive.turn_time);
       res_.steps.push_back(rec);
       if (!go) break;
     }

@@ -150,6 +150,11 @@ StepCommand Tracker::step(long k, const sim::Pose& e) noexcept {
     cmd.off_track = true;
     return cmd;
   }
+  settle(cmd);
+  return cmd;
+}
+
+void Tracker::settle(StepCommand& cmd) const noexcept {
   // A turn that would pass the heading within the step (TurnMode::settle): turn until the
   // heading is reached, then go straight at V for the rest of the step.
   cmd.body = robot::body_velocity(cmd.wheels, wheels_.wheel_base);
@@ -158,6 +163,26 @@ StepCommand Tracker::step(long k, const sim::Pose& e) noexcept {
       cmd.wheels.action != robot::WheelAction::stop && cmd.body.omega != 0.0)
     cmd.turn_time = std::min(dt_, std::abs(cmd.heading_error / cmd.body.omega));
   cmd.v_after = std::min(cmd.speed, wheels_.max_wheel_speed);
+}
+
+StepCommand Tracker::fallback_step(long k, const sim::Pose& e) const noexcept {
+  StepCommand cmd;
+  double rx[9] = {0}, ry[9] = {0}, nx[9] = {0}, ny[9] = {0};
+  const double tau = static_cast<double>(k) * dt_;
+  ref_x_.evaluate(tau, 0, rx);
+  ref_y_.evaluate(tau, 0, ry);
+  ref_x_.evaluate(tau + dt_, 0, nx);
+  ref_y_.evaluate(tau + dt_, 0, ny);
+  cmd.r_x = rx[0];
+  cmd.r_y = ry[0];
+  cmd.u_x = (nx[0] - e.x) / dt_;
+  cmd.u_y = (ny[0] - e.y) / dt_;
+  if (!std::isfinite(cmd.u_x) || !std::isfinite(cmd.u_y)) return cmd;  // stopped
+  const robot::SpeedHeading sh = robot::speed_heading(cmd.u_x, cmd.u_y);  // eq. (24)
+  cmd.speed = sh.speed;
+  cmd.heading_error = robot::wrap_angle(sh.heading - e.phi);
+  cmd.wheels = robot::wheel_speeds(sh.speed, cmd.heading_error, wheels_);  // Algorithm 3
+  settle(cmd);
   return cmd;
 }
 

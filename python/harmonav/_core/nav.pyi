@@ -1480,11 +1480,11 @@ class GuardParams:
     The guard stage: each commanded step checked against the map
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['enabled', 'margin', 'min_margin', 'unknown']
+    fields: typing.ClassVar[list] = ['enabled', 'margin', 'min_margin', 'unknown', 'fallback']
     enabled: bool
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, enabled: bool = True, margin: float = 0.05, min_margin: float = 0.01, unknown: bool = True) -> None:
+    def __init__(self, *, enabled: bool = True, margin: float = 0.05, min_margin: float = 0.01, unknown: bool = True, fallback: bool = True) -> None:
         """
         Keyword-only; every field defaults to the C++ default (shown).
         
@@ -1493,6 +1493,7 @@ class GuardParams:
             margin: kept beyond the robot radius [m]
             min_margin: the least margin, in a passage that needs less [m]
             unknown: refuse steps onto floor never seen
+            fallback: replace a refused step by the plain path-following step when that one is allowed
         """
     def __repr__(self) -> str:
         ...
@@ -1504,6 +1505,14 @@ class GuardParams:
         """
         Raises ConfigError naming a bad field.
         """
+    @property
+    def fallback(self) -> bool:
+        """
+        replace a refused step by the plain path-following step when that one is allowed
+        """
+    @fallback.setter
+    def fallback(self, arg0: bool) -> None:
+        ...
     @property
     def margin(self) -> float:
         """
@@ -1910,6 +1919,9 @@ class NavResult:
         """
         time spent giving way to moving obstacles [s]
         """
+    @property
+    def guard_fallbacks(self) -> int:
+        ...
     @property
     def guard_stops(self) -> int:
         ...

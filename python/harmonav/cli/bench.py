@@ -151,6 +151,7 @@ def result_row(name: str, r) -> dict:
         "looks": r.looks,
         "turn_time_s": round(r.turn_time, 2),
         "guard_stops": r.guard_stops,
+        "guard_fallbacks": r.guard_fallbacks,
         "collision_moving": int(r.collision_moving) if r.outcome.name == "collision" else "",
         "collision_in_view": int(r.collision_in_view) if r.outcome.name == "collision" else "",
         "message": r.message,

@@ -7,6 +7,9 @@
 // moves away from it) or onto floor the camera has never seen. With the moving obstacles
 // tracked (movers.hpp), a step is also refused when it would bring the footprint nearer than
 // the margin to a mover's predicted feet, over the step's time, and nearer than standing still.
+// A refused step is replaced, where allowed, by the step that follows the planned path without
+// a controller (GuardParams::fallback), so that a poor pair still gets through where its own
+// steps would touch an obstacle.
 #pragma once
 
 #include <string>
@@ -23,6 +26,10 @@ struct GuardParams {
   double margin{0.05};      //!< kept beyond the robot radius from mapped obstacles [m]
   double min_margin{0.01};  //!< the least margin, in a passage that needs less than `margin` [m]
   bool unknown{true};       //!< refuse steps onto floor never seen (nor stood on)
+  //! A refused step is replaced by the plain path-following step (toward the next reference
+  //! point, Tracker::fallback_step: no controller) when the guard allows that one; false: tracking
+  //! ends at the first refused step (the controllers' steps only).
+  bool fallback{true};
   void validate() const;    //!< throws ConfigError
 };
 

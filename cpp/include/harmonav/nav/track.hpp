@@ -68,6 +68,10 @@ class Tracker {
   //! `speed`: a factor of v_ref per path point (slower in narrow passages); empty: 1.
   long follow(const std::vector<Eigen::Vector2d>& path, double v_ref, const Eigen::Vector2d& goal,
               double goal_tolerance, const std::vector<double>& speed = {});
+  //! Step k's command without the controllers: V and phi toward the reference point of step k + 1
+  //! from the estimate (u = (r(t_k+1) - e) / dt on each axis), through eq. (24) and Algorithm 3,
+  //! as a step of `step` would drive it. Leaves the controllers alone. What the guard falls back on.
+  StepCommand fallback_step(long k, const sim::Pose& e) const noexcept;
   double tracked_length() const noexcept { return tracked_; }
   //! The planned path being followed (world frame).
   const std::vector<Eigen::Vector2d>& path() const noexcept { return path_; }
@@ -76,6 +80,7 @@ class Tracker {
   StepCommand step(long k, const sim::Pose& estimate) noexcept;
 
  private:
+  void settle(StepCommand& cmd) const noexcept;  // the step's body velocity, turn_time and v_after
   control::AdaptiveFuzzyController cx_, cy_;
   TrackParams params_;
   robot::WheelParams wheels_;

@@ -1,0 +1,69 @@
+"""Safety that does not depend on the controllers: a deliberately poor pair, whose x controller
+pulls the robot steadily to one side, never drives into a static obstacle with the guard on, while
+the same pair collides in most of the same runs with the guard off (so the pair is poor
+enough for the test to fail). At the paper's 1 s sampling and at 0.1 s."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from harmonav import control, nav, presets
+
+WORLDS = ("environment_1", "environment_2", "barn:200")
+
+
+def poor_pair(bias: float) -> control.ControllerPair:
+    """The preset pair without adaptation, the x controller's singletons shifted by `bias` [m/s]."""
+    y = presets.axis_controller(adaptation_gain=0.0)
+    x0 = presets.axis_controller(adaptation_gain=0.0)
+    x = x0.with_singletons(np.asarray(x0.fuzzy.singletons) + bias)
+    return control.ControllerPair(x=x, y=y)
+
+
+def world(name: str) -> nav.World:
+    return nav.barn_world(int(name[5:])) if name.startswith("barn:") else nav.example_world(name)
+
+
+def run(pair, name: str, dt: float, guard: bool) -> nav.NavResult:
+    cfg = nav.default_config(robot_width=0.4, controllers=pair)
+    cfg.loop.dt = dt
+    cfg.guard.enabled = guard
+    return nav.Navigator(world(name), pair, nav.default_camera(), cfg).run()
+
+
+@pytest.mark.parametrize("bias", [0.1, -0.25])
+def test_a_deliberately_poor_pair_never_collides_with_the_guard_on(bias):
+    pair = poor_pair(bias)
+    guarded, unguarded = [], []
+    for name in WORLDS:
+        for dt in (0.1, 1.0):
+            g = run(pair, name, dt, guard=True)
+            # Environment II has a moving obstacle: what is asked here is never a static obstacle
+            # (the movers' own measure is `bench worlds --family movers`).
+            static = g.outcome == nav.Outcome.collision and not g.collision_moving
+            assert not static, (name, dt, g.message)
+            guarded.append(g)
+            unguarded.append(run(pair, name, dt, guard=False).outcome)
+    # Without the guard the same pair collides in most of these runs: it is poor, and the guard
+    # is what keeps it off the obstacles (refused steps, or steps replaced by path following).
+    assert sum(o == nav.Outcome.collision for o in unguarded) >= len(unguarded) // 2, unguarded
+    assert sum(g.guard_stops + g.guard_fallbacks for g in guarded) > 0
+
+
+def test_the_guard_falls_back_on_path_following_where_the_pair_would_touch():
+    """With the fallback, refused steps are replaced by the controller-free path-following step:
+    at the paper's 1 s sampling the poor pair reaches the goal of a BARN world where, with the
+    fallback off, it stands refused until it stops."""
+    pair = poor_pair(0.1)
+    outcomes = {}
+    for fallback in (True, False):
+        cfg = nav.default_config(robot_width=0.4, controllers=pair)
+        cfg.loop.dt = 1.0
+        cfg.guard.fallback = fallback
+        r = nav.Navigator(world("barn:200"), pair, nav.default_camera(), cfg).run()
+        assert r.outcome != nav.Outcome.collision, (fallback, r.message)  # BARN: static obstacles only
+        assert (r.guard_fallbacks > 0) == fallback
+        outcomes[fallback] = r.outcome
+    assert outcomes[True] == nav.Outcome.reached_goal
+    assert outcomes[False] != nav.Outcome.reached_goal
