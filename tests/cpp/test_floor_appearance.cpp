@@ -178,7 +178,8 @@ cv::Mat synthetic(Rng& rng, int width, int height) {
   if (rng.uniform(0.0, 1.0) < 0.7) {  // blocks of few colours over the noise (edges, flat areas)
     for (int k = 0; k < 40; ++k) {
       const cv::Point a(static_cast<int>(rng.uniform(0.0, width)), static_cast<int>(rng.uniform(0.0, height)));
-      const cv::Point b = a + cv::Point(static_cast<int>(rng.uniform(2.0, 60.0)), static_cast<int>(rng.uniform(2.0, 60.0)));
+      const cv::Point b =
+          a + cv::Point(static_cast<int>(rng.uniform(2.0, 60.0)), static_cast<int>(rng.uniform(2.0, 60.0)));
       const double v = rng.uniform(0.0, 255.0);
       cv::rectangle(img, a, b, cv::Scalar(v, rng.uniform(0.0, 1.0) < 0.5 ? v : 255 - v, v), cv::FILLED);
     }
@@ -226,7 +227,8 @@ TEST(FloorAppearanceFast, TheReferenceImplementationsBinaryOnRenderedFrames) {
       cv::Mat binary;
       const int n = fast.learn_and_classify(frame, look > 0, binary);
       EXPECT_EQ(n, ref.learn(frame, look > 0)) << "world " << world << " look " << look;
-      expect_same_binary(binary, ref.classify(frame), "world " + std::to_string(world) + " look " + std::to_string(look));
+      expect_same_binary(binary, ref.classify(frame),
+                         "world " + std::to_string(world) + " look " + std::to_string(look));
       cv::Mat again;
       fast.classify(frame, again);
       expect_same_binary(again, binary, "classify after learn_and_classify");

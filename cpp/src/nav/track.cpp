@@ -177,7 +177,7 @@ StepCommand Tracker::fallback_step(long k, const sim::Pose& e) const noexcept {
   cmd.r_y = ry[0];
   cmd.u_x = (nx[0] - e.x) / dt_;
   cmd.u_y = (ny[0] - e.y) / dt_;
-  if (!std::isfinite(cmd.u_x) || !std::isfinite(cmd.u_y)) return cmd;  // stopped
+  if (!std::isfinite(cmd.u_x) || !std::isfinite(cmd.u_y)) return cmd;     // stopped
   const robot::SpeedHeading sh = robot::speed_heading(cmd.u_x, cmd.u_y);  // eq. (24)
   cmd.speed = sh.speed;
   cmd.heading_error = robot::wrap_angle(sh.heading - e.phi);

@@ -212,7 +212,8 @@ void binary_median(const cv::Mat& in, cv::Mat& out, int k) {
       add_row(y + r, 1);
       add_row(y - r - 1, -1);
     }
-    for (int x = 0; x < w + 2 * r; ++x) ext[static_cast<std::size_t>(x)] = col[static_cast<std::size_t>(std::clamp(x - r, 0, w - 1))];
+    for (int x = 0; x < w + 2 * r; ++x)
+      ext[static_cast<std::size_t>(x)] = col[static_cast<std::size_t>(std::clamp(x - r, 0, w - 1))];
     std::uint8_t* o = out.ptr<std::uint8_t>(y);
     int s = 0;
     for (int x = 0; x < k; ++x) s += ext[static_cast<std::size_t>(x)];

@@ -30,7 +30,7 @@ struct GuardParams {
   //! point, Tracker::fallback_step: no controller) when the guard allows that one; false: tracking
   //! ends at the first refused step (the controllers' steps only).
   bool fallback{true};
-  void validate() const;    //!< throws ConfigError
+  void validate() const;  //!< throws ConfigError
 };
 
 //! What the guard found.

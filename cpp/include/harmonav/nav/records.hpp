@@ -86,7 +86,7 @@ struct NavResult {
   bool collision_moving{false};
   bool collision_in_view{false};
   double collision_robot_speed{0.0};
-  int guard_stops{0};                                    //!< tracking ended by the guard
+  int guard_stops{0};      //!< tracking ended by the guard
   int guard_fallbacks{0};  //!< refused steps replaced by the path-following step (GuardParams::fallback)
   vision::FreeSide free_side{vision::FreeSide::bright};  //!< the side the pipeline took as free floor
   int tracking_aborts{0};                                //!< tracking ended by max_tracking_error

@@ -88,7 +88,7 @@ class FloorAppearance {
   }
   void smooth();
   FloorAppearanceParams params_;
-  std::vector<double> hist_, smooth_;  // learned counts; their neighbourhood sums, as shares
+  std::vector<double> hist_, smooth_;         // learned counts; their neighbourhood sums, as shares
   std::vector<std::uint8_t> floor_bin_;       // per bin: 255 when its share reaches min_share
   std::vector<std::uint8_t> brightness_bin_;  // per R + G + B: the brightness bin
   std::vector<std::uint32_t> reciprocal_;     // per R + G + B: floor(2^32 / sum) + 1 (0 for 0)
