@@ -324,6 +324,8 @@ void bind_nav(py::module_& m) {
       .field("unknown", &GuardParams::unknown, "refuse steps onto floor never seen")
       .field("fallback", &GuardParams::fallback,
              "replace a refused step by the plain path-following step when that one is allowed")
+      .field("back_off", &GuardParams::back_off,
+             "how far a robot within the margin backs away when its first step is refused [m]; 0: off")
       .done();
   ParamsBinder<MoverParams>(m, "MoverParams",
                             "Moving obstacles: estimated between looks from the map against the view, given way to")

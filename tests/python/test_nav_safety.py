@@ -67,3 +67,21 @@ def test_the_guard_falls_back_on_path_following_where_the_pair_would_touch():
         outcomes[fallback] = r.outcome
     assert outcomes[True] == nav.Outcome.reached_goal
     assert outcomes[False] != nav.Outcome.reached_goal
+
+
+def test_a_robot_the_guard_holds_at_a_door_jamb_backs_off_and_gets_through():
+    """Just past a door, within the guard's margin of its jamb, every step toward the path came
+    nearer the jamb and was refused: the robot turned to look, turned back, and stopped as a
+    livelock. Backing away from the jamb first (guard.back_off) gets it through."""
+    from harmonav.nav import families
+
+    w = families.generate_world("doors", 777001, 1, robot_width=0.43).world
+    outcomes = {}
+    for back_off in (0.06, 0.0):
+        cfg = nav.default_config(robot_width=0.43)
+        cfg.guard.back_off = back_off
+        r = nav.Navigator(w, nav.default_controllers(), nav.default_camera(), cfg).run()
+        assert r.outcome != nav.Outcome.collision, (back_off, r.message)
+        outcomes[back_off] = (r.outcome, r.message)
+    assert outcomes[0.06][0] == nav.Outcome.reached_goal, outcomes
+    assert outcomes[0.0][0] == nav.Outcome.no_path and "livelock" in outcomes[0.0][1], outcomes

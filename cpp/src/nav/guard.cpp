@@ -14,6 +14,7 @@ constexpr int kRim = 24;  // points on the footprint's rim checked for unseen fl
 }  // namespace
 
 void GuardParams::validate() const {
+  require_in_range(back_off, 0.0, 0.5, "back_off");
   require_non_negative(margin, "margin");
   require_non_negative(min_margin, "min_margin");
   require(min_margin <= margin, "min_margin",

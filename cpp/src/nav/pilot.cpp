@@ -287,7 +287,11 @@ class Run {
           no_path_since_ = platform_.time();
           scan_sign_ = goal_bearing(est) >= 0 ? 1.0 : -1.0;
         }
-        spin(scan_sign_ * C_.plan.scan_turn);
+        // Within the guard's margin of an obstacle, every step toward the path may come nearer:
+        // back away from it first and look again from there; else turn and look elsewhere.
+        const bool close = map_.clearance(here) < L_.robot_radius + C_.guard.margin;
+        if (!(close && C_.guard.back_off > 0.0 && back_off(est, C_.guard.back_off) > 0.0) && !done_)
+          spin(scan_sign_ * C_.plan.scan_turn);
       }
       if (!done_) check_livelock(est, end, aim);
     }
@@ -536,6 +540,28 @@ class Run {
   double step_aside(Yield y, const sim::Pose& start) {
     const double v = (y == Yield::forward ? 1.0 : -1.0) * aside_speed();
     const long steps = std::max(1L, std::lround(C_.movers.look_interval / L_.dt));
+    return static_cast<double>(drive_straight(v, steps, start)) * L_.dt;
+  }
+
+  // Backs away from the obstacle the guard keeps the robot from, straight forward or back
+  // (whichever raises the clearance), about `distance` [m], every step guarded; returns the
+  // distance driven [m]. 0 when the clearance rises sideways only (a straight move does not help).
+  double back_off(const sim::Pose& start, double distance) {
+    const Eigen::Vector2d here(start.x, start.y);
+    const double h = 0.02;
+    const Eigen::Vector2d dx(h, 0.0), dy(0.0, h);
+    const Eigen::Vector2d grad((map_.clearance(here + dx) - map_.clearance(here - dx)) / (2 * h),
+                               (map_.clearance(here + dy) - map_.clearance(here - dy)) / (2 * h));
+    const double along = grad.dot(Eigen::Vector2d(std::cos(start.phi), std::sin(start.phi)));
+    if (!(grad.norm() > 0.2) || std::abs(along) < 0.3 * grad.norm()) return 0.0;
+    const double speed = std::min(aside_speed(), distance / L_.dt);
+    const long steps = std::max(1L, std::lround(distance / (speed * L_.dt)));
+    return static_cast<double>(drive_straight(along > 0 ? speed : -speed, steps, start)) * speed * L_.dt;
+  }
+
+  // Drives straight at v [m/s] (negative: back) for up to `steps` steps, every step guarded (the
+  // map and the movers); returns the steps driven.
+  long drive_straight(double v, long steps, const sim::Pose& start) {
     long k = 0;
     for (; k < steps && !done_; ++k) {
       const sim::Pose e = k == 0 ? start : estimate();
@@ -561,7 +587,7 @@ class Run {
       res_.steps.push_back(rec);
       if (!go) break;
     }
-    return static_cast<double>(k) * L_.dt;
+    return k;
   }
 
   // The same plan again and again without getting anywhere: block where the robot keeps trying to

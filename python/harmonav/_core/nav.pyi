@@ -1480,11 +1480,11 @@ class GuardParams:
     The guard stage: each commanded step checked against the map
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['enabled', 'margin', 'min_margin', 'unknown', 'fallback']
+    fields: typing.ClassVar[list] = ['enabled', 'margin', 'min_margin', 'unknown', 'fallback', 'back_off']
     enabled: bool
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, enabled: bool = True, margin: float = 0.05, min_margin: float = 0.01, unknown: bool = True, fallback: bool = True) -> None:
+    def __init__(self, *, enabled: bool = True, margin: float = 0.05, min_margin: float = 0.01, unknown: bool = True, fallback: bool = True, back_off: float = 0.06) -> None:
         """
         Keyword-only; every field defaults to the C++ default (shown).
         
@@ -1494,6 +1494,7 @@ class GuardParams:
             min_margin: the least margin, in a passage that needs less [m]
             unknown: refuse steps onto floor never seen
             fallback: replace a refused step by the plain path-following step when that one is allowed
+            back_off: how far a robot within the margin backs away when its first step is refused [m]; 0: off
         """
     def __repr__(self) -> str:
         ...
@@ -1505,6 +1506,14 @@ class GuardParams:
         """
         Raises ConfigError naming a bad field.
         """
+    @property
+    def back_off(self) -> float:
+        """
+        how far a robot within the margin backs away when its first step is refused [m]; 0: off
+        """
+    @back_off.setter
+    def back_off(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
     @property
     def fallback(self) -> bool:
         """

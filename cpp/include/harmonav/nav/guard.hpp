@@ -30,6 +30,10 @@ struct GuardParams {
   //! point, Tracker::fallback_step: no controller) when the guard allows that one; false: tracking
   //! ends at the first refused step (the controllers' steps only).
   bool fallback{true};
+  //! When the guard refuses the first step of a look and the robot stands within `margin` of an
+  //! obstacle, it backs away from it this far [m] (straight, forward or back, guarded) before it
+  //! turns to look elsewhere; 0: it turns at once.
+  double back_off{0.06};
   void validate() const;  //!< throws ConfigError
 };
 
