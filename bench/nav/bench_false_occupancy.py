@@ -1,7 +1,7 @@
 """False occupancy of the floor map: occupied cells that no obstacle stands near.
 
 Usage: python bench/nav/bench_false_occupancy.py [--count 70] [--seed 5150] [--jobs 2]
-       [--floor-model both] [--threshold 0.1] [--examples]
+       [--floor-model both] [--threshold 0.1] [--examples] [--feedback odometry|true_pose]
 
 The world set: ``--count`` worlds generated with ``--seed`` from the seven families whose
 obstacles stand still (:mod:`harmonav.nav.families`: clutter, slalom, doors, u_turn,
@@ -54,6 +54,13 @@ def main() -> None:
     )
     ap.add_argument("--threshold", type=float, default=0.1, help="false beyond this from every obstacle [m]")
     ap.add_argument("--examples", action="store_true", help="also environment_1 and environment_2")
+    ap.add_argument(
+        "--feedback",
+        choices=("odometry", "true_pose"),
+        default="odometry",
+        help="the pose the map is built in: the odometry's (the loop's default; its drift counts "
+        "as false occupancy too) or the true one (the camera reading alone)",
+    )
     args = ap.parse_args()
 
     worlds = [fw.world for fw in generate_worlds(args.count, args.seed, STATIC_FAMILIES)]
@@ -63,6 +70,7 @@ def main() -> None:
     controllers = nav.default_controllers()
     cfg = nav.default_config(robot_width=nav.BARN_ROBOT_WIDTH)
     cfg.loop.keep_map = True
+    cfg.loop.feedback = nav.Feedback.__members__[args.feedback]
     if args.floor_model:
         look = cfg.look
         look.floor_model = nav.FloorModel.__members__[args.floor_model]
@@ -83,7 +91,8 @@ def main() -> None:
         groups.setdefault(fam, []).append((r, counts))
     print(
         f"False occupancy (cells > {args.threshold:g} m from every obstacle, of all occupied cells): "
-        f"{len(worlds)} worlds, seed {args.seed}, floor model {cfg.look.floor_model.name}; "
+        f"{len(worlds)} worlds, seed {args.seed}, floor model {cfg.look.floor_model.name}, "
+        f"map built on the {args.feedback.replace('_', ' ')}; "
         f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores, {args.jobs} threads, "
         f"{wall:.1f} s\n"
     )
