@@ -50,7 +50,7 @@ struct Options {
   std::string port, source, controllers, goal;
   std::string camera, robot, planner, turns, first_step_rate, look_around, summary, mcap;
   std::string log{"navigate_cycles.csv"};
-  std::string on_base_reset{"stop"};
+  std::string on_base_reset{nav::to_string(nav::BaseResetPolicy::stop)};
   double dt{0.0}, speed{0.0}, fraction{0.0}, time_limit{0.0}, goal_tolerance{0.2};
   int width{0}, height{0};
   bool quiet{false};
@@ -190,6 +190,7 @@ int main(int argc, char** argv) {
   nav::RobotSetup setup;
   nav::NavConfig config;
   nav::Mission mission;
+  nav::BaseResetPolicy on_base_reset = nav::BaseResetPolicy::stop;
   try {
     pair = std::make_unique<control::ControllerPair>(control::load_controller_pair(o.controllers));
     camera = o.given("--camera") ? std::shared_ptr<const vision::CameraModel>(vision::load_camera(o.camera))
@@ -216,8 +217,7 @@ int main(int argc, char** argv) {
         throw ConfigError("--look-around", "expected on or off, got '" + o.look_around + "'");
       config.plan.look_around = o.look_around == "on";
     }
-    if (o.on_base_reset != "stop" && o.on_base_reset != "reinit")
-      throw ConfigError("--on-base-reset", "expected stop or reinit, got '" + o.on_base_reset + "'");
+    on_base_reset = nav::base_reset_policy_from_string(o.on_base_reset, "--on-base-reset");
     // the wheels' limits win over the pair's metadata and the command line
     for (const std::string& w : setup.cap_speeds(config)) std::fprintf(stderr, "harmonav-navigate: %s\n", w.c_str());
     config.loop.feedback = nav::Feedback::odometry;            // the real robot knows its pose from its encoders only
@@ -276,9 +276,7 @@ int main(int argc, char** argv) {
   try {
     nav::FrameSource frames(o.source, o.width, o.height);
     robot::SerialLink link(o.port, setup.link);
-    nav::RobotPlatform platform(
-        link, frames, setup, &g_stop, log,
-        o.on_base_reset == "reinit" ? nav::BaseResetPolicy::reinit : nav::BaseResetPolicy::stop);
+    nav::RobotPlatform platform(link, frames, setup, &g_stop, log, on_base_reset);
     platform.start();
     const nav::Pilot pilot(*pair, camera, config);
     v_ref = pilot.reference_speed();
@@ -321,7 +319,7 @@ int main(int argc, char** argv) {
                                   {"look_around", config.plan.look_around},
                                   {"goal", {mission.goal.x(), mission.goal.y()}},
                                   {"goal_tolerance", mission.goal_tolerance},
-                                  {"on_base_reset", o.on_base_reset},
+                                  {"on_base_reset", nav::to_string(on_base_reset)},
                                   {"camera", o.camera},
                                   {"camera_size", {o.width, o.height}},
                                   {"robot", o.robot},
@@ -348,5 +346,5 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "harmonav-navigate: %s\n", e.what());
     }
   }
-  return exit_status(result.outcome, base_resets > 0 && o.on_base_reset == "stop");
+  return exit_status(result.outcome, base_resets > 0 && on_base_reset == nav::BaseResetPolicy::stop);
 }

@@ -265,3 +265,57 @@ TEST(Names, TheNavigationEnumerationsRoundTripAndNameTheirField) {
   EXPECT_EQ(refused(planner_kind_from_string, "rrt"), "planner: unknown planner 'rrt' (expected image or floor_map)");
   EXPECT_EQ(refused(turn_mode_from_string, "spin"), "turns: unknown turn mode 'spin' (expected settle or held)");
 }
+
+TEST(Names, TheWorldAndRobotEnumerationsRoundTripAndNameTheirField) {
+  using namespace harmonav;
+  using namespace harmonav::nav;
+  for (Shape s : {Shape::cylinder, Shape::box}) EXPECT_EQ(shape_from_string(to_string(s)), s);
+  for (MotionKind k : {MotionKind::none, MotionKind::line, MotionKind::circle})
+    EXPECT_EQ(motion_kind_from_string(to_string(k)), k);
+  for (BaseResetPolicy p : {BaseResetPolicy::stop, BaseResetPolicy::reinit})
+    EXPECT_EQ(base_reset_policy_from_string(to_string(p)), p);
+  EXPECT_EQ(to_string(Shape::box), "box");
+  EXPECT_EQ(to_string(MotionKind::circle), "circle");
+  EXPECT_EQ(to_string(BaseResetPolicy::reinit), "reinit");
+  const auto refused = [](auto parse) {
+    try {
+      parse();
+    } catch (const ConfigError& e) {
+      return e.field() + ": " + e.message();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(refused([] { shape_from_string("cone"); }), "shape: unknown shape 'cone' (expected cylinder or box)");
+  EXPECT_EQ(refused([] { motion_kind_from_string("zigzag"); }),
+            "kind: unknown motion kind 'zigzag' (expected none, line or circle)");
+  EXPECT_EQ(refused([] { base_reset_policy_from_string("ignore", "--on-base-reset"); }),
+            "--on-base-reset: unknown base reset policy 'ignore' (expected stop or reinit)");
+  // in a world file: the same message, the field's path and the file
+  const std::string h = R"({"format": "harmonav.world", "version": 1, "start": [0, 0], "goal": [1, 1], )";
+  const auto shape = error_of([&] {
+    world_from_json(h + R"("obstacles": [{"position": [1, 2], "radius": 0.1}, {"shape": "cone", "position": [0, 2]}]})",
+                    "w.json");
+  });
+  EXPECT_EQ(shape.field(), "obstacles[1].shape");
+  EXPECT_EQ(shape.source(), "w.json");
+  EXPECT_EQ(shape.message(), "unknown shape 'cone' (expected cylinder or box)");
+  const auto kind = error_of([&] {
+    world_from_json(h + R"("obstacles": [{"position": [1, 2], "radius": 0.1, "motion": {"kind": "zigzag"}}]})");
+  });
+  EXPECT_EQ(kind.field(), "obstacles[0].motion.kind");
+  EXPECT_EQ(kind.message(), "unknown motion kind 'zigzag' (expected none, line or circle)");
+  // and a world file names them as they are read
+  World w;
+  Obstacle box;
+  box.shape = Shape::box;
+  box.motion.kind = MotionKind::circle;
+  box.motion.centre = {1.0, 1.0};
+  box.motion.speed = 0.2;
+  w.obstacles = {box, Obstacle{}};
+  const World back = world_from_json(world_to_json(w));
+  ASSERT_EQ(back.obstacles.size(), 2u);
+  EXPECT_EQ(back.obstacles[0].shape, Shape::box);
+  EXPECT_EQ(back.obstacles[0].motion.kind, MotionKind::circle);
+  EXPECT_EQ(back.obstacles[1].shape, Shape::cylinder);
+  EXPECT_EQ(back.obstacles[1].motion.kind, MotionKind::none);
+}

@@ -11,11 +11,22 @@
 #include "harmonav/error.hpp"
 #include "harmonav/io.hpp"
 #include "harmonav/json.hpp"
+#include "harmonav/names.hpp"
 
 namespace harmonav::nav {
 
 using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
+
+namespace {
+constexpr NameTable<BaseResetPolicy, 2> kBaseResetPolicyNames{
+    {{{BaseResetPolicy::stop, "stop"}, {BaseResetPolicy::reinit, "reinit"}}}};
+}  // namespace
+
+std::string to_string(BaseResetPolicy p) { return kBaseResetPolicyNames.name(p); }
+BaseResetPolicy base_reset_policy_from_string(const std::string& name, const std::string& field) {
+  return kBaseResetPolicyNames.parse(name, field, "base reset policy");
+}
 
 // ------------------------------------------------------------------ frames
 

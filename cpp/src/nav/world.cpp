@@ -11,6 +11,7 @@
 #include "harmonav/error.hpp"
 #include "harmonav/io.hpp"
 #include "harmonav/json.hpp"
+#include "harmonav/names.hpp"
 
 namespace harmonav::nav {
 
@@ -21,7 +22,18 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 const Colour kPalette[] = {{40, 40, 160}, {150, 60, 30}, {40, 110, 40}, {30, 60, 110}, {110, 40, 110}, {60, 60, 60}};
+
+constexpr NameTable<Shape, 2> kShapeNames{{{{Shape::cylinder, "cylinder"}, {Shape::box, "box"}}}};
+constexpr NameTable<MotionKind, 3> kMotionKindNames{
+    {{{MotionKind::none, "none"}, {MotionKind::line, "line"}, {MotionKind::circle, "circle"}}}};
 }  // namespace
+
+std::string to_string(Shape s) { return kShapeNames.name(s); }
+Shape shape_from_string(const std::string& name) { return kShapeNames.parse(name, "shape", "shape"); }
+std::string to_string(MotionKind k) { return kMotionKindNames.name(k); }
+MotionKind motion_kind_from_string(const std::string& name) {
+  return kMotionKindNames.parse(name, "kind", "motion kind");
+}
 
 Eigen::Vector2d Obstacle::position_at(double t) const noexcept {
   switch (motion.kind) {
@@ -171,13 +183,7 @@ Obstacle read_obstacle(const Array& list, std::size_t index) {
   }
   const Object j = list.object(index);
   j.only({"shape", "position", "radius", "size", "yaw", "height", "colour", "stripes", "motion"});
-  const std::string shape = j.text("shape", "cylinder");
-  if (shape == "cylinder")
-    o.shape = Shape::cylinder;
-  else if (shape == "box")
-    o.shape = Shape::box;
-  else
-    j.fail("shape", "expected cylinder or box, got " + json::preview(json::Value(shape)));
+  o.shape = json::within(j.path(), [&] { return shape_from_string(j.text("shape", to_string(o.shape))); });
   o.position = point(j.array("position"));
   if (o.shape == Shape::cylinder) {
     o.radius = j.number("radius");
@@ -191,15 +197,8 @@ Obstacle read_obstacle(const Array& list, std::size_t index) {
   if (j.has("motion")) {
     const Object m = j.object("motion");
     m.only({"kind", "to", "centre", "speed", "clockwise"});
-    const std::string kind = m.text("kind", "none");
-    if (kind == "none")
-      o.motion.kind = MotionKind::none;
-    else if (kind == "line")
-      o.motion.kind = MotionKind::line;
-    else if (kind == "circle")
-      o.motion.kind = MotionKind::circle;
-    else
-      m.fail("kind", "expected none, line or circle, got " + json::preview(json::Value(kind)));
+    o.motion.kind =
+        json::within(m.path(), [&] { return motion_kind_from_string(m.text("kind", to_string(o.motion.kind))); });
     o.motion.speed = m.number("speed", o.motion.speed);
     if (o.motion.kind == MotionKind::line) o.motion.to = point(m.array("to"));
     if (o.motion.kind == MotionKind::circle) o.motion.centre = point(m.array("centre"));
@@ -318,7 +317,7 @@ std::string world_to_json(const World& w, int indent) {
   auto colour = [](const Colour& c) { return Json::array({c[0], c[1], c[2]}); };
   Json obs = Json::array();
   for (const auto& o : w.obstacles) {
-    Json jo = {{"shape", o.shape == Shape::cylinder ? "cylinder" : "box"},
+    Json jo = {{"shape", to_string(o.shape)},
                {"position", {o.position.x(), o.position.y()}},
                {"height", o.height},
                {"colour", colour(o.colour)},
@@ -330,7 +329,7 @@ std::string world_to_json(const World& w, int indent) {
       jo["yaw"] = o.yaw;
     }
     if (o.motion.kind != MotionKind::none) {
-      Json m = {{"kind", o.motion.kind == MotionKind::line ? "line" : "circle"}, {"speed", o.motion.speed}};
+      Json m = {{"kind", to_string(o.motion.kind)}, {"speed", o.motion.speed}};
       if (o.motion.kind == MotionKind::line) m["to"] = {o.motion.to.x(), o.motion.to.y()};
       if (o.motion.kind == MotionKind::circle) {
         m["centre"] = {o.motion.centre.x(), o.motion.centre.y()};

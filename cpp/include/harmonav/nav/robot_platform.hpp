@@ -63,6 +63,9 @@ enum class BaseResetPolicy {
   reinit,  //!< set the base up again (timeout, encoders, servo power) and go on from the odometry pose;
            //!< the step of the reset moves the odometry by nothing (its counts are lost with the reset)
 };
+std::string to_string(BaseResetPolicy p);
+//! "stop" or "reinit"; throws ConfigError naming `field` (the command line names its option).
+BaseResetPolicy base_reset_policy_from_string(const std::string& name, const std::string& field = "on_base_reset");
 
 //! The real robot. Every drive step sends SET_SPEED, waits for the sampling
 //! instant, and reads the encoders; every look stops the wheels, lets the robot

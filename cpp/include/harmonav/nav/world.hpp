@@ -19,6 +19,12 @@ using Colour = std::array<std::uint8_t, 3>;
 enum class Shape { cylinder, box };
 enum class MotionKind { none, line, circle };
 
+//! The names of world files ("cylinder", "line", ...); the readers throw ConfigError naming the field.
+std::string to_string(Shape s);
+Shape shape_from_string(const std::string& name);
+std::string to_string(MotionKind k);
+MotionKind motion_kind_from_string(const std::string& name);
+
 //! How an obstacle moves; its position at t = 0 is the obstacle's `position`.
 struct Motion {
   MotionKind kind{MotionKind::none};
