@@ -12,6 +12,7 @@
 #include "harmonav/nav/movers.hpp"
 #include "harmonav/nav/navigator.hpp"
 #include "harmonav/nav/track.hpp"
+#include "nav_support.hpp"
 
 using namespace harmonav;
 using namespace harmonav::nav;
@@ -133,10 +134,7 @@ TEST(MoverWatch, TheGuardKeepsStepsOffAMoversPredictedPlace) {
   ASSERT_EQ(watch.tracks().size(), 1u);  // its front 0.9 m ahead at t = 1, 0.3 m at t = 3
   Guard guard(GuardParams{}, 0.2);
   const double dt = 0.1;
-  StepCommand fwd;
-  fwd.wheels = {0.15, 0.15, robot::WheelAction::straight};
-  fwd.body = {0.15, 0.0};
-  fwd.turn_time = dt;
+  const StepCommand fwd = nav_test::straight_step(0.15, dt);
   const sim::Pose here{0.0, 0.0, kPi / 2};
   EXPECT_TRUE(guard.check(map, here, fwd, dt, -1.0, &watch, 1.0).allowed);    // 0.9 m ahead: room still
   const GuardVerdict g = guard.check(map, here, fwd, dt, -1.0, &watch, 3.0);  // 0.3 m: not toward it
@@ -144,9 +142,7 @@ TEST(MoverWatch, TheGuardKeepsStepsOffAMoversPredictedPlace) {
   EXPECT_TRUE(g.mover);
   EXPECT_FALSE(g.unknown);
   EXPECT_TRUE(guard.check(map, here, fwd, dt).allowed);  // the map alone shows nothing there
-  StepCommand back = fwd;
-  back.wheels = {-0.15, -0.15, robot::WheelAction::straight};
-  back.body = {-0.15, 0.0};
+  const StepCommand back = nav_test::straight_step(-0.15, dt);
   EXPECT_TRUE(guard.check(map, here, back, dt, -1.0, &watch, 3.0).allowed);  // away from it
 }
 

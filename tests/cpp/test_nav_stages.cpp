@@ -13,43 +13,15 @@
 #include "harmonav/nav/plan.hpp"
 #include "harmonav/nav/render.hpp"
 #include "harmonav/nav/track.hpp"
+#include "nav_support.hpp"
 
 using namespace harmonav;
 using namespace harmonav::nav;
+using nav_test::StillPlatform;
+using nav_test::straight_step;
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-
-//! A platform that only shows one rendered world and never moves.
-class StillPlatform final : public Platform {
- public:
-  StillPlatform(World w, std::shared_ptr<const vision::CameraModel> cam, sim::Pose pose)
-      : world_(std::move(w)), renderer_(std::move(cam)), pose_(pose) {}
-  bool capture(cv::Mat& frame, std::string& error, Outcome& outcome) override {
-    if (!frame_override_.empty()) {
-      frame = frame_override_;
-      return true;
-    }
-    if (renderer_.render(world_, pose_, t_, frame)) return true;
-    error = "no frame";
-    outcome = Outcome::error;
-    return false;
-  }
-  DriveResult drive(const robot::WheelSpeeds&, double dt, StepRecord&) override {
-    t_ += dt;
-    return {};
-  }
-  double time() const override { return t_; }
-  void wait(double s) override { t_ += s; }
-  std::optional<sim::Pose> true_pose() const override { return pose_; }
-  cv::Mat frame_override_;
-
- private:
-  World world_;
-  Renderer renderer_;
-  sim::Pose pose_;
-  double t_{0.0};
-};
 
 //! Algorithm 2's image of the rendered view from `pose`.
 cv::Mat binary_view(const World& w, const sim::Pose& pose, const std::shared_ptr<const vision::CameraModel>& cam) {
@@ -214,19 +186,15 @@ TEST(GuardStage, RefusesAStepOntoAMappedObstacleAndAllowsMovingAway) {
   ASSERT_TRUE(map.integrate(binary_view(w, w.start, cam), w.start));
   Guard guard(GuardParams{}, 0.2);
   const double dt = 0.1;
-  StepCommand fwd;
-  fwd.wheels = {0.5, 0.5, robot::WheelAction::straight};
-  fwd.body = {0.5, 0.0};
-  fwd.turn_time = dt;
+  const StepCommand fwd = straight_step(0.5, dt);
   const sim::Pose near{0.0, 0.47, kPi / 2};                      // 0.23 m from the cylinder's front
   EXPECT_TRUE(guard.allows(map, {0.0, 0.0, kPi / 2}, fwd, dt));  // far enough still
   EXPECT_FALSE(guard.allows(map, near, fwd, dt));                // into it
-  StepCommand back = fwd;
-  back.body = {-0.5, 0.0};
+  StepCommand back = straight_step(-0.5, dt);
   EXPECT_TRUE(guard.allows(map, near, back, dt));  // away from it
   // Already within the margin (it got there): a step that does not come nearer may go.
   const sim::Pose inside{0.0, 0.53, kPi / 2};
-  back.body = {-0.1, 0.0};
+  back = straight_step(-0.1, dt);
   EXPECT_TRUE(guard.allows(map, inside, back, dt));
   EXPECT_FALSE(guard.allows(map, inside, fwd, dt));
   // A settled turn: the turn, then straight for the rest of the step toward the obstacle.
