@@ -2,15 +2,20 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <regex>
+#include <string>
 
 #include "harmonav/error.hpp"
 #include "harmonav/nav/defaults.hpp"
 #include "harmonav/nav/floor_map.hpp"
 #include "harmonav/nav/navigator.hpp"
+#include "harmonav/nav/pilot.hpp"
 #include "harmonav/nav/plan.hpp"
 #include "harmonav/nav/render.hpp"
+#include "harmonav/nav/simulated_platform.hpp"
 #include "harmonav/nav/world.hpp"
 #include "harmonav/vision/pipeline.hpp"
+#include "nav_support.hpp"
 
 using namespace harmonav;
 using namespace harmonav::nav;
@@ -180,6 +185,39 @@ TEST(Navigator, ABlockedWorldEndsInASafeStop) {
   const NavResult r = Navigator(w, default_controller_pair(), default_camera(), cfg).run();
   EXPECT_EQ(r.outcome, Outcome::no_path) << r.message;
   EXPECT_GT(r.min_clearance, 0.0);
+}
+
+TEST(Navigator, TheSamePlanOverAndOverFromOnePlaceEndsInTheLivelockStop) {
+  // The wheels turn and the robot stays where it stands (stuck on the spot): every look sees the
+  // same floor and plans the same way from the same place, the guard allowing each step.
+  const World w = open_world();
+  NavConfig cfg = default_config(0.4);
+  cfg.loop.time_limit = 1000.0;  // no other limit ends the run first
+  const Pilot pilot(default_controller_pair(), default_camera(), cfg);
+  auto run = [&](const Pilot& p) {
+    nav_test::StillPlatform stuck(w, default_camera(), w.start);
+    return p.run(stuck, world_mission(w));
+  };
+  const NavResult r = run(pilot);
+  EXPECT_EQ(to_string(r.outcome), "no_path") << r.message;
+  EXPECT_EQ(r.livelocks, 3);
+  EXPECT_GE(r.looks, 3 * cfg.loop.livelock_looks);
+  // where the robot stood (its odometry: within a pulse of the start) and where it kept trying to go
+  const std::regex said(
+      R"(livelock: 12 looks in a row within 0\.15 m of \((\S+), (\S+)\) three times; the way is blocked near )"
+      R"(\((\S+), (\S+)\)( \(.*\))?: safe stop)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_match(r.message, m, said)) << r.message;
+  const Eigen::Vector2d stood(std::stod(m[1]), std::stod(m[2])), blocked(std::stod(m[3]), std::stod(m[4]));
+  EXPECT_LT(stood.norm(), 0.05) << r.message;
+  EXPECT_GE((blocked - stood).norm(), cfg.loop.robot_radius + cfg.guard.margin) << r.message;
+  // Without the livelock check the same run goes on until the time limit.
+  NavConfig off = cfg;
+  off.loop.livelock_looks = 0;
+  off.loop.time_limit = r.time + 30.0;
+  const NavResult endless = run(Pilot(default_controller_pair(), default_camera(), off));
+  EXPECT_EQ(endless.livelocks, 0);
+  EXPECT_EQ(to_string(endless.outcome), "timeout") << endless.message;
 }
 
 TEST(Navigator, RefusesAStartInsideAnObstacle) {
