@@ -4,6 +4,7 @@
 #include "harmonav/control/controller_io.hpp"
 #include "harmonav/error.hpp"
 #include "harmonav/json.hpp"
+#include "params.hpp"
 
 namespace harmonav::python {
 
@@ -23,38 +24,19 @@ std::string repr_matrix(const Eigen::MatrixXd& M) {
   return out + "]";
 }
 
-std::string repr(const InputSource& s) {
-  return repr_call("InputSource",
-                   {{"signal", "Signal." + to_string(s.signal)}, {"derivative", std::to_string(s.derivative)}});
-}
-
-std::string repr(const AdaptationParams& p) {
-  return repr_call("AdaptationParams", {{"enabled", p.enabled ? "True" : "False"},
-                                        {"gain", pyrepr_double(p.gain)},
-                                        {"mode", "AdaptationMode." + to_string(p.mode)},
-                                        {"theta_bound", pyrepr_double(p.theta_bound)}});
-}
-
-std::string repr(const SupervisoryParams& p) {
-  return repr_call("SupervisoryParams", {{"enabled", p.enabled ? "True" : "False"},
-                                         {"v_bar", pyrepr_double(p.v_bar)},
-                                         {"f_upper", pyrepr_double(p.f_upper)},
-                                         {"b_lower", pyrepr_double(p.b_lower)}});
-}
-
 std::string repr(const ErrorDynamics& d) {
   return repr_call("ErrorDynamics", {{"k", repr_vector(d.k())}, {"Q", repr_matrix(d.Q())}});
 }
 
 std::string repr(const AdaptiveFuzzyController& c) {
   std::string inputs = "[";
-  for (std::size_t i = 0; i < c.inputs().size(); ++i) inputs += (i ? ", " : "") + repr(c.inputs()[i]);
+  for (std::size_t i = 0; i < c.inputs().size(); ++i) inputs += (i ? ", " : "") + pyrepr(c.inputs()[i]);
   inputs += "]";
   return repr_call("AdaptiveFuzzyController", {{"fuzzy", python::repr(c.fuzzy())},
                                                {"error_dynamics", repr(c.error_dynamics())},
                                                {"inputs", inputs},
-                                               {"adaptation", repr(c.adaptation())},
-                                               {"supervisory", repr(c.supervisory())},
+                                               {"adaptation", pyrepr(c.adaptation())},
+                                               {"supervisory", pyrepr(c.supervisory())},
                                                {"fuzzy_enabled", c.fuzzy_enabled() ? "True" : "False"},
                                                {"name", pyrepr(c.name())}});
 }
@@ -67,70 +49,30 @@ void bind_control(py::module_& m) {
       .value("error", Signal::error, "e^(d) = r_m^(d) - q^(d)")
       .value("reference", Signal::reference, "r_m^(d)");
 
-  const InputSource dsrc;
-  py::class_<InputSource>(m, "InputSource", "One fuzzy input: a signal and its derivative order")
-      .def(py::init([](Signal s, int d) {
-             return InputSource{s, d};
-           }),
-           py::kw_only(), py::arg("signal") = dsrc.signal, py::arg("derivative") = dsrc.derivative,
-           "Args:\n"
-           "    signal: the Signal (state q, error e or reference r_m).\n"
-           "    derivative: its derivative order d (0: the signal itself).")
-      .def_readwrite("signal", &InputSource::signal)
-      .def_readwrite("derivative", &InputSource::derivative)
-      .def(py::self == py::self)
-      .def("__repr__", [](const InputSource& s) { return repr(s); });
+  ParamsBinder<InputSource>(m, "InputSource", "One fuzzy input: a signal and its derivative order")
+      .field("signal", &InputSource::signal, "the Signal (state q, error e or reference r_m).")
+      .field("derivative", &InputSource::derivative, "its derivative order d (0: the signal itself).")
+      .done();
 
   py::enum_<AdaptationMode>(m, "AdaptationMode", "How eq. 9 is integrated")
       .value("per_step", AdaptationMode::per_step, "once per sampling step, control held (Algorithm 1)")
       .value("continuous", AdaptationMode::continuous, "inside every RK4 stage, with the plant (Wang)");
 
-  const AdaptationParams dad;
-  py::class_<AdaptationParams>(m, "AdaptationParams", "eq. (9): theta' = nu e^T p_n xi")
-      .def(py::init([](bool enabled, double gain, AdaptationMode mode, double bound) {
-             AdaptationParams p{enabled, gain, mode, bound};
-             p.validate();
-             return p;
-           }),
-           py::kw_only(), py::arg("enabled") = dad.enabled, py::arg("gain") = dad.gain, py::arg("mode") = dad.mode,
-           py::arg("theta_bound") = dad.theta_bound,
-           "Args:\n"
-           "    enabled: whether theta adapts.\n"
-           "    gain: nu, the adaptation gain (> 0).\n"
-           "    mode: how eq. 9 is integrated (AdaptationMode: per step, or continuous with the plant).\n"
-           "    theta_bound: a bound on |theta_l| kept by projection (inf: none).\n\n"
-           "Raises:\n"
-           "    ConfigError: a gain that is not positive and finite, a bound that is not positive.")
-      .def_readwrite("enabled", &AdaptationParams::enabled)
-      .def_readwrite("gain", &AdaptationParams::gain, "nu, the adaptation gain")
-      .def_readwrite("mode", &AdaptationParams::mode)
-      .def_readwrite("theta_bound", &AdaptationParams::theta_bound, "|theta_l| bound (projection); inf: none")
-      .def("validate", &AdaptationParams::validate)
-      .def("__repr__", [](const AdaptationParams& p) { return repr(p); });
+  ParamsBinder<AdaptationParams>(m, "AdaptationParams", "eq. (9): theta' = nu e^T p_n xi")
+      .field("enabled", &AdaptationParams::enabled, "whether theta adapts.")
+      .field("gain", &AdaptationParams::gain, "nu, the adaptation gain (> 0).")
+      .field("mode", &AdaptationParams::mode,
+             "how eq. 9 is integrated (AdaptationMode: per step, or continuous with the plant).")
+      .field("theta_bound", &AdaptationParams::theta_bound, "a bound on |theta_l| kept by projection (inf: none).")
+      .done();
 
-  const SupervisoryParams dsp;
-  py::class_<SupervisoryParams>(m, "SupervisoryParams",
-                                "eq. (8): u_s = I* sgn(e^T P b_c) [|u_c| + (f^U + |r_m^(n)| + |k^T e|) / b_L]")
-      .def(py::init([](bool enabled, double v_bar, double f_upper, double b_lower) {
-             SupervisoryParams p{enabled, v_bar, f_upper, b_lower};
-             p.validate();
-             return p;
-           }),
-           py::kw_only(), py::arg("enabled") = dsp.enabled, py::arg("v_bar") = dsp.v_bar,
-           py::arg("f_upper") = dsp.f_upper, py::arg("b_lower") = dsp.b_lower,
-           "Args:\n"
-           "    enabled: whether u_s acts.\n"
-           "    v_bar: V-bar, u_s acts when V_e = e^T P e / 2 exceeds it.\n"
-           "    f_upper: f^U, a bound on |f(q)| of the plant.\n"
-           "    b_lower: b_L, a lower bound of the plant's b (0 < b_L <= b).\n\n"
-           "Raises:\n"
-           "    ConfigError: a bound out of its range.")
-      .def_readwrite("enabled", &SupervisoryParams::enabled)
-      .def_readwrite("v_bar", &SupervisoryParams::v_bar, "V-bar: u_s acts when V_e > V-bar")
-      .def_readwrite("f_upper", &SupervisoryParams::f_upper, "f^U >= |f(q)|")
-      .def_readwrite("b_lower", &SupervisoryParams::b_lower, "0 < b_L <= b")
-      .def("validate", &SupervisoryParams::validate)
-      .def("__repr__", [](const SupervisoryParams& p) { return repr(p); });
+  ParamsBinder<SupervisoryParams>(m, "SupervisoryParams",
+                                  "eq. (8): u_s = I* sgn(e^T P b_c) [|u_c| + (f^U + |r_m^(n)| + |k^T e|) / b_L]")
+      .field("enabled", &SupervisoryParams::enabled, "whether u_s acts.")
+      .field("v_bar", &SupervisoryParams::v_bar, "V-bar, u_s acts when V_e = e^T P e / 2 exceeds it.")
+      .field("f_upper", &SupervisoryParams::f_upper, "f^U, a bound on |f(q)| of the plant.")
+      .field("b_lower", &SupervisoryParams::b_lower, "b_L, a lower bound of the plant's b (0 < b_L <= b).")
+      .done();
 
   py::class_<ControlSignal>(m, "ControlSignal", "The values of one control evaluation")
       .def_readonly("u", &ControlSignal::u)

@@ -12,37 +12,6 @@ namespace harmonav::python {
 
 using namespace harmonav::design;
 
-namespace {
-
-std::string repr(const EncodingParams& p) {
-  std::vector<double> lo = p.input_gain_min, hi = p.input_gain_max;
-  return repr_call("EncodingParams", {{"structure", "Structure." + to_string(p.structure)},
-                                      {"fixed_inner_mfs", std::to_string(p.fixed_inner_mfs)},
-                                      {"max_inner_mfs", std::to_string(p.max_inner_mfs)},
-                                      {"min_gap", pyrepr_double(p.min_gap)},
-                                      {"input_gain_min", pyrepr_list(lo)},
-                                      {"input_gain_max", pyrepr_list(hi)},
-                                      {"output_gain_min", pyrepr_double(p.output_gain_min)},
-                                      {"output_gain_max", pyrepr_double(p.output_gain_max)},
-                                      {"theta_limit", pyrepr_double(p.theta_limit)},
-                                      {"log_gains", p.log_gains ? "True" : "False"}});
-}
-
-std::string repr(const TrainingPathParams& p) {
-  return repr_call("TrainingPathParams", {{"speed", pyrepr_double(p.speed)},
-                                          {"planned_length", pyrepr_double(p.planned_length)},
-                                          {"fraction", pyrepr_double(p.fraction)},
-                                          {"segments", std::to_string(p.segments)},
-                                          {"max_curvature", pyrepr_double(p.max_curvature)},
-                                          {"goal_heading", pyrepr_double(p.goal_heading)},
-                                          {"goal_pull", pyrepr_double(p.goal_pull)},
-                                          {"replan_jump", pyrepr_double(p.replan_jump)},
-                                          {"start_offset", pyrepr_double(p.start_offset)},
-                                          {"dt", pyrepr_double(p.dt)}});
-}
-
-}  // namespace
-
 void bind_design(py::module_& m) {
   py::enum_<Structure>(m, "Structure", "Fixed (5 MFs per input, all present) or variable (free structural flags)")
       .value("fixed", Structure::fixed)
@@ -56,44 +25,24 @@ void bind_design(py::module_& m) {
       .value("state", AxisInputs::state, "q alone (the paper's state feedback)")
       .value("error", AxisInputs::error, "e alone");
 
-  const EncodingParams dep;
-  py::class_<EncodingParams>(m, "EncodingParams", "Settings of the harmony encoding (eq. 10, 18-19)")
-      .def(py::init([](Structure s, int fixed_inner, int max_inner, double gap, std::vector<double> gmin,
-                       std::vector<double> gmax, double omin, double omax, double theta, bool log_gains) {
-             EncodingParams p{s,    fixed_inner, max_inner, gap,      std::move(gmin), std::move(gmax),
-                              omin, omax,        theta,     log_gains};
-             p.validate();
-             return p;
-           }),
-           py::kw_only(), py::arg("structure") = dep.structure, py::arg("fixed_inner_mfs") = dep.fixed_inner_mfs,
-           py::arg("max_inner_mfs") = dep.max_inner_mfs, py::arg("min_gap") = dep.min_gap,
-           py::arg("input_gain_min") = dep.input_gain_min, py::arg("input_gain_max") = dep.input_gain_max,
-           py::arg("output_gain_min") = dep.output_gain_min, py::arg("output_gain_max") = dep.output_gain_max,
-           py::arg("theta_limit") = dep.theta_limit, py::arg("log_gains") = dep.log_gains,
-           "Args:\n"
-           "    structure: fixed (fixed_inner_mfs inner MFs per input) or variable (structural flags decide).\n"
-           "    fixed_inner_mfs: inner MFs per input with the fixed structure (3: 5 MFs in all).\n"
-           "    max_inner_mfs: inner MFs per input with the variable structure (4: 2 to 6 MFs).\n"
-           "    min_gap: the smallest distance between neighbouring peaks after decoding (scaled units).\n"
-           "    input_gain_min: the lower end of each input's scaling gain range (empty: default_gain_range).\n"
-           "    input_gain_max: the upper end of each input's range (empty: default_gain_range).\n"
-           "    output_gain_min: the lower end of the output gain g_u's range.\n"
-           "    output_gain_max: the upper end of g_u's range.\n"
-           "    theta_limit: singletons in [-theta_limit, theta_limit].\n"
-           "    log_gains: gains encoded as log10(gain) (they span decades).\n\n"
-           "Raises:\n"
-           "    ConfigError: a setting out of its range.")
-      .def_readwrite("structure", &EncodingParams::structure)
-      .def_readwrite("fixed_inner_mfs", &EncodingParams::fixed_inner_mfs)
-      .def_readwrite("max_inner_mfs", &EncodingParams::max_inner_mfs)
-      .def_readwrite("min_gap", &EncodingParams::min_gap)
-      .def_readwrite("input_gain_min", &EncodingParams::input_gain_min)
-      .def_readwrite("input_gain_max", &EncodingParams::input_gain_max)
-      .def_readwrite("output_gain_min", &EncodingParams::output_gain_min)
-      .def_readwrite("output_gain_max", &EncodingParams::output_gain_max)
-      .def_readwrite("theta_limit", &EncodingParams::theta_limit)
-      .def_readwrite("log_gains", &EncodingParams::log_gains)
-      .def("__repr__", [](const EncodingParams& p) { return repr(p); });
+  ParamsBinder<EncodingParams>(m, "EncodingParams", "Settings of the harmony encoding (eq. 10, 18-19)")
+      .field("structure", &EncodingParams::structure,
+             "fixed (fixed_inner_mfs inner MFs per input) or variable (structural flags decide).")
+      .field("fixed_inner_mfs", &EncodingParams::fixed_inner_mfs,
+             "inner MFs per input with the fixed structure (3: 5 MFs in all).")
+      .field("max_inner_mfs", &EncodingParams::max_inner_mfs,
+             "inner MFs per input with the variable structure (4: 2 to 6 MFs).")
+      .field("min_gap", &EncodingParams::min_gap,
+             "the smallest distance between neighbouring peaks after decoding (scaled units).")
+      .field("input_gain_min", &EncodingParams::input_gain_min,
+             "the lower end of each input's scaling gain range (empty: default_gain_range).")
+      .field("input_gain_max", &EncodingParams::input_gain_max,
+             "the upper end of each input's range (empty: default_gain_range).")
+      .field("output_gain_min", &EncodingParams::output_gain_min, "the lower end of the output gain g_u's range.")
+      .field("output_gain_max", &EncodingParams::output_gain_max, "the upper end of g_u's range.")
+      .field("theta_limit", &EncodingParams::theta_limit, "singletons in [-theta_limit, theta_limit].")
+      .field("log_gains", &EncodingParams::log_gains, "gains encoded as log10(gain) (they span decades).")
+      .done();
 
   m.def("default_gain_range", &default_gain_range, py::arg("source"),
         "The (min, max) scaling gain range of an input fed by `source` (an InputSource): error e [0.5, 20] 1/m,\n"
@@ -125,27 +74,28 @@ void bind_design(py::module_& m) {
       .def("mf_counts", &HarmonyEncoding::mf_counts, py::arg("z"), "The MFs present per input in harmony z.")
       .def("__repr__", [](const HarmonyEncoding& e) {
         return repr_call("HarmonyEncoding", {{"inputs", std::to_string(e.input_count()) + " inputs"},
-                                             {"params", repr(e.params())},
+                                             {"params", pyrepr(e.params())},
                                              {"dimension", std::to_string(e.dimension())}});
       });
 
   py::enum_<AxisSingletons>(m, "AxisSingletons", "where an axis controller's singletons start")
       .value("ideal", AxisSingletons::ideal, "the ideal control u* = r_m' + k_1 e of eq. 5 at the rule peaks")
       .value("zeros", AxisSingletons::zeros, "zero: left to adaptation or design");
-  ParamsBinder<AxisControllerParams>(m, "AxisControllerParams", "Settings of one robot axis's controller")
-      .field("inputs", &AxisControllerParams::inputs)
-      .field("pole", &AxisControllerParams::pole, "k_1 [1/s]")
-      .field("adaptation_gain", &AxisControllerParams::adaptation_gain, "nu of eq. 9; 0: adaptation off")
-      .field("adaptation_mode", &AxisControllerParams::adaptation_mode)
-      .field("supervisory", &AxisControllerParams::supervisory, "u_s of eq. 8")
-      .field("v_bar", &AxisControllerParams::v_bar, "V-bar of eq. 8")
-      .field("name", &AxisControllerParams::name)
-      .field("mf_count", &AxisControllerParams::mf_count, "uniform MFs per input")
-      .field("error_range", &AxisControllerParams::error_range, "e mapped onto [-1, 1] [m]")
-      .field("rate_range", &AxisControllerParams::rate_range, "r_m' mapped onto [-1, 1] [m/s]")
-      .field("state_range", &AxisControllerParams::state_range, "q mapped onto [-1, 1] [m]")
-      .field("singletons", &AxisControllerParams::singletons)
-      .done();
+  ParamsBinder<AxisControllerParams> axis(m, "AxisControllerParams", "Settings of one robot axis's controller");
+  axis.field("inputs", &AxisControllerParams::inputs, "the fuzzy inputs (AxisInputs).")
+      .field("pole", &AxisControllerParams::pole, "k_1 of the error dynamics [1/s].")
+      .field("adaptation_gain", &AxisControllerParams::adaptation_gain, "nu of eq. 9 (0: adaptation off).")
+      .field("adaptation_mode", &AxisControllerParams::adaptation_mode, "how eq. 9 is integrated.")
+      .field("supervisory", &AxisControllerParams::supervisory, "whether u_s of eq. 8 acts.")
+      .field("v_bar", &AxisControllerParams::v_bar, "V-bar of eq. 8.")
+      .field("name", &AxisControllerParams::name, "free text, kept in controller files.")
+      .field("mf_count", &AxisControllerParams::mf_count, "uniform MFs per input.")
+      .field("error_range", &AxisControllerParams::error_range, "e mapped onto [-1, 1] [m] (gain 1 / range).")
+      .field("rate_range", &AxisControllerParams::rate_range, "r_m' mapped onto [-1, 1] [m/s].")
+      .field("state_range", &AxisControllerParams::state_range, "q mapped onto [-1, 1] [m].")
+      .field("singletons", &AxisControllerParams::singletons,
+             "where the singletons start (the ideal control of eq. 5, or zero).");
+  axis.done();
   m.def("paper_axis_params", &paper_axis_params, py::arg("axis"),
         "The paper's settings of the x- or y-direction controller (sect. 4.4): AxisControllerParams()\n"
         "named \"x\" or \"y\" with adaptation gain nu_x = 0.01 or nu_y = 0.1.\n\n"
@@ -153,97 +103,31 @@ void bind_design(py::module_& m) {
         "    axis: \"x\" or \"y\".\n\n"
         "Raises:\n"
         "    ConfigError: another axis (field axis).");
-  const AxisControllerParams dap;
-  // one keyword signature for both builders, its defaults from a default-built AxisControllerParams
-  auto axis_params = [](AxisInputs inputs, double pole, double gain, control::AdaptationMode mode, bool supervisory,
-                        double v_bar, std::string name, int mf_count, double error_range, double rate_range,
-                        double state_range, AxisSingletons singletons) {
-    AxisControllerParams p;
-    p.inputs = inputs;
-    p.pole = pole;
-    p.adaptation_gain = gain;
-    p.adaptation_mode = mode;
-    p.supervisory = supervisory;
-    p.v_bar = v_bar;
-    p.name = std::move(name);
-    p.mf_count = mf_count;
-    p.error_range = error_range;
-    p.rate_range = rate_range;
-    p.state_range = state_range;
-    p.singletons = singletons;
-    return p;
-  };
-  for (const char* name : {"axis_controller", "axis_base_controller"}) {
-    const bool base = std::string(name) == "axis_base_controller";
-    m.def(
-        name,
-        [axis_params, base](AxisInputs inputs, double pole, double gain, control::AdaptationMode mode, bool supervisory,
-                            double v_bar, std::string n, int mf_count, double error_range, double rate_range,
-                            double state_range, AxisSingletons singletons) {
-          const AxisControllerParams p = axis_params(inputs, pole, gain, mode, supervisory, v_bar, std::move(n),
-                                                     mf_count, error_range, rate_range, state_range, singletons);
-          return base ? axis_base_controller(p) : axis_controller(p);
-        },
-        py::kw_only(), py::arg("inputs") = dap.inputs, py::arg("pole") = dap.pole,
-        py::arg("adaptation_gain") = dap.adaptation_gain, py::arg("adaptation_mode") = dap.adaptation_mode,
-        py::arg("supervisory") = dap.supervisory, py::arg("v_bar") = dap.v_bar, py::arg("name") = dap.name,
-        py::arg("mf_count") = dap.mf_count, py::arg("error_range") = dap.error_range,
-        py::arg("rate_range") = dap.rate_range, py::arg("state_range") = dap.state_range,
-        py::arg("singletons") = dap.singletons,
-        base ? "The base controller a design replaces the fuzzy system of: axis_controller with zero singletons.\n"
-               "Its arguments are those of axis_controller (inputs, pole, adaptation_gain, adaptation_mode,\n"
-               "supervisory, v_bar, name, mf_count, error_range, rate_range, state_range, singletons)."
-             : "A controller for one robot axis q' = u (eq. 23).\n\n"
-               "Args:\n"
-               "    inputs: the fuzzy inputs (AxisInputs).\n"
-               "    pole: k_1 of the error dynamics [1/s].\n"
-               "    adaptation_gain: nu of eq. 9 (0: adaptation off).\n"
-               "    adaptation_mode: how eq. 9 is integrated.\n"
-               "    supervisory: whether u_s of eq. 8 acts.\n"
-               "    v_bar: V-bar of eq. 8.\n"
-               "    name: free text, kept in controller files.\n"
-               "    mf_count: uniform MFs per input.\n"
-               "    error_range: e mapped onto [-1, 1] [m] (gain 1 / range).\n"
-               "    rate_range: r_m' mapped onto [-1, 1] [m/s].\n"
-               "    state_range: q mapped onto [-1, 1] [m].\n"
-               "    singletons: where the singletons start (the ideal control of eq. 5, or zero).");
-  }
+  // both builders take the fields of AxisControllerParams as keywords, their defaults from a default-built one
+  const std::string controller = "harmonav._core.control.AdaptiveFuzzyController";
+  axis.def_function(
+      m, "axis_controller", [](const AxisControllerParams& p) { return axis_controller(p); },
+      "A controller for one robot axis q' = u (eq. 23).",
+      controller);
+  axis.def_function(
+      m, "axis_base_controller", [](const AxisControllerParams& p) { return axis_base_controller(p); },
+      "The base controller a design replaces the fuzzy system of: axis_controller with zero singletons.", controller);
 
-  const TrainingPathParams dtp;
-  py::class_<TrainingPathParams>(m, "TrainingPathParams", "Settings of the training reference generator")
-      .def(py::init([](double speed, double length, double fraction, int segments, double kappa, double goal,
-                       double pull, double jump, double offset, double dt) {
-             TrainingPathParams p{speed, length, fraction, segments, kappa, goal, pull, jump, offset, dt};
-             p.validate();
-             return p;
-           }),
-           py::kw_only(), py::arg("speed") = dtp.speed, py::arg("planned_length") = dtp.planned_length,
-           py::arg("fraction") = dtp.fraction, py::arg("segments") = dtp.segments,
-           py::arg("max_curvature") = dtp.max_curvature, py::arg("goal_heading") = dtp.goal_heading,
-           py::arg("goal_pull") = dtp.goal_pull, py::arg("replan_jump") = dtp.replan_jump,
-           py::arg("start_offset") = dtp.start_offset, py::arg("dt") = dtp.dt,
-           "Args:\n"
-           "    speed: the robot's speed along the path [m/s].\n"
-           "    planned_length: the length of one planned path [m].\n"
-           "    fraction: the fraction of each planned path tracked before replanning (sect. 4.2).\n"
-           "    segments: planned paths (tracked fractions) in one reference.\n"
-           "    max_curvature: the largest path curvature [1/m].\n"
-           "    goal_heading: the direction of the goal [rad].\n"
-           "    goal_pull: curvature per radian of heading error turning the path toward the goal [1/m].\n"
-           "    replan_jump: the largest offset between a segment's end and the next one's start [m].\n"
-           "    start_offset: the robot starts this far behind the first point [m].\n"
-           "    dt: the sampling time [s].")
-      .def_readwrite("speed", &TrainingPathParams::speed, "[m/s]")
-      .def_readwrite("planned_length", &TrainingPathParams::planned_length, "[m]")
-      .def_readwrite("fraction", &TrainingPathParams::fraction)
-      .def_readwrite("segments", &TrainingPathParams::segments)
-      .def_readwrite("max_curvature", &TrainingPathParams::max_curvature, "[1/m]")
-      .def_readwrite("goal_heading", &TrainingPathParams::goal_heading, "[rad]")
-      .def_readwrite("goal_pull", &TrainingPathParams::goal_pull, "[1/m per rad]")
-      .def_readwrite("replan_jump", &TrainingPathParams::replan_jump, "[m]")
-      .def_readwrite("start_offset", &TrainingPathParams::start_offset, "[m]")
-      .def_readwrite("dt", &TrainingPathParams::dt, "[s]")
-      .def("__repr__", [](const TrainingPathParams& p) { return repr(p); });
+  ParamsBinder<TrainingPathParams>(m, "TrainingPathParams", "Settings of the training reference generator")
+      .field("speed", &TrainingPathParams::speed, "the robot's speed along the path [m/s].")
+      .field("planned_length", &TrainingPathParams::planned_length, "the length of one planned path [m].")
+      .field("fraction", &TrainingPathParams::fraction,
+             "the fraction of each planned path tracked before replanning (sect. 4.2).")
+      .field("segments", &TrainingPathParams::segments, "planned paths (tracked fractions) in one reference.")
+      .field("max_curvature", &TrainingPathParams::max_curvature, "the largest path curvature [1/m].")
+      .field("goal_heading", &TrainingPathParams::goal_heading, "the direction of the goal [rad].")
+      .field("goal_pull", &TrainingPathParams::goal_pull,
+             "curvature per radian of heading error turning the path toward the goal [1/m].")
+      .field("replan_jump", &TrainingPathParams::replan_jump,
+             "the largest offset between a segment's end and the next one's start [m].")
+      .field("start_offset", &TrainingPathParams::start_offset, "the robot starts this far behind the first point [m].")
+      .field("dt", &TrainingPathParams::dt, "the sampling time [s].")
+      .done();
 
   py::class_<TrainingPath>(m, "TrainingPath", "A sampled reference pair (x_r(t), y_r(t)) with velocities")
       .def(py::init([](Eigen::VectorXd t, Eigen::VectorXd x, Eigen::VectorXd y, Eigen::VectorXd vx, Eigen::VectorXd vy,

@@ -8,6 +8,7 @@
 #include "harmonav/sim/simulation.hpp"
 #include "harmonav/sim/unicycle.hpp"
 #include "interrupt.hpp"
+#include "params.hpp"
 
 namespace harmonav::python {
 
@@ -38,66 +39,23 @@ Reference::Function reference_function(py::function fn) {
   };
 }
 
-std::string repr(const SimulationOptions& o) {
-  return repr_call("SimulationOptions", {{"t_final", pyrepr_double(o.t_final)},
-                                         {"dt", pyrepr_double(o.dt)},
-                                         {"substeps", std::to_string(o.substeps)},
-                                         {"record", o.record ? "True" : "False"},
-                                         {"q0", repr_vector(o.q0)},
-                                         {"divergence_bound", pyrepr_double(o.divergence_bound)}});
-}
-
 }  // namespace
 
 void bind_sim(py::module_& m) {
-  const Duffing dd;
-  py::class_<Duffing>(m, "Duffing", "q'' = -damping q' - linear q - cubic q^3 + amplitude cos(omega t) + u")
-      .def(py::init([](double damping, double linear, double cubic, double amplitude, double omega) {
-             return Duffing{damping, linear, cubic, amplitude, omega};
-           }),
-           py::kw_only(), py::arg("damping") = dd.damping, py::arg("linear") = dd.linear, py::arg("cubic") = dd.cubic,
-           py::arg("amplitude") = dd.amplitude, py::arg("omega") = dd.omega,
-           "Args:\n"
-           "    damping: the coefficient of q'.\n"
-           "    linear: the coefficient of q.\n"
-           "    cubic: the coefficient of q^3.\n"
-           "    amplitude: the forcing's amplitude.\n"
-           "    omega: the forcing's angular frequency [rad/s].")
-      .def_readwrite("damping", &Duffing::damping)
-      .def_readwrite("linear", &Duffing::linear)
-      .def_readwrite("cubic", &Duffing::cubic)
-      .def_readwrite("amplitude", &Duffing::amplitude)
-      .def_readwrite("omega", &Duffing::omega)
-      .def("__repr__", [](const Duffing& d) {
-        return repr_call("Duffing", {{"damping", pyrepr_double(d.damping)},
-                                     {"linear", pyrepr_double(d.linear)},
-                                     {"cubic", pyrepr_double(d.cubic)},
-                                     {"amplitude", pyrepr_double(d.amplitude)},
-                                     {"omega", pyrepr_double(d.omega)}});
-      });
+  ParamsBinder<Duffing>(m, "Duffing", "q'' = -damping q' - linear q - cubic q^3 + amplitude cos(omega t) + u")
+      .field("damping", &Duffing::damping, "the coefficient of q'.")
+      .field("linear", &Duffing::linear, "the coefficient of q.")
+      .field("cubic", &Duffing::cubic, "the coefficient of q^3.")
+      .field("amplitude", &Duffing::amplitude, "the forcing's amplitude.")
+      .field("omega", &Duffing::omega, "the forcing's angular frequency [rad/s].")
+      .done();
 
-  const CartPole dc;
-  py::class_<CartPole>(m, "CartPole", "Inverted pendulum on a cart (Wang), q = (angle, angular rate)")
-      .def(py::init([](double g, double mc, double mp, double l) {
-             return CartPole{g, mc, mp, l};
-           }),
-           py::kw_only(), py::arg("gravity") = dc.gravity, py::arg("cart_mass") = dc.cart_mass,
-           py::arg("pole_mass") = dc.pole_mass, py::arg("half_length") = dc.half_length,
-           "Args:\n"
-           "    gravity: g [m/s^2].\n"
-           "    cart_mass: m_c [kg].\n"
-           "    pole_mass: m [kg].\n"
-           "    half_length: l, half the pole's length [m].")
-      .def_readwrite("gravity", &CartPole::gravity)
-      .def_readwrite("cart_mass", &CartPole::cart_mass)
-      .def_readwrite("pole_mass", &CartPole::pole_mass)
-      .def_readwrite("half_length", &CartPole::half_length)
-      .def("__repr__", [](const CartPole& c) {
-        return repr_call("CartPole", {{"gravity", pyrepr_double(c.gravity)},
-                                      {"cart_mass", pyrepr_double(c.cart_mass)},
-                                      {"pole_mass", pyrepr_double(c.pole_mass)},
-                                      {"half_length", pyrepr_double(c.half_length)}});
-      });
+  ParamsBinder<CartPole>(m, "CartPole", "Inverted pendulum on a cart (Wang), q = (angle, angular rate)")
+      .field("gravity", &CartPole::gravity, "g [m/s^2].")
+      .field("cart_mass", &CartPole::cart_mass, "m_c [kg].")
+      .field("pole_mass", &CartPole::pole_mass, "m [kg].")
+      .field("half_length", &CartPole::half_length, "l, half the pole's length [m].")
+      .done();
 
   py::class_<Plant>(m, "Plant", "An n-th order SISO plant q^(n) = f(q, t) + b(q, t) u (eq. 4)")
       .def_static("integrator", &Plant::integrator, "q' = u: one robot axis (eq. 23)")
@@ -227,34 +185,20 @@ void bind_sim(py::module_& m) {
       .def_property_readonly("points_per_step", &ReferenceTable::points_per_step)
       .def("matrix", &ReferenceTable::matrix);
 
-  const SimulationOptions dso;
-  py::class_<SimulationOptions>(m, "SimulationOptions", "Settings of one candidate controller simulation")
-      .def(py::init([](double t_final, double dt, int substeps, bool record, std::optional<Eigen::VectorXd> q0,
-                       double bound) {
-             SimulationOptions o{t_final, dt, substeps, record, q0 ? *q0 : Eigen::VectorXd(), bound};
-             o.validate();
-             return o;
-           }),
-           py::kw_only(), py::arg("t_final") = dso.t_final, py::arg("dt") = dso.dt, py::arg("substeps") = dso.substeps,
-           py::arg("record") = dso.record, py::arg("q0") = py::none(),
-           py::arg("divergence_bound") = dso.divergence_bound,
-           "Args:\n"
-           "    t_final: PST, the simulated time [s].\n"
-           "    dt: the sampling time [s].\n"
-           "    substeps: RK4 steps per sampling step.\n"
-           "    record: keep the Traces of every sampling instant.\n"
-           "    q0: the plant's initial state, n values (default: all 0).\n"
-           "    divergence_bound: |q_i| above this stops the run as diverged.\n\n"
-           "Raises:\n"
-           "    ConfigError: a non-positive time, step or bound.")
-      .def_readwrite("t_final", &SimulationOptions::t_final, "plant simulation time PST [s]")
-      .def_readwrite("dt", &SimulationOptions::dt, "sampling time [s]")
-      .def_readwrite("substeps", &SimulationOptions::substeps, "RK4 steps per sampling step")
-      .def_readwrite("record", &SimulationOptions::record)
-      .def_readwrite("q0", &SimulationOptions::q0)
-      .def_readwrite("divergence_bound", &SimulationOptions::divergence_bound)
-      .def_property_readonly("steps", &SimulationOptions::steps)
-      .def("__repr__", [](const SimulationOptions& o) { return repr(o); });
+  ParamsBinder<SimulationOptions>(m, "SimulationOptions", "Settings of one candidate controller simulation")
+      .field("t_final", &SimulationOptions::t_final, "PST, the simulated time [s].")
+      .field("dt", &SimulationOptions::dt, "the sampling time [s].")
+      .field("substeps", &SimulationOptions::substeps, "RK4 steps per sampling step.")
+      .field("record", &SimulationOptions::record, "keep the Traces of every sampling instant.")
+      .property(
+          "q0",
+          py::cpp_function([](SimulationOptions& o) -> Eigen::VectorXd& { return o.q0; },
+                           py::return_value_policy::reference_internal),
+          [](SimulationOptions& o, std::optional<Eigen::VectorXd> q0) { o.q0 = q0 ? *q0 : Eigen::VectorXd(); },
+          "the plant's initial state, n values (None or empty: all 0).")
+      .field("divergence_bound", &SimulationOptions::divergence_bound, "|q_i| above this stops the run as diverged.")
+      .done()
+      .def_property_readonly("steps", &SimulationOptions::steps, "the sampling steps of t_final.");
 
   py::class_<Traces>(m, "Traces", "Signals at the sampling instants (numpy views, no copies)")
       .def_readonly("t", &Traces::t)
@@ -340,21 +284,11 @@ void bind_sim(py::module_& m) {
       "Releases the GIL: simulations in threads run in parallel (the plant and reference are only read).\n"
       "Ctrl-C stops it (KeyboardInterrupt).");
 
-  py::class_<Pose>(m, "Pose", "Robot pose: midpoint of the drive wheels and heading (eq. 1)")
-      .def(py::init([](double x, double y, double phi) {
-             return Pose{x, y, phi};
-           }),
-           py::kw_only(), py::arg("x") = 0.0, py::arg("y") = 0.0, py::arg("phi") = 0.0,
-           "Args:\n"
-           "    x: [m].\n"
-           "    y: [m].\n"
-           "    phi: the heading [rad], counterclockwise from the x axis.")
-      .def_readwrite("x", &Pose::x)
-      .def_readwrite("y", &Pose::y)
-      .def_readwrite("phi", &Pose::phi)
-      .def("__repr__", [](const Pose& p) {
-        return repr_call("Pose", {{"x", pyrepr_double(p.x)}, {"y", pyrepr_double(p.y)}, {"phi", pyrepr_double(p.phi)}});
-      });
+  ParamsBinder<Pose>(m, "Pose", "Robot pose: midpoint of the drive wheels and heading (eq. 1)")
+      .field("x", &Pose::x, "[m].")
+      .field("y", &Pose::y, "[m].")
+      .field("phi", &Pose::phi, "the heading [rad], counterclockwise from the x axis.")
+      .done();
   m.def("unicycle_step", &unicycle_step, py::arg("pose"), py::arg("v"), py::arg("omega"), py::arg("dt"),
         py::arg("substeps") = 1,
         "eq. (1) integrated by RK4 with v and omega held.\n\n"

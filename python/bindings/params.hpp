@@ -40,6 +40,16 @@ class ParamsBinder {
     return *this;
   }
 
+  //! A field read and written through `get` and `set` (e.g. a setter taking std::optional, so that
+  //! None is accepted and stands for the struct's default).
+  template <class Get, class Set>
+  ParamsBinder& property(const char* name, Get get, Set set, const char* doc = "") {
+    cls_.def_property(name, get, set, doc);
+    names_->push_back(name);
+    docs_.emplace_back(doc);
+    return *this;
+  }
+
   py::class_<T>& done() {
     auto names = names_;
     const std::string cls = name_;
@@ -53,7 +63,7 @@ class ParamsBinder {
     cls_.def("__eq__", [names](py::object a, py::object b) {
       if (!py::isinstance(b, py::type::of(a))) return false;
       for (const auto& n : *names)
-        if (!a.attr(n.c_str()).equal(b.attr(n.c_str()))) return false;
+        if (!same_value(a.attr(n.c_str()), b.attr(n.c_str()))) return false;
       return true;
     });
     cls_.def(
@@ -83,15 +93,40 @@ class ParamsBinder {
 
   //! "__init__(self, *, a: float = 0.5, ...) -> None" with the defaults of a default-built T
   //! (a value without a literal form shows as ...).
-  std::string signature() const {
+  std::string signature() const { return signature("__init__", "self", "None"); }
+
+  //! "name(first, *, a: float = 0.5, ...) -> returns": a call taking T's fields as keywords
+  //! (`first`: a leading parameter such as "self", or empty for none).
+  std::string signature(const std::string& name, const std::string& first, const std::string& returns) const {
     py::object defaults = py::cast(T{});
-    std::string sig = "__init__(self";
-    if (!names_->empty()) sig += ", *";
+    std::vector<std::string> params;
+    if (!first.empty()) params.push_back(first);
+    if (!names_->empty()) params.emplace_back("*");
     for (const auto& n : *names_) {
       const py::object v = defaults.attr(n.c_str());
-      sig += ", " + n + ": " + annotation(v) + " = " + literal(v);
+      params.push_back(n + ": " + annotation(v) + " = " + literal(v));
     }
-    return sig + ") -> None";
+    std::string sig = name + "(";
+    for (std::size_t i = 0; i < params.size(); ++i) sig += (i ? ", " : "") + params[i];
+    return sig + ") -> " + returns;
+  }
+
+  //! A module function `name` taking T's fields as keywords: fn(T) with T built from them as
+  //! T(field=value, ...) builds it, but not validated (fn checks the T it is given, which may not be
+  //! the one built: a base controller zeroes its singletons first); errors are named after `name`.
+  //! `head`: the docstring's first paragraph; `returns`: the annotation of what fn returns.
+  template <class Fn>
+  void def_function(py::module_& m, const char* name, Fn fn, const std::string& head,
+                    const std::string& returns) const {
+    const std::string doc = signature(name, "", returns) + "\n\n" + head + "\n\n" + args_doc() +
+                            "\n\nRaises:\n    ConfigError: a setting out of its range, naming the field and the value.";
+    auto names = names_;
+    const std::string fn_name = name;
+    py::options options;
+    options.disable_function_signatures();  // the docstring's first line is the signature, defaults shown
+    m.def(
+        name, [names, fn_name, fn](py::kwargs kwargs) { return fn(from_kwargs(*names, fn_name, kwargs, false)); },
+        doc.c_str());
   }
 
   //! "Args:" and one line per field (its doc; a doc's further lines indented under it).
@@ -106,9 +141,11 @@ class ParamsBinder {
     return args;
   }
 
-  //! A T from keyword arguments: a default-built T with the given fields set, validated. An unknown
-  //! keyword is a TypeError naming `cls`, a bad value a ConfigError naming the field.
-  static T from_kwargs(const std::vector<std::string>& names, const std::string& cls, const py::kwargs& kwargs) {
+  //! A T from keyword arguments: a default-built T with the given fields set, validated (unless
+  //! `validate` is false: the caller checks what it makes of it). An unknown keyword is a TypeError
+  //! naming `cls`, a bad value a ConfigError naming the field.
+  static T from_kwargs(const std::vector<std::string>& names, const std::string& cls, const py::kwargs& kwargs,
+                       bool validate = true) {
     T value{};
     py::object self = py::cast(&value, py::return_value_policy::reference);
     for (auto item : kwargs) {
@@ -117,7 +154,8 @@ class ParamsBinder {
         throw py::type_error(cls + "() got an unexpected keyword argument '" + key + "'");
       set_field(self, key, item.second, cls);
     }
-    if constexpr (has_validate<T>::value) value.validate();
+    if constexpr (has_validate<T>::value)
+      if (validate) value.validate();
     return value;
   }
 
@@ -149,6 +187,13 @@ class ParamsBinder {
   //! The signature, then one line per field.
   std::string init_doc() const {
     return signature() + "\n\nKeyword-only; every field defaults to the C++ default (shown).\n\n" + args_doc();
+  }
+
+  //! a == b for field values; arrays (Eigen fields) compare as numpy.array_equal does (same shape, same values).
+  static bool same_value(const py::object& a, const py::object& b) {
+    if (py::isinstance<py::array>(a) || py::isinstance<py::array>(b))
+      return py::module_::import("numpy").attr("array_equal")(a, b).cast<bool>();
+    return a.equal(b);
   }
 
   static std::string annotation(const py::handle& v) {

@@ -44,6 +44,40 @@ def test_constructors_are_keyword_only_with_the_cpp_defaults():
     assert (o.t_final, o.dt, o.substeps, o.record) == (100.0, 1.0, 1, False)
 
 
+def test_parameter_classes_name_a_wrong_type_and_compare_their_arrays():
+    from harmonav._core.design import axis_controller
+    from harmonav.design import EncodingParams, TrainingPathParams
+    from harmonav.sim import CartPole, Duffing, Pose
+
+    for cls, field, value in (
+        (AdaptationParams, "gain", "fast"),
+        (SupervisoryParams, "v_bar", [1.0]),
+        (SimulationOptions, "substeps", "two"),
+        (Duffing, "omega", None),
+        (CartPole, "pole_mass", "heavy"),
+        (Pose, "phi", "north"),
+        (EncodingParams, "min_gap", "wide"),
+        (TrainingPathParams, "segments", 2.5),
+    ):
+        with pytest.raises(TypeError, match=rf"^{cls.__name__}\(\): {field} takes (float|int), got "):
+            cls(**{field: value})
+        with pytest.raises(TypeError, match=rf"^{cls.__name__}\(\) got an unexpected keyword argument 'colour'"):
+            cls(colour=1)
+        assert cls() == cls() and cls(**{field: getattr(cls(), field)}) == cls()
+    with pytest.raises(TypeError, match=r"^axis_controller\(\): pole takes float, got 'fast' \(str\)"):
+        axis_controller(pole="fast")
+    with pytest.raises(ConfigError) as bad:
+        axis_controller(mf_count=1)
+    assert bad.value.field == "mf_count"
+    # q0: an array (the plant's initial state), None for the default; compared by value
+    a = SimulationOptions(q0=np.array([1.0, 2.0]))
+    assert a == SimulationOptions(q0=np.array([1.0, 2.0]))
+    assert a != SimulationOptions(q0=np.array([1.0, 3.0])) and a != SimulationOptions()
+    assert SimulationOptions(q0=None) == SimulationOptions() and SimulationOptions(q0=None).q0.size == 0
+    a.q0[1] = 5.0  # the attribute is the struct's own array
+    np.testing.assert_array_equal(a.q0, [1.0, 5.0])
+
+
 def test_repr_shows_every_parameter_and_evaluates_back():
     part = Partition.triangular(inner_peaks=[-0.4, 0.1, 0.6], inner_flags=[1.0, 0.3, 0.8])
     assert eval(repr(part)) == part

@@ -63,22 +63,38 @@ class InputSource:
     One fuzzy input: a signal and its derivative order
     """
     __hash__: typing.ClassVar[None] = None
-    signal: Signal
-    def __eq__(self, arg0: InputSource) -> bool:
+    fields: typing.ClassVar[list] = ['signal', 'derivative']
+    def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, signal: Signal = Signal.error, derivative: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+    def __init__(self, *, signal: Signal = ..., derivative: int = 0) -> None:
         """
+        Keyword-only; every field defaults to the C++ default (shown).
+        
         Args:
             signal: the Signal (state q, error e or reference r_m).
             derivative: its derivative order d (0: the signal itself).
         """
     def __repr__(self) -> str:
         ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
     @property
     def derivative(self) -> int:
-        ...
+        """
+        its derivative order d (0: the signal itself).
+        """
     @derivative.setter
     def derivative(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def signal(self) -> Signal:
+        """
+        the Signal (state q, error e or reference r_m).
+        """
+    @signal.setter
+    def signal(self, arg0: Signal) -> None:
         ...
 class AdaptationMode:
     """
@@ -131,35 +147,58 @@ class AdaptationParams:
     """
     eq. (9): theta' = nu e^T p_n xi
     """
-    enabled: bool
-    mode: AdaptationMode
-    def __init__(self, *, enabled: bool = True, gain: typing.SupportsFloat | typing.SupportsIndex = 0.01, mode: AdaptationMode = AdaptationMode.per_step, theta_bound: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['enabled', 'gain', 'mode', 'theta_bound']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, *, enabled: bool = True, gain: float = 0.01, mode: AdaptationMode = ..., theta_bound: float = ...) -> None:
         """
+        Keyword-only; every field defaults to the C++ default (shown).
+        
         Args:
             enabled: whether theta adapts.
             gain: nu, the adaptation gain (> 0).
             mode: how eq. 9 is integrated (AdaptationMode: per step, or continuous with the plant).
             theta_bound: a bound on |theta_l| kept by projection (inf: none).
-        
-        Raises:
-            ConfigError: a gain that is not positive and finite, a bound that is not positive.
         """
     def __repr__(self) -> str:
         ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
     def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
+    @property
+    def enabled(self) -> bool:
+        """
+        whether theta adapts.
+        """
+    @enabled.setter
+    def enabled(self, arg0: bool) -> None:
         ...
     @property
     def gain(self) -> float:
         """
-        nu, the adaptation gain
+        nu, the adaptation gain (> 0).
         """
     @gain.setter
     def gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def mode(self) -> AdaptationMode:
+        """
+        how eq. 9 is integrated (AdaptationMode: per step, or continuous with the plant).
+        """
+    @mode.setter
+    def mode(self, arg0: AdaptationMode) -> None:
+        ...
+    @property
     def theta_bound(self) -> float:
         """
-        |theta_l| bound (projection); inf: none
+        a bound on |theta_l| kept by projection (inf: none).
         """
     @theta_bound.setter
     def theta_bound(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -168,34 +207,50 @@ class SupervisoryParams:
     """
     eq. (8): u_s = I* sgn(e^T P b_c) [|u_c| + (f^U + |r_m^(n)| + |k^T e|) / b_L]
     """
-    enabled: bool
-    def __init__(self, *, enabled: bool = True, v_bar: typing.SupportsFloat | typing.SupportsIndex = 1.0, f_upper: typing.SupportsFloat | typing.SupportsIndex = 0.0, b_lower: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['enabled', 'v_bar', 'f_upper', 'b_lower']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, *, enabled: bool = True, v_bar: float = 1.0, f_upper: float = 0.0, b_lower: float = 1.0) -> None:
         """
+        Keyword-only; every field defaults to the C++ default (shown).
+        
         Args:
             enabled: whether u_s acts.
             v_bar: V-bar, u_s acts when V_e = e^T P e / 2 exceeds it.
             f_upper: f^U, a bound on |f(q)| of the plant.
             b_lower: b_L, a lower bound of the plant's b (0 < b_L <= b).
-        
-        Raises:
-            ConfigError: a bound out of its range.
         """
     def __repr__(self) -> str:
         ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
     def validate(self) -> None:
-        ...
+        """
+        Raises ConfigError naming a bad field.
+        """
     @property
     def b_lower(self) -> float:
         """
-        0 < b_L <= b
+        b_L, a lower bound of the plant's b (0 < b_L <= b).
         """
     @b_lower.setter
     def b_lower(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def enabled(self) -> bool:
+        """
+        whether u_s acts.
+        """
+    @enabled.setter
+    def enabled(self, arg0: bool) -> None:
+        ...
+    @property
     def f_upper(self) -> float:
         """
-        f^U >= |f(q)|
+        f^U, a bound on |f(q)| of the plant.
         """
     @f_upper.setter
     def f_upper(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -203,7 +258,7 @@ class SupervisoryParams:
     @property
     def v_bar(self) -> float:
         """
-        V-bar: u_s acts when V_e > V-bar
+        V-bar, u_s acts when V_e = e^T P e / 2 exceeds it.
         """
     @v_bar.setter
     def v_bar(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:

@@ -162,10 +162,14 @@ class EncodingParams:
     """
     Settings of the harmony encoding (eq. 10, 18-19)
     """
-    log_gains: bool
-    structure: Structure
-    def __init__(self, *, structure: Structure = Structure.fixed, fixed_inner_mfs: typing.SupportsInt | typing.SupportsIndex = 3, max_inner_mfs: typing.SupportsInt | typing.SupportsIndex = 4, min_gap: typing.SupportsFloat | typing.SupportsIndex = 0.02, input_gain_min: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], input_gain_max: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], output_gain_min: typing.SupportsFloat | typing.SupportsIndex = 0.02, output_gain_max: typing.SupportsFloat | typing.SupportsIndex = 2.0, theta_limit: typing.SupportsFloat | typing.SupportsIndex = 1.0, log_gains: bool = True) -> None:
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['structure', 'fixed_inner_mfs', 'max_inner_mfs', 'min_gap', 'input_gain_min', 'input_gain_max', 'output_gain_min', 'output_gain_max', 'theta_limit', 'log_gains']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, *, structure: Structure = ..., fixed_inner_mfs: int = 3, max_inner_mfs: int = 4, min_gap: float = 0.02, input_gain_min: list = ..., input_gain_max: list = ..., output_gain_min: float = 0.02, output_gain_max: float = 2.0, theta_limit: float = 1.0, log_gains: bool = True) -> None:
         """
+        Keyword-only; every field defaults to the C++ default (shown).
+        
         Args:
             structure: fixed (fixed_inner_mfs inner MFs per input) or variable (structural flags decide).
             fixed_inner_mfs: inner MFs per input with the fixed structure (3: 5 MFs in all).
@@ -177,57 +181,94 @@ class EncodingParams:
             output_gain_max: the upper end of g_u's range.
             theta_limit: singletons in [-theta_limit, theta_limit].
             log_gains: gains encoded as log10(gain) (they span decades).
-        
-        Raises:
-            ConfigError: a setting out of its range.
         """
     def __repr__(self) -> str:
         ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
     @property
     def fixed_inner_mfs(self) -> int:
-        ...
+        """
+        inner MFs per input with the fixed structure (3: 5 MFs in all).
+        """
     @fixed_inner_mfs.setter
     def fixed_inner_mfs(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def input_gain_max(self) -> list[float]:
-        ...
+        """
+        the upper end of each input's range (empty: default_gain_range).
+        """
     @input_gain_max.setter
     def input_gain_max(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
     @property
     def input_gain_min(self) -> list[float]:
-        ...
+        """
+        the lower end of each input's scaling gain range (empty: default_gain_range).
+        """
     @input_gain_min.setter
     def input_gain_min(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
     @property
-    def max_inner_mfs(self) -> int:
+    def log_gains(self) -> bool:
+        """
+        gains encoded as log10(gain) (they span decades).
+        """
+    @log_gains.setter
+    def log_gains(self, arg0: bool) -> None:
         ...
+    @property
+    def max_inner_mfs(self) -> int:
+        """
+        inner MFs per input with the variable structure (4: 2 to 6 MFs).
+        """
     @max_inner_mfs.setter
     def max_inner_mfs(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def min_gap(self) -> float:
-        ...
+        """
+        the smallest distance between neighbouring peaks after decoding (scaled units).
+        """
     @min_gap.setter
     def min_gap(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def output_gain_max(self) -> float:
-        ...
+        """
+        the upper end of g_u's range.
+        """
     @output_gain_max.setter
     def output_gain_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def output_gain_min(self) -> float:
-        ...
+        """
+        the lower end of the output gain g_u's range.
+        """
     @output_gain_min.setter
     def output_gain_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def theta_limit(self) -> float:
+    def structure(self) -> Structure:
+        """
+        fixed (fixed_inner_mfs inner MFs per input) or variable (structural flags decide).
+        """
+    @structure.setter
+    def structure(self, arg0: Structure) -> None:
         ...
+    @property
+    def theta_limit(self) -> float:
+        """
+        singletons in [-theta_limit, theta_limit].
+        """
     @theta_limit.setter
     def theta_limit(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -349,10 +390,6 @@ class AxisControllerParams:
     """
     __hash__: typing.ClassVar[None] = None
     fields: typing.ClassVar[list] = ['inputs', 'pole', 'adaptation_gain', 'adaptation_mode', 'supervisory', 'v_bar', 'name', 'mf_count', 'error_range', 'rate_range', 'state_range', 'singletons']
-    adaptation_mode: harmonav._core.control.AdaptationMode
-    inputs: AxisInputs
-    name: str
-    singletons: AxisSingletons
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
     def __init__(self, *, inputs: AxisInputs = ..., pole: float = 1.0, adaptation_gain: float = 0.01, adaptation_mode: harmonav._core.control.AdaptationMode = ..., supervisory: bool = True, v_bar: float = 0.5, name: str = 'axis', mf_count: int = 5, error_range: float = 1.0, rate_range: float = 1.0, state_range: float = 10.0, singletons: AxisSingletons = ...) -> None:
@@ -360,18 +397,18 @@ class AxisControllerParams:
         Keyword-only; every field defaults to the C++ default (shown).
         
         Args:
-            inputs: see the attribute
-            pole: k_1 [1/s]
-            adaptation_gain: nu of eq. 9; 0: adaptation off
-            adaptation_mode: see the attribute
-            supervisory: u_s of eq. 8
-            v_bar: V-bar of eq. 8
-            name: see the attribute
-            mf_count: uniform MFs per input
-            error_range: e mapped onto [-1, 1] [m]
-            rate_range: r_m' mapped onto [-1, 1] [m/s]
-            state_range: q mapped onto [-1, 1] [m]
-            singletons: see the attribute
+            inputs: the fuzzy inputs (AxisInputs).
+            pole: k_1 of the error dynamics [1/s].
+            adaptation_gain: nu of eq. 9 (0: adaptation off).
+            adaptation_mode: how eq. 9 is integrated.
+            supervisory: whether u_s of eq. 8 acts.
+            v_bar: V-bar of eq. 8.
+            name: free text, kept in controller files.
+            mf_count: uniform MFs per input.
+            error_range: e mapped onto [-1, 1] [m] (gain 1 / range).
+            rate_range: r_m' mapped onto [-1, 1] [m/s].
+            state_range: q mapped onto [-1, 1] [m].
+            singletons: where the singletons start (the ideal control of eq. 5, or zero).
         """
     def __repr__(self) -> str:
         ...
@@ -386,31 +423,55 @@ class AxisControllerParams:
     @property
     def adaptation_gain(self) -> float:
         """
-        nu of eq. 9; 0: adaptation off
+        nu of eq. 9 (0: adaptation off).
         """
     @adaptation_gain.setter
     def adaptation_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def adaptation_mode(self) -> harmonav._core.control.AdaptationMode:
+        """
+        how eq. 9 is integrated.
+        """
+    @adaptation_mode.setter
+    def adaptation_mode(self, arg0: harmonav._core.control.AdaptationMode) -> None:
+        ...
+    @property
     def error_range(self) -> float:
         """
-        e mapped onto [-1, 1] [m]
+        e mapped onto [-1, 1] [m] (gain 1 / range).
         """
     @error_range.setter
     def error_range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def inputs(self) -> AxisInputs:
+        """
+        the fuzzy inputs (AxisInputs).
+        """
+    @inputs.setter
+    def inputs(self, arg0: AxisInputs) -> None:
+        ...
+    @property
     def mf_count(self) -> int:
         """
-        uniform MFs per input
+        uniform MFs per input.
         """
     @mf_count.setter
     def mf_count(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def name(self) -> str:
+        """
+        free text, kept in controller files.
+        """
+    @name.setter
+    def name(self, arg0: str) -> None:
+        ...
+    @property
     def pole(self) -> float:
         """
-        k_1 [1/s]
+        k_1 of the error dynamics [1/s].
         """
     @pole.setter
     def pole(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -418,15 +479,23 @@ class AxisControllerParams:
     @property
     def rate_range(self) -> float:
         """
-        r_m' mapped onto [-1, 1] [m/s]
+        r_m' mapped onto [-1, 1] [m/s].
         """
     @rate_range.setter
     def rate_range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def singletons(self) -> AxisSingletons:
+        """
+        where the singletons start (the ideal control of eq. 5, or zero).
+        """
+    @singletons.setter
+    def singletons(self, arg0: AxisSingletons) -> None:
+        ...
+    @property
     def state_range(self) -> float:
         """
-        q mapped onto [-1, 1] [m]
+        q mapped onto [-1, 1] [m].
         """
     @state_range.setter
     def state_range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -434,7 +503,7 @@ class AxisControllerParams:
     @property
     def supervisory(self) -> bool:
         """
-        u_s of eq. 8
+        whether u_s of eq. 8 acts.
         """
     @supervisory.setter
     def supervisory(self, arg0: bool) -> None:
@@ -442,7 +511,7 @@ class AxisControllerParams:
     @property
     def v_bar(self) -> float:
         """
-        V-bar of eq. 8
+        V-bar of eq. 8.
         """
     @v_bar.setter
     def v_bar(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -451,8 +520,14 @@ class TrainingPathParams:
     """
     Settings of the training reference generator
     """
-    def __init__(self, *, speed: typing.SupportsFloat | typing.SupportsIndex = 0.15, planned_length: typing.SupportsFloat | typing.SupportsIndex = 3.0, fraction: typing.SupportsFloat | typing.SupportsIndex = 0.25, segments: typing.SupportsInt | typing.SupportsIndex = 10, max_curvature: typing.SupportsFloat | typing.SupportsIndex = 1.0, goal_heading: typing.SupportsFloat | typing.SupportsIndex = 1.5707963267948966, goal_pull: typing.SupportsFloat | typing.SupportsIndex = 0.6, replan_jump: typing.SupportsFloat | typing.SupportsIndex = 0.05, start_offset: typing.SupportsFloat | typing.SupportsIndex = 0.3, dt: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['speed', 'planned_length', 'fraction', 'segments', 'max_curvature', 'goal_heading', 'goal_pull', 'replan_jump', 'start_offset', 'dt']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, *, speed: float = 0.15, planned_length: float = 3.0, fraction: float = 0.25, segments: int = 10, max_curvature: float = 1.0, goal_heading: float = 1.5707963267948966, goal_pull: float = 0.6, replan_jump: float = 0.05, start_offset: float = 0.3, dt: float = 1.0) -> None:
         """
+        Keyword-only; every field defaults to the C++ default (shown).
+        
         Args:
             speed: the robot's speed along the path [m/s].
             planned_length: the length of one planned path [m].
@@ -467,24 +542,34 @@ class TrainingPathParams:
         """
     def __repr__(self) -> str:
         ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
     @property
     def dt(self) -> float:
         """
-        [s]
+        the sampling time [s].
         """
     @dt.setter
     def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def fraction(self) -> float:
-        ...
+        """
+        the fraction of each planned path tracked before replanning (sect. 4.2).
+        """
     @fraction.setter
     def fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def goal_heading(self) -> float:
         """
-        [rad]
+        the direction of the goal [rad].
         """
     @goal_heading.setter
     def goal_heading(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -492,7 +577,7 @@ class TrainingPathParams:
     @property
     def goal_pull(self) -> float:
         """
-        [1/m per rad]
+        curvature per radian of heading error turning the path toward the goal [1/m].
         """
     @goal_pull.setter
     def goal_pull(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -500,7 +585,7 @@ class TrainingPathParams:
     @property
     def max_curvature(self) -> float:
         """
-        [1/m]
+        the largest path curvature [1/m].
         """
     @max_curvature.setter
     def max_curvature(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -508,7 +593,7 @@ class TrainingPathParams:
     @property
     def planned_length(self) -> float:
         """
-        [m]
+        the length of one planned path [m].
         """
     @planned_length.setter
     def planned_length(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -516,21 +601,23 @@ class TrainingPathParams:
     @property
     def replan_jump(self) -> float:
         """
-        [m]
+        the largest offset between a segment's end and the next one's start [m].
         """
     @replan_jump.setter
     def replan_jump(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def segments(self) -> int:
-        ...
+        """
+        planned paths (tracked fractions) in one reference.
+        """
     @segments.setter
     def segments(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def speed(self) -> float:
         """
-        [m/s]
+        the robot's speed along the path [m/s].
         """
     @speed.setter
     def speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -538,7 +625,7 @@ class TrainingPathParams:
     @property
     def start_offset(self) -> float:
         """
-        [m]
+        the robot starts this far behind the first point [m].
         """
     @start_offset.setter
     def start_offset(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -707,13 +794,28 @@ class DesignResult:
     @property
     def training_iae(self) -> float:
         ...
-def axis_base_controller(*, inputs: AxisInputs = AxisInputs.error_reference, pole: typing.SupportsFloat | typing.SupportsIndex = 1.0, adaptation_gain: typing.SupportsFloat | typing.SupportsIndex = 0.01, adaptation_mode: harmonav._core.control.AdaptationMode = harmonav._core.control.AdaptationMode.per_step, supervisory: bool = True, v_bar: typing.SupportsFloat | typing.SupportsIndex = 0.5, name: str = 'axis', mf_count: typing.SupportsInt | typing.SupportsIndex = 5, error_range: typing.SupportsFloat | typing.SupportsIndex = 1.0, rate_range: typing.SupportsFloat | typing.SupportsIndex = 1.0, state_range: typing.SupportsFloat | typing.SupportsIndex = 10.0, singletons: AxisSingletons = AxisSingletons.ideal) -> harmonav._core.control.AdaptiveFuzzyController:
+def axis_base_controller(*, inputs: AxisInputs = ..., pole: float = 1.0, adaptation_gain: float = 0.01, adaptation_mode: harmonav._core.control.AdaptationMode = ..., supervisory: bool = True, v_bar: float = 0.5, name: str = 'axis', mf_count: int = 5, error_range: float = 1.0, rate_range: float = 1.0, state_range: float = 10.0, singletons: AxisSingletons = ...) -> harmonav._core.control.AdaptiveFuzzyController:
     """
     The base controller a design replaces the fuzzy system of: axis_controller with zero singletons.
-    Its arguments are those of axis_controller (inputs, pole, adaptation_gain, adaptation_mode,
-    supervisory, v_bar, name, mf_count, error_range, rate_range, state_range, singletons).
+    
+    Args:
+        inputs: the fuzzy inputs (AxisInputs).
+        pole: k_1 of the error dynamics [1/s].
+        adaptation_gain: nu of eq. 9 (0: adaptation off).
+        adaptation_mode: how eq. 9 is integrated.
+        supervisory: whether u_s of eq. 8 acts.
+        v_bar: V-bar of eq. 8.
+        name: free text, kept in controller files.
+        mf_count: uniform MFs per input.
+        error_range: e mapped onto [-1, 1] [m] (gain 1 / range).
+        rate_range: r_m' mapped onto [-1, 1] [m/s].
+        state_range: q mapped onto [-1, 1] [m].
+        singletons: where the singletons start (the ideal control of eq. 5, or zero).
+    
+    Raises:
+        ConfigError: a setting out of its range, naming the field and the value.
     """
-def axis_controller(*, inputs: AxisInputs = AxisInputs.error_reference, pole: typing.SupportsFloat | typing.SupportsIndex = 1.0, adaptation_gain: typing.SupportsFloat | typing.SupportsIndex = 0.01, adaptation_mode: harmonav._core.control.AdaptationMode = harmonav._core.control.AdaptationMode.per_step, supervisory: bool = True, v_bar: typing.SupportsFloat | typing.SupportsIndex = 0.5, name: str = 'axis', mf_count: typing.SupportsInt | typing.SupportsIndex = 5, error_range: typing.SupportsFloat | typing.SupportsIndex = 1.0, rate_range: typing.SupportsFloat | typing.SupportsIndex = 1.0, state_range: typing.SupportsFloat | typing.SupportsIndex = 10.0, singletons: AxisSingletons = AxisSingletons.ideal) -> harmonav._core.control.AdaptiveFuzzyController:
+def axis_controller(*, inputs: AxisInputs = ..., pole: float = 1.0, adaptation_gain: float = 0.01, adaptation_mode: harmonav._core.control.AdaptationMode = ..., supervisory: bool = True, v_bar: float = 0.5, name: str = 'axis', mf_count: int = 5, error_range: float = 1.0, rate_range: float = 1.0, state_range: float = 10.0, singletons: AxisSingletons = ...) -> harmonav._core.control.AdaptiveFuzzyController:
     """
     A controller for one robot axis q' = u (eq. 23).
     
@@ -730,6 +832,9 @@ def axis_controller(*, inputs: AxisInputs = AxisInputs.error_reference, pole: ty
         rate_range: r_m' mapped onto [-1, 1] [m/s].
         state_range: q mapped onto [-1, 1] [m].
         singletons: where the singletons start (the ideal control of eq. 5, or zero).
+    
+    Raises:
+        ConfigError: a setting out of its range, naming the field and the value.
     """
 def default_gain_range(source: harmonav._core.control.InputSource) -> tuple[float, float]:
     """

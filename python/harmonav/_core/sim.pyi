@@ -12,8 +12,14 @@ class Duffing:
     """
     q'' = -damping q' - linear q - cubic q^3 + amplitude cos(omega t) + u
     """
-    def __init__(self, *, damping: typing.SupportsFloat | typing.SupportsIndex = 0.1, linear: typing.SupportsFloat | typing.SupportsIndex = 0.0, cubic: typing.SupportsFloat | typing.SupportsIndex = 1.0, amplitude: typing.SupportsFloat | typing.SupportsIndex = 12.0, omega: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['damping', 'linear', 'cubic', 'amplitude', 'omega']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, *, damping: float = 0.1, linear: float = 0.0, cubic: float = 1.0, amplitude: float = 12.0, omega: float = 1.0) -> None:
         """
+        Keyword-only; every field defaults to the C++ default (shown).
+        
         Args:
             damping: the coefficient of q'.
             linear: the coefficient of q.
@@ -23,33 +29,47 @@ class Duffing:
         """
     def __repr__(self) -> str:
         ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
     @property
     def amplitude(self) -> float:
-        ...
+        """
+        the forcing's amplitude.
+        """
     @amplitude.setter
     def amplitude(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def cubic(self) -> float:
-        ...
+        """
+        the coefficient of q^3.
+        """
     @cubic.setter
     def cubic(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def damping(self) -> float:
-        ...
+        """
+        the coefficient of q'.
+        """
     @damping.setter
     def damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def linear(self) -> float:
-        ...
+        """
+        the coefficient of q.
+        """
     @linear.setter
     def linear(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def omega(self) -> float:
-        ...
+        """
+        the forcing's angular frequency [rad/s].
+        """
     @omega.setter
     def omega(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -57,8 +77,14 @@ class CartPole:
     """
     Inverted pendulum on a cart (Wang), q = (angle, angular rate)
     """
-    def __init__(self, *, gravity: typing.SupportsFloat | typing.SupportsIndex = 9.8, cart_mass: typing.SupportsFloat | typing.SupportsIndex = 1.0, pole_mass: typing.SupportsFloat | typing.SupportsIndex = 0.1, half_length: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> None:
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['gravity', 'cart_mass', 'pole_mass', 'half_length']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, *, gravity: float = 9.8, cart_mass: float = 1.0, pole_mass: float = 0.1, half_length: float = 0.5) -> None:
         """
+        Keyword-only; every field defaults to the C++ default (shown).
+        
         Args:
             gravity: g [m/s^2].
             cart_mass: m_c [kg].
@@ -67,27 +93,39 @@ class CartPole:
         """
     def __repr__(self) -> str:
         ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
     @property
     def cart_mass(self) -> float:
-        ...
+        """
+        m_c [kg].
+        """
     @cart_mass.setter
     def cart_mass(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def gravity(self) -> float:
-        ...
+        """
+        g [m/s^2].
+        """
     @gravity.setter
     def gravity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def half_length(self) -> float:
-        ...
+        """
+        l, half the pole's length [m].
+        """
     @half_length.setter
     def half_length(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def pole_mass(self) -> float:
-        ...
+        """
+        m [kg].
+        """
     @pole_mass.setter
     def pole_mass(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -297,49 +335,73 @@ class SimulationOptions:
     """
     Settings of one candidate controller simulation
     """
-    record: bool
-    def __init__(self, *, t_final: typing.SupportsFloat | typing.SupportsIndex = 100.0, dt: typing.SupportsFloat | typing.SupportsIndex = 1.0, substeps: typing.SupportsInt | typing.SupportsIndex = 1, record: bool = False, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 1000000000.0) -> None:
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['t_final', 'dt', 'substeps', 'record', 'q0', 'divergence_bound']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, *, t_final: float = 100.0, dt: float = 1.0, substeps: int = 1, record: bool = False, q0: numpy.ndarray = ..., divergence_bound: float = 1000000000.0) -> None:
         """
+        Keyword-only; every field defaults to the C++ default (shown).
+        
         Args:
             t_final: PST, the simulated time [s].
             dt: the sampling time [s].
             substeps: RK4 steps per sampling step.
             record: keep the Traces of every sampling instant.
-            q0: the plant's initial state, n values (default: all 0).
+            q0: the plant's initial state, n values (None or empty: all 0).
             divergence_bound: |q_i| above this stops the run as diverged.
-        
-        Raises:
-            ConfigError: a non-positive time, step or bound.
         """
     def __repr__(self) -> str:
         ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
+    def validate(self) -> None:
+        """
+        Raises ConfigError naming a bad field.
+        """
     @property
     def divergence_bound(self) -> float:
-        ...
+        """
+        |q_i| above this stops the run as diverged.
+        """
     @divergence_bound.setter
     def divergence_bound(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def dt(self) -> float:
         """
-        sampling time [s]
+        the sampling time [s].
         """
     @dt.setter
     def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def q0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
+        """
+        the plant's initial state, n values (None or empty: all 0).
+        """
     @q0.setter
-    def q0(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+    def q0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None) -> None:
+        ...
+    @property
+    def record(self) -> bool:
+        """
+        keep the Traces of every sampling instant.
+        """
+    @record.setter
+    def record(self, arg0: bool) -> None:
         ...
     @property
     def steps(self) -> int:
-        ...
+        """
+        the sampling steps of t_final.
+        """
     @property
     def substeps(self) -> int:
         """
-        RK4 steps per sampling step
+        RK4 steps per sampling step.
         """
     @substeps.setter
     def substeps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -347,7 +409,7 @@ class SimulationOptions:
     @property
     def t_final(self) -> float:
         """
-        plant simulation time PST [s]
+        PST, the simulated time [s].
         """
     @t_final.setter
     def t_final(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -424,8 +486,14 @@ class Pose:
     """
     Robot pose: midpoint of the drive wheels and heading (eq. 1)
     """
-    def __init__(self, *, x: typing.SupportsFloat | typing.SupportsIndex = 0.0, y: typing.SupportsFloat | typing.SupportsIndex = 0.0, phi: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[list] = ['x', 'y', 'phi']
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, *, x: float = 0.0, y: float = 0.0, phi: float = 0.0) -> None:
         """
+        Keyword-only; every field defaults to the C++ default (shown).
+        
         Args:
             x: [m].
             y: [m].
@@ -433,21 +501,31 @@ class Pose:
         """
     def __repr__(self) -> str:
         ...
+    def replace(self, **kwargs) -> typing.Any:
+        """
+        A copy with the given fields changed.
+        """
     @property
     def phi(self) -> float:
-        ...
+        """
+        the heading [rad], counterclockwise from the x axis.
+        """
     @phi.setter
     def phi(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def x(self) -> float:
-        ...
+        """
+        [m].
+        """
     @x.setter
     def x(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def y(self) -> float:
-        ...
+        """
+        [m].
+        """
     @y.setter
     def y(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
