@@ -90,9 +90,9 @@ void bind_design(py::module_& m) {
       .field("v_bar", &AxisControllerParams::v_bar, "V-bar of eq. 8.")
       .field("name", &AxisControllerParams::name, "free text, kept in controller files.")
       .field("mf_count", &AxisControllerParams::mf_count, "uniform MFs per input.")
-      .field("error_range", &AxisControllerParams::error_range, "e mapped onto [-1, 1] [m] (gain 1 / range).")
-      .field("rate_range", &AxisControllerParams::rate_range, "r_m' mapped onto [-1, 1] [m/s].")
-      .field("state_range", &AxisControllerParams::state_range, "q mapped onto [-1, 1] [m].")
+      .field("error_range", &AxisControllerParams::error_range, "e [m] mapped onto [-1, 1] (gain 1 / range).")
+      .field("rate_range", &AxisControllerParams::rate_range, "r_m' [m/s] mapped onto [-1, 1].")
+      .field("state_range", &AxisControllerParams::state_range, "q [m] mapped onto [-1, 1].")
       .field("singletons", &AxisControllerParams::singletons,
              "where the singletons start (the ideal control of eq. 5, or zero).");
   axis.done();
@@ -107,8 +107,7 @@ void bind_design(py::module_& m) {
   const std::string controller = "harmonav._core.control.AdaptiveFuzzyController";
   axis.def_function(
       m, "axis_controller", [](const AxisControllerParams& p) { return axis_controller(p); },
-      "A controller for one robot axis q' = u (eq. 23).",
-      controller);
+      "A controller for one robot axis q' = u (eq. 23).", controller);
   axis.def_function(
       m, "axis_base_controller", [](const AxisControllerParams& p) { return axis_base_controller(p); },
       "The base controller a design replaces the fuzzy system of: axis_controller with zero singletons.", controller);

@@ -61,7 +61,9 @@ def test_parameter_classes_name_a_wrong_type_and_compare_their_arrays():
     ):
         with pytest.raises(TypeError, match=rf"^{cls.__name__}\(\): {field} takes (float|int), got "):
             cls(**{field: value})
-        with pytest.raises(TypeError, match=rf"^{cls.__name__}\(\) got an unexpected keyword argument 'colour'"):
+        with pytest.raises(
+            TypeError, match=rf"^{cls.__name__}\(\) got an unexpected keyword argument 'colour'"
+        ):
             cls(colour=1)
         assert cls() == cls() and cls(**{field: getattr(cls(), field)}) == cls()
     with pytest.raises(TypeError, match=r"^axis_controller\(\): pole takes float, got 'fast' \(str\)"):

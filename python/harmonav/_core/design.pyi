@@ -405,9 +405,9 @@ class AxisControllerParams:
             v_bar: V-bar of eq. 8.
             name: free text, kept in controller files.
             mf_count: uniform MFs per input.
-            error_range: e mapped onto [-1, 1] [m] (gain 1 / range).
-            rate_range: r_m' mapped onto [-1, 1] [m/s].
-            state_range: q mapped onto [-1, 1] [m].
+            error_range: e [m] mapped onto [-1, 1] (gain 1 / range).
+            rate_range: r_m' [m/s] mapped onto [-1, 1].
+            state_range: q [m] mapped onto [-1, 1].
             singletons: where the singletons start (the ideal control of eq. 5, or zero).
         """
     def __repr__(self) -> str:
@@ -439,7 +439,7 @@ class AxisControllerParams:
     @property
     def error_range(self) -> float:
         """
-        e mapped onto [-1, 1] [m] (gain 1 / range).
+        e [m] mapped onto [-1, 1] (gain 1 / range).
         """
     @error_range.setter
     def error_range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -479,7 +479,7 @@ class AxisControllerParams:
     @property
     def rate_range(self) -> float:
         """
-        r_m' mapped onto [-1, 1] [m/s].
+        r_m' [m/s] mapped onto [-1, 1].
         """
     @rate_range.setter
     def rate_range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -495,7 +495,7 @@ class AxisControllerParams:
     @property
     def state_range(self) -> float:
         """
-        q mapped onto [-1, 1] [m].
+        q [m] mapped onto [-1, 1].
         """
     @state_range.setter
     def state_range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -807,9 +807,9 @@ def axis_base_controller(*, inputs: AxisInputs = ..., pole: float = 1.0, adaptat
         v_bar: V-bar of eq. 8.
         name: free text, kept in controller files.
         mf_count: uniform MFs per input.
-        error_range: e mapped onto [-1, 1] [m] (gain 1 / range).
-        rate_range: r_m' mapped onto [-1, 1] [m/s].
-        state_range: q mapped onto [-1, 1] [m].
+        error_range: e [m] mapped onto [-1, 1] (gain 1 / range).
+        rate_range: r_m' [m/s] mapped onto [-1, 1].
+        state_range: q [m] mapped onto [-1, 1].
         singletons: where the singletons start (the ideal control of eq. 5, or zero).
     
     Raises:
@@ -828,9 +828,9 @@ def axis_controller(*, inputs: AxisInputs = ..., pole: float = 1.0, adaptation_g
         v_bar: V-bar of eq. 8.
         name: free text, kept in controller files.
         mf_count: uniform MFs per input.
-        error_range: e mapped onto [-1, 1] [m] (gain 1 / range).
-        rate_range: r_m' mapped onto [-1, 1] [m/s].
-        state_range: q mapped onto [-1, 1] [m].
+        error_range: e [m] mapped onto [-1, 1] (gain 1 / range).
+        rate_range: r_m' [m/s] mapped onto [-1, 1].
+        state_range: q [m] mapped onto [-1, 1].
         singletons: where the singletons start (the ideal control of eq. 5, or zero).
     
     Raises:
