@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -171,6 +172,98 @@ TEST(PipelineStages, GeometricMeanIsTheSpecifiedArithmetic) {
     geometric_mean_filter(img, ours, 3);
     EXPECT_TRUE(same(ours, geometric_mean_by_hand(img))) << rows << " x " << cols;
   }
+}
+
+TEST(PipelineStages, WindowSumLevelsAreExpsForEveryFloat) {
+  // The rows find step 5's level from the window's sum of logs without exp: for every float
+  // from below the first step to beyond the last (and a sample of the rest of [0, 64]), the
+  // same level as cv::exp (over whole arrays, its vectorised path), minus one, rounded. The
+  // sums go through the row functions (plain and vectorised) as logs 0, 0, a, 0, 0, 0, 0, 0, 0, 0, b,
+  // ... in the row above: every window sums to one of them exactly, and each block of eight
+  // outputs holds one of them only (the vectorised rows decide per block how to find them).
+  const vision::rows::SumLevels& t = vision::rows::sum_levels();
+  ASSERT_TRUE(t.valid);
+  ASSERT_FALSE(t.buckets.empty());
+  const vision::rows::Kernels* kernels[2] = {&vision::rows::plain(), &vision::rows::best()};
+  auto bits = [](float x) {
+    std::int32_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return b;
+  };
+  const std::int32_t top = bits(64.0f), margin = 1 << 21;
+  ASSERT_GT(t.low, margin);
+  ASSERT_LT(t.high + margin, top);
+  constexpr int kChunk = 4096, kCols = 8 * kChunk;
+  cv::Mat s(1, kChunk, CV_32F), m(1, kChunk, CV_32F);
+  std::vector<float> above(kCols, 0.0f), zeros(kCols, 0.0f), work(2 * kCols + 2);
+  std::vector<std::uint8_t> out(kCols);
+  std::vector<int> expected(kChunk, 0);
+  long long checked = 0;
+  const auto check = [&](std::int32_t from, std::int32_t stride) {
+    for (int i = 0; i < kChunk; ++i) {
+      const std::int32_t b = from + i * stride;
+      std::memcpy(&s.at<float>(i), &b, sizeof b);
+      above[8 * i + 2] = s.at<float>(i);
+    }
+    cv::exp(s * (1.0f / 9.0f), m);
+    for (int i = 0; i < kChunk; ++i) {
+      const float x = std::nearbyint(m.at<float>(i) - 1.0f);
+      expected[i] = x <= 0.0f ? 0 : (x >= 255.0f ? 255 : static_cast<int>(x));
+      ASSERT_EQ(t.level(from + i * stride), expected[i])
+          << "sum " << s.at<float>(i) << " (bits " << from + i * stride << ")";
+    }
+    for (const vision::rows::Kernels* k : kernels) {
+      if (k == kernels[0] && checked % 16 != 0) continue;  // the plain rows are t.level(), checked above
+      int hist[4][256] = {{0}};
+      k->geometric_mean_row3(above.data(), zeros.data(), zeros.data(), kCols, work.data(), out.data(), hist);
+      for (int i = 0; i < kChunk; ++i)
+        for (int j = 0; j < 8; ++j)
+          ASSERT_EQ(out[8 * i + j], j >= 1 && j <= 3 ? expected[i] : 0)
+              << "sum " << s.at<float>(i) << (k == kernels[0] ? ", plain" : ", best") << ", output " << j;
+    }
+    ++checked;
+  };
+  for (std::int32_t b = t.low - margin; b <= t.high + margin; b += kChunk) check(b, 1);
+  for (std::int32_t b = 0; b + kChunk * 4099 <= top; b += kChunk * 4099) check(b, 4099);
+  EXPECT_GT(checked * kChunk, (t.high - t.low) + 2LL * margin);
+  // windows of nine equal pixels k have level k
+  float table[256];
+  for (int k = 0; k < 256; ++k) table[k] = static_cast<float>(std::log1p(static_cast<double>(k)));
+  for (int k = 0; k < 256; ++k) {
+    const float v = table[k] + table[k] + table[k];
+    EXPECT_EQ(t.level(bits(v + v + v)), k);
+  }
+}
+
+TEST(PipelineStages, GeometricMeanIsTheSpecifiedArithmeticOnEdgeValues) {
+  // Windows of levels near 0 and 255, of two or three values, of nearly equal values (sums
+  // near the steps), on widths across the vectorised blocks and their tails.
+  cv::RNG rng(9);
+  const std::vector<std::vector<int>> palettes = {
+      {0, 1, 254, 255}, {0, 1, 2, 3}, {252, 253, 254, 255}, {0, 255}, {127, 128}, {40, 41, 42}, {0}, {255}};
+  int trial = 0;
+  for (int cols : {1, 2, 3, 5, 8, 31, 32, 33, 63, 64, 65, 97, 640}) {
+    for (const auto& palette : palettes) {
+      const int rows = 1 + rng.uniform(0, 9);
+      cv::Mat img(rows, cols, CV_8UC1);
+      for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c)
+          img.at<std::uint8_t>(r, c) = static_cast<std::uint8_t>(palette[rng.uniform(0, (int)palette.size())]);
+      cv::Mat ours;
+      geometric_mean_filter(img, ours, 3);
+      EXPECT_TRUE(same(ours, geometric_mean_by_hand(img))) << rows << " x " << cols << ", palette " << palette[0];
+      ++trial;
+    }
+  }
+  // smooth random images: every level, sums everywhere between the steps
+  for (int k = 0; k < 40; ++k) {
+    cv::Mat img = random_image(rng, 1 + rng.uniform(0, 80), 1 + rng.uniform(0, 200), CV_8UC1);
+    if (k % 2) cv::GaussianBlur(img, img, cv::Size(9, 9), 4.0);
+    cv::Mat ours;
+    geometric_mean_filter(img, ours, 3);
+    EXPECT_TRUE(same(ours, geometric_mean_by_hand(img))) << img.rows << " x " << img.cols;
+  }
+  EXPECT_EQ(trial, 13 * 8);
 }
 
 TEST(Pipeline, TheOnePassPathGivesTheStagesImages) {

@@ -2,6 +2,7 @@
 #include "pipeline_rows.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <opencv2/core/hal/hal.hpp>
 
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
@@ -9,6 +10,8 @@
 #include <immintrin.h>
 #define HARMONAV_ALWAYS_INLINE inline __attribute__((always_inline))
 #define HARMONAV_AVX2 __attribute__((target("avx2")))  // no "fma": no contraction of a * b + c
+// The window mean's levels, whose exp approximation uses fused multiply-adds (and has no other a * b + c)
+#define HARMONAV_AVX2_FMA __attribute__((target("avx2,fma")))
 #else
 #define HARMONAV_ALWAYS_INLINE inline
 #endif
@@ -16,6 +19,63 @@
 namespace harmonav::vision::rows {
 
 namespace {
+
+// ------------------------------------------------------------------ the levels of the window sums
+
+std::int32_t bits_of(float x) {
+  std::int32_t b;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+}
+
+float float_of(std::int32_t b) {
+  float x;
+  std::memcpy(&x, &b, sizeof x);
+  return x;
+}
+
+// round(x) saturated to [0, 255] as _mm_cvtps_epi32 (nearest, ties to even) and the packs do.
+inline std::uint8_t saturate_level(float x) {
+  x = std::nearbyint(x);
+  return static_cast<std::uint8_t>(x <= 0.0f ? 0.0f : (x >= 255.0f ? 255.0f : x));
+}
+
+constexpr float kNinth = 1.0f / 9.0f;
+
+SumLevels make_sum_levels() {
+  SumLevels t;
+  const auto level_at = [](std::int32_t bits) { return geometric_mean_of_sum_by_exp(float_of(bits)); };
+  // step[k]: the least bit pattern whose level is at least k (bisection; the level is 0 at 0 and
+  // 255 at 64, beyond the largest sum 9 ln 256 of nine logs).
+  std::int32_t step[256];
+  const std::int32_t top = bits_of(64.0f);
+  if (level_at(0) != 0 || level_at(top) != 255) return t;
+  for (int k = 1; k < 256; ++k) {
+    std::int32_t lo = 0, hi = top;  // level(lo) < k <= level(hi)
+    while (hi - lo > 1) {
+      const std::int32_t mid = lo + (hi - lo) / 2;
+      (level_at(mid) >= k ? hi : lo) = mid;
+    }
+    step[k] = hi;
+  }
+  t.low = ((step[1] - 1) >> SumLevels::kShift) << SumLevels::kShift;  // level 0 there
+  t.high = step[255];
+  const std::int32_t spans = ((t.high - t.low) >> SumLevels::kShift) + 1;
+  t.buckets.assign(static_cast<std::size_t>(spans), 0);
+  int k = 1;  // the next step not yet passed
+  for (std::int32_t i = 0; i < spans; ++i) {
+    const std::int32_t start = t.low + (i << SumLevels::kShift), end = start + SumLevels::kSpan;
+    while (k < 256 && step[k] <= start) ++k;
+    std::int32_t offset = SumLevels::kSpan;
+    if (k < 256 && step[k] < end) {
+      offset = step[k] - start;
+      if (k + 1 < 256 && step[k + 1] < end) return SumLevels{};  // two steps in one span
+    }
+    t.buckets[static_cast<std::size_t>(i)] = static_cast<std::uint32_t>(k) << 16 | static_cast<std::uint32_t>(offset);
+  }
+  t.valid = true;
+  return t;
+}
 
 // ------------------------------------------------------------------ plain versions
 
@@ -56,52 +116,57 @@ void table_row_plain(const std::uint8_t* in, const float* table, float* out, int
   for (int c = 0; c < cols; ++c) out[c] = table[in[c]];
 }
 
-HARMONAV_ALWAYS_INLINE void geometric_mean_row3_body(const float* above, const float* here, const float* below,
-                                                     int cols, float* work, std::uint8_t* out, int (*hist)[256]) {
-  float* v = work + 1;  // column sums, v[-1] and v[cols] reflected
+// The levels counted into four interleaved histograms (no store-to-load stalls on runs of equal
+// levels), eight levels per load.
+HARMONAV_ALWAYS_INLINE void count_levels(const std::uint8_t* out, int cols, int (*hist)[256]) {
+  int k = 0;
+  for (; k + 8 <= cols; k += 8) {
+    std::uint64_t x;
+    std::memcpy(&x, out + k, sizeof x);
+    ++hist[0][x & 0xff];
+    ++hist[1][(x >> 8) & 0xff];
+    ++hist[2][(x >> 16) & 0xff];
+    ++hist[3][(x >> 24) & 0xff];
+    ++hist[0][(x >> 32) & 0xff];
+    ++hist[1][(x >> 40) & 0xff];
+    ++hist[2][(x >> 48) & 0xff];
+    ++hist[3][x >> 56];
+  }
+  for (; k < cols; ++k) ++hist[k & 3][out[k]];
+}
+
+// The column sums (above + here) + below into work + 1, reflected one column out on each side.
+HARMONAV_ALWAYS_INLINE float* column_sums3(const float* above, const float* here, const float* below, int cols,
+                                           float* work) {
+  float* v = work + 1;
   for (int c = 0; c < cols; ++c) v[c] = above[c] + here[c] + below[c];
   v[-1] = v[reflect101(-1, cols)];
   v[cols] = v[reflect101(cols, cols)];
-  float* m = work + cols + 2;
-  const float scale = 1.0f / 9.0f;
-  for (int c = 0; c < cols; ++c) m[c] = (v[c - 1] + v[c] + v[c + 1]) * scale;
-  cv::hal::exp32f(m, m, cols);  // elementwise: the same values whatever the chunking (checked for every m)
-  int c = 0;
-#if defined(__SSE2__)
-  const __m128 one = _mm_set1_ps(1.0f);
-  for (; c + 16 <= cols; c += 16) {
-    // _mm_cvtps_epi32 rounds to nearest even (the default MXCSR mode), the packs saturate
-    const __m128i a0 = _mm_cvtps_epi32(_mm_sub_ps(_mm_loadu_ps(m + c), one));
-    const __m128i a1 = _mm_cvtps_epi32(_mm_sub_ps(_mm_loadu_ps(m + c + 4), one));
-    const __m128i a2 = _mm_cvtps_epi32(_mm_sub_ps(_mm_loadu_ps(m + c + 8), one));
-    const __m128i a3 = _mm_cvtps_epi32(_mm_sub_ps(_mm_loadu_ps(m + c + 12), one));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + c),
-                     _mm_packus_epi16(_mm_packs_epi32(a0, a1), _mm_packs_epi32(a2, a3)));
-  }
-#endif
-  for (; c < cols; ++c) {
-    const float x = std::nearbyint(m[c] - 1.0f);
-    out[c] = static_cast<std::uint8_t>(x <= 0.0f ? 0.0f : (x >= 255.0f ? 255.0f : x));
-  }
-  if (hist) {
-    int k = 0;
-    for (; k + 4 <= cols; k += 4) {
-      ++hist[0][out[k]];
-      ++hist[1][out[k + 1]];
-      ++hist[2][out[k + 2]];
-      ++hist[3][out[k + 3]];
-    }
-    for (; k < cols; ++k) ++hist[0][out[k]];
-  }
+  return v;
 }
 
-void blur_columns_plain(const std::uint8_t* const* g, int kernel, std::uint16_t* v, int cols) {
-  blur_columns_body(g, kernel, v, cols);
+// The same rows through exp32f (used when sum_levels() is not valid).
+void geometric_mean_row3_exp(const float* above, const float* here, const float* below, int cols, float* work,
+                             std::uint8_t* out, int (*hist)[256]) {
+  const float* v = column_sums3(above, here, below, cols, work);
+  float* m = work + cols + 2;
+  for (int c = 0; c < cols; ++c) m[c] = (v[c - 1] + v[c] + v[c + 1]) * kNinth;
+  cv::hal::exp32f(m, m, cols);  // elementwise: the same values whatever the chunking
+  for (int c = 0; c < cols; ++c) out[c] = saturate_level(m[c] - 1.0f);
+  if (hist) count_levels(out, cols, hist);
 }
 
 void geometric_mean_row3_plain(const float* above, const float* here, const float* below, int cols, float* work,
                                std::uint8_t* out, int (*hist)[256]) {
-  geometric_mean_row3_body(above, here, below, cols, work, out, hist);
+  const SumLevels& t = sum_levels();
+  if (!t.valid) return geometric_mean_row3_exp(above, here, below, cols, work, out, hist);
+  const float* v = column_sums3(above, here, below, cols, work);
+  for (int c = 0; c < cols; ++c) out[c] = static_cast<std::uint8_t>(t.level(bits_of(v[c - 1] + v[c] + v[c + 1])));
+  if (hist) count_levels(out, cols, hist);
+}
+
+void blur_columns_plain(const std::uint8_t* const* g, int kernel, std::uint16_t* v, int cols) {
+  blur_columns_body(g, kernel, v, cols);
 }
 
 #if HARMONAV_ROWS_AVX2
@@ -171,22 +236,79 @@ HARMONAV_AVX2 void blur_row_avx2(const std::uint16_t* v, int kernel, std::uint8_
   blur_row_tail(v, kernel, out, c, cols);
 }
 
-HARMONAV_AVX2 void table_row_avx2(const std::uint8_t* in, const float* table, float* out, int cols) {
-  int c = 0;
-  for (; c + 8 <= cols; c += 8) {
-    const __m256i idx = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(in + c)));
-    _mm256_storeu_ps(out + c, _mm256_i32gather_ps(table, idx, 4));
-  }
-  for (; c < cols; ++c) out[c] = table[in[c]];
+// The levels of eight window sums s through the table sum_levels().
+HARMONAV_AVX2_FMA HARMONAV_ALWAYS_INLINE __m256i table_levels8(__m256 s, const SumLevels& t) {
+  const __m256i low = _mm256_set1_epi32(t.low);
+  const __m256i bits = _mm256_min_epi32(_mm256_max_epi32(_mm256_castps_si256(s), low), _mm256_set1_epi32(t.high));
+  const __m256i e = _mm256_i32gather_epi32(reinterpret_cast<const int*>(t.buckets.data()),
+                                           _mm256_srli_epi32(_mm256_sub_epi32(bits, low), SumLevels::kShift), 4);
+  const __m256i below =
+      _mm256_srai_epi32(_mm256_sub_epi32(_mm256_and_si256(bits, _mm256_set1_epi32(SumLevels::kSpan - 1)),
+                                         _mm256_and_si256(e, _mm256_set1_epi32(0xffff))),
+                        31);
+  return _mm256_add_epi32(_mm256_srli_epi32(e, 16), below);
 }
 
-HARMONAV_AVX2 void geometric_mean_row3_avx2(const float* above, const float* here, const float* below, int cols,
-                                            float* work, std::uint8_t* out, int (*hist)[256]) {
-  geometric_mean_row3_body(above, here, below, cols, work, out, hist);
+// The levels of the eight window sums (left + centre) + right from the column sums at v - 1, v,
+// v + 1, mostly without the table: y = exp(s / 9) - 1 to about 1e-6 (relative; 2^x as 2^n
+// times a polynomial in the rest, Cephes' exp2f), rounded, is the level unless y lies within
+// 0.002 of a half-integer, where a few units of exp32f's last place could tip the rounding: then
+// the table decides the eight. (The suite checks every float sum of the range both ways.)
+HARMONAV_AVX2_FMA HARMONAV_ALWAYS_INLINE __m256i levels8(const float* v, const SumLevels& t) {
+  __m256 s = _mm256_add_ps(_mm256_add_ps(_mm256_loadu_ps(v - 1), _mm256_loadu_ps(v)), _mm256_loadu_ps(v + 1));
+  s = _mm256_min_ps(_mm256_max_ps(s, _mm256_setzero_ps()), _mm256_set1_ps(64.0f));
+  const __m256 x = _mm256_mul_ps(s, _mm256_set1_ps(0.16029944898766260f));  // log2(e) / 9
+  const __m256 n = _mm256_round_ps(x, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  const __m256 f = _mm256_sub_ps(x, n);  // in [-0.5, 0.5]
+  __m256 p = _mm256_set1_ps(1.535336188319500e-4f);
+  p = _mm256_fmadd_ps(p, f, _mm256_set1_ps(1.339887440266574e-3f));
+  p = _mm256_fmadd_ps(p, f, _mm256_set1_ps(9.618437357674640e-3f));
+  p = _mm256_fmadd_ps(p, f, _mm256_set1_ps(5.550332471162809e-2f));
+  p = _mm256_fmadd_ps(p, f, _mm256_set1_ps(2.402264791363012e-1f));
+  p = _mm256_fmadd_ps(p, f, _mm256_set1_ps(6.931472028550421e-1f));
+  p = _mm256_fmadd_ps(p, f, _mm256_set1_ps(1.0f));  // 2^f
+  const __m256 e = _mm256_castsi256_ps(
+      _mm256_add_epi32(_mm256_castps_si256(p), _mm256_slli_epi32(_mm256_cvtps_epi32(n), 23)));  // 2^n 2^f
+  const __m256 y = _mm256_sub_ps(e, _mm256_set1_ps(1.0f));
+  const __m256 r = _mm256_round_ps(y, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  const __m256 d = _mm256_andnot_ps(_mm256_set1_ps(-0.0f), _mm256_sub_ps(y, r));
+  if (_mm256_movemask_ps(_mm256_cmp_ps(d, _mm256_set1_ps(0.498f), _CMP_GT_OQ))) return table_levels8(s, t);
+  return _mm256_cvtps_epi32(r);
+}
+
+HARMONAV_AVX2_FMA void geometric_mean_row3_avx2(const float* above, const float* here, const float* below, int cols,
+                                                float* work, std::uint8_t* out, int (*hist)[256]) {
+  const SumLevels& t = sum_levels();
+  if (!t.valid) return geometric_mean_row3_exp(above, here, below, cols, work, out, hist);
+  const float* v = column_sums3(above, here, below, cols, work);
+  const __m256i order = _mm256_setr_epi32(0, 4, 1, 5, 2, 6, 3, 7);
+  int c = 0;
+  for (; c + 32 <= cols; c += 32) {
+    const __m256i k0 = levels8(v + c, t);
+    const __m256i k1 = levels8(v + c + 8, t);
+    const __m256i k2 = levels8(v + c + 16, t);
+    const __m256i k3 = levels8(v + c + 24, t);
+    // the packs work per 128-bit lane: four-byte groups 0 2 4 6 | 1 3 5 7, put back in order
+    const __m256i packed = _mm256_packus_epi16(_mm256_packs_epi32(k0, k1), _mm256_packs_epi32(k2, k3));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + c), _mm256_permutevar8x32_epi32(packed, order));
+  }
+  for (; c < cols; ++c) out[c] = static_cast<std::uint8_t>(t.level(bits_of(v[c - 1] + v[c] + v[c + 1])));
+  if (hist) count_levels(out, cols, hist);
 }
 #endif
 
 }  // namespace
+
+std::uint8_t geometric_mean_of_sum_by_exp(float s) {
+  float m = s * kNinth;
+  cv::hal::exp32f(&m, &m, 1);
+  return saturate_level(m - 1.0f);
+}
+
+const SumLevels& sum_levels() {
+  static const SumLevels t = make_sum_levels();
+  return t;
+}
 
 // ------------------------------------------------------------------ the choice, once
 
@@ -199,8 +321,8 @@ const Kernels& best() {
   static const Kernels k = [] {
     Kernels r = plain();
 #if HARMONAV_ROWS_AVX2
-    if (__builtin_cpu_supports("avx2"))
-      r = Kernels{grey_avx2, blur_columns_avx2, blur_row_avx2, table_row_avx2, geometric_mean_row3_avx2};
+    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+      r = Kernels{grey_avx2, blur_columns_avx2, blur_row_avx2, table_row_plain, geometric_mean_row3_avx2};
 #endif
     return r;
   }();

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 namespace harmonav::vision::rows {
 
@@ -33,10 +34,37 @@ void table_row(const std::uint8_t* in, const float* table, float* out, int cols)
 //! Step 5 with the 3 x 3 window for one row: out = round(exp(m) - 1), m the window mean of the
 //! logs (rows above, here, below; columns reflected), summed as (above + here) + below per
 //! column, then (left + centre) + right, times 1/9; exp as cv::exp computes it (hal::exp32f),
-//! rounded to nearest (ties to even) and saturated as cv::Mat::convertTo does. hist, if not
+//! rounded to nearest (ties to even) and saturated as cv::Mat::convertTo does (the levels through
+//! sum_levels(), which gives the same values without exp). hist, if not
 //! null, counts the outputs in four interleaved histograms. work: 2 cols + 2 floats.
 void geometric_mean_row3(const float* above, const float* here, const float* below, int cols, float* work,
                          std::uint8_t* out, int (*hist)[256]);
+
+//! Step 5's last part for the 3 x 3 window: the output grey level of a window whose logs sum to
+//! s (summed as geometric_mean_row3 sums them), round(exp(s * (1/9)) - 1) with cv::hal::exp32f's
+//! exp, rounded and saturated as geometric_mean_row3 does.
+std::uint8_t geometric_mean_of_sum_by_exp(float s);
+
+//! The same without exp: the level is a non-decreasing step function of s (of its bit pattern,
+//! s >= 0), so it is found from the 255 sums where it steps up, found once with exp32f itself
+//! (bisection over the float bit patterns). buckets[(bits(s) - low) >> kShift] holds, for one
+//! span of 2^kShift bit patterns, (the level at the span's start + 1) << 16 | the offset of the
+//! step inside the span (kSpan: none); the steps are further apart than a span, so each span holds
+//! at most one. valid is false if that failed to hold (then the rows use exp32f).
+struct SumLevels {
+  static constexpr int kShift = 13;
+  static constexpr std::int32_t kSpan = std::int32_t{1} << kShift;
+  std::int32_t low{0}, high{0};  //!< the bit patterns clamped to: level 0 at low, 255 from high on
+  std::vector<std::uint32_t> buckets;
+  bool valid{false};
+  //! The level of a sum given as its bit pattern.
+  int level(std::int32_t bits) const {
+    bits = bits < low ? low : (bits > high ? high : bits);
+    const std::uint32_t e = buckets[static_cast<std::size_t>((bits - low) >> kShift)];
+    return static_cast<int>(e >> 16) + (((bits & (kSpan - 1)) - static_cast<std::int32_t>(e & 0xffff)) >> 31);
+  }
+};
+const SumLevels& sum_levels();
 
 //! The versions of the row functions above: plain() always, best() the one chosen for this CPU
 //! (the functions above call best()); a test checks that both give the same values.
