@@ -214,7 +214,7 @@ TEST(PipelineStages, WindowSumLevelsAreExpsForEveryFloat) {
     }
     for (const vision::rows::Kernels* k : kernels) {
       if (k == kernels[0] && checked % 16 != 0) continue;  // the plain rows are t.level(), checked above
-      int hist[4][256] = {{0}};
+      int hist[vision::rows::kHistograms][256] = {{0}};
       k->geometric_mean_row3(above.data(), zeros.data(), zeros.data(), kCols, work.data(), out.data(), hist);
       for (int i = 0; i < kChunk; ++i)
         for (int j = 0; j < 8; ++j)
@@ -339,11 +339,11 @@ TEST(PipelineStages, VectorisedRowsGiveThePlainRowsValues) {
         b.table_row(&g[r * cols], table, &l2[r * cols], cols);
       }
       EXPECT_EQ(l1, l2) << "table, " << cols;
-      int h1[4][256] = {{0}}, h2[4][256] = {{0}};
+      int h1[vision::rows::kHistograms][256] = {{0}}, h2[vision::rows::kHistograms][256] = {{0}};
       a.geometric_mean_row3(&l1[0], &l1[cols], &l1[2 * cols], cols, w1.data(), o1.data(), h1);
       b.geometric_mean_row3(&l1[0], &l1[cols], &l1[2 * cols], cols, w2.data(), o2.data(), h2);
       EXPECT_EQ(o1, o2) << "geometric mean, " << cols;
-      for (int k = 0; k < 4; ++k)
+      for (int k = 0; k < vision::rows::kHistograms; ++k)
         for (int i = 0; i < 256; ++i) ASSERT_EQ(h1[k][i], h2[k][i]) << "histogram, " << cols;
     }
   }

@@ -250,10 +250,14 @@ void geometric_mean_filter(const cv::Mat& grey, cv::Mat& out, int kernel, cv::Ma
 
 namespace {
 
-// Otsu's threshold from four interleaved histograms of an image of `total` pixels.
-double otsu_from_histograms(const int (*h4)[256], double total, double* mean_below, double* mean_above) {
+// Otsu's threshold from the interleaved histograms (rows::count_levels) of an image of `total` pixels.
+double otsu_from_histograms(const int (*hists)[256], double total, double* mean_below, double* mean_above) {
   double h[256];
-  for (int k = 0; k < 256; ++k) h[k] = static_cast<double>(h4[0][k] + h4[1][k] + h4[2][k] + h4[3][k]);
+  for (int k = 0; k < 256; ++k) {
+    int n = 0;
+    for (int j = 0; j < rows::kHistograms; ++j) n += hists[j][k];
+    h[k] = static_cast<double>(n);
+  }
   // As OpenCV's getThreshVal_Otsu_8u.
   const double scale = 1.0 / total;
   double mu = 0.0;
@@ -294,25 +298,14 @@ double otsu_from_histograms(const int (*h4)[256], double total, double* mean_bel
 
 double otsu_threshold(const cv::Mat& grey, double* mean_below, double* mean_above) {
   check_image(grey, "grey");
-  // Four interleaved histograms (no store-to-load stalls on runs of equal pixels).
-  int h4[4][256] = {{0}};
-  for (int r = 0; r < grey.rows; ++r) {
-    const std::uint8_t* in = grey.ptr<std::uint8_t>(r);
-    int c = 0;
-    for (; c + 4 <= grey.cols; c += 4) {
-      ++h4[0][in[c]];
-      ++h4[1][in[c + 1]];
-      ++h4[2][in[c + 2]];
-      ++h4[3][in[c + 3]];
-    }
-    for (; c < grey.cols; ++c) ++h4[0][in[c]];
-  }
-  return otsu_from_histograms(h4, static_cast<double>(grey.rows) * grey.cols, mean_below, mean_above);
+  int hists[rows::kHistograms][256] = {{0}};
+  for (int r = 0; r < grey.rows; ++r) rows::count_levels(grey.ptr<std::uint8_t>(r), grey.cols, hists);
+  return otsu_from_histograms(hists, static_cast<double>(grey.rows) * grey.cols, mean_below, mean_above);
 }
 
 namespace {
 
-// Step 6; hist: the image's four interleaved histograms when already counted (else null).
+// Step 6; hist: the image's interleaved histograms (rows::count_levels) when already counted (else null).
 double segment_impl(const cv::Mat& grey, const int (*hist)[256], cv::Mat& binary, const PipelineParams& p,
                     bool* single_class, FreeSide* used) {
   if (p.free_side == FreeSide::floor) {
@@ -423,7 +416,7 @@ void Pipeline::run_fused(const cv::Mat& image, cv::Mat& binary) {
   const bool aliased = binary.data && binary.datastart < image.dataend && image.datastart < binary.dataend;
   cv::Mat& geo = aliased ? s.geometric_mean : binary;
   geo.create(rows, cols, CV_8U);
-  int hist[4][256] = {{0}};
+  int hist[rows::kHistograms][256] = {{0}};
   for (int y = 0; y < rows; ++y) {
     const float* above = logs_of(reflect101(y - 1, rows));
     const float* here = logs_of(y);

@@ -116,23 +116,23 @@ void table_row_plain(const std::uint8_t* in, const float* table, float* out, int
   for (int c = 0; c < cols; ++c) out[c] = table[in[c]];
 }
 
-// The levels counted into four interleaved histograms (no store-to-load stalls on runs of equal
-// levels), eight levels per load.
-HARMONAV_ALWAYS_INLINE void count_levels(const std::uint8_t* out, int cols, int (*hist)[256]) {
+// count_levels: eight levels per load, one to each histogram.
+HARMONAV_ALWAYS_INLINE void count_levels_body(const std::uint8_t* in, int cols, int (*hist)[256]) {
+  static_assert(kHistograms == 8, "one histogram per byte of a load");
   int k = 0;
   for (; k + 8 <= cols; k += 8) {
     std::uint64_t x;
-    std::memcpy(&x, out + k, sizeof x);
+    std::memcpy(&x, in + k, sizeof x);
     ++hist[0][x & 0xff];
     ++hist[1][(x >> 8) & 0xff];
     ++hist[2][(x >> 16) & 0xff];
     ++hist[3][(x >> 24) & 0xff];
-    ++hist[0][(x >> 32) & 0xff];
-    ++hist[1][(x >> 40) & 0xff];
-    ++hist[2][(x >> 48) & 0xff];
-    ++hist[3][x >> 56];
+    ++hist[4][(x >> 32) & 0xff];
+    ++hist[5][(x >> 40) & 0xff];
+    ++hist[6][(x >> 48) & 0xff];
+    ++hist[7][x >> 56];
   }
-  for (; k < cols; ++k) ++hist[k & 3][out[k]];
+  for (; k < cols; ++k) ++hist[k & 7][in[k]];
 }
 
 // The column sums (above + here) + below into work + 1, reflected one column out on each side.
@@ -153,7 +153,7 @@ void geometric_mean_row3_exp(const float* above, const float* here, const float*
   for (int c = 0; c < cols; ++c) m[c] = (v[c - 1] + v[c] + v[c + 1]) * kNinth;
   cv::hal::exp32f(m, m, cols);  // elementwise: the same values whatever the chunking
   for (int c = 0; c < cols; ++c) out[c] = saturate_level(m[c] - 1.0f);
-  if (hist) count_levels(out, cols, hist);
+  if (hist) count_levels_body(out, cols, hist);
 }
 
 void geometric_mean_row3_plain(const float* above, const float* here, const float* below, int cols, float* work,
@@ -162,7 +162,7 @@ void geometric_mean_row3_plain(const float* above, const float* here, const floa
   if (!t.valid) return geometric_mean_row3_exp(above, here, below, cols, work, out, hist);
   const float* v = column_sums3(above, here, below, cols, work);
   for (int c = 0; c < cols; ++c) out[c] = static_cast<std::uint8_t>(t.level(bits_of(v[c - 1] + v[c] + v[c + 1])));
-  if (hist) count_levels(out, cols, hist);
+  if (hist) count_levels_body(out, cols, hist);
 }
 
 void blur_columns_plain(const std::uint8_t* const* g, int kernel, std::uint16_t* v, int cols) {
@@ -293,11 +293,13 @@ HARMONAV_AVX2_FMA void geometric_mean_row3_avx2(const float* above, const float*
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + c), _mm256_permutevar8x32_epi32(packed, order));
   }
   for (; c < cols; ++c) out[c] = static_cast<std::uint8_t>(t.level(bits_of(v[c - 1] + v[c] + v[c + 1])));
-  if (hist) count_levels(out, cols, hist);
+  if (hist) count_levels_body(out, cols, hist);
 }
 #endif
 
 }  // namespace
+
+void count_levels(const std::uint8_t* in, int cols, int (*hist)[256]) { count_levels_body(in, cols, hist); }
 
 std::uint8_t geometric_mean_of_sum_by_exp(float s) {
   float m = s * kNinth;

@@ -28,6 +28,12 @@ void blur_columns(const std::uint8_t* const* g, int kernel, std::uint16_t* v, in
 //! v must hold kernel / 2 values before v[0] and after v[cols - 1] (the reflected borders).
 void blur_row(const std::uint16_t* v, int kernel, std::uint8_t* out, int cols);
 
+//! The histograms the rows count levels into: kHistograms interleaved ones (int[kHistograms][256],
+//! summed for the image's), so that runs of equal levels do not wait on one counter.
+constexpr int kHistograms = 8;
+//! Counts in[0, cols) into the kHistograms histograms hist[0..kHistograms).
+void count_levels(const std::uint8_t* in, int cols, int (*hist)[256]);
+
 //! out[c] = table[in[c]] (steps 4 and 5 share one table: ln(1 + contrast(k))).
 void table_row(const std::uint8_t* in, const float* table, float* out, int cols);
 
@@ -36,7 +42,7 @@ void table_row(const std::uint8_t* in, const float* table, float* out, int cols)
 //! column, then (left + centre) + right, times 1/9; exp as cv::exp computes it (hal::exp32f),
 //! rounded to nearest (ties to even) and saturated as cv::Mat::convertTo does (the levels through
 //! sum_levels(), which gives the same values without exp). hist, if not
-//! null, counts the outputs in four interleaved histograms. work: 2 cols + 2 floats.
+//! null, counts the outputs (count_levels). work: 2 cols + 2 floats.
 void geometric_mean_row3(const float* above, const float* here, const float* below, int cols, float* work,
                          std::uint8_t* out, int (*hist)[256]);
 
