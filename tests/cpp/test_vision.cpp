@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "harmonav/error.hpp"
+#include "harmonav/nav/render.hpp"
+#include "harmonav/nav/world.hpp"
 #include "harmonav/vision/camera.hpp"
 #include "harmonav/vision/pipeline.hpp"
 #include "harmonav/vision/planner.hpp"
@@ -184,7 +186,7 @@ TEST(PipelineStages, WindowSumLevelsAreExpsForEveryFloat) {
   const vision::rows::SumLevels& t = vision::rows::sum_levels();
   ASSERT_TRUE(t.valid);
   ASSERT_FALSE(t.buckets.empty());
-  const vision::rows::Kernels* kernels[2] = {&vision::rows::plain(), &vision::rows::best()};
+  const std::vector<const vision::rows::Kernels*> kernels = vision::rows::supported();
   auto bits = [](float x) {
     std::int32_t b;
     std::memcpy(&b, &x, sizeof b);
@@ -212,14 +214,15 @@ TEST(PipelineStages, WindowSumLevelsAreExpsForEveryFloat) {
       ASSERT_EQ(t.level(from + i * stride), expected[i])
           << "sum " << s.at<float>(i) << " (bits " << from + i * stride << ")";
     }
-    for (const vision::rows::Kernels* k : kernels) {
-      if (k == kernels[0] && checked % 16 != 0) continue;  // the plain rows are t.level(), checked above
+    for (std::size_t version = 0; version < kernels.size(); ++version) {
+      const vision::rows::Kernels* k = kernels[version];
+      if (version == 0 && checked % 16 != 0) continue;  // the plain rows are t.level(), checked above
       int hist[vision::rows::kHistograms][256] = {{0}};
       k->geometric_mean_row3(above.data(), zeros.data(), zeros.data(), kCols, work.data(), out.data(), hist);
       for (int i = 0; i < kChunk; ++i)
         for (int j = 0; j < 8; ++j)
           ASSERT_EQ(out[8 * i + j], j >= 1 && j <= 3 ? expected[i] : 0)
-              << "sum " << s.at<float>(i) << (k == kernels[0] ? ", plain" : ", best") << ", output " << j;
+              << "sum " << s.at<float>(i) << ", version " << version << ", output " << j;
     }
     ++checked;
   };
@@ -309,42 +312,81 @@ TEST(Pipeline, TheOnePassPathGivesTheStagesImages) {
   }
 }
 
+TEST(Pipeline, RenderedViewsGiveTheWrittenOutArithmetic) {
+  // Camera-like frames: BARN scenes and example worlds seen by the simulated camera from their
+  // starts and turned, at two sizes. Step 5 of the stages against the arithmetic written out on
+  // the stages' own contrast image, and the one-pass path against the stages.
+  const std::string data = std::string(HARMONAV_SOURCE_DIR) + "/python/harmonav/data/";
+  int frames = 0;
+  for (const std::string world_file : {"barn/barn_007.json", "barn/barn_123.json", "barn/barn_271.json",
+                                       "worlds/environment_1.json", "worlds/design_test_1.json"}) {
+    const nav::World world = nav::load_world(data + world_file);
+    for (const auto [w, h] : {std::pair{640, 480}, std::pair{320, 240}}) {
+      auto cam =
+          std::make_shared<PinholeCamera>(PinholeParams::from_fov(w, h, 90.0 * kPi / 180, 0.5, 34.0 * kPi / 180));
+      nav::Renderer renderer(cam);
+      for (const double turn : {0.0, 0.6}) {
+        sim::Pose pose = world.start;
+        pose.phi += turn;
+        cv::Mat frame, binary;
+        ASSERT_TRUE(renderer.render(world, pose, 0.0, frame)) << world_file;
+        Pipeline fused, stages;
+        PipelineStages st;
+        ASSERT_EQ(fused.run(frame, binary), PipelineStatus::ok);
+        ASSERT_EQ(stages.run(frame, st), PipelineStatus::ok);
+        EXPECT_TRUE(same(st.geometric_mean, geometric_mean_by_hand(st.contrast))) << world_file << ", " << w;
+        EXPECT_TRUE(same(binary, st.binary)) << world_file << ", " << w;
+        EXPECT_GT(cv::countNonZero(binary), 0) << world_file << ", " << w;
+        ++frames;
+      }
+    }
+  }
+  EXPECT_EQ(frames, 20);
+}
+
 TEST(PipelineStages, VectorisedRowsGiveThePlainRowsValues) {
-  // On a CPU without AVX2 both are the plain ones and this checks nothing new.
-  const vision::rows::Kernels &a = vision::rows::plain(), &b = vision::rows::best();
+  // Every vectorised version this CPU runs (none without AVX2: then this checks nothing new).
+  const std::vector<const vision::rows::Kernels*> versions = vision::rows::supported();
+  const vision::rows::Kernels& a = vision::rows::plain();
   cv::RNG rng(8);
-  float table[256];
-  for (int k = 0; k < 256; ++k) table[k] = static_cast<float>(std::log1p(255 - k));
-  for (int cols : {1, 2, 3, 7, 8, 9, 10, 15, 16, 17, 31, 33, 64, 100, 641}) {
-    std::vector<std::uint8_t> bgr(3 * cols + 16), g(5 * cols), o1(cols), o2(cols);
-    std::vector<std::uint16_t> v1(cols + 4), v2(cols + 4);
-    std::vector<float> l1(3 * cols), l2(3 * cols), w1(2 * cols + 2), w2(2 * cols + 2);
-    for (int trial = 0; trial < 20; ++trial) {
-      for (auto& x : bgr) x = static_cast<std::uint8_t>(rng.uniform(0, 256));
-      for (auto& x : g) x = static_cast<std::uint8_t>(trial % 2 ? 255 - rng.uniform(0, 4) : rng.uniform(0, 256));
-      a.grey(bgr.data(), o1.data(), cols);
-      b.grey(bgr.data(), o2.data(), cols);
-      EXPECT_EQ(o1, o2) << "grey, " << cols;
-      for (int kernel : {3, 5}) {
-        const std::uint8_t* rows[5] = {&g[0], &g[cols], &g[2 * cols], &g[3 * cols], &g[4 * cols]};
-        a.blur_columns(rows, kernel, v1.data() + 2, cols);
-        b.blur_columns(rows, kernel, v2.data() + 2, cols);
-        EXPECT_EQ(v1, v2) << "blur columns, " << kernel << ", " << cols;
-        a.blur_row(v1.data() + 2, kernel, o1.data(), cols);
-        b.blur_row(v1.data() + 2, kernel, o2.data(), cols);
-        EXPECT_EQ(o1, o2) << "blur row, " << kernel << ", " << cols;
+  float values[256];
+  std::uint8_t planes[1024];
+  for (int k = 0; k < 256; ++k) values[k] = static_cast<float>(std::log1p(255 - k));
+  vision::rows::table_planes(values, planes);
+  const vision::rows::Table table{values, planes};
+  for (std::size_t version = 1; version < versions.size(); ++version) {
+    const vision::rows::Kernels& b = *versions[version];
+    for (int cols : {1, 2, 3, 7, 8, 9, 10, 15, 16, 17, 31, 33, 64, 100, 641}) {
+      std::vector<std::uint8_t> bgr(3 * cols + 16), g(5 * cols), o1(cols), o2(cols);
+      std::vector<std::uint16_t> v1(cols + 4), v2(cols + 4);
+      std::vector<float> l1(3 * cols), l2(3 * cols), w1(2 * cols + 2), w2(2 * cols + 2);
+      for (int trial = 0; trial < 20; ++trial) {
+        for (auto& x : bgr) x = static_cast<std::uint8_t>(rng.uniform(0, 256));
+        for (auto& x : g) x = static_cast<std::uint8_t>(trial % 2 ? 255 - rng.uniform(0, 4) : rng.uniform(0, 256));
+        a.grey(bgr.data(), o1.data(), cols);
+        b.grey(bgr.data(), o2.data(), cols);
+        EXPECT_EQ(o1, o2) << "grey, " << cols;
+        for (int kernel : {3, 5}) {
+          const std::uint8_t* rows[5] = {&g[0], &g[cols], &g[2 * cols], &g[3 * cols], &g[4 * cols]};
+          a.blur_columns(rows, kernel, v1.data() + 2, cols);
+          b.blur_columns(rows, kernel, v2.data() + 2, cols);
+          EXPECT_EQ(v1, v2) << "blur columns, " << kernel << ", " << cols;
+          a.blur_row(v1.data() + 2, kernel, o1.data(), cols);
+          b.blur_row(v1.data() + 2, kernel, o2.data(), cols);
+          EXPECT_EQ(o1, o2) << "blur row, " << kernel << ", " << cols;
+        }
+        for (int r = 0; r < 3; ++r) {
+          a.table_row(&g[r * cols], table, &l1[r * cols], cols);
+          b.table_row(&g[r * cols], table, &l2[r * cols], cols);
+        }
+        EXPECT_EQ(l1, l2) << "table, " << cols;
+        int h1[vision::rows::kHistograms][256] = {{0}}, h2[vision::rows::kHistograms][256] = {{0}};
+        a.geometric_mean_row3(&l1[0], &l1[cols], &l1[2 * cols], cols, w1.data(), o1.data(), h1);
+        b.geometric_mean_row3(&l1[0], &l1[cols], &l1[2 * cols], cols, w2.data(), o2.data(), h2);
+        EXPECT_EQ(o1, o2) << "geometric mean, " << cols;
+        for (int k = 0; k < vision::rows::kHistograms; ++k)
+          for (int i = 0; i < 256; ++i) ASSERT_EQ(h1[k][i], h2[k][i]) << "histogram, " << cols;
       }
-      for (int r = 0; r < 3; ++r) {
-        a.table_row(&g[r * cols], table, &l1[r * cols], cols);
-        b.table_row(&g[r * cols], table, &l2[r * cols], cols);
-      }
-      EXPECT_EQ(l1, l2) << "table, " << cols;
-      int h1[vision::rows::kHistograms][256] = {{0}}, h2[vision::rows::kHistograms][256] = {{0}};
-      a.geometric_mean_row3(&l1[0], &l1[cols], &l1[2 * cols], cols, w1.data(), o1.data(), h1);
-      b.geometric_mean_row3(&l1[0], &l1[cols], &l1[2 * cols], cols, w2.data(), o2.data(), h2);
-      EXPECT_EQ(o1, o2) << "geometric mean, " << cols;
-      for (int k = 0; k < vision::rows::kHistograms; ++k)
-        for (int i = 0; i < 256; ++i) ASSERT_EQ(h1[k][i], h2[k][i]) << "histogram, " << cols;
     }
   }
 }

@@ -365,6 +365,7 @@ Pipeline::Pipeline(PipelineParams params) : params_(params) {
     const int c = params_.contrast == ContrastMethod::linear ? lut.at<std::uint8_t>(k) : k;
     log_table_[k] = log1p_table().at<float>(c);
   }
+  rows::table_planes(log_table_, log_planes_);
 }
 
 bool Pipeline::fused() const noexcept {
@@ -408,7 +409,7 @@ void Pipeline::run_fused(const cv::Mat& image, cv::Mat& binary) {
         binomial_blur_row(grey_of, rows, cols, y, blur, sums_.data(), blurred_row_.data());
         in = blurred_row_.data();
       }
-      rows::table_row(in, log_table_, dst, cols);
+      rows::table_row(in, rows::Table{log_table_, log_planes_}, dst, cols);
     }
     return dst;
   };

@@ -1,6 +1,7 @@
 // harmonav::vision (private): the rows of Algorithm 2's stages, plain and AVX2.
 #include "pipeline_rows.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <opencv2/core/hal/hal.hpp>
@@ -112,8 +113,9 @@ void blur_row_plain(const std::uint16_t* v, int kernel, std::uint8_t* out, int c
   blur_row_tail(v, kernel, out, 0, cols);
 }
 
-void table_row_plain(const std::uint8_t* in, const float* table, float* out, int cols) {
-  for (int c = 0; c < cols; ++c) out[c] = table[in[c]];
+void table_row_plain(const std::uint8_t* in, const Table& table, float* out, int cols) {
+  const float* values = table.values;
+  for (int c = 0; c < cols; ++c) out[c] = values[in[c]];
 }
 
 // count_levels: eight levels per load, one to each histogram.
@@ -236,6 +238,11 @@ HARMONAV_AVX2 void blur_row_avx2(const std::uint16_t* v, int kernel, std::uint8_
   blur_row_tail(v, kernel, out, c, cols);
 }
 
+// 2^f for f in [-0.5, 0.5] to 2.7e-6 (relative): a degree-4 polynomial fitted to the relative
+// error, highest power first.
+constexpr float kExp2[5] = {0.009570100344717503f, 0.05591785907745361f, 0.240247443318367f, 0.6931217908859253f,
+                            0.9999992847442627f};
+
 // The levels of eight window sums s through the table sum_levels().
 HARMONAV_AVX2_FMA HARMONAV_ALWAYS_INLINE __m256i table_levels8(__m256 s, const SumLevels& t) {
   const __m256i low = _mm256_set1_epi32(t.low);
@@ -250,8 +257,8 @@ HARMONAV_AVX2_FMA HARMONAV_ALWAYS_INLINE __m256i table_levels8(__m256 s, const S
 }
 
 // The levels of the eight window sums (left + centre) + right from the column sums at v - 1, v,
-// v + 1, mostly without the table: y = exp(s / 9) - 1 to about 1e-6 (relative; 2^x as 2^n
-// times a polynomial in the rest, Cephes' exp2f), rounded, is the level unless y lies within
+// v + 1, mostly without the table: y = exp(s / 9) - 1 to about 3e-6 (relative; 2^x as 2^n
+// times kExp2 of the rest), rounded, is the level unless y lies within
 // 0.002 of a half-integer, where a few units of exp32f's last place could tip the rounding: then
 // the table decides the eight. (The suite checks every float sum of the range both ways.)
 HARMONAV_AVX2_FMA HARMONAV_ALWAYS_INLINE __m256i levels8(const float* v, const SumLevels& t) {
@@ -260,13 +267,11 @@ HARMONAV_AVX2_FMA HARMONAV_ALWAYS_INLINE __m256i levels8(const float* v, const S
   const __m256 x = _mm256_mul_ps(s, _mm256_set1_ps(0.16029944898766260f));  // log2(e) / 9
   const __m256 n = _mm256_round_ps(x, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
   const __m256 f = _mm256_sub_ps(x, n);  // in [-0.5, 0.5]
-  __m256 p = _mm256_set1_ps(1.535336188319500e-4f);
-  p = _mm256_fmadd_ps(p, f, _mm256_set1_ps(1.339887440266574e-3f));
-  p = _mm256_fmadd_ps(p, f, _mm256_set1_ps(9.618437357674640e-3f));
-  p = _mm256_fmadd_ps(p, f, _mm256_set1_ps(5.550332471162809e-2f));
-  p = _mm256_fmadd_ps(p, f, _mm256_set1_ps(2.402264791363012e-1f));
-  p = _mm256_fmadd_ps(p, f, _mm256_set1_ps(6.931472028550421e-1f));
-  p = _mm256_fmadd_ps(p, f, _mm256_set1_ps(1.0f));  // 2^f
+  __m256 p = _mm256_set1_ps(kExp2[0]);
+  p = _mm256_fmadd_ps(p, f, _mm256_set1_ps(kExp2[1]));
+  p = _mm256_fmadd_ps(p, f, _mm256_set1_ps(kExp2[2]));
+  p = _mm256_fmadd_ps(p, f, _mm256_set1_ps(kExp2[3]));
+  p = _mm256_fmadd_ps(p, f, _mm256_set1_ps(kExp2[4]));  // 2^f
   const __m256 e = _mm256_castsi256_ps(
       _mm256_add_epi32(_mm256_castps_si256(p), _mm256_slli_epi32(_mm256_cvtps_epi32(n), 23)));  // 2^n 2^f
   const __m256 y = _mm256_sub_ps(e, _mm256_set1_ps(1.0f));
@@ -295,9 +300,177 @@ HARMONAV_AVX2_FMA void geometric_mean_row3_avx2(const float* above, const float*
   for (; c < cols; ++c) out[c] = static_cast<std::uint8_t>(t.level(bits_of(v[c - 1] + v[c] + v[c + 1])));
   if (hist) count_levels_body(out, cols, hist);
 }
+// ------------------------------------------------------------------ AVX-512 VBMI
+
+#define HARMONAV_VBMI __attribute__((target("avx2,fma,avx512f,avx512bw,avx512vbmi")))
+
+// Byte 16 lane + 4 q + i of the indices: pixel 16 q + 4 lane + i.
+constexpr std::array<std::uint8_t, 64> kVbmiOrder = [] {
+  std::array<std::uint8_t, 64> order{};
+  for (int lane = 0; lane < 4; ++lane)
+    for (int q = 0; q < 4; ++q)
+      for (int i = 0; i < 4; ++i) order[16 * lane + 4 * q + i] = static_cast<std::uint8_t>(16 * q + 4 * lane + i);
+  return order;
+}();
+
+// The table's four byte planes looked up 64 bytes at a time (two two-register byte permutes per
+// plane, the eighth bit choosing between them), then interleaved into floats. The interleaving
+// works within 128-bit lanes; the indices are put in the order that makes the floats come out in
+// the pixels' order.
+HARMONAV_VBMI void table_row_vbmi(const std::uint8_t* in, const Table& table, float* out, int cols) {
+  __m512i plane[4][4];
+  for (int j = 0; j < 4; ++j)
+    for (int q = 0; q < 4; ++q) plane[j][q] = _mm512_loadu_si512(table.planes + 256 * j + 64 * q);
+  const __m512i order = _mm512_loadu_si512(kVbmiOrder.data());
+  int c = 0;
+  for (; c + 64 <= cols; c += 64) {
+    const __m512i idx = _mm512_permutexvar_epi8(order, _mm512_loadu_si512(in + c));
+    const __mmask64 high = _mm512_movepi8_mask(idx);
+    __m512i b[4];
+    for (int j = 0; j < 4; ++j)
+      b[j] = _mm512_mask_blend_epi8(high, _mm512_permutex2var_epi8(plane[j][0], idx, plane[j][1]),
+                                    _mm512_permutex2var_epi8(plane[j][2], idx, plane[j][3]));
+    const __m512i lo01 = _mm512_unpacklo_epi8(b[0], b[1]), hi01 = _mm512_unpackhi_epi8(b[0], b[1]);
+    const __m512i lo23 = _mm512_unpacklo_epi8(b[2], b[3]), hi23 = _mm512_unpackhi_epi8(b[2], b[3]);
+    _mm512_storeu_si512(out + c, _mm512_unpacklo_epi16(lo01, lo23));
+    _mm512_storeu_si512(out + c + 16, _mm512_unpackhi_epi16(lo01, lo23));
+    _mm512_storeu_si512(out + c + 32, _mm512_unpacklo_epi16(hi01, hi23));
+    _mm512_storeu_si512(out + c + 48, _mm512_unpackhi_epi16(hi01, hi23));
+  }
+  const float* values = table.values;
+  for (; c < cols; ++c) out[c] = values[in[c]];
+}
+
+// Step 3 32 columns at a time (16-bit lanes, as blur_row_avx2).
+HARMONAV_VBMI HARMONAV_ALWAYS_INLINE __m512i load_widened(const std::uint8_t* p) {
+  return _mm512_cvtepu8_epi16(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)));
+}
+
+HARMONAV_VBMI void blur_columns_vbmi(const std::uint8_t* const* g, int kernel, std::uint16_t* v, int cols) {
+  int c = 0;
+  if (kernel == 5) {
+    for (; c + 32 <= cols; c += 32) {
+      const __m512i s = _mm512_add_epi16(
+          _mm512_add_epi16(load_widened(g[0] + c), load_widened(g[4] + c)),
+          _mm512_add_epi16(_mm512_slli_epi16(_mm512_add_epi16(load_widened(g[1] + c), load_widened(g[3] + c)), 2),
+                           _mm512_mullo_epi16(load_widened(g[2] + c), _mm512_set1_epi16(6))));
+      _mm512_storeu_si512(v + c, s);
+    }
+  } else {
+    for (; c + 32 <= cols; c += 32)
+      _mm512_storeu_si512(v + c, _mm512_add_epi16(_mm512_add_epi16(load_widened(g[0] + c), load_widened(g[2] + c)),
+                                                  _mm512_slli_epi16(load_widened(g[1] + c), 1)));
+  }
+  const std::uint8_t* rest[5];
+  for (int j = 0; j < kernel; ++j) rest[j] = g[j] + c;
+  blur_columns_body(rest, kernel, v + c, cols - c);
+}
+
+HARMONAV_VBMI void blur_row_vbmi(const std::uint16_t* v, int kernel, std::uint8_t* out, int cols) {
+  int c = 0;
+  if (kernel == 5) {
+    for (; c + 32 <= cols; c += 32) {
+      const std::uint16_t* p = v + c;
+      __m512i s = _mm512_add_epi16(_mm512_loadu_si512(p - 2), _mm512_loadu_si512(p + 2));
+      s = _mm512_add_epi16(
+          s, _mm512_slli_epi16(_mm512_add_epi16(_mm512_loadu_si512(p - 1), _mm512_loadu_si512(p + 1)), 2));
+      s = _mm512_add_epi16(s, _mm512_mullo_epi16(_mm512_loadu_si512(p), _mm512_set1_epi16(6)));
+      const __m512i b = _mm512_srli_epi16(_mm512_add_epi16(s, _mm512_set1_epi16(128)), 8);
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + c), _mm512_cvtepi16_epi8(b));
+    }
+  } else {
+    for (; c + 32 <= cols; c += 32) {
+      const std::uint16_t* p = v + c;
+      const __m512i s = _mm512_add_epi16(_mm512_add_epi16(_mm512_loadu_si512(p - 1), _mm512_loadu_si512(p + 1)),
+                                         _mm512_slli_epi16(_mm512_loadu_si512(p), 1));
+      const __m512i b = _mm512_srli_epi16(_mm512_add_epi16(s, _mm512_set1_epi16(8)), 4);
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + c), _mm512_cvtepi16_epi8(b));
+    }
+  }
+  blur_row_tail(v, kernel, out, c, cols);
+}
+
+// Step 2 sixteen pixels at a time: the bytes of each pixel as (B, G) and (R, 0) 16-bit pairs by a
+// byte permute (zeros where the mask says), multiplied and added pairwise with the weights.
+constexpr std::array<std::uint8_t, 64> kGreyBG = [] {
+  std::array<std::uint8_t, 64> idx{};
+  for (int p = 0; p < 16; ++p) {
+    idx[4 * p] = static_cast<std::uint8_t>(3 * p);
+    idx[4 * p + 2] = static_cast<std::uint8_t>(3 * p + 1);
+  }
+  return idx;
+}();
+constexpr std::array<std::uint8_t, 64> kGreyR = [] {
+  std::array<std::uint8_t, 64> idx{};
+  for (int p = 0; p < 16; ++p) idx[4 * p] = static_cast<std::uint8_t>(3 * p + 2);
+  return idx;
+}();
+
+HARMONAV_VBMI void grey_vbmi(const std::uint8_t* in, std::uint8_t* out, int cols) {
+  const __m512i bg = _mm512_loadu_si512(kGreyBG.data()), rr = _mm512_loadu_si512(kGreyR.data());
+  const __m512i wbg = _mm512_set1_epi32((19235 << 16) | 3735), wr = _mm512_set1_epi32(9798);
+  const __m512i half = _mm512_set1_epi32(16384);
+  const __mmask64 bg_bytes = 0x5555555555555555ull, r_bytes = 0x1111111111111111ull;
+  int c = 0;
+  for (; c + 22 <= cols; c += 16) {  // reads 64 bytes from pixel c
+    const __m512i px = _mm512_loadu_si512(in + 3 * c);
+    const __m512i sum =
+        _mm512_add_epi32(_mm512_add_epi32(_mm512_madd_epi16(_mm512_maskz_permutexvar_epi8(bg_bytes, bg, px), wbg),
+                                          _mm512_madd_epi16(_mm512_maskz_permutexvar_epi8(r_bytes, rr, px), wr)),
+                         half);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + c), _mm512_cvtepi32_epi8(_mm512_srli_epi32(sum, 15)));
+  }
+  for (; c < cols; ++c) out[c] = grey_of(in + 3 * c);
+}
+
+// geometric_mean_row3_avx2's levels sixteen at a time (the table, where needed, per eight).
+HARMONAV_VBMI HARMONAV_ALWAYS_INLINE __m128i levels16(const float* v, const SumLevels& t) {
+  __m512 s = _mm512_add_ps(_mm512_add_ps(_mm512_loadu_ps(v - 1), _mm512_loadu_ps(v)), _mm512_loadu_ps(v + 1));
+  s = _mm512_min_ps(_mm512_max_ps(s, _mm512_setzero_ps()), _mm512_set1_ps(64.0f));
+  const __m512 x = _mm512_mul_ps(s, _mm512_set1_ps(0.16029944898766260f));  // log2(e) / 9
+  const __m512 n = _mm512_roundscale_ps(x, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  const __m512 f = _mm512_sub_ps(x, n);
+  __m512 p = _mm512_set1_ps(kExp2[0]);
+  p = _mm512_fmadd_ps(p, f, _mm512_set1_ps(kExp2[1]));
+  p = _mm512_fmadd_ps(p, f, _mm512_set1_ps(kExp2[2]));
+  p = _mm512_fmadd_ps(p, f, _mm512_set1_ps(kExp2[3]));
+  p = _mm512_fmadd_ps(p, f, _mm512_set1_ps(kExp2[4]));
+  const __m512 e =
+      _mm512_castsi512_ps(_mm512_add_epi32(_mm512_castps_si512(p), _mm512_slli_epi32(_mm512_cvtps_epi32(n), 23)));
+  const __m512 y = _mm512_sub_ps(e, _mm512_set1_ps(1.0f));
+  const __m512 r = _mm512_roundscale_ps(y, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  const __mmask16 near = _mm512_cmp_ps_mask(_mm512_abs_ps(_mm512_sub_ps(y, r)), _mm512_set1_ps(0.498f), _CMP_GT_OQ);
+  __m512i k = _mm512_cvtps_epi32(r);
+  if (near) {
+    const __m256i lo = (near & 0xff) ? table_levels8(_mm512_castps512_ps256(s), t) : _mm512_castsi512_si256(k);
+    const __m256i hi = (near >> 8) ? table_levels8(_mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(s), 1)), t)
+                                   : _mm512_extracti64x4_epi64(k, 1);
+    k = _mm512_inserti64x4(_mm512_castsi256_si512(lo), hi, 1);
+  }
+  return _mm512_cvtusepi32_epi8(_mm512_max_epi32(k, _mm512_setzero_si512()));
+}
+
+HARMONAV_VBMI void geometric_mean_row3_avx512(const float* above, const float* here, const float* below, int cols,
+                                              float* work, std::uint8_t* out, int (*hist)[256]) {
+  const SumLevels& t = sum_levels();
+  if (!t.valid) return geometric_mean_row3_exp(above, here, below, cols, work, out, hist);
+  const float* v = column_sums3(above, here, below, cols, work);
+  int c = 0;
+  for (; c + 16 <= cols; c += 16) _mm_storeu_si128(reinterpret_cast<__m128i*>(out + c), levels16(v + c, t));
+  for (; c < cols; ++c) out[c] = static_cast<std::uint8_t>(t.level(bits_of(v[c - 1] + v[c] + v[c + 1])));
+  if (hist) count_levels_body(out, cols, hist);
+}
 #endif
 
 }  // namespace
+
+void table_planes(const float* values, std::uint8_t* planes) {
+  for (int k = 0; k < 256; ++k) {
+    std::uint8_t bytes[4];
+    std::memcpy(bytes, values + k, sizeof bytes);
+    for (int j = 0; j < 4; ++j) planes[256 * j + k] = bytes[j];
+  }
+}
 
 void count_levels(const std::uint8_t* in, int cols, int (*hist)[256]) { count_levels_body(in, cols, hist); }
 
@@ -319,15 +492,28 @@ const Kernels& plain() {
   return k;
 }
 
-const Kernels& best() {
-  static const Kernels k = [] {
-    Kernels r = plain();
+std::vector<const Kernels*> supported() {
+  static const std::vector<const Kernels*> sets = [] {
+    std::vector<const Kernels*> r{&plain()};
 #if HARMONAV_ROWS_AVX2
-    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
-      r = Kernels{grey_avx2, blur_columns_avx2, blur_row_avx2, table_row_plain, geometric_mean_row3_avx2};
+    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
+      static const Kernels avx2{grey_avx2, blur_columns_avx2, blur_row_avx2, table_row_plain, geometric_mean_row3_avx2};
+      r.push_back(&avx2);
+      if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+          __builtin_cpu_supports("avx512vbmi")) {
+        static const Kernels vbmi{grey_vbmi, blur_columns_vbmi, blur_row_vbmi, table_row_vbmi,
+                                  geometric_mean_row3_avx512};
+        r.push_back(&vbmi);
+      }
+    }
 #endif
     return r;
   }();
+  return sets;
+}
+
+const Kernels& best() {
+  static const Kernels& k = *supported().back();
   return k;
 }
 
@@ -341,7 +527,7 @@ void blur_row(const std::uint16_t* v, int kernel, std::uint8_t* out, int cols) {
   best().blur_row(v, kernel, out, cols);
 }
 
-void table_row(const std::uint8_t* in, const float* table, float* out, int cols) {
+void table_row(const std::uint8_t* in, const Table& table, float* out, int cols) {
   best().table_row(in, table, out, cols);
 }
 

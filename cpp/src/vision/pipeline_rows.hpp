@@ -34,8 +34,16 @@ constexpr int kHistograms = 8;
 //! Counts in[0, cols) into the kHistograms histograms hist[0..kHistograms).
 void count_levels(const std::uint8_t* in, int cols, int (*hist)[256]);
 
-//! out[c] = table[in[c]] (steps 4 and 5 share one table: ln(1 + contrast(k))).
-void table_row(const std::uint8_t* in, const float* table, float* out, int cols);
+//! A table of 256 floats with its bytes also in planes: byte j of entry k at planes[256 j + k]
+//! (table_planes makes them), for the rows that look up bytes rather than floats.
+struct Table {
+  const float* values;
+  const std::uint8_t* planes;
+};
+void table_planes(const float* values, std::uint8_t* planes);
+
+//! out[c] = table.values[in[c]] (steps 4 and 5 share one table: ln(1 + contrast(k))).
+void table_row(const std::uint8_t* in, const Table& table, float* out, int cols);
 
 //! Step 5 with the 3 x 3 window for one row: out = round(exp(m) - 1), m the window mean of the
 //! logs (rows above, here, below; columns reflected), summed as (above + here) + below per
@@ -78,10 +86,13 @@ struct Kernels {
   void (*grey)(const std::uint8_t*, std::uint8_t*, int);
   void (*blur_columns)(const std::uint8_t* const*, int, std::uint16_t*, int);
   void (*blur_row)(const std::uint16_t*, int, std::uint8_t*, int);
-  void (*table_row)(const std::uint8_t*, const float*, float*, int);
+  void (*table_row)(const std::uint8_t*, const Table&, float*, int);
   void (*geometric_mean_row3)(const float*, const float*, const float*, int, float*, std::uint8_t*, int (*)[256]);
 };
 const Kernels& plain();
 const Kernels& best();
+//! Every version this CPU can run, plain() first and best() last (the AVX2 rows, then those for
+//! AVX-512 with VBMI: byte permutes for the table and grey, wider blur and window mean).
+std::vector<const Kernels*> supported();
 
 }  // namespace harmonav::vision::rows

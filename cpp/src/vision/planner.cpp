@@ -115,21 +115,24 @@ PlanStatus ImagePlanner::plan(const cv::Mat& binary, const Eigen::Vector2d& goal
     const auto lock = lock_.hold();
     const int R = rows_, C = cols_, cs = cell_;
     const int v_offset = binary.rows - R * cs;
-    // Cells whose pixels are all free.
+    // Cells whose pixels are all free: the AND of the cell row's pixel rows, then of each cell's
+    // columns, is 255 only if every pixel is.
+    const int span = C * cs;
+    and_row_.resize(static_cast<std::size_t>(span));
     for (int i = 0; i < R; ++i) {
-      std::uint8_t* out = free_.ptr<std::uint8_t>(i);
-      std::fill(out, out + C, std::uint8_t{255});
-      for (int dv = 0; dv < cs; ++dv) {
+      std::uint8_t* acc = and_row_.data();
+      const std::uint8_t* first = binary.ptr<std::uint8_t>(v_offset + i * cs) + offset_;
+      std::copy(first, first + span, acc);
+      for (int dv = 1; dv < cs; ++dv) {
         const std::uint8_t* in = binary.ptr<std::uint8_t>(v_offset + i * cs + dv) + offset_;
-        for (int j = 0; j < C; ++j) {
-          const std::uint8_t* p = in + j * cs;
-          std::uint8_t m = out[j];
-          for (int du = 0; du < cs; ++du) m = std::min(m, p[du]);
-          out[j] = m == 255 ? 255 : 0;
-        }
+        for (int u = 0; u < span; ++u) acc[u] &= in[u];
       }
-      for (int j = 0; j < C; ++j)
-        if (!valid_[static_cast<std::size_t>(i) * C + j]) out[j] = 0;
+      std::uint8_t* out = free_.ptr<std::uint8_t>(i);
+      for (int j = 0; j < C; ++j) {
+        std::uint8_t m = 255;
+        for (int du = 0; du < cs; ++du) m &= acc[j * cs + du];
+        out[j] = m == 255 && valid_[static_cast<std::size_t>(i) * C + j] ? 255 : 0;
+      }
     }
     // Lateral footprint: every cell within half_cells_ of (i, j) in row i free, inside the image.
     cv::Mat lateral(R, C, CV_8U);
@@ -175,10 +178,12 @@ PlanStatus ImagePlanner::plan(const cv::Mat& binary, const Eigen::Vector2d& goal
         if (!c[j]) out[j] = 0.0;
       }
     }
-    auto penalty = [&](std::size_t k) {
+    // Cost per metre of a step into each cell: the length weight plus the clearance penalty.
+    step_weight_.resize(clearance_.size());
+    for (std::size_t k = 0; k < clearance_.size(); ++k) {
       const double s = std::max(0.0, 1.0 - clearance_[k] / params_.preferred_clearance);
-      return params_.clearance_weight * s * s;
-    };
+      step_weight_[k] = params_.length_weight + params_.clearance_weight * s * s;
+    }
     // Dynamic programming from the bottom row up.
     cost_.assign(static_cast<std::size_t>(R) * C, kInf);
     parent_.assign(static_cast<std::size_t>(R) * C, -1);
@@ -206,18 +211,12 @@ PlanStatus ImagePlanner::plan(const cv::Mat& binary, const Eigen::Vector2d& goal
         const Eigen::Vector2d& f = floor_[k];
         if (!(f.y() > 0.0) || std::abs(f.x()) > tan_max * f.y()) continue;
         const double len = f.norm();
-        cost_[k] = len * (params_.length_weight + penalty(k));
+        cost_[k] = len * step_weight_[k];
       }
     }
-    std::vector<int> clear_prefix(C + 1), below_prefix(C + 1);
     for (int i = R - 2; i >= 0; --i) {
       const std::uint8_t* c = clear_.ptr<std::uint8_t>(i);
       const std::uint8_t* cb = clear_.ptr<std::uint8_t>(i + 1);
-      clear_prefix[0] = below_prefix[0] = 0;
-      for (int j = 0; j < C; ++j) {
-        clear_prefix[j + 1] = clear_prefix[j] + (c[j] ? 0 : 1);
-        below_prefix[j + 1] = below_prefix[j] + (cb[j] ? 0 : 1);
-      }
       const int L = lateral_limit_[i];
       if (L <= 0) continue;
       for (int jb = 0; jb < C; ++jb) {
@@ -225,22 +224,29 @@ PlanStatus ImagePlanner::plan(const cv::Mat& binary, const Eigen::Vector2d& goal
         const double base = cost_[kb];
         if (!std::isfinite(base)) continue;
         const Eigen::Vector2d& fb = floor_[kb];
-        const int j0 = std::max(0, jb - L), j1 = std::min(C - 1, jb + L);
-        for (int j = j0; j <= j1; ++j) {
-          if (!c[j]) continue;
-          const int a = std::min(j, jb), b = std::max(j, jb);
-          if (clear_prefix[b + 1] - clear_prefix[a] != 0 || below_prefix[b + 1] - below_prefix[a] != 0) continue;
+        // A step from (i + 1, jb) to (i, j): every cell between the two columns clear in both
+        // rows, so the steps outward from jb end at the first cell that is not. (Each j is a
+        // different cell: the order of the steps from one jb does not matter.)
+        const auto step = [&](int j) {
+          if (!c[j] || !cb[j]) return false;
           const std::size_t k = static_cast<std::size_t>(i) * C + j;
           const Eigen::Vector2d d = floor_[k] - fb;
-          if (!(d.y() > 0.0) || std::abs(d.x()) > tan_max * d.y()) continue;
+          if (!(d.y() > 0.0) || std::abs(d.x()) > tan_max * d.y()) return true;
           const double len = d.norm();
-          const double total = base + len * (params_.length_weight + penalty(k));
+          const double total = base + len * step_weight_[k];
           // Ties go to the step with the smaller lateral move, then to the left.
           if (total < cost_[k] ||
               (total == cost_[k] && parent_[k] >= 0 && std::abs(jb - j) < std::abs(parent_[k] % C - j))) {
             cost_[k] = total;
             parent_[k] = static_cast<int>(kb);
           }
+          return true;
+        };
+        const int j0 = std::max(0, jb - L), j1 = std::min(C - 1, jb + L);
+        if (!step(jb)) continue;
+        for (int j = jb + 1; j <= j1 && step(j); ++j) {
+        }
+        for (int j = jb - 1; j >= j0 && step(j); --j) {
         }
       }
     }

@@ -149,6 +149,7 @@ class Pipeline {
   PipelineStages work_;
   cv::Mat logs_, mean_;
   float log_table_[256];                               // ln(1 + contrast(k)): steps 4 and 5 in one table
+  std::uint8_t log_planes_[1024];                      // its bytes, plane by plane
   std::vector<std::uint16_t> sums_;                    // the blur's column sums of a row, borders included
   std::vector<std::uint8_t> grey_rows_, blurred_row_;  // five rows of grey; one blurred
   std::vector<float> log_rows_, gm_;                   // three rows of logs; the window mean's work

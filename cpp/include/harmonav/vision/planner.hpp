@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
@@ -86,7 +87,8 @@ class ImagePlanner {
   std::vector<int> lateral_limit_;      // largest lateral step into row i from row i + 1
   std::vector<double> lateral_step_;    // metres per cell across, per row
   cv::Mat free_, clear_;
-  std::vector<double> cost_, clearance_;
+  std::vector<double> cost_, clearance_, step_weight_;
+  std::vector<std::uint8_t> and_row_;  // the AND of a cell row's pixel rows
   std::vector<int> parent_;
 };
 
