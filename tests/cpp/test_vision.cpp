@@ -2,10 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
 #include "harmonav/error.hpp"
+#include "harmonav/nav/render.hpp"
+#include "harmonav/nav/world.hpp"
 #include "harmonav/vision/camera.hpp"
 #include "harmonav/vision/pipeline.hpp"
 #include "harmonav/vision/planner.hpp"
@@ -173,6 +176,99 @@ TEST(PipelineStages, GeometricMeanIsTheSpecifiedArithmetic) {
   }
 }
 
+TEST(PipelineStages, WindowSumLevelsAreExpsForEveryFloat) {
+  // The rows find step 5's level from the window's sum of logs without exp: for every float
+  // from below the first step to beyond the last (and a sample of the rest of [0, 64]), the
+  // same level as cv::exp (over whole arrays, its vectorised path), minus one, rounded. The
+  // sums go through the row functions (plain and vectorised) as logs 0, 0, a, 0, 0, 0, 0, 0, 0, 0, b,
+  // ... in the row above: every window sums to one of them exactly, and each block of eight
+  // outputs holds one of them only (the vectorised rows decide per block how to find them).
+  const vision::rows::SumLevels& t = vision::rows::sum_levels();
+  ASSERT_TRUE(t.valid);
+  ASSERT_FALSE(t.buckets.empty());
+  const std::vector<const vision::rows::Kernels*> kernels = vision::rows::supported();
+  auto bits = [](float x) {
+    std::int32_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return b;
+  };
+  const std::int32_t top = bits(64.0f), margin = 1 << 21;
+  ASSERT_GT(t.low, margin);
+  ASSERT_LT(t.high + margin, top);
+  constexpr int kChunk = 4096, kCols = 8 * kChunk;
+  cv::Mat s(1, kChunk, CV_32F), m(1, kChunk, CV_32F);
+  std::vector<float> above(kCols, 0.0f), zeros(kCols, 0.0f), work(2 * kCols + 2);
+  std::vector<std::uint8_t> out(kCols);
+  std::vector<int> expected(kChunk, 0);
+  long long checked = 0;
+  const auto check = [&](std::int32_t from, std::int32_t stride) {
+    for (int i = 0; i < kChunk; ++i) {
+      const std::int32_t b = from + i * stride;
+      std::memcpy(&s.at<float>(i), &b, sizeof b);
+      above[8 * i + 2] = s.at<float>(i);
+    }
+    cv::exp(s * (1.0f / 9.0f), m);
+    for (int i = 0; i < kChunk; ++i) {
+      const float x = std::nearbyint(m.at<float>(i) - 1.0f);
+      expected[i] = x <= 0.0f ? 0 : (x >= 255.0f ? 255 : static_cast<int>(x));
+      ASSERT_EQ(t.level(from + i * stride), expected[i])
+          << "sum " << s.at<float>(i) << " (bits " << from + i * stride << ")";
+    }
+    for (std::size_t version = 0; version < kernels.size(); ++version) {
+      const vision::rows::Kernels* k = kernels[version];
+      if (version == 0 && checked % 16 != 0) continue;  // the plain rows are t.level(), checked above
+      int hist[vision::rows::kHistograms][256] = {{0}};
+      k->geometric_mean_row3(above.data(), zeros.data(), zeros.data(), kCols, work.data(), out.data(), hist);
+      for (int i = 0; i < kChunk; ++i)
+        for (int j = 0; j < 8; ++j)
+          ASSERT_EQ(out[8 * i + j], j >= 1 && j <= 3 ? expected[i] : 0)
+              << "sum " << s.at<float>(i) << ", version " << version << ", output " << j;
+    }
+    ++checked;
+  };
+  for (std::int32_t b = t.low - margin; b <= t.high + margin; b += kChunk) check(b, 1);
+  for (std::int32_t b = 0; b + kChunk * 4099 <= top; b += kChunk * 4099) check(b, 4099);
+  EXPECT_GT(checked * kChunk, (t.high - t.low) + 2LL * margin);
+  // windows of nine equal pixels k have level k
+  float table[256];
+  for (int k = 0; k < 256; ++k) table[k] = static_cast<float>(std::log1p(static_cast<double>(k)));
+  for (int k = 0; k < 256; ++k) {
+    const float v = table[k] + table[k] + table[k];
+    EXPECT_EQ(t.level(bits(v + v + v)), k);
+  }
+}
+
+TEST(PipelineStages, GeometricMeanIsTheSpecifiedArithmeticOnEdgeValues) {
+  // Windows of levels near 0 and 255, of two or three values, of nearly equal values (sums
+  // near the steps), on widths across the vectorised blocks and their tails.
+  cv::RNG rng(9);
+  const std::vector<std::vector<int>> palettes = {
+      {0, 1, 254, 255}, {0, 1, 2, 3}, {252, 253, 254, 255}, {0, 255}, {127, 128}, {40, 41, 42}, {0}, {255}};
+  int trial = 0;
+  for (int cols : {1, 2, 3, 5, 8, 31, 32, 33, 63, 64, 65, 97, 640}) {
+    for (const auto& palette : palettes) {
+      const int rows = 1 + rng.uniform(0, 9);
+      cv::Mat img(rows, cols, CV_8UC1);
+      for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c)
+          img.at<std::uint8_t>(r, c) = static_cast<std::uint8_t>(palette[rng.uniform(0, (int)palette.size())]);
+      cv::Mat ours;
+      geometric_mean_filter(img, ours, 3);
+      EXPECT_TRUE(same(ours, geometric_mean_by_hand(img))) << rows << " x " << cols << ", palette " << palette[0];
+      ++trial;
+    }
+  }
+  // smooth random images: every level, sums everywhere between the steps
+  for (int k = 0; k < 40; ++k) {
+    cv::Mat img = random_image(rng, 1 + rng.uniform(0, 80), 1 + rng.uniform(0, 200), CV_8UC1);
+    if (k % 2) cv::GaussianBlur(img, img, cv::Size(9, 9), 4.0);
+    cv::Mat ours;
+    geometric_mean_filter(img, ours, 3);
+    EXPECT_TRUE(same(ours, geometric_mean_by_hand(img))) << img.rows << " x " << img.cols;
+  }
+  EXPECT_EQ(trial, 13 * 8);
+}
+
 TEST(Pipeline, TheOnePassPathGivesTheStagesImages) {
   // run(image, binary) takes the one-pass path for these settings; run(image, stages) runs the
   // stage functions one after the other: the same binary image, pixel for pixel.
@@ -216,42 +312,81 @@ TEST(Pipeline, TheOnePassPathGivesTheStagesImages) {
   }
 }
 
+TEST(Pipeline, RenderedViewsGiveTheWrittenOutArithmetic) {
+  // Camera-like frames: BARN scenes and example worlds seen by the simulated camera from their
+  // starts and turned, at two sizes. Step 5 of the stages against the arithmetic written out on
+  // the stages' own contrast image, and the one-pass path against the stages.
+  const std::string data = std::string(HARMONAV_SOURCE_DIR) + "/python/harmonav/data/";
+  int frames = 0;
+  for (const std::string world_file : {"barn/barn_007.json", "barn/barn_123.json", "barn/barn_271.json",
+                                       "worlds/environment_1.json", "worlds/design_test_1.json"}) {
+    const nav::World world = nav::load_world(data + world_file);
+    for (const auto [w, h] : {std::pair{640, 480}, std::pair{320, 240}}) {
+      auto cam =
+          std::make_shared<PinholeCamera>(PinholeParams::from_fov(w, h, 90.0 * kPi / 180, 0.5, 34.0 * kPi / 180));
+      nav::Renderer renderer(cam);
+      for (const double turn : {0.0, 0.6}) {
+        sim::Pose pose = world.start;
+        pose.phi += turn;
+        cv::Mat frame, binary;
+        ASSERT_TRUE(renderer.render(world, pose, 0.0, frame)) << world_file;
+        Pipeline fused, stages;
+        PipelineStages st;
+        ASSERT_EQ(fused.run(frame, binary), PipelineStatus::ok);
+        ASSERT_EQ(stages.run(frame, st), PipelineStatus::ok);
+        EXPECT_TRUE(same(st.geometric_mean, geometric_mean_by_hand(st.contrast))) << world_file << ", " << w;
+        EXPECT_TRUE(same(binary, st.binary)) << world_file << ", " << w;
+        EXPECT_GT(cv::countNonZero(binary), 0) << world_file << ", " << w;
+        ++frames;
+      }
+    }
+  }
+  EXPECT_EQ(frames, 20);
+}
+
 TEST(PipelineStages, VectorisedRowsGiveThePlainRowsValues) {
-  // On a CPU without AVX2 both are the plain ones and this checks nothing new.
-  const vision::rows::Kernels &a = vision::rows::plain(), &b = vision::rows::best();
+  // Every vectorised version this CPU runs (none without AVX2: then this checks nothing new).
+  const std::vector<const vision::rows::Kernels*> versions = vision::rows::supported();
+  const vision::rows::Kernels& a = vision::rows::plain();
   cv::RNG rng(8);
-  float table[256];
-  for (int k = 0; k < 256; ++k) table[k] = static_cast<float>(std::log1p(255 - k));
-  for (int cols : {1, 2, 3, 7, 8, 9, 10, 15, 16, 17, 31, 33, 64, 100, 641}) {
-    std::vector<std::uint8_t> bgr(3 * cols + 16), g(5 * cols), o1(cols), o2(cols);
-    std::vector<std::uint16_t> v1(cols + 4), v2(cols + 4);
-    std::vector<float> l1(3 * cols), l2(3 * cols), w1(2 * cols + 2), w2(2 * cols + 2);
-    for (int trial = 0; trial < 20; ++trial) {
-      for (auto& x : bgr) x = static_cast<std::uint8_t>(rng.uniform(0, 256));
-      for (auto& x : g) x = static_cast<std::uint8_t>(trial % 2 ? 255 - rng.uniform(0, 4) : rng.uniform(0, 256));
-      a.grey(bgr.data(), o1.data(), cols);
-      b.grey(bgr.data(), o2.data(), cols);
-      EXPECT_EQ(o1, o2) << "grey, " << cols;
-      for (int kernel : {3, 5}) {
-        const std::uint8_t* rows[5] = {&g[0], &g[cols], &g[2 * cols], &g[3 * cols], &g[4 * cols]};
-        a.blur_columns(rows, kernel, v1.data() + 2, cols);
-        b.blur_columns(rows, kernel, v2.data() + 2, cols);
-        EXPECT_EQ(v1, v2) << "blur columns, " << kernel << ", " << cols;
-        a.blur_row(v1.data() + 2, kernel, o1.data(), cols);
-        b.blur_row(v1.data() + 2, kernel, o2.data(), cols);
-        EXPECT_EQ(o1, o2) << "blur row, " << kernel << ", " << cols;
+  float values[256];
+  std::uint8_t planes[1024];
+  for (int k = 0; k < 256; ++k) values[k] = static_cast<float>(std::log1p(255 - k));
+  vision::rows::table_planes(values, planes);
+  const vision::rows::Table table{values, planes};
+  for (std::size_t version = 1; version < versions.size(); ++version) {
+    const vision::rows::Kernels& b = *versions[version];
+    for (int cols : {1, 2, 3, 7, 8, 9, 10, 15, 16, 17, 31, 33, 64, 100, 641}) {
+      std::vector<std::uint8_t> bgr(3 * cols + 16), g(5 * cols), o1(cols), o2(cols);
+      std::vector<std::uint16_t> v1(cols + 4), v2(cols + 4);
+      std::vector<float> l1(3 * cols), l2(3 * cols), w1(2 * cols + 2), w2(2 * cols + 2);
+      for (int trial = 0; trial < 20; ++trial) {
+        for (auto& x : bgr) x = static_cast<std::uint8_t>(rng.uniform(0, 256));
+        for (auto& x : g) x = static_cast<std::uint8_t>(trial % 2 ? 255 - rng.uniform(0, 4) : rng.uniform(0, 256));
+        a.grey(bgr.data(), o1.data(), cols);
+        b.grey(bgr.data(), o2.data(), cols);
+        EXPECT_EQ(o1, o2) << "grey, " << cols;
+        for (int kernel : {3, 5}) {
+          const std::uint8_t* rows[5] = {&g[0], &g[cols], &g[2 * cols], &g[3 * cols], &g[4 * cols]};
+          a.blur_columns(rows, kernel, v1.data() + 2, cols);
+          b.blur_columns(rows, kernel, v2.data() + 2, cols);
+          EXPECT_EQ(v1, v2) << "blur columns, " << kernel << ", " << cols;
+          a.blur_row(v1.data() + 2, kernel, o1.data(), cols);
+          b.blur_row(v1.data() + 2, kernel, o2.data(), cols);
+          EXPECT_EQ(o1, o2) << "blur row, " << kernel << ", " << cols;
+        }
+        for (int r = 0; r < 3; ++r) {
+          a.table_row(&g[r * cols], table, &l1[r * cols], cols);
+          b.table_row(&g[r * cols], table, &l2[r * cols], cols);
+        }
+        EXPECT_EQ(l1, l2) << "table, " << cols;
+        int h1[vision::rows::kHistograms][256] = {{0}}, h2[vision::rows::kHistograms][256] = {{0}};
+        a.geometric_mean_row3(&l1[0], &l1[cols], &l1[2 * cols], cols, w1.data(), o1.data(), h1);
+        b.geometric_mean_row3(&l1[0], &l1[cols], &l1[2 * cols], cols, w2.data(), o2.data(), h2);
+        EXPECT_EQ(o1, o2) << "geometric mean, " << cols;
+        for (int k = 0; k < vision::rows::kHistograms; ++k)
+          for (int i = 0; i < 256; ++i) ASSERT_EQ(h1[k][i], h2[k][i]) << "histogram, " << cols;
       }
-      for (int r = 0; r < 3; ++r) {
-        a.table_row(&g[r * cols], table, &l1[r * cols], cols);
-        b.table_row(&g[r * cols], table, &l2[r * cols], cols);
-      }
-      EXPECT_EQ(l1, l2) << "table, " << cols;
-      int h1[4][256] = {{0}}, h2[4][256] = {{0}};
-      a.geometric_mean_row3(&l1[0], &l1[cols], &l1[2 * cols], cols, w1.data(), o1.data(), h1);
-      b.geometric_mean_row3(&l1[0], &l1[cols], &l1[2 * cols], cols, w2.data(), o2.data(), h2);
-      EXPECT_EQ(o1, o2) << "geometric mean, " << cols;
-      for (int k = 0; k < 4; ++k)
-        for (int i = 0; i < 256; ++i) ASSERT_EQ(h1[k][i], h2[k][i]) << "histogram, " << cols;
     }
   }
 }
