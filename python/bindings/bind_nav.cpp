@@ -340,7 +340,7 @@ void bind_nav(py::module_& m) {
       .field("margin", &MoverParams::margin, "kept from a mover's predicted feet beyond the robot radius [m]")
       .field("horizon", &MoverParams::horizon, "the path and the robot's place checked this far ahead [s]")
       .field("max_give_way", &MoverParams::max_give_way,
-             "giving way this long without tracking ends the run as a safe stop [s]")
+             "giving way this long without getting 0.25 m nearer the goal ends the run as a safe stop [s]")
       .done();
   ParamsBinder<TrackParams>(m, "TrackParams", "The track stage: reference signals, controllers, Algorithm 3")
       .field("fraction", &TrackParams::fraction, "of each planned path tracked before looking again")

@@ -11,6 +11,7 @@
 #include "harmonav/nav/guard.hpp"
 #include "harmonav/nav/movers.hpp"
 #include "harmonav/nav/navigator.hpp"
+#include "harmonav/nav/simulated_platform.hpp"
 #include "harmonav/nav/track.hpp"
 
 using namespace harmonav;
@@ -170,4 +171,79 @@ TEST(MoverWatch, WhatMovedInIsFeetOnWellSeenFloorAwayFromTheObstaclesTheMapHeld)
   mp.free_evidence = 0.3;  // once is enough
   EXPECT_EQ(moved_in(feet, L, origin, 0.05, mp).size(), 3u);
   EXPECT_TRUE(moved_in(feet, cv::Mat(), origin, 0.05, mp).empty());
+}
+
+namespace {
+//! A box wall from (x0, y0) to (x1, y1), 0.1 m thick.
+Obstacle wall(double x0, double y0, double x1, double y1) {
+  Obstacle o;
+  o.shape = Shape::box;
+  o.position = {0.5 * (x0 + x1), 0.5 * (y0 + y1)};
+  o.size = {std::hypot(x1 - x0, y1 - y0) + 0.1, 0.1};
+  o.yaw = std::atan2(y1 - y0, x1 - x0);
+  o.colour = {150, 150, 140};
+  o.stripes = 0.0;
+  return o;
+}
+
+//! A cylinder going back and forth between `from` and `to`.
+Obstacle pacing(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double radius, double speed) {
+  Obstacle m;
+  m.position = from;
+  m.radius = radius;
+  m.motion.kind = MotionKind::line;
+  m.motion.to = to;
+  m.motion.speed = speed;
+  return m;
+}
+}  // namespace
+
+TEST(SimulatedPlatform, AMoverThatRunsIntoTheRobotStandingStillIsACollision) {
+  World w;
+  w.start = {0.0, 0.0, kPi / 2};
+  w.goal = {0.0, 4.0};
+  // from the robot's left at 0.5 m/s: touches the 0.215 m footprint at t = (2 - 0.315) / 0.5
+  w.obstacles.push_back(pacing({-2.0, 0.0}, {2.0, 0.0}, 0.1, 0.5));
+  NavConfig cfg = default_config(0.43);
+  SimulatedPlatform sim(w, default_camera(), cfg);
+  cv::Mat frame;
+  std::string error;
+  Outcome outcome = Outcome::error;
+  sim.wait(2.0);  // still 0.69 m apart
+  EXPECT_TRUE(sim.capture(frame, error, outcome));
+  EXPECT_LT(sim.collided_with(), 0);
+  sim.wait(3.0);
+  EXPECT_EQ(sim.collided_with(), 0);
+  EXPECT_NEAR(sim.time(), (2.0 - 0.315) / 0.5, 0.011);  // the wait ends where it was hit
+  EXPECT_FALSE(sim.capture(frame, error, outcome));
+  EXPECT_EQ(outcome, Outcome::collision);
+  EXPECT_NE(error.find("standing still"), std::string::npos) << error;
+  StepRecord rec;
+  const DriveResult d = sim.drive({0.1, 0.1, robot::WheelAction::straight}, 0.1, rec);
+  EXPECT_FALSE(d.ok);
+  EXPECT_EQ(d.outcome, Outcome::collision);
+  NavResult res;
+  res.outcome = Outcome::timeout;  // the loop ended otherwise before it drove or looked again
+  sim.annotate(res);
+  EXPECT_EQ(res.outcome, Outcome::collision);
+  EXPECT_TRUE(res.collision_moving);
+  EXPECT_NEAR(res.collision_robot_speed, 0.0, 1e-12);
+  EXPECT_LT(res.min_clearance, 0.0);
+}
+
+TEST(MoverWatch, AMoverPacingInTheOnlyWayIsGivenWayToForABoundedTimeThenASafeStop) {
+  // A corridor 1.1 m wide with a mover pacing across it 1.4 m ahead: no way past it, ever.
+  World w;
+  w.start = {0.0, 0.0, kPi / 2};
+  w.goal = {0.0, 4.0};
+  w.obstacles = {wall(-0.55, -0.6, -0.55, 4.6), wall(0.55, -0.6, 0.55, 4.6), wall(-0.55, -0.6, 0.55, -0.6),
+                 wall(-0.55, 4.6, 0.55, 4.6)};
+  w.obstacles.push_back(pacing({-0.3, 1.4}, {0.3, 1.4}, 0.15, 0.2));
+  NavConfig cfg = default_config(0.43);
+  ASSERT_TRUE(cfg.movers.enabled);  // on by default
+  const NavResult r = Navigator(w, default_controller_pair(), default_camera(), cfg).run();
+  EXPECT_NE(r.outcome, Outcome::collision) << r.message;
+  EXPECT_NE(r.outcome, Outcome::timeout) << r.message;
+  EXPECT_LT(r.time, 120.0) << r.message;
+  EXPECT_GT(r.give_way_time, 0.0) << r.message;
 }

@@ -94,6 +94,12 @@ bool MoverWatch::any_moving() const noexcept {
   return false;
 }
 
+bool MoverWatch::any_may_move() const noexcept {
+  for (const MoverTrack& tr : tracks_)
+    if (!tr.velocity_known || tr.moving(params_.min_speed)) return true;
+  return false;
+}
+
 void MoverWatch::update(double t, const std::vector<Eigen::Vector2d>& feet,
                         const std::vector<Eigen::Vector2d>& moved_feet,
                         const std::function<bool(const Eigen::Vector2d&)>& in_view) {
@@ -218,9 +224,12 @@ void MoverWatch::update(double t, const std::vector<Eigen::Vector2d>& feet,
 double MoverWatch::clearance(const Eigen::Vector2d& p, double t, bool moving_only) const noexcept {
   double best = kFarAway;
   for (const MoverTrack& tr : tracks_) {
-    if (moving_only && !tr.moving(params_.min_speed)) continue;
+    if (moving_only && tr.velocity_known && !tr.moving(params_.min_speed)) continue;
     const double dt = std::clamp(t - tr.seen, 0.0, params_.forget);
-    const double widen = (tr.velocity_known ? params_.growth : params_.max_speed) * dt;
+    // without a velocity: anywhere within max_speed, over one look's interval at most for moving_only
+    // (the next look sees it again; a still obstacle seen anew must not block the way for long)
+    const double widen = tr.velocity_known ? params_.growth * dt
+                                           : params_.max_speed * (moving_only ? std::min(dt, params_.look_interval) : dt);
     const Eigen::Vector2d c = tr.predict(tr.seen + dt);
     double d = std::numeric_limits<double>::infinity();
     for (const auto& q : tr.points) d = std::min(d, (p - c - q).norm());

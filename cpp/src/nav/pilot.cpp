@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 #include <utility>
@@ -51,6 +52,12 @@ void Pilot::check(const Mission& mission) const { FloorMap::check_area(map_area(
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+
+std::string fixed1(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", x);
+  return buf;
+}
 
 //! One wheel's travel in pulses for the odometry: the counted pulses, or (interpolating) the travel
 //! of the commanded speed kept within the counted pulse interval [n, n + 1) (the encoder counts
@@ -236,28 +243,21 @@ class Run {
       }
       // Moving obstacles seen lately: look again sooner, and give way where the path meets one.
       const bool dynamic = movers_.active(t);
-      if (dynamic && movers_.any_moving()) {
+      if (dynamic && movers_.any_may_move()) {
         const Yield y = yield_to_movers(plan.path, est, t);
         if (y != Yield::follow) {
           lr.action = y == Yield::stand ? "give_way" : "step_aside";
           lr.path = std::move(plan.path);
           res_.looks_log.push_back(std::move(lr));
-          double given = y == Yield::stand ? 0.0 : step_aside(y, est);
-          if (given < C_.movers.look_interval - 1e-9 && !done_) given += stand(C_.movers.look_interval - given);
-          give_way_ += given;
-          res_.give_way_time += given;
-          if (!done_ && give_way_ >= C_.movers.max_give_way)
-            finish(Outcome::no_path, "moving obstacles kept the way blocked for " + detail::to_text(give_way_) +
-                                         " s (giving way near (" + detail::to_text(here.x()) + ", " +
-                                         detail::to_text(here.y()) + ")): safe stop");
+          give_way(y, est);
           continue;
         }
       }
-      give_way_ = 0.0;
       planner_->followed();
       // Track, every step guarded.
       long steps = tracker_.follow(plan.path, v_ref_, mission_.goal, mission_.goal_tolerance, plan.speed);
-      if (dynamic) steps = std::min(steps, std::max(2L, std::lround(C_.movers.look_interval / L_.dt)));
+      if (dynamic || (C_.movers.enabled && (movers_.any_may_move() || appeared_near(here))))
+        steps = std::min(steps, std::max(2L, std::lround(C_.movers.look_interval / L_.dt)));
       guard_margin_ = plan.needed_margin - 0.01;  // a narrow passage: the guard lets the robot through
       lr.action = "track";
       lr.tracked_length = tracker_.tracked_length();
@@ -279,7 +279,17 @@ class Run {
           look_at_ = where;
         }
       }
-      if (end.refused && end.verdict.mover) continue;  // a mover in the way: look again (no stall, no livelock)
+      if (end.refused && end.verdict.mover) {  // a mover in the way: give way, look again (no stall, no livelock)
+        if (end.first_step) give_way(yield_to_movers({here, here}, est, platform_.time()), est);
+        continue;
+      }
+      // Giving way is bounded by progress: the count restarts once the robot has got nearer the goal.
+      const sim::Pose now = estimate();
+      const double to_goal = (Eigen::Vector2d(now.x, now.y) - mission_.goal).norm();
+      if (to_goal < give_way_from_ - kGiveWayProgress) {
+        give_way_ = 0.0;
+        give_way_from_ = to_goal;
+      }
       const bool stalled = end.refused && end.first_step && !end.verdict.unknown;
       if (!stalled) no_path_since_ = -1.0;
       if (stalled) {  // no way forward: as with no path, turn and look elsewhere
@@ -401,6 +411,7 @@ class Run {
   struct TrackEnd {
     bool refused{false};     //!< the guard refused a step
     bool first_step{false};  //!< ... the very first
+    long steps{0};           //!< steps driven
     GuardVerdict verdict;
   };
 
@@ -446,6 +457,7 @@ class Run {
         go = advance(rec, robot::WheelSpeeds{cmd.v_after, cmd.v_after, robot::WheelAction::straight},
                      L_.dt - cmd.turn_time);
       res_.steps.push_back(rec);
+      ++end.steps;
       if (!go) break;
     }
     return end;
@@ -463,21 +475,27 @@ class Run {
   enum class Yield { follow, stand, forward, back };
 
   // What to do about the movers before tracking: follow the path, stand, or step straight forward or
-  // back, by the least predicted clearance to them over the horizon (each option held for a look's
-  // interval, then standing): the path while it keeps the margin, else standing while that does,
-  // else whichever keeps farthest.
-  Yield yield_to_movers(const std::vector<Eigen::Vector2d>& path, const sim::Pose& est, double t) const {
+  // back, by the least predicted clearance to them over the horizon. Following is safe when the
+  // path kept to at v_ref keeps the margin, or when its next look's part does and standing at its
+  // end then does (the robot can always stop and look again); else standing, while that keeps the
+  // margin; else whichever keeps farthest. A step aside is judged driven on for the whole horizon
+  // as far as the map shows floor clear for the footprint (out of a mover's lane, not one look's
+  // interval into it), and is kept the way it went unless the other is clearly better.
+  Yield yield_to_movers(const std::vector<Eigen::Vector2d>& path, const sim::Pose& est, double t) {
     const MoverParams& M = C_.movers;
     const double need = L_.robot_radius + M.margin;
     const Eigen::Vector2d here(est.x, est.y);
     const double total = polyline_length(path);
     const int n = std::max(1, static_cast<int>(std::ceil(M.horizon / 0.1)));
-    double on_path = 1e6;
+    double going = 1e6, stopping = 1e6;
     for (int i = 1; i <= n; ++i) {
       const double tau = M.horizon * i / n;
-      const std::vector<Eigen::Vector2d> part = truncate(path, std::min(total, v_ref_ * tau));
-      on_path = std::min(on_path, movers_.clearance(part.back(), t + tau, true));
+      going = std::min(going, movers_.clearance(truncate(path, std::min(total, v_ref_ * tau)).back(), t + tau, true));
+      stopping = std::min(stopping, movers_.clearance(
+                                        truncate(path, std::min(total, v_ref_ * std::min(tau, M.look_interval))).back(),
+                                        t + tau, true));
     }
+    const double on_path = std::max(going, stopping);
     if (on_path >= need) return Yield::follow;
     const double standing = movers_.clearance_standing(here, t, M.horizon, true);
     if (standing >= need) return Yield::stand;
@@ -487,17 +505,56 @@ class Run {
     const Eigen::Vector2d ahead(std::cos(est.phi), std::sin(est.phi));
     for (const Yield y : {Yield::forward, Yield::back}) {
       const double sign = y == Yield::forward ? 1.0 : -1.0;
+      const double reach = clear_run(here, sign * ahead, v * M.horizon);
       double c = 1e6;
       for (int i = 1; i <= n; ++i) {
         const double tau = M.horizon * i / n;
-        c = std::min(c, movers_.clearance(here + sign * v * std::min(tau, M.look_interval) * ahead, t + tau, true));
+        c = std::min(c, movers_.clearance(here + sign * std::min(v * tau, reach) * ahead, t + tau, true));
       }
-      if (c > best_c + 0.02) {
+      const double bonus = y == last_aside_ ? 0.05 : 0.0;  // no back and forth
+      if (c + bonus > best_c + 0.02) {
         best = y;
-        best_c = c;
+        best_c = c + bonus;
       }
     }
+    last_aside_ = best;
     return best;
+  }
+
+  // Something appeared near the robot at this look where the map held floor (a mover the tracker has
+  // not made out yet, one pacing on the spot): the next look comes soon.
+  bool appeared_near(const Eigen::Vector2d& here) const {
+    for (const auto& p : map_.appeared())
+      if ((p - here).norm() <= kAppearedNear) return true;
+    return false;
+  }
+  static constexpr double kAppearedNear = 1.5;  // [m]
+
+  // How far the footprint can drive straight from p along the unit vector d, at most `up_to` [m]:
+  // on floor the map knows, keeping the guard's margin from its obstacles.
+  double clear_run(const Eigen::Vector2d& p, const Eigen::Vector2d& d, double up_to) {
+    const double keep = L_.robot_radius + C_.guard.margin, step = 0.5 * map_.resolution();
+    double run = 0.0;
+    for (double s = step; s <= up_to + 1e-9; s += step) {
+      const Eigen::Vector2d q = p + s * d;
+      if (map_.clearance(q) < keep || !map_.known(q + L_.robot_radius * d)) break;
+      run = s;
+    }
+    return run;
+  }
+
+  // Gives way for a look's interval: stands, or steps aside and stands for the rest; a safe stop once
+  // the movers have kept the way blocked for max_give_way without the robot getting on.
+  void give_way(Yield y, const sim::Pose& est) {
+    if (y == Yield::follow) y = Yield::stand;
+    double given = y == Yield::stand ? 0.0 : step_aside(y, est);
+    if (given < C_.movers.look_interval - 1e-9 && !done_) given += stand(C_.movers.look_interval - given);
+    give_way_ += given;
+    res_.give_way_time += given;
+    if (!done_ && give_way_ >= C_.movers.max_give_way)
+      finish(Outcome::no_path, "moving obstacles kept the way blocked for " + fixed1(give_way_) +
+                                   " s without getting nearer the goal (giving way near (" + fixed1(est.x) + ", " +
+                                   fixed1(est.y) + ")): safe stop");
   }
 
   double aside_speed() const { return std::min(C_.wheels.max_wheel_speed, std::max(v_ref_, C_.look.spin_speed)); }
@@ -610,7 +667,10 @@ class Run {
   std::shared_ptr<const vision::CameraModel> camera_;
   bool done_{false};
   double guard_margin_{-1.0};  // the margin the guard keeps for the path being followed
-  double give_way_{0.0};       // time given way to movers since the last tracked look [s]
+  double give_way_{0.0};       // time given way to movers since the robot last got nearer the goal [s]
+  double give_way_from_{std::numeric_limits<double>::infinity()};  // the goal distance then [m]
+  static constexpr double kGiveWayProgress = 0.25;                 // nearer by this: progress [m]
+  Yield last_aside_{Yield::follow};  // the last step aside's way
   int around_left_{0};         // turns of the look around still to go
   double around_sign_{1.0};
   std::optional<Eigen::Vector2d> look_at_;                              // asked for by the guard

@@ -23,6 +23,11 @@ SimulatedPlatform::SimulatedPlatform(const World& world, std::shared_ptr<const v
 }
 
 bool SimulatedPlatform::capture(cv::Mat& frame, std::string& error, Outcome& outcome) {
+  if (collided_with_ >= 0) {  // hit while standing (wait): the run ends here
+    error = collision_message();
+    outcome = Outcome::collision;
+    return false;
+  }
   // Which obstacles the camera has in view now (any point of the outline in the image).
   in_view_.assign(world_.obstacles.size(), false);
   const RobotFrame robot(pose_);
@@ -46,6 +51,11 @@ bool SimulatedPlatform::capture(cv::Mat& frame, std::string& error, Outcome& out
 }
 
 DriveResult SimulatedPlatform::drive(const robot::WheelSpeeds& command, double dt, StepRecord& rec) {
+  if (collided_with_ >= 0) {  // hit while standing (wait): the run ends here
+    rec.pose = pose_;
+    rec.clearance = clearance_;
+    return collided();
+  }
   DriveResult d;
   // what the wheels do: each speed is sent as a pulse offset, the servos turn at what it gives
   robot::WheelSpeeds ws = command;
@@ -58,35 +68,63 @@ DriveResult SimulatedPlatform::drive(const robot::WheelSpeeds& command, double d
     path_length_ += std::hypot(next.x - pose_.x, next.y - pose_.y);
     pose_ = next;
     const double ts = t_ + (s + 1) * h;
-    const double c = world_.clearance({pose_.x, pose_.y}, ts) - radius_;
-    min_clearance_ = std::min(min_clearance_, c);
-    rec.clearance = c;
-    if (c < 0.0) {
-      collided_with_ = world_.nearest({pose_.x, pose_.y}, ts);
-      const Obstacle& o = world_.obstacles[static_cast<std::size_t>(collided_with_)];
-      // The contact: from the footprint's centre toward the obstacle, by the distance gradient.
-      const Eigen::Vector2d here(pose_.x, pose_.y);
-      const double e = 1e-4;
-      const Eigen::Vector2d grad(
-          (o.distance(here + Eigen::Vector2d(e, 0), ts) - o.distance(here - Eigen::Vector2d(e, 0), ts)),
-          (o.distance(here + Eigen::Vector2d(0, e), ts) - o.distance(here - Eigen::Vector2d(0, e), ts)));
-      const Eigen::Vector2d toward = grad.norm() > 0 ? Eigen::Vector2d(-grad.normalized()) : Eigen::Vector2d(1, 0);
-      collision_point_ = here + toward * radius_;
-      collision_moving_ = o.motion.kind != MotionKind::none && o.motion.speed > 0.0;
-      collision_in_view_ = collided_with_ < static_cast<int>(in_view_.size()) && in_view_[collided_with_];
-      collision_robot_speed_ = bv.v * Eigen::Vector2d(std::cos(pose_.phi), std::sin(pose_.phi)).dot(toward);
-      t_ = ts;
+    const bool hit = contact(ts, bv.v);
+    rec.clearance = clearance_;
+    if (hit) {
       rec.pose = pose_;
-      d.ok = false;
-      d.outcome = Outcome::collision;
-      d.message = "collision with obstacle " + std::to_string(collided_with_);
-      return d;
+      return collided();
     }
   }
   t_ += dt;
   encoders_.advance(ws.left * dt, ws.right * dt, d.dp_left, d.dp_right);
   rec.pose = pose_;
   return d;
+}
+
+bool SimulatedPlatform::contact(double ts, double speed) {
+  const Eigen::Vector2d here(pose_.x, pose_.y);
+  clearance_ = world_.clearance(here, ts) - radius_;
+  min_clearance_ = std::min(min_clearance_, clearance_);
+  if (clearance_ >= 0.0) return false;
+  collided_with_ = world_.nearest(here, ts);
+  const Obstacle& o = world_.obstacles[static_cast<std::size_t>(collided_with_)];
+  // The contact: from the footprint's centre toward the obstacle, by the distance gradient.
+  const double e = 1e-4;
+  const Eigen::Vector2d grad((o.distance(here + Eigen::Vector2d(e, 0), ts) - o.distance(here - Eigen::Vector2d(e, 0), ts)),
+                             (o.distance(here + Eigen::Vector2d(0, e), ts) - o.distance(here - Eigen::Vector2d(0, e), ts)));
+  const Eigen::Vector2d toward = grad.norm() > 0 ? Eigen::Vector2d(-grad.normalized()) : Eigen::Vector2d(1, 0);
+  collision_point_ = here + toward * radius_;
+  collision_moving_ = o.motion.kind != MotionKind::none && o.motion.speed > 0.0;
+  collision_in_view_ = collided_with_ < static_cast<int>(in_view_.size()) && in_view_[collided_with_];
+  collision_robot_speed_ = speed * Eigen::Vector2d(std::cos(pose_.phi), std::sin(pose_.phi)).dot(toward);
+  t_ = ts;
+  return true;
+}
+
+DriveResult SimulatedPlatform::collided() const {
+  DriveResult d;
+  d.ok = false;
+  d.outcome = Outcome::collision;
+  d.message = collision_message();
+  return d;
+}
+
+std::string SimulatedPlatform::collision_message() const {
+  return "collision with obstacle " + std::to_string(collided_with_) +
+         (collision_standing_ ? " (it ran into the robot standing still)" : "");
+}
+
+void SimulatedPlatform::wait(double seconds) {
+  if (collided_with_ >= 0 || !(seconds > 0.0)) return;
+  // Standing still, the world moves on: checked as often as a drive checks (kWaitStep at most).
+  const int n = std::max(1, static_cast<int>(std::ceil(seconds / kWaitStep - 1e-9)));
+  const double t0 = t_;
+  for (int i = 1; i <= n; ++i)
+    if (contact(t0 + seconds * i / n, 0.0)) {
+      collision_standing_ = true;
+      return;
+    }
+  t_ = t0 + seconds;
 }
 
 Mission world_mission(const World& world) {
@@ -103,6 +141,10 @@ void SimulatedPlatform::annotate(NavResult& res) const {
   res.min_clearance = min_clearance_;
   res.collided_with = collided_with_;
   if (collided_with_ >= 0) {
+    if (res.outcome != Outcome::collision) {  // hit while standing, and the loop ended before it drove or looked
+      res.outcome = Outcome::collision;
+      res.message = collision_message();
+    }
     res.collision_point = collision_point_;
     res.collision_moving = collision_moving_;
     res.collision_in_view = collision_in_view_;

@@ -1537,7 +1537,7 @@ class MoverParams:
     enabled: bool
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, enabled: bool = False, cluster: float = 0.15, min_points: int = 3, free_evidence: float = 0.75, still_gap: float = 0.1, min_speed: float = 0.04, max_speed: float = 0.5, growth: float = 0.1, forget: float = 6.0, look_interval: float = 0.6, linger: float = 30.0, margin: float = 0.1, horizon: float = 5.0, max_give_way: float = 45.0) -> None:
+    def __init__(self, *, enabled: bool = True, cluster: float = 0.15, min_points: int = 3, free_evidence: float = 0.75, still_gap: float = 0.1, min_speed: float = 0.04, max_speed: float = 0.5, growth: float = 0.1, forget: float = 6.0, look_interval: float = 0.6, linger: float = 30.0, margin: float = 0.1, horizon: float = 5.0, max_give_way: float = 20.0) -> None:
         """
         Keyword-only; every field defaults to the C++ default (shown).
         
@@ -1555,7 +1555,7 @@ class MoverParams:
             linger: [s]
             margin: kept from a mover's predicted feet beyond the robot radius [m]
             horizon: the path and the robot's place checked this far ahead [s]
-            max_give_way: giving way this long without tracking ends the run as a safe stop [s]
+            max_give_way: giving way this long without getting 0.25 m nearer the goal ends the run as a safe stop [s]
         """
     def __repr__(self) -> str:
         ...
@@ -1634,7 +1634,7 @@ class MoverParams:
     @property
     def max_give_way(self) -> float:
         """
-        giving way this long without tracking ends the run as a safe stop [s]
+        giving way this long without getting 0.25 m nearer the goal ends the run as a safe stop [s]
         """
     @max_give_way.setter
     def max_give_way(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:

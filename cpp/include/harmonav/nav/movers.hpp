@@ -9,11 +9,13 @@
 // since it was seen (by `growth` with a velocity, by `max_speed` without one). A track
 // slower than `min_speed` is a still obstacle seen anew (the map holds it).
 //
-// What the loop does with them (pilot.cpp): looks again sooner while motion has been seen
-// lately (`look_interval`), keeps the guard's steps off the predicted feet, and before a
-// tracked part checks it against the movers' predicted places over `horizon`: in conflict
-// it gives way (stands while standing is safe) or steps out of the way (straight forward
-// or back, whichever keeps farther from them).
+// What the loop does with them (pilot.cpp, on by default): looks again sooner while motion
+// has been seen lately, while a track's velocity is not known yet, or when something appeared
+// near the robot (`look_interval`); keeps the guard's steps off the predicted feet; and before
+// a tracked part checks it against the movers' predicted places over `horizon`: in conflict
+// it gives way (stands while standing is safe) or steps out of the way (straight forward or
+// back, judged driven on as far as the map shows floor, whichever keeps farther from them).
+// Giving way is bounded: `max_give_way` without getting nearer the goal is a safe stop.
 #pragma once
 
 #include <Eigen/Core>
@@ -24,7 +26,7 @@
 namespace harmonav::nav {
 
 struct MoverParams {
-  bool enabled{false};         //!< estimate moving obstacles and give way to them (off: being tuned)
+  bool enabled{true};          //!< estimate moving obstacles and give way to them
   double cluster{0.15};        //!< feet nearer than this to each other are one obstacle [m]
   int min_points{3};           //!< an obstacle needs this many feet on floor seen free before to count as moved
   double free_evidence{0.75};  //!< log-odds at or below minus this: floor seen free (twice, by default) [-]
@@ -37,7 +39,7 @@ struct MoverParams {
   double linger{30.0};         //!< [s]
   double margin{0.1};          //!< kept from a mover's predicted feet beyond the robot radius [m]
   double horizon{5.0};         //!< the path ahead and the place the robot stands on checked this far ahead [s]
-  double max_give_way{45.0};   //!< giving way this long without tracking in between ends the run: a safe stop [s]
+  double max_give_way{20.0};   //!< giving way this long without getting 0.25 m nearer the goal ends the run: a safe stop [s]
   void validate() const;       //!< throws ConfigError
 };
 
@@ -79,8 +81,11 @@ class MoverWatch {
   }
   //! Whether a track is moving now.
   bool any_moving() const noexcept;
+  //! Whether a track is moving now or was seen once only (its velocity unknown).
+  bool any_may_move() const noexcept;
   //! Distance from p to the nearest track's predicted feet at time t, less their widening [m]; 1e6
-  //! without tracks. `moving_only`: of the moving tracks only.
+  //! without tracks. `moving_only`: not of the tracks known to stand still, and a track seen once
+  //! only widens over one look's interval at most (the next look sees it again).
   double clearance(const Eigen::Vector2d& p, double t, bool moving_only = false) const noexcept;
   //! The least clearance of a point standing still at p from t to t + duration [m].
   double clearance_standing(const Eigen::Vector2d& p, double t, double duration,

@@ -35,7 +35,10 @@ class SimulatedPlatform final : public Platform {
   //! (ok false, Outcome::collision). Fills rec.pose (true) and rec.clearance.
   DriveResult drive(const robot::WheelSpeeds& wheels, double dt, StepRecord& rec) override;
   double time() const override { return t_; }
-  void wait(double seconds) override { t_ += seconds; }
+  //! Lets `seconds` pass standing still, the footprint checked against the world (its movers) as
+  //! often as a drive checks it: a mover that runs into the robot ends the wait there, and the next
+  //! capture or drive ends the run with the collision (annotate reports it in any case).
+  void wait(double seconds) override;
   std::optional<sim::Pose> true_pose() const override { return pose_; }
   //! path_length, min_clearance and collided_with of the run so far; after a collision, where it
   //! happened, whether the obstacle moves, whether it was in view at the last capture, and the
@@ -48,6 +51,13 @@ class SimulatedPlatform final : public Platform {
   int collided_with() const noexcept { return collided_with_; }     //!< obstacle index; -1: none
 
  private:
+  static constexpr double kWaitStep = 0.01;  //!< a wait's collision checks at most this far apart [s]
+  //! The footprint against the world at time ts (the robot at `speed` [m/s]): the clearance, and on
+  //! contact what was hit, where and how (t_ set to ts); true on contact.
+  bool contact(double ts, double speed);
+  DriveResult collided() const;
+  std::string collision_message() const;
+
   const World& world_;
   Renderer renderer_;
   robot::Encoders encoders_;
@@ -58,7 +68,9 @@ class SimulatedPlatform final : public Platform {
   double t_{0.0};
   double path_length_{0.0};
   double min_clearance_{0.0};
+  double clearance_{0.0};  // at the last check [m]
   int collided_with_{-1};
+  bool collision_standing_{false};  // the collision happened in a wait
   Eigen::Vector2d collision_point_{0, 0};
   bool collision_moving_{false}, collision_in_view_{false};
   double collision_robot_speed_{0.0};
