@@ -297,7 +297,11 @@ class Run {
           no_path_since_ = platform_.time();
           scan_sign_ = goal_bearing(est) >= 0 ? 1.0 : -1.0;
         }
-        spin(scan_sign_ * C_.plan.scan_turn);
+        // Within the guard's margin of an obstacle, every step toward the path may come nearer:
+        // back away from it first and look again from there; else turn and look elsewhere.
+        const bool close = map_.clearance(here) < L_.robot_radius + C_.guard.margin;
+        if (!(close && C_.guard.back_off > 0.0 && back_off(est, C_.guard.back_off) > 0.0) && !done_)
+          spin(scan_sign_ * C_.plan.scan_turn);
       }
       if (!done_) check_livelock(est, end, aim);
     }
@@ -441,21 +445,31 @@ class Run {
         break;
       }
       // The guard: this step would bring the footprint onto an obstacle seen before, or onto unseen floor.
+      // Refused, the step that follows the path without the controllers is driven if it is allowed.
       const GuardVerdict v = guard_.check(map_, e, cmd, L_.dt, guard_margin_, &movers_, platform_.time());
+      StepCommand drive = cmd;
       if (!v.allowed) {
-        ++res_.guard_stops;
-        end.refused = true;
-        end.first_step = k == 0;
-        end.verdict = v;
-        break;
+        bool replaced = false;
+        if (C_.guard.fallback) {
+          drive = tracker_.fallback_step(k, e);
+          replaced = guard_.check(map_, e, drive, L_.dt, guard_margin_, &movers_, platform_.time()).allowed;
+        }
+        if (!replaced) {
+          ++res_.guard_stops;
+          end.refused = true;
+          end.first_step = k == 0;
+          end.verdict = v;
+          break;
+        }
+        ++res_.guard_fallbacks;
       }
-      rec.v_left = cmd.wheels.left;
-      rec.v_right = cmd.wheels.right;
-      rec.action = cmd.wheels.action;
-      bool go = advance(rec, cmd.wheels, cmd.turn_time);
-      if (go && cmd.turn_time < L_.dt)
-        go = advance(rec, robot::WheelSpeeds{cmd.v_after, cmd.v_after, robot::WheelAction::straight},
-                     L_.dt - cmd.turn_time);
+      rec.v_left = drive.wheels.left;
+      rec.v_right = drive.wheels.right;
+      rec.action = drive.wheels.action;
+      bool go = advance(rec, drive.wheels, drive.turn_time);
+      if (go && drive.turn_time < L_.dt)
+        go = advance(rec, robot::WheelSpeeds{drive.v_after, drive.v_after, robot::WheelAction::straight},
+                     L_.dt - drive.turn_time);
       res_.steps.push_back(rec);
       ++end.steps;
       if (!go) break;
@@ -583,6 +597,28 @@ class Run {
   double step_aside(Yield y, const sim::Pose& start) {
     const double v = (y == Yield::forward ? 1.0 : -1.0) * aside_speed();
     const long steps = std::max(1L, std::lround(C_.movers.look_interval / L_.dt));
+    return static_cast<double>(drive_straight(v, steps, start)) * L_.dt;
+  }
+
+  // Backs away from the obstacle the guard keeps the robot from, straight forward or back
+  // (whichever raises the clearance), about `distance` [m], every step guarded; returns the
+  // distance driven [m]. 0 when the clearance rises sideways only (a straight move does not help).
+  double back_off(const sim::Pose& start, double distance) {
+    const Eigen::Vector2d here(start.x, start.y);
+    const double h = 0.02;
+    const Eigen::Vector2d dx(h, 0.0), dy(0.0, h);
+    const Eigen::Vector2d grad((map_.clearance(here + dx) - map_.clearance(here - dx)) / (2 * h),
+                               (map_.clearance(here + dy) - map_.clearance(here - dy)) / (2 * h));
+    const double along = grad.dot(Eigen::Vector2d(std::cos(start.phi), std::sin(start.phi)));
+    if (!(grad.norm() > 0.2) || std::abs(along) < 0.3 * grad.norm()) return 0.0;
+    const double speed = std::min(aside_speed(), distance / L_.dt);
+    const long steps = std::max(1L, std::lround(distance / (speed * L_.dt)));
+    return static_cast<double>(drive_straight(along > 0 ? speed : -speed, steps, start)) * speed * L_.dt;
+  }
+
+  // Drives straight at v [m/s] (negative: back) for up to `steps` steps, every step guarded (the
+  // map and the movers); returns the steps driven.
+  long drive_straight(double v, long steps, const sim::Pose& start) {
     long k = 0;
     for (; k < steps && !done_; ++k) {
       const sim::Pose e = k == 0 ? start : estimate();
@@ -608,7 +644,7 @@ class Run {
       res_.steps.push_back(rec);
       if (!go) break;
     }
-    return static_cast<double>(k) * L_.dt;
+    return k;
   }
 
   // The same plan again and again without getting anywhere: block where the robot keeps trying to
