@@ -20,7 +20,7 @@ WORLD_OF = {
     "slalom": 0,
     "doors": 0,
     "u_turn": 0,
-    "movers": 3,
+    "movers": 0,
     "patterned": 0,
     "camouflage": 0,
     "lighting": 0,
@@ -147,3 +147,15 @@ def test_a_goal_walled_off_from_the_start_is_reported_as_such():
     assert r.outcome == nav.Outcome.no_path, r.message
     assert "the goal is walled off from the robot" in r.message and "lies in an obstacle" not in r.message
     assert r.min_clearance > 0
+
+
+def test_floor_before_a_foot_too_far_to_map_is_not_mapped_free_either():
+    """With feet mapped only up to 2 m, the floor just before a foot farther than that was mapped
+    as seen free; the foot, mapped there once the robot came nearer, read as something that moved
+    in, and the robot gave way to a wall until the livelock stop. The floor near a foot beyond
+    `occupied_range` is left unknown (floor_map.cpp, kFarFootGap)."""
+    world = generate_world("slalom", SEED, WORLD_OF["slalom"]).world
+    cfg = nav.default_config(robot_width=0.43)
+    cfg.map.occupied_range = 2.0
+    r = nav.Navigator(world, nav.default_controllers(), nav.default_camera(), cfg).run()
+    assert r.outcome == nav.Outcome.reached_goal, r.message

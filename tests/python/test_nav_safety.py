@@ -80,6 +80,7 @@ def test_a_robot_the_guard_holds_at_a_door_jamb_backs_off_and_gets_through():
     for back_off in (0.06, 0.0):
         cfg = nav.default_config(robot_width=0.43)
         cfg.guard.back_off = back_off
+        cfg.movers.enabled = False  # a static world: the watch's sooner looks change where the robot stands
         r = nav.Navigator(w, nav.default_controllers(), nav.default_camera(), cfg).run()
         assert r.outcome != nav.Outcome.collision, (back_off, r.message)
         outcomes[back_off] = (r.outcome, r.message)

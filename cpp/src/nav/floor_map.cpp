@@ -14,6 +14,8 @@ namespace harmonav::nav {
 namespace {
 constexpr float kFar = 1e6f;
 constexpr double kDistanceLimit = 1.0;  // distances to feet farther than this are only "far" [m]
+constexpr double kFarFootGap =
+    0.1;  // floor this near occupied_range on a ray whose foot lies beyond it: not mapped [m]
 }  // namespace
 
 void FloorMapParams::validate() const {
@@ -249,7 +251,6 @@ bool FloorMap::integrate(const cv::Mat& binary, const sim::Pose& pose) noexcept 
         run_pixels = 0;
         run_last_pixel = -1;
         last_free = j;
-        update(robot.to_world(sample_point_[j].cast<double>()), false, sample_range_[j]);
         continue;
       }
       if (run_start < 0) run_start = j;
@@ -262,6 +263,14 @@ bool FloorMap::integrate(const cv::Mat& binary, const sim::Pose& pose) noexcept 
         break;
       }
     }
+    // Free evidence up to the foot. Where the foot lies beyond occupied_range it is not mapped
+    // (coarse depth), and neither is the floor just before it: those cells would read as floor
+    // seen free, and the foot mapped there from nearer as something that moved in.
+    const bool far_foot = foot >= 0 && sample_range_[foot] > range_occ;
+    const float free_limit = far_foot ? static_cast<float>(range_occ - kFarFootGap) : std::numeric_limits<float>::max();
+    for (int j = b, stop = foot >= 0 ? foot : e; j < stop; ++j)
+      if (pixel_free(sample_pixel_[j]) && sample_range_[j] <= free_limit)
+        update(robot.to_world(sample_point_[j].cast<double>()), false, sample_range_[j]);
     // No floor before it on this ray: the obstacle's foot is out of view (beside the image or in the
     // blind zone), and what is seen is its side, above the ground: no occupancy from it.
     if (foot < 0 || last_free < b) continue;

@@ -581,7 +581,7 @@ class FloorMapParams:
     fields: typing.ClassVar[list] = ['resolution', 'margin', 'grow_step', 'max_range', 'occupied_range', 'sample_spacing', 'obstacle_depth', 'hit', 'miss', 'clamp']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, resolution: float = 0.05, margin: float = 3.0, grow_step: float = 2.0, max_range: float = 3.5, occupied_range: float = 2.0, sample_spacing: float = 0.025, obstacle_depth: float = 0.0, hit: float = 0.9, miss: float = 0.4, clamp: float = 4.0) -> None:
+    def __init__(self, *, resolution: float = 0.05, margin: float = 3.0, grow_step: float = 2.0, max_range: float = 3.5, occupied_range: float = 3.0, sample_spacing: float = 0.025, obstacle_depth: float = 0.0, hit: float = 0.9, miss: float = 0.4, clamp: float = 4.0) -> None:
         """
         Keyword-only; every field defaults to the C++ default (shown).
         

@@ -32,7 +32,7 @@ struct FloorMapParams {
   double margin{3.0};            //!< the first extent: the start, the goal and this much around them [m]
   double grow_step{2.0};         //!< the map grows by at least this on a side that needs room [m]
   double max_range{3.5};         //!< floor seen farther away (from the camera's foot point) is not used [m]
-  double occupied_range{2.0};    //!< obstacle feet farther than this are not mapped (coarse depth there) [m]
+  double occupied_range{3.0};    //!< obstacle feet farther than this are not mapped (coarse depth there) [m]
   double sample_spacing{0.025};  //!< between ground samples along a ray, and between rays at max_range [m]
   double obstacle_depth{0.0};    //!< floor behind an obstacle's foot also marked occupied [m]
   double hit{0.9};               //!< log-odds added per frame for an occupied cell
