@@ -228,8 +228,9 @@ double MoverWatch::clearance(const Eigen::Vector2d& p, double t, bool moving_onl
     const double dt = std::clamp(t - tr.seen, 0.0, params_.forget);
     // without a velocity: anywhere within max_speed, over one look's interval at most for moving_only
     // (the next look sees it again; a still obstacle seen anew must not block the way for long)
-    const double widen = tr.velocity_known ? params_.growth * dt
-                                           : params_.max_speed * (moving_only ? std::min(dt, params_.look_interval) : dt);
+    const double widen = tr.velocity_known
+                             ? params_.growth * dt
+                             : params_.max_speed * (moving_only ? std::min(dt, params_.look_interval) : dt);
     const Eigen::Vector2d c = tr.predict(tr.seen + dt);
     double d = std::numeric_limits<double>::infinity();
     for (const auto& q : tr.points) d = std::min(d, (p - c - q).norm());

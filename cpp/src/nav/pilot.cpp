@@ -505,9 +505,9 @@ class Run {
     for (int i = 1; i <= n; ++i) {
       const double tau = M.horizon * i / n;
       going = std::min(going, movers_.clearance(truncate(path, std::min(total, v_ref_ * tau)).back(), t + tau, true));
-      stopping = std::min(stopping, movers_.clearance(
-                                        truncate(path, std::min(total, v_ref_ * std::min(tau, M.look_interval))).back(),
-                                        t + tau, true));
+      stopping = std::min(
+          stopping, movers_.clearance(truncate(path, std::min(total, v_ref_ * std::min(tau, M.look_interval))).back(),
+                                      t + tau, true));
     }
     const double on_path = std::max(going, stopping);
     if (on_path >= need) return Yield::follow;
@@ -706,8 +706,8 @@ class Run {
   double give_way_{0.0};       // time given way to movers since the robot last got nearer the goal [s]
   double give_way_from_{std::numeric_limits<double>::infinity()};  // the goal distance then [m]
   static constexpr double kGiveWayProgress = 0.25;                 // nearer by this: progress [m]
-  Yield last_aside_{Yield::follow};  // the last step aside's way
-  int around_left_{0};         // turns of the look around still to go
+  Yield last_aside_{Yield::follow};                                // the last step aside's way
+  int around_left_{0};                                             // turns of the look around still to go
   double around_sign_{1.0};
   std::optional<Eigen::Vector2d> look_at_;                              // asked for by the guard
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> looked_at_;  // (from, toward)

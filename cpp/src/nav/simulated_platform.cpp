@@ -90,8 +90,9 @@ bool SimulatedPlatform::contact(double ts, double speed) {
   const Obstacle& o = world_.obstacles[static_cast<std::size_t>(collided_with_)];
   // The contact: from the footprint's centre toward the obstacle, by the distance gradient.
   const double e = 1e-4;
-  const Eigen::Vector2d grad((o.distance(here + Eigen::Vector2d(e, 0), ts) - o.distance(here - Eigen::Vector2d(e, 0), ts)),
-                             (o.distance(here + Eigen::Vector2d(0, e), ts) - o.distance(here - Eigen::Vector2d(0, e), ts)));
+  const Eigen::Vector2d grad(
+      (o.distance(here + Eigen::Vector2d(e, 0), ts) - o.distance(here - Eigen::Vector2d(e, 0), ts)),
+      (o.distance(here + Eigen::Vector2d(0, e), ts) - o.distance(here - Eigen::Vector2d(0, e), ts)));
   const Eigen::Vector2d toward = grad.norm() > 0 ? Eigen::Vector2d(-grad.normalized()) : Eigen::Vector2d(1, 0);
   collision_point_ = here + toward * radius_;
   collision_moving_ = o.motion.kind != MotionKind::none && o.motion.speed > 0.0;

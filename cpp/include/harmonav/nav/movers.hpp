@@ -39,8 +39,9 @@ struct MoverParams {
   double linger{30.0};         //!< [s]
   double margin{0.1};          //!< kept from a mover's predicted feet beyond the robot radius [m]
   double horizon{5.0};         //!< the path ahead and the place the robot stands on checked this far ahead [s]
-  double max_give_way{20.0};   //!< giving way this long without getting 0.25 m nearer the goal ends the run: a safe stop [s]
-  void validate() const;       //!< throws ConfigError
+  double max_give_way{
+      20.0};              //!< giving way this long without getting 0.25 m nearer the goal ends the run: a safe stop [s]
+  void validate() const;  //!< throws ConfigError
 };
 
 //! One moving obstacle as the camera has seen it.
