@@ -24,13 +24,18 @@ __all__ = [
 
 def draw_world(ax, world: World, t: float = 0.0) -> None:
     """Obstacles (at time t), start and goal on a matplotlib axis (world frame, metres)."""
+    from matplotlib.collections import PatchCollection
     from matplotlib.patches import Circle, Polygon
 
+    # One collection for all obstacles: a BARN scene has a few hundred, and a patch each (with its
+    # own update of the axis limits) took most of the time of `bench barn`'s plot.
+    patches, colours, corners = [], [], []
     for o in world.obstacles:
         x, y = o.position_at(t)
-        colour = tuple(c / 255 for c in reversed(o.colour))
+        colours.append(tuple(c / 255 for c in reversed(o.colour)))
         if o.shape == Shape.cylinder:
-            ax.add_patch(Circle((x, y), o.radius, color=colour, lw=0))
+            patches.append(Circle((x, y), o.radius))
+            corners += [(x - o.radius, y - o.radius), (x + o.radius, y + o.radius)]
         else:
             c, s = math.cos(o.yaw), math.sin(o.yaw)
             hx, hy = o.size[0] / 2, o.size[1] / 2
@@ -38,7 +43,12 @@ def draw_world(ax, world: World, t: float = 0.0) -> None:
                 (x + c * a - s * b, y + s * a + c * b)
                 for a, b in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))
             ]
-            ax.add_patch(Polygon(pts, closed=True, color=colour, lw=0))
+            patches.append(Polygon(pts, closed=True))
+            corners += pts
+    if patches:
+        ax.add_collection(PatchCollection(patches, facecolors=colours, edgecolors="none", linewidths=0))
+        ax.update_datalim(corners)
+        ax.autoscale_view()
     ax.plot(world.start.x, world.start.y, "o", color="tab:green", ms=7, label="start")
     ax.plot(*world.goal, "*", color="tab:orange", ms=12, label="goal")
     ax.add_patch(Circle(tuple(world.goal), world.goal_tolerance, fill=False, ls=":", color="tab:orange"))
