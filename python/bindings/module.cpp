@@ -80,26 +80,29 @@ ConfigError.__module__ = "harmonav._core"
   m.attr("JSON_MAX_DEPTH") = harmonav::json::kMaxJsonDepth;
   m.attr("JSON_MAX_BYTES") = harmonav::json::kMaxJsonBytes;
 
-  auto fuzzy = m.def_submodule("fuzzy", "Membership functions, fuzzy partitions and Takagi-Sugeno systems (eq. 7)");
-  harmonav::python::bind_fuzzy(fuzzy);
-  auto control = m.def_submodule("control", "The stable adaptive fuzzy tracking controller (eq. 3-9)");
-  harmonav::python::bind_control(control);
-  auto sim = m.def_submodule("sim", "Plants, references, RK4 and the candidate controller simulation (Algorithm 1)");
-  harmonav::python::bind_sim(sim);
-  auto optim = m.def_submodule("optim", "Harmony search (HS, IHS, DyHS), GA and PSO behind a batch Problem");
-  harmonav::python::bind_optim(optim);
-  auto design =
-      m.def_submodule("design", "Harmony encoding of controllers and the strategies BA, HASBA-Con, HASBA-Pref");
-  harmonav::python::bind_design(design);
-  auto protocol = m.def_submodule("protocol", "The wire protocol to the robot base: the firmware's own codec");
-  harmonav::python::bind_protocol(protocol);
-  auto vision = m.def_submodule("vision", "Algorithm 2, the image-plane planner and camera models (eq. 20-22)");
-  harmonav::python::bind_vision(vision);
-  auto robot = m.def_submodule("robot", "Wheel speeds (eq. 24, Algorithm 3) and encoder odometry (eq. 25)");
-  harmonav::python::bind_robot(robot);
-  auto nav = m.def_submodule("nav", "Worlds, the simulated camera and the navigation loop");
-  harmonav::python::bind_nav(nav);
-  harmonav::python::bind_nav_platform(nav);
-  auto mcap = m.def_submodule("mcap", "MCAP files with ROS 2 messages: the writer and navigation run logs");
-  harmonav::python::bind_mcap(mcap);
+  // The submodules in binding order (a submodule's signatures name the types bound before it).
+  using Binder = void (*)(py::module_&);
+  struct Submodule {
+    const char* name;
+    const char* doc;
+    Binder binders[2];  // the second may be empty
+  };
+  using namespace harmonav::python;
+  const Submodule submodules[] = {
+      {"fuzzy", "Membership functions, fuzzy partitions and Takagi-Sugeno systems (eq. 7)", {bind_fuzzy}},
+      {"control", "The stable adaptive fuzzy tracking controller (eq. 3-9)", {bind_control}},
+      {"sim", "Plants, references, RK4 and the candidate controller simulation (Algorithm 1)", {bind_sim}},
+      {"optim", "Harmony search (HS, IHS, DyHS), GA and PSO behind a batch Problem", {bind_optim}},
+      {"design", "Harmony encoding of controllers and the strategies BA, HASBA-Con, HASBA-Pref", {bind_design}},
+      {"protocol", "The wire protocol to the robot base: the firmware's own codec", {bind_protocol}},
+      {"vision", "Algorithm 2, the image-plane planner and camera models (eq. 20-22)", {bind_vision}},
+      {"robot", "Wheel speeds (eq. 24, Algorithm 3) and encoder odometry (eq. 25)", {bind_robot}},
+      {"nav", "Worlds, the simulated camera and the navigation loop", {bind_nav, bind_nav_platform}},
+      {"mcap", "MCAP files with ROS 2 messages: the writer and navigation run logs", {bind_mcap}},
+  };
+  for (const Submodule& s : submodules) {
+    auto sub = m.def_submodule(s.name, s.doc);
+    for (Binder bind : s.binders)
+      if (bind) bind(sub);
+  }
 }

@@ -21,6 +21,13 @@ void check_min_max(double lo, double hi, const std::string& lo_field, const std:
   require(lo <= hi, lo_field, "is " + to_text(lo) + ", above " + hi_field + " = " + to_text(hi));
 }
 
+//! A rate rising from name_min to name_max: both in [0, 1], min <= max.
+void check_rate_range(double lo, double hi, const std::string& name) {
+  check_rate(lo, name + "_min");
+  check_rate(hi, name + "_max");
+  check_min_max(lo, hi, name + "_min", name + "_max");
+}
+
 void check_memory(int hms) { require(hms >= 1, "memory_size", "must be >= 1, got " + std::to_string(hms)); }
 
 //! The parameters of one improvisation step.
@@ -162,9 +169,7 @@ void IHSParams::validate() const {
   Termination::validate();
   check_memory(memory_size);
   check_rate(hmcr, "hmcr");
-  check_rate(par_min, "par_min");
-  check_rate(par_max, "par_max");
-  check_min_max(par_min, par_max, "par_min", "par_max");
+  check_rate_range(par_min, par_max, "par");
   require_positive(bandwidth_min, "bandwidth_min");
   require_positive(bandwidth_max, "bandwidth_max");
   check_min_max(bandwidth_min, bandwidth_max, "bandwidth_min", "bandwidth_max");
@@ -193,12 +198,8 @@ Result IHS::minimize(const Problem& problem, const RunOptions& run) const {
 void DyHSParams::validate() const {
   Termination::validate();
   check_memory(memory_size);
-  check_rate(hmcr_min, "hmcr_min");
-  check_rate(hmcr_max, "hmcr_max");
-  check_min_max(hmcr_min, hmcr_max, "hmcr_min", "hmcr_max");
-  check_rate(par_min, "par_min");
-  check_rate(par_max, "par_max");
-  check_min_max(par_min, par_max, "par_min", "par_max");
+  check_rate_range(hmcr_min, hmcr_max, "hmcr");
+  check_rate_range(par_min, par_max, "par");
   require_non_negative(bandwidth, "bandwidth");
 }
 
