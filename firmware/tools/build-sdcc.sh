@@ -74,36 +74,12 @@ for p in "${APT_PACKAGES[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 
-# A deb-src entry copying the URIs of the Debian entry already configured here.
-SRC_LIST=/etc/apt/sources.list.d/harmonav-deb-src.sources
-add_deb_src() {
-    [[ -f "$SRC_LIST" ]] && return 0
-    local uri="" suite=""
-    if [[ -f /etc/apt/sources.list.d/debian.sources ]]; then
-        # deb822: take the first stanza whose Suites has no "-security"/"-updates".
-        uri=$(awk '/^URIs:/{u=$2} /^Suites:/{for(i=2;i<=NF;i++) if($i !~ /-/){s=$i}} /^$/{if(u!=""&&s!=""){print u" "s; exit} u="";s=""} END{if(u!=""&&s!="")print u" "s}' \
-              /etc/apt/sources.list.d/debian.sources | head -1)
-        suite=${uri#* }; uri=${uri%% *}
-    fi
-    if [[ -z "$uri" && -f /etc/apt/sources.list ]]; then
-        read -r uri suite < <(awk '$1=="deb" && $3 !~ /-/ {for(i=2;i<=NF;i++) if($i !~ /^\[/){print $i, $(i+1); exit}}' /etc/apt/sources.list)
-    fi
-    if [[ -z "$uri" ]]; then
-        log "no Debian apt entry found to copy for deb-src"; exit 1
-    fi
-    log "adding deb-src entry $uri $suite"
-    $SUDO tee "$SRC_LIST" >/dev/null <<SRC
-Types: deb-src
-URIs: $uri
-Suites: $suite
-Components: main
-Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg
-SRC
-    return 1
-}
-
+# A deb-src entry copying the URIs of the Debian entry already configured here
+# (the same helper tools/build-opencv uses).
+# shellcheck source=tools/debian-source.sh
+. "$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)/tools/debian-source.sh"
 need_update=0
-add_deb_src || need_update=1
+harmonav_add_deb_src || need_update=1
 if [[ ${#missing[@]} -gt 0 || $need_update -eq 1 ]]; then
     log "apt-get update"
     $SUDO apt-get update -qq
