@@ -152,16 +152,7 @@ def isr_cycles(build, which, runs, source="encoder"):
         stc = os.path.join(d, "isr.stc")
         with open(stc, "w") as f:
             f.write("\n".join(lines) + "\n")
-        out = subprocess.run(
-            ["gpsim", "-i", "-c", stc],
-            stdin=subprocess.DEVNULL,
-            stdout=subprocess.PIPE,
-            stderr=subprocess.STDOUT,
-            text=True,
-            errors="replace",
-            timeout=300,
-            check=False,
-        ).stdout
+        out = g.run_gpsim(stc, timeout=300)
     hits = break_cycles(out)
     durs = []
     for (a1, c1), (a2, c2) in itertools.pairwise(hits):

@@ -33,6 +33,20 @@ def cyc(seconds):
     return int(seconds * FCY)
 
 
+def run_gpsim(stc, timeout):
+    """Runs gpsim in batch mode on the command file stc; its output (stdout and stderr)."""
+    return subprocess.run(
+        ["gpsim", "-i", "-c", stc],
+        stdin=subprocess.DEVNULL,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        timeout=timeout,
+        text=True,
+        errors="replace",
+        check=False,
+    ).stdout
+
+
 class Scenario:
     """A timeline of UART transmissions and encoder stimuli for one gpsim run."""
 
@@ -128,18 +142,9 @@ class Scenario:
             log = os.path.join(d, "latd.log")
             with open(stc, "w") as f:
                 f.write(self.script(log, end))
-            p = subprocess.run(
-                ["gpsim", "-i", "-c", stc],
-                stdin=subprocess.DEVNULL,
-                stdout=subprocess.PIPE,
-                stderr=subprocess.STDOUT,
-                timeout=timeout,
-                text=True,
-                errors="replace",
-                check=False,
-            )
+            out = run_gpsim(stc, timeout)
             latd = hp.read_text(log) if os.path.exists(log) else ""
-        return Result(p.stdout, latd, end)
+        return Result(out, latd, end)
 
 
 class Result:
