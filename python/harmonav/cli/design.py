@@ -39,18 +39,13 @@ def add_parser(sub) -> None:
     )
     p.add_argument("--iterations", type=_args.count, default=200, help="improvisations")
     p.add_argument("--size", type=_args.count, default=10, help="HMS / population / swarm size")
-    p.add_argument(
-        "--nu-x",
-        type=_args.non_negative,
-        default=None,
-        help="adaptation gain of the x-direction controller (0.01)",
-    )
-    p.add_argument(
-        "--nu-y",
-        type=_args.non_negative,
-        default=None,
-        help="adaptation gain of the y-direction controller (0.1)",
-    )
+    for axis, paper_nu in (("x", 0.01), ("y", 0.1)):
+        p.add_argument(
+            f"--nu-{axis}",
+            type=_args.non_negative,
+            default=None,
+            help=f"adaptation gain of the {axis}-direction controller ({paper_nu})",
+        )
     p.add_argument(
         "--dt", type=_args.positive, default=None, help="sampling time [s] (the protocol's: 1 or 0.1)"
     )
