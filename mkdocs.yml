@@ -24,6 +24,7 @@ nav:
       - Installs and wheels: wheels.md
       - Bad input, limits, threads, Ctrl-C: robustness.md
       - Benchmarks: benchmarks.md
+      - Repeated code: duplicates.md
   - The robot:
       - Robot: robot.md
       - Firmware: firmware.md
