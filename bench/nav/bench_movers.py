@@ -33,49 +33,46 @@ from harmonav import nav
 from harmonav.nav.families import generate_world
 
 
+def classify(world: nav.World, r: nav.NavResult) -> dict:
+    """The outcome of run `r` on `world`, and for a collision its kind (see the module's text)."""
+    out = {"outcome": r.outcome.name, "message": r.message, "time": r.time, "give_way": r.give_way_time}
+    if r.outcome.name != "collision":
+        return out
+    st = r.steps
+    n = len(st["t"])
+    commanded = max(abs(st["v_left"][-1]), abs(st["v_right"][-1])) if n else 0.0
+    standing = "standing still" in r.message or commanded < 1e-9
+    o = world.obstacles[r.collided_with] if r.collided_with >= 0 else None
+    bearing = 0.0
+    if o is not None and n:
+        p = o.position_at(r.time)
+        x, y, phi = st["x"][-1], st["y"][-1], st["phi"][-1]
+        bearing = math.degrees(math.remainder(math.atan2(p[1] - y, p[0] - x) - phi, 2 * math.pi))
+    drive = 0.5 * (st["v_left"][-1] + st["v_right"][-1]) if n else 0.0
+    last = r.looks_log[len(r.looks_log) - 1] if r.looks else None
+    out.update(
+        kind="standing" if standing else "backing" if drive < 0 else "driving",
+        in_view=bool(r.collision_in_view),
+        moving=bool(r.collision_moving),
+        toward=r.collision_robot_speed > 0.02,
+        robot_speed=r.collision_robot_speed,
+        mover_speed=o.motion.speed if o is not None else 0.0,
+        motion=o.motion.kind.name if o is not None else "",
+        bearing=bearing,
+        drive=drive,
+        last_action=last.action if last is not None else "",
+        since_look=r.time - last.t if last is not None else 0.0,
+    )
+    return out
+
+
 def run(job: tuple[int, int, bool]) -> dict:
     seed, index, enabled = job
     world = generate_world("movers", seed, index, robot_width=0.43).world
     cfg = nav.default_config(robot_width=0.43)
     cfg.movers.enabled = enabled
     r = nav.Navigator(world, nav.default_controllers(), nav.default_camera(), cfg).run()
-    out = {
-        "index": index,
-        "enabled": enabled,
-        "outcome": r.outcome.name,
-        "message": r.message,
-        "time": r.time,
-        "give_way": r.give_way_time,
-    }
-    if r.outcome.name == "collision":
-        st = r.steps
-        n = len(st["t"])
-        commanded = max(abs(st["v_left"][-1]), abs(st["v_right"][-1])) if n else 0.0
-        standing = "standing still" in r.message or commanded < 1e-9
-        o = world.obstacles[r.collided_with] if r.collided_with >= 0 else None
-        bearing = 0.0
-        if o is not None and n:
-            p = o.position_at(r.time)
-            x, y, phi = st["x"][-1], st["y"][-1], st["phi"][-1]
-            bearing = math.degrees(math.remainder(math.atan2(p[1] - y, p[0] - x) - phi, 2 * math.pi))
-        out.update(
-            kind="standing"
-            if standing
-            else "backing"
-            if st["v_left"][-1] + st["v_right"][-1] < 0
-            else "driving",
-            in_view=bool(r.collision_in_view),
-            moving=bool(r.collision_moving),
-            toward=r.collision_robot_speed > 0.02,
-            robot_speed=r.collision_robot_speed,
-            mover_speed=o.motion.speed if o is not None else 0.0,
-            motion=o.motion.kind.name if o is not None else "",
-            bearing=bearing,
-            drive=0.5 * (st["v_left"][-1] + st["v_right"][-1]) if n else 0.0,
-            last_action=r.looks_log[len(r.looks_log) - 1].action if r.looks else "",
-            since_look=r.time - r.looks_log[len(r.looks_log) - 1].t if r.looks else 0.0,
-        )
-    return out
+    return {"index": index, "enabled": enabled, **classify(world, r)}
 
 
 def main() -> None:
