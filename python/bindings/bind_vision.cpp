@@ -108,6 +108,8 @@ void bind_vision(py::module_& m) {
              "brightness spread over 3 x 3 above which a pixel is an edge, not learned [grey levels]; 0: off")
       .field("edge_gap", &FloorAppearanceParams::edge_gap,
              "an edge pixel is floor within a non-floor run this short with floor at both ends [px]")
+      .field("sharp_rows", &FloorAppearanceParams::sharp_rows,
+             "top share of the rows (the far floor) also read by the unblurred colour [-]; 0: off")
       .done();
   py::class_<FloorAppearance>(m, "FloorAppearance",
                               "Floor appearance model: learns the floor in front of the robot, reads frames as "

@@ -31,13 +31,20 @@ class Reference {
     const std::size_t n = static_cast<std::size_t>(p.brightness_bins) * p.chroma_bins * p.chroma_bins;
     hist_.assign(n, 0.0);
     smooth_.assign(n, 0.0);
+    sharp_hist_.assign(n, 0.0);
+    sharp_smooth_.assign(n, 0.0);
   }
   int learn(const cv::Mat& image, bool only_floor) {
     cv::Mat img, edges, grey;
     prepare(image, img, edges, grey);
+    cv::Mat raw;
+    if (image.channels() == 1)
+      cv::cvtColor(image, raw, cv::COLOR_GRAY2BGR);
+    else
+      raw = image;
     cv::Mat use = cv::Mat::zeros(img.size(), CV_8UC1);
     use(region(img.size())).setTo(255);
-    std::vector<double> fresh(hist_.size(), 0.0);
+    std::vector<double> fresh(hist_.size(), 0.0), fresh_sharp(hist_.size(), 0.0);
     double count = 0.0;
     for (int y = 0; y < img.rows; ++y)
       for (int x = 0; x < img.cols; ++x) {
@@ -45,31 +52,14 @@ class Reference {
         const int k = bin(img.at<cv::Vec3b>(y, x));
         if (only_floor && total_ > 0.0 && smooth_[static_cast<std::size_t>(k)] < p_.min_share) continue;
         fresh[static_cast<std::size_t>(k)] += 1.0;
+        fresh_sharp[static_cast<std::size_t>(bin(raw.at<cv::Vec3b>(y, x)))] += 1.0;
         count += 1.0;
       }
     if (count <= 0.0) return 0;
-    if (total_ <= 0.0) {
-      hist_ = fresh;
-      total_ = count;
-    } else {
-      for (std::size_t k = 0; k < hist_.size(); ++k)
-        hist_[k] = (1.0 - p_.update_rate) * hist_[k] / total_ + p_.update_rate * fresh[k] / count;
-      total_ = 1.0;
-    }
-    const int nb = p_.brightness_bins, nc = p_.chroma_bins;
-    for (int ib = 0; ib < nb; ++ib)
-      for (int ir = 0; ir < nc; ++ir)
-        for (int ig = 0; ig < nc; ++ig) {
-          double s = 0.0;
-          for (int db = -1; db <= 1; ++db)
-            for (int dr = -1; dr <= 1; ++dr)
-              for (int dg = -1; dg <= 1; ++dg) {
-                const int b = ib + db, r = ir + dr, g = ig + dg;
-                if (b < 0 || r < 0 || g < 0 || b >= nb || r >= nc || g >= nc) continue;
-                s += hist_[static_cast<std::size_t>((b * nc + r) * nc + g)];
-              }
-          smooth_[static_cast<std::size_t>((ib * nc + ir) * nc + ig)] = s / total_;
-        }
+    const double was = total_;
+    update(hist_, smooth_, fresh, count, was);
+    update(sharp_hist_, sharp_smooth_, fresh_sharp, count, was);
+    total_ = was <= 0.0 ? count : 1.0;
     return static_cast<int>(count);
   }
   cv::Mat classify(const cv::Mat& image) const {
@@ -81,6 +71,12 @@ class Reference {
       for (int x = 0; x < img.cols; ++x)
         out.at<std::uint8_t>(y, x) =
             smooth_[static_cast<std::size_t>(bin(img.at<cv::Vec3b>(y, x)))] >= p_.min_share ? 255 : 0;
+    // The far floor (the top sharp_rows share of the rows): also floor by the unblurred colour.
+    const int sharp_end = static_cast<int>(std::lround(img.rows * p_.sharp_rows));
+    for (int y = 0; y < std::min(img.rows, sharp_end); ++y)
+      for (int x = 0; x < img.cols; ++x)
+        if (sharp_smooth_[static_cast<std::size_t>(bin(raw_pixel(image, x, y)))] >= p_.min_share)
+          out.at<std::uint8_t>(y, x) = 255;
     if (p_.edge_threshold > 0.0 && p_.edge_gap > 0) {
       cv::Mat gx, gy;
       cv::Sobel(grey, gx, CV_16S, 1, 0, 3, 1.0, 0.0, cv::BORDER_REPLICATE);
@@ -136,6 +132,39 @@ class Reference {
                      cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
     cv::compare(spread, p_.edge_threshold, edges, cv::CMP_GT);
   }
+  // The new look's counts into `hist` (update_rate of the whole after the first), the 27
+  // neighbours' sums as shares into `smooth`.
+  void update(std::vector<double>& hist, std::vector<double>& smooth, const std::vector<double>& fresh, double count,
+              double was) const {
+    if (was <= 0.0) {
+      hist = fresh;
+    } else {
+      for (std::size_t k = 0; k < hist.size(); ++k)
+        hist[k] = (1.0 - p_.update_rate) * hist[k] / was + p_.update_rate * fresh[k] / count;
+    }
+    const double total = was <= 0.0 ? count : 1.0;
+    const int nb = p_.brightness_bins, nc = p_.chroma_bins;
+    for (int ib = 0; ib < nb; ++ib)
+      for (int ir = 0; ir < nc; ++ir)
+        for (int ig = 0; ig < nc; ++ig) {
+          double s = 0.0;
+          for (int db = -1; db <= 1; ++db)
+            for (int dr = -1; dr <= 1; ++dr)
+              for (int dg = -1; dg <= 1; ++dg) {
+                const int b = ib + db, r = ir + dr, g = ig + dg;
+                if (b < 0 || r < 0 || g < 0 || b >= nb || r >= nc || g >= nc) continue;
+                s += hist[static_cast<std::size_t>((b * nc + r) * nc + g)];
+              }
+          smooth[static_cast<std::size_t>((ib * nc + ir) * nc + ig)] = s / total;
+        }
+  }
+  static cv::Vec3b raw_pixel(const cv::Mat& image, int x, int y) {
+    if (image.channels() == 1) {
+      const std::uint8_t v = image.at<std::uint8_t>(y, x);
+      return {v, v, v};
+    }
+    return image.at<cv::Vec3b>(y, x);
+  }
   int bin(const cv::Vec3b& q) const {
     const int b = q[0], g = q[1], r = q[2], sum = b + g + r, nb = p_.brightness_bins, nc = p_.chroma_bins;
     const int ib = std::min(nb - 1, sum * nb / 768);
@@ -144,7 +173,7 @@ class Reference {
     return (ib * nc + ir) * nc + ig;
   }
   FloorAppearanceParams p_;
-  std::vector<double> hist_, smooth_;
+  std::vector<double> hist_, smooth_, sharp_hist_, sharp_smooth_;
   double total_{0.0};
 };
 
@@ -220,6 +249,7 @@ TEST(FloorAppearanceFast, TheReferenceImplementationsBinaryOnRenderedFrames) {
     FloorAppearanceParams p;
     if (world % 3 == 1) p.median_kernel = 3;
     if (world % 3 == 2) p.edge_threshold = 0.0;
+    p.sharp_rows = std::array<double, 3>{0.3, 0.0, 1.0}[static_cast<std::size_t>(world / 2)];
     FloorAppearance fast(p);
     Reference ref(p);
     for (int look = 0; look < 4; ++look) {
@@ -244,6 +274,7 @@ TEST(FloorAppearanceFast, TheReferenceImplementationsBinaryOnSyntheticImages) {
     p.brightness_bins = k % 3 == 0 ? 7 : 24;
     p.chroma_bins = k % 3 == 1 ? 64 : 32;
     p.blur_kernel = k % 2 ? 0 : 5;
+    p.sharp_rows = std::array<double, 3>{0.3, 1.0, 0.0}[static_cast<std::size_t>(k % 3)];
     FloorAppearance fast(p);
     Reference ref(p);
     const int w = 40 + 37 * (k % 5), h = 30 + 23 * (k % 4);

@@ -20,7 +20,7 @@ WORLD_OF = {
     "slalom": 0,
     "doors": 0,
     "u_turn": 0,
-    "movers": 0,
+    "movers": 5,  # world 0 of SEED: a mover now meets the robot from outside the view (docs/navigation.md)
     "patterned": 0,
     "camouflage": 0,
     "lighting": 0,
@@ -81,6 +81,59 @@ def test_tile_borders_read_as_floor_and_a_wall_of_their_mixed_grey_does_not():
     no_gap = FloorAppearance(FloorAppearanceParams(edge_gap=0))
     no_gap.learn(img)
     assert (no_gap.classify(img)[h // 3 + 8 :] == 0).any()
+
+
+def checkered_room_with_a_grey_wall(tile=0.3):
+    """Black and white tiles, the robot at y = 0.8 looking up, a wall of the walls' grey at y = 4.2."""
+    w = nav.World(name="checker", start=Pose(x=0.0, y=0.8, phi=math.pi / 2), goal=np.array([0.0, 3.5]))
+    floor = w.floor
+    floor.colour, floor.colour2, floor.tile = (232, 228, 236), (34, 30, 38), tile
+    w.floor = floor
+    wall = nav.Obstacle(
+        shape=nav.Shape.box,
+        position=np.array([0.0, 4.2]),
+        size=np.array([6.0, 0.1]),
+        height=0.7,
+        colour=(150, 150, 140),  # families.WALL_COLOUR: between the tiles, where their blur passes
+    )
+    bare = nav.World(name="bare", start=w.start, goal=w.goal)
+    bare.floor = floor
+    w.obstacles = [wall]
+    return w, bare
+
+
+def test_far_checkered_floor_reads_as_floor_and_a_wall_of_the_tiles_mixed_grey_does_not():
+    # Far tiles span few pixels: the blur mixes them into colours that are no tile's (they were
+    # read as obstacle, mapped as false occupancy, and walled the robot off); the top sharp_rows
+    # of the image are read by their unblurred colour as well.
+    cam = nav.default_camera()
+    w, bare = checkered_room_with_a_grey_wall()
+    r = nav.Renderer(cam)
+    img = r.render(w, w.start)
+    wall = np.abs(img.astype(int) - r.render(bare, w.start).astype(int)).max(axis=2) > 0
+    h, wd = img.shape[:2]
+    u, v = np.meshgrid(np.arange(wd) + 0.5, np.arange(h) + 0.5)
+    xy = cam.image_to_floor_many(np.asfortranarray(np.stack([u.ravel(), v.ravel()], 1)))
+    dist = np.hypot(xy[:, 0], xy[:, 1]).reshape(h, wd)
+    far = ~wall & (dist > 1.8) & (dist < 3.2)  # NaN (above the horizon) compares False
+    assert far.sum() > 1000 and wall.sum() > 1000
+
+    def read(**params):
+        model = FloorAppearance(FloorAppearanceParams(**params))
+        model.learn(img)
+        return model.classify(img) == 255
+
+    assert FloorAppearanceParams().sharp_rows == pytest.approx(0.3)
+    floor = read()
+    assert floor[far].mean() > 0.97
+    assert floor[wall].mean() < 0.01
+    blurred_only = read(sharp_rows=0.0)
+    assert blurred_only[far].mean() < 0.9  # what it was
+    assert blurred_only[wall].mean() < 0.01
+    # the near floor is read as before: the rule changes only the top rows
+    near = np.zeros_like(floor)
+    near[round(0.3 * h) + 8 :] = True  # below the median and edge_gap reach of the rule
+    assert (floor[near] == blurred_only[near]).all()
 
 
 def test_obstacles_of_patterned_and_camouflage_worlds_keep_a_colour_the_floor_does_not_have():

@@ -28,6 +28,7 @@ void FloorAppearanceParams::validate() const {
   require(std::isfinite(edge_threshold) && edge_threshold >= 0.0, "edge_threshold",
           "must be >= 0 (0: off), got " + detail::to_text(edge_threshold));
   require(edge_gap >= 0 && edge_gap <= 32, "edge_gap", "must lie in [0, 32], got " + std::to_string(edge_gap));
+  require_in_range(sharp_rows, 0.0, 1.0, "sharp_rows");
 }
 
 FloorAppearance::FloorAppearance(FloorAppearanceParams params) : params_(params) {
@@ -41,6 +42,10 @@ void FloorAppearance::reset() noexcept {
   smooth_.assign(n, 0.0);
   floor_bin_.assign(n, 0);
   total_ = 0.0;
+  sharp_hist_.assign(n, 0.0);
+  sharp_smooth_.assign(n, 0.0);
+  sharp_floor_bin_.assign(n, 0);
+  sharp_total_ = 0.0;
   if (brightness_bin_.empty()) {
     brightness_bin_.resize(766);
     reciprocal_.resize(766);
@@ -59,7 +64,11 @@ cv::Rect FloorAppearance::region(cv::Size size) const noexcept {
   return {(size.width - w) / 2, size.height - h, w, h};
 }
 
-cv::Mat FloorAppearance::prepare(const cv::Mat& image) const {
+int FloorAppearance::sharp_end(int rows) const noexcept {
+  return static_cast<int>(std::lround(rows * params_.sharp_rows));
+}
+
+cv::Mat FloorAppearance::prepare(const cv::Mat& image, cv::Mat& raw) const {
   if (image.empty()) throw ConfigError("image", "empty");
   if (image.depth() != CV_8U) throw ConfigError("image", "must be 8-bit, got depth " + std::to_string(image.depth()));
   cv::Mat bgr;
@@ -69,6 +78,7 @@ cv::Mat FloorAppearance::prepare(const cv::Mat& image) const {
     cv::cvtColor(image, bgr, cv::COLOR_GRAY2BGR);
   else
     throw ConfigError("image", "must have 1 or 3 channels, got " + std::to_string(image.channels()));
+  raw = bgr;
   cv::Mat out;
   if (params_.blur_kernel > 1)
     cv::GaussianBlur(bgr, out, cv::Size(params_.blur_kernel, params_.blur_kernel), 0.0);
@@ -98,20 +108,21 @@ double FloorAppearance::share(int ib, int ir, int ig) const noexcept {
   return smooth_[static_cast<std::size_t>((ib * nc + ir) * nc + ig)];
 }
 
-void FloorAppearance::smooth() {
+void FloorAppearance::smooth(const std::vector<double>& hist, double total, std::vector<double>& out,
+                             std::vector<std::uint8_t>& floor) const {
   // The sum over each bin's 3 x 3 x 3 neighbourhood (bins beyond the edges count 0), as three
   // passes of three along g, r and brightness; then as shares, and floor or not per bin.
   const int nb = params_.brightness_bins, nc = params_.chroma_bins;
-  const double scale = total_ > 0.0 ? 1.0 / total_ : 0.0;
-  std::vector<double>& a = smooth_;
-  std::vector<double> t(hist_.size());
+  const double scale = total > 0.0 ? 1.0 / total : 0.0;
+  std::vector<double>& a = out;
+  std::vector<double> t(hist.size());
   auto idx = [nc](int ib, int ir, int ig) { return static_cast<std::size_t>((ib * nc + ir) * nc + ig); };
   for (int ib = 0; ib < nb; ++ib)
     for (int ir = 0; ir < nc; ++ir)
       for (int ig = 0; ig < nc; ++ig) {
-        double s = hist_[idx(ib, ir, ig)];
-        if (ig > 0) s += hist_[idx(ib, ir, ig - 1)];
-        if (ig + 1 < nc) s += hist_[idx(ib, ir, ig + 1)];
+        double s = hist[idx(ib, ir, ig)];
+        if (ig > 0) s += hist[idx(ib, ir, ig - 1)];
+        if (ig + 1 < nc) s += hist[idx(ib, ir, ig + 1)];
         t[idx(ib, ir, ig)] = s;
       }
   for (int ib = 0; ib < nb; ++ib)
@@ -130,44 +141,52 @@ void FloorAppearance::smooth() {
         if (ib + 1 < nb) s += a[idx(ib + 1, ir, ig)];
         t[idx(ib, ir, ig)] = s * scale;
       }
-  smooth_.swap(t);
-  for (std::size_t k = 0; k < smooth_.size(); ++k) floor_bin_[k] = smooth_[k] >= params_.min_share ? 255 : 0;
+  out.swap(t);
+  for (std::size_t k = 0; k < out.size(); ++k) floor[k] = out[k] >= params_.min_share ? 255 : 0;
 }
 
 int FloorAppearance::learn(const cv::Mat& image, const cv::Mat& mask, bool only_floor) {
-  const cv::Mat img = prepare(image);
+  cv::Mat raw;
+  const cv::Mat img = prepare(image, raw);
   cv::Mat edges, grey;
   find_edges(img, edges, grey);
-  return learn_prepared(img, edges, mask, only_floor);
+  return learn_prepared(img, raw, edges, mask, only_floor);
 }
 
 void FloorAppearance::classify(const cv::Mat& image, cv::Mat& binary) const {
-  const cv::Mat img = prepare(image);
+  cv::Mat raw;
+  const cv::Mat img = prepare(image, raw);
   cv::Mat edges, grey;
   find_edges(img, edges, grey);
-  classify_prepared(img, edges, grey, binary);
+  classify_prepared(img, raw, edges, grey, binary);
 }
 
 int FloorAppearance::learn_and_classify(const cv::Mat& image, bool only_floor, cv::Mat& binary) {
-  const cv::Mat img = prepare(image);
+  cv::Mat raw;
+  const cv::Mat img = prepare(image, raw);
   cv::Mat edges, grey;
   find_edges(img, edges, grey);
-  const int n = learn_prepared(img, edges, cv::Mat(), only_floor);
-  classify_prepared(img, edges, grey, binary);
+  const int n = learn_prepared(img, raw, edges, cv::Mat(), only_floor);
+  classify_prepared(img, raw, edges, grey, binary);
   return n;
 }
 
-int FloorAppearance::learn_prepared(const cv::Mat& img, const cv::Mat& edges, const cv::Mat& mask, bool only_floor) {
+int FloorAppearance::learn_prepared(const cv::Mat& img, const cv::Mat& raw, const cv::Mat& edges, const cv::Mat& mask,
+                                    bool only_floor) {
   cv::Rect area(0, 0, img.cols, img.rows);
   if (mask.empty())
     area = region(img.size());
   else if (mask.size() != img.size() || mask.type() != CV_8UC1)
     throw ConfigError("mask", "must be 8-bit, one channel, the image's size");
   std::vector<double> fresh(hist_.size(), 0.0);
+  // The same pixels unblurred, for the far floor (nothing with sharp_rows 0).
+  const bool sharp = params_.sharp_rows > 0.0;
+  std::vector<double> fresh_sharp(sharp ? hist_.size() : 0, 0.0);
   double count = 0.0;
   const bool check = only_floor && learned();
   for (int y = area.y; y < area.y + area.height; ++y) {
     const auto* p = img.ptr<cv::Vec3b>(y);
+    const auto* q = raw.ptr<cv::Vec3b>(y);
     const std::uint8_t* m = mask.empty() ? nullptr : mask.ptr<std::uint8_t>(y);
     const std::uint8_t* e = edges.ptr<std::uint8_t>(y);
     for (int x = area.x; x < area.x + area.width; ++x) {
@@ -175,20 +194,28 @@ int FloorAppearance::learn_prepared(const cv::Mat& img, const cv::Mat& edges, co
       const int k = bin_of(p[x]);
       if (check && !floor_bin_[static_cast<std::size_t>(k)]) continue;
       fresh[static_cast<std::size_t>(k)] += 1.0;
+      if (sharp) fresh_sharp[static_cast<std::size_t>(bin_of(q[x]))] += 1.0;
       count += 1.0;
     }
   }
   if (count <= 0.0) return 0;
-  if (!learned()) {
-    hist_ = fresh;
-    total_ = count;
-  } else {
-    // The new look's pixels weigh update_rate of the whole, what was learned before the rest.
-    const double a = params_.update_rate;
-    for (std::size_t k = 0; k < hist_.size(); ++k) hist_[k] = (1.0 - a) * hist_[k] / total_ + a * fresh[k] / count;
-    total_ = 1.0;
+  // The new look's pixels weigh update_rate of the whole, what was learned before the rest.
+  const double a = params_.update_rate;
+  auto update = [&](std::vector<double>& hist, double& total, const std::vector<double>& f) {
+    if (total <= 0.0) {
+      hist = f;
+      total = count;
+    } else {
+      for (std::size_t k = 0; k < hist.size(); ++k) hist[k] = (1.0 - a) * hist[k] / total + a * f[k] / count;
+      total = 1.0;
+    }
+  };
+  update(hist_, total_, fresh);
+  smooth(hist_, total_, smooth_, floor_bin_);
+  if (sharp) {
+    update(sharp_hist_, sharp_total_, fresh_sharp);
+    smooth(sharp_hist_, sharp_total_, sharp_smooth_, sharp_floor_bin_);
   }
-  smooth();
   return static_cast<int>(count);
 }
 
@@ -226,8 +253,8 @@ void binary_median(const cv::Mat& in, cv::Mat& out, int k) {
 
 }  // namespace
 
-void FloorAppearance::classify_prepared(const cv::Mat& img, const cv::Mat& edges, const cv::Mat& grey,
-                                        cv::Mat& binary) const {
+void FloorAppearance::classify_prepared(const cv::Mat& img, const cv::Mat& raw, const cv::Mat& edges,
+                                        const cv::Mat& grey, cv::Mat& binary) const {
   binary.create(img.size(), CV_8UC1);
   if (!learned()) {
     binary.setTo(0);
@@ -237,6 +264,14 @@ void FloorAppearance::classify_prepared(const cv::Mat& img, const cv::Mat& edges
     const auto* p = img.ptr<cv::Vec3b>(y);
     std::uint8_t* out = binary.ptr<std::uint8_t>(y);
     for (int x = 0; x < img.cols; ++x) out[x] = floor_bin_[static_cast<std::size_t>(bin_of(p[x]))];
+  }
+  // The far floor (the top sharp_rows share of the rows): also floor by the unblurred colour, where
+  // tiles a few pixels wide are mixed by the blur into colours that are no tile's.
+  const int sharp_end_row = sharp_total_ > 0.0 ? std::min(img.rows, sharp_end(img.rows)) : 0;
+  for (int y = 0; y < sharp_end_row; ++y) {
+    const auto* q = raw.ptr<cv::Vec3b>(y);
+    std::uint8_t* out = binary.ptr<std::uint8_t>(y);
+    for (int x = 0; x < img.cols; ++x) out[x] |= sharp_floor_bin_[static_cast<std::size_t>(bin_of(q[x]))];
   }
   if (params_.edge_threshold > 0.0 && params_.edge_gap > 0) {
     // Edge pixels of no learned colour: floor where floor lies on both sides of them across the

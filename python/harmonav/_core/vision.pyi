@@ -334,10 +334,10 @@ class FloorAppearanceParams:
     The floor appearance model: a (brightness, r, g) histogram learned in front
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['brightness_bins', 'chroma_bins', 'blur_kernel', 'min_share', 'region_height', 'region_width', 'update_rate', 'median_kernel', 'edge_threshold', 'edge_gap']
+    fields: typing.ClassVar[list] = ['brightness_bins', 'chroma_bins', 'blur_kernel', 'min_share', 'region_height', 'region_width', 'update_rate', 'median_kernel', 'edge_threshold', 'edge_gap', 'sharp_rows']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, brightness_bins: int = 24, chroma_bins: int = 32, blur_kernel: int = 5, min_share: float = 0.002, region_height: float = 0.16666666666666666, region_width: float = 0.6, update_rate: float = 0.3, median_kernel: int = 5, edge_threshold: float = 24.0, edge_gap: int = 5) -> None:
+    def __init__(self, *, brightness_bins: int = 24, chroma_bins: int = 32, blur_kernel: int = 5, min_share: float = 0.002, region_height: float = 0.16666666666666666, region_width: float = 0.6, update_rate: float = 0.3, median_kernel: int = 5, edge_threshold: float = 24.0, edge_gap: int = 5, sharp_rows: float = 0.3) -> None:
         """
         Keyword-only; every field defaults to the C++ default (shown).
         
@@ -352,6 +352,7 @@ class FloorAppearanceParams:
             median_kernel: odd median filter of the binary [px]
             edge_threshold: brightness spread over 3 x 3 above which a pixel is an edge, not learned [grey levels]; 0: off
             edge_gap: an edge pixel is floor within a non-floor run this short with floor at both ends [px]
+            sharp_rows: top share of the rows (the far floor) also read by the unblurred colour [-]; 0: off
         """
     def __repr__(self) -> str:
         ...
@@ -434,6 +435,14 @@ class FloorAppearanceParams:
         """
     @region_width.setter
     def region_width(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sharp_rows(self) -> float:
+        """
+        top share of the rows (the far floor) also read by the unblurred colour [-]; 0: off
+        """
+    @sharp_rows.setter
+    def sharp_rows(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def update_rate(self) -> float:

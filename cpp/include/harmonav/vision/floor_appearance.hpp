@@ -11,6 +11,10 @@
 // tiles passes through its grey. An edge pixel of no learned colour reads as floor only
 // where floor lies on both sides of it across the edge within a short gap, as at the
 // border between two tiles (an obstacle's outline has the obstacle on one side).
+// Far floor: the blur mixes tiles that lie farther away than a few pixels into colours that
+// are no tile's, so in the top `sharp_rows` share of the image (the far floor) a pixel is also
+// floor when its unblurred colour is of the floor learned unblurred (a second histogram, from
+// the same reference pixels).
 // Not thread-safe: one model per navigation.
 #pragma once
 
@@ -41,6 +45,10 @@ struct FloorAppearanceParams {
   //! An edge pixel of no learned colour is floor when the run of non-floor pixels through it, across
   //! the edge (along the brightness gradient), is at most this long with floor at both ends [px].
   int edge_gap{5};
+  //! The top share of the image's rows (the far floor, where tiles span few pixels and the blur mixes
+  //! them into colours that are no tile's) in which a pixel is also floor when its unblurred colour is
+  //! of the floor learned unblurred [-]; 0: off (only the blurred colour is read).
+  double sharp_rows{0.3};
   void validate() const;  //!< throws ConfigError naming the field
 };
 
@@ -67,11 +75,15 @@ class FloorAppearance {
   void reset() noexcept;
 
  private:
-  cv::Mat prepare(const cv::Mat& image) const;  // blurred, 3 channels
+  // `raw`: the image as 3 channels; returns it blurred (the same Mat without a blur)
+  cv::Mat prepare(const cv::Mat& image, cv::Mat& raw) const;
+  int sharp_end(int rows) const noexcept;  // rows [0, sharp_end) are also read unblurred
   // 255 on edges (all 0 with edge_threshold 0); `grey`: the brightness (R + G + B) / 3
   void find_edges(const cv::Mat& img, cv::Mat& edges, cv::Mat& grey) const;
-  int learn_prepared(const cv::Mat& img, const cv::Mat& edges, const cv::Mat& mask, bool only_floor);
-  void classify_prepared(const cv::Mat& img, const cv::Mat& edges, const cv::Mat& grey, cv::Mat& binary) const;
+  int learn_prepared(const cv::Mat& img, const cv::Mat& raw, const cv::Mat& edges, const cv::Mat& mask,
+                     bool only_floor);
+  void classify_prepared(const cv::Mat& img, const cv::Mat& raw, const cv::Mat& edges, const cv::Mat& grey,
+                         cv::Mat& binary) const;
   // The bin of a pixel (brightness, r, g). r * nc / sum without a division: exact for numerators
   // below 2^16 and sums below 2^10 with the multiplier floor(2^32 / sum) + 1 (a test checks all).
   int bin_of(const cv::Vec3b& p) const noexcept {
@@ -86,10 +98,15 @@ class FloorAppearance {
     }
     return (ib * nc + ir) * nc + ig;
   }
-  void smooth();
+  // hist's neighbourhood sums as shares of `total` into `out`; floor or not per bin into `floor`
+  void smooth(const std::vector<double>& hist, double total, std::vector<double>& out,
+              std::vector<std::uint8_t>& floor) const;
   FloorAppearanceParams params_;
-  std::vector<double> hist_, smooth_;         // learned counts; their neighbourhood sums, as shares
-  std::vector<std::uint8_t> floor_bin_;       // per bin: 255 when its share reaches min_share
+  std::vector<double> hist_, smooth_;              // learned counts; their neighbourhood sums, as shares
+  std::vector<std::uint8_t> floor_bin_;            // per bin: 255 when its share reaches min_share
+  std::vector<double> sharp_hist_, sharp_smooth_;  // the same, of the unblurred reference pixels
+  std::vector<std::uint8_t> sharp_floor_bin_;
+  double sharp_total_{0.0};
   std::vector<std::uint8_t> brightness_bin_;  // per R + G + B: the brightness bin
   std::vector<std::uint32_t> reciprocal_;     // per R + G + B: floor(2^32 / sum) + 1 (0 for 0)
   double total_{0.0};
