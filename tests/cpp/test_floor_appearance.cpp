@@ -139,8 +139,11 @@ class Reference {
     if (was <= 0.0) {
       hist = fresh;
     } else {
-      for (std::size_t k = 0; k < hist.size(); ++k)
-        hist[k] = (1.0 - p_.update_rate) * hist[k] / was + p_.update_rate * fresh[k] / count;
+      for (std::size_t k = 0; k < hist.size(); ++k) {  // a bin of min_share keeps it
+        const double before = hist[k] / was;
+        hist[k] = (1.0 - p_.update_rate) * before + p_.update_rate * fresh[k] / count;
+        if (before >= p_.min_share) hist[k] = std::max(hist[k], p_.min_share);
+      }
     }
     const double total = was <= 0.0 ? count : 1.0;
     const int nb = p_.brightness_bins, nc = p_.chroma_bins;
@@ -278,7 +281,7 @@ TEST(FloorAppearanceFast, TheReferenceImplementationsBinaryOnSyntheticImages) {
     FloorAppearance fast(p);
     Reference ref(p);
     const int w = 40 + 37 * (k % 5), h = 30 + 23 * (k % 4);
-    for (int look = 0; look < 3; ++look) {
+    for (int look = 0; look < (k % 4 == 3 ? 14 : 3); ++look) {  // 14: colours fall to min_share
       const cv::Mat img = synthetic(rng, w, h);
       EXPECT_EQ(fast.learn(img, cv::Mat(), look > 0), ref.learn(img, look > 0)) << k;
       cv::Mat binary;

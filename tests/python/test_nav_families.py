@@ -136,6 +136,22 @@ def test_far_checkered_floor_reads_as_floor_and_a_wall_of_the_tiles_mixed_grey_d
     assert (floor[near] == blurred_only[near]).all()
 
 
+def test_looks_from_one_tile_do_not_forget_the_other_tiles():
+    # Looks from one place with one tile in the reference region (0.1 s apart while tracking)
+    # weighed the other tile down by 0.7 a look until it read as obstacle, and the robot was
+    # walled off by the floor it stood beside; a colour learned with min_share keeps it.
+    img = checkered_floor_under_a_grey_wall()
+    one_tile = np.full_like(img, 230)
+    model = FloorAppearance()
+    model.learn(img)
+    for _ in range(30):
+        model.learn(one_tile, None, True)
+    binary = model.classify(img)
+    h = img.shape[0]
+    assert (binary[h // 3 + 8 :] == 255).all()  # the dark tiles too
+    assert (binary[: h // 3 - 4] == 0).all()  # the wall still not
+
+
 def test_obstacles_of_patterned_and_camouflage_worlds_keep_a_colour_the_floor_does_not_have():
     for i in range(4):
         w = generate_world("patterned", SEED, i).world

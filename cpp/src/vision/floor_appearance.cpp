@@ -206,7 +206,14 @@ int FloorAppearance::learn_prepared(const cv::Mat& img, const cv::Mat& raw, cons
       hist = f;
       total = count;
     } else {
-      for (std::size_t k = 0; k < hist.size(); ++k) hist[k] = (1.0 - a) * hist[k] / total + a * f[k] / count;
+      // A colour learned with at least min_share of its own keeps that much: looks from one place
+      // on one tile would otherwise forget the other tiles (0.7^n), which then read as obstacle.
+      const double keep = params_.min_share;
+      for (std::size_t k = 0; k < hist.size(); ++k) {
+        const double was = hist[k] / total;
+        hist[k] = (1.0 - a) * was + a * f[k] / count;
+        if (was >= keep) hist[k] = std::max(hist[k], keep);
+      }
       total = 1.0;
     }
   };
