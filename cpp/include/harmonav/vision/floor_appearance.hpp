@@ -15,6 +15,8 @@
 // are no tile's, so in the top `sharp_rows` share of the image (the far floor) a pixel is also
 // floor when its unblurred colour is of the floor learned unblurred (a second histogram, from
 // the same reference pixels).
+// A bin learned with at least min_share of its own keeps that share through later looks: looks
+// from one place with one tile in the reference region must not make the other tiles obstacles.
 // Not thread-safe: one model per navigation.
 #pragma once
 
@@ -35,7 +37,8 @@ struct FloorAppearanceParams {
   double min_share{0.002};
   double region_height{1.0 / 6.0};  //!< reference region: the bottom share of the image's rows [-]
   double region_width{0.6};         //!< ... its middle share of the columns [-]
-  //! Weight of a new look's reference pixels against what was learned before (slow changes of light) [-].
+  //! Weight of a new look's reference pixels against what was learned before (slow changes of light;
+  //! a bin learned with min_share keeps it) [-].
   double update_rate{0.3};
   int median_kernel{5};  //!< odd median filter of the binary image [px] (speckle); 0 or 1: none
   //! A pixel whose brightness ((R + G + B) / 3, after the blur) spans more than this over its 3 x 3
