@@ -61,6 +61,9 @@ def test_the_guard_falls_back_on_path_following_where_the_pair_would_touch():
         cfg = nav.default_config(robot_width=0.4, controllers=pair)
         cfg.loop.dt = 1.0
         cfg.guard.fallback = fallback
+        # The scene was found with the far floor read blurred; the far-floor rule changes where the
+        # robot is held (it then ends 3.7 m further on, in a livelock stop either way).
+        cfg.look.appearance.sharp_rows = 0.0
         r = nav.Navigator(world("barn:200"), pair, nav.default_camera(), cfg).run()
         assert r.outcome != nav.Outcome.collision, (fallback, r.message)  # BARN: static obstacles only
         assert (r.guard_fallbacks > 0) == fallback
@@ -81,6 +84,7 @@ def test_a_robot_the_guard_holds_at_a_door_jamb_backs_off_and_gets_through():
         cfg = nav.default_config(robot_width=0.43)
         cfg.guard.back_off = back_off
         cfg.movers.enabled = False  # a static world: the watch's sooner looks change where the robot stands
+        cfg.look.appearance.sharp_rows = 0.0  # as found; with the far-floor rule no look stands at the jamb
         r = nav.Navigator(w, nav.default_controllers(), nav.default_camera(), cfg).run()
         assert r.outcome != nav.Outcome.collision, (back_off, r.message)
         outcomes[back_off] = (r.outcome, r.message)
