@@ -136,12 +136,7 @@ StepCommand Tracker::step(long k, const sim::Pose& e) noexcept {
   previous_ = e;
   cmd.u_x = sx.u;
   cmd.u_y = sy.u;
-  if (sx.ok && sy.ok) {
-    const robot::SpeedHeading sh = robot::speed_heading(sx.u, sy.u);  // eq. (24)
-    cmd.speed = sh.speed;
-    cmd.heading_error = robot::wrap_angle(sh.heading - e.phi);
-    cmd.wheels = robot::wheel_speeds(sh.speed, cmd.heading_error, wheels_);  // Algorithm 3
-  }
+  if (sx.ok && sy.ok) command(cmd, e.phi);
   // Off the reference, or out of the planned path's corridor, by more than allowed: stop and look again.
   // The reference moves v_ref dt per step: a lag of one or two steps is not yet off the reference.
   const double max_error = std::max(params_.max_tracking_error, 2.0 * v_ref_ * dt_);
@@ -152,6 +147,13 @@ StepCommand Tracker::step(long k, const sim::Pose& e) noexcept {
   }
   settle(cmd);
   return cmd;
+}
+
+void Tracker::command(StepCommand& cmd, double phi) const noexcept {
+  const robot::SpeedHeading sh = robot::speed_heading(cmd.u_x, cmd.u_y);  // eq. (24)
+  cmd.speed = sh.speed;
+  cmd.heading_error = robot::wrap_angle(sh.heading - phi);
+  cmd.wheels = robot::wheel_speeds(sh.speed, cmd.heading_error, wheels_);  // Algorithm 3
 }
 
 void Tracker::settle(StepCommand& cmd) const noexcept {
@@ -177,11 +179,8 @@ StepCommand Tracker::fallback_step(long k, const sim::Pose& e) const noexcept {
   cmd.r_y = ry[0];
   cmd.u_x = (nx[0] - e.x) / dt_;
   cmd.u_y = (ny[0] - e.y) / dt_;
-  if (!std::isfinite(cmd.u_x) || !std::isfinite(cmd.u_y)) return cmd;     // stopped
-  const robot::SpeedHeading sh = robot::speed_heading(cmd.u_x, cmd.u_y);  // eq. (24)
-  cmd.speed = sh.speed;
-  cmd.heading_error = robot::wrap_angle(sh.heading - e.phi);
-  cmd.wheels = robot::wheel_speeds(sh.speed, cmd.heading_error, wheels_);  // Algorithm 3
+  if (!std::isfinite(cmd.u_x) || !std::isfinite(cmd.u_y)) return cmd;  // stopped
+  command(cmd, e.phi);
   settle(cmd);
   return cmd;
 }

@@ -80,6 +80,8 @@ class Tracker {
   StepCommand step(long k, const sim::Pose& estimate) noexcept;
 
  private:
+  // V, dphi and the wheels from cmd's (u_x, u_y) at heading phi: eq. (24), then Algorithm 3
+  void command(StepCommand& cmd, double phi) const noexcept;
   void settle(StepCommand& cmd) const noexcept;  // the step's body velocity, turn_time and v_after
   control::AdaptiveFuzzyController cx_, cy_;
   TrackParams params_;
