@@ -283,3 +283,22 @@ def test_the_public_api_documents_every_parameter():
             for name in names:
                 assert f"    {name}:" in section, (func.__qualname__, name)
         assert "Returns:" in doc or func.__name__ == "__init__" or "Raises:" in doc, func.__qualname__
+
+
+def test_the_top_view_draws_every_obstacle_in_its_colour_within_the_axis_limits():
+    from matplotlib.collections import PatchCollection
+
+    from harmonav.nav.plots import draw_world
+
+    world = nav.load_world(str(nav.barn_paths()[7]))
+    fig = Figure()
+    ax = fig.add_subplot()
+    draw_world(ax, world)
+    (obstacles,) = [c for c in ax.collections if isinstance(c, PatchCollection)]
+    assert len(obstacles.get_paths()) == len(world.obstacles)
+    first = world.obstacles[0]
+    assert tuple(obstacles.get_facecolor()[0][:3]) == pytest.approx([c / 255 for c in reversed(first.colour)])
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    for o in world.obstacles:
+        x, y = o.position_at(0.0)
+        assert x0 <= x <= x1 and y0 <= y <= y1

@@ -29,13 +29,12 @@ def draw_world(ax, world: World, t: float = 0.0) -> None:
 
     # One collection for all obstacles: a BARN scene has a few hundred, and a patch each (with its
     # own update of the axis limits) took most of the time of `bench barn`'s plot.
-    patches, colours, corners = [], [], []
+    patches, colours = [], []
     for o in world.obstacles:
         x, y = o.position_at(t)
         colours.append(tuple(c / 255 for c in reversed(o.colour)))
         if o.shape == Shape.cylinder:
             patches.append(Circle((x, y), o.radius))
-            corners += [(x - o.radius, y - o.radius), (x + o.radius, y + o.radius)]
         else:
             c, s = math.cos(o.yaw), math.sin(o.yaw)
             hx, hy = o.size[0] / 2, o.size[1] / 2
@@ -44,11 +43,9 @@ def draw_world(ax, world: World, t: float = 0.0) -> None:
                 for a, b in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))
             ]
             patches.append(Polygon(pts, closed=True))
-            corners += pts
     if patches:
+        # (add_collection updates the axis' data limits from the patches itself)
         ax.add_collection(PatchCollection(patches, facecolors=colours, edgecolors="none", linewidths=0))
-        ax.update_datalim(corners)
-        ax.autoscale_view()
     ax.plot(world.start.x, world.start.y, "o", color="tab:green", ms=7, label="start")
     ax.plot(*world.goal, "*", color="tab:orange", ms=12, label="goal")
     ax.add_patch(Circle(tuple(world.goal), world.goal_tolerance, fill=False, ls=":", color="tab:orange"))
