@@ -9,10 +9,13 @@ patterned, camouflage, lighting, taken in turn), and with ``--examples`` also th
 worlds ``environment_1`` and ``environment_2``. Each world is navigated once with the
 defaults (the preset pair, 0.43 m robot, camera only) and its floor map kept; at the end of
 the run an occupied cell (log-odds > 0) whose centre lies more than ``--threshold`` (0.1 m)
-from every obstacle's surface is false occupancy. The figure is the share of such cells
-among all occupied cells, per family and over the whole set, and the largest distance seen.
-Cell centres lie up to 3.5 cm from the obstacle foot a cell holds, so the measure is the
-stricter one.
+from every obstacle's surface, wherever the obstacle stood during the run, is false
+occupancy. The figure is the share of such cells among all occupied cells, per family and
+over the whole set, and the largest distance seen. Cell centres lie up to 3.5 cm from the
+obstacle foot a cell holds, so the measure is the stricter one. A cell near where a moving
+obstacle stood at some time of the run, but not where it stands at the start, is its trail:
+counted apart (the ``trail`` column), not as false occupancy, since the camera did see
+something there (environment_2's mover is the only moving obstacle of the set).
 """
 
 from __future__ import annotations
@@ -31,17 +34,31 @@ from harmonav.nav.families import FAMILIES, generate_worlds, world_family
 STATIC_FAMILIES = tuple(f for f in FAMILIES if f != "movers")
 
 
-def false_occupancy(world, snapshot, threshold: float) -> tuple[int, int, float]:
-    """(occupied cells, those farther than `threshold` from every obstacle, the largest distance [m])."""
+#: The times a moving obstacle's places are sampled at over a run [s].
+TRAIL_STEP = 0.1
+
+
+def false_occupancy(world, snapshot, threshold: float, duration: float = 0.0) -> tuple[int, int, float, int]:
+    """(occupied cells, those farther than `threshold` from every obstacle at every time of the
+    run, the largest such distance [m], the cells near a moving obstacle's place at some time of
+    the run but not at its start: its trail)."""
     rows, cols = np.nonzero(np.asarray(snapshot.log_odds) > 0.0)
     origin, res = np.asarray(snapshot.origin), snapshot.resolution
-    far, worst = 0, 0.0
+    moving = any(o.motion.kind != nav.MotionKind.none for o in world.obstacles)
+    times = np.arange(TRAIL_STEP, duration + TRAIL_STEP, TRAIL_STEP) if moving else np.zeros(0)
+    far, trail, worst = 0, 0, 0.0
     for r, c in zip(rows, cols, strict=True):
         centre = origin + res * np.array([c + 0.5, r + 0.5])
         d = world.clearance(centre, 0.0)
+        if d > threshold and times.size:
+            d_any = min(world.clearance(centre, float(t)) for t in times)
+            if d_any <= threshold:
+                trail += 1
+                continue
+            d = min(d, d_any)
         worst = max(worst, d)
         far += d > threshold
-    return len(rows), int(far), worst
+    return len(rows), int(far), worst, trail
 
 
 def main() -> None:
@@ -78,7 +95,7 @@ def main() -> None:
 
     def one(world):
         r = nav.Navigator(world, controllers, camera, cfg).run()
-        return r, false_occupancy(world, r.map, args.threshold)
+        return r, false_occupancy(world, r.map, args.threshold, r.time)
 
     t0 = time.perf_counter()
     with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
@@ -96,16 +113,18 @@ def main() -> None:
         f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores, {args.jobs} threads, "
         f"{wall:.1f} s\n"
     )
-    print("| worlds | runs | reached | occupied cells | false | share | farthest [m] |")
-    print("| --- | ---: | ---: | ---: | ---: | ---: | ---: |")
-    total = [0, 0, 0, 0, 0.0]
+    print("| worlds | runs | reached | occupied cells | false | share | farthest [m] | trail |")
+    print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+    total = [0, 0, 0, 0, 0.0, 0]
     for fam, items in groups.items():
         occ = sum(c[0] for _, c in items)
         far = sum(c[1] for _, c in items)
         worst = max(c[2] for _, c in items)
+        trail = sum(c[3] for _, c in items)
         reached = sum(r.success for r, _ in items)
         print(
-            f"| {fam} | {len(items)} | {reached} | {occ} | {far} | {100 * far / max(occ, 1):.2f} % | {worst:.2f} |"
+            f"| {fam} | {len(items)} | {reached} | {occ} | {far} | {100 * far / max(occ, 1):.2f} % "
+            f"| {worst:.2f} | {trail} |"
         )
         total = [
             total[0] + len(items),
@@ -113,10 +132,11 @@ def main() -> None:
             total[2] + occ,
             total[3] + far,
             max(total[4], worst),
+            total[5] + trail,
         ]
     print(
         f"| all | {total[0]} | {total[1]} | {total[2]} | {total[3]} | "
-        f"{100 * total[3] / max(total[2], 1):.2f} % | {total[4]:.2f} |"
+        f"{100 * total[3] / max(total[2], 1):.2f} % | {total[4]:.2f} | {total[5]} |"
     )
 
 

@@ -83,6 +83,40 @@ def test_tile_borders_read_as_floor_and_a_wall_of_their_mixed_grey_does_not():
     assert (no_gap.classify(img)[h // 3 + 8 :] == 0).any()
 
 
+def dark_checkered_floor_under_a_wall_in_shade(h=120, w=160, tile=12, seed=0):
+    """Tiles of a patterned world (BGR, as rendered in front of the robot) under a uniform wall of
+    the walls' grey in its shade: 0.55 x (150, 150, 140), about 20 levels brighter than the dark
+    tile and a little greener."""
+    rng = np.random.default_rng(seed)
+    img = np.zeros((h, w, 3), float)
+    checker = ((np.arange(h)[:, None] // tile + np.arange(w)[None, :] // tile) % 2).astype(bool)
+    img[checker] = (245, 238, 248)
+    img[~checker] = (61, 54, 64)  # a patterned world's tiles as rendered in front of the robot
+    img += rng.normal(0.0, 3.5, (h, w, 1))  # the renderer's grain: brightness, not hue
+    img[: h // 3] = (83, 83, 77)
+    return np.clip(img, 0, 255).astype(np.uint8)
+
+
+def test_a_grey_wall_in_shade_is_not_read_as_a_near_grey_dark_tile():
+    # Three patterned worlds of fresh seeds ended in a collision with the arena's wall: in shade it
+    # lay one chroma bin of 32 from the dark tile, within the neighbourhood read as floor.
+    img = dark_checkered_floor_under_a_wall_in_shade()
+    h = img.shape[0]
+
+    def read(**params):
+        model = FloorAppearance(FloorAppearanceParams(**params))
+        model.learn(img)
+        return model.classify(img) == 255
+
+    assert FloorAppearanceParams().chroma_bins == 48
+    floor = read()
+    assert floor[h // 3 + 8 :].mean() > 0.97
+    assert floor[: h // 3 - 4].mean() < 0.01
+    coarse = read(chroma_bins=32)
+    assert coarse[: h // 3 - 4].mean() > 0.5  # what it was
+    assert coarse[h // 3 + 8 :].mean() > 0.97
+
+
 def checkered_room_with_a_grey_wall(tile=0.3):
     """Black and white tiles, the robot at y = 0.8 looking up, a wall of the walls' grey at y = 4.2."""
     w = nav.World(name="checker", start=Pose(x=0.0, y=0.8, phi=math.pi / 2), goal=np.array([0.0, 3.5]))

@@ -109,13 +109,15 @@ double FloorAppearance::share(int ib, int ir, int ig) const noexcept {
 }
 
 void FloorAppearance::smooth(const std::vector<double>& hist, double total, std::vector<double>& out,
-                             std::vector<std::uint8_t>& floor) const {
+                             std::vector<std::uint8_t>& floor) {
   // The sum over each bin's 3 x 3 x 3 neighbourhood (bins beyond the edges count 0), as three
   // passes of three along g, r and brightness; then as shares, and floor or not per bin.
   const int nb = params_.brightness_bins, nc = params_.chroma_bins;
   const double scale = total > 0.0 ? 1.0 / total : 0.0;
-  std::vector<double>& a = out;
-  std::vector<double> t(hist.size());
+  std::vector<double>& a = pass2_;
+  std::vector<double>& t = pass_;
+  a.resize(hist.size());
+  t.resize(hist.size());
   auto idx = [nc](int ib, int ir, int ig) { return static_cast<std::size_t>((ib * nc + ir) * nc + ig); };
   for (int ib = 0; ib < nb; ++ib)
     for (int ir = 0; ir < nc; ++ir)
@@ -178,10 +180,12 @@ int FloorAppearance::learn_prepared(const cv::Mat& img, const cv::Mat& raw, cons
     area = region(img.size());
   else if (mask.size() != img.size() || mask.type() != CV_8UC1)
     throw ConfigError("mask", "must be 8-bit, one channel, the image's size");
-  std::vector<double> fresh(hist_.size(), 0.0);
+  std::vector<double>& fresh = fresh_;
+  fresh.assign(hist_.size(), 0.0);
   // The same pixels unblurred, for the far floor (nothing with sharp_rows 0).
   const bool sharp = params_.sharp_rows > 0.0;
-  std::vector<double> fresh_sharp(sharp ? hist_.size() : 0, 0.0);
+  std::vector<double>& fresh_sharp = fresh_sharp_;
+  fresh_sharp.assign(sharp ? hist_.size() : 0, 0.0);
   double count = 0.0;
   const bool check = only_floor && learned();
   for (int y = area.y; y < area.y + area.height; ++y) {

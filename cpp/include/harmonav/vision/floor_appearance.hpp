@@ -30,8 +30,11 @@ namespace harmonav::vision {
 
 struct FloorAppearanceParams {
   int brightness_bins{24};  //!< bins of (R + G + B) / 3 over [0, 256)
-  int chroma_bins{32};      //!< bins of each of r = R / (R + G + B) and g = G / (R + G + B) over [0, 1]
-  int blur_kernel{5};       //!< odd Gaussian kernel applied first [px]; 0: none
+  //! Bins of each of r = R / (R + G + B) and g = G / (R + G + B) over [0, 1]; 48 rather than 32:
+  //! a grey wall in shade next to a near-grey dark tile lay one bin of 32 off it, within the
+  //! neighbourhood read as floor (docs/navigation.md, "Floor appearance").
+  int chroma_bins{48};
+  int blur_kernel{5};  //!< odd Gaussian kernel applied first [px]; 0: none
   //! A pixel is floor when the learned floor's share in its bin and the bins next to it reaches
   //! this [-] (of all learned pixels).
   double min_share{0.002};
@@ -103,7 +106,7 @@ class FloorAppearance {
   }
   // hist's neighbourhood sums as shares of `total` into `out`; floor or not per bin into `floor`
   void smooth(const std::vector<double>& hist, double total, std::vector<double>& out,
-              std::vector<std::uint8_t>& floor) const;
+              std::vector<std::uint8_t>& floor);
   FloorAppearanceParams params_;
   std::vector<double> hist_, smooth_;              // learned counts; their neighbourhood sums, as shares
   std::vector<std::uint8_t> floor_bin_;            // per bin: 255 when its share reaches min_share
@@ -113,6 +116,9 @@ class FloorAppearance {
   std::vector<std::uint8_t> brightness_bin_;  // per R + G + B: the brightness bin
   std::vector<std::uint32_t> reciprocal_;     // per R + G + B: floor(2^32 / sum) + 1 (0 for 0)
   double total_{0.0};
+  // Working buffers of learn (a look's counts) and smooth (a pass), kept between calls: a model
+  // learns every look, and buffers of this size would be mapped and faulted in afresh each time.
+  std::vector<double> fresh_, fresh_sharp_, pass_, pass2_;
 };
 
 }  // namespace harmonav::vision
