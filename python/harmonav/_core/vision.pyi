@@ -337,7 +337,7 @@ class FloorAppearanceParams:
     fields: typing.ClassVar[list] = ['brightness_bins', 'chroma_bins', 'blur_kernel', 'min_share', 'region_height', 'region_width', 'update_rate', 'median_kernel', 'edge_threshold', 'edge_gap', 'sharp_rows']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, brightness_bins: int = 24, chroma_bins: int = 32, blur_kernel: int = 5, min_share: float = 0.002, region_height: float = 0.16666666666666666, region_width: float = 0.6, update_rate: float = 0.3, median_kernel: int = 5, edge_threshold: float = 24.0, edge_gap: int = 5, sharp_rows: float = 0.3) -> None:
+    def __init__(self, *, brightness_bins: int = 24, chroma_bins: int = 48, blur_kernel: int = 5, min_share: float = 0.002, region_height: float = 0.16666666666666666, region_width: float = 0.6, update_rate: float = 0.3, median_kernel: int = 5, edge_threshold: float = 24.0, edge_gap: int = 5, sharp_rows: float = 0.3) -> None:
         """
         Keyword-only; every field defaults to the C++ default (shown).
         
