@@ -46,6 +46,12 @@ void FloorAppearance::reset() noexcept {
   sharp_smooth_.assign(n, 0.0);
   sharp_floor_bin_.assign(n, 0);
   sharp_total_ = 0.0;
+  fresh_.assign(n, 0.0);
+  fresh_sharp_.assign(n, 0.0);
+  touched_.clear();
+  touched_sharp_.clear();
+  box_ = BinBox{};
+  sharp_box_ = BinBox{};
   if (brightness_bin_.empty()) {
     brightness_bin_.resize(766);
     reciprocal_.resize(766);
@@ -108,10 +114,20 @@ double FloorAppearance::share(int ib, int ir, int ig) const noexcept {
   return smooth_[static_cast<std::size_t>((ib * nc + ir) * nc + ig)];
 }
 
-void FloorAppearance::smooth(const std::vector<double>& hist, double total, std::vector<double>& out,
+void FloorAppearance::widen(BinBox& box, int k) const noexcept {
+  const int nc = params_.chroma_bins;
+  const int v[3] = {k / (nc * nc), (k / nc) % nc, k % nc};
+  for (int d = 0; d < 3; ++d) {
+    box.lo[d] = std::min(box.lo[d], v[d]);
+    box.hi[d] = std::max(box.hi[d], v[d]);
+  }
+}
+
+void FloorAppearance::smooth(const std::vector<double>& hist, double total, const BinBox& box, std::vector<double>& out,
                              std::vector<std::uint8_t>& floor) {
   // The sum over each bin's 3 x 3 x 3 neighbourhood (bins beyond the edges count 0), as three
-  // passes of three along g, r and brightness; then as shares, and floor or not per bin.
+  // passes of three along g, r and brightness; then as shares, and floor or not per bin. Only
+  // the bins within one of the box can have a sum above 0; each pass covers what the next reads.
   const int nb = params_.brightness_bins, nc = params_.chroma_bins;
   const double scale = total > 0.0 ? 1.0 / total : 0.0;
   std::vector<double>& a = pass2_;
@@ -119,32 +135,37 @@ void FloorAppearance::smooth(const std::vector<double>& hist, double total, std:
   a.resize(hist.size());
   t.resize(hist.size());
   auto idx = [nc](int ib, int ir, int ig) { return static_cast<std::size_t>((ib * nc + ir) * nc + ig); };
-  for (int ib = 0; ib < nb; ++ib)
-    for (int ir = 0; ir < nc; ++ir)
-      for (int ig = 0; ig < nc; ++ig) {
+  // A bin of sum 0 is floor only when min_share is 0: then every bin, and the box does not help.
+  const bool all = params_.min_share <= 0.0 || box.empty();
+  const int n[3] = {nb, nc, nc};
+  auto lo = [&](int d, int w) { return all ? 0 : std::max(0, box.lo[d] - w); };
+  auto hi = [&](int d, int w) { return all ? n[d] - 1 : std::min(n[d] - 1, box.hi[d] + w); };
+  for (int ib = lo(0, 2); ib <= hi(0, 2); ++ib)
+    for (int ir = lo(1, 2); ir <= hi(1, 2); ++ir)
+      for (int ig = lo(2, 1); ig <= hi(2, 1); ++ig) {
         double s = hist[idx(ib, ir, ig)];
         if (ig > 0) s += hist[idx(ib, ir, ig - 1)];
         if (ig + 1 < nc) s += hist[idx(ib, ir, ig + 1)];
         t[idx(ib, ir, ig)] = s;
       }
-  for (int ib = 0; ib < nb; ++ib)
-    for (int ir = 0; ir < nc; ++ir)
-      for (int ig = 0; ig < nc; ++ig) {
+  for (int ib = lo(0, 2); ib <= hi(0, 2); ++ib)
+    for (int ir = lo(1, 1); ir <= hi(1, 1); ++ir)
+      for (int ig = lo(2, 1); ig <= hi(2, 1); ++ig) {
         double s = t[idx(ib, ir, ig)];
         if (ir > 0) s += t[idx(ib, ir - 1, ig)];
         if (ir + 1 < nc) s += t[idx(ib, ir + 1, ig)];
         a[idx(ib, ir, ig)] = s;
       }
-  for (int ib = 0; ib < nb; ++ib)
-    for (int ir = 0; ir < nc; ++ir)
-      for (int ig = 0; ig < nc; ++ig) {
-        double s = a[idx(ib, ir, ig)];
+  for (int ib = lo(0, 1); ib <= hi(0, 1); ++ib)
+    for (int ir = lo(1, 1); ir <= hi(1, 1); ++ir)
+      for (int ig = lo(2, 1); ig <= hi(2, 1); ++ig) {
+        const std::size_t k = idx(ib, ir, ig);
+        double s = a[k];
         if (ib > 0) s += a[idx(ib - 1, ir, ig)];
         if (ib + 1 < nb) s += a[idx(ib + 1, ir, ig)];
-        t[idx(ib, ir, ig)] = s * scale;
+        out[k] = s * scale;
+        floor[k] = out[k] >= params_.min_share ? 255 : 0;
       }
-  out.swap(t);
-  for (std::size_t k = 0; k < out.size(); ++k) floor[k] = out[k] >= params_.min_share ? 255 : 0;
 }
 
 int FloorAppearance::learn(const cv::Mat& image, const cv::Mat& mask, bool only_floor) {
@@ -180,12 +201,10 @@ int FloorAppearance::learn_prepared(const cv::Mat& img, const cv::Mat& raw, cons
     area = region(img.size());
   else if (mask.size() != img.size() || mask.type() != CV_8UC1)
     throw ConfigError("mask", "must be 8-bit, one channel, the image's size");
-  std::vector<double>& fresh = fresh_;
-  fresh.assign(hist_.size(), 0.0);
+  std::vector<double>& fresh = fresh_;  // all 0 between calls (the bins counted in are reset below)
   // The same pixels unblurred, for the far floor (nothing with sharp_rows 0).
   const bool sharp = params_.sharp_rows > 0.0;
   std::vector<double>& fresh_sharp = fresh_sharp_;
-  fresh_sharp.assign(sharp ? hist_.size() : 0, 0.0);
   double count = 0.0;
   const bool check = only_floor && learned();
   for (int y = area.y; y < area.y + area.height; ++y) {
@@ -197,36 +216,52 @@ int FloorAppearance::learn_prepared(const cv::Mat& img, const cv::Mat& raw, cons
       if ((m && !m[x]) || e[x]) continue;
       const int k = bin_of(p[x]);
       if (check && !floor_bin_[static_cast<std::size_t>(k)]) continue;
+      if (fresh[static_cast<std::size_t>(k)] == 0.0) touched_.push_back(k);
       fresh[static_cast<std::size_t>(k)] += 1.0;
-      if (sharp) fresh_sharp[static_cast<std::size_t>(bin_of(q[x]))] += 1.0;
+      if (sharp) {
+        const int ks = bin_of(q[x]);
+        if (fresh_sharp[static_cast<std::size_t>(ks)] == 0.0) touched_sharp_.push_back(ks);
+        fresh_sharp[static_cast<std::size_t>(ks)] += 1.0;
+      }
       count += 1.0;
     }
   }
   if (count <= 0.0) return 0;
+  for (int k : touched_) widen(box_, k);
+  for (int k : touched_sharp_) widen(sharp_box_, k);
   // The new look's pixels weigh update_rate of the whole, what was learned before the rest.
   const double a = params_.update_rate;
-  auto update = [&](std::vector<double>& hist, double& total, const std::vector<double>& f) {
+  const int nc = params_.chroma_bins;
+  auto update = [&](std::vector<double>& hist, double& total, const std::vector<double>& f, const BinBox& box) {
     if (total <= 0.0) {
       hist = f;
       total = count;
     } else {
       // A colour learned with at least min_share of its own keeps that much: looks from one place
       // on one tile would otherwise forget the other tiles (0.7^n), which then read as obstacle.
+      // (Outside the box both counts are 0, and so is the update.)
       const double keep = params_.min_share;
-      for (std::size_t k = 0; k < hist.size(); ++k) {
-        const double was = hist[k] / total;
-        hist[k] = (1.0 - a) * was + a * f[k] / count;
-        if (was >= keep) hist[k] = std::max(hist[k], keep);
-      }
+      for (int ib = box.lo[0]; ib <= box.hi[0]; ++ib)
+        for (int ir = box.lo[1]; ir <= box.hi[1]; ++ir)
+          for (int ig = box.lo[2]; ig <= box.hi[2]; ++ig) {
+            const std::size_t k = static_cast<std::size_t>((ib * nc + ir) * nc + ig);
+            const double was = hist[k] / total;
+            hist[k] = (1.0 - a) * was + a * f[k] / count;
+            if (was >= keep) hist[k] = std::max(hist[k], keep);
+          }
       total = 1.0;
     }
   };
-  update(hist_, total_, fresh);
-  smooth(hist_, total_, smooth_, floor_bin_);
+  update(hist_, total_, fresh, box_);
+  smooth(hist_, total_, box_, smooth_, floor_bin_);
   if (sharp) {
-    update(sharp_hist_, sharp_total_, fresh_sharp);
-    smooth(sharp_hist_, sharp_total_, sharp_smooth_, sharp_floor_bin_);
+    update(sharp_hist_, sharp_total_, fresh_sharp, sharp_box_);
+    smooth(sharp_hist_, sharp_total_, sharp_box_, sharp_smooth_, sharp_floor_bin_);
   }
+  for (int k : touched_) fresh[static_cast<std::size_t>(k)] = 0.0;
+  for (int k : touched_sharp_) fresh_sharp[static_cast<std::size_t>(k)] = 0.0;
+  touched_.clear();
+  touched_sharp_.clear();
   return static_cast<int>(count);
 }
 

@@ -104,8 +104,16 @@ class FloorAppearance {
     }
     return (ib * nc + ir) * nc + ig;
   }
-  // hist's neighbourhood sums as shares of `total` into `out`; floor or not per bin into `floor`
-  void smooth(const std::vector<double>& hist, double total, std::vector<double>& out,
+  // The bins a histogram has held anything in, as index ranges [lo, hi] per axis (brightness, r,
+  // g); empty while lo > hi. Only grows: outside it the counts, sums and floor flags are all 0.
+  struct BinBox {
+    int lo[3]{1 << 30, 1 << 30, 1 << 30}, hi[3]{-1, -1, -1};
+    bool empty() const noexcept { return hi[0] < lo[0]; }
+  };
+  void widen(BinBox& box, int k) const noexcept;
+  // hist's neighbourhood sums as shares of `total` into `out`; floor or not per bin into `floor`;
+  // computed within `box` widened by one bin (outside it every sum is 0).
+  void smooth(const std::vector<double>& hist, double total, const BinBox& box, std::vector<double>& out,
               std::vector<std::uint8_t>& floor);
   FloorAppearanceParams params_;
   std::vector<double> hist_, smooth_;              // learned counts; their neighbourhood sums, as shares
@@ -119,6 +127,8 @@ class FloorAppearance {
   // Working buffers of learn (a look's counts) and smooth (a pass), kept between calls: a model
   // learns every look, and buffers of this size would be mapped and faulted in afresh each time.
   std::vector<double> fresh_, fresh_sharp_, pass_, pass2_;
+  std::vector<int> touched_, touched_sharp_;  // the bins of fresh_ / fresh_sharp_ this look counted in
+  BinBox box_, sharp_box_;                    // of hist_ and sharp_hist_
 };
 
 }  // namespace harmonav::vision
