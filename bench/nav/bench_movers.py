@@ -1,6 +1,7 @@
 """Where collisions with moving obstacles come from: the `movers` family, the watch on and off.
 
 Usage: python bench/nav/bench_movers.py [--seed 1234] [--count 20] [--jobs 2] [--modes on,off]
+       [--set movers.max_look_gap=3 ...]
 
 Each world of ``--count``, generated with ``--seed`` (:mod:`harmonav.nav.families`, family
 ``movers``, robot width 0.43 m), is navigated with the defaults (the preset pair, camera only)
@@ -66,10 +67,23 @@ def classify(world: nav.World, r: nav.NavResult) -> dict:
     return out
 
 
-def run(job: tuple[int, int, bool]) -> dict:
-    seed, index, enabled = job
+def configure(cfg: nav.NavConfig, settings: list[str]) -> None:
+    """Sets ``stage.field=value`` entries (``movers.max_look_gap=3``) on `cfg`, typed as the field."""
+    for item in settings:
+        key, _, text = item.partition("=")
+        stage, _, field = key.partition(".")
+        params = getattr(cfg, stage)
+        old = getattr(params, field)
+        value = text in ("1", "true", "on") if isinstance(old, bool) else type(old)(float(text))
+        setattr(params, field, value)
+        setattr(cfg, stage, params)
+
+
+def run(job: tuple[int, int, bool, tuple[str, ...]]) -> dict:
+    seed, index, enabled, settings = job
     world = generate_world("movers", seed, index, robot_width=0.43).world
     cfg = nav.default_config(robot_width=0.43)
+    configure(cfg, list(settings))
     cfg.movers.enabled = enabled
     r = nav.Navigator(world, nav.default_controllers(), nav.default_camera(), cfg).run()
     return {"index": index, "enabled": enabled, **classify(world, r)}
@@ -81,9 +95,15 @@ def main() -> None:
     ap.add_argument("--count", type=int, default=20)
     ap.add_argument("--jobs", type=int, default=min(2, os.cpu_count() or 1))
     ap.add_argument("--modes", default="on,off", help="which watch settings to run: on, off or both")
+    ap.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        help="stage.field=value on the defaults, e.g. movers.max_look_gap=3",
+    )
     a = ap.parse_args()
     modes = [m == "on" for m in a.modes.split(",")]
-    jobs = [(a.seed, i, m) for m in modes for i in range(a.count)]
+    jobs = [(a.seed, i, m, tuple(a.set)) for m in modes for i in range(a.count)]
     t0 = time.perf_counter()
     with ProcessPoolExecutor(a.jobs) as ex:
         results = list(ex.map(run, jobs))
@@ -91,6 +111,7 @@ def main() -> None:
     print(
         f"# {platform.node()}, {os.cpu_count()} cores, {a.jobs} jobs, {time.perf_counter() - t0:.1f} s, "
         f"load {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}; seed {a.seed}, {a.count} worlds"
+        + (f"; {', '.join(a.set)}" if a.set else "")
     )
     for m in modes:
         mine = [x for x in results if x["enabled"] == m]

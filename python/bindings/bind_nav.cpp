@@ -341,6 +341,8 @@ void bind_nav(py::module_& m) {
       .field("look_interval", &MoverParams::look_interval,
              "while motion was seen within linger, at most this long between looks [s]")
       .field("linger", &MoverParams::linger, "[s]")
+      .field("max_look_gap", &MoverParams::max_look_gap,
+             "with the watch on, at most this long tracked between two looks, motion seen or not [s]; 0: off")
       .field("margin", &MoverParams::margin, "kept from a mover's predicted feet beyond the robot radius [m]")
       .field("horizon", &MoverParams::horizon, "the path and the robot's place checked this far ahead [s]")
       .field("max_give_way", &MoverParams::max_give_way,

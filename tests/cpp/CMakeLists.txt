@@ -28,6 +28,7 @@ harmonav_add_test_suite(nav_pair_settings test_pair_settings.cpp)
 harmonav_add_test_suite(nav_stages test_nav_stages.cpp)
 harmonav_add_test_suite(nav_floor_map test_floor_map.cpp)
 harmonav_add_test_suite(nav_movers test_nav_movers.cpp)
+harmonav_add_test_suite(nav_guard test_nav_guard.cpp)
 harmonav_add_test_suite(nav_stepped test_stepped_pilot.cpp)
 target_compile_definitions(test_nav_stepped PRIVATE HARMONAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -184,7 +184,9 @@ TEST(GuardStage, RefusesAStepOntoAMappedObstacleAndAllowsMovingAway) {
   World w = one_cylinder({0.0, 0.9});
   FloorMap map({-3, -1, 3, 6}, cam);
   ASSERT_TRUE(map.integrate(binary_view(w, w.start, cam), w.start));
-  Guard guard(GuardParams{}, 0.2);
+  GuardParams seen_or_not;
+  seen_or_not.unknown = false;  // one look from the start: the floor beside it is unseen (test_nav_guard.cpp)
+  Guard guard(seen_or_not, 0.2);
   const double dt = 0.1;
   const StepCommand fwd = straight_step(0.5, dt);
   const sim::Pose near{0.0, 0.47, kPi / 2};                      // 0.23 m from the cylinder's front

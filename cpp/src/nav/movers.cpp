@@ -44,6 +44,7 @@ void MoverParams::validate() const {
   require_positive(forget, "forget");
   require_positive(look_interval, "look_interval");
   require_non_negative(linger, "linger");
+  require_non_negative(max_look_gap, "max_look_gap");
   require_non_negative(margin, "margin");
   require_positive(horizon, "horizon");
   require_positive(max_give_way, "max_give_way");

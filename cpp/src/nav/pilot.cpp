@@ -162,6 +162,12 @@ class Run {
         before_origin_ = map_.origin();
       }
       map_.integrate(view.binary, est);
+      {  // the feet seen from near (their depth is fine there) for the guard to measure to
+        near_feet_.clear();
+        for (const Eigen::Vector2d& f : map_.view_feet())
+          if ((f - here).norm() <= kRememberRange) near_feet_.push_back(f);
+        guard_.remember(near_feet_);
+      }
       map_.mark_footprint(est, look_count_ == 1 ? std::max(L_.robot_radius, map_.blind_radius()) : L_.robot_radius);
       // What moved since the last look: the map against this view.
       movers_.update(t, map_.view_feet(),
@@ -258,6 +264,8 @@ class Run {
       long steps = tracker_.follow(plan.path, v_ref_, mission_.goal, mission_.goal_tolerance, plan.speed);
       if (dynamic || (C_.movers.enabled && (movers_.any_may_move() || appeared_near(here))))
         steps = std::min(steps, std::max(2L, std::lround(C_.movers.look_interval / L_.dt)));
+      if (C_.movers.enabled && C_.movers.max_look_gap > 0.0)
+        steps = std::min(steps, std::max(2L, std::lround(C_.movers.max_look_gap / L_.dt)));
       guard_margin_ = plan.needed_margin - 0.01;  // a narrow passage: the guard lets the robot through
       lr.action = "track";
       lr.tracked_length = tracker_.tracked_length();
@@ -515,10 +523,10 @@ class Run {
     if (standing >= need) return Yield::stand;
     Yield best = on_path >= standing ? Yield::follow : Yield::stand;
     double best_c = std::max(on_path, standing);
-    const double v = aside_speed();
     const Eigen::Vector2d ahead(std::cos(est.phi), std::sin(est.phi));
     for (const Yield y : {Yield::forward, Yield::back}) {
       const double sign = y == Yield::forward ? 1.0 : -1.0;
+      const double v = escape_speed(sign * ahead, here, t);
       const double reach = clear_run(here, sign * ahead, v * M.horizon);
       double c = 1e6;
       for (int i = 1; i <= n; ++i) {
@@ -542,7 +550,8 @@ class Run {
       if ((p - here).norm() <= kAppearedNear) return true;
     return false;
   }
-  static constexpr double kAppearedNear = 1.5;  // [m]
+  static constexpr double kAppearedNear = 1.5;   // [m]
+  static constexpr double kRememberRange = 0.5;  // feet seen nearer than this are remembered by the guard [m]
 
   // How far the footprint can drive straight from p along the unit vector d, at most `up_to` [m]:
   // on floor the map knows, keeping the guard's margin from its obstacles.
@@ -573,6 +582,18 @@ class Run {
 
   double aside_speed() const { return std::min(C_.wheels.max_wheel_speed, std::max(v_ref_, C_.look.spin_speed)); }
 
+  // The speed of a step aside along the unit vector d from p at time t: aside_speed, or faster than
+  // a moving track near it that follows the robot that way (a mover coming at it head-on).
+  double escape_speed(const Eigen::Vector2d& d, const Eigen::Vector2d& p, double t) const {
+    double v = aside_speed();
+    for (const MoverTrack& k : movers_.tracks())
+      if (k.moving(C_.movers.min_speed) && (k.predict(t) - p).norm() <= kEscapeNear)
+        v = std::max(v, k.velocity.dot(d) + kEscapeLead);
+    return std::min(C_.wheels.max_wheel_speed, v);
+  }
+  static constexpr double kEscapeNear = 2.0;  // tracks this near count [m]
+  static constexpr double kEscapeLead = 0.1;  // faster than such a track by this [m/s]
+
   // Stands still for `duration` [s] (the wheels stopped, a collision still possible); returns the time stood.
   double stand(double duration) {
     const long steps = std::max(1L, std::lround(duration / L_.dt));
@@ -595,7 +616,9 @@ class Run {
   // Drives straight forward or back for a look's interval, out of a mover's way, every step guarded
   // (the map and the movers); returns the time it took.
   double step_aside(Yield y, const sim::Pose& start) {
-    const double v = (y == Yield::forward ? 1.0 : -1.0) * aside_speed();
+    const double sign = y == Yield::forward ? 1.0 : -1.0;
+    const double v = sign * escape_speed(sign * Eigen::Vector2d(std::cos(start.phi), std::sin(start.phi)),
+                                         {start.x, start.y}, platform_.time());
     const long steps = std::max(1L, std::lround(C_.movers.look_interval / L_.dt));
     return static_cast<double>(drive_straight(v, steps, start)) * L_.dt;
   }
@@ -695,7 +718,8 @@ class Run {
   std::unique_ptr<PathPlanner> planner_;
   Guard guard_;
   MoverWatch movers_;
-  cv::Mat before_;  // the map's log-odds before the last look
+  std::vector<Eigen::Vector2d> near_feet_;  // this look's feet near the robot
+  cv::Mat before_;                          // the map's log-odds before the last look
   Eigen::Vector2d before_origin_{0, 0};
   Tracker tracker_;
   robot::Odometry odometry_;

@@ -1551,11 +1551,11 @@ class MoverParams:
     Moving obstacles: estimated between looks from the map against the view, given way to
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['enabled', 'cluster', 'min_points', 'free_evidence', 'still_gap', 'min_speed', 'max_speed', 'growth', 'forget', 'look_interval', 'linger', 'margin', 'horizon', 'max_give_way']
+    fields: typing.ClassVar[list] = ['enabled', 'cluster', 'min_points', 'free_evidence', 'still_gap', 'min_speed', 'max_speed', 'growth', 'forget', 'look_interval', 'linger', 'max_look_gap', 'margin', 'horizon', 'max_give_way']
     enabled: bool
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, enabled: bool = True, cluster: float = 0.15, min_points: int = 3, free_evidence: float = 0.75, still_gap: float = 0.1, min_speed: float = 0.04, max_speed: float = 0.5, growth: float = 0.1, forget: float = 6.0, look_interval: float = 0.6, linger: float = 30.0, margin: float = 0.1, horizon: float = 5.0, max_give_way: float = 20.0) -> None:
+    def __init__(self, *, enabled: bool = True, cluster: float = 0.15, min_points: int = 3, free_evidence: float = 0.75, still_gap: float = 0.1, min_speed: float = 0.04, max_speed: float = 0.5, growth: float = 0.1, forget: float = 6.0, look_interval: float = 0.6, linger: float = 30.0, max_look_gap: float = 0.0, margin: float = 0.1, horizon: float = 5.0, max_give_way: float = 20.0) -> None:
         """
         Keyword-only; every field defaults to the C++ default (shown).
         
@@ -1571,6 +1571,7 @@ class MoverParams:
             forget: a track not seen for this long is dropped [s]
             look_interval: while motion was seen within linger, at most this long between looks [s]
             linger: [s]
+            max_look_gap: with the watch on, at most this long tracked between two looks, motion seen or not [s]; 0: off
             margin: kept from a mover's predicted feet beyond the robot radius [m]
             horizon: the path and the robot's place checked this far ahead [s]
             max_give_way: giving way this long without getting 0.25 m nearer the goal ends the run as a safe stop [s]
@@ -1656,6 +1657,14 @@ class MoverParams:
         """
     @max_give_way.setter
     def max_give_way(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_look_gap(self) -> float:
+        """
+        with the watch on, at most this long tracked between two looks, motion seen or not [s]; 0: off
+        """
+    @max_look_gap.setter
+    def max_look_gap(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def max_speed(self) -> float:

@@ -10,9 +10,18 @@
 // A refused step is replaced, where allowed, by the step that follows the planned path without
 // a controller (GuardParams::fallback), so that a poor pair still gets through where its own
 // steps would touch an obstacle.
+//
+// The feet it measures against: the floor map keeps one foot per cell, the one seen last from
+// about the nearest range, so a later look can replace a jamb's corner by a point of its face a
+// few centimetres away, more than the margin kept in a narrow passage (a doors world touched a
+// jamb so). The guard remembers every foot the looks mapped (remember()) and measures near
+// obstacles to the nearest of them whose cell the map still holds occupied.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <unordered_map>
+#include <vector>
 
 #include "harmonav/nav/floor_map.hpp"
 #include "harmonav/nav/movers.hpp"
@@ -56,6 +65,11 @@ class Guard {
   //! With `movers`, the step starting at time t [s] is also checked against them.
   GuardVerdict check(FloorMap& map, const sim::Pose& from, const StepCommand& step, double dt, double margin = -1.0,
                      const MoverWatch* movers = nullptr, double t = 0.0) noexcept;
+  //! Remembers the obstacle feet of a look (FloorMap::view_feet after integrate): the guard measures
+  //! to the nearest foot ever seen in a cell that the map holds occupied, not only to the map's one.
+  void remember(const std::vector<Eigen::Vector2d>& feet);
+  //! The distance from p to the nearest mapped obstacle foot, the remembered ones included [m].
+  double clearance(FloorMap& map, const Eigen::Vector2d& p) const noexcept;
   //! Whether the step may be driven (check(...).allowed). Always true when disabled.
   bool allows(FloorMap& map, const sim::Pose& from, const StepCommand& step, double dt) noexcept {
     return check(map, from, step, dt).allowed;
@@ -64,6 +78,7 @@ class Guard {
  private:
   GuardParams params_;
   double radius_;
+  std::unordered_map<std::int64_t, std::vector<Eigen::Vector2f>> feet_;  // per 5 cm square of the floor
 };
 
 }  // namespace harmonav::nav

@@ -37,8 +37,11 @@ struct MoverParams {
   double forget{6.0};          //!< a track not seen for this long is dropped [s]
   double look_interval{0.6};   //!< while motion was seen within `linger`, at most this long between looks [s]
   double linger{30.0};         //!< [s]
-  double margin{0.1};          //!< kept from a mover's predicted feet beyond the robot radius [m]
-  double horizon{5.0};         //!< the path ahead and the place the robot stands on checked this far ahead [s]
+  //! With the watch on, at most this long tracked between two looks, motion seen or not: a mover
+  //! from beside the view is seen sooner [s]; 0: off (a look after the tracked fraction of the path).
+  double max_look_gap{0.0};
+  double margin{0.1};   //!< kept from a mover's predicted feet beyond the robot radius [m]
+  double horizon{5.0};  //!< the path ahead and the place the robot stands on checked this far ahead [s]
   double max_give_way{
       20.0};              //!< giving way this long without getting 0.25 m nearer the goal ends the run: a safe stop [s]
   void validate() const;  //!< throws ConfigError
