@@ -67,6 +67,26 @@ def test_a_bad_file_gives_one_line(capsys, tmp_path, data_dir):
     assert str(bad) in line and "version" in line
 
 
+def test_a_missing_controller_file_is_named_before_any_world_is_generated(capsys, tmp_path):
+    out = tmp_path / "b"
+    t0 = time.perf_counter()
+    line = _error(
+        capsys,
+        "bench",
+        "worlds",
+        "--count",
+        "400",
+        "--seed",
+        "1",
+        "--controllers",
+        "nope.json",
+        "--out",
+        str(out),
+    )
+    assert "nope.json" in line
+    assert not (out / "worlds").exists()  # nothing generated (400 worlds took half a minute first)
+
+
 def test_a_simulation_too_long_to_record_is_refused_up_front(capsys, tmp_path, data_dir):
     line = _error(
         capsys,

@@ -251,6 +251,10 @@ def run_worlds(args) -> int:
 
     out = args.out or "bench_worlds"
     t0 = time.perf_counter()
+    # The options first: a bad file must not wait for hundreds of worlds to be generated.
+    controllers = load_controllers(args.controllers)
+    camera = load_camera_option(args.camera)
+    cfg = make_config(args, args.robot_width, controllers)
     if args.dir:
         if args.family or args.seed is not None:
             raise ConfigError("dir", "give either a folder of worlds or --family / --seed to generate them")
@@ -264,9 +268,6 @@ def run_worlds(args) -> int:
         )
         worlds = [fw.world for fw in made]
         origin = f"{len(worlds)} worlds generated with seed {seed} ({', '.join(families)}; in {out}/worlds)"
-    controllers = load_controllers(args.controllers)
-    camera = load_camera_option(args.camera)
-    cfg = make_config(args, args.robot_width, controllers)
     note = pair_settings_note(args, controllers)
     print(
         f"bench worlds: {origin}; robot width {args.robot_width:g} m, "
