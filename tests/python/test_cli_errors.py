@@ -69,7 +69,6 @@ def test_a_bad_file_gives_one_line(capsys, tmp_path, data_dir):
 
 def test_a_missing_controller_file_is_named_before_any_world_is_generated(capsys, tmp_path):
     out = tmp_path / "b"
-    t0 = time.perf_counter()
     line = _error(
         capsys,
         "bench",
