@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 
 #include "harmonav/cancel.hpp"
 #include "harmonav/error.hpp"
@@ -180,8 +179,22 @@ GridPath GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start, const Ei
       return out;
     }
     const std::size_t n = static_cast<std::size_t>(rows) * cols;
-    g_.assign(n, kInf);
-    parent_.assign(n, -1);
+    // The cells an earlier plan reached are reset; a map of another size starts afresh.
+    if (cells_.size() != n) {
+      touched_.clear();
+      cells_.assign(n, Cell{kInf, -1.0});
+      h_.assign(n, -1.0);
+      parent_.assign(n, -1);
+      open_.assign(n, -1);
+    } else {
+      for (const int k : touched_) cells_[static_cast<std::size_t>(k)] = Cell{kInf, -1.0};
+      touched_.clear();
+    }
+    heap_.clear();
+    Cell* const cell = cells_.data();
+    double* const hc = h_.data();
+    int* const parent = parent_.data();
+    int* const open = open_.data();
     const float* dist = distance.ptr<float>();
     const std::uint8_t* seen = map.seen().ptr<std::uint8_t>();
     const std::uint8_t* stood = map.traversed().ptr<std::uint8_t>();
@@ -214,27 +227,76 @@ GridPath GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start, const Ei
       const Eigen::Vector2d c = map.cell_centre(static_cast<int>(k / cols), static_cast<int>(k % cols));
       return (c - goal).norm() <= reach;
     };
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
     const std::size_t s0 = static_cast<std::size_t>(sr) * cols + sc;
-    g_[s0] = 0.0;
     const double h_slack = goal_open ? 0.0 : reach;
-    auto h = [&](std::size_t k) {
-      const double dr = static_cast<double>(static_cast<int>(k / cols) - gr);
-      const double dc = static_cast<double>(static_cast<int>(k % cols) - gc);
+    auto h = [&](int r, int c) {
+      const double dr = static_cast<double>(r - gr);
+      const double dc = static_cast<double>(c - gc);
       return std::max(0.0, std::sqrt(dr * dr + dc * dc) * res - h_slack);
     };
-    open.push({h(s0), static_cast<int>(s0)});
+    // The open set: a binary min-heap of (f, cell), one entry per cell (the keys are distinct), each
+    // cell knowing its entry's place; popped in the order of the (f, cell) pairs, as a priority queue
+    // of pairs pops them.
+    auto before = [](const OpenEntry& a, const OpenEntry& b) { return (a.f < b.f) | ((a.f == b.f) & (a.k < b.k)); };
+    OpenEntry* heap = nullptr;  // heap_.data(), kept up to date
+    auto place = [&](std::size_t i, const OpenEntry& e) {
+      heap[i] = e;
+      open[e.k] = static_cast<int>(i);
+    };
+    auto sift_up = [&](std::size_t i, const OpenEntry e) {
+      while (i > 0) {
+        const std::size_t up = (i - 1) / 2;
+        if (!before(e, heap[up])) break;
+        place(i, heap[up]);
+        i = up;
+      }
+      place(i, e);
+    };
+    auto push = [&](const OpenEntry& e) {
+      heap_.push_back(e);
+      heap = heap_.data();
+      sift_up(heap_.size() - 1, e);
+    };
+    // The top leaves: the hole goes down along the lesser children to a leaf, the last entry fills
+    // it and rises (it rarely does far).
+    auto pop = [&]() {
+      const int top = heap[0].k;
+      open[top] = -1;
+      const std::size_t size = heap_.size() - 1;
+      const OpenEntry e = heap[size];
+      heap_.pop_back();
+      if (size > 0) {
+        std::size_t i = 0;
+        for (;;) {
+          std::size_t child = 2 * i + 1;
+          if (child >= size) break;
+          if (child + 1 < size && before(heap[child + 1], heap[child])) ++child;
+          place(i, heap[child]);
+          i = child;
+        }
+        sift_up(i, e);
+      }
+      return static_cast<std::size_t>(top);
+    };
+    touched_.push_back(static_cast<int>(s0));
+    cell[s0] = Cell{0.0, step_cost(s0)};
+    hc[s0] = h(sr, sc);
+    parent[s0] = -1;
+    open[s0] = -1;
+    push({hc[s0], static_cast<int>(s0)});
     const int dr8[8] = {-1, 1, 0, 0, -1, -1, 1, 1}, dc8[8] = {0, 0, -1, 1, -1, 1, -1, 1};
     const double len8[8] = {1, 1, 1, 1, std::sqrt(2.0), std::sqrt(2.0), std::sqrt(2.0), std::sqrt(2.0)};
+    double step_len[8];
+    std::ptrdiff_t offset[8];
+    for (int q = 0; q < 8; ++q) {
+      step_len[q] = len8[q] * res;
+      offset[q] = static_cast<std::ptrdiff_t>(dr8[q]) * cols + dc8[q];
+    }
     bool found = false;
     std::size_t end_k = goal_k;
-    for (long expanded = 0; !open.empty(); ++expanded) {
+    for (long expanded = 0; !heap_.empty(); ++expanded) {
       if ((expanded & 4095) == 0 && cancel::requested()) return {};  // Ctrl-C (harmonav/cancel.hpp)
-      const auto [f, ki] = open.top();
-      open.pop();
-      const std::size_t k = static_cast<std::size_t>(ki);
-      if (f - h(k) > g_[k] + 1e-9) continue;
+      const std::size_t k = pop();
       if (is_goal(k)) {
         found = true;
         end_k = k;
@@ -242,16 +304,33 @@ GridPath GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start, const Ei
       }
       const int r = static_cast<int>(k / cols), c = static_cast<int>(k % cols);
       const bool here_blocked = blocked(k);
+      const double gk = cell[k].g;
+      const bool inside = r > 0 && c > 0 && r < rows - 1 && c < cols - 1;
       for (int q = 0; q < 8; ++q) {
-        const int nr = r + dr8[q], nc = c + dc8[q];
-        if (nr < 0 || nc < 0 || nr >= rows || nc >= cols) continue;
-        const std::size_t nk = static_cast<std::size_t>(nr) * cols + nc;
+        if (!inside) {
+          const int nr = r + dr8[q], nc = c + dc8[q];
+          if (nr < 0 || nc < 0 || nr >= rows || nc >= cols) continue;
+        }
+        const std::size_t nk = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k) + offset[q]);
         if (blocked(nk) && !(here_blocked && dist[nk] > dist[k])) continue;
-        const double cost = g_[k] + len8[q] * res * step_cost(nk);
-        if (cost < g_[nk]) {
-          g_[nk] = cost;
-          parent_[nk] = static_cast<int>(k);
-          open.push({cost + h(nk), static_cast<int>(nk)});
+        Cell& x = cell[nk];
+        if (x.step < 0.0) {
+          // First reached in this plan: its heuristic, and no place in the open heap yet.
+          touched_.push_back(static_cast<int>(nk));
+          x.step = step_cost(nk);
+          hc[nk] = h(r + dr8[q], c + dc8[q]);
+          open[nk] = -1;
+        }
+        const double cost = gk + step_len[q] * x.step;
+        if (cost < x.g) {
+          x.g = cost;
+          parent[nk] = static_cast<int>(k);
+          const OpenEntry e{cost + hc[nk], static_cast<int>(nk)};
+          if (open[nk] < 0) {
+            push(e);
+          } else {
+            sift_up(static_cast<std::size_t>(open[nk]), e);
+          }
         }
       }
     }
@@ -263,7 +342,7 @@ GridPath GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start, const Ei
       double best = hs - params_.partial_progress;
       end_k = n;
       for (std::size_t k = 0; k < n; ++k) {
-        if (!std::isfinite(g_[k])) continue;
+        if (!std::isfinite(cell[k].g)) continue;
         const double dk = (map.cell_centre(static_cast<int>(k / cols), static_cast<int>(k % cols)) - goal).norm();
         if (dk < best) {
           best = dk;
@@ -298,7 +377,7 @@ GridPath GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start, const Ei
     out.reached_goal = found;
     std::vector<Eigen::Vector2d> cells;
     std::vector<float> cell_clear;
-    for (int k = static_cast<int>(end_k); k >= 0; k = parent_[static_cast<std::size_t>(k)]) {
+    for (int k = static_cast<int>(end_k); k >= 0; k = parent[static_cast<std::size_t>(k)]) {
       cells.emplace_back(origin.x() + (k % cols + 0.5) * res, origin.y() + (k / cols + 0.5) * res);
       cell_clear.push_back(dist[static_cast<std::size_t>(k)]);
     }

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
@@ -67,7 +68,10 @@ struct PlanParams {
   void validate() const;         //!< throws ConfigError
 };
 
-//! A* on a floor map (8-connected).
+//! A* on a floor map (8-connected). The open set is an indexed binary heap ordered by (f, cell
+//! index), one entry per cell (its key lowered in place); the heuristic and the step cost of a cell
+//! are computed once per plan, when the search first reaches it; the buffers are kept from one plan
+//! to the next (only the cells a plan reached are reset for the next).
 class GridPlanner {
  public:
   explicit GridPlanner(GridPlannerParams params = {});
@@ -85,9 +89,24 @@ class GridPlanner {
                                     double inflation, bool* reached_goal = nullptr) noexcept;
 
  private:
+  //! What a step into a cell reads: its cost from the start [m] (infinity: not reached) and the cost
+  //! factor of entering it (< 0: not computed in this plan).
+  struct Cell {
+    double g;
+    double step;
+  };
+  struct OpenEntry {
+    double f;
+    int k;
+  };
   GridPlannerParams params_;
-  std::vector<double> g_;
-  std::vector<int> parent_;
+  std::vector<Cell> cells_;
+  // Per cell, set when a plan first reaches it (its step computed):
+  std::vector<double> h_;     //!< the heuristic [m]
+  std::vector<int> parent_;   //!< the cell it is reached from (-1: none)
+  std::vector<int> open_;     //!< its place in the open heap (-1: not in it)
+  std::vector<int> touched_;  //!< the cells the last plan reached: reset before the next
+  std::vector<OpenEntry> heap_;
 };
 
 //! What the plan stage is asked.
