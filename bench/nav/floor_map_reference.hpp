@@ -1,0 +1,648 @@
+// The floor map as it was before the distance-update and clearance changes (harmonav::nav::FloorMap
+// of that revision, renamed harmonav::nav::reference::FloorMap): the peer of bench_floor_map.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <vector>
+
+#include "harmonav/error.hpp"
+#include "harmonav/nav/floor_map.hpp"
+#include "harmonav/nav/frames.hpp"
+#include "harmonav/sim/unicycle.hpp"
+#include "harmonav/vision/camera.hpp"
+
+namespace harmonav::nav::reference {
+
+using nav::CellState;
+using nav::FloorMapParams;
+using nav::kMaxMapCells;
+
+class FloorMap {
+ public:
+  //! A map first covering the rectangle (min x, min y, max x, max y) [m] plus `margin`; it grows as needed.
+  FloorMap(const Eigen::Vector4d& area, std::shared_ptr<const vision::CameraModel> camera, FloorMapParams params = {});
+  //! Throws ConfigError naming the size and the limit unless a map of `area` fits (at most kMaxMapCells cells).
+  static void check_area(const Eigen::Vector4d& area, const FloorMapParams& params);
+  const FloorMapParams& params() const noexcept { return params_; }
+  int rows() const noexcept { return rows_; }
+  int cols() const noexcept { return cols_; }
+  Eigen::Vector2d origin() const noexcept { return origin_; }        //!< world point of cell (0, 0)'s corner [m]
+  double resolution() const noexcept { return params_.resolution; }  //!< cell size [m]
+  //! The ground rays of the camera: how many, and the ground samples over all of them that fall in the image.
+  int rays() const noexcept { return static_cast<int>(ray_begin_.size()) - 1; }
+  std::size_t ray_samples() const noexcept { return sample_pixel_.size(); }
+  //! The nearest floor the camera sees, in its best direction, from the robot's centre [m]: floor
+  //! nearer than this all around is never seen from where the robot stands, even turning on the spot.
+  double blind_radius() const noexcept { return blind_radius_; }
+
+  //! Adds one binary image (free 255) seen from `pose`; the map grows to hold what it sees.
+  //! False (and nothing changed) for an image of the wrong size or type or a non-finite pose. Never throws.
+  bool integrate(const cv::Mat& binary, const sim::Pose& pose) noexcept;
+  //! The cells under a footprint of `radius` [m] at `pose` are known free (the robot stands there).
+  void mark_footprint(const sim::Pose& pose, double radius) noexcept;
+  //! Marks the cell holding `p` as an obstacle for planning and the guard (not as evidence: log_odds
+  //! and state() do not show it): where the loop found the way blocked. Never throws.
+  void block(const Eigen::Vector2d& p) noexcept;
+  //! Grows the map so that it covers the rectangle (min x, min y, max x, max y) [m]; false past 25 million cells.
+  bool ensure(const Eigen::Vector4d& area) noexcept;
+
+  //! Log-odds per cell (rows x cols, CV_32F; row 0 at min y).
+  const cv::Mat& log_odds() const noexcept { return log_odds_; }
+  //! 0 never seen, 1 seen by the camera.
+  const cv::Mat& seen() const noexcept { return seen_; }
+  //! 1 where the robot's footprint has stood.
+  const cv::Mat& traversed() const noexcept { return traversed_; }
+  CellState state(const Eigen::Vector2d& p) const noexcept;  //!< unknown outside the map
+  bool occupied(const Eigen::Vector2d& p) const noexcept;
+  //! Seen by the camera or stood on by the robot.
+  bool known(const Eigen::Vector2d& p) const noexcept;
+  //! Distance from a point to the nearest mapped obstacle foot [m] (1e6 where none lies within 1 m).
+  double clearance(const Eigen::Vector2d& p) noexcept;
+  //! Whether the straight segment keeps `inflation` from every mapped obstacle foot.
+  bool segment_clear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double inflation) noexcept;
+  //! Per cell, the distance from its centre to the nearest mapped obstacle foot [m] (rows x cols, CV_32F;
+  //! 1e6 where none lies within 1 m).
+  const cv::Mat& distance() noexcept;
+  //! Whether the open floor around `p` (the cells 4-connected to p's whose distance to the nearest
+  //! mapped obstacle foot is at least `open_above` [m]) is enclosed by mapped obstacles within `within`
+  //! [m] of p and was never seen as floor nor stood on: the inside of an obstacle, which the camera
+  //! sees only from outside. False when p's cell is not open or lies off the map. Never throws.
+  bool enclosed_unseen(const Eigen::Vector2d& p, double open_above, double within) noexcept;
+  //! The cell (row, column) holding a world point; false outside the map.
+  bool cell_of(const Eigen::Vector2d& p, int& r, int& c) const noexcept;
+  //! The centre of cell (r, c), world frame [m].
+  Eigen::Vector2d cell_centre(int r, int c) const noexcept {
+    return {origin_.x() + (c + 0.5) * params_.resolution, origin_.y() + (r + 0.5) * params_.resolution};
+  }
+  //! The obstacle feet of the occupied cells (world frame [m]), one per cell.
+  std::vector<Eigen::Vector2d> obstacle_points() const;
+  //! Occupied cells whose state changed from free (seen) to occupied at the last integrate(): where
+  //! something appeared since it was last seen as floor (world points of the cell centres).
+  const std::vector<Eigen::Vector2d>& appeared() const noexcept { return appeared_; }
+  //! Cells seen occupied before and free at the last integrate(): where something left.
+  const std::vector<Eigen::Vector2d>& vanished() const noexcept { return vanished_; }
+  //! The obstacle feet the last integrate() mapped (world frame [m], one per ground ray that met one).
+  const std::vector<Eigen::Vector2d>& view_feet() const noexcept { return view_feet_; }
+
+ private:
+  void build_rays();
+  void update_distance() noexcept;
+  void mark_dirty(int r, int c) noexcept;
+  bool grow_to(double x0, double y0, double x1, double y1) noexcept;
+  std::shared_ptr<const vision::CameraModel> camera_;
+  FloorMapParams params_;
+  Eigen::Vector2d origin_;
+  int rows_{0}, cols_{0};
+  cv::Mat log_odds_, seen_, traversed_, distance_;
+  cv::Mat floor_;                      // the binary image of the last frame, obstacles widened by a pixel sideways
+  std::vector<Eigen::Vector2f> foot_;  // per cell: the obstacle foot seen in it (world frame)
+  std::vector<float> foot_range_;      // its distance from the camera when seen [m]
+  std::vector<std::uint8_t> blocked_;  // per cell: blocked by the loop (block())
+  std::vector<int> nearest_;           // per cell: the occupied cell whose foot is nearest (-1: none)
+  std::vector<int> stamp_;
+  int dirty_r0_{0}, dirty_c0_{0}, dirty_r1_{-1}, dirty_c1_{-1};  // cells whose foot or state changed
+  std::vector<int> near_tmp_;
+  std::vector<float> d2_tmp_;
+  int frame_{0};
+  // The ground rays, robot frame: per ray a run of samples [ray_begin_[i], ray_begin_[i + 1]).
+  std::vector<int> ray_begin_;
+  std::vector<std::int32_t> sample_pixel_;  // pixel index v * width + u of the sample
+  std::vector<Eigen::Vector2f> sample_point_;
+  std::vector<float> sample_range_;
+  std::vector<Eigen::Vector2f> ray_dir_;
+  Eigen::Vector2d foot_point_;  // the camera's foot point, robot frame
+  double reach_{0.0};           // farthest a sample lies from the robot frame origin [m]
+  double blind_radius_{0.0};
+  std::vector<Eigen::Vector2d> appeared_, vanished_, view_feet_;
+  std::vector<Eigen::Vector2d> feet_;  // per ray, this frame's obstacle foot (robot frame; NaN: none)
+};
+
+}  // namespace harmonav::nav::reference
+
+namespace harmonav::nav::reference {
+
+namespace {
+constexpr float kFar = 1e6f;
+constexpr double kDistanceLimit = 1.0;  // distances to feet farther than this are only "far" [m]
+constexpr double kFarFootGap =
+    0.1;  // floor this near occupied_range on a ray whose foot lies beyond it: not mapped [m]
+}  // namespace
+
+void FloorMap::check_area(const Eigen::Vector4d& area, const FloorMapParams& params) {
+  params.validate();
+  require(area.allFinite() && area[2] > area[0] && area[3] > area[1], "area", "needs min < max on both axes");
+  const double w = area[2] - area[0] + 2 * params.margin, h = area[3] - area[1] + 2 * params.margin;
+  // in doubles, before anything is narrowed to int: a goal 1e6 m away must not wrap
+  const double cells = std::ceil(w / params.resolution) * std::ceil(h / params.resolution);
+  require(cells <= kMaxMapCells, "area",
+          "the floor map of " + detail::to_text(w) + " m x " + detail::to_text(h) + " m at " +
+              detail::to_text(params.resolution) + " m per cell would have " + detail::to_text(cells) +
+              " cells, more than the limit of " + detail::to_text(kMaxMapCells) +
+              " (is the goal that far? a coarser map.resolution covers more)");
+}
+
+FloorMap::FloorMap(const Eigen::Vector4d& area, std::shared_ptr<const vision::CameraModel> camera,
+                   FloorMapParams params)
+    : camera_(std::move(camera)), params_(params) {
+  if (!camera_) throw ConfigError("camera", "missing");
+  params_.validate();
+  check_area(area, params_);
+  origin_ = {area[0] - params_.margin, area[1] - params_.margin};
+  cols_ = static_cast<int>(std::ceil((area[2] - area[0] + 2 * params_.margin) / params_.resolution));
+  rows_ = static_cast<int>(std::ceil((area[3] - area[1] + 2 * params_.margin) / params_.resolution));
+  log_odds_ = cv::Mat::zeros(rows_, cols_, CV_32F);
+  seen_ = cv::Mat::zeros(rows_, cols_, CV_8U);
+  traversed_ = cv::Mat::zeros(rows_, cols_, CV_8U);
+  const std::size_t n = static_cast<std::size_t>(rows_) * cols_;
+  foot_.assign(n, Eigen::Vector2f::Zero());
+  foot_range_.assign(n, kFar);
+  blocked_.assign(n, 0);
+  stamp_.assign(n, -1);
+  build_rays();
+}
+
+void FloorMap::build_rays() {
+  const vision::CameraModel& cam = *camera_;
+  const int w = cam.width(), h = cam.height();
+  const Eigen::Vector3d centre = cam.centre();
+  foot_point_ = centre.head<2>();
+  // The azimuths seen, from the camera's foot point: over the image border's floor points.
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  auto consider = [&](double u, double v) {
+    Eigen::Vector2d f;
+    if (!cam.image_to_floor({u, v}, f)) return;
+    const Eigen::Vector2d d = f - foot_point_;
+    if (d.norm() < 1e-6) return;
+    const double a = std::atan2(d.x(), d.y());  // from straight ahead, positive to the right
+    lo = std::min(lo, a);
+    hi = std::max(hi, a);
+  };
+  for (int u = 0; u < w; ++u) {
+    consider(u, h - 1);
+    consider(u, 0);
+  }
+  for (int v = 0; v < h; ++v) {
+    consider(0, v);
+    consider(w - 1, v);
+  }
+  ray_begin_.assign(1, 0);
+  if (!(hi > lo)) return;  // the camera sees no floor
+  const double range = params_.max_range;
+  const double ds = params_.sample_spacing;
+  const int n_rays = std::max(2, static_cast<int>(std::ceil((hi - lo) * range / ds)) + 1);
+  const int n_samples = static_cast<int>(std::floor(range / ds));
+  for (int i = 0; i < n_rays; ++i) {
+    const double a = lo + (hi - lo) * i / (n_rays - 1);
+    const Eigen::Vector2d dir(std::sin(a), std::cos(a));
+    ray_dir_.push_back(dir.cast<float>());
+    for (int j = 1; j <= n_samples; ++j) {
+      const double s = j * ds;
+      const Eigen::Vector2d q = foot_point_ + s * dir;
+      Eigen::Vector2d px;
+      if (!cam.floor_to_image(q, px) || !px.allFinite()) break;
+      if (px.y() > h - 0.5) continue;  // below the image: the blind zone in front of the robot
+      if (px.x() < -0.5 || px.x() >= w - 0.5 || px.y() < -0.5) break;  // the ray leaves the view
+      const int u = std::clamp(static_cast<int>(std::lround(px.x())), 0, w - 1);
+      const int v = std::clamp(static_cast<int>(std::lround(px.y())), 0, h - 1);
+      sample_pixel_.push_back(v * w + u);
+      sample_point_.push_back(q.cast<float>());
+      sample_range_.push_back(static_cast<float>(s));
+      reach_ = std::max(reach_, q.norm());
+    }
+    ray_begin_.push_back(static_cast<int>(sample_pixel_.size()));
+  }
+  blind_radius_ = std::numeric_limits<double>::infinity();
+  for (int i = 0; i + 1 < static_cast<int>(ray_begin_.size()); ++i)
+    if (ray_begin_[i + 1] > ray_begin_[i])
+      blind_radius_ = std::min(blind_radius_, static_cast<double>(sample_point_[ray_begin_[i]].norm()));
+  if (!std::isfinite(blind_radius_)) blind_radius_ = 0.0;
+}
+
+bool FloorMap::cell_of(const Eigen::Vector2d& p, int& r, int& c) const noexcept {
+  const double fc = (p.x() - origin_.x()) / params_.resolution, fr = (p.y() - origin_.y()) / params_.resolution;
+  if (!(fc >= 0 && fr >= 0 && fc < cols_ && fr < rows_)) return false;
+  c = static_cast<int>(fc);
+  r = static_cast<int>(fr);
+  return true;
+}
+
+bool FloorMap::ensure(const Eigen::Vector4d& area) noexcept {
+  if (!area.allFinite()) return false;
+  return grow_to(area[0], area[1], area[2], area[3]);
+}
+
+bool FloorMap::grow_to(double x0, double y0, double x1, double y1) noexcept {
+  const double res = params_.resolution;
+  const double mx0 = origin_.x(), my0 = origin_.y();
+  const double mx1 = mx0 + cols_ * res, my1 = my0 + rows_ * res;
+  if (x0 >= mx0 && y0 >= my0 && x1 < mx1 && y1 < my1) return true;
+  // Whole cells on each side that needs room, at least grow_step.
+  const int step = static_cast<int>(std::ceil(params_.grow_step / res));
+  auto extra = [&](double need) {
+    return need > 0.0 ? std::max(step, static_cast<int>(std::ceil(need / res)) + 1) : 0;
+  };
+  const int left = extra(mx0 - x0), below = extra(my0 - y0), right = extra(x1 - mx1), above = extra(y1 - my1);
+  const int nc = cols_ + left + right, nr = rows_ + below + above;
+  if (static_cast<double>(nr) * nc > kMaxMapCells) return false;
+  try {
+    auto grow_mat = [&](cv::Mat& m) {
+      cv::Mat bigger = cv::Mat::zeros(nr, nc, m.type());
+      m.copyTo(bigger(cv::Rect(left, below, cols_, rows_)));
+      m = bigger;
+    };
+    grow_mat(log_odds_);
+    grow_mat(seen_);
+    grow_mat(traversed_);
+    auto grow_vec = [&](auto& v, auto fill) {
+      std::remove_reference_t<decltype(v)> bigger(static_cast<std::size_t>(nr) * nc, fill);
+      for (int r = 0; r < rows_; ++r)
+        std::copy(v.begin() + static_cast<std::ptrdiff_t>(r) * cols_,
+                  v.begin() + static_cast<std::ptrdiff_t>(r + 1) * cols_,
+                  bigger.begin() + static_cast<std::ptrdiff_t>(r + below) * nc + left);
+      v.swap(bigger);
+    };
+    grow_vec(foot_, Eigen::Vector2f::Zero().eval());
+    grow_vec(foot_range_, kFar);
+    grow_vec(blocked_, std::uint8_t{0});
+    grow_vec(stamp_, -1);
+  } catch (...) {
+    return false;
+  }
+  origin_ -= Eigen::Vector2d(left * res, below * res);
+  rows_ = nr;
+  cols_ = nc;
+  return true;  // the distances are computed afresh for the new size
+}
+
+bool FloorMap::integrate(const cv::Mat& binary, const sim::Pose& pose) noexcept {
+  const int w = camera_->width(), h = camera_->height();
+  if (binary.empty() || binary.type() != CV_8UC1 || binary.cols != w || binary.rows != h) return false;
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.phi)) return false;
+  const double reach = reach_ + 0.1;
+  if (!grow_to(pose.x - reach, pose.y - reach, pose.x + reach, pose.y + reach)) return false;
+  ++frame_;
+  appeared_.clear();
+  vanished_.clear();
+  view_feet_.clear();
+  const RobotFrame robot(pose);
+  // Floor only where a pixel and its left and right neighbours are floor: a ray that grazes an
+  // obstacle's silhouette (vertical edges run along the rays' images, toward the nadir's image)
+  // must meet it at its foot, not wander in and out of it up its side.
+  try {
+    cv::erode(binary, floor_, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 1)), cv::Point(-1, -1), 1,
+              cv::BORDER_REPLICATE);
+  } catch (...) {
+    return false;
+  }
+  const std::uint8_t* img = floor_.ptr<std::uint8_t>();
+  auto pixel_free = [&](std::int32_t idx) { return img[idx] != 0; };
+  float* L = log_odds_.ptr<float>();
+  std::uint8_t* seen = seen_.ptr<std::uint8_t>();
+  auto update = [&](const Eigen::Vector2d& world, bool occupied, float range) {
+    int r, c;
+    if (!cell_of(world, r, c)) return;
+    const std::size_t k = static_cast<std::size_t>(r) * cols_ + c;
+    const int mark = frame_ * 2 + (occupied ? 1 : 0);
+    if (stamp_[k] == mark || (!occupied && stamp_[k] == frame_ * 2 + 1)) return;  // occupied wins in a frame
+    const bool undo_free = occupied && stamp_[k] == frame_ * 2;
+    const bool was_seen = seen[k] != 0 && stamp_[k] < frame_ * 2;  // seen before this frame
+    stamp_[k] = mark;
+    float& l = L[k];
+    const float before = undo_free ? l + static_cast<float>(params_.miss) : l;
+    l = static_cast<float>(std::clamp(static_cast<double>(before) + (occupied ? params_.hit : -params_.miss),
+                                      -params_.clamp, params_.clamp));
+    if ((before > 0.0f) != (l > 0.0f)) mark_dirty(r, c);
+    if (occupied) {
+      // The foot seen nearest, or a new one where the cell was not occupied before.
+      if (before <= 0.0f || range <= foot_range_[k] + 0.3f) {
+        const Eigen::Vector2f f = world.cast<float>();
+        if (l > 0.0f && f != foot_[k]) mark_dirty(r, c);
+        foot_[k] = f;
+        foot_range_[k] = range;
+      }
+      if (before <= 0.0f && l > 0.0f && was_seen) appeared_.push_back(cell_centre(r, c));
+    } else if (before > 0.0f && l <= 0.0f) {
+      vanished_.push_back(cell_centre(r, c));
+    }
+    seen[k] = 1;
+  };
+  const double range_occ = params_.occupied_range;
+  const int n_rays = rays();
+  // Per ray: the foot of the nearest obstacle (robot frame), NaN where the ray meets none.
+  feet_.assign(static_cast<std::size_t>(n_rays), Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  for (int i = 0; i < n_rays; ++i) {
+    const int b = ray_begin_[i], e = ray_begin_[i + 1];
+    int last_free = -1;  // last sample seen as floor
+    int run_start = -1;  // first sample of the current run of non-floor samples
+    int run_pixels = 0;  // distinct pixels in that run
+    std::int32_t run_last_pixel = -1;
+    int foot = -1;
+    for (int j = b; j < e; ++j) {
+      const std::int32_t px = sample_pixel_[j];
+      if (pixel_free(px)) {
+        // A run of non-floor samples over a single pixel is noise: neither floor nor obstacle.
+        run_start = -1;
+        run_pixels = 0;
+        run_last_pixel = -1;
+        last_free = j;
+        continue;
+      }
+      if (run_start < 0) run_start = j;
+      if (px != run_last_pixel) {
+        ++run_pixels;
+        run_last_pixel = px;
+      }
+      if (run_pixels >= 2) {
+        foot = run_start;
+        break;
+      }
+    }
+    // Free evidence up to the foot. Where the foot lies beyond occupied_range it is not mapped
+    // (coarse depth), and neither is the floor just before it: those cells would read as floor
+    // seen free, and the foot mapped there from nearer as something that moved in.
+    const bool far_foot = foot >= 0 && sample_range_[foot] > range_occ;
+    const float free_limit = far_foot ? static_cast<float>(range_occ - kFarFootGap) : std::numeric_limits<float>::max();
+    for (int j = b, stop = foot >= 0 ? foot : e; j < stop; ++j)
+      if (pixel_free(sample_pixel_[j]) && sample_range_[j] <= free_limit)
+        update(robot.to_world(sample_point_[j].cast<double>()), false, sample_range_[j]);
+    // No floor before it on this ray: the obstacle's foot is out of view (beside the image or in the
+    // blind zone), and what is seen is its side, above the ground: no occupancy from it.
+    if (foot < 0 || last_free < b) continue;
+    // The foot lies between the last floor sample and the first non-floor one: bisect on the floor.
+    Eigen::Vector2d a = sample_point_[last_free].cast<double>();
+    Eigen::Vector2d z = sample_point_[foot].cast<double>();
+    for (int it = 0; it < 4; ++it) {
+      const Eigen::Vector2d m = 0.5 * (a + z);
+      Eigen::Vector2d px;
+      if (!camera_->floor_to_image(m, px)) break;
+      const int u = std::clamp(static_cast<int>(std::lround(px.x())), 0, w - 1);
+      const int v = std::clamp(static_cast<int>(std::lround(px.y())), 0, h - 1);
+      if (pixel_free(v * w + u))
+        a = m;
+      else
+        z = m;
+    }
+    if ((a - foot_point_).norm() <= range_occ) feet_[static_cast<std::size_t>(i)] = a;
+  }
+  // A foot stands on a surface: a neighbouring ray meets it near by. A foot alone is a ray that
+  // grazed a silhouette's edge (or noise), seen up the obstacle's side: not occupancy.
+  auto range_of = [&](int i) { return (feet_[static_cast<std::size_t>(i)] - foot_point_).norm(); };
+  for (int i = 0; i < n_rays; ++i) {
+    const Eigen::Vector2d& f = feet_[static_cast<std::size_t>(i)];
+    if (!f.allFinite()) continue;
+    const double range = range_of(i);
+    const double tol = std::max(0.08, 0.04 * range);
+    bool supported = false;
+    for (int k : {i - 1, i + 1})
+      if (k >= 0 && k < n_rays && feet_[static_cast<std::size_t>(k)].allFinite() &&
+          std::abs(range_of(k) - range) <= tol)
+        supported = true;
+    if (!supported) continue;
+    view_feet_.push_back(robot.to_world(f));
+    const Eigen::Vector2d dir = ray_dir_[i].cast<double>();
+    for (double s = 0.0; s <= params_.obstacle_depth + 1e-9; s += 0.5 * params_.resolution)
+      update(robot.to_world(f + s * dir), true, static_cast<float>(range));
+  }
+  return true;
+}
+
+void FloorMap::block(const Eigen::Vector2d& p) noexcept {
+  if (!p.allFinite() || !grow_to(p.x() - 0.1, p.y() - 0.1, p.x() + 0.1, p.y() + 0.1)) return;
+  int r, c;
+  if (!cell_of(p, r, c)) return;
+  const std::size_t k = static_cast<std::size_t>(r) * cols_ + c;
+  if (!(log_odds_.at<float>(r, c) > 0.0f)) foot_[k] = p.cast<float>();
+  blocked_[k] = 1;
+  mark_dirty(r, c);
+}
+
+void FloorMap::mark_footprint(const sim::Pose& pose, double radius) noexcept {
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !(radius >= 0.0)) return;
+  if (!grow_to(pose.x - radius - 0.1, pose.y - radius - 0.1, pose.x + radius + 0.1, pose.y + radius + 0.1)) return;
+  int r0, c0, r1, c1;
+  if (!cell_of({pose.x - radius, pose.y - radius}, r0, c0) || !cell_of({pose.x + radius, pose.y + radius}, r1, c1))
+    return;
+  for (int r = r0; r <= r1; ++r)
+    for (int c = c0; c <= c1; ++c)
+      if ((cell_centre(r, c) - Eigen::Vector2d(pose.x, pose.y)).norm() <= radius) traversed_.at<std::uint8_t>(r, c) = 1;
+}
+
+CellState FloorMap::state(const Eigen::Vector2d& p) const noexcept {
+  int r, c;
+  if (!cell_of(p, r, c)) return CellState::unknown;
+  if (log_odds_.at<float>(r, c) > 0.0f) return CellState::occupied;
+  if (seen_.at<std::uint8_t>(r, c) || traversed_.at<std::uint8_t>(r, c)) return CellState::free;
+  return CellState::unknown;
+}
+
+std::vector<Eigen::Vector2d> FloorMap::obstacle_points() const {
+  std::vector<Eigen::Vector2d> out;
+  const float* L = log_odds_.ptr<float>();
+  for (std::size_t k = 0; k < foot_.size(); ++k)
+    if (L[k] > 0.0f) out.push_back(foot_[k].cast<double>());
+  return out;
+}
+
+bool FloorMap::occupied(const Eigen::Vector2d& p) const noexcept { return state(p) == CellState::occupied; }
+
+bool FloorMap::known(const Eigen::Vector2d& p) const noexcept {
+  int r, c;
+  if (!cell_of(p, r, c)) return false;
+  return seen_.at<std::uint8_t>(r, c) || traversed_.at<std::uint8_t>(r, c);
+}
+
+double FloorMap::clearance(const Eigen::Vector2d& p) noexcept {
+  update_distance();
+  int r, c;
+  if (!cell_of(p, r, c)) return kFar;
+  // A first answer from the nearest feet of the cells around (the propagated field can miss the
+  // nearest foot by a centimetre or so), then every foot within that distance, exactly.
+  double best2 = static_cast<double>(kFar) * kFar;
+  for (int dr = -1; dr <= 1; ++dr)
+    for (int dc = -1; dc <= 1; ++dc) {
+      const int rr = r + dr, cc = c + dc;
+      if (rr < 0 || cc < 0 || rr >= rows_ || cc >= cols_) continue;
+      const int s = nearest_[static_cast<std::size_t>(rr) * cols_ + cc];
+      if (s < 0) continue;
+      best2 = std::min(best2, (foot_[static_cast<std::size_t>(s)].cast<double>() - p).squaredNorm());
+    }
+  if (best2 >= kDistanceLimit * kDistanceLimit) return kFar;
+  const int span = static_cast<int>(std::ceil(std::sqrt(best2) / params_.resolution)) + 1;
+  const int r0 = std::max(0, r - span), r1 = std::min(rows_ - 1, r + span);
+  const int c0 = std::max(0, c - span), c1 = std::min(cols_ - 1, c + span);
+  const float* L = log_odds_.ptr<float>();
+  const float px = static_cast<float>(p.x()), py = static_cast<float>(p.y());
+  float b2 = static_cast<float>(best2);
+  for (int rr = r0; rr <= r1; ++rr) {
+    const std::size_t row = static_cast<std::size_t>(rr) * cols_;
+    for (int cc = c0; cc <= c1; ++cc) {
+      if (!(L[row + cc] > 0.0f) && !blocked_[row + cc]) continue;
+      const Eigen::Vector2f& f = foot_[row + cc];
+      const float dx = f.x() - px, dy = f.y() - py;
+      b2 = std::min(b2, dx * dx + dy * dy);
+    }
+  }
+  return std::sqrt(static_cast<double>(b2));
+}
+
+const cv::Mat& FloorMap::distance() noexcept {
+  update_distance();
+  return distance_;
+}
+
+void FloorMap::mark_dirty(int r, int c) noexcept {
+  dirty_r0_ = std::min(dirty_r0_, r);
+  dirty_c0_ = std::min(dirty_c0_, c);
+  dirty_r1_ = std::max(dirty_r1_, r);
+  dirty_c1_ = std::max(dirty_c1_, c);
+}
+
+void FloorMap::update_distance() noexcept {
+  const std::size_t n = static_cast<std::size_t>(rows_) * cols_;
+  if (nearest_.size() != n || distance_.rows != rows_ || distance_.cols != cols_) {
+    nearest_.assign(n, -1);
+    distance_.create(rows_, cols_, CV_32F);
+    distance_.setTo(kFar);
+    dirty_r0_ = 0;
+    dirty_c0_ = 0;
+    dirty_r1_ = rows_ - 1;
+    dirty_c1_ = cols_ - 1;
+  }
+  if (dirty_r0_ > dirty_r1_) return;
+  // Only cells within distance_limit of a changed cell can change: recompute those, from the
+  // feet within distance_limit of them.
+  const int reach = static_cast<int>(std::ceil(kDistanceLimit / params_.resolution)) + 1;
+  const int wr0 = std::max(0, dirty_r0_ - reach), wc0 = std::max(0, dirty_c0_ - reach);
+  const int wr1 = std::min(rows_ - 1, dirty_r1_ + reach), wc1 = std::min(cols_ - 1, dirty_c1_ + reach);
+  const int gr0 = std::max(0, wr0 - reach), gc0 = std::max(0, wc0 - reach);
+  const int gr1 = std::min(rows_ - 1, wr1 + reach), gc1 = std::min(cols_ - 1, wc1 + reach);
+  dirty_r0_ = dirty_c0_ = std::numeric_limits<int>::max();
+  dirty_r1_ = dirty_c1_ = -1;
+  // Exact distances to the feet, propagated as the nearest foot's cell (8-point sequential
+  // Euclidean distance transform, forward and backward passes) over the region.
+  const int R = gr1 - gr0 + 1, C = gc1 - gc0 + 1;
+  try {
+    near_tmp_.assign(static_cast<std::size_t>(R) * C, -1);
+    d2_tmp_.assign(static_cast<std::size_t>(R) * C, kFar * kFar);
+  } catch (...) {
+    return;
+  }
+  const float* L = log_odds_.ptr<float>();
+  const float res = static_cast<float>(params_.resolution);
+  const float ox = static_cast<float>(origin_.x()) + (static_cast<float>(gc0) + 0.5f) * res;
+  const float oy = static_cast<float>(origin_.y()) + (static_cast<float>(gr0) + 0.5f) * res;
+  for (int r = 0; r < R; ++r)
+    for (int c = 0; c < C; ++c) {
+      const std::size_t g = static_cast<std::size_t>(r + gr0) * cols_ + (c + gc0);
+      if (!(L[g] > 0.0f) && !blocked_[g]) continue;
+      const std::size_t k = static_cast<std::size_t>(r) * C + c;
+      near_tmp_[k] = static_cast<int>(g);
+      const float dx = foot_[g].x() - (ox + static_cast<float>(c) * res),
+                  dy = foot_[g].y() - (oy + static_cast<float>(r) * res);
+      d2_tmp_[k] = dx * dx + dy * dy;
+    }
+  auto relax = [&](int r, int c, int rn, int cn) {
+    if (rn < 0 || cn < 0 || rn >= R || cn >= C) return;
+    const int s = near_tmp_[static_cast<std::size_t>(rn) * C + cn];
+    if (s < 0) return;
+    const std::size_t k = static_cast<std::size_t>(r) * C + c;
+    const Eigen::Vector2f& f = foot_[static_cast<std::size_t>(s)];
+    const float dx = f.x() - (ox + static_cast<float>(c) * res), dy = f.y() - (oy + static_cast<float>(r) * res);
+    const float dd = dx * dx + dy * dy;
+    if (dd < d2_tmp_[k]) {
+      d2_tmp_[k] = dd;
+      near_tmp_[k] = s;
+    }
+  };
+  for (int r = 0; r < R; ++r) {
+    for (int c = 0; c < C; ++c) {
+      relax(r, c, r - 1, c - 1);
+      relax(r, c, r - 1, c);
+      relax(r, c, r - 1, c + 1);
+      relax(r, c, r, c - 1);
+    }
+    for (int c = C - 1; c >= 0; --c) relax(r, c, r, c + 1);
+  }
+  for (int r = R - 1; r >= 0; --r) {
+    for (int c = C - 1; c >= 0; --c) {
+      relax(r, c, r + 1, c + 1);
+      relax(r, c, r + 1, c);
+      relax(r, c, r + 1, c - 1);
+      relax(r, c, r, c + 1);
+    }
+    for (int c = 0; c < C; ++c) relax(r, c, r, c - 1);
+  }
+  // Written back where the region holds every foot within distance_limit; farther counts as far.
+  const float limit2 = static_cast<float>(kDistanceLimit * kDistanceLimit);
+  float* d = distance_.ptr<float>();
+  for (int r = wr0; r <= wr1; ++r)
+    for (int c = wc0; c <= wc1; ++c) {
+      const std::size_t k = static_cast<std::size_t>(r - gr0) * C + (c - gc0);
+      const std::size_t g = static_cast<std::size_t>(r) * cols_ + c;
+      if (d2_tmp_[k] < limit2) {
+        d[g] = std::sqrt(d2_tmp_[k]);
+        nearest_[g] = near_tmp_[k];
+      } else {
+        d[g] = kFar;
+        nearest_[g] = -1;
+      }
+    }
+}
+
+bool FloorMap::enclosed_unseen(const Eigen::Vector2d& p, double open_above, double within) noexcept {
+  update_distance();
+  int r0, c0;
+  if (!p.allFinite() || !(within > 0.0) || !cell_of(p, r0, c0)) return false;
+  const float* d = distance_.ptr<float>();
+  const float* L = log_odds_.ptr<float>();
+  const std::uint8_t* seen = seen_.ptr<std::uint8_t>();
+  const std::uint8_t* stood = traversed_.ptr<std::uint8_t>();
+  auto open = [&](std::size_t k) { return static_cast<double>(d[k]) >= open_above && !blocked_[k]; };
+  const std::size_t start = static_cast<std::size_t>(r0) * cols_ + c0;
+  if (!open(start)) return false;
+  try {
+    std::vector<std::size_t> todo{start};
+    std::vector<std::uint8_t> mark(static_cast<std::size_t>(rows_) * cols_, 0);
+    mark[start] = 1;
+    while (!todo.empty()) {
+      const std::size_t k = todo.back();
+      todo.pop_back();
+      const int r = static_cast<int>(k / cols_), c = static_cast<int>(k % cols_);
+      if ((seen[k] && !(L[k] > 0.0f)) || stood[k]) return false;  // floor seen or stood on
+      if ((cell_centre(r, c) - p).norm() > within) return false;  // not enclosed near by
+      if (r == 0 || c == 0 || r == rows_ - 1 || c == cols_ - 1) return false;
+      const std::size_t next[4] = {k - 1, k + 1, k - static_cast<std::size_t>(cols_),
+                                   k + static_cast<std::size_t>(cols_)};
+      for (std::size_t q : next)
+        if (!mark[q] && open(q)) {
+          mark[q] = 1;
+          todo.push_back(q);
+        }
+    }
+  } catch (...) {
+    return false;
+  }
+  return true;
+}
+
+bool FloorMap::segment_clear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double inflation) noexcept {
+  update_distance();
+  const double len = (b - a).norm();
+  const int n = std::max(1, static_cast<int>(std::ceil(len / (0.5 * params_.resolution))));
+  for (int i = 0; i <= n; ++i) {
+    const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / n);
+    int r, c;
+    if (!cell_of(p, r, c)) return false;
+    if (clearance(p) < inflation) return false;
+  }
+  return true;
+}
+
+}  // namespace harmonav::nav::reference
