@@ -425,14 +425,17 @@ void FloorMap::update_distance() noexcept {
   dirty_r0_ = dirty_c0_ = std::numeric_limits<int>::max();
   dirty_r1_ = dirty_c1_ = -1;
   // Exact distances to the feet, propagated as the nearest foot's cell (8-point sequential
-  // Euclidean distance transform, forward and backward passes) over the region.
+  // Euclidean distance transform, forward and backward passes) over the region. The region's
+  // arrays have a rim of one cell without a foot, so a neighbour off the region is one without.
   const int R = gr1 - gr0 + 1, C = gc1 - gc0 + 1;
+  const std::size_t W = static_cast<std::size_t>(C) + 2;  // a row of the arrays, rim included
   try {
-    near_tmp_.assign(static_cast<std::size_t>(R) * C, -1);
-    d2_tmp_.assign(static_cast<std::size_t>(R) * C, kFar * kFar);
+    near_tmp_.assign((static_cast<std::size_t>(R) + 2) * W, -1);
+    d2_tmp_.assign((static_cast<std::size_t>(R) + 2) * W, kFar * kFar);
   } catch (...) {
     return;
   }
+  auto at = [W](int r, int c) { return static_cast<std::size_t>(r + 1) * W + static_cast<std::size_t>(c + 1); };
   const float* L = log_odds_.ptr<float>();
   const float res = static_cast<float>(params_.resolution);
   const float ox = static_cast<float>(origin_.x()) + (static_cast<float>(gc0) + 0.5f) * res;
@@ -441,49 +444,65 @@ void FloorMap::update_distance() noexcept {
     for (int c = 0; c < C; ++c) {
       const std::size_t g = static_cast<std::size_t>(r + gr0) * cols_ + (c + gc0);
       if (!(L[g] > 0.0f) && !blocked_[g]) continue;
-      const std::size_t k = static_cast<std::size_t>(r) * C + c;
+      const std::size_t k = at(r, c);
       near_tmp_[k] = static_cast<int>(g);
       const float dx = foot_[g].x() - (ox + static_cast<float>(c) * res),
                   dy = foot_[g].y() - (oy + static_cast<float>(r) * res);
       d2_tmp_[k] = dx * dx + dy * dy;
     }
-  auto relax = [&](int r, int c, int rn, int cn) {
-    if (rn < 0 || cn < 0 || rn >= R || cn >= C) return;
-    const int s = near_tmp_[static_cast<std::size_t>(rn) * C + cn];
-    if (s < 0) return;
-    const std::size_t k = static_cast<std::size_t>(r) * C + c;
-    const Eigen::Vector2f& f = foot_[static_cast<std::size_t>(s)];
-    const float dx = f.x() - (ox + static_cast<float>(c) * res), dy = f.y() - (oy + static_cast<float>(r) * res);
+  int* const near = near_tmp_.data();
+  float* const d2 = d2_tmp_.data();
+  const Eigen::Vector2f* const foot = foot_.data();
+  // Cell k (centre x, y) takes the neighbour's nearest foot when that is nearer. A neighbour whose
+  // nearest foot is k's own gives the distance k holds already (the same sums), so it is skipped.
+  auto relax = [&](std::size_t k, float x, float y, std::size_t kn) {
+    const int s = near[kn];
+    if (s < 0 || s == near[k]) return;
+    const Eigen::Vector2f& f = foot[static_cast<std::size_t>(s)];
+    const float dx = f.x() - x, dy = f.y() - y;
     const float dd = dx * dx + dy * dy;
-    if (dd < d2_tmp_[k]) {
-      d2_tmp_[k] = dd;
-      near_tmp_[k] = s;
+    if (dd < d2[k]) {
+      d2[k] = dd;
+      near[k] = s;
     }
   };
+  const std::size_t up = W, down = W;
   for (int r = 0; r < R; ++r) {
+    const float y = oy + static_cast<float>(r) * res;
     for (int c = 0; c < C; ++c) {
-      relax(r, c, r - 1, c - 1);
-      relax(r, c, r - 1, c);
-      relax(r, c, r - 1, c + 1);
-      relax(r, c, r, c - 1);
+      const std::size_t k = at(r, c);
+      const float x = ox + static_cast<float>(c) * res;
+      relax(k, x, y, k - up - 1);
+      relax(k, x, y, k - up);
+      relax(k, x, y, k - up + 1);
+      relax(k, x, y, k - 1);
     }
-    for (int c = C - 1; c >= 0; --c) relax(r, c, r, c + 1);
+    for (int c = C - 1; c >= 0; --c) {
+      const std::size_t k = at(r, c);
+      relax(k, ox + static_cast<float>(c) * res, y, k + 1);
+    }
   }
   for (int r = R - 1; r >= 0; --r) {
+    const float y = oy + static_cast<float>(r) * res;
     for (int c = C - 1; c >= 0; --c) {
-      relax(r, c, r + 1, c + 1);
-      relax(r, c, r + 1, c);
-      relax(r, c, r + 1, c - 1);
-      relax(r, c, r, c + 1);
+      const std::size_t k = at(r, c);
+      const float x = ox + static_cast<float>(c) * res;
+      relax(k, x, y, k + down + 1);
+      relax(k, x, y, k + down);
+      relax(k, x, y, k + down - 1);
+      relax(k, x, y, k + 1);
     }
-    for (int c = 0; c < C; ++c) relax(r, c, r, c - 1);
+    for (int c = 0; c < C; ++c) {
+      const std::size_t k = at(r, c);
+      relax(k, ox + static_cast<float>(c) * res, y, k - 1);
+    }
   }
   // Written back where the region holds every foot within distance_limit; farther counts as far.
   const float limit2 = static_cast<float>(kDistanceLimit * kDistanceLimit);
   float* d = distance_.ptr<float>();
   for (int r = wr0; r <= wr1; ++r)
     for (int c = wc0; c <= wc1; ++c) {
-      const std::size_t k = static_cast<std::size_t>(r - gr0) * C + (c - gc0);
+      const std::size_t k = at(r - gr0, c - gc0);
       const std::size_t g = static_cast<std::size_t>(r) * cols_ + c;
       if (d2_tmp_[k] < limit2) {
         d[g] = std::sqrt(d2_tmp_[k]);
