@@ -156,6 +156,40 @@ TEST(FloorMap, MarksTheObstacleEdgeAndPlansAroundIt) {
     }
 }
 
+TEST(GridPlanner, AReusedPlannerAnswersAsAFreshOne) {
+  // The planner keeps its buffers from one plan to the next and resets only the cells a plan
+  // reached: each answer must be the one a new planner gives on the same map, whatever came before
+  // (other starts and goals, a goal it cannot reach, a map grown in between).
+  auto cam = default_camera();
+  World w = open_world();
+  Renderer r(cam);
+  vision::Pipeline p;
+  cv::Mat frame, binary;
+  ASSERT_TRUE(r.render(w, w.start, 0.0, frame));
+  ASSERT_EQ(p.run(frame, binary), vision::PipelineStatus::ok);
+  FloorMap map({-3, -1, 3, 6}, cam);
+  ASSERT_TRUE(map.integrate(binary, w.start));
+  map.block({-0.6, 2.5});
+  GridPlanner reused;
+  const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> requests = {
+      {{0.0, 0.0}, {0.0, 4.0}},  {{0.3, 0.5}, {-1.5, 3.0}}, {{0.0, 0.0}, {0.15, 2.0}}, {{0.0, 0.0}, {0.0, 4.0}},
+      {{-1.0, 1.0}, {1.0, 1.2}}, {{0.0, 0.0}, {0.0, 9.0}},  {{0.0, 0.2}, {0.0, 4.0}}};
+  int reached = 0;
+  for (const auto& [start, goal] : requests) {
+    GridPlanner fresh;
+    const GridPath a = fresh.plan(map, start, goal, 0.3, 0.24, 0.3);
+    const GridPath b = reused.plan(map, start, goal, 0.3, 0.24, 0.3);
+    reached += a.reached_goal ? 1 : 0;
+    EXPECT_EQ(a.reached_goal, b.reached_goal);
+    EXPECT_EQ(a.why, b.why);
+    ASSERT_EQ(a.points.size(), b.points.size());
+    for (std::size_t i = 0; i < a.points.size(); ++i) EXPECT_EQ(a.points[i], b.points[i]) << i;
+    EXPECT_EQ(a.clearance, b.clearance);
+  }
+  EXPECT_GE(reached, 4);
+  EXPECT_GT(map.rows() * map.resolution(), 9.0);  // the far goal grew the map
+}
+
 TEST(Navigator, ReachesTheGoalInASimpleWorldWithBothPlanners) {
   for (PlannerKind kind : {PlannerKind::floor_map, PlannerKind::image}) {
     NavConfig cfg = default_config(0.4);
