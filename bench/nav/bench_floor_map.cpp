@@ -11,6 +11,7 @@
 // Worlds: BARN scenes (default 0, 60, 120, 180, 240, 299) and the 20 m corridor of bench_planner.
 // Usage: bench_floor_map [data folder, default python/harmonav/data] [rounds, default 5] [BARN indices...]
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -29,6 +30,7 @@ namespace harmonav::nav {
 namespace {
 
 using bench::cpu_seconds;
+constexpr int kSegments = 24;  // segments from the robot per look, each at four inflations
 
 World corridor() {
   std::string obstacles;
@@ -54,7 +56,7 @@ bool same_mat(const cv::Mat& a, const cv::Mat& b) {
 
 struct Figures {
   int looks{0}, differing{0};
-  double integrate[2]{0, 0}, distance[2]{0, 0}, clearance[2]{0, 0};  // [s]: reference, current
+  double integrate[2]{0, 0}, distance[2]{0, 0}, clearance[2]{0, 0}, segments[2]{0, 0};  // [s]: reference, current
 };
 
 Figures measure(const World& world, int rounds) {
@@ -112,6 +114,36 @@ Figures measure(const World& world, int rounds) {
     }
     out.clearance[0] += best[0];
     out.clearance[1] += best[1];
+    // Segments from the robot, as the planner's string pulling asks (and nearer_than against the
+    // clearance it stands for).
+    const Eigen::Vector2d here(lr.estimate.x, lr.estimate.y);
+    std::vector<Eigen::Vector2d> ends;
+    for (int i = 0; i < kSegments; ++i) {
+      const double angle = 2.0 * 3.14159265358979323846 * i / kSegments;
+      ends.push_back(here + 1.5 * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+    }
+    const double limits[] = {0.2, 0.25, 0.3, 0.5};
+    for (const auto& e : ends)
+      for (double l : limits) {
+        if (a.segment_clear(here, e, l) != b.segment_clear(here, e, l)) ++out.differing;
+        const Eigen::Vector2d m = 0.5 * (here + e);
+        if ((a.clearance(m) < l) != b.nearer_than(m, l)) ++out.differing;
+      }
+    best[0] = best[1] = 1e300;
+    for (int r = 0; r < rounds; ++r) {
+      int count[2] = {0, 0};
+      double t0 = cpu_seconds();
+      for (const auto& e : ends)
+        for (double l : limits) count[0] += a.segment_clear(here, e, l) ? 1 : 0;
+      best[0] = std::min(best[0], cpu_seconds() - t0);
+      t0 = cpu_seconds();
+      for (const auto& e : ends)
+        for (double l : limits) count[1] += b.segment_clear(here, e, l) ? 1 : 0;
+      best[1] = std::min(best[1], cpu_seconds() - t0);
+      if (count[0] != count[1]) ++out.differing;
+    }
+    out.segments[0] += best[0];
+    out.segments[1] += best[1];
   }
   return out;
 }
@@ -135,14 +167,18 @@ int main(int argc, char** argv) {
   worlds.emplace_back("corridor (goal 20 m ahead)", nav::corridor());
   std::printf(
       "| world | looks | integrate: reference / current [ms per look] | distance update: reference / current [ms "
-      "per look] | clearance: reference / current [us per call] | looks differing |\n");
-  std::printf("| --- | ---: | ---: | ---: | ---: | ---: |\n");
+      "per look] | clearance: reference / current [us per call] | segment_clear: reference / current [us per call] | "
+      "looks "
+      "differing |\n");
+  std::printf("| --- | ---: | ---: | ---: | ---: | ---: | ---: |\n");
   nav::Figures all;
   auto row = [](const char* name, const nav::Figures& f) {
     const double n = std::max(f.looks, 1);
-    std::printf("| %s | %d | %.3f / %.3f | %.3f / %.3f | %.2f / %.2f | %d |\n", name, f.looks, 1e3 * f.integrate[0] / n,
-                1e3 * f.integrate[1] / n, 1e3 * f.distance[0] / n, 1e3 * f.distance[1] / n,
-                1e6 * f.clearance[0] / (441 * n), 1e6 * f.clearance[1] / (441 * n), f.differing);
+    std::printf("| %s | %d | %.3f / %.3f | %.3f / %.3f | %.2f / %.2f | %.2f / %.2f | %d |\n", name, f.looks,
+                1e3 * f.integrate[0] / n, 1e3 * f.integrate[1] / n, 1e3 * f.distance[0] / n, 1e3 * f.distance[1] / n,
+                1e6 * f.clearance[0] / (441 * n), 1e6 * f.clearance[1] / (441 * n),
+                1e6 * f.segments[0] / (4 * nav::kSegments * n), 1e6 * f.segments[1] / (4 * nav::kSegments * n),
+                f.differing);
   };
   for (const auto& [name, world] : worlds) {
     const nav::Figures f = nav::measure(world, rounds);
@@ -153,6 +189,7 @@ int main(int argc, char** argv) {
       all.integrate[i] += f.integrate[i];
       all.distance[i] += f.distance[i];
       all.clearance[i] += f.clearance[i];
+      all.segments[i] += f.segments[i];
     }
   }
   row("all", all);

@@ -391,6 +391,53 @@ double FloorMap::clearance(const Eigen::Vector2d& p) noexcept {
   return std::sqrt(static_cast<double>(b2));
 }
 
+bool FloorMap::nearer_than(const Eigen::Vector2d& p, double limit) noexcept {
+  update_distance();
+  int r, c;
+  if (!cell_of(p, r, c)) return static_cast<double>(kFar) < limit;
+  return nearer_than(p, r, c, limit);
+}
+
+bool FloorMap::nearer_than(const Eigen::Vector2d& p, int r, int c, double limit) noexcept {
+  // clearance(p) < limit, step by step: clearance() is at least 0, and is the square root of the
+  // least of the same squared distances; a foot lies in its cell, so one nearer than `limit` lies
+  // within ceil(limit / resolution) + 1 cells of p's (a cell to spare), inside clearance()'s square.
+  if (!(limit > 0.0)) return false;
+  double best2 = static_cast<double>(kFar) * kFar;
+  for (int dr = -1; dr <= 1; ++dr)
+    for (int dc = -1; dc <= 1; ++dc) {
+      const int rr = r + dr, cc = c + dc;
+      if (rr < 0 || cc < 0 || rr >= rows_ || cc >= cols_) continue;
+      const int s = nearest_[static_cast<std::size_t>(rr) * cols_ + cc];
+      if (s < 0) continue;
+      best2 = std::min(best2, (foot_[static_cast<std::size_t>(s)].cast<double>() - p).squaredNorm());
+    }
+  if (best2 >= kDistanceLimit * kDistanceLimit) return static_cast<double>(kFar) < limit;
+  float b2 = static_cast<float>(best2);
+  if (std::sqrt(static_cast<double>(b2)) < limit) return true;
+  int span = static_cast<int>(std::ceil(std::sqrt(best2) / params_.resolution)) + 1;
+  const double near = std::ceil(limit / params_.resolution) + 1.0;
+  if (near < static_cast<double>(span)) span = static_cast<int>(near);
+  const int r0 = std::max(0, r - span), r1 = std::min(rows_ - 1, r + span);
+  const int c0 = std::max(0, c - span), c1 = std::min(cols_ - 1, c + span);
+  const float* L = log_odds_.ptr<float>();
+  const float px = static_cast<float>(p.x()), py = static_cast<float>(p.y());
+  for (int rr = r0; rr <= r1; ++rr) {
+    const std::size_t row = static_cast<std::size_t>(rr) * cols_;
+    for (int cc = c0; cc <= c1; ++cc) {
+      if (!(L[row + cc] > 0.0f) && !blocked_[row + cc]) continue;
+      const Eigen::Vector2f& f = foot_[row + cc];
+      const float dx = f.x() - px, dy = f.y() - py;
+      const float d2 = dx * dx + dy * dy;
+      if (d2 < b2) {
+        b2 = d2;
+        if (std::sqrt(static_cast<double>(b2)) < limit) return true;
+      }
+    }
+  }
+  return false;
+}
+
 const cv::Mat& FloorMap::distance() noexcept {
   update_distance();
   return distance_;
@@ -558,7 +605,7 @@ bool FloorMap::segment_clear(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
     const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / n);
     int r, c;
     if (!cell_of(p, r, c)) return false;
-    if (clearance(p) < inflation) return false;
+    if (nearer_than(p, r, c, inflation)) return false;
   }
   return true;
 }

@@ -85,6 +85,9 @@ class FloorMap {
   bool known(const Eigen::Vector2d& p) const noexcept;
   //! Distance from a point to the nearest mapped obstacle foot [m] (1e6 where none lies within 1 m).
   double clearance(const Eigen::Vector2d& p) noexcept;
+  //! Whether clearance(p) < limit (the same answer, from fewer cells: only those that can hold a
+  //! foot nearer than `limit`, and only until one is found).
+  bool nearer_than(const Eigen::Vector2d& p, double limit) noexcept;
   //! Whether the straight segment keeps `inflation` from every mapped obstacle foot.
   bool segment_clear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double inflation) noexcept;
   //! Per cell, the distance from its centre to the nearest mapped obstacle foot [m] (rows x cols, CV_32F;
@@ -114,6 +117,7 @@ class FloorMap {
  private:
   void build_rays();
   void update_distance() noexcept;
+  bool nearer_than(const Eigen::Vector2d& p, int r, int c, double limit) noexcept;
   void mark_dirty(int r, int c) noexcept;
   bool grow_to(double x0, double y0, double x1, double y1) noexcept;
   std::shared_ptr<const vision::CameraModel> camera_;
