@@ -123,7 +123,7 @@ std::vector<Eigen::Vector2d> keep_to_the_middle(FloorMap& map, std::vector<Eigen
     const double len = (b - a).norm();
     const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
     bool narrow = false;
-    for (int k = 0; k <= n && !narrow; ++k) narrow = map.clearance(a + (b - a) * (double(k) / n)) < inflation;
+    for (int k = 0; k <= n && !narrow; ++k) narrow = map.nearer_than(a + (b - a) * (double(k) / n), inflation);
     if (!narrow) {
       dense.push_back(b);
       continue;
