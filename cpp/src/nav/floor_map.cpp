@@ -391,6 +391,53 @@ double FloorMap::clearance(const Eigen::Vector2d& p) noexcept {
   return std::sqrt(static_cast<double>(b2));
 }
 
+bool FloorMap::nearer_than(const Eigen::Vector2d& p, double limit) noexcept {
+  update_distance();
+  int r, c;
+  if (!cell_of(p, r, c)) return static_cast<double>(kFar) < limit;
+  return nearer_than(p, r, c, limit);
+}
+
+bool FloorMap::nearer_than(const Eigen::Vector2d& p, int r, int c, double limit) noexcept {
+  // clearance(p) < limit, step by step: clearance() is at least 0, and is the square root of the
+  // least of the same squared distances; a foot lies in its cell, so one nearer than `limit` lies
+  // within ceil(limit / resolution) + 1 cells of p's (a cell to spare), inside clearance()'s square.
+  if (!(limit > 0.0)) return false;
+  double best2 = static_cast<double>(kFar) * kFar;
+  for (int dr = -1; dr <= 1; ++dr)
+    for (int dc = -1; dc <= 1; ++dc) {
+      const int rr = r + dr, cc = c + dc;
+      if (rr < 0 || cc < 0 || rr >= rows_ || cc >= cols_) continue;
+      const int s = nearest_[static_cast<std::size_t>(rr) * cols_ + cc];
+      if (s < 0) continue;
+      best2 = std::min(best2, (foot_[static_cast<std::size_t>(s)].cast<double>() - p).squaredNorm());
+    }
+  if (best2 >= kDistanceLimit * kDistanceLimit) return static_cast<double>(kFar) < limit;
+  float b2 = static_cast<float>(best2);
+  if (std::sqrt(static_cast<double>(b2)) < limit) return true;
+  int span = static_cast<int>(std::ceil(std::sqrt(best2) / params_.resolution)) + 1;
+  const double near = std::ceil(limit / params_.resolution) + 1.0;
+  if (near < static_cast<double>(span)) span = static_cast<int>(near);
+  const int r0 = std::max(0, r - span), r1 = std::min(rows_ - 1, r + span);
+  const int c0 = std::max(0, c - span), c1 = std::min(cols_ - 1, c + span);
+  const float* L = log_odds_.ptr<float>();
+  const float px = static_cast<float>(p.x()), py = static_cast<float>(p.y());
+  for (int rr = r0; rr <= r1; ++rr) {
+    const std::size_t row = static_cast<std::size_t>(rr) * cols_;
+    for (int cc = c0; cc <= c1; ++cc) {
+      if (!(L[row + cc] > 0.0f) && !blocked_[row + cc]) continue;
+      const Eigen::Vector2f& f = foot_[row + cc];
+      const float dx = f.x() - px, dy = f.y() - py;
+      const float d2 = dx * dx + dy * dy;
+      if (d2 < b2) {
+        b2 = d2;
+        if (std::sqrt(static_cast<double>(b2)) < limit) return true;
+      }
+    }
+  }
+  return false;
+}
+
 const cv::Mat& FloorMap::distance() noexcept {
   update_distance();
   return distance_;
@@ -425,14 +472,17 @@ void FloorMap::update_distance() noexcept {
   dirty_r0_ = dirty_c0_ = std::numeric_limits<int>::max();
   dirty_r1_ = dirty_c1_ = -1;
   // Exact distances to the feet, propagated as the nearest foot's cell (8-point sequential
-  // Euclidean distance transform, forward and backward passes) over the region.
+  // Euclidean distance transform, forward and backward passes) over the region. The region's
+  // arrays have a rim of one cell without a foot, so a neighbour off the region is one without.
   const int R = gr1 - gr0 + 1, C = gc1 - gc0 + 1;
+  const std::size_t W = static_cast<std::size_t>(C) + 2;  // a row of the arrays, rim included
   try {
-    near_tmp_.assign(static_cast<std::size_t>(R) * C, -1);
-    d2_tmp_.assign(static_cast<std::size_t>(R) * C, kFar * kFar);
+    near_tmp_.assign((static_cast<std::size_t>(R) + 2) * W, -1);
+    d2_tmp_.assign((static_cast<std::size_t>(R) + 2) * W, kFar * kFar);
   } catch (...) {
     return;
   }
+  auto at = [W](int r, int c) { return static_cast<std::size_t>(r + 1) * W + static_cast<std::size_t>(c + 1); };
   const float* L = log_odds_.ptr<float>();
   const float res = static_cast<float>(params_.resolution);
   const float ox = static_cast<float>(origin_.x()) + (static_cast<float>(gc0) + 0.5f) * res;
@@ -441,49 +491,65 @@ void FloorMap::update_distance() noexcept {
     for (int c = 0; c < C; ++c) {
       const std::size_t g = static_cast<std::size_t>(r + gr0) * cols_ + (c + gc0);
       if (!(L[g] > 0.0f) && !blocked_[g]) continue;
-      const std::size_t k = static_cast<std::size_t>(r) * C + c;
+      const std::size_t k = at(r, c);
       near_tmp_[k] = static_cast<int>(g);
       const float dx = foot_[g].x() - (ox + static_cast<float>(c) * res),
                   dy = foot_[g].y() - (oy + static_cast<float>(r) * res);
       d2_tmp_[k] = dx * dx + dy * dy;
     }
-  auto relax = [&](int r, int c, int rn, int cn) {
-    if (rn < 0 || cn < 0 || rn >= R || cn >= C) return;
-    const int s = near_tmp_[static_cast<std::size_t>(rn) * C + cn];
-    if (s < 0) return;
-    const std::size_t k = static_cast<std::size_t>(r) * C + c;
-    const Eigen::Vector2f& f = foot_[static_cast<std::size_t>(s)];
-    const float dx = f.x() - (ox + static_cast<float>(c) * res), dy = f.y() - (oy + static_cast<float>(r) * res);
+  int* const near = near_tmp_.data();
+  float* const d2 = d2_tmp_.data();
+  const Eigen::Vector2f* const foot = foot_.data();
+  // Cell k (centre x, y) takes the neighbour's nearest foot when that is nearer. A neighbour whose
+  // nearest foot is k's own gives the distance k holds already (the same sums), so it is skipped.
+  auto relax = [&](std::size_t k, float x, float y, std::size_t kn) {
+    const int s = near[kn];
+    if (s < 0 || s == near[k]) return;
+    const Eigen::Vector2f& f = foot[static_cast<std::size_t>(s)];
+    const float dx = f.x() - x, dy = f.y() - y;
     const float dd = dx * dx + dy * dy;
-    if (dd < d2_tmp_[k]) {
-      d2_tmp_[k] = dd;
-      near_tmp_[k] = s;
+    if (dd < d2[k]) {
+      d2[k] = dd;
+      near[k] = s;
     }
   };
+  const std::size_t up = W, down = W;
   for (int r = 0; r < R; ++r) {
+    const float y = oy + static_cast<float>(r) * res;
     for (int c = 0; c < C; ++c) {
-      relax(r, c, r - 1, c - 1);
-      relax(r, c, r - 1, c);
-      relax(r, c, r - 1, c + 1);
-      relax(r, c, r, c - 1);
+      const std::size_t k = at(r, c);
+      const float x = ox + static_cast<float>(c) * res;
+      relax(k, x, y, k - up - 1);
+      relax(k, x, y, k - up);
+      relax(k, x, y, k - up + 1);
+      relax(k, x, y, k - 1);
     }
-    for (int c = C - 1; c >= 0; --c) relax(r, c, r, c + 1);
+    for (int c = C - 1; c >= 0; --c) {
+      const std::size_t k = at(r, c);
+      relax(k, ox + static_cast<float>(c) * res, y, k + 1);
+    }
   }
   for (int r = R - 1; r >= 0; --r) {
+    const float y = oy + static_cast<float>(r) * res;
     for (int c = C - 1; c >= 0; --c) {
-      relax(r, c, r + 1, c + 1);
-      relax(r, c, r + 1, c);
-      relax(r, c, r + 1, c - 1);
-      relax(r, c, r, c + 1);
+      const std::size_t k = at(r, c);
+      const float x = ox + static_cast<float>(c) * res;
+      relax(k, x, y, k + down + 1);
+      relax(k, x, y, k + down);
+      relax(k, x, y, k + down - 1);
+      relax(k, x, y, k + 1);
     }
-    for (int c = 0; c < C; ++c) relax(r, c, r, c - 1);
+    for (int c = 0; c < C; ++c) {
+      const std::size_t k = at(r, c);
+      relax(k, ox + static_cast<float>(c) * res, y, k - 1);
+    }
   }
   // Written back where the region holds every foot within distance_limit; farther counts as far.
   const float limit2 = static_cast<float>(kDistanceLimit * kDistanceLimit);
   float* d = distance_.ptr<float>();
   for (int r = wr0; r <= wr1; ++r)
     for (int c = wc0; c <= wc1; ++c) {
-      const std::size_t k = static_cast<std::size_t>(r - gr0) * C + (c - gc0);
+      const std::size_t k = at(r - gr0, c - gc0);
       const std::size_t g = static_cast<std::size_t>(r) * cols_ + c;
       if (d2_tmp_[k] < limit2) {
         d[g] = std::sqrt(d2_tmp_[k]);
@@ -539,7 +605,7 @@ bool FloorMap::segment_clear(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
     const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / n);
     int r, c;
     if (!cell_of(p, r, c)) return false;
-    if (clearance(p) < inflation) return false;
+    if (nearer_than(p, r, c, inflation)) return false;
   }
   return true;
 }
