@@ -168,7 +168,7 @@ class Run {
           if ((f - here).norm() <= kRememberRange) near_feet_.push_back(f);
         guard_.remember(near_feet_);
       }
-      map_.mark_footprint(est, look_count_ == 1 ? std::max(L_.robot_radius, map_.blind_radius()) : L_.robot_radius);
+      map_.mark_footprint(est, look_count_ == 1 ? start_radius() : L_.robot_radius);
       // What moved since the last look: the map against this view.
       movers_.update(t, map_.view_feet(),
                      moved_in(map_.view_feet(), before_, before_origin_, map_.resolution(), C_.movers),
@@ -705,6 +705,15 @@ class Run {
     map_.block(blocked);
   }
 
+  // The floor taken as the robot's own at the first look: its footprint and the camera's blind
+  // zone; without the look around also the floor beside the start that the camera's view reaches
+  // only once the robot has driven past it (the footprint's side at radius / sin(half view) from
+  // the start), since nothing will look there and the guard refuses every step onto unseen floor.
+  double start_radius() const {
+    const double r = std::max(L_.robot_radius, map_.blind_radius());
+    if (C_.plan.look_around) return r;
+    return std::max(r, L_.robot_radius / std::max(std::sin(half_view_angle(*camera_)), 0.1));
+  }
   double look_around_step() const { return std::clamp(2.0 * 0.85 * half_view_angle(*camera_), 0.3, kPi / 2); }
 
   const NavConfig& C_;
