@@ -1,6 +1,10 @@
-// What the navigation test suites build the same way: commanded steps and a platform that never moves.
+// What the navigation test suites build the same way: commanded steps, a view's binary image and a
+// platform that never moves.
 #pragma once
 
+#include <gtest/gtest.h>
+
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -9,8 +13,20 @@
 #include "harmonav/nav/render.hpp"
 #include "harmonav/nav/track.hpp"
 #include "harmonav/nav/world.hpp"
+#include "harmonav/vision/pipeline.hpp"
 
 namespace harmonav::nav_test {
+
+//! Algorithm 2's image of the rendered view of `w` from `pose`.
+inline cv::Mat binary_view(const nav::World& w, const sim::Pose& pose,
+                           const std::shared_ptr<const vision::CameraModel>& cam) {
+  nav::Renderer r(cam);
+  vision::Pipeline pipe;
+  cv::Mat frame, binary;
+  EXPECT_TRUE(r.render(w, pose, 0.0, frame));
+  EXPECT_EQ(pipe.run(frame, binary), vision::PipelineStatus::ok);
+  return binary;
+}
 
 //! A straight step at `speed` [m/s] (negative: backwards), both wheels alike, held for the whole
 //! sampling step `dt` [s] (no settled turn).

@@ -14,20 +14,12 @@
 
 using namespace harmonav;
 using namespace harmonav::nav;
+using nav_test::binary_view;
 using nav_test::straight_step;
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kRadius = 0.215;  // the 0.43 m footprint
-
-cv::Mat binary_view(const World& w, const sim::Pose& pose, const std::shared_ptr<const vision::CameraModel>& cam) {
-  Renderer r(cam);
-  vision::Pipeline pipe;
-  cv::Mat frame, binary;
-  EXPECT_TRUE(r.render(w, pose, 0.0, frame));
-  EXPECT_EQ(pipe.run(frame, binary), vision::PipelineStatus::ok);
-  return binary;
-}
 
 //! A wall (a door's jamb) from x = -1.5 to 0.5 m, y = 0.95 to 1.05 m: its corner at (0.5, 0.95).
 World jamb() {

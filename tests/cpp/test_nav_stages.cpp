@@ -17,21 +17,12 @@
 
 using namespace harmonav;
 using namespace harmonav::nav;
+using nav_test::binary_view;
 using nav_test::StillPlatform;
 using nav_test::straight_step;
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-
-//! Algorithm 2's image of the rendered view from `pose`.
-cv::Mat binary_view(const World& w, const sim::Pose& pose, const std::shared_ptr<const vision::CameraModel>& cam) {
-  Renderer r(cam);
-  vision::Pipeline pipe;
-  cv::Mat frame, binary;
-  EXPECT_TRUE(r.render(w, pose, 0.0, frame));
-  EXPECT_EQ(pipe.run(frame, binary), vision::PipelineStatus::ok);
-  return binary;
-}
 
 World one_cylinder(const Eigen::Vector2d& at, double radius = 0.2) {
   World w;

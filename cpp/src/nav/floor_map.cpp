@@ -357,12 +357,7 @@ bool FloorMap::known(const Eigen::Vector2d& p) const noexcept {
   return seen_.at<std::uint8_t>(r, c) || traversed_.at<std::uint8_t>(r, c);
 }
 
-double FloorMap::clearance(const Eigen::Vector2d& p) noexcept {
-  update_distance();
-  int r, c;
-  if (!cell_of(p, r, c)) return kFar;
-  // A first answer from the nearest feet of the cells around (the propagated field can miss the
-  // nearest foot by a centimetre or so), then every foot within that distance, exactly.
+double FloorMap::nearest_feet2(const Eigen::Vector2d& p, int r, int c) const noexcept {
   double best2 = static_cast<double>(kFar) * kFar;
   for (int dr = -1; dr <= 1; ++dr)
     for (int dc = -1; dc <= 1; ++dc) {
@@ -372,6 +367,16 @@ double FloorMap::clearance(const Eigen::Vector2d& p) noexcept {
       if (s < 0) continue;
       best2 = std::min(best2, (foot_[static_cast<std::size_t>(s)].cast<double>() - p).squaredNorm());
     }
+  return best2;
+}
+
+double FloorMap::clearance(const Eigen::Vector2d& p) noexcept {
+  update_distance();
+  int r, c;
+  if (!cell_of(p, r, c)) return kFar;
+  // A first answer from the nearest feet of the cells around (the propagated field can miss the
+  // nearest foot by a centimetre or so), then every foot within that distance, exactly.
+  double best2 = nearest_feet2(p, r, c);
   if (best2 >= kDistanceLimit * kDistanceLimit) return kFar;
   const int span = static_cast<int>(std::ceil(std::sqrt(best2) / params_.resolution)) + 1;
   const int r0 = std::max(0, r - span), r1 = std::min(rows_ - 1, r + span);
@@ -403,15 +408,7 @@ bool FloorMap::nearer_than(const Eigen::Vector2d& p, int r, int c, double limit)
   // least of the same squared distances; a foot lies in its cell, so one nearer than `limit` lies
   // within ceil(limit / resolution) + 1 cells of p's (a cell to spare), inside clearance()'s square.
   if (!(limit > 0.0)) return false;
-  double best2 = static_cast<double>(kFar) * kFar;
-  for (int dr = -1; dr <= 1; ++dr)
-    for (int dc = -1; dc <= 1; ++dc) {
-      const int rr = r + dr, cc = c + dc;
-      if (rr < 0 || cc < 0 || rr >= rows_ || cc >= cols_) continue;
-      const int s = nearest_[static_cast<std::size_t>(rr) * cols_ + cc];
-      if (s < 0) continue;
-      best2 = std::min(best2, (foot_[static_cast<std::size_t>(s)].cast<double>() - p).squaredNorm());
-    }
+  double best2 = nearest_feet2(p, r, c);
   if (best2 >= kDistanceLimit * kDistanceLimit) return static_cast<double>(kFar) < limit;
   float b2 = static_cast<float>(best2);
   if (std::sqrt(static_cast<double>(b2)) < limit) return true;

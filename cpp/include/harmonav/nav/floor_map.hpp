@@ -118,6 +118,9 @@ class FloorMap {
   void build_rays();
   void update_distance() noexcept;
   bool nearer_than(const Eigen::Vector2d& p, int r, int c, double limit) noexcept;
+  // The least squared distance from p to the nearest feet the distance field gives the 3 x 3
+  // cells around p's cell (r, c): clearance's first answer (kFar squared when none).
+  double nearest_feet2(const Eigen::Vector2d& p, int r, int c) const noexcept;
   void mark_dirty(int r, int c) noexcept;
   bool grow_to(double x0, double y0, double x1, double y1) noexcept;
   std::shared_ptr<const vision::CameraModel> camera_;
