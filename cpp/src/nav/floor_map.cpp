@@ -379,21 +379,28 @@ double FloorMap::clearance(const Eigen::Vector2d& p) noexcept {
   double best2 = nearest_feet2(p, r, c);
   if (best2 >= kDistanceLimit * kDistanceLimit) return kFar;
   const int span = static_cast<int>(std::ceil(std::sqrt(best2) / params_.resolution)) + 1;
+  return std::sqrt(static_cast<double>(least_foot2(p, r, c, span, static_cast<float>(best2), 0.0)));
+}
+
+float FloorMap::least_foot2(const Eigen::Vector2d& p, int r, int c, int span, float b2, double stop) const noexcept {
   const int r0 = std::max(0, r - span), r1 = std::min(rows_ - 1, r + span);
   const int c0 = std::max(0, c - span), c1 = std::min(cols_ - 1, c + span);
   const float* L = log_odds_.ptr<float>();
   const float px = static_cast<float>(p.x()), py = static_cast<float>(p.y());
-  float b2 = static_cast<float>(best2);
   for (int rr = r0; rr <= r1; ++rr) {
     const std::size_t row = static_cast<std::size_t>(rr) * cols_;
     for (int cc = c0; cc <= c1; ++cc) {
       if (!(L[row + cc] > 0.0f) && !blocked_[row + cc]) continue;
       const Eigen::Vector2f& f = foot_[row + cc];
       const float dx = f.x() - px, dy = f.y() - py;
-      b2 = std::min(b2, dx * dx + dy * dy);
+      const float d2 = dx * dx + dy * dy;
+      if (d2 < b2) {
+        b2 = d2;
+        if (std::sqrt(static_cast<double>(b2)) < stop) return b2;
+      }
     }
   }
-  return std::sqrt(static_cast<double>(b2));
+  return b2;
 }
 
 bool FloorMap::nearer_than(const Eigen::Vector2d& p, double limit) noexcept {
@@ -415,24 +422,7 @@ bool FloorMap::nearer_than(const Eigen::Vector2d& p, int r, int c, double limit)
   int span = static_cast<int>(std::ceil(std::sqrt(best2) / params_.resolution)) + 1;
   const double near = std::ceil(limit / params_.resolution) + 1.0;
   if (near < static_cast<double>(span)) span = static_cast<int>(near);
-  const int r0 = std::max(0, r - span), r1 = std::min(rows_ - 1, r + span);
-  const int c0 = std::max(0, c - span), c1 = std::min(cols_ - 1, c + span);
-  const float* L = log_odds_.ptr<float>();
-  const float px = static_cast<float>(p.x()), py = static_cast<float>(p.y());
-  for (int rr = r0; rr <= r1; ++rr) {
-    const std::size_t row = static_cast<std::size_t>(rr) * cols_;
-    for (int cc = c0; cc <= c1; ++cc) {
-      if (!(L[row + cc] > 0.0f) && !blocked_[row + cc]) continue;
-      const Eigen::Vector2f& f = foot_[row + cc];
-      const float dx = f.x() - px, dy = f.y() - py;
-      const float d2 = dx * dx + dy * dy;
-      if (d2 < b2) {
-        b2 = d2;
-        if (std::sqrt(static_cast<double>(b2)) < limit) return true;
-      }
-    }
-  }
-  return false;
+  return std::sqrt(static_cast<double>(least_foot2(p, r, c, span, b2, limit))) < limit;
 }
 
 const cv::Mat& FloorMap::distance() noexcept {

@@ -121,6 +121,9 @@ class FloorMap {
   // The least squared distance from p to the nearest feet the distance field gives the 3 x 3
   // cells around p's cell (r, c): clearance's first answer (kFar squared when none).
   double nearest_feet2(const Eigen::Vector2d& p, int r, int c) const noexcept;
+  // The least of b2 and the squared distances from p to the feet of the cells within `span` of
+  // (r, c); returns as soon as the least one's root falls below `stop` (0: it never does).
+  float least_foot2(const Eigen::Vector2d& p, int r, int c, int span, float b2, double stop) const noexcept;
   void mark_dirty(int r, int c) noexcept;
   bool grow_to(double x0, double y0, double x1, double y1) noexcept;
   std::shared_ptr<const vision::CameraModel> camera_;
