@@ -38,20 +38,8 @@ FloorAppearance::FloorAppearance(FloorAppearanceParams params) : params_(params)
 
 void FloorAppearance::reset() noexcept {
   const std::size_t n = static_cast<std::size_t>(params_.brightness_bins) * params_.chroma_bins * params_.chroma_bins;
-  hist_.assign(n, 0.0);
-  smooth_.assign(n, 0.0);
-  floor_bin_.assign(n, 0);
-  total_ = 0.0;
-  sharp_hist_.assign(n, 0.0);
-  sharp_smooth_.assign(n, 0.0);
-  sharp_floor_bin_.assign(n, 0);
-  sharp_total_ = 0.0;
-  fresh_.assign(n, 0.0);
-  fresh_sharp_.assign(n, 0.0);
-  touched_.clear();
-  touched_sharp_.clear();
-  box_ = BinBox{};
-  sharp_box_ = BinBox{};
+  blurred_.clear(n);
+  sharp_.clear(n);
   if (brightness_bin_.empty()) {
     brightness_bin_.resize(766);
     reciprocal_.resize(766);
@@ -111,7 +99,17 @@ void FloorAppearance::find_edges(const cv::Mat& img, cv::Mat& edges, cv::Mat& gr
 double FloorAppearance::share(int ib, int ir, int ig) const noexcept {
   const int nb = params_.brightness_bins, nc = params_.chroma_bins;
   if (ib < 0 || ir < 0 || ig < 0 || ib >= nb || ir >= nc || ig >= nc) return 0.0;
-  return smooth_[static_cast<std::size_t>((ib * nc + ir) * nc + ig)];
+  return blurred_.shares[static_cast<std::size_t>((ib * nc + ir) * nc + ig)];
+}
+
+void FloorAppearance::Histogram::clear(std::size_t n) {
+  counts.assign(n, 0.0);
+  shares.assign(n, 0.0);
+  floor.assign(n, 0);
+  total = 0.0;
+  box = BinBox{};
+  fresh.assign(n, 0.0);
+  touched.clear();
 }
 
 void FloorAppearance::widen(BinBox& box, int k) const noexcept {
@@ -123,13 +121,16 @@ void FloorAppearance::widen(BinBox& box, int k) const noexcept {
   }
 }
 
-void FloorAppearance::smooth(const std::vector<double>& hist, double total, const BinBox& box, std::vector<double>& out,
-                             std::vector<std::uint8_t>& floor) {
+void FloorAppearance::smooth(Histogram& h) {
   // The sum over each bin's 3 x 3 x 3 neighbourhood (bins beyond the edges count 0), as three
   // passes of three along g, r and brightness; then as shares, and floor or not per bin. Only
   // the bins within one of the box can have a sum above 0; each pass covers what the next reads.
   const int nb = params_.brightness_bins, nc = params_.chroma_bins;
-  const double scale = total > 0.0 ? 1.0 / total : 0.0;
+  const std::vector<double>& hist = h.counts;
+  const BinBox& box = h.box;
+  std::vector<double>& out = h.shares;
+  std::vector<std::uint8_t>& floor = h.floor;
+  const double scale = h.total > 0.0 ? 1.0 / h.total : 0.0;
   std::vector<double>& a = pass2_;
   std::vector<double>& t = pass_;
   a.resize(hist.size());
@@ -194,6 +195,33 @@ int FloorAppearance::learn_and_classify(const cv::Mat& image, bool only_floor, c
   return n;
 }
 
+void FloorAppearance::update(Histogram& h, double count) {
+  for (int k : h.touched) widen(h.box, k);
+  if (h.total <= 0.0) {
+    h.counts = h.fresh;
+    h.total = count;
+  } else {
+    // The new look's pixels weigh update_rate of the whole, what was learned before the rest. A
+    // colour learned with at least min_share of its own keeps that much: looks from one place on
+    // one tile would otherwise forget the other tiles (0.7^n), which then read as obstacle.
+    // (Outside the box both counts are 0, and so is the update.)
+    const double a = params_.update_rate, keep = params_.min_share;
+    const int nc = params_.chroma_bins;
+    for (int ib = h.box.lo[0]; ib <= h.box.hi[0]; ++ib)
+      for (int ir = h.box.lo[1]; ir <= h.box.hi[1]; ++ir)
+        for (int ig = h.box.lo[2]; ig <= h.box.hi[2]; ++ig) {
+          const std::size_t k = static_cast<std::size_t>((ib * nc + ir) * nc + ig);
+          const double was = h.counts[k] / h.total;
+          h.counts[k] = (1.0 - a) * was + a * h.fresh[k] / count;
+          if (was >= keep) h.counts[k] = std::max(h.counts[k], keep);
+        }
+    h.total = 1.0;
+  }
+  smooth(h);
+  for (int k : h.touched) h.fresh[static_cast<std::size_t>(k)] = 0.0;
+  h.touched.clear();
+}
+
 int FloorAppearance::learn_prepared(const cv::Mat& img, const cv::Mat& raw, const cv::Mat& edges, const cv::Mat& mask,
                                     bool only_floor) {
   cv::Rect area(0, 0, img.cols, img.rows);
@@ -201,10 +229,8 @@ int FloorAppearance::learn_prepared(const cv::Mat& img, const cv::Mat& raw, cons
     area = region(img.size());
   else if (mask.size() != img.size() || mask.type() != CV_8UC1)
     throw ConfigError("mask", "must be 8-bit, one channel, the image's size");
-  std::vector<double>& fresh = fresh_;  // all 0 between calls (the bins counted in are reset below)
   // The same pixels unblurred, for the far floor (nothing with sharp_rows 0).
   const bool sharp = params_.sharp_rows > 0.0;
-  std::vector<double>& fresh_sharp = fresh_sharp_;
   double count = 0.0;
   const bool check = only_floor && learned();
   for (int y = area.y; y < area.y + area.height; ++y) {
@@ -215,53 +241,15 @@ int FloorAppearance::learn_prepared(const cv::Mat& img, const cv::Mat& raw, cons
     for (int x = area.x; x < area.x + area.width; ++x) {
       if ((m && !m[x]) || e[x]) continue;
       const int k = bin_of(p[x]);
-      if (check && !floor_bin_[static_cast<std::size_t>(k)]) continue;
-      if (fresh[static_cast<std::size_t>(k)] == 0.0) touched_.push_back(k);
-      fresh[static_cast<std::size_t>(k)] += 1.0;
-      if (sharp) {
-        const int ks = bin_of(q[x]);
-        if (fresh_sharp[static_cast<std::size_t>(ks)] == 0.0) touched_sharp_.push_back(ks);
-        fresh_sharp[static_cast<std::size_t>(ks)] += 1.0;
-      }
+      if (check && !blurred_.floor[static_cast<std::size_t>(k)]) continue;
+      blurred_.add(k);
+      if (sharp) sharp_.add(bin_of(q[x]));
       count += 1.0;
     }
   }
   if (count <= 0.0) return 0;
-  for (int k : touched_) widen(box_, k);
-  for (int k : touched_sharp_) widen(sharp_box_, k);
-  // The new look's pixels weigh update_rate of the whole, what was learned before the rest.
-  const double a = params_.update_rate;
-  const int nc = params_.chroma_bins;
-  auto update = [&](std::vector<double>& hist, double& total, const std::vector<double>& f, const BinBox& box) {
-    if (total <= 0.0) {
-      hist = f;
-      total = count;
-    } else {
-      // A colour learned with at least min_share of its own keeps that much: looks from one place
-      // on one tile would otherwise forget the other tiles (0.7^n), which then read as obstacle.
-      // (Outside the box both counts are 0, and so is the update.)
-      const double keep = params_.min_share;
-      for (int ib = box.lo[0]; ib <= box.hi[0]; ++ib)
-        for (int ir = box.lo[1]; ir <= box.hi[1]; ++ir)
-          for (int ig = box.lo[2]; ig <= box.hi[2]; ++ig) {
-            const std::size_t k = static_cast<std::size_t>((ib * nc + ir) * nc + ig);
-            const double was = hist[k] / total;
-            hist[k] = (1.0 - a) * was + a * f[k] / count;
-            if (was >= keep) hist[k] = std::max(hist[k], keep);
-          }
-      total = 1.0;
-    }
-  };
-  update(hist_, total_, fresh, box_);
-  smooth(hist_, total_, box_, smooth_, floor_bin_);
-  if (sharp) {
-    update(sharp_hist_, sharp_total_, fresh_sharp, sharp_box_);
-    smooth(sharp_hist_, sharp_total_, sharp_box_, sharp_smooth_, sharp_floor_bin_);
-  }
-  for (int k : touched_) fresh[static_cast<std::size_t>(k)] = 0.0;
-  for (int k : touched_sharp_) fresh_sharp[static_cast<std::size_t>(k)] = 0.0;
-  touched_.clear();
-  touched_sharp_.clear();
+  update(blurred_, count);
+  if (sharp) update(sharp_, count);
   return static_cast<int>(count);
 }
 
@@ -309,15 +297,15 @@ void FloorAppearance::classify_prepared(const cv::Mat& img, const cv::Mat& raw, 
   for (int y = 0; y < img.rows; ++y) {
     const auto* p = img.ptr<cv::Vec3b>(y);
     std::uint8_t* out = binary.ptr<std::uint8_t>(y);
-    for (int x = 0; x < img.cols; ++x) out[x] = floor_bin_[static_cast<std::size_t>(bin_of(p[x]))];
+    for (int x = 0; x < img.cols; ++x) out[x] = blurred_.floor[static_cast<std::size_t>(bin_of(p[x]))];
   }
   // The far floor (the top sharp_rows share of the rows): also floor by the unblurred colour, where
   // tiles a few pixels wide are mixed by the blur into colours that are no tile's.
-  const int sharp_end_row = sharp_total_ > 0.0 ? std::min(img.rows, sharp_end(img.rows)) : 0;
+  const int sharp_end_row = sharp_.total > 0.0 ? std::min(img.rows, sharp_end(img.rows)) : 0;
   for (int y = 0; y < sharp_end_row; ++y) {
     const auto* q = raw.ptr<cv::Vec3b>(y);
     std::uint8_t* out = binary.ptr<std::uint8_t>(y);
-    for (int x = 0; x < img.cols; ++x) out[x] |= sharp_floor_bin_[static_cast<std::size_t>(bin_of(q[x]))];
+    for (int x = 0; x < img.cols; ++x) out[x] |= sharp_.floor[static_cast<std::size_t>(bin_of(q[x]))];
   }
   if (params_.edge_threshold > 0.0 && params_.edge_gap > 0) {
     // Edge pixels of no learned colour: floor where floor lies on both sides of them across the

@@ -69,7 +69,7 @@ class FloorAppearance {
   //! (after the first learning: an obstacle that comes into the region is not learned as floor).
   //! Returns the pixels learned. Throws ConfigError for a bad image.
   int learn(const cv::Mat& image, const cv::Mat& mask = cv::Mat(), bool only_floor = false);
-  bool learned() const noexcept { return total_ > 0.0; }
+  bool learned() const noexcept { return blurred_.total > 0.0; }
   //! The binary image: floor 255, everything else 0 (all 0 before anything is learned). Throws
   //! ConfigError for a bad image.
   void classify(const cv::Mat& image, cv::Mat& binary) const;
@@ -110,25 +110,34 @@ class FloorAppearance {
     int lo[3]{1 << 30, 1 << 30, 1 << 30}, hi[3]{-1, -1, -1};
     bool empty() const noexcept { return hi[0] < lo[0]; }
   };
+  // A histogram over the bins, with what a look adds to it.
+  struct Histogram {
+    std::vector<double> counts, shares;  // learned counts; their neighbourhood sums, as shares
+    std::vector<std::uint8_t> floor;     // per bin: 255 when its share reaches min_share
+    double total{0.0};
+    BinBox box;                 // of counts
+    std::vector<double> fresh;  // a look's counts, kept between calls (all 0 there): a model learns
+                                // every look, and a buffer of this size would be faulted in afresh
+    std::vector<int> touched;   // the bins of fresh this look counted in
+    void clear(std::size_t n);
+    void add(int k) {
+      if (fresh[static_cast<std::size_t>(k)] == 0.0) touched.push_back(k);
+      fresh[static_cast<std::size_t>(k)] += 1.0;
+    }
+  };
   void widen(BinBox& box, int k) const noexcept;
-  // hist's neighbourhood sums as shares of `total` into `out`; floor or not per bin into `floor`;
-  // computed within `box` widened by one bin (outside it every sum is 0).
-  void smooth(const std::vector<double>& hist, double total, const BinBox& box, std::vector<double>& out,
-              std::vector<std::uint8_t>& floor);
+  // A look's `count` pixels in h.fresh weighed into h.counts, the shares and floor flags updated,
+  // h.fresh cleared.
+  void update(Histogram& h, double count);
+  // h.counts' neighbourhood sums as shares of h.total into h.shares, floor or not per bin into
+  // h.floor; computed within h.box widened by one bin (outside it every sum is 0).
+  void smooth(Histogram& h);
   FloorAppearanceParams params_;
-  std::vector<double> hist_, smooth_;              // learned counts; their neighbourhood sums, as shares
-  std::vector<std::uint8_t> floor_bin_;            // per bin: 255 when its share reaches min_share
-  std::vector<double> sharp_hist_, sharp_smooth_;  // the same, of the unblurred reference pixels
-  std::vector<std::uint8_t> sharp_floor_bin_;
-  double sharp_total_{0.0};
+  Histogram blurred_;                         // of the reference pixels blurred
+  Histogram sharp_;                           // of the same pixels unblurred
   std::vector<std::uint8_t> brightness_bin_;  // per R + G + B: the brightness bin
   std::vector<std::uint32_t> reciprocal_;     // per R + G + B: floor(2^32 / sum) + 1 (0 for 0)
-  double total_{0.0};
-  // Working buffers of learn (a look's counts) and smooth (a pass), kept between calls: a model
-  // learns every look, and buffers of this size would be mapped and faulted in afresh each time.
-  std::vector<double> fresh_, fresh_sharp_, pass_, pass2_;
-  std::vector<int> touched_, touched_sharp_;  // the bins of fresh_ / fresh_sharp_ this look counted in
-  BinBox box_, sharp_box_;                    // of hist_ and sharp_hist_
+  std::vector<double> pass_, pass2_;          // smooth's passes, kept between calls
 };
 
 }  // namespace harmonav::vision
