@@ -347,6 +347,12 @@ void bind_nav(py::module_& m) {
       .field("horizon", &MoverParams::horizon, "the path and the robot's place checked this far ahead [s]")
       .field("max_give_way", &MoverParams::max_give_way,
              "giving way this long without getting 0.25 m nearer the goal ends the run as a safe stop [s]")
+      .field("paths", &MoverParams::paths,
+             "a track's path fitted to its sightings: a circle, else a line turned back at the walls; off: "
+             "constant speed and turn rate")
+      .field("fitted_forget", &MoverParams::fitted_forget, "a track on a fitted path is kept this long unseen [s]")
+      .field("fitted_growth", &MoverParams::fitted_growth,
+             "a track on a fitted path: its predicted place widens by this per second [m/s]")
       .done();
   ParamsBinder<TrackParams>(m, "TrackParams", "The track stage: reference signals, controllers, Algorithm 3")
       .field("fraction", &TrackParams::fraction, "of each planned path tracked before looking again")

@@ -243,3 +243,77 @@ TEST(MoverWatch, AMoverPacingInTheOnlyWayIsGivenWayToForABoundedTimeThenASafeSto
   EXPECT_LT(r.time, 120.0) << r.message;
   EXPECT_GT(r.give_way_time, 0.0) << r.message;
 }
+
+TEST(MoverWatch, AFittedPathFollowsTheCircleTheSightingsLieOnLongAfterTheLastOne) {
+  MoverParams p = on();
+  p.paths = true;
+  MoverWatch watch(p);
+  const Eigen::Vector2d eye(0.0, 0.0), centre(0.0, 2.5);
+  const double R = 0.8, w = 0.3 / 0.8;  // 0.3 m/s on a circle of 0.8 m, counter-clockwise
+  auto place = [&](double t) -> Eigen::Vector2d {
+    return centre + R * Eigen::Vector2d(std::cos(w * t), std::sin(w * t));
+  };
+  for (int k = 0; k < 8; ++k) {
+    const double t = 0.5 * k;
+    const auto feet = near_side(place(t), 0.15, eye);
+    watch.update(t, feet, feet, kNothingInView);
+  }
+  ASSERT_EQ(watch.tracks().size(), 1u);
+  const MoverTrack& tr = watch.tracks()[0];
+  ASSERT_TRUE(tr.on_circle);
+  EXPECT_NEAR(tr.angular_speed, w, 0.05);
+  // the feet's centre lies a little toward the camera from the disc's: the circle a little off
+  EXPECT_LT((tr.around - centre).norm(), 0.15);
+  EXPECT_NEAR(tr.circle_radius, R, 0.15);
+  // 10 s after the last sighting (3.75 rad further round) its place is still known: on the far
+  // side of the circle, not where a straight line from its last velocity would put it.
+  const double later = 3.5 + 10.0;
+  watch.update(later, {}, {}, kNothingInView);
+  ASSERT_EQ(watch.tracks().size(), 1u);  // kept: fitted_forget, not forget
+  EXPECT_LT((watch.tracks()[0].predict(later) - place(later)).norm(), 0.3);
+  // The same sightings without fitted paths: dropped after `forget`.
+  MoverWatch plain(on());
+  for (int k = 0; k < 8; ++k) {
+    const auto feet = near_side(place(0.5 * k), 0.15, eye);
+    plain.update(0.5 * k, feet, feet, kNothingInView);
+  }
+  plain.update(later, {}, {}, kNothingInView);
+  EXPECT_TRUE(plain.tracks().empty());
+}
+
+TEST(MoverWatch, AFittedCourseTurnsBackAtAWallNotAtItsOwnTrail) {
+  MoverParams p = on();
+  p.paths = true;
+  MoverWatch watch(p);
+  const Eigen::Vector2d eye(0.0, -2.0);
+  const double speed = 0.25, wall = 1.5;  // a disc of 0.15 m crossing toward a wall at x = 1.5
+  auto place = [&](double t) -> Eigen::Vector2d { return Eigen::Vector2d(-1.0 + speed * t, 0.0); };
+  // the map's still obstacles: the wall, and every place the mover's feet were seen (its trail)
+  std::vector<Eigen::Vector2d> seen_feet;
+  auto still_near = [&](const Eigen::Vector2d& q, double r) {
+    if (q.x() + r >= wall) return true;
+    for (const auto& f : seen_feet)
+      if ((f - q).norm() <= r && !watch.on_trail(f)) return true;
+    return false;
+  };
+  for (int k = 0; k < 6; ++k) {
+    const double t = 0.5 * k;
+    const auto feet = near_side(place(t), 0.15, eye);
+    seen_feet.insert(seen_feet.end(), feet.begin(), feet.end());
+    watch.update(t, feet, feet, kNothingInView, still_near);
+  }
+  ASSERT_EQ(watch.tracks().size(), 1u);
+  const MoverTrack& tr = watch.tracks()[0];
+  EXPECT_FALSE(tr.on_circle);
+  ASSERT_FALSE(tr.course.empty());
+  EXPECT_NEAR(tr.velocity.x(), speed, 0.03);
+  EXPECT_TRUE(watch.on_trail(tr.centre));
+  EXPECT_FALSE(watch.on_trail({wall, 0.0}));
+  // Last seen at x = 0.25 at t = 2.5; on straight on, it would be in the wall by t = 7.5. It turns
+  // back before the wall and is on its way back at t = 12.
+  double furthest = -1e9;
+  for (double t = 2.5; t <= 12.0; t += 0.1) furthest = std::max(furthest, tr.predict(t).x());
+  EXPECT_LT(furthest, wall - 0.15);
+  EXPECT_GT(furthest, wall - 0.6);
+  EXPECT_LT(tr.predict(12.0).x(), tr.predict(11.0).x());
+}

@@ -1,6 +1,7 @@
 // harmonav::nav: moving obstacles, estimated between looks.
 #include "harmonav/nav/movers.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -15,6 +16,24 @@ constexpr double kFarAway = 1e6;
 constexpr double kMaxTurnRate = 1.5;  // [rad/s]: a circle of 0.2 m at 0.3 m/s
 constexpr double kMaxExtent = 0.5;    // moved feet spread wider than this are a shifted wall, not a mover [m]
 constexpr double kGate = 0.25;        // a track is found again within this of its prediction (plus its widening) [m]
+constexpr double kTrailCell = 0.1;    // [m]
+constexpr std::size_t kTrailCells = 200000;  // the trail is cleared past this many cells
+constexpr std::size_t kHistory = 10;         // sightings kept per track
+constexpr double kHistorySpan = 20.0;        // [s]
+constexpr double kVelocityWindow = 2.5;      // a track's velocity: its sightings' over this long [s]
+constexpr double kWallGap = 0.1;             // a course turns back this far from a wall, beyond its feet's spread [m]
+
+long long trail_key(const Eigen::Vector2d& p) noexcept {
+  const long long x = static_cast<long long>(std::floor(p.x() / kTrailCell));
+  const long long y = static_cast<long long>(std::floor(p.y() / kTrailCell));
+  return (x << 32) ^ (y & 0xffffffffLL);
+}
+
+// The velocity of a track's prediction at time t (a centred difference, from `seen` on).
+Eigen::Vector2d predicted_velocity(const MoverTrack& tr, double t) noexcept {
+  const double h = 0.05, a = std::max(tr.seen, t - h), b = a + 2 * h;
+  return (tr.predict(b) - tr.predict(a)) / (b - a);
+}
 
 double wrap(double a) noexcept {
   while (a > kPi) a -= 2 * kPi;
@@ -48,11 +67,24 @@ void MoverParams::validate() const {
   require_non_negative(margin, "margin");
   require_positive(horizon, "horizon");
   require_positive(max_give_way, "max_give_way");
+  require_positive(fitted_forget, "fitted_forget");
+  require_non_negative(fitted_growth, "fitted_growth");
 }
 
 Eigen::Vector2d MoverTrack::predict(double t) const noexcept {
   const double d = std::max(0.0, t - seen);
   if (!velocity_known) return centre;
+  if (on_circle) {
+    const double a = phase + angular_speed * d;
+    return around + circle_radius * Eigen::Vector2d(std::cos(a), std::sin(a));
+  }
+  if (!course.empty()) {
+    const double s = d / kCourseStep;
+    const auto i = static_cast<std::size_t>(s);
+    if (i + 1 >= course.size()) return course.back();
+    const double f = s - static_cast<double>(i);
+    return (1.0 - f) * course[i] + f * course[i + 1];
+  }
   const double a = turn_rate * d;
   if (std::abs(a) < 1e-6) return centre + velocity * d;
   // constant speed and turn rate: the velocity turns by `a` over the time
@@ -101,9 +133,118 @@ bool MoverWatch::any_may_move() const noexcept {
   return false;
 }
 
+bool MoverWatch::on_trail(const Eigen::Vector2d& p) const {
+  if (trail_.empty() || !p.allFinite()) return false;
+  return trail_.count(trail_key(p)) > 0;
+}
+
+void MoverWatch::add_trail(const Eigen::Vector2d& p) {
+  if (!p.allFinite()) return;
+  if (trail_.size() >= kTrailCells) trail_.clear();
+  // every cell within kTrailCell of p
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy) trail_.insert(trail_key(p + kTrailCell * Eigen::Vector2d(dx, dy)));
+}
+
+// A circle through the track's sightings (algebraic least squares, then the angle about its centre
+// against time), accepted when they lie on it, cover part of it and turn one way at a mover's speed;
+// else a straight course from its velocity, turned back where it meets a still obstacle.
+void MoverWatch::fit_path(MoverTrack& tr, const std::function<bool(const Eigen::Vector2d&, double)>& still_near) const {
+  tr.on_circle = false;
+  tr.course.clear();
+  if (!params_.paths || !tr.velocity_known) return;
+  const std::size_t n = tr.history.size();
+  if (n >= 4) {
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    const Eigen::Vector2d mean = [&] {
+      Eigen::Vector2d m(0, 0);
+      for (const auto& s : tr.history) m += s.centre;
+      return Eigen::Vector2d(m / static_cast<double>(n));
+    }();
+    for (const auto& s : tr.history) {
+      const Eigen::Vector2d q = s.centre - mean;
+      const Eigen::Vector3d row(q.x(), q.y(), 1.0);
+      A += row * row.transpose();
+      b -= row * q.squaredNorm();
+    }
+    const Eigen::Vector3d x = A.ldlt().solve(b);
+    const Eigen::Vector2d c = mean + Eigen::Vector2d(-0.5 * x(0), -0.5 * x(1));
+    const double r2 = 0.25 * (x(0) * x(0) + x(1) * x(1)) - x(2);
+    const double R = r2 > 0.0 ? std::sqrt(r2) : 0.0;
+    if (x.allFinite() && R >= 0.2 && R <= 3.0) {
+      double rms = 0.0, unwrapped = 0.0, prev = 0.0;
+      std::vector<double> angle(n);
+      int forward = 0, backward = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const Eigen::Vector2d q = tr.history[i].centre - c;
+        rms += std::pow(q.norm() - R, 2);
+        const double a = std::atan2(q.y(), q.x());
+        if (i > 0) {
+          const double step = wrap(a - prev);
+          unwrapped += step;
+          (step > 0 ? forward : backward) += 1;
+        }
+        prev = a;
+        angle[i] = unwrapped;
+      }
+      rms = std::sqrt(rms / static_cast<double>(n));
+      // the angle's least-squares slope against time
+      double mt = 0.0, ma = 0.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        mt += tr.history[i].t;
+        ma += angle[i];
+      }
+      mt /= static_cast<double>(n);
+      ma /= static_cast<double>(n);
+      double stt = 0.0, sta = 0.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        stt += std::pow(tr.history[i].t - mt, 2);
+        sta += (tr.history[i].t - mt) * (angle[i] - ma);
+      }
+      const double w = stt > 1e-9 ? sta / stt : 0.0;
+      const bool one_way = forward == 0 || backward == 0;
+      const double speed = std::abs(w) * R;
+      if (rms <= 0.05 && std::abs(angle.back()) >= 1.0 && one_way && speed <= 1.2 * params_.max_speed &&
+          speed >= params_.min_speed) {
+        tr.on_circle = true;
+        tr.around = c;
+        tr.circle_radius = R;
+        tr.angular_speed = w;
+        // the angle at `seen` from the fitted line: ma + w (seen - mt), on the first sighting's branch
+        tr.phase = std::atan2(tr.history.front().centre.y() - c.y(), tr.history.front().centre.x() - c.x()) + ma +
+                   w * (tr.seen - mt);
+        const double a = tr.phase;
+        tr.velocity = w * R * Eigen::Vector2d(-std::sin(a), std::cos(a));
+        tr.turn_rate = w;
+        return;
+      }
+    }
+  }
+  if (tr.velocity.norm() < params_.min_speed) return;
+  double body = 0.0;
+  for (const auto& q : tr.points) body = std::max(body, q.norm());
+  body += kWallGap;
+  const int steps = static_cast<int>(std::ceil((params_.fitted_forget + params_.horizon) / MoverTrack::kCourseStep));
+  Eigen::Vector2d p = tr.centre, v = tr.velocity;
+  tr.course.reserve(static_cast<std::size_t>(steps) + 1);
+  tr.course.push_back(p);
+  for (int i = 0; i < steps; ++i) {
+    Eigen::Vector2d q = p + v * MoverTrack::kCourseStep;
+    if (still_near && still_near(q, body)) {  // turned back by a wall
+      v = -v;
+      q = p + v * MoverTrack::kCourseStep;
+      if (still_near(q, body)) q = p;  // walled in: it stays
+    }
+    tr.course.push_back(q);
+    p = q;
+  }
+}
+
 void MoverWatch::update(double t, const std::vector<Eigen::Vector2d>& feet,
                         const std::vector<Eigen::Vector2d>& moved_feet,
-                        const std::function<bool(const Eigen::Vector2d&)>& in_view) {
+                        const std::function<bool(const Eigen::Vector2d&)>& in_view,
+                        const std::function<bool(const Eigen::Vector2d&, double)>& still_near) {
   if (!params_.enabled) return;
   // Which feet moved in; then the view's feet in groups (single link within `cluster`).
   const std::size_t n = feet.size();
@@ -167,7 +308,8 @@ void MoverWatch::update(double t, const std::vector<Eigen::Vector2d>& feet,
   for (std::size_t k = 0; k < tracks_.size(); ++k) {
     const MoverTrack& tr = tracks_[k];
     const double dt = std::max(0.0, t - tr.seen);
-    const double gate = kGate + (tr.velocity_known ? params_.growth : params_.max_speed) * dt;
+    const double grow = !tr.velocity_known ? params_.max_speed : tr.fitted() ? params_.fitted_growth : params_.growth;
+    const double gate = kGate + grow * dt;
     const Eigen::Vector2d p = tr.predict(t);
     for (std::size_t j = 0; j < found.size(); ++j) {
       const double d = (found[j].centre - p).norm();
@@ -184,7 +326,17 @@ void MoverWatch::update(double t, const std::vector<Eigen::Vector2d>& feet,
     if (dt > 0.05) {
       Eigen::Vector2d v = (d.centre - tr.centre) / dt;
       if (v.norm() > params_.max_speed) v *= params_.max_speed / v.norm();
-      if (tr.velocity_known) {
+      if (tr.velocity_known && params_.paths) {
+        // the prediction's own velocity now (on its circle, turned back at a wall), corrected toward
+        // where it was found
+        Eigen::Vector2d u = predicted_velocity(tr, t) + 0.5 * (d.centre - tr.predict(t)) / dt;
+        if (u.norm() > params_.max_speed) u *= params_.max_speed / u.norm();
+        if (v.norm() > 0.08 && tr.velocity.norm() > 0.08) {
+          const double w = wrap(std::atan2(v.y(), v.x()) - std::atan2(tr.velocity.y(), tr.velocity.x())) / dt;
+          tr.turn_rate = std::clamp(0.5 * tr.turn_rate + 0.5 * w, -kMaxTurnRate, kMaxTurnRate);
+        }
+        tr.velocity = u;
+      } else if (tr.velocity_known) {
         const Eigen::Vector2d before = rotate(tr.velocity, tr.turn_rate * dt);
         if (v.norm() > 0.08 && tr.velocity.norm() > 0.08) {
           const double w = wrap(std::atan2(v.y(), v.x()) - std::atan2(tr.velocity.y(), tr.velocity.x())) / dt;
@@ -201,14 +353,48 @@ void MoverWatch::update(double t, const std::vector<Eigen::Vector2d>& feet,
     for (const auto& p : d.points) tr.points.push_back(p - d.centre);
     tr.seen = t;
     ++tr.sightings;
+    tr.history.push_back({t, d.centre});
+    while (tr.history.size() > kHistory || (tr.history.size() > 1 && t - tr.history.front().t > kHistorySpan))
+      tr.history.erase(tr.history.begin());
+    if (params_.paths && tr.velocity_known) {  // the least-squares velocity of the recent sightings
+      double mt = 0.0;
+      Eigen::Vector2d mp(0, 0);
+      int m = 0;
+      for (const auto& h : tr.history)
+        if (t - h.t <= kVelocityWindow) {
+          mt += h.t;
+          mp += h.centre;
+          ++m;
+        }
+      if (m >= 3) {
+        mt /= m;
+        mp /= m;
+        double stt = 0.0;
+        Eigen::Vector2d stp(0, 0);
+        for (const auto& h : tr.history)
+          if (t - h.t <= kVelocityWindow) {
+            stt += (h.t - mt) * (h.t - mt);
+            stp += (h.t - mt) * (h.centre - mp);
+          }
+        if (stt > 0.05) {
+          Eigen::Vector2d v = stp / stt;
+          if (v.norm() > params_.max_speed) v *= params_.max_speed / v.norm();
+          tr.velocity = v;
+        }
+      }
+    }
     if (tr.moving(params_.min_speed)) last_motion_ = t;
   }
+  for (const Detection& d : found)
+    for (const auto& p : d.points) add_trail(p);
   // Not found: dropped where the look saw its predicted place, or when not seen for long.
   std::vector<MoverTrack> kept;
   for (std::size_t k = 0; k < tracks_.size(); ++k) {
     const MoverTrack& tr = tracks_[k];
-    if (!matched[k] && (t - tr.seen > params_.forget || (in_view && in_view(tr.predict(t))))) continue;
+    const double keep = params_.paths && tr.fitted() ? params_.fitted_forget : params_.forget;
+    if (!matched[k] && (t - tr.seen > keep || (in_view && in_view(tr.predict(t))))) continue;
     kept.push_back(tr);
+    if (matched[k]) fit_path(kept.back(), still_near);
   }
   // New: the detections no track claimed.
   for (std::size_t j = 0; j < found.size(); ++j) {
@@ -217,6 +403,7 @@ void MoverWatch::update(double t, const std::vector<Eigen::Vector2d>& feet,
     tr.centre = found[j].centre;
     for (const auto& p : found[j].points) tr.points.push_back(p - tr.centre);
     tr.seen = t;
+    tr.history.push_back({t, tr.centre});
     kept.push_back(std::move(tr));
   }
   tracks_.swap(kept);
@@ -226,12 +413,14 @@ double MoverWatch::clearance(const Eigen::Vector2d& p, double t, bool moving_onl
   double best = kFarAway;
   for (const MoverTrack& tr : tracks_) {
     if (moving_only && tr.velocity_known && !tr.moving(params_.min_speed)) continue;
-    const double dt = std::clamp(t - tr.seen, 0.0, params_.forget);
+    const bool fitted = params_.paths && tr.fitted();
+    const double dt = std::clamp(t - tr.seen, 0.0, fitted ? params_.fitted_forget : params_.forget);
     // without a velocity: anywhere within max_speed, over one look's interval at most for moving_only
     // (the next look sees it again; a still obstacle seen anew must not block the way for long)
-    const double widen = tr.velocity_known
-                             ? params_.growth * dt
-                             : params_.max_speed * (moving_only ? std::min(dt, params_.look_interval) : dt);
+    const double widen = !tr.velocity_known
+                             ? params_.max_speed * (moving_only ? std::min(dt, params_.look_interval) : dt)
+                         : fitted ? params_.fitted_growth * dt
+                                  : params_.growth * dt;
     const Eigen::Vector2d c = tr.predict(tr.seen + dt);
     double d = std::numeric_limits<double>::infinity();
     for (const auto& q : tr.points) d = std::min(d, (p - c - q).norm());

@@ -170,9 +170,10 @@ class Run {
       }
       map_.mark_footprint(est, look_count_ == 1 ? start_radius() : L_.robot_radius);
       // What moved since the last look: the map against this view.
-      movers_.update(t, map_.view_feet(),
-                     moved_in(map_.view_feet(), before_, before_origin_, map_.resolution(), C_.movers),
-                     [&](const Eigen::Vector2d& p) { return sees_floor_at(view.binary, est, p); });
+      movers_.update(
+          t, map_.view_feet(), moved_in(map_.view_feet(), before_, before_origin_, map_.resolution(), C_.movers),
+          [&](const Eigen::Vector2d& p) { return sees_floor_at(view.binary, est, p); },
+          [&](const Eigen::Vector2d& p, double r) { return still_obstacle_near(p, r); });
       // The robot stands on floor: at the start the floor just in front of it must read as floor,
       // or the pipeline's free side does not fit this floor and nothing it shows can be trusted.
       if (look_count_ == 1 && LookStage::floor_ahead(view.binary) < 0.5) {
@@ -550,7 +551,26 @@ class Run {
       if ((p - here).norm() <= kAppearedNear) return true;
     return false;
   }
-  static constexpr double kAppearedNear = 1.5;   // [m]
+  static constexpr double kAppearedNear = 1.5;  // [m]
+
+  // Whether a mapped obstacle foot lies within r of p in a cell that is not a mover's trail (the
+  // cells where tracked movers' feet were seen): a wall or a post that turns a mover back.
+  bool still_obstacle_near(const Eigen::Vector2d& p, double r) {
+    if (!map_.nearer_than(p, r)) return false;
+    const double res = map_.resolution();
+    const int span = static_cast<int>(std::ceil(r / res)) + 1;
+    int r0 = 0, c0 = 0;
+    if (!map_.cell_of(p, r0, c0)) return false;
+    for (int dr = -span; dr <= span; ++dr)
+      for (int dc = -span; dc <= span; ++dc) {
+        const int rr = r0 + dr, cc = c0 + dc;
+        if (rr < 0 || cc < 0 || rr >= map_.rows() || cc >= map_.cols()) continue;
+        const Eigen::Vector2d q = map_.cell_centre(rr, cc);
+        if ((q - p).norm() > r + 0.5 * res || !map_.occupied(q) || movers_.on_trail(q)) continue;
+        return true;
+      }
+    return false;
+  }
   static constexpr double kRememberRange = 0.5;  // feet seen nearer than this are remembered by the guard [m]
 
   // How far the footprint can drive straight from p along the unit vector d, at most `up_to` [m]:

@@ -1551,11 +1551,11 @@ class MoverParams:
     Moving obstacles: estimated between looks from the map against the view, given way to
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['enabled', 'cluster', 'min_points', 'free_evidence', 'still_gap', 'min_speed', 'max_speed', 'growth', 'forget', 'look_interval', 'linger', 'max_look_gap', 'margin', 'horizon', 'max_give_way']
+    fields: typing.ClassVar[list] = ['enabled', 'cluster', 'min_points', 'free_evidence', 'still_gap', 'min_speed', 'max_speed', 'growth', 'forget', 'look_interval', 'linger', 'max_look_gap', 'margin', 'horizon', 'max_give_way', 'paths', 'fitted_forget', 'fitted_growth']
     enabled: bool
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, enabled: bool = True, cluster: float = 0.15, min_points: int = 3, free_evidence: float = 0.75, still_gap: float = 0.1, min_speed: float = 0.04, max_speed: float = 0.5, growth: float = 0.1, forget: float = 6.0, look_interval: float = 0.6, linger: float = 30.0, max_look_gap: float = 0.0, margin: float = 0.1, horizon: float = 5.0, max_give_way: float = 20.0) -> None:
+    def __init__(self, *, enabled: bool = True, cluster: float = 0.15, min_points: int = 3, free_evidence: float = 0.75, still_gap: float = 0.1, min_speed: float = 0.04, max_speed: float = 0.5, growth: float = 0.1, forget: float = 6.0, look_interval: float = 0.6, linger: float = 30.0, max_look_gap: float = 0.0, margin: float = 0.1, horizon: float = 5.0, max_give_way: float = 20.0, paths: bool = False, fitted_forget: float = 15.0, fitted_growth: float = 0.05) -> None:
         """
         Keyword-only; every field defaults to the C++ default (shown).
         
@@ -1575,6 +1575,9 @@ class MoverParams:
             margin: kept from a mover's predicted feet beyond the robot radius [m]
             horizon: the path and the robot's place checked this far ahead [s]
             max_give_way: giving way this long without getting 0.25 m nearer the goal ends the run as a safe stop [s]
+            paths: a track's path fitted to its sightings: a circle, else a line turned back at the walls; off: constant speed and turn rate
+            fitted_forget: a track on a fitted path is kept this long unseen [s]
+            fitted_growth: a track on a fitted path: its predicted place widens by this per second [m/s]
         """
     def __repr__(self) -> str:
         ...
@@ -1593,6 +1596,22 @@ class MoverParams:
         """
     @cluster.setter
     def cluster(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def fitted_forget(self) -> float:
+        """
+        a track on a fitted path is kept this long unseen [s]
+        """
+    @fitted_forget.setter
+    def fitted_forget(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def fitted_growth(self) -> float:
+        """
+        a track on a fitted path: its predicted place widens by this per second [m/s]
+        """
+    @fitted_growth.setter
+    def fitted_growth(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def forget(self) -> float:
@@ -1689,6 +1708,14 @@ class MoverParams:
         """
     @min_speed.setter
     def min_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def paths(self) -> bool:
+        """
+        a track's path fitted to its sightings: a circle, else a line turned back at the walls; off: constant speed and turn rate
+        """
+    @paths.setter
+    def paths(self, arg0: bool) -> None:
         ...
     @property
     def still_gap(self) -> float:

@@ -21,6 +21,7 @@
 #include <Eigen/Core>
 #include <functional>
 #include <opencv2/core.hpp>
+#include <unordered_set>
 #include <vector>
 
 namespace harmonav::nav {
@@ -43,8 +44,16 @@ struct MoverParams {
   double margin{0.1};   //!< kept from a mover's predicted feet beyond the robot radius [m]
   double horizon{5.0};  //!< the path ahead and the place the robot stands on checked this far ahead [s]
   double max_give_way{
-      20.0};              //!< giving way this long without getting 0.25 m nearer the goal ends the run: a safe stop [s]
-  void validate() const;  //!< throws ConfigError
+      20.0};  //!< giving way this long without getting 0.25 m nearer the goal ends the run: a safe stop [s]
+  //! Paths fitted to a track's sightings: a circle when its last sightings lie on one, else a straight
+  //! line turned back where it meets a still obstacle the map holds (a mover does not go through a
+  //! wall). Off (the default, docs/navigation.md "Fitted paths"): constant speed and turn rate
+  //! from the last sighting, through walls.
+  bool paths{false};
+  double fitted_forget{
+      15.0};  //!< a track on a fitted path (a circle, or a line seen 3 times) is kept this long unseen [s]
+  double fitted_growth{0.05};  //!< its predicted place widens by this per second [m/s]
+  void validate() const;       //!< throws ConfigError
 };
 
 //! One moving obstacle as the camera has seen it.
@@ -56,8 +65,25 @@ struct MoverTrack {
   double seen{0.0};                //!< when last seen [s]
   int sightings{1};
   std::vector<Eigen::Vector2d> points;  //!< its feet when last seen, relative to `centre` [m]
-  //! Its centre predicted at time t (constant speed and turn rate from `seen`).
+  struct Sighting {
+    double t;
+    Eigen::Vector2d centre;
+  };
+  std::vector<Sighting> history;  //!< its last sightings, oldest first
+  bool on_circle{false};          //!< its sightings lie on a circle (MoverParams::paths)
+  Eigen::Vector2d around{0, 0};   //!< that circle's centre [m]
+  double circle_radius{0.0};      //!< [m]
+  double angular_speed{0.0};      //!< about `around`, counter-clockwise positive [rad/s]
+  double phase{0.0};              //!< its angle about `around` at `seen` [rad]
+  std::vector<Eigen::Vector2d>
+      course;  //!< not on a circle: its centre every kCourseStep from `seen`, turned back at walls
+  static constexpr double kCourseStep = 0.1;  //!< [s]
+  //! Its centre predicted at time t: on its circle, along its course, else at constant speed and
+  //! turn rate from `seen`.
   Eigen::Vector2d predict(double t) const noexcept;
+  //! Its path is fitted (a circle, or a course from 3 sightings at least): kept and widened by the
+  //! `fitted_` parameters.
+  bool fitted() const noexcept { return on_circle || (!course.empty() && sightings >= 3); }
   //! Its velocity is known and at least min_speed.
   bool moving(double min_speed) const noexcept { return velocity_known && velocity.norm() >= min_speed; }
 };
@@ -75,9 +101,14 @@ class MoverWatch {
   const MoverParams& params() const noexcept { return params_; }
   //! One look at time t [s]: `feet`, every obstacle foot it mapped (FloorMap::view_feet), `moved`,
   //! those where the map held floor (moved_in). `in_view(p)`: whether the look saw floor at the point
-  //! p (a track predicted there and not found is dropped).
+  //! p (a track predicted there and not found is dropped). `still_near(p, r)`: whether a still
+  //! obstacle the map holds lies within r of p (a track's course turns back there; none without it);
+  //! the floor a track's feet have stood on is no such obstacle (on_trail).
   void update(double t, const std::vector<Eigen::Vector2d>& feet, const std::vector<Eigen::Vector2d>& moved,
-              const std::function<bool(const Eigen::Vector2d&)>& in_view);
+              const std::function<bool(const Eigen::Vector2d&)>& in_view,
+              const std::function<bool(const Eigen::Vector2d&, double)>& still_near = {});
+  //! Whether p lies within 0.1 m of a foot of a moving obstacle seen so far (its trail in the map).
+  bool on_trail(const Eigen::Vector2d& p) const;
   const std::vector<MoverTrack>& tracks() const noexcept { return tracks_; }
   //! A track moving (at min_speed at least) was seen within `linger` of time t.
   bool active(double t) const noexcept {
@@ -99,6 +130,9 @@ class MoverWatch {
   MoverParams params_;
   std::vector<MoverTrack> tracks_;
   double last_motion_{-1.0};
+  std::unordered_set<long long> trail_;  // cells of kTrailCell holding a mover's foot
+  void add_trail(const Eigen::Vector2d& p);
+  void fit_path(MoverTrack& tr, const std::function<bool(const Eigen::Vector2d&, double)>& still_near) const;
 };
 
 }  // namespace harmonav::nav
