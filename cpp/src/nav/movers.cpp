@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "harmonav/error.hpp"
 
@@ -44,6 +45,93 @@ double wrap(double a) noexcept {
 Eigen::Vector2d rotate(const Eigen::Vector2d& v, double a) noexcept {
   const double c = std::cos(a), s = std::sin(a);
   return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
+
+// The least-squares slope of y against t (y scalar or a vector); nullopt when the times spread
+// less than `min_spread` (their sum of squared deviations) [s^2].
+template <class Y>
+std::optional<Y> slope(const std::vector<double>& t, const std::vector<Y>& y, double min_spread) {
+  const std::size_t n = t.size();
+  if (n < 2) return std::nullopt;
+  double mt = 0.0;
+  Y my = y[0] * 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    mt += t[i];
+    my += y[i];
+  }
+  mt /= static_cast<double>(n);
+  my /= static_cast<double>(n);
+  double stt = 0.0;
+  Y sty = y[0] * 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    stt += (t[i] - mt) * (t[i] - mt);
+    sty += (t[i] - mt) * (y[i] - my);
+  }
+  if (!(stt > min_spread)) return std::nullopt;
+  return Y(sty / stt);
+}
+
+struct Circle {
+  Eigen::Vector2d centre{0, 0};
+  double radius{0.0}, angular_speed{0.0}, phase{0.0};  // phase: the angle at `seen`
+};
+
+// A circle through four sightings or more (algebraic least squares, then the angle about its
+// centre against time), accepted when they lie on it (RMS 5 cm), cover 1 rad of it at least,
+// turn one way and go at a mover's speed.
+std::optional<Circle> fit_circle(const std::vector<MoverTrack::Sighting>& h, double seen, const MoverParams& p) {
+  const std::size_t n = h.size();
+  if (n < 4) return std::nullopt;
+  Eigen::Vector2d mean(0, 0);
+  for (const auto& s : h) mean += s.centre;
+  mean /= static_cast<double>(n);
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (const auto& s : h) {  // |q|^2 + D q.x + E q.y + F = 0
+    const Eigen::Vector2d q = s.centre - mean;
+    const Eigen::Vector3d row(q.x(), q.y(), 1.0);
+    A += row * row.transpose();
+    b -= row * q.squaredNorm();
+  }
+  const Eigen::Vector3d x = A.ldlt().solve(b);
+  const double r2 = 0.25 * (x(0) * x(0) + x(1) * x(1)) - x(2);
+  if (!x.allFinite() || !(r2 > 0.0)) return std::nullopt;
+  Circle c;
+  c.centre = mean - 0.5 * Eigen::Vector2d(x(0), x(1));
+  c.radius = std::sqrt(r2);
+  if (c.radius < 0.2 || c.radius > 3.0) return std::nullopt;
+  double rms = 0.0, prev = 0.0;
+  std::vector<double> times(n), angle(n);  // angle: unwrapped from the first sighting's
+  int forward = 0, backward = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d q = h[i].centre - c.centre;
+    rms += std::pow(q.norm() - c.radius, 2);
+    const double a = std::atan2(q.y(), q.x());
+    if (i > 0) {
+      const double step = wrap(a - prev);
+      angle[i] = angle[i - 1] + step;
+      (step > 0 ? forward : backward) += 1;
+    }
+    prev = a;
+    times[i] = h[i].t;
+  }
+  rms = std::sqrt(rms / static_cast<double>(n));
+  const auto w = slope(times, angle, 1e-9);
+  if (!w || rms > 0.05 || std::abs(angle.back()) < 1.0 || (forward > 0 && backward > 0)) return std::nullopt;
+  const double speed = std::abs(*w) * c.radius;
+  if (speed > 1.2 * p.max_speed || speed < p.min_speed) return std::nullopt;
+  c.angular_speed = *w;
+  // the angle at `seen` on the fitted line through the (time, angle) points
+  double mt = 0.0, ma = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    mt += times[i];
+    ma += angle[i];
+  }
+  mt /= static_cast<double>(n);
+  ma /= static_cast<double>(n);
+  const Eigen::Vector2d q0 = h.front().centre - c.centre;
+  c.phase = std::atan2(q0.y(), q0.x()) + ma + *w * (seen - mt);
+  return c;
 }
 
 struct Detection {
@@ -146,80 +234,21 @@ void MoverWatch::add_trail(const Eigen::Vector2d& p) {
     for (int dy = -1; dy <= 1; ++dy) trail_.insert(trail_key(p + kTrailCell * Eigen::Vector2d(dx, dy)));
 }
 
-// A circle through the track's sightings (algebraic least squares, then the angle about its centre
-// against time), accepted when they lie on it, cover part of it and turn one way at a mover's speed;
-// else a straight course from its velocity, turned back where it meets a still obstacle.
+// The circle the track's sightings lie on (fit_circle), else a straight course from its velocity,
+// turned back where it meets a still obstacle.
 void MoverWatch::fit_path(MoverTrack& tr, const std::function<bool(const Eigen::Vector2d&, double)>& still_near) const {
   tr.on_circle = false;
   tr.course.clear();
   if (!params_.paths || !tr.velocity_known) return;
-  const std::size_t n = tr.history.size();
-  if (n >= 4) {
-    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d b = Eigen::Vector3d::Zero();
-    const Eigen::Vector2d mean = [&] {
-      Eigen::Vector2d m(0, 0);
-      for (const auto& s : tr.history) m += s.centre;
-      return Eigen::Vector2d(m / static_cast<double>(n));
-    }();
-    for (const auto& s : tr.history) {
-      const Eigen::Vector2d q = s.centre - mean;
-      const Eigen::Vector3d row(q.x(), q.y(), 1.0);
-      A += row * row.transpose();
-      b -= row * q.squaredNorm();
-    }
-    const Eigen::Vector3d x = A.ldlt().solve(b);
-    const Eigen::Vector2d c = mean + Eigen::Vector2d(-0.5 * x(0), -0.5 * x(1));
-    const double r2 = 0.25 * (x(0) * x(0) + x(1) * x(1)) - x(2);
-    const double R = r2 > 0.0 ? std::sqrt(r2) : 0.0;
-    if (x.allFinite() && R >= 0.2 && R <= 3.0) {
-      double rms = 0.0, unwrapped = 0.0, prev = 0.0;
-      std::vector<double> angle(n);
-      int forward = 0, backward = 0;
-      for (std::size_t i = 0; i < n; ++i) {
-        const Eigen::Vector2d q = tr.history[i].centre - c;
-        rms += std::pow(q.norm() - R, 2);
-        const double a = std::atan2(q.y(), q.x());
-        if (i > 0) {
-          const double step = wrap(a - prev);
-          unwrapped += step;
-          (step > 0 ? forward : backward) += 1;
-        }
-        prev = a;
-        angle[i] = unwrapped;
-      }
-      rms = std::sqrt(rms / static_cast<double>(n));
-      // the angle's least-squares slope against time
-      double mt = 0.0, ma = 0.0;
-      for (std::size_t i = 0; i < n; ++i) {
-        mt += tr.history[i].t;
-        ma += angle[i];
-      }
-      mt /= static_cast<double>(n);
-      ma /= static_cast<double>(n);
-      double stt = 0.0, sta = 0.0;
-      for (std::size_t i = 0; i < n; ++i) {
-        stt += std::pow(tr.history[i].t - mt, 2);
-        sta += (tr.history[i].t - mt) * (angle[i] - ma);
-      }
-      const double w = stt > 1e-9 ? sta / stt : 0.0;
-      const bool one_way = forward == 0 || backward == 0;
-      const double speed = std::abs(w) * R;
-      if (rms <= 0.05 && std::abs(angle.back()) >= 1.0 && one_way && speed <= 1.2 * params_.max_speed &&
-          speed >= params_.min_speed) {
-        tr.on_circle = true;
-        tr.around = c;
-        tr.circle_radius = R;
-        tr.angular_speed = w;
-        // the angle at `seen` from the fitted line: ma + w (seen - mt), on the first sighting's branch
-        tr.phase = std::atan2(tr.history.front().centre.y() - c.y(), tr.history.front().centre.x() - c.x()) + ma +
-                   w * (tr.seen - mt);
-        const double a = tr.phase;
-        tr.velocity = w * R * Eigen::Vector2d(-std::sin(a), std::cos(a));
-        tr.turn_rate = w;
-        return;
-      }
-    }
+  if (const auto circle = fit_circle(tr.history, tr.seen, params_)) {
+    tr.on_circle = true;
+    tr.around = circle->centre;
+    tr.circle_radius = circle->radius;
+    tr.angular_speed = circle->angular_speed;
+    tr.phase = circle->phase;
+    tr.velocity = circle->angular_speed * circle->radius * Eigen::Vector2d(-std::sin(tr.phase), std::cos(tr.phase));
+    tr.turn_rate = circle->angular_speed;
+    return;
   }
   if (tr.velocity.norm() < params_.min_speed) return;
   double body = 0.0;
@@ -357,31 +386,18 @@ void MoverWatch::update(double t, const std::vector<Eigen::Vector2d>& feet,
     while (tr.history.size() > kHistory || (tr.history.size() > 1 && t - tr.history.front().t > kHistorySpan))
       tr.history.erase(tr.history.begin());
     if (params_.paths && tr.velocity_known) {  // the least-squares velocity of the recent sightings
-      double mt = 0.0;
-      Eigen::Vector2d mp(0, 0);
-      int m = 0;
+      std::vector<double> times;
+      std::vector<Eigen::Vector2d> places;
       for (const auto& h : tr.history)
         if (t - h.t <= kVelocityWindow) {
-          mt += h.t;
-          mp += h.centre;
-          ++m;
+          times.push_back(h.t);
+          places.push_back(h.centre);
         }
-      if (m >= 3) {
-        mt /= m;
-        mp /= m;
-        double stt = 0.0;
-        Eigen::Vector2d stp(0, 0);
-        for (const auto& h : tr.history)
-          if (t - h.t <= kVelocityWindow) {
-            stt += (h.t - mt) * (h.t - mt);
-            stp += (h.t - mt) * (h.centre - mp);
-          }
-        if (stt > 0.05) {
-          Eigen::Vector2d v = stp / stt;
-          if (v.norm() > params_.max_speed) v *= params_.max_speed / v.norm();
-          tr.velocity = v;
+      if (times.size() >= 3)
+        if (auto v = slope(times, places, 0.05)) {
+          if (v->norm() > params_.max_speed) *v *= params_.max_speed / v->norm();
+          tr.velocity = *v;
         }
-      }
     }
     if (tr.moving(params_.min_speed)) last_motion_ = t;
   }
