@@ -7,7 +7,9 @@
 // gives the track its velocity (and its turn rate: movers on circles). Between looks a
 // track is predicted at constant speed and turn rate, its place widening with the time
 // since it was seen (by `growth` with a velocity, by `max_speed` without one). A track
-// slower than `min_speed` is a still obstacle seen anew (the map holds it).
+// slower than `min_speed` is a still obstacle seen anew (the map holds it). With `paths` (off by
+// default) a track's path is fitted to its last sightings instead: a circle, else a straight
+// course turned back at the still obstacles the map holds (docs/navigation.md, "Fitted paths").
 //
 // What the loop does with them (pilot.cpp, on by default): looks again sooner while motion
 // has been seen lately, while a track's velocity is not known yet, or when something appeared
