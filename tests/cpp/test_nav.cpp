@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <regex>
 #include <string>
 
@@ -303,4 +304,37 @@ TEST(Navigator, BarnScore) {
   EXPECT_DOUBLE_EQ(barn_score(true, 40.0, 10.0), 0.25);
   EXPECT_DOUBLE_EQ(barn_score(true, 400.0, 10.0), 0.125);
   EXPECT_DOUBLE_EQ(barn_score(false, 20.0, 10.0), 0.0);
+}
+
+TEST(CheckPassage, TheClearanceGridHoldsWorldClearanceInEveryCell) {
+  // Random cylinders and turned boxes, some overlapping, some far off; the grid's cells hold the
+  // same float as World::clearance less the radius, although each 16 x 16 block measures to the
+  // obstacles that can be nearest only.
+  std::mt19937 rng(20261221);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 6; ++trial) {
+    World w;
+    const int count = 1 + trial * 9;
+    for (int i = 0; i < count; ++i) {
+      Obstacle o;
+      o.shape = u(rng) < 0.5 ? Shape::cylinder : Shape::box;
+      o.position = {-2.0 + 7.0 * u(rng), -1.0 + 6.0 * u(rng)};
+      o.radius = 0.05 + 0.4 * u(rng);
+      o.size = {0.05 + 3.0 * u(rng), 0.05 + 0.6 * u(rng)};
+      o.yaw = 6.3 * u(rng);
+      w.obstacles.push_back(o);
+    }
+    const double x0 = -1.3, y0 = -0.7, res = 0.023, radius = 0.215;
+    const int nx = 231, ny = 187;  // not a multiple of the block
+    std::vector<float> grid;
+    clearance_grid(w.obstacles, x0, y0, res, nx, ny, radius, grid);
+    ASSERT_EQ(grid.size(), static_cast<std::size_t>(nx) * ny);
+    int differ = 0;
+    for (int iy = 0; iy < ny; ++iy)
+      for (int ix = 0; ix < nx; ++ix) {
+        const float want = static_cast<float>(w.clearance({x0 + ix * res, y0 + iy * res}, 0.0) - radius);
+        differ += grid[static_cast<std::size_t>(iy) * nx + ix] != want;
+      }
+    EXPECT_EQ(differ, 0) << count << " obstacles";
+  }
 }

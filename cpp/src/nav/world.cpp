@@ -363,6 +363,70 @@ std::string world_to_json(const World& w, int indent) {
 
 void save_world(const World& w, const std::string& path) { write_text_file_atomic(path, world_to_json(w, 2) + "\n"); }
 
+namespace {
+// An obstacle standing still, for distances from many points: Obstacle::distance's arithmetic with
+// the box's cosine and sine computed once, so the same values.
+struct StillShape {
+  bool cylinder{true};
+  Eigen::Vector2d c{0, 0}, size{0, 0};
+  double radius{0.0}, cy{1.0}, sy{0.0}, reach{0.0};  // reach: the footprint lies within this of c
+  explicit StillShape(const Obstacle& o)
+      : cylinder(o.shape == Shape::cylinder),
+        c(o.position_at(0.0)),
+        size(o.size),
+        radius(o.radius),
+        cy(std::cos(o.yaw)),
+        sy(std::sin(o.yaw)),
+        reach(o.bounding_radius()) {}
+  double distance(const Eigen::Vector2d& point) const noexcept {
+    if (cylinder) return (point - c).norm() - radius;
+    const Eigen::Vector2d d = point - c;
+    const Eigen::Vector2d local(cy * d.x() + sy * d.y(), -sy * d.x() + cy * d.y());
+    const Eigen::Vector2d q = local.cwiseAbs() - 0.5 * size;
+    const double outside = q.cwiseMax(0.0).norm();
+    const double inside = std::min(std::max(q.x(), q.y()), 0.0);
+    return outside + inside;
+  }
+};
+}  // namespace
+
+void clearance_grid(const std::vector<Obstacle>& obstacles, double x0, double y0, double res, int nx, int ny,
+                    double radius, std::vector<float>& out) {
+  std::vector<StillShape> shapes;
+  shapes.reserve(obstacles.size());
+  for (const auto& o : obstacles) shapes.emplace_back(o);
+  out.assign(static_cast<std::size_t>(nx) * ny, static_cast<float>(kInf - radius));
+  // Blocks of cells: an obstacle whose nearest possible distance to the block exceeds another's
+  // farthest cannot be the nearest of any of its cells (a millimetre of slack for rounding).
+  constexpr int kBlock = 16;
+  constexpr double kSlack = 1e-3;
+  std::vector<std::size_t> near;
+  for (int by = 0; by < ny; by += kBlock)
+    for (int bx = 0; bx < nx; bx += kBlock) {
+      const int ex = std::min(nx, bx + kBlock), ey = std::min(ny, by + kBlock);
+      const Eigen::Vector2d lo(x0 + bx * res, y0 + by * res), hi(x0 + (ex - 1) * res, y0 + (ey - 1) * res);
+      double farthest = kInf;
+      std::vector<double> nearest(shapes.size());
+      for (std::size_t i = 0; i < shapes.size(); ++i) {
+        const StillShape& sh = shapes[i];
+        const Eigen::Vector2d gap = (lo - sh.c).cwiseMax(sh.c - hi).cwiseMax(0.0);
+        nearest[i] = gap.norm() - sh.reach;
+        const Eigen::Vector2d far = (sh.c - lo).cwiseAbs().cwiseMax((hi - sh.c).cwiseAbs());
+        farthest = std::min(farthest, far.norm() - (sh.cylinder ? sh.radius : 0.0));
+      }
+      near.clear();
+      for (std::size_t i = 0; i < shapes.size(); ++i)
+        if (nearest[i] - kSlack <= farthest) near.push_back(i);
+      for (int iy = by; iy < ey; ++iy)
+        for (int ix = bx; ix < ex; ++ix) {
+          const Eigen::Vector2d p(x0 + ix * res, y0 + iy * res);
+          double best = kInf;
+          for (std::size_t i : near) best = std::min(best, shapes[i].distance(p));
+          out[static_cast<std::size_t>(iy) * nx + ix] = static_cast<float>(best - radius);
+        }
+    }
+}
+
 PassageCheck check_passage(const World& w, double radius, double side_margin, double res) {
   require_positive(radius, "radius");
   require_non_negative(side_margin, "side_margin");
@@ -379,10 +443,7 @@ PassageCheck check_passage(const World& w, double radius, double side_margin, do
   require(static_cast<double>(nx) * ny <= 2e7, "resolution", "the search grid would exceed 20 million cells");
   const std::size_t n = static_cast<std::size_t>(nx) * ny;
   std::vector<float> clear(n);
-  for (int iy = 0; iy < ny; ++iy)
-    for (int ix = 0; ix < nx; ++ix)
-      clear[static_cast<std::size_t>(iy) * nx + ix] =
-          static_cast<float>(still.clearance({x0 + ix * res, y0 + iy * res}, 0.0) - radius);
+  clearance_grid(still.obstacles, x0, y0, res, nx, ny, radius, clear);
   auto cell = [&](const Eigen::Vector2d& p) {
     const int ix = std::clamp(static_cast<int>(std::lround((p.x() - x0) / res)), 0, nx - 1);
     const int iy = std::clamp(static_cast<int>(std::lround((p.y() - y0) / res)), 0, ny - 1);

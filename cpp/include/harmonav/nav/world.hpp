@@ -108,6 +108,11 @@ struct PassageCheck {
   double narrowest{0.0};  //!< least clearance beyond the radius along it [m]
 };
 PassageCheck check_passage(const World& world, double radius, double side_margin = 0.03, double resolution = 0.02);
+//! check_passage's grid: per cell (ix, iy) at (x0 + ix res, y0 + iy res), row-major, the least of
+//! Obstacle::distance at t = 0 over `obstacles` less `radius` (the same values as World::clearance,
+//! from the obstacles that can be the nearest of each 16 x 16 block of cells).
+void clearance_grid(const std::vector<Obstacle>& obstacles, double x0, double y0, double res, int nx, int ny,
+                    double radius, std::vector<float>& out);
 World load_world(const std::string& path);
 std::string world_to_json(const World& world, int indent = 2);
 void save_world(const World& world, const std::string& path);  //!< atomic
