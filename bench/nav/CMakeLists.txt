@@ -10,3 +10,7 @@ target_link_libraries(bench_planner PRIVATE harmonav::core)
 # (kept in floor_map_reference.hpp).
 add_executable(bench_floor_map bench_floor_map.cpp)
 target_link_libraries(bench_floor_map PRIVATE harmonav::core)
+
+# The navigation loop alone on BARN scenes, for a profiler.
+add_executable(bench_barn_loop bench_barn_loop.cpp)
+target_link_libraries(bench_barn_loop PRIVATE harmonav::core)

@@ -312,7 +312,9 @@ bool same(const GridPath& a, const GridPath& b) {
 
 struct Figures {
   int plans{0}, differing{0}, reached{0};
-  double reference{0.0}, current{0.0};  // [s], summed over the plans
+  int cost_differing{0};                                // plans whose least cost differs between the heuristics
+  double reference{0.0}, euclidean{0.0}, current{0.0};  // [s], summed over the plans
+  double expanded_euclidean{0.0}, expanded_current{0.0};
 };
 
 Figures measure(const World& world, int rounds) {
@@ -330,7 +332,8 @@ Figures measure(const World& world, int rounds) {
                              std::max(world.start.y, world.goal.y()) + 1e-3);
   FloorMap map(area, camera, config.map);
   ReferenceGridPlanner reference(config.plan.grid);
-  GridPlanner current(config.plan.grid);
+  GridPlanner euclidean(config.plan.grid), current(config.plan.grid);
+  euclidean.use_heuristic(GridHeuristic::euclidean);
   Figures out;
   int look = 0;
   for (const LookRecord& lr : run.looks_log) {
@@ -340,21 +343,30 @@ Figures measure(const World& world, int rounds) {
     map.mark_footprint(lr.estimate, look == 1 ? std::max(radius, map.blind_radius()) : radius);
     const Eigen::Vector2d here(lr.estimate.x, lr.estimate.y);
     const GridPath a = reference.plan(map, here, world.goal, inflation, min_inflation, world.goal_tolerance);
-    const GridPath b = current.plan(map, here, world.goal, inflation, min_inflation, world.goal_tolerance);
+    const GridPath b = euclidean.plan(map, here, world.goal, inflation, min_inflation, world.goal_tolerance);
+    const GridPath c = current.plan(map, here, world.goal, inflation, min_inflation, world.goal_tolerance);
     ++out.plans;
     out.reached += a.reached_goal ? 1 : 0;
     if (!same(a, b)) ++out.differing;
-    double best_a = kInf, best_b = kInf;
+    if (b.reached_goal != c.reached_goal || std::abs(b.cost - c.cost) > 1e-9 * std::max(1.0, b.cost))
+      ++out.cost_differing;
+    out.expanded_euclidean += static_cast<double>(b.expanded);
+    out.expanded_current += static_cast<double>(c.expanded);
+    double best_a = kInf, best_b = kInf, best_c = kInf;
     for (int r = 0; r < rounds; ++r) {
       double t0 = cpu_seconds();
       reference.plan(map, here, world.goal, inflation, min_inflation, world.goal_tolerance);
       best_a = std::min(best_a, cpu_seconds() - t0);
       t0 = cpu_seconds();
-      current.plan(map, here, world.goal, inflation, min_inflation, world.goal_tolerance);
+      euclidean.plan(map, here, world.goal, inflation, min_inflation, world.goal_tolerance);
       best_b = std::min(best_b, cpu_seconds() - t0);
+      t0 = cpu_seconds();
+      current.plan(map, here, world.goal, inflation, min_inflation, world.goal_tolerance);
+      best_c = std::min(best_c, cpu_seconds() - t0);
     }
     out.reference += best_a;
-    out.current += best_b;
+    out.euclidean += best_b;
+    out.current += best_c;
   }
   return out;
 }
@@ -377,22 +389,33 @@ int main(int argc, char** argv) {
   }
   worlds.emplace_back("corridor (goal 20 m ahead)", nav::corridor());
   std::printf(
-      "| world | plans | reached goal | reference [ms per plan] | current [ms per plan] | reference / current | "
-      "answers differing |\n");
-  std::printf("| --- | ---: | ---: | ---: | ---: | ---: | ---: |\n");
+      "| world | plans | reached goal | reference [ms per plan] | euclidean [ms per plan] | octile_unseen [ms per "
+      "plan] | reference / octile_unseen | cells expanded: euclidean / octile_unseen [per plan] | reference and "
+      "euclidean answers differing | least costs differing |\n");
+  std::printf("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
   nav::Figures all;
+  auto row = [](const char* name, const nav::Figures& f) {
+    const double n = std::max(f.plans, 1);
+    std::printf("| %s | %d | %d | %.3f | %.3f | %.3f | %.2f | %.0f / %.0f | %d | %d |\n", name, f.plans, f.reached,
+                1e3 * f.reference / n, 1e3 * f.euclidean / n, 1e3 * f.current / n,
+                f.reference / std::max(f.current, 1e-12), f.expanded_euclidean / n, f.expanded_current / n, f.differing,
+                f.cost_differing);
+  };
   for (const auto& [name, world] : worlds) {
     const nav::Figures f = nav::measure(world, rounds);
-    std::printf("| %s | %d | %d | %.3f | %.3f | %.2f | %d |\n", name.c_str(), f.plans, f.reached,
-                1e3 * f.reference / std::max(f.plans, 1), 1e3 * f.current / std::max(f.plans, 1),
-                f.reference / std::max(f.current, 1e-12), f.differing);
+    row(name.c_str(), f);
     all.plans += f.plans;
+    all.reached += f.reached;
     all.differing += f.differing;
+    all.cost_differing += f.cost_differing;
     all.reference += f.reference;
+    all.euclidean += f.euclidean;
     all.current += f.current;
+    all.expanded_euclidean += f.expanded_euclidean;
+    all.expanded_current += f.expanded_current;
   }
-  std::printf("| all | %d | | %.3f | %.3f | %.2f | %d |\n", all.plans, 1e3 * all.reference / std::max(all.plans, 1),
-              1e3 * all.current / std::max(all.plans, 1), all.reference / std::max(all.current, 1e-12), all.differing);
-  std::printf(all.differing == 0 ? "every answer equal\n" : "ANSWERS DIFFER\n");
-  return all.differing == 0 ? 0 : 1;
+  row("all", all);
+  const bool ok = all.differing == 0 && all.cost_differing == 0;
+  std::printf(ok ? "every answer of the reference and euclidean equal, every least cost equal\n" : "ANSWERS DIFFER\n");
+  return ok ? 0 : 1;
 }

@@ -229,10 +229,48 @@ GridPath GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start, const Ei
     };
     const std::size_t s0 = static_cast<std::size_t>(sr) * cols + sc;
     const double h_slack = goal_open ? 0.0 : reach;
+    // octile_unseen: the octile distance o(n) to the goal [cells], plus unknown_cost on the part of
+    // the way through cells neither seen nor stood on, all of which cost at least 1 + unknown_cost
+    // per unit: after its last seen cell a way runs through unseen cells only, at least
+    // min(o(n), d_unseen) long, d_unseen the octile distance from the goal to the nearest seen cell.
+    // Each term changes by at most the step's cost from one cell to the next (consistent). With a
+    // goal tolerance the way may end up to `reach` from the goal (octile at most 1.0824 times
+    // the Euclidean distance: sqrt(4 - 2 sqrt(2))), so both terms give up that much.
+    const bool octile = heuristic_ == GridHeuristic::octile_unseen;
+    const double diag_extra = std::sqrt(2.0) - 1.0;
+    const double unknown = params_.unknown_cost;
+    double d_unseen = 0.0;  // [cells]
+    if (octile && unknown > 0.0) {
+      d_unseen = kInf;
+      for (int r = 0; r < rows && d_unseen > 0.0; ++r) {
+        const double dr = std::abs(r - gr);
+        if (dr >= d_unseen) continue;
+        const std::uint8_t* sr_row = seen + static_cast<std::size_t>(r) * cols;
+        const std::uint8_t* tr_row = stood + static_cast<std::size_t>(r) * cols;
+        // The seen cell of this row nearest to the goal's column, looking outward from it.
+        int best = -1;
+        const int reach_c = std::max(gc, cols - 1 - gc);
+        for (int dc = 0; dc <= reach_c; ++dc) {
+          const int c1 = gc - dc, c2 = gc + dc;
+          if ((c1 >= 0 && (sr_row[c1] | tr_row[c1])) || (c2 < cols && (sr_row[c2] | tr_row[c2]))) {
+            best = dc;
+            break;
+          }
+          if (std::max(dr, double(dc)) >= d_unseen) break;
+        }
+        if (best < 0) continue;
+        const double a = std::max(dr, double(best)), b = std::min(dr, double(best));
+        d_unseen = std::min(d_unseen, a + diag_extra * b);
+      }
+      if (!std::isfinite(d_unseen)) d_unseen = 0.0;  // nothing seen: no bound from it
+    }
+    const double o_slack = h_slack * std::sqrt(4.0 - 2.0 * std::sqrt(2.0)) * (1.0 + unknown);
     auto h = [&](int r, int c) {
-      const double dr = static_cast<double>(r - gr);
-      const double dc = static_cast<double>(c - gc);
-      return std::max(0.0, std::sqrt(dr * dr + dc * dc) * res - h_slack);
+      const double dr = std::abs(static_cast<double>(r - gr));
+      const double dc = std::abs(static_cast<double>(c - gc));
+      if (!octile) return std::max(0.0, std::sqrt(dr * dr + dc * dc) * res - h_slack);
+      const double o = std::max(dr, dc) + diag_extra * std::min(dr, dc);
+      return std::max(0.0, (o + unknown * std::min(o, d_unseen)) * res - o_slack);
     };
     // The open set: a binary min-heap of (f, cell), one entry per cell (the keys are distinct), each
     // cell knowing its entry's place; popped in the order of the (f, cell) pairs, as a priority queue
@@ -294,7 +332,8 @@ GridPath GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start, const Ei
     }
     bool found = false;
     std::size_t end_k = goal_k;
-    for (long expanded = 0; !heap_.empty(); ++expanded) {
+    long expanded = 0;
+    for (; !heap_.empty(); ++expanded) {
       if ((expanded & 4095) == 0 && cancel::requested()) return {};  // Ctrl-C (harmonav/cancel.hpp)
       const std::size_t k = pop();
       if (is_goal(k)) {
@@ -375,6 +414,8 @@ GridPath GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start, const Ei
       g = map.cell_centre(static_cast<int>(end_k / cols), static_cast<int>(end_k % cols));
     }
     out.reached_goal = found;
+    out.cost = cell[end_k].g;
+    out.expanded = expanded;
     std::vector<Eigen::Vector2d> cells;
     std::vector<float> cell_clear;
     for (int k = static_cast<int>(end_k); k >= 0; k = parent[static_cast<std::size_t>(k)]) {

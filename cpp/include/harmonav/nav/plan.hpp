@@ -49,6 +49,8 @@ struct GridPath {
   std::vector<double> clearance;        //!< at each point, to the nearest mapped obstacle foot [m]
   bool reached_goal{false};             //!< false: it goes only as near to the goal as the map allows
   std::string why;                      //!< without a path: what is in the way
+  double cost{0.0};                     //!< the search's cost of the cells' path (before string pulling)
+  long expanded{0};                     //!< cells the search expanded
 };
 
 struct PlanParams {
@@ -68,6 +70,16 @@ struct PlanParams {
   void validate() const;         //!< throws ConfigError
 };
 
+//! A*'s estimate of the cost still to go (both never more than it, and consistent, so the path's
+//! cost is the least either way; only the ties between equal paths and the work differ).
+enum class GridHeuristic {
+  euclidean,  //!< the straight distance to the goal, at the least cost per metre (1)
+  //! The octile distance (the shortest 8-connected way on a grid of unit cost), plus unknown_cost
+  //! per metre over the part of the way that must run through never-seen cells: at least the
+  //! octile distance from the goal to the nearest cell seen or stood on (the default).
+  octile_unseen,
+};
+
 //! A* on a floor map (8-connected). The open set is an indexed binary heap ordered by (f, cell
 //! index), one entry per cell (its key lowered in place); the heuristic and the step cost of a cell
 //! are computed once per plan, when the search first reaches it; the buffers are kept from one plan
@@ -76,6 +88,9 @@ class GridPlanner {
  public:
   explicit GridPlanner(GridPlannerParams params = {});
   const GridPlannerParams& params() const noexcept { return params_; }
+  //! The heuristic of the next plans (default octile_unseen; euclidean: the earlier one, for tests
+  //! and benchmarks).
+  void use_heuristic(GridHeuristic h) noexcept { heuristic_ = h; }
   //! Plans from `start` to `goal` [m], keeping `inflation` [m] from mapped obstacles where it can and
   //! at least `min_inflation` [m] in passages that need it (there the path keeps to the middle);
   //! the goal counts as reached within `goal_tolerance` [m] when the goal itself cannot be stood on.
@@ -100,6 +115,7 @@ class GridPlanner {
     int k;
   };
   GridPlannerParams params_;
+  GridHeuristic heuristic_{GridHeuristic::octile_unseen};
   std::vector<Cell> cells_;
   // Per cell, set when a plan first reaches it (its step computed):
   std::vector<double> h_;     //!< the heuristic [m]
