@@ -1,14 +1,17 @@
-// Speed of the floor-map planner (nav::GridPlanner), before and after: GridPlanner::plan against
+// Speed of the floor-map planner (nav::GridPlanner), before and after: GridPlanner::plan with its
+// default heuristic (euclidean_unseen) and with the earlier one (euclidean), against
 // ReferenceGridPlanner (the implementation before the indexed heap and the per-cell caches, kept
 // here as it was), on the same maps and requests.
 //
 // The maps: the navigation loop runs once on each world (default configuration for a 0.43 m robot,
 // the preset pair, every look's binary image kept); its looks are replayed into a FloorMap (integrate,
-// then mark_footprint, as the loop does), and at every look both planners plan from the estimate to
-// the goal with the loop's inflations and goal tolerance. Every answer of the two is compared (the
-// points, the clearances, reached_goal, why) before timing. Each figure is the sum over the looks of
-// the best of `rounds` rounds of the thread's CPU time per plan (on a shared machine the time the
-// thread was not running is left out), the two planners in alternating rounds.
+// then mark_footprint, as the loop does), and at every look the three plan from the estimate to the
+// goal with the loop's inflations and goal tolerance. The reference's and the euclidean heuristic's
+// answers are compared exactly (the points, the clearances, reached_goal, why), the two heuristics'
+// least costs (GridPath::cost) to 1e-9, before timing; the cells each expands are counted. Each
+// figure is the sum over the looks of the best of `rounds` rounds of the thread's CPU time per plan
+// (on a shared machine the time the thread was not running is left out), the three in alternating
+// rounds.
 // Worlds: BARN scenes (default 0, 60, 120, 180, 240, 299) and a 20 m corridor whose goal lies far
 // beyond what is seen (the on-robot loop's, bench/robot/bench_on_robot_loop.py).
 // Usage: bench_planner [data folder, default python/harmonav/data] [rounds, default 5] [BARN indices...]
@@ -389,8 +392,10 @@ int main(int argc, char** argv) {
   }
   worlds.emplace_back("corridor (goal 20 m ahead)", nav::corridor());
   std::printf(
-      "| world | plans | reached goal | reference [ms per plan] | euclidean [ms per plan] | octile_unseen [ms per "
-      "plan] | reference / octile_unseen | cells expanded: euclidean / octile_unseen [per plan] | reference and "
+      "| world | plans | reached goal | reference [ms per plan] | euclidean [ms per plan] | euclidean_unseen (the "
+      "default) "
+      "[ms per plan] | reference / euclidean_unseen | cells expanded: euclidean / euclidean_unseen [per plan] | "
+      "reference and "
       "euclidean answers differing | least costs differing |\n");
   std::printf("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
   nav::Figures all;

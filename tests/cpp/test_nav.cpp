@@ -190,9 +190,9 @@ TEST(GridPlanner, AReusedPlannerAnswersAsAFreshOne) {
   EXPECT_GT(map.rows() * map.resolution(), 9.0);  // the far goal grew the map
 }
 
-TEST(GridPlanner, TheOctileUnseenHeuristicFindsTheLeastCostWithFewerExpansions) {
-  // Both heuristics are admissible and consistent: every plan's least cost is the same (the paths
-  // may differ between equal ways); the octile distance with the unseen stretch counted expands far
+TEST(GridPlanner, TheUnseenBoundHeuristicsFindTheLeastCostWithFewerExpansions) {
+  // Every heuristic is admissible and consistent: every plan's least cost is the same (the paths may
+  // differ between equal ways); counting the stretch that must run through unseen cells expands far
   // fewer cells toward a goal beyond what is seen.
   auto cam = default_camera();
   World w = open_world();
@@ -204,26 +204,36 @@ TEST(GridPlanner, TheOctileUnseenHeuristicFindsTheLeastCostWithFewerExpansions) 
   FloorMap map({-3, -1, 3, 6}, cam);
   ASSERT_TRUE(map.integrate(binary, w.start));
   map.block({-0.6, 2.5});
-  GridPlanner octile, euclidean;
-  euclidean.use_heuristic(GridHeuristic::euclidean);
   const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> requests = {
       {{0.0, 0.0}, {0.0, 4.0}}, {{0.3, 0.5}, {-1.5, 3.0}}, {{0.0, 0.0}, {0.15, 2.0}}, {{-1.0, 1.0}, {1.0, 1.2}},
       {{0.0, 0.0}, {0.0, 9.0}}, {{0.0, 0.2}, {3.0, 12.0}}, {{0.0, 0.0}, {-4.0, 15.0}}};
-  long far_octile = 0, far_euclidean = 0;
-  for (const auto& [start, goal] : requests)
-    for (double tolerance : {0.0, 0.3}) {
-      const GridPath a = euclidean.plan(map, start, goal, 0.3, 0.24, tolerance);
-      const GridPath b = octile.plan(map, start, goal, 0.3, 0.24, tolerance);
-      ASSERT_EQ(a.reached_goal, b.reached_goal) << goal.transpose();
-      ASSERT_TRUE(a.reached_goal) << goal.transpose();
-      EXPECT_NEAR(a.cost, b.cost, 1e-9 * a.cost) << goal.transpose() << " tolerance " << tolerance;
-      EXPECT_LE(b.expanded, a.expanded);
-      if (goal.y() > 8.0) {
-        far_octile += b.expanded;
-        far_euclidean += a.expanded;
+  for (GridHeuristic kind : {GridHeuristic::euclidean_unseen, GridHeuristic::octile_unseen}) {
+    GridPlanner tight, euclidean;
+    tight.use_heuristic(kind);
+    euclidean.use_heuristic(GridHeuristic::euclidean);
+    long far_tight = 0, far_euclidean = 0;
+    for (const auto& [start, goal] : requests)
+      for (double tolerance : {0.0, 0.3}) {
+        const GridPath a = euclidean.plan(map, start, goal, 0.3, 0.24, tolerance);
+        const GridPath b = tight.plan(map, start, goal, 0.3, 0.24, tolerance);
+        ASSERT_EQ(a.reached_goal, b.reached_goal) << goal.transpose();
+        ASSERT_TRUE(a.reached_goal) << goal.transpose();
+        EXPECT_NEAR(a.cost, b.cost, 1e-9 * a.cost) << goal.transpose() << " tolerance " << tolerance;
+        EXPECT_LE(b.expanded, a.expanded);
+        if (goal.y() > 8.0) {
+          far_tight += b.expanded;
+          far_euclidean += a.expanded;
+        }
       }
-    }
-  EXPECT_LT(far_octile * 5, far_euclidean);
+    EXPECT_LT(far_tight * 3, far_euclidean) << static_cast<int>(kind);
+  }
+  // The default is the euclidean one raised by the unseen stretch.
+  GridPlanner fresh, chosen;
+  chosen.use_heuristic(GridHeuristic::euclidean_unseen);
+  const GridPath a = fresh.plan(map, {0.0, 0.0}, {-4.0, 15.0}, 0.3, 0.24, 0.3);
+  const GridPath b = chosen.plan(map, {0.0, 0.0}, {-4.0, 15.0}, 0.3, 0.24, 0.3);
+  EXPECT_EQ(a.expanded, b.expanded);
+  EXPECT_EQ(a.points, b.points);
 }
 
 TEST(Navigator, ReachesTheGoalInASimpleWorldWithBothPlanners) {

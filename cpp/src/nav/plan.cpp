@@ -237,17 +237,22 @@ GridPath GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start, const Ei
     // goal tolerance the way may end up to `reach` from the goal (octile at most 1.0824 times
     // the Euclidean distance: sqrt(4 - 2 sqrt(2))), so both terms give up that much.
     const bool octile = heuristic_ == GridHeuristic::octile_unseen;
+    const bool unseen_bound = heuristic_ != GridHeuristic::euclidean;
     const double diag_extra = std::sqrt(2.0) - 1.0;
-    const double unknown = params_.unknown_cost;
+    auto metric = [&](double dr, double dc) {  // dr, dc >= 0 [cells]
+      return octile ? std::max(dr, dc) + diag_extra * std::min(dr, dc) : std::sqrt(dr * dr + dc * dc);
+    };
+    const double unknown = unseen_bound ? params_.unknown_cost : 0.0;
     double d_unseen = 0.0;  // [cells]
-    if (octile && unknown > 0.0) {
+    if (unknown > 0.0) {
       d_unseen = kInf;
       for (int r = 0; r < rows && d_unseen > 0.0; ++r) {
         const double dr = std::abs(r - gr);
         if (dr >= d_unseen) continue;
         const std::uint8_t* sr_row = seen + static_cast<std::size_t>(r) * cols;
         const std::uint8_t* tr_row = stood + static_cast<std::size_t>(r) * cols;
-        // The seen cell of this row nearest to the goal's column, looking outward from it.
+        // The seen cell of this row nearest to the goal's column, looking outward from it (both
+        // metrics are at least the larger of dr and dc).
         int best = -1;
         const int reach_c = std::max(gc, cols - 1 - gc);
         for (int dc = 0; dc <= reach_c; ++dc) {
@@ -258,24 +263,27 @@ GridPath GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start, const Ei
           }
           if (std::max(dr, double(dc)) >= d_unseen) break;
         }
-        if (best < 0) continue;
-        const double a = std::max(dr, double(best)), b = std::min(dr, double(best));
-        d_unseen = std::min(d_unseen, a + diag_extra * b);
+        if (best >= 0) d_unseen = std::min(d_unseen, metric(dr, best));
       }
       if (!std::isfinite(d_unseen)) d_unseen = 0.0;  // nothing seen: no bound from it
     }
-    const double o_slack = h_slack * std::sqrt(4.0 - 2.0 * std::sqrt(2.0)) * (1.0 + unknown);
+    const double m_slack = h_slack * (octile ? std::sqrt(4.0 - 2.0 * std::sqrt(2.0)) : 1.0) * (1.0 + unknown);
     auto h = [&](int r, int c) {
       const double dr = std::abs(static_cast<double>(r - gr));
       const double dc = std::abs(static_cast<double>(c - gc));
-      if (!octile) return std::max(0.0, std::sqrt(dr * dr + dc * dc) * res - h_slack);
-      const double o = std::max(dr, dc) + diag_extra * std::min(dr, dc);
-      return std::max(0.0, (o + unknown * std::min(o, d_unseen)) * res - o_slack);
+      if (!unseen_bound) return std::max(0.0, std::sqrt(dr * dr + dc * dc) * res - h_slack);
+      const double o = metric(dr, dc);
+      return std::max(0.0, (o + unknown * std::min(o, d_unseen)) * res - m_slack);
     };
     // The open set: a binary min-heap of (f, cell), one entry per cell (the keys are distinct), each
     // cell knowing its entry's place; popped in the order of the (f, cell) pairs, as a priority queue
     // of pairs pops them.
-    auto before = [](const OpenEntry& a, const OpenEntry& b) { return (a.f < b.f) | ((a.f == b.f) & (a.k < b.k)); };
+    // octile_unseen: between equal f the deeper cell first (larger g, the way nearer the goal; far
+    // fewer cells of a plateau of equal f expanded); euclidean: g is 0 in every entry (the earlier
+    // order).
+    auto before = [](const OpenEntry& a, const OpenEntry& b) {
+      return (a.f < b.f) | ((a.f == b.f) & ((a.g > b.g) | ((a.g == b.g) & (a.k < b.k))));
+    };
     OpenEntry* heap = nullptr;  // heap_.data(), kept up to date
     auto place = [&](std::size_t i, const OpenEntry& e) {
       heap[i] = e;
@@ -321,7 +329,7 @@ GridPath GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start, const Ei
     hc[s0] = h(sr, sc);
     parent[s0] = -1;
     open[s0] = -1;
-    push({hc[s0], static_cast<int>(s0)});
+    push({hc[s0], 0.0, static_cast<int>(s0)});
     const int dr8[8] = {-1, 1, 0, 0, -1, -1, 1, 1}, dc8[8] = {0, 0, -1, 1, -1, 1, -1, 1};
     const double len8[8] = {1, 1, 1, 1, std::sqrt(2.0), std::sqrt(2.0), std::sqrt(2.0), std::sqrt(2.0)};
     double step_len[8];
@@ -364,7 +372,7 @@ GridPath GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start, const Ei
         if (cost < x.g) {
           x.g = cost;
           parent[nk] = static_cast<int>(k);
-          const OpenEntry e{cost + hc[nk], static_cast<int>(nk)};
+          const OpenEntry e{cost + hc[nk], octile ? cost : 0.0, static_cast<int>(nk)};
           if (open[nk] < 0) {
             push(e);
           } else {

@@ -74,9 +74,14 @@ struct PlanParams {
 //! cost is the least either way; only the ties between equal paths and the work differ).
 enum class GridHeuristic {
   euclidean,  //!< the straight distance to the goal, at the least cost per metre (1)
-  //! The octile distance (the shortest 8-connected way on a grid of unit cost), plus unknown_cost
-  //! per metre over the part of the way that must run through never-seen cells: at least the
-  //! octile distance from the goal to the nearest cell seen or stood on (the default).
+  //! The straight distance, plus unknown_cost per metre over the part of the way that must run
+  //! through never-seen cells: at least the distance from the goal to the nearest cell seen or stood
+  //! on. Within what is seen it is the euclidean one raised by the same amount (the same order of
+  //! the cells there); the default.
+  euclidean_unseen,
+  //! The same with the octile distance (the shortest 8-connected way on a grid of unit cost) for
+  //! both distances, ties of f broken toward the larger cost from the start: the fewest cells
+  //! expanded.
   octile_unseen,
 };
 
@@ -88,8 +93,7 @@ class GridPlanner {
  public:
   explicit GridPlanner(GridPlannerParams params = {});
   const GridPlannerParams& params() const noexcept { return params_; }
-  //! The heuristic of the next plans (default octile_unseen; euclidean: the earlier one, for tests
-  //! and benchmarks).
+  //! The heuristic of the next plans (default euclidean_unseen; the others for tests and benchmarks).
   void use_heuristic(GridHeuristic h) noexcept { heuristic_ = h; }
   //! Plans from `start` to `goal` [m], keeping `inflation` [m] from mapped obstacles where it can and
   //! at least `min_inflation` [m] in passages that need it (there the path keeps to the middle);
@@ -112,10 +116,11 @@ class GridPlanner {
   };
   struct OpenEntry {
     double f;
+    double g;  //!< octile_unseen: the cost from the start (ties of f: the larger first); euclidean: 0
     int k;
   };
   GridPlannerParams params_;
-  GridHeuristic heuristic_{GridHeuristic::octile_unseen};
+  GridHeuristic heuristic_{GridHeuristic::euclidean_unseen};
   std::vector<Cell> cells_;
   // Per cell, set when a plan first reaches it (its step computed):
   std::vector<double> h_;     //!< the heuristic [m]
