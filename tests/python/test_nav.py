@@ -345,6 +345,49 @@ def test_bench_barn_on_a_subset(tmp_path):
     assert worst.ndim == 3 and min(worst.shape[:2]) >= 200 and _coloured_fraction(worst) > 0.002
 
 
+def test_bench_imports_the_plotting_while_navigating_and_keeps_to_its_jobs():
+    # navigate_all(plots=True) imports what the plot of the worst runs needs on a thread of its own
+    # while the worlds are navigated (a fresh interpreter: nothing imported before), and never
+    # navigates more worlds at once than `jobs`.
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, threading\n"
+        "from harmonav.cli import bench\n"
+        "from harmonav import nav\n"
+        "from harmonav.cli.navigate import make_config\n"
+        "peak = [0, 0]\n"
+        "lock = threading.Lock()\n"
+        "real = nav.Navigator\n"
+        "class Counting:\n"
+        "    def __init__(self, *a):\n"
+        "        self.n = real(*a)\n"
+        "    def run(self):\n"
+        "        with lock:\n"
+        "            peak[0] += 1; peak[1] = max(peak)\n"
+        "        try:\n"
+        "            return self.n.run()\n"
+        "        finally:\n"
+        "            with lock:\n"
+        "                peak[0] -= 1\n"
+        "nav.Navigator = Counting\n"
+        "assert 'matplotlib.figure' not in sys.modules\n"
+        "paths = nav.barn_paths()\n"
+        "worlds = [nav.load_world(str(paths[i])) for i in (0, 15, 30, 45)]\n"
+        "cfg = nav.default_config(robot_width=0.43)\n"
+        "plots = sys.argv[1] == 'on'\n"
+        "results, wall = bench.navigate_all(worlds, nav.default_controllers(), nav.default_camera(), cfg, 2, plots)\n"
+        "assert len(results) == 4 and all(r.success for r in results)\n"
+        "print(int('matplotlib.figure' in sys.modules), int('harmonav.nav.plots' in sys.modules), peak[1])\n"
+    )
+    for plots, want in (("on", "1 1"), ("off", "0 0")):
+        out = subprocess.run([sys.executable, "-c", code, plots], capture_output=True, text=True, check=True)
+        imported, peak = out.stdout.split()[:2], int(out.stdout.split()[2])
+        assert " ".join(imported) == want, (plots, out.stdout, out.stderr)
+        assert 1 <= peak <= 2, (plots, peak)
+
+
 def test_figures_command(tmp_path):
     import imageio.v2 as imageio
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 import csv
 import glob
 import os
+import threading
 import time
 from collections import Counter
 from concurrent.futures import ThreadPoolExecutor
@@ -125,16 +126,30 @@ def run(args) -> int:
     return run_worlds(args)
 
 
-def navigate_all(worlds, controllers, camera, cfg, jobs: int):
-    """Every world navigated once, `jobs` at a time (the C++ loop releases the GIL); (results, wall [s])."""
+def _import_plotting() -> None:
+    """Imports what plot_worst needs (matplotlib's figure and Agg, the run plots: about 1 s)."""
+    import matplotlib.backends.backend_agg  # noqa: F401
+    import matplotlib.figure  # noqa: F401
+
+    from ..nav import plots  # noqa: F401
+
+
+def navigate_all(worlds, controllers, camera, cfg, jobs: int, plots: bool = False):
+    """Every world navigated once, `jobs` at a time (the C++ loop releases the GIL); (results, wall [s]).
+    With `plots`, what the plot of the worst runs needs is imported meanwhile, on one more thread."""
     from ..nav import Navigator
 
     def one(world):
         return Navigator(world, controllers, camera, cfg).run()
 
     t0 = time.perf_counter()
+    importer = threading.Thread(target=_import_plotting, daemon=True) if plots else None
+    if importer is not None:
+        importer.start()
     with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
         results = list(pool.map(one, worlds))
+    if importer is not None:
+        importer.join()
     return results, time.perf_counter() - t0
 
 
@@ -202,7 +217,7 @@ def run_barn(args) -> int:
         print(note)
     out = args.out or "bench_barn"
     worlds = [load_world(str(paths[i])) for i in indices]
-    results, wall = navigate_all(worlds, controllers, camera, cfg, args.jobs)
+    results, wall = navigate_all(worlds, controllers, camera, cfg, args.jobs, plots=args.worst > 0)
     os.makedirs(out, exist_ok=True)
     rows = [{"world": i, **result_row(w.name, r)} for i, w, r in zip(indices, worlds, results, strict=True)]
     write_csv(os.path.join(out, "results.csv"), rows)
@@ -274,7 +289,7 @@ def run_worlds(args) -> int:
         f"{'pair ' + args.controllers if args.controllers else 'preset pair'}, dt {cfg.loop.dt:g} s"
         + (f"; {note}" if note else "")
     )
-    results, wall = navigate_all(worlds, controllers, camera, cfg, args.jobs)
+    results, wall = navigate_all(worlds, controllers, camera, cfg, args.jobs, plots=args.worst > 0)
     os.makedirs(out, exist_ok=True)
     fams = [world_family(w) for w in worlds]
     rows = [{"family": f, **result_row(w.name, r)} for f, w, r in zip(fams, worlds, results, strict=True)]
