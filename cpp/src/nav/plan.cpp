@@ -278,12 +278,7 @@ GridPath GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start, const Ei
     // The open set: a binary min-heap of (f, cell), one entry per cell (the keys are distinct), each
     // cell knowing its entry's place; popped in the order of the (f, cell) pairs, as a priority queue
     // of pairs pops them.
-    // octile_unseen: between equal f the deeper cell first (larger g, the way nearer the goal; far
-    // fewer cells of a plateau of equal f expanded); euclidean: g is 0 in every entry (the earlier
-    // order).
-    auto before = [](const OpenEntry& a, const OpenEntry& b) {
-      return (a.f < b.f) | ((a.f == b.f) & ((a.g > b.g) | ((a.g == b.g) & (a.k < b.k))));
-    };
+    auto before = [](const OpenEntry& a, const OpenEntry& b) { return (a.f < b.f) | ((a.f == b.f) & (a.k < b.k)); };
     OpenEntry* heap = nullptr;  // heap_.data(), kept up to date
     auto place = [&](std::size_t i, const OpenEntry& e) {
       heap[i] = e;
@@ -329,7 +324,7 @@ GridPath GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start, const Ei
     hc[s0] = h(sr, sc);
     parent[s0] = -1;
     open[s0] = -1;
-    push({hc[s0], 0.0, static_cast<int>(s0)});
+    push({hc[s0], static_cast<int>(s0)});
     const int dr8[8] = {-1, 1, 0, 0, -1, -1, 1, 1}, dc8[8] = {0, 0, -1, 1, -1, 1, -1, 1};
     const double len8[8] = {1, 1, 1, 1, std::sqrt(2.0), std::sqrt(2.0), std::sqrt(2.0), std::sqrt(2.0)};
     double step_len[8];
@@ -372,7 +367,7 @@ GridPath GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start, const Ei
         if (cost < x.g) {
           x.g = cost;
           parent[nk] = static_cast<int>(k);
-          const OpenEntry e{cost + hc[nk], octile ? cost : 0.0, static_cast<int>(nk)};
+          const OpenEntry e{cost + hc[nk], static_cast<int>(nk)};
           if (open[nk] < 0) {
             push(e);
           } else {

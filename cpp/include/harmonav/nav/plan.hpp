@@ -80,8 +80,7 @@ enum class GridHeuristic {
   //! the cells there); the default.
   euclidean_unseen,
   //! The same with the octile distance (the shortest 8-connected way on a grid of unit cost) for
-  //! both distances, ties of f broken toward the larger cost from the start: the fewest cells
-  //! expanded.
+  //! both distances: the fewest cells expanded, other ways between paths of equal cost.
   octile_unseen,
 };
 
@@ -116,7 +115,6 @@ class GridPlanner {
   };
   struct OpenEntry {
     double f;
-    double g;  //!< octile_unseen: the cost from the start (ties of f: the larger first); euclidean: 0
     int k;
   };
   GridPlannerParams params_;
