@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from harmonav import nav
+from harmonav import ConfigError, nav
 from harmonav.nav.families import FAMILIES, _distinct_colour, generate_world
 from harmonav.sim import Pose
 from harmonav.vision import FloorAppearance, FloorAppearanceParams
@@ -262,3 +262,17 @@ def test_floor_before_a_foot_too_far_to_map_is_not_mapped_free_either():
     cfg.map.occupied_range = 2.0
     r = nav.Navigator(world, nav.default_controllers(), nav.default_camera(), cfg).run()
     assert r.outcome == nav.Outcome.reached_goal, r.message
+
+
+def test_worlds_generated_on_threads_are_those_generated_one_after_the_other(tmp_path):
+    from harmonav.nav.families import generate_worlds
+
+    one = generate_worlds(12, 4711, folder=str(tmp_path / "one"), jobs=1)
+    two = generate_worlds(12, 4711, folder=str(tmp_path / "two"), jobs=2)
+    assert [fw.world.name for fw in two] == [fw.world.name for fw in one]
+    assert [nav.world_to_json(fw.world) for fw in two] == [nav.world_to_json(fw.world) for fw in one]
+    assert sorted(p.name for p in (tmp_path / "two").iterdir()) == sorted(
+        p.name for p in (tmp_path / "one").iterdir()
+    )
+    with pytest.raises(ConfigError, match="jobs"):
+        generate_worlds(2, 4711, jobs=0)

@@ -279,7 +279,12 @@ def run_worlds(args) -> int:
         seed = args.seed if args.seed is not None else int.from_bytes(os.urandom(4), "little") % 1_000_000
         families = args.family or list(FAMILIES)
         made = generate_worlds(
-            args.count, seed, families, folder=os.path.join(out, "worlds"), robot_width=args.robot_width
+            args.count,
+            seed,
+            families,
+            folder=os.path.join(out, "worlds"),
+            robot_width=args.robot_width,
+            jobs=args.jobs,
         )
         worlds = [fw.world for fw in made]
         origin = f"{len(worlds)} worlds generated with seed {seed} ({', '.join(families)}; in {out}/worlds)"

@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import math
 import os
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -331,19 +332,28 @@ def generate_family(family: str, count: int, seed: int, **kwargs) -> list[Family
 
 
 def generate_worlds(
-    count: int, seed: int, families=FAMILIES, folder: str | None = None, **kwargs
+    count: int, seed: int, families=FAMILIES, folder: str | None = None, *, jobs: int = 1, **kwargs
 ) -> list[FamilyWorld]:
     """`count` worlds in all, the families taken in turn (world k is number k // len(families) of
-    family k % len(families)); written to `folder` as ``FAMILY_NNNN.json`` when given."""
+    family k % len(families)); written to `folder` as ``FAMILY_NNNN.json`` when given. `jobs`
+    worlds are generated at once, on threads (the passability check releases the GIL); each world
+    depends on its family, seed and index only, so the worlds are the same for any `jobs`."""
     families = list(families)
     if not families:
         raise ConfigError("families: none given")
     if int(count) < 1:
         raise ConfigError(f"count: must be >= 1, got {count}")
-    out = [
-        generate_world(families[k % len(families)], seed, k // len(families), **kwargs)
-        for k in range(int(count))
-    ]
+    if int(jobs) < 1:
+        raise ConfigError(f"jobs: must be >= 1, got {jobs}")
+
+    def one(k: int) -> FamilyWorld:
+        return generate_world(families[k % len(families)], seed, k // len(families), **kwargs)
+
+    if int(jobs) == 1:
+        out = [one(k) for k in range(int(count))]
+    else:
+        with ThreadPoolExecutor(max_workers=int(jobs)) as pool:
+            out = list(pool.map(one, range(int(count))))
     if folder:
         os.makedirs(folder, exist_ok=True)
         for fw in out:
