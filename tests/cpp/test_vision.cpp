@@ -2,10 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <opencv2/imgproc.hpp>
+#include <utility>
 #include <vector>
 
+#include "floor_appearance_rows.hpp"
 #include "harmonav/error.hpp"
 #include "harmonav/nav/render.hpp"
 #include "harmonav/nav/world.hpp"
@@ -517,5 +520,45 @@ TEST(ImagePlanner, MirroredImageGivesMirroredPath) {
   for (std::size_t i = 0; i < p1.waypoints.size(); ++i) {
     EXPECT_NEAR(p1.waypoints[i].x(), cam->width() - 1 - p2.waypoints[i].x(), 1e-6);
     EXPECT_NEAR(p1.waypoints[i].y(), p2.waypoints[i].y(), 1e-9);
+  }
+}
+
+TEST(FloorAppearanceRows, EveryColourInTheBinOfItsDivisionsPlainAndVectorised) {
+  // All 2^24 colours, 4096 to a row, against random floor bits (a wrong bin reads the wrong bit
+  // for about half the bins), for bin counts of the settings' range.
+  std::vector<std::uint8_t> row(3 * 4096);
+  std::vector<std::uint8_t> plain(4096), vec(4096);
+  std::uint32_t state = 12345u;
+  auto next = [&state] { return state = state * 1664525u + 1013904223u; };
+  for (const auto [nb, nc] : {std::pair{24, 48}, std::pair{7, 32}, std::pair{256, 256}, std::pair{1, 1}}) {
+    const std::size_t n = static_cast<std::size_t>(nb) * nc * nc;
+    std::vector<std::uint32_t> bits((n + 31) / 32);
+    for (auto& b : bits) b = next();
+    const appearance_rows::Bins bins{nb, nc, bits.data()};
+    long wrong = 0, checked = 0;
+    for (int hi = 0; hi < 4096; ++hi) {
+      for (int lo = 0; lo < 4096; ++lo) {
+        const int c = hi * 4096 + lo;
+        row[3 * lo] = static_cast<std::uint8_t>(c & 255);
+        row[3 * lo + 1] = static_cast<std::uint8_t>(c >> 8 & 255);
+        row[3 * lo + 2] = static_cast<std::uint8_t>(c >> 16);
+      }
+      const bool or_into = hi % 2 == 1;
+      for (int x = 0; x < 4096; ++x) plain[x] = vec[x] = static_cast<std::uint8_t>(or_into && x % 3 == 0 ? 255 : 0);
+      appearance_rows::floor_row_plain(row.data(), 4096, bins, plain.data(), or_into);
+      const bool vectorised = appearance_rows::floor_row_vectorised(row.data(), 4096, bins, vec.data(), or_into);
+      for (int x = 0; x < 4096; ++x) {
+        const int k = appearance_rows::bin_of(row[3 * x], row[3 * x + 1], row[3 * x + 2], nb, nc);
+        const std::uint8_t want =
+            static_cast<std::uint8_t>((or_into && x % 3 == 0) || (bits[k >> 5] >> (k & 31) & 1u) ? 255 : 0);
+        if ((plain[x] != want || (vectorised && vec[x] != want)) && wrong == 0)
+          ADD_FAILURE() << "first wrong: B G R " << int(row[3 * x]) << " " << int(row[3 * x + 1]) << " "
+                        << int(row[3 * x + 2]);
+        wrong += plain[x] != want;
+        if (vectorised) wrong += vec[x] != want;
+        ++checked;
+      }
+    }
+    EXPECT_EQ(wrong, 0) << nb << " x " << nc << " x " << nc << " bins, " << checked << " pixels";
   }
 }

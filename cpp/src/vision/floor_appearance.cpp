@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <opencv2/imgproc.hpp>
 
+#include "floor_appearance_rows.hpp"
 #include "harmonav/error.hpp"
 
 namespace harmonav::vision {
@@ -106,6 +108,7 @@ void FloorAppearance::Histogram::clear(std::size_t n) {
   counts.assign(n, 0.0);
   shares.assign(n, 0.0);
   floor.assign(n, 0);
+  bits.assign((n + 31) / 32, 0u);
   total = 0.0;
   box = BinBox{};
   fresh.assign(n, 0.0);
@@ -218,6 +221,9 @@ void FloorAppearance::update(Histogram& h, double count) {
     h.total = 1.0;
   }
   smooth(h);
+  std::fill(h.bits.begin(), h.bits.end(), 0u);
+  for (std::size_t k = 0; k < h.floor.size(); ++k)
+    if (h.floor[k]) h.bits[k >> 5] |= 1u << (k & 31);
   for (int k : h.touched) h.fresh[static_cast<std::size_t>(k)] = 0.0;
   h.touched.clear();
 }
@@ -255,62 +261,81 @@ int FloorAppearance::learn_prepared(const cv::Mat& img, const cv::Mat& raw, cons
 
 namespace {
 
-// The median of a binary (0 / 255) image over a k x k window with replicated borders, as
+// The median of a binary (0 / 255) image over a K x K window with replicated borders, as
 // cv::medianBlur gives it: 255 where more than half the window is 255. Counted with running
-// sums: per column over k rows, then along the row.
-void binary_median(const cv::Mat& in, cv::Mat& out, int k) {
-  const int w = in.cols, h = in.rows, r = k / 2, half = k * k / 2;
+// sums: per column over K rows (bytes: at most 49), then each output the sum of K of them in a
+// row padded with its end columns (K adds a byte, which the compiler vectorises).
+template <int K>
+void binary_median(const cv::Mat& in, cv::Mat& out, std::vector<std::uint8_t>& work) {
+  constexpr int r = K / 2, half = K * K / 2;
+  const int w = in.cols, h = in.rows;
   out.create(in.size(), CV_8UC1);
-  std::vector<std::uint8_t> col(static_cast<std::size_t>(w));
-  std::vector<std::uint8_t> ext(static_cast<std::size_t>(w + 2 * r));
-  auto add_row = [&](int y, int sign) {
+  work.assign(static_cast<std::size_t>(w + 2 * r), 0);
+  std::uint8_t* ext = work.data();
+  std::uint8_t* col = ext + r;  // the column counts, with r padding bytes either side
+  auto add_row = [&](int y) {
     const std::uint8_t* p = in.ptr<std::uint8_t>(std::clamp(y, 0, h - 1));
-    for (int x = 0; x < w; ++x) col[static_cast<std::size_t>(x)] += static_cast<std::uint8_t>(sign * (p[x] >> 7));
+    for (int x = 0; x < w; ++x) col[x] = static_cast<std::uint8_t>(col[x] + (p[x] >> 7));
   };
-  for (int dy = -r; dy <= r; ++dy) add_row(dy, 1);
+  auto drop_row = [&](int y) {
+    const std::uint8_t* p = in.ptr<std::uint8_t>(std::clamp(y, 0, h - 1));
+    for (int x = 0; x < w; ++x) col[x] = static_cast<std::uint8_t>(col[x] - (p[x] >> 7));
+  };
+  for (int dy = -r; dy <= r; ++dy) add_row(dy);
   for (int y = 0; y < h; ++y) {
     if (y > 0) {
-      add_row(y + r, 1);
-      add_row(y - r - 1, -1);
+      add_row(y + r);
+      drop_row(y - r - 1);
     }
-    for (int x = 0; x < w + 2 * r; ++x)
-      ext[static_cast<std::size_t>(x)] = col[static_cast<std::size_t>(std::clamp(x - r, 0, w - 1))];
+    for (int i = 1; i <= r; ++i) {
+      col[-i] = col[0];
+      col[w - 1 + i] = col[w - 1];
+    }
     std::uint8_t* o = out.ptr<std::uint8_t>(y);
-    int s = 0;
-    for (int x = 0; x < k; ++x) s += ext[static_cast<std::size_t>(x)];
     for (int x = 0; x < w; ++x) {
-      o[x] = s > half ? 255 : 0;
-      if (x + 1 < w) s += ext[static_cast<std::size_t>(x + k)] - ext[static_cast<std::size_t>(x)];
+      unsigned s = 0;
+      for (int j = 0; j < K; ++j) s += ext[x + j];
+      o[x] = s > static_cast<unsigned>(half) ? 255 : 0;
     }
   }
+}
+
+void binary_median(const cv::Mat& in, cv::Mat& out, int k, std::vector<std::uint8_t>& work) {
+  if (k == 3)
+    binary_median<3>(in, out, work);
+  else if (k == 5)
+    binary_median<5>(in, out, work);
+  else
+    binary_median<7>(in, out, work);
 }
 
 }  // namespace
 
 void FloorAppearance::classify_prepared(const cv::Mat& img, const cv::Mat& raw, const cv::Mat& edges,
                                         const cv::Mat& grey, cv::Mat& binary) const {
-  binary.create(img.size(), CV_8UC1);
   if (!learned()) {
+    binary.create(img.size(), CV_8UC1);
     binary.setTo(0);
     return;
   }
-  for (int y = 0; y < img.rows; ++y) {
-    const auto* p = img.ptr<cv::Vec3b>(y);
-    std::uint8_t* out = binary.ptr<std::uint8_t>(y);
-    for (int x = 0; x < img.cols; ++x) out[x] = blurred_.floor[static_cast<std::size_t>(bin_of(p[x]))];
-  }
+  // Without the median the rows go straight into `binary`, else into binned_ first.
+  const bool median = params_.median_kernel > 1;
+  cv::Mat& bin = median ? binned_ : binary;
+  bin.create(img.size(), CV_8UC1);
+  const appearance_rows::Bins blurred_bins{params_.brightness_bins, params_.chroma_bins, blurred_.bits.data()};
+  for (int y = 0; y < img.rows; ++y)
+    appearance_rows::floor_row(img.ptr<std::uint8_t>(y), img.cols, blurred_bins, bin.ptr<std::uint8_t>(y), false);
   // The far floor (the top sharp_rows share of the rows): also floor by the unblurred colour, where
   // tiles a few pixels wide are mixed by the blur into colours that are no tile's.
   const int sharp_end_row = sharp_.total > 0.0 ? std::min(img.rows, sharp_end(img.rows)) : 0;
-  for (int y = 0; y < sharp_end_row; ++y) {
-    const auto* q = raw.ptr<cv::Vec3b>(y);
-    std::uint8_t* out = binary.ptr<std::uint8_t>(y);
-    for (int x = 0; x < img.cols; ++x) out[x] |= sharp_.floor[static_cast<std::size_t>(bin_of(q[x]))];
-  }
+  const appearance_rows::Bins sharp_bins{params_.brightness_bins, params_.chroma_bins, sharp_.bits.data()};
+  for (int y = 0; y < sharp_end_row; ++y)
+    appearance_rows::floor_row(raw.ptr<std::uint8_t>(y), img.cols, sharp_bins, bin.ptr<std::uint8_t>(y), true);
   if (params_.edge_threshold > 0.0 && params_.edge_gap > 0) {
     // Edge pixels of no learned colour: floor where floor lies on both sides of them across the
     // edge within edge_gap (the border of two tiles), not where the edge is an obstacle's outline.
-    const cv::Mat base = binary.clone();
+    bin.copyTo(edge_base_);
+    const cv::Mat& base = edge_base_;
     const int gap = params_.edge_gap, w = img.cols, h = img.rows;
     auto floor_at = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && base.at<std::uint8_t>(y, x); };
     auto g_at = [&](int x, int y) {
@@ -318,8 +343,17 @@ void FloorAppearance::classify_prepared(const cv::Mat& img, const cv::Mat& raw, 
     };
     for (int y = 0; y < h; ++y) {
       const std::uint8_t* e = edges.ptr<std::uint8_t>(y);
-      std::uint8_t* out = binary.ptr<std::uint8_t>(y);
+      std::uint8_t* out = bin.ptr<std::uint8_t>(y);
       for (int x = 0; x < w; ++x) {
+        // Eight at a time past the pixels that are no edge or already floor (most of them).
+        while (x + 8 <= w) {
+          std::uint64_t ew, ow;
+          std::memcpy(&ew, e + x, 8);
+          std::memcpy(&ow, out + x, 8);
+          if (ew & ~ow) break;
+          x += 8;
+        }
+        if (x >= w) break;
         if (!e[x] || out[x]) continue;
         // The 3 x 3 Sobel gradient of the brightness (replicated borders), here only.
         const int ax = (g_at(x + 1, y - 1) + 2 * g_at(x + 1, y) + g_at(x + 1, y + 1)) -
@@ -345,11 +379,7 @@ void FloorAppearance::classify_prepared(const cv::Mat& img, const cv::Mat& raw, 
       }
     }
   }
-  if (params_.median_kernel > 1) {
-    cv::Mat m;
-    binary_median(binary, m, params_.median_kernel);
-    binary = m;
-  }
+  if (median) binary_median(bin, binary, params_.median_kernel, median_work_);
 }
 
 }  // namespace harmonav::vision

@@ -114,6 +114,7 @@ class FloorAppearance {
   struct Histogram {
     std::vector<double> counts, shares;  // learned counts; their neighbourhood sums, as shares
     std::vector<std::uint8_t> floor;     // per bin: 255 when its share reaches min_share
+    std::vector<std::uint32_t> bits;     // the same flags as bits: bin k's is bit k % 32 of bits[k / 32]
     double total{0.0};
     BinBox box;                 // of counts
     std::vector<double> fresh;  // a look's counts, kept between calls (all 0 there): a model learns
@@ -138,6 +139,9 @@ class FloorAppearance {
   std::vector<std::uint8_t> brightness_bin_;  // per R + G + B: the brightness bin
   std::vector<std::uint32_t> reciprocal_;     // per R + G + B: floor(2^32 / sum) + 1 (0 for 0)
   std::vector<double> pass_, pass2_;          // smooth's passes, kept between calls
+  // classify's images, kept between calls (a buffer of a frame's size would be faulted in afresh)
+  mutable cv::Mat binned_, edge_base_;
+  mutable std::vector<std::uint8_t> median_work_;
 };
 
 }  // namespace harmonav::vision
