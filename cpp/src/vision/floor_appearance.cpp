@@ -68,34 +68,33 @@ cv::Mat FloorAppearance::prepare(const cv::Mat& image, cv::Mat& raw) const {
   if (image.empty()) throw ConfigError("image", "empty");
   if (image.depth() != CV_8U) throw ConfigError("image", "must be 8-bit, got depth " + std::to_string(image.depth()));
   cv::Mat bgr;
-  if (image.channels() == 3)
+  if (image.channels() == 3) {
     bgr = image;
-  else if (image.channels() == 1)
-    cv::cvtColor(image, bgr, cv::COLOR_GRAY2BGR);
-  else
+  } else if (image.channels() == 1) {
+    cv::cvtColor(image, colour_, cv::COLOR_GRAY2BGR);
+    bgr = colour_;
+  } else {
     throw ConfigError("image", "must have 1 or 3 channels, got " + std::to_string(image.channels()));
+  }
   raw = bgr;
-  cv::Mat out;
-  if (params_.blur_kernel > 1)
-    cv::GaussianBlur(bgr, out, cv::Size(params_.blur_kernel, params_.blur_kernel), 0.0);
-  else
-    out = bgr;
-  return out;
+  if (params_.blur_kernel <= 1) return bgr;
+  cv::GaussianBlur(bgr, blurred_image_, cv::Size(params_.blur_kernel, params_.blur_kernel), 0.0);
+  return blurred_image_;
 }
 
 void FloorAppearance::find_edges(const cv::Mat& img, cv::Mat& edges, cv::Mat& grey) const {
-  edges = cv::Mat::zeros(img.size(), CV_8UC1);
-  if (params_.edge_threshold <= 0.0) return;
-  grey.create(img.size(), CV_8UC1);
-  for (int y = 0; y < img.rows; ++y) {
-    const auto* p = img.ptr<cv::Vec3b>(y);
-    std::uint8_t* g = grey.ptr<std::uint8_t>(y);
-    for (int x = 0; x < img.cols; ++x) g[x] = static_cast<std::uint8_t>((p[x][0] + p[x][1] + p[x][2]) / 3);
+  edges.create(img.size(), CV_8UC1);
+  if (params_.edge_threshold <= 0.0) {
+    edges.setTo(0);
+    return;
   }
-  cv::Mat spread;  // max - min over the 3 x 3 window
-  cv::morphologyEx(grey, spread, cv::MORPH_GRADIENT, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)),
+  grey.create(img.size(), CV_8UC1);
+  for (int y = 0; y < img.rows; ++y)
+    appearance_rows::grey_row(img.ptr<std::uint8_t>(y), img.cols, grey.ptr<std::uint8_t>(y));
+  // max - min over the 3 x 3 window
+  cv::morphologyEx(grey, spread_, cv::MORPH_GRADIENT, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)),
                    cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
-  cv::compare(spread, params_.edge_threshold, edges, cv::CMP_GT);
+  cv::compare(spread_, params_.edge_threshold, edges, cv::CMP_GT);
 }
 
 double FloorAppearance::share(int ib, int ir, int ig) const noexcept {
@@ -175,26 +174,23 @@ void FloorAppearance::smooth(Histogram& h) {
 int FloorAppearance::learn(const cv::Mat& image, const cv::Mat& mask, bool only_floor) {
   cv::Mat raw;
   const cv::Mat img = prepare(image, raw);
-  cv::Mat edges, grey;
-  find_edges(img, edges, grey);
-  return learn_prepared(img, raw, edges, mask, only_floor);
+  find_edges(img, edges_, grey_);
+  return learn_prepared(img, raw, edges_, mask, only_floor);
 }
 
 void FloorAppearance::classify(const cv::Mat& image, cv::Mat& binary) const {
   cv::Mat raw;
   const cv::Mat img = prepare(image, raw);
-  cv::Mat edges, grey;
-  find_edges(img, edges, grey);
-  classify_prepared(img, raw, edges, grey, binary);
+  find_edges(img, edges_, grey_);
+  classify_prepared(img, raw, edges_, grey_, binary);
 }
 
 int FloorAppearance::learn_and_classify(const cv::Mat& image, bool only_floor, cv::Mat& binary) {
   cv::Mat raw;
   const cv::Mat img = prepare(image, raw);
-  cv::Mat edges, grey;
-  find_edges(img, edges, grey);
-  const int n = learn_prepared(img, raw, edges, cv::Mat(), only_floor);
-  classify_prepared(img, raw, edges, grey, binary);
+  find_edges(img, edges_, grey_);
+  const int n = learn_prepared(img, raw, edges_, cv::Mat(), only_floor);
+  classify_prepared(img, raw, edges_, grey_, binary);
   return n;
 }
 
@@ -293,9 +289,9 @@ void binary_median(const cv::Mat& in, cv::Mat& out, std::vector<std::uint8_t>& w
     }
     std::uint8_t* o = out.ptr<std::uint8_t>(y);
     for (int x = 0; x < w; ++x) {
-      unsigned s = 0;
-      for (int j = 0; j < K; ++j) s += ext[x + j];
-      o[x] = s > static_cast<unsigned>(half) ? 255 : 0;
+      std::uint8_t s = 0;
+      for (int j = 0; j < K; ++j) s = static_cast<std::uint8_t>(s + ext[x + j]);
+      o[x] = static_cast<std::uint8_t>(s > half ? 255 : 0);
     }
   }
 }

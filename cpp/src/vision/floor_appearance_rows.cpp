@@ -101,7 +101,38 @@ HARMONAV_AVX2 void floor_row_avx2(const std::uint8_t* bgr, int cols, const Bins&
   }
   done = x;
 }
+
+// (B + G + R) / 3 eight pixels at a time, the division as (sum * 43691) >> 17 (exact below 2^16).
+HARMONAV_AVX2 void grey_row_avx2(const std::uint8_t* bgr, int cols, std::uint8_t* out, int& done) {
+  const __m256i lane_b = _mm256_setr_epi8(0, -1, -1, -1, 3, -1, -1, -1, 6, -1, -1, -1, 9, -1, -1, -1, 0, -1, -1, -1, 3,
+                                          -1, -1, -1, 6, -1, -1, -1, 9, -1, -1, -1);
+  const __m256i lane_g = _mm256_add_epi32(lane_b, _mm256_set1_epi32(1));
+  const __m256i lane_r = _mm256_add_epi32(lane_b, _mm256_set1_epi32(2));
+  const __m256i low_bytes = _mm256_setr_epi8(0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, 0, 4, 8, 12,
+                                             -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1);
+  const __m256i third = _mm256_set1_epi32(43691);
+  int x = 0;
+  for (; x + 10 <= cols; x += 8) {
+    const std::uint8_t* p = bgr + 3 * x;
+    const __m256i v =
+        _mm256_inserti128_si256(_mm256_castsi128_si256(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p))),
+                                _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 12)), 1);
+    const __m256i sum =
+        _mm256_add_epi32(_mm256_add_epi32(_mm256_shuffle_epi8(v, lane_b), _mm256_shuffle_epi8(v, lane_g)),
+                         _mm256_shuffle_epi8(v, lane_r));
+    const __m256i q = _mm256_shuffle_epi8(_mm256_srli_epi32(_mm256_mullo_epi32(sum, third), 17), low_bytes);
+    const int lo = _mm_cvtsi128_si32(_mm256_castsi256_si128(q)), hi = _mm_cvtsi128_si32(_mm256_extracti128_si256(q, 1));
+    std::memcpy(out + x, &lo, 4);
+    std::memcpy(out + x + 4, &hi, 4);
+  }
+  done = x;
+}
 #endif
+
+void grey_from(const std::uint8_t* bgr, int from, int cols, std::uint8_t* out) {
+  for (int x = from; x < cols; ++x)
+    out[x] = static_cast<std::uint8_t>((bgr[3 * x] + bgr[3 * x + 1] + bgr[3 * x + 2]) / 3);
+}
 
 void plain_from(const std::uint8_t* bgr, int from, int cols, const Bins& bins, std::uint8_t* out, bool or_into) {
   const std::uint32_t* m = reciprocals().m.data();
@@ -147,6 +178,14 @@ bool floor_row_vectorised(const std::uint8_t* bgr, int cols, const Bins& bins, s
   (void)bgr, (void)cols, (void)bins, (void)out, (void)or_into;
   return false;
 #endif
+}
+
+void grey_row(const std::uint8_t* bgr, int cols, std::uint8_t* out) {
+  int done = 0;
+#if HARMONAV_APPEARANCE_AVX2
+  if (avx2()) grey_row_avx2(bgr, cols, out, done);
+#endif
+  grey_from(bgr, done, cols, out);
 }
 
 void floor_row(const std::uint8_t* bgr, int cols, const Bins& bins, std::uint8_t* out, bool or_into) {

@@ -35,6 +35,8 @@ inline int bin_of(int b, int g, int r, int brightness, int chroma) {
 //! out[x] = 255 where pixel x of the BGR row `bgr` (3 bytes a pixel) lies in a floor bin, else 0;
 //! with `or_into`, out[x] |= that.
 void floor_row(const std::uint8_t* bgr, int cols, const Bins& bins, std::uint8_t* out, bool or_into);
+//! out[x] = (B + G + R) / 3 of pixel x of the BGR row `bgr`.
+void grey_row(const std::uint8_t* bgr, int cols, std::uint8_t* out);
 //! The same, plain and (x86 with AVX2 only; false when not available) vectorised, for the tests.
 void floor_row_plain(const std::uint8_t* bgr, int cols, const Bins& bins, std::uint8_t* out, bool or_into);
 bool floor_row_vectorised(const std::uint8_t* bgr, int cols, const Bins& bins, std::uint8_t* out, bool or_into);

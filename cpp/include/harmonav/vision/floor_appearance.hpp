@@ -140,7 +140,7 @@ class FloorAppearance {
   std::vector<std::uint32_t> reciprocal_;     // per R + G + B: floor(2^32 / sum) + 1 (0 for 0)
   std::vector<double> pass_, pass2_;          // smooth's passes, kept between calls
   // classify's images, kept between calls (a buffer of a frame's size would be faulted in afresh)
-  mutable cv::Mat binned_, edge_base_;
+  mutable cv::Mat binned_, edge_base_, colour_, blurred_image_, edges_, grey_, spread_;
   mutable std::vector<std::uint8_t> median_work_;
 };
 
