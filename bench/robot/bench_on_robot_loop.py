@@ -5,7 +5,8 @@ with replayed frames of a corridor; each look's latency is the time from the
 frame being read to the first wheel command sent after it (pipeline, floor map,
 planner, references, both controllers, Algorithm 3, SET_SPEED and its reply).
 
-Usage: python bench/robot/bench_on_robot_loop.py [--looks N]
+Usage: python bench/robot/bench_on_robot_loop.py [--looks N] [--bin DIR]
+(--bin: take harmonav-navigate and harmonav-fil from DIR first, e.g. an earlier build's.)
 """
 
 from __future__ import annotations
@@ -39,9 +40,12 @@ WORLD = {
 }
 
 
+BIN: list[str] = []
+
+
 def app(name: str) -> str:
     return shutil.which(
-        name, path=os.pathsep.join([sysconfig.get_path("scripts"), os.environ.get("PATH", "")])
+        name, path=os.pathsep.join([*BIN, sysconfig.get_path("scripts"), os.environ.get("PATH", "")])
     )
 
 
@@ -78,7 +82,11 @@ def measure(width: int, height: int, looks: int, folder: str) -> np.ndarray:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--looks", type=int, default=120)
+    ap.add_argument("--bin", help="a folder to take harmonav-navigate and harmonav-fil from first")
     args = ap.parse_args()
+    if args.bin:
+        BIN.append(os.path.abspath(args.bin))
+    print("harmonav-navigate:", app("harmonav-navigate"))
     with tempfile.TemporaryDirectory() as folder:
         print(
             f"{'frame':10s} {'looks':>6s} {'median':>10s} {'p99':>10s} {'max':>10s}  (frame -> wheel command)"
