@@ -71,15 +71,15 @@ cv::Mat FloorAppearance::prepare(const cv::Mat& image, cv::Mat& raw) const {
   if (image.channels() == 3) {
     bgr = image;
   } else if (image.channels() == 1) {
-    cv::cvtColor(image, colour_, cv::COLOR_GRAY2BGR);
-    bgr = colour_;
+    cv::cvtColor(image, scratch_.colour, cv::COLOR_GRAY2BGR);
+    bgr = scratch_.colour;
   } else {
     throw ConfigError("image", "must have 1 or 3 channels, got " + std::to_string(image.channels()));
   }
   raw = bgr;
   if (params_.blur_kernel <= 1) return bgr;
-  cv::GaussianBlur(bgr, blurred_image_, cv::Size(params_.blur_kernel, params_.blur_kernel), 0.0);
-  return blurred_image_;
+  cv::GaussianBlur(bgr, scratch_.blurred_image, cv::Size(params_.blur_kernel, params_.blur_kernel), 0.0);
+  return scratch_.blurred_image;
 }
 
 void FloorAppearance::find_edges(const cv::Mat& img, cv::Mat& edges, cv::Mat& grey) const {
@@ -92,9 +92,9 @@ void FloorAppearance::find_edges(const cv::Mat& img, cv::Mat& edges, cv::Mat& gr
   for (int y = 0; y < img.rows; ++y)
     appearance_rows::grey_row(img.ptr<std::uint8_t>(y), img.cols, grey.ptr<std::uint8_t>(y));
   // max - min over the 3 x 3 window
-  cv::morphologyEx(grey, spread_, cv::MORPH_GRADIENT, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)),
+  cv::morphologyEx(grey, scratch_.spread, cv::MORPH_GRADIENT, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)),
                    cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
-  cv::compare(spread_, params_.edge_threshold, edges, cv::CMP_GT);
+  cv::compare(scratch_.spread, params_.edge_threshold, edges, cv::CMP_GT);
 }
 
 double FloorAppearance::share(int ib, int ir, int ig) const noexcept {
@@ -174,23 +174,23 @@ void FloorAppearance::smooth(Histogram& h) {
 int FloorAppearance::learn(const cv::Mat& image, const cv::Mat& mask, bool only_floor) {
   cv::Mat raw;
   const cv::Mat img = prepare(image, raw);
-  find_edges(img, edges_, grey_);
-  return learn_prepared(img, raw, edges_, mask, only_floor);
+  find_edges(img, scratch_.edges, scratch_.grey);
+  return learn_prepared(img, raw, scratch_.edges, mask, only_floor);
 }
 
 void FloorAppearance::classify(const cv::Mat& image, cv::Mat& binary) const {
   cv::Mat raw;
   const cv::Mat img = prepare(image, raw);
-  find_edges(img, edges_, grey_);
-  classify_prepared(img, raw, edges_, grey_, binary);
+  find_edges(img, scratch_.edges, scratch_.grey);
+  classify_prepared(img, raw, scratch_.edges, scratch_.grey, binary);
 }
 
 int FloorAppearance::learn_and_classify(const cv::Mat& image, bool only_floor, cv::Mat& binary) {
   cv::Mat raw;
   const cv::Mat img = prepare(image, raw);
-  find_edges(img, edges_, grey_);
-  const int n = learn_prepared(img, raw, edges_, cv::Mat(), only_floor);
-  classify_prepared(img, raw, edges_, grey_, binary);
+  find_edges(img, scratch_.edges, scratch_.grey);
+  const int n = learn_prepared(img, raw, scratch_.edges, cv::Mat(), only_floor);
+  classify_prepared(img, raw, scratch_.edges, scratch_.grey, binary);
   return n;
 }
 
@@ -314,9 +314,9 @@ void FloorAppearance::classify_prepared(const cv::Mat& img, const cv::Mat& raw, 
     binary.setTo(0);
     return;
   }
-  // Without the median the rows go straight into `binary`, else into binned_ first.
+  // Without the median the rows go straight into `binary`, else into scratch_.binned first.
   const bool median = params_.median_kernel > 1;
-  cv::Mat& bin = median ? binned_ : binary;
+  cv::Mat& bin = median ? scratch_.binned : binary;
   bin.create(img.size(), CV_8UC1);
   const appearance_rows::Bins blurred_bins{params_.brightness_bins, params_.chroma_bins, blurred_.bits.data()};
   for (int y = 0; y < img.rows; ++y)
@@ -330,8 +330,8 @@ void FloorAppearance::classify_prepared(const cv::Mat& img, const cv::Mat& raw, 
   if (params_.edge_threshold > 0.0 && params_.edge_gap > 0) {
     // Edge pixels of no learned colour: floor where floor lies on both sides of them across the
     // edge within edge_gap (the border of two tiles), not where the edge is an obstacle's outline.
-    bin.copyTo(edge_base_);
-    const cv::Mat& base = edge_base_;
+    bin.copyTo(scratch_.edge_base);
+    const cv::Mat& base = scratch_.edge_base;
     const int gap = params_.edge_gap, w = img.cols, h = img.rows;
     auto floor_at = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && base.at<std::uint8_t>(y, x); };
     auto g_at = [&](int x, int y) {
@@ -375,7 +375,7 @@ void FloorAppearance::classify_prepared(const cv::Mat& img, const cv::Mat& raw, 
       }
     }
   }
-  if (median) binary_median(bin, binary, params_.median_kernel, median_work_);
+  if (median) binary_median(bin, binary, params_.median_kernel, scratch_.median_work);
 }
 
 }  // namespace harmonav::vision

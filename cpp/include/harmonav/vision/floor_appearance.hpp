@@ -139,9 +139,16 @@ class FloorAppearance {
   std::vector<std::uint8_t> brightness_bin_;  // per R + G + B: the brightness bin
   std::vector<std::uint32_t> reciprocal_;     // per R + G + B: floor(2^32 / sum) + 1 (0 for 0)
   std::vector<double> pass_, pass2_;          // smooth's passes, kept between calls
-  // classify's images, kept between calls (a buffer of a frame's size would be faulted in afresh)
-  mutable cv::Mat binned_, edge_base_, colour_, blurred_image_, edges_, grey_, spread_;
-  mutable std::vector<std::uint8_t> median_work_;
+  // The images of a call, kept between calls (a buffer of a frame's size would be faulted in
+  // afresh). A copy of the model starts with its own (cv::Mat copies would share the pixels).
+  struct Scratch {
+    cv::Mat binned, edge_base, colour, blurred_image, edges, grey, spread;
+    std::vector<std::uint8_t> median_work;
+    Scratch() = default;
+    Scratch(const Scratch&) {}
+    Scratch& operator=(const Scratch&) { return *this; }
+  };
+  mutable Scratch scratch_;
 };
 
 }  // namespace harmonav::vision
