@@ -71,7 +71,8 @@ class FloorAppearance {
   int learn(const cv::Mat& image, const cv::Mat& mask = cv::Mat(), bool only_floor = false);
   bool learned() const noexcept { return blurred_.total > 0.0; }
   //! The binary image: floor 255, everything else 0 (all 0 before anything is learned). Throws
-  //! ConfigError for a bad image.
+  //! ConfigError for a bad image. Const, but it keeps its working images between calls: one model
+  //! is not to be used by two threads at once (a copy has its own; the Python binding holds the GIL).
   void classify(const cv::Mat& image, cv::Mat& binary) const;
   //! learn(image, the reference region, only_floor) then classify(image, binary), preparing the
   //! image once. Returns the pixels learned. Throws ConfigError for a bad image.
