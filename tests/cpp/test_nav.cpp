@@ -157,20 +157,25 @@ TEST(FloorMap, MarksTheObstacleEdgeAndPlansAroundIt) {
     }
 }
 
-TEST(GridPlanner, AReusedPlannerAnswersAsAFreshOne) {
-  // The planner keeps its buffers from one plan to the next and resets only the cells a plan
-  // reached: each answer must be the one a new planner gives on the same map, whatever came before
-  // (other starts and goals, a goal it cannot reach, a map grown in between).
-  auto cam = default_camera();
-  World w = open_world();
-  Renderer r(cam);
+// One look of the open world from its start (the default camera) into `map`, and a cell blocked
+// at (-0.6, 2.5): the planners' tests' map.
+void look_once_and_block(FloorMap& map) {
+  const World w = open_world();
+  Renderer r(default_camera());
   vision::Pipeline p;
   cv::Mat frame, binary;
   ASSERT_TRUE(r.render(w, w.start, 0.0, frame));
   ASSERT_EQ(p.run(frame, binary), vision::PipelineStatus::ok);
-  FloorMap map({-3, -1, 3, 6}, cam);
   ASSERT_TRUE(map.integrate(binary, w.start));
   map.block({-0.6, 2.5});
+}
+
+TEST(GridPlanner, AReusedPlannerAnswersAsAFreshOne) {
+  // The planner keeps its buffers from one plan to the next and resets only the cells a plan
+  // reached: each answer must be the one a new planner gives on the same map, whatever came before
+  // (other starts and goals, a goal it cannot reach, a map grown in between).
+  FloorMap map({-3, -1, 3, 6}, default_camera());
+  ASSERT_NO_FATAL_FAILURE(look_once_and_block(map));
   GridPlanner reused;
   const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> requests = {
       {{0.0, 0.0}, {0.0, 4.0}},  {{0.3, 0.5}, {-1.5, 3.0}}, {{0.0, 0.0}, {0.15, 2.0}}, {{0.0, 0.0}, {0.0, 4.0}},
@@ -195,16 +200,8 @@ TEST(GridPlanner, TheUnseenBoundHeuristicsFindTheLeastCostWithFewerExpansions) {
   // Every heuristic is admissible and consistent: every plan's least cost is the same (the paths may
   // differ between equal ways); counting the stretch that must run through unseen cells expands far
   // fewer cells toward a goal beyond what is seen.
-  auto cam = default_camera();
-  World w = open_world();
-  Renderer r(cam);
-  vision::Pipeline p;
-  cv::Mat frame, binary;
-  ASSERT_TRUE(r.render(w, w.start, 0.0, frame));
-  ASSERT_EQ(p.run(frame, binary), vision::PipelineStatus::ok);
-  FloorMap map({-3, -1, 3, 6}, cam);
-  ASSERT_TRUE(map.integrate(binary, w.start));
-  map.block({-0.6, 2.5});
+  FloorMap map({-3, -1, 3, 6}, default_camera());
+  ASSERT_NO_FATAL_FAILURE(look_once_and_block(map));
   const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> requests = {
       {{0.0, 0.0}, {0.0, 4.0}}, {{0.3, 0.5}, {-1.5, 3.0}}, {{0.0, 0.0}, {0.15, 2.0}}, {{-1.0, 1.0}, {1.0, 1.2}},
       {{0.0, 0.0}, {0.0, 9.0}}, {{0.0, 0.2}, {3.0, 12.0}}, {{0.0, 0.0}, {-4.0, 15.0}}};

@@ -59,16 +59,22 @@ Eigen::Vector2d Obstacle::position_at(double t) const noexcept {
   return position;
 }
 
-double Obstacle::distance(const Eigen::Vector2d& point, double t) const noexcept {
-  const Eigen::Vector2d c = position_at(t);
-  if (shape == Shape::cylinder) return (point - c).norm() - radius;
-  const double cy = std::cos(yaw), sy = std::sin(yaw);
-  const Eigen::Vector2d d = point - c;
+namespace {
+// Signed distance from the offset d (from a box's centre) to the outline of a box of full lengths
+// `size` turned by the angle of cosine cy and sine sy.
+inline double box_distance(const Eigen::Vector2d& d, double cy, double sy, const Eigen::Vector2d& size) noexcept {
   const Eigen::Vector2d local(cy * d.x() + sy * d.y(), -sy * d.x() + cy * d.y());
   const Eigen::Vector2d q = local.cwiseAbs() - 0.5 * size;
   const double outside = q.cwiseMax(0.0).norm();
   const double inside = std::min(std::max(q.x(), q.y()), 0.0);
   return outside + inside;
+}
+}  // namespace
+
+double Obstacle::distance(const Eigen::Vector2d& point, double t) const noexcept {
+  const Eigen::Vector2d c = position_at(t);
+  if (shape == Shape::cylinder) return (point - c).norm() - radius;
+  return box_distance(point - c, std::cos(yaw), std::sin(yaw), size);
 }
 
 double Obstacle::bounding_radius() const noexcept { return shape == Shape::cylinder ? radius : 0.5 * size.norm(); }
@@ -364,8 +370,8 @@ std::string world_to_json(const World& w, int indent) {
 void save_world(const World& w, const std::string& path) { write_text_file_atomic(path, world_to_json(w, 2) + "\n"); }
 
 namespace {
-// An obstacle standing still, for distances from many points: Obstacle::distance's arithmetic with
-// the box's cosine and sine computed once, so the same values.
+// An obstacle standing still, for distances from many points: Obstacle::distance with the box's
+// cosine and sine computed once (the same values).
 struct StillShape {
   bool cylinder{true};
   Eigen::Vector2d c{0, 0}, size{0, 0};
@@ -379,13 +385,7 @@ struct StillShape {
         sy(std::sin(o.yaw)),
         reach(o.bounding_radius()) {}
   double distance(const Eigen::Vector2d& point) const noexcept {
-    if (cylinder) return (point - c).norm() - radius;
-    const Eigen::Vector2d d = point - c;
-    const Eigen::Vector2d local(cy * d.x() + sy * d.y(), -sy * d.x() + cy * d.y());
-    const Eigen::Vector2d q = local.cwiseAbs() - 0.5 * size;
-    const double outside = q.cwiseMax(0.0).norm();
-    const double inside = std::min(std::max(q.x(), q.y()), 0.0);
-    return outside + inside;
+    return cylinder ? (point - c).norm() - radius : box_distance(point - c, cy, sy, size);
   }
 };
 }  // namespace
