@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "../thread_time.hpp"
+#include "bench_worlds.hpp"
 #include "harmonav/nav/defaults.hpp"
 #include "harmonav/nav/navigator.hpp"
 #include "harmonav/nav/world.hpp"
@@ -22,9 +23,7 @@ int main(int argc, char** argv) {
     for (int i = 0; i < 300; i += 15) barn.push_back(i);
   double total = 0.0;
   for (int i : barn) {
-    char name[64];
-    std::snprintf(name, sizeof name, "/barn/barn_%03d.json", i);
-    const nav::World world = nav::load_world(data + name);
+    const nav::World world = bench::barn_world(data, i);
     const nav::NavConfig config = nav::default_config(0.43);
     const double t0 = bench::cpu_seconds();
     nav::Navigator navigator(world, nav::default_controller_pair(), nav::default_camera(), config);

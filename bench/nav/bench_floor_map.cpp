@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "../thread_time.hpp"
+#include "bench_worlds.hpp"
 #include "floor_map_reference.hpp"
 #include "harmonav/nav/defaults.hpp"
 #include "harmonav/nav/floor_map.hpp"
@@ -31,22 +32,6 @@ namespace {
 
 using bench::cpu_seconds;
 constexpr int kSegments = 24;  // segments from the robot per look, each at four inflations
-
-World corridor() {
-  std::string obstacles;
-  for (int k = 0; k < 15; ++k) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf,
-                  "%s{\"shape\": \"cylinder\", \"position\": [%.17g, %.17g], \"radius\": 0.12, \"height\": 0.5}",
-                  k ? ", " : "", 1.5 + 1.1 * k, 0.5 * (k % 2 ? -1.0 : 1.0));
-    obstacles += buf;
-  }
-  return world_from_json(
-      "{\"format\": \"harmonav.world\", \"version\": 1, \"name\": \"corridor\", \"start\": [0.0, 0.0, 0.0], "
-      "\"goal\": [20.0, 0.0], \"walls\": [[-0.5, -1.0, 25.0, -1.0], [-0.5, 1.0, 25.0, 1.0]], \"obstacles\": [" +
-          obstacles + "]}",
-      "corridor");
-}
 
 bool same_mat(const cv::Mat& a, const cv::Mat& b) {
   if (a.rows != b.rows || a.cols != b.cols || a.type() != b.type()) return false;
@@ -157,14 +142,7 @@ int main(int argc, char** argv) {
   const int rounds = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
   std::vector<int> barn;
   for (int i = 3; i < argc; ++i) barn.push_back(std::atoi(argv[i]));
-  if (barn.empty()) barn = {0, 60, 120, 180, 240, 299};
-  std::vector<std::pair<std::string, nav::World>> worlds;
-  for (int i : barn) {
-    char name[64];
-    std::snprintf(name, sizeof name, "/barn/barn_%03d.json", i);
-    worlds.emplace_back(std::string("BARN ") + std::to_string(i), nav::load_world(data + name));
-  }
-  worlds.emplace_back("corridor (goal 20 m ahead)", nav::corridor());
+  const auto worlds = bench::named_worlds(data, barn);
   std::printf(
       "| world | looks | integrate: reference / current [ms per look] | distance update: reference / current [ms "
       "per look] | clearance: reference / current [us per call] | segment_clear: reference / current [us per call] | "

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "../thread_time.hpp"
+#include "bench_worlds.hpp"
 #include "harmonav/cancel.hpp"
 #include "harmonav/error.hpp"
 #include "harmonav/nav/defaults.hpp"
@@ -281,27 +282,6 @@ GridPath ReferenceGridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start,
   return out;
 }
 
-const char* kCorridor = R"({
-  "format": "harmonav.world", "version": 1, "name": "corridor",
-  "start": [0.0, 0.0, 0.0], "goal": [20.0, 0.0],
-  "walls": [[-0.5, -1.0, 25.0, -1.0], [-0.5, 1.0, 25.0, 1.0]],
-  "obstacles": [OBSTACLES]
-})";
-
-World corridor() {
-  std::string obstacles;
-  for (int k = 0; k < 15; ++k) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf,
-                  "%s{\"shape\": \"cylinder\", \"position\": [%.17g, %.17g], \"radius\": 0.12, \"height\": 0.5}",
-                  k ? ", " : "", 1.5 + 1.1 * k, 0.5 * (k % 2 ? -1.0 : 1.0));
-    obstacles += buf;
-  }
-  std::string text = kCorridor;
-  text.replace(text.find("OBSTACLES"), 9, obstacles);
-  return world_from_json(text, "corridor");
-}
-
 bool same(const GridPath& a, const GridPath& b) {
   if (a.reached_goal != b.reached_goal || a.why != b.why || a.points.size() != b.points.size() ||
       a.clearance.size() != b.clearance.size())
@@ -383,14 +363,7 @@ int main(int argc, char** argv) {
   const int rounds = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
   std::vector<int> barn;
   for (int i = 3; i < argc; ++i) barn.push_back(std::atoi(argv[i]));
-  if (barn.empty()) barn = {0, 60, 120, 180, 240, 299};
-  std::vector<std::pair<std::string, nav::World>> worlds;
-  for (int i : barn) {
-    char name[64];
-    std::snprintf(name, sizeof name, "/barn/barn_%03d.json", i);
-    worlds.emplace_back(std::string("BARN ") + std::to_string(i), nav::load_world(data + name));
-  }
-  worlds.emplace_back("corridor (goal 20 m ahead)", nav::corridor());
+  const auto worlds = bench::named_worlds(data, barn);
   std::printf(
       "| world | plans | reached goal | reference [ms per plan] | euclidean [ms per plan] | euclidean_unseen (the "
       "default) "
