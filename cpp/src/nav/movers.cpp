@@ -355,23 +355,21 @@ void MoverWatch::update(double t, const std::vector<Eigen::Vector2d>& feet,
     if (dt > 0.05) {
       Eigen::Vector2d v = (d.centre - tr.centre) / dt;
       if (v.norm() > params_.max_speed) v *= params_.max_speed / v.norm();
-      if (tr.velocity_known && params_.paths) {
-        // the prediction's own velocity now (on its circle, turned back at a wall), corrected toward
-        // where it was found
-        Eigen::Vector2d u = predicted_velocity(tr, t) + 0.5 * (d.centre - tr.predict(t)) / dt;
-        if (u.norm() > params_.max_speed) u *= params_.max_speed / u.norm();
+      if (tr.velocity_known) {
+        // paths: the prediction's own velocity now (on its circle, turned back at a wall), corrected
+        // toward where it was found; else the last velocity turned on, averaged with this step's
+        Eigen::Vector2d next;
+        if (params_.paths) {
+          next = predicted_velocity(tr, t) + 0.5 * (d.centre - tr.predict(t)) / dt;
+          if (next.norm() > params_.max_speed) next *= params_.max_speed / next.norm();
+        } else {
+          next = 0.5 * rotate(tr.velocity, tr.turn_rate * dt) + 0.5 * v;
+        }
         if (v.norm() > 0.08 && tr.velocity.norm() > 0.08) {
           const double w = wrap(std::atan2(v.y(), v.x()) - std::atan2(tr.velocity.y(), tr.velocity.x())) / dt;
           tr.turn_rate = std::clamp(0.5 * tr.turn_rate + 0.5 * w, -kMaxTurnRate, kMaxTurnRate);
         }
-        tr.velocity = u;
-      } else if (tr.velocity_known) {
-        const Eigen::Vector2d before = rotate(tr.velocity, tr.turn_rate * dt);
-        if (v.norm() > 0.08 && tr.velocity.norm() > 0.08) {
-          const double w = wrap(std::atan2(v.y(), v.x()) - std::atan2(tr.velocity.y(), tr.velocity.x())) / dt;
-          tr.turn_rate = std::clamp(0.5 * tr.turn_rate + 0.5 * w, -kMaxTurnRate, kMaxTurnRate);
-        }
-        tr.velocity = 0.5 * before + 0.5 * v;
+        tr.velocity = next;
       } else {
         tr.velocity = v;
         tr.velocity_known = true;
@@ -401,8 +399,9 @@ void MoverWatch::update(double t, const std::vector<Eigen::Vector2d>& feet,
     }
     if (tr.moving(params_.min_speed)) last_motion_ = t;
   }
-  for (const Detection& d : found)
-    for (const auto& p : d.points) add_trail(p);
+  if (params_.paths)  // the trail serves the courses only
+    for (const Detection& d : found)
+      for (const auto& p : d.points) add_trail(p);
   // Not found: dropped where the look saw its predicted place, or when not seen for long.
   std::vector<MoverTrack> kept;
   for (std::size_t k = 0; k < tracks_.size(); ++k) {

@@ -109,7 +109,8 @@ class MoverWatch {
   void update(double t, const std::vector<Eigen::Vector2d>& feet, const std::vector<Eigen::Vector2d>& moved,
               const std::function<bool(const Eigen::Vector2d&)>& in_view,
               const std::function<bool(const Eigen::Vector2d&, double)>& still_near = {});
-  //! Whether p lies within 0.1 m of a foot of a moving obstacle seen so far (its trail in the map).
+  //! Whether p lies within 0.1 m of a foot of a moving obstacle seen so far (its trail in the map;
+  //! kept with `paths` only).
   bool on_trail(const Eigen::Vector2d& p) const;
   const std::vector<MoverTrack>& tracks() const noexcept { return tracks_; }
   //! A track moving (at min_speed at least) was seen within `linger` of time t.
