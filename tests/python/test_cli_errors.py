@@ -141,7 +141,7 @@ def test_ctrl_c_on_the_command_line_is_one_line_and_130(tmp_path):
             "bench",
             "barn",
             "--worlds",
-            "0-20",
+            "0-299",  # all of BARN: many seconds even on a fast machine, so Ctrl-C comes mid-run
             "--jobs",
             "2",
             "--out",
@@ -152,6 +152,7 @@ def test_ctrl_c_on_the_command_line_is_one_line_and_130(tmp_path):
         text=True,
     )
     time.sleep(3.0)
+    assert child.poll() is None, "the run ended before Ctrl-C: the test needs a longer one"
     sent = time.monotonic()
     child.send_signal(signal.SIGINT)
     _, err = child.communicate(timeout=30)

@@ -322,7 +322,8 @@ def test_a_base_reset_mid_run_is_a_safe_stop_or_a_new_set_up_without_an_odometry
 def test_ctrl_c_stops_the_wheels(replay, bench):
     _, pty = bench
     nav_proc = start_navigate(replay, pty)
-    time.sleep(1.5)
+    # Ctrl-C in the middle of the run (not before its handlers are set, however loaded the machine)
+    assert wait_for_cycles(nav_proc, replay / "cycles.csv", 3) >= 3 and nav_proc.poll() is None
     nav_proc.send_signal(signal.SIGINT)
     stdout, stderr = nav_proc.communicate(timeout=30)
     assert nav_proc.returncode == 5, stdout + stderr
