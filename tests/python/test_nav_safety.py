@@ -90,3 +90,17 @@ def test_a_robot_the_guard_holds_at_a_door_jamb_backs_off_and_gets_through():
         outcomes[back_off] = (r.outcome, r.message)
     assert outcomes[0.06][0] == nav.Outcome.reached_goal, outcomes
     assert outcomes[0.0][0] == nav.Outcome.no_path and "livelock" in outcomes[0.0][1], outcomes
+
+
+def test_refusals_before_the_robot_has_moved_count_as_a_stall():
+    """On a patterned floor the robot stood 2 mm outside the guard's margin of an obstacle. Each
+    look's first step stood (r_m' = 0) and its second, turning toward the path, came 4 mm nearer and
+    was refused. Only a refused first step counted as a stall, so the robot neither turned nor
+    backed off: 37 guard stops on one spot, then a livelock stop. Three looks in a row refused
+    before the robot moved are a stall: it turns and looks elsewhere, and gets on."""
+    from harmonav.nav import families
+
+    w = families.generate_world("patterned", 4244, 0, robot_width=0.43).world
+    cfg = nav.default_config(robot_width=0.43)
+    r = nav.Navigator(w, nav.default_controllers(), nav.default_camera(), cfg).run()
+    assert r.outcome == nav.Outcome.reached_goal, r.message

@@ -299,7 +299,10 @@ class Run {
         give_way_ = 0.0;
         give_way_from_ = to_goal;
       }
-      const bool stalled = end.refused && end.first_step && !end.verdict.unknown;
+      // Refused before moving, look after look (the look's first step stands, the next is refused):
+      // as much a stall as a refused first step.
+      stood_refusals_ = end.refused && end.stood && !end.verdict.unknown ? stood_refusals_ + 1 : 0;
+      const bool stalled = end.refused && !end.verdict.unknown && (end.first_step || stood_refusals_ >= kStoodRefusals);
       if (!stalled) no_path_since_ = -1.0;
       if (stalled) {  // no way forward: as with no path, turn and look elsewhere
         if (no_path_since_ < 0) {
@@ -424,13 +427,17 @@ class Run {
   struct TrackEnd {
     bool refused{false};     //!< the guard refused a step
     bool first_step{false};  //!< ... the very first
-    long steps{0};           //!< steps driven
+    //! ... before the robot had moved: the first, or one after steps that left it where it stood (the
+    //! first step of a look stands, r_m' = 0)
+    bool stood{false};
+    long steps{0};  //!< steps driven
     GuardVerdict verdict;
   };
 
   // Tracks the path being followed for `steps` steps.
   TrackEnd track(long steps) {
     TrackEnd end;
+    const sim::Pose from = estimate();
     for (long k = 0; k < steps && !done_; ++k) {
       const sim::Pose e = estimate();
       StepRecord rec;
@@ -467,6 +474,8 @@ class Run {
           ++res_.guard_stops;
           end.refused = true;
           end.first_step = k == 0;
+          end.stood = k == 0 || (std::hypot(e.x - from.x, e.y - from.y) < kStoodStill &&
+                                 std::abs(robot::wrap_angle(e.phi - from.phi)) < kStoodStillTurn);
           end.verdict = v;
           break;
         }
@@ -762,7 +771,11 @@ class Run {
   Yield last_aside_{Yield::follow};                                // the last step aside's way
   int around_left_{0};                                             // turns of the look around still to go
   double around_sign_{1.0};
-  std::optional<Eigen::Vector2d> look_at_;                              // asked for by the guard
+  std::optional<Eigen::Vector2d> look_at_;         // asked for by the guard
+  static constexpr double kStoodStill = 0.005;     // moved less than this since the look: stood [m]
+  static constexpr double kStoodStillTurn = 0.02;  // and turned less than this [rad]
+  static constexpr int kStoodRefusals = 3;         // looks in a row refused before moving: a stall
+  int stood_refusals_{0};
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> looked_at_;  // (from, toward)
   std::vector<Eigen::Vector2d> recent_;                                 // where the last looks tracked from
   int look_count_{0};
