@@ -305,6 +305,9 @@ void bind_nav(py::module_& m) {
       .field("look_time", &LookParams::look_time, "time spent standing per look [s]")
       .field("spin_speed", &LookParams::spin_speed, "wheel speed of turns in place to look [m/s]")
       .field("record_frames_every", &LookParams::record_frames_every, "keep the images of every n-th look (0: none)")
+      .field("learn_seen_floor", &LookParams::learn_seen_floor,
+             "after the start, the appearance model learns only reference pixels whose floor the map holds seen free "
+             "(no obstacle cell next to it); off: every reference pixel that reads as floor")
       .done();
   ParamsBinder<PlanParams>(m, "PlanParams", "The plan stage: a path, a turn to look first, or no path")
       .field("kind", &PlanParams::kind, "floor_map (default) or image (the paper's)")

@@ -104,3 +104,23 @@ def test_refusals_before_the_robot_has_moved_count_as_a_stall():
     cfg = nav.default_config(robot_width=0.43)
     r = nav.Navigator(w, nav.default_controllers(), nav.default_camera(), cfg).run()
     assert r.outcome == nav.Outcome.reached_goal, r.message
+
+
+def test_an_obstacle_the_robot_comes_up_to_is_not_learned_as_floor():
+    """A dark striped box filled the appearance model's reference region as the 0.3 m robot came
+    up to it on a checkered floor; its stripes read as floor by their neighbouring colours (the dark
+    tiles), were learned, and look after look the whole box read as floor: the robot drove into
+    it. Learning only floor the map holds seen free (look.learn_seen_floor) keeps the box an
+    obstacle."""
+    from harmonav.nav import families
+
+    w = families.generate_world("patterned", 63211, 2, robot_width=0.3).world
+    outcomes = {}
+    for learn_seen_floor in (True, False):
+        cfg = nav.default_config(robot_width=0.3)
+        cfg.look.learn_seen_floor = learn_seen_floor
+        outcomes[learn_seen_floor] = nav.Navigator(
+            w, nav.default_controllers(), nav.default_camera(), cfg
+        ).run()
+    assert outcomes[True].outcome != nav.Outcome.collision, outcomes[True].message
+    assert outcomes[False].outcome == nav.Outcome.collision, outcomes[False].message  # the test can fail

@@ -43,7 +43,8 @@ double LookStage::floor_ahead(const cv::Mat& binary) noexcept {
   return cv::countNonZero(binary(band)) / static_cast<double>(band.area());
 }
 
-bool LookStage::look(Platform& platform, View& view, Outcome& outcome, std::string& message, bool floor_ahead_clear) {
+bool LookStage::look(Platform& platform, View& view, Outcome& outcome, std::string& message, bool floor_ahead_clear,
+                     const std::function<bool(const Eigen::Vector2d&)>& trusted) {
   cv::Mat& frame = view.frame;
   outcome = Outcome::error;
   if (!platform.capture(frame, message, outcome)) return false;
@@ -80,7 +81,26 @@ bool LookStage::look(Platform& platform, View& view, Outcome& outcome, std::stri
   if (params_.floor_model != FloorModel::algorithm2) {
     try {
       cv::Mat floor;
-      appearance_.learn_and_classify(frame, !floor_ahead_clear, floor);
+      if (!floor_ahead_clear && trusted && params_.learn_seen_floor && appearance_.learned()) {
+        // Learn only where the map holds the floor seen free (the mask), then read the frame.
+        if (region_size_ != frame.size()) {
+          region_size_ = frame.size();
+          region_floor_.clear();
+          const cv::Rect r = appearance_.region(frame.size());
+          for (int y = r.y; y < r.y + r.height; ++y)
+            for (int x = r.x; x < r.x + r.width; ++x) {
+              Eigen::Vector2d f;
+              if (camera_->image_to_floor(Eigen::Vector2d(x, y), f)) region_floor_.push_back({cv::Point(x, y), f});
+            }
+          learn_mask_ = cv::Mat::zeros(frame.size(), CV_8UC1);
+        }
+        learn_mask_.setTo(0);
+        for (const auto& [px, f] : region_floor_)
+          if (trusted(f)) learn_mask_.at<std::uint8_t>(px) = 255;
+        appearance_.learn_and_classify(frame, true, floor, learn_mask_);
+      } else {
+        appearance_.learn_and_classify(frame, !floor_ahead_clear, floor);
+      }
       if (params_.floor_model == FloorModel::automatic && floor_ahead_clear && !patterned_) {
         // Clear floor in front that Algorithm 2 reads partly as obstacle: tiles of two kinds (read
         // as obstacle almost all, it is Algorithm 2's free side that does not fit this floor).

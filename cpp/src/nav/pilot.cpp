@@ -136,8 +136,11 @@ class Run {
       // Look.
       Outcome outcome = Outcome::error;
       std::string message;
-      // The floor in front is clear at the first look and in the looks around the start.
-      if (!look_.look(platform_, view, outcome, message, look_count_ == 0 || around_left_ > 0)) {
+      // The floor in front is clear at the first look and in the looks around the start; after them
+      // the appearance model learns only floor the map holds seen free (LookParams::learn_seen_floor).
+      const RobotFrame seen_from(estimate());
+      const auto trusted = [&](const Eigen::Vector2d& f) { return seen_free(seen_from.to_world(f)); };
+      if (!look_.look(platform_, view, outcome, message, look_count_ == 0 || around_left_ > 0, trusted)) {
         finish(outcome, message);
         break;
       }
@@ -555,6 +558,19 @@ class Run {
 
   // Something appeared near the robot at this look where the map held floor (a mover the tracker has
   // not made out yet, one pacing on the spot): the next look comes soon.
+  // Whether the map holds the floor at p seen free, with no obstacle cell next to it.
+  bool seen_free(const Eigen::Vector2d& p) const {
+    int r = 0, c = 0;
+    if (!map_.cell_of(p, r, c) || map_.state(p) != CellState::free) return false;
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc) {
+        const int rr = r + dr, cc = c + dc;
+        if (rr < 0 || cc < 0 || rr >= map_.rows() || cc >= map_.cols()) return false;
+        if (map_.occupied(map_.cell_centre(rr, cc))) return false;
+      }
+    return true;
+  }
+
   bool appeared_near(const Eigen::Vector2d& here) const {
     for (const auto& p : map_.appeared())
       if ((p - here).norm() <= kAppearedNear) return true;

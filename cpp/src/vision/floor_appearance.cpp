@@ -185,11 +185,11 @@ void FloorAppearance::classify(const cv::Mat& image, cv::Mat& binary) const {
   classify_prepared(img, raw, scratch_.edges, scratch_.grey, binary);
 }
 
-int FloorAppearance::learn_and_classify(const cv::Mat& image, bool only_floor, cv::Mat& binary) {
+int FloorAppearance::learn_and_classify(const cv::Mat& image, bool only_floor, cv::Mat& binary, const cv::Mat& mask) {
   cv::Mat raw;
   const cv::Mat img = prepare(image, raw);
   find_edges(img, scratch_.edges, scratch_.grey);
-  const int n = learn_prepared(img, raw, scratch_.edges, cv::Mat(), only_floor);
+  const int n = learn_prepared(img, raw, scratch_.edges, mask, only_floor);
   classify_prepared(img, raw, scratch_.edges, scratch_.grey, binary);
   return n;
 }

@@ -1297,10 +1297,10 @@ class LookParams:
     The look stage: stand, take a frame, read the floor
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['floor_model', 'appearance', 'patterned_below', 'look_time', 'spin_speed', 'record_frames_every']
+    fields: typing.ClassVar[list] = ['floor_model', 'appearance', 'patterned_below', 'look_time', 'spin_speed', 'record_frames_every', 'learn_seen_floor']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, floor_model: FloorModel = ..., appearance: harmonav._core.vision.FloorAppearanceParams = ..., patterned_below: float = 0.95, look_time: float = 0.0, spin_speed: float = 0.25, record_frames_every: int = 0) -> None:
+    def __init__(self, *, floor_model: FloorModel = ..., appearance: harmonav._core.vision.FloorAppearanceParams = ..., patterned_below: float = 0.95, look_time: float = 0.0, spin_speed: float = 0.25, record_frames_every: int = 0, learn_seen_floor: bool = True) -> None:
         """
         Keyword-only; every field defaults to the C++ default (shown).
         
@@ -1311,6 +1311,7 @@ class LookParams:
             look_time: time spent standing per look [s]
             spin_speed: wheel speed of turns in place to look [m/s]
             record_frames_every: keep the images of every n-th look (0: none)
+            learn_seen_floor: after the start, the appearance model learns only reference pixels whose floor the map holds seen free (no obstacle cell next to it); off: every reference pixel that reads as floor
         """
     def __repr__(self) -> str:
         ...
@@ -1337,6 +1338,14 @@ class LookParams:
         """
     @floor_model.setter
     def floor_model(self, arg0: FloorModel) -> None:
+        ...
+    @property
+    def learn_seen_floor(self) -> bool:
+        """
+        after the start, the appearance model learns only reference pixels whose floor the map holds seen free (no obstacle cell next to it); off: every reference pixel that reads as floor
+        """
+    @learn_seen_floor.setter
+    def learn_seen_floor(self, arg0: bool) -> None:
         ...
     @property
     def look_time(self) -> float:

@@ -2,9 +2,12 @@
 // stands, takes a frame and runs Algorithm 2 on it.
 #pragma once
 
+#include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 #include "harmonav/nav/platform.hpp"
 #include "harmonav/vision/camera.hpp"
@@ -34,7 +37,13 @@ struct LookParams {
   double look_time{0.0};       //!< time spent standing to take and process a frame [s]
   double spin_speed{0.25};     //!< wheel speed of turns in place to look [m/s]
   int record_frames_every{0};  //!< keep the camera and binary images of every n-th look (0: none)
-  void validate() const;       //!< throws ConfigError
+  //! After the start, the appearance model learns only those pixels of its reference region whose
+  //! floor the map holds as seen free, with no obstacle cell next to it (the loop's `trusted`): an
+  //! obstacle the robot has come up to fills the region, and its pixels the model reads as floor by
+  //! their neighbouring colours would be learned, look after look, until the obstacle reads as floor.
+  //! Off: every reference pixel that reads as floor is learned.
+  bool learn_seen_floor{true};
+  void validate() const;  //!< throws ConfigError
 };
 
 //! What one look saw.
@@ -55,7 +64,10 @@ class LookStage {
   //! in front of the robot: from every pixel of the reference region when `floor_ahead_clear` (the
   //! first look, the looks around the start) and before anything is learned, else from the region's
   //! pixels that already read as floor. False: the run ends, for `outcome` and `message`.
-  bool look(Platform& platform, View& view, Outcome& outcome, std::string& message, bool floor_ahead_clear = false);
+  //! `trusted(p)` (robot frame, on the floor [m]), when given and the floor ahead is not clear: only the
+  //! reference pixels whose floor point it accepts are learned (LookParams::learn_seen_floor).
+  bool look(Platform& platform, View& view, Outcome& outcome, std::string& message, bool floor_ahead_clear = false,
+            const std::function<bool(const Eigen::Vector2d&)>& trusted = {});
   //! Whether the floor was found patterned (FloorModel::automatic: the appearance model alone reads it).
   bool patterned() const noexcept { return patterned_; }
   //! The side taken as free floor (after the first look: the one decided then).
@@ -74,6 +86,10 @@ class LookStage {
   LookParams params_;
   vision::FloorAppearance appearance_;
   bool patterned_{false};
+  // The reference region's pixels that see the floor and their floor points (robot frame), once.
+  std::vector<std::pair<cv::Point, Eigen::Vector2d>> region_floor_;
+  cv::Size region_size_;
+  cv::Mat learn_mask_;
 };
 
 }  // namespace harmonav::nav

@@ -74,9 +74,9 @@ class FloorAppearance {
   //! ConfigError for a bad image. Const, but it keeps its working images between calls: one model
   //! is not to be used by two threads at once (a copy has its own; the Python binding holds the GIL).
   void classify(const cv::Mat& image, cv::Mat& binary) const;
-  //! learn(image, the reference region, only_floor) then classify(image, binary), preparing the
-  //! image once. Returns the pixels learned. Throws ConfigError for a bad image.
-  int learn_and_classify(const cv::Mat& image, bool only_floor, cv::Mat& binary);
+  //! learn(image, mask, only_floor) then classify(image, binary), preparing the image once (an
+  //! empty mask: the reference region). Returns the pixels learned. Throws ConfigError for a bad image.
+  int learn_and_classify(const cv::Mat& image, bool only_floor, cv::Mat& binary, const cv::Mat& mask = cv::Mat());
   //! The learned floor's share in `bin`'s neighbourhood, per bin (bins in brightness, r, g order).
   double share(int brightness_bin, int r_bin, int g_bin) const noexcept;
   void reset() noexcept;
