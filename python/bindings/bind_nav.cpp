@@ -365,6 +365,9 @@ void bind_nav(py::module_& m) {
       .field("first_step_rate", &TrackParams::first_step_rate,
              "the first step of a look sees the rate r_m' of the path's first segment (false: 0)")
       .field("interpolation", &TrackParams::interpolation)
+      .field("look_before_narrow", &TrackParams::look_before_narrow,
+             "a narrow passage ahead farther than twice this: the tracked part ends this far before it, to look "
+             "from near first [m]; 0: off")
       .done();
   ParamsBinder<NavConfig>(m, "NavConfig", "Everything that configures a navigation, stage by stage")
       .field("loop", &NavConfig::loop)

@@ -85,6 +85,7 @@ def test_a_robot_the_guard_holds_at_a_door_jamb_backs_off_and_gets_through():
         cfg.guard.back_off = back_off
         cfg.movers.enabled = False  # a static world: the watch's sooner looks change where the robot stands
         cfg.look.appearance.sharp_rows = 0.0  # as found; with the far-floor rule no look stands at the jamb
+        cfg.track.look_before_narrow = 0.0  # as found; looking at the door from near first, neither is held
         r = nav.Navigator(w, nav.default_controllers(), nav.default_camera(), cfg).run()
         assert r.outcome != nav.Outcome.collision, (back_off, r.message)
         outcomes[back_off] = (r.outcome, r.message)
@@ -124,3 +125,21 @@ def test_an_obstacle_the_robot_comes_up_to_is_not_learned_as_floor():
         ).run()
     assert outcomes[True].outcome != nav.Outcome.collision, outcomes[True].message
     assert outcomes[False].outcome == nav.Outcome.collision, outcomes[False].message  # the test can fail
+
+
+def test_the_robot_looks_at_a_narrow_door_from_near_before_going_through():
+    """Tracking whole paths (track.fraction 1.0), the robot went through a door 3 cm a side wider
+    than its footprint on the jamb's feet mapped 2 m away and 14 s of odometry drift, with the
+    guard's margin shrunk to the passage's: it touched the jamb. Ending the tracked part before the
+    narrow passage (track.look_before_narrow) makes it look from near first."""
+    from harmonav.nav import families
+
+    w = families.generate_world("doors", 63211, 5, robot_width=0.43).world
+    outcomes = {}
+    for before in (0.4, 0.0):
+        cfg = nav.default_config(robot_width=0.43)
+        cfg.track.fraction = 1.0
+        cfg.track.look_before_narrow = before
+        outcomes[before] = nav.Navigator(w, nav.default_controllers(), nav.default_camera(), cfg).run()
+    assert outcomes[0.4].outcome == nav.Outcome.reached_goal, outcomes[0.4].message
+    assert outcomes[0.0].outcome == nav.Outcome.collision, outcomes[0.0].message  # the test can fail

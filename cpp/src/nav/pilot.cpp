@@ -556,8 +556,6 @@ class Run {
     return best;
   }
 
-  // Something appeared near the robot at this look where the map held floor (a mover the tracker has
-  // not made out yet, one pacing on the spot): the next look comes soon.
   // Whether the map holds the floor at p seen free, with no obstacle cell next to it.
   bool seen_free(const Eigen::Vector2d& p) const {
     int r = 0, c = 0;
@@ -571,6 +569,8 @@ class Run {
     return true;
   }
 
+  // Something appeared near the robot at this look where the map held floor (a mover the tracker has
+  // not made out yet, one pacing on the spot): the next look comes soon.
   bool appeared_near(const Eigen::Vector2d& here) const {
     for (const auto& p : map_.appeared())
       if ((p - here).norm() <= kAppearedNear) return true;

@@ -22,6 +22,7 @@ void TrackParams::validate() const {
   require_in_range(fraction, 1e-3, 1.0, "fraction");
   require_non_negative(max_tracking_error, "max_tracking_error");
   require_non_negative(corridor, "corridor");
+  require_non_negative(look_before_narrow, "look_before_narrow");
 }
 
 std::pair<sim::Reference, sim::Reference> path_references(const std::vector<Eigen::Vector2d>& path, double total,
@@ -89,6 +90,18 @@ long Tracker::follow(const std::vector<Eigen::Vector2d>& path, double v_ref, con
   const bool ends_at_goal = (path.back() - goal).norm() <= goal_tolerance;
   if (ends_at_goal && total < 1.0) track = total;
   tracked_ = std::min(total, std::max(track, 0.1));
+  // A narrow passage ahead: stop short of it and look from near first.
+  const double before = params_.look_before_narrow;
+  if (before > 0.0 && speed.size() == path.size()) {
+    double s = 0.0;
+    for (std::size_t i = 1; i < path.size() && s < tracked_ + before; ++i) {
+      s += (path[i] - path[i - 1]).norm();
+      if (speed[i] < 1.0 - 1e-9) {
+        if (s > 2.0 * before) tracked_ = std::min(tracked_, s - before);
+        break;
+      }
+    }
+  }
   std::tie(ref_x_, ref_y_) = path_references(path, total, v_ref, params_.interpolation, speed);
   // The time the tracked part takes: at v_ref, or by the speed profile.
   double duration = tracked_ / v_ref;

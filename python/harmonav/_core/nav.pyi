@@ -1739,11 +1739,11 @@ class TrackParams:
     The track stage: reference signals, controllers, Algorithm 3
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['fraction', 'max_tracking_error', 'corridor', 'turns', 'first_step_rate', 'interpolation']
+    fields: typing.ClassVar[list] = ['fraction', 'max_tracking_error', 'corridor', 'turns', 'first_step_rate', 'interpolation', 'look_before_narrow']
     interpolation: harmonav._core.sim.Interpolation
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, fraction: float = 0.25, max_tracking_error: float = 0.2, corridor: float = 0.1, turns: TurnMode = ..., first_step_rate: bool = False, interpolation: harmonav._core.sim.Interpolation = ...) -> None:
+    def __init__(self, *, fraction: float = 0.25, max_tracking_error: float = 0.2, corridor: float = 0.1, turns: TurnMode = ..., first_step_rate: bool = False, interpolation: harmonav._core.sim.Interpolation = ..., look_before_narrow: float = 0.4) -> None:
         """
         Keyword-only; every field defaults to the C++ default (shown).
         
@@ -1754,6 +1754,7 @@ class TrackParams:
             turns: settle (default) or held: see TurnMode
             first_step_rate: the first step of a look sees the rate r_m' of the path's first segment (false: 0)
             interpolation: see the attribute
+            look_before_narrow: a narrow passage ahead farther than twice this: the tracked part ends this far before it, to look from near first [m]; 0: off
         """
     def __repr__(self) -> str:
         ...
@@ -1788,6 +1789,14 @@ class TrackParams:
         """
     @fraction.setter
     def fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def look_before_narrow(self) -> float:
+        """
+        a narrow passage ahead farther than twice this: the tracked part ends this far before it, to look from near first [m]; 0: off
+        """
+    @look_before_narrow.setter
+    def look_before_narrow(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def max_tracking_error(self) -> float:

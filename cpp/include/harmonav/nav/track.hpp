@@ -31,6 +31,10 @@ struct TrackParams {
   TurnMode turns{TurnMode::settle};
   bool first_step_rate{false};  //!< the first step of a look sees r_m' of the first segment (false: 0, the hold)
   sim::Interpolation interpolation{sim::Interpolation::linear};
+  //! A narrow passage ahead (where the path's speed profile slows down) farther than twice this: the
+  //! tracked part ends this far before it, so the robot looks at the passage from near before it
+  //! goes through (the feet mapped from afar are coarse, and the odometry drifts) [m]; 0: off.
+  double look_before_narrow{0.4};
   void validate() const;  //!< throws ConfigError
 };
 
