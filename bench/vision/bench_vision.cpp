@@ -9,6 +9,7 @@
 // thread was not running is left out), the sides in alternating rounds. The opencv-python peer
 // is bench/core/bench_pipeline.py; this one is for profiles (perf record) and the planner.
 // Usage: bench_vision [data folder, default python/harmonav/data] [rounds, default 7] [frames per round, default 300]
+//        [profile: only Pipeline::run and ImagePlanner::plan, rounds x frames times per frame, for perf record]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -65,6 +66,7 @@ int main(int argc, char** argv) {
   const std::string data = argc > 1 ? argv[1] : "python/harmonav/data";
   const int rounds = argc > 2 ? std::atoi(argv[2]) : 7;
   const int frames = argc > 3 ? std::atoi(argv[3]) : 300;
+  const bool profile = argc > 4 && std::string(argv[4]) == "profile";
   cv::setNumThreads(1);
   const std::vector<std::pair<std::string, std::string>> worlds = {
       {"BARN 7", data + "/barn/barn_007.json"}, {"environment_1", data + "/worlds/environment_1.json"}};
@@ -93,6 +95,13 @@ int main(int argc, char** argv) {
       vision::ImagePath path;
       const Eigen::Vector2d goal(0.0, 10.0);
       pipeline.run(frame, binary);
+      if (profile) {
+        for (int i = 0; i < rounds * frames; ++i) {
+          pipeline.run(frame, binary);
+          planner.plan(binary, goal, path);
+        }
+        continue;
+      }
       const int differing = cv::countNonZero(binary != peer(frame));
       double t_run = 1e9, t_peer = 1e9, t_plan = 1e9, t_both = 1e9;
       for (int r = 0; r < rounds; ++r) {

@@ -2,6 +2,7 @@
 #include "pipeline_rows.hpp"
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <opencv2/core/hal/hal.hpp>
@@ -512,10 +513,22 @@ std::vector<const Kernels*> supported() {
   return sets;
 }
 
-const Kernels& best() {
-  static const Kernels& k = *supported().back();
+namespace {
+std::atomic<const Kernels*>& chosen() {
+  static std::atomic<const Kernels*> k{nullptr};
   return k;
 }
+}  // namespace
+
+// The SIMD paths are chosen here, once per process: the last of supported(), which asks the CPU
+// (__builtin_cpu_supports) for AVX2 and FMA, then AVX-512 F, BW and VBMI; plain() otherwise.
+const Kernels& best() {
+  static const Kernels& detected = *supported().back();
+  const Kernels* k = chosen().load(std::memory_order_relaxed);
+  return k ? *k : detected;
+}
+
+void choose(const Kernels* kernels) { chosen().store(kernels, std::memory_order_relaxed); }
 
 void grey(const std::uint8_t* bgr, std::uint8_t* out, int cols) { best().grey(bgr, out, cols); }
 

@@ -91,6 +91,9 @@ struct Kernels {
 };
 const Kernels& plain();
 const Kernels& best();
+//! For the tests: the version every caller (the stage functions, the pipeline) uses from now on
+//! (one of supported(); null: the one chosen for this CPU again).
+void choose(const Kernels* kernels);
 //! Every version this CPU can run, plain() first and best() last (the AVX2 rows, then those for
 //! AVX-512 with VBMI: byte permutes for the table and grey, wider blur and window mean).
 std::vector<const Kernels*> supported();

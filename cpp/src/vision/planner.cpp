@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "harmonav/error.hpp"
@@ -89,8 +90,35 @@ ImagePlanner::ImagePlanner(std::shared_ptr<const CameraModel> camera, PlannerPar
     const double reach = std::tan(params_.max_heading) * dy / lateral_step_[i];
     lateral_limit_[i] = std::min(params_.max_lateral_cells, static_cast<int>(std::ceil(reach)) + 1);
   }
+  // The steps' floor lengths (the same expressions as the steps once computed in plan()).
+  const double tan_max = std::tan(params_.max_heading);
+  step_start_.assign(rows_, 0);
+  std::size_t total = 0;
+  for (int i = 0; i + 1 < rows_; ++i) {
+    step_start_[i] = total;
+    if (lateral_limit_[i] > 0) total += static_cast<std::size_t>(cols_) * (2 * lateral_limit_[i] + 1);
+  }
+  step_len_.assign(total, -1.0);
+  for (int i = 0; i + 1 < rows_; ++i) {
+    const int L = lateral_limit_[i];
+    if (L <= 0) continue;
+    for (int jb = 0; jb < cols_; ++jb) {
+      const Eigen::Vector2d& fb = floor_[static_cast<std::size_t>(i + 1) * cols_ + jb];
+      double* len = step_len_.data() + step_start_[i] + static_cast<std::size_t>(jb) * (2 * L + 1) + L - jb;
+      for (int j = std::max(0, jb - L); j <= std::min(cols_ - 1, jb + L); ++j) {
+        const Eigen::Vector2d d = floor_[static_cast<std::size_t>(i) * cols_ + j] - fb;
+        if (!(d.y() > 0.0) || std::abs(d.x()) > tan_max * d.y()) continue;
+        len[j] = d.norm();
+      }
+    }
+  }
   free_ = cv::Mat::zeros(rows_, cols_, CV_8U);
   clear_ = cv::Mat::zeros(rows_, cols_, CV_8U);
+  lateral_ = cv::Mat::zeros(rows_, cols_, CV_8U);
+  prefix_.assign(static_cast<std::size_t>(cols_) + 1, 0);
+  colsum_.assign(static_cast<std::size_t>(rows_ + 1) * cols_, 0);
+  run_lo_.assign(cols_, 0);
+  run_hi_.assign(cols_, 0);
 }
 
 PlanStatus ImagePlanner::plan(const cv::Mat& binary, const Eigen::Vector2d& goal, ImagePath& path) noexcept {
@@ -128,15 +156,30 @@ PlanStatus ImagePlanner::plan(const cv::Mat& binary, const Eigen::Vector2d& goal
         for (int u = 0; u < span; ++u) acc[u] &= in[u];
       }
       std::uint8_t* out = free_.ptr<std::uint8_t>(i);
-      for (int j = 0; j < C; ++j) {
-        std::uint8_t m = 255;
-        for (int du = 0; du < cs; ++du) m &= acc[j * cs + du];
-        out[j] = m == 255 && valid_[static_cast<std::size_t>(i) * C + j] ? 255 : 0;
+      const char* valid = valid_.data() + static_cast<std::size_t>(i) * C;
+      if (cs == 8) {  // a cell's bytes at once
+        for (int j = 0; j < C; ++j) {
+          std::uint64_t m;
+          std::memcpy(&m, acc + 8 * j, sizeof m);
+          out[j] = m == ~std::uint64_t{0} && valid[j] ? 255 : 0;
+        }
+      } else if (cs == 4) {
+        for (int j = 0; j < C; ++j) {
+          std::uint32_t m;
+          std::memcpy(&m, acc + 4 * j, sizeof m);
+          out[j] = m == ~std::uint32_t{0} && valid[j] ? 255 : 0;
+        }
+      } else {
+        for (int j = 0; j < C; ++j) {
+          std::uint8_t m = 255;
+          for (int du = 0; du < cs; ++du) m &= acc[j * cs + du];
+          out[j] = m == 255 && valid[j] ? 255 : 0;
+        }
       }
     }
     // Lateral footprint: every cell within half_cells_ of (i, j) in row i free, inside the image.
-    cv::Mat lateral(R, C, CV_8U);
-    std::vector<int> prefix(C + 1);
+    cv::Mat& lateral = lateral_;
+    std::vector<int>& prefix = prefix_;
     for (int i = 0; i < R; ++i) {
       const std::uint8_t* f = free_.ptr<std::uint8_t>(i);
       prefix[0] = 0;
@@ -147,7 +190,7 @@ PlanStatus ImagePlanner::plan(const cv::Mat& binary, const Eigen::Vector2d& goal
         out[j] = (j - w >= 0 && j + w < C && prefix[j + w + 1] - prefix[j - w] == 0) ? 255 : 0;
     }
     // Depth footprint: the rows within the half-width in depth, at the same column.
-    std::vector<int> colsum(static_cast<std::size_t>(R + 1) * C, 0);
+    std::vector<int>& colsum = colsum_;  // row 0 stays zero
     for (int i = 0; i < R; ++i) {
       const std::uint8_t* l = lateral.ptr<std::uint8_t>(i);
       for (int j = 0; j < C; ++j)
@@ -214,39 +257,46 @@ PlanStatus ImagePlanner::plan(const cv::Mat& binary, const Eigen::Vector2d& goal
         cost_[k] = len * step_weight_[k];
       }
     }
+    // A step from (i + 1, jb) to (i, j) needs every cell between the two columns clear in both
+    // rows: j in the run of such cells that holds jb, within lateral_limit_[i] of it; its floor
+    // length from step_len_. The steps into one cell come in the order of jb; ties go to the step
+    // with the smaller lateral move, then to the left.
     for (int i = R - 2; i >= 0; --i) {
       const std::uint8_t* c = clear_.ptr<std::uint8_t>(i);
       const std::uint8_t* cb = clear_.ptr<std::uint8_t>(i + 1);
       const int L = lateral_limit_[i];
       if (L <= 0) continue;
+      for (int j = 0; j < C;) {
+        if (!c[j] || !cb[j]) {
+          ++j;
+          continue;
+        }
+        int e = j;
+        while (e + 1 < C && c[e + 1] && cb[e + 1]) ++e;
+        for (int q = j; q <= e; ++q) {
+          run_lo_[q] = j;
+          run_hi_[q] = e;
+        }
+        j = e + 1;
+      }
+      double* cost = cost_.data() + static_cast<std::size_t>(i) * C;
+      int* parent = parent_.data() + static_cast<std::size_t>(i) * C;
+      const double* weight = step_weight_.data() + static_cast<std::size_t>(i) * C;
+      const double* row_len = step_len_.data() + step_start_[i];
       for (int jb = 0; jb < C; ++jb) {
         const std::size_t kb = static_cast<std::size_t>(i + 1) * C + jb;
         const double base = cost_[kb];
-        if (!std::isfinite(base)) continue;
-        const Eigen::Vector2d& fb = floor_[kb];
-        // A step from (i + 1, jb) to (i, j): every cell between the two columns clear in both
-        // rows, so the steps outward from jb end at the first cell that is not. (Each j is a
-        // different cell: the order of the steps from one jb does not matter.)
-        const auto step = [&](int j) {
-          if (!c[j] || !cb[j]) return false;
-          const std::size_t k = static_cast<std::size_t>(i) * C + j;
-          const Eigen::Vector2d d = floor_[k] - fb;
-          if (!(d.y() > 0.0) || std::abs(d.x()) > tan_max * d.y()) return true;
-          const double len = d.norm();
-          const double total = base + len * step_weight_[k];
-          // Ties go to the step with the smaller lateral move, then to the left.
-          if (total < cost_[k] ||
-              (total == cost_[k] && parent_[k] >= 0 && std::abs(jb - j) < std::abs(parent_[k] % C - j))) {
-            cost_[k] = total;
-            parent_[k] = static_cast<int>(kb);
+        if (!std::isfinite(base) || !c[jb] || !cb[jb]) continue;
+        const double* len = row_len + static_cast<std::size_t>(jb) * (2 * L + 1) + L - jb;
+        const int lo = std::max(run_lo_[jb], jb - L), hi = std::min(run_hi_[jb], jb + L);
+        for (int j = lo; j <= hi; ++j) {
+          if (len[j] < 0.0) continue;  // turns too much
+          const double total = base + len[j] * weight[j];
+          if (total < cost[j] ||
+              (total == cost[j] && parent[j] >= 0 && std::abs(jb - j) < std::abs(parent[j] % C - j))) {
+            cost[j] = total;
+            parent[j] = static_cast<int>(kb);
           }
-          return true;
-        };
-        const int j0 = std::max(0, jb - L), j1 = std::min(C - 1, jb + L);
-        if (!step(jb)) continue;
-        for (int j = jb + 1; j <= j1 && step(j); ++j) {
-        }
-        for (int j = jb - 1; j >= j0 && step(j); --j) {
         }
       }
     }

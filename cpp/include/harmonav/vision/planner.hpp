@@ -86,10 +86,17 @@ class ImagePlanner {
   std::vector<int> row_lo_, row_hi_;    // rows within the footprint's depth, per row
   std::vector<int> lateral_limit_;      // largest lateral step into row i from row i + 1
   std::vector<double> lateral_step_;    // metres per cell across, per row
-  cv::Mat free_, clear_;
+  // The steps from cell row i + 1 into row i, fixed by the camera: for the cell (i + 1, jb) and
+  // the cells (i, j), |j - jb| <= lateral_limit_[i], the floor length of the step, or -1 where
+  // the step turns by more than max_heading (or does not go forward); row i's block starts at
+  // step_start_[i], jb's entries at jb * (2 lateral_limit_[i] + 1), j - jb + lateral_limit_[i] in it.
+  std::vector<double> step_len_;
+  std::vector<std::size_t> step_start_;
+  cv::Mat free_, clear_, lateral_;
   std::vector<double> cost_, clearance_, step_weight_;
   std::vector<std::uint8_t> and_row_;  // the AND of a cell row's pixel rows
-  std::vector<int> parent_;
+  std::vector<int> parent_, prefix_, colsum_;
+  std::vector<int> run_lo_, run_hi_;  // the run of cells clear in two rows that holds a cell
 };
 
 }  // namespace harmonav::vision
