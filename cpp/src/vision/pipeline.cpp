@@ -364,8 +364,10 @@ Pipeline::Pipeline(PipelineParams params) : params_(params) {
   for (int k = 0; k < 256; ++k) {
     const int c = params_.contrast == ContrastMethod::linear ? lut.at<std::uint8_t>(k) : k;
     log_table_[k] = log1p_table().at<float>(c);
+    root_table_[k] = static_cast<float>(std::pow(1.0 + c, 1.0 / 9.0));
   }
   rows::table_planes(log_table_, log_planes_);
+  rows::table_planes(root_table_, root_planes_);
 }
 
 bool Pipeline::fused() const noexcept {
@@ -375,22 +377,27 @@ bool Pipeline::fused() const noexcept {
          (p.threshold == ThresholdMethod::otsu || p.threshold == ThresholdMethod::fixed);
 }
 
-// Steps 2-6 row by row, with the stage functions' rows: each row of grey and of logs (blur, one
-// table for steps 4 and 5) is made when first needed and kept while the rows after it need it;
-// the window mean counts the histogram for Otsu on the way, into the output image, which step 6
-// then thresholds in place.
+// Steps 2-6 row by row, with the stage functions' rows: each row of grey, of blurred grey and of
+// logs (one table for steps 4 and 5) is made when first needed and kept while the rows after it
+// need it; the window mean counts the histogram for Otsu on the way, into the output image,
+// which step 6 then thresholds in place. With the vectorised rows (AVX2, chosen at run time in
+// rows::best()) the table gives ninth roots instead of logs, and the window mean is their product
+// (rows::geometric_mean_row3_roots, the logs deciding near the rounding boundaries).
 void Pipeline::run_fused(const cv::Mat& image, cv::Mat& binary) {
   PipelineStages& s = work_;
   const int rows = image.rows, cols = image.cols;
   const bool bgr = image.channels() == 3;
   const int blur = params_.blur_kernel <= 1 ? 1 : params_.blur_kernel;
   const std::size_t n = static_cast<std::size_t>(cols);
+  const rows::Kernels& kernels = rows::best();
+  const bool roots = kernels.geometric_mean_row3_roots != nullptr;
+  const rows::Table table = roots ? rows::Table{root_table_, root_planes_} : rows::Table{log_table_, log_planes_};
   grey_rows_.resize(5 * n);
   sums_.resize(n + 4);
-  blurred_row_.resize(n);
+  blurred_rows_.resize(3 * n);
   log_rows_.resize(3 * n);
   gm_.resize(2 * n + 2);
-  int grey_tag[5] = {-1, -1, -1, -1, -1}, log_tag[3] = {-1, -1, -1};
+  int grey_tag[5] = {-1, -1, -1, -1, -1}, blurred_tag[3] = {-1, -1, -1}, log_tag[3] = {-1, -1, -1};
   auto grey_of = [&](int y) -> const std::uint8_t* {
     if (!bgr) return image.ptr<std::uint8_t>(y);
     std::uint8_t* dst = grey_rows_.data() + static_cast<std::size_t>(y % 5) * n;
@@ -400,16 +407,20 @@ void Pipeline::run_fused(const cv::Mat& image, cv::Mat& binary) {
     }
     return dst;
   };
+  auto blurred_of = [&](int y) -> const std::uint8_t* {
+    if (blur <= 1) return grey_of(y);
+    std::uint8_t* dst = blurred_rows_.data() + static_cast<std::size_t>(y % 3) * n;
+    if (blurred_tag[y % 3] != y) {
+      blurred_tag[y % 3] = y;
+      binomial_blur_row(grey_of, rows, cols, y, blur, sums_.data(), dst);
+    }
+    return dst;
+  };
   auto logs_of = [&](int y) -> const float* {
     float* dst = log_rows_.data() + static_cast<std::size_t>(y % 3) * n;
     if (log_tag[y % 3] != y) {
       log_tag[y % 3] = y;
-      const std::uint8_t* in = grey_of(y);
-      if (blur > 1) {
-        binomial_blur_row(grey_of, rows, cols, y, blur, sums_.data(), blurred_row_.data());
-        in = blurred_row_.data();
-      }
-      rows::table_row(in, rows::Table{log_table_, log_planes_}, dst, cols);
+      kernels.table_row(blurred_of(y), table, dst, cols);
     }
     return dst;
   };
@@ -419,10 +430,14 @@ void Pipeline::run_fused(const cv::Mat& image, cv::Mat& binary) {
   geo.create(rows, cols, CV_8U);
   int hist[rows::kHistograms][256] = {{0}};
   for (int y = 0; y < rows; ++y) {
-    const float* above = logs_of(reflect101(y - 1, rows));
-    const float* here = logs_of(y);
-    const float* below = logs_of(reflect101(y + 1, rows));
-    rows::geometric_mean_row3(above, here, below, cols, gm_.data(), geo.ptr<std::uint8_t>(y), hist);
+    const int ya = reflect101(y - 1, rows), yb = reflect101(y + 1, rows);
+    const float* f[3] = {logs_of(ya), logs_of(y), logs_of(yb)};
+    if (roots) {
+      const std::uint8_t* b[3] = {blurred_of(ya), blurred_of(y), blurred_of(yb)};
+      kernels.geometric_mean_row3_roots(f, b, log_table_, cols, gm_.data(), geo.ptr<std::uint8_t>(y), hist);
+    } else {
+      kernels.geometric_mean_row3(f[0], f[1], f[2], cols, gm_.data(), geo.ptr<std::uint8_t>(y), hist);
+    }
   }
   s.threshold = segment_impl(geo, hist, binary, params_, &s.single_class, &s.free_side);
 }

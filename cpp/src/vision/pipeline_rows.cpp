@@ -200,8 +200,55 @@ HARMONAV_AVX2 void grey_avx2(const std::uint8_t* in, std::uint8_t* out, int cols
   for (; c < cols; ++c) out[c] = grey_of(in + 3 * c);
 }
 
+// The table's entries looked up one by one (the AVX2 gather is slower here) but gathered into a
+// vector per eight pixels, one store instead of eight.
+HARMONAV_AVX2 void table_row_avx2(const std::uint8_t* in, const Table& table, float* out, int cols) {
+  const float* values = table.values;
+  int c = 0;
+  for (; c + 8 <= cols; c += 8) {
+    const std::uint8_t* p = in + c;
+    __m128i lo = _mm_castps_si128(_mm_load_ss(values + p[0]));
+    __m128i hi = _mm_castps_si128(_mm_load_ss(values + p[4]));
+    lo = _mm_castps_si128(_mm_insert_ps(_mm_castsi128_ps(lo), _mm_load_ss(values + p[1]), 0x10));
+    hi = _mm_castps_si128(_mm_insert_ps(_mm_castsi128_ps(hi), _mm_load_ss(values + p[5]), 0x10));
+    lo = _mm_castps_si128(_mm_insert_ps(_mm_castsi128_ps(lo), _mm_load_ss(values + p[2]), 0x20));
+    hi = _mm_castps_si128(_mm_insert_ps(_mm_castsi128_ps(hi), _mm_load_ss(values + p[6]), 0x20));
+    lo = _mm_castps_si128(_mm_insert_ps(_mm_castsi128_ps(lo), _mm_load_ss(values + p[3]), 0x30));
+    hi = _mm_castps_si128(_mm_insert_ps(_mm_castsi128_ps(hi), _mm_load_ss(values + p[7]), 0x30));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + c), _mm256_set_m128i(hi, lo));
+  }
+  for (; c < cols; ++c) out[c] = values[in[c]];
+}
+
+HARMONAV_AVX2 HARMONAV_ALWAYS_INLINE __m256i widen16(const std::uint8_t* p) {
+  return _mm256_cvtepu8_epi16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
+}
+
+// 16 columns at a time in 16-bit lanes (the sums stay below 65536), 4 x and 6 x as shifts and adds.
 HARMONAV_AVX2 void blur_columns_avx2(const std::uint8_t* const* g, int kernel, std::uint16_t* v, int cols) {
-  blur_columns_body(g, kernel, v, cols);
+  int c = 0;
+  if (kernel == 5) {
+    const std::uint8_t *g0 = g[0], *g1 = g[1], *g2 = g[2], *g3 = g[3], *g4 = g[4];
+    for (; c + 16 <= cols; c += 16) {
+      const __m256i m = widen16(g2 + c);
+      const __m256i s = _mm256_add_epi16(
+          _mm256_add_epi16(widen16(g0 + c), widen16(g4 + c)),
+          _mm256_add_epi16(
+              _mm256_slli_epi16(_mm256_add_epi16(_mm256_add_epi16(widen16(g1 + c), widen16(g3 + c)), m), 2),
+              _mm256_add_epi16(m, m)));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(v + c), s);
+    }
+  } else {
+    const std::uint8_t *g0 = g[0], *g1 = g[1], *g2 = g[2];
+    for (; c + 16 <= cols; c += 16) {
+      const __m256i m = widen16(g1 + c);
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(v + c),
+                          _mm256_add_epi16(_mm256_add_epi16(widen16(g0 + c), widen16(g2 + c)), _mm256_add_epi16(m, m)));
+    }
+  }
+  const std::uint8_t* rest[5];
+  for (int j = 0; j < kernel; ++j) rest[j] = g[j] + c;
+  blur_columns_body(rest, kernel, v + c, cols - c);
 }
 
 HARMONAV_AVX2 void blur_row_avx2(const std::uint16_t* v, int kernel, std::uint8_t* out, int cols) {
@@ -263,8 +310,9 @@ HARMONAV_AVX2_FMA HARMONAV_ALWAYS_INLINE __m256i table_levels8(__m256 s, const S
 // 0.002 of a half-integer, where a few units of exp32f's last place could tip the rounding: then
 // the table decides the eight. (The suite checks every float sum of the range both ways.)
 HARMONAV_AVX2_FMA HARMONAV_ALWAYS_INLINE __m256i levels8(const float* v, const SumLevels& t) {
-  __m256 s = _mm256_add_ps(_mm256_add_ps(_mm256_loadu_ps(v - 1), _mm256_loadu_ps(v)), _mm256_loadu_ps(v + 1));
-  s = _mm256_min_ps(_mm256_max_ps(s, _mm256_setzero_ps()), _mm256_set1_ps(64.0f));
+  // No clamping: the sums of nine logs of the table lie in [0, 9 ln 256], below 50, where the
+  // approximation holds (the suite checks every float sum in [0, 64]).
+  const __m256 s = _mm256_add_ps(_mm256_add_ps(_mm256_loadu_ps(v - 1), _mm256_loadu_ps(v)), _mm256_loadu_ps(v + 1));
   const __m256 x = _mm256_mul_ps(s, _mm256_set1_ps(0.16029944898766260f));  // log2(e) / 9
   const __m256 n = _mm256_round_ps(x, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
   const __m256 f = _mm256_sub_ps(x, n);  // in [-0.5, 0.5]
@@ -301,6 +349,57 @@ HARMONAV_AVX2_FMA void geometric_mean_row3_avx2(const float* above, const float*
   for (; c < cols; ++c) out[c] = static_cast<std::uint8_t>(t.level(bits_of(v[c - 1] + v[c] + v[c + 1])));
   if (hist) count_levels_body(out, cols, hist);
 }
+// The level of the window centred on column c from the bytes and the logs table, with the
+// arithmetic of geometric_mean_row3 (column sums (above + here) + below, reflected columns, then
+// (left + centre) + right).
+inline int exact_level(const std::uint8_t* const* bytes, const float* logs, int c, int cols, const SumLevels& t) {
+  float v[3];
+  for (int k = 0; k < 3; ++k) {
+    const int x = reflect101(c + k - 1, cols);
+    v[k] = logs[bytes[0][x]] + logs[bytes[1][x]] + logs[bytes[2][x]];
+  }
+  const float s = v[0] + v[1] + v[2];
+  return t.valid ? t.level(bits_of(s)) : geometric_mean_of_sum_by_exp(s);
+}
+
+HARMONAV_AVX2_FMA void geometric_mean_row3_roots_avx2(const float* const* roots, const std::uint8_t* const* bytes,
+                                                      const float* logs, int cols, float* work, std::uint8_t* out,
+                                                      int (*hist)[256]) {
+  const SumLevels& t = sum_levels();
+  // column products, reflected one column out on each side (the order of the products is free:
+  // the bound covers any)
+  float* v = work + 1;
+  const float *a = roots[0], *h = roots[1], *b = roots[2];
+  for (int c = 0; c < cols; ++c) v[c] = a[c] * h[c] * b[c];
+  v[-1] = v[reflect101(-1, cols)];
+  v[cols] = v[reflect101(cols, cols)];
+  const __m256i order = _mm256_setr_epi32(0, 4, 1, 5, 2, 6, 3, 7);
+  const __m256 abs_mask = _mm256_set1_ps(-0.0f), rel = _mm256_set1_ps(6e-6f), limit = _mm256_set1_ps(0.5f - 2e-5f);
+  const __m256i one = _mm256_set1_epi32(1);
+  int c = 0;
+  for (; c + 32 <= cols; c += 32) {
+    __m256i k[4];
+    for (int q = 0; q < 4; ++q) {
+      const float* p = v + c + 8 * q;
+      const __m256 prod =
+          _mm256_mul_ps(_mm256_mul_ps(_mm256_loadu_ps(p - 1), _mm256_loadu_ps(p)), _mm256_loadu_ps(p + 1));
+      const __m256 r = _mm256_round_ps(prod, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+      // |prod - r| + 6e-6 prod > 0.5 - 2e-5: within the bound of a half-integer
+      const __m256 d = _mm256_fmadd_ps(prod, rel, _mm256_andnot_ps(abs_mask, _mm256_sub_ps(prod, r)));
+      k[q] = _mm256_sub_epi32(_mm256_cvtps_epi32(r), one);
+      if (_mm256_movemask_ps(_mm256_cmp_ps(d, limit, _CMP_GT_OQ))) {
+        alignas(32) std::int32_t exact[8];
+        for (int z = 0; z < 8; ++z) exact[z] = exact_level(bytes, logs, c + 8 * q + z, cols, t);
+        k[q] = _mm256_load_si256(reinterpret_cast<const __m256i*>(exact));
+      }
+    }
+    const __m256i packed = _mm256_packus_epi16(_mm256_packs_epi32(k[0], k[1]), _mm256_packs_epi32(k[2], k[3]));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + c), _mm256_permutevar8x32_epi32(packed, order));
+  }
+  for (; c < cols; ++c) out[c] = static_cast<std::uint8_t>(exact_level(bytes, logs, c, cols, t));
+  if (hist) count_levels_body(out, cols, hist);
+}
+
 // ------------------------------------------------------------------ AVX-512 VBMI
 
 #define HARMONAV_VBMI __attribute__((target("avx2,fma,avx512f,avx512bw,avx512vbmi")))
@@ -489,7 +588,8 @@ const SumLevels& sum_levels() {
 // ------------------------------------------------------------------ the choice, once
 
 const Kernels& plain() {
-  static const Kernels k{grey_plain, blur_columns_plain, blur_row_plain, table_row_plain, geometric_mean_row3_plain};
+  static const Kernels k{grey_plain,      blur_columns_plain,        blur_row_plain,
+                         table_row_plain, geometric_mean_row3_plain, nullptr};
   return k;
 }
 
@@ -498,12 +598,13 @@ std::vector<const Kernels*> supported() {
     std::vector<const Kernels*> r{&plain()};
 #if HARMONAV_ROWS_AVX2
     if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
-      static const Kernels avx2{grey_avx2, blur_columns_avx2, blur_row_avx2, table_row_plain, geometric_mean_row3_avx2};
+      static const Kernels avx2{grey_avx2,      blur_columns_avx2,        blur_row_avx2,
+                                table_row_avx2, geometric_mean_row3_avx2, geometric_mean_row3_roots_avx2};
       r.push_back(&avx2);
       if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
           __builtin_cpu_supports("avx512vbmi")) {
-        static const Kernels vbmi{grey_vbmi, blur_columns_vbmi, blur_row_vbmi, table_row_vbmi,
-                                  geometric_mean_row3_avx512};
+        static const Kernels vbmi{grey_vbmi,      blur_columns_vbmi,          blur_row_vbmi,
+                                  table_row_vbmi, geometric_mean_row3_avx512, geometric_mean_row3_roots_avx2};
         r.push_back(&vbmi);
       }
     }
@@ -547,6 +648,11 @@ void table_row(const std::uint8_t* in, const Table& table, float* out, int cols)
 void geometric_mean_row3(const float* above, const float* here, const float* below, int cols, float* work,
                          std::uint8_t* out, int (*hist)[256]) {
   best().geometric_mean_row3(above, here, below, cols, work, out, hist);
+}
+
+void geometric_mean_row3_roots(const float* const* roots, const std::uint8_t* const* bytes, const float* logs, int cols,
+                               float* work, std::uint8_t* out, int (*hist)[256]) {
+  best().geometric_mean_row3_roots(roots, bytes, logs, cols, work, out, hist);
 }
 
 }  // namespace harmonav::vision::rows

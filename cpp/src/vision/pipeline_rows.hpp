@@ -54,6 +54,18 @@ void table_row(const std::uint8_t* in, const Table& table, float* out, int cols)
 void geometric_mean_row3(const float* above, const float* here, const float* below, int cols, float* work,
                          std::uint8_t* out, int (*hist)[256]);
 
+//! Step 5 with the 3 x 3 window from the ninth roots of (1 + contrast level) instead of the logs:
+//! exp of the window mean of the logs is the product of the nine roots, so the level is the
+//! product, rounded, minus one, wherever the product is farther from a half-integer than its error
+//! bound (6e-6 of it, plus 2e-5: the roots' and products' roundings, 1.0e-6 relative, the float
+//! sums of logs and exp32f's error, 2e-6, the subtraction of one, 7.6e-6, twice over); elsewhere the
+//! block's sums of logs decide as geometric_mean_row3 sums them, from the bytes (the contrast image's
+//! rows, before the table) and the logs table. roots[0..2] and bytes[0..2]: the rows above, here and
+//! below; hist as geometric_mean_row3's; work: 2 cols + 2 floats. Only the vectorised versions have
+//! it (Kernels::geometric_mean_row3_roots null in plain()).
+void geometric_mean_row3_roots(const float* const* roots, const std::uint8_t* const* bytes, const float* logs, int cols,
+                               float* work, std::uint8_t* out, int (*hist)[256]);
+
 //! Step 5's last part for the 3 x 3 window: the output grey level of a window whose logs sum to
 //! s (summed as geometric_mean_row3 sums them), round(exp(s * (1/9)) - 1) with cv::hal::exp32f's
 //! exp, rounded and saturated as geometric_mean_row3 does.
@@ -88,6 +100,9 @@ struct Kernels {
   void (*blur_row)(const std::uint16_t*, int, std::uint8_t*, int);
   void (*table_row)(const std::uint8_t*, const Table&, float*, int);
   void (*geometric_mean_row3)(const float*, const float*, const float*, int, float*, std::uint8_t*, int (*)[256]);
+  //! null: this version has none (the caller uses geometric_mean_row3 on the logs)
+  void (*geometric_mean_row3_roots)(const float* const*, const std::uint8_t* const*, const float*, int, float*,
+                                    std::uint8_t*, int (*)[256]);
 };
 const Kernels& plain();
 const Kernels& best();

@@ -119,8 +119,10 @@ double segment(const cv::Mat& grey, cv::Mat& binary, const PipelineParams& param
 //! run(image, binary) takes the default path (blur kernel 0, 1, 3 or 5 with sigma 0, linear or
 //! no contrast adjustment, the 3 x 3 geometric mean, Otsu's or the fixed threshold) in one pass
 //! over the rows: grey, blur, contrast and logs, the window mean, exp and the histogram for Otsu
-//! together, with the stage functions' arithmetic (the same images to the pixel); other settings
-//! run the stages one after the other.
+//! together, with the stage functions' arithmetic (the same images to the pixel; on CPUs with
+//! AVX2 the window's level comes from the product of ninth roots, the sums of logs deciding near
+//! the rounding boundaries: rows::geometric_mean_row3_roots); other settings run the stages one
+//! after the other.
 class Pipeline {
  public:
   explicit Pipeline(PipelineParams params = {});
@@ -148,11 +150,12 @@ class Pipeline {
   PipelineParams params_;
   PipelineStages work_;
   cv::Mat logs_, mean_;
-  float log_table_[256];                               // ln(1 + contrast(k)): steps 4 and 5 in one table
-  std::uint8_t log_planes_[1024];                      // its bytes, plane by plane
-  std::vector<std::uint16_t> sums_;                    // the blur's column sums of a row, borders included
-  std::vector<std::uint8_t> grey_rows_, blurred_row_;  // five rows of grey; one blurred
-  std::vector<float> log_rows_, gm_;                   // three rows of logs; the window mean's work
+  float log_table_[256];                                // ln(1 + contrast(k)): steps 4 and 5 in one table
+  float root_table_[256];                               // (1 + contrast(k))^(1/9): its exp(x / 9)
+  std::uint8_t log_planes_[1024], root_planes_[1024];   // their bytes, plane by plane
+  std::vector<std::uint16_t> sums_;                     // the blur's column sums of a row, borders included
+  std::vector<std::uint8_t> grey_rows_, blurred_rows_;  // five rows of grey; three blurred
+  std::vector<float> log_rows_, gm_;                    // three rows of logs (or roots); the window mean's work
   FreeSide last_side_{FreeSide::bright};
 };
 
