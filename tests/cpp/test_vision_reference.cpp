@@ -568,3 +568,53 @@ TEST(PlannerReference, RandomAndRenderedBinariesGiveTheReferencePlan) {
   EXPECT_EQ(compared, 2 * 3 * 18 * 2);
   EXPECT_GT(ok, compared / 3);  // most of them find a path: the comparison covers the search
 }
+
+TEST(PipelineReference, RootRowsGiveTheLevelsOfTheSumsOfLogs) {
+  // The vectorised window mean from the product of ninth roots against the plain rows on the
+  // logs (the arithmetic as specified), over 8 M windows of random bytes, uniform and near one
+  // level, for the identity and a linear contrast table (without AVX2 there is no such version:
+  // then this checks nothing).
+  constexpr int kCols = 4096;
+  for (const rows::Kernels* k : rows::supported()) {
+    if (!k->geometric_mean_row3_roots) continue;
+    cv::RNG rng(77);
+    long long windows = 0;
+    for (const bool linear : {false, true}) {
+      const cv::Mat lut = contrast_table(linear ? 1.7 : 1.0, 110.0);
+      float logs[256], roots[256];
+      for (int v = 0; v < 256; ++v) {
+        const int c = linear ? lut.at<std::uint8_t>(v) : v;
+        logs[v] = static_cast<float>(std::log1p(static_cast<double>(c)));
+        roots[v] = static_cast<float>(std::pow(1.0 + c, 1.0 / 9.0));
+      }
+      std::vector<std::uint8_t> bytes(3 * kCols), expected(kCols), got(kCols);
+      std::vector<float> l(3 * kCols), r(3 * kCols), work(2 * kCols + 2);
+      for (int trial = 0; trial < 1100; ++trial) {
+        const int centre = rng.uniform(0, 256), spread = trial % 3 == 0 ? 256 : 1 + trial % 7;
+        for (auto& b : bytes)
+          b = static_cast<std::uint8_t>(spread == 256 ? rng.uniform(0, 256)
+                                                      : std::clamp(centre + rng.uniform(-spread, spread + 1), 0, 255));
+        for (int i = 0; i < 3 * kCols; ++i) {
+          l[i] = logs[bytes[i]];
+          r[i] = roots[bytes[i]];
+        }
+        const int cols = trial % 5 == 0 ? 1 + rng.uniform(0, kCols) : kCols;
+        rows::plain().geometric_mean_row3(&l[0], &l[kCols], &l[2 * kCols], cols, work.data(), expected.data(), nullptr);
+        const float* rr[3] = {&r[0], &r[kCols], &r[2 * kCols]};
+        const std::uint8_t* bb[3] = {&bytes[0], &bytes[kCols], &bytes[2 * kCols]};
+        int hist[rows::kHistograms][256] = {{0}};
+        k->geometric_mean_row3_roots(rr, bb, logs, cols, work.data(), got.data(), hist);
+        for (int c = 0; c < cols; ++c)
+          ASSERT_EQ(got[c], expected[c]) << "column " << c << " of " << cols << ", trial " << trial << ", bytes "
+                                         << int(bytes[c]) << " " << int(bytes[kCols + c]) << " "
+                                         << int(bytes[2 * kCols + c]);
+        long long counted = 0;
+        for (int h = 0; h < rows::kHistograms; ++h)
+          for (int v = 0; v < 256; ++v) counted += hist[h][v];
+        ASSERT_EQ(counted, cols);
+        windows += cols;
+      }
+    }
+    EXPECT_GT(windows, 8000000);
+  }
+}
