@@ -369,6 +369,21 @@ TEST(PipelineStages, VectorisedRowsGiveThePlainRowsValues) {
         a.grey(bgr.data(), o1.data(), cols);
         b.grey(bgr.data(), o2.data(), cols);
         EXPECT_EQ(o1, o2) << "grey, " << cols;
+        {
+          int c1[vision::rows::kHistograms][256] = {{0}}, c2[vision::rows::kHistograms][256] = {{0}};
+          std::vector<std::uint8_t> o3(cols);
+          a.grey_and_count(bgr.data(), o3.data(), cols, &g[0], c1);
+          b.grey_and_count(bgr.data(), o2.data(), cols, &g[0], c2);
+          EXPECT_EQ(o3, o1) << "grey and count, " << cols;
+          EXPECT_EQ(o2, o1) << "grey and count, " << cols;
+          for (int i = 0; i < 256; ++i) {
+            int n1 = 0, n2 = 0, n = 0;
+            for (int k = 0; k < vision::rows::kHistograms; ++k) n1 += c1[k][i], n2 += c2[k][i];
+            for (int k = 0; k < cols; ++k) n += g[k] == i;
+            ASSERT_EQ(n1, n) << "grey and count, level " << i << ", " << cols;
+            ASSERT_EQ(n2, n) << "grey and count, level " << i << ", " << cols;
+          }
+        }
         for (int kernel : {3, 5}) {
           const std::uint8_t* rows[5] = {&g[0], &g[cols], &g[2 * cols], &g[3 * cols], &g[4 * cols]};
           a.blur_columns(rows, kernel, v1.data() + 2, cols);

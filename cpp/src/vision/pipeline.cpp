@@ -398,12 +398,20 @@ void Pipeline::run_fused(const cv::Mat& image, cv::Mat& binary) {
   log_rows_.resize(3 * n);
   gm_.resize(2 * n + 2);
   int grey_tag[5] = {-1, -1, -1, -1, -1}, blurred_tag[3] = {-1, -1, -1}, log_tag[3] = {-1, -1, -1};
+  int hist[rows::kHistograms][256] = {{0}};
+  // The last row of the window mean, its levels not yet counted: the next grey row counts them
+  // in its loop (kernels.grey_and_count), or the next row of the window mean before it starts.
+  const std::uint8_t* uncounted = nullptr;
   auto grey_of = [&](int y) -> const std::uint8_t* {
     if (!bgr) return image.ptr<std::uint8_t>(y);
     std::uint8_t* dst = grey_rows_.data() + static_cast<std::size_t>(y % 5) * n;
     if (grey_tag[y % 5] != y) {
       grey_tag[y % 5] = y;
-      rows::grey(image.ptr<std::uint8_t>(y), dst, cols);
+      if (uncounted)
+        kernels.grey_and_count(image.ptr<std::uint8_t>(y), dst, cols, uncounted, hist);
+      else
+        kernels.grey(image.ptr<std::uint8_t>(y), dst, cols);
+      uncounted = nullptr;
     }
     return dst;
   };
@@ -428,17 +436,19 @@ void Pipeline::run_fused(const cv::Mat& image, cv::Mat& binary) {
   const bool aliased = binary.data && binary.datastart < image.dataend && image.datastart < binary.dataend;
   cv::Mat& geo = aliased ? s.geometric_mean : binary;
   geo.create(rows, cols, CV_8U);
-  int hist[rows::kHistograms][256] = {{0}};
   for (int y = 0; y < rows; ++y) {
     const int ya = reflect101(y - 1, rows), yb = reflect101(y + 1, rows);
     const float* f[3] = {logs_of(ya), logs_of(y), logs_of(yb)};
-    if (roots) {
-      const std::uint8_t* b[3] = {blurred_of(ya), blurred_of(y), blurred_of(yb)};
-      kernels.geometric_mean_row3_roots(f, b, log_table_, cols, gm_.data(), geo.ptr<std::uint8_t>(y), hist);
-    } else {
-      kernels.geometric_mean_row3(f[0], f[1], f[2], cols, gm_.data(), geo.ptr<std::uint8_t>(y), hist);
-    }
+    const std::uint8_t* b[3] = {blurred_of(ya), blurred_of(y), blurred_of(yb)};
+    if (uncounted) rows::count_levels(uncounted, cols, hist);
+    std::uint8_t* out = geo.ptr<std::uint8_t>(y);
+    if (roots)
+      kernels.geometric_mean_row3_roots(f, b, log_table_, cols, gm_.data(), out, nullptr);
+    else
+      kernels.geometric_mean_row3(f[0], f[1], f[2], cols, gm_.data(), out, nullptr);
+    uncounted = out;
   }
+  if (uncounted) rows::count_levels(uncounted, cols, hist);
   s.threshold = segment_impl(geo, hist, binary, params_, &s.single_class, &s.free_side);
 }
 

@@ -168,6 +168,12 @@ void geometric_mean_row3_plain(const float* above, const float* here, const floa
   if (hist) count_levels_body(out, cols, hist);
 }
 
+void grey_and_count_plain(const std::uint8_t* in, std::uint8_t* out, int cols, const std::uint8_t* levels,
+                          int (*hist)[256]) {
+  grey_plain(in, out, cols);
+  count_levels_body(levels, cols, hist);
+}
+
 void blur_columns_plain(const std::uint8_t* const* g, int kernel, std::uint16_t* v, int cols) {
   blur_columns_body(g, kernel, v, cols);
 }
@@ -175,9 +181,11 @@ void blur_columns_plain(const std::uint8_t* const* g, int kernel, std::uint16_t*
 #if HARMONAV_ROWS_AVX2
 // ------------------------------------------------------------------ AVX2
 
-HARMONAV_AVX2 void grey_avx2(const std::uint8_t* in, std::uint8_t* out, int cols) {
-  // Per 128-bit lane, four pixels: (B, G) and (R, 0) as 16-bit pairs, multiplied and added
-  // pairwise (pmaddwd) with the weights.
+// Per 128-bit lane, four pixels: (B, G) and (R, 0) as 16-bit pairs, multiplied and added
+// pairwise (pmaddwd) with the weights; with levels, eight of them counted per eight pixels.
+template <bool Count>
+HARMONAV_AVX2 HARMONAV_ALWAYS_INLINE void grey_avx2_body(const std::uint8_t* in, std::uint8_t* out, int cols,
+                                                         const std::uint8_t* levels, int (*hist)[256]) {
   const __m256i bg = _mm256_setr_epi8(0, -1, 1, -1, 3, -1, 4, -1, 6, -1, 7, -1, 9, -1, 10, -1, 0, -1, 1, -1, 3, -1, 4,
                                       -1, 6, -1, 7, -1, 9, -1, 10, -1);
   const __m256i rr = _mm256_setr_epi8(2, -1, -1, -1, 5, -1, -1, -1, 8, -1, -1, -1, 11, -1, -1, -1, 2, -1, -1, -1, 5, -1,
@@ -196,8 +204,19 @@ HARMONAV_AVX2 void grey_avx2(const std::uint8_t* in, std::uint8_t* out, int cols
     const __m256i y = _mm256_srli_epi32(sum, 15);
     const __m128i w = _mm_packs_epi32(_mm256_castsi256_si128(y), _mm256_extracti128_si256(y, 1));
     _mm_storel_epi64(reinterpret_cast<__m128i*>(out + c), _mm_packus_epi16(w, w));
+    if (Count) count_levels_body(levels + c, 8, hist);
   }
+  if (Count) count_levels_body(levels + c, cols - c, hist);
   for (; c < cols; ++c) out[c] = grey_of(in + 3 * c);
+}
+
+HARMONAV_AVX2 void grey_avx2(const std::uint8_t* in, std::uint8_t* out, int cols) {
+  grey_avx2_body<false>(in, out, cols, nullptr, nullptr);
+}
+
+HARMONAV_AVX2 void grey_and_count_avx2(const std::uint8_t* in, std::uint8_t* out, int cols, const std::uint8_t* levels,
+                                       int (*hist)[256]) {
+  grey_avx2_body<true>(in, out, cols, levels, hist);
 }
 
 // The table's entries looked up one by one (the AVX2 gather is slower here) but gathered into a
@@ -588,8 +607,9 @@ const SumLevels& sum_levels() {
 // ------------------------------------------------------------------ the choice, once
 
 const Kernels& plain() {
-  static const Kernels k{grey_plain,      blur_columns_plain,        blur_row_plain,
-                         table_row_plain, geometric_mean_row3_plain, nullptr};
+  static const Kernels k{grey_plain,     grey_and_count_plain, blur_columns_plain,
+                         blur_row_plain, table_row_plain,      geometric_mean_row3_plain,
+                         nullptr};
   return k;
 }
 
@@ -598,13 +618,23 @@ std::vector<const Kernels*> supported() {
     std::vector<const Kernels*> r{&plain()};
 #if HARMONAV_ROWS_AVX2
     if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
-      static const Kernels avx2{grey_avx2,      blur_columns_avx2,        blur_row_avx2,
-                                table_row_avx2, geometric_mean_row3_avx2, geometric_mean_row3_roots_avx2};
+      static const Kernels avx2{grey_avx2,
+                                grey_and_count_avx2,
+                                blur_columns_avx2,
+                                blur_row_avx2,
+                                table_row_avx2,
+                                geometric_mean_row3_avx2,
+                                geometric_mean_row3_roots_avx2};
       r.push_back(&avx2);
       if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
           __builtin_cpu_supports("avx512vbmi")) {
-        static const Kernels vbmi{grey_vbmi,      blur_columns_vbmi,          blur_row_vbmi,
-                                  table_row_vbmi, geometric_mean_row3_avx512, geometric_mean_row3_roots_avx2};
+        static const Kernels vbmi{grey_vbmi,
+                                  grey_and_count_avx2,
+                                  blur_columns_vbmi,
+                                  blur_row_vbmi,
+                                  table_row_vbmi,
+                                  geometric_mean_row3_avx512,
+                                  geometric_mean_row3_roots_avx2};
         r.push_back(&vbmi);
       }
     }
@@ -632,6 +662,11 @@ const Kernels& best() {
 void choose(const Kernels* kernels) { chosen().store(kernels, std::memory_order_relaxed); }
 
 void grey(const std::uint8_t* bgr, std::uint8_t* out, int cols) { best().grey(bgr, out, cols); }
+
+void grey_and_count(const std::uint8_t* bgr, std::uint8_t* out, int cols, const std::uint8_t* levels,
+                    int (*hist)[256]) {
+  best().grey_and_count(bgr, out, cols, levels, hist);
+}
 
 void blur_columns(const std::uint8_t* const* g, int kernel, std::uint16_t* v, int cols) {
   best().blur_columns(g, kernel, v, cols);
