@@ -204,28 +204,28 @@ PlanStatus ImagePlanner::plan(const cv::Mat& binary, const Eigen::Vector2d& goal
                      ? 255
                      : 0;
     }
-    // Lateral clearance [m] of each clear cell to the nearest cell that is not clear.
-    clearance_.assign(static_cast<std::size_t>(R) * C, 0.0);
+    // Lateral clearance [m] of each clear cell to the nearest cell that is not clear (in cells,
+    // as integers, then times the row's cell width), and the cost per metre of a step into each
+    // cell: the length weight plus the clearance penalty.
+    clearance_.resize(static_cast<std::size_t>(R) * C);
+    step_weight_.resize(clearance_.size());
+    int* left = prefix_.data();  // cells to the last one not clear on the left (C: none)
     for (int i = 0; i < R; ++i) {
       const std::uint8_t* c = clear_.ptr<std::uint8_t>(i);
       double* out = clearance_.data() + static_cast<std::size_t>(i) * C;
+      double* weight = step_weight_.data() + static_cast<std::size_t>(i) * C;
       int last = -1;
       for (int j = 0; j < C; ++j) {
         if (!c[j]) last = j;
-        out[j] = last < 0 ? C : j - last;
+        left[j] = last < 0 ? C : j - last;
       }
       last = C;
       for (int j = C - 1; j >= 0; --j) {
         if (!c[j]) last = j;
-        out[j] = std::min(out[j], static_cast<double>(last - j)) * lateral_step_[i];
-        if (!c[j]) out[j] = 0.0;
+        out[j] = c[j] ? static_cast<double>(std::min(left[j], last - j)) * lateral_step_[i] : 0.0;
+        const double pen = std::max(0.0, 1.0 - out[j] / params_.preferred_clearance);
+        weight[j] = params_.length_weight + params_.clearance_weight * pen * pen;
       }
-    }
-    // Cost per metre of a step into each cell: the length weight plus the clearance penalty.
-    step_weight_.resize(clearance_.size());
-    for (std::size_t k = 0; k < clearance_.size(); ++k) {
-      const double s = std::max(0.0, 1.0 - clearance_[k] / params_.preferred_clearance);
-      step_weight_[k] = params_.length_weight + params_.clearance_weight * s * s;
     }
     // Dynamic programming from the bottom row up.
     cost_.assign(static_cast<std::size_t>(R) * C, kInf);
