@@ -372,8 +372,11 @@ TEST(PipelineStages, VectorisedRowsGiveThePlainRowsValues) {
         {
           int c1[vision::rows::kHistograms][256] = {{0}}, c2[vision::rows::kHistograms][256] = {{0}};
           std::vector<std::uint8_t> o3(cols);
-          a.grey_and_count(bgr.data(), o3.data(), cols, &g[0], c1);
-          b.grey_and_count(bgr.data(), o2.data(), cols, &g[0], c2);
+          std::vector<float> t1(cols), t2(cols);
+          a.grey_and_count(bgr.data(), o3.data(), cols, &g[0], c1, &g[cols], &table, t1.data());
+          b.grey_and_count(bgr.data(), o2.data(), cols, &g[0], c2, &g[cols], &table, t2.data());
+          for (int k = 0; k < cols; ++k) ASSERT_EQ(t1[k], values[g[cols + k]]) << "grey and lookup, " << cols;
+          EXPECT_EQ(t2, t1) << "grey and lookup, " << cols;
           EXPECT_EQ(o3, o1) << "grey and count, " << cols;
           EXPECT_EQ(o2, o1) << "grey and count, " << cols;
           for (int i = 0; i < 256; ++i) {

@@ -392,23 +392,23 @@ void Pipeline::run_fused(const cv::Mat& image, cv::Mat& binary) {
   const rows::Kernels& kernels = rows::best();
   const bool roots = kernels.geometric_mean_row3_roots != nullptr;
   const rows::Table table = roots ? rows::Table{root_table_, root_planes_} : rows::Table{log_table_, log_planes_};
-  grey_rows_.resize(5 * n);
+  grey_rows_.resize(8 * n);
   sums_.resize(n + 4);
   blurred_rows_.resize(3 * n);
   log_rows_.resize(3 * n);
   gm_.resize(2 * n + 2);
-  int grey_tag[5] = {-1, -1, -1, -1, -1}, blurred_tag[3] = {-1, -1, -1}, log_tag[3] = {-1, -1, -1};
+  int grey_tag[8] = {-1, -1, -1, -1, -1, -1, -1, -1}, blurred_tag[3] = {-1, -1, -1}, log_tag[3] = {-1, -1, -1};
   int hist[rows::kHistograms][256] = {{0}};
   // The last row of the window mean, its levels not yet counted: the next grey row counts them
   // in its loop (kernels.grey_and_count), or the next row of the window mean before it starts.
   const std::uint8_t* uncounted = nullptr;
   auto grey_of = [&](int y) -> const std::uint8_t* {
     if (!bgr) return image.ptr<std::uint8_t>(y);
-    std::uint8_t* dst = grey_rows_.data() + static_cast<std::size_t>(y % 5) * n;
-    if (grey_tag[y % 5] != y) {
-      grey_tag[y % 5] = y;
+    std::uint8_t* dst = grey_rows_.data() + static_cast<std::size_t>(y & 7) * n;
+    if (grey_tag[y & 7] != y) {
+      grey_tag[y & 7] = y;
       if (uncounted)
-        kernels.grey_and_count(image.ptr<std::uint8_t>(y), dst, cols, uncounted, hist);
+        kernels.grey_and_count(image.ptr<std::uint8_t>(y), dst, cols, uncounted, hist, nullptr, nullptr, nullptr);
       else
         kernels.grey(image.ptr<std::uint8_t>(y), dst, cols);
       uncounted = nullptr;
@@ -438,6 +438,18 @@ void Pipeline::run_fused(const cv::Mat& image, cv::Mat& binary) {
   geo.create(rows, cols, CV_8U);
   for (int y = 0; y < rows; ++y) {
     const int ya = reflect101(y - 1, rows), yb = reflect101(y + 1, rows);
+    // From a BGR frame: the grey row the next row of the window mean will need first, made now
+    // with, in its loop, the logs of row yb looked up and the last row's levels counted.
+    const int gy = y + 2 + blur / 2;
+    if (bgr && gy < rows && grey_tag[gy & 7] != gy) {
+      const std::uint8_t* bytes = log_tag[yb % 3] != yb ? blurred_of(yb) : nullptr;  // may make grey rows
+      float* looked_up = log_rows_.data() + static_cast<std::size_t>(yb % 3) * n;
+      grey_tag[gy & 7] = gy;
+      kernels.grey_and_count(image.ptr<std::uint8_t>(gy), grey_rows_.data() + static_cast<std::size_t>(gy & 7) * n,
+                             cols, uncounted, hist, bytes, &table, looked_up);
+      uncounted = nullptr;
+      if (bytes) log_tag[yb % 3] = yb;
+    }
     const float* f[3] = {logs_of(ya), logs_of(y), logs_of(yb)};
     const std::uint8_t* b[3] = {blurred_of(ya), blurred_of(y), blurred_of(yb)};
     if (uncounted) rows::count_levels(uncounted, cols, hist);

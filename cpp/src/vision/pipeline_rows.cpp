@@ -169,9 +169,10 @@ void geometric_mean_row3_plain(const float* above, const float* here, const floa
 }
 
 void grey_and_count_plain(const std::uint8_t* in, std::uint8_t* out, int cols, const std::uint8_t* levels,
-                          int (*hist)[256]) {
+                          int (*hist)[256], const std::uint8_t* bytes, const Table* table, float* looked_up) {
   grey_plain(in, out, cols);
-  count_levels_body(levels, cols, hist);
+  if (levels) count_levels_body(levels, cols, hist);
+  if (bytes) table_row_plain(bytes, *table, looked_up, cols);
 }
 
 void blur_columns_plain(const std::uint8_t* const* g, int kernel, std::uint16_t* v, int cols) {
@@ -181,11 +182,26 @@ void blur_columns_plain(const std::uint8_t* const* g, int kernel, std::uint16_t*
 #if HARMONAV_ROWS_AVX2
 // ------------------------------------------------------------------ AVX2
 
+// Eight entries of the table for the bytes at p in one vector (the AVX2 gather is slower here).
+HARMONAV_AVX2 HARMONAV_ALWAYS_INLINE __m256 lookup8(const std::uint8_t* p, const float* values) {
+  __m128 lo = _mm_load_ss(values + p[0]), hi = _mm_load_ss(values + p[4]);
+  lo = _mm_insert_ps(lo, _mm_load_ss(values + p[1]), 0x10);
+  hi = _mm_insert_ps(hi, _mm_load_ss(values + p[5]), 0x10);
+  lo = _mm_insert_ps(lo, _mm_load_ss(values + p[2]), 0x20);
+  hi = _mm_insert_ps(hi, _mm_load_ss(values + p[6]), 0x20);
+  lo = _mm_insert_ps(lo, _mm_load_ss(values + p[3]), 0x30);
+  hi = _mm_insert_ps(hi, _mm_load_ss(values + p[7]), 0x30);
+  return _mm256_set_m128(hi, lo);
+}
+
 // Per 128-bit lane, four pixels: (B, G) and (R, 0) as 16-bit pairs, multiplied and added
-// pairwise (pmaddwd) with the weights; with levels, eight of them counted per eight pixels.
-template <bool Count>
+// pairwise (pmaddwd) with the weights; with levels, eight of them counted per eight pixels, with
+// bytes, eight of them looked up in the table.
+template <bool Count, bool Lookup>
 HARMONAV_AVX2 HARMONAV_ALWAYS_INLINE void grey_avx2_body(const std::uint8_t* in, std::uint8_t* out, int cols,
-                                                         const std::uint8_t* levels, int (*hist)[256]) {
+                                                         const std::uint8_t* levels, int (*hist)[256],
+                                                         const std::uint8_t* bytes, const float* values,
+                                                         float* looked_up) {
   const __m256i bg = _mm256_setr_epi8(0, -1, 1, -1, 3, -1, 4, -1, 6, -1, 7, -1, 9, -1, 10, -1, 0, -1, 1, -1, 3, -1, 4,
                                       -1, 6, -1, 7, -1, 9, -1, 10, -1);
   const __m256i rr = _mm256_setr_epi8(2, -1, -1, -1, 5, -1, -1, -1, 8, -1, -1, -1, 11, -1, -1, -1, 2, -1, -1, -1, 5, -1,
@@ -205,38 +221,36 @@ HARMONAV_AVX2 HARMONAV_ALWAYS_INLINE void grey_avx2_body(const std::uint8_t* in,
     const __m128i w = _mm_packs_epi32(_mm256_castsi256_si128(y), _mm256_extracti128_si256(y, 1));
     _mm_storel_epi64(reinterpret_cast<__m128i*>(out + c), _mm_packus_epi16(w, w));
     if (Count) count_levels_body(levels + c, 8, hist);
+    if (Lookup) _mm256_storeu_ps(looked_up + c, lookup8(bytes + c, values));
   }
   if (Count) count_levels_body(levels + c, cols - c, hist);
+  if (Lookup)
+    for (int k = c; k < cols; ++k) looked_up[k] = values[bytes[k]];
   for (; c < cols; ++c) out[c] = grey_of(in + 3 * c);
 }
 
 HARMONAV_AVX2 void grey_avx2(const std::uint8_t* in, std::uint8_t* out, int cols) {
-  grey_avx2_body<false>(in, out, cols, nullptr, nullptr);
+  grey_avx2_body<false, false>(in, out, cols, nullptr, nullptr, nullptr, nullptr, nullptr);
 }
 
 HARMONAV_AVX2 void grey_and_count_avx2(const std::uint8_t* in, std::uint8_t* out, int cols, const std::uint8_t* levels,
-                                       int (*hist)[256]) {
-  grey_avx2_body<true>(in, out, cols, levels, hist);
+                                       int (*hist)[256], const std::uint8_t* bytes, const Table* table,
+                                       float* looked_up) {
+  if (levels && bytes)
+    grey_avx2_body<true, true>(in, out, cols, levels, hist, bytes, table->values, looked_up);
+  else if (levels)
+    grey_avx2_body<true, false>(in, out, cols, levels, hist, nullptr, nullptr, nullptr);
+  else if (bytes)
+    grey_avx2_body<false, true>(in, out, cols, nullptr, nullptr, bytes, table->values, looked_up);
+  else
+    grey_avx2(in, out, cols);
 }
 
-// The table's entries looked up one by one (the AVX2 gather is slower here) but gathered into a
-// vector per eight pixels, one store instead of eight.
+// The table's entries gathered into a vector per eight pixels (one store instead of eight).
 HARMONAV_AVX2 void table_row_avx2(const std::uint8_t* in, const Table& table, float* out, int cols) {
-  const float* values = table.values;
   int c = 0;
-  for (; c + 8 <= cols; c += 8) {
-    const std::uint8_t* p = in + c;
-    __m128i lo = _mm_castps_si128(_mm_load_ss(values + p[0]));
-    __m128i hi = _mm_castps_si128(_mm_load_ss(values + p[4]));
-    lo = _mm_castps_si128(_mm_insert_ps(_mm_castsi128_ps(lo), _mm_load_ss(values + p[1]), 0x10));
-    hi = _mm_castps_si128(_mm_insert_ps(_mm_castsi128_ps(hi), _mm_load_ss(values + p[5]), 0x10));
-    lo = _mm_castps_si128(_mm_insert_ps(_mm_castsi128_ps(lo), _mm_load_ss(values + p[2]), 0x20));
-    hi = _mm_castps_si128(_mm_insert_ps(_mm_castsi128_ps(hi), _mm_load_ss(values + p[6]), 0x20));
-    lo = _mm_castps_si128(_mm_insert_ps(_mm_castsi128_ps(lo), _mm_load_ss(values + p[3]), 0x30));
-    hi = _mm_castps_si128(_mm_insert_ps(_mm_castsi128_ps(hi), _mm_load_ss(values + p[7]), 0x30));
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + c), _mm256_set_m128i(hi, lo));
-  }
-  for (; c < cols; ++c) out[c] = values[in[c]];
+  for (; c + 8 <= cols; c += 8) _mm256_storeu_ps(out + c, lookup8(in + c, table.values));
+  for (; c < cols; ++c) out[c] = table.values[in[c]];
 }
 
 HARMONAV_AVX2 HARMONAV_ALWAYS_INLINE __m256i widen16(const std::uint8_t* p) {
@@ -663,9 +677,9 @@ void choose(const Kernels* kernels) { chosen().store(kernels, std::memory_order_
 
 void grey(const std::uint8_t* bgr, std::uint8_t* out, int cols) { best().grey(bgr, out, cols); }
 
-void grey_and_count(const std::uint8_t* bgr, std::uint8_t* out, int cols, const std::uint8_t* levels,
-                    int (*hist)[256]) {
-  best().grey_and_count(bgr, out, cols, levels, hist);
+void grey_and_count(const std::uint8_t* bgr, std::uint8_t* out, int cols, const std::uint8_t* levels, int (*hist)[256],
+                    const std::uint8_t* bytes, const Table* table, float* looked_up) {
+  best().grey_and_count(bgr, out, cols, levels, hist, bytes, table, looked_up);
 }
 
 void blur_columns(const std::uint8_t* const* g, int kernel, std::uint16_t* v, int cols) {

@@ -34,9 +34,12 @@ constexpr int kHistograms = 8;
 //! Counts in[0, cols) into the kHistograms histograms hist[0..kHistograms).
 void count_levels(const std::uint8_t* in, int cols, int (*hist)[256]);
 
-//! grey() of one row and count_levels() of another row of as many levels in one loop (the
-//! vectorised grey waits on memory: the counting fills the time).
-void grey_and_count(const std::uint8_t* bgr, std::uint8_t* out, int cols, const std::uint8_t* levels, int (*hist)[256]);
+struct Table;
+//! grey() of one row with, in the same loop, count_levels() of a row of as many levels (unless
+//! levels is null) and table_row() of a row of as many bytes into looked_up (unless bytes is null):
+//! the vectorised grey waits on the frame's memory, the counting and the lookups fill the time.
+void grey_and_count(const std::uint8_t* bgr, std::uint8_t* out, int cols, const std::uint8_t* levels, int (*hist)[256],
+                    const std::uint8_t* bytes = nullptr, const Table* table = nullptr, float* looked_up = nullptr);
 
 //! A table of 256 floats with its bytes also in planes: byte j of entry k at planes[256 j + k]
 //! (table_planes makes them), for the rows that look up bytes rather than floats.
@@ -100,7 +103,8 @@ const SumLevels& sum_levels();
 //! (the functions above call best()); a test checks that both give the same values.
 struct Kernels {
   void (*grey)(const std::uint8_t*, std::uint8_t*, int);
-  void (*grey_and_count)(const std::uint8_t*, std::uint8_t*, int, const std::uint8_t*, int (*)[256]);
+  void (*grey_and_count)(const std::uint8_t*, std::uint8_t*, int, const std::uint8_t*, int (*)[256],
+                         const std::uint8_t*, const Table*, float*);
   void (*blur_columns)(const std::uint8_t* const*, int, std::uint16_t*, int);
   void (*blur_row)(const std::uint16_t*, int, std::uint8_t*, int);
   void (*table_row)(const std::uint8_t*, const Table&, float*, int);
