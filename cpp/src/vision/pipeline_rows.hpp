@@ -34,6 +34,13 @@ constexpr int kHistograms = 8;
 //! Counts in[0, cols) into the kHistograms histograms hist[0..kHistograms).
 void count_levels(const std::uint8_t* in, int cols, int (*hist)[256]);
 
+struct Table;
+//! grey() of one row with, in the same loop, count_levels() of a row of as many levels (unless
+//! levels is null) and table_row() of a row of as many bytes into looked_up (unless bytes is null):
+//! the vectorised grey waits on the frame's memory, the counting and the lookups fill the time.
+void grey_and_count(const std::uint8_t* bgr, std::uint8_t* out, int cols, const std::uint8_t* levels, int (*hist)[256],
+                    const std::uint8_t* bytes = nullptr, const Table* table = nullptr, float* looked_up = nullptr);
+
 //! A table of 256 floats with its bytes also in planes: byte j of entry k at planes[256 j + k]
 //! (table_planes makes them), for the rows that look up bytes rather than floats.
 struct Table {
@@ -53,6 +60,18 @@ void table_row(const std::uint8_t* in, const Table& table, float* out, int cols)
 //! null, counts the outputs (count_levels). work: 2 cols + 2 floats.
 void geometric_mean_row3(const float* above, const float* here, const float* below, int cols, float* work,
                          std::uint8_t* out, int (*hist)[256]);
+
+//! Step 5 with the 3 x 3 window from the ninth roots of (1 + contrast level) instead of the logs:
+//! exp of the window mean of the logs is the product of the nine roots, so the level is the
+//! product, rounded, minus one, wherever the product is farther from a half-integer than its error
+//! bound (6e-6 of it, plus 2e-5: the roots' and products' roundings, 1.0e-6 relative, the float
+//! sums of logs and exp32f's error, 2e-6, the subtraction of one, 7.6e-6, twice over); elsewhere the
+//! block's sums of logs decide as geometric_mean_row3 sums them, from the bytes (the contrast image's
+//! rows, before the table) and the logs table. roots[0..2] and bytes[0..2]: the rows above, here and
+//! below; hist as geometric_mean_row3's; work: 2 cols + 2 floats. Only the vectorised versions have
+//! it (Kernels::geometric_mean_row3_roots null in plain()).
+void geometric_mean_row3_roots(const float* const* roots, const std::uint8_t* const* bytes, const float* logs, int cols,
+                               float* work, std::uint8_t* out, int (*hist)[256]);
 
 //! Step 5's last part for the 3 x 3 window: the output grey level of a window whose logs sum to
 //! s (summed as geometric_mean_row3 sums them), round(exp(s * (1/9)) - 1) with cv::hal::exp32f's
@@ -84,13 +103,21 @@ const SumLevels& sum_levels();
 //! (the functions above call best()); a test checks that both give the same values.
 struct Kernels {
   void (*grey)(const std::uint8_t*, std::uint8_t*, int);
+  void (*grey_and_count)(const std::uint8_t*, std::uint8_t*, int, const std::uint8_t*, int (*)[256],
+                         const std::uint8_t*, const Table*, float*);
   void (*blur_columns)(const std::uint8_t* const*, int, std::uint16_t*, int);
   void (*blur_row)(const std::uint16_t*, int, std::uint8_t*, int);
   void (*table_row)(const std::uint8_t*, const Table&, float*, int);
   void (*geometric_mean_row3)(const float*, const float*, const float*, int, float*, std::uint8_t*, int (*)[256]);
+  //! null: this version has none (the caller uses geometric_mean_row3 on the logs)
+  void (*geometric_mean_row3_roots)(const float* const*, const std::uint8_t* const*, const float*, int, float*,
+                                    std::uint8_t*, int (*)[256]);
 };
 const Kernels& plain();
 const Kernels& best();
+//! For the tests: the version every caller (the stage functions, the pipeline) uses from now on
+//! (one of supported(); null: the one chosen for this CPU again).
+void choose(const Kernels* kernels);
 //! Every version this CPU can run, plain() first and best() last (the AVX2 rows, then those for
 //! AVX-512 with VBMI: byte permutes for the table and grey, wider blur and window mean).
 std::vector<const Kernels*> supported();
