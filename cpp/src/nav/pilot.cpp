@@ -139,7 +139,18 @@ class Run {
       // The floor in front is clear at the first look and in the looks around the start; after them
       // the appearance model learns only floor the map holds seen free (LookParams::learn_seen_floor).
       const RobotFrame seen_from(estimate());
-      const auto trusted = [&](const Eigen::Vector2d& f) { return seen_free(seen_from.to_world(f)); };
+      int last_r = -1, last_c = -1;  // neighbouring pixels mostly fall in one cell: its answer once
+      bool last = false;
+      const auto trusted = [&](const Eigen::Vector2d& f) {
+        int r = 0, c = 0;
+        if (!map_.cell_of(seen_from.to_world(f), r, c)) return false;
+        if (r != last_r || c != last_c) {
+          last_r = r;
+          last_c = c;
+          last = seen_free(r, c);
+        }
+        return last;
+      };
       if (!look_.look(platform_, view, outcome, message, look_count_ == 0 || around_left_ > 0, trusted)) {
         finish(outcome, message);
         break;
@@ -556,10 +567,9 @@ class Run {
     return best;
   }
 
-  // Whether the map holds the floor at p seen free, with no obstacle cell next to it.
-  bool seen_free(const Eigen::Vector2d& p) const {
-    int r = 0, c = 0;
-    if (!map_.cell_of(p, r, c) || map_.state(p) != CellState::free) return false;
+  // Whether the map holds the floor of cell (r, c) seen free, with no obstacle cell next to it.
+  bool seen_free(int r, int c) const {
+    if (map_.state(map_.cell_centre(r, c)) != CellState::free) return false;
     for (int dr = -1; dr <= 1; ++dr)
       for (int dc = -1; dc <= 1; ++dc) {
         const int rr = r + dr, cc = c + dc;
