@@ -16,6 +16,7 @@
 #include "harmonav/vision/pipeline.hpp"
 #include "harmonav/vision/planner.hpp"
 #include "pipeline_rows.hpp"
+#include "vision_support.hpp"
 
 using namespace harmonav;
 using namespace harmonav::vision;
@@ -103,33 +104,7 @@ bool same(const cv::Mat& a, const cv::Mat& b) {
   return a.size() == b.size() && a.type() == b.type() && cv::countNonZero(a != b) == 0;
 }
 
-// Step 5 as the arithmetic is specified, written out: the logs, the column sums (above + here)
-// + below and the row sums (left + centre) + right of the 3 x 3 window (reflected borders),
-// times 1/9, cv::exp, minus one, cv::Mat::convertTo's rounding.
-cv::Mat geometric_mean_by_hand(const cv::Mat& grey) {
-  auto reflect = [](int i, int n) {
-    if (n == 1) return 0;
-    while (i < 0 || i >= n) i = i < 0 ? -i : 2 * n - 2 - i;
-    return i;
-  };
-  const int rows = grey.rows, cols = grey.cols;
-  cv::Mat logs(rows, cols, CV_32F), mean(rows, cols, CV_32F), out;
-  for (int r = 0; r < rows; ++r)
-    for (int c = 0; c < cols; ++c) logs.at<float>(r, c) = static_cast<float>(std::log1p(grey.at<std::uint8_t>(r, c)));
-  for (int r = 0; r < rows; ++r)
-    for (int c = 0; c < cols; ++c) {
-      float v[3];
-      for (int k = 0; k < 3; ++k) {
-        const int cc = reflect(c + k - 1, cols);
-        v[k] =
-            logs.at<float>(reflect(r - 1, rows), cc) + logs.at<float>(r, cc) + logs.at<float>(reflect(r + 1, rows), cc);
-      }
-      mean.at<float>(r, c) = (v[0] + v[1] + v[2]) * (1.0f / 9.0f);
-    }
-  cv::exp(mean, mean);
-  mean.convertTo(out, CV_8U, 1.0, -1.0);
-  return out;
-}
+using test::geometric_mean_by_hand;
 
 }  // namespace
 
@@ -275,16 +250,9 @@ TEST(PipelineStages, GeometricMeanIsTheSpecifiedArithmeticOnEdgeValues) {
 TEST(Pipeline, TheOnePassPathGivesTheStagesImages) {
   // run(image, binary) takes the one-pass path for these settings; run(image, stages) runs the
   // stage functions one after the other: the same binary image, pixel for pixel.
-  std::vector<PipelineParams> settings(8);
-  settings[1].free_side = FreeSide::floor;
-  settings[2].free_side = FreeSide::dark;
-  settings[2].contrast_gain = 2.3;
-  settings[2].contrast_pivot = 90.0;
-  settings[3].blur_kernel = 3;
-  settings[4].blur_kernel = 0;
-  settings[5].contrast = ContrastMethod::none;
-  settings[6].threshold = ThresholdMethod::fixed;
-  settings[7].min_class_separation = 200.0;  // Otsu finds one class: the fixed threshold decides
+  std::vector<PipelineParams> settings = test::varied_pipeline_settings();
+  settings.emplace_back();
+  settings.back().min_class_separation = 200.0;  // Otsu finds one class: the fixed threshold decides
   cv::RNG rng(6);
   std::vector<cv::Mat> images;
   for (int k = 0; k < 12; ++k) {

@@ -21,6 +21,7 @@
 #include "harmonav/vision/pipeline.hpp"
 #include "harmonav/vision/planner.hpp"
 #include "pipeline_rows.hpp"
+#include "vision_support.hpp"
 
 using namespace harmonav;
 using namespace harmonav::vision;
@@ -29,11 +30,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-int reflect(int i, int n) {
-  if (n == 1) return 0;
-  while (i < 0 || i >= n) i = i < 0 ? -i : 2 * n - 2 - i;
-  return i;
-}
+using test::reflect;
 
 // Algorithm 2 as OpenCV calls and loops: cvtColor, GaussianBlur, LUT, the 3 x 3 geometric mean
 // written out (logs, column sums (above + here) + below, row sums (left + centre) + right, times
@@ -54,22 +51,7 @@ cv::Mat reference_binary(const cv::Mat& image, const PipelineParams& p) {
   else
     contrast = blurred;
   const int rows = contrast.rows, cols = contrast.cols;
-  cv::Mat logs(rows, cols, CV_32F), mean(rows, cols, CV_32F), geo;
-  for (int r = 0; r < rows; ++r)
-    for (int c = 0; c < cols; ++c)
-      logs.at<float>(r, c) = static_cast<float>(std::log1p(static_cast<double>(contrast.at<std::uint8_t>(r, c))));
-  for (int r = 0; r < rows; ++r)
-    for (int c = 0; c < cols; ++c) {
-      float v[3];
-      for (int k = 0; k < 3; ++k) {
-        const int cc = reflect(c + k - 1, cols);
-        v[k] =
-            logs.at<float>(reflect(r - 1, rows), cc) + logs.at<float>(r, cc) + logs.at<float>(reflect(r + 1, rows), cc);
-      }
-      mean.at<float>(r, c) = (v[0] + v[1] + v[2]) * (1.0f / 9.0f);
-    }
-  cv::exp(mean, mean);
-  mean.convertTo(geo, CV_8U, 1.0, -1.0);
+  const cv::Mat geo = test::geometric_mean_by_hand(contrast);
   cv::Mat binary;
   bool one_class = false;
   if (p.threshold == ThresholdMethod::otsu) {
@@ -472,15 +454,7 @@ struct ReferencePlanner {
 }  // namespace
 
 TEST(PipelineReference, RandomAndRenderedFramesGiveTheReferenceImage) {
-  std::vector<PipelineParams> settings(7);
-  settings[1].free_side = FreeSide::floor;
-  settings[2].free_side = FreeSide::dark;
-  settings[2].contrast_gain = 2.3;
-  settings[2].contrast_pivot = 90.0;
-  settings[3].blur_kernel = 3;
-  settings[4].blur_kernel = 0;
-  settings[5].contrast = ContrastMethod::none;
-  settings[6].threshold = ThresholdMethod::fixed;
+  const std::vector<PipelineParams> settings = test::varied_pipeline_settings();
   cv::RNG rng(1414);
   std::vector<cv::Mat> frames;
   for (int k = 0; k < 14; ++k) {
