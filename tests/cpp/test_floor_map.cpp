@@ -248,3 +248,30 @@ TEST(FloorMap, BadInputIsRefusedAndNamed) {
     EXPECT_EQ(e.field(), "sample_spacing");
   }
 }
+
+TEST(FloorMap, ASpeckShorterThanTheFootRunIsNoObstacle) {
+  // Open floor with a speck two pixels tall (the appearance model's noise at a tile's corner) and
+  // an obstacle's silhouette twelve pixels tall: with feet of two pixels the speck is an obstacle,
+  // with three (on patterned floors) only the silhouette is.
+  const auto cam = default_camera();
+  const sim::Pose pose{0.0, 0.0, kPi / 2};
+  cv::Mat binary(cam->height(), cam->width(), CV_8UC1, cv::Scalar(255));
+  binary(cv::Rect(150, 60, 1, 2)).setTo(0);   // the speck, 2 m ahead
+  binary(cv::Rect(60, 50, 20, 12)).setTo(0);  // a silhouette, as far
+  auto occupied_near = [&](const FloorMap& map, int u, int v) {
+    Eigen::Vector2d f;
+    EXPECT_TRUE(cam->image_to_floor(Eigen::Vector2d(u, v), f));
+    const Eigen::Vector2d q = robot_to_world(pose, f);
+    for (double dx = -0.1; dx <= 0.1; dx += 0.025)
+      for (double dy = -0.1; dy <= 0.1; dy += 0.025)
+        if (map.state(q + Eigen::Vector2d(dx, dy)) == CellState::occupied) return true;
+    return false;
+  };
+  for (const int pixels : {2, 3}) {
+    SCOPED_TRACE(pixels);
+    FloorMap map({-3, -3, 3, 3}, cam);
+    ASSERT_TRUE(map.integrate(binary, pose, pixels));
+    EXPECT_EQ(occupied_near(map, 150, 61), pixels == 2);
+    EXPECT_TRUE(occupied_near(map, 70, 61));
+  }
+}

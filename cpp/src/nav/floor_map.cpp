@@ -180,7 +180,7 @@ bool FloorMap::grow_to(double x0, double y0, double x1, double y1) noexcept {
   return true;  // the distances are computed afresh for the new size
 }
 
-bool FloorMap::integrate(const cv::Mat& binary, const sim::Pose& pose) noexcept {
+bool FloorMap::integrate(const cv::Mat& binary, const sim::Pose& pose, int foot_pixels) noexcept {
   const int w = camera_->width(), h = camera_->height();
   if (binary.empty() || binary.type() != CV_8UC1 || binary.cols != w || binary.rows != h) return false;
   if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.phi)) return false;
@@ -258,7 +258,7 @@ bool FloorMap::integrate(const cv::Mat& binary, const sim::Pose& pose) noexcept 
         ++run_pixels;
         run_last_pixel = px;
       }
-      if (run_pixels >= 2) {
+      if (run_pixels >= foot_pixels) {
         foot = run_start;
         break;
       }

@@ -62,9 +62,11 @@ class FloorMap {
   //! nearer than this all around is never seen from where the robot stands, even turning on the spot.
   double blind_radius() const noexcept { return blind_radius_; }
 
-  //! Adds one binary image (free 255) seen from `pose`; the map grows to hold what it sees.
-  //! False (and nothing changed) for an image of the wrong size or type or a non-finite pose. Never throws.
-  bool integrate(const cv::Mat& binary, const sim::Pose& pose) noexcept;
+  //! Adds one binary image (free 255) seen from `pose`; the map grows to hold what it sees. A ray's
+  //! obstacle foot needs `foot_pixels` distinct non-floor pixels in a row along it (fewer: speckle,
+  //! neither floor nor obstacle). False (and nothing changed) for an image of the wrong size or type or
+  //! a non-finite pose. Never throws.
+  bool integrate(const cv::Mat& binary, const sim::Pose& pose, int foot_pixels = 2) noexcept;
   //! The cells under a footprint of `radius` [m] at `pose` are known free (the robot stands there).
   void mark_footprint(const sim::Pose& pose, double radius) noexcept;
   //! Marks the cell holding `p` as an obstacle for planning and the guard (not as evidence: log_odds
