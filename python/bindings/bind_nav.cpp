@@ -195,6 +195,9 @@ void bind_nav(py::module_& m) {
       .field("hit", &FloorMapParams::hit)
       .field("miss", &FloorMapParams::miss)
       .field("clamp", &FloorMapParams::clamp)
+      .field("patterned_foot_pixels", &FloorMapParams::patterned_foot_pixels,
+             "on a floor found patterned, a ray's obstacle foot needs this many non-floor pixels in a row "
+             "(elsewhere two)")
       .done();
   py::enum_<CellState>(m, "CellState")
       .value("unknown", CellState::unknown)

@@ -267,11 +267,11 @@ TEST(FloorMap, ASpeckShorterThanTheFootRunIsNoObstacle) {
         if (map.state(q + Eigen::Vector2d(dx, dy)) == CellState::occupied) return true;
     return false;
   };
-  for (const int pixels : {2, 3}) {
-    SCOPED_TRACE(pixels);
+  for (const bool patterned : {false, true}) {
+    SCOPED_TRACE(patterned);
     FloorMap map({-3, -3, 3, 3}, cam);
-    ASSERT_TRUE(map.integrate(binary, pose, pixels));
-    EXPECT_EQ(occupied_near(map, 150, 61), pixels == 2);
+    ASSERT_TRUE(map.integrate(binary, pose, patterned));
+    EXPECT_EQ(occupied_near(map, 150, 61), !patterned);
     EXPECT_TRUE(occupied_near(map, 70, 61));
   }
 }

@@ -120,6 +120,7 @@ def test_an_obstacle_the_robot_comes_up_to_is_not_learned_as_floor():
     for learn_seen_floor in (True, False):
         cfg = nav.default_config(robot_width=0.3)
         cfg.look.learn_seen_floor = learn_seen_floor
+        cfg.map.patterned_foot_pixels = 2  # as found; with three the robot comes up to the box elsewhere
         outcomes[learn_seen_floor] = nav.Navigator(
             w, nav.default_controllers(), nav.default_camera(), cfg
         ).run()

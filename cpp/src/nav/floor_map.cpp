@@ -32,6 +32,8 @@ void FloorMapParams::validate() const {
   require_positive(hit, "hit");
   require_positive(miss, "miss");
   require_positive(clamp, "clamp");
+  require(patterned_foot_pixels >= 1, "patterned_foot_pixels",
+          "must be >= 1, got " + std::to_string(patterned_foot_pixels));
 }
 
 void FloorMap::check_area(const Eigen::Vector4d& area, const FloorMapParams& params) {
@@ -180,7 +182,8 @@ bool FloorMap::grow_to(double x0, double y0, double x1, double y1) noexcept {
   return true;  // the distances are computed afresh for the new size
 }
 
-bool FloorMap::integrate(const cv::Mat& binary, const sim::Pose& pose, int foot_pixels) noexcept {
+bool FloorMap::integrate(const cv::Mat& binary, const sim::Pose& pose, bool patterned) noexcept {
+  const int foot_pixels = patterned ? params_.patterned_foot_pixels : 2;
   const int w = camera_->width(), h = camera_->height();
   if (binary.empty() || binary.type() != CV_8UC1 || binary.cols != w || binary.rows != h) return false;
   if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.phi)) return false;

@@ -175,9 +175,9 @@ class Run {
         map_.log_odds().copyTo(before_);
         before_origin_ = map_.origin();
       }
-      // On a patterned floor the appearance model's image carries specks at the tiles' corners: a
-      // foot there needs a run of kPatternedFootPixels.
-      map_.integrate(view.binary, est, look_.patterned() ? kPatternedFootPixels : 2);
+      // On a patterned floor the appearance model's image carries specks at the tiles' corners: a foot
+      // there needs a longer run (FloorMapParams::patterned_foot_pixels).
+      map_.integrate(view.binary, est, look_.patterned());
       {  // the feet seen from near (their depth is fine there) for the guard to measure to
         near_feet_.clear();
         for (const Eigen::Vector2d& f : map_.view_feet())
@@ -802,7 +802,6 @@ class Run {
   std::optional<Eigen::Vector2d> look_at_;         // asked for by the guard
   static constexpr double kStoodStill = 0.005;     // moved less than this since the look: stood [m]
   static constexpr double kStoodStillTurn = 0.02;  // and turned less than this [rad]
-  static constexpr int kPatternedFootPixels = 3;   // a foot's run of non-floor pixels on a patterned floor
   static constexpr int kStoodRefusals = 3;         // looks in a row refused before moving: a stall
   int stood_refusals_{0};
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> looked_at_;  // (from, toward)

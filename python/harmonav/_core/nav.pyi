@@ -578,10 +578,10 @@ class FloorMapParams:
     The floor map accumulated from frames, read along ground rays
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['resolution', 'margin', 'grow_step', 'max_range', 'occupied_range', 'sample_spacing', 'obstacle_depth', 'hit', 'miss', 'clamp']
+    fields: typing.ClassVar[list] = ['resolution', 'margin', 'grow_step', 'max_range', 'occupied_range', 'sample_spacing', 'obstacle_depth', 'hit', 'miss', 'clamp', 'patterned_foot_pixels']
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, resolution: float = 0.05, margin: float = 3.0, grow_step: float = 2.0, max_range: float = 3.5, occupied_range: float = 3.0, sample_spacing: float = 0.025, obstacle_depth: float = 0.0, hit: float = 0.9, miss: float = 0.4, clamp: float = 4.0) -> None:
+    def __init__(self, *, resolution: float = 0.05, margin: float = 3.0, grow_step: float = 2.0, max_range: float = 3.5, occupied_range: float = 3.0, sample_spacing: float = 0.025, obstacle_depth: float = 0.0, hit: float = 0.9, miss: float = 0.4, clamp: float = 4.0, patterned_foot_pixels: int = 3) -> None:
         """
         Keyword-only; every field defaults to the C++ default (shown).
         
@@ -596,6 +596,7 @@ class FloorMapParams:
             hit: see the attribute
             miss: see the attribute
             clamp: see the attribute
+            patterned_foot_pixels: on a floor found patterned, a ray's obstacle foot needs this many non-floor pixels in a row (elsewhere two)
         """
     def __repr__(self) -> str:
         ...
@@ -664,6 +665,14 @@ class FloorMapParams:
         """
     @occupied_range.setter
     def occupied_range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def patterned_foot_pixels(self) -> int:
+        """
+        on a floor found patterned, a ray's obstacle foot needs this many non-floor pixels in a row (elsewhere two)
+        """
+    @patterned_foot_pixels.setter
+    def patterned_foot_pixels(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def resolution(self) -> float:

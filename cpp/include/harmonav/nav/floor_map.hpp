@@ -38,7 +38,10 @@ struct FloorMapParams {
   double hit{0.9};               //!< log-odds added per frame for an occupied cell
   double miss{0.4};              //!< log-odds removed per frame for a free cell
   double clamp{4.0};             //!< log-odds bound
-  void validate() const;         //!< throws ConfigError
+  //! On a floor found patterned, a ray's obstacle foot needs this many distinct non-floor pixels in a
+  //! row (the appearance model's specks at the tiles' corners are one or two tall); elsewhere two.
+  int patterned_foot_pixels{3};
+  void validate() const;  //!< throws ConfigError
 };
 
 enum class CellState : std::uint8_t { unknown, free, occupied };
@@ -63,10 +66,10 @@ class FloorMap {
   double blind_radius() const noexcept { return blind_radius_; }
 
   //! Adds one binary image (free 255) seen from `pose`; the map grows to hold what it sees. A ray's
-  //! obstacle foot needs `foot_pixels` distinct non-floor pixels in a row along it (fewer: speckle,
-  //! neither floor nor obstacle). False (and nothing changed) for an image of the wrong size or type or
-  //! a non-finite pose. Never throws.
-  bool integrate(const cv::Mat& binary, const sim::Pose& pose, int foot_pixels = 2) noexcept;
+  //! obstacle foot needs two distinct non-floor pixels in a row along it, `patterned_foot_pixels` when
+  //! the floor is `patterned` (fewer: speckle, neither floor nor obstacle). False (and nothing changed)
+  //! for an image of the wrong size or type or a non-finite pose. Never throws.
+  bool integrate(const cv::Mat& binary, const sim::Pose& pose, bool patterned = false) noexcept;
   //! The cells under a footprint of `radius` [m] at `pose` are known free (the robot stands there).
   void mark_footprint(const sim::Pose& pose, double radius) noexcept;
   //! Marks the cell holding `p` as an obstacle for planning and the guard (not as evidence: log_odds
