@@ -49,6 +49,21 @@ const ByteMasks& byte_masks() {
   return b;
 }
 
+// Pixels x .. x + 7 of a BGR row at p (bytes 0 .. 27: two 16-byte loads, 12 bytes apart), each
+// channel in 32-bit lanes.
+struct Bgr8 {
+  __m256i b, g, r;
+};
+HARMONAV_AVX2 inline Bgr8 load_bgr8(const std::uint8_t* p) {
+  const __m256i lane_b = _mm256_setr_epi8(0, -1, -1, -1, 3, -1, -1, -1, 6, -1, -1, -1, 9, -1, -1, -1, 0, -1, -1, -1, 3,
+                                          -1, -1, -1, 6, -1, -1, -1, 9, -1, -1, -1);
+  const __m256i v =
+      _mm256_inserti128_si256(_mm256_castsi128_si256(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p))),
+                              _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 12)), 1);
+  return {_mm256_shuffle_epi8(v, lane_b), _mm256_shuffle_epi8(v, _mm256_add_epi32(lane_b, _mm256_set1_epi32(1))),
+          _mm256_shuffle_epi8(v, _mm256_add_epi32(lane_b, _mm256_set1_epi32(2)))};
+}
+
 // Eight pixels at a time in 32-bit lanes. The divisions in single precision are exact: every
 // numerator (at most 255 * 256 and 765 * 256) and divisor is an integer below 2^24, so a quotient
 // that is an integer is exact, and one that is not lies at least 1 / 765 below the next integer
@@ -57,10 +72,6 @@ const ByteMasks& byte_masks() {
 // for t below 2^16). A test compares every 24-bit colour with the plain row.
 HARMONAV_AVX2 void floor_row_avx2(const std::uint8_t* bgr, int cols, const Bins& bins, std::uint8_t* out, bool or_into,
                                   int& done) {
-  const __m256i lane_b = _mm256_setr_epi8(0, -1, -1, -1, 3, -1, -1, -1, 6, -1, -1, -1, 9, -1, -1, -1, 0, -1, -1, -1, 3,
-                                          -1, -1, -1, 6, -1, -1, -1, 9, -1, -1, -1);
-  const __m256i lane_g = _mm256_add_epi32(lane_b, _mm256_set1_epi32(1));
-  const __m256i lane_r = _mm256_add_epi32(lane_b, _mm256_set1_epi32(2));
   const __m256i nb = _mm256_set1_epi32(bins.brightness), nc = _mm256_set1_epi32(bins.chroma);
   const __m256i nb1 = _mm256_set1_epi32(bins.brightness - 1), nc1 = _mm256_set1_epi32(bins.chroma - 1);
   const __m256i grey_chroma = _mm256_set1_epi32(bins.chroma / 3), third = _mm256_set1_epi32(43691);
@@ -69,14 +80,9 @@ HARMONAV_AVX2 void floor_row_avx2(const std::uint8_t* bgr, int cols, const Bins&
   const std::uint64_t* masks = byte_masks().v.data();
   const int* words = reinterpret_cast<const int*>(bins.bits);
   int x = 0;
-  // Pixels x .. x + 7 read bytes 3x .. 3x + 27 (two 16-byte loads, 12 bytes apart).
+  // Pixels x .. x + 7 read bytes 3x .. 3x + 27.
   for (; x + 10 <= cols; x += 8) {
-    const std::uint8_t* p = bgr + 3 * x;
-    const __m256i v =
-        _mm256_inserti128_si256(_mm256_castsi128_si256(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p))),
-                                _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 12)), 1);
-    const __m256i b = _mm256_shuffle_epi8(v, lane_b), g = _mm256_shuffle_epi8(v, lane_g),
-                  r = _mm256_shuffle_epi8(v, lane_r);
+    const auto [b, g, r] = load_bgr8(bgr + 3 * x);
     const __m256i sum = _mm256_add_epi32(_mm256_add_epi32(b, g), r);
     const __m256i t = _mm256_srli_epi32(_mm256_mullo_epi32(sum, nb), 8);
     const __m256i ib = _mm256_min_epi32(_mm256_srli_epi32(_mm256_mullo_epi32(t, third), 17), nb1);
@@ -104,22 +110,13 @@ HARMONAV_AVX2 void floor_row_avx2(const std::uint8_t* bgr, int cols, const Bins&
 
 // (B + G + R) / 3 eight pixels at a time, the division as (sum * 43691) >> 17 (exact below 2^16).
 HARMONAV_AVX2 void grey_row_avx2(const std::uint8_t* bgr, int cols, std::uint8_t* out, int& done) {
-  const __m256i lane_b = _mm256_setr_epi8(0, -1, -1, -1, 3, -1, -1, -1, 6, -1, -1, -1, 9, -1, -1, -1, 0, -1, -1, -1, 3,
-                                          -1, -1, -1, 6, -1, -1, -1, 9, -1, -1, -1);
-  const __m256i lane_g = _mm256_add_epi32(lane_b, _mm256_set1_epi32(1));
-  const __m256i lane_r = _mm256_add_epi32(lane_b, _mm256_set1_epi32(2));
   const __m256i low_bytes = _mm256_setr_epi8(0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, 0, 4, 8, 12,
                                              -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1);
   const __m256i third = _mm256_set1_epi32(43691);
   int x = 0;
   for (; x + 10 <= cols; x += 8) {
-    const std::uint8_t* p = bgr + 3 * x;
-    const __m256i v =
-        _mm256_inserti128_si256(_mm256_castsi128_si256(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p))),
-                                _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 12)), 1);
-    const __m256i sum =
-        _mm256_add_epi32(_mm256_add_epi32(_mm256_shuffle_epi8(v, lane_b), _mm256_shuffle_epi8(v, lane_g)),
-                         _mm256_shuffle_epi8(v, lane_r));
+    const auto [b, g, r] = load_bgr8(bgr + 3 * x);
+    const __m256i sum = _mm256_add_epi32(_mm256_add_epi32(b, g), r);
     const __m256i q = _mm256_shuffle_epi8(_mm256_srli_epi32(_mm256_mullo_epi32(sum, third), 17), low_bytes);
     const int lo = _mm_cvtsi128_si32(_mm256_castsi256_si128(q)), hi = _mm_cvtsi128_si32(_mm256_extracti128_si256(q, 1));
     std::memcpy(out + x, &lo, 4);
