@@ -75,6 +75,33 @@ def test_foreign_lines_are_refused_with_their_line_number(finished, tmp_path, li
     assert err.value.source == str(f)
 
 
+@pytest.mark.parametrize(
+    "field, value, words",
+    [
+        ("configurations", 5, ["line 1: campaign.configurations", "list of configuration names", "5"]),
+        ("configurations", [1], ["line 1: campaign.configurations", "an array of 1 values"]),
+        ("configurations", None, ["line 1: campaign.configurations", "missing"]),
+        ("base_seed", "7", ["line 1: campaign.base_seed", "integer"]),
+        ("base_seed", -1, ["line 1: campaign.base_seed", "-1"]),
+    ],
+)
+def test_a_malformed_header_is_refused_naming_its_field(finished, tmp_path, field, value, words):
+    _, text = finished
+    lines = text.splitlines()
+    head = json.loads(lines[0])
+    if value is None:
+        del head["campaign"][field]
+    else:
+        head["campaign"][field] = value
+    f = tmp_path / "results.jsonl"
+    f.write_text("\n".join([json.dumps(head)] + lines[1:]) + "\n")
+    with pytest.raises(ConfigError) as err:
+        ResultsFile(f).load()
+    for w in words:
+        assert w in str(err.value)
+    assert err.value.source == str(f)
+
+
 def test_a_torn_last_line_is_still_repaired(finished, tmp_path):
     _, text = finished
     f = tmp_path / "results.jsonl"

@@ -193,7 +193,7 @@ class ResultsFile:
                     raise ConfigError(
                         f"line {number}", "the first line must be the campaign's header", source=self.path
                     )
-                header = obj["campaign"]
+                header = self._check_header(obj["campaign"], number)
             else:
                 key = self._check_record(obj, header, number)
                 records[key] = obj
@@ -202,6 +202,24 @@ class ResultsFile:
         if repaired != raw:
             self._write_atomic(repaired)
         return header, records
+
+    def _check_header(self, header: dict, number: int) -> dict:
+        """The header, after checking the fields the records are checked against."""
+        field = f"line {number}: campaign"
+        if "configurations" not in header:
+            raise ConfigError(f"{field}.configurations", "missing", source=self.path)
+        names = header["configurations"]
+        if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
+            raise ConfigError(
+                f"{field}.configurations",
+                f"must be a list of configuration names, got {preview(names)}",
+                source=self.path,
+            )
+        if "base_seed" in header:
+            header["base_seed"] = require_int(
+                header["base_seed"], f"{field}.base_seed", 0, 2**64 - 1, source=self.path
+            )
+        return header
 
     def _check_record(self, obj, header: dict, number: int) -> str:
         """The record's key, after checking it belongs to the campaign of `header`."""
@@ -215,14 +233,12 @@ class ResultsFile:
         for name in ("key", "configuration", "run", "seed"):
             if name not in obj:
                 fail(f"not a run's record: no '{name}'")
-        if not isinstance(obj["configuration"], str) or obj["configuration"] not in header.get(
-            "configurations", []
-        ):
+        if not isinstance(obj["configuration"], str) or obj["configuration"] not in header["configurations"]:
             fail(f"configuration {preview(obj['configuration'])} is not one of the campaign's")
         run = require_int(obj["run"], f"{field}: run", 0, 10**9, source=self.path)
         seed = require_int(obj["seed"], f"{field}: seed", 0, 2**64 - 1, source=self.path)
         base = header.get("base_seed")
-        if isinstance(base, int) and seed != base + run:
+        if base is not None and seed != base + run:
             fail(f"a record of seed {seed} (run {run}) in a campaign whose run {run} has seed {base + run}")
         key = record_key(obj["configuration"], run, seed)
         if obj["key"] != key:
