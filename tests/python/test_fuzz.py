@@ -14,6 +14,10 @@ import atheris  # noqa: F401  (a test dependency, the test extra of pyproject.to
 import pytest
 
 BUDGET = {"loaders": 20, "vision": 15, "navigation": 15}  # [s]
+#: libFuzzer's seed: the suite explores the same inputs in the same order on every run, so that it
+#: passes or fails the same way (a faster machine goes further along the same sequence). Runs with
+#: fresh seeds, to find new faults, are the longer runs by hand (docs/robustness.md).
+SEED = 1
 
 
 @pytest.mark.parametrize("target", sorted(BUDGET))
@@ -25,6 +29,7 @@ def test_fuzz(target, root_dir, tmp_path):
         sys.executable,
         str(fuzz / f"fuzz_{target}.py"),
         f"-max_total_time={BUDGET[target]}",
+        f"-seed={SEED}",
         "-timeout=20",
         "-rss_limit_mb=3072",
         f"-artifact_prefix={tmp_path}/",
