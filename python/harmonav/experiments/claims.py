@@ -31,8 +31,8 @@ import io
 import math
 
 import numpy as np
-from scipy import stats
 
+from ._rank_tests import levene_median_p, rankdata, wilcoxon_p
 from .stats import holm
 
 __all__ = ["CLAIMS", "claims_csv", "claims_markdown", "evaluate_claims"]
@@ -69,7 +69,7 @@ def _wilcoxon(d: np.ndarray) -> float:
         return 1.0
     nz = d[d != 0]
     tied = len(nz) < len(d) or len(np.unique(np.abs(nz))) < len(nz)
-    return float(stats.wilcoxon(d, zero_method="wilcox", method="approx" if tied else "auto").pvalue)
+    return wilcoxon_p(d, "asymptotic" if tied else "auto")
 
 
 def _rank_biserial(d: np.ndarray) -> float:
@@ -77,7 +77,7 @@ def _rank_biserial(d: np.ndarray) -> float:
     d = d[np.isfinite(d) & (d != 0)]
     if len(d) == 0:
         return 0.0
-    ranks = stats.rankdata(np.abs(d))
+    ranks = rankdata(np.abs(d))
     return float((ranks[d > 0].sum() - ranks[d < 0].sum()) / ranks.sum())
 
 
@@ -104,7 +104,7 @@ def _less_spread(records, a: str, b: str) -> dict:
     y = np.array(list(_runs(records, b, "test_iae").values()))
     sx = float(np.std(x, ddof=1)) if len(x) > 1 else math.nan
     sy = float(np.std(y, ddof=1)) if len(y) > 1 else math.nan
-    p = float(stats.levene(x, y, center="median").pvalue) if len(x) > 1 and len(y) > 1 else 1.0
+    p = levene_median_p(x, y) if len(x) > 1 and len(y) > 1 else 1.0
     return {
         "comparison": f"std {a} < std {b}",
         "runs": min(len(x), len(y)),

@@ -6,7 +6,8 @@ from __future__ import annotations
 import itertools
 
 import numpy as np
-from scipy import stats
+
+from ._rank_tests import friedman, rankdata, wilcoxon_p
 
 __all__ = [
     "campaign_statistics_markdown",
@@ -76,14 +77,10 @@ def pairwise_wilcoxon(records: list[dict], names: list[str], key: str = "test_ia
             p = 1.0
         else:
             # ties or zeros (failed runs on both sides, equal penalties): the normal approximation
-            # with tie correction (scipy's exact null does not hold, and its permutation fallback is slow)
+            # with tie correction (the exact null does not hold, and a permutation test is slow)
             nz = d[d != 0]
             tied = len(nz) < len(d) or len(np.unique(np.abs(nz))) < len(nz)
-            p = float(
-                stats.wilcoxon(
-                    d, zero_method="wilcox", alternative="two-sided", method="approx" if tied else "auto"
-                ).pvalue
-            )
+            p = wilcoxon_p(d, "asymptotic" if tied else "auto")
         ma = float(np.median(x)) if len(x) else float("nan")
         mb = float(np.median(y)) if len(y) else float("nan")
         if ma != mb:
@@ -114,13 +111,13 @@ def friedman_test(records: list[dict], names: list[str], key: str = "test_iae") 
     nan = {"statistic": float("nan"), "p": float("nan"), "runs": len(runs), "mean_ranks": {}}
     if len(names) < 3 or len(runs) < 2:
         return nan
-    ranks = np.apply_along_axis(stats.rankdata, 1, M)
+    ranks = np.apply_along_axis(rankdata, 1, M)
     if np.all(ranks == ranks[:, :1]):  # every block one tie (e.g. every run failed): nothing to test
         return {**nan, "mean_ranks": {n: float(r) for n, r in zip(names, ranks.mean(axis=0), strict=True)}}
-    res = stats.friedmanchisquare(*[ranks[:, j] for j in range(len(names))])
+    statistic, p = friedman([ranks[:, j] for j in range(len(names))])
     return {
-        "statistic": float(res.statistic),
-        "p": float(res.pvalue),
+        "statistic": statistic,
+        "p": p,
         "runs": len(runs),
         "mean_ranks": {n: float(r) for n, r in zip(names, ranks.mean(axis=0), strict=True)},
     }
