@@ -126,14 +126,6 @@ void FloorMap::build_rays() {
   if (!std::isfinite(blind_radius_)) blind_radius_ = 0.0;
 }
 
-bool FloorMap::cell_of(const Eigen::Vector2d& p, int& r, int& c) const noexcept {
-  const double fc = (p.x() - origin_.x()) / params_.resolution, fr = (p.y() - origin_.y()) / params_.resolution;
-  if (!(fc >= 0 && fr >= 0 && fc < cols_ && fr < rows_)) return false;
-  c = static_cast<int>(fc);
-  r = static_cast<int>(fr);
-  return true;
-}
-
 bool FloorMap::ensure(const Eigen::Vector4d& area) noexcept {
   if (!area.allFinite()) return false;
   return grow_to(area[0], area[1], area[2], area[3]);
@@ -197,11 +189,23 @@ bool FloorMap::integrate(const cv::Mat& binary, const sim::Pose& pose, bool patt
   // Floor only where a pixel and its left and right neighbours are floor: a ray that grazes an
   // obstacle's silhouette (vertical edges run along the rays' images, toward the nadir's image)
   // must meet it at its foot, not wander in and out of it up its side.
+  // (cv::erode with a 3 x 1 rectangle and BORDER_REPLICATE, written out: on a 320 x 240 frame
+  // OpenCV's thread pool cost more than the pass)
   try {
-    cv::erode(binary, floor_, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 1)), cv::Point(-1, -1), 1,
-              cv::BORDER_REPLICATE);
+    floor_.create(h, w, CV_8UC1);
   } catch (...) {
     return false;
+  }
+  for (int v = 0; v < h; ++v) {
+    const std::uint8_t* in = binary.ptr<std::uint8_t>(v);
+    std::uint8_t* out = floor_.ptr<std::uint8_t>(v);
+    if (w == 1) {
+      out[0] = in[0];
+      continue;
+    }
+    out[0] = std::min(in[0], in[1]);
+    for (int u = 1; u + 1 < w; ++u) out[u] = std::min(std::min(in[u - 1], in[u]), in[u + 1]);
+    out[w - 1] = std::min(in[w - 2], in[w - 1]);
   }
   const std::uint8_t* img = floor_.ptr<std::uint8_t>();
   auto pixel_free = [&](std::int32_t idx) { return img[idx] != 0; };

@@ -44,7 +44,7 @@ double LookStage::floor_ahead(const cv::Mat& binary) noexcept {
 }
 
 bool LookStage::look(Platform& platform, View& view, Outcome& outcome, std::string& message, bool floor_ahead_clear,
-                     const std::function<bool(const Eigen::Vector2d&)>& trusted) {
+                     const Trusted& trusted) {
   cv::Mat& frame = view.frame;
   outcome = Outcome::error;
   if (!platform.capture(frame, message, outcome)) return false;
@@ -85,18 +85,24 @@ bool LookStage::look(Platform& platform, View& view, Outcome& outcome, std::stri
         // Learn only where the map holds the floor seen free (the mask), then read the frame.
         if (region_size_ != frame.size()) {
           region_size_ = frame.size();
-          region_floor_.clear();
+          region_pixels_.clear();
+          region_points_.clear();
           const cv::Rect r = appearance_.region(frame.size());
           for (int y = r.y; y < r.y + r.height; ++y)
             for (int x = r.x; x < r.x + r.width; ++x) {
               Eigen::Vector2d f;
-              if (camera_->image_to_floor(Eigen::Vector2d(x, y), f)) region_floor_.push_back({cv::Point(x, y), f});
+              if (camera_->image_to_floor(Eigen::Vector2d(x, y), f)) {
+                region_pixels_.emplace_back(x, y);
+                region_points_.push_back(f);
+              }
             }
           learn_mask_ = cv::Mat::zeros(frame.size(), CV_8UC1);
         }
         learn_mask_.setTo(0);
-        for (const auto& [px, f] : region_floor_)
-          if (trusted(f)) learn_mask_.at<std::uint8_t>(px) = 255;
+        region_trusted_.assign(region_points_.size(), 0);
+        trusted(region_points_, region_trusted_);
+        for (std::size_t i = 0; i < region_pixels_.size(); ++i)
+          if (region_trusted_[i]) learn_mask_.at<std::uint8_t>(region_pixels_[i]) = 255;
         appearance_.learn_and_classify(frame, true, floor, learn_mask_);
       } else {
         appearance_.learn_and_classify(frame, !floor_ahead_clear, floor);

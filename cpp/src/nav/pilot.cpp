@@ -141,15 +141,20 @@ class Run {
       const RobotFrame seen_from(estimate());
       int last_r = -1, last_c = -1;  // neighbouring pixels mostly fall in one cell: its answer once
       bool last = false;
-      const auto trusted = [&](const Eigen::Vector2d& f) {
-        int r = 0, c = 0;
-        if (!map_.cell_of(seen_from.to_world(f), r, c)) return false;
-        if (r != last_r || c != last_c) {
-          last_r = r;
-          last_c = c;
-          last = seen_free(r, c);
+      const auto trusted = [&](const std::vector<Eigen::Vector2d>& points, std::vector<std::uint8_t>& accepted) {
+        for (std::size_t i = 0; i < points.size(); ++i) {
+          int r = 0, c = 0;
+          if (!map_.cell_of(seen_from.to_world(points[i]), r, c)) {
+            accepted[i] = 0;
+            continue;
+          }
+          if (r != last_r || c != last_c) {
+            last_r = r;
+            last_c = c;
+            last = seen_free(r, c);
+          }
+          accepted[i] = last ? 1 : 0;
         }
-        return last;
       };
       if (!look_.look(platform_, view, outcome, message, look_count_ == 0 || around_left_ > 0, trusted)) {
         finish(outcome, message);

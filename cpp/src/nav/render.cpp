@@ -3,8 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
+#include <mutex>
+#include <string>
+#include <utility>
 
 #include "harmonav/error.hpp"
 #include "harmonav/nav/frames.hpp"
@@ -554,28 +558,57 @@ Renderer::Renderer(std::shared_ptr<const vision::CameraModel> camera, RenderPara
     : camera_(std::move(camera)), params_(params) {
   if (!camera_) throw ConfigError("camera", "missing");
   params_.validate();
-  const int w = camera_->width(), h = camera_->height();
-  ray_.resize(static_cast<std::size_t>(w) * h * 3);
-  floor_.assign(static_cast<std::size_t>(w) * h * 3, std::numeric_limits<float>::quiet_NaN());
+  tables_ = tables_for(*camera_, params_.max_range);
+  depth_.resize(static_cast<std::size_t>(camera_->width()) * camera_->height());
+}
+
+std::shared_ptr<const Renderer::Tables> Renderer::tables_for(const vision::CameraModel& camera, double max_range) {
+  // A few cameras at a time (a study's robots); the oldest goes first.
+  static std::mutex mutex;
+  static std::vector<std::pair<std::string, std::shared_ptr<const Tables>>> cache;
+  constexpr std::size_t kKept = 4;
+  char range[32];
+  std::snprintf(range, sizeof range, "|%.17g", max_range);
+  const std::string key = camera.to_json(-1) + range;
+  {
+    std::lock_guard<std::mutex> hold(mutex);
+    for (const auto& [k, t] : cache)
+      if (k == key) return t;
+  }
+  std::shared_ptr<const Tables> t = build_tables(camera, max_range);  // outside the lock: other cameras go on
+  std::lock_guard<std::mutex> hold(mutex);
+  for (const auto& [k, other] : cache)
+    if (k == key) return other;  // built meanwhile by another thread: the same tables
+  if (cache.size() >= kKept) cache.erase(cache.begin());
+  cache.emplace_back(key, t);
+  return t;
+}
+
+std::shared_ptr<const Renderer::Tables> Renderer::build_tables(const vision::CameraModel& camera, double max_range) {
+  auto tables = std::make_shared<Tables>();
+  const int w = camera.width(), h = camera.height();
+  std::vector<float>& ray = tables->ray;
+  std::vector<float>& floor = tables->floor;
+  ray.resize(static_cast<std::size_t>(w) * h * 3);
+  floor.assign(static_cast<std::size_t>(w) * h * 3, std::numeric_limits<float>::quiet_NaN());
   const std::size_t plane = static_cast<std::size_t>(w) * h;
-  depth_.resize(static_cast<std::size_t>(w) * h);
   const int spans = (w + kSpan - 1) / kSpan;
-  span_bounds_.assign(static_cast<std::size_t>(spans) * h * 4, std::numeric_limits<float>::quiet_NaN());
+  tables->span_bounds.assign(static_cast<std::size_t>(spans) * h * 4, std::numeric_limits<float>::quiet_NaN());
+  const Eigen::Vector3d c = camera.centre();
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) {
-      const Eigen::Vector3d d = camera_->ray({static_cast<double>(u), static_cast<double>(v)});
+      const Eigen::Vector3d d = camera.ray({static_cast<double>(u), static_cast<double>(v)});
       const std::size_t i = static_cast<std::size_t>(v) * w + u;
-      ray_[i] = static_cast<float>(d.x());
-      ray_[plane + i] = static_cast<float>(d.y());
-      ray_[2 * plane + i] = static_cast<float>(d.z());
+      ray[i] = static_cast<float>(d.x());
+      ray[plane + i] = static_cast<float>(d.y());
+      ray[2 * plane + i] = static_cast<float>(d.z());
       if (d.z() < 0.0) {
-        const Eigen::Vector3d c = camera_->centre();
         const double s = -c.z() / d.z();
         const double fx = c.x() + s * d.x(), fy = c.y() + s * d.y();
-        if (fx * fx + fy * fy <= params_.max_range * params_.max_range) {
-          floor_[i] = static_cast<float>(fx);
-          floor_[plane + i] = static_cast<float>(fy);
-          floor_[2 * plane + i] = static_cast<float>(s);
+        if (fx * fx + fy * fy <= max_range * max_range) {
+          floor[i] = static_cast<float>(fx);
+          floor[plane + i] = static_cast<float>(fy);
+          floor[2 * plane + i] = static_cast<float>(s);
         }
       }
     }
@@ -586,19 +619,19 @@ Renderer::Renderer(std::shared_ptr<const vision::CameraModel> camera, RenderPara
       bool all = true;
       for (int u = k * kSpan; u < std::min(w, (k + 1) * kSpan); ++u) {
         const std::size_t i = static_cast<std::size_t>(v) * w + u;
-        if (!(floor_[2 * plane + i] == floor_[2 * plane + i])) all = false;
-        b[0] = std::min(b[0], floor_[i]);
-        b[1] = std::max(b[1], floor_[i]);
-        b[2] = std::min(b[2], floor_[plane + i]);
-        b[3] = std::max(b[3], floor_[plane + i]);
+        if (!(floor[2 * plane + i] == floor[2 * plane + i])) all = false;
+        b[0] = std::min(b[0], floor[i]);
+        b[1] = std::max(b[1], floor[i]);
+        b[2] = std::min(b[2], floor[plane + i]);
+        b[3] = std::max(b[3], floor[plane + i]);
       }
-      if (all) std::copy(b, b + 4, span_bounds_.begin() + (static_cast<std::ptrdiff_t>(v) * spans + k) * 4);
+      if (all) std::copy(b, b + 4, tables->span_bounds.begin() + (static_cast<std::ptrdiff_t>(v) * spans + k) * 4);
     }
   // The horizontal field of view, for culling: the largest azimuth on the image border.
   double az = 0.0;
   bool forward = true;
   auto border = [&](int u, int v) {
-    const Eigen::Vector3d d = camera_->ray({static_cast<double>(u), static_cast<double>(v)});
+    const Eigen::Vector3d d = camera.ray({static_cast<double>(u), static_cast<double>(v)});
     if (!(d.y() > 1e-6)) forward = false;
     az = std::max(az, std::atan2(std::abs(d.x()), d.y()));
   };
@@ -610,7 +643,8 @@ Renderer::Renderer(std::shared_ptr<const vision::CameraModel> camera, RenderPara
     border(0, v);
     border(w - 1, v);
   }
-  max_azimuth_ = forward ? az + 0.02 : 4.0;
+  tables->max_azimuth = forward ? az + 0.02 : 4.0;
+  return tables;
 }
 
 Colour Renderer::floor_colour(const FloorStyle& s, double x, double y) noexcept {
@@ -658,8 +692,8 @@ bool Renderer::draw(const World& world, const sim::Pose& pose, double t, cv::Mat
   const FloorRowFn row_fn = kFast ? floor_row_fast() : floor_row_reference;
   for (int v = 0; v < h; ++v) {
     const std::size_t i = static_cast<std::size_t>(v) * w;
-    row_fn(ff, floor_.data() + i, floor_.data() + plane + i, floor_.data() + 2 * plane + i, depth_.data() + i,
-           frame.ptr<std::uint8_t>(v), w);
+    row_fn(ff, tables_->floor.data() + i, tables_->floor.data() + plane + i, tables_->floor.data() + 2 * plane + i,
+           depth_.data() + i, frame.ptr<std::uint8_t>(v), w);
   }
   // Obstacles, each inside its projected bounding rectangle.
   const Eigen::Vector3d light_dir = Eigen::Vector3d(0.4, 0.5, 0.75).normalized();
@@ -675,7 +709,7 @@ bool Renderer::draw(const World& world, const sim::Pose& pose, double t, cv::Mat
     const bool inside = horiz <= br;
     if (!inside) {  // outside the horizontal field of view
       const double azimuth = std::atan2(std::abs(centre.x() - c.x()), centre.y() - c.y());
-      if (azimuth - std::asin(std::min(1.0, br / horiz)) > max_azimuth_) continue;
+      if (azimuth - std::asin(std::min(1.0, br / horiz)) > tables_->max_azimuth) continue;
     }
     // Bounding rectangle from points on the top and bottom outlines.
     int u0 = w, u1 = -1, v0 = h, v1 = -1;
@@ -725,10 +759,10 @@ bool Renderer::draw(const World& world, const sim::Pose& pose, double t, cv::Mat
     constexpr double kCull = 1e-3;
     const bool out_px = (lx > hx), out_nx = (lx < -hx), out_py = (ly > hy), out_ny = (ly < -hy);
     const bool box_cull = kFast && o.shape == Shape::box && (out_px || out_nx || out_py || out_ny);
-    const float* floor_x = floor_.data();
+    const float* floor_x = tables_->floor.data();
     const float* floor_y = floor_x + plane;
     const float* floor_s = floor_y + plane;
-    const float* ray_x = ray_.data();
+    const float* ray_x = tables_->ray.data();
     const float* ray_y = ray_x + plane;
     const float* ray_z = ray_y + plane;
     // Shading: Lambert with the light fixed in the world (lr: rotated into the robot frame), the stripes.
@@ -906,7 +940,7 @@ bool Renderer::draw(const World& world, const sim::Pose& pose, double t, cv::Mat
       // whether every floor point of a run lies beyond one of the faces the camera is beyond (the
       // run's bounds turned into the box's frame, with a micrometre to spare for the rounding)
       auto span_culled = [&](int v, int k) {
-        const float* b = span_bounds_.data() + (static_cast<std::size_t>(v) * spans + k) * 4;
+        const float* b = tables_->span_bounds.data() + (static_cast<std::size_t>(v) * spans + k) * 4;
         if (!(b[0] == b[0])) return false;
         const double qx0 = b[0] - centre.x(), qx1 = b[1] - centre.x(), qy0 = b[2] - centre.y(), qy1 = b[3] - centre.y();
         const double px_min = std::min(cyw * qx0, cyw * qx1) + std::min(syw * qy0, syw * qy1) - 1e-6;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "harmonav/nav/frames.hpp"
 #include "harmonav/sim/unicycle.hpp"
@@ -19,7 +20,47 @@ SimulatedPlatform::SimulatedPlatform(const World& world, std::shared_ptr<const v
       radius_(config.loop.robot_radius),
       substeps_(config.loop.substeps),
       pose_(world.start) {
+  for (std::size_t i = 0; i < world_.obstacles.size(); ++i) {
+    const Obstacle& o = world_.obstacles[i];
+    (o.motion.kind != MotionKind::none && o.motion.speed > 0.0 ? moving_ : still_).push_back(i);
+  }
   min_clearance_ = world_.clearance({pose_.x, pose_.y}, 0.0) - radius_;
+}
+
+bool SimulatedPlatform::was_in_view(std::size_t i) const {
+  if (!captured_ || i >= world_.obstacles.size()) return false;
+  const RobotFrame robot(capture_pose_);
+  const auto& cam = renderer_.camera();
+  const Obstacle& o = world_.obstacles[i];
+  const Eigen::Vector2d c = robot.to_robot(o.position_at(capture_t_));
+  const double r = o.bounding_radius();
+  for (int k = 0; k < 9; ++k) {
+    const double a = 2.0 * 3.14159265358979323846 * k / 8;
+    const Eigen::Vector2d p = k == 8 ? c : Eigen::Vector2d(c + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
+    Eigen::Vector2d px;
+    if (cam.floor_to_image(p, px) && px.x() >= 0 && px.y() >= 0 && px.x() < cam.width() && px.y() < cam.height())
+      return true;
+  }
+  return false;
+}
+
+double SimulatedPlatform::world_clearance(const Eigen::Vector2d& here, double ts) {
+  const auto& obs = world_.obstacles;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i : moving_) best = std::min(best, obs[i].distance(here, ts));
+  // A distance moves by at most as much as the point does: within kNearReach of near_at_, an
+  // obstacle farther there than the nearest by 2 kNearReach is never the nearest.
+  if (!near_valid_ || (here - near_at_).norm() > kNearReach) {
+    near_.clear();
+    double d_min = std::numeric_limits<double>::infinity();
+    for (std::size_t i : still_) d_min = std::min(d_min, obs[i].distance(here, 0.0));
+    for (std::size_t i : still_)
+      if (obs[i].distance(here, 0.0) <= d_min + 2.0 * kNearReach + 1e-9) near_.push_back(i);
+    near_at_ = here;
+    near_valid_ = true;
+  }
+  for (std::size_t i : near_) best = std::min(best, obs[i].distance(here, ts));
+  return best;
 }
 
 bool SimulatedPlatform::capture(cv::Mat& frame, std::string& error, Outcome& outcome) {
@@ -28,22 +69,9 @@ bool SimulatedPlatform::capture(cv::Mat& frame, std::string& error, Outcome& out
     outcome = Outcome::collision;
     return false;
   }
-  // Which obstacles the camera has in view now (any point of the outline in the image).
-  in_view_.assign(world_.obstacles.size(), false);
-  const RobotFrame robot(pose_);
-  const auto& cam = renderer_.camera();
-  for (std::size_t i = 0; i < world_.obstacles.size(); ++i) {
-    const Obstacle& o = world_.obstacles[i];
-    const Eigen::Vector2d c = robot.to_robot(o.position_at(t_));
-    const double r = o.bounding_radius();
-    for (int k = 0; k < 9 && !in_view_[i]; ++k) {
-      const double a = 2.0 * 3.14159265358979323846 * k / 8;
-      const Eigen::Vector2d p = k == 8 ? c : Eigen::Vector2d(c + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
-      Eigen::Vector2d px;
-      if (cam.floor_to_image(p, px) && px.x() >= 0 && px.y() >= 0 && px.x() < cam.width() && px.y() < cam.height())
-        in_view_[i] = true;
-    }
-  }
+  captured_ = true;  // what it has in view is worked out only if it collides (was_in_view)
+  capture_pose_ = pose_;
+  capture_t_ = t_;
   if (renderer_.render(world_, pose_, t_, frame)) return true;
   error = "the camera could not render the pose";
   outcome = Outcome::error;
@@ -83,7 +111,7 @@ DriveResult SimulatedPlatform::drive(const robot::WheelSpeeds& command, double d
 
 bool SimulatedPlatform::contact(double ts, double speed) {
   const Eigen::Vector2d here(pose_.x, pose_.y);
-  clearance_ = world_.clearance(here, ts) - radius_;
+  clearance_ = world_clearance(here, ts) - radius_;
   min_clearance_ = std::min(min_clearance_, clearance_);
   if (clearance_ >= 0.0) return false;
   collided_with_ = world_.nearest(here, ts);
@@ -96,7 +124,7 @@ bool SimulatedPlatform::contact(double ts, double speed) {
   const Eigen::Vector2d toward = grad.norm() > 0 ? Eigen::Vector2d(-grad.normalized()) : Eigen::Vector2d(1, 0);
   collision_point_ = here + toward * radius_;
   collision_moving_ = o.motion.kind != MotionKind::none && o.motion.speed > 0.0;
-  collision_in_view_ = collided_with_ < static_cast<int>(in_view_.size()) && in_view_[collided_with_];
+  collision_in_view_ = was_in_view(static_cast<std::size_t>(collided_with_));
   collision_robot_speed_ = speed * Eigen::Vector2d(std::cos(pose_.phi), std::sin(pose_.phi)).dot(toward);
   t_ = ts;
   return true;

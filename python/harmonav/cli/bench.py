@@ -7,6 +7,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import glob
 import os
@@ -134,22 +135,45 @@ def _import_plotting() -> None:
     from ..nav import plots  # noqa: F401
 
 
-def navigate_all(worlds, controllers, camera, cfg, jobs: int, plots: bool = False):
+@contextlib.contextmanager
+def serial_opencv(jobs: int):
+    """OpenCV's own threads off while `jobs` (> 1) runs share the cores: the runs already keep
+    every core busy, and OpenCV's thread pool on a 320 x 240 frame costs more than it gives."""
+    from .. import vision
+
+    if jobs <= 1:
+        yield
+        return
+    before = vision.get_num_threads()
+    vision.set_num_threads(0)
+    try:
+        yield
+    finally:
+        vision.set_num_threads(before)
+
+
+def navigate_all(worlds, controllers, camera, cfg, jobs: int, plots: bool = False, load=None):
     """Every world navigated once, `jobs` at a time (the C++ loop releases the GIL); (results, wall [s]).
-    With `plots`, what the plot of the worst runs needs is imported meanwhile, on one more thread."""
+    With `plots`, what the plot of the worst runs needs is imported meanwhile, on one more thread.
+    With `load`, `worlds` are what it loads a world from (a file name), each loaded in its job,
+    and the result is (worlds, results, wall [s])."""
     from ..nav import Navigator
 
-    def one(world):
-        return Navigator(world, controllers, camera, cfg).run()
+    def one(item):
+        world = load(item) if load else item
+        return world, Navigator(world, controllers, camera, cfg).run()
 
     t0 = time.perf_counter()
     importer = threading.Thread(target=_import_plotting, daemon=True) if plots else None
     if importer is not None:
         importer.start()
-    with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
-        results = list(pool.map(one, worlds))
+    with serial_opencv(jobs), ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
+        done = list(pool.map(one, worlds))
     if importer is not None:
         importer.join()
+    results = [r for _, r in done]
+    if load:
+        return [w for w, _ in done], results, time.perf_counter() - t0
     return results, time.perf_counter() - t0
 
 
@@ -216,8 +240,15 @@ def run_barn(args) -> int:
     if note:
         print(note)
     out = args.out or "bench_barn"
-    worlds = [load_world(str(paths[i])) for i in indices]
-    results, wall = navigate_all(worlds, controllers, camera, cfg, args.jobs, plots=args.worst > 0)
+    worlds, results, wall = navigate_all(
+        [str(paths[i]) for i in indices],
+        controllers,
+        camera,
+        cfg,
+        args.jobs,
+        plots=args.worst > 0,
+        load=load_world,
+    )
     os.makedirs(out, exist_ok=True)
     rows = [{"world": i, **result_row(w.name, r)} for i, w, r in zip(indices, worlds, results, strict=True)]
     write_csv(os.path.join(out, "results.csv"), rows)
@@ -359,8 +390,19 @@ def plot_worst(labels, worlds, results, path, count):
     )[:count]
     cols = min(3, len(order))
     rows = (len(order) + cols - 1) // cols
-    fig = Figure(figsize=(4 * cols, 5.5 * rows + 0.6), layout="constrained")
+    width, height = 4.0 * cols, 5.5 * rows + 0.6
+    fig = Figure(figsize=(width, height))
+    # Fixed margins [in] (the constrained layout engine took a third of a 300-world run's tail):
+    # the y labels on the left, two title lines over each panel, the legend below and the title above.
     axes = fig.subplots(rows, cols, squeeze=False)
+    fig.subplots_adjust(
+        left=0.75 / width,
+        right=1.0 - 0.15 / width,
+        bottom=1.0 / height,
+        top=1.0 - 0.95 / height,
+        wspace=0.2,
+        hspace=1.25 / 5.5,
+    )
     for ax in axes.ravel()[len(order) :]:
         ax.axis("off")
     for ax, k in zip(axes.ravel(), order, strict=False):
@@ -377,7 +419,12 @@ def plot_worst(labels, worlds, results, path, count):
             handles.setdefault(lab, h)
     names = list(handles)
     fig.legend(
-        [handles[lab] for lab in names], names, loc="outside lower center", ncol=len(labels), fontsize=9
+        [handles[lab] for lab in names],
+        names,
+        loc="lower center",
+        bbox_to_anchor=(0.5, 0.1 / height),
+        ncol=len(labels),
+        fontsize=9,
     )
     fig.suptitle(f"the {len(order)} lowest scores (score = success * t_opt / clip(t, 2 t_opt, 8 t_opt))")
     with atomic_path(path) as tmp:

@@ -104,7 +104,13 @@ class FloorMap {
   //! sees only from outside. False when p's cell is not open or lies off the map. Never throws.
   bool enclosed_unseen(const Eigen::Vector2d& p, double open_above, double within) noexcept;
   //! The cell (row, column) holding a world point; false outside the map.
-  bool cell_of(const Eigen::Vector2d& p, int& r, int& c) const noexcept;
+  bool cell_of(const Eigen::Vector2d& p, int& r, int& c) const noexcept {
+    const double fc = (p.x() - origin_.x()) / params_.resolution, fr = (p.y() - origin_.y()) / params_.resolution;
+    if (!(fc >= 0 && fr >= 0 && fc < cols_ && fr < rows_)) return false;
+    c = static_cast<int>(fc);
+    r = static_cast<int>(fr);
+    return true;
+  }
   //! The centre of cell (r, c), world frame [m].
   Eigen::Vector2d cell_centre(int r, int c) const noexcept {
     return {origin_.x() + (c + 0.5) * params_.resolution, origin_.y() + (r + 0.5) * params_.resolution};

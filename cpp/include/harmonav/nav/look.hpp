@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <opencv2/core.hpp>
@@ -64,10 +65,13 @@ class LookStage {
   //! in front of the robot: from every pixel of the reference region when `floor_ahead_clear` (the
   //! first look, the looks around the start) and before anything is learned, else from the region's
   //! pixels that already read as floor. False: the run ends, for `outcome` and `message`.
-  //! `trusted(p)` (robot frame, on the floor [m]), when given and the floor ahead is not clear: only the
-  //! reference pixels whose floor point it accepts are learned (LookParams::learn_seen_floor).
+  //! `trusted(points, accepted)`, when given and the floor ahead is not clear, sets accepted[i]
+  //! (sized like points) to whether the floor point points[i] (robot frame [m]) may be learned:
+  //! only the reference pixels it accepts are learned (LookParams::learn_seen_floor). Asked once a
+  //! look for every reference pixel at once.
+  using Trusted = std::function<void(const std::vector<Eigen::Vector2d>&, std::vector<std::uint8_t>&)>;
   bool look(Platform& platform, View& view, Outcome& outcome, std::string& message, bool floor_ahead_clear = false,
-            const std::function<bool(const Eigen::Vector2d&)>& trusted = {});
+            const Trusted& trusted = {});
   //! Whether the floor was found patterned (FloorModel::automatic: the appearance model alone reads it).
   bool patterned() const noexcept { return patterned_; }
   //! The side taken as free floor (after the first look: the one decided then).
@@ -87,7 +91,9 @@ class LookStage {
   vision::FloorAppearance appearance_;
   bool patterned_{false};
   // The reference region's pixels that see the floor and their floor points (robot frame), once.
-  std::vector<std::pair<cv::Point, Eigen::Vector2d>> region_floor_;
+  std::vector<cv::Point> region_pixels_;        // the reference pixels on the floor
+  std::vector<Eigen::Vector2d> region_points_;  // and their floor points (robot frame)
+  std::vector<std::uint8_t> region_trusted_;
   cv::Size region_size_;
   cv::Mat learn_mask_;
 };

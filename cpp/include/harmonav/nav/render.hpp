@@ -52,15 +52,23 @@ class Renderer {
   CallLock lock_;
   std::shared_ptr<const vision::CameraModel> camera_;
   RenderParams params_;
-  std::vector<float> ray_;  // 3 floats per pixel, robot frame
-  std::vector<float> depth_;
-  std::vector<float> floor_;  // per pixel: floor point x, y (robot frame) and ray length; NaN off the floor
-  //! Per row and run of kSpan pixels: the bounds of their floor points (x min, x max, y min, y max),
-  //! NaN when one of them is off the floor; the boxes' cull skips whole runs with them.
   static constexpr int kSpan = 16;
-  std::vector<float> span_bounds_;
+  //! What the camera's pixels see, worked out once per camera and range (a pixel's ray is an
+  //! iterative undistortion): shared, read only, by every renderer of an equal camera (equal
+  //! to_json()) and max_range, so that a benchmark's hundreds of runs build it once.
+  struct Tables {
+    std::vector<float> ray;    // 3 floats per pixel, robot frame
+    std::vector<float> floor;  // per pixel: floor point x, y (robot frame) and ray length; NaN off the floor
+    //! Per row and run of kSpan pixels: the bounds of their floor points (x min, x max, y min, y max),
+    //! NaN when one of them is off the floor; the boxes' cull skips whole runs with them.
+    std::vector<float> span_bounds;
+    double max_azimuth{3.2};  // largest horizontal angle of a viewing ray from straight ahead [rad]
+  };
+  static std::shared_ptr<const Tables> tables_for(const vision::CameraModel& camera, double max_range);
+  static std::shared_ptr<const Tables> build_tables(const vision::CameraModel& camera, double max_range);
+  std::shared_ptr<const Tables> tables_;
+  std::vector<float> depth_;
   std::uint64_t frame_count_{0};
-  double max_azimuth_{3.2};  // largest horizontal angle of a viewing ray from straight ahead [rad]
 };
 
 }  // namespace harmonav::nav

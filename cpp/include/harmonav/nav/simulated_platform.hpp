@@ -57,6 +57,12 @@ class SimulatedPlatform final : public Platform {
   bool contact(double ts, double speed);
   DriveResult collided() const;
   std::string collision_message() const;
+  //! Whether obstacle i was in the camera's view at the last capture (any point of its outline
+  //! in the image), from the pose and time of that capture.
+  bool was_in_view(std::size_t i) const;
+  //! The world's clearance at `here` at time ts, exact: the moving obstacles each time, the
+  //! standing ones from a list of those that can be nearest within kNearReach of where it was made.
+  double world_clearance(const Eigen::Vector2d& here, double ts);
 
   const World& world_;
   Renderer renderer_;
@@ -74,7 +80,15 @@ class SimulatedPlatform final : public Platform {
   Eigen::Vector2d collision_point_{0, 0};
   bool collision_moving_{false}, collision_in_view_{false};
   double collision_robot_speed_{0.0};
-  std::vector<bool> in_view_;  // per obstacle: in the camera's view at the last capture
+  bool captured_{false};                     // a frame was captured
+  sim::Pose capture_pose_;                   // the true pose at the last capture
+  double capture_t_{0.0};                    // and its time [s]
+  static constexpr double kNearReach = 0.1;  //!< the standing obstacles' list holds within this [m]
+  std::vector<std::size_t> moving_;          // indices of the moving obstacles
+  std::vector<std::size_t> still_;           // and of the others
+  std::vector<std::size_t> near_;            // the standing ones that can be nearest near near_at_
+  Eigen::Vector2d near_at_{0, 0};
+  bool near_valid_{false};
 };
 
 //! The mission of a world: its start, goal, goal tolerance and reference path length.
