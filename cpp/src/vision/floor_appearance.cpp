@@ -231,6 +231,8 @@ int FloorAppearance::learn_prepared(const cv::Mat& img, const cv::Mat& raw, cons
     area = region(img.size());
   else if (mask.size() != img.size() || mask.type() != CV_8UC1)
     throw ConfigError("mask", "must be 8-bit, one channel, the image's size");
+  else
+    area = cv::boundingRect(mask);  // the mask's pixels only (the look's lie in the reference region)
   // The same pixels unblurred, for the far floor (nothing with sharp_rows 0).
   const bool sharp = params_.sharp_rows > 0.0;
   double count = 0.0;

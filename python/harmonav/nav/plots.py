@@ -73,32 +73,25 @@ def _draw_movers(ax, world: World, until: float) -> None:
 
 
 def _plot_run(ax, world: World, result: NavResult, title: str | None = None, legend: bool = True) -> None:
+    from matplotlib.collections import LineCollection
+
     draw_world(ax, world)
-    first = True
+    # Every look's planned path and its tracked part, as two collections (a line each was most of
+    # the time of a plot of runs with a hundred looks).
+    planned, tracked = [], []
     for look in result.looks_log:
         path = look.path
         if look.action != "track" or len(path) < 2:
             continue
-        ax.plot(
-            path[:, 0],
-            path[:, 1],
-            "-",
-            color="tab:blue",
-            lw=0.6,
-            alpha=0.45,
-            label="planned path" if first else None,
-        )
+        planned.append(np.asarray(path[:, :2]))
         seg = np.cumsum(np.r_[0.0, np.hypot(*np.diff(path, axis=0).T)])
         keep = seg <= look.tracked_length + 1e-9
-        ax.plot(
-            path[keep, 0],
-            path[keep, 1],
-            "-",
-            color="tab:blue",
-            lw=1.6,
-            label="tracked part" if first else None,
+        tracked.append(np.asarray(path[keep, :2]))
+    if planned:
+        ax.add_collection(
+            LineCollection(planned, colors="tab:blue", linewidths=0.6, alpha=0.45, label="planned path")
         )
-        first = False
+        ax.add_collection(LineCollection(tracked, colors="tab:blue", linewidths=1.6, label="tracked part"))
     steps = result.steps
     if len(steps["x"]):
         ax.plot(steps["x"], steps["y"], "-", color="tab:red", lw=1.2, label="travelled path")
