@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <system_error>
 
 namespace harmonav {
 
@@ -49,6 +50,14 @@ std::string to_text(const T& value) {
 inline std::string to_text(double value) {
   char buf[32];
   const auto res = std::to_chars(buf, buf + sizeof buf, value);
+  return std::string(buf, res.ptr);
+}
+
+//! `value` with `decimals` digits after the point (a position in a message: millimetres, 3).
+inline std::string fixed(double value, int decimals) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::fixed, decimals);
+  if (res.ec != std::errc()) return to_text(value);  // beyond 1e60 or so: the shortest form
   return std::string(buf, res.ptr);
 }
 

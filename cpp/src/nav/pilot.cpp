@@ -53,12 +53,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string fixed1(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", x);
-  return buf;
-}
-
 //! One wheel's travel in pulses for the odometry: the counted pulses, or (interpolating) the travel
 //! of the commanded speed kept within the counted pulse interval [n, n + 1) (the encoder counts
 //! floor(travel / distance per pulse)).
@@ -261,7 +255,7 @@ class Run {
           lr.action = "stop";
           res_.looks_log.push_back(std::move(lr));
           finish(Outcome::no_path, (plan.why.empty() ? std::string("no path") : plan.why) + " for " +
-                                       detail::to_text(t - no_path_since_) + " s: safe stop");
+                                       detail::fixed(t - no_path_since_, 1) + " s: safe stop");
           break;
         }
         lr.action = "scan";
@@ -637,9 +631,9 @@ class Run {
     give_way_ += given;
     res_.give_way_time += given;
     if (!done_ && give_way_ >= C_.movers.max_give_way)
-      finish(Outcome::no_path, "moving obstacles kept the way blocked for " + fixed1(give_way_) +
-                                   " s without getting nearer the goal (giving way near (" + fixed1(est.x) + ", " +
-                                   fixed1(est.y) + ")): safe stop");
+      finish(Outcome::no_path, "moving obstacles kept the way blocked for " + detail::fixed(give_way_, 1) +
+                                   " s without getting nearer the goal (giving way near (" + detail::fixed(est.x, 1) +
+                                   ", " + detail::fixed(est.y, 1) + ")): safe stop");
   }
 
   double aside_speed() const { return std::min(C_.wheels.max_wheel_speed, std::max(v_ref_, C_.look.spin_speed)); }
@@ -756,9 +750,9 @@ class Run {
     if (res_.livelocks >= 3) {
       finish(Outcome::no_path,
              "livelock: " + std::to_string(window) + " looks in a row within " + detail::to_text(L_.livelock_distance) +
-                 " m of (" + detail::to_text(here.x()) + ", " + detail::to_text(here.y()) +
-                 ") three times; the way is blocked near (" + detail::to_text(blocked.x()) + ", " +
-                 detail::to_text(blocked.y()) + ")" +
+                 " m of (" + detail::fixed(here.x(), 3) + ", " + detail::fixed(here.y(), 3) +
+                 ") three times; the way is blocked near (" + detail::fixed(blocked.x(), 3) + ", " +
+                 detail::fixed(blocked.y(), 3) + ")" +
                  (end.refused ? (end.verdict.unknown ? " (floor never seen)" : " (an obstacle the guard keeps off)")
                               : "") +
                  ": safe stop");

@@ -405,10 +405,10 @@ GridPath GridPlanner::plan(FloorMap& map, const Eigen::Vector2d& start, const Ei
         const double near = map.clearance(goal);
         if (!room && near < 1.0)
           out.why = "the goal lies in an obstacle: no place for the footprint within the goal tolerance (an obstacle " +
-                    detail::to_text(near) + " m from the goal)";
+                    detail::fixed(near, 3) + " m from the goal)";
         else if (map.enclosed_unseen(goal, open_above, kEnclosed))
           out.why = "the goal lies in an obstacle: the floor around it is enclosed by obstacles within " +
-                    detail::to_text(kEnclosed) + " m and was never seen (an obstacle " + detail::to_text(near) +
+                    detail::to_text(kEnclosed) + " m and was never seen (an obstacle " + detail::fixed(near, 3) +
                     " m from the goal)";
         else
           out.why = "the goal is walled off from the robot by the obstacles seen";
