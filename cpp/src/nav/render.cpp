@@ -937,6 +937,13 @@ bool Renderer::draw(const World& world, const sim::Pose& pose, double t, cv::Mat
                         floor_y,
                         floor_s};
       const int spans = (w + kSpan - 1) / kSpan;
+      // The nearest any point of the obstacle can be along a ray: a hit lies at least horiz - r from
+      // the camera across the floor, and a ray's parameter is its length (unit rays, to a float's
+      // rounding: 1e-6 to spare). A pixel whose depth is at most that keeps what it shows.
+      const double nearest = (horiz - br) * (1.0 - 1e-6);
+      float nearest_f = static_cast<float>(nearest);
+      if (static_cast<double>(nearest_f) > nearest) nearest_f = std::nextafter(nearest_f, -1.0f);
+      const __m128 nearest4 = _mm_set1_ps(nearest > 0.0 ? nearest_f : -1.0f);
       // whether every floor point of a run lies beyond one of the faces the camera is beyond (the
       // run's bounds turned into the box's frame, with a micrometre to spare for the rounding)
       auto span_culled = [&](int v, int k) {
@@ -959,6 +966,8 @@ bool Renderer::draw(const World& world, const sim::Pose& pose, double t, cv::Mat
             continue;
           }
           const std::size_t idx = static_cast<std::size_t>(v) * w + u;
+          // Four pixels with something nearer than any point of the obstacle can be: none drawn.
+          if (_mm_movemask_ps(_mm_cmple_ps(_mm_loadu_ps(depth_.data() + idx), nearest4)) == 0xF) continue;
           if (o.shape == Shape::cylinder) {
             for (int m = cylinder_draw4(cyl, ray_x + idx, ray_y + idx, ray_z + idx, depth_.data() + idx, out + 3 * u);
                  m; m &= m - 1)
