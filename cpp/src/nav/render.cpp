@@ -699,7 +699,17 @@ bool Renderer::draw(const World& world, const sim::Pose& pose, double t, cv::Mat
   const Eigen::Vector3d light_dir = Eigen::Vector3d(0.4, 0.5, 0.75).normalized();
   const Eigen::Vector2d light_h = robot.direction_to_robot(light_dir.x(), light_dir.y());
   const Eigen::Vector3d lr(light_h.x(), light_h.y(), light_dir.z());
-  for (const auto& o : world.obstacles) {
+  // Nearest first (by the nearest their outlines can come), so that farther ones find more of
+  // their pixels already nearer (kFast: the skip below); equal distances keep the world's order.
+  order_.clear();
+  for (std::size_t i = 0; i < world.obstacles.size(); ++i) {
+    const Obstacle& o = world.obstacles[i];
+    const double near = (robot.to_robot(o.position_at(t)) - c.head<2>()).norm() - o.bounding_radius();
+    order_.emplace_back(kFast ? near : 0.0, i);
+  }
+  std::stable_sort(order_.begin(), order_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& entry : order_) {
+    const Obstacle& o = world.obstacles[entry.second];
     const Eigen::Vector2d centre_w = o.position_at(t);
     const Eigen::Vector2d centre = robot.to_robot(centre_w);
     const double br = o.bounding_radius();

@@ -68,6 +68,7 @@ class Renderer {
   static std::shared_ptr<const Tables> build_tables(const vision::CameraModel& camera, double max_range);
   std::shared_ptr<const Tables> tables_;
   std::vector<float> depth_;
+  std::vector<std::pair<double, std::size_t>> order_;  // the obstacles in the order they are drawn
   std::uint64_t frame_count_{0};
 };
 
