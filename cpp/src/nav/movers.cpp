@@ -25,9 +25,14 @@ constexpr double kVelocityWindow = 2.5;      // a track's velocity: its sighting
 constexpr double kWallGap = 0.1;             // a course turns back this far from a wall, beyond its feet's spread [m]
 
 long long trail_key(const Eigen::Vector2d& p) noexcept {
-  const long long x = static_cast<long long>(std::floor(p.x() / kTrailCell));
-  const long long y = static_cast<long long>(std::floor(p.y() / kTrailCell));
-  return (x << 32) ^ (y & 0xffffffffLL);
+  // the cell's indices (clamped: a float beyond a long long's range has no defined conversion),
+  // packed as two 32-bit halves in unsigned arithmetic (a negative index shifted is undefined)
+  auto index = [](double v) {
+    const double i = std::floor(v / kTrailCell);
+    return i == i ? static_cast<long long>(std::clamp(i, -0x1p62, 0x1p62)) : 0LL;  // NaN: cell 0
+  };
+  const auto x = static_cast<unsigned long long>(index(p.x())), y = static_cast<unsigned long long>(index(p.y()));
+  return static_cast<long long>((x << 32) ^ (y & 0xffffffffULL));
 }
 
 // The velocity of a track's prediction at time t (a centred difference, from `seen` on).

@@ -735,10 +735,13 @@ bool Renderer::draw(const World& world, const sim::Pose& pose, double t, cv::Mat
           if (z > 0.0) v0 = 0;         // above the camera: up to the top edge
           continue;
         }
-        u0 = std::min(u0, static_cast<int>(std::floor(px.x())) - 2);
-        u1 = std::max(u1, static_cast<int>(std::ceil(px.x())) + 2);
-        v0 = std::min(v0, static_cast<int>(std::floor(px.y())) - 2);
-        v1 = std::max(v1, static_cast<int>(std::ceil(px.y())) + 2);
+        // (a point near the camera's plane projects far outside the image: clamped before the
+        // conversion, which is undefined beyond an int's range; the rectangle is cut to the image)
+        auto pixel_of = [](double v) { return static_cast<int>(std::clamp(v, -1e6, 1e6)); };
+        u0 = std::min(u0, pixel_of(std::floor(px.x())) - 2);
+        u1 = std::max(u1, pixel_of(std::ceil(px.x())) + 2);
+        v0 = std::min(v0, pixel_of(std::floor(px.y())) - 2);
+        v1 = std::max(v1, pixel_of(std::ceil(px.y())) + 2);
       }
     }
     if (whole) {
