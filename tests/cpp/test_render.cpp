@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <memory>
+#include <thread>
+#include <vector>
 
 #include "harmonav/nav/render.hpp"
 #include "harmonav/nav/world.hpp"
@@ -97,4 +99,48 @@ TEST(Renderer, TheFastPathGivesTheReferenceFramesByteForByte) {
   }
   EXPECT_EQ(frames, 180);
   EXPECT_GT(obstacle_pixels, 100000);
+}
+
+// The ray tables are shared between renderers of an equal camera (Renderer::tables_for, keyed by
+// the camera's JSON and the range), and only between those: each of seven cameras (more than the
+// cache keeps) gives its own frame, the same from a renderer of another, equal camera object made
+// later in another order, and from renderers made and run on four threads at once.
+TEST(Renderer, RenderersOfEqualCamerasShareTheirTablesAndNoOthersDo) {
+  auto camera = [](int i) -> std::shared_ptr<const vision::CameraModel> {
+    vision::PinholeParams p = vision::PinholeParams::from_fov(96 + 16 * (i % 2), 72, (80.0 + 5.0 * i) * kPi / 180.0,
+                                                              0.5, (28.0 + 2.0 * i) * kPi / 180.0);
+    if (i == 6) p.k1 = -0.1;
+    return std::make_shared<vision::PinholeCamera>(p);
+  };
+  Rng rng(77);
+  const sim::Pose pose{0.3, -0.2, 1.1};
+  const World w = random_world(rng, pose);
+  constexpr int kCameras = 7;
+  std::vector<cv::Mat> first(kCameras);
+  for (int i = 0; i < kCameras; ++i) {
+    Renderer r(camera(i), RenderParams{});
+    ASSERT_TRUE(r.render(w, pose, 1.0, first[i]));
+  }
+  for (int i = 0; i < kCameras; ++i)
+    for (int j = i + 1; j < kCameras; ++j)
+      if (first[i].size() == first[j].size()) EXPECT_GT(differing_bytes(first[i], first[j]), 1000) << i << ", " << j;
+  for (int i = kCameras - 1; i >= 0; --i) {
+    Renderer r(camera(i), RenderParams{});
+    cv::Mat again;
+    ASSERT_TRUE(r.render(w, pose, 1.0, again));
+    EXPECT_EQ(differing_bytes(again, first[i]), 0) << "camera " << i;
+  }
+  std::vector<int> wrong(4, 0);
+  std::vector<std::thread> threads;
+  for (int k = 0; k < 4; ++k)
+    threads.emplace_back([&, k] {
+      for (int n = 0; n < 3 * kCameras; ++n) {
+        const int i = (n * (k + 1) + k) % kCameras;
+        Renderer r(camera(i), RenderParams{});
+        cv::Mat frame;
+        if (!r.render(w, pose, 1.0, frame) || differing_bytes(frame, first[i]) != 0) ++wrong[k];
+      }
+    });
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(wrong, std::vector<int>(4, 0));
 }
