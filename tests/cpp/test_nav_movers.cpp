@@ -13,6 +13,7 @@
 #include "harmonav/nav/navigator.hpp"
 #include "harmonav/nav/simulated_platform.hpp"
 #include "harmonav/nav/track.hpp"
+#include "harmonav/rng.hpp"
 #include "nav_support.hpp"
 
 using namespace harmonav;
@@ -225,6 +226,74 @@ TEST(SimulatedPlatform, AMoverThatRunsIntoTheRobotStandingStillIsACollision) {
   EXPECT_TRUE(res.collision_moving);
   EXPECT_NEAR(res.collision_robot_speed, 0.0, 1e-12);
   EXPECT_LT(res.min_clearance, 0.0);
+}
+
+// The simulator's clearance comes from a list of the standing obstacles that can be nearest near
+// where it was made (SimulatedPlatform::world_clearance): at every step of a long wander among
+// many boxes and cylinders, some moving, it is the world's clearance to the last bit.
+TEST(SimulatedPlatform, TheClearanceIsTheWorldsExactlyAtEveryStep) {
+  World w;
+  w.start = {0.0, 0.0, 0.3};
+  w.goal = {0.0, 9.0};
+  Rng rng(4711);
+  for (int k = 0; k < 120; ++k) {
+    Obstacle o;
+    o.shape = k % 3 == 0 ? Shape::box : Shape::cylinder;
+    do {  // outside the circle the robot drives (within 1.2 m of the start) with room to spare
+      o.position = {rng.uniform(-6.0, 6.0), rng.uniform(-6.0, 6.0)};
+    } while (o.position.norm() < 2.5);
+    o.radius = rng.uniform(0.05, 0.4);
+    o.size = {rng.uniform(0.1, 1.5), rng.uniform(0.1, 0.8)};
+    o.yaw = rng.uniform(-3.0, 3.0);
+    if (k % 10 == 0) {
+      o.motion.kind = MotionKind::line;
+      o.motion.to = o.position * 1.3;  // out and back, away from the robot's circle
+      o.motion.speed = 0.3;
+    }
+    w.obstacles.push_back(o);
+  }
+  NavConfig cfg = default_config(0.43);
+  cfg.loop.substeps = 2;
+  SimulatedPlatform sim(w, default_camera(), cfg);
+  StepRecord rec;
+  int steps = 0;
+  // round a circle of 0.6 m radius, 0.15 m/s: 45 m in all, the list remade every 0.1 m
+  const double turn = 0.15 / 0.6 * cfg.wheels.wheel_base / 2.0;
+  for (int i = 0; i < 3000 && sim.collided_with() < 0; ++i, ++steps) {
+    const DriveResult d = sim.drive({0.15 - turn, 0.15 + turn, robot::WheelAction::straight}, 0.1, rec);
+    if (!d.ok) break;
+    const double want = w.clearance({rec.pose.x, rec.pose.y}, sim.time()) - cfg.loop.robot_radius;
+    ASSERT_EQ(rec.clearance, want) << "step " << i;
+  }
+  EXPECT_EQ(steps, 3000);
+}
+
+// What the camera had in view is worked out when there is a collision (from the last capture's
+// pose and time), not at every capture: an obstacle straight ahead was in view, one behind was not.
+TEST(SimulatedPlatform, ACollisionKnowsWhetherTheObstacleWasInViewAtTheLastCapture) {
+  for (const bool ahead : {true, false}) {
+    World w;
+    w.start = {0.0, 0.0, ahead ? kPi / 2 : -kPi / 2};
+    w.goal = {0.0, 4.0};
+    Obstacle o;
+    o.shape = Shape::cylinder;
+    o.position = {0.0, 0.6};
+    o.radius = 0.1;
+    w.obstacles.push_back(o);
+    NavConfig cfg = default_config(0.43);
+    SimulatedPlatform sim(w, default_camera(), cfg);
+    cv::Mat frame;
+    std::string error;
+    Outcome outcome = Outcome::error;
+    ASSERT_TRUE(sim.capture(frame, error, outcome));
+    StepRecord rec;
+    const double v = ahead ? 0.15 : -0.15;  // toward it: forward, or backing up
+    for (int i = 0; i < 100 && sim.collided_with() < 0; ++i) sim.drive({v, v, robot::WheelAction::straight}, 0.1, rec);
+    ASSERT_EQ(sim.collided_with(), 0);
+    NavResult res;
+    sim.annotate(res);
+    EXPECT_EQ(res.collision_in_view, ahead);
+  }
 }
 
 TEST(MoverWatch, AMoverPacingInTheOnlyWayIsGivenWayToForABoundedTimeThenASafeStop) {
