@@ -275,3 +275,25 @@ TEST(FloorMap, ASpeckShorterThanTheFootRunIsNoObstacle) {
     EXPECT_TRUE(occupied_near(map, 70, 61));
   }
 }
+
+// The 3 x 1 erosion written out is cv::erode's on the whole image, edge columns included, for
+// every width from 2 (a camera's least; OpenCV 4.6 treats a one-column image otherwise); given an
+// ROI (rows not contiguous) it reads that as a whole image.
+TEST(FloorMap, TheErosionIsOpenCVsWithReplicatedBorders) {
+  cv::RNG rng(11);
+  for (int w = 2; w <= 40; ++w) {
+    cv::Mat big(9, w + 6, CV_8UC1);
+    rng.fill(big, cv::RNG::UNIFORM, 0, 256);
+    cv::threshold(big, big, 127, 255, cv::THRESH_BINARY);
+    big.at<std::uint8_t>(1, 3) = 77;  // not only 0 and 255
+    const cv::Mat roi = big(cv::Rect(3, 1, w, 7));
+    const cv::Mat whole = roi.clone();
+    cv::Mat want, got, got_roi;
+    cv::erode(whole, want, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 1)), cv::Point(-1, -1), 1,
+              cv::BORDER_REPLICATE);
+    erode_3x1(whole, got);
+    erode_3x1(roi, got_roi);
+    ASSERT_EQ(cv::norm(want, got, cv::NORM_INF), 0.0) << "width " << w;
+    ASSERT_EQ(cv::norm(want, got_roi, cv::NORM_INF), 0.0) << "width " << w << ", an ROI";
+  }
+}

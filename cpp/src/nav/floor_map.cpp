@@ -11,6 +11,23 @@
 
 namespace harmonav::nav {
 
+void erode_3x1(const cv::Mat& in, cv::Mat& out) {
+  CV_Assert(in.type() == CV_8UC1);
+  const int w = in.cols, h = in.rows;
+  out.create(h, w, CV_8UC1);
+  for (int v = 0; v < h; ++v) {
+    const std::uint8_t* a = in.ptr<std::uint8_t>(v);
+    std::uint8_t* b = out.ptr<std::uint8_t>(v);
+    if (w == 1) {
+      b[0] = std::min(a[0], a[1]);
+      continue;
+    }
+    b[0] = std::min(a[0], a[1]);
+    for (int u = 1; u + 1 < w; ++u) b[u] = std::min(std::min(a[u - 1], a[u]), a[u + 1]);
+    b[w - 1] = std::min(a[w - 2], a[w - 1]);
+  }
+}
+
 namespace {
 constexpr float kFar = 1e6f;
 constexpr double kDistanceLimit = 1.0;  // distances to feet farther than this are only "far" [m]
@@ -189,23 +206,10 @@ bool FloorMap::integrate(const cv::Mat& binary, const sim::Pose& pose, bool patt
   // Floor only where a pixel and its left and right neighbours are floor: a ray that grazes an
   // obstacle's silhouette (vertical edges run along the rays' images, toward the nadir's image)
   // must meet it at its foot, not wander in and out of it up its side.
-  // (cv::erode with a 3 x 1 rectangle and BORDER_REPLICATE, written out: on a 320 x 240 frame
-  // OpenCV's thread pool cost more than the pass)
   try {
-    floor_.create(h, w, CV_8UC1);
+    erode_3x1(binary, floor_);
   } catch (...) {
     return false;
-  }
-  for (int v = 0; v < h; ++v) {
-    const std::uint8_t* in = binary.ptr<std::uint8_t>(v);
-    std::uint8_t* out = floor_.ptr<std::uint8_t>(v);
-    if (w == 1) {
-      out[0] = in[0];
-      continue;
-    }
-    out[0] = std::min(in[0], in[1]);
-    for (int u = 1; u + 1 < w; ++u) out[u] = std::min(std::min(in[u - 1], in[u]), in[u + 1]);
-    out[w - 1] = std::min(in[w - 2], in[w - 1]);
   }
   const std::uint8_t* img = floor_.ptr<std::uint8_t>();
   auto pixel_free = [&](std::int32_t idx) { return img[idx] != 0; };

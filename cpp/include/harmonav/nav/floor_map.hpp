@@ -47,6 +47,11 @@ struct FloorMapParams {
 enum class CellState : std::uint8_t { unknown, free, occupied };
 constexpr double kMaxMapCells = 2.5e7;  //!< cells of one floor map, at most
 
+//! What cv::erode gives with a 3 x 1 rectangle and BORDER_REPLICATE, written out (on a 320 x 240
+//! frame OpenCV's thread pool cost more than the pass): each pixel the least of itself and its
+//! left and right neighbours, the image's edge columns taken as repeated. `out` is (re)allocated.
+void erode_3x1(const cv::Mat& in, cv::Mat& out);
+
 class FloorMap {
  public:
   //! A map first covering the rectangle (min x, min y, max x, max y) [m] plus `margin`; it grows as needed.
