@@ -277,11 +277,10 @@ TEST(FloorMap, ASpeckShorterThanTheFootRunIsNoObstacle) {
 }
 
 // The 3 x 1 erosion written out is cv::erode's on the whole image, edge columns included, for
-// every width from 2 (a camera's least; OpenCV 4.6 treats a one-column image otherwise); given an
-// ROI (rows not contiguous) it reads that as a whole image.
+// every width from 1; given an ROI (rows not contiguous) it reads that as a whole image.
 TEST(FloorMap, TheErosionIsOpenCVsWithReplicatedBorders) {
   cv::RNG rng(11);
-  for (int w = 2; w <= 40; ++w) {
+  for (int w = 1; w <= 40; ++w) {
     cv::Mat big(9, w + 6, CV_8UC1);
     rng.fill(big, cv::RNG::UNIFORM, 0, 256);
     cv::threshold(big, big, 127, 255, cv::THRESH_BINARY);

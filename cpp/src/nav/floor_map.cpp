@@ -19,7 +19,7 @@ void erode_3x1(const cv::Mat& in, cv::Mat& out) {
     const std::uint8_t* a = in.ptr<std::uint8_t>(v);
     std::uint8_t* b = out.ptr<std::uint8_t>(v);
     if (w == 1) {
-      b[0] = std::min(a[0], a[1]);
+      b[0] = a[0];
       continue;
     }
     b[0] = std::min(a[0], a[1]);
