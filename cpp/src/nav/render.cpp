@@ -704,16 +704,15 @@ bool Renderer::draw(const World& world, const sim::Pose& pose, double t, cv::Mat
   order_.clear();
   for (std::size_t i = 0; i < world.obstacles.size(); ++i) {
     const Obstacle& o = world.obstacles[i];
-    const double near = (robot.to_robot(o.position_at(t)) - c.head<2>()).norm() - o.bounding_radius();
-    order_.emplace_back(kFast ? near : 0.0, i);
+    const Eigen::Vector2d centre = robot.to_robot(o.position_at(t));
+    const double br = o.bounding_radius(), horiz = (centre - c.head<2>()).norm();
+    order_.push_back({kFast ? horiz - br : 0.0, i, centre, horiz, br});
   }
-  std::stable_sort(order_.begin(), order_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (const auto& entry : order_) {
-    const Obstacle& o = world.obstacles[entry.second];
-    const Eigen::Vector2d centre_w = o.position_at(t);
-    const Eigen::Vector2d centre = robot.to_robot(centre_w);
-    const double br = o.bounding_radius();
-    const double horiz = (centre - c.head<2>()).norm();
+  std::stable_sort(order_.begin(), order_.end(), [](const auto& a, const auto& b) { return a.key < b.key; });
+  for (const DrawOrder& entry : order_) {
+    const Obstacle& o = world.obstacles[entry.index];
+    const Eigen::Vector2d& centre = entry.centre;  // robot frame
+    const double br = entry.bounding_radius, horiz = entry.horiz;
     if (horiz - br > params_.max_range) continue;
     if (centre.y() + br < c.y() - 1e-9) continue;  // wholly behind the camera
     const bool inside = horiz <= br;

@@ -51,11 +51,13 @@ double SimulatedPlatform::world_clearance(const Eigen::Vector2d& here, double ts
   // A distance moves by at most as much as the point does: within kNearReach of near_at_, an
   // obstacle farther there than the nearest by 2 kNearReach is never the nearest.
   if (!near_valid_ || (here - near_at_).norm() > kNearReach) {
-    near_.clear();
+    still_d_.resize(still_.size());
     double d_min = std::numeric_limits<double>::infinity();
-    for (std::size_t i : still_) d_min = std::min(d_min, obs[i].distance(here, 0.0));
-    for (std::size_t i : still_)
-      if (obs[i].distance(here, 0.0) <= d_min + 2.0 * kNearReach + 1e-9) near_.push_back(i);
+    for (std::size_t k = 0; k < still_.size(); ++k)
+      d_min = std::min(d_min, still_d_[k] = obs[still_[k]].distance(here, 0.0));
+    near_.clear();
+    for (std::size_t k = 0; k < still_.size(); ++k)
+      if (still_d_[k] <= d_min + 2.0 * kNearReach + 1e-9) near_.push_back(still_[k]);
     near_at_ = here;
     near_valid_ = true;
   }

@@ -68,7 +68,15 @@ class Renderer {
   static std::shared_ptr<const Tables> build_tables(const vision::CameraModel& camera, double max_range);
   std::shared_ptr<const Tables> tables_;
   std::vector<float> depth_;
-  std::vector<std::pair<double, std::size_t>> order_;  // the obstacles in the order they are drawn
+  //! An obstacle in the order they are drawn: nearest first (key: the nearest its outline comes),
+  //! with its centre (robot frame), that centre's distance from the camera and its bounding radius.
+  struct DrawOrder {
+    double key;
+    std::size_t index;
+    Eigen::Vector2d centre;
+    double horiz, bounding_radius;
+  };
+  std::vector<DrawOrder> order_;
   std::uint64_t frame_count_{0};
 };
 

@@ -86,6 +86,7 @@ class SimulatedPlatform final : public Platform {
   static constexpr double kNearReach = 0.1;  //!< the standing obstacles' list holds within this [m]
   std::vector<std::size_t> moving_;          // indices of the moving obstacles
   std::vector<std::size_t> still_;           // and of the others
+  std::vector<double> still_d_;              // their distances where near_ was made
   std::vector<std::size_t> near_;            // the standing ones that can be nearest near near_at_
   Eigen::Vector2d near_at_{0, 0};
   bool near_valid_{false};
