@@ -377,7 +377,7 @@ def test_bench_imports_the_plotting_while_navigating_and_keeps_to_its_jobs():
         "worlds = [nav.load_world(str(paths[i])) for i in (0, 15, 30, 45)]\n"
         "cfg = nav.default_config(robot_width=0.43)\n"
         "plots = sys.argv[1] == 'on'\n"
-        "results, wall = bench.navigate_all(worlds, nav.default_controllers(), nav.default_camera(), cfg, 2, plots)\n"
+        "_, results, wall = bench.navigate_all(worlds, nav.default_controllers(), nav.default_camera(), cfg, 2, plots)\n"
         "assert len(results) == 4 and all(r.success for r in results)\n"
         "print(int('matplotlib.figure' in sys.modules), int('harmonav.nav.plots' in sys.modules), peak[1])\n"
     )

@@ -153,10 +153,10 @@ def serial_opencv(jobs: int):
 
 
 def navigate_all(worlds, controllers, camera, cfg, jobs: int, plots: bool = False, load=None):
-    """Every world navigated once, `jobs` at a time (the C++ loop releases the GIL); (results, wall [s]).
-    With `plots`, what the plot of the worst runs needs is imported meanwhile, on one more thread.
-    With `load`, `worlds` are what it loads a world from (a file name), each loaded in its job,
-    and the result is (worlds, results, wall [s])."""
+    """Every world navigated once, `jobs` at a time (the C++ loop releases the GIL); (worlds,
+    results, wall [s]). With `plots`, what the plot of the worst runs needs is imported meanwhile,
+    on one more thread. With `load`, `worlds` are what it loads a world from (a file name), each
+    loaded in its job."""
     from ..nav import Navigator
 
     def one(item):
@@ -171,10 +171,7 @@ def navigate_all(worlds, controllers, camera, cfg, jobs: int, plots: bool = Fals
         done = list(pool.map(one, worlds))
     if importer is not None:
         importer.join()
-    results = [r for _, r in done]
-    if load:
-        return [w for w, _ in done], results, time.perf_counter() - t0
-    return results, time.perf_counter() - t0
+    return [w for w, _ in done], [r for _, r in done], time.perf_counter() - t0
 
 
 def result_row(name: str, r) -> dict:
@@ -325,7 +322,7 @@ def run_worlds(args) -> int:
         f"{'pair ' + args.controllers if args.controllers else 'preset pair'}, dt {cfg.loop.dt:g} s"
         + (f"; {note}" if note else "")
     )
-    results, wall = navigate_all(worlds, controllers, camera, cfg, args.jobs, plots=args.worst > 0)
+    worlds, results, wall = navigate_all(worlds, controllers, camera, cfg, args.jobs, plots=args.worst > 0)
     os.makedirs(out, exist_ok=True)
     fams = [world_family(w) for w in worlds]
     rows = [{"family": f, **result_row(w.name, r)} for f, w, r in zip(fams, worlds, results, strict=True)]
