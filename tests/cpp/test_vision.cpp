@@ -1,6 +1,7 @@
 // Tests of harmonav::vision: Algorithm 2, the camera models and the planner.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -130,16 +131,41 @@ TEST(PipelineStages, GreyIsOpenCVsForEveryColour) {
 }
 
 TEST(PipelineStages, BinomialBlurIsOpenCVsGaussianBlur) {
+  // grey and BGR (the floor appearance model's blur), down to one row or column
   cv::RNG rng(4);
-  for (int trial = 0; trial < 300; ++trial) {
+  for (int trial = 0; trial < 600; ++trial) {
     const int rows = 1 + rng.uniform(0, 40), cols = 1 + rng.uniform(0, 90);
-    const cv::Mat img = random_image(rng, rows, cols, CV_8UC1);
+    const int type = trial % 2 ? CV_8UC3 : CV_8UC1;
+    const cv::Mat img = random_image(rng, rows, cols, type);
     for (int k : {3, 5}) {
       cv::Mat ours, theirs;
       gaussian_blur(img, ours, k, 0.0);
       cv::GaussianBlur(img, theirs, cv::Size(k, k), 0.0, 0.0, cv::BORDER_REFLECT_101);
-      EXPECT_TRUE(same(ours, theirs)) << rows << " x " << cols << ", kernel " << k;
+      ASSERT_EQ(ours.type(), type);
+      EXPECT_TRUE(same(ours.reshape(1), theirs.reshape(1)))
+          << rows << " x " << cols << " x " << img.channels() << ", kernel " << k;
     }
+  }
+}
+
+TEST(FloorAppearanceRows, EdgeRowIsOpenCVsMorphologicalGradientAboveTheThreshold) {
+  cv::RNG rng(14);
+  for (int trial = 0; trial < 400; ++trial) {
+    const int rows = 1 + rng.uniform(0, 30), cols = 1 + rng.uniform(0, 80);
+    cv::Mat grey = random_image(rng, rows, cols, CV_8UC1);
+    if (trial % 3 == 0) cv::GaussianBlur(grey, grey, cv::Size(5, 5), 2.0);  // small spreads too
+    const double threshold = trial % 4 == 0 ? rng.uniform(0, 60) : rng.uniform(0.0, 60.0);
+    cv::Mat spread, theirs;
+    cv::morphologyEx(grey, spread, cv::MORPH_GRADIENT, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)),
+                     cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+    cv::compare(spread, threshold, theirs, cv::CMP_GT);
+    cv::Mat ours(rows, cols, CV_8U);
+    std::vector<std::uint8_t> work(2 * cols + 4);
+    for (int y = 0; y < rows; ++y)
+      appearance_rows::edge_row(grey.ptr<std::uint8_t>(std::max(y - 1, 0)), grey.ptr<std::uint8_t>(y),
+                                grey.ptr<std::uint8_t>(std::min(y + 1, rows - 1)), cols,
+                                static_cast<int>(std::floor(threshold)), work.data(), ours.ptr<std::uint8_t>(y));
+    ASSERT_TRUE(same(ours, theirs)) << rows << " x " << cols << ", threshold " << threshold;
   }
 }
 
@@ -363,6 +389,23 @@ TEST(PipelineStages, VectorisedRowsGiveThePlainRowsValues) {
           a.blur_row(v1.data() + 2, kernel, o1.data(), cols);
           b.blur_row(v1.data() + 2, kernel, o2.data(), cols);
           EXPECT_EQ(o1, o2) << "blur row, " << kernel << ", " << cols;
+          // an interleaved three-channel row of cols / 3 pixels, its taps 3 values apart
+          std::vector<std::uint16_t> v3(cols + 12);
+          for (int k = 0; k < cols + 12; ++k) v3[k] = static_cast<std::uint16_t>(rng.uniform(0, 16 * 255 + 1));
+          if (kernel == 3)
+            for (auto& x : v3) x = static_cast<std::uint16_t>(x / 4);
+          a.blur_row3(v3.data() + 6, kernel, o1.data(), cols);
+          b.blur_row3(v3.data() + 6, kernel, o2.data(), cols);
+          EXPECT_EQ(o1, o2) << "blur row of three channels, " << kernel << ", " << cols;
+          const int h = kernel / 2;
+          for (int k = 0; k < cols; ++k) {
+            int sum = 0;
+            for (int i = -h; i <= h; ++i)
+              sum += (kernel == 5 ? std::array{1, 4, 6, 4, 1}[i + 2] : std::array{1, 2, 1, 0, 0}[i + 1]) *
+                     v3[6 + k + 3 * i];
+            ASSERT_EQ(o1[k], (sum + (kernel == 5 ? 128 : 8)) >> (kernel == 5 ? 8 : 4))
+                << "blur row of three channels, " << k;
+          }
         }
         for (int r = 0; r < 3; ++r) {
           a.table_row(&g[r * cols], table, &l1[r * cols], cols);

@@ -8,6 +8,7 @@
 
 #include "floor_appearance_rows.hpp"
 #include "harmonav/error.hpp"
+#include "harmonav/vision/pipeline.hpp"
 
 namespace harmonav::vision {
 
@@ -78,7 +79,7 @@ cv::Mat FloorAppearance::prepare(const cv::Mat& image, cv::Mat& raw) const {
   }
   raw = bgr;
   if (params_.blur_kernel <= 1) return bgr;
-  cv::GaussianBlur(bgr, scratch_.blurred_image, cv::Size(params_.blur_kernel, params_.blur_kernel), 0.0);
+  gaussian_blur(bgr, scratch_.blurred_image, params_.blur_kernel, 0.0);  // cv::GaussianBlur's bytes
   return scratch_.blurred_image;
 }
 
@@ -91,10 +92,17 @@ void FloorAppearance::find_edges(const cv::Mat& img, cv::Mat& edges, cv::Mat& gr
   grey.create(img.size(), CV_8UC1);
   for (int y = 0; y < img.rows; ++y)
     appearance_rows::grey_row(img.ptr<std::uint8_t>(y), img.cols, grey.ptr<std::uint8_t>(y));
-  // max - min over the 3 x 3 window
-  cv::morphologyEx(grey, scratch_.spread, cv::MORPH_GRADIENT, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)),
-                   cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
-  cv::compare(scratch_.spread, params_.edge_threshold, edges, cv::CMP_GT);
+  // max - min over the 3 x 3 window, the edge pixels replicated outward (cv::morphologyEx's
+  // MORPH_GRADIENT with BORDER_REPLICATE), above the threshold (cv::compare's CMP_GT): an integer
+  // spread d is above it exactly when d > floor(threshold).
+  const int rows = img.rows, cols = img.cols;
+  const double t = std::floor(params_.edge_threshold);
+  const int above = t >= 255.0 ? 255 : static_cast<int>(t);  // the threshold is > 0
+  scratch_.spread.create(1, 2 * (cols + 2), CV_8U);
+  for (int y = 0; y < rows; ++y)
+    appearance_rows::edge_row(grey.ptr<std::uint8_t>(std::max(y - 1, 0)), grey.ptr<std::uint8_t>(y),
+                              grey.ptr<std::uint8_t>(std::min(y + 1, rows - 1)), cols, above,
+                              scratch_.spread.ptr<std::uint8_t>(), edges.ptr<std::uint8_t>(y));
 }
 
 double FloorAppearance::share(int ib, int ir, int ig) const noexcept {

@@ -189,4 +189,23 @@ void floor_row(const std::uint8_t* bgr, int cols, const Bins& bins, std::uint8_t
   if (!floor_row_vectorised(bgr, cols, bins, out, or_into)) floor_row_plain(bgr, cols, bins, out, or_into);
 }
 
+void edge_row(const std::uint8_t* a, const std::uint8_t* b, const std::uint8_t* c, int cols, int above,
+              std::uint8_t* work, std::uint8_t* out) {
+  // the column maxima and minima (plain loops: the compiler vectorises them), then across
+  std::uint8_t* hi = work;
+  std::uint8_t* lo = work + cols + 2;
+  for (int x = 0; x < cols; ++x) {
+    hi[x + 1] = std::max(std::max(a[x], b[x]), c[x]);
+    lo[x + 1] = std::min(std::min(a[x], b[x]), c[x]);
+  }
+  hi[0] = hi[1];
+  lo[0] = lo[1];
+  hi[cols + 1] = hi[cols];
+  lo[cols + 1] = lo[cols];
+  for (int x = 0; x < cols; ++x) {
+    const int d = std::max(std::max(hi[x], hi[x + 1]), hi[x + 2]) - std::min(std::min(lo[x], lo[x + 1]), lo[x + 2]);
+    out[x] = d > above ? 255 : 0;
+  }
+}
+
 }  // namespace harmonav::vision::appearance_rows

@@ -37,6 +37,12 @@ inline int bin_of(int b, int g, int r, int brightness, int chroma) {
 void floor_row(const std::uint8_t* bgr, int cols, const Bins& bins, std::uint8_t* out, bool or_into);
 //! out[x] = (B + G + R) / 3 of pixel x of the BGR row `bgr`.
 void grey_row(const std::uint8_t* bgr, int cols, std::uint8_t* out);
+//! One row of edges: out[x] = 255 where max - min over the 3 x 3 window of the rows a (above), b
+//! and c (below) around column x, the end columns replicated outward, exceeds `above`, else 0 (as
+//! cv::morphologyEx's MORPH_GRADIENT with BORDER_REPLICATE, then cv::compare's CMP_GT with a
+//! threshold whose floor is `above`); work: 2 cols + 4 bytes.
+void edge_row(const std::uint8_t* a, const std::uint8_t* b, const std::uint8_t* c, int cols, int above,
+              std::uint8_t* work, std::uint8_t* out);
 //! The same, plain and (x86 with AVX2 only; false when not available) vectorised, for the tests.
 void floor_row_plain(const std::uint8_t* bgr, int cols, const Bins& bins, std::uint8_t* out, bool or_into);
 bool floor_row_vectorised(const std::uint8_t* bgr, int cols, const Bins& bins, std::uint8_t* out, bool or_into);

@@ -91,20 +91,25 @@ namespace {
 using rows::reflect101;
 
 // Step 3 with sigma 0 and kernel 3 or 5 (OpenCV's bit-exact Gaussian: the rounded binomial sum)
-// for row y of an image of `rows` rows whose row i grey_row(i) gives; v: cols + 4 values.
+// for row y of an image of `rows` rows whose row i grey_row(i) gives, `channels` (1 or 3)
+// interleaved values a pixel; v: (cols + 4) channels values.
 template <class GreyRow>
 void binomial_blur_row(const GreyRow& grey_row, int rows, int cols, int y, int kernel, std::uint16_t* v,
-                       std::uint8_t* out) {
-  const int h = kernel / 2;
+                       std::uint8_t* out, int channels = 1) {
+  const int h = kernel / 2, ch = channels;
   const std::uint8_t* g[5];
   for (int j = 0; j < kernel; ++j) g[j] = grey_row(reflect101(y + j - h, rows));
-  std::uint16_t* centre = v + 2;
-  rows::blur_columns(g, kernel, centre, cols);
-  for (int i = 1; i <= h; ++i) {
-    centre[-i] = centre[reflect101(-i, cols)];
-    centre[cols - 1 + i] = centre[reflect101(cols - 1 + i, cols)];
-  }
-  rows::blur_row(centre, kernel, out, cols);
+  std::uint16_t* centre = v + 2 * ch;
+  rows::blur_columns(g, kernel, centre, cols * ch);
+  for (int i = 1; i <= h; ++i)
+    for (int c = 0; c < ch; ++c) {
+      centre[-i * ch + c] = centre[reflect101(-i, cols) * ch + c];
+      centre[(cols - 1 + i) * ch + c] = centre[reflect101(cols - 1 + i, cols) * ch + c];
+    }
+  if (ch == 1)
+    rows::blur_row(centre, kernel, out, cols);
+  else
+    rows::blur_row3(centre, kernel, out, cols * ch);
 }
 
 bool binomial(int kernel, double sigma) { return (kernel == 3 || kernel == 5) && sigma == 0.0; }
@@ -127,22 +132,24 @@ void to_grey(const cv::Mat& image, cv::Mat& grey) {
 }
 
 void gaussian_blur(const cv::Mat& grey, cv::Mat& out, int kernel, double sigma) {
-  check_image(grey, "grey");
+  check_image(grey, "grey", 0);
   check_kernel(kernel, "kernel");
   require_non_negative(sigma, "sigma");
   if (kernel <= 1) {
     grey.copyTo(out);
     return;
   }
-  if (!binomial(kernel, sigma) || grey.type() != CV_8UC1 || out.data == grey.data) {
+  const bool overlap = out.data && out.datastart < grey.dataend && grey.datastart < out.dataend;
+  if (!binomial(kernel, sigma) || overlap) {
     cv::GaussianBlur(grey, out, cv::Size(kernel, kernel), sigma, sigma, cv::BORDER_REFLECT_101);  // step 3
     return;
   }
-  out.create(grey.rows, grey.cols, CV_8U);
-  std::vector<std::uint16_t> v(static_cast<std::size_t>(grey.cols) + 4);
+  const int ch = grey.channels();
+  out.create(grey.rows, grey.cols, grey.type());
+  std::vector<std::uint16_t> v(static_cast<std::size_t>(grey.cols + 4) * ch);
   const auto row = [&](int i) { return grey.ptr<std::uint8_t>(i); };
   for (int y = 0; y < grey.rows; ++y)
-    binomial_blur_row(row, grey.rows, grey.cols, y, kernel, v.data(), out.ptr<std::uint8_t>(y));
+    binomial_blur_row(row, grey.rows, grey.cols, y, kernel, v.data(), out.ptr<std::uint8_t>(y), ch);
 }
 
 cv::Mat contrast_table(double gain, double pivot) {

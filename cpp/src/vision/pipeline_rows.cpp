@@ -101,17 +101,24 @@ HARMONAV_ALWAYS_INLINE void blur_columns_body(const std::uint8_t* const* g, int 
   }
 }
 
+// The horizontal pass over values S apart (S = 1: one channel; 3: an interleaved BGR row).
+template <int S = 1>
 HARMONAV_ALWAYS_INLINE void blur_row_tail(const std::uint16_t* v, int kernel, std::uint8_t* out, int from, int cols) {
   if (kernel == 5) {
     for (int c = from; c < cols; ++c)  // the sum is at most 256 * 255
-      out[c] = static_cast<std::uint8_t>((v[c - 2] + v[c + 2] + 4 * (v[c - 1] + v[c + 1]) + 6 * v[c] + 128) >> 8);
+      out[c] =
+          static_cast<std::uint8_t>((v[c - 2 * S] + v[c + 2 * S] + 4 * (v[c - S] + v[c + S]) + 6 * v[c] + 128) >> 8);
   } else {
-    for (int c = from; c < cols; ++c) out[c] = static_cast<std::uint8_t>((v[c - 1] + v[c + 1] + 2 * v[c] + 8) >> 4);
+    for (int c = from; c < cols; ++c) out[c] = static_cast<std::uint8_t>((v[c - S] + v[c + S] + 2 * v[c] + 8) >> 4);
   }
 }
 
 void blur_row_plain(const std::uint16_t* v, int kernel, std::uint8_t* out, int cols) {
   blur_row_tail(v, kernel, out, 0, cols);
+}
+
+void blur_row3_plain(const std::uint16_t* v, int kernel, std::uint8_t* out, int n) {
+  blur_row_tail<3>(v, kernel, out, 0, n);
 }
 
 void table_row_plain(const std::uint8_t* in, const Table& table, float* out, int cols) {
@@ -284,18 +291,20 @@ HARMONAV_AVX2 void blur_columns_avx2(const std::uint8_t* const* g, int kernel, s
   blur_columns_body(rest, kernel, v + c, cols - c);
 }
 
-HARMONAV_AVX2 void blur_row_avx2(const std::uint16_t* v, int kernel, std::uint8_t* out, int cols) {
+template <int S>
+HARMONAV_AVX2 HARMONAV_ALWAYS_INLINE void blur_row_avx2_body(const std::uint16_t* v, int kernel, std::uint8_t* out,
+                                                             int cols) {
   // 16-bit lanes: every partial sum stays below 65536
   int c = 0;
   if (kernel == 5) {
     const __m256i four = _mm256_set1_epi16(4), six = _mm256_set1_epi16(6), round = _mm256_set1_epi16(128);
     for (; c + 16 <= cols; c += 16) {
       const std::uint16_t* p = v + c;
-      const __m256i m2 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p - 2));
-      const __m256i m1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p - 1));
+      const __m256i m2 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p - 2 * S));
+      const __m256i m1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p - S));
       const __m256i m0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
-      const __m256i p1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + 1));
-      const __m256i p2 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + 2));
+      const __m256i p1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + S));
+      const __m256i p2 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + 2 * S));
       __m256i s = _mm256_add_epi16(m2, p2);
       s = _mm256_add_epi16(s, _mm256_mullo_epi16(_mm256_add_epi16(m1, p1), four));
       s = _mm256_add_epi16(s, _mm256_mullo_epi16(m0, six));
@@ -307,16 +316,24 @@ HARMONAV_AVX2 void blur_row_avx2(const std::uint16_t* v, int kernel, std::uint8_
     const __m256i round = _mm256_set1_epi16(8);
     for (; c + 16 <= cols; c += 16) {
       const std::uint16_t* p = v + c;
-      const __m256i m1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p - 1));
+      const __m256i m1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p - S));
       const __m256i m0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
-      const __m256i p1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + 1));
+      const __m256i p1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + S));
       const __m256i s = _mm256_add_epi16(_mm256_add_epi16(m1, p1), _mm256_add_epi16(m0, m0));
       const __m256i b = _mm256_srli_epi16(_mm256_add_epi16(s, round), 4);
       const __m128i packed = _mm_packus_epi16(_mm256_castsi256_si128(b), _mm256_extracti128_si256(b, 1));
       _mm_storeu_si128(reinterpret_cast<__m128i*>(out + c), packed);
     }
   }
-  blur_row_tail(v, kernel, out, c, cols);
+  blur_row_tail<S>(v, kernel, out, c, cols);
+}
+
+HARMONAV_AVX2 void blur_row_avx2(const std::uint16_t* v, int kernel, std::uint8_t* out, int cols) {
+  blur_row_avx2_body<1>(v, kernel, out, cols);
+}
+
+HARMONAV_AVX2 void blur_row3_avx2(const std::uint16_t* v, int kernel, std::uint8_t* out, int n) {
+  blur_row_avx2_body<3>(v, kernel, out, n);
 }
 
 // 2^f for f in [-0.5, 0.5] to 2.7e-6 (relative): a degree-4 polynomial fitted to the relative
@@ -621,9 +638,8 @@ const SumLevels& sum_levels() {
 // ------------------------------------------------------------------ the choice, once
 
 const Kernels& plain() {
-  static const Kernels k{grey_plain,     grey_and_count_plain, blur_columns_plain,
-                         blur_row_plain, table_row_plain,      geometric_mean_row3_plain,
-                         nullptr};
+  static const Kernels k{grey_plain,      grey_and_count_plain, blur_columns_plain,        blur_row_plain,
+                         blur_row3_plain, table_row_plain,      geometric_mean_row3_plain, nullptr};
   return k;
 }
 
@@ -632,23 +648,15 @@ std::vector<const Kernels*> supported() {
     std::vector<const Kernels*> r{&plain()};
 #if HARMONAV_ROWS_AVX2
     if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
-      static const Kernels avx2{grey_avx2,
-                                grey_and_count_avx2,
-                                blur_columns_avx2,
-                                blur_row_avx2,
-                                table_row_avx2,
-                                geometric_mean_row3_avx2,
-                                geometric_mean_row3_roots_avx2};
+      static const Kernels avx2{
+          grey_avx2,      grey_and_count_avx2, blur_columns_avx2,        blur_row_avx2,
+          blur_row3_avx2, table_row_avx2,      geometric_mean_row3_avx2, geometric_mean_row3_roots_avx2};
       r.push_back(&avx2);
       if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
           __builtin_cpu_supports("avx512vbmi")) {
-        static const Kernels vbmi{grey_vbmi,
-                                  grey_and_count_avx2,
-                                  blur_columns_vbmi,
-                                  blur_row_vbmi,
-                                  table_row_vbmi,
-                                  geometric_mean_row3_avx512,
-                                  geometric_mean_row3_roots_avx2};
+        static const Kernels vbmi{
+            grey_vbmi,      grey_and_count_avx2, blur_columns_vbmi,          blur_row_vbmi,
+            blur_row3_avx2, table_row_vbmi,      geometric_mean_row3_avx512, geometric_mean_row3_roots_avx2};
         r.push_back(&vbmi);
       }
     }
@@ -689,6 +697,8 @@ void blur_columns(const std::uint8_t* const* g, int kernel, std::uint16_t* v, in
 void blur_row(const std::uint16_t* v, int kernel, std::uint8_t* out, int cols) {
   best().blur_row(v, kernel, out, cols);
 }
+
+void blur_row3(const std::uint16_t* v, int kernel, std::uint8_t* out, int n) { best().blur_row3(v, kernel, out, n); }
 
 void table_row(const std::uint8_t* in, const Table& table, float* out, int cols) {
   best().table_row(in, table, out, cols);

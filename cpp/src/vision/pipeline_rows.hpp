@@ -27,6 +27,9 @@ void blur_columns(const std::uint8_t* const* g, int kernel, std::uint16_t* v, in
 //! The horizontal pass and the rounding: out[c] = (sum_i w_i v[c + i - kernel / 2] + half) >> bits;
 //! v must hold kernel / 2 values before v[0] and after v[cols - 1] (the reflected borders).
 void blur_row(const std::uint16_t* v, int kernel, std::uint8_t* out, int cols);
+//! The same over an interleaved three-channel row of n = 3 cols values, its taps 3 values apart;
+//! v must hold 3 (kernel / 2) values before v[0] and after v[n - 1].
+void blur_row3(const std::uint16_t* v, int kernel, std::uint8_t* out, int n);
 
 //! The histograms the rows count levels into: kHistograms interleaved ones (int[kHistograms][256],
 //! summed for the image's), so that runs of equal levels do not wait on one counter.
@@ -107,6 +110,7 @@ struct Kernels {
                          const std::uint8_t*, const Table*, float*);
   void (*blur_columns)(const std::uint8_t* const*, int, std::uint16_t*, int);
   void (*blur_row)(const std::uint16_t*, int, std::uint8_t*, int);
+  void (*blur_row3)(const std::uint16_t*, int, std::uint8_t*, int);
   void (*table_row)(const std::uint8_t*, const Table&, float*, int);
   void (*geometric_mean_row3)(const float*, const float*, const float*, int, float*, std::uint8_t*, int (*)[256]);
   //! null: this version has none (the caller uses geometric_mean_row3 on the logs)

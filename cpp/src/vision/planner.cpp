@@ -112,6 +112,20 @@ ImagePlanner::ImagePlanner(std::shared_ptr<const CameraModel> camera, PlannerPar
       }
     }
   }
+  // The cost per metre of a step into a cell by its clearance in cells: the expressions of plan(),
+  // tabulated per row up to the first count whose penalty is zero (every larger count's is too).
+  weight_start_.assign(static_cast<std::size_t>(rows_) + 1, 0);
+  weight_by_cells_.clear();
+  for (int i = 0; i < rows_; ++i) {
+    weight_start_[i] = weight_by_cells_.size();
+    for (int k = 0; k <= cols_; ++k) {
+      const double clearance = k > 0 ? static_cast<double>(k) * lateral_step_[i] : 0.0;
+      const double pen = std::max(0.0, 1.0 - clearance / params_.preferred_clearance);
+      weight_by_cells_.push_back(params_.length_weight + params_.clearance_weight * pen * pen);
+      if (pen == 0.0) break;
+    }
+  }
+  weight_start_[rows_] = weight_by_cells_.size();
   free_ = cv::Mat::zeros(rows_, cols_, CV_8U);
   clear_ = cv::Mat::zeros(rows_, cols_, CV_8U);
   lateral_ = cv::Mat::zeros(rows_, cols_, CV_8U);
@@ -214,6 +228,8 @@ PlanStatus ImagePlanner::plan(const cv::Mat& binary, const Eigen::Vector2d& goal
       const std::uint8_t* c = clear_.ptr<std::uint8_t>(i);
       double* out = clearance_.data() + static_cast<std::size_t>(i) * C;
       double* weight = step_weight_.data() + static_cast<std::size_t>(i) * C;
+      const double* by_cells = weight_by_cells_.data() + weight_start_[i];
+      const int top = static_cast<int>(weight_start_[i + 1] - weight_start_[i]) - 1;
       int last = -1;
       for (int j = 0; j < C; ++j) {
         if (!c[j]) last = j;
@@ -222,9 +238,9 @@ PlanStatus ImagePlanner::plan(const cv::Mat& binary, const Eigen::Vector2d& goal
       last = C;
       for (int j = C - 1; j >= 0; --j) {
         if (!c[j]) last = j;
-        out[j] = c[j] ? static_cast<double>(std::min(left[j], last - j)) * lateral_step_[i] : 0.0;
-        const double pen = std::max(0.0, 1.0 - out[j] / params_.preferred_clearance);
-        weight[j] = params_.length_weight + params_.clearance_weight * pen * pen;
+        const int cells = c[j] ? std::min(left[j], last - j) : 0;
+        out[j] = c[j] ? static_cast<double>(cells) * lateral_step_[i] : 0.0;
+        weight[j] = by_cells[std::min(cells, top)];
       }
     }
     // Dynamic programming from the bottom row up.
@@ -304,7 +320,8 @@ PlanStatus ImagePlanner::plan(const cv::Mat& binary, const Eigen::Vector2d& goal
     std::size_t best = floor_.size();
     double best_score = kInf;
     for (std::size_t k = 0; k < floor_.size(); ++k) {
-      if (!std::isfinite(cost_[k])) continue;
+      // the distance to the goal is >= 0: a cell costing more than the best score cannot beat or tie it
+      if (!std::isfinite(cost_[k]) || cost_[k] > best_score) continue;
       const double score = cost_[k] + (floor_[k] - goal).norm();
       const int j = static_cast<int>(k % C), jb = best < floor_.size() ? static_cast<int>(best % C) : 0;
       if (score < best_score || (score == best_score && std::abs(2 * j - (C - 1)) < std::abs(2 * jb - (C - 1)))) {

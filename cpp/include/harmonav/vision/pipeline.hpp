@@ -92,7 +92,8 @@ void check_image(const cv::Mat& image, const std::string& field, int channels = 
 // kernel, a NaN gain, an image of the wrong type).
 //! Step 2: BGR (3 channels) to grey by cv::cvtColor(COLOR_BGR2GRAY); a grey image is copied.
 void to_grey(const cv::Mat& image, cv::Mat& grey);
-//! Step 3: cv::GaussianBlur(kernel x kernel, sigma); kernel 0: a copy.
+//! Step 3: cv::GaussianBlur(kernel x kernel, sigma, BORDER_REFLECT_101) of a grey or BGR image, the same
+//! bytes; kernel 0: a copy.
 void gaussian_blur(const cv::Mat& grey, cv::Mat& out, int kernel, double sigma);
 //! Step 4. The linear table is entry k = clamp(floor(pivot + gain (k - pivot) + 0.5), 0, 255).
 void adjust_contrast(const cv::Mat& grey, cv::Mat& out, ContrastMethod method, double gain, double pivot);
