@@ -286,7 +286,7 @@ def test_the_public_api_documents_every_parameter():
 
 
 def test_the_top_view_draws_every_obstacle_in_its_colour_within_the_axis_limits():
-    from matplotlib.collections import PatchCollection
+    from matplotlib.collections import PolyCollection
 
     from harmonav.nav.plots import draw_world
 
@@ -294,7 +294,7 @@ def test_the_top_view_draws_every_obstacle_in_its_colour_within_the_axis_limits(
     fig = Figure()
     ax = fig.add_subplot()
     draw_world(ax, world)
-    (obstacles,) = [c for c in ax.collections if isinstance(c, PatchCollection)]
+    (obstacles,) = [c for c in ax.collections if isinstance(c, PolyCollection)]
     assert len(obstacles.get_paths()) == len(world.obstacles)
     first = world.obstacles[0]
     assert tuple(obstacles.get_facecolor()[0][:3]) == pytest.approx([c / 255 for c in reversed(first.colour)])

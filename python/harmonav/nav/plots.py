@@ -24,28 +24,28 @@ __all__ = [
 
 def draw_world(ax, world: World, t: float = 0.0) -> None:
     """Obstacles (at time t), start and goal on a matplotlib axis (world frame, metres)."""
-    from matplotlib.collections import PatchCollection
-    from matplotlib.patches import Circle, Polygon
+    from matplotlib.collections import PolyCollection
+    from matplotlib.patches import Circle
 
-    # One collection for all obstacles: a BARN scene has a few hundred, and a patch each (with its
-    # own update of the axis limits) took most of the time of `bench barn`'s plot.
-    patches, colours = [], []
+    # One collection of outlines for all obstacles, made with numpy: a BARN scene has a few hundred,
+    # and a patch object each took most of the time of `bench barn`'s plot. A cylinder is a
+    # 64-gon (within 0.12 % of its radius).
+    shapes, colours = [], []
+    ring = np.exp(1j * np.linspace(0.0, 2.0 * np.pi, 64, endpoint=False))
+    ring = np.stack([ring.real, ring.imag], axis=1)
     for o in world.obstacles:
         x, y = o.position_at(t)
         colours.append(tuple(c / 255 for c in reversed(o.colour)))
         if o.shape == Shape.cylinder:
-            patches.append(Circle((x, y), o.radius))
+            shapes.append((x, y) + o.radius * ring)
         else:
             c, s = math.cos(o.yaw), math.sin(o.yaw)
             hx, hy = o.size[0] / 2, o.size[1] / 2
-            pts = [
-                (x + c * a - s * b, y + s * a + c * b)
-                for a, b in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))
-            ]
-            patches.append(Polygon(pts, closed=True))
-    if patches:
-        # (add_collection updates the axis' data limits from the patches itself)
-        ax.add_collection(PatchCollection(patches, facecolors=colours, edgecolors="none", linewidths=0))
+            corners = np.array([(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)])
+            shapes.append((x, y) + corners @ np.array([[c, s], [-s, c]]))
+    if shapes:
+        # (add_collection updates the axis' data limits from the vertices itself)
+        ax.add_collection(PolyCollection(shapes, closed=True, facecolors=colours, edgecolors="none", linewidths=0))
     ax.plot(world.start.x, world.start.y, "o", color="tab:green", ms=7, label="start")
     ax.plot(*world.goal, "*", color="tab:orange", ms=12, label="goal")
     ax.add_patch(Circle(tuple(world.goal), world.goal_tolerance, fill=False, ls=":", color="tab:orange"))
