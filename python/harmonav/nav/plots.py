@@ -45,7 +45,9 @@ def draw_world(ax, world: World, t: float = 0.0) -> None:
             shapes.append((x, y) + corners @ np.array([[c, s], [-s, c]]))
     if shapes:
         # (add_collection updates the axis' data limits from the vertices itself)
-        ax.add_collection(PolyCollection(shapes, closed=True, facecolors=colours, edgecolors="none", linewidths=0))
+        ax.add_collection(
+            PolyCollection(shapes, closed=True, facecolors=colours, edgecolors="none", linewidths=0)
+        )
     ax.plot(world.start.x, world.start.y, "o", color="tab:green", ms=7, label="start")
     ax.plot(*world.goal, "*", color="tab:orange", ms=12, label="goal")
     ax.add_patch(Circle(tuple(world.goal), world.goal_tolerance, fill=False, ls=":", color="tab:orange"))
