@@ -2,6 +2,7 @@
 #include "harmonav/nav/render.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -724,9 +725,16 @@ bool Renderer::draw(const World& world, const sim::Pose& pose, double t, cv::Mat
     int u0 = w, u1 = -1, v0 = h, v1 = -1;
     bool whole = inside;
     const double brp = br * 1.036;  // the 12-gon around the bounding circle
+    static const std::array<Eigen::Vector2d, 12> corners = [] {
+      std::array<Eigen::Vector2d, 12> u;
+      for (int k = 0; k < 12; ++k) {
+        const double a = 2.0 * kPi * k / 12;
+        u[k] = {std::cos(a), std::sin(a)};
+      }
+      return u;
+    }();
     for (int k = 0; k < 12 && !whole; ++k) {
-      const double a = 2.0 * kPi * k / 12;
-      const Eigen::Vector2d off(brp * std::cos(a), brp * std::sin(a));
+      const Eigen::Vector2d off(brp * corners[k].x(), brp * corners[k].y());
       for (double z : {0.0, o.height}) {
         Eigen::Vector3d px;
         if (!camera_->project({centre.x() + off.x(), centre.y() + off.y(), z}, px)) {
