@@ -298,6 +298,8 @@ void bind_nav(py::module_& m) {
       .field("livelock_looks", &NavParams::livelock_looks,
              "this many looks in a row from one place block the way tried; the third time: safe stop (0: off)")
       .field("livelock_distance", &NavParams::livelock_distance, "[m]")
+      .field("lift_livelock_marks", &NavParams::lift_livelock_marks,
+             "unblock the cells livelocks blocked once they wall the goal off, and plan again")
       .done();
   ParamsBinder<LookParams>(m, "LookParams", "The look stage: stand, take a frame, read the floor")
       .field("floor_model", &LookParams::floor_model, "auto (default), algorithm2 (the paper's), appearance or both")

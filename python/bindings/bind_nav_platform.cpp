@@ -256,7 +256,7 @@ void bind_nav_platform(py::module_& m) {
               std::optional<PlatformCall> c;
               {
                 py::gil_scoped_release release;
-                c = s.next_call(std::chrono::milliseconds(50));
+                c = s.next_call(std::chrono::milliseconds(10));  // signals checked every 10 ms
               }
               if (c) return *c;
               if (PyErr_CheckSignals() != 0) throw py::error_already_set();

@@ -170,6 +170,27 @@ void look_once_and_block(FloorMap& map) {
   map.block({-0.6, 2.5});
 }
 
+TEST(FloorMap, UnblockUndoesBlock) {
+  // A blocked cell is an obstacle to the distances; unblocked, every distance is again that of
+  // the same map never blocked (to float rounding: the update after unblock() works out the cells'
+  // centres from another corner).
+  FloorMap blocked({-3, -1, 3, 6}, default_camera()), plain({-3, -1, 3, 6}, default_camera());
+  ASSERT_NO_FATAL_FAILURE(look_once_and_block(blocked));
+  ASSERT_NO_FATAL_FAILURE(look_once_and_block(plain));
+  plain.unblock({-0.6, 2.5});
+  const Eigen::Vector2d near(-0.5, 2.5);
+  EXPECT_LT(blocked.clearance(near), 0.11);
+  EXPECT_GT(plain.clearance(near), 0.3);
+  blocked.unblock({-0.6, 2.5});
+  blocked.unblock({5.0, 50.0});  // off the map: nothing
+  const cv::Mat& a = blocked.distance();
+  const cv::Mat& b = plain.distance();
+  ASSERT_EQ(a.size(), b.size());
+  double most = 0.0;
+  cv::minMaxLoc(cv::abs(a - b), nullptr, &most);
+  EXPECT_LT(most, 1e-5);
+}
+
 TEST(GridPlanner, AReusedPlannerAnswersAsAFreshOne) {
   // The planner keeps its buffers from one plan to the next and resets only the cells a plan
   // reached: each answer must be the one a new planner gives on the same map, whatever came before

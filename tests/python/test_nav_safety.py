@@ -93,6 +93,26 @@ def test_a_robot_the_guard_holds_at_a_door_jamb_backs_off_and_gets_through():
     assert outcomes[0.0][0] == nav.Outcome.no_path and "livelock" in outcomes[0.0][1], outcomes
 
 
+def test_livelock_marks_that_wall_the_goal_off_are_lifted():
+    """Held by the guard off a door's jamb, the robot had a livelock and the cell it kept trying to
+    reach, in the door, was blocked; it backed off and came to the door's middle, but the mark now
+    walled the goal off, and after 20 s of scanning it stopped ("walled off"). Lifting the marks of
+    livelocks once they wall the goal off gets it through the door."""
+    from harmonav.nav import families
+
+    w = families.generate_world("doors", 4245, 15, robot_width=0.43).world
+    outcomes = {}
+    for lift in (True, False):
+        cfg = nav.default_config(robot_width=0.43)
+        cfg.loop.lift_livelock_marks = lift
+        r = nav.Navigator(w, nav.default_controllers(), nav.default_camera(), cfg).run()
+        assert r.outcome != nav.Outcome.collision, (lift, r.message)
+        outcomes[lift] = (r.outcome, r.livelocks, r.message)
+    assert outcomes[True][0] == nav.Outcome.reached_goal, outcomes
+    assert outcomes[True][1] >= 1, outcomes  # a livelock was marked and lifted
+    assert outcomes[False][0] == nav.Outcome.no_path and "walled off" in outcomes[False][2], outcomes
+
+
 def test_refusals_before_the_robot_has_moved_count_as_a_stall():
     """On a patterned floor the robot stood 2 mm outside the guard's margin of an obstacle. Each
     look's first step stood (r_m' = 0) and its second, turning toward the path, came 4 mm nearer and

@@ -333,6 +333,15 @@ void FloorMap::block(const Eigen::Vector2d& p) noexcept {
   mark_dirty(r, c);
 }
 
+void FloorMap::unblock(const Eigen::Vector2d& p) noexcept {
+  int r, c;
+  if (!p.allFinite() || !cell_of(p, r, c)) return;
+  const std::size_t k = static_cast<std::size_t>(r) * cols_ + c;
+  if (!blocked_[k]) return;
+  blocked_[k] = 0;
+  mark_dirty(r, c);
+}
+
 void FloorMap::mark_footprint(const sim::Pose& pose, double radius) noexcept {
   if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !(radius >= 0.0)) return;
   if (!grow_to(pose.x - radius - 0.1, pose.y - radius - 0.1, pose.x + radius + 0.1, pose.y + radius + 0.1)) return;

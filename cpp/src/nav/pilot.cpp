@@ -232,6 +232,14 @@ class Run {
       request.searching = no_path_since_ >= 0.0;
       if (interrupted()) break;
       Plan plan = planner_->plan(request, map_);
+      if (plan.status == vision::PlanStatus::no_path && L_.lift_livelock_marks && !livelock_blocks_.empty()) {
+        // The marks of earlier livelocks are where the robot could not get on from where it stood,
+        // not what it saw: where they wall the goal off they go, and the plan is made on what was
+        // seen (the third livelock still ends the run).
+        for (const Eigen::Vector2d& b : livelock_blocks_) map_.unblock(b);
+        livelock_blocks_.clear();
+        plan = planner_->plan(request, map_);
+      }
       if (interrupted()) break;
       lr.status = plan.status;
       if (plan.turn_first) {
@@ -759,6 +767,7 @@ class Run {
       return;
     }
     map_.block(blocked);
+    livelock_blocks_.push_back(blocked);
   }
 
   // The floor taken as the robot's own at the first look: its footprint and the camera's blind
@@ -805,6 +814,7 @@ class Run {
   int stood_refusals_{0};
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> looked_at_;  // (from, toward)
   std::vector<Eigen::Vector2d> recent_;                                 // where the last looks tracked from
+  std::vector<Eigen::Vector2d> livelock_blocks_;  // the cells check_livelock blocked, until they wall the goal off
   int look_count_{0};
   double no_path_since_{-1.0};
   double scan_sign_{1.0};  // one direction for the whole of a no-path episode

@@ -1145,11 +1145,11 @@ class NavParams:
     The navigation loop as a whole: clock, speed, end, footprint
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['dt', 'substeps', 'odometry_interval', 'pulse_interpolation', 'speed', 'auto_speed', 'min_auto_speed', 'time_limit', 'stall_time', 'stall_progress', 'robot_radius', 'feedback', 'score_speed', 'keep_map', 'livelock_looks', 'livelock_distance']
+    fields: typing.ClassVar[list] = ['dt', 'substeps', 'odometry_interval', 'pulse_interpolation', 'speed', 'auto_speed', 'min_auto_speed', 'time_limit', 'stall_time', 'stall_progress', 'robot_radius', 'feedback', 'score_speed', 'keep_map', 'livelock_looks', 'livelock_distance', 'lift_livelock_marks']
     feedback: Feedback
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, dt: float = 0.1, substeps: int = 4, odometry_interval: float = 0.1, pulse_interpolation: bool = True, speed: float = 0.4, auto_speed: bool = True, min_auto_speed: float = 0.1, time_limit: float = 120.0, stall_time: float = 0.0, stall_progress: float = 0.25, robot_radius: float = 0.2, feedback: Feedback = ..., score_speed: float = 0.0, keep_map: bool = False, livelock_looks: int = 12, livelock_distance: float = 0.15) -> None:
+    def __init__(self, *, dt: float = 0.1, substeps: int = 4, odometry_interval: float = 0.1, pulse_interpolation: bool = True, speed: float = 0.4, auto_speed: bool = True, min_auto_speed: float = 0.1, time_limit: float = 120.0, stall_time: float = 0.0, stall_progress: float = 0.25, robot_radius: float = 0.2, feedback: Feedback = ..., score_speed: float = 0.0, keep_map: bool = False, livelock_looks: int = 12, livelock_distance: float = 0.15, lift_livelock_marks: bool = True) -> None:
         """
         Keyword-only; every field defaults to the C++ default (shown).
         
@@ -1170,6 +1170,7 @@ class NavParams:
             keep_map: return the floor map at the end of the run (NavResult.map)
             livelock_looks: this many looks in a row from one place block the way tried; the third time: safe stop (0: off)
             livelock_distance: [m]
+            lift_livelock_marks: unblock the cells livelocks blocked once they wall the goal off, and plan again
         """
     def __repr__(self) -> str:
         ...
@@ -1204,6 +1205,14 @@ class NavParams:
         """
     @keep_map.setter
     def keep_map(self, arg0: bool) -> None:
+        ...
+    @property
+    def lift_livelock_marks(self) -> bool:
+        """
+        unblock the cells livelocks blocked once they wall the goal off, and plan again
+        """
+    @lift_livelock_marks.setter
+    def lift_livelock_marks(self, arg0: bool) -> None:
         ...
     @property
     def livelock_distance(self) -> float:

@@ -80,6 +80,8 @@ class FloorMap {
   //! Marks the cell holding `p` as an obstacle for planning and the guard (not as evidence: log_odds
   //! and state() do not show it): where the loop found the way blocked. Never throws.
   void block(const Eigen::Vector2d& p) noexcept;
+  //! Undoes block(p) (the cell holding `p` is planned as what was seen of it again). Never throws.
+  void unblock(const Eigen::Vector2d& p) noexcept;
   //! Grows the map so that it covers the rectangle (min x, min y, max x, max y) [m]; false past 25 million cells.
   bool ensure(const Eigen::Vector4d& area) noexcept;
 

@@ -70,7 +70,10 @@ struct NavParams {
   //! block where the robot keeps trying to go; the third time ends the run (a safe stop). 0: off.
   int livelock_looks{12};
   double livelock_distance{0.15};  //!< [m]
-  void validate() const;           //!< throws ConfigError
+  //! The cells livelocks blocked are unblocked (and the plan made again) once they wall the goal
+  //! off: they mark where the robot could not get on from where it stood, not what it saw.
+  bool lift_livelock_marks{true};
+  void validate() const;  //!< throws ConfigError
 };
 
 //! Everything that configures a navigation, stage by stage.
