@@ -164,10 +164,18 @@ PlanStatus ImagePlanner::plan(const cv::Mat& binary, const Eigen::Vector2d& goal
     for (int i = 0; i < R; ++i) {
       std::uint8_t* acc = and_row_.data();
       const std::uint8_t* first = binary.ptr<std::uint8_t>(v_offset + i * cs) + offset_;
-      std::copy(first, first + span, acc);
-      for (int dv = 1; dv < cs; ++dv) {
-        const std::uint8_t* in = binary.ptr<std::uint8_t>(v_offset + i * cs + dv) + offset_;
-        for (int u = 0; u < span; ++u) acc[u] &= in[u];
+      if (cs == 8) {  // the eight pixel rows in one pass
+        const std::uint8_t* r[8];
+        for (int dv = 0; dv < 8; ++dv) r[dv] = binary.ptr<std::uint8_t>(v_offset + i * cs + dv) + offset_;
+        for (int u = 0; u < span; ++u)
+          acc[u] = static_cast<std::uint8_t>((r[0][u] & r[1][u]) & (r[2][u] & r[3][u]) & (r[4][u] & r[5][u]) &
+                                             (r[6][u] & r[7][u]));
+      } else {
+        std::copy(first, first + span, acc);
+        for (int dv = 1; dv < cs; ++dv) {
+          const std::uint8_t* in = binary.ptr<std::uint8_t>(v_offset + i * cs + dv) + offset_;
+          for (int u = 0; u < span; ++u) acc[u] &= in[u];
+        }
       }
       std::uint8_t* out = free_.ptr<std::uint8_t>(i);
       const char* valid = valid_.data() + static_cast<std::size_t>(i) * C;
@@ -200,8 +208,11 @@ PlanStatus ImagePlanner::plan(const cv::Mat& binary, const Eigen::Vector2d& goal
       for (int j = 0; j < C; ++j) prefix[j + 1] = prefix[j] + (f[j] ? 0 : 1);
       const int w = half_cells_[i];
       std::uint8_t* out = lateral.ptr<std::uint8_t>(i);
-      for (int j = 0; j < C; ++j)
-        out[j] = (j - w >= 0 && j + w < C && prefix[j + w + 1] - prefix[j - w] == 0) ? 255 : 0;
+      // the footprint inside the image: j - w >= 0 and j + w < C
+      const int lo = std::min(w, C), hi = std::max(lo, C - w);
+      std::fill(out, out + lo, std::uint8_t{0});
+      for (int j = lo; j < hi; ++j) out[j] = prefix[j + w + 1] == prefix[j - w] ? 255 : 0;
+      std::fill(out + hi, out + C, std::uint8_t{0});
     }
     // Depth footprint: the rows within the half-width in depth, at the same column.
     std::vector<int>& colsum = colsum_;  // row 0 stays zero
