@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 #include <opencv2/imgproc.hpp>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -144,6 +145,43 @@ TEST(PipelineStages, BinomialBlurIsOpenCVsGaussianBlur) {
       ASSERT_EQ(ours.type(), type);
       EXPECT_TRUE(same(ours.reshape(1), theirs.reshape(1)))
           << rows << " x " << cols << " x " << img.channels() << ", kernel " << k;
+    }
+  }
+}
+
+TEST(ImagePlanner, ACellIsFreeOnlyIfEveryOneOfItsPixelsIs) {
+  // One pixel not free, anywhere in a cell (cells of 8, 4 and 5 pixels), and that cell alone is
+  // not free; a pixel of another level than 255 counts as not free too.
+  cv::RNG rng(31);
+  for (const auto [w, h, columns] : {std::tuple{640, 480, 80}, std::tuple{320, 240, 80}, std::tuple{320, 240, 64}}) {
+    const auto cam =
+        std::make_shared<PinholeCamera>(PinholeParams::from_fov(w, h, 90.0 * kPi / 180, 0.5, 34.0 * kPi / 180));
+    PlannerParams pp;
+    pp.grid_columns = columns;
+    ImagePlanner planner(cam, pp);
+    const cv::Mat all_free(h, w, CV_8U, cv::Scalar(255));
+    ImagePath path;
+    planner.plan(all_free, {0.0, 3.0}, path);
+    const cv::Mat reference = planner.free_cells().clone();
+    // the footprint fits the image: on an all-free frame seen square on, the clear cells are as
+    // symmetric as the camera
+    cv::Mat mirrored;
+    cv::flip(planner.clear_cells(), mirrored, 1);
+    ASSERT_EQ(cv::countNonZero(planner.clear_cells() != mirrored), 0) << w << " x " << h;
+    ASSERT_GT(cv::countNonZero(planner.clear_cells()), 0);
+    const int cell = w / columns;
+    for (int trial = 0; trial < 60; ++trial) {
+      const int i = rng.uniform(0, reference.rows), j = rng.uniform(0, reference.cols);
+      if (!reference.at<std::uint8_t>(i, j)) continue;  // a cell whose centre misses the floor
+      const int v = h - reference.rows * cell + i * cell + rng.uniform(0, cell);
+      const int u = (w - reference.cols * cell) / 2 + j * cell + rng.uniform(0, cell);
+      cv::Mat binary = all_free.clone();
+      binary.at<std::uint8_t>(v, u) = static_cast<std::uint8_t>(trial % 3 ? 0 : 254);
+      planner.plan(binary, {0.0, 3.0}, path);
+      cv::Mat expected = reference.clone();
+      expected.at<std::uint8_t>(i, j) = 0;
+      ASSERT_EQ(cv::countNonZero(planner.free_cells() != expected), 0)
+          << w << " x " << h << ", pixel (" << u << ", " << v << "), cell (" << i << ", " << j << ")";
     }
   }
 }
