@@ -493,6 +493,10 @@ TEST(FisImport, ErrorsNameWhatCannotBeRepresented) {
       {replaced(ok, "[Output1]", "[Output7]"), {"[Output1]", "missing section"}},
       {replaced(ok, "NumMFs=5", "NumMFs=x"), {"[Input1].NumMFs", "'x' is not a number"}},
       {replaced(ok, "1 2, 2 (1) : 1", "1 1, 2 (1) : 1"), {"[Rules]", "already given a rule on line"}},
+      // indices beyond an int's range (their conversion was undefined)
+      {replaced(ok, "1 1, 1 (1) : 1", "1 1, 7.8e48 (1) : 1"), {"[Rules]", "consequent 7.8e+48", "not an output MF"}},
+      {replaced(ok, "1 1, 1 (1) : 1", "-9e30 1, 1 (1) : 1"), {"[Rules]", "antecedent -9e+30", "not one of its MFs"}},
+      {replaced(ok, "1 1, 1 (1) : 1", "1 1, 1.5 (1) : 1"), {"[Rules]", "consequent 1.5"}},
   };
   for (const auto& [text, needles] : cases) {
     const std::string message = error_of(text);

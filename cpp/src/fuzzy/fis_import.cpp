@@ -93,6 +93,14 @@ std::vector<double> parse_list(const std::string& v, const std::string& field, i
   return out;
 }
 
+// v as an int when it is a whole number in [lo, hi]: checked before the conversion, which is
+// undefined beyond an int's range (a rule's index of 7.8e48).
+bool whole_in(double v, int lo, int hi, int& out) noexcept {
+  if (!(v >= lo && v <= hi) || v != std::floor(v)) return false;
+  out = static_cast<int>(v);
+  return true;
+}
+
 int parse_count(const Section& s, const std::string& key, long limit) {
   const Entry* e = s.find(key);
   if (!e) throw ConfigError(where(s.name, key), "missing" + at_line(s.line));
@@ -454,8 +462,8 @@ TSSystem from_fis(const std::string& text, FisInfo* info) {
     if (weight != 1.0)
       throw ConfigError(where("Rules"), "'" + line + "': weight " + detail::to_text(weight) +
                                             " cannot be represented; every rule of eq. 7 weighs 1" + at_line(e.line));
-    const int c = static_cast<int>(cons[0]);
-    if (cons[0] != c || c < 1 || c > static_cast<int>(constants.size()))
+    int c = 0;
+    if (!whole_in(cons[0], 1, static_cast<int>(constants.size()), c))
       throw ConfigError(where("Rules"), "'" + line + "': consequent " + detail::to_text(cons[0]) +
                                             " is not an output MF (1.." + std::to_string(constants.size()) + ")" +
                                             at_line(e.line));
@@ -469,10 +477,11 @@ TSSystem from_fis(const std::string& text, FisInfo* info) {
     // Expand into the rules of the complete rule base it covers.
     std::vector<std::vector<int>> choices(inputs);
     for (int i = 0; i < inputs; ++i) {
-      const int a = static_cast<int>(ante[i]);
       const int count = static_cast<int>(fis_inputs[i].mfs.size());
-      if (ante[i] != a || a < 0 || a > count) {
-        if (ante[i] < 0 && -ante[i] <= count && ante[i] == a)
+      int a = 0;
+      const bool whole = whole_in(ante[i], -count, count, a);
+      if (!whole || a < 0) {
+        if (whole)
           throw ConfigError(where("Rules"), "'" + line + "': the negated antecedent " + std::to_string(a) +
                                                 " of input " + std::to_string(i + 1) + " cannot be represented" +
                                                 at_line(e.line));
