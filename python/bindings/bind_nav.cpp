@@ -359,6 +359,13 @@ void bind_nav(py::module_& m) {
       .field("fitted_forget", &MoverParams::fitted_forget, "a track on a fitted path is kept this long unseen [s]")
       .field("fitted_growth", &MoverParams::fitted_growth,
              "a track on a fitted path: its predicted place widens by this per second [m/s]")
+      .field("follow", &MoverParams::follow,
+             "a track not found among what moved in is followed through the look's compact obstacle nearest where "
+             "it was (its velocity once two in a row are fast enough), and an obstacle a look from the same spot "
+             "saw elsewhere is a moving track: movers too slow to move in are found")
+      .field("follow_baseline", &MoverParams::follow_baseline,
+             "a followed track's velocity from its sightings over this long at least; births against a look "
+             "this long before at least [s]")
       .done();
   ParamsBinder<TrackParams>(m, "TrackParams", "The track stage: reference signals, controllers, Algorithm 3")
       .field("fraction", &TrackParams::fraction, "of each planned path tracked before looking again")

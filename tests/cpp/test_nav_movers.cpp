@@ -123,6 +123,67 @@ TEST(MoverWatch, StillObstaclesNoiseAndShiftedWallsAreNoMovers) {
   }
 }
 
+// A mover slower than still_gap per look: seen every 0.1 s, its feet never land away from the cells
+// the last look mapped, so nothing of it moves in (movers_0022 of seed 64481, docs/navigation.md,
+// "Following a track through the looks").
+TEST(MoverWatch, ASlowMoverSeenByQuickLooksFromOneSpotIsFoundMoving) {
+  const Eigen::Vector3d eye(0.0, 0.0, kPi / 2);
+  const Eigen::Vector2d v(0.13, 0.0);
+  for (const bool follow : {true, false}) {
+    MoverParams p = on();
+    p.follow = follow;
+    MoverWatch watch(p), still(p);
+    for (int k = 0; k <= 20; ++k) {  // 2 s, a look every 0.1 s, nothing moved in
+      const double t = 0.1 * k;
+      watch.update(t, near_side(Eigen::Vector2d(-0.3, 0.8) + v * t, 0.15, eye.head<2>()), {}, kNothingInView, {}, &eye);
+      still.update(t, near_side({0.3, 1.2}, 0.15, eye.head<2>()), {}, kNothingInView, {}, &eye);
+    }
+    EXPECT_TRUE(still.tracks().empty());  // a post seen from one spot: the same feet every time
+    if (!follow) {
+      EXPECT_TRUE(watch.tracks().empty());
+      continue;
+    }
+    ASSERT_EQ(watch.tracks().size(), 1u);
+    EXPECT_TRUE(watch.any_moving());
+    EXPECT_TRUE(watch.active(2.0));
+    EXPECT_NEAR(watch.tracks()[0].velocity.x(), 0.13, 0.03);
+    EXPECT_NEAR(watch.tracks()[0].velocity.y(), 0.0, 0.03);
+  }
+}
+
+// A track made from what moved in, then seen at quick looks while the robot drives on: followed
+// through its blob, it gets its velocity; a post the robot drives past does not.
+TEST(MoverWatch, ATrackIsFollowedThroughTheLooksWhileTheRobotDrives) {
+  const Eigen::Vector2d v(-0.13, 0.0);
+  const auto mover = [&](double t) -> Eigen::Vector2d { return Eigen::Vector2d(0.4, 1.0) + v * t; };
+  for (const bool follow : {true, false}) {
+    MoverParams p = on();
+    p.follow = follow;
+    MoverWatch watch(p);
+    for (int k = 0; k <= 20; ++k) {
+      const double t = 0.1 * k;
+      const Eigen::Vector3d eye(0.0, 0.12 * t, kPi / 2);  // driving ahead at 0.12 m/s
+      auto feet = near_side(mover(t), 0.15, eye.head<2>());
+      const auto moved = k == 0 ? feet : std::vector<Eigen::Vector2d>{};  // the first look: on floor seen free
+      const auto post = near_side({-0.5, 1.3}, 0.12, eye.head<2>());
+      feet.insert(feet.end(), post.begin(), post.end());
+      watch.update(t, feet, moved, kNothingInView, {}, &eye);
+    }
+    if (!follow) {  // seen once: its velocity never known
+      ASSERT_EQ(watch.tracks().size(), 1u);
+      EXPECT_FALSE(watch.tracks()[0].velocity_known);
+      continue;
+    }
+    ASSERT_EQ(watch.tracks().size(), 1u);  // the post gave no track
+    const MoverTrack& tr = watch.tracks()[0];
+    EXPECT_TRUE(tr.moving(p.min_speed));
+    EXPECT_NEAR(tr.velocity.x(), -0.13, 0.03);
+    EXPECT_NEAR(tr.velocity.y(), 0.0, 0.03);
+    EXPECT_NEAR(tr.seen, 2.0, 1e-9);
+    EXPECT_LT((tr.predict(3.0) - (mover(3.0) + (tr.centre - mover(2.0)))).norm(), 0.05);
+  }
+}
+
 TEST(MoverWatch, TheGuardKeepsStepsOffAMoversPredictedPlace) {
   auto cam = default_camera();
   FloorMap map({-3, -1, 3, 6}, cam);

@@ -23,6 +23,19 @@ constexpr std::size_t kHistory = 10;         // sightings kept per track
 constexpr double kHistorySpan = 20.0;        // [s]
 constexpr double kVelocityWindow = 2.5;      // a track's velocity: its sightings' over this long [s]
 constexpr double kWallGap = 0.1;             // a course turns back this far from a wall, beyond its feet's spread [m]
+constexpr double kFollowGap = 1.0;           // a track is followed through blobs this long after its last sighting [s]
+constexpr double kFollowGate = 0.1;          // ... to a blob this near its prediction, plus its widening [m]
+constexpr double kFollowSize = 0.05;   // ... whose spread differs from its feet's when first seen by this at most [m]
+constexpr double kFollowExtent = 0.3;  // ... and is this at most (a mover's near half, not a wall's end) [m]
+constexpr double kSameSpot = 0.01;     // births: looks from the same spot only (a still obstacle's feet the same) [m]
+constexpr double kSameTurn = 0.02;     // ... and heading [rad]
+constexpr double kFollowFit = 0.03;    // ... on a line within this (RMS) [m]
+constexpr double kFollowStill = 0.05;  // a followed track slower than this stands still [m/s]
+constexpr double kBirthWindow = 1.5;   // blobs of the looks this far back are held against a look's [s]
+constexpr double kBirthShift = 0.06;   // a blob's middle moved this far at least: a mover [m]
+constexpr double kBirthSpeed = 0.06;   // ... and this fast [m/s]
+constexpr double kMiddleShift =
+    0.54;  // a blob's middle: its centre this many spreads from the eye (a disc's near half)
 
 long long trail_key(const Eigen::Vector2d& p) noexcept {
   // the cell's indices (clamped: a float beyond a long long's range has no defined conversion),
@@ -143,6 +156,13 @@ struct Detection {
   Eigen::Vector2d centre{0, 0};
   std::vector<Eigen::Vector2d> points;  // world frame
 };
+
+// The largest distance of a set of points from their centre.
+double spread_of(const std::vector<Eigen::Vector2d>& relative) noexcept {
+  double s = 0.0;
+  for (const auto& q : relative) s = std::max(s, q.norm());
+  return s;
+}
 }  // namespace
 
 void MoverParams::validate() const {
@@ -162,6 +182,7 @@ void MoverParams::validate() const {
   require_positive(max_give_way, "max_give_way");
   require_positive(fitted_forget, "fitted_forget");
   require_non_negative(fitted_growth, "fitted_growth");
+  require_positive(follow_baseline, "follow_baseline");
 }
 
 Eigen::Vector2d MoverTrack::predict(double t) const noexcept {
@@ -278,7 +299,8 @@ void MoverWatch::fit_path(MoverTrack& tr, const std::function<bool(const Eigen::
 void MoverWatch::update(double t, const std::vector<Eigen::Vector2d>& feet,
                         const std::vector<Eigen::Vector2d>& moved_feet,
                         const std::function<bool(const Eigen::Vector2d&)>& in_view,
-                        const std::function<bool(const Eigen::Vector2d&, double)>& still_near) {
+                        const std::function<bool(const Eigen::Vector2d&, double)>& still_near,
+                        const Eigen::Vector3d* eye) {
   if (!params_.enabled) return;
   // Which feet moved in; then the view's feet in groups (single link within `cluster`).
   const std::size_t n = feet.size();
@@ -291,6 +313,7 @@ void MoverWatch::update(double t, const std::vector<Eigen::Vector2d>& feet,
       }
   std::vector<int> group(n, -1);
   std::vector<Detection> found;
+  std::vector<MoverWatch::Blob> blobs;  // the other compact groups, for the tracks not found among what moved in
   const double link2 = params_.cluster * params_.cluster;
   std::vector<std::size_t> queue;
   int groups = 0;
@@ -318,7 +341,18 @@ void MoverWatch::update(double t, const std::vector<Eigen::Vector2d>& feet,
         mc += feet[i];
         ++count;
       }
-    if (count < params_.min_points) continue;
+    if (count < params_.min_points) {
+      if (!params_.follow || members.size() < static_cast<std::size_t>(params_.min_points)) continue;
+      MoverWatch::Blob b;
+      for (std::size_t i : members) b.centre += feet[i];
+      b.centre /= static_cast<double>(members.size());
+      for (std::size_t i : members) {
+        b.points.push_back(feet[i]);
+        b.spread = std::max(b.spread, (feet[i] - b.centre).norm());
+      }
+      if (b.spread <= kMaxExtent) blobs.push_back(std::move(b));
+      continue;
+    }
     mc /= count;
     double spread = 0.0;
     for (std::size_t i : members)
@@ -386,6 +420,7 @@ void MoverWatch::update(double t, const std::vector<Eigen::Vector2d>& feet,
     tr.seen = t;
     ++tr.sightings;
     tr.history.push_back({t, d.centre});
+    tr.followed.clear();  // a detection's centre: not the whole blob's
     while (tr.history.size() > kHistory || (tr.history.size() > 1 && t - tr.history.front().t > kHistorySpan))
       tr.history.erase(tr.history.begin());
     if (params_.paths && tr.velocity_known) {  // the least-squares velocity of the recent sightings
@@ -404,6 +439,16 @@ void MoverWatch::update(double t, const std::vector<Eigen::Vector2d>& feet,
     }
     if (tr.moving(params_.min_speed)) last_motion_ = t;
   }
+  std::vector<char> used(blobs.size(), 0);
+  if (eye && eye->allFinite())
+    for (Blob& b : blobs) {  // the camera sees an obstacle's near side: its middle lies farther from the eye
+      const Eigen::Vector2d away = b.centre - eye->head<2>();
+      const double r = away.norm();
+      b.middle = r > 1e-6 ? Eigen::Vector2d(b.centre + kMiddleShift * b.spread * away / r) : b.centre;
+    }
+  else
+    for (Blob& b : blobs) b.middle = b.centre;
+  if (params_.follow) follow(t, blobs, matched, used);
   if (params_.paths)  // the trail serves the courses only
     for (const Detection& d : found)
       for (const auto& p : d.points) add_trail(p);
@@ -422,11 +467,156 @@ void MoverWatch::update(double t, const std::vector<Eigen::Vector2d>& feet,
     MoverTrack tr;
     tr.centre = found[j].centre;
     for (const auto& p : found[j].points) tr.points.push_back(p - tr.centre);
+    tr.size = spread_of(tr.points);
     tr.seen = t;
     tr.history.push_back({t, tr.centre});
     kept.push_back(std::move(tr));
   }
   tracks_.swap(kept);
+  if (params_.follow) birth(t, blobs, used, eye);
+}
+
+// A compact obstacle that no track claims, seen by a look between follow_baseline and kBirthWindow
+// before at least kBirthShift away (its middle, corrected for the view) at kBirthSpeed at least:
+// a new moving track. The looks' blobs are kept for this over kBirthWindow.
+void MoverWatch::birth(double t, std::vector<Blob>& blobs, const std::vector<char>& used, const Eigen::Vector3d* eye) {
+  if (!eye || !eye->allFinite()) {
+    past_.clear();
+    return;
+  }
+  const Eigen::Vector2d at = eye->head<2>();
+  while (!past_.empty() && t - past_.front().t > kBirthWindow) past_.erase(past_.begin());
+  const PastLook* old = nullptr;  // the earliest look within the window, at least follow_baseline before
+  for (const PastLook& pl : past_)
+    if (t - pl.t >= params_.follow_baseline && (pl.eye.head<2>() - at).norm() <= kSameSpot &&
+        std::abs(wrap(pl.eye.z() - eye->z())) <= kSameTurn) {
+      old = &pl;
+      break;
+    }
+  if (old) {
+    const double dt = t - old->t;
+    for (std::size_t j = 0; j < blobs.size(); ++j) {
+      if (used[j]) continue;
+      const Blob& b = blobs[j];
+      bool claimed = false;  // a track there already
+      for (const MoverTrack& tr : tracks_)
+        if ((tr.predict(t) - b.centre).norm() < kGate) claimed = true;
+      if (claimed) continue;
+      // the blob it was: the nearest of the old look's (a slow mover: a fast one moves in), and
+      // no other blob of this look nearer to that one (not a neighbour that the old look did not see)
+      const Blob* was = nullptr;
+      double best = std::min(kGate, kFollowGate + params_.max_speed * dt);
+      for (const Blob& o : old->blobs) {
+        const double d = (o.middle - b.middle).norm();
+        if (d <= best && b.spread <= kFollowExtent && std::abs(o.spread - b.spread) <= kFollowSize) {
+          best = d;
+          was = &o;
+        }
+      }
+      if (!was || best < kBirthShift || best < kBirthSpeed * dt) continue;
+      bool mutual = true;
+      for (std::size_t i = 0; i < blobs.size() && mutual; ++i)
+        if (i != j && (blobs[i].middle - was->middle).norm() < best) mutual = false;
+      if (!mutual) continue;
+      MoverTrack tr;
+      tr.centre = b.centre;
+      for (const auto& p : b.points) tr.points.push_back(p - b.centre);
+      tr.size = b.spread;
+      tr.seen = t;
+      tr.sightings = 2;
+      tr.velocity = (b.middle - was->middle) / dt;
+      if (tr.velocity.norm() > params_.max_speed) tr.velocity *= params_.max_speed / tr.velocity.norm();
+      tr.velocity_known = true;
+      tr.history.push_back({t, tr.centre});
+      tr.followed.push_back({old->t, was->middle});
+      tr.followed.push_back({t, b.middle});
+      if (tr.moving(params_.min_speed)) last_motion_ = t;
+      tracks_.push_back(std::move(tr));
+    }
+  }
+  past_.push_back({t, *eye, std::move(blobs)});
+}
+
+// The tracks not found among what moved in, followed through the look's compact blobs: each to
+// the nearest within a tight gate of where it was last followed to (or its prediction), of about
+// its size when first seen, greedily. The centre of a whole blob is not that of a detection (the
+// feet near the moved ones), so the followed sightings are kept apart (MoverTrack::followed) and
+// their least-squares velocity, once they span `follow_baseline`, is what counts. A still
+// obstacle's feet drift as the view changes: the track takes what following found (its place,
+// its velocity; it is then found again and not dropped) only once two such velocities in a row are
+// kFollowStill or faster, or while it is moving already; till then it stays as it was.
+void MoverWatch::follow(double t, const std::vector<Blob>& blobs, std::vector<char>& matched, std::vector<char>& used) {
+  struct Pair {
+    double distance;
+    std::size_t track, blob;
+  };
+  std::vector<Pair> pairs;
+  for (std::size_t k = 0; k < tracks_.size(); ++k) {
+    if (matched[k]) continue;
+    const MoverTrack& tr = tracks_[k];
+    const bool moving = tr.moving(params_.min_speed);
+    const double last = tr.followed.empty() ? tr.seen : tr.followed.back().t, dt = t - last;
+    if (!(dt > 0.0) || dt > kFollowGap) continue;
+    // the followed sightings are middles, the track's centre a centre
+    const bool middles = !tr.followed.empty();
+    const Eigen::Vector2d p = !middles ? tr.predict(t)
+                              : moving ? Eigen::Vector2d(tr.followed.back().centre + tr.velocity * dt)
+                                       : tr.followed.back().centre;
+    const double gate = kFollowGate + (moving ? params_.growth : params_.max_speed) * dt;
+    for (std::size_t j = 0; j < blobs.size(); ++j) {
+      const double d = ((middles ? blobs[j].middle : blobs[j].centre) - p).norm();
+      if (d <= gate && blobs[j].spread <= kFollowExtent && std::abs(blobs[j].spread - tr.size) <= kFollowSize)
+        pairs.push_back({d, k, j});
+    }
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.distance < b.distance; });
+  std::vector<char> followed(tracks_.size(), 0);
+  for (const Pair& pr : pairs) {
+    if (followed[pr.track] || used[pr.blob]) continue;
+    followed[pr.track] = used[pr.blob] = 1;
+    MoverTrack& tr = tracks_[pr.track];
+    const Blob& b = blobs[pr.blob];
+    tr.followed.push_back({t, b.middle});
+    while (tr.followed.size() > 1 && t - tr.followed.front().t > kVelocityWindow)
+      tr.followed.erase(tr.followed.begin());
+    std::vector<double> times;
+    std::vector<Eigen::Vector2d> places;
+    for (const auto& h : tr.followed) {
+      times.push_back(h.t);
+      places.push_back(h.centre);
+    }
+    if (!(times.back() - times.front() >= params_.follow_baseline)) continue;
+    auto v = slope(times, places, 1e-9);
+    if (!v) continue;
+    // the sightings on a line at that velocity (a blob that took other feet, of a neighbouring post, jumps)
+    double mt = 0.0, rms = 0.0;
+    Eigen::Vector2d mp(0, 0);
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      mt += times[i];
+      mp += places[i];
+    }
+    mt /= static_cast<double>(times.size());
+    mp /= static_cast<double>(times.size());
+    for (std::size_t i = 0; i < times.size(); ++i) rms += (places[i] - mp - *v * (times[i] - mt)).squaredNorm();
+    rms = std::sqrt(rms / static_cast<double>(times.size()));
+    if (v->norm() > params_.max_speed) *v *= params_.max_speed / v->norm();
+    const bool moving = tr.moving(params_.min_speed);  // a track already moving (what moved in, a birth) counts as one
+    if (rms > kFollowFit) {
+      tr.fast_follows = 0;
+      continue;
+    }
+    tr.fast_follows = v->norm() >= kFollowStill ? std::max(tr.fast_follows, moving ? 1 : 0) + 1 : 0;
+    if (tr.fast_follows < 2 && !moving) continue;
+    matched[pr.track] = 1;
+    tr.centre = b.centre;
+    tr.points.clear();
+    for (const auto& q : b.points) tr.points.push_back(q - b.centre);
+    tr.seen = t;
+    ++tr.sightings;
+    tr.velocity = *v;
+    tr.velocity_known = true;
+    if (tr.moving(params_.min_speed)) last_motion_ = t;
+  }
 }
 
 double MoverWatch::clearance(const Eigen::Vector2d& p, double t, bool moving_only) const noexcept {

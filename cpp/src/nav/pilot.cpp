@@ -185,10 +185,11 @@ class Run {
       }
       map_.mark_footprint(est, look_count_ == 1 ? start_radius() : L_.robot_radius);
       // What moved since the last look: the map against this view.
+      const Eigen::Vector3d eye(est.x, est.y, est.phi);
       movers_.update(
           t, map_.view_feet(), moved_in(map_.view_feet(), before_, before_origin_, map_.resolution(), C_.movers),
           [&](const Eigen::Vector2d& p) { return sees_floor_at(view.binary, est, p); },
-          [&](const Eigen::Vector2d& p, double r) { return still_obstacle_near(p, r); });
+          [&](const Eigen::Vector2d& p, double r) { return still_obstacle_near(p, r); }, &eye);
       // The robot stands on floor: at the start the floor just in front of it must read as floor,
       // or the pipeline's free side does not fit this floor and nothing it shows can be trusted.
       if (look_count_ == 1 && LookStage::floor_ahead(view.binary) < 0.5) {

@@ -1569,11 +1569,11 @@ class MoverParams:
     Moving obstacles: estimated between looks from the map against the view, given way to
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[list] = ['enabled', 'cluster', 'min_points', 'free_evidence', 'still_gap', 'min_speed', 'max_speed', 'growth', 'forget', 'look_interval', 'linger', 'max_look_gap', 'margin', 'horizon', 'max_give_way', 'paths', 'fitted_forget', 'fitted_growth']
+    fields: typing.ClassVar[list] = ['enabled', 'cluster', 'min_points', 'free_evidence', 'still_gap', 'min_speed', 'max_speed', 'growth', 'forget', 'look_interval', 'linger', 'max_look_gap', 'margin', 'horizon', 'max_give_way', 'paths', 'fitted_forget', 'fitted_growth', 'follow', 'follow_baseline']
     enabled: bool
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, enabled: bool = True, cluster: float = 0.15, min_points: int = 3, free_evidence: float = 0.75, still_gap: float = 0.1, min_speed: float = 0.04, max_speed: float = 0.5, growth: float = 0.1, forget: float = 6.0, look_interval: float = 0.6, linger: float = 30.0, max_look_gap: float = 0.0, margin: float = 0.1, horizon: float = 5.0, max_give_way: float = 20.0, paths: bool = False, fitted_forget: float = 15.0, fitted_growth: float = 0.05) -> None:
+    def __init__(self, *, enabled: bool = True, cluster: float = 0.15, min_points: int = 3, free_evidence: float = 0.75, still_gap: float = 0.1, min_speed: float = 0.04, max_speed: float = 0.5, growth: float = 0.1, forget: float = 6.0, look_interval: float = 0.6, linger: float = 30.0, max_look_gap: float = 0.0, margin: float = 0.1, horizon: float = 5.0, max_give_way: float = 20.0, paths: bool = False, fitted_forget: float = 15.0, fitted_growth: float = 0.05, follow: bool = True, follow_baseline: float = 0.6) -> None:
         """
         Keyword-only; every field defaults to the C++ default (shown).
         
@@ -1596,6 +1596,8 @@ class MoverParams:
             paths: a track's path fitted to its sightings: a circle, else a line turned back at the walls; off: constant speed and turn rate
             fitted_forget: a track on a fitted path is kept this long unseen [s]
             fitted_growth: a track on a fitted path: its predicted place widens by this per second [m/s]
+            follow: a track not found among what moved in is followed through the look's compact obstacle nearest where it was (its velocity once two in a row are fast enough), and an obstacle a look from the same spot saw elsewhere is a moving track: movers too slow to move in are found
+            follow_baseline: a followed track's velocity from its sightings over this long at least; births against a look this long before at least [s]
         """
     def __repr__(self) -> str:
         ...
@@ -1630,6 +1632,22 @@ class MoverParams:
         """
     @fitted_growth.setter
     def fitted_growth(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def follow(self) -> bool:
+        """
+        a track not found among what moved in is followed through the look's compact obstacle nearest where it was (its velocity once two in a row are fast enough), and an obstacle a look from the same spot saw elsewhere is a moving track: movers too slow to move in are found
+        """
+    @follow.setter
+    def follow(self, arg0: bool) -> None:
+        ...
+    @property
+    def follow_baseline(self) -> float:
+        """
+        a followed track's velocity from its sightings over this long at least; births against a look this long before at least [s]
+        """
+    @follow_baseline.setter
+    def follow_baseline(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def forget(self) -> float:

@@ -55,7 +55,16 @@ struct MoverParams {
   double fitted_forget{
       15.0};  //!< a track on a fitted path (a circle, or a line seen 3 times) is kept this long unseen [s]
   double fitted_growth{0.05};  //!< its predicted place widens by this per second [m/s]
-  void validate() const;       //!< throws ConfigError
+  //! A mover slower than `still_gap` per look interval has its feet land beside the cells the last
+  //! look mapped, so none of them reads as moved in. With `follow`: a track not found among what
+  //! moved in is followed through the look's compact obstacle (a group of feet no wider than a
+  //! mover's near side, of its size) nearest where it was, and takes the velocity of those sightings
+  //! (least squares over `follow_baseline` at least) once two in a row are fast enough; and a compact
+  //! obstacle that a look from the same spot (position and heading) `follow_baseline` to 1.5 s before
+  //! saw elsewhere becomes a moving track (docs/navigation.md, "Following a track through the looks").
+  bool follow{true};
+  double follow_baseline{0.6};  //!< [s]
+  void validate() const;        //!< throws ConfigError
 };
 
 //! One moving obstacle as the camera has seen it.
@@ -67,16 +76,20 @@ struct MoverTrack {
   double seen{0.0};                //!< when last seen [s]
   int sightings{1};
   std::vector<Eigen::Vector2d> points;  //!< its feet when last seen, relative to `centre` [m]
+  double size{0.0};                     //!< its feet's spread when first seen (MoverParams::follow) [m]
+  int fast_follows{0};  //!< followed sightings in a row that found it at kFollowStill or faster (MoverParams::follow)
   struct Sighting {
     double t;
     Eigen::Vector2d centre;
   };
   std::vector<Sighting> history;  //!< its last sightings, oldest first
-  bool on_circle{false};          //!< its sightings lie on a circle (MoverParams::paths)
-  Eigen::Vector2d around{0, 0};   //!< that circle's centre [m]
-  double circle_radius{0.0};      //!< [m]
-  double angular_speed{0.0};      //!< about `around`, counter-clockwise positive [rad/s]
-  double phase{0.0};              //!< its angle about `around` at `seen` [rad]
+  //! Its sightings followed through blobs since it was last found among what moved in (MoverParams::follow)
+  std::vector<Sighting> followed;
+  bool on_circle{false};         //!< its sightings lie on a circle (MoverParams::paths)
+  Eigen::Vector2d around{0, 0};  //!< that circle's centre [m]
+  double circle_radius{0.0};     //!< [m]
+  double angular_speed{0.0};     //!< about `around`, counter-clockwise positive [rad/s]
+  double phase{0.0};             //!< its angle about `around` at `seen` [rad]
   std::vector<Eigen::Vector2d>
       course;  //!< not on a circle: its centre every kCourseStep from `seen`, turned back at walls
   static constexpr double kCourseStep = 0.1;  //!< [s]
@@ -106,9 +119,13 @@ class MoverWatch {
   //! p (a track predicted there and not found is dropped). `still_near(p, r)`: whether a still
   //! obstacle the map holds lies within r of p (a track's course turns back there; none without it);
   //! the floor a track's feet have stood on is no such obstacle (on_trail).
+  //! `eye`: where the robot stood (x, y [m], heading [rad], world frame); with it, a compact obstacle
+  //! that no track claims and that a look from the same spot between `follow_baseline` and
+  //! kBirthWindow before saw elsewhere is a new moving track (MoverParams::follow).
   void update(double t, const std::vector<Eigen::Vector2d>& feet, const std::vector<Eigen::Vector2d>& moved,
               const std::function<bool(const Eigen::Vector2d&)>& in_view,
-              const std::function<bool(const Eigen::Vector2d&, double)>& still_near = {});
+              const std::function<bool(const Eigen::Vector2d&, double)>& still_near = {},
+              const Eigen::Vector3d* eye = nullptr);
   //! Whether p lies within 0.1 m of a foot of a moving obstacle seen so far (its trail in the map;
   //! kept with `paths` only).
   bool on_trail(const Eigen::Vector2d& p) const;
@@ -136,6 +153,28 @@ class MoverWatch {
   std::unordered_set<long long> trail_;  // cells of kTrailCell holding a mover's foot
   void add_trail(const Eigen::Vector2d& p);
   void fit_path(MoverTrack& tr, const std::function<bool(const Eigen::Vector2d&, double)>& still_near) const;
+
+ public:
+  //! A group of a look's feet that gave no detection, compact enough to be a mover (MoverParams::follow;
+  //! internal to update()).
+  struct Blob {
+    Eigen::Vector2d centre{0, 0};
+    double spread{0.0};
+    std::vector<Eigen::Vector2d> points;  // world frame
+    //! the obstacle's middle as seen from the eye: the centre pushed away from it (the camera sees the
+    //! near side of an obstacle, so the feet's centre shifts with the view)
+    Eigen::Vector2d middle{0, 0};
+  };
+
+ private:
+  void follow(double t, const std::vector<Blob>& blobs, std::vector<char>& matched, std::vector<char>& used);
+  void birth(double t, std::vector<Blob>& blobs, const std::vector<char>& used, const Eigen::Vector3d* eye);
+  struct PastLook {
+    double t;
+    Eigen::Vector3d eye;
+    std::vector<Blob> blobs;
+  };
+  std::vector<PastLook> past_;  // the last looks' blobs (MoverParams::follow), oldest first
 };
 
 }  // namespace harmonav::nav
