@@ -1582,7 +1582,7 @@ class MoverParams:
     enabled: bool
     def __eq__(self, arg0: typing.Any) -> bool:
         ...
-    def __init__(self, *, enabled: bool = True, cluster: float = 0.15, min_points: int = 3, free_evidence: float = 0.75, still_gap: float = 0.1, min_speed: float = 0.04, max_speed: float = 0.5, growth: float = 0.1, forget: float = 6.0, look_interval: float = 0.6, linger: float = 30.0, max_look_gap: float = 0.0, margin: float = 0.1, horizon: float = 5.0, max_give_way: float = 20.0, paths: bool = False, fitted_forget: float = 15.0, fitted_growth: float = 0.05, follow: bool = True, follow_baseline: float = 0.6) -> None:
+    def __init__(self, *, enabled: bool = True, cluster: float = 0.15, min_points: int = 3, free_evidence: float = 0.75, still_gap: float = 0.1, min_speed: float = 0.04, max_speed: float = 0.5, growth: float = 0.1, forget: float = 6.0, look_interval: float = 0.6, linger: float = 30.0, max_look_gap: float = 0.0, margin: float = 0.1, horizon: float = 5.0, max_give_way: float = 20.0, paths: bool = False, fitted_forget: float = 15.0, fitted_growth: float = 0.05, follow: bool = False, follow_baseline: float = 0.6) -> None:
         """
         Keyword-only; every field defaults to the C++ default (shown).
         

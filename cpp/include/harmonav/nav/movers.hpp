@@ -62,7 +62,9 @@ struct MoverParams {
   //! (least squares over `follow_baseline` at least) once two in a row are fast enough; and a compact
   //! obstacle that a look from the same spot (position and heading) `follow_baseline` to 1.5 s before
   //! saw elsewhere becomes a moving track (docs/navigation.md, "Following a track through the looks").
-  bool follow{true};
+  //! Off by default: over 200 generated worlds of a fresh seed it cost a static world with each pair
+  //! and no mover collision on fresh seeds (docs/navigation.md).
+  bool follow{false};
   double follow_baseline{0.6};  //!< [s]
   void validate() const;        //!< throws ConfigError
 };
