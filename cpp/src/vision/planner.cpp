@@ -112,20 +112,6 @@ ImagePlanner::ImagePlanner(std::shared_ptr<const CameraModel> camera, PlannerPar
       }
     }
   }
-  // The cost per metre of a step into a cell by its clearance in cells: the expressions of plan(),
-  // tabulated per row up to the first count whose penalty is zero (every larger count's is too).
-  weight_start_.assign(static_cast<std::size_t>(rows_) + 1, 0);
-  weight_by_cells_.clear();
-  for (int i = 0; i < rows_; ++i) {
-    weight_start_[i] = weight_by_cells_.size();
-    for (int k = 0; k <= cols_; ++k) {
-      const double clearance = k > 0 ? static_cast<double>(k) * lateral_step_[i] : 0.0;
-      const double pen = std::max(0.0, 1.0 - clearance / params_.preferred_clearance);
-      weight_by_cells_.push_back(params_.length_weight + params_.clearance_weight * pen * pen);
-      if (pen == 0.0) break;
-    }
-  }
-  weight_start_[rows_] = weight_by_cells_.size();
   free_ = cv::Mat::zeros(rows_, cols_, CV_8U);
   clear_ = cv::Mat::zeros(rows_, cols_, CV_8U);
   lateral_ = cv::Mat::zeros(rows_, cols_, CV_8U);
@@ -163,7 +149,6 @@ PlanStatus ImagePlanner::plan(const cv::Mat& binary, const Eigen::Vector2d& goal
     and_row_.resize(static_cast<std::size_t>(span));
     for (int i = 0; i < R; ++i) {
       std::uint8_t* acc = and_row_.data();
-      const std::uint8_t* first = binary.ptr<std::uint8_t>(v_offset + i * cs) + offset_;
       if (cs == 8) {  // the eight pixel rows in one pass
         const std::uint8_t* r[8];
         for (int dv = 0; dv < 8; ++dv) r[dv] = binary.ptr<std::uint8_t>(v_offset + i * cs + dv) + offset_;
@@ -171,6 +156,7 @@ PlanStatus ImagePlanner::plan(const cv::Mat& binary, const Eigen::Vector2d& goal
           acc[u] = static_cast<std::uint8_t>((r[0][u] & r[1][u]) & (r[2][u] & r[3][u]) & (r[4][u] & r[5][u]) &
                                              (r[6][u] & r[7][u]));
       } else {
+        const std::uint8_t* first = binary.ptr<std::uint8_t>(v_offset + i * cs) + offset_;
         std::copy(first, first + span, acc);
         for (int dv = 1; dv < cs; ++dv) {
           const std::uint8_t* in = binary.ptr<std::uint8_t>(v_offset + i * cs + dv) + offset_;
@@ -239,8 +225,6 @@ PlanStatus ImagePlanner::plan(const cv::Mat& binary, const Eigen::Vector2d& goal
       const std::uint8_t* c = clear_.ptr<std::uint8_t>(i);
       double* out = clearance_.data() + static_cast<std::size_t>(i) * C;
       double* weight = step_weight_.data() + static_cast<std::size_t>(i) * C;
-      const double* by_cells = weight_by_cells_.data() + weight_start_[i];
-      const int top = static_cast<int>(weight_start_[i + 1] - weight_start_[i]) - 1;
       int last = -1;
       for (int j = 0; j < C; ++j) {
         if (!c[j]) last = j;
@@ -249,9 +233,9 @@ PlanStatus ImagePlanner::plan(const cv::Mat& binary, const Eigen::Vector2d& goal
       last = C;
       for (int j = C - 1; j >= 0; --j) {
         if (!c[j]) last = j;
-        const int cells = c[j] ? std::min(left[j], last - j) : 0;
-        out[j] = c[j] ? static_cast<double>(cells) * lateral_step_[i] : 0.0;
-        weight[j] = by_cells[std::min(cells, top)];
+        out[j] = c[j] ? static_cast<double>(std::min(left[j], last - j)) * lateral_step_[i] : 0.0;
+        const double pen = std::max(0.0, 1.0 - out[j] / params_.preferred_clearance);
+        weight[j] = params_.length_weight + params_.clearance_weight * pen * pen;
       }
     }
     // Dynamic programming from the bottom row up.

@@ -86,10 +86,6 @@ class ImagePlanner {
   std::vector<int> row_lo_, row_hi_;    // rows within the footprint's depth, per row
   std::vector<int> lateral_limit_;      // largest lateral step into row i from row i + 1
   std::vector<double> lateral_step_;    // metres per cell across, per row
-  // step_weight_ of a clear cell by its clearance in cells k: weight_by_cells_[weight_start_[i] + min(k, K_i)]
-  // (row i's entries 0..K_i, K_i the first count past the preferred clearance, or the row's width)
-  std::vector<double> weight_by_cells_;
-  std::vector<std::size_t> weight_start_;
   // The steps from cell row i + 1 into row i, fixed by the camera: for the cell (i + 1, jb) and
   // the cells (i, j), |j - jb| <= lateral_limit_[i], the floor length of the step, or -1 where
   // the step turns by more than max_heading (or does not go forward); row i's block starts at
